@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(VariPlan VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Planning workbench for robot manipulator trajectories")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VARIPLAN_BUILD_TESTS "Build the Qt Test suite" ON)
+option(VARIPLAN_BUILD_BENCHMARKS "Build bench/ (variplan-bench), with KDL as peer when found" OFF)
+option(VARIPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test Concurrent)
+# The Qt6 build of QCustomPlot; the plain QCustomPlot config is the Qt5 build (see shared/spec/toolchain.md).
+find_package(QCustomPlotQt6 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+# Ipopt is the reference NLP solver of the planning layer (seed 001); found now so a missing package fails early.
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+qt_standard_project_setup()
+
+# One place for the warning flags so every target of ours gets the same.
+add_library(variplan_warnings INTERFACE)
+target_compile_options(variplan_warnings INTERFACE -Wall -Wextra -Wpedantic
+  $<$<BOOL:${VARIPLAN_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(core)
+add_subdirectory(widgets)
+add_subdirectory(app)
+if(VARIPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VARIPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

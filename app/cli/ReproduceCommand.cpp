@@ -1,0 +1,142 @@
+#include "cli/ReproduceCommand.h"
+
+#include "cli/CliError.h"
+#include "cli/TextTable.h"
+#include "studies/Seed000Tables.h"
+
+#include <QCommandLineParser>
+#include <QThread>
+#include <iostream>
+
+namespace variplan::cli {
+
+namespace {
+
+void printSettings(const Scenario& s, int threads)
+{
+    const SeedSolverOptions& o = s.seed;
+    std::cout << "Settings (the paper leaves these open; ours are the defaults of the seed000-* scenarios):\n"
+              << format("  objective %s, K0 = %g (mm units) = %g (SI), decrement factor %g, max error %g m,\n",
+                        o.objective == DescentObjective::Distance ? "distance |x_ref - x| (List 1)" : "squared error (eq. 5)",
+                        gainToMillimetreUnits(o.initialGain, o.objective), o.initialGain, o.decrementFactor, o.maxError)
+              << format("  K %s per point, overshooting step %s, warm start from the %s,\n",
+                        o.gainPolicy == GainPolicy::ResetPerPoint ? "reset" : "carried over",
+                        o.overshootPolicy == OvershootPolicy::Keep ? "kept" : "rejected",
+                        s.resolvedTrajectory().warmStart == WarmStart::InitialConfiguration ? "initial configuration"
+                                                                                              : "previous point")
+              << format("  %d worker threads; iterations summed over the three seed paths (1000 points each).\n", threads)
+              << "Runtimes are not comparable in absolute terms (paper: 4 x Pentium Pro 200 MHz); compare the\n"
+                 "shape: the 'rel' columns divide each row by the table's best row.\n\n";
+}
+
+void printSweep(const char* title, const char* param, const std::vector<SweepRow>& ours,
+                const std::array<PaperSweepRow, 7>& paper, bool scientific)
+{
+    long long bestOurs = ours.front().totalIterations();
+    for (const auto& r : ours) bestOurs = std::min(bestOurs, r.totalIterations());
+    long long bestPaper = paper.front().iterations;
+    for (const auto& r : paper) bestPaper = std::min(bestPaper, r.iterations);
+    TextTable t({param, "paper runtime s", "paper iterations", "rel", "our runtime s", "our iterations",
+                 "rel", "square", "lozenge", "circle"});
+    for (std::size_t i = 0; i < ours.size(); ++i) {
+        const SweepRow& r = ours[i];
+        t.addRow({scientific ? format("%.0e", r.parameter) : format("%.1f", r.parameter),
+                  format("%.6f", paper[i].runtime), std::to_string(paper[i].iterations),
+                  format("%.2f", static_cast<double>(paper[i].iterations) / static_cast<double>(bestPaper)),
+                  format("%.6f", r.totalSeconds()), std::to_string(r.totalIterations()),
+                  format("%.2f", static_cast<double>(r.totalIterations()) / static_cast<double>(bestOurs)),
+                  std::to_string(r.iterations[0]), std::to_string(r.iterations[1]), std::to_string(r.iterations[2])});
+    }
+    std::cout << title << "\n" << t.render();
+    auto argmin = [](auto begin, auto end, auto key) {
+        return std::min_element(begin, end, [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    };
+    const auto po = argmin(paper.begin(), paper.end(), [](const PaperSweepRow& r) { return r.iterations; });
+    const auto oo = argmin(ours.begin(), ours.end(), [](const SweepRow& r) { return r.totalIterations(); });
+    std::cout << format("Best %s: paper %g, ours %g.\n\n", param, po->parameter, oo->parameter);
+}
+
+}  // namespace
+
+int runReproduce(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription("Re-run seed 000's experiments and print the paper's tables beside ours.");
+    p.addHelpOption();
+    p.addPositionalArgument("reproduce", "The command.");
+    p.addPositionalArgument("TABLE", "table1 (initial K), table2 (decrement factor) or table3 (speed-up).");
+    p.addOptions({{"threads", "Worker threads for tables 1 and 2 (0 = one per core).", "N"},
+                  {"max-threads", "Table 3: largest worker count (default max(4, cores)).", "P"},
+                  {"repeats", "Table 3: runs per cell, best kept (default 5).", "R"}});
+    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
+    if (p.isSet("help")) {
+        std::cout << p.helpText().toStdString();
+        return 0;
+    }
+    const QStringList pos = p.positionalArguments();
+    if (pos.size() != 2) throw CliError("reproduce: expected one of table1, table2, table3");
+    auto intOption = [&](const char* name, int fallback, int min, int max) {
+        if (!p.isSet(name)) return fallback;
+        bool ok = false;
+        const int v = p.value(name).toInt(&ok);
+        if (!ok || v < min || v > max)
+            throw CliError(std::string("--") + name + ": expected an integer in " + std::to_string(min) + ".." +
+                           std::to_string(max));
+        return v;
+    };
+    const int cores = std::max(1, QThread::idealThreadCount());
+    const int threads = intOption("threads", 0, 0, 1024);
+    const std::vector<Scenario> scenarios = seed000Scenarios();
+    const std::string table = pos[1].toStdString();
+
+    if (table == "table1" || table == "table2") {
+        printSettings(scenarios.front(), threads ? threads : cores);
+        if (table == "table1") {
+            std::vector<double> k0;
+            for (const auto& r : kPaperTable1) k0.push_back(r.parameter);
+            printSweep("Table I - result of K variation (decrement factor 3.5)", "K0 (mm units)",
+                       sweepInitialGain(scenarios, k0, threads), kPaperTable1, true);
+        } else {
+            std::vector<double> f;
+            for (const auto& r : kPaperTable2) f.push_back(r.parameter);
+            printSweep("Table II - result of variation of the decrement factor of K (K0 = 1e-5 mm units)",
+                       "factor", sweepDecrementFactor(scenarios, f, threads), kPaperTable2, false);
+        }
+        return 0;
+    }
+    if (table == "table3") {
+        const int maxThreads = intOption("max-threads", std::max(4, cores), 1, 1024);
+        const int repeats = intOption("repeats", 5, 1, 1000);
+        printSettings(scenarios.front(), maxThreads);
+        std::cout << format("This machine has %d cores: counts above that share cores, so their efficiency\n"
+                            "falls by construction. Times are the best of %d runs.\n\n", cores, repeats);
+        const auto rows = measureScaling(scenarios, maxThreads, repeats);
+        std::vector<std::string> header{"trajectory", "", "serial"};
+        for (int q = 1; q <= maxThreads; ++q) header.push_back(std::to_string(q));
+        TextTable t(header);
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const ScalingRow& r = rows[i];
+            const PaperScalingRow& paper = kPaperTable3[i];
+            auto line = [&](const char* what, bool isPaper, auto cell, bool withSerial) {
+                std::vector<std::string> row{isPaper ? std::string(paper.path) + " (paper)" : r.path, what,
+                                             withSerial ? format("%.6f", isPaper ? paper.serial : r.serialSeconds) : ""};
+                for (int q = 1; q <= maxThreads; ++q) row.push_back(isPaper && q > 4 ? "" : cell(q));
+                t.addRow(row);
+            };
+            auto paperTime = [&](int q) { return paper.parallel[static_cast<std::size_t>(q - 1)]; };
+            line("runtime s", true, [&](int q) { return format("%.6f", paperTime(q)); }, true);
+            line("speed-up", true, [&](int q) { return format("%.4f", paper.serial / paperTime(q)); }, false);
+            line("efficiency", true, [&](int q) {
+                return q == 1 ? std::string() : format("%.4f", paperTime(1) / (q * paperTime(q)));
+            }, false);
+            line("runtime s", false, [&](int q) { return format("%.6f", r.parallelSeconds[static_cast<std::size_t>(q - 1)]); }, true);
+            line("speed-up", false, [&](int q) { return format("%.4f", r.speedUp(q)); }, false);
+            line("efficiency", false, [&](int q) { return q == 1 ? std::string() : format("%.4f", r.efficiency(q)); }, false);
+        }
+        std::cout << "Table III - runtime of serial and parallel algorithms\n" << t.render();
+        return 0;
+    }
+    throw CliError("reproduce: unknown table '" + table + "' (table1, table2, table3)");
+}
+
+}  // namespace variplan::cli

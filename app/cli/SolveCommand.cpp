@@ -1,0 +1,138 @@
+#include "cli/SolveCommand.h"
+
+#include "cli/CliError.h"
+#include "cli/TextTable.h"
+#include "io/JointCsv.h"
+#include "io/Scenario.h"
+
+#include <QCommandLineParser>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+
+namespace variplan::cli {
+
+namespace {
+
+double parseNumber(const QCommandLineParser& p, const QString& name)
+{
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw CliError("--" + name.toStdString() + ": expected a number, got '" + p.value(name).toStdString() + "'");
+    return v;
+}
+
+int parseInt(const QCommandLineParser& p, const QString& name, int min, int max)
+{
+    bool ok = false;
+    const int v = p.value(name).toInt(&ok);
+    if (!ok || v < min || v > max)
+        throw CliError("--" + name.toStdString() + ": expected an integer in " + std::to_string(min) + ".." +
+                       std::to_string(max) + ", got '" + p.value(name).toStdString() + "'");
+    return v;
+}
+
+template <class F>
+auto flag(const char* name, F&& f)
+{
+    try {
+        return f();
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("--") + name + ": " + e.what());
+    }
+}
+
+}  // namespace
+
+int runSolve(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        "Solve the inverse kinematics of every point of a scenario's path and write a joints CSV.\n"
+        "SCENARIO is a scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle).");
+    p.addHelpOption();
+    p.addPositionalArgument("solve", "The command.");
+    p.addPositionalArgument("SCENARIO", "Scenario file or built-in name.");
+    p.addOptions({
+        {"method", "IK solver: seed (the paper's steepest descent) or newton.", "seed|newton"},
+        {"threads", "Worker threads (0 = one per core).", "N"},
+        {"out", "Joints CSV to write (default: SCENARIO-joints.csv in the current folder; - for stdout).", "FILE"},
+        {"scheme", "Work sharing: chunked (deterministic) or seed-dynamic (the paper's own).", "chunked|seed-dynamic"},
+        {"warm-start", "Start each point from the previous point's solution or the initial configuration.",
+         "auto|previous|initial"},
+        {"chunk-size", "Points per chunk of the chunked scheme.", "N"},
+        {"k0-mm", "Seed solver: initial gain K0 in the paper's millimetre units (e.g. 1e-5).", "K"},
+        {"decrement", "Seed solver: K decrement factor (e.g. 3.5).", "F"},
+        {"max-error", "Seed solver: maximum error in metres.", "M"},
+        {"tolerance", "Newton solver: positional tolerance in metres.", "M"},
+        {"criterion", "Newton solver: secondary criterion in the null space.",
+         "none|joint-centre|manipulability|potential-energy"},
+        {"lambda", "Newton solver: weight of the secondary criterion.", "W"},
+        {"no-worker-column", "Leave the worker column out of the CSV (it is the only one that depends on timing)."},
+        {"save-scenario", "Also save the effective scenario (after the flags) as JSON.", "FILE"},
+    });
+    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
+    if (p.isSet("help")) {
+        std::cout << p.helpText().toStdString();
+        return 0;
+    }
+    const QStringList pos = p.positionalArguments();
+    if (pos.size() != 2) throw CliError("solve: expected exactly one SCENARIO (see variplan-cli solve --help)");
+
+    Scenario s = loadScenario(pos[1].toStdString());
+    if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
+    if (p.isSet("threads")) s.trajectory.threads = parseInt(p, "threads", 0, 1024);
+    if (p.isSet("scheme"))
+        s.trajectory.scheme = flag("scheme", [&] { return trajectorySchemeFromString(p.value("scheme").toStdString()); });
+    if (p.isSet("warm-start")) {
+        const std::string w = p.value("warm-start").toStdString();
+        s.warmStartAuto = w == "auto";
+        if (!s.warmStartAuto) s.trajectory.warmStart = flag("warm-start", [&] { return warmStartFromString(w); });
+    }
+    if (p.isSet("chunk-size")) s.trajectory.chunkSize = parseInt(p, "chunk-size", 1, 100000000);
+    if (p.isSet("k0-mm")) s.seed.initialGain = gainFromMillimetreUnits(parseNumber(p, "k0-mm"), s.seed.objective);
+    if (p.isSet("decrement")) s.seed.decrementFactor = parseNumber(p, "decrement");
+    if (p.isSet("max-error")) s.seed.maxError = parseNumber(p, "max-error");
+    if (p.isSet("tolerance")) s.newton.tolerance = parseNumber(p, "tolerance");
+    if (p.isSet("criterion"))
+        s.newton.criterion = flag("criterion", [&] { return secondaryCriterionFromString(p.value("criterion").toStdString()); });
+    if (p.isSet("lambda")) s.newton.criterionWeight = parseNumber(p, "lambda");
+    flag("k0-mm/decrement/max-error", [&] { s.seed.validate(); return 0; });
+    flag("tolerance/criterion/lambda", [&] { s.newton.validate(); return 0; });
+
+    const Path path = s.buildPath();
+    const auto solver = s.makeSolver();
+    const TrajectoryOptions options = s.resolvedTrajectory();
+    TrajectorySolver trajectory;
+    const TrajectoryResult r = trajectory.solve(s.arm, path, *solver, options);
+
+    const std::string out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
+    JointCsvOptions csv;
+    csv.workerColumn = !p.isSet("no-worker-column");
+    if (out == "-") std::cout << jointCsvText(path, r, csv);
+    else writeJointCsv(out, path, r, csv);
+    if (p.isSet("save-scenario")) saveScenarioFile(s, p.value("save-scenario").toStdString());
+
+    std::ptrdiff_t stepAt = -1;
+    const double step = r.largestJointStep(&stepAt);
+    std::FILE* summary = out == "-" ? stderr : stdout;
+    std::fprintf(summary,
+                 "scenario      %s (%s solver, %s warm start, %s scheme, %d threads)\n"
+                 "points        %zu: %zu converged, %zu max-iterations, %zu unreachable\n"
+                 "worst error   %.3e m\n"
+                 "largest step  %.6f rad (%.3f deg) between points %td and %td\n"
+                 "iterations    %lld (%.1f per point)\n"
+                 "wall time     %.6f s (%.3f us per point)\n"
+                 "output        %s\n",
+                 s.name.c_str(), solver->name().c_str(), toString(options.warmStart).c_str(),
+                 toString(options.scheme).c_str(), r.threads, r.size(), r.count(IkStatus::Converged),
+                 r.count(IkStatus::MaxIterations), r.count(IkStatus::Unreachable), r.worstError(), step,
+                 step * 180.0 / std::numbers::pi, stepAt - 1, stepAt, r.totalIterations(),
+                 r.size() ? static_cast<double>(r.totalIterations()) / static_cast<double>(r.size()) : 0.0,
+                 r.wallSeconds, r.size() ? r.wallSeconds * 1e6 / static_cast<double>(r.size()) : 0.0,
+                 out == "-" ? "stdout" : out.c_str());
+    return 0;
+}
+
+}  // namespace variplan::cli

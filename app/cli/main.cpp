@@ -1,0 +1,80 @@
+// variplan-cli: headless front end of the VariPlan core.
+//   variplan-cli solve SCENARIO [--method seed|newton] [--threads N] [--out FILE] ...
+//   variplan-cli reproduce table1|table2|table3
+//   variplan-cli scenarios                       (list the built-in scenarios)
+//   variplan-cli export-scenario NAME FILE       (write a built-in scenario as an editable file)
+// Exit status: 0 success, 2 bad usage or input (the message names the flag, field or line),
+// 1 any other failure.
+
+#include "cli/CliError.h"
+#include "cli/ReproduceCommand.h"
+#include "cli/SolveCommand.h"
+#include "io/Scenario.h"
+
+#include <QCoreApplication>
+#include <iostream>
+
+namespace {
+
+const char* kUsage =
+    "usage: variplan-cli COMMAND [options]\n"
+    "commands:\n"
+    "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
+    "  reproduce TABLE       seed 000's table1, table2 or table3 beside ours\n"
+    "  scenarios             list the built-in scenarios\n"
+    "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
+    "Run 'variplan-cli COMMAND --help' for a command's options.\n";
+
+int run(const QStringList& args)
+{
+    using namespace variplan;
+    if (args.size() < 2) throw cli::CliError(std::string("no command given\n") + kUsage);
+    const QString command = args[1];
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (command == "--version") {
+        std::cout << "variplan-cli " << VARIPLAN_VERSION << "\n";
+        return 0;
+    }
+    if (command == "solve") return cli::runSolve(args);
+    if (command == "reproduce") return cli::runReproduce(args);
+    if (command == "scenarios") {
+        for (const auto& n : builtinScenarioNames()) std::cout << n << "\n";
+        return 0;
+    }
+    if (command == "export-scenario") {
+        if (args.size() != 4) throw cli::CliError("export-scenario: expected NAME FILE");
+        saveScenarioFile(loadScenario(args[2].toStdString()), args[3].toStdString());
+        return 0;
+    }
+    throw cli::CliError("unknown command '" + command.toStdString() + "'\n" + kUsage);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("variplan-cli");
+    QCoreApplication::setApplicationVersion(VARIPLAN_VERSION);
+    try {
+        return run(app.arguments());
+    } catch (const variplan::cli::CliError& e) {
+        std::cerr << "variplan-cli: " << e.what() << "\n";
+        return 2;
+    } catch (const variplan::ScenarioError& e) {
+        std::cerr << "variplan-cli: " << e.what() << "\n";
+        return 2;
+    } catch (const variplan::FileFormatError& e) {
+        std::cerr << "variplan-cli: " << e.what() << "\n";
+        return 2;
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "variplan-cli: invalid input: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "variplan-cli: error: " << e.what() << "\n";
+        return 1;
+    }
+}

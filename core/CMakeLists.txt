@@ -1,0 +1,32 @@
+# Headless core: the standard library, Eigen and Qt Core (thread pool, JSON, resources) only;
+# never Qt Gui or Widgets.
+add_library(variplan_core STATIC
+  model/SerialArm.h model/SerialArm.cpp
+  model/Kinematics.h model/Kinematics.cpp
+  path/Path.h path/Path.cpp
+  path/PathShapes.h path/PathShapes.cpp
+  ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp
+  ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
+  ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp
+  ik/NewtonSolver.h ik/NewtonSolver.cpp
+  parallel/CancelToken.h parallel/ProgressBatch.h
+  parallel/TrajectoryResult.h parallel/TrajectoryResult.cpp
+  parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
+  io/CsvNumber.h io/CsvNumber.cpp
+  io/PathCsv.h io/PathCsv.cpp
+  io/JointCsv.h io/JointCsv.cpp
+  io/JsonReader.h io/JsonReader.cpp
+  io/Scenario.h io/Scenario.cpp
+  studies/Seed000Tables.h studies/Seed000Tables.cpp
+)
+target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE variplan_warnings)
+# The shipped scenarios, compiled in so built-in names work from any folder.
+qt_add_resources(variplan_core variplan_scenarios
+  PREFIX "/scenarios"
+  BASE "${PROJECT_SOURCE_DIR}/resources/scenarios"
+  FILES
+    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-square.json"
+    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-lozenge.json"
+    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-circle.json"
+)

@@ -1,0 +1,41 @@
+#pragma once
+// One interface for every single-point IK solver (seed steepest descent, Newton). Solvers are
+// immutable and thread-safe; per-call scratch memory lives in an IkWorkspace owned by the caller
+// (one per worker thread), so the hot loop allocates nothing.
+
+#include "ik/IkResult.h"
+#include "model/Kinematics.h"
+
+#include <memory>
+#include <string>
+
+namespace variplan {
+
+struct IkWorkspace {
+    Jacobian2 jacobian;
+    Eigen::VectorXd gradient, step, trial, nullStep;
+    void resize(int dof);
+};
+
+class IkSolver {
+public:
+    virtual ~IkSolver() = default;
+
+    /// Solve one point. Unreachable targets are detected geometrically first; the solver then
+    /// iterates towards the closest reachable point and reports IkStatus::Unreachable.
+    /// Throws std::invalid_argument when the start vector does not match the arm.
+    IkResult solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                   IkWorkspace& workspace) const;
+
+    /// Short identifier used in files and the CLI ("seed", "newton").
+    virtual std::string name() const = 0;
+    /// Positional tolerance (m) the solver iterates to.
+    virtual double tolerance() const = 0;
+
+protected:
+    /// Iterate from `start` towards a reachable `target`; fills q, iterations, status, gain.
+    virtual IkResult iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                             IkWorkspace& workspace) const = 0;
+};
+
+}  // namespace variplan

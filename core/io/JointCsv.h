@@ -1,0 +1,35 @@
+#pragma once
+// Joint trajectory CSV: one header row, one row per path point, SI units (m, rad), full precision.
+// Columns: index,x_ref,y_ref,q1..qn,x,y,error,iterations,worker,status
+// The worker column records scheduling (which worker solved the point), not a result: it is the
+// one column that may differ between thread counts, so it can be left out for byte comparisons.
+
+#include "io/PathCsv.h"
+#include "parallel/TrajectoryResult.h"
+#include "path/Path.h"
+
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+struct JointCsvOptions {
+    bool workerColumn = true;
+};
+
+std::string jointCsvText(const Path& path, const TrajectoryResult& result,
+                         const JointCsvOptions& options = {});
+/// Atomic write (QSaveFile): on failure the previous file is left untouched. Throws FileFormatError.
+void writeJointCsv(const std::string& fileName, const Path& path, const TrajectoryResult& result,
+                   const JointCsvOptions& options = {});
+
+/// A joint CSV read back: the reference path and the trajectory (wall time and threads unknown).
+struct JointCsvContents {
+    Path path;
+    TrajectoryResult result;
+    bool hasWorkerColumn = false;
+};
+JointCsvContents parseJointCsv(const std::string& text, const std::string& sourceName);
+JointCsvContents readJointCsv(const std::string& fileName);
+
+}  // namespace variplan

@@ -1,0 +1,54 @@
+#include "io/PathCsv.h"
+
+#include "io/CsvNumber.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <cmath>
+#include <sstream>
+
+namespace variplan {
+
+Path parsePathCsv(const std::string& text, const std::string& sourceName)
+{
+    Path path;
+    path.name = sourceName;
+    std::istringstream in(text);
+    std::string line;
+    int lineNo = 0;
+    bool firstContent = true;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const auto firstChar = line.find_first_not_of(" \t");
+        if (firstChar == std::string::npos || line[firstChar] == '#') continue;
+        const auto comma = line.find(',');
+        double x = 0.0, y = 0.0;
+        const bool ok = comma != std::string::npos &&
+                        line.find(',', comma + 1) == std::string::npos &&
+                        parseDouble(line.substr(0, comma), x) && parseDouble(line.substr(comma + 1), y);
+        if (!ok) {
+            if (firstContent) { firstContent = false; continue; }  // header row
+            throw FileFormatError(sourceName + ":" + std::to_string(lineNo) +
+                                  ": expected two numbers 'x,y' in metres, got '" + line + "'");
+        }
+        if (!std::isfinite(x) || !std::isfinite(y))
+            throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": point is not finite");
+        firstContent = false;
+        path.points.emplace_back(x, y);
+    }
+    if (path.points.empty()) throw FileFormatError(sourceName + ": no points found (expected rows 'x,y')");
+    return path;
+}
+
+Path loadPathCsv(const std::string& fileName)
+{
+    QFile file(QString::fromStdString(fileName));
+    if (!file.open(QIODevice::ReadOnly))
+        throw FileFormatError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
+    Path p = parsePathCsv(file.readAll().toStdString(), fileName);
+    p.name = QFileInfo(file).completeBaseName().toStdString();
+    return p;
+}
+
+}  // namespace variplan

@@ -1,0 +1,343 @@
+#include "io/Scenario.h"
+
+#include "io/JsonReader.h"
+#include "path/PathShapes.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace variplan {
+
+std::string toString(IkMethod m) { return m == IkMethod::Seed ? "seed" : "newton"; }
+
+IkMethod ikMethodFromString(const std::string& name)
+{
+    if (name == "seed") return IkMethod::Seed;
+    if (name == "newton") return IkMethod::Newton;
+    throw std::invalid_argument("unknown method '" + name + "' (seed, newton)");
+}
+
+namespace {
+
+constexpr const char* kFormat = "variplan-scenario";
+
+QJsonArray toArray(const Point2& p) { return QJsonArray{p.x(), p.y()}; }
+Point2 toPoint(std::pair<double, double> p) { return {p.first, p.second}; }
+
+/// Runs a parse step, turning std::invalid_argument from the model's own validation into a field error.
+template <class F>
+void withField(const std::string& prefix, F&& f)
+{
+    try {
+        f();
+    } catch (const std::invalid_argument& e) {
+        throw JsonFieldError(prefix + e.what());
+    }
+}
+
+SerialArm readArm(const JsonReader& r)
+{
+    const std::string type = r.string("type", "serial-arm");
+    if (type != "serial-arm") r.fail("type", "unknown robot type '" + type + "' (serial-arm)");
+    SerialArm arm;
+    arm.name = r.string("name", "arm");
+    const QJsonArray links = r.array("links");
+    if (links.size() < 2) r.fail("links", "a serial arm needs at least 2 links");
+    for (qsizetype i = 0; i < links.size(); ++i) {
+        const std::string where = r.field("links") + "[" + std::to_string(i) + "]";
+        if (!links[i].isObject()) throw JsonFieldError(where + ": expected an object");
+        JsonReader l(links[i].toObject(), where);
+        ArmLink link;
+        link.length = l.positive("length", 0.5);
+        link.mass = l.positive("mass", 2.0);
+        link.comDistance = l.number("com", link.length / 2.0);
+        link.inertia = l.number("inertia", link.mass * link.length * link.length / 12.0);
+        link.jointMin = l.number("joint_min", link.jointMin);
+        link.jointMax = l.number("joint_max", link.jointMax);
+        l.rejectUnknownKeys();
+        arm.links.push_back(link);
+    }
+    const QJsonArray q0 = r.array("initial_configuration");
+    arm.initialConfiguration.resize(static_cast<Eigen::Index>(q0.size()));
+    for (qsizetype i = 0; i < q0.size(); ++i) {
+        if (!q0[i].isDouble())
+            throw JsonFieldError(r.field("initial_configuration") + "[" + std::to_string(i) +
+                                 "]: expected a number (rad)");
+        arm.initialConfiguration[static_cast<Eigen::Index>(i)] = q0[i].toDouble();
+    }
+    arm.payloadMass = r.number("payload_mass", 0.0);
+    arm.gravity = r.number("gravity", 9.81);
+    r.rejectUnknownKeys();
+    withField(r.field(""), [&] { arm.validate(); });
+    return arm;
+}
+
+PathSpec readPath(const JsonReader& r)
+{
+    PathSpec p;
+    p.type = r.string("type");
+    p.count = static_cast<std::size_t>(r.integer("points", 1000, 0, 100000000));
+    if (p.type == "square" || p.type == "lozenge") {
+        p.centre = toPoint(r.pair("centre"));
+        p.size = r.positive("side", 0.25);
+    } else if (p.type == "circle") {
+        p.centre = toPoint(r.pair("centre"));
+        p.size = r.positive("radius", 0.2);
+        p.startAngle = r.number("start_angle", 0.0);
+    } else if (p.type == "line") {
+        p.from = toPoint(r.pair("from"));
+        p.to = toPoint(r.pair("to"));
+    } else if (p.type == "polyline") {
+        const QJsonArray v = r.array("vertices");
+        if (v.isEmpty()) r.fail("vertices", "needs at least one [x, y] point");
+        for (qsizetype i = 0; i < v.size(); ++i) {
+            const QJsonArray xy = v[i].toArray();
+            if (!v[i].isArray() || xy.size() != 2 || !xy[0].isDouble() || !xy[1].isDouble())
+                throw JsonFieldError(r.field("vertices") + "[" + std::to_string(i) + "]: expected [x, y] in metres");
+            p.vertices.emplace_back(xy[0].toDouble(), xy[1].toDouble());
+        }
+        p.closed = r.boolean("closed", false);
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, 100000000));
+    } else if (p.type == "csv") {
+        p.file = r.string("file");
+        p.closed = r.boolean("closed", false);
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, 100000000));
+    } else {
+        r.fail("type", "unknown path type '" + p.type + "' (square, lozenge, circle, line, polyline, csv)");
+    }
+    if (p.count == 0 && p.type != "polyline" && p.type != "csv") r.fail("points", "must be >= 1");
+    if (p.count == 1 && (p.type == "line" || (p.type == "polyline" && !p.closed)))
+        r.fail("points", "an open path needs >= 2 points");
+    r.rejectUnknownKeys();
+    return p;
+}
+
+template <class E>
+E readEnum(const JsonReader& r, const char* key, std::initializer_list<std::pair<const char*, E>> names, E fallback)
+{
+    if (!r.has(key)) { (void)r.string(key, ""); return fallback; }
+    const std::string s = r.string(key);
+    std::string all;
+    for (const auto& [n, e] : names) {
+        if (s == n) return e;
+        all += (all.empty() ? "" : ", ") + std::string(n);
+    }
+    r.fail(key, "unknown value '" + s + "' (" + all + ")");
+}
+
+void readSolver(const JsonReader& r, Scenario& s)
+{
+    s.method = readEnum(r, "method", {{"seed", IkMethod::Seed}, {"newton", IkMethod::Newton}}, IkMethod::Seed);
+    const JsonReader seed = r.objectOrEmpty("seed");
+    SeedSolverOptions& so = s.seed;
+    so.objective = readEnum(seed, "objective", {{"distance", DescentObjective::Distance},
+                                                {"squared-error", DescentObjective::SquaredError}}, so.objective);
+    so.initialGain = seed.positive("initial_gain", so.initialGain);
+    so.decrementFactor = seed.number("decrement_factor", so.decrementFactor);
+    so.maxError = seed.positive("max_error", so.maxError);
+    so.maxIterations = seed.integer("max_iterations", so.maxIterations, 1, 1000000000);
+    so.gainPolicy = readEnum(seed, "gain_policy", {{"reset", GainPolicy::ResetPerPoint},
+                                                   {"carry", GainPolicy::CarryOver}}, so.gainPolicy);
+    so.overshootPolicy = readEnum(seed, "overshoot", {{"keep", OvershootPolicy::Keep},
+                                                      {"reject", OvershootPolicy::Reject}}, so.overshootPolicy);
+    seed.rejectUnknownKeys();
+    withField(r.field("seed") + ": ", [&] { so.validate(); });
+
+    const JsonReader nw = r.objectOrEmpty("newton");
+    NewtonSolverOptions& no = s.newton;
+    no.tolerance = nw.positive("tolerance", no.tolerance);
+    no.maxIterations = nw.integer("max_iterations", no.maxIterations, 1, 100000000);
+    no.dampingBias = nw.positive("damping_bias", no.dampingBias);
+    if (nw.has("criterion"))
+        withField(nw.field("criterion") + ": ", [&] { no.criterion = secondaryCriterionFromString(nw.string("criterion")); });
+    no.criterionWeight = nw.number("criterion_weight", no.criterionWeight);
+    no.criterionTolerance = nw.positive("criterion_tolerance", no.criterionTolerance);
+    nw.rejectUnknownKeys();
+    withField(r.field("newton") + ": ", [&] { no.validate(); });
+    r.rejectUnknownKeys();
+}
+
+void readTrajectory(const JsonReader& r, Scenario& s)
+{
+    TrajectoryOptions& t = s.trajectory;
+    t.threads = r.integer("threads", 0, 0, 1024);
+    t.scheme = readEnum(r, "scheme", {{"chunked", TrajectoryScheme::Chunked},
+                                      {"seed-dynamic", TrajectoryScheme::SeedDynamic}}, t.scheme);
+    const std::string ws = r.string("warm_start", "auto");
+    if (ws == "auto") s.warmStartAuto = true;
+    else {
+        s.warmStartAuto = false;
+        withField(r.field("warm_start") + ": ", [&] { t.warmStart = warmStartFromString(ws); });
+    }
+    t.chunkSize = r.integer("chunk_size", t.chunkSize, 1, 100000000);
+    r.rejectUnknownKeys();
+}
+
+}  // namespace
+
+Scenario scenarioFromJson(const QJsonObject& json)
+{
+    JsonReader root(json, "");
+    const std::string format = root.string("format");
+    if (format != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
+    const int version = root.integer("version", -1, -1, 1000000);
+    if (version == -1) root.fail("version", "missing");
+    if (version > Scenario::kVersion)
+        root.fail("version", "file is version " + std::to_string(version) + ", this build reads up to " +
+                                 std::to_string(Scenario::kVersion));
+    if (version < 1) root.fail("version", "must be >= 1");
+    Scenario s;
+    s.name = root.string("name", "untitled");
+    s.description = root.string("description", "");
+    s.arm = readArm(root.object("robot"));
+    s.pathSpec = readPath(root.object("path"));
+    readSolver(root.objectOrEmpty("solver"), s);
+    readTrajectory(root.objectOrEmpty("trajectory"), s);
+    root.rejectUnknownKeys();
+    return s;
+}
+
+QJsonObject scenarioToJson(const Scenario& s)
+{
+    QJsonArray links;
+    for (const ArmLink& l : s.arm.links)
+        links.append(QJsonObject{{"length", l.length}, {"mass", l.mass}, {"com", l.comDistance},
+                                 {"inertia", l.inertia}, {"joint_min", l.jointMin}, {"joint_max", l.jointMax}});
+    QJsonArray q0;
+    for (Eigen::Index i = 0; i < s.arm.initialConfiguration.size(); ++i) q0.append(s.arm.initialConfiguration[i]);
+    const QJsonObject robot{{"type", "serial-arm"}, {"name", QString::fromStdString(s.arm.name)},
+                            {"links", links}, {"initial_configuration", q0},
+                            {"payload_mass", s.arm.payloadMass}, {"gravity", s.arm.gravity}};
+
+    const PathSpec& p = s.pathSpec;
+    QJsonObject path{{"type", QString::fromStdString(p.type)}};
+    if (p.count > 0) path["points"] = static_cast<double>(p.count);
+    if (p.type == "square" || p.type == "lozenge") { path["centre"] = toArray(p.centre); path["side"] = p.size; }
+    else if (p.type == "circle") { path["centre"] = toArray(p.centre); path["radius"] = p.size; path["start_angle"] = p.startAngle; }
+    else if (p.type == "line") { path["from"] = toArray(p.from); path["to"] = toArray(p.to); }
+    else if (p.type == "polyline") {
+        QJsonArray v;
+        for (const auto& pt : p.vertices) v.append(toArray(pt));
+        path["vertices"] = v;
+        path["closed"] = p.closed;
+    } else if (p.type == "csv") { path["file"] = QString::fromStdString(p.file); path["closed"] = p.closed; }
+
+    const SeedSolverOptions& so = s.seed;
+    const QJsonObject seed{
+        {"objective", so.objective == DescentObjective::Distance ? "distance" : "squared-error"},
+        {"initial_gain", so.initialGain}, {"decrement_factor", so.decrementFactor},
+        {"max_error", so.maxError}, {"max_iterations", so.maxIterations},
+        {"gain_policy", so.gainPolicy == GainPolicy::CarryOver ? "carry" : "reset"},
+        {"overshoot", so.overshootPolicy == OvershootPolicy::Keep ? "keep" : "reject"}};
+    const NewtonSolverOptions& no = s.newton;
+    const QJsonObject newton{{"tolerance", no.tolerance}, {"max_iterations", no.maxIterations},
+                             {"damping_bias", no.dampingBias},
+                             {"criterion", QString::fromStdString(toString(no.criterion))},
+                             {"criterion_weight", no.criterionWeight},
+                             {"criterion_tolerance", no.criterionTolerance}};
+    const QJsonObject solver{{"method", QString::fromStdString(toString(s.method))}, {"seed", seed}, {"newton", newton}};
+    const QJsonObject trajectory{
+        {"threads", s.trajectory.threads},
+        {"scheme", QString::fromStdString(toString(s.trajectory.scheme))},
+        {"warm_start", s.warmStartAuto ? QString("auto") : QString::fromStdString(toString(s.trajectory.warmStart))},
+        {"chunk_size", s.trajectory.chunkSize}};
+    return QJsonObject{{"format", kFormat}, {"version", Scenario::kVersion},
+                       {"name", QString::fromStdString(s.name)},
+                       {"description", QString::fromStdString(s.description)},
+                       {"robot", robot}, {"path", path}, {"solver", solver}, {"trajectory", trajectory}};
+}
+
+Path Scenario::buildPath() const
+{
+    const PathSpec& p = pathSpec;
+    Path path;
+    try {
+        if (p.type == "square") path = squarePath(p.centre, p.size, p.count);
+        else if (p.type == "lozenge") path = lozengePath(p.centre, p.size, p.count);
+        else if (p.type == "circle") path = circlePath(p.centre, p.size, p.count, p.startAngle);
+        else if (p.type == "line") path = linePath(p.from, p.to, p.count);
+        else if (p.type == "polyline" || p.type == "csv") {
+            std::vector<Point2> vertices = p.vertices;
+            if (p.type == "csv") {
+                const QString file = QDir(QString::fromStdString(baseDirectory)).filePath(QString::fromStdString(p.file));
+                vertices = loadPathCsv(file.toStdString()).points;
+            }
+            path = p.count > 0 ? polylinePath(vertices, p.count, p.closed) : Path{p.type, vertices, p.closed};
+        } else throw ScenarioError("path.type: unknown path type '" + p.type + "'");
+    } catch (const std::invalid_argument& e) {
+        throw ScenarioError(e.what());
+    }
+    path.name = name;
+    return path;
+}
+
+std::unique_ptr<IkSolver> Scenario::makeSolver() const
+{
+    if (method == IkMethod::Seed) return std::make_unique<SeedSteepestDescent>(seed);
+    return std::make_unique<NewtonSolver>(newton);
+}
+
+TrajectoryOptions Scenario::resolvedTrajectory() const
+{
+    TrajectoryOptions t = trajectory;
+    if (warmStartAuto)
+        t.warmStart = method == IkMethod::Seed ? WarmStart::InitialConfiguration : WarmStart::PreviousPoint;
+    return t;
+}
+
+Scenario loadScenarioFile(const std::string& fileName)
+{
+    QFile file(QString::fromStdString(fileName));
+    if (!file.open(QIODevice::ReadOnly))
+        throw ScenarioError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &err);
+    if (err.error != QJsonParseError::NoError)
+        throw ScenarioError(fileName + ": invalid JSON at offset " + std::to_string(err.offset) + ": " +
+                            err.errorString().toStdString());
+    if (!doc.isObject()) throw ScenarioError(fileName + ": the top level must be a JSON object");
+    try {
+        Scenario s = scenarioFromJson(doc.object());
+        const QString dir = fileName.rfind(":/", 0) == 0 ? QString() : QFileInfo(file).absolutePath();
+        s.baseDirectory = dir.toStdString();
+        return s;
+    } catch (const std::exception& e) {
+        throw ScenarioError(fileName + ": " + e.what());
+    }
+}
+
+void saveScenarioFile(const Scenario& scenario, const std::string& fileName)
+{
+    const QByteArray bytes = QJsonDocument(scenarioToJson(scenario)).toJson(QJsonDocument::Indented);
+    QSaveFile file(QString::fromStdString(fileName));
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+        throw ScenarioError(fileName + ": cannot save (" + file.errorString().toStdString() +
+                            "); the previous file is unchanged");
+}
+
+std::vector<std::string> builtinScenarioNames()
+{
+    std::vector<std::string> names;
+    for (const QString& f : QDir(":/scenarios").entryList({"*.json"}, QDir::Files, QDir::Name))
+        names.push_back(QFileInfo(f).completeBaseName().toStdString());
+    return names;
+}
+
+Scenario loadScenario(const std::string& nameOrFile)
+{
+    const QString builtin = ":/scenarios/" + QString::fromStdString(nameOrFile) + ".json";
+    if (QFile::exists(builtin)) return loadScenarioFile(builtin.toStdString());
+    if (!QFile::exists(QString::fromStdString(nameOrFile))) {
+        std::string known;
+        for (const auto& n : builtinScenarioNames()) known += (known.empty() ? "" : ", ") + n;
+        throw ScenarioError("scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: " +
+                            known + ")");
+    }
+    return loadScenarioFile(nameOrFile);
+}
+
+}  // namespace variplan

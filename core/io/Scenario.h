@@ -1,0 +1,92 @@
+#pragma once
+// A scenario: robot + path + solver settings, stored as versioned JSON (SI units throughout).
+// Every field is validated on load; errors name the field ("robot.links[1].length: ...").
+// Schema (version 1):
+// {
+//   "format": "variplan-scenario", "version": 1, "name": "...", "description": "...",
+//   "robot": { "type": "serial-arm", "links": [ {"length": m, "mass": kg, "com": m, "inertia": kg m^2,
+//              "joint_min": rad, "joint_max": rad}, ... ], "initial_configuration": [rad, ...],
+//              "payload_mass": kg, "gravity": m/s^2 },
+//   "path": { "type": "square" | "lozenge" | "circle" | "line" | "polyline" | "csv", ... },
+//   "solver": { "method": "seed" | "newton",
+//               "seed":   { "initial_gain": SI, "decrement_factor", "max_error": m, "max_iterations",
+//                           "gain_policy": "reset"|"carry", "overshoot": "keep"|"reject",
+//                           "objective": "distance"|"squared-error" },
+//               "newton": { "tolerance": m, "max_iterations", "damping_bias": m^2,
+//                           "criterion": "none"|"joint-centre"|"manipulability"|"potential-energy",
+//                           "criterion_weight", "criterion_tolerance": rad } },
+//   "trajectory": { "threads": 0, "scheme": "chunked"|"seed-dynamic",
+//                   "warm_start": "auto"|"previous"|"initial", "chunk_size": 50 }
+// }
+
+#include "ik/IkSolver.h"
+#include "ik/NewtonSolver.h"
+#include "ik/SeedSteepestDescent.h"
+#include "io/PathCsv.h"
+#include "parallel/TrajectorySolver.h"
+#include "path/Path.h"
+
+#include <QJsonObject>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+/// A path as the user described it (kept so a saved scenario round-trips), plus its points.
+struct PathSpec {
+    std::string type = "circle";
+    Point2 centre{0.3, 0.5};      ///< square, lozenge, circle
+    double size = 0.2;            ///< side (square, lozenge) or radius (circle), m
+    double startAngle = 0.0;      ///< circle, rad
+    Point2 from{0, 0}, to{0, 0};  ///< line
+    std::vector<Point2> vertices; ///< polyline
+    bool closed = false;          ///< polyline, csv
+    std::string file;             ///< csv, relative to the scenario file's folder
+    std::size_t count = 1000;     ///< points after resampling; 0 = keep polyline/csv points as given
+};
+
+enum class IkMethod { Seed, Newton };
+std::string toString(IkMethod m);
+IkMethod ikMethodFromString(const std::string& name);  ///< throws on unknown
+
+struct Scenario {
+    static constexpr int kVersion = 1;
+    std::string name = "untitled";
+    std::string description;
+    SerialArm arm = SerialArm::seed000();
+    PathSpec pathSpec;
+    IkMethod method = IkMethod::Seed;
+    SeedSolverOptions seed;
+    NewtonSolverOptions newton;
+    TrajectoryOptions trajectory;
+    /// "auto" resolves per method: the seed solver starts every point from the initial
+    /// configuration (this reproduces Tables I-II best), Newton warm-starts from the previous point.
+    bool warmStartAuto = true;
+    std::string baseDirectory;  ///< folder of the file it came from (for relative csv paths)
+
+    /// Builds the path's points (reads the CSV for csv paths). Throws FileFormatError/ScenarioError.
+    Path buildPath() const;
+    std::unique_ptr<IkSolver> makeSolver() const;
+    /// Trajectory options with the warm start resolved for the chosen method.
+    TrajectoryOptions resolvedTrajectory() const;
+};
+
+class ScenarioError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+Scenario scenarioFromJson(const QJsonObject& json);
+QJsonObject scenarioToJson(const Scenario& scenario);
+/// Loads a file; messages start with the file name. Throws ScenarioError.
+Scenario loadScenarioFile(const std::string& fileName);
+/// Atomic save (QSaveFile). Throws ScenarioError.
+void saveScenarioFile(const Scenario& scenario, const std::string& fileName);
+
+/// Names of the scenarios shipped in resources/scenarios (compiled in).
+std::vector<std::string> builtinScenarioNames();
+/// A built-in name or a file name. Throws ScenarioError.
+Scenario loadScenario(const std::string& nameOrFile);
+
+}  // namespace variplan

@@ -1,0 +1,40 @@
+#pragma once
+// Joint trajectory for a whole path: one column of joint angles and one record per path point.
+// Stored flat (a dof x N matrix) so 10^6 points cost ~64 bytes each (see README, benchmarks).
+
+#include "ik/IkResult.h"
+#include "model/Kinematics.h"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace variplan {
+
+struct PointRecord {
+    Point2 reached{0.0, 0.0};  ///< m, x(q) actually reached
+    double error = 0.0;        ///< m, distance to the reference point
+    std::int32_t iterations = 0;
+    std::int16_t worker = -1;  ///< index of the worker that solved the point, -1 if none
+    IkStatus status = IkStatus::NotSolved;
+};
+
+struct TrajectoryResult {
+    Eigen::MatrixXd joints;           ///< dof x N, rad; NaN columns where not solved
+    std::vector<PointRecord> points;  ///< N records
+    int threads = 1;                  ///< workers used
+    bool cancelled = false;
+    double wallSeconds = 0.0;         ///< wall time of the solve (not part of any output file)
+
+    std::size_t size() const { return points.size(); }
+    std::size_t count(IkStatus status) const;
+    std::size_t solvedCount() const { return size() - count(IkStatus::NotSolved); }
+    long long totalIterations() const;
+    /// Largest error over solved points (m), 0 for none.
+    double worstError() const;
+    /// Largest |q_i - q_{i-1}| over any joint and any consecutive pair of solved points (rad),
+    /// and the index i where it happens (-1 when fewer than two consecutive points are solved).
+    double largestJointStep(std::ptrdiff_t* atIndex = nullptr) const;
+};
+
+}  // namespace variplan

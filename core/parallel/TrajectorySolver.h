@@ -1,0 +1,64 @@
+#pragma once
+// Solves the IK of every point of a path on QThreadPool workers. The only module that touches the
+// thread pool. Work is handed out dynamically (seed 000, List 1: a worker that finishes takes the
+// next piece of work).
+//
+// Schemes:
+//  - Chunked (default, deterministic): the path is cut into fixed chunks of `chunkSize` points.
+//    With warm start "previous", a short sequential anchor pass first solves the first point of
+//    every chunk from the previous anchor; each chunk then walks from its anchor, every point
+//    warm-starting from its predecessor. Chunks do not depend on the thread count, so the result
+//    is bit-identical for 1, 2, 8, ... threads and a joint trajectory stays continuous.
+//  - SeedDynamic (the paper's own scheme): points are taken one at a time, and each worker
+//    warm-starts from the last point *it* solved. Reproduces the paper's behaviour and its
+//    efficiency loss; results depend on the thread count and the timing of the run.
+
+#include "ik/IkSolver.h"
+#include "parallel/CancelToken.h"
+#include "parallel/ProgressBatch.h"
+#include "parallel/TrajectoryResult.h"
+#include "path/Path.h"
+
+#include <QThreadPool>
+#include <string>
+
+namespace variplan {
+
+enum class TrajectoryScheme { Chunked, SeedDynamic };
+enum class WarmStart {
+    PreviousPoint,         ///< start each point from the solution of the point before it
+    InitialConfiguration,  ///< start every point from the arm's initial configuration
+};
+
+std::string toString(TrajectoryScheme s);
+std::string toString(WarmStart w);
+TrajectoryScheme trajectorySchemeFromString(const std::string& name);  ///< throws on unknown
+WarmStart warmStartFromString(const std::string& name);                ///< throws on unknown
+
+struct TrajectoryOptions {
+    int threads = 0;  ///< workers; 0 = QThread::idealThreadCount()
+    TrajectoryScheme scheme = TrajectoryScheme::Chunked;
+    WarmStart warmStart = WarmStart::PreviousPoint;
+    /// Run every point in the calling thread without the pool (the paper's "serial" column);
+    /// gives the same result as any thread count of the same scheme.
+    bool serial = false;
+    int chunkSize = 50;  ///< points per chunk (Chunked); part of the result's definition, not a tuning knob for threads
+
+    void validate() const;
+    int resolvedThreads() const;
+};
+
+class TrajectorySolver {
+public:
+    TrajectorySolver();
+    /// Blocks until every point is solved or `cancel` is set; safe to call from any one thread.
+    /// `progress` is called from worker threads, one call at a time.
+    TrajectoryResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,
+                           const TrajectoryOptions& options, const ProgressCallback& progress = {},
+                           const CancelToken* cancel = nullptr);
+
+private:
+    QThreadPool pool_;
+};
+
+}  // namespace variplan

@@ -1,0 +1,29 @@
+#pragma once
+// A Cartesian reference path: an ordered list of points (m) for the end effector.
+// Paths may contain unreachable points: reporting them is the IK solver's job, not the loader's.
+
+#include "model/Kinematics.h"
+
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+struct Path {
+    std::string name;
+    std::vector<Point2> points;
+    bool closed = false;  ///< the shape returns to its start (the last point is not repeated)
+
+    std::size_t size() const { return points.size(); }
+    /// Length along the points in order (closing segment included when closed).
+    double length() const;
+};
+
+/// Resample a polyline through `vertices` to `count` points equally spaced by arc length.
+/// Open: the first and last vertex are kept (count >= 2). Closed: point i sits at arc length
+/// i L / count from the first vertex and the start is not repeated (count >= 1).
+/// Zero-length segments are skipped; throws std::invalid_argument on bad input.
+std::vector<Point2> resampleByArcLength(const std::vector<Point2>& vertices, std::size_t count,
+                                        bool closed);
+
+}  // namespace variplan

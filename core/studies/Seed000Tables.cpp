@@ -1,0 +1,100 @@
+#include "studies/Seed000Tables.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace variplan {
+
+const std::array<PaperSweepRow, 7> kPaperTable1 = {{{1e-7, 39.591645, 11312173},
+                                                    {1e-6, 5.607276, 1556972},
+                                                    {1e-5, 1.770620, 475771},
+                                                    {1e-4, 1.781677, 473525},
+                                                    {1e-3, 2.679360, 721290},
+                                                    {1e-2, 3.197007, 888495},
+                                                    {1e-1, 3.794507, 1058256}}};
+const std::array<PaperSweepRow, 7> kPaperTable2 = {{{2.5, 1.949138, 515262},
+                                                    {3.0, 1.735694, 463516},
+                                                    {3.5, 1.692396, 456315},
+                                                    {4.0, 1.770886, 485912},
+                                                    {4.5, 1.825743, 494129},
+                                                    {5.0, 1.881447, 513256},
+                                                    {5.5, 2.140153, 564328}}};
+const std::array<PaperScalingRow, 3> kPaperTable3 = {{
+    {"square", 0.410148, {0.422566, 0.262434, 0.196172, 0.166699}},
+    {"lozenge", 0.399995, {0.410373, 0.278132, 0.209027, 0.181598}},
+    {"circle", 0.401886, {0.412573, 0.263856, 0.202245, 0.176175}},
+}};
+
+std::vector<Scenario> seed000Scenarios()
+{
+    return {loadScenario("seed000-square"), loadScenario("seed000-lozenge"), loadScenario("seed000-circle")};
+}
+
+namespace {
+template <class Modify>
+std::vector<SweepRow> sweep(const std::vector<Scenario>& scenarios, const std::vector<double>& values,
+                            int threads, Modify modify)
+{
+    TrajectorySolver solver;
+    std::vector<SweepRow> rows;
+    for (double v : values) {
+        SweepRow row;
+        row.parameter = v;
+        for (std::size_t i = 0; i < scenarios.size() && i < 3; ++i) {
+            Scenario s = scenarios[i];
+            s.method = IkMethod::Seed;
+            modify(s.seed, v);
+            TrajectoryOptions t = s.resolvedTrajectory();
+            t.threads = threads;
+            const auto result = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);
+            row.iterations[i] = result.totalIterations();
+            row.seconds[i] = result.wallSeconds;
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+}  // namespace
+
+std::vector<SweepRow> sweepInitialGain(const std::vector<Scenario>& scenarios,
+                                       const std::vector<double>& k0Millimetre, int threads)
+{
+    return sweep(scenarios, k0Millimetre, threads, [](SeedSolverOptions& o, double k) {
+        o.initialGain = gainFromMillimetreUnits(k, o.objective);
+    });
+}
+
+std::vector<SweepRow> sweepDecrementFactor(const std::vector<Scenario>& scenarios,
+                                           const std::vector<double>& factors, int threads)
+{
+    return sweep(scenarios, factors, threads, [](SeedSolverOptions& o, double f) { o.decrementFactor = f; });
+}
+
+std::vector<ScalingRow> measureScaling(const std::vector<Scenario>& scenarios, int maxThreads, int repeats)
+{
+    TrajectorySolver solver;
+    std::vector<ScalingRow> rows;
+    for (const Scenario& s : scenarios) {
+        const Path path = s.buildPath();
+        const auto ik = s.makeSolver();
+        auto best = [&](TrajectoryOptions t) {
+            double b = std::numeric_limits<double>::infinity();
+            for (int r = 0; r < std::max(1, repeats); ++r) b = std::min(b, solver.solve(s.arm, path, *ik, t).wallSeconds);
+            return b;
+        };
+        ScalingRow row;
+        row.path = s.name;
+        TrajectoryOptions t = s.resolvedTrajectory();
+        t.serial = true;
+        row.serialSeconds = best(t);
+        t.serial = false;
+        for (int p = 1; p <= maxThreads; ++p) {
+            t.threads = p;
+            row.parallelSeconds.push_back(best(t));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace variplan

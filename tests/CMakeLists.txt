@@ -1,0 +1,17 @@
+# Qt Test suites, one per unit, run by CTest.
+function(variplan_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE variplan_core Qt6::Test variplan_warnings)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
+endfunction()
+
+variplan_add_test(test_kinematics)
+variplan_add_test(test_paths)
+variplan_add_test(test_ik_solvers)
+variplan_add_test(test_trajectory)
+variplan_add_test(test_io)
+variplan_add_test(test_reproduction)
+variplan_add_test(test_cli)
+target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>")
+add_dependencies(test_cli variplan-cli)

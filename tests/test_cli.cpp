@@ -1,0 +1,125 @@
+// End-to-end: the variplan-cli binary as a user runs it (exit codes, files, messages).
+#include "io/JointCsv.h"
+
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+struct Run {
+    int code;
+    QString out, err;
+};
+Run cli(const QStringList& args, const QString& dir = {})
+{
+    QProcess p;
+    if (!dir.isEmpty()) p.setWorkingDirectory(dir);
+    p.start(VARIPLAN_CLI, args);
+    p.waitForFinished(120000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
+}
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void solveWritesCsvAndSummary()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("c.csv");
+        const Run r = cli({"solve", "seed000-circle", "--method", "newton", "--threads", "2", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("1000: 1000 converged"));
+        QVERIFY(r.out.contains("largest step"));
+        QVERIFY(r.out.contains("wall time"));
+        const auto c = variplan::readJointCsv(out.toStdString());
+        QCOMPARE(c.result.size(), std::size_t(1000));
+        QVERIFY(c.result.worstError() <= 1e-9);
+    }
+
+    void defaultOutputNameAndThreadIndependence()
+    {
+        QTemporaryDir dir;
+        QCOMPARE(cli({"solve", "seed000-square", "--threads", "1", "--no-worker-column"}, dir.path()).code, 0);
+        QFile a(dir.filePath("seed000-square-joints.csv"));
+        QVERIFY(a.open(QIODevice::ReadOnly));
+        const QByteArray one = a.readAll();
+        QCOMPARE(cli({"solve", "seed000-square", "--threads", "8", "--no-worker-column", "--out", "b.csv"}, dir.path()).code, 0);
+        QFile b(dir.filePath("b.csv"));
+        QVERIFY(b.open(QIODevice::ReadOnly));
+        QCOMPARE(b.readAll(), one);
+    }
+
+    void savedScenarioRunsAgain()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("mine.json");
+        QCOMPARE(cli({"export-scenario", "seed000-lozenge", file}).code, 0);
+        const Run r = cli({"solve", file, "--method", "newton", "--out", dir.filePath("l.csv")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+    }
+
+    void badInputIsNamed_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("no command") << QStringList{} << "no command";
+        QTest::newRow("unknown command") << QStringList{"fly"} << "unknown command 'fly'";
+        QTest::newRow("unknown flag") << QStringList{"solve", "seed000-circle", "--speed", "3"} << "speed";
+        QTest::newRow("bad method") << QStringList{"solve", "seed000-circle", "--method", "magic"} << "--method";
+        QTest::newRow("bad threads") << QStringList{"solve", "seed000-circle", "--threads", "two"} << "--threads";
+        QTest::newRow("negative threads") << QStringList{"solve", "seed000-circle", "--threads", "-1"} << "--threads";
+        QTest::newRow("bad k0") << QStringList{"solve", "seed000-circle", "--k0-mm", "-1"} << "initial_gain";
+        QTest::newRow("bad criterion") << QStringList{"solve", "seed000-circle", "--criterion", "x"} << "--criterion";
+        QTest::newRow("no scenario") << QStringList{"solve"} << "SCENARIO";
+        QTest::newRow("missing scenario") << QStringList{"solve", "nowhere.json"} << "nowhere.json";
+        QTest::newRow("bad table") << QStringList{"reproduce", "table9"} << "table9";
+        QTest::newRow("bad repeats") << QStringList{"reproduce", "table3", "--repeats", "0"} << "--repeats";
+    }
+    void badInputIsNamed()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, expected);
+        const Run r = cli(args);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+    }
+
+    void badScenarioFileNamesFieldAndFile()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("bad.json");
+        QCOMPARE(cli({"export-scenario", "seed000-circle", file}).code, 0);
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray json = f.readAll();
+        f.close();
+        json.replace("\"radius\": 0.2", "\"radius\": \"big\"");
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(json);
+        f.close();
+        const Run r = cli({"solve", file});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("bad.json") && r.err.contains("path.radius"), qPrintable(r.err));
+    }
+
+    void failedWriteKeepsTheOldCsv()
+    {
+        QTemporaryDir dir;
+        const Run r = cli({"solve", "seed000-circle", "--out", dir.filePath("no/such/dir/x.csv")});
+        QCOMPARE(r.code, 2);
+        QVERIFY(r.err.contains("x.csv"));
+    }
+
+    void reproduceTableOnePrintsBothColumns()
+    {
+        const Run r = cli({"reproduce", "table1"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("11312173"));  // the paper's figure
+        QVERIFY(r.out.contains("our iterations"));
+        QVERIFY(r.out.contains("Settings"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"

@@ -1,0 +1,164 @@
+// Both single-point solvers: convergence on reachable points, honest statuses on unreachable and
+// singular ones, bounded work (no hang), and the seed solver's named settings.
+#include "ik/NewtonSolver.h"
+#include "ik/SeedSteepestDescent.h"
+
+#include "TestSupport.h"
+
+#include <QtTest>
+#include <numbers>
+#include <random>
+
+using namespace variplan;
+
+class TestIkSolvers : public QObject {
+    Q_OBJECT
+private slots:
+    void bothConvergeOnRandomReachablePoints()
+    {
+        const SerialArm arm = SerialArm::seed000();
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> r(0.1, 1.4), a(-std::numbers::pi, std::numbers::pi);
+        const SeedSteepestDescent seed;
+        const NewtonSolver newton;
+        IkWorkspace ws;
+        for (int i = 0; i < 200; ++i) {
+            const double rad = r(rng), ang = a(rng);
+            const Point2 target(rad * std::cos(ang), rad * std::sin(ang));
+            const IkResult n = newton.solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+            QCOMPARE(statusName(n.status), statusName(IkStatus::Converged));
+            QVERIFY(n.error <= 1e-9);
+            QVERIFY((forwardKinematics(arm, n.q) - target).norm() <= 1e-9);
+            const IkResult s = seed.solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+            QCOMPARE(statusName(s.status), statusName(IkStatus::Converged));
+            QVERIFY(s.error <= seed.options().maxError);
+            QVERIFY(std::abs((forwardKinematics(arm, s.q) - target).norm() - s.error) < 1e-15);
+        }
+    }
+
+    void unreachableBeyondReach()
+    {
+        const SerialArm arm = SerialArm::seed000();
+        IkWorkspace ws;
+        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
+            const IkResult r = solver->solve(arm, {2.0, 0.0}, {arm.initialConfiguration, 0.0}, ws);
+            QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
+            QVERIFY(std::abs(r.error - 0.5) < 1e-4);  // closest configuration: stretched towards it
+            QVERIFY(forwardKinematics(arm, r.q).x() > 1.4999);
+            delete solver;
+        }
+    }
+
+    void exactlyAtFullExtension()
+    {
+        const SerialArm arm = SerialArm::seed000();
+        IkWorkspace ws;
+        const NewtonSolver newton;
+        const IkResult r = newton.solve(arm, {0.0, 1.5}, {arm.initialConfiguration, 0.0}, ws);
+        QVERIFY(r.iterations <= newton.options().maxIterations + 20);
+        QVERIFY2(r.error < 1e-6, qPrintable(QString::number(r.error)));
+        QVERIFY(r.status == IkStatus::Converged || r.status == IkStatus::MaxIterations);
+        const SeedSteepestDescent seed;
+        const IkResult s = seed.solve(arm, {0.0, 1.5}, {arm.initialConfiguration, 0.0}, ws);
+        QVERIFY(s.iterations <= seed.options().maxIterations);
+        QVERIFY(s.error < 1e-3);
+    }
+
+    void originOfUnequalTwoLinkArm()
+    {
+        SerialArm two = SerialArm::uniform(2, 0.5);
+        two.links[1].length = 0.3;
+        two.initialConfiguration = Eigen::Vector2d(0.2, 0.5);
+        IkWorkspace ws;
+        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
+            const IkResult r = solver->solve(two, {0.0, 0.0}, {two.initialConfiguration, 0.0}, ws);
+            QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
+            QVERIFY2(std::abs(r.error - 0.2) < 1e-4, qPrintable(QString::number(r.error)));  // folded: |0.5 - 0.3|
+            delete solver;
+        }
+    }
+
+    void gainUnitsConvertExplicitly()
+    {
+        QCOMPARE(gainFromMillimetreUnits(1e-5, DescentObjective::Distance), 1e-2);
+        QCOMPARE(gainFromMillimetreUnits(1e-5, DescentObjective::SquaredError), 10.0);
+        QCOMPARE(gainToMillimetreUnits(1e-2, DescentObjective::Distance), 1e-5);
+        // The same physical gain gives the same iterates whichever unit it was quoted in:
+        // a step in metres equals the step in millimetres.
+        const SerialArm arm = SerialArm::seed000();
+        SeedSolverOptions o;
+        o.initialGain = gainFromMillimetreUnits(1e-5, o.objective);
+        const IkResult r = SeedSteepestDescent(o).solve(arm, {0.49, 0.51}, {arm.initialConfiguration, 0.0},
+                                                        *std::make_unique<IkWorkspace>());
+        QCOMPARE(statusName(r.status), statusName(IkStatus::Converged));
+    }
+
+    void seedSettingsChangeTheIteration()
+    {
+        const SerialArm arm = SerialArm::seed000();
+        IkWorkspace ws;
+        const Point2 target(0.3, 0.7);
+        SeedSolverOptions keep;
+        keep.initialGain = gainFromMillimetreUnits(1e-1, keep.objective);  // far too big: overshoots
+        SeedSolverOptions reject = keep;
+        reject.overshootPolicy = OvershootPolicy::Reject;
+        const IkResult a = SeedSteepestDescent(keep).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult b = SeedSteepestDescent(reject).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        QCOMPARE(statusName(a.status), statusName(IkStatus::Converged));
+        QCOMPARE(statusName(b.status), statusName(IkStatus::Converged));
+        QVERIFY(a.iterations != b.iterations);
+        QVERIFY(a.gain < keep.initialGain);  // K was decremented
+        // Carry-over starts from the gain it is given; reset ignores it.
+        SeedSolverOptions carry;
+        carry.gainPolicy = GainPolicy::CarryOver;
+        const IkResult c1 = SeedSteepestDescent(carry).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
+        const IkResult c2 = SeedSteepestDescent(SeedSolverOptions{}).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
+        QVERIFY(c1.iterations != c2.iterations);
+        // An iteration cap is honoured and reported.
+        SeedSolverOptions capped;
+        capped.initialGain = 1e-9;
+        capped.maxIterations = 50;
+        const IkResult m = SeedSteepestDescent(capped).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        QCOMPARE(statusName(m.status), statusName(IkStatus::MaxIterations));
+        QCOMPARE(m.iterations, 50);
+    }
+
+    void newtonSecondaryCriterionKeepsPositionAndLowersG()
+    {
+        const SerialArm arm = SerialArm::seed000();
+        IkWorkspace ws;
+        const Point2 target(0.4, 0.6);
+        const IkResult plain = NewtonSolver().solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        for (auto c : {SecondaryCriterion::JointCentre, SecondaryCriterion::Manipulability, SecondaryCriterion::PotentialEnergy}) {
+            NewtonSolverOptions o;
+            o.criterion = c;
+            o.maxIterations = 400;
+            const IkResult r = NewtonSolver(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+            QCOMPARE(statusName(r.status), statusName(IkStatus::Converged));
+            QVERIFY(r.error <= 1e-9);
+            QVERIFY2(criterionValue(c, arm, r.q) < criterionValue(c, arm, plain.q),
+                     qPrintable(QString::fromStdString(toString(c))));
+        }
+    }
+
+    void badOptionsAreRejectedByName()
+    {
+        SeedSolverOptions o;
+        o.decrementFactor = 0.5;
+        try {
+            SeedSteepestDescent s(o);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY(QString(e.what()).contains("decrement_factor"));
+        }
+        NewtonSolverOptions n;
+        n.tolerance = -1;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, NewtonSolver{n});
+        IkWorkspace ws;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 NewtonSolver().solve(SerialArm::seed000(), {0.5, 0.5}, {Eigen::Vector2d::Zero(), 0.0}, ws));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestIkSolvers)
+#include "test_ik_solvers.moc"

@@ -1,0 +1,182 @@
+// CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
+#include "io/JointCsv.h"
+#include "io/Scenario.h"
+
+#include <QJsonDocument>
+#include <QTemporaryDir>
+#include "TestSupport.h"
+
+#include <QtTest>
+
+using namespace variplan;
+
+namespace {
+QJsonObject seedJson() { return scenarioToJson(loadScenario("seed000-square")); }
+
+QString errorFor(const QJsonObject& json)
+{
+    try {
+        scenarioFromJson(json);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return {};
+}
+
+QJsonObject setPath(QJsonObject root, const QStringList& keys, const QJsonValue& v)
+{
+    if (keys.size() == 1) {
+        if (v.isUndefined()) root.remove(keys[0]);
+        else root[keys[0]] = v;
+        return root;
+    }
+    if (keys[0].startsWith('#')) return root;
+    const QJsonValue child = root[keys[0]];
+    if (child.isArray()) {
+        QJsonArray a = child.toArray();
+        const int idx = keys[1].toInt();
+        a[idx] = setPath(a[idx].toObject(), keys.mid(2), v);
+        root[keys[0]] = a;
+    } else {
+        root[keys[0]] = setPath(child.toObject(), keys.mid(1), v);
+    }
+    return root;
+}
+}  // namespace
+
+class TestIo : public QObject {
+    Q_OBJECT
+private slots:
+    void jointCsvRoundTripIsExact()
+    {
+        Scenario s = loadScenario("seed000-circle");
+        s.method = IkMethod::Newton;
+        const Path path = s.buildPath();
+        TrajectorySolver solver;
+        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        QTemporaryDir dir;
+        const std::string file = dir.filePath("joints.csv").toStdString();
+        writeJointCsv(file, path, r);
+        const JointCsvContents back = readJointCsv(file);
+        QVERIFY(back.hasWorkerColumn);
+        QCOMPARE(back.result.size(), r.size());
+        QVERIFY((back.result.joints.array() == r.joints.array()).all());  // bit-exact doubles
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            QCOMPARE(back.path.points[i], path.points[i]);
+            QCOMPARE(back.result.points[i].error, r.points[i].error);
+            QCOMPARE(statusName(back.result.points[i].status), statusName(r.points[i].status));
+            QCOMPARE(back.result.points[i].iterations, r.points[i].iterations);
+        }
+        QCOMPARE(jointCsvText(back.path, back.result), jointCsvText(path, r));
+        QVERIFY(QString::fromStdString(jointCsvText(path, r)).startsWith(
+            "index,x_ref,y_ref,q1,q2,q3,x,y,error,iterations,worker,status\n"));
+    }
+
+    void failedSaveKeepsThePreviousFile()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("scenario.json");
+        saveScenarioFile(loadScenario("seed000-square"), file.toStdString());
+        const QByteArray before = [&] { QFile f(file); f.open(QIODevice::ReadOnly); return f.readAll(); }();
+        // A folder where the temporary file cannot be created: the save fails, nothing is touched.
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, saveScenarioFile(loadScenario("seed000-circle"),
+                                                                 dir.filePath("missing/x.json").toStdString()));
+        QVERIFY_THROWS_EXCEPTION(FileFormatError, writeJointCsv(dir.filePath("missing/j.csv").toStdString(), Path{}, TrajectoryResult{}));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), before);
+    }
+
+    void scenarioRoundTrip()
+    {
+        QTemporaryDir dir;
+        for (const auto& name : builtinScenarioNames()) {
+            Scenario s = loadScenario(name);
+            s.method = IkMethod::Newton;
+            s.newton.criterion = SecondaryCriterion::Manipulability;
+            s.seed.overshootPolicy = OvershootPolicy::Reject;
+            s.trajectory.threads = 3;
+            const std::string file = dir.filePath(QString::fromStdString(name) + ".json").toStdString();
+            saveScenarioFile(s, file);
+            const Scenario back = loadScenarioFile(file);
+            QCOMPARE(scenarioToJson(back), scenarioToJson(s));
+            QCOMPARE(back.buildPath().points, s.buildPath().points);
+        }
+        QCOMPARE(builtinScenarioNames().size(), std::size_t(3));
+    }
+
+    void csvPathScenarioResolvesRelativeFile()
+    {
+        QTemporaryDir dir;
+        QFile csv(dir.filePath("free.csv"));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        csv.write("x,y\n0.5,0.5\n0.6,0.5\n0.6,0.7\n");
+        csv.close();
+        QJsonObject json = seedJson();
+        json["path"] = QJsonObject{{"type", "csv"}, {"file", "free.csv"}, {"points", 31}};
+        QFile f(dir.filePath("s.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(json).toJson());
+        f.close();
+        const Path p = loadScenarioFile(f.fileName().toStdString()).buildPath();
+        QCOMPARE(p.size(), std::size_t(31));
+        QVERIFY((p.points.back() - Point2(0.6, 0.7)).norm() < 1e-15);
+    }
+
+    void badScenariosNameTheField_data()
+    {
+        QTest::addColumn<QString>("keyPath");
+        QTest::addColumn<QJsonValue>("value");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("format") << "format" << QJsonValue("other") << "format";
+        QTest::newRow("future version") << "version" << QJsonValue(99) << "version";
+        QTest::newRow("negative length") << "robot/links/1/length" << QJsonValue(-0.5) << "robot.links[1].length";
+        QTest::newRow("string mass") << "robot/links/0/mass" << QJsonValue("heavy") << "robot.links[0].mass";
+        QTest::newRow("zero mass") << "robot/links/2/mass" << QJsonValue(0) << "robot.links[2].mass";
+        QTest::newRow("typo in link") << "robot/links/0/lenght" << QJsonValue(0.5) << "robot.links[0].lenght: unknown field";
+        QTest::newRow("one link") << "robot/links" << QJsonValue(QJsonArray{QJsonObject{{"length", 1.0}}}) << "robot.links";
+        QTest::newRow("q0 size") << "robot/initial_configuration" << QJsonValue(QJsonArray{0.0, 0.0}) << "robot.initial_configuration";
+        QTest::newRow("path type") << "path/type" << QJsonValue("spiral") << "path.type";
+        QTest::newRow("path side") << "path/side" << QJsonValue(-1) << "path.side";
+        QTest::newRow("path points") << "path/points" << QJsonValue(2.5) << "path.points";
+        QTest::newRow("missing centre") << "path/centre" << QJsonValue(QJsonValue::Undefined) << "path.centre";
+        QTest::newRow("method") << "solver/method" << QJsonValue("magic") << "solver.method";
+        QTest::newRow("decrement") << "solver/seed/decrement_factor" << QJsonValue(1.0) << "solver.seed";
+        QTest::newRow("gain") << "solver/seed/initial_gain" << QJsonValue(-3) << "solver.seed.initial_gain";
+        QTest::newRow("overshoot") << "solver/seed/overshoot" << QJsonValue("maybe") << "solver.seed.overshoot";
+        QTest::newRow("criterion") << "solver/newton/criterion" << QJsonValue("beauty") << "solver.newton.criterion";
+        QTest::newRow("threads") << "trajectory/threads" << QJsonValue(-2) << "trajectory.threads";
+        QTest::newRow("warm start") << "trajectory/warm_start" << QJsonValue("sideways") << "trajectory.warm_start";
+        QTest::newRow("chunk") << "trajectory/chunk_size" << QJsonValue(0) << "trajectory.chunk_size";
+        QTest::newRow("unknown top") << "colour" << QJsonValue("red") << "colour: unknown field";
+    }
+    void badScenariosNameTheField()
+    {
+        QFETCH(QString, keyPath);
+        QFETCH(QJsonValue, value);
+        QFETCH(QString, expected);
+        const QString message = errorFor(setPath(seedJson(), keyPath.split('/'), value));
+        QVERIFY2(!message.isEmpty(), "accepted a bad scenario");
+        QVERIFY2(message.contains(expected), qPrintable(message));
+    }
+
+    void brokenFilesAreRejected()
+    {
+        QTemporaryDir dir;
+        QFile f(dir.filePath("broken.json"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{ \"format\": ");
+        f.close();
+        try {
+            loadScenarioFile(f.fileName().toStdString());
+            QFAIL("accepted");
+        } catch (const ScenarioError& e) {
+            QVERIFY2(QString(e.what()).contains("broken.json") && QString(e.what()).contains("invalid JSON"), e.what());
+        }
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadScenario("no-such-scenario"));
+        QVERIFY_THROWS_EXCEPTION(FileFormatError, parseJointCsv("index,x_ref,y_ref,q1,x,y,error,iterations,status\n1,2\n", "j.csv"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestIo)
+#include "test_io.moc"

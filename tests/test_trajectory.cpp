@@ -1,0 +1,179 @@
+// Trajectory solves on the thread pool: bit-identical output for any thread count, continuity,
+// batched progress, cancellation leaving a consistent partial result, unreachable points reported.
+#include "io/JointCsv.h"
+#include "io/Scenario.h"
+#include "path/PathShapes.h"
+
+#include "TestSupport.h"
+
+#include <QtTest>
+#include <set>
+
+using namespace variplan;
+
+namespace {
+std::string csvFor(const Scenario& s, int threads, bool workerColumn = false)
+{
+    TrajectoryOptions t = s.resolvedTrajectory();
+    t.threads = threads;
+    TrajectorySolver solver;
+    const Path path = s.buildPath();
+    return jointCsvText(path, solver.solve(s.arm, path, *s.makeSolver(), t), {workerColumn});
+}
+}  // namespace
+
+class TestTrajectory : public QObject {
+    Q_OBJECT
+private slots:
+    void identicalBytesForAnyThreadCount_data()
+    {
+        QTest::addColumn<QString>("scenario");
+        QTest::addColumn<QString>("method");
+        QTest::addColumn<QString>("warmStart");
+        for (const char* s : {"seed000-square", "seed000-lozenge", "seed000-circle"})
+            for (const char* m : {"seed", "newton"})
+                for (const char* w : {"previous", "initial"})
+                    QTest::newRow(qPrintable(QString("%1 %2 %3").arg(s, m, w))) << s << m << w;
+    }
+    void identicalBytesForAnyThreadCount()
+    {
+        QFETCH(QString, scenario);
+        QFETCH(QString, method);
+        QFETCH(QString, warmStart);
+        Scenario s = loadScenario(scenario.toStdString());
+        s.method = ikMethodFromString(method.toStdString());
+        s.warmStartAuto = false;
+        s.trajectory.warmStart = warmStartFromString(warmStart.toStdString());
+        const std::string one = csvFor(s, 1);
+        QVERIFY(one.size() > 1000 * 60);
+        QCOMPARE(csvFor(s, 2), one);
+        QCOMPARE(csvFor(s, 8), one);
+        QCOMPARE(csvFor(s, 1), one);  // and run to run
+        // The serial mode (no pool) computes the same thing.
+        TrajectoryOptions t = s.resolvedTrajectory();
+        t.serial = true;
+        TrajectorySolver solver;
+        const Path path = s.buildPath();
+        QCOMPARE(jointCsvText(path, solver.solve(s.arm, path, *s.makeSolver(), t), {false}), one);
+    }
+
+    void workerColumnIsTheOnlyDifference()
+    {
+        const Scenario s = loadScenario("seed000-circle");
+        const std::string a = csvFor(s, 1, true), b = csvFor(s, 4, true);
+        const JointCsvContents ca = parseJointCsv(a, "a"), cb = parseJointCsv(b, "b");
+        QVERIFY(ca.hasWorkerColumn);
+        QCOMPARE(ca.result.joints.cols(), cb.result.joints.cols());
+        QVERIFY((ca.result.joints.array() == cb.result.joints.array()).all());
+        std::set<int> workers;
+        for (const auto& p : cb.result.points) workers.insert(p.worker);
+        QVERIFY(*workers.begin() >= 0 && *workers.rbegin() < 4);
+    }
+
+    void newtonCircleIsContinuousAndExact()
+    {
+        Scenario s = loadScenario("seed000-circle");
+        s.method = IkMethod::Newton;
+        TrajectorySolver solver;
+        const Path path = s.buildPath();
+        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        QCOMPARE(r.count(IkStatus::Converged), std::size_t(1000));
+        QVERIFY(r.worstError() <= 1e-9);
+        // 1000 points on a 1.26 m circle: ~1.3 mm apart, a few mrad of joint motion; a branch
+        // flip would show as a step of a large fraction of a radian.
+        QVERIFY2(r.largestJointStep() < 0.05, qPrintable(QString::number(r.largestJointStep())));
+        for (std::size_t i = 0; i < r.size(); ++i)
+            QVERIFY((forwardKinematics(s.arm, r.joints.col(static_cast<Eigen::Index>(i))) - path.points[i]).norm() <= 1e-9);
+    }
+
+    void seedDynamicSchemeSolvesEverything()
+    {
+        Scenario s = loadScenario("seed000-square");
+        s.trajectory.scheme = TrajectoryScheme::SeedDynamic;
+        s.warmStartAuto = false;
+        s.trajectory.warmStart = WarmStart::PreviousPoint;
+        for (int threads : {1, 3}) {
+            TrajectoryOptions t = s.resolvedTrajectory();
+            t.threads = threads;
+            TrajectorySolver solver;
+            const TrajectoryResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);
+            QCOMPARE(r.count(IkStatus::Converged), std::size_t(1000));
+            QVERIFY(r.largestJointStep() < 0.05);
+        }
+    }
+
+    void progressIsBatchedAndComplete()
+    {
+        const Scenario s = loadScenario("seed000-lozenge");
+        TrajectoryOptions t = s.resolvedTrajectory();
+        t.threads = 3;
+        std::vector<ProgressBatch> batches;
+        TrajectorySolver solver;
+        solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, [&](const ProgressBatch& b) { batches.push_back(b); });
+        QVERIFY(batches.size() >= 2);
+        QVERIFY(batches.size() <= 1000 / 10);  // batches, not one event per point
+        std::set<std::uint32_t> seen;
+        std::size_t last = 0;
+        for (const auto& b : batches) {
+            QVERIFY(b.solved > last);  // monotone under the solver's lock
+            last = b.solved;
+            QCOMPARE(b.total, std::size_t(1000));
+            for (auto i : b.indices) QVERIFY(seen.insert(i).second);
+        }
+        QCOMPARE(seen.size(), std::size_t(1000));
+        QCOMPARE(last, std::size_t(1000));
+    }
+
+    void cancellationLeavesConsistentPartialResult()
+    {
+        Scenario s = loadScenario("seed000-circle");
+        s.seed.initialGain = gainFromMillimetreUnits(1e-7, s.seed.objective);  // slow on purpose
+        TrajectoryOptions t = s.resolvedTrajectory();
+        t.threads = 2;
+        CancelToken cancel;
+        std::size_t reported = 0;
+        TrajectorySolver solver;
+        const Path path = s.buildPath();
+        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), t,
+                                                [&](const ProgressBatch& b) {
+                                                    reported = b.solved;
+                                                    cancel.cancel();
+                                                },
+                                                &cancel);
+        QVERIFY(r.cancelled);
+        QVERIFY(r.solvedCount() > 0);
+        QVERIFY(r.solvedCount() < 1000);
+        QCOMPARE(r.solvedCount(), reported);  // every finished point was reported, none lost
+        for (std::size_t i = 0; i < r.size(); ++i) {
+            const auto col = r.joints.col(static_cast<Eigen::Index>(i));
+            if (r.points[i].status == IkStatus::NotSolved) {
+                QVERIFY(col.array().isNaN().all());
+                QCOMPARE(r.points[i].worker, std::int16_t(-1));
+            } else {
+                QVERIFY(col.allFinite());
+                QVERIFY(std::abs((forwardKinematics(s.arm, col) - path.points[i]).norm() - r.points[i].error) < 1e-15);
+            }
+        }
+        // The same solver object runs again normally after a cancelled run.
+        cancel.reset();
+        s.seed.initialGain = gainFromMillimetreUnits(1e-5, s.seed.objective);
+        QCOMPARE(solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel).solvedCount(), std::size_t(1000));
+    }
+
+    void unreachablePointsAreReportedPerPoint()
+    {
+        Scenario s = loadScenario("seed000-circle");
+        s.method = IkMethod::Newton;
+        const Path path = linePath({1.0, 0.0}, {2.0, 0.0}, 101);  // reach 1.5 m: half the line is outside
+        TrajectorySolver solver;
+        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        QCOMPARE(r.solvedCount(), std::size_t(101));
+        QCOMPARE(r.count(IkStatus::Unreachable), std::size_t(50));
+        QCOMPARE(statusName(r.points[100].status), statusName(IkStatus::Unreachable));
+        QVERIFY(std::abs(r.points[100].error - 0.5) < 1e-6);
+        QCOMPARE(statusName(r.points[10].status), statusName(IkStatus::Converged));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTrajectory)
+#include "test_trajectory.moc"

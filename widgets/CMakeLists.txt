@@ -1,0 +1,1 @@
+# Reusable Qt widgets (canvas, editors, plot panels) come with the GUI issue; the core stays headless.
