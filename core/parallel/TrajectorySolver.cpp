@@ -2,6 +2,8 @@
 
 #include <QThread>
 #include <atomic>
+#include <condition_variable>
+#include <thread>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -130,24 +132,42 @@ TrajectoryResult TrajectorySolver::solve(const SerialArm& arm, const Path& path,
     if (options.scheme == TrajectoryScheme::Chunked) {
         const std::size_t chunk = static_cast<std::size_t>(options.chunkSize);
         const std::size_t chunks = (n + chunk - 1) / chunk;
-        // Anchor pass: the first point of each chunk, sequentially, each from the one before.
-        std::vector<IkResult> anchors;
-        if (fromPrevious) {
-            anchors.reserve(chunks);
+        // Anchor pass: the first point of each chunk, sequentially, each from the one before. It
+        // runs in this thread while the workers walk the chunks whose anchors are ready (a pipeline),
+        // so its serial cost overlaps the parallel work.
+        std::vector<IkResult> anchors(fromPrevious ? chunks : 0);
+        std::size_t anchorsReady = 0;  // guarded by anchorMutex
+        std::mutex anchorMutex;
+        std::condition_variable anchorReady;
+        auto produceAnchors = [&] {
             IkWorkspace ws;
             IkWarmStart start = initial;
-            for (std::size_t c = 0; c < chunks && !run.cancelled(); ++c) {
-                anchors.push_back(run.solvePoint(c * chunk, start, ws));
-                start = {anchors.back().q, anchors.back().gain};
+            for (std::size_t c = 0; c < anchors.size(); ++c) {
+                IkResult r = run.cancelled() ? IkResult{} : run.solvePoint(c * chunk, start, ws);
+                start = {r.q, r.gain};
+                {
+                    std::lock_guard lock(anchorMutex);
+                    anchors[c] = std::move(r);
+                    anchorsReady = c + 1;
+                }
+                anchorReady.notify_all();
             }
-        }
-        const std::size_t anchored = fromPrevious ? anchors.size() : chunks;
+        };
+        auto waitForAnchor = [&](std::size_t c) {
+            std::unique_lock lock(anchorMutex);
+            anchorReady.wait(lock, [&] { return anchorsReady > c; });
+        };
+        const std::size_t anchored = chunks;
+        if (options.serial) produceAnchors();
+        std::thread producer;
+        if (!options.serial && fromPrevious) producer = std::thread(produceAnchors);
         launch([&](int w) {
                 IkWorkspace ws;
                 std::vector<std::uint32_t> done;
                 for (std::size_t c; (c = next.fetch_add(1)) < anchored;) {
                     const std::size_t begin = c * chunk, end = std::min(n, begin + chunk);
                     IkWarmStart start = initial;
+                    if (fromPrevious) waitForAnchor(c);
                     for (std::size_t i = begin; i < end; ++i) {
                         if (run.cancelled()) break;
                         IkResult r = (fromPrevious && i == begin) ? anchors[c]
@@ -160,6 +180,7 @@ TrajectoryResult TrajectorySolver::solve(const SerialArm& arm, const Path& path,
                     if (run.cancelled()) break;
                 }
         });
+        if (producer.joinable()) producer.join();
     } else {
         // Seed 000's scheme: one point at a time; each worker continues from its own last point.
         constexpr std::size_t reportEvery = 32;
