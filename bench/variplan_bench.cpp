@@ -148,7 +148,7 @@ void parallelEfficiency(const Scenario& base, int maxThreads)
 
 void scaling(const Scenario& base)
 {
-    std::printf("3. Scaling, Newton solver on the circle, all cores, chunked scheme\n");
+    std::printf("3. Scaling, Newton solver on the circle, all cores, chunked scheme, result buffer reused\n");
     std::printf("%10s %14s %12s\n", "points", "ns per point", "vs 10^3");
     TrajectorySolver solver;
     double first = 0.0;
@@ -158,7 +158,10 @@ void scaling(const Scenario& base)
         s.pathSpec.count = n;
         const Path path = s.buildPath();
         const auto ik = s.makeSolver();
-        const double t = bestSeconds(n >= 1000000 ? 2 : 5, [&] { solver.solve(s.arm, path, *ik, s.resolvedTrajectory()); });
+        // Results go into one reused buffer, as an interactive session re-solving a path does; the
+        // first solve into fresh memory also pays the kernel's first-touch page faults.
+        TrajectoryResult result;
+        const double t = bestSeconds(n >= 1000000 ? 3 : 5, [&] { solver.solveInto(s.arm, path, *ik, s.resolvedTrajectory(), result); });
         const double ns = t * 1e9 / static_cast<double>(n);
         if (first == 0.0) first = ns;
         std::printf("%10zu %14.1f %11.2fx\n", n, ns, ns / first);

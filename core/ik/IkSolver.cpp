@@ -29,18 +29,27 @@ void IkWorkspace::resize(int dof)
 IkResult IkSolver::solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                          IkWorkspace& workspace) const
 {
+    IkResult r;
+    solve(arm, target, start, workspace, r);
+    return r;
+}
+
+void IkSolver::solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                     IkWorkspace& workspace, IkResult& r) const
+{
     if (start.q.size() != arm.dof())
         throw std::invalid_argument("start configuration has " + std::to_string(start.q.size()) +
                                     " angles, the arm has " + std::to_string(arm.dof()));
     if (!target.allFinite()) throw std::invalid_argument("target point is not finite");
     workspace.resize(arm.dof());
-    if (isReachable(arm, target)) return iterate(arm, target, start, workspace);
-
+    if (isReachable(arm, target)) {
+        iterate(arm, target, start, workspace, r);
+        return;
+    }
     const Point2 reachable = closestReachablePoint(arm, target, forwardKinematics(arm, start.q));
-    IkResult r = iterate(arm, reachable, start, workspace);
+    iterate(arm, reachable, start, workspace, r);
     r.status = IkStatus::Unreachable;
     r.error = (target - forwardKinematics(arm, r.q)).norm();
-    return r;
 }
 
 }  // namespace variplan

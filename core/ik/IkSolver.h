@@ -26,6 +26,10 @@ public:
     /// Throws std::invalid_argument when the start vector does not match the arm.
     IkResult solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                    IkWorkspace& workspace) const;
+    /// Same, into `result`, reusing its joint vector: no heap allocation once sizes match (the
+    /// trajectory loop's form). `result` must not be the object `start.q` belongs to.
+    void solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+               IkWorkspace& workspace, IkResult& result) const;
 
     /// Short identifier used in files and the CLI ("seed", "newton").
     virtual std::string name() const = 0;
@@ -33,9 +37,9 @@ public:
     virtual double tolerance() const = 0;
 
 protected:
-    /// Iterate from `start` towards a reachable `target`; fills q, iterations, status, gain.
-    virtual IkResult iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                             IkWorkspace& workspace) const = 0;
+    /// Iterate from `start` towards a reachable `target`; sets every field of `r`.
+    virtual void iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                         IkWorkspace& workspace, IkResult& r) const = 0;
 };
 
 }  // namespace variplan

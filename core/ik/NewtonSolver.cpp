@@ -25,14 +25,13 @@ NewtonSolver::NewtonSolver(NewtonSolverOptions options) : options_(options)
     options_.validate();
 }
 
-IkResult NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                               IkWorkspace& ws) const
+void NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                           IkWorkspace& ws, IkResult& r) const
 {
     const bool useCriterion =
         options_.criterion != SecondaryCriterion::None && options_.criterionWeight > 0.0;
     constexpr double kMaxNullStep = 0.1;  // rad per iteration: a trust region for the secondary motion
-    IkResult r;
-    r.q = start.q;
+    r.q = start.q;  // copy-assign: reuses r.q's storage
     Point2 e = target - forwardKinematics(arm, r.q, ws.jacobian);
     double distance = e.norm();
     double damping = 1.0;     // multiplier on mu, raised when a step fails to reduce the error
@@ -95,8 +94,8 @@ IkResult NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const
     }
     r.iterations = it;
     r.error = distance;
+    r.gain = 0.0;
     r.status = distance <= options_.tolerance ? IkStatus::Converged : IkStatus::MaxIterations;
-    return r;
 }
 
 }  // namespace variplan

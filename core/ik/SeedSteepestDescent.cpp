@@ -26,14 +26,13 @@ SeedSteepestDescent::SeedSteepestDescent(SeedSolverOptions options) : options_(o
     options_.validate();
 }
 
-IkResult SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target,
-                                      const IkWarmStart& start, IkWorkspace& ws) const
+void SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                                  IkWorkspace& ws, IkResult& r) const
 {
     const bool carry = options_.gainPolicy == GainPolicy::CarryOver && start.gain > 0.0;
     double gain = carry ? start.gain : options_.initialGain;
 
-    IkResult r;
-    r.q = start.q;
+    r.q = start.q;  // copy-assign: reuses r.q's storage
     Point2 x = forwardKinematics(arm, r.q, ws.jacobian);
     Point2 e = target - x;
     double distance = e.norm();
@@ -66,7 +65,6 @@ IkResult SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target
     r.error = distance;
     r.gain = gain;
     r.status = distance <= options_.maxError ? IkStatus::Converged : IkStatus::MaxIterations;
-    return r;
 }
 
 }  // namespace variplan

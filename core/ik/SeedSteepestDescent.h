@@ -56,8 +56,8 @@ public:
     const SeedSolverOptions& options() const { return options_; }
 
 protected:
-    IkResult iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                     IkWorkspace& workspace) const override;
+    void iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+                 IkWorkspace& workspace, IkResult& r) const override;
 
 private:
     SeedSolverOptions options_;

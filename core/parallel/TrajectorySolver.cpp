@@ -2,8 +2,6 @@
 
 #include <QThread>
 #include <atomic>
-#include <condition_variable>
-#include <thread>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -52,20 +50,32 @@ namespace {
 /// serialised progress reporting.
 class SolveRun {
 public:
-    SolveRun(const SerialArm& arm, const Path& path, const IkSolver& solver,
+    SolveRun(const SerialArm& arm, const Path& path, const IkSolver& solver, TrajectoryResult& result,
              const ProgressCallback& progress, const CancelToken* cancel)
-        : arm_(arm), path_(path), solver_(solver), progress_(progress), cancel_(cancel)
+        : result(result), arm_(arm), path_(path), solver_(solver), progress_(progress), cancel_(cancel)
     {
-        result.joints.setConstant(arm.dof(), static_cast<Eigen::Index>(path.size()),
-                                  std::numeric_limits<double>::quiet_NaN());
-        result.points.resize(path.size());
+        // Reuse the caller's buffers when their size fits: a fresh 10^6-point result costs more in
+        // first-touch page faults than the solve itself. No serial fill either: every slot is
+        // written by the worker that takes it, or marked not-solved after a cancelled run.
+        const auto cols = static_cast<Eigen::Index>(path.size());
+        if (result.joints.rows() != arm.dof() || result.joints.cols() != cols) result.joints.resize(arm.dof(), cols);
+        if (result.points.size() != path.size()) result.points.resize(path.size());
+    }
+
+    /// Marks points [begin, end) as never attempted (NaN joints, status not-solved).
+    void markNotSolved(std::size_t begin, std::size_t end)
+    {
+        for (std::size_t i = begin; i < end; ++i) {
+            result.joints.col(static_cast<Eigen::Index>(i)).setConstant(std::numeric_limits<double>::quiet_NaN());
+            result.points[i] = PointRecord{};
+        }
     }
 
     bool cancelled() const { return cancel_ && cancel_->isCancelled(); }
 
-    IkResult solvePoint(std::size_t i, const IkWarmStart& start, IkWorkspace& ws) const
+    void solvePoint(std::size_t i, const IkWarmStart& start, IkWorkspace& ws, IkResult& r) const
     {
-        return solver_.solve(arm_, path_.points[i], start, ws);
+        solver_.solve(arm_, path_.points[i], start, ws, r);
     }
 
     void store(std::size_t i, const IkResult& r, int worker)
@@ -89,10 +99,7 @@ public:
         indices.clear();
     }
 
-    const SerialArm& arm() const { return arm_; }
-    std::size_t size() const { return path_.size(); }
-
-    TrajectoryResult result;
+    TrajectoryResult& result;
 
 private:
     const SerialArm& arm_;
@@ -100,7 +107,9 @@ private:
     const IkSolver& solver_;
     const ProgressCallback& progress_;
     const CancelToken* cancel_;
-    std::atomic<std::size_t> solved_{0};
+    // Written once per batch by any worker: on its own cache line, away from the fields that
+    // every point reads (false sharing cost a few microseconds per chunk).
+    alignas(64) std::atomic<std::size_t> solved_{0};
     std::mutex progressMutex_;
 };
 
@@ -110,21 +119,33 @@ TrajectoryResult TrajectorySolver::solve(const SerialArm& arm, const Path& path,
                                          const IkSolver& solver, const TrajectoryOptions& options,
                                          const ProgressCallback& progress, const CancelToken* cancel)
 {
+    TrajectoryResult result;
+    solveInto(arm, path, solver, options, result, progress, cancel);
+    return result;
+}
+
+void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const IkSolver& solver,
+                                 const TrajectoryOptions& options, TrajectoryResult& result,
+                                 const ProgressCallback& progress, const CancelToken* cancel)
+{
     arm.validate();
     options.validate();
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = options.serial ? 1 : options.resolvedThreads();
-    SolveRun run(arm, path, solver, progress, cancel);
-    run.result.threads = threads;
+    SolveRun run(arm, path, solver, result, progress, cancel);
+    result.threads = threads;
     const std::size_t n = path.size();
     const IkWarmStart initial{arm.initialConfiguration, 0.0};
     const bool fromPrevious = options.warmStart == WarmStart::PreviousPoint;
 
-    std::atomic<std::size_t> next{0};
+    alignas(64) std::atomic<std::size_t> next{0};  // own cache line: see SolveRun::solved_
     pool_.setMaxThreadCount(threads);
-    // Every worker runs the same body; the serial mode calls it once in this thread.
+    // Every worker runs the same body on the pool; the serial mode runs it once in this thread.
     auto launch = [&](auto body) {
-        if (options.serial) { body(0); return; }
+        if (options.serial) {
+            body(0);
+            return;
+        }
         for (int w = 0; w < threads; ++w) pool_.start([&body, w] { body(w); });
         pool_.waitForDone();  // here, while the tasks' captures are alive
     };
@@ -132,76 +153,86 @@ TrajectoryResult TrajectorySolver::solve(const SerialArm& arm, const Path& path,
     if (options.scheme == TrajectoryScheme::Chunked) {
         const std::size_t chunk = static_cast<std::size_t>(options.chunkSize);
         const std::size_t chunks = (n + chunk - 1) / chunk;
-        // Anchor pass: the first point of each chunk, sequentially, each from the one before. It
-        // runs in this thread while the workers walk the chunks whose anchors are ready (a pipeline),
-        // so its serial cost overlaps the parallel work.
+        // Anchors: the first point of each chunk, each solved from the anchor before it. The chain
+        // is sequential, so it is computed lazily under a lock by whichever worker first needs the
+        // next anchor; there is no extra thread competing for the cores, and the values do not
+        // depend on which worker computed them.
         std::vector<IkResult> anchors(fromPrevious ? chunks : 0);
-        std::size_t anchorsReady = 0;  // guarded by anchorMutex
+        alignas(64) std::atomic<std::size_t> anchorsReady{0};
         std::mutex anchorMutex;
-        std::condition_variable anchorReady;
-        auto produceAnchors = [&] {
-            IkWorkspace ws;
-            IkWarmStart start = initial;
-            for (std::size_t c = 0; c < anchors.size(); ++c) {
-                IkResult r = run.cancelled() ? IkResult{} : run.solvePoint(c * chunk, start, ws);
-                start = {r.q, r.gain};
-                {
-                    std::lock_guard lock(anchorMutex);
-                    anchors[c] = std::move(r);
-                    anchorsReady = c + 1;
+        IkWarmStart anchorStart = initial;  // guarded by anchorMutex
+        IkWorkspace anchorWorkspace;        // guarded by anchorMutex
+        // Compute a few anchors ahead each time, so the other workers seldom find theirs missing
+        // and block on the lock (a wake-up costs more than an anchor).
+        const std::size_t lookahead = 4 * static_cast<std::size_t>(threads);
+        auto anchor = [&](std::size_t c) -> IkResult& {
+            if (anchorsReady.load(std::memory_order_acquire) <= c) {
+                std::lock_guard lock(anchorMutex);
+                const std::size_t last = std::min(anchors.size(), c + lookahead);
+                for (std::size_t k = anchorsReady.load(std::memory_order_relaxed); k < last; ++k) {
+                    run.solvePoint(k * chunk, anchorStart, anchorWorkspace, anchors[k]);
+                    anchorStart.q = anchors[k].q;
+                    anchorStart.gain = anchors[k].gain;
+                    anchorsReady.store(k + 1, std::memory_order_release);
                 }
-                anchorReady.notify_all();
             }
+            return anchors[c];
         };
-        auto waitForAnchor = [&](std::size_t c) {
-            std::unique_lock lock(anchorMutex);
-            anchorReady.wait(lock, [&] { return anchorsReady > c; });
-        };
-        const std::size_t anchored = chunks;
-        if (options.serial) produceAnchors();
-        std::thread producer;
-        if (!options.serial && fromPrevious) producer = std::thread(produceAnchors);
-        launch([&](int w) {
+        launch(
+            [&](int w) {
                 IkWorkspace ws;
+                IkResult r;                  // reused: no allocation per point
+                IkWarmStart start = initial;
                 std::vector<std::uint32_t> done;
-                for (std::size_t c; (c = next.fetch_add(1)) < anchored;) {
+                for (std::size_t c; (c = next.fetch_add(1)) < chunks;) {
                     const std::size_t begin = c * chunk, end = std::min(n, begin + chunk);
-                    IkWarmStart start = initial;
-                    if (fromPrevious) waitForAnchor(c);
+                    start.q = initial.q;
+                    start.gain = initial.gain;
                     for (std::size_t i = begin; i < end; ++i) {
-                        if (run.cancelled()) break;
-                        IkResult r = (fromPrevious && i == begin) ? anchors[c]
-                                                                  : run.solvePoint(i, start, ws);
-                        if (fromPrevious) start = {r.q, r.gain};
+                        if (run.cancelled()) {
+                            run.markNotSolved(i, end);
+                            break;
+                        }
+                        if (fromPrevious && i == begin) r = anchor(c);
+                        else run.solvePoint(i, start, ws, r);
                         run.store(i, r, w);
+                        if (fromPrevious) {
+                            start.q = r.q;
+                            start.gain = r.gain;
+                        }
                         done.push_back(static_cast<std::uint32_t>(i));
                     }
                     if (!done.empty()) run.report(w, done);
                     if (run.cancelled()) break;
                 }
-        });
-        if (producer.joinable()) producer.join();
+            });
+        // Chunks no worker took (cancelled run): fetch_add handed out 0 .. next-1.
+        run.markNotSolved(std::min(n, std::min(next.load(), chunks) * chunk), n);
     } else {
         // Seed 000's scheme: one point at a time; each worker continues from its own last point.
         constexpr std::size_t reportEvery = 32;
-        launch([&](int w) {
+        launch(
+            [&](int w) {
                 IkWorkspace ws;
+                IkResult r;
                 std::vector<std::uint32_t> done;
                 IkWarmStart start = initial;
                 for (std::size_t i; !run.cancelled() && (i = next.fetch_add(1)) < n;) {
-                    IkResult r = run.solvePoint(i, start, ws);
-                    if (fromPrevious) start = {r.q, r.gain};
+                    run.solvePoint(i, start, ws, r);
                     run.store(i, r, w);
+                    if (fromPrevious) {
+                        start.q = r.q;
+                        start.gain = r.gain;
+                    }
                     done.push_back(static_cast<std::uint32_t>(i));
                     if (done.size() >= reportEvery) run.report(w, done);
                 }
                 if (!done.empty()) run.report(w, done);
-        });
+            });
+        run.markNotSolved(std::min(next.load(), n), n);  // every index below `next` was solved
     }
-    run.result.cancelled = run.cancelled() && run.result.solvedCount() < n;
-    run.result.wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return std::move(run.result);
+    result.cancelled = run.cancelled() && result.solvedCount() < n;
+    result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace variplan

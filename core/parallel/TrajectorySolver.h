@@ -5,8 +5,8 @@
 //
 // Schemes:
 //  - Chunked (default, deterministic): the path is cut into fixed chunks of `chunkSize` points.
-//    With warm start "previous", a short sequential anchor pass first solves the first point of
-//    every chunk from the previous anchor; each chunk then walks from its anchor, every point
+//    With warm start "previous", the first point of every chunk (its anchor) is solved from the
+//    previous anchor, a short sequential chain computed just in time by the workers; each chunk then walks from its anchor, every point
 //    warm-starting from its predecessor. Chunks do not depend on the thread count, so the result
 //    is bit-identical for 1, 2, 8, ... threads and a joint trajectory stays continuous.
 //  - SeedDynamic (the paper's own scheme): points are taken one at a time, and each worker
@@ -56,6 +56,10 @@ public:
     TrajectoryResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,
                            const TrajectoryOptions& options, const ProgressCallback& progress = {},
                            const CancelToken* cancel = nullptr);
+    /// Same, writing into `result` and reusing its storage (no fresh pages for repeated solves).
+    void solveInto(const SerialArm& arm, const Path& path, const IkSolver& solver,
+                   const TrajectoryOptions& options, TrajectoryResult& result,
+                   const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 
 private:
     QThreadPool pool_;
