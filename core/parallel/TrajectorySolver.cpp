@@ -140,13 +140,13 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
 
     alignas(64) std::atomic<std::size_t> next{0};  // own cache line: see SolveRun::solved_
     pool_.setMaxThreadCount(threads);
-    // Every worker runs the same body on the pool; the serial mode runs it once in this thread.
+    // Every worker runs the same body: workers 1..p-1 on the pool, worker 0 in this thread (it
+    // would only wait otherwise, and a short solve saves a thread wake-up). The serial mode is
+    // worker 0 alone.
     auto launch = [&](auto body) {
-        if (options.serial) {
-            body(0);
-            return;
-        }
-        for (int w = 0; w < threads; ++w) pool_.start([&body, w] { body(w); });
+        if (!options.serial)
+            for (int w = 1; w < threads; ++w) pool_.start([&body, w] { body(w); });
+        body(0);
         pool_.waitForDone();  // here, while the tasks' captures are alive
     };
 
