@@ -3,6 +3,9 @@
 add_library(variplan_core STATIC
   model/SerialArm.h model/SerialArm.cpp
   model/Kinematics.h model/Kinematics.cpp
+  model/PlanarPkm.h model/PlanarPkm.cpp
+  dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp
+  dynamics/SerialArmDynamics.h dynamics/SerialArmDynamics.cpp
   path/Path.h path/Path.cpp
   path/PathShapes.h path/PathShapes.cpp
   ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp

@@ -1,5 +1,6 @@
 #include "ik/SecondaryCriterion.h"
 
+#include "dynamics/SerialArmDynamics.h"
 #include "model/Kinematics.h"
 
 #include <Eigen/LU>
@@ -28,20 +29,6 @@ SecondaryCriterion secondaryCriterionFromString(const std::string& name)
                                 "' (none, joint-centre, manipulability, potential-energy)");
 }
 
-namespace {
-double potentialEnergy(const SerialArm& arm, const Eigen::VectorXd& q)
-{
-    double phi = 0.0, yJoint = 0.0, u = 0.0;
-    for (int i = 0; i < arm.dof(); ++i) {
-        phi += q[i];
-        const ArmLink& l = arm.links[i];
-        u += l.mass * (yJoint + l.comDistance * std::sin(phi));
-        yJoint += l.length * std::sin(phi);
-    }
-    u += arm.payloadMass * yJoint;
-    return arm.gravity * u;
-}
-}  // namespace
 
 double criterionValue(SecondaryCriterion c, const SerialArm& arm, const Eigen::VectorXd& q)
 {
@@ -57,7 +44,7 @@ double criterionValue(SecondaryCriterion c, const SerialArm& arm, const Eigen::V
         return g;
     }
     case SecondaryCriterion::Manipulability: return -manipulability(arm, q);
-    case SecondaryCriterion::PotentialEnergy: return potentialEnergy(arm, q);
+    case SecondaryCriterion::PotentialEnergy: return serialPotentialEnergy(arm, q);
     }
     return 0.0;
 }

@@ -1,0 +1,126 @@
+#include "model/PlanarPkm.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace variplan {
+
+double PkmActuator::reflectedMass() const
+{
+    const double k = 2.0 * std::numbers::pi / pitch;
+    return k * k * (screwInertia + gearRatio * gearRatio * motorInertia);
+}
+
+double PkmActuator::reflectedDamping() const
+{
+    const double k = 2.0 * std::numbers::pi / pitch;
+    return k * k * (screwDamping + gearRatio * gearRatio * motorDamping);
+}
+
+void PlanarPkm::validate() const
+{
+    auto positive = [](double v, const char* field) {
+        if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(field) + " must be > 0");
+    };
+    auto nonNegative = [](double v, const char* field) {
+        if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(field) + " must be >= 0");
+    };
+    positive(baseHalfWidth, "R");
+    positive(platformHalfWidth, "r");
+    positive(legLength, "L");
+    positive(endEffectorMass, "end_effector_mass");
+    positive(legMass, "leg_mass");
+    positive(sliderMass, "slider_mass");
+    if (!std::isfinite(gravity)) throw std::invalid_argument("gravity must be finite");
+    if (actuator.enabled) {
+        positive(actuator.pitch, "actuator.pitch");
+        positive(actuator.gearRatio, "actuator.gear_ratio");
+        nonNegative(actuator.screwInertia, "actuator.screw_inertia");
+        nonNegative(actuator.motorInertia, "actuator.motor_inertia");
+        nonNegative(actuator.screwDamping, "actuator.screw_damping");
+        nonNegative(actuator.motorDamping, "actuator.motor_damping");
+    }
+    if (friction.enabled) {
+        nonNegative(friction.viscous, "friction.viscous");
+        nonNegative(friction.coulomb, "friction.coulomb");
+        positive(friction.smoothing, "friction.smoothing");
+    }
+    if (!(workspace.xMin < workspace.xMax)) throw std::invalid_argument("workspace: x_min must be below x_max");
+    if (!(workspace.yMin < workspace.yMax)) throw std::invalid_argument("workspace: y_min must be below y_max");
+    for (int i = 0; i < 2; ++i)
+        if (!(forceMin[i] < forceMax[i]))
+            throw std::invalid_argument("force_min[" + std::to_string(i) + "] must be below force_max");
+}
+
+Eigen::Vector2d legOffsets(const PlanarPkm& pkm, const Point2& p)
+{
+    const double d = pkm.platformHalfWidth - pkm.baseHalfWidth;
+    return {p.x() + d, p.x() - d};
+}
+
+std::optional<Eigen::Vector2d> sliderPositions(const PlanarPkm& pkm, const Point2& p)
+{
+    const Eigen::Vector2d dx = legOffsets(pkm, p);
+    const double l2 = pkm.legLength * pkm.legLength;
+    Eigen::Vector2d y;
+    for (int i = 0; i < 2; ++i) {
+        const double s2 = l2 - dx[i] * dx[i];
+        if (!(s2 > 0.0)) return std::nullopt;
+        y[i] = p.y() + std::sqrt(s2);
+    }
+    return y;
+}
+
+std::optional<Point2> pkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Vector2d& sliders)
+{
+    // Both platform joints lie on a circle of radius L around their slider; shifting the circles
+    // by the platform offsets gives two circles through the EE: centres C_i = (+-(R - r), y_i).
+    const double c = pkm.baseHalfWidth - pkm.platformHalfWidth;
+    const Point2 c1(c, sliders[0]), c2(-c, sliders[1]);
+    const Point2 d = c2 - c1;
+    const double dist = d.norm();
+    const double L = pkm.legLength;
+    if (dist == 0.0 || dist > 2.0 * L) return std::nullopt;
+    const Point2 mid = c1 + 0.5 * d;
+    const double h = std::sqrt(std::max(0.0, L * L - 0.25 * dist * dist));
+    const Point2 n(-d.y() / dist, d.x() / dist);
+    const Point2 a = mid + h * n, b = mid - h * n;
+    return a.y() < b.y() ? a : b;  // the EE hangs below the sliders
+}
+
+Eigen::Matrix2d pkmInverseJacobian(const PlanarPkm& pkm, const Point2& p)
+{
+    const Eigen::Vector2d dx = legOffsets(pkm, p);
+    const double l2 = pkm.legLength * pkm.legLength;
+    Eigen::Matrix2d j;
+    for (int i = 0; i < 2; ++i) {
+        const double s = std::sqrt(std::max(0.0, l2 - dx[i] * dx[i]));
+        j(i, 0) = -dx[i] / s;
+        j(i, 1) = 1.0;
+    }
+    return j;
+}
+
+SingularityMargins singularityMargins(const PlanarPkm& pkm, const Point2& p)
+{
+    const Eigen::Vector2d dx = legOffsets(pkm, p);
+    const double L = pkm.legLength;
+    Eigen::Vector2d s;
+    for (int i = 0; i < 2; ++i) s[i] = std::sqrt(std::max(0.0, L * L - dx[i] * dx[i]));
+    return {std::min(s[0], s[1]) / L, std::abs(dx[0] * s[1] - dx[1] * s[0]) / (L * L)};
+}
+
+bool hasArchitectureSingularity(const PlanarPkm& pkm, double tolerance)
+{
+    return std::abs(pkm.legLength + pkm.platformHalfWidth - pkm.baseHalfWidth) <= tolerance;
+}
+
+double pkmManipulability(const PlanarPkm& pkm, const Point2& p)
+{
+    const double det = std::abs(pkmInverseJacobian(pkm, p).determinant());
+    return det > 0.0 ? 1.0 / det : 0.0;
+}
+
+}  // namespace variplan
