@@ -21,9 +21,13 @@ add_library(variplan_core STATIC
   io/JsonReader.h io/JsonReader.cpp
   io/Scenario.h io/Scenario.cpp
   studies/Seed000Tables.h studies/Seed000Tables.cpp
+  planning/NlpProblem.h planning/NlpProblem.cpp
+  planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
+  planning/PlanResult.h
+  planning/IpoptSolver.h planning/IpoptSolver.cpp
 )
 target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE variplan_warnings)
+target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE PkgConfig::IPOPT variplan_warnings)
 # The shipped scenarios, compiled in so built-in names work from any folder.
 qt_add_resources(variplan_core variplan_scenarios
   PREFIX "/scenarios"

@@ -1,0 +1,162 @@
+#include "planning/IpoptSolver.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+
+namespace variplan {
+
+std::string toString(PlanStatus s)
+{
+    switch (s) {
+    case PlanStatus::Optimal: return "optimal";
+    case PlanStatus::Acceptable: return "acceptable";
+    case PlanStatus::MaxIterations: return "max-iterations";
+    case PlanStatus::Infeasible: return "infeasible";
+    case PlanStatus::Failed: return "failed";
+    }
+    return "failed";
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+/// Adapts an NlpProblem to Ipopt's TNLP callbacks (dense vectors in, sparse Jacobian triplets out).
+class ProblemAdapter final : public Ipopt::TNLP {
+public:
+    ProblemAdapter(const NlpProblem& problem, PlanResult& result) : problem_(problem), result_(result) {}
+
+    bool get_nlp_info(Index& n, Index& m, Index& nnzJac, Index& nnzHess, IndexStyleEnum& style) override
+    {
+        n = problem_.variableCount();
+        m = problem_.constraintCount();
+        nnzJac = static_cast<Index>(problem_.jacobianStructure().size());
+        nnzHess = problem_.hasHessian() ? static_cast<Index>(problem_.hessianStructure().size()) : 0;
+        style = TNLP::C_STYLE;
+        return true;
+    }
+
+    bool get_bounds_info(Index n, Number* xl, Number* xu, Index m, Number* gl, Number* gu) override
+    {
+        Eigen::VectorXd zl, zu, cl, cu;
+        problem_.variableBounds(zl, zu);
+        problem_.constraintBounds(cl, cu);
+        auto big = [](double v) { return std::isinf(v) ? (v > 0 ? 2e19 : -2e19) : v; };
+        for (Index i = 0; i < n; ++i) { xl[i] = big(zl[i]); xu[i] = big(zu[i]); }
+        for (Index i = 0; i < m; ++i) { gl[i] = big(cl[i]); gu[i] = big(cu[i]); }
+        return true;
+    }
+
+    bool get_starting_point(Index n, bool initX, Number* x, bool, Number*, Number*, Index, bool, Number*) override
+    {
+        if (initX) Eigen::Map<Eigen::VectorXd>(x, n) = problem_.initialPoint();
+        return true;
+    }
+
+    bool eval_f(Index n, const Number* x, bool, Number& f) override
+    {
+        f = problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+        return std::isfinite(f);
+    }
+
+    bool eval_grad_f(Index n, const Number* x, bool, Number* g) override
+    {
+        problem_.objectiveGradient(Eigen::Map<const Eigen::VectorXd>(x, n), grad_);
+        Eigen::Map<Eigen::VectorXd>(g, n) = grad_;
+        return grad_.allFinite();
+    }
+
+    bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override
+    {
+        problem_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values_);
+        Eigen::Map<Eigen::VectorXd>(g, m) = values_;
+        return values_.allFinite();
+    }
+
+    bool eval_jac_g(Index n, const Number* x, bool, Index, Index nnz, Index* rows, Index* cols, Number* values) override
+    {
+        if (!values) {
+            const auto& s = problem_.jacobianStructure();
+            for (Index e = 0; e < nnz; ++e) { rows[e] = s[static_cast<std::size_t>(e)].row; cols[e] = s[static_cast<std::size_t>(e)].col; }
+            return true;
+        }
+        problem_.jacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), jac_);
+        Eigen::Map<Eigen::VectorXd>(values, nnz) = jac_;
+        return jac_.allFinite();
+    }
+
+    bool eval_h(Index n, const Number* x, bool, Number sigma, Index m, const Number* lambda, bool, Index nnz,
+                Index* rows, Index* cols, Number* values) override
+    {
+        if (!problem_.hasHessian()) return false;
+        if (!values) {
+            const auto& s = problem_.hessianStructure();
+            for (Index e = 0; e < nnz; ++e) { rows[e] = s[static_cast<std::size_t>(e)].row; cols[e] = s[static_cast<std::size_t>(e)].col; }
+            return true;
+        }
+        problem_.hessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), sigma, Eigen::Map<const Eigen::VectorXd>(lambda, m), hess_);
+        Eigen::Map<Eigen::VectorXd>(values, nnz) = hess_;
+        return hess_.allFinite();
+    }
+
+    void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
+                           const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
+                           Ipopt::IpoptCalculatedQuantities*) override
+    {
+        result_.z = Eigen::Map<const Eigen::VectorXd>(x, n);
+        result_.objective = obj;
+        using Ipopt::SolverReturn;
+        switch (status) {
+        case SolverReturn::SUCCESS: result_.status = PlanStatus::Optimal; result_.message = "optimal solution found"; break;
+        case SolverReturn::STOP_AT_ACCEPTABLE_POINT: result_.status = PlanStatus::Acceptable; result_.message = "acceptable point"; break;
+        case SolverReturn::MAXITER_EXCEEDED:
+        case SolverReturn::CPUTIME_EXCEEDED: result_.status = PlanStatus::MaxIterations; result_.message = "iteration limit reached"; break;
+        case SolverReturn::LOCAL_INFEASIBILITY: result_.status = PlanStatus::Infeasible; result_.message = "converged to a point of local infeasibility: the constraints cannot be met"; break;
+        default: result_.status = PlanStatus::Failed; result_.message = "Ipopt stopped with return code " + std::to_string(static_cast<int>(status)); break;
+        }
+    }
+
+private:
+    const NlpProblem& problem_;
+    PlanResult& result_;
+    Eigen::VectorXd grad_, values_, jac_, hess_;
+};
+
+}  // namespace
+
+PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    PlanResult result;
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+    app->Options()->SetIntegerValue("print_level", options.printLevel);
+    app->Options()->SetStringValue("sb", "yes");
+    if (!problem.hasHessian() || options.limitedMemoryHessian)
+        app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    app->Options()->SetNumericValue("tol", options.tolerance);
+    app->Options()->SetNumericValue("constr_viol_tol", options.constraintTolerance);
+    app->Options()->SetIntegerValue("max_iter", options.maxIterations);
+    if (app->Initialize() != Ipopt::Solve_Succeeded) {
+        result.message = "Ipopt failed to initialise";
+        return result;
+    }
+    Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ProblemAdapter(problem, result);
+    const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+    if (result.z.size() == 0) {
+        result.status = PlanStatus::Failed;
+        result.message = "Ipopt returned status " + std::to_string(static_cast<int>(st)) + " before a solution";
+        result.z = problem.initialPoint();
+    }
+    if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) result.iterations = stats->IterationCount();
+    const Violation v = constraintViolation(problem, result.z);
+    result.equalityViolation = v.equality;
+    result.inequalityViolation = std::max(v.inequality, v.bounds);
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+}  // namespace variplan

@@ -1,0 +1,72 @@
+#pragma once
+// A smooth nonlinear program, the one object every planning solver works on (AL, Ipopt, NLopt):
+//   min f(z)  s.t.  zl <= z <= zu,  gl <= g(z) <= gu   (gl = gu for an equality).
+// First derivatives are exact; the constraint Jacobian is sparse, given as a fixed list of
+// (row, column) entries whose values come in the same order.
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace variplan {
+
+struct JacobianEntry {
+    int row;
+    int col;
+};
+
+class NlpProblem {
+public:
+    virtual ~NlpProblem() = default;
+    virtual int variableCount() const = 0;
+    virtual int constraintCount() const = 0;
+    virtual void variableBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+    virtual void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+    virtual Eigen::VectorXd initialPoint() const = 0;
+    virtual double objective(const Eigen::VectorXd& z) const = 0;
+    virtual void objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& gradient) const = 0;
+    virtual void constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const = 0;
+    virtual const std::vector<JacobianEntry>& jacobianStructure() const = 0;
+    virtual void jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const = 0;
+
+    /// Optional exact Hessian of the Lagrangian sigma f + lambda^T g, lower triangle (row >= col).
+    /// Solvers fall back to a quasi-Newton approximation when a problem has none.
+    virtual bool hasHessian() const { return false; }
+    virtual const std::vector<JacobianEntry>& hessianStructure() const
+    {
+        static const std::vector<JacobianEntry> none;
+        return none;
+    }
+    virtual void hessianValues(const Eigen::VectorXd& /*z*/, double /*sigma*/, const Eigen::VectorXd& /*lambda*/,
+                               Eigen::VectorXd& values) const
+    {
+        values.resize(0);
+    }
+};
+
+/// Largest violation of the variable bounds and of the equality / inequality constraints at z.
+struct Violation {
+    double bounds = 0.0;
+    double equality = 0.0;
+    double inequality = 0.0;
+    double max() const { return std::max(bounds, std::max(equality, inequality)); }
+};
+Violation constraintViolation(const NlpProblem& problem, const Eigen::VectorXd& z);
+
+/// Finite-difference check of the objective gradient and every Jacobian entry (central
+/// differences, step `step` scaled by max(1, |z_i|)); returns the largest relative error
+/// |analytic - fd| / max(1, |fd|) and, when asked, where it happened.
+struct GradientCheck {
+    double objectiveError = 0.0;
+    double jacobianError = 0.0;
+    int worstRow = -1, worstCol = -1;
+    /// Nonzeros of the finite-difference Jacobian outside the declared sparsity (a structure bug).
+    int missingEntries = 0;
+};
+GradientCheck checkGradients(const NlpProblem& problem, const Eigen::VectorXd& z, double step = 1e-6);
+
+/// Largest error of the exact Hessian of sigma f + lambda^T g against central differences of
+/// its gradient, relative to each column's largest entry (0 when the problem has no Hessian).
+double checkHessian(const NlpProblem& problem, const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
+                    double step = 1e-6);
+
+}  // namespace variplan

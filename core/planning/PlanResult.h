@@ -1,0 +1,45 @@
+#pragma once
+// Outcome of a planning solve, common to every NLP solver.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+enum class PlanStatus {
+    Optimal,        ///< converged to the requested tolerances
+    Acceptable,     ///< stopped at a looser, still usable tolerance
+    MaxIterations,  ///< iteration limit: z is the last iterate, check the violation
+    Infeasible,     ///< the solver concluded the constraints cannot be met
+    Failed,         ///< numerical failure (the message says which)
+};
+std::string toString(PlanStatus s);
+
+/// One outer iteration of the augmented Lagrangian (the convergence history of Table 2).
+struct OuterIterationRecord {
+    int outer = 0;
+    int inner = 0;            ///< L-BFGS iterations spent in this outer iteration
+    double objective = 0.0;
+    double travelTime = 0.0;  ///< s
+    double energy = 0.0;      ///< J-like, sum h (tau^T U tau + w^T Q w)
+    double equalityViolation = 0.0;    ///< APEq
+    double inequalityViolation = 0.0;  ///< APIneq (bounds included)
+    double penalty = 0.0;
+    double cpuSeconds = 0.0;  ///< cumulative
+};
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::Failed;
+    std::string message;
+    Eigen::VectorXd z;
+    double objective = 0.0;
+    double equalityViolation = 0.0;
+    double inequalityViolation = 0.0;
+    int iterations = 0;        ///< Ipopt iterations, or AL outer iterations
+    int innerIterations = 0;   ///< AL: total L-BFGS iterations
+    double seconds = 0.0;
+    std::vector<OuterIterationRecord> history;
+};
+
+}  // namespace variplan

@@ -1,0 +1,172 @@
+// Seed 001's planning problem: exact derivatives against finite differences for every cost and
+// constraint, the trapezoidal initial solution, Ipopt's reference solve obeying the discrete
+// dynamics and the limits, infeasible problems reported honestly, bad settings rejected by name.
+#include "dynamics/PkmDynamics.h"
+#include "planning/IpoptSolver.h"
+#include "planning/TimeEnergyProblem.h"
+
+#include <QtTest>
+
+using namespace variplan;
+
+namespace {
+TimeEnergySettings everyConstraint()
+{
+    TimeEnergySettings s;
+    s.intervals = 8;
+    s.passages = {{{0.0, -1.4}, 1e-3, -1}, {{0.4, -1.1}, 2e-3, 5}};
+    s.maxSpeed = 0.5;
+    s.maxAcceleration = 3.0;
+    s.weights.delta = 1e-3;
+    s.weights.U = (Eigen::Matrix2d() << 2e-4, 5e-5, 5e-5, 1e-4).finished();
+    return s;
+}
+}  // namespace
+
+class TestPlanning : public QObject {
+    Q_OBJECT
+private slots:
+    void derivativesMatchFiniteDifferences_data()
+    {
+        QTest::addColumn<bool>("actuator");
+        QTest::addColumn<bool>("friction");
+        QTest::newRow("rigid") << false << false;
+        QTest::newRow("actuators+friction") << true << true;
+    }
+    void derivativesMatchFiniteDifferences()
+    {
+        QFETCH(bool, actuator);
+        QFETCH(bool, friction);
+        PlanarPkm pkm = PlanarPkm::seed001();
+        pkm.actuator.enabled = actuator;
+        pkm.friction.enabled = friction;
+        pkm.friction.smoothing = 0.05;  // keep tanh well resolved by the finite differences
+        const PkmTimeEnergyProblem problem(pkm, everyConstraint());
+        Eigen::VectorXd z = problem.initialPoint();
+        z += 0.01 * Eigen::VectorXd::LinSpaced(z.size(), -1.0, 1.0);  // off the symmetric initial path
+        const GradientCheck g = checkGradients(problem, z);
+        QVERIFY2(g.objectiveError < 1e-6, qPrintable(QString::number(g.objectiveError)));
+        QVERIFY2(g.jacobianError < 1e-6, qPrintable(QString("%1 at (%2, %3)").arg(g.jacobianError).arg(g.worstRow).arg(g.worstCol)));
+        QCOMPARE(g.missingEntries, 0);
+        const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(problem.constraintCount(), -2.0, 3.0);
+        const double h = checkHessian(problem, z, 0.8, lambda);
+        QVERIFY2(h < 1e-5, qPrintable(QString::number(h)));
+    }
+
+    void trapezoidalInitialSolution()
+    {
+        TimeEnergySettings s;
+        s.intervals = 40;
+        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const auto samples = problem.samples(problem.initialPoint());
+        QCOMPARE(samples.size(), std::size_t(41));
+        QVERIFY((samples.front().p - s.start).norm() < 1e-12);
+        QVERIFY((samples.back().p - s.target).norm() < 1e-9);
+        QVERIFY(samples.front().w.norm() == 0.0 && samples.back().w.norm() == 0.0);
+        double vmax = 0.0;
+        for (const auto& smp : samples) vmax = std::max(vmax, smp.w.norm());
+        QVERIFY(std::abs(vmax - 0.2) < 1e-9);  // cruises at the profile's speed
+        // Travel time of the profile: length / v + v / a.
+        const double length = (s.target - s.start).norm();
+        QVERIFY(std::abs(problem.travelTime(problem.initialPoint()) - (length / 0.2 + 0.2 / 2.0)) < 1e-9);
+    }
+
+    void ipoptSolvesTheSeedLine()
+    {
+        TimeEnergySettings s;
+        s.intervals = 20;
+        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const PlanResult r = solveWithIpopt(problem);
+        QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
+        QVERIFY(r.equalityViolation <= 1e-6);
+        QVERIFY(r.inequalityViolation <= 1e-6);
+        QVERIFY(r.objective < problem.objective(problem.initialPoint()));
+        // The solution obeys the discrete model: states from the recursion, forces from the dynamics.
+        const auto smp = problem.samples(r.z);
+        for (std::size_t k = 0; k + 1 < smp.size(); ++k) {
+            const double h = smp[k].h;
+            QVERIFY(h >= s.hMin - 1e-9 && h <= s.hMax + 1e-9);
+            QVERIFY((smp[k + 1].p - (smp[k].p + h * smp[k].w + 0.5 * h * h * smp[k].v)).norm() < 1e-6);
+            QVERIFY((smp[k + 1].w - (smp[k].w + h * smp[k].v)).norm() < 1e-6);
+            QVERIFY((smp[k].tau - pkmActuatorForces(problem.pkm(), smp[k].p, smp[k].w, smp[k].v)).norm() < 1e-9);
+            QVERIFY((smp[k].tau.array() <= problem.pkm().forceMax.array() + 1e-6).all());
+            QVERIFY((smp[k].tau.array() >= problem.pkm().forceMin.array() - 1e-6).all());
+        }
+        QVERIFY((smp.back().p - s.target).norm() < 1e-6);
+    }
+
+    void passagePointsAreMet()
+    {
+        TimeEnergySettings s;
+        s.intervals = 24;
+        s.passages = {{{0.0, -1.4}, 1e-3, -1}, {{0.4, -1.1}, 1e-3, -1}, {{0.5, -1.0}, 1e-3, -1}};
+        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const PlanResult r = solveWithIpopt(problem);
+        QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
+        for (std::size_t j = 0; j < s.passages.size(); ++j) {
+            const int k = problem.passageSamples()[j];
+            QVERIFY(k > 0 && k < s.intervals);
+            QVERIFY((r.z.segment<2>(PkmTimeEnergyProblem::p(k)) - s.passages[j].position).norm() <= 1e-3 + 1e-7);
+        }
+        QVERIFY(problem.passageSamples()[0] < problem.passageSamples()[1]);
+    }
+
+    void infeasibleProblemsEndWithAStatus()
+    {
+        PlanarPkm weak = PlanarPkm::seed001();
+        weak.forceMin = {-50, -50};  // below the gravity load (~200-300 N per slider)
+        weak.forceMax = {50, 50};
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem problem(weak, s);
+        IpoptOptions o;
+        o.maxIterations = 300;
+        const PlanResult r = solveWithIpopt(problem, o);
+        QVERIFY(r.status != PlanStatus::Optimal && r.status != PlanStatus::Acceptable);
+        QVERIFY(r.z.allFinite());
+        QVERIFY(!r.message.empty());
+        // h bounds that cannot fit the path in the time limit.
+        TimeEnergySettings tight;
+        tight.intervals = 10;
+        tight.hMax = 0.01;  // 10 x 10 ms for a 1.6 m path
+        const PlanResult r2 = solveWithIpopt(PkmTimeEnergyProblem(PlanarPkm::seed001(), tight), o);
+        QVERIFY(r2.status != PlanStatus::Optimal);
+        QVERIFY(r2.equalityViolation > 1e-3 || r2.inequalityViolation > 1e-3);
+    }
+
+    void badSettingsAreRejectedByName_data()
+    {
+        QTest::addColumn<int>("which");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("negative U") << 0 << "weights.U";
+        QTest::newRow("negative iota") << 1 << "weights.iota";
+        QTest::newRow("target outside") << 2 << "target";
+        QTest::newRow("passage outside") << 3 << "passages[0]";
+        QTest::newRow("h bounds") << 4 << "h_min";
+        QTest::newRow("mass") << 5 << "end_effector_mass";
+    }
+    void badSettingsAreRejectedByName()
+    {
+        QFETCH(int, which);
+        QFETCH(QString, expected);
+        PlanarPkm pkm = PlanarPkm::seed001();
+        TimeEnergySettings s;
+        switch (which) {
+        case 0: s.weights.U(0, 0) = -1; break;
+        case 1: s.weights.iota = -0.5; break;
+        case 2: s.target = {0.0, -3.0}; break;
+        case 3: s.passages = {{{2.0, -1.0}, 1e-3, -1}}; break;
+        case 4: s.hMin = 0.0; break;
+        case 5: pkm.endEffectorMass = -20; break;
+        }
+        try {
+            PkmTimeEnergyProblem problem(pkm, s);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains(expected), e.what());
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPlanning)
+#include "test_planning.moc"
