@@ -25,6 +25,8 @@ add_library(variplan_core STATIC
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/PlanResult.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp
+  planning/Lbfgs.h planning/Lbfgs.cpp
+  planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
 )
 target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE PkgConfig::IPOPT variplan_warnings)

@@ -43,6 +43,21 @@ public:
     }
 };
 
+/// An NLP whose states follow from a control vector u by an explicit recursion (seed 001's
+/// decoupled model): z = expand(u) satisfies the recursion rows exactly, so a solver may work on u
+/// alone (the paper's variables v_k, h_k) and pull gradients back through the recursion.
+class DecoupledNlp : public NlpProblem {
+public:
+    virtual int controlCount() const = 0;
+    virtual Eigen::VectorXd initialControls() const = 0;
+    /// Full variable vector: the controls, and the states they generate from the start state.
+    virtual void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const = 0;
+    /// Gradient wrt u of a function F(z(u)), given dF/dz at z = expand(u) (adjoint sweep).
+    virtual void pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gradientZ, Eigen::VectorXd& gradientU) const = 0;
+    /// Rows that expand() satisfies by construction (start state, recursion).
+    virtual bool isImplicitRow(int row) const = 0;
+};
+
 /// Largest violation of the variable bounds and of the equality / inequality constraints at z.
 struct Violation {
     double bounds = 0.0;

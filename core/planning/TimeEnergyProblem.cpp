@@ -433,6 +433,44 @@ void PkmTimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::Vecto
     });
 }
 
+Eigen::VectorXd PkmTimeEnergyProblem::initialControls() const
+{
+    const Eigen::VectorXd z = initialPoint();
+    Eigen::VectorXd u(controlCount());
+    for (int k = 0; k < n_; ++k) u.segment<3>(3 * k) = z.segment<3>(v(k));  // v_x, v_y, h are contiguous
+    return u;
+}
+
+void PkmTimeEnergyProblem::expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const
+{
+    z.resize(variableCount());
+    z.segment<2>(p(0)) = settings_.start;
+    z.segment<2>(w(0)).setZero();
+    for (int k = 0; k < n_; ++k) {
+        z.segment<3>(v(k)) = u.segment<3>(3 * k);
+        const double hk = u[3 * k + 2];
+        const Eigen::Vector2d vk = u.segment<2>(3 * k), wk = z.segment<2>(w(k));
+        z.segment<2>(p(k + 1)) = z.segment<2>(p(k)) + hk * wk + 0.5 * hk * hk * vk;
+        z.segment<2>(w(k + 1)) = wk + hk * vk;
+    }
+}
+
+void PkmTimeEnergyProblem::pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gz, Eigen::VectorXd& gu) const
+{
+    // Backward sweep: a_k = dF/d(p_k, w_k) in total; x_{k+1} = (p + h w + h^2/2 v, w + h v).
+    gu.resize(controlCount());
+    Eigen::Vector2d ap = gz.segment<2>(p(n_)), aw = gz.segment<2>(w(n_));
+    for (int k = n_ - 1; k >= 0; --k) {
+        const double hk = z[h(k)];
+        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
+        gu.segment<2>(3 * k) = gz.segment<2>(v(k)) + 0.5 * hk * hk * ap + hk * aw;
+        gu[3 * k + 2] = gz[h(k)] + ap.dot(wk + hk * vk) + aw.dot(vk);
+        const Eigen::Vector2d apNew = gz.segment<2>(p(k)) + ap;
+        aw = gz.segment<2>(w(k)) + hk * ap + aw;
+        ap = apNew;
+    }
+}
+
 std::vector<PlannedSample> PkmTimeEnergyProblem::samples(const Eigen::VectorXd& z) const
 {
     std::vector<PlannedSample> out;

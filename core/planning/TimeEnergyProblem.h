@@ -57,7 +57,7 @@ struct PlannedSample {
     double energy = 0.0;      ///< h (tau^T U tau + w^T Q w), cumulative
 };
 
-class PkmTimeEnergyProblem final : public NlpProblem {
+class PkmTimeEnergyProblem final : public DecoupledNlp {
 public:
     PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings);
 
@@ -75,6 +75,13 @@ public:
     /// Lagrangian is block diagonal (7 x 7 per stage, 2 x 2 for the last position); the blocks
     /// come from nested automatic differentiation, exact.
     bool hasHessian() const override { return true; }
+
+    // Decoupled view: u = (v_0, h_0, ..., v_{N-1}, h_{N-1}), 3 per stage.
+    int controlCount() const override { return 3 * n_; }
+    Eigen::VectorXd initialControls() const override;
+    void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const override;
+    void pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gradientZ, Eigen::VectorXd& gradientU) const override;
+    bool isImplicitRow(int row) const override { return row < 4 || (row < 4 + 6 * n_ && (row - 4) % 6 < 4); }
     const std::vector<JacobianEntry>& hessianStructure() const override { return hessianStructure_; }
     void hessianValues(const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
                        Eigen::VectorXd& values) const override;

@@ -1,0 +1,225 @@
+#include "planning/AugmentedLagrangian.h"
+
+#include <chrono>
+#include <cmath>
+
+namespace variplan {
+
+namespace {
+
+/// The problem's rows as scaled one-sided constraints, with their multipliers.
+class LagrangianModel {
+public:
+    LagrangianModel(const NlpProblem& p, const DecoupledNlp* decoupled)
+        : p_(p), decoupled_(decoupled), structure_(p.jacobianStructure())
+    {
+        p.variableBounds(zl_, zu_);
+        p.constraintBounds(gl_, gu_);
+        implicit_.assign(static_cast<std::size_t>(p.constraintCount()), false);
+        if (decoupled_)
+            for (int i = 0; i < p.constraintCount(); ++i) implicit_[static_cast<std::size_t>(i)] = decoupled_->isImplicitRow(i);
+        const Eigen::VectorXd z0 = toFull(initialPoint());
+        // Gradient-based scaling at the initial point.
+        Eigen::VectorXd grad, jac;
+        p.objectiveGradient(z0, grad);
+        fScale_ = std::min(1.0, 100.0 / std::max(1e-300, grad.cwiseAbs().maxCoeff()));
+        p.jacobianValues(z0, jac);
+        Eigen::VectorXd rowMax = Eigen::VectorXd::Zero(p.constraintCount());
+        for (std::size_t e = 0; e < structure_.size(); ++e)
+            rowMax[structure_[e].row] = std::max(rowMax[structure_[e].row], std::abs(jac[static_cast<Eigen::Index>(e)]));
+        rowScale_ = rowMax.unaryExpr([](double m) { return m > 0 ? std::min(1.0, 100.0 / m) : 1.0; });
+        lambda_.setZero(p.constraintCount());     // equalities, and the upper side of inequalities
+        lambdaLow_.setZero(p.constraintCount());  // lower side of inequalities
+        boundUp_.setZero(p.variableCount());
+        boundLow_.setZero(p.variableCount());
+    }
+
+    bool isEquality(Eigen::Index i) const { return gl_[i] == gu_[i]; }
+    bool skip(Eigen::Index i) const { return implicit_[static_cast<std::size_t>(i)]; }
+
+    /// The solver's variables: the controls u of a decoupled problem, else z itself.
+    Eigen::VectorXd initialPoint() const { return decoupled_ ? decoupled_->initialControls() : p_.initialPoint(); }
+    Eigen::VectorXd toFull(const Eigen::VectorXd& x) const
+    {
+        if (!decoupled_) return x;
+        Eigen::VectorXd z;
+        decoupled_->expand(x, z);
+        return z;
+    }
+
+    /// L_A and its gradient with respect to the solver's variables.
+    double value(const Eigen::VectorXd& x, Eigen::VectorXd& grad, double rho)
+    {
+        if (!decoupled_) return valueFull(x, grad, rho);
+        decoupled_->expand(x, z_);
+        const double la = valueFull(z_, gz_, rho);
+        decoupled_->pullBack(z_, gz_, grad);
+        return la;
+    }
+
+    /// L_A and its gradient with respect to z.
+    double valueFull(const Eigen::VectorXd& z, Eigen::VectorXd& grad, double rho)
+    {
+        const double f = p_.objective(z);
+        p_.objectiveGradient(z, grad);
+        grad *= fScale_;
+        double la = fScale_ * f;
+        p_.constraints(z, g_);
+        p_.jacobianValues(z, jac_);
+        coef_.setZero(g_.size());
+        for (Eigen::Index i = 0; i < g_.size(); ++i) {
+            if (skip(i)) continue;
+            const double s = rowScale_[i];
+            if (isEquality(i)) {
+                const double c = s * (g_[i] - gl_[i]);
+                la += lambda_[i] * c + 0.5 * rho * c * c;
+                coef_[i] = s * (lambda_[i] + rho * c);
+                continue;
+            }
+            if (std::isfinite(gu_[i])) la += inequality(lambda_[i], s * (g_[i] - gu_[i]), rho, coef_[i], s);
+            if (std::isfinite(gl_[i])) la += inequality(lambdaLow_[i], s * (gl_[i] - g_[i]), rho, coef_[i], -s);
+        }
+        for (std::size_t e = 0; e < structure_.size(); ++e)
+            grad[structure_[e].col] += coef_[structure_[e].row] * jac_[static_cast<Eigen::Index>(e)];
+        for (Eigen::Index j = 0; j < z.size(); ++j) {
+            double c = 0.0;
+            if (std::isfinite(zu_[j])) la += inequality(boundUp_[j], z[j] - zu_[j], rho, c, 1.0);
+            if (std::isfinite(zl_[j])) la += inequality(boundLow_[j], zl_[j] - z[j], rho, c, -1.0);
+            grad[j] += c;
+        }
+        return la;
+    }
+
+    /// Scaled violation: |c| for equalities, max(0, d) for inequalities (bounds included).
+    double violation(const Eigen::VectorXd& x)
+    {
+        const Eigen::VectorXd z = toFull(x);
+        p_.constraints(z, g_);
+        double v = 0.0;
+        for (Eigen::Index i = 0; i < g_.size(); ++i) {
+            if (skip(i)) continue;
+            const double s = rowScale_[i];
+            if (isEquality(i)) v = std::max(v, std::abs(s * (g_[i] - gl_[i])));
+            else v = std::max({v, s * (g_[i] - gu_[i]), s * (gl_[i] - g_[i])});
+        }
+        for (Eigen::Index j = 0; j < z.size(); ++j) v = std::max({v, z[j] - zu_[j], zl_[j] - z[j]});
+        return v;
+    }
+
+    /// First-order multiplier update at the inner solution.
+    void updateMultipliers(const Eigen::VectorXd& x, double rho)
+    {
+        const Eigen::VectorXd z = toFull(x);
+        p_.constraints(z, g_);
+        for (Eigen::Index i = 0; i < g_.size(); ++i) {
+            if (skip(i)) continue;
+            const double s = rowScale_[i];
+            if (isEquality(i)) {
+                lambda_[i] += rho * s * (g_[i] - gl_[i]);
+                continue;
+            }
+            if (std::isfinite(gu_[i])) lambda_[i] = std::max(0.0, lambda_[i] + rho * s * (g_[i] - gu_[i]));
+            if (std::isfinite(gl_[i])) lambdaLow_[i] = std::max(0.0, lambdaLow_[i] + rho * s * (gl_[i] - g_[i]));
+        }
+        for (Eigen::Index j = 0; j < z.size(); ++j) {
+            if (std::isfinite(zu_[j])) boundUp_[j] = std::max(0.0, boundUp_[j] + rho * (z[j] - zu_[j]));
+            if (std::isfinite(zl_[j])) boundLow_[j] = std::max(0.0, boundLow_[j] + rho * (zl_[j] - z[j]));
+        }
+    }
+
+private:
+    /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
+    static double inequality(double nu, double d, double rho, double& coef, double sign)
+    {
+        const double t = std::max(0.0, nu + rho * d);
+        coef += sign * t;
+        return (t * t - nu * nu) / (2.0 * rho);
+    }
+
+    const NlpProblem& p_;
+    const DecoupledNlp* decoupled_;
+    const std::vector<JacobianEntry>& structure_;
+    std::vector<bool> implicit_;
+    Eigen::VectorXd z_, gz_;
+    Eigen::VectorXd zl_, zu_, gl_, gu_, rowScale_;
+    double fScale_ = 1.0;
+    Eigen::VectorXd lambda_, lambdaLow_, boundUp_, boundLow_;
+    Eigen::VectorXd g_, jac_, coef_;
+};
+
+}  // namespace
+
+PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o)
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto* decoupled = o.decoupled ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
+    LagrangianModel model(problem, decoupled);
+    PlanResult result;
+    Eigen::VectorXd x = model.initialPoint();
+    double rho = o.initialPenalty;
+    double omega = 1.0 / rho;
+    double eta = std::pow(rho, -o.initialFeasibilityExponent);
+    result.status = PlanStatus::MaxIterations;
+    result.message = "outer iteration limit reached";
+    for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
+        LbfgsOptions inner = o.inner;
+        inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
+        const LbfgsResult lr = minimizeLbfgs(
+            [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner);
+        result.innerIterations += lr.iterations;
+        const double viol = model.violation(x);
+        const Eigen::VectorXd z = model.toFull(x);
+
+        OuterIterationRecord rec;
+        rec.outer = outer;
+        rec.inner = lr.iterations;
+        rec.objective = problem.objective(z);
+        const Violation v = constraintViolation(problem, z);
+        rec.equalityViolation = v.equality;
+        rec.inequalityViolation = std::max(v.inequality, v.bounds);
+        rec.penalty = rho;
+        if (o.describe) o.describe(z, rec);
+        rec.cpuSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        result.history.push_back(rec);
+        result.iterations = outer;
+
+        if (!x.allFinite()) {
+            result.status = PlanStatus::Failed;
+            result.message = "the iterate became non-finite";
+            break;
+        }
+        if (viol <= eta) {
+            if (viol <= o.feasibilityTolerance && lr.gradientNorm <= o.optimalityTolerance) {
+                result.status = PlanStatus::Optimal;
+                result.message = "converged: violation and optimality within tolerance";
+                break;
+            }
+            model.updateMultipliers(x, rho);
+            eta = std::max(eta / std::pow(rho, o.feasibilityExponent), o.feasibilityTolerance);
+            omega = std::max(omega / std::pow(rho, o.optimalityExponent), o.optimalityTolerance);
+        } else {
+            if (rho >= o.maxPenalty) {
+                result.status = PlanStatus::Infeasible;
+                result.message = "the penalty reached its limit with the constraints still violated: likely infeasible";
+                break;
+            }
+            rho = std::min(o.maxPenalty, rho * o.penaltyIncrease);
+            eta = std::pow(rho, -o.initialFeasibilityExponent);
+            omega = 1.0 / rho;
+        }
+    }
+    result.z = model.toFull(x);
+    const Eigen::VectorXd& z = result.z;
+    result.objective = problem.objective(z);
+    const Violation v = constraintViolation(problem, z);
+    result.equalityViolation = v.equality;
+    result.inequalityViolation = std::max(v.inequality, v.bounds);
+    if (result.status == PlanStatus::MaxIterations && v.max() <= 1e-6) {
+        result.status = PlanStatus::Acceptable;
+        result.message = "outer iteration limit reached at a feasible point";
+    }
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+}
+
+}  // namespace variplan

@@ -1,0 +1,40 @@
+#pragma once
+// Seed 001's augmented Lagrangian (eq. 85-86/97, Fig. 8) on an NlpProblem, with an L-BFGS inner
+// loop and a LANCELOT-style outer loop (Conn-Gould-Toint; Nocedal & Wright, Algorithm 17.4):
+//   L_A = f + sum_eq (lambda c + rho/2 c^2) + sum_ineq 1/(2 rho) (max(0, nu + rho d)^2 - nu^2),
+// for equalities c = 0 and one-sided inequalities d <= 0 (constraint bounds and variable bounds
+// both become such rows; rho is the penalty, the inverse of LANCELOT's mu).
+// Outer rule: if the violation meets the current tolerance eta, update the multipliers and
+// tighten eta and the inner tolerance omega; otherwise keep the multipliers, raise rho and
+// reset eta, omega from the new rho. Rows and objective are scaled by min(1, 100 / |grad|_inf)
+// at the initial point (as Ipopt does), so rho means the same for newtons and metres.
+
+#include "planning/Lbfgs.h"
+#include "planning/NlpProblem.h"
+#include "planning/PlanResult.h"
+
+#include <functional>
+
+namespace variplan {
+
+struct AugmentedLagrangianOptions {
+    double initialPenalty = 1e3;       ///< rho_0 (10 lets h_k run negative on seed 001 before the bounds bite)
+    double penaltyIncrease = 10.0;     ///< rho <- factor * rho when the violation is too large
+    double maxPenalty = 1e12;
+    double initialFeasibilityExponent = 0.1;  ///< eta_0 = rho_0^-alpha_eta (N&W: 0.1)
+    double feasibilityExponent = 0.9;         ///< eta <- eta / rho^beta_eta on success (N&W: 0.9)
+    double optimalityExponent = 1.0;          ///< omega <- omega / rho^beta_omega (N&W: 1)
+    double feasibilityTolerance = 1e-6;       ///< eta*: final violation (scaled rows)
+    double optimalityTolerance = 1e-5;        ///< omega*: final inner gradient norm
+    int maxOuterIterations = 50;
+    /// On a DecoupledNlp, iterate on the controls (v_k, h_k) only, states by the recursion (the
+    /// paper's decoupled model); otherwise, or when false, on all variables.
+    bool decoupled = true;
+    LbfgsOptions inner;  ///< its gradientTolerance is overridden by omega_k each outer iteration
+    /// Fills travel time / energy of a history record from an iterate (problem-specific).
+    std::function<void(const Eigen::VectorXd&, OuterIterationRecord&)> describe;
+};
+
+PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& options = {});
+
+}  // namespace variplan

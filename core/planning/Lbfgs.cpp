@@ -1,0 +1,165 @@
+#include "planning/Lbfgs.h"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+
+namespace variplan {
+
+namespace {
+
+/// Minimiser of the cubic through (a, fa, ga) and (b, fb, gb), safeguarded into the interval.
+double cubicStep(double a, double fa, double ga, double b, double fb, double gb)
+{
+    const double d1 = ga + gb - 3.0 * (fa - fb) / (a - b);
+    const double disc = d1 * d1 - ga * gb;
+    double t;
+    if (disc >= 0.0) {
+        const double d2 = std::copysign(std::sqrt(disc), b - a);
+        t = b - (b - a) * (gb + d2 - d1) / (gb - ga + 2.0 * d2);
+    } else {
+        t = 0.5 * (a + b);
+    }
+    const double lo = std::min(a, b), hi = std::max(a, b), w = hi - lo;
+    if (!std::isfinite(t) || t < lo + 0.1 * w || t > hi - 0.1 * w) t = 0.5 * (a + b);
+    return t;
+}
+
+struct LineSearch {
+    const ObjectiveWithGradient& f;
+    const Eigen::VectorXd& x0;
+    const Eigen::VectorXd& dir;
+    double f0, g0;  // value and directional derivative at alpha = 0
+    const LbfgsOptions& opt;
+    int evaluations = 0;
+    Eigen::VectorXd x, grad;
+    double value = 0.0;
+
+    double phi(double alpha, double& dphi)
+    {
+        x = x0 + alpha * dir;
+        value = f(x, grad);
+        ++evaluations;
+        dphi = grad.dot(dir);
+        return value;
+    }
+
+    /// Returns the accepted step, or 0 when none satisfying the Wolfe conditions was found.
+    double run(double alpha)
+    {
+        double aPrev = 0.0, fPrev = f0, gPrev = g0;
+        for (int i = 0; i < opt.maxLineSearchSteps; ++i) {
+            double g;
+            const double fa = phi(alpha, g);
+            if (!std::isfinite(fa) || fa > f0 + opt.c1 * alpha * g0 || (i > 0 && fa >= fPrev))
+                return zoom(aPrev, fPrev, gPrev, alpha, std::isfinite(fa) ? fa : std::numeric_limits<double>::max(), std::isfinite(g) ? g : 0.0);
+            if (std::abs(g) <= -opt.c2 * g0) return alpha;
+            if (g >= 0.0) return zoom(alpha, fa, g, aPrev, fPrev, gPrev);
+            aPrev = alpha;
+            fPrev = fa;
+            gPrev = g;
+            alpha *= 2.0;
+        }
+        return 0.0;
+    }
+
+    double zoom(double lo, double flo, double glo, double hi, double fhi, double ghi)
+    {
+        for (int i = 0; i < opt.maxLineSearchSteps; ++i) {
+            const double a = cubicStep(lo, flo, glo, hi, fhi, ghi);
+            double g;
+            const double fa = phi(a, g);
+            if (!std::isfinite(fa) || fa > f0 + opt.c1 * a * g0 || fa >= flo) {
+                hi = a;
+                fhi = std::isfinite(fa) ? fa : std::numeric_limits<double>::max();
+                ghi = std::isfinite(g) ? g : 0.0;
+            } else {
+                if (std::abs(g) <= -opt.c2 * g0) return a;
+                if (g * (hi - lo) >= 0.0) {
+                    hi = lo;
+                    fhi = flo;
+                    ghi = glo;
+                }
+                lo = a;
+                flo = fa;
+                glo = g;
+            }
+            if (std::abs(hi - lo) < 1e-16 * std::max(1.0, std::abs(lo))) break;
+        }
+        // Accept the best sufficient-decrease point found, if any (a weak Wolfe fallback).
+        if (lo > 0.0 && flo < f0) {
+            double g;
+            phi(lo, g);
+            return lo;
+        }
+        return 0.0;
+    }
+};
+
+}  // namespace
+
+LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& opt)
+{
+    LbfgsResult r;
+    Eigen::VectorXd grad(x.size());
+    double value = f(x, grad);
+    ++r.evaluations;
+    std::deque<Eigen::VectorXd> S, Y;
+    std::deque<double> rho;
+    Eigen::VectorXd dir(x.size()), q(x.size());
+    std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
+    while (true) {
+        r.gradientNorm = grad.cwiseAbs().maxCoeff();
+        if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
+        if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
+        if (r.iterations >= opt.maxIterations) break;
+        // Two-loop recursion: dir = -H grad.
+        q = grad;
+        const int m = static_cast<int>(S.size());
+        for (int i = m - 1; i >= 0; --i) {
+            alphaHist[static_cast<std::size_t>(i)] = rho[static_cast<std::size_t>(i)] * S[static_cast<std::size_t>(i)].dot(q);
+            q -= alphaHist[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)];
+        }
+        const double gamma = m > 0 ? S.back().dot(Y.back()) / Y.back().squaredNorm() : 1.0 / std::max(1.0, grad.norm());
+        dir = gamma * q;
+        for (int i = 0; i < m; ++i) {
+            const double beta = rho[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)].dot(dir);
+            dir += (alphaHist[static_cast<std::size_t>(i)] - beta) * S[static_cast<std::size_t>(i)];
+        }
+        dir = -dir;
+        double g0 = grad.dot(dir);
+        if (!(g0 < 0.0)) {  // not a descent direction: restart from steepest descent
+            S.clear(); Y.clear(); rho.clear();
+            dir = -grad / std::max(1.0, grad.norm());
+            g0 = grad.dot(dir);
+        }
+        LineSearch ls{f, x, dir, value, g0, opt, 0, {}, {}, 0.0};
+        const double step = ls.run(1.0);
+        r.evaluations += ls.evaluations;
+        if (step <= 0.0) {
+            if (!S.empty()) {  // retry once along steepest descent with a fresh memory
+                S.clear(); Y.clear(); rho.clear();
+                ++r.iterations;
+                continue;
+            }
+            r.lineSearchFailed = true;
+            break;
+        }
+        const Eigen::VectorXd s = ls.x - x, y = ls.grad - grad;
+        x = ls.x;
+        grad = ls.grad;
+        value = ls.value;
+        ++r.iterations;
+        const double sy = s.dot(y);
+        if (sy > 1e-12 * s.norm() * y.norm()) {
+            if (static_cast<int>(S.size()) == opt.memory) { S.pop_front(); Y.pop_front(); rho.pop_front(); }
+            S.push_back(s);
+            Y.push_back(y);
+            rho.push_back(1.0 / sy);
+        }
+    }
+    r.value = value;
+    return r;
+}
+
+}  // namespace variplan

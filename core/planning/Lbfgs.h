@@ -1,0 +1,33 @@
+#pragma once
+// Limited-memory BFGS for the augmented Lagrangian's inner loop (seed 001 block 3, eq. 102-103):
+// two-loop recursion, initial inverse Hessian scaled by s^T y / y^T y, and a line search that
+// satisfies the strong Wolfe conditions (Nocedal & Wright, Algorithms 3.5-3.6).
+
+#include <Eigen/Core>
+#include <functional>
+
+namespace variplan {
+
+struct LbfgsOptions {
+    int memory = 10;              ///< stored (s, y) pairs
+    int maxIterations = 2000;
+    double gradientTolerance = 1e-6;  ///< stop when |grad|_inf <= this
+    double c1 = 1e-4;             ///< sufficient decrease (Armijo)
+    double c2 = 0.9;              ///< curvature (strong Wolfe)
+    int maxLineSearchSteps = 40;
+};
+
+struct LbfgsResult {
+    int iterations = 0;
+    int evaluations = 0;
+    double value = 0.0;
+    double gradientNorm = 0.0;  ///< inf-norm at the end
+    bool converged = false;     ///< gradient tolerance met
+    bool lineSearchFailed = false;
+};
+
+/// f(x, grad) returns the value and writes the gradient. x is updated in place.
+using ObjectiveWithGradient = std::function<double(const Eigen::VectorXd&, Eigen::VectorXd&)>;
+LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& options);
+
+}  // namespace variplan
