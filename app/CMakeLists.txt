@@ -4,6 +4,7 @@ qt_add_executable(variplan-cli
   cli/CliError.h
   cli/SolveCommand.h cli/SolveCommand.cpp
   cli/ReproduceCommand.h cli/ReproduceCommand.cpp
+  cli/PlanCommand.h cli/PlanCommand.cpp
   cli/TextTable.h cli/TextTable.cpp
 )
 set_target_properties(variplan-cli PROPERTIES MACOSX_BUNDLE OFF)

@@ -111,6 +111,41 @@ private slots:
         QVERIFY(r.err.contains("x.csv"));
     }
 
+    void planWritesTrajectoryAndSummary()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("line.csv");
+        const Run r = cli({"plan", "seed001-line", "--solver", "ipopt", "--intervals", "12", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY(r.out.contains("ipopt: optimal"));
+        QVERIFY(r.out.contains("travel time"));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability"));
+        QCOMPARE(lines.size(), 12 + 3);  // header, N + 1 samples, trailing newline
+        QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
+    }
+
+    void planRejectsBadInput_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("scenario") << QStringList{"plan", "seed001-circle"} << "seed001-circle";
+        QTest::newRow("solver") << QStringList{"plan", "seed001-line", "--solver", "magic"} << "--solver";
+        QTest::newRow("weight") << QStringList{"plan", "seed001-line", "--iota", "-1"} << "weights.iota";
+        QTest::newRow("mass") << QStringList{"plan", "seed001-line", "--ee-mass", "0"} << "end_effector_mass";
+        QTest::newRow("intervals") << QStringList{"plan", "seed001-line", "--intervals", "1"} << "intervals";
+    }
+    void planRejectsBadInput()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, expected);
+        const Run r = cli(args);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(expected), qPrintable(r.err));
+    }
+
     void reproduceTableOnePrintsBothColumns()
     {
         const Run r = cli({"reproduce", "table1"});

@@ -1,12 +1,14 @@
 // variplan-cli: headless front end of the VariPlan core.
 //   variplan-cli solve SCENARIO [--method seed|newton] [--threads N] [--out FILE] ...
+//   variplan-cli plan seed001-line|seed001-passage [--solver al|ipopt] [--out FILE] ...
 //   variplan-cli reproduce table1|table2|table3
 //   variplan-cli scenarios                       (list the built-in scenarios)
 //   variplan-cli export-scenario NAME FILE       (write a built-in scenario as an editable file)
 // Exit status: 0 success, 2 bad usage or input (the message names the flag, field or line),
-// 1 any other failure.
+// 1 any other failure (for plan: the solver did not reach an optimal or acceptable point).
 
 #include "cli/CliError.h"
+#include "cli/PlanCommand.h"
 #include "cli/ReproduceCommand.h"
 #include "cli/SolveCommand.h"
 #include "io/Scenario.h"
@@ -20,6 +22,7 @@ const char* kUsage =
     "usage: variplan-cli COMMAND [options]\n"
     "commands:\n"
     "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
+    "  plan SCENARIO         seed 001 minimum time-energy planning (seed001-line, seed001-passage)\n"
     "  reproduce TABLE       seed 000's table1, table2 or table3 beside ours\n"
     "  scenarios             list the built-in scenarios\n"
     "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
@@ -39,6 +42,7 @@ int run(const QStringList& args)
         return 0;
     }
     if (command == "solve") return cli::runSolve(args);
+    if (command == "plan") return cli::runPlan(args);
     if (command == "reproduce") return cli::runReproduce(args);
     if (command == "scenarios") {
         for (const auto& n : builtinScenarioNames()) std::cout << n << "\n";

@@ -155,7 +155,8 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     const auto* decoupled = o.decoupled ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
     LagrangianModel model(problem, decoupled);
     PlanResult result;
-    Eigen::VectorXd x = model.initialPoint();
+    Eigen::VectorXd x = o.start.size() == 0 ? model.initialPoint()
+                                            : (decoupled ? decoupled->controlsOf(o.start) : o.start);
     double rho = o.initialPenalty;
     double omega = 1.0 / rho;
     double eta = std::pow(rho, -o.initialFeasibilityExponent);
@@ -192,6 +193,12 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             if (viol <= o.feasibilityTolerance && lr.gradientNorm <= o.optimalityTolerance) {
                 result.status = PlanStatus::Optimal;
                 result.message = "converged: violation and optimality within tolerance";
+                break;
+            }
+            if (viol <= o.feasibilityTolerance && lr.iterations == 0) {
+                // Feasible, and the inner loop can no longer improve (line search exhausted).
+                result.status = PlanStatus::Acceptable;
+                result.message = "feasible; no further progress at the inner tolerance";
                 break;
             }
             model.updateMultipliers(x, rho);

@@ -30,6 +30,8 @@ struct AugmentedLagrangianOptions {
     /// On a DecoupledNlp, iterate on the controls (v_k, h_k) only, states by the recursion (the
     /// paper's decoupled model); otherwise, or when false, on all variables.
     bool decoupled = true;
+    /// Warm start (a full variable vector); empty = the problem's initial point.
+    Eigen::VectorXd start;
     LbfgsOptions inner;  ///< its gradientTolerance is overridden by omega_k each outer iteration
     /// Fills travel time / energy of a history record from an iterate (problem-specific).
     std::function<void(const Eigen::VectorXd&, OuterIterationRecord&)> describe;

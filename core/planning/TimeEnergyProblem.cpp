@@ -53,6 +53,14 @@ std::pair<double, double> singularityCost(const Geometry& g)
     return {1.0 / (d * d), -2.0 * (g.da[0] - g.da[1]) / (d * d * d)};
 }
 
+/// Integral over one interval of w(t)^T Q w(t) with w(t) = w + v t (constant acceleration):
+/// h w^T Q w + h^2 w^T Q v + h^3/3 v^T Q v. The paper's rectangle rule h w_k^T Q w_k would let an
+/// optimiser start each interval at rest and move during it for free.
+double kineticIntegral(const Eigen::Matrix2d& q, const Eigen::Vector2d& w, const Eigen::Vector2d& v, double h)
+{
+    return h * w.dot(q * w) + h * h * w.dot(q * v) + h * h * h / 3.0 * v.dot(q * v);
+}
+
 /// Position-only nonlinear terms of stage k's Lagrangian: sigma delta varpi(p), the margin rows
 /// and the passage rows met at this stage (written on a generic scalar for nested AD).
 template <class S>
@@ -91,7 +99,9 @@ S stageTerms(const PlanarPkm& pkm, const TimeEnergyWeights& wt, const Eigen::Mat
     const S h = y(6);
     const pkm_detail::Vec2<S> tau = pkm_detail::actuatorForces<S>(pkm, pos, w, v);
     const pkm_detail::Vec2<S> utau = wt.U.cast<S>() * tau, qw = wt.Q.cast<S>() * w;
-    S value = sigma * h * (tau.dot(utau) + w.dot(qw) + S(wt.iota));
+    const pkm_detail::Vec2<S> qv = wt.Q.cast<S>() * v;
+    // Kinetic term integrated exactly over the constant-acceleration interval (see kineticIntegral).
+    S value = sigma * (h * (tau.dot(utau) + S(wt.iota)) + h * w.dot(qw) + h * h * w.dot(qv) + h * h * h / 3.0 * v.dot(qv));
     for (int i = 0; i < 2; ++i) {
         value += dynLambda[i] * (-h * w(i) - 0.5 * h * h * v(i));
         value += dynLambda[2 + i] * (-h * v(i));
@@ -389,9 +399,10 @@ double PkmTimeEnergyProblem::objective(const Eigen::VectorXd& z) const
     const TimeEnergyWeights& wt = settings_.weights;
     double f = 0.0;
     for (int k = 0; k < n_; ++k) {
-        const Eigen::Vector2d wk = z.segment<2>(w(k));
-        const Eigen::Vector2d tau = pkm_detail::actuatorForces<double>(pkm_, z.segment<2>(p(k)), wk, z.segment<2>(v(k)));
-        f += z[h(k)] * (tau.dot(wt.U * tau) + wk.dot(wt.Q * wk) + wt.iota);
+        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
+        const double hk = z[h(k)];
+        const Eigen::Vector2d tau = pkm_detail::actuatorForces<double>(pkm_, z.segment<2>(p(k)), wk, vk);
+        f += hk * (tau.dot(wt.U * tau) + wt.iota) + kineticIntegral(wt.Q, wk, vk, hk);
     }
     if (wt.delta > 0)
         for (int k = 0; k <= n_; ++k) f += wt.delta * singularityCost(geometry(pkm_, z[p(k)])).first;
@@ -403,13 +414,15 @@ void PkmTimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::Ve
     const TimeEnergyWeights& wt = settings_.weights;
     g.setZero(variableCount());
     for (int k = 0; k < n_; ++k) {
-        const Eigen::Vector2d wk = z.segment<2>(w(k));
-        const StageForces f = stageForces(pkm_, z.segment<2>(p(k)), wk, z.segment<2>(v(k)));
+        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
+        const StageForces f = stageForces(pkm_, z.segment<2>(p(k)), wk, vk);
         const double hk = z[h(k)];
-        g[h(k)] = f.tau.dot(wt.U * f.tau) + wk.dot(wt.Q * wk) + wt.iota;
+        const Eigen::Vector2d qw = wt.Q * wk, qv = wt.Q * vk;
+        g[h(k)] = f.tau.dot(wt.U * f.tau) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
         const Eigen::Matrix<double, 1, 6> dE = 2.0 * (wt.U * f.tau).transpose() * f.dtau;
         g.segment<6>(p(k)) += hk * dE.transpose();  // p, w, v are contiguous in a stage
-        g.segment<2>(w(k)) += hk * 2.0 * (wt.Q * wk);
+        g.segment<2>(w(k)) += 2 * hk * qw + hk * hk * qv;
+        g.segment<2>(v(k)) += hk * hk * qw + (2.0 / 3.0) * hk * hk * hk * qv;
     }
     if (wt.delta > 0)
         for (int k = 0; k <= n_; ++k) g[p(k)] += wt.delta * singularityCost(geometry(pkm_, z[p(k)])).second;
@@ -433,9 +446,8 @@ void PkmTimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::Vecto
     });
 }
 
-Eigen::VectorXd PkmTimeEnergyProblem::initialControls() const
+Eigen::VectorXd PkmTimeEnergyProblem::controlsOf(const Eigen::VectorXd& z) const
 {
-    const Eigen::VectorXd z = initialPoint();
     Eigen::VectorXd u(controlCount());
     for (int k = 0; k < n_; ++k) u.segment<3>(3 * k) = z.segment<3>(v(k));  // v_x, v_y, h are contiguous
     return u;
@@ -485,7 +497,7 @@ std::vector<PlannedSample> PkmTimeEnergyProblem::samples(const Eigen::VectorXd& 
             s.h = z[h(k)];
             s.v = z.segment<2>(v(k));
             s.tau = pkm_detail::actuatorForces<double>(pkm_, s.p, s.w, s.v);
-            e += s.h * (s.tau.dot(wt.U * s.tau) + s.w.dot(wt.Q * s.w));
+            e += s.h * s.tau.dot(wt.U * s.tau) + kineticIntegral(wt.Q, s.w, s.v, s.h);
             t += s.h;
         } else {
             // At rest at the target: the forces that hold it there.

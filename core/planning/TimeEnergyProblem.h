@@ -4,7 +4,9 @@
 //   p_{k+1} = p_k + h_k w_k + h_k^2/2 v_k,   w_{k+1} = w_k + h_k v_k,
 // and the actuator forces follow from the dynamics, tau_k = tau(p_k, w_k, v_k) (M v + N + G
 // mapped to the sliders, plus friction). Cost (eq. 84):
-//   sum_k h_k (tau_k^T U tau_k + w_k^T Q w_k + iota) + delta sum_k varpi(p_k),
+//   sum_k [h_k (tau_k^T U tau_k + iota) + int_0^h_k w(t)^T Q w(t) dt] + delta sum_k varpi(p_k),
+// the kinetic term integrated exactly along the interval's constant acceleration (the paper's
+// rectangle rule h_k w_k^T Q w_k rewards starting every interval at rest: measured, see README),
 //   varpi = 1 / det(Jinv Jinv^T)  (grows without bound at a type-2 singularity).
 // Posed simultaneously: states are variables and the recursion is an equality constraint, so the
 // constraint Jacobian is sparse (each row touches one or two stages) and the same NLP feeds the
@@ -54,7 +56,7 @@ struct PlannedSample {
     double t = 0.0, h = 0.0;  ///< h = 0 at the last sample
     Point2 p{0, 0};
     Eigen::Vector2d w{0, 0}, v{0, 0}, tau{0, 0};
-    double energy = 0.0;      ///< h (tau^T U tau + w^T Q w), cumulative
+    double energy = 0.0;      ///< sum of h tau^T U tau + int w^T Q w dt, cumulative
 };
 
 class PkmTimeEnergyProblem final : public DecoupledNlp {
@@ -78,7 +80,8 @@ public:
 
     // Decoupled view: u = (v_0, h_0, ..., v_{N-1}, h_{N-1}), 3 per stage.
     int controlCount() const override { return 3 * n_; }
-    Eigen::VectorXd initialControls() const override;
+    Eigen::VectorXd initialControls() const override { return controlsOf(initialPoint()); }
+    Eigen::VectorXd controlsOf(const Eigen::VectorXd& z) const override;
     void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const override;
     void pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gradientZ, Eigen::VectorXd& gradientU) const override;
     bool isImplicitRow(int row) const override { return row < 4 || (row < 4 + 6 * n_ && (row - 4) % 6 < 4); }
@@ -95,7 +98,7 @@ public:
     /// The samples of z, with forces and energy; T = sum h.
     std::vector<PlannedSample> samples(const Eigen::VectorXd& z) const;
     double travelTime(const Eigen::VectorXd& z) const;
-    /// sum h (tau^T U tau + w^T Q w): the paper's "Energy" column.
+    /// sum h tau^T U tau + int w^T Q w dt: the paper's "Energy" column.
     double energy(const Eigen::VectorXd& z) const;
 
     // Variable layout: stage k < N holds [p(2), w(2), v(2), h]; the last stage [p(2), w(2)].

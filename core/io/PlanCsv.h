@@ -1,0 +1,16 @@
+#pragma once
+// Planned trajectory CSV, one row per sample k = 0..N, SI units, shortest round-trip doubles:
+// k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability
+// (h, ax, ay are 0 on the last row; its forces are those that hold the EE at rest there).
+
+#include "planning/TimeEnergyProblem.h"
+
+#include <string>
+
+namespace variplan {
+
+std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
+/// Atomic write (QSaveFile); throws FileFormatError.
+void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
+
+}  // namespace variplan

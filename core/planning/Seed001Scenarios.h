@@ -1,0 +1,24 @@
+#pragma once
+// Seed 001's case studies as ready-made planning set-ups (robot + settings). The paper's weights
+// cannot be recovered (see shared/spec/seed-001-pkm-time-energy.md); ours are U = 1e-4 I,
+// Q = I, iota = 1, delta = 0, stated with every result.
+
+#include "planning/TimeEnergyProblem.h"
+
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+struct PlanningCase {
+    std::string name;
+    PlanarPkm pkm;
+    TimeEnergySettings settings;
+};
+
+/// "seed001-line": (-0.7, -1.0) -> (0.7, -1.6) m at rest; "seed001-passage": the same through
+/// (0.0, -1.4), (0.4, -1.1), (0.5, -1.0) m with a 1 mm tolerance. Throws std::invalid_argument.
+PlanningCase seed001Case(const std::string& name);
+std::vector<std::string> seed001CaseNames();
+
+}  // namespace variplan
