@@ -21,6 +21,7 @@ add_library(variplan_core STATIC
   io/JsonReader.h io/JsonReader.cpp
   io/Scenario.h io/Scenario.cpp
   studies/Seed000Tables.h studies/Seed000Tables.cpp
+  studies/Seed001Table2.h studies/Seed001Table2.cpp
   planning/NlpProblem.h planning/NlpProblem.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/PlanResult.h

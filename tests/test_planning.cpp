@@ -4,6 +4,7 @@
 #include "dynamics/PkmDynamics.h"
 #include "planning/IpoptSolver.h"
 #include "planning/TimeEnergyProblem.h"
+#include "studies/Seed001Table2.h"
 
 #include <QtTest>
 
@@ -132,6 +133,26 @@ private slots:
         const PlanResult r2 = solveWithIpopt(PkmTimeEnergyProblem(PlanarPkm::seed001(), tight), o);
         QVERIFY(r2.status != PlanStatus::Optimal);
         QVERIFY(r2.equalityViolation > 1e-3 || r2.inequalityViolation > 1e-3);
+    }
+
+    void seed001StudyHelpers()
+    {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 10;
+        const InitialSolutionCheck init = checkInitialSolution(c);
+        QVERIFY(init.travelTime > 7.0 && init.travelTime < 8.5);  // 1.6 m at 0.2 m/s + ramps
+        QVERIFY(init.maxForce[0] > 100.0 && init.maxForce[1] > 100.0);  // at least half the weight
+        const PlanSummary ref = summarisePlan(c, true);
+        QCOMPARE(toString(ref.status), std::string("optimal"));
+        const PlanSummary limited = summarisePlan(c, false, 4, 7);  // the paper's NPrimal / NDual
+        QVERIFY(limited.inner <= 4 * 7 && limited.outer <= 7);
+        QVERIFY(limited.objective >= ref.objective * 0.99);
+        PlanningCase passage = seed001Case("seed001-passage");
+        passage.settings.intervals = 12;
+        const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
+        const PlanResult r = solveWithIpopt(problem);
+        QVERIFY(passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, seed001Case("seed001-spiral"));
     }
 
     void badSettingsAreRejectedByName_data()

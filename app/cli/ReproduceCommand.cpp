@@ -3,6 +3,8 @@
 #include "cli/CliError.h"
 #include "cli/TextTable.h"
 #include "studies/Seed000Tables.h"
+#include "planning/AugmentedLagrangian.h"
+#include "studies/Seed001Table2.h"
 
 #include <QCommandLineParser>
 #include <QThread>
@@ -56,6 +58,78 @@ void printSweep(const char* title, const char* param, const std::vector<SweepRow
     std::cout << format("Best %s: paper %g, ours %g.\n\n", param, po->parameter, oo->parameter);
 }
 
+int reproduceSeed001Table2()
+{
+    const PlanningCase line = seed001Case("seed001-line");
+    const TimeEnergyWeights& w = line.settings.weights;
+    std::cout << "Seed 001 - minimum time-energy planning of the 2-DOF PKM, line (-0.7, -1.0) -> (0.7, -1.6) m.\n"
+              << format("Weights (ours; the paper's cannot be recovered): U = %g I, Q = %g I, iota = %g, delta = %g.\n",
+                        w.U(0, 0), w.Q(0, 0), w.iota, w.delta)
+              << "Cost sum h (tau^T U tau + iota) + integral of v^T Q v dt; 'energy' leaves iota out. With gravity\n"
+                 "inside tau^T U tau, holding the EE costs energy per second, so these weights favour fast motions:\n"
+                 "travel times are not comparable with the paper's 6-9.5 s. CPU: paper Matlab (2005), ours this machine.\n\n";
+    TextTable t({"NDisc", "NPrimal", "NDual", "paper CPU s", "paper tT s", "paper energy", "paper APEq", "paper APIneq",
+                 "our CPU s", "our tT s", "our energy", "our APEq", "our APIneq"});
+    for (const PaperTable2Row& row : kPaperTable2Seed001) {
+        PlanningCase c = line;
+        c.settings.intervals = row.intervals;
+        const PlanSummary s = summarisePlan(c, false, row.primal, row.dual);
+        t.addRow({std::to_string(row.intervals), std::to_string(row.primal), std::to_string(row.dual), format("%.2f", row.cpu),
+                  format("%.2f", row.travelTime), format("%.2f", row.energy), format("%.0e", row.apEq), format("%.0e", row.apIneq),
+                  format("%.3f", s.seconds), format("%.3f", s.travelTime), format("%.3f", s.energy), format("%.1e", s.apEq),
+                  format("%.1e", s.apIneq)});
+    }
+    std::cout << "Table 2 - convergence history (our AL stopped at the paper's NPrimal inner / NDual outer limits)\n"
+              << t.render() << "\n";
+
+    TextTable conv({"NDisc", "solver", "status", "CPU s", "tT s", "energy", "objective", "gap to Ipopt", "APEq", "APIneq", "iterations"});
+    PlanSummary te30;
+    for (int n : {10, 20, 30}) {
+        PlanningCase c = line;
+        c.settings.intervals = n;
+        const PlanSummary ref = summarisePlan(c, true);
+        const PlanSummary al = summarisePlan(c, false);
+        if (n == 30) te30 = al;
+        for (const PlanSummary* s : {&al, &ref})
+            conv.addRow({std::to_string(n), s->solver, toString(s->status), format("%.3f", s->seconds), format("%.4f", s->travelTime),
+                         format("%.4f", s->energy), format("%.6f", s->objective),
+                         s == &al ? format("%+.3f %%", 100.0 * (al.objective - ref.objective) / ref.objective) : "",
+                         format("%.1e", s->apEq), format("%.1e", s->apIneq),
+                         s->solver == "al" ? format("%d outer / %d inner", s->outer, s->inner) : format("%d", s->outer)});
+    }
+    std::cout << "Converged solutions (AL defaults vs Ipopt with exact Hessian)\n" << conv.render() << "\n";
+
+    const InitialSolutionCheck init = checkInitialSolution(line);
+    std::cout << format("Kinematic initial solution (trapezoid 0.2 m/s, 2 m/s^2, %.2f s): max |tau1| = %.1f N, max |tau2| = %.1f N;\n",
+                        init.travelTime, init.maxForce[0], init.maxForce[1])
+              << (init.worstViolation > 0 ? format("  violates the force limits by %.1f N (the paper: it violates them).\n", init.worstViolation)
+                                          : std::string("  within the limits (+-550 N, +-700 N): our model does not reproduce the paper's violation.\n"));
+
+    PlanningCase energyOnly = line;
+    energyOnly.settings.weights.iota = 0.0;
+    energyOnly.settings.hMin = energyOnly.settings.hMax = init.travelTime / energyOnly.settings.intervals;
+    const PlanSummary eo = summarisePlan(energyOnly, false);
+    std::cout << format("Time-energy vs energy-only (iota = 0, fixed h = %.4f s), N = 30: %.3f s vs %.3f s -> %.0f %% faster (paper: 34 %%).\n",
+                        energyOnly.settings.hMin, te30.travelTime, eo.travelTime, 100.0 * (1.0 - te30.travelTime / eo.travelTime));
+
+    const PlanningCase passage = seed001Case("seed001-passage");
+    {
+        const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
+        AugmentedLagrangianOptions o;
+        const PlanResult r = solveWithAugmentedLagrangian(problem, o);
+        std::cout << format("Passage through (0, -1.4), (0.4, -1.1), (0.5, -1.0) m, tolerance 1 mm: precision %.1e m with %d outer / %d inner\n"
+                            "  iterations, %s (paper: 7e-4 with 10 dual, 7 primal).\n",
+                            passagePrecision(passage, r.z), r.iterations, r.innerIterations, toString(r.status).c_str());
+    }
+    PlanningCase heavy = line;
+    heavy.pkm.endEffectorMass = 30.0;
+    const PlanSummary h = summarisePlan(heavy, false);
+    std::cout << format("EE mass 20 -> 30 kg (N = 30): travel time %.3f -> %.3f s, energy %.3f -> %.3f, max |tau| %.1f -> %.1f N,\n"
+                        "  at the start %.1f -> %.1f N (paper: torques, energy and time grow, mostly at the start).\n",
+                        te30.travelTime, h.travelTime, te30.energy, h.energy, te30.maxForce, h.maxForce, te30.startForce, h.startForce);
+    return 0;
+}
+
 }  // namespace
 
 int runReproduce(const QStringList& arguments)
@@ -64,7 +138,7 @@ int runReproduce(const QStringList& arguments)
     p.setApplicationDescription("Re-run seed 000's experiments and print the paper's tables beside ours.");
     p.addHelpOption();
     p.addPositionalArgument("reproduce", "The command.");
-    p.addPositionalArgument("TABLE", "table1 (initial K), table2 (decrement factor) or table3 (speed-up).");
+    p.addPositionalArgument("TABLE", "table1 (initial K), table2 (decrement factor), table3 (speed-up) or seed001-table2.");
     p.addOptions({{"threads", "Worker threads for tables 1 and 2 (0 = one per core).", "N"},
                   {"max-threads", "Table 3: largest worker count (default max(4, cores)).", "P"},
                   {"repeats", "Table 3: runs per cell, best kept (default 5).", "R"}});
@@ -74,7 +148,8 @@ int runReproduce(const QStringList& arguments)
         return 0;
     }
     const QStringList pos = p.positionalArguments();
-    if (pos.size() != 2) throw CliError("reproduce: expected one of table1, table2, table3");
+    if (pos.size() != 2) throw CliError("reproduce: expected one of table1, table2, table3, seed001-table2");
+    if (pos[1] == "seed001-table2") return reproduceSeed001Table2();
     auto intOption = [&](const char* name, int fallback, int min, int max) {
         if (!p.isSet(name)) return fallback;
         bool ok = false;
@@ -136,7 +211,7 @@ int runReproduce(const QStringList& arguments)
         std::cout << "Table III - runtime of serial and parallel algorithms\n" << t.render();
         return 0;
     }
-    throw CliError("reproduce: unknown table '" + table + "' (table1, table2, table3)");
+    throw CliError("reproduce: unknown table '" + table + "' (table1, table2, table3, seed001-table2)");
 }
 
 }  // namespace variplan::cli

@@ -16,6 +16,11 @@ public:
         p.variableBounds(zl_, zu_);
         p.constraintBounds(gl_, gu_);
         implicit_.assign(static_cast<std::size_t>(p.constraintCount()), false);
+        // Bounds on the solver's own variables are kept by projection in L-BFGS, not penalised.
+        projected_.assign(static_cast<std::size_t>(p.variableCount()), !decoupled_);
+        if (decoupled_)
+            for (int j = 0; j < decoupled_->controlCount(); ++j)
+                projected_[static_cast<std::size_t>(decoupled_->controlIndex(j))] = true;
         if (decoupled_)
             for (int i = 0; i < p.constraintCount(); ++i) implicit_[static_cast<std::size_t>(i)] = decoupled_->isImplicitRow(i);
         const Eigen::VectorXd z0 = toFull(initialPoint());
@@ -36,6 +41,14 @@ public:
 
     bool isEquality(Eigen::Index i) const { return gl_[i] == gu_[i]; }
     bool skip(Eigen::Index i) const { return implicit_[static_cast<std::size_t>(i)]; }
+    bool isProjected(Eigen::Index j) const { return projected_[static_cast<std::size_t>(j)]; }
+
+    /// Bounds of the solver's variables (for the projection).
+    void solverBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const
+    {
+        lower = decoupled_ ? decoupled_->controlsOf(zl_) : zl_;
+        upper = decoupled_ ? decoupled_->controlsOf(zu_) : zu_;
+    }
 
     /// The solver's variables: the controls u of a decoupled problem, else z itself.
     Eigen::VectorXd initialPoint() const { return decoupled_ ? decoupled_->initialControls() : p_.initialPoint(); }
@@ -82,6 +95,7 @@ public:
         for (std::size_t e = 0; e < structure_.size(); ++e)
             grad[structure_[e].col] += coef_[structure_[e].row] * jac_[static_cast<Eigen::Index>(e)];
         for (Eigen::Index j = 0; j < z.size(); ++j) {
+            if (isProjected(j)) continue;
             double c = 0.0;
             if (std::isfinite(zu_[j])) la += inequality(boundUp_[j], z[j] - zu_[j], rho, c, 1.0);
             if (std::isfinite(zl_[j])) la += inequality(boundLow_[j], zl_[j] - z[j], rho, c, -1.0);
@@ -102,7 +116,8 @@ public:
             if (isEquality(i)) v = std::max(v, std::abs(s * (g_[i] - gl_[i])));
             else v = std::max({v, s * (g_[i] - gu_[i]), s * (gl_[i] - g_[i])});
         }
-        for (Eigen::Index j = 0; j < z.size(); ++j) v = std::max({v, z[j] - zu_[j], zl_[j] - z[j]});
+        for (Eigen::Index j = 0; j < z.size(); ++j)
+            if (!isProjected(j)) v = std::max({v, z[j] - zu_[j], zl_[j] - z[j]});
         return v;
     }
 
@@ -122,6 +137,7 @@ public:
             if (std::isfinite(gl_[i])) lambdaLow_[i] = std::max(0.0, lambdaLow_[i] + rho * s * (gl_[i] - g_[i]));
         }
         for (Eigen::Index j = 0; j < z.size(); ++j) {
+            if (isProjected(j)) continue;
             if (std::isfinite(zu_[j])) boundUp_[j] = std::max(0.0, boundUp_[j] + rho * (z[j] - zu_[j]));
             if (std::isfinite(zl_[j])) boundLow_[j] = std::max(0.0, boundLow_[j] + rho * (zl_[j] - z[j]));
         }
@@ -139,7 +155,7 @@ private:
     const NlpProblem& p_;
     const DecoupledNlp* decoupled_;
     const std::vector<JacobianEntry>& structure_;
-    std::vector<bool> implicit_;
+    std::vector<bool> implicit_, projected_;
     Eigen::VectorXd z_, gz_;
     Eigen::VectorXd zl_, zu_, gl_, gu_, rowScale_;
     double fScale_ = 1.0;
@@ -165,6 +181,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
         LbfgsOptions inner = o.inner;
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
+        model.solverBounds(inner.lower, inner.upper);
         const LbfgsResult lr = minimizeLbfgs(
             [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner);
         result.innerIterations += lr.iterations;

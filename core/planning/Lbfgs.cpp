@@ -100,6 +100,21 @@ struct LineSearch {
 
 LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& opt)
 {
+    const bool bounded = opt.lower.size() == x.size() && opt.upper.size() == x.size();
+    auto project = [&](Eigen::VectorXd& v) {
+        if (bounded) v = v.cwiseMax(opt.lower).cwiseMin(opt.upper);
+    };
+    project(x);
+    // Variables at a bound whose gradient pushes outwards: frozen for this iteration.
+    auto frozen = [&](Eigen::Index i, const Eigen::VectorXd& g) {
+        return bounded && ((x[i] <= opt.lower[i] && g[i] > 0) || (x[i] >= opt.upper[i] && g[i] < 0));
+    };
+    auto projectedGradientNorm = [&](const Eigen::VectorXd& g) {
+        double m = 0.0;
+        for (Eigen::Index i = 0; i < g.size(); ++i)
+            if (!frozen(i, g)) m = std::max(m, std::abs(g[i]));
+        return m;
+    };
     LbfgsResult r;
     Eigen::VectorXd grad(x.size());
     double value = f(x, grad);
@@ -109,12 +124,14 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     Eigen::VectorXd dir(x.size()), q(x.size());
     std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
     while (true) {
-        r.gradientNorm = grad.cwiseAbs().maxCoeff();
+        r.gradientNorm = projectedGradientNorm(grad);
         if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
         if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
         if (r.iterations >= opt.maxIterations) break;
-        // Two-loop recursion: dir = -H grad.
+        // Two-loop recursion: dir = -H grad, on the free variables.
         q = grad;
+        for (Eigen::Index i = 0; i < q.size(); ++i)
+            if (frozen(i, grad)) q[i] = 0.0;
         const int m = static_cast<int>(S.size());
         for (int i = m - 1; i >= 0; --i) {
             alphaHist[static_cast<std::size_t>(i)] = rho[static_cast<std::size_t>(i)] * S[static_cast<std::size_t>(i)].dot(q);
@@ -127,14 +144,45 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
             dir += (alphaHist[static_cast<std::size_t>(i)] - beta) * S[static_cast<std::size_t>(i)];
         }
         dir = -dir;
+        for (Eigen::Index i = 0; i < dir.size(); ++i)
+            if (frozen(i, grad)) dir[i] = 0.0;
         double g0 = grad.dot(dir);
         if (!(g0 < 0.0)) {  // not a descent direction: restart from steepest descent
             S.clear(); Y.clear(); rho.clear();
-            dir = -grad / std::max(1.0, grad.norm());
+            dir = -q / std::max(1.0, q.norm());
             g0 = grad.dot(dir);
         }
+        // Largest step that stays inside the bounds along dir.
+        double interior = std::numeric_limits<double>::infinity();
+        if (bounded)
+            for (Eigen::Index i = 0; i < dir.size(); ++i) {
+                if (dir[i] < 0) interior = std::min(interior, (opt.lower[i] - x[i]) / dir[i]);
+                if (dir[i] > 0) interior = std::min(interior, (opt.upper[i] - x[i]) / dir[i]);
+            }
         LineSearch ls{f, x, dir, value, g0, opt, 0, {}, {}, 0.0};
-        const double step = ls.run(1.0);
+        double step = 0.0;
+        if (interior >= 1.0) {
+            step = ls.run(1.0);
+            if (step > 0.0 && bounded && step > interior) {  // the search stepped past a bound
+                project(ls.x);
+                ls.value = f(ls.x, ls.grad);
+                ++ls.evaluations;
+                if (!(ls.value < value)) step = 0.0;
+            }
+        }
+        if (step <= 0.0 && bounded) {
+            // Projected backtracking (Armijo on the projected step).
+            for (double a = 1.0; a > 1e-12; a *= 0.5) {
+                ls.x = x + a * dir;
+                project(ls.x);
+                ls.value = f(ls.x, ls.grad);
+                ++ls.evaluations;
+                if (std::isfinite(ls.value) && ls.value <= value + opt.c1 * grad.dot(ls.x - x)) {
+                    step = a;
+                    break;
+                }
+            }
+        }
         r.evaluations += ls.evaluations;
         if (step <= 0.0) {
             if (!S.empty()) {  // retry once along steepest descent with a fresh memory

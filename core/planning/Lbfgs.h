@@ -15,13 +15,17 @@ struct LbfgsOptions {
     double c1 = 1e-4;             ///< sufficient decrease (Armijo)
     double c2 = 0.9;              ///< curvature (strong Wolfe)
     int maxLineSearchSteps = 40;
+    /// Optional simple bounds, kept by projection (empty = unconstrained). Steps that stay inside
+    /// use the strong Wolfe search; a step that meets a bound is backtracked along the projected
+    /// path (Armijo), and variables held at a bound are frozen out of the direction.
+    Eigen::VectorXd lower, upper;
 };
 
 struct LbfgsResult {
     int iterations = 0;
     int evaluations = 0;
     double value = 0.0;
-    double gradientNorm = 0.0;  ///< inf-norm at the end
+    double gradientNorm = 0.0;  ///< inf-norm of the (projected) gradient at the end
     bool converged = false;     ///< gradient tolerance met
     bool lineSearchFailed = false;
 };

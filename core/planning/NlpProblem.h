@@ -50,8 +50,10 @@ class DecoupledNlp : public NlpProblem {
 public:
     virtual int controlCount() const = 0;
     virtual Eigen::VectorXd initialControls() const = 0;
-    /// The controls contained in a full variable vector.
+    /// The controls contained in a full variable vector (bounds included: controlsOf(zl)).
     virtual Eigen::VectorXd controlsOf(const Eigen::VectorXd& z) const = 0;
+    /// Position in z of control j.
+    virtual int controlIndex(int j) const = 0;
     /// Full variable vector: the controls, and the states they generate from the start state.
     virtual void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const = 0;
     /// Gradient wrt u of a function F(z(u)), given dF/dz at z = expand(u) (adjoint sweep).

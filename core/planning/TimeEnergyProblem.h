@@ -82,6 +82,7 @@ public:
     int controlCount() const override { return 3 * n_; }
     Eigen::VectorXd initialControls() const override { return controlsOf(initialPoint()); }
     Eigen::VectorXd controlsOf(const Eigen::VectorXd& z) const override;
+    int controlIndex(int j) const override { return v(j / 3) + j % 3; }
     void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const override;
     void pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gradientZ, Eigen::VectorXd& gradientU) const override;
     bool isImplicitRow(int row) const override { return row < 4 || (row < 4 + 6 * n_ && (row - 4) % 6 < 4); }
