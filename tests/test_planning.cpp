@@ -148,10 +148,11 @@ private slots:
         QVERIFY(limited.inner <= 4 * 7 && limited.outer <= 7);
         QVERIFY(limited.objective >= ref.objective * 0.99);
         PlanningCase passage = seed001Case("seed001-passage");
-        passage.settings.intervals = 12;
+        passage.settings.intervals = 24;  // with 12 the automatic sample choice leaves Ipopt locally infeasible
         const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
         const PlanResult r = solveWithIpopt(problem);
-        QVERIFY(passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6));
+        QVERIFY2(r.status == PlanStatus::Optimal && passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6),
+                 qPrintable(QString("%1 %2").arg(QString::fromStdString(toString(r.status))).arg(passagePrecision(passage, r.z))));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, seed001Case("seed001-spiral"));
     }
 
