@@ -6,6 +6,9 @@
 //   2. parallel efficiency T1 / (p Tp), p = 1 .. 2 x cores, on 10^3 and 10^5 points.
 //   3. time per point from 10^3 to 10^6 points, and memory per point.
 #include "io/Scenario.h"
+#include "planning/AugmentedLagrangian.h"
+#include "planning/IpoptSolver.h"
+#include "planning/Seed001Scenarios.h"
 #include "path/PathShapes.h"
 #include "studies/Seed000Tables.h"
 
@@ -16,6 +19,9 @@
 #include <cstdio>
 #include <limits>
 
+#ifdef VARIPLAN_HAVE_NLOPT
+#include "NloptPeer.h"
+#endif
 #ifdef VARIPLAN_HAVE_KDL
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -173,6 +179,33 @@ void scaling(const Scenario& base)
                 perPoint, base.arm.dof(), sizeof(PointRecord), sizeof(Point2), 20 * (base.arm.dof() + 4) + 20);
 }
 
+void planning(const std::vector<int>& sizes)
+{
+    std::printf("4. Planning, seed001-line: AL (ours) vs Ipopt (exact Hessian) vs NLopt AUGLAG + LD_LBFGS\n"
+                "   (same problem, same exact gradients; gap = objective relative to Ipopt's; viol = max violation)\n");
+    std::printf("%6s  %-6s %-14s %10s %10s %10s %10s %14s\n", "N", "solver", "status", "seconds", "gap %", "viol", "iters",
+                "us/inner/N");
+    for (int n : sizes) {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = n;
+        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanResult ref = solveWithIpopt(problem);
+        auto row = [&](const char* name, const PlanResult& r, double perInner) {
+            std::printf("%6d  %-6s %-14s %10.3f %+10.3f %10.1e %10d %14s\n", n, name, toString(r.status).c_str(), r.seconds,
+                        100.0 * (r.objective - ref.objective) / std::abs(ref.objective),
+                        std::max(r.equalityViolation, r.inequalityViolation), r.iterations,
+                        perInner > 0 ? std::to_string(perInner).substr(0, 6).c_str() : "");
+        };
+        row("ipopt", ref, 0.0);
+        const PlanResult al = solveWithAugmentedLagrangian(problem);
+        row("al", al, al.innerIterations ? al.seconds * 1e6 / al.innerIterations / n : 0.0);
+#ifdef VARIPLAN_HAVE_NLOPT
+        if (n <= 300) row("nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), 0.0);
+#endif
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -180,9 +213,16 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    const std::vector<Scenario> scenarios = seed000Scenarios();
-    solverCostPerPoint(scenarios);
-    parallelEfficiency(scenarios[2], 2 * cores);
-    scaling(scenarios[2]);
+    // variplan-bench [ik|planning|all] [--large]
+    const QStringList args = app.arguments();
+    const bool large = args.contains("--large");
+    const bool ik = !args.contains("planning"), plan = !args.contains("ik");
+    if (ik) {
+        const std::vector<Scenario> scenarios = seed000Scenarios();
+        solverCostPerPoint(scenarios);
+        parallelEfficiency(scenarios[2], 2 * cores);
+        scaling(scenarios[2]);
+    }
+    if (plan) planning(large ? std::vector<int>{10, 30, 100, 300, 1000} : std::vector<int>{10, 30, 100});
     return 0;
 }

@@ -182,6 +182,24 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         LbfgsOptions inner = o.inner;
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
         model.solverBounds(inner.lower, inner.upper);
+        if (o.variableScale.size() == x.size()) inner.scale = o.variableScale;
+        else if (o.diagonalPreconditioner) {
+            // Scale each variable by 1/sqrt of the merit function's curvature along it (central
+            // differences of the gradient): an automatic diagonal preconditioner for L-BFGS.
+            Eigen::VectorXd g0(x.size()), gp(x.size()), gm(x.size());
+            inner.scale.resize(x.size());
+            for (Eigen::Index i = 0; i < x.size(); ++i) {
+                const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+                Eigen::VectorXd xp = x, xm = x;
+                xp[i] += h;
+                xm[i] -= h;
+                model.value(xp, gp, rho);
+                model.value(xm, gm, rho);
+                const double curvature = std::abs(gp[i] - gm[i]) / (2 * h);
+                inner.scale[i] = 1.0 / std::sqrt(std::max(curvature, 1e-12));
+            }
+            inner.scale /= inner.scale.maxCoeff();
+        }
         const LbfgsResult lr = minimizeLbfgs(
             [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner);
         result.innerIterations += lr.iterations;
@@ -191,6 +209,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         OuterIterationRecord rec;
         rec.outer = outer;
         rec.inner = lr.iterations;
+        rec.evaluations = lr.evaluations;
         rec.objective = problem.objective(z);
         const Violation v = constraintViolation(problem, z);
         rec.equalityViolation = v.equality;
@@ -210,6 +229,19 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             if (viol <= o.feasibilityTolerance && lr.gradientNorm <= o.optimalityTolerance) {
                 result.status = PlanStatus::Optimal;
                 result.message = "converged: violation and optimality within tolerance";
+                break;
+            }
+            const std::size_t h = result.history.size();
+            const bool stationary = h >= 3 && [&] {
+                for (std::size_t j = h - 2; j < h; ++j)
+                    if (std::abs(result.history[j].objective - result.history[j - 1].objective) >
+                        o.stationaryTolerance * std::max(1.0, std::abs(result.history[j].objective)))
+                        return false;
+                return true;
+            }();
+            if (viol <= o.feasibilityTolerance && stationary) {
+                result.status = PlanStatus::Acceptable;
+                result.message = "feasible; objective stationary over the last outer iterations";
                 break;
             }
             if (viol <= o.feasibilityTolerance && lr.iterations == 0) {

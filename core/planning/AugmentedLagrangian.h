@@ -27,9 +27,17 @@ struct AugmentedLagrangianOptions {
     double feasibilityTolerance = 1e-6;       ///< eta*: final violation (scaled rows)
     double optimalityTolerance = 1e-5;        ///< omega*: final inner gradient norm
     int maxOuterIterations = 50;
+    /// Stop (acceptable) once feasible and the objective changed by less than this, relative,
+    /// over two consecutive outer iterations: the inner loop rarely meets omega* exactly.
+    double stationaryTolerance = 1e-7;
     /// On a DecoupledNlp, iterate on the controls (v_k, h_k) only, states by the recursion (the
     /// paper's decoupled model); otherwise, or when false, on all variables.
     bool decoupled = true;
+    /// Diagonal preconditioner for L-BFGS from the merit function's curvature along each
+    /// variable, re-estimated every outer iteration (2 gradient evaluations per variable).
+    bool diagonalPreconditioner = true;
+    /// Typical magnitude of each solver variable (overrides the automatic preconditioner).
+    Eigen::VectorXd variableScale;
     /// Warm start (a full variable vector); empty = the problem's initial point.
     Eigen::VectorXd start;
     LbfgsOptions inner;  ///< its gradientTolerance is overridden by omega_k each outer iteration

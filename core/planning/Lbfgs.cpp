@@ -137,15 +137,20 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
             alphaHist[static_cast<std::size_t>(i)] = rho[static_cast<std::size_t>(i)] * S[static_cast<std::size_t>(i)].dot(q);
             q -= alphaHist[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)];
         }
-        const double gamma = m > 0 ? S.back().dot(Y.back()) / Y.back().squaredNorm() : 1.0 / std::max(1.0, grad.norm());
-        dir = gamma * q;
+        const bool scaled = opt.scale.size() == x.size();
+        const Eigen::VectorXd d2 = scaled ? Eigen::VectorXd(opt.scale.array().square()) : Eigen::VectorXd::Ones(x.size());
+        const double gamma = m > 0 ? S.back().dot(Y.back()) / Y.back().dot(d2.cwiseProduct(Y.back()))
+                                   : 1.0 / std::max(1.0, grad.norm());
+        dir = gamma * d2.cwiseProduct(q);
         for (int i = 0; i < m; ++i) {
             const double beta = rho[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)].dot(dir);
             dir += (alphaHist[static_cast<std::size_t>(i)] - beta) * S[static_cast<std::size_t>(i)];
         }
         dir = -dir;
-        for (Eigen::Index i = 0; i < dir.size(); ++i)
-            if (frozen(i, grad)) dir[i] = 0.0;
+        for (Eigen::Index i = 0; i < dir.size(); ++i) {
+            const bool outwards = bounded && ((x[i] <= opt.lower[i] && dir[i] < 0) || (x[i] >= opt.upper[i] && dir[i] > 0));
+            if (frozen(i, grad) || outwards) dir[i] = 0.0;
+        }
         double g0 = grad.dot(dir);
         if (!(g0 < 0.0)) {  // not a descent direction: restart from steepest descent
             S.clear(); Y.clear(); rho.clear();
@@ -171,8 +176,9 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
             }
         }
         if (step <= 0.0 && bounded) {
-            // Projected backtracking (Armijo on the projected step).
-            for (double a = 1.0; a > 1e-12; a *= 0.5) {
+            // Step to the first bound on the way (variables reaching it are frozen next time),
+            // backtracking along the projected path when even that fails to decrease enough.
+            for (double a = interior >= 1e-8 ? std::min(1.0, interior) : 1.0; a > 1e-12; a *= 0.5) {
                 ls.x = x + a * dir;
                 project(ls.x);
                 ls.value = f(ls.x, ls.grad);

@@ -19,6 +19,9 @@ struct LbfgsOptions {
     /// use the strong Wolfe search; a step that meets a bound is backtracked along the projected
     /// path (Armijo), and variables held at a bound are frozen out of the direction.
     Eigen::VectorXd lower, upper;
+    /// Optional typical magnitude of each variable: the initial inverse Hessian becomes
+    /// gamma diag(scale^2) instead of gamma I (a diagonal preconditioner; empty = none).
+    Eigen::VectorXd scale;
 };
 
 struct LbfgsResult {

@@ -20,6 +20,7 @@ std::string toString(PlanStatus s);
 struct OuterIterationRecord {
     int outer = 0;
     int inner = 0;            ///< L-BFGS iterations spent in this outer iteration
+    int evaluations = 0;      ///< merit function evaluations of those iterations
     double objective = 0.0;
     double travelTime = 0.0;  ///< s
     double energy = 0.0;      ///< J-like, sum h (tau^T U tau + w^T Q w)
