@@ -28,8 +28,8 @@ if [ "$mode" = test ]; then
   exit $?
 fi
 
-# Main job (headless until the GUI lands): solve the three seed paths with both solvers and
-# write their joint CSVs and summaries under out/.
+# Main job (headless until the GUI lands): solve the three seed paths with both IK solvers and
+# plan seed 001's two cases with both planners; CSVs and summaries go to out/.
 mkdir -p out
 for path in square lozenge circle; do
   for method in seed newton; do
@@ -38,4 +38,11 @@ for path in square lozenge circle; do
       --out "out/seed000-$path-$method-joints.csv" | tee "out/seed000-$path-$method-summary.txt"
   done
 done
-echo "== joint CSVs and summaries in $(pwd)/out"
+for case in seed001-line seed001-passage; do
+  for solver in ipopt al; do
+    echo "== $case, $solver planner"
+    "$build/app/variplan-cli" plan "$case" --solver "$solver" \
+      --out "out/$case-$solver-plan.csv" | tee "out/$case-$solver-summary.txt" || true
+  done
+done
+echo "== joint and plan CSVs with their summaries in $(pwd)/out"
