@@ -5,6 +5,7 @@ qt_add_executable(variplan-cli
   cli/SolveCommand.h cli/SolveCommand.cpp
   cli/ReproduceCommand.h cli/ReproduceCommand.cpp
   cli/PlanCommand.h cli/PlanCommand.cpp
+  cli/StudyCommand.h cli/StudyCommand.cpp
   cli/TextTable.h cli/TextTable.cpp
 )
 set_target_properties(variplan-cli PROPERTIES MACOSX_BUNDLE OFF)

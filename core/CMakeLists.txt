@@ -15,6 +15,7 @@ add_library(variplan_core STATIC
   parallel/CancelToken.h parallel/ProgressBatch.h
   parallel/TrajectoryResult.h parallel/TrajectoryResult.cpp
   parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
+  parallel/JobRunner.h parallel/JobRunner.cpp
   io/CsvNumber.h io/CsvNumber.cpp
   io/PathCsv.h io/PathCsv.cpp
   io/JointCsv.h io/JointCsv.cpp
@@ -22,6 +23,7 @@ add_library(variplan_core STATIC
   io/Scenario.h io/Scenario.cpp
   studies/Seed000Tables.h studies/Seed000Tables.cpp
   studies/Seed001Table2.h studies/Seed001Table2.cpp
+  studies/PlanningStudies.h studies/PlanningStudies.cpp
   planning/NlpProblem.h planning/NlpProblem.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/PlanResult.h

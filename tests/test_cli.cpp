@@ -136,6 +136,9 @@ private slots:
         QTest::newRow("weight") << QStringList{"plan", "seed001-line", "--iota", "-1"} << "weights.iota";
         QTest::newRow("mass") << QStringList{"plan", "seed001-line", "--ee-mass", "0"} << "end_effector_mass";
         QTest::newRow("intervals") << QStringList{"plan", "seed001-line", "--intervals", "1"} << "intervals";
+        QTest::newRow("study parameter") << QStringList{"study", "colour", "seed001-line"} << "colour";
+        QTest::newRow("study values") << QStringList{"study", "iota", "seed001-line", "--values", "1,x"} << "--values";
+        QTest::newRow("study negative") << QStringList{"study", "iota", "seed001-line", "--values", "-1"} << "weights.iota";
     }
     void planRejectsBadInput()
     {

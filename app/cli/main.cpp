@@ -1,7 +1,8 @@
 // variplan-cli: headless front end of the VariPlan core.
 //   variplan-cli solve SCENARIO [--method seed|newton] [--threads N] [--out FILE] ...
 //   variplan-cli plan seed001-line|seed001-passage [--solver al|ipopt] [--out FILE] ...
-//   variplan-cli reproduce table1|table2|table3
+//   variplan-cli study iota|ee-mass|leg-mass|slider-mass SCENARIO [--values LIST] [--threads N]
+//   variplan-cli reproduce table1|table2|table3|seed001-table2
 //   variplan-cli scenarios                       (list the built-in scenarios)
 //   variplan-cli export-scenario NAME FILE       (write a built-in scenario as an editable file)
 // Exit status: 0 success, 2 bad usage or input (the message names the flag, field or line),
@@ -11,6 +12,7 @@
 #include "cli/PlanCommand.h"
 #include "cli/ReproduceCommand.h"
 #include "cli/SolveCommand.h"
+#include "cli/StudyCommand.h"
 #include "io/Scenario.h"
 
 #include <QCoreApplication>
@@ -23,7 +25,8 @@ const char* kUsage =
     "commands:\n"
     "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
     "  plan SCENARIO         seed 001 minimum time-energy planning (seed001-line, seed001-passage)\n"
-    "  reproduce TABLE       seed 000's table1, table2 or table3 beside ours\n"
+    "  study PARAM SCENARIO  parameter study of the planning (iota, ee-mass, ...) as parallel jobs\n"
+    "  reproduce TABLE       seed 000's table1, table2 or table3, or seed001-table2, beside ours\n"
     "  scenarios             list the built-in scenarios\n"
     "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
     "Run 'variplan-cli COMMAND --help' for a command's options.\n";
@@ -43,6 +46,7 @@ int run(const QStringList& args)
     }
     if (command == "solve") return cli::runSolve(args);
     if (command == "plan") return cli::runPlan(args);
+    if (command == "study") return cli::runStudy(args);
     if (command == "reproduce") return cli::runReproduce(args);
     if (command == "scenarios") {
         for (const auto& n : builtinScenarioNames()) std::cout << n << "\n";

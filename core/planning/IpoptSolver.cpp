@@ -4,6 +4,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <mutex>
 #include <cmath>
 
 namespace variplan {
@@ -130,6 +131,10 @@ private:
 
 PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options)
 {
+    // Debian's Ipopt 3.11 uses the sequential MUMPS build, whose Fortran state is global: two
+    // solves at once crash (measured: segmentation faults in a 2-thread study). One at a time.
+    static std::mutex ipoptMutex;
+    const std::lock_guard lock(ipoptMutex);
     const auto t0 = std::chrono::steady_clock::now();
     PlanResult result;
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();

@@ -15,6 +15,7 @@ struct IpoptOptions {
     bool limitedMemoryHessian = false;  ///< ignore the problem's exact Hessian (quasi-Newton instead)
 };
 
+/// Thread-safe, but solves run one at a time (MUMPS keeps global state).
 PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options = {});
 
 }  // namespace variplan

@@ -1,0 +1,95 @@
+#include "cli/StudyCommand.h"
+
+#include "cli/CliError.h"
+#include "cli/TextTable.h"
+#include "io/CsvNumber.h"
+#include "io/PathCsv.h"
+#include "studies/PlanningStudies.h"
+
+#include <QCommandLineParser>
+#include <QSaveFile>
+#include <cmath>
+#include <iostream>
+
+namespace variplan::cli {
+
+int runStudy(const QStringList& arguments)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        "Parameter study of seed 001's planning as parallel jobs (one solve per value; identical results for any\n"
+        "thread count). PARAMETER: iota (the time-energy Pareto front), ee-mass, leg-mass or slider-mass.");
+    p.addHelpOption();
+    p.addPositionalArgument("study", "The command.");
+    p.addPositionalArgument("PARAMETER", "iota, ee-mass, leg-mass or slider-mass.");
+    p.addPositionalArgument("SCENARIO", "seed001-line or seed001-passage.");
+    p.addOptions({{"values", "Comma-separated values (default iota: 0.01,0.03,0.1,0.3,1,3,10; masses: 10,20,30,40).", "LIST"},
+                  {"solver", "ipopt (default) or al.", "SOLVER"},
+                  {"intervals", "Sampling intervals N (default 30).", "N"},
+                  {"threads", "Parallel jobs (0 = one per core).", "N"},
+                  {"out", "Also write the table as CSV.", "FILE"}});
+    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
+    if (p.isSet("help")) {
+        std::cout << p.helpText().toStdString();
+        return 0;
+    }
+    const QStringList pos = p.positionalArguments();
+    if (pos.size() != 3) throw CliError("study: expected PARAMETER and SCENARIO (see variplan-cli study --help)");
+    StudyParameter parameter;
+    PlanningCase base;
+    try {
+        parameter = studyParameterFromString(pos[1].toStdString());
+        base = seed001Case(pos[2].toStdString());
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("study: ") + e.what());
+    }
+    std::vector<double> values = parameter == StudyParameter::Iota ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
+                                                                    : std::vector<double>{10, 20, 30, 40};
+    if (p.isSet("values")) {
+        values.clear();
+        for (const QString& v : p.value("values").split(',')) {
+            double x = 0.0;
+            if (!parseDouble(v.toStdString(), x) || !std::isfinite(x))
+                throw CliError("--values: '" + v.toStdString() + "' is not a number");
+            values.push_back(x);
+        }
+    }
+    const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
+    if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
+    auto integer = [&](const char* name, int min, int max, int fallback) {
+        if (!p.isSet(name)) return fallback;
+        bool ok = false;
+        const int v = p.value(name).toInt(&ok);
+        if (!ok || v < min || v > max) throw CliError(std::string("--") + name + ": expected an integer in " + std::to_string(min) + ".." + std::to_string(max));
+        return v;
+    };
+    base.settings.intervals = integer("intervals", 2, 100000, base.settings.intervals);
+    const int threads = integer("threads", 0, 1024, 0);
+
+    std::vector<StudyPoint> points;
+    try {
+        points = runPlanningStudy(base, parameter, values, solver == "ipopt", threads);
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("study: ") + e.what());
+    }
+    TextTable t({toString(parameter), "status", "travel time s", "energy", "objective", "max |tau| N", "violation", "iterations"});
+    std::string csv = toString(parameter) + ",status,travel_time,energy,objective,max_force,violation,iterations\n";
+    for (const StudyPoint& pt : points) {
+        t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.energy),
+                  format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
+                  std::to_string(pt.iterations)});
+        csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," +
+               formatDouble(pt.energy) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
+               formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "\n";
+    }
+    std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
+              << ", solver " << solver << ")\n" << t.render();
+    if (p.isSet("out")) {
+        QSaveFile f(p.value("out"));
+        if (!f.open(QIODevice::WriteOnly) || f.write(csv.data(), static_cast<qint64>(csv.size())) != static_cast<qint64>(csv.size()) || !f.commit())
+            throw FileFormatError(p.value("out").toStdString() + ": cannot write; the previous file is unchanged");
+    }
+    return 0;
+}
+
+}  // namespace variplan::cli

@@ -1,0 +1,63 @@
+// Parameter studies as parallel jobs: results in index order and identical for any thread count;
+// cancellation stops handing out jobs; bad study values rejected before any work.
+#include "parallel/JobRunner.h"
+#include "studies/PlanningStudies.h"
+
+#include <QtTest>
+#include <cmath>
+
+using namespace variplan;
+
+class TestStudies : public QObject {
+    Q_OBJECT
+private slots:
+    void jobRunnerKeepsIndexOrder()
+    {
+        JobRunner runner;
+        for (int threads : {1, 2, 5}) {
+            int calls = 0;
+            const auto r = runner.run<double>(50, [](int i) { return std::sqrt(double(i)); }, threads, nullptr,
+                                              [&](int, int n) { calls = n; });
+            QCOMPARE(r.size(), std::size_t(50));
+            for (int i = 0; i < 50; ++i) QCOMPARE(r[static_cast<std::size_t>(i)], std::sqrt(double(i)));
+            QCOMPARE(calls, 50);
+        }
+        CancelToken cancel;
+        cancel.cancel();
+        const auto none = runner.run<int>(10, [](int) { return 1; }, 2, &cancel);
+        QCOMPARE(std::count(none.begin(), none.end(), 1), 0);
+    }
+
+    void studyIsIdenticalForAnyThreadCount()
+    {
+        PlanningCase base = seed001Case("seed001-line");
+        base.settings.intervals = 8;
+        const std::vector<double> masses{15.0, 20.0, 30.0};
+        const auto one = runPlanningStudy(base, StudyParameter::EndEffectorMass, masses, false, 1);
+        for (int threads : {2, 3}) {
+            const auto many = runPlanningStudy(base, StudyParameter::EndEffectorMass, masses, false, threads);
+            for (std::size_t i = 0; i < masses.size(); ++i) {
+                QCOMPARE(many[i].objective, one[i].objective);  // bit-identical
+                QCOMPARE(many[i].travelTime, one[i].travelTime);
+            }
+        }
+        // Heavier end effector: more energy and larger forces.
+        QVERIFY(one[2].energy > one[1].energy && one[1].energy > one[0].energy);
+        QVERIFY(one[2].maxForce > one[0].maxForce);
+        // Ipopt runs one solve at a time inside (MUMPS is not thread-safe) but the study still works.
+        const auto ip = runPlanningStudy(base, StudyParameter::Iota, {0.1, 1.0, 10.0}, true, 2);
+        for (const auto& pt : ip) QCOMPARE(toString(pt.status), std::string("optimal"));
+        QVERIFY(ip[2].travelTime < ip[0].travelTime);  // a larger time weight gives a faster motion
+    }
+
+    void badValuesAreRejected()
+    {
+        const PlanningCase base = seed001Case("seed001-line");
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::Iota, {1.0, -2.0}, true, 1));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::EndEffectorMass, {0.0}, true, 1));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, studyParameterFromString("colour"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestStudies)
+#include "test_studies.moc"
