@@ -2,6 +2,7 @@
 // constraint, the trapezoidal initial solution, Ipopt's reference solve obeying the discrete
 // dynamics and the limits, infeasible problems reported honestly, bad settings rejected by name.
 #include "dynamics/PkmDynamics.h"
+#include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 #include "planning/TimeEnergyProblem.h"
 #include "studies/Seed001Table2.h"
@@ -133,6 +134,13 @@ private slots:
         const PlanResult r2 = solveWithIpopt(PkmTimeEnergyProblem(PlanarPkm::seed001(), tight), o);
         QVERIFY(r2.status != PlanStatus::Optimal);
         QVERIFY(r2.equalityViolation > 1e-3 || r2.inequalityViolation > 1e-3);
+        // The augmented Lagrangian says so too, in bounded time and without NaNs.
+        for (const PkmTimeEnergyProblem& p : {PkmTimeEnergyProblem(weak, tight), PkmTimeEnergyProblem(PlanarPkm::seed001(), tight)}) {
+            const PlanResult al = solveWithAugmentedLagrangian(p);
+            QCOMPARE(toString(al.status), std::string("infeasible"));
+            QVERIFY(al.z.allFinite());
+            QVERIFY(al.equalityViolation > 1e-3);
+        }
     }
 
     void seed001StudyHelpers()
