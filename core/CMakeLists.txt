@@ -32,6 +32,7 @@ add_library(variplan_core STATIC
   planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
   planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp
   io/PlanCsv.h io/PlanCsv.cpp
+  io/PlanningScenario.h io/PlanningScenario.cpp
 )
 target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE PkgConfig::IPOPT variplan_warnings)

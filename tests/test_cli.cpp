@@ -127,11 +127,22 @@ private slots:
         QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
     }
 
+    void planRunsASavedScenario()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("line.json");
+        QCOMPARE(cli({"export-scenario", "seed001-line", file}).code, 0);
+        const Run r = cli({"plan", file, "--solver", "ipopt", "--intervals", "10", "--out", dir.filePath("l.csv")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("optimal"));
+    }
+
     void planRejectsBadInput_data()
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("expected");
         QTest::newRow("scenario") << QStringList{"plan", "seed001-circle"} << "seed001-circle";
+        QTest::newRow("scenario file") << QStringList{"plan", "/nonexistent/plan.json"} << "plan.json";
         QTest::newRow("solver") << QStringList{"plan", "seed001-line", "--solver", "magic"} << "--solver";
         QTest::newRow("weight") << QStringList{"plan", "seed001-line", "--iota", "-1"} << "weights.iota";
         QTest::newRow("mass") << QStringList{"plan", "seed001-line", "--ee-mass", "0"} << "end_effector_mass";

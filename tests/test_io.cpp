@@ -1,5 +1,6 @@
 // CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
 #include "io/JointCsv.h"
+#include "io/PlanningScenario.h"
 #include "io/Scenario.h"
 
 #include <QJsonDocument>
@@ -158,6 +159,44 @@ private slots:
         const QString message = errorFor(setPath(seedJson(), keyPath.split('/'), value));
         QVERIFY2(!message.isEmpty(), "accepted a bad scenario");
         QVERIFY2(message.contains(expected), qPrintable(message));
+    }
+
+    void planningScenarioRoundTrip()
+    {
+        PlanningCase c = seed001Case("seed001-passage");
+        c.pkm.actuator.enabled = true;
+        c.pkm.friction.enabled = true;
+        c.settings.weights.U(0, 1) = c.settings.weights.U(1, 0) = 2e-5;
+        c.settings.passages[1].sample = 12;
+        QTemporaryDir dir;
+        const std::string file = dir.filePath("p.json").toStdString();
+        savePlanningCaseFile(c, file);
+        const PlanningCase back = loadPlanningCase(file);
+        QCOMPARE(planningCaseToJson(back), planningCaseToJson(c));
+        QCOMPARE(back.settings.passages.size(), std::size_t(3));
+        QCOMPARE(back.settings.passages[1].sample, 12);
+        // Bad fields are named.
+        QJsonObject json = planningCaseToJson(c);
+        QJsonObject robot = json["robot"].toObject();
+        robot["leg_mass"] = -1.0;
+        json["robot"] = robot;
+        try {
+            planningCaseFromJson(json);
+            QFAIL("accepted");
+        } catch (const std::exception& e) {
+            QVERIFY2(QString(e.what()).contains("leg_mass"), e.what());
+        }
+        json = planningCaseToJson(c);
+        QJsonObject planning = json["planning"].toObject();
+        planning["targett"] = QJsonArray{0.0, -1.0};
+        json["planning"] = planning;
+        try {
+            planningCaseFromJson(json);
+            QFAIL("accepted");
+        } catch (const std::exception& e) {
+            QVERIFY2(QString(e.what()).contains("planning.targett: unknown field"), e.what());
+        }
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadPlanningCase("seed001-nowhere"));
     }
 
     void brokenFilesAreRejected()

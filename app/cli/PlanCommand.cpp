@@ -2,6 +2,7 @@
 
 #include "cli/CliError.h"
 #include "io/PlanCsv.h"
+#include "io/PlanningScenario.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 #include "planning/Seed001Scenarios.h"
@@ -29,10 +30,11 @@ int runPlan(const QStringList& arguments)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Minimum time-energy, singularity-free trajectory of seed 001's planar PKM.\n"
-        "SCENARIO: seed001-line or seed001-passage. Weights: cost = sum h (tau^T U tau + v^T Q v + iota).");
+        "SCENARIO: seed001-line, seed001-passage or a planning scenario file (variplan-cli export-scenario).\n"
+        "Cost: sum h (tau^T U tau + iota) + integral of v^T Q v dt (+ delta * singularity cost).");
     p.addHelpOption();
     p.addPositionalArgument("plan", "The command.");
-    p.addPositionalArgument("SCENARIO", "Built-in planning scenario.");
+    p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
     p.addOptions({
         {"solver", "al (augmented Lagrangian, L-BFGS inner loop) or ipopt (reference).", "al|ipopt"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
@@ -49,14 +51,8 @@ int runPlan(const QStringList& arguments)
         return 0;
     }
     const QStringList pos = p.positionalArguments();
-    if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage)");
-    PlanningCase c = [&] {
-        try {
-            return seed001Case(pos[1].toStdString());
-        } catch (const std::invalid_argument& e) {
-            throw CliError(std::string("plan: ") + e.what());
-        }
-    }();
+    if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage or a file)");
+    PlanningCase c = loadPlanningCase(pos[1].toStdString());  // ScenarioError: exit 2 with the field named
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "al";
     if (solver != "al" && solver != "ipopt") throw CliError("--solver: expected al or ipopt, got '" + solver + "'");
     if (p.isSet("intervals")) {

@@ -13,9 +13,11 @@
 #include "cli/ReproduceCommand.h"
 #include "cli/SolveCommand.h"
 #include "cli/StudyCommand.h"
+#include "io/PlanningScenario.h"
 #include "io/Scenario.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 #include <iostream>
 
 namespace {
@@ -49,12 +51,18 @@ int run(const QStringList& args)
     if (command == "study") return cli::runStudy(args);
     if (command == "reproduce") return cli::runReproduce(args);
     if (command == "scenarios") {
-        for (const auto& n : builtinScenarioNames()) std::cout << n << "\n";
+        for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve)\n";
+        for (const auto& n : seed001CaseNames()) std::cout << n << "  (planning: variplan-cli plan)\n";
         return 0;
     }
     if (command == "export-scenario") {
         if (args.size() != 4) throw cli::CliError("export-scenario: expected NAME FILE");
-        saveScenarioFile(loadScenario(args[2].toStdString()), args[3].toStdString());
+        const std::string name = args[2].toStdString();
+        const auto planning = seed001CaseNames();
+        if (std::find(planning.begin(), planning.end(), name) != planning.end())
+            savePlanningCaseFile(seed001Case(name), args[3].toStdString());
+        else
+            saveScenarioFile(loadScenario(name), args[3].toStdString());
         return 0;
     }
     throw cli::CliError("unknown command '" + command.toStdString() + "'\n" + kUsage);

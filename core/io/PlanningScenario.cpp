@@ -1,0 +1,198 @@
+#include "io/PlanningScenario.h"
+
+#include "io/JsonReader.h"
+#include "io/Scenario.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+
+namespace variplan {
+
+namespace {
+constexpr const char* kFormat = "variplan-planning";
+
+QJsonArray pair(double a, double b) { return QJsonArray{a, b}; }
+QJsonArray matrix(const Eigen::Matrix2d& m) { return QJsonArray{pair(m(0, 0), m(0, 1)), pair(m(1, 0), m(1, 1))}; }
+
+Eigen::Matrix2d readMatrix(const JsonReader& r, const char* key, const Eigen::Matrix2d& fallback)
+{
+    if (!r.has(key)) { (void)r.objectOrEmpty(key); return fallback; }
+    const QJsonArray rows = r.array(key);
+    Eigen::Matrix2d m;
+    if (rows.size() != 2) r.fail(key, "expected [[a, b], [c, d]]");
+    for (int i = 0; i < 2; ++i) {
+        const QJsonArray row = rows[i].toArray();
+        if (row.size() != 2 || !row[0].isDouble() || !row[1].isDouble()) r.fail(key, "expected [[a, b], [c, d]]");
+        m(i, 0) = row[0].toDouble();
+        m(i, 1) = row[1].toDouble();
+    }
+    return m;
+}
+
+PlanarPkm readPkm(const JsonReader& r)
+{
+    PlanarPkm p;
+    const std::string type = r.string("type", "planar-pkm");
+    if (type != "planar-pkm") r.fail("type", "unknown robot type '" + type + "' (planar-pkm)");
+    p.name = r.string("name", p.name);
+    p.baseHalfWidth = r.number("R", p.baseHalfWidth);
+    p.platformHalfWidth = r.number("r", p.platformHalfWidth);
+    p.legLength = r.number("L", p.legLength);
+    p.endEffectorMass = r.number("end_effector_mass", p.endEffectorMass);
+    p.legMass = r.number("leg_mass", p.legMass);
+    p.sliderMass = r.number("slider_mass", p.sliderMass);
+    p.gravity = r.number("gravity", p.gravity);
+    const JsonReader a = r.objectOrEmpty("actuator");
+    p.actuator.enabled = a.boolean("enabled", p.actuator.enabled);
+    p.actuator.pitch = a.number("pitch", p.actuator.pitch);
+    p.actuator.gearRatio = a.number("gear_ratio", p.actuator.gearRatio);
+    p.actuator.screwInertia = a.number("screw_inertia", p.actuator.screwInertia);
+    p.actuator.motorInertia = a.number("motor_inertia", p.actuator.motorInertia);
+    p.actuator.screwDamping = a.number("screw_damping", p.actuator.screwDamping);
+    p.actuator.motorDamping = a.number("motor_damping", p.actuator.motorDamping);
+    a.rejectUnknownKeys();
+    const JsonReader f = r.objectOrEmpty("friction");
+    p.friction.enabled = f.boolean("enabled", p.friction.enabled);
+    p.friction.viscous = f.number("viscous", p.friction.viscous);
+    p.friction.coulomb = f.number("coulomb", p.friction.coulomb);
+    p.friction.smoothing = f.number("smoothing", p.friction.smoothing);
+    f.rejectUnknownKeys();
+    const JsonReader w = r.objectOrEmpty("workspace");
+    p.workspace.xMin = w.number("x_min", p.workspace.xMin);
+    p.workspace.xMax = w.number("x_max", p.workspace.xMax);
+    p.workspace.yMin = w.number("y_min", p.workspace.yMin);
+    p.workspace.yMax = w.number("y_max", p.workspace.yMax);
+    w.rejectUnknownKeys();
+    if (r.has("force_min")) { const auto [a0, a1] = r.pair("force_min"); p.forceMin = {a0, a1}; }
+    else (void)r.objectOrEmpty("force_min");
+    if (r.has("force_max")) { const auto [a0, a1] = r.pair("force_max"); p.forceMax = {a0, a1}; }
+    else (void)r.objectOrEmpty("force_max");
+    r.rejectUnknownKeys();
+    try {
+        p.validate();
+    } catch (const std::invalid_argument& e) {
+        throw JsonFieldError(r.field("") + e.what());
+    }
+    return p;
+}
+
+TimeEnergySettings readSettings(const JsonReader& r)
+{
+    TimeEnergySettings s;
+    s.intervals = r.integer("intervals", s.intervals, 2, 100000);
+    if (r.has("start")) { const auto [x, y] = r.pair("start"); s.start = {x, y}; } else (void)r.objectOrEmpty("start");
+    if (r.has("target")) { const auto [x, y] = r.pair("target"); s.target = {x, y}; } else (void)r.objectOrEmpty("target");
+    s.hMin = r.number("h_min", s.hMin);
+    s.hMax = r.number("h_max", s.hMax);
+    s.maxTime = r.number("max_time", s.maxTime);
+    s.maxSpeed = r.number("max_speed", s.maxSpeed);
+    s.maxAcceleration = r.number("max_acceleration", s.maxAcceleration);
+    s.type1Margin = r.number("type1_margin", s.type1Margin);
+    s.type2Margin = r.number("type2_margin", s.type2Margin);
+    s.initialSpeed = r.number("initial_speed", s.initialSpeed);
+    s.initialAcceleration = r.number("initial_acceleration", s.initialAcceleration);
+    const JsonReader w = r.objectOrEmpty("weights");
+    s.weights.U = readMatrix(w, "U", s.weights.U);
+    s.weights.Q = readMatrix(w, "Q", s.weights.Q);
+    s.weights.iota = w.number("iota", s.weights.iota);
+    s.weights.delta = w.number("delta", s.weights.delta);
+    w.rejectUnknownKeys();
+    if (r.has("passages")) {
+        const QJsonArray list = r.array("passages");
+        for (qsizetype i = 0; i < list.size(); ++i) {
+            const std::string where = r.field("passages") + "[" + std::to_string(i) + "]";
+            if (!list[i].isObject()) throw JsonFieldError(where + ": expected an object");
+            JsonReader pr(list[i].toObject(), where);
+            PassagePoint pp;
+            const auto [x, y] = pr.pair("position");
+            pp.position = {x, y};
+            pp.tolerance = pr.number("tolerance", pp.tolerance);
+            pp.sample = pr.integer("sample", -1, -1, 100000);
+            pr.rejectUnknownKeys();
+            s.passages.push_back(pp);
+        }
+    } else {
+        (void)r.objectOrEmpty("passages");
+    }
+    r.rejectUnknownKeys();
+    return s;
+}
+}  // namespace
+
+PlanningCase planningCaseFromJson(const QJsonObject& json)
+{
+    JsonReader root(json, "");
+    if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
+    const int version = root.integer("version", -1, -1, 1000000);
+    if (version != 1) root.fail("version", "this build reads version 1");
+    PlanningCase c;
+    c.name = root.string("name", "untitled");
+    c.pkm = readPkm(root.objectOrEmpty("robot"));
+    c.settings = readSettings(root.objectOrEmpty("planning"));
+    root.rejectUnknownKeys();
+    try {
+        c.settings.validate(c.pkm);
+    } catch (const std::invalid_argument& e) {
+        throw JsonFieldError(std::string("planning.") + e.what());
+    }
+    return c;
+}
+
+QJsonObject planningCaseToJson(const PlanningCase& c)
+{
+    const PlanarPkm& p = c.pkm;
+    const QJsonObject robot{
+        {"type", "planar-pkm"}, {"name", QString::fromStdString(p.name)}, {"R", p.baseHalfWidth}, {"r", p.platformHalfWidth},
+        {"L", p.legLength}, {"end_effector_mass", p.endEffectorMass}, {"leg_mass", p.legMass},
+        {"slider_mass", p.sliderMass}, {"gravity", p.gravity},
+        {"actuator", QJsonObject{{"enabled", p.actuator.enabled}, {"pitch", p.actuator.pitch}, {"gear_ratio", p.actuator.gearRatio},
+                                 {"screw_inertia", p.actuator.screwInertia}, {"motor_inertia", p.actuator.motorInertia},
+                                 {"screw_damping", p.actuator.screwDamping}, {"motor_damping", p.actuator.motorDamping}}},
+        {"friction", QJsonObject{{"enabled", p.friction.enabled}, {"viscous", p.friction.viscous},
+                                 {"coulomb", p.friction.coulomb}, {"smoothing", p.friction.smoothing}}},
+        {"workspace", QJsonObject{{"x_min", p.workspace.xMin}, {"x_max", p.workspace.xMax},
+                                  {"y_min", p.workspace.yMin}, {"y_max", p.workspace.yMax}}},
+        {"force_min", pair(p.forceMin[0], p.forceMin[1])}, {"force_max", pair(p.forceMax[0], p.forceMax[1])}};
+    const TimeEnergySettings& s = c.settings;
+    QJsonArray passages;
+    for (const PassagePoint& pp : s.passages)
+        passages.append(QJsonObject{{"position", pair(pp.position.x(), pp.position.y())}, {"tolerance", pp.tolerance}, {"sample", pp.sample}});
+    const QJsonObject planning{
+        {"intervals", s.intervals}, {"start", pair(s.start.x(), s.start.y())}, {"target", pair(s.target.x(), s.target.y())},
+        {"h_min", s.hMin}, {"h_max", s.hMax}, {"max_time", s.maxTime}, {"max_speed", s.maxSpeed},
+        {"max_acceleration", s.maxAcceleration}, {"type1_margin", s.type1Margin}, {"type2_margin", s.type2Margin},
+        {"initial_speed", s.initialSpeed}, {"initial_acceleration", s.initialAcceleration},
+        {"weights", QJsonObject{{"U", matrix(s.weights.U)}, {"Q", matrix(s.weights.Q)}, {"iota", s.weights.iota}, {"delta", s.weights.delta}}},
+        {"passages", passages}};
+    return QJsonObject{{"format", kFormat}, {"version", 1}, {"name", QString::fromStdString(c.name)}, {"robot", robot}, {"planning", planning}};
+}
+
+PlanningCase loadPlanningCase(const std::string& nameOrFile)
+{
+    for (const auto& n : seed001CaseNames())
+        if (n == nameOrFile) return seed001Case(n);
+    QFile file(QString::fromStdString(nameOrFile));
+    if (!file.open(QIODevice::ReadOnly))
+        throw ScenarioError("planning scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-line, seed001-passage)");
+    QJsonParseError err{};
+    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &err);
+    if (err.error != QJsonParseError::NoError || !doc.isObject())
+        throw ScenarioError(nameOrFile + ": invalid JSON at offset " + std::to_string(err.offset) + ": " + err.errorString().toStdString());
+    try {
+        return planningCaseFromJson(doc.object());
+    } catch (const std::exception& e) {
+        throw ScenarioError(nameOrFile + ": " + e.what());
+    }
+}
+
+void savePlanningCaseFile(const PlanningCase& c, const std::string& fileName)
+{
+    const QByteArray bytes = QJsonDocument(planningCaseToJson(c)).toJson(QJsonDocument::Indented);
+    QSaveFile file(QString::fromStdString(fileName));
+    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+        throw ScenarioError(fileName + ": cannot save (" + file.errorString().toStdString() + "); the previous file is unchanged");
+}
+
+}  // namespace variplan

@@ -1,0 +1,32 @@
+#pragma once
+// Planning scenarios (seed 001): the PKM and the planning settings as versioned JSON, SI units.
+// {
+//   "format": "variplan-planning", "version": 1, "name": "...",
+//   "robot": { "type": "planar-pkm", "R": m, "r": m, "L": m, "end_effector_mass": kg, "leg_mass": kg,
+//              "slider_mass": kg, "gravity": m/s^2,
+//              "actuator": { "enabled", "pitch": m, "gear_ratio", "screw_inertia": kg m^2, "motor_inertia",
+//                            "screw_damping": N m s, "motor_damping" },
+//              "friction": { "enabled", "viscous": N s/m, "coulomb": N, "smoothing": m/s },
+//              "workspace": { "x_min", "x_max", "y_min", "y_max" }, "force_min": [N, N], "force_max": [N, N] },
+//   "planning": { "intervals", "start": [x, y], "target": [x, y], "h_min": s, "h_max": s, "max_time": s,
+//                 "max_speed": m/s, "max_acceleration": m/s^2, "type1_margin", "type2_margin",
+//                 "initial_speed", "initial_acceleration",
+//                 "weights": { "U": [[..], [..]], "Q": [[..], [..]], "iota", "delta" },
+//                 "passages": [ { "position": [x, y], "tolerance": m, "sample": -1 } ] }
+// }
+// Every field is optional except format/version; errors name the field.
+
+#include "planning/Seed001Scenarios.h"
+
+#include <QJsonObject>
+#include <string>
+
+namespace variplan {
+
+PlanningCase planningCaseFromJson(const QJsonObject& json);
+QJsonObject planningCaseToJson(const PlanningCase& c);
+/// A built-in name (seed001-line, seed001-passage) or a file. Throws ScenarioError (from Scenario.h).
+PlanningCase loadPlanningCase(const std::string& nameOrFile);
+void savePlanningCaseFile(const PlanningCase& c, const std::string& fileName);
+
+}  // namespace variplan
