@@ -6,6 +6,7 @@ add_library(variplan_core STATIC
   model/PlanarPkm.h model/PlanarPkm.cpp
   dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp
   dynamics/SerialArmDynamics.h dynamics/SerialArmDynamics.cpp
+  dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
   path/Path.h path/Path.cpp
   path/PathShapes.h path/PathShapes.cpp
   ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp

@@ -2,6 +2,7 @@
 
 #include "cli/CliError.h"
 #include "cli/TextTable.h"
+#include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
 #include "io/Scenario.h"
 
@@ -71,6 +72,8 @@ int runSolve(const QStringList& arguments)
         {"lambda", "Newton solver: weight of the secondary criterion.", "W"},
         {"no-worker-column", "Leave the worker column out of the CSV (it is the only one that depends on timing)."},
         {"save-scenario", "Also save the effective scenario (after the flags) as JSON.", "FILE"},
+        {"duration", "Time the path uniformly over this many seconds and add t, joint torques, power and energy\n"
+                     "columns (inverse dynamics of the arm's uniform links and payload).", "S"},
     });
     if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
     if (p.isSet("help")) {
@@ -110,6 +113,16 @@ int runSolve(const QStringList& arguments)
     const std::string out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
     JointCsvOptions csv;
     csv.workerColumn = !p.isSet("no-worker-column");
+    TimedDynamics timed;
+    if (p.isSet("duration")) {
+        const double duration = parseNumber(p, "duration");
+        if (!(duration > 0)) throw CliError("--duration: must be > 0 s");
+        if (r.solvedCount() != r.size() || r.size() < 2)
+            throw CliError("--duration: every point must be solved to time the path");
+        csv.dt = duration / static_cast<double>(r.size() - 1);
+        timed = timedJointDynamics(s.arm, r.joints, csv.dt);
+        csv.dynamics = &timed;
+    }
     if (out == "-") std::cout << jointCsvText(path, r, csv);
     else writeJointCsv(out, path, r, csv);
     if (p.isSet("save-scenario")) saveScenarioFile(s, p.value("save-scenario").toStdString());
@@ -132,6 +145,9 @@ int runSolve(const QStringList& arguments)
                  r.size() ? static_cast<double>(r.totalIterations()) / static_cast<double>(r.size()) : 0.0,
                  r.wallSeconds, r.size() ? r.wallSeconds * 1e6 / static_cast<double>(r.size()) : 0.0,
                  out == "-" ? "stdout" : out.c_str());
+    if (csv.dynamics)
+        std::fprintf(summary, "dynamics      timed over %.3f s: peak |tau| %.3f N m, actuator energy %.3f J\n",
+                     csv.dt * static_cast<double>(r.size() - 1), timed.torque.cwiseAbs().maxCoeff(), timed.energy[timed.energy.size() - 1]);
     return 0;
 }
 

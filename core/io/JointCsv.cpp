@@ -1,9 +1,11 @@
 #include "io/JointCsv.h"
 
+#include "dynamics/TimedJointTrajectory.h"
 #include "io/CsvNumber.h"
 
 #include <QFile>
 #include <QSaveFile>
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -35,7 +37,13 @@ std::string jointCsvText(const Path& path, const TrajectoryResult& result, const
     for (int j = 0; j < dof; ++j) out += ",q" + std::to_string(j + 1);
     out += ",x,y,error,iterations";
     if (options.workerColumn) out += ",worker";
-    out += ",status\n";
+    out += ",status";
+    if (options.dynamics) {
+        out += ",t";
+        for (int j = 0; j < dof; ++j) out += ",tau" + std::to_string(j + 1);
+        out += ",power,energy";
+    }
+    out += '\n';
     out.reserve(out.size() + result.size() * static_cast<std::size_t>(24 * (dof + 6)));
     for (std::size_t i = 0; i < result.size(); ++i) {
         const PointRecord& p = result.points[i];
@@ -51,6 +59,12 @@ std::string jointCsvText(const Path& path, const TrajectoryResult& result, const
         if (options.workerColumn) out += ',' + std::to_string(p.worker);
         out += ',';
         out += toString(p.status);
+        if (const TimedDynamics* d = options.dynamics) {
+            const auto c = static_cast<Eigen::Index>(i);
+            out += ',' + formatDouble(options.dt * static_cast<double>(i));
+            for (int j = 0; j < dof; ++j) out += ',' + formatDouble(d->torque(j, c));
+            out += ',' + formatDouble(d->power[c]) + ',' + formatDouble(d->energy[c]);
+        }
         out += '\n';
     }
     return out;
@@ -77,11 +91,14 @@ JointCsvContents parseJointCsv(const std::string& text, const std::string& sourc
     const auto header = splitCsv(line);
     // Expected: index,x_ref,y_ref,q1..qn,x,y,error,iterations[,worker],status
     JointCsvContents c;
-    c.hasWorkerColumn = header.size() >= 2 && header[header.size() - 2] == "worker";
-    const int tail = c.hasWorkerColumn ? 6 : 5;  // x,y,error,iterations[,worker],status
-    const int dof = static_cast<int>(header.size()) - 3 - tail;
-    if (header.size() < 3 || header[0] != "index" || header[1] != "x_ref" || header[2] != "y_ref" || dof < 1)
-        throw FileFormatError(sourceName + ":1: not a joint CSV header (index,x_ref,y_ref,q1..qn,x,y,...)");
+    // Columns: index,x_ref,y_ref,q1..qn,x,y,error,iterations[,worker],status[,t,tau1..taun,power,energy]
+    const auto statusIt = std::find(header.begin(), header.end(), "status");
+    const int statusCol = static_cast<int>(statusIt - header.begin());
+    c.hasWorkerColumn = statusIt != header.end() && statusCol > 0 && header[static_cast<std::size_t>(statusCol - 1)] == "worker";
+    const int dof = statusCol - 7 - (c.hasWorkerColumn ? 1 : 0);
+    if (header.size() < 3 || header[0] != "index" || header[1] != "x_ref" || header[2] != "y_ref" ||
+        statusIt == header.end() || dof < 1)
+        throw FileFormatError(sourceName + ":1: not a joint CSV header (index,x_ref,y_ref,q1..qn,x,y,...,status)");
     std::vector<std::vector<double>> q;
     int lineNo = 1;
     while (std::getline(in, line)) {
@@ -107,7 +124,7 @@ JointCsvContents parseJointCsv(const std::string& text, const std::string& sourc
         p.error = num(k + 2);
         p.iterations = static_cast<std::int32_t>(num(k + 3));
         if (c.hasWorkerColumn) p.worker = static_cast<std::int16_t>(num(k + 4));
-        p.status = statusFromString(f.back(), where);
+        p.status = statusFromString(f[static_cast<std::size_t>(statusCol)], where);
         c.result.points.push_back(p);
     }
     c.result.joints.resize(dof, static_cast<Eigen::Index>(q.size()));

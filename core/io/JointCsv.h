@@ -13,8 +13,13 @@
 
 namespace variplan {
 
+struct TimedDynamics;
+
 struct JointCsvOptions {
     bool workerColumn = true;
+    /// When set (the path was timed), columns t, tau1..taun (N m), power (W), energy (J) follow.
+    const TimedDynamics* dynamics = nullptr;
+    double dt = 0.0;  ///< s between samples, with `dynamics`
 };
 
 std::string jointCsvText(const Path& path, const TrajectoryResult& result,

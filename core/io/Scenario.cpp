@@ -174,6 +174,7 @@ void readTrajectory(const JsonReader& r, Scenario& s)
         withField(r.field("warm_start") + ": ", [&] { t.warmStart = warmStartFromString(ws); });
     }
     t.chunkSize = r.integer("chunk_size", t.chunkSize, 1, 100000000);
+    t.anchorStride = r.integer("anchor_stride", t.anchorStride, 1, 100000000);
     r.rejectUnknownKeys();
 }
 
@@ -244,7 +245,8 @@ QJsonObject scenarioToJson(const Scenario& s)
         {"threads", s.trajectory.threads},
         {"scheme", QString::fromStdString(toString(s.trajectory.scheme))},
         {"warm_start", s.warmStartAuto ? QString("auto") : QString::fromStdString(toString(s.trajectory.warmStart))},
-        {"chunk_size", s.trajectory.chunkSize}};
+        {"chunk_size", s.trajectory.chunkSize},
+        {"anchor_stride", s.trajectory.anchorStride}};
     return QJsonObject{{"format", kFormat}, {"version", Scenario::kVersion},
                        {"name", QString::fromStdString(s.name)},
                        {"description", QString::fromStdString(s.description)},

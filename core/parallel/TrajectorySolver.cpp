@@ -35,6 +35,7 @@ void TrajectoryOptions::validate() const
 {
     if (threads < 0 || threads > 1024) throw std::invalid_argument("threads must be 0 (auto) .. 1024");
     if (chunkSize < 1) throw std::invalid_argument("trajectory.chunk_size must be >= 1");
+    if (anchorStride < 1) throw std::invalid_argument("trajectory.anchor_stride must be >= 1");
 }
 
 int TrajectoryOptions::resolvedThreads() const
@@ -165,11 +166,21 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         // Compute a few anchors ahead each time, so the other workers seldom find theirs missing
         // and block on the lock (a wake-up costs more than an anchor).
         const std::size_t lookahead = 4 * static_cast<std::size_t>(threads);
+        const std::size_t anchorStride = std::max<std::size_t>(1, static_cast<std::size_t>(options.anchorStride));
         auto anchor = [&](std::size_t c) -> IkResult& {
             if (anchorsReady.load(std::memory_order_acquire) <= c) {
                 std::lock_guard lock(anchorMutex);
                 const std::size_t last = std::min(anchors.size(), c + lookahead);
                 for (std::size_t k = anchorsReady.load(std::memory_order_relaxed); k < last; ++k) {
+                    // Walk to the anchor through intermediate points of the previous chunk, so
+                    // the anchor drifts along the self-motion manifold as the chunk's own walk
+                    // does (a single 50-point jump left a joint-step glitch at every boundary).
+                    if (k > 0)
+                        for (std::size_t i = (k - 1) * chunk + anchorStride; i < k * chunk; i += anchorStride) {
+                            run.solvePoint(i, anchorStart, anchorWorkspace, anchors[k]);
+                            anchorStart.q = anchors[k].q;
+                            anchorStart.gain = anchors[k].gain;
+                        }
                     run.solvePoint(k * chunk, anchorStart, anchorWorkspace, anchors[k]);
                     anchorStart.q = anchors[k].q;
                     anchorStart.gain = anchors[k].gain;

@@ -42,6 +42,9 @@ struct TrajectoryOptions {
     /// Run every point in the calling thread without the pool (the paper's "serial" column);
     /// gives the same result as any thread count of the same scheme.
     bool serial = false;
+    /// Chunked + previous: the anchor chain walks through every anchorStride-th point (1 = every
+    /// point: anchors then match a serial walk exactly; chunkSize = one jump per anchor).
+    int anchorStride = 10;
     int chunkSize = 50;  ///< points per chunk (Chunked); part of the result's definition, not a tuning knob for threads
 
     void validate() const;
