@@ -5,6 +5,7 @@
 // static forces by virtual work; a closed-form two-link check.
 #include "dynamics/PkmDynamics.h"
 #include "dynamics/SerialArmDynamics.h"
+#include "dynamics/TimedJointTrajectory.h"
 #include "model/Kinematics.h"
 
 #include <Eigen/Eigenvalues>
@@ -234,6 +235,24 @@ private slots:
         const double tau1 = g * (2.0 * 0.25 + 2.0 * 0.5 + 0.5 * 0.5) * c1 + tau2;
         const Eigen::VectorXd tau = inverseDynamics(two, q, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
         QVERIFY(std::abs(tau[0] - tau1) < 1e-12 && std::abs(tau[1] - tau2) < 1e-12);
+    }
+
+    void timedTrajectoryDynamics()
+    {
+        const SerialArm arm = testArm();
+        // Standing still: torques are the gravity load, no power, no energy.
+        const Eigen::MatrixXd still = arm.initialConfiguration.replicate(1, 5);
+        const TimedDynamics s = timedJointDynamics(arm, still, 0.1);
+        for (Eigen::Index i = 0; i < 5; ++i) QVERIFY((s.torque.col(i) - serialGravity(arm, arm.initialConfiguration)).norm() < 1e-9);
+        QCOMPARE(s.energy[4], 0.0);
+        // A uniform rotation of joint 1 at 1 rad/s: central differences recover the rate exactly.
+        Eigen::MatrixXd spin(3, 11);
+        for (int i = 0; i < 11; ++i) spin.col(i) = arm.initialConfiguration + Eigen::Vector3d(0.01 * i, 0, 0);
+        const TimedDynamics d = timedJointDynamics(arm, spin, 0.01);
+        QVERIFY(std::abs(d.velocity(0, 5) - 1.0) < 1e-9);
+        QVERIFY(std::abs(d.acceleration(0, 5)) < 1e-6);
+        QVERIFY(d.energy[10] > 0.0);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, timedJointDynamics(arm, spin, 0.0));
     }
 
     void serialEnergyBalanceInForwardSimulation()

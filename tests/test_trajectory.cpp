@@ -79,9 +79,10 @@ private slots:
         const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QCOMPARE(r.count(IkStatus::Converged), std::size_t(1000));
         QVERIFY(r.worstError() <= 1e-9);
-        // 1000 points on a 1.26 m circle: ~1.3 mm apart, a few mrad of joint motion; a branch
-        // flip would show as a step of a large fraction of a radian.
-        QVERIFY2(r.largestJointStep() < 0.05, qPrintable(QString::number(r.largestJointStep())));
+        // 1000 points on a 1.26 m circle: ~1.3 mm apart, about 3.5 mrad of joint motion per step. A
+        // branch flip would be a large fraction of a radian; a chunk boundary whose anchor drifted
+        // differently from the chunk's own walk showed as 14 mrad before the anchor chain walked.
+        QVERIFY2(r.largestJointStep() < 0.005, qPrintable(QString::number(r.largestJointStep())));
         for (std::size_t i = 0; i < r.size(); ++i)
             QVERIFY((forwardKinematics(s.arm, r.joints.col(static_cast<Eigen::Index>(i))) - path.points[i]).norm() <= 1e-9);
     }
