@@ -7,6 +7,7 @@ qt_add_executable(variplan-cli
   cli/PlanCommand.h cli/PlanCommand.cpp
   cli/StudyCommand.h cli/StudyCommand.cpp
   cli/TextTable.h cli/TextTable.cpp
+  cli/OptionValues.h cli/OptionValues.cpp
 )
 set_target_properties(variplan-cli PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(variplan-cli PRIVATE variplan_core variplan_warnings)

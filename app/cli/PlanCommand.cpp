@@ -1,6 +1,7 @@
 #include "cli/PlanCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/OptionValues.h"
 #include "io/PlanCsv.h"
 #include "io/PlanningScenario.h"
 #include "planning/AugmentedLagrangian.h"
@@ -14,16 +15,6 @@
 
 namespace variplan::cli {
 
-namespace {
-double number(const QCommandLineParser& p, const char* name)
-{
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError(std::string("--") + name + ": expected a number, got '" + p.value(name).toStdString() + "'");
-    return v;
-}
-}  // namespace
 
 int runPlan(const QStringList& arguments)
 {
@@ -55,16 +46,12 @@ int runPlan(const QStringList& arguments)
     PlanningCase c = loadPlanningCase(pos[1].toStdString());  // ScenarioError: exit 2 with the field named
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "al";
     if (solver != "al" && solver != "ipopt") throw CliError("--solver: expected al or ipopt, got '" + solver + "'");
-    if (p.isSet("intervals")) {
-        bool ok = false;
-        c.settings.intervals = p.value("intervals").toInt(&ok);
-        if (!ok) throw CliError("--intervals: expected an integer");
-    }
-    if (p.isSet("u")) c.settings.weights.U = number(p, "u") * Eigen::Matrix2d::Identity();
-    if (p.isSet("q")) c.settings.weights.Q = number(p, "q") * Eigen::Matrix2d::Identity();
-    if (p.isSet("iota")) c.settings.weights.iota = number(p, "iota");
-    if (p.isSet("delta")) c.settings.weights.delta = number(p, "delta");
-    if (p.isSet("ee-mass")) c.pkm.endEffectorMass = number(p, "ee-mass");
+    c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
+    if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::Matrix2d::Identity();
+    if (p.isSet("q")) c.settings.weights.Q = numberOption(p, "q") * Eigen::Matrix2d::Identity();
+    if (p.isSet("iota")) c.settings.weights.iota = numberOption(p, "iota");
+    if (p.isSet("delta")) c.settings.weights.delta = numberOption(p, "delta");
+    if (p.isSet("ee-mass")) c.pkm.endEffectorMass = numberOption(p, "ee-mass");
 
     const PkmTimeEnergyProblem problem = [&] {
         try {

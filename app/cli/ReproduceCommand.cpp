@@ -1,6 +1,7 @@
 #include "cli/ReproduceCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "studies/Seed000Tables.h"
 #include "planning/AugmentedLagrangian.h"
@@ -150,17 +151,8 @@ int runReproduce(const QStringList& arguments)
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("reproduce: expected one of table1, table2, table3, seed001-table2");
     if (pos[1] == "seed001-table2") return reproduceSeed001Table2();
-    auto intOption = [&](const char* name, int fallback, int min, int max) {
-        if (!p.isSet(name)) return fallback;
-        bool ok = false;
-        const int v = p.value(name).toInt(&ok);
-        if (!ok || v < min || v > max)
-            throw CliError(std::string("--") + name + ": expected an integer in " + std::to_string(min) + ".." +
-                           std::to_string(max));
-        return v;
-    };
     const int cores = std::max(1, QThread::idealThreadCount());
-    const int threads = intOption("threads", 0, 0, 1024);
+    const int threads = integerOption(p, "threads", 0, 1024, 0);
     const std::vector<Scenario> scenarios = seed000Scenarios();
     const std::string table = pos[1].toStdString();
 
@@ -180,8 +172,8 @@ int runReproduce(const QStringList& arguments)
         return 0;
     }
     if (table == "table3") {
-        const int maxThreads = intOption("max-threads", std::max(4, cores), 1, 1024);
-        const int repeats = intOption("repeats", 5, 1, 1000);
+        const int maxThreads = integerOption(p, "max-threads", 1, 1024, std::max(4, cores));
+        const int repeats = integerOption(p, "repeats", 1, 1000, 5);
         printSettings(scenarios.front(), maxThreads);
         std::cout << format("This machine has %d cores: counts above that share cores, so their efficiency\n"
                             "falls by construction. Times are the best of %d runs.\n\n", cores, repeats);

@@ -1,6 +1,7 @@
 #include "cli/SolveCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
@@ -14,25 +15,6 @@
 namespace variplan::cli {
 
 namespace {
-
-double parseNumber(const QCommandLineParser& p, const QString& name)
-{
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError("--" + name.toStdString() + ": expected a number, got '" + p.value(name).toStdString() + "'");
-    return v;
-}
-
-int parseInt(const QCommandLineParser& p, const QString& name, int min, int max)
-{
-    bool ok = false;
-    const int v = p.value(name).toInt(&ok);
-    if (!ok || v < min || v > max)
-        throw CliError("--" + name.toStdString() + ": expected an integer in " + std::to_string(min) + ".." +
-                       std::to_string(max) + ", got '" + p.value(name).toStdString() + "'");
-    return v;
-}
 
 template <class F>
 auto flag(const char* name, F&& f)
@@ -85,7 +67,7 @@ int runSolve(const QStringList& arguments)
 
     Scenario s = loadScenario(pos[1].toStdString());
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
-    if (p.isSet("threads")) s.trajectory.threads = parseInt(p, "threads", 0, 1024);
+    if (p.isSet("threads")) s.trajectory.threads = integerOption(p, "threads", 0, 1024, 0);
     if (p.isSet("scheme"))
         s.trajectory.scheme = flag("scheme", [&] { return trajectorySchemeFromString(p.value("scheme").toStdString()); });
     if (p.isSet("warm-start")) {
@@ -93,14 +75,14 @@ int runSolve(const QStringList& arguments)
         s.warmStartAuto = w == "auto";
         if (!s.warmStartAuto) s.trajectory.warmStart = flag("warm-start", [&] { return warmStartFromString(w); });
     }
-    if (p.isSet("chunk-size")) s.trajectory.chunkSize = parseInt(p, "chunk-size", 1, 100000000);
-    if (p.isSet("k0-mm")) s.seed.initialGain = gainFromMillimetreUnits(parseNumber(p, "k0-mm"), s.seed.objective);
-    if (p.isSet("decrement")) s.seed.decrementFactor = parseNumber(p, "decrement");
-    if (p.isSet("max-error")) s.seed.maxError = parseNumber(p, "max-error");
-    if (p.isSet("tolerance")) s.newton.tolerance = parseNumber(p, "tolerance");
+    if (p.isSet("chunk-size")) s.trajectory.chunkSize = integerOption(p, "chunk-size", 1, 100000000, 50);
+    if (p.isSet("k0-mm")) s.seed.initialGain = gainFromMillimetreUnits(numberOption(p, "k0-mm"), s.seed.objective);
+    if (p.isSet("decrement")) s.seed.decrementFactor = numberOption(p, "decrement");
+    if (p.isSet("max-error")) s.seed.maxError = numberOption(p, "max-error");
+    if (p.isSet("tolerance")) s.newton.tolerance = numberOption(p, "tolerance");
     if (p.isSet("criterion"))
         s.newton.criterion = flag("criterion", [&] { return secondaryCriterionFromString(p.value("criterion").toStdString()); });
-    if (p.isSet("lambda")) s.newton.criterionWeight = parseNumber(p, "lambda");
+    if (p.isSet("lambda")) s.newton.criterionWeight = numberOption(p, "lambda");
     flag("k0-mm/decrement/max-error", [&] { s.seed.validate(); return 0; });
     flag("tolerance/criterion/lambda", [&] { s.newton.validate(); return 0; });
 
@@ -115,7 +97,7 @@ int runSolve(const QStringList& arguments)
     csv.workerColumn = !p.isSet("no-worker-column");
     TimedDynamics timed;
     if (p.isSet("duration")) {
-        const double duration = parseNumber(p, "duration");
+        const double duration = numberOption(p, "duration");
         if (!(duration > 0)) throw CliError("--duration: must be > 0 s");
         if (r.solvedCount() != r.size() || r.size() < 2)
             throw CliError("--duration: every point must be solved to time the path");

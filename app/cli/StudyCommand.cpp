@@ -1,6 +1,7 @@
 #include "cli/StudyCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "io/CsvNumber.h"
 #include "io/PathCsv.h"
@@ -56,15 +57,8 @@ int runStudy(const QStringList& arguments)
     }
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
     if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
-    auto integer = [&](const char* name, int min, int max, int fallback) {
-        if (!p.isSet(name)) return fallback;
-        bool ok = false;
-        const int v = p.value(name).toInt(&ok);
-        if (!ok || v < min || v > max) throw CliError(std::string("--") + name + ": expected an integer in " + std::to_string(min) + ".." + std::to_string(max));
-        return v;
-    };
-    base.settings.intervals = integer("intervals", 2, 100000, base.settings.intervals);
-    const int threads = integer("threads", 0, 1024, 0);
+    base.settings.intervals = integerOption(p, "intervals", 2, 100000, base.settings.intervals);
+    const int threads = integerOption(p, "threads", 0, 1024, 0);
 
     std::vector<StudyPoint> points;
     try {
