@@ -175,13 +175,16 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
                     // Walk to the anchor through intermediate points of the previous chunk, so
                     // the anchor drifts along the self-motion manifold as the chunk's own walk
                     // does (a single 50-point jump left a joint-step glitch at every boundary).
+                    int walkIterations = 0;  // counted with the anchor: work spent to reach it
                     if (k > 0)
                         for (std::size_t i = (k - 1) * chunk + anchorStride; i < k * chunk; i += anchorStride) {
                             run.solvePoint(i, anchorStart, anchorWorkspace, anchors[k]);
+                            walkIterations += anchors[k].iterations;
                             anchorStart.q = anchors[k].q;
                             anchorStart.gain = anchors[k].gain;
                         }
                     run.solvePoint(k * chunk, anchorStart, anchorWorkspace, anchors[k]);
+                    anchors[k].iterations += walkIterations;
                     anchorStart.q = anchors[k].q;
                     anchorStart.gain = anchors[k].gain;
                     anchorsReady.store(k + 1, std::memory_order_release);
