@@ -178,6 +178,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     double eta = std::pow(rho, -o.initialFeasibilityExponent);
     result.status = PlanStatus::MaxIterations;
     result.message = "outer iteration limit reached";
+    LbfgsMemory memory;
     for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
         LbfgsOptions inner = o.inner;
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
@@ -200,8 +201,9 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             }
             inner.scale /= inner.scale.maxCoeff();
         }
+        if (!o.keepInnerMemory) memory.clear();  // secant pairs stay valid whatever the preconditioner
         const LbfgsResult lr = minimizeLbfgs(
-            [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner);
+            [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner, &memory);
         result.innerIterations += lr.iterations;
         const double viol = model.violation(x);
         const Eigen::VectorXd z = model.toFull(x);

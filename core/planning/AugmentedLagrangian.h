@@ -36,6 +36,8 @@ struct AugmentedLagrangianOptions {
     /// Diagonal preconditioner for L-BFGS from the merit function's curvature along each
     /// variable, re-estimated every outer iteration (2 gradient evaluations per variable).
     bool diagonalPreconditioner = true;
+    /// Carry L-BFGS's curvature pairs from one outer iteration to the next.
+    bool keepInnerMemory = false;  // measured: no faster on seed001-line (N = 10 .. 100)
     /// Typical magnitude of each solver variable (overrides the automatic preconditioner).
     Eigen::VectorXd variableScale;
     /// Warm start (a full variable vector); empty = the problem's initial point.

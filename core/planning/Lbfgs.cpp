@@ -98,8 +98,14 @@ struct LineSearch {
 
 }  // namespace
 
-LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& opt)
+LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& opt,
+                          LbfgsMemory* memory)
 {
+    LbfgsMemory local;
+    LbfgsMemory& mem = memory ? *memory : local;
+    auto& S = mem.s;
+    auto& Y = mem.y;
+    auto& rho = mem.rho;
     const bool bounded = opt.lower.size() == x.size() && opt.upper.size() == x.size();
     auto project = [&](Eigen::VectorXd& v) {
         if (bounded) v = v.cwiseMax(opt.lower).cwiseMin(opt.upper);
@@ -119,8 +125,6 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     Eigen::VectorXd grad(x.size());
     double value = f(x, grad);
     ++r.evaluations;
-    std::deque<Eigen::VectorXd> S, Y;
-    std::deque<double> rho;
     Eigen::VectorXd dir(x.size()), q(x.size());
     std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
     while (true) {

@@ -4,6 +4,7 @@
 // satisfies the strong Wolfe conditions (Nocedal & Wright, Algorithms 3.5-3.6).
 
 #include <Eigen/Core>
+#include <deque>
 #include <functional>
 
 namespace variplan {
@@ -33,8 +34,17 @@ struct LbfgsResult {
     bool lineSearchFailed = false;
 };
 
+/// The stored curvature pairs; passing the same object to consecutive calls carries them over (the
+/// augmented Lagrangian's merit changes little from one outer iteration to the next).
+struct LbfgsMemory {
+    std::deque<Eigen::VectorXd> s, y;
+    std::deque<double> rho;
+    void clear() { s.clear(); y.clear(); rho.clear(); }
+};
+
 /// f(x, grad) returns the value and writes the gradient. x is updated in place.
 using ObjectiveWithGradient = std::function<double(const Eigen::VectorXd&, Eigen::VectorXd&)>;
-LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& options);
+LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& options,
+                          LbfgsMemory* memory = nullptr);
 
 }  // namespace variplan
