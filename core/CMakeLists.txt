@@ -18,6 +18,7 @@ add_library(variplan_core STATIC
   parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
   parallel/JobRunner.h parallel/JobRunner.cpp
   io/CsvNumber.h io/CsvNumber.cpp
+  io/FileIo.h io/FileIo.cpp
   io/PathCsv.h io/PathCsv.cpp
   io/JointCsv.h io/JointCsv.cpp
   io/JsonReader.h io/JsonReader.cpp

@@ -3,12 +3,11 @@
 #include "cli/CliError.h"
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
+#include "io/FileIo.h"
 #include "io/CsvNumber.h"
-#include "io/PathCsv.h"
 #include "studies/PlanningStudies.h"
 
 #include <QCommandLineParser>
-#include <QSaveFile>
 #include <cmath>
 #include <iostream>
 
@@ -78,11 +77,7 @@ int runStudy(const QStringList& arguments)
     }
     std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
               << ", solver " << solver << ")\n" << t.render();
-    if (p.isSet("out")) {
-        QSaveFile f(p.value("out"));
-        if (!f.open(QIODevice::WriteOnly) || f.write(csv.data(), static_cast<qint64>(csv.size())) != static_cast<qint64>(csv.size()) || !f.commit())
-            throw FileFormatError(p.value("out").toStdString() + ": cannot write; the previous file is unchanged");
-    }
+    if (p.isSet("out")) writeFileAtomically(p.value("out").toStdString(), csv);
     return 0;
 }
 

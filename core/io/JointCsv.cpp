@@ -1,10 +1,9 @@
 #include "io/JointCsv.h"
 
 #include "dynamics/TimedJointTrajectory.h"
+#include "io/FileIo.h"
 #include "io/CsvNumber.h"
 
-#include <QFile>
-#include <QSaveFile>
 #include <algorithm>
 #include <limits>
 #include <sstream>
@@ -73,14 +72,7 @@ std::string jointCsvText(const Path& path, const TrajectoryResult& result, const
 void writeJointCsv(const std::string& fileName, const Path& path, const TrajectoryResult& result,
                    const JointCsvOptions& options)
 {
-    const std::string text = jointCsvText(path, result, options);
-    QSaveFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::WriteOnly))
-        throw FileFormatError(fileName + ": cannot write (" + file.errorString().toStdString() + ")");
-    if (file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) ||
-        !file.commit())
-        throw FileFormatError(fileName + ": write failed (" + file.errorString().toStdString() +
-                              "); the previous file is unchanged");
+    writeFileAtomically(fileName, jointCsvText(path, result, options));
 }
 
 JointCsvContents parseJointCsv(const std::string& text, const std::string& sourceName)
@@ -135,10 +127,7 @@ JointCsvContents parseJointCsv(const std::string& text, const std::string& sourc
 
 JointCsvContents readJointCsv(const std::string& fileName)
 {
-    QFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::ReadOnly))
-        throw FileFormatError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
-    return parseJointCsv(file.readAll().toStdString(), fileName);
+    return parseJointCsv(readFileText(fileName), fileName);
 }
 
 }  // namespace variplan

@@ -1,8 +1,8 @@
 #include "io/PathCsv.h"
 
 #include "io/CsvNumber.h"
+#include "io/FileIo.h"
 
-#include <QFile>
 #include <QFileInfo>
 #include <cmath>
 #include <sstream>
@@ -43,11 +43,8 @@ Path parsePathCsv(const std::string& text, const std::string& sourceName)
 
 Path loadPathCsv(const std::string& fileName)
 {
-    QFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::ReadOnly))
-        throw FileFormatError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
-    Path p = parsePathCsv(file.readAll().toStdString(), fileName);
-    p.name = QFileInfo(file).completeBaseName().toStdString();
+    Path p = parsePathCsv(readFileText(fileName), fileName);
+    p.name = QFileInfo(QString::fromStdString(fileName)).completeBaseName().toStdString();
     return p;
 }
 

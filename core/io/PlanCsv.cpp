@@ -1,9 +1,8 @@
 #include "io/PlanCsv.h"
 
 #include "io/CsvNumber.h"
-#include "io/PathCsv.h"
+#include "io/FileIo.h"
 
-#include <QSaveFile>
 #include <limits>
 
 namespace variplan {
@@ -28,12 +27,7 @@ std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::Vector
 
 void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z)
 {
-    const std::string text = planCsvText(problem, z);
-    QSaveFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::WriteOnly) ||
-        file.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !file.commit())
-        throw FileFormatError(fileName + ": cannot write (" + file.errorString().toStdString() +
-                              "); the previous file is unchanged");
+    writeFileAtomically(fileName, planCsvText(problem, z));
 }
 
 }  // namespace variplan

@@ -1,12 +1,12 @@
 #include "io/PlanningScenario.h"
 
+#include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "io/Scenario.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 namespace variplan {
 
@@ -173,15 +173,12 @@ PlanningCase loadPlanningCase(const std::string& nameOrFile)
 {
     for (const auto& n : seed001CaseNames())
         if (n == nameOrFile) return seed001Case(n);
-    QFile file(QString::fromStdString(nameOrFile));
-    if (!file.open(QIODevice::ReadOnly))
+    if (!QFile::exists(QString::fromStdString(nameOrFile)))
         throw ScenarioError("planning scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-line, seed001-passage)");
-    QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &err);
-    if (err.error != QJsonParseError::NoError || !doc.isObject())
-        throw ScenarioError(nameOrFile + ": invalid JSON at offset " + std::to_string(err.offset) + ": " + err.errorString().toStdString());
     try {
-        return planningCaseFromJson(doc.object());
+        return planningCaseFromJson(readJsonObjectFile(nameOrFile));
+    } catch (const FileFormatError& e) {
+        throw ScenarioError(e.what());
     } catch (const std::exception& e) {
         throw ScenarioError(nameOrFile + ": " + e.what());
     }
@@ -189,10 +186,11 @@ PlanningCase loadPlanningCase(const std::string& nameOrFile)
 
 void savePlanningCaseFile(const PlanningCase& c, const std::string& fileName)
 {
-    const QByteArray bytes = QJsonDocument(planningCaseToJson(c)).toJson(QJsonDocument::Indented);
-    QSaveFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw ScenarioError(fileName + ": cannot save (" + file.errorString().toStdString() + "); the previous file is unchanged");
+    try {
+        writeFileAtomically(fileName, QJsonDocument(planningCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
+    } catch (const FileFormatError& e) {
+        throw ScenarioError(e.what());
+    }
 }
 
 }  // namespace variplan

@@ -1,5 +1,6 @@
 #include "io/Scenario.h"
 
+#include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "path/PathShapes.h"
 
@@ -8,7 +9,6 @@
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 namespace variplan {
 
@@ -293,20 +293,13 @@ TrajectoryOptions Scenario::resolvedTrajectory() const
 
 Scenario loadScenarioFile(const std::string& fileName)
 {
-    QFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::ReadOnly))
-        throw ScenarioError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
-    QJsonParseError err{};
-    const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &err);
-    if (err.error != QJsonParseError::NoError)
-        throw ScenarioError(fileName + ": invalid JSON at offset " + std::to_string(err.offset) + ": " +
-                            err.errorString().toStdString());
-    if (!doc.isObject()) throw ScenarioError(fileName + ": the top level must be a JSON object");
     try {
-        Scenario s = scenarioFromJson(doc.object());
-        const QString dir = fileName.rfind(":/", 0) == 0 ? QString() : QFileInfo(file).absolutePath();
-        s.baseDirectory = dir.toStdString();
+        Scenario s = scenarioFromJson(readJsonObjectFile(fileName));
+        const bool resource = fileName.rfind(":/", 0) == 0;
+        s.baseDirectory = resource ? std::string() : QFileInfo(QString::fromStdString(fileName)).absolutePath().toStdString();
         return s;
+    } catch (const FileFormatError& e) {
+        throw ScenarioError(e.what());
     } catch (const std::exception& e) {
         throw ScenarioError(fileName + ": " + e.what());
     }
@@ -314,11 +307,11 @@ Scenario loadScenarioFile(const std::string& fileName)
 
 void saveScenarioFile(const Scenario& scenario, const std::string& fileName)
 {
-    const QByteArray bytes = QJsonDocument(scenarioToJson(scenario)).toJson(QJsonDocument::Indented);
-    QSaveFile file(QString::fromStdString(fileName));
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        throw ScenarioError(fileName + ": cannot save (" + file.errorString().toStdString() +
-                            "); the previous file is unchanged");
+    try {
+        writeFileAtomically(fileName, QJsonDocument(scenarioToJson(scenario)).toJson(QJsonDocument::Indented).toStdString());
+    } catch (const FileFormatError& e) {
+        throw ScenarioError(e.what());
+    }
 }
 
 std::vector<std::string> builtinScenarioNames()
