@@ -3,9 +3,18 @@
 #include "cli/CliError.h"
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 namespace variplan::cli {
+
+bool parseOrShowHelp(QCommandLineParser& p, const QStringList& arguments)
+{
+    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
+    if (!p.isSet("help")) return false;
+    std::cout << p.helpText().toStdString();
+    return true;
+}
 
 double numberOption(const QCommandLineParser& p, const QString& name)
 {

@@ -36,11 +36,7 @@ int runPlan(const QStringList& arguments)
         {"delta", "Weight on singularity avoidance (default 0).", "W"},
         {"ee-mass", "End-effector mass in kg (default 20).", "KG"},
     });
-    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
-    if (p.isSet("help")) {
-        std::cout << p.helpText().toStdString();
-        return 0;
-    }
+    if (parseOrShowHelp(p, arguments)) return 0;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage or a file)");
     PlanningCase c = loadPlanningCase(pos[1].toStdString());  // ScenarioError: exit 2 with the field named

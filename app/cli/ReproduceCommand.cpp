@@ -143,11 +143,7 @@ int runReproduce(const QStringList& arguments)
     p.addOptions({{"threads", "Worker threads for tables 1 and 2 (0 = one per core).", "N"},
                   {"max-threads", "Table 3: largest worker count (default max(4, cores)).", "P"},
                   {"repeats", "Table 3: runs per cell, best kept (default 5).", "R"}});
-    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
-    if (p.isSet("help")) {
-        std::cout << p.helpText().toStdString();
-        return 0;
-    }
+    if (parseOrShowHelp(p, arguments)) return 0;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("reproduce: expected one of table1, table2, table3, seed001-table2");
     if (pos[1] == "seed001-table2") return reproduceSeed001Table2();

@@ -57,11 +57,7 @@ int runSolve(const QStringList& arguments)
         {"duration", "Time the path uniformly over this many seconds and add t, joint torques, power and energy\n"
                      "columns (inverse dynamics of the arm's uniform links and payload).", "S"},
     });
-    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
-    if (p.isSet("help")) {
-        std::cout << p.helpText().toStdString();
-        return 0;
-    }
+    if (parseOrShowHelp(p, arguments)) return 0;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("solve: expected exactly one SCENARIO (see variplan-cli solve --help)");
 

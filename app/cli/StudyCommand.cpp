@@ -28,11 +28,7 @@ int runStudy(const QStringList& arguments)
                   {"intervals", "Sampling intervals N (default 30).", "N"},
                   {"threads", "Parallel jobs (0 = one per core).", "N"},
                   {"out", "Also write the table as CSV.", "FILE"}});
-    if (!p.parse(arguments)) throw CliError(p.errorText().toStdString());
-    if (p.isSet("help")) {
-        std::cout << p.helpText().toStdString();
-        return 0;
-    }
+    if (parseOrShowHelp(p, arguments)) return 0;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 3) throw CliError("study: expected PARAMETER and SCENARIO (see variplan-cli study --help)");
     StudyParameter parameter;
