@@ -31,6 +31,7 @@ add_library(variplan_core STATIC
   planning/PlanResult.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp
   planning/Lbfgs.h planning/Lbfgs.cpp
+  planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp
   planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
   planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp
   io/PlanCsv.h io/PlanCsv.cpp

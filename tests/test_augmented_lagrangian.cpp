@@ -1,8 +1,10 @@
 // The augmented Lagrangian and its L-BFGS inner loop: L-BFGS on Rosenbrock, AL on a small problem
 // with a known optimum, the decoupled model's gradient pull-back against finite differences, and
-// AL against Ipopt on seed 001's line.
+// AL against Ipopt on seed 001's line, and the Newton preconditioner (restricted solves, modified
+// eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
+#include "planning/NewtonPreconditioner.h"
 #include "planning/TimeEnergyProblem.h"
 
 #include <QtTest>
@@ -62,6 +64,112 @@ private slots:
         QVERIFY(r.converged);
         QVERIFY((x - Eigen::Vector2d(1, 1)).norm() < 1e-7);
         QVERIFY(r.iterations < 100);
+    }
+
+    void newtonPreconditionerSolvesOnTheFreeVariables()
+    {
+        // A random SPD matrix: apply() must equal H_FF^-1 q_F on the free set, dense and sparse.
+        Eigen::MatrixXd a = Eigen::MatrixXd::Random(8, 8);
+        const Eigen::MatrixXd h = a * a.transpose() + 0.5 * Eigen::MatrixXd::Identity(8, 8);
+        const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(8, -1.0, 2.0);
+        std::vector<bool> free(8, true);
+        free[2] = free[5] = false;
+        std::vector<int> idx;
+        for (int i = 0; i < 8; ++i)
+            if (free[static_cast<std::size_t>(i)]) idx.push_back(i);
+        Eigen::MatrixXd hff(6, 6);
+        Eigen::VectorXd qf(6);
+        for (int i = 0; i < 6; ++i) {
+            qf[i] = q[idx[static_cast<std::size_t>(i)]];
+            for (int j = 0; j < 6; ++j) hff(i, j) = h(idx[static_cast<std::size_t>(i)], idx[static_cast<std::size_t>(j)]);
+        }
+        const Eigen::VectorXd expected = hff.ldlt().solve(qf);
+        NewtonPreconditioner dense, sparse;
+        QVERIFY(dense.setDense(h));
+        QVERIFY(sparse.setSparse(h.sparseView()));
+        for (NewtonPreconditioner* p : {&dense, &sparse}) {
+            Eigen::VectorXd r;
+            QVERIFY(p->apply(q, free, r));
+            QCOMPARE(r[2], 0.0);
+            QCOMPARE(r[5], 0.0);
+            for (int i = 0; i < 6; ++i) QVERIFY(std::abs(r[idx[static_cast<std::size_t>(i)]] - expected[i]) < 1e-9 * (1 + expected.norm()));
+        }
+    }
+
+    void newtonPreconditionerMakesAnIndefiniteMatrixDefinite()
+    {
+        // diag(4, -1, 1e-20): eigenvalues flipped and floored, so r = diag(1/4, 1, 1/(4e-10)) q
+        // and q^T r > 0 for every q (a descent direction).
+        const Eigen::Vector3d d(4.0, -1.0, 1e-20);
+        NewtonPreconditioner p;
+        QVERIFY(p.setDense(Eigen::MatrixXd(d.asDiagonal())));
+        Eigen::VectorXd r;
+        QVERIFY(p.apply(Eigen::Vector3d(1, 1, 1), {true, true, true}, r));
+        QVERIFY(std::abs(r[0] - 0.25) < 1e-12);
+        QVERIFY(std::abs(r[1] - 1.0) < 1e-12);
+        QVERIFY(std::abs(r[2] - 1.0 / 4e-10) < 1e-3 / 4e-10);
+        // A sparse indefinite matrix gets a positive shift instead.
+        NewtonPreconditioner s;
+        QVERIFY(s.setSparse(Eigen::MatrixXd(Eigen::Vector3d(4.0, -1e-9, 1.0).asDiagonal()).sparseView()));
+        QVERIFY(s.apply(Eigen::Vector3d(1, 1, 1), {true, true, true}, r));
+        QVERIFY((r.array() > 0).all());
+    }
+
+    void lbfgsWithTheExactInverseHessianTakesOneStep()
+    {
+        // Quadratic 1/2 x^T A x - b^T x with A's inverse as H0: one Newton step to the minimiser;
+        // the bound on x1 makes the step land on it, and the rest solve the restricted system.
+        Eigen::Matrix3d amat;
+        amat << 4, 1, 0, 1, 3, 1, 0, 1, 2;
+        const Eigen::Vector3d b(1, -2, 3);
+        auto f = [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+            g = amat * x - b;
+            return 0.5 * x.dot(amat * x) - b.dot(x);
+        };
+        NewtonPreconditioner pre;
+        QVERIFY(pre.setDense(amat));
+        LbfgsOptions o;
+        o.gradientTolerance = 1e-10;
+        o.initialInverseHessian = [&](const Eigen::VectorXd& q, const std::vector<bool>& free, Eigen::VectorXd& r) {
+            return pre.apply(q, free, r);
+        };
+        Eigen::VectorXd x = Eigen::Vector3d::Zero();
+        const LbfgsResult r = minimizeLbfgs(f, x, o);
+        QVERIFY(r.converged);
+        QCOMPARE(r.iterations, 1);
+        QVERIFY((x - amat.ldlt().solve(b)).norm() < 1e-10);
+        // Unconstrained minimiser has x1 = -5/3; with x1 >= -1 the optimum has x1 on its bound.
+        o.gradientTolerance = 1e-8;  // f changes below its rounding long before 1e-10 here
+        o.lower = Eigen::Vector3d(-10, -1, -10);
+        o.upper = Eigen::Vector3d::Constant(10);
+        x.setZero();
+        const LbfgsResult rb = minimizeLbfgs(f, x, o);
+        QVERIFY2(rb.converged, qPrintable(QString("it %1 ls %2 g %3 x %4 %5 %6").arg(rb.iterations).arg(rb.lineSearchFailed).arg(rb.gradientNorm).arg(x[0]).arg(x[1]).arg(x[2])));
+        QCOMPARE(x[1], -1.0);
+        // The restricted optimum: rows 0 and 2 of A x = b with x1 = -1.
+        QVERIFY(std::abs(4 * x[0] + x[1] - 1) < 1e-8);
+        QVERIFY(std::abs(x[1] + 2 * x[2] - 3) < 1e-8);
+        // Measured 11: the secant pairs of the steps before x1 reached its bound linger (see Lbfgs.cpp).
+        QVERIFY2(rb.iterations <= 15, qPrintable(QString::number(rb.iterations)));
+    }
+
+    void everyPreconditionerReachesTheSameOptimum()
+    {
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        using P = AugmentedLagrangianOptions::Preconditioner;
+        std::vector<double> objectives;
+        for (P pre : {P::Newton, P::Diagonal}) {
+            AugmentedLagrangianOptions o;
+            o.preconditioner = pre;
+            const PlanResult r = solveWithAugmentedLagrangian(p, o);
+            QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
+            QVERIFY(r.equalityViolation <= 1e-6 && r.inequalityViolation <= 1e-6);
+            objectives.push_back(r.objective);
+        }
+        QVERIFY2(std::abs(objectives[0] - objectives[1]) < 1e-4 * objectives[1],
+                 qPrintable(QString("newton %1 diagonal %2").arg(objectives[0], 0, 'g', 10).arg(objectives[1], 0, 'g', 10)));
     }
 
     void augmentedLagrangianFindsTheKnownOptimum()

@@ -35,6 +35,8 @@ int runPlan(const QStringList& arguments)
         {"iota", "Weight on time (default 1).", "W"},
         {"delta", "Weight on singularity avoidance (default 0).", "W"},
         {"ee-mass", "End-effector mass in kg (default 20).", "KG"},
+        {"preconditioner", "AL's L-BFGS initial inverse Hessian: newton (default), diagonal or none.",
+         "newton|diagonal|none"},
     });
     if (parseOrShowHelp(p, arguments)) return 0;
     const QStringList pos = p.positionalArguments();
@@ -42,6 +44,12 @@ int runPlan(const QStringList& arguments)
     PlanningCase c = loadPlanningCase(pos[1].toStdString());  // ScenarioError: exit 2 with the field named
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "al";
     if (solver != "al" && solver != "ipopt") throw CliError("--solver: expected al or ipopt, got '" + solver + "'");
+    using Preconditioner = AugmentedLagrangianOptions::Preconditioner;
+    const std::string pre = p.isSet("preconditioner") ? p.value("preconditioner").toStdString() : "newton";
+    if (pre != "newton" && pre != "diagonal" && pre != "none")
+        throw CliError("--preconditioner: expected newton, diagonal or none, got '" + pre + "'");
+    const Preconditioner preconditioner =
+        pre == "newton" ? Preconditioner::Newton : (pre == "diagonal" ? Preconditioner::Diagonal : Preconditioner::None);
     c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
     if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::Matrix2d::Identity();
     if (p.isSet("q")) c.settings.weights.Q = numberOption(p, "q") * Eigen::Matrix2d::Identity();
@@ -61,6 +69,7 @@ int runPlan(const QStringList& arguments)
         r = solveWithIpopt(problem);
     } else {
         AugmentedLagrangianOptions o;
+        o.preconditioner = preconditioner;
         o.describe = [&](const Eigen::VectorXd& z, OuterIterationRecord& rec) {
             rec.travelTime = problem.travelTime(z);
             rec.energy = problem.energy(z);

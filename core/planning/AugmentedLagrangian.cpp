@@ -1,5 +1,8 @@
 #include "planning/AugmentedLagrangian.h"
 
+#include "planning/NewtonPreconditioner.h"
+
+#include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
 
@@ -104,6 +107,87 @@ public:
         return la;
     }
 
+    /// Newton matrix of L_A with respect to z at the solver point x: the problem's Lagrangian
+    /// Hessian with the penalty's multipliers (d L_A / d g_i) plus the second derivative of the
+    /// penalty, rho s_i^2 grad g_i grad g_i^T, over the equality rows and active inequality rows.
+    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& x, double rho)
+    {
+        const Eigen::VectorXd z = toFull(x);
+        Eigen::VectorXd grad;
+        valueFull(z, grad, rho);  // leaves the rows' values, Jacobian and coefficients in g_, jac_, coef_
+        const Eigen::Index nz = z.size();
+        std::vector<Eigen::Triplet<double>> t;
+        if (p_.hasHessian()) {
+            Eigen::VectorXd hv;
+            p_.hessianValues(z, fScale_, coef_, hv);
+            const auto& hs = p_.hessianStructure();
+            for (std::size_t e = 0; e < hs.size(); ++e) {
+                const double value = hv[static_cast<Eigen::Index>(e)];
+                t.emplace_back(hs[e].row, hs[e].col, value);
+                if (hs[e].row != hs[e].col) t.emplace_back(hs[e].col, hs[e].row, value);
+            }
+        }
+        Eigen::VectorXd weight = Eigen::VectorXd::Zero(g_.size());
+        for (Eigen::Index i = 0; i < g_.size(); ++i) {
+            if (skip(i)) continue;
+            const double s2 = rowScale_[i] * rowScale_[i];
+            if (isEquality(i)) { weight[i] = rho * s2; continue; }
+            if (std::isfinite(gu_[i]) && lambda_[i] + rho * rowScale_[i] * (g_[i] - gu_[i]) > 0) weight[i] += rho * s2;
+            if (std::isfinite(gl_[i]) && lambdaLow_[i] + rho * rowScale_[i] * (gl_[i] - g_[i]) > 0) weight[i] += rho * s2;
+        }
+        std::vector<Eigen::Triplet<double>> jt;
+        for (std::size_t e = 0; e < structure_.size(); ++e)
+            if (weight[structure_[e].row] > 0)
+                jt.emplace_back(structure_[e].row, structure_[e].col, jac_[static_cast<Eigen::Index>(e)]);
+        Eigen::SparseMatrix<double> j(g_.size(), nz);
+        j.setFromTriplets(jt.begin(), jt.end());
+        for (Eigen::Index k = 0; k < nz; ++k) {
+            if (isProjected(k)) continue;
+            const bool active = (std::isfinite(zu_[k]) && boundUp_[k] + rho * (z[k] - zu_[k]) > 0) ||
+                                (std::isfinite(zl_[k]) && boundLow_[k] + rho * (zl_[k] - z[k]) > 0);
+            if (active) t.emplace_back(k, k, rho);
+        }
+        Eigen::SparseMatrix<double> h(nz, nz);
+        h.setFromTriplets(t.begin(), t.end());
+        const Eigen::SparseMatrix<double> jtwj = j.transpose() * weight.asDiagonal() * j;
+        return h + jtwj;
+    }
+
+    /// Factorises the Newton matrix in the solver's variables (dense S^T H S for controls).
+    bool factorizeNewton(const Eigen::VectorXd& x, double rho, NewtonPreconditioner& out)
+    {
+        const Eigen::SparseMatrix<double> h = newtonMatrix(x, rho);
+        if (!decoupled_) return out.setSparse(h);
+        // Row i of S = dz/du is the pull-back of the unit vector e_i.
+        const Eigen::VectorXd z = toFull(x);
+        Eigen::MatrixXd s(z.size(), x.size());
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(z.size()), row;
+        for (Eigen::Index i = 0; i < z.size(); ++i) {
+            e[i] = 1.0;
+            decoupled_->pullBack(z, e, row);
+            s.row(i) = row.transpose();
+            e[i] = 0.0;
+        }
+        // The recursion's own curvature: Hessian of gz^T z(u) for the fixed gradient gz = dL_A/dz,
+        // by central differences of the (cheap, dynamics-free) pull-back.
+        Eigen::VectorXd gz;
+        valueFull(z, gz, rho);
+        Eigen::MatrixXd curvature(x.size(), x.size());
+        Eigen::VectorXd zp, zm, gp, gm;
+        for (Eigen::Index j = 0; j < x.size(); ++j) {
+            const double step = 1e-6 * std::max(1.0, std::abs(x[j]));
+            Eigen::VectorXd xp = x, xm = x;
+            xp[j] += step;
+            xm[j] -= step;
+            decoupled_->expand(xp, zp);
+            decoupled_->expand(xm, zm);
+            decoupled_->pullBack(zp, gz, gp);
+            decoupled_->pullBack(zm, gz, gm);
+            curvature.col(j) = (gp - gm) / (2 * step);
+        }
+        return out.setDense(s.transpose() * (h * s) + 0.5 * (curvature + curvature.transpose()));
+    }
+
     /// Scaled violation: |c| for equalities, max(0, d) for inequalities (bounds included).
     double violation(const Eigen::VectorXd& x)
     {
@@ -179,15 +263,28 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     result.status = PlanStatus::MaxIterations;
     result.message = "outer iteration limit reached";
     LbfgsMemory memory;
+    NewtonPreconditioner newton;
+    using Preconditioner = AugmentedLagrangianOptions::Preconditioner;
+    // The dense reduced Newton matrix costs O(n^3) per rebuild: rebuilt every n^2/400 inner
+    // iterations (deterministic, unlike a timing rule), and not used beyond newtonMaxVariables.
+    const auto n = static_cast<double>(x.size());
+    const bool useNewton = o.preconditioner == Preconditioner::Newton && (!decoupled || n <= o.newtonMaxVariables);
+    const int refreshInterval = o.newtonRefreshInterval > 0 ? o.newtonRefreshInterval
+                                                            : std::max(5, static_cast<int>(n * n / 400.0));
     for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
         LbfgsOptions inner = o.inner;
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
         model.solverBounds(inner.lower, inner.upper);
         if (o.variableScale.size() == x.size()) inner.scale = o.variableScale;
-        else if (o.diagonalPreconditioner) {
+        else if (useNewton && model.factorizeNewton(x, rho, newton)) {
+            inner.initialInverseHessian = [&newton](const Eigen::VectorXd& q, const std::vector<bool>& free,
+                                                    Eigen::VectorXd& r) { return newton.apply(q, free, r); };
+            inner.refreshInterval = refreshInterval;
+            inner.refreshInitialInverseHessian = [&](const Eigen::VectorXd& y) { model.factorizeNewton(y, rho, newton); };
+        } else if (o.preconditioner != Preconditioner::None) {
             // Scale each variable by 1/sqrt of the merit function's curvature along it (central
             // differences of the gradient): an automatic diagonal preconditioner for L-BFGS.
-            Eigen::VectorXd g0(x.size()), gp(x.size()), gm(x.size());
+            Eigen::VectorXd gp(x.size()), gm(x.size());
             inner.scale.resize(x.size());
             for (Eigen::Index i = 0; i < x.size(); ++i) {
                 const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
@@ -227,8 +324,11 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             result.message = "the iterate became non-finite";
             break;
         }
+        // Done only when the unscaled rows meet the tolerance too (a force row scaled by 1/50
+        // would otherwise be accepted 50 times looser than asked).
+        const bool feasible = viol <= o.feasibilityTolerance && v.max() <= o.feasibilityTolerance;
         if (viol <= eta) {
-            if (viol <= o.feasibilityTolerance && lr.gradientNorm <= o.optimalityTolerance) {
+            if (feasible && lr.gradientNorm <= o.optimalityTolerance) {
                 result.status = PlanStatus::Optimal;
                 result.message = "converged: violation and optimality within tolerance";
                 break;
@@ -241,12 +341,12 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
                         return false;
                 return true;
             }();
-            if (viol <= o.feasibilityTolerance && stationary) {
+            if (feasible && stationary) {
                 result.status = PlanStatus::Acceptable;
                 result.message = "feasible; objective stationary over the last outer iterations";
                 break;
             }
-            if (viol <= o.feasibilityTolerance && lr.iterations == 0) {
+            if (feasible && lr.iterations == 0) {
                 // Feasible, and the inner loop can no longer improve (line search exhausted).
                 result.status = PlanStatus::Acceptable;
                 result.message = "feasible; no further progress at the inner tolerance";

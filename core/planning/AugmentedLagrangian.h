@@ -33,9 +33,21 @@ struct AugmentedLagrangianOptions {
     /// On a DecoupledNlp, iterate on the controls (v_k, h_k) only, states by the recursion (the
     /// paper's decoupled model); otherwise, or when false, on all variables.
     bool decoupled = true;
-    /// Diagonal preconditioner for L-BFGS from the merit function's curvature along each
-    /// variable, re-estimated every outer iteration (2 gradient evaluations per variable).
-    bool diagonalPreconditioner = true;
+    /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
+    /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact
+    ///            Lagrangian Hessian with the penalty's multipliers plus rho J^T J over the active
+    ///            rows (Gauss-Newton, the recursion's own curvature left out), shifted until
+    ///            positive definite and factorised (sparse on all variables; dense S^T H S on the
+    ///            controls of a decoupled problem, S = dz/du);
+    /// Diagonal - the merit function's curvature along each variable by central differences;
+    /// None     - gamma I (plain L-BFGS).
+    enum class Preconditioner { None, Diagonal, Newton };
+    Preconditioner preconditioner = Preconditioner::Newton;
+    /// Inner iterations between rebuilds of the Newton matrix (0 = max(5, n^2 / 400) for n solver
+    /// variables: measured on seed001-line, 20 at N = 30 and ~200 at N = 100 are the fastest).
+    int newtonRefreshInterval = 0;
+    /// Beyond this many controls the dense Newton matrix (O(n^3)) gives way to the diagonal one.
+    int newtonMaxVariables = 1200;
     /// Carry L-BFGS's curvature pairs from one outer iteration to the next.
     bool keepInnerMemory = false;  // measured: no faster on seed001-line (N = 10 .. 100)
     /// Typical magnitude of each solver variable (overrides the automatic preconditioner).

@@ -115,6 +115,20 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     auto frozen = [&](Eigen::Index i, const Eigen::VectorXd& g) {
         return bounded && ((x[i] <= opt.lower[i] && g[i] > 0) || (x[i] >= opt.upper[i] && g[i] < 0));
     };
+    // Variables within a small distance of a bound that the gradient pushes them towards: held
+    // too, and stepped straight onto the bound (the two-metric projection of Bertsekas), so the
+    // quasi-Newton step on the others is not cut short by each of them in turn.
+    const double nearFraction = opt.nearBoundFraction;
+    auto nearBound = [&](Eigen::Index i, const Eigen::VectorXd& g) -> double {
+        if (!bounded || nearFraction <= 0) return 0.0;
+        const double range = opt.upper[i] - opt.lower[i];
+        if (!std::isfinite(range)) return 0.0;
+        const double eps = nearFraction * range;
+        if (g[i] > 0 && x[i] - opt.lower[i] <= eps) return opt.lower[i] - x[i];
+        if (g[i] < 0 && opt.upper[i] - x[i] <= eps) return opt.upper[i] - x[i];
+        return 0.0;
+    };
+    auto held = [&](Eigen::Index i, const Eigen::VectorXd& g) { return frozen(i, g) || nearBound(i, g) != 0.0; };
     auto projectedGradientNorm = [&](const Eigen::VectorXd& g) {
         double m = 0.0;
         for (Eigen::Index i = 0; i < g.size(); ++i)
@@ -127,40 +141,50 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     ++r.evaluations;
     Eigen::VectorXd dir(x.size()), q(x.size());
     std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
+    std::vector<bool> free(static_cast<std::size_t>(x.size()));
     while (true) {
         r.gradientNorm = projectedGradientNorm(grad);
         if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
         if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
         if (r.iterations >= opt.maxIterations) break;
+        if (opt.refreshInterval > 0 && r.iterations > 0 && r.iterations % opt.refreshInterval == 0 &&
+            opt.refreshInitialInverseHessian)
+            opt.refreshInitialInverseHessian(x);
+        for (Eigen::Index i = 0; i < x.size(); ++i) free[static_cast<std::size_t>(i)] = !held(i, grad);
+        // (Dropping the pairs whenever the free set changes, as L-BFGS-B-like codes do, took a
+        // bounded 3-variable quadratic from 11 to 3 iterations but seed001-line at N = 100 from
+        // 4.5k to 26k inner iterations: the set changes nearly every iteration there.)
         // Two-loop recursion: dir = -H grad, on the free variables.
         q = grad;
         for (Eigen::Index i = 0; i < q.size(); ++i)
-            if (frozen(i, grad)) q[i] = 0.0;
+            if (!free[static_cast<std::size_t>(i)]) q[i] = 0.0;
         const int m = static_cast<int>(S.size());
         for (int i = m - 1; i >= 0; --i) {
             alphaHist[static_cast<std::size_t>(i)] = rho[static_cast<std::size_t>(i)] * S[static_cast<std::size_t>(i)].dot(q);
             q -= alphaHist[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)];
         }
-        const bool scaled = opt.scale.size() == x.size();
-        const Eigen::VectorXd d2 = scaled ? Eigen::VectorXd(opt.scale.array().square()) : Eigen::VectorXd::Ones(x.size());
-        const double gamma = m > 0 ? S.back().dot(Y.back()) / Y.back().dot(d2.cwiseProduct(Y.back()))
-                                   : 1.0 / std::max(1.0, grad.norm());
-        dir = gamma * d2.cwiseProduct(q);
-        for (int i = 0; i < m; ++i) {
-            const double beta = rho[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)].dot(dir);
-            dir += (alphaHist[static_cast<std::size_t>(i)] - beta) * S[static_cast<std::size_t>(i)];
-        }
-        dir = -dir;
-        for (Eigen::Index i = 0; i < dir.size(); ++i) {
-            const bool outwards = bounded && ((x[i] <= opt.lower[i] && dir[i] < 0) || (x[i] >= opt.upper[i] && dir[i] > 0));
-            if (frozen(i, grad) || outwards) dir[i] = 0.0;
-        }
-        double g0 = grad.dot(dir);
-        if (!(g0 < 0.0)) {  // not a descent direction: restart from steepest descent
-            S.clear(); Y.clear(); rho.clear();
-            dir = -q / std::max(1.0, q.norm());
-            g0 = grad.dot(dir);
-        }
+        auto secondLoop = [&](bool useOperator) {
+            if (!useOperator || !opt.initialInverseHessian(q, free, dir)) {
+                const bool scaled = opt.scale.size() == x.size();
+                const Eigen::VectorXd d2 = scaled ? Eigen::VectorXd(opt.scale.array().square()) : Eigen::VectorXd::Ones(x.size());
+                const double gamma = m > 0 ? S.back().dot(Y.back()) / Y.back().dot(d2.cwiseProduct(Y.back()))
+                                           : 1.0 / std::max(1.0, grad.norm());
+                dir = gamma * d2.cwiseProduct(q);
+            }
+            for (int i = 0; i < m; ++i) {
+                const double beta = rho[static_cast<std::size_t>(i)] * Y[static_cast<std::size_t>(i)].dot(dir);
+                dir += (alphaHist[static_cast<std::size_t>(i)] - beta) * S[static_cast<std::size_t>(i)];
+            }
+            dir = -dir;
+            for (Eigen::Index i = 0; i < dir.size(); ++i) {
+                const bool outwards = bounded && ((x[i] <= opt.lower[i] && dir[i] < 0) || (x[i] >= opt.upper[i] && dir[i] > 0));
+                if (frozen(i, grad) || outwards) dir[i] = 0.0;
+                else if (const double toBound = nearBound(i, grad); toBound != 0.0) dir[i] = toBound;
+            }
+            return grad.dot(dir);
+        };
+        double g0 = secondLoop(static_cast<bool>(opt.initialInverseHessian));
+        if (!(g0 < 0.0) && opt.initialInverseHessian) g0 = secondLoop(false);
         // Largest step that stays inside the bounds along dir.
         double interior = std::numeric_limits<double>::infinity();
         if (bounded)
@@ -180,9 +204,11 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
             }
         }
         if (step <= 0.0 && bounded) {
-            // Step to the first bound on the way (variables reaching it are frozen next time),
-            // backtracking along the projected path when even that fails to decrease enough.
-            for (double a = interior >= 1e-8 ? std::min(1.0, interior) : 1.0; a > 1e-12; a *= 0.5) {
+            // Backtrack along the projected path from the full step, so that several variables
+            // can reach their bounds in one iteration (stepping only to the first bound on the
+            // way activates one bound per iteration: measured ~20x slower on seed 001, where
+            // most of the sampling periods end at h_min).
+            for (double a = 1.0; a > 1e-12; a *= 0.5) {
                 ls.x = x + a * dir;
                 project(ls.x);
                 ls.value = f(ls.x, ls.grad);

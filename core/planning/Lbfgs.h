@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <functional>
+#include <vector>
 
 namespace variplan {
 
@@ -20,9 +21,22 @@ struct LbfgsOptions {
     /// use the strong Wolfe search; a step that meets a bound is backtracked along the projected
     /// path (Armijo), and variables held at a bound are frozen out of the direction.
     Eigen::VectorXd lower, upper;
+    /// A variable closer to a bound than this fraction of its range, pushed towards it by the
+    /// gradient, is stepped onto the bound and left out of the quasi-Newton step (0 = only
+    /// variables exactly at a bound).
+    double nearBoundFraction = 1e-3;
     /// Optional typical magnitude of each variable: the initial inverse Hessian becomes
     /// gamma diag(scale^2) instead of gamma I (a diagonal preconditioner; empty = none).
     Eigen::VectorXd scale;
+    /// Optional initial inverse Hessian as an operator on the free variables (those not held at a
+    /// bound), r = H0_FF q_F, 0 elsewhere (e.g. a factorised Newton matrix of the merit function);
+    /// replaces gamma diag(scale^2) when set. Returning false, or a direction that fails to
+    /// descend, falls back to the diagonal one.
+    std::function<bool(const Eigen::VectorXd& q, const std::vector<bool>& free, Eigen::VectorXd& r)> initialInverseHessian;
+    /// Called with the current iterate every `refreshInterval` iterations (0 = never) so that the
+    /// owner of initialInverseHessian can rebuild it there (the merit is not quadratic).
+    std::function<void(const Eigen::VectorXd& x)> refreshInitialInverseHessian;
+    int refreshInterval = 0;
 };
 
 struct LbfgsResult {
