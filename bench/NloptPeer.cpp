@@ -43,18 +43,18 @@ struct Peer {
         const int n = p.intervals(), nu = p.controlCount();
         Eigen::MatrixXd dz = Eigen::MatrixXd::Zero(p.variableCount(), nu);
         for (int j = 0; j < nu; ++j) dz(p.controlIndex(j), j) = 1.0;
-        using P = PkmTimeEnergyProblem;
+        const TimeEnergyProblem& P = p;
         for (int k = 0; k < n; ++k) {
-            const double h = z[P::h(k)];
-            const Eigen::Vector2d w = z.segment<2>(P::w(k)), v = z.segment<2>(P::v(k));
+            const double h = z[P.h(k)];
+            const Eigen::Vector2d w = z.segment<2>(P.w(k)), v = z.segment<2>(P.v(k));
             // p' = p + h w + h^2/2 v ; w' = w + h v
-            dz.middleRows<2>(P::p(k + 1)) = dz.middleRows<2>(P::p(k)) + h * dz.middleRows<2>(P::w(k));
-            dz.middleRows<2>(P::w(k + 1)) = dz.middleRows<2>(P::w(k));
+            dz.middleRows<2>(P.p(k + 1)) = dz.middleRows<2>(P.p(k)) + h * dz.middleRows<2>(P.w(k));
+            dz.middleRows<2>(P.w(k + 1)) = dz.middleRows<2>(P.w(k));
             for (int i = 0; i < 2; ++i) {
-                dz(P::p(k + 1) + i, 3 * k + i) += 0.5 * h * h;
-                dz(P::p(k + 1) + i, 3 * k + 2) += w[i] + h * v[i];
-                dz(P::w(k + 1) + i, 3 * k + i) += h;
-                dz(P::w(k + 1) + i, 3 * k + 2) += v[i];
+                dz(P.p(k + 1) + i, 3 * k + i) += 0.5 * h * h;
+                dz(P.p(k + 1) + i, 3 * k + 2) += w[i] + h * v[i];
+                dz(P.w(k + 1) + i, 3 * k + i) += h;
+                dz(P.w(k + 1) + i, 3 * k + 2) += v[i];
             }
         }
         return dz;

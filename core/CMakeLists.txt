@@ -5,7 +5,7 @@ add_library(variplan_core STATIC
   model/Kinematics.h model/Kinematics.cpp
   model/PlanarPkm.h model/PlanarPkm.cpp
   dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp
-  dynamics/SerialArmDynamics.h dynamics/SerialArmDynamics.cpp
+  dynamics/SerialArmDynamics.h dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
   dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
   path/Path.h path/Path.cpp
   path/PathShapes.h path/PathShapes.cpp
@@ -27,6 +27,9 @@ add_library(variplan_core STATIC
   studies/Seed001Table2.h studies/Seed001Table2.cpp
   studies/PlanningStudies.h studies/PlanningStudies.cpp
   planning/NlpProblem.h planning/NlpProblem.cpp
+  planning/PlanningRobot.h planning/NestedAutoDiff.h
+  planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
+  planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/PlanResult.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp

@@ -191,7 +191,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 6;
-        s.passages = {{{0.0, -1.3}, 1e-2, 3}};
+        s.passages = {{Eigen::Vector2d(0.0, -1.3), 1e-2, 3}};
         const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         Eigen::VectorXd u = p.initialControls();
         u += 0.01 * Eigen::VectorXd::LinSpaced(u.size(), -1, 1);

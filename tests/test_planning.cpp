@@ -16,7 +16,7 @@ TimeEnergySettings everyConstraint()
 {
     TimeEnergySettings s;
     s.intervals = 8;
-    s.passages = {{{0.0, -1.4}, 1e-3, -1}, {{0.4, -1.1}, 2e-3, 5}};
+    s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}, {Eigen::Vector2d(0.4, -1.1), 2e-3, 5}};
     s.maxSpeed = 0.5;
     s.maxAcceleration = 3.0;
     s.weights.delta = 1e-3;
@@ -101,14 +101,14 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 24;
-        s.passages = {{{0.0, -1.4}, 1e-3, -1}, {{0.4, -1.1}, 1e-3, -1}, {{0.5, -1.0}, 1e-3, -1}};
+        s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}, {Eigen::Vector2d(0.4, -1.1), 1e-3, -1}, {Eigen::Vector2d(0.5, -1.0), 1e-3, -1}};
         const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
         const PlanResult r = solveWithIpopt(problem);
         QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
         for (std::size_t j = 0; j < s.passages.size(); ++j) {
             const int k = problem.passageSamples()[j];
             QVERIFY(k > 0 && k < s.intervals);
-            QVERIFY((r.z.segment<2>(PkmTimeEnergyProblem::p(k)) - s.passages[j].position).norm() <= 1e-3 + 1e-7);
+            QVERIFY((r.z.segment<2>(problem.p(k)) - s.passages[j].position).norm() <= 1e-3 + 1e-7);
         }
         QVERIFY(problem.passageSamples()[0] < problem.passageSamples()[1]);
     }
@@ -184,8 +184,8 @@ private slots:
         switch (which) {
         case 0: s.weights.U(0, 0) = -1; break;
         case 1: s.weights.iota = -0.5; break;
-        case 2: s.target = {0.0, -3.0}; break;
-        case 3: s.passages = {{{2.0, -1.0}, 1e-3, -1}}; break;
+        case 2: s.target = Eigen::Vector2d(0.0, -3.0); break;
+        case 3: s.passages = {{Eigen::Vector2d(2.0, -1.0), 1e-3, -1}}; break;
         case 4: s.hMin = 0.0; break;
         case 5: pkm.endEffectorMass = -20; break;
         }

@@ -1,5 +1,7 @@
 #include "dynamics/SerialArmDynamics.h"
 
+#include "dynamics/SerialArmDynamicsT.h"
+
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
@@ -9,9 +11,6 @@
 namespace variplan {
 
 namespace {
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-Eigen::Vector2d perp(const Eigen::Vector2d& a) { return {-a.y(), a.x()}; }  // z x a
-
 void checkSizes(const SerialArm& arm, const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c)
 {
     const auto n = arm.dof();
@@ -24,37 +23,7 @@ Eigen::VectorXd inverseDynamics(const SerialArm& arm, const Eigen::VectorXd& q, 
                                 const Eigen::VectorXd& qdd, bool withGravity)
 {
     checkSizes(arm, q, qd, qdd);
-    const int n = arm.dof();
-    // Forward pass: absolute angle, rate and acceleration of each link; acceleration of each joint
-    // origin. Gravity enters as an upward acceleration of the base.
-    std::vector<Eigen::Vector2d> link(n), com(n), comAcc(n);
-    std::vector<double> omega(n), alpha(n);
-    Eigen::Vector2d jointAcc(0.0, withGravity ? arm.gravity : 0.0);
-    double phi = 0.0, w = 0.0, a = 0.0;
-    for (int i = 0; i < n; ++i) {
-        phi += q[i];
-        w += qd[i];
-        a += qdd[i];
-        const Eigen::Vector2d dir(std::cos(phi), std::sin(phi));
-        link[i] = arm.links[i].length * dir;
-        com[i] = arm.links[i].comDistance * dir;
-        omega[i] = w;
-        alpha[i] = a;
-        comAcc[i] = jointAcc + a * perp(com[i]) - w * w * com[i];
-        jointAcc += a * perp(link[i]) - w * w * link[i];
-    }
-    // Backward pass: force and moment each link receives at its proximal joint.
-    Eigen::Vector2d force = arm.payloadMass * jointAcc;  // the payload at the tip
-    double moment = 0.0;
-    Eigen::VectorXd tau(n);
-    for (int i = n - 1; i >= 0; --i) {
-        const ArmLink& l = arm.links[i];
-        const Eigen::Vector2d inertial = l.mass * comAcc[i];
-        moment = moment + cross(link[i], force) + cross(com[i], inertial) + l.inertia * alpha[i];
-        force = force + inertial;
-        tau[i] = moment;
-    }
-    return tau;
+    return serial_detail::inverseDynamics<double>(arm, q, qd, qdd, withGravity);
 }
 
 Eigen::MatrixXd serialMassMatrix(const SerialArm& arm, const Eigen::VectorXd& q)

@@ -1,5 +1,7 @@
 #include "io/PlanningScenario.h"
 
+#include "planning/PkmPlanningRobot.h"
+
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "io/Scenario.h"
@@ -82,8 +84,8 @@ TimeEnergySettings readSettings(const JsonReader& r)
 {
     TimeEnergySettings s;
     s.intervals = r.integer("intervals", s.intervals, 2, 100000);
-    if (r.has("start")) { const auto [x, y] = r.pair("start"); s.start = {x, y}; } else (void)r.objectOrEmpty("start");
-    if (r.has("target")) { const auto [x, y] = r.pair("target"); s.target = {x, y}; } else (void)r.objectOrEmpty("target");
+    if (r.has("start")) { const auto [x, y] = r.pair("start"); s.start = Eigen::Vector2d(x, y); } else (void)r.objectOrEmpty("start");
+    if (r.has("target")) { const auto [x, y] = r.pair("target"); s.target = Eigen::Vector2d(x, y); } else (void)r.objectOrEmpty("target");
     s.hMin = r.number("h_min", s.hMin);
     s.hMax = r.number("h_max", s.hMax);
     s.maxTime = r.number("max_time", s.maxTime);
@@ -107,7 +109,7 @@ TimeEnergySettings readSettings(const JsonReader& r)
             JsonReader pr(list[i].toObject(), where);
             PassagePoint pp;
             const auto [x, y] = pr.pair("position");
-            pp.position = {x, y};
+            pp.position = Eigen::Vector2d(x, y);
             pp.tolerance = pr.number("tolerance", pp.tolerance);
             pp.sample = pr.integer("sample", -1, -1, 100000);
             pr.rejectUnknownKeys();
@@ -133,7 +135,7 @@ PlanningCase planningCaseFromJson(const QJsonObject& json)
     c.settings = readSettings(root.objectOrEmpty("planning"));
     root.rejectUnknownKeys();
     try {
-        c.settings.validate(c.pkm);
+        c.settings.validate(PkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
     } catch (const std::invalid_argument& e) {
         throw JsonFieldError(std::string("planning.") + e.what());
     }

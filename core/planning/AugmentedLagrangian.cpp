@@ -5,6 +5,7 @@
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace variplan {
 
@@ -264,6 +265,8 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     result.message = "outer iteration limit reached";
     LbfgsMemory memory;
     NewtonPreconditioner newton;
+    int stalledRaises = 0;
+    double violationAtLastRaise = std::numeric_limits<double>::infinity();
     using Preconditioner = AugmentedLagrangianOptions::Preconditioner;
     // The dense reduced Newton matrix costs O(n^3) per rebuild: rebuilt every n^2/400 inner
     // iterations (deterministic, unlike a timing rule), and not used beyond newtonMaxVariables.
@@ -356,6 +359,15 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             eta = std::max(eta / std::pow(rho, o.feasibilityExponent), o.feasibilityTolerance);
             omega = std::max(omega / std::pow(rho, o.optimalityExponent), o.optimalityTolerance);
         } else {
+            // Infeasible when raising the penalty no longer reduces the violation: three raises
+            // in a row that each gained less than 1 % (the limit rho_max alone took minutes).
+            stalledRaises = viol > 0.99 * violationAtLastRaise ? stalledRaises + 1 : 0;
+            violationAtLastRaise = viol;
+            if (stalledRaises >= 3) {
+                result.status = PlanStatus::Infeasible;
+                result.message = "the violation stopped decreasing as the penalty grew: likely infeasible";
+                break;
+            }
             if (rho >= o.maxPenalty) {
                 result.status = PlanStatus::Infeasible;
                 result.message = "the penalty reached its limit with the constraints still violated: likely infeasible";

@@ -14,7 +14,9 @@ PlanningCase seed001Case(const std::string& name)
     c.settings.intervals = 30;
     if (name == "seed001-line") return c;
     if (name == "seed001-passage") {
-        c.settings.passages = {{{0.0, -1.4}, 1e-3, -1}, {{0.4, -1.1}, 1e-3, -1}, {{0.5, -1.0}, 1e-3, -1}};
+        c.settings.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1},
+                               {Eigen::Vector2d(0.4, -1.1), 1e-3, -1},
+                               {Eigen::Vector2d(0.5, -1.0), 1e-3, -1}};
         return c;
     }
     std::string known;

@@ -1,8 +1,8 @@
 #include "planning/TimeEnergyProblem.h"
 
-#include "dynamics/PkmDynamicsT.h"
+#include "planning/PkmPlanningRobot.h"
 
-#include <unsupported/Eigen/AutoDiff>
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -11,121 +11,18 @@ namespace variplan {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-
-/// Actuator forces and their derivatives with respect to (p, w, v) at one stage.
-struct StageForces {
-    Eigen::Vector2d tau;
-    Eigen::Matrix<double, 2, 6> dtau;  ///< columns: p_x, p_y, w_x, w_y, v_x, v_y
-};
-StageForces stageForces(const PlanarPkm& pkm, const Eigen::Vector2d& p, const Eigen::Vector2d& w,
-                        const Eigen::Vector2d& v)
-{
-    pkm_detail::Vec2<Ad6> pa, wa, va;
-    for (int i = 0; i < 2; ++i) {
-        pa(i) = Ad6(p[i], 6, i);
-        wa(i) = Ad6(w[i], 6, 2 + i);
-        va(i) = Ad6(v[i], 6, 4 + i);
-    }
-    const pkm_detail::Vec2<Ad6> tau = pkm_detail::actuatorForces<Ad6>(pkm, pa, wa, va);
-    StageForces f;
-    for (int i = 0; i < 2; ++i) {
-        f.tau[i] = tau(i).value();
-        f.dtau.row(i) = tau(i).derivatives().transpose();
-    }
-    return f;
-}
-
-/// Geometry terms that depend on the EE's x only: s_i, a_i = ds_i/dx, da_i/dx, dx_i.
-struct Geometry {
-    Eigen::Vector2d s, a, da, dx;
-};
-Geometry geometry(const PlanarPkm& pkm, double x)
-{
-    const auto t = pkm_detail::legTerms<double>(pkm, Eigen::Vector2d(x, 0.0));
-    return {t.s, t.a, t.da, legOffsets(pkm, {x, 0.0})};
-}
-
-/// varpi = 1 / det(Jinv)^2 = 1 / (a1 - a2)^2 and d varpi / dx.
-std::pair<double, double> singularityCost(const Geometry& g)
-{
-    const double d = g.a[0] - g.a[1];
-    return {1.0 / (d * d), -2.0 * (g.da[0] - g.da[1]) / (d * d * d)};
-}
 
 /// Integral over one interval of w(t)^T Q w(t) with w(t) = w + v t (constant acceleration):
 /// h w^T Q w + h^2 w^T Q v + h^3/3 v^T Q v. The paper's rectangle rule h w_k^T Q w_k would let an
 /// optimiser start each interval at rest and move during it for free.
-double kineticIntegral(const Eigen::Matrix2d& q, const Eigen::Vector2d& w, const Eigen::Vector2d& v, double h)
+double kineticIntegral(const Eigen::MatrixXd& q, const Eigen::VectorXd& w, const Eigen::VectorXd& v, double h)
 {
     return h * w.dot(q * w) + h * h * w.dot(q * v) + h * h * h / 3.0 * v.dot(q * v);
 }
 
-/// Position-only nonlinear terms of stage k's Lagrangian: sigma delta varpi(p), the margin rows
-/// and the passage rows met at this stage (written on a generic scalar for nested AD).
-template <class S>
-S positionTerms(const PlanarPkm& pkm, const TimeEnergySettings& st, const pkm_detail::Vec2<S>& pos, double sigma,
-                const double* marginLambda, const std::vector<std::pair<Point2, double>>& passages)
+bool within(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
 {
-    const auto t = pkm_detail::legTerms<S>(pkm, pos);
-    const double L = pkm.legLength;
-    S value(0.0);
-    if (st.weights.delta > 0) {
-        const S d = t.a(0) - t.a(1);
-        value += sigma * st.weights.delta / (d * d);
-    }
-    int r = 0;
-    if (st.type1Margin > 0)
-        for (int i = 0; i < 2; ++i) value += marginLambda[r++] * t.s(i) / L;
-    if (st.type2Margin > 0) {
-        const double off = pkm.platformHalfWidth - pkm.baseHalfWidth;
-        const S q = (pos(0) + off) * t.s(1) - (pos(0) - off) * t.s(0);
-        value += marginLambda[r++] * q * q / (L * L * L * L);
-    }
-    for (const auto& [point, lambda] : passages) {
-        const pkm_detail::Vec2<S> d(pos(0) - point.x(), pos(1) - point.y());
-        value += lambda * d.squaredNorm();
-    }
-    return value;
-}
-
-/// Stage k's remaining nonlinear Lagrangian terms over y = (p, w, v, h): the cost, the bilinear
-/// parts of the four recursion rows and the two force rows.
-template <class S>
-S stageTerms(const PlanarPkm& pkm, const TimeEnergyWeights& wt, const Eigen::Matrix<S, 7, 1>& y, double sigma,
-             const double* dynLambda, const double* tauLambda)
-{
-    const pkm_detail::Vec2<S> pos = y.template segment<2>(0), w = y.template segment<2>(2), v = y.template segment<2>(4);
-    const S h = y(6);
-    const pkm_detail::Vec2<S> tau = pkm_detail::actuatorForces<S>(pkm, pos, w, v);
-    const pkm_detail::Vec2<S> utau = wt.U.cast<S>() * tau, qw = wt.Q.cast<S>() * w;
-    const pkm_detail::Vec2<S> qv = wt.Q.cast<S>() * v;
-    // Kinetic term integrated exactly over the constant-acceleration interval (see kineticIntegral).
-    S value = sigma * (h * (tau.dot(utau) + S(wt.iota)) + h * w.dot(qw) + h * h * w.dot(qv) + h * h * h / 3.0 * v.dot(qv));
-    for (int i = 0; i < 2; ++i) {
-        value += dynLambda[i] * (-h * w(i) - 0.5 * h * h * v(i));
-        value += dynLambda[2 + i] * (-h * v(i));
-        value += tauLambda[i] * tau(i);
-    }
-    return value;
-}
-
-/// Hessian of a scalar function of a fixed-size vector by nested forward-mode AD.
-template <int Dim, class F>
-Eigen::Matrix<double, Dim, Dim> nestedHessian(const Eigen::Matrix<double, Dim, 1>& x, F&& f)
-{
-    using Inner = Eigen::AutoDiffScalar<Eigen::Matrix<double, Dim, 1>>;
-    using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, Dim, 1>>;
-    Eigen::Matrix<Outer, Dim, 1> xa;
-    for (int i = 0; i < Dim; ++i) {
-        xa(i).value() = Inner(x(i), Dim, i);
-        xa(i).derivatives() = Eigen::Matrix<Inner, Dim, 1>::Unit(Dim, i);
-        for (int j = 0; j < Dim; ++j) xa(i).derivatives()(j).derivatives().setZero();
-    }
-    const Outer out = f(xa);
-    Eigen::Matrix<double, Dim, Dim> hess;
-    for (int i = 0; i < Dim; ++i) hess.row(i) = out.derivatives()(i).derivatives().transpose();
-    return hess;
+    return x.size() == lo.size() && (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
 }
 
 /// Trapezoidal (or triangular) speed profile along a path of length `length`: arc length and
@@ -149,11 +46,16 @@ struct Trapezoid {
 };
 }  // namespace
 
-void TimeEnergyWeights::validate() const
+void TimeEnergyWeights::validate(int dof) const
 {
-    auto psd = [](const Eigen::Matrix2d& m, const char* name) {
-        if (!m.allFinite() || (m - m.transpose()).norm() > 1e-12 * (1 + m.norm()) || m(0, 0) < 0 || m(1, 1) < 0 ||
-            m.determinant() < -1e-15)
+    auto psd = [&](const Eigen::MatrixXd& m, const char* name) {
+        if (m.rows() != dof || m.cols() != dof)
+            throw std::invalid_argument(std::string("weights.") + name + " must be " + std::to_string(dof) + " x " +
+                                        std::to_string(dof));
+        if (!m.allFinite() || (m - m.transpose()).norm() > 1e-12 * (1 + m.norm()))
+            throw std::invalid_argument(std::string("weights.") + name + " must be symmetric positive semidefinite (no negative weights)");
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
+        if (eig.eigenvalues().minCoeff() < -1e-12 * (1 + m.norm()))
             throw std::invalid_argument(std::string("weights.") + name + " must be symmetric positive semidefinite (no negative weights)");
     };
     psd(U, "U");
@@ -162,12 +64,27 @@ void TimeEnergyWeights::validate() const
     if (!(delta >= 0.0) || !std::isfinite(delta)) throw std::invalid_argument("weights.delta must be >= 0");
 }
 
-void TimeEnergySettings::validate(const PlanarPkm& pkm) const
+TimeEnergyWeights TimeEnergyWeights::scaledIdentity(int dof, double u, double q, double iota)
 {
+    TimeEnergyWeights w;
+    w.U = u * Eigen::MatrixXd::Identity(dof, dof);
+    w.Q = q * Eigen::MatrixXd::Identity(dof, dof);
+    w.iota = iota;
+    return w;
+}
+
+void TimeEnergySettings::validate(const PlanningRobot& robot) const
+{
+    const int d = robot.dof();
+    Eigen::VectorXd lo, hi;
+    robot.coordinateBounds(lo, hi);
+    const std::string bounds = robot.boundsName();
     if (intervals < 2 || intervals > 100000) throw std::invalid_argument("intervals must be in 2 .. 100000");
     if (!(hMin > 0.0) || !(hMax >= hMin)) throw std::invalid_argument("h_min must be > 0 and <= h_max");
-    if (!pkm.workspace.contains(start)) throw std::invalid_argument("start lies outside the workspace box");
-    if (!pkm.workspace.contains(target)) throw std::invalid_argument("target lies outside the workspace box");
+    if (start.size() != d) throw std::invalid_argument("start must have " + std::to_string(d) + " coordinates");
+    if (target.size() != d) throw std::invalid_argument("target must have " + std::to_string(d) + " coordinates");
+    if (!within(start, lo, hi)) throw std::invalid_argument("start lies outside " + bounds);
+    if (!within(target, lo, hi)) throw std::invalid_argument("target lies outside " + bounds);
     if (maxSpeed < 0 || maxAcceleration < 0) throw std::invalid_argument("max_speed and max_acceleration must be >= 0");
     if (type1Margin < 0 || type1Margin >= 1 || type2Margin < 0 || type2Margin >= 1)
         throw std::invalid_argument("singularity margins must be in [0, 1)");
@@ -176,18 +93,21 @@ void TimeEnergySettings::validate(const PlanarPkm& pkm) const
     for (std::size_t j = 0; j < passages.size(); ++j) {
         const auto& pp = passages[j];
         const std::string f = "passages[" + std::to_string(j) + "]";
-        if (!pkm.workspace.contains(pp.position)) throw std::invalid_argument(f + " lies outside the workspace box");
+        if (pp.position.size() != d) throw std::invalid_argument(f + ".position must have " + std::to_string(d) + " coordinates");
+        if (!within(pp.position, lo, hi)) throw std::invalid_argument(f + " lies outside " + bounds);
         if (!(pp.tolerance > 0)) throw std::invalid_argument(f + ".tolerance must be > 0");
         if (pp.sample > intervals) throw std::invalid_argument(f + ".sample must be <= intervals");
     }
-    weights.validate();
+    weights.validate(d);
+    if (weights.delta > 0 && !robot.hasSingularityCost())
+        throw std::invalid_argument("weights.delta must be 0: this robot has no singularity cost");
 }
 
-PkmTimeEnergyProblem::PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings)
-    : pkm_(std::move(pkm)), settings_(std::move(settings)), n_(settings_.intervals)
+TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot, TimeEnergySettings settings)
+    : robot_(std::move(robot)), settings_(std::move(settings)), n_(settings_.intervals), d_(robot_->dof()),
+      stride_(3 * d_ + 1)
 {
-    pkm_.validate();
-    settings_.validate(pkm_);
+    settings_.validate(*robot_);
     // Passage samples: given, or where the initial trapezoidal path passes nearest.
     const Eigen::VectorXd z0 = initialPoint();
     for (const PassagePoint& pp : settings_.passages) {
@@ -195,15 +115,15 @@ PkmTimeEnergyProblem::PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings set
         if (best < 0) {
             double bestDist = kInf;
             for (int k = 1; k < n_; ++k) {
-                const double d = (z0.segment<2>(p(k)) - pp.position).norm();
-                if (d < bestDist) { bestDist = d; best = k; }
+                const double dist = (z0.segment(p(k), d_) - pp.position).norm();
+                if (dist < bestDist) { bestDist = dist; best = k; }
             }
         }
         passageSamples_.push_back(best);
     }
     buildConstraintBounds();
     for (int k = 0; k <= n_; ++k) {
-        const int dim = k < n_ ? 7 : 2;
+        const int dim = k < n_ ? stride_ : d_;
         for (int r = 0; r < dim; ++r)
             for (int c = 0; c <= r; ++c) hessianStructure_.push_back({p(k) + r, p(k) + c});
     }
@@ -219,46 +139,46 @@ PkmTimeEnergyProblem::PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings set
 // (column, derivative). One routine defines values, structure and derivatives, so they cannot
 // drift apart.
 template <class Visit>
-void PkmTimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const
+void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const
 {
     int row = 0;
     using Entries = std::vector<std::pair<int, double>>;
     Entries e;
-    e.reserve(8);
+    e.reserve(static_cast<std::size_t>(3 * d_ + 2));
     auto emit = [&](double value) { visit(row++, value, e); e.clear(); };
-    for (int i = 0; i < 2; ++i) { e = {{p(0) + i, 1.0}}; emit(z[p(0) + i] - settings_.start[i]); }
-    for (int i = 0; i < 2; ++i) { e = {{w(0) + i, 1.0}}; emit(z[w(0) + i]); }
+    for (int i = 0; i < d_; ++i) { e = {{p(0) + i, 1.0}}; emit(z[p(0) + i] - settings_.start[i]); }
+    for (int i = 0; i < d_; ++i) { e = {{w(0) + i, 1.0}}; emit(z[w(0) + i]); }
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd jac;
     for (int k = 0; k < n_; ++k) {
         const double hk = z[h(k)];
-        for (int i = 0; i < 2; ++i) {
+        for (int i = 0; i < d_; ++i) {
             const double wi = z[w(k) + i], vi = z[v(k) + i];
             e = {{p(k + 1) + i, 1.0}, {p(k) + i, -1.0}, {w(k) + i, -hk}, {v(k) + i, -0.5 * hk * hk}, {h(k), -wi - hk * vi}};
             emit(z[p(k + 1) + i] - z[p(k) + i] - hk * wi - 0.5 * hk * hk * vi);
         }
-        for (int i = 0; i < 2; ++i) {
+        for (int i = 0; i < d_; ++i) {
             const double vi = z[v(k) + i];
             e = {{w(k + 1) + i, 1.0}, {w(k) + i, -1.0}, {v(k) + i, -hk}, {h(k), -vi}};
             emit(z[w(k + 1) + i] - z[w(k) + i] - hk * vi);
         }
-        const StageForces f = stageForces(pkm_, z.segment<2>(p(k)), z.segment<2>(w(k)), z.segment<2>(v(k)));
-        for (int i = 0; i < 2; ++i) {
-            for (int c = 0; c < 6; ++c) e.push_back({p(k) + (c / 2) * 2 + c % 2, f.dtau(i, c)});
-            emit(f.tau[i]);
+        robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_), nullptr, tau, jac, nullptr);
+        for (int i = 0; i < d_; ++i) {
+            for (int c = 0; c < 3 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w, v are contiguous
+            emit(tau[i]);
         }
     }
-    for (int i = 0; i < 2; ++i) { e = {{p(n_) + i, 1.0}}; emit(z[p(n_) + i] - settings_.target[i]); }
-    for (int i = 0; i < 2; ++i) { e = {{w(n_) + i, 1.0}}; emit(z[w(n_) + i]); }
-    const double L = pkm_.legLength;
-    for (int k = 0; k <= n_; ++k) {
-        if (settings_.type1Margin <= 0 && settings_.type2Margin <= 0) break;
-        const Geometry g = geometry(pkm_, z[p(k)]);
-        if (settings_.type1Margin > 0)
-            for (int i = 0; i < 2; ++i) { e = {{p(k), g.a[i] / L}}; emit(g.s[i] / L); }
-        if (settings_.type2Margin > 0) {
-            const double q = g.dx[0] * g.s[1] - g.dx[1] * g.s[0];
-            const double dq = g.s[1] + g.dx[0] * g.a[1] - g.s[0] - g.dx[1] * g.a[0];
-            e = {{p(k), 2 * q * dq / (L * L * L * L)}};
-            emit(q * q / (L * L * L * L));
+    for (int i = 0; i < d_; ++i) { e = {{p(n_) + i, 1.0}}; emit(z[p(n_) + i] - settings_.target[i]); }
+    for (int i = 0; i < d_; ++i) { e = {{w(n_) + i, 1.0}}; emit(z[w(n_) + i]); }
+    if (robot_->marginCount() > 0) {
+        Eigen::VectorXd m;
+        Eigen::MatrixXd dm;
+        for (int k = 0; k <= n_; ++k) {
+            robot_->margins(z.segment(p(k), d_), m, dm);
+            for (Eigen::Index r = 0; r < m.size(); ++r) {
+                for (int c = 0; c < d_; ++c) e.push_back({p(k) + c, dm(r, c)});
+                emit(m[r]);
+            }
         }
     }
     for (std::size_t j = 0; j < settings_.passages.size(); ++j) {
@@ -266,9 +186,9 @@ void PkmTimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& v
         // Scaled by the tolerance: |d|^2 / tol^2 <= 1, so a solver's absolute feasibility
         // tolerance means the same relative precision for every passage point.
         const double tol2 = settings_.passages[j].tolerance * settings_.passages[j].tolerance;
-        const Eigen::Vector2d d = z.segment<2>(p(k)) - settings_.passages[j].position;
-        e = {{p(k), 2 * d[0] / tol2}, {p(k) + 1, 2 * d[1] / tol2}};
-        emit(d.squaredNorm() / tol2);
+        const Eigen::VectorXd dq = z.segment(p(k), d_) - settings_.passages[j].position;
+        for (int c = 0; c < d_; ++c) e.push_back({p(k) + c, 2 * dq[c] / tol2});
+        emit(dq.squaredNorm() / tol2);
     }
     if (settings_.maxTime > 0) {
         double total = 0.0;
@@ -277,103 +197,123 @@ void PkmTimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& v
     }
 }
 
-int PkmTimeEnergyProblem::marginRowsPerStage() const
-{
-    return (settings_.type1Margin > 0 ? 2 : 0) + (settings_.type2Margin > 0 ? 1 : 0);
-}
-
-void PkmTimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
-                                         Eigen::VectorXd& values) const
+void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
+                                      Eigen::VectorXd& values) const
 {
     values.resize(static_cast<Eigen::Index>(hessianStructure_.size()));
     Eigen::Index e = 0;
-    const double noMargins[3] = {0, 0, 0};
+    const TimeEnergyWeights& wt = settings_.weights;
+    const int mc = robot_->marginCount();
+    const int d = d_;
+    Eigen::VectorXd tau, c;
+    Eigen::MatrixXd jac, weighted;
+    Eigen::MatrixXd block;
     for (int k = 0; k <= n_; ++k) {
-        std::vector<std::pair<Point2, double>> passages;
+        block.setZero(k < n_ ? stride_ : d, k < n_ ? stride_ : d);
+        const Eigen::VectorXd q = z.segment(p(k), d);
+        // Position terms: sigma delta varpi, the margin rows, the passage rows met here.
+        const Eigen::VectorXd marginLambda = mc > 0 ? Eigen::VectorXd(lambda.segment(marginRow(k), mc)) : Eigen::VectorXd();
+        if (sigma * wt.delta != 0.0 || mc > 0) block.topLeftCorner(d, d) += robot_->positionHessian(q, sigma * wt.delta, marginLambda);
         for (std::size_t j = 0; j < passageSamples_.size(); ++j)
             if (passageSamples_[j] == k) {
                 const double tol = settings_.passages[j].tolerance;
-                passages.push_back({settings_.passages[j].position, lambda[passageRow(static_cast<int>(j))] / (tol * tol)});
+                block.topLeftCorner(d, d).diagonal().array() += 2.0 * lambda[passageRow(static_cast<int>(j))] / (tol * tol);
             }
-        const double* ml = marginRowsPerStage() > 0 ? lambda.data() + marginRow(k) : noMargins;
-        const Eigen::Vector2d pos = z.segment<2>(p(k));
-        const Eigen::Matrix2d hp = nestedHessian<2>(pos, [&](const auto& x) {
-            return positionTerms(pkm_, settings_, x, sigma, ml, passages);
-        });
-        Eigen::MatrixXd block = Eigen::MatrixXd::Zero(k < n_ ? 7 : 2, k < n_ ? 7 : 2);
-        block.topLeftCorner<2, 2>() = hp;
         if (k < n_) {
-            const int base = 4 + 6 * k;
-            const Eigen::Matrix<double, 7, 1> y = z.segment<7>(p(k));
-            block += nestedHessian<7>(y, [&](const auto& x) {
-                return stageTerms(pkm_, settings_.weights, x, sigma, lambda.data() + base, lambda.data() + base + 4);
-            });
+            // Stage terms over y = (q, w, v, h):
+            //   sigma [h (tau^T U tau + iota) + h w'Qw + h^2 w'Qv + h^3/3 v'Qv]
+            //   + lq^T (-h w - h^2/2 v) + lw^T (-h v)   (bilinear parts of the recursion rows)
+            //   + lt^T tau                              (force rows)
+            const int base = 2 * d + 3 * d * k;
+            const Eigen::VectorXd lq = lambda.segment(base, d), lw = lambda.segment(base + d, d), lt = lambda.segment(base + 2 * d, d);
+            const Eigen::VectorXd wk = z.segment(w(k), d), vk = z.segment(v(k), d);
+            const double hk = z[h(k)];
+            robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
+            c = 2.0 * sigma * hk * (wt.U * tau) + lt;
+            robot_->forceDerivatives(q, wk, vk, &c, tau, jac, &weighted);
+            const Eigen::MatrixXd qm = wt.Q;
+            auto xx = block.topLeftCorner(3 * d, 3 * d);
+            xx += 2.0 * sigma * hk * jac.transpose() * wt.U * jac + weighted;
+            xx.block(d, d, d, d) += 2.0 * sigma * hk * qm;
+            xx.block(2 * d, d, d, d) += sigma * hk * hk * qm;
+            xx.block(d, 2 * d, d, d) += sigma * hk * hk * qm;
+            xx.block(2 * d, 2 * d, d, d) += (2.0 / 3.0) * sigma * hk * hk * hk * qm;
+            Eigen::VectorXd xh = 2.0 * sigma * jac.transpose() * (wt.U * tau);
+            xh.segment(d, d) += sigma * (2.0 * qm * wk + 2.0 * hk * qm * vk) - lq;
+            xh.segment(2 * d, d) += sigma * (2.0 * hk * qm * wk + 2.0 * hk * hk * qm * vk) - hk * lq - lw;
+            block.block(3 * d, 0, 1, 3 * d) += xh.transpose();
+            block.block(0, 3 * d, 3 * d, 1) += xh;
+            block(3 * d, 3 * d) += sigma * (2.0 * wk.dot(qm * vk) + 2.0 * hk * vk.dot(qm * vk)) - lq.dot(vk);
         }
         for (Eigen::Index r = 0; r < block.rows(); ++r)
-            for (Eigen::Index c = 0; c <= r; ++c) values[e++] = block(r, c);
+            for (Eigen::Index col = 0; col <= r; ++col) values[e++] = block(r, col);
     }
 }
 
-void PkmTimeEnergyProblem::buildConstraintBounds()
+void TimeEnergyProblem::buildConstraintBounds()
 {
     std::vector<double> lo, hi;
     auto add = [&](double l, double u) { lo.push_back(l); hi.push_back(u); };
-    for (int i = 0; i < 4; ++i) add(0, 0);
+    Eigen::VectorXd fmin, fmax;
+    robot_->forceLimits(fmin, fmax);
+    for (int i = 0; i < 2 * d_; ++i) add(0, 0);
     for (int k = 0; k < n_; ++k) {
-        for (int i = 0; i < 4; ++i) add(0, 0);
-        for (int i = 0; i < 2; ++i) add(pkm_.forceMin[i], pkm_.forceMax[i]);
+        for (int i = 0; i < 2 * d_; ++i) add(0, 0);
+        for (int i = 0; i < d_; ++i) add(fmin[i], fmax[i]);
     }
-    for (int i = 0; i < 4; ++i) add(0, 0);
-    for (int k = 0; k <= n_; ++k) {
-        if (settings_.type1Margin > 0) for (int i = 0; i < 2; ++i) add(settings_.type1Margin, kInf);
-        if (settings_.type2Margin > 0) add(settings_.type2Margin * settings_.type2Margin, kInf);
-    }
+    for (int i = 0; i < 2 * d_; ++i) add(0, 0);
+    const Eigen::VectorXd marginLow = robot_->marginLowerBounds();
+    for (int k = 0; k <= n_; ++k)
+        for (Eigen::Index r = 0; r < marginLow.size(); ++r) add(marginLow[r], kInf);
     for (std::size_t j = 0; j < settings_.passages.size(); ++j) add(-kInf, 1.0);
     if (settings_.maxTime > 0) add(-kInf, settings_.maxTime);
     gl_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
     gu_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
 }
 
-void PkmTimeEnergyProblem::variableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+void TimeEnergyProblem::variableBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
 {
     lo.setConstant(variableCount(), -kInf);
     hi.setConstant(variableCount(), kInf);
-    const WorkspaceBox& b = pkm_.workspace;
+    Eigen::VectorXd qlo, qhi;
+    robot_->coordinateBounds(qlo, qhi);
     const double vmax = settings_.maxSpeed > 0 ? settings_.maxSpeed : kInf;
     const double amax = settings_.maxAcceleration > 0 ? settings_.maxAcceleration : kInf;
     for (int k = 0; k <= n_; ++k) {
-        lo[p(k)] = b.xMin; hi[p(k)] = b.xMax;
-        lo[p(k) + 1] = b.yMin; hi[p(k) + 1] = b.yMax;
-        for (int i = 0; i < 2; ++i) { lo[w(k) + i] = -vmax; hi[w(k) + i] = vmax; }
+        lo.segment(p(k), d_) = qlo;
+        hi.segment(p(k), d_) = qhi;
+        lo.segment(w(k), d_).setConstant(-vmax);
+        hi.segment(w(k), d_).setConstant(vmax);
         if (k == n_) break;
-        for (int i = 0; i < 2; ++i) { lo[v(k) + i] = -amax; hi[v(k) + i] = amax; }
+        lo.segment(v(k), d_).setConstant(-amax);
+        hi.segment(v(k), d_).setConstant(amax);
         lo[h(k)] = settings_.hMin;
         hi[h(k)] = settings_.hMax;
     }
 }
 
-void PkmTimeEnergyProblem::constraintBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+void TimeEnergyProblem::constraintBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
 {
     lo = gl_;
     hi = gu_;
 }
 
-Eigen::VectorXd PkmTimeEnergyProblem::initialPoint() const
+Eigen::VectorXd TimeEnergyProblem::initialPoint() const
 {
     // Fig. 7: a kinematically feasible trapezoidal speed profile along the polyline start ->
-    // passage points -> target, sampled with equal periods.
-    std::vector<Point2> way{settings_.start};
+    // passage points -> target (in the robot's coordinates), sampled with equal periods.
+    std::vector<Eigen::VectorXd> way{settings_.start};
     for (const auto& pp : settings_.passages) way.push_back(pp.position);
     way.push_back(settings_.target);
     std::vector<double> cum{0.0};
     for (std::size_t i = 1; i < way.size(); ++i) cum.push_back(cum.back() + (way[i] - way[i - 1]).norm());
     const Trapezoid prof(std::max(cum.back(), 1e-9), settings_.initialSpeed, settings_.initialAcceleration);
     const double hk = std::clamp(prof.total / n_, settings_.hMin, settings_.hMax);
-    auto pointAt = [&](double s) -> std::pair<Point2, Eigen::Vector2d> {
+    auto pointAt = [&](double s) -> std::pair<Eigen::VectorXd, Eigen::VectorXd> {
         std::size_t seg = 1;
         while (seg + 1 < way.size() && cum[seg] < s) ++seg;
         const double len = cum[seg] - cum[seg - 1];
-        const Eigen::Vector2d dir = len > 0 ? Eigen::Vector2d((way[seg] - way[seg - 1]) / len) : Eigen::Vector2d::Zero();
+        const Eigen::VectorXd dir = len > 0 ? Eigen::VectorXd((way[seg] - way[seg - 1]) / len) : Eigen::VectorXd::Zero(d_);
         const double t = len > 0 ? std::clamp((s - cum[seg - 1]) / len, 0.0, 1.0) : 0.0;
         return {way[seg - 1] + t * (way[seg] - way[seg - 1]), dir};
     };
@@ -382,108 +322,121 @@ Eigen::VectorXd PkmTimeEnergyProblem::initialPoint() const
         const double t = std::min(prof.total, k * hk * prof.total / (hk * n_));
         const auto [s, speed] = prof.at(t);
         const auto [pos, dir] = pointAt(s);
-        z.segment<2>(p(k)) = pos;
-        z.segment<2>(w(k)) = speed * dir;
+        z.segment(p(k), d_) = pos;
+        z.segment(w(k), d_) = speed * dir;
     }
-    z.segment<2>(w(0)).setZero();
-    z.segment<2>(w(n_)).setZero();
+    z.segment(w(0), d_).setZero();
+    z.segment(w(n_), d_).setZero();
     for (int k = 0; k < n_; ++k) {
         z[h(k)] = hk;
-        z.segment<2>(v(k)) = (z.segment<2>(w(k + 1)) - z.segment<2>(w(k))) / hk;
+        z.segment(v(k), d_) = (z.segment(w(k + 1), d_) - z.segment(w(k), d_)) / hk;
     }
     return z;
 }
 
-double PkmTimeEnergyProblem::objective(const Eigen::VectorXd& z) const
+double TimeEnergyProblem::objective(const Eigen::VectorXd& z) const
 {
     const TimeEnergyWeights& wt = settings_.weights;
     double f = 0.0;
     for (int k = 0; k < n_; ++k) {
-        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
+        const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
         const double hk = z[h(k)];
-        const Eigen::Vector2d tau = pkm_detail::actuatorForces<double>(pkm_, z.segment<2>(p(k)), wk, vk);
+        const Eigen::VectorXd tau = robot_->forces(z.segment(p(k), d_), wk, vk);
         f += hk * (tau.dot(wt.U * tau) + wt.iota) + kineticIntegral(wt.Q, wk, vk, hk);
     }
     if (wt.delta > 0)
-        for (int k = 0; k <= n_; ++k) f += wt.delta * singularityCost(geometry(pkm_, z[p(k)])).first;
+        for (int k = 0; k <= n_; ++k) f += wt.delta * robot_->singularityCost(z.segment(p(k), d_), nullptr);
     return f;
 }
 
-void PkmTimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& g) const
+void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& g) const
 {
     const TimeEnergyWeights& wt = settings_.weights;
     g.setZero(variableCount());
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd jac;
     for (int k = 0; k < n_; ++k) {
-        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
-        const StageForces f = stageForces(pkm_, z.segment<2>(p(k)), wk, vk);
+        const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
+        robot_->forceDerivatives(z.segment(p(k), d_), wk, vk, nullptr, tau, jac, nullptr);
         const double hk = z[h(k)];
-        const Eigen::Vector2d qw = wt.Q * wk, qv = wt.Q * vk;
-        g[h(k)] = f.tau.dot(wt.U * f.tau) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
-        const Eigen::Matrix<double, 1, 6> dE = 2.0 * (wt.U * f.tau).transpose() * f.dtau;
-        g.segment<6>(p(k)) += hk * dE.transpose();  // p, w, v are contiguous in a stage
-        g.segment<2>(w(k)) += 2 * hk * qw + hk * hk * qv;
-        g.segment<2>(v(k)) += hk * hk * qw + (2.0 / 3.0) * hk * hk * hk * qv;
+        const Eigen::VectorXd qw = wt.Q * wk, qv = wt.Q * vk, ut = wt.U * tau;
+        g[h(k)] = tau.dot(ut) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
+        g.segment(p(k), 3 * d_) += 2.0 * hk * jac.transpose() * ut;  // q, w, v are contiguous in a stage
+        g.segment(w(k), d_) += 2 * hk * qw + hk * hk * qv;
+        g.segment(v(k), d_) += hk * hk * qw + (2.0 / 3.0) * hk * hk * hk * qv;
     }
-    if (wt.delta > 0)
-        for (int k = 0; k <= n_; ++k) g[p(k)] += wt.delta * singularityCost(geometry(pkm_, z[p(k)])).second;
+    if (wt.delta > 0) {
+        Eigen::VectorXd gs;
+        for (int k = 0; k <= n_; ++k) {
+            robot_->singularityCost(z.segment(p(k), d_), &gs);
+            g.segment(p(k), d_) += wt.delta * gs;
+        }
+    }
 }
 
-void PkmTimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
+void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(constraintCount());
     forEachConstraint(z, [&](int row, double value, const auto&) { values[row] = value; });
 }
 
-void PkmTimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
+void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(static_cast<Eigen::Index>(structure_.size()));
     Eigen::Index i = 0;
     forEachConstraint(z, [&](int, double, const auto& entries) {
-        for (const auto& [col, d] : entries) {
+        for (const auto& [col, dv] : entries) {
             (void)col;
-            values[i++] = d;
+            values[i++] = dv;
         }
     });
 }
 
-Eigen::VectorXd PkmTimeEnergyProblem::controlsOf(const Eigen::VectorXd& z) const
+Eigen::VectorXd TimeEnergyProblem::controlsOf(const Eigen::VectorXd& z) const
 {
     Eigen::VectorXd u(controlCount());
-    for (int k = 0; k < n_; ++k) u.segment<3>(3 * k) = z.segment<3>(v(k));  // v_x, v_y, h are contiguous
+    for (int k = 0; k < n_; ++k) u.segment((d_ + 1) * k, d_ + 1) = z.segment(v(k), d_ + 1);  // v and h are contiguous
     return u;
 }
 
-void PkmTimeEnergyProblem::expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const
+void TimeEnergyProblem::expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const
 {
     z.resize(variableCount());
-    z.segment<2>(p(0)) = settings_.start;
-    z.segment<2>(w(0)).setZero();
+    z.segment(p(0), d_) = settings_.start;
+    z.segment(w(0), d_).setZero();
     for (int k = 0; k < n_; ++k) {
-        z.segment<3>(v(k)) = u.segment<3>(3 * k);
-        const double hk = u[3 * k + 2];
-        const Eigen::Vector2d vk = u.segment<2>(3 * k), wk = z.segment<2>(w(k));
-        z.segment<2>(p(k + 1)) = z.segment<2>(p(k)) + hk * wk + 0.5 * hk * hk * vk;
-        z.segment<2>(w(k + 1)) = wk + hk * vk;
+        const int c = (d_ + 1) * k;
+        z.segment(v(k), d_ + 1) = u.segment(c, d_ + 1);
+        const double hk = u[c + d_];
+        for (int i = 0; i < d_; ++i) {
+            const double vi = u[c + i], wi = z[w(k) + i];
+            z[p(k + 1) + i] = z[p(k) + i] + hk * wi + 0.5 * hk * hk * vi;
+            z[w(k + 1) + i] = wi + hk * vi;
+        }
     }
 }
 
-void PkmTimeEnergyProblem::pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gz, Eigen::VectorXd& gu) const
+void TimeEnergyProblem::pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gz, Eigen::VectorXd& gu) const
 {
-    // Backward sweep: a_k = dF/d(p_k, w_k) in total; x_{k+1} = (p + h w + h^2/2 v, w + h v).
+    // Backward sweep: a_k = dF/d(q_k, w_k) in total; x_{k+1} = (q + h w + h^2/2 v, w + h v).
     gu.resize(controlCount());
-    Eigen::Vector2d ap = gz.segment<2>(p(n_)), aw = gz.segment<2>(w(n_));
+    Eigen::VectorXd aq = gz.segment(p(n_), d_), aw = gz.segment(w(n_), d_);
     for (int k = n_ - 1; k >= 0; --k) {
+        const int c = (d_ + 1) * k;
         const double hk = z[h(k)];
-        const Eigen::Vector2d wk = z.segment<2>(w(k)), vk = z.segment<2>(v(k));
-        gu.segment<2>(3 * k) = gz.segment<2>(v(k)) + 0.5 * hk * hk * ap + hk * aw;
-        gu[3 * k + 2] = gz[h(k)] + ap.dot(wk + hk * vk) + aw.dot(vk);
-        const Eigen::Vector2d apNew = gz.segment<2>(p(k)) + ap;
-        aw = gz.segment<2>(w(k)) + hk * ap + aw;
-        ap = apNew;
+        double gh = gz[h(k)];
+        for (int i = 0; i < d_; ++i) {
+            const double wi = z[w(k) + i], vi = z[v(k) + i];
+            gu[c + i] = gz[v(k) + i] + 0.5 * hk * hk * aq[i] + hk * aw[i];
+            gh += aq[i] * (wi + hk * vi) + aw[i] * vi;
+            aw[i] = gz[w(k) + i] + hk * aq[i] + aw[i];
+            aq[i] = gz[p(k) + i] + aq[i];
+        }
+        gu[c + d_] = gh;
     }
 }
 
-std::vector<PlannedSample> PkmTimeEnergyProblem::samples(const Eigen::VectorXd& z) const
+std::vector<PlannedSample> TimeEnergyProblem::samples(const Eigen::VectorXd& z) const
 {
     std::vector<PlannedSample> out;
     double t = 0.0, e = 0.0;
@@ -491,17 +444,18 @@ std::vector<PlannedSample> PkmTimeEnergyProblem::samples(const Eigen::VectorXd& 
     for (int k = 0; k <= n_; ++k) {
         PlannedSample s;
         s.t = t;
-        s.p = z.segment<2>(p(k));
-        s.w = z.segment<2>(w(k));
+        s.p = z.segment(p(k), d_);
+        s.w = z.segment(w(k), d_);
         if (k < n_) {
             s.h = z[h(k)];
-            s.v = z.segment<2>(v(k));
-            s.tau = pkm_detail::actuatorForces<double>(pkm_, s.p, s.w, s.v);
+            s.v = z.segment(v(k), d_);
+            s.tau = robot_->forces(s.p, s.w, s.v);
             e += s.h * s.tau.dot(wt.U * s.tau) + kineticIntegral(wt.Q, s.w, s.v, s.h);
             t += s.h;
         } else {
             // At rest at the target: the forces that hold it there.
-            s.tau = pkm_detail::actuatorForces<double>(pkm_, s.p, s.w, Eigen::Vector2d::Zero());
+            s.v = Eigen::VectorXd::Zero(d_);
+            s.tau = robot_->forces(s.p, s.w, s.v);
         }
         s.energy = e;
         out.push_back(s);
@@ -509,16 +463,31 @@ std::vector<PlannedSample> PkmTimeEnergyProblem::samples(const Eigen::VectorXd& 
     return out;
 }
 
-double PkmTimeEnergyProblem::travelTime(const Eigen::VectorXd& z) const
+double TimeEnergyProblem::travelTime(const Eigen::VectorXd& z) const
 {
     double t = 0.0;
     for (int k = 0; k < n_; ++k) t += z[h(k)];
     return t;
 }
 
-double PkmTimeEnergyProblem::energy(const Eigen::VectorXd& z) const
+double TimeEnergyProblem::energy(const Eigen::VectorXd& z) const
 {
     return samples(z).back().energy;
 }
+
+namespace {
+std::shared_ptr<const PlanningRobot> pkmRobot(PlanarPkm pkm, const TimeEnergySettings& s)
+{
+    pkm.validate();
+    return std::make_shared<PkmPlanningRobot>(std::move(pkm), s.type1Margin, s.type2Margin);
+}
+}  // namespace
+
+PkmTimeEnergyProblem::PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings)
+    : TimeEnergyProblem(pkmRobot(std::move(pkm), settings), std::move(settings))
+{
+}
+
+const PlanarPkm& PkmTimeEnergyProblem::pkm() const { return static_cast<const PkmPlanningRobot&>(robot()).pkm(); }
 
 }  // namespace variplan

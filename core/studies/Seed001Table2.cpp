@@ -66,7 +66,7 @@ double passagePrecision(const PlanningCase& c, const Eigen::VectorXd& z)
     double worst = 0.0;
     for (std::size_t j = 0; j < c.settings.passages.size(); ++j) {
         const int k = problem.passageSamples()[j];
-        worst = std::max(worst, (z.segment<2>(PkmTimeEnergyProblem::p(k)) - c.settings.passages[j].position).norm());
+        worst = std::max(worst, (z.segment<2>(problem.p(k)) - c.settings.passages[j].position).norm());
     }
     return worst;
 }

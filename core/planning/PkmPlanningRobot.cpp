@@ -1,0 +1,149 @@
+#include "planning/PkmPlanningRobot.h"
+
+#include "dynamics/PkmDynamicsT.h"
+#include "planning/NestedAutoDiff.h"
+
+#include <limits>
+
+namespace variplan {
+
+namespace {
+using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+
+/// Geometry terms that depend on the EE's x only: s_i, a_i = ds_i/dx, da_i/dx, dx_i.
+struct Geometry {
+    Eigen::Vector2d s, a, da, dx;
+};
+Geometry geometry(const PlanarPkm& pkm, double x)
+{
+    const auto t = pkm_detail::legTerms<double>(pkm, Eigen::Vector2d(x, 0.0));
+    return {t.s, t.a, t.da, legOffsets(pkm, {x, 0.0})};
+}
+
+/// costWeight varpi(x) + lambda^T m(x) on a generic scalar (for the nested-AD Hessian).
+template <class S>
+S positionTerms(const PlanarPkm& pkm, double type1, double type2, const pkm_detail::Vec2<S>& pos, double costWeight,
+                const Eigen::VectorXd& lambda)
+{
+    const auto t = pkm_detail::legTerms<S>(pkm, pos);
+    const double L = pkm.legLength;
+    S value(0.0);
+    if (costWeight != 0.0) {
+        const S d = t.a(0) - t.a(1);
+        value += costWeight / (d * d);
+    }
+    Eigen::Index r = 0;
+    if (type1 > 0)
+        for (int i = 0; i < 2; ++i) value += lambda[r++] * t.s(i) / L;
+    if (type2 > 0) {
+        const double off = pkm.platformHalfWidth - pkm.baseHalfWidth;
+        const S q = (pos(0) + off) * t.s(1) - (pos(0) - off) * t.s(0);
+        value += lambda[r++] * q * q / (L * L * L * L);
+    }
+    return value;
+}
+}  // namespace
+
+PkmPlanningRobot::PkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin)
+    : pkm_(std::move(pkm)), type1Margin_(type1Margin), type2Margin_(type2Margin)
+{
+}
+
+void PkmPlanningRobot::coordinateBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+{
+    const WorkspaceBox& b = pkm_.workspace;
+    lo = Eigen::Vector2d(b.xMin, b.yMin);
+    hi = Eigen::Vector2d(b.xMax, b.yMax);
+}
+
+void PkmPlanningRobot::forceLimits(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+{
+    lo = Eigen::Vector2d(pkm_.forceMin[0], pkm_.forceMin[1]);
+    hi = Eigen::Vector2d(pkm_.forceMax[0], pkm_.forceMax[1]);
+}
+
+Eigen::VectorXd PkmPlanningRobot::forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const
+{
+    return pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
+}
+
+void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                        const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
+                                        Eigen::MatrixXd* weightedHessian) const
+{
+    pkm_detail::Vec2<Ad6> pa, wa, va;
+    for (int i = 0; i < 2; ++i) {
+        pa(i) = Ad6(q[i], 6, i);
+        wa(i) = Ad6(qd[i], 6, 2 + i);
+        va(i) = Ad6(qdd[i], 6, 4 + i);
+    }
+    const pkm_detail::Vec2<Ad6> t = pkm_detail::actuatorForces<Ad6>(pkm_, pa, wa, va);
+    tau.resize(2);
+    jac.resize(2, 6);
+    for (int i = 0; i < 2; ++i) {
+        tau[i] = t(i).value();
+        jac.row(i) = t(i).derivatives().transpose();
+    }
+    if (!weightedHessian || !weights) return;
+    Eigen::Matrix<double, 6, 1> y;
+    y << q[0], q[1], qd[0], qd[1], qdd[0], qdd[1];
+    const Eigen::Vector2d c = *weights;
+    *weightedHessian = nestedHessian<6>(y, [&](const auto& x) {
+        using S = typename std::decay_t<decltype(x)>::Scalar;
+        const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm_, pkm_detail::Vec2<S>(x(0), x(1)),
+                                                                    pkm_detail::Vec2<S>(x(2), x(3)), pkm_detail::Vec2<S>(x(4), x(5)));
+        return S(c[0] * f(0) + c[1] * f(1));
+    });
+}
+
+int PkmPlanningRobot::marginCount() const { return (type1Margin_ > 0 ? 2 : 0) + (type2Margin_ > 0 ? 1 : 0); }
+
+Eigen::VectorXd PkmPlanningRobot::marginLowerBounds() const
+{
+    Eigen::VectorXd lo(marginCount());
+    Eigen::Index r = 0;
+    if (type1Margin_ > 0) lo[r++] = type1Margin_, lo[r++] = type1Margin_;
+    if (type2Margin_ > 0) lo[r++] = type2Margin_ * type2Margin_;
+    return lo;
+}
+
+void PkmPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorXd& values, Eigen::MatrixXd& jac) const
+{
+    values.resize(marginCount());
+    jac = Eigen::MatrixXd::Zero(marginCount(), 2);  // the margins depend on x only
+    if (marginCount() == 0) return;
+    const double L = pkm_.legLength;
+    const Geometry g = geometry(pkm_, q[0]);
+    Eigen::Index r = 0;
+    if (type1Margin_ > 0)
+        for (int i = 0; i < 2; ++i, ++r) {
+            values[r] = g.s[i] / L;
+            jac(r, 0) = g.a[i] / L;
+        }
+    if (type2Margin_ > 0) {
+        const double m = g.dx[0] * g.s[1] - g.dx[1] * g.s[0];
+        const double dm = g.s[1] + g.dx[0] * g.a[1] - g.s[0] - g.dx[1] * g.a[0];
+        values[r] = m * m / (L * L * L * L);
+        jac(r, 0) = 2 * m * dm / (L * L * L * L);
+    }
+}
+
+double PkmPlanningRobot::singularityCost(const Eigen::VectorXd& q, Eigen::VectorXd* gradient) const
+{
+    // varpi = 1 / det(Jinv)^2 = 1 / (a1 - a2)^2.
+    const Geometry g = geometry(pkm_, q[0]);
+    const double d = g.a[0] - g.a[1];
+    if (gradient) *gradient = Eigen::Vector2d(-2.0 * (g.da[0] - g.da[1]) / (d * d * d), 0.0);
+    return 1.0 / (d * d);
+}
+
+Eigen::MatrixXd PkmPlanningRobot::positionHessian(const Eigen::VectorXd& q, double costWeight,
+                                                  const Eigen::VectorXd& marginLambda) const
+{
+    if (costWeight == 0.0 && marginLambda.size() == 0) return Eigen::MatrixXd::Zero(2, 2);
+    return nestedHessian<2>(Eigen::Vector2d(q), [&](const auto& x) {
+        return positionTerms(pkm_, type1Margin_, type2Margin_, x, costWeight, marginLambda);
+    });
+}
+
+}  // namespace variplan

@@ -1,0 +1,39 @@
+#pragma once
+// Seed 001's planar PKM as a PlanningRobot: coordinates are the EE position (x, y) in the
+// workspace box, forces the two slider forces of PkmDynamics (written once on a generic scalar and
+// differentiated by AD), margins the type-1 (leg elevation sine >= m1) and type-2 (sine of the
+// angle between the legs, squared, >= m2^2) singularity rows, varpi = 1 / det(Jinv Jinv^T).
+
+#include "model/PlanarPkm.h"
+#include "planning/PlanningRobot.h"
+
+namespace variplan {
+
+class PkmPlanningRobot final : public PlanningRobot {
+public:
+    /// type1Margin / type2Margin: 0 switches the rows off.
+    PkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin);
+
+    const PlanarPkm& pkm() const { return pkm_; }
+    int dof() const override { return 2; }
+    std::string boundsName() const override { return "the workspace box"; }
+    void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+    void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+    Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;
+    void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                          const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
+                          Eigen::MatrixXd* weightedHessian) const override;
+    int marginCount() const override;
+    Eigen::VectorXd marginLowerBounds() const override;
+    void margins(const Eigen::VectorXd& q, Eigen::VectorXd& values, Eigen::MatrixXd& jacobian) const override;
+    bool hasSingularityCost() const override { return true; }
+    double singularityCost(const Eigen::VectorXd& q, Eigen::VectorXd* gradient) const override;
+    Eigen::MatrixXd positionHessian(const Eigen::VectorXd& q, double costWeight,
+                                    const Eigen::VectorXd& marginLambda) const override;
+
+private:
+    PlanarPkm pkm_;
+    double type1Margin_, type2Margin_;
+};
+
+}  // namespace variplan

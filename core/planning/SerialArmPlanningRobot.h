@@ -1,0 +1,32 @@
+#pragma once
+// Seed 000's planar serial arm as a PlanningRobot: the planner works in joint space (q = joint
+// angles within their limits, tau = joint torques from the RNEA written on a generic scalar and
+// differentiated by AD), so the arm's IK path gives the start, target and passage configurations.
+// No singularity rows: along an IK path the arm's Jacobian rank is the IK solver's concern.
+
+#include "model/SerialArm.h"
+#include "planning/PlanningRobot.h"
+
+namespace variplan {
+
+class SerialArmPlanningRobot final : public PlanningRobot {
+public:
+    /// torqueLimit: |tau_i| <= torqueLimit[i] (N m), one entry per joint.
+    SerialArmPlanningRobot(SerialArm arm, Eigen::VectorXd torqueLimit);
+
+    const SerialArm& arm() const { return arm_; }
+    int dof() const override { return arm_.dof(); }
+    std::string boundsName() const override { return "the joint limits"; }
+    void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+    void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
+    Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;
+    void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                          const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
+                          Eigen::MatrixXd* weightedHessian) const override;
+
+private:
+    SerialArm arm_;
+    Eigen::VectorXd torqueLimit_;
+};
+
+}  // namespace variplan
