@@ -31,6 +31,7 @@ add_library(variplan_core STATIC
   planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
   planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
+  planning/ArmPlanningCase.h planning/ArmPlanningCase.cpp
   planning/PlanResult.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp
   planning/Lbfgs.h planning/Lbfgs.cpp

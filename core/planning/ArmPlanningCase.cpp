@@ -1,0 +1,72 @@
+#include "planning/ArmPlanningCase.h"
+
+#include "model/Kinematics.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace variplan {
+
+namespace {
+double distanceToSegment(const Point2& p, const Point2& a, const Point2& b)
+{
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (p - (a + t * ab)).norm();
+}
+}  // namespace
+
+ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryResult& ik, const ArmPlanningOptions& o)
+{
+    const std::size_t n = ik.size();
+    if (n < 2) throw std::invalid_argument("the IK path needs at least two points");
+    if (ik.solvedCount() != n)
+        throw std::invalid_argument("every IK point must be solved before planning (" + std::to_string(n - ik.solvedCount()) +
+                                    " of " + std::to_string(n) + " are not)");
+    if (o.passages < 0 || static_cast<std::size_t>(o.passages) + 2 > n)
+        throw std::invalid_argument("passages must be in 0 .. " + std::to_string(n - 2));
+    if (o.passages >= o.intervals) throw std::invalid_argument("passages must be fewer than intervals");
+    if (!(o.passageTolerance > 0)) throw std::invalid_argument("passage_tolerance must be > 0");
+    if (!(o.u >= 0) || !(o.q >= 0) || !(o.iota >= 0)) throw std::invalid_argument("weights must be >= 0");
+
+    ArmPlanningCase c;
+    c.robot = std::make_shared<SerialArmPlanningRobot>(arm, Eigen::VectorXd::Constant(arm.dof(), o.torqueLimit));
+    TimeEnergySettings& s = c.settings;
+    s.intervals = o.intervals;
+    s.start = ik.joints.col(0);
+    s.target = ik.joints.col(static_cast<Eigen::Index>(n - 1));
+    s.hMin = o.hMin;
+    s.hMax = o.hMax;
+    s.maxTime = o.maxTime;
+    s.type1Margin = s.type2Margin = 0.0;  // PKM terms
+    s.weights = TimeEnergyWeights::scaledIdentity(arm.dof(), o.u, o.q, o.iota);
+    s.initialSpeed = o.initialSpeed;
+    s.initialAcceleration = o.initialAcceleration;
+    for (int j = 1; j <= o.passages; ++j) {
+        const auto index = static_cast<std::size_t>(std::llround(static_cast<double>(j) * static_cast<double>(n - 1) /
+                                                                 static_cast<double>(o.passages + 1)));
+        c.passagePathIndices.push_back(index);
+        s.passages.push_back({ik.joints.col(static_cast<Eigen::Index>(index)), o.passageTolerance, -1});
+    }
+    s.validate(*c.robot);
+    return c;
+}
+
+double pathDeviation(const SerialArm& arm, const Path& path, const std::vector<PlannedSample>& samples)
+{
+    double worst = 0.0;
+    const std::size_t m = path.size();
+    for (const PlannedSample& s : samples) {
+        const Point2 x = forwardKinematics(arm, s.p);
+        double best = m == 1 ? (x - path.points[0]).norm() : std::numeric_limits<double>::infinity();
+        for (std::size_t i = 1; i < m; ++i) best = std::min(best, distanceToSegment(x, path.points[i - 1], path.points[i]));
+        if (path.closed && m > 2) best = std::min(best, distanceToSegment(x, path.points[m - 1], path.points[0]));
+        worst = std::max(worst, best);
+    }
+    return worst;
+}
+
+}  // namespace variplan

@@ -1,0 +1,46 @@
+#pragma once
+// Seed 001's time-energy planner posed for seed 000's serial arm in joint space, along the arm's
+// IK path: the IK solution's first and last configurations are the start and target (at rest),
+// and `passages` configurations evenly spaced along the path are passage points (tolerance in
+// rad) that the planner meets at samples of its choice. Between them the joint motion is free,
+// so the end effector may leave the Cartesian path: pathDeviation() measures by how much.
+
+#include "model/SerialArm.h"
+#include "parallel/TrajectoryResult.h"
+#include "path/Path.h"
+#include "planning/SerialArmPlanningRobot.h"
+#include "planning/TimeEnergyProblem.h"
+
+#include <memory>
+
+namespace variplan {
+
+struct ArmPlanningOptions {
+    int intervals = 30;               ///< N
+    int passages = 4;                 ///< intermediate IK configurations enforced (0 .. path points - 2)
+    double passageTolerance = 1e-3;   ///< rad, |q_k - q_ik| <= tolerance
+    double torqueLimit = 100.0;       ///< N m, |tau_i| <= limit for every joint
+    double u = 1e-4;                  ///< U = u I on the joint torques, 1/(N^2 m^2 s)
+    double q = 1.0;                   ///< Q = q I on the joint rates
+    double iota = 1.0;                ///< time weight
+    double hMin = 0.005, hMax = 0.7;  ///< s
+    double maxTime = 10.0;            ///< s
+    double initialSpeed = 0.5;        ///< rad/s, trapezoidal initial profile in joint space
+    double initialAcceleration = 2.0; ///< rad/s^2
+};
+
+struct ArmPlanningCase {
+    std::shared_ptr<const SerialArmPlanningRobot> robot;
+    TimeEnergySettings settings;
+    std::vector<std::size_t> passagePathIndices;  ///< path point of each passage configuration
+};
+
+/// Throws std::invalid_argument (naming the option) when the IK trajectory has unsolved points,
+/// fewer than two points, or the options are out of range.
+ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryResult& ik, const ArmPlanningOptions& options);
+
+/// Largest distance (m) from the end effector at the planned samples to the Cartesian path
+/// (its polyline, closing segment included when closed).
+double pathDeviation(const SerialArm& arm, const Path& path, const std::vector<PlannedSample>& samples);
+
+}  // namespace variplan
