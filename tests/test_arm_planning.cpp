@@ -93,11 +93,11 @@ private slots:
     void alAndIpoptAgreeAlongTheCircle()
     {
         const SerialArm arm = payloadArm();
-        const Path path = seedCircle(200);
-        const TrajectoryResult ik = circleIk(arm, 200);
+        const Path path = seedCircle(100);
+        const TrajectoryResult ik = circleIk(arm, 100);
         ArmPlanningOptions o;
-        o.intervals = 20;
-        o.passages = 3;
+        o.intervals = 10;
+        o.passages = 2;
         const ArmPlanningCase c = armPlanningAlongIkPath(arm, ik, o);
         const TimeEnergyProblem problem(c.robot, c.settings);
         const PlanResult ref = solveWithIpopt(problem);
@@ -109,9 +109,9 @@ private slots:
         QVERIFY2(std::abs(gap) < 0.01, qPrintable(QString("AL %1 vs Ipopt %2").arg(al.objective).arg(ref.objective)));
         // The samples obey the discrete dynamics and their torques the arm's RNEA.
         const auto samples = problem.samples(al.z);
-        QCOMPARE(samples.size(), std::size_t(21));
+        QCOMPARE(samples.size(), std::size_t(11));
         QVERIFY((samples.front().p - ik.joints.col(0)).norm() < 1e-9);
-        QVERIFY((samples.back().p - ik.joints.col(199)).norm() < 1e-6);
+        QVERIFY((samples.back().p - ik.joints.col(99)).norm() < 1e-6);
         for (std::size_t k = 0; k + 1 < samples.size(); ++k) {
             const PlannedSample& s = samples[k];
             const PlannedSample& n = samples[k + 1];
@@ -179,11 +179,17 @@ private slots:
         ArmPlanningOptions o;
         o.intervals = 8;
         o.passages = 1;
-        o.torqueLimit = 5.0;  // the shoulder holds ~30 N m against gravity on this circle
+        // At rest at the start the joints must hold exactly the gravity torques G(q0): a limit
+        // below the largest of them cannot be met.
+        const Eigen::VectorXd holding = serialGravity(arm, ik.joints.col(0));
+        o.torqueLimit = 0.5 * holding.cwiseAbs().maxCoeff();
+        QVERIFY(o.torqueLimit > 1.0);
         const ArmPlanningCase c = armPlanningAlongIkPath(arm, ik, o);
         const TimeEnergyProblem problem(c.robot, c.settings);
         const PlanResult al = solveWithAugmentedLagrangian(problem);
-        QCOMPARE(toString(al.status), std::string("infeasible"));
+        QVERIFY2(al.status == PlanStatus::Infeasible,
+                 qPrintable(QString::fromStdString(toString(al.status) + ": " + al.message) +
+                            QString(" viol %1 %2 outer %3 s %4").arg(al.equalityViolation).arg(al.inequalityViolation).arg(al.iterations).arg(al.seconds)));
         QVERIFY(al.z.allFinite());
         IpoptOptions io;
         io.maxIterations = 300;

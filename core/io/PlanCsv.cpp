@@ -2,6 +2,7 @@
 
 #include "io/CsvNumber.h"
 #include "io/FileIo.h"
+#include "model/Kinematics.h"
 
 #include <limits>
 
@@ -28,6 +29,35 @@ std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::Vector
 void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z)
 {
     writeFileAtomically(fileName, planCsvText(problem, z));
+}
+
+std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z)
+{
+    const int n = problem.dof();
+    std::string out = "k,t,h";
+    for (const char* prefix : {"q", "qd", "qdd", "tau"})
+        for (int i = 1; i <= n; ++i) {
+            out += ',';
+            out += prefix;
+            out += std::to_string(i);
+        }
+    out += ",energy,x,y\n";
+    const auto samples = problem.samples(z);
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+        const PlannedSample& s = samples[k];
+        out += std::to_string(k) + ',' + formatDouble(s.t) + ',' + formatDouble(s.h);
+        for (const Eigen::VectorXd* column : {&s.p, &s.w, &s.v, &s.tau})
+            for (int i = 0; i < n; ++i) out += ',' + formatDouble((*column)[i]);
+        const Point2 x = forwardKinematics(arm, s.p);
+        out += ',' + formatDouble(s.energy) + ',' + formatDouble(x.x()) + ',' + formatDouble(x.y()) + '\n';
+    }
+    return out;
+}
+
+void writeJointPlanCsv(const std::string& fileName, const TimeEnergyProblem& problem, const SerialArm& arm,
+                       const Eigen::VectorXd& z)
+{
+    writeFileAtomically(fileName, jointPlanCsvText(problem, arm, z));
 }
 
 }  // namespace variplan

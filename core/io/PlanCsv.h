@@ -2,7 +2,10 @@
 // Planned trajectory CSV, one row per sample k = 0..N, SI units, shortest round-trip doubles:
 // k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability
 // (h, ax, ay are 0 on the last row; its forces are those that hold the EE at rest there).
+// For the serial arm, planned in joint space:
+// k,t,h,q1..qn,qd1..qdn,qdd1..qddn,tau1..taun,energy,x,y   (rad, rad/s, rad/s^2, N m; x, y = FK, m)
 
+#include "model/SerialArm.h"
 #include "planning/TimeEnergyProblem.h"
 
 #include <string>
@@ -12,5 +15,9 @@ namespace variplan {
 std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
 /// Atomic write (QSaveFile); throws FileFormatError.
 void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
+
+std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z);
+void writeJointPlanCsv(const std::string& fileName, const TimeEnergyProblem& problem, const SerialArm& arm,
+                       const Eigen::VectorXd& z);
 
 }  // namespace variplan

@@ -322,6 +322,17 @@ std::vector<std::string> builtinScenarioNames()
     return names;
 }
 
+bool isArmScenario(const std::string& nameOrFile)
+{
+    if (QFile::exists(":/scenarios/" + QString::fromStdString(nameOrFile) + ".json")) return true;
+    if (!QFile::exists(QString::fromStdString(nameOrFile))) return false;
+    try {
+        return readJsonObjectFile(nameOrFile).value("format").toString() == "variplan-scenario";
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 Scenario loadScenario(const std::string& nameOrFile)
 {
     const QString builtin = ":/scenarios/" + QString::fromStdString(nameOrFile) + ".json";

@@ -86,6 +86,9 @@ void saveScenarioFile(const Scenario& scenario, const std::string& fileName);
 
 /// Names of the scenarios shipped in resources/scenarios (compiled in).
 std::vector<std::string> builtinScenarioNames();
+/// True for a built-in arm scenario or a file whose "format" is "variplan-scenario" (an arm
+/// scenario); false otherwise, unreadable files included (their loader reports why).
+bool isArmScenario(const std::string& nameOrFile);
 /// A built-in name or a file name. Throws ScenarioError.
 Scenario loadScenario(const std::string& nameOrFile);
 

@@ -305,7 +305,6 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         const LbfgsResult lr = minimizeLbfgs(
             [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner, &memory);
         result.innerIterations += lr.iterations;
-        const double viol = model.violation(x);
         const Eigen::VectorXd z = model.toFull(x);
 
         OuterIterationRecord rec;
@@ -327,9 +326,12 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             result.message = "the iterate became non-finite";
             break;
         }
-        // Done only when the unscaled rows meet the tolerance too (a force row scaled by 1/50
-        // would otherwise be accepted 50 times looser than asked).
-        const bool feasible = viol <= o.feasibilityTolerance && v.max() <= o.feasibilityTolerance;
+        // The outer tests use the unscaled violation (row scales are <= 1, so it bounds the scaled
+        // one): tested on the scaled rows, a force row scaled by 1/50 was accepted 50 times looser
+        // than asked, and on the serial arm the multiplier updates then circled at 2e-5 for
+        // dozens of outer iterations without the penalty ever rising.
+        const double viol = std::max(model.violation(x), v.max());
+        const bool feasible = viol <= o.feasibilityTolerance;
         if (viol <= eta) {
             if (feasible && lr.gradientNorm <= o.optimalityTolerance) {
                 result.status = PlanStatus::Optimal;

@@ -12,6 +12,8 @@ SerialArmPlanningRobot::SerialArmPlanningRobot(SerialArm arm, Eigen::VectorXd to
     : arm_(std::move(arm)), torqueLimit_(std::move(torqueLimit))
 {
     arm_.validate();
+    if (arm_.dof() > kMaxJoints)
+        throw std::invalid_argument("links: the planner handles arms of up to " + std::to_string(kMaxJoints) + " joints");
     if (torqueLimit_.size() != arm_.dof())
         throw std::invalid_argument("torque_limits must have " + std::to_string(arm_.dof()) + " entries (one per joint)");
     for (Eigen::Index i = 0; i < torqueLimit_.size(); ++i)
@@ -47,7 +49,7 @@ void SerialArmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Ei
                                               Eigen::MatrixXd* weightedHessian) const
 {
     const int n = dof();
-    using Ad = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+    using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxJoints, 1>>;
     serial_detail::VecX<Ad> qa(n), wa(n), va(n);
     for (int i = 0; i < n; ++i) {
         qa[i] = Ad(q[i], 3 * n, i);
@@ -65,7 +67,7 @@ void SerialArmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Ei
     Eigen::VectorXd y(3 * n);
     y << q, qd, qdd;
     const Eigen::VectorXd c = *weights;
-    *weightedHessian = nestedHessianDynamic(y, [&](const auto& x) {
+    *weightedHessian = nestedHessianBounded<3 * kMaxJoints>(y, [&](const auto& x) {
         using S = typename std::decay_t<decltype(x)>::Scalar;
         const serial_detail::VecX<S> f = serial_detail::inverseDynamics<S>(arm_, x.head(n), x.segment(n, n), x.tail(n), true);
         S value(0.0);

@@ -11,6 +11,8 @@ namespace variplan {
 
 class SerialArmPlanningRobot final : public PlanningRobot {
 public:
+    /// Derivatives use bounded-size (stack) vectors of 3 x this many entries.
+    static constexpr int kMaxJoints = 6;
     /// torqueLimit: |tau_i| <= torqueLimit[i] (N m), one entry per joint.
     SerialArmPlanningRobot(SerialArm arm, Eigen::VectorXd torqueLimit);
 

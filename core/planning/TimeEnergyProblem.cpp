@@ -123,11 +123,11 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
     }
     buildConstraintBounds();
     for (int k = 0; k <= n_; ++k) {
-        const int dim = k < n_ ? stride_ : d_;
+        const int dim = k < n_ ? stride_ : 2 * d_;
         for (int r = 0; r < dim; ++r)
             for (int c = 0; c <= r; ++c) hessianStructure_.push_back({p(k) + r, p(k) + c});
     }
-    forEachConstraint(z0, [&](int row, double, const auto& entries) {
+    forEachConstraint<true>(z0, [&](int row, double, const auto& entries) {
         for (const auto& [col, value] : entries) {
             (void)value;
             structure_.push_back({row, col});
@@ -138,7 +138,7 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
 // Visits every constraint in row order: visit(row, value, entries) with entries a list of
 // (column, derivative). One routine defines values, structure and derivatives, so they cannot
 // drift apart.
-template <class Visit>
+template <bool WithDerivatives, class Visit>
 void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const
 {
     int row = 0;
@@ -162,9 +162,14 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visi
             e = {{w(k + 1) + i, 1.0}, {w(k) + i, -1.0}, {v(k) + i, -hk}, {h(k), -vi}};
             emit(z[w(k + 1) + i] - z[w(k) + i] - hk * vi);
         }
-        robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_), nullptr, tau, jac, nullptr);
+        // Values alone need no derivatives (the AD'd dynamics cost several times the plain ones).
+        if constexpr (WithDerivatives)
+            robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_), nullptr, tau, jac, nullptr);
+        else
+            tau = robot_->forces(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_));
         for (int i = 0; i < d_; ++i) {
-            for (int c = 0; c < 3 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w, v are contiguous
+            if constexpr (WithDerivatives)
+                for (int c = 0; c < 3 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w, v are contiguous
             emit(tau[i]);
         }
     }
@@ -195,6 +200,21 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visi
         for (int k = 0; k < n_; ++k) { e.push_back({h(k), 1.0}); total += z[h(k)]; }
         emit(total);
     }
+    // Holding forces at rest before the start and after arrival, tau(q, w, 0) for stages 0 and N
+    // (the stage rows above carry the accelerations, so without these a target whose static load
+    // exceeds the limits would be accepted).
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d_);
+    for (int k : {0, n_}) {
+        if constexpr (WithDerivatives)
+            robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), zero, nullptr, tau, jac, nullptr);
+        else
+            tau = robot_->forces(z.segment(p(k), d_), z.segment(w(k), d_), zero);
+        for (int i = 0; i < d_; ++i) {
+            if constexpr (WithDerivatives)
+                for (int c = 0; c < 2 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w contiguous
+            emit(tau[i]);
+        }
+    }
 }
 
 void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, const Eigen::VectorXd& lambda,
@@ -209,7 +229,7 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
     Eigen::MatrixXd jac, weighted;
     Eigen::MatrixXd block;
     for (int k = 0; k <= n_; ++k) {
-        block.setZero(k < n_ ? stride_ : d, k < n_ ? stride_ : d);
+        block.setZero(k < n_ ? stride_ : 2 * d, k < n_ ? stride_ : 2 * d);
         const Eigen::VectorXd q = z.segment(p(k), d);
         // Position terms: sigma delta varpi, the margin rows, the passage rows met here.
         const Eigen::VectorXd marginLambda = mc > 0 ? Eigen::VectorXd(lambda.segment(marginRow(k), mc)) : Eigen::VectorXd();
@@ -219,6 +239,12 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
                 const double tol = settings_.passages[j].tolerance;
                 block.topLeftCorner(d, d).diagonal().array() += 2.0 * lambda[passageRow(static_cast<int>(j))] / (tol * tol);
             }
+        if (k == 0 || k == n_) {
+            // The holding-force rows at rest, lambda^T tau(q, w, 0): a (q, w) block.
+            const Eigen::VectorXd lr = lambda.segment(restRow(k == 0 ? 0 : 1), d);
+            robot_->forceDerivatives(q, z.segment(w(k), d), Eigen::VectorXd::Zero(d), &lr, tau, jac, &weighted);
+            block.topLeftCorner(2 * d, 2 * d) += weighted.topLeftCorner(2 * d, 2 * d);
+        }
         if (k < n_) {
             // Stage terms over y = (q, w, v, h):
             //   sigma [h (tau^T U tau + iota) + h w'Qw + h^2 w'Qv + h^3/3 v'Qv]
@@ -267,6 +293,8 @@ void TimeEnergyProblem::buildConstraintBounds()
         for (Eigen::Index r = 0; r < marginLow.size(); ++r) add(marginLow[r], kInf);
     for (std::size_t j = 0; j < settings_.passages.size(); ++j) add(-kInf, 1.0);
     if (settings_.maxTime > 0) add(-kInf, settings_.maxTime);
+    for (int r = 0; r < 2; ++r)
+        for (int i = 0; i < d_; ++i) add(fmin[i], fmax[i]);
     gl_ = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
     gu_ = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
 }
@@ -377,14 +405,14 @@ void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::Vecto
 void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(constraintCount());
-    forEachConstraint(z, [&](int row, double value, const auto&) { values[row] = value; });
+    forEachConstraint<false>(z, [&](int row, double value, const auto&) { values[row] = value; });
 }
 
 void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(static_cast<Eigen::Index>(structure_.size()));
     Eigen::Index i = 0;
-    forEachConstraint(z, [&](int, double, const auto& entries) {
+    forEachConstraint<true>(z, [&](int, double, const auto& entries) {
         for (const auto& [col, dv] : entries) {
             (void)col;
             values[i++] = dv;

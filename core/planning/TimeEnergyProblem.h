@@ -8,6 +8,7 @@
 //   sum_k [h_k (tau_k^T U tau_k + iota) + int_0^h_k w(t)^T Q w(t) dt] + delta sum_k varpi(q_k),
 // the kinetic term integrated exactly along the interval's constant acceleration (the paper's
 // rectangle rule h_k w_k^T Q w_k rewards starting every interval at rest: measured, see README).
+// Forces are bounded at every sample, and at rest before the start and after arrival.
 // Posed simultaneously: states are variables and the recursion is an equality constraint, so the
 // constraint Jacobian is sparse (each row touches one or two stages) and the same NLP feeds the
 // augmented Lagrangian and Ipopt; the decoupled view (controls only) is what the AL iterates on.
@@ -118,11 +119,16 @@ public:
     int h(int k) const { return stride_ * k + 3 * d_; }
 
 private:
-    template <class Visit>
+    template <bool WithDerivatives, class Visit>
     void forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const;
     void buildConstraintBounds();
     int marginRow(int k) const { return 4 * d_ + 3 * d_ * n_ + robot_->marginCount() * k; }
     int passageRow(int j) const { return marginRow(n_ + 1) + j; }
+    /// First of the dof holding-force rows at rest: which = 0 before the start, 1 after arrival.
+    int restRow(int which) const
+    {
+        return passageRow(static_cast<int>(settings_.passages.size())) + (settings_.maxTime > 0 ? 1 : 0) + which * d_;
+    }
 
     std::shared_ptr<const PlanningRobot> robot_;
     TimeEnergySettings settings_;
