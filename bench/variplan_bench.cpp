@@ -5,7 +5,11 @@
 //      tolerance, same warm starts) as peer.
 //   2. parallel efficiency T1 / (p Tp), p = 1 .. 2 x cores, on 10^3 and 10^5 points.
 //   3. time per point from 10^3 to 10^6 points, and memory per point.
+//   4. planning on seed001-line: AL vs Ipopt vs NLopt AUGLAG on the same problem, N = 10 .. 100
+//      (--large adds 300 and 1000).
+//   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30.
 #include "io/Scenario.h"
+#include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 #include "planning/Seed001Scenarios.h"
@@ -200,8 +204,35 @@ void planning(const std::vector<int>& sizes)
         const PlanResult al = solveWithAugmentedLagrangian(problem);
         row("al", al, al.innerIterations ? al.seconds * 1e6 / al.innerIterations / n : 0.0);
 #ifdef VARIPLAN_HAVE_NLOPT
-        if (n <= 300) row("nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), 0.0);
+        if (n <= 100) row("nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), 0.0);  // N = 100: ~80 s
 #endif
+    }
+    std::printf("\n");
+}
+
+/// The same problem class on the serial arm: joint space along seed000-circle's IK path.
+void armPlanning(const std::vector<int>& sizes)
+{
+    std::printf("5. Planning, serial arm in joint space along seed000-circle's IK path (4 passage configurations):\n"
+                "   AL (ours) vs Ipopt on the same TimeEnergyProblem\n");
+    std::printf("%6s  %-6s %-14s %10s %10s %10s %10s\n", "N", "solver", "status", "seconds", "gap %", "viol", "iters");
+    const Scenario s = loadScenario("seed000-circle");
+    const Path path = s.buildPath();
+    TrajectorySolver trajectory;
+    const TrajectoryResult ik = trajectory.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+    for (int n : sizes) {
+        ArmPlanningOptions o;
+        o.intervals = n;
+        const ArmPlanningCase c = armPlanningAlongIkPath(s.arm, ik, o);
+        const TimeEnergyProblem problem(c.robot, c.settings);
+        const PlanResult ref = solveWithIpopt(problem);
+        auto row = [&](const char* name, const PlanResult& r) {
+            std::printf("%6d  %-6s %-14s %10.3f %+10.3f %10.1e %10d\n", n, name, toString(r.status).c_str(), r.seconds,
+                        100.0 * (r.objective - ref.objective) / std::abs(ref.objective),
+                        std::max(r.equalityViolation, r.inequalityViolation), r.iterations);
+        };
+        row("ipopt", ref);
+        row("al", solveWithAugmentedLagrangian(problem));
     }
     std::printf("\n");
 }
@@ -223,6 +254,9 @@ int main(int argc, char** argv)
         parallelEfficiency(scenarios[2], 2 * cores);
         scaling(scenarios[2]);
     }
-    if (plan) planning(large ? std::vector<int>{10, 30, 100, 300, 1000} : std::vector<int>{10, 30, 100});
+    if (plan) {
+        planning(large ? std::vector<int>{10, 30, 100, 300, 1000} : std::vector<int>{10, 30, 100});
+        armPlanning({10, 30});
+    }
     return 0;
 }

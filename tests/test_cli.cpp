@@ -137,6 +137,31 @@ private slots:
         QVERIFY(r.out.contains("optimal"));
     }
 
+    void planTimesTheSerialArmAlongItsIkPath()
+    {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("arm.csv");
+        const Run r = cli({"plan", "seed000-circle", "--solver", "ipopt", "--intervals", "10", "--passages", "2", "--out", out});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        QVERIFY(r.out.contains("3-joint arm in joint space"));
+        QVERIFY(r.out.contains("ipopt: optimal"));
+        QVERIFY(r.out.contains("path offset"));
+        QFile f(out);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QCOMPARE(lines[0], QByteArray("k,t,h,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3,tau1,tau2,tau3,energy,x,y"));
+        QCOMPARE(lines.size(), 10 + 3);
+        // The first sample is the IK solution at the circle's first point, (0.5, 0.5) m, at rest.
+        const QList<QByteArray> first = lines[1].split(',');
+        QVERIFY(std::abs(first[16].toDouble() - 0.5) < 1e-6 && std::abs(first[17].toDouble() - 0.5) < 1e-6);
+        QCOMPARE(first[6].toDouble(), 0.0);
+        // An exported arm scenario file plans the same way.
+        const QString file = dir.filePath("circle.json");
+        QCOMPARE(cli({"export-scenario", "seed000-circle", file}).code, 0);
+        const Run fromFile = cli({"plan", file, "--solver", "ipopt", "--intervals", "10", "--passages", "2", "--out", out});
+        QVERIFY2(fromFile.code == 0, qPrintable(fromFile.err));
+    }
+
     void planRejectsBadInput_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -147,6 +172,11 @@ private slots:
         QTest::newRow("weight") << QStringList{"plan", "seed001-line", "--iota", "-1"} << "weights.iota";
         QTest::newRow("mass") << QStringList{"plan", "seed001-line", "--ee-mass", "0"} << "end_effector_mass";
         QTest::newRow("intervals") << QStringList{"plan", "seed001-line", "--intervals", "1"} << "intervals";
+        QTest::newRow("arm delta") << QStringList{"plan", "seed000-circle", "--delta", "1"} << "--delta";
+        QTest::newRow("pkm torque limit") << QStringList{"plan", "seed001-line", "--torque-limit", "5"} << "--torque-limit";
+        QTest::newRow("arm passages") << QStringList{"plan", "seed000-circle", "--passages", "40"} << "passages";
+        QTest::newRow("arm torque limit") << QStringList{"plan", "seed000-circle", "--torque-limit", "-3"} << "torque_limits";
+        QTest::newRow("preconditioner") << QStringList{"plan", "seed001-line", "--preconditioner", "magic"} << "--preconditioner";
         QTest::newRow("study parameter") << QStringList{"study", "colour", "seed001-line"} << "colour";
         QTest::newRow("study values") << QStringList{"study", "iota", "seed001-line", "--values", "1,x"} << "--values";
         QTest::newRow("study negative") << QStringList{"study", "iota", "seed001-line", "--values", "-1"} << "weights.iota";
