@@ -29,7 +29,8 @@ if [ "$mode" = test ]; then
 fi
 
 # Main job (headless until the GUI lands): solve the three seed paths with both IK solvers and
-# plan seed 001's two cases with both planners; CSVs and summaries go to out/.
+# plan seed 001's two cases with both planners and the arm along the circle's IK path (Ipopt: the
+# AL takes ~30 s there); CSVs and summaries go to out/.
 mkdir -p out
 for path in square lozenge circle; do
   for method in seed newton; do
@@ -45,4 +46,7 @@ for case in seed001-line seed001-passage; do
       --out "out/$case-$solver-plan.csv" | tee "out/$case-$solver-summary.txt" || true
   done
 done
+echo "== seed000-circle arm, timed along its IK path, ipopt planner"
+"$build/app/variplan-cli" plan seed000-circle --solver ipopt \
+  --out out/seed000-circle-arm-ipopt-plan.csv | tee out/seed000-circle-arm-ipopt-summary.txt || true
 echo "== joint and plan CSVs with their summaries in $(pwd)/out"
