@@ -43,37 +43,59 @@ Eigen::VectorXd SerialArmPlanningRobot::forces(const Eigen::VectorXd& q, const E
     return serial_detail::inverseDynamics<double>(arm_, q, qd, qdd, true);
 }
 
+namespace {
+/// Derivatives for an arm of exactly N joints: fixed-size AD vectors (3N entries) keep every
+/// operation off the heap (the bounded dynamic-size ones spent most of their time copying).
+template <int N>
+void fixedSizeDerivatives(const SerialArm& arm, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                          const Eigen::VectorXd& qdd, const Eigen::VectorXd* weights, Eigen::VectorXd& tau,
+                          Eigen::MatrixXd& jac, Eigen::MatrixXd* weightedHessian)
+{
+    constexpr int D = 3 * N;
+    using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, D, 1>>;
+    serial_detail::VecX<Ad> qa(N), wa(N), va(N);
+    for (int i = 0; i < N; ++i) {
+        qa[i] = Ad(q[i], D, i);
+        wa[i] = Ad(qd[i], D, N + i);
+        va[i] = Ad(qdd[i], D, 2 * N + i);
+    }
+    const serial_detail::VecX<Ad> t = serial_detail::inverseDynamics<Ad>(arm, qa, wa, va, true);
+    tau.resize(N);
+    jac.resize(N, D);
+    for (int i = 0; i < N; ++i) {
+        tau[i] = t[i].value();
+        jac.row(i) = t[i].derivatives().transpose();
+    }
+    if (!weightedHessian || !weights) return;
+    Eigen::Matrix<double, D, 1> y;
+    y << q, qd, qdd;
+    const Eigen::VectorXd c = *weights;
+    *weightedHessian = nestedHessian<D>(y, [&](const auto& x) {
+        using S = typename std::decay_t<decltype(x)>::Scalar;
+        const serial_detail::VecX<S> f =
+            serial_detail::inverseDynamics<S>(arm, serial_detail::VecX<S>(x.template head<N>()),
+                                              serial_detail::VecX<S>(x.template segment<N>(N)),
+                                              serial_detail::VecX<S>(x.template tail<N>()), true);
+        S value(0.0);
+        for (int i = 0; i < N; ++i) value += c[i] * f[i];
+        return value;
+    });
+}
+}  // namespace
+
 void SerialArmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                               const Eigen::VectorXd& qdd, const Eigen::VectorXd* weights,
                                               Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                               Eigen::MatrixXd* weightedHessian) const
 {
-    const int n = dof();
-    using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3 * kMaxJoints, 1>>;
-    serial_detail::VecX<Ad> qa(n), wa(n), va(n);
-    for (int i = 0; i < n; ++i) {
-        qa[i] = Ad(q[i], 3 * n, i);
-        wa[i] = Ad(qd[i], 3 * n, n + i);
-        va[i] = Ad(qdd[i], 3 * n, 2 * n + i);
+    switch (dof()) {
+    case 2: return fixedSizeDerivatives<2>(arm_, q, qd, qdd, weights, tau, jac, weightedHessian);
+    case 3: return fixedSizeDerivatives<3>(arm_, q, qd, qdd, weights, tau, jac, weightedHessian);
+    case 4: return fixedSizeDerivatives<4>(arm_, q, qd, qdd, weights, tau, jac, weightedHessian);
+    case 5: return fixedSizeDerivatives<5>(arm_, q, qd, qdd, weights, tau, jac, weightedHessian);
+    case 6: return fixedSizeDerivatives<6>(arm_, q, qd, qdd, weights, tau, jac, weightedHessian);
+    default: throw std::logic_error("SerialArmPlanningRobot: unsupported joint count");  // rejected in the constructor
     }
-    const serial_detail::VecX<Ad> t = serial_detail::inverseDynamics<Ad>(arm_, qa, wa, va, true);
-    tau.resize(n);
-    jac = Eigen::MatrixXd::Zero(n, 3 * n);
-    for (int i = 0; i < n; ++i) {
-        tau[i] = t[i].value();
-        if (t[i].derivatives().size() == 3 * n) jac.row(i) = t[i].derivatives().transpose();
-    }
-    if (!weightedHessian || !weights) return;
-    Eigen::VectorXd y(3 * n);
-    y << q, qd, qdd;
-    const Eigen::VectorXd c = *weights;
-    *weightedHessian = nestedHessianBounded<3 * kMaxJoints>(y, [&](const auto& x) {
-        using S = typename std::decay_t<decltype(x)>::Scalar;
-        const serial_detail::VecX<S> f = serial_detail::inverseDynamics<S>(arm_, x.head(n), x.segment(n, n), x.tail(n), true);
-        S value(0.0);
-        for (int i = 0; i < n; ++i) value += c[i] * f[i];
-        return value;
-    });
 }
 
 }  // namespace variplan

@@ -11,7 +11,7 @@ namespace variplan {
 
 class SerialArmPlanningRobot final : public PlanningRobot {
 public:
-    /// Derivatives use bounded-size (stack) vectors of 3 x this many entries.
+    /// Derivatives use fixed-size AD vectors, instantiated for 2 .. this many joints.
     static constexpr int kMaxJoints = 6;
     /// torqueLimit: |tau_i| <= torqueLimit[i] (N m), one entry per joint.
     SerialArmPlanningRobot(SerialArm arm, Eigen::VectorXd torqueLimit);
