@@ -66,6 +66,28 @@ private slots:
         QVERIFY(r.iterations < 100);
     }
 
+    void lbfgsStopsWhenProgressStalls()
+    {
+        // exp(-x) has no minimiser: with an unreachable gradient tolerance the value shrinks
+        // towards 0 for ever, so the stall test (less than 1e-7 gained over 10 iterations) must
+        // end the run.
+        auto f = [](const Eigen::VectorXd& v, Eigen::VectorXd& g) {
+            g = Eigen::VectorXd::Constant(1, -std::exp(-v[0]));
+            return std::exp(-v[0]);
+        };
+        LbfgsOptions o;
+        o.gradientTolerance = 0.0;
+        o.maxIterations = 100000;
+        o.stallWindow = 10;
+        o.stallTolerance = 1e-7;
+        Eigen::VectorXd x = Eigen::VectorXd::Zero(1);
+        const LbfgsResult r = minimizeLbfgs(f, x, o);
+        QVERIFY2(r.stalled, qPrintable(QString("it %1 f %2 conv %3 ls %4").arg(r.iterations).arg(r.value).arg(r.converged).arg(r.lineSearchFailed)));
+        QVERIFY(!r.converged);
+        QVERIFY2(r.iterations < 1000, qPrintable(QString::number(r.iterations)));
+        QVERIFY(r.value < 1e-6);
+    }
+
     void newtonPreconditionerSolvesOnTheFreeVariables()
     {
         // A random SPD matrix: apply() must equal H_FF^-1 q_F on the free set, dense and sparse.

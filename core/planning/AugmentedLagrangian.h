@@ -54,7 +54,18 @@ struct AugmentedLagrangianOptions {
     Eigen::VectorXd variableScale;
     /// Warm start (a full variable vector); empty = the problem's initial point.
     Eigen::VectorXd start;
-    LbfgsOptions inner;  ///< its gradientTolerance is overridden by omega_k each outer iteration
+    /// Its gradientTolerance is overridden by omega_k each outer iteration. The stall test stops
+    /// an inner loop that gained less than 1e-7 relative over 100 iterations: on seed001-line at
+    /// N = 100 the inner loop otherwise ran to its 2000-iteration cap in every outer iteration
+    /// (measured: 61 s -> 15 s, same optimum within 0.01 %; N <= 30 and the arm unchanged).
+    LbfgsOptions inner = stallingInnerOptions();
+    static LbfgsOptions stallingInnerOptions()
+    {
+        LbfgsOptions l;
+        l.stallWindow = 100;
+        l.stallTolerance = 1e-7;
+        return l;
+    }
     /// Fills travel time / energy of a history record from an iterate (problem-specific).
     std::function<void(const Eigen::VectorXd&, OuterIterationRecord&)> describe;
 };

@@ -142,11 +142,20 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     Eigen::VectorXd dir(x.size()), q(x.size());
     std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
     std::vector<bool> free(static_cast<std::size_t>(x.size()));
+    std::deque<double> history;  // values of the last stallWindow iterations
     while (true) {
         r.gradientNorm = projectedGradientNorm(grad);
         if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
         if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
         if (r.iterations >= opt.maxIterations) break;
+        if (opt.stallWindow > 0) {
+            history.push_back(value);
+            if (static_cast<int>(history.size()) > opt.stallWindow) {
+                const double old = history.front();
+                history.pop_front();
+                if (old - value < opt.stallTolerance * std::max(1.0, std::abs(value))) { r.stalled = true; break; }
+            }
+        }
         if (opt.refreshInterval > 0 && r.iterations > 0 && r.iterations % opt.refreshInterval == 0 &&
             opt.refreshInitialInverseHessian)
             opt.refreshInitialInverseHessian(x);

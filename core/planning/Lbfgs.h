@@ -17,6 +17,10 @@ struct LbfgsOptions {
     double c1 = 1e-4;             ///< sufficient decrease (Armijo)
     double c2 = 0.9;              ///< curvature (strong Wolfe)
     int maxLineSearchSteps = 40;
+    /// Stop (not converged) when the value fell by less than stallTolerance * max(1, |f|) over
+    /// the last stallWindow iterations (0 = never): past that point the iterations only burn time.
+    int stallWindow = 0;
+    double stallTolerance = 1e-10;
     /// Optional simple bounds, kept by projection (empty = unconstrained). Steps that stay inside
     /// use the strong Wolfe search; a step that meets a bound is backtracked along the projected
     /// path (Armijo), and variables held at a bound are frozen out of the direction.
@@ -46,6 +50,7 @@ struct LbfgsResult {
     double gradientNorm = 0.0;  ///< inf-norm of the (projected) gradient at the end
     bool converged = false;     ///< gradient tolerance met
     bool lineSearchFailed = false;
+    bool stalled = false;       ///< stopped by the stall test
 };
 
 /// The stored curvature pairs; passing the same object to consecutive calls carries them over (the
