@@ -244,7 +244,7 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|all] [--large]
+    // variplan-bench [ik|planning|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool ik = !args.contains("planning"), plan = !args.contains("ik");
@@ -255,8 +255,23 @@ int main(int argc, char** argv)
         scaling(scenarios[2]);
     }
     if (plan) {
-        planning(large ? std::vector<int>{10, 30, 100, 300, 1000} : std::vector<int>{10, 30, 100});
-        armPlanning({10, 30});
+        std::vector<int> sizes = large ? std::vector<int>{10, 30, 100, 300, 1000} : std::vector<int>{10, 30, 100};
+        // --sizes 300,1000: only these N (the large sizes take many minutes)
+        const qsizetype at = args.indexOf("--sizes");
+        if (at >= 0 && at + 1 < args.size()) {
+            sizes.clear();
+            for (const QString& v : args[at + 1].split(',')) {
+                bool ok = false;
+                const int n = v.toInt(&ok);
+                if (!ok || n < 2) {
+                    std::fprintf(stderr, "--sizes: expected a comma-separated list of N >= 2, got '%s'\n", qPrintable(v));
+                    return 2;
+                }
+                sizes.push_back(n);
+            }
+        }
+        planning(sizes);
+        if (at < 0) armPlanning({10, 30});
     }
     return 0;
 }
