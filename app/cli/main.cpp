@@ -51,7 +51,7 @@ int run(const QStringList& args)
     if (command == "study") return cli::runStudy(args);
     if (command == "reproduce") return cli::runReproduce(args);
     if (command == "scenarios") {
-        for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve)\n";
+        for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve; arm planning along its IK path: variplan-cli plan)\n";
         for (const auto& n : seed001CaseNames()) std::cout << n << "  (planning: variplan-cli plan)\n";
         return 0;
     }
