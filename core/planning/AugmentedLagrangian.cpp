@@ -111,10 +111,9 @@ public:
     /// Newton matrix of L_A with respect to z at the solver point x: the problem's Lagrangian
     /// Hessian with the penalty's multipliers (d L_A / d g_i) plus the second derivative of the
     /// penalty, rho s_i^2 grad g_i grad g_i^T, over the equality rows and active inequality rows.
-    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& x, double rho)
+    /// Also leaves dL_A/dz at z in grad.
+    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& z, double rho, Eigen::VectorXd& grad)
     {
-        const Eigen::VectorXd z = toFull(x);
-        Eigen::VectorXd grad;
         valueFull(z, grad, rho);  // leaves the rows' values, Jacobian and coefficients in g_, jac_, coef_
         const Eigen::Index nz = z.size();
         std::vector<Eigen::Triplet<double>> t;
@@ -157,10 +156,11 @@ public:
     /// Factorises the Newton matrix in the solver's variables (dense S^T H S for controls).
     bool factorizeNewton(const Eigen::VectorXd& x, double rho, NewtonPreconditioner& out)
     {
-        const Eigen::SparseMatrix<double> h = newtonMatrix(x, rho);
+        const Eigen::VectorXd z = toFull(x);
+        Eigen::VectorXd gz;  // dL_A/dz
+        const Eigen::SparseMatrix<double> h = newtonMatrix(z, rho, gz);
         if (!decoupled_) return out.setSparse(h);
         // Row i of S = dz/du is the pull-back of the unit vector e_i.
-        const Eigen::VectorXd z = toFull(x);
         Eigen::MatrixXd s(z.size(), x.size());
         Eigen::VectorXd e = Eigen::VectorXd::Zero(z.size()), row;
         for (Eigen::Index i = 0; i < z.size(); ++i) {
@@ -171,8 +171,6 @@ public:
         }
         // The recursion's own curvature: Hessian of gz^T z(u) for the fixed gradient gz = dL_A/dz,
         // by central differences of the (cheap, dynamics-free) pull-back.
-        Eigen::VectorXd gz;
-        valueFull(z, gz, rho);
         Eigen::MatrixXd curvature(x.size(), x.size());
         Eigen::VectorXd zp, zm, gp, gm;
         for (Eigen::Index j = 0; j < x.size(); ++j) {

@@ -254,7 +254,7 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             const Eigen::VectorXd lq = lambda.segment(base, d), lw = lambda.segment(base + d, d), lt = lambda.segment(base + 2 * d, d);
             const Eigen::VectorXd wk = z.segment(w(k), d), vk = z.segment(v(k), d);
             const double hk = z[h(k)];
-            robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
+            tau = robot_->forces(q, wk, vk);  // the weights of the force Hessian need tau first
             c = 2.0 * sigma * hk * (wt.U * tau) + lt;
             robot_->forceDerivatives(q, wk, vk, &c, tau, jac, &weighted);
             const Eigen::MatrixXd qm = wt.Q;
