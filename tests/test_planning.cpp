@@ -7,6 +7,8 @@
 #include "planning/TimeEnergyProblem.h"
 #include "studies/Seed001Table2.h"
 
+#include "PlanningTestSupport.h"
+
 #include <QtTest>
 
 using namespace variplan;
@@ -46,13 +48,8 @@ private slots:
         const PkmTimeEnergyProblem problem(pkm, everyConstraint());
         Eigen::VectorXd z = problem.initialPoint();
         z += 0.01 * Eigen::VectorXd::LinSpaced(z.size(), -1.0, 1.0);  // off the symmetric initial path
-        const GradientCheck g = checkGradients(problem, z);
-        QVERIFY2(g.objectiveError < 1e-6, qPrintable(QString::number(g.objectiveError)));
-        QVERIFY2(g.jacobianError < 1e-6, qPrintable(QString("%1 at (%2, %3)").arg(g.jacobianError).arg(g.worstRow).arg(g.worstCol)));
-        QCOMPARE(g.missingEntries, 0);
-        const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(problem.constraintCount(), -2.0, 3.0);
-        const double h = checkHessian(problem, z, 0.8, lambda);
-        QVERIFY2(h < 1e-5, qPrintable(QString::number(h)));
+        const QString failure = derivativeCheckFailure(problem, z);
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 
     void trapezoidalInitialSolution()
