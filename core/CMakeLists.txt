@@ -13,6 +13,7 @@ add_library(variplan_core STATIC
   ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
   ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp
   ik/NewtonSolver.h ik/NewtonSolver.cpp
+  validation/ValidationReport.h
   parallel/CancelToken.h parallel/ProgressBatch.h
   parallel/TrajectoryResult.h parallel/TrajectoryResult.cpp
   parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
@@ -32,7 +33,7 @@ add_library(variplan_core STATIC
   planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/ArmPlanningCase.h planning/ArmPlanningCase.cpp
-  planning/PlanResult.h
+  planning/PlanResult.h planning/PlanProgress.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp
   planning/Lbfgs.h planning/Lbfgs.cpp
   planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp
@@ -40,6 +41,8 @@ add_library(variplan_core STATIC
   planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp
   io/PlanCsv.h io/PlanCsv.cpp
   io/PlanningScenario.h io/PlanningScenario.cpp
+  io/Project.h io/Project.cpp
+  run/ProjectRuns.h run/ProjectRuns.cpp
 )
 target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE PkgConfig::IPOPT variplan_warnings)

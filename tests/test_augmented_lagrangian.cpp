@@ -255,7 +255,7 @@ private slots:
         AugmentedLagrangianOptions o;
         o.describe = [&](const Eigen::VectorXd& z, OuterIterationRecord& rec) {
             rec.travelTime = p.travelTime(z);
-            rec.energy = p.energy(z);
+            rec.cost = p.cost(z);
         };
         const PlanResult al = solveWithAugmentedLagrangian(p, o);
         QVERIFY2(al.status == PlanStatus::Optimal || al.status == PlanStatus::Acceptable, al.message.c_str());

@@ -122,7 +122,7 @@ private slots:
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = f.readAll().split('\n');
-        QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability"));
+        QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability"));
         QCOMPARE(lines.size(), 12 + 3);  // header, N + 1 samples, trailing newline
         QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
     }
@@ -149,11 +149,11 @@ private slots:
         QFile f(out);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = f.readAll().split('\n');
-        QCOMPARE(lines[0], QByteArray("k,t,h,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3,tau1,tau2,tau3,energy,x,y"));
+        QCOMPARE(lines[0], QByteArray("k,t,h,q1,q2,q3,qd1,qd2,qd3,qdd1,qdd2,qdd3,tau1,tau2,tau3,cost,power,work,x,y"));
         QCOMPARE(lines.size(), 10 + 3);
         // The first sample is the IK solution at the circle's first point, (0.5, 0.5) m, at rest.
         const QList<QByteArray> first = lines[1].split(',');
-        QVERIFY(std::abs(first[16].toDouble() - 0.5) < 1e-6 && std::abs(first[17].toDouble() - 0.5) < 1e-6);
+        QVERIFY(std::abs(first[18].toDouble() - 0.5) < 1e-6 && std::abs(first[19].toDouble() - 0.5) < 1e-6);
         QCOMPARE(first[6].toDouble(), 0.0);
         // An exported arm scenario file plans the same way.
         const QString file = dir.filePath("circle.json");
@@ -175,7 +175,7 @@ private slots:
         QTest::newRow("arm delta") << QStringList{"plan", "seed000-circle", "--delta", "1"} << "--delta";
         QTest::newRow("pkm torque limit") << QStringList{"plan", "seed001-line", "--torque-limit", "5"} << "--torque-limit";
         QTest::newRow("arm passages") << QStringList{"plan", "seed000-circle", "--passages", "40"} << "passages";
-        QTest::newRow("arm torque limit") << QStringList{"plan", "seed000-circle", "--torque-limit", "-3"} << "torque_limits";
+        QTest::newRow("arm torque limit") << QStringList{"plan", "seed000-circle", "--torque-limit", "-3"} << "torque_limit";
         QTest::newRow("preconditioner") << QStringList{"plan", "seed001-line", "--preconditioner", "magic"} << "--preconditioner";
         QTest::newRow("study parameter") << QStringList{"study", "colour", "seed001-line"} << "colour";
         QTest::newRow("study values") << QStringList{"study", "iota", "seed001-line", "--values", "1,x"} << "--values";

@@ -17,7 +17,7 @@ private slots:
         for (int threads : {1, 2, 5}) {
             int calls = 0;
             const auto r = runner.run<double>(50, [](int i) { return std::sqrt(double(i)); }, threads, nullptr,
-                                              [&](int, int n) { calls = n; });
+                                              [&](int i, int n, const double& v) { calls = n; QCOMPARE(v, std::sqrt(double(i))); });
             QCOMPARE(r.size(), std::size_t(50));
             for (int i = 0; i < 50; ++i) QCOMPARE(r[static_cast<std::size_t>(i)], std::sqrt(double(i)));
             QCOMPARE(calls, 50);
@@ -42,7 +42,7 @@ private slots:
             }
         }
         // Heavier end effector: more energy and larger forces.
-        QVERIFY(one[2].energy > one[1].energy && one[1].energy > one[0].energy);
+        QVERIFY(one[2].cost > one[1].cost && one[1].cost > one[0].cost);
         QVERIFY(one[2].maxForce > one[0].maxForce);
         // Ipopt runs one solve at a time inside (MUMPS is not thread-safe) but the study still works.
         const auto ip = runPlanningStudy(base, StudyParameter::Iota, {0.1, 1.0, 10.0}, true, 2);

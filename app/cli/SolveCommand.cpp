@@ -5,6 +5,7 @@
 #include "cli/TextTable.h"
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
+#include "io/Project.h"
 #include "io/Scenario.h"
 
 #include <QCommandLineParser>
@@ -33,7 +34,7 @@ int runSolve(const QStringList& arguments)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Solve the inverse kinematics of every point of a scenario's path and write a joints CSV.\n"
-        "SCENARIO is a scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle).");
+        "SCENARIO is a project or scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle).");
     p.addHelpOption();
     p.addPositionalArgument("solve", "The command.");
     p.addPositionalArgument("SCENARIO", "Scenario file or built-in name.");
@@ -61,7 +62,8 @@ int runSolve(const QStringList& arguments)
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("solve: expected exactly one SCENARIO (see variplan-cli solve --help)");
 
-    Scenario s = loadScenario(pos[1].toStdString());
+    const std::string name = pos[1].toStdString();
+    Scenario s = isProjectFile(name) ? loadProject(name).arm : loadScenario(name);
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
     if (p.isSet("threads")) s.trajectory.threads = integerOption(p, "threads", 0, 1024, 0);
     if (p.isSet("scheme"))
@@ -124,7 +126,7 @@ int runSolve(const QStringList& arguments)
                  r.wallSeconds, r.size() ? r.wallSeconds * 1e6 / static_cast<double>(r.size()) : 0.0,
                  out == "-" ? "stdout" : out.c_str());
     if (csv.dynamics)
-        std::fprintf(summary, "dynamics      timed over %.3f s: peak |tau| %.3f N m, actuator energy %.3f J\n",
+        std::fprintf(summary, "dynamics      timed over %.3f s: peak |tau| %.3f N m, actuator work %.3f J\n",
                      csv.dt * static_cast<double>(r.size() - 1), timed.torque.cwiseAbs().maxCoeff(), timed.energy[timed.energy.size() - 1]);
     return 0;
 }

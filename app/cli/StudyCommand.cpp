@@ -61,14 +61,14 @@ int runStudy(const QStringList& arguments)
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    TextTable t({toString(parameter), "status", "travel time s", "energy", "objective", "max |tau| N", "violation", "iterations"});
-    std::string csv = toString(parameter) + ",status,travel_time,energy,objective,max_force,violation,iterations\n";
+    TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", "max |tau| N", "violation", "iterations"});
+    std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations\n";
     for (const StudyPoint& pt : points) {
-        t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.energy),
+        t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.cost), format("%.3f", pt.work),
                   format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
                   std::to_string(pt.iterations)});
         csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," +
-               formatDouble(pt.energy) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
+               formatDouble(pt.cost) + "," + formatDouble(pt.work) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
                formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "\n";
     }
     std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals

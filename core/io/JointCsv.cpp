@@ -40,7 +40,7 @@ std::string jointCsvText(const Path& path, const TrajectoryResult& result, const
     if (options.dynamics) {
         out += ",t";
         for (int j = 0; j < dof; ++j) out += ",tau" + std::to_string(j + 1);
-        out += ",power,energy";
+        out += ",power,work";
     }
     out += '\n';
     out.reserve(out.size() + result.size() * static_cast<std::size_t>(24 * (dof + 6)));
@@ -83,7 +83,7 @@ JointCsvContents parseJointCsv(const std::string& text, const std::string& sourc
     const auto header = splitCsv(line);
     // Expected: index,x_ref,y_ref,q1..qn,x,y,error,iterations[,worker],status
     JointCsvContents c;
-    // Columns: index,x_ref,y_ref,q1..qn,x,y,error,iterations[,worker],status[,t,tau1..taun,power,energy]
+    // Columns: index,x_ref,y_ref,q1..qn,x,y,error,iterations[,worker],status[,t,tau1..taun,power,work]
     const auto statusIt = std::find(header.begin(), header.end(), "status");
     const int statusCol = static_cast<int>(statusIt - header.begin());
     c.hasWorkerColumn = statusIt != header.end() && statusCol > 0 && header[static_cast<std::size_t>(statusCol - 1)] == "worker";

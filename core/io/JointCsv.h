@@ -17,7 +17,7 @@ struct TimedDynamics;
 
 struct JointCsvOptions {
     bool workerColumn = true;
-    /// When set (the path was timed), columns t, tau1..taun (N m), power (W), energy (J) follow.
+    /// When set (the path was timed), columns t, tau1..taun (N m), power (W), work (J, cumulative actuator work) follow.
     const TimedDynamics* dynamics = nullptr;
     double dt = 0.0;  ///< s between samples, with `dynamics`
 };

@@ -10,14 +10,14 @@ namespace variplan {
 
 std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z)
 {
-    std::string out = "k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability\n";
+    std::string out = "k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability\n";
     const auto samples = problem.samples(z);
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const PlannedSample& s = samples[k];
         const auto sliders = sliderPositions(problem.pkm(), s.p);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         out += std::to_string(k);
-        for (double v : {s.t, s.h, s.p.x(), s.p.y(), s.w.x(), s.w.y(), s.v.x(), s.v.y(), s.tau.x(), s.tau.y(), s.energy,
+        for (double v : {s.t, s.h, s.p.x(), s.p.y(), s.w.x(), s.w.y(), s.v.x(), s.v.y(), s.tau.x(), s.tau.y(), s.cost, s.power, s.work,
                          sliders ? (*sliders)[0] : nan, sliders ? (*sliders)[1] : nan,
                          pkmManipulability(problem.pkm(), s.p)})
             out += ',' + formatDouble(v);
@@ -41,7 +41,7 @@ std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& 
             out += prefix;
             out += std::to_string(i);
         }
-    out += ",energy,x,y\n";
+    out += ",cost,power,work,x,y\n";
     const auto samples = problem.samples(z);
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const PlannedSample& s = samples[k];
@@ -49,7 +49,7 @@ std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& 
         for (const Eigen::VectorXd* column : {&s.p, &s.w, &s.v, &s.tau})
             for (int i = 0; i < n; ++i) out += ',' + formatDouble((*column)[i]);
         const Point2 x = forwardKinematics(arm, s.p);
-        out += ',' + formatDouble(s.energy) + ',' + formatDouble(x.x()) + ',' + formatDouble(x.y()) + '\n';
+        out += ',' + formatDouble(s.cost) + ',' + formatDouble(s.power) + ',' + formatDouble(s.work) + ',' + formatDouble(x.x()) + ',' + formatDouble(x.y()) + '\n';
     }
     return out;
 }

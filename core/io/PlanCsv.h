@@ -1,9 +1,11 @@
 #pragma once
 // Planned trajectory CSV, one row per sample k = 0..N, SI units, shortest round-trip doubles:
-// k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,energy,slider1,slider2,manipulability
+// k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability
+// cost: the weighted time-energy cost so far (not joules); power: W, tau . actuator velocity;
+// work: J, actuator work so far (int |power| dt).
 // (h, ax, ay are 0 on the last row; its forces are those that hold the EE at rest there).
 // For the serial arm, planned in joint space:
-// k,t,h,q1..qn,qd1..qdn,qdd1..qddn,tau1..taun,energy,x,y   (rad, rad/s, rad/s^2, N m; x, y = FK, m)
+// k,t,h,q1..qn,qd1..qdn,qdd1..qddn,tau1..taun,cost,power,work,x,y   (rad, rad/s, rad/s^2, N m; x, y = FK, m)
 
 #include "model/SerialArm.h"
 #include "planning/TimeEnergyProblem.h"

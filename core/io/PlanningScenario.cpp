@@ -33,7 +33,7 @@ Eigen::Matrix2d readMatrix(const JsonReader& r, const char* key, const Eigen::Ma
     return m;
 }
 
-PlanarPkm readPkm(const JsonReader& r)
+PlanarPkm readPkm(const JsonReader& r, bool validate)
 {
     PlanarPkm p;
     const std::string type = r.string("type", "planar-pkm");
@@ -72,7 +72,7 @@ PlanarPkm readPkm(const JsonReader& r)
     if (r.has("force_max")) { const auto [a0, a1] = r.pair("force_max"); p.forceMax = {a0, a1}; }
     else (void)r.objectOrEmpty("force_max");
     r.rejectUnknownKeys();
-    try {
+    if (validate) try {
         p.validate();
     } catch (const std::invalid_argument& e) {
         throw JsonFieldError(r.field("") + e.what());
@@ -123,7 +123,7 @@ TimeEnergySettings readSettings(const JsonReader& r)
 }
 }  // namespace
 
-PlanningCase planningCaseFromJson(const QJsonObject& json)
+PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
 {
     JsonReader root(json, "");
     if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
@@ -131,10 +131,10 @@ PlanningCase planningCaseFromJson(const QJsonObject& json)
     if (version != 1) root.fail("version", "this build reads version 1");
     PlanningCase c;
     c.name = root.string("name", "untitled");
-    c.pkm = readPkm(root.objectOrEmpty("robot"));
+    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues);
     c.settings = readSettings(root.objectOrEmpty("planning"));
     root.rejectUnknownKeys();
-    try {
+    if (validateValues) try {
         c.settings.validate(PkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
     } catch (const std::invalid_argument& e) {
         throw JsonFieldError(std::string("planning.") + e.what());

@@ -23,7 +23,8 @@
 
 namespace variplan {
 
-PlanningCase planningCaseFromJson(const QJsonObject& json);
+/// validateValues = false: range checks left to the caller (see scenarioFromJson).
+PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues = true);
 QJsonObject planningCaseToJson(const PlanningCase& c);
 /// A built-in name (seed001-line, seed001-passage) or a file. Throws ScenarioError (from Scenario.h).
 PlanningCase loadPlanningCase(const std::string& nameOrFile);

@@ -39,7 +39,7 @@ void withField(const std::string& prefix, F&& f)
     }
 }
 
-SerialArm readArm(const JsonReader& r)
+SerialArm readArm(const JsonReader& r, bool validate)
 {
     const std::string type = r.string("type", "serial-arm");
     if (type != "serial-arm") r.fail("type", "unknown robot type '" + type + "' (serial-arm)");
@@ -52,8 +52,8 @@ SerialArm readArm(const JsonReader& r)
         if (!links[i].isObject()) throw JsonFieldError(where + ": expected an object");
         JsonReader l(links[i].toObject(), where);
         ArmLink link;
-        link.length = l.positive("length", 0.5);
-        link.mass = l.positive("mass", 2.0);
+        link.length = l.number("length", 0.5);
+        link.mass = l.number("mass", 2.0);
         link.comDistance = l.number("com", link.length / 2.0);
         link.inertia = l.number("inertia", link.mass * link.length * link.length / 12.0);
         link.jointMin = l.number("joint_min", link.jointMin);
@@ -72,7 +72,7 @@ SerialArm readArm(const JsonReader& r)
     arm.payloadMass = r.number("payload_mass", 0.0);
     arm.gravity = r.number("gravity", 9.81);
     r.rejectUnknownKeys();
-    withField(r.field(""), [&] { arm.validate(); });
+    if (validate) withField(r.field(""), [&] { arm.validate(); });
     return arm;
 }
 
@@ -129,35 +129,35 @@ E readEnum(const JsonReader& r, const char* key, std::initializer_list<std::pair
     r.fail(key, "unknown value '" + s + "' (" + all + ")");
 }
 
-void readSolver(const JsonReader& r, Scenario& s)
+void readSolver(const JsonReader& r, Scenario& s, bool validate)
 {
     s.method = readEnum(r, "method", {{"seed", IkMethod::Seed}, {"newton", IkMethod::Newton}}, IkMethod::Seed);
     const JsonReader seed = r.objectOrEmpty("seed");
     SeedSolverOptions& so = s.seed;
     so.objective = readEnum(seed, "objective", {{"distance", DescentObjective::Distance},
                                                 {"squared-error", DescentObjective::SquaredError}}, so.objective);
-    so.initialGain = seed.positive("initial_gain", so.initialGain);
+    so.initialGain = seed.number("initial_gain", so.initialGain);
     so.decrementFactor = seed.number("decrement_factor", so.decrementFactor);
-    so.maxError = seed.positive("max_error", so.maxError);
+    so.maxError = seed.number("max_error", so.maxError);
     so.maxIterations = seed.integer("max_iterations", so.maxIterations, 1, 1000000000);
     so.gainPolicy = readEnum(seed, "gain_policy", {{"reset", GainPolicy::ResetPerPoint},
                                                    {"carry", GainPolicy::CarryOver}}, so.gainPolicy);
     so.overshootPolicy = readEnum(seed, "overshoot", {{"keep", OvershootPolicy::Keep},
                                                       {"reject", OvershootPolicy::Reject}}, so.overshootPolicy);
     seed.rejectUnknownKeys();
-    withField(r.field("seed") + ": ", [&] { so.validate(); });
+    if (validate) withField(r.field("seed") + ": ", [&] { so.validate(); });
 
     const JsonReader nw = r.objectOrEmpty("newton");
     NewtonSolverOptions& no = s.newton;
-    no.tolerance = nw.positive("tolerance", no.tolerance);
+    no.tolerance = nw.number("tolerance", no.tolerance);
     no.maxIterations = nw.integer("max_iterations", no.maxIterations, 1, 100000000);
-    no.dampingBias = nw.positive("damping_bias", no.dampingBias);
+    no.dampingBias = nw.number("damping_bias", no.dampingBias);
     if (nw.has("criterion"))
         withField(nw.field("criterion") + ": ", [&] { no.criterion = secondaryCriterionFromString(nw.string("criterion")); });
     no.criterionWeight = nw.number("criterion_weight", no.criterionWeight);
-    no.criterionTolerance = nw.positive("criterion_tolerance", no.criterionTolerance);
+    no.criterionTolerance = nw.number("criterion_tolerance", no.criterionTolerance);
     nw.rejectUnknownKeys();
-    withField(r.field("newton") + ": ", [&] { no.validate(); });
+    if (validate) withField(r.field("newton") + ": ", [&] { no.validate(); });
     r.rejectUnknownKeys();
 }
 
@@ -180,7 +180,7 @@ void readTrajectory(const JsonReader& r, Scenario& s)
 
 }  // namespace
 
-Scenario scenarioFromJson(const QJsonObject& json)
+Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
 {
     JsonReader root(json, "");
     const std::string format = root.string("format");
@@ -194,9 +194,9 @@ Scenario scenarioFromJson(const QJsonObject& json)
     Scenario s;
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
-    s.arm = readArm(root.object("robot"));
+    s.arm = readArm(root.object("robot"), validateValues);
     s.pathSpec = readPath(root.object("path"));
-    readSolver(root.objectOrEmpty("solver"), s);
+    readSolver(root.objectOrEmpty("solver"), s, validateValues);
     readTrajectory(root.objectOrEmpty("trajectory"), s);
     root.rejectUnknownKeys();
     return s;

@@ -77,7 +77,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-Scenario scenarioFromJson(const QJsonObject& json);
+/// validateValues = false leaves the range checks to the caller (a project lists them all at once
+/// with validateProject); syntax and type errors still throw.
+Scenario scenarioFromJson(const QJsonObject& json, bool validateValues = true);
 QJsonObject scenarioToJson(const Scenario& scenario);
 /// Loads a file; messages start with the file name. Throws ScenarioError.
 Scenario loadScenarioFile(const std::string& fileName);

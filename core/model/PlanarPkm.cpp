@@ -1,5 +1,7 @@
 #include "model/PlanarPkm.h"
 
+#include "validation/ValidationReport.h"
+
 #include <Eigen/LU>
 #include <cmath>
 #include <numbers>
@@ -21,11 +23,18 @@ double PkmActuator::reflectedDamping() const
 
 void PlanarPkm::validate() const
 {
-    auto positive = [](double v, const char* field) {
-        if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(field) + " must be > 0");
+    ValidationReport report;
+    collectIssues(report);
+    report.throwIfAny();
+}
+
+void PlanarPkm::collectIssues(ValidationReport& report) const
+{
+    auto positive = [&](double v, const char* field) {
+        if (!(v > 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be > 0");
     };
-    auto nonNegative = [](double v, const char* field) {
-        if (!(v >= 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string(field) + " must be >= 0");
+    auto nonNegative = [&](double v, const char* field) {
+        if (!(v >= 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be >= 0");
     };
     positive(baseHalfWidth, "R");
     positive(platformHalfWidth, "r");
@@ -33,7 +42,7 @@ void PlanarPkm::validate() const
     positive(endEffectorMass, "end_effector_mass");
     positive(legMass, "leg_mass");
     positive(sliderMass, "slider_mass");
-    if (!std::isfinite(gravity)) throw std::invalid_argument("gravity must be finite");
+    if (!std::isfinite(gravity)) report.add("gravity", "gravity must be finite");
     if (actuator.enabled) {
         positive(actuator.pitch, "actuator.pitch");
         positive(actuator.gearRatio, "actuator.gear_ratio");
@@ -47,11 +56,11 @@ void PlanarPkm::validate() const
         nonNegative(friction.coulomb, "friction.coulomb");
         positive(friction.smoothing, "friction.smoothing");
     }
-    if (!(workspace.xMin < workspace.xMax)) throw std::invalid_argument("workspace: x_min must be below x_max");
-    if (!(workspace.yMin < workspace.yMax)) throw std::invalid_argument("workspace: y_min must be below y_max");
+    if (!(workspace.xMin < workspace.xMax)) report.add("workspace.x_min", "workspace: x_min must be below x_max");
+    if (!(workspace.yMin < workspace.yMax)) report.add("workspace.y_min", "workspace: y_min must be below y_max");
     for (int i = 0; i < 2; ++i)
         if (!(forceMin[i] < forceMax[i]))
-            throw std::invalid_argument("force_min[" + std::to_string(i) + "] must be below force_max");
+            report.add("force_min[" + std::to_string(i) + "]", "force_min[" + std::to_string(i) + "] must be below force_max");
 }
 
 Eigen::Vector2d legOffsets(const PlanarPkm& pkm, const Point2& p)

@@ -14,6 +14,8 @@
 
 namespace variplan {
 
+class ValidationReport;
+
 /// Ballscrew actuator of one slider (seed 001 eq. 34-35): rotational inertia and damping of screw
 /// and motor, reflected to the slider's linear motion through the pitch and the gear ratio.
 struct PkmActuator {
@@ -66,6 +68,8 @@ struct PlanarPkm {
 
     /// Throws std::invalid_argument naming the field.
     void validate() const;
+    /// Every problem at once, keyed by field ("L", "actuator.pitch", "force_min[1]").
+    void collectIssues(ValidationReport& report) const;
     static PlanarPkm seed001() { return {}; }
 };
 

@@ -1,5 +1,7 @@
 #include "model/SerialArm.h"
 
+#include "validation/ValidationReport.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -12,11 +14,6 @@ namespace {
 std::string linkField(std::size_t i, const char* field)
 {
     return "links[" + std::to_string(i) + "]." + field;
-}
-void requireFinite(double v, const std::string& field)
-{
-    if (!std::isfinite(v))
-        throw std::invalid_argument(field + " must be a finite number");
 }
 }  // namespace
 
@@ -36,38 +33,49 @@ double SerialArm::innerRadius() const
 
 void SerialArm::validate() const
 {
+    ValidationReport report;
+    collectIssues(report);
+    report.throwIfAny();
+}
+
+void SerialArm::collectIssues(ValidationReport& report) const
+{
+    // Each field is checked on its own so that an editor sees every problem at once.
+    auto finite = [&](double v, const std::string& field) {
+        if (std::isfinite(v)) return true;
+        report.add(field, field + " must be a finite number");
+        return false;
+    };
     if (links.size() < 2)
-        throw std::invalid_argument("links: a serial arm needs at least 2 links (got " +
-                                    std::to_string(links.size()) + ")");
+        report.add("links", "links: a serial arm needs at least 2 links (got " + std::to_string(links.size()) + ")");
     for (std::size_t i = 0; i < links.size(); ++i) {
         const ArmLink& l = links[i];
-        requireFinite(l.length, linkField(i, "length"));
-        requireFinite(l.mass, linkField(i, "mass"));
-        requireFinite(l.comDistance, linkField(i, "com"));
-        requireFinite(l.inertia, linkField(i, "inertia"));
-        requireFinite(l.jointMin, linkField(i, "joint_min"));
-        requireFinite(l.jointMax, linkField(i, "joint_max"));
-        if (l.length <= 0.0) throw std::invalid_argument(linkField(i, "length") + " must be > 0 m");
-        if (l.mass <= 0.0) throw std::invalid_argument(linkField(i, "mass") + " must be > 0 kg");
-        if (l.comDistance < 0.0 || l.comDistance > l.length)
-            throw std::invalid_argument(linkField(i, "com") + " must lie on the link (0 .. length)");
-        if (l.inertia < 0.0) throw std::invalid_argument(linkField(i, "inertia") + " must be >= 0");
-        if (l.jointMin >= l.jointMax)
-            throw std::invalid_argument(linkField(i, "joint_min") + " must be below joint_max");
+        if (finite(l.length, linkField(i, "length")) && l.length <= 0.0)
+            report.add(linkField(i, "length"), linkField(i, "length") + " must be > 0 m");
+        if (finite(l.mass, linkField(i, "mass")) && l.mass <= 0.0)
+            report.add(linkField(i, "mass"), linkField(i, "mass") + " must be > 0 kg");
+        if (finite(l.comDistance, linkField(i, "com")) && (l.comDistance < 0.0 || l.comDistance > l.length))
+            report.add(linkField(i, "com"), linkField(i, "com") + " must lie on the link (0 .. length)");
+        if (finite(l.inertia, linkField(i, "inertia")) && l.inertia < 0.0)
+            report.add(linkField(i, "inertia"), linkField(i, "inertia") + " must be >= 0");
+        const bool limitsFinite = finite(l.jointMin, linkField(i, "joint_min")) & finite(l.jointMax, linkField(i, "joint_max"));
+        if (limitsFinite && l.jointMin >= l.jointMax)
+            report.add(linkField(i, "joint_min"), linkField(i, "joint_min") + " must be below joint_max");
     }
-    if (initialConfiguration.size() != dof())
-        throw std::invalid_argument("initial_configuration: needs " + std::to_string(dof()) +
-                                    " angles (got " + std::to_string(initialConfiguration.size()) + ")");
-    for (int i = 0; i < dof(); ++i) {
-        const double q = initialConfiguration[i];
-        requireFinite(q, "initial_configuration[" + std::to_string(i) + "]");
-        if (q < links[i].jointMin || q > links[i].jointMax)
-            throw std::invalid_argument("initial_configuration[" + std::to_string(i) +
-                                        "] lies outside the joint limits");
+    if (initialConfiguration.size() != dof()) {
+        report.add("initial_configuration", "initial_configuration: needs " + std::to_string(dof()) + " angles (got " +
+                                                std::to_string(initialConfiguration.size()) + ")");
+    } else {
+        for (int i = 0; i < dof(); ++i) {
+            const double q = initialConfiguration[i];
+            const std::string field = "initial_configuration[" + std::to_string(i) + "]";
+            const auto& l = links[static_cast<std::size_t>(i)];
+            if (finite(q, field) && (q < l.jointMin || q > l.jointMax))
+                report.add(field, field + " lies outside the joint limits");
+        }
     }
-    requireFinite(payloadMass, "payload_mass");
-    if (payloadMass < 0.0) throw std::invalid_argument("payload_mass must be >= 0 kg");
-    requireFinite(gravity, "gravity");
+    if (finite(payloadMass, "payload_mass") && payloadMass < 0.0) report.add("payload_mass", "payload_mass must be >= 0 kg");
+    finite(gravity, "gravity");
 }
 
 SerialArm SerialArm::uniform(int n, double linkLength, double linkMass)

@@ -9,6 +9,8 @@
 
 namespace variplan {
 
+class ValidationReport;
+
 struct ArmLink {
     double length = 0.5;        ///< m, joint axis to next joint axis
     double mass = 2.0;          ///< kg, uniform link
@@ -31,6 +33,8 @@ struct SerialArm {
 
     /// Throws std::invalid_argument naming the offending field (e.g. "links[1].length").
     void validate() const;
+    /// Every problem at once, keyed by field ("links[1].length", "payload_mass").
+    void collectIssues(ValidationReport& report) const;
 
     /// Seed 000's arm: 3 x 0.5 m links, initial configuration (90, -30, -120) deg.
     static SerialArm seed000();

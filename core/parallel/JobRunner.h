@@ -15,13 +15,19 @@ class JobRunner {
 public:
     /// Runs job(0) .. job(count-1) on `threads` workers (0 = one per core; the calling thread is
     /// worker 0) and returns their results in index order. Jobs not started after `cancel` is set
-    /// keep a default-constructed result; `done` (optional) is called after each job, serialised.
+    /// keep a default-constructed result; a running job sees the same token (pass it to the
+    /// solver it calls) and stops inside. `done(index, finished, result)` (optional) is called
+    /// after each job with its result, serialised, on the worker thread that ran it.
     template <class Result>
     std::vector<Result> run(int count, const std::function<Result(int)>& job, int threads = 0,
-                            const CancelToken* cancel = nullptr, const std::function<void(int, int)>& done = {})
+                            const CancelToken* cancel = nullptr,
+                            const std::function<void(int, int, const Result&)>& done = {})
     {
         std::vector<Result> results(static_cast<std::size_t>(std::max(0, count)));
-        runIndexed(count, [&](int i) { results[static_cast<std::size_t>(i)] = job(i); }, threads, cancel, done);
+        runIndexed(count, [&](int i) { results[static_cast<std::size_t>(i)] = job(i); }, threads, cancel,
+                   [&](int i, int finished) {
+                       if (done) done(i, finished, results[static_cast<std::size_t>(i)]);
+                   });
         return results;
     }
 

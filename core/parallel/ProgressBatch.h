@@ -1,7 +1,11 @@
 #pragma once
 // Live progress of a trajectory solve. Workers report whole batches of finished points (a chunk,
 // or a handful of points in the seed's dynamic scheme), never one call per point, so a GUI can
-// repaint at its own pace. The callback runs on a worker thread, serialised by the solver.
+// repaint at its own pace.
+// Threads: the callback runs on whichever worker thread finished the batch (worker 0 is the thread
+// that called solve), one call at a time (the solver serialises them); the solve waits for it.
+
+#include "parallel/TrajectoryResult.h"
 
 #include <cstdint>
 #include <functional>
@@ -14,6 +18,13 @@ struct ProgressBatch {
     std::size_t total = 0;               ///< points in the path
     int worker = 0;                      ///< worker that finished this batch
     std::vector<std::uint32_t> indices;  ///< path indices finished in this batch
+    /// Read-only view of the result being filled. During the call only the columns and records
+    /// of `indices` (and of earlier batches) are final; other slots are being written by other
+    /// workers and must not be read. Null when the solver gives none.
+    const TrajectoryResult* result = nullptr;
+
+    const PointRecord& record(std::size_t j) const { return result->points[indices[j]]; }
+    auto joints(std::size_t j) const { return result->joints.col(static_cast<Eigen::Index>(indices[j])); }
 };
 
 using ProgressCallback = std::function<void(const ProgressBatch&)>;

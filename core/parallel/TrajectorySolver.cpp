@@ -33,9 +33,10 @@ WarmStart warmStartFromString(const std::string& name)
 
 void TrajectoryOptions::validate() const
 {
-    if (threads < 0 || threads > 1024) throw std::invalid_argument("threads must be 0 (auto) .. 1024");
+    if (threads < 0 || threads > 1024) throw std::invalid_argument("trajectory.threads must be 0 (auto) .. 1024");
     if (chunkSize < 1) throw std::invalid_argument("trajectory.chunk_size must be >= 1");
     if (anchorStride < 1) throw std::invalid_argument("trajectory.anchor_stride must be >= 1");
+    if (reportInterval < 1) throw std::invalid_argument("trajectory.report_interval must be >= 1");
 }
 
 int TrajectoryOptions::resolvedThreads() const
@@ -95,7 +96,7 @@ public:
         const std::size_t done = solved_.fetch_add(indices.size()) + indices.size();
         if (progress_) {
             std::lock_guard lock(progressMutex_);
-            progress_(ProgressBatch{done, path_.size(), worker, indices});
+            progress_(ProgressBatch{done, path_.size(), worker, indices, &result});
         }
         indices.clear();
     }
@@ -224,7 +225,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         run.markNotSolved(std::min(n, std::min(next.load(), chunks) * chunk), n);
     } else {
         // Seed 000's scheme: one point at a time; each worker continues from its own last point.
-        constexpr std::size_t reportEvery = 32;
+        const std::size_t reportEvery = static_cast<std::size_t>(options.reportInterval);
         launch(
             [&](int w) {
                 IkWorkspace ws;

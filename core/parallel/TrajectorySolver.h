@@ -46,6 +46,9 @@ struct TrajectoryOptions {
     /// point: anchors then match a serial walk exactly; chunkSize = one jump per anchor).
     int anchorStride = 10;
     int chunkSize = 50;  ///< points per chunk (Chunked); part of the result's definition, not a tuning knob for threads
+    /// Points per progress batch of the seed-dynamic scheme (the chunked scheme reports once per
+    /// chunk). Smaller batches let a window watch the allocation closely, at some cost.
+    int reportInterval = 32;
 
     void validate() const;
     int resolvedThreads() const;
@@ -55,7 +58,7 @@ class TrajectorySolver {
 public:
     TrajectorySolver();
     /// Blocks until every point is solved or `cancel` is set; safe to call from any one thread.
-    /// `progress` is called from worker threads, one call at a time.
+    /// `progress` is called from worker threads, one call at a time (see ProgressBatch).
     TrajectoryResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,
                            const TrajectoryOptions& options, const ProgressCallback& progress = {},
                            const CancelToken* cancel = nullptr);

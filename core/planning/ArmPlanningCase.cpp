@@ -26,9 +26,18 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryRes
     if (ik.solvedCount() != n)
         throw std::invalid_argument("every IK point must be solved before planning (" + std::to_string(n - ik.solvedCount()) +
                                     " of " + std::to_string(n) + " are not)");
-    if (o.passages < 0 || static_cast<std::size_t>(o.passages) + 2 > n)
+    const bool placed = !o.passageIndices.empty();
+    if (!placed && (o.passages < 0 || static_cast<std::size_t>(o.passages) + 2 > n))
         throw std::invalid_argument("passages must be in 0 .. " + std::to_string(n - 2));
-    if (o.passages >= o.intervals) throw std::invalid_argument("passages must be fewer than intervals");
+    if (!placed && o.passages >= o.intervals) throw std::invalid_argument("passages must be fewer than intervals");
+    for (std::size_t j = 0; j < o.passageIndices.size(); ++j) {
+        const std::size_t i = o.passageIndices[j];
+        if (i == 0 || i + 1 >= n || (j > 0 && i <= o.passageIndices[j - 1]))
+            throw std::invalid_argument("passage_indices[" + std::to_string(j) + "] must lie strictly inside the path (1 .. " +
+                                        std::to_string(n - 2) + ") and increase");
+    }
+    if (placed && static_cast<int>(o.passageIndices.size()) >= o.intervals)
+        throw std::invalid_argument("passage_indices must be fewer than intervals");
     if (!(o.passageTolerance > 0)) throw std::invalid_argument("passage_tolerance must be > 0");
     if (!(o.u >= 0) || !(o.q >= 0) || !(o.iota >= 0)) throw std::invalid_argument("weights must be >= 0");
 
@@ -45,9 +54,12 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryRes
     s.weights = TimeEnergyWeights::scaledIdentity(arm.dof(), o.u, o.q, o.iota);
     s.initialSpeed = o.initialSpeed;
     s.initialAcceleration = o.initialAcceleration;
-    for (int j = 1; j <= o.passages; ++j) {
-        const auto index = static_cast<std::size_t>(std::llround(static_cast<double>(j) * static_cast<double>(n - 1) /
-                                                                 static_cast<double>(o.passages + 1)));
+    std::vector<std::size_t> indices = o.passageIndices;
+    if (!placed)
+        for (int j = 1; j <= o.passages; ++j)
+            indices.push_back(static_cast<std::size_t>(std::llround(static_cast<double>(j) * static_cast<double>(n - 1) /
+                                                                    static_cast<double>(o.passages + 1))));
+    for (const std::size_t index : indices) {
         c.passagePathIndices.push_back(index);
         s.passages.push_back({ik.joints.col(static_cast<Eigen::Index>(index)), o.passageTolerance, -1});
     }

@@ -12,12 +12,16 @@
 #include "planning/TimeEnergyProblem.h"
 
 #include <memory>
+#include <vector>
 
 namespace variplan {
 
 struct ArmPlanningOptions {
     int intervals = 30;               ///< N
     int passages = 4;                 ///< intermediate IK configurations enforced (0 .. path points - 2)
+    /// Path indices of the passage configurations, placed by the user (strictly inside the path,
+    /// increasing); when not empty they replace the `passages` evenly spaced ones.
+    std::vector<std::size_t> passageIndices;
     double passageTolerance = 1e-3;   ///< rad, |q_k - q_ik| <= tolerance
     double torqueLimit = 100.0;       ///< N m, |tau_i| <= limit for every joint
     double u = 1e-4;                  ///< U = u I on the joint torques, 1/(N^2 m^2 s)

@@ -6,6 +6,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace variplan {
 
@@ -248,8 +250,26 @@ private:
 
 }  // namespace
 
+void AugmentedLagrangianOptions::validate() const
+{
+    auto positive = [](double v, const char* field) {
+        if (!(v > 0) || !std::isfinite(v)) throw std::invalid_argument(std::string(field) + " must be > 0");
+    };
+    positive(initialPenalty, "al.initial_penalty");
+    if (!(penaltyIncrease > 1) || !std::isfinite(penaltyIncrease)) throw std::invalid_argument("al.penalty_increase must be > 1");
+    if (!(maxPenalty >= initialPenalty)) throw std::invalid_argument("al.max_penalty must be >= al.initial_penalty");
+    positive(feasibilityTolerance, "al.feasibility_tolerance");
+    positive(optimalityTolerance, "al.optimality_tolerance");
+    positive(stationaryTolerance, "al.stationary_tolerance");
+    if (maxOuterIterations < 1) throw std::invalid_argument("al.max_outer_iterations must be >= 1");
+    if (inner.maxIterations < 1) throw std::invalid_argument("al.max_inner_iterations must be >= 1");
+    if (inner.memory < 1) throw std::invalid_argument("al.lbfgs_memory must be >= 1");
+    if (progressInterval < 1) throw std::invalid_argument("al.progress_interval must be >= 1");
+}
+
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o)
 {
+    o.validate();
     const auto t0 = std::chrono::steady_clock::now();
     const auto* decoupled = o.decoupled ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
     LagrangianModel model(problem, decoupled);
@@ -272,8 +292,51 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     const bool useNewton = o.preconditioner == Preconditioner::Newton && (!decoupled || n <= o.newtonMaxVariables);
     const int refreshInterval = o.newtonRefreshInterval > 0 ? o.newtonRefreshInterval
                                                             : std::max(5, static_cast<int>(n * n / 400.0));
+    auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    // One progress report; `rec` carries the problem's objective, violations, time and cost.
+    auto report = [&](PlanProgress::Kind kind, int outer, int inner, double merit, const OuterIterationRecord& rec,
+                      const Eigen::VectorXd& z) {
+        PlanProgress pr;
+        pr.kind = kind;
+        pr.outer = outer;
+        pr.inner = inner;
+        pr.merit = merit;
+        pr.objective = rec.objective;
+        pr.travelTime = rec.travelTime;
+        pr.cost = rec.cost;
+        pr.equalityViolation = rec.equalityViolation;
+        pr.inequalityViolation = rec.inequalityViolation;
+        pr.penalty = rec.penalty;
+        pr.seconds = seconds();
+        pr.iterate = &z;
+        o.progress(pr);
+    };
+    auto describeIterate = [&](const Eigen::VectorXd& z, double penalty) {
+        OuterIterationRecord rec;
+        rec.objective = problem.objective(z);
+        const Violation v = constraintViolation(problem, z);
+        rec.equalityViolation = v.equality;
+        rec.inequalityViolation = std::max(v.inequality, v.bounds);
+        rec.penalty = penalty;
+        if (o.describe) o.describe(z, rec);
+        return rec;
+    };
     for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
+        if (o.cancel && o.cancel->isCancelled()) {
+            result.status = PlanStatus::Cancelled;
+            result.message = "cancelled";
+            break;
+        }
         LbfgsOptions inner = o.inner;
+        inner.cancel = o.cancel;
+        if (o.progress) {
+            const int innerBefore = result.innerIterations;
+            inner.progressInterval = std::max(1, o.progressInterval);
+            inner.progress = [&, outer, innerBefore](int iteration, double merit, const Eigen::VectorXd& y) {
+                const Eigen::VectorXd z = model.toFull(y);
+                report(PlanProgress::Kind::Inner, outer, innerBefore + iteration, merit, describeIterate(z, rho), z);
+            };
+        }
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
         model.solverBounds(inner.lower, inner.upper);
         if (o.variableScale.size() == x.size()) inner.scale = o.variableScale;
@@ -305,19 +368,20 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         result.innerIterations += lr.iterations;
         const Eigen::VectorXd z = model.toFull(x);
 
-        OuterIterationRecord rec;
+        OuterIterationRecord rec = describeIterate(z, rho);
+        const Violation v = constraintViolation(problem, z);
         rec.outer = outer;
         rec.inner = lr.iterations;
         rec.evaluations = lr.evaluations;
-        rec.objective = problem.objective(z);
-        const Violation v = constraintViolation(problem, z);
-        rec.equalityViolation = v.equality;
-        rec.inequalityViolation = std::max(v.inequality, v.bounds);
-        rec.penalty = rho;
-        if (o.describe) o.describe(z, rec);
-        rec.cpuSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        rec.cpuSeconds = seconds();
         result.history.push_back(rec);
         result.iterations = outer;
+        if (o.progress) report(PlanProgress::Kind::Outer, outer, result.innerIterations, lr.value, rec, z);
+        if (lr.cancelled) {
+            result.status = PlanStatus::Cancelled;
+            result.message = "cancelled during outer iteration " + std::to_string(outer);
+            break;
+        }
 
         if (!x.allFinite()) {
             result.status = PlanStatus::Failed;

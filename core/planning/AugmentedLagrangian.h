@@ -10,7 +10,9 @@
 // at the initial point (as Ipopt does), so rho means the same for newtons and metres.
 
 #include "planning/Lbfgs.h"
+#include "parallel/CancelToken.h"
 #include "planning/NlpProblem.h"
+#include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"
 
 #include <functional>
@@ -66,8 +68,20 @@ struct AugmentedLagrangianOptions {
         l.stallTolerance = 1e-7;
         return l;
     }
-    /// Fills travel time / energy of a history record from an iterate (problem-specific).
+    /// Fills travel time / cost / work of a history record from an iterate (problem-specific);
+    /// also used for the progress reports' travelTime and cost.
     std::function<void(const Eigen::VectorXd&, OuterIterationRecord&)> describe;
+    /// Live progress (see PlanProgress): after every `progressInterval` inner iterations and at
+    /// the end of every outer iteration, in the calling thread. Inner reports evaluate the
+    /// problem's rows once more at the iterate (a few per cent at the default interval).
+    PlanProgressCallback progress;
+    int progressInterval = 10;
+    /// Checked before every inner iteration: the solve then returns within one iteration with the
+    /// last iterate and PlanStatus::Cancelled.
+    const CancelToken* cancel = nullptr;
+
+    /// Throws std::invalid_argument naming the field ("al.initial_penalty must be > 0").
+    void validate() const;
 };
 
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& options = {});

@@ -4,8 +4,9 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
-#include <mutex>
 #include <cmath>
+#include <mutex>
+#include <stdexcept>
 
 namespace variplan {
 
@@ -17,6 +18,7 @@ std::string toString(PlanStatus s)
     case PlanStatus::MaxIterations: return "max-iterations";
     case PlanStatus::Infeasible: return "infeasible";
     case PlanStatus::Failed: return "failed";
+    case PlanStatus::Cancelled: return "cancelled";
     }
     return "failed";
 }
@@ -29,7 +31,30 @@ using Ipopt::Number;
 /// Adapts an NlpProblem to Ipopt's TNLP callbacks (dense vectors in, sparse Jacobian triplets out).
 class ProblemAdapter final : public Ipopt::TNLP {
 public:
-    ProblemAdapter(const NlpProblem& problem, PlanResult& result) : problem_(problem), result_(result) {}
+    ProblemAdapter(const NlpProblem& problem, PlanResult& result, const IpoptOptions& options,
+                   std::chrono::steady_clock::time_point start)
+        : problem_(problem), result_(result), options_(options), start_(start)
+    {
+    }
+
+    bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number objective, Number primalInfeasibility, Number,
+                               Number mu, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                               Ipopt::IpoptCalculatedQuantities*) override
+    {
+        if (options_.progress) {
+            PlanProgress p;
+            p.solver = PlanProgress::Solver::Ipopt;
+            p.kind = PlanProgress::Kind::Ipopt;
+            p.inner = iter;
+            p.merit = objective;
+            p.objective = objective;
+            p.equalityViolation = primalInfeasibility;
+            p.penalty = mu;
+            p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+            options_.progress(p);
+        }
+        return !(options_.cancel && options_.cancel->isCancelled());  // false: Ipopt stops (USER_REQUESTED_STOP)
+    }
 
     bool get_nlp_info(Index& n, Index& m, Index& nnzJac, Index& nnzHess, IndexStyleEnum& style) override
     {
@@ -116,6 +141,7 @@ public:
         case SolverReturn::STOP_AT_ACCEPTABLE_POINT: result_.status = PlanStatus::Acceptable; result_.message = "acceptable point"; break;
         case SolverReturn::MAXITER_EXCEEDED:
         case SolverReturn::CPUTIME_EXCEEDED: result_.status = PlanStatus::MaxIterations; result_.message = "iteration limit reached"; break;
+        case SolverReturn::USER_REQUESTED_STOP: result_.status = PlanStatus::Cancelled; result_.message = "cancelled"; break;
         case SolverReturn::LOCAL_INFEASIBILITY: result_.status = PlanStatus::Infeasible; result_.message = "converged to a point of local infeasibility: the constraints cannot be met"; break;
         default: result_.status = PlanStatus::Failed; result_.message = "Ipopt stopped with return code " + std::to_string(static_cast<int>(status)); break;
         }
@@ -124,19 +150,39 @@ public:
 private:
     const NlpProblem& problem_;
     PlanResult& result_;
+    const IpoptOptions& options_;
+    std::chrono::steady_clock::time_point start_;
     Eigen::VectorXd grad_, values_, jac_, hess_;
 };
 
 }  // namespace
 
+void IpoptOptions::validate() const
+{
+    if (!(tolerance > 0)) throw std::invalid_argument("ipopt.tolerance: must be > 0");
+    if (!(constraintTolerance > 0)) throw std::invalid_argument("ipopt.constraint_tolerance: must be > 0");
+    if (maxIterations < 1) throw std::invalid_argument("ipopt.max_iterations: must be >= 1");
+    if (printLevel < 0 || printLevel > 12) throw std::invalid_argument("ipopt.print_level: must be 0 .. 12");
+}
+
 PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options)
 {
+    options.validate();
     // Debian's Ipopt 3.11 uses the sequential MUMPS build, whose Fortran state is global: two
-    // solves at once crash (measured: segmentation faults in a 2-thread study). One at a time.
-    static std::mutex ipoptMutex;
-    const std::lock_guard lock(ipoptMutex);
+    // solves at once crash (measured: segmentation faults in a 2-thread study). One at a time;
+    // a solve waiting for its turn can still be cancelled.
+    static std::timed_mutex ipoptMutex;
     const auto t0 = std::chrono::steady_clock::now();
     PlanResult result;
+    std::unique_lock lock(ipoptMutex, std::defer_lock);
+    while (!lock.try_lock_for(std::chrono::milliseconds(5)))
+        if (options.cancel && options.cancel->isCancelled()) {
+            result.status = PlanStatus::Cancelled;
+            result.message = "cancelled while waiting for another Ipopt solve";
+            result.z = problem.initialPoint();
+            result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            return result;
+        }
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", options.printLevel);
     app->Options()->SetStringValue("sb", "yes");
@@ -149,7 +195,7 @@ PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options
         result.message = "Ipopt failed to initialise";
         return result;
     }
-    Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ProblemAdapter(problem, result);
+    Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ProblemAdapter(problem, result, options, t0);
     const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
     if (result.z.size() == 0) {
         result.status = PlanStatus::Failed;

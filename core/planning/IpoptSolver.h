@@ -2,7 +2,9 @@
 // Ipopt (interior point, MUMPS) on an NlpProblem, with exact sparse first derivatives and, where the
 // problem has one, its exact Hessian (otherwise a limited-memory approximation): the reference solution the augmented Lagrangian is checked against.
 
+#include "parallel/CancelToken.h"
 #include "planning/NlpProblem.h"
+#include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"
 
 namespace variplan {
@@ -13,6 +15,15 @@ struct IpoptOptions {
     int maxIterations = 3000;
     int printLevel = 0;
     bool limitedMemoryHessian = false;  ///< ignore the problem's exact Hessian (quasi-Newton instead)
+    /// Once per Ipopt iteration (intermediate_callback), in the calling thread: scalars only
+    /// (objective, primal infeasibility, barrier parameter; Ipopt 3.11 exposes no iterate there).
+    PlanProgressCallback progress;
+    /// Checked at every Ipopt iteration and while waiting for another solve to finish: the solve
+    /// then returns PlanStatus::Cancelled (with the last iterate when Ipopt had one).
+    const CancelToken* cancel = nullptr;
+
+    /// Throws std::invalid_argument naming the field (tolerances > 0, iterations >= 1).
+    void validate() const;
 };
 
 /// Thread-safe, but solves run one at a time (MUMPS keeps global state).

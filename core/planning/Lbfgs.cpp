@@ -148,6 +148,7 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
         if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
         if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
         if (r.iterations >= opt.maxIterations) break;
+        if (opt.cancel && opt.cancel->isCancelled()) { r.cancelled = true; break; }
         if (opt.stallWindow > 0) {
             history.push_back(value);
             if (static_cast<int>(history.size()) > opt.stallWindow) {
@@ -243,6 +244,8 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
         grad = ls.grad;
         value = ls.value;
         ++r.iterations;
+        if (opt.progress && opt.progressInterval > 0 && r.iterations % opt.progressInterval == 0)
+            opt.progress(r.iterations, value, x);
         const double sy = s.dot(y);
         if (sy > 1e-12 * s.norm() * y.norm()) {
             if (static_cast<int>(S.size()) == opt.memory) { S.pop_front(); Y.pop_front(); rho.pop_front(); }

@@ -3,6 +3,8 @@
 // two-loop recursion, initial inverse Hessian scaled by s^T y / y^T y, and a line search that
 // satisfies the strong Wolfe conditions (Nocedal & Wright, Algorithms 3.5-3.6).
 
+#include "parallel/CancelToken.h"
+
 #include <Eigen/Core>
 #include <deque>
 #include <functional>
@@ -41,6 +43,13 @@ struct LbfgsOptions {
     /// owner of initialInverseHessian can rebuild it there (the merit is not quadratic).
     std::function<void(const Eigen::VectorXd& x)> refreshInitialInverseHessian;
     int refreshInterval = 0;
+    /// Checked before every iteration: once set, the loop stops with x at its last accepted
+    /// iterate and LbfgsResult::cancelled (null = never cancelled).
+    const CancelToken* cancel = nullptr;
+    /// Called in the caller's thread after every `progressInterval`-th accepted iteration with the
+    /// iteration count, the value and the iterate (empty = none).
+    std::function<void(int iteration, double value, const Eigen::VectorXd& x)> progress;
+    int progressInterval = 10;
 };
 
 struct LbfgsResult {
@@ -51,6 +60,7 @@ struct LbfgsResult {
     bool converged = false;     ///< gradient tolerance met
     bool lineSearchFailed = false;
     bool stalled = false;       ///< stopped by the stall test
+    bool cancelled = false;     ///< stopped by LbfgsOptions::cancel
 };
 
 /// The stored curvature pairs; passing the same object to consecutive calls carries them over (the

@@ -146,4 +146,9 @@ Eigen::MatrixXd PkmPlanningRobot::positionHessian(const Eigen::VectorXd& q, doub
     });
 }
 
+Eigen::VectorXd PkmPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
+{
+    return pkmInverseJacobian(pkm_, Point2(q[0], q[1])) * qd;
+}
+
 }  // namespace variplan

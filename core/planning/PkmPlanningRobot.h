@@ -23,6 +23,8 @@ public:
     void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                           const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
                           Eigen::MatrixXd* weightedHessian) const override;
+    /// Slider speeds: the inverse Jacobian times the EE velocity.
+    Eigen::VectorXd actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override;
     int marginCount() const override;
     Eigen::VectorXd marginLowerBounds() const override;
     void margins(const Eigen::VectorXd& q, Eigen::VectorXd& values, Eigen::MatrixXd& jacobian) const override;

@@ -13,6 +13,7 @@ enum class PlanStatus {
     MaxIterations,  ///< iteration limit: z is the last iterate, check the violation
     Infeasible,     ///< the solver concluded the constraints cannot be met
     Failed,         ///< numerical failure (the message says which)
+    Cancelled,      ///< stopped by a CancelToken: z is the last iterate reached
 };
 std::string toString(PlanStatus s);
 
@@ -23,7 +24,8 @@ struct OuterIterationRecord {
     int evaluations = 0;      ///< merit function evaluations of those iterations
     double objective = 0.0;
     double travelTime = 0.0;  ///< s
-    double energy = 0.0;      ///< J-like, sum h (tau^T U tau + w^T Q w)
+    double cost = 0.0;        ///< weighted time-energy cost sum h tau^T U tau + int w^T Q w dt (not joules)
+    double work = 0.0;        ///< J, actuator work int |tau . actuator velocity| dt
     double equalityViolation = 0.0;    ///< APEq
     double inequalityViolation = 0.0;  ///< APIneq (bounds included)
     double penalty = 0.0;

@@ -29,6 +29,10 @@ public:
                                   const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
                                   Eigen::MatrixXd* weightedHessian) const = 0;
 
+    /// Velocities of the actuators (slider speeds, joint rates) for coordinate rates qd: what the
+    /// forces do work along (power = tau . actuatorVelocities). The coordinates themselves by default.
+    virtual Eigen::VectorXd actuatorVelocities(const Eigen::VectorXd& /*q*/, const Eigen::VectorXd& qd) const { return qd; }
+
     /// Position-only rows m(q) >= lower (singularity margins); none by default.
     virtual int marginCount() const { return 0; }
     virtual Eigen::VectorXd marginLowerBounds() const { return {}; }

@@ -467,25 +467,39 @@ void TimeEnergyProblem::pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd
 std::vector<PlannedSample> TimeEnergyProblem::samples(const Eigen::VectorXd& z) const
 {
     std::vector<PlannedSample> out;
-    double t = 0.0, e = 0.0;
+    double t = 0.0, e = 0.0, work = 0.0;
     const TimeEnergyWeights& wt = settings_.weights;
+    // |power| at time tau into an interval that starts at (q, w) with constant acceleration v.
+    auto powerAt = [&](const Eigen::VectorXd& q, const Eigen::VectorXd& w, const Eigen::VectorXd& v, double tau) {
+        const Eigen::VectorXd qt = q + tau * w + 0.5 * tau * tau * v, wt = w + tau * v;
+        return robot_->forces(qt, wt, v).dot(robot_->actuatorVelocities(qt, wt));
+    };
     for (int k = 0; k <= n_; ++k) {
         PlannedSample s;
         s.t = t;
         s.p = z.segment(p(k), d_);
         s.w = z.segment(w(k), d_);
+        s.work = work;
         if (k < n_) {
             s.h = z[h(k)];
             s.v = z.segment(v(k), d_);
             s.tau = robot_->forces(s.p, s.w, s.v);
             e += s.h * s.tau.dot(wt.U * s.tau) + kineticIntegral(wt.Q, s.w, s.v, s.h);
             t += s.h;
+            // Composite Simpson on 16 pieces: |power| has kinks where the power changes sign, which
+            // one Simpson panel per interval missed by ~2 % (measured against a 400-step sum).
+            constexpr int pieces = 16;
+            const double dt = s.h / pieces;
+            for (int i = 0; i < pieces; ++i)
+                work += dt / 6.0 * (std::abs(powerAt(s.p, s.w, s.v, i * dt)) + 4.0 * std::abs(powerAt(s.p, s.w, s.v, (i + 0.5) * dt)) +
+                                    std::abs(powerAt(s.p, s.w, s.v, (i + 1) * dt)));
         } else {
             // At rest at the target: the forces that hold it there.
             s.v = Eigen::VectorXd::Zero(d_);
             s.tau = robot_->forces(s.p, s.w, s.v);
         }
-        s.energy = e;
+        s.power = s.tau.dot(robot_->actuatorVelocities(s.p, s.w));
+        s.cost = e;
         out.push_back(s);
     }
     return out;
@@ -498,9 +512,14 @@ double TimeEnergyProblem::travelTime(const Eigen::VectorXd& z) const
     return t;
 }
 
-double TimeEnergyProblem::energy(const Eigen::VectorXd& z) const
+double TimeEnergyProblem::cost(const Eigen::VectorXd& z) const
 {
-    return samples(z).back().energy;
+    return samples(z).back().cost;
+}
+
+double TimeEnergyProblem::work(const Eigen::VectorXd& z) const
+{
+    return samples(z).back().work;
 }
 
 namespace {

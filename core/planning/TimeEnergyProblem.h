@@ -62,7 +62,13 @@ struct TimeEnergySettings {
 struct PlannedSample {
     double t = 0.0, h = 0.0;  ///< h = 0 at the last sample
     Eigen::VectorXd p, w, v, tau;
-    double energy = 0.0;      ///< sum of h tau^T U tau + int w^T Q w dt, cumulative
+    /// The weighted cost so far, sum h tau^T U tau + int w^T Q w dt (cumulative; not joules).
+    double cost = 0.0;
+    double power = 0.0;  ///< W, tau . actuator velocity at the sample
+    /// J, actuator work so far, int |tau . actuator velocity| dt along the intervals' constant
+    /// accelerations (composite Simpson, 16 pieces per interval; negative power counts as spent, motors do not
+    /// recover it), cumulative.
+    double work = 0.0;
 };
 
 class TimeEnergyProblem : public DecoupledNlp {
@@ -109,8 +115,10 @@ public:
     /// The samples of z, with forces and energy; T = sum h.
     std::vector<PlannedSample> samples(const Eigen::VectorXd& z) const;
     double travelTime(const Eigen::VectorXd& z) const;
-    /// sum h tau^T U tau + int w^T Q w dt: the paper's "Energy" column.
-    double energy(const Eigen::VectorXd& z) const;
+    /// sum h tau^T U tau + int w^T Q w dt: the weighted cost the paper's "Energy" column reports.
+    double cost(const Eigen::VectorXd& z) const;
+    /// J, the actuators' work along the trajectory (PlannedSample::work at the end).
+    double work(const Eigen::VectorXd& z) const;
 
     // Variable layout: stage k < N holds [q(dof), w(dof), v(dof), h]; the last stage [q, w].
     int p(int k) const { return stride_ * k; }

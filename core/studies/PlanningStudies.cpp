@@ -52,7 +52,8 @@ std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParamete
         pt.parameter = values[static_cast<std::size_t>(i)];
         pt.status = r.status;
         pt.travelTime = problem.travelTime(r.z);
-        pt.energy = problem.energy(r.z);
+        pt.cost = problem.cost(r.z);
+        pt.work = problem.work(r.z);
         pt.objective = r.objective;
         pt.maxViolation = std::max(r.equalityViolation, r.inequalityViolation);
         for (const auto& s : problem.samples(r.z)) pt.maxForce = std::max(pt.maxForce, s.tau.cwiseAbs().maxCoeff());

@@ -14,7 +14,10 @@ namespace variplan {
 struct StudyPoint {
     double parameter = 0.0;
     PlanStatus status = PlanStatus::Failed;
-    double travelTime = 0.0, energy = 0.0, objective = 0.0;
+    double travelTime = 0.0;  ///< s
+    double cost = 0.0;        ///< weighted time-energy cost (not joules)
+    double work = 0.0;        ///< J, actuator work
+    double objective = 0.0;
     double maxViolation = 0.0;
     double maxForce = 0.0;  ///< N over all samples
     int iterations = 0;

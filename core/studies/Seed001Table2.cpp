@@ -34,7 +34,7 @@ PlanSummary summarisePlan(const PlanningCase& c, bool useIpopt, int primal, int 
     s.status = r.status;
     s.seconds = r.seconds;
     s.travelTime = problem.travelTime(r.z);
-    s.energy = problem.energy(r.z);
+    s.energy = problem.cost(r.z);  // the paper's "Energy" column is the weighted cost
     s.objective = r.objective;
     s.apEq = r.equalityViolation;
     s.apIneq = r.inequalityViolation;

@@ -1,0 +1,80 @@
+#pragma once
+// One project document: everything a design session edits, for either robot, as versioned JSON
+// (SI units) that the window saves and opens and `variplan-cli solve|plan` read.
+// {
+//   "format": "variplan-project", "version": 1, "name": "...", "description": "...",
+//   "robot_kind": "serial-arm" | "planar-pkm",
+//   "arm": { a variplan-scenario object: robot, path, IK solver and trajectory settings },
+//   "arm_planning": { "intervals", "passages", "passage_indices": [path index, ...], "passage_tolerance": rad,
+//                     "torque_limit": N m, "u", "q", "iota", "h_min": s, "h_max": s, "max_time": s,
+//                     "initial_speed": rad/s, "initial_acceleration": rad/s^2 },
+//   "pkm": { a variplan-planning object: PKM, planning settings and weights },
+//   "planner": { "solver": "al" | "ipopt",
+//                "al": { "initial_penalty", "penalty_increase", "max_penalty", "feasibility_tolerance",
+//                        "optimality_tolerance", "max_outer_iterations", "max_inner_iterations",
+//                        "lbfgs_memory", "preconditioner": "newton" | "diagonal" | "none" },
+//                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } },
+//   "results": { optional summaries of the last runs, kept as written }
+// }
+// Both sections are kept whichever robot is active, so switching robots loses nothing. The two
+// older formats (variplan-scenario, variplan-planning) load into a project too.
+
+#include "io/Scenario.h"
+#include "planning/ArmPlanningCase.h"
+#include "planning/AugmentedLagrangian.h"
+#include "planning/IpoptSolver.h"
+#include "planning/Seed001Scenarios.h"
+#include "validation/ValidationReport.h"
+
+#include <QJsonObject>
+#include <string>
+
+namespace variplan {
+
+enum class ProjectRobot { SerialArm, Pkm };
+enum class PlannerKind { AugmentedLagrangian, Ipopt };
+std::string toString(ProjectRobot r);   ///< "serial-arm", "planar-pkm"
+std::string toString(PlannerKind k);    ///< "al", "ipopt"
+PlannerKind plannerKindFromString(const std::string& name);  ///< throws std::invalid_argument
+std::string toString(AugmentedLagrangianOptions::Preconditioner p);
+AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::string& name);  ///< throws
+
+struct PlannerSettings {
+    PlannerKind solver = PlannerKind::AugmentedLagrangian;
+    AugmentedLagrangianOptions al;
+    IpoptOptions ipopt;
+};
+
+struct Project {
+    static constexpr int kVersion = 1;
+    std::string name = "untitled";
+    std::string description;
+    ProjectRobot robot = ProjectRobot::SerialArm;
+    Scenario arm;                    ///< serial arm, its path, IK and trajectory settings
+    ArmPlanningOptions armPlanning;  ///< the arm's planning settings and weights (passages by path index too)
+    PlanningCase pkm = seed001Case("seed001-line");
+    PlannerSettings planner;
+    QJsonObject results;             ///< optional, written by the window after a run
+
+    /// The default project: seed 000's arm on the circle, seed 001's line case for the PKM.
+    static Project defaults();
+    static Project fromScenario(const Scenario& s);
+    static Project fromPlanningCase(const PlanningCase& c);
+};
+
+/// Every problem of the project at once, keyed by JSON path ("arm.robot.links[1].length",
+/// "pkm.robot.L", "planner.al.initial_penalty"); only the active robot's sections are checked.
+ValidationReport validateProject(const Project& project);
+
+Project projectFromJson(const QJsonObject& json);  ///< throws ScenarioError naming the field
+QJsonObject projectToJson(const Project& project);
+/// A variplan-project file, or a variplan-scenario / variplan-planning file, or a built-in name
+/// (seed000-*, seed001-*). Throws ScenarioError; value errors are all listed, one per line.
+Project loadProject(const std::string& nameOrFile);
+/// True when the file is a variplan-project document.
+bool isProjectFile(const std::string& fileName);
+/// Atomic save (QSaveFile): a failed save leaves the previous file as it was. Throws ScenarioError.
+void saveProjectFile(const Project& project, const std::string& fileName);
+std::string projectJsonText(const Project& project);
+
+}  // namespace variplan

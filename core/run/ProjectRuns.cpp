@@ -1,0 +1,153 @@
+#include "run/ProjectRuns.h"
+
+#include "io/PlanCsv.h"
+#include "planning/ArmPlanningCase.h"
+#include "planning/AugmentedLagrangian.h"
+#include "planning/IpoptSolver.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace variplan {
+
+namespace {
+template <class... Args>
+std::string format(const char* f, Args... args)
+{
+    const int n = std::snprintf(nullptr, 0, f, args...);
+    std::string s(static_cast<std::size_t>(std::max(0, n)), '\0');
+    std::snprintf(s.data(), s.size() + 1, f, args...);
+    return s;
+}
+}  // namespace
+
+void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress, const CancelToken* cancel)
+{
+    const Scenario& s = project.arm;
+    run.path = s.buildPath();
+    const auto solver = s.makeSolver();
+    run.solverName = solver->name();
+    run.options = s.resolvedTrajectory();
+    TrajectorySolver trajectory;
+    trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
+}
+
+IkRun runIk(const Project& project, const ProgressCallback& progress, const CancelToken* cancel)
+{
+    IkRun run;
+    runIkInto(project, run, progress, cancel);
+    return run;
+}
+
+std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
+                                                              std::vector<std::size_t>* passagePathIndices)
+{
+    if (project.robot == ProjectRobot::Pkm)
+        return std::make_shared<PkmTimeEnergyProblem>(project.pkm.pkm, project.pkm.settings);
+    if (!ik) throw std::invalid_argument("the arm is planned along its IK path: solve the IK first");
+    const ArmPlanningCase c = armPlanningAlongIkPath(project.arm.arm, *ik, project.armPlanning);
+    if (passagePathIndices) *passagePathIndices = c.passagePathIndices;
+    return std::make_shared<TimeEnergyProblem>(c.robot, c.settings);
+}
+
+PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, const PlanProgressCallback& progress,
+                const CancelToken* cancel)
+{
+    PlanRun run;
+    run.robot = project.robot;
+    run.solver = solver;
+    IkRun own;
+    if (project.robot == ProjectRobot::SerialArm && !ik) {
+        own = runIk(project, {}, cancel);
+        ik = &own;
+    }
+    run.problem = buildPlanningProblem(project, ik ? &ik->result : nullptr, &run.passagePathIndices);
+    const TimeEnergyProblem& problem = *run.problem;
+    if (solver == PlannerKind::Ipopt) {
+        IpoptOptions o = project.planner.ipopt;
+        o.progress = progress;
+        o.cancel = cancel;
+        run.result = solveWithIpopt(problem, o);
+    } else {
+        AugmentedLagrangianOptions o = project.planner.al;
+        o.describe = [&problem](const Eigen::VectorXd& z, OuterIterationRecord& rec) {
+            rec.travelTime = problem.travelTime(z);
+            rec.cost = problem.cost(z);
+            rec.work = problem.work(z);
+        };
+        o.progress = progress;
+        o.cancel = cancel;
+        run.result = solveWithAugmentedLagrangian(problem, o);
+    }
+    run.samples = problem.samples(run.result.z);
+    run.travelTime = problem.travelTime(run.result.z);
+    run.cost = run.samples.back().cost;
+    run.work = run.samples.back().work;
+    for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
+    if (project.robot == ProjectRobot::SerialArm) run.pathOffset = pathDeviation(project.arm.arm, ik->path, run.samples);
+    return run;
+}
+
+std::string planCsvText(const Project& project, const PlanRun& run)
+{
+    if (run.robot == ProjectRobot::Pkm)
+        return planCsvText(static_cast<const PkmTimeEnergyProblem&>(*run.problem), run.result.z);
+    return jointPlanCsvText(*run.problem, project.arm.arm, run.result.z);
+}
+
+std::string planSummaryText(const Project& project, const PlanRun& run, const IkRun* ik)
+{
+    const PlanResult& r = run.result;
+    const std::string solver = toString(run.solver);
+    std::string out;
+    if (run.robot == ProjectRobot::SerialArm) {
+        const ArmPlanningOptions& o = project.armPlanning;
+        out += format("scenario      %s: %d-joint arm in joint space along its IK path (%zu points, %zu solved), N = %d,\n"
+                      "              %zu passage configurations (tolerance %g rad), |tau| <= %g N m, weights U = %g I, Q = %g I, iota = %g\n",
+                      project.arm.name.c_str(), project.arm.arm.dof(), ik ? ik->result.size() : 0,
+                      ik ? ik->result.solvedCount() : 0, o.intervals, run.passagePathIndices.size(), o.passageTolerance,
+                      o.torqueLimit, o.u, o.q, o.iota);
+    } else {
+        const PlanningCase& c = project.pkm;
+        const TimeEnergyWeights& w = c.settings.weights;
+        out += format("scenario      %s, N = %d, EE mass %.1f kg, weights U = %g I, Q = %g I, iota = %g, delta = %g\n",
+                      c.name.c_str(), c.settings.intervals, c.pkm.endEffectorMass, w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
+    }
+    const bool al = run.solver == PlannerKind::AugmentedLagrangian;
+    const std::string iterations = std::to_string(r.iterations) +
+                                   (al ? " outer, " + std::to_string(r.innerIterations) + " inner (L-BFGS)" : " (Ipopt)");
+    const char* rates = run.robot == ProjectRobot::SerialArm ? "qd^T Q qd" : "v^T Q v";
+    out += format("solver        %s: %s (%s)\n"
+                  "travel time   %.6f s\n"
+                  "cost          %.6f (weighted, not joules: sum h tau^T U tau + integral of %s dt)\n"
+                  "work          %.6f J (actuator work, integral of |tau . actuator velocity| dt)\n"
+                  "objective     %.9g\n"
+                  "violation     equality %.2e, inequality %.2e\n",
+                  solver.c_str(), toString(r.status).c_str(), r.message.c_str(), run.travelTime, run.cost, rates, run.work,
+                  r.objective, r.equalityViolation, r.inequalityViolation);
+    if (run.robot == ProjectRobot::SerialArm)
+        out += format("peak torque   %.3f N m\n"
+                      "path offset   %.4f m (largest distance of the end effector at a sample from the path)\n",
+                      run.peakForce, run.pathOffset);
+    else
+        out += format("peak force    %.3f N\n", run.peakForce);
+    out += format("iterations    %s\nwall time     %.3f s\n", iterations.c_str(), r.seconds);
+    return out;
+}
+
+std::string planStatusLine(const PlanRun& run)
+{
+    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s", toString(run.solver).c_str(),
+                  toString(run.result.status).c_str(), run.travelTime, run.work, run.cost,
+                  std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds);
+}
+
+std::string ikStatusLine(const IkRun& run)
+{
+    const TrajectoryResult& r = run.result;
+    return format("IK %s: %zu/%zu solved, %zu unreachable, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
+                  r.solvedCount(), r.size(), r.count(IkStatus::Unreachable), r.worstError(), r.threads, r.wallSeconds * 1e3,
+                  r.cancelled ? " (cancelled: partial)" : "");
+}
+
+}  // namespace variplan

@@ -1,0 +1,66 @@
+#pragma once
+// The one orchestration layer: project -> IK path -> planning case -> problem -> solver -> result
+// and summary. The CLI and the window both call these; neither assembles solvers by itself.
+// Every function blocks its caller; progress callbacks run as the solvers document (IK: worker
+// threads, serialised; planning: the calling thread) and a CancelToken stops any of them.
+
+#include "io/Project.h"
+#include "parallel/CancelToken.h"
+#include "parallel/ProgressBatch.h"
+#include "parallel/TrajectoryResult.h"
+#include "planning/PlanProgress.h"
+#include "planning/PlanResult.h"
+#include "planning/TimeEnergyProblem.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+/// The IK of the project's arm along its path.
+struct IkRun {
+    Path path;
+    TrajectoryResult result;
+    std::string solverName;      ///< "seed", "newton"
+    TrajectoryOptions options;   ///< as resolved (warm start per method)
+};
+
+/// Throws ScenarioError (path file) or std::invalid_argument (settings), naming the field.
+IkRun runIk(const Project& project, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+/// Same, reusing `run`'s storage (the window's live re-solve while dragging).
+void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+
+struct PlanRun {
+    ProjectRobot robot = ProjectRobot::SerialArm;
+    PlannerKind solver = PlannerKind::AugmentedLagrangian;
+    std::shared_ptr<const TimeEnergyProblem> problem;
+    PlanResult result;
+    std::vector<PlannedSample> samples;
+    std::vector<std::size_t> passagePathIndices;  ///< arm: the path point of each passage configuration
+    double travelTime = 0.0;  ///< s
+    double cost = 0.0;        ///< weighted time-energy cost (not joules)
+    double work = 0.0;        ///< J, actuator work
+    double peakForce = 0.0;   ///< N (PKM) or N m (arm), largest |tau| over the samples
+    double pathOffset = 0.0;  ///< arm: largest EE distance from the Cartesian path at a sample, m
+    bool succeeded() const { return result.status == PlanStatus::Optimal || result.status == PlanStatus::Acceptable; }
+};
+
+/// The planning problem of the project: the PKM's, or the arm's along `ik` (which must be fully
+/// solved). Throws std::invalid_argument naming the field.
+std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
+                                                              std::vector<std::size_t>* passagePathIndices = nullptr);
+/// Plans with `solver` (the project's AL / Ipopt options). For the arm, `ik` is the solved path
+/// (null: solved here first). Cancelling returns PlanStatus::Cancelled with the last iterate.
+PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nullptr,
+                const PlanProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+
+/// The plan CSV of the run (see io/PlanCsv.h for the columns), byte-identical to the CLI's.
+std::string planCsvText(const Project& project, const PlanRun& run);
+/// Human-readable summary (several lines), as `variplan-cli plan` prints it.
+std::string planSummaryText(const Project& project, const PlanRun& run, const IkRun* ik);
+/// One line for a status bar.
+std::string planStatusLine(const PlanRun& run);
+std::string ikStatusLine(const IkRun& run);
+
+}  // namespace variplan

@@ -1,0 +1,64 @@
+#pragma once
+// Every problem of a document at once, each keyed by its field's JSON path (e.g.
+// "robot.links[1].length"), so an editor can mark the right widget and a loader can list them all.
+// The throwing validate() functions of the model are built on the same collectors.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+struct FieldIssue {
+    std::string key;      ///< JSON path of the field, e.g. "robot.links[1].length"
+    std::string message;  ///< whole sentence naming the field, e.g. "links[1].length must be > 0 m"
+};
+
+class ValidationReport {
+public:
+    void add(std::string key, std::string message) { issues_.push_back({std::move(key), std::move(message)}); }
+    /// Runs a throwing check and records its std::invalid_argument under `key` (the messages of
+    /// such checks start with the field's own name).
+    template <class Check>
+    void check(const std::string& key, Check&& run)
+    {
+        try {
+            run();
+        } catch (const std::invalid_argument& e) {
+            add(key, e.what());
+        }
+    }
+    /// Adds another report's issues with `prefix` before their keys and messages' field names.
+    void merge(const ValidationReport& other, const std::string& prefix)
+    {
+        for (const FieldIssue& i : other.issues_) add(prefix + i.key, prefix + i.message);
+    }
+
+    bool ok() const { return issues_.empty(); }
+    const std::vector<FieldIssue>& issues() const { return issues_; }
+    /// The first issue whose key is `key` or lies below it ("robot.links" matches "robot.links[1].mass").
+    const FieldIssue* find(const std::string& key) const
+    {
+        for (const FieldIssue& i : issues_)
+            if (i.key == key || (i.key.rfind(key, 0) == 0 && (i.key[key.size()] == '.' || i.key[key.size()] == '[')))
+                return &i;
+        return nullptr;
+    }
+    /// All messages, one per line.
+    std::string text() const
+    {
+        std::string out;
+        for (const FieldIssue& i : issues_) out += (out.empty() ? "" : "\n") + i.message;
+        return out;
+    }
+    /// Throws std::invalid_argument with the first message (the model's validate() contract).
+    void throwIfAny() const
+    {
+        if (!issues_.empty()) throw std::invalid_argument(issues_.front().message);
+    }
+
+private:
+    std::vector<FieldIssue> issues_;
+};
+
+}  // namespace variplan
