@@ -28,25 +28,10 @@ if [ "$mode" = test ]; then
   exit $?
 fi
 
-# Main job (headless until the GUI lands): solve the three seed paths with both IK solvers and
-# plan seed 001's two cases with both planners and the arm along the circle's IK path (Ipopt: the
-# AL takes ~30 s there); CSVs and summaries go to out/.
-mkdir -p out
-for path in square lozenge circle; do
-  for method in seed newton; do
-    echo "== seed000-$path, $method solver"
-    "$build/app/variplan-cli" solve "seed000-$path" --method "$method" \
-      --out "out/seed000-$path-$method-joints.csv" | tee "out/seed000-$path-$method-summary.txt"
-  done
-done
-for case in seed001-line seed001-passage; do
-  for solver in ipopt al; do
-    echo "== $case, $solver planner"
-    "$build/app/variplan-cli" plan "$case" --solver "$solver" \
-      --out "out/$case-$solver-plan.csv" | tee "out/$case-$solver-summary.txt" || true
-  done
-done
-echo "== seed000-circle arm, timed along its IK path, ipopt planner"
-"$build/app/variplan-cli" plan seed000-circle --solver ipopt \
-  --out out/seed000-circle-arm-ipopt-plan.csv | tee out/seed000-circle-arm-ipopt-summary.txt || true
-echo "== joint and plan CSVs with their summaries in $(pwd)/out"
+# Main job: the window on the default project when a display exists; without one the same job
+# headless (variplan --batch): seed 000's paths with both IK solvers, seed 001's cases with both
+# planners, the arm along the circle; CSVs, summaries and plot PNGs go to out/.
+if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ]; then
+  exec "$build/app/variplan"
+fi
+"$build/app/variplan" --batch out

@@ -15,3 +15,26 @@ install(TARGETS variplan-cli RUNTIME DESTINATION bin)
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
 target_include_directories(variplan-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The window's code as a library, so the GUI tests drive the same classes the executable uses.
+add_library(variplan_gui STATIC
+  gui/ProjectDocument.h gui/ProjectDocument.cpp
+  gui/ProjectFields.h gui/ProjectFields.cpp
+  gui/RunController.h gui/RunController.cpp
+  gui/PlotBoard.h gui/PlotBoard.cpp
+  gui/Dialogs.h gui/Dialogs.cpp
+  gui/Autosave.h gui/Autosave.cpp
+  gui/MainWindow.h gui/MainWindow.cpp
+  gui/WindowDriver.h gui/WindowDriver.cpp
+  gui/ScreenshotCommand.h gui/ScreenshotCommand.cpp
+  gui/BatchJob.h gui/BatchJob.cpp
+)
+target_include_directories(variplan_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(variplan_gui PUBLIC variplan_widgets PRIVATE variplan_warnings)
+
+# variplan: the workbench window.
+qt_add_executable(variplan gui/main.cpp)
+set_target_properties(variplan PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
+target_link_libraries(variplan PRIVATE variplan_gui variplan_warnings)
+target_compile_definitions(variplan PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
+install(TARGETS variplan RUNTIME DESTINATION bin)

@@ -1,1 +1,13 @@
-# Reusable Qt widgets (canvas, editors, plot panels) come with the GUI issue; the core stays headless.
+# Reusable Qt widgets of the workbench: canvases, plot panels, field forms and item models. They
+# know the core's model types but no document, undo stack or run: the app wires them.
+add_library(variplan_widgets STATIC
+  CanvasView.h CanvasView.cpp
+  ArmCanvas.h ArmCanvas.cpp
+  PkmCanvas.h PkmCanvas.cpp
+  PlotPanel.h PlotPanel.cpp
+  FieldForm.h FieldForm.cpp
+  LinkTableModel.h LinkTableModel.cpp
+)
+target_include_directories(variplan_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(variplan_widgets PUBLIC variplan_core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+  PRIVATE variplan_warnings)

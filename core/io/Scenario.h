@@ -16,7 +16,8 @@
 //                           "criterion": "none"|"joint-centre"|"manipulability"|"potential-energy",
 //                           "criterion_weight", "criterion_tolerance": rad } },
 //   "trajectory": { "threads": 0, "scheme": "chunked"|"seed-dynamic",
-//                   "warm_start": "auto"|"previous"|"initial", "chunk_size": 50, "anchor_stride": 10 }
+//                   "warm_start": "auto"|"previous"|"initial", "chunk_size": 50, "anchor_stride": 10,
+//                   "report_interval": 32 }
 // }
 
 #include "ik/IkSolver.h"

@@ -1,0 +1,118 @@
+#include "BatchJob.h"
+
+#include "PlotPanel.h"
+#include "io/FileIo.h"
+#include "io/JointCsv.h"
+#include "io/Project.h"
+#include "run/ProjectRuns.h"
+
+#include <QDir>
+#include <cstdio>
+#include <numbers>
+#include <qcustomplot.h>
+
+namespace variplan::gui {
+
+namespace {
+struct Series {
+    QString name;
+    QVector<double> x, y;
+    bool scatter = false;
+};
+
+const QColor kColours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40)};
+
+bool savePlot(const QString& file, const QString& title, const QString& x, const QString& y, const std::vector<Series>& series)
+{
+    widgets::PlotPanel panel(title, x, y);
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        panel.graph(static_cast<int>(i), series[i].name, kColours[i % 4], false, series[i].scatter);
+        panel.setData(static_cast<int>(i), series[i].x, series[i].y);
+    }
+    panel.plot()->rescaleAxes();
+    const bool ok = panel.exportPng(file, 900, 600);
+    std::printf("  %s %s\n", ok ? "plot" : "FAILED plot", qPrintable(file));
+    return ok;
+}
+
+/// Seed 001's figures for one set of samples (the optimum, or the initial trapezoidal solution).
+bool pkmFigures(const QString& base, const QString& what, const std::vector<PlannedSample>& s)
+{
+    Series path{"end effector"}, vx{"vx"}, vy{"vy"}, speed{"|v|"}, f1{"F1"}, f2{"F2"}, work{"actuator work"};
+    for (const PlannedSample& p : s) {
+        path.x << p.p[0]; path.y << p.p[1];
+        vx.x << p.t; vx.y << p.w[0];
+        vy.x << p.t; vy.y << p.w[1];
+        speed.x << p.t; speed.y << p.w.norm();
+        f1.x << p.t; f1.y << p.tau[0];
+        f2.x << p.t; f2.y << p.tau[1];
+        work.x << p.t; work.y << p.work;
+    }
+    path.scatter = true;
+    bool ok = savePlot(base + "-trajectory.png", "Trajectory (" + what + ")", "x [m]", "y [m]", {path});
+    ok &= savePlot(base + "-velocity.png", "Velocity (" + what + ")", "time [s]", "velocity [m/s]", {vx, vy, speed});
+    ok &= savePlot(base + "-force.png", "Actuator forces (" + what + ")", "time [s]", "force [N]", {f1, f2});
+    ok &= savePlot(base + "-energy.png", "Actuator work (" + what + ")", "time [s]", "work [J]", {work});
+    return ok;
+}
+}  // namespace
+
+int runBatchJob(const QString& directory)
+{
+    QDir().mkpath(directory);
+    const QDir out(directory);
+    auto path = [&](const QString& name) { return out.filePath(name).toStdString(); };
+    bool ok = true;
+    for (const char* shape : {"square", "lozenge", "circle"}) {
+        const std::string name = std::string("seed000-") + shape;
+        for (const IkMethod method : {IkMethod::Seed, IkMethod::Newton}) {
+            Project p = Project::fromScenario(loadScenario(name));
+            p.arm.method = method;
+            const IkRun run = runIk(p);
+            const std::string tag = name + "-" + toString(method);
+            writeFileAtomically(path(QString::fromStdString(tag + "-joints.csv")), jointCsvText(run.path, run.result));
+            writeFileAtomically(path(QString::fromStdString(tag + "-summary.txt")), ikStatusLine(run) + "\n");
+            std::printf("== %s: %s\n", tag.c_str(), ikStatusLine(run).c_str());
+            std::vector<Series> joints;
+            Series error{"error"};
+            for (int d = 0; d < p.arm.arm.dof(); ++d) {
+                Series q{QString("q%1").arg(d + 1)};
+                for (Eigen::Index i = 0; i < run.result.joints.cols(); ++i) {
+                    q.x << static_cast<double>(i);
+                    q.y << run.result.joints(d, i) * 180.0 / std::numbers::pi;
+                }
+                joints.push_back(q);
+            }
+            for (std::size_t i = 0; i < run.result.size(); ++i) {
+                error.x << static_cast<double>(i);
+                error.y << run.result.points[i].error * 1e3;
+            }
+            error.scatter = true;
+            const QString base = out.filePath(QString::fromStdString(tag));
+            ok &= savePlot(base + "-joint-angles.png", QString::fromStdString("Joint angles along " + name + " (" + toString(method) + ")"),
+                           "path point", "joint angle [deg]", joints);
+            ok &= savePlot(base + "-errors.png", QString::fromStdString("IK error along " + name + " (" + toString(method) + ")"),
+                           "path point", "error [mm]", {error});
+        }
+    }
+    auto plan = [&](const Project& p, PlannerKind solver, const std::string& tag, bool figures) {
+        const PlanRun run = runPlan(p, solver);
+        writeFileAtomically(path(QString::fromStdString(tag + "-plan.csv")), planCsvText(p, run));
+        writeFileAtomically(path(QString::fromStdString(tag + "-summary.txt")), planSummaryText(p, run, nullptr));
+        std::printf("== %s: %s\n", tag.c_str(), planStatusLine(run).c_str());
+        ok &= run.succeeded();
+        if (figures) {
+            const QString base = out.filePath(QString::fromStdString(tag));
+            ok &= pkmFigures(base + "-optimum", "optimum", run.samples);
+            ok &= pkmFigures(base + "-initial", "initial trapezoidal solution", run.problem->samples(run.problem->initialPoint()));
+        }
+    };
+    for (const char* c : {"seed001-line", "seed001-passage"})
+        for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::AugmentedLagrangian})
+            plan(Project::fromPlanningCase(seed001Case(c)), solver, std::string(c) + "-" + toString(solver), std::string(c) == "seed001-line");
+    plan(Project::fromScenario(loadScenario("seed000-circle")), PlannerKind::Ipopt, "seed000-circle-arm-ipopt", false);
+    std::printf("== CSVs, summaries and plot PNGs in %s\n", qPrintable(out.absolutePath()));
+    return ok ? 0 : 1;
+}
+
+}  // namespace variplan::gui

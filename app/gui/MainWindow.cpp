@@ -1,0 +1,975 @@
+#include "MainWindow.h"
+
+#include "ArmCanvas.h"
+#include "FieldForm.h"
+#include "LinkTableModel.h"
+#include "PkmCanvas.h"
+#include "io/FileIo.h"
+#include "io/JointCsv.h"
+#include "model/Kinematics.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QProgressBar>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QTableView>
+#include <QToolBar>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <cmath>
+#include <qcustomplot.h>
+
+namespace variplan::gui {
+
+namespace {
+const QRgb kWorkerColours[] = {qRgb(31, 119, 180), qRgb(255, 127, 14), qRgb(44, 160, 44), qRgb(148, 103, 189),
+                               qRgb(140, 86, 75), qRgb(227, 119, 194), qRgb(23, 190, 207), qRgb(188, 189, 34)};
+constexpr QRgb kUnreachable = qRgb(220, 20, 30);
+const char* kProjectFilter = "VariPlan projects (*.json);;All files (*)";
+
+QVector<QPointF> toQt(const std::vector<Point2>& v)
+{
+    QVector<QPointF> out;
+    out.reserve(static_cast<qsizetype>(v.size()));
+    for (const Point2& p : v) out << QPointF(p.x(), p.y());
+    return out;
+}
+
+QMap<QString, QString> issuesBelow(const ValidationReport& r, const QString& prefix)
+{
+    QMap<QString, QString> m;
+    for (const FieldIssue& i : r.issues()) {
+        const QString key = QString::fromStdString(i.key);
+        if (key.startsWith(prefix)) m[key.mid(prefix.size())] = QString::fromStdString(i.message);
+    }
+    return m;
+}
+}  // namespace
+
+MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* parent)
+    : QMainWindow(parent), ownDialogs_(dialogs ? nullptr : new Dialogs), dialogs_(dialogs ? dialogs : ownDialogs_.get())
+{
+    setObjectName("mainWindow");
+    setWindowTitle("VariPlan");
+    armCanvas_ = new widgets::ArmCanvas;
+    pkmCanvas_ = new widgets::PkmCanvas;
+    canvasStack_ = new QStackedWidget;
+    canvasStack_->addWidget(armCanvas_);
+    canvasStack_->addWidget(pkmCanvas_);
+    auto* central = new QWidget;
+    auto* v = new QVBoxLayout(central);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->addWidget(canvasStack_, 1);
+    auto* player = new QHBoxLayout;
+    auto* play = new QToolButton;
+    play->setObjectName("playButton");
+    play->setText(tr("Play"));
+    play->setCheckable(true);
+    scrub_ = new QSlider(Qt::Horizontal);
+    scrub_->setObjectName("scrub");
+    speedCombo_ = new QComboBox;
+    speedCombo_->addItems({"0.25x", "0.5x", "1x", "2x", "4x"});
+    speedCombo_->setCurrentIndex(2);
+    scrubLabel_ = new QLabel;
+    player->addWidget(play);
+    player->addWidget(scrub_, 1);
+    player->addWidget(new QLabel(tr("speed")));
+    player->addWidget(speedCombo_);
+    player->addWidget(scrubLabel_);
+    v->addLayout(player);
+    setCentralWidget(central);
+    connect(play, &QToolButton::toggled, this, [this, play](bool on) {
+        play->setText(on ? tr("Pause") : tr("Play"));
+        if (on) { playTime_ = 0.0; playTimer_.start(30); } else playTimer_.stop();
+    });
+    connect(&playTimer_, &QTimer::timeout, this, &MainWindow::animate);
+    connect(scrub_, &QSlider::valueChanged, this, &MainWindow::showAt);
+
+    buildActions();
+    buildDocks();
+
+    progress_ = new QProgressBar;
+    progress_->setMaximumWidth(220);
+    elapsed_ = new QLabel;
+    summary_ = new QLabel(tr("Ready"));
+    summary_->setObjectName("runSummary");
+    validation_ = new QLabel;
+    validation_->setStyleSheet("color: #b00020;");
+    statusBar()->addWidget(summary_, 1);
+    statusBar()->addPermanentWidget(validation_);
+    statusBar()->addPermanentWidget(elapsed_);
+    statusBar()->addPermanentWidget(progress_);
+
+    connect(&doc_, &ProjectDocument::changed, this, &MainWindow::refreshFromDocument);
+    // Autosave after every step (the stack's index has moved by then, so "modified" is current).
+    connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
+        if (autosave_ && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
+    });
+    connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, [this] {
+        setWindowModified(doc_.isModified());
+    });
+
+    // Canvas edits -> document.
+    connect(armCanvas_, &widgets::ArmCanvas::waypointsEdited, this, [this](const QVector<QPointF>& w, bool dragging) {
+        if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
+        const int id = dragId_;
+        if (!dragging) dragId_ = 0;
+        doc_.edit(tr("Edit waypoints"), [&w](Project& p) {
+            p.arm.pathSpec.type = "polyline";
+            p.arm.pathSpec.vertices.clear();
+            for (const QPointF& q : w) p.arm.pathSpec.vertices.emplace_back(q.x(), q.y());
+        }, id);
+        if (dragging) liveResolve();
+        else solveIk();
+    });
+    connect(armCanvas_, &widgets::ArmCanvas::freeHandDrawn, this, [this](const QVector<QPointF>& stroke) {
+        doc_.edit(tr("Draw free-hand"), [&stroke](Project& p) {
+            p.arm.pathSpec.type = "polyline";
+            p.arm.pathSpec.closed = false;
+            p.arm.pathSpec.vertices.clear();
+            // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
+            for (const QPointF& q : stroke)
+                if (p.arm.pathSpec.vertices.empty() || (p.arm.pathSpec.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3)
+                    p.arm.pathSpec.vertices.emplace_back(q.x(), q.y());
+        });
+        solveIk();
+    });
+    connect(armCanvas_, &widgets::ArmCanvas::passagesEdited, this, [this](const QVector<int>& idx, bool dragging) {
+        if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
+        const int id = dragId_;
+        if (!dragging) dragId_ = 0;
+        doc_.edit(tr("Move passage point"), [&idx](Project& p) {
+            p.armPlanning.passageIndices.assign(idx.begin(), idx.end());
+        }, id);
+    });
+    connect(armCanvas_, &widgets::ArmCanvas::pathPointPicked, this, [this](int i) { scrub_->setValue(i); showAt(i); });
+    connect(pkmCanvas_, &widgets::PkmCanvas::pointEdited, this,
+            [this](widgets::PkmCanvas::Handle h, int index, QPointF w, bool dragging) {
+                if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
+                const int id = dragId_;
+                if (!dragging) dragId_ = 0;
+                doc_.edit(tr("Move PKM point"), [&](Project& p) {
+                    Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
+                    if (h == widgets::PkmCanvas::Handle::Start) p.pkm.settings.start = x;
+                    else if (h == widgets::PkmCanvas::Handle::Target) p.pkm.settings.target = x;
+                    else p.pkm.settings.passages[static_cast<std::size_t>(index)].position = x;
+                }, id);
+            });
+
+    // Runs -> plots and canvas.
+    connect(&runs_, &RunController::started, this, [this](RunController::Kind, const QString& what) {
+        runClock_.start();
+        summary_->setText(what + "...");
+        progress_->setRange(0, 0);
+        actions_["cancel"]->setEnabled(true);
+    });
+    connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
+        plots_.addIkBatch(b);
+        for (std::size_t k = 0; k < b.indices.size(); ++k) {
+            const int i = b.indices[k];
+            if (i >= colours_.size()) continue;
+            colours_[i] = b.records[k].status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, b.records[k].worker) % 8];
+        }
+        // Record the batches for the replay (one entry per tick of the feed, in arrival order).
+        recordedBatches_.push_back(b.indices);
+        for (const PointRecord& r : b.records) recordedWorkers_.push_back(r.worker);
+        armCanvas_->setPointColours(colours_);
+        progress_->setRange(0, static_cast<int>(b.total));
+        progress_->setValue(static_cast<int>(b.solved));
+        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
+    });
+    connect(&runs_, &RunController::ikFinished, this, &MainWindow::onIkFinished);
+    connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r, const Eigen::VectorXd&, int) {
+        plots_.addPlanProgress(r);
+        const PlanProgress& last = r.back();
+        summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
+                              .arg(last.solver == PlanProgress::Solver::Ipopt ? "Ipopt" : "AL").arg(last.inner)
+                              .arg(last.objective, 0, 'g', 8).arg(std::max(last.equalityViolation, last.inequalityViolation), 0, 'e', 1));
+        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
+    });
+    connect(&runs_, &RunController::planFinished, this, &MainWindow::onPlanFinished);
+    connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
+    connect(&runs_, &RunController::studySamples, this, [this](const std::vector<StudySample>& s) { plots_.addStudySamples(s); });
+    connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
+        progress_->setRange(0, 1);
+        progress_->setValue(1);
+        actions_["cancel"]->setEnabled(false);
+        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
+        if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));
+        else if (cancelled && kind != RunController::Kind::Ik && kind != RunController::Kind::Plan)
+            summary_->setText(tr("Cancelled: partial results shown"));
+        else if (kind == RunController::Kind::SpeedUp) summary_->setText(tr("Speed-up measured (every repeat plotted)"));
+        else if (kind == RunController::Kind::Study) summary_->setText(tr("Studies done (Pareto front, mass sensitivity)"));
+    });
+
+    autosaveTimer_.setInterval(30000);
+    connect(&autosaveTimer_, &QTimer::timeout, this, [this] {
+        if (autosave_ && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
+    });
+    if (!autosaveDir.isEmpty()) {
+        autosave_ = std::make_unique<Autosave>(autosaveDir);
+        autosaveTimer_.start();
+    }
+    connect(&replayTimer_, &QTimer::timeout, this, [this] {
+        // Replays the recorded batches, a few per tick, so the dynamic allocation can be watched.
+        const int perTick = std::max(1, static_cast<int>(replayBatches_.size() / 100));
+        for (int k = 0; k < perTick && replayNext_ < replayBatches_.size(); ++k, ++replayNext_)
+            for (int i : replayBatches_[replayNext_])
+                if (i < colours_.size()) colours_[i] = kWorkerColours[std::max<int>(0, ik_->result.points[static_cast<std::size_t>(i)].worker) % 8];
+        armCanvas_->setPointColours(colours_);
+        summary_->setText(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(replayNext_).arg(replayBatches_.size()));
+        if (replayNext_ >= replayBatches_.size()) replayTimer_.stop();
+    });
+
+    QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+    rebuildRecentMenu();
+    refreshFromDocument();
+}
+
+MainWindow::~MainWindow()
+{
+    // Editors lose focus while the window is torn down and would send a last edit: not any more.
+    for (widgets::FieldForm* f : forms_) f->blockSignals(true);
+    linkModel_->blockSignals(true);
+    runs_.cancel();
+    runs_.waitForIdle();
+}
+
+widgets::FieldForm* MainWindow::form(const QString& name) const { return forms_.value(name); }
+QAction* MainWindow::action(const QString& name) const { return actions_.value(name); }
+QString MainWindow::statusSummary() const { return summary_->text(); }
+
+void MainWindow::buildActions()
+{
+    auto add = [this](QMenu* menu, const QString& name, const QString& text, const QKeySequence& key, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(name);
+        if (!key.isEmpty()) a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        menu->addAction(a);
+        actions_[name] = a;
+        return a;
+    };
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    add(file, "new", tr("&New"), QKeySequence::New, [this] {
+        if (maybeSave()) { doc_.reset(Project::defaults(), {}); ik_.reset(); al_.reset(); ipopt_.reset(); solveIk(); }
+    });
+    add(file, "open", tr("&Open..."), QKeySequence::Open, [this] {
+        if (!maybeSave()) return;
+        const QString f = dialogs_->openFile(this, tr("Open project"), QSettings().value("lastDir").toString(), kProjectFilter);
+        if (!f.isEmpty()) openProject(f);
+    });
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    add(file, "save", tr("&Save"), QKeySequence::Save, [this] { save(); });
+    add(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] {
+        const QString f = dialogs_->saveFile(this, tr("Save project"), QSettings().value("lastDir").toString(), kProjectFilter);
+        if (!f.isEmpty()) saveProjectAs(f);
+    });
+    file->addSeparator();
+    add(file, "importCsv", tr("&Import path CSV..."), QKeySequence(), [this] {
+        const QString f = dialogs_->openFile(this, tr("Import path (x,y per line, m)"), QSettings().value("lastDir").toString(), "CSV (*.csv);;All files (*)");
+        if (f.isEmpty()) return;
+        doc_.edit(tr("Import path CSV"), [&f](Project& p) {
+            p.arm.pathSpec.type = "csv";
+            p.arm.pathSpec.file = QFileInfo(f).absoluteFilePath().toStdString();
+        });
+        solveIk();
+    });
+    add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
+        const QString f = dialogs_->saveFile(this, tr("Export joints CSV"), QSettings().value("lastDir").toString(), "CSV (*.csv)");
+        if (!f.isEmpty()) exportJointsCsv(f);
+    });
+    add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
+        const QString f = dialogs_->saveFile(this, tr("Export plan CSV"), QSettings().value("lastDir").toString(), "CSV (*.csv)");
+        if (!f.isEmpty()) exportPlanCsv(f);
+    });
+    add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
+        const QString d = dialogs_->chooseDirectory(this, tr("Export every plot as PNG and PDF"), QSettings().value("lastDir").toString());
+        if (!d.isEmpty()) summary_->setText(tr("%1 plot files written to %2").arg(exportPlots(d).size()).arg(d));
+    });
+    file->addSeparator();
+    add(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    undo->setObjectName("undo");
+    QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    redo->setObjectName("redo");
+    edit->addAction(undo);
+    edit->addAction(redo);
+    actions_["undo"] = undo;
+    actions_["redo"] = redo;
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
+    add(run, "planAl", tr("&Plan time-energy (AL)"), QKeySequence(tr("F6")), [this] { plan(PlannerKind::AugmentedLagrangian); });
+    add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
+    add(run, "compare", tr("&Compare AL with Ipopt"), QKeySequence(tr("F7")), [this] { compare(); });
+    add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
+        plots_.beginSpeedUp(QString::fromStdString(doc_.project().arm.name));
+        runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
+    });
+    add(run, "study", tr("Run s&tudy (iota, mass)"), QKeySequence(tr("F9")), [this] {
+        plots_.beginStudy();
+        runs_.startStudy(doc_.project(), doc_.project().robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+    });
+    add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] {
+        if (!ik_ || recordedBatches_.empty()) return;
+        replayBatches_ = recordedBatches_;
+        replayNext_ = 0;
+        colours_.fill(qRgb(200, 200, 200));
+        replayTimer_.start(40);
+    });
+    QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replayTimer_.stop(); });
+    cancel->setEnabled(false);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    add(help, "about", tr("&About VariPlan"), QKeySequence(), [this] {
+        dialogs_->showText(this, tr("About VariPlan"),
+                           tr("VariPlan %1: trajectory planning workbench.\nHeadless core (Eigen, Ipopt, Qt Core), Qt6 window, QCustomPlot plots.")
+                               .arg(QCoreApplication::applicationVersion()));
+    });
+    add(help, "references", tr("The seeds' &references"), QKeySequence(), [this] {
+        dialogs_->showText(this, tr("References"),
+                           tr("Seed 000: variational inverse kinematics of a redundant planar arm along 1000-point paths by "
+                              "steepest descent with an adaptive gain K, points shared among parallel workers (Tables I-III).\n\n"
+                              "Seed 001: minimum time-energy, singularity-free trajectory planning of a 2-DOF planar parallel "
+                              "kinematic machine by a decoupled augmented Lagrangian with an L-BFGS inner loop (Tables 1-2).\n\n"
+                              "Texts: shared/seeds/; digests: shared/spec/."));
+    });
+
+    QToolBar* tb = addToolBar(tr("Main"));
+    tb->setObjectName("mainToolBar");
+    for (const char* n : {"new", "open", "save", "solveIk", "planAl", "compare", "speedUp", "study", "cancel"}) tb->addAction(actions_[n]);
+    tb->addAction(undo);
+    tb->addAction(redo);
+}
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(title + " dock");
+        auto* scroll = new QScrollArea;
+        scroll->setWidgetResizable(true);
+        scroll->setWidget(w);
+        d->setWidget(scroll);
+        addDockWidget(area, d);
+        return d;
+    };
+    auto makeForm = [this](const QString& name, const std::vector<ProjectField>& fields) {
+        auto* f = new widgets::FieldForm;
+        f->setObjectName(name);
+        for (const ProjectField& pf : fields) f->addField(pf.spec);
+        connect(f, &widgets::FieldForm::edited, this, [this, &fields](const QString& key, double si) {
+            for (const ProjectField& pf : fields)
+                if (pf.spec.key == key) applyField(pf, si);
+        });
+        forms_[name] = f;
+        return f;
+    };
+
+    // Project: robot kind, path, tools, colouring.
+    auto* project = new QWidget;
+    auto* pl = new QVBoxLayout(project);
+    robotCombo_ = new QComboBox;
+    robotCombo_->setObjectName("robotKind");
+    robotCombo_->addItems({tr("Serial arm (seed 000)"), tr("Planar PKM (seed 001)")});
+    pathCombo_ = new QComboBox;
+    pathCombo_->setObjectName("pathChooser");
+    pathCombo_->addItems({"square", "lozenge", "circle", "line", "drawn"});
+    colourCombo_ = new QComboBox;
+    colourCombo_->setObjectName("colourBy");
+    colourCombo_->addItems({tr("colour by worker"), tr("colour by error"), tr("colour by status")});
+    pl->addWidget(new QLabel(tr("Robot")));
+    pl->addWidget(robotCombo_);
+    pl->addWidget(new QLabel(tr("Path")));
+    pl->addWidget(pathCombo_);
+    auto* tools = new QHBoxLayout;
+    for (auto [name, text, tool] : {std::tuple{"toolSelect", "Select", widgets::ArmCanvas::Tool::Select},
+                                    std::tuple{"toolWaypoints", "Click waypoints", widgets::ArmCanvas::Tool::AddWaypoints},
+                                    std::tuple{"toolFreeHand", "Free-hand", widgets::ArmCanvas::Tool::FreeHand}}) {
+        auto* b = new QToolButton;
+        b->setObjectName(name);
+        b->setText(tr(text));
+        b->setCheckable(true);
+        b->setAutoExclusive(true);
+        b->setChecked(tool == widgets::ArmCanvas::Tool::Select);
+        const auto t = tool;
+        connect(b, &QToolButton::clicked, this, [this, t] { armCanvas_->setTool(t); });
+        tools->addWidget(b);
+    }
+    pl->addLayout(tools);
+    pl->addWidget(colourCombo_);
+    pl->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint;\n"
+                                "drag the diamonds to move passage points.")));
+    pl->addStretch();
+    connect(robotCombo_, &QComboBox::activated, this, [this](int i) {
+        doc_.edit(tr("Switch robot"), [i](Project& p) { p.robot = i == 0 ? ProjectRobot::SerialArm : ProjectRobot::Pkm; });
+    });
+    connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
+        const std::string type = pathCombo_->itemText(i).toStdString();
+        doc_.edit(tr("Choose path %1").arg(pathCombo_->itemText(i)), [&type](Project& p) {
+            PathSpec& s = p.arm.pathSpec;
+            if (type == "drawn") {
+                s.type = "polyline";
+                if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
+                return;
+            }
+            s.type = type;
+            s.centre = Point2(0.3, 0.5);
+            s.size = type == "circle" ? 0.2 : 0.25;
+            if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
+            if (s.count < 2) s.count = 1000;
+        });
+        solveIk();
+    });
+    connect(colourCombo_, &QComboBox::activated, this, [this] { colourPoints(); });
+    dock(tr("Project"), project, Qt::LeftDockWidgetArea);
+
+    // Robot editors.
+    auto* robot = new QWidget;
+    auto* rl = new QVBoxLayout(robot);
+    linkModel_ = new widgets::LinkTableModel(this);
+    linkTable_ = new QTableView;
+    linkTable_->setObjectName("linkTable");
+    linkTable_->setModel(linkModel_);
+    linkTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    linkTable_->setMinimumHeight(130);
+    connect(linkModel_, &widgets::LinkTableModel::linkEdited, this, [this](int row, int column, double si) {
+        doc_.edit(tr("Edit link %1 %2").arg(row + 1).arg(widgets::LinkTableModel::fieldName(column)), [=](Project& p) {
+            ArmLink& l = p.arm.arm.links[static_cast<std::size_t>(row)];
+            switch (column) {
+            case widgets::LinkTableModel::Length: l.length = si; break;
+            case widgets::LinkTableModel::Mass: l.mass = si; break;
+            case widgets::LinkTableModel::Com: l.comDistance = si; break;
+            case widgets::LinkTableModel::Inertia: l.inertia = si; break;
+            case widgets::LinkTableModel::JointMin: l.jointMin = si; break;
+            case widgets::LinkTableModel::JointMax: l.jointMax = si; break;
+            case widgets::LinkTableModel::Initial: p.arm.arm.initialConfiguration[row] = si; break;
+            }
+        });
+        if (validateProject(doc_.project()).ok()) solveIk();
+    });
+    auto* linkButtons = new QHBoxLayout;
+    auto* addLink = new QToolButton;
+    addLink->setText(tr("Add link"));
+    addLink->setObjectName("addLink");
+    auto* removeLink = new QToolButton;
+    removeLink->setText(tr("Remove last link"));
+    removeLink->setObjectName("removeLink");
+    connect(addLink, &QToolButton::clicked, this, [this] {
+        doc_.edit(tr("Add link"), [](Project& p) {
+            p.arm.arm.links.push_back(p.arm.arm.links.back());
+            Eigen::VectorXd q = p.arm.arm.initialConfiguration;
+            q.conservativeResize(q.size() + 1);
+            q[q.size() - 1] = 0.0;
+            p.arm.arm.initialConfiguration = q;
+        });
+        solveIk();
+    });
+    connect(removeLink, &QToolButton::clicked, this, [this] {
+        if (doc_.project().arm.arm.dof() <= 2) return;
+        doc_.edit(tr("Remove link"), [](Project& p) {
+            p.arm.arm.links.pop_back();
+            p.arm.arm.initialConfiguration.conservativeResize(p.arm.arm.dof());
+        });
+        solveIk();
+    });
+    linkButtons->addWidget(addLink);
+    linkButtons->addWidget(removeLink);
+    linkButtons->addStretch();
+    rl->addWidget(new QLabel(tr("<b>Serial arm</b> (links: lengths and COM in mm, angles in degrees)")));
+    rl->addWidget(linkTable_);
+    rl->addLayout(linkButtons);
+    rl->addWidget(makeForm("armRobot", armRobotFields()));
+    rl->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
+    rl->addWidget(makeForm("pkmRobot", pkmRobotFields()));
+    dock(tr("Robot"), robot, Qt::LeftDockWidgetArea);
+
+    // IK and trajectory.
+    auto* ikw = new QWidget;
+    auto* il = new QVBoxLayout(ikw);
+    methodCombo_ = new QComboBox;
+    methodCombo_->setObjectName("ikMethod");
+    methodCombo_->addItems({"seed", "newton"});
+    schemeCombo_ = new QComboBox;
+    schemeCombo_->setObjectName("scheme");
+    schemeCombo_->addItems({"chunked", "seed-dynamic"});
+    auto* criterion = new QComboBox;
+    criterion->setObjectName("criterion");
+    criterion->addItems({"none", "joint-centre", "manipulability", "potential-energy"});
+    il->addWidget(new QLabel(tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)")));
+    il->addWidget(methodCombo_);
+    il->addWidget(new QLabel(tr("Work sharing")));
+    il->addWidget(schemeCombo_);
+    il->addWidget(new QLabel(tr("Newton: secondary criterion in the null space")));
+    il->addWidget(criterion);
+    il->addWidget(makeForm("ik", ikFields()));
+    connect(methodCombo_, &QComboBox::activated, this, [this](int i) {
+        doc_.edit(tr("IK method"), [i](Project& p) { p.arm.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
+    });
+    connect(schemeCombo_, &QComboBox::activated, this, [this](int i) {
+        doc_.edit(tr("Scheme"), [i](Project& p) { p.arm.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
+    });
+    connect(criterion, &QComboBox::activated, this, [this, criterion](int) {
+        const std::string c = criterion->currentText().toStdString();
+        doc_.edit(tr("Criterion"), [&c](Project& p) { p.arm.newton.criterion = secondaryCriterionFromString(c); });
+    });
+    dock(tr("IK and trajectory"), ikw, Qt::RightDockWidgetArea);
+
+    auto* planning = new QWidget;
+    auto* pll = new QVBoxLayout(planning);
+    pll->addWidget(new QLabel(tr("<b>Serial arm</b> (along its IK path)")));
+    pll->addWidget(makeForm("armPlanning", armPlanningFields()));
+    pll->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
+    pll->addWidget(makeForm("pkmPlanning", pkmPlanningFields()));
+    dock(tr("Planning and weights"), planning, Qt::RightDockWidgetArea);
+    dock(tr("Solver options"), makeForm("solver", solverFields()), Qt::RightDockWidgetArea);
+
+    // Plots, one dock each, tabbed at the bottom.
+    QDockWidget* first = nullptr;
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+    view->addSeparator();
+    for (widgets::PlotPanel* p : plots_.panels()) {
+        auto* d = new QDockWidget(p->title(), this);
+        d->setObjectName(p->title() + " dock");
+        d->setWidget(p);
+        addDockWidget(Qt::BottomDockWidgetArea, d);
+        if (first) tabifyDockWidget(first, d);
+        else first = d;
+        view->addAction(d->toggleViewAction());
+    }
+    if (first) first->raise();
+}
+
+void MainWindow::applyField(const ProjectField& f, double si)
+{
+    doc_.edit(tr("Edit %1").arg(f.spec.label), [&](Project& p) { f.set(p, si); });
+    if (std::isnan(si)) refreshValidation();
+}
+
+void MainWindow::refreshFromDocument()
+{
+    const Project& p = doc_.project();
+    const bool arm = p.robot == ProjectRobot::SerialArm;
+    robotCombo_->setCurrentIndex(arm ? 0 : 1);
+    if (canvasStack_->currentIndex() != (arm ? 0 : 1)) {
+        canvasStack_->setCurrentIndex(arm ? 0 : 1);
+        armCanvas_->fitAll();
+        pkmCanvas_->fitAll();
+    }
+    const QString type = QString::fromStdString(p.arm.pathSpec.type);
+    pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
+    methodCombo_->setCurrentIndex(p.arm.method == IkMethod::Seed ? 0 : 1);
+    schemeCombo_->setCurrentIndex(p.arm.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1);
+    linkModel_->setArm(p.arm.arm);
+    auto fill = [&](const QString& name, const std::vector<ProjectField>& fields) {
+        for (const ProjectField& f : fields) forms_[name]->setValue(f.spec.key, f.get(p));
+    };
+    fill("armRobot", armRobotFields());
+    fill("pkmRobot", pkmRobotFields());
+    fill("ik", ikFields());
+    fill("armPlanning", armPlanningFields());
+    fill("pkmPlanning", pkmPlanningFields());
+    fill("solver", solverFields());
+    setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
+    refreshValidation();
+
+    // Canvas: the path as the project describes it now.
+    if (arm) {
+        try {
+            const Path path = p.arm.buildPath();
+            armCanvas_->setPath(toQt(path.points), path.closed);
+            if (colours_.size() != static_cast<qsizetype>(path.size())) colours_ = QVector<QRgb>(static_cast<qsizetype>(path.size()), 0);
+        } catch (const std::exception&) {
+            armCanvas_->setPath({}, false);
+        }
+        armCanvas_->setWaypoints(p.arm.pathSpec.type == "polyline" ? toQt(p.arm.pathSpec.vertices) : QVector<QPointF>());
+        armCanvas_->setWorkspace(p.arm.arm.innerRadius(), p.arm.arm.reach());
+        QVector<int> passages;
+        if (!p.armPlanning.passageIndices.empty()) passages = QVector<int>(p.armPlanning.passageIndices.begin(), p.armPlanning.passageIndices.end());
+        else if (al_ || ipopt_) {
+            const auto& run = al_ ? *al_ : *ipopt_;
+            passages = QVector<int>(run.passagePathIndices.begin(), run.passagePathIndices.end());
+        }
+        armCanvas_->setPassages(passages);
+    } else {
+        ValidationReport r;
+        p.pkm.pkm.collectIssues(r);
+        if (r.ok()) pkmCanvas_->setPkm(p.pkm.pkm, p.pkm.settings.type1Margin, p.pkm.settings.type2Margin);
+        QVector<QPointF> passages;
+        for (const PassagePoint& pp : p.pkm.settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
+        pkmCanvas_->setPoints(QPointF(p.pkm.settings.start[0], p.pkm.settings.start[1]),
+                              QPointF(p.pkm.settings.target[0], p.pkm.settings.target[1]), passages);
+    }
+    // A plan computed for another set-up is never silently kept: it is marked stale.
+    if ((al_ || ipopt_) && !planStale_) {
+        planStale_ = true;
+        plots_.setPlanStale(true);
+        armCanvas_->setStale(true);
+        pkmCanvas_->setStale(true);
+    }
+}
+
+void MainWindow::refreshValidation()
+{
+    const ValidationReport r = validateProject(doc_.project());
+    QMap<QString, QString> all;
+    for (const FieldIssue& i : r.issues()) all[QString::fromStdString(i.key)] = QString::fromStdString(i.message);
+    // A field is marked when an issue names it or a field it belongs to ("weights.U" marks U11 and U22).
+    for (widgets::FieldForm* f : forms_) {
+        QMap<QString, QString> mine;
+        for (auto it = all.cbegin(); it != all.cend(); ++it)
+            for (const QString& key : {it.key()})
+                for (const auto* fields : {&armRobotFields(), &pkmRobotFields(), &ikFields(), &armPlanningFields(), &pkmPlanningFields(), &solverFields()})
+                    for (const ProjectField& pf : *fields)
+                        if (f->editor(pf.spec.key) && (pf.spec.key == key || pf.spec.key.startsWith(key + "[") || pf.spec.key.startsWith(key + ".")))
+                            mine[pf.spec.key] = it.value();
+        f->setIssues(mine);
+    }
+    linkModel_->setIssues(issuesBelow(r, "arm.robot."));
+    const bool ok = r.ok();
+    for (const char* n : {"solveIk", "planAl", "planIpopt", "compare", "speedUp", "study"}) actions_[n]->setEnabled(ok);
+    const bool arm = doc_.project().robot == ProjectRobot::SerialArm;
+    actions_["solveIk"]->setEnabled(ok && arm);
+    actions_["speedUp"]->setEnabled(ok && arm);
+    validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(QString::fromStdString(r.issues().front().message)));
+    validation_->setObjectName("validationStatus");
+}
+
+void MainWindow::solveIk()
+{
+    if (doc_.project().robot != ProjectRobot::SerialArm || !validateProject(doc_.project()).ok()) return;
+    const Project& p = doc_.project();
+    int points = 0;
+    try {
+        points = static_cast<int>(p.arm.buildPath().size());
+    } catch (const std::exception& e) {
+        summary_->setText(tr("Path: %1").arg(e.what()));
+        return;
+    }
+    colours_ = QVector<QRgb>(points, 0);
+    recordedBatches_.clear();
+    recordedWorkers_.clear();
+    plots_.beginIk(points, p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
+    runs_.startIk(p);
+}
+
+void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
+{
+    ik_ = run;
+    plots_.showIk(*run, doc_.project().arm.arm, run->result.cancelled);
+    colourPoints();
+    scrub_->setRange(0, std::max(0, static_cast<int>(run->result.size()) - 1));
+    showAt(std::min(scrub_->value(), scrub_->maximum()));
+    summary_->setText(QString::fromStdString(ikStatusLine(*run)));
+}
+
+void MainWindow::colourPoints()
+{
+    if (!ik_) return;
+    const TrajectoryResult& r = ik_->result;
+    colours_ = QVector<QRgb>(static_cast<qsizetype>(r.size()), 0);
+    const double worst = std::max(1e-12, r.worstError());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const PointRecord& rec = r.points[i];
+        QRgb c = 0;
+        if (rec.status == IkStatus::NotSolved) c = 0;
+        else if (rec.status == IkStatus::Unreachable) c = kUnreachable;
+        else if (colourCombo_->currentIndex() == 0) c = kWorkerColours[std::max<int>(0, rec.worker) % 8];
+        else if (colourCombo_->currentIndex() == 1) {
+            const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
+            c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
+        } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
+        colours_[static_cast<qsizetype>(i)] = c;
+    }
+    armCanvas_->setPointColours(colours_);
+}
+
+void MainWindow::liveResolve()
+{
+    // While a waypoint is dragged: the Newton solver in this thread on every move (about a
+    // millisecond for 1000 points), the latest move wins; the full solve follows on release.
+    Project p = doc_.project();
+    if (!validateProject(p).ok()) return;
+    p.arm.method = IkMethod::Newton;
+    p.arm.trajectory.serial = true;
+    p.arm.warmStartAuto = true;
+    try {
+        runIkInto(p, liveIk_);
+    } catch (const std::exception&) {
+        return;
+    }
+    ik_ = std::make_shared<IkRun>(liveIk_);
+    colourPoints();
+    plots_.showIk(*ik_, p.arm.arm, false);
+    showAt(std::min(scrub_->value(), static_cast<int>(ik_->result.size()) - 1));
+    armCanvas_->repaint();
+}
+
+void MainWindow::plan(PlannerKind solver)
+{
+    const Project& p = doc_.project();
+    if (!validateProject(p).ok()) return;
+    if (p.robot == ProjectRobot::SerialArm && (!ik_ || ik_->result.solvedCount() != ik_->result.size())) {
+        summary_->setText(tr("Solve the IK of the whole path first (the arm is planned along it)"));
+        return;
+    }
+    plots_.beginPlan(false);
+    runs_.startPlan(p, solver, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+}
+
+void MainWindow::compare()
+{
+    const Project& p = doc_.project();
+    if (!validateProject(p).ok()) return;
+    if (p.robot == ProjectRobot::SerialArm && (!ik_ || ik_->result.solvedCount() != ik_->result.size())) return;
+    plots_.beginPlan(false);
+    runs_.startCompare(p, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+}
+
+void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
+{
+    (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
+    planStale_ = false;
+    plots_.setPlanStale(false);
+    armCanvas_->setStale(false);
+    pkmCanvas_->setStale(false);
+    plots_.showPlan(*run, doc_.project());
+    updatePlanDrawing();
+    scrub_->setRange(0, static_cast<int>(run->samples.size()) - 1);
+    scrub_->setValue(0);
+    QString text = QString::fromStdString(planStatusLine(*run));
+    if (al_ && ipopt_ && runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt)
+        text += tr("; AL objective %1 vs Ipopt %2 (gap %3 %)")
+                    .arg(al_->result.objective, 0, 'g', 9).arg(ipopt_->result.objective, 0, 'g', 9)
+                    .arg(100.0 * (al_->result.objective - ipopt_->result.objective) / std::abs(ipopt_->result.objective), 0, 'f', 3);
+    summary_->setText(text);
+    refreshFromDocument();
+    planStale_ = false;
+    plots_.setPlanStale(false);
+    armCanvas_->setStale(false);
+    pkmCanvas_->setStale(false);
+}
+
+void MainWindow::updatePlanDrawing()
+{
+    const auto run = al_ ? al_ : ipopt_;
+    if (!run) return;
+    QVector<QPointF> samples;
+    for (const PlannedSample& s : run->samples) {
+        if (run->robot == ProjectRobot::SerialArm) {
+            const Point2 x = forwardKinematics(doc_.project().arm.arm, s.p);
+            samples << QPointF(x.x(), x.y());
+        } else samples << QPointF(s.p[0], s.p[1]);
+    }
+    (run->robot == ProjectRobot::SerialArm ? static_cast<void>(armCanvas_->setPlannedPath(samples))
+                                           : static_cast<void>(pkmCanvas_->setPlannedPath(samples)));
+}
+
+void MainWindow::showAt(int index)
+{
+    shownIndex_ = index;
+    const Project& p = doc_.project();
+    const auto run = al_ ? al_ : ipopt_;
+    const bool planned = run && !planStale_ && index < static_cast<int>(run->samples.size());
+    if (p.robot == ProjectRobot::SerialArm) {
+        Eigen::VectorXd q;
+        if (planned && run->robot == ProjectRobot::SerialArm) {
+            q = run->samples[static_cast<std::size_t>(index)].p;
+            scrubLabel_->setText(tr("sample %1, t = %2 s").arg(index).arg(run->samples[static_cast<std::size_t>(index)].t, 0, 'f', 3));
+        } else if (ik_ && index >= 0 && index < static_cast<int>(ik_->result.size()) && ik_->result.joints.col(index).allFinite()) {
+            q = ik_->result.joints.col(index);
+            const PointRecord& r = ik_->result.points[static_cast<std::size_t>(index)];
+            scrubLabel_->setText(tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker));
+        }
+        if (q.size() == p.arm.arm.dof()) armCanvas_->setRobot(toQt(jointPositions(p.arm.arm, q)));
+    } else if (planned && run->robot == ProjectRobot::Pkm) {
+        const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
+        pkmCanvas_->setPose(QPointF(s.p[0], s.p[1]));
+        scrubLabel_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
+    }
+}
+
+void MainWindow::animate()
+{
+    // Real-time playback of the plan (times the chosen speed); along the IK path otherwise.
+    static const double speeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
+    const double speed = speeds[std::clamp(speedCombo_->currentIndex(), 0, 4)];
+    const auto run = al_ ? al_ : ipopt_;
+    if (run && !planStale_) {
+        playTime_ += 0.03 * speed;
+        if (playTime_ > run->travelTime) playTime_ = 0.0;
+        int k = 0;
+        while (k + 1 < static_cast<int>(run->samples.size()) && run->samples[static_cast<std::size_t>(k + 1)].t <= playTime_) ++k;
+        scrub_->setValue(k);
+    } else if (scrub_->maximum() > 0) {
+        scrub_->setValue((scrub_->value() + std::max(1, static_cast<int>(5 * speed))) % (scrub_->maximum() + 1));
+    }
+}
+
+bool MainWindow::openProject(const QString& file)
+{
+    try {
+        Project p = loadProject(file.toStdString());
+        doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
+        ik_.reset();
+        al_.reset();
+        ipopt_.reset();
+        planStale_ = false;
+        addRecent(file);
+        QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
+        summary_->setText(tr("Opened %1").arg(file));
+        if (p.robot == ProjectRobot::SerialArm) solveIk();
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_->showError(this, tr("Open project"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::saveProjectAs(const QString& file)
+{
+    try {
+        saveProjectFile(doc_.project(), file.toStdString());
+        doc_.setFileName(file);
+        doc_.markSaved();
+        addRecent(file);
+        QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
+        summary_->setText(tr("Saved %1").arg(file));
+        refreshFromDocument();
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_->showError(this, tr("Save project"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::save()
+{
+    if (doc_.fileName().isEmpty()) {
+        const QString f = dialogs_->saveFile(this, tr("Save project"), QSettings().value("lastDir").toString(), kProjectFilter);
+        return !f.isEmpty() && saveProjectAs(f);
+    }
+    return saveProjectAs(doc_.fileName());
+}
+
+bool MainWindow::exportJointsCsv(const QString& file)
+{
+    if (!ik_) return false;
+    try {
+        writeFileAtomically(file.toStdString(), jointCsvText(ik_->path, ik_->result));
+        summary_->setText(tr("Joints CSV written: %1").arg(file));
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_->showError(this, tr("Export joints CSV"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::exportPlanCsv(const QString& file)
+{
+    const auto run = al_ ? al_ : ipopt_;
+    if (!run) return false;
+    try {
+        writeFileAtomically(file.toStdString(), planCsvText(doc_.project(), *run));
+        summary_->setText(tr("Plan CSV written: %1").arg(file));
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_->showError(this, tr("Export plan CSV"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+QStringList MainWindow::exportPlots(const QString& dir)
+{
+    QStringList files;
+    QDir().mkpath(dir);
+    for (widgets::PlotPanel* p : plots_.panels()) {
+        const QString base = QDir(dir).filePath(p->title().toLower().replace(' ', '-'));
+        if (p->exportPng(base + ".png")) files << base + ".png";
+        if (p->exportPdf(base + ".pdf")) files << base + ".pdf";
+    }
+    return files;
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!doc_.isModified()) return true;
+    switch (dialogs_->askUnsaved(this, doc_.fileName().isEmpty() ? tr("The project") : QFileInfo(doc_.fileName()).fileName())) {
+    case Dialogs::Unsaved::Save: return save();
+    case Dialogs::Unsaved::Discard: return true;
+    case Dialogs::Unsaved::Cancel: return false;
+    }
+    return false;
+}
+
+void MainWindow::offerRecovery()
+{
+    if (!autosave_) return;
+    if (autosave_->hasRecovery() && dialogs_->askRecover(this, autosave_->recoveryTime())) {
+        try {
+            doc_.reset(loadProject(autosave_->recoveryFile().toStdString()), {});
+            doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
+            summary_->setText(tr("Recovered the autosaved project"));
+        } catch (const std::exception& e) {
+            dialogs_->showError(this, tr("Recover"), QString::fromUtf8(e.what()));
+        }
+    }
+    autosave_->begin();
+}
+
+void MainWindow::addRecent(const QString& file)
+{
+    QSettings s;
+    QStringList recent = s.value("recentFiles").toStringList();
+    recent.removeAll(file);
+    recent.prepend(file);
+    while (recent.size() > 8) recent.removeLast();
+    s.setValue("recentFiles", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    recentMenu_->clear();
+    for (const QString& f : QSettings().value("recentFiles").toStringList())
+        recentMenu_->addAction(f, this, [this, f] { if (maybeSave()) openProject(f); });
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    runs_.cancel();
+    runs_.waitForIdle();
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    if (autosave_) autosave_->end();
+    event->accept();
+}
+
+}  // namespace variplan::gui

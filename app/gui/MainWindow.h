@@ -1,0 +1,132 @@
+#pragma once
+// The workbench window: canvas in the centre, editors and plots in dock panels, menus and a
+// toolbar; every edit goes through the ProjectDocument (undoable), every solve through the
+// RunController (off the GUI thread). It wires widgets to the core and holds no numerics itself.
+
+#include "Autosave.h"
+#include "Dialogs.h"
+#include "PlotBoard.h"
+#include "ProjectDocument.h"
+#include "ProjectFields.h"
+#include "RunController.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+#include <memory>
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QSlider;
+class QStackedWidget;
+class QTableView;
+class QToolButton;
+
+namespace variplan::widgets {
+class ArmCanvas;
+class PkmCanvas;
+class FieldForm;
+class LinkTableModel;
+}
+
+namespace variplan::gui {
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    /// `dialogs`: the seam for modal questions (null: real dialogs). `autosaveDir`: empty = none.
+    explicit MainWindow(Dialogs* dialogs = nullptr, const QString& autosaveDir = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    ProjectDocument& document() { return doc_; }
+    RunController& runs() { return runs_; }
+    PlotBoard& plots() { return plots_; }
+    widgets::ArmCanvas* armCanvas() const { return armCanvas_; }
+    widgets::PkmCanvas* pkmCanvas() const { return pkmCanvas_; }
+    widgets::FieldForm* form(const QString& name) const;
+    QTableView* linkTable() const { return linkTable_; }
+    QAction* action(const QString& name) const;
+    QComboBox* pathChooser() const { return pathCombo_; }
+    QString statusSummary() const;
+    std::shared_ptr<const IkRun> lastIk() const { return ik_; }
+    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return solver == PlannerKind::Ipopt ? ipopt_ : al_; }
+    bool planIsStale() const { return planStale_; }
+    /// Offers the autosave back when the last session crashed (called once after show()).
+    void offerRecovery();
+    bool openProject(const QString& file);
+    bool saveProjectAs(const QString& file);
+    bool exportJointsCsv(const QString& file);
+    bool exportPlanCsv(const QString& file);
+    /// Every plot as PNG and PDF into `dir`; returns the files written.
+    QStringList exportPlots(const QString& dir);
+    /// Draws the robot at path point / sample `index` (the animation's scrub position).
+    void showAt(int index);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildActions();
+    void buildDocks();
+    void refreshFromDocument();
+    void refreshValidation();
+    void applyField(const ProjectField& f, double si);
+    void solveIk();
+    void plan(PlannerKind solver);
+    void compare();
+    void onIkFinished(std::shared_ptr<const IkRun> run);
+    void onPlanFinished(std::shared_ptr<const PlanRun> run);
+    void liveResolve();
+    void colourPoints();
+    void updatePlanDrawing();
+    bool maybeSave();
+    bool save();
+    void addRecent(const QString& file);
+    void rebuildRecentMenu();
+    void animate();
+
+    std::unique_ptr<Dialogs> ownDialogs_;
+    Dialogs* dialogs_;
+    ProjectDocument doc_;
+    RunController runs_;
+    PlotBoard plots_;
+    std::unique_ptr<Autosave> autosave_;
+    QTimer autosaveTimer_, playTimer_, replayTimer_;
+    QElapsedTimer runClock_;
+
+    QStackedWidget* canvasStack_ = nullptr;
+    widgets::ArmCanvas* armCanvas_ = nullptr;
+    widgets::PkmCanvas* pkmCanvas_ = nullptr;
+    QComboBox* robotCombo_ = nullptr;
+    QComboBox* pathCombo_ = nullptr;
+    QComboBox* methodCombo_ = nullptr;
+    QComboBox* schemeCombo_ = nullptr;
+    QComboBox* colourCombo_ = nullptr;
+    QComboBox* speedCombo_ = nullptr;
+    QSlider* scrub_ = nullptr;
+    QLabel* scrubLabel_ = nullptr;
+    QTableView* linkTable_ = nullptr;
+    widgets::LinkTableModel* linkModel_ = nullptr;
+    QMap<QString, widgets::FieldForm*> forms_;
+    QMap<QString, QAction*> actions_;
+    QMenu* recentMenu_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* elapsed_ = nullptr;
+    QLabel* summary_ = nullptr;
+    QLabel* validation_ = nullptr;
+
+    std::shared_ptr<const IkRun> ik_;
+    IkRun liveIk_;          ///< the drag re-solve's reused storage
+    std::shared_ptr<const PlanRun> al_, ipopt_;
+    QVector<QRgb> colours_;
+    std::vector<std::vector<int>> replayBatches_, recordedBatches_;
+    std::vector<int> recordedWorkers_;
+    std::size_t replayNext_ = 0;
+    bool planStale_ = false;
+    int dragId_ = 0;
+    int shownIndex_ = 0;
+    double playTime_ = 0.0;
+};
+
+}  // namespace variplan::gui

@@ -1,0 +1,359 @@
+#include "PlotBoard.h"
+
+#include "model/Kinematics.h"
+#include "studies/Seed000Tables.h"
+
+#include <numbers>
+#include <qcustomplot.h>
+
+namespace variplan::gui {
+
+namespace {
+constexpr double kDeg = 180.0 / std::numbers::pi;
+const QColor kColours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
+                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};
+QColor colour(int i) { return kColours[i % 8]; }
+const double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+PlotBoard::PlotBoard()
+{
+    add("Error and iterations", "path point", "error [mm]");
+    add("Joint angles", "path point", "joint angle [deg]");
+    add("Torques", "time [s]", "actuator force / torque [N, N m]");
+    add("Power and energy", "time [s]", "power [W]");
+    add("Sampling periods", "interval k", "h_k [ms]");
+    add("Manipulability", "path point", "manipulability");
+    add("AL convergence", "iteration", "objective");
+    add("Speed-up", "workers", "speed-up");
+    add("Workers", "worker", "points solved");
+    add("Pareto front", "travel time T [s]", "actuator work [J]");
+    add("Mass sensitivity", "mass [kg]", "actuator work [J]");
+    panel("Power and energy")->setRightAxisTitle("cumulative work [J]");
+    panel("Error and iterations")->setRightAxisTitle("iterations");
+    panel("AL convergence")->setRightAxisTitle("max violation");
+    panel("AL convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
+    panel("AL convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    panel("Speed-up")->setRightAxisTitle("efficiency");
+    panel("Mass sensitivity")->setRightAxisTitle("travel time T [s]");
+}
+
+widgets::PlotPanel* PlotBoard::add(const QString& name, const QString& x, const QString& y)
+{
+    panels_.push_back(new widgets::PlotPanel(name, x, y));
+    return panels_.back();
+}
+
+widgets::PlotPanel* PlotBoard::panel(const QString& name) const
+{
+    for (auto* p : panels_)
+        if (p->title() == name) return p;
+    return nullptr;
+}
+
+void PlotBoard::beginIk(int points, int dof, int workers)
+{
+    index_.resize(points);
+    for (int i = 0; i < points; ++i) index_[i] = i;
+    errorMm_ = QVector<double>(points, kNaN);
+    iterations_ = QVector<double>(points, kNaN);
+    jointsDeg_.assign(static_cast<std::size_t>(dof), QVector<double>(points, kNaN));
+    workerPoints_ = QVector<double>(std::max(1, workers), 0.0);
+    auto* e = panel("Error and iterations");
+    e->clearAll();
+    e->graph(0, "error [mm]", colour(0), false, true);
+    e->graph(1, "iterations", colour(1), true, true);
+    auto* j = panel("Joint angles");
+    j->clearAll();
+    for (int i = 0; i < dof; ++i) j->graph(i, QString("q%1").arg(i + 1), colour(i));
+    panel("Workers")->clearAll();
+}
+
+void PlotBoard::addIkBatch(const LiveIkBatch& b)
+{
+    for (std::size_t k = 0; k < b.indices.size(); ++k) {
+        const int i = b.indices[k];
+        if (i >= errorMm_.size()) continue;
+        errorMm_[i] = b.records[k].error * 1e3;
+        iterations_[i] = b.records[k].iterations;
+        for (int d = 0; d < b.dof && d < static_cast<int>(jointsDeg_.size()); ++d)
+            jointsDeg_[static_cast<std::size_t>(d)][i] = b.joints[k * static_cast<std::size_t>(b.dof) + static_cast<std::size_t>(d)] * kDeg;
+        const int w = b.records[k].worker;
+        if (w >= workerPoints_.size()) workerPoints_.resize(w + 1);
+        if (w >= 0) workerPoints_[w] += 1;
+    }
+    auto* e = panel("Error and iterations");
+    e->setData(0, index_, errorMm_);
+    e->setData(1, index_, iterations_);
+    auto* j = panel("Joint angles");
+    for (std::size_t d = 0; d < jointsDeg_.size(); ++d) j->setData(static_cast<int>(d), index_, jointsDeg_[d]);
+    auto* w = panel("Workers");
+    w->plot()->clearPlottables();
+    auto* bars = new QCPBars(w->plot()->xAxis, w->plot()->yAxis);
+    bars->setName("points per worker");
+    bars->setBrush(colour(0));
+    QVector<double> ws(workerPoints_.size());
+    for (int i = 0; i < ws.size(); ++i) ws[i] = i;
+    bars->setData(ws, workerPoints_);
+    e->refresh();
+    j->refresh();
+    w->refresh();
+}
+
+void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled)
+{
+    const TrajectoryResult& r = run.result;
+    const int n = static_cast<int>(r.size());
+    beginIk(n, arm.dof(), r.threads);
+    LiveIkBatch all;
+    all.dof = arm.dof();
+    for (int i = 0; i < n; ++i) {
+        if (r.points[static_cast<std::size_t>(i)].status == IkStatus::NotSolved) continue;
+        all.indices.push_back(i);
+        all.records.push_back(r.points[static_cast<std::size_t>(i)]);
+        for (int d = 0; d < arm.dof(); ++d) all.joints.push_back(r.joints(d, i));
+    }
+    addIkBatch(all);
+    // Manipulability along the path, from the solved joints.
+    QVector<double> m(n, kNaN);
+    for (int i = 0; i < n; ++i)
+        if (r.points[static_cast<std::size_t>(i)].status != IkStatus::NotSolved) m[i] = manipulability(arm, r.joints.col(i));
+    auto* mp = panel("Manipulability");
+    mp->clearAll();
+    mp->plot()->xAxis->setLabel("path point");
+    mp->plot()->yAxis->setLabel("manipulability sqrt(det J J^T) [m²]");
+    mp->graph(0, "manipulability", colour(2));
+    mp->setData(0, index_, m);
+    mp->refresh();
+    const QString note = cancelled ? QObject::tr("partial: cancelled at %1 of %2 points").arg(r.solvedCount()).arg(n) : QString();
+    for (const char* name : {"Error and iterations", "Joint angles", "Workers"}) panel(name)->setNote(note);
+    // Throughput per worker in the legend.
+    auto* w = panel("Workers");
+    if (w->plot()->plottableCount() > 0)
+        w->plot()->plottable(0)->setName(QObject::tr("points per worker (%1 points in %2 ms)").arg(r.solvedCount()).arg(r.wallSeconds * 1e3, 0, 'f', 2));
+    replotAll();
+}
+
+void PlotBoard::beginPlan(bool keepOtherSolver)
+{
+    if (!keepOtherSolver) {
+        alX_.clear(); alObjective_.clear(); alViolation_.clear();
+        ipX_.clear(); ipObjective_.clear(); ipViolation_.clear();
+    }
+    auto* c = panel("AL convergence");
+    c->clearAll();
+    c->graph(0, "AL objective", colour(0));
+    c->graph(1, "Ipopt objective", colour(1));
+    c->graph(2, "AL violation", colour(0).lighter(140), true);
+    c->graph(3, "Ipopt violation", colour(1).lighter(140), true);
+    c->plot()->graph(2)->setPen(QPen(colour(0), 1.2, Qt::DashLine));
+    c->plot()->graph(3)->setPen(QPen(colour(1), 1.2, Qt::DashLine));
+}
+
+void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
+{
+    for (const PlanProgress& r : reports) {
+        const double v = std::max({r.equalityViolation, r.inequalityViolation, 1e-16});
+        if (r.solver == PlanProgress::Solver::Ipopt) {
+            ipX_ << r.inner; ipObjective_ << r.objective; ipViolation_ << v;
+        } else {
+            alX_ << r.inner; alObjective_ << r.objective; alViolation_ << v;
+        }
+    }
+    auto* c = panel("AL convergence");
+    c->setData(0, alX_, alObjective_);
+    c->setData(1, ipX_, ipObjective_);
+    c->setData(2, alX_, alViolation_);
+    c->setData(3, ipX_, ipViolation_);
+    c->refresh();
+}
+
+void PlotBoard::showPlan(const PlanRun& run, const Project& project)
+{
+    const auto& s = run.samples;
+    const int dof = static_cast<int>(s.front().tau.size());
+    QVector<double> t, k, h, power, work;
+    std::vector<QVector<double>> tau(static_cast<std::size_t>(dof));
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        t << s[i].t;
+        power << s[i].power;
+        work << s[i].work;
+        for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
+        if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
+    }
+    const bool arm = run.robot == ProjectRobot::SerialArm;
+    const QString solver = run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
+    auto* tp = panel("Torques");
+    tp->clearAll();
+    Eigen::VectorXd lo, hi;
+    run.problem->robot().forceLimits(lo, hi);
+    for (int d = 0; d < dof; ++d) {
+        tp->graph(d, QString("%1%2 (%3)").arg(arm ? "tau" : "F").arg(d + 1).arg(solver), colour(d));
+        tp->setData(d, t, tau[static_cast<std::size_t>(d)]);
+    }
+    // The limits as flat lines across the motion.
+    const double tEnd = t.isEmpty() ? 1.0 : t.back();
+    for (int d = 0; d < dof; ++d)
+        for (int side = 0; side < 2; ++side) {
+            const int gi = dof + 2 * d + side;
+            auto* g = tp->graph(gi, side == 0 ? QString("limit %1").arg(d + 1) : QString(), colour(d).lighter(150));
+            g->setPen(QPen(colour(d), 1, Qt::DashLine));
+            const double v = side == 0 ? hi[d] : lo[d];
+            tp->setData(gi, {0.0, tEnd}, {v, v});
+            if (side == 1) g->removeFromLegend();
+        }
+    tp->plot()->yAxis->setLabel(arm ? "joint torque [N m]" : "slider force [N]");
+    auto* pe = panel("Power and energy");
+    pe->clearAll();
+    pe->graph(0, QString("power (%1)").arg(solver), colour(0));
+    pe->graph(1, QString("cumulative work (%1): %2 J").arg(solver).arg(run.work, 0, 'f', 2), colour(3), true);
+    pe->setData(0, t, power);
+    pe->setData(1, t, work);
+    auto* hp = panel("Sampling periods");
+    hp->clearAll();
+    hp->graph(0, QString("h_k (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2), false, true);
+    hp->setData(0, k, h);
+    const double hMin = (arm ? project.armPlanning.hMin : project.pkm.settings.hMin) * 1e3;
+    const double hMax = (arm ? project.armPlanning.hMax : project.pkm.settings.hMax) * 1e3;
+    hp->graph(1, "h bounds", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    hp->setData(1, {0.0, double(k.size() - 1)}, {hMin, hMin});
+    hp->graph(2, "", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+    hp->plot()->graph(2)->removeFromLegend();
+    hp->setData(2, {0.0, double(k.size() - 1)}, {hMax, hMax});
+    if (!arm) {
+        // The PKM's singularity margins along the planned samples.
+        auto* mp = panel("Manipulability");
+        mp->clearAll();
+        mp->plot()->xAxis->setLabel("time [s]");
+        mp->plot()->yAxis->setLabel("singularity margin (sine)");
+        QVector<double> m1, m2;
+        for (const auto& smp : s) {
+            const SingularityMargins m = singularityMargins(project.pkm.pkm, Point2(smp.p[0], smp.p[1]));
+            m1 << m.type1;
+            m2 << m.type2;
+        }
+        mp->graph(0, "type-1 margin", colour(3));
+        mp->graph(1, "type-2 margin", colour(0));
+        mp->setData(0, t, m1);
+        mp->setData(1, t, m2);
+        mp->graph(2, "type-1 bound", colour(3))->setPen(QPen(colour(3), 1, Qt::DashLine));
+        mp->setData(2, {0.0, tEnd}, {project.pkm.settings.type1Margin, project.pkm.settings.type1Margin});
+        mp->graph(3, "type-2 bound", colour(0))->setPen(QPen(colour(0), 1, Qt::DashLine));
+        mp->setData(3, {0.0, tEnd}, {project.pkm.settings.type2Margin, project.pkm.settings.type2Margin});
+    }
+    const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
+    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) panel(name)->setNote(note);
+    replotAll();
+}
+
+void PlotBoard::setPlanStale(bool stale)
+{
+    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) {
+        auto* p = panel(name);
+        if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the set-up changed since this plan") : QString());
+        p->plot()->replot(QCustomPlot::rpQueuedReplot);
+    }
+}
+
+void PlotBoard::beginSpeedUp(const QString& pathName)
+{
+    cells_.clear();
+    speedUpPath_ = pathName;
+    panel("Speed-up")->clearAll();
+}
+
+void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
+{
+    cells_.insert(cells_.end(), cells.begin(), cells.end());
+    // Serial time: the mean of its repeats; speed-up of every repeat shown (the spread), and the mean.
+    double serial = 0.0;
+    int ns = 0, maxP = 0;
+    for (const SpeedUpCell& c : cells_) {
+        if (c.threads == 0) { serial += c.seconds; ++ns; }
+        maxP = std::max(maxP, c.threads);
+    }
+    auto* p = panel("Speed-up");
+    p->clearAll();
+    if (ns == 0) return;
+    serial /= ns;
+    QVector<double> x, y, mx, my, eff, lo, hi;
+    double one = 0.0;
+    for (int threads = 1; threads <= maxP; ++threads) {
+        double sum = 0.0, mn = 1e300, mxv = 0.0;
+        int n = 0;
+        for (const SpeedUpCell& c : cells_)
+            if (c.threads == threads) {
+                x << threads;
+                y << serial / c.seconds;
+                sum += c.seconds; ++n;
+                mn = std::min(mn, serial / c.seconds);
+                mxv = std::max(mxv, serial / c.seconds);
+            }
+        if (n == 0) continue;
+        const double mean = sum / n;
+        if (threads == 1) one = mean;
+        mx << threads; my << serial / mean;
+        eff << (one > 0 ? one / (threads * mean) : kNaN);
+        lo << serial / mean - mn; hi << mxv - serial / mean;
+    }
+    p->graph(0, "every repeat", colour(0), false, true);
+    p->setData(0, x, y);
+    p->graph(1, "ours (mean of repeats)", colour(0));
+    p->setData(1, mx, my);
+    auto* bars = new QCPErrorBars(p->plot()->xAxis, p->plot()->yAxis);
+    bars->removeFromLegend();
+    bars->setDataPlottable(p->plot()->graph(1));
+    bars->setData(lo, hi);
+    p->graph(2, "efficiency (ours)", colour(2), true);
+    p->setData(2, mx, eff);
+    // Seed 000's Table III beside ours, for the matching path (all three paths otherwise).
+    int gi = 3;
+    for (const PaperScalingRow& row : kPaperTable3) {
+        const QString name = row.path;
+        if (!speedUpPath_.isEmpty() && !speedUpPath_.contains(name, Qt::CaseInsensitive) &&
+            (speedUpPath_.contains("square") || speedUpPath_.contains("lozenge") || speedUpPath_.contains("circle")))
+            continue;
+        QVector<double> px, py;
+        for (int k = 0; k < 4; ++k) { px << k + 1; py << row.serial / row.parallel[static_cast<std::size_t>(k)]; }
+        p->graph(gi, QString("seed 000 Table III, %1").arg(name), colour(gi));
+        p->plot()->graph(gi)->setPen(QPen(colour(gi), 1.4, Qt::DashDotLine));
+        p->setData(gi++, px, py);
+    }
+    p->refresh();
+    p->plot()->xAxis->setRange(0.5, std::max(4, maxP) + 0.5);
+}
+
+void PlotBoard::beginStudy()
+{
+    study_.clear();
+    panel("Pareto front")->clearAll();
+    panel("Mass sensitivity")->clearAll();
+}
+
+void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
+{
+    study_.insert(study_.end(), samples.begin(), samples.end());
+    QVector<double> pt, pw, mm, mw, mt;
+    for (const StudySample& s : study_) {
+        if (s.study == "iota") { pt << s.travelTime; pw << s.work; }
+        else { mm << s.parameter; mw << s.work; mt << s.travelTime; }
+    }
+    auto* p = panel("Pareto front");
+    p->graph(0, "time weight iota swept (Ipopt)", colour(4), false, true);
+    p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
+    p->setData(0, pt, pw);
+    p->refresh();
+    auto* m = panel("Mass sensitivity");
+    m->graph(0, "work", colour(3));
+    m->graph(1, "travel time", colour(0), true);
+    m->setData(0, mm, mw);
+    m->setData(1, mm, mt);
+    m->refresh();
+}
+
+void PlotBoard::replotAll()
+{
+    for (auto* p : panels_) p->refresh();
+}
+
+}  // namespace variplan::gui

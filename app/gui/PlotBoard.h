@@ -1,0 +1,51 @@
+#pragma once
+// The workbench's plot panels and what each shows: how IK records, planned samples, solver
+// progress, speed-up cells and study samples become graphs. Units on screen: mm, degrees, ms;
+// energy in joules.
+
+#include "RunController.h"
+#include "PlotPanel.h"
+
+#include <QMap>
+#include <QString>
+#include <vector>
+
+namespace variplan::gui {
+
+class PlotBoard {
+public:
+    PlotBoard();
+    /// Panels by name, in display order.
+    const std::vector<widgets::PlotPanel*>& panels() const { return panels_; }
+    widgets::PlotPanel* panel(const QString& name) const;
+
+    /// A new IK run of `points` points with `dof` joints: live buffers reset.
+    void beginIk(int points, int dof, int workers);
+    void addIkBatch(const LiveIkBatch& batch);
+    void showIk(const IkRun& run, const SerialArm& arm, bool cancelled);
+    void beginPlan(bool keepOtherSolver);
+    void addPlanProgress(const std::vector<PlanProgress>& reports);
+    void showPlan(const PlanRun& run, const Project& project);
+    void beginSpeedUp(const QString& pathName);
+    void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
+    void beginStudy();
+    void addStudySamples(const std::vector<StudySample>& samples);
+    /// Marks the planning plots as stale (the set-up changed since).
+    void setPlanStale(bool stale);
+    void replotAll();
+
+private:
+    widgets::PlotPanel* add(const QString& name, const QString& x, const QString& y);
+    std::vector<widgets::PlotPanel*> panels_;
+    // Live IK buffers (NaN where not solved yet).
+    QVector<double> index_, errorMm_, iterations_;
+    std::vector<QVector<double>> jointsDeg_;
+    QVector<double> workerPoints_;
+    // Convergence history per solver.
+    QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_;
+    std::vector<SpeedUpCell> cells_;
+    QString speedUpPath_;
+    std::vector<StudySample> study_;
+};
+
+}  // namespace variplan::gui

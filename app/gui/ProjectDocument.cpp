@@ -1,0 +1,54 @@
+#include "ProjectDocument.h"
+
+#include <QUndoCommand>
+
+namespace variplan::gui {
+
+/// One edit as the project before and after; merges with the next edit of the same drag.
+class SnapshotCommand : public QUndoCommand {
+public:
+    SnapshotCommand(ProjectDocument* doc, const QString& text, Project before, Project after, int dragId)
+        : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)), dragId_(dragId)
+    {
+    }
+    void undo() override { doc_->set(before_); }
+    void redo() override { doc_->set(after_); }
+    int id() const override { return dragId_ > 0 ? 1 : -1; }
+    bool mergeWith(const QUndoCommand* other) override
+    {
+        const auto* o = static_cast<const SnapshotCommand*>(other);
+        if (o->dragId_ != dragId_) return false;
+        after_ = o->after_;
+        return true;
+    }
+
+private:
+    ProjectDocument* doc_;
+    Project before_, after_;
+    int dragId_;
+};
+
+ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), project_(Project::defaults()) {}
+
+void ProjectDocument::set(const Project& p)
+{
+    project_ = p;
+    emit changed();
+}
+
+void ProjectDocument::edit(const QString& text, const std::function<void(Project&)>& change, int dragId)
+{
+    Project after = project_;
+    change(after);
+    if (projectJsonText(after) == projectJsonText(project_) && dragId == 0) return;  // nothing changed
+    undo_.push(new SnapshotCommand(this, text, project_, std::move(after), dragId));
+}
+
+void ProjectDocument::reset(const Project& project, const QString& fileName)
+{
+    undo_.clear();
+    fileName_ = fileName;
+    set(project);
+}
+
+}  // namespace variplan::gui

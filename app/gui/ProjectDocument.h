@@ -1,0 +1,47 @@
+#pragma once
+// The open project: the document model every editor and the canvas change only through undoable
+// commands (whole-project snapshots: a project is small, and a snapshot cannot get out of step
+// with the fields). A drag sends many edits with the same drag id; they merge into one step.
+
+#include "io/Project.h"
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <functional>
+
+namespace variplan::gui {
+
+class ProjectDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit ProjectDocument(QObject* parent = nullptr);
+
+    const Project& project() const { return project_; }
+    QUndoStack* undoStack() { return &undo_; }
+    /// Applies `change` to a copy of the project as one undo step named `text`. Edits with the same
+    /// non-zero `dragId` merge into the step before them (a whole mouse drag is one step).
+    void edit(const QString& text, const std::function<void(Project&)>& change, int dragId = 0);
+    /// A new id for the next drag.
+    int beginDrag() { return ++dragCounter_; }
+    /// Replaces the whole project (New, Open, recovery): clears the undo history.
+    void reset(const Project& project, const QString& fileName);
+    QString fileName() const { return fileName_; }
+    void setFileName(const QString& f) { fileName_ = f; }
+    bool isModified() const { return !undo_.isClean(); }
+    void markSaved() { undo_.setClean(); }
+
+signals:
+    /// The project changed (an edit, undo, redo or reset).
+    void changed();
+
+private:
+    friend class SnapshotCommand;
+    void set(const Project& p);
+    Project project_;
+    QUndoStack undo_;
+    QString fileName_;
+    int dragCounter_ = 0;
+};
+
+}  // namespace variplan::gui

@@ -1,0 +1,125 @@
+#include "ProjectFields.h"
+
+#include <numbers>
+
+namespace variplan::gui {
+
+namespace {
+constexpr double kMm = 1000.0;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+/// A field read and written through a member path on the project.
+template <class Get>
+ProjectField field(const char* key, const char* label, const char* unit, double scale, const char* help, Get access,
+                   const char* siUnit = "", bool integer = false)
+{
+    return {{key, QObject::tr(label), unit, scale, QObject::tr(help), integer, siUnit},
+            [access](const Project& p) { return static_cast<double>(access(const_cast<Project&>(p))); },
+            [access](Project& p, double v) {
+                auto& target = access(p);
+                target = static_cast<std::remove_reference_t<decltype(target)>>(v);
+            }};
+}
+}  // namespace
+
+const std::vector<ProjectField>& armRobotFields()
+{
+    static const std::vector<ProjectField> f{
+        field("arm.robot.payload_mass", "Payload", "kg", 1, "Point mass at the end effector", [](Project& p) -> double& { return p.arm.arm.payloadMass; }),
+        field("arm.robot.gravity", "Gravity", "m/s²", 1, "Along -y (the arm's plane is vertical)", [](Project& p) -> double& { return p.arm.arm.gravity; }),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& pkmRobotFields()
+{
+    static const std::vector<ProjectField> f{
+        field("pkm.robot.R", "Rail half-distance R", "mm", kMm, "Rails at x = ±R", [](Project& p) -> double& { return p.pkm.pkm.baseHalfWidth; }, "m"),
+        field("pkm.robot.r", "Platform half-width r", "mm", kMm, "Platform joints at x ± r", [](Project& p) -> double& { return p.pkm.pkm.platformHalfWidth; }, "m"),
+        field("pkm.robot.L", "Leg length L", "mm", kMm, "Parallelogram leg length", [](Project& p) -> double& { return p.pkm.pkm.legLength; }, "m"),
+        field("pkm.robot.end_effector_mass", "End-effector mass", "kg", 1, "m_p", [](Project& p) -> double& { return p.pkm.pkm.endEffectorMass; }),
+        field("pkm.robot.leg_mass", "Leg mass", "kg", 1, "m_l, per leg", [](Project& p) -> double& { return p.pkm.pkm.legMass; }),
+        field("pkm.robot.slider_mass", "Slider mass", "kg", 1, "m_s, per slider", [](Project& p) -> double& { return p.pkm.pkm.sliderMass; }),
+        field("pkm.robot.actuator.pitch", "Ballscrew pitch", "mm", kMm, "Used when the actuator model is on", [](Project& p) -> double& { return p.pkm.pkm.actuator.pitch; }, "m"),
+        field("pkm.robot.friction.viscous", "Viscous friction", "N s/m", 1, "Used when friction is on", [](Project& p) -> double& { return p.pkm.pkm.friction.viscous; }),
+        field("pkm.robot.friction.coulomb", "Coulomb friction", "N", 1, "Used when friction is on", [](Project& p) -> double& { return p.pkm.pkm.friction.coulomb; }),
+        field("pkm.robot.force_max[0]", "Force limit slider 1", "N", 1, "|tau_1| <= limit", [](Project& p) -> double& { return p.pkm.pkm.forceMax[0]; }),
+        field("pkm.robot.force_max[1]", "Force limit slider 2", "N", 1, "|tau_2| <= limit", [](Project& p) -> double& { return p.pkm.pkm.forceMax[1]; }),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& ikFields()
+{
+    static const std::vector<ProjectField> f{
+        field("arm.solver.seed.initial_gain", "Seed: initial gain K0", "mm units", 1e-3,
+              "The paper's K0 in its millimetre units (distance objective: K_SI = K_mm x 1e3)", [](Project& p) -> double& { return p.arm.seed.initialGain; }, "SI"),
+        field("arm.solver.seed.decrement_factor", "Seed: decrement factor", "", 1, "K <- K / factor when the distance grows (> 1)", [](Project& p) -> double& { return p.arm.seed.decrementFactor; }),
+        field("arm.solver.seed.max_error", "Seed: max error", "mm", kMm, "Iterate while the distance exceeds it", [](Project& p) -> double& { return p.arm.seed.maxError; }, "m"),
+        field("arm.solver.seed.max_iterations", "Seed: iteration cap", "", 1, "Per point", [](Project& p) -> int& { return p.arm.seed.maxIterations; }, "", true),
+        field("arm.solver.newton.tolerance", "Newton: tolerance", "mm", kMm, "Positional error to reach", [](Project& p) -> double& { return p.arm.newton.tolerance; }, "m"),
+        field("arm.solver.newton.criterion_weight", "Newton: criterion weight λ", "", 1, "Weight of the secondary criterion in the null space", [](Project& p) -> double& { return p.arm.newton.criterionWeight; }),
+        field("arm.trajectory.threads", "Threads", "", 1, "Workers (0 = one per core)", [](Project& p) -> int& { return p.arm.trajectory.threads; }, "", true),
+        field("arm.trajectory.chunk_size", "Chunk size", "points", 1, "Points per chunk of the chunked scheme", [](Project& p) -> int& { return p.arm.trajectory.chunkSize; }, "", true),
+        field("arm.trajectory.report_interval", "Report interval", "points", 1, "Points per progress batch (seed-dynamic scheme)", [](Project& p) -> int& { return p.arm.trajectory.reportInterval; }, "", true),
+        field("arm.path.points", "Path points", "", 1, "Points after resampling by arc length", [](Project& p) -> std::size_t& { return p.arm.pathSpec.count; }, "", true),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& armPlanningFields()
+{
+    static const std::vector<ProjectField> f{
+        field("arm_planning.intervals", "Intervals N", "", 1, "Sampling intervals", [](Project& p) -> int& { return p.armPlanning.intervals; }, "", true),
+        field("arm_planning.h_min", "h min", "ms", 1e3, "Shortest sampling period", [](Project& p) -> double& { return p.armPlanning.hMin; }, "s"),
+        field("arm_planning.h_max", "h max", "ms", 1e3, "Longest sampling period", [](Project& p) -> double& { return p.armPlanning.hMax; }, "s"),
+        field("arm_planning.max_time", "T max", "s", 1, "Upper bound on the travel time (0: none)", [](Project& p) -> double& { return p.armPlanning.maxTime; }),
+        field("arm_planning.torque_limit", "Torque limit", "N m", 1, "|tau_i| <= limit for every joint", [](Project& p) -> double& { return p.armPlanning.torqueLimit; }),
+        field("arm_planning.passages", "Passages (evenly spaced)", "", 1, "Used when none are placed on the canvas", [](Project& p) -> int& { return p.armPlanning.passages; }, "", true),
+        field("arm_planning.passage_tolerance", "Passage tolerance", "deg", kDeg, "|q_k - q_ik| <= tolerance", [](Project& p) -> double& { return p.armPlanning.passageTolerance; }, "rad"),
+        field("arm_planning.u", "Weight U (x I)", "1/(N² m² s)", 1, "On the joint torques", [](Project& p) -> double& { return p.armPlanning.u; }),
+        field("arm_planning.q", "Weight Q (x I)", "", 1, "On the joint rates", [](Project& p) -> double& { return p.armPlanning.q; }),
+        field("arm_planning.iota", "Weight ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.armPlanning.iota; }),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& pkmPlanningFields()
+{
+    static const std::vector<ProjectField> f{
+        field("pkm.planning.intervals", "Intervals N", "", 1, "Sampling intervals", [](Project& p) -> int& { return p.pkm.settings.intervals; }, "", true),
+        field("pkm.planning.h_min", "h min", "ms", 1e3, "Shortest sampling period", [](Project& p) -> double& { return p.pkm.settings.hMin; }, "s"),
+        field("pkm.planning.h_max", "h max", "ms", 1e3, "Longest sampling period", [](Project& p) -> double& { return p.pkm.settings.hMax; }, "s"),
+        field("pkm.planning.max_time", "T max", "s", 1, "Upper bound on the travel time (0: none)", [](Project& p) -> double& { return p.pkm.settings.maxTime; }),
+        field("pkm.planning.type1_margin", "Type-1 margin", "", 1, "Minimum leg elevation sine (0: off)", [](Project& p) -> double& { return p.pkm.settings.type1Margin; }),
+        field("pkm.planning.type2_margin", "Type-2 margin", "", 1, "Minimum sine between the legs (0: off)", [](Project& p) -> double& { return p.pkm.settings.type2Margin; }),
+        field("pkm.planning.max_speed", "Max speed", "m/s", 1, "Per coordinate (0: unbounded)", [](Project& p) -> double& { return p.pkm.settings.maxSpeed; }),
+        field("pkm.planning.max_acceleration", "Max acceleration", "m/s²", 1, "Per coordinate (0: unbounded)", [](Project& p) -> double& { return p.pkm.settings.maxAcceleration; }),
+        field("pkm.planning.weights.U[0]", "U₁₁", "1/(N² s)", 1, "Weight on slider force 1", [](Project& p) -> double& { return p.pkm.settings.weights.U(0, 0); }),
+        field("pkm.planning.weights.U[1]", "U₂₂", "1/(N² s)", 1, "Weight on slider force 2", [](Project& p) -> double& { return p.pkm.settings.weights.U(1, 1); }),
+        field("pkm.planning.weights.Q[0]", "Q₁₁", "", 1, "Weight on the EE speed in x", [](Project& p) -> double& { return p.pkm.settings.weights.Q(0, 0); }),
+        field("pkm.planning.weights.Q[1]", "Q₂₂", "", 1, "Weight on the EE speed in y", [](Project& p) -> double& { return p.pkm.settings.weights.Q(1, 1); }),
+        field("pkm.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.pkm.settings.weights.iota; }),
+        field("pkm.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost", [](Project& p) -> double& { return p.pkm.settings.weights.delta; }),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& solverFields()
+{
+    static const std::vector<ProjectField> f{
+        field("planner.al.initial_penalty", "AL: initial penalty ρ₀", "", 1, "rho_0", [](Project& p) -> double& { return p.planner.al.initialPenalty; }),
+        field("planner.al.penalty_increase", "AL: penalty increase", "", 1, "rho <- factor rho (> 1)", [](Project& p) -> double& { return p.planner.al.penaltyIncrease; }),
+        field("planner.al.feasibility_tolerance", "AL: feasibility tolerance", "", 1, "eta*", [](Project& p) -> double& { return p.planner.al.feasibilityTolerance; }),
+        field("planner.al.optimality_tolerance", "AL: optimality tolerance", "", 1, "omega*", [](Project& p) -> double& { return p.planner.al.optimalityTolerance; }),
+        field("planner.al.max_outer_iterations", "AL: outer iterations", "", 1, "Limit", [](Project& p) -> int& { return p.planner.al.maxOuterIterations; }, "", true),
+        field("planner.al.max_inner_iterations", "AL: L-BFGS iterations", "", 1, "Per outer iteration", [](Project& p) -> int& { return p.planner.al.inner.maxIterations; }, "", true),
+        field("planner.al.lbfgs_memory", "AL: L-BFGS memory", "pairs", 1, "Stored (s, y) pairs", [](Project& p) -> int& { return p.planner.al.inner.memory; }, "", true),
+        field("planner.ipopt.tolerance", "Ipopt: tol", "", 1, "Ipopt's tol", [](Project& p) -> double& { return p.planner.ipopt.tolerance; }),
+        field("planner.ipopt.constraint_tolerance", "Ipopt: constr_viol_tol", "", 1, "Ipopt's constr_viol_tol", [](Project& p) -> double& { return p.planner.ipopt.constraintTolerance; }),
+        field("planner.ipopt.max_iterations", "Ipopt: max_iter", "", 1, "Ipopt's max_iter", [](Project& p) -> int& { return p.planner.ipopt.maxIterations; }, "", true),
+    };
+    return f;
+}
+
+}  // namespace variplan::gui

@@ -1,0 +1,104 @@
+#pragma once
+// Runs the core's blocking solves off the GUI thread, one at a time. Progress from the workers is
+// buffered in a coalescing feed and drained by a ~30 ms timer into one batch per tick, so the
+// window repaints at its own pace whatever the solver's rate. Every run has a generation id: a new
+// run cancels the previous one, and anything the old one still delivers is dropped. Cancel stops
+// any run within one solver iteration; its partial result is delivered, marked cancelled.
+
+#include "run/ProjectRuns.h"
+
+#include <QObject>
+#include <QTimer>
+#include <QVector>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace variplan::gui {
+
+/// IK points finished since the last tick.
+struct LiveIkBatch {
+    std::vector<int> indices;
+    std::vector<PointRecord> records;
+    std::vector<double> joints;  ///< dof values per point, in the order of indices
+    int dof = 0;
+    std::size_t solved = 0, total = 0;
+};
+
+struct SpeedUpCell {
+    int threads = 0;   ///< 0 = serial (no pool)
+    int repeat = 0;
+    double seconds = 0.0;
+};
+
+struct StudySample {
+    QString study;     ///< "iota" or "mass"
+    double parameter = 0.0;
+    double travelTime = 0.0, work = 0.0, cost = 0.0;
+    QString status;
+};
+
+class RunController : public QObject {
+    Q_OBJECT
+public:
+    enum class Kind { None, Ik, Plan, Compare, SpeedUp, Study, Replay };
+    explicit RunController(QObject* parent = nullptr);
+    ~RunController() override;
+
+    void startIk(const Project& project);
+    void startPlan(const Project& project, PlannerKind solver, std::shared_ptr<const IkRun> ik);
+    /// The AL, then Ipopt, on the same problem.
+    void startCompare(const Project& project, std::shared_ptr<const IkRun> ik);
+    /// Seed 000's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.
+    void startSpeedUp(const Project& project, int maxThreads, int repeats);
+    /// The time weight iota swept (time-energy Pareto front), then the payload / EE mass.
+    void startStudy(const Project& project, std::shared_ptr<const IkRun> ik);
+    void cancel();
+    bool isRunning() const { return running_; }
+    Kind kind() const { return kind_; }
+    int generation() const { return generation_; }
+    /// Waits for every run thread to end (tests, quitting).
+    void waitForIdle();
+
+signals:
+    void started(variplan::gui::RunController::Kind kind, const QString& what);
+    void ikPoints(const variplan::gui::LiveIkBatch& batch);
+    void ikFinished(std::shared_ptr<const variplan::IkRun> run);
+    void planProgress(const std::vector<variplan::PlanProgress>& reports, const Eigen::VectorXd& latestIterate,
+                      int dof);
+    void planFinished(std::shared_ptr<const variplan::PlanRun> run);
+    void speedUpCells(const std::vector<variplan::gui::SpeedUpCell>& cells);
+    void studySamples(const std::vector<variplan::gui::StudySample>& samples);
+    /// The run ended (cancelled: stopped by the user; error: its message, empty when none).
+    void finished(variplan::gui::RunController::Kind kind, bool cancelled, const QString& error);
+
+private:
+    /// Starts `body` on a fresh thread as generation `gen`; it posts its end through finish().
+    void launch(Kind kind, const QString& what, std::function<void(int gen, const CancelToken& cancel)> body);
+    void drain();
+    /// Runs `f` in the GUI thread if `gen` is still the current generation.
+    void post(int gen, std::function<void()> f);
+
+    struct Feed {
+        std::mutex mutex;
+        LiveIkBatch ik;
+        std::vector<PlanProgress> plan;
+        Eigen::VectorXd latestIterate;
+        int planDof = 0;
+        std::vector<SpeedUpCell> cells;
+        std::vector<StudySample> study;
+        int generation = 0;
+    };
+    Feed feed_;
+    QTimer drainTimer_;
+    std::vector<std::thread> threads_;
+    std::shared_ptr<CancelToken> cancel_;
+    std::atomic<int> generationCounter_{0};
+    int generation_ = 0;
+    bool running_ = false;
+    Kind kind_ = Kind::None;
+};
+
+}  // namespace variplan::gui

@@ -1,0 +1,71 @@
+#include "ScreenshotCommand.h"
+
+#include "ArmCanvas.h"
+#include "MainWindow.h"
+#include "PkmCanvas.h"
+#include "WindowDriver.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QTextStream>
+#include <cstdio>
+
+namespace variplan::gui {
+
+namespace {
+QString fileName(const QString& title) { return title.toLower().replace(' ', '-').replace('/', '-'); }
+}
+
+int writeScreenshots(const QString& directory)
+{
+    QDir().mkpath(directory);
+    Dialogs quiet;  // never asked: no file is opened and nothing is unsaved at the end
+    MainWindow w(&quiet);
+    w.resize(1600, 1000);
+    w.show();
+    QApplication::processEvents();
+    int failures = 0;
+    auto save = [&](QWidget* widget, const QString& name) {
+        widget->repaint();
+        const QImage image = widget->grab().toImage();
+        const QString file = QDir(directory).filePath(name + ".png");
+        const bool ok = !image.isNull() && image.save(file);
+        std::printf("%s %s (%dx%d)\n", ok ? "wrote" : "FAILED", qPrintable(file), image.width(), image.height());
+        failures += ok ? 0 : 1;
+    };
+    // Arm: solve the circle, plan it with the AL, then compare with Ipopt so every plot has data.
+    runAndWait(w, "solveIk");
+    runAndWait(w, "compare");
+    runAndWait(w, "speedUp");
+    runAndWait(w, "study");
+    w.showAt(12);
+    save(&w, "window");
+    w.armCanvas()->resize(900, 700);
+    save(w.armCanvas(), "canvas-arm");
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) {
+        if (d->widget() && d->widget()->inherits("variplan::widgets::PlotPanel")) continue;
+        d->show();
+        d->raise();
+        QWidget* content = d->widget();
+        content->resize(std::max(640, content->width()), std::max(480, content->height()));
+        save(content, "editor-" + fileName(d->windowTitle()));
+    }
+    for (widgets::PlotPanel* p : w.plots().panels()) {
+        const QString file = QDir(directory).filePath("plot-" + fileName(p->title()) + ".png");
+        const bool ok = p->exportPng(file, 900, 600);
+        std::printf("%s %s\n", ok ? "wrote" : "FAILED", qPrintable(file));
+        failures += ok ? 0 : 1;
+    }
+    // PKM: switch robots, plan seed001-line, show the machine mid-way.
+    w.document().edit("Switch robot", [](Project& p) { p.robot = ProjectRobot::Pkm; });
+    runAndWait(w, "planAl");
+    w.showAt(15);
+    w.pkmCanvas()->resize(900, 700);
+    save(w.pkmCanvas(), "canvas-pkm");
+    save(&w, "window-pkm");
+    w.document().markSaved();
+    return failures == 0 ? 0 : 1;
+}
+
+}  // namespace variplan::gui

@@ -1,0 +1,22 @@
+#pragma once
+// Shared by the GUI suites: a scripted Dialogs (answers set by the test, never a modal) and a
+// settings sandbox so a test never touches the user's settings.
+
+#include "Dialogs.h"
+
+#include <QStandardPaths>
+#include <QStringList>
+
+struct ScriptedDialogs : variplan::gui::Dialogs {
+    QString nextFile;
+    Unsaved unsavedAnswer = Unsaved::Discard;
+    bool recoverAnswer = true;
+    QStringList errors;
+    QString openFile(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
+    QString saveFile(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
+    QString chooseDirectory(QWidget*, const QString&, const QString&) override { return nextFile; }
+    Unsaved askUnsaved(QWidget*, const QString&) override { return unsavedAnswer; }
+    bool askRecover(QWidget*, const QString&) override { return recoverAnswer; }
+    void showError(QWidget*, const QString&, const QString& m) override { errors << m; }
+    void showText(QWidget*, const QString&, const QString&) override {}
+};

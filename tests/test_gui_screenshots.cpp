@@ -1,0 +1,35 @@
+// The screenshot command as a user runs it: every PNG at least 640 x 480 and not blank.
+#include <QDir>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+class TestGuiScreenshots : public QObject {
+    Q_OBJECT
+private slots:
+    void screenshotsAreWrittenAndNotBlank()
+    {
+        QTemporaryDir dir;
+        QProcess p;
+        p.start(VARIPLAN_GUI, {"--screenshot", dir.path()});
+        QVERIFY(p.waitForFinished(300000));
+        QCOMPARE(p.exitCode(), 0);
+        const QStringList files = QDir(dir.path()).entryList({"*.png"});
+        for (const char* must : {"window.png", "canvas-arm.png", "canvas-pkm.png", "editor-robot.png", "plot-torques.png"})
+            QVERIFY2(files.contains(must), must);
+        QVERIFY(files.size() >= 20);
+        for (const QString& f : files) {
+            const QImage img(QDir(dir.path()).filePath(f));
+            QVERIFY2(img.width() >= 640 && img.height() >= 480, qPrintable(f));
+            // Not blank: many distinct colours.
+            QSet<QRgb> colours;
+            for (int y = 0; y < img.height(); y += 7)
+                for (int x = 0; x < img.width(); x += 7) colours.insert(img.pixel(x, y));
+            QVERIFY2(colours.size() > 20, qPrintable(f + QString(": %1 colours").arg(colours.size())));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestGuiScreenshots)
+#include "test_gui_screenshots.moc"

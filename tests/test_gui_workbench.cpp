@@ -1,0 +1,328 @@
+// The window driven as a user drives it, offscreen: choosing and drawing paths, dragging and
+// undoing, editing the robot with validation at the field, live and cancelled runs, superseded
+// runs, AL vs Ipopt, save / reopen, autosave recovery, CSV exports byte-identical to the CLI's.
+#include "ArmCanvas.h"
+#include "FieldForm.h"
+#include "GuiTestSupport.h"
+#include "LinkTableModel.h"
+#include "MainWindow.h"
+#include "PlotPanel.h"
+#include "WindowDriver.h"
+#include "io/FileIo.h"
+#include "io/JointCsv.h"
+#include "run/ProjectRuns.h"
+
+#include <QAbstractItemModelTester>
+#include <QAction>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QProcess>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+void choosePath(MainWindow& w, const QString& name)
+{
+    QComboBox* c = w.pathChooser();
+    const int i = c->findText(name);
+    c->setCurrentIndex(i);
+    emit c->activated(i);  // what a user's pick sends
+}
+
+/// A small, fast, deterministic arm project (Newton, one thread).
+void makeSmall(MainWindow& w, std::size_t points = 300)
+{
+    w.document().edit("small", [points](Project& p) {
+        p.arm.method = IkMethod::Newton;
+        p.arm.trajectory.threads = 1;
+        p.arm.pathSpec.count = points;
+    });
+}
+}  // namespace
+
+class TestGuiWorkbench : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(!QFontInfo(QApplication::font()).family().isEmpty());
+    }
+
+    void linkModelPassesTheModelTester()
+    {
+        widgets::LinkTableModel model;
+        QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+        model.setArm(SerialArm::seed000());
+        model.setArm(SerialArm::uniform(5, 0.3));
+        model.setIssues({{"links[1].length", "bad"}});
+        QCOMPARE(model.rowCount(), 5);
+        QVERIFY(model.data(model.index(1, 0), Qt::BackgroundRole).isValid());
+    }
+
+    void choosingAPathSolvesItAndThePlotsMatchAHeadlessSolve()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w);
+        choosePath(w, "square");
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.document().project().arm.pathSpec.type, std::string("square"));
+        const IkRun headless = runIk(w.document().project());
+        QVERIFY(w.lastIk());
+        QCOMPARE(w.armCanvas()->pathPoints().size(), qsizetype(300));
+        auto* errors = w.plots().panel("Error and iterations");
+        auto* joints = w.plots().panel("Joint angles");
+        QCOMPARE(errors->pointCount(0), 300);
+        for (int i = 0; i < 300; i += 17) {
+            QCOMPARE(errors->value(0, i), headless.result.points[static_cast<std::size_t>(i)].error * 1e3);
+            QCOMPARE(errors->value(1, i), double(headless.result.points[static_cast<std::size_t>(i)].iterations));
+            QCOMPARE(joints->value(2, i), headless.result.joints(2, i) * 180.0 / M_PI);
+        }
+        QVERIFY(w.statusSummary().contains("300/300 solved"));
+    }
+
+    void clickedWaypointsAndAFreeHandStrokeBecomeTheDrawnPath()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w);
+        auto* canvas = w.armCanvas();
+        canvas->setTool(widgets::ArmCanvas::Tool::AddWaypoints);
+        for (QPointF world : {QPointF(0.3, 0.8), QPointF(0.7, 0.6), QPointF(0.6, 0.2)})
+            QTest::mouseClick(canvas, Qt::LeftButton, {}, canvas->toScreen(world).toPoint());
+        const PathSpec& s = w.document().project().arm.pathSpec;
+        QCOMPARE(s.type, std::string("polyline"));
+        QCOMPARE(s.vertices.size(), std::size_t(3));
+        QVERIFY(std::abs(s.vertices[1].x() - 0.7) < 3.0 / canvas->pixelsPerMetre());
+        w.action("undo")->trigger();
+        QCOMPARE(w.document().project().arm.pathSpec.vertices.size(), std::size_t(2));
+        w.action("redo")->trigger();
+        QCOMPARE(w.document().project().arm.pathSpec.vertices.size(), std::size_t(3));
+        QVERIFY(waitForRuns(w));
+        // Free-hand.
+        canvas->setTool(widgets::ArmCanvas::Tool::FreeHand);
+        QTest::mousePress(canvas, Qt::LeftButton, {}, canvas->toScreen({0.2, 0.5}).toPoint());
+        for (int k = 1; k <= 20; ++k) {
+            QMouseEvent move(QEvent::MouseMove, canvas->toScreen({0.2 + 0.02 * k, 0.5 + 0.01 * k}), Qt::NoButton, Qt::LeftButton, {});
+            QApplication::sendEvent(canvas, &move);
+        }
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, canvas->toScreen({0.6, 0.7}).toPoint());
+        QVERIFY(w.document().project().arm.pathSpec.vertices.size() >= 10);
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.lastIk()->result.size(), std::size_t(300));
+    }
+
+    void aWaypointDragIsOneUndoStepAndReSolvesLive()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w, 1000);
+        choosePath(w, "drawn");
+        QVERIFY(waitForRuns(w));
+        auto* canvas = w.armCanvas();
+        const Point2 before = w.document().project().arm.pathSpec.vertices[1];
+        const int steps = w.document().undoStack()->count();
+        const QPoint from = canvas->toScreen({before.x(), before.y()}).toPoint();
+        QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+        for (int k = 1; k <= 10; ++k) {
+            QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(3 * k, 2 * k)), Qt::NoButton, Qt::LeftButton, {});
+            QApplication::sendEvent(canvas, &move);
+            // Re-solved on the move, before any run: the drawn robot follows the latest path.
+            QCOMPARE(w.lastIk()->path.size(), std::size_t(1000));
+        }
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, from + QPoint(30, 20));
+        QCOMPARE(w.document().undoStack()->count(), steps + 1);
+        const Point2 after = w.document().project().arm.pathSpec.vertices[1];
+        QVERIFY((after - before).norm() > 1e-3);
+        w.action("undo")->trigger();
+        QCOMPARE(w.document().project().arm.pathSpec.vertices[1], before);
+        w.action("redo")->trigger();
+        QCOMPARE(w.document().project().arm.pathSpec.vertices[1], after);
+        QVERIFY(waitForRuns(w));
+    }
+
+    void anInvalidLinkLengthIsMarkedAndBlocksSolving()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QTableView* table = w.linkTable();
+        const QModelIndex cell = table->model()->index(0, widgets::LinkTableModel::Length);
+        table->setCurrentIndex(cell);
+        table->edit(cell);  // what F2 or a double click does
+        auto* editor = table->viewport()->findChild<QLineEdit*>();
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, "-5");
+        QCOMPARE(editor->text(), QString("-5"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        // Offscreen the window is never active, so the delegate may not see the key: commit as
+        // its Return handling does.
+        if (w.document().project().arm.arm.links[0].length != -0.005) {
+            emit table->itemDelegate()->commitData(editor);
+            emit table->itemDelegate()->closeEditor(editor);
+        }
+        QCOMPARE(w.document().project().arm.arm.links[0].length, -0.005);
+        QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::BackgroundRole).isValid());
+        QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::ToolTipRole).toString().contains("links[0].length"));
+        QVERIFY(!w.action("solveIk")->isEnabled());
+        QVERIFY(!w.action("planAl")->isEnabled());
+        // A field of a form: torque limit typed invalid, marked with the message.
+        auto* form = w.form("armPlanning");
+        QLineEdit* torque = form->editor("arm_planning.torque_limit");
+        torque->setFocus();
+        torque->selectAll();
+        QTest::keyClicks(torque, "-3");
+        QTest::keyClick(torque, Qt::Key_Return);
+        QVERIFY(form->isMarked("arm_planning.torque_limit"));
+        QVERIFY(form->message().contains("torque_limit"));
+        w.action("undo")->trigger();
+        w.action("undo")->trigger();
+        QVERIFY(w.action("solveIk")->isEnabled());
+        QVERIFY(!form->isMarked("arm_planning.torque_limit"));
+        QVERIFY(waitForRuns(w));
+    }
+
+    void cancelStopsALongRunWithinAHundredMillisecondsAndKeepsThePartialResult()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("long", [](Project& p) {
+            // The seed solver with a tiny K0 needs ~10^5 iterations a point: the run takes seconds,
+            // one point a few milliseconds.
+            p.arm.method = IkMethod::Seed;
+            p.arm.seed.initialGain = 1e-9;
+            p.arm.seed.maxIterations = 100000;
+            p.arm.pathSpec.count = 2000;
+        });
+        QVERIFY(waitForRuns(w));
+        w.action("solveIk")->trigger();
+        QTest::qWait(150);
+        QVERIFY(w.runs().isRunning());
+        QElapsedTimer t;
+        t.start();
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w, 5000));
+        QVERIFY2(t.elapsed() < 100, qPrintable(QString("%1 ms").arg(t.elapsed())));
+        QVERIFY(w.lastIk() && w.lastIk()->result.cancelled);
+        QVERIFY(w.lastIk()->result.solvedCount() < 2000);
+        QVERIFY(w.statusSummary().contains("cancelled"));
+    }
+
+    void aNewRunDropsTheStaleOne()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("long", [](Project& p) { p.arm.pathSpec.count = 200000; });
+        QVERIFY(waitForRuns(w));
+        w.action("solveIk")->trigger();
+        QTest::qWait(20);
+        makeSmall(w, 250);
+        w.action("solveIk")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.lastIk()->result.size(), std::size_t(250));
+        QCOMPARE(w.plots().panel("Error and iterations")->pointCount(0), 250);
+    }
+
+    void planWithTheAlThenCompareWithIpopt()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("pkm", [](Project& p) {
+            p.robot = ProjectRobot::Pkm;
+            p.pkm.settings.intervals = 10;
+        });
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(w.lastPlan(PlannerKind::AugmentedLagrangian));
+        QVERIFY(runAndWait(w, "compare"));
+        const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian), ip = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(al && ip && al->succeeded() && ip->succeeded());
+        QVERIFY(std::abs(al->result.objective - ip->result.objective) < 1e-3 * ip->result.objective);
+        auto* c = w.plots().panel("AL convergence");
+        QVERIFY(c->pointCount(0) > 0 && c->pointCount(1) > 0);
+        QVERIFY(w.statusSummary().contains("gap"));
+        // The torque plot shows the headless plan's forces.
+        const PlanRun headless = runPlan(w.document().project(), PlannerKind::Ipopt);
+        auto* tp = w.plots().panel("Torques");
+        QCOMPARE(tp->pointCount(0), 11);
+        for (int k = 0; k < 11; ++k) QCOMPARE(tp->value(0, k), headless.samples[static_cast<std::size_t>(k)].tau[0]);
+        // An edit marks the plan stale.
+        w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 0.5; });
+        QVERIFY(w.planIsStale());
+    }
+
+    void saveReopenAndExportMatchTheCli()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        makeSmall(w, 200);
+        w.document().edit("N", [](Project& p) { p.armPlanning.intervals = 10; p.armPlanning.passages = 1; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "planIpopt"));
+        const QString project = dir.filePath("session.json");
+        d.nextFile = project;
+        w.action("saveAs")->trigger();
+        QVERIFY(!w.document().isModified());
+        const QString joints = dir.filePath("gui-joints.csv"), plan = dir.filePath("gui-plan.csv");
+        QVERIFY(w.exportJointsCsv(joints));
+        QVERIFY(w.exportPlanCsv(plan));
+        QProcess cli;
+        cli.start(VARIPLAN_CLI, {"solve", project, "--out", dir.filePath("cli-joints.csv")});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        cli.start(VARIPLAN_CLI, {"plan", project, "--solver", "ipopt", "--out", dir.filePath("cli-plan.csv")});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        QCOMPARE(readFileText(joints.toStdString()), readFileText(dir.filePath("cli-joints.csv").toStdString()));
+        QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        // Reopen in a fresh window: the same document.
+        MainWindow again(&d);
+        QVERIFY(again.openProject(project));
+        QCOMPARE(projectJsonText(again.document().project()), projectJsonText(w.document().project()));
+        QVERIFY(waitForRuns(again));
+        // Plots export as PNG and PDF.
+        const QStringList files = w.exportPlots(dir.filePath("plots"));
+        QCOMPARE(files.size(), 2 * static_cast<int>(w.plots().panels().size()));
+    }
+
+    void anAutosaveIsRecoveredAfterACrash()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        {
+            // A session that "crashes": it edits, autosaves, and never ends cleanly.
+            auto* crashed = new MainWindow(&d, dir.path());
+            crashed->offerRecovery();
+            crashed->document().edit("payload", [](Project& p) { p.arm.arm.payloadMass = 1.25; });
+            QVERIFY(QFile::exists(dir.filePath("autosave.variplan.json")));
+            crashed->runs().waitForIdle();
+            delete crashed;  // the destructor is not closeEvent: lock and autosave stay behind
+        }
+        d.recoverAnswer = true;
+        MainWindow w(&d, dir.path());
+        w.offerRecovery();
+        QCOMPARE(w.document().project().arm.arm.payloadMass, 1.25);
+        QVERIFY(w.document().isModified());
+        w.close();  // clean exit: the autosave and lock go
+        QVERIFY(!QFile::exists(dir.filePath("variplan.lock")));
+    }
+};
+
+QTEST_MAIN(TestGuiWorkbench)
+#include "test_gui_workbench.moc"

@@ -1,0 +1,255 @@
+#include "ArmCanvas.h"
+
+#include <QKeyEvent>
+#include <QMap>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <cmath>
+
+namespace variplan::widgets {
+
+namespace {
+constexpr double kGrabRadius = 8.0;  // px
+}
+
+ArmCanvas::ArmCanvas(QWidget* parent) : CanvasView(parent) { setObjectName("armCanvas"); }
+
+void ArmCanvas::setTool(Tool tool)
+{
+    tool_ = tool;
+    setCursor(tool == Tool::Select ? Qt::ArrowCursor : Qt::CrossCursor);
+}
+void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
+{
+    path_ = points;
+    closed_ = closed;
+    if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
+    update();
+}
+void ArmCanvas::setWaypoints(const QVector<QPointF>& w)
+{
+    waypoints_ = w;
+    if (selected_ >= waypoints_.size()) selected_ = -1;
+    update();
+}
+void ArmCanvas::setPointColours(const QVector<QRgb>& c) { colours_ = c; update(); }
+void ArmCanvas::setPassages(const QVector<int>& p) { passages_ = p; update(); }
+void ArmCanvas::setRobot(const QVector<QPointF>& j) { robot_ = j; update(); }
+void ArmCanvas::setWorkspace(double inner, double reach)
+{
+    const bool changed = reach != reach_;
+    inner_ = inner;
+    reach_ = reach;
+    if (changed) fitAll();
+    update();
+}
+
+void ArmCanvas::fitAll()
+{
+    QRectF box(QPointF(-reach_, -reach_), QPointF(reach_, reach_));
+    for (const QPointF& w : path_) box |= QRectF(w, QSizeF(1e-6, 1e-6));
+    if (box.width() > 0) fitTo(box);
+}
+void ArmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
+void ArmCanvas::setStale(bool stale) { stale_ = stale; update(); }
+
+void ArmCanvas::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    paintGrid(p);
+    // Workspace annulus.
+    if (reach_ > 0) {
+        QPainterPath ring;
+        const QPointF o = toScreen({0, 0});
+        const double R = reach_ * pixelsPerMetre(), r = inner_ * pixelsPerMetre();
+        ring.addEllipse(o, R, R);
+        if (r > 0) ring.addEllipse(o, r, r);
+        p.fillPath(ring, QColor(70, 130, 200, 22));
+        p.setPen(QPen(QColor(70, 130, 200, 120), 1, Qt::DashLine));
+        p.drawPath(ring);
+    }
+    // The path: one polyline, then its points grouped by colour (one draw call per colour).
+    if (!path_.isEmpty()) {
+        QPolygonF line;
+        for (const QPointF& w : path_) line << toScreen(w);
+        if (closed_) line << line.front();
+        p.setPen(QPen(QColor(120, 120, 130), 1.2));
+        p.drawPolyline(line);
+        QMap<QRgb, QPolygonF> groups;
+        for (qsizetype i = 0; i < path_.size(); ++i)
+            if (i < colours_.size() && colours_[i] != 0) groups[colours_[i]] << line[i];
+        for (auto it = groups.cbegin(); it != groups.cend(); ++it) {
+            p.setPen(QPen(QColor::fromRgb(it.key()), 4.0, Qt::SolidLine, Qt::RoundCap));
+            p.drawPoints(it.value());
+        }
+    }
+    if (!planned_.isEmpty()) {
+        QPolygonF line;
+        for (const QPointF& w : planned_) line << toScreen(w);
+        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2.0, stale_ ? Qt::DashLine : Qt::SolidLine));
+        p.drawPolyline(line);
+        p.setBrush(p.pen().color());
+        for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
+    }
+    // Passage points: diamonds on the path.
+    for (int k = 0; k < passages_.size(); ++k) {
+        const int i = passages_[k];
+        if (i < 0 || i >= path_.size()) continue;
+        const QPointF s = toScreen(path_[i]);
+        QPolygonF d{s + QPointF(0, -8), s + QPointF(8, 0), s + QPointF(0, 8), s + QPointF(-8, 0)};
+        p.setPen(QPen(QColor(120, 30, 160), 1.5));
+        p.setBrush(QColor(190, 120, 230));
+        p.drawPolygon(d);
+    }
+    // Waypoints of a drawn path.
+    for (int k = 0; k < waypoints_.size(); ++k) {
+        const QPointF s = toScreen(waypoints_[k]);
+        p.setPen(QPen(QColor(20, 20, 30), 1.5));
+        p.setBrush(k == selected_ ? QColor(255, 200, 40) : QColor(255, 255, 255));
+        p.drawRect(QRectF(s - QPointF(5, 5), QSizeF(10, 10)));
+    }
+    if (!stroke_.isEmpty()) {
+        QPolygonF line;
+        for (const QPointF& w : stroke_) line << toScreen(w);
+        p.setPen(QPen(QColor(30, 120, 60), 2));
+        p.drawPolyline(line);
+    }
+    // The arm: links, joints, base and end effector.
+    if (robot_.size() >= 2) {
+        QPolygonF arm;
+        for (const QPointF& w : robot_) arm << toScreen(w);
+        p.setPen(QPen(QColor(40, 60, 90), 7, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        p.drawPolyline(arm);
+        p.setPen(QPen(QColor(110, 160, 220), 4, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        p.drawPolyline(arm);
+        p.setPen(QPen(Qt::black, 1.2));
+        p.setBrush(Qt::white);
+        for (qsizetype i = 0; i + 1 < arm.size(); ++i) p.drawEllipse(arm[i], 4.5, 4.5);
+        p.setBrush(QColor(230, 60, 50));
+        p.drawEllipse(arm.back(), 4.0, 4.0);
+        p.setBrush(QColor(60, 60, 60));
+        p.drawRect(QRectF(arm.front() - QPointF(10, 0), QSizeF(20, 8)));
+    }
+    if (stale_) {
+        p.setPen(QColor(150, 80, 0));
+        p.drawText(QPointF(12, 20), tr("Plan is stale: the path changed since it was planned"));
+    }
+}
+
+int ArmCanvas::waypointAt(QPointF s) const
+{
+    for (int k = static_cast<int>(waypoints_.size()) - 1; k >= 0; --k)
+        if (QLineF(toScreen(waypoints_[k]), s).length() <= kGrabRadius) return k;
+    return -1;
+}
+
+int ArmCanvas::passageAt(QPointF s) const
+{
+    for (int k = 0; k < passages_.size(); ++k)
+        if (passages_[k] >= 0 && passages_[k] < path_.size() && QLineF(toScreen(path_[passages_[k]]), s).length() <= kGrabRadius)
+            return k;
+    return -1;
+}
+
+int ArmCanvas::nearestPathPoint(QPointF w) const
+{
+    int best = -1;
+    double bestD = 1e300;
+    for (int i = 0; i < path_.size(); ++i) {
+        const double d = QLineF(path_[i], w).length();
+        if (d < bestD) { bestD = d; best = i; }
+    }
+    return best;
+}
+
+void ArmCanvas::mousePressEvent(QMouseEvent* e)
+{
+    if (panPress(e)) return;
+    if (e->button() != Qt::LeftButton) return;
+    const QPointF s = e->position(), w = toWorld(s);
+    if (tool_ == Tool::FreeHand) {
+        drawing_ = true;
+        stroke_ = {w};
+        return;
+    }
+    if (const int k = passageAt(s); k >= 0) {
+        draggingPassage_ = k;
+        return;
+    }
+    if (const int k = waypointAt(s); k >= 0) {
+        selected_ = dragging_ = k;
+        update();
+        return;
+    }
+    if (tool_ == Tool::AddWaypoints) {
+        waypoints_.append(w);
+        selected_ = static_cast<int>(waypoints_.size()) - 1;
+        emit waypointsEdited(waypoints_, false);
+        update();
+        return;
+    }
+    selected_ = -1;
+    const int i = nearestPathPoint(w);
+    if (i >= 0 && QLineF(toScreen(path_[i]), s).length() <= 3 * kGrabRadius) emit pathPointPicked(i);
+    update();
+}
+
+void ArmCanvas::mouseMoveEvent(QMouseEvent* e)
+{
+    if (panMove(e)) return;
+    const QPointF w = toWorld(e->position());
+    if (drawing_) {
+        stroke_.append(w);
+        update();
+    } else if (dragging_ >= 0) {
+        waypoints_[dragging_] = w;
+        emit waypointsEdited(waypoints_, true);
+        update();
+    } else if (draggingPassage_ >= 0) {
+        const int i = nearestPathPoint(w);
+        // Stay strictly between the neighbours, so the order along the path is kept.
+        const int lo = draggingPassage_ > 0 ? passages_[draggingPassage_ - 1] + 1 : 1;
+        const int hi = draggingPassage_ + 1 < passages_.size() ? passages_[draggingPassage_ + 1] - 1
+                                                                : static_cast<int>(path_.size()) - 2;
+        if (i >= 0 && lo <= hi) {
+            passages_[draggingPassage_] = std::clamp(i, lo, hi);
+            emit passagesEdited(passages_, true);
+            update();
+        }
+    }
+}
+
+void ArmCanvas::mouseReleaseEvent(QMouseEvent* e)
+{
+    if (panRelease(e)) return;
+    if (e->button() != Qt::LeftButton) return;
+    if (drawing_) {
+        drawing_ = false;
+        const QVector<QPointF> stroke = stroke_;
+        stroke_.clear();
+        if (stroke.size() >= 2) emit freeHandDrawn(stroke);
+        update();
+    } else if (dragging_ >= 0) {
+        dragging_ = -1;
+        emit waypointsEdited(waypoints_, false);
+    } else if (draggingPassage_ >= 0) {
+        draggingPassage_ = -1;
+        emit passagesEdited(passages_, false);
+    }
+}
+
+void ArmCanvas::keyPressEvent(QKeyEvent* e)
+{
+    if ((e->key() == Qt::Key_Delete || e->key() == Qt::Key_Backspace) && selected_ >= 0 && selected_ < waypoints_.size()) {
+        waypoints_.removeAt(selected_);
+        selected_ = -1;
+        emit waypointsEdited(waypoints_, false);
+        update();
+        return;
+    }
+    CanvasView::keyPressEvent(e);
+}
+
+}  // namespace variplan::widgets

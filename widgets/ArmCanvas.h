@@ -1,0 +1,71 @@
+#pragma once
+// The serial arm's canvas: the reference path drawn in one pass (every point coloured by the
+// worker that solved it, by its error, or red when unreachable), the arm over it at a chosen
+// point, the workspace annulus, the waypoints of a drawn path and the passage points. Editing:
+// click to add waypoints, drag to move one, Delete to remove the selected one, free-hand drawing,
+// dragging passage points along the path. The canvas only reports edits; the document owns them.
+
+#include "CanvasView.h"
+
+#include <QColor>
+#include <QVector>
+
+namespace variplan::widgets {
+
+class ArmCanvas : public CanvasView {
+    Q_OBJECT
+public:
+    enum class Tool { Select, AddWaypoints, FreeHand };
+    explicit ArmCanvas(QWidget* parent = nullptr);
+
+    void setTool(Tool tool);
+    Tool tool() const { return tool_; }
+    void setPath(const QVector<QPointF>& points, bool closed);
+    /// Editable vertices of a drawn path (empty for the built-in shapes).
+    void setWaypoints(const QVector<QPointF>& waypoints);
+    const QVector<QPointF>& waypoints() const { return waypoints_; }
+    void setPointColours(const QVector<QRgb>& colours);  ///< one per path point (0 = not solved yet)
+    void setPassages(const QVector<int>& pathIndices);
+    /// Base, joints and end effector of the arm to draw (empty: none).
+    void setRobot(const QVector<QPointF>& jointPositions);
+    void setWorkspace(double innerRadius, double reach);
+    /// The planned end-effector trajectory (samples), drawn over the path.
+    void setPlannedPath(const QVector<QPointF>& samples);
+    void setStale(bool stale);
+    /// Shows the workspace annulus and the path whole.
+    void fitAll();
+    int selectedWaypoint() const { return selected_; }
+    const QVector<QPointF>& pathPoints() const { return path_; }
+
+signals:
+    /// The waypoints after an edit; `dragging` while a drag goes on, false at its end and for clicks.
+    void waypointsEdited(const QVector<QPointF>& waypoints, bool dragging);
+    void freeHandDrawn(const QVector<QPointF>& stroke);
+    void passagesEdited(const QVector<int>& pathIndices, bool dragging);
+    /// The user clicked near path point `index` (the robot is drawn there).
+    void pathPointPicked(int index);
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent*) override { fitAll(); }
+
+private:
+    int waypointAt(QPointF screen) const;
+    int passageAt(QPointF screen) const;
+    int nearestPathPoint(QPointF world) const;
+
+    Tool tool_ = Tool::Select;
+    QVector<QPointF> path_, waypoints_, robot_, planned_, stroke_;
+    QVector<QRgb> colours_;
+    QVector<int> passages_;
+    bool closed_ = false, stale_ = false;
+    double inner_ = 0.0, reach_ = 0.0;
+    int selected_ = -1, dragging_ = -1, draggingPassage_ = -1;
+    bool drawing_ = false;
+};
+
+}  // namespace variplan::widgets

@@ -1,0 +1,40 @@
+#pragma once
+// A metric view (metres, y up) with zoom on the wheel and pan by a right- or middle-button drag:
+// the coordinate transform every drawing of the workbench shares. Subclasses paint in world
+// coordinates through toScreen()/toWorld().
+
+#include <QPointF>
+#include <QRectF>
+#include <QWidget>
+
+namespace variplan::widgets {
+
+class CanvasView : public QWidget {
+    Q_OBJECT
+public:
+    explicit CanvasView(QWidget* parent = nullptr);
+
+    QPointF toScreen(QPointF world) const;
+    QPointF toWorld(QPointF screen) const;
+    double pixelsPerMetre() const { return scale_; }
+    /// Shows `world` whole, centred, with a margin.
+    void fitTo(const QRectF& world);
+    QSize sizeHint() const override { return {800, 600}; }
+
+protected:
+    void wheelEvent(QWheelEvent* event) override;
+    /// Returns true when the event started or continued a pan (subclasses ignore it then).
+    bool panPress(QMouseEvent* event);
+    bool panMove(QMouseEvent* event);
+    bool panRelease(QMouseEvent* event);
+    /// Light metric grid with 0.1 m / 1 m lines and a scale label.
+    void paintGrid(class QPainter& painter) const;
+
+private:
+    QPointF centre_{0.0, 0.0};  ///< world point at the widget's centre
+    double scale_ = 400.0;      ///< pixels per metre
+    bool panning_ = false;
+    QPointF panLast_;
+};
+
+}  // namespace variplan::widgets

@@ -1,0 +1,93 @@
+#include "FieldForm.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QLocale>
+#include <cmath>
+#include <limits>
+
+namespace variplan::widgets {
+
+FieldForm::FieldForm(QWidget* parent) : QWidget(parent), layout_(new QFormLayout(this)), message_(new QLabel(this))
+{
+    layout_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    message_->setWordWrap(true);
+    message_->setStyleSheet("color: #b00020;");
+    message_->setObjectName("validationMessage");
+    layout_->addRow(message_);
+    message_->hide();
+}
+
+void FieldForm::addSection(const QString& title)
+{
+    auto* l = new QLabel("<b>" + title + "</b>", this);
+    layout_->insertRow(layout_->rowCount() - 1, l);
+}
+
+void FieldForm::addField(const FieldSpec& spec)
+{
+    auto* row = new QWidget(this);
+    auto* h = new QHBoxLayout(row);
+    h->setContentsMargins(0, 0, 0, 0);
+    auto* edit = new QLineEdit(row);
+    edit->setObjectName(spec.key);
+    edit->setToolTip(spec.help);
+    h->addWidget(edit, 1);
+    auto* unit = new QLabel(spec.unit, row);
+    unit->setMinimumWidth(40);
+    h->addWidget(unit);
+    if (!spec.siUnit.isEmpty()) {
+        auto* si = new QLabel(row);
+        si->setStyleSheet("color: #666;");
+        si->setMinimumWidth(110);
+        h->addWidget(si);
+        siLabels_[spec.key] = si;
+    }
+    specs_[spec.key] = spec;
+    editors_[spec.key] = edit;
+    layout_->insertRow(layout_->rowCount() - 1, spec.label, row);
+    connect(edit, &QLineEdit::editingFinished, this, [this, key = spec.key] {
+        const FieldSpec& s = specs_[key];
+        bool ok = false;
+        const double shown = QLocale::c().toDouble(editors_[key]->text().trimmed(), &ok);
+        const double si = ok && std::isfinite(shown) ? (s.integer ? std::round(shown) : shown) / s.scale
+                                                     : std::numeric_limits<double>::quiet_NaN();
+        emit edited(key, si);
+    });
+}
+
+void FieldForm::setValue(const QString& key, double si)
+{
+    QLineEdit* e = editors_.value(key);
+    if (!e) return;
+    const FieldSpec& s = specs_[key];
+    const QString text = std::isnan(si) ? QString() : QLocale::c().toString(si * s.scale, 'g', s.integer ? 12 : 10);
+    if (e->text() != text && !e->hasFocus()) e->setText(text);
+    if (QLabel* l = siLabels_.value(key)) l->setText(QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(s.siUnit));
+}
+
+void FieldForm::setIssues(const QMap<QString, QString>& issues)
+{
+    QStringList lines;
+    for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
+        const bool bad = issues.contains(it.key());
+        it.value()->setStyleSheet(bad ? "QLineEdit { border: 2px solid #d0303a; background: #fff0f0; }" : QString());
+        it.value()->setProperty("invalid", bad);
+        it.value()->setToolTip(bad ? issues[it.key()] : specs_[it.key()].help);
+        if (bad) lines << issues[it.key()];
+    }
+    message_->setText(lines.join("\n"));
+    message_->setVisible(!lines.isEmpty());
+}
+
+bool FieldForm::isMarked(const QString& key) const
+{
+    const QLineEdit* e = editors_.value(key);
+    return e && e->property("invalid").toBool();
+}
+
+QString FieldForm::message() const { return message_->isVisible() ? message_->text() : QString(); }
+
+}  // namespace variplan::widgets

@@ -1,0 +1,54 @@
+#pragma once
+// A form of numeric fields described once (key = the project's JSON path, label, unit shown,
+// display scale from SI, help). The user types in display units (mm, degrees, the paper's K0 in
+// mm units); the form hands SI values on, shows the SI value beside each field, and marks the
+// fields the core's validation names (red, with the message as tooltip and under the form).
+
+#include <QMap>
+#include <QString>
+#include <QWidget>
+
+class QLabel;
+class QLineEdit;
+class QFormLayout;
+
+namespace variplan::widgets {
+
+struct FieldSpec {
+    QString key;           ///< e.g. "arm_planning.torque_limit"
+    QString label;         ///< e.g. "Torque limit"
+    QString unit;          ///< shown unit, e.g. "N m", "mm", "deg"
+    double scale = 1.0;    ///< shown value = SI value * scale
+    QString help;          ///< one line, the tooltip
+    bool integer = false;
+    QString siUnit;        ///< when set, the SI value is shown beside the field in this unit
+};
+
+class FieldForm : public QWidget {
+    Q_OBJECT
+public:
+    explicit FieldForm(QWidget* parent = nullptr);
+
+    void addField(const FieldSpec& spec);
+    void addSection(const QString& title);
+    /// Shows an SI value (does not emit).
+    void setValue(const QString& key, double si);
+    /// Marks the fields with issues (key -> message); clears the others.
+    void setIssues(const QMap<QString, QString>& issues);
+    QLineEdit* editor(const QString& key) const { return editors_.value(key); }
+    bool isMarked(const QString& key) const;
+    QString message() const;
+
+signals:
+    /// The user finished editing a field: its SI value (NaN when the text is not a number).
+    void edited(const QString& key, double si);
+
+private:
+    QFormLayout* layout_;
+    QMap<QString, FieldSpec> specs_;
+    QMap<QString, QLineEdit*> editors_;
+    QMap<QString, QLabel*> siLabels_;
+    QLabel* message_;
+};
+
+}  // namespace variplan::widgets

@@ -1,0 +1,179 @@
+#include "PkmCanvas.h"
+
+#include <QMouseEvent>
+#include <QPainter>
+#include <cmath>
+
+namespace variplan::widgets {
+
+PkmCanvas::PkmCanvas(QWidget* parent) : CanvasView(parent)
+{
+    setObjectName("pkmCanvas");
+    setPkm(PlanarPkm::seed001(), 0.05, 0.05);
+}
+
+void PkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin)
+{
+    pkm_ = pkm;
+    margin1_ = type1Margin;
+    margin2_ = type2Margin;
+    rebuildRegions();
+    update();
+}
+
+void PkmCanvas::setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages)
+{
+    start_ = start;
+    target_ = target;
+    passages_ = passages;
+    update();
+}
+void PkmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
+void PkmCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
+void PkmCanvas::setStale(bool stale) { stale_ = stale; update(); }
+double PkmCanvas::shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
+
+void PkmCanvas::rebuildRegions()
+{
+    // Sample the margins on a grid over the box and a border around it, once per model change
+    // (not per paint): each pixel of the image is a 5 mm cell.
+    const WorkspaceBox& b = pkm_.workspace;
+    regionsWorld_ = QRectF(QPointF(b.xMin - 0.3, b.yMin - 0.3), QPointF(b.xMax + 0.3, b.yMax + 0.3));
+    const int w = static_cast<int>(regionsWorld_.width() / 0.005), h = static_cast<int>(regionsWorld_.height() / 0.005);
+    regions_ = QImage(w, h, QImage::Format_ARGB32);
+    int inBox = 0, shaded[2] = {0, 0};
+    // Shade up to twice the margin, so the user sees the approach to the limit as well.
+    const double band1 = std::max(2.0 * margin1_, 0.1), band2 = std::max(2.0 * margin2_, 0.1);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const Point2 x(regionsWorld_.left() + (i + 0.5) * 0.005, regionsWorld_.bottom() - (j + 0.5) * 0.005);
+            QRgb c = qRgba(0, 0, 0, 0);
+            const bool inside = b.contains(x);
+            if (!sliderPositions(pkm_, x)) c = qRgba(60, 60, 60, 70);  // a leg cannot reach its rail
+            else {
+                const SingularityMargins m = singularityMargins(pkm_, x);
+                if (m.type1 < band1) c = qRgba(220, 60, 40, m.type1 < margin1_ ? 120 : 50);
+                else if (m.type2 < band2) c = qRgba(40, 90, 220, m.type2 < margin2_ ? 120 : 50);
+                if (inside && m.type1 < margin1_) ++shaded[0];
+                if (inside && m.type2 < margin2_) ++shaded[1];
+            }
+            inBox += inside;
+            regions_.setPixel(i, j, c);
+        }
+    fraction_[0] = inBox ? double(shaded[0]) / inBox : 0.0;
+    fraction_[1] = inBox ? double(shaded[1]) / inBox : 0.0;
+}
+
+void PkmCanvas::resizeEvent(QResizeEvent*) { fitAll(); }
+
+void PkmCanvas::fitAll()
+{
+    const WorkspaceBox& b = pkm_.workspace;
+    fitTo(QRectF(QPointF(-pkm_.baseHalfWidth - 0.2, b.yMin - 0.2), QPointF(pkm_.baseHalfWidth + 0.2, b.yMax + 1.9)));
+}
+
+QPointF PkmCanvas::clampToBox(QPointF w) const
+{
+    const WorkspaceBox& b = pkm_.workspace;
+    return {std::clamp(w.x(), b.xMin, b.xMax), std::clamp(w.y(), b.yMin, b.yMax)};
+}
+
+void PkmCanvas::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    paintGrid(p);
+    const QPointF tl = toScreen(regionsWorld_.topLeft()), br = toScreen(regionsWorld_.bottomRight());
+    // QRectF's "top" is the smaller y: in world terms that is the bottom edge (y up).
+    p.drawImage(QRectF(QPointF(tl.x(), br.y()), QPointF(br.x(), tl.y())), regions_);
+    const WorkspaceBox& b = pkm_.workspace;
+    p.setPen(QPen(QColor(30, 120, 60), 2));
+    p.setBrush(QColor(30, 160, 80, 25));
+    p.drawRect(QRectF(toScreen({b.xMin, b.yMax}), toScreen({b.xMax, b.yMin})));
+    // Rails.
+    p.setPen(QPen(QColor(90, 90, 100), 4));
+    for (double x : {-pkm_.baseHalfWidth, pkm_.baseHalfWidth}) p.drawLine(toScreen({x, b.yMin - 0.1}), toScreen({x, b.yMax + 1.9}));
+    if (!planned_.isEmpty()) {
+        QPolygonF line;
+        for (const QPointF& w : planned_) line << toScreen(w);
+        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2, stale_ ? Qt::DashLine : Qt::SolidLine));
+        p.setBrush(Qt::NoBrush);
+        p.drawPolyline(line);
+        for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
+    }
+    // The machine at its pose: platform, legs and sliders.
+    const QPointF ee = std::isnan(pose_.x()) ? start_ : pose_;
+    if (const auto sliders = sliderPositions(pkm_, Point2(ee.x(), ee.y()))) {
+        const double r = pkm_.platformHalfWidth, R = pkm_.baseHalfWidth;
+        const QPointF a1 = toScreen({ee.x() + r, ee.y()}), a2 = toScreen({ee.x() - r, ee.y()});
+        const QPointF b1 = toScreen({R, (*sliders)[0]}), b2 = toScreen({-R, (*sliders)[1]});
+        p.setPen(QPen(QColor(40, 60, 90), 4, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(a1, b1);
+        p.drawLine(a2, b2);
+        p.setPen(QPen(QColor(40, 60, 90), 6, Qt::SolidLine, Qt::RoundCap));
+        p.drawLine(a1, a2);
+        p.setPen(QPen(Qt::black, 1));
+        p.setBrush(QColor(110, 160, 220));
+        p.drawRect(QRectF(b1 - QPointF(9, 6), QSizeF(18, 12)));
+        p.drawRect(QRectF(b2 - QPointF(9, 6), QSizeF(18, 12)));
+        p.setBrush(QColor(230, 60, 50));
+        p.drawEllipse(toScreen(ee), 4, 4);
+    }
+    auto handle = [&](QPointF w, QColor c, const QString& label) {
+        const QPointF s = toScreen(w);
+        p.setPen(QPen(Qt::black, 1.5));
+        p.setBrush(c);
+        p.drawEllipse(s, 7, 7);
+        p.drawText(s + QPointF(9, -9), label);
+    };
+    handle(start_, QColor(60, 200, 90), tr("start"));
+    handle(target_, QColor(230, 80, 60), tr("target"));
+    for (int k = 0; k < passages_.size(); ++k) handle(passages_[k], QColor(190, 120, 230), tr("P%1").arg(k + 1));
+    // Legend.
+    p.setPen(Qt::black);
+    p.fillRect(QRectF(10, 10, 14, 10), QColor(220, 60, 40, 120));
+    p.drawText(QPointF(30, 20), tr("type-1 singularity region (leg near horizontal)"));
+    p.fillRect(QRectF(10, 28, 14, 10), QColor(40, 90, 220, 120));
+    p.drawText(QPointF(30, 38), tr("type-2 singularity region (legs near parallel)"));
+    p.fillRect(QRectF(10, 46, 14, 10), QColor(30, 160, 80, 60));
+    p.drawText(QPointF(30, 56), tr("workspace box"));
+    if (stale_) {
+        p.setPen(QColor(150, 80, 0));
+        p.drawText(QPointF(10, 76), tr("Plan is stale: the set-up changed since it was planned"));
+    }
+}
+
+void PkmCanvas::mousePressEvent(QMouseEvent* e)
+{
+    if (panPress(e)) return;
+    if (e->button() != Qt::LeftButton) return;
+    auto near = [&](QPointF w) { return QLineF(toScreen(w), e->position()).length() <= 9.0; };
+    if (near(start_)) { dragHandle_ = int(Handle::Start); dragIndex_ = 0; }
+    else if (near(target_)) { dragHandle_ = int(Handle::Target); dragIndex_ = 0; }
+    else
+        for (int k = 0; k < passages_.size(); ++k)
+            if (near(passages_[k])) { dragHandle_ = int(Handle::Passage); dragIndex_ = k; }
+}
+
+void PkmCanvas::mouseMoveEvent(QMouseEvent* e)
+{
+    if (panMove(e)) return;
+    if (dragHandle_ < 0) return;
+    const QPointF w = clampToBox(toWorld(e->position()));
+    if (dragHandle_ == int(Handle::Start)) start_ = w;
+    else if (dragHandle_ == int(Handle::Target)) target_ = w;
+    else passages_[dragIndex_] = w;
+    emit pointEdited(Handle(dragHandle_), dragIndex_, w, true);
+    update();
+}
+
+void PkmCanvas::mouseReleaseEvent(QMouseEvent* e)
+{
+    if (panRelease(e)) return;
+    if (dragHandle_ < 0) return;
+    const QPointF w = dragHandle_ == int(Handle::Start) ? start_ : dragHandle_ == int(Handle::Target) ? target_ : passages_[dragIndex_];
+    emit pointEdited(Handle(dragHandle_), dragIndex_, w, false);
+    dragHandle_ = -1;
+}
+
+}  // namespace variplan::widgets

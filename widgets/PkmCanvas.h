@@ -1,0 +1,61 @@
+#pragma once
+// The PKM's canvas: the workspace box, the regions near type-1 (a leg horizontal) and type-2 (legs
+// parallel) singularities shaded from the model's own margins, the rails, the machine at a chosen
+// sample, and the start, target and passage points, which the user drags inside the box.
+
+#include "CanvasView.h"
+#include "model/PlanarPkm.h"
+
+#include <QImage>
+#include <QVector>
+
+namespace variplan::widgets {
+
+class PkmCanvas : public CanvasView {
+    Q_OBJECT
+public:
+    enum class Handle { Start, Target, Passage };
+    explicit PkmCanvas(QWidget* parent = nullptr);
+
+    /// The machine and the margins below which a region counts as near a singularity.
+    void setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin);
+    void setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages);
+    void setPlannedPath(const QVector<QPointF>& samples);
+    /// End-effector position at which to draw the machine (NaN: at the start).
+    void setPose(QPointF ee);
+    void setStale(bool stale);
+    /// Shows the rails, the legs' reach and the workspace box whole.
+    void fitAll();
+    QPointF start() const { return start_; }
+    QPointF target() const { return target_; }
+    const QVector<QPointF>& passages() const { return passages_; }
+    /// Fraction of the workspace box's area shaded as type-1 / type-2 region (for tests and the legend).
+    double shadedFraction(int type) const;
+
+signals:
+    /// A handle moved (index: the passage's); `dragging` until the release.
+    void pointEdited(variplan::widgets::PkmCanvas::Handle handle, int index, QPointF position, bool dragging);
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void resizeEvent(QResizeEvent*) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+    void rebuildRegions();
+    QPointF clampToBox(QPointF w) const;
+
+    PlanarPkm pkm_;
+    double margin1_ = 0.05, margin2_ = 0.05;
+    QPointF start_, target_, pose_{qQNaN(), qQNaN()};
+    QVector<QPointF> passages_, planned_;
+    bool stale_ = false;
+    QImage regions_;  ///< world-aligned shading of the singular regions over the box and beyond
+    QRectF regionsWorld_;
+    double fraction_[2] = {0, 0};
+    int dragHandle_ = -1, dragIndex_ = -1;
+};
+
+}  // namespace variplan::widgets

@@ -1,0 +1,100 @@
+#include "PlotPanel.h"
+
+#include <QLabel>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+namespace variplan::widgets {
+
+PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString& yTitle, QWidget* parent)
+    : QWidget(parent), title_(title), plot_(new QCustomPlot(this)), readout_(new QLabel(this))
+{
+    setObjectName(title);
+    plot_->setObjectName(title + " plot");
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->addWidget(plot_, 1);
+    layout->addWidget(readout_);
+    readout_->setText(tr("move the cursor over the plot for a read-out; drag to pan, wheel to zoom"));
+    readout_->setStyleSheet("color: #555;");
+    plot_->plotLayout()->insertRow(0);
+    plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, title, QFont("DejaVu Sans", 10, QFont::Bold)));
+    plot_->xAxis->setLabel(xTitle);
+    plot_->yAxis->setLabel(yTitle);
+    plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot_->legend->setVisible(true);
+    plot_->legend->setFont(QFont("DejaVu Sans", 8));
+    plot_->legend->setBrush(QColor(255, 255, 255, 210));
+    plot_->setMinimumSize(320, 220);
+    connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
+        const double x = plot_->xAxis->pixelToCoord(e->position().x()), y = plot_->yAxis->pixelToCoord(e->position().y());
+        readout_->setText(QStringLiteral("%1 = %2,  %3 = %4")
+                              .arg(plot_->xAxis->label()).arg(x, 0, 'g', 6).arg(plot_->yAxis->label()).arg(y, 0, 'g', 6));
+    });
+}
+
+QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, bool onRightAxis, bool scatter)
+{
+    while (plot_->graphCount() <= i) plot_->addGraph();
+    QCPGraph* g = plot_->graph(i);
+    if (onRightAxis && g->valueAxis() != plot_->yAxis2) {
+        plot_->removeGraph(g);
+        g = plot_->addGraph(plot_->xAxis, plot_->yAxis2);
+        plot_->yAxis2->setVisible(true);
+    }
+    g->setName(name);
+    g->setPen(QPen(colour, 1.6));
+    if (scatter) {
+        g->setLineStyle(QCPGraph::lsNone);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, 4));
+    }
+    g->setAdaptiveSampling(true);
+    return g;
+}
+
+void PlotPanel::setData(int i, const QVector<double>& x, const QVector<double>& y)
+{
+    if (i < plot_->graphCount()) plot_->graph(i)->setData(x, y, true);
+}
+
+void PlotPanel::setRightAxisTitle(const QString& t)
+{
+    plot_->yAxis2->setLabel(t);
+    plot_->yAxis2->setVisible(true);
+}
+
+void PlotPanel::clearAll()
+{
+    plot_->clearPlottables();
+    plot_->clearItems();
+    setNote({});
+}
+
+void PlotPanel::refresh()
+{
+    plot_->rescaleAxes();
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+int PlotPanel::pointCount(int i) const { return i < plot_->graphCount() ? plot_->graph(i)->dataCount() : 0; }
+double PlotPanel::value(int i, int k) const { return plot_->graph(i)->data()->at(k)->value; }
+double PlotPanel::key(int i, int k) const { return plot_->graph(i)->data()->at(k)->key; }
+
+bool PlotPanel::exportPng(const QString& file, int width, int height) { return plot_->savePng(file, width, height); }
+bool PlotPanel::exportPdf(const QString& file, int width, int height) { return plot_->savePdf(file, width, height); }
+
+void PlotPanel::setNote(const QString& note)
+{
+    for (int i = plot_->itemCount() - 1; i >= 0; --i)
+        if (plot_->item(i)->objectName() == "note") plot_->removeItem(i);
+    if (note.isEmpty()) return;
+    auto* text = new QCPItemText(plot_);
+    text->setObjectName("note");
+    text->position->setType(QCPItemPosition::ptAxisRectRatio);
+    text->position->setCoords(0.5, 0.08);
+    text->setText(note);
+    text->setColor(QColor(160, 70, 0));
+    text->setFont(QFont("DejaVu Sans", 9, QFont::Bold));
+}
+
+}  // namespace variplan::widgets

@@ -1,0 +1,45 @@
+#pragma once
+// One plot of the workbench (QCustomPlot): a title, axis titles with units, zoom and pan with the
+// mouse, a cross-hair read-out of the cursor's coordinates, queued replots (many updates in one
+// event-loop turn cost one replot) and export to PNG and PDF.
+
+#include <QVector>
+#include <QWidget>
+
+class QCustomPlot;
+class QCPGraph;
+class QLabel;
+
+namespace variplan::widgets {
+
+class PlotPanel : public QWidget {
+    Q_OBJECT
+public:
+    PlotPanel(const QString& title, const QString& xTitle, const QString& yTitle, QWidget* parent = nullptr);
+
+    QCustomPlot* plot() const { return plot_; }
+    QString title() const { return title_; }
+    /// Graph i (created on first use) with a legend name and colour; onRightAxis uses the second y axis.
+    QCPGraph* graph(int i, const QString& name, const QColor& colour, bool onRightAxis = false, bool scatter = false);
+    void setData(int i, const QVector<double>& x, const QVector<double>& y);
+    void setRightAxisTitle(const QString& title);
+    /// Drops every graph and plottable (a new run begins).
+    void clearAll();
+    /// Rescales the axes to the data and replots once at the next event-loop turn.
+    void refresh();
+    /// Number of points of graph i (0 when it does not exist): what a test compares with the core.
+    int pointCount(int i) const;
+    double value(int i, int k) const;
+    double key(int i, int k) const;
+    bool exportPng(const QString& file, int width = 900, int height = 600);
+    bool exportPdf(const QString& file, int width = 900, int height = 600);
+    /// Shows a note over the plot (e.g. "partial: cancelled"), empty to hide.
+    void setNote(const QString& note);
+
+private:
+    QString title_;
+    QCustomPlot* plot_;
+    QLabel* readout_;
+};
+
+}  // namespace variplan::widgets
