@@ -19,6 +19,7 @@ add_library(variplan_core STATIC
   parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
   parallel/JobRunner.h parallel/JobRunner.cpp
   io/CsvNumber.h io/CsvNumber.cpp
+  io/TextFormat.h io/TextFormat.cpp
   io/FileIo.h io/FileIo.cpp
   io/PathCsv.h io/PathCsv.cpp
   io/JointCsv.h io/JointCsv.cpp

@@ -38,9 +38,10 @@ private slots:
         Project p = Project::fromPlanningCase(seed001Case("seed001-line"));
         p.pkm.settings.intervals = 10;
         std::vector<PlanProgress> reports;
+        const int variables = buildPlanningProblem(p, nullptr)->variableCount();
         const PlanRun run = runPlan(p, PlannerKind::AugmentedLagrangian, nullptr,
                                     [&](const PlanProgress& r) {
-                                        QVERIFY(r.iterate && r.iterate->size() == run.problem->variableCount());
+                                        QVERIFY(r.iterate && r.iterate->size() == variables);
                                         reports.push_back(r);
                                     });
         QVERIFY(run.succeeded());

@@ -54,16 +54,16 @@ void applyFlags(const QCommandLineParser& p, Project& project)
         if (p.isSet("delta")) c.settings.weights.delta = numberOption(p, "delta");
         if (p.isSet("ee-mass")) c.pkm.endEffectorMass = numberOption(p, "ee-mass");
     }
-    if (p.isSet("solver")) {
-        const std::string solver = p.value("solver").toStdString();
-        if (solver != "al" && solver != "ipopt") throw CliError("--solver: expected al or ipopt, got '" + solver + "'");
-        project.planner.solver = plannerKindFromString(solver);
+    try {
+        if (p.isSet("solver")) project.planner.solver = plannerKindFromString(p.value("solver").toStdString());
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("--solver: ") + e.what());
     }
-    if (p.isSet("preconditioner")) {
-        const std::string pre = p.value("preconditioner").toStdString();
-        if (pre != "newton" && pre != "diagonal" && pre != "none")
-            throw CliError("--preconditioner: expected newton, diagonal or none, got '" + pre + "'");
-        project.planner.al.preconditioner = preconditionerFromString(pre);
+    try {
+        if (p.isSet("preconditioner"))
+            project.planner.al.preconditioner = preconditionerFromString(p.value("preconditioner").toStdString());
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("--preconditioner: ") + e.what());
     }
 }
 
@@ -103,11 +103,9 @@ int runPlan(const QStringList& arguments)
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage or a file)");
     const std::string name = pos[1].toStdString();
-    // A project file, an arm scenario or a planning scenario: all become one project.
-    Project project = isProjectFile(name) ? loadProject(name)
-                      : isArmScenario(name) ? Project::fromScenario(loadScenario(name))
-                                            : Project::fromPlanningCase(loadPlanningCase(name));  // ScenarioError: exit 2
-    if (!isProjectFile(name)) project.planner.solver = PlannerKind::AugmentedLagrangian;
+    // A project file, an arm scenario or a planning scenario: all become one project (a project
+    // file brings its planner choice; the others plan with the AL unless --solver says otherwise).
+    Project project = loadProject(name);  // ScenarioError: exit 2 naming the file and field
     applyFlags(p, project);
     const ValidationReport issues = validateProject(project);
     if (!issues.ok()) throw CliError("plan: " + issues.text());

@@ -34,14 +34,4 @@ std::string TextTable::render() const
     return out;
 }
 
-std::string format(const char* fmt, ...)
-{
-    char buffer[512];
-    va_list args;
-    va_start(args, fmt);
-    std::vsnprintf(buffer, sizeof buffer, fmt, args);
-    va_end(args);
-    return buffer;
-}
-
 }  // namespace variplan::cli

@@ -1,6 +1,8 @@
 #pragma once
 // Right-aligned plain-text table for terminal reports.
 
+#include "io/TextFormat.h"
+
 #include <string>
 #include <vector>
 
@@ -16,7 +18,6 @@ private:
     std::vector<std::vector<std::string>> rows_;
 };
 
-/// printf-style formatting into a std::string.
-std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+using variplan::format;  // printf-style formatting (core/io/TextFormat.h)
 
 }  // namespace variplan::cli

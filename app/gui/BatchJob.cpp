@@ -15,6 +15,7 @@ namespace variplan::gui {
 
 namespace {
 struct Series {
+    explicit Series(QString n) : name(std::move(n)) {}
     QString name;
     QVector<double> x, y;
     bool scatter = false;
@@ -38,7 +39,7 @@ bool savePlot(const QString& file, const QString& title, const QString& x, const
 /// Seed 001's figures for one set of samples (the optimum, or the initial trapezoidal solution).
 bool pkmFigures(const QString& base, const QString& what, const std::vector<PlannedSample>& s)
 {
-    Series path{"end effector"}, vx{"vx"}, vy{"vy"}, speed{"|v|"}, f1{"F1"}, f2{"F2"}, work{"actuator work"};
+    Series path("end effector"), vx("vx"), vy("vy"), speed("|v|"), f1("F1"), f2("F2"), work("actuator work");
     for (const PlannedSample& p : s) {
         path.x << p.p[0]; path.y << p.p[1];
         vx.x << p.t; vx.y << p.w[0];
@@ -74,9 +75,9 @@ int runBatchJob(const QString& directory)
             writeFileAtomically(path(QString::fromStdString(tag + "-summary.txt")), ikStatusLine(run) + "\n");
             std::printf("== %s: %s\n", tag.c_str(), ikStatusLine(run).c_str());
             std::vector<Series> joints;
-            Series error{"error"};
+            Series error("error");
             for (int d = 0; d < p.arm.arm.dof(); ++d) {
-                Series q{QString("q%1").arg(d + 1)};
+                Series q(QString("q%1").arg(d + 1));
                 for (Eigen::Index i = 0; i < run.result.joints.cols(); ++i) {
                     q.x << static_cast<double>(i);
                     q.y << run.result.joints(d, i) * 180.0 / std::numbers::pi;

@@ -715,11 +715,10 @@ void MainWindow::liveResolve()
     p.arm.trajectory.serial = true;
     p.arm.warmStartAuto = true;
     try {
-        runIkInto(p, liveIk_);
+        ik_ = std::make_shared<IkRun>(runIk(p));
     } catch (const std::exception&) {
         return;
     }
-    ik_ = std::make_shared<IkRun>(liveIk_);
     colourPoints();
     plots_.showIk(*ik_, p.arm.arm, false);
     showAt(std::min(scrub_->value(), static_cast<int>(ik_->result.size()) - 1));

@@ -117,7 +117,6 @@ private:
     QLabel* validation_ = nullptr;
 
     std::shared_ptr<const IkRun> ik_;
-    IkRun liveIk_;          ///< the drag re-solve's reused storage
     std::shared_ptr<const PlanRun> al_, ipopt_;
     QVector<QRgb> colours_;
     std::vector<std::vector<int>> replayBatches_, recordedBatches_;

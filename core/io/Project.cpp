@@ -202,36 +202,16 @@ ValidationReport validateProject(const Project& project)
         keyedCheck(r, "arm.", [&] { s.seed.validate(); });
         keyedCheck(r, "arm.", [&] { s.newton.validate(); });
         keyedCheck(r, "arm.", [&] { s.trajectory.validate(); });
-        const ArmPlanningOptions& o = project.armPlanning;
-        auto need = [&](bool ok, const char* key, const char* what) {
-            if (!ok) r.add(std::string("arm_planning.") + key, std::string("arm_planning.") + key + " " + what);
-        };
-        need(o.intervals >= 2 && o.intervals <= 100000, "intervals", "must be in 2 .. 100000");
-        need(o.passages >= 0, "passages", "must be >= 0");
-        need(o.passageIndices.empty() || static_cast<int>(o.passageIndices.size()) < o.intervals, "passage_indices",
-             "must be fewer than the intervals");
-        need(o.passageTolerance > 0, "passage_tolerance", "must be > 0 rad");
-        need(o.torqueLimit > 0, "torque_limit", "must be > 0 N m");
-        need(o.u >= 0, "u", "must be >= 0");
-        need(o.q >= 0, "q", "must be >= 0");
-        need(o.iota >= 0, "iota", "must be >= 0");
-        need(o.hMin > 0, "h_min", "must be > 0 s");
-        need(o.hMax >= o.hMin, "h_max", "must be >= h_min");
-        need(o.maxTime >= 0, "max_time", "must be >= 0 s (0: no bound)");
-        need(o.initialSpeed > 0, "initial_speed", "must be > 0 rad/s");
-        need(o.initialAcceleration > 0, "initial_acceleration", "must be > 0 rad/s^2");
+        ValidationReport planning;
+        project.armPlanning.collectIssues(planning);
+        r.merge(planning, "arm_planning.");
     } else {
         ValidationReport pkm;
         project.pkm.pkm.collectIssues(pkm);
         r.merge(pkm, "pkm.robot.");
         if (pkm.ok()) {
             const PkmPlanningRobot robot(project.pkm.pkm, project.pkm.settings.type1Margin, project.pkm.settings.type2Margin);
-            try {
-                project.pkm.settings.validate(robot);
-            } catch (const std::invalid_argument& e) {
-                const std::string m = e.what();
-                r.add("pkm.planning." + m.substr(0, m.find_first_of(" :")), "pkm.planning." + m);
-            }
+            keyedCheck(r, "pkm.planning.", [&] { project.pkm.settings.validate(robot); });
         }
     }
     keyedCheck(r, "planner.", [&] { project.planner.al.validate(); });

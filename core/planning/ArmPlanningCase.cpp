@@ -19,6 +19,34 @@ double distanceToSegment(const Point2& p, const Point2& a, const Point2& b)
 }
 }  // namespace
 
+void ArmPlanningOptions::collectIssues(ValidationReport& r) const
+{
+    auto need = [&](bool ok, const char* key, const char* what) {
+        if (!ok) r.add(key, std::string(key) + " " + what);
+    };
+    need(intervals >= 2 && intervals <= 100000, "intervals", "must be in 2 .. 100000");
+    need(passages >= 0, "passages", "must be >= 0");
+    if (passageIndices.empty()) need(passages < intervals, "passages", "must be fewer than intervals");
+    else need(static_cast<int>(passageIndices.size()) < intervals, "passage_indices", "must be fewer than intervals");
+    need(passageTolerance > 0, "passage_tolerance", "must be > 0 rad");
+    need(torqueLimit > 0, "torque_limit", "must be > 0 N m");
+    need(u >= 0, "u", "must be >= 0");
+    need(q >= 0, "q", "must be >= 0");
+    need(iota >= 0, "iota", "must be >= 0");
+    need(hMin > 0, "h_min", "must be > 0 s");
+    need(hMax >= hMin, "h_max", "must be >= h_min");
+    need(maxTime >= 0, "max_time", "must be >= 0 s (0: no bound)");
+    need(initialSpeed > 0, "initial_speed", "must be > 0 rad/s");
+    need(initialAcceleration > 0, "initial_acceleration", "must be > 0 rad/s^2");
+}
+
+void ArmPlanningOptions::validate() const
+{
+    ValidationReport r;
+    collectIssues(r);
+    r.throwIfAny();
+}
+
 ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryResult& ik, const ArmPlanningOptions& o)
 {
     const std::size_t n = ik.size();
@@ -26,23 +54,20 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryRes
     if (ik.solvedCount() != n)
         throw std::invalid_argument("every IK point must be solved before planning (" + std::to_string(n - ik.solvedCount()) +
                                     " of " + std::to_string(n) + " are not)");
+    ArmPlanningCase c;
+    // The robot checks its own torque limits first (its message names "torque_limits").
+    c.robot = std::make_shared<SerialArmPlanningRobot>(arm, Eigen::VectorXd::Constant(arm.dof(), o.torqueLimit));
+    o.validate();
     const bool placed = !o.passageIndices.empty();
-    if (!placed && (o.passages < 0 || static_cast<std::size_t>(o.passages) + 2 > n))
+    if (!placed && static_cast<std::size_t>(o.passages) + 2 > n)
         throw std::invalid_argument("passages must be in 0 .. " + std::to_string(n - 2));
-    if (!placed && o.passages >= o.intervals) throw std::invalid_argument("passages must be fewer than intervals");
     for (std::size_t j = 0; j < o.passageIndices.size(); ++j) {
         const std::size_t i = o.passageIndices[j];
         if (i == 0 || i + 1 >= n || (j > 0 && i <= o.passageIndices[j - 1]))
             throw std::invalid_argument("passage_indices[" + std::to_string(j) + "] must lie strictly inside the path (1 .. " +
                                         std::to_string(n - 2) + ") and increase");
     }
-    if (placed && static_cast<int>(o.passageIndices.size()) >= o.intervals)
-        throw std::invalid_argument("passage_indices must be fewer than intervals");
-    if (!(o.passageTolerance > 0)) throw std::invalid_argument("passage_tolerance must be > 0");
-    if (!(o.u >= 0) || !(o.q >= 0) || !(o.iota >= 0)) throw std::invalid_argument("weights must be >= 0");
 
-    ArmPlanningCase c;
-    c.robot = std::make_shared<SerialArmPlanningRobot>(arm, Eigen::VectorXd::Constant(arm.dof(), o.torqueLimit));
     TimeEnergySettings& s = c.settings;
     s.intervals = o.intervals;
     s.start = ik.joints.col(0);

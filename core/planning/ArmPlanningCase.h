@@ -10,6 +10,7 @@
 #include "path/Path.h"
 #include "planning/SerialArmPlanningRobot.h"
 #include "planning/TimeEnergyProblem.h"
+#include "validation/ValidationReport.h"
 
 #include <memory>
 #include <vector>
@@ -31,6 +32,11 @@ struct ArmPlanningOptions {
     double maxTime = 10.0;            ///< s
     double initialSpeed = 0.5;        ///< rad/s, trapezoidal initial profile in joint space
     double initialAcceleration = 2.0; ///< rad/s^2
+
+    /// Every problem of the options themselves at once, keyed by field ("torque_limit"); the
+    /// checks against a path (passages inside it) are armPlanningAlongIkPath's.
+    void collectIssues(ValidationReport& report) const;
+    void validate() const;  ///< throws std::invalid_argument with the first issue
 };
 
 struct ArmPlanningCase {

@@ -369,7 +369,6 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         const Eigen::VectorXd z = model.toFull(x);
 
         OuterIterationRecord rec = describeIterate(z, rho);
-        const Violation v = constraintViolation(problem, z);
         rec.outer = outer;
         rec.inner = lr.iterations;
         rec.evaluations = lr.evaluations;
@@ -394,7 +393,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         // circled at 2e-5 on the serial arm for dozens of outer iterations; measured: 57 s ->
         // 31 s at N = 30, and the same result as testing the unscaled rows throughout on seed001-line).
         const double viol = model.violation(x);
-        const bool feasible = std::max(viol, v.max()) <= o.feasibilityTolerance;
+        const bool feasible = std::max({viol, rec.equalityViolation, rec.inequalityViolation}) <= o.feasibilityTolerance;
         if (viol <= eta && !(viol <= o.feasibilityTolerance && !feasible)) {
             if (feasible && lr.gradientNorm <= o.optimalityTolerance) {
                 result.status = PlanStatus::Optimal;

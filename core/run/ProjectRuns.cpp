@@ -1,41 +1,25 @@
 #include "run/ProjectRuns.h"
 
 #include "io/PlanCsv.h"
+#include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 
-#include <cstdio>
 #include <stdexcept>
 
 namespace variplan {
 
-namespace {
-template <class... Args>
-std::string format(const char* f, Args... args)
-{
-    const int n = std::snprintf(nullptr, 0, f, args...);
-    std::string s(static_cast<std::size_t>(std::max(0, n)), '\0');
-    std::snprintf(s.data(), s.size() + 1, f, args...);
-    return s;
-}
-}  // namespace
-
-void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress, const CancelToken* cancel)
+IkRun runIk(const Project& project, const ProgressCallback& progress, const CancelToken* cancel)
 {
     const Scenario& s = project.arm;
+    IkRun run;
     run.path = s.buildPath();
     const auto solver = s.makeSolver();
     run.solverName = solver->name();
     run.options = s.resolvedTrajectory();
     TrajectorySolver trajectory;
     trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
-}
-
-IkRun runIk(const Project& project, const ProgressCallback& progress, const CancelToken* cancel)
-{
-    IkRun run;
-    runIkInto(project, run, progress, cancel);
     return run;
 }
 

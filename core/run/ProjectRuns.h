@@ -28,8 +28,6 @@ struct IkRun {
 
 /// Throws ScenarioError (path file) or std::invalid_argument (settings), naming the field.
 IkRun runIk(const Project& project, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
-/// Same, reusing `run`'s storage (the window's live re-solve while dragging).
-void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 
 struct PlanRun {
     ProjectRobot robot = ProjectRobot::SerialArm;

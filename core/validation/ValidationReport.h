@@ -17,17 +17,6 @@ struct FieldIssue {
 class ValidationReport {
 public:
     void add(std::string key, std::string message) { issues_.push_back({std::move(key), std::move(message)}); }
-    /// Runs a throwing check and records its std::invalid_argument under `key` (the messages of
-    /// such checks start with the field's own name).
-    template <class Check>
-    void check(const std::string& key, Check&& run)
-    {
-        try {
-            run();
-        } catch (const std::invalid_argument& e) {
-            add(key, e.what());
-        }
-    }
     /// Adds another report's issues with `prefix` before their keys and messages' field names.
     void merge(const ValidationReport& other, const std::string& prefix)
     {

@@ -1,0 +1,21 @@
+#include "io/TextFormat.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+namespace variplan {
+
+std::string format(const char* fmt, ...)
+{
+    va_list args, again;
+    va_start(args, fmt);
+    va_copy(again, args);
+    const int n = std::vsnprintf(nullptr, 0, fmt, args);
+    va_end(args);
+    std::string s(static_cast<std::size_t>(n > 0 ? n : 0), '\0');
+    std::vsnprintf(s.data(), s.size() + 1, fmt, again);
+    va_end(again);
+    return s;
+}
+
+}  // namespace variplan
