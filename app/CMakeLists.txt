@@ -20,6 +20,7 @@ target_include_directories(variplan-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(variplan_gui STATIC
   gui/ProjectDocument.h gui/ProjectDocument.cpp
   gui/ProjectFields.h gui/ProjectFields.cpp
+  gui/ProjectEditors.h gui/ProjectEditors.cpp
   gui/RunController.h gui/RunController.cpp
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp

@@ -34,6 +34,13 @@ void choosePath(MainWindow& w, const QString& name)
     emit c->activated(i);  // what a user's pick sends
 }
 
+/// A mouse move with the left button held (what a drag sends between press and release).
+void dragMoveTo(QWidget* w, QPointF local)
+{
+    QMouseEvent move(QEvent::MouseMove, local, w->mapToGlobal(local), Qt::NoButton, Qt::LeftButton, {});
+    QApplication::sendEvent(w, &move);
+}
+
 /// A small, fast, deterministic arm project (Newton, one thread).
 void makeSmall(MainWindow& w, std::size_t points = 300)
 {
@@ -113,8 +120,7 @@ private slots:
         canvas->setTool(widgets::ArmCanvas::Tool::FreeHand);
         QTest::mousePress(canvas, Qt::LeftButton, {}, canvas->toScreen({0.2, 0.5}).toPoint());
         for (int k = 1; k <= 20; ++k) {
-            QMouseEvent move(QEvent::MouseMove, canvas->toScreen({0.2 + 0.02 * k, 0.5 + 0.01 * k}), Qt::NoButton, Qt::LeftButton, {});
-            QApplication::sendEvent(canvas, &move);
+            dragMoveTo(canvas, canvas->toScreen({0.2 + 0.02 * k, 0.5 + 0.01 * k}));
         }
         QTest::mouseRelease(canvas, Qt::LeftButton, {}, canvas->toScreen({0.6, 0.7}).toPoint());
         QVERIFY(w.document().project().arm.pathSpec.vertices.size() >= 10);
@@ -137,8 +143,7 @@ private slots:
         const QPoint from = canvas->toScreen({before.x(), before.y()}).toPoint();
         QTest::mousePress(canvas, Qt::LeftButton, {}, from);
         for (int k = 1; k <= 10; ++k) {
-            QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(3 * k, 2 * k)), Qt::NoButton, Qt::LeftButton, {});
-            QApplication::sendEvent(canvas, &move);
+            dragMoveTo(canvas, QPointF(from + QPoint(3 * k, 2 * k)));
             // Re-solved on the move, before any run: the drawn robot follows the latest path.
             QCOMPARE(w.lastIk()->path.size(), std::size_t(1000));
         }

@@ -22,7 +22,9 @@ void ArmCanvas::setTool(Tool tool)
 }
 void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
 {
+    const bool first = path_.isEmpty() && !points.isEmpty();
     path_ = points;
+    if (first) fitAll();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
     update();
@@ -47,9 +49,12 @@ void ArmCanvas::setWorkspace(double inner, double reach)
 
 void ArmCanvas::fitAll()
 {
-    QRectF box(QPointF(-reach_, -reach_), QPointF(reach_, reach_));
-    for (const QPointF& w : path_) box |= QRectF(w, QSizeF(1e-6, 1e-6));
-    if (box.width() > 0) fitTo(box);
+    // The path, the base and the arm as drawn; the whole annulus only while there is no path.
+    QRectF box(QPointF(-0.1, -0.1), QPointF(0.1, 0.1));
+    if (path_.isEmpty()) box |= QRectF(QPointF(-reach_, -reach_), QPointF(reach_, reach_));
+    for (const auto* points : {&path_, &robot_})
+        for (const QPointF& w : *points) box |= QRectF(w, QSizeF(1e-6, 1e-6));
+    fitTo(box.adjusted(-0.05, -0.05, 0.05, 0.05));
 }
 void ArmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
 void ArmCanvas::setStale(bool stale) { stale_ = stale; update(); }

@@ -6,7 +6,6 @@
 #include <QLineEdit>
 #include <QLocale>
 #include <cmath>
-#include <limits>
 
 namespace variplan::widgets {
 
@@ -52,9 +51,13 @@ void FieldForm::addField(const FieldSpec& spec)
         const FieldSpec& s = specs_[key];
         bool ok = false;
         const double shown = QLocale::c().toDouble(editors_[key]->text().trimmed(), &ok);
-        const double si = ok && std::isfinite(shown) ? (s.integer ? std::round(shown) : shown) / s.scale
-                                                     : std::numeric_limits<double>::quiet_NaN();
-        emit edited(key, si);
+        if (!ok || !std::isfinite(shown)) {
+            notNumbers_[key] = tr("%1: '%2' is not a number").arg(s.label, editors_[key]->text());
+            mark();
+            return;
+        }
+        if (notNumbers_.remove(key)) mark();
+        emit edited(key, (s.integer ? std::round(shown) : shown) / s.scale);
     });
 }
 
@@ -70,13 +73,20 @@ void FieldForm::setValue(const QString& key, double si)
 
 void FieldForm::setIssues(const QMap<QString, QString>& issues)
 {
+    issues_ = issues;
+    mark();
+}
+
+void FieldForm::mark()
+{
     QStringList lines;
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
-        const bool bad = issues.contains(it.key());
+        const QString issue = notNumbers_.value(it.key(), issues_.value(it.key()));
+        const bool bad = !issue.isEmpty();
         it.value()->setStyleSheet(bad ? "QLineEdit { border: 2px solid #d0303a; background: #fff0f0; }" : QString());
         it.value()->setProperty("invalid", bad);
-        it.value()->setToolTip(bad ? issues[it.key()] : specs_[it.key()].help);
-        if (bad) lines << issues[it.key()];
+        it.value()->setToolTip(bad ? issue : specs_[it.key()].help);
+        if (bad) lines << issue;
     }
     message_->setText(lines.join("\n"));
     message_->setVisible(!lines.isEmpty());

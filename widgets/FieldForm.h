@@ -40,7 +40,8 @@ public:
     QString message() const;
 
 signals:
-    /// The user finished editing a field: its SI value (NaN when the text is not a number).
+    /// The user finished editing a field with a number: its SI value. Text that is not a number
+    /// is marked at the field and not sent on (the document keeps its value).
     void edited(const QString& key, double si);
 
 private:
@@ -49,6 +50,8 @@ private:
     QMap<QString, QLineEdit*> editors_;
     QMap<QString, QLabel*> siLabels_;
     QLabel* message_;
+    QMap<QString, QString> issues_, notNumbers_;
+    void mark();
 };
 
 }  // namespace variplan::widgets

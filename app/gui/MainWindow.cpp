@@ -2,7 +2,6 @@
 
 #include "ArmCanvas.h"
 #include "FieldForm.h"
-#include "LinkTableModel.h"
 #include "PkmCanvas.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
@@ -16,7 +15,6 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -48,15 +46,6 @@ QVector<QPointF> toQt(const std::vector<Point2>& v)
     return out;
 }
 
-QMap<QString, QString> issuesBelow(const ValidationReport& r, const QString& prefix)
-{
-    QMap<QString, QString> m;
-    for (const FieldIssue& i : r.issues()) {
-        const QString key = QString::fromStdString(i.key);
-        if (key.startsWith(prefix)) m[key.mid(prefix.size())] = QString::fromStdString(i.message);
-    }
-    return m;
-}
 }  // namespace
 
 MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* parent)
@@ -98,6 +87,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&playTimer_, &QTimer::timeout, this, &MainWindow::animate);
     connect(scrub_, &QSlider::valueChanged, this, &MainWindow::showAt);
 
+    editors_ = new ProjectEditors(doc_, this);
     buildActions();
     buildDocks();
 
@@ -108,6 +98,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     summary_->setObjectName("runSummary");
     validation_ = new QLabel;
     validation_->setStyleSheet("color: #b00020;");
+    validation_->setObjectName("validationStatus");
     statusBar()->addWidget(summary_, 1);
     statusBar()->addPermanentWidget(validation_);
     statusBar()->addPermanentWidget(elapsed_);
@@ -115,8 +106,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     connect(&doc_, &ProjectDocument::changed, this, &MainWindow::refreshFromDocument);
     // Autosave after every step (the stack's index has moved by then, so "modified" is current).
+    // (Not while a drag goes on: its moves merge into one step, saved when the drag ends.)
     connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (autosave_ && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
+        if (autosave_ && dragId_ == 0 && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
     });
     connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, [this] {
         setWindowModified(doc_.isModified());
@@ -192,7 +184,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
     });
     connect(&runs_, &RunController::ikFinished, this, &MainWindow::onIkFinished);
-    connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r, const Eigen::VectorXd&, int) {
+    connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) {
         plots_.addPlanProgress(r);
         const PlanProgress& last = r.back();
         summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
@@ -243,14 +235,17 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
 MainWindow::~MainWindow()
 {
-    // Editors lose focus while the window is torn down and would send a last edit: not any more.
-    for (widgets::FieldForm* f : forms_) f->blockSignals(true);
-    linkModel_->blockSignals(true);
+    // The editors go first, while the document they edit still exists (the widgets they feed are
+    // torn down after this body, and a field losing focus then would send a last edit).
+    delete editors_;
+    editors_ = nullptr;
     runs_.cancel();
     runs_.waitForIdle();
 }
 
-widgets::FieldForm* MainWindow::form(const QString& name) const { return forms_.value(name); }
+widgets::FieldForm* MainWindow::form(const QString& name) const { return editors_->form(name); }
+QTableView* MainWindow::linkTable() const { return editors_->linkTable(); }
+QComboBox* MainWindow::pathChooser() const { return editors_->pathChooser(); }
 QAction* MainWindow::action(const QString& name) const { return actions_.value(name); }
 QString MainWindow::statusSummary() const { return summary_->text(); }
 
@@ -364,185 +359,18 @@ void MainWindow::buildActions()
 
 void MainWindow::buildDocks()
 {
-    auto dock = [this](const QString& title, QWidget* w, Qt::DockWidgetArea area) {
-        auto* d = new QDockWidget(title, this);
-        d->setObjectName(title + " dock");
+    for (const ProjectEditors::Panel& panel : editors_->panels()) {
+        auto* d = new QDockWidget(panel.title, this);
+        d->setObjectName(panel.title + " dock");
         auto* scroll = new QScrollArea;
         scroll->setWidgetResizable(true);
-        scroll->setWidget(w);
+        scroll->setWidget(panel.widget);
         d->setWidget(scroll);
-        addDockWidget(area, d);
-        return d;
-    };
-    auto makeForm = [this](const QString& name, const std::vector<ProjectField>& fields) {
-        auto* f = new widgets::FieldForm;
-        f->setObjectName(name);
-        for (const ProjectField& pf : fields) f->addField(pf.spec);
-        connect(f, &widgets::FieldForm::edited, this, [this, &fields](const QString& key, double si) {
-            for (const ProjectField& pf : fields)
-                if (pf.spec.key == key) applyField(pf, si);
-        });
-        forms_[name] = f;
-        return f;
-    };
-
-    // Project: robot kind, path, tools, colouring.
-    auto* project = new QWidget;
-    auto* pl = new QVBoxLayout(project);
-    robotCombo_ = new QComboBox;
-    robotCombo_->setObjectName("robotKind");
-    robotCombo_->addItems({tr("Serial arm (seed 000)"), tr("Planar PKM (seed 001)")});
-    pathCombo_ = new QComboBox;
-    pathCombo_->setObjectName("pathChooser");
-    pathCombo_->addItems({"square", "lozenge", "circle", "line", "drawn"});
-    colourCombo_ = new QComboBox;
-    colourCombo_->setObjectName("colourBy");
-    colourCombo_->addItems({tr("colour by worker"), tr("colour by error"), tr("colour by status")});
-    pl->addWidget(new QLabel(tr("Robot")));
-    pl->addWidget(robotCombo_);
-    pl->addWidget(new QLabel(tr("Path")));
-    pl->addWidget(pathCombo_);
-    auto* tools = new QHBoxLayout;
-    for (auto [name, text, tool] : {std::tuple{"toolSelect", "Select", widgets::ArmCanvas::Tool::Select},
-                                    std::tuple{"toolWaypoints", "Click waypoints", widgets::ArmCanvas::Tool::AddWaypoints},
-                                    std::tuple{"toolFreeHand", "Free-hand", widgets::ArmCanvas::Tool::FreeHand}}) {
-        auto* b = new QToolButton;
-        b->setObjectName(name);
-        b->setText(tr(text));
-        b->setCheckable(true);
-        b->setAutoExclusive(true);
-        b->setChecked(tool == widgets::ArmCanvas::Tool::Select);
-        const auto t = tool;
-        connect(b, &QToolButton::clicked, this, [this, t] { armCanvas_->setTool(t); });
-        tools->addWidget(b);
+        addDockWidget(panel.left ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, d);
     }
-    pl->addLayout(tools);
-    pl->addWidget(colourCombo_);
-    pl->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint;\n"
-                                "drag the diamonds to move passage points.")));
-    pl->addStretch();
-    connect(robotCombo_, &QComboBox::activated, this, [this](int i) {
-        doc_.edit(tr("Switch robot"), [i](Project& p) { p.robot = i == 0 ? ProjectRobot::SerialArm : ProjectRobot::Pkm; });
-    });
-    connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
-        const std::string type = pathCombo_->itemText(i).toStdString();
-        doc_.edit(tr("Choose path %1").arg(pathCombo_->itemText(i)), [&type](Project& p) {
-            PathSpec& s = p.arm.pathSpec;
-            if (type == "drawn") {
-                s.type = "polyline";
-                if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
-                return;
-            }
-            s.type = type;
-            s.centre = Point2(0.3, 0.5);
-            s.size = type == "circle" ? 0.2 : 0.25;
-            if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
-            if (s.count < 2) s.count = 1000;
-        });
-        solveIk();
-    });
-    connect(colourCombo_, &QComboBox::activated, this, [this] { colourPoints(); });
-    dock(tr("Project"), project, Qt::LeftDockWidgetArea);
-
-    // Robot editors.
-    auto* robot = new QWidget;
-    auto* rl = new QVBoxLayout(robot);
-    linkModel_ = new widgets::LinkTableModel(this);
-    linkTable_ = new QTableView;
-    linkTable_->setObjectName("linkTable");
-    linkTable_->setModel(linkModel_);
-    linkTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    linkTable_->setMinimumHeight(130);
-    connect(linkModel_, &widgets::LinkTableModel::linkEdited, this, [this](int row, int column, double si) {
-        doc_.edit(tr("Edit link %1 %2").arg(row + 1).arg(widgets::LinkTableModel::fieldName(column)), [=](Project& p) {
-            ArmLink& l = p.arm.arm.links[static_cast<std::size_t>(row)];
-            switch (column) {
-            case widgets::LinkTableModel::Length: l.length = si; break;
-            case widgets::LinkTableModel::Mass: l.mass = si; break;
-            case widgets::LinkTableModel::Com: l.comDistance = si; break;
-            case widgets::LinkTableModel::Inertia: l.inertia = si; break;
-            case widgets::LinkTableModel::JointMin: l.jointMin = si; break;
-            case widgets::LinkTableModel::JointMax: l.jointMax = si; break;
-            case widgets::LinkTableModel::Initial: p.arm.arm.initialConfiguration[row] = si; break;
-            }
-        });
-        if (validateProject(doc_.project()).ok()) solveIk();
-    });
-    auto* linkButtons = new QHBoxLayout;
-    auto* addLink = new QToolButton;
-    addLink->setText(tr("Add link"));
-    addLink->setObjectName("addLink");
-    auto* removeLink = new QToolButton;
-    removeLink->setText(tr("Remove last link"));
-    removeLink->setObjectName("removeLink");
-    connect(addLink, &QToolButton::clicked, this, [this] {
-        doc_.edit(tr("Add link"), [](Project& p) {
-            p.arm.arm.links.push_back(p.arm.arm.links.back());
-            Eigen::VectorXd q = p.arm.arm.initialConfiguration;
-            q.conservativeResize(q.size() + 1);
-            q[q.size() - 1] = 0.0;
-            p.arm.arm.initialConfiguration = q;
-        });
-        solveIk();
-    });
-    connect(removeLink, &QToolButton::clicked, this, [this] {
-        if (doc_.project().arm.arm.dof() <= 2) return;
-        doc_.edit(tr("Remove link"), [](Project& p) {
-            p.arm.arm.links.pop_back();
-            p.arm.arm.initialConfiguration.conservativeResize(p.arm.arm.dof());
-        });
-        solveIk();
-    });
-    linkButtons->addWidget(addLink);
-    linkButtons->addWidget(removeLink);
-    linkButtons->addStretch();
-    rl->addWidget(new QLabel(tr("<b>Serial arm</b> (links: lengths and COM in mm, angles in degrees)")));
-    rl->addWidget(linkTable_);
-    rl->addLayout(linkButtons);
-    rl->addWidget(makeForm("armRobot", armRobotFields()));
-    rl->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
-    rl->addWidget(makeForm("pkmRobot", pkmRobotFields()));
-    dock(tr("Robot"), robot, Qt::LeftDockWidgetArea);
-
-    // IK and trajectory.
-    auto* ikw = new QWidget;
-    auto* il = new QVBoxLayout(ikw);
-    methodCombo_ = new QComboBox;
-    methodCombo_->setObjectName("ikMethod");
-    methodCombo_->addItems({"seed", "newton"});
-    schemeCombo_ = new QComboBox;
-    schemeCombo_->setObjectName("scheme");
-    schemeCombo_->addItems({"chunked", "seed-dynamic"});
-    auto* criterion = new QComboBox;
-    criterion->setObjectName("criterion");
-    criterion->addItems({"none", "joint-centre", "manipulability", "potential-energy"});
-    il->addWidget(new QLabel(tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)")));
-    il->addWidget(methodCombo_);
-    il->addWidget(new QLabel(tr("Work sharing")));
-    il->addWidget(schemeCombo_);
-    il->addWidget(new QLabel(tr("Newton: secondary criterion in the null space")));
-    il->addWidget(criterion);
-    il->addWidget(makeForm("ik", ikFields()));
-    connect(methodCombo_, &QComboBox::activated, this, [this](int i) {
-        doc_.edit(tr("IK method"), [i](Project& p) { p.arm.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
-    });
-    connect(schemeCombo_, &QComboBox::activated, this, [this](int i) {
-        doc_.edit(tr("Scheme"), [i](Project& p) { p.arm.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
-    });
-    connect(criterion, &QComboBox::activated, this, [this, criterion](int) {
-        const std::string c = criterion->currentText().toStdString();
-        doc_.edit(tr("Criterion"), [&c](Project& p) { p.arm.newton.criterion = secondaryCriterionFromString(c); });
-    });
-    dock(tr("IK and trajectory"), ikw, Qt::RightDockWidgetArea);
-
-    auto* planning = new QWidget;
-    auto* pll = new QVBoxLayout(planning);
-    pll->addWidget(new QLabel(tr("<b>Serial arm</b> (along its IK path)")));
-    pll->addWidget(makeForm("armPlanning", armPlanningFields()));
-    pll->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
-    pll->addWidget(makeForm("pkmPlanning", pkmPlanningFields()));
-    dock(tr("Planning and weights"), planning, Qt::RightDockWidgetArea);
-    dock(tr("Solver options"), makeForm("solver", solverFields()), Qt::RightDockWidgetArea);
+    connect(editors_, &ProjectEditors::pathChanged, this, &MainWindow::solveIk);
+    connect(editors_, &ProjectEditors::toolChosen, armCanvas_, &widgets::ArmCanvas::setTool);
+    connect(editors_, &ProjectEditors::colouringChanged, this, &MainWindow::colourPoints);
 
     // Plots, one dock each, tabbed at the bottom.
     QDockWidget* first = nullptr;
@@ -561,36 +389,16 @@ void MainWindow::buildDocks()
     if (first) first->raise();
 }
 
-void MainWindow::applyField(const ProjectField& f, double si)
-{
-    doc_.edit(tr("Edit %1").arg(f.spec.label), [&](Project& p) { f.set(p, si); });
-    if (std::isnan(si)) refreshValidation();
-}
-
 void MainWindow::refreshFromDocument()
 {
     const Project& p = doc_.project();
     const bool arm = p.robot == ProjectRobot::SerialArm;
-    robotCombo_->setCurrentIndex(arm ? 0 : 1);
     if (canvasStack_->currentIndex() != (arm ? 0 : 1)) {
         canvasStack_->setCurrentIndex(arm ? 0 : 1);
         armCanvas_->fitAll();
         pkmCanvas_->fitAll();
     }
-    const QString type = QString::fromStdString(p.arm.pathSpec.type);
-    pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
-    methodCombo_->setCurrentIndex(p.arm.method == IkMethod::Seed ? 0 : 1);
-    schemeCombo_->setCurrentIndex(p.arm.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1);
-    linkModel_->setArm(p.arm.arm);
-    auto fill = [&](const QString& name, const std::vector<ProjectField>& fields) {
-        for (const ProjectField& f : fields) forms_[name]->setValue(f.spec.key, f.get(p));
-    };
-    fill("armRobot", armRobotFields());
-    fill("pkmRobot", pkmRobotFields());
-    fill("ik", ikFields());
-    fill("armPlanning", armPlanningFields());
-    fill("pkmPlanning", pkmPlanningFields());
-    fill("solver", solverFields());
+    editors_->show(p);
     setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
     refreshValidation();
 
@@ -622,38 +430,25 @@ void MainWindow::refreshFromDocument()
                               QPointF(p.pkm.settings.target[0], p.pkm.settings.target[1]), passages);
     }
     // A plan computed for another set-up is never silently kept: it is marked stale.
-    if ((al_ || ipopt_) && !planStale_) {
-        planStale_ = true;
-        plots_.setPlanStale(true);
-        armCanvas_->setStale(true);
-        pkmCanvas_->setStale(true);
-    }
+    if ((al_ || ipopt_) && !planStale_) setPlanStale(true);
+}
+
+void MainWindow::setPlanStale(bool stale)
+{
+    planStale_ = stale;
+    plots_.setPlanStale(stale);
+    armCanvas_->setStale(stale);
+    pkmCanvas_->setStale(stale);
 }
 
 void MainWindow::refreshValidation()
 {
     const ValidationReport r = validateProject(doc_.project());
-    QMap<QString, QString> all;
-    for (const FieldIssue& i : r.issues()) all[QString::fromStdString(i.key)] = QString::fromStdString(i.message);
-    // A field is marked when an issue names it or a field it belongs to ("weights.U" marks U11 and U22).
-    for (widgets::FieldForm* f : forms_) {
-        QMap<QString, QString> mine;
-        for (auto it = all.cbegin(); it != all.cend(); ++it)
-            for (const QString& key : {it.key()})
-                for (const auto* fields : {&armRobotFields(), &pkmRobotFields(), &ikFields(), &armPlanningFields(), &pkmPlanningFields(), &solverFields()})
-                    for (const ProjectField& pf : *fields)
-                        if (f->editor(pf.spec.key) && (pf.spec.key == key || pf.spec.key.startsWith(key + "[") || pf.spec.key.startsWith(key + ".")))
-                            mine[pf.spec.key] = it.value();
-        f->setIssues(mine);
-    }
-    linkModel_->setIssues(issuesBelow(r, "arm.robot."));
-    const bool ok = r.ok();
-    for (const char* n : {"solveIk", "planAl", "planIpopt", "compare", "speedUp", "study"}) actions_[n]->setEnabled(ok);
-    const bool arm = doc_.project().robot == ProjectRobot::SerialArm;
-    actions_["solveIk"]->setEnabled(ok && arm);
-    actions_["speedUp"]->setEnabled(ok && arm);
+    editors_->showIssues(r);
+    const bool ok = r.ok(), arm = doc_.project().robot == ProjectRobot::SerialArm;
+    for (const char* n : {"planAl", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
+    for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && arm);
     validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(QString::fromStdString(r.issues().front().message)));
-    validation_->setObjectName("validationStatus");
 }
 
 void MainWindow::solveIk()
@@ -695,8 +490,8 @@ void MainWindow::colourPoints()
         QRgb c = 0;
         if (rec.status == IkStatus::NotSolved) c = 0;
         else if (rec.status == IkStatus::Unreachable) c = kUnreachable;
-        else if (colourCombo_->currentIndex() == 0) c = kWorkerColours[std::max<int>(0, rec.worker) % 8];
-        else if (colourCombo_->currentIndex() == 1) {
+        else if (editors_->colourBy() == ProjectEditors::ColourBy::Worker) c = kWorkerColours[std::max<int>(0, rec.worker) % 8];
+        else if (editors_->colourBy() == ProjectEditors::ColourBy::Error) {
             const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
             c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
         } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
@@ -749,10 +544,6 @@ void MainWindow::compare()
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
-    planStale_ = false;
-    plots_.setPlanStale(false);
-    armCanvas_->setStale(false);
-    pkmCanvas_->setStale(false);
     plots_.showPlan(*run, doc_.project());
     updatePlanDrawing();
     scrub_->setRange(0, static_cast<int>(run->samples.size()) - 1);
@@ -763,11 +554,8 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
                     .arg(al_->result.objective, 0, 'g', 9).arg(ipopt_->result.objective, 0, 'g', 9)
                     .arg(100.0 * (al_->result.objective - ipopt_->result.objective) / std::abs(ipopt_->result.objective), 0, 'f', 3);
     summary_->setText(text);
-    refreshFromDocument();
-    planStale_ = false;
-    plots_.setPlanStale(false);
-    armCanvas_->setStale(false);
-    pkmCanvas_->setStale(false);
+    refreshFromDocument();  // the passages the planner placed, on the canvas
+    setPlanStale(false);
 }
 
 void MainWindow::updatePlanDrawing()
@@ -872,31 +660,27 @@ bool MainWindow::save()
     return saveProjectAs(doc_.fileName());
 }
 
-bool MainWindow::exportJointsCsv(const QString& file)
+bool MainWindow::writeExport(const QString& file, const QString& what, const std::function<std::string()>& text)
 {
-    if (!ik_) return false;
     try {
-        writeFileAtomically(file.toStdString(), jointCsvText(ik_->path, ik_->result));
-        summary_->setText(tr("Joints CSV written: %1").arg(file));
+        writeFileAtomically(file.toStdString(), text());
+        summary_->setText(tr("%1 written: %2").arg(what, file));
         return true;
     } catch (const std::exception& e) {
-        dialogs_->showError(this, tr("Export joints CSV"), QString::fromUtf8(e.what()));
+        dialogs_->showError(this, tr("Export %1").arg(what), QString::fromUtf8(e.what()));
         return false;
     }
+}
+
+bool MainWindow::exportJointsCsv(const QString& file)
+{
+    return ik_ && writeExport(file, tr("joints CSV"), [this] { return jointCsvText(ik_->path, ik_->result); });
 }
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
     const auto run = al_ ? al_ : ipopt_;
-    if (!run) return false;
-    try {
-        writeFileAtomically(file.toStdString(), planCsvText(doc_.project(), *run));
-        summary_->setText(tr("Plan CSV written: %1").arg(file));
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_->showError(this, tr("Export plan CSV"), QString::fromUtf8(e.what()));
-        return false;
-    }
+    return run && writeExport(file, tr("plan CSV"), [this, run] { return planCsvText(doc_.project(), *run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)

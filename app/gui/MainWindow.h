@@ -7,12 +7,13 @@
 #include "Dialogs.h"
 #include "PlotBoard.h"
 #include "ProjectDocument.h"
-#include "ProjectFields.h"
+#include "ProjectEditors.h"
 #include "RunController.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
+#include <functional>
 #include <memory>
 
 class QComboBox;
@@ -24,10 +25,8 @@ class QTableView;
 class QToolButton;
 
 namespace variplan::widgets {
-class ArmCanvas;
 class PkmCanvas;
 class FieldForm;
-class LinkTableModel;
 }
 
 namespace variplan::gui {
@@ -45,9 +44,9 @@ public:
     widgets::ArmCanvas* armCanvas() const { return armCanvas_; }
     widgets::PkmCanvas* pkmCanvas() const { return pkmCanvas_; }
     widgets::FieldForm* form(const QString& name) const;
-    QTableView* linkTable() const { return linkTable_; }
+    QTableView* linkTable() const;
     QAction* action(const QString& name) const;
-    QComboBox* pathChooser() const { return pathCombo_; }
+    QComboBox* pathChooser() const;
     QString statusSummary() const;
     std::shared_ptr<const IkRun> lastIk() const { return ik_; }
     std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return solver == PlannerKind::Ipopt ? ipopt_ : al_; }
@@ -71,7 +70,7 @@ private:
     void buildDocks();
     void refreshFromDocument();
     void refreshValidation();
-    void applyField(const ProjectField& f, double si);
+    void setPlanStale(bool stale);
     void solveIk();
     void plan(PlannerKind solver);
     void compare();
@@ -80,6 +79,8 @@ private:
     void liveResolve();
     void colourPoints();
     void updatePlanDrawing();
+    /// Writes an export atomically; reports success in the status bar, failure in a dialog.
+    bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
     bool maybeSave();
     bool save();
     void addRecent(const QString& file);
@@ -98,17 +99,10 @@ private:
     QStackedWidget* canvasStack_ = nullptr;
     widgets::ArmCanvas* armCanvas_ = nullptr;
     widgets::PkmCanvas* pkmCanvas_ = nullptr;
-    QComboBox* robotCombo_ = nullptr;
-    QComboBox* pathCombo_ = nullptr;
-    QComboBox* methodCombo_ = nullptr;
-    QComboBox* schemeCombo_ = nullptr;
-    QComboBox* colourCombo_ = nullptr;
+    ProjectEditors* editors_ = nullptr;
     QComboBox* speedCombo_ = nullptr;
     QSlider* scrub_ = nullptr;
     QLabel* scrubLabel_ = nullptr;
-    QTableView* linkTable_ = nullptr;
-    widgets::LinkTableModel* linkModel_ = nullptr;
-    QMap<QString, widgets::FieldForm*> forms_;
     QMap<QString, QAction*> actions_;
     QMenu* recentMenu_ = nullptr;
     QProgressBar* progress_ = nullptr;

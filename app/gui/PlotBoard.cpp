@@ -88,10 +88,12 @@ void PlotBoard::addIkBatch(const LiveIkBatch& b)
     auto* j = panel("Joint angles");
     for (std::size_t d = 0; d < jointsDeg_.size(); ++d) j->setData(static_cast<int>(d), index_, jointsDeg_[d]);
     auto* w = panel("Workers");
-    w->plot()->clearPlottables();
-    auto* bars = new QCPBars(w->plot()->xAxis, w->plot()->yAxis);
-    bars->setName("points per worker");
-    bars->setBrush(colour(0));
+    auto* bars = w->plot()->plottableCount() > 0 ? qobject_cast<QCPBars*>(w->plot()->plottable(0)) : nullptr;
+    if (!bars) {
+        bars = new QCPBars(w->plot()->xAxis, w->plot()->yAxis);
+        bars->setName("points per worker");
+        bars->setBrush(colour(0));
+    }
     QVector<double> ws(workerPoints_.size());
     for (int i = 0; i < ws.size(); ++i) ws[i] = i;
     bars->setData(ws, workerPoints_);
@@ -131,7 +133,6 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled)
     auto* w = panel("Workers");
     if (w->plot()->plottableCount() > 0)
         w->plot()->plottable(0)->setName(QObject::tr("points per worker (%1 points in %2 ms)").arg(r.solvedCount()).arg(r.wallSeconds * 1e3, 0, 'f', 2));
-    replotAll();
 }
 
 void PlotBoard::beginPlan(bool keepOtherSolver)
@@ -242,8 +243,11 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         mp->setData(3, {0.0, tEnd}, {project.pkm.settings.type2Margin, project.pkm.settings.type2Margin});
     }
     const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
-    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) panel(name)->setNote(note);
-    replotAll();
+    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) {
+        panel(name)->setNote(note);
+        panel(name)->refresh();
+    }
+    if (!arm) panel("Manipulability")->refresh();  // the arm's comes with its IK
 }
 
 void PlotBoard::setPlanStale(bool stale)
@@ -351,9 +355,5 @@ void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
     m->refresh();
 }
 
-void PlotBoard::replotAll()
-{
-    for (auto* p : panels_) p->refresh();
-}
 
 }  // namespace variplan::gui

@@ -32,7 +32,6 @@ public:
     void addStudySamples(const std::vector<StudySample>& samples);
     /// Marks the planning plots as stale (the set-up changed since).
     void setPlanStale(bool stale);
-    void replotAll();
 
 private:
     widgets::PlotPanel* add(const QString& name, const QString& x, const QString& y);

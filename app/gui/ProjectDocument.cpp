@@ -40,7 +40,7 @@ void ProjectDocument::edit(const QString& text, const std::function<void(Project
 {
     Project after = project_;
     change(after);
-    if (projectJsonText(after) == projectJsonText(project_) && dragId == 0) return;  // nothing changed
+    if (dragId == 0 && projectJsonText(after) == projectJsonText(project_)) return;  // nothing changed
     undo_.push(new SnapshotCommand(this, text, project_, std::move(after), dragId));
 }
 

@@ -87,10 +87,8 @@ void RunController::drain()
 {
     LiveIkBatch ik;
     std::vector<PlanProgress> plan;
-    Eigen::VectorXd iterate;
     std::vector<SpeedUpCell> cells;
     std::vector<StudySample> study;
-    int dof = 0;
     {
         std::lock_guard lock(feed_.mutex);
         if (feed_.generation != generation_) return;
@@ -98,11 +96,9 @@ void RunController::drain()
         std::swap(plan, feed_.plan);
         std::swap(cells, feed_.cells);
         std::swap(study, feed_.study);
-        iterate = feed_.latestIterate;
-        dof = feed_.planDof;
     }
     if (!ik.indices.empty()) emit ikPoints(ik);
-    if (!plan.empty()) emit planProgress(plan, iterate, dof);
+    if (!plan.empty()) emit planProgress(plan);
     if (!cells.empty()) emit speedUpCells(cells);
     if (!study.empty()) emit studySamples(study);
 }
@@ -130,32 +126,21 @@ void RunController::startIk(const Project& project)
     });
 }
 
-namespace {
-/// A planning progress callback that feeds the controller's buffer.
-PlanProgressCallback feedPlan(std::mutex& mutex, std::vector<PlanProgress>& out, Eigen::VectorXd& latest, int& dofOut,
-                              const int& generation, int gen, int dof)
+PlanProgressCallback RunController::planFeed(int gen)
 {
-    return [&mutex, &out, &latest, &dofOut, &generation, gen, dof](const PlanProgress& p) {
-        std::lock_guard lock(mutex);
-        if (generation != gen) return;
-        PlanProgress copy = p;
-        copy.iterate = nullptr;
-        out.push_back(copy);
-        if (p.iterate) {
-            latest = *p.iterate;
-            dofOut = dof;
-        }
+    return [this, gen](const PlanProgress& p) {
+        std::lock_guard lock(feed_.mutex);
+        if (feed_.generation != gen) return;
+        feed_.plan.push_back(p);
+        feed_.plan.back().iterate = nullptr;
     };
 }
-}  // namespace
 
 void RunController::startPlan(const Project& project, PlannerKind solver, std::shared_ptr<const IkRun> ik)
 {
     const QString what = solver == PlannerKind::Ipopt ? tr("Planning with Ipopt") : tr("Planning with the augmented Lagrangian");
     launch(Kind::Plan, what, [this, project, solver, ik](int gen, const CancelToken& cancel) {
-        const int dof = project.robot == ProjectRobot::Pkm ? 2 : project.arm.arm.dof();
-        auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(),
-            feedPlan(feed_.mutex, feed_.plan, feed_.latestIterate, feed_.planDof, feed_.generation, gen, dof), &cancel));
+        auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(), planFeed(gen), &cancel));
         post(gen, [this, run] { drain(); emit planFinished(run); });
     });
 }
@@ -163,11 +148,9 @@ void RunController::startPlan(const Project& project, PlannerKind solver, std::s
 void RunController::startCompare(const Project& project, std::shared_ptr<const IkRun> ik)
 {
     launch(Kind::Compare, tr("Comparing the augmented Lagrangian with Ipopt"), [this, project, ik](int gen, const CancelToken& cancel) {
-        const int dof = project.robot == ProjectRobot::Pkm ? 2 : project.arm.arm.dof();
         for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt}) {
             if (cancel.isCancelled()) break;
-            auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(),
-                feedPlan(feed_.mutex, feed_.plan, feed_.latestIterate, feed_.planDof, feed_.generation, gen, dof), &cancel));
+            auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(), planFeed(gen), &cancel));
             post(gen, [this, run] { drain(); emit planFinished(run); });
         }
     });

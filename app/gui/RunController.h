@@ -66,8 +66,7 @@ signals:
     void started(variplan::gui::RunController::Kind kind, const QString& what);
     void ikPoints(const variplan::gui::LiveIkBatch& batch);
     void ikFinished(std::shared_ptr<const variplan::IkRun> run);
-    void planProgress(const std::vector<variplan::PlanProgress>& reports, const Eigen::VectorXd& latestIterate,
-                      int dof);
+    void planProgress(const std::vector<variplan::PlanProgress>& reports);
     void planFinished(std::shared_ptr<const variplan::PlanRun> run);
     void speedUpCells(const std::vector<variplan::gui::SpeedUpCell>& cells);
     void studySamples(const std::vector<variplan::gui::StudySample>& samples);
@@ -80,13 +79,13 @@ private:
     void drain();
     /// Runs `f` in the GUI thread if `gen` is still the current generation.
     void post(int gen, std::function<void()> f);
+    /// A planning progress callback (run thread) that appends to the feed while `gen` is current.
+    PlanProgressCallback planFeed(int gen);
 
     struct Feed {
         std::mutex mutex;
         LiveIkBatch ik;
-        std::vector<PlanProgress> plan;
-        Eigen::VectorXd latestIterate;
-        int planDof = 0;
+        std::vector<PlanProgress> plan;  ///< without their iterates (valid only during the callback)
         std::vector<SpeedUpCell> cells;
         std::vector<StudySample> study;
         int generation = 0;

@@ -33,6 +33,15 @@ public:
                 return &i;
         return nullptr;
     }
+    /// The first issue about the field `key` itself or about a field it belongs to (an issue on
+    /// "weights.U" covers "weights.U[0]"): what an editor marks at that field.
+    const FieldIssue* covering(const std::string& key) const
+    {
+        for (const FieldIssue& i : issues_)
+            if (key == i.key || (key.rfind(i.key, 0) == 0 && (key[i.key.size()] == '.' || key[i.key.size()] == '[')))
+                return &i;
+        return nullptr;
+    }
     /// All messages, one per line.
     std::string text() const
     {

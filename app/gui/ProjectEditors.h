@@ -1,0 +1,78 @@
+#pragma once
+// The editor panels of the window: project (robot kind, path, canvas tool, colouring), robot (link
+// table and fields), IK and trajectory, planning and weights, solver options. They show the
+// document, send every change to it as an undoable edit, and mark the fields the core's
+// validation names. The window docks the panels and listens for what needs a re-solve.
+
+#include "ArmCanvas.h"
+#include "ProjectDocument.h"
+#include "ProjectFields.h"
+
+#include <QMap>
+#include <QObject>
+#include <QString>
+#include <vector>
+
+class QComboBox;
+class QTableView;
+class QWidget;
+
+namespace variplan::widgets {
+class FieldForm;
+class LinkTableModel;
+}
+
+namespace variplan::gui {
+
+class ProjectEditors : public QObject {
+    Q_OBJECT
+public:
+    enum class ColourBy { Worker, Error, Status };
+    explicit ProjectEditors(ProjectDocument& document, QObject* parent = nullptr);
+    ~ProjectEditors() override;
+
+    /// The panels, titled, in the order they are docked (left side first).
+    struct Panel {
+        QString title;
+        QWidget* widget;
+        bool left;
+    };
+    const std::vector<Panel>& panels() const { return panels_; }
+    /// Shows the project in every editor (the field being typed in keeps its text).
+    void show(const Project& project);
+    /// Marks every field an issue names, or belongs to ("weights.U" marks U11 and U22).
+    void showIssues(const ValidationReport& report);
+
+    widgets::FieldForm* form(const QString& name) const { return forms_.value(name); }
+    QTableView* linkTable() const { return linkTable_; }
+    QComboBox* pathChooser() const { return pathCombo_; }
+    ColourBy colourBy() const;
+
+signals:
+    /// An edit that changes the IK path (path, links): the window re-solves.
+    void pathChanged();
+    void toolChosen(variplan::widgets::ArmCanvas::Tool tool);
+    void colouringChanged();
+
+private:
+    QWidget* buildProjectPanel();
+    QWidget* buildRobotPanel();
+    QWidget* buildIkPanel();
+    QWidget* buildPlanningPanel();
+    widgets::FieldForm* makeForm(const QString& name, const std::vector<ProjectField>& fields);
+
+    ProjectDocument& doc_;
+    std::vector<Panel> panels_;
+    QMap<QString, widgets::FieldForm*> forms_;
+    QMap<QString, const std::vector<ProjectField>*> formFields_;
+    widgets::LinkTableModel* linkModel_ = nullptr;
+    QTableView* linkTable_ = nullptr;
+    QComboBox* robotCombo_ = nullptr;
+    QComboBox* pathCombo_ = nullptr;
+    QComboBox* colourCombo_ = nullptr;
+    QComboBox* methodCombo_ = nullptr;
+    QComboBox* schemeCombo_ = nullptr;
+    QComboBox* criterionCombo_ = nullptr;
+};
+
+}  // namespace variplan::gui
