@@ -28,6 +28,7 @@ add_library(variplan_core STATIC
   studies/Seed000Tables.h studies/Seed000Tables.cpp
   studies/Seed001Table2.h studies/Seed001Table2.cpp
   studies/PlanningStudies.h studies/PlanningStudies.cpp
+  studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp
   planning/NlpProblem.h planning/NlpProblem.cpp
   planning/PlanningRobot.h planning/NestedAutoDiff.h
   planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp

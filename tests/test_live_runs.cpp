@@ -7,6 +7,8 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 #include "run/ProjectRuns.h"
+#include "studies/PlanningStudies.h"
+#include "studies/SpeedUpMeasurement.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -181,6 +183,75 @@ private slots:
         QCOMPARE(r[1], -1);
         QCOMPARE(r[2], 0);  // never started
         QCOMPARE(doneOrder.size(), std::size_t(2));
+    }
+
+    void speedUpIsMeasuredCellByCellWithEveryRepeat()
+    {
+        Scenario s = smallArmProject(2000).arm;
+        std::vector<SpeedUpCell> seen;
+        const auto cells = measureSpeedUpCells(s, 2, 3, [&](const SpeedUpCell& c) { seen.push_back(c); });
+        QCOMPARE(cells.size(), std::size_t(9));  // serial, 1 and 2 workers, 3 repeats each
+        QCOMPARE(seen.size(), cells.size());
+        for (std::size_t k = 0; k < cells.size(); ++k) {
+            QCOMPARE(cells[k].threads, static_cast<int>(k / 3));
+            QCOMPARE(cells[k].repeat, static_cast<int>(k % 3));
+            QVERIFY(cells[k].seconds > 0);
+        }
+        CancelToken cancel;
+        const auto stopped = measureSpeedUpCells(s, 2, 3, [&](const SpeedUpCell& c) {
+            if (c.threads == 1 && c.repeat == 0) cancel.cancel();
+        }, &cancel);
+        QCOMPARE(stopped.size(), std::size_t(4));
+    }
+
+    void speedUpSummaryKeepsTheSpread()
+    {
+        const std::vector<SpeedUpCell> cells{{0, 0, 2.0}, {0, 1, 2.0}, {1, 0, 2.0}, {1, 1, 2.0}, {2, 0, 1.0}, {2, 1, 1.25}};
+        const auto rows = summarizeSpeedUp(cells);
+        QCOMPARE(rows.size(), std::size_t(2));
+        QCOMPARE(rows[0].threads, 1);
+        QCOMPARE(rows[0].efficiency, 1.0);
+        QCOMPARE(rows[1].meanSeconds, 1.125);
+        QCOMPARE(rows[1].meanSpeedUp, 2.0 / 1.125);
+        QCOMPARE(rows[1].minSpeedUp, 1.6);
+        QCOMPARE(rows[1].maxSpeedUp, 2.0);
+        QCOMPARE(rows[1].efficiency, 2.0 / (2 * 1.125));
+        QVERIFY(summarizeSpeedUp({{1, 0, 1.0}}).empty());  // no serial cell: no speed-up
+    }
+
+    void armStudiesReportEachPointAndStop()
+    {
+        Project p = smallArmProject();
+        p.armPlanning.intervals = 12;
+        p.armPlanning.passages = 1;
+        StudyOptions o;
+        o.solver = PlannerKind::AugmentedLagrangian;
+        o.threads = 1;
+        int done = 0;
+        o.done = [&](int, const StudyPoint& pt) {
+            ++done;
+            QVERIFY(!pt.history.empty());  // T and cost per outer iteration
+            QCOMPARE(pt.history.back().travelTime, pt.travelTime);
+        };
+        const auto points = runProjectStudy(p, StudyParameter::Iota, {0.2, 5.0}, o);
+        QCOMPARE(done, 2);
+        QVERIFY(points[0].travelTime > points[1].travelTime);  // a larger time weight, a faster motion
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runProjectStudy(p, StudyParameter::LegMass, {1.0}, o));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runProjectStudy(p, StudyParameter::EndEffectorMass, {-1.0}, o));
+        // Cancelled inside the first job: it returns cancelled and the next never starts.
+        CancelToken cancel;
+        o.cancel = &cancel;
+        o.done = {};
+        o.solver = PlannerKind::AugmentedLagrangian;
+        const IkRun ik = runIk(p);
+        std::thread stopper([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            cancel.cancel();
+        });
+        const auto stopped = runProjectStudy(p, StudyParameter::Iota, {0.2, 5.0, 1.0}, o, &ik);
+        stopper.join();
+        QCOMPARE(toString(stopped[2].status), std::string("failed"));  // default: never run
+        QVERIFY(stopped[0].status == PlanStatus::Cancelled || stopped[1].status == PlanStatus::Cancelled);
     }
 
     void projectRoundTripsThroughItsFile()

@@ -2,6 +2,7 @@
 
 #include "model/Kinematics.h"
 #include "studies/Seed000Tables.h"
+#include "studies/SpeedUpMeasurement.h"
 
 #include <numbers>
 #include <qcustomplot.h>
@@ -269,37 +270,25 @@ void PlotBoard::beginSpeedUp(const QString& pathName)
 void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
 {
     cells_.insert(cells_.end(), cells.begin(), cells.end());
-    // Serial time: the mean of its repeats; speed-up of every repeat shown (the spread), and the mean.
-    double serial = 0.0;
-    int ns = 0, maxP = 0;
-    for (const SpeedUpCell& c : cells_) {
-        if (c.threads == 0) { serial += c.seconds; ++ns; }
-        maxP = std::max(maxP, c.threads);
-    }
     auto* p = panel("Speed-up");
     p->clearAll();
-    if (ns == 0) return;
-    serial /= ns;
+    const std::vector<SpeedUpRow> rows = summarizeSpeedUp(cells_);
+    if (rows.empty()) return;
+    // Every repeat's speed-up (the spread) and the mean with its range as error bars.
+    double serial = 0.0;
+    int serialRepeats = 0;
+    for (const SpeedUpCell& c : cells_)
+        if (c.threads == 0) { serial += c.seconds; ++serialRepeats; }
+    serial /= serialRepeats;
     QVector<double> x, y, mx, my, eff, lo, hi;
-    double one = 0.0;
-    for (int threads = 1; threads <= maxP; ++threads) {
-        double sum = 0.0, mn = 1e300, mxv = 0.0;
-        int n = 0;
-        for (const SpeedUpCell& c : cells_)
-            if (c.threads == threads) {
-                x << threads;
-                y << serial / c.seconds;
-                sum += c.seconds; ++n;
-                mn = std::min(mn, serial / c.seconds);
-                mxv = std::max(mxv, serial / c.seconds);
-            }
-        if (n == 0) continue;
-        const double mean = sum / n;
-        if (threads == 1) one = mean;
-        mx << threads; my << serial / mean;
-        eff << (one > 0 ? one / (threads * mean) : kNaN);
-        lo << serial / mean - mn; hi << mxv - serial / mean;
+    for (const SpeedUpCell& c : cells_)
+        if (c.threads > 0) { x << c.threads; y << serial / c.seconds; }
+    for (const SpeedUpRow& r : rows) {
+        mx << r.threads; my << r.meanSpeedUp;
+        eff << (r.efficiency > 0 ? r.efficiency : kNaN);
+        lo << r.meanSpeedUp - r.minSpeedUp; hi << r.maxSpeedUp - r.meanSpeedUp;
     }
+    const int maxP = rows.back().threads;
     p->graph(0, "every repeat", colour(0), false, true);
     p->setData(0, x, y);
     p->graph(1, "ours (mean of repeats)", colour(0));
@@ -337,10 +326,15 @@ void PlotBoard::beginStudy()
 void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
 {
     study_.insert(study_.end(), samples.begin(), samples.end());
+    // Jobs finish in any order: plot along the parameter.
+    std::sort(study_.begin(), study_.end(), [](const StudySample& a, const StudySample& b) {
+        return a.point.parameter < b.point.parameter;
+    });
     QVector<double> pt, pw, mm, mw, mt;
     for (const StudySample& s : study_) {
-        if (s.study == "iota") { pt << s.travelTime; pw << s.work; }
-        else { mm << s.parameter; mw << s.work; mt << s.travelTime; }
+        if (s.point.status != PlanStatus::Optimal && s.point.status != PlanStatus::Acceptable) continue;
+        if (s.parameter == StudyParameter::Iota) { pt << s.point.travelTime; pw << s.point.work; }
+        else { mm << s.point.parameter; mw << s.point.work; mt << s.point.travelTime; }
     }
     auto* p = panel("Pareto front");
     p->graph(0, "time weight iota swept (Ipopt)", colour(4), false, true);

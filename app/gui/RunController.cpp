@@ -1,7 +1,5 @@
 #include "RunController.h"
 
-#include "parallel/TrajectorySolver.h"
-
 #include <QCoreApplication>
 #include <QMetaObject>
 #include <QPointer>
@@ -159,48 +157,31 @@ void RunController::startCompare(const Project& project, std::shared_ptr<const I
 void RunController::startSpeedUp(const Project& project, int maxThreads, int repeats)
 {
     launch(Kind::SpeedUp, tr("Measuring the speed-up"), [this, project, maxThreads, repeats](int gen, const CancelToken& cancel) {
-        const Scenario& s = project.arm;
-        const Path path = s.buildPath();
-        const auto solver = s.makeSolver();
-        TrajectorySolver trajectory;
-        TrajectoryResult result;
-        // Cell by cell, so the plot fills as it goes and Cancel stops between solves (and inside one).
-        for (int threads = 0; threads <= maxThreads && !cancel.isCancelled(); ++threads)
-            for (int r = 0; r < repeats && !cancel.isCancelled(); ++r) {
-                TrajectoryOptions o = s.resolvedTrajectory();
-                o.serial = threads == 0;
-                o.threads = std::max(1, threads);
-                trajectory.solveInto(s.arm, path, *solver, o, result, {}, &cancel);
-                if (result.cancelled) break;
-                std::lock_guard lock(feed_.mutex);
-                if (feed_.generation == gen) feed_.cells.push_back({threads, r, result.wallSeconds});
-            }
+        measureSpeedUpCells(project.arm, maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
+            std::lock_guard lock(feed_.mutex);
+            if (feed_.generation == gen) feed_.cells.push_back(cell);
+        }, &cancel);
     });
 }
 
 void RunController::startStudy(const Project& project, std::shared_ptr<const IkRun> ik)
 {
     launch(Kind::Study, tr("Running the time-weight and mass studies (Ipopt)"), [this, project, ik](int gen, const CancelToken& cancel) {
-        auto record = [&](const QString& study, double parameter, const PlanRun& run) {
-            std::lock_guard lock(feed_.mutex);
-            if (feed_.generation == gen)
-                feed_.study.push_back({study, parameter, run.travelTime, run.work, run.cost,
-                                       QString::fromStdString(toString(run.result.status))});
-        };
-        for (double iota : {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}) {
-            if (cancel.isCancelled()) return;
-            Project p = project;
-            if (p.robot == ProjectRobot::Pkm) p.pkm.settings.weights.iota = iota;
-            else p.armPlanning.iota = iota;
-            record("iota", iota, runPlan(p, PlannerKind::Ipopt, ik.get(), {}, &cancel));
-        }
-        for (double mass : {0.0, 5.0, 10.0, 20.0, 30.0, 40.0}) {
-            if (cancel.isCancelled()) return;
-            Project p = project;
-            if (p.robot == ProjectRobot::Pkm) p.pkm.pkm.endEffectorMass = std::max(1.0, mass);
-            else p.arm.arm.payloadMass = mass / 10.0;  // the arm's payload range: 0 .. 4 kg
-            const double shown = p.robot == ProjectRobot::Pkm ? p.pkm.pkm.endEffectorMass : p.arm.arm.payloadMass;
-            record("mass", shown, runPlan(p, PlannerKind::Ipopt, ik.get(), {}, &cancel));
+        const bool arm = project.robot == ProjectRobot::SerialArm;
+        // The arm's payload range is 0 .. 4 kg, the PKM's end-effector mass 5 .. 40 kg.
+        const std::vector<std::pair<StudyParameter, std::vector<double>>> studies{
+            {StudyParameter::Iota, {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
+            {StudyParameter::EndEffectorMass, arm ? std::vector<double>{0.0, 0.5, 1.0, 2.0, 3.0, 4.0}
+                                                  : std::vector<double>{5.0, 10.0, 20.0, 30.0, 40.0}}};
+        for (const auto& [parameter, values] : studies) {
+            StudyOptions o;
+            o.solver = PlannerKind::Ipopt;
+            o.cancel = &cancel;
+            o.done = [this, gen, parameter = parameter](int, const StudyPoint& pt) {
+                std::lock_guard lock(feed_.mutex);
+                if (feed_.generation == gen) feed_.study.push_back({parameter, pt});
+            };
+            runProjectStudy(project, parameter, values, o, ik.get());
         }
     });
 }

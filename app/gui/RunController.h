@@ -6,6 +6,8 @@
 // any run within one solver iteration; its partial result is delivered, marked cancelled.
 
 #include "run/ProjectRuns.h"
+#include "studies/PlanningStudies.h"
+#include "studies/SpeedUpMeasurement.h"
 
 #include <QObject>
 #include <QTimer>
@@ -27,17 +29,10 @@ struct LiveIkBatch {
     std::size_t solved = 0, total = 0;
 };
 
-struct SpeedUpCell {
-    int threads = 0;   ///< 0 = serial (no pool)
-    int repeat = 0;
-    double seconds = 0.0;
-};
-
+/// One finished point of a planning study.
 struct StudySample {
-    QString study;     ///< "iota" or "mass"
-    double parameter = 0.0;
-    double travelTime = 0.0, work = 0.0, cost = 0.0;
-    QString status;
+    StudyParameter parameter = StudyParameter::Iota;
+    StudyPoint point;
 };
 
 class RunController : public QObject {
@@ -68,7 +63,7 @@ signals:
     void ikFinished(std::shared_ptr<const variplan::IkRun> run);
     void planProgress(const std::vector<variplan::PlanProgress>& reports);
     void planFinished(std::shared_ptr<const variplan::PlanRun> run);
-    void speedUpCells(const std::vector<variplan::gui::SpeedUpCell>& cells);
+    void speedUpCells(const std::vector<variplan::SpeedUpCell>& cells);
     void studySamples(const std::vector<variplan::gui::StudySample>& samples);
     /// The run ended (cancelled: stopped by the user; error: its message, empty when none).
     void finished(variplan::gui::RunController::Kind kind, bool cancelled, const QString& error);

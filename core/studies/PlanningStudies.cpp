@@ -1,8 +1,6 @@
 #include "studies/PlanningStudies.h"
 
 #include "parallel/JobRunner.h"
-#include "planning/AugmentedLagrangian.h"
-#include "planning/IpoptSolver.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -27,39 +25,65 @@ std::string toString(StudyParameter p)
     return "iota";
 }
 
+namespace {
+void applyParameter(Project& p, StudyParameter parameter, double v)
+{
+    const bool arm = p.robot == ProjectRobot::SerialArm;
+    switch (parameter) {
+    case StudyParameter::Iota: (arm ? p.armPlanning.iota : p.pkm.settings.weights.iota) = v; return;
+    case StudyParameter::EndEffectorMass: (arm ? p.arm.arm.payloadMass : p.pkm.pkm.endEffectorMass) = v; return;
+    case StudyParameter::LegMass:
+    case StudyParameter::SliderMass:
+        if (arm) throw std::invalid_argument("study parameter " + toString(parameter) + " applies to the PKM only");
+        (parameter == StudyParameter::LegMass ? p.pkm.pkm.legMass : p.pkm.pkm.sliderMass) = v;
+        return;
+    }
+}
+}  // namespace
+
+std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
+                                        const StudyOptions& options, const IkRun* ik)
+{
+    // Validate every variant up front, so a bad value fails before any work starts.
+    std::vector<Project> variants;
+    for (double v : values) {
+        Project p = base;
+        applyParameter(p, parameter, v);
+        if (const ValidationReport r = validateProject(p); !r.ok()) throw std::invalid_argument(r.text());
+        variants.push_back(std::move(p));
+    }
+    IkRun own;
+    if (base.robot == ProjectRobot::SerialArm && !ik && !variants.empty()) {
+        own = runIk(base, {}, options.cancel);  // the parameters studied leave the IK path as it is
+        ik = &own;
+    }
+    JobRunner runner;
+    return runner.run<StudyPoint>(static_cast<int>(variants.size()), [&](int i) {
+        const PlanRun run = runPlan(variants[static_cast<std::size_t>(i)], options.solver, ik, {}, options.cancel);
+        StudyPoint pt;
+        pt.parameter = values[static_cast<std::size_t>(i)];
+        pt.status = run.result.status;
+        pt.travelTime = run.travelTime;
+        pt.cost = run.cost;
+        pt.work = run.work;
+        pt.objective = run.result.objective;
+        pt.maxViolation = std::max(run.result.equalityViolation, run.result.inequalityViolation);
+        pt.maxForce = run.peakForce;
+        pt.iterations = run.result.iterations;
+        pt.history = run.result.history;
+        return pt;
+    }, options.threads, options.cancel, [&](int i, int, const StudyPoint& pt) {
+        if (options.done) options.done(i, pt);
+    });
+}
+
 std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
                                          const std::vector<double>& values, bool useIpopt, int threads)
 {
-    // Validate every variant up front, so a bad value fails before any work starts.
-    std::vector<PlanningCase> cases;
-    for (double v : values) {
-        PlanningCase c = base;
-        switch (parameter) {
-        case StudyParameter::Iota: c.settings.weights.iota = v; break;
-        case StudyParameter::EndEffectorMass: c.pkm.endEffectorMass = v; break;
-        case StudyParameter::LegMass: c.pkm.legMass = v; break;
-        case StudyParameter::SliderMass: c.pkm.sliderMass = v; break;
-        }
-        PkmTimeEnergyProblem check(c.pkm, c.settings);  // throws std::invalid_argument naming the field
-        cases.push_back(std::move(c));
-    }
-    JobRunner runner;
-    return runner.run<StudyPoint>(static_cast<int>(cases.size()), [&](int i) {
-        const PlanningCase& c = cases[static_cast<std::size_t>(i)];
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
-        const PlanResult r = useIpopt ? solveWithIpopt(problem) : solveWithAugmentedLagrangian(problem);
-        StudyPoint pt;
-        pt.parameter = values[static_cast<std::size_t>(i)];
-        pt.status = r.status;
-        pt.travelTime = problem.travelTime(r.z);
-        pt.cost = problem.cost(r.z);
-        pt.work = problem.work(r.z);
-        pt.objective = r.objective;
-        pt.maxViolation = std::max(r.equalityViolation, r.inequalityViolation);
-        for (const auto& s : problem.samples(r.z)) pt.maxForce = std::max(pt.maxForce, s.tau.cwiseAbs().maxCoeff());
-        pt.iterations = r.iterations;
-        return pt;
-    }, threads);
+    StudyOptions o;
+    o.solver = useIpopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
+    o.threads = threads;
+    return runProjectStudy(Project::fromPlanningCase(base), parameter, values, o);
 }
 
 }  // namespace variplan

@@ -1,10 +1,17 @@
 #pragma once
 // Seed 001's parameter studies as parallel jobs: a sweep of the time weight iota (the time-energy
-// Pareto front) and a sensitivity to one model parameter (EE mass by default). Each job is one
-// independent planning solve; results are identical for any thread count.
+// Pareto front) and a sensitivity to one model parameter (EE mass by default; the payload for the
+// serial arm). Each job is one independent planning solve of a project; results are identical for
+// any thread count, each is handed to a callback as it finishes, and a CancelToken stops them
+// (inside a running solve too).
 
+#include "io/Project.h"
+#include "parallel/CancelToken.h"
 #include "planning/PlanResult.h"
 #include "planning/Seed001Scenarios.h"
+#include "run/ProjectRuns.h"
+
+#include <functional>
 
 #include <string>
 #include <vector>
@@ -19,15 +26,31 @@ struct StudyPoint {
     double work = 0.0;        ///< J, actuator work
     double objective = 0.0;
     double maxViolation = 0.0;
-    double maxForce = 0.0;  ///< N over all samples
+    double maxForce = 0.0;  ///< N (PKM) or N m (arm) over all samples
     int iterations = 0;
+    std::vector<OuterIterationRecord> history;  ///< AL: T, cost and work per outer iteration (empty for Ipopt)
 };
 
 enum class StudyParameter { Iota, EndEffectorMass, LegMass, SliderMass };
 StudyParameter studyParameterFromString(const std::string& name);  ///< "iota", "ee-mass", ... ; throws
 std::string toString(StudyParameter p);
 
-/// Solves `base` once per value of the parameter, with Ipopt (useIpopt) or the AL.
+struct StudyOptions {
+    PlannerKind solver = PlannerKind::Ipopt;
+    int threads = 0;  ///< 0 = one per core (Ipopt solves still run one at a time: see IpoptSolver.h)
+    const CancelToken* cancel = nullptr;
+    /// Called after each point with its index and result, serialised, on the thread that solved it.
+    std::function<void(int index, const StudyPoint& point)> done;
+};
+
+/// Solves the project once per value of the parameter (the arm takes iota and ee-mass, which is
+/// its payload; leg-mass and slider-mass are the PKM's). The arm is planned along `ik` (null: its
+/// IK is solved once here). Every variant is validated first: throws std::invalid_argument with
+/// the fields named. Points not reached after a cancel keep status Failed and parameter 0.
+std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
+                                        const StudyOptions& options, const IkRun* ik = nullptr);
+
+/// The PKM case `base`, with Ipopt (useIpopt) or the AL.
 std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
                                          const std::vector<double>& values, bool useIpopt, int threads);
 

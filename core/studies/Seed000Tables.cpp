@@ -1,5 +1,7 @@
 #include "studies/Seed000Tables.h"
 
+#include "studies/SpeedUpMeasurement.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -72,25 +74,16 @@ std::vector<SweepRow> sweepDecrementFactor(const std::vector<Scenario>& scenario
 
 std::vector<ScalingRow> measureScaling(const std::vector<Scenario>& scenarios, int maxThreads, int repeats)
 {
-    TrajectorySolver solver;
     std::vector<ScalingRow> rows;
     for (const Scenario& s : scenarios) {
-        const Path path = s.buildPath();
-        const auto ik = s.makeSolver();
-        auto best = [&](TrajectoryOptions t) {
-            double b = std::numeric_limits<double>::infinity();
-            for (int r = 0; r < std::max(1, repeats); ++r) b = std::min(b, solver.solve(s.arm, path, *ik, t).wallSeconds);
-            return b;
-        };
+        // The best of the repeats of each cell (the paper reports one time per cell).
         ScalingRow row;
         row.path = s.name;
-        TrajectoryOptions t = s.resolvedTrajectory();
-        t.serial = true;
-        row.serialSeconds = best(t);
-        t.serial = false;
-        for (int p = 1; p <= maxThreads; ++p) {
-            t.threads = p;
-            row.parallelSeconds.push_back(best(t));
+        row.serialSeconds = std::numeric_limits<double>::infinity();
+        row.parallelSeconds.assign(static_cast<std::size_t>(std::max(0, maxThreads)), std::numeric_limits<double>::infinity());
+        for (const SpeedUpCell& c : measureSpeedUpCells(s, maxThreads, repeats)) {
+            double& best = c.threads == 0 ? row.serialSeconds : row.parallelSeconds[static_cast<std::size_t>(c.threads - 1)];
+            best = std::min(best, c.seconds);
         }
         rows.push_back(row);
     }
