@@ -10,6 +10,7 @@
 #include "WindowDriver.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
+#include "model/Kinematics.h"
 #include "run/ProjectRuns.h"
 
 #include <QAbstractItemModelTester>
@@ -18,9 +19,14 @@
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QProcess>
+#include <QRegularExpression>
+#include <QSlider>
+#include <QSpinBox>
 #include <QTableView>
+#include <QToolButton>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <qcustomplot.h>
 
 using namespace variplan;
 using namespace variplan::gui;
@@ -270,6 +276,80 @@ private slots:
         // An edit marks the plan stale.
         w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 0.5; });
         QVERIFY(w.planIsStale());
+    }
+
+    void theAnimationFollowsThePlannedMotionBetweenSamples()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        makeSmall(w, 200);
+        w.document().edit("N", [](Project& p) { p.armPlanning.intervals = 10; p.armPlanning.passages = 1; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "planIpopt"));
+        const auto plan = w.lastPlan(PlannerKind::Ipopt);
+        const PlannedSample& s = plan->samples[3];
+        const double tau = 0.4 * s.h;
+        w.showAtTime(s.t + tau);
+        const Eigen::VectorXd q = s.p + tau * s.w + 0.5 * tau * tau * s.v;
+        const Point2 ee = forwardKinematics(w.document().project().arm.arm, q);
+        const QPointF drawn = w.armCanvas()->robot().back();
+        QVERIFY(std::abs(drawn.x() - ee.x()) < 1e-12 && std::abs(drawn.y() - ee.y()) < 1e-12);
+        // Between samples the arm is neither at sample 3 nor at sample 4.
+        const Point2 at3 = forwardKinematics(w.document().project().arm.arm, s.p);
+        QVERIFY(std::abs(drawn.x() - at3.x()) + std::abs(drawn.y() - at3.y()) > 1e-6);
+        // The play button runs it in real time.
+        auto* play = w.findChild<QToolButton*>("playButton");
+        play->click();
+        QTest::qWait(200);
+        play->click();
+        QVERIFY(w.findChild<QSlider*>("scrub")->value() > 0);
+    }
+
+    void theReplayShowsTheSolversBatchesAtTheChosenPace()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        makeSmall(w, 1000);
+        w.document().edit("dynamic", [](Project& p) {
+            p.arm.trajectory.scheme = TrajectoryScheme::SeedDynamic;
+            p.arm.trajectory.reportInterval = 25;
+            p.arm.trajectory.threads = 2;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* pace = w.findChild<QSpinBox*>("replayPace");
+        pace->setValue(10);
+        w.action("replay")->trigger();
+        QTest::qWait(450);
+        // "Replay of the recorded batches (not a solve): k of n": at 10 per second, about 4 of 40+.
+        const QRegularExpression re("(\\d+) of (\\d+)");
+        auto progress = [&] {
+            const auto m = re.match(w.statusSummary());
+            return std::pair{m.captured(1).toInt(), m.captured(2).toInt()};
+        };
+        QVERIFY2(w.statusSummary().contains("not a solve"), qPrintable(w.statusSummary()));
+        auto [shown, total] = progress();
+        QVERIFY2(total >= 40, qPrintable(w.statusSummary()));  // the solver's batches, not the feed's ticks
+        QVERIFY2(shown >= 2 && shown <= 7, qPrintable(w.statusSummary()));
+        pace->setValue(1000);
+        QTest::qWait(300);
+        std::tie(shown, total) = progress();
+        QCOMPARE(shown, total);
+    }
+
+    void thePlotsReadOutUnderTheCrossHair()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w, 300);
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* p = w.plots().panel("Error and iterations");
+        const QRect r = p->plot()->axisRect()->rect();
+        const QString text = p->crossHairAt(r.center());
+        QVERIFY2(text.contains("path point = ") && text.contains("[error [mm] at "), qPrintable(text));
     }
 
     void saveReopenAndExportMatchTheCli()

@@ -36,6 +36,7 @@ public:
     void fitAll();
     int selectedWaypoint() const { return selected_; }
     const QVector<QPointF>& pathPoints() const { return path_; }
+    const QVector<QPointF>& robot() const { return robot_; }
 
 signals:
     /// The waypoints after an edit; `dragging` while a drag goes on, false at its end and for clicks.

@@ -28,6 +28,7 @@ public:
     void fitAll();
     QPointF start() const { return start_; }
     QPointF target() const { return target_; }
+    QPointF pose() const { return pose_; }
     const QVector<QPointF>& passages() const { return passages_; }
     /// Fraction of the workspace box's area shaded as type-1 / type-2 region (for tests and the legend).
     double shadedFraction(int type) const;

@@ -7,8 +7,15 @@
 namespace variplan::widgets {
 
 PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString& yTitle, QWidget* parent)
-    : QWidget(parent), title_(title), plot_(new QCustomPlot(this)), readout_(new QLabel(this))
+    : QWidget(parent), title_(title), plot_(new QCustomPlot(this)), readout_(new QLabel(this)),
+      crossX_(new QCPItemStraightLine(plot_)), crossY_(new QCPItemStraightLine(plot_))
 {
+    for (QCPItemStraightLine* line : {crossX_, crossY_}) {
+        line->setPen(QPen(QColor(120, 120, 120), 1, Qt::DotLine));
+        line->setVisible(false);
+        line->setSelectable(false);
+    }
+    plot_->installEventFilter(this);  // hide the cross-hair when the mouse leaves
     setObjectName(title);
     plot_->setObjectName(title + " plot");
     auto* layout = new QVBoxLayout(this);
@@ -26,11 +33,38 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
     plot_->legend->setFont(QFont("DejaVu Sans", 8));
     plot_->legend->setBrush(QColor(255, 255, 255, 210));
     plot_->setMinimumSize(320, 220);
-    connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) {
-        const double x = plot_->xAxis->pixelToCoord(e->position().x()), y = plot_->yAxis->pixelToCoord(e->position().y());
-        readout_->setText(QStringLiteral("%1 = %2,  %3 = %4")
-                              .arg(plot_->xAxis->label()).arg(x, 0, 'g', 6).arg(plot_->yAxis->label()).arg(y, 0, 'g', 6));
-    });
+    connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { crossHairAt(e->position()); });
+}
+
+QString PlotPanel::crossHairAt(QPointF pixel)
+{
+    const double x = plot_->xAxis->pixelToCoord(pixel.x()), y = plot_->yAxis->pixelToCoord(pixel.y());
+    crossX_->point1->setCoords(x, 0);
+    crossX_->point2->setCoords(x, 1);
+    crossY_->point1->setCoords(0, y);
+    crossY_->point2->setCoords(1, y);
+    crossX_->setVisible(true);
+    crossY_->setVisible(true);
+    QString text = QStringLiteral("%1 = %2,  %3 = %4").arg(plot_->xAxis->label()).arg(x, 0, 'g', 6).arg(plot_->yAxis->label()).arg(y, 0, 'g', 6);
+    // The first graph's value at the nearest key at or after the cursor, to read a value off exactly.
+    if (plot_->graphCount() > 0 && !plot_->graph(0)->data()->isEmpty()) {
+        auto it = plot_->graph(0)->data()->findBegin(x, true);
+        if (it != plot_->graph(0)->data()->constEnd())
+            text += QStringLiteral("   [%1 at %2: %3]").arg(plot_->graph(0)->name()).arg(it->key, 0, 'g', 6).arg(it->value, 0, 'g', 6);
+    }
+    readout_->setText(text);
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+    return text;
+}
+
+bool PlotPanel::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == plot_ && event->type() == QEvent::Leave) {
+        crossX_->setVisible(false);
+        crossY_->setVisible(false);
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, bool onRightAxis, bool scatter)
@@ -66,8 +100,8 @@ void PlotPanel::setRightAxisTitle(const QString& t)
 void PlotPanel::clearAll()
 {
     plot_->clearPlottables();
-    plot_->clearItems();
-    setNote({});
+    for (int i = plot_->itemCount() - 1; i >= 0; --i)
+        if (plot_->item(i) != crossX_ && plot_->item(i) != crossY_) plot_->removeItem(i);
 }
 
 void PlotPanel::refresh()

@@ -8,6 +8,7 @@
 
 class QCustomPlot;
 class QCPGraph;
+class QCPItemStraightLine;
 class QLabel;
 
 namespace variplan::widgets {
@@ -35,11 +36,19 @@ public:
     bool exportPdf(const QString& file, int width = 900, int height = 600);
     /// Shows a note over the plot (e.g. "partial: cancelled"), empty to hide.
     void setNote(const QString& note);
+    /// Moves the cross-hair to a pixel position of the plot and updates the read-out (what a mouse
+    /// move over the plot does); returns the read-out text.
+    QString crossHairAt(QPointF pixel);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     QString title_;
     QCustomPlot* plot_;
     QLabel* readout_;
+    QCPItemStraightLine* crossX_;  ///< the cross-hair: kept across clearAll()
+    QCPItemStraightLine* crossY_;
 };
 
 }  // namespace variplan::widgets

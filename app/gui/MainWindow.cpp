@@ -20,7 +20,9 @@
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSlider>
+#include <QSpinBox>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableView>
@@ -78,6 +80,14 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     player->addWidget(new QLabel(tr("speed")));
     player->addWidget(speedCombo_);
     player->addWidget(scrubLabel_);
+    replayPace_ = new QSpinBox;
+    replayPace_->setObjectName("replayPace");
+    replayPace_->setRange(1, 1000);
+    replayPace_->setValue(10);
+    replayPace_->setSuffix(tr(" batches/s"));
+    replayPace_->setToolTip(tr("Pace of Run > Replay last IK batches (a replay of the recorded batches, not a solve)"));
+    player->addWidget(new QLabel(tr("replay")));
+    player->addWidget(replayPace_);
     v->addLayout(player);
     setCentralWidget(central);
     connect(play, &QToolButton::toggled, this, [this, play](bool on) {
@@ -176,8 +186,12 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
             colours_[i] = b.records[k].status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, b.records[k].worker) % 8];
         }
         // Record the batches for the replay (one entry per tick of the feed, in arrival order).
-        recordedBatches_.push_back(b.indices);
-        for (const PointRecord& r : b.records) recordedWorkers_.push_back(r.worker);
+        std::size_t first = 0;
+        for (int size : b.batchSizes) {
+            recordedBatches_.emplace_back(b.indices.begin() + static_cast<std::ptrdiff_t>(first),
+                                          b.indices.begin() + static_cast<std::ptrdiff_t>(first + static_cast<std::size_t>(size)));
+            first += static_cast<std::size_t>(size);
+        }
         armCanvas_->setPointColours(colours_);
         progress_->setRange(0, static_cast<int>(b.total));
         progress_->setValue(static_cast<int>(b.solved));
@@ -207,18 +221,12 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         else if (kind == RunController::Kind::Study) summary_->setText(tr("Studies done (Pareto front, mass sensitivity)"));
     });
 
-    autosaveTimer_.setInterval(30000);
-    connect(&autosaveTimer_, &QTimer::timeout, this, [this] {
-        if (autosave_ && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
-    });
-    if (!autosaveDir.isEmpty()) {
-        autosave_ = std::make_unique<Autosave>(autosaveDir);
-        autosaveTimer_.start();
-    }
+    if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
     connect(&replayTimer_, &QTimer::timeout, this, [this] {
-        // Replays the recorded batches, a few per tick, so the dynamic allocation can be watched.
-        const int perTick = std::max(1, static_cast<int>(replayBatches_.size() / 100));
-        for (int k = 0; k < perTick && replayNext_ < replayBatches_.size(); ++k, ++replayNext_)
+        // Replays the solver's recorded batches at the chosen pace (batches per second), so the
+        // dynamic allocation can be watched although the solve itself took a millisecond.
+        replayDue_ += replayPace_->value() * replayTimer_.interval() / 1000.0;
+        for (; replayDue_ >= 1.0 && replayNext_ < replayBatches_.size(); replayDue_ -= 1.0, ++replayNext_)
             for (int i : replayBatches_[replayNext_])
                 if (i < colours_.size()) colours_[i] = kWorkerColours[std::max<int>(0, ik_->result.points[static_cast<std::size_t>(i)].worker) % 8];
         armCanvas_->setPointColours(colours_);
@@ -329,6 +337,7 @@ void MainWindow::buildActions()
         if (!ik_ || recordedBatches_.empty()) return;
         replayBatches_ = recordedBatches_;
         replayNext_ = 0;
+        replayDue_ = 0.0;
         colours_.fill(qRgb(200, 200, 200));
         replayTimer_.start(40);
     });
@@ -464,7 +473,6 @@ void MainWindow::solveIk()
     }
     colours_ = QVector<QRgb>(points, 0);
     recordedBatches_.clear();
-    recordedWorkers_.clear();
     plots_.beginIk(points, p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
     runs_.startIk(p);
 }
@@ -597,6 +605,26 @@ void MainWindow::showAt(int index)
     }
 }
 
+void MainWindow::showAtTime(double t)
+{
+    // Between samples the planner's motion is the interval's constant acceleration:
+    // q(tau) = q_k + w_k tau + v_k tau^2 / 2, so the animation shows the planned motion itself.
+    const auto run = al_ ? al_ : ipopt_;
+    if (!run || planStale_) return;
+    const auto& s = run->samples;
+    std::size_t k = 0;
+    while (k + 1 < s.size() && s[k + 1].t <= t) ++k;
+    const double tau = k + 1 < s.size() ? std::clamp(t - s[k].t, 0.0, s[k].h) : 0.0;
+    const Eigen::VectorXd q = s[k].p + tau * s[k].w + 0.5 * tau * tau * s[k].v;
+    {
+        const QSignalBlocker quiet(scrub_);  // the slider follows; it does not redraw at the sample
+        scrub_->setValue(static_cast<int>(k));
+    }
+    if (run->robot == ProjectRobot::SerialArm) armCanvas_->setRobot(toQt(jointPositions(doc_.project().arm.arm, q)));
+    else pkmCanvas_->setPose(QPointF(q[0], q[1]));
+    scrubLabel_->setText(tr("t = %1 s (interval %2)").arg(t, 0, 'f', 3).arg(k));
+}
+
 void MainWindow::animate()
 {
     // Real-time playback of the plan (times the chosen speed); along the IK path otherwise.
@@ -604,11 +632,9 @@ void MainWindow::animate()
     const double speed = speeds[std::clamp(speedCombo_->currentIndex(), 0, 4)];
     const auto run = al_ ? al_ : ipopt_;
     if (run && !planStale_) {
-        playTime_ += 0.03 * speed;
+        playTime_ += playTimer_.interval() / 1000.0 * speed;
         if (playTime_ > run->travelTime) playTime_ = 0.0;
-        int k = 0;
-        while (k + 1 < static_cast<int>(run->samples.size()) && run->samples[static_cast<std::size_t>(k + 1)].t <= playTime_) ++k;
-        scrub_->setValue(k);
+        showAtTime(playTime_);
     } else if (scrub_->maximum() > 0) {
         scrub_->setValue((scrub_->value() + std::max(1, static_cast<int>(5 * speed))) % (scrub_->maximum() + 1));
     }

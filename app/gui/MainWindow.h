@@ -20,6 +20,7 @@ class QComboBox;
 class QLabel;
 class QProgressBar;
 class QSlider;
+class QSpinBox;
 class QStackedWidget;
 class QTableView;
 class QToolButton;
@@ -61,6 +62,8 @@ public:
     QStringList exportPlots(const QString& dir);
     /// Draws the robot at path point / sample `index` (the animation's scrub position).
     void showAt(int index);
+    /// Draws the robot on the planned motion at time t (s), between samples too.
+    void showAtTime(double t);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -93,7 +96,7 @@ private:
     RunController runs_;
     PlotBoard plots_;
     std::unique_ptr<Autosave> autosave_;
-    QTimer autosaveTimer_, playTimer_, replayTimer_;
+    QTimer playTimer_, replayTimer_;
     QElapsedTimer runClock_;
 
     QStackedWidget* canvasStack_ = nullptr;
@@ -102,6 +105,7 @@ private:
     ProjectEditors* editors_ = nullptr;
     QComboBox* speedCombo_ = nullptr;
     QSlider* scrub_ = nullptr;
+    QSpinBox* replayPace_ = nullptr;
     QLabel* scrubLabel_ = nullptr;
     QMap<QString, QAction*> actions_;
     QMenu* recentMenu_ = nullptr;
@@ -113,8 +117,8 @@ private:
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
     QVector<QRgb> colours_;
-    std::vector<std::vector<int>> replayBatches_, recordedBatches_;
-    std::vector<int> recordedWorkers_;
+    std::vector<std::vector<int>> replayBatches_, recordedBatches_;  ///< the solver's batches, in arrival order
+    double replayDue_ = 0.0;  ///< batches owed to the replay at its pace
     std::size_t replayNext_ = 0;
     bool planStale_ = false;
     int dragId_ = 0;

@@ -113,6 +113,7 @@ void RunController::startIk(const Project& project)
             f.dof = dof;
             f.solved = b.solved;
             f.total = b.total;
+            f.batchSizes.push_back(static_cast<int>(b.indices.size()));
             for (std::size_t j = 0; j < b.indices.size(); ++j) {
                 f.indices.push_back(static_cast<int>(b.indices[j]));
                 f.records.push_back(b.record(j));

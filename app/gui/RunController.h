@@ -25,6 +25,9 @@ struct LiveIkBatch {
     std::vector<int> indices;
     std::vector<PointRecord> records;
     std::vector<double> joints;  ///< dof values per point, in the order of indices
+    /// Sizes of the solver's own batches in this tick, in arrival order (a 1000-point solve fits
+    /// in one tick; the replay shows its batches one by one).
+    std::vector<int> batchSizes;
     int dof = 0;
     std::size_t solved = 0, total = 0;
 };
