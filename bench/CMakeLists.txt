@@ -21,3 +21,8 @@ if(NLopt_FOUND)
 else()
   message(STATUS "variplan-bench: NLopt not found (apt-get install libnlopt-cxx-dev), planning peer skipped")
 endif()
+
+# variplan-gui-bench: the window's overhead on the core (live solve, replot rate, drag latency).
+qt_add_executable(variplan-gui-bench gui_bench.cpp)
+set_target_properties(variplan-gui-bench PROPERTIES MACOSX_BUNDLE OFF)
+target_link_libraries(variplan-gui-bench PRIVATE variplan_gui variplan_warnings)

@@ -1,11 +1,12 @@
 #include "ArmCanvas.h"
 
 #include <QKeyEvent>
-#include <QMap>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <climits>
 #include <cmath>
+#include <vector>
 
 namespace variplan::widgets {
 
@@ -24,6 +25,7 @@ void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
 {
     const bool first = path_.isEmpty() && !points.isEmpty();
     path_ = points;
+    screenPath_.clear();
     if (first) fitAll();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
@@ -75,20 +77,44 @@ void ArmCanvas::paintEvent(QPaintEvent*)
         p.setPen(QPen(QColor(70, 130, 200, 120), 1, Qt::DashLine));
         p.drawPath(ring);
     }
-    // The path: one polyline, then its points grouped by colour (one draw call per colour).
+    // The path: one polyline, then its points grouped by colour (one draw call per colour). At
+    // 10^5 points most fall on the same pixel: a vertex or point on the pixel of the one drawn
+    // before it is skipped, and the dots are square and not antialiased (measured: round,
+    // antialiased dots spent most of a live 10^5-point solve's GUI time in QBezier).
     if (!path_.isEmpty()) {
         QPolygonF line;
-        for (const QPointF& w : path_) line << toScreen(w);
-        if (closed_) line << line.front();
+        QPoint lastPixel(INT_MIN, INT_MIN);
+        std::vector<std::pair<QRgb, QPolygonF>> groups;  // a handful of colours: a linear search is fastest
+        std::vector<QPoint> lastOfGroup;
+        if (screenPath_.size() != path_.size()) {
+            screenPath_.resize(path_.size());
+            for (qsizetype i = 0; i < path_.size(); ++i) screenPath_[i] = toScreen(path_[i]);
+        }
+        for (qsizetype i = 0; i < path_.size(); ++i) {
+            const QPointF s = screenPath_[i];
+            const QPoint pixel = s.toPoint();
+            if (pixel != lastPixel || i + 1 == path_.size()) line << s;
+            lastPixel = pixel;
+            const QRgb c = i < colours_.size() ? colours_[i] : 0;
+            if (c == 0) continue;
+            std::size_t g = 0;
+            while (g < groups.size() && groups[g].first != c) ++g;
+            if (g == groups.size()) {
+                groups.push_back({c, {}});
+                lastOfGroup.push_back(QPoint(INT_MIN, INT_MIN));
+            }
+            if (pixel != lastOfGroup[g]) groups[g].second << s;
+            lastOfGroup[g] = pixel;
+        }
+        if (closed_ && !line.isEmpty()) line << line.front();
         p.setPen(QPen(QColor(120, 120, 130), 1.2));
         p.drawPolyline(line);
-        QMap<QRgb, QPolygonF> groups;
-        for (qsizetype i = 0; i < path_.size(); ++i)
-            if (i < colours_.size() && colours_[i] != 0) groups[colours_[i]] << line[i];
-        for (auto it = groups.cbegin(); it != groups.cend(); ++it) {
-            p.setPen(QPen(QColor::fromRgb(it.key()), 4.0, Qt::SolidLine, Qt::RoundCap));
-            p.drawPoints(it.value());
+        p.setRenderHint(QPainter::Antialiasing, false);
+        for (const auto& [c, points] : groups) {
+            p.setPen(QPen(QColor::fromRgb(c), 4.0, Qt::SolidLine, Qt::SquareCap));
+            p.drawPoints(points);
         }
+        p.setRenderHint(QPainter::Antialiasing, true);
     }
     if (!planned_.isEmpty()) {
         QPolygonF line;

@@ -53,6 +53,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent*) override { fitAll(); }
+    void viewChanged() override { screenPath_.clear(); }
 
 private:
     int waypointAt(QPointF screen) const;
@@ -62,6 +63,9 @@ private:
     Tool tool_ = Tool::Select;
     QVector<QPointF> path_, waypoints_, robot_, planned_, stroke_;
     QVector<QRgb> colours_;
+    /// The path in screen coordinates, kept while the view and the path stay (a live run repaints
+    /// every 30 ms with only the colours changed).
+    QPolygonF screenPath_;
     QVector<int> passages_;
     bool closed_ = false, stale_ = false;
     double inner_ = 0.0, reach_ = 0.0;

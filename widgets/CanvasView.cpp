@@ -30,6 +30,7 @@ void CanvasView::fitTo(const QRectF& world)
     centre_ = world.center();
     const double w = std::max(1, width()), h = std::max(1, height());
     scale_ = 0.85 * std::min(w / world.width(), h / world.height());
+    viewChanged();
     update();
 }
 
@@ -41,6 +42,7 @@ void CanvasView::wheelEvent(QWheelEvent* event)
     scale_ = std::clamp(scale_ * factor, 5.0, 1e6);
     const QPointF moved = toWorld(event->position());
     centre_ += anchor - moved;
+    viewChanged();
     update();
     event->accept();
 }
@@ -59,6 +61,7 @@ bool CanvasView::panMove(QMouseEvent* event)
     const QPointF d = event->position() - panLast_;
     panLast_ = event->position();
     centre_ -= QPointF(d.x() / scale_, -d.y() / scale_);
+    viewChanged();
     update();
     return true;
 }

@@ -27,6 +27,8 @@ protected:
     bool panPress(QMouseEvent* event);
     bool panMove(QMouseEvent* event);
     bool panRelease(QMouseEvent* event);
+    /// Called whenever the world-to-screen transform changes (zoom, pan, fit): drop screen caches.
+    virtual void viewChanged() {}
     /// Light metric grid with 0.1 m / 1 m lines and a scale label.
     void paintGrid(class QPainter& painter) const;
 

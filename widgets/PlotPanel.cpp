@@ -80,7 +80,8 @@ QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, boo
     g->setPen(QPen(colour, 1.6));
     if (scatter) {
         g->setLineStyle(QCPGraph::lsNone);
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, 4));
+        // Squares, not discs: a disc is a curve to stroke, and 10^5 of them cost a replot most of its time.
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour, colour, 3));
     }
     g->setAdaptiveSampling(true);
     return g;

@@ -480,7 +480,7 @@ void MainWindow::solveIk()
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
     ik_ = run;
-    plots_.showIk(*run, doc_.project().arm.arm, run->result.cancelled);
+    plots_.showIk(*run, doc_.project().arm.arm, run->result.cancelled, true);
     colourPoints();
     scrub_->setRange(0, std::max(0, static_cast<int>(run->result.size()) - 1));
     showAt(std::min(scrub_->value(), scrub_->maximum()));
@@ -523,7 +523,7 @@ void MainWindow::liveResolve()
         return;
     }
     colourPoints();
-    plots_.showIk(*ik_, p.arm.arm, false);
+    plots_.showIk(*ik_, p.arm.arm, false, false);
     showAt(std::min(scrub_->value(), static_cast<int>(ik_->result.size()) - 1));
     armCanvas_->repaint();
 }

@@ -54,40 +54,60 @@ widgets::PlotPanel* PlotBoard::panel(const QString& name) const
 
 void PlotBoard::beginIk(int points, int dof, int workers)
 {
-    index_.resize(points);
-    for (int i = 0; i < points; ++i) index_[i] = i;
-    errorMm_ = QVector<double>(points, kNaN);
-    iterations_ = QVector<double>(points, kNaN);
-    jointsDeg_.assign(static_cast<std::size_t>(dof), QVector<double>(points, kNaN));
+    // Every graph holds all the path's points from the start (NaN: not solved yet, drawn as a
+    // gap), and a batch writes its points in place: a tick costs its batch, not the path
+    // (measured: copying 10^5-point arrays into five graphs every 30 ms starved the GUI thread).
+    points_ = points;
+    pointsSet_ = 0;
+    ranges_ = {};
     workerPoints_ = QVector<double>(std::max(1, workers), 0.0);
+    QVector<double> index(points), nan(points, kNaN);
+    for (int i = 0; i < points; ++i) index[i] = i;
     auto* e = panel("Error and iterations");
     e->clearAll();
     e->graph(0, "error [mm]", colour(0), false, true);
     e->graph(1, "iterations", colour(1), true, true);
     auto* j = panel("Joint angles");
     j->clearAll();
-    for (int i = 0; i < dof; ++i) j->graph(i, QString("q%1").arg(i + 1), colour(i));
+    for (int d = 0; d < dof; ++d) j->graph(d, QString("q%1").arg(d + 1), colour(d));
+    errorPlot_ = e->plot();
+    jointPlot_ = j->plot();
+    for (QCustomPlot* plot : {e->plot(), j->plot()}) {
+        for (int g = 0; g < plot->graphCount(); ++g) plot->graph(g)->setData(index, nan, true);
+        plot->xAxis->setRange(-0.5, std::max(1, points) - 0.5);
+    }
     panel("Workers")->clearAll();
 }
 
-void PlotBoard::addIkBatch(const LiveIkBatch& b)
+void PlotBoard::setIkPoint(int i, const PointRecord& r, const double* jointsRad, int dof)
 {
-    for (std::size_t k = 0; k < b.indices.size(); ++k) {
-        const int i = b.indices[k];
-        if (i >= errorMm_.size()) continue;
-        errorMm_[i] = b.records[k].error * 1e3;
-        iterations_[i] = b.records[k].iterations;
-        for (int d = 0; d < b.dof && d < static_cast<int>(jointsDeg_.size()); ++d)
-            jointsDeg_[static_cast<std::size_t>(d)][i] = b.joints[k * static_cast<std::size_t>(b.dof) + static_cast<std::size_t>(d)] * kDeg;
-        const int w = b.records[k].worker;
-        if (w >= workerPoints_.size()) workerPoints_.resize(w + 1);
-        if (w >= 0) workerPoints_[w] += 1;
+    if (i < 0 || i >= points_) return;
+    ++pointsSet_;
+    auto put = [i](QCPGraph* g, double v) { (g->data()->begin() + i)->value = v; };
+    QCustomPlot* e = errorPlot_;
+    QCustomPlot* j = jointPlot_;
+    put(e->graph(0), r.error * 1e3);
+    put(e->graph(1), r.iterations);
+    ranges_.error = std::max(ranges_.error, r.error * 1e3);
+    ranges_.iterations = std::max(ranges_.iterations, double(r.iterations));
+    for (int d = 0; d < dof && d < j->graphCount(); ++d) {
+        const double q = jointsRad[d] * kDeg;
+        put(j->graph(d), q);
+        ranges_.qMin = std::min(ranges_.qMin, q);
+        ranges_.qMax = std::max(ranges_.qMax, q);
     }
+    if (r.worker >= workerPoints_.size()) workerPoints_.resize(r.worker + 1);
+    if (r.worker >= 0) workerPoints_[r.worker] += 1;
+}
+
+void PlotBoard::replotIk()
+{
+    // Axis ranges from the running extremes (a rescale would scan every point on every tick).
     auto* e = panel("Error and iterations");
-    e->setData(0, index_, errorMm_);
-    e->setData(1, index_, iterations_);
+    e->plot()->yAxis->setRange(0.0, std::max(1e-9, 1.1 * ranges_.error));
+    e->plot()->yAxis2->setRange(0.0, std::max(1.0, 1.1 * ranges_.iterations));
     auto* j = panel("Joint angles");
-    for (std::size_t d = 0; d < jointsDeg_.size(); ++d) j->setData(static_cast<int>(d), index_, jointsDeg_[d]);
+    if (ranges_.qMin <= ranges_.qMax) j->plot()->yAxis->setRange(ranges_.qMin - 5.0, ranges_.qMax + 5.0);
     auto* w = panel("Workers");
     auto* bars = w->plot()->plottableCount() > 0 ? qobject_cast<QCPBars*>(w->plot()->plottable(0)) : nullptr;
     if (!bars) {
@@ -98,25 +118,32 @@ void PlotBoard::addIkBatch(const LiveIkBatch& b)
     QVector<double> ws(workerPoints_.size());
     for (int i = 0; i < ws.size(); ++i) ws[i] = i;
     bars->setData(ws, workerPoints_);
-    e->refresh();
-    j->refresh();
     w->refresh();
+    for (auto* p : {e, j}) p->plot()->replot(QCustomPlot::rpQueuedReplot);
 }
 
-void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled)
+void PlotBoard::addIkBatch(const LiveIkBatch& b)
+{
+    for (std::size_t k = 0; k < b.indices.size(); ++k)
+        setIkPoint(b.indices[k], b.records[k], b.joints.data() + k * static_cast<std::size_t>(b.dof), b.dof);
+    replotIk();
+}
+
+void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn)
 {
     const TrajectoryResult& r = run.result;
     const int n = static_cast<int>(r.size());
-    beginIk(n, arm.dof(), r.threads);
-    LiveIkBatch all;
-    all.dof = arm.dof();
-    for (int i = 0; i < n; ++i) {
-        if (r.points[static_cast<std::size_t>(i)].status == IkStatus::NotSolved) continue;
-        all.indices.push_back(i);
-        all.records.push_back(r.points[static_cast<std::size_t>(i)]);
-        for (int d = 0; d < arm.dof(); ++d) all.joints.push_back(r.joints(d, i));
+    // After a live run the batches have drawn every point already; otherwise (a re-solve while
+    // dragging) draw them all now.
+    if (!pointsAlreadyDrawn || points_ != n || pointsSet_ != static_cast<int>(r.solvedCount())) {
+        beginIk(n, arm.dof(), r.threads);
+        for (int i = 0; i < n; ++i)
+            if (r.points[static_cast<std::size_t>(i)].status != IkStatus::NotSolved)
+                setIkPoint(i, r.points[static_cast<std::size_t>(i)], r.joints.col(i).data(), arm.dof());
+        replotIk();
     }
-    addIkBatch(all);
+    QVector<double> index(n);
+    for (int i = 0; i < n; ++i) index[i] = i;
     // Manipulability along the path, from the solved joints.
     QVector<double> m(n, kNaN);
     for (int i = 0; i < n; ++i)
@@ -126,7 +153,7 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled)
     mp->plot()->xAxis->setLabel("path point");
     mp->plot()->yAxis->setLabel("manipulability sqrt(det J J^T) [m²]");
     mp->graph(0, "manipulability", colour(2));
-    mp->setData(0, index_, m);
+    mp->setData(0, index, m);
     mp->refresh();
     const QString note = cancelled ? QObject::tr("partial: cancelled at %1 of %2 points").arg(r.solvedCount()).arg(n) : QString();
     for (const char* name : {"Error and iterations", "Joint angles", "Workers"}) panel(name)->setNote(note);

@@ -7,7 +7,10 @@
 #include "PlotPanel.h"
 
 #include <QMap>
+
+class QCustomPlot;
 #include <QString>
+#include <limits>
 #include <vector>
 
 namespace variplan::gui {
@@ -22,7 +25,9 @@ public:
     /// A new IK run of `points` points with `dof` joints: live buffers reset.
     void beginIk(int points, int dof, int workers);
     void addIkBatch(const LiveIkBatch& batch);
-    void showIk(const IkRun& run, const SerialArm& arm, bool cancelled);
+    /// The finished IK: every point (unless the live batches of this run drew them already),
+    /// manipulability, notes.
+    void showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn);
     void beginPlan(bool keepOtherSolver);
     void addPlanProgress(const std::vector<PlanProgress>& reports);
     void showPlan(const PlanRun& run, const Project& project);
@@ -36,9 +41,17 @@ public:
 private:
     widgets::PlotPanel* add(const QString& name, const QString& x, const QString& y);
     std::vector<widgets::PlotPanel*> panels_;
-    // Live IK buffers (NaN where not solved yet).
-    QVector<double> index_, errorMm_, iterations_;
-    std::vector<QVector<double>> jointsDeg_;
+    /// Writes one solved point into the IK graphs, in place.
+    void setIkPoint(int index, const PointRecord& record, const double* jointsRad, int dof);
+    void replotIk();
+    QCustomPlot* errorPlot_ = nullptr;  ///< looked up once per run, not once per point
+    QCustomPlot* jointPlot_ = nullptr;
+    int points_ = 0;
+    int pointsSet_ = 0;  ///< points written since beginIk (the live batches)
+    struct IkRanges {
+        double error = 0.0, iterations = 0.0;
+        double qMin = std::numeric_limits<double>::infinity(), qMax = -std::numeric_limits<double>::infinity();
+    } ranges_;
     QVector<double> workerPoints_;
     // Convergence history per solver.
     QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_;

@@ -89,6 +89,7 @@ private:
         int generation = 0;
     };
     Feed feed_;
+    LiveIkBatch spareIk_;  ///< the GUI side of the IK double buffer
     QTimer drainTimer_;
     std::vector<std::thread> threads_;
     std::shared_ptr<CancelToken> cancel_;
