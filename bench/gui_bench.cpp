@@ -16,7 +16,6 @@
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -61,9 +60,9 @@ int main(int argc, char** argv)
     waitForRuns(w);
     std::vector<double> headless, copying, live, liveSolver;
     for (int r = 0; r < repeats; ++r) {
-        const auto t0 = std::chrono::steady_clock::now();
+        // Solver wall times throughout (TrajectoryResult::wallSeconds), so the rows compare the same span.
         const IkRun run = runIk(w.document().project());
-        headless.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        headless.push_back(run.result.wallSeconds);
         // The same solve with a callback that copies each batch as the window's feed does, no GUI.
         std::mutex m;
         LiveIkBatch feed;
@@ -90,7 +89,7 @@ int main(int argc, char** argv)
     }
     const double h = median(headless), c = median(copying), l = median(live), ls = median(liveSolver);
     std::printf("1. live 10^5-point IK solve (Newton, %d threads, median of %d)\n"
-                "   headless runIk                         %8.2f ms\n"
+                "   headless, solver wall time             %8.2f ms\n"
                 "   headless, batches copied as the feed   %8.2f ms  (%+.1f %%)\n"
                 "   window, solver wall time               %8.2f ms  (%+.1f %%: the GUI thread drains and paints on the same cores)\n"
                 "   window, click to plotted               %8.2f ms  (%+.1f %%: thread start, drain ticks, final plots and repaint)\n",
