@@ -15,10 +15,12 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
+#include <QThread>
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <qcustomplot.h>
 #include <mutex>
 #include <vector>
@@ -52,49 +54,49 @@ int main(int argc, char** argv)
     w.show();
     QApplication::processEvents();
 
-    // 1. Live-solve overhead, 10^5 points, Newton, one worker per core.
-    w.document().edit("bench", [](Project& p) {
-        p.arm.method = IkMethod::Newton;
-        p.arm.pathSpec.count = 100000;
-    });
-    waitForRuns(w);
-    std::vector<double> headless, copying, live, liveSolver;
-    for (int r = 0; r < repeats; ++r) {
-        // Solver wall times throughout (TrajectoryResult::wallSeconds), so the rows compare the same span.
-        const IkRun run = runIk(w.document().project());
-        headless.push_back(run.result.wallSeconds);
-        // The same solve with a callback that copies each batch as the window's feed does, no GUI.
-        std::mutex m;
-        LiveIkBatch feed;
-        const IkRun fed = runIk(w.document().project(), [&](const ProgressBatch& b) {
-            std::lock_guard lock(m);
-            if (feed.indices.capacity() < b.total) {  // as the feed: room for the whole path, once
-                feed.indices.reserve(b.total);
-                feed.records.reserve(b.total);
-                feed.joints.reserve(3 * b.total);
-            }
-            for (std::size_t j = 0; j < b.indices.size(); ++j) {
-                feed.indices.push_back(static_cast<int>(b.indices[j]));
-                feed.records.push_back(b.record(j));
-                const auto q = b.joints(j);
-                feed.joints.insert(feed.joints.end(), q.data(), q.data() + q.size());
-            }
+    // 1. Live-solve overhead, 10^5 points, Newton: one worker per core (the GUI thread competes
+    //    with them for the cores), then one core left to the GUI thread. The headless and the
+    //    window's solves alternate, so both see the same machine state.
+    auto cpuMs = [] {
+        timespec c{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
+        return c.tv_sec * 1e3 + c.tv_nsec * 1e-6;
+    };
+    const int cores = std::max(1, QThread::idealThreadCount());
+    std::printf("1. live 10^5-point IK solve (Newton), median of %d; solver wall times unless said\n", repeats);
+    for (const int threads : cores > 1 ? std::vector<int>{cores, cores - 1} : std::vector<int>{1}) {
+        w.document().edit("bench", [threads](Project& p) {
+            p.arm.method = IkMethod::Newton;
+            p.arm.pathSpec.count = 100000;
+            p.arm.trajectory.threads = threads;
         });
-        copying.push_back(fed.result.wallSeconds);
-        QElapsedTimer t;
-        t.start();
-        runAndWait(w, "solveIk");
-        live.push_back(t.nsecsElapsed() * 1e-9);
-        liveSolver.push_back(w.lastIk()->result.wallSeconds);
+        waitForRuns(w);
+        runAndWait(w, "solveIk");  // the window's buffers exist from here on, as in a session
+        std::vector<double> headless, live, liveSolver, guiCpu;
+        for (int r = 0; r < repeats; ++r) {
+            headless.push_back(runIk(w.document().project()).result.wallSeconds);
+            double cpuAtStart = 0.0, cpuAtEnd = 0.0;
+            const auto k0 = QObject::connect(&w.runs(), &RunController::started, [&] { cpuAtStart = cpuMs(); });
+            const auto k1 = QObject::connect(&w.runs(), &RunController::ikFinished, [&] { cpuAtEnd = cpuMs(); });
+            QElapsedTimer t;
+            t.start();
+            runAndWait(w, "solveIk");
+            live.push_back(t.nsecsElapsed() * 1e-9);
+            QObject::disconnect(k0);
+            QObject::disconnect(k1);
+            liveSolver.push_back(w.lastIk()->result.wallSeconds);
+            guiCpu.push_back(cpuAtEnd - cpuAtStart);
+        }
+        const double h = median(headless), l = median(live), ls = median(liveSolver);
+        std::printf("   %d worker%s%s\n"
+                    "     headless                         %8.2f ms\n"
+                    "     from the window                  %8.2f ms  (%+.1f %%)\n"
+                    "     window, click to plotted         %8.2f ms  (thread start, drain ticks, final plots, repaint)\n"
+                    "     GUI thread CPU, start to handled %8.2f ms\n",
+                    threads, threads > 1 ? "s" : "", threads < cores ? " (a core left to the GUI thread)" : " (one per core)",
+                    h * 1e3, ls * 1e3, 100 * (ls / h - 1), l * 1e3, median(guiCpu));
     }
-    const double h = median(headless), c = median(copying), l = median(live), ls = median(liveSolver);
-    std::printf("1. live 10^5-point IK solve (Newton, %d threads, median of %d)\n"
-                "   headless, solver wall time             %8.2f ms\n"
-                "   headless, batches copied as the feed   %8.2f ms  (%+.1f %%)\n"
-                "   window, solver wall time               %8.2f ms  (%+.1f %%: the GUI thread drains and paints on the same cores)\n"
-                "   window, click to plotted               %8.2f ms  (%+.1f %%: thread start, drain ticks, final plots and repaint)\n",
-                w.document().project().arm.trajectory.resolvedThreads(), repeats, h * 1e3, c * 1e3, 100 * (c / h - 1),
-                ls * 1e3, 100 * (ls / h - 1), l * 1e3, 100 * (l / h - 1));
+    w.document().edit("bench", [](Project& p) { p.arm.trajectory.threads = 0; });
 
     // 2. Replots while a run feeds data: the seed solver on 4 x 10^5 points (about 2 s).
     w.document().edit("bench", [](Project& p) {
@@ -105,10 +107,20 @@ int main(int argc, char** argv)
     std::vector<double> replotTimes;
     QElapsedTimer clock;
     QCustomPlot* plot = w.plots().panel("Error and iterations")->plot();
-    const auto connection = QObject::connect(plot, &QCustomPlot::afterReplot, [&] { replotTimes.push_back(clock.nsecsElapsed() * 1e-9); });
+    // A replot's instant is its start (the window spaces the starts; a replot's own length varies).
+    const auto connection = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotTimes.push_back(clock.nsecsElapsed() * 1e-9); });
+    double replotBusy = 0.0, replotStart = 0.0;
+    const auto c1 = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotStart = clock.nsecsElapsed() * 1e-9; });
+    const auto c2 = QObject::connect(plot, &QCustomPlot::afterReplot, [&] { replotBusy += clock.nsecsElapsed() * 1e-9 - replotStart; });
+    timespec cpu0{}, cpu1{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
     clock.start();
     runAndWait(w, "solveIk");
     const double runSeconds = clock.nsecsElapsed() * 1e-9;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+    QObject::disconnect(c1);
+    QObject::disconnect(c2);
+    const double guiCpu = (cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * (cpu1.tv_nsec - cpu0.tv_nsec);
     QObject::disconnect(connection);
     int mostIn30ms = 0;
     for (std::size_t i = 0; i < replotTimes.size(); ++i) {
@@ -122,6 +134,8 @@ int main(int argc, char** argv)
                 "   %zu replots: %.1f per second, at most %d in any 30 ms, median gap %.1f ms, largest gap %.1f ms\n",
                 runSeconds, replotTimes.size(), replotTimes.size() / runSeconds, mostIn30ms, median(gaps) * 1e3,
                 gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()) * 1e3);
+    std::printf("   GUI thread CPU %.0f ms (%.1f ms per replot), inside this plot's replot %.0f ms\n", guiCpu * 1e3,
+                replotTimes.empty() ? 0.0 : guiCpu * 1e3 / replotTimes.size(), replotBusy * 1e3);
 
     // 3. Drag re-solve latency: a drawn path of 1000 points, 200 mouse moves.
     w.document().edit("bench", [](Project& p) {

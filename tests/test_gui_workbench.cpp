@@ -5,6 +5,7 @@
 #include "FieldForm.h"
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
+#include "LiveSeries.h"
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
@@ -26,6 +27,8 @@
 #include <QToolButton>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
+#include <numeric>
 #include <qcustomplot.h>
 
 using namespace variplan;
@@ -100,6 +103,89 @@ private slots:
             QCOMPARE(joints->value(2, i), headless.result.joints(2, i) * 180.0 / M_PI);
         }
         QVERIFY(w.statusSummary().contains("300/300 solved"));
+    }
+
+    void aLiveSeriesHoldsBinsWhileRunningAndEveryPointAfterwards()
+    {
+        QCustomPlot plot;
+        QCPGraph* g = plot.addGraph();
+        widgets::LiveSeries series;
+        series.begin(g, 10000, 100);  // bins of 100 points: two data points each
+        QVERIFY(series.binned());
+        QCOMPARE(series.binSize(), 100);
+        QCOMPARE(g->dataCount(), 200);
+        QVERIFY(std::isnan(g->data()->at(0)->value));
+        for (int i : {250, 210, 299, 205}) series.set(i, i * 0.5);  // bin 2, in any order
+        QCOMPARE(g->data()->at(4)->key, 200.0);
+        QCOMPARE(g->data()->at(4)->value, 102.5);  // the bin's minimum at its first index
+        QCOMPARE(g->data()->at(5)->key, 299.0);
+        QCOMPARE(g->data()->at(5)->value, 149.5);  // its maximum at its last index
+        QVERIFY(std::isnan(g->data()->at(6)->value));
+        QCOMPARE(series.minimum(), 102.5);
+        QCOMPARE(series.maximum(), 149.5);
+        series.finish();
+        QCOMPARE(g->dataCount(), 10000);
+        QCOMPARE(g->data()->at(210)->value, 105.0);
+        QVERIFY(std::isnan(g->data()->at(211)->value));
+        // The next run of the same size starts from NaN again (the containers are reused).
+        series.begin(g, 10000, 100);
+        QCOMPARE(g->dataCount(), 200);
+        series.finish();
+        QVERIFY(std::isnan(g->data()->at(210)->value));
+        // Small series are never binned.
+        series.begin(g, 150, 100);
+        QVERIFY(!series.binned());
+        QCOMPARE(g->dataCount(), 150);
+    }
+
+    void aLargeLiveSolveEndsWithEveryPointPlotted()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w, 20000);
+        QVERIFY(runAndWait(w, "solveIk"));
+        const IkRun headless = runIk(w.document().project());
+        auto* errors = w.plots().panel("Error and iterations");
+        auto* joints = w.plots().panel("Joint angles");
+        QCOMPARE(errors->pointCount(0), 20000);
+        QCOMPARE(joints->pointCount(1), 20000);
+        for (int i = 0; i < 20000; i += 997) {
+            QCOMPARE(errors->value(0, i), headless.result.points[static_cast<std::size_t>(i)].error * 1e3);
+            QCOMPARE(joints->value(1, i), headless.result.joints(1, i) * 180.0 / M_PI);
+        }
+    }
+
+    void pointsRecolouredOneBatchAtATimeLookAsIfRedrawnWhole()
+    {
+        // The canvas draws a live batch into its cached layer; the result must be the image a
+        // full redraw gives (batches in path order here, so overlapping dots stack the same way).
+        QVector<QPointF> path;
+        for (int i = 0; i < 400; ++i) path << QPointF(0.4 + 0.3 * std::cos(i * 0.0157), 0.4 + 0.3 * std::sin(i * 0.0157));
+        QVector<QRgb> colours(400);
+        for (int i = 0; i < 400; ++i) colours[i] = qRgb(40 * (i / 100), 200 - 40 * (i / 100), 90);
+        widgets::ArmCanvas live, whole;
+        for (auto* c : {&live, &whole}) {
+            c->resize(500, 400);
+            c->setPath(path, false);
+            c->fitAll();
+        }
+        live.setPointColours(QVector<QRgb>(400, 0));
+        (void)live.grab();  // the layer exists, with no point drawn
+        std::vector<int> indices(400);
+        std::iota(indices.begin(), indices.end(), 0);
+        for (std::size_t b = 0; b < 4; ++b) {
+            for (std::size_t k = 100 * b; k < 100 * (b + 1); ++k) live.pointColours()[indices[k]] = colours[indices[k]];
+            live.pointsRecoloured(indices, 100 * b, 100 * (b + 1));
+        }
+        whole.setPointColours(colours);
+        const QImage a = live.grab().toImage(), b = whole.grab().toImage();
+        QCOMPARE(a.size(), b.size());
+        QVERIFY(a == b);
+        // And a dot sits where its point is.
+        const QPoint at = whole.toScreen(path[150]).toPoint();
+        QCOMPARE(QColor(b.pixel(at)).rgb(), colours[150]);
     }
 
     void clickedWaypointsAndAFreeHandStrokeBecomeTheDrawnPath()

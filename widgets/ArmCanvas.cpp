@@ -26,6 +26,7 @@ void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
     const bool first = path_.isEmpty() && !points.isEmpty();
     path_ = points;
     screenPath_.clear();
+    layerValid_ = false;
     if (first) fitAll();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
@@ -37,7 +38,78 @@ void ArmCanvas::setWaypoints(const QVector<QPointF>& w)
     if (selected_ >= waypoints_.size()) selected_ = -1;
     update();
 }
-void ArmCanvas::setPointColours(const QVector<QRgb>& c) { colours_ = c; update(); }
+void ArmCanvas::setPointColours(const QVector<QRgb>& c)
+{
+    colours_ = c;
+    refreshPointColours();
+}
+void ArmCanvas::refreshPointColours()
+{
+    layerValid_ = false;
+    update();
+}
+
+void ArmCanvas::pointsRecoloured(const std::vector<int>& indices, std::size_t begin, std::size_t end)
+{
+    if (layerValid_)
+        for (std::size_t k = begin; k < end && k < indices.size(); ++k) {
+            const int i = indices[k];
+            if (i >= 0 && i < path_.size() && i < colours_.size() && colours_[i] != 0) drawDot(screenPath_[i], colours_[i]);
+        }
+    update();
+}
+
+void ArmCanvas::ensureScreenPath()
+{
+    if (screenPath_.size() == path_.size()) return;
+    screenPath_.resize(path_.size());
+    for (qsizetype i = 0; i < path_.size(); ++i) screenPath_[i] = toScreen(path_[i]);
+}
+
+void ArmCanvas::drawDot(QPointF screen, QRgb colour)
+{
+    // A 4 px square written straight into the layer's pixels: a painter strokes every point
+    // with a wide pen (measured: most of a live run's canvas time), and a dot needs no blending.
+    const qreal dpr = layer_.devicePixelRatio();
+    const int side = std::max(1, static_cast<int>(std::lround(4 * dpr)));
+    const int x0 = static_cast<int>(std::floor(screen.x() * dpr)) - side / 2;
+    const int y0 = static_cast<int>(std::floor(screen.y() * dpr)) - side / 2;
+    const int x1 = std::min(layer_.width(), x0 + side), y1 = std::min(layer_.height(), y0 + side);
+    const QRgb pixel = qPremultiply(colour | 0xff000000u);
+    for (int y = std::max(0, y0); y < y1; ++y) {
+        auto* line = reinterpret_cast<QRgb*>(layer_.scanLine(y));
+        for (int x = std::max(0, x0); x < x1; ++x) line[x] = pixel;
+    }
+}
+
+void ArmCanvas::rebuildLayer()
+{
+    // One polyline (a vertex on the pixel of the one before it is skipped: at 10^5 points most
+    // are), then the points in path order.
+    const qreal dpr = devicePixelRatioF();
+    const QSize pixels = (QSizeF(size()) * dpr).toSize();
+    if (layer_.size() != pixels) layer_ = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+    layer_.setDevicePixelRatio(dpr);
+    layer_.fill(Qt::transparent);
+    layerValid_ = true;
+    ensureScreenPath();
+    QPainter p(&layer_);
+    p.setRenderHint(QPainter::Antialiasing);
+    QPolygonF line;
+    QPoint lastPixel(INT_MIN, INT_MIN);
+    for (qsizetype i = 0; i < path_.size(); ++i) {
+        const QPointF s = screenPath_[i];
+        const QPoint pixel = s.toPoint();
+        if (pixel != lastPixel || i + 1 == path_.size()) line << s;
+        lastPixel = pixel;
+    }
+    if (closed_ && !line.isEmpty()) line << line.front();
+    p.setPen(QPen(QColor(120, 120, 130), 1.2));
+    p.drawPolyline(line);
+    p.end();
+    for (qsizetype i = 0; i < path_.size() && i < colours_.size(); ++i)
+        if (colours_[i] != 0) drawDot(screenPath_[i], colours_[i]);
+}
 void ArmCanvas::setPassages(const QVector<int>& p) { passages_ = p; update(); }
 void ArmCanvas::setRobot(const QVector<QPointF>& j) { robot_ = j; update(); }
 void ArmCanvas::setWorkspace(double inner, double reach)
@@ -77,44 +149,11 @@ void ArmCanvas::paintEvent(QPaintEvent*)
         p.setPen(QPen(QColor(70, 130, 200, 120), 1, Qt::DashLine));
         p.drawPath(ring);
     }
-    // The path: one polyline, then its points grouped by colour (one draw call per colour). At
-    // 10^5 points most fall on the same pixel: a vertex or point on the pixel of the one drawn
-    // before it is skipped, and the dots are square and not antialiased (measured: round,
-    // antialiased dots spent most of a live 10^5-point solve's GUI time in QBezier).
+    // The path and its coloured points come from a cached layer: a live run recolours one batch
+    // per tick, and repainting 4 x 10^5 points on every tick starved the GUI thread.
     if (!path_.isEmpty()) {
-        QPolygonF line;
-        QPoint lastPixel(INT_MIN, INT_MIN);
-        std::vector<std::pair<QRgb, QPolygonF>> groups;  // a handful of colours: a linear search is fastest
-        std::vector<QPoint> lastOfGroup;
-        if (screenPath_.size() != path_.size()) {
-            screenPath_.resize(path_.size());
-            for (qsizetype i = 0; i < path_.size(); ++i) screenPath_[i] = toScreen(path_[i]);
-        }
-        for (qsizetype i = 0; i < path_.size(); ++i) {
-            const QPointF s = screenPath_[i];
-            const QPoint pixel = s.toPoint();
-            if (pixel != lastPixel || i + 1 == path_.size()) line << s;
-            lastPixel = pixel;
-            const QRgb c = i < colours_.size() ? colours_[i] : 0;
-            if (c == 0) continue;
-            std::size_t g = 0;
-            while (g < groups.size() && groups[g].first != c) ++g;
-            if (g == groups.size()) {
-                groups.push_back({c, {}});
-                lastOfGroup.push_back(QPoint(INT_MIN, INT_MIN));
-            }
-            if (pixel != lastOfGroup[g]) groups[g].second << s;
-            lastOfGroup[g] = pixel;
-        }
-        if (closed_ && !line.isEmpty()) line << line.front();
-        p.setPen(QPen(QColor(120, 120, 130), 1.2));
-        p.drawPolyline(line);
-        p.setRenderHint(QPainter::Antialiasing, false);
-        for (const auto& [c, points] : groups) {
-            p.setPen(QPen(QColor::fromRgb(c), 4.0, Qt::SolidLine, Qt::SquareCap));
-            p.drawPoints(points);
-        }
-        p.setRenderHint(QPainter::Antialiasing, true);
+        if (!layerValid_) rebuildLayer();
+        p.drawImage(QPointF(0, 0), layer_);
     }
     if (!planned_.isEmpty()) {
         QPolygonF line;

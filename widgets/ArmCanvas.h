@@ -8,7 +8,11 @@
 #include "CanvasView.h"
 
 #include <QColor>
+#include <QImage>
+#include <QPolygonF>
 #include <QVector>
+#include <utility>
+#include <vector>
 
 namespace variplan::widgets {
 
@@ -25,6 +29,13 @@ public:
     void setWaypoints(const QVector<QPointF>& waypoints);
     const QVector<QPointF>& waypoints() const { return waypoints_; }
     void setPointColours(const QVector<QRgb>& colours);  ///< one per path point (0 = not solved yet)
+    /// The same colours for in-place edits (a live run recolours one batch per tick: handing a
+    /// whole copy over would copy the path every tick). After editing, call pointsRecoloured()
+    /// with the indices changed, or refreshPointColours() when many changed.
+    QVector<QRgb>& pointColours() { return colours_; }
+    /// Draws the points indices[begin, end) in their current colours (cost: those points).
+    void pointsRecoloured(const std::vector<int>& indices, std::size_t begin, std::size_t end);
+    void refreshPointColours();
     void setPassages(const QVector<int>& pathIndices);
     /// Base, joints and end effector of the arm to draw (empty: none).
     void setRobot(const QVector<QPointF>& jointPositions);
@@ -53,12 +64,21 @@ protected:
     void mouseReleaseEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
     void resizeEvent(QResizeEvent*) override { fitAll(); }
-    void viewChanged() override { screenPath_.clear(); }
+    void viewChanged() override
+    {
+        screenPath_.clear();
+        layerValid_ = false;
+    }
 
 private:
     int waypointAt(QPointF screen) const;
     int passageAt(QPointF screen) const;
     int nearestPathPoint(QPointF world) const;
+    void ensureScreenPath();
+    /// The path's polyline and coloured points, drawn into layer_.
+    void rebuildLayer();
+    /// One point's square, into layer_.
+    void drawDot(QPointF screen, QRgb colour);
 
     Tool tool_ = Tool::Select;
     QVector<QPointF> path_, waypoints_, robot_, planned_, stroke_;
@@ -66,6 +86,9 @@ private:
     /// The path in screen coordinates, kept while the view and the path stay (a live run repaints
     /// every 30 ms with only the colours changed).
     QPolygonF screenPath_;
+    /// The path's polyline and points at the current view and size (transparent elsewhere).
+    QImage layer_;
+    bool layerValid_ = false;
     QVector<int> passages_;
     bool closed_ = false, stale_ = false;
     double inner_ = 0.0, reach_ = 0.0;

@@ -5,6 +5,7 @@ add_library(variplan_widgets STATIC
   ArmCanvas.h ArmCanvas.cpp
   PkmCanvas.h PkmCanvas.cpp
   PlotPanel.h PlotPanel.cpp
+  LiveSeries.h LiveSeries.cpp
   FieldForm.h FieldForm.cpp
   LinkTableModel.h LinkTableModel.cpp
 )

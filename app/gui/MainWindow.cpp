@@ -179,20 +179,16 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         actions_["cancel"]->setEnabled(true);
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
+        QVector<QRgb>& colours = armCanvas_->pointColours();
+        if (colours.size() != static_cast<qsizetype>(b.total)) colours = QVector<QRgb>(static_cast<qsizetype>(b.total), 0);
+        if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, doc_.project().arm.trajectory.resolvedThreads());
         plots_.addIkBatch(b);
-        for (std::size_t k = 0; k < b.indices.size(); ++k) {
-            const int i = b.indices[k];
-            if (i >= colours_.size()) continue;
-            colours_[i] = b.records[k].status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, b.records[k].worker) % 8];
-        }
-        // Record the batches for the replay (one entry per tick of the feed, in arrival order).
-        std::size_t first = 0;
-        for (int size : b.batchSizes) {
-            recordedBatches_.emplace_back(b.indices.begin() + static_cast<std::ptrdiff_t>(first),
-                                          b.indices.begin() + static_cast<std::ptrdiff_t>(first + static_cast<std::size_t>(size)));
-            first += static_cast<std::size_t>(size);
-        }
-        armCanvas_->setPointColours(colours_);
+        for (std::size_t k = 0; k < b.indices.size(); ++k)
+            colours[b.indices[k]] = b.records[k].status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, b.records[k].worker) % 8];
+        armCanvas_->pointsRecoloured(b.indices, 0, b.indices.size());
+        // Record the batches for the replay, in arrival order.
+        batchLog_.indices.insert(batchLog_.indices.end(), b.indices.begin(), b.indices.end());
+        for (int size : b.batchSizes) batchLog_.ends.push_back((batchLog_.ends.empty() ? 0 : batchLog_.ends.back()) + static_cast<std::size_t>(size));
         progress_->setRange(0, static_cast<int>(b.total));
         progress_->setValue(static_cast<int>(b.solved));
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
@@ -226,12 +222,16 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         // Replays the solver's recorded batches at the chosen pace (batches per second), so the
         // dynamic allocation can be watched although the solve itself took a millisecond.
         replayDue_ += replayPace_->value() * replayTimer_.interval() / 1000.0;
-        for (; replayDue_ >= 1.0 && replayNext_ < replayBatches_.size(); replayDue_ -= 1.0, ++replayNext_)
-            for (int i : replayBatches_[replayNext_])
-                if (i < colours_.size()) colours_[i] = kWorkerColours[std::max<int>(0, ik_->result.points[static_cast<std::size_t>(i)].worker) % 8];
-        armCanvas_->setPointColours(colours_);
-        summary_->setText(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(replayNext_).arg(replayBatches_.size()));
-        if (replayNext_ >= replayBatches_.size()) replayTimer_.stop();
+        QVector<QRgb>& colours = armCanvas_->pointColours();
+        const std::size_t first = replay_.begin(replayNext_);
+        for (; replayDue_ >= 1.0 && replayNext_ < replay_.batches(); replayDue_ -= 1.0, ++replayNext_)
+            for (std::size_t k = replay_.begin(replayNext_); k < replay_.ends[replayNext_]; ++k) {
+                const int i = replay_.indices[k];
+                if (i < colours.size()) colours[i] = kWorkerColours[std::max<int>(0, ik_->result.points[static_cast<std::size_t>(i)].worker) % 8];
+            }
+        armCanvas_->pointsRecoloured(replay_.indices, first, replay_.begin(replayNext_));
+        summary_->setText(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(replayNext_).arg(replay_.batches()));
+        if (replayNext_ >= replay_.batches()) replayTimer_.stop();
     });
 
     QSettings settings;
@@ -334,11 +334,12 @@ void MainWindow::buildActions()
         runs_.startStudy(doc_.project(), doc_.project().robot == ProjectRobot::SerialArm ? ik_ : nullptr);
     });
     add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] {
-        if (!ik_ || recordedBatches_.empty()) return;
-        replayBatches_ = recordedBatches_;
+        if (!ik_ || batchLog_.ends.empty()) return;
+        replay_ = batchLog_;
         replayNext_ = 0;
         replayDue_ = 0.0;
-        colours_.fill(qRgb(200, 200, 200));
+        armCanvas_->pointColours().fill(qRgb(200, 200, 200));
+        armCanvas_->refreshPointColours();
         replayTimer_.start(40);
     });
     QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replayTimer_.stop(); });
@@ -416,7 +417,6 @@ void MainWindow::refreshFromDocument()
         try {
             const Path path = p.arm.buildPath();
             armCanvas_->setPath(toQt(path.points), path.closed);
-            if (colours_.size() != static_cast<qsizetype>(path.size())) colours_ = QVector<QRgb>(static_cast<qsizetype>(path.size()), 0);
         } catch (const std::exception&) {
             armCanvas_->setPath({}, false);
         }
@@ -463,17 +463,14 @@ void MainWindow::refreshValidation()
 void MainWindow::solveIk()
 {
     if (doc_.project().robot != ProjectRobot::SerialArm || !validateProject(doc_.project()).ok()) return;
+    // The path is built on the run thread (10^5 points take a few ms); the plots and the point
+    // colours are reset here for the path the canvas shows and resized by the first batch if
+    // the run's path differs.
     const Project& p = doc_.project();
-    int points = 0;
-    try {
-        points = static_cast<int>(p.arm.buildPath().size());
-    } catch (const std::exception& e) {
-        summary_->setText(tr("Path: %1").arg(e.what()));
-        return;
-    }
-    colours_ = QVector<QRgb>(points, 0);
-    recordedBatches_.clear();
-    plots_.beginIk(points, p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
+    armCanvas_->pointColours().fill(0);
+    armCanvas_->refreshPointColours();
+    batchLog_.clear();
+    plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
     runs_.startIk(p);
 }
 
@@ -491,7 +488,7 @@ void MainWindow::colourPoints()
 {
     if (!ik_) return;
     const TrajectoryResult& r = ik_->result;
-    colours_ = QVector<QRgb>(static_cast<qsizetype>(r.size()), 0);
+    QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
     const double worst = std::max(1e-12, r.worstError());
     for (std::size_t i = 0; i < r.size(); ++i) {
         const PointRecord& rec = r.points[i];
@@ -503,9 +500,9 @@ void MainWindow::colourPoints()
             const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
             c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
         } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
-        colours_[static_cast<qsizetype>(i)] = c;
+        colours[static_cast<qsizetype>(i)] = c;
     }
-    armCanvas_->setPointColours(colours_);
+    armCanvas_->setPointColours(colours);
 }
 
 void MainWindow::liveResolve()

@@ -116,8 +116,14 @@ private:
 
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
-    QVector<QRgb> colours_;
-    std::vector<std::vector<int>> replayBatches_, recordedBatches_;  ///< the solver's batches, in arrival order
+    /// The solver's batches of the last IK run, in arrival order: every index, and where each batch ends.
+    struct BatchLog {
+        std::vector<int> indices;
+        std::vector<std::size_t> ends;
+        std::size_t batches() const { return ends.size(); }
+        std::size_t begin(std::size_t b) const { return b == 0 ? 0 : ends[b - 1]; }
+        void clear() { indices.clear(); ends.clear(); }
+    } batchLog_, replay_;
     double replayDue_ = 0.0;  ///< batches owed to the replay at its pace
     std::size_t replayNext_ = 0;
     bool planStale_ = false;

@@ -19,6 +19,9 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 PlotBoard::PlotBoard()
 {
+    deferredIkReplot_.setSingleShot(true);
+    deferredIkReplot_.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&deferredIkReplot_, &QTimer::timeout, [this] { replotIk(); });
     add("Error and iterations", "path point", "error [mm]");
     add("Joint angles", "path point", "joint angle [deg]");
     add("Torques", "time [s]", "actuator force / torque [N, N m]");
@@ -37,6 +40,7 @@ PlotBoard::PlotBoard()
     panel("AL convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     panel("Speed-up")->setRightAxisTitle("efficiency");
     panel("Mass sensitivity")->setRightAxisTitle("travel time T [s]");
+    QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
 }
 
 widgets::PlotPanel* PlotBoard::add(const QString& name, const QString& x, const QString& y)
@@ -54,15 +58,12 @@ widgets::PlotPanel* PlotBoard::panel(const QString& name) const
 
 void PlotBoard::beginIk(int points, int dof, int workers)
 {
-    // Every graph holds all the path's points from the start (NaN: not solved yet, drawn as a
-    // gap), and a batch writes its points in place: a tick costs its batch, not the path
-    // (measured: copying 10^5-point arrays into five graphs every 30 ms starved the GUI thread).
+    // Every graph covers the whole path from the start (NaN: not solved yet, drawn as a gap) and
+    // a batch writes its points in place; above a few thousand points the graphs hold min/max
+    // bins until the run ends (LiveSeries), so a tick costs its batch and the bins, not the path.
     points_ = points;
     pointsSet_ = 0;
-    ranges_ = {};
     workerPoints_ = QVector<double>(std::max(1, workers), 0.0);
-    QVector<double> index(points), nan(points, kNaN);
-    for (int i = 0; i < points; ++i) index[i] = i;
     auto* e = panel("Error and iterations");
     e->clearAll();
     e->graph(0, "error [mm]", colour(0), false, true);
@@ -70,12 +71,16 @@ void PlotBoard::beginIk(int points, int dof, int workers)
     auto* j = panel("Joint angles");
     j->clearAll();
     for (int d = 0; d < dof; ++d) j->graph(d, QString("q%1").arg(d + 1), colour(d));
-    errorPlot_ = e->plot();
-    jointPlot_ = j->plot();
-    for (QCustomPlot* plot : {e->plot(), j->plot()}) {
-        for (int g = 0; g < plot->graphCount(); ++g) plot->graph(g)->setData(index, nan, true);
-        plot->xAxis->setRange(-0.5, std::max(1, points) - 0.5);
-    }
+    errorSeries_.resize(2);
+    jointSeries_.resize(dof);
+    errorSeries_[0].begin(e->plot()->graph(0), points);
+    errorSeries_[1].begin(e->plot()->graph(1), points);
+    for (int d = 0; d < dof; ++d) jointSeries_[static_cast<std::size_t>(d)].begin(j->plot()->graph(d), points);
+    for (QCustomPlot* plot : {e->plot(), j->plot()}) plot->xAxis->setRange(-0.5, std::max(1, points) - 0.5);
+    const bool binned = errorSeries_[0].binned();
+    const QString note = binned ? QObject::tr("live: min and max of every %1 points").arg(errorSeries_[0].binSize()) : QString();
+    e->setNote(note);
+    j->setNote(note);
     panel("Workers")->clearAll();
 }
 
@@ -83,31 +88,36 @@ void PlotBoard::setIkPoint(int i, const PointRecord& r, const double* jointsRad,
 {
     if (i < 0 || i >= points_) return;
     ++pointsSet_;
-    auto put = [i](QCPGraph* g, double v) { (g->data()->begin() + i)->value = v; };
-    QCustomPlot* e = errorPlot_;
-    QCustomPlot* j = jointPlot_;
-    put(e->graph(0), r.error * 1e3);
-    put(e->graph(1), r.iterations);
-    ranges_.error = std::max(ranges_.error, r.error * 1e3);
-    ranges_.iterations = std::max(ranges_.iterations, double(r.iterations));
-    for (int d = 0; d < dof && d < j->graphCount(); ++d) {
-        const double q = jointsRad[d] * kDeg;
-        put(j->graph(d), q);
-        ranges_.qMin = std::min(ranges_.qMin, q);
-        ranges_.qMax = std::max(ranges_.qMax, q);
-    }
+    errorSeries_[0].set(i, r.error * 1e3);
+    errorSeries_[1].set(i, r.iterations);
+    for (int d = 0; d < dof && d < static_cast<int>(jointSeries_.size()); ++d)
+        jointSeries_[static_cast<std::size_t>(d)].set(i, jointsRad[d] * kDeg);
     if (r.worker >= workerPoints_.size()) workerPoints_.resize(r.worker + 1);
     if (r.worker >= 0) workerPoints_[r.worker] += 1;
 }
 
 void PlotBoard::replotIk()
 {
+    // At most one replot per kMinReplotGap, counted from the start of the last one (a queued
+    // replot runs when the event loop gets to it): a tick that comes early (a late previous
+    // replot, timer slack) is folded into one replot at the end of the gap.
+    constexpr int kMinReplotGapMs = 30;
+    if (lastIkReplot_.isValid() && lastIkReplot_.elapsed() < kMinReplotGapMs) {
+        if (!deferredIkReplot_.isActive()) deferredIkReplot_.start(kMinReplotGapMs - static_cast<int>(lastIkReplot_.elapsed()));
+        return;
+    }
+    deferredIkReplot_.stop();
     // Axis ranges from the running extremes (a rescale would scan every point on every tick).
     auto* e = panel("Error and iterations");
-    e->plot()->yAxis->setRange(0.0, std::max(1e-9, 1.1 * ranges_.error));
-    e->plot()->yAxis2->setRange(0.0, std::max(1.0, 1.1 * ranges_.iterations));
+    e->plot()->yAxis->setRange(0.0, std::max(1e-9, 1.1 * std::max(0.0, errorSeries_[0].maximum())));
+    e->plot()->yAxis2->setRange(0.0, std::max(1.0, 1.1 * std::max(0.0, errorSeries_[1].maximum())));
     auto* j = panel("Joint angles");
-    if (ranges_.qMin <= ranges_.qMax) j->plot()->yAxis->setRange(ranges_.qMin - 5.0, ranges_.qMax + 5.0);
+    double qMin = std::numeric_limits<double>::infinity(), qMax = -qMin;
+    for (const auto& series : jointSeries_) {
+        qMin = std::min(qMin, series.minimum());
+        qMax = std::max(qMax, series.maximum());
+    }
+    if (qMin <= qMax) j->plot()->yAxis->setRange(qMin - 5.0, qMax + 5.0);
     auto* w = panel("Workers");
     auto* bars = w->plot()->plottableCount() > 0 ? qobject_cast<QCPBars*>(w->plot()->plottable(0)) : nullptr;
     if (!bars) {
@@ -133,27 +143,29 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, b
 {
     const TrajectoryResult& r = run.result;
     const int n = static_cast<int>(r.size());
-    // After a live run the batches have drawn every point already; otherwise (a re-solve while
-    // dragging) draw them all now.
+    const int dof = arm.dof();
+    // After a live run the batches have counted every point already; otherwise (a re-solve while
+    // dragging) count them now.
     if (!pointsAlreadyDrawn || points_ != n || pointsSet_ != static_cast<int>(r.solvedCount())) {
-        beginIk(n, arm.dof(), r.threads);
+        beginIk(n, dof, r.threads);
         for (int i = 0; i < n; ++i)
             if (r.points[static_cast<std::size_t>(i)].status != IkStatus::NotSolved)
-                setIkPoint(i, r.points[static_cast<std::size_t>(i)], r.joints.col(i).data(), arm.dof());
-        replotIk();
+                setIkPoint(i, r.points[static_cast<std::size_t>(i)], r.joints.col(i).data(), dof);
     }
-    QVector<double> index(n);
-    for (int i = 0; i < n; ++i) index[i] = i;
+    // Binned live graphs show every point from now on, for zooming in.
+    for (auto& series : errorSeries_) series.finish();
+    for (auto& series : jointSeries_) series.finish();
+    replotIk();
     // Manipulability along the path, from the solved joints.
-    QVector<double> m(n, kNaN);
-    for (int i = 0; i < n; ++i)
-        if (r.points[static_cast<std::size_t>(i)].status != IkStatus::NotSolved) m[i] = manipulability(arm, r.joints.col(i));
     auto* mp = panel("Manipulability");
     mp->clearAll();
     mp->plot()->xAxis->setLabel("path point");
     mp->plot()->yAxis->setLabel("manipulability sqrt(det J J^T) [m²]");
-    mp->graph(0, "manipulability", colour(2));
-    mp->setData(0, index, m);
+    manipulabilitySeries_.begin(mp->graph(0, "manipulability", colour(2)), n);
+    for (int i = 0; i < n; ++i)
+        if (r.points[static_cast<std::size_t>(i)].status != IkStatus::NotSolved)
+            manipulabilitySeries_.set(i, manipulability(arm, r.joints.col(i)));
+    manipulabilitySeries_.finish();
     mp->refresh();
     const QString note = cancelled ? QObject::tr("partial: cancelled at %1 of %2 points").arg(r.solvedCount()).arg(n) : QString();
     for (const char* name : {"Error and iterations", "Joint angles", "Workers"}) panel(name)->setNote(note);

@@ -4,9 +4,12 @@
 // energy in joules.
 
 #include "RunController.h"
+#include "LiveSeries.h"
 #include "PlotPanel.h"
 
+#include <QElapsedTimer>
 #include <QMap>
+#include <QTimer>
 
 class QCustomPlot;
 #include <QString>
@@ -25,6 +28,8 @@ public:
     /// A new IK run of `points` points with `dof` joints: live buffers reset.
     void beginIk(int points, int dof, int workers);
     void addIkBatch(const LiveIkBatch& batch);
+    /// True when the IK graphs are laid out for `points` points of `dof` joints.
+    bool ikRunMatches(int points, int dof) const { return points_ == points && static_cast<int>(jointSeries_.size()) == dof; }
     /// The finished IK: every point (unless the live batches of this run drew them already),
     /// manipulability, notes.
     void showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn);
@@ -44,14 +49,13 @@ private:
     /// Writes one solved point into the IK graphs, in place.
     void setIkPoint(int index, const PointRecord& record, const double* jointsRad, int dof);
     void replotIk();
-    QCustomPlot* errorPlot_ = nullptr;  ///< looked up once per run, not once per point
-    QCustomPlot* jointPlot_ = nullptr;
+    std::vector<widgets::LiveSeries> errorSeries_{2};  ///< error [mm], iterations
+    std::vector<widgets::LiveSeries> jointSeries_;     ///< one per joint [deg]
+    widgets::LiveSeries manipulabilitySeries_;
+    QElapsedTimer lastIkReplot_;
+    QTimer deferredIkReplot_;
     int points_ = 0;
     int pointsSet_ = 0;  ///< points written since beginIk (the live batches)
-    struct IkRanges {
-        double error = 0.0, iterations = 0.0;
-        double qMin = std::numeric_limits<double>::infinity(), qMax = -std::numeric_limits<double>::infinity();
-    } ranges_;
     QVector<double> workerPoints_;
     // Convergence history per solver.
     QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_;

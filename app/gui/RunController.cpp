@@ -10,6 +10,7 @@ namespace variplan::gui {
 RunController::RunController(QObject* parent) : QObject(parent)
 {
     drainTimer_.setInterval(30);
+    drainTimer_.setTimerType(Qt::PreciseTimer);  // a coarse timer may fire 5 % early
     connect(&drainTimer_, &QTimer::timeout, this, &RunController::drain);
 }
 
@@ -40,19 +41,33 @@ void RunController::cancel()
     if (cancel_) cancel_->cancel();
 }
 
-void RunController::launch(Kind kind, const QString& what, std::function<void(int, const CancelToken&)> body)
+void RunController::supersede()
 {
     // A new run supersedes the previous one: cancel it and drop whatever it still sends.
     if (cancel_) cancel_->cancel();
-    for (auto it = threads_.begin(); it != threads_.end();) {  // reap the threads that have ended
-        it->join();  // cancelled runs stop within one iteration
-        it = threads_.erase(it);
-    }
+    for (std::thread& t : threads_) t.join();  // cancelled runs stop within one iteration
+    threads_.clear();
+}
+
+std::shared_ptr<IkRun> RunController::takeIkBuffer()
+{
+    // A buffer only this controller still holds is free: the window has dropped it, no plan
+    // run holds it, no queued delivery carries it (the run threads have all been joined).
+    for (const auto& b : ikBuffers_)
+        if (b.use_count() == 1) return b;
+    auto fresh = std::make_shared<IkRun>();
+    if (ikBuffers_.size() < 3) ikBuffers_.push_back(fresh);
+    return fresh;
+}
+
+void RunController::launch(Kind kind, const QString& what, std::function<void(int, const CancelToken&)> body)
+{
+    supersede();
     const int gen = ++generationCounter_;
     generation_ = gen;
     {
         std::lock_guard lock(feed_.mutex);
-        feed_.ik = {};
+        clearIk(feed_.ik);  // keeps its capacity: the next run writes into pages already touched
         feed_.plan.clear();
         feed_.cells.clear();
         feed_.study.clear();
@@ -81,15 +96,21 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
     });
 }
 
+void RunController::clearIk(LiveIkBatch& b)
+{
+    b.indices.clear();
+    b.records.clear();
+    b.joints.clear();
+    b.batchSizes.clear();
+    b.solved = b.total = 0;
+}
+
 void RunController::drain()
 {
     // The IK buffers are swapped with a spare that keeps its capacity, so the workers do not
     // regrow them from nothing after every tick (measured: page faults in the solve's callbacks).
     LiveIkBatch& ik = spareIk_;
-    ik.indices.clear();
-    ik.records.clear();
-    ik.joints.clear();
-    ik.batchSizes.clear();
+    clearIk(ik);
     std::vector<PlanProgress> plan;
     std::vector<SpeedUpCell> cells;
     std::vector<StudySample> study;
@@ -109,9 +130,13 @@ void RunController::drain()
 
 void RunController::startIk(const Project& project)
 {
-    launch(Kind::Ik, tr("Solving the IK"), [this, project](int gen, const CancelToken& cancel) {
+    // Recycled result buffers: a fresh 10^5-point result is ~7 MB of new pages, and on this
+    // kind of VM their first-touch faults cost more than the solve (measured, README).
+    supersede();
+    std::shared_ptr<IkRun> run = takeIkBuffer();
+    launch(Kind::Ik, tr("Solving the IK"), [this, project, run](int gen, const CancelToken& cancel) {
         const int dof = project.arm.arm.dof();
-        auto run = std::make_shared<IkRun>(runIk(project, [this, gen, dof](const ProgressBatch& b) {
+        runIkInto(project, *run, [this, gen, dof](const ProgressBatch& b) {
             // Worker thread: copy the batch's records into the feed, nothing more.
             std::lock_guard lock(feed_.mutex);
             if (feed_.generation != gen) return;
@@ -134,8 +159,8 @@ void RunController::startIk(const Project& project)
                 const auto q = b.joints(j);
                 f.joints.insert(f.joints.end(), q.data(), q.data() + dof);
             }
-        }, &cancel));
-        post(gen, [this, run] { drain(); emit ikFinished(run); });
+        }, &cancel);
+        post(gen, [this, run = std::shared_ptr<const IkRun>(run)] { drain(); emit ikFinished(run); });
     });
 }
 

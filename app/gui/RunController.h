@@ -75,6 +75,11 @@ private:
     /// Starts `body` on a fresh thread as generation `gen`; it posts its end through finish().
     void launch(Kind kind, const QString& what, std::function<void(int gen, const CancelToken& cancel)> body);
     void drain();
+    /// Cancels the current run and joins every run thread.
+    void supersede();
+    /// A result buffer for the next IK run: a recycled one nobody else holds, or a new one.
+    std::shared_ptr<IkRun> takeIkBuffer();
+    static void clearIk(LiveIkBatch& b);
     /// Runs `f` in the GUI thread if `gen` is still the current generation.
     void post(int gen, std::function<void()> f);
     /// A planning progress callback (run thread) that appends to the feed while `gen` is current.
@@ -90,6 +95,7 @@ private:
     };
     Feed feed_;
     LiveIkBatch spareIk_;  ///< the GUI side of the IK double buffer
+    std::vector<std::shared_ptr<IkRun>> ikBuffers_;  ///< IK results, recycled once nobody else holds them
     QTimer drainTimer_;
     std::vector<std::thread> threads_;
     std::shared_ptr<CancelToken> cancel_;

@@ -12,15 +12,20 @@ namespace variplan {
 
 IkRun runIk(const Project& project, const ProgressCallback& progress, const CancelToken* cancel)
 {
-    const Scenario& s = project.arm;
     IkRun run;
+    runIkInto(project, run, progress, cancel);
+    return run;
+}
+
+void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress, const CancelToken* cancel)
+{
+    const Scenario& s = project.arm;
     run.path = s.buildPath();
     const auto solver = s.makeSolver();
     run.solverName = solver->name();
     run.options = s.resolvedTrajectory();
     TrajectorySolver trajectory;
     trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
-    return run;
 }
 
 std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,

@@ -28,6 +28,9 @@ struct IkRun {
 
 /// Throws ScenarioError (path file) or std::invalid_argument (settings), naming the field.
 IkRun runIk(const Project& project, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+/// The same into `run`, reusing its result buffers when the path's size and the dof match (a
+/// window that solves again and again skips the fresh pages of a new 10^5-point result).
+void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 
 struct PlanRun {
     ProjectRobot robot = ProjectRobot::SerialArm;
