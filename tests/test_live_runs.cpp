@@ -6,6 +6,7 @@
 #include "parallel/JobRunner.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
+#include "planning/PkmPlanningRobot.h"
 #include "run/ProjectRuns.h"
 #include "studies/PlanningStudies.h"
 #include "studies/SpeedUpMeasurement.h"
@@ -321,6 +322,34 @@ private slots:
                      qPrintable(m));
         }
         QVERIFY(validateProject(Project::defaults()).ok());
+    }
+
+    void pkmPlanningSettingsListEveryErrorByField()
+    {
+        Project p = Project::defaults();
+        p.robot = ProjectRobot::Pkm;
+        TimeEnergySettings& s = p.pkm.settings;
+        s.intervals = 1;
+        s.hMin = -0.1;
+        s.target = Eigen::Vector2d(5.0, 5.0);
+        s.type2Margin = 1.5;
+        s.passages = {{Eigen::Vector2d(0.0, -1.3), 0.0, -1}, {Eigen::Vector2d(9.0, -1.3), 1e-3, -1}};
+        s.weights.iota = -1;
+        const ValidationReport r = validateProject(p);
+        QStringList keys;
+        for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
+        for (const char* k : {"pkm.planning.intervals", "pkm.planning.h_min", "pkm.planning.target", "pkm.planning.type2_margin",
+                              "pkm.planning.passages[0].tolerance", "pkm.planning.passages[1].position", "pkm.planning.weights.iota"})
+            QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
+        QVERIFY2(!keys.contains("pkm.planning.start"), qPrintable(keys.join(", ")));
+        // The throwing form keeps its first message.
+        const PkmPlanningRobot robot(p.pkm.pkm, 0.05, 0.05);
+        try {
+            s.validate(robot);
+            QFAIL("bad settings validated");
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString(e.what()), QString("intervals must be in 2 .. 100000"));
+        }
     }
 
     void workIsTheIntegralOfActuatorPowerInJoules()

@@ -211,7 +211,9 @@ ValidationReport validateProject(const Project& project)
         r.merge(pkm, "pkm.robot.");
         if (pkm.ok()) {
             const PkmPlanningRobot robot(project.pkm.pkm, project.pkm.settings.type1Margin, project.pkm.settings.type2Margin);
-            keyedCheck(r, "pkm.planning.", [&] { project.pkm.settings.validate(robot); });
+            ValidationReport planning;
+            project.pkm.settings.collectIssues(robot, planning);
+            r.merge(planning, "pkm.planning.");
         }
     }
     keyedCheck(r, "planner.", [&] { project.planner.al.validate(); });

@@ -46,22 +46,33 @@ struct Trapezoid {
 };
 }  // namespace
 
-void TimeEnergyWeights::validate(int dof) const
+void TimeEnergyWeights::collectIssues(int dof, ValidationReport& report) const
 {
     auto psd = [&](const Eigen::MatrixXd& m, const char* name) {
-        if (m.rows() != dof || m.cols() != dof)
-            throw std::invalid_argument(std::string("weights.") + name + " must be " + std::to_string(dof) + " x " +
-                                        std::to_string(dof));
-        if (!m.allFinite() || (m - m.transpose()).norm() > 1e-12 * (1 + m.norm()))
-            throw std::invalid_argument(std::string("weights.") + name + " must be symmetric positive semidefinite (no negative weights)");
+        const std::string key = std::string("weights.") + name;
+        if (m.rows() != dof || m.cols() != dof) {
+            report.add(key, key + " must be " + std::to_string(dof) + " x " + std::to_string(dof));
+            return;
+        }
+        const std::string semidefinite = key + " must be symmetric positive semidefinite (no negative weights)";
+        if (!m.allFinite() || (m - m.transpose()).norm() > 1e-12 * (1 + m.norm())) {
+            report.add(key, semidefinite);
+            return;
+        }
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
-        if (eig.eigenvalues().minCoeff() < -1e-12 * (1 + m.norm()))
-            throw std::invalid_argument(std::string("weights.") + name + " must be symmetric positive semidefinite (no negative weights)");
+        if (eig.eigenvalues().minCoeff() < -1e-12 * (1 + m.norm())) report.add(key, semidefinite);
     };
     psd(U, "U");
     psd(Q, "Q");
-    if (!(iota >= 0.0) || !std::isfinite(iota)) throw std::invalid_argument("weights.iota must be >= 0");
-    if (!(delta >= 0.0) || !std::isfinite(delta)) throw std::invalid_argument("weights.delta must be >= 0");
+    if (!(iota >= 0.0) || !std::isfinite(iota)) report.add("weights.iota", "weights.iota must be >= 0");
+    if (!(delta >= 0.0) || !std::isfinite(delta)) report.add("weights.delta", "weights.delta must be >= 0");
+}
+
+void TimeEnergyWeights::validate(int dof) const
+{
+    ValidationReport r;
+    collectIssues(dof, r);
+    r.throwIfAny();
 }
 
 TimeEnergyWeights TimeEnergyWeights::scaledIdentity(int dof, double u, double q, double iota)
@@ -73,34 +84,45 @@ TimeEnergyWeights TimeEnergyWeights::scaledIdentity(int dof, double u, double q,
     return w;
 }
 
-void TimeEnergySettings::validate(const PlanningRobot& robot) const
+void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationReport& report) const
 {
+    // Each field on its own, so that an editor sees every problem at once.
     const int d = robot.dof();
     Eigen::VectorXd lo, hi;
     robot.coordinateBounds(lo, hi);
     const std::string bounds = robot.boundsName();
-    if (intervals < 2 || intervals > 100000) throw std::invalid_argument("intervals must be in 2 .. 100000");
-    if (!(hMin > 0.0) || !(hMax >= hMin)) throw std::invalid_argument("h_min must be > 0 and <= h_max");
-    if (start.size() != d) throw std::invalid_argument("start must have " + std::to_string(d) + " coordinates");
-    if (target.size() != d) throw std::invalid_argument("target must have " + std::to_string(d) + " coordinates");
-    if (!within(start, lo, hi)) throw std::invalid_argument("start lies outside " + bounds);
-    if (!within(target, lo, hi)) throw std::invalid_argument("target lies outside " + bounds);
-    if (maxSpeed < 0 || maxAcceleration < 0) throw std::invalid_argument("max_speed and max_acceleration must be >= 0");
-    if (type1Margin < 0 || type1Margin >= 1 || type2Margin < 0 || type2Margin >= 1)
-        throw std::invalid_argument("singularity margins must be in [0, 1)");
-    if (!(initialSpeed > 0) || !(initialAcceleration > 0))
-        throw std::invalid_argument("initial_speed and initial_acceleration must be > 0");
+    if (intervals < 2 || intervals > 100000) report.add("intervals", "intervals must be in 2 .. 100000");
+    if (!(hMin > 0.0) || !(hMax >= hMin)) report.add(!(hMin > 0.0) ? "h_min" : "h_max", "h_min must be > 0 and <= h_max");
+    auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
+        if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
+        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds);
+    };
+    point(start, "start", "start");
+    point(target, "target", "target");
+    if (!(maxSpeed >= 0)) report.add("max_speed", "max_speed and max_acceleration must be >= 0");
+    if (!(maxAcceleration >= 0)) report.add("max_acceleration", "max_speed and max_acceleration must be >= 0");
+    if (!(type1Margin >= 0 && type1Margin < 1)) report.add("type1_margin", "singularity margins must be in [0, 1)");
+    if (!(type2Margin >= 0 && type2Margin < 1)) report.add("type2_margin", "singularity margins must be in [0, 1)");
+    if (!(initialSpeed > 0)) report.add("initial_speed", "initial_speed and initial_acceleration must be > 0");
+    if (!(initialAcceleration > 0)) report.add("initial_acceleration", "initial_speed and initial_acceleration must be > 0");
     for (std::size_t j = 0; j < passages.size(); ++j) {
         const auto& pp = passages[j];
         const std::string f = "passages[" + std::to_string(j) + "]";
-        if (pp.position.size() != d) throw std::invalid_argument(f + ".position must have " + std::to_string(d) + " coordinates");
-        if (!within(pp.position, lo, hi)) throw std::invalid_argument(f + " lies outside " + bounds);
-        if (!(pp.tolerance > 0)) throw std::invalid_argument(f + ".tolerance must be > 0");
-        if (pp.sample > intervals) throw std::invalid_argument(f + ".sample must be <= intervals");
+        if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
+        else if (!within(pp.position, lo, hi)) report.add(f + ".position", f + " lies outside " + bounds);
+        if (!(pp.tolerance > 0)) report.add(f + ".tolerance", f + ".tolerance must be > 0");
+        if (pp.sample > intervals) report.add(f + ".sample", f + ".sample must be <= intervals");
     }
-    weights.validate(d);
+    weights.collectIssues(d, report);
     if (weights.delta > 0 && !robot.hasSingularityCost())
-        throw std::invalid_argument("weights.delta must be 0: this robot has no singularity cost");
+        report.add("weights.delta", "weights.delta must be 0: this robot has no singularity cost");
+}
+
+void TimeEnergySettings::validate(const PlanningRobot& robot) const
+{
+    ValidationReport r;
+    collectIssues(robot, r);
+    r.throwIfAny();
 }
 
 TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot, TimeEnergySettings settings)

@@ -16,6 +16,7 @@
 #include "model/PlanarPkm.h"
 #include "planning/NlpProblem.h"
 #include "planning/PlanningRobot.h"
+#include "validation/ValidationReport.h"
 
 #include <memory>
 #include <string>
@@ -29,7 +30,9 @@ struct TimeEnergyWeights {
     double iota = 1.0;                                       ///< time weight (cost per second)
     double delta = 0.0;                                      ///< singularity-avoidance weight
     /// Negative weights rejected by name; U and Q must be dof x dof.
-    void validate(int dof) const;
+    /// Every problem at once, keyed "weights.U", "weights.iota", ...
+    void collectIssues(int dof, ValidationReport& report) const;
+    void validate(int dof) const;  ///< throws std::invalid_argument with the first issue
     /// u I and q I of the robot's size.
     static TimeEnergyWeights scaledIdentity(int dof, double u, double q, double iota = 1.0);
 };
@@ -54,7 +57,9 @@ struct TimeEnergySettings {
     TimeEnergyWeights weights;
     /// Trapezoidal initial profile (Fig. 7): cruise speed and acceleration along the polyline.
     double initialSpeed = 0.2, initialAcceleration = 2.0;
-    /// Throws std::invalid_argument naming the field.
+    /// Every problem at once, keyed by field ("h_min", "passages[1].tolerance", "weights.U").
+    void collectIssues(const PlanningRobot& robot, ValidationReport& report) const;
+    /// Throws std::invalid_argument with the first issue, naming the field.
     void validate(const PlanningRobot& robot) const;
 };
 
