@@ -6,6 +6,7 @@
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "LiveSeries.h"
+#include "PassageTableModel.h"
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
@@ -16,6 +17,7 @@
 
 #include <QAbstractItemModelTester>
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QLineEdit>
@@ -250,6 +252,100 @@ private slots:
         QVERIFY(waitForRuns(w));
     }
 
+    void passagesAreAddedEditedAndRemovedInTheirTable()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        auto* robot = w.findChild<QComboBox*>("robotKind");
+        robot->setCurrentIndex(1);
+        emit robot->activated(1);
+        QVERIFY(w.document().project().robot == ProjectRobot::Pkm);
+        QTableView* table = w.findChild<QTableView*>("passageTable");
+        QVERIFY(table);
+        QAbstractItemModelTester tester(table->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
+        const std::size_t before = w.document().project().pkm.settings.passages.size();
+        QTest::mouseClick(w.findChild<QToolButton*>("addPassage"), Qt::LeftButton);
+        QCOMPARE(w.document().project().pkm.settings.passages.size(), before + 1);
+        QCOMPARE(table->model()->rowCount(), static_cast<int>(before + 1));
+        const int row = static_cast<int>(before);
+        // Type a tolerance of 0 mm into the new row: stored in metres, marked, planning blocked.
+        const QModelIndex cell = table->model()->index(row, widgets::PassageTableModel::Tolerance);
+        QCOMPARE(table->model()->data(cell, Qt::DisplayRole).toString(), QString("1"));
+        table->setCurrentIndex(cell);
+        table->edit(cell);
+        auto* editor = table->viewport()->findChild<QLineEdit*>();
+        QVERIFY(editor);
+        editor->selectAll();
+        QTest::keyClicks(editor, "0");
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_COMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].tolerance, 0.0);
+        QVERIFY(table->model()->data(cell, Qt::BackgroundRole).isValid());
+        QVERIFY(table->model()->data(cell, Qt::ToolTipRole).toString().contains("tolerance must be > 0"));
+        QVERIFY(!w.action("planAl")->isEnabled());
+        w.action("undo")->trigger();
+        QCOMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].tolerance, 1e-3);
+        QVERIFY(w.action("planAl")->isEnabled());
+        // The sample column takes "auto" or a stage index.
+        QVERIFY(table->model()->setData(table->model()->index(row, widgets::PassageTableModel::Sample), "12", Qt::EditRole));
+        QCOMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].sample, 12);
+        QVERIFY(!table->model()->setData(table->model()->index(row, widgets::PassageTableModel::X), "abc", Qt::EditRole));
+        // Remove the selected passage (the first one), one undo step.
+        const Eigen::VectorXd second = w.document().project().pkm.settings.passages.size() > 1
+                                           ? w.document().project().pkm.settings.passages[1].position
+                                           : Eigen::VectorXd();
+        table->setCurrentIndex(table->model()->index(0, 0));
+        QTest::mouseClick(w.findChild<QToolButton*>("removePassage"), Qt::LeftButton);
+        QCOMPARE(w.document().project().pkm.settings.passages.size(), before);
+        if (second.size() > 0) QCOMPARE(w.document().project().pkm.settings.passages[0].position, second);
+        w.action("undo")->trigger();
+        QCOMPARE(w.document().project().pkm.settings.passages.size(), before + 1);
+    }
+
+    void switchesAndChoicesEditTheProjectAsUndoableSteps()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        auto* friction = w.findChild<QCheckBox*>("pkmFriction");
+        auto* actuator = w.findChild<QCheckBox*>("pkmActuator");
+        QVERIFY(friction && actuator);
+        QVERIFY(!w.document().project().pkm.pkm.friction.enabled);
+        QTest::mouseClick(friction, Qt::LeftButton);
+        QVERIFY(w.document().project().pkm.pkm.friction.enabled);
+        QTest::mouseClick(actuator, Qt::LeftButton);
+        QVERIFY(w.document().project().pkm.pkm.actuator.enabled);
+        w.action("undo")->trigger();
+        QVERIFY(!w.document().project().pkm.pkm.actuator.enabled);
+        QVERIFY(!actuator->isChecked());
+        QVERIFY(friction->isChecked());
+        // The seed's objective: K0 stays the same in SI, and its paper units follow the objective.
+        const double k0 = w.document().project().arm.seed.initialGain;
+        QLineEdit* gain = w.form("ik")->editor("arm.solver.seed.initial_gain");
+        QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
+        auto* objective = w.findChild<QComboBox*>("seedObjective");
+        objective->setCurrentIndex(1);
+        emit objective->activated(1);
+        QVERIFY(w.document().project().arm.seed.objective == DescentObjective::SquaredError);
+        QCOMPARE(w.document().project().arm.seed.initialGain, k0);
+        QCOMPARE(gain->text().toDouble(), k0 * 1e-6);
+        auto* overshoot = w.findChild<QComboBox*>("seedOvershoot");
+        overshoot->setCurrentIndex(1);
+        emit overshoot->activated(1);
+        QVERIFY(w.document().project().arm.seed.overshootPolicy == OvershootPolicy::Reject);
+        auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
+        preconditioner->setCurrentIndex(1);
+        emit preconditioner->activated(1);
+        QVERIFY(w.document().project().planner.al.preconditioner == AugmentedLagrangianOptions::Preconditioner::Diagonal);
+        w.action("undo")->trigger();
+        w.action("undo")->trigger();
+        w.action("undo")->trigger();
+        QVERIFY(w.document().project().arm.seed.objective == DescentObjective::Distance);
+        QCOMPARE(objective->currentIndex(), 0);
+        QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
+    }
+
     void anInvalidLinkLengthIsMarkedAndBlocksSolving()
     {
         ScriptedDialogs d;
@@ -266,13 +362,8 @@ private slots:
         QTest::keyClicks(editor, "-5");
         QCOMPARE(editor->text(), QString("-5"));
         QTest::keyClick(editor, Qt::Key_Return);
-        // Offscreen the window is never active, so the delegate may not see the key: commit as
-        // its Return handling does.
-        if (w.document().project().arm.arm.links[0].length != -0.005) {
-            emit table->itemDelegate()->commitData(editor);
-            emit table->itemDelegate()->closeEditor(editor);
-        }
-        QCOMPARE(w.document().project().arm.arm.links[0].length, -0.005);
+        // The delegate commits on Return through a queued call: let the event loop run it.
+        QTRY_COMPARE(w.document().project().arm.arm.links[0].length, -0.005);
         QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::BackgroundRole).isValid());
         QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::ToolTipRole).toString().contains("links[0].length"));
         QVERIFY(!w.action("solveIk")->isEnabled());

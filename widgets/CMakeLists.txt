@@ -8,6 +8,7 @@ add_library(variplan_widgets STATIC
   LiveSeries.h LiveSeries.cpp
   FieldForm.h FieldForm.cpp
   LinkTableModel.h LinkTableModel.cpp
+  PassageTableModel.h PassageTableModel.cpp
 )
 target_include_directories(variplan_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_widgets PUBLIC variplan_core Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6

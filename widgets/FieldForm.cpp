@@ -61,6 +61,11 @@ void FieldForm::addField(const FieldSpec& spec)
     });
 }
 
+void FieldForm::setScale(const QString& key, double scale)
+{
+    if (specs_.contains(key) && scale > 0) specs_[key].scale = scale;
+}
+
 void FieldForm::setValue(const QString& key, double si)
 {
     QLineEdit* e = editors_.value(key);

@@ -31,6 +31,9 @@ public:
 
     void addField(const FieldSpec& spec);
     void addSection(const QString& title);
+    /// Changes a field's display scale (a unit that depends on another setting); shown values
+    /// follow at the next setValue.
+    void setScale(const QString& key, double scale);
     /// Shows an SI value (does not emit).
     void setValue(const QString& key, double si);
     /// Marks the fields with issues (key -> message); clears the others.

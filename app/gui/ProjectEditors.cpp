@@ -2,7 +2,9 @@
 
 #include "FieldForm.h"
 #include "LinkTableModel.h"
+#include "PassageTableModel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -20,7 +22,7 @@ ProjectEditors::ProjectEditors(ProjectDocument& document, QObject* parent) : QOb
                {tr("Robot"), buildRobotPanel(), true},
                {tr("IK and trajectory"), buildIkPanel(), false},
                {tr("Planning and weights"), buildPlanningPanel(), false},
-               {tr("Solver options"), makeForm("solver", solverFields()), false}};
+               {tr("Solver options"), buildSolverPanel(), false}};
 }
 
 ProjectEditors::~ProjectEditors()
@@ -28,6 +30,7 @@ ProjectEditors::~ProjectEditors()
     // Editors lose focus while the window is torn down and would send a last edit: not any more.
     for (widgets::FieldForm* f : forms_) f->blockSignals(true);
     linkModel_->blockSignals(true);
+    passageModel_->blockSignals(true);
 }
 
 widgets::FieldForm* ProjectEditors::makeForm(const QString& name, const std::vector<ProjectField>& fields)
@@ -161,43 +164,71 @@ QWidget* ProjectEditors::buildRobotPanel()
     layout->addWidget(linkTable_);
     layout->addLayout(buttons);
     layout->addWidget(makeForm("armRobot", armRobotFields()));
-    layout->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
+    layout->addWidget(new QLabel(tr("<b>Planar PKM</b> (lengths in mm)")));
     layout->addWidget(makeForm("pkmRobot", pkmRobotFields()));
+    addSwitch(layout, "pkmActuator", tr("Actuator model: ballscrew and motor inertia and damping (eq. 34-35)"),
+              [](const Project& p) { return p.pkm.pkm.actuator.enabled; }, [](Project& p, bool on) { p.pkm.pkm.actuator.enabled = on; });
+    layout->addWidget(makeForm("pkmActuator", pkmActuatorFields()));
+    addSwitch(layout, "pkmFriction", tr("Slider friction: viscous and Coulomb (eq. 42-44)"),
+              [](const Project& p) { return p.pkm.pkm.friction.enabled; }, [](Project& p, bool on) { p.pkm.pkm.friction.enabled = on; });
+    layout->addWidget(makeForm("pkmFriction", pkmFrictionFields()));
     return panel;
+}
+
+QComboBox* ProjectEditors::addChoice(QBoxLayout* layout, const char* objectName, const QString& label, const QStringList& items,
+                                     std::function<int(const Project&)> get, std::function<void(Project&, int)> set,
+                                     bool changesPath)
+{
+    auto* combo = new QComboBox;
+    combo->setObjectName(objectName);
+    combo->addItems(items);
+    layout->addWidget(new QLabel(label));
+    layout->addWidget(combo);
+    connect(combo, &QComboBox::activated, this, [this, label, set, changesPath](int i) {
+        doc_.edit(label, [&](Project& p) { set(p, i); });
+        if (changesPath) emit pathChanged();
+    });
+    choices_.emplace_back(combo, std::move(get));
+    return combo;
+}
+
+QCheckBox* ProjectEditors::addSwitch(QBoxLayout* layout, const char* objectName, const QString& text,
+                                     std::function<bool(const Project&)> get, std::function<void(Project&, bool)> set)
+{
+    auto* box = new QCheckBox(text);
+    box->setObjectName(objectName);
+    layout->addWidget(box);
+    // clicked, not toggled: only the user's clicks are edits (show() sets the state too).
+    connect(box, &QCheckBox::clicked, this, [this, text, set](bool on) { doc_.edit(text, [&](Project& p) { set(p, on); }); });
+    switches_.emplace_back(box, std::move(get));
+    return box;
 }
 
 QWidget* ProjectEditors::buildIkPanel()
 {
     auto* panel = new QWidget;
     auto* layout = new QVBoxLayout(panel);
-    methodCombo_ = new QComboBox;
-    methodCombo_->setObjectName("ikMethod");
-    methodCombo_->addItems({"seed", "newton"});
-    schemeCombo_ = new QComboBox;
-    schemeCombo_->setObjectName("scheme");
-    schemeCombo_->addItems({"chunked", "seed-dynamic"});
-    criterionCombo_ = new QComboBox;
-    criterionCombo_->setObjectName("criterion");
-    criterionCombo_->addItems({"none", "joint-centre", "manipulability", "potential-energy"});
-    layout->addWidget(new QLabel(tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)")));
-    layout->addWidget(methodCombo_);
-    layout->addWidget(new QLabel(tr("Work sharing")));
-    layout->addWidget(schemeCombo_);
-    layout->addWidget(new QLabel(tr("Newton: secondary criterion in the null space")));
-    layout->addWidget(criterionCombo_);
+    addChoice(layout, "ikMethod", tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)"), {"seed", "newton"},
+              [](const Project& p) { return p.arm.method == IkMethod::Seed ? 0 : 1; },
+              [](Project& p, int i) { p.arm.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
+    addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "seed-dynamic"},
+              [](const Project& p) { return p.arm.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1; },
+              [](Project& p, int i) { p.arm.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
+    addChoice(layout, "seedObjective", tr("Seed: descent objective (List 1: the distance; eq. 5: the squared error)"),
+              {"distance", "squared-error"},
+              [](const Project& p) { return p.arm.seed.objective == DescentObjective::Distance ? 0 : 1; },
+              [](Project& p, int i) { p.arm.seed.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
+    addChoice(layout, "seedGainPolicy", tr("Seed: gain K at each new point"), {"reset to K0", "carry over"},
+              [](const Project& p) { return p.arm.seed.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
+              [](Project& p, int i) { p.arm.seed.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
+    addChoice(layout, "seedOvershoot", tr("Seed: a step that increases the distance is"), {"kept (List 1)", "rejected and retried"},
+              [](const Project& p) { return p.arm.seed.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
+              [](Project& p, int i) { p.arm.seed.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
+    static const QStringList criteria{"none", "joint-centre", "manipulability", "potential-energy"};
+    addChoice(layout, "criterion", tr("Newton: secondary criterion in the null space"), criteria,
+              [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(p.arm.newton.criterion)))); },
+              [](Project& p, int i) { p.arm.newton.criterion = secondaryCriterionFromString(criteria[i].toStdString()); });
     layout->addWidget(makeForm("ik", ikFields()));
-    connect(methodCombo_, &QComboBox::activated, this, [this](int i) {
-        doc_.edit(tr("IK method"), [i](Project& p) { p.arm.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
-    });
-    connect(schemeCombo_, &QComboBox::activated, this, [this](int i) {
-        doc_.edit(tr("Scheme"), [i](Project& p) {
-            p.arm.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic;
-        });
-    });
-    connect(criterionCombo_, &QComboBox::activated, this, [this](int) {
-        const std::string c = criterionCombo_->currentText().toStdString();
-        doc_.edit(tr("Criterion"), [&c](Project& p) { p.arm.newton.criterion = secondaryCriterionFromString(c); });
-    });
     return panel;
 }
 
@@ -209,6 +240,78 @@ QWidget* ProjectEditors::buildPlanningPanel()
     layout->addWidget(makeForm("armPlanning", armPlanningFields()));
     layout->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
     layout->addWidget(makeForm("pkmPlanning", pkmPlanningFields()));
+    layout->addWidget(buildPassageEditor());
+    return panel;
+}
+
+QWidget* ProjectEditors::buildPassageEditor()
+{
+    auto* box = new QWidget;
+    auto* layout = new QVBoxLayout(box);
+    layout->setContentsMargins(0, 0, 0, 0);
+    passageModel_ = new widgets::PassageTableModel(this);
+    passageTable_ = new QTableView;
+    passageTable_->setObjectName("passageTable");
+    passageTable_->setModel(passageModel_);
+    passageTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    passageTable_->setMinimumHeight(110);
+    using Column = widgets::PassageTableModel::Column;
+    connect(passageModel_, &widgets::PassageTableModel::passageEdited, this, [this](int row, int column, double si) {
+        doc_.edit(tr("Edit passage %1").arg(row + 1), [=](Project& p) {
+            PassagePoint& pp = p.pkm.settings.passages[static_cast<std::size_t>(row)];
+            switch (column) {
+            case Column::X: pp.position[0] = si; break;
+            case Column::Y: pp.position[1] = si; break;
+            case Column::Tolerance: pp.tolerance = si; break;
+            case Column::Sample: pp.sample = static_cast<int>(si); break;
+            }
+        });
+    });
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QToolButton;
+    add->setText(tr("Add passage"));
+    add->setObjectName("addPassage");
+    auto* remove = new QToolButton;
+    remove->setText(tr("Remove passage"));
+    remove->setObjectName("removePassage");
+    connect(add, &QToolButton::clicked, this, [this] {
+        // Halfway between the last point passed and the target, 1 mm tolerance: drag it on the canvas.
+        doc_.edit(tr("Add passage"), [](Project& p) {
+            TimeEnergySettings& s = p.pkm.settings;
+            const Eigen::VectorXd from = s.passages.empty() ? s.start : s.passages.back().position;
+            s.passages.push_back({0.5 * (from + s.target), 1e-3, -1});
+        });
+    });
+    connect(remove, &QToolButton::clicked, this, [this] {
+        if (doc_.project().pkm.settings.passages.empty()) return;
+        const QModelIndex current = passageTable_->currentIndex();
+        const int row = current.isValid() ? current.row() : static_cast<int>(doc_.project().pkm.settings.passages.size()) - 1;
+        doc_.edit(tr("Remove passage %1").arg(row + 1), [row](Project& p) {
+            auto& passages = p.pkm.settings.passages;
+            if (row >= 0 && row < static_cast<int>(passages.size())) passages.erase(passages.begin() + row);
+        });
+    });
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    buttons->addStretch();
+    layout->addWidget(new QLabel(tr("Passage points (positions and tolerances in mm; drag them on the canvas)")));
+    layout->addWidget(passageTable_);
+    layout->addLayout(buttons);
+    return box;
+}
+
+QWidget* ProjectEditors::buildSolverPanel()
+{
+    auto* panel = new QWidget;
+    auto* layout = new QVBoxLayout(panel);
+    using P = AugmentedLagrangianOptions::Preconditioner;
+    addChoice(layout, "alPreconditioner", tr("AL: L-BFGS preconditioner"), {"newton", "diagonal", "none"},
+              [](const Project& p) { return p.planner.al.preconditioner == P::Newton ? 0 : p.planner.al.preconditioner == P::Diagonal ? 1 : 2; },
+              [](Project& p, int i) { p.planner.al.preconditioner = i == 0 ? P::Newton : i == 1 ? P::Diagonal : P::None; });
+    addSwitch(layout, "ipoptLimitedMemory", tr("Ipopt: limited-memory Hessian (quasi-Newton, not the exact one)"),
+              [](const Project& p) { return p.planner.ipopt.limitedMemoryHessian; },
+              [](Project& p, bool on) { p.planner.ipopt.limitedMemoryHessian = on; });
+    layout->addWidget(makeForm("solver", solverFields()));
     return panel;
 }
 
@@ -217,10 +320,12 @@ void ProjectEditors::show(const Project& p)
     robotCombo_->setCurrentIndex(p.robot == ProjectRobot::SerialArm ? 0 : 1);
     const QString type = QString::fromStdString(p.arm.pathSpec.type);
     pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
-    methodCombo_->setCurrentIndex(p.arm.method == IkMethod::Seed ? 0 : 1);
-    schemeCombo_->setCurrentIndex(p.arm.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1);
-    criterionCombo_->setCurrentText(QString::fromStdString(toString(p.arm.newton.criterion)));
+    for (const auto& [combo, get] : choices_) combo->setCurrentIndex(get(p));
+    for (const auto& [box, get] : switches_) box->setChecked(get(p));
     linkModel_->setArm(p.arm.arm);
+    passageModel_->setPassages(p.pkm.settings.passages);
+    // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
+    forms_["ik"]->setScale("arm.solver.seed.initial_gain", 1.0 / millimetreGainFactor(p.arm.seed.objective));
     for (auto it = forms_.cbegin(); it != forms_.cend(); ++it)
         for (const ProjectField& f : *formFields_[it.key()]) it.value()->setValue(f.spec.key, f.get(p));
 }
@@ -240,6 +345,12 @@ void ProjectEditors::showIssues(const ValidationReport& r)
     for (const FieldIssue& i : r.issues())
         if (i.key.rfind(prefix, 0) == 0) links[QString::fromStdString(i.key.substr(prefix.size()))] = QString::fromStdString(i.message);
     linkModel_->setIssues(links);
+    QMap<QString, QString> passages;
+    const std::string passagePrefix = "pkm.planning.";
+    for (const FieldIssue& i : r.issues())
+        if (i.key.rfind(passagePrefix + "passages", 0) == 0)
+            passages[QString::fromStdString(i.key.substr(passagePrefix.size()))] = QString::fromStdString(i.message);
+    passageModel_->setIssues(passages);
 }
 
 ProjectEditors::ColourBy ProjectEditors::colourBy() const { return static_cast<ColourBy>(colourCombo_->currentIndex()); }

@@ -11,8 +11,12 @@
 #include <QMap>
 #include <QObject>
 #include <QString>
+#include <functional>
+#include <utility>
 #include <vector>
 
+class QBoxLayout;
+class QCheckBox;
 class QComboBox;
 class QTableView;
 class QWidget;
@@ -20,6 +24,7 @@ class QWidget;
 namespace variplan::widgets {
 class FieldForm;
 class LinkTableModel;
+class PassageTableModel;
 }
 
 namespace variplan::gui {
@@ -45,6 +50,7 @@ public:
 
     widgets::FieldForm* form(const QString& name) const { return forms_.value(name); }
     QTableView* linkTable() const { return linkTable_; }
+    QTableView* passageTable() const { return passageTable_; }
     QComboBox* pathChooser() const { return pathCombo_; }
     ColourBy colourBy() const;
 
@@ -60,6 +66,15 @@ private:
     QWidget* buildIkPanel();
     QWidget* buildPlanningPanel();
     widgets::FieldForm* makeForm(const QString& name, const std::vector<ProjectField>& fields);
+    /// A labelled combo box whose index is read from and written to the project (one undo step).
+    QComboBox* addChoice(QBoxLayout* layout, const char* objectName, const QString& label, const QStringList& items,
+                         std::function<int(const Project&)> get, std::function<void(Project&, int)> set,
+                         bool changesPath = false);
+    /// A check box read from and written to the project (one undo step).
+    QCheckBox* addSwitch(QBoxLayout* layout, const char* objectName, const QString& text,
+                         std::function<bool(const Project&)> get, std::function<void(Project&, bool)> set);
+    QWidget* buildPassageEditor();
+    QWidget* buildSolverPanel();
 
     ProjectDocument& doc_;
     std::vector<Panel> panels_;
@@ -70,9 +85,11 @@ private:
     QComboBox* robotCombo_ = nullptr;
     QComboBox* pathCombo_ = nullptr;
     QComboBox* colourCombo_ = nullptr;
-    QComboBox* methodCombo_ = nullptr;
-    QComboBox* schemeCombo_ = nullptr;
-    QComboBox* criterionCombo_ = nullptr;
+    widgets::PassageTableModel* passageModel_ = nullptr;
+    QTableView* passageTable_ = nullptr;
+    /// Combo boxes and check boxes with how to show the project in them.
+    std::vector<std::pair<QComboBox*, std::function<int(const Project&)>>> choices_;
+    std::vector<std::pair<QCheckBox*, std::function<bool(const Project&)>>> switches_;
 };
 
 }  // namespace variplan::gui

@@ -40,11 +40,38 @@ const std::vector<ProjectField>& pkmRobotFields()
         field("pkm.robot.end_effector_mass", "End-effector mass", "kg", 1, "m_p", [](Project& p) -> double& { return p.pkm.pkm.endEffectorMass; }),
         field("pkm.robot.leg_mass", "Leg mass", "kg", 1, "m_l, per leg", [](Project& p) -> double& { return p.pkm.pkm.legMass; }),
         field("pkm.robot.slider_mass", "Slider mass", "kg", 1, "m_s, per slider", [](Project& p) -> double& { return p.pkm.pkm.sliderMass; }),
-        field("pkm.robot.actuator.pitch", "Ballscrew pitch", "mm", kMm, "Used when the actuator model is on", [](Project& p) -> double& { return p.pkm.pkm.actuator.pitch; }, "m"),
-        field("pkm.robot.friction.viscous", "Viscous friction", "N s/m", 1, "Used when friction is on", [](Project& p) -> double& { return p.pkm.pkm.friction.viscous; }),
-        field("pkm.robot.friction.coulomb", "Coulomb friction", "N", 1, "Used when friction is on", [](Project& p) -> double& { return p.pkm.pkm.friction.coulomb; }),
-        field("pkm.robot.force_max[0]", "Force limit slider 1", "N", 1, "|tau_1| <= limit", [](Project& p) -> double& { return p.pkm.pkm.forceMax[0]; }),
-        field("pkm.robot.force_max[1]", "Force limit slider 2", "N", 1, "|tau_2| <= limit", [](Project& p) -> double& { return p.pkm.pkm.forceMax[1]; }),
+        field("pkm.robot.gravity", "Gravity", "m/s²", 1, "Along -y", [](Project& p) -> double& { return p.pkm.pkm.gravity; }),
+        field("pkm.robot.force_min[0]", "Force min slider 1", "N", 1, "tau_1 >= min", [](Project& p) -> double& { return p.pkm.pkm.forceMin[0]; }),
+        field("pkm.robot.force_max[0]", "Force max slider 1", "N", 1, "tau_1 <= max", [](Project& p) -> double& { return p.pkm.pkm.forceMax[0]; }),
+        field("pkm.robot.force_min[1]", "Force min slider 2", "N", 1, "tau_2 >= min", [](Project& p) -> double& { return p.pkm.pkm.forceMin[1]; }),
+        field("pkm.robot.force_max[1]", "Force max slider 2", "N", 1, "tau_2 <= max", [](Project& p) -> double& { return p.pkm.pkm.forceMax[1]; }),
+        field("pkm.robot.workspace.x_min", "Workspace x min", "mm", kMm, "The box the end effector stays in", [](Project& p) -> double& { return p.pkm.pkm.workspace.xMin; }, "m"),
+        field("pkm.robot.workspace.x_max", "Workspace x max", "mm", kMm, "The box the end effector stays in", [](Project& p) -> double& { return p.pkm.pkm.workspace.xMax; }, "m"),
+        field("pkm.robot.workspace.y_min", "Workspace y min", "mm", kMm, "The box the end effector stays in", [](Project& p) -> double& { return p.pkm.pkm.workspace.yMin; }, "m"),
+        field("pkm.robot.workspace.y_max", "Workspace y max", "mm", kMm, "The box the end effector stays in", [](Project& p) -> double& { return p.pkm.pkm.workspace.yMax; }, "m"),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& pkmActuatorFields()
+{
+    static const std::vector<ProjectField> f{
+        field("pkm.robot.actuator.pitch", "Ballscrew pitch", "mm", kMm, "Slider travel per screw revolution", [](Project& p) -> double& { return p.pkm.pkm.actuator.pitch; }, "m"),
+        field("pkm.robot.actuator.gear_ratio", "Gear ratio", "", 1, "Motor revolutions per screw revolution", [](Project& p) -> double& { return p.pkm.pkm.actuator.gearRatio; }),
+        field("pkm.robot.actuator.screw_inertia", "Screw inertia", "kg m²", 1, "J_s", [](Project& p) -> double& { return p.pkm.pkm.actuator.screwInertia; }),
+        field("pkm.robot.actuator.motor_inertia", "Motor inertia", "kg m²", 1, "J_m", [](Project& p) -> double& { return p.pkm.pkm.actuator.motorInertia; }),
+        field("pkm.robot.actuator.screw_damping", "Screw damping", "N m s/rad", 1, "b_s", [](Project& p) -> double& { return p.pkm.pkm.actuator.screwDamping; }),
+        field("pkm.robot.actuator.motor_damping", "Motor damping", "N m s/rad", 1, "b_m", [](Project& p) -> double& { return p.pkm.pkm.actuator.motorDamping; }),
+    };
+    return f;
+}
+
+const std::vector<ProjectField>& pkmFrictionFields()
+{
+    static const std::vector<ProjectField> f{
+        field("pkm.robot.friction.viscous", "Viscous friction", "N s/m", 1, "F_v, per slider", [](Project& p) -> double& { return p.pkm.pkm.friction.viscous; }),
+        field("pkm.robot.friction.coulomb", "Coulomb friction", "N", 1, "F_c, per slider", [](Project& p) -> double& { return p.pkm.pkm.friction.coulomb; }),
+        field("pkm.robot.friction.smoothing", "Sign smoothing", "mm/s", kMm, "sgn(v) ~ tanh(v / smoothing)", [](Project& p) -> double& { return p.pkm.pkm.friction.smoothing; }, "m/s"),
     };
     return f;
 }
@@ -53,7 +80,7 @@ const std::vector<ProjectField>& ikFields()
 {
     static const std::vector<ProjectField> f{
         field("arm.solver.seed.initial_gain", "Seed: initial gain K0", "mm units", 1e-3,
-              "The paper's K0 in its millimetre units (distance objective: K_SI = K_mm x 1e3)", [](Project& p) -> double& { return p.arm.seed.initialGain; }, "SI"),
+              "The paper's K0 in its millimetre units: K_SI = K_mm x 1e3 (distance objective) or x 1e6 (squared error)", [](Project& p) -> double& { return p.arm.seed.initialGain; }, "SI"),
         field("arm.solver.seed.decrement_factor", "Seed: decrement factor", "", 1, "K <- K / factor when the distance grows (> 1)", [](Project& p) -> double& { return p.arm.seed.decrementFactor; }),
         field("arm.solver.seed.max_error", "Seed: max error", "mm", kMm, "Iterate while the distance exceeds it", [](Project& p) -> double& { return p.arm.seed.maxError; }, "m"),
         field("arm.solver.seed.max_iterations", "Seed: iteration cap", "", 1, "Per point", [](Project& p) -> int& { return p.arm.seed.maxIterations; }, "", true),
@@ -80,6 +107,8 @@ const std::vector<ProjectField>& armPlanningFields()
         field("arm_planning.u", "Weight U (x I)", "1/(N² m² s)", 1, "On the joint torques", [](Project& p) -> double& { return p.armPlanning.u; }),
         field("arm_planning.q", "Weight Q (x I)", "", 1, "On the joint rates", [](Project& p) -> double& { return p.armPlanning.q; }),
         field("arm_planning.iota", "Weight ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.armPlanning.iota; }),
+        field("arm_planning.initial_speed", "Initial profile speed", "deg/s", kDeg, "Cruise speed of the trapezoidal initial profile", [](Project& p) -> double& { return p.armPlanning.initialSpeed; }, "rad/s"),
+        field("arm_planning.initial_acceleration", "Initial profile acceleration", "deg/s²", kDeg, "Of the trapezoidal initial profile", [](Project& p) -> double& { return p.armPlanning.initialAcceleration; }, "rad/s²"),
     };
     return f;
 }
@@ -87,6 +116,10 @@ const std::vector<ProjectField>& armPlanningFields()
 const std::vector<ProjectField>& pkmPlanningFields()
 {
     static const std::vector<ProjectField> f{
+        field("pkm.planning.start[0]", "Start x", "mm", kMm, "At rest", [](Project& p) -> double& { return p.pkm.settings.start[0]; }, "m"),
+        field("pkm.planning.start[1]", "Start y", "mm", kMm, "At rest", [](Project& p) -> double& { return p.pkm.settings.start[1]; }, "m"),
+        field("pkm.planning.target[0]", "Target x", "mm", kMm, "At rest", [](Project& p) -> double& { return p.pkm.settings.target[0]; }, "m"),
+        field("pkm.planning.target[1]", "Target y", "mm", kMm, "At rest", [](Project& p) -> double& { return p.pkm.settings.target[1]; }, "m"),
         field("pkm.planning.intervals", "Intervals N", "", 1, "Sampling intervals", [](Project& p) -> int& { return p.pkm.settings.intervals; }, "", true),
         field("pkm.planning.h_min", "h min", "ms", 1e3, "Shortest sampling period", [](Project& p) -> double& { return p.pkm.settings.hMin; }, "s"),
         field("pkm.planning.h_max", "h max", "ms", 1e3, "Longest sampling period", [](Project& p) -> double& { return p.pkm.settings.hMax; }, "s"),
@@ -101,6 +134,8 @@ const std::vector<ProjectField>& pkmPlanningFields()
         field("pkm.planning.weights.Q[1]", "Q₂₂", "", 1, "Weight on the EE speed in y", [](Project& p) -> double& { return p.pkm.settings.weights.Q(1, 1); }),
         field("pkm.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.pkm.settings.weights.iota; }),
         field("pkm.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost", [](Project& p) -> double& { return p.pkm.settings.weights.delta; }),
+        field("pkm.planning.initial_speed", "Initial profile speed", "mm/s", kMm, "Cruise speed of the trapezoidal initial profile (Fig. 7)", [](Project& p) -> double& { return p.pkm.settings.initialSpeed; }, "m/s"),
+        field("pkm.planning.initial_acceleration", "Initial profile acceleration", "mm/s²", kMm, "Of the trapezoidal initial profile", [](Project& p) -> double& { return p.pkm.settings.initialAcceleration; }, "m/s²"),
     };
     return f;
 }
@@ -110,6 +145,7 @@ const std::vector<ProjectField>& solverFields()
     static const std::vector<ProjectField> f{
         field("planner.al.initial_penalty", "AL: initial penalty ρ₀", "", 1, "rho_0", [](Project& p) -> double& { return p.planner.al.initialPenalty; }),
         field("planner.al.penalty_increase", "AL: penalty increase", "", 1, "rho <- factor rho (> 1)", [](Project& p) -> double& { return p.planner.al.penaltyIncrease; }),
+        field("planner.al.max_penalty", "AL: max penalty", "", 1, "rho stops growing here", [](Project& p) -> double& { return p.planner.al.maxPenalty; }),
         field("planner.al.feasibility_tolerance", "AL: feasibility tolerance", "", 1, "eta*", [](Project& p) -> double& { return p.planner.al.feasibilityTolerance; }),
         field("planner.al.optimality_tolerance", "AL: optimality tolerance", "", 1, "omega*", [](Project& p) -> double& { return p.planner.al.optimalityTolerance; }),
         field("planner.al.max_outer_iterations", "AL: outer iterations", "", 1, "Limit", [](Project& p) -> int& { return p.planner.al.maxOuterIterations; }, "", true),

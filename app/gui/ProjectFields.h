@@ -21,6 +21,9 @@ struct ProjectField {
 /// Arm payload (the links are edited in the link table).
 const std::vector<ProjectField>& armRobotFields();
 const std::vector<ProjectField>& pkmRobotFields();
+/// The PKM's ballscrew actuator model and slider friction (used when switched on).
+const std::vector<ProjectField>& pkmActuatorFields();
+const std::vector<ProjectField>& pkmFrictionFields();
 /// IK solver and trajectory settings of the arm.
 const std::vector<ProjectField>& ikFields();
 const std::vector<ProjectField>& armPlanningFields();

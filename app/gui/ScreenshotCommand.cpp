@@ -8,6 +8,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QScrollArea>
 #include <QTextStream>
 #include <cstdio>
 
@@ -47,9 +48,13 @@ int writeScreenshots(const QString& directory)
         if (d->widget() && d->widget()->inherits("variplan::widgets::PlotPanel")) continue;
         d->show();
         d->raise();
-        QWidget* content = d->widget();
-        content->resize(std::max(640, content->width()), std::max(480, content->height()));
+        // The whole editor, not the part its scroll area shows: taken out of it for the picture.
+        auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+        QWidget* content = scroll && scroll->widget() ? scroll->takeWidget() : d->widget();
+        content->resize(std::max(640, content->sizeHint().width()), std::max(480, content->sizeHint().height()));
+        if (scroll) content->show();
         save(content, "editor-" + fileName(d->windowTitle()));
+        if (scroll) scroll->setWidget(content);
     }
     for (widgets::PlotPanel* p : w.plots().panels()) {
         const QString file = QDir(directory).filePath("plot-" + fileName(p->title()) + ".png");
