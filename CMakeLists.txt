@@ -13,6 +13,14 @@ option(VARIPLAN_BUILD_TESTS "Build the Qt Test suite" ON)
 option(VARIPLAN_BUILD_BENCHMARKS "Build bench/ (variplan-bench), with KDL as peer when found" OFF)
 option(VARIPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 
+# Sanitizer builds (CMakePresets.json: asan-ubsan, tsan; .ci/run runs both): every target of the
+# project is instrumented; errors are fatal so a report fails its test.
+set(VARIPLAN_SANITIZE "" CACHE STRING "Sanitizers for every target: address,undefined or thread (empty: none)")
+if(VARIPLAN_SANITIZE)
+  add_compile_options(-fsanitize=${VARIPLAN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${VARIPLAN_SANITIZE})
+endif()
+
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test Concurrent)
 # The Qt6 build of QCustomPlot; the plain QCustomPlot config is the Qt5 build (see shared/spec/toolchain.md).
 find_package(QCustomPlotQt6 REQUIRED)

@@ -2,6 +2,8 @@
 qt_add_executable(variplan-cli
   cli/main.cpp
   cli/CliError.h
+  cli/ExitStatus.h cli/ExitStatus.cpp
+  cli/ResultFile.h cli/ResultFile.cpp
   cli/SolveCommand.h cli/SolveCommand.cpp
   cli/ReproduceCommand.h cli/ReproduceCommand.cpp
   cli/PlanCommand.h cli/PlanCommand.cpp

@@ -14,7 +14,7 @@ add_library(variplan_core STATIC
   ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp
   ik/NewtonSolver.h ik/NewtonSolver.cpp
   validation/ValidationReport.h
-  parallel/CancelToken.h parallel/ProgressBatch.h
+  parallel/CancelToken.h parallel/ProgressBatch.h parallel/ThreadSanitizer.h
   parallel/TrajectoryResult.h parallel/TrajectoryResult.cpp
   parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
   parallel/JobRunner.h parallel/JobRunner.cpp

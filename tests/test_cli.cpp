@@ -1,9 +1,14 @@
 // End-to-end: the variplan-cli binary as a user runs it (exit codes, files, messages).
 #include "io/JointCsv.h"
 
+#include <QElapsedTimer>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
 
 namespace {
 struct Run {
@@ -125,6 +130,83 @@ private slots:
         QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability"));
         QCOMPARE(lines.size(), 12 + 3);  // header, N + 1 samples, trailing newline
         QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
+    }
+
+    void aFailedRunNeverReplacesTheOutputFile()
+    {
+        // A good plan, then the same --out with force limits the machine cannot hold: exit 1,
+        // the good file untouched, the failed iterate beside it under a name the summary gives.
+        QTemporaryDir dir;
+        const QString out = dir.filePath("plan.csv");
+        QCOMPARE(cli({"plan", "seed001-line", "--out", out}).code, 0);
+        QFile good(out);
+        QVERIFY(good.open(QIODevice::ReadOnly));
+        const QByteArray before = good.readAll();
+        good.close();
+        const QString bad = dir.filePath("weak.json");
+        QCOMPARE(cli({"export-scenario", "seed001-line", bad}).code, 0);
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject doc = QJsonDocument::fromJson(f.readAll()).object();
+        f.close();
+        QJsonObject robot = doc["robot"].toObject();
+        robot["force_max"] = QJsonArray{1.0, 1.0};
+        robot["force_min"] = QJsonArray{-1.0, -1.0};
+        doc["robot"] = robot;
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(QJsonDocument(doc).toJson());
+        f.close();
+        const Run r = cli({"plan", bad, "--out", out});
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.out.contains("plan.failed.csv") && r.out.contains("--out left as it was"), qPrintable(r.out));
+        QVERIFY(good.open(QIODevice::ReadOnly));
+        QCOMPARE(good.readAll(), before);
+        QVERIFY(QFile::exists(dir.filePath("plan.failed.csv")));
+        // A solve with points out of reach: exit 1, the same rule.
+        const QString far = dir.filePath("far.json");
+        QCOMPARE(cli({"export-scenario", "seed000-circle", far}).code, 0);
+        QFile farFile(far);
+        QVERIFY(farFile.open(QIODevice::ReadOnly));
+        doc = QJsonDocument::fromJson(farFile.readAll()).object();
+        farFile.close();
+        QJsonObject path = doc["path"].toObject();
+        path["centre"] = QJsonArray{1.3, 0.5};  // the circle leaves the 1.5 m reach
+        doc["path"] = path;
+        QVERIFY(farFile.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        farFile.write(QJsonDocument(doc).toJson());
+        farFile.close();
+        const QString joints = dir.filePath("joints.csv");
+        QCOMPARE(cli({"solve", "seed000-circle", "--method", "newton", "--out", joints}).code, 0);
+        QFile j(joints);
+        QVERIFY(j.open(QIODevice::ReadOnly));
+        const QByteArray goodJoints = j.readAll();
+        j.close();
+        const Run s = cli({"solve", far, "--method", "newton", "--out", joints});
+        QCOMPARE(s.code, 1);
+        QVERIFY2(s.out.contains("FAILED") && s.out.contains("joints.failed.csv"), qPrintable(s.out));
+        QVERIFY(j.open(QIODevice::ReadOnly));
+        QCOMPARE(j.readAll(), goodJoints);
+    }
+
+    void ctrlCCancelsALongPlanWithExitStatusThree()
+    {
+        QTemporaryDir dir;
+        QProcess p;
+        p.setWorkingDirectory(dir.path());
+        p.start(VARIPLAN_CLI, {"plan", "seed001-line", "--intervals", "1000", "--out", "long.csv"});
+        QVERIFY(p.waitForStarted());
+        QTest::qWait(800);
+        QVERIFY(p.state() == QProcess::Running);  // N = 1000 with the AL takes far longer than this
+        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(p.waitForFinished(20000));
+        QVERIFY2(t.elapsed() < 5000, qPrintable(QString::number(t.elapsed())));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 3);
+        QVERIFY(!QFile::exists(dir.filePath("long.csv")));
+        QVERIFY(QFile::exists(dir.filePath("long.cancelled.csv")));
+        QVERIFY(QString(p.readAllStandardOutput()).contains("cancelled"));
     }
 
     void planRunsASavedScenario()

@@ -17,7 +17,11 @@ private slots:
         for (int threads : {1, 2, 5}) {
             int calls = 0;
             const auto r = runner.run<double>(50, [](int i) { return std::sqrt(double(i)); }, threads, nullptr,
-                                              [&](int i, int n, const double& v) { calls = n; QCOMPARE(v, std::sqrt(double(i))); });
+                                              [&](int i, int n, const double& v) {
+                                                  QCOMPARE(n, calls + 1);  // in order: a bar ends at 100 %
+                                                  calls = n;
+                                                  QCOMPARE(v, std::sqrt(double(i)));
+                                              });
             QCOMPARE(r.size(), std::size_t(50));
             for (int i = 0; i < 50; ++i) QCOMPARE(r[static_cast<std::size_t>(i)], std::sqrt(double(i)));
             QCOMPARE(calls, 50);

@@ -1,6 +1,8 @@
 #include "cli/PlanCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/ExitStatus.h"
+#include "cli/ResultFile.h"
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "io/FileIo.h"
@@ -73,13 +75,13 @@ void applyFlags(const QCommandLineParser& p, Project& project)
 int runPlan(const QStringList& arguments)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(
+    p.setApplicationDescription(QString::fromStdString(std::string(
         "Minimum time-energy trajectory (seed 001): of the planar PKM in Cartesian space, or of a serial arm in\n"
         "joint space along the IK path of its scenario (start, target and --passages configurations from the IK).\n"
         "SCENARIO: a variplan-project file (its robot, settings and planner; flags override them);\n"
         "seed001-line, seed001-passage or a planning scenario file (PKM); seed000-circle, seed000-square,\n"
         "seed000-lozenge or an arm scenario file (serial arm). Both: variplan-cli export-scenario.\n"
-        "Cost: sum h (tau^T U tau + iota) + integral of v^T Q v dt (+ delta * singularity cost, PKM).");
+        "Cost: sum h (tau^T U tau + iota) + integral of v^T Q v dt (+ delta * singularity cost, PKM)." ) + "\n" + kExitStatusHelp));
     p.addHelpOption();
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
@@ -110,25 +112,36 @@ int runPlan(const QStringList& arguments)
     const ValidationReport issues = validateProject(project);
     if (!issues.ok()) throw CliError("plan: " + issues.text());
     const bool arm = project.robot == ProjectRobot::SerialArm;
+    installInterruptHandler();
+    const CancelToken& cancel = interruptToken();
     IkRun ik;
-    if (arm) ik = runIk(project);
+    if (arm) {
+        ik = runIk(project, {}, &cancel);
+        if (ik.result.cancelled) {
+            std::fprintf(stderr, "variplan-cli: plan: cancelled while solving the IK path (%zu of %zu points); nothing written\n",
+                         ik.result.solvedCount(), ik.result.size());
+            return kCancelled;
+        }
+    }
     const PlanRun run = [&] {
         try {
-            return runPlan(project, project.planner.solver, arm ? &ik : nullptr);
+            return runPlan(project, project.planner.solver, arm ? &ik : nullptr, {}, &cancel);
         } catch (const std::invalid_argument& e) {
             throw CliError(std::string("plan: ") + e.what());
         }
     }();
+    const RunOutcome outcome = run.result.status == PlanStatus::Cancelled ? RunOutcome::Cancelled
+                               : run.succeeded()                          ? RunOutcome::Succeeded
+                                                                          : RunOutcome::Failed;
     const std::string defaultName = (arm ? project.arm.name : project.pkm.name) + "-plan.csv";
     const std::string out = p.isSet("out") ? p.value("out").toStdString() : defaultName;
-    if (out == "-") std::cout << planCsvText(project, run);
-    else writeFileAtomically(out, planCsvText(project, run));
+    const std::string written = writeResult(out, planCsvText(project, run), outcome);
 
     std::FILE* summary = out == "-" ? stderr : stdout;
-    std::fprintf(summary, "%soutput        %s\n", planSummaryText(project, run, arm ? &ik : nullptr).c_str(),
-                 out == "-" ? "stdout" : out.c_str());
+    std::fprintf(summary, "%soutput        %s%s\n", planSummaryText(project, run, arm ? &ik : nullptr).c_str(), written.c_str(),
+                 outcome == RunOutcome::Succeeded || out == "-" ? "" : " (the plan did not succeed: --out left as it was)");
     if (p.isSet("history")) printHistory(summary, run.result);
-    return run.succeeded() ? 0 : 1;
+    return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
 }
 
 }  // namespace variplan::cli

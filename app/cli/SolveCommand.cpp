@@ -1,12 +1,15 @@
 #include "cli/SolveCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/ExitStatus.h"
+#include "cli/ResultFile.h"
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
 #include "io/Project.h"
 #include "io/Scenario.h"
+#include "io/TextFormat.h"
 
 #include <QCommandLineParser>
 #include <cstdio>
@@ -32,9 +35,9 @@ auto flag(const char* name, F&& f)
 int runSolve(const QStringList& arguments)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(
+    p.setApplicationDescription(QString::fromStdString(std::string(
         "Solve the inverse kinematics of every point of a scenario's path and write a joints CSV.\n"
-        "SCENARIO is a project or scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle).");
+        "SCENARIO is a project or scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle)." ) + "\n" + kExitStatusHelp));
     p.addHelpOption();
     p.addPositionalArgument("solve", "The command.");
     p.addPositionalArgument("SCENARIO", "Scenario file or built-in name.");
@@ -88,13 +91,16 @@ int runSolve(const QStringList& arguments)
     const auto solver = s.makeSolver();
     const TrajectoryOptions options = s.resolvedTrajectory();
     TrajectorySolver trajectory;
-    const TrajectoryResult r = trajectory.solve(s.arm, path, *solver, options);
+    installInterruptHandler();
+    const TrajectoryResult r = trajectory.solve(s.arm, path, *solver, options, {}, &interruptToken());
+    const std::size_t unconverged = r.size() - r.count(IkStatus::Converged);
+    const RunOutcome outcome = r.cancelled ? RunOutcome::Cancelled : unconverged > 0 ? RunOutcome::Failed : RunOutcome::Succeeded;
 
     const std::string out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
     JointCsvOptions csv;
     csv.workerColumn = !p.isSet("no-worker-column");
     TimedDynamics timed;
-    if (p.isSet("duration")) {
+    if (p.isSet("duration") && outcome == RunOutcome::Succeeded) {
         const double duration = numberOption(p, "duration");
         if (!(duration > 0)) throw CliError("--duration: must be > 0 s");
         if (r.solvedCount() != r.size() || r.size() < 2)
@@ -103,8 +109,7 @@ int runSolve(const QStringList& arguments)
         timed = timedJointDynamics(s.arm, r.joints, csv.dt);
         csv.dynamics = &timed;
     }
-    if (out == "-") std::cout << jointCsvText(path, r, csv);
-    else writeJointCsv(out, path, r, csv);
+    const std::string written = writeResult(out, jointCsvText(path, r, csv), outcome);
     if (p.isSet("save-scenario")) saveScenarioFile(s, p.value("save-scenario").toStdString());
 
     std::ptrdiff_t stepAt = -1;
@@ -117,6 +122,7 @@ int runSolve(const QStringList& arguments)
                  "largest step  %.6f rad (%.3f deg) between points %td and %td\n"
                  "iterations    %lld (%.1f per point)\n"
                  "wall time     %.6f s (%.3f us per point)\n"
+                 "result        %s\n"
                  "output        %s\n",
                  s.name.c_str(), solver->name().c_str(), toString(options.warmStart).c_str(),
                  toString(options.scheme).c_str(), r.threads, r.size(), r.count(IkStatus::Converged),
@@ -124,11 +130,15 @@ int runSolve(const QStringList& arguments)
                  step * 180.0 / std::numbers::pi, stepAt - 1, stepAt, r.totalIterations(),
                  r.size() ? static_cast<double>(r.totalIterations()) / static_cast<double>(r.size()) : 0.0,
                  r.wallSeconds, r.size() ? r.wallSeconds * 1e6 / static_cast<double>(r.size()) : 0.0,
-                 out == "-" ? "stdout" : out.c_str());
+                 outcome == RunOutcome::Succeeded ? "every point converged"
+                 : outcome == RunOutcome::Cancelled
+                     ? format("CANCELLED after %zu of %zu points", r.solvedCount(), r.size()).c_str()
+                     : format("FAILED: %zu of %zu points did not converge (--out left as it was)", unconverged, r.size()).c_str(),
+                 written.c_str());
     if (csv.dynamics)
         std::fprintf(summary, "dynamics      timed over %.3f s: peak |tau| %.3f N m, actuator work %.3f J\n",
                      csv.dt * static_cast<double>(r.size() - 1), timed.torque.cwiseAbs().maxCoeff(), timed.energy[timed.energy.size() - 1]);
-    return 0;
+    return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
 }
 
 }  // namespace variplan::cli

@@ -5,8 +5,8 @@
 //   variplan-cli reproduce table1|table2|table3|seed001-table2
 //   variplan-cli scenarios                       (list the built-in scenarios)
 //   variplan-cli export-scenario NAME FILE       (write a built-in scenario as an editable file)
-// Exit status: 0 success, 2 bad usage or input (the message names the flag, field or line),
-// 1 any other failure (for plan: the solver did not reach an optimal or acceptable point).
+// Exit status (cli/ExitStatus.h): 0 success, 1 the solve failed, 2 bad usage or input (the message
+// names the flag, field or line), 3 cancelled by Ctrl+C.
 
 #include "cli/CliError.h"
 #include "cli/PlanCommand.h"
@@ -31,7 +31,8 @@ const char* kUsage =
     "  reproduce TABLE       seed 000's table1, table2 or table3, or seed001-table2, beside ours\n"
     "  scenarios             list the built-in scenarios\n"
     "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
-    "Run 'variplan-cli COMMAND --help' for a command's options.\n";
+    "Run 'variplan-cli COMMAND --help' for a command's options.\n"
+    "Exit status: 0 success; 1 the solve failed; 2 invalid input; 3 cancelled (Ctrl+C).\n";
 
 int run(const QStringList& args)
 {

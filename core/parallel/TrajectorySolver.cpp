@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+
+#include "parallel/ThreadSanitizer.h"
 #include <stdexcept>
 
 namespace variplan {
@@ -93,10 +95,12 @@ public:
 
     void report(int worker, std::vector<std::uint32_t>& indices)
     {
-        const std::size_t done = solved_.fetch_add(indices.size()) + indices.size();
         if (progress_) {
+            // Counted under the lock the call holds, so `solved` grows from call to call (a count
+            // taken before the lock let a later call report fewer points than an earlier one).
             std::lock_guard lock(progressMutex_);
-            progress_(ProgressBatch{done, path_.size(), worker, indices, &result});
+            solved_ += indices.size();
+            progress_(ProgressBatch{solved_, path_.size(), worker, indices, &result});
         }
         indices.clear();
     }
@@ -109,10 +113,10 @@ private:
     const IkSolver& solver_;
     const ProgressCallback& progress_;
     const CancelToken* cancel_;
-    // Written once per batch by any worker: on its own cache line, away from the fields that
+    // Written once per batch by any worker: on their own cache line, away from the fields that
     // every point reads (false sharing cost a few microseconds per chunk).
-    alignas(64) std::atomic<std::size_t> solved_{0};
-    std::mutex progressMutex_;
+    alignas(64) std::mutex progressMutex_;
+    std::size_t solved_ = 0;  ///< points reported so far, guarded by progressMutex_
 };
 
 }  // namespace
@@ -146,10 +150,19 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
     // would only wait otherwise, and a short solve saves a thread wake-up). The serial mode is
     // worker 0 alone.
     auto launch = [&](auto body) {
-        if (!options.serial)
-            for (int w = 1; w < threads; ++w) pool_.start([&body, w] { body(w); });
+                if (!options.serial)
+            for (int w = 1; w < threads; ++w) {
+                std::function<void()> task = [&body, w] {
+                    tsan::acquire(&tsan::poolHandOver);
+                    body(w);
+                    tsan::release(&tsan::poolHandOver);
+                };
+                tsan::release(&tsan::poolHandOver);  // the task as built is what the pool thread runs
+                pool_.start(std::move(task));
+            }
         body(0);
         pool_.waitForDone();  // here, while the tasks' captures are alive
+        tsan::acquire(&tsan::poolHandOver);
     };
 
     if (options.scheme == TrajectoryScheme::Chunked) {

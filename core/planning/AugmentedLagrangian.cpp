@@ -348,9 +348,11 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         } else if (o.preconditioner != Preconditioner::None) {
             // Scale each variable by 1/sqrt of the merit function's curvature along it (central
             // differences of the gradient): an automatic diagonal preconditioner for L-BFGS.
+            // It costs 2n gradients (seconds at N = 1000), so it watches the cancel token too.
             Eigen::VectorXd gp(x.size()), gm(x.size());
             inner.scale.resize(x.size());
             for (Eigen::Index i = 0; i < x.size(); ++i) {
+                if (i % 64 == 0 && o.cancel && o.cancel->isCancelled()) break;
                 const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
                 Eigen::VectorXd xp = x, xm = x;
                 xp[i] += h;
@@ -361,6 +363,11 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
                 inner.scale[i] = 1.0 / std::sqrt(std::max(curvature, 1e-12));
             }
             inner.scale /= inner.scale.maxCoeff();
+            if (o.cancel && o.cancel->isCancelled()) {
+                result.status = PlanStatus::Cancelled;
+                result.message = "cancelled during outer iteration " + std::to_string(outer) + " (preconditioner)";
+                break;
+            }
         }
         if (!o.keepInnerMemory) memory.clear();  // secant pairs stay valid whatever the preconditioner
         const LbfgsResult lr = minimizeLbfgs(

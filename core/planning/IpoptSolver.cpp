@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <thread>
 #include <stdexcept>
 
 namespace variplan {
@@ -171,11 +172,13 @@ PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options
     // Debian's Ipopt 3.11 uses the sequential MUMPS build, whose Fortran state is global: two
     // solves at once crash (measured: segmentation faults in a 2-thread study). One at a time;
     // a solve waiting for its turn can still be cancelled.
-    static std::timed_mutex ipoptMutex;
+    // (try_lock and a 5 ms sleep, not try_lock_for: that one waits in pthread_mutex_clocklock,
+    // which ThreadSanitizer cannot see, and it then reports every unlock as wrong.)
+    static std::mutex ipoptMutex;
     const auto t0 = std::chrono::steady_clock::now();
     PlanResult result;
     std::unique_lock lock(ipoptMutex, std::defer_lock);
-    while (!lock.try_lock_for(std::chrono::milliseconds(5)))
+    for (; !lock.try_lock(); std::this_thread::sleep_for(std::chrono::milliseconds(5)))
         if (options.cancel && options.cancel->isCancelled()) {
             result.status = PlanStatus::Cancelled;
             result.message = "cancelled while waiting for another Ipopt solve";
