@@ -20,7 +20,8 @@ variplan_add_test(test_arm_planning)
 variplan_add_test(test_studies)
 variplan_add_test(test_live_runs)
 variplan_add_test(test_cli)
-target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>")
+target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>"
+                                           VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(test_cli variplan-cli)
 
 # GUI suites (ctest -R gui): the real window, offscreen.

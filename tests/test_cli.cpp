@@ -209,6 +209,42 @@ private slots:
         QVERIFY(QString(p.readAllStandardOutput()).contains("cancelled"));
     }
 
+    void badInputCorpus_data()
+    {
+        // tests/data/bad/cases.txt: exit status, message fragment, arguments (README "Reliability").
+        QTest::addColumn<int>("code");
+        QTest::addColumn<QString>("fragment");
+        QTest::addColumn<QStringList>("args");
+        QFile f(QStringLiteral(VARIPLAN_BAD_INPUT_DIR) + "/cases.txt");
+        QVERIFY(f.open(QIODevice::ReadOnly | QIODevice::Text));
+        int n = 0;
+        while (!f.atEnd()) {
+            const QString line = QString::fromUtf8(f.readLine()).chopped(1);
+            if (line.isEmpty() || line.startsWith('#')) continue;
+            const QStringList fields = line.split('\t');
+            QVERIFY2(fields.size() == 3, qPrintable(line));
+            const QStringList args = fields[2].split(' ', Qt::SkipEmptyParts);
+            QTest::newRow(qPrintable(QStringLiteral("%1: %2").arg(++n).arg(fields[2].left(60)))) << fields[0].toInt() << fields[1] << args;
+        }
+        QVERIFY2(n >= 60, "the corpus holds at least 60 cases");
+    }
+
+    void badInputCorpus()
+    {
+        QFETCH(int, code);
+        QFETCH(QString, fragment);
+        QFETCH(QStringList, args);
+        QTemporaryDir scratch;
+        const QString out = scratch.filePath("out.csv");
+        for (QString& a : args)
+            if (a == "OUT") a = out;
+        const Run r = cli(args, QStringLiteral(VARIPLAN_BAD_INPUT_DIR));
+        QVERIFY2(r.code == code, qPrintable(QString("exit %1, expected %2\n%3%4").arg(r.code).arg(code).arg(r.err, r.out)));
+        QVERIFY2((r.err + r.out).contains(fragment), qPrintable(QString("'%1' not in:\n%2%3").arg(fragment, r.err, r.out)));
+        QVERIFY2(!QFile::exists(out), "a failed run wrote --out");  // exit 1 writes out.failed.csv, 2 nothing
+        if (code == 2) QVERIFY2(r.err.startsWith("variplan-cli:"), qPrintable(r.err));
+    }
+
     void planRunsASavedScenario()
     {
         QTemporaryDir dir;

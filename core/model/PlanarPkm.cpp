@@ -1,5 +1,6 @@
 #include "model/PlanarPkm.h"
 
+#include "model/SerialArm.h"
 #include "validation/ValidationReport.h"
 
 #include <Eigen/LU>
@@ -36,13 +37,23 @@ void PlanarPkm::collectIssues(ValidationReport& report) const
     auto nonNegative = [&](double v, const char* field) {
         if (!(v >= 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be >= 0");
     };
-    positive(baseHalfWidth, "R");
-    positive(platformHalfWidth, "r");
-    positive(legLength, "L");
-    positive(endEffectorMass, "end_effector_mass");
-    positive(legMass, "leg_mass");
-    positive(sliderMass, "slider_mass");
+    // Upper limits too (SerialArm.h): absurd sizes get a clear error, not a solve without meaning.
+    auto length = [&](double v, const char* field) {
+        if (!(v > 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be > 0");
+        else if (v > kMaxLinkLength) report.add(field, std::string(field) + " must be <= 100 m");
+    };
+    auto mass = [&](double v, const char* field) {
+        if (!(v > 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be > 0");
+        else if (v > kMaxMass) report.add(field, std::string(field) + " must be <= 1e6 kg");
+    };
+    length(baseHalfWidth, "R");
+    length(platformHalfWidth, "r");
+    length(legLength, "L");
+    mass(endEffectorMass, "end_effector_mass");
+    mass(legMass, "leg_mass");
+    mass(sliderMass, "slider_mass");
     if (!std::isfinite(gravity)) report.add("gravity", "gravity must be finite");
+    else if (std::abs(gravity) > kMaxGravity) report.add("gravity", "gravity must be within ±1000 m/s^2");
     if (actuator.enabled) {
         positive(actuator.pitch, "actuator.pitch");
         positive(actuator.gearRatio, "actuator.gear_ratio");

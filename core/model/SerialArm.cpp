@@ -50,14 +50,14 @@ void SerialArm::collectIssues(ValidationReport& report) const
         report.add("links", "links: a serial arm needs at least 2 links (got " + std::to_string(links.size()) + ")");
     for (std::size_t i = 0; i < links.size(); ++i) {
         const ArmLink& l = links[i];
-        if (finite(l.length, linkField(i, "length")) && l.length <= 0.0)
-            report.add(linkField(i, "length"), linkField(i, "length") + " must be > 0 m");
-        if (finite(l.mass, linkField(i, "mass")) && l.mass <= 0.0)
-            report.add(linkField(i, "mass"), linkField(i, "mass") + " must be > 0 kg");
+        if (finite(l.length, linkField(i, "length")) && !(l.length > 0.0 && l.length <= kMaxLinkLength))
+            report.add(linkField(i, "length"), linkField(i, "length") + (l.length <= 0.0 ? " must be > 0 m" : " must be <= 100 m"));
+        if (finite(l.mass, linkField(i, "mass")) && !(l.mass > 0.0 && l.mass <= kMaxMass))
+            report.add(linkField(i, "mass"), linkField(i, "mass") + (l.mass <= 0.0 ? " must be > 0 kg" : " must be <= 1e6 kg"));
         if (finite(l.comDistance, linkField(i, "com")) && (l.comDistance < 0.0 || l.comDistance > l.length))
             report.add(linkField(i, "com"), linkField(i, "com") + " must lie on the link (0 .. length)");
-        if (finite(l.inertia, linkField(i, "inertia")) && l.inertia < 0.0)
-            report.add(linkField(i, "inertia"), linkField(i, "inertia") + " must be >= 0");
+        if (finite(l.inertia, linkField(i, "inertia")) && !(l.inertia >= 0.0 && l.inertia <= kMaxInertia))
+            report.add(linkField(i, "inertia"), linkField(i, "inertia") + " must be in 0 .. 1e9 kg m^2");
         const bool limitsFinite = finite(l.jointMin, linkField(i, "joint_min")) & finite(l.jointMax, linkField(i, "joint_max"));
         if (limitsFinite && l.jointMin >= l.jointMax)
             report.add(linkField(i, "joint_min"), linkField(i, "joint_min") + " must be below joint_max");
@@ -74,8 +74,9 @@ void SerialArm::collectIssues(ValidationReport& report) const
                 report.add(field, field + " lies outside the joint limits");
         }
     }
-    if (finite(payloadMass, "payload_mass") && payloadMass < 0.0) report.add("payload_mass", "payload_mass must be >= 0 kg");
-    finite(gravity, "gravity");
+    if (finite(payloadMass, "payload_mass") && !(payloadMass >= 0.0 && payloadMass <= kMaxMass))
+        report.add("payload_mass", "payload_mass must be in 0 .. 1e6 kg");
+    if (finite(gravity, "gravity") && std::abs(gravity) > kMaxGravity) report.add("gravity", "gravity must be within ±1000 m/s^2");
 }
 
 SerialArm SerialArm::uniform(int n, double linkLength, double linkMass)

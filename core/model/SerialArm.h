@@ -11,6 +11,13 @@ namespace variplan {
 
 class ValidationReport;
 
+/// Limits on a robot's data, so that absurd sizes get a clear error instead of a solve that runs
+/// for minutes (a 10^12 m link) or numbers without meaning (README "Bounded work").
+inline constexpr double kMaxLinkLength = 100.0;  ///< m
+inline constexpr double kMaxMass = 1e6;          ///< kg
+inline constexpr double kMaxInertia = 1e9;       ///< kg m^2
+inline constexpr double kMaxGravity = 1000.0;    ///< m/s^2
+
 struct ArmLink {
     double length = 0.5;        ///< m, joint axis to next joint axis
     double mass = 2.0;          ///< kg, uniform link

@@ -93,6 +93,9 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     const std::string bounds = robot.boundsName();
     if (intervals < 2 || intervals > 100000) report.add("intervals", "intervals must be in 2 .. 100000");
     if (!(hMin > 0.0) || !(hMax >= hMin)) report.add(!(hMin > 0.0) ? "h_min" : "h_max", "h_min must be > 0 and <= h_max");
+    else if (maxTime > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
+        report.add("max_time", "max_time " + std::to_string(maxTime) + " s is shorter than intervals x h_min = " +
+                                   std::to_string(hMin * intervals) + " s: no trajectory fits");
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
         else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds);
