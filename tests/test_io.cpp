@@ -1,8 +1,10 @@
 // CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
 #include "io/JointCsv.h"
 #include "io/PlanningScenario.h"
+#include "io/Project.h"
 #include "io/Scenario.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include "TestSupport.h"
@@ -159,6 +161,41 @@ private slots:
         const QString message = errorFor(setPath(seedJson(), keyPath.split('/'), value));
         QVERIFY2(!message.isEmpty(), "accepted a bad scenario");
         QVERIFY2(message.contains(expected), qPrintable(message));
+    }
+
+    void typeErrorsAndUnknownFieldsAreListedTogether()
+    {
+        QJsonObject j = seedJson();
+        j = setPath(j, {"robot", "links", "1", "length"}, QJsonValue("half a metre"));
+        j = setPath(j, {"robot", "links", "2", "mass"}, QJsonValue(true));
+        j = setPath(j, {"trajectory", "threads"}, QJsonValue("many"));
+        j = setPath(j, {"solver", "seed", "decrement_factor"}, QJsonValue(QJsonArray{3.5}));
+        j = setPath(j, {"robot", "colour"}, QJsonValue("red"));
+        const QString message = errorFor(j);
+        for (const char* expected : {"robot.links[1].length: expected a number", "robot.links[2].mass: expected a number",
+                                     "trajectory.threads: expected a number", "solver.seed.decrement_factor: expected a number",
+                                     "robot.colour: unknown field"})
+            QVERIFY2(message.contains(expected), qPrintable(message));
+        // A value check that would only repeat a type error's default waits for the fix.
+        QVERIFY2(!message.contains("must be > 0"), qPrintable(message));
+        QCOMPARE(message.count('\n'), 4);
+    }
+
+    void aProjectListsTheTypeErrorsOfEverySection()
+    {
+        QJsonObject j = projectToJson(Project::defaults());
+        j = setPath(j, {"arm", "robot", "links", "0", "length"}, QJsonValue("x"));
+        j = setPath(j, {"pkm", "robot", "R"}, QJsonValue("y"));
+        j = setPath(j, {"planner", "al", "initial_penalty"}, QJsonValue("z"));
+        try {
+            projectFromJson(j);
+            QFAIL("a project with type errors loaded");
+        } catch (const ScenarioError& e) {
+            const QString m = e.what();
+            for (const char* expected : {"arm.robot.links[0].length: expected a number", "pkm.robot.R: expected a number",
+                                         "planner.al.initial_penalty: expected a number"})
+                QVERIFY2(m.contains(expected), qPrintable(m));
+        }
     }
 
     void planningScenarioRoundTrip()

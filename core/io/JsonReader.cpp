@@ -22,11 +22,77 @@ void JsonReader::fail(const char* key, const std::string& message) const
     throw JsonFieldError(field(key) + ": " + message);
 }
 
+void JsonReader::scalarError(const char* key, const std::string& message) const
+{
+    if (JsonIssueCollector* c = JsonIssueCollector::active()) c->add(field(key) + ": " + message);
+    else fail(key, message);
+}
+
+namespace {
+thread_local JsonIssueCollector* activeCollector = nullptr;
+}
+
+JsonIssueCollector::JsonIssueCollector()
+{
+    if (!activeCollector) {
+        activeCollector = this;
+        owner_ = true;
+    }
+}
+
+JsonIssueCollector::~JsonIssueCollector()
+{
+    if (owner_) activeCollector = nullptr;
+}
+
+JsonIssueCollector* JsonIssueCollector::active() { return activeCollector; }
+
+void JsonIssueCollector::add(const std::string& message)
+{
+    std::string prefix;
+    for (const std::string& p : prefixes_) prefix += p;
+    messages_.push_back(prefix + message);
+}
+
+bool JsonIssueCollector::clean() { return !activeCollector || activeCollector->messages_.empty(); }
+
+void JsonIssueCollector::throwIfAny()
+{
+    if (!owner_ || messages_.empty()) return;
+    std::string all;
+    for (const std::string& m : messages_) all += (all.empty() ? "" : "\n") + m;
+    messages_.clear();
+    throw JsonFieldError(all);
+}
+
+void JsonIssueCollector::throwWith(const std::string& stopping) const
+{
+    if (owner_) {
+        std::string all;
+        for (const std::string& m : messages_) all += m + "\n";
+        throw JsonFieldError(all + stopping);
+    }
+    throw JsonFieldError(stopping);
+}
+
+JsonIssueCollector::Section::Section(std::string prefix)
+{
+    if (activeCollector) activeCollector->prefixes_.push_back(std::move(prefix));
+}
+
+JsonIssueCollector::Section::~Section()
+{
+    if (activeCollector) activeCollector->prefixes_.pop_back();
+}
+
 double JsonReader::number(const char* key) const
 {
     const QJsonValue v = value(key);
     if (v.isUndefined()) fail(key, "missing (a number is required)");
-    if (!v.isDouble()) fail(key, "expected a number");
+    if (!v.isDouble()) {
+        scalarError(key, "expected a number");
+        return 0.0;
+    }
     const double d = v.toDouble();
     if (!std::isfinite(d)) fail(key, "must be finite");
     return d;
@@ -34,23 +100,40 @@ double JsonReader::number(const char* key) const
 
 double JsonReader::number(const char* key, double fallback) const
 {
-    return has(key) ? number(key) : (seen_.insert(key), fallback);
+    if (!has(key)) {
+        seen_.insert(key);
+        return fallback;
+    }
+    if (!object_.value(QLatin1String(key)).isDouble()) {
+        seen_.insert(key);
+        scalarError(key, "expected a number");
+        return fallback;
+    }
+    return number(key);
 }
 
 double JsonReader::positive(const char* key, double fallback) const
 {
     const double d = number(key, fallback);
-    if (!(d > 0.0)) fail(key, "must be > 0 (got " + std::to_string(d) + ")");
+    if (!(d > 0.0)) {
+        scalarError(key, "must be > 0 (got " + std::to_string(d) + ")");
+        return fallback;
+    }
     return d;
 }
 
 int JsonReader::integer(const char* key, int fallback, int min, int max) const
 {
     if (!has(key)) { seen_.insert(key); return fallback; }
-    const double d = number(key);
-    if (d != std::floor(d)) fail(key, "expected an integer");
-    if (d < min || d > max)
-        fail(key, "must be in " + std::to_string(min) + " .. " + std::to_string(max));
+    const double d = number(key, fallback);
+    if (d != std::floor(d)) {
+        scalarError(key, "expected an integer");
+        return fallback;
+    }
+    if (d < min || d > max) {
+        scalarError(key, "must be in " + std::to_string(min) + " .. " + std::to_string(max));
+        return fallback;
+    }
     return static_cast<int>(d);
 }
 
@@ -58,7 +141,10 @@ bool JsonReader::boolean(const char* key, bool fallback) const
 {
     const QJsonValue v = value(key);
     if (v.isUndefined()) return fallback;
-    if (!v.isBool()) fail(key, "expected true or false");
+    if (!v.isBool()) {
+        scalarError(key, "expected true or false");
+        return fallback;
+    }
     return v.toBool();
 }
 
@@ -72,7 +158,16 @@ std::string JsonReader::string(const char* key) const
 
 std::string JsonReader::string(const char* key, const std::string& fallback) const
 {
-    return has(key) ? string(key) : (seen_.insert(key), fallback);
+    if (!has(key)) {
+        seen_.insert(key);
+        return fallback;
+    }
+    if (!object_.value(QLatin1String(key)).isString()) {
+        seen_.insert(key);
+        scalarError(key, "expected a string");
+        return fallback;
+    }
+    return string(key);
 }
 
 QJsonArray JsonReader::array(const char* key) const
@@ -110,7 +205,7 @@ void JsonReader::rejectUnknownKeys() const
 {
     for (auto it = object_.begin(); it != object_.end(); ++it) {
         const std::string k = it.key().toStdString();
-        if (!seen_.count(k)) throw JsonFieldError(field(k.c_str()) + ": unknown field");
+        if (!seen_.count(k)) scalarError(k.c_str(), "unknown field");
     }
 }
 

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace variplan {
 
@@ -36,6 +37,9 @@ public:
 
 private:
     QJsonValue value(const char* key) const;
+    /// A wrong type or an out-of-range scalar: recorded by the active JsonIssueCollector (the load
+    /// goes on with the default) or thrown when there is none.
+    void scalarError(const char* key, const std::string& message) const;
     QJsonObject object_;
     std::string path_;
     mutable std::set<std::string> seen_;
@@ -45,6 +49,45 @@ private:
 class JsonFieldError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+};
+
+/// While one is alive on this thread, JsonReader records scalar type and range errors ("expected a
+/// number", "must be in 2 .. 100000") and unknown fields here and goes on with the default, so a
+/// file's problems are listed together, not one per attempt. Errors of structure (a missing object,
+/// an array that is not one) still stop the load. A collector created while another is active
+/// leaves the work to the outer one.
+class JsonIssueCollector {
+public:
+    JsonIssueCollector();
+    ~JsonIssueCollector();
+    JsonIssueCollector(const JsonIssueCollector&) = delete;
+    JsonIssueCollector& operator=(const JsonIssueCollector&) = delete;
+
+    static JsonIssueCollector* active();
+    /// True when no collector is active or the active one holds nothing: value checks that would
+    /// only repeat a type error's default ("length must be > 0" after "expected a number") wait.
+    static bool clean();
+    void add(const std::string& message);
+    /// Throws JsonFieldError with every recorded message, one per line (outermost collector only),
+    /// and forgets them.
+    void throwIfAny();
+    /// Throws JsonFieldError with the recorded messages and then `stopping` (the error that ended
+    /// the load); a nested collector rethrows `stopping` alone.
+    [[noreturn]] void throwWith(const std::string& stopping) const;
+
+    /// Nested documents (a project's "arm" section): their fields are recorded as "arm.<field>".
+    class Section {
+    public:
+        explicit Section(std::string prefix);
+        ~Section();
+        Section(const Section&) = delete;
+        Section& operator=(const Section&) = delete;
+    };
+
+private:
+    bool owner_ = false;
+    mutable std::vector<std::string> messages_;
+    std::vector<std::string> prefixes_;
 };
 
 }  // namespace variplan

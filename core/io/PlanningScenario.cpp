@@ -123,7 +123,22 @@ TimeEnergySettings readSettings(const JsonReader& r)
 }
 }  // namespace
 
+namespace {
+PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues);
+}
+
 PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
+{
+    JsonIssueCollector issues;  // type errors and unknown fields are listed together
+    try {
+        return readPlanningCase(json, validateValues, issues);
+    } catch (const JsonFieldError& e) {
+        issues.throwWith(e.what());
+    }
+}
+
+namespace {
+PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
     if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
@@ -131,9 +146,10 @@ PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
     if (version != 1) root.fail("version", "this build reads version 1");
     PlanningCase c;
     c.name = root.string("name", "untitled");
-    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues);
+    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues && JsonIssueCollector::clean());
     c.settings = readSettings(root.objectOrEmpty("planning"));
     root.rejectUnknownKeys();
+    issues.throwIfAny();
     if (validateValues) try {
         c.settings.validate(PkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
     } catch (const std::invalid_argument& e) {
@@ -141,6 +157,7 @@ PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
     }
     return c;
 }
+}  // namespace
 
 QJsonObject planningCaseToJson(const PlanningCase& c)
 {

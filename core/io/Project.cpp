@@ -22,6 +22,7 @@ constexpr const char* kFormat = "variplan-project";
 template <class F>
 auto inSection(const std::string& section, F&& read)
 {
+    const JsonIssueCollector::Section prefix(section + ".");
     try {
         return read();
     } catch (const std::exception& e) {
@@ -223,6 +224,7 @@ ValidationReport validateProject(const Project& project)
 
 Project projectFromJson(const QJsonObject& json)
 {
+    JsonIssueCollector issues;  // type errors and unknown fields are listed together
     try {
         JsonReader root(json, "");
         if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
@@ -249,9 +251,16 @@ Project projectFromJson(const QJsonObject& json)
         p.results = root.has("results") ? json.value("results").toObject() : QJsonObject();
         (void)root.objectOrEmpty("results");
         root.rejectUnknownKeys();
+        issues.throwIfAny();
         return p;
     } catch (const ScenarioError& e) {
         throw;
+    } catch (const JsonFieldError& e) {
+        try {
+            issues.throwWith(e.what());
+        } catch (const JsonFieldError& all) {
+            throw ScenarioError(all.what());
+        }
     } catch (const std::exception& e) {
         throw ScenarioError(e.what());
     }

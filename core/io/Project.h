@@ -69,7 +69,8 @@ ValidationReport validateProject(const Project& project);
 Project projectFromJson(const QJsonObject& json);  ///< throws ScenarioError naming the field
 QJsonObject projectToJson(const Project& project);
 /// A variplan-project file, or a variplan-scenario / variplan-planning file, or a built-in name
-/// (seed000-*, seed001-*). Throws ScenarioError; value errors are all listed, one per line.
+/// (seed000-*, seed001-*). Throws ScenarioError listing every problem, one per line: type errors
+/// and unknown fields together (JsonIssueCollector), or, when there are none, every value error.
 Project loadProject(const std::string& nameOrFile);
 /// True when the file is a variplan-project document.
 bool isProjectFile(const std::string& fileName);

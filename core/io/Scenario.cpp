@@ -181,7 +181,22 @@ void readTrajectory(const JsonReader& r, Scenario& s)
 
 }  // namespace
 
+namespace {
+Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues);
+}
+
 Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
+{
+    JsonIssueCollector issues;  // type errors and unknown fields are listed together
+    try {
+        return readScenario(json, validateValues, issues);
+    } catch (const JsonFieldError& e) {
+        issues.throwWith(e.what());
+    }
+}
+
+namespace {
+Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
     const std::string format = root.string("format");
@@ -195,13 +210,15 @@ Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
     Scenario s;
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
-    s.arm = readArm(root.object("robot"), validateValues);
+    s.arm = readArm(root.object("robot"), validateValues && JsonIssueCollector::clean());
     s.pathSpec = readPath(root.object("path"));
-    readSolver(root.objectOrEmpty("solver"), s, validateValues);
+    readSolver(root.objectOrEmpty("solver"), s, validateValues && JsonIssueCollector::clean());
     readTrajectory(root.objectOrEmpty("trajectory"), s);
     root.rejectUnknownKeys();
+    issues.throwIfAny();
     return s;
 }
+}  // namespace
 
 QJsonObject scenarioToJson(const Scenario& s)
 {
