@@ -26,7 +26,7 @@ void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
     const bool first = path_.isEmpty() && !points.isEmpty();
     path_ = points;
     screenPath_.clear();
-    layerValid_ = false;
+    pathValid_ = dotsValid_ = false;
     if (first) fitAll();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
@@ -45,13 +45,21 @@ void ArmCanvas::setPointColours(const QVector<QRgb>& c)
 }
 void ArmCanvas::refreshPointColours()
 {
-    layerValid_ = false;
+    dotsValid_ = false;
+    update();
+}
+
+void ArmCanvas::clearPointColours()
+{
+    // A new run: no dot, and nothing to redraw point by point (the polyline keeps its layer).
+    colours_.fill(0);
+    if (dotsValid_) dots_.fill(Qt::transparent);
     update();
 }
 
 void ArmCanvas::pointsRecoloured(const std::vector<int>& indices, std::size_t begin, std::size_t end)
 {
-    if (layerValid_)
+    if (dotsValid_)
         for (std::size_t k = begin; k < end && k < indices.size(); ++k) {
             const int i = indices[k];
             if (i >= 0 && i < path_.size() && i < colours_.size() && colours_[i] != 0) drawDot(screenPath_[i], colours_[i]);
@@ -70,30 +78,37 @@ void ArmCanvas::drawDot(QPointF screen, QRgb colour)
 {
     // A 4 px square written straight into the layer's pixels: a painter strokes every point
     // with a wide pen (measured: most of a live run's canvas time), and a dot needs no blending.
-    const qreal dpr = layer_.devicePixelRatio();
+    const qreal dpr = dots_.devicePixelRatio();
     const int side = std::max(1, static_cast<int>(std::lround(4 * dpr)));
     const int x0 = static_cast<int>(std::floor(screen.x() * dpr)) - side / 2;
     const int y0 = static_cast<int>(std::floor(screen.y() * dpr)) - side / 2;
-    const int x1 = std::min(layer_.width(), x0 + side), y1 = std::min(layer_.height(), y0 + side);
+    const int x1 = std::min(dots_.width(), x0 + side), y1 = std::min(dots_.height(), y0 + side);
     const QRgb pixel = qPremultiply(colour | 0xff000000u);
     for (int y = std::max(0, y0); y < y1; ++y) {
-        auto* line = reinterpret_cast<QRgb*>(layer_.scanLine(y));
+        auto* line = reinterpret_cast<QRgb*>(dots_.scanLine(y));
         for (int x = std::max(0, x0); x < x1; ++x) line[x] = pixel;
     }
 }
 
-void ArmCanvas::rebuildLayer()
+namespace {
+/// A transparent image of the widget's size in device pixels.
+void prepareLayer(QImage& image, const QWidget& widget)
 {
-    // One polyline (a vertex on the pixel of the one before it is skipped: at 10^5 points most
-    // are), then the points in path order.
-    const qreal dpr = devicePixelRatioF();
-    const QSize pixels = (QSizeF(size()) * dpr).toSize();
-    if (layer_.size() != pixels) layer_ = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
-    layer_.setDevicePixelRatio(dpr);
-    layer_.fill(Qt::transparent);
-    layerValid_ = true;
+    const qreal dpr = widget.devicePixelRatioF();
+    const QSize pixels = (QSizeF(widget.size()) * dpr).toSize();
+    if (image.size() != pixels) image = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(dpr);
+    image.fill(Qt::transparent);
+}
+}  // namespace
+
+void ArmCanvas::rebuildPathLayer()
+{
+    // One polyline; a vertex on the pixel of the one before it is skipped (at 10^5 points most are).
+    prepareLayer(pathLayer_, *this);
+    pathValid_ = true;
     ensureScreenPath();
-    QPainter p(&layer_);
+    QPainter p(&pathLayer_);
     p.setRenderHint(QPainter::Antialiasing);
     QPolygonF line;
     QPoint lastPixel(INT_MIN, INT_MIN);
@@ -106,7 +121,13 @@ void ArmCanvas::rebuildLayer()
     if (closed_ && !line.isEmpty()) line << line.front();
     p.setPen(QPen(QColor(120, 120, 130), 1.2));
     p.drawPolyline(line);
-    p.end();
+}
+
+void ArmCanvas::rebuildDotLayer()
+{
+    prepareLayer(dots_, *this);
+    dotsValid_ = true;
+    ensureScreenPath();
     for (qsizetype i = 0; i < path_.size() && i < colours_.size(); ++i)
         if (colours_[i] != 0) drawDot(screenPath_[i], colours_[i]);
 }
@@ -152,8 +173,10 @@ void ArmCanvas::paintEvent(QPaintEvent*)
     // The path and its coloured points come from a cached layer: a live run recolours one batch
     // per tick, and repainting 4 x 10^5 points on every tick starved the GUI thread.
     if (!path_.isEmpty()) {
-        if (!layerValid_) rebuildLayer();
-        p.drawImage(QPointF(0, 0), layer_);
+        if (!pathValid_) rebuildPathLayer();
+        if (!dotsValid_) rebuildDotLayer();
+        p.drawImage(QPointF(0, 0), pathLayer_);
+        p.drawImage(QPointF(0, 0), dots_);
     }
     if (!planned_.isEmpty()) {
         QPolygonF line;

@@ -36,6 +36,8 @@ public:
     /// Draws the points indices[begin, end) in their current colours (cost: those points).
     void pointsRecoloured(const std::vector<int>& indices, std::size_t begin, std::size_t end);
     void refreshPointColours();
+    /// Every point uncoloured (a new run), at the cost of clearing an image.
+    void clearPointColours();
     void setPassages(const QVector<int>& pathIndices);
     /// Base, joints and end effector of the arm to draw (empty: none).
     void setRobot(const QVector<QPointF>& jointPositions);
@@ -67,7 +69,7 @@ protected:
     void viewChanged() override
     {
         screenPath_.clear();
-        layerValid_ = false;
+        pathValid_ = dotsValid_ = false;
     }
 
 private:
@@ -75,9 +77,10 @@ private:
     int passageAt(QPointF screen) const;
     int nearestPathPoint(QPointF world) const;
     void ensureScreenPath();
-    /// The path's polyline and coloured points, drawn into layer_.
-    void rebuildLayer();
-    /// One point's square, into layer_.
+    /// The path's polyline into pathLayer_, the coloured points into dots_.
+    void rebuildPathLayer();
+    void rebuildDotLayer();
+    /// One point's square, into dots_.
     void drawDot(QPointF screen, QRgb colour);
 
     Tool tool_ = Tool::Select;
@@ -86,9 +89,10 @@ private:
     /// The path in screen coordinates, kept while the view and the path stay (a live run repaints
     /// every 30 ms with only the colours changed).
     QPolygonF screenPath_;
-    /// The path's polyline and points at the current view and size (transparent elsewhere).
-    QImage layer_;
-    bool layerValid_ = false;
+    /// The path's polyline and its points at the current view and size (transparent elsewhere),
+    /// apart: a new run clears the points without drawing the path again.
+    QImage pathLayer_, dots_;
+    bool pathValid_ = false, dotsValid_ = false;
     QVector<int> passages_;
     bool closed_ = false, stale_ = false;
     double inner_ = 0.0, reach_ = 0.0;

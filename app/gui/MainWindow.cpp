@@ -172,10 +172,17 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
             });
 
     // Runs -> plots and canvas.
-    connect(&runs_, &RunController::started, this, [this](RunController::Kind, const QString& what) {
+    connect(&runs_, &RunController::started, this, [this](RunController::Kind kind, const QString& what) {
         runClock_.start();
         summary_->setText(what + "...");
-        progress_->setRange(0, 0);
+        // An IK run counts its points from the first batch on; the others show a busy bar (its
+        // animation repaints continuously, so not while the IK workers need every core).
+        if (kind == RunController::Kind::Ik) {
+            progress_->setRange(0, std::max<int>(1, static_cast<int>(armCanvas_->pathPoints().size())));
+            progress_->setValue(0);
+        } else {
+            progress_->setRange(0, 0);
+        }
         actions_["cancel"]->setEnabled(true);
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
@@ -467,8 +474,7 @@ void MainWindow::solveIk()
     // colours are reset here for the path the canvas shows and resized by the first batch if
     // the run's path differs.
     const Project& p = doc_.project();
-    armCanvas_->pointColours().fill(0);
-    armCanvas_->refreshPointColours();
+    armCanvas_->clearPointColours();
     batchLog_.clear();
     plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
     runs_.startIk(p);

@@ -9,9 +9,11 @@ namespace variplan::gui {
 
 RunController::RunController(QObject* parent) : QObject(parent)
 {
-    drainTimer_.setInterval(30);
     drainTimer_.setTimerType(Qt::PreciseTimer);  // a coarse timer may fire 5 % early
-    connect(&drainTimer_, &QTimer::timeout, this, &RunController::drain);
+    connect(&drainTimer_, &QTimer::timeout, this, [this] {
+        if (drainTimer_.interval() != kTickMs) drainTimer_.setInterval(kTickMs);
+        drain();
+    });
 }
 
 RunController::~RunController()
@@ -77,7 +79,7 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
     cancel_ = cancel;
     running_ = true;
     kind_ = kind;
-    drainTimer_.start();
+    drainTimer_.start(kFirstTickMs);
     emit started(kind, what);
     threads_.emplace_back([this, gen, cancel, kind, body = std::move(body)] {
         QString error;

@@ -1,7 +1,10 @@
 #pragma once
 // Runs the core's blocking solves off the GUI thread, one at a time. Progress from the workers is
 // buffered in a coalescing feed and drained by a ~30 ms timer into one batch per tick, so the
-// window repaints at its own pace whatever the solver's rate. Every run has a generation id: a new
+// window repaints at its own pace whatever the solver's rate. The first tick comes after 100 ms
+// (as a progress dialog waits before it shows): a run shorter than that is drawn once, at its
+// end, and its drawing takes no core from the workers while they solve (measured: a 10^5-point
+// solve on two workers ran 80-100 % longer when a tick fell inside it; README). Every run has a generation id: a new
 // run cancels the previous one, and anything the old one still delivers is dropped. Cancel stops
 // any run within one solver iteration; its partial result is delivered, marked cancelled.
 
@@ -96,6 +99,8 @@ private:
     Feed feed_;
     LiveIkBatch spareIk_;  ///< the GUI side of the IK double buffer
     std::vector<std::shared_ptr<IkRun>> ikBuffers_;  ///< IK results, recycled once nobody else holds them
+    static constexpr int kTickMs = 30;        ///< the feed's pace
+    static constexpr int kFirstTickMs = 100;  ///< before the first tick of a run
     QTimer drainTimer_;
     std::vector<std::thread> threads_;
     std::shared_ptr<CancelToken> cancel_;
