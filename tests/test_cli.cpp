@@ -201,7 +201,9 @@ private slots:
         QElapsedTimer t;
         t.start();
         QVERIFY(p.waitForFinished(20000));
-        QVERIFY2(t.elapsed() < 5000, qPrintable(QString::number(t.elapsed())));
+        // About a second in a release build; sanitizer builds run several times slower (6.4 s
+        // under ASan on the 2-core CI machine), so the bound only catches a run that ignores the signal.
+        QVERIFY2(t.elapsed() < 15000, qPrintable(QString::number(t.elapsed())));
         QCOMPARE(p.exitStatus(), QProcess::NormalExit);
         QCOMPARE(p.exitCode(), 3);
         QVERIFY(!QFile::exists(dir.filePath("long.csv")));

@@ -352,7 +352,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             Eigen::VectorXd gp(x.size()), gm(x.size());
             inner.scale.resize(x.size());
             for (Eigen::Index i = 0; i < x.size(); ++i) {
-                if (i % 64 == 0 && o.cancel && o.cancel->isCancelled()) break;
+                if (i % 8 == 0 && o.cancel && o.cancel->isCancelled()) break;
                 const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
                 Eigen::VectorXd xp = x, xm = x;
                 xp[i] += h;
