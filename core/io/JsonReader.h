@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace variplan {
@@ -89,5 +90,18 @@ private:
     mutable std::vector<std::string> messages_;
     std::vector<std::string> prefixes_;
 };
+
+/// Runs a whole document's reader under one collector: `read(issues)` ends with
+/// issues.throwIfAny(), and an error that stops it comes out after the issues recorded before it.
+template <class Read>
+auto readCollectingIssues(Read&& read) -> decltype(read(std::declval<JsonIssueCollector&>()))
+{
+    JsonIssueCollector issues;
+    try {
+        return read(issues);
+    } catch (const JsonFieldError& e) {
+        issues.throwWith(e.what());
+    }
+}
 
 }  // namespace variplan

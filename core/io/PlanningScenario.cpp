@@ -124,20 +124,6 @@ TimeEnergySettings readSettings(const JsonReader& r)
 }  // namespace
 
 namespace {
-PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues);
-}
-
-PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
-{
-    JsonIssueCollector issues;  // type errors and unknown fields are listed together
-    try {
-        return readPlanningCase(json, validateValues, issues);
-    } catch (const JsonFieldError& e) {
-        issues.throwWith(e.what());
-    }
-}
-
-namespace {
 PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
@@ -158,6 +144,12 @@ PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, Json
     return c;
 }
 }  // namespace
+
+PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
+{
+    // Type errors and unknown fields are listed together.
+    return readCollectingIssues([&](JsonIssueCollector& issues) { return readPlanningCase(json, validateValues, issues); });
+}
 
 QJsonObject planningCaseToJson(const PlanningCase& c)
 {

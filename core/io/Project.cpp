@@ -224,43 +224,39 @@ ValidationReport validateProject(const Project& project)
 
 Project projectFromJson(const QJsonObject& json)
 {
-    JsonIssueCollector issues;  // type errors and unknown fields are listed together
     try {
-        JsonReader root(json, "");
-        if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
-        const int version = root.integer("version", -1, -1, 1000000);
-        if (version != Project::kVersion) root.fail("version", "this build reads version 1");
-        Project p;
-        p.name = root.string("name", p.name);
-        p.description = root.string("description", "");
-        const std::string kind = root.string("robot_kind", "serial-arm");
-        if (kind == "serial-arm") p.robot = ProjectRobot::SerialArm;
-        else if (kind == "planar-pkm") p.robot = ProjectRobot::Pkm;
-        else root.fail("robot_kind", "unknown robot kind '" + kind + "' (serial-arm, planar-pkm)");
-        if (root.has("arm")) {
-            (void)root.object("arm");  // marks the key as read; the scenario reader checks its inside
-            p.arm = inSection("arm", [&] { return scenarioFromJson(json.value("arm").toObject(), false); });
-        }
-        else p.arm = loadScenario("seed000-circle");
-        p.armPlanning = readArmPlanning(root.objectOrEmpty("arm_planning"));
-        if (root.has("pkm")) {
-            (void)root.object("pkm");
-            p.pkm = inSection("pkm", [&] { return planningCaseFromJson(json.value("pkm").toObject(), false); });
-        }
-        p.planner = readPlanner(root.objectOrEmpty("planner"));
-        p.results = root.has("results") ? json.value("results").toObject() : QJsonObject();
-        (void)root.objectOrEmpty("results");
-        root.rejectUnknownKeys();
-        issues.throwIfAny();
-        return p;
+        // Type errors and unknown fields are listed together.
+        return readCollectingIssues([&](JsonIssueCollector& issues) {
+            JsonReader root(json, "");
+            if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
+            const int version = root.integer("version", -1, -1, 1000000);
+            if (version != Project::kVersion) root.fail("version", "this build reads version 1");
+            Project p;
+            p.name = root.string("name", p.name);
+            p.description = root.string("description", "");
+            const std::string kind = root.string("robot_kind", "serial-arm");
+            if (kind == "serial-arm") p.robot = ProjectRobot::SerialArm;
+            else if (kind == "planar-pkm") p.robot = ProjectRobot::Pkm;
+            else root.fail("robot_kind", "unknown robot kind '" + kind + "' (serial-arm, planar-pkm)");
+            if (root.has("arm")) {
+                (void)root.object("arm");  // marks the key as read; the scenario reader checks its inside
+                p.arm = inSection("arm", [&] { return scenarioFromJson(json.value("arm").toObject(), false); });
+            }
+            else p.arm = loadScenario("seed000-circle");
+            p.armPlanning = readArmPlanning(root.objectOrEmpty("arm_planning"));
+            if (root.has("pkm")) {
+                (void)root.object("pkm");
+                p.pkm = inSection("pkm", [&] { return planningCaseFromJson(json.value("pkm").toObject(), false); });
+            }
+            p.planner = readPlanner(root.objectOrEmpty("planner"));
+            p.results = root.has("results") ? json.value("results").toObject() : QJsonObject();
+            (void)root.objectOrEmpty("results");
+            root.rejectUnknownKeys();
+            issues.throwIfAny();
+            return p;
+        });
     } catch (const ScenarioError& e) {
         throw;
-    } catch (const JsonFieldError& e) {
-        try {
-            issues.throwWith(e.what());
-        } catch (const JsonFieldError& all) {
-            throw ScenarioError(all.what());
-        }
     } catch (const std::exception& e) {
         throw ScenarioError(e.what());
     }

@@ -182,20 +182,6 @@ void readTrajectory(const JsonReader& r, Scenario& s)
 }  // namespace
 
 namespace {
-Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues);
-}
-
-Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
-{
-    JsonIssueCollector issues;  // type errors and unknown fields are listed together
-    try {
-        return readScenario(json, validateValues, issues);
-    } catch (const JsonFieldError& e) {
-        issues.throwWith(e.what());
-    }
-}
-
-namespace {
 Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
@@ -219,6 +205,12 @@ Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCol
     return s;
 }
 }  // namespace
+
+Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
+{
+    // Type errors and unknown fields are listed together.
+    return readCollectingIssues([&](JsonIssueCollector& issues) { return readScenario(json, validateValues, issues); });
+}
 
 QJsonObject scenarioToJson(const Scenario& s)
 {
