@@ -24,6 +24,7 @@ add_library(variplan_gui STATIC
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
   gui/RunController.h gui/RunController.cpp
+  gui/RunThread.h gui/RunThread.cpp
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp

@@ -22,7 +22,9 @@
 #include <cstring>
 #include <ctime>
 #include <qcustomplot.h>
+#include <map>
 #include <mutex>
+#include <string>
 #include <vector>
 
 using namespace variplan;
@@ -39,15 +41,49 @@ double percentile(std::vector<double> v, double p)
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
+double threadCpuMs()
+{
+    timespec c{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
+    return c.tv_sec * 1e3 + c.tv_nsec * 1e-6;
+}
+
+/// Accounts the GUI thread's CPU per event (receiver class, event type) while `watching`, so the
+/// live-solve measurement can say what the window did while the workers ran.
+class AccountingApplication : public QApplication {
+public:
+    using QApplication::QApplication;
+    bool watching = false;
+    std::map<std::string, double> cpuByEvent;
+    bool notify(QObject* receiver, QEvent* event) override
+    {
+        if (!watching || depth_ > 0) return QApplication::notify(receiver, event);
+        // The key first: a receiver may delete itself inside its event.
+        const std::string key = std::string(receiver->metaObject()->className()) + " event " + std::to_string(static_cast<int>(event->type()));
+        ++depth_;
+        const double t0 = threadCpuMs();
+        const bool r = QApplication::notify(receiver, event);
+        cpuByEvent[key] += threadCpuMs() - t0;
+        --depth_;
+        return r;
+    }
+
+private:
+    int depth_ = 0;
+};
 }  // namespace
 
 int main(int argc, char** argv)
 {
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
-    QApplication app(argc, argv);
+    AccountingApplication app(argc, argv);
     int repeats = 5;
-    for (int i = 1; i + 1 < argc; ++i)
+    int only = 0;  // --part N runs one measurement (for a profiler); 0 runs all three
+    for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
+        if (std::strcmp(argv[i], "--part") == 0) only = std::atoi(argv[i + 1]);
+    }
+    const auto runs = [only](int part) { return only == 0 || only == part; };
     Dialogs dialogs;
     MainWindow w(&dialogs);
     w.resize(1600, 1000);
@@ -57,14 +93,10 @@ int main(int argc, char** argv)
     // 1. Live-solve overhead, 10^5 points, Newton: one worker per core (the GUI thread competes
     //    with them for the cores), then one core left to the GUI thread. The headless and the
     //    window's solves alternate, so both see the same machine state.
-    auto cpuMs = [] {
-        timespec c{};
-        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c);
-        return c.tv_sec * 1e3 + c.tv_nsec * 1e-6;
-    };
+    const auto cpuMs = threadCpuMs;
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("1. live 10^5-point IK solve (Newton), median of %d; solver wall times unless said\n", repeats);
-    for (const int threads : cores > 1 ? std::vector<int>{cores, cores - 1} : std::vector<int>{1}) {
+    if (runs(1)) for (const int threads : cores > 1 ? std::vector<int>{cores, cores - 1} : std::vector<int>{1}) {
         w.document().edit("bench", [threads](Project& p) {
             p.arm.method = IkMethod::Newton;
             p.arm.pathSpec.count = 100000;
@@ -73,11 +105,15 @@ int main(int argc, char** argv)
         waitForRuns(w);
         runAndWait(w, "solveIk");  // the window's buffers exist from here on, as in a session
         std::vector<double> headless, live, liveSolver, guiCpu;
+        // The headless solve runs as the CLI's does, on the calling (here the main) thread, and
+        // reuses its buffers as the window does.
+        IkRun headlessRun;
         for (int r = 0; r < repeats; ++r) {
-            headless.push_back(runIk(w.document().project()).result.wallSeconds);
+            runIkInto(w.document().project(), headlessRun);
+            headless.push_back(headlessRun.result.wallSeconds);
             double cpuAtStart = 0.0, cpuAtEnd = 0.0;
-            const auto k0 = QObject::connect(&w.runs(), &RunController::started, [&] { cpuAtStart = cpuMs(); });
-            const auto k1 = QObject::connect(&w.runs(), &RunController::ikFinished, [&] { cpuAtEnd = cpuMs(); });
+            const auto k0 = QObject::connect(&w.runs(), &RunController::started, [&] { cpuAtStart = cpuMs(); app.watching = true; });
+            const auto k1 = QObject::connect(&w.runs(), &RunController::ikFinished, [&] { cpuAtEnd = cpuMs(); app.watching = false; });
             QElapsedTimer t;
             t.start();
             runAndWait(w, "solveIk");
@@ -95,74 +131,82 @@ int main(int argc, char** argv)
                     "     GUI thread CPU, start to handled %8.2f ms\n",
                     threads, threads > 1 ? "s" : "", threads < cores ? " (a core left to the GUI thread)" : " (one per core)",
                     h * 1e3, ls * 1e3, 100 * (ls / h - 1), l * 1e3, median(guiCpu));
+        if (std::getenv("VARIPLAN_BENCH_EVENTS")) {
+            for (const auto& [key, ms] : app.cpuByEvent) std::printf("       %-50s %8.2f ms per run\n", key.c_str(), ms / repeats);
+            app.cpuByEvent.clear();
+        }
     }
     w.document().edit("bench", [](Project& p) { p.arm.trajectory.threads = 0; });
 
-    // 2. Replots while a run feeds data: the seed solver on 4 x 10^5 points (about 2 s).
-    w.document().edit("bench", [](Project& p) {
-        p.arm.method = IkMethod::Seed;
-        p.arm.pathSpec.count = 400000;
-    });
-    waitForRuns(w);
-    std::vector<double> replotTimes;
-    QElapsedTimer clock;
-    QCustomPlot* plot = w.plots().panel("Error and iterations")->plot();
-    // A replot's instant is its start (the window spaces the starts; a replot's own length varies).
-    const auto connection = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotTimes.push_back(clock.nsecsElapsed() * 1e-9); });
-    double replotBusy = 0.0, replotStart = 0.0;
-    const auto c1 = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotStart = clock.nsecsElapsed() * 1e-9; });
-    const auto c2 = QObject::connect(plot, &QCustomPlot::afterReplot, [&] { replotBusy += clock.nsecsElapsed() * 1e-9 - replotStart; });
-    timespec cpu0{}, cpu1{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
-    clock.start();
-    runAndWait(w, "solveIk");
-    const double runSeconds = clock.nsecsElapsed() * 1e-9;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
-    QObject::disconnect(c1);
-    QObject::disconnect(c2);
-    const double guiCpu = (cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * (cpu1.tv_nsec - cpu0.tv_nsec);
-    QObject::disconnect(connection);
-    int mostIn30ms = 0;
-    for (std::size_t i = 0; i < replotTimes.size(); ++i) {
-        int n = 0;
-        for (std::size_t j = i; j < replotTimes.size() && replotTimes[j] < replotTimes[i] + 0.030; ++j) ++n;
-        mostIn30ms = std::max(mostIn30ms, n);
-    }
-    std::vector<double> gaps;
-    for (std::size_t i = 1; i < replotTimes.size(); ++i) gaps.push_back(replotTimes[i] - replotTimes[i - 1]);
-    std::printf("2. replots of one plot during a %.2f s run that feeds 4 x 10^5 points\n"
-                "   %zu replots: %.1f per second, at most %d in any 30 ms, median gap %.1f ms, largest gap %.1f ms\n",
-                runSeconds, replotTimes.size(), replotTimes.size() / runSeconds, mostIn30ms, median(gaps) * 1e3,
-                gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()) * 1e3);
-    std::printf("   GUI thread CPU %.0f ms (%.1f ms per replot), inside this plot's replot %.0f ms\n", guiCpu * 1e3,
-                replotTimes.empty() ? 0.0 : guiCpu * 1e3 / replotTimes.size(), replotBusy * 1e3);
+    if (runs(2)) {
+        // 2. Replots while a run feeds data: the seed solver on 4 x 10^5 points (about 2 s).
+        w.document().edit("bench", [](Project& p) {
+            p.arm.method = IkMethod::Seed;
+            p.arm.pathSpec.count = 400000;
+        });
+        waitForRuns(w);
+        std::vector<double> replotTimes;
+        QElapsedTimer clock;
+        QCustomPlot* plot = w.plots().panel("Error and iterations")->plot();
+        // A replot's instant is its start (the window spaces the starts; a replot's own length varies).
+        const auto connection = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotTimes.push_back(clock.nsecsElapsed() * 1e-9); });
+        double replotBusy = 0.0, replotStart = 0.0;
+        const auto c1 = QObject::connect(plot, &QCustomPlot::beforeReplot, [&] { replotStart = clock.nsecsElapsed() * 1e-9; });
+        const auto c2 = QObject::connect(plot, &QCustomPlot::afterReplot, [&] { replotBusy += clock.nsecsElapsed() * 1e-9 - replotStart; });
+        timespec cpu0{}, cpu1{};
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
+        clock.start();
+        runAndWait(w, "solveIk");
+        const double runSeconds = clock.nsecsElapsed() * 1e-9;
+        clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+        QObject::disconnect(c1);
+        QObject::disconnect(c2);
+        const double guiCpu = (cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * (cpu1.tv_nsec - cpu0.tv_nsec);
+        QObject::disconnect(connection);
+        int mostIn30ms = 0;
+        for (std::size_t i = 0; i < replotTimes.size(); ++i) {
+            int n = 0;
+            for (std::size_t j = i; j < replotTimes.size() && replotTimes[j] < replotTimes[i] + 0.030; ++j) ++n;
+            mostIn30ms = std::max(mostIn30ms, n);
+        }
+        std::vector<double> gaps;
+        for (std::size_t i = 1; i < replotTimes.size(); ++i) gaps.push_back(replotTimes[i] - replotTimes[i - 1]);
+        std::printf("2. replots of one plot during a %.2f s run that feeds 4 x 10^5 points\n"
+                    "   %zu replots: %.1f per second, at most %d in any 30 ms, median gap %.1f ms, largest gap %.1f ms\n",
+                    runSeconds, replotTimes.size(), replotTimes.size() / runSeconds, mostIn30ms, median(gaps) * 1e3,
+                    gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()) * 1e3);
+        std::printf("   GUI thread CPU %.0f ms (%.1f ms per replot), inside this plot's replot %.0f ms\n", guiCpu * 1e3,
+                    replotTimes.empty() ? 0.0 : guiCpu * 1e3 / replotTimes.size(), replotBusy * 1e3);
 
-    // 3. Drag re-solve latency: a drawn path of 1000 points, 200 mouse moves.
-    w.document().edit("bench", [](Project& p) {
-        p.arm.method = IkMethod::Newton;
-        p.arm.pathSpec.count = 1000;
-        p.arm.pathSpec.type = "polyline";
-        p.arm.pathSpec.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4), Point2(0.5, 0.2)};
-    });
-    runAndWait(w, "solveIk");
-    widgets::ArmCanvas* canvas = w.armCanvas();
-    const QPointF from = canvas->toScreen({0.5, 0.7});
-    QMouseEvent press(QEvent::MouseButtonPress, from, canvas->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, {});
-    QApplication::sendEvent(canvas, &press);
-    std::vector<double> latency;
-    for (int k = 1; k <= 200; ++k) {
-        const QPointF at = from + QPointF(0.5 * k, 0.25 * k);
-        QMouseEvent move(QEvent::MouseMove, at, canvas->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, {});
-        QElapsedTimer t;
-        t.start();
-        QApplication::sendEvent(canvas, &move);  // edit, re-solve, plots, synchronous canvas repaint
-        latency.push_back(t.nsecsElapsed() * 1e-6);
     }
-    QMouseEvent release(QEvent::MouseButtonRelease, from, canvas->mapToGlobal(from), Qt::LeftButton, Qt::NoButton, {});
-    QApplication::sendEvent(canvas, &release);
-    waitForRuns(w);
-    std::printf("3. drag re-solve, 1000-point drawn path, 200 moves: median %.2f ms, 95th percentile %.2f ms, max %.2f ms\n",
-                median(latency), percentile(latency, 0.95), *std::max_element(latency.begin(), latency.end()));
+    if (runs(3)) {
+        // 3. Drag re-solve latency: a drawn path of 1000 points, 200 mouse moves.
+        w.document().edit("bench", [](Project& p) {
+            p.arm.method = IkMethod::Newton;
+            p.arm.pathSpec.count = 1000;
+            p.arm.pathSpec.type = "polyline";
+            p.arm.pathSpec.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4), Point2(0.5, 0.2)};
+        });
+        runAndWait(w, "solveIk");
+        widgets::ArmCanvas* canvas = w.armCanvas();
+        const QPointF from = canvas->toScreen({0.5, 0.7});
+        QMouseEvent press(QEvent::MouseButtonPress, from, canvas->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, {});
+        QApplication::sendEvent(canvas, &press);
+        std::vector<double> latency;
+        for (int k = 1; k <= 200; ++k) {
+            const QPointF at = from + QPointF(0.5 * k, 0.25 * k);
+            QMouseEvent move(QEvent::MouseMove, at, canvas->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, {});
+            QElapsedTimer t;
+            t.start();
+            QApplication::sendEvent(canvas, &move);  // edit, re-solve, plots, synchronous canvas repaint
+            latency.push_back(t.nsecsElapsed() * 1e-6);
+        }
+        QMouseEvent release(QEvent::MouseButtonRelease, from, canvas->mapToGlobal(from), Qt::LeftButton, Qt::NoButton, {});
+        QApplication::sendEvent(canvas, &release);
+        waitForRuns(w);
+        std::printf("3. drag re-solve, 1000-point drawn path, 200 moves: median %.2f ms, 95th percentile %.2f ms, max %.2f ms\n",
+                    median(latency), percentile(latency, 0.95), *std::max_element(latency.begin(), latency.end()));
+    }
     w.document().markSaved();
     return 0;
 }

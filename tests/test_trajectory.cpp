@@ -108,9 +108,15 @@ private slots:
         const Scenario s = loadScenario("seed000-lozenge");
         TrajectoryOptions t = s.resolvedTrajectory();
         t.threads = 3;
-        std::vector<ProgressBatch> batches;
+        struct Seen {
+            std::size_t solved, total;
+            std::vector<std::uint32_t> indices;  // a batch's indices are a view valid during the call
+        };
+        std::vector<Seen> batches;
         TrajectorySolver solver;
-        solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, [&](const ProgressBatch& b) { batches.push_back(b); });
+        solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, [&](const ProgressBatch& b) {
+            batches.push_back({b.solved, b.total, {b.indices.begin(), b.indices.end()}});
+        });
         QVERIFY(batches.size() >= 2);
         QVERIFY(batches.size() <= 1000 / 10);  // batches, not one event per point
         std::set<std::uint32_t> seen;

@@ -191,7 +191,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, doc_.project().arm.trajectory.resolvedThreads());
         plots_.addIkBatch(b);
         for (std::size_t k = 0; k < b.indices.size(); ++k)
-            colours[b.indices[k]] = b.records[k].status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, b.records[k].worker) % 8];
+            {
+            const PointRecord& r = b.record(k);
+            colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, r.worker) % 8];
+        }
         armCanvas_->pointsRecoloured(b.indices, 0, b.indices.size());
         // Record the batches for the replay, in arrival order.
         batchLog_.indices.insert(batchLog_.indices.end(), b.indices.begin(), b.indices.end());

@@ -135,7 +135,7 @@ void PlotBoard::replotIk()
 void PlotBoard::addIkBatch(const LiveIkBatch& b)
 {
     for (std::size_t k = 0; k < b.indices.size(); ++k)
-        setIkPoint(b.indices[k], b.records[k], b.joints.data() + k * static_cast<std::size_t>(b.dof), b.dof);
+        setIkPoint(b.indices[k], b.record(k), b.joints(k), b.dof);
     replotIk();
 }
 

@@ -88,7 +88,7 @@ const std::vector<ProjectField>& ikFields()
         field("arm.solver.newton.criterion_weight", "Newton: criterion weight λ", "", 1, "Weight of the secondary criterion in the null space", [](Project& p) -> double& { return p.arm.newton.criterionWeight; }),
         field("arm.trajectory.threads", "Threads", "", 1, "Workers (0 = one per core)", [](Project& p) -> int& { return p.arm.trajectory.threads; }, "", true),
         field("arm.trajectory.chunk_size", "Chunk size", "points", 1, "Points per chunk of the chunked scheme", [](Project& p) -> int& { return p.arm.trajectory.chunkSize; }, "", true),
-        field("arm.trajectory.report_interval", "Report interval", "points", 1, "Points per progress batch (seed-dynamic scheme)", [](Project& p) -> int& { return p.arm.trajectory.reportInterval; }, "", true),
+        field("arm.trajectory.report_interval", "Report interval", "points", 1, "Points per progress batch, at least (the chunked scheme reports whole chunks)", [](Project& p) -> int& { return p.arm.trajectory.reportInterval; }, "", true),
         field("arm.path.points", "Path points", "", 1, "Points after resampling by arc length", [](Project& p) -> std::size_t& { return p.arm.pathSpec.count; }, "", true),
     };
     return f;

@@ -9,6 +9,7 @@ namespace variplan::gui {
 
 RunController::RunController(QObject* parent) : QObject(parent)
 {
+    ikSolver_.keepWorkersAlive();
     drainTimer_.setTimerType(Qt::PreciseTimer);  // a coarse timer may fire 5 % early
     connect(&drainTimer_, &QTimer::timeout, this, [this] {
         if (drainTimer_.interval() != kTickMs) drainTimer_.setInterval(kTickMs);
@@ -24,9 +25,7 @@ RunController::~RunController()
 
 void RunController::waitForIdle()
 {
-    for (std::thread& t : threads_)
-        if (t.joinable()) t.join();
-    threads_.clear();
+    runThread_.wait();
     QCoreApplication::sendPostedEvents(this);
 }
 
@@ -47,14 +46,13 @@ void RunController::supersede()
 {
     // A new run supersedes the previous one: cancel it and drop whatever it still sends.
     if (cancel_) cancel_->cancel();
-    for (std::thread& t : threads_) t.join();  // cancelled runs stop within one iteration
-    threads_.clear();
+    runThread_.wait();  // a cancelled run stops within one iteration
 }
 
 std::shared_ptr<IkRun> RunController::takeIkBuffer()
 {
     // A buffer only this controller still holds is free: the window has dropped it, no plan
-    // run holds it, no queued delivery carries it (the run threads have all been joined).
+    // run holds it, no queued delivery carries it (the run thread is idle and its job gone).
     for (const auto& b : ikBuffers_)
         if (b.use_count() == 1) return b;
     auto fresh = std::make_shared<IkRun>();
@@ -81,7 +79,7 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
     kind_ = kind;
     drainTimer_.start(kFirstTickMs);
     emit started(kind, what);
-    threads_.emplace_back([this, gen, cancel, kind, body = std::move(body)] {
+    runThread_.start([this, gen, cancel, kind, body = std::move(body)] {
         QString error;
         try {
             body(gen, *cancel);
@@ -101,8 +99,7 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
 void RunController::clearIk(LiveIkBatch& b)
 {
     b.indices.clear();
-    b.records.clear();
-    b.joints.clear();
+    b.result = nullptr;
     b.batchSizes.clear();
     b.solved = b.total = 0;
 }
@@ -136,13 +133,22 @@ void RunController::startIk(const Project& project)
     // kind of VM their first-touch faults cost more than the solve (measured, README).
     supersede();
     std::shared_ptr<IkRun> run = takeIkBuffer();
-    launch(Kind::Ik, tr("Solving the IK"), [this, project, run](int gen, const CancelToken& cancel) {
+    // The feed is drained every 30 ms, so a large path needs no finer batches than ~1/256 of it:
+    // each batch takes two locks on a worker (measured: ~4 % of a 10^5-point solve in 50-point
+    // batches). A 1000-point path keeps the project's batches, which the replay shows one by one.
+    Project live = project;
+    TrajectoryOptions& t = live.arm.trajectory;
+    const PathSpec& spec = project.arm.pathSpec;
+    const std::size_t points = spec.count > 0 ? spec.count : spec.vertices.size();  // a CSV kept as given: unknown here
+    t.reportInterval = std::max(t.reportInterval, static_cast<int>(std::min<std::size_t>(points, 1u << 30) / 256));
+    launch(Kind::Ik, tr("Solving the IK"), [this, project = std::move(live), run](int gen, const CancelToken& cancel) {
         const int dof = project.arm.arm.dof();
-        runIkInto(project, *run, [this, gen, dof](const ProgressBatch& b) {
-            // Worker thread: copy the batch's records into the feed, nothing more.
+        runIkInto(project, *run, ikSolver_, [this, gen, dof](const ProgressBatch& b) {
+            // Worker thread: append the batch's indices to the feed, nothing more.
             std::lock_guard lock(feed_.mutex);
             if (feed_.generation != gen) return;
             LiveIkBatch& f = feed_.ik;
+            f.result = b.result;
             f.dof = dof;
             f.solved = b.solved;
             f.total = b.total;
@@ -150,17 +156,8 @@ void RunController::startIk(const Project& project)
             // Room for every point still to come, once per buffer and run: growing the vectors
             // batch by batch cost more than the copying (measured: +130 % on a 10^5-point solve).
             const std::size_t coming = f.indices.size() + (b.total - b.solved) + b.indices.size();
-            if (f.indices.capacity() < coming) {
-                f.indices.reserve(coming);
-                f.records.reserve(coming);
-                f.joints.reserve(coming * static_cast<std::size_t>(dof));
-            }
-            for (std::size_t j = 0; j < b.indices.size(); ++j) {
-                f.indices.push_back(static_cast<int>(b.indices[j]));
-                f.records.push_back(b.record(j));
-                const auto q = b.joints(j);
-                f.joints.insert(f.joints.end(), q.data(), q.data() + dof);
-            }
+            if (f.indices.capacity() < coming) f.indices.reserve(coming);
+            f.indices.insert(f.indices.end(), b.indices.begin(), b.indices.end());
         }, &cancel);
         post(gen, [this, run = std::shared_ptr<const IkRun>(run)] { drain(); emit ikFinished(run); });
     });

@@ -12,13 +12,14 @@
 #include "studies/PlanningStudies.h"
 #include "studies/SpeedUpMeasurement.h"
 
+#include "RunThread.h"
+
 #include <QObject>
 #include <QTimer>
 #include <QVector>
 #include <atomic>
 #include <memory>
 #include <mutex>
-#include <thread>
 #include <vector>
 
 namespace variplan::gui {
@@ -26,13 +27,19 @@ namespace variplan::gui {
 /// IK points finished since the last tick.
 struct LiveIkBatch {
     std::vector<int> indices;
-    std::vector<PointRecord> records;
-    std::vector<double> joints;  ///< dof values per point, in the order of indices
+    /// The run's result being filled: the records and joint columns of `indices` are final (the
+    /// workers wrote them before reporting them through the feed's lock); other slots are still
+    /// being written and must not be read. The workers copy only indices into the feed: copying
+    /// the records too cost them ~20 % of a 10^5-point solve (measured, README).
+    const TrajectoryResult* result = nullptr;
     /// Sizes of the solver's own batches in this tick, in arrival order (a 1000-point solve fits
     /// in one tick; the replay shows its batches one by one).
     std::vector<int> batchSizes;
     int dof = 0;
     std::size_t solved = 0, total = 0;
+
+    const PointRecord& record(std::size_t k) const { return result->points[static_cast<std::size_t>(indices[k])]; }
+    const double* joints(std::size_t k) const { return result->joints.col(indices[k]).data(); }
 };
 
 /// One finished point of a planning study.
@@ -75,10 +82,10 @@ signals:
     void finished(variplan::gui::RunController::Kind kind, bool cancelled, const QString& error);
 
 private:
-    /// Starts `body` on a fresh thread as generation `gen`; it posts its end through finish().
+    /// Starts `body` on the run thread as generation `gen`; it posts its end through finish().
     void launch(Kind kind, const QString& what, std::function<void(int gen, const CancelToken& cancel)> body);
     void drain();
-    /// Cancels the current run and joins every run thread.
+    /// Cancels the current run and waits for it to end.
     void supersede();
     /// A result buffer for the next IK run: a recycled one nobody else holds, or a new one.
     std::shared_ptr<IkRun> takeIkBuffer();
@@ -102,7 +109,9 @@ private:
     static constexpr int kTickMs = 30;        ///< the feed's pace
     static constexpr int kFirstTickMs = 100;  ///< before the first tick of a run
     QTimer drainTimer_;
-    std::vector<std::thread> threads_;
+    /// The IK solver's pool, kept warm between runs; used only by jobs on runThread_.
+    TrajectorySolver ikSolver_;
+    RunThread runThread_;  ///< the destructor waits for its job before any member goes
     std::shared_ptr<CancelToken> cancel_;
     std::atomic<int> generationCounter_{0};
     int generation_ = 0;

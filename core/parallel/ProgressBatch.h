@@ -9,7 +9,7 @@
 
 #include <cstdint>
 #include <functional>
-#include <vector>
+#include <span>
 
 namespace variplan {
 
@@ -17,7 +17,9 @@ struct ProgressBatch {
     std::size_t solved = 0;              ///< points finished so far, this batch included
     std::size_t total = 0;               ///< points in the path
     int worker = 0;                      ///< worker that finished this batch
-    std::vector<std::uint32_t> indices;  ///< path indices finished in this batch
+    /// Path indices finished in this batch: a view of the worker's own list, valid during the call
+    /// only (copy it to keep it; no allocation per batch on the workers' side).
+    std::span<const std::uint32_t> indices;
     /// Read-only view of the result being filled. During the call only the columns and records
     /// of `indices` (and of earlier batches) are final; other slots are being written by other
     /// workers and must not be read. Null when the solver gives none.

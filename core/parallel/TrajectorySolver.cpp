@@ -165,6 +165,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         tsan::acquire(&tsan::poolHandOver);
     };
 
+    const std::size_t reportEvery = static_cast<std::size_t>(options.reportInterval);
     if (options.scheme == TrajectoryScheme::Chunked) {
         const std::size_t chunk = static_cast<std::size_t>(options.chunkSize);
         const std::size_t chunks = (n + chunk - 1) / chunk;
@@ -230,15 +231,15 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
                         }
                         done.push_back(static_cast<std::uint32_t>(i));
                     }
-                    if (!done.empty()) run.report(w, done);
+                    if (done.size() >= reportEvery) run.report(w, done);
                     if (run.cancelled()) break;
                 }
+                if (!done.empty()) run.report(w, done);
             });
         // Chunks no worker took (cancelled run): fetch_add handed out 0 .. next-1.
         run.markNotSolved(std::min(n, std::min(next.load(), chunks) * chunk), n);
     } else {
         // Seed 000's scheme: one point at a time; each worker continues from its own last point.
-        const std::size_t reportEvery = static_cast<std::size_t>(options.reportInterval);
         launch(
             [&](int w) {
                 IkWorkspace ws;

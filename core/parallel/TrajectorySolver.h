@@ -46,8 +46,9 @@ struct TrajectoryOptions {
     /// point: anchors then match a serial walk exactly; chunkSize = one jump per anchor).
     int anchorStride = 10;
     int chunkSize = 50;  ///< points per chunk (Chunked); part of the result's definition, not a tuning knob for threads
-    /// Points per progress batch of the seed-dynamic scheme (the chunked scheme reports once per
-    /// chunk). Smaller batches let a window watch the allocation closely, at some cost.
+    /// Points per progress batch, at least: the seed-dynamic scheme reports every reportInterval
+    /// points, the chunked scheme whole chunks once reportInterval points have gathered. Smaller
+    /// batches let a window watch the allocation closely, at some cost (each batch takes a lock).
     int reportInterval = 32;
 
     void validate() const;
@@ -57,6 +58,10 @@ struct TrajectoryOptions {
 class TrajectorySolver {
 public:
     TrajectorySolver();
+    /// Keeps the pool's threads alive between solves (a window that solves again and again):
+    /// a fresh thread lands wherever the OS puts it, and on a two-core VM it was measured sharing
+    /// the calling thread's core for the first ~10 ms of a 20 ms solve (+20 % wall time).
+    void keepWorkersAlive() { pool_.setExpiryTimeout(-1); }
     /// Blocks until every point is solved or `cancel` is set; safe to call from any one thread.
     /// `progress` is called from worker threads, one call at a time (see ProgressBatch).
     TrajectoryResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,

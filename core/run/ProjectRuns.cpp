@@ -19,12 +19,18 @@ IkRun runIk(const Project& project, const ProgressCallback& progress, const Canc
 
 void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress, const CancelToken* cancel)
 {
+    TrajectorySolver trajectory;
+    runIkInto(project, run, trajectory, progress, cancel);
+}
+
+void runIkInto(const Project& project, IkRun& run, TrajectorySolver& trajectory, const ProgressCallback& progress,
+               const CancelToken* cancel)
+{
     const Scenario& s = project.arm;
     run.path = s.buildPath();
     const auto solver = s.makeSolver();
     run.solverName = solver->name();
     run.options = s.resolvedTrajectory();
-    TrajectorySolver trajectory;
     trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
 }
 

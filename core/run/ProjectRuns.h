@@ -8,6 +8,7 @@
 #include "parallel/CancelToken.h"
 #include "parallel/ProgressBatch.h"
 #include "parallel/TrajectoryResult.h"
+#include "parallel/TrajectorySolver.h"
 #include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"
 #include "planning/TimeEnergyProblem.h"
@@ -31,6 +32,9 @@ IkRun runIk(const Project& project, const ProgressCallback& progress = {}, const
 /// The same into `run`, reusing its result buffers when the path's size and the dof match (a
 /// window that solves again and again skips the fresh pages of a new 10^5-point result).
 void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+/// The same on `solver`'s workers (a caller that keeps its pool between runs).
+void runIkInto(const Project& project, IkRun& run, TrajectorySolver& solver, const ProgressCallback& progress = {},
+               const CancelToken* cancel = nullptr);
 
 struct PlanRun {
     ProjectRobot robot = ProjectRobot::SerialArm;
