@@ -5,6 +5,7 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
 #include "planning/NewtonPreconditioner.h"
+#include "planning/StagewiseNewton.h"
 #include "planning/TimeEnergyProblem.h"
 
 #include <QtTest>
@@ -184,6 +185,7 @@ private slots:
         std::vector<double> objectives;
         for (P pre : {P::Newton, P::Diagonal}) {
             AugmentedLagrangianOptions o;
+            o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;  // the preconditioners are L-BFGS's
             o.preconditioner = pre;
             const PlanResult r = solveWithAugmentedLagrangian(p, o);
             QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
@@ -243,6 +245,97 @@ private slots:
             const double fd = (total(a) - total(b)) / 2e-6;
             QVERIFY2(std::abs(fd - gu[i]) < 1e-5 * std::max(1.0, std::abs(fd)), qPrintable(QString("u[%1]: %2 vs %3").arg(i).arg(fd).arg(gu[i])));
         }
+    }
+
+    void stagewiseSolverTakesOneStepOnASeparableQuadratic()
+    {
+        // Merit sum 1/2 c_i (u_i - a_i)^2 with no state dependence: DDP is Newton here, so one
+        // iteration lands on the bound-clamped minimiser, whatever the scales c_i (1e-4 .. 1e4).
+        const int n = 4, d = 2, nu = d + 1;
+        Eigen::VectorXd c(nu * n), a(nu * n);
+        for (int i = 0; i < nu * n; ++i) {
+            c[i] = std::pow(10.0, (i % 9) - 4);
+            a[i] = 0.3 * (i % 5) - 0.5;
+        }
+        StagewiseModel m;
+        m.intervals = n;
+        m.dof = d;
+        m.value = [&](const Eigen::VectorXd& u, Eigen::VectorXd& g) {
+            g = c.cwiseProduct(u - a);
+            return 0.5 * (u - a).dot(g);
+        };
+        m.expand = [&](const Eigen::VectorXd& u, StageExpansion& e) {
+            e.x.assign(n + 1, Eigen::VectorXd::Zero(2 * d));
+            e.g.assign(n, Eigen::VectorXd::Zero(3 * d + 1));
+            e.H.assign(n, Eigen::MatrixXd::Zero(3 * d + 1, 3 * d + 1));
+            for (int k = 0; k < n; ++k)
+                for (int j = 0; j < nu; ++j) {
+                    e.g[k][2 * d + j] = c[nu * k + j] * (u[nu * k + j] - a[nu * k + j]);
+                    e.H[k](2 * d + j, 2 * d + j) = c[nu * k + j];
+                }
+            e.gN = Eigen::VectorXd::Zero(2 * d);
+            e.HN = Eigen::MatrixXd::Zero(2 * d, 2 * d);
+        };
+        StagewiseOptions o;
+        o.gradientTolerance = 1e-10;
+        o.lower = Eigen::VectorXd::Constant(nu * n, -0.2);
+        o.upper = Eigen::VectorXd::Constant(nu * n, 0.4);
+        Eigen::VectorXd u = Eigen::VectorXd::Zero(nu * n);
+        const LbfgsResult r = minimizeStagewise(m, u, o);
+        QVERIFY(r.converged);
+        QCOMPARE(r.iterations, 1);
+        QCOMPARE(r.evaluations, 2);
+        const Eigen::VectorXd expected = a.cwiseMax(o.lower).cwiseMin(o.upper);
+        QVERIFY2((u - expected).cwiseAbs().maxCoeff() < 1e-9, qPrintable(QString("off by %1").arg((u - expected).cwiseAbs().maxCoeff())));
+    }
+
+    void stagewiseInnerLoopMatchesIpopt_data()
+    {
+        QTest::addColumn<int>("intervals");
+        QTest::addColumn<bool>("passage");
+        QTest::newRow("line N=10") << 10 << false;
+        QTest::newRow("line N=30") << 30 << false;
+        QTest::newRow("passage N=30") << 30 << true;
+    }
+
+    void stagewiseInnerLoopMatchesIpopt()
+    {
+        QFETCH(int, intervals);
+        QFETCH(bool, passage);
+        TimeEnergySettings s;
+        s.intervals = intervals;
+        if (passage) s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}};
+        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanResult ref = solveWithIpopt(p);
+        QVERIFY(ref.status == PlanStatus::Optimal);
+        AugmentedLagrangianOptions o;
+        QVERIFY(o.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise);  // the default
+        const PlanResult al = solveWithAugmentedLagrangian(p, o);
+        QVERIFY2(al.method.find("stagewise") != std::string::npos, al.method.c_str());
+        QVERIFY2(al.status == PlanStatus::Optimal || al.status == PlanStatus::Acceptable, al.message.c_str());
+        QVERIFY(al.equalityViolation <= 1e-6 && al.inequalityViolation <= 1e-6);
+        const double gap = (al.objective - ref.objective) / ref.objective;
+        QVERIFY2(std::abs(gap) < 0.01, qPrintable(QString("AL %1 vs Ipopt %2").arg(al.objective, 0, 'g', 10).arg(ref.objective, 0, 'g', 10)));
+        // Deterministic: a second solve is bit-identical.
+        const PlanResult again = solveWithAugmentedLagrangian(p, o);
+        QVERIFY(again.z == al.z);
+        QCOMPARE(again.innerIterations, al.innerIterations);
+    }
+
+    void lbfgsInnerLoopStaysSelectable()
+    {
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;
+        const PlanResult lbfgs = solveWithAugmentedLagrangian(p, o);
+        QVERIFY2(lbfgs.method.find("L-BFGS") != std::string::npos, lbfgs.method.c_str());
+        const PlanResult ddp = solveWithAugmentedLagrangian(p, {});
+        QVERIFY(std::abs(lbfgs.objective - ddp.objective) < 1e-4 * ddp.objective);
+        QCOMPARE(toString(AugmentedLagrangianOptions::InnerSolver::Lbfgs), std::string("lbfgs"));
+        QVERIFY(innerSolverFromString("ddp") == AugmentedLagrangianOptions::InnerSolver::Stagewise);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, innerSolverFromString("newton"));
     }
 
     void matchesIpoptOnTheSeedLine()

@@ -62,6 +62,11 @@ void applyFlags(const QCommandLineParser& p, Project& project)
         throw CliError(std::string("--solver: ") + e.what());
     }
     try {
+        if (p.isSet("inner")) project.planner.al.innerSolver = innerSolverFromString(p.value("inner").toStdString());
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("--inner: ") + e.what());
+    }
+    try {
         if (p.isSet("preconditioner"))
             project.planner.al.preconditioner = preconditionerFromString(p.value("preconditioner").toStdString());
     } catch (const std::invalid_argument& e) {
@@ -86,7 +91,8 @@ int runPlan(const QStringList& arguments)
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
     p.addOptions({
-        {"solver", "al (augmented Lagrangian, L-BFGS inner loop) or ipopt (reference).", "al|ipopt"},
+        {"solver", "al (augmented Lagrangian) or ipopt (reference).", "al|ipopt"},
+        {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
         {"out", "Trajectory CSV (default SCENARIO-plan.csv; - for stdout).", "FILE"},
         {"u", "Weight U on the actuator forces (times identity, default 1e-4).", "W"},
@@ -94,7 +100,7 @@ int runPlan(const QStringList& arguments)
         {"iota", "Weight on time (default 1).", "W"},
         {"delta", "Weight on singularity avoidance (default 0).", "W"},
         {"ee-mass", "End-effector mass in kg (default 20).", "KG"},
-        {"preconditioner", "AL's L-BFGS initial inverse Hessian: newton (default), diagonal or none.",
+        {"preconditioner", "With --inner lbfgs: L-BFGS's initial inverse Hessian, newton (default), diagonal or none.",
          "newton|diagonal|none"},
         {"passages", "Arm: intermediate IK configurations to pass (default 4).", "M"},
         {"passage-tolerance", "Arm: tolerance on each passage configuration, rad (default 1e-3).", "RAD"},

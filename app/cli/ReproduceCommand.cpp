@@ -117,6 +117,7 @@ int reproduceSeed001Table2()
     {
         const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;  // the paper's, as its iteration counts
         const PlanResult r = solveWithAugmentedLagrangian(problem, o);
         std::cout << format("Passage through (0, -1.4), (0.4, -1.1), (0.5, -1.0) m, tolerance 1 mm: precision %.1e m with %d outer / %d inner\n"
                             "  iterations, %s (paper: 7e-4 with 10 dual, 7 primal).\n",

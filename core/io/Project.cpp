@@ -88,6 +88,13 @@ PlannerSettings readPlanner(const JsonReader& r)
     al.maxOuterIterations = a.integer("max_outer_iterations", al.maxOuterIterations, -1000000, 1000000);
     al.inner.maxIterations = a.integer("max_inner_iterations", al.inner.maxIterations, -1000000, 100000000);
     al.inner.memory = a.integer("lbfgs_memory", al.inner.memory, -1000, 1000);
+    al.stagewiseMaxIterations = a.integer("max_stagewise_iterations", al.stagewiseMaxIterations, -1000000, 100000000);
+    const std::string innerName = a.string("inner", toString(al.innerSolver));
+    try {
+        al.innerSolver = innerSolverFromString(innerName);
+    } catch (const std::invalid_argument& e) {
+        a.fail("inner", e.what());
+    }
     const std::string pre = a.string("preconditioner", toString(al.preconditioner));
     try {
         al.preconditioner = preconditionerFromString(pre);
@@ -115,6 +122,8 @@ QJsonObject plannerToJson(const PlannerSettings& s)
                                {"max_penalty", al.maxPenalty}, {"feasibility_tolerance", al.feasibilityTolerance},
                                {"optimality_tolerance", al.optimalityTolerance},
                                {"max_outer_iterations", al.maxOuterIterations},
+                               {"inner", QString::fromStdString(toString(al.innerSolver))},
+                               {"max_stagewise_iterations", al.stagewiseMaxIterations},
                                {"max_inner_iterations", al.inner.maxIterations}, {"lbfgs_memory", al.inner.memory},
                                {"preconditioner", QString::fromStdString(toString(al.preconditioner))}}},
             {"ipopt", QJsonObject{{"tolerance", ip.tolerance}, {"constraint_tolerance", ip.constraintTolerance},

@@ -11,7 +11,9 @@
 //   "pkm": { a variplan-planning object: PKM, planning settings and weights },
 //   "planner": { "solver": "al" | "ipopt",
 //                "al": { "initial_penalty", "penalty_increase", "max_penalty", "feasibility_tolerance",
-//                        "optimality_tolerance", "max_outer_iterations", "max_inner_iterations",
+//                        "optimality_tolerance", "max_outer_iterations",
+//                        "inner": "ddp" (stagewise Newton, default) | "lbfgs" (the paper's),
+//                        "max_stagewise_iterations", "max_inner_iterations" (L-BFGS),
 //                        "lbfgs_memory", "preconditioner": "newton" | "diagonal" | "none" },
 //                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } },
 //   "results": { optional summaries of the last runs, kept as written }

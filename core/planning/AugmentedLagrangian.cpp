@@ -1,6 +1,7 @@
 #include "planning/AugmentedLagrangian.h"
 
 #include "planning/NewtonPreconditioner.h"
+#include "planning/StagewiseNewton.h"
 
 #include <Eigen/SparseCore>
 #include <chrono>
@@ -43,7 +44,12 @@ public:
         lambdaLow_.setZero(p.constraintCount());  // lower side of inequalities
         boundUp_.setZero(p.variableCount());
         boundLow_.setZero(p.variableCount());
+        if (const auto* s = dynamic_cast<const StagewiseNlp*>(decoupled_)) prepareStagewise(*s, jac);
     }
+
+    /// Set when the merit's Hessian is block diagonal by stage once the recursion is the dynamics
+    /// (every row within one stage, or a sum of h_k): what the stagewise inner solver needs.
+    const StagewiseNlp* stagewise() const { return stagewise_; }
 
     bool isEquality(Eigen::Index i) const { return gl_[i] == gu_[i]; }
     bool skip(Eigen::Index i) const { return implicit_[static_cast<std::size_t>(i)]; }
@@ -114,7 +120,10 @@ public:
     /// Hessian with the penalty's multipliers (d L_A / d g_i) plus the second derivative of the
     /// penalty, rho s_i^2 grad g_i grad g_i^T, over the equality rows and active inequality rows.
     /// Also leaves dL_A/dz at z in grad.
-    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& z, double rho, Eigen::VectorXd& grad)
+    /// With leaveOutSumRows, the rows that sum the h_k are left out of the penalty's curvature
+    /// (their rank-one coupling of every stage; the stagewise solver carries them by a time state).
+    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& z, double rho, Eigen::VectorXd& grad,
+                                             bool leaveOutSumRows = false)
     {
         valueFull(z, grad, rho);  // leaves the rows' values, Jacobian and coefficients in g_, jac_, coef_
         const Eigen::Index nz = z.size();
@@ -129,17 +138,10 @@ public:
                 if (hs[e].row != hs[e].col) t.emplace_back(hs[e].col, hs[e].row, value);
             }
         }
-        Eigen::VectorXd weight = Eigen::VectorXd::Zero(g_.size());
-        for (Eigen::Index i = 0; i < g_.size(); ++i) {
-            if (skip(i)) continue;
-            const double s2 = rowScale_[i] * rowScale_[i];
-            if (isEquality(i)) { weight[i] = rho * s2; continue; }
-            if (std::isfinite(gu_[i]) && lambda_[i] + rho * rowScale_[i] * (g_[i] - gu_[i]) > 0) weight[i] += rho * s2;
-            if (std::isfinite(gl_[i]) && lambdaLow_[i] + rho * rowScale_[i] * (gl_[i] - g_[i]) > 0) weight[i] += rho * s2;
-        }
+        const Eigen::VectorXd weight = rowCurvatures(rho);
         std::vector<Eigen::Triplet<double>> jt;
         for (std::size_t e = 0; e < structure_.size(); ++e)
-            if (weight[structure_[e].row] > 0)
+            if (weight[structure_[e].row] > 0 && !(leaveOutSumRows && isSumRow(structure_[e].row)))
                 jt.emplace_back(structure_[e].row, structure_[e].col, jac_[static_cast<Eigen::Index>(e)]);
         Eigen::SparseMatrix<double> j(g_.size(), nz);
         j.setFromTriplets(jt.begin(), jt.end());
@@ -153,6 +155,59 @@ public:
         h.setFromTriplets(t.begin(), t.end());
         const Eigen::SparseMatrix<double> jtwj = j.transpose() * weight.asDiagonal() * j;
         return h + jtwj;
+    }
+
+    /// d^2 L_A / d g_i^2 of every row at the last evaluation: rho s_i^2 for equalities and active
+    /// inequality sides, 0 otherwise.
+    Eigen::VectorXd rowCurvatures(double rho) const
+    {
+        Eigen::VectorXd weight = Eigen::VectorXd::Zero(g_.size());
+        for (Eigen::Index i = 0; i < g_.size(); ++i) {
+            if (skip(i)) continue;
+            const double s2 = rowScale_[i] * rowScale_[i];
+            if (isEquality(i)) { weight[i] = rho * s2; continue; }
+            if (std::isfinite(gu_[i]) && lambda_[i] + rho * rowScale_[i] * (g_[i] - gu_[i]) > 0) weight[i] += rho * s2;
+            if (std::isfinite(gl_[i]) && lambdaLow_[i] + rho * rowScale_[i] * (gl_[i] - g_[i]) > 0) weight[i] += rho * s2;
+        }
+        return weight;
+    }
+
+    /// The merit's quadratic model at the controls u, stage by stage (see StageExpansion): the
+    /// exact Newton matrix of L_A over z cut into its per-stage blocks, the sum rows as terms of
+    /// the elapsed time T = sum h_k.
+    void stageExpansion(const Eigen::VectorXd& u, double rho, StageExpansion& e)
+    {
+        const StagewiseNlp& s = *stagewise_;
+        const int n = s.stageCount(), d = s.stageDof(), block = 3 * d + 1;
+        decoupled_->expand(u, z_);
+        const Eigen::SparseMatrix<double> h = newtonMatrix(z_, rho, gz_, true);
+        e.timeGradient = e.timeCurvature = 0.0;
+        const Eigen::VectorXd weight = rowCurvatures(rho);
+        for (const auto& [row, a] : sumRows_) {
+            e.timeGradient += coef_[row] * a;
+            e.timeCurvature += weight[row] * a * a;
+        }
+        for (std::size_t k = 0; k < structure_.size(); ++k)
+            if (isSumRow(structure_[k].row)) gz_[structure_[k].col] -= coef_[structure_[k].row] * jac_[static_cast<Eigen::Index>(k)];
+        e.x.resize(static_cast<std::size_t>(n + 1));
+        e.g.resize(static_cast<std::size_t>(n));
+        e.H.resize(static_cast<std::size_t>(n));
+        for (int k = 0; k <= n; ++k) {
+            e.x[static_cast<std::size_t>(k)] = z_.segment(s.stageOffset(k), 2 * d);
+            if (k < n) {
+                e.g[static_cast<std::size_t>(k)] = gz_.segment(s.stageOffset(k), block);
+                e.H[static_cast<std::size_t>(k)].setZero(block, block);
+            }
+        }
+        e.gN = gz_.segment(s.stageOffset(n), 2 * d);
+        e.HN.setZero(2 * d, 2 * d);
+        for (int c = 0; c < h.outerSize(); ++c)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(h, c); it; ++it) {
+                const int k = stageOf(static_cast<int>(it.row()));
+                const int i = static_cast<int>(it.row()) - s.stageOffset(k), j = c - s.stageOffset(k);
+                if (k == n) e.HN(i, j) += it.value();
+                else e.H[static_cast<std::size_t>(k)](i, j) += it.value();
+            }
     }
 
     /// Factorises the Newton matrix in the solver's variables (dense S^T H S for controls).
@@ -229,6 +284,50 @@ public:
     }
 
 private:
+    int stageOf(int zIndex) const
+    {
+        const int block = 3 * stagewise_->stageDof() + 1;
+        return std::min(zIndex / block, stagewise_->stageCount());
+    }
+    bool isSumRow(int row) const { return !sumRowOf_.empty() && sumRowOf_[static_cast<std::size_t>(row)]; }
+
+    /// Checks that every row and Hessian entry stays within one stage, except rows that are a
+    /// multiple of sum h_k (T <= T max); records those. Leaves stagewise_ null otherwise.
+    void prepareStagewise(const StagewiseNlp& s, const Eigen::VectorXd& jac)
+    {
+        const int n = s.stageCount(), d = s.stageDof(), block = 3 * d + 1;
+        if (s.stageOffset(1) != block) return;
+        stagewise_ = &s;
+        const int rows = p_.constraintCount();
+        std::vector<int> stage(static_cast<std::size_t>(rows), -1);
+        std::vector<bool> onlyH(static_cast<std::size_t>(rows), true), spans(static_cast<std::size_t>(rows), false);
+        std::vector<double> coefficient(static_cast<std::size_t>(rows), std::numeric_limits<double>::quiet_NaN());
+        std::vector<bool> equalCoefficients(static_cast<std::size_t>(rows), true);
+        for (std::size_t e = 0; e < structure_.size(); ++e) {
+            const auto r = static_cast<std::size_t>(structure_[e].row);
+            if (skip(structure_[e].row)) continue;
+            const int col = structure_[e].col, k = stageOf(col);
+            if (stage[r] >= 0 && stage[r] != k) spans[r] = true;
+            stage[r] = k;
+            const bool isH = k < n && col - s.stageOffset(k) == 3 * d;
+            onlyH[r] = onlyH[r] && isH;
+            const double a = jac[static_cast<Eigen::Index>(e)];
+            if (std::isnan(coefficient[r])) coefficient[r] = a;
+            else if (a != coefficient[r]) equalCoefficients[r] = false;
+        }
+        sumRowOf_.assign(static_cast<std::size_t>(rows), false);
+        for (int r = 0; r < rows; ++r) {
+            const auto ri = static_cast<std::size_t>(r);
+            if (!spans[ri]) continue;
+            if (!onlyH[ri] || !equalCoefficients[ri]) { stagewise_ = nullptr; return; }
+            sumRowOf_[ri] = true;
+            sumRows_.emplace_back(r, coefficient[ri]);
+        }
+        if (p_.hasHessian())
+            for (const JacobianEntry& e : p_.hessianStructure())
+                if (stageOf(e.row) != stageOf(e.col)) { stagewise_ = nullptr; return; }
+    }
+
     /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
     static double inequality(double nu, double d, double rho, double& coef, double sign)
     {
@@ -239,6 +338,9 @@ private:
 
     const NlpProblem& p_;
     const DecoupledNlp* decoupled_;
+    const StagewiseNlp* stagewise_ = nullptr;
+    std::vector<bool> sumRowOf_;
+    std::vector<std::pair<int, double>> sumRows_;  ///< (row, a): the row is a sum h_k + constant
     const std::vector<JacobianEntry>& structure_;
     std::vector<bool> implicit_, projected_;
     Eigen::VectorXd z_, gz_;
@@ -249,6 +351,18 @@ private:
 };
 
 }  // namespace
+
+std::string toString(AugmentedLagrangianOptions::InnerSolver s)
+{
+    return s == AugmentedLagrangianOptions::InnerSolver::Lbfgs ? "lbfgs" : "ddp";
+}
+
+AugmentedLagrangianOptions::InnerSolver innerSolverFromString(const std::string& name)
+{
+    if (name == "ddp") return AugmentedLagrangianOptions::InnerSolver::Stagewise;
+    if (name == "lbfgs") return AugmentedLagrangianOptions::InnerSolver::Lbfgs;
+    throw std::invalid_argument("unknown inner solver '" + name + "' (ddp or lbfgs)");
+}
 
 void AugmentedLagrangianOptions::validate() const
 {
@@ -265,6 +379,7 @@ void AugmentedLagrangianOptions::validate() const
     if (inner.maxIterations < 1) throw std::invalid_argument("al.max_inner_iterations must be >= 1");
     if (inner.memory < 1) throw std::invalid_argument("al.lbfgs_memory must be >= 1");
     if (progressInterval < 1) throw std::invalid_argument("al.progress_interval must be >= 1");
+    if (stagewiseMaxIterations < 1) throw std::invalid_argument("al.max_stagewise_iterations must be >= 1");
 }
 
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o)
@@ -311,6 +426,10 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         pr.iterate = &z;
         o.progress(pr);
     };
+    const bool stagewise = o.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise && model.stagewise();
+    result.method = stagewise ? "AL, stagewise Newton (DDP) inner loop"
+                              : "AL, L-BFGS inner loop (" + std::string(useNewton ? "Newton" : o.preconditioner == Preconditioner::None ? "no" : "diagonal") +
+                                    " preconditioner)";
     auto describeIterate = [&](const Eigen::VectorXd& z, double penalty) {
         OuterIterationRecord rec;
         rec.objective = problem.objective(z);
@@ -339,7 +458,23 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         }
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
         model.solverBounds(inner.lower, inner.upper);
-        if (o.variableScale.size() == x.size()) inner.scale = o.variableScale;
+        LbfgsResult lr;
+        if (stagewise) {
+            StagewiseModel m;
+            m.intervals = model.stagewise()->stageCount();
+            m.dof = model.stagewise()->stageDof();
+            m.value = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); };
+            m.expand = [&](const Eigen::VectorXd& y, StageExpansion& e) { model.stageExpansion(y, rho, e); };
+            StagewiseOptions so;
+            so.maxIterations = o.stagewiseMaxIterations;
+            so.gradientTolerance = inner.gradientTolerance;
+            so.lower = inner.lower;
+            so.upper = inner.upper;
+            so.cancel = o.cancel;
+            so.progress = inner.progress;
+            so.progressInterval = inner.progressInterval;
+            lr = minimizeStagewise(m, x, so);
+        } else if (o.variableScale.size() == x.size()) inner.scale = o.variableScale;
         else if (useNewton && model.factorizeNewton(x, rho, newton)) {
             inner.initialInverseHessian = [&newton](const Eigen::VectorXd& q, const std::vector<bool>& free,
                                                     Eigen::VectorXd& r) { return newton.apply(q, free, r); };
@@ -369,9 +504,11 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
                 break;
             }
         }
-        if (!o.keepInnerMemory) memory.clear();  // secant pairs stay valid whatever the preconditioner
-        const LbfgsResult lr = minimizeLbfgs(
-            [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner, &memory);
+        if (!stagewise) {
+            if (!o.keepInnerMemory) memory.clear();  // secant pairs stay valid whatever the preconditioner
+            lr = minimizeLbfgs([&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner,
+                               &memory);
+        }
         result.innerIterations += lr.iterations;
         const Eigen::VectorXd z = model.toFull(x);
 

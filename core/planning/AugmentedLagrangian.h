@@ -16,6 +16,7 @@
 #include "planning/PlanResult.h"
 
 #include <functional>
+#include <string>
 
 namespace variplan {
 
@@ -35,6 +36,14 @@ struct AugmentedLagrangianOptions {
     /// On a DecoupledNlp, iterate on the controls (v_k, h_k) only, states by the recursion (the
     /// paper's decoupled model); otherwise, or when false, on all variables.
     bool decoupled = true;
+    /// The inner loop that minimises L_A for fixed multipliers:
+    /// Stagewise - stagewise Newton / DDP on the controls (StagewiseNewton.h) where the problem is
+    ///             a StagewiseNlp whose rows stay within a stage (else L-BFGS);
+    /// Lbfgs     - L-BFGS, the paper's inner loop (eq. 102-103), with the preconditioner below.
+    enum class InnerSolver { Stagewise, Lbfgs };
+    InnerSolver innerSolver = InnerSolver::Stagewise;
+    /// Stagewise inner loop: iteration cap per outer iteration.
+    int stagewiseMaxIterations = 500;
     /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
     /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact
     ///            Lagrangian Hessian with the penalty's multipliers plus rho J^T J over the active
@@ -83,6 +92,9 @@ struct AugmentedLagrangianOptions {
     /// Throws std::invalid_argument naming the field ("al.initial_penalty must be > 0").
     void validate() const;
 };
+
+std::string toString(AugmentedLagrangianOptions::InnerSolver s);  ///< "ddp", "lbfgs"
+AugmentedLagrangianOptions::InnerSolver innerSolverFromString(const std::string& name);  ///< throws, naming the choices
 
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& options = {});
 

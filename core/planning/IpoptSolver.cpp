@@ -177,6 +177,7 @@ PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options
     static std::mutex ipoptMutex;
     const auto t0 = std::chrono::steady_clock::now();
     PlanResult result;
+    result.method = options.limitedMemoryHessian ? "Ipopt (limited-memory Hessian)" : "Ipopt (exact Hessian)";
     std::unique_lock lock(ipoptMutex, std::defer_lock);
     for (; !lock.try_lock(); std::this_thread::sleep_for(std::chrono::milliseconds(5)))
         if (options.cancel && options.cancel->isCancelled()) {

@@ -62,6 +62,16 @@ public:
     virtual bool isImplicitRow(int row) const = 0;
 };
 
+/// A decoupled NLP on seed 001's constant-acceleration recursion, laid out stage by stage: stage
+/// k < N holds [q_k, w_k, v_k, h_k] (3 dof + 1 entries) from stageOffset(k), the last [q_N, w_N];
+/// control j of stage k is u[(dof + 1) k + j]. A stagewise (DDP) inner solver iterates on it.
+class StagewiseNlp : public DecoupledNlp {
+public:
+    virtual int stageCount() const = 0;  ///< N
+    virtual int stageDof() const = 0;    ///< dof
+    virtual int stageOffset(int k) const = 0;
+};
+
 /// Largest violation of the variable bounds and of the equality / inequality constraints at z.
 struct Violation {
     double bounds = 0.0;

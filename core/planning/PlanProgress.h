@@ -11,7 +11,7 @@ namespace variplan {
 struct PlanProgress {
     enum class Solver { AugmentedLagrangian, Ipopt };
     enum class Kind {
-        Inner,  ///< every AugmentedLagrangianOptions::progressInterval inner (L-BFGS) iterations
+        Inner,  ///< every AugmentedLagrangianOptions::progressInterval inner (DDP or L-BFGS) iterations
         Outer,  ///< at the end of an AL outer iteration (the row the history gets)
         Ipopt,  ///< one Ipopt iteration
     };

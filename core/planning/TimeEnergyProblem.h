@@ -76,7 +76,7 @@ struct PlannedSample {
     double work = 0.0;
 };
 
-class TimeEnergyProblem : public DecoupledNlp {
+class TimeEnergyProblem : public StagewiseNlp {
 public:
     TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot, TimeEnergySettings settings);
 
@@ -105,6 +105,9 @@ public:
     int controlIndex(int j) const override { return v(j / (d_ + 1)) + j % (d_ + 1); }
     void expand(const Eigen::VectorXd& u, Eigen::VectorXd& z) const override;
     void pullBack(const Eigen::VectorXd& z, const Eigen::VectorXd& gradientZ, Eigen::VectorXd& gradientU) const override;
+    int stageCount() const override { return n_; }
+    int stageDof() const override { return d_; }
+    int stageOffset(int k) const override { return stride_ * k; }
     bool isImplicitRow(int row) const override
     {
         return row < 2 * d_ || (row < 2 * d_ + 3 * d_ * n_ && (row - 2 * d_) % (3 * d_) < 2 * d_);

@@ -110,7 +110,7 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
     }
     const bool al = run.solver == PlannerKind::AugmentedLagrangian;
     const std::string iterations = std::to_string(r.iterations) +
-                                   (al ? " outer, " + std::to_string(r.innerIterations) + " inner (L-BFGS)" : " (Ipopt)");
+                                   (al ? " outer, " + std::to_string(r.innerIterations) + " inner" : "") + " (" + r.method + ")";
     const char* rates = run.robot == ProjectRobot::SerialArm ? "qd^T Q qd" : "v^T Q v";
     out += format("solver        %s: %s (%s)\n"
                   "travel time   %.6f s\n"

@@ -22,6 +22,7 @@ PlanSummary summarisePlan(const PlanningCase& c, bool useIpopt, int primal, int 
         r = solveWithIpopt(problem);
     } else {
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;  // the paper's inner loop, its NPrimal limit
         if (primal > 0) o.inner.maxIterations = primal;
         if (dual > 0) o.maxOuterIterations = dual;
         r = solveWithAugmentedLagrangian(problem, o);
