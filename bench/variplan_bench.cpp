@@ -5,10 +5,12 @@
 //      tolerance, same warm starts) as peer.
 //   2. parallel efficiency T1 / (p Tp), p = 1 .. 2 x cores, on 10^3 and 10^5 points.
 //   3. time per point from 10^3 to 10^6 points, and memory per point.
-//   4. planning on seed001-line: AL vs Ipopt vs NLopt AUGLAG on the same problem, N = 10 .. 100
+//   4. planning on seed001-line: AL (DDP and L-BFGS inner loops) vs Ipopt vs NLopt AUGLAG on the same
+//      problem, N = 10 .. 100 (--large: .. 1000), and the passage case at N = 30
 //      (--large adds 300 and 1000).
 //   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30.
 #include "io/Scenario.h"
+#include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
@@ -22,6 +24,7 @@
 #include <chrono>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #ifdef VARIPLAN_HAVE_NLOPT
 #include "NloptPeer.h"
@@ -183,29 +186,60 @@ void scaling(const Scenario& base)
                 perPoint, base.arm.dof(), sizeof(PointRecord), sizeof(Point2), 20 * (base.arm.dof() + 4) + 20);
 }
 
-void planning(const std::vector<int>& sizes)
+/// One planning row: wall time, ratio to the reference (Ipopt), gap, violation, iterations and,
+/// for the AL, inner iterations, merit evaluations per inner iteration and us per inner iteration
+/// per interval.
+void planningRow(int n, const char* name, const PlanResult& r, const PlanResult& ref)
 {
-    std::printf("4. Planning, seed001-line: AL (ours) vs Ipopt (exact Hessian) vs NLopt AUGLAG + LD_LBFGS\n"
-                "   (same problem, same exact gradients; gap = objective relative to Ipopt's; viol = max violation)\n");
-    std::printf("%6s  %-6s %-14s %10s %10s %10s %10s %14s\n", "N", "solver", "status", "seconds", "gap %", "viol", "iters",
-                "us/inner/N");
-    for (int n : sizes) {
-        PlanningCase c = seed001Case("seed001-line");
-        c.settings.intervals = n;
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
-        const PlanResult ref = solveWithIpopt(problem);
-        auto row = [&](const char* name, const PlanResult& r, double perInner) {
-            std::printf("%6d  %-6s %-14s %10.3f %+10.3f %10.1e %10d %14s\n", n, name, toString(r.status).c_str(), r.seconds,
-                        100.0 * (r.objective - ref.objective) / std::abs(ref.objective),
-                        std::max(r.equalityViolation, r.inequalityViolation), r.iterations,
-                        perInner > 0 ? std::to_string(perInner).substr(0, 6).c_str() : "");
-        };
-        row("ipopt", ref, 0.0);
-        const PlanResult al = solveWithAugmentedLagrangian(problem);
-        row("al", al, al.innerIterations ? al.seconds * 1e6 / al.innerIterations / n : 0.0);
+    int evaluations = 0;
+    for (const OuterIterationRecord& h : r.history) evaluations += h.evaluations;
+    const bool al = r.innerIterations > 0;
+    std::printf("%6d  %-9s %-14s %9.3f %7.2fx %+9.3f %9.1e %6d %7s %6s %9s\n", n, name, toString(r.status).c_str(), r.seconds,
+                r.seconds / std::max(1e-12, ref.seconds), 100.0 * (r.objective - ref.objective) / std::abs(ref.objective),
+                std::max(r.equalityViolation, r.inequalityViolation), r.iterations,
+                al ? std::to_string(r.innerIterations).c_str() : "",
+                al ? format("%.2f", static_cast<double>(evaluations) / r.innerIterations).c_str() : "",
+                al ? format("%.1f", r.seconds * 1e6 / r.innerIterations / n).c_str() : "");
+}
+
+void planningHeader()
+{
+    std::printf("%6s  %-9s %-14s %9s %8s %9s %9s %6s %7s %6s %9s\n", "N", "solver", "status", "seconds", "/ipopt", "gap %",
+                "viol", "iters", "inner", "ev/it", "us/it/N");
+}
+
+AugmentedLagrangianOptions withInner(AugmentedLagrangianOptions::InnerSolver inner)
+{
+    AugmentedLagrangianOptions o;
+    o.innerSolver = inner;
+    return o;
+}
+
+void planning(const std::vector<int>& sizes, bool large)
+{
+    using Inner = AugmentedLagrangianOptions::InnerSolver;
+    std::printf("4. Planning, seed001-line (and -passage): AL with the stagewise Newton (DDP) inner loop and with the\n"
+                "   paper's L-BFGS vs Ipopt (exact Hessian) vs NLopt AUGLAG + LD_LBFGS (same problem, same exact\n"
+                "   gradients; /ipopt = wall time over Ipopt's; gap = objective relative to Ipopt's; viol = max violation;\n"
+                "   iters = outer (AL) or Ipopt iterations; ev/it = merit evaluations per inner iteration)\n");
+    planningHeader();
+    for (const char* scenario : {"seed001-line", "seed001-passage"}) {
+        for (int n : sizes) {
+            if (std::string(scenario) == "seed001-passage" && n != 30) continue;  // one passage row
+            PlanningCase c = seed001Case(scenario);
+            c.settings.intervals = n;
+            const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+            const PlanResult ref = solveWithIpopt(problem);
+            const char* tag = std::string(scenario) == "seed001-line" ? "" : " (passage)";
+            std::printf("%s", tag);
+            if (*tag) std::printf("\n");
+            planningRow(n, "ipopt", ref, ref);
+            planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
+            if (n <= 100 || large) planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);
 #ifdef VARIPLAN_HAVE_NLOPT
-        if (n <= 100) row("nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), 0.0);  // N = 100: ~80 s
+            if (n <= 100) planningRow(n, "nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), ref);  // N = 100: ~80 s
 #endif
+        }
     }
     std::printf("\n");
 }
@@ -213,9 +247,10 @@ void planning(const std::vector<int>& sizes)
 /// The same problem class on the serial arm: joint space along seed000-circle's IK path.
 void armPlanning(const std::vector<int>& sizes)
 {
+    using Inner = AugmentedLagrangianOptions::InnerSolver;
     std::printf("5. Planning, serial arm in joint space along seed000-circle's IK path (4 passage configurations):\n"
-                "   AL (ours) vs Ipopt on the same TimeEnergyProblem\n");
-    std::printf("%6s  %-6s %-14s %10s %10s %10s %10s\n", "N", "solver", "status", "seconds", "gap %", "viol", "iters");
+                "   AL (DDP and L-BFGS inner loops) vs Ipopt on the same TimeEnergyProblem\n");
+    planningHeader();
     const Scenario s = loadScenario("seed000-circle");
     const Path path = s.buildPath();
     TrajectorySolver trajectory;
@@ -226,13 +261,9 @@ void armPlanning(const std::vector<int>& sizes)
         const ArmPlanningCase c = armPlanningAlongIkPath(s.arm, ik, o);
         const TimeEnergyProblem problem(c.robot, c.settings);
         const PlanResult ref = solveWithIpopt(problem);
-        auto row = [&](const char* name, const PlanResult& r) {
-            std::printf("%6d  %-6s %-14s %10.3f %+10.3f %10.1e %10d\n", n, name, toString(r.status).c_str(), r.seconds,
-                        100.0 * (r.objective - ref.objective) / std::abs(ref.objective),
-                        std::max(r.equalityViolation, r.inequalityViolation), r.iterations);
-        };
-        row("ipopt", ref);
-        row("al", solveWithAugmentedLagrangian(problem));
+        planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
+        planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);
     }
     std::printf("\n");
 }
@@ -270,7 +301,7 @@ int main(int argc, char** argv)
                 sizes.push_back(n);
             }
         }
-        planning(sizes);
+        planning(sizes, large);
         if (at < 0) armPlanning({10, 30});
     }
     return 0;

@@ -1,4 +1,5 @@
-// The augmented Lagrangian and its L-BFGS inner loop: L-BFGS on Rosenbrock, AL on a small problem
+// The augmented Lagrangian and its inner loops (stagewise Newton / DDP, L-BFGS): L-BFGS on Rosenbrock, DDP on a
+// separable quadratic, DDP-AL against Ipopt (line, passage) and repeatable, AL on a small problem
 // with a known optimum, the decoupled model's gradient pull-back against finite differences, and
 // AL against Ipopt on seed 001's line, and the Newton preconditioner (restricted solves, modified
 // eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.

@@ -338,6 +338,14 @@ private slots:
         preconditioner->setCurrentIndex(1);
         emit preconditioner->activated(1);
         QVERIFY(w.document().project().planner.al.preconditioner == AugmentedLagrangianOptions::Preconditioner::Diagonal);
+        auto* inner = w.findChild<QComboBox*>("alInner");
+        QCOMPARE(inner->currentIndex(), 0);  // the stagewise Newton (DDP) inner loop by default
+        inner->setCurrentIndex(1);
+        emit inner->activated(1);
+        QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
+        w.action("undo")->trigger();
+        QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise);
+        QCOMPARE(inner->currentIndex(), 0);
         w.action("undo")->trigger();
         w.action("undo")->trigger();
         w.action("undo")->trigger();

@@ -28,7 +28,7 @@ PlotBoard::PlotBoard()
     add("Power and energy", "time [s]", "power [W]");
     add("Sampling periods", "interval k", "h_k [ms]");
     add("Manipulability", "path point", "manipulability");
-    add("AL convergence", "iteration (AL: L-BFGS inner iterations; Ipopt: its iterations)", "objective");
+    add("AL convergence", "iteration (AL: inner iterations, DDP or L-BFGS; Ipopt: its iterations)", "objective");
     add("Speed-up", "workers", "speed-up");
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");

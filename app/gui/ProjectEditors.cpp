@@ -305,6 +305,10 @@ QWidget* ProjectEditors::buildSolverPanel()
     auto* panel = new QWidget;
     auto* layout = new QVBoxLayout(panel);
     using P = AugmentedLagrangianOptions::Preconditioner;
+    using I = AugmentedLagrangianOptions::InnerSolver;
+    addChoice(layout, "alInner", tr("AL: inner loop"), {"ddp (stagewise Newton)", "lbfgs (the paper's)"},
+              [](const Project& p) { return p.planner.al.innerSolver == I::Stagewise ? 0 : 1; },
+              [](Project& p, int i) { p.planner.al.innerSolver = i == 0 ? I::Stagewise : I::Lbfgs; });
     addChoice(layout, "alPreconditioner", tr("AL: L-BFGS preconditioner"), {"newton", "diagonal", "none"},
               [](const Project& p) { return p.planner.al.preconditioner == P::Newton ? 0 : p.planner.al.preconditioner == P::Diagonal ? 1 : 2; },
               [](Project& p, int i) { p.planner.al.preconditioner = i == 0 ? P::Newton : i == 1 ? P::Diagonal : P::None; });
