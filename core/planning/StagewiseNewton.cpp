@@ -203,9 +203,12 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                 Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
             }
 
-            // Forward pass: closed-loop rollout, Armijo on the expected decrease.
+            // Forward pass: closed-loop rollout, Armijo on the expected decrease. A model that
+            // promises more than o.implausibleDecrease times the merit is not worth a rollout:
+            // the regularisation rises at once (no merit evaluation spent).
             double alpha = 1.0;
-            for (int ls = 0; ls < o.maxLineSearchSteps; ++ls, alpha *= 0.5) {
+            const bool plausible = -(dV1 + dV2) <= o.implausibleDecrease * std::max(1.0, std::abs(value));
+            for (int ls = 0; plausible && ls < o.maxLineSearchSteps; ++ls, alpha *= 0.5) {
                 const double expected = -(alpha * dV1 + alpha * alpha * dV2);
                 if (!(expected > 0)) break;
                 yHat.head(nx) = e.x[0];

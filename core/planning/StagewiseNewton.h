@@ -53,6 +53,7 @@ struct StagewiseOptions {
     double gradientTolerance = 1e-6;  ///< stop when the projected gradient's inf-norm <= this
     double armijo = 1e-4;             ///< accepted when the decrease >= armijo x the expected one
     int maxLineSearchSteps = 10;      ///< step halvings before the regularisation rises
+    double implausibleDecrease = 1e5;  ///< a full step predicted to gain more than this x |merit|: regularise first
     /// Stop (not converged) when the merit fell by less than stallTolerance * max(1, |f|) over
     /// the last stallWindow iterations (0 = never).
     int stallWindow = 20;
