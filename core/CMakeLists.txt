@@ -39,6 +39,7 @@ add_library(variplan_core STATIC
   planning/IpoptSolver.h planning/IpoptSolver.cpp
   planning/Lbfgs.h planning/Lbfgs.cpp
   planning/StagewiseNewton.h planning/StagewiseNewton.cpp
+  planning/Continuation.h planning/Continuation.cpp
   planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp
   planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
   planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp

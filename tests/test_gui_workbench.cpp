@@ -409,11 +409,15 @@ private slots:
         w.action("solveIk")->trigger();
         QTest::qWait(150);
         QVERIFY(w.runs().isRunning());
+        // Timed to the run's end signal, which comes after the partial result is plotted (the
+        // window's repaint that follows is not part of stopping; it took ~30 ms here, more under ASan).
         QElapsedTimer t;
         t.start();
+        qint64 stopped = -1;
+        QObject::connect(&w.runs(), &RunController::finished, [&] { stopped = t.elapsed(); });
         w.action("cancel")->trigger();
         QVERIFY(waitForRuns(w, 5000));
-        QVERIFY2(t.elapsed() < 100, qPrintable(QString("%1 ms").arg(t.elapsed())));
+        QVERIFY2(stopped >= 0 && stopped < 100, qPrintable(QString("%1 ms").arg(stopped)));
         QVERIFY(w.lastIk() && w.lastIk()->result.cancelled);
         QVERIFY(w.lastIk()->result.solvedCount() < 2000);
         QVERIFY(w.statusSummary().contains("cancelled"));

@@ -7,7 +7,9 @@
 #include "TestSupport.h"
 
 #include <QtTest>
+#include <chrono>
 #include <set>
+#include <thread>
 
 using namespace variplan;
 
@@ -129,6 +131,38 @@ private slots:
         }
         QCOMPARE(seen.size(), std::size_t(1000));
         QCOMPARE(last, std::size_t(1000));
+    }
+
+    void cancellationStopsInsideASlowPoint_data()
+    {
+        QTest::addColumn<int>("scheme");
+        QTest::newRow("chunked") << static_cast<int>(TrajectoryScheme::Chunked);
+        QTest::newRow("seed-dynamic") << static_cast<int>(TrajectoryScheme::SeedDynamic);
+    }
+
+    void cancellationStopsInsideASlowPoint()
+    {
+        // A K0 so small that one point needs ~10^8 iterations (seconds): a cancel during it must
+        // not wait for the point, and the point is marked not solved, not stored half-done.
+        QFETCH(int, scheme);
+        Scenario s = loadScenario("seed000-circle");
+        s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
+        s.seed.maxIterations = 100000000;
+        TrajectoryOptions t = s.resolvedTrajectory();
+        t.threads = 2;
+        t.scheme = static_cast<TrajectoryScheme>(scheme);
+        CancelToken cancel;
+        std::thread canceller([&] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+            cancel.cancel();
+        });
+        TrajectorySolver solver;
+        const TrajectoryResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, {}, &cancel);
+        canceller.join();
+        QVERIFY(r.cancelled);
+        QVERIFY2(r.wallSeconds < 2.0, qPrintable(QString("%1 s").arg(r.wallSeconds)));  // the points alone take minutes
+        for (std::size_t i = 0; i < r.size(); ++i)
+            if (r.points[i].status == IkStatus::NotSolved) QVERIFY(r.joints.col(static_cast<Eigen::Index>(i)).array().isNaN().all());
     }
 
     void cancellationLeavesConsistentPartialResult()

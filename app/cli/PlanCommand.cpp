@@ -66,6 +66,12 @@ void applyFlags(const QCommandLineParser& p, Project& project)
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("--inner: ") + e.what());
     }
+    if (p.isSet("continuation")) {
+        bool ok = false;
+        const int n = p.value("continuation").toInt(&ok);
+        if (!ok || n < 0) throw CliError("--continuation: expected a whole number >= 0 (0 = off), got '" + p.value("continuation").toStdString() + "'");
+        project.planner.al.continuationIntervals = n;
+    }
     try {
         if (p.isSet("preconditioner"))
             project.planner.al.preconditioner = preconditionerFromString(p.value("preconditioner").toStdString());
@@ -93,6 +99,7 @@ int runPlan(const QStringList& arguments)
     p.addOptions({
         {"solver", "al (augmented Lagrangian) or ipopt (reference).", "al|ipopt"},
         {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
+        {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (0 = off, the default; try 10).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
         {"out", "Trajectory CSV (default SCENARIO-plan.csv; - for stdout).", "FILE"},
         {"u", "Weight U on the actuator forces (times identity, default 1e-4).", "W"},

@@ -21,6 +21,8 @@ struct IkResult {
     int iterations = 0;        ///< solver iterations spent on this point (rejected steps included)
     IkStatus status = IkStatus::NotSolved;
     double gain = 0.0;         ///< seed solver: gain K (SI) at the end, for carry-over; else 0
+    /// Stopped by IkWorkspace::cancel before the solver finished: q is an unfinished iterate, not a result.
+    bool interrupted = false;
 };
 
 /// Where one point's iteration starts: a configuration, and for the seed solver the gain K

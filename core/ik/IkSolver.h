@@ -5,6 +5,7 @@
 
 #include "ik/IkResult.h"
 #include "model/Kinematics.h"
+#include "parallel/CancelToken.h"
 
 #include <memory>
 #include <string>
@@ -14,6 +15,14 @@ namespace variplan {
 struct IkWorkspace {
     Jacobian2 jacobian;
     Eigen::VectorXd gradient, step, trial, nullStep;
+    /// Checked every kCancelCheckInterval iterations: a point that needs 10^5 of them (a tiny K0)
+    /// takes milliseconds, and a cancelled run must not wait for it (null = never).
+    const CancelToken* cancel = nullptr;
+    static constexpr int kCancelCheckInterval = 256;
+    bool cancelled(int iteration) const
+    {
+        return cancel && iteration % kCancelCheckInterval == 0 && iteration > 0 && cancel->isCancelled();
+    }
     void resize(int dof);
 };
 

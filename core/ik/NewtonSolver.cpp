@@ -38,8 +38,13 @@ void NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const IkW
     double nullScale = 1.0;   // fraction of the null-space step, halved when a step is rejected
     double nullOptimality = useCriterion ? std::numeric_limits<double>::infinity() : 0.0;
     int it = 0;
+    r.interrupted = false;
     while (it < options_.maxIterations) {
         if (distance <= options_.tolerance && nullOptimality <= options_.criterionTolerance) break;
+        if (ws.cancelled(it)) {
+            r.interrupted = true;
+            break;
+        }
         const Eigen::Matrix2d a = ws.jacobian * ws.jacobian.transpose() +
                                   damping * (e.squaredNorm() + options_.dampingBias) *
                                       Eigen::Matrix2d::Identity();

@@ -37,8 +37,13 @@ void SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target, co
     Point2 e = target - x;
     double distance = e.norm();
     int it = 0;
+    r.interrupted = false;
     // List 1, 2.1.1: iterate while the distance exceeds the maximum error.
     while (distance > options_.maxError && it < options_.maxIterations) {
+        if (ws.cancelled(it)) {
+            r.interrupted = true;
+            break;
+        }
         // 2.1.1.1: dE/dq = -2 J^T e (squared error) or -J^T e / |e| (distance);
         // 2.1.1.2: q_i = q_{i-1} - K dE/dq.
         const double scale = options_.objective == DescentObjective::SquaredError ? -2.0 : -1.0 / distance;

@@ -14,6 +14,7 @@
 //                        "optimality_tolerance", "max_outer_iterations",
 //                        "inner": "ddp" (stagewise Newton, default) | "lbfgs" (the paper's),
 //                        "max_stagewise_iterations", "max_inner_iterations" (L-BFGS),
+//                        "continuation_intervals" (coarsest N of the continuation, 0 = off),
 //                        "lbfgs_memory", "preconditioner": "newton" | "diagonal" | "none" },
 //                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } },
 //   "results": { optional summaries of the last runs, kept as written }

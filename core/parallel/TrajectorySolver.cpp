@@ -178,6 +178,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         std::mutex anchorMutex;
         IkWarmStart anchorStart = initial;  // guarded by anchorMutex
         IkWorkspace anchorWorkspace;        // guarded by anchorMutex
+        anchorWorkspace.cancel = cancel;
         // Compute a few anchors ahead each time, so the other workers seldom find theirs missing
         // and block on the lock (a wake-up costs more than an anchor).
         const std::size_t lookahead = 4 * static_cast<std::size_t>(threads);
@@ -210,6 +211,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         launch(
             [&](int w) {
                 IkWorkspace ws;
+                ws.cancel = cancel;
                 IkResult r;                  // reused: no allocation per point
                 IkWarmStart start = initial;
                 std::vector<std::uint32_t> done;
@@ -224,6 +226,10 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
                         }
                         if (fromPrevious && i == begin) r = anchor(c);
                         else run.solvePoint(i, start, ws, r);
+                        if (r.interrupted) {  // cancelled inside the point
+                            run.markNotSolved(i, end);
+                            break;
+                        }
                         run.store(i, r, w);
                         if (fromPrevious) {
                             start.q = r.q;
@@ -243,11 +249,16 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         launch(
             [&](int w) {
                 IkWorkspace ws;
+                ws.cancel = cancel;
                 IkResult r;
                 std::vector<std::uint32_t> done;
                 IkWarmStart start = initial;
                 for (std::size_t i; !run.cancelled() && (i = next.fetch_add(1)) < n;) {
                     run.solvePoint(i, start, ws, r);
+                    if (r.interrupted) {  // cancelled inside the point
+                        run.markNotSolved(i, i + 1);
+                        break;
+                    }
                     run.store(i, r, w);
                     if (fromPrevious) {
                         start.q = r.q;
@@ -258,7 +269,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
                 }
                 if (!done.empty()) run.report(w, done);
             });
-        run.markNotSolved(std::min(next.load(), n), n);  // every index below `next` was solved
+        run.markNotSolved(std::min(next.load(), n), n);  // below `next`: solved, or marked when interrupted
     }
     result.cancelled = run.cancelled() && result.solvedCount() < n;
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

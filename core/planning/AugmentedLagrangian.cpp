@@ -379,6 +379,7 @@ void AugmentedLagrangianOptions::validate() const
     if (inner.maxIterations < 1) throw std::invalid_argument("al.max_inner_iterations must be >= 1");
     if (inner.memory < 1) throw std::invalid_argument("al.lbfgs_memory must be >= 1");
     if (progressInterval < 1) throw std::invalid_argument("al.progress_interval must be >= 1");
+    if (continuationIntervals < 0) throw std::invalid_argument("al.continuation_intervals must be >= 0");
     if (stagewiseMaxIterations < 1) throw std::invalid_argument("al.max_stagewise_iterations must be >= 1");
 }
 

@@ -44,6 +44,10 @@ struct AugmentedLagrangianOptions {
     InnerSolver innerSolver = InnerSolver::Stagewise;
     /// Stagewise inner loop: iteration cap per outer iteration.
     int stagewiseMaxIterations = 500;
+    /// solveTimeEnergy only: continuation in N (Continuation.h) down to about this many intervals
+    /// (0 = off, every solve cold from the trapezoidal profile). Off by default: without the
+    /// multipliers carried over it helped at N = 100 only (measured, README).
+    int continuationIntervals = 0;
     /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
     /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact
     ///            Lagrangian Hessian with the penalty's multipliers plus rho J^T J over the active

@@ -114,6 +114,8 @@ public:
     }
 
     const PlanningRobot& robot() const { return *robot_; }
+    /// The same robot, shared (a coarser copy of the problem uses it).
+    std::shared_ptr<const PlanningRobot> sharedRobot() const { return robot_; }
     const TimeEnergySettings& settings() const { return settings_; }
     int intervals() const { return n_; }
     int dof() const { return d_; }

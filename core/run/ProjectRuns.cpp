@@ -4,6 +4,7 @@
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
+#include "planning/Continuation.h"
 #include "planning/IpoptSolver.h"
 
 #include <stdexcept>
@@ -72,7 +73,7 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
         };
         o.progress = progress;
         o.cancel = cancel;
-        run.result = solveWithAugmentedLagrangian(problem, o);
+        run.result = solveTimeEnergy(problem, o);
     }
     run.samples = problem.samples(run.result.z);
     run.travelTime = problem.travelTime(run.result.z);

@@ -1,0 +1,89 @@
+// Continuation in N (planning/Continuation): the prolongation keeps the trajectory exactly and no
+// piece below h_min, the levels, and a continued solve that still matches Ipopt, or starts its
+// finest level cold in the fixed-time regime and says so.
+#include "planning/Continuation.h"
+#include "planning/IpoptSolver.h"
+#include "planning/Seed001Scenarios.h"
+
+#include <QtTest>
+
+using namespace variplan;
+
+class TestContinuation : public QObject {
+    Q_OBJECT
+private slots:
+    void levelsDivideByThree()
+    {
+        QCOMPARE(continuationLevels(100, 10), (std::vector<int>{100, 34, 12}));
+        QCOMPARE(continuationLevels(30, 10), (std::vector<int>{30, 10}));
+        QCOMPARE(continuationLevels(20, 10), (std::vector<int>{20}));
+        QCOMPARE(continuationLevels(300, 0), (std::vector<int>{300}));
+    }
+
+    void prolongationKeepsTheTrajectory()
+    {
+        TimeEnergySettings s;
+        s.intervals = 7;
+        const PkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
+        Eigen::VectorXd u = coarse.initialControls();
+        u[3 * 2 + 2] = s.hMin;  // one interval held at h_min: it must stay whole
+        const Eigen::VectorXd fine = prolongControls(u, 2, 20, s.hMin, s.hMax);
+        QCOMPARE(fine.size(), Eigen::Index(3 * 20));
+        s.intervals = 20;
+        const PkmTimeEnergyProblem fineProblem(PlanarPkm::seed001(), s);
+        Eigen::VectorXd zc, zf;
+        coarse.expand(u, zc);
+        fineProblem.expand(fine, zf);
+        // Same end state, same total time, every piece >= h_min, the h_min interval uncut.
+        QVERIFY((zc.segment(coarse.p(7), 4) - zf.segment(fineProblem.p(20), 4)).cwiseAbs().maxCoeff() < 1e-12);
+        QVERIFY(std::abs(coarse.travelTime(zc) - fineProblem.travelTime(zf)) < 1e-12);
+        int atMin = 0;
+        for (int k = 0; k < 20; ++k) {
+            QVERIFY(fine[3 * k + 2] >= s.hMin);
+            if (fine[3 * k + 2] == s.hMin) ++atMin;
+        }
+        QCOMPARE(atMin, 1);
+        // Every coarse sample is a fine sample: walk the pieces and compare the states there.
+        int at = 0;
+        for (int k = 0; k < 7; ++k) {
+            QVERIFY((zc.segment(coarse.p(k), 4) - zf.segment(fineProblem.p(at), 4)).cwiseAbs().maxCoeff() < 1e-12);
+            double h = 0.0;
+            while (h < u[3 * k + 2] - 1e-15) h += fine[3 * at++ + 2];
+        }
+        // No cut exists when every piece would fall below h_min.
+        QCOMPARE(prolongControls(u, 2, 7 * 1000, s.hMin, s.hMax).size(), Eigen::Index(0));
+    }
+
+    void continuedSolveMatchesIpopt()
+    {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 30;
+        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        AugmentedLagrangianOptions o;
+        o.continuationIntervals = 10;
+        const PlanResult r = solveTimeEnergy(p, o);
+        QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
+        QVERIFY2(r.method.find("10 -> 30 (warm)") != std::string::npos, r.method.c_str());
+        QVERIFY(r.equalityViolation <= 1e-6 && r.inequalityViolation <= 1e-6);
+        const PlanResult ref = solveWithIpopt(p);
+        QVERIFY2(std::abs(r.objective - ref.objective) < 0.01 * ref.objective,
+                 qPrintable(QString("%1 vs %2").arg(r.objective).arg(ref.objective)));
+        QCOMPARE(solveTimeEnergy(p, o).z, r.z);  // repeatable
+    }
+
+    void fixedTimeRegimeStartsCold()
+    {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 300;  // 300 h_min = 1.5 s > the optimal T ~1.12 s
+        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        AugmentedLagrangianOptions o;
+        o.continuationIntervals = 30;
+        const PlanResult r = solveTimeEnergy(p, o);
+        QVERIFY2(r.method.find("T < N h_min: cold") != std::string::npos, r.method.c_str());
+        QVERIFY(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable);
+        QVERIFY(std::abs(p.travelTime(r.z) - 300 * c.settings.hMin) < 1e-6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestContinuation)
+#include "test_continuation.moc"
