@@ -290,6 +290,92 @@ private slots:
         QVERIFY2((u - expected).cwiseAbs().maxCoeff() < 1e-9, qPrintable(QString("off by %1").arg((u - expected).cwiseAbs().maxCoeff())));
     }
 
+    void stagewiseStepIsNewtonsThroughTheRecursion()
+    {
+        // A smooth merit over controls whose states follow the recursion, with a terminal target
+        // and a time term, so that the costates are far from zero and the recursion's second
+        // derivatives (h.w, h.v, h.h) count. With them the DDP step is Newton's on the controls:
+        // from a point 1e-3 off the optimum one step takes the gradient from ~1 to ~its square
+        // (a backward pass without them, iLQR, leaves an error of the order of the step).
+        const int n = 6, nu = 2;
+        const double targetQ = 0.8, targetT = 1.5;
+        auto rollout = [&](const Eigen::VectorXd& u, std::vector<Eigen::Vector2d>& x) {
+            x.assign(n + 1, Eigen::Vector2d::Zero());
+            for (int k = 0; k < n; ++k) {
+                const double v = u[nu * k], h = u[nu * k + 1];
+                x[k + 1] = Eigen::Vector2d(x[k][0] + h * x[k][1] + 0.5 * h * h * v, x[k][1] + h * v);
+            }
+        };
+        auto merit = [&](const Eigen::VectorXd& u) {
+            std::vector<Eigen::Vector2d> x;
+            rollout(u, x);
+            double f = 0.0, t = 0.0;
+            for (int k = 0; k < n; ++k) {
+                const double v = u[nu * k], h = u[nu * k + 1];
+                f += 0.05 * v * v + 0.1 * x[k][1] * x[k][1] + 5.0 * (h - 0.25) * (h - 0.25);
+                t += h;
+            }
+            return f + 50.0 * std::pow(x[n][0] - targetQ, 2) + 50.0 * x[n][1] * x[n][1] + 2.0 * std::pow(t - targetT, 2);
+        };
+        auto gradient = [&](const Eigen::VectorXd& u) {
+            Eigen::VectorXd g(u.size());
+            for (int i = 0; i < u.size(); ++i) {  // central differences: ~1e-10 here
+                Eigen::VectorXd a = u, b = u;
+                a[i] += 1e-5;
+                b[i] -= 1e-5;
+                g[i] = (merit(a) - merit(b)) / 2e-5;
+            }
+            return g;
+        };
+        StagewiseModel m;
+        m.intervals = n;
+        m.dof = 1;
+        m.value = [&](const Eigen::VectorXd& u, Eigen::VectorXd& g) {
+            g = gradient(u);
+            return merit(u);
+        };
+        m.expand = [&](const Eigen::VectorXd& u, StageExpansion& e) {
+            std::vector<Eigen::Vector2d> x;
+            rollout(u, x);
+            e.x.assign(x.begin(), x.end());
+            e.g.assign(n, Eigen::VectorXd::Zero(4));  // over (q, w, v, h)
+            e.H.assign(n, Eigen::MatrixXd::Zero(4, 4));
+            double t = 0.0;
+            for (int k = 0; k < n; ++k) {
+                e.g[k][1] = 0.2 * x[k][1];
+                e.H[k](1, 1) = 0.2;
+                e.g[k][2] = 0.1 * u[nu * k];
+                e.H[k](2, 2) = 0.1;
+                e.g[k][3] = 10.0 * (u[nu * k + 1] - 0.25);
+                e.H[k](3, 3) = 10.0;
+                t += u[nu * k + 1];
+            }
+            e.gN = Eigen::Vector2d(100.0 * (x[n][0] - targetQ), 100.0 * x[n][1]);
+            e.HN = 100.0 * Eigen::Matrix2d::Identity();
+            e.timeGradient = 4.0 * (t - targetT);
+            e.timeCurvature = 4.0;
+        };
+        Eigen::VectorXd u(nu * n);
+        for (int k = 0; k < n; ++k) u.segment(nu * k, 2) = Eigen::Vector2d(0.3, 0.25);
+        StagewiseOptions o;
+        o.gradientTolerance = 1e-7;
+        const LbfgsResult solved = minimizeStagewise(m, u, o);
+        QVERIFY2(solved.converged, qPrintable(QString("gradient %1 after %2 iterations").arg(solved.gradientNorm).arg(solved.iterations)));
+        std::vector<Eigen::Vector2d> x;
+        rollout(u, x);
+        QVERIFY(std::abs(x[n][0] - targetQ) < 0.05);
+        for (int i = 0; i < u.size(); ++i) u[i] += 1e-3 * std::sin(3.0 * i + 1);
+        const double before = gradient(u).cwiseAbs().maxCoeff();
+        StagewiseOptions one;
+        one.maxIterations = 1;
+        one.gradientTolerance = 0.0;
+        const LbfgsResult step = minimizeStagewise(m, u, one);
+        QCOMPARE(step.iterations, 1);
+        QCOMPARE(step.evaluations, 2);  // the full step is accepted
+        const double after = gradient(u).cwiseAbs().maxCoeff();
+        QVERIFY2(before > 0.1 && after < 2e-3 * before, qPrintable(QString("%1 -> %2").arg(before).arg(after)));
+    }
+
     void stagewiseInnerLoopMatchesIpopt_data()
     {
         QTest::addColumn<int>("intervals");
