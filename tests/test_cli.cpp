@@ -7,6 +7,8 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include <QThread>
+#include <QDir>
 #include <QtTest>
 #include <csignal>
 
@@ -28,6 +30,80 @@ Run cli(const QStringList& args, const QString& dir = {})
 class TestCli : public QObject {
     Q_OBJECT
 private slots:
+    void aGigabyteFileIsRefusedBeforeItIsRead()
+    {
+        // A 1 GiB path file (sparse: no disk used) is refused by its size, naming it, exit 2.
+        QTemporaryDir dir;
+        QFile huge(dir.filePath("huge.csv"));
+        QVERIFY(huge.open(QIODevice::WriteOnly));
+        QVERIFY(huge.resize(qint64(1) << 30));
+        huge.close();
+        QFile base(QString(VARIPLAN_BAD_INPUT_DIR) + "/path-nan.json");
+        QVERIFY(base.open(QIODevice::ReadOnly));
+        QFile scenario(dir.filePath("huge.json"));
+        QVERIFY(scenario.open(QIODevice::WriteOnly));
+        scenario.write(base.readAll().replace("path-nan.csv", "huge.csv"));
+        scenario.close();
+        const Run r = cli({"solve", scenario.fileName(), "--out", dir.filePath("out.csv")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("huge.csv: 1024 MiB is larger than the 256 MiB a VariPlan file may have"), qPrintable(r.err));
+    }
+
+    void aKilledSaveLeavesThePreviousFileIntact()
+    {
+        // SIGKILL at several moments of a run that ends in a large save (4 x 10^5 points, ~64 MB
+        // of CSV): the output is always the previous file or the complete new one, never a part
+        // (QSaveFile writes a temporary, on Linux an unnamed one, and renames it when complete).
+        QTemporaryDir dir;
+        const QString out = dir.filePath("joints.csv");
+        auto read = [&] {
+            QFile f(out);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        auto restore = [&](const QByteArray& bytes) {
+            QFile f(out);
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(bytes);
+        };
+        QVERIFY(cli({"solve", "seed000-square", "--out", out}).code == 0);
+        const QByteArray previous = read();
+        QFile base(QString(VARIPLAN_BAD_INPUT_DIR) + "/base-arm.json");
+        QVERIFY(base.open(QIODevice::ReadOnly));
+        QJsonObject doc = QJsonDocument::fromJson(base.readAll()).object();
+        QJsonObject path = doc["path"].toObject();
+        path["points"] = 400000;
+        doc["path"] = path;
+        QFile big(dir.filePath("big.json"));
+        QVERIFY(big.open(QIODevice::WriteOnly));
+        big.write(QJsonDocument(doc).toJson());
+        big.close();
+        const QStringList args{"solve", big.fileName(), "--method", "newton", "--no-worker-column", "--out", out};  // bytes that repeat
+        QElapsedTimer t;
+        t.start();
+        QVERIFY(cli(args).code == 0);
+        const qint64 full = t.elapsed();
+        const QByteArray complete = read();
+        QVERIFY(complete.size() > 10 * 1000 * 1000);
+        int killedBeforeTheEnd = 0;
+        for (double fraction : {0.3, 0.6, 0.8, 0.9, 0.95, 0.99}) {
+            restore(previous);
+            QProcess p;
+            p.start(VARIPLAN_CLI, args);
+            QVERIFY(p.waitForStarted());
+            p.waitForFinished(static_cast<int>(fraction * static_cast<double>(full)));
+            const bool running = p.state() != QProcess::NotRunning;
+            if (running) {
+                p.kill();  // SIGKILL
+                p.waitForFinished();
+                ++killedBeforeTheEnd;
+            }
+            const QByteArray now = read();
+            QVERIFY2(now == previous || now == complete,
+                     qPrintable(QString("killed at %1 of the run: %2 bytes, neither file").arg(fraction).arg(now.size())));
+        }
+        QVERIFY(killedBeforeTheEnd >= 1);
+    }
+
     void solveWritesCsvAndSummary()
     {
         QTemporaryDir dir;

@@ -20,6 +20,9 @@ std::string readFileText(const std::string& fileName)
     QFile file(QString::fromStdString(fileName));
     if (!file.open(QIODevice::ReadOnly))
         throw FileFormatError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
+    if (file.size() > kMaxReadBytes)
+        throw FileFormatError(fileName + ": " + std::to_string(file.size() >> 20) + " MiB is larger than the " +
+                              std::to_string(kMaxReadBytes >> 20) + " MiB a VariPlan file may have");
     return file.readAll().toStdString();
 }
 

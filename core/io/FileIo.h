@@ -10,6 +10,10 @@
 
 namespace variplan {
 
+/// The largest file any loader reads (256 MiB: a path CSV at the point limit is ~160 MB): a
+/// larger one is refused before a byte is read, naming its size.
+inline constexpr qint64 kMaxReadBytes = qint64(256) << 20;
+
 /// The whole file as bytes.
 std::string readFileText(const std::string& fileName);
 void writeFileAtomically(const std::string& fileName, const std::string& contents);

@@ -19,6 +19,9 @@ Path parsePathCsv(const std::string& text, const std::string& sourceName)
     bool firstContent = true;
     while (std::getline(in, line)) {
         ++lineNo;
+        if (line.size() > kMaxPathCsvLine)
+            throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": line longer than " +
+                                  std::to_string(kMaxPathCsvLine) + " characters (expected 'x,y' in metres)");
         if (!line.empty() && line.back() == '\r') line.pop_back();
         const auto firstChar = line.find_first_not_of(" \t");
         if (firstChar == std::string::npos || line[firstChar] == '#') continue;
@@ -35,6 +38,9 @@ Path parsePathCsv(const std::string& text, const std::string& sourceName)
         if (!std::isfinite(x) || !std::isfinite(y))
             throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": point is not finite");
         firstContent = false;
+        if (path.points.size() >= static_cast<std::size_t>(kMaxPathPoints))
+            throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": more than " + std::to_string(kMaxPathPoints) +
+                                  " points (the limit of a path)");
         path.points.emplace_back(x, y);
     }
     if (path.points.empty()) throw FileFormatError(sourceName + ": no points found (expected rows 'x,y')");

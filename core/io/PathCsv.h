@@ -15,6 +15,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A row longer than this is an error (a valid row is two numbers: under 60 characters).
+inline constexpr std::size_t kMaxPathCsvLine = 4096;
+
+/// At most kMaxPathPoints rows; the file itself at most kMaxReadBytes (FileIo.h).
 Path loadPathCsv(const std::string& fileName);
 Path parsePathCsv(const std::string& text, const std::string& sourceName);
 

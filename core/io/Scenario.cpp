@@ -80,7 +80,7 @@ PathSpec readPath(const JsonReader& r)
 {
     PathSpec p;
     p.type = r.string("type");
-    p.count = static_cast<std::size_t>(r.integer("points", 1000, 0, 100000000));
+    p.count = static_cast<std::size_t>(r.integer("points", 1000, 0, kMaxPathPoints));
     if (p.type == "square" || p.type == "lozenge") {
         p.centre = toPoint(r.pair("centre"));
         p.size = r.positive("side", 0.25);
@@ -101,11 +101,11 @@ PathSpec readPath(const JsonReader& r)
             p.vertices.emplace_back(xy[0].toDouble(), xy[1].toDouble());
         }
         p.closed = r.boolean("closed", false);
-        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, 100000000));
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, kMaxPathPoints));
     } else if (p.type == "csv") {
         p.file = r.string("file");
         p.closed = r.boolean("closed", false);
-        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, 100000000));
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, kMaxPathPoints));
     } else {
         r.fail("type", "unknown path type '" + p.type + "' (square, lozenge, circle, line, polyline, csv)");
     }

@@ -9,6 +9,11 @@
 
 namespace variplan {
 
+/// The most points a path may have: 4 x 10^6 points take ~420 MB solved (88 bytes of result and
+/// 16 of reference per point) and ~640 MB as a joints CSV; a larger count is an error naming the
+/// field or file, not an exhausted machine.
+inline constexpr int kMaxPathPoints = 4000000;
+
 struct Path {
     std::string name;
     std::vector<Point2> points;

@@ -69,6 +69,7 @@ variant(arm, "arm-initial-wrong-size.json", setp(["robot", "initial_configuratio
 variant(arm, "arm-unknown-key.json", setp(["robot", "lenght"], 0.5))
 variant(arm, "arm-path-type.json", setp(["path", "type"], "spiral"))
 variant(arm, "arm-path-points-huge.json", setp(["path", "points"], 1000000000))
+variant(arm, "arm-path-points-ten-million.json", setp(["path", "points"], 10000000))
 variant(arm, "arm-path-radius-negative.json", setp(["path", "radius"], -0.2))
 variant(arm, "arm-path-unreachable.json", setp(["path", "centre"], [3.0, 3.0]))
 variant(arm, "arm-k0-zero.json", setp(["solver", "seed", "initial_gain"], 0))
@@ -113,5 +114,6 @@ put("path-header-only.csv", "x,y\n")
 put("path-not-number.csv", "x,y\n0.3,0.5\n0.4,abc\n")
 put("path-nan.csv", "x,y\n0.3,0.5\nnan,0.5\n")
 put("path-three-columns.csv", "x,y\n0.3,0.5,7\n0.4,0.5\n")
-for name in ["path-empty", "path-header-only", "path-not-number", "path-nan", "path-three-columns"]:
+put("path-long-line.csv", "x,y\n0.3,0.5\n" + "1" * 5000 + ",0.5\n")
+for name in ["path-empty", "path-header-only", "path-not-number", "path-nan", "path-three-columns", "path-long-line"]:
     variant(arm, name + ".json", setp(["path"], {"type": "csv", "file": name + ".csv"}))
