@@ -301,14 +301,16 @@ private slots:
         p.armPlanning.torqueLimit = -1;
         p.planner.al.initialPenalty = 0;
         p.planner.ipopt.tolerance = -1;
+        p.arm.pathSpec.count = 5000000;  // over kMaxPathPoints
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
         for (const char* k : {"arm.robot.links[1].length", "arm.robot.links[2].mass", "arm.solver.seed.decrement_factor",
-                              "arm_planning.torque_limit", "planner.al.initial_penalty", "planner.ipopt.tolerance"})
+                              "arm_planning.torque_limit", "planner.al.initial_penalty", "planner.ipopt.tolerance", "arm.path.points"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY(r.find("arm.robot.links") != nullptr);
         QVERIFY(r.find("arm.robot.payload_mass") == nullptr);
+        p.arm.pathSpec.count = 1000;  // (in a file, an out-of-range count is a reader's error, listed alone)
         // A file with those errors names them all.
         QTemporaryDir dir;
         const std::string file = dir.filePath("bad.json").toStdString();

@@ -210,6 +210,8 @@ ValidationReport validateProject(const Project& project)
             r.add("arm.path.vertices", "arm.path.vertices: a drawn path needs at least 2 waypoints");
         if (p.type == "line" && (p.from - p.to).norm() == 0.0) r.add("arm.path.to", "arm.path.to: must differ from arm.path.from");
         if (p.type != "csv" && p.type != "polyline" && p.count < 2) r.add("arm.path.points", "arm.path.points: must be >= 2");
+        if (p.count > static_cast<std::size_t>(kMaxPathPoints))
+            r.add("arm.path.points", "arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
         // These options name their field first in the message ("solver.seed.decrement_factor must be > 1").
         keyedCheck(r, "arm.", [&] { s.seed.validate(); });
         keyedCheck(r, "arm.", [&] { s.newton.validate(); });
