@@ -74,14 +74,15 @@ private slots:
     void fixedTimeRegimeStartsCold()
     {
         PlanningCase c = seed001Case("seed001-line");
-        c.settings.intervals = 300;  // 300 h_min = 1.5 s > the optimal T ~1.12 s
+        c.settings.intervals = 30;
+        c.settings.hMin = 0.05;  // 30 h_min = 1.5 s > the optimal T ~1.12 s; 10 h_min = 0.5 s is not
         const PkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
-        o.continuationIntervals = 30;
+        o.continuationIntervals = 10;
         const PlanResult r = solveTimeEnergy(p, o);
-        QVERIFY2(r.method.find("T < N h_min: cold") != std::string::npos, r.method.c_str());
+        QVERIFY2(r.method.find("10 -> (T < N h_min: cold) 30 (cold)") != std::string::npos, r.method.c_str());
         QVERIFY(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable);
-        QVERIFY(std::abs(p.travelTime(r.z) - 300 * c.settings.hMin) < 1e-6);
+        QVERIFY(std::abs(p.travelTime(r.z) - 30 * c.settings.hMin) < 1e-6);
     }
 };
 
