@@ -334,18 +334,22 @@ private slots:
         overshoot->setCurrentIndex(1);
         emit overshoot->activated(1);
         QVERIFY(w.document().project().arm.seed.overshootPolicy == OvershootPolicy::Reject);
-        auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
-        preconditioner->setCurrentIndex(1);
-        emit preconditioner->activated(1);
-        QVERIFY(w.document().project().planner.al.preconditioner == AugmentedLagrangianOptions::Preconditioner::Diagonal);
         auto* inner = w.findChild<QComboBox*>("alInner");
+        auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
         QCOMPARE(inner->currentIndex(), 0);  // the stagewise Newton (DDP) inner loop by default
+        QVERIFY(!preconditioner->isEnabled());  // L-BFGS's option: greyed out for DDP
         inner->setCurrentIndex(1);
         emit inner->activated(1);
         QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
+        QVERIFY(preconditioner->isEnabled());
+        preconditioner->setCurrentIndex(1);
+        emit preconditioner->activated(1);
+        QVERIFY(w.document().project().planner.al.preconditioner == AugmentedLagrangianOptions::Preconditioner::Diagonal);
+        w.action("undo")->trigger();
         w.action("undo")->trigger();
         QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise);
         QCOMPARE(inner->currentIndex(), 0);
+        QVERIFY(!preconditioner->isEnabled());
         w.action("undo")->trigger();
         w.action("undo")->trigger();
         w.action("undo")->trigger();

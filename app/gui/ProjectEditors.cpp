@@ -309,7 +309,7 @@ QWidget* ProjectEditors::buildSolverPanel()
     addChoice(layout, "alInner", tr("AL: inner loop"), {"ddp (stagewise Newton)", "lbfgs (the paper's)"},
               [](const Project& p) { return p.planner.al.innerSolver == I::Stagewise ? 0 : 1; },
               [](Project& p, int i) { p.planner.al.innerSolver = i == 0 ? I::Stagewise : I::Lbfgs; });
-    addChoice(layout, "alPreconditioner", tr("AL: L-BFGS preconditioner"), {"newton", "diagonal", "none"},
+    preconditionerCombo_ = addChoice(layout, "alPreconditioner", tr("AL: L-BFGS preconditioner"), {"newton", "diagonal", "none"},
               [](const Project& p) { return p.planner.al.preconditioner == P::Newton ? 0 : p.planner.al.preconditioner == P::Diagonal ? 1 : 2; },
               [](Project& p, int i) { p.planner.al.preconditioner = i == 0 ? P::Newton : i == 1 ? P::Diagonal : P::None; });
     addSwitch(layout, "ipoptLimitedMemory", tr("Ipopt: limited-memory Hessian (quasi-Newton, not the exact one)"),
@@ -326,6 +326,9 @@ void ProjectEditors::show(const Project& p)
     pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
     for (const auto& [combo, get] : choices_) combo->setCurrentIndex(get(p));
     for (const auto& [box, get] : switches_) box->setChecked(get(p));
+    // The preconditioner is L-BFGS's: it does nothing for the DDP inner loop, so it is greyed out.
+    if (preconditionerCombo_)
+        preconditionerCombo_->setEnabled(p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
     linkModel_->setArm(p.arm.arm);
     passageModel_->setPassages(p.pkm.settings.passages);
     // K0 is shown in the paper's millimetre units, whose factor depends on the objective.

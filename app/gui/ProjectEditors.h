@@ -83,6 +83,7 @@ private:
     widgets::LinkTableModel* linkModel_ = nullptr;
     QTableView* linkTable_ = nullptr;
     QComboBox* robotCombo_ = nullptr;
+    QComboBox* preconditionerCombo_ = nullptr;  ///< greyed out unless the inner loop is L-BFGS
     QComboBox* pathCombo_ = nullptr;
     QComboBox* colourCombo_ = nullptr;
     widgets::PassageTableModel* passageModel_ = nullptr;
