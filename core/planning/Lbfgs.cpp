@@ -98,6 +98,30 @@ struct LineSearch {
 
 }  // namespace
 
+InnerStopTest::InnerStopTest(double gradientTolerance, int maxIterations, const CancelToken* cancel, int stallWindow,
+                             double stallTolerance)
+    : gradientTolerance_(gradientTolerance), maxIterations_(maxIterations), cancel_(cancel), stallWindow_(stallWindow),
+      stallTolerance_(stallTolerance)
+{
+}
+
+bool InnerStopTest::stop(double value, LbfgsResult& r)
+{
+    if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; return true; }
+    if (r.gradientNorm <= gradientTolerance_) { r.converged = true; return true; }
+    if (r.iterations >= maxIterations_) return true;
+    if (cancel_ && cancel_->isCancelled()) { r.cancelled = true; return true; }
+    if (stallWindow_ > 0) {
+        history_.push_back(value);
+        if (static_cast<int>(history_.size()) > stallWindow_) {
+            const double old = history_.front();
+            history_.pop_front();
+            if (old - value < stallTolerance_ * std::max(1.0, std::abs(value))) { r.stalled = true; return true; }
+        }
+    }
+    return false;
+}
+
 LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, const LbfgsOptions& opt,
                           LbfgsMemory* memory)
 {
@@ -142,21 +166,10 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
     Eigen::VectorXd dir(x.size()), q(x.size());
     std::vector<double> alphaHist(static_cast<std::size_t>(opt.memory));
     std::vector<bool> free(static_cast<std::size_t>(x.size()));
-    std::deque<double> history;  // values of the last stallWindow iterations
+    InnerStopTest stopTest(opt.gradientTolerance, opt.maxIterations, opt.cancel, opt.stallWindow, opt.stallTolerance);
     while (true) {
         r.gradientNorm = projectedGradientNorm(grad);
-        if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
-        if (r.gradientNorm <= opt.gradientTolerance) { r.converged = true; break; }
-        if (r.iterations >= opt.maxIterations) break;
-        if (opt.cancel && opt.cancel->isCancelled()) { r.cancelled = true; break; }
-        if (opt.stallWindow > 0) {
-            history.push_back(value);
-            if (static_cast<int>(history.size()) > opt.stallWindow) {
-                const double old = history.front();
-                history.pop_front();
-                if (old - value < opt.stallTolerance * std::max(1.0, std::abs(value))) { r.stalled = true; break; }
-            }
-        }
+        if (stopTest.stop(value, r)) break;
         if (opt.refreshInterval > 0 && r.iterations > 0 && r.iterations % opt.refreshInterval == 0 &&
             opt.refreshInitialInverseHessian)
             opt.refreshInitialInverseHessian(x);

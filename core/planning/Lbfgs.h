@@ -63,6 +63,27 @@ struct LbfgsResult {
     bool cancelled = false;     ///< stopped by LbfgsOptions::cancel
 };
 
+/// The stop tests both inner loops (L-BFGS, StagewiseNewton) run before every iteration, in this
+/// order: a non-finite value or gradient (recorded as lineSearchFailed), the gradient tolerance
+/// (converged), the iteration cap, the cancel token (cancelled), and the stall window (stalled:
+/// the value fell by less than stallTolerance * max(1, |f|) over the last stallWindow iterations;
+/// 0 = never). The caller sets r.gradientNorm first.
+class InnerStopTest {
+public:
+    InnerStopTest(double gradientTolerance, int maxIterations, const CancelToken* cancel, int stallWindow,
+                  double stallTolerance);
+    /// True when the loop must stop; the reason is set in r.
+    bool stop(double value, LbfgsResult& r);
+
+private:
+    double gradientTolerance_;
+    int maxIterations_;
+    const CancelToken* cancel_;
+    int stallWindow_;
+    double stallTolerance_;
+    std::deque<double> history_;  ///< values of the last stallWindow iterations
+};
+
 /// The stored curvature pairs; passing the same object to consecutive calls carries them over (the
 /// augmented Lagrangian's merit changes little from one outer iteration to the next).
 struct LbfgsMemory {

@@ -3,7 +3,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <limits>
 
 namespace variplan {
@@ -100,22 +99,11 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
     std::vector<double> times(static_cast<std::size_t>(N + 1));
     double mu = 0.0;  // relative to each stage's own diagonal; none while every stage is convex
     constexpr double kMuMin = 1e-10, kMuMax = 1e10;
-    std::deque<double> history;
+    InnerStopTest stopTest(o.gradientTolerance, o.maxIterations, o.cancel, o.stallWindow, o.stallTolerance);
 
     while (true) {
         r.gradientNorm = projectedNorm(grad);
-        if (!std::isfinite(value) || !std::isfinite(r.gradientNorm)) { r.lineSearchFailed = true; break; }
-        if (r.gradientNorm <= o.gradientTolerance) { r.converged = true; break; }
-        if (r.iterations >= o.maxIterations) break;
-        if (o.cancel && o.cancel->isCancelled()) { r.cancelled = true; break; }
-        if (o.stallWindow > 0) {
-            history.push_back(value);
-            if (static_cast<int>(history.size()) > o.stallWindow) {
-                const double old = history.front();
-                history.pop_front();
-                if (old - value < o.stallTolerance * std::max(1.0, std::abs(value))) { r.stalled = true; break; }
-            }
-        }
+        if (stopTest.stop(value, r)) break;
 
         model.expand(u, e);
         times[0] = 0.0;
