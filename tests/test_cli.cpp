@@ -11,6 +11,7 @@
 #include <QDir>
 #include <QtTest>
 #include <csignal>
+#include <sys/stat.h>
 
 namespace {
 struct Run {
@@ -47,6 +48,28 @@ private slots:
         const Run r = cli({"solve", scenario.fileName(), "--out", dir.filePath("out.csv")});
         QCOMPARE(r.code, 2);
         QVERIFY2(r.err.contains("huge.csv: 1024 MiB is larger than the 256 MiB a VariPlan file may have"), qPrintable(r.err));
+    }
+
+    void aPipeOrDeviceIsRefusedWithoutBlocking()
+    {
+        // A FIFO with no writer would block open() for ever, /dev/zero would be read without end:
+        // both are refused at once as "not a regular file", exit 2, as a scenario or as its path CSV
+        // (a hang would end in cli()'s 120 s wait with code -1).
+        QTemporaryDir dir;
+        const QString fifo = dir.filePath("pipe.json");
+        QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+        const Run r = cli({"plan", fifo, "--out", dir.filePath("out.csv")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("pipe.json: not a regular file"), qPrintable(r.err));
+        QFile base(QString(VARIPLAN_BAD_INPUT_DIR) + "/path-nan.json");
+        QVERIFY(base.open(QIODevice::ReadOnly));
+        QFile scenario(dir.filePath("zero-path.json"));
+        QVERIFY(scenario.open(QIODevice::WriteOnly));
+        scenario.write(base.readAll().replace("path-nan.csv", "/dev/zero"));
+        scenario.close();
+        const Run z = cli({"solve", scenario.fileName(), "--out", dir.filePath("out.csv")});
+        QCOMPARE(z.code, 2);
+        QVERIFY2(z.err.contains("/dev/zero: not a regular file"), qPrintable(z.err));
     }
 
     void aKilledSaveLeavesThePreviousFileIntact()

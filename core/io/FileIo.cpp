@@ -1,6 +1,7 @@
 #include "io/FileIo.h"
 
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QSaveFile>
 
@@ -17,13 +18,24 @@ void writeFileAtomically(const std::string& fileName, const std::string& content
 
 std::string readFileText(const std::string& fileName)
 {
-    QFile file(QString::fromStdString(fileName));
+    const QString name = QString::fromStdString(fileName);
+    // Only regular files (and Qt resources) are read: a device or a pipe has no size to check and may
+    // never end (/dev/zero, /dev/urandom), and opening a FIFO with no writer blocks in open() itself.
+    const QFileInfo info(name);
+    if (info.exists() && !info.isFile())
+        throw FileFormatError(fileName + ": not a regular file (a directory, device, pipe or socket)");
+    QFile file(name);
     if (!file.open(QIODevice::ReadOnly))
         throw FileFormatError(fileName + ": cannot open (" + file.errorString().toStdString() + ")");
-    if (file.size() > kMaxReadBytes)
-        throw FileFormatError(fileName + ": " + std::to_string(file.size() >> 20) + " MiB is larger than the " +
-                              std::to_string(kMaxReadBytes >> 20) + " MiB a VariPlan file may have");
-    return file.readAll().toStdString();
+    const auto tooLarge = [&](qint64 bytes) {
+        return FileFormatError(fileName + ": " + std::to_string(bytes >> 20) + " MiB is larger than the " +
+                               std::to_string(kMaxReadBytes >> 20) + " MiB a VariPlan file may have");
+    };
+    if (file.size() > kMaxReadBytes) throw tooLarge(file.size());
+    // Read at most one byte past the limit, so a file that grows while it is read is still refused.
+    const QByteArray bytes = file.read(kMaxReadBytes + 1);
+    if (bytes.size() > kMaxReadBytes) throw tooLarge(bytes.size());
+    return bytes.toStdString();
 }
 
 QJsonObject readJsonObjectFile(const std::string& fileName)
