@@ -1,7 +1,8 @@
-# variplan-cli: the headless tool on the same core the GUI will use.
-qt_add_executable(variplan-cli
-  cli/main.cpp
+# The commands of variplan-cli as a library: the executable and the command-line fuzz target
+# (tests/fuzz) run the same code.
+add_library(variplan_cli STATIC
   cli/CliError.h
+  cli/CommandLine.h cli/CommandLine.cpp
   cli/ExitStatus.h cli/ExitStatus.cpp
   cli/ResultFile.h cli/ResultFile.cpp
   cli/SolveCommand.h cli/SolveCommand.cpp
@@ -12,12 +13,16 @@ qt_add_executable(variplan-cli
   cli/TextTable.h cli/TextTable.cpp
   cli/OptionValues.h cli/OptionValues.cpp
 )
+target_include_directories(variplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(variplan_cli PUBLIC variplan_core PRIVATE variplan_warnings)
+target_compile_definitions(variplan_cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
+
+# variplan-cli: the headless tool on the same core the GUI uses.
+qt_add_executable(variplan-cli cli/main.cpp)
 set_target_properties(variplan-cli PROPERTIES MACOSX_BUNDLE OFF)
-target_link_libraries(variplan-cli PRIVATE variplan_core variplan_warnings)
+target_link_libraries(variplan-cli PRIVATE variplan_cli variplan_warnings)
 install(TARGETS variplan-cli RUNTIME DESTINATION bin)
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
-target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
-target_include_directories(variplan-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The window's code as a library, so the GUI tests drive the same classes the executable uses.
 add_library(variplan_gui STATIC

@@ -59,7 +59,7 @@ void printPose(const GoughStewart& h, const Vector6d& pose)
 
 }  // namespace
 
-int runKinematics(const QStringList& arguments)
+std::optional<KinematicsRequest> parseKinematicsRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromStdString(std::string(
@@ -79,13 +79,15 @@ int runKinematics(const QStringList& arguments)
         {"guess", "fk: Newton's starting pose (default the home pose).", "POSE"},
         {"scenario", "seed001-hexapod (default) or a hexapod scenario file.", "NAME|FILE"},
     });
-    if (parseOrShowHelp(p, arguments)) return 0;
+    if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2 || (pos[1] != "ik" && pos[1] != "fk"))
         throw CliError("kinematics: expected ik or fk (variplan-cli kinematics --help)");
-    const GoughStewart h = loadHexapodCase(p.isSet("scenario") ? p.value("scenario").toStdString() : "seed001-hexapod").hexapod;
-    if (pos[1] == "ik") {
-        Vector6d pose;
+    KinematicsRequest request;
+    request.hexapod = loadHexapodCase(p.isSet("scenario") ? p.value("scenario").toStdString() : "seed001-hexapod").hexapod;
+    request.inverse = pos[1] == "ik";
+    if (request.inverse) {
+        Vector6d& pose = request.pose;
         if (p.isSet("pose")) {
             if (p.isSet("zyz") || p.isSet("position")) throw CliError("kinematics ik: give --pose or --position with --zyz, not both");
             pose = listOption(p, "pose", 6);
@@ -96,14 +98,22 @@ int runKinematics(const QStringList& arguments)
         }
         if (std::abs(pose[4]) >= std::numbers::pi / 2)
             throw CliError("--pose: pitch must lie strictly within ±90 deg (roll-pitch-yaw is singular there)");
-        printPose(h, pose);
-        return kSuccess;
+        return request;
     }
     if (!p.isSet("legs")) throw CliError("kinematics fk: --legs L1,...,L6 is required");
-    const Vector6d legs = listOption(p, "legs", 6);
-    std::optional<Vector6d> guess;
-    if (p.isSet("guess")) guess = Vector6d(listOption(p, "guess", 6));
-    const ForwardKinematicsResult r = forwardKinematics(h, legs, guess);
+    request.legs = listOption(p, "legs", 6);
+    if (p.isSet("guess")) request.guess = Vector6d(listOption(p, "guess", 6));
+    return request;
+}
+
+int executeKinematics(const KinematicsRequest& request)
+{
+    const GoughStewart& h = request.hexapod;
+    if (request.inverse) {
+        printPose(h, request.pose);
+        return kSuccess;
+    }
+    const ForwardKinematicsResult r = forwardKinematics(h, request.legs, request.guess);
     if (!r.converged) {
         std::cerr << "variplan-cli: kinematics fk: " << r.message << "\n";
         return kSolveFailed;
@@ -111,6 +121,12 @@ int runKinematics(const QStringList& arguments)
     std::cout << format("newton        converged in %d iterations, residual %.2e m\n", r.iterations, r.residual);
     printPose(h, r.pose);
     return kSuccess;
+}
+
+int runKinematics(const QStringList& arguments)
+{
+    const std::optional<KinematicsRequest> request = parseKinematicsRequest(arguments);
+    return request ? executeKinematics(*request) : kSuccess;
 }
 
 }  // namespace variplan::cli

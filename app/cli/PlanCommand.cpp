@@ -110,7 +110,7 @@ void applyFlags(const QCommandLineParser& p, Project& project)
 }  // namespace
 
 
-int runPlan(const QStringList& arguments)
+std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromStdString(std::string(
@@ -149,16 +149,30 @@ int runPlan(const QStringList& arguments)
         {"initial", "Write the kinematic initial solution (the trapezoidal profile of Fig. 7) as the plan CSV instead of\n"
                     "optimising: the starting point, to plot beside the optimum."},
     });
-    if (parseOrShowHelp(p, arguments)) return 0;
+    if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage, seed001-hexapod or a file)");
     const std::string name = pos[1].toStdString();
     // A project file, an arm scenario or a planning scenario: all become one project (a project
     // file brings its planner choice; the others plan with the AL unless --solver says otherwise).
-    Project project = loadProject(name);  // ScenarioError: exit 2 naming the file and field
+    PlanRequest request;
+    Project& project = request.project;
+    project = loadProject(name);  // ScenarioError: exit 2 naming the file and field
     applyFlags(p, project);
     const ValidationReport issues = validateProject(project);
     if (!issues.ok()) throw CliError("plan: " + issues.text());
+    request.initial = p.isSet("initial");
+    request.history = p.isSet("history");
+    const bool arm = project.robot == ProjectRobot::SerialArm;
+    const std::string scenarioName = arm ? project.arm.name : project.robot == ProjectRobot::Hexapod ? project.hexapod.name : project.pkm.name;
+    request.out = p.isSet("out") ? p.value("out").toStdString() : scenarioName + (request.initial ? "-initial.csv" : "-plan.csv");
+    return request;
+}
+
+int executePlan(const PlanRequest& request)
+{
+    const Project& project = request.project;
+    const std::string& out = request.out;
     const bool arm = project.robot == ProjectRobot::SerialArm;
     installInterruptHandler();
     const CancelToken& cancel = interruptToken();
@@ -171,7 +185,7 @@ int runPlan(const QStringList& arguments)
             return kCancelled;
         }
     }
-    if (p.isSet("initial")) {
+    if (request.initial) {
         const PlanRun init = [&] {
             try {
                 return initialSolutionRun(project, arm ? &ik : nullptr);
@@ -179,9 +193,6 @@ int runPlan(const QStringList& arguments)
                 throw CliError(std::string("plan: ") + e.what());
             }
         }();
-        const std::string defaultInitial =
-            (arm ? project.arm.name : project.robot == ProjectRobot::Hexapod ? project.hexapod.name : project.pkm.name) + "-initial.csv";
-        const std::string out = p.isSet("out") ? p.value("out").toStdString() : defaultInitial;
         const std::string written = writeResult(out, planCsvText(project, init), RunOutcome::Succeeded);
         std::FILE* summary = out == "-" ? stderr : stdout;
         std::fprintf(summary,
@@ -207,16 +218,19 @@ int runPlan(const QStringList& arguments)
     const RunOutcome outcome = run.result.status == PlanStatus::Cancelled ? RunOutcome::Cancelled
                                : run.succeeded()                          ? RunOutcome::Succeeded
                                                                           : RunOutcome::Failed;
-    const std::string defaultName =
-        (arm ? project.arm.name : project.robot == ProjectRobot::Hexapod ? project.hexapod.name : project.pkm.name) + "-plan.csv";
-    const std::string out = p.isSet("out") ? p.value("out").toStdString() : defaultName;
     const std::string written = writeResult(out, planCsvText(project, run), outcome);
 
     std::FILE* summary = out == "-" ? stderr : stdout;
     std::fprintf(summary, "%soutput        %s%s\n", planSummaryText(project, run, arm ? &ik : nullptr).c_str(), written.c_str(),
                  outcome == RunOutcome::Succeeded || out == "-" ? "" : " (the plan did not succeed: --out left as it was)");
-    if (p.isSet("history")) printHistory(summary, run.result);
+    if (request.history) printHistory(summary, run.result);
     return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
+}
+
+int runPlan(const QStringList& arguments)
+{
+    const std::optional<PlanRequest> request = parsePlanRequest(arguments);
+    return request ? executePlan(*request) : kSuccess;
 }
 
 }  // namespace variplan::cli

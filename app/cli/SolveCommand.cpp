@@ -32,7 +32,7 @@ auto flag(const char* name, F&& f)
 
 }  // namespace
 
-int runSolve(const QStringList& arguments)
+std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromStdString(std::string(
@@ -62,12 +62,14 @@ int runSolve(const QStringList& arguments)
         {"duration", "Time the path uniformly over this many seconds and add t, joint torques, power and energy\n"
                      "columns (inverse dynamics of the arm's uniform links and payload).", "S"},
     });
-    if (parseOrShowHelp(p, arguments)) return 0;
+    if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("solve: expected exactly one SCENARIO (see variplan-cli solve --help)");
 
     const std::string name = pos[1].toStdString();
-    Scenario s = isProjectFile(name) ? loadProject(name).arm : loadScenario(name);
+    SolveRequest request;
+    Scenario& s = request.scenario;
+    s = isProjectFile(name) ? loadProject(name).arm : loadScenario(name);
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
     if (p.isSet("threads")) s.trajectory.threads = integerOption(p, "threads", 0, 1024, 0);
     if (p.isSet("scheme"))
@@ -91,7 +93,19 @@ int runSolve(const QStringList& arguments)
     if (p.isSet("lambda")) (seedMethod ? s.seed.criterionWeight : s.newton.criterionWeight) = numberOption(p, "lambda");
     flag(seedMethod ? "k0-mm/decrement/max-error/lambda" : "k0-mm/decrement/max-error", [&] { s.seed.validate(); return 0; });
     flag("tolerance/criterion/lambda", [&] { s.newton.validate(); return 0; });
+    request.out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
+    request.workerColumn = !p.isSet("no-worker-column");
+    if (p.isSet("duration")) {
+        request.duration = numberOption(p, "duration");
+        if (!(*request.duration > 0)) throw CliError("--duration: must be > 0 s");
+    }
+    if (p.isSet("save-scenario")) request.saveScenario = p.value("save-scenario").toStdString();
+    return request;
+}
 
+int executeSolve(const SolveRequest& request)
+{
+    const Scenario& s = request.scenario;
     const Path path = s.buildPath();
     const auto solver = s.makeSolver();
     const TrajectoryOptions options = s.resolvedTrajectory();
@@ -101,21 +115,19 @@ int runSolve(const QStringList& arguments)
     const std::size_t unconverged = r.size() - r.count(IkStatus::Converged);
     const RunOutcome outcome = r.cancelled ? RunOutcome::Cancelled : unconverged > 0 ? RunOutcome::Failed : RunOutcome::Succeeded;
 
-    const std::string out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
+    const std::string& out = request.out;
     JointCsvOptions csv;
-    csv.workerColumn = !p.isSet("no-worker-column");
+    csv.workerColumn = request.workerColumn;
     TimedDynamics timed;
-    if (p.isSet("duration") && outcome == RunOutcome::Succeeded) {
-        const double duration = numberOption(p, "duration");
-        if (!(duration > 0)) throw CliError("--duration: must be > 0 s");
+    if (request.duration && outcome == RunOutcome::Succeeded) {
         if (r.solvedCount() != r.size() || r.size() < 2)
             throw CliError("--duration: every point must be solved to time the path");
-        csv.dt = duration / static_cast<double>(r.size() - 1);
+        csv.dt = *request.duration / static_cast<double>(r.size() - 1);
         timed = timedJointDynamics(s.arm, r.joints, csv.dt);
         csv.dynamics = &timed;
     }
     const std::string written = writeResult(out, jointCsvText(path, r, csv), outcome);
-    if (p.isSet("save-scenario")) saveScenarioFile(s, p.value("save-scenario").toStdString());
+    if (!request.saveScenario.empty()) saveScenarioFile(s, request.saveScenario);
 
     std::ptrdiff_t stepAt = -1;
     const double step = r.largestJointStep(&stepAt);
@@ -144,6 +156,12 @@ int runSolve(const QStringList& arguments)
         std::fprintf(summary, "dynamics      timed over %.3f s: peak |tau| %.3f N m, actuator work %.3f J\n",
                      csv.dt * static_cast<double>(r.size() - 1), timed.torque.cwiseAbs().maxCoeff(), timed.energy[timed.energy.size() - 1]);
     return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
+}
+
+int runSolve(const QStringList& arguments)
+{
+    const std::optional<SolveRequest> request = parseSolveRequest(arguments);
+    return request ? executeSolve(*request) : kSuccess;
 }
 
 }  // namespace variplan::cli

@@ -13,7 +13,7 @@
 
 namespace variplan::cli {
 
-int runStudy(const QStringList& arguments)
+std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(
@@ -28,18 +28,20 @@ int runStudy(const QStringList& arguments)
                   {"intervals", "Sampling intervals N (default 30).", "N"},
                   {"threads", "Parallel jobs (0 = one per core).", "N"},
                   {"out", "Also write the table as CSV.", "FILE"}});
-    if (parseOrShowHelp(p, arguments)) return 0;
+    if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 3) throw CliError("study: expected PARAMETER and SCENARIO (see variplan-cli study --help)");
-    StudyParameter parameter;
-    PlanningCase base;
+    StudyRequest request;
+    StudyParameter& parameter = request.parameter;
+    PlanningCase& base = request.base;
     try {
         parameter = studyParameterFromString(pos[1].toStdString());
         base = seed001Case(pos[2].toStdString());
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    std::vector<double> values = parameter == StudyParameter::Iota ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
+    std::vector<double>& values = request.values;
+    values = parameter == StudyParameter::Iota ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
                                                                     : std::vector<double>{10, 20, 30, 40};
     if (p.isSet("values")) {
         values.clear();
@@ -52,12 +54,20 @@ int runStudy(const QStringList& arguments)
     }
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
     if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
+    request.ipopt = solver == "ipopt";
     base.settings.intervals = integerOption(p, "intervals", 2, 100000, base.settings.intervals);
-    const int threads = integerOption(p, "threads", 0, 1024, 0);
+    request.threads = integerOption(p, "threads", 0, 1024, 0);
+    if (p.isSet("out")) request.out = p.value("out").toStdString();
+    return request;
+}
 
+int executeStudy(const StudyRequest& request)
+{
+    const StudyParameter parameter = request.parameter;
+    const PlanningCase& base = request.base;
     std::vector<StudyPoint> points;
     try {
-        points = runPlanningStudy(base, parameter, values, solver == "ipopt", threads);
+        points = runPlanningStudy(base, parameter, request.values, request.ipopt, request.threads);
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
@@ -72,9 +82,15 @@ int runStudy(const QStringList& arguments)
                formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "\n";
     }
     std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
-              << ", solver " << solver << ")\n" << t.render();
-    if (p.isSet("out")) writeFileAtomically(p.value("out").toStdString(), csv);
+              << ", solver " << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
+    if (!request.out.empty()) writeFileAtomically(request.out, csv);
     return 0;
+}
+
+int runStudy(const QStringList& arguments)
+{
+    const std::optional<StudyRequest> request = parseStudyRequest(arguments);
+    return request ? executeStudy(*request) : 0;
 }
 
 }  // namespace variplan::cli

@@ -9,75 +9,12 @@
 // names the flag, field or line), 3 cancelled by Ctrl+C.
 
 #include "cli/CliError.h"
-#include "cli/PlanCommand.h"
-#include "cli/ReproduceCommand.h"
-#include "cli/SolveCommand.h"
-#include "cli/StudyCommand.h"
-#include "cli/KinematicsCommand.h"
-#include "io/HexapodScenario.h"
-#include "io/PlanningScenario.h"
+#include "cli/CommandLine.h"
+#include "io/FileIo.h"
 #include "io/Scenario.h"
 
 #include <QCoreApplication>
-#include <algorithm>
 #include <iostream>
-
-namespace {
-
-const char* kUsage =
-    "usage: variplan-cli COMMAND [options]\n"
-    "commands:\n"
-    "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
-    "  plan SCENARIO         seed 001 minimum time-energy planning (seed001-line, seed001-passage, seed001-hexapod)\n"
-    "  kinematics ik|fk ...  the Gough-Stewart platform's leg lengths of a pose, or the pose of leg lengths\n"
-    "  study PARAM SCENARIO  parameter study of the planning (iota, ee-mass, ...) as parallel jobs\n"
-    "  reproduce TABLE       seed 000's table1, table2 or table3, or seed001-table2, beside ours\n"
-    "  scenarios             list the built-in scenarios\n"
-    "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
-    "Run 'variplan-cli COMMAND --help' for a command's options.\n"
-    "Exit status: 0 success; 1 the solve failed; 2 invalid input; 3 cancelled (Ctrl+C).\n";
-
-int run(const QStringList& args)
-{
-    using namespace variplan;
-    if (args.size() < 2) throw cli::CliError(std::string("no command given\n") + kUsage);
-    const QString command = args[1];
-    if (command == "--help" || command == "-h" || command == "help") {
-        std::cout << kUsage;
-        return 0;
-    }
-    if (command == "--version") {
-        std::cout << "variplan-cli " << VARIPLAN_VERSION << "\n";
-        return 0;
-    }
-    if (command == "solve") return cli::runSolve(args);
-    if (command == "plan") return cli::runPlan(args);
-    if (command == "study") return cli::runStudy(args);
-    if (command == "kinematics") return cli::runKinematics(args);
-    if (command == "reproduce") return cli::runReproduce(args);
-    if (command == "scenarios") {
-        for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve; arm planning along its IK path: variplan-cli plan)\n";
-        for (const auto& n : seed001CaseNames()) std::cout << n << "  (planning: variplan-cli plan)\n";
-        for (const auto& n : hexapodCaseNames()) std::cout << n << "  (6-DOF Gough-Stewart planning: variplan-cli plan; kinematics: variplan-cli kinematics)\n";
-        return 0;
-    }
-    if (command == "export-scenario") {
-        if (args.size() != 4) throw cli::CliError("export-scenario: expected NAME FILE");
-        const std::string name = args[2].toStdString();
-        const auto planning = seed001CaseNames();
-        const auto hexapods = hexapodCaseNames();
-        if (std::find(hexapods.begin(), hexapods.end(), name) != hexapods.end())
-            saveHexapodCaseFile(hexapodCase(name), args[3].toStdString());
-        else if (std::find(planning.begin(), planning.end(), name) != planning.end())
-            savePlanningCaseFile(seed001Case(name), args[3].toStdString());
-        else
-            saveScenarioFile(loadScenario(name), args[3].toStdString());
-        return 0;
-    }
-    throw cli::CliError("unknown command '" + command.toStdString() + "'\n" + kUsage);
-}
-
-}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -85,7 +22,7 @@ int main(int argc, char** argv)
     QCoreApplication::setApplicationName("variplan-cli");
     QCoreApplication::setApplicationVersion(VARIPLAN_VERSION);
     try {
-        return run(app.arguments());
+        return variplan::cli::runCommandLine(app.arguments());
     } catch (const variplan::cli::CliError& e) {
         std::cerr << "variplan-cli: " << e.what() << "\n";
         return 2;
