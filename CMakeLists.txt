@@ -12,6 +12,10 @@ endif()
 option(VARIPLAN_BUILD_TESTS "Build the Qt Test suite" ON)
 option(VARIPLAN_BUILD_BENCHMARKS "Build bench/ (variplan-bench), with KDL as peer when found" OFF)
 option(VARIPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(VARIPLAN_BUILD_GUI "Build the window (widgets/, app/gui)" ON)
+# libFuzzer executables (tests/fuzz, README "Fuzzing"); clang only: every target of the project
+# gets the fuzzer's coverage instrumentation, the fuzz_* executables its driver.
+option(VARIPLAN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 
 # Sanitizer builds (CMakePresets.json: asan-ubsan, tsan; .ci/run runs both): every target of the
 # project is instrumented; errors are fatal so a report fails its test.
@@ -19,6 +23,13 @@ set(VARIPLAN_SANITIZE "" CACHE STRING "Sanitizers for every target: address,unde
 if(VARIPLAN_SANITIZE)
   add_compile_options(-fsanitize=${VARIPLAN_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${VARIPLAN_SANITIZE})
+endif()
+
+if(VARIPLAN_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VARIPLAN_BUILD_FUZZERS needs clang (cmake --preset fuzz)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test Concurrent)
@@ -36,11 +47,15 @@ target_compile_options(variplan_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${VARIPLAN_WARNINGS_AS_ERRORS}>:-Werror>)
 
 add_subdirectory(core)
-add_subdirectory(widgets)
+if(VARIPLAN_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
 add_subdirectory(app)
 if(VARIPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(VARIPLAN_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(VARIPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -24,6 +24,10 @@ target_link_libraries(variplan-cli PRIVATE variplan_cli variplan_warnings)
 install(TARGETS variplan-cli RUNTIME DESTINATION bin)
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
 
+if(NOT VARIPLAN_BUILD_GUI)
+  return()
+endif()
+
 # The window's code as a library, so the GUI tests drive the same classes the executable uses.
 add_library(variplan_gui STATIC
   gui/ProjectDocument.h gui/ProjectDocument.cpp

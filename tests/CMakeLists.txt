@@ -37,6 +37,16 @@ target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan
                                            VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(test_cli variplan-cli)
 
+# The fuzz targets (tests/fuzz) over their seeds and every crash the fuzzers found.
+add_subdirectory(fuzz)
+variplan_add_test(test_fuzz_regressions)
+target_link_libraries(test_fuzz_regressions PRIVATE variplan_fuzz_targets)
+target_compile_definitions(test_fuzz_regressions PRIVATE VARIPLAN_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz"
+                                                         VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
+
+if(NOT VARIPLAN_BUILD_GUI)
+  return()
+endif()
 # GUI suites (ctest -R gui): the real window, offscreen.
 function(variplan_add_gui_test name)
   add_executable(${name} ${name}.cpp GuiTestSupport.h)

@@ -1,0 +1,25 @@
+// Fuzz target: a variplan-planning document (the planar PKM, its planning settings and weights)
+// as `plan` and the window read it. Accepted documents save and load again unchanged, and the
+// planner's kinematic initial solution (seed 001 Fig. 7) evaluates and writes its plan CSV (up to
+// 1000 intervals: the work every plan starts with).
+
+#include "FuzzChecks.h"
+
+#include "io/PlanningScenario.h"
+#include "io/Project.h"
+
+namespace variplan::fuzz {
+
+bool fuzzPlanningScenarioJson(std::string_view input)
+{
+    const std::optional<QJsonObject> json = jsonObjectOf(input);
+    if (!json) return false;
+    PlanningCase c;
+    if (!accepts([&] { c = planningCaseFromJson(*json); })) return false;
+    checkSavesAndLoadsAgain("a planning scenario", c, planningCaseToJson, [](const QJsonObject& j) { return planningCaseFromJson(j); });
+    const Project project = Project::fromPlanningCase(c);
+    if (!validateProject(project).ok()) return false;  // the CLI's and the window's next check: a clean rejection
+    return checkInitialSolution(project, c.settings.intervals);
+}
+
+}  // namespace variplan::fuzz
