@@ -44,10 +44,35 @@ private slots:
         for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
             const IkResult r = solver->solve(arm, {2.0, 0.0}, {arm.initialConfiguration, 0.0}, ws);
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
-            QVERIFY(std::abs(r.error - 0.5) < 1e-4);  // closest configuration: stretched towards it
-            QVERIFY(forwardKinematics(arm, r.q).x() > 1.4999);
+            // Closest configuration: stretched towards it. The seed crawls near that singular
+            // boundary and stops after IkSolver::kUnreachableIterations, ~3 mm short of it.
+            const bool seed = solver->name() == "seed";
+            QVERIFY(r.iterations <= IkSolver::kUnreachableIterations);
+            QVERIFY2(std::abs(r.error - 0.5) < (seed ? 5e-3 : 1e-4), qPrintable(QString::number(r.error)));
+            QCOMPARE(r.error, (Point2(2.0, 0.0) - forwardKinematics(arm, r.q)).norm());  // to the target, not the boundary
+            QVERIFY(forwardKinematics(arm, r.q).x() > (seed ? 1.495 : 1.4999));
             delete solver;
         }
+    }
+
+    void anUnreachablePointCostsBoundedWork()
+    {
+        // The seed's per-point cap (2 x 10^5) spent on a point known to be unreachable made a wholly
+        // unreachable 1000-point path take 16 s; the descent towards the boundary is capped instead.
+        const SerialArm arm = SerialArm::seed000();
+        IkWorkspace ws;
+        const SeedSteepestDescent seed;
+        QVERIFY(seed.options().maxIterations > 10 * IkSolver::kUnreachableIterations);
+        const IkResult far = seed.solve(arm, {3.0, 3.0}, {arm.initialConfiguration, 0.0}, ws);
+        QCOMPARE(statusName(far.status), statusName(IkStatus::Unreachable));
+        QCOMPARE(far.iterations, IkSolver::kUnreachableIterations);
+        // A reachable point is not capped by it: a tiny K0 runs to the solver's own cap.
+        SeedSolverOptions slow;
+        slow.initialGain = 1e-9;
+        slow.maxIterations = 3 * IkSolver::kUnreachableIterations;
+        const IkResult near = SeedSteepestDescent(slow).solve(arm, {0.3, 0.7}, {arm.initialConfiguration, 0.0}, ws);
+        QCOMPARE(statusName(near.status), statusName(IkStatus::MaxIterations));
+        QCOMPARE(near.iterations, slow.maxIterations);
     }
 
     void exactlyAtFullExtension()
@@ -74,7 +99,8 @@ private slots:
         for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
             const IkResult r = solver->solve(two, {0.0, 0.0}, {two.initialConfiguration, 0.0}, ws);
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
-            QVERIFY2(std::abs(r.error - 0.2) < 1e-4, qPrintable(QString::number(r.error)));  // folded: |0.5 - 0.3|
+            // Folded: |0.5 - 0.3| (the seed within the 2000 iterations an unreachable point gets).
+            QVERIFY2(std::abs(r.error - 0.2) < (solver->name() == "seed" ? 2e-3 : 1e-4), qPrintable(QString::number(r.error)));
             delete solver;
         }
     }

@@ -201,6 +201,41 @@ private slots:
         QCOMPARE(solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel).solvedCount(), std::size_t(1000));
     }
 
+    void anExhaustedIterationBudgetStopsTheSolveAndSaysSo()
+    {
+        // Points that each run to the per-point cap (a tiny K0) would multiply into hours on a long
+        // path; the solve stops once the points used iterationBudgetPerPoint x points iterations.
+        Scenario s = loadScenario("seed000-circle");
+        s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
+        s.seed.maxIterations = 20000;
+        s.pathSpec.count = 200;
+        const Path path = s.buildPath();
+        for (TrajectoryScheme scheme : {TrajectoryScheme::Chunked, TrajectoryScheme::SeedDynamic}) {
+            TrajectoryOptions t = s.resolvedTrajectory();
+            t.threads = 2;
+            t.scheme = scheme;
+            t.iterationBudgetPerPoint = 2000;  // 4 x 10^5 in all: about 20 points of 20000
+            CancelToken cancel;
+            TrajectorySolver solver;
+            const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel);
+            QVERIFY(r.budgetExhausted);
+            QVERIFY(!r.cancelled);
+            QVERIFY(!cancel.isCancelled());  // the caller's token is left alone
+            QCOMPARE(r.iterationBudget, 400000LL);
+            QVERIFY2(r.solvedCount() >= 20 && r.solvedCount() < 40, qPrintable(QString::number(r.solvedCount())));
+            // At most the points in flight when it ran out go past the budget, each under its own cap.
+            QVERIFY(r.totalIterations() <= r.iterationBudget + 2LL * s.seed.maxIterations);
+            for (std::size_t i = 0; i < r.size(); ++i)
+                if (r.points[i].status == IkStatus::NotSolved) QVERIFY(r.joints.col(static_cast<Eigen::Index>(i)).array().isNaN().all());
+        }
+        // The defaults leave a normal solve alone, and the same solver runs a fresh budget each time.
+        s.seed.initialGain = gainFromMillimetreUnits(1e-5, s.seed.objective);
+        TrajectorySolver solver;
+        const TrajectoryResult ok = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        QVERIFY(!ok.budgetExhausted);
+        QCOMPARE(ok.count(IkStatus::Converged), path.size());
+    }
+
     void unreachablePointsAreReportedPerPoint()
     {
         Scenario s = loadScenario("seed000-circle");

@@ -150,6 +150,10 @@ int executeSolve(const SolveRequest& request)
                  outcome == RunOutcome::Succeeded ? "every point converged"
                  : outcome == RunOutcome::Cancelled
                      ? format("CANCELLED after %zu of %zu points", r.solvedCount(), r.size()).c_str()
+                 : r.budgetExhausted
+                     ? format("FAILED: the iteration budget (%lld, trajectory.iteration_budget_per_point %d x %zu points) was spent after "
+                              "%zu points; the rest are not solved (--out left as it was)",
+                              r.iterationBudget, options.iterationBudgetPerPoint, r.size(), r.solvedCount()).c_str()
                      : format("FAILED: %zu of %zu points did not converge (--out left as it was)", unconverged, r.size()).c_str(),
                  written.c_str());
     if (csv.dynamics)

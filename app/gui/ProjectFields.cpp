@@ -96,6 +96,7 @@ const std::vector<ProjectField>& ikFields()
         field("arm.trajectory.threads", "Threads", "", 1, "Workers (0 = one per core)", [](Project& p) -> int& { return p.arm.trajectory.threads; }, "", true),
         field("arm.trajectory.chunk_size", "Chunk size", "points", 1, "Points per chunk of the chunked scheme", [](Project& p) -> int& { return p.arm.trajectory.chunkSize; }, "", true),
         field("arm.trajectory.report_interval", "Report interval", "points", 1, "Points per progress batch, at least (the chunked scheme reports whole chunks)", [](Project& p) -> int& { return p.arm.trajectory.reportInterval; }, "", true),
+        field("arm.trajectory.iteration_budget_per_point", "Iteration budget", "per point", 1, "The solve stops once its points used this many iterations on average (the rest stay unsolved)", [](Project& p) -> int& { return p.arm.trajectory.iterationBudgetPerPoint; }, "", true),
         field("arm.path.points", "Path points", "", 1, "Points after resampling by arc length", [](Project& p) -> std::size_t& { return p.arm.pathSpec.count; }, "", true),
     };
     return f;

@@ -1,5 +1,6 @@
 #include "ik/IkSolver.h"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -43,11 +44,11 @@ void IkSolver::solve(const SerialArm& arm, const Point2& target, const IkWarmSta
     if (!target.allFinite()) throw std::invalid_argument("target point is not finite");
     workspace.resize(arm.dof());
     if (isReachable(arm, target)) {
-        iterate(arm, target, start, workspace, r);
+        iterate(arm, target, start, workspace, r, std::numeric_limits<int>::max());
         return;
     }
     const Point2 reachable = closestReachablePoint(arm, target, forwardKinematics(arm, start.q));
-    iterate(arm, reachable, start, workspace, r);
+    iterate(arm, reachable, start, workspace, r, kUnreachableIterations);
     r.status = IkStatus::Unreachable;
     r.error = (target - forwardKinematics(arm, r.q)).norm();
 }

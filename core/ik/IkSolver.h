@@ -31,7 +31,8 @@ public:
     virtual ~IkSolver() = default;
 
     /// Solve one point. Unreachable targets are detected geometrically first; the solver then
-    /// iterates towards the closest reachable point and reports IkStatus::Unreachable.
+    /// iterates towards the closest reachable point, at most kUnreachableIterations times, and
+    /// reports IkStatus::Unreachable with the error to the target itself.
     /// Throws std::invalid_argument when the start vector does not match the arm.
     IkResult solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                    IkWorkspace& workspace) const;
@@ -45,10 +46,18 @@ public:
     /// Positional tolerance (m) the solver iterates to.
     virtual double tolerance() const = 0;
 
+    /// Iterations spent on a point known to be unreachable, only to point the arm at it. The
+    /// closest reachable point lies on the workspace boundary, a singular configuration where the
+    /// seed's steepest descent crawls: with the per-point cap (200 000) a wholly unreachable
+    /// 1000-point path took 16 s to end 0.04 mm nearer the boundary than 2000 iterations get
+    /// (3 mm; measured on seed000's arm). The point fails either way; the user waits no longer.
+    static constexpr int kUnreachableIterations = 2000;
+
 protected:
-    /// Iterate from `start` towards a reachable `target`; sets every field of `r`.
+    /// Iterate from `start` towards a reachable `target`, at most min(the solver's own cap,
+    /// `iterationCap`) times; sets every field of `r`.
     virtual void iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                         IkWorkspace& workspace, IkResult& r) const = 0;
+                         IkWorkspace& workspace, IkResult& r, int iterationCap) const = 0;
 };
 
 }  // namespace variplan

@@ -26,7 +26,7 @@ NewtonSolver::NewtonSolver(NewtonSolverOptions options) : options_(options)
 }
 
 void NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                           IkWorkspace& ws, IkResult& r) const
+                           IkWorkspace& ws, IkResult& r, int iterationCap) const
 {
     const bool useCriterion =
         options_.criterion != SecondaryCriterion::None && options_.criterionWeight > 0.0;
@@ -39,7 +39,8 @@ void NewtonSolver::iterate(const SerialArm& arm, const Point2& target, const IkW
     double nullOptimality = useCriterion ? std::numeric_limits<double>::infinity() : 0.0;
     int it = 0;
     r.interrupted = false;
-    while (it < options_.maxIterations) {
+    const int cap = std::min(options_.maxIterations, iterationCap);
+    while (it < cap) {
         if (distance <= options_.tolerance && nullOptimality <= options_.criterionTolerance) break;
         if (ws.cancelled(it)) {
             r.interrupted = true;

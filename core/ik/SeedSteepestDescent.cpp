@@ -32,8 +32,9 @@ SeedSteepestDescent::SeedSteepestDescent(SeedSolverOptions options) : options_(o
 }
 
 void SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                                  IkWorkspace& ws, IkResult& r) const
+                                  IkWorkspace& ws, IkResult& r, int iterationCap) const
 {
+    const int cap = std::min(options_.maxIterations, iterationCap);
     const bool carry = options_.gainPolicy == GainPolicy::CarryOver && start.gain > 0.0;
     double gain = carry ? start.gain : options_.initialGain;
 
@@ -56,7 +57,7 @@ void SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target, co
     // the steps still move the joints: Phi's minimiser need not meet the point (with the squared
     // error it sits O(lambda) away), so a point whose steps have stalled ends there, converged only
     // when it is within max_error.
-    while ((useCriterion ? lastStep > options_.criterionTolerance : distance > options_.maxError) && it < options_.maxIterations) {
+    while ((useCriterion ? lastStep > options_.criterionTolerance : distance > options_.maxError) && it < cap) {
         if (ws.cancelled(it)) {
             r.interrupted = true;
             break;

@@ -68,7 +68,7 @@ public:
 
 protected:
     void iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
-                 IkWorkspace& workspace, IkResult& r) const override;
+                 IkWorkspace& workspace, IkResult& r, int iterationCap) const override;
 
 private:
     SeedSolverOptions options_;

@@ -180,6 +180,7 @@ void readTrajectory(const JsonReader& r, Scenario& s)
     t.chunkSize = r.integer("chunk_size", t.chunkSize, 1, 100000000);
     t.anchorStride = r.integer("anchor_stride", t.anchorStride, 1, 100000000);
     t.reportInterval = r.integer("report_interval", t.reportInterval, 1, 100000000);
+    t.iterationBudgetPerPoint = r.integer("iteration_budget_per_point", t.iterationBudgetPerPoint, 1, 1000000000);
     r.rejectUnknownKeys();
 }
 
@@ -262,7 +263,8 @@ QJsonObject scenarioToJson(const Scenario& s)
         {"scheme", QString::fromStdString(toString(s.trajectory.scheme))},
         {"warm_start", s.warmStartAuto ? QString("auto") : QString::fromStdString(toString(s.trajectory.warmStart))},
         {"chunk_size", s.trajectory.chunkSize},
-        {"anchor_stride", s.trajectory.anchorStride}, {"report_interval", s.trajectory.reportInterval}};
+        {"anchor_stride", s.trajectory.anchorStride}, {"report_interval", s.trajectory.reportInterval},
+        {"iteration_budget_per_point", s.trajectory.iterationBudgetPerPoint}};
     return QJsonObject{{"format", kFormat}, {"version", Scenario::kVersion},
                        {"name", QString::fromStdString(s.name)},
                        {"description", QString::fromStdString(s.description)},

@@ -19,7 +19,7 @@
 //                           "criterion_weight", "criterion_tolerance": rad } },
 //   "trajectory": { "threads": 0, "scheme": "chunked"|"seed-dynamic",
 //                   "warm_start": "auto"|"previous"|"initial", "chunk_size": 50, "anchor_stride": 10,
-//                   "report_interval": 32 }
+//                   "report_interval": 32, "iteration_budget_per_point": 50000 }
 // }
 
 #include "ik/IkSolver.h"

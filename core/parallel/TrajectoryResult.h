@@ -24,6 +24,10 @@ struct TrajectoryResult {
     std::vector<PointRecord> points;  ///< N records
     int threads = 1;                  ///< workers used
     bool cancelled = false;
+    /// Stopped because the points used up the solve's iteration budget (TrajectoryOptions::
+    /// iterationBudgetPerPoint x points): the points not reached are not solved.
+    bool budgetExhausted = false;
+    long long iterationBudget = 0;  ///< the budget the solve ran under
     double wallSeconds = 0.0;         ///< wall time of the solve (not part of any output file)
 
     std::size_t size() const { return points.size(); }

@@ -39,6 +39,7 @@ void TrajectoryOptions::validate() const
     if (chunkSize < 1) throw std::invalid_argument("trajectory.chunk_size must be >= 1");
     if (anchorStride < 1) throw std::invalid_argument("trajectory.anchor_stride must be >= 1");
     if (reportInterval < 1) throw std::invalid_argument("trajectory.report_interval must be >= 1");
+    if (iterationBudgetPerPoint < 1) throw std::invalid_argument("trajectory.iteration_budget_per_point must be >= 1");
 }
 
 int TrajectoryOptions::resolvedThreads() const
@@ -55,8 +56,9 @@ namespace {
 class SolveRun {
 public:
     SolveRun(const SerialArm& arm, const Path& path, const IkSolver& solver, TrajectoryResult& result,
-             const ProgressCallback& progress, const CancelToken* cancel)
-        : result(result), arm_(arm), path_(path), solver_(solver), progress_(progress), cancel_(cancel)
+             const ProgressCallback& progress, const CancelToken* cancel, long long iterationBudget)
+        : result(result), arm_(arm), path_(path), solver_(solver), progress_(progress), cancel_(cancel), stop_(cancel),
+          budget_(iterationBudget)
     {
         // Reuse the caller's buffers when their size fits: a fresh 10^6-point result costs more in
         // first-touch page faults than the solve itself. No serial fill either: every slot is
@@ -75,7 +77,12 @@ public:
         }
     }
 
-    bool cancelled() const { return cancel_ && cancel_->isCancelled(); }
+    /// Cancelled by the caller, or stopped on an exhausted budget: the workers stop either way.
+    bool cancelled() const { return stop_.isCancelled(); }
+    bool cancelledByCaller() const { return cancel_ && cancel_->isCancelled(); }
+    bool budgetExhausted() const { return exhausted_.load(std::memory_order_relaxed); }
+    /// What the workers' IK loops check inside a point.
+    const CancelToken* stopToken() const { return &stop_; }
 
     void solvePoint(std::size_t i, const IkWarmStart& start, IkWorkspace& ws, IkResult& r) const
     {
@@ -91,6 +98,8 @@ public:
         p.iterations = r.iterations;
         p.status = r.status;
         p.worker = static_cast<std::int16_t>(worker);
+        const long long spent = spent_.fetch_add(r.iterations, std::memory_order_relaxed) + r.iterations;
+        if (spent > budget_ && !exhausted_.exchange(true, std::memory_order_relaxed)) stop_.cancel();
     }
 
     void report(int worker, std::vector<std::uint32_t>& indices)
@@ -113,6 +122,10 @@ private:
     const IkSolver& solver_;
     const ProgressCallback& progress_;
     const CancelToken* cancel_;
+    CancelToken stop_;  ///< follows cancel_; set on its own when the budget is spent
+    const long long budget_;
+    std::atomic<long long> spent_{0};
+    std::atomic<bool> exhausted_{false};
     // Written once per batch by any worker: on their own cache line, away from the fields that
     // every point reads (false sharing cost a few microseconds per chunk).
     alignas(64) std::mutex progressMutex_;
@@ -138,7 +151,8 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
     options.validate();
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = options.serial ? 1 : options.resolvedThreads();
-    SolveRun run(arm, path, solver, result, progress, cancel);
+    const long long budget = static_cast<long long>(options.iterationBudgetPerPoint) * static_cast<long long>(std::max<std::size_t>(1, path.size()));
+    SolveRun run(arm, path, solver, result, progress, cancel, budget);
     result.threads = threads;
     const std::size_t n = path.size();
     const IkWarmStart initial{arm.initialConfiguration, 0.0};
@@ -178,7 +192,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         std::mutex anchorMutex;
         IkWarmStart anchorStart = initial;  // guarded by anchorMutex
         IkWorkspace anchorWorkspace;        // guarded by anchorMutex
-        anchorWorkspace.cancel = cancel;
+        anchorWorkspace.cancel = run.stopToken();
         // Compute a few anchors ahead each time, so the other workers seldom find theirs missing
         // and block on the lock (a wake-up costs more than an anchor).
         const std::size_t lookahead = 4 * static_cast<std::size_t>(threads);
@@ -211,7 +225,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         launch(
             [&](int w) {
                 IkWorkspace ws;
-                ws.cancel = cancel;
+                ws.cancel = run.stopToken();
                 IkResult r;                  // reused: no allocation per point
                 IkWarmStart start = initial;
                 std::vector<std::uint32_t> done;
@@ -249,7 +263,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
         launch(
             [&](int w) {
                 IkWorkspace ws;
-                ws.cancel = cancel;
+                ws.cancel = run.stopToken();
                 IkResult r;
                 std::vector<std::uint32_t> done;
                 IkWarmStart start = initial;
@@ -271,7 +285,9 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
             });
         run.markNotSolved(std::min(next.load(), n), n);  // below `next`: solved, or marked when interrupted
     }
-    result.cancelled = run.cancelled() && result.solvedCount() < n;
+    result.cancelled = run.cancelledByCaller() && result.solvedCount() < n;
+    result.budgetExhausted = !result.cancelled && run.budgetExhausted() && result.solvedCount() < n;
+    result.iterationBudget = budget;
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

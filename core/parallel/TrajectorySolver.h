@@ -50,6 +50,12 @@ struct TrajectoryOptions {
     /// points, the chunked scheme whole chunks once reportInterval points have gathered. Smaller
     /// batches let a window watch the allocation closely, at some cost (each batch takes a lock).
     int reportInterval = 32;
+    /// The whole solve's iteration budget, per point of the path on average: once the points have
+    /// used more than iterationBudgetPerPoint x points iterations, the rest are left unsolved and
+    /// the result says so (TrajectoryResult::budgetExhausted). The per-point cap alone multiplies
+    /// into hours (2 x 10^5 iterations x 4 x 10^6 points); the paper's own slowest setting (Table I,
+    /// K0 = 1e-7 mm units) averages 8300 a point, the defaults 60-100.
+    int iterationBudgetPerPoint = 50000;
 
     void validate() const;
     int resolvedThreads() const;

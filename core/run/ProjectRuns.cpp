@@ -200,7 +200,7 @@ std::string ikStatusLine(const IkRun& run)
     const TrajectoryResult& r = run.result;
     return format("IK %s: %zu/%zu solved, %zu unreachable, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
                   r.solvedCount(), r.size(), r.count(IkStatus::Unreachable), r.worstError(), r.threads, r.wallSeconds * 1e3,
-                  r.cancelled ? " (cancelled: partial)" : "");
+                  r.cancelled ? " (cancelled: partial)" : r.budgetExhausted ? " (iteration budget spent: partial)" : "");
 }
 
 }  // namespace variplan

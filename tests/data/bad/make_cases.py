@@ -79,6 +79,8 @@ variant(arm, "arm-seed-cap-huge.json", setp(["solver", "seed", "max_iterations"]
 variant(arm, "arm-method-unknown.json", setp(["solver", "method"], "magic"))
 variant(arm, "arm-threads-negative.json", setp(["trajectory", "threads"], -4))
 variant(arm, "arm-chunk-zero.json", setp(["trajectory", "chunk_size"], 0))
+variant(arm, "arm-budget-zero.json", setp(["trajectory", "iteration_budget_per_point"], 0))
+variant(arm, "arm-k0-tiny.json", lambda d: (d["solver"]["seed"].update({"initial_gain": 1e-12}), d["path"].update({"points": 100})))
 
 # PKM planning scenarios.
 variant(pkm, "pkm-wrong-format.json", setp(["format"], "variplan-scenario"))
