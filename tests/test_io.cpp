@@ -252,6 +252,27 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(ScenarioError, loadScenario("no-such-scenario"));
         QVERIFY_THROWS_EXCEPTION(FileFormatError, parseJointCsv("index,x_ref,y_ref,q1,x,y,error,iterations,status\n1,2\n", "j.csv"));
     }
+
+    void jointCsvIntegerColumnsAreChecked()
+    {
+        // Found by fuzz_joint-csv: a worker of 5e8 was cast to int16 (undefined behaviour).
+        const std::string header = "index,x_ref,y_ref,q1,q2,x,y,error,iterations,worker,status\n";
+        auto message = [&](const std::string& row) {
+            try {
+                parseJointCsv(header + row, "j.csv");
+            } catch (const FileFormatError& e) {
+                return QString(e.what());
+            }
+            return QString("accepted");
+        };
+        QCOMPARE(message("0,0.5,0.5,0.1,0.2,0.5,0.5,0,3,521442809,converged\n"),
+                 QString("j.csv:2: column 'worker' must be a whole number in -1 .. 32767, got 521442809"));
+        QCOMPARE(message("0,0.5,0.5,0.1,0.2,0.5,0.5,0,2.5,0,converged\n"),
+                 QString("j.csv:2: column 'iterations' must be a whole number in 0 .. 2147483647, got 2.5"));
+        QCOMPARE(message("0,0.5,0.5,0.1,0.2,0.5,0.5,0,-1,0,converged\n"),
+                 QString("j.csv:2: column 'iterations' must be a whole number in 0 .. 2147483647, got -1"));
+        QCOMPARE(parseJointCsv(header + "0,0.5,0.5,0.1,0.2,0.5,0.5,0,7,-1,not-solved\n", "j.csv").result.points[0].worker, std::int16_t(-1));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestIo)

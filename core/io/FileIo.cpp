@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSaveFile>
+#include <algorithm>
 
 namespace variplan {
 
@@ -32,8 +33,15 @@ std::string readFileText(const std::string& fileName)
                                std::to_string(kMaxReadBytes >> 20) + " MiB a VariPlan file may have");
     };
     if (file.size() > kMaxReadBytes) throw tooLarge(file.size());
-    // Read at most one byte past the limit, so a file that grows while it is read is still refused.
-    const QByteArray bytes = file.read(kMaxReadBytes + 1);
+    // The size it has, then whatever it grew by while open, never more than one byte past the
+    // limit (a read(limit + 1) would allocate the whole 256 MiB up front for every file: found by
+    // the fuzzers, which ASan made pay for the memset).
+    QByteArray bytes = file.read(std::min(file.size(), kMaxReadBytes) + 1);
+    while (!file.atEnd() && bytes.size() <= kMaxReadBytes) {
+        const QByteArray more = file.read(std::min<qint64>(qint64(1) << 20, kMaxReadBytes + 1 - bytes.size()));
+        if (more.isEmpty()) break;
+        bytes += more;
+    }
     if (bytes.size() > kMaxReadBytes) throw tooLarge(bytes.size());
     return bytes.toStdString();
 }

@@ -5,6 +5,7 @@
 #include "io/CsvNumber.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 
@@ -114,8 +115,17 @@ JointCsvContents parseJointCsv(const std::string& text, const std::string& sourc
         std::size_t k = static_cast<std::size_t>(3 + dof);
         p.reached = {num(k), num(k + 1)};
         p.error = num(k + 2);
-        p.iterations = static_cast<std::int32_t>(num(k + 3));
-        if (c.hasWorkerColumn) p.worker = static_cast<std::int16_t>(num(k + 4));
+        // Whole numbers in their field's range: a cast of 5e8 to the worker's int16 is undefined
+        // behaviour (found by fuzz_joint-csv).
+        auto whole = [&](std::size_t col, double min, double max) {
+            const double v = num(col);
+            if (!(v >= min && v <= max) || v != std::floor(v))
+                throw FileFormatError(where + ": column '" + header[col] + "' must be a whole number in " + formatDouble(min) +
+                                      " .. " + formatDouble(max) + ", got " + f[col]);
+            return v;
+        };
+        p.iterations = static_cast<std::int32_t>(whole(k + 3, 0, std::numeric_limits<std::int32_t>::max()));
+        if (c.hasWorkerColumn) p.worker = static_cast<std::int16_t>(whole(k + 4, -1, std::numeric_limits<std::int16_t>::max()));
         p.status = statusFromString(f[static_cast<std::size_t>(statusCol)], where);
         c.result.points.push_back(p);
     }

@@ -7,8 +7,8 @@
 # in build-fuzz/corpus/<target>, seeded by variplan-fuzz-seeds (the project's own writers),
 # tests/data/bad and tests/data/fuzz; a finding is written to build-fuzz/findings/<target>/:
 # fix it, then keep the input as tests/data/fuzz/<target>/<what-it-broke> (test_fuzz_regressions
-# replays it in every build). The last lines per target (executions, coverage, findings) are
-# collected in build-fuzz/fuzz-summary.txt.
+# replays it in every build). The last lines per target (executions, coverage, findings) go to
+# build-fuzz/fuzz-summary-<target>.txt. Two runs with different targets may go side by side (one core each).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
@@ -20,20 +20,19 @@ targets=("$@")
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz
 build="$root/build-fuzz"
-rm -rf "$build/seeds"
-"$build/tests/fuzz/variplan-fuzz-seeds" "$build/seeds"
+seeds=$(mktemp -d)
+trap 'rm -rf "$seeds"' EXIT
+"$build/tests/fuzz/variplan-fuzz-seeds" "$seeds"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:suppressions=$root/tests/sanitizers/asan.supp"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-summary="$build/fuzz-summary.txt"
-: > "$summary"
 status=0
 for t in "${targets[@]}"; do
   corpus="$build/corpus/$t"
   findings="$build/findings/$t"
   mkdir -p "$corpus" "$findings"
-  cp "$build/seeds/$t/"* "$corpus/"
+  cp "$seeds/$t/"* "$corpus/"
   if [ -d "tests/data/fuzz/$t" ]; then cp "tests/data/fuzz/$t/"* "$corpus/" 2>/dev/null || true; fi
   case "$t" in
     *-json) cp tests/data/bad/*.json "$corpus/" ;;
@@ -60,6 +59,6 @@ for t in "${targets[@]}"; do
     grep -E '^#[0-9]+.*(DONE|cov:)' "$log" | tail -1
     grep -E 'stat::number_of_executed_units|stat::peak_rss_mb' "$log"
     echo "corpus files: $(ls "$corpus" | wc -l)"
-  } | tee -a "$summary"
+  } | tee "$build/fuzz-summary-$t.txt"
 done
 exit $status
