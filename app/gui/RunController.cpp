@@ -2,7 +2,6 @@
 
 #include <QCoreApplication>
 #include <QMetaObject>
-#include <QPointer>
 #include <chrono>
 
 namespace variplan::gui {
@@ -31,10 +30,24 @@ void RunController::waitForIdle()
 
 void RunController::post(int gen, std::function<void()> f)
 {
-    QPointer<RunController> self(this);
-    QMetaObject::invokeMethod(this, [self, gen, f = std::move(f)] {
-        if (self && gen == self->generation_) f();
-    }, Qt::QueuedConnection);
+    {
+        std::lock_guard lock(postedMutex_);
+        posted_.push_back({gen, std::move(f)});
+    }
+    // By name, without arguments: the event is Qt's alone. A controller deleted before it is
+    // delivered takes its posted events with it (QObject's destructor removes them).
+    QMetaObject::invokeMethod(this, "runPosted", Qt::QueuedConnection);
+}
+
+void RunController::runPosted()
+{
+    std::vector<Posted> due;
+    {
+        std::lock_guard lock(postedMutex_);
+        due.swap(posted_);
+    }
+    for (Posted& p : due)
+        if (p.generation == generation_) p.f();
 }
 
 void RunController::cancel()

@@ -90,8 +90,13 @@ private:
     /// A result buffer for the next IK run: a recycled one nobody else holds, or a new one.
     std::shared_ptr<IkRun> takeIkBuffer();
     static void clearIk(LiveIkBatch& b);
-    /// Runs `f` in the GUI thread if `gen` is still the current generation.
+    /// Runs `f` in the GUI thread if `gen` is still the current generation. `f` travels through
+    /// posted_ (a std::mutex, which ThreadSanitizer sees) and Qt's event carries no payload: a
+    /// queued lambda's captures are built inside Qt's template, past any point where the hand-over
+    /// could be stated to TSan, and it reported every one of them.
     void post(int gen, std::function<void()> f);
+    /// The GUI thread's side of post(): runs what the run thread posted, in order.
+    Q_INVOKABLE void runPosted();
     /// A planning progress callback (run thread) that appends to the feed while `gen` is current.
     PlanProgressCallback planFeed(int gen);
 
@@ -104,6 +109,12 @@ private:
         int generation = 0;
     };
     Feed feed_;
+    struct Posted {
+        int generation;
+        std::function<void()> f;
+    };
+    std::mutex postedMutex_;
+    std::vector<Posted> posted_;  ///< guarded by postedMutex_
     LiveIkBatch spareIk_;  ///< the GUI side of the IK double buffer
     std::vector<std::shared_ptr<IkRun>> ikBuffers_;  ///< IK results, recycled once nobody else holds them
     static constexpr int kTickMs = 30;        ///< the feed's pace
