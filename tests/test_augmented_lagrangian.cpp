@@ -427,6 +427,29 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, innerSolverFromString("newton"));
     }
 
+    void aTotalInnerBudgetBoundsTheWholeSolve()
+    {
+        // The outer cap times the inner one multiplies into hours at large N: the solve stops once
+        // its inner iterations over all outer iterations reach the budget, and says so.
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        AugmentedLagrangianOptions o;
+        QCOMPARE(o.resolvedTotalInnerIterations(), 10 * o.stagewiseMaxIterations);
+        const PlanResult free = solveWithAugmentedLagrangian(p, o);
+        QVERIFY(free.innerIterations > 60);
+        for (auto inner : {AugmentedLagrangianOptions::InnerSolver::Stagewise, AugmentedLagrangianOptions::InnerSolver::Lbfgs}) {
+            o.innerSolver = inner;
+            o.maxTotalInnerIterations = 30;
+            const PlanResult r = solveWithAugmentedLagrangian(p, o);
+            QVERIFY2(r.innerIterations <= 30, qPrintable(QString::number(r.innerIterations)));
+            QCOMPARE(toString(r.status), toString(PlanStatus::MaxIterations));
+            QVERIFY2(r.message.find("inner iteration budget (30 over the solve") != std::string::npos, r.message.c_str());
+        }
+        o.maxTotalInnerIterations = -1;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, o.validate());
+    }
+
     void matchesIpoptOnTheSeedLine()
     {
         TimeEnergySettings s;

@@ -90,6 +90,7 @@ PlannerSettings readPlanner(const JsonReader& r)
     al.inner.maxIterations = a.integer("max_inner_iterations", al.inner.maxIterations, -1000000, 100000000);
     al.inner.memory = a.integer("lbfgs_memory", al.inner.memory, -1000, 1000);
     al.stagewiseMaxIterations = a.integer("max_stagewise_iterations", al.stagewiseMaxIterations, -1000000, 100000000);
+    al.maxTotalInnerIterations = a.integer("max_total_inner_iterations", al.maxTotalInnerIterations, -1000000, 1000000000);
     al.continuationIntervals = a.integer("continuation_intervals", al.continuationIntervals, -1000000, 100000000);
     const std::string innerName = a.string("inner", toString(al.innerSolver));
     try {
@@ -126,6 +127,7 @@ QJsonObject plannerToJson(const PlannerSettings& s)
                                {"max_outer_iterations", al.maxOuterIterations},
                                {"inner", QString::fromStdString(toString(al.innerSolver))},
                                {"max_stagewise_iterations", al.stagewiseMaxIterations},
+                               {"max_total_inner_iterations", al.maxTotalInnerIterations},
                                {"continuation_intervals", al.continuationIntervals},
                                {"max_inner_iterations", al.inner.maxIterations}, {"lbfgs_memory", al.inner.memory},
                                {"preconditioner", QString::fromStdString(toString(al.preconditioner))}}},

@@ -364,6 +364,13 @@ AugmentedLagrangianOptions::InnerSolver innerSolverFromString(const std::string&
     throw std::invalid_argument("unknown inner solver '" + name + "' (ddp or lbfgs)");
 }
 
+int AugmentedLagrangianOptions::resolvedTotalInnerIterations() const
+{
+    if (maxTotalInnerIterations > 0) return maxTotalInnerIterations;
+    const long long perOuter = innerSolver == InnerSolver::Stagewise ? stagewiseMaxIterations : inner.maxIterations;
+    return static_cast<int>(std::min<long long>(10 * perOuter, std::numeric_limits<int>::max()));
+}
+
 void AugmentedLagrangianOptions::validate() const
 {
     auto positive = [](double v, const char* field) {
@@ -381,6 +388,7 @@ void AugmentedLagrangianOptions::validate() const
     if (progressInterval < 1) throw std::invalid_argument("al.progress_interval must be >= 1");
     if (continuationIntervals < 0) throw std::invalid_argument("al.continuation_intervals must be >= 0");
     if (stagewiseMaxIterations < 1) throw std::invalid_argument("al.max_stagewise_iterations must be >= 1");
+    if (maxTotalInnerIterations < 0) throw std::invalid_argument("al.max_total_inner_iterations must be >= 0 (0 = automatic)");
 }
 
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o)
@@ -441,13 +449,21 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         if (o.describe) o.describe(z, rec);
         return rec;
     };
+    const int innerBudget = o.resolvedTotalInnerIterations();
     for (int outer = 1; outer <= o.maxOuterIterations; ++outer) {
         if (o.cancel && o.cancel->isCancelled()) {
             result.status = PlanStatus::Cancelled;
             result.message = "cancelled";
             break;
         }
+        const int innerLeft = innerBudget - result.innerIterations;
+        if (innerLeft <= 0) {
+            result.status = PlanStatus::MaxIterations;
+            result.message = "the inner iteration budget (" + std::to_string(innerBudget) + " over the solve, al.max_total_inner_iterations) is spent";
+            break;
+        }
         LbfgsOptions inner = o.inner;
+        inner.maxIterations = std::min(inner.maxIterations, innerLeft);
         inner.cancel = o.cancel;
         if (o.progress) {
             const int innerBefore = result.innerIterations;
@@ -467,7 +483,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             m.value = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); };
             m.expand = [&](const Eigen::VectorXd& y, StageExpansion& e) { model.stageExpansion(y, rho, e); };
             StagewiseOptions so;
-            so.maxIterations = o.stagewiseMaxIterations;
+            so.maxIterations = std::min(o.stagewiseMaxIterations, innerLeft);
             so.gradientTolerance = inner.gradientTolerance;
             so.lower = inner.lower;
             so.upper = inner.upper;

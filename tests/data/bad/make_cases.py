@@ -107,6 +107,7 @@ put("project-version-2.json", json.dumps(dict(project, version=2)))
 put("project-robot-kind.json", json.dumps(dict(project, robot_kind="hexapod")))
 put("project-solver.json", json.dumps(dict(project, planner={"solver": "simplex"})))
 put("project-penalty-zero.json", json.dumps(dict(project, planner={"solver": "al", "al": {"initial_penalty": 0}})))
+put("project-inner-budget-negative.json", json.dumps(dict(project, planner={"solver": "al", "al": {"max_total_inner_iterations": -5}})))
 put("project-ipopt-tol.json", json.dumps(dict(project, planner={"solver": "ipopt", "ipopt": {"tolerance": -1}})))
 put("project-pkm-not-object.json", json.dumps(dict(project, pkm=[1, 2])))
 
