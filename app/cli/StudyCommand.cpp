@@ -51,6 +51,9 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
                 throw CliError("--values: '" + v.toStdString() + "' is not a number");
             values.push_back(x);
         }
+        if (values.size() > kMaxStudyValues)
+            throw CliError("--values: at most " + std::to_string(kMaxStudyValues) + " values (each is a whole plan), got " +
+                           std::to_string(values.size()));
     }
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
     if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");

@@ -54,6 +54,8 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
                                         const StudyOptions& options, const IkRun* ik)
 {
     // Validate every variant up front, so a bad value fails before any work starts.
+    if (values.empty() || values.size() > kMaxStudyValues)
+        throw std::invalid_argument("a study takes 1 .. " + std::to_string(kMaxStudyValues) + " values, got " + std::to_string(values.size()));
     std::vector<Project> variants;
     for (double v : values) {
         Project p = base;

@@ -43,10 +43,13 @@ struct StudyOptions {
     std::function<void(int index, const StudyPoint& point)> done;
 };
 
+/// The most values one study takes: each is a whole plan (a --values list of 10^6 was 10^6 solves).
+inline constexpr std::size_t kMaxStudyValues = 1000;
+
 /// Solves the project once per value of the parameter (the arm takes iota and ee-mass, which is
 /// its payload; leg-mass and slider-mass are the PKM's). The arm is planned along `ik` (null: its
 /// IK is solved once here). Every variant is validated first: throws std::invalid_argument with
-/// the fields named. Points not reached after a cancel keep status Failed and parameter 0.
+/// the fields named (and for no values or more than kMaxStudyValues). Points not reached after a cancel keep status Failed and parameter 0.
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
                                         const StudyOptions& options, const IkRun* ik = nullptr);
 
