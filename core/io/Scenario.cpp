@@ -47,6 +47,7 @@ SerialArm readArm(const JsonReader& r, bool validate)
     arm.name = r.string("name", "arm");
     const QJsonArray links = r.array("links");
     if (links.size() < 2) r.fail("links", "a serial arm needs at least 2 links");
+    if (static_cast<std::size_t>(links.size()) > kMaxLinks) r.fail("links", "at most " + std::to_string(kMaxLinks) + " links");
     for (qsizetype i = 0; i < links.size(); ++i) {
         const std::string where = r.field("links") + "[" + std::to_string(i) + "]";
         if (!links[i].isObject()) throw JsonFieldError(where + ": expected an object");

@@ -48,6 +48,8 @@ void SerialArm::collectIssues(ValidationReport& report) const
     };
     if (links.size() < 2)
         report.add("links", "links: a serial arm needs at least 2 links (got " + std::to_string(links.size()) + ")");
+    if (links.size() > kMaxLinks)
+        report.add("links", "links: at most " + std::to_string(kMaxLinks) + " links (got " + std::to_string(links.size()) + ")");
     for (std::size_t i = 0; i < links.size(); ++i) {
         const ArmLink& l = links[i];
         if (finite(l.length, linkField(i, "length")) && !(l.length > 0.0 && l.length <= kMaxLinkLength))

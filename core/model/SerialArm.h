@@ -17,6 +17,7 @@ inline constexpr double kMaxLinkLength = 100.0;  ///< m
 inline constexpr double kMaxMass = 1e6;          ///< kg
 inline constexpr double kMaxInertia = 1e9;       ///< kg m^2
 inline constexpr double kMaxGravity = 1000.0;    ///< m/s^2
+inline constexpr std::size_t kMaxLinks = 1000;   ///< a hyper-redundant arm's joints, not a memory exhaustion
 
 struct ArmLink {
     double length = 0.5;        ///< m, joint axis to next joint axis

@@ -149,6 +149,11 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
 {
     arm.validate();
     options.validate();
+    if (static_cast<long long>(arm.dof()) * static_cast<long long>(path.size()) > kMaxJointValues)
+        throw std::invalid_argument(std::to_string(arm.dof()) + " links x " + std::to_string(path.size()) + " path points = " +
+                                    std::to_string(static_cast<long long>(arm.dof()) * static_cast<long long>(path.size())) +
+                                    " joint values, more than the " + std::to_string(kMaxJointValues) +
+                                    " a solve may hold (fewer points or links)");
     const auto t0 = std::chrono::steady_clock::now();
     const int threads = options.serial ? 1 : options.resolvedThreads();
     const long long budget = static_cast<long long>(options.iterationBudgetPerPoint) * static_cast<long long>(std::max<std::size_t>(1, path.size()));

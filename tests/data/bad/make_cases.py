@@ -79,6 +79,15 @@ variant(arm, "arm-seed-cap-huge.json", setp(["solver", "seed", "max_iterations"]
 variant(arm, "arm-method-unknown.json", setp(["solver", "method"], "magic"))
 variant(arm, "arm-threads-negative.json", setp(["trajectory", "threads"], -4))
 variant(arm, "arm-chunk-zero.json", setp(["trajectory", "chunk_size"], 0))
+def many_links(n, points):
+    def edit(d):
+        link = d["robot"]["links"][0]
+        d["robot"]["links"] = [dict(link, length=0.001, com=0.0005, inertia=1e-9) for _ in range(n)]
+        d["robot"]["initial_configuration"] = [0.1] * n
+        d["path"]["points"] = points
+    return edit
+variant(arm, "arm-links-1001.json", many_links(1001, 10))
+variant(arm, "arm-joint-values-too-many.json", many_links(20, 3000000))
 variant(arm, "arm-budget-zero.json", setp(["trajectory", "iteration_budget_per_point"], 0))
 variant(arm, "arm-k0-tiny.json", lambda d: (d["solver"]["seed"].update({"initial_gain": 1e-12}), d["path"].update({"points": 100})))
 
