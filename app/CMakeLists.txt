@@ -24,6 +24,15 @@ target_link_libraries(variplan-cli PRIVATE variplan_cli variplan_warnings)
 install(TARGETS variplan-cli RUNTIME DESTINATION bin)
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
 
+# The window's run controller and run thread (Qt Core only): a library of their own so that
+# test_run_controller drives them under ThreadSanitizer without building the widgets.
+add_library(variplan_runs STATIC
+  gui/RunController.h gui/RunController.cpp
+  gui/RunThread.h gui/RunThread.cpp
+)
+target_include_directories(variplan_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(variplan_runs PUBLIC variplan_core PRIVATE variplan_warnings)
+
 if(NOT VARIPLAN_BUILD_GUI)
   return()
 endif()
@@ -33,8 +42,6 @@ add_library(variplan_gui STATIC
   gui/ProjectDocument.h gui/ProjectDocument.cpp
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
-  gui/RunController.h gui/RunController.cpp
-  gui/RunThread.h gui/RunThread.cpp
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
@@ -44,7 +51,7 @@ add_library(variplan_gui STATIC
   gui/BatchJob.h gui/BatchJob.cpp
 )
 target_include_directories(variplan_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-target_link_libraries(variplan_gui PUBLIC variplan_widgets PRIVATE variplan_warnings)
+target_link_libraries(variplan_gui PUBLIC variplan_widgets variplan_runs PRIVATE variplan_warnings)
 
 # variplan: the workbench window.
 qt_add_executable(variplan gui/main.cpp)

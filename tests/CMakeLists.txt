@@ -37,6 +37,10 @@ target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan
                                            VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(test_cli variplan-cli)
 
+# The window's run controller without the window (Qt Core): runs, supersession, cancel, the feed.
+variplan_add_test(test_run_controller)
+target_link_libraries(test_run_controller PRIVATE variplan_runs)
+
 # The fuzz targets (tests/fuzz) over their seeds and every crash the fuzzers found.
 add_subdirectory(fuzz)
 variplan_add_test(test_fuzz_regressions)
