@@ -4,8 +4,9 @@
 # SECONDS per target (default 600, run one after the other); TARGETs default to all seven:
 # scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line.
 # Builds the "fuzz" preset (clang, ASan + UBSan, libFuzzer) when needed. Each target's corpus grows
-# in build-fuzz/corpus/<target>, seeded by variplan-fuzz-seeds (the project's own writers),
-# tests/data/bad and tests/data/fuzz; a finding is written to build-fuzz/findings/<target>/:
+# in build-fuzz/corpus/<target>, seeded by variplan-fuzz-seeds (the project's own writers: every
+# built-in, a project per robot, a small solve's joints CSV), resources/scenarios, tests/data/bad and
+# tests/data/fuzz; a finding is written to build-fuzz/findings/<target>/:
 # fix it, then keep the input as tests/data/fuzz/<target>/<what-it-broke> (test_fuzz_regressions
 # replays it in every build). The last lines per target (executions, coverage, findings) go to
 # build-fuzz/fuzz-summary-<target>.txt. Two runs with different targets may go side by side (one core each).
@@ -35,7 +36,7 @@ for t in "${targets[@]}"; do
   cp "$seeds/$t/"* "$corpus/"
   if [ -d "tests/data/fuzz/$t" ]; then cp "tests/data/fuzz/$t/"* "$corpus/" 2>/dev/null || true; fi
   case "$t" in
-    *-json) cp tests/data/bad/*.json "$corpus/" ;;
+    *-json) cp resources/scenarios/*.json tests/data/bad/*.json "$corpus/" ;;
     *-csv) cp tests/data/bad/*.csv "$corpus/" ;;
     command-line)  # the bad-input corpus's argument lists, one argument per line
       n=0
