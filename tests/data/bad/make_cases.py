@@ -14,10 +14,10 @@ def put(name, text):
         f.write(text)
 
 
-def variant(base, name, edit):
+def variant(base, name, edit, indent=1):
     d = copy.deepcopy(base)
     edit(d)
-    put(name, json.dumps(d, indent=1))
+    put(name, json.dumps(d, indent=indent))
 
 
 def setp(path, value):
@@ -86,7 +86,7 @@ def many_links(n, points):
         d["robot"]["initial_configuration"] = [0.1] * n
         d["path"]["points"] = points
     return edit
-variant(arm, "arm-links-1001.json", many_links(1001, 10))
+variant(arm, "arm-links-1001.json", many_links(1001, 10), indent=None)
 variant(arm, "arm-joint-values-too-many.json", many_links(20, 3000000))
 variant(arm, "arm-budget-zero.json", setp(["trajectory", "iteration_budget_per_point"], 0))
 variant(arm, "arm-k0-tiny.json", lambda d: (d["solver"]["seed"].update({"initial_gain": 1e-12}), d["path"].update({"points": 100})))
