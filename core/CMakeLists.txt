@@ -22,6 +22,7 @@ add_library(variplan_core STATIC
   parallel/JobRunner.h parallel/JobRunner.cpp
   io/CsvNumber.h io/CsvNumber.cpp
   io/TextFormat.h io/TextFormat.cpp
+  io/ActuatorJson.h io/ActuatorJson.cpp
   io/FileIo.h io/FileIo.cpp
   io/PathCsv.h io/PathCsv.cpp
   io/JointCsv.h io/JointCsv.cpp
@@ -64,3 +65,16 @@ qt_add_resources(variplan_core variplan_scenarios
     "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-lozenge.json"
     "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-circle.json"
 )
+
+# Under address,undefined the numerically heavy translation units (nested automatic
+# differentiation, sparse Newton matrices) get ASan only: UBSan multiplied their compile
+# (GoughStewartPlanningRobot.cpp 200 s against 37 s in Release, measured in the clean-clone CI) and
+# pushed the whole CI past 30 minutes. Their code is Eigen arithmetic on doubles; the rest of core
+# (io, parallel, ik, path, run, studies), where the integer, cast and pointer code is, keeps both.
+if(VARIPLAN_SANITIZE MATCHES "undefined")
+  set_source_files_properties(
+    planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PkmPlanningRobot.cpp
+    planning/TimeEnergyProblem.cpp planning/NewtonPreconditioner.cpp model/GoughStewart.cpp
+    dynamics/GoughStewartDynamics.cpp
+    PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
+endif()

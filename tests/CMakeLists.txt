@@ -48,6 +48,12 @@ target_link_libraries(test_fuzz_regressions PRIVATE variplan_fuzz_targets)
 target_compile_definitions(test_fuzz_regressions PRIVATE VARIPLAN_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz"
                                                          VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 
+# Not built by default under the sanitizers (the asan-ubsan and tsan test presets leave them out
+# for CI time; README "Reliability" gives the commands that build and run them by hand).
+if(VARIPLAN_SANITIZE)
+  set_target_properties(test_live_runs PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
+
 if(NOT VARIPLAN_BUILD_GUI)
   return()
 endif()
@@ -63,3 +69,6 @@ function(variplan_add_gui_test name)
 endfunction()
 variplan_add_gui_test(test_gui_workbench)
 variplan_add_gui_test(test_gui_screenshots)
+if(VARIPLAN_SANITIZE)
+  set_target_properties(test_gui_screenshots PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

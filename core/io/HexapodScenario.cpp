@@ -1,5 +1,6 @@
 #include "io/HexapodScenario.h"
 
+#include "io/ActuatorJson.h"
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "io/Scenario.h"
@@ -118,21 +119,8 @@ GoughStewart readHexapod(const JsonReader& r)
     h.gravity = r.number("gravity", h.gravity);
     h.legMin = r.number("leg_min", h.legMin);
     h.legMax = r.number("leg_max", h.legMax);
-    const JsonReader a = r.objectOrEmpty("actuator");
-    h.actuator.enabled = a.boolean("enabled", h.actuator.enabled);
-    h.actuator.pitch = a.number("pitch", h.actuator.pitch);
-    h.actuator.gearRatio = a.number("gear_ratio", h.actuator.gearRatio);
-    h.actuator.screwInertia = a.number("screw_inertia", h.actuator.screwInertia);
-    h.actuator.motorInertia = a.number("motor_inertia", h.actuator.motorInertia);
-    h.actuator.screwDamping = a.number("screw_damping", h.actuator.screwDamping);
-    h.actuator.motorDamping = a.number("motor_damping", h.actuator.motorDamping);
-    a.rejectUnknownKeys();
-    const JsonReader f = r.objectOrEmpty("friction");
-    h.friction.enabled = f.boolean("enabled", h.friction.enabled);
-    h.friction.viscous = f.number("viscous", h.friction.viscous);
-    h.friction.coulomb = f.number("coulomb", h.friction.coulomb);
-    h.friction.smoothing = f.number("smoothing", h.friction.smoothing);
-    f.rejectUnknownKeys();
+    readActuator(r, h.actuator);
+    readFriction(r, h.friction);
     h.forceMin = vectorOr(r, "force_min", h.forceMin);
     h.forceMax = vectorOr(r, "force_max", h.forceMax);
     h.poseMin = vectorOr(r, "pose_min", h.poseMin);
@@ -232,11 +220,8 @@ QJsonObject hexapodCaseToJson(const HexapodPlanningCase& c)
         {"platform_inertia", toRows(h.platformInertia)}, {"cylinder_mass", h.cylinderMass}, {"cylinder_offset", h.cylinderOffset},
         {"piston_mass", h.pistonMass}, {"piston_offset", h.pistonOffset}, {"gravity", h.gravity}, {"leg_min", h.legMin},
         {"leg_max", h.legMax},
-        {"actuator", QJsonObject{{"enabled", h.actuator.enabled}, {"pitch", h.actuator.pitch}, {"gear_ratio", h.actuator.gearRatio},
-                                 {"screw_inertia", h.actuator.screwInertia}, {"motor_inertia", h.actuator.motorInertia},
-                                 {"screw_damping", h.actuator.screwDamping}, {"motor_damping", h.actuator.motorDamping}}},
-        {"friction", QJsonObject{{"enabled", h.friction.enabled}, {"viscous", h.friction.viscous},
-                                 {"coulomb", h.friction.coulomb}, {"smoothing", h.friction.smoothing}}},
+        {"actuator", actuatorToJson(h.actuator)},
+        {"friction", frictionToJson(h.friction)},
         {"force_min", toArray(h.forceMin)}, {"force_max", toArray(h.forceMax)}, {"pose_min", toArray(h.poseMin)},
         {"pose_max", toArray(h.poseMax)}, {"home_pose", toArray(h.homePose)}};
     const TimeEnergySettings& s = c.settings;

@@ -2,6 +2,7 @@
 
 #include "planning/PkmPlanningRobot.h"
 
+#include "io/ActuatorJson.h"
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
 #include "io/Scenario.h"
@@ -46,21 +47,8 @@ PlanarPkm readPkm(const JsonReader& r, bool validate)
     p.legMass = r.number("leg_mass", p.legMass);
     p.sliderMass = r.number("slider_mass", p.sliderMass);
     p.gravity = r.number("gravity", p.gravity);
-    const JsonReader a = r.objectOrEmpty("actuator");
-    p.actuator.enabled = a.boolean("enabled", p.actuator.enabled);
-    p.actuator.pitch = a.number("pitch", p.actuator.pitch);
-    p.actuator.gearRatio = a.number("gear_ratio", p.actuator.gearRatio);
-    p.actuator.screwInertia = a.number("screw_inertia", p.actuator.screwInertia);
-    p.actuator.motorInertia = a.number("motor_inertia", p.actuator.motorInertia);
-    p.actuator.screwDamping = a.number("screw_damping", p.actuator.screwDamping);
-    p.actuator.motorDamping = a.number("motor_damping", p.actuator.motorDamping);
-    a.rejectUnknownKeys();
-    const JsonReader f = r.objectOrEmpty("friction");
-    p.friction.enabled = f.boolean("enabled", p.friction.enabled);
-    p.friction.viscous = f.number("viscous", p.friction.viscous);
-    p.friction.coulomb = f.number("coulomb", p.friction.coulomb);
-    p.friction.smoothing = f.number("smoothing", p.friction.smoothing);
-    f.rejectUnknownKeys();
+    readActuator(r, p.actuator);
+    readFriction(r, p.friction);
     const JsonReader w = r.objectOrEmpty("workspace");
     p.workspace.xMin = w.number("x_min", p.workspace.xMin);
     p.workspace.xMax = w.number("x_max", p.workspace.xMax);
@@ -174,11 +162,8 @@ QJsonObject planningCaseToJson(const PlanningCase& c)
         {"type", "planar-pkm"}, {"name", QString::fromStdString(p.name)}, {"R", p.baseHalfWidth}, {"r", p.platformHalfWidth},
         {"L", p.legLength}, {"end_effector_mass", p.endEffectorMass}, {"leg_mass", p.legMass},
         {"slider_mass", p.sliderMass}, {"gravity", p.gravity},
-        {"actuator", QJsonObject{{"enabled", p.actuator.enabled}, {"pitch", p.actuator.pitch}, {"gear_ratio", p.actuator.gearRatio},
-                                 {"screw_inertia", p.actuator.screwInertia}, {"motor_inertia", p.actuator.motorInertia},
-                                 {"screw_damping", p.actuator.screwDamping}, {"motor_damping", p.actuator.motorDamping}}},
-        {"friction", QJsonObject{{"enabled", p.friction.enabled}, {"viscous", p.friction.viscous},
-                                 {"coulomb", p.friction.coulomb}, {"smoothing", p.friction.smoothing}}},
+        {"actuator", actuatorToJson(p.actuator)},
+        {"friction", frictionToJson(p.friction)},
         {"workspace", QJsonObject{{"x_min", p.workspace.xMin}, {"x_max", p.workspace.xMax},
                                   {"y_min", p.workspace.yMin}, {"y_max", p.workspace.yMax}}},
         {"force_min", pair(p.forceMin[0], p.forceMin[1])}, {"force_max", pair(p.forceMax[0], p.forceMax[1])}};

@@ -1,0 +1,20 @@
+#pragma once
+// The "actuator" (ballscrew and motor, seed 001 eq. 34-39) and "friction" (eq. 42-44) objects that the
+// planar PKM's and the hexapod's scenario files share: the same fields under the same keys, read and
+// written in one place.
+
+#include "io/JsonReader.h"
+#include "model/PlanarPkm.h"
+
+#include <QJsonObject>
+
+namespace variplan {
+
+/// Reads `robot.actuator` (optional: missing fields keep `actuator`'s values); unknown keys are errors.
+void readActuator(const JsonReader& robot, PkmActuator& actuator);
+/// Reads `robot.friction` the same way.
+void readFriction(const JsonReader& robot, PkmFriction& friction);
+QJsonObject actuatorToJson(const PkmActuator& actuator);
+QJsonObject frictionToJson(const PkmFriction& friction);
+
+}  // namespace variplan
