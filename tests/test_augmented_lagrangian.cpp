@@ -435,7 +435,7 @@ private slots:
         s.intervals = 10;
         const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         AugmentedLagrangianOptions o;
-        QCOMPARE(o.resolvedTotalInnerIterations(), 10 * o.stagewiseMaxIterations);
+        QCOMPARE(o.resolvedTotalInnerIterations(), 20 * o.stagewiseMaxIterations);
         const PlanResult free = solveWithAugmentedLagrangian(p, o);
         QVERIFY(free.innerIterations > 60);
         for (auto inner : {AugmentedLagrangianOptions::InnerSolver::Stagewise, AugmentedLagrangianOptions::InnerSolver::Lbfgs}) {

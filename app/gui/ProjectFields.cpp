@@ -197,7 +197,7 @@ const std::vector<ProjectField>& solverFields()
         field("planner.al.max_outer_iterations", "AL: outer iterations", "", 1, "Limit", [](Project& p) -> int& { return p.planner.al.maxOuterIterations; }, "", true),
         field("planner.al.continuation_intervals", "AL: continuation from N", "", 1, "Coarsest level of the continuation in N (0 = off)", [](Project& p) -> int& { return p.planner.al.continuationIntervals; }, "", true),
         field("planner.al.max_stagewise_iterations", "AL: DDP iterations", "", 1, "Per outer iteration (ddp inner loop)", [](Project& p) -> int& { return p.planner.al.stagewiseMaxIterations; }, "", true),
-        field("planner.al.max_total_inner_iterations", "AL: inner iteration budget", "", 1, "Inner iterations over the whole solve (0 = 10 x the per-outer cap)", [](Project& p) -> int& { return p.planner.al.maxTotalInnerIterations; }, "", true),
+        field("planner.al.max_total_inner_iterations", "AL: inner iteration budget", "", 1, "Inner iterations over the whole solve (0 = 20 x the per-outer cap)", [](Project& p) -> int& { return p.planner.al.maxTotalInnerIterations; }, "", true),
         field("planner.al.max_inner_iterations", "AL: L-BFGS iterations", "", 1, "Per outer iteration", [](Project& p) -> int& { return p.planner.al.inner.maxIterations; }, "", true),
         field("planner.al.lbfgs_memory", "AL: L-BFGS memory", "pairs", 1, "Stored (s, y) pairs", [](Project& p) -> int& { return p.planner.al.inner.memory; }, "", true),
         field("planner.ipopt.tolerance", "Ipopt: tol", "", 1, "Ipopt's tol", [](Project& p) -> double& { return p.planner.ipopt.tolerance; }),

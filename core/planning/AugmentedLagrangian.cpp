@@ -368,7 +368,7 @@ int AugmentedLagrangianOptions::resolvedTotalInnerIterations() const
 {
     if (maxTotalInnerIterations > 0) return maxTotalInnerIterations;
     const long long perOuter = innerSolver == InnerSolver::Stagewise ? stagewiseMaxIterations : inner.maxIterations;
-    return static_cast<int>(std::min<long long>(10 * perOuter, std::numeric_limits<int>::max()));
+    return static_cast<int>(std::min<long long>(20 * perOuter, std::numeric_limits<int>::max()));
 }
 
 void AugmentedLagrangianOptions::validate() const
@@ -611,7 +611,8 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     result.inequalityViolation = std::max(v.inequality, v.bounds);
     if (result.status == PlanStatus::MaxIterations && v.max() <= 1e-6) {
         result.status = PlanStatus::Acceptable;
-        result.message = "outer iteration limit reached at a feasible point";
+        result.message = result.innerIterations >= innerBudget ? "inner iteration budget spent at a feasible point"
+                                                               : "outer iteration limit reached at a feasible point";
     }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;

@@ -44,11 +44,12 @@ struct AugmentedLagrangianOptions {
     InnerSolver innerSolver = InnerSolver::Stagewise;
     /// Stagewise inner loop: iteration cap per outer iteration.
     int stagewiseMaxIterations = 500;
-    /// Inner iterations over the whole solve (0 = 10 x the inner loop's cap per outer iteration:
-    /// 5000 for DDP, 20000 for L-BFGS). The outer cap times the inner one multiplies into hours at
+    /// Inner iterations over the whole solve (0 = 20 x the inner loop's cap per outer iteration:
+    /// 10000 for DDP, 40000 for L-BFGS). The outer cap times the inner one multiplies into hours at
     /// large N (50 x 500 DDP iterations of ~25 us per interval at N = 10^5); the solve stops with
-    /// MaxIterations once this is spent (Acceptable when it stopped feasible). Every seed
-    /// scenario and test plan needs under half of it (hexapod N = 30: 2243).
+    /// MaxIterations once this is spent (Acceptable when it stopped feasible). Measured needs:
+    /// seed001-passage N = 30 5962 (the most of the seed scenarios; 10 x was too tight for it),
+    /// hexapod N = 30 2243, seed001-line N = 100 with L-BFGS 7386.
     int maxTotalInnerIterations = 0;
     int resolvedTotalInnerIterations() const;
     /// solveTimeEnergy only: continuation in N (Continuation.h) down to about this many intervals
