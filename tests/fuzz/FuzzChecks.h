@@ -56,6 +56,19 @@ void checkSavesAndLoadsAgain(const char* what, const Document& document, Write w
                                 "\nbecame\n" + QJsonDocument(resaved).toJson().toStdString());
 }
 
+/// The input as a document of one JSON format: parsed, read by `read`, and checked to save and
+/// load again unchanged; nothing when it is not a JSON object or `read` rejects it cleanly.
+template <class Document, class Write, class Read>
+std::optional<Document> acceptedDocument(const char* what, std::string_view input, Write write, Read read)
+{
+    const std::optional<QJsonObject> json = jsonObjectOf(input);
+    if (!json) return std::nullopt;
+    Document document;
+    if (!accepts([&] { document = read(*json); })) return std::nullopt;
+    checkSavesAndLoadsAgain(what, document, write, read);
+    return document;
+}
+
 /// A PKM or hexapod project's kinematic initial solution (seed 001 Fig. 7: the work every plan
 /// starts with) evaluates to a finite, positive travel time with N + 1 samples and writes its plan
 /// CSV; skipped above 1000 intervals (time per input). False when the planner rejects the case.

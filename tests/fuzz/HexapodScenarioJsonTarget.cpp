@@ -11,11 +11,9 @@ namespace variplan::fuzz {
 
 bool fuzzHexapodScenarioJson(std::string_view input)
 {
-    const std::optional<QJsonObject> json = jsonObjectOf(input);
-    if (!json) return false;
-    HexapodPlanningCase c;
-    if (!accepts([&] { c = hexapodCaseFromJson(*json); })) return false;
-    checkSavesAndLoadsAgain("a hexapod scenario", c, hexapodCaseToJson, [](const QJsonObject& j) { return hexapodCaseFromJson(j); });
+    const std::optional<HexapodPlanningCase> document = acceptedDocument<HexapodPlanningCase>("a hexapod scenario", input, hexapodCaseToJson, [](const QJsonObject& j) { return hexapodCaseFromJson(j); });
+    if (!document) return false;
+    const HexapodPlanningCase& c = *document;
     const GoughStewart& h = c.hexapod;
     (void)legLengths(h, h.homePose);
     (void)singularityMeasures(h, h.homePose);

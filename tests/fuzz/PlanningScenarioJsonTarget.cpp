@@ -12,11 +12,9 @@ namespace variplan::fuzz {
 
 bool fuzzPlanningScenarioJson(std::string_view input)
 {
-    const std::optional<QJsonObject> json = jsonObjectOf(input);
-    if (!json) return false;
-    PlanningCase c;
-    if (!accepts([&] { c = planningCaseFromJson(*json); })) return false;
-    checkSavesAndLoadsAgain("a planning scenario", c, planningCaseToJson, [](const QJsonObject& j) { return planningCaseFromJson(j); });
+    const std::optional<PlanningCase> document = acceptedDocument<PlanningCase>("a planning scenario", input, planningCaseToJson, [](const QJsonObject& j) { return planningCaseFromJson(j); });
+    if (!document) return false;
+    const PlanningCase& c = *document;
     const Project project = Project::fromPlanningCase(c);
     if (!validateProject(project).ok()) return false;  // the CLI's and the window's next check: a clean rejection
     return checkInitialSolution(project, c.settings.intervals);

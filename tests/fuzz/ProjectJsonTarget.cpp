@@ -10,11 +10,9 @@ namespace variplan::fuzz {
 
 bool fuzzProjectJson(std::string_view input)
 {
-    const std::optional<QJsonObject> json = jsonObjectOf(input);
-    if (!json) return false;
-    Project project;
-    if (!accepts([&] { project = projectFromJson(*json); })) return false;
-    checkSavesAndLoadsAgain("a project", project, projectToJson, [](const QJsonObject& j) { return projectFromJson(j); });
+    const std::optional<Project> document = acceptedDocument<Project>("a project", input, projectToJson, [](const QJsonObject& j) { return projectFromJson(j); });
+    if (!document) return false;
+    const Project& project = *document;
     if (!validateProject(project).ok()) return false;
     if (project.robot == ProjectRobot::Pkm) return checkInitialSolution(project, project.pkm.settings.intervals);
     if (project.robot == ProjectRobot::Hexapod) return checkInitialSolution(project, project.hexapod.settings.intervals);

@@ -10,11 +10,9 @@ namespace variplan::fuzz {
 
 bool fuzzScenarioJson(std::string_view input)
 {
-    const std::optional<QJsonObject> json = jsonObjectOf(input);
-    if (!json) return false;
-    Scenario scenario;
-    if (!accepts([&] { scenario = scenarioFromJson(*json); })) return false;
-    checkSavesAndLoadsAgain("a scenario", scenario, scenarioToJson, [](const QJsonObject& j) { return scenarioFromJson(j); });
+    const std::optional<Scenario> document = acceptedDocument<Scenario>("a scenario", input, scenarioToJson, [](const QJsonObject& j) { return scenarioFromJson(j); });
+    if (!document) return false;
+    const Scenario& scenario = *document;
     if (scenario.pathSpec.type == "csv" || scenario.pathSpec.count > 20000 || scenario.pathSpec.vertices.size() > 20000) return true;
     Path path;
     if (!accepts([&] { path = scenario.buildPath(); })) return false;  // the solve would say why
