@@ -85,12 +85,10 @@ public:
     /// L_A and its gradient with respect to z.
     double valueFull(const Eigen::VectorXd& z, Eigen::VectorXd& grad, double rho)
     {
-        const double f = p_.objective(z);
-        p_.objectiveGradient(z, grad);
+        double f = 0.0;
+        p_.evaluateWithDerivatives(z, f, grad, g_, jac_);
         grad *= fScale_;
         double la = fScale_ * f;
-        p_.constraints(z, g_);
-        p_.jacobianValues(z, jac_);
         coef_.setZero(g_.size());
         for (Eigen::Index i = 0; i < g_.size(); ++i) {
             if (skip(i)) continue;

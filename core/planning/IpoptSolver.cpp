@@ -84,34 +84,40 @@ public:
         return true;
     }
 
-    bool eval_f(Index n, const Number* x, bool, Number& f) override
+    // Ipopt asks for f, its gradient, g and the Jacobian at the same x in separate callbacks; the
+    // gradient and the Jacobian share the robot's force derivatives, so both come from one
+    // evaluateWithDerivatives per point (the AL's merit uses the same kernel: a fair comparison).
+    // Values alone at a line-search trial point stay cheap (no derivatives).
+    bool eval_f(Index n, const Number* x, bool newX, Number& f) override
     {
-        f = problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+        if (newX) derivativesAtX_ = false;
+        f = derivativesAtX_ ? f_ : problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
         return std::isfinite(f);
     }
 
-    bool eval_grad_f(Index n, const Number* x, bool, Number* g) override
+    bool eval_grad_f(Index n, const Number* x, bool newX, Number* g) override
     {
-        problem_.objectiveGradient(Eigen::Map<const Eigen::VectorXd>(x, n), grad_);
+        evaluateDerivatives(n, x, newX);
         Eigen::Map<Eigen::VectorXd>(g, n) = grad_;
         return grad_.allFinite();
     }
 
-    bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override
+    bool eval_g(Index n, const Number* x, bool newX, Index m, Number* g) override
     {
-        problem_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values_);
+        if (newX) derivativesAtX_ = false;
+        if (!derivativesAtX_) problem_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values_);
         Eigen::Map<Eigen::VectorXd>(g, m) = values_;
         return values_.allFinite();
     }
 
-    bool eval_jac_g(Index n, const Number* x, bool, Index, Index nnz, Index* rows, Index* cols, Number* values) override
+    bool eval_jac_g(Index n, const Number* x, bool newX, Index, Index nnz, Index* rows, Index* cols, Number* values) override
     {
         if (!values) {
             const auto& s = problem_.jacobianStructure();
             for (Index e = 0; e < nnz; ++e) { rows[e] = s[static_cast<std::size_t>(e)].row; cols[e] = s[static_cast<std::size_t>(e)].col; }
             return true;
         }
-        problem_.jacobianValues(Eigen::Map<const Eigen::VectorXd>(x, n), jac_);
+        evaluateDerivatives(n, x, newX);
         Eigen::Map<Eigen::VectorXd>(values, nnz) = jac_;
         return jac_.allFinite();
     }
@@ -153,7 +159,18 @@ private:
     PlanResult& result_;
     const IpoptOptions& options_;
     std::chrono::steady_clock::time_point start_;
+    /// f, gradient, g and Jacobian at x, once per point.
+    void evaluateDerivatives(Index n, const Number* x, bool newX)
+    {
+        if (newX) derivativesAtX_ = false;
+        if (derivativesAtX_) return;
+        problem_.evaluateWithDerivatives(Eigen::Map<const Eigen::VectorXd>(x, n), f_, grad_, values_, jac_);
+        derivativesAtX_ = true;
+    }
+
     Eigen::VectorXd grad_, values_, jac_, hess_;
+    double f_ = 0.0;
+    bool derivativesAtX_ = false;  ///< f_, grad_, values_, jac_ hold the current x's
 };
 
 }  // namespace

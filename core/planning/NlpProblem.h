@@ -27,6 +27,17 @@ public:
     virtual void constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const = 0;
     virtual const std::vector<JacobianEntry>& jacobianStructure() const = 0;
     virtual void jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const = 0;
+    /// f, its gradient, g and the Jacobian's values at z in one call, for solvers that need all four
+    /// at every point (the AL's merit, Ipopt's derivative callbacks). A problem whose terms share
+    /// work overrides it; by default the four calls.
+    virtual void evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient, Eigen::VectorXd& values,
+                                         Eigen::VectorXd& jacobian) const
+    {
+        f = objective(z);
+        objectiveGradient(z, gradient);
+        constraints(z, values);
+        jacobianValues(z, jacobian);
+    }
 
     /// Optional exact Hessian of the Lagrangian sigma f + lambda^T g, lower triangle (row >= col).
     /// Solvers fall back to a quasi-Newton approximation when a problem has none.

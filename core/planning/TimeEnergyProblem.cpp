@@ -166,7 +166,9 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
         for (int r = 0; r < dim; ++r)
             for (int c = 0; c <= r; ++c) hessianStructure_.push_back({p(k) + r, p(k) + c});
     }
-    forEachConstraint<true>(z0, [&](int row, double, const auto& entries) {
+    StageForces sf0;
+    stageForces(z0, true, sf0);
+    forEachConstraint<true>(z0, sf0, [&](int row, double, const auto& entries) {
         for (const auto& [col, value] : entries) {
             (void)value;
             structure_.push_back({row, col});
@@ -178,7 +180,7 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
 // (column, derivative). One routine defines values, structure and derivatives, so they cannot
 // drift apart.
 template <bool WithDerivatives, class Visit>
-void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const
+void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, const StageForces& sf, Visit&& visit) const
 {
     int row = 0;
     using Entries = std::vector<std::pair<int, double>>;
@@ -187,8 +189,6 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visi
     auto emit = [&](double value) { visit(row++, value, e); e.clear(); };
     for (int i = 0; i < d_; ++i) { e = {{p(0) + i, 1.0}}; emit(z[p(0) + i] - settings_.start[i]); }
     for (int i = 0; i < d_; ++i) { e = {{w(0) + i, 1.0}}; emit(z[w(0) + i]); }
-    Eigen::VectorXd tau;
-    Eigen::MatrixXd jac;
     for (int k = 0; k < n_; ++k) {
         const double hk = z[h(k)];
         for (int i = 0; i < d_; ++i) {
@@ -201,15 +201,11 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visi
             e = {{w(k + 1) + i, 1.0}, {w(k) + i, -1.0}, {v(k) + i, -hk}, {h(k), -vi}};
             emit(z[w(k + 1) + i] - z[w(k) + i] - hk * vi);
         }
-        // Values alone need no derivatives (the AD'd dynamics cost several times the plain ones).
-        if constexpr (WithDerivatives)
-            robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_), nullptr, tau, jac, nullptr);
-        else
-            tau = robot_->forces(z.segment(p(k), d_), z.segment(w(k), d_), z.segment(v(k), d_));
+        const auto ks = static_cast<std::size_t>(k);
         for (int i = 0; i < d_; ++i) {
             if constexpr (WithDerivatives)
-                for (int c = 0; c < 3 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w, v are contiguous
-            emit(tau[i]);
+                for (int c = 0; c < 3 * d_; ++c) e.push_back({p(k) + c, sf.jacobian[ks](i, c)});  // q, w, v are contiguous
+            emit(sf.tau[ks][i]);
         }
     }
     for (int i = 0; i < d_; ++i) { e = {{p(n_) + i, 1.0}}; emit(z[p(n_) + i] - settings_.target[i]); }
@@ -242,16 +238,12 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, Visit&& visi
     // Holding forces at rest before the start and after arrival, tau(q, w, 0) for stages 0 and N
     // (the stage rows above carry the accelerations, so without these a target whose static load
     // exceeds the limits would be accepted).
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d_);
     for (int k : {0, n_}) {
-        if constexpr (WithDerivatives)
-            robot_->forceDerivatives(z.segment(p(k), d_), z.segment(w(k), d_), zero, nullptr, tau, jac, nullptr);
-        else
-            tau = robot_->forces(z.segment(p(k), d_), z.segment(w(k), d_), zero);
+        const std::size_t at = static_cast<std::size_t>(k == 0 ? n_ : n_ + 1);
         for (int i = 0; i < d_; ++i) {
             if constexpr (WithDerivatives)
-                for (int c = 0; c < 2 * d_; ++c) e.push_back({p(k) + c, jac(i, c)});  // q, w contiguous
-            emit(tau[i]);
+                for (int c = 0; c < 2 * d_; ++c) e.push_back({p(k) + c, sf.jacobian[at](i, c)});  // q, w contiguous
+            emit(sf.tau[at][i]);
         }
     }
 }
@@ -409,14 +401,56 @@ Eigen::VectorXd TimeEnergyProblem::initialPoint() const
     return z;
 }
 
+void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& sf) const
+{
+    const auto count = static_cast<std::size_t>(n_ + 2);
+    sf.tau.resize(count);
+    sf.jacobian.resize(withDerivatives ? count : 0);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d_);
+    for (std::size_t i = 0; i < count; ++i) {
+        const int k = static_cast<int>(i);
+        const int at = k < n_ ? k : (k == n_ ? 0 : n_);  // the last two: at rest at the start and at the target
+        const Eigen::VectorXd q = z.segment(p(at), d_), rate = z.segment(w(at), d_);
+        const Eigen::VectorXd acc = k < n_ ? Eigen::VectorXd(z.segment(v(k), d_)) : zero;
+        if (withDerivatives) robot_->forceDerivatives(q, rate, acc, nullptr, sf.tau[i], sf.jacobian[i], nullptr);
+        else sf.tau[i] = robot_->forces(q, rate, acc);
+    }
+}
+
+void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient,
+                                                Eigen::VectorXd& values, Eigen::VectorXd& jacobian) const
+{
+    StageForces sf;
+    stageForces(z, true, sf);
+    f = objectiveOf(z, sf);
+    gradientOf(z, sf, gradient);
+    values.resize(constraintCount());
+    jacobian.resize(static_cast<Eigen::Index>(structure_.size()));
+    Eigen::Index i = 0;
+    forEachConstraint<true>(z, sf, [&](int row, double value, const auto& entries) {
+        values[row] = value;
+        for (const auto& [col, dv] : entries) {
+            (void)col;
+            jacobian[i++] = dv;
+        }
+    });
+}
+
 double TimeEnergyProblem::objective(const Eigen::VectorXd& z) const
+{
+    StageForces sf;
+    stageForces(z, false, sf);
+    return objectiveOf(z, sf);
+}
+
+double TimeEnergyProblem::objectiveOf(const Eigen::VectorXd& z, const StageForces& sf) const
 {
     const TimeEnergyWeights& wt = settings_.weights;
     double f = 0.0;
     for (int k = 0; k < n_; ++k) {
         const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
         const double hk = z[h(k)];
-        const Eigen::VectorXd tau = robot_->forces(z.segment(p(k), d_), wk, vk);
+        const Eigen::VectorXd& tau = sf.tau[static_cast<std::size_t>(k)];
         f += hk * (tau.dot(wt.U * tau) + wt.iota) + kineticIntegral(wt.Q, wk, vk, hk);
     }
     if (wt.delta > 0)
@@ -432,13 +466,19 @@ double TimeEnergyProblem::singularityWeight(const Eigen::VectorXd& z, int k) con
 
 void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& g) const
 {
+    StageForces sf;
+    stageForces(z, true, sf);
+    gradientOf(z, sf, g);
+}
+
+void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& sf, Eigen::VectorXd& g) const
+{
     const TimeEnergyWeights& wt = settings_.weights;
     g.setZero(variableCount());
-    Eigen::VectorXd tau;
-    Eigen::MatrixXd jac;
     for (int k = 0; k < n_; ++k) {
         const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
-        robot_->forceDerivatives(z.segment(p(k), d_), wk, vk, nullptr, tau, jac, nullptr);
+        const Eigen::VectorXd& tau = sf.tau[static_cast<std::size_t>(k)];
+        const Eigen::MatrixXd& jac = sf.jacobian[static_cast<std::size_t>(k)];
         const double hk = z[h(k)];
         const Eigen::VectorXd qw = wt.Q * wk, qv = wt.Q * vk, ut = wt.U * tau;
         g[h(k)] = tau.dot(ut) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
@@ -460,14 +500,18 @@ void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::Vecto
 void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(constraintCount());
-    forEachConstraint<false>(z, [&](int row, double value, const auto&) { values[row] = value; });
+    StageForces sf;
+    stageForces(z, false, sf);  // values alone need no derivatives (the AD'd dynamics cost several times the plain ones)
+    forEachConstraint<false>(z, sf, [&](int row, double value, const auto&) { values[row] = value; });
 }
 
 void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(static_cast<Eigen::Index>(structure_.size()));
     Eigen::Index i = 0;
-    forEachConstraint<true>(z, [&](int, double, const auto& entries) {
+    StageForces sf;
+    stageForces(z, true, sf);
+    forEachConstraint<true>(z, sf, [&](int, double, const auto& entries) {
         for (const auto& [col, dv] : entries) {
             (void)col;
             values[i++] = dv;

@@ -117,6 +117,10 @@ public:
     void constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const override;
     const std::vector<JacobianEntry>& jacobianStructure() const override { return structure_; }
     void jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const override;
+    /// The four above in one pass: the robot's force derivatives serve the objective's gradient and
+    /// the force rows alike (computed once per stage instead of twice).
+    void evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient, Eigen::VectorXd& values,
+                                 Eigen::VectorXd& jacobian) const override;
     /// Every nonlinear term couples only the variables of one stage, so the Hessian of the
     /// Lagrangian is block diagonal ((3 dof + 1)^2 per stage); the robot's force Hessians come
     /// from nested automatic differentiation, the rest is written out: exact.
@@ -164,10 +168,19 @@ public:
     int h(int k) const { return stride_ * k + 3 * d_; }
 
 private:
+    /// The actuator forces of every stage (and their Jacobians over (q, w, v) when asked): stage k < N
+    /// at (q_k, w_k, v_k); entries N and N + 1 hold the start and the target at rest (v = 0).
+    struct StageForces {
+        std::vector<Eigen::VectorXd> tau;
+        std::vector<Eigen::MatrixXd> jacobian;
+    };
+    void stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& forces) const;
+    double objectiveOf(const Eigen::VectorXd& z, const StageForces& forces) const;
+    void gradientOf(const Eigen::VectorXd& z, const StageForces& forces, Eigen::VectorXd& gradient) const;
     /// The weight of varpi(q_k) in the cost: h_k (integrated; 0 at the last sample) or 1 (per sample).
     double singularityWeight(const Eigen::VectorXd& z, int k) const;
     template <bool WithDerivatives, class Visit>
-    void forEachConstraint(const Eigen::VectorXd& z, Visit&& visit) const;
+    void forEachConstraint(const Eigen::VectorXd& z, const StageForces& forces, Visit&& visit) const;
     void buildConstraintBounds();
     int marginRow(int k) const { return 4 * d_ + 3 * d_ * n_ + robot_->marginCount() * k; }
     int passageRow(int j) const { return marginRow(n_ + 1) + j; }
