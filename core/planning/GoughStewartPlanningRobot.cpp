@@ -71,36 +71,15 @@ void GoughStewartPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const
     }
     if (!weightedHessian || !weights) return;
     // phi = c^T tau is affine in qdd (accelerations enter linearly; friction sees only l_dot), and
-    // d tau / d qdd depends on q alone: the (qdd, qdd) and (qd, qdd) blocks vanish, the (q, qdd)
-    // block is d/dq [phi(qdd + e_j) - phi(qdd)] exactly, by first-order AD over q; only the (q, qd)
-    // block needs second-order AD, over 12 variables instead of 18 (2.4x fewer operations).
+    // d tau / d qdd depends on q alone: nested AD over (q, qd) only (2.4x fewer operations than over 18).
     const Vector6d c = *weights;
-    const Vector6d pose(q), rate(qd), acc(qdd);
-    auto weighted = [&](const auto& tau) {
-        typename std::decay_t<decltype(tau)>::Scalar sum(0.0);
+    *weightedHessian = accelerationAffineHessian<6>(Vector6d(q), Vector6d(qd), Vector6d(qdd), [&](const auto& pose, const auto& rate, const auto& acc) {
+        using S = typename std::decay_t<decltype(pose)>::Scalar;
+        const hexapod_detail::Vec6<S> tau = hexapod_detail::legForces<S>(hexapod_, pose, rate, acc);
+        S sum(0.0);
         for (int i = 0; i < 6; ++i) sum += c[i] * tau(i);
         return sum;
-    };
-    Eigen::Matrix<double, 12, 1> y;
-    y << pose, rate;
-    const Eigen::Matrix<double, 12, 12> top = nestedHessian<12>(y, [&](const auto& x) {
-        using S = typename std::decay_t<decltype(x)>::Scalar;
-        return weighted(hexapod_detail::legForces<S>(hexapod_, hexapod_detail::Vec6<S>(x.template segment<6>(0)),
-                                                     hexapod_detail::Vec6<S>(x.template segment<6>(6)), acc.cast<S>()));
     });
-    hexapod_detail::Vec6<Ad6> qa;
-    for (int i = 0; i < 6; ++i) qa(i) = Ad6(q[i], 6, i);
-    const hexapod_detail::Vec6<Ad6> rateAd = rate.cast<Ad6>();
-    const Ad6 base = weighted(hexapod_detail::legForces<Ad6>(hexapod_, qa, rateAd, acc.cast<Ad6>()));
-    Matrix6d mixed;  // d^2 phi / dq dqdd_j, column j
-    for (int j = 0; j < 6; ++j) {
-        const Ad6 stepped = weighted(hexapod_detail::legForces<Ad6>(hexapod_, qa, rateAd, (acc + Vector6d::Unit(j)).cast<Ad6>()));
-        mixed.col(j) = stepped.derivatives() - base.derivatives();
-    }
-    weightedHessian->setZero(18, 18);
-    weightedHessian->topLeftCorner<12, 12>() = top;
-    weightedHessian->block<6, 6>(0, 12) = mixed;
-    weightedHessian->block<6, 6>(12, 0) = mixed.transpose();
 }
 
 Eigen::VectorXd GoughStewartPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const

@@ -97,15 +97,15 @@ void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::V
         jac.row(i) = t(i).derivatives().transpose();
     }
     if (!weightedHessian || !weights) return;
-    Eigen::Matrix<double, 6, 1> y;
-    y << q[0], q[1], qd[0], qd[1], qdd[0], qdd[1];
+    // tau is affine in the accelerations with an x-only coefficient (the sliders' and bodies' inertia);
+    // friction sees only the slider speeds.
     const Eigen::Vector2d c = *weights;
-    *weightedHessian = nestedHessian<6>(y, [&](const auto& x) {
-        using S = typename std::decay_t<decltype(x)>::Scalar;
-        const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm_, pkm_detail::Vec2<S>(x(0), x(1)),
-                                                                    pkm_detail::Vec2<S>(x(2), x(3)), pkm_detail::Vec2<S>(x(4), x(5)));
-        return S(c[0] * f(0) + c[1] * f(1));
-    });
+    *weightedHessian = accelerationAffineHessian<2>(Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd),
+                                                    [&](const auto& x, const auto& xd, const auto& xdd) {
+                                                        using S = typename std::decay_t<decltype(x)>::Scalar;
+                                                        const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm_, x, xd, xdd);
+                                                        return S(c[0] * f(0) + c[1] * f(1));
+                                                    });
 }
 
 int PkmPlanningRobot::marginCount() const { return (type1Margin_ > 0 ? 2 : 0) + (type2Margin_ > 0 ? 1 : 0); }

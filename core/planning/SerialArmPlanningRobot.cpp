@@ -67,15 +67,13 @@ void fixedSizeDerivatives(const SerialArm& arm, const Eigen::VectorXd& q, const 
         jac.row(i) = t[i].derivatives().transpose();
     }
     if (!weightedHessian || !weights) return;
-    Eigen::Matrix<double, D, 1> y;
-    y << q, qd, qdd;
+    // tau = M(q) qdd + c(q, qd) + g(q): affine in the accelerations with a q-only coefficient.
     const Eigen::VectorXd c = *weights;
-    *weightedHessian = nestedHessian<D>(y, [&](const auto& x) {
-        using S = typename std::decay_t<decltype(x)>::Scalar;
-        const serial_detail::VecX<S> f =
-            serial_detail::inverseDynamics<S>(arm, serial_detail::VecX<S>(x.template head<N>()),
-                                              serial_detail::VecX<S>(x.template segment<N>(N)),
-                                              serial_detail::VecX<S>(x.template tail<N>()), true);
+    using Vec = Eigen::Matrix<double, N, 1>;
+    *weightedHessian = accelerationAffineHessian<N>(Vec(q), Vec(qd), Vec(qdd), [&](const auto& qs, const auto& qds, const auto& qdds) {
+        using S = typename std::decay_t<decltype(qs)>::Scalar;
+        const serial_detail::VecX<S> f = serial_detail::inverseDynamics<S>(arm, serial_detail::VecX<S>(qs), serial_detail::VecX<S>(qds),
+                                                                           serial_detail::VecX<S>(qdds), true);
         S value(0.0);
         for (int i = 0; i < N; ++i) value += c[i] * f[i];
         return value;
