@@ -85,6 +85,12 @@ public:
     /// L_A and its gradient with respect to z.
     double valueFull(const Eigen::VectorXd& z, Eigen::VectorXd& grad, double rho)
     {
+        // The stagewise loop expands the model at the point it has just evaluated (the accepted
+        // trial): the same z, rho and multipliers give the same merit, so it is not computed twice.
+        if (memoValid_ && rho == memoRho_ && z.size() == memoZ_.size() && z == memoZ_) {
+            grad = memoGrad_;
+            return memoValue_;
+        }
         double f = 0.0;
         p_.evaluateWithDerivatives(z, f, grad, g_, jac_);
         grad *= fScale_;
@@ -111,6 +117,11 @@ public:
             if (std::isfinite(zl_[j])) la += inequality(boundLow_[j], zl_[j] - z[j], rho, c, -1.0);
             grad[j] += c;
         }
+        memoZ_ = z;
+        memoGrad_ = grad;
+        memoRho_ = rho;
+        memoValue_ = la;
+        memoValid_ = true;
         return la;
     }
 
@@ -246,6 +257,7 @@ public:
     double violation(const Eigen::VectorXd& x)
     {
         const Eigen::VectorXd z = toFull(x);
+        memoValid_ = false;  // g_ is overwritten
         p_.constraints(z, g_);
         double v = 0.0;
         for (Eigen::Index i = 0; i < g_.size(); ++i) {
@@ -263,6 +275,7 @@ public:
     void updateMultipliers(const Eigen::VectorXd& x, double rho)
     {
         const Eigen::VectorXd z = toFull(x);
+        memoValid_ = false;  // g_ is overwritten, and the multipliers change the merit
         p_.constraints(z, g_);
         for (Eigen::Index i = 0; i < g_.size(); ++i) {
             if (skip(i)) continue;
@@ -345,7 +358,11 @@ private:
     Eigen::VectorXd zl_, zu_, gl_, gu_, rowScale_;
     double fScale_ = 1.0;
     Eigen::VectorXd lambda_, lambdaLow_, boundUp_, boundLow_;
-    Eigen::VectorXd g_, jac_, coef_;
+    Eigen::VectorXd g_, jac_, coef_;  ///< rows, Jacobian and d L_A / d g at the last evaluated z
+    // The last merit evaluation (valueFull), kept while g_, jac_, coef_ and the multipliers are its.
+    bool memoValid_ = false;
+    Eigen::VectorXd memoZ_, memoGrad_;
+    double memoRho_ = 0.0, memoValue_ = 0.0;
 };
 
 }  // namespace
