@@ -129,10 +129,7 @@ public:
     /// Hessian with the penalty's multipliers (d L_A / d g_i) plus the second derivative of the
     /// penalty, rho s_i^2 grad g_i grad g_i^T, over the equality rows and active inequality rows.
     /// Also leaves dL_A/dz at z in grad.
-    /// With leaveOutSumRows, the rows that sum the h_k are left out of the penalty's curvature
-    /// (their rank-one coupling of every stage; the stagewise solver carries them by a time state).
-    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& z, double rho, Eigen::VectorXd& grad,
-                                             bool leaveOutSumRows = false)
+    Eigen::SparseMatrix<double> newtonMatrix(const Eigen::VectorXd& z, double rho, Eigen::VectorXd& grad)
     {
         valueFull(z, grad, rho);  // leaves the rows' values, Jacobian and coefficients in g_, jac_, coef_
         const Eigen::Index nz = z.size();
@@ -150,7 +147,7 @@ public:
         const Eigen::VectorXd weight = rowCurvatures(rho);
         std::vector<Eigen::Triplet<double>> jt;
         for (std::size_t e = 0; e < structure_.size(); ++e)
-            if (weight[structure_[e].row] > 0 && !(leaveOutSumRows && isSumRow(structure_[e].row)))
+            if (weight[structure_[e].row] > 0)
                 jt.emplace_back(structure_[e].row, structure_[e].col, jac_[static_cast<Eigen::Index>(e)]);
         Eigen::SparseMatrix<double> j(g_.size(), nz);
         j.setFromTriplets(jt.begin(), jt.end());
@@ -182,41 +179,63 @@ public:
     }
 
     /// The merit's quadratic model at the controls u, stage by stage (see StageExpansion): the
-    /// exact Newton matrix of L_A over z cut into its per-stage blocks, the sum rows as terms of
-    /// the elapsed time T = sum h_k.
+    /// exact Newton matrix of L_A over z (as newtonMatrix) assembled straight into its dense
+    /// per-stage blocks -- the problem's Lagrangian Hessian, rho s_i^2 grad g_i grad g_i^T of every
+    /// curved row (each lies within one stage) and the active bounds -- with the sum rows as terms
+    /// of the elapsed time T = sum h_k. No sparse matrix: O(N) work in memory reused between calls.
     void stageExpansion(const Eigen::VectorXd& u, double rho, StageExpansion& e)
     {
         const StagewiseNlp& s = *stagewise_;
         const int n = s.stageCount(), d = s.stageDof(), block = 3 * d + 1;
         decoupled_->expand(u, z_);
-        const Eigen::SparseMatrix<double> h = newtonMatrix(z_, rho, gz_, true);
-        e.timeGradient = e.timeCurvature = 0.0;
+        valueFull(z_, gz_, rho);  // leaves the rows' values, Jacobian and coefficients in g_, jac_, coef_
+        e.x.resize(static_cast<std::size_t>(n + 1));
+        e.g.resize(static_cast<std::size_t>(n));
+        e.H.resize(static_cast<std::size_t>(n));
+        for (int k = 0; k < n; ++k) e.H[static_cast<std::size_t>(k)].setZero(block, block);
+        e.HN.setZero(2 * d, 2 * d);
+        auto entry = [&](int row, int col) -> double& {  // (row, col) of z, both in one stage
+            const int k = stageOf(row);
+            const int i = row - s.stageOffset(k), j = col - s.stageOffset(k);
+            return k == n ? e.HN(i, j) : e.H[static_cast<std::size_t>(k)](i, j);
+        };
+        if (p_.hasHessian()) {
+            p_.hessianValues(z_, fScale_, coef_, hessianValues_);
+            const auto& hs = p_.hessianStructure();
+            for (std::size_t k = 0; k < hs.size(); ++k) {
+                const double value = hessianValues_[static_cast<Eigen::Index>(k)];
+                entry(hs[k].row, hs[k].col) += value;
+                if (hs[k].row != hs[k].col) entry(hs[k].col, hs[k].row) += value;
+            }
+        }
         const Eigen::VectorXd weight = rowCurvatures(rho);
+        e.timeGradient = e.timeCurvature = 0.0;
         for (const auto& [row, a] : sumRows_) {
             e.timeGradient += coef_[row] * a;
             e.timeCurvature += weight[row] * a * a;
         }
+        // Jacobian entries come row by row (rowStart_): the penalty's curvature of each curved row.
+        for (int row = 0; row < static_cast<int>(rowStart_.size()) - 1; ++row) {
+            const double w = weight[row];
+            if (!(w > 0) || isSumRow(row)) continue;
+            const int from = rowStart_[static_cast<std::size_t>(row)], to = rowStart_[static_cast<std::size_t>(row) + 1];
+            for (int a = from; a < to; ++a)
+                for (int b = from; b < to; ++b)
+                    entry(structure_[static_cast<std::size_t>(a)].col, structure_[static_cast<std::size_t>(b)].col) += w * jac_[a] * jac_[b];
+        }
+        for (Eigen::Index k = 0; k < z_.size(); ++k) {
+            if (isProjected(k)) continue;
+            const bool active = (std::isfinite(zu_[k]) && boundUp_[k] + rho * (z_[k] - zu_[k]) > 0) ||
+                                (std::isfinite(zl_[k]) && boundLow_[k] + rho * (zl_[k] - z_[k]) > 0);
+            if (active) entry(static_cast<int>(k), static_cast<int>(k)) += rho;
+        }
         for (std::size_t k = 0; k < structure_.size(); ++k)
             if (isSumRow(structure_[k].row)) gz_[structure_[k].col] -= coef_[structure_[k].row] * jac_[static_cast<Eigen::Index>(k)];
-        e.x.resize(static_cast<std::size_t>(n + 1));
-        e.g.resize(static_cast<std::size_t>(n));
-        e.H.resize(static_cast<std::size_t>(n));
         for (int k = 0; k <= n; ++k) {
             e.x[static_cast<std::size_t>(k)] = z_.segment(s.stageOffset(k), 2 * d);
-            if (k < n) {
-                e.g[static_cast<std::size_t>(k)] = gz_.segment(s.stageOffset(k), block);
-                e.H[static_cast<std::size_t>(k)].setZero(block, block);
-            }
+            if (k < n) e.g[static_cast<std::size_t>(k)] = gz_.segment(s.stageOffset(k), block);
         }
         e.gN = gz_.segment(s.stageOffset(n), 2 * d);
-        e.HN.setZero(2 * d, 2 * d);
-        for (int c = 0; c < h.outerSize(); ++c)
-            for (Eigen::SparseMatrix<double>::InnerIterator it(h, c); it; ++it) {
-                const int k = stageOf(static_cast<int>(it.row()));
-                const int i = static_cast<int>(it.row()) - s.stageOffset(k), j = c - s.stageOffset(k);
-                if (k == n) e.HN(i, j) += it.value();
-                else e.H[static_cast<std::size_t>(k)](i, j) += it.value();
-            }
     }
 
     /// Factorises the Newton matrix in the solver's variables (dense S^T H S for controls).
@@ -337,6 +356,13 @@ private:
         if (p_.hasHessian())
             for (const JacobianEntry& e : p_.hessianStructure())
                 if (stageOf(e.row) != stageOf(e.col)) { stagewise_ = nullptr; return; }
+        // The stage expansion walks the Jacobian row by row: entries must come in row order.
+        rowStart_.assign(static_cast<std::size_t>(rows) + 1, 0);
+        for (std::size_t e = 0; e < structure_.size(); ++e) {
+            if (e > 0 && structure_[e].row < structure_[e - 1].row) { stagewise_ = nullptr; return; }
+            ++rowStart_[static_cast<std::size_t>(structure_[e].row) + 1];
+        }
+        for (std::size_t r = 1; r < rowStart_.size(); ++r) rowStart_[r] += rowStart_[r - 1];
     }
 
     /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
@@ -352,6 +378,8 @@ private:
     const StagewiseNlp* stagewise_ = nullptr;
     std::vector<bool> sumRowOf_;
     std::vector<std::pair<int, double>> sumRows_;  ///< (row, a): the row is a sum h_k + constant
+    std::vector<int> rowStart_;                    ///< Jacobian entries of row r: [rowStart_[r], rowStart_[r + 1])
+    Eigen::VectorXd hessianValues_;
     const std::vector<JacobianEntry>& structure_;
     std::vector<bool> implicit_, projected_;
     Eigen::VectorXd z_, gz_;
