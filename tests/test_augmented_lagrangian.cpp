@@ -427,6 +427,30 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, innerSolverFromString("newton"));
     }
 
+    void multipliersRoundTripThroughAWarmStart()
+    {
+        // The AL reports its multipliers in the problem's own terms; started again from its own
+        // solution with them it is optimal at once (its inner loops have next to nothing to do).
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanResult first = solveWithAugmentedLagrangian(p, {});
+        QCOMPARE(first.constraintMultipliers.size(), Eigen::Index(p.constraintCount()));
+        QCOMPARE(first.boundMultipliers.size(), Eigen::Index(p.variableCount()));
+        QVERIFY(first.finalPenalty > 0);
+        AugmentedLagrangianOptions o;
+        o.start = first.z;
+        o.startConstraintMultipliers = first.constraintMultipliers;
+        o.startBoundMultipliers = first.boundMultipliers;
+        const PlanResult again = solveWithAugmentedLagrangian(p, o);
+        QVERIFY2(again.status == PlanStatus::Optimal, again.message.c_str());
+        QVERIFY2(again.innerIterations * 10 < first.innerIterations,
+                 qPrintable(QString("%1 vs %2 inner iterations").arg(again.innerIterations).arg(first.innerIterations)));
+        QVERIFY(std::abs(again.objective - first.objective) <= 1e-6 * first.objective);
+        o.startConstraintMultipliers = Eigen::VectorXd::Zero(3);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, solveWithAugmentedLagrangian(p, o));
+    }
+
     void aTotalInnerBudgetBoundsTheWholeSolve()
     {
         // The outer cap times the inner one multiplies into hours at large N: the solve stops once

@@ -54,6 +54,30 @@ private slots:
         QVERIFY(ip[2].travelTime < ip[0].travelTime);  // a larger time weight gives a faster motion
     }
 
+    void warmStartedStudyIsFasterAndThreadIndependent()
+    {
+        // The AL's default: each value from the previous value's plan, in chains of kWarmStartChain.
+        PlanningCase base = seed001Case("seed001-line");
+        base.settings.intervals = 10;
+        const std::vector<double> iota{1.0, 1.1, 1.21, 1.331, 1.4641};  // two chains: 0-3 and 4
+        const auto warm = runPlanningStudy(base, StudyParameter::Iota, iota, false, 1);
+        const auto warm2 = runPlanningStudy(base, StudyParameter::Iota, iota, false, 2);
+        const auto cold = runPlanningStudy(base, StudyParameter::Iota, iota, false, 2, false);
+        QCOMPARE(kWarmStartChain, 4);
+        for (std::size_t i = 0; i < iota.size(); ++i) {
+            QCOMPARE(warm2[i].objective, warm[i].objective);  // the chains do not depend on the thread count
+            QCOMPARE(toString(warm[i].status), std::string("optimal"));
+            const bool head = i % kWarmStartChain == 0;
+            QCOMPARE(warm[i].warmStarted, !head);
+            QVERIFY(!cold[i].warmStarted);
+            QVERIFY(std::abs(warm[i].objective - cold[i].objective) <= 1e-6 * cold[i].objective);  // the same optimum
+            if (head) QCOMPARE(warm[i].innerIterations, cold[i].innerIterations);  // a chain's head starts cold
+            else QVERIFY2(warm[i].innerIterations * 3 < cold[i].innerIterations,  // measured: 22-28 vs 164-251
+                          qPrintable(QString("value %1: %2 warm vs %3 cold inner iterations")
+                                         .arg(iota[i]).arg(warm[i].innerIterations).arg(cold[i].innerIterations)));
+        }
+    }
+
     void badValuesAreRejected()
     {
         const PlanningCase base = seed001Case("seed001-line");

@@ -27,6 +27,8 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
                   {"solver", "ipopt (default) or al.", "SOLVER"},
                   {"intervals", "Sampling intervals N (default 30).", "N"},
                   {"threads", "Parallel jobs (0 = one per core).", "N"},
+                  {"cold-start", "AL: start every value from the kinematic initial solution (default: from the previous value's "
+                                 "plan, in chains of 4 consecutive values run in parallel; results do not depend on --threads)."},
                   {"out", "Also write the table as CSV.", "FILE"}});
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
@@ -60,6 +62,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     request.ipopt = solver == "ipopt";
     base.settings.intervals = integerOption(p, "intervals", 2, 100000, base.settings.intervals);
     request.threads = integerOption(p, "threads", 0, 1024, 0);
+    request.warmStart = !p.isSet("cold-start");
     if (p.isSet("out")) request.out = p.value("out").toStdString();
     return request;
 }
@@ -70,19 +73,20 @@ int executeStudy(const StudyRequest& request)
     const PlanningCase& base = request.base;
     std::vector<StudyPoint> points;
     try {
-        points = runPlanningStudy(base, parameter, request.values, request.ipopt, request.threads);
+        points = runPlanningStudy(base, parameter, request.values, request.ipopt, request.threads, request.warmStart);
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", "max |tau| N", "violation", "iterations"});
-    std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations\n";
+    TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", "max |tau| N", "violation", "iterations", "inner"});
+    std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
     for (const StudyPoint& pt : points) {
         t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.cost), format("%.3f", pt.work),
                   format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
-                  std::to_string(pt.iterations)});
+                  std::to_string(pt.iterations), request.ipopt ? "" : std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "")});
         csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," +
                formatDouble(pt.cost) + "," + formatDouble(pt.work) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
-               formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "\n";
+               formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "," +
+               std::to_string(pt.innerIterations) + "\n";
     }
     std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
               << ", solver " << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();

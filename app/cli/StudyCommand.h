@@ -18,6 +18,7 @@ struct StudyRequest {
     std::vector<double> values;   ///< finite numbers (the study checks their count and range)
     bool ipopt = true;            ///< --solver ipopt (default) or al
     int threads = 0;
+    bool warmStart = true;        ///< AL: from the previous value's plan (--cold-start: off)
     std::string out;              ///< --out CSV, empty when not asked
 };
 

@@ -290,6 +290,44 @@ public:
         return v;
     }
 
+    /// The multipliers in the problem's own terms at x (see PlanResult): the first-order estimates
+    /// d L_A / d g_i / fScale at x, i.e. the multipliers the next update would give.
+    void multiplierEstimates(const Eigen::VectorXd& x, double rho, Eigen::VectorXd& y, Eigen::VectorXd& yz)
+    {
+        const Eigen::VectorXd z = toFull(x);
+        Eigen::VectorXd grad;
+        valueFull(z, grad, rho);  // leaves coef_
+        y = coef_ / fScale_;
+        yz.setZero(z.size());
+        for (Eigen::Index j = 0; j < z.size(); ++j) {
+            if (isProjected(j)) continue;
+            if (std::isfinite(zu_[j])) yz[j] += std::max(0.0, boundUp_[j] + rho * (z[j] - zu_[j]));
+            if (std::isfinite(zl_[j])) yz[j] -= std::max(0.0, boundLow_[j] + rho * (zl_[j] - z[j]));
+        }
+        yz /= fScale_;
+    }
+
+    /// Multipliers in the problem's own terms (as multiplierEstimates gives them) into this solve's
+    /// scaled rows; a sign that no side of a row can take is dropped.
+    void setMultipliers(const Eigen::VectorXd& y, const Eigen::VectorXd& yz)
+    {
+        memoValid_ = false;
+        if (y.size() == g_.size() || y.size() == p_.constraintCount())
+            for (Eigen::Index i = 0; i < y.size(); ++i) {
+                if (skip(i) || !std::isfinite(y[i])) continue;
+                const double scaled = y[i] * fScale_ / rowScale_[i];
+                if (isEquality(i)) lambda_[i] = scaled;
+                else if (scaled > 0 && std::isfinite(gu_[i])) lambda_[i] = scaled;
+                else if (scaled < 0 && std::isfinite(gl_[i])) lambdaLow_[i] = -scaled;
+            }
+        if (yz.size() == zl_.size())
+            for (Eigen::Index j = 0; j < yz.size(); ++j) {
+                if (isProjected(j) || !std::isfinite(yz[j])) continue;
+                if (yz[j] > 0 && std::isfinite(zu_[j])) boundUp_[j] = yz[j] * fScale_;
+                else if (yz[j] < 0 && std::isfinite(zl_[j])) boundLow_[j] = -yz[j] * fScale_;
+            }
+    }
+
     /// First-order multiplier update at the inner solution.
     void updateMultipliers(const Eigen::VectorXd& x, double rho)
     {
@@ -443,6 +481,12 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     PlanResult result;
     Eigen::VectorXd x = o.start.size() == 0 ? model.initialPoint()
                                             : (decoupled ? decoupled->controlsOf(o.start) : o.start);
+    if (o.startConstraintMultipliers.size() > 0 || o.startBoundMultipliers.size() > 0) {
+        if ((o.startConstraintMultipliers.size() > 0 && o.startConstraintMultipliers.size() != problem.constraintCount()) ||
+            (o.startBoundMultipliers.size() > 0 && o.startBoundMultipliers.size() != problem.variableCount()))
+            throw std::invalid_argument("warm-start multipliers must match the problem's rows and variables");
+        model.setMultipliers(o.startConstraintMultipliers, o.startBoundMultipliers);
+    }
     double rho = o.initialPenalty;
     double omega = 1.0 / rho;
     double eta = std::pow(rho, -o.initialFeasibilityExponent);
@@ -647,6 +691,8 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         }
     }
     result.z = model.toFull(x);
+    model.multiplierEstimates(x, rho, result.constraintMultipliers, result.boundMultipliers);
+    result.finalPenalty = rho;
     const Eigen::VectorXd& z = result.z;
     result.objective = problem.objective(z);
     const Violation v = constraintViolation(problem, z);

@@ -77,6 +77,10 @@ struct AugmentedLagrangianOptions {
     Eigen::VectorXd variableScale;
     /// Warm start (a full variable vector); empty = the problem's initial point.
     Eigen::VectorXd start;
+    /// Warm-start multipliers, as a PlanResult reports them (constraintMultipliers, boundMultipliers
+    /// of a solve of a problem with the same rows and variables); empty = zero. Unscaled, so they
+    /// carry over whatever scaling this solve picks at its own start point.
+    Eigen::VectorXd startConstraintMultipliers, startBoundMultipliers;
     /// Its gradientTolerance is overridden by omega_k each outer iteration. The stall test stops
     /// an inner loop that gained less than 1e-7 relative over 100 iterations: on seed001-line at
     /// N = 100 the inner loop otherwise ran to its 2000-iteration cap in every outer iteration

@@ -45,6 +45,12 @@ struct PlanResult {
     std::string method;
     double seconds = 0.0;
     std::vector<OuterIterationRecord> history;
+    /// Lagrange multiplier estimates at z in the problem's own terms (grad f + sum_i y_i grad g_i +
+    /// yz = 0 at a KKT point): one per constraint row (constraintMultipliers) and one per variable
+    /// (boundMultipliers: > 0 at an upper bound, < 0 at a lower). The AL fills them (0 for the rows
+    /// and variables its recursion and projection keep exactly); a warm start takes them back.
+    Eigen::VectorXd constraintMultipliers, boundMultipliers;
+    double finalPenalty = 0.0;  ///< AL: the penalty parameter rho at the end
 };
 
 }  // namespace variplan

@@ -64,7 +64,7 @@ void describeTrajectory(const Project& project, const IkRun* ik, PlanRun& run)
 }  // namespace
 
 PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, const PlanProgressCallback& progress,
-                const CancelToken* cancel)
+                const CancelToken* cancel, const Eigen::VectorXd* warmStart)
 {
     PlanRun run;
     run.robot = project.robot;
@@ -90,6 +90,7 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
         };
         o.progress = progress;
         o.cancel = cancel;
+        if (warmStart && warmStart->size() == problem.variableCount()) o.start = *warmStart;
         run.result = solveTimeEnergy(problem, o);
     }
     describeTrajectory(project, ik, run);

@@ -57,8 +57,11 @@ std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& pro
                                                               std::vector<std::size_t>* passagePathIndices = nullptr);
 /// Plans with `solver` (the project's AL / Ipopt options). For the arm, `ik` is the solved path
 /// (null: solved here first). Cancelling returns PlanStatus::Cancelled with the last iterate.
+/// warmStart (AL only): the solution z of a neighbouring plan with the same N and robot, the start
+/// point instead of the kinematic initial solution (and no continuation); ignored when its size differs.
 PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nullptr,
-                const PlanProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
+                const PlanProgressCallback& progress = {}, const CancelToken* cancel = nullptr,
+                const Eigen::VectorXd* warmStart = nullptr);
 
 /// The planner's starting point without any optimisation: the kinematic initial solution (the
 /// trapezoidal speed profile along start -> passages -> target, seed 001 Fig. 7), as a PlanRun whose

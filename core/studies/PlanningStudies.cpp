@@ -68,9 +68,8 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         own = runIk(base, {}, options.cancel);  // the parameters studied leave the IK path as it is
         ik = &own;
     }
-    JobRunner runner;
-    return runner.run<StudyPoint>(static_cast<int>(variants.size()), [&](int i) {
-        const PlanRun run = runPlan(variants[static_cast<std::size_t>(i)], options.solver, ik, {}, options.cancel);
+    auto solve = [&](int i, const Eigen::VectorXd* warm) {
+        const PlanRun run = runPlan(variants[static_cast<std::size_t>(i)], options.solver, ik, {}, options.cancel, warm);
         StudyPoint pt;
         pt.parameter = values[static_cast<std::size_t>(i)];
         pt.status = run.result.status;
@@ -81,19 +80,52 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         pt.maxViolation = std::max(run.result.equalityViolation, run.result.inequalityViolation);
         pt.maxForce = run.peakForce;
         pt.iterations = run.result.iterations;
+        pt.innerIterations = run.result.innerIterations;
+        pt.warmStarted = warm != nullptr;
         pt.history = run.result.history;
-        return pt;
-    }, options.threads, options.cancel, [&](int i, int, const StudyPoint& pt) {
-        if (options.done) options.done(i, pt);
+        return std::make_pair(pt, run.succeeded() ? run.result.z : Eigen::VectorXd());
+    };
+    const int count = static_cast<int>(variants.size());
+    JobRunner runner;
+    if (!options.warmStart || options.solver != PlannerKind::AugmentedLagrangian) {
+        return runner.run<StudyPoint>(count, [&](int i) { return solve(i, nullptr).first; }, options.threads, options.cancel,
+                                      [&](int i, int, const StudyPoint& pt) {
+                                          if (options.done) options.done(i, pt);
+                                      });
+    }
+    // Warm-started: chains of kWarmStartChain consecutive values, each value from its predecessor's
+    // plan (measured on seed001-line N = 30, iota 1 ... 1.61 in steps of 10 %: cold solves of three
+    // of the six values spent the whole inner budget, 10000 iterations, at a worse objective; started
+    // from the neighbour's plan every value took 8-600).
+    const int chains = (count + kWarmStartChain - 1) / kWarmStartChain;
+    const std::vector<std::vector<StudyPoint>> parts = runner.run<std::vector<StudyPoint>>(chains, [&](int c) {
+        std::vector<StudyPoint> points;
+        Eigen::VectorXd previous;
+        for (int i = c * kWarmStartChain; i < std::min(count, (c + 1) * kWarmStartChain); ++i) {
+            if (options.cancel && options.cancel->isCancelled()) break;
+            auto [pt, z] = solve(i, previous.size() > 0 ? &previous : nullptr);
+            points.push_back(pt);
+            previous = z;
+        }
+        return points;
+    }, options.threads, options.cancel, [&](int c, int, const std::vector<StudyPoint>& points) {
+        if (options.done)
+            for (std::size_t j = 0; j < points.size(); ++j) options.done(c * kWarmStartChain + static_cast<int>(j), points[j]);
     });
+    std::vector<StudyPoint> out(static_cast<std::size_t>(count));
+    for (int c = 0; c < chains; ++c)
+        for (std::size_t j = 0; j < parts[static_cast<std::size_t>(c)].size(); ++j)
+            out[static_cast<std::size_t>(c * kWarmStartChain) + j] = parts[static_cast<std::size_t>(c)][j];
+    return out;
 }
 
 std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
-                                         const std::vector<double>& values, bool useIpopt, int threads)
+                                         const std::vector<double>& values, bool useIpopt, int threads, bool warmStart)
 {
     StudyOptions o;
     o.solver = useIpopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
     o.threads = threads;
+    o.warmStart = warmStart;
     return runProjectStudy(Project::fromPlanningCase(base), parameter, values, o);
 }
 

@@ -28,6 +28,8 @@ struct StudyPoint {
     double maxViolation = 0.0;
     double maxForce = 0.0;  ///< N (PKM) or N m (arm) over all samples
     int iterations = 0;
+    int innerIterations = 0;  ///< AL: inner (DDP or L-BFGS) iterations
+    bool warmStarted = false;  ///< started from the previous value's plan (StudyOptions::warmStart)
     std::vector<OuterIterationRecord> history;  ///< AL: T, cost and work per outer iteration (empty for Ipopt)
 };
 
@@ -39,9 +41,18 @@ struct StudyOptions {
     PlannerKind solver = PlannerKind::Ipopt;
     int threads = 0;  ///< 0 = one per core (Ipopt solves still run one at a time: see IpoptSolver.h)
     const CancelToken* cancel = nullptr;
-    /// Called after each point with its index and result, serialised, on the thread that solved it.
+    /// Called after each point with its index and result, serialised, on the thread that solved it
+    /// (with warm starts, a chain's points when its last one is done).
     std::function<void(int index, const StudyPoint& point)> done;
+    /// AL: each value starts from the plan of the value before it (when that one succeeded), in
+    /// chains of kWarmStartChain consecutive values; the chains run in parallel. The chains do not
+    /// depend on the thread count, so neither do the results. Off: every value starts from the
+    /// kinematic initial solution. Ipopt always starts cold.
+    bool warmStart = true;
 };
+
+/// Consecutive values of a warm-started study solved one after the other (one job).
+inline constexpr int kWarmStartChain = 4;
 
 /// The most values one study takes: each is a whole plan (a --values list of 10^6 was 10^6 solves).
 inline constexpr std::size_t kMaxStudyValues = 1000;
@@ -53,8 +64,8 @@ inline constexpr std::size_t kMaxStudyValues = 1000;
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
                                         const StudyOptions& options, const IkRun* ik = nullptr);
 
-/// The PKM case `base`, with Ipopt (useIpopt) or the AL.
+/// The PKM case `base`, with Ipopt (useIpopt) or the AL (warm-started unless warmStart is false).
 std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
-                                         const std::vector<double>& values, bool useIpopt, int threads);
+                                         const std::vector<double>& values, bool useIpopt, int threads, bool warmStart = true);
 
 }  // namespace variplan
