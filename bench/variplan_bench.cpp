@@ -11,6 +11,8 @@
 //   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30.
 //   6. planning seed001-hexapod (the 6-DOF Gough-Stewart platform): AL vs Ipopt, N = 10, 30
 //      (`variplan-bench hexapod [--sizes 10,30,100]`), and the cost of one stage's force derivatives.
+//   7. an iota study on seed001-line (AL): warm-started chains vs every value cold, one thread
+//      (`variplan-bench study`).
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
@@ -19,6 +21,7 @@
 #include "planning/IpoptSolver.h"
 #include "planning/Seed001Scenarios.h"
 #include "path/PathShapes.h"
+#include "studies/PlanningStudies.h"
 #include "studies/Seed000Tables.h"
 
 #include <QCoreApplication>
@@ -308,6 +311,32 @@ void hexapodPlanning(const std::vector<int>& sizes)
     std::printf("\n");
 }
 
+/// An iota sweep with the AL, each value from its neighbour's plan (the default) vs every value cold.
+void studyWarmStart()
+{
+    std::printf("7. Study: iota = 1.1^i, i = 0 .. 7, on seed001-line N = 30, AL, one thread: warm-started chains of %d vs cold\n",
+                kWarmStartChain);
+    const PlanningCase base = seed001Case("seed001-line");
+    std::vector<double> values;
+    for (int i = 0; i < 8; ++i) values.push_back(std::pow(1.1, i));
+    std::printf("   %-6s %9s %12s %10s %s\n", "start", "seconds", "inner it.", "budget hit", "objective (first, last)");
+    for (bool warm : {true, false}) {
+        QElapsedTimer t;
+        t.start();
+        const std::vector<StudyPoint> points = runPlanningStudy(base, StudyParameter::Iota, values, false, 1, warm);
+        const double seconds = t.nsecsElapsed() * 1e-9;
+        long long inner = 0;
+        int spent = 0;
+        for (const StudyPoint& pt : points) {
+            inner += pt.innerIterations;
+            if (pt.innerIterations >= AugmentedLagrangianOptions().resolvedTotalInnerIterations()) ++spent;
+        }
+        std::printf("   %-6s %9.3f %12lld %7d/%zu  %.8g, %.8g\n", warm ? "warm" : "cold", seconds, inner, spent, points.size(),
+                    points.front().objective, points.back().objective);
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -315,10 +344,14 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|hexapod|all] [--large] [--sizes N,N,...]
+    // variplan-bench [ik|planning|hexapod|study|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool hexapodOnly = args.contains("hexapod");
+    if (args.contains("study")) {
+        studyWarmStart();
+        return 0;
+    }
     const bool ik = !args.contains("planning") && !hexapodOnly, plan = !args.contains("ik");
     if (ik) {
         const std::vector<Scenario> scenarios = seed000Scenarios();
@@ -352,6 +385,7 @@ int main(int argc, char** argv)
         if (at < 0) {
             armPlanning({10, 30});
             hexapodPlanning({10, 30});
+            studyWarmStart();
         }
     }
     return 0;
