@@ -339,6 +339,14 @@ void MainWindow::buildActions()
     add(run, "planAl", tr("&Plan time-energy (AL)"), QKeySequence(tr("F6")), [this] { plan(PlannerKind::AugmentedLagrangian); });
     add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
     add(run, "compare", tr("&Compare AL with Ipopt"), QKeySequence(tr("F7")), [this] { compare(); });
+    // Re-plans after an edit start from the last AL plan of the same robot and N (issue 8's warm
+    // start: a neighbouring solution is worth far more than the kinematic start; see the README).
+    QAction* warm = run->addAction(tr("&Warm-start AL re-plans from the last plan"));
+    warm->setObjectName("warmStartReplans");
+    warm->setCheckable(true);
+    warm->setChecked(QSettings().value("planner/warmStartReplans", true).toBool());
+    connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
+    actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
         plots_.beginSpeedUp(QString::fromStdString(doc_.project().arm.name));
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
@@ -557,7 +565,11 @@ void MainWindow::plan(PlannerKind solver)
         return;
     }
     plots_.beginPlan(false);
-    runs_.startPlan(p, solver, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+    std::shared_ptr<const Eigen::VectorXd> warm;
+    if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.robot &&
+        al_->succeeded())
+        warm = std::make_shared<const Eigen::VectorXd>(al_->result.z);  // used only when N (the size) is the same
+    runs_.startPlan(p, solver, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr, warm);
 }
 
 void MainWindow::compare()

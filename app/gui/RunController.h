@@ -56,7 +56,9 @@ public:
     ~RunController() override;
 
     void startIk(const Project& project);
-    void startPlan(const Project& project, PlannerKind solver, std::shared_ptr<const IkRun> ik);
+    /// warmStart: the z of the previous AL plan to start from (runPlan's warmStart), or null.
+    void startPlan(const Project& project, PlannerKind solver, std::shared_ptr<const IkRun> ik,
+                   std::shared_ptr<const Eigen::VectorXd> warmStart = nullptr);
     /// The AL, then Ipopt, on the same problem.
     void startCompare(const Project& project, std::shared_ptr<const IkRun> ik);
     /// Seed 000's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.

@@ -90,7 +90,10 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
         };
         o.progress = progress;
         o.cancel = cancel;
-        if (warmStart && warmStart->size() == problem.variableCount()) o.start = *warmStart;
+        if (warmStart && warmStart->size() == problem.variableCount()) {
+            o.start = *warmStart;
+            run.warmStarted = true;
+        }
         run.result = solveTimeEnergy(problem, o);
     }
     describeTrajectory(project, ik, run);
@@ -191,9 +194,10 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
 
 std::string planStatusLine(const PlanRun& run)
 {
-    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s", toString(run.solver).c_str(),
+    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s", toString(run.solver).c_str(),
                   toString(run.result.status).c_str(), run.travelTime, run.work, run.cost,
-                  std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds);
+                  std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds,
+                  run.warmStarted ? format(" (warm start, %d inner iterations)", run.result.innerIterations).c_str() : "");
 }
 
 std::string ikStatusLine(const IkRun& run)

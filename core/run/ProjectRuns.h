@@ -48,6 +48,7 @@ struct PlanRun {
     double work = 0.0;        ///< J, actuator work
     double peakForce = 0.0;   ///< N (PKM) or N m (arm), largest |tau| over the samples
     double pathOffset = 0.0;  ///< arm: largest EE distance from the Cartesian path at a sample, m
+    bool warmStarted = false; ///< AL: started from a neighbouring plan's solution (runPlan's warmStart)
     bool succeeded() const { return result.status == PlanStatus::Optimal || result.status == PlanStatus::Acceptable; }
 };
 

@@ -1,0 +1,177 @@
+// Planning in the window, driven as a user drives it, offscreen: the AL and Ipopt from the Run menu
+// and their comparison, re-plans warm-started from the last plan after an edit, and the hexapod
+// opened, edited and planned. (The rest of the window: test_gui_workbench.)
+#include "GuiTestSupport.h"
+#include "HexapodCanvas.h"
+#include "PkmCanvas.h"
+#include "MainWindow.h"
+#include "PlotPanel.h"
+#include "WindowDriver.h"
+#include "model/GoughStewart.h"
+#include "run/ProjectRuns.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QProcess>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <qcustomplot.h>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+class TestGuiPlanning : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().remove("planner/warmStartReplans");  // the default, whatever an earlier run left
+    }
+
+    void planWithTheAlThenCompareWithIpopt()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("pkm", [](Project& p) {
+            p.robot = ProjectRobot::Pkm;
+            p.pkm.settings.intervals = 10;
+        });
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(w.lastPlan(PlannerKind::AugmentedLagrangian));
+        QVERIFY(runAndWait(w, "compare"));
+        const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian), ip = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(al && ip && al->succeeded() && ip->succeeded());
+        QVERIFY(std::abs(al->result.objective - ip->result.objective) < 1e-3 * ip->result.objective);
+        auto* c = w.plots().panel("AL convergence");
+        QVERIFY(c->pointCount(0) > 0 && c->pointCount(1) > 0);
+        QVERIFY(w.statusSummary().contains("gap"));
+        // The torque plot shows the headless plan's forces.
+        const PlanRun headless = runPlan(w.document().project(), PlannerKind::Ipopt);
+        auto* tp = w.plots().panel("Torques");
+        QCOMPARE(tp->pointCount(0), 11);
+        for (int k = 0; k < 11; ++k) QCOMPARE(tp->value(0, k), headless.samples[static_cast<std::size_t>(k)].tau[0]);
+        // An edit marks the plan stale.
+        w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 0.5; });
+        QVERIFY(w.planIsStale());
+    }
+
+    void aRePlanAfterAnEditStartsFromTheLastPlan()
+    {
+        // Plan the PKM with the AL, change the time weight a little, plan again: the second run
+        // starts from the first plan (the status line says so) and needs far fewer inner
+        // iterations than the same plan from the kinematic start; unticking the Run menu's choice
+        // plans cold again.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("pkm", [](Project& p) {
+            p.robot = ProjectRobot::Pkm;
+            p.pkm.settings.intervals = 10;
+        });
+        QAction* warm = w.action("warmStartReplans");
+        QVERIFY(warm && warm->isCheckable() && warm->isChecked());  // on by default
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(!w.lastPlan(PlannerKind::AugmentedLagrangian)->warmStarted);  // nothing to start from yet
+        QVERIFY(!w.statusSummary().contains("warm start"));
+        w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 1.1; });
+        QVERIFY(runAndWait(w, "planAl"));
+        const auto warmRun = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(warmRun->warmStarted && warmRun->succeeded());
+        QVERIFY2(w.statusSummary().contains("warm start"), qPrintable(w.statusSummary()));
+        const PlanRun cold = runPlan(w.document().project(), PlannerKind::AugmentedLagrangian);
+        QVERIFY2(warmRun->result.innerIterations * 3 < cold.result.innerIterations,  // measured 22 vs 251
+                 qPrintable(QString("%1 warm vs %2 cold").arg(warmRun->result.innerIterations).arg(cold.result.innerIterations)));
+        QVERIFY(std::abs(warmRun->result.objective - cold.result.objective) <= 1e-6 * cold.result.objective);
+        // Off: the same plan from the kinematic start, as the CLI's.
+        warm->trigger();
+        QVERIFY(!warm->isChecked());
+        QVERIFY(runAndWait(w, "planAl"));
+        const auto coldRun = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(!coldRun->warmStarted);
+        QCOMPARE(coldRun->result.innerIterations, cold.result.innerIterations);
+        QVERIFY(!w.statusSummary().contains("warm start"));
+        // A different N cannot reuse the plan: cold, even when asked.
+        warm->trigger();
+        w.document().edit("N", [](Project& p) { p.pkm.settings.intervals = 12; });
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(!w.lastPlan(PlannerKind::AugmentedLagrangian)->warmStarted);
+    }
+
+    void theHexapodOpensEditsAndPlansInTheWindow()
+    {
+        // A hexapod scenario saved by the CLI opens in the window: its editors and canvas show, a
+        // pose edit in the table is one undo step, and an Ipopt plan fills the leg plots and colours
+        // the legs by force.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("hexapod.json");
+        QProcess cli;
+        cli.start(VARIPLAN_CLI, {"export-scenario", "seed001-hexapod", file});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        d.nextFile = file;
+        w.action("open")->trigger();
+        QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join('\n')));
+        QVERIFY(w.document().project().robot == ProjectRobot::Hexapod);
+        QVERIFY(w.hexapodCanvas()->isVisible() && !w.pkmCanvas()->isVisible());
+        QVERIFY(w.findChild<QCheckBox*>("hexapodFriction")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
+        QTableView* poses = w.findChild<QTableView*>("poseTable");
+        QVERIFY(poses && poses->isVisible());
+        QCOMPARE(poses->model()->rowCount(), 3);  // start, target, one passage
+        // Target z (mm) edited in the table: the document holds metres; undo brings it back.
+        const double z = w.document().project().hexapod.settings.target[2];
+        QVERIFY(poses->model()->setData(poses->model()->index(1, 2), "1120", Qt::EditRole));
+        QCOMPARE(w.document().project().hexapod.settings.target[2], 1.12);
+        w.action("undo")->trigger();
+        QCOMPARE(w.document().project().hexapod.settings.target[2], z);
+        // A pose outside the box is marked in its row.
+        QVERIFY(poses->model()->setData(poses->model()->index(0, 0), "900", Qt::EditRole));
+        QVERIFY(poses->model()->data(poses->model()->index(0, 0), Qt::ToolTipRole).toString().contains("pose box"));
+        QVERIFY(!w.action("planIpopt")->isEnabled());
+        w.action("undo")->trigger();
+        QVERIFY(w.action("planIpopt")->isEnabled());
+        // The singularity cost's form: the paper's integrated one by default, per sample on choice.
+        auto* form = w.findChild<QComboBox*>("hexapodDeltaForm");
+        QVERIFY(form && form->isVisible() && form->currentIndex() == 0);
+        form->setCurrentIndex(1);
+        emit form->activated(1);
+        QVERIFY(w.document().project().hexapod.settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::PerSample);
+        w.action("undo")->trigger();
+        QVERIFY(w.document().project().hexapod.settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::Integrated);
+        QCOMPARE(form->currentIndex(), 0);
+        // Plan (Ipopt, a short N) and look at the plots and the canvas.
+        w.document().edit("N", [](Project& p) { p.hexapod.settings.intervals = 8; });
+        QVERIFY(runAndWait(w, "planIpopt"));
+        auto* legs = w.plots().panel("Leg lengths");
+        QCOMPARE(legs->pointCount(0), 9);
+        QCOMPARE(legs->pointCount(5), 9);
+        const auto run = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(run && run->robot == ProjectRobot::Hexapod);
+        QCOMPARE(legs->value(2, 0), legLengths(w.document().project().hexapod.hexapod, Vector6d(run->samples[0].p))[2] * 1e3);
+        QCOMPARE(w.plots().panel("Torques")->pointCount(5), 9);
+        w.showAt(4);
+        QVERIFY(w.hexapodCanvas()->showsForces());
+        QVERIFY((w.hexapodCanvas()->pose() - Vector6d(run->samples[4].p)).norm() == 0.0);
+        // The oblique view turns when dragged.
+        const double before = w.hexapodCanvas()->azimuth();
+        const QPoint c = w.hexapodCanvas()->viewRect(widgets::HexapodCanvas::View::Oblique).center().toPoint();
+        QTest::mousePress(w.hexapodCanvas(), Qt::LeftButton, {}, c);
+        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(40, 0)), QPointF(w.hexapodCanvas()->mapToGlobal(c + QPoint(40, 0))),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(w.hexapodCanvas(), &move);
+        QTest::mouseRelease(w.hexapodCanvas(), Qt::LeftButton, {}, c + QPoint(40, 0));
+        QVERIFY(std::abs(w.hexapodCanvas()->azimuth() - before - 0.4) < 1e-9);
+        w.document().markSaved();
+    }
+
+};
+
+QTEST_MAIN(TestGuiPlanning)
+#include "test_gui_planning.moc"
