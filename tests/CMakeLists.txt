@@ -7,16 +7,6 @@ function(variplan_driver_sanitizers name)
     target_compile_options(${name} PRIVATE -fno-sanitize=undefined)
   endif()
 endfunction()
-# The five drivers whose own code is the heaviest (finite differences and fixed-size AD over the
-# models, 20-57 s each under ASan) are not instrumented at all under the sanitizers: the product code
-# they call still is (it is in variplan_core), so its memory errors are still caught; only the test
-# code's own are not. Measured in the clean-clone CI of 2026-12-14 (24.5 min on this VM, near the
-# 30-minute budget once a fresh machine installs its packages).
-function(variplan_heavy_driver name)
-  if(VARIPLAN_SANITIZE)
-    target_compile_options(${name} PRIVATE -fno-sanitize=all)
-  endif()
-endfunction()
 
 function(variplan_add_test name)
   add_executable(${name} ${name}.cpp)
@@ -46,10 +36,6 @@ variplan_add_test(test_cli)
 target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>"
                                            VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 add_dependencies(test_cli variplan-cli)
-
-foreach(heavy test_dynamics test_gough_stewart test_augmented_lagrangian test_planning test_hexapod_planning)
-  variplan_heavy_driver(${heavy})
-endforeach()
 
 # The window's run controller without the window (Qt Core): runs, supersession, cancel, the feed.
 variplan_add_test(test_run_controller)
