@@ -23,6 +23,17 @@
 using namespace variplan;
 using namespace variplan::gui;
 
+namespace {
+/// The planar PKM at N = 10: a plan takes tens of milliseconds.
+void useSmallPkm(MainWindow& w)
+{
+    w.document().edit("pkm", [](Project& p) {
+        p.robot = ProjectRobot::Pkm;
+        p.pkm.settings.intervals = 10;
+    });
+}
+}  // namespace
+
 class TestGuiPlanning : public QObject {
     Q_OBJECT
 private slots:
@@ -37,10 +48,7 @@ private slots:
         ScriptedDialogs d;
         MainWindow w(&d);
         w.show();
-        w.document().edit("pkm", [](Project& p) {
-            p.robot = ProjectRobot::Pkm;
-            p.pkm.settings.intervals = 10;
-        });
+        useSmallPkm(w);
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY(w.lastPlan(PlannerKind::AugmentedLagrangian));
         QVERIFY(runAndWait(w, "compare"));
@@ -69,10 +77,7 @@ private slots:
         ScriptedDialogs d;
         MainWindow w(&d);
         w.show();
-        w.document().edit("pkm", [](Project& p) {
-            p.robot = ProjectRobot::Pkm;
-            p.pkm.settings.intervals = 10;
-        });
+        useSmallPkm(w);
         QAction* warm = w.action("warmStartReplans");
         QVERIFY(warm && warm->isCheckable() && warm->isChecked());  // on by default
         QVERIFY(runAndWait(w, "planAl"));

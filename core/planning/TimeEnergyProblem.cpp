@@ -401,9 +401,9 @@ Eigen::VectorXd TimeEnergyProblem::initialPoint() const
     return z;
 }
 
-void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& sf) const
+void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& sf, bool atRestToo) const
 {
-    const auto count = static_cast<std::size_t>(n_ + 2);
+    const auto count = static_cast<std::size_t>(atRestToo ? n_ + 2 : n_);
     sf.tau.resize(count);
     sf.jacobian.resize(withDerivatives ? count : 0);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d_);
@@ -439,7 +439,7 @@ void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double
 double TimeEnergyProblem::objective(const Eigen::VectorXd& z) const
 {
     StageForces sf;
-    stageForces(z, false, sf);
+    stageForces(z, false, sf, false);  // the cost sees the stages only
     return objectiveOf(z, sf);
 }
 
@@ -467,7 +467,7 @@ double TimeEnergyProblem::singularityWeight(const Eigen::VectorXd& z, int k) con
 void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& g) const
 {
     StageForces sf;
-    stageForces(z, true, sf);
+    stageForces(z, true, sf, false);
     gradientOf(z, sf, g);
 }
 

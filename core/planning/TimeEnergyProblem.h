@@ -169,12 +169,13 @@ public:
 
 private:
     /// The actuator forces of every stage (and their Jacobians over (q, w, v) when asked): stage k < N
-    /// at (q_k, w_k, v_k); entries N and N + 1 hold the start and the target at rest (v = 0).
+    /// at (q_k, w_k, v_k); entries N and N + 1 (atRestToo: the rows need them, the cost does not)
+    /// hold the start and the target at rest (v = 0).
     struct StageForces {
         std::vector<Eigen::VectorXd> tau;
         std::vector<Eigen::MatrixXd> jacobian;
     };
-    void stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& forces) const;
+    void stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& forces, bool atRestToo = true) const;
     double objectiveOf(const Eigen::VectorXd& z, const StageForces& forces) const;
     void gradientOf(const Eigen::VectorXd& z, const StageForces& forces, Eigen::VectorXd& gradient) const;
     /// The weight of varpi(q_k) in the cost: h_k (integrated; 0 at the last sample) or 1 (per sample).
