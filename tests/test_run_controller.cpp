@@ -94,6 +94,35 @@ private slots:
         QCOMPARE(seen.ik->result.count(IkStatus::Converged), std::size_t(300));
     }
 
+    void aRunSupersededBeforeItStartsNeverRuns()
+    {
+        // A job reaches the run thread only once the GUI thread's posted work (the window's repaint)
+        // is done; a second click in the same pass supersedes the first before it ever starts.
+        RunController controller;
+        Seen seen(controller);
+        controller.startIk(armProject(2000, 1e-9));  // would take seconds if it ran
+        controller.startIk(armProject(300));
+        QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 60000);
+        QTest::qWait(50);
+        QCOMPARE(seen.started, 2);
+        QCOMPARE(seen.finished, 1);
+        QCOMPARE(seen.ikPoints, std::size_t(300));  // nothing of the first run was fed
+        QCOMPARE(seen.ik->result.size(), std::size_t(300));
+    }
+
+    void aRunCancelledBeforeItStartsEndsCancelled()
+    {
+        RunController controller;
+        Seen seen(controller);
+        controller.startIk(armProject(2000, 1e-9));
+        controller.cancel();  // before the event loop hands the job over
+        QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 5000);
+        QVERIFY(seen.cancelled);
+        QCOMPARE(seen.ikFinished, 1);
+        QVERIFY(seen.ik->result.cancelled);
+        QCOMPARE(seen.ik->result.solvedCount(), std::size_t(0));
+    }
+
     void cancelStopsARunAndSaysSo()
     {
         RunController controller;

@@ -1,10 +1,15 @@
 #include "RunController.h"
 
 #include <QCoreApplication>
+#include <QEvent>
 #include <QMetaObject>
 #include <chrono>
 
 namespace variplan::gui {
+
+namespace {
+const QEvent::Type kStartPendingJob = static_cast<QEvent::Type>(QEvent::registerEventType());
+}
 
 RunController::RunController(QObject* parent) : QObject(parent)
 {
@@ -24,6 +29,7 @@ RunController::~RunController()
 
 void RunController::waitForIdle()
 {
+    startPendingJob();  // a launched job not yet handed over runs too: the caller waits for its end
     runThread_.wait();
     QCoreApplication::sendPostedEvents(this);
 }
@@ -59,6 +65,7 @@ void RunController::supersede()
 {
     // A new run supersedes the previous one: cancel it and drop whatever it still sends.
     if (cancel_) cancel_->cancel();
+    pendingJob_ = nullptr;  // launched but not started: it never runs (and frees its IK buffer)
     runThread_.wait();  // a cancelled run stops within one iteration
 }
 
@@ -92,7 +99,8 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
     kind_ = kind;
     drainTimer_.start(kFirstTickMs);
     emit started(kind, what);
-    runThread_.start([this, gen, cancel, kind, body = std::move(body)] {
+    pendingGeneration_ = gen;
+    pendingJob_ = [this, gen, cancel, kind, body = std::move(body)] {
         QString error;
         try {
             body(gen, *cancel);
@@ -106,7 +114,27 @@ void RunController::launch(Kind kind, const QString& what, std::function<void(in
             drainTimer_.stop();
             emit finished(kind, cancelled, error);
         });
-    });
+    };
+    // Posted events run in priority order and a widget's repaint is posted at Qt::LowEventPriority:
+    // below it, the job starts after the layout and the paint that `started` asked for.
+    QCoreApplication::postEvent(this, new QEvent(kStartPendingJob), Qt::LowEventPriority - 1);
+}
+
+bool RunController::event(QEvent* e)
+{
+    if (e->type() != kStartPendingJob) return QObject::event(e);
+    startPendingJob();
+    return true;
+}
+
+void RunController::startPendingJob()
+{
+    if (!pendingJob_) return;
+    std::function<void()> job = std::move(pendingJob_);
+    pendingJob_ = nullptr;
+    // A job launched and superseded before its start never runs (its generation is gone, and so
+    // would be anything it delivered).
+    if (pendingGeneration_ == generation_) runThread_.start(std::move(job));
 }
 
 void RunController::clearIk(LiveIkBatch& b)

@@ -7,6 +7,9 @@
 // solve on two workers ran 80-100 % longer when a tick fell inside it; README). Every run has a generation id: a new
 // run cancels the previous one, and anything the old one still delivers is dropped. Cancel stops
 // any run within one solver iteration; its partial result is delivered, marked cancelled.
+// A run's job reaches the run thread only after the window has laid out and painted what
+// `started` changed (a posted event below the repaint's priority): that drawing then takes no core
+// from the workers (measured: ~1.7 ms of GUI CPU inside a 20 ms two-worker solve; README).
 
 #include "run/ProjectRuns.h"
 #include "studies/PlanningStudies.h"
@@ -99,6 +102,10 @@ private:
     void post(int gen, std::function<void()> f);
     /// The GUI thread's side of post(): runs what the run thread posted, in order.
     Q_INVOKABLE void runPosted();
+    /// Delivers the deferred start (pendingJob_) once the window's posted repaint has run.
+    bool event(QEvent* e) override;
+    /// Hands pendingJob_ to the run thread if it is still the current generation's.
+    void startPendingJob();
     /// A planning progress callback (run thread) that appends to the feed while `gen` is current.
     PlanProgressCallback planFeed(int gen);
 
@@ -125,6 +132,8 @@ private:
     /// The IK solver's pool, kept warm between runs; used only by jobs on runThread_.
     TrajectorySolver ikSolver_;
     RunThread runThread_;  ///< the destructor waits for its job before any member goes
+    std::function<void()> pendingJob_;  ///< launched, waiting for the window's repaint (GUI thread only)
+    int pendingGeneration_ = 0;
     std::shared_ptr<CancelToken> cancel_;
     std::atomic<int> generationCounter_{0};
     int generation_ = 0;
