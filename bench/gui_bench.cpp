@@ -156,7 +156,9 @@ int main(int argc, char** argv)
         timespec cpu0{}, cpu1{};
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
         clock.start();
+        app.watching = true;
         runAndWait(w, "solveIk");
+        app.watching = false;
         const double runSeconds = clock.nsecsElapsed() * 1e-9;
         clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
         QObject::disconnect(c1);
@@ -177,6 +179,22 @@ int main(int argc, char** argv)
                     gaps.empty() ? 0.0 : *std::max_element(gaps.begin(), gaps.end()) * 1e3);
         std::printf("   GUI thread CPU %.0f ms (%.1f ms per replot), inside this plot's replot %.0f ms\n", guiCpu * 1e3,
                     replotTimes.empty() ? 0.0 : guiCpu * 1e3 / replotTimes.size(), replotBusy * 1e3);
+        if (std::getenv("VARIPLAN_BENCH_EVENTS")) {
+            for (const auto& [key, ms] : app.cpuByEvent) std::printf("       %-50s %8.2f ms\n", key.c_str(), ms);
+            app.cpuByEvent.clear();
+        }
+        // What that drawing costs the solve: the same run headless and from the window, alternating
+        // (both cores to the workers; the GUI thread replots ~27 times a second beside them).
+        std::vector<double> headless, live;
+        IkRun headlessRun;
+        for (int r = 0; r < 5; ++r) {
+            runIkInto(w.document().project(), headlessRun);
+            headless.push_back(headlessRun.result.wallSeconds);
+            runAndWait(w, "solveIk");
+            live.push_back(w.lastIk()->result.wallSeconds);
+        }
+        std::printf("   the same solve headless %.0f ms, from the window drawing live %.0f ms (%+.1f %%), medians of 5\n",
+                    median(headless) * 1e3, median(live) * 1e3, 100 * (median(live) / median(headless) - 1));
 
     }
     if (runs(3)) {

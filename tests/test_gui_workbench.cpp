@@ -22,6 +22,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QProcess>
@@ -141,6 +142,26 @@ private slots:
         series.begin(g, 150, 100);
         QVERIFY(!series.binned());
         QCOMPARE(g->dataCount(), 150);
+
+        // A scatter graph shows its bins as a band (one thin polyline), and its markers again at the end.
+        QCPGraph* dots = plot.addGraph();
+        dots->setLineStyle(QCPGraph::lsNone);
+        dots->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, 3));
+        dots->setPen(QPen(Qt::blue, 1.6));
+        widgets::LiveSeries scatter;
+        scatter.begin(dots, 10000, 100);
+        QCOMPARE(dots->lineStyle(), QCPGraph::lsLine);
+        QCOMPARE(dots->scatterStyle().shape(), QCPScatterStyle::ssNone);
+        QCOMPARE(dots->pen().widthF(), 1.0);
+        scatter.begin(dots, 10000, 100);  // a run that never finished, then a new one: still a band
+        QCOMPARE(dots->lineStyle(), QCPGraph::lsLine);
+        scatter.finish();
+        QCOMPARE(dots->lineStyle(), QCPGraph::lsNone);
+        QCOMPARE(dots->scatterStyle().shape(), QCPScatterStyle::ssSquare);
+        QCOMPARE(dots->pen().widthF(), 1.6);
+        QVERIFY(dots->antialiased());
+        scatter.begin(dots, 150, 100);  // not binned: markers throughout
+        QCOMPARE(dots->scatterStyle().shape(), QCPScatterStyle::ssSquare);
     }
 
     void aLargeLiveSolveEndsWithEveryPointPlotted()
@@ -160,6 +181,62 @@ private slots:
             QCOMPARE(errors->value(0, i), headless.result.points[static_cast<std::size_t>(i)].error * 1e3);
             QCOMPARE(joints->value(1, i), headless.result.joints(1, i) * 180.0 / M_PI);
         }
+    }
+
+    void aPlotInAHiddenTabIsDrawnWhenShownNotDuringTheRun()
+    {
+        // The plot docks are tabbed: only the raised one is on screen, and only it replots while
+        // a run feeds points; another is drawn once, when the user brings it forward.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        makeSmall(w, 20000);
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* errors = w.plots().panel("Error and iterations");
+        auto* joints = w.plots().panel("Joint angles");
+        const auto onScreen = [](widgets::PlotPanel* p) { return !p->plot()->visibleRegion().isEmpty(); };
+        QVERIFY(onScreen(errors));
+        QVERIFY(!onScreen(joints));  // a tab behind: Qt moves it out of the window, it does not hide it
+        int errorReplots = 0, jointReplots = 0;
+        connect(errors->plot(), &QCustomPlot::beforeReplot, [&] { ++errorReplots; });
+        connect(joints->plot(), &QCustomPlot::beforeReplot, [&] { ++jointReplots; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QTest::qWait(50);  // a queued replot would have run by now
+        QVERIFY(errorReplots > 0);
+        QCOMPARE(jointReplots, 0);
+        auto* dock = qobject_cast<QDockWidget*>(joints->parentWidget());
+        QVERIFY(dock);
+        dock->raise();
+        QTRY_VERIFY(onScreen(joints));
+        QTRY_COMPARE(jointReplots, 1);  // drawn as it comes on screen, from the finished run's data
+        QCOMPARE(joints->pointCount(1), 20000);
+        QVERIFY(joints->plot()->yAxis->range().size() > 10.0);  // its axes follow the data (not the default 0..5)
+        QTest::qWait(50);
+        QCOMPARE(jointReplots, 1);  // once
+
+        // A closed floating dock, opened again at its size, is redrawn on its first paint.
+        auto* workers = w.plots().panel("Workers");
+        auto* workersDock = qobject_cast<QDockWidget*>(workers->parentWidget());
+        workersDock->setFloating(true);
+        workersDock->resize(500, 300);
+        QTRY_VERIFY(onScreen(workers));
+        workersDock->close();
+        QTRY_VERIFY(!workers->plot()->isVisible());
+        int workerReplots = 0;
+        connect(workers->plot(), &QCustomPlot::beforeReplot, [&] { ++workerReplots; });
+        w.document().edit("two workers", [](Project& p) { p.arm.trajectory.threads = 2; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QTest::qWait(50);
+        QCOMPARE(workerReplots, 0);
+        workersDock->show();
+        QTRY_COMPARE(workerReplots, 1);
+        auto* bars = qobject_cast<QCPBars*>(workers->plot()->plottable(0));
+        QVERIFY(bars);
+        double shares = 0.0;
+        for (auto it = bars->data()->constBegin(); it != bars->data()->constEnd(); ++it) shares += it->value;
+        QCOMPARE(shares, 20000.0);  // every point counted to a worker
+        QVERIFY(workers->plot()->yAxis->range().upper >= bars->data()->constBegin()->value);
     }
 
     void pointsRecolouredOneBatchAtATimeLookAsIfRedrawnWhole()

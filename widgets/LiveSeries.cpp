@@ -33,6 +33,8 @@ void LiveSeries::prepare(QSharedPointer<Container>& c, int count, int binSize, i
 
 void LiveSeries::begin(QCPGraph* graph, int n, int maxBins)
 {
+    if (graph_ == graph) showMarkersAgain();  // a run that never finished: the graph's own style back
+    scatterWhileFull_.reset();
     graph_ = graph;
     n_ = std::max(0, n);
     binSize_ = n_ <= 2 * maxBins ? 1 : (n_ + maxBins - 1) / maxBins;
@@ -45,6 +47,19 @@ void LiveSeries::begin(QCPGraph* graph, int n, int maxBins)
         prepare(bins_, 2 * bins, binSize_, n_);
         binData_ = &*bins_->begin();
         graph_->setData(bins_);
+        // A scatter graph shows its bins as the band between their extremes (one polyline): the
+        // same pixels' extent, at a fraction of the cost of a marker per bin end (measured, README).
+        if (graph_->scatterStyle().shape() != QCPScatterStyle::ssNone && graph_->lineStyle() == QCPGraph::lsNone) {
+            scatterWhileFull_ = graph_->scatterStyle();
+            graph_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssNone));
+            graph_->setLineStyle(QCPGraph::lsLine);
+            penWhileFull_ = graph_->pen();
+            QPen thin = graph_->pen();
+            thin.setWidthF(1.0);
+            graph_->setPen(thin);
+            antialiasedWhileFull_ = graph_->antialiased();
+            graph_->setAntialiased(false);
+        }
     } else {
         binData_ = nullptr;
         graph_->setData(full_);
@@ -69,7 +84,19 @@ void LiveSeries::set(int index, double value)
 void LiveSeries::finish()
 {
     if (graph_ && binSize_ > 1) graph_->setData(full_);
+    showMarkersAgain();
     binSize_ = 1;
+}
+
+void LiveSeries::showMarkersAgain()
+{
+    if (graph_ && scatterWhileFull_) {
+        graph_->setLineStyle(QCPGraph::lsNone);
+        graph_->setScatterStyle(*scatterWhileFull_);
+        graph_->setPen(penWhileFull_);
+        graph_->setAntialiased(antialiasedWhileFull_);
+    }
+    scatterWhileFull_.reset();
 }
 
 }  // namespace variplan::widgets

@@ -8,13 +8,11 @@
 // the pixel as long as a bin is narrower than one. Both containers are reused by the next run of
 // the same size (no fresh pages: their first-touch faults cost more than the writes).
 
+#include <QPointer>
 #include <QSharedPointer>
 #include <limits>
-
-class QCPGraph;
-class QCPGraphData;
-template <class DataType>
-class QCPDataContainer;
+#include <optional>
+#include <qcustomplot.h>
 
 namespace variplan::widgets {
 
@@ -37,12 +35,19 @@ private:
     /// A container of `keys` points with NaN values, reusing `c` when the keys already match.
     static void prepare(QSharedPointer<Container>& c, int count, int binSize, int n);
 
-    QCPGraph* graph_ = nullptr;
+    /// A scatter graph drawn as a band gets its markers, pen and antialiasing back.
+    void showMarkersAgain();
+
+    QPointer<QCPGraph> graph_;  ///< null once its plot deletes it (a new run clears the plot)
     int n_ = 0, binSize_ = 1;
     QSharedPointer<Container> full_, bins_;
     QCPGraphData* fullData_ = nullptr;  ///< first point of full_, cached: set() runs once per point
     QCPGraphData* binData_ = nullptr;
     double min_ = std::numeric_limits<double>::infinity(), max_ = -std::numeric_limits<double>::infinity();
+    /// A scatter graph drawn as a band while binned: its markers, given back by finish().
+    std::optional<QCPScatterStyle> scatterWhileFull_;
+    QPen penWhileFull_;
+    bool antialiasedWhileFull_ = true;
 };
 
 }  // namespace variplan::widgets

@@ -34,6 +34,8 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
     plot_->legend->setBrush(QColor(255, 255, 255, 210));
     plot_->setMinimumSize(320, 220);
     connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { crossHairAt(e->position()); });
+    // Any replot (QCustomPlot's own on a resize too) brings the buffers up to date.
+    connect(plot_, &QCustomPlot::beforeReplot, this, [this] { staleWhileHidden_ = false; });
 }
 
 QString PlotPanel::crossHairAt(QPointF pixel)
@@ -59,6 +61,12 @@ QString PlotPanel::crossHairAt(QPointF pixel)
 
 bool PlotPanel::eventFilter(QObject* watched, QEvent* event)
 {
+    if (watched == plot_ && event->type() == QEvent::Paint && staleWhileHidden_) {
+        // Coming on screen (its tab raised, its dock opened, a grab): its layers are drawn into
+        // their buffers now, so this very paint shows the current data.
+        staleWhileHidden_ = false;
+        plot_->replot(QCustomPlot::rpQueuedRefresh);
+    }
     if (watched == plot_ && event->type() == QEvent::Leave) {
         crossX_->setVisible(false);
         crossY_->setVisible(false);
@@ -82,6 +90,7 @@ QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, boo
         g->setLineStyle(QCPGraph::lsNone);
         // Squares, not discs: a disc is a curve to stroke, and 10^5 of them cost a replot most of its time.
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, colour, colour, 3));
+        g->setAntialiasedScatters(false);  // axis-aligned squares look the same without
     }
     g->setAdaptiveSampling(true);
     return g;
@@ -108,6 +117,16 @@ void PlotPanel::clearAll()
 void PlotPanel::refresh()
 {
     plot_->rescaleAxes();
+    replot();
+}
+
+void PlotPanel::replot()
+{
+    // A tab behind another is not hidden but moved out of the window: nothing of it is visible.
+    if (!plot_->isVisible() || plot_->visibleRegion().isEmpty()) {
+        staleWhileHidden_ = true;
+        return;
+    }
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 

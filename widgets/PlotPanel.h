@@ -28,6 +28,10 @@ public:
     void clearAll();
     /// Rescales the axes to the data and replots once at the next event-loop turn.
     void refresh();
+    /// Replots once at the next event-loop turn if the panel is on screen; a hidden one (a tab
+    /// behind another, a closed dock) is drawn when it is shown. During a live run only the
+    /// visible plot costs the GUI thread, and so the workers a core (measured, README).
+    void replot();
     /// Number of points of graph i (0 when it does not exist): what a test compares with the core.
     int pointCount(int i) const;
     double value(int i, int k) const;
@@ -49,6 +53,7 @@ private:
     QLabel* readout_;
     QCPItemStraightLine* crossX_;  ///< the cross-hair: kept across clearAll()
     QCPItemStraightLine* crossY_;
+    bool staleWhileHidden_ = false;  ///< a replot was asked for while hidden
 };
 
 }  // namespace variplan::widgets

@@ -108,6 +108,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     progress_ = new QProgressBar;
     progress_->setMaximumWidth(220);
     elapsed_ = new QLabel;
+    // A fixed size: a label whose text changes on every tick would otherwise lay the whole window
+    // out again each time (measured: ~0.5 ms of the GUI thread per tick during a run).
+    elapsed_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    elapsed_->setFixedSize(elapsed_->fontMetrics().horizontalAdvance(QStringLiteral("000000.00 s")) + 8, elapsed_->sizeHint().height());
     summary_ = new QLabel(tr("Ready"));
     summary_->setObjectName("runSummary");
     validation_ = new QLabel;

@@ -131,7 +131,7 @@ void PlotBoard::replotIk()
     for (int i = 0; i < ws.size(); ++i) ws[i] = i;
     bars->setData(ws, workerPoints_);
     w->refresh();
-    for (auto* p : {e, j}) p->plot()->replot(QCustomPlot::rpQueuedReplot);
+    for (auto* p : {e, j}) p->replot();
 }
 
 void PlotBoard::addIkBatch(const LiveIkBatch& b)
@@ -330,7 +330,7 @@ void PlotBoard::setPlanStale(bool stale)
     for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) {
         auto* p = panel(name);
         if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the set-up changed since this plan") : QString());
-        p->plot()->replot(QCustomPlot::rpQueuedReplot);
+        p->replot();
     }
 }
 
