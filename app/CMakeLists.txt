@@ -46,6 +46,7 @@ add_library(variplan_gui STATIC
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
   gui/MainWindow.h gui/MainWindow.cpp
+  gui/ProjectFiles.h gui/ProjectFiles.cpp
   gui/WindowDriver.h gui/WindowDriver.cpp
   gui/ScreenshotCommand.h gui/ScreenshotCommand.cpp
   gui/BatchJob.h gui/BatchJob.cpp

@@ -40,7 +40,6 @@ namespace {
 const QRgb kWorkerColours[] = {qRgb(31, 119, 180), qRgb(255, 127, 14), qRgb(44, 160, 44), qRgb(148, 103, 189),
                                qRgb(140, 86, 75), qRgb(227, 119, 194), qRgb(23, 190, 207), qRgb(188, 189, 34)};
 constexpr QRgb kUnreachable = qRgb(220, 20, 30);
-const char* kProjectFilter = "VariPlan projects (*.json);;All files (*)";
 
 QVector<QPointF> toQt(const std::vector<Point2>& v)
 {
@@ -102,6 +101,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(scrub_, &QSlider::valueChanged, this, &MainWindow::showAt);
 
     editors_ = new ProjectEditors(doc_, this);
+    files_ = new ProjectFiles(doc_, *dialogs_, this);
+    connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
+    connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
+    connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshFromDocument);
     buildActions();
     buildDocks();
 
@@ -255,7 +258,6 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
-    rebuildRecentMenu();
     refreshFromDocument();
 }
 
@@ -288,22 +290,15 @@ void MainWindow::buildActions()
     };
     QMenu* file = menuBar()->addMenu(tr("&File"));
     add(file, "new", tr("&New"), QKeySequence::New, [this] {
-        if (maybeSave()) { doc_.reset(Project::defaults(), {}); ik_.reset(); al_.reset(); ipopt_.reset(); solveIk(); }
+        if (files_->maybeSave()) { doc_.reset(Project::defaults(), {}); ik_.reset(); al_.reset(); ipopt_.reset(); solveIk(); }
     });
-    add(file, "open", tr("&Open..."), QKeySequence::Open, [this] {
-        if (!maybeSave()) return;
-        const QString f = dialogs_->openFile(this, tr("Open project"), QSettings().value("lastDir").toString(), kProjectFilter);
-        if (!f.isEmpty()) openProject(f);
-    });
-    recentMenu_ = file->addMenu(tr("Open &Recent"));
-    add(file, "save", tr("&Save"), QKeySequence::Save, [this] { save(); });
-    add(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] {
-        const QString f = dialogs_->saveFile(this, tr("Save project"), QSettings().value("lastDir").toString(), kProjectFilter);
-        if (!f.isEmpty()) saveProjectAs(f);
-    });
+    add(file, "open", tr("&Open..."), QKeySequence::Open, [this] { files_->askAndOpen(); });
+    files_->attachRecentMenu(file->addMenu(tr("Open &Recent")));
+    add(file, "save", tr("&Save"), QKeySequence::Save, [this] { files_->save(); });
+    add(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] { files_->askAndSaveAs(); });
     file->addSeparator();
     add(file, "importCsv", tr("&Import path CSV..."), QKeySequence(), [this] {
-        const QString f = dialogs_->openFile(this, tr("Import path (x,y per line, m)"), QSettings().value("lastDir").toString(), "CSV (*.csv);;All files (*)");
+        const QString f = files_->askOpenFile(tr("Import path (x,y per line, m)"), "CSV (*.csv);;All files (*)");
         if (f.isEmpty()) return;
         doc_.edit(tr("Import path CSV"), [&f](Project& p) {
             p.arm.pathSpec.type = "csv";
@@ -312,15 +307,15 @@ void MainWindow::buildActions()
         solveIk();
     });
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
-        const QString f = dialogs_->saveFile(this, tr("Export joints CSV"), QSettings().value("lastDir").toString(), "CSV (*.csv)");
+        const QString f = files_->askExportFile(tr("Export joints CSV"), "CSV (*.csv)");
         if (!f.isEmpty()) exportJointsCsv(f);
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const QString f = dialogs_->saveFile(this, tr("Export plan CSV"), QSettings().value("lastDir").toString(), "CSV (*.csv)");
+        const QString f = files_->askExportFile(tr("Export plan CSV"), "CSV (*.csv)");
         if (!f.isEmpty()) exportPlanCsv(f);
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
-        const QString d = dialogs_->chooseDirectory(this, tr("Export every plot as PNG and PDF"), QSettings().value("lastDir").toString());
+        const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
         if (!d.isEmpty()) summary_->setText(tr("%1 plot files written to %2").arg(exportPlots(d).size()).arg(d));
     });
     file->addSeparator();
@@ -699,73 +694,28 @@ void MainWindow::animate()
     }
 }
 
-bool MainWindow::openProject(const QString& file)
-{
-    try {
-        Project p = loadProject(file.toStdString());
-        doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
-        ik_.reset();
-        al_.reset();
-        ipopt_.reset();
-        planStale_ = false;
-        addRecent(file);
-        QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
-        summary_->setText(tr("Opened %1").arg(file));
-        if (p.robot == ProjectRobot::SerialArm) solveIk();
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_->showError(this, tr("Open project"), QString::fromUtf8(e.what()));
-        return false;
-    }
-}
+bool MainWindow::openProject(const QString& file) { return files_->open(file); }
+bool MainWindow::saveProjectAs(const QString& file) { return files_->saveAs(file); }
 
-bool MainWindow::saveProjectAs(const QString& file)
+void MainWindow::onProjectOpened()
 {
-    try {
-        saveProjectFile(doc_.project(), file.toStdString());
-        doc_.setFileName(file);
-        doc_.markSaved();
-        addRecent(file);
-        QSettings().setValue("lastDir", QFileInfo(file).absolutePath());
-        summary_->setText(tr("Saved %1").arg(file));
-        refreshFromDocument();
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_->showError(this, tr("Save project"), QString::fromUtf8(e.what()));
-        return false;
-    }
-}
-
-bool MainWindow::save()
-{
-    if (doc_.fileName().isEmpty()) {
-        const QString f = dialogs_->saveFile(this, tr("Save project"), QSettings().value("lastDir").toString(), kProjectFilter);
-        return !f.isEmpty() && saveProjectAs(f);
-    }
-    return saveProjectAs(doc_.fileName());
-}
-
-bool MainWindow::writeExport(const QString& file, const QString& what, const std::function<std::string()>& text)
-{
-    try {
-        writeFileAtomically(file.toStdString(), text());
-        summary_->setText(tr("%1 written: %2").arg(what, file));
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_->showError(this, tr("Export %1").arg(what), QString::fromUtf8(e.what()));
-        return false;
-    }
+    // Results of the previous project are gone with it; an arm path is solved at once.
+    ik_.reset();
+    al_.reset();
+    ipopt_.reset();
+    planStale_ = false;
+    if (doc_.project().robot == ProjectRobot::SerialArm) solveIk();
 }
 
 bool MainWindow::exportJointsCsv(const QString& file)
 {
-    return ik_ && writeExport(file, tr("joints CSV"), [this] { return jointCsvText(ik_->path, ik_->result); });
+    return ik_ && files_->writeExport(file, tr("joints CSV"), [this] { return jointCsvText(ik_->path, ik_->result); });
 }
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
     const auto run = shownRun();
-    return run && writeExport(file, tr("plan CSV"), [this, run] { return planCsvText(doc_.project(), *run); });
+    return run && files_->writeExport(file, tr("plan CSV"), [this, run] { return planCsvText(doc_.project(), *run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)
@@ -780,55 +730,14 @@ QStringList MainWindow::exportPlots(const QString& dir)
     return files;
 }
 
-bool MainWindow::maybeSave()
-{
-    if (!doc_.isModified()) return true;
-    switch (dialogs_->askUnsaved(this, doc_.fileName().isEmpty() ? tr("The project") : QFileInfo(doc_.fileName()).fileName())) {
-    case Dialogs::Unsaved::Save: return save();
-    case Dialogs::Unsaved::Discard: return true;
-    case Dialogs::Unsaved::Cancel: return false;
-    }
-    return false;
-}
-
 void MainWindow::offerRecovery()
 {
-    if (!autosave_) return;
-    if (autosave_->hasRecovery() && dialogs_->askRecover(this, autosave_->recoveryTime())) {
-        try {
-            Project p = loadProject(autosave_->recoveryFile().toStdString());
-                doc_.reset(p, {});
-            doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
-            summary_->setText(tr("Recovered the autosaved project"));
-        } catch (const std::exception& e) {
-            dialogs_->showError(this, tr("Recover"), QString::fromUtf8(e.what()));
-        }
-    }
-    autosave_->begin();
-}
-
-void MainWindow::addRecent(const QString& file)
-{
-    QSettings s;
-    QStringList recent = s.value("recentFiles").toStringList();
-    recent.removeAll(file);
-    recent.prepend(file);
-    while (recent.size() > 8) recent.removeLast();
-    s.setValue("recentFiles", recent);
-    rebuildRecentMenu();
-}
-
-void MainWindow::rebuildRecentMenu()
-{
-    recentMenu_->clear();
-    for (const QString& f : QSettings().value("recentFiles").toStringList())
-        recentMenu_->addAction(f, this, [this, f] { if (maybeSave()) openProject(f); });
-    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+    if (autosave_) files_->offerRecovery(*autosave_);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)
 {
-    if (!maybeSave()) {
+    if (!files_->maybeSave()) {
         event->ignore();
         return;
     }

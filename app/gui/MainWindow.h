@@ -8,6 +8,7 @@
 #include "PlotBoard.h"
 #include "ProjectDocument.h"
 #include "ProjectEditors.h"
+#include "ProjectFiles.h"
 #include "RunController.h"
 
 #include <QElapsedTimer>
@@ -86,12 +87,7 @@ private:
     void liveResolve();
     void colourPoints();
     void updatePlanDrawing();
-    /// Writes an export atomically; reports success in the status bar, failure in a dialog.
-    bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
-    bool maybeSave();
-    bool save();
-    void addRecent(const QString& file);
-    void rebuildRecentMenu();
+    void onProjectOpened();
     void animate();
 
     std::unique_ptr<Dialogs> ownDialogs_;
@@ -100,6 +96,7 @@ private:
     RunController runs_;
     PlotBoard plots_;
     std::unique_ptr<Autosave> autosave_;
+    ProjectFiles* files_ = nullptr;  ///< a child of the window
     QTimer playTimer_, replayTimer_;
     QElapsedTimer runClock_;
 
@@ -113,7 +110,6 @@ private:
     QSpinBox* replayPace_ = nullptr;
     QLabel* scrubLabel_ = nullptr;
     QMap<QString, QAction*> actions_;
-    QMenu* recentMenu_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* elapsed_ = nullptr;
     QLabel* summary_ = nullptr;

@@ -1,0 +1,154 @@
+#include "ProjectFiles.h"
+
+#include "io/FileIo.h"
+
+#include <QFileInfo>
+#include <QMenu>
+#include <QSettings>
+
+namespace variplan::gui {
+
+namespace {
+const char* kProjectFilter = "VariPlan projects (*.json);;All files (*)";
+constexpr int kRecentFiles = 8;
+}  // namespace
+
+ProjectFiles::ProjectFiles(ProjectDocument& document, Dialogs& dialogs, QWidget* window)
+    : QObject(window), doc_(document), dialogs_(dialogs), window_(window)
+{
+}
+
+QString ProjectFiles::lastDirectory() const { return QSettings().value("lastDir").toString(); }
+
+bool ProjectFiles::open(const QString& file)
+{
+    try {
+        Project p = loadProject(file.toStdString());
+        doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
+        remember(file);
+        emit status(tr("Opened %1").arg(file));
+        emit opened();
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_.showError(window_, tr("Open project"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+void ProjectFiles::askAndOpen()
+{
+    if (!maybeSave()) return;
+    const QString f = askOpenFile(tr("Open project"), kProjectFilter);
+    if (!f.isEmpty()) open(f);
+}
+
+bool ProjectFiles::saveAs(const QString& file)
+{
+    try {
+        saveProjectFile(doc_.project(), file.toStdString());
+        doc_.setFileName(file);
+        doc_.markSaved();
+        remember(file);
+        emit status(tr("Saved %1").arg(file));
+        emit saved();
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_.showError(window_, tr("Save project"), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool ProjectFiles::save()
+{
+    if (doc_.fileName().isEmpty()) {
+        const QString f = dialogs_.saveFile(window_, tr("Save project"), lastDirectory(), kProjectFilter);
+        return !f.isEmpty() && saveAs(f);
+    }
+    return saveAs(doc_.fileName());
+}
+
+void ProjectFiles::askAndSaveAs()
+{
+    const QString f = dialogs_.saveFile(window_, tr("Save project"), lastDirectory(), kProjectFilter);
+    if (!f.isEmpty()) saveAs(f);
+}
+
+bool ProjectFiles::maybeSave()
+{
+    if (!doc_.isModified()) return true;
+    switch (dialogs_.askUnsaved(window_, doc_.fileName().isEmpty() ? tr("The project") : QFileInfo(doc_.fileName()).fileName())) {
+    case Dialogs::Unsaved::Save: return save();
+    case Dialogs::Unsaved::Discard: return true;
+    case Dialogs::Unsaved::Cancel: return false;
+    }
+    return false;
+}
+
+bool ProjectFiles::writeExport(const QString& file, const QString& what, const std::function<std::string()>& text)
+{
+    try {
+        writeFileAtomically(file.toStdString(), text());
+        emit status(tr("%1 written: %2").arg(what, file));
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_.showError(window_, tr("Export %1").arg(what), QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+QString ProjectFiles::askExportFile(const QString& title, const QString& filter)
+{
+    return dialogs_.saveFile(window_, title, lastDirectory(), filter);
+}
+
+QString ProjectFiles::askDirectory(const QString& title) { return dialogs_.chooseDirectory(window_, title, lastDirectory()); }
+
+QString ProjectFiles::askOpenFile(const QString& title, const QString& filter)
+{
+    return dialogs_.openFile(window_, title, lastDirectory(), filter);
+}
+
+void ProjectFiles::offerRecovery(Autosave& autosave)
+{
+    if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime())) {
+        try {
+            Project p = loadProject(autosave.recoveryFile().toStdString());
+            doc_.reset(p, {});
+            doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
+            emit status(tr("Recovered the autosaved project"));
+            emit opened();
+        } catch (const std::exception& e) {
+            dialogs_.showError(window_, tr("Recover"), QString::fromUtf8(e.what()));
+        }
+    }
+    autosave.begin();
+}
+
+void ProjectFiles::attachRecentMenu(QMenu* menu)
+{
+    recentMenu_ = menu;
+    rebuildRecentMenu();
+}
+
+void ProjectFiles::remember(const QString& file)
+{
+    QSettings s;
+    QStringList recent = s.value("recentFiles").toStringList();
+    recent.removeAll(file);
+    recent.prepend(file);
+    while (recent.size() > kRecentFiles) recent.removeLast();
+    s.setValue("recentFiles", recent);
+    s.setValue("lastDir", QFileInfo(file).absolutePath());
+    rebuildRecentMenu();
+}
+
+void ProjectFiles::rebuildRecentMenu()
+{
+    if (!recentMenu_) return;
+    recentMenu_->clear();
+    for (const QString& f : QSettings().value("recentFiles").toStringList())
+        recentMenu_->addAction(f, this, [this, f] { if (maybeSave()) open(f); });
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+}  // namespace variplan::gui

@@ -1,0 +1,64 @@
+#pragma once
+// The window's file handling, apart from its runs and drawing: open, save, save as, the
+// unsaved-changes question, the recent-files menu and the last directory (QSettings), the offer of
+// an autosave after a crash, and atomic exports. Questions and errors go through the Dialogs seam
+// (no test blocks on a modal); what succeeded is reported through `status`.
+
+#include "Autosave.h"
+#include "Dialogs.h"
+#include "ProjectDocument.h"
+
+#include <QObject>
+#include <functional>
+#include <string>
+
+class QMenu;
+class QWidget;
+
+namespace variplan::gui {
+
+class ProjectFiles : public QObject {
+    Q_OBJECT
+public:
+    ProjectFiles(ProjectDocument& document, Dialogs& dialogs, QWidget* window);
+
+    /// Loads a project or scenario file into the document (a scenario gets no file name: saving
+    /// asks for one); errors in a dialog, the document untouched.
+    bool open(const QString& file);
+    /// Asks whether to save unsaved changes, then for a file, and opens it.
+    void askAndOpen();
+    bool saveAs(const QString& file);
+    /// Saves to the document's file, asking for a name when it has none.
+    bool save();
+    void askAndSaveAs();
+    /// True when the document may be replaced: nothing unsaved, or saved / discarded on request.
+    bool maybeSave();
+    /// Writes `text()` to `file` atomically (QSaveFile: a failure keeps the previous file).
+    bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
+    /// Asks for a file to save an export to (empty when cancelled).
+    QString askExportFile(const QString& title, const QString& filter);
+    QString askDirectory(const QString& title);
+    QString askOpenFile(const QString& title, const QString& filter);
+    /// Offers the autosave of a crashed session back, then starts autosaving.
+    void offerRecovery(Autosave& autosave);
+    /// Fills `menu` with the recent files now and after every open and save.
+    void attachRecentMenu(QMenu* menu);
+    QString lastDirectory() const;
+
+signals:
+    /// The document holds a project from a file (or a recovered autosave).
+    void opened();
+    void saved();
+    void status(const QString& message);
+
+private:
+    void remember(const QString& file);  ///< recent list and last directory
+    void rebuildRecentMenu();
+
+    ProjectDocument& doc_;
+    Dialogs& dialogs_;
+    QWidget* window_;
+    QMenu* recentMenu_ = nullptr;
+};
+
+}  // namespace variplan::gui
