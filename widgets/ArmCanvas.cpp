@@ -26,7 +26,7 @@ void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
     const bool first = path_.isEmpty() && !points.isEmpty();
     path_ = points;
     screenPath_.clear();
-    pathValid_ = dotsValid_ = false;
+    backgroundValid_ = dotsValid_ = false;
     if (first) fitAll();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
@@ -102,14 +102,31 @@ void prepareLayer(QImage& image, const QWidget& widget)
 }
 }  // namespace
 
-void ArmCanvas::rebuildPathLayer()
+void ArmCanvas::rebuildBackgroundLayer()
 {
-    // One polyline; a vertex on the pixel of the one before it is skipped (at 10^5 points most are).
-    prepareLayer(pathLayer_, *this);
-    pathValid_ = true;
-    ensureScreenPath();
-    QPainter p(&pathLayer_);
+    // Opaque, so a repaint copies it instead of blending it.
+    const qreal dpr = devicePixelRatioF();
+    const QSize pixels = (QSizeF(size()) * dpr).toSize();
+    if (background_.size() != pixels) background_ = QImage(pixels, QImage::Format_RGB32);
+    background_.setDevicePixelRatio(dpr);
+    backgroundValid_ = true;
+    QPainter p(&background_);
     p.setRenderHint(QPainter::Antialiasing);
+    paintGrid(p);
+    // Workspace annulus.
+    if (reach_ > 0) {
+        QPainterPath ring;
+        const QPointF o = toScreen({0, 0});
+        const double R = reach_ * pixelsPerMetre(), r = inner_ * pixelsPerMetre();
+        ring.addEllipse(o, R, R);
+        if (r > 0) ring.addEllipse(o, r, r);
+        p.fillPath(ring, QColor(70, 130, 200, 22));
+        p.setPen(QPen(QColor(70, 130, 200, 120), 1, Qt::DashLine));
+        p.drawPath(ring);
+    }
+    if (path_.isEmpty()) return;
+    // One polyline; a vertex on the pixel of the one before it is skipped (at 10^5 points most are).
+    ensureScreenPath();
     QPolygonF line;
     QPoint lastPixel(INT_MIN, INT_MIN);
     for (qsizetype i = 0; i < path_.size(); ++i) {
@@ -136,6 +153,7 @@ void ArmCanvas::setRobot(const QVector<QPointF>& j) { robot_ = j; update(); }
 void ArmCanvas::setWorkspace(double inner, double reach)
 {
     const bool changed = reach != reach_;
+    if (inner != inner_ || reach != reach_) backgroundValid_ = false;
     inner_ = inner;
     reach_ = reach;
     if (changed) fitAll();
@@ -157,25 +175,14 @@ void ArmCanvas::setStale(bool stale) { stale_ = stale; update(); }
 void ArmCanvas::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
+    // The grid, the workspace and the path, then the coloured points, come from cached layers: a
+    // live run recolours one batch per tick, and repainting 4 x 10^5 points (or even the grid and
+    // the antialiased annulus) on every tick took the GUI thread's time from the workers.
+    if (!backgroundValid_) rebuildBackgroundLayer();
+    p.drawImage(QPointF(0, 0), background_);
     p.setRenderHint(QPainter::Antialiasing);
-    paintGrid(p);
-    // Workspace annulus.
-    if (reach_ > 0) {
-        QPainterPath ring;
-        const QPointF o = toScreen({0, 0});
-        const double R = reach_ * pixelsPerMetre(), r = inner_ * pixelsPerMetre();
-        ring.addEllipse(o, R, R);
-        if (r > 0) ring.addEllipse(o, r, r);
-        p.fillPath(ring, QColor(70, 130, 200, 22));
-        p.setPen(QPen(QColor(70, 130, 200, 120), 1, Qt::DashLine));
-        p.drawPath(ring);
-    }
-    // The path and its coloured points come from a cached layer: a live run recolours one batch
-    // per tick, and repainting 4 x 10^5 points on every tick starved the GUI thread.
     if (!path_.isEmpty()) {
-        if (!pathValid_) rebuildPathLayer();
         if (!dotsValid_) rebuildDotLayer();
-        p.drawImage(QPointF(0, 0), pathLayer_);
         p.drawImage(QPointF(0, 0), dots_);
     }
     if (!planned_.isEmpty()) {

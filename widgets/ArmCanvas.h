@@ -69,7 +69,7 @@ protected:
     void viewChanged() override
     {
         screenPath_.clear();
-        pathValid_ = dotsValid_ = false;
+        backgroundValid_ = dotsValid_ = false;
     }
 
 private:
@@ -77,8 +77,9 @@ private:
     int passageAt(QPointF screen) const;
     int nearestPathPoint(QPointF world) const;
     void ensureScreenPath();
-    /// The path's polyline into pathLayer_, the coloured points into dots_.
-    void rebuildPathLayer();
+    /// The grid, the workspace annulus and the path's polyline into background_; the coloured
+    /// points into dots_.
+    void rebuildBackgroundLayer();
     void rebuildDotLayer();
     /// One point's square, into dots_.
     void drawDot(QPointF screen, QRgb colour);
@@ -89,10 +90,10 @@ private:
     /// The path in screen coordinates, kept while the view and the path stay (a live run repaints
     /// every 30 ms with only the colours changed).
     QPolygonF screenPath_;
-    /// The path's polyline and its points at the current view and size (transparent elsewhere),
-    /// apart: a new run clears the points without drawing the path again.
-    QImage pathLayer_, dots_;
-    bool pathValid_ = false, dotsValid_ = false;
+    /// Everything below the points (opaque), and the points (transparent elsewhere), at the
+    /// current view and size, apart: a new run clears the points without drawing the path again.
+    QImage background_, dots_;
+    bool backgroundValid_ = false, dotsValid_ = false;
     QVector<int> passages_;
     bool closed_ = false, stale_ = false;
     double inner_ = 0.0, reach_ = 0.0;
