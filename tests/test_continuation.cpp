@@ -54,6 +54,64 @@ private slots:
         QCOMPARE(prolongControls(u, 2, 7 * 1000, s.hMin, s.hMax).size(), Eigen::Index(0));
     }
 
+    void aPinnedSampleLandsOnItsFineSample()
+    {
+        TimeEnergySettings s;
+        s.intervals = 7;
+        const PkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
+        const Eigen::VectorXd u = coarse.initialControls();
+        // Unpinned, coarse sample 3 lands wherever the longest-piece rule puts it; pinned to fine
+        // sample 12, the first 3 intervals get exactly 12 pieces and the other 4 the remaining 8.
+        const std::vector<int> free = prolongationPieces(u, 2, 20, s.hMin, s.hMax);
+        QVERIFY(free[0] + free[1] + free[2] != 12);
+        const std::vector<int> pieces = prolongationPieces(u, 2, 20, s.hMin, s.hMax, {{3, 12}});
+        QCOMPARE(static_cast<int>(pieces.size()), 7);
+        QCOMPARE(pieces[0] + pieces[1] + pieces[2], 12);
+        QCOMPARE(pieces[3] + pieces[4] + pieces[5] + pieces[6], 8);
+        QCOMPARE(prolongControls(u, 2, 20, s.hMin, s.hMax, {{3, 12}}), cutIntervals(u, 2, pieces));
+        // Impossible pins: fewer fine pieces than coarse intervals before it, or out of order.
+        QVERIFY(prolongationPieces(u, 2, 20, s.hMin, s.hMax, {{3, 2}}).empty());
+        QVERIFY(prolongationPieces(u, 2, 20, s.hMin, s.hMax, {{4, 12}, {3, 13}}).empty());
+        QVERIFY(!prolongationPieces(u, 2, 20, s.hMin, s.hMax, {{3, 12}, {3, 12}}).empty());  // the same pin twice
+    }
+
+    void multipliersAreProlongedRowByRow()
+    {
+        PlanningCase c = seed001Case("seed001-passage");
+        c.settings.intervals = 10;
+        const PkmTimeEnergyProblem coarse(c.pkm, c.settings);
+        const PlanResult r = solveWithAugmentedLagrangian(coarse);
+        QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
+        c.settings.intervals = 30;
+        const PkmTimeEnergyProblem fine(c.pkm, c.settings);
+        const std::vector<int> pieces = prolongationPieces(coarse.controlsOf(r.z), 2, 30, c.settings.hMin, c.settings.hMax,
+                                                           {{coarse.passageSamples()[0], fine.passageSamples()[0]}});
+        QVERIFY(!pieces.empty());
+        Eigen::VectorXd rows, bounds;
+        prolongMultipliers(coarse, fine, pieces, r, rows, bounds);
+        QCOMPARE(rows.size(), Eigen::Index(fine.constraintCount()));
+        QCOMPARE(bounds.size(), Eigen::Index(fine.variableCount()));
+        const Eigen::VectorXd& y = r.constraintMultipliers;
+        QVERIFY(y.cwiseAbs().maxCoeff() > 0.0);
+        // The passage row's multiplier (a one-off row) carries over as it is; the forces of a cut
+        // interval share their coarse multiplier over the pieces, so the sum per interval stays.
+        QCOMPARE(rows[fine.passageRow(0)], y[coarse.passageRow(0)]);
+        int at = 0;
+        for (int k = 0; k < 10; ++k) {
+            Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+            for (int j = 0; j < pieces[static_cast<std::size_t>(k)]; ++j, ++at) sum += rows.segment(fine.forceRow(at), 2);
+            QVERIFY((sum - y.segment(coarse.forceRow(k), 2)).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + y.cwiseAbs().maxCoeff()));
+        }
+        QCOMPARE(at, 30);
+        QCOMPARE(rows.segment(fine.targetRow(), 4), y.segment(coarse.targetRow(), 4));
+        // A solve of the passage case continued from N = 10 carries them: it says so and is optimal.
+        AugmentedLagrangianOptions o;
+        o.continuationIntervals = 10;
+        const PlanResult continued = solveTimeEnergy(fine, o);
+        QVERIFY2(continued.status == PlanStatus::Optimal || continued.status == PlanStatus::Acceptable, continued.message.c_str());
+        QVERIFY2(continued.method.find("10 -> 30 (warm)") != std::string::npos, continued.method.c_str());
+    }
+
     void continuedSolveMatchesIpopt()
     {
         PlanningCase c = seed001Case("seed001-line");

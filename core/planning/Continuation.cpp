@@ -3,40 +3,98 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
 namespace variplan {
 
-Eigen::VectorXd prolongControls(const Eigen::VectorXd& coarse, int dof, int fineIntervals, double hMin, double hMax)
+std::vector<int> prolongationPieces(const Eigen::VectorXd& coarse, int dof, int fineIntervals, double hMin, double hMax,
+                                    const std::vector<SamplePin>& pins)
 {
     const int stage = dof + 1, m = static_cast<int>(coarse.size()) / stage;
     if (m < 1 || fineIntervals < m) return {};
-    // Pieces per interval: one each, then one more at a time to the interval whose pieces are the
-    // longest (the first on a tie), as long as its pieces stay >= h_min. Intervals held at h_min
-    // stay whole; the long cruise intervals are cut the most.
-    std::vector<int> pieces(static_cast<std::size_t>(m), 1);
     auto h = [&](int k) { return coarse[stage * k + dof]; };
-    for (int given = m; given < fineIntervals; ++given) {
-        int best = -1;
-        for (int k = 0; k < m; ++k)
-            if (h(k) / (pieces[static_cast<std::size_t>(k)] + 1) >= hMin &&
-                (best < 0 || h(k) / pieces[static_cast<std::size_t>(k)] > h(best) / pieces[static_cast<std::size_t>(best)]))
-                best = k;
-        if (best < 0) return {};  // no interval can be cut again without a piece below h_min
-        ++pieces[static_cast<std::size_t>(best)];
+    // Segments between pinned samples (and the ends): coarse intervals [c0, c1) get exactly
+    // s1 - s0 pieces, so each pinned coarse sample lands on its fine sample.
+    std::vector<SamplePin> bounds{{0, 0}};
+    for (const SamplePin& pin : pins) {
+        if (pin.coarse == bounds.back().coarse && pin.fine == bounds.back().fine) continue;  // the same pin twice
+        if (pin.coarse <= bounds.back().coarse || pin.fine <= bounds.back().fine || pin.coarse >= m || pin.fine >= fineIntervals) return {};
+        bounds.push_back(pin);
     }
-    Eigen::VectorXd fine(stage * fineIntervals);
-    int at = 0;
+    bounds.push_back({m, fineIntervals});
+    // Pieces per interval within a segment: one each, then one more at a time to the interval whose
+    // pieces are the longest (the first on a tie), as long as its pieces stay >= h_min. Intervals
+    // held at h_min stay whole; the long cruise intervals are cut the most.
+    std::vector<int> pieces(static_cast<std::size_t>(m), 1);
+    for (std::size_t b = 0; b + 1 < bounds.size(); ++b) {
+        const int c0 = bounds[b].coarse, c1 = bounds[b + 1].coarse, wanted = bounds[b + 1].fine - bounds[b].fine;
+        if (wanted < c1 - c0) return {};
+        for (int given = c1 - c0; given < wanted; ++given) {
+            int best = -1;
+            for (int k = c0; k < c1; ++k)
+                if (h(k) / (pieces[static_cast<std::size_t>(k)] + 1) >= hMin &&
+                    (best < 0 || h(k) / pieces[static_cast<std::size_t>(k)] > h(best) / pieces[static_cast<std::size_t>(best)]))
+                    best = k;
+            if (best < 0) return {};  // no interval can be cut again without a piece below h_min
+            ++pieces[static_cast<std::size_t>(best)];
+        }
+    }
     for (int k = 0; k < m; ++k) {
-        const int p = pieces[static_cast<std::size_t>(k)];
-        const double piece = h(k) / p;
+        const double piece = h(k) / pieces[static_cast<std::size_t>(k)];
         if (!(piece >= hMin && piece <= hMax)) return {};
+    }
+    return pieces;
+}
+
+Eigen::VectorXd cutIntervals(const Eigen::VectorXd& coarse, int dof, const std::vector<int>& pieces)
+{
+    const int stage = dof + 1, m = static_cast<int>(coarse.size()) / stage;
+    int total = 0;
+    for (int p : pieces) total += p;
+    Eigen::VectorXd fine(stage * total);
+    int at = 0;
+    for (int k = 0; k < m && k < static_cast<int>(pieces.size()); ++k) {
+        const int p = pieces[static_cast<std::size_t>(k)];
         for (int j = 0; j < p; ++j, ++at) {
             fine.segment(stage * at, dof) = coarse.segment(stage * k, dof);
-            fine[stage * at + dof] = piece;
+            fine[stage * at + dof] = coarse[stage * k + dof] / p;
         }
     }
     return fine;
+}
+
+Eigen::VectorXd prolongControls(const Eigen::VectorXd& coarse, int dof, int fineIntervals, double hMin, double hMax,
+                                const std::vector<SamplePin>& pins)
+{
+    const std::vector<int> pieces = prolongationPieces(coarse, dof, fineIntervals, hMin, hMax, pins);
+    return pieces.empty() ? Eigen::VectorXd() : cutIntervals(coarse, dof, pieces);
+}
+
+void prolongMultipliers(const TimeEnergyProblem& coarse, const TimeEnergyProblem& fine, const std::vector<int>& pieces,
+                        const PlanResult& coarseResult, Eigen::VectorXd& rows, Eigen::VectorXd& bounds)
+{
+    const Eigen::VectorXd& y = coarseResult.constraintMultipliers;
+    const Eigen::VectorXd& yz = coarseResult.boundMultipliers;
+    rows.setZero(fine.constraintCount());
+    bounds.setZero(fine.variableCount());
+    if (y.size() != coarse.constraintCount() || yz.size() != coarse.variableCount()) return;
+    const int d = fine.dof(), mc = fine.marginCount(), m = coarse.intervals(), n = fine.intervals();
+    rows.head(2 * d) = y.head(2 * d);
+    rows.segment(fine.targetRow(), 2 * d) = y.segment(coarse.targetRow(), 2 * d);
+    int at = 0;
+    for (int k = 0; k < m; ++k) {
+        const int p = pieces[static_cast<std::size_t>(k)];
+        for (int j = 0; j < p; ++j, ++at) {
+            rows.segment(fine.forceRow(at), d) = y.segment(coarse.forceRow(k), d) / p;
+            if (mc > 0) rows.segment(fine.marginRow(at), mc) = y.segment(coarse.marginRow(k), mc) / p;
+            if (p == 1) bounds.segment(fine.p(at), 3 * d + 1) = yz.segment(coarse.p(k), 3 * d + 1);
+        }
+    }
+    if (mc > 0) rows.segment(fine.marginRow(n), mc) = y.segment(coarse.marginRow(m), mc);
+    bounds.segment(fine.p(n), 2 * d) = yz.segment(coarse.p(m), 2 * d);
+    const int tail = coarse.constraintCount() - coarse.passageRow(0);  // passages, T_max, rest: one-off rows
+    rows.segment(fine.passageRow(0), tail) = y.segment(coarse.passageRow(0), tail);
 }
 
 std::vector<int> continuationLevels(int intervals, int coarsest)
@@ -55,6 +113,24 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
     const TimeEnergySettings& settings = problem.settings();
     const int dof = problem.dof();
     Eigen::VectorXd controls;  // the last level's solution
+    std::vector<int> controlsPassages;  // its passage samples
+    std::unique_ptr<TimeEnergyProblem> previous;  // the last level's problem and result, for its multipliers
+    PlanResult previousResult;
+    // Warm-starts `level` from the last level's solution: controls and multipliers prolonged
+    // (measured against the controls alone: seed000-circle N = 100 7 -> 2 outer iterations,
+    // seed001-passage N = 30 21 -> 10, seed001-line N = 100 3 -> 2).
+    auto warmStart = [&](const TimeEnergyProblem& level, AugmentedLagrangianOptions& lo) {
+        if (!controls.size()) return false;
+        std::vector<SamplePin> pins;
+        for (std::size_t j = 0; j < level.passageSamples().size() && j < controlsPassages.size(); ++j)
+            pins.push_back({controlsPassages[j], level.passageSamples()[j]});
+        std::sort(pins.begin(), pins.end(), [](const SamplePin& a, const SamplePin& b) { return a.coarse < b.coarse || (a.coarse == b.coarse && a.fine < b.fine); });
+        const std::vector<int> pieces = prolongationPieces(controls, dof, level.intervals(), level.settings().hMin, level.settings().hMax, pins);
+        if (pieces.empty()) return false;
+        level.expand(cutIntervals(controls, dof, pieces), lo.start);
+        if (previous) prolongMultipliers(*previous, level, pieces, previousResult, lo.startConstraintMultipliers, lo.startBoundMultipliers);
+        return true;
+    };
     int innerIterations = 0;
     std::string path;
     for (std::size_t i = levels.size() - 1; i >= 1; --i) {
@@ -63,13 +139,13 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
         for (PassagePoint& pp : s.passages)  // a passage pinned to a stage moves to the same time fraction
             if (pp.sample >= 0)
                 pp.sample = std::clamp(static_cast<int>(std::lround(static_cast<double>(pp.sample) * levels[i] / levels[0])), 1, levels[i] - 1);
-        const TimeEnergyProblem coarse(problem.sharedRobot(), s);
+        auto level = std::make_unique<TimeEnergyProblem>(problem.sharedRobot(), s);
+        const TimeEnergyProblem& coarse = *level;
         AugmentedLagrangianOptions co = o;
         co.progress = nullptr;  // the live plots follow the finest level (iterates of another size here)
         co.describe = nullptr;
-        const Eigen::VectorXd start = controls.size() ? prolongControls(controls, dof, levels[i], s.hMin, s.hMax) : Eigen::VectorXd();
-        if (start.size()) coarse.expand(start, co.start);
-        const PlanResult r = solveWithAugmentedLagrangian(coarse, co);
+        const bool warm = warmStart(coarse, co);
+        PlanResult r = solveWithAugmentedLagrangian(coarse, co);
         innerIterations += r.innerIterations;
         if (r.status == PlanStatus::Cancelled) {
             PlanResult out = r;
@@ -77,24 +153,26 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
             out.message = "cancelled during the continuation at N = " + std::to_string(levels[i]);
             return out;
         }
-        path += std::to_string(levels[i]) + (start.size() ? " (warm)" : "") + " -> ";
+        path += std::to_string(levels[i]) + (warm ? " (warm)" : "") + " -> ";
         // A level that did not reach a usable point gives no warm start (the next one starts cold).
         const bool usable = r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable;
         controls = usable ? coarse.controlsOf(r.z) : Eigen::VectorXd();
+        controlsPassages = coarse.passageSamples();
+        previous = std::move(level);
+        previousResult = std::move(r);
         // Fixed-time regime: this level's T cannot be cut into N pieces of at least h_min, and the
         // finer levels' T will not grow past it; the finest level starts cold, now.
-        if (controls.size() && coarse.travelTime(r.z) < levels[0] * settings.hMin) {
+        if (controls.size() && previous->travelTime(previousResult.z) < levels[0] * settings.hMin) {
             controls.resize(0);
             path += "(T < N h_min: cold) ";
             break;
         }
     }
     AugmentedLagrangianOptions fo = o;
-    const Eigen::VectorXd start = controls.size() ? prolongControls(controls, dof, levels[0], settings.hMin, settings.hMax) : Eigen::VectorXd();
-    if (start.size()) problem.expand(start, fo.start);
+    const bool warm = warmStart(problem, fo);
     PlanResult result = solveWithAugmentedLagrangian(problem, fo);
     result.innerIterations += innerIterations;
-    result.method += ", continuation in N: " + path + std::to_string(levels[0]) + (start.size() ? " (warm)" : " (cold)");
+    result.method += ", continuation in N: " + path + std::to_string(levels[0]) + (warm ? " (warm)" : " (cold)");
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;
 }

@@ -167,6 +167,20 @@ public:
     int v(int k) const { return stride_ * k + 2 * d_; }
     int h(int k) const { return stride_ * k + 3 * d_; }
 
+    // Row layout: start (q, w), then per stage k < N its recursion rows (q, w) and force rows, the
+    // target (q, w), the margins of every sample, the passages, T <= T_max (when set), the forces
+    // at rest before the start and after arrival.
+    int forceRow(int k) const { return 2 * d_ + 3 * d_ * k + 2 * d_; }
+    int targetRow() const { return 2 * d_ + 3 * d_ * n_; }
+    int marginRow(int k) const { return 4 * d_ + 3 * d_ * n_ + robot_->marginCount() * k; }
+    int passageRow(int j) const { return marginRow(n_ + 1) + j; }
+    /// First of the dof holding-force rows at rest: which = 0 before the start, 1 after arrival.
+    int restRow(int which) const
+    {
+        return passageRow(static_cast<int>(settings_.passages.size())) + (settings_.maxTime > 0 ? 1 : 0) + which * d_;
+    }
+    int marginCount() const { return robot_->marginCount(); }
+
 private:
     /// The actuator forces of every stage (and their Jacobians over (q, w, v) when asked): stage k < N
     /// at (q_k, w_k, v_k); entries N and N + 1 (atRestToo: the rows need them, the cost does not)
@@ -183,13 +197,6 @@ private:
     template <bool WithDerivatives, class Visit>
     void forEachConstraint(const Eigen::VectorXd& z, const StageForces& forces, Visit&& visit) const;
     void buildConstraintBounds();
-    int marginRow(int k) const { return 4 * d_ + 3 * d_ * n_ + robot_->marginCount() * k; }
-    int passageRow(int j) const { return marginRow(n_ + 1) + j; }
-    /// First of the dof holding-force rows at rest: which = 0 before the start, 1 after arrival.
-    int restRow(int which) const
-    {
-        return passageRow(static_cast<int>(settings_.passages.size())) + (settings_.maxTime > 0 ? 1 : 0) + which * d_;
-    }
 
     std::shared_ptr<const PlanningRobot> robot_;
     TimeEnergySettings settings_;
