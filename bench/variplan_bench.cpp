@@ -8,7 +8,7 @@
 //   4. planning on seed001-line: AL (DDP and L-BFGS inner loops) vs Ipopt vs NLopt AUGLAG on the same
 //      problem, N = 10 .. 100 (--large: .. 1000), and the passage case at N = 30
 //      (--large adds 300 and 1000).
-//   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30.
+//   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30, 100 (`arm` runs it alone).
 //   6. planning seed001-hexapod (the 6-DOF Gough-Stewart platform): AL vs Ipopt, N = 10, 30
 //      (`variplan-bench hexapod [--sizes 10,30,100]`), and the cost of one stage's force derivatives.
 //   7. an iota study on seed001-line (AL): warm-started chains vs every value cold, one thread
@@ -17,6 +17,7 @@
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
+#include "planning/Continuation.h"
 #include "planning/HexapodPlanningCase.h"
 #include "planning/IpoptSolver.h"
 #include "planning/Seed001Scenarios.h"
@@ -222,6 +223,14 @@ AugmentedLagrangianOptions withInner(AugmentedLagrangianOptions::InnerSolver inn
     return o;
 }
 
+/// The DDP AL with continuation in N down to ~10 intervals (`plan --continuation 10`).
+PlanResult solveContinued(const TimeEnergyProblem& problem)
+{
+    AugmentedLagrangianOptions o;
+    o.continuationIntervals = 10;
+    return solveTimeEnergy(problem, o);
+}
+
 void planning(const std::vector<int>& sizes, bool large)
 {
     using Inner = AugmentedLagrangianOptions::InnerSolver;
@@ -242,6 +251,7 @@ void planning(const std::vector<int>& sizes, bool large)
             if (*tag) std::printf("\n");
             planningRow(n, "ipopt", ref, ref);
             planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
+            if (n >= 30 && n <= 100) planningRow(n, "al-ddp-c", solveContinued(problem), ref);
             if (n <= 100 || large) planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);
 #ifdef VARIPLAN_HAVE_NLOPT
             if (n <= 100) planningRow(n, "nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), ref);  // N = 100: ~80 s
@@ -270,7 +280,8 @@ void armPlanning(const std::vector<int>& sizes)
         const PlanResult ref = solveWithIpopt(problem);
         planningRow(n, "ipopt", ref, ref);
         planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
-        planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);
+        if (n >= 30) planningRow(n, "al-ddp-c", solveContinued(problem), ref);
+        if (n <= 30) planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);  // N = 100: minutes
     }
     std::printf("\n");
 }
@@ -344,10 +355,14 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|hexapod|study|all] [--large] [--sizes N,N,...]
+    // variplan-bench [ik|planning|arm|hexapod|study|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool hexapodOnly = args.contains("hexapod");
+    if (args.contains("arm")) {
+        armPlanning({10, 30, 100});
+        return 0;
+    }
     if (args.contains("study")) {
         studyWarmStart();
         return 0;
@@ -383,7 +398,7 @@ int main(int argc, char** argv)
         }
         planning(sizes, large);
         if (at < 0) {
-            armPlanning({10, 30});
+            armPlanning({10, 30, 100});
             hexapodPlanning({10, 30});
             studyWarmStart();
         }
