@@ -46,6 +46,7 @@ add_library(variplan_core STATIC
   planning/Continuation.h planning/Continuation.cpp
   planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp
   planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
+  planning/LagrangianModel.h
   planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp
   planning/HexapodPlanningCase.h planning/HexapodPlanningCase.cpp
   io/PlanCsv.h io/PlanCsv.cpp
