@@ -13,58 +13,87 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-double quadratic(const MatrixXd& Q, const VectorXd& q, const VectorXd& d) { return q.dot(d) + 0.5 * d.dot(Q * d); }
+double quadratic(const MatrixXd& Q, const VectorXd& q, const VectorXd& d, VectorXd& Qd)
+{
+    Qd.noalias() = Q * d;
+    return q.dot(d) + 0.5 * d.dot(Qd);
+}
+
+/// Storage the box QP and the backward pass reuse at every stage and iteration: the iterations
+/// allocate nothing (the sizes never change within a solve).
+struct StageWorkspace {
+    explicit StageWorkspace(Index nu, Index ny)
+        : g(nu), rhs(nu), step(nu), dir(nu), trial(nu), Qd(nu), block(nu, nu), rhsRows(nu, ny), gains(nu, ny), llt(nu), blockLlt(nu)
+    {
+        free.reserve(static_cast<std::size_t>(nu));
+    }
+    VectorXd g, rhs, step, dir, trial, Qd;
+    MatrixXd block, rhsRows, gains;
+    Eigen::LLT<MatrixXd> llt, blockLlt;
+    std::vector<int> free;  ///< indices of the free directions
+};
 
 /// The free directions of a box-constrained quadratic at d: not held at a bound by its gradient.
 void freeSet(const MatrixXd& Q, const VectorXd& q, const VectorXd& lo, const VectorXd& hi, const VectorXd& d,
-             std::vector<bool>& free)
+             std::vector<bool>& free, StageWorkspace& w)
 {
-    const VectorXd g = q + Q * d;
+    w.g = q;
+    w.g.noalias() += Q * d;
     for (Index i = 0; i < d.size(); ++i)
-        free[static_cast<std::size_t>(i)] = !((d[i] <= lo[i] && g[i] > 0) || (d[i] >= hi[i] && g[i] < 0));
+        free[static_cast<std::size_t>(i)] = !((d[i] <= lo[i] && w.g[i] > 0) || (d[i] >= hi[i] && w.g[i] < 0));
 }
 
-/// Q restricted to the free rows and columns.
-MatrixXd freeBlock(const MatrixXd& Q, const std::vector<int>& f)
+/// Q restricted to the free rows and columns (w.free), into w.block.
+void freeBlock(const MatrixXd& Q, StageWorkspace& w)
 {
-    MatrixXd b(static_cast<Index>(f.size()), static_cast<Index>(f.size()));
+    const auto& f = w.free;
+    w.block.resize(static_cast<Index>(f.size()), static_cast<Index>(f.size()));
     for (std::size_t i = 0; i < f.size(); ++i)
-        for (std::size_t j = 0; j < f.size(); ++j) b(static_cast<Index>(i), static_cast<Index>(j)) = Q(f[i], f[j]);
-    return b;
+        for (std::size_t j = 0; j < f.size(); ++j) w.block(static_cast<Index>(i), static_cast<Index>(j)) = Q(f[i], f[j]);
+}
+
+void collectFree(const std::vector<bool>& free, StageWorkspace& w)
+{
+    w.free.clear();
+    for (std::size_t i = 0; i < free.size(); ++i)
+        if (free[i]) w.free.push_back(static_cast<int>(i));
 }
 
 /// min 1/2 d^T Q d + q^T d over lo <= d <= hi, Q positive definite: projected Newton on the free
 /// set (Bertsekas 1982, as in Tassa et al. 2014's boxQP). Leaves the final free set in `free`.
 void boxQp(const MatrixXd& Q, const VectorXd& q, const VectorXd& lo, const VectorXd& hi, VectorXd& d,
-           std::vector<bool>& free)
+           std::vector<bool>& free, StageWorkspace& w)
 {
     const Index n = q.size();
-    d = (-Q.llt().solve(q)).cwiseMax(lo).cwiseMin(hi);
+    w.llt.compute(Q);
+    d = -q;
+    w.llt.solveInPlace(d);
+    d = d.cwiseMax(lo).cwiseMin(hi);
     for (int it = 0; it < 30; ++it) {
-        freeSet(Q, q, lo, hi, d, free);
-        std::vector<int> f;
-        for (Index i = 0; i < n; ++i)
-            if (free[static_cast<std::size_t>(i)]) f.push_back(static_cast<int>(i));
+        freeSet(Q, q, lo, hi, d, free, w);
+        collectFree(free, w);
+        const auto& f = w.free;
         if (f.empty()) return;
-        // Newton step on the free variables with the clamped ones held.
-        VectorXd rhs(static_cast<Index>(f.size()));
-        const VectorXd g = q + Q * d;
-        for (std::size_t i = 0; i < f.size(); ++i) rhs[static_cast<Index>(i)] = -g[f[i]];
-        const VectorXd step = freeBlock(Q, f).llt().solve(rhs);
-        VectorXd dir = VectorXd::Zero(n);
-        for (std::size_t i = 0; i < f.size(); ++i) dir[f[i]] = step[static_cast<Index>(i)];
-        if (dir.cwiseAbs().maxCoeff() <= 1e-14 * std::max(1.0, d.cwiseAbs().maxCoeff())) return;
-        const double now = quadratic(Q, q, d);
+        // Newton step on the free variables with the clamped ones held (w.g = q + Q d from freeSet).
+        w.rhs.resize(static_cast<Index>(f.size()));
+        for (std::size_t i = 0; i < f.size(); ++i) w.rhs[static_cast<Index>(i)] = -w.g[f[i]];
+        freeBlock(Q, w);
+        w.blockLlt.compute(w.block);
+        w.step = w.rhs;
+        w.blockLlt.solveInPlace(w.step);
+        w.dir.setZero(n);
+        for (std::size_t i = 0; i < f.size(); ++i) w.dir[f[i]] = w.step[static_cast<Index>(i)];
+        if (w.dir.cwiseAbs().maxCoeff() <= 1e-14 * std::max(1.0, d.cwiseAbs().maxCoeff())) return;
+        const double now = quadratic(Q, q, d, w.Qd);
         double alpha = 1.0;
-        VectorXd trial;
         for (int ls = 0; ls < 30; ++ls, alpha *= 0.5) {
-            trial = (d + alpha * dir).cwiseMax(lo).cwiseMin(hi);
-            if (quadratic(Q, q, trial) <= now - 1e-12 * std::abs(now)) break;
+            w.trial = (d + alpha * w.dir).cwiseMax(lo).cwiseMin(hi);
+            if (quadratic(Q, q, w.trial, w.Qd) <= now - 1e-12 * std::abs(now)) break;
         }
-        if (quadratic(Q, q, trial) >= now) return;
-        d = trial;
+        if (quadratic(Q, q, w.trial, w.Qd) >= now) return;
+        d = w.trial;
     }
-    freeSet(Q, q, lo, hi, d, free);
+    freeSet(Q, q, lo, hi, d, free, w);
 }
 
 }  // namespace
@@ -95,6 +124,9 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
     std::vector<VectorXd> kff(static_cast<std::size_t>(N), VectorXd::Zero(nu));
     VectorXd Vx(ny), Qx(ny), Qu(nu), lo(nu), hi(nu), du(nu), yHat(ny), y(ny), trial(u.size());
     MatrixXd Vxx(ny, ny), fx(ny, ny), fu(ny, nu), Qxx(ny, ny), Qux(nu, ny), Quu(nu, nu), Qreg(nu, nu);
+    MatrixXd VxxFx(ny, ny), VxxFu(ny, nu), KtQuu(ny, nu), VxxNext(ny, ny);
+    VectorXd VxNext(ny), QuuK(nu);
+    StageWorkspace work(nu, ny);
     std::vector<bool> free(static_cast<std::size_t>(nu));
     std::vector<double> times(static_cast<std::size_t>(N + 1));
     double mu = 0.0;  // relative to each stage's own diagonal; none while every stage is convex
@@ -141,7 +173,8 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                 Qx.noalias() += fx.transpose() * Vx;
                 Qu = g.tail(nu);
                 Qu.noalias() += fu.transpose() * Vx;
-                const MatrixXd VxxFx = Vxx * fx, VxxFu = Vxx * fu;
+                VxxFx.noalias() = Vxx * fx;
+                VxxFu.noalias() = Vxx * fu;
                 Qxx.setZero();
                 Qxx.topLeftCorner(nx, nx) = H.topLeftCorner(nx, nx);
                 Qxx.noalias() += fx.transpose() * VxxFx;
@@ -164,31 +197,41 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                 for (;; muK = std::max(10 * muK, 1e-8)) {
                     Qreg = Quu;
                     for (int i = 0; i < nu; ++i) Qreg(i, i) += muK * std::max(std::abs(Quu(i, i)), 1e-12 * scale);
-                    if (Qreg.llt().info() == Eigen::Success || muK > kMuMax) break;
+                    if (work.llt.compute(Qreg).info() == Eigen::Success || muK > kMuMax) break;
                 }
                 for (int i = 0; i < nu; ++i) {
                     lo[i] = lower[nu * k + i] - u[nu * k + i];
                     hi[i] = upper[nu * k + i] - u[nu * k + i];
                 }
                 VectorXd& kk = kff[ks];
-                boxQp(Qreg, Qu, lo, hi, kk, free);
+                boxQp(Qreg, Qu, lo, hi, kk, free, work);
                 MatrixXd& Kk = K[ks];
                 Kk.setZero();
-                std::vector<int> f;
-                for (int i = 0; i < nu; ++i)
-                    if (free[static_cast<std::size_t>(i)]) f.push_back(i);
+                collectFree(free, work);
+                const auto& f = work.free;
                 if (!f.empty()) {
-                    MatrixXd rhs(static_cast<Index>(f.size()), ny);
-                    for (std::size_t i = 0; i < f.size(); ++i) rhs.row(static_cast<Index>(i)) = -Qux.row(f[i]);
-                    const MatrixXd kf = freeBlock(Qreg, f).llt().solve(rhs);
-                    for (std::size_t i = 0; i < f.size(); ++i) Kk.row(f[i]) = kf.row(static_cast<Index>(i));
+                    work.rhsRows.resize(static_cast<Index>(f.size()), ny);
+                    for (std::size_t i = 0; i < f.size(); ++i) work.rhsRows.row(static_cast<Index>(i)) = -Qux.row(f[i]);
+                    freeBlock(Qreg, work);
+                    work.blockLlt.compute(work.block);
+                    work.gains = work.rhsRows;
+                    work.blockLlt.solveInPlace(work.gains);
+                    for (std::size_t i = 0; i < f.size(); ++i) Kk.row(f[i]) = work.gains.row(static_cast<Index>(i));
                 }
                 dV1 += kk.dot(Qu);
-                dV2 += 0.5 * kk.dot(Quu * kk);
-                const MatrixXd KtQuu = Kk.transpose() * Quu;
-                Vx = Qx + KtQuu * kk + Kk.transpose() * Qu + Qux.transpose() * kk;
-                Vxx = Qxx + KtQuu * Kk + Kk.transpose() * Qux + Qux.transpose() * Kk;
-                Vxx = 0.5 * (Vxx + Vxx.transpose()).eval();
+                QuuK.noalias() = Quu * kk;
+                dV2 += 0.5 * kk.dot(QuuK);
+                KtQuu.noalias() = Kk.transpose() * Quu;
+                VxNext = Qx;
+                VxNext.noalias() += KtQuu * kk;
+                VxNext.noalias() += Kk.transpose() * Qu;
+                VxNext.noalias() += Qux.transpose() * kk;
+                Vx = VxNext;
+                VxxNext = Qxx;
+                VxxNext.noalias() += KtQuu * Kk;
+                VxxNext.noalias() += Kk.transpose() * Qux;
+                VxxNext.noalias() += Qux.transpose() * Kk;
+                Vxx = 0.5 * (VxxNext + VxxNext.transpose());
             }
 
             // Forward pass: closed-loop rollout, Armijo on the expected decrease. A model that
@@ -205,7 +248,9 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                     const auto ks = static_cast<std::size_t>(k);
                     y.head(nx) = e.x[ks];
                     y[nx] = times[ks];
-                    du = alpha * kff[ks] + K[ks] * (yHat - y);
+                    y = yHat - y;
+                    du = alpha * kff[ks];
+                    du.noalias() += K[ks] * y;
                     for (int i = 0; i < nu; ++i)
                         trial[nu * k + i] = std::clamp(u[nu * k + i] + du[i], lower[nu * k + i], upper[nu * k + i]);
                     const double h = trial[nu * k + d];

@@ -406,12 +406,15 @@ void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivativ
     const auto count = static_cast<std::size_t>(atRestToo ? n_ + 2 : n_);
     sf.tau.resize(count);
     sf.jacobian.resize(withDerivatives ? count : 0);
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(d_);
+    // One set of argument vectors for every stage: no allocation per stage (their sizes stay).
+    Eigen::VectorXd q(d_), rate(d_), acc(d_);
     for (std::size_t i = 0; i < count; ++i) {
         const int k = static_cast<int>(i);
         const int at = k < n_ ? k : (k == n_ ? 0 : n_);  // the last two: at rest at the start and at the target
-        const Eigen::VectorXd q = z.segment(p(at), d_), rate = z.segment(w(at), d_);
-        const Eigen::VectorXd acc = k < n_ ? Eigen::VectorXd(z.segment(v(k), d_)) : zero;
+        q = z.segment(p(at), d_);
+        rate = z.segment(w(at), d_);
+        if (k < n_) acc = z.segment(v(k), d_);
+        else acc.setZero();
         if (withDerivatives) robot_->forceDerivatives(q, rate, acc, nullptr, sf.tau[i], sf.jacobian[i], nullptr);
         else sf.tau[i] = robot_->forces(q, rate, acc);
     }
@@ -475,12 +478,16 @@ void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& 
 {
     const TimeEnergyWeights& wt = settings_.weights;
     g.setZero(variableCount());
+    Eigen::VectorXd wk(d_), vk(d_), qw(d_), qv(d_), ut(d_);  // reused by every stage
     for (int k = 0; k < n_; ++k) {
-        const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
+        wk = z.segment(w(k), d_);
+        vk = z.segment(v(k), d_);
         const Eigen::VectorXd& tau = sf.tau[static_cast<std::size_t>(k)];
         const Eigen::MatrixXd& jac = sf.jacobian[static_cast<std::size_t>(k)];
         const double hk = z[h(k)];
-        const Eigen::VectorXd qw = wt.Q * wk, qv = wt.Q * vk, ut = wt.U * tau;
+        qw.noalias() = wt.Q * wk;
+        qv.noalias() = wt.Q * vk;
+        ut.noalias() = wt.U * tau;
         g[h(k)] = tau.dot(ut) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
         g.segment(p(k), 3 * d_) += 2.0 * hk * jac.transpose() * ut;  // q, w, v are contiguous in a stage
         g.segment(w(k), d_) += 2 * hk * qw + hk * hk * qv;
