@@ -126,11 +126,24 @@ void PlotBoard::replotIk()
         bars = new QCPBars(w->plot()->xAxis, w->plot()->yAxis);
         bars->setName("points per worker");
         bars->setBrush(colour(0));
+        bars->setWidth(0.6);
+        // Workers are counted: one tick per worker, none between.
+        auto ticker = QSharedPointer<QCPAxisTickerFixed>::create();
+        ticker->setTickStep(1.0);
+        ticker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        w->plot()->xAxis->setTicker(ticker);
+        w->plot()->xAxis->setSubTicks(false);
     }
     QVector<double> ws(workerPoints_.size());
-    for (int i = 0; i < ws.size(); ++i) ws[i] = i;
+    double most = 0.0;
+    for (int i = 0; i < ws.size(); ++i) {
+        ws[i] = i;
+        most = std::max(most, workerPoints_[i]);
+    }
     bars->setData(ws, workerPoints_);
-    w->refresh();
+    w->plot()->xAxis->setRange(-0.5, std::max<qsizetype>(1, ws.size()) - 0.5);
+    w->plot()->yAxis->setRange(0.0, std::max(1.0, 1.15 * most));  // room for the legend above the bars
+    w->replot();
     for (auto* p : {e, j}) p->replot();
 }
 
