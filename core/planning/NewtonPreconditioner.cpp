@@ -49,7 +49,6 @@ bool NewtonPreconditioner::refactor(const std::vector<bool>& free)
     freeIndex_.clear();
     for (std::size_t i = 0; i < free.size(); ++i)
         if (free[i]) freeIndex_.push_back(static_cast<Eigen::Index>(i));
-    const auto nf = static_cast<Eigen::Index>(freeIndex_.size());
     // Frozen rows and columns become the identity's, so the pattern (and its analysis) is kept.
     std::vector<Eigen::Triplet<double>> t;
     for (int k = 0; k < sparseMatrix_.outerSize(); ++k)

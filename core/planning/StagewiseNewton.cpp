@@ -59,13 +59,13 @@ void collectFree(const std::vector<bool>& free, StageWorkspace& w)
         if (free[i]) w.free.push_back(static_cast<int>(i));
 }
 
-/// min 1/2 d^T Q d + q^T d over lo <= d <= hi, Q positive definite: projected Newton on the free
-/// set (Bertsekas 1982, as in Tassa et al. 2014's boxQP). Leaves the final free set in `free`.
+/// min 1/2 d^T Q d + q^T d over lo <= d <= hi, Q positive definite and factored in w.llt (the
+/// backward pass has just factored it to test it): projected Newton on the free set (Bertsekas
+/// 1982, as in Tassa et al. 2014's boxQP). Leaves the final free set in `free`.
 void boxQp(const MatrixXd& Q, const VectorXd& q, const VectorXd& lo, const VectorXd& hi, VectorXd& d,
            std::vector<bool>& free, StageWorkspace& w)
 {
     const Index n = q.size();
-    w.llt.compute(Q);
     d = -q;
     w.llt.solveInPlace(d);
     d = d.cwiseMax(lo).cwiseMin(hi);
@@ -204,7 +204,7 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                     hi[i] = upper[nu * k + i] - u[nu * k + i];
                 }
                 VectorXd& kk = kff[ks];
-                boxQp(Qreg, Qu, lo, hi, kk, free, work);
+                boxQp(Qreg, Qu, lo, hi, kk, free, work);  // work.llt holds Qreg's factorization
                 MatrixXd& Kk = K[ks];
                 Kk.setZero();
                 collectFree(free, work);
