@@ -91,12 +91,12 @@ void ArmCanvas::drawDot(QPointF screen, QRgb colour)
 }
 
 namespace {
-/// A transparent image of the widget's size in device pixels.
-void prepareLayer(QImage& image, const QWidget& widget)
+/// An image of the widget's size in device pixels, transparent (an opaque format: black).
+void prepareLayer(QImage& image, const QWidget& widget, QImage::Format format = QImage::Format_ARGB32_Premultiplied)
 {
     const qreal dpr = widget.devicePixelRatioF();
     const QSize pixels = (QSizeF(widget.size()) * dpr).toSize();
-    if (image.size() != pixels) image = QImage(pixels, QImage::Format_ARGB32_Premultiplied);
+    if (image.size() != pixels || image.format() != format) image = QImage(pixels, format);
     image.setDevicePixelRatio(dpr);
     image.fill(Qt::transparent);
 }
@@ -104,11 +104,8 @@ void prepareLayer(QImage& image, const QWidget& widget)
 
 void ArmCanvas::rebuildBackgroundLayer()
 {
-    // Opaque, so a repaint copies it instead of blending it.
-    const qreal dpr = devicePixelRatioF();
-    const QSize pixels = (QSizeF(size()) * dpr).toSize();
-    if (background_.size() != pixels) background_ = QImage(pixels, QImage::Format_RGB32);
-    background_.setDevicePixelRatio(dpr);
+    // Opaque, so a repaint copies it instead of blending it (the grid fills it whole).
+    prepareLayer(background_, *this, QImage::Format_RGB32);
     backgroundValid_ = true;
     QPainter p(&background_);
     p.setRenderHint(QPainter::Antialiasing);

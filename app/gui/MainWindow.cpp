@@ -307,11 +307,11 @@ void MainWindow::buildActions()
         solveIk();
     });
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
-        const QString f = files_->askExportFile(tr("Export joints CSV"), "CSV (*.csv)");
+        const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)");
         if (!f.isEmpty()) exportJointsCsv(f);
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const QString f = files_->askExportFile(tr("Export plan CSV"), "CSV (*.csv)");
+        const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)");
         if (!f.isEmpty()) exportPlanCsv(f);
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {

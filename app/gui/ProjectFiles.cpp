@@ -20,19 +20,26 @@ ProjectFiles::ProjectFiles(ProjectDocument& document, Dialogs& dialogs, QWidget*
 
 QString ProjectFiles::lastDirectory() const { return QSettings().value("lastDir").toString(); }
 
-bool ProjectFiles::open(const QString& file)
+bool ProjectFiles::attempt(const QString& title, const std::function<void()>& work)
 {
     try {
+        work();
+        return true;
+    } catch (const std::exception& e) {
+        dialogs_.showError(window_, title, QString::fromUtf8(e.what()));
+        return false;
+    }
+}
+
+bool ProjectFiles::open(const QString& file)
+{
+    return attempt(tr("Open project"), [&] {
         Project p = loadProject(file.toStdString());
         doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
         remember(file);
         emit status(tr("Opened %1").arg(file));
         emit opened();
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_.showError(window_, tr("Open project"), QString::fromUtf8(e.what()));
-        return false;
-    }
+    });
 }
 
 void ProjectFiles::askAndOpen()
@@ -44,33 +51,22 @@ void ProjectFiles::askAndOpen()
 
 bool ProjectFiles::saveAs(const QString& file)
 {
-    try {
+    return attempt(tr("Save project"), [&] {
         saveProjectFile(doc_.project(), file.toStdString());
         doc_.setFileName(file);
         doc_.markSaved();
         remember(file);
         emit status(tr("Saved %1").arg(file));
         emit saved();
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_.showError(window_, tr("Save project"), QString::fromUtf8(e.what()));
-        return false;
-    }
+    });
 }
 
-bool ProjectFiles::save()
-{
-    if (doc_.fileName().isEmpty()) {
-        const QString f = dialogs_.saveFile(window_, tr("Save project"), lastDirectory(), kProjectFilter);
-        return !f.isEmpty() && saveAs(f);
-    }
-    return saveAs(doc_.fileName());
-}
+bool ProjectFiles::save() { return doc_.fileName().isEmpty() ? askAndSaveAs() : saveAs(doc_.fileName()); }
 
-void ProjectFiles::askAndSaveAs()
+bool ProjectFiles::askAndSaveAs()
 {
-    const QString f = dialogs_.saveFile(window_, tr("Save project"), lastDirectory(), kProjectFilter);
-    if (!f.isEmpty()) saveAs(f);
+    const QString f = askSaveFile(tr("Save project"), kProjectFilter);
+    return !f.isEmpty() && saveAs(f);
 }
 
 bool ProjectFiles::maybeSave()
@@ -86,17 +82,13 @@ bool ProjectFiles::maybeSave()
 
 bool ProjectFiles::writeExport(const QString& file, const QString& what, const std::function<std::string()>& text)
 {
-    try {
+    return attempt(tr("Export %1").arg(what), [&] {
         writeFileAtomically(file.toStdString(), text());
         emit status(tr("%1 written: %2").arg(what, file));
-        return true;
-    } catch (const std::exception& e) {
-        dialogs_.showError(window_, tr("Export %1").arg(what), QString::fromUtf8(e.what()));
-        return false;
-    }
+    });
 }
 
-QString ProjectFiles::askExportFile(const QString& title, const QString& filter)
+QString ProjectFiles::askSaveFile(const QString& title, const QString& filter)
 {
     return dialogs_.saveFile(window_, title, lastDirectory(), filter);
 }
@@ -110,17 +102,14 @@ QString ProjectFiles::askOpenFile(const QString& title, const QString& filter)
 
 void ProjectFiles::offerRecovery(Autosave& autosave)
 {
-    if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime())) {
-        try {
+    if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
+        attempt(tr("Recover"), [&] {
             Project p = loadProject(autosave.recoveryFile().toStdString());
             doc_.reset(p, {});
             doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
             emit status(tr("Recovered the autosaved project"));
             emit opened();
-        } catch (const std::exception& e) {
-            dialogs_.showError(window_, tr("Recover"), QString::fromUtf8(e.what()));
-        }
-    }
+        });
     autosave.begin();
 }
 

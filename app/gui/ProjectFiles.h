@@ -30,13 +30,14 @@ public:
     bool saveAs(const QString& file);
     /// Saves to the document's file, asking for a name when it has none.
     bool save();
-    void askAndSaveAs();
+    /// Asks for a file and saves to it (false when cancelled or failed).
+    bool askAndSaveAs();
     /// True when the document may be replaced: nothing unsaved, or saved / discarded on request.
     bool maybeSave();
     /// Writes `text()` to `file` atomically (QSaveFile: a failure keeps the previous file).
     bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
-    /// Asks for a file to save an export to (empty when cancelled).
-    QString askExportFile(const QString& title, const QString& filter);
+    /// Asks for a file to save to (empty when cancelled).
+    QString askSaveFile(const QString& title, const QString& filter);
     QString askDirectory(const QString& title);
     QString askOpenFile(const QString& title, const QString& filter);
     /// Offers the autosave of a crashed session back, then starts autosaving.
@@ -52,6 +53,8 @@ signals:
     void status(const QString& message);
 
 private:
+    /// Runs `work`; an exception it throws is shown in an error dialog titled `title` (false).
+    bool attempt(const QString& title, const std::function<void()>& work);
     void remember(const QString& file);  ///< recent list and last directory
     void rebuildRecentMenu();
 

@@ -23,12 +23,12 @@ double quadratic(const MatrixXd& Q, const VectorXd& q, const VectorXd& d, Vector
 /// allocate nothing (the sizes never change within a solve).
 struct StageWorkspace {
     explicit StageWorkspace(Index nu, Index ny)
-        : g(nu), rhs(nu), step(nu), dir(nu), trial(nu), Qd(nu), block(nu, nu), rhsRows(nu, ny), gains(nu, ny), llt(nu), blockLlt(nu)
+        : g(nu), step(nu), dir(nu), trial(nu), Qd(nu), block(nu, nu), gains(nu, ny), llt(nu), blockLlt(nu)
     {
         free.reserve(static_cast<std::size_t>(nu));
     }
-    VectorXd g, rhs, step, dir, trial, Qd;
-    MatrixXd block, rhsRows, gains;
+    VectorXd g, step, dir, trial, Qd;
+    MatrixXd block, gains;
     Eigen::LLT<MatrixXd> llt, blockLlt;
     std::vector<int> free;  ///< indices of the free directions
 };
@@ -75,11 +75,10 @@ void boxQp(const MatrixXd& Q, const VectorXd& q, const VectorXd& lo, const Vecto
         const auto& f = w.free;
         if (f.empty()) return;
         // Newton step on the free variables with the clamped ones held (w.g = q + Q d from freeSet).
-        w.rhs.resize(static_cast<Index>(f.size()));
-        for (std::size_t i = 0; i < f.size(); ++i) w.rhs[static_cast<Index>(i)] = -w.g[f[i]];
+        w.step.resize(static_cast<Index>(f.size()));
+        for (std::size_t i = 0; i < f.size(); ++i) w.step[static_cast<Index>(i)] = -w.g[f[i]];
         freeBlock(Q, w);
         w.blockLlt.compute(w.block);
-        w.step = w.rhs;
         w.blockLlt.solveInPlace(w.step);
         w.dir.setZero(n);
         for (std::size_t i = 0; i < f.size(); ++i) w.dir[f[i]] = w.step[static_cast<Index>(i)];
@@ -210,11 +209,10 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                 collectFree(free, work);
                 const auto& f = work.free;
                 if (!f.empty()) {
-                    work.rhsRows.resize(static_cast<Index>(f.size()), ny);
-                    for (std::size_t i = 0; i < f.size(); ++i) work.rhsRows.row(static_cast<Index>(i)) = -Qux.row(f[i]);
+                    work.gains.resize(static_cast<Index>(f.size()), ny);
+                    for (std::size_t i = 0; i < f.size(); ++i) work.gains.row(static_cast<Index>(i)) = -Qux.row(f[i]);
                     freeBlock(Qreg, work);
                     work.blockLlt.compute(work.block);
-                    work.gains = work.rhsRows;
                     work.blockLlt.solveInPlace(work.gains);
                     for (std::size_t i = 0; i < f.size(); ++i) Kk.row(f[i]) = work.gains.row(static_cast<Index>(i));
                 }
