@@ -13,6 +13,8 @@
 //      (`variplan-bench hexapod [--sizes 10,30,100]`), and the cost of one stage's force derivatives.
 //   7. an iota study on seed001-line (AL): warm-started chains vs every value cold, one thread
 //      (`variplan-bench study`).
+//   8. robustness: each planning row over six nearly identical problems (U scaled by 1 + 1e-10 i),
+//      Ipopt vs the AL plain vs continued (`variplan-bench ensemble`, ~4 min; not in the full run).
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
@@ -348,6 +350,90 @@ void studyWarmStart()
     std::printf("\n");
 }
 
+/// What a solver did over one ensemble of nearly identical problems.
+struct EnsembleStats {
+    std::vector<double> seconds, gaps;  ///< per member; gap in % of the reference objective
+    int usable = 0;                     ///< optimal or acceptable, violation <= 1e-6
+    int atOptimum = 0;                  ///< usable and within 0.1 % of the reference objective
+    int budgetSpent = 0;                ///< AL: the inner iteration budget ran out
+    long long inner = 0;
+};
+
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+}
+
+/// Robustness, not one draw: the DDP's path far from the optimum is sensitive to the last bits of its
+/// input (last sessions measured 10 to 10000 inner iterations on problems differing by 1e-10), so one
+/// run per row is a lottery ticket. Each row here solves `members` problems whose weight U differs by a
+/// relative 1e-10 * i and reports the spread: median and worst wall time, how many ended usable, how
+/// many spent the AL's inner budget, and the objective's spread against the first member's Ipopt optimum.
+void ensembles(int members)
+{
+    std::printf("8. Ensembles: each row solves %d problems with U scaled by 1 + 1e-10 i (i = 0 .. %d): median and worst\n"
+                "   wall time, usable ends (optimal/acceptable at violation <= 1e-6), usable within +0.1 %% of member 0's\n"
+                "   Ipopt optimum, AL inner budget spent, objective gap range against that optimum, total inner iterations;\n"
+                "   al-ddp-c (continuation down to 10 intervals) is what `plan` runs by default\n",
+                members, members - 1);
+    std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
+                "budget", "gap % (min..max)", "inner");
+    const Scenario circle = loadScenario("seed000-circle");
+    TrajectorySolver trajectory;
+    const TrajectoryResult ik = trajectory.solve(circle.arm, circle.buildPath(), *circle.makeSolver(), circle.resolvedTrajectory());
+    struct Row {
+        const char* name;
+        int n;
+    };
+    const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
+    for (const Row row : {Row{"seed001-line", 30}, Row{"seed001-line", 100}, Row{"seed001-passage", 30}, Row{"seed001-passage", 100},
+                          Row{"seed000-circle", 10}, Row{"seed000-circle", 30}}) {
+        auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
+            const double scale = 1.0 + 1e-10 * i;
+            if (std::string(row.name) == "seed000-circle") {
+                ArmPlanningOptions o;
+                o.intervals = row.n;
+                ArmPlanningCase c = armPlanningAlongIkPath(circle.arm, ik, o);
+                c.settings.weights.U *= scale;
+                return std::make_unique<TimeEnergyProblem>(c.robot, c.settings);
+            }
+            PlanningCase c = seed001Case(row.name);
+            c.settings.intervals = row.n;
+            c.settings.weights.U *= scale;
+            return std::make_unique<PkmTimeEnergyProblem>(c.pkm, c.settings);
+        };
+        double reference = 0.0;
+        for (const char* solver : {"ipopt", "al-ddp", "al-ddp-c"}) {
+            EnsembleStats st;
+            for (int i = 0; i < members; ++i) {
+                const auto problem = problemFor(i);
+                const std::string which = solver;
+                const PlanResult r = which == "ipopt"    ? solveWithIpopt(*problem)
+                                     : which == "al-ddp" ? solveWithAugmentedLagrangian(*problem, AugmentedLagrangianOptions())
+                                                         : solveContinued(*problem);
+                if (which == "ipopt" && i == 0) reference = r.objective;
+                st.seconds.push_back(r.seconds);
+                st.gaps.push_back(100.0 * (r.objective - reference) / std::abs(reference));
+                const bool ok = (r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable) &&
+                                std::max(r.equalityViolation, r.inequalityViolation) <= 1e-6;
+                st.usable += ok ? 1 : 0;
+                st.atOptimum += ok && st.gaps.back() <= 0.1 ? 1 : 0;
+                st.budgetSpent += r.innerIterations >= budget ? 1 : 0;
+                st.inner += r.innerIterations;
+            }
+            const std::string label = std::string(row.name) + " N=" + std::to_string(row.n);
+            const auto [lo, hi] = std::minmax_element(st.gaps.begin(), st.gaps.end());
+            std::printf("%-22s %-9s %9.3f %9.3f %4d/%-2d %4d/%-2d %4d/%-2d %+9.3f..%+8.3f %9s\n", label.c_str(), solver,
+                        median(st.seconds), *std::max_element(st.seconds.begin(), st.seconds.end()), st.usable, members, st.atOptimum,
+                        members, st.budgetSpent, members, *lo, *hi,
+                        std::string(solver) == "ipopt" ? "" : std::to_string(st.inner).c_str());
+            std::fflush(stdout);
+        }
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -355,7 +441,7 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|arm|hexapod|study|all] [--large] [--sizes N,N,...]
+    // variplan-bench [ik|planning|arm|hexapod|study|ensemble|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool hexapodOnly = args.contains("hexapod");
@@ -365,6 +451,10 @@ int main(int argc, char** argv)
     }
     if (args.contains("study")) {
         studyWarmStart();
+        return 0;
+    }
+    if (args.contains("ensemble")) {  // ~6 min on 2 cores
+        ensembles(6);
         return 0;
     }
     const bool ik = !args.contains("planning") && !hexapodOnly, plan = !args.contains("ik");

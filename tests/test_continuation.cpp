@@ -3,6 +3,7 @@
 // finest level cold in the fixed-time regime and says so.
 #include "planning/Continuation.h"
 #include "planning/IpoptSolver.h"
+#include "planning/PlanProgress.h"
 #include "planning/Seed001Scenarios.h"
 
 #include <QtTest>
@@ -129,6 +130,42 @@ private slots:
         QCOMPARE(solveTimeEnergy(p, o).z, r.z);  // repeatable
     }
 
+    void progressFollowsEveryLevelAsOneSolve()
+    {
+        // The window's convergence plot and status bar see the coarse levels too: marked by their N,
+        // without iterates (of another size), inner iterations counting on from level to level.
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 30;
+        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        AugmentedLagrangianOptions o;
+        std::vector<PlanProgress> seen;
+        std::vector<Eigen::Index> sizes;
+        o.progress = [&](const PlanProgress& r) {
+            seen.push_back(r);
+            sizes.push_back(r.iterate ? r.iterate->size() : -1);
+        };
+        const PlanResult r = solveTimeEnergy(p, o);
+        QVERIFY2(r.method.find("10 -> 30 (warm)") != std::string::npos, r.method.c_str());
+        int coarse = 0, fine = 0;
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            if (i > 0) {
+                QVERIFY(seen[i].inner >= seen[i - 1].inner);
+                QVERIFY(seen[i].seconds >= seen[i - 1].seconds);
+                QVERIFY2(!(seen[i - 1].coarseIntervals == 0 && seen[i].coarseIntervals != 0), "a coarse level after the finest");
+            }
+            if (seen[i].coarseIntervals != 0) {
+                QCOMPARE(seen[i].coarseIntervals, 10);
+                QCOMPARE(sizes[i], Eigen::Index(-1));
+                ++coarse;
+            } else {
+                QCOMPARE(sizes[i], Eigen::Index(p.variableCount()));
+                ++fine;
+            }
+        }
+        QVERIFY(coarse > 0 && fine > 0);
+        QVERIFY(seen.back().inner <= r.innerIterations);  // the result counts every level too
+    }
+
     void fixedTimeRegimeStartsCold()
     {
         PlanningCase c = seed001Case("seed001-line");
@@ -141,6 +178,26 @@ private slots:
         QVERIFY2(r.method.find("10 -> (T < N h_min: cold) 30 (cold)") != std::string::npos, r.method.c_str());
         QVERIFY(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable);
         QVERIFY(std::abs(p.travelTime(r.z) - 30 * c.settings.hMin) < 1e-6);
+    }
+
+    void aCoarseLevelThatFailsEndsTheContinuation()
+    {
+        // seed001-passage at N = 100: its N = 12 level pins three passages to the samples of a
+        // 12-interval path, which no trajectory meets (Ipopt says so too). The levels after it would
+        // start cold and lead the finest into worse local optima, so the finest level is solved cold,
+        // exactly as without continuation.
+        PlanningCase c = seed001Case("seed001-passage");
+        c.settings.intervals = 100;
+        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        AugmentedLagrangianOptions o;  // continuation down to 10 intervals: the default
+        QCOMPARE(o.continuationIntervals, 10);
+        const PlanResult r = solveTimeEnergy(p, o);
+        QVERIFY2(r.method.find("12 -> (not solved: cold) 100 (cold)") != std::string::npos, r.method.c_str());
+        QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
+        o.continuationIntervals = 0;
+        const PlanResult cold = solveTimeEnergy(p, o);
+        QCOMPARE(r.z, cold.z);
+        QVERIFY(r.innerIterations > cold.innerIterations);  // the coarse level's work is counted
     }
 };
 

@@ -128,7 +128,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     p.addOptions({
         {"solver", "al (augmented Lagrangian) or ipopt (reference).", "al|ipopt"},
         {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
-        {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (0 = off, the default; try 10).", "N"},
+        {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
         {"out", "Trajectory CSV (default SCENARIO-plan.csv; - for stdout).", "FILE"},
         {"u", "Weight U on the actuator forces (times identity, default 1e-4).", "W"},

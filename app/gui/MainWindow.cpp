@@ -218,8 +218,11 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) {
         plots_.addPlanProgress(r);
         const PlanProgress& last = r.back();
+        const QString who = last.solver == PlanProgress::Solver::Ipopt ? tr("Ipopt")
+                            : last.coarseIntervals > 0 ? tr("AL, continuation at N = %1").arg(last.coarseIntervals)
+                                                       : tr("AL");
         summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
-                              .arg(last.solver == PlanProgress::Solver::Ipopt ? "Ipopt" : "AL").arg(last.inner)
+                              .arg(who).arg(last.inner)
                               .arg(last.objective, 0, 'g', 8).arg(std::max(last.equalityViolation, last.inequalityViolation), 0, 'e', 1));
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
     });

@@ -15,7 +15,7 @@
 //                        "optimality_tolerance", "max_outer_iterations",
 //                        "inner": "ddp" (stagewise Newton, default) | "lbfgs" (the paper's),
 //                        "max_stagewise_iterations", "max_total_inner_iterations" (0 = 20 x the inner cap), "max_inner_iterations" (L-BFGS),
-//                        "continuation_intervals" (coarsest N of the continuation, 0 = off),
+//                        "continuation_intervals" (coarsest N of the continuation, default 10, 0 = off),
 //                        "lbfgs_memory", "preconditioner": "newton" | "diagonal" | "none" },
 //                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } },
 //   "results": { optional summaries of the last runs, kept as written }

@@ -53,9 +53,12 @@ struct AugmentedLagrangianOptions {
     int maxTotalInnerIterations = 0;
     int resolvedTotalInnerIterations() const;
     /// solveTimeEnergy only: continuation in N (Continuation.h) down to about this many intervals
-    /// (0 = off, every solve cold from the trapezoidal profile). Off by default: without the
-    /// multipliers carried over it helped at N = 100 only (measured, README).
-    int continuationIntervals = 0;
+    /// (0 = off, every solve cold from the trapezoidal profile). On by default since it carries the
+    /// multipliers and a coarse level that fails ends it: over ensembles of nearly identical
+    /// problems (`variplan-bench ensemble`, README) it takes the DDP's lottery away on seed001-line
+    /// and the arm at no loss elsewhere. solveWithAugmentedLagrangian ignores it (the paper's method,
+    /// as `reproduce seed001-table2` runs it).
+    int continuationIntervals = 10;
     /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
     /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact
     ///            Lagrangian Hessian with the penalty's multipliers plus rho J^T J over the active

@@ -133,6 +133,22 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
     };
     int innerIterations = 0;
     std::string path;
+    // A level's progress reaches the caller's callback (the window's convergence plot and status
+    // bar) as one solve: inner iterations and seconds counted from the coarsest level's start, the
+    // coarse levels marked by their N and without their iterates (of another size).
+    auto relayed = [&](int intervals) -> PlanProgressCallback {
+        if (!o.progress) return nullptr;
+        const int before = innerIterations;
+        const double offset = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return [&o, before, offset, coarse = intervals == levels[0] ? 0 : intervals](const PlanProgress& p) {
+            PlanProgress q = p;
+            q.inner += before;
+            q.seconds += offset;
+            q.coarseIntervals = coarse;
+            if (coarse) q.iterate = nullptr;
+            o.progress(q);
+        };
+    };
     for (std::size_t i = levels.size() - 1; i >= 1; --i) {
         TimeEnergySettings s = settings;
         s.intervals = levels[i];
@@ -142,7 +158,7 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
         auto level = std::make_unique<TimeEnergyProblem>(problem.sharedRobot(), s);
         const TimeEnergyProblem& coarse = *level;
         AugmentedLagrangianOptions co = o;
-        co.progress = nullptr;  // the live plots follow the finest level (iterates of another size here)
+        co.progress = relayed(levels[i]);
         co.describe = nullptr;
         const bool warm = warmStart(coarse, co);
         PlanResult r = solveWithAugmentedLagrangian(coarse, co);
@@ -154,9 +170,18 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
             return out;
         }
         path += std::to_string(levels[i]) + (warm ? " (warm)" : "") + " -> ";
-        // A level that did not reach a usable point gives no warm start (the next one starts cold).
+        // A level that did not reach a usable point ends the continuation: the finest level starts
+        // cold. The coarse problems then do not stand for the fine one (seed001-passage N = 100: its
+        // N = 12 level, three passages pinned to the samples of a 12-interval path, is infeasible for
+        // Ipopt too), and warm-starting N = 100 from the N = 34 level solved cold after it led to worse
+        // local optima in 16-27 s, where the cold N = 100 solve takes 0.5-2.5 s.
         const bool usable = r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable;
-        controls = usable ? coarse.controlsOf(r.z) : Eigen::VectorXd();
+        if (!usable) {
+            controls.resize(0);
+            path += "(not solved: cold) ";
+            break;
+        }
+        controls = coarse.controlsOf(r.z);
         controlsPassages = coarse.passageSamples();
         previous = std::move(level);
         previousResult = std::move(r);
@@ -169,6 +194,7 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
         }
     }
     AugmentedLagrangianOptions fo = o;
+    fo.progress = relayed(levels[0]);
     const bool warm = warmStart(problem, fo);
     PlanResult result = solveWithAugmentedLagrangian(problem, fo);
     result.innerIterations += innerIterations;

@@ -27,6 +27,10 @@ struct PlanProgress {
     double inequalityViolation = 0.0;  ///< AL: max(0, d), bounds included; Ipopt: 0
     double penalty = 0.0;     ///< AL: rho; Ipopt: the barrier parameter mu
     double seconds = 0.0;     ///< since the solve began
+    /// Continuation in N (solveTimeEnergy): the intervals of the coarser level being solved, its
+    /// iterates not of the problem's size (no `iterate`); 0 at the finest level and without
+    /// continuation. `inner` and `seconds` then count from the start of the coarsest level.
+    int coarseIntervals = 0;
     /// The full variable vector z at this iterate when the solver has it (AL); null otherwise.
     /// Valid only during the call.
     const Eigen::VectorXd* iterate = nullptr;
