@@ -14,7 +14,7 @@
 //   7. an iota study on seed001-line (AL): warm-started chains vs every value cold, one thread
 //      (`variplan-bench study`).
 //   8. robustness: each planning row over six nearly identical problems (U scaled by 1 + 1e-10 i),
-//      Ipopt vs the AL plain vs continued (`variplan-bench ensemble`, ~4 min; not in the full run).
+//      Ipopt vs the AL plain vs continued (`variplan-bench ensemble`, ~8 min; not in the full run).
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
@@ -388,7 +388,7 @@ void ensembles(int members)
     };
     const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
     for (const Row row : {Row{"seed001-line", 30}, Row{"seed001-line", 100}, Row{"seed001-passage", 30}, Row{"seed001-passage", 100},
-                          Row{"seed000-circle", 10}, Row{"seed000-circle", 30}}) {
+                          Row{"seed000-circle", 10}, Row{"seed000-circle", 30}, Row{"seed000-circle", 100}}) {
         auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
             const double scale = 1.0 + 1e-10 * i;
             if (std::string(row.name) == "seed000-circle") {
@@ -453,7 +453,7 @@ int main(int argc, char** argv)
         studyWarmStart();
         return 0;
     }
-    if (args.contains("ensemble")) {  // ~6 min on 2 cores
+    if (args.contains("ensemble")) {  // ~8 min on 2 cores
         ensembles(6);
         return 0;
     }

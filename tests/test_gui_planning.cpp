@@ -68,6 +68,34 @@ private slots:
         QVERIFY(w.planIsStale());
     }
 
+    void theConvergencePlotMarksTheContinuationLevels()
+    {
+        // At N = 30 the AL solves N = 10 first (the default continuation): the convergence plot
+        // shows both levels' iterations, one dotted line labelled at each level's start; at N = 10
+        // (no coarser level) none.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        auto labels = [&] {
+            QStringList l;
+            QCustomPlot* plot = w.plots().panel("AL convergence")->plot();
+            for (int i = 0; i < plot->itemCount(); ++i)
+                if (auto* t = qobject_cast<QCPItemText*>(plot->item(i)); t && t->property("levelMark").toBool()) l << t->text();
+            return l;
+        };
+        QVERIFY(runAndWait(w, "planAl"));
+        QCOMPARE(labels(), QStringList());
+        w.document().edit("intervals", [](Project& p) { p.pkm.settings.intervals = 30; });
+        QVERIFY(runAndWait(w, "planAl"));
+        const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY2(run->result.method.find("10 -> 30") != std::string::npos, run->result.method.c_str());
+        QCOMPARE(labels(), (QStringList{"N = 10", "finest level"}));
+        auto* c = w.plots().panel("AL convergence");
+        QVERIFY(c->pointCount(0) > 0);
+        QCOMPARE(c->value(0, c->pointCount(0) - 1), run->result.objective);  // the last point is the plan's
+    }
+
     void aRePlanAfterAnEditStartsFromTheLastPlan()
     {
         // Plan the PKM with the AL, change the time weight a little, plan again: the second run

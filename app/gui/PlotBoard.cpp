@@ -195,6 +195,8 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     if (!keepOtherSolver) {
         alX_.clear(); alObjective_.clear(); alViolation_.clear();
         ipX_.clear(); ipObjective_.clear(); ipViolation_.clear();
+        alLevels_.clear();
+        alLevel_ = -1;
     }
     auto* c = panel("AL convergence");
     c->clearAll();
@@ -204,18 +206,61 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     c->graph(3, "Ipopt violation", colour(1).lighter(140), true);
     c->plot()->graph(2)->setPen(QPen(colour(0), 1.2, Qt::DashLine));
     c->plot()->graph(3)->setPen(QPen(colour(1), 1.2, Qt::DashLine));
+    drawLevelMarks();
+}
+
+void PlotBoard::drawLevelMarks()
+{
+    // One dotted vertical line per continuation level, labelled at the top: the objective and the
+    // violation jump there (the same trajectory on more intervals), which is not the solver
+    // diverging. clearAll() removes the items; this redraws every mark.
+    QCustomPlot* plot = panel("AL convergence")->plot();
+    for (int i = plot->itemCount() - 1; i >= 0; --i)
+        if (plot->item(i)->property("levelMark").toBool()) plot->removeItem(i);
+    for (const LevelMark& m : alLevels_) {
+        auto* line = new QCPItemStraightLine(plot);
+        line->setProperty("levelMark", true);
+        line->point1->setCoords(m.x, 0);
+        line->point2->setCoords(m.x, 1);
+        line->setPen(QPen(QColor(110, 110, 110), 1, Qt::DotLine));
+        line->setSelectable(false);
+        auto* text = new QCPItemText(plot);
+        text->setProperty("levelMark", true);
+        text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+        text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        text->position->setCoords(m.x, 0.0);
+        text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+        text->setPadding(QMargins(3, 2, 3, 2));
+        text->setText(m.label);
+        text->setFont(QFont("DejaVu Sans", 8));
+        text->setColor(QColor(80, 80, 80));
+        text->setBrush(QColor(255, 255, 255, 210));  // legible over the curves
+        text->setSelectable(false);
+    }
 }
 
 void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
 {
+    bool newLevel = false;
     for (const PlanProgress& r : reports) {
         const double v = std::max({r.equalityViolation, r.inequalityViolation, 1e-16});
         if (r.solver == PlanProgress::Solver::Ipopt) {
             ipX_ << r.inner; ipObjective_ << r.objective; ipViolation_ << v;
         } else {
             alX_ << r.inner; alObjective_ << r.objective; alViolation_ << v;
+            // A solve without continuation reports level 0 throughout: no marks.
+            if (r.coarseIntervals != alLevel_ && (alLevel_ >= 0 || r.coarseIntervals > 0)) {
+                // At the previous level's last report (its end), or at 0 for the first level.
+                const double at = alX_.size() >= 2 ? alX_[alX_.size() - 2] : 0.0;
+                alLevels_.push_back({at, r.coarseIntervals > 0
+                                                                         ? QObject::tr("N = %1").arg(r.coarseIntervals)
+                                                                         : QObject::tr("finest level")});
+                newLevel = true;
+            }
+            alLevel_ = r.coarseIntervals;
         }
     }
+    if (newLevel) drawLevelMarks();
     auto* c = panel("AL convergence");
     c->setData(0, alX_, alObjective_);
     c->setData(1, ipX_, ipObjective_);

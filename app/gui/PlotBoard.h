@@ -59,6 +59,15 @@ private:
     QVector<double> workerPoints_;
     // Convergence history per solver.
     QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_;
+    /// Where the AL's continuation moved to another level (inner iteration, label), kept with the
+    /// history so that a compare run's Ipopt start redraws them.
+    struct LevelMark {
+        double x;
+        QString label;
+    };
+    QVector<LevelMark> alLevels_;
+    int alLevel_ = -1;  ///< coarseIntervals of the last AL report (-1: none yet)
+    void drawLevelMarks();
     std::vector<SpeedUpCell> cells_;
     QString speedUpPath_;
     std::vector<StudySample> study_;
