@@ -118,7 +118,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
         "joint space along the IK path of its scenario (start, target and --passages configurations from the IK).\n"
         "SCENARIO: a variplan-project file (its robot, settings and planner; flags override them);\n"
         "seed001-line, seed001-passage or a planning scenario file (PKM); seed001-hexapod or a hexapod scenario\n"
-        "file (the 6-DOF Gough-Stewart platform in pose coordinates; its AL takes ~90 s at N = 30 today,\n"
+        "file (the 6-DOF Gough-Stewart platform in pose coordinates; its AL takes ~50 s at N = 30 today,\n"
         "--solver ipopt ~4 s); seed000-circle, seed000-square,\n"
         "seed000-lozenge or an arm scenario file (serial arm). All: variplan-cli export-scenario.\n"
         "Cost: sum h (tau^T U tau + iota + delta varpi) + integral of v^T Q v dt (PKM and hexapod: varpi, the singularity cost)." ) + "\n" + kExitStatusHelp));
