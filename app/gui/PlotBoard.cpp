@@ -252,9 +252,8 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
             if (r.coarseIntervals != alLevel_ && (alLevel_ >= 0 || r.coarseIntervals > 0)) {
                 // At the previous level's last report (its end), or at 0 for the first level.
                 const double at = alX_.size() >= 2 ? alX_[alX_.size() - 2] : 0.0;
-                alLevels_.push_back({at, r.coarseIntervals > 0
-                                                                         ? QObject::tr("N = %1").arg(r.coarseIntervals)
-                                                                         : QObject::tr("finest level")});
+                const QString label = r.coarseIntervals > 0 ? QObject::tr("N = %1").arg(r.coarseIntervals) : QObject::tr("finest level");
+                alLevels_.push_back({at, label});
                 newLevel = true;
             }
             alLevel_ = r.coarseIntervals;

@@ -56,8 +56,9 @@ struct AugmentedLagrangianOptions {
     /// (0 = off, every solve cold from the trapezoidal profile). On by default since it carries the
     /// multipliers and a coarse level that fails ends it: over ensembles of nearly identical
     /// problems (`variplan-bench ensemble`, README) it takes the DDP's lottery away on seed001-line
-    /// and the arm at no loss elsewhere. solveWithAugmentedLagrangian ignores it (the paper's method,
-    /// as `reproduce seed001-table2` runs it).
+    /// and the arm (no inner budget spent, every member at Ipopt's optimum) and steadies the passage
+    /// case (+0.03 % every time). solveWithAugmentedLagrangian ignores it (the paper's method, as
+    /// `reproduce seed001-table2` runs it).
     int continuationIntervals = 10;
     /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
     /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact
