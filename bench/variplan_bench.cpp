@@ -263,6 +263,13 @@ void planning(const std::vector<int>& sizes, bool large)
     std::printf("\n");
 }
 
+/// The IK solution along a seed 000 scenario's path: the joint path the arm's planning rows follow.
+TrajectoryResult ikAlong(const Scenario& s)
+{
+    TrajectorySolver trajectory;
+    return trajectory.solve(s.arm, s.buildPath(), *s.makeSolver(), s.resolvedTrajectory());
+}
+
 /// The same problem class on the serial arm: joint space along seed000-circle's IK path.
 void armPlanning(const std::vector<int>& sizes)
 {
@@ -271,9 +278,7 @@ void armPlanning(const std::vector<int>& sizes)
                 "   AL (DDP and L-BFGS inner loops) vs Ipopt on the same TimeEnergyProblem\n");
     planningHeader();
     const Scenario s = loadScenario("seed000-circle");
-    const Path path = s.buildPath();
-    TrajectorySolver trajectory;
-    const TrajectoryResult ik = trajectory.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+    const TrajectoryResult ik = ikAlong(s);
     for (int n : sizes) {
         ArmPlanningOptions o;
         o.intervals = n;
@@ -380,8 +385,7 @@ void ensembles(int members)
     std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
                 "budget", "gap % (min..max)", "inner");
     const Scenario circle = loadScenario("seed000-circle");
-    TrajectorySolver trajectory;
-    const TrajectoryResult ik = trajectory.solve(circle.arm, circle.buildPath(), *circle.makeSolver(), circle.resolvedTrajectory());
+    const TrajectoryResult ik = ikAlong(circle);
     struct Row {
         const char* name;
         int n;
@@ -415,8 +419,7 @@ void ensembles(int members)
                 if (which == "ipopt" && i == 0) reference = r.objective;
                 st.seconds.push_back(r.seconds);
                 st.gaps.push_back(100.0 * (r.objective - reference) / std::abs(reference));
-                const bool ok = (r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable) &&
-                                std::max(r.equalityViolation, r.inequalityViolation) <= 1e-6;
+                const bool ok = r.usable() && std::max(r.equalityViolation, r.inequalityViolation) <= 1e-6;
                 st.usable += ok ? 1 : 0;
                 st.atOptimum += ok && st.gaps.back() <= 0.1 ? 1 : 0;
                 st.budgetSpent += r.innerIterations >= budget ? 1 : 0;

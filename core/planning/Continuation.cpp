@@ -175,8 +175,7 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
         // N = 12 level, three passages pinned to the samples of a 12-interval path, is infeasible for
         // Ipopt too), and warm-starting N = 100 from the N = 34 level solved cold after it led to worse
         // local optima in 16-27 s, where the cold N = 100 solve takes 0.5-2.5 s.
-        const bool usable = r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable;
-        if (!usable) {
+        if (!r.usable()) {
             controls.resize(0);
             path += "(not solved: cold) ";
             break;

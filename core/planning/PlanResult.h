@@ -34,6 +34,8 @@ struct OuterIterationRecord {
 
 struct PlanResult {
     PlanStatus status = PlanStatus::Failed;
+    /// Optimal or Acceptable: z is a plan worth using (and a warm start worth giving).
+    bool usable() const { return status == PlanStatus::Optimal || status == PlanStatus::Acceptable; }
     std::string message;
     Eigen::VectorXd z;
     double objective = 0.0;

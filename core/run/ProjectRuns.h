@@ -49,7 +49,7 @@ struct PlanRun {
     double peakForce = 0.0;   ///< N (PKM) or N m (arm), largest |tau| over the samples
     double pathOffset = 0.0;  ///< arm: largest EE distance from the Cartesian path at a sample, m
     bool warmStarted = false; ///< AL: started from a neighbouring plan's solution (runPlan's warmStart)
-    bool succeeded() const { return result.status == PlanStatus::Optimal || result.status == PlanStatus::Acceptable; }
+    bool succeeded() const { return result.usable(); }
 };
 
 /// The planning problem of the project: the PKM's, or the arm's along `ik` (which must be fully
