@@ -15,6 +15,9 @@
 //      (`variplan-bench study`).
 //   8. robustness: each planning row over six nearly identical problems (U scaled by 1 + 1e-10 i),
 //      Ipopt vs the AL plain vs continued (`variplan-bench ensemble`, ~8 min; not in the full run).
+//   9. the stage kernels: microseconds per interval of one evaluation with derivatives, the Lagrangian
+//      Hessian callback, the DDP's full stage expansion and one stage's force derivatives, on the PKM
+//      (seed001-line) and the arm (`variplan-bench kernels`).
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
 #include "planning/ArmPlanningCase.h"
@@ -22,6 +25,7 @@
 #include "planning/Continuation.h"
 #include "planning/HexapodPlanningCase.h"
 #include "planning/IpoptSolver.h"
+#include "planning/LagrangianModel.h"
 #include "planning/Seed001Scenarios.h"
 #include "path/PathShapes.h"
 #include "studies/PlanningStudies.h"
@@ -329,6 +333,69 @@ void hexapodPlanning(const std::vector<int>& sizes)
     std::printf("\n");
 }
 
+/// Microseconds per call of f, each call timed over enough repeats to last ~0.2 s, best of three.
+template <class F>
+double microsecondsPerCall(F&& f)
+{
+    int calls = 1;
+    for (;;) {
+        const auto t0 = Clock::now();
+        for (int i = 0; i < calls; ++i) f();
+        if (std::chrono::duration<double>(Clock::now() - t0).count() > 0.05) break;
+        calls *= 2;
+    }
+    calls *= 4;
+    return bestSeconds(3, [&] { for (int i = 0; i < calls; ++i) f(); }) * 1e6 / calls;
+}
+
+/// What one interval of a problem costs in the kernels every solver shares (issue 8's target: a full
+/// stage expansion <= 3 us per interval), at the problem's initial point and a mid-solve multiplier.
+void kernelRow(const char* name, const TimeEnergyProblem& problem)
+{
+    const int n = problem.stageCount(), d = problem.stageDof();
+    const Eigen::VectorXd z = problem.initialPoint();
+    double f = 0.0;
+    Eigen::VectorXd grad, rows, jac, hess;
+    const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(problem.constraintCount(), 0.1);
+    const double evalUs = microsecondsPerCall([&] { problem.evaluateWithDerivatives(z, f, grad, rows, jac); }) / n;
+    const double hessUs = microsecondsPerCall([&] { problem.hessianValues(z, 1.0, lambda, hess); }) / n;
+    LagrangianModel model(problem, &problem);
+    const Eigen::VectorXd u = model.initialPoint();
+    StageExpansion e;
+    const double expandUs = microsecondsPerCall([&] {
+        model.invalidate();  // a new point each time: the merit evaluation is part of the expansion
+        model.stageExpansion(u, 10.0, e);
+    }) / n;
+    const PlanningRobot& robot = problem.robot();
+    const Eigen::VectorXd q = z.segment(problem.stageOffset(n / 2), d), w = z.segment(problem.stageOffset(n / 2) + d, d);
+    const Eigen::VectorXd v = z.segment(problem.stageOffset(n / 2) + 2 * d, d), c = Eigen::VectorXd::Constant(d, 0.1);
+    Eigen::VectorXd tau;
+    Eigen::MatrixXd fj, fh;
+    const double jacUs = microsecondsPerCall([&] { robot.forceDerivatives(q, w, v, nullptr, tau, fj, nullptr); });
+    const double forceHessUs = microsecondsPerCall([&] { robot.forceDerivatives(q, w, v, &c, tau, fj, &fh); });
+    std::printf("%-34s %5d %9.2f %9.2f %11.2f %12.2f %13.2f\n", name, n, evalUs, hessUs, expandUs, jacUs, forceHessUs);
+}
+
+void kernels()
+{
+    std::printf("9. Stage kernels, us per interval: one evaluation with derivatives (f, gradient, rows, Jacobian),\n"
+                "   the Lagrangian Hessian callback (what Ipopt calls), the DDP's full stage expansion (merit,\n"
+                "   gradient and dense stage blocks); and per stage: the robot's forces + Jacobian, + weighted Hessian\n");
+    std::printf("%-34s %5s %9s %9s %11s %12s %13s\n", "problem", "N", "eval", "hessian", "expansion", "tau+jac", "tau+jac+hess");
+    for (int n : {30, 100}) {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = n;
+        kernelRow("seed001-line (PKM, 2 dof)", PkmTimeEnergyProblem(c.pkm, c.settings));
+    }
+    const Scenario s = loadScenario("seed000-circle");
+    const TrajectoryResult ik = ikAlong(s);
+    ArmPlanningOptions o;
+    o.intervals = 100;
+    const ArmPlanningCase arm = armPlanningAlongIkPath(s.arm, ik, o);
+    kernelRow("seed000-circle arm (joint space)", TimeEnergyProblem(arm.robot, arm.settings));
+    std::printf("\n");
+}
+
 /// An iota sweep with the AL, each value from its neighbour's plan (the default) vs every value cold.
 void studyWarmStart()
 {
@@ -454,6 +521,10 @@ int main(int argc, char** argv)
     }
     if (args.contains("study")) {
         studyWarmStart();
+        return 0;
+    }
+    if (args.contains("kernels")) {
+        kernels();
         return 0;
     }
     if (args.contains("ensemble")) {  // ~8 min on 2 cores

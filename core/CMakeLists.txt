@@ -6,8 +6,10 @@ add_library(variplan_core STATIC
   model/PlanarPkm.h model/PlanarPkm.cpp
   model/GenericLinearSolve.h model/GoughStewart.h model/GoughStewartKinematicsT.h model/GoughStewart.cpp
   dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp
+  dynamics/PkmForceDerivatives.h dynamics/PkmForceDerivatives.cpp
   dynamics/GoughStewartDynamics.h dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp
   dynamics/SerialArmDynamics.h dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
+  dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
   dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
   path/Path.h path/Path.cpp
   path/PathShapes.h path/PathShapes.cpp

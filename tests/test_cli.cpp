@@ -292,10 +292,12 @@ private slots:
         QTemporaryDir dir;
         QProcess p;
         p.setWorkingDirectory(dir.path());
-        p.start(VARIPLAN_CLI, {"plan", "seed001-line", "--intervals", "1000", "--out", "long.csv"});
+        // The hexapod at N = 30 takes the AL ~50 s (seed001-line at N = 1000, used before, now ends in
+        // under a second: too close to the signal).
+        p.start(VARIPLAN_CLI, {"plan", "seed001-hexapod", "--intervals", "30", "--out", "long.csv"});
         QVERIFY(p.waitForStarted());
         QTest::qWait(800);
-        QVERIFY(p.state() == QProcess::Running);  // N = 1000 with the AL takes far longer than this
+        QVERIFY(p.state() == QProcess::Running);
         ::kill(static_cast<pid_t>(p.processId()), SIGINT);
         QElapsedTimer t;
         t.start();

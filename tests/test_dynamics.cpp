@@ -4,9 +4,14 @@
 // (work of the actuators = change of kinetic + potential energy, minus what friction took);
 // static forces by virtual work; a closed-form two-link check.
 #include "dynamics/PkmDynamics.h"
+#include "dynamics/PkmDynamicsT.h"
+#include "dynamics/PkmForceDerivatives.h"
 #include "dynamics/SerialArmDynamics.h"
+#include "dynamics/SerialArmDynamicsT.h"
+#include "dynamics/SerialArmForceDerivatives.h"
 #include "dynamics/TimedJointTrajectory.h"
 #include "model/Kinematics.h"
+#include "planning/NestedAutoDiff.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -173,6 +178,128 @@ private slots:
         const Eigen::Vector2d xd(-0.2, 0.15), xdd(1.0, -0.5);
         const Eigen::Vector2d tau = pkmActuatorForces(pkm, x, xd, xdd);
         QVERIFY((pkmAcceleration(pkm, x, xd, tau) - xdd).norm() < 1e-9);
+    }
+
+    void pkmClosedFormDerivativesMatchNestedAutoDiff_data()
+    {
+        QTest::addColumn<bool>("actuator");
+        QTest::addColumn<bool>("friction");
+        QTest::newRow("rigid") << false << false;
+        QTest::newRow("actuator and friction") << true << true;
+    }
+
+    // The planner's closed-form force derivatives against Eigen's AD of the generic model (the plain
+    // nested Hessian over all six variables, not the planner's affine shortcut), at random states over
+    // the workspace, slider speeds through the friction's smoothing band included.
+    void pkmClosedFormDerivativesMatchNestedAutoDiff()
+    {
+        QFETCH(bool, actuator);
+        QFETCH(bool, friction);
+        PlanarPkm pkm = pkmWith(actuator, friction);
+        pkm.friction.smoothing = 0.05;  // a band the random speeds land in, so tanh's curvature is tested
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+        for (int trial = 0; trial < 50; ++trial) {
+            const Eigen::Vector2d x(0.75 * u(rng), -1.2 + 0.4 * u(rng)), xd(0.3 * u(rng), 0.3 * u(rng)), xdd(4 * u(rng), 4 * u(rng));
+            const Eigen::Vector2d c(u(rng), u(rng));
+            PkmForceDerivatives closed;
+            pkmForceDerivatives(pkm, x, xd, xdd, &c, closed);
+
+            pkm_detail::Vec2<Ad> xa, xda, xdda;
+            for (int i = 0; i < 2; ++i) xa(i) = Ad(x[i], 6, i), xda(i) = Ad(xd[i], 6, 2 + i), xdda(i) = Ad(xdd[i], 6, 4 + i);
+            const pkm_detail::Vec2<Ad> tau = pkm_detail::actuatorForces<Ad>(pkm, xa, xda, xdda);
+            Eigen::Matrix<double, 6, 1> y;
+            y << x, xd, xdd;
+            const Eigen::Matrix<double, 6, 6> hess = nestedHessian<6>(y, [&](const auto& v) {
+                using S = typename std::decay_t<decltype(v)>::Scalar;
+                const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm, pkm_detail::Vec2<S>(v.template head<2>()),
+                                                                            pkm_detail::Vec2<S>(v.template segment<2>(2)),
+                                                                            pkm_detail::Vec2<S>(v.template tail<2>()));
+                return S(c[0] * f(0) + c[1] * f(1));
+            });
+            for (int i = 0; i < 2; ++i) {
+                QVERIFY(std::abs(closed.tau[i] - tau(i).value()) <= 1e-11 * (1 + std::abs(tau(i).value())));
+                const double scale = 1 + tau(i).derivatives().cwiseAbs().maxCoeff();
+                QVERIFY2((closed.jacobian.row(i).transpose() - tau(i).derivatives()).cwiseAbs().maxCoeff() <= 1e-11 * scale,
+                         qPrintable(QString("trial %1 row %2").arg(trial).arg(i)));
+            }
+            const double err = (closed.weightedHessian - hess).cwiseAbs().maxCoeff();
+            QVERIFY2(err <= 1e-10 * (1 + hess.cwiseAbs().maxCoeff()), qPrintable(QString("trial %1: Hessian off by %2").arg(trial).arg(err)));
+            QVERIFY(closed.weightedHessian.isApprox(closed.weightedHessian.transpose(), 0.0));
+        }
+    }
+
+    void serialClosedFormDerivativesMatchNestedAutoDiff_data()
+    {
+        QTest::addColumn<int>("joints");
+        QTest::newRow("2 joints") << 2;
+        QTest::newRow("3 joints (seed)") << 3;
+        QTest::newRow("6 joints") << 6;
+    }
+
+    // The planner's closed-form torque derivatives (absolute angles, Lagrange) against Eigen's AD of
+    // the recursive Newton-Euler model: unequal links, COM offsets, inertias and a payload.
+    void serialClosedFormDerivativesMatchNestedAutoDiff()
+    {
+        QFETCH(int, joints);
+        std::mt19937 rng(static_cast<unsigned>(11 + joints));
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        SerialArm arm = SerialArm::uniform(joints, 0.4);
+        for (ArmLink& l : arm.links) {
+            l.length = 0.3 + 0.2 * (u(rng) + 1);
+            l.mass = 1.0 + (u(rng) + 1);
+            l.comDistance = l.length * (0.5 + 0.3 * u(rng));
+            l.inertia = 0.05 + 0.02 * u(rng);
+        }
+        arm.payloadMass = 1.7;
+        const SerialArmForceDerivatives closed(arm);
+        constexpr int kMax = 18;
+        using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>>;
+        const int n = joints, m = 3 * joints;
+        for (int trial = 0; trial < 20; ++trial) {
+            Eigen::VectorXd q(n), qd(n), qdd(n), c(n);
+            for (int i = 0; i < n; ++i) q[i] = 3 * u(rng), qd[i] = 2 * u(rng), qdd[i] = 5 * u(rng), c[i] = u(rng);
+            Eigen::VectorXd tau;
+            Eigen::MatrixXd jac, hess;
+            closed.derivatives(q, qd, qdd, &c, tau, jac, &hess);
+            const Eigen::VectorXd reference = serial_detail::inverseDynamics<double>(arm, q, qd, qdd, true);
+            QVERIFY2((tau - reference).cwiseAbs().maxCoeff() <= 1e-11 * (1 + reference.cwiseAbs().maxCoeff()), qPrintable(QString::number(trial)));
+            Eigen::VectorXd onlyTau;
+            closed.forces(q, qd, qdd, onlyTau);
+            QCOMPARE(onlyTau, tau);
+
+            serial_detail::VecX<Ad> qa(n), wa(n), va(n);
+            for (int i = 0; i < n; ++i) qa[i] = Ad(q[i], m, i), wa[i] = Ad(qd[i], m, n + i), va[i] = Ad(qdd[i], m, 2 * n + i);
+            const serial_detail::VecX<Ad> t = serial_detail::inverseDynamics<Ad>(arm, qa, wa, va, true);
+            Eigen::MatrixXd adJac(n, m);
+            for (int i = 0; i < n; ++i) adJac.row(i) = t[i].derivatives().transpose();
+            QVERIFY2((jac - adJac).cwiseAbs().maxCoeff() <= 1e-11 * (1 + adJac.cwiseAbs().maxCoeff()), qPrintable(QString::number(trial)));
+
+            // Hessian of c^T tau by AD of the AD Jacobian's weighted rows, column by column.
+            Eigen::MatrixXd adHess(m, m);
+            for (int col = 0; col < m; ++col) {
+                using Ad2 = Eigen::AutoDiffScalar<Eigen::Matrix<Ad, Eigen::Dynamic, 1, 0, kMax, 1>>;
+                serial_detail::VecX<Ad2> q2(n), w2(n), v2(n);
+                auto seed = [&](int index, double value) {
+                    Ad2 x;
+                    x.value() = Ad(value, 1, 0);
+                    x.value().derivatives()[0] = index == col ? 1.0 : 0.0;
+                    x.derivatives() = Eigen::Matrix<Ad, Eigen::Dynamic, 1, 0, kMax, 1>::Zero(m);
+                    for (int k = 0; k < m; ++k) x.derivatives()[k] = Ad(k == index ? 1.0 : 0.0, 1, 0), x.derivatives()[k].derivatives()[0] = 0.0;
+                    return x;
+                };
+                for (int i = 0; i < n; ++i) q2[i] = seed(i, q[i]), w2[i] = seed(n + i, qd[i]), v2[i] = seed(2 * n + i, qdd[i]);
+                const serial_detail::VecX<Ad2> t2 = serial_detail::inverseDynamics<Ad2>(arm, q2, w2, v2, true);
+                for (int k = 0; k < m; ++k) {
+                    double sum = 0.0;
+                    for (int i = 0; i < n; ++i) sum += c[i] * t2[i].derivatives()[k].derivatives()[0];
+                    adHess(k, col) = sum;
+                }
+            }
+            const double err = (hess - adHess).cwiseAbs().maxCoeff();
+            QVERIFY2(err <= 1e-10 * (1 + adHess.cwiseAbs().maxCoeff()), qPrintable(QString("trial %1: Hessian off by %2").arg(trial).arg(err)));
+        }
     }
 
     void serialMassMatrixAndKineticEnergy()

@@ -88,6 +88,10 @@ public:
         return la;
     }
 
+    /// Forgets the memoised merit, so the next evaluation computes it again (the kernel benchmark
+    /// times a whole stage expansion, its merit evaluation included).
+    void invalidate() { memoValid_ = false; }
+
     /// L_A and its gradient with respect to z.
     double valueFull(const Eigen::VectorXd& z, Eigen::VectorXd& grad, double rho)
     {

@@ -1,6 +1,7 @@
 #include "planning/PkmPlanningRobot.h"
 
 #include "dynamics/PkmDynamicsT.h"
+#include "dynamics/PkmForceDerivatives.h"
 #include "model/GenericLinearSolve.h"
 #include "planning/NestedAutoDiff.h"
 
@@ -9,8 +10,6 @@
 namespace variplan {
 
 namespace {
-using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-
 /// Geometry terms that depend on the EE's x only: s_i, a_i = ds_i/dx, da_i/dx, dx_i.
 struct Geometry {
     Eigen::Vector2d s, a, da, dx;
@@ -83,29 +82,15 @@ void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::V
                                         const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                         Eigen::MatrixXd* weightedHessian) const
 {
-    pkm_detail::Vec2<Ad6> pa, wa, va;
-    for (int i = 0; i < 2; ++i) {
-        pa(i) = Ad6(q[i], 6, i);
-        wa(i) = Ad6(qd[i], 6, 2 + i);
-        va(i) = Ad6(qdd[i], 6, 4 + i);
-    }
-    const pkm_detail::Vec2<Ad6> t = pkm_detail::actuatorForces<Ad6>(pkm_, pa, wa, va);
-    tau.resize(2);
-    jac.resize(2, 6);
-    for (int i = 0; i < 2; ++i) {
-        tau[i] = t(i).value();
-        jac.row(i) = t(i).derivatives().transpose();
-    }
-    if (!weightedHessian || !weights) return;
-    // tau is affine in the accelerations with an x-only coefficient (the sliders' and bodies' inertia);
-    // friction sees only the slider speeds.
-    const Eigen::Vector2d c = *weights;
-    *weightedHessian = accelerationAffineHessian<2>(Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd),
-                                                    [&](const auto& x, const auto& xd, const auto& xdd) {
-                                                        using S = typename std::decay_t<decltype(x)>::Scalar;
-                                                        const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm_, x, xd, xdd);
-                                                        return S(c[0] * f(0) + c[1] * f(1));
-                                                    });
+    // Closed form (dynamics/PkmForceDerivatives): ~10x faster than the nested AD of PkmDynamicsT.h,
+    // which the tests keep as its oracle.
+    const bool withHessian = weightedHessian && weights;
+    const Eigen::Vector2d c = withHessian ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
+    PkmForceDerivatives d;
+    pkmForceDerivatives(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd), withHessian ? &c : nullptr, d);
+    tau = d.tau;
+    jac = d.jacobian;
+    if (withHessian) *weightedHessian = d.weightedHessian;
 }
 
 int PkmPlanningRobot::marginCount() const { return (type1Margin_ > 0 ? 2 : 0) + (type2Margin_ > 0 ? 1 : 0); }

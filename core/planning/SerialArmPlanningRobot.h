@@ -1,9 +1,11 @@
 #pragma once
 // Seed 000's planar serial arm as a PlanningRobot: the planner works in joint space (q = joint
-// angles within their limits, tau = joint torques from the RNEA written on a generic scalar and
-// differentiated by AD), so the arm's IK path gives the start, target and passage configurations.
+// angles within their limits, tau = joint torques with their derivatives in closed form,
+// dynamics/SerialArmForceDerivatives), so the arm's IK path gives the start, target and passage
+// configurations.
 // No singularity rows: along an IK path the arm's Jacobian rank is the IK solver's concern.
 
+#include "dynamics/SerialArmForceDerivatives.h"
 #include "model/SerialArm.h"
 #include "planning/PlanningRobot.h"
 
@@ -11,8 +13,8 @@ namespace variplan {
 
 class SerialArmPlanningRobot final : public PlanningRobot {
 public:
-    /// Derivatives use fixed-size AD vectors, instantiated for 2 .. this many joints.
-    static constexpr int kMaxJoints = 6;
+    /// The closed-form derivatives keep their work on the stack for up to this many joints.
+    static constexpr int kMaxJoints = SerialArmForceDerivatives::kMaxJoints;
     /// torqueLimit: |tau_i| <= torqueLimit[i] (N m), one entry per joint.
     SerialArmPlanningRobot(SerialArm arm, Eigen::VectorXd torqueLimit);
 
@@ -29,6 +31,7 @@ public:
 private:
     SerialArm arm_;
     Eigen::VectorXd torqueLimit_;
+    SerialArmForceDerivatives closedForm_;
 };
 
 }  // namespace variplan
