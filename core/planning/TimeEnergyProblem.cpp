@@ -256,19 +256,20 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
     const TimeEnergyWeights& wt = settings_.weights;
     const int mc = robot_->marginCount();
     const int d = d_;
-    Eigen::VectorXd tau, c;
-    Eigen::MatrixXd jac, weighted;
-    Eigen::MatrixXd block;
+    const Eigen::MatrixXd& qm = wt.Q;
+    // Every per-stage vector and product lives outside the loop: sizes stay, so nothing is allocated
+    // per stage (the robot's kernels are closed forms of ~0.1 us; allocation would dominate them).
+    Eigen::VectorXd tau(d), c(d), q(d), wk(d), vk(d), lq(d), lw(d), lt(d), lr(d), marginLambda(mc), gs(d), xh(3 * d), zero = Eigen::VectorXd::Zero(d);
+    Eigen::MatrixXd jac(d, 3 * d), weighted(3 * d, 3 * d), uJac(d, 3 * d), block;
     for (int k = 0; k <= n_; ++k) {
         block.setZero(k < n_ ? stride_ : 2 * d, k < n_ ? stride_ : 2 * d);
-        const Eigen::VectorXd q = z.segment(p(k), d);
+        q = z.segment(p(k), d);
         // Position terms: sigma delta varpi, the margin rows, the passage rows met here.
-        const Eigen::VectorXd marginLambda = mc > 0 ? Eigen::VectorXd(lambda.segment(marginRow(k), mc)) : Eigen::VectorXd();
+        if (mc > 0) marginLambda = lambda.segment(marginRow(k), mc);
         const double costWeight = sigma * wt.delta * (wt.delta != 0.0 ? singularityWeight(z, k) : 0.0);
         if (costWeight != 0.0 || mc > 0) block.topLeftCorner(d, d) += robot_->positionHessian(q, costWeight, marginLambda);
         if (sigma * wt.delta != 0.0 && k < n_ && wt.deltaForm == TimeEnergyWeights::SingularityForm::Integrated) {
             // d^2 (h varpi) / dq dh = grad varpi: the integrated form couples the stage's q and h.
-            Eigen::VectorXd gs;
             robot_->singularityCost(q, &gs);
             block.block(3 * d, 0, 1, d) += sigma * wt.delta * gs.transpose();
             block.block(0, 3 * d, d, 1) += sigma * wt.delta * gs;
@@ -280,8 +281,9 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             }
         if (k == 0 || k == n_) {
             // The holding-force rows at rest, lambda^T tau(q, w, 0): a (q, w) block.
-            const Eigen::VectorXd lr = lambda.segment(restRow(k == 0 ? 0 : 1), d);
-            robot_->forceDerivatives(q, z.segment(w(k), d), Eigen::VectorXd::Zero(d), &lr, tau, jac, &weighted);
+            lr = lambda.segment(restRow(k == 0 ? 0 : 1), d);
+            wk = z.segment(w(k), d);
+            robot_->forceDerivatives(q, wk, zero, &lr, tau, jac, &weighted);
             block.topLeftCorner(2 * d, 2 * d) += weighted.topLeftCorner(2 * d, 2 * d);
         }
         if (k < n_) {
@@ -290,22 +292,25 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             //   + lq^T (-h w - h^2/2 v) + lw^T (-h v)   (bilinear parts of the recursion rows)
             //   + lt^T tau                              (force rows)
             const int base = 2 * d + 3 * d * k;
-            const Eigen::VectorXd lq = lambda.segment(base, d), lw = lambda.segment(base + d, d), lt = lambda.segment(base + 2 * d, d);
-            const Eigen::VectorXd wk = z.segment(w(k), d), vk = z.segment(v(k), d);
+            lq = lambda.segment(base, d), lw = lambda.segment(base + d, d), lt = lambda.segment(base + 2 * d, d);
+            wk = z.segment(w(k), d), vk = z.segment(v(k), d);
             const double hk = z[h(k)];
-            tau = robot_->forces(q, wk, vk);  // the weights of the force Hessian need tau first
-            c = 2.0 * sigma * hk * (wt.U * tau) + lt;
+            // The weights of the force Hessian need tau first (forces alone: the cheap call).
+            robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
+            c.noalias() = (2.0 * sigma * hk) * (wt.U * tau);
+            c += lt;
             robot_->forceDerivatives(q, wk, vk, &c, tau, jac, &weighted);
-            const Eigen::MatrixXd qm = wt.Q;
+            uJac.noalias() = wt.U * jac;
             auto xx = block.topLeftCorner(3 * d, 3 * d);
-            xx += 2.0 * sigma * hk * jac.transpose() * wt.U * jac + weighted;
+            xx.noalias() += (2.0 * sigma * hk) * (jac.transpose() * uJac);
+            xx += weighted;
             xx.block(d, d, d, d) += 2.0 * sigma * hk * qm;
             xx.block(2 * d, d, d, d) += sigma * hk * hk * qm;
             xx.block(d, 2 * d, d, d) += sigma * hk * hk * qm;
             xx.block(2 * d, 2 * d, d, d) += (2.0 / 3.0) * sigma * hk * hk * hk * qm;
-            Eigen::VectorXd xh = 2.0 * sigma * jac.transpose() * (wt.U * tau);
-            xh.segment(d, d) += sigma * (2.0 * qm * wk + 2.0 * hk * qm * vk) - lq;
-            xh.segment(2 * d, d) += sigma * (2.0 * hk * qm * wk + 2.0 * hk * hk * qm * vk) - hk * lq - lw;
+            xh.noalias() = (2.0 * sigma) * (uJac.transpose() * tau);
+            xh.segment(d, d).noalias() += sigma * (2.0 * qm * wk + 2.0 * hk * qm * vk) - lq;
+            xh.segment(2 * d, d).noalias() += sigma * (2.0 * hk * qm * wk + 2.0 * hk * hk * qm * vk) - hk * lq - lw;
             block.block(3 * d, 0, 1, 3 * d) += xh.transpose();
             block.block(0, 3 * d, 3 * d, 1) += xh;
             block(3 * d, 3 * d) += sigma * (2.0 * wk.dot(qm * vk) + 2.0 * hk * vk.dot(qm * vk)) - lq.dot(vk);
