@@ -176,6 +176,12 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
     });
 }
 
+TimeEnergyProblem::StageForces& TimeEnergyProblem::scratchForces()
+{
+    thread_local StageForces forces;
+    return forces;
+}
+
 // Visits every constraint in row order: visit(row, value, entries) with entries a list of
 // (column, derivative). One routine defines values, structure and derivatives, so they cannot
 // drift apart.
@@ -211,10 +217,11 @@ void TimeEnergyProblem::forEachConstraint(const Eigen::VectorXd& z, const StageF
     for (int i = 0; i < d_; ++i) { e = {{p(n_) + i, 1.0}}; emit(z[p(n_) + i] - settings_.target[i]); }
     for (int i = 0; i < d_; ++i) { e = {{w(n_) + i, 1.0}}; emit(z[w(n_) + i]); }
     if (robot_->marginCount() > 0) {
-        Eigen::VectorXd m;
+        Eigen::VectorXd m, q(d_);
         Eigen::MatrixXd dm;
         for (int k = 0; k <= n_; ++k) {
-            robot_->margins(z.segment(p(k), d_), m, dm);
+            q = z.segment(p(k), d_);
+            robot_->margins(q, m, dm);
             for (Eigen::Index r = 0; r < m.size(); ++r) {
                 for (int c = 0; c < d_; ++c) e.push_back({p(k) + c, dm(r, c)});
                 emit(m[r]);
@@ -409,8 +416,9 @@ Eigen::VectorXd TimeEnergyProblem::initialPoint() const
 void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& sf, bool atRestToo) const
 {
     const auto count = static_cast<std::size_t>(atRestToo ? n_ + 2 : n_);
-    sf.tau.resize(count);
-    sf.jacobian.resize(withDerivatives ? count : 0);
+    // Grown, never shrunk: the entries keep their storage between evaluations of any kind.
+    if (sf.tau.size() < count) sf.tau.resize(count);
+    if (withDerivatives && sf.jacobian.size() < count) sf.jacobian.resize(count);
     // One set of argument vectors for every stage: no allocation per stage (their sizes stay).
     Eigen::VectorXd q(d_), rate(d_), acc(d_);
     for (std::size_t i = 0; i < count; ++i) {
@@ -428,7 +436,7 @@ void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivativ
 void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient,
                                                 Eigen::VectorXd& values, Eigen::VectorXd& jacobian) const
 {
-    StageForces sf;
+    StageForces& sf = scratchForces();
     stageForces(z, true, sf);
     f = objectiveOf(z, sf);
     gradientOf(z, sf, gradient);
@@ -446,7 +454,7 @@ void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double
 
 double TimeEnergyProblem::objective(const Eigen::VectorXd& z) const
 {
-    StageForces sf;
+    StageForces& sf = scratchForces();
     stageForces(z, false, sf, false);  // the cost sees the stages only
     return objectiveOf(z, sf);
 }
@@ -474,7 +482,7 @@ double TimeEnergyProblem::singularityWeight(const Eigen::VectorXd& z, int k) con
 
 void TimeEnergyProblem::objectiveGradient(const Eigen::VectorXd& z, Eigen::VectorXd& g) const
 {
-    StageForces sf;
+    StageForces& sf = scratchForces();
     stageForces(z, true, sf, false);
     gradientOf(z, sf, g);
 }
@@ -494,7 +502,7 @@ void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& 
         qv.noalias() = wt.Q * vk;
         ut.noalias() = wt.U * tau;
         g[h(k)] = tau.dot(ut) + wt.iota + wk.dot(qw) + 2 * hk * wk.dot(qv) + hk * hk * vk.dot(qv);
-        g.segment(p(k), 3 * d_) += 2.0 * hk * jac.transpose() * ut;  // q, w, v are contiguous in a stage
+        g.segment(p(k), 3 * d_).noalias() += (2.0 * hk) * (jac.transpose() * ut);  // q, w, v are contiguous in a stage
         g.segment(w(k), d_) += 2 * hk * qw + hk * hk * qv;
         g.segment(v(k), d_) += hk * hk * qw + (2.0 / 3.0) * hk * hk * hk * qv;
     }
@@ -512,7 +520,7 @@ void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& 
 void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
 {
     values.resize(constraintCount());
-    StageForces sf;
+    StageForces& sf = scratchForces();
     stageForces(z, false, sf);  // values alone need no derivatives (the AD'd dynamics cost several times the plain ones)
     forEachConstraint<false>(z, sf, [&](int row, double value, const auto&) { values[row] = value; });
 }
@@ -521,7 +529,7 @@ void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd
 {
     values.resize(static_cast<Eigen::Index>(structure_.size()));
     Eigen::Index i = 0;
-    StageForces sf;
+    StageForces& sf = scratchForces();
     stageForces(z, true, sf);
     forEachConstraint<true>(z, sf, [&](int, double, const auto& entries) {
         for (const auto& [col, dv] : entries) {

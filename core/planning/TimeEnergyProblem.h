@@ -190,6 +190,10 @@ private:
         std::vector<Eigen::MatrixXd> jacobian;
     };
     void stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& forces, bool atRestToo = true) const;
+    /// The stage forces an evaluation fills, kept per thread: their vectors keep their sizes from one
+    /// evaluation to the next, so an evaluation allocates nothing per stage (a solver evaluates
+    /// thousands of times; problems may be evaluated from several threads at once, each its own).
+    static StageForces& scratchForces();
     double objectiveOf(const Eigen::VectorXd& z, const StageForces& forces) const;
     void gradientOf(const Eigen::VectorXd& z, const StageForces& forces, Eigen::VectorXd& gradient) const;
     /// The weight of varpi(q_k) in the cost: h_k (integrated; 0 at the last sample) or 1 (per sample).
