@@ -361,6 +361,7 @@ void kernelRow(const char* name, const TimeEnergyProblem& problem)
     const double hessUs = microsecondsPerCall([&] { problem.hessianValues(z, 1.0, lambda, hess); }) / n;
     LagrangianModel model(problem, &problem);
     const Eigen::VectorXd u = model.initialPoint();
+    const double meritUs = microsecondsPerCall([&] { f += model.meritOnly(u, 10.0); }) / n;
     StageExpansion e;
     const double expandUs = microsecondsPerCall([&] {
         model.invalidate();  // a new point each time: the merit evaluation is part of the expansion
@@ -373,15 +374,16 @@ void kernelRow(const char* name, const TimeEnergyProblem& problem)
     Eigen::MatrixXd fj, fh;
     const double jacUs = microsecondsPerCall([&] { robot.forceDerivatives(q, w, v, nullptr, tau, fj, nullptr); });
     const double forceHessUs = microsecondsPerCall([&] { robot.forceDerivatives(q, w, v, &c, tau, fj, &fh); });
-    std::printf("%-34s %5d %9.2f %9.2f %11.2f %12.2f %13.2f\n", name, n, evalUs, hessUs, expandUs, jacUs, forceHessUs);
+    std::printf("%-34s %5d %9.2f %9.2f %9.2f %11.2f %12.2f %13.2f\n", name, n, meritUs, evalUs, hessUs, expandUs, jacUs, forceHessUs);
 }
 
 void kernels()
 {
-    std::printf("9. Stage kernels, us per interval: one evaluation with derivatives (f, gradient, rows, Jacobian),\n"
-                "   the Lagrangian Hessian callback (what Ipopt calls), the DDP's full stage expansion (merit,\n"
-                "   gradient and dense stage blocks); and per stage: the robot's forces + Jacobian, + weighted Hessian\n");
-    std::printf("%-34s %5s %9s %9s %11s %12s %13s\n", "problem", "N", "eval", "hessian", "expansion", "tau+jac", "tau+jac+hess");
+    std::printf("9. Stage kernels, us per interval: the AL merit alone (a DDP line-search trial), one evaluation with\n"
+                "   derivatives (f, gradient, rows, Jacobian), the Lagrangian Hessian callback (what Ipopt calls), the\n"
+                "   DDP's full stage expansion (merit, gradient and dense stage blocks); and per stage: the robot's\n"
+                "   forces + Jacobian, + weighted Hessian (closed forms)\n");
+    std::printf("%-34s %5s %9s %9s %9s %11s %12s %13s\n", "problem", "N", "merit", "eval", "hessian", "expansion", "tau+jac", "tau+jac+hess");
     for (int n : {30, 100}) {
         PlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = n;

@@ -5,7 +5,9 @@
 // eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
+#include "planning/LagrangianModel.h"
 #include "planning/NewtonPreconditioner.h"
+#include "planning/Seed001Scenarios.h"
 #include "planning/StagewiseNewton.h"
 #include "planning/TimeEnergyProblem.h"
 
@@ -288,6 +290,36 @@ private slots:
         QCOMPARE(r.evaluations, 2);
         const Eigen::VectorXd expected = a.cwiseMax(o.lower).cwiseMin(o.upper);
         QVERIFY2((u - expected).cwiseAbs().maxCoeff() < 1e-9, qPrintable(QString("off by %1").arg((u - expected).cwiseAbs().maxCoeff())));
+    }
+
+    // The DDP's line-search trials take the merit without derivatives (LagrangianModel::meritOnly,
+    // one force pass through TimeEnergyProblem::evaluate): it must be the merit of value() at any
+    // point, active rows, bounds and multipliers included.
+    void theMeritAloneIsTheMeritOfTheFullEvaluation()
+    {
+        PlanningCase c = seed001Case("seed001-passage");
+        c.settings.intervals = 12;
+        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const Eigen::VectorXd z0 = problem.initialPoint();
+        Eigen::VectorXd values, reference;
+        problem.constraints(z0, reference);
+        QCOMPARE(problem.evaluate(z0, values), problem.objective(z0));
+        QCOMPARE(values, reference);
+
+        LagrangianModel model(problem, &problem);
+        // Multipliers on every row and every bound (alternating signs: both sides of each).
+        const Eigen::VectorXd rowMultipliers = Eigen::VectorXd::LinSpaced(problem.constraintCount(), -2.0, 2.0);
+        const Eigen::VectorXd boundMultipliers = Eigen::VectorXd::LinSpaced(problem.variableCount(), -3.0, 3.0);
+        model.setMultipliers(rowMultipliers, boundMultipliers);
+        Eigen::VectorXd u = model.initialPoint(), grad;
+        for (int step = 0; step < 3; ++step) {
+            for (double rho : {10.0, 1e4}) {
+                const double full = model.value(u, grad, rho), alone = model.meritOnly(u, rho);
+                QVERIFY2(std::abs(full - alone) <= 1e-12 * std::max(1.0, std::abs(full)), qPrintable(QString("%1 vs %2").arg(full, 0, 'g', 17).arg(alone, 0, 'g', 17)));
+            }
+            model.updateMultipliers(u, 1e3);
+            u += 0.01 * Eigen::VectorXd::LinSpaced(u.size(), -1.0, 1.0).cwiseProduct(u.cwiseAbs() + Eigen::VectorXd::Ones(u.size()));
+        }
     }
 
     void stagewiseStepIsNewtonsThroughTheRecursion()

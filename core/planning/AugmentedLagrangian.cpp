@@ -147,6 +147,7 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
             m.dof = model.stagewise()->stageDof();
             m.value = [&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); };
             m.expand = [&](const Eigen::VectorXd& y, StageExpansion& e) { model.stageExpansion(y, rho, e); };
+            if (o.valueOnlyTrials) m.merit = [&](const Eigen::VectorXd& y) { return model.meritOnly(y, rho); };
             StagewiseOptions so;
             so.maxIterations = std::min(o.stagewiseMaxIterations, innerLeft);
             so.gradientTolerance = inner.gradientTolerance;

@@ -44,6 +44,8 @@ struct AugmentedLagrangianOptions {
     InnerSolver innerSolver = InnerSolver::Stagewise;
     /// Stagewise inner loop: iteration cap per outer iteration.
     int stagewiseMaxIterations = 500;
+    /// DDP line search: trial points get the merit alone, the accepted one its gradient too.
+    bool valueOnlyTrials = true;
     /// Inner iterations over the whole solve (0 = 20 x the inner loop's cap per outer iteration:
     /// 10000 for DDP, 40000 for L-BFGS). The outer cap times the inner one multiplies into hours at
     /// large N (50 x 500 DDP iterations of ~25 us per interval at N = 10^5); the solve stops with

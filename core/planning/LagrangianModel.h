@@ -104,35 +104,30 @@ public:
         double f = 0.0;
         p_.evaluateWithDerivatives(z, f, grad, g_, jac_);
         grad *= fScale_;
-        double la = fScale_ * f;
         coef_.setZero(g_.size());
-        for (Eigen::Index i = 0; i < g_.size(); ++i) {
-            if (skip(i)) continue;
-            const double s = rowScale_[i];
-            if (isEquality(i)) {
-                const double c = s * (g_[i] - gl_[i]);
-                la += lambda_[i] * c + 0.5 * rho * c * c;
-                coef_[i] = s * (lambda_[i] + rho * c);
-                continue;
-            }
-            if (std::isfinite(gu_[i])) la += inequality(lambda_[i], s * (g_[i] - gu_[i]), rho, coef_[i], s);
-            if (std::isfinite(gl_[i])) la += inequality(lambdaLow_[i], s * (gl_[i] - g_[i]), rho, coef_[i], -s);
-        }
+        const double la = withPenalty(fScale_ * f, z, g_, rho, &coef_, &grad);
         for (std::size_t e = 0; e < structure_.size(); ++e)
             grad[structure_[e].col] += coef_[structure_[e].row] * jac_[static_cast<Eigen::Index>(e)];
-        for (Eigen::Index j = 0; j < z.size(); ++j) {
-            if (isProjected(j)) continue;
-            double c = 0.0;
-            if (std::isfinite(zu_[j])) la += inequality(boundUp_[j], z[j] - zu_[j], rho, c, 1.0);
-            if (std::isfinite(zl_[j])) la += inequality(boundLow_[j], zl_[j] - z[j], rho, c, -1.0);
-            grad[j] += c;
-        }
         memoZ_ = z;
         memoGrad_ = grad;
         memoRho_ = rho;
         memoValue_ = la;
         memoValid_ = true;
         return la;
+    }
+
+    /// L_A alone at the solver's variables x: the objective and the rows' values without any
+    /// derivative (about a third of valueFull's work), for line-search trials that may be rejected.
+    /// Leaves the memo alone; the value equals value()'s up to the rounding of the two evaluations.
+    double meritOnly(const Eigen::VectorXd& x, double rho)
+    {
+        const Eigen::VectorXd* z = &x;
+        if (decoupled_) {
+            decoupled_->expand(x, trialZ_);
+            z = &trialZ_;
+        }
+        const double f = p_.evaluate(*z, trialG_);
+        return withPenalty(fScale_ * f, *z, trialG_, rho, nullptr, nullptr);
     }
 
     /// Newton matrix of L_A with respect to z at the solver point x: the problem's Lagrangian
@@ -414,6 +409,37 @@ private:
     }
 
     /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
+    /// The scaled objective f plus the penalty and multiplier terms of L_A at z with rows g, summed
+    /// in one fixed order: the scaled rows (coef, when given, receives d L_A / d g), then the bounds
+    /// not kept by projection (their gradient added to grad, when given).
+    double withPenalty(double f, const Eigen::VectorXd& z, const Eigen::VectorXd& g, double rho, Eigen::VectorXd* coef,
+                       Eigen::VectorXd* grad) const
+    {
+        double la = f;
+        for (Eigen::Index i = 0; i < g.size(); ++i) {
+            if (skip(i)) continue;
+            const double s = rowScale_[i];
+            double c = 0.0;
+            if (isEquality(i)) {
+                const double r = s * (g[i] - gl_[i]);
+                la += lambda_[i] * r + 0.5 * rho * r * r;
+                c = s * (lambda_[i] + rho * r);
+            } else {
+                if (std::isfinite(gu_[i])) la += inequality(lambda_[i], s * (g[i] - gu_[i]), rho, c, s);
+                if (std::isfinite(gl_[i])) la += inequality(lambdaLow_[i], s * (gl_[i] - g[i]), rho, c, -s);
+            }
+            if (coef) (*coef)[i] = c;
+        }
+        for (Eigen::Index j = 0; j < z.size(); ++j) {
+            if (isProjected(j)) continue;
+            double c = 0.0;
+            if (std::isfinite(zu_[j])) la += inequality(boundUp_[j], z[j] - zu_[j], rho, c, 1.0);
+            if (std::isfinite(zl_[j])) la += inequality(boundLow_[j], zl_[j] - z[j], rho, c, -1.0);
+            if (grad) (*grad)[j] += c;
+        }
+        return la;
+    }
+
     static double inequality(double nu, double d, double rho, double& coef, double sign)
     {
         const double t = std::max(0.0, nu + rho * d);
@@ -431,6 +457,7 @@ private:
     const std::vector<JacobianEntry>& structure_;
     std::vector<bool> implicit_, projected_;
     Eigen::VectorXd z_, gz_;
+    Eigen::VectorXd trialZ_, trialG_;  ///< meritOnly's point and rows (the memo's stay untouched)
     Eigen::VectorXd zl_, zu_, gl_, gu_, rowScale_;
     double fScale_ = 1.0;
     Eigen::VectorXd lambda_, lambdaLow_, boundUp_, boundLow_;

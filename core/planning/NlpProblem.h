@@ -39,6 +39,13 @@ public:
         jacobianValues(z, jacobian);
     }
 
+    /// f and g at z in one call, without derivatives (line-search trials). By default the two calls.
+    virtual double evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
+    {
+        constraints(z, values);
+        return objective(z);
+    }
+
     /// Optional exact Hessian of the Lagrangian sigma f + lambda^T g, lower triangle (row >= col).
     /// Solvers fall back to a quasi-Newton approximation when a problem has none.
     virtual bool hasHessian() const { return false; }

@@ -78,6 +78,11 @@ Eigen::VectorXd PkmPlanningRobot::forces(const Eigen::VectorXd& q, const Eigen::
     return pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
 }
 
+void PkmPlanningRobot::forcesInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) const
+{
+    tau = pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
+}
+
 void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                         const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                         Eigen::MatrixXd* weightedHessian) const

@@ -23,6 +23,12 @@ public:
 
     /// tau(q, qd, qdd).
     virtual Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const = 0;
+    /// The same into tau, which keeps its storage when its size is right (the planner's evaluations
+    /// call it per stage); by default a copy of forces().
+    virtual void forcesInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) const
+    {
+        tau = forces(q, qd, qdd);
+    }
     /// tau, its Jacobian d x 3d with respect to (q, qd, qdd), and, when weights is not null,
     /// the Hessian of weights^T tau (3d x 3d).
     virtual void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,

@@ -24,6 +24,10 @@ public:
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;
+    void forcesInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) const override
+    {
+        closedForm_.forces(q, qd, qdd, tau);
+    }
     void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                           const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
                           Eigen::MatrixXd* weightedHessian) const override;

@@ -259,12 +259,19 @@ LbfgsResult minimizeStagewise(const StagewiseModel& model, VectorXd& u, const St
                     }
                     yHat[nx] += h;
                 }
-                const double tv = model.value(trial, trialGrad);
+                // Trials that fail cost only the merit (most iterations of the passage and arm
+                // cases try several); the accepted one is evaluated again with its gradient.
+                const double tv = model.merit ? model.merit(trial) : model.value(trial, trialGrad);
                 ++r.evaluations;
                 if (std::isfinite(tv) && value - tv >= o.armijo * expected) {
                     u = trial;
-                    grad = trialGrad;
-                    value = tv;
+                    if (model.merit) {
+                        value = model.value(u, grad);
+                        ++r.evaluations;
+                    } else {
+                        grad = trialGrad;
+                        value = tv;
+                    }
                     accepted = true;
                     break;
                 }

@@ -44,6 +44,9 @@ struct StagewiseModel {
     int dof = 0;        ///< d: x has 2d entries, u has d + 1 per stage
     /// The merit and its gradient with respect to u (dof + 1 per stage, stage-major).
     std::function<double(const Eigen::VectorXd& u, Eigen::VectorXd& gradient)> value;
+    /// The merit alone (no gradient), for line-search trials; when empty, value serves them. A trial
+    /// accepted is then evaluated again with its gradient (that evaluation the expansion reuses).
+    std::function<double(const Eigen::VectorXd& u)> merit;
     /// The quadratic model at u (its states, gradients and Hessians).
     std::function<void(const Eigen::VectorXd& u, StageExpansion& e)> expand;
 };

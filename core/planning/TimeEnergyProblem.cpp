@@ -429,7 +429,7 @@ void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivativ
         if (k < n_) acc = z.segment(v(k), d_);
         else acc.setZero();
         if (withDerivatives) robot_->forceDerivatives(q, rate, acc, nullptr, sf.tau[i], sf.jacobian[i], nullptr);
-        else sf.tau[i] = robot_->forces(q, rate, acc);
+        else robot_->forcesInto(q, rate, acc, sf.tau[i]);
     }
 }
 
@@ -450,6 +450,15 @@ void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double
             jacobian[i++] = dv;
         }
     });
+}
+
+double TimeEnergyProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
+{
+    StageForces& sf = scratchForces();
+    stageForces(z, false, sf);
+    values.resize(constraintCount());
+    forEachConstraint<false>(z, sf, [&](int row, double value, const auto&) { values[row] = value; });
+    return objectiveOf(z, sf);
 }
 
 double TimeEnergyProblem::objective(const Eigen::VectorXd& z) const

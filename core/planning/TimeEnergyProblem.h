@@ -119,6 +119,8 @@ public:
     void jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const override;
     /// The four above in one pass: the robot's force derivatives serve the objective's gradient and
     /// the force rows alike (computed once per stage instead of twice).
+    /// One pass of the stage forces serves both (objective() and constraints() each make their own).
+    double evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& values) const override;
     void evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient, Eigen::VectorXd& values,
                                  Eigen::VectorXd& jacobian) const override;
     /// Every nonlinear term couples only the variables of one stage, so the Hessian of the
