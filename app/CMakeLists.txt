@@ -46,6 +46,9 @@ add_library(variplan_gui STATIC
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
   gui/MainWindow.h gui/MainWindow.cpp
+  gui/MotionPlayer.h gui/MotionPlayer.cpp
+  gui/BatchReplay.h gui/BatchReplay.cpp
+  gui/WorkerColours.h gui/QtPoints.h
   gui/ProjectFiles.h gui/ProjectFiles.cpp
   gui/WindowDriver.h gui/WindowDriver.cpp
   gui/ScreenshotCommand.h gui/ScreenshotCommand.cpp

@@ -11,6 +11,7 @@
 #include "LiveSeries.h"
 #include "PassageTableModel.h"
 #include "MainWindow.h"
+#include "WorkerColours.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "io/FileIo.h"
@@ -597,6 +598,12 @@ private slots:
         QTest::qWait(300);
         std::tie(shown, total) = progress();
         QCOMPARE(shown, total);
+        // At the end every point wears the colour of the worker that solved it, as after the run.
+        const auto ik = w.lastIk();
+        const QVector<QRgb>& colours = w.armCanvas()->pointColours();
+        QCOMPARE(colours.size(), static_cast<qsizetype>(ik->result.size()));
+        for (qsizetype i = 0; i < colours.size(); ++i)
+            QCOMPARE(colours[i], workerColour(ik->result.points[static_cast<std::size_t>(i)].worker));
     }
 
     void thePlotsReadOutUnderTheCrossHair()

@@ -1,10 +1,11 @@
 #include "MainWindow.h"
 
 #include "ArmCanvas.h"
+#include "WorkerColours.h"
 #include "FieldForm.h"
 #include "HexapodCanvas.h"
 #include "PkmCanvas.h"
-#include "dynamics/GoughStewartDynamics.h"
+#include "QtPoints.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
 #include "model/Kinematics.h"
@@ -16,40 +17,20 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSettings>
-#include <QSignalBlocker>
-#include <QSlider>
-#include <QSpinBox>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QTableView>
 #include <QToolBar>
-#include <QToolButton>
 #include <QVBoxLayout>
 #include <cmath>
 #include <qcustomplot.h>
 
 namespace variplan::gui {
-
-namespace {
-const QRgb kWorkerColours[] = {qRgb(31, 119, 180), qRgb(255, 127, 14), qRgb(44, 160, 44), qRgb(148, 103, 189),
-                               qRgb(140, 86, 75), qRgb(227, 119, 194), qRgb(23, 190, 207), qRgb(188, 189, 34)};
-constexpr QRgb kUnreachable = qRgb(220, 20, 30);
-
-QVector<QPointF> toQt(const std::vector<Point2>& v)
-{
-    QVector<QPointF> out;
-    out.reserve(static_cast<qsizetype>(v.size()));
-    for (const Point2& p : v) out << QPointF(p.x(), p.y());
-    return out;
-}
-
-}  // namespace
 
 MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* parent)
     : QMainWindow(parent), ownDialogs_(dialogs ? nullptr : new Dialogs), dialogs_(dialogs ? dialogs : ownDialogs_.get())
@@ -67,38 +48,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     auto* v = new QVBoxLayout(central);
     v->setContentsMargins(0, 0, 0, 0);
     v->addWidget(canvasStack_, 1);
-    auto* player = new QHBoxLayout;
-    auto* play = new QToolButton;
-    play->setObjectName("playButton");
-    play->setText(tr("Play"));
-    play->setCheckable(true);
-    scrub_ = new QSlider(Qt::Horizontal);
-    scrub_->setObjectName("scrub");
-    speedCombo_ = new QComboBox;
-    speedCombo_->addItems({"0.25x", "0.5x", "1x", "2x", "4x"});
-    speedCombo_->setCurrentIndex(2);
-    scrubLabel_ = new QLabel;
-    player->addWidget(play);
-    player->addWidget(scrub_, 1);
-    player->addWidget(new QLabel(tr("speed")));
-    player->addWidget(speedCombo_);
-    player->addWidget(scrubLabel_);
-    replayPace_ = new QSpinBox;
-    replayPace_->setObjectName("replayPace");
-    replayPace_->setRange(1, 1000);
-    replayPace_->setValue(10);
-    replayPace_->setSuffix(tr(" batches/s"));
-    replayPace_->setToolTip(tr("Pace of Run > Replay last IK batches (a replay of the recorded batches, not a solve)"));
-    player->addWidget(new QLabel(tr("replay")));
-    player->addWidget(replayPace_);
-    v->addLayout(player);
+    player_ = new MotionPlayer(doc_, {armCanvas_, pkmCanvas_, hexapodCanvas_}, [this] { return planStale_ ? nullptr : shownRun(); },
+                               [this] { return ik_; });
+    replay_ = new BatchReplay(armCanvas_, this);
+    player_->addToRow(new QLabel(tr("replay")));
+    player_->addToRow(replay_->paceBox());
+    v->addWidget(player_);
     setCentralWidget(central);
-    connect(play, &QToolButton::toggled, this, [this, play](bool on) {
-        play->setText(on ? tr("Pause") : tr("Play"));
-        if (on) { playTime_ = 0.0; playTimer_.start(30); } else playTimer_.stop();
-    });
-    connect(&playTimer_, &QTimer::timeout, this, &MainWindow::animate);
-    connect(scrub_, &QSlider::valueChanged, this, &MainWindow::showAt);
 
     editors_ = new ProjectEditors(doc_, this);
     files_ = new ProjectFiles(doc_, *dialogs_, this);
@@ -168,7 +124,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
             p.armPlanning.passageIndices.assign(idx.begin(), idx.end());
         }, id);
     });
-    connect(armCanvas_, &widgets::ArmCanvas::pathPointPicked, this, [this](int i) { scrub_->setValue(i); showAt(i); });
+    connect(armCanvas_, &widgets::ArmCanvas::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
     connect(pkmCanvas_, &widgets::PkmCanvas::pointEdited, this,
             [this](widgets::PkmCanvas::Handle h, int index, QPointF w, bool dragging) {
                 if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
@@ -204,12 +160,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         for (std::size_t k = 0; k < b.indices.size(); ++k)
             {
             const PointRecord& r = b.record(k);
-            colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachable : kWorkerColours[std::max<int>(0, r.worker) % 8];
+            colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachableColour : workerColour(r.worker);
         }
         armCanvas_->pointsRecoloured(b.indices, 0, b.indices.size());
-        // Record the batches for the replay, in arrival order.
-        batchLog_.indices.insert(batchLog_.indices.end(), b.indices.begin(), b.indices.end());
-        for (int size : b.batchSizes) batchLog_.ends.push_back((batchLog_.ends.empty() ? 0 : batchLog_.ends.back()) + static_cast<std::size_t>(size));
+        replay_->record(b);
         progress_->setRange(0, static_cast<int>(b.total));
         progress_->setValue(static_cast<int>(b.solved));
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
@@ -242,21 +196,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
-    connect(&replayTimer_, &QTimer::timeout, this, [this] {
-        // Replays the solver's recorded batches at the chosen pace (batches per second), so the
-        // dynamic allocation can be watched although the solve itself took a millisecond.
-        replayDue_ += replayPace_->value() * replayTimer_.interval() / 1000.0;
-        QVector<QRgb>& colours = armCanvas_->pointColours();
-        const std::size_t first = replay_.begin(replayNext_);
-        for (; replayDue_ >= 1.0 && replayNext_ < replay_.batches(); replayDue_ -= 1.0, ++replayNext_)
-            for (std::size_t k = replay_.begin(replayNext_); k < replay_.ends[replayNext_]; ++k) {
-                const int i = replay_.indices[k];
-                if (i < colours.size()) colours[i] = kWorkerColours[std::max<int>(0, ik_->result.points[static_cast<std::size_t>(i)].worker) % 8];
-            }
-        armCanvas_->pointsRecoloured(replay_.indices, first, replay_.begin(replayNext_));
-        summary_->setText(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(replayNext_).arg(replay_.batches()));
-        if (replayNext_ >= replay_.batches()) replayTimer_.stop();
-    });
+    connect(replay_, &BatchReplay::status, this, [this](const QString& m) { summary_->setText(m); });
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -357,16 +297,8 @@ void MainWindow::buildActions()
         plots_.beginStudy();
         runs_.startStudy(doc_.project(), doc_.project().robot == ProjectRobot::SerialArm ? ik_ : nullptr);
     });
-    add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] {
-        if (!ik_ || batchLog_.ends.empty()) return;
-        replay_ = batchLog_;
-        replayNext_ = 0;
-        replayDue_ = 0.0;
-        armCanvas_->pointColours().fill(qRgb(200, 200, 200));
-        armCanvas_->refreshPointColours();
-        replayTimer_.start(40);
-    });
-    QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replayTimer_.stop(); });
+    add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] { replay_->start(ik_); });
+    QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replay_->stop(); });
     cancel->setEnabled(false);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -502,7 +434,7 @@ void MainWindow::solveIk()
     // the run's path differs.
     const Project& p = doc_.project();
     armCanvas_->clearPointColours();
-    batchLog_.clear();
+    replay_->clear();
     plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
     runs_.startIk(p);
 }
@@ -512,8 +444,8 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     ik_ = run;
     plots_.showIk(*run, doc_.project().arm.arm, run->result.cancelled, true);
     colourPoints();
-    scrub_->setRange(0, std::max(0, static_cast<int>(run->result.size()) - 1));
-    showAt(std::min(scrub_->value(), scrub_->maximum()));
+    player_->setCount(static_cast<int>(run->result.size()));
+    player_->showAt(player_->position());
     summary_->setText(QString::fromStdString(ikStatusLine(*run)));
 }
 
@@ -527,8 +459,8 @@ void MainWindow::colourPoints()
         const PointRecord& rec = r.points[i];
         QRgb c = 0;
         if (rec.status == IkStatus::NotSolved) c = 0;
-        else if (rec.status == IkStatus::Unreachable) c = kUnreachable;
-        else if (editors_->colourBy() == ProjectEditors::ColourBy::Worker) c = kWorkerColours[std::max<int>(0, rec.worker) % 8];
+        else if (rec.status == IkStatus::Unreachable) c = kUnreachableColour;
+        else if (editors_->colourBy() == ProjectEditors::ColourBy::Worker) c = workerColour(rec.worker);
         else if (editors_->colourBy() == ProjectEditors::ColourBy::Error) {
             const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
             c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
@@ -554,7 +486,7 @@ void MainWindow::liveResolve()
     }
     colourPoints();
     plots_.showIk(*ik_, p.arm.arm, false, false);
-    showAt(std::min(scrub_->value(), static_cast<int>(ik_->result.size()) - 1));
+    player_->showAt(std::min(player_->position(), static_cast<int>(ik_->result.size()) - 1));
     armCanvas_->repaint();
 }
 
@@ -588,8 +520,8 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
     plots_.showPlan(*run, doc_.project());
     updatePlanDrawing();
-    scrub_->setRange(0, static_cast<int>(run->samples.size()) - 1);
-    scrub_->setValue(0);
+    player_->setCount(static_cast<int>(run->samples.size()));
+    player_->setPosition(0);
     QString text = QString::fromStdString(planStatusLine(*run));
     if (al_ && ipopt_ && runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt)
         text += tr("; AL objective %1 vs Ipopt %2 (gap %3 %)")
@@ -630,72 +562,8 @@ void MainWindow::updatePlanDrawing()
                                            : static_cast<void>(pkmCanvas_->setPlannedPath(samples)));
 }
 
-void MainWindow::showAt(int index)
-{
-    shownIndex_ = index;
-    const Project& p = doc_.project();
-    const auto run = shownRun();
-    const bool planned = run && !planStale_ && index < static_cast<int>(run->samples.size());
-    if (p.robot == ProjectRobot::SerialArm) {
-        Eigen::VectorXd q;
-        if (planned && run->robot == ProjectRobot::SerialArm) {
-            q = run->samples[static_cast<std::size_t>(index)].p;
-            scrubLabel_->setText(tr("sample %1, t = %2 s").arg(index).arg(run->samples[static_cast<std::size_t>(index)].t, 0, 'f', 3));
-        } else if (ik_ && index >= 0 && index < static_cast<int>(ik_->result.size()) && ik_->result.joints.col(index).allFinite()) {
-            q = ik_->result.joints.col(index);
-            const PointRecord& r = ik_->result.points[static_cast<std::size_t>(index)];
-            scrubLabel_->setText(tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker));
-        }
-        if (q.size() == p.arm.arm.dof()) armCanvas_->setRobot(toQt(jointPositions(p.arm.arm, q)));
-    } else if (planned && run->robot == ProjectRobot::Hexapod) {
-        const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
-        hexapodCanvas_->setPose(Vector6d(s.p), Vector6d(s.tau));
-        scrubLabel_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
-    } else if (planned && run->robot == ProjectRobot::Pkm) {
-        const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
-        pkmCanvas_->setPose(QPointF(s.p[0], s.p[1]));
-        scrubLabel_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
-    }
-}
-
-void MainWindow::showAtTime(double t)
-{
-    // Between samples the planner's motion is the interval's constant acceleration:
-    // q(tau) = q_k + w_k tau + v_k tau^2 / 2, so the animation shows the planned motion itself.
-    const auto run = shownRun();
-    if (!run || planStale_) return;
-    const auto& s = run->samples;
-    std::size_t k = 0;
-    while (k + 1 < s.size() && s[k + 1].t <= t) ++k;
-    const double tau = k + 1 < s.size() ? std::clamp(t - s[k].t, 0.0, s[k].h) : 0.0;
-    const Eigen::VectorXd q = s[k].p + tau * s[k].w + 0.5 * tau * tau * s[k].v;
-    {
-        const QSignalBlocker quiet(scrub_);  // the slider follows; it does not redraw at the sample
-        scrub_->setValue(static_cast<int>(k));
-    }
-    if (run->robot == ProjectRobot::SerialArm) armCanvas_->setRobot(toQt(jointPositions(doc_.project().arm.arm, q)));
-    else if (run->robot == ProjectRobot::Hexapod) {
-        // Forces between samples: the inverse dynamics at the interpolated state.
-        const Vector6d pose(q), rate(s[k].w + tau * s[k].v);
-        hexapodCanvas_->setPose(pose, hexapodLegForces(doc_.project().hexapod.hexapod, pose, rate, Vector6d(s[k].v)));
-    } else pkmCanvas_->setPose(QPointF(q[0], q[1]));
-    scrubLabel_->setText(tr("t = %1 s (interval %2)").arg(t, 0, 'f', 3).arg(k));
-}
-
-void MainWindow::animate()
-{
-    // Real-time playback of the plan (times the chosen speed); along the IK path otherwise.
-    static const double speeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
-    const double speed = speeds[std::clamp(speedCombo_->currentIndex(), 0, 4)];
-    const auto run = shownRun();
-    if (run && !planStale_) {
-        playTime_ += playTimer_.interval() / 1000.0 * speed;
-        if (playTime_ > run->travelTime) playTime_ = 0.0;
-        showAtTime(playTime_);
-    } else if (scrub_->maximum() > 0) {
-        scrub_->setValue((scrub_->value() + std::max(1, static_cast<int>(5 * speed))) % (scrub_->maximum() + 1));
-    }
-}
+void MainWindow::showAt(int index) { player_->showAt(index); }
+void MainWindow::showAtTime(double t) { player_->showAtTime(t); }
 
 bool MainWindow::openProject(const QString& file) { return files_->open(file); }
 bool MainWindow::saveProjectAs(const QString& file) { return files_->saveAs(file); }

@@ -4,7 +4,9 @@
 // RunController (off the GUI thread). It wires widgets to the core and holds no numerics itself.
 
 #include "Autosave.h"
+#include "BatchReplay.h"
 #include "Dialogs.h"
+#include "MotionPlayer.h"
 #include "PlotBoard.h"
 #include "ProjectDocument.h"
 #include "ProjectEditors.h"
@@ -13,15 +15,12 @@
 
 #include <QElapsedTimer>
 #include <QMainWindow>
-#include <QTimer>
 #include <functional>
 #include <memory>
 
 class QComboBox;
 class QLabel;
 class QProgressBar;
-class QSlider;
-class QSpinBox;
 class QStackedWidget;
 class QTableView;
 class QToolButton;
@@ -88,7 +87,6 @@ private:
     void colourPoints();
     void updatePlanDrawing();
     void onProjectOpened();
-    void animate();
 
     std::unique_ptr<Dialogs> ownDialogs_;
     Dialogs* dialogs_;
@@ -97,7 +95,6 @@ private:
     PlotBoard plots_;
     std::unique_ptr<Autosave> autosave_;
     ProjectFiles* files_ = nullptr;  ///< a child of the window
-    QTimer playTimer_, replayTimer_;
     QElapsedTimer runClock_;
 
     QStackedWidget* canvasStack_ = nullptr;
@@ -105,10 +102,8 @@ private:
     widgets::PkmCanvas* pkmCanvas_ = nullptr;
     widgets::HexapodCanvas* hexapodCanvas_ = nullptr;
     ProjectEditors* editors_ = nullptr;
-    QComboBox* speedCombo_ = nullptr;
-    QSlider* scrub_ = nullptr;
-    QSpinBox* replayPace_ = nullptr;
-    QLabel* scrubLabel_ = nullptr;
+    MotionPlayer* player_ = nullptr;
+    BatchReplay* replay_ = nullptr;
     QMap<QString, QAction*> actions_;
     QProgressBar* progress_ = nullptr;
     QLabel* elapsed_ = nullptr;
@@ -117,20 +112,8 @@ private:
 
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
-    /// The solver's batches of the last IK run, in arrival order: every index, and where each batch ends.
-    struct BatchLog {
-        std::vector<int> indices;
-        std::vector<std::size_t> ends;
-        std::size_t batches() const { return ends.size(); }
-        std::size_t begin(std::size_t b) const { return b == 0 ? 0 : ends[b - 1]; }
-        void clear() { indices.clear(); ends.clear(); }
-    } batchLog_, replay_;
-    double replayDue_ = 0.0;  ///< batches owed to the replay at its pace
-    std::size_t replayNext_ = 0;
     bool planStale_ = false;
     int dragId_ = 0;
-    int shownIndex_ = 0;
-    double playTime_ = 0.0;
 };
 
 }  // namespace variplan::gui
