@@ -7,7 +7,8 @@
 //   3. time per point from 10^3 to 10^6 points, and memory per point.
 //   4. planning on seed001-line: AL (DDP and L-BFGS inner loops) vs Ipopt vs NLopt AUGLAG on the same
 //      problem, N = 10 .. 100 (--large: .. 1000), and the passage case at N = 30
-//      (--large adds 300 and 1000).
+//      (--large adds 300 and 1000; rows at N >= 300 also run with h_min = 0.5 ms, where N h_min stays
+//      below the optimal T: large N that is not the fixed-time regime).
 //   5. planning the serial arm along seed000-circle's IK path: AL vs Ipopt, N = 10, 30, 100 (`arm` runs it alone).
 //   6. planning seed001-hexapod (the 6-DOF Gough-Stewart platform): AL vs Ipopt, N = 10, 30
 //      (`variplan-bench hexapod [--sizes 10,30,100]`), and the cost of one stage's force derivatives.
@@ -263,6 +264,22 @@ void planning(const std::vector<int>& sizes, bool large)
             if (n <= 100) planningRow(n, "nlopt", bench::solveWithNloptAuglag(problem, 1e-6, 200000), ref);  // N = 100: ~80 s
 #endif
         }
+    }
+    // Large N that is not the fixed-time regime: h_min = 0.5 ms keeps N h_min below the optimal
+    // T (~1.12 s) up to N = 1000, so the h_k are free again (Ipopt: ~8 s at N = 300, 77-145 s at 1000).
+    bool header = false;
+    for (int n : sizes) {
+        if (n < 300) continue;
+        if (!header) std::printf(" (seed001-line, h_min = 0.5 ms: not the fixed-time regime)\n");
+        header = true;
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = n;
+        c.settings.hMin = 0.0005;
+        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanResult ref = solveWithIpopt(problem);
+        planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
+        planningRow(n, "al-ddp-c", solveContinued(problem), ref);
     }
     std::printf("\n");
 }
