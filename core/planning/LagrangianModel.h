@@ -117,7 +117,8 @@ public:
     }
 
     /// L_A alone at the solver's variables x: the objective and the rows' values without any
-    /// derivative (about a third of valueFull's work), for line-search trials that may be rejected.
+    /// derivative (half to two thirds of valueFull's time: `variplan-bench kernels`), for line-search
+    /// trials that may be rejected.
     /// Leaves the memo alone; the value equals value()'s up to the rounding of the two evaluations.
     double meritOnly(const Eigen::VectorXd& x, double rho)
     {
@@ -408,7 +409,6 @@ private:
         for (std::size_t r = 1; r < rowStart_.size(); ++r) rowStart_[r] += rowStart_[r - 1];
     }
 
-    /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
     /// The scaled objective f plus the penalty and multiplier terms of L_A at z with rows g, summed
     /// in one fixed order: the scaled rows (coef, when given, receives d L_A / d g), then the bounds
     /// not kept by projection (their gradient added to grad, when given).
@@ -440,6 +440,7 @@ private:
         return la;
     }
 
+    /// 1/(2 rho) (max(0, nu + rho d)^2 - nu^2); adds its derivative wrt the row's value to coef.
     static double inequality(double nu, double d, double rho, double& coef, double sign)
     {
         const double t = std::max(0.0, nu + rho * d);

@@ -302,7 +302,8 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             lq = lambda.segment(base, d), lw = lambda.segment(base + d, d), lt = lambda.segment(base + 2 * d, d);
             wk = z.segment(w(k), d), vk = z.segment(v(k), d);
             const double hk = z[h(k)];
-            // The weights of the force Hessian need tau first (forces alone: the cheap call).
+            // The weights of the force Hessian need tau first: the derivative call's tau, the value
+            // the gradient and the rows use (forces() may round differently).
             robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
             c.noalias() = (2.0 * sigma * hk) * (wt.U * tau);
             c += lt;
