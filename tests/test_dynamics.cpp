@@ -2,7 +2,8 @@
 // definite; Coriolis terms against the Lagrange equations evaluated by finite differences;
 // gravity against the potential energy's gradient; energy balance in forward simulations
 // (work of the actuators = change of kinetic + potential energy, minus what friction took);
-// static forces by virtual work; a closed-form two-link check.
+// static forces by virtual work; a closed-form two-link check; the planner's closed-form force
+// derivatives (PKM and arm) against Eigen's AD of the generic models.
 #include "dynamics/PkmDynamics.h"
 #include "dynamics/PkmDynamicsT.h"
 #include "dynamics/PkmForceDerivatives.h"

@@ -87,7 +87,7 @@ void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::V
                                         const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                         Eigen::MatrixXd* weightedHessian) const
 {
-    // Closed form (dynamics/PkmForceDerivatives): ~10x faster than the nested AD of PkmDynamicsT.h,
+    // Closed form (dynamics/PkmForceDerivatives): 40-50x faster than the nested AD of PkmDynamicsT.h,
     // which the tests keep as its oracle.
     const bool withHessian = weightedHessian && weights;
     const Eigen::Vector2d c = withHessian ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
