@@ -1,6 +1,7 @@
 // The augmented Lagrangian and its inner loops (stagewise Newton / DDP, L-BFGS): L-BFGS on Rosenbrock, DDP on a
 // separable quadratic, DDP-AL against Ipopt (line, passage) and repeatable, AL on a small problem
-// with a known optimum, the decoupled model's gradient pull-back against finite differences, and
+// with a known optimum, the decoupled model's gradient pull-back and the DDP's stage expansion against finite
+// differences, the merit alone against the full evaluation, and
 // AL against Ipopt on seed 001's line, and the Newton preconditioner (restricted solves, modified
 // eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.
 #include "planning/AugmentedLagrangian.h"
@@ -320,6 +321,69 @@ private slots:
             model.updateMultipliers(u, 1e3);
             u += 0.01 * Eigen::VectorXd::LinSpaced(u.size(), -1.0, 1.0).cwiseProduct(u.cwiseAbs() + Eigen::VectorXd::Ones(u.size()));
         }
+    }
+
+    // The DDP's stage expansion (LagrangianModel::stageExpansion: the merit's gradient and dense
+    // Hessian blocks per stage, the elapsed-time rows apart) against central differences of the
+    // merit's gradient over z, on the passage case with multipliers on every row and bound.
+    void theStageExpansionIsTheMeritsSecondOrderModel()
+    {
+        PlanningCase c = seed001Case("seed001-passage");
+        c.settings.intervals = 6;
+        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        LagrangianModel model(problem, &problem);
+        model.setMultipliers(Eigen::VectorXd::LinSpaced(problem.constraintCount(), -2.0, 2.0),
+                             Eigen::VectorXd::LinSpaced(problem.variableCount(), -3.0, 3.0));
+        const Eigen::VectorXd u = model.initialPoint();
+        int compared = 0;
+        // rho = 1: the state bounds' multipliers (3 at most) outweigh rho times the distance to the
+        // bound, so the bound terms are active and curved; rho = 50: they are not.
+        for (const double rho : {1.0, 50.0}) {
+            StageExpansion e;
+            model.stageExpansion(u, rho, e);
+            const Eigen::VectorXd z = model.toFull(u);
+            Eigen::VectorXd g0, gp, gm;
+            model.valueFull(z, g0, rho);
+            const int n = problem.stageCount(), d = problem.stageDof(), block = 3 * d + 1;
+            for (int k = 0; k <= n; ++k) {
+                const int size = k < n ? block : 2 * d, at = problem.stageOffset(k);
+                const Eigen::MatrixXd& H = k < n ? e.H[static_cast<std::size_t>(k)] : e.HN;
+                const Eigen::VectorXd& g = k < n ? e.g[static_cast<std::size_t>(k)] : e.gN;
+                QVERIFY(e.x[static_cast<std::size_t>(k)] == z.segment(at, 2 * d));
+                for (int j = 0; j < size; ++j) {
+                    const bool jIsH = k < n && j == 3 * d;
+                    // The elapsed-time rows (sum of h) come as terms of T: add them back.
+                    QVERIFY2(std::abs(g[j] + (jIsH ? e.timeGradient : 0.0) - g0[at + j]) <= 1e-9 * std::max(1.0, std::abs(g0[at + j])),
+                             qPrintable(QString("stage %1 entry %2: gradient %3 vs %4").arg(k).arg(j).arg(g[j]).arg(g0[at + j])));
+                    // A step of 1e-4 balances rounding and truncation here (the blocks' entries reach 4e6;
+                    // at 1e-6 rounding moved the small entries by 1e-3 of their value).
+                    const double step = 1e-4 * std::max(1.0, std::abs(z[at + j]));
+                    Eigen::VectorXd zp = z, zm = z;
+                    zp[at + j] += step;
+                    zm[at + j] -= step;
+                    model.valueFull(zp, gp, rho);
+                    model.valueFull(zm, gm, rho);
+                    const Eigen::VectorXd column = (gp - gm) / (2 * step);
+                    const double scale = std::max(1.0, column.segment(at, size).cwiseAbs().maxCoeff());
+                    for (int i = 0; i < size; ++i) {
+                        const bool iIsH = k < n && i == 3 * d;
+                        const double expanded = H(i, j) + (iIsH && jIsH ? e.timeCurvature : 0.0);
+                        QVERIFY2(std::abs(expanded - column[at + i]) <= 1e-5 * scale,
+                                 qPrintable(QString("stage %1 (%2, %3): %4 vs %5").arg(k).arg(i).arg(j).arg(expanded).arg(column[at + i])));
+                        ++compared;
+                    }
+                    // Every other term lies within a stage: nothing couples it to another stage but T.
+                    for (int other = 0; other < z.size(); ++other) {
+                        if (other >= at && other < at + size) continue;
+                        const bool otherIsH = (other % block) == 3 * d && other < n * block;
+                        const double expected = jIsH && otherIsH ? e.timeCurvature : 0.0;
+                        QVERIFY2(std::abs(column[other] - expected) <= 1e-5 * scale,
+                                 qPrintable(QString("stage %1 entry %2 couples to z[%3]: %4").arg(k).arg(j).arg(other).arg(column[other])));
+                    }
+                }
+            }
+        }
+        QVERIFY(compared > 0);
     }
 
     void stagewiseStepIsNewtonsThroughTheRecursion()
