@@ -1,7 +1,8 @@
 // The augmented Lagrangian and its inner loops (stagewise Newton / DDP, L-BFGS): L-BFGS on Rosenbrock, DDP on a
 // separable quadratic, DDP-AL against Ipopt (line, passage) and repeatable, AL on a small problem
 // with a known optimum, the decoupled model's gradient pull-back and the DDP's stage expansion against finite
-// differences, the merit alone against the full evaluation, and
+// differences, the merit alone against the full evaluation, one DDP step against the dense Newton
+// step near the optimum, and
 // AL against Ipopt on seed 001's line, and the Newton preconditioner (restricted solves, modified
 // eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.
 #include "planning/AugmentedLagrangian.h"
@@ -384,6 +385,60 @@ private slots:
             }
         }
         QVERIFY(compared > 0);
+    }
+
+    // Issue 8's oracle test on the real problem: near the optimum of seed001-line (N = 8, no control
+    // at a bound), one DDP iteration takes the step of the dense reduced Newton matrix (the L-BFGS
+    // preconditioner's, exact when definite) to first order: their difference is of second order, so
+    // it halves with the distance to the optimum (the DDP's rollout is the nonlinear closed loop,
+    // not the linearised one), and the DDP step leaves a gradient ~1e-6 of the one it started from.
+    void theDdpStepIsNewtonsStepOnTheControls()
+    {
+        PlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 8;
+        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        AugmentedLagrangianOptions o;
+        o.continuationIntervals = 0;
+        const PlanResult solved = solveWithAugmentedLagrangian(problem, o);
+        QVERIFY(solved.status == PlanStatus::Optimal);
+        LagrangianModel model(problem, &problem);
+        model.setMultipliers(solved.constraintMultipliers, solved.boundMultipliers);
+        const double rho = solved.finalPenalty;
+        const Eigen::VectorXd optimum = problem.controlsOf(solved.z);
+        Eigen::VectorXd lo, hi;
+        model.solverBounds(lo, hi);
+        for (Eigen::Index i = 0; i < optimum.size(); ++i) QVERIFY(optimum[i] > lo[i] && optimum[i] < hi[i]);
+        StagewiseModel m;
+        m.intervals = problem.stageCount();
+        m.dof = problem.stageDof();
+        m.value = [&](const Eigen::VectorXd& u, Eigen::VectorXd& g) { return model.value(u, g, rho); };
+        m.merit = [&](const Eigen::VectorXd& u) { return model.meritOnly(u, rho); };
+        m.expand = [&](const Eigen::VectorXd& u, StageExpansion& e) { model.stageExpansion(u, rho, e); };
+        StagewiseOptions so;
+        so.maxIterations = 1;
+        so.gradientTolerance = 0.0;
+        so.lower = lo;
+        so.upper = hi;
+        std::vector<double> differences;
+        for (const double offset : {1e-5, 5e-6}) {
+            Eigen::VectorXd start = optimum;  // the v_k moved, the h_k kept
+            for (Eigen::Index i = 0; i < start.size(); ++i)
+                if (i % 3 != 2) start[i] *= 1.0 + offset * static_cast<double>((i * 7) % 5 - 2) / 2.0;
+            Eigen::VectorXd g, after;
+            model.value(start, g, rho);
+            NewtonPreconditioner newton;
+            QVERIFY(model.factorizeNewton(start, rho, newton));
+            Eigen::VectorXd solve;
+            QVERIFY(newton.apply(g, std::vector<bool>(static_cast<std::size_t>(g.size()), true), solve));
+            Eigen::VectorXd u = start;
+            const LbfgsResult r = minimizeStagewise(m, u, so);
+            QCOMPARE(r.iterations, 1);
+            model.value(u, after, rho);
+            QVERIFY2(after.norm() < 1e-4 * g.norm(), qPrintable(QString("%1 -> %2").arg(g.norm()).arg(after.norm())));
+            differences.push_back((u - start + solve).norm() / solve.norm());
+        }
+        QVERIFY2(differences[0] < 0.2 && differences[1] < 0.6 * differences[0],
+                 qPrintable(QString("relative differences %1, %2").arg(differences[0]).arg(differences[1])));
     }
 
     void stagewiseStepIsNewtonsThroughTheRecursion()
