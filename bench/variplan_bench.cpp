@@ -314,42 +314,6 @@ void armPlanning(const std::vector<int>& sizes)
     std::printf("\n");
 }
 
-/// Seed 001's Gough-Stewart platform (seed001-hexapod): AL (DDP) vs Ipopt, and the stage kernels' cost.
-void hexapodPlanning(const std::vector<int>& sizes)
-{
-    using Inner = AugmentedLagrangianOptions::InnerSolver;
-    std::printf("6. Planning, seed001-hexapod (6-DOF Gough-Stewart platform, one pose passage): AL (DDP inner loop) vs Ipopt\n");
-    const HexapodPlanningCase base = hexapodCase("seed001-hexapod");
-    {
-        // What one stage costs: forces, their exact Jacobian (AD) and the weighted Hessian (nested AD).
-        const auto robot = base.robot();
-        const Eigen::VectorXd q = base.settings.start, w = Eigen::VectorXd::Constant(6, 0.1), v = Eigen::VectorXd::Constant(6, 0.5);
-        const Eigen::VectorXd c = Eigen::VectorXd::Ones(6);
-        Eigen::VectorXd tau;
-        Eigen::MatrixXd jac, hess;
-        auto perCall = [](auto&& f, int n) {
-            QElapsedTimer t;
-            t.start();
-            for (int i = 0; i < n; ++i) f();
-            return t.nsecsElapsed() * 1e-3 / n;
-        };
-        const double fu = perCall([&] { tau = robot->forces(q, w, v); }, 20000);
-        const double ju = perCall([&] { robot->forceDerivatives(q, w, v, nullptr, tau, jac, nullptr); }, 2000);
-        const double hu = perCall([&] { robot->forceDerivatives(q, w, v, &c, tau, jac, &hess); }, 200);
-        std::printf("   per stage: leg forces %.2f us, + Jacobian (AD) %.1f us, + weighted Hessian (nested AD) %.0f us\n", fu, ju, hu);
-    }
-    planningHeader();
-    for (int n : sizes) {
-        HexapodPlanningCase c = base;
-        c.settings.intervals = n;
-        const TimeEnergyProblem problem(c.robot(), c.settings);
-        const PlanResult ref = solveWithIpopt(problem);
-        planningRow(n, "ipopt", ref, ref);
-        planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
-    }
-    std::printf("\n");
-}
-
 /// Microseconds per call of f, each call timed over enough repeats to last ~0.2 s, best of three.
 template <class F>
 double microsecondsPerCall(F&& f)
@@ -363,6 +327,36 @@ double microsecondsPerCall(F&& f)
     }
     calls *= 4;
     return bestSeconds(3, [&] { for (int i = 0; i < calls; ++i) f(); }) * 1e6 / calls;
+}
+
+/// Seed 001's Gough-Stewart platform (seed001-hexapod): AL (DDP) vs Ipopt, and the stage kernels' cost.
+void hexapodPlanning(const std::vector<int>& sizes)
+{
+    using Inner = AugmentedLagrangianOptions::InnerSolver;
+    std::printf("6. Planning, seed001-hexapod (6-DOF Gough-Stewart platform, one pose passage): AL (DDP inner loop) vs Ipopt\n");
+    const HexapodPlanningCase base = hexapodCase("seed001-hexapod");
+    {
+        // What one stage costs: forces, their exact Jacobian (AD) and the weighted Hessian (nested AD).
+        const auto robot = base.robot();
+        const Eigen::VectorXd q = base.settings.start, w = Eigen::VectorXd::Constant(6, 0.1), v = Eigen::VectorXd::Constant(6, 0.5);
+        const Eigen::VectorXd c = Eigen::VectorXd::Ones(6);
+        Eigen::VectorXd tau;
+        Eigen::MatrixXd jac, hess;
+        const double fu = microsecondsPerCall([&] { tau = robot->forces(q, w, v); });
+        const double ju = microsecondsPerCall([&] { robot->forceDerivatives(q, w, v, nullptr, tau, jac, nullptr); });
+        const double hu = microsecondsPerCall([&] { robot->forceDerivatives(q, w, v, &c, tau, jac, &hess); });
+        std::printf("   per stage: leg forces %.2f us, + Jacobian (AD) %.1f us, + weighted Hessian (nested AD) %.0f us\n", fu, ju, hu);
+    }
+    planningHeader();
+    for (int n : sizes) {
+        HexapodPlanningCase c = base;
+        c.settings.intervals = n;
+        const TimeEnergyProblem problem(c.robot(), c.settings);
+        const PlanResult ref = solveWithIpopt(problem);
+        planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
+    }
+    std::printf("\n");
 }
 
 /// What one interval of a problem costs in the kernels every solver shares (issue 8's target: a full

@@ -83,15 +83,20 @@ void SerialArmForceDerivatives::prepare(const Eigen::VectorXd& q, const Eigen::V
     }
 }
 
+void SerialArmForceDerivatives::jointTorques(const State& st, Eigen::VectorXd& tau) const
+{
+    const int n = dof();
+    tau.resize(n);
+    double carried = 0.0;
+    for (int i = n - 1; i >= 0; --i) tau[i] = carried += st.tauAbs[i];
+}
+
 void SerialArmForceDerivatives::forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                        Eigen::VectorXd& tau) const
 {
     State st;
     prepare(q, qd, qdd, st);
-    const int n = dof();
-    tau.resize(n);
-    double carried = 0.0;
-    for (int i = n - 1; i >= 0; --i) tau[i] = carried += st.tauAbs[i];
+    jointTorques(st, tau);
 }
 
 void SerialArmForceDerivatives::derivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
@@ -100,10 +105,8 @@ void SerialArmForceDerivatives::derivatives(const Eigen::VectorXd& q, const Eige
 {
     State st;
     prepare(q, qd, qdd, st);
+    jointTorques(st, tau);
     const int n = dof();
-    tau.resize(n);
-    double carried = 0.0;
-    for (int i = n - 1; i >= 0; --i) tau[i] = carried += st.tauAbs[i];
 
     // d tau_abs / d (phi, phid, phidd); E_ab = d/d(phi_a - phi_b) of the (a, b) term.
     JacobianBuffer j = JacobianBuffer::Zero(n, 3 * n);

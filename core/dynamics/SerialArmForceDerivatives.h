@@ -39,6 +39,8 @@ private:
     /// Absolute angles, rates and accelerations, their cos / sin, and the angle-difference terms.
     struct State;
     void prepare(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, State& s) const;
+    /// tau = U tau_abs: each joint carries the absolute-angle torques of every link beyond it.
+    void jointTorques(const State& s, Eigen::VectorXd& tau) const;
 
     Square mu_;   ///< mu_ab, link inertias on the diagonal
     Column nu_;   ///< gravity lever of each absolute angle, kg m
