@@ -30,12 +30,10 @@ public:
     void clear();
     /// The batches that arrived in one tick of a run, in arrival order.
     void record(const LiveIkBatch& batch);
-    bool hasRecording() const { return !log_.ends.empty(); }
     /// Greys every point and replays the recorded batches of `run` (the run they came from: its
     /// records say which worker solved each point). Does nothing without a recording.
     void start(std::shared_ptr<const IkRun> run);
     void stop();
-    bool isRunning() const { return timer_.isActive(); }
 
 signals:
     /// "Replay of the recorded batches (not a solve): k of n", for the status bar.
