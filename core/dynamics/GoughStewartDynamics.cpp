@@ -100,7 +100,7 @@ double hexapodDissipatedPower(const GoughStewart& h, const Vector6d& ld)
     double p = 0.0;
     for (int i = 0; i < 6; ++i) {
         if (h.actuator.enabled) p += h.actuator.reflectedDamping() * ld[i] * ld[i];
-        if (h.friction.enabled) p += (h.friction.viscous * ld[i] + h.friction.coulomb * std::tanh(ld[i] / h.friction.smoothing)) * ld[i];
+        if (h.friction.enabled) p += (h.friction.viscous * ld[i] + h.friction.coulomb * stableTanh(ld[i] / h.friction.smoothing)) * ld[i];
     }
     return p;
 }

@@ -13,6 +13,7 @@
 
 #include "model/GenericLinearSolve.h"
 #include "model/GoughStewartKinematicsT.h"
+#include "model/StableMath.h"
 
 #include <cmath>
 
@@ -28,7 +29,6 @@ inline double effectiveLegMass(const GoughStewart& h)
 template <class S>
 Vec6<S> legForces(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, const Vec6<S>& qdd, const Vector6d* wrench = nullptr)
 {
-    using std::tanh;
     const PlatformMotion<S> m = platformMotion<S>(q, qd, qdd);
     const Vec3<S> g(S(0.0), S(0.0), S(-h.gravity));
     Vec3<S> force, moment;
@@ -75,7 +75,7 @@ Vec6<S> legForces(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
         const S ld = legs[i].ld;
         if (h.actuator.enabled) tau(i) += S(ma) * legs[i].ldd + S(h.actuator.reflectedDamping()) * ld;
         if (h.friction.enabled)
-            tau(i) += S(h.friction.viscous) * ld + S(h.friction.coulomb) * tanh(ld / S(h.friction.smoothing));
+            tau(i) += S(h.friction.viscous) * ld + S(h.friction.coulomb) * stableTanh(ld / S(h.friction.smoothing));
     }
     return tau;
 }

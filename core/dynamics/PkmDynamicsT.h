@@ -3,6 +3,7 @@
 // Eigen::AutoDiffScalar for the planner's exact derivatives. PkmDynamics.h documents the derivation.
 
 #include "model/PlanarPkm.h"
+#include "model/StableMath.h"
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -25,13 +26,12 @@ struct LegTerms {
 template <class S>
 LegTerms<S> legTerms(const PlanarPkm& pkm, const Vec2<S>& x)
 {
-    using std::sqrt;
     const double d = pkm.platformHalfWidth - pkm.baseHalfWidth;
     const double l2 = pkm.legLength * pkm.legLength;
     LegTerms<S> t;
     for (int i = 0; i < 2; ++i) {
         const S dx = x(0) + (i == 0 ? d : -d);
-        t.s(i) = sqrt(S(l2) - dx * dx);
+        t.s(i) = stableSqrt(S(l2) - dx * dx);
         t.a(i) = -dx / t.s(i);
         t.da(i) = S(-l2) / (t.s(i) * t.s(i) * t.s(i));
     }
@@ -102,12 +102,11 @@ Mat2<S> inverseJacobian(const LegTerms<S>& t)
 template <class S>
 Vec2<S> dissipative(const PlanarPkm& pkm, const Vec2<S>& ldot)
 {
-    using std::tanh;
     Vec2<S> f = Vec2<S>::Zero();
     if (pkm.actuator.enabled) f += ldot * S(pkm.actuator.reflectedDamping());
     if (pkm.friction.enabled)
         for (int i = 0; i < 2; ++i)
-            f(i) += pkm.friction.viscous * ldot(i) + pkm.friction.coulomb * tanh(ldot(i) / pkm.friction.smoothing);
+            f(i) += pkm.friction.viscous * ldot(i) + pkm.friction.coulomb * stableTanh(ldot(i) / pkm.friction.smoothing);
     return f;
 }
 

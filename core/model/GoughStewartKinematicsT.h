@@ -6,6 +6,7 @@
 // conventions; the dynamics (GoughStewartDynamicsT.h) build on these.
 
 #include "model/GoughStewart.h"
+#include "model/StableMath.h"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -101,11 +102,10 @@ struct LegRates {
 template <class S>
 LegRates<S> legRates(const GoughStewart& h, int i, const PlatformMotion<S>& m)
 {
-    using std::sqrt;
     LegRates<S> g;
     g.r = m.o.R * h.platformPoints[i].template cast<S>();
     const Vec3<S> leg = m.p + g.r - h.basePoints[i].template cast<S>();
-    g.l = sqrt(leg.squaredNorm());
+    g.l = stableSqrt(leg.squaredNorm());
     g.e = leg / g.l;
     const Vec3<S> v = m.pd + m.omega.cross(g.r);  // the platform joint's velocity and acceleration
     const Vec3<S> a = m.pdd + m.omegaDot.cross(g.r) + m.omega.cross(m.omega.cross(g.r));
@@ -140,13 +140,12 @@ LegMotion<S> legMotion(const GoughStewart& h, int i, const PlatformMotion<S>& m)
 template <class S>
 Eigen::Matrix<S, 6, 6> inverseJacobian(const GoughStewart& h, const Vec6<S>& q)
 {
-    using std::sqrt;
     const Mat3<S> R = orientation<S>(q.template tail<3>(), Vec3<S>::Zero()).R;
     Eigen::Matrix<S, 6, 6> j;
     for (int i = 0; i < 6; ++i) {
         const Vec3<S> r = R * h.platformPoints[i].template cast<S>();
         const Vec3<S> leg = q.template head<3>() + r - h.basePoints[i].template cast<S>();
-        const Vec3<S> e = leg / sqrt(leg.squaredNorm());
+        const Vec3<S> e = leg / stableSqrt(leg.squaredNorm());
         j.template block<1, 3>(i, 0) = e.transpose();
         j.template block<1, 3>(i, 3) = r.cross(e).transpose();
     }
@@ -157,11 +156,10 @@ Eigen::Matrix<S, 6, 6> inverseJacobian(const GoughStewart& h, const Vec6<S>& q)
 template <class S>
 Vec6<S> legLengths(const GoughStewart& h, const Vec6<S>& q)
 {
-    using std::sqrt;
     const Mat3<S> R = orientation<S>(q.template tail<3>(), Vec3<S>::Zero()).R;
     Vec6<S> l;
     for (int i = 0; i < 6; ++i)
-        l(i) = sqrt((q.template head<3>() + R * h.platformPoints[i].template cast<S>() - h.basePoints[i].template cast<S>()).squaredNorm());
+        l(i) = stableSqrt((q.template head<3>() + R * h.platformPoints[i].template cast<S>() - h.basePoints[i].template cast<S>()).squaredNorm());
     return l;
 }
 

@@ -1,5 +1,7 @@
 #include "planning/AugmentedLagrangian.h"
 
+#include "planning/NonFiniteEvaluation.h"
+
 #include "planning/LagrangianModel.h"
 #include "planning/StagewiseNewton.h"
 
@@ -50,10 +52,32 @@ void AugmentedLagrangianOptions::validate() const
     if (maxTotalInnerIterations < 0) throw std::invalid_argument("al.max_total_inner_iterations must be >= 0 (0 = automatic)");
 }
 
+namespace {
+PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o, std::chrono::steady_clock::time_point t0);
+}  // namespace
+
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o)
 {
     o.validate();
     const auto t0 = std::chrono::steady_clock::now();
+    try {
+        return augmentedLagrangian(problem, o, t0);
+    } catch (const NonFiniteEvaluation& e) {
+        // The model broke down at some iterate: stop there and say where (the stage and the state).
+        PlanResult result;
+        result.status = PlanStatus::Failed;
+        result.message = e.what();
+        result.method = "AL";
+        result.z = o.start.size() == problem.variableCount() ? o.start : problem.initialPoint();
+        result.equalityViolation = result.inequalityViolation = std::numeric_limits<double>::infinity();
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return result;
+    }
+}
+
+namespace {
+PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o, std::chrono::steady_clock::time_point t0)
+{
     const auto* decoupled = o.decoupled ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
     LagrangianModel model(problem, decoupled);
     PlanResult result;
@@ -285,5 +309,6 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;
 }
+}  // namespace
 
 }  // namespace variplan

@@ -17,6 +17,7 @@ public:
 
     const GoughStewart& hexapod() const { return hexapod_; }
     int dof() const override { return 6; }
+    std::string description() const override { return "the Gough-Stewart platform '" + hexapod_.name + "'"; }
     std::string boundsName() const override { return "the pose box"; }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

@@ -1,10 +1,13 @@
 #include "planning/IpoptSolver.h"
 
+#include "planning/NonFiniteEvaluation.h"
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <thread>
 #include <stdexcept>
@@ -54,6 +57,7 @@ public:
             p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
             options_.progress(p);
         }
+        if (!nonFinite_.empty()) return false;  // the model broke down: stop, and say where (finalize_solution)
         return !(options_.cancel && options_.cancel->isCancelled());  // false: Ipopt stops (USER_REQUESTED_STOP)
     }
 
@@ -88,26 +92,34 @@ public:
     // gradient and the Jacobian share the robot's force derivatives, so both come from one
     // evaluateWithDerivatives per point (the AL's merit uses the same kernel: a fair comparison).
     // Values alone at a line-search trial point stay cheap (no derivatives).
+    // Each evaluation that finds a NaN or an Inf (NonFiniteEvaluation) answers false, which Ipopt
+    // takes as an invalid number; the message is kept, and the next intermediate_callback stops.
     bool eval_f(Index n, const Number* x, bool newX, Number& f) override
     {
-        if (newX) derivativesAtX_ = false;
-        f = derivativesAtX_ ? f_ : problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
-        return std::isfinite(f);
+        return guarded([&] {
+            if (newX) derivativesAtX_ = false;
+            f = derivativesAtX_ ? f_ : problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+            return std::isfinite(f);
+        });
     }
 
     bool eval_grad_f(Index n, const Number* x, bool newX, Number* g) override
     {
-        evaluateDerivatives(n, x, newX);
-        Eigen::Map<Eigen::VectorXd>(g, n) = grad_;
-        return grad_.allFinite();
+        return guarded([&] {
+            evaluateDerivatives(n, x, newX);
+            Eigen::Map<Eigen::VectorXd>(g, n) = grad_;
+            return grad_.allFinite();
+        });
     }
 
     bool eval_g(Index n, const Number* x, bool newX, Index m, Number* g) override
     {
-        if (newX) derivativesAtX_ = false;
-        if (!derivativesAtX_) problem_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values_);
-        Eigen::Map<Eigen::VectorXd>(g, m) = values_;
-        return values_.allFinite();
+        return guarded([&] {
+            if (newX) derivativesAtX_ = false;
+            if (!derivativesAtX_) problem_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), values_);
+            Eigen::Map<Eigen::VectorXd>(g, m) = values_;
+            return values_.allFinite();
+        });
     }
 
     bool eval_jac_g(Index n, const Number* x, bool newX, Index, Index nnz, Index* rows, Index* cols, Number* values) override
@@ -117,9 +129,11 @@ public:
             for (Index e = 0; e < nnz; ++e) { rows[e] = s[static_cast<std::size_t>(e)].row; cols[e] = s[static_cast<std::size_t>(e)].col; }
             return true;
         }
-        evaluateDerivatives(n, x, newX);
-        Eigen::Map<Eigen::VectorXd>(values, nnz) = jac_;
-        return jac_.allFinite();
+        return guarded([&] {
+            evaluateDerivatives(n, x, newX);
+            Eigen::Map<Eigen::VectorXd>(values, nnz) = jac_;
+            return jac_.allFinite();
+        });
     }
 
     bool eval_h(Index n, const Number* x, bool, Number sigma, Index m, const Number* lambda, bool, Index nnz,
@@ -131,9 +145,11 @@ public:
             for (Index e = 0; e < nnz; ++e) { rows[e] = s[static_cast<std::size_t>(e)].row; cols[e] = s[static_cast<std::size_t>(e)].col; }
             return true;
         }
-        problem_.hessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), sigma, Eigen::Map<const Eigen::VectorXd>(lambda, m), hess_);
-        Eigen::Map<Eigen::VectorXd>(values, nnz) = hess_;
-        return hess_.allFinite();
+        return guarded([&] {
+            problem_.hessianValues(Eigen::Map<const Eigen::VectorXd>(x, n), sigma, Eigen::Map<const Eigen::VectorXd>(lambda, m), hess_);
+            Eigen::Map<Eigen::VectorXd>(values, nnz) = hess_;
+            return hess_.allFinite();
+        });
     }
 
     void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
@@ -152,7 +168,14 @@ public:
         case SolverReturn::LOCAL_INFEASIBILITY: result_.status = PlanStatus::Infeasible; result_.message = "converged to a point of local infeasibility: the constraints cannot be met"; break;
         default: result_.status = PlanStatus::Failed; result_.message = "Ipopt stopped with return code " + std::to_string(static_cast<int>(status)); break;
         }
+        if (!nonFinite_.empty()) {
+            result_.status = PlanStatus::Failed;
+            result_.message = nonFinite_;
+        }
     }
+
+    /// The first non-finite evaluation's message (empty: none).
+    const std::string& nonFinite() const { return nonFinite_; }
 
 private:
     const NlpProblem& problem_;
@@ -168,6 +191,19 @@ private:
         derivativesAtX_ = true;
     }
 
+    template <class Evaluate>
+    bool guarded(Evaluate&& evaluate)
+    {
+        try {
+            return evaluate();
+        } catch (const NonFiniteEvaluation& e) {
+            if (nonFinite_.empty()) nonFinite_ = e.what();
+            derivativesAtX_ = false;
+            return false;
+        }
+    }
+
+    std::string nonFinite_;
     Eigen::VectorXd grad_, values_, jac_, hess_;
     double f_ = 0.0;
     bool derivativesAtX_ = false;  ///< f_, grad_, values_, jac_ hold the current x's
@@ -216,17 +252,24 @@ PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options
         result.message = "Ipopt failed to initialise";
         return result;
     }
-    Ipopt::SmartPtr<Ipopt::TNLP> nlp = new ProblemAdapter(problem, result, options, t0);
+    auto* adapter = new ProblemAdapter(problem, result, options, t0);
+    Ipopt::SmartPtr<Ipopt::TNLP> nlp = adapter;
     const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
     if (result.z.size() == 0) {
         result.status = PlanStatus::Failed;
-        result.message = "Ipopt returned status " + std::to_string(static_cast<int>(st)) + " before a solution";
+        result.message = adapter->nonFinite().empty()
+                             ? "Ipopt returned status " + std::to_string(static_cast<int>(st)) + " before a solution"
+                             : adapter->nonFinite();
         result.z = problem.initialPoint();
     }
     if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) result.iterations = stats->IterationCount();
-    const Violation v = constraintViolation(problem, result.z);
-    result.equalityViolation = v.equality;
-    result.inequalityViolation = std::max(v.inequality, v.bounds);
+    try {
+        const Violation v = constraintViolation(problem, result.z);
+        result.equalityViolation = v.equality;
+        result.inequalityViolation = std::max(v.inequality, v.bounds);
+    } catch (const NonFiniteEvaluation&) {  // the point it stopped at is where the model broke down
+        result.equalityViolation = result.inequalityViolation = std::numeric_limits<double>::infinity();
+    }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return result;
 }

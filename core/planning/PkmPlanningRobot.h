@@ -19,6 +19,7 @@ public:
 
     const PlanarPkm& pkm() const { return pkm_; }
     int dof() const override { return 2; }
+    std::string description() const override { return "the planar PKM '" + pkm_.name + "'"; }
     std::string boundsName() const override { return "the workspace box"; }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

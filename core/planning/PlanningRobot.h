@@ -15,6 +15,8 @@ public:
     virtual ~PlanningRobot() = default;
     /// Number of planning coordinates = number of actuators.
     virtual int dof() const = 0;
+    /// "the planar PKM 'seed001-pkm'": how error messages name the robot.
+    virtual std::string description() const = 0;
     /// "the workspace box", "the joint limits": how error messages name the coordinate bounds.
     virtual std::string boundsName() const = 0;
     virtual void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;

@@ -20,6 +20,7 @@ public:
 
     const SerialArm& arm() const { return arm_; }
     int dof() const override { return arm_.dof(); }
+    std::string description() const override { return "the serial arm '" + arm_.name + "'"; }
     std::string boundsName() const override { return "the joint limits"; }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;

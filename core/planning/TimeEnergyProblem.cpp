@@ -1,9 +1,12 @@
 #include "planning/TimeEnergyProblem.h"
 
+#include "planning/NonFiniteEvaluation.h"
+
 #include "planning/PkmPlanningRobot.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -161,6 +164,7 @@ TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot,
         passageSamples_.push_back(best);
     }
     buildConstraintBounds();
+    variableBounds(zl_, zu_);
     for (int k = 0; k <= n_; ++k) {
         const int dim = k < n_ ? stride_ : 2 * d_;
         for (int r = 0; r < dim; ++r)
@@ -291,6 +295,7 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             lr = lambda.segment(restRow(k == 0 ? 0 : 1), d);
             wk = z.segment(w(k), d);
             robot_->forceDerivatives(q, wk, zero, &lr, tau, jac, &weighted);
+            if (!weighted.allFinite()) nonFinite(z, k, "holding force Hessian");
             block.topLeftCorner(2 * d, 2 * d) += weighted.topLeftCorner(2 * d, 2 * d);
         }
         if (k < n_) {
@@ -308,6 +313,7 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             c.noalias() = (2.0 * sigma * hk) * (wt.U * tau);
             c += lt;
             robot_->forceDerivatives(q, wk, vk, &c, tau, jac, &weighted);
+            if (!weighted.allFinite()) nonFinite(z, k, "force Hessian");
             uJac.noalias() = wt.U * jac;
             auto xx = block.topLeftCorner(3 * d, 3 * d);
             xx.noalias() += (2.0 * sigma * hk) * (jac.transpose() * uJac);
@@ -323,9 +329,84 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             block.block(0, 3 * d, 3 * d, 1) += xh;
             block(3 * d, 3 * d) += sigma * (2.0 * wk.dot(qm * vk) + 2.0 * hk * vk.dot(qm * vk)) - lq.dot(vk);
         }
+        if (!block.allFinite()) nonFinite(z, k, "Lagrangian Hessian");
         for (Eigen::Index r = 0; r < block.rows(); ++r)
             for (Eigen::Index col = 0; col <= r; ++col) values[e++] = block(r, col);
     }
+}
+
+int TimeEnergyProblem::stageOfVariable(int index) const { return std::min(index / stride_, n_); }
+
+int TimeEnergyProblem::stageOfRow(int row) const
+{
+    if (row < 2 * d_) return 0;
+    if (row < targetRow()) return (row - 2 * d_) / (3 * d_);
+    if (row < marginRow(0)) return n_;
+    if (row < passageRow(0)) return (row - marginRow(0)) / robot_->marginCount();
+    const int passages = static_cast<int>(settings_.passages.size());
+    if (row < passageRow(passages)) return passageSamples_[static_cast<std::size_t>(row - passageRow(0))];
+    if (row < restRow(0)) return -1;
+    return row < restRow(1) ? 0 : n_;
+}
+
+std::string TimeEnergyProblem::rowQuantity(int row) const
+{
+    if (row < 2 * d_) return "start row";
+    if (row < targetRow()) return (row - 2 * d_) % (3 * d_) < 2 * d_ ? "recursion row" : "force";
+    if (row < marginRow(0)) return "target row";
+    if (row < passageRow(0)) return "singularity margin";
+    if (row < passageRow(static_cast<int>(settings_.passages.size()))) return "passage row";
+    if (row < restRow(0)) return "travel time";
+    return "holding force at rest";
+}
+
+void TimeEnergyProblem::checkRows(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const
+{
+    if (values.allFinite()) return;
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i])) return nonFinite(z, stageOfRow(static_cast<int>(i)), rowQuantity(static_cast<int>(i)));
+}
+
+void TimeEnergyProblem::checkJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const
+{
+    if (values.allFinite()) return;
+    for (Eigen::Index i = 0; i < values.size(); ++i)
+        if (!std::isfinite(values[i])) {
+            const int row = structure_[static_cast<std::size_t>(i)].row;
+            return nonFinite(z, stageOfRow(row), rowQuantity(row) + " Jacobian");
+        }
+}
+
+bool TimeEnergyProblem::withinBounds(const Eigen::VectorXd& z) const
+{
+    // With a margin for Ipopt's relaxed bounds (bound_relax_factor 1e-8).
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+        if (!(z[i] >= zl_[i] - 1e-6 * (1.0 + std::abs(zl_[i])) && z[i] <= zu_[i] + 1e-6 * (1.0 + std::abs(zu_[i])))) return false;
+    return true;
+}
+
+void TimeEnergyProblem::nonFinite(const Eigen::VectorXd& z, int stage, const std::string& quantity) const
+{
+    if (!withinBounds(z)) return;
+    auto number = [](double x) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", x);
+        return std::string(text);
+    };
+    auto vec = [&](int from) {
+        std::string out = "(";
+        for (int i = 0; i < d_; ++i) out += (i ? ", " : "") + number(z[from + i]);
+        return out + ")";
+    };
+    std::string where = stage < 0 ? std::string(" over all stages") : " at stage " + std::to_string(stage) + " of " + std::to_string(n_);
+    std::string state;
+    if (stage >= 0) {
+        state = ": q = " + vec(p(stage)) + ", rates = " + vec(w(stage));
+        if (stage < n_) state += ", accelerations = " + vec(v(stage)) + ", h = " + number(z[h(stage)]) + " s";
+    }
+    throw NonFiniteEvaluation("non-finite " + quantity + where + " of " + robot_->description() + state +
+                                  " (a NaN or an overflow in the model's evaluation)",
+                              stage, quantity);
 }
 
 void TimeEnergyProblem::buildConstraintBounds()
@@ -431,6 +512,9 @@ void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivativ
         else acc.setZero();
         if (withDerivatives) robot_->forceDerivatives(q, rate, acc, nullptr, sf.tau[i], sf.jacobian[i], nullptr);
         else robot_->forcesInto(q, rate, acc, sf.tau[i]);
+        const char* what = k < n_ ? "force" : "holding force at rest";
+        if (!sf.tau[i].allFinite()) nonFinite(z, at, what);
+        if (withDerivatives && !sf.jacobian[i].allFinite()) nonFinite(z, at, std::string(what) + " Jacobian");
     }
 }
 
@@ -451,6 +535,8 @@ void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double
             jacobian[i++] = dv;
         }
     });
+    checkRows(z, values);
+    checkJacobian(z, jacobian);
 }
 
 double TimeEnergyProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
@@ -459,6 +545,7 @@ double TimeEnergyProblem::evaluate(const Eigen::VectorXd& z, Eigen::VectorXd& va
     stageForces(z, false, sf);
     values.resize(constraintCount());
     forEachConstraint<false>(z, sf, [&](int row, double value, const auto&) { values[row] = value; });
+    checkRows(z, values);
     return objectiveOf(z, sf);
 }
 
@@ -477,10 +564,16 @@ double TimeEnergyProblem::objectiveOf(const Eigen::VectorXd& z, const StageForce
         const Eigen::VectorXd wk = z.segment(w(k), d_), vk = z.segment(v(k), d_);
         const double hk = z[h(k)];
         const Eigen::VectorXd& tau = sf.tau[static_cast<std::size_t>(k)];
-        f += hk * (tau.dot(wt.U * tau) + wt.iota) + kineticIntegral(wt.Q, wk, vk, hk);
+        const double term = hk * (tau.dot(wt.U * tau) + wt.iota) + kineticIntegral(wt.Q, wk, vk, hk);
+        if (!std::isfinite(term)) nonFinite(z, k, "cost");
+        f += term;
     }
     if (wt.delta > 0)
-        for (int k = 0; k <= n_; ++k) f += wt.delta * singularityWeight(z, k) * robot_->singularityCost(z.segment(p(k), d_), nullptr);
+        for (int k = 0; k <= n_; ++k) {
+            const double varpi = robot_->singularityCost(z.segment(p(k), d_), nullptr);
+            if (!std::isfinite(varpi)) nonFinite(z, k, "singularity cost");
+            f += wt.delta * singularityWeight(z, k) * varpi;
+        }
     return f;
 }
 
@@ -525,6 +618,9 @@ void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& 
             if (integrated && k < n_) g[h(k)] += wt.delta * varpi;
         }
     }
+    if (!g.allFinite())
+        for (Eigen::Index i = 0; i < g.size(); ++i)
+            if (!std::isfinite(g[i])) return nonFinite(z, stageOfVariable(static_cast<int>(i)), "cost gradient");
 }
 
 void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
@@ -533,6 +629,7 @@ void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& v
     StageForces& sf = scratchForces();
     stageForces(z, false, sf);  // values alone need no derivatives (the AD'd dynamics cost several times the plain ones)
     forEachConstraint<false>(z, sf, [&](int row, double value, const auto&) { values[row] = value; });
+    checkRows(z, values);
 }
 
 void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
@@ -547,6 +644,7 @@ void TimeEnergyProblem::jacobianValues(const Eigen::VectorXd& z, Eigen::VectorXd
             values[i++] = dv;
         }
     });
+    checkJacobian(z, values);
 }
 
 Eigen::VectorXd TimeEnergyProblem::controlsOf(const Eigen::VectorXd& z) const

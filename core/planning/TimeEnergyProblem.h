@@ -203,6 +203,19 @@ private:
     template <bool WithDerivatives, class Visit>
     void forEachConstraint(const Eigen::VectorXd& z, const StageForces& forces, Visit&& visit) const;
     void buildConstraintBounds();
+    // The evaluations' finiteness checks (NonFiniteEvaluation.h). Inside the variable bounds the
+    // model must be finite, so a NaN or an Inf there throws, naming the stage and the state.
+    // Outside them it may not be (the PKM's legs cannot reach their rails beyond its workspace,
+    // where the AL's decoupled trial points can land): the value is returned, and the solver's
+    // line search backs off as it does from any rejected trial.
+    void nonFinite(const Eigen::VectorXd& z, int stage, const std::string& quantity) const;
+    bool withinBounds(const Eigen::VectorXd& z) const;
+    int stageOfVariable(int index) const;
+    /// The stage of a constraint row (-1 for T <= T_max, which sums them all) and what it bounds.
+    int stageOfRow(int row) const;
+    std::string rowQuantity(int row) const;
+    void checkRows(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const;
+    void checkJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const;
 
     std::shared_ptr<const PlanningRobot> robot_;
     TimeEnergySettings settings_;
@@ -211,6 +224,7 @@ private:
     Eigen::VectorXd gl_, gu_;
     std::vector<JacobianEntry> structure_;
     std::vector<JacobianEntry> hessianStructure_;
+    Eigen::VectorXd zl_, zu_;  ///< the variable bounds, kept for withinBounds()
 };
 
 /// The problem for seed 001's PKM (Cartesian coordinates, slider forces).
