@@ -181,6 +181,66 @@ private slots:
         QCOMPARE(message.count('\n'), 4);
     }
 
+    // Where 0 switches something off, a negative value is an error naming the field (it used to
+    // mean "off" too for max_time: -11 planned "optimal"); a switched-off option's fields are
+    // checked all the same, so ticking its box never turns a saved file into an invalid one.
+    void zeroMeansOffAndNegativeIsAnError_data()
+    {
+        QTest::addColumn<QString>("robot");
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<double>("value");
+        for (const char* r : {"pkm", "hexapod"}) {
+            const QString s = r;
+            QTest::addRow("%s max_time", r) << s << s + ".planning.max_time" << -11.0;
+            QTest::addRow("%s max_speed", r) << s << s + ".planning.max_speed" << -1.0;
+            QTest::addRow("%s max_acceleration", r) << s << s + ".planning.max_acceleration" << -1.0;
+            QTest::addRow("%s delta", r) << s << s + ".planning.weights.delta" << -0.1;
+            // The option is off in the built-ins: its fields are checked anyway.
+            QTest::addRow("%s friction viscous (off)", r) << s << s + ".robot.friction.viscous" << -10.0;
+            QTest::addRow("%s friction coulomb (off)", r) << s << s + ".robot.friction.coulomb" << -5.0;
+            QTest::addRow("%s friction smoothing (off)", r) << s << s + ".robot.friction.smoothing" << 0.0;
+            QTest::addRow("%s actuator pitch (off)", r) << s << s + ".robot.actuator.pitch" << -0.01;
+            QTest::addRow("%s actuator gear ratio (off)", r) << s << s + ".robot.actuator.gear_ratio" << -2.0;
+            QTest::addRow("%s actuator screw inertia (off)", r) << s << s + ".robot.actuator.screw_inertia" << -1e-4;
+            QTest::addRow("%s actuator motor damping (off)", r) << s << s + ".robot.actuator.motor_damping" << -1e-4;
+        }
+        QTest::newRow("pkm type1_margin") << "pkm" << "pkm.planning.type1_margin" << -0.05;
+        QTest::newRow("pkm type2_margin") << "pkm" << "pkm.planning.type2_margin" << -0.05;
+        QTest::newRow("pkm workspace beyond the legs' reach") << "pkm" << "pkm.robot.workspace.x_max" << 2.5;
+        QTest::newRow("hexapod singularity_margin") << "hexapod" << "hexapod.planning.singularity_margin" << -0.2;
+        QTest::newRow("arm max_time") << "arm" << "arm_planning.max_time" << -1.0;
+        QTest::newRow("arm threads") << "arm" << "arm.trajectory.threads" << -1.0;
+        QTest::newRow("continuation") << "pkm" << "planner.al.continuation_intervals" << -1.0;
+        QTest::newRow("inner budget") << "pkm" << "planner.al.max_total_inner_iterations" << -1.0;
+    }
+    void zeroMeansOffAndNegativeIsAnError()
+    {
+        QFETCH(QString, robot);
+        QFETCH(QString, key);
+        QFETCH(double, value);
+        Project p = robot == "hexapod" ? Project::fromHexapodCase(hexapodCase("seed001-hexapod"))
+                    : robot == "pkm"   ? Project::fromPlanningCase(seed001Case("seed001-line"))
+                                       : Project::defaults();
+        QVERIFY2(validateProject(p).ok(), validateProject(p).text().c_str());
+        const QJsonObject json = setPath(projectToJson(p), key.split('.'), QJsonValue(value));
+        QString message;
+        try {
+            const ValidationReport r = validateProject(projectFromJson(json));
+            const FieldIssue* issue = r.find(key.toStdString());
+            QVERIFY2(issue, qPrintable(key + " accepted; report: " + QString::fromStdString(r.text())));
+            message = QString::fromStdString(issue->message);
+        } catch (const ScenarioError& e) {  // refused by the reader's range: the message names the field too
+            message = e.what();
+            QVERIFY2(message.contains(key), qPrintable(message));
+        }
+        QVERIFY2(message.contains(key.section('.', -1)), qPrintable(message));
+        // A zero where zero means "off" stays legal.
+        if (key.endsWith("max_time") || key.endsWith("max_speed") || key.endsWith("margin") || key.endsWith("delta")) {
+            const ValidationReport zero = validateProject(projectFromJson(setPath(projectToJson(p), key.split('.'), QJsonValue(0.0))));
+            QVERIFY2(!zero.find(key.toStdString()), zero.text().c_str());
+        }
+    }
+
     void aProjectListsTheTypeErrorsOfEverySection()
     {
         QJsonObject j = projectToJson(Project::defaults());

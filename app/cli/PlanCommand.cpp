@@ -134,7 +134,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
         {"u", "Weight U on the actuator forces (times identity, default 1e-4).", "W"},
         {"q", "Weight Q on the EE velocity (times identity, default 1).", "W"},
         {"iota", "Weight on time (default 1).", "W"},
-        {"delta", "Weight on singularity avoidance (default 0).", "W"},
+        {"delta", "Weight on singularity avoidance (default 0: none).", "W"},
         {"type2-condition", "PKM: the type-2 row keeps the legs from parallel (legs-parallel, default) or, as the paper states\n"
                             "it (eq. 112), a leg from vertical (leg-vertical).", "legs-parallel|leg-vertical"},
         {"delta-form", "How delta enters: integrated (delta h_k varpi inside the time integral, the paper's eq. 83-84; default)\n"

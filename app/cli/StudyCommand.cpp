@@ -1,6 +1,7 @@
 #include "cli/StudyCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/ExitStatus.h"
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "io/FileIo.h"
@@ -8,6 +9,7 @@
 #include "studies/PlanningStudies.h"
 
 #include <QCommandLineParser>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -91,7 +93,15 @@ int executeStudy(const StudyRequest& request)
     std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
               << ", solver " << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
     if (!request.out.empty()) writeFileAtomically(request.out, csv);
-    return 0;
+    // Like solve and plan: a study whose points did not all succeed exits 1, and says so.
+    const auto failed = std::count_if(points.begin(), points.end(), [](const StudyPoint& pt) {
+        return pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable;
+    });
+    if (failed > 0) {
+        std::cout << failed << " of " << points.size() << " points did not succeed (status column)\n";
+        return kSolveFailed;
+    }
+    return kSuccess;
 }
 
 int runStudy(const QStringList& arguments)

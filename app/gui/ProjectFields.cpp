@@ -141,7 +141,7 @@ const std::vector<ProjectField>& pkmPlanningFields()
         field("pkm.planning.weights.Q[0]", "Q₁₁", "", 1, "Weight on the EE speed in x", [](Project& p) -> double& { return p.pkm.settings.weights.Q(0, 0); }),
         field("pkm.planning.weights.Q[1]", "Q₂₂", "", 1, "Weight on the EE speed in y", [](Project& p) -> double& { return p.pkm.settings.weights.Q(1, 1); }),
         field("pkm.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.pkm.settings.weights.iota; }),
-        field("pkm.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost", [](Project& p) -> double& { return p.pkm.settings.weights.delta; }),
+        field("pkm.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost (0: none)", [](Project& p) -> double& { return p.pkm.settings.weights.delta; }),
         field("pkm.planning.initial_speed", "Initial profile speed", "mm/s", kMm, "Cruise speed of the trapezoidal initial profile (Fig. 7)", [](Project& p) -> double& { return p.pkm.settings.initialSpeed; }, "m/s"),
         field("pkm.planning.initial_acceleration", "Initial profile acceleration", "mm/s²", kMm, "Of the trapezoidal initial profile", [](Project& p) -> double& { return p.pkm.settings.initialAcceleration; }, "m/s²"),
     };
@@ -181,7 +181,7 @@ const std::vector<ProjectField>& hexapodPlanningFields()
                 [](const Project& p) { return p.hexapod.settings.weights.Q(0, 0); },
                 [](Project& p, double v) { p.hexapod.settings.weights.Q = v * Eigen::MatrixXd::Identity(6, 6); }),
         field("hexapod.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return p.hexapod.settings.weights.iota; }),
-        field("hexapod.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost", [](Project& p) -> double& { return p.hexapod.settings.weights.delta; }),
+        field("hexapod.planning.weights.delta", "δ (singularity)", "", 1, "Weight of the singularity cost (0: none)", [](Project& p) -> double& { return p.hexapod.settings.weights.delta; }),
     };
     return f;
 }

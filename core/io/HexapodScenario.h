@@ -8,14 +8,16 @@
 //              "cylinder_mass": kg, "cylinder_offset": m, "piston_mass": kg, "piston_offset": m, "gravity": m/s^2,
 //              "leg_min": m, "leg_max": m, "actuator": { as variplan-planning }, "friction": { as variplan-planning },
 //              "force_min": [N x 6], "force_max": [N x 6], "pose_min": [6], "pose_max": [6], "home_pose": POSE },
-//   "planning": { "intervals", "start": POSE, "target": POSE, "h_min": s, "h_max": s, "max_time": s,
-//                 "max_speed", "max_acceleration", "singularity_margin", "initial_speed", "initial_acceleration",
-//                 "weights": { "U": number (times I) or [[6] x 6], "Q": the same, "iota", "delta", "delta_form": "integrated" (default, eq. 83-84) | "per-sample" },
-//                 "passages": [ { "position": POSE, "tolerance": m, "tolerances": [6], "sample": -1 } ] }
+//   "planning": { "intervals", "start": POSE, "target": POSE, "h_min": s, "h_max": s, "max_time": s (0: no bound),
+//                 "max_speed" (0: unbounded), "max_acceleration" (0: unbounded), "singularity_margin" (0: row off),
+//                 "initial_speed", "initial_acceleration",
+//                 "weights": { "U": number (times I) or [[6] x 6], "Q": the same, "iota", "delta" (0: no singularity cost), "delta_form": "integrated" (default, eq. 83-84) | "per-sample" },
+//                 "passages": [ { "position": POSE, "tolerance": m, "tolerances": [6], "sample": stage or -1 (nearest) } ] }
 // }
 // POSE: [x, y, z, roll, pitch, yaw] (the planner's coordinates, R = Rz(yaw) Ry(pitch) Rx(roll)) or
 // { "position": [x, y, z], "zyz": [phi, theta, psi] } in the paper's ZYZ Euler angles (eq. 1),
-// converted on reading. Every field is optional except format/version; errors name the field.
+// converted on reading. Every field is optional except format/version; errors name the field; where
+// 0 means "off" a negative value is an error (as in variplan-planning).
 
 #include "planning/HexapodPlanningCase.h"
 

@@ -8,14 +8,16 @@
 //                            "screw_damping": N m s, "motor_damping" },
 //              "friction": { "enabled", "viscous": N s/m, "coulomb": N, "smoothing": m/s },
 //              "workspace": { "x_min", "x_max", "y_min", "y_max" }, "force_min": [N, N], "force_max": [N, N] },
-//   "planning": { "intervals", "start": [x, y], "target": [x, y], "h_min": s, "h_max": s, "max_time": s,
-//                 "max_speed": m/s, "max_acceleration": m/s^2, "type1_margin", "type2_margin",
+//   "planning": { "intervals", "start": [x, y], "target": [x, y], "h_min": s, "h_max": s, "max_time": s (0: no bound),
+//                 "max_speed": m/s (0: unbounded), "max_acceleration": m/s^2 (0: unbounded),
+//                 "type1_margin" (0: row off), "type2_margin" (0: row off),
 //                 "type2_condition": "legs-parallel" (default) | "leg-vertical" (the paper's eq. 112),
 //                 "initial_speed", "initial_acceleration",
-//                 "weights": { "U": [[..], [..]], "Q": [[..], [..]], "iota", "delta", "delta_form": "integrated" (default, eq. 83-84) | "per-sample" },
-//                 "passages": [ { "position": [x, y], "tolerance": m, "sample": -1 } ] }
+//                 "weights": { "U": [[..], [..]], "Q": [[..], [..]], "iota", "delta" (0: no singularity cost), "delta_form": "integrated" (default, eq. 83-84) | "per-sample" },
+//                 "passages": [ { "position": [x, y], "tolerance": m, "sample": stage or -1 (nearest on the initial path) } ] }
 // }
-// Every field is optional except format/version; errors name the field.
+// Every field is optional except format/version; errors name the field. Where 0 means "off" a
+// negative value is an error, and a switched-off option's fields are checked all the same.
 
 #include "planning/Seed001Scenarios.h"
 

@@ -6,7 +6,7 @@
 //   "robot_kind": "serial-arm" | "planar-pkm" | "gough-stewart",
 //   "arm": { a variplan-scenario object: robot, path, IK solver and trajectory settings },
 //   "arm_planning": { "intervals", "passages", "passage_indices": [path index, ...], "passage_tolerance": rad,
-//                     "torque_limit": N m, "u", "q", "iota", "h_min": s, "h_max": s, "max_time": s,
+//                     "torque_limit": N m, "u", "q", "iota", "h_min": s, "h_max": s, "max_time": s (0: no bound),
 //                     "initial_speed": rad/s, "initial_acceleration": rad/s^2 },
 //   "pkm": { a variplan-planning object: PKM, planning settings and weights },
 //   "hexapod": { a variplan-hexapod object: Gough-Stewart platform, planning settings and weights },

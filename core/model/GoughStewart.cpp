@@ -91,19 +91,9 @@ void GoughStewart::collectIssues(ValidationReport& report) const
         report.add("leg_max", "leg_max must be above leg_min and <= 100 m");
     else if (cylinderOffset > legMin || pistonOffset > legMin)
         report.add("cylinder_offset", "cylinder_offset and piston_offset must not exceed leg_min (the parts' centres lie on the leg)");
-    if (actuator.enabled) {
-        if (!(actuator.pitch > 0.0)) report.add("actuator.pitch", "actuator.pitch must be > 0");
-        if (!(actuator.gearRatio > 0.0)) report.add("actuator.gear_ratio", "actuator.gear_ratio must be > 0");
-        if (!(actuator.screwInertia >= 0.0) || !(actuator.motorInertia >= 0.0))
-            report.add("actuator.screw_inertia", "actuator inertias must be >= 0");
-        if (!(actuator.screwDamping >= 0.0) || !(actuator.motorDamping >= 0.0))
-            report.add("actuator.screw_damping", "actuator dampings must be >= 0");
-    }
-    if (friction.enabled) {
-        if (!(friction.viscous >= 0.0)) report.add("friction.viscous", "friction.viscous must be >= 0");
-        if (!(friction.coulomb >= 0.0)) report.add("friction.coulomb", "friction.coulomb must be >= 0");
-        if (!(friction.smoothing > 0.0)) report.add("friction.smoothing", "friction.smoothing must be > 0");
-    }
+    // Checked whether or not they are enabled (PkmActuator::collectIssues).
+    actuator.collectIssues(report);
+    friction.collectIssues(report);
     for (int i = 0; i < 6; ++i) {
         if (!(forceMin[i] < forceMax[i]) || !std::isfinite(forceMin[i]) || !std::isfinite(forceMax[i]))
             report.add(indexed("force_min", i), indexed("force_min", i) + " must be finite and below force_max");

@@ -4,6 +4,7 @@
 #include "validation/ValidationReport.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -22,6 +23,34 @@ double PkmActuator::reflectedDamping() const
     return k * k * (screwDamping + gearRatio * gearRatio * motorDamping);
 }
 
+namespace {
+void positiveField(ValidationReport& report, double v, const std::string& field)
+{
+    if (!(v > 0.0) || !std::isfinite(v)) report.add(field, field + " must be > 0");
+}
+void nonNegativeField(ValidationReport& report, double v, const std::string& field)
+{
+    if (!(v >= 0.0) || !std::isfinite(v)) report.add(field, field + " must be >= 0");
+}
+}  // namespace
+
+void PkmActuator::collectIssues(ValidationReport& report) const
+{
+    positiveField(report, pitch, "actuator.pitch");
+    positiveField(report, gearRatio, "actuator.gear_ratio");
+    nonNegativeField(report, screwInertia, "actuator.screw_inertia");
+    nonNegativeField(report, motorInertia, "actuator.motor_inertia");
+    nonNegativeField(report, screwDamping, "actuator.screw_damping");
+    nonNegativeField(report, motorDamping, "actuator.motor_damping");
+}
+
+void PkmFriction::collectIssues(ValidationReport& report) const
+{
+    nonNegativeField(report, viscous, "friction.viscous");
+    nonNegativeField(report, coulomb, "friction.coulomb");
+    positiveField(report, smoothing, "friction.smoothing");
+}
+
 void PlanarPkm::validate() const
 {
     ValidationReport report;
@@ -31,12 +60,6 @@ void PlanarPkm::validate() const
 
 void PlanarPkm::collectIssues(ValidationReport& report) const
 {
-    auto positive = [&](double v, const char* field) {
-        if (!(v > 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be > 0");
-    };
-    auto nonNegative = [&](double v, const char* field) {
-        if (!(v >= 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be >= 0");
-    };
     // Upper limits too (SerialArm.h): absurd sizes get a clear error, not a solve without meaning.
     auto length = [&](double v, const char* field) {
         if (!(v > 0.0) || !std::isfinite(v)) report.add(field, std::string(field) + " must be > 0");
@@ -54,20 +77,17 @@ void PlanarPkm::collectIssues(ValidationReport& report) const
     mass(sliderMass, "slider_mass");
     if (!std::isfinite(gravity)) report.add("gravity", "gravity must be finite");
     else if (std::abs(gravity) > kMaxGravity) report.add("gravity", "gravity must be within ±1000 m/s^2");
-    if (actuator.enabled) {
-        positive(actuator.pitch, "actuator.pitch");
-        positive(actuator.gearRatio, "actuator.gear_ratio");
-        nonNegative(actuator.screwInertia, "actuator.screw_inertia");
-        nonNegative(actuator.motorInertia, "actuator.motor_inertia");
-        nonNegative(actuator.screwDamping, "actuator.screw_damping");
-        nonNegative(actuator.motorDamping, "actuator.motor_damping");
-    }
-    if (friction.enabled) {
-        nonNegative(friction.viscous, "friction.viscous");
-        nonNegative(friction.coulomb, "friction.coulomb");
-        positive(friction.smoothing, "friction.smoothing");
-    }
+    actuator.collectIssues(report);
+    friction.collectIssues(report);
     if (!(workspace.xMin < workspace.xMax)) report.add("workspace.x_min", "workspace: x_min must be below x_max");
+    else if (report.ok()) {
+        // Leg i reaches its rail while |dx_i| < L; |dx_i| is largest at the box's sides. Beyond, the
+        // machine has no configuration (and its model no value): the planner may go anywhere in the box.
+        const Eigen::Vector2d left = legOffsets(*this, {workspace.xMin, 0.0}), right = legOffsets(*this, {workspace.xMax, 0.0});
+        if (std::max({std::abs(left[0]), std::abs(left[1]), std::abs(right[0]), std::abs(right[1])}) >= legLength)
+            report.add(std::abs(left[0]) >= legLength || std::abs(left[1]) >= legLength ? "workspace.x_min" : "workspace.x_max",
+                       "workspace: the legs (L = " + std::to_string(legLength) + " m) cannot reach their rails across x_min .. x_max");
+    }
     if (!(workspace.yMin < workspace.yMax)) report.add("workspace.y_min", "workspace: y_min must be below y_max");
     for (int i = 0; i < 2; ++i)
         if (!(forceMin[i] < forceMax[i]))

@@ -30,6 +30,9 @@ struct PkmActuator {
     double reflectedMass() const;
     /// Damping reflected to the slider: (2 pi / p)^2 (b_s + n^2 b_m), N s / m.
     double reflectedDamping() const;
+    /// Keyed "actuator.pitch", ...; checked whether or not the actuator is enabled, so a file never
+    /// holds a value that becomes an error when the option is switched on.
+    void collectIssues(ValidationReport& report) const;
 };
 
 /// Viscous + Coulomb friction on each slider (eq. 42-44): F = F_v v + F_c sgn(v); sgn is
@@ -39,6 +42,8 @@ struct PkmFriction {
     double viscous = 10.0;     ///< N s / m
     double coulomb = 5.0;      ///< N
     double smoothing = 1e-3;   ///< m/s
+    /// Keyed "friction.viscous", ...; checked whether or not friction is enabled.
+    void collectIssues(ValidationReport& report) const;
 };
 
 /// Axis-aligned box the EE must stay in (Table 1).

@@ -5,6 +5,7 @@
 #include "planning/NestedAutoDiff.h"
 
 #include <Eigen/LU>
+#include <stdexcept>
 
 namespace variplan {
 
@@ -33,6 +34,9 @@ GoughStewartPlanningRobot::GoughStewartPlanningRobot(GoughStewart hexapod, doubl
     : hexapod_(std::move(hexapod)), singularityMargin_(singularityMargin),
       homeDeterminant_(inverseJacobian(hexapod_, hexapod_.homePose).determinant())
 {
+    // 0 switches the row off; a negative margin means nothing (the project's validation says the same).
+    if (!(singularityMargin_ >= 0.0 && singularityMargin_ < 1.0))
+        throw std::invalid_argument("planning.singularity_margin must be in [0, 1) (0: the row is off)");
 }
 
 void GoughStewartPlanningRobot::coordinateBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const

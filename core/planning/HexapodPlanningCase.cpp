@@ -37,7 +37,7 @@ void HexapodPlanningCase::collectIssues(ValidationReport& report) const
     hexapod.collectIssues(robotIssues);
     report.merge(robotIssues, "robot.");
     if (!(singularityMargin >= 0.0 && singularityMargin < 1.0))
-        report.add("planning.singularity_margin", "planning.singularity_margin must be in [0, 1)");
+        report.add("planning.singularity_margin", "planning.singularity_margin must be in [0, 1) (0: the row is off)");
     if (!robotIssues.ok()) return;
     const GoughStewartPlanningRobot r(hexapod, 0.0);
     ValidationReport settingsIssues;

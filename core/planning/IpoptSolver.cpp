@@ -92,8 +92,8 @@ public:
     // gradient and the Jacobian share the robot's force derivatives, so both come from one
     // evaluateWithDerivatives per point (the AL's merit uses the same kernel: a fair comparison).
     // Values alone at a line-search trial point stay cheap (no derivatives).
-    // Each evaluation that finds a NaN or an Inf (NonFiniteEvaluation) answers false, which Ipopt
-    // takes as an invalid number; the message is kept, and the next intermediate_callback stops.
+    // Each evaluation that finds a NaN or an Inf (NonFiniteEvaluation), or throws, answers false,
+    // which Ipopt takes as an invalid number; the message is kept, and the next intermediate_callback stops.
     bool eval_f(Index n, const Number* x, bool newX, Number& f) override
     {
         return guarded([&] {
@@ -174,7 +174,7 @@ public:
         }
     }
 
-    /// The first non-finite evaluation's message (empty: none).
+    /// The first failed (non-finite or throwing) evaluation's message (empty: none).
     const std::string& nonFinite() const { return nonFinite_; }
 
 private:
@@ -198,9 +198,11 @@ private:
             return evaluate();
         } catch (const NonFiniteEvaluation& e) {
             if (nonFinite_.empty()) nonFinite_ = e.what();
-            derivativesAtX_ = false;
-            return false;
+        } catch (const std::exception& e) {  // Ipopt would swallow it, and its message with it
+            if (nonFinite_.empty()) nonFinite_ = std::string("the evaluation failed: ") + e.what();
         }
+        derivativesAtX_ = false;
+        return false;
     }
 
     std::string nonFinite_;

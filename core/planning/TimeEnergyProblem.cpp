@@ -68,7 +68,7 @@ void TimeEnergyWeights::collectIssues(int dof, ValidationReport& report) const
     psd(U, "U");
     psd(Q, "Q");
     if (!(iota >= 0.0) || !std::isfinite(iota)) report.add("weights.iota", "weights.iota must be >= 0");
-    if (!(delta >= 0.0) || !std::isfinite(delta)) report.add("weights.delta", "weights.delta must be >= 0");
+    if (!(delta >= 0.0) || !std::isfinite(delta)) report.add("weights.delta", "weights.delta must be >= 0 (0: no singularity cost)");
 }
 
 void TimeEnergyWeights::validate(int dof) const
@@ -108,6 +108,8 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     const std::string bounds = robot.boundsName();
     if (intervals < 2 || intervals > 100000) report.add("intervals", "intervals must be in 2 .. 100000");
     if (!(hMin > 0.0) || !(hMax >= hMin)) report.add(!(hMin > 0.0) ? "h_min" : "h_max", "h_min must be > 0 and <= h_max");
+    // 0 switches the row off; a negative bound means nothing (it used to switch the row off too).
+    if (!(maxTime >= 0.0) || !std::isfinite(maxTime)) report.add("max_time", "max_time must be >= 0 s (0: no bound)");
     else if (maxTime > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
         report.add("max_time", "max_time " + std::to_string(maxTime) + " s is shorter than intervals x h_min = " +
                                    std::to_string(hMin * intervals) + " s: no trajectory fits");
@@ -117,10 +119,11 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     };
     point(start, "start", "start");
     point(target, "target", "target");
-    if (!(maxSpeed >= 0)) report.add("max_speed", "max_speed and max_acceleration must be >= 0");
-    if (!(maxAcceleration >= 0)) report.add("max_acceleration", "max_speed and max_acceleration must be >= 0");
-    if (!(type1Margin >= 0 && type1Margin < 1)) report.add("type1_margin", "singularity margins must be in [0, 1)");
-    if (!(type2Margin >= 0 && type2Margin < 1)) report.add("type2_margin", "singularity margins must be in [0, 1)");
+    if (!(maxSpeed >= 0) || !std::isfinite(maxSpeed)) report.add("max_speed", "max_speed must be >= 0 (0: unbounded)");
+    if (!(maxAcceleration >= 0) || !std::isfinite(maxAcceleration))
+        report.add("max_acceleration", "max_acceleration must be >= 0 (0: unbounded)");
+    if (!(type1Margin >= 0 && type1Margin < 1)) report.add("type1_margin", "type1_margin must be in [0, 1) (0: the row is off)");
+    if (!(type2Margin >= 0 && type2Margin < 1)) report.add("type2_margin", "type2_margin must be in [0, 1) (0: the row is off)");
     if (!(initialSpeed > 0)) report.add("initial_speed", "initial_speed and initial_acceleration must be > 0");
     if (!(initialAcceleration > 0)) report.add("initial_acceleration", "initial_speed and initial_acceleration must be > 0");
     for (std::size_t j = 0; j < passages.size(); ++j) {
@@ -131,7 +134,8 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
         if (!(pp.tolerance > 0)) report.add(f + ".tolerance", f + ".tolerance must be > 0");
         if (pp.tolerances.size() > 0 && (pp.tolerances.size() != d || !(pp.tolerances.array() > 0).all() || !pp.tolerances.allFinite()))
             report.add(f + ".tolerances", f + ".tolerances must hold " + std::to_string(d) + " numbers > 0");
-        if (pp.sample > intervals) report.add(f + ".sample", f + ".sample must be <= intervals");
+        if (pp.sample > intervals || pp.sample < -1)
+            report.add(f + ".sample", f + ".sample must be -1 (the stage nearest on the initial path) or 0 .. intervals");
     }
     weights.collectIssues(d, report);
     if (weights.delta > 0 && !robot.hasSingularityCost())

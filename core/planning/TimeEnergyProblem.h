@@ -68,7 +68,7 @@ struct TimeEnergySettings {
     Eigen::VectorXd start = Eigen::Vector2d(-0.7, -1.0);  ///< at rest
     Eigen::VectorXd target = Eigen::Vector2d(0.7, -1.6);  ///< at rest
     double hMin = 0.005, hMax = 0.7;    ///< s (Table 1)
-    double maxTime = 10.0;              ///< s, upper bound on sum h_k (<= 0: none)
+    double maxTime = 10.0;              ///< s, upper bound on sum h_k (0: none; negative: an error)
     double maxSpeed = 0.0;              ///< per coordinate (m/s or rad/s), 0 = unbounded
     double maxAcceleration = 0.0;       ///< per coordinate, 0 = unbounded
     double type1Margin = 0.05;          ///< PKM: minimum leg elevation sine (0 = constraint off)
