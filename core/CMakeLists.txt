@@ -35,6 +35,7 @@ add_library(variplan_core STATIC
   studies/PlanningStudies.h studies/PlanningStudies.cpp
   studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp
   planning/NlpProblem.h planning/NlpProblem.cpp
+  planning/NonFiniteEvaluation.h planning/InjectedFault.h planning/InjectedFault.cpp
   planning/PlanningRobot.h planning/NestedAutoDiff.h
   planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
   planning/GoughStewartPlanningRobot.h planning/GoughStewartPlanningRobot.cpp
@@ -55,6 +56,7 @@ add_library(variplan_core STATIC
   io/PlanningScenario.h io/PlanningScenario.cpp
   io/HexapodScenario.h io/HexapodScenario.cpp
   io/Project.h io/Project.cpp
+  io/ProjectOptions.h io/ProjectOptions.cpp
   run/ProjectRuns.h run/ProjectRuns.cpp
 )
 target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

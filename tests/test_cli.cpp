@@ -18,9 +18,10 @@ struct Run {
     int code;
     QString out, err;
 };
-Run cli(const QStringList& args, const QString& dir = {})
+Run cli(const QStringList& args, const QString& dir = {}, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
 {
     QProcess p;
+    p.setProcessEnvironment(env);
     if (!dir.isEmpty()) p.setWorkingDirectory(dir);
     p.start(VARIPLAN_CLI, args);
     p.waitForFinished(120000);
@@ -229,6 +230,34 @@ private slots:
         QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability"));
         QCOMPARE(lines.size(), 12 + 3);  // header, N + 1 samples, trailing newline
         QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
+    }
+
+    void aNanInTheModelIsReportedByStageAndExitsOne_data()
+    {
+        QTest::addColumn<QString>("solver");
+        QTest::addColumn<QString>("inner");
+        QTest::newRow("ipopt") << "ipopt" << "ddp";
+        QTest::newRow("al ddp") << "al" << "ddp";
+        QTest::newRow("al lbfgs") << "al" << "lbfgs";
+    }
+    void aNanInTheModelIsReportedByStageAndExitsOne()
+    {
+        // A poisoned kernel (InjectedFault.h: the force Hessian NaN at stage 3 of the initial path)
+        // stops the solve with the stage, the quantity, the robot and the state, and exit 1; the
+        // output file is not written (the failed iterate goes beside it).
+        QFETCH(QString, solver);
+        QFETCH(QString, inner);
+        QTemporaryDir dir;
+        const QString out = dir.filePath("plan.csv");
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("VARIPLAN_INJECT_NAN_HESSIAN_AT_STAGE", "3");
+        const Run r = cli({"plan", "seed001-line", "--intervals", "10", "--solver", solver, "--inner", inner, "--out", out}, {}, env);
+        QCOMPARE(r.code, 1);
+        QVERIFY2(r.out.contains("failed (non-finite force Hessian at stage 3 of 10 of the planar PKM 'seed001-pkm': q = ("), qPrintable(r.out));
+        QVERIFY2(r.out.contains("accelerations = (") && r.out.contains(", h = "), qPrintable(r.out));
+        QVERIFY(!QFile::exists(out));
+        // Without the fault the same command plans (the hook is off unless the environment names a stage).
+        QCOMPARE(cli({"plan", "seed001-line", "--intervals", "10", "--solver", solver, "--inner", inner, "--out", out}).code, 0);
     }
 
     void aFailedRunNeverReplacesTheOutputFile()

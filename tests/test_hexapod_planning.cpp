@@ -60,6 +60,22 @@ private slots:
         QVERIFY2(d.squaredNorm() <= 1.0 + 1e-5, qPrintable(QString("passage at %1 tolerances").arg(d.norm())));
     }
 
+    void frictionAtItsDefaultSmoothingPlans()
+    {
+        // Regression: with friction on at its default 1e-3 m/s smoothing the initial solution's leg
+        // speeds (0.42 m/s, ld / smoothing = 417) made nested AD's tanh Hessian NaN (1 / cosh^2:
+        // inf / inf) and Ipopt stop at iteration 0 with "return code 11". model/StableMath.h.
+        HexapodPlanningCase c = smallCase(6);
+        c.hexapod.friction.enabled = true;
+        const TimeEnergyProblem problem(c.robot(), c.settings);
+        Eigen::VectorXd h;
+        problem.hessianValues(problem.initialPoint(), 1.0, Eigen::VectorXd::Ones(problem.constraintCount()), h);
+        QVERIFY(h.allFinite());
+        const PlanResult ip = solveWithIpopt(problem);
+        QVERIFY2(ip.status == PlanStatus::Optimal, ip.message.c_str());
+        QVERIFY(ip.equalityViolation <= 1e-6 && ip.inequalityViolation <= 1e-6);
+    }
+
     void problemDerivativesMatchFiniteDifferences()
     {
         // Every cost and row of the hexapod's problem, with the singularity cost in the paper's

@@ -3,7 +3,10 @@
 // dynamics and the limits, infeasible problems reported honestly, bad settings rejected by name.
 #include "dynamics/PkmDynamics.h"
 #include "planning/AugmentedLagrangian.h"
+#include "planning/Continuation.h"
+#include "planning/InjectedFault.h"
 #include "planning/IpoptSolver.h"
+#include "planning/NonFiniteEvaluation.h"
 #include "planning/TimeEnergyProblem.h"
 #include "studies/Seed001Table2.h"
 
@@ -227,6 +230,55 @@ private slots:
         QVERIFY2(r.status == PlanStatus::Optimal && passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6),
                  qPrintable(QString("%1 %2").arg(QString::fromStdString(toString(r.status))).arg(passagePrecision(passage, r.z))));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, seed001Case("seed001-spiral"));
+    }
+
+    void frictionAtItsDefaultSmoothingPlansWithBothSolvers()
+    {
+        // Regression: friction and the actuator on, the default 1e-3 m/s smoothing (the hexapod's
+        // case in test_hexapod_planning; the PKM's closed form never had the nested tanh).
+        PlanarPkm pkm = PlanarPkm::seed001();
+        pkm.friction.enabled = pkm.actuator.enabled = true;
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem problem(pkm, s);
+        Eigen::VectorXd h;
+        problem.hessianValues(problem.initialPoint(), 1.0, Eigen::VectorXd::Ones(problem.constraintCount()), h);
+        QVERIFY(h.allFinite());
+        const PlanResult ip = solveWithIpopt(problem);
+        QVERIFY2(ip.usable(), ip.message.c_str());
+        const PlanResult al = solveTimeEnergy(problem);
+        QVERIFY2(al.usable(), al.message.c_str());
+        // Coulomb friction makes the cost non-convex: the two reach different local optima (measured:
+        // AL 5.6009, Ipopt 5.7810); the AL's must be no worse than 1 % above Ipopt's.
+        QVERIFY2(al.objective <= 1.01 * ip.objective, qPrintable(QString("AL %1, Ipopt %2").arg(al.objective).arg(ip.objective)));
+    }
+
+    void aNonFiniteEvaluationNamesItsStageInsideTheBoundsOnly()
+    {
+        // Inside the variable bounds the model must be finite: the problem throws, naming the stage,
+        // the quantity, the robot and the state; both solvers end with that message.
+        TimeEnergySettings s;
+        s.intervals = 10;
+        const PkmTimeEnergyProblem clean(PlanarPkm::seed001(), s);
+        const auto poisoned = withNanHessianAtStage(clean, 4);
+        Eigen::VectorXd h;
+        try {
+            poisoned->hessianValues(poisoned->initialPoint(), 1.0, Eigen::VectorXd::Ones(poisoned->constraintCount()), h);
+            QFAIL("the NaN went through");
+        } catch (const NonFiniteEvaluation& e) {
+            QCOMPARE(e.stage(), 4);
+            QCOMPARE(QString::fromStdString(e.quantity()), QString("force Hessian"));
+            QVERIFY2(QString(e.what()).startsWith("non-finite force Hessian at stage 4 of 10 of the planar PKM 'seed001-pkm': q = ("), e.what());
+        }
+        for (const PlanResult& r : {solveWithIpopt(*poisoned), solveWithAugmentedLagrangian(*poisoned)}) {
+            QVERIFY(r.status == PlanStatus::Failed);
+            QVERIFY2(QString::fromStdString(r.message).contains("force Hessian at stage 4 of 10"), r.message.c_str());
+        }
+        // Outside them it may not be (beyond the box the legs cannot reach their rails): the value
+        // comes back non-finite for the solver's line search to reject, and nothing throws.
+        Eigen::VectorXd z = clean.initialPoint(), g;
+        z[clean.p(5)] = 2.5;  // x far past the workspace's 0.8 m: |dx| > L
+        QVERIFY(!std::isfinite(clean.evaluate(z, g)) || !g.allFinite());
     }
 
     void badSettingsAreRejectedByName_data()

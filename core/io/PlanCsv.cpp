@@ -8,27 +8,22 @@
 
 namespace variplan {
 
-std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z)
+std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z)
 {
     std::string out = "k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability\n";
     const auto samples = problem.samples(z);
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const PlannedSample& s = samples[k];
-        const auto sliders = sliderPositions(problem.pkm(), s.p);
+        const auto sliders = sliderPositions(pkm, s.p);
         const double nan = std::numeric_limits<double>::quiet_NaN();
         out += std::to_string(k);
         for (double v : {s.t, s.h, s.p.x(), s.p.y(), s.w.x(), s.w.y(), s.v.x(), s.v.y(), s.tau.x(), s.tau.y(), s.cost, s.power, s.work,
                          sliders ? (*sliders)[0] : nan, sliders ? (*sliders)[1] : nan,
-                         pkmManipulability(problem.pkm(), s.p)})
+                         pkmManipulability(pkm, s.p)})
             out += ',' + formatDouble(v);
         out += '\n';
     }
     return out;
-}
-
-void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z)
-{
-    writeFileAtomically(fileName, planCsvText(problem, z));
 }
 
 std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z)
@@ -52,12 +47,6 @@ std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& 
         out += ',' + formatDouble(s.cost) + ',' + formatDouble(s.power) + ',' + formatDouble(s.work) + ',' + formatDouble(x.x()) + ',' + formatDouble(x.y()) + '\n';
     }
     return out;
-}
-
-void writeJointPlanCsv(const std::string& fileName, const TimeEnergyProblem& problem, const SerialArm& arm,
-                       const Eigen::VectorXd& z)
-{
-    writeFileAtomically(fileName, jointPlanCsvText(problem, arm, z));
 }
 
 std::string hexapodPlanCsvText(const TimeEnergyProblem& problem, const GoughStewart& hexapod, const Eigen::VectorXd& z)

@@ -20,13 +20,10 @@
 
 namespace variplan {
 
-std::string planCsvText(const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
-/// Atomic write (QSaveFile); throws FileFormatError.
-void writePlanCsv(const std::string& fileName, const PkmTimeEnergyProblem& problem, const Eigen::VectorXd& z);
+/// The planar PKM's plan (its EE coordinates, slider positions and manipulability from `pkm`).
+std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z);
 
 std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z);
-void writeJointPlanCsv(const std::string& fileName, const TimeEnergyProblem& problem, const SerialArm& arm,
-                       const Eigen::VectorXd& z);
 
 std::string hexapodPlanCsvText(const TimeEnergyProblem& problem, const GoughStewart& hexapod, const Eigen::VectorXd& z);
 

@@ -5,6 +5,7 @@
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
+#include "planning/InjectedFault.h"
 #include "planning/IpoptSolver.h"
 
 #include <algorithm>
@@ -36,8 +37,9 @@ void runIkInto(const Project& project, IkRun& run, TrajectorySolver& trajectory,
     trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
 }
 
-std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
-                                                              std::vector<std::size_t>* passagePathIndices)
+namespace {
+std::shared_ptr<const TimeEnergyProblem> robotProblem(const Project& project, const TrajectoryResult* ik,
+                                                      std::vector<std::size_t>* passagePathIndices)
 {
     if (project.robot == ProjectRobot::Pkm)
         return std::make_shared<PkmTimeEnergyProblem>(project.pkm.pkm, project.pkm.settings);
@@ -47,6 +49,16 @@ std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& pro
     const ArmPlanningCase c = armPlanningAlongIkPath(project.arm.arm, *ik, project.armPlanning);
     if (passagePathIndices) *passagePathIndices = c.passagePathIndices;
     return std::make_shared<TimeEnergyProblem>(c.robot, c.settings);
+}
+}  // namespace
+
+std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
+                                                              std::vector<std::size_t>* passagePathIndices)
+{
+    auto problem = robotProblem(project, ik, passagePathIndices);
+    // The error path's test hook (InjectedFault.h): off unless the environment names a stage.
+    if (const std::optional<int> stage = injectedNanHessianStage()) return withNanHessianAtStage(*problem, *stage);
+    return problem;
 }
 
 namespace {
@@ -140,7 +152,7 @@ PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
 std::string planCsvText(const Project& project, const PlanRun& run)
 {
     if (run.robot == ProjectRobot::Pkm)
-        return planCsvText(static_cast<const PkmTimeEnergyProblem&>(*run.problem), run.result.z);
+        return pkmPlanCsvText(*run.problem, project.pkm.pkm, run.result.z);
     if (run.robot == ProjectRobot::Hexapod) return hexapodPlanCsvText(*run.problem, project.hexapod.hexapod, run.result.z);
     return jointPlanCsvText(*run.problem, project.arm.arm, run.result.z);
 }
