@@ -33,6 +33,7 @@ variplan_add_test(test_augmented_lagrangian)
 variplan_add_test(test_continuation)
 variplan_add_test(test_arm_planning)
 variplan_add_test(test_studies)
+variplan_add_test(test_option_matrix)
 variplan_add_test(test_live_runs)
 variplan_add_test(test_cli)
 target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>"

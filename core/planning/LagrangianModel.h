@@ -415,6 +415,11 @@ private:
     double withPenalty(double f, const Eigen::VectorXd& z, const Eigen::VectorXd& g, double rho, Eigen::VectorXd* coef,
                        Eigen::VectorXd* grad) const
     {
+        // A row the model cannot evaluate (NaN: beyond the PKM's reach, where the decoupled states
+        // can land) makes the merit NaN, which every line search rejects. It must not vanish:
+        // inequality()'s max(0, NaN) is 0, and the AL accepted such iterates, then reported the
+        // problem "likely infeasible" (the option matrix found it: seed001-passage N = 10, L-BFGS).
+        if (!std::isfinite(f) || !g.allFinite()) return std::numeric_limits<double>::quiet_NaN();
         double la = f;
         for (Eigen::Index i = 0; i < g.size(); ++i) {
             if (skip(i)) continue;
