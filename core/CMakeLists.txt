@@ -71,18 +71,12 @@ qt_add_resources(variplan_core variplan_scenarios
     "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-circle.json"
 )
 
-# Under address,undefined the numerically heavy translation units (nested automatic
-# differentiation, sparse Newton matrices) get ASan only: UBSan multiplied their compile
-# (GoughStewartPlanningRobot.cpp 200 s against 37 s in Release, measured in the clean-clone CI) and
-# pushed the whole CI past 30 minutes. Their code is Eigen arithmetic on doubles; the rest of core
-# (io, parallel, ik, path, run, studies), where the integer, cast and pointer code is, keeps both.
+# Under address,undefined every translation unit gets both (the NaN that made the hexapod with
+# friction unplannable came from this very arithmetic).
 set(VARIPLAN_HEAVY_NUMERIC_SOURCES
     planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PkmPlanningRobot.cpp
     planning/TimeEnergyProblem.cpp planning/NewtonPreconditioner.cpp model/GoughStewart.cpp
     dynamics/GoughStewartDynamics.cpp)
-if(VARIPLAN_SANITIZE MATCHES "undefined")
-  set_source_files_properties(${VARIPLAN_HEAVY_NUMERIC_SOURCES} PROPERTIES COMPILE_OPTIONS -fno-sanitize=undefined)
-endif()
 # Under thread the same units are not instrumented either: they hold no shared state and take no
 # locks (each job plans its own problem); the threaded code -- parallel/, run/, studies/, the IK --
 # keeps ThreadSanitizer. They were 40 % of the TSan build.

@@ -1,17 +1,7 @@
-# Qt Test suites, one per unit, run by CTest.
-# Under address,undefined the test drivers get ASan only: UBSan's instrumentation of their template-
-# heavy Eigen / Qt Test code took half of the sanitizer build (measured: 2x per file) and pushed CI
-# towards 30 minutes; the product's code (core, widgets, app) they call keeps both sanitizers.
-function(variplan_driver_sanitizers name)
-  if(VARIPLAN_SANITIZE MATCHES "undefined")
-    target_compile_options(${name} PRIVATE -fno-sanitize=undefined)
-  endif()
-endfunction()
-
+# Qt Test suites, one per unit, run by CTest (every one, drivers included, under each sanitizer build).
 function(variplan_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE variplan_core Qt6::Test variplan_warnings)
-  variplan_driver_sanitizers(${name})
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endfunction()
@@ -51,12 +41,6 @@ target_link_libraries(test_fuzz_regressions PRIVATE variplan_fuzz_targets)
 target_compile_definitions(test_fuzz_regressions PRIVATE VARIPLAN_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz"
                                                          VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 
-# Not built by default under the sanitizers (the asan-ubsan and tsan test presets leave them out
-# for CI time; README "Reliability" gives the commands that build and run them by hand).
-if(VARIPLAN_SANITIZE)
-  set_target_properties(test_live_runs PROPERTIES EXCLUDE_FROM_ALL ON)
-endif()
-
 if(NOT VARIPLAN_BUILD_GUI)
   return()
 endif()
@@ -64,7 +48,6 @@ endif()
 function(variplan_add_gui_test name)
   add_executable(${name} ${name}.cpp GuiTestSupport.h)
   target_link_libraries(${name} PRIVATE variplan_gui Qt6::Test variplan_warnings)
-  variplan_driver_sanitizers(${name})
   target_compile_definitions(${name} PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>" VARIPLAN_GUI="$<TARGET_FILE:variplan>")
   add_dependencies(${name} variplan-cli variplan)
   add_test(NAME ${name} COMMAND ${name})
@@ -73,6 +56,3 @@ endfunction()
 variplan_add_gui_test(test_gui_workbench)
 variplan_add_gui_test(test_gui_planning)
 variplan_add_gui_test(test_gui_screenshots)
-if(VARIPLAN_SANITIZE)
-  set_target_properties(test_gui_screenshots PROPERTIES EXCLUDE_FROM_ALL ON)
-endif()

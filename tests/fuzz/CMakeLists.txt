@@ -12,6 +12,7 @@ add_library(variplan_fuzz_targets STATIC
   PathCsvTarget.cpp
   JointCsvTarget.cpp
   CommandLineTarget.cpp
+  LegalOptionsTarget.cpp
 )
 target_include_directories(variplan_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_fuzz_targets PUBLIC variplan_core variplan_cli PRIVATE variplan_warnings)
@@ -29,7 +30,8 @@ if(VARIPLAN_BUILD_FUZZERS)
     project-json:fuzzProjectJson
     path-csv:fuzzPathCsv
     joint-csv:fuzzJointCsv
-    command-line:fuzzCommandLine)
+    command-line:fuzzCommandLine
+    legal-options:fuzzLegalOptions)
   foreach(entry IN LISTS variplan_fuzzers)
     string(REPLACE ":" ";" parts "${entry}")
     list(GET parts 0 name)

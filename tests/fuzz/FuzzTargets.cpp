@@ -20,7 +20,7 @@ const std::vector<FuzzTarget>& fuzzTargets()
         {"scenario-json", fuzzScenarioJson},   {"planning-scenario-json", fuzzPlanningScenarioJson},
         {"hexapod-scenario-json", fuzzHexapodScenarioJson}, {"project-json", fuzzProjectJson},
         {"path-csv", fuzzPathCsv},             {"joint-csv", fuzzJointCsv},
-        {"command-line", fuzzCommandLine},
+        {"command-line", fuzzCommandLine},     {"legal-options", fuzzLegalOptions},
     };
     return targets;
 }
@@ -103,6 +103,11 @@ std::vector<SeedInput> seedInputs(std::string_view target)
         return {{"square-16.csv", pathCsvText(squarePath({0.3, 0.5}, 0.2, 16))},
                 {"line-5.csv", pathCsvText(linePath({0.1, 0.2}, {0.4, -0.3}, 5))}};
     if (target == "joint-csv") return jointCsvSeeds();
+    if (target == "legal-options")  // choices: the robot, N, then (alongside?, value) per option; see LegalOptionsTarget.cpp
+        return {{"arm-defaults.bin", std::string(1, '\0')},
+                {"pkm-defaults.bin", std::string(1, '\1')},
+                {"hexapod-defaults.bin", std::string(1, '\2')},
+                {"hexapod-actuator-friction.bin", std::string("\2\0\0\0\0\0\1\0\1", 9)}};
     if (target == "command-line")
         return {{"solve.txt", "solve\nseed000-circle\n--method\nnewton\n--threads\n2\n--out\n-"},
                 {"solve-seed.txt", "solve\nseed000-square\n--k0-mm\n1e-5\n--decrement\n3.5\n--criterion\njoint-centre\n--lambda\n0.1\n--duration\n2"},

@@ -32,6 +32,9 @@ bool fuzzJointCsv(std::string_view input);
 /// Each returns whether it accepted the input (false: rejected cleanly); a finding throws.
 /// The input is one argument per line, the program name left out ("plan\nseed001-line\n--intervals\n5").
 bool fuzzCommandLine(std::string_view input);
+/// The input is a stream of choices (robot, every declared option, parameters in their ranges,
+/// solver): a legal project, planned at small N; true unless the IK did not converge.
+bool fuzzLegalOptions(std::string_view input);
 
 struct FuzzTarget {
     const char* name;  ///< the fuzzer's name without "fuzz_": scenario-json, ..., command-line

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs VariPlan's libFuzzer targets (README "Fuzzing").
 #   tests/fuzz/run-fuzzers.sh [SECONDS] [TARGET ...]
-# SECONDS per target (default 600, run one after the other); TARGETs default to all seven:
-# scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line.
+# SECONDS per target (default 600, run one after the other); TARGETs default to all eight:
+# scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line
+# legal-options (random legal projects, planned: bytes are choices, see tests/fuzz/LegalOptionsTarget.cpp).
 # Builds the "fuzz" preset (clang, ASan + UBSan, libFuzzer) when needed. Each target's corpus grows
 # in build-fuzz/corpus/<target>, seeded by variplan-fuzz-seeds (the project's own writers: every
 # built-in, a project per robot, a small solve's joints CSV), resources/scenarios, tests/data/bad and
@@ -16,7 +17,7 @@ cd "$root"
 seconds=${1:-600}
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line legal-options)
 
 cmake --preset fuzz > /dev/null
 cmake --build --preset fuzz
