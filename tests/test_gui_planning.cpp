@@ -43,6 +43,25 @@ private slots:
         QSettings().remove("planner/warmStartReplans");  // the default, whatever an earlier run left
     }
 
+    void aBreakdownInTheModelIsShownWithItsStage()
+    {
+        // The window shows why a plan failed: the stage, quantity and state of the first NaN (here a
+        // poisoned kernel, planning/InjectedFault.h), not only "failed".
+        qputenv("VARIPLAN_INJECT_NAN_HESSIAN_AT_STAGE", "3");
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        const bool ran = runAndWait(w, "planIpopt");
+        qunsetenv("VARIPLAN_INJECT_NAN_HESSIAN_AT_STAGE");
+        QVERIFY(ran);
+        const auto run = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(run && !run->succeeded());
+        QVERIFY2(w.statusSummary().contains("ipopt failed") &&
+                     w.statusSummary().contains("non-finite force Hessian at stage 3 of 10 of the planar PKM 'seed001-pkm': q = ("),
+                 qPrintable(w.statusSummary()));
+    }
+
     void planWithTheAlThenCompareWithIpopt()
     {
         ScriptedDialogs d;

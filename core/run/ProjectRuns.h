@@ -74,7 +74,7 @@ PlanRun initialSolutionRun(const Project& project, const IkRun* ik = nullptr);
 std::string planCsvText(const Project& project, const PlanRun& run);
 /// Human-readable summary (several lines), as `variplan-cli plan` prints it.
 std::string planSummaryText(const Project& project, const PlanRun& run, const IkRun* ik);
-/// One line for a status bar.
+/// One line for a status bar (with the solver's message when the plan did not succeed).
 std::string planStatusLine(const PlanRun& run);
 std::string ikStatusLine(const IkRun& run);
 
