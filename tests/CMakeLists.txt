@@ -24,6 +24,12 @@ variplan_add_test(test_continuation)
 variplan_add_test(test_arm_planning)
 variplan_add_test(test_studies)
 variplan_add_test(test_option_matrix)
+# One CTest entry per robot, so the matrix's three parts run side by side (ctest --parallel).
+set_tests_properties(test_option_matrix PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;VARIPLAN_OPTION_MATRIX_ROBOT=serial-arm")
+foreach(robot planar-pkm gough-stewart)
+  add_test(NAME test_option_matrix_${robot} COMMAND test_option_matrix)
+  set_tests_properties(test_option_matrix_${robot} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;VARIPLAN_OPTION_MATRIX_ROBOT=${robot}" TIMEOUT 600)
+endforeach()
 variplan_add_test(test_live_runs)
 variplan_add_test(test_cli)
 target_compile_definitions(test_cli PRIVATE VARIPLAN_CLI="$<TARGET_FILE:variplan-cli>"

@@ -65,7 +65,9 @@ private slots:
         // Regression: with friction on at its default 1e-3 m/s smoothing the initial solution's leg
         // speeds (0.42 m/s, ld / smoothing = 417) made nested AD's tanh Hessian NaN (1 / cosh^2:
         // inf / inf) and Ipopt stop at iteration 0 with "return code 11". model/StableMath.h.
-        HexapodPlanningCase c = smallCase(6);
+        // N = 4: Ipopt needs 49 iterations there (1649 at N = 6: the 1 mm/s smoothing makes friction a
+        // near step, measured with variplan-cli plan on seed001-hexapod with friction on).
+        HexapodPlanningCase c = smallCase(4);
         c.hexapod.friction.enabled = true;
         const TimeEnergyProblem problem(c.robot(), c.settings);
         Eigen::VectorXd h;

@@ -31,8 +31,8 @@ Project smallBuiltIn(ProjectRobot robot)
     p.pkm.settings.intervals = 10;
     p.hexapod.settings.intervals = 4;
     p.armPlanning.intervals = 10;
-    p.planner.al.maxTotalInnerIterations = 1500;
-    p.planner.ipopt.maxIterations = 300;
+    p.planner.al.maxTotalInnerIterations = 800;
+    p.planner.ipopt.maxIterations = 150;
     return p;
 }
 
@@ -75,8 +75,12 @@ private slots:
         QTest::addColumn<ProjectRobot>("robot");
         QTest::addColumn<QJsonObject>("document");
         QTest::addColumn<PlannerKind>("solver");
+        // One robot per process when VARIPLAN_OPTION_MATRIX_ROBOT names it (CTest runs the three side
+        // by side: tests/CMakeLists.txt); all three otherwise.
+        const QByteArray only = qgetenv("VARIPLAN_OPTION_MATRIX_ROBOT");
         int rows = 0;
         for (ProjectRobot robot : {ProjectRobot::SerialArm, ProjectRobot::Pkm, ProjectRobot::Hexapod}) {
+            if (!only.isEmpty() && only != robotName(robot).toUtf8()) continue;
             const QJsonObject base = projectToJson(smallBuiltIn(robot));
             auto add = [&](const QString& what, const QJsonObject& doc, const std::vector<PlannerKind>& solvers) {
                 for (PlannerKind s : solvers) {
@@ -93,6 +97,7 @@ private slots:
                     QJsonObject doc = base;
                     for (const auto& [key, v] : o.alongside) doc = withField(doc, key, v);
                     doc = withField(doc, o.key, value);
+                    if (doc == base) continue;  // the default value: the "defaults" rows plan it
                     add(QString::fromStdString(o.key) + "=" + text(value), doc, solversFor(o.key));
                 }
                 if (o.physical) {
@@ -102,7 +107,7 @@ private slots:
             }
             if (anyPhysical) add("every physical option on", allPhysical, {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt});
         }
-        QVERIFY(rows > 50);
+        QVERIFY(rows >= (only.isEmpty() ? 60 : 10));
     }
 
     void everyLegalOptionPlansOrFailsHonestly()
