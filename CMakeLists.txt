@@ -13,7 +13,7 @@ option(VARIPLAN_BUILD_TESTS "Build the Qt Test suite" ON)
 option(VARIPLAN_BUILD_BENCHMARKS "Build bench/ (variplan-bench), with KDL as peer when found" OFF)
 option(VARIPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VARIPLAN_BUILD_GUI "Build the window (widgets/, app/gui)" ON)
-# libFuzzer executables (tests/fuzz, README "Fuzzing"); clang only: every target of the project
+# libFuzzer executables (tests/fuzz, docs/reliability.md); clang only: every target of the project
 # gets the fuzzer's coverage instrumentation, the fuzz_* executables its driver.
 option(VARIPLAN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 

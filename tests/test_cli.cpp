@@ -343,7 +343,7 @@ private slots:
 
     void badInputCorpus_data()
     {
-        // tests/data/bad/cases.txt: exit status, message fragment, arguments (README "Reliability").
+        // tests/data/bad/cases.txt: exit status, message fragment, arguments (docs/reliability.md).
         QTest::addColumn<int>("code");
         QTest::addColumn<QString>("fragment");
         QTest::addColumn<QStringList>("args");

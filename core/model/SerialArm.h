@@ -12,7 +12,7 @@ namespace variplan {
 class ValidationReport;
 
 /// Limits on a robot's data, so that absurd sizes get a clear error instead of a solve that runs
-/// for minutes (a 10^12 m link) or numbers without meaning (README "Bounded work").
+/// for minutes (a 10^12 m link) or numbers without meaning (docs/reliability.md, "Bounded work").
 inline constexpr double kMaxLinkLength = 100.0;  ///< m
 inline constexpr double kMaxMass = 1e6;          ///< kg
 inline constexpr double kMaxInertia = 1e9;       ///< kg m^2

@@ -5,10 +5,11 @@
 // Why: Eigen differentiates tanh as 1 / cosh(x)^2. Nested (the planner's exact Hessians), the inner
 // cosh is itself an AutoDiffScalar, and once |x| > ~355 cosh overflows: 1 / inf^2 = 0 for the first
 // derivative but inf / inf = NaN for the second. A friction smoothing of 1e-3 m/s puts leg speeds
-// of 0.36 m/s there, so the hexapod with friction could not be planned at all (docs/design.md,
-// "Smooth functions in the kernels"). Here every derivative is written in terms of the function's
-// own value (tanh' = 1 - tanh^2, sqrt' = 1 / (2 sqrt)), computed recursively one nesting level at a
-// time, so each level's value is a bounded, finite number whenever the function's is.
+// of 0.36 m/s there, so the hexapod with friction could not be planned at all
+// (docs/notebook/2026-12-18-nan-free-kernels-and-option-matrix.md). Here every derivative is
+// written in terms of the function's own value (tanh' = 1 - tanh^2, sqrt' = 1 / (2 sqrt)), computed
+// recursively one nesting level at a time, so each level's value is a bounded, finite number
+// whenever the function's is.
 //
 // Every kernel templated on its scalar calls these, never std::tanh / std::sqrt directly (a test
 // scans the kernels' headers for it).

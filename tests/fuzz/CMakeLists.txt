@@ -1,4 +1,4 @@
-# Fuzz targets (README "Fuzzing"). The targets are a library: the regression suite
+# Fuzz targets (docs/reliability.md, fuzzing). The targets are a library: the regression suite
 # test_fuzz_regressions (every build, CTest) runs them over their seeds and every crash found so
 # far; with -DVARIPLAN_BUILD_FUZZERS=ON (clang, CMakePresets.json "fuzz") each gets a libFuzzer
 # executable fuzz_<target>, run by tests/fuzz/run-fuzzers.sh.

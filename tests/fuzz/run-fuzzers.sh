@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs VariPlan's libFuzzer targets (README "Fuzzing").
+# Runs VariPlan's libFuzzer targets (docs/reliability.md, fuzzing).
 #   tests/fuzz/run-fuzzers.sh [SECONDS] [TARGET ...]
 # SECONDS per target (default 600, run one after the other); TARGETs default to all eight:
 # scenario-json planning-scenario-json hexapod-scenario-json project-json path-csv joint-csv command-line
