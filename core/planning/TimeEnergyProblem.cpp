@@ -110,7 +110,7 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     if (!(hMin > 0.0) || !(hMax >= hMin)) report.add(!(hMin > 0.0) ? "h_min" : "h_max", "h_min must be > 0 and <= h_max");
     // 0 switches the row off; a negative bound means nothing (it used to switch the row off too).
     if (!(maxTime >= 0.0) || !std::isfinite(maxTime)) report.add("max_time", "max_time must be >= 0 s (0: no bound)");
-    else if (maxTime > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
+    else if (maxTime > 0.0 && hMin > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
         report.add("max_time", "max_time " + std::to_string(maxTime) + " s is shorter than intervals x h_min = " +
                                    std::to_string(hMin * intervals) + " s: no trajectory fits");
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
