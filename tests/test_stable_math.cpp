@@ -90,7 +90,8 @@ private slots:
         QCOMPARE(zero.d2, 0.0);
         QCOMPARE(zero.d3, 0.0);
         // An argument outside the domain stays NaN (the planner's evaluation check names it).
-        QVERIFY(std::isnan(taylor(stableSqrt(seeded(-1.0))).f));
+        const Taylor negative = taylor(stableSqrt(seeded(-1.0)));
+        QVERIFY(std::isnan(negative.f) && std::isnan(negative.d1) && std::isnan(negative.d2));
         // Expressions (AD arithmetic results) are accepted as arguments, as the kernels pass them.
         const D2 a = seeded(3.0).value();
         const D2 viaExpression = stableSqrt(a * a + D1(16.0));

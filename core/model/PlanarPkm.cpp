@@ -71,6 +71,10 @@ void PlanarPkm::collectIssues(ValidationReport& report) const
     };
     length(baseHalfWidth, "R");
     length(platformHalfWidth, "r");
+    // The legs are parallel where dx_1 = dx_2, i.e. everywhere when R = r: a machine singular at
+    // every position (its forces are infinite; found by the planning-scenario fuzzer).
+    if (std::abs(baseHalfWidth - platformHalfWidth) <= 1e-9 * std::max(baseHalfWidth, platformHalfWidth))
+        report.add("R", "R must differ from r: with R = r the legs are parallel at every position (a type-2 singularity everywhere)");
     length(legLength, "L");
     mass(endEffectorMass, "end_effector_mass");
     mass(legMass, "leg_mass");

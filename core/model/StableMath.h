@@ -58,12 +58,12 @@ auto stableSqrt(const Eigen::AutoDiffScalar<Der>& x)
     using Value = typename Plain::Scalar;
     const Value r = stableSqrt(x.value());
     Plain derivatives = x.derivatives();
-    if (valueOf(r) > 0.0) {
+    if (valueOf(r) == 0.0) {
+        derivatives.setZero();
+    } else {  // r > 0, or NaN (then the derivatives are NaN too)
         const Value slope = Value(0.5) / r;
         derivatives *= slope;
-    } else if (valueOf(r) == 0.0) {
-        derivatives.setZero();
-    }  // NaN stays NaN
+    }
     return Eigen::AutoDiffScalar<Plain>(r, derivatives);
 }
 

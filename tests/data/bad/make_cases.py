@@ -109,6 +109,7 @@ variant(pkm, "pkm-weights-negative.json", setp(["planning", "weights", "iota"], 
 variant(pkm, "pkm-U-not-square.json", setp(["planning", "weights", "U"], [[1e-4, 0, 0]]))
 variant(pkm, "pkm-margin-one.json", setp(["planning", "type2_margin"], 1.0))
 variant(pkm, "pkm-workspace-inverted.json", lambda d: d["robot"]["workspace"].update({"x_min": 1.0, "x_max": -1.0}))
+variant(pkm, "pkm-rails-at-joints.json", lambda d: d["robot"].update({"R": d["robot"]["r"]}))
 variant(pkm, "pkm-workspace-unreachable.json", lambda d: d["robot"]["workspace"].update({"x_max": 2.5}))
 # Where 0 means "off", a negative value is an error; a switched-off option's fields are checked.
 variant(pkm, "pkm-max-time-negative.json", setp(["planning", "max_time"], -11))
