@@ -13,6 +13,17 @@
 namespace variplan {
 
 namespace {
+/// Index of the first NaN or Inf in v, -1 when there is none (the evaluations' checks).
+Eigen::Index firstNonFinite(const Eigen::VectorXd& v)
+{
+    if (v.allFinite()) return -1;
+    for (Eigen::Index i = 0; i < v.size(); ++i)
+        if (!std::isfinite(v[i])) return i;
+    return -1;
+}
+}  // namespace
+
+namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Integral over one interval of w(t)^T Q w(t) with w(t) = w + v t (constant acceleration):
@@ -366,19 +377,15 @@ std::string TimeEnergyProblem::rowQuantity(int row) const
 
 void TimeEnergyProblem::checkRows(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const
 {
-    if (values.allFinite()) return;
-    for (Eigen::Index i = 0; i < values.size(); ++i)
-        if (!std::isfinite(values[i])) return nonFinite(z, stageOfRow(static_cast<int>(i)), rowQuantity(static_cast<int>(i)));
+    if (const Eigen::Index i = firstNonFinite(values); i >= 0) nonFinite(z, stageOfRow(static_cast<int>(i)), rowQuantity(static_cast<int>(i)));
 }
 
 void TimeEnergyProblem::checkJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const
 {
-    if (values.allFinite()) return;
-    for (Eigen::Index i = 0; i < values.size(); ++i)
-        if (!std::isfinite(values[i])) {
-            const int row = structure_[static_cast<std::size_t>(i)].row;
-            return nonFinite(z, stageOfRow(row), rowQuantity(row) + " Jacobian");
-        }
+    if (const Eigen::Index i = firstNonFinite(values); i >= 0) {
+        const int row = structure_[static_cast<std::size_t>(i)].row;
+        nonFinite(z, stageOfRow(row), rowQuantity(row) + " Jacobian");
+    }
 }
 
 bool TimeEnergyProblem::withinBounds(const Eigen::VectorXd& z) const
@@ -622,9 +629,7 @@ void TimeEnergyProblem::gradientOf(const Eigen::VectorXd& z, const StageForces& 
             if (integrated && k < n_) g[h(k)] += wt.delta * varpi;
         }
     }
-    if (!g.allFinite())
-        for (Eigen::Index i = 0; i < g.size(); ++i)
-            if (!std::isfinite(g[i])) return nonFinite(z, stageOfVariable(static_cast<int>(i)), "cost gradient");
+    if (const Eigen::Index i = firstNonFinite(g); i >= 0) nonFinite(z, stageOfVariable(static_cast<int>(i)), "cost gradient");
 }
 
 void TimeEnergyProblem::constraints(const Eigen::VectorXd& z, Eigen::VectorXd& values) const
