@@ -21,9 +21,7 @@ Eigen::Index firstNonFinite(const Eigen::VectorXd& v)
         if (!std::isfinite(v[i])) return i;
     return -1;
 }
-}  // namespace
 
-namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// Integral over one interval of w(t)^T Q w(t) with w(t) = w + v t (constant acceleration):
