@@ -13,6 +13,7 @@ add_library(variplan_core STATIC
   dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
   path/Path.h path/Path.cpp
   path/PathShapes.h path/PathShapes.cpp
+  path/JointPathSpline.h path/JointPathSpline.cpp
   ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp
   ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
   ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp
@@ -42,6 +43,11 @@ add_library(variplan_core STATIC
   planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/ArmPlanningCase.h planning/ArmPlanningCase.cpp
+  planning/PathTimingGrid.h planning/PathTimingGrid.cpp
+  planning/Reachability.h planning/Reachability.cpp
+  planning/PathTimingProblem.h planning/PathTimingProblem.cpp
+  planning/BarrierSolver.h planning/BarrierSolver.cpp
+  planning/ArmPathTiming.h planning/ArmPathTiming.cpp
   planning/PlanResult.h planning/PlanProgress.h
   planning/IpoptSolver.h planning/IpoptSolver.cpp
   planning/Lbfgs.h planning/Lbfgs.cpp

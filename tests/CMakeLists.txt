@@ -22,6 +22,7 @@ variplan_add_test(test_planning)
 variplan_add_test(test_augmented_lagrangian)
 variplan_add_test(test_continuation)
 variplan_add_test(test_arm_planning)
+variplan_add_test(test_path_timing)
 variplan_add_test(test_studies)
 variplan_add_test(test_option_matrix)
 # One CTest entry per robot, so the matrix's three parts run side by side (ctest --parallel).

@@ -1,0 +1,66 @@
+#pragma once
+// Timing the arm's drawn path itself: the IK solution along the path is the joint path, and
+// only its timing is optimised (PathTimingGrid.h), so the end effector stays on the path to the
+// IK's accuracy. Two objectives:
+//   time-optimal:  min T under the limits (U = 0, iota = 1);
+//   time-energy:   min sum dt (iota + tau^T U tau);
+// both convex (PathTimingProblem.h), solved by VariPlan's log-barrier method (BarrierSolver.h) or
+// by Ipopt, from a fraction of the profile of reachability analysis (Reachability.h, TOPP-RA).
+// That profile is computed first either way: it proves feasibility (or names the path point where
+// the limits cannot be met), gives the start and the maximum velocity curve, and is itself the
+// fast mode (PathSolver::Reachability): time-optimal to within its greedy forward pass, which is
+// exact wherever the next knot's reachable speed grows with this knot's (not quite at zero-inertia
+// points: docs/design.md, "Timing along the path").
+
+#include "model/SerialArm.h"
+#include "parallel/CancelToken.h"
+#include "parallel/TrajectoryResult.h"
+#include "path/Path.h"
+#include "planning/BarrierSolver.h"
+#include "planning/IpoptSolver.h"
+#include "planning/PathTimingGrid.h"
+#include "planning/PlanResult.h"
+#include "planning/Reachability.h"
+#include "planning/TimeEnergyProblem.h"
+
+#include <memory>
+#include <vector>
+
+namespace variplan {
+
+enum class PathObjective { TimeEnergy, TimeOptimal };
+std::string toString(PathObjective o);                       ///< "time-energy", "time-optimal"
+PathObjective pathObjectiveFromString(const std::string& name);  ///< throws std::invalid_argument naming the choices
+
+enum class PathSolver {
+    Barrier,       ///< VariPlan's log-barrier interior point on the convex problem
+    Ipopt,         ///< Ipopt on the same problem (the reference)
+    Reachability,  ///< TOPP-RA's profile alone (time-optimal only): no iteration
+};
+
+struct PathTimingSettings {
+    PathObjective objective = PathObjective::TimeEnergy;
+    PathLimits limits;
+    Eigen::MatrixXd U;   ///< dof x dof, on the joint torques
+    double iota = 1.0;   ///< time weight
+    PathSolver solver = PathSolver::Barrier;
+    IpoptOptions ipopt;
+    /// The fraction of the time-optimal profile the convex solve starts from (0 < f < 1).
+    double startFraction = 0.5;
+};
+
+struct PathTiming {
+    std::shared_ptr<const PathTimingGrid> grid;
+    ReachabilityResult timeOptimal;  ///< always computed (also when the time-energy optimum is asked)
+    PlanResult result;               ///< z = b at every knot, (m/s)^2
+    std::vector<PlannedSample> samples;
+    double travelTime = 0.0;
+};
+
+/// Throws std::invalid_argument for a path that cannot be timed (unsolved points, a change of
+/// branch, coinciding points) and for bad settings, naming them; limits that cannot be met give
+/// result.status Infeasible with the path point in the message.
+PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathTimingSettings& settings,
+                            const CancelToken* cancel = nullptr);
+
+}  // namespace variplan

@@ -1,0 +1,289 @@
+// Path-exact timing of the arm along its IK path: the joint spline, the grid's coefficients
+// against the arm's inverse dynamics, reachability (TOPP-RA) against Ipopt on the convex problem,
+// the convex problem's derivatives, its global optimum from any start, grid refinement, and
+// limits that cannot be met.
+#include "dynamics/SerialArmDynamics.h"
+#include "ik/NewtonSolver.h"
+#include "model/Kinematics.h"
+#include "parallel/TrajectorySolver.h"
+#include "path/JointPathSpline.h"
+#include "path/PathShapes.h"
+#include "planning/ArmPathTiming.h"
+#include "planning/PathTimingProblem.h"
+#include "run/ProjectRuns.h"
+
+#include <QtTest>
+#include <cmath>
+
+using namespace variplan;
+
+namespace {
+SerialArm payloadArm()
+{
+    SerialArm arm = SerialArm::seed000();
+    arm.payloadMass = 1.5;
+    return arm;
+}
+
+struct SolvedPath {
+    Path path;
+    TrajectoryResult ik;
+};
+
+/// seed000-circle as shipped (1000 points): its IK (the seed's method with its criterion) is a smooth
+/// joint path; Newton's minimum-norm steps along the same circle are not (a near-kink where the
+/// spline's q'' rings).
+SolvedPath shippedCircle(SerialArm& arm)
+{
+    const Project project = loadProject("seed000-circle");
+    IkRun ik = runIk(project);
+    arm = project.arm.arm;
+    return {ik.path, ik.result};
+}
+
+SolvedPath circle(const SerialArm& arm, std::size_t points)
+{
+    SolvedPath s{seedCircle(points), {}};
+    TrajectorySolver solver;
+    TrajectoryOptions o;
+    o.warmStart = WarmStart::PreviousPoint;
+    s.ik = solver.solve(arm, s.path, NewtonSolver(), o);
+    return s;
+}
+
+PathTimingSettings settingsFor(const SerialArm& arm, PathObjective objective, double torqueLimit = 60.0)
+{
+    PathTimingSettings s;
+    s.objective = objective;
+    s.limits.torqueLower = Eigen::VectorXd::Constant(arm.dof(), -torqueLimit);
+    s.limits.torqueUpper = Eigen::VectorXd::Constant(arm.dof(), torqueLimit);
+    s.U = 1e-3 * Eigen::MatrixXd::Identity(arm.dof(), arm.dof());
+    s.iota = 1.0;
+    return s;
+}
+
+/// The smallest fraction of its range by which a row of interval j is inside its bounds (0: on a bound).
+std::vector<double> intervalSlack(const PathTimingGrid& grid, const Eigen::VectorXd& b)
+{
+    std::vector<double> slack(static_cast<std::size_t>(grid.knots() - 1), std::numeric_limits<double>::infinity());
+    forEachIntervalRow(grid, b, [&](int j, const PathRow& row, double a, double bk) {
+        const double v = row.aCoefficient * a + row.bCoefficient * bk;
+        const double range = std::isfinite(row.lower) ? row.upper - row.lower : std::abs(row.upper);
+        slack[static_cast<std::size_t>(j)] = std::min(slack[static_cast<std::size_t>(j)], std::min(row.upper - v, v - row.lower) / range);
+    });
+    return slack;
+}
+}  // namespace
+
+class TestPathTiming : public QObject {
+    Q_OBJECT
+private slots:
+    void splineIsExactOnParabolasAndConvergesOnSmoothPaths()
+    {
+        // Uneven knots; a cubic in every joint is reproduced exactly (the clamped end slopes are the cubic's own).
+        Eigen::VectorXd s(7);
+        s << 0.0, 0.1, 0.25, 0.3, 0.5, 0.8, 1.0;
+        Eigen::MatrixXd q(2, 7);
+        for (int i = 0; i < 7; ++i) q.col(i) << 1.0 + 2.0 * s[i] - 3.0 * s[i] * s[i] + s[i] * s[i] * s[i], -0.5 * s[i] * s[i];
+        const JointPathSpline p = JointPathSpline::through(s, q);
+        for (int i = 0; i < 7; ++i) {
+            QVERIFY(std::abs(p.firstDerivative(0, i) - (2.0 - 6.0 * s[i] + 3.0 * s[i] * s[i])) < 1e-12);
+            QVERIFY(std::abs(p.secondDerivative(0, i) - (-6.0 + 6.0 * s[i])) < 1e-10);
+            QVERIFY(std::abs(p.secondDerivative(1, i) + 1.0) < 1e-10);
+        }
+        Eigen::VectorXd v, d1, d2;
+        p.evaluate(0.4, v, &d1, &d2);
+        QVERIFY(std::abs(v[0] - (1.0 + 0.8 - 0.48 + 0.064)) < 1e-12);
+        QVERIFY(std::abs(d1[0] - (2.0 - 2.4 + 0.48)) < 1e-12 && std::abs(d2[0] - (-6.0 + 2.4)) < 1e-10);
+        // sin on finer and finer grids: q'' error falls at least 3x per halving (second order), ends included.
+        double previous = 0.0;
+        for (int n : {20, 40, 80}) {
+            Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(n, 0.0, 3.0);
+            Eigen::MatrixXd y = x.array().sin().matrix().transpose();
+            const JointPathSpline f = JointPathSpline::through(x, y);
+            double e1 = 0.0, e2 = 0.0;
+            for (int i = 0; i < n; ++i) {
+                e1 = std::max(e1, std::abs(f.firstDerivative(0, i) - std::cos(x[i])));
+                e2 = std::max(e2, std::abs(f.secondDerivative(0, i) + std::sin(x[i])));
+            }
+            QVERIFY2(e1 < 1e-2 && e2 < 0.2, qPrintable(QString("n %1: q' error %2, q'' error %3").arg(n).arg(e1).arg(e2)));
+            if (previous > 0) QVERIFY2(e2 < previous / 3.0, qPrintable(QString("n %1: %2 after %3").arg(n).arg(e2).arg(previous)));
+            previous = e2;
+        }
+        Eigen::VectorXd same(3);
+        same << 0.0, 1.0, 1.0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, JointPathSpline::through(same, Eigen::MatrixXd::Zero(1, 3)));
+    }
+
+    void planTorquesAreTheArmsDynamicsAtItsMotion()
+    {
+        const SerialArm arm = payloadArm();
+        const SolvedPath c = circle(arm, 300);
+        const PathTiming t = timeArmAlongPath(arm, c.path, c.ik, settingsFor(arm, PathObjective::TimeEnergy));
+        QVERIFY2(t.result.status == PlanStatus::Optimal, (toString(t.result.status) + ": " + t.result.message).c_str());
+        QCOMPARE(t.samples.size(), c.path.size());
+        double worstTau = 0.0, worstPoint = 0.0;
+        for (std::size_t i = 0; i < t.samples.size(); ++i) {
+            const PlannedSample& s = t.samples[i];
+            // Independent: the recursive Newton-Euler torques at the plan's own (q, q-dot, q-ddot).
+            worstTau = std::max(worstTau, (inverseDynamics(arm, s.p, s.w, s.v) - s.tau).cwiseAbs().maxCoeff());
+            worstPoint = std::max(worstPoint, (forwardKinematics(arm, s.p) - c.path.points[i]).norm());
+            if (i > 0) QVERIFY(s.t > t.samples[i - 1].t);
+        }
+        QVERIFY2(worstTau < 1e-9, qPrintable(QString::number(worstTau)));
+        QVERIFY2(worstPoint < 1e-9, qPrintable(QString("end effector %1 m off the path").arg(worstPoint)));
+        // At rest at both ends, and within the torque limits everywhere.
+        QCOMPARE(t.samples.front().w.norm(), 0.0);
+        QCOMPARE(t.samples.back().w.norm(), 0.0);
+        QVERIFY(t.result.inequalityViolation < 1e-6);
+        // Joint rates follow from finite differences of the joint path over time.
+        for (std::size_t i = 100; i < 110; ++i) {
+            const Eigen::VectorXd fd = (t.samples[i + 1].p - t.samples[i - 1].p) / (t.samples[i + 1].t - t.samples[i - 1].t);
+            QVERIFY2((fd - t.samples[i].w).norm() < 2e-2 * (1 + fd.norm()), qPrintable(QString::number((fd - t.samples[i].w).norm())));
+        }
+    }
+
+    void timeOptimalProfileTouchesALimitAtEveryPointAndEqualsIpopts()
+    {
+        SerialArm arm;
+        const SolvedPath ik = shippedCircle(arm);
+        PathTimingSettings s = settingsFor(arm, PathObjective::TimeOptimal);
+        s.solver = PathSolver::Reachability;
+        const PathTiming reach = timeArmAlongPath(arm, ik.path, ik.ik, s);
+        QVERIFY2(reach.result.status == PlanStatus::Optimal, reach.result.message.c_str());
+        const PathTimingGrid& grid = *reach.grid;
+        // Bang-bang: at every knot but the last (whose b is fixed at rest) a limit is active, or, at
+        // the switching knots of the discrete profile, the next knot is on the edge of its
+        // controllable set (the limits further on bind instead).
+        int active = 0, switching = 0;
+        const Eigen::VectorXd& b = reach.result.z;
+        const std::vector<double> slack = intervalSlack(grid, b);
+        for (int i = 0; i + 1 < grid.knots(); ++i) {
+            if (slack[static_cast<std::size_t>(i)] < 1e-7) { ++active; continue; }
+            QVERIFY2(b[i + 1] >= reach.timeOptimal.controllableUpper[i + 1] * (1 - 1e-12),
+                     qPrintable(QString("knot %1: no active limit, and the next knot is inside its controllable set").arg(i)));
+            ++switching;
+        }
+        QVERIFY2(switching <= active / 20, qPrintable(QString("%1 knots active, %2 switching").arg(active).arg(switching)));
+        // The exact optimum of the same problem, by the barrier method and by Ipopt: the same T, and
+        // TOPP-RA's greedy profile (feasible, so never faster) within 0.1 % of it.
+        s.solver = PathSolver::Barrier;
+        const PathTiming barrier = timeArmAlongPath(arm, ik.path, ik.ik, s);
+        s.solver = PathSolver::Ipopt;
+        s.ipopt.tolerance = 1e-10;
+        const PathTiming ipopt = timeArmAlongPath(arm, ik.path, ik.ik, s);
+        QVERIFY2(barrier.result.status == PlanStatus::Optimal, barrier.result.message.c_str());
+        QVERIFY2(ipopt.result.status == PlanStatus::Optimal, ipopt.result.message.c_str());
+        QVERIFY2(std::abs(ipopt.travelTime - barrier.travelTime) < 1e-6 * barrier.travelTime,
+                 qPrintable(QString("Ipopt T %1 s, barrier %2 s").arg(ipopt.travelTime, 0, 'g', 12).arg(barrier.travelTime, 0, 'g', 12)));
+        QVERIFY(reach.travelTime >= barrier.travelTime * (1 - 1e-9));
+        QVERIFY2(reach.travelTime <= barrier.travelTime * 1.001,
+                 qPrintable(QString("TOPP-RA T %1 s, optimum %2 s").arg(reach.travelTime, 0, 'g', 12).arg(barrier.travelTime, 0, 'g', 12)));
+        QVERIFY(barrier.result.inequalityViolation < 1e-9);
+        // The time-energy optimum is slower than the time-optimal one and spends less on torques.
+        const PathTiming energy = timeArmAlongPath(arm, ik.path, ik.ik, settingsFor(arm, PathObjective::TimeEnergy));
+        QVERIFY(energy.travelTime > barrier.travelTime);
+        QVERIFY(energy.samples.back().cost < barrier.samples.back().cost);
+    }
+
+    void convexOptimumDoesNotDependOnTheStart()
+    {
+        SerialArm arm;
+        const SolvedPath c = shippedCircle(arm);
+        PathTimingSettings s = settingsFor(arm, PathObjective::TimeEnergy);
+        std::vector<PathTiming> runs;
+        for (double f : {0.05, 0.5, 0.95}) {
+            s.startFraction = f;
+            s.solver = PathSolver::Barrier;
+            runs.push_back(timeArmAlongPath(arm, c.path, c.ik, s));
+            QVERIFY2(runs.back().result.status == PlanStatus::Optimal, runs.back().result.message.c_str());
+            s.solver = PathSolver::Ipopt;
+            s.ipopt.tolerance = 1e-10;
+            runs.push_back(timeArmAlongPath(arm, c.path, c.ik, s));
+            QVERIFY2(runs.back().result.status == PlanStatus::Optimal, (toString(runs.back().result.status) + ": " + runs.back().result.message).c_str());
+        }
+        for (const PathTiming& r : runs) {
+            QVERIFY2(std::abs(r.result.objective - runs[0].result.objective) < 1e-8 * runs[0].result.objective,
+                     qPrintable(QString("%1 vs %2").arg(r.result.objective, 0, 'g', 15).arg(runs[0].result.objective, 0, 'g', 15)));
+            QVERIFY((r.result.z - runs[0].result.z).cwiseAbs().maxCoeff() < 1e-5 * runs[0].result.z.maxCoeff());
+        }
+    }
+
+    void problemDerivativesMatchFiniteDifferences()
+    {
+        const SerialArm arm = payloadArm();
+        const SolvedPath c = circle(arm, 40);
+        PathTimingSettings s = settingsFor(arm, PathObjective::TimeEnergy);
+        s.limits.maxJointSpeed = 3.0;
+        s.limits.maxJointAcceleration = 20.0;
+        const auto grid = std::make_shared<PathTimingGrid>(pathTimingGrid(arm, c.path, c.ik, s.limits));
+        const ReachabilityResult r = timeOptimalByReachability(*grid);
+        QVERIFY(r.feasible);
+        const PathTimingProblem p(grid, s.U, s.iota, r.b * 0.5);
+        const Eigen::VectorXd x = p.initialPoint();
+        const GradientCheck g = checkGradients(p, x);
+        QVERIFY2(g.objectiveError < 1e-6 && g.jacobianError < 1e-6 && g.missingEntries == 0,
+                 qPrintable(QString("%1 %2 %3").arg(g.objectiveError).arg(g.jacobianError).arg(g.missingEntries)));
+        const double h = checkHessian(p, x, 0.7, Eigen::VectorXd::Zero(p.constraintCount()));
+        QVERIFY2(h < 1e-5, qPrintable(QString::number(h)));
+    }
+
+    void refiningTheGridConverges()
+    {
+        // The same joint path (the IK's at 1000 points, through its spline) on 1000 and 1999 knots:
+        // the timing's discretisation converges. (A new IK at 2000 points would be another joint
+        // path: the redundant arm's self-motion depends on the step between points.)
+        SerialArm arm;
+        const SolvedPath c = shippedCircle(arm);
+        const PathTimingSettings s = settingsFor(arm, PathObjective::TimeOptimal);
+        const PathTimingGrid coarse = pathTimingGrid(arm, c.path, c.ik, s.limits);
+        const int n = coarse.knots();
+        Eigen::VectorXd fine(2 * n - 1);
+        Eigen::MatrixXd q(arm.dof(), 2 * n - 1);
+        for (int i = 0; i < 2 * n - 1; ++i) {
+            fine[i] = i % 2 == 0 ? coarse.joints.s[i / 2] : 0.5 * (coarse.joints.s[i / 2] + coarse.joints.s[i / 2 + 1]);
+            Eigen::VectorXd v;
+            coarse.joints.evaluate(fine[i], v);
+            q.col(i) = v;
+        }
+        const PathTimingGrid refined = pathTimingGrid(arm, fine, q, s.limits);
+        for (const PathObjective objective : {PathObjective::TimeOptimal, PathObjective::TimeEnergy}) {
+            double T[2];
+            for (int level = 0; level < 2; ++level) {
+                const auto grid = std::make_shared<PathTimingGrid>(level == 0 ? coarse : refined);
+                const ReachabilityResult r = timeOptimalByReachability(*grid);
+                QVERIFY(r.feasible);
+                const bool fast = objective == PathObjective::TimeOptimal;
+                PathTimingProblem p(grid, fast ? Eigen::MatrixXd::Zero(3, 3) : s.U, s.iota, r.b * 0.5);
+                const PlanResult solved = solveByBarrier(p);
+                QVERIFY(solved.status == PlanStatus::Optimal);
+                T[level] = pathTravelTime(*grid, p.profile(solved.z));
+            }
+            // Measured: time-optimal 0.17 % from 1000 to 1999 knots (0.044 % from 1999 to 3997);
+            // time-energy 0.35 % (its energy term is a rectangle rule over the intervals).
+            const double bound = objective == PathObjective::TimeOptimal ? 2.5e-3 : 5e-3;
+            QVERIFY2(std::abs(T[1] - T[0]) < bound * T[0], qPrintable(QString("%1: T %2 s on %3 knots, %4 s on %5")
+                                                                         .arg(toString(objective).c_str()).arg(T[0], 0, 'g', 10)
+                                                                         .arg(n).arg(T[1], 0, 'g', 10).arg(2 * n - 1)));
+        }
+    }
+
+    void limitsThatCannotBeMetNameThePathPoint()
+    {
+        const SerialArm arm = payloadArm();
+        const SolvedPath c = circle(arm, 200);
+        // The arm's static load at the shoulder is ~40 N m along the circle: 15 N m cannot hold it.
+        const PathTiming t = timeArmAlongPath(arm, c.path, c.ik, settingsFor(arm, PathObjective::TimeEnergy, 15.0));
+        QVERIFY2(t.result.status == PlanStatus::Infeasible, (toString(t.result.status) + ": " + t.result.message).c_str());
+        QVERIFY2(t.result.message.find("path point") != std::string::npos, t.result.message.c_str());
+        QVERIFY(t.timeOptimal.failedKnot >= 0);
+        // A path with an unsolved point is refused before any timing.
+        SolvedPath broken = c;
+        broken.ik.points[50].status = IkStatus::NotSolved;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 timeArmAlongPath(arm, broken.path, broken.ik, settingsFor(arm, PathObjective::TimeEnergy)));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPathTiming)
+#include "test_path_timing.moc"
