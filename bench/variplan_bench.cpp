@@ -14,6 +14,7 @@
 //      (`variplan-bench hexapod [--sizes 10,30,100]`), and the cost of one stage's force derivatives.
 //   7. an iota study on seed001-line (AL): warm-started chains vs every value cold, one thread
 //      (`variplan-bench study`).
+//   9. the arm timed along seed000-circle's path: TOPP-RA, barrier, Ipopt (`path` runs it alone).
 //   8. robustness: each planning row over six nearly identical problems (U scaled by 1 + 1e-10 i),
 //      Ipopt vs the AL plain vs continued (`variplan-bench ensemble`, ~8 min; not in the full run).
 //   9. the stage kernels: microseconds per interval of one evaluation with derivatives, the Lagrangian
@@ -21,6 +22,7 @@
 //      (seed001-line) and the arm (`variplan-bench kernels`).
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
+#include "planning/ArmPathTiming.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
@@ -314,6 +316,45 @@ void armPlanning(const std::vector<int>& sizes)
     std::printf("\n");
 }
 
+/// The arm timed along seed000-circle's whole IK path (1000 points): TOPP-RA, the barrier method and
+/// Ipopt on the same convex problem, time-optimal and time-energy; and the time-optimal T against the
+/// joint-space plan through 4 passages (N = 30, AL) on the same circle.
+void pathTiming()
+{
+    std::printf("9. Timing the arm along seed000-circle's IK path (1000 points), |tau| <= 100 N m:\n"
+                "   best of 5 wall times (the grid and TOPP-RA included in every solver's); ratio = Ipopt / this\n");
+    const Scenario s = loadScenario("seed000-circle");
+    const Path path = s.buildPath();
+    const TrajectoryResult ik = ikAlong(s);
+    std::printf("   %-13s %-13s %10s %8s %12s %10s %8s\n", "objective", "solver", "ms", "ratio", "T [s]", "objective", "iter.");
+    for (const PathObjective objective : {PathObjective::TimeOptimal, PathObjective::TimeEnergy}) {
+        PathTimingSettings settings;
+        settings.objective = objective;
+        settings.limits.torqueLower = Eigen::VectorXd::Constant(s.arm.dof(), -100.0);
+        settings.limits.torqueUpper = Eigen::VectorXd::Constant(s.arm.dof(), 100.0);
+        settings.U = 1e-4 * Eigen::MatrixXd::Identity(s.arm.dof(), s.arm.dof());
+        double ipoptSeconds = 0.0;
+        for (const PathSolver solver : {PathSolver::Ipopt, PathSolver::Barrier, PathSolver::Reachability}) {
+            if (solver == PathSolver::Reachability && objective != PathObjective::TimeOptimal) continue;
+            settings.solver = solver;
+            PathTiming t;
+            const double seconds = bestSeconds(5, [&] { t = timeArmAlongPath(s.arm, path, ik, settings); });
+            if (solver == PathSolver::Ipopt) ipoptSeconds = seconds;
+            const char* name = solver == PathSolver::Ipopt ? "ipopt" : solver == PathSolver::Barrier ? "barrier" : "topp-ra";
+            std::printf("   %-13s %-13s %10.2f %7.1fx %12.6f %10.7f %8d%s\n", toString(objective).c_str(), name, seconds * 1e3,
+                        ipoptSeconds / seconds, t.travelTime, t.result.objective, t.result.iterations,
+                        t.result.usable() ? "" : (" " + toString(t.result.status)).c_str());
+        }
+    }
+    ArmPlanningOptions o;
+    o.intervals = 30;
+    const ArmPlanningCase c = armPlanningAlongIkPath(s.arm, ik, o);
+    const TimeEnergyProblem problem(c.robot, c.settings);
+    const PlanResult joint = solveContinued(problem);
+    std::printf("   joint-space plan through 4 passages (N = 30, AL): T = %.6f s, %s; its end effector leaves the path\n\n",
+                problem.travelTime(joint.z), toString(joint.status).c_str());
+}
+
 /// Microseconds per call of f, each call timed over enough repeats to last ~0.2 s, best of three.
 template <class F>
 double microsecondsPerCall(F&& f)
@@ -524,7 +565,7 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|arm|hexapod|study|ensemble|all] [--large] [--sizes N,N,...]
+    // variplan-bench [ik|planning|arm|path|hexapod|study|ensemble|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool hexapodOnly = args.contains("hexapod");
@@ -534,6 +575,10 @@ int main(int argc, char** argv)
     }
     if (args.contains("study")) {
         studyWarmStart();
+        return 0;
+    }
+    if (args.contains("path")) {
+        pathTiming();
         return 0;
     }
     if (args.contains("kernels")) {
@@ -578,6 +623,7 @@ int main(int argc, char** argv)
             armPlanning({10, 30, 100});
             hexapodPlanning({10, 30});
             studyWarmStart();
+            pathTiming();
         }
     }
     return 0;

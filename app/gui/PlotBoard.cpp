@@ -286,7 +286,12 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
     auto* tp = panel("Torques");
     tp->clearAll();
     Eigen::VectorXd lo, hi;
-    run.problem->robot().forceLimits(lo, hi);
+    if (run.alongPath()) {
+        lo = run.pathTiming->grid->limits.torqueLower;
+        hi = run.pathTiming->grid->limits.torqueUpper;
+    } else {
+        run.problem->robot().forceLimits(lo, hi);
+    }
     for (int d = 0; d < dof; ++d) {
         tp->graph(d, QString("%1%2 (%3)").arg(arm ? "tau" : "F").arg(d + 1).arg(solver), colour(d));
         tp->setData(d, t, tau[static_cast<std::size_t>(d)]);
@@ -312,14 +317,38 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
     pe->setData(1, t, work);
     auto* hp = panel("Sampling periods");
     hp->clearAll();
-    hp->graph(0, QString("h_k (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2), false, true);
-    hp->setData(0, k, h);
-    const double hMin = run.problem->settings().hMin * 1e3, hMax = run.problem->settings().hMax * 1e3;
-    hp->graph(1, "h bounds", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
-    hp->setData(1, {0.0, double(k.size() - 1)}, {hMin, hMin});
-    hp->graph(2, "", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
-    hp->plot()->graph(2)->removeFromLegend();
-    hp->setData(2, {0.0, double(k.size() - 1)}, {hMax, hMax});
+    if (run.alongPath()) {
+        // Along the path: the path speed s-dot over the path length, under the maximum velocity
+        // curve (the fastest each point's own limits allow) and TOPP-RA's time-optimal profile.
+        const PathTiming& pt = *run.pathTiming;
+        QVector<double> sx, speed, mvc, fastest;
+        for (int i = 0; i < pt.grid->knots(); ++i) {
+            sx << pt.grid->joints.s[i] * 1e3;
+            speed << std::sqrt(std::max(run.result.z[i], 0.0)) * 1e3;
+            const double m = pt.timeOptimal.maximumVelocity.size() > i ? pt.timeOptimal.maximumVelocity[i] : kNaN;
+            mvc << (std::isfinite(m) ? std::sqrt(m) * 1e3 : kNaN);
+            fastest << (pt.timeOptimal.feasible ? std::sqrt(std::max(pt.timeOptimal.b[i], 0.0)) * 1e3 : kNaN);
+        }
+        hp->plot()->xAxis->setLabel("path length s [mm]");
+        hp->plot()->yAxis->setLabel("path speed ṡ [mm/s]");
+        hp->graph(0, QString("ṡ (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2));
+        hp->setData(0, sx, speed);
+        hp->graph(1, "velocity limit curve", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+        hp->setData(1, sx, mvc);
+        hp->graph(2, "time-optimal (TOPP-RA)", colour(0).lighter(140))->setPen(QPen(colour(0).lighter(140), 1, Qt::DotLine));
+        hp->setData(2, sx, fastest);
+    } else {
+        hp->plot()->xAxis->setLabel("interval k");
+        hp->plot()->yAxis->setLabel("h_k [ms]");
+        hp->graph(0, QString("h_k (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2), false, true);
+        hp->setData(0, k, h);
+        const double hMin = run.problem->settings().hMin * 1e3, hMax = run.problem->settings().hMax * 1e3;
+        hp->graph(1, "h bounds", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+        hp->setData(1, {0.0, double(k.size() - 1)}, {hMin, hMin});
+        hp->graph(2, "", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));
+        hp->plot()->graph(2)->removeFromLegend();
+        hp->setData(2, {0.0, double(k.size() - 1)}, {hMax, hMax});
+    }
     if (hexapod) {
         // The six legs against their strokes, and the distance to the singularity, along the plan.
         const GoughStewart& g = project.hexapod.hexapod;

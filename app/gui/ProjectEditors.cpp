@@ -257,6 +257,14 @@ QWidget* ProjectEditors::buildPlanningPanel()
     auto* layout = new QVBoxLayout(panel);
     QBoxLayout* arm = robotSection(layout, ProjectRobot::SerialArm);
     arm->addWidget(new QLabel(tr("<b>Serial arm</b> (along its IK path)")));
+    addChoice(arm, "armTiming", tr("Plan"),
+              {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
+              [](const Project& p) { return p.armPlanning.timing == ArmTiming::AlongPath ? 1 : 0; },
+              [](Project& p, int i) { p.armPlanning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
+    addChoice(arm, "armPathObjective", tr("Along the path: objective"),
+              {tr("time-energy: min Σ h (ι + τᵀUτ)"), tr("time-optimal: min T")},
+              [](const Project& p) { return p.armPlanning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
+              [](Project& p, int i) { p.armPlanning.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy; });
     arm->addWidget(makeForm("armPlanning", armPlanningFields()));
     QBoxLayout* pkm = robotSection(layout, ProjectRobot::Pkm);
     pkm->addWidget(new QLabel(tr("<b>Planar PKM</b>")));

@@ -110,6 +110,8 @@ const std::vector<ProjectField>& armPlanningFields()
         field("arm_planning.h_max", "h max", "ms", 1e3, "Longest sampling period", [](Project& p) -> double& { return p.armPlanning.hMax; }, "s"),
         field("arm_planning.max_time", "T max", "s", 1, "Upper bound on the travel time (0: none)", [](Project& p) -> double& { return p.armPlanning.maxTime; }),
         field("arm_planning.torque_limit", "Torque limit", "N m", 1, "|tau_i| <= limit for every joint", [](Project& p) -> double& { return p.armPlanning.torqueLimit; }),
+        field("arm_planning.max_joint_speed", "Joint speed limit", "deg/s", kDeg, "|qd_i| <= limit for every joint (0: none)", [](Project& p) -> double& { return p.armPlanning.maxJointSpeed; }, "rad/s"),
+        field("arm_planning.max_joint_acceleration", "Joint acceleration limit", "deg/s²", kDeg, "|qdd_i| <= limit for every joint (0: none)", [](Project& p) -> double& { return p.armPlanning.maxJointAcceleration; }, "rad/s²"),
         field("arm_planning.passages", "Passages (evenly spaced)", "", 1, "Used when none are placed on the canvas", [](Project& p) -> int& { return p.armPlanning.passages; }, "", true),
         field("arm_planning.passage_tolerance", "Passage tolerance", "deg", kDeg, "|q_k - q_ik| <= tolerance", [](Project& p) -> double& { return p.armPlanning.passageTolerance; }, "rad"),
         field("arm_planning.u", "Weight U (x I)", "1/(N² m² s)", 1, "On the joint torques", [](Project& p) -> double& { return p.armPlanning.u; }),

@@ -28,7 +28,12 @@ std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pk
 
 std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z)
 {
-    const int n = problem.dof();
+    return jointPlanCsvText(problem.samples(z), arm);
+}
+
+std::string jointPlanCsvText(const std::vector<PlannedSample>& samples, const SerialArm& arm)
+{
+    const int n = arm.dof();
     std::string out = "k,t,h";
     for (const char* prefix : {"q", "qd", "qdd", "tau"})
         for (int i = 1; i <= n; ++i) {
@@ -37,7 +42,6 @@ std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& 
             out += std::to_string(i);
         }
     out += ",cost,power,work,x,y\n";
-    const auto samples = problem.samples(z);
     for (std::size_t k = 0; k < samples.size(); ++k) {
         const PlannedSample& s = samples[k];
         out += std::to_string(k) + ',' + formatDouble(s.t) + ',' + formatDouble(s.h);

@@ -24,6 +24,8 @@ namespace variplan {
 std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z);
 
 std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z);
+/// The same columns from samples (the arm timed along its path: one sample per path point).
+std::string jointPlanCsvText(const std::vector<PlannedSample>& samples, const SerialArm& arm);
 
 std::string hexapodPlanCsvText(const TimeEnergyProblem& problem, const GoughStewart& hexapod, const Eigen::VectorXd& z);
 

@@ -54,6 +54,18 @@ ArmPlanningOptions readArmPlanning(const JsonReader& r)
     o.maxTime = r.number("max_time", o.maxTime);
     o.initialSpeed = r.number("initial_speed", o.initialSpeed);
     o.initialAcceleration = r.number("initial_acceleration", o.initialAcceleration);
+    o.maxJointSpeed = r.number("max_joint_speed", o.maxJointSpeed);
+    o.maxJointAcceleration = r.number("max_joint_acceleration", o.maxJointAcceleration);
+    if (r.has("timing")) try {
+        o.timing = armTimingFromString(r.string("timing", toString(o.timing)));
+    } catch (const std::invalid_argument& e) {
+        r.fail("timing", e.what());
+    }
+    if (r.has("path_objective")) try {
+        o.pathObjective = pathObjectiveFromString(r.string("path_objective", toString(o.pathObjective)));
+    } catch (const std::invalid_argument& e) {
+        r.fail("path_objective", e.what());
+    }
     r.rejectUnknownKeys();
     return o;
 }
@@ -65,7 +77,9 @@ QJsonObject armPlanningToJson(const ArmPlanningOptions& o)
     QJsonObject j{{"intervals", o.intervals}, {"passages", o.passages}, {"passage_tolerance", o.passageTolerance},
                   {"torque_limit", o.torqueLimit}, {"u", o.u}, {"q", o.q}, {"iota", o.iota}, {"h_min", o.hMin},
                   {"h_max", o.hMax}, {"max_time", o.maxTime}, {"initial_speed", o.initialSpeed},
-                  {"initial_acceleration", o.initialAcceleration}};
+                  {"initial_acceleration", o.initialAcceleration}, {"max_joint_speed", o.maxJointSpeed},
+                  {"max_joint_acceleration", o.maxJointAcceleration}, {"timing", QString::fromStdString(toString(o.timing))},
+                  {"path_objective", QString::fromStdString(toString(o.pathObjective))}};
     if (!indices.isEmpty()) j["passage_indices"] = indices;
     return j;
 }

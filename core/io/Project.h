@@ -7,7 +7,11 @@
 //   "arm": { a variplan-scenario object: robot, path, IK solver and trajectory settings },
 //   "arm_planning": { "intervals", "passages", "passage_indices": [path index, ...], "passage_tolerance": rad,
 //                     "torque_limit": N m, "u", "q", "iota", "h_min": s, "h_max": s, "max_time": s (0: no bound),
-//                     "initial_speed": rad/s, "initial_acceleration": rad/s^2 },
+//                     "initial_speed": rad/s, "initial_acceleration": rad/s^2,
+//                     "max_joint_speed": rad/s, "max_joint_acceleration": rad/s^2 (0: no bound),
+//                     "timing": "passages" (joint space through passage configurations) | "path" (the IK
+//                     path itself timed: the end effector stays on it),
+//                     "path_objective": "time-energy" | "time-optimal" (timing "path") },
 //   "pkm": { a variplan-planning object: PKM, planning settings and weights },
 //   "hexapod": { a variplan-hexapod object: Gough-Stewart platform, planning settings and weights },
 //   "planner": { "solver": "al" | "ipopt",

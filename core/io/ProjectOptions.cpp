@@ -51,6 +51,8 @@ std::vector<ProjectOption> projectOptions(ProjectRobot robot)
         out.push_back({"arm.solver.newton.criterion", criteria, {{"arm.solver.method", QJsonValue("newton")}}});
         out.push_back({"arm.trajectory.scheme", names({"chunked", "seed-dynamic"})});
         out.push_back({"arm.trajectory.warm_start", names({"auto", "previous", "initial"})});
+        out.push_back({"arm_planning.timing", names({"passages", "path"})});
+        out.push_back({"arm_planning.path_objective", names({"time-energy", "time-optimal"}), {{"arm_planning.timing", QJsonValue("path")}}});
         break;
     }
     case ProjectRobot::Pkm:

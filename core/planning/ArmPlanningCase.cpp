@@ -19,6 +19,18 @@ double distanceToSegment(const Point2& p, const Point2& a, const Point2& b)
 }
 }  // namespace
 
+std::string toString(ArmTiming t)
+{
+    return t == ArmTiming::AlongPath ? "path" : "passages";
+}
+
+ArmTiming armTimingFromString(const std::string& name)
+{
+    if (name == "passages") return ArmTiming::ThroughPassages;
+    if (name == "path") return ArmTiming::AlongPath;
+    throw std::invalid_argument("expected passages or path, got '" + name + "'");
+}
+
 void ArmPlanningOptions::collectIssues(ValidationReport& r) const
 {
     auto need = [&](bool ok, const char* key, const char* what) {
@@ -38,6 +50,8 @@ void ArmPlanningOptions::collectIssues(ValidationReport& r) const
     need(maxTime >= 0, "max_time", "must be >= 0 s (0: no bound)");
     need(initialSpeed > 0, "initial_speed", "must be > 0 rad/s");
     need(initialAcceleration > 0, "initial_acceleration", "must be > 0 rad/s^2");
+    need(maxJointSpeed >= 0, "max_joint_speed", "must be >= 0 rad/s (0: no bound)");
+    need(maxJointAcceleration >= 0, "max_joint_acceleration", "must be >= 0 rad/s^2 (0: no bound)");
 }
 
 void ArmPlanningOptions::validate() const
@@ -79,6 +93,8 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryRes
     s.weights = TimeEnergyWeights::scaledIdentity(arm.dof(), o.u, o.q, o.iota);
     s.initialSpeed = o.initialSpeed;
     s.initialAcceleration = o.initialAcceleration;
+    s.maxSpeed = o.maxJointSpeed;
+    s.maxAcceleration = o.maxJointAcceleration;
     std::vector<std::size_t> indices = o.passageIndices;
     if (!placed)
         for (int j = 1; j <= o.passages; ++j)

@@ -8,6 +8,7 @@
 #include "model/SerialArm.h"
 #include "parallel/TrajectoryResult.h"
 #include "path/Path.h"
+#include "planning/ArmPathTiming.h"
 #include "planning/SerialArmPlanningRobot.h"
 #include "planning/TimeEnergyProblem.h"
 #include "validation/ValidationReport.h"
@@ -17,7 +18,18 @@
 
 namespace variplan {
 
+/// How the arm is planned: a joint-space motion through passage configurations of its IK path
+/// (the end effector may leave the path between them), or the timing of the IK path itself
+/// (ArmPathTiming.h: the end effector stays on the path).
+enum class ArmTiming { ThroughPassages, AlongPath };
+std::string toString(ArmTiming t);                   ///< "passages", "path"
+ArmTiming armTimingFromString(const std::string& name);  ///< throws std::invalid_argument naming the choices
+
 struct ArmPlanningOptions {
+    ArmTiming timing = ArmTiming::ThroughPassages;
+    PathObjective pathObjective = PathObjective::TimeEnergy;  ///< along the path: time-energy or time-optimal
+    double maxJointSpeed = 0.0;         ///< rad/s for every joint, 0 = none (both timings)
+    double maxJointAcceleration = 0.0;  ///< rad/s^2 for every joint, 0 = none (both timings)
     int intervals = 30;               ///< N
     int passages = 4;                 ///< intermediate IK configurations enforced (0 .. path points - 2)
     /// Path indices of the passage configurations, placed by the user (strictly inside the path,

@@ -176,7 +176,7 @@ std::vector<PlannedSample> pathTimingSamples(const PathTimingGrid& grid, const E
         s.t = t;
         if (i > 0) {
             const PlannedSample& before = samples[static_cast<std::size_t>(i - 1)];
-            work += 0.5 * before.h * (std::abs(before.power) + std::abs(s.power));
+            if (std::isfinite(before.h)) work += 0.5 * before.h * (std::abs(before.power) + std::abs(s.power));
         }
         s.cost = cost;
         s.work = work;

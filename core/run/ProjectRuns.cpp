@@ -2,6 +2,7 @@
 
 #include "io/PlanCsv.h"
 #include "io/TextFormat.h"
+#include "model/Kinematics.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
@@ -73,6 +74,44 @@ void describeTrajectory(const Project& project, const IkRun* ik, PlanRun& run)
     for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
     if (project.robot == ProjectRobot::SerialArm) run.pathOffset = pathDeviation(project.arm.arm, ik->path, run.samples);
 }
+
+PathTimingSettings pathTimingSettings(const Project& project, PlannerKind solver)
+{
+    const ArmPlanningOptions& o = project.armPlanning;
+    o.validate();
+    const int dof = project.arm.arm.dof();
+    PathTimingSettings s;
+    s.objective = o.pathObjective;
+    s.limits.torqueLower = Eigen::VectorXd::Constant(dof, -o.torqueLimit);
+    s.limits.torqueUpper = Eigen::VectorXd::Constant(dof, o.torqueLimit);
+    s.limits.maxJointSpeed = o.maxJointSpeed;
+    s.limits.maxJointAcceleration = o.maxJointAcceleration;
+    s.U = o.u * Eigen::MatrixXd::Identity(dof, dof);
+    s.iota = o.iota;
+    s.solver = solver == PlannerKind::Ipopt ? PathSolver::Ipopt : PathSolver::Barrier;
+    s.ipopt = project.planner.ipopt;
+    return s;
+}
+
+/// The arm timed along its IK path: the samples are the path points, so the offset from the path
+/// is the end effector's distance from each point.
+PlanRun planAlongPath(const Project& project, PlannerKind solver, const IkRun& ik, const CancelToken* cancel)
+{
+    PlanRun run;
+    run.robot = project.robot;
+    run.solver = solver;
+    auto timing = std::make_shared<PathTiming>(timeArmAlongPath(project.arm.arm, ik.path, ik.result, pathTimingSettings(project, solver), cancel));
+    run.result = timing->result;
+    run.samples = timing->samples;
+    run.travelTime = timing->travelTime;
+    run.cost = run.samples.back().cost;
+    run.work = run.samples.back().work;
+    for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
+    for (std::size_t i = 0; i < run.samples.size(); ++i)
+        run.pathOffset = std::max(run.pathOffset, (forwardKinematics(project.arm.arm, run.samples[i].p) - ik.path.points[i]).norm());
+    run.pathTiming = std::move(timing);
+    return run;
+}
 }  // namespace
 
 PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, const PlanProgressCallback& progress,
@@ -86,6 +125,8 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
         own = runIk(project, {}, cancel);
         ik = &own;
     }
+    if (project.robot == ProjectRobot::SerialArm && project.armPlanning.timing == ArmTiming::AlongPath)
+        return planAlongPath(project, solver, *ik, cancel);
     run.problem = buildPlanningProblem(project, ik ? &ik->result : nullptr, &run.passagePathIndices);
     const TimeEnergyProblem& problem = *run.problem;
     if (solver == PlannerKind::Ipopt) {
@@ -131,6 +172,9 @@ void violations(const NlpProblem& problem, const Eigen::VectorXd& z, double& equ
 
 PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
 {
+    if (project.robot == ProjectRobot::SerialArm && project.armPlanning.timing == ArmTiming::AlongPath)
+        throw std::invalid_argument("arm_planning.timing: along the path there is no kinematic initial solution to show "
+                                    "(the timing starts from a fraction of the time-optimal profile)");
     PlanRun run;
     run.robot = project.robot;
     IkRun own;
@@ -154,6 +198,7 @@ std::string planCsvText(const Project& project, const PlanRun& run)
     if (run.robot == ProjectRobot::Pkm)
         return pkmPlanCsvText(*run.problem, project.pkm.pkm, run.result.z);
     if (run.robot == ProjectRobot::Hexapod) return hexapodPlanCsvText(*run.problem, project.hexapod.hexapod, run.result.z);
+    if (run.alongPath()) return jointPlanCsvText(run.samples, project.arm.arm);
     return jointPlanCsvText(*run.problem, project.arm.arm, run.result.z);
 }
 
@@ -162,7 +207,18 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
     const PlanResult& r = run.result;
     const std::string solver = toString(run.solver);
     std::string out;
-    if (run.robot == ProjectRobot::SerialArm) {
+    if (run.alongPath()) {
+        const ArmPlanningOptions& o = project.armPlanning;
+        const PathTiming& t = *run.pathTiming;
+        out += format("scenario      %s: %d-joint arm timed along its IK path (%zu points, %.4f m), %s,\n"
+                      "              |tau| <= %g N m, joint speed <= %s, acceleration <= %s, weights U = %g I, iota = %g\n",
+                      project.arm.name.c_str(), project.arm.arm.dof(), run.samples.size(), t.grid->joints.s[t.grid->knots() - 1],
+                      toString(o.pathObjective).c_str(), o.torqueLimit,
+                      o.maxJointSpeed > 0 ? format("%g rad/s", o.maxJointSpeed).c_str() : "(none)",
+                      o.maxJointAcceleration > 0 ? format("%g rad/s^2", o.maxJointAcceleration).c_str() : "(none)", o.u, o.iota);
+        if (t.timeOptimal.feasible)
+            out += format("time-optimal  %.6f s by TOPP-RA reachability (the start and check of the solve)\n", pathTravelTime(*t.grid, t.timeOptimal.b));
+    } else if (run.robot == ProjectRobot::SerialArm) {
         const ArmPlanningOptions& o = project.armPlanning;
         out += format("scenario      %s: %d-joint arm in joint space along its IK path (%zu points, %zu solved), N = %d,\n"
                       "              %zu passage configurations (tolerance %g rad), |tau| <= %g N m, weights U = %g I, Q = %g I, iota = %g\n",
@@ -182,19 +238,26 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
         out += format("scenario      %s, N = %d, EE mass %.1f kg, weights U = %g I, Q = %g I, iota = %g, delta = %g\n",
                       c.name.c_str(), c.settings.intervals, c.pkm.endEffectorMass, w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
     }
-    const bool al = run.solver == PlannerKind::AugmentedLagrangian;
+    const bool al = run.solver == PlannerKind::AugmentedLagrangian && !run.alongPath();
     const std::string iterations = std::to_string(r.iterations) +
                                    (al ? " outer, " + std::to_string(r.innerIterations) + " inner" : "") + " (" + r.method + ")";
     const char* rates = run.robot == ProjectRobot::SerialArm ? "qd^T Q qd" : run.robot == ProjectRobot::Hexapod ? "pose_d^T Q pose_d" : "v^T Q v";
+    // Along a fixed path the Q term, sum q'^T Q q' sqrt(b) ds, is concave in b: left out (PathTimingProblem.h).
+    const std::string costTerms = run.alongPath() ? "sum h tau^T U tau; no Q term along a fixed path"
+                                                  : std::string("sum h tau^T U tau + integral of ") + rates + " dt";
     out += format("solver        %s: %s (%s)\n"
                   "travel time   %.6f s\n"
-                  "cost          %.6f (weighted, not joules: sum h tau^T U tau + integral of %s dt)\n"
+                  "cost          %.6f (weighted, not joules: %s)\n"
                   "work          %.6f J (actuator work, integral of |tau . actuator velocity| dt)\n"
                   "objective     %.9g\n"
                   "violation     equality %.2e, inequality %.2e\n",
-                  solver.c_str(), toString(r.status).c_str(), r.message.c_str(), run.travelTime, run.cost, rates, run.work,
+                  solver.c_str(), toString(r.status).c_str(), r.message.c_str(), run.travelTime, run.cost, costTerms.c_str(), run.work,
                   r.objective, r.equalityViolation, r.inequalityViolation);
-    if (run.robot == ProjectRobot::SerialArm)
+    if (run.alongPath())
+        out += format("peak torque   %.3f N m\n"
+                      "path offset   %.2e m (largest distance of the end effector from its path point)\n",
+                      run.peakForce, run.pathOffset);
+    else if (run.robot == ProjectRobot::SerialArm)
         out += format("peak torque   %.3f N m\n"
                       "path offset   %.4f m (largest distance of the end effector at a sample from the path)\n",
                       run.peakForce, run.pathOffset);

@@ -9,6 +9,7 @@
 #include "parallel/ProgressBatch.h"
 #include "parallel/TrajectoryResult.h"
 #include "parallel/TrajectorySolver.h"
+#include "planning/ArmPathTiming.h"
 #include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"
 #include "planning/TimeEnergyProblem.h"
@@ -39,7 +40,12 @@ void runIkInto(const Project& project, IkRun& run, TrajectorySolver& solver, con
 struct PlanRun {
     ProjectRobot robot = ProjectRobot::SerialArm;
     PlannerKind solver = PlannerKind::AugmentedLagrangian;
+    /// The joint-space (or PKM, hexapod) problem; null for the arm timed along its path.
     std::shared_ptr<const TimeEnergyProblem> problem;
+    /// The arm timed along its path (arm_planning.timing "path"): the grid, TOPP-RA's profile and
+    /// the maximum velocity curve; result.z is then s-dot^2 at every path point. Null otherwise.
+    std::shared_ptr<const PathTiming> pathTiming;
+    bool alongPath() const { return pathTiming != nullptr; }
     PlanResult result;
     std::vector<PlannedSample> samples;
     std::vector<std::size_t> passagePathIndices;  ///< arm: the path point of each passage configuration
@@ -56,7 +62,9 @@ struct PlanRun {
 /// solved). Throws std::invalid_argument naming the field.
 std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
                                                               std::vector<std::size_t>* passagePathIndices = nullptr);
-/// Plans with `solver` (the project's AL / Ipopt options). For the arm, `ik` is the solved path
+/// Plans with `solver` (the project's AL / Ipopt options). For the arm timed along its path, the
+/// AL's place is taken by VariPlan's barrier method on the convex timing problem (the AL plans
+/// through passages only) and Ipopt solves the same problem. For the arm, `ik` is the solved path
 /// (null: solved here first). Cancelling returns PlanStatus::Cancelled with the last iterate.
 /// warmStart (AL only): the solution z of a neighbouring plan with the same N and robot, the start
 /// point instead of the kinematic initial solution (and no continuation); ignored when its size differs.
