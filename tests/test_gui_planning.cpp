@@ -7,6 +7,7 @@
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
+#include "io/FileIo.h"
 #include "model/GoughStewart.h"
 #include "run/ProjectRuns.h"
 
@@ -223,6 +224,45 @@ private slots:
         w.document().markSaved();
     }
 
+    void theArmIsTimedAlongItsPathAndExportsWhatTheCliWrites()
+    {
+        // A user picks "along the path" for the arm, solves the IK and plans: the end effector stays
+        // on the path, the path-speed plot shows s-dot under the velocity limit curve, and the plan
+        // CSV is the CLI's, byte for byte.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        auto* timing = w.findChild<QComboBox*>("armTiming");
+        QVERIFY(timing && timing->isVisible());
+        timing->setCurrentIndex(1);
+        emit timing->activated(1);
+        QVERIFY(w.document().project().armPlanning.timing == ArmTiming::AlongPath);
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "planAl"));
+        const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(run && run->succeeded() && run->alongPath());
+        QVERIFY2(run->pathOffset < 1e-5, qPrintable(QString::number(run->pathOffset)));
+        QCOMPARE(run->samples.size(), w.document().project().arm.pathSpec.count);
+        auto* speed = w.plots().panel("Sampling periods");
+        QCOMPARE(speed->pointCount(0), static_cast<int>(run->samples.size()));
+        QVERIFY(speed->plot()->xAxis->label().contains("path length"));
+        for (int i : {100, 500})
+            QVERIFY(speed->value(0, i) <= speed->value(1, i) * (1 + 1e-9));  // under the velocity limit curve
+        QVERIFY(w.statusSummary().contains("T ="));
+        const QString project = dir.filePath("along.json"), plan = dir.filePath("gui-plan.csv");
+        d.nextFile = project;
+        w.action("saveAs")->trigger();
+        QVERIFY(w.exportPlanCsv(plan));
+        QProcess cli;
+        cli.start(VARIPLAN_CLI, {"plan", project, "--out", dir.filePath("cli-plan.csv")});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        // The choice is kept in the project file.
+        QVERIFY(loadProject(project.toStdString()).armPlanning.timing == ArmTiming::AlongPath);
+        w.document().markSaved();
+    }
 };
 
 QTEST_MAIN(TestGuiPlanning)
