@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QThread>
 #include <QDir>
+#include "io/FileIo.h"
+
 #include <QtTest>
 #include <csignal>
 #include <sys/stat.h>
@@ -140,6 +142,34 @@ private slots:
         const auto c = variplan::readJointCsv(out.toStdString());
         QCOMPARE(c.result.size(), std::size_t(1000));
         QVERIFY(c.result.worstError() <= 1e-9);
+    }
+
+    void planTimesTheArmAlongItsPath()
+    {
+        // The drawn path itself timed: one CSV row per path point, the end effector on the path, the
+        // time-optimal T below the time-energy one; limits that cannot be met name the path point.
+        QTemporaryDir dir;
+        const QString energy = dir.filePath("e.csv"), fastest = dir.filePath("f.csv");
+        const Run e = cli({"plan", "seed000-circle", "--timing", "path", "--out", energy});
+        QVERIFY2(e.code == 0, qPrintable(e.out + e.err));
+        QVERIFY(e.out.contains("timed along its IK path") && e.out.contains("path offset   1.00e-06 m"));
+        const QStringList rows = QString::fromStdString(variplan::readFileText(energy.toStdString())).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(rows.size(), 1001);
+        QVERIFY(rows[0].startsWith("k,t,h,q1,q2,q3,qd1"));
+        const Run f = cli({"plan", "seed000-circle", "--path-objective", "time-optimal", "--out", fastest});
+        QVERIFY2(f.code == 0, qPrintable(f.out + f.err));
+        auto travel = [](const QString& summary) {
+            const qsizetype at = summary.indexOf("travel time");
+            return summary.mid(at + 11).trimmed().section(' ', 0, 0).toDouble();
+        };
+        QVERIFY2(travel(f.out) > 0 && travel(f.out) < travel(e.out), qPrintable(f.out));
+        const Run weak = cli({"plan", "seed000-circle", "--timing", "path", "--torque-limit", "10", "--out", dir.filePath("w.csv")});
+        QCOMPARE(weak.code, 1);
+        QVERIFY2(weak.out.contains("infeasible") && weak.out.contains("at path point"), qPrintable(weak.out));
+        const Run bad = cli({"plan", "seed000-circle", "--timing", "along"});
+        QVERIFY(bad.code != 0 && (bad.err + bad.out).contains("--timing"));
+        const Run pkm = cli({"plan", "seed001-line", "--timing", "path"});
+        QVERIFY(pkm.code != 0 && (pkm.err + pkm.out).contains("serial-arm"));
     }
 
     void defaultOutputNameAndThreadIndependence()

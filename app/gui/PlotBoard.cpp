@@ -282,7 +282,8 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
     const bool arm = run.robot == ProjectRobot::SerialArm;
-    const QString solver = run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
+    // Along the path the AL's place is taken by the barrier method (ProjectRuns.h).
+    const QString solver = run.solver == PlannerKind::Ipopt ? "Ipopt" : run.alongPath() ? "barrier" : "AL";
     auto* tp = panel("Torques");
     tp->clearAll();
     Eigen::VectorXd lo, hi;

@@ -65,6 +65,17 @@ int writeScreenshots(const QString& directory)
         std::printf("%s %s\n", ok ? "wrote" : "FAILED", qPrintable(file));
         failures += ok ? 0 : 1;
     }
+    // Arm timed along its path (time-energy, the barrier method): its path speed under the velocity
+    // limit curve and its torques at their limits; then back to the passages for the rest.
+    w.document().edit("Plan along the path", [](Project& p) { p.armPlanning.timing = ArmTiming::AlongPath; });
+    runAndWait(w, "planAl");
+    for (const char* panel : {"Sampling periods", "Torques", "Power and energy"}) {
+        const QString file = QDir(directory).filePath("plot-arm-along-path-" + fileName(panel) + ".png");
+        const bool ok = w.plots().panel(panel)->exportPng(file, 900, 600);
+        std::printf("%s %s\n", ok ? "wrote" : "FAILED", qPrintable(file));
+        failures += ok ? 0 : 1;
+    }
+    w.document().edit("Plan through passages", [](Project& p) { p.armPlanning.timing = ArmTiming::ThroughPassages; });
     // PKM: switch robots, plan seed001-line, show the machine mid-way.
     w.document().edit("Switch robot", [](Project& p) { p.robot = ProjectRobot::Pkm; });
     runAndWait(w, "planAl");
