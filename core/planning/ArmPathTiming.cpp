@@ -1,6 +1,5 @@
 #include "planning/ArmPathTiming.h"
 
-#include "io/TextFormat.h"
 #include "planning/PathTimingProblem.h"
 
 #include <algorithm>

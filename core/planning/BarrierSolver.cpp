@@ -1,11 +1,10 @@
 #include "planning/BarrierSolver.h"
 
-#include "io/TextFormat.h"
-
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <limits>
 #include <vector>
 
@@ -160,7 +159,7 @@ PlanResult solveByBarrier(const NlpProblem& problem, const BarrierOptions& optio
             if (newton >= options.maxNewtonIterations) {
                 r.z = x;
                 r.iterations = newton;
-                return finish(PlanStatus::MaxIterations, format("%d Newton steps without reaching the gap", newton));
+                return finish(PlanStatus::MaxIterations, std::to_string(newton) + " Newton steps without reaching the gap");
             }
             problem.constraints(x, g);
             problem.objectiveGradient(x, grad);
@@ -216,7 +215,10 @@ PlanResult solveByBarrier(const NlpProblem& problem, const BarrierOptions& optio
         if (m / t <= options.relativeGap * std::max(1.0, std::abs(f))) {
             r.z = x;
             r.iterations = newton;
-            return finish(PlanStatus::Optimal, format("optimal: duality gap <= %.1e (%d barrier terms, t = %.1e)", m / t, m, t));
+            std::ostringstream text;
+            text.precision(1);
+            text << std::scientific << "optimal: duality gap <= " << m / t << " (" << m << " barrier terms, t = " << t << ")";
+            return finish(PlanStatus::Optimal, text.str());
         }
         t *= options.barrierIncrease;
     }

@@ -103,12 +103,6 @@ PathTimingGrid pathTimingGrid(const SerialArm& arm, const Eigen::VectorXd& s, co
         grid.g.col(i) = g;
         grid.rows[static_cast<std::size_t>(i)] = limitRows(m, c, g, dq, ddq, limits);
     }
-    for (int j = 0; j < dof; ++j) grid.rowNames.push_back("tau" + std::to_string(j + 1));
-    if (limits.maxJointSpeed > 0)
-        for (int j = 0; j < dof; ++j) grid.rowNames.push_back("qd" + std::to_string(j + 1));
-    if (limits.maxJointAcceleration > 0)
-        for (int j = 0; j < dof; ++j) grid.rowNames.push_back("qdd" + std::to_string(j + 1));
-
     grid.intervalRows.resize(static_cast<std::size_t>(K - 1));
     for (Eigen::Index j = 0; j + 1 < K; ++j) {
         std::vector<PathRow>& out = grid.intervalRows[static_cast<std::size_t>(j)];

@@ -45,8 +45,6 @@ struct PathTimingGrid {
     /// Per interval j, its rows on (a_j, b_j) (the knot rows moved to where they hold: a row at
     /// b_j + theta 2 ds_j a_j has a coefficient p + theta 2 ds_j r).
     std::vector<std::vector<PathRow>> intervalRows;
-    /// What each row of a knot bounds, for messages: "tau2", "qd1", "qdd3" (same order at every knot).
-    std::vector<std::string> rowNames;
     PathLimits limits;
 
     int dof() const { return static_cast<int>(m.rows()); }

@@ -24,6 +24,12 @@ PathTimingProblem::PathTimingProblem(std::shared_ptr<const PathTimingGrid> grid,
             for (int k : {j, j + 1})
                 if (variable(k) >= 0) jacobianStructure_.push_back({row, variable(k)});
         }
+    for (int i = 0; i + 1 < n; ++i) {
+        const double twoDs = 2.0 * grid_->ds(i);
+        const Eigen::VectorXd R = grid_->m.col(i) / twoDs, P = grid_->c.col(i) - R, g = grid_->g.col(i);
+        const Eigen::VectorXd UP = U_ * P, UR = U_ * R, Ug = U_ * g;
+        terms_.push_back({P.dot(UP), P.dot(UR), R.dot(UR), P.dot(Ug), R.dot(Ug), g.dot(Ug)});
+    }
     for (int k = 0; k < n - 2; ++k) {
         hessianStructure_.push_back({k, k});
         if (k + 1 < n - 2) hessianStructure_.push_back({k + 1, k});
@@ -64,23 +70,20 @@ Eigen::VectorXd PathTimingProblem::torques(const Eigen::VectorXd& b, int i) cons
 double PathTimingProblem::term(int i, double b0, double b1, double* gradient, double* hessian) const
 {
     const double twoDs = 2.0 * grid_->ds(i);
-    // tau = P b0 + R b1 + g on this interval.
-    const Eigen::VectorXd R = grid_->m.col(i) / twoDs;
-    const Eigen::VectorXd P = grid_->c.col(i) - R;
-    const Eigen::VectorXd tau = P * b0 + R * b1 + grid_->g.col(i);
-    const Eigen::VectorXd Ut = U_ * tau;
-    const double E = iota_ + tau.dot(Ut);
+    // tau = P b0 + R b1 + g on this interval, so tau^T U tau is a quadratic in (b0, b1) whose
+    // coefficients (TermCoefficients) are fixed by the grid: computed once, in the constructor.
+    const TermCoefficients& k = terms_[static_cast<std::size_t>(i)];
+    const double E = iota_ + b0 * b0 * k.pp + 2.0 * b0 * b1 * k.pr + b1 * b1 * k.rr + 2.0 * b0 * k.pg + 2.0 * b1 * k.rg + k.gg;
     const double r0 = std::sqrt(b0), r1 = std::sqrt(b1), D = r0 + r1;
     const double f = twoDs * E / D;
     if (!gradient) return f;
     // An end at rest (b = 0) is no variable: its derivatives are never asked for, and 1/sqrt(0) is not taken.
     const double D0 = b0 > 0 ? 0.5 / r0 : 0.0, D1 = b1 > 0 ? 0.5 / r1 : 0.0;
-    const double E0 = 2.0 * P.dot(Ut), E1 = 2.0 * R.dot(Ut);
+    const double E0 = 2.0 * (b0 * k.pp + b1 * k.pr + k.pg), E1 = 2.0 * (b0 * k.pr + b1 * k.rr + k.rg);
     gradient[0] = twoDs * (E0 / D - E * D0 / (D * D));
     gradient[1] = twoDs * (E1 / D - E * D1 / (D * D));
     if (hessian) {
-        const Eigen::VectorXd UP = U_ * P, UR = U_ * R;
-        const double E00 = 2.0 * P.dot(UP), E01 = 2.0 * P.dot(UR), E11 = 2.0 * R.dot(UR);
+        const double E00 = 2.0 * k.pp, E01 = 2.0 * k.pr, E11 = 2.0 * k.rr;
         const double D00 = b0 > 0 ? -0.25 / (b0 * r0) : 0.0, D11 = b1 > 0 ? -0.25 / (b1 * r1) : 0.0;
         const double D2 = D * D, D3 = D2 * D;
         hessian[0] = twoDs * (E00 / D - 2.0 * E0 * D0 / D2 - E * D00 / D2 + 2.0 * E * D0 * D0 / D3);

@@ -60,6 +60,11 @@ private:
     {
         return grid_->intervalRows[static_cast<std::size_t>(rowInterval_[static_cast<std::size_t>(r)])][static_cast<std::size_t>(rowIndex_[static_cast<std::size_t>(r)])];
     }
+    /// tau^T U tau = b0^2 pp + 2 b0 b1 pr + b1^2 rr + 2 b0 pg + 2 b1 rg + gg on an interval (tau = P b0 + R b1 + g).
+    struct TermCoefficients {
+        double pp, pr, rr, pg, rg, gg;
+    };
+    std::vector<TermCoefficients> terms_;
     std::vector<int> rowInterval_, rowIndex_;  ///< per constraint row: its interval and its row there
     std::vector<JacobianEntry> jacobianStructure_, hessianStructure_;
 };

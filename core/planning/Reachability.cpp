@@ -1,10 +1,9 @@
 #include "planning/Reachability.h"
 
-#include "io/TextFormat.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace variplan {
 
@@ -88,16 +87,23 @@ ReachabilityResult timeOptimalByReachability(const PathTimingGrid& grid)
     };
     // Backward: the controllable sets, from the target at rest.
     for (int i = n - 2; i >= 0; --i) {
-        std::vector<HalfPlane> p = planes[static_cast<std::size_t>(i)];
+        // The interval's own half-planes and, for the projection only, the next knot's set.
+        std::vector<HalfPlane>& p = planes[static_cast<std::size_t>(i)];
         const double twoDs = 2.0 * grid.ds(i);
         p.push_back({twoDs, 1.0, r.controllableUpper[i + 1]});
         p.push_back({-twoDs, -1.0, -r.controllableLower[i + 1]});
         double lo = 0.0, hi = 0.0;
         projectOntoB(p, lo, hi);
-        if (emptyInterval(lo, hi))
-            return fail(i, format("no timing keeps every limit at path point %d (s = %.4f m): from there the path cannot be "
-                                  "followed to its end and stopped within the limits",
-                                  i, grid.joints.s[i]));
+        p.resize(p.size() - 2);
+        if (emptyInterval(lo, hi)) {
+            // The planning layer sits below io/ (and its format()): the message is put together here.
+            std::ostringstream text;
+            text.setf(std::ios::fixed);
+            text.precision(4);
+            text << "no timing keeps every limit at path point " << i << " (s = " << grid.joints.s[i]
+                 << " m): from there the path cannot be followed to its end and stopped within the limits";
+            return fail(i, text.str());
+        }
         r.controllableLower[i] = lo;
         r.controllableUpper[i] = std::max(lo, hi);
     }
@@ -119,7 +125,7 @@ ReachabilityResult timeOptimalByReachability(const PathTimingGrid& grid)
     r.b[n - 1] = 0.0;
     for (int i = 0; i < n; ++i)
         if (r.b[i] >= kUnboundedPathSpeed * (1 - 1e-12))
-            return fail(i, format("nothing bounds the path speed at path point %d: set a joint speed limit", i));
+            return fail(i, "nothing bounds the path speed at path point " + std::to_string(i) + ": set a joint speed limit");
     r.feasible = true;
     return r;
 }

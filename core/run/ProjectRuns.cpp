@@ -63,15 +63,21 @@ std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& pro
 }
 
 namespace {
+/// Cost, work and peak force of run.samples (cumulative columns: the last sample holds the totals).
+void summariseSamples(PlanRun& run)
+{
+    run.cost = run.samples.back().cost;
+    run.work = run.samples.back().work;
+    for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
+}
+
 /// The run's samples and what the summary reports of them, for run.result.z (solved or not).
 void describeTrajectory(const Project& project, const IkRun* ik, PlanRun& run)
 {
     const TimeEnergyProblem& problem = *run.problem;
     run.samples = problem.samples(run.result.z);
     run.travelTime = problem.travelTime(run.result.z);
-    run.cost = run.samples.back().cost;
-    run.work = run.samples.back().work;
-    for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
+    summariseSamples(run);
     if (project.robot == ProjectRobot::SerialArm) run.pathOffset = pathDeviation(project.arm.arm, ik->path, run.samples);
 }
 
@@ -104,9 +110,7 @@ PlanRun planAlongPath(const Project& project, PlannerKind solver, const IkRun& i
     run.result = timing->result;
     run.samples = timing->samples;
     run.travelTime = timing->travelTime;
-    run.cost = run.samples.back().cost;
-    run.work = run.samples.back().work;
-    for (const PlannedSample& s : run.samples) run.peakForce = std::max(run.peakForce, s.tau.cwiseAbs().maxCoeff());
+    summariseSamples(run);
     for (std::size_t i = 0; i < run.samples.size(); ++i)
         run.pathOffset = std::max(run.pathOffset, (forwardKinematics(project.arm.arm, run.samples[i].p) - ik.path.points[i]).norm());
     run.pathTiming = std::move(timing);
