@@ -43,6 +43,7 @@ add_library(variplan_core STATIC
   planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
   planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
   planning/ArmPlanningCase.h planning/ArmPlanningCase.cpp
+  planning/SmoothJointPath.h planning/SmoothJointPath.cpp
   planning/PathTimingGrid.h planning/PathTimingGrid.cpp
   planning/Reachability.h planning/Reachability.cpp
   planning/PathTimingProblem.h planning/PathTimingProblem.cpp

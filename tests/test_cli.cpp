@@ -152,7 +152,9 @@ private slots:
         const QString energy = dir.filePath("e.csv"), fastest = dir.filePath("f.csv");
         const Run e = cli({"plan", "seed000-circle", "--timing", "path", "--out", energy});
         QVERIFY2(e.code == 0, qPrintable(e.out + e.err));
-        QVERIFY(e.out.contains("timed along its IK path") && e.out.contains("path offset   1.00e-06 m"));
+        QVERIFY(e.out.contains("timed along its IK path"));
+        const double offset = e.out.mid(e.out.indexOf("path offset") + 11).trimmed().section(' ', 0, 0).toDouble();
+        QVERIFY2(offset > 0 && offset < 1e-12, qPrintable(e.out));  // on the path points to round-off
         const QStringList rows = QString::fromStdString(variplan::readFileText(energy.toStdString())).split('\n', Qt::SkipEmptyParts);
         QCOMPARE(rows.size(), 1001);
         QVERIFY(rows[0].startsWith("k,t,h,q1,q2,q3,qd1"));

@@ -10,6 +10,7 @@
 #include "path/PathShapes.h"
 #include "planning/ArmPathTiming.h"
 #include "planning/PathTimingProblem.h"
+#include "planning/SmoothJointPath.h"
 #include "run/ProjectRuns.h"
 
 #include <QtTest>
@@ -259,13 +260,56 @@ private slots:
                 QVERIFY(solved.status == PlanStatus::Optimal);
                 T[level] = pathTravelTime(*grid, p.profile(solved.z));
             }
-            // Measured: time-optimal 0.17 % from 1000 to 1999 knots (0.044 % from 1999 to 3997);
-            // time-energy 0.35 % (its energy term is a rectangle rule over the intervals).
-            const double bound = objective == PathObjective::TimeOptimal ? 2.5e-3 : 5e-3;
+            // The bound: less than 0.1 % from 1000 to 2000 points.
+            const double bound = 1e-3;
+            qInfo("%s: T %.9f s on %d knots, %.9f s on %d", toString(objective).c_str(), T[0], n, T[1], 2 * n - 1);
             QVERIFY2(std::abs(T[1] - T[0]) < bound * T[0], qPrintable(QString("%1: T %2 s on %3 knots, %4 s on %5")
                                                                          .arg(toString(objective).c_str()).arg(T[0], 0, 'g', 10)
                                                                          .arg(n).arg(T[1], 0, 'g', 10).arg(2 * n - 1)));
         }
+    }
+
+    void theIksSelfMotionNoiseIsSmoothedAwayOnThePath()
+    {
+        // The shipped circle's IK (the seed's descent, 1e-6 m tolerance) carries ~1e-5 rad of noise in
+        // its self-motion: third differences of 3e-5 rad where a smooth one has ~1e-8. Timed
+        // as solved, the torques jitter; smoothed and put back on the path, they do not, and the end
+        // effector sits on its path points to round-off.
+        SerialArm arm;
+        const SolvedPath c = shippedCircle(arm);
+        auto roughness = [](const Eigen::MatrixXd& q) {
+            double worst = 0.0;
+            for (Eigen::Index i = 3; i < q.cols(); ++i)
+                worst = std::max(worst, (q.col(i) - 3 * q.col(i - 1) + 3 * q.col(i - 2) - q.col(i - 3)).cwiseAbs().maxCoeff());
+            return worst;
+        };
+        const SmoothedJointPath smooth = smoothJointPathOnPath(arm, c.path, c.ik.joints, kJointPathSmoothing);
+        QVERIFY2(roughness(smooth.joints) < roughness(c.ik.joints) / 20,  // measured: 30x (2.7e-5 -> 9.0e-7 rad)
+                 qPrintable(QString("third differences %1 -> %2 rad").arg(roughness(c.ik.joints)).arg(roughness(smooth.joints))));
+        QVERIFY2(smooth.largestChange < 1e-4, qPrintable(QString::number(smooth.largestChange)));
+        QVERIFY2(smooth.largestError < 1e-12, qPrintable(QString::number(smooth.largestError)));
+        for (std::size_t i = 0; i < c.path.size(); i += 97)
+            QVERIFY((forwardKinematics(arm, smooth.joints.col(static_cast<Eigen::Index>(i))) - c.path.points[i]).norm() < 1e-12);
+        // Weight 0: the joints as given, only put back on the path (Newton's IK is on it to 1e-9 m already).
+        const SolvedPath newton = circle(arm, 1000);
+        const SmoothedJointPath same = smoothJointPathOnPath(arm, newton.path, newton.ik.joints, 0.0);
+        QVERIFY2(same.largestChange < 1e-8 && same.largestError < 1e-12, qPrintable(QString::number(same.largestChange)));
+        // Torques along the timed path: their second differences over the points, raw against smoothed.
+        PathTimingSettings s = settingsFor(arm, PathObjective::TimeEnergy, 100.0);
+        auto jitter = [](const PathTiming& t) {
+            double worst = 0.0;
+            for (std::size_t i = 2; i < t.samples.size(); ++i)
+                worst = std::max(worst, (t.samples[i].tau - 2 * t.samples[i - 1].tau + t.samples[i - 2].tau).cwiseAbs().maxCoeff());
+            return worst;
+        };
+        s.smoothing = 0.0;
+        const PathTiming raw = timeArmAlongPath(arm, c.path, c.ik, s);
+        s.smoothing = kJointPathSmoothing;
+        const PathTiming smoothed = timeArmAlongPath(arm, c.path, c.ik, s);
+        QVERIFY(raw.result.usable() && smoothed.result.usable());
+        QVERIFY2(jitter(smoothed) < jitter(raw) / 10,
+                 qPrintable(QString("torque second differences %1 -> %2 N m").arg(jitter(raw)).arg(jitter(smoothed))));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, smoothJointPathOnPath(arm, c.path, c.ik.joints, -1.0));
     }
 
     void limitsThatCannotBeMetNameThePathPoint()

@@ -31,7 +31,7 @@ PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const Trajec
     if (settings.U.rows() != arm.dof() || settings.U.cols() != arm.dof() || !(settings.U.minCoeff() >= 0))
         throw std::invalid_argument("u: the torque weight must be a non-negative dof x dof matrix");
     PathTiming timing;
-    timing.grid = std::make_shared<PathTimingGrid>(pathTimingGrid(arm, path, ik, settings.limits));
+    timing.grid = std::make_shared<PathTimingGrid>(pathTimingGrid(arm, path, ik, settings.limits, settings.smoothing));
     const PathTimingGrid& grid = *timing.grid;
     timing.timeOptimal = timeOptimalByReachability(grid);
     PlanResult& r = timing.result;

@@ -44,6 +44,8 @@ struct PathTimingSettings {
     Eigen::MatrixXd U;   ///< dof x dof, on the joint torques
     double iota = 1.0;   ///< time weight
     PathSolver solver = PathSolver::Barrier;
+    /// The Whittaker weight the IK's joints are smoothed with before timing (0: as solved; PathTimingGrid.h).
+    double smoothing = kJointPathSmoothing;
     IpoptOptions ipopt;
     /// The fraction of the time-optimal profile the convex solve starts from (0 < f < 1).
     double startFraction = 0.5;

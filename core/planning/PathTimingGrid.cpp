@@ -1,6 +1,7 @@
 #include "planning/PathTimingGrid.h"
 
 #include "dynamics/SerialArmDynamics.h"
+#include "planning/SmoothJointPath.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +22,7 @@ double pathRowViolation(const PathTimingGrid& grid, const Eigen::VectorXd& b)
 }
 
 PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathLimits& limits,
-                              PathDiscretisation scheme)
+                              double smoothing, PathDiscretisation scheme)
 {
     const std::size_t n = ik.size();
     if (n < 3) throw std::invalid_argument("timing along the path needs at least three path points");
@@ -39,7 +40,11 @@ PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const Traj
                                         " (a joint steps by " + std::to_string(step) + " rad): the path cannot be followed there without a reconfiguration");
     }
 
-    return pathTimingGrid(arm, s, ik.joints, limits, scheme);
+    const SmoothedJointPath smooth = smoothJointPathOnPath(arm, path, ik.joints, smoothing);
+    PathTimingGrid grid = pathTimingGrid(arm, s, smooth.joints, limits, scheme);
+    grid.smoothingChange = smooth.largestChange;
+    grid.smoothingError = smooth.largestError;
+    return grid;
 }
 
 namespace {

@@ -24,6 +24,13 @@
 
 namespace variplan {
 
+/// The Whittaker weight the IK's joints are smoothed with before timing (SmoothJointPath.h).
+inline constexpr double kJointPathSmoothing = 1e3;
+
+/// A joint step between consecutive path points larger than this (rad) is a change of IK branch,
+/// not a path: the arm would have to reconfigure there.
+inline constexpr double kMaxBranchStep = 1.5707963267948966;  // pi / 2
+
 /// lower <= a_coefficient a + b_coefficient b <= upper (lower may be -inf, upper +inf).
 struct PathRow {
     double aCoefficient = 0.0, bCoefficient = 0.0, lower = 0.0, upper = 0.0;
@@ -46,6 +53,9 @@ struct PathTimingGrid {
     /// b_j + theta 2 ds_j a_j has a coefficient p + theta 2 ds_j r).
     std::vector<std::vector<PathRow>> intervalRows;
     PathLimits limits;
+    /// The IK grid's joint smoothing (SmoothJointPath.h): its largest change of a joint (rad) and the
+    /// largest distance of the end effector from its path point afterwards (m); 0 for a given joint path.
+    double smoothingChange = 0.0, smoothingError = 0.0;
 
     int dof() const { return static_cast<int>(m.rows()); }
     int knots() const { return static_cast<int>(m.cols()); }
@@ -69,17 +79,15 @@ void forEachIntervalRow(const PathTimingGrid& grid, const Eigen::VectorXd& b, Vi
 double pathRowViolation(const PathTimingGrid& grid, const Eigen::VectorXd& b);
 
 /// The grid along the arm's solved IK path: knots at the path points in order (a closed path is
-/// timed from its first point to its last; the closing segment is not travelled). Throws
+/// timed from its first point to its last; the closing segment is not travelled), the joints
+/// smoothed with weight `smoothing` and put back on the path (SmoothJointPath.h; 0: as solved). Throws
 /// std::invalid_argument when a point is unsolved, two points coincide, or the IK changes branch
 /// between two points (a joint steps by more than kMaxBranchStep), naming the points.
 PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathLimits& limits,
-                              PathDiscretisation scheme = PathDiscretisation::Collocation);
+                              double smoothing = kJointPathSmoothing, PathDiscretisation scheme = PathDiscretisation::Collocation);
 /// The grid of any joint path: configurations q (dof x knots) at arc lengths s (m, increasing).
 PathTimingGrid pathTimingGrid(const SerialArm& arm, const Eigen::VectorXd& s, const Eigen::MatrixXd& q, const PathLimits& limits,
                               PathDiscretisation scheme = PathDiscretisation::Collocation);
 
-/// A joint step between consecutive path points larger than this (rad) is a change of IK branch,
-/// not a path: the arm would have to reconfigure there.
-inline constexpr double kMaxBranchStep = 1.5707963267948966;  // pi / 2
 
 }  // namespace variplan

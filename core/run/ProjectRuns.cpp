@@ -220,6 +220,8 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
                       toString(o.pathObjective).c_str(), o.torqueLimit,
                       o.maxJointSpeed > 0 ? format("%g rad/s", o.maxJointSpeed).c_str() : "(none)",
                       o.maxJointAcceleration > 0 ? format("%g rad/s^2", o.maxJointAcceleration).c_str() : "(none)", o.u, o.iota);
+        out += format("joint path    the IK's, smoothed (largest change %.2e rad) and put back on the path (%.1e m)\n",
+                      t.grid->smoothingChange, t.grid->smoothingError);
         if (t.timeOptimal.feasible)
             out += format("time-optimal  %.6f s by TOPP-RA reachability (the start and check of the solve)\n", pathTravelTime(*t.grid, t.timeOptimal.b));
     } else if (run.robot == ProjectRobot::SerialArm) {
