@@ -170,6 +170,13 @@ private slots:
         QVERIFY2(weak.out.contains("infeasible") && weak.out.contains("at path point"), qPrintable(weak.out));
         const Run bad = cli({"plan", "seed000-circle", "--timing", "along"});
         QVERIFY(bad.code != 0 && (bad.err + bad.out).contains("--timing"));
+        // A study over the torque limit along the path: one row per value, a higher limit never slower.
+        const Run study = cli({"study", "torque-limit", "seed000-circle", "--timing", "path", "--values", "60,100",
+                               "--out", dir.filePath("s.csv")});
+        QVERIFY2(study.code == 0 && study.out.contains("along the path"), qPrintable(study.out + study.err));
+        const QStringList srows = QString::fromStdString(variplan::readFileText(dir.filePath("s.csv").toStdString())).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(srows.size(), 3);
+        QVERIFY(srows[1].section(',', 2, 2).toDouble() > srows[2].section(',', 2, 2).toDouble());
         const Run pkm = cli({"plan", "seed001-line", "--timing", "path"});
         QVERIFY(pkm.code != 0 && (pkm.err + pkm.out).contains("serial-arm"));
     }

@@ -78,6 +78,35 @@ private slots:
         }
     }
 
+    void theArmAlongItsPathIsStudiedOverItsTorqueLimitAndTimeWeight()
+    {
+        // The drawn path timed for each value (the barrier method, no warm start along the path):
+        // identical for any thread count; a higher limit is never slower, and the fastest timing
+        // uses the limit fully until the time-energy trade-off stops asking for more.
+        Project base = loadProject("seed000-circle");
+        base.armPlanning.timing = ArmTiming::AlongPath;
+        StudyOptions o;
+        o.solver = PlannerKind::AugmentedLagrangian;
+        o.threads = 1;
+        const std::vector<double> limits{50.0, 70.0, 90.0};
+        const auto one = runProjectStudy(base, StudyParameter::TorqueLimit, limits, o);
+        o.threads = 2;
+        const auto two = runProjectStudy(base, StudyParameter::TorqueLimit, limits, o);
+        for (std::size_t i = 0; i < limits.size(); ++i) {
+            QCOMPARE(toString(one[i].status), std::string("optimal"));
+            QCOMPARE(two[i].objective, one[i].objective);  // bit-identical
+            QVERIFY(!one[i].warmStarted);
+            QVERIFY(one[i].maxForce <= limits[i] * (1 + 1e-9));
+            if (i > 0) QVERIFY(one[i].travelTime < one[i - 1].travelTime);
+        }
+        const auto pareto = runProjectStudy(base, StudyParameter::Iota, {0.1, 1.0, 10.0}, o);
+        QVERIFY(pareto[0].travelTime > pareto[1].travelTime && pareto[1].travelTime > pareto[2].travelTime);
+        QVERIFY(pareto[0].cost < pareto[1].cost && pareto[1].cost < pareto[2].cost);
+        // The PKM has no torque limit to study.
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 runPlanningStudy(seed001Case("seed001-line"), StudyParameter::TorqueLimit, {10.0}, true, 1));
+    }
+
     void badValuesAreRejected()
     {
         const PlanningCase base = seed001Case("seed001-line");

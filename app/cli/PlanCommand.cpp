@@ -1,5 +1,6 @@
 #include "cli/PlanCommand.h"
 
+#include "cli/ArmTimingFlags.h"
 #include "cli/CliError.h"
 #include "cli/ExitStatus.h"
 #include "cli/ResultFile.h"
@@ -54,22 +55,11 @@ void applyFlags(const QCommandLineParser& p, Project& project)
         if (p.isSet("u")) o.u = numberOption(p, "u");
         if (p.isSet("q")) o.q = numberOption(p, "q");
         if (p.isSet("iota")) o.iota = numberOption(p, "iota");
-        if (p.isSet("max-joint-speed")) o.maxJointSpeed = numberOption(p, "max-joint-speed");
-        if (p.isSet("max-joint-acceleration")) o.maxJointAcceleration = numberOption(p, "max-joint-acceleration");
-        if (p.isSet("timing")) try {
-            o.timing = armTimingFromString(p.value("timing").toStdString());
-        } catch (const std::invalid_argument& e) {
-            throw CliError(std::string("--timing: ") + e.what());
-        }
-        if (p.isSet("path-objective")) try {
-            o.pathObjective = pathObjectiveFromString(p.value("path-objective").toStdString());
-            if (!p.isSet("timing")) o.timing = ArmTiming::AlongPath;  // the objective only means something along the path
-        } catch (const std::invalid_argument& e) {
-            throw CliError(std::string("--path-objective: ") + e.what());
-        }
+        applyArmTimingFlags(p, o);
     } else if (project.robot == ProjectRobot::Hexapod) {
-        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit", "timing", "path-objective", "max-joint-speed", "max-joint-acceleration"})
+        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
             if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
+        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
         if (p.isSet("type2-condition")) throw CliError("--type2-condition: applies to the planar PKM only");
         HexapodPlanningCase& c = project.hexapod;
         c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
@@ -80,8 +70,9 @@ void applyFlags(const QCommandLineParser& p, Project& project)
         if (p.isSet("ee-mass")) c.hexapod.platformMass = numberOption(p, "ee-mass");
         if (p.isSet("delta-form")) c.settings.weights.deltaForm = deltaFormOption(p);
     } else {
-        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit", "timing", "path-objective", "max-joint-speed", "max-joint-acceleration"})
+        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
             if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
+        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
         PlanningCase& c = project.pkm;
         c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
         if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::Matrix2d::Identity();
@@ -158,17 +149,11 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
         {"passages", "Arm: intermediate IK configurations to pass (default 4).", "M"},
         {"passage-tolerance", "Arm: tolerance on each passage configuration, rad (default 1e-3).", "RAD"},
         {"torque-limit", "Arm: joint torque limit, N m (default 100).", "NM"},
-        {"timing", "Arm: passages (a joint-space motion through --passages IK configurations, default) or path (the IK\n"
-                   "path itself timed: the end effector stays on it; al = VariPlan's barrier method, ipopt = Ipopt, on the\n"
-                   "convex time-energy problem).", "passages|path"},
-        {"path-objective", "Arm along the path (implies --timing path): time-energy (min sum h (iota + tau^T U tau), default)\n"
-                           "or time-optimal (min T).", "time-energy|time-optimal"},
-        {"max-joint-speed", "Arm: bound on every joint's speed, rad/s (default 0: none).", "RAD_S"},
-        {"max-joint-acceleration", "Arm: bound on every joint's acceleration, rad/s^2 (default 0: none).", "RAD_S2"},
         {"history", "Print the AL's convergence history (one row per outer iteration)."},
         {"initial", "Write the kinematic initial solution (the trapezoidal profile of Fig. 7) as the plan CSV instead of\n"
                     "optimising: the starting point, to plot beside the optimum."},
     });
+    p.addOptions(armTimingOptions());
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage, seed001-hexapod or a file)");
@@ -183,9 +168,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     if (!issues.ok()) throw CliError("plan: " + issues.text());
     request.initial = p.isSet("initial");
     request.history = p.isSet("history");
-    const bool arm = project.robot == ProjectRobot::SerialArm;
-    const std::string scenarioName = arm ? project.arm.name : project.robot == ProjectRobot::Hexapod ? project.hexapod.name : project.pkm.name;
-    request.out = p.isSet("out") ? p.value("out").toStdString() : scenarioName + (request.initial ? "-initial.csv" : "-plan.csv");
+    request.out = p.isSet("out") ? p.value("out").toStdString() : activeCaseName(project) + (request.initial ? "-initial.csv" : "-plan.csv");
     return request;
 }
 

@@ -1,5 +1,6 @@
 #include "cli/StudyCommand.h"
 
+#include "cli/ArmTimingFlags.h"
 #include "cli/CliError.h"
 #include "cli/ExitStatus.h"
 #include "cli/OptionValues.h"
@@ -19,39 +20,48 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(
-        "Parameter study of seed 001's planning as parallel jobs (one solve per value; identical results for any\n"
-        "thread count). PARAMETER: iota (the time-energy Pareto front), ee-mass, leg-mass or slider-mass.");
+        "Parameter study of a planning problem as parallel jobs (one solve per value; identical results for any\n"
+        "thread count). PARAMETER: iota (the time-energy Pareto front), ee-mass (the arm: its payload), leg-mass,\n"
+        "slider-mass (the planar PKM), torque-limit (the arm). SCENARIO: a built-in planning scenario\n"
+        "(seed001-line, seed001-passage, seed001-hexapod, seed000-circle, ...) or a project or scenario file.");
     p.addHelpOption();
     p.addPositionalArgument("study", "The command.");
-    p.addPositionalArgument("PARAMETER", "iota, ee-mass, leg-mass or slider-mass.");
-    p.addPositionalArgument("SCENARIO", "seed001-line or seed001-passage.");
-    p.addOptions({{"values", "Comma-separated values (default iota: 0.01,0.03,0.1,0.3,1,3,10; masses: 10,20,30,40).", "LIST"},
+    p.addPositionalArgument("PARAMETER", "iota, ee-mass, leg-mass, slider-mass or torque-limit.");
+    p.addPositionalArgument("SCENARIO", "A built-in planning scenario or a file.");
+    p.addOptions({{"values", "Comma-separated values (default iota: 0.01,0.03,0.1,0.3,1,3,10; masses: 10,20,30,40;\n"
+                             "torque-limit: 60,80,100,120,140).", "LIST"},
                   {"solver", "ipopt (default) or al.", "SOLVER"},
                   {"intervals", "Sampling intervals N (default 30).", "N"},
                   {"threads", "Parallel jobs (0 = one per core).", "N"},
                   {"cold-start", "AL: start every value from the kinematic initial solution (default: from the previous value's "
                                  "plan, in chains of 4 consecutive values run in parallel; results do not depend on --threads)."},
                   {"out", "Also write the table as CSV.", "FILE"}});
+    p.addOptions(armTimingOptions());
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 3) throw CliError("study: expected PARAMETER and SCENARIO (see variplan-cli study --help)");
     StudyRequest request;
     StudyParameter& parameter = request.parameter;
-    PlanningCase& base = request.base;
+    Project& base = request.base;
     try {
         parameter = studyParameterFromString(pos[1].toStdString());
-        base = seed001Case(pos[2].toStdString());
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
+    base = loadProject(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
+    if (base.robot == ProjectRobot::SerialArm) applyArmTimingFlags(p, base.armPlanning);
+    else if (anyArmTimingFlag(p))
+        throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
     std::vector<double>& values = request.values;
-    values = parameter == StudyParameter::Iota ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
-                                                                    : std::vector<double>{10, 20, 30, 40};
+    values = parameter == StudyParameter::Iota          ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
+             : parameter == StudyParameter::TorqueLimit ? std::vector<double>{60, 80, 100, 120, 140}
+                                                        : std::vector<double>{10, 20, 30, 40};
     if (p.isSet("values")) {
         values.clear();
         for (const QString& v : p.value("values").split(',')) {
-            double x = 0.0;
-            if (!parseDouble(v.toStdString(), x) || !std::isfinite(x))
+            bool ok = false;
+            const double x = v.toDouble(&ok);
+            if (!ok || !std::isfinite(x))
                 throw CliError("--values: '" + v.toStdString() + "' is not a number");
             values.push_back(x);
         }
@@ -62,7 +72,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
     if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
     request.ipopt = solver == "ipopt";
-    base.settings.intervals = integerOption(p, "intervals", 2, 100000, base.settings.intervals);
+    activeIntervals(base) = integerOption(p, "intervals", 2, 100000, activeIntervals(base));
     request.threads = integerOption(p, "threads", 0, 1024, 0);
     request.warmStart = !p.isSet("cold-start");
     if (p.isSet("out")) request.out = p.value("out").toStdString();
@@ -72,26 +82,34 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
 int executeStudy(const StudyRequest& request)
 {
     const StudyParameter parameter = request.parameter;
-    const PlanningCase& base = request.base;
+    const Project& base = request.base;
     std::vector<StudyPoint> points;
+    StudyOptions options;
+    options.solver = request.ipopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
+    options.threads = request.threads;
+    options.warmStart = request.warmStart;
     try {
-        points = runPlanningStudy(base, parameter, request.values, request.ipopt, request.threads, request.warmStart);
+        points = runProjectStudy(base, parameter, request.values, options);
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", "max |tau| N", "violation", "iterations", "inner"});
+    const bool alongPath = base.robot == ProjectRobot::SerialArm && base.armPlanning.timing == ArmTiming::AlongPath;
+    const bool inner = !request.ipopt && !alongPath;  // the AL's inner iterations (along the path: the barrier's Newton steps)
+    const char* force = base.robot == ProjectRobot::SerialArm ? "max |tau| N m" : "max |tau| N";
+    TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
     std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
     for (const StudyPoint& pt : points) {
         t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.cost), format("%.3f", pt.work),
                   format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
-                  std::to_string(pt.iterations), request.ipopt ? "" : std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "")});
+                  std::to_string(pt.iterations), inner ? std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "") : ""});
         csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," +
                formatDouble(pt.cost) + "," + formatDouble(pt.work) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
                formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "," +
                std::to_string(pt.innerIterations) + "\n";
     }
-    std::cout << "Study of " << toString(parameter) << " on " << base.name << " (N = " << base.settings.intervals
-              << ", solver " << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
+    const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(activeIntervals(base));
+    std::cout << "Study of " << toString(parameter) << " on " << activeCaseName(base) << " (" << grid << ", solver "
+              << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
     if (!request.out.empty()) writeFileAtomically(request.out, csv);
     // Like solve and plan: a study whose points did not all succeed exits 1, and says so.
     const auto failed = std::count_if(points.begin(), points.end(), [](const StudyPoint& pt) {

@@ -14,7 +14,7 @@ namespace variplan::cli {
 /// What a study command line asks for, checked.
 struct StudyRequest {
     StudyParameter parameter = StudyParameter::Iota;
-    PlanningCase base;            ///< the built-in case with --intervals applied
+    Project base;                 ///< the scenario or project with --intervals and the arm's timing flags applied
     std::vector<double> values;   ///< finite numbers (the study checks their count and range)
     bool ipopt = true;            ///< --solver ipopt (default) or al
     int threads = 0;

@@ -167,6 +167,31 @@ std::string toString(ProjectRobot r)
 {
     return r == ProjectRobot::SerialArm ? "serial-arm" : r == ProjectRobot::Pkm ? "planar-pkm" : "gough-stewart";
 }
+std::string activeCaseName(const Project& p)
+{
+    switch (p.robot) {
+    case ProjectRobot::SerialArm: return p.arm.name;
+    case ProjectRobot::Pkm: return p.pkm.name;
+    case ProjectRobot::Hexapod: return p.hexapod.name;
+    }
+    return p.arm.name;
+}
+
+int& activeIntervals(Project& p)
+{
+    switch (p.robot) {
+    case ProjectRobot::SerialArm: return p.armPlanning.intervals;
+    case ProjectRobot::Pkm: return p.pkm.settings.intervals;
+    case ProjectRobot::Hexapod: return p.hexapod.settings.intervals;
+    }
+    return p.armPlanning.intervals;
+}
+
+int activeIntervals(const Project& p)
+{
+    return activeIntervals(const_cast<Project&>(p));  // the same field, read only
+}
+
 std::string toString(PlannerKind k) { return k == PlannerKind::AugmentedLagrangian ? "al" : "ipopt"; }
 PlannerKind plannerKindFromString(const std::string& name)
 {

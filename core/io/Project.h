@@ -73,6 +73,13 @@ struct Project {
     static Project fromHexapodCase(const HexapodPlanningCase& c);
 };
 
+/// The name of the active robot's case (the arm's scenario, the PKM's or the hexapod's case).
+std::string activeCaseName(const Project& project);
+/// The active robot's number of planning intervals N (the arm's joint-space plan; along its path
+/// the path points are the grid).
+int& activeIntervals(Project& project);
+int activeIntervals(const Project& project);
+
 /// Every problem of the project at once, keyed by JSON path ("arm.robot.links[1].length",
 /// "pkm.robot.L", "planner.al.initial_penalty"); only the active robot's sections are checked.
 ValidationReport validateProject(const Project& project);

@@ -9,9 +9,10 @@ namespace variplan {
 
 StudyParameter studyParameterFromString(const std::string& name)
 {
-    for (auto p : {StudyParameter::Iota, StudyParameter::EndEffectorMass, StudyParameter::LegMass, StudyParameter::SliderMass})
+    for (auto p : {StudyParameter::Iota, StudyParameter::EndEffectorMass, StudyParameter::LegMass, StudyParameter::SliderMass,
+                   StudyParameter::TorqueLimit})
         if (toString(p) == name) return p;
-    throw std::invalid_argument("unknown study parameter '" + name + "' (iota, ee-mass, leg-mass, slider-mass)");
+    throw std::invalid_argument("unknown study parameter '" + name + "' (iota, ee-mass, leg-mass, slider-mass, torque-limit)");
 }
 
 std::string toString(StudyParameter p)
@@ -21,6 +22,7 @@ std::string toString(StudyParameter p)
     case StudyParameter::EndEffectorMass: return "ee-mass";
     case StudyParameter::LegMass: return "leg-mass";
     case StudyParameter::SliderMass: return "slider-mass";
+    case StudyParameter::TorqueLimit: return "torque-limit";
     }
     return "iota";
 }
@@ -36,6 +38,7 @@ void applyParameter(Project& p, StudyParameter parameter, double v)
         case StudyParameter::LegMass:
         case StudyParameter::SliderMass:
             throw std::invalid_argument("study parameter " + toString(parameter) + " applies to the planar PKM only");
+        case StudyParameter::TorqueLimit: break;
         }
     }
     switch (parameter) {
@@ -45,6 +48,10 @@ void applyParameter(Project& p, StudyParameter parameter, double v)
     case StudyParameter::SliderMass:
         if (arm) throw std::invalid_argument("study parameter " + toString(parameter) + " applies to the PKM only");
         (parameter == StudyParameter::LegMass ? p.pkm.pkm.legMass : p.pkm.pkm.sliderMass) = v;
+        return;
+    case StudyParameter::TorqueLimit:
+        if (!arm) throw std::invalid_argument("study parameter torque-limit applies to the serial arm only");
+        p.armPlanning.torqueLimit = v;
         return;
     }
 }
@@ -81,7 +88,7 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         pt.maxForce = run.peakForce;
         pt.iterations = run.result.iterations;
         pt.innerIterations = run.result.innerIterations;
-        pt.warmStarted = warm != nullptr;
+        pt.warmStarted = run.warmStarted;  // runPlan's word: along the arm's path there is no warm start
         pt.history = run.result.history;
         return std::make_pair(pt, run.succeeded() ? run.result.z : Eigen::VectorXd());
     };

@@ -33,7 +33,7 @@ struct StudyPoint {
     std::vector<OuterIterationRecord> history;  ///< AL: T, cost and work per outer iteration (empty for Ipopt)
 };
 
-enum class StudyParameter { Iota, EndEffectorMass, LegMass, SliderMass };
+enum class StudyParameter { Iota, EndEffectorMass, LegMass, SliderMass, TorqueLimit };
 StudyParameter studyParameterFromString(const std::string& name);  ///< "iota", "ee-mass", ... ; throws
 std::string toString(StudyParameter p);
 
@@ -57,8 +57,8 @@ inline constexpr int kWarmStartChain = 4;
 /// The most values one study takes: each is a whole plan (a --values list of 10^6 was 10^6 solves).
 inline constexpr std::size_t kMaxStudyValues = 1000;
 
-/// Solves the project once per value of the parameter (the arm takes iota and ee-mass, which is
-/// its payload; leg-mass and slider-mass are the PKM's). The arm is planned along `ik` (null: its
+/// Solves the project once per value of the parameter (the arm takes iota, ee-mass, which is
+/// its payload, and torque-limit; leg-mass and slider-mass are the PKM's). The arm is planned along `ik` (null: its
 /// IK is solved once here). Every variant is validated first: throws std::invalid_argument with
 /// the fields named (and for no values or more than kMaxStudyValues). Points not reached after a cancel keep status Failed and parameter 0.
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
