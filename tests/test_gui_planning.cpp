@@ -245,7 +245,7 @@ private slots:
         QVERIFY(run && run->succeeded() && run->alongPath());
         QVERIFY2(run->pathOffset < 1e-5, qPrintable(QString::number(run->pathOffset)));
         QCOMPARE(run->samples.size(), w.document().project().arm.pathSpec.count);
-        auto* speed = w.plots().panel("Sampling periods");
+        auto* speed = w.plots().panel("Timing");
         QCOMPARE(speed->pointCount(0), static_cast<int>(run->samples.size()));
         QVERIFY(speed->plot()->xAxis->label().contains("path length"));
         for (int i : {100, 500})
@@ -261,6 +261,14 @@ private slots:
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
         // The choice is kept in the project file.
         QVERIFY(loadProject(project.toStdString()).armPlanning.timing == ArmTiming::AlongPath);
+        // F9 along the path: the Pareto front over iota and the sensitivity to the torque limit,
+        // its axis saying so; a higher limit is never slower.
+        QVERIFY(runAndWait(w, "study"));
+        auto* sensitivity = w.plots().panel("Sensitivity");
+        QVERIFY2(sensitivity->plot()->xAxis->label().contains("torque limit"), qPrintable(sensitivity->plot()->xAxis->label()));
+        QCOMPARE(sensitivity->pointCount(1), 6);
+        for (int i = 1; i < 6; ++i) QVERIFY(sensitivity->value(1, i) <= sensitivity->value(1, i - 1));
+        QCOMPARE(w.plots().panel("Pareto front")->pointCount(0), 8);
         w.document().markSaved();
     }
 };

@@ -293,8 +293,8 @@ void MainWindow::buildActions()
         plots_.beginSpeedUp(QString::fromStdString(doc_.project().arm.name));
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });
-    add(run, "study", tr("Run s&tudy (iota, mass)"), QKeySequence(tr("F9")), [this] {
-        plots_.beginStudy();
+    add(run, "study", tr("Run s&tudy (ι and a sensitivity)"), QKeySequence(tr("F9")), [this] {
+        plots_.beginStudy(RunController::studiesOf(doc_.project()).back().axis);
         runs_.startStudy(doc_.project(), doc_.project().robot == ProjectRobot::SerialArm ? ik_ : nullptr);
     });
     add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] { replay_->start(ik_); });

@@ -27,21 +27,21 @@ PlotBoard::PlotBoard()
     add("Joint angles", "path point", "joint angle [deg]");
     add("Torques", "time [s]", "actuator force / torque [N, N m]");
     add("Power and energy", "time [s]", "power [W]");
-    add("Sampling periods", "interval k", "h_k [ms]");
+    add("Timing", "interval k", "h_k [ms]");
     add("Leg lengths", "time [s]", "leg length [mm]");
     add("Manipulability", "path point", "manipulability");
     add("AL convergence", "iteration (AL: inner iterations, DDP or L-BFGS; Ipopt: its iterations)", "objective");
     add("Speed-up", "workers", "speed-up");
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");
-    add("Mass sensitivity", "mass [kg]", "actuator work [J]");
+    add("Sensitivity", "mass [kg]", "actuator work [J]");
     panel("Power and energy")->setRightAxisTitle("cumulative work [J]");
     panel("Error and iterations")->setRightAxisTitle("iterations");
     panel("AL convergence")->setRightAxisTitle("max violation");
     panel("AL convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
     panel("AL convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     panel("Speed-up")->setRightAxisTitle("efficiency");
-    panel("Mass sensitivity")->setRightAxisTitle("travel time T [s]");
+    panel("Sensitivity")->setRightAxisTitle("travel time T [s]");
     QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
 }
 
@@ -316,7 +316,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
     pe->graph(1, QString("cumulative work (%1): %2 J").arg(solver).arg(run.work, 0, 'f', 2), colour(3), true);
     pe->setData(0, t, power);
     pe->setData(1, t, work);
-    auto* hp = panel("Sampling periods");
+    auto* hp = panel("Timing");
     hp->clearAll();
     if (run.alongPath()) {
         // Along the path: the path speed s-dot over the path length, under the maximum velocity
@@ -405,7 +405,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         mp->setData(3, {0.0, tEnd}, {project.pkm.settings.type2Margin, project.pkm.settings.type2Margin});
     }
     const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
-    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) {
+    for (const char* name : {"Torques", "Power and energy", "Timing"}) {
         panel(name)->setNote(note);
         panel(name)->refresh();
     }
@@ -414,7 +414,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
 
 void PlotBoard::setPlanStale(bool stale)
 {
-    for (const char* name : {"Torques", "Power and energy", "Sampling periods"}) {
+    for (const char* name : {"Torques", "Power and energy", "Timing"}) {
         auto* p = panel(name);
         if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the set-up changed since this plan") : QString());
         p->replot();
@@ -477,11 +477,12 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     p->plot()->xAxis->setRange(0.5, std::max(4, maxP) + 0.5);
 }
 
-void PlotBoard::beginStudy()
+void PlotBoard::beginStudy(const QString& sensitivityAxis)
 {
     study_.clear();
     panel("Pareto front")->clearAll();
-    panel("Mass sensitivity")->clearAll();
+    panel("Sensitivity")->clearAll();
+    panel("Sensitivity")->plot()->xAxis->setLabel(sensitivityAxis);
 }
 
 void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
@@ -502,7 +503,7 @@ void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
     p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
     p->setData(0, pt, pw);
     p->refresh();
-    auto* m = panel("Mass sensitivity");
+    auto* m = panel("Sensitivity");
     m->graph(0, "work", colour(3));
     m->graph(1, "travel time", colour(0), true);
     m->setData(0, mm, mw);

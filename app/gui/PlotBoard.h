@@ -38,7 +38,8 @@ public:
     void showPlan(const PlanRun& run, const Project& project);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
-    void beginStudy();
+    /// sensitivityAxis: the second study's parameter, with its unit (RunController::studiesOf).
+    void beginStudy(const QString& sensitivityAxis);
     void addStudySamples(const std::vector<StudySample>& samples);
     /// Marks the planning plots as stale (the set-up changed since).
     void setPlanStale(bool stale);

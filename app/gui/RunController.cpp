@@ -245,24 +245,35 @@ void RunController::startSpeedUp(const Project& project, int maxThreads, int rep
     });
 }
 
+std::vector<RunController::Study> RunController::studiesOf(const Project& project)
+{
+    std::vector<Study> out{{StudyParameter::Iota, {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}, tr("time weight ι [1/s]")}};
+    switch (project.robot) {
+    case ProjectRobot::SerialArm:
+        if (project.armPlanning.timing == ArmTiming::AlongPath)
+            out.push_back({StudyParameter::TorqueLimit, {50.0, 60.0, 80.0, 100.0, 120.0, 150.0}, tr("joint torque limit [N m]")});
+        else  // the arm's payload range is 0 .. 4 kg
+            out.push_back({StudyParameter::EndEffectorMass, {0.0, 0.5, 1.0, 2.0, 3.0, 4.0}, tr("payload mass [kg]")});
+        break;
+    case ProjectRobot::Pkm: out.push_back({StudyParameter::EndEffectorMass, {5.0, 10.0, 20.0, 30.0, 40.0}, tr("end-effector mass [kg]")}); break;
+    case ProjectRobot::Hexapod: out.push_back({StudyParameter::EndEffectorMass, {5.0, 10.0, 20.0, 30.0, 40.0}, tr("platform mass [kg]")}); break;
+    }
+    return out;
+}
+
 void RunController::startStudy(const Project& project, std::shared_ptr<const IkRun> ik)
 {
-    launch(Kind::Study, tr("Running the time-weight and mass studies (Ipopt)"), [this, project, ik](int gen, const CancelToken& cancel) {
-        const bool arm = project.robot == ProjectRobot::SerialArm;
-        // The arm's payload range is 0 .. 4 kg, the PKM's end-effector mass 5 .. 40 kg.
-        const std::vector<std::pair<StudyParameter, std::vector<double>>> studies{
-            {StudyParameter::Iota, {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
-            {StudyParameter::EndEffectorMass, arm ? std::vector<double>{0.0, 0.5, 1.0, 2.0, 3.0, 4.0}
-                                                  : std::vector<double>{5.0, 10.0, 20.0, 30.0, 40.0}}};
-        for (const auto& [parameter, values] : studies) {
+    const std::vector<Study> studies = studiesOf(project);
+    launch(Kind::Study, tr("Running the studies (Ipopt): ι, then %1").arg(studies.back().axis), [this, project, ik, studies](int gen, const CancelToken& cancel) {
+        for (const Study& study : studies) {
             StudyOptions o;
             o.solver = PlannerKind::Ipopt;
             o.cancel = &cancel;
-            o.done = [this, gen, parameter = parameter](int, const StudyPoint& pt) {
+            o.done = [this, gen, parameter = study.parameter](int, const StudyPoint& pt) {
                 std::lock_guard lock(feed_.mutex);
                 if (feed_.generation == gen) feed_.study.push_back({parameter, pt});
             };
-            runProjectStudy(project, parameter, values, o, ik.get());
+            runProjectStudy(project, study.parameter, study.values, o, ik.get());
         }
     });
 }

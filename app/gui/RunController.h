@@ -66,7 +66,16 @@ public:
     void startCompare(const Project& project, std::shared_ptr<const IkRun> ik);
     /// Seed 000's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.
     void startSpeedUp(const Project& project, int maxThreads, int repeats);
-    /// The time weight iota swept (time-energy Pareto front), then the payload / EE mass.
+    /// The window's studies of a project, in order: the time weight iota swept (the time-energy
+    /// Pareto front), then one sensitivity: the arm along its path to its torque limit, otherwise to
+    /// the payload / end-effector / platform mass.
+    struct Study {
+        StudyParameter parameter;
+        std::vector<double> values;
+        QString axis;  ///< the sensitivity plot's x axis, with its unit
+    };
+    static std::vector<Study> studiesOf(const Project& project);
+    /// Runs studiesOf(project) with Ipopt.
     void startStudy(const Project& project, std::shared_ptr<const IkRun> ik);
     void cancel();
     bool isRunning() const { return running_; }

@@ -66,10 +66,11 @@ int writeScreenshots(const QString& directory)
         failures += ok ? 0 : 1;
     }
     // Arm timed along its path (time-energy, the barrier method): its path speed under the velocity
-    // limit curve and its torques at their limits; then back to the passages for the rest.
+    // limit curve, its torques at their limits, its studies; then back to the passages for the rest.
     w.document().edit("Plan along the path", [](Project& p) { p.armPlanning.timing = ArmTiming::AlongPath; });
     runAndWait(w, "planAl");
-    for (const char* panel : {"Sampling periods", "Torques", "Power and energy"}) {
+    runAndWait(w, "study");  // along the path: iota and the torque limit
+    for (const char* panel : {"Timing", "Torques", "Power and energy", "Pareto front", "Sensitivity"}) {
         const QString file = QDir(directory).filePath("plot-arm-along-path-" + fileName(panel) + ".png");
         const bool ok = w.plots().panel(panel)->exportPng(file, 900, 600);
         std::printf("%s %s\n", ok ? "wrote" : "FAILED", qPrintable(file));
