@@ -7,6 +7,8 @@
 #include "run/ProjectRuns.h"
 
 #include <QDir>
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <qcustomplot.h>
@@ -56,6 +58,27 @@ bool pkmFigures(const QString& base, const QString& what, const std::vector<Plan
     ok &= savePlot(base + "-energy.png", "Actuator work (" + what + ")", "time [s]", "work [J]", {work});
     return ok;
 }
+/// The arm timed along its path: its path speed under the velocity limit curve and TOPP-RA's
+/// time-optimal profile, and its joint torques over time.
+bool pathTimingFigures(const QString& base, const PlanRun& run)
+{
+    const PathTiming& t = *run.pathTiming;
+    Series speed("path speed"), limit("velocity limit curve"), fastest("time-optimal (TOPP-RA)");
+    for (int i = 0; i < t.grid->knots(); ++i) {
+        const double s = t.grid->joints.s[i];
+        speed.x << s; speed.y << std::sqrt(std::max(run.result.z[i], 0.0));
+        if (std::isfinite(t.timeOptimal.maximumVelocity[i])) { limit.x << s; limit.y << std::sqrt(t.timeOptimal.maximumVelocity[i]); }
+        if (t.timeOptimal.feasible) { fastest.x << s; fastest.y << std::sqrt(std::max(t.timeOptimal.b[i], 0.0)); }
+    }
+    std::vector<Series> torques;
+    for (int j = 0; j < t.grid->dof(); ++j) {
+        torques.emplace_back(QString("tau%1").arg(j + 1));
+        for (const PlannedSample& p : run.samples) { torques.back().x << p.t; torques.back().y << p.tau[j]; }
+    }
+    bool ok = savePlot(base + "-path-speed.png", "Path speed along the path", "path length s [m]", "path speed [m/s]", {speed, limit, fastest});
+    ok &= savePlot(base + "-torques.png", "Joint torques along the path", "time [s]", "torque [N m]", torques);
+    return ok;
+}
 }  // namespace
 
 int runBatchJob(const QString& directory)
@@ -102,8 +125,9 @@ int runBatchJob(const QString& directory)
         writeFileAtomically(path(QString::fromStdString(tag + "-summary.txt")), planSummaryText(p, run, nullptr));
         std::printf("== %s: %s\n", tag.c_str(), planStatusLine(run).c_str());
         ok &= run.succeeded();
+        const QString base = out.filePath(QString::fromStdString(tag));
+        if (run.alongPath()) ok &= pathTimingFigures(base, run);
         if (figures) {
-            const QString base = out.filePath(QString::fromStdString(tag));
             ok &= pkmFigures(base + "-optimum", "optimum", run.samples);
             ok &= pkmFigures(base + "-initial", "initial trapezoidal solution", run.problem->samples(run.problem->initialPoint()));
         }
@@ -112,6 +136,11 @@ int runBatchJob(const QString& directory)
         for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::AugmentedLagrangian})
             plan(Project::fromPlanningCase(seed001Case(c)), solver, std::string(c) + "-" + toString(solver), std::string(c) == "seed001-line");
     plan(Project::fromScenario(loadScenario("seed000-circle")), PlannerKind::Ipopt, "seed000-circle-arm-ipopt", false);
+    // The circle's own timing (the end effector on the path): VariPlan's barrier method and Ipopt.
+    Project along = Project::fromScenario(loadScenario("seed000-circle"));
+    along.armPlanning.timing = ArmTiming::AlongPath;
+    for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt})
+        plan(along, solver, "seed000-circle-along-path-" + toString(solver), false);
     std::printf("== CSVs, summaries and plot PNGs in %s\n", qPrintable(out.absolutePath()));
     return ok ? 0 : 1;
 }

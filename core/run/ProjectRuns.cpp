@@ -197,6 +197,12 @@ PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
     return run;
 }
 
+std::string solverLabel(const PlanRun& run)
+{
+    // Along the arm's path the AL's place is VariPlan's barrier method (runPlan).
+    return run.alongPath() && run.solver == PlannerKind::AugmentedLagrangian ? "barrier" : toString(run.solver);
+}
+
 std::string planCsvText(const Project& project, const PlanRun& run)
 {
     if (run.robot == ProjectRobot::Pkm)
@@ -209,7 +215,7 @@ std::string planCsvText(const Project& project, const PlanRun& run)
 std::string planSummaryText(const Project& project, const PlanRun& run, const IkRun* ik)
 {
     const PlanResult& r = run.result;
-    const std::string solver = toString(run.solver);
+    const std::string solver = solverLabel(run);
     std::string out;
     if (run.alongPath()) {
         const ArmPlanningOptions& o = project.armPlanning;
@@ -276,7 +282,7 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
 std::string planStatusLine(const PlanRun& run)
 {
     // A plan that did not succeed says why (the solver's message: "non-finite force Hessian at stage 3 ...").
-    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s%s", toString(run.solver).c_str(),
+    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s%s", solverLabel(run).c_str(),
                   toString(run.result.status).c_str(), run.travelTime, run.work, run.cost,
                   std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds,
                   run.warmStarted ? format(" (warm start, %d inner iterations)", run.result.innerIterations).c_str() : "",

@@ -78,6 +78,8 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nu
 /// be exported as a plan CSV and plotted beside the optimum. For the arm, `ik` is the solved path.
 PlanRun initialSolutionRun(const Project& project, const IkRun* ik = nullptr);
 
+/// The solver as the user chose it, by what ran: "al", "ipopt", or "barrier" (the arm along its path with "al").
+std::string solverLabel(const PlanRun& run);
 /// The plan CSV of the run (see io/PlanCsv.h for the columns), byte-identical to the CLI's.
 std::string planCsvText(const Project& project, const PlanRun& run);
 /// Human-readable summary (several lines), as `variplan-cli plan` prints it.
