@@ -165,6 +165,12 @@ private slots:
             return summary.mid(at + 11).trimmed().section(' ', 0, 0).toDouble();
         };
         QVERIFY2(travel(f.out) > 0 && travel(f.out) < travel(e.out), qPrintable(f.out));
+        // The fast mode: TOPP-RA's profile alone, never faster than the optimum and within 0.1 % of it.
+        const Run fast = cli({"plan", "seed000-circle", "--reachability-only", "--out", dir.filePath("r.csv")});
+        QVERIFY2(fast.code == 0 && fast.out.contains("solver        topp-ra"), qPrintable(fast.out + fast.err));
+        QVERIFY(travel(fast.out) >= travel(f.out) && travel(fast.out) < 1.001 * travel(f.out));
+        const Run mixed = cli({"plan", "seed000-circle", "--path-objective", "time-energy", "--reachability-only"});
+        QVERIFY(mixed.code == 2 && mixed.err.contains("reachability_only"));
         const Run weak = cli({"plan", "seed000-circle", "--timing", "path", "--torque-limit", "10", "--out", dir.filePath("w.csv")});
         QCOMPARE(weak.code, 1);
         QVERIFY2(weak.out.contains("infeasible") && weak.out.contains("at path point"), qPrintable(weak.out));

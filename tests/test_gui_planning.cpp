@@ -12,6 +12,7 @@
 #include "run/ProjectRuns.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLineEdit>
 #include <QProcess>
@@ -235,10 +236,20 @@ private slots:
         w.resize(1400, 900);
         w.show();
         auto* timing = w.findChild<QComboBox*>("armTiming");
-        QVERIFY(timing && timing->isVisible());
+        auto* objective = w.findChild<QComboBox*>("armPathObjective");
+        auto* fast = w.findChild<QCheckBox*>("armReachabilityOnly");
+        QVERIFY(timing && timing->isVisible() && objective && fast);
+        QVERIFY(!objective->isEnabled() && !fast->isEnabled());  // through passages: the path timing's choices are greyed out
         timing->setCurrentIndex(1);
         emit timing->activated(1);
         QVERIFY(w.document().project().armPlanning.timing == ArmTiming::AlongPath);
+        QVERIFY(objective->isEnabled() && !fast->isEnabled());  // the fast mode is time-optimal only
+        objective->setCurrentIndex(1);
+        emit objective->activated(1);
+        QVERIFY(fast->isEnabled());
+        objective->setCurrentIndex(0);
+        emit objective->activated(0);
+        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeEnergy && !fast->isEnabled());
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "planAl"));
         const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);

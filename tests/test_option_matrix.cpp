@@ -153,9 +153,11 @@ private slots:
             for (const ProjectOption& o : projectOptions(robot)) {
                 declared.insert(o.key);
                 QVERIFY2(o.values.size() >= 2, o.key.c_str());
-                // Every declared value loads, and something that is none of them does not.
+                // Every declared value loads (with the fields it needs alongside), and something that is none of them does not.
                 for (const QJsonValue& v : o.values) {
-                    Project p = projectFromJson(withField(projectToJson(smallBuiltIn(robot)), o.key, v));
+                    QJsonObject json = projectToJson(smallBuiltIn(robot));
+                    for (const auto& [key, value] : o.alongside) json = withField(json, key, value);
+                    Project p = projectFromJson(withField(json, o.key, v));
                     p.robot = robot;
                     QVERIFY2(validateProject(p).ok(), qPrintable(QString::fromStdString(o.key) + "=" + text(v)));
                 }

@@ -1,6 +1,6 @@
 #pragma once
 // The arm's timing flags, shared by `plan` and `study` (one declaration, one parser): --timing,
-// --path-objective, --max-joint-speed, --max-joint-acceleration.
+// --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration.
 
 #include "planning/ArmPlanningCase.h"
 

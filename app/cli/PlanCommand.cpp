@@ -59,7 +59,7 @@ void applyFlags(const QCommandLineParser& p, Project& project)
     } else if (project.robot == ProjectRobot::Hexapod) {
         for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
             if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
-        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
+        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
         if (p.isSet("type2-condition")) throw CliError("--type2-condition: applies to the planar PKM only");
         HexapodPlanningCase& c = project.hexapod;
         c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
@@ -72,7 +72,7 @@ void applyFlags(const QCommandLineParser& p, Project& project)
     } else {
         for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
             if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
-        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
+        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
         PlanningCase& c = project.pkm;
         c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
         if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::Matrix2d::Identity();

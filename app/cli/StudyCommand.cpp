@@ -51,7 +51,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     base = loadProject(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
     if (base.robot == ProjectRobot::SerialArm) applyArmTimingFlags(p, base.armPlanning);
     else if (anyArmTimingFlag(p))
-        throw CliError("--timing, --path-objective, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
+        throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
     std::vector<double>& values = request.values;
     values = parameter == StudyParameter::Iota          ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
              : parameter == StudyParameter::TorqueLimit ? std::vector<double>{60, 80, 100, 120, 140}

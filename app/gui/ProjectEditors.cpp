@@ -261,10 +261,16 @@ QWidget* ProjectEditors::buildPlanningPanel()
               {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
               [](const Project& p) { return p.armPlanning.timing == ArmTiming::AlongPath ? 1 : 0; },
               [](Project& p, int i) { p.armPlanning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
-    addChoice(arm, "armPathObjective", tr("Along the path: objective"),
+    pathObjectiveCombo_ = addChoice(arm, "armPathObjective", tr("Along the path: objective"),
               {tr("time-energy: min Σ h (ι + τᵀUτ)"), tr("time-optimal: min T")},
               [](const Project& p) { return p.armPlanning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
-              [](Project& p, int i) { p.armPlanning.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy; });
+              [](Project& p, int i) {
+                  p.armPlanning.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy;
+                  if (i == 0) p.armPlanning.reachabilityOnly = false;  // the fast mode is time-optimal only
+              });
+    reachabilityBox_ = addSwitch(arm, "armReachabilityOnly", tr("Time-optimal by TOPP-RA alone (instant; no optimisation)"),
+                                 [](const Project& p) { return p.armPlanning.reachabilityOnly; },
+                                 [](Project& p, bool on) { p.armPlanning.reachabilityOnly = on; });
     arm->addWidget(makeForm("armPlanning", armPlanningFields()));
     QBoxLayout* pkm = robotSection(layout, ProjectRobot::Pkm);
     pkm->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
@@ -451,6 +457,10 @@ void ProjectEditors::show(const Project& p)
     // The preconditioner is L-BFGS's: it does nothing for the DDP inner loop, so it is greyed out.
     if (preconditionerCombo_)
         preconditionerCombo_->setEnabled(p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
+    // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
+    const bool alongPath = p.armPlanning.timing == ArmTiming::AlongPath;
+    if (pathObjectiveCombo_) pathObjectiveCombo_->setEnabled(alongPath);
+    if (reachabilityBox_) reachabilityBox_->setEnabled(alongPath && p.armPlanning.pathObjective == PathObjective::TimeOptimal);
     // Only the active robot's editors are shown: the others keep their values for a switch back.
     for (const auto& [box, robot] : sections_) box->setVisible(robot == p.robot);
     linkModel_->setArm(p.arm.arm);

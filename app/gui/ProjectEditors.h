@@ -90,6 +90,8 @@ private:
     QTableView* linkTable_ = nullptr;
     QComboBox* robotCombo_ = nullptr;
     QComboBox* preconditionerCombo_ = nullptr;  ///< greyed out unless the inner loop is L-BFGS
+    QComboBox* pathObjectiveCombo_ = nullptr;    ///< greyed out unless the arm is planned along its path
+    QCheckBox* reachabilityBox_ = nullptr;       ///< greyed out unless along the path and time-optimal
     QComboBox* pathCombo_ = nullptr;
     QComboBox* colourCombo_ = nullptr;
     widgets::PassageTableModel* passageModel_ = nullptr;

@@ -56,6 +56,7 @@ ArmPlanningOptions readArmPlanning(const JsonReader& r)
     o.initialAcceleration = r.number("initial_acceleration", o.initialAcceleration);
     o.maxJointSpeed = r.number("max_joint_speed", o.maxJointSpeed);
     o.maxJointAcceleration = r.number("max_joint_acceleration", o.maxJointAcceleration);
+    o.reachabilityOnly = r.boolean("reachability_only", o.reachabilityOnly);
     if (r.has("timing")) try {
         o.timing = armTimingFromString(r.string("timing", toString(o.timing)));
     } catch (const std::invalid_argument& e) {
@@ -79,7 +80,7 @@ QJsonObject armPlanningToJson(const ArmPlanningOptions& o)
                   {"h_max", o.hMax}, {"max_time", o.maxTime}, {"initial_speed", o.initialSpeed},
                   {"initial_acceleration", o.initialAcceleration}, {"max_joint_speed", o.maxJointSpeed},
                   {"max_joint_acceleration", o.maxJointAcceleration}, {"timing", QString::fromStdString(toString(o.timing))},
-                  {"path_objective", QString::fromStdString(toString(o.pathObjective))}};
+                  {"path_objective", QString::fromStdString(toString(o.pathObjective))}, {"reachability_only", o.reachabilityOnly}};
     if (!indices.isEmpty()) j["passage_indices"] = indices;
     return j;
 }

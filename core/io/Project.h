@@ -11,7 +11,8 @@
 //                     "max_joint_speed": rad/s, "max_joint_acceleration": rad/s^2 (0: no bound),
 //                     "timing": "passages" (joint space through passage configurations) | "path" (the IK
 //                     path itself timed: the end effector stays on it),
-//                     "path_objective": "time-energy" | "time-optimal" (timing "path") },
+//                     "path_objective": "time-energy" | "time-optimal" (timing "path"),
+//                     "reachability_only": time-optimal by TOPP-RA's two passes alone (the fast mode) },
 //   "pkm": { a variplan-planning object: PKM, planning settings and weights },
 //   "hexapod": { a variplan-hexapod object: Gough-Stewart platform, planning settings and weights },
 //   "planner": { "solver": "al" | "ipopt",

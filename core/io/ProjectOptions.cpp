@@ -53,6 +53,8 @@ std::vector<ProjectOption> projectOptions(ProjectRobot robot)
         out.push_back({"arm.trajectory.warm_start", names({"auto", "previous", "initial"})});
         out.push_back({"arm_planning.timing", names({"passages", "path"})});
         out.push_back({"arm_planning.path_objective", names({"time-energy", "time-optimal"}), {{"arm_planning.timing", QJsonValue("path")}}});
+        out.push_back({"arm_planning.reachability_only", {QJsonValue(false), QJsonValue(true)},
+                       {{"arm_planning.timing", QJsonValue("path")}, {"arm_planning.path_objective", QJsonValue("time-optimal")}}});
         break;
     }
     case ProjectRobot::Pkm:

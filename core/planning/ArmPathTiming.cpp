@@ -14,6 +14,16 @@ std::string toString(PathObjective o)
     return o == PathObjective::TimeOptimal ? "time-optimal" : "time-energy";
 }
 
+std::string toString(PathSolver s)
+{
+    switch (s) {
+    case PathSolver::Barrier: return "barrier";
+    case PathSolver::Ipopt: return "ipopt";
+    case PathSolver::Reachability: return "topp-ra";
+    }
+    return "barrier";
+}
+
 PathObjective pathObjectiveFromString(const std::string& name)
 {
     if (name == "time-energy") return PathObjective::TimeEnergy;
@@ -67,6 +77,7 @@ PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const Trajec
         throw std::invalid_argument("iota and u are both 0: the time-energy cost is zero for any timing");
     PathTimingProblem problem(timing.grid, U, iota, timing.timeOptimal.b * settings.startFraction);
     std::string note;
+    timing.solver = settings.solver;
     if (settings.solver == PathSolver::Barrier) {
         BarrierOptions o;
         o.cancel = cancel;
@@ -78,6 +89,7 @@ PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const Trajec
         }
     }
     if (settings.solver == PathSolver::Ipopt || !note.empty()) {
+        timing.solver = PathSolver::Ipopt;
         IpoptOptions o = settings.ipopt;
         o.cancel = cancel;
         r = solveWithIpopt(problem, o);

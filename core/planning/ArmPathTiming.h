@@ -38,6 +38,8 @@ enum class PathSolver {
     Reachability,  ///< TOPP-RA's profile alone (time-optimal only): no iteration
 };
 
+std::string toString(PathSolver s);  ///< "barrier", "ipopt", "topp-ra"
+
 struct PathTimingSettings {
     PathObjective objective = PathObjective::TimeEnergy;
     PathLimits limits;
@@ -55,6 +57,7 @@ struct PathTiming {
     std::shared_ptr<const PathTimingGrid> grid;
     ReachabilityResult timeOptimal;  ///< always computed (also when the time-energy optimum is asked)
     PlanResult result;               ///< z = b at every knot, (m/s)^2
+    PathSolver solver = PathSolver::Reachability;  ///< what gave the result (Ipopt when the barrier could not start)
     std::vector<PlannedSample> samples;
     double travelTime = 0.0;
 };

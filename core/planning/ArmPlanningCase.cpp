@@ -52,6 +52,8 @@ void ArmPlanningOptions::collectIssues(ValidationReport& r) const
     need(initialAcceleration > 0, "initial_acceleration", "must be > 0 rad/s^2");
     need(maxJointSpeed >= 0, "max_joint_speed", "must be >= 0 rad/s (0: no bound)");
     need(maxJointAcceleration >= 0, "max_joint_acceleration", "must be >= 0 rad/s^2 (0: no bound)");
+    need(!reachabilityOnly || pathObjective == PathObjective::TimeOptimal, "reachability_only",
+         "gives the time-optimal timing only: set path_objective to time-optimal");
 }
 
 void ArmPlanningOptions::validate() const

@@ -94,7 +94,7 @@ PathTimingSettings pathTimingSettings(const Project& project, PlannerKind solver
     s.limits.maxJointAcceleration = o.maxJointAcceleration;
     s.U = o.u * Eigen::MatrixXd::Identity(dof, dof);
     s.iota = o.iota;
-    s.solver = solver == PlannerKind::Ipopt ? PathSolver::Ipopt : PathSolver::Barrier;
+    s.solver = o.reachabilityOnly ? PathSolver::Reachability : solver == PlannerKind::Ipopt ? PathSolver::Ipopt : PathSolver::Barrier;
     s.ipopt = project.planner.ipopt;
     return s;
 }
@@ -199,8 +199,8 @@ PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
 
 std::string solverLabel(const PlanRun& run)
 {
-    // Along the arm's path the AL's place is VariPlan's barrier method (runPlan).
-    return run.alongPath() && run.solver == PlannerKind::AugmentedLagrangian ? "barrier" : toString(run.solver);
+    // Along the arm's path: what timed it (the barrier method in the AL's place, Ipopt, or TOPP-RA alone).
+    return run.alongPath() ? toString(run.pathTiming->solver) : toString(run.solver);
 }
 
 std::string planCsvText(const Project& project, const PlanRun& run)

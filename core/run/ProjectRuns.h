@@ -78,7 +78,7 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nu
 /// be exported as a plan CSV and plotted beside the optimum. For the arm, `ik` is the solved path.
 PlanRun initialSolutionRun(const Project& project, const IkRun* ik = nullptr);
 
-/// The solver as the user chose it, by what ran: "al", "ipopt", or "barrier" (the arm along its path with "al").
+/// The solver by what ran: "al", "ipopt"; along the arm's path "barrier", "ipopt" or "topp-ra".
 std::string solverLabel(const PlanRun& run);
 /// The plan CSV of the run (see io/PlanCsv.h for the columns), byte-identical to the CLI's.
 std::string planCsvText(const Project& project, const PlanRun& run);
