@@ -312,6 +312,41 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, smoothJointPathOnPath(arm, c.path, c.ik.joints, -1.0));
     }
 
+    void aDrawnSquareIsTimedThroughItsCorners()
+    {
+        // At a corner the path turns on the spot: the joint path kinks, the arm must nearly stop,
+        // and the time-optimal profile is 0 at some corners. The barrier method still starts strictly
+        // inside (a slow constant speed mixed in) and agrees with Ipopt.
+        const Project project = loadProject("seed000-square");
+        const IkRun ik = runIk(project);
+        const SerialArm& arm = project.arm.arm;
+        PathTimingSettings s = settingsFor(arm, PathObjective::TimeEnergy, 100.0);
+        s.U = 1e-4 * Eigen::MatrixXd::Identity(arm.dof(), arm.dof());
+        const PathTiming barrier = timeArmAlongPath(arm, ik.path, ik.result, s);
+        QVERIFY2(barrier.result.status == PlanStatus::Optimal && barrier.solver == PathSolver::Barrier, barrier.result.method.c_str());
+        s.solver = PathSolver::Ipopt;
+        s.ipopt.tolerance = 1e-10;
+        const PathTiming ipopt = timeArmAlongPath(arm, ik.path, ik.result, s);
+        QVERIFY(ipopt.result.status == PlanStatus::Optimal);
+        QVERIFY2(std::abs(barrier.result.objective - ipopt.result.objective) < 1e-8 * ipopt.result.objective,
+                 qPrintable(QString("%1 vs %2").arg(barrier.result.objective, 0, 'g', 15).arg(ipopt.result.objective, 0, 'g', 15)));
+        // Slow at the corners (where the path turns by more than 0.5 rad between two points): the
+        // path speed there is a small fraction of its largest. Not 0: the joint path is the spline
+        // through the points, so the kink is rounded within one point spacing (measured at 1000
+        // points: 0.6 % to 11 % of the largest speed).
+        const Eigen::VectorXd& b = barrier.result.z;
+        const double fastest = std::sqrt(b.maxCoeff());
+        int corners = 0;
+        for (int i = 1; i + 1 < b.size(); ++i) {
+            const Eigen::Vector2d in = ik.path.points[static_cast<std::size_t>(i)] - ik.path.points[static_cast<std::size_t>(i - 1)];
+            const Eigen::Vector2d out = ik.path.points[static_cast<std::size_t>(i + 1)] - ik.path.points[static_cast<std::size_t>(i)];
+            if (std::acos(std::clamp(in.dot(out) / (in.norm() * out.norm()), -1.0, 1.0)) < 0.5) continue;
+            ++corners;
+            QVERIFY2(std::sqrt(b[i]) < 0.15 * fastest, qPrintable(QString("corner at point %1: %2 of %3 m/s").arg(i).arg(std::sqrt(b[i])).arg(fastest)));
+        }
+        QVERIFY(corners >= 3);  // the square's three inner corners (one may turn over two points)
+    }
+
     void limitsThatCannotBeMetNameThePathPoint()
     {
         const SerialArm arm = payloadArm();

@@ -32,6 +32,29 @@ PathObjective pathObjectiveFromString(const std::string& name)
 }
 
 
+namespace {
+/// A start strictly inside every limit: f b* + (1 - f) eps at the inner knots (b* the time-optimal
+/// profile, on the limits; eps a slow constant speed, strictly inside them when the static load
+/// is). b* alone is 0 where the path must be stopped on (a corner of a drawn square: the joint path
+/// kinks there), which no barrier can start from. The profile f b* when no eps is found.
+Eigen::VectorXd strictlyFeasibleStart(const PathTimingGrid& grid, const Eigen::VectorXd& fastest, double f)
+{
+    const int n = grid.knots();
+    Eigen::VectorXd slow = Eigen::VectorXd::Zero(n);
+    double eps = std::max(1e-3 * fastest.maxCoeff(), 1e-12);
+    for (int halvings = 0; halvings < 60; ++halvings, eps *= 0.5) {
+        slow.segment(1, n - 2).setConstant(eps);
+        bool inside = true;
+        forEachIntervalRow(grid, slow, [&](int, const PathRow& row, double a, double b) {
+            const double v = row.aCoefficient * a + row.bCoefficient * b;
+            inside &= v > row.lower && v < row.upper;
+        });
+        if (inside) return f * fastest + (1.0 - f) * slow;
+    }
+    return f * fastest;
+}
+}  // namespace
+
 PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathTimingSettings& settings,
                             const CancelToken* cancel)
 {
@@ -75,7 +98,7 @@ PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const Trajec
     const double iota = timeOptimal ? 1.0 : settings.iota;
     if (!timeOptimal && !(iota > 0) && !(U.maxCoeff() > 0))
         throw std::invalid_argument("iota and u are both 0: the time-energy cost is zero for any timing");
-    PathTimingProblem problem(timing.grid, U, iota, timing.timeOptimal.b * settings.startFraction);
+    PathTimingProblem problem(timing.grid, U, iota, strictlyFeasibleStart(grid, timing.timeOptimal.b, settings.startFraction));
     std::string note;
     timing.solver = settings.solver;
     if (settings.solver == PathSolver::Barrier) {

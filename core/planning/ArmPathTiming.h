@@ -49,7 +49,8 @@ struct PathTimingSettings {
     /// The Whittaker weight the IK's joints are smoothed with before timing (0: as solved; PathTimingGrid.h).
     double smoothing = kJointPathSmoothing;
     IpoptOptions ipopt;
-    /// The fraction of the time-optimal profile the convex solve starts from (0 < f < 1).
+    /// The convex solve starts from f b* + (1 - f) eps (0 < f < 1): b* the time-optimal profile, eps
+    /// a slow constant speed strictly inside the limits (ArmPathTiming.cpp, strictlyFeasibleStart).
     double startFraction = 0.5;
 };
 
