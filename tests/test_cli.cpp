@@ -171,6 +171,13 @@ private slots:
         QVERIFY(travel(fast.out) >= travel(f.out) && travel(fast.out) < 1.001 * travel(f.out));
         const Run mixed = cli({"plan", "seed000-circle", "--path-objective", "time-energy", "--reachability-only"});
         QVERIFY(mixed.code == 2 && mixed.err.contains("reachability_only"));
+        const Run solver = cli({"plan", "seed000-circle", "--reachability-only", "--solver", "ipopt"});
+        QVERIFY(solver.code == 2 && solver.err.contains("--reachability-only"));
+        // Flags of the joint-space plan do nothing along the path: refused, not ignored.
+        for (const char* flag : {"--intervals", "--passages"}) {
+            const Run r = cli({"plan", "seed000-circle", "--timing", "path", flag, "3"});
+            QVERIFY2(r.code == 2 && r.err.contains(flag) && r.err.contains("along the path"), qPrintable(r.err));
+        }
         const Run weak = cli({"plan", "seed000-circle", "--timing", "path", "--torque-limit", "10", "--out", dir.filePath("w.csv")});
         QCOMPARE(weak.code, 1);
         QVERIFY2(weak.out.contains("infeasible") && weak.out.contains("at path point"), qPrintable(weak.out));

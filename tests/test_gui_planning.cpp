@@ -247,9 +247,18 @@ private slots:
         objective->setCurrentIndex(1);
         emit objective->activated(1);
         QVERIFY(fast->isEnabled());
+        // Greyed out while it has the focus, the switch does not hand it to a text field (which
+        // would take Ctrl+Z for its own undo): Ctrl+Z still undoes the document.
+        QApplication::setActiveWindow(&w);
+        fast->setFocus();
         objective->setCurrentIndex(0);
         emit objective->activated(0);
         QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeEnergy && !fast->isEnabled());
+        QVERIFY(!qobject_cast<QLineEdit*>(QApplication::focusWidget()));
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeOptimal);
+        QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
+        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeEnergy);
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "planAl"));
         const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
@@ -262,6 +271,7 @@ private slots:
         for (int i : {100, 500})
             QVERIFY(speed->value(0, i) <= speed->value(1, i) * (1 + 1e-9));  // under the velocity limit curve
         QVERIFY(w.statusSummary().contains("T ="));
+        QVERIFY(speed->plot()->graph(0)->name().contains("barrier"));  // the legend names what timed it
         const QString project = dir.filePath("along.json"), plan = dir.filePath("gui-plan.csv");
         d.nextFile = project;
         w.action("saveAs")->trigger();
@@ -280,6 +290,21 @@ private slots:
         QCOMPARE(sensitivity->pointCount(1), 6);
         for (int i = 1; i < 6; ++i) QVERIFY(sensitivity->value(1, i) <= sensitivity->value(1, i - 1));
         QCOMPARE(w.plots().panel("Pareto front")->pointCount(0), 8);
+        QVERIFY(w.statusSummary().contains("torque limit"));
+        // TOPP-RA alone: the legends and the status line say so.
+        w.document().edit("fast", [](Project& p) {
+            p.armPlanning.pathObjective = PathObjective::TimeOptimal;
+            p.armPlanning.reachabilityOnly = true;
+        });
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY2(w.statusSummary().startsWith("topp-ra"), qPrintable(w.statusSummary()));
+        QVERIFY(speed->plot()->graph(0)->name().contains("topp-ra"));
+        // An undo that brings back another path leaves the IK on screen of the old one: planning
+        // then asks for a new IK instead of timing the old path.
+        w.document().edit("Path", [](Project& p) { p.arm.pathSpec.type = "square"; });
+        w.action("planAl")->trigger();
+        QVERIFY2(w.statusSummary().contains("solve it again"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.runs().isRunning());
         w.document().markSaved();
     }
 };

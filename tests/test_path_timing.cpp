@@ -347,6 +347,32 @@ private slots:
         QVERIFY(corners >= 3);  // the square's three inner corners (one may turn over two points)
     }
 
+    void anIkOfAnotherPathOrArmIsRefused()
+    {
+        // An IK kept from before an undo (another path) or an edit of the arm is not planned along:
+        // the plan would follow the old path, or put the new arm's end effector elsewhere.
+        Project project = loadProject("seed000-circle");
+        project.armPlanning.timing = ArmTiming::AlongPath;
+        const IkRun ik = runIk(project);
+        QVERIFY(ikMatchesProject(ik, project));
+        QVERIFY(runPlan(project, PlannerKind::AugmentedLagrangian, &ik).succeeded());
+        Project square = project;
+        square.arm.pathSpec.type = "square";
+        std::string why;
+        QVERIFY(!ikMatchesProject(ik, square, &why) && why.find("another path") != std::string::npos);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlan(square, PlannerKind::AugmentedLagrangian, &ik));
+        Project longer = project;
+        longer.arm.arm.links[0].length += 0.01;
+        QVERIFY(!ikMatchesProject(ik, longer, &why) && why.find("another arm") != std::string::npos);
+        project.armPlanning.timing = ArmTiming::ThroughPassages;  // the joint-space plan checks it too
+        longer.armPlanning.timing = ArmTiming::ThroughPassages;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlan(longer, PlannerKind::Ipopt, &ik));
+        // A heavier payload keeps the kinematics: the same IK serves (the studies' mass sweep).
+        Project heavier = project;
+        heavier.arm.arm.payloadMass = 2.0;
+        QVERIFY(ikMatchesProject(ik, heavier));
+    }
+
     void limitsThatCannotBeMetNameThePathPoint()
     {
         const SerialArm arm = payloadArm();

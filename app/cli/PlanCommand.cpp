@@ -55,7 +55,7 @@ void applyFlags(const QCommandLineParser& p, Project& project)
         if (p.isSet("u")) o.u = numberOption(p, "u");
         if (p.isSet("q")) o.q = numberOption(p, "q");
         if (p.isSet("iota")) o.iota = numberOption(p, "iota");
-        applyArmTimingFlags(p, o);
+        applyArmTimingFlags(p, o, {"intervals", "passages", "passage-tolerance", "q", "inner", "continuation", "preconditioner", "history"});
     } else if (project.robot == ProjectRobot::Hexapod) {
         for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
             if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");

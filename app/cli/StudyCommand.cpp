@@ -49,7 +49,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
         throw CliError(std::string("study: ") + e.what());
     }
     base = loadProject(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
-    if (base.robot == ProjectRobot::SerialArm) applyArmTimingFlags(p, base.armPlanning);
+    if (base.robot == ProjectRobot::SerialArm) applyArmTimingFlags(p, base.armPlanning, {"intervals", "cold-start"});
     else if (anyArmTimingFlag(p))
         throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
     std::vector<double>& values = request.values;

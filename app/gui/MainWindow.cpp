@@ -192,7 +192,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         else if (cancelled && kind != RunController::Kind::Ik && kind != RunController::Kind::Plan)
             summary_->setText(tr("Cancelled: partial results shown"));
         else if (kind == RunController::Kind::SpeedUp) summary_->setText(tr("Speed-up measured (every repeat plotted)"));
-        else if (kind == RunController::Kind::Study) summary_->setText(tr("Studies done (Pareto front, mass sensitivity)"));
+        else if (kind == RunController::Kind::Study)
+            summary_->setText(tr("Studies done: the Pareto front over ι, the sensitivity to the %1")
+                                  .arg(RunController::studiesOf(doc_.project()).back().axis));
     });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
@@ -295,7 +297,10 @@ void MainWindow::buildActions()
     });
     add(run, "study", tr("Run s&tudy (ι and a sensitivity)"), QKeySequence(tr("F9")), [this] {
         plots_.beginStudy(RunController::studiesOf(doc_.project()).back().axis);
-        runs_.startStudy(doc_.project(), doc_.project().robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+        // The arm's IK on screen when it is of this path and arm; otherwise the study solves its own.
+        const Project& p = doc_.project();
+        const bool armIk = p.robot == ProjectRobot::SerialArm && ik_ && ikMatchesProject(*ik_, p);
+        runs_.startStudy(p, armIk ? ik_ : nullptr);
     });
     add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] { replay_->start(ik_); });
     QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replay_->stop(); });
@@ -490,14 +495,28 @@ void MainWindow::liveResolve()
     armCanvas_->repaint();
 }
 
+bool MainWindow::armIkReady()
+{
+    const Project& p = doc_.project();
+    if (p.robot != ProjectRobot::SerialArm) return true;
+    if (!ik_ || ik_->result.solvedCount() != ik_->result.size()) {
+        summary_->setText(tr("Solve the IK of the whole path first (the arm is planned along it)"));
+        return false;
+    }
+    // An IK kept from before an undo, a redo or an edit of the arm belongs to another set-up.
+    std::string why;
+    if (!ikMatchesProject(*ik_, p, &why)) {
+        summary_->setText(tr("The IK on screen is not of this path and arm (%1): solve it again (F5)").arg(QString::fromStdString(why)));
+        return false;
+    }
+    return true;
+}
+
 void MainWindow::plan(PlannerKind solver)
 {
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
-    if (p.robot == ProjectRobot::SerialArm && (!ik_ || ik_->result.solvedCount() != ik_->result.size())) {
-        summary_->setText(tr("Solve the IK of the whole path first (the arm is planned along it)"));
-        return;
-    }
+    if (!armIkReady()) return;
     plots_.beginPlan(false);
     std::shared_ptr<const Eigen::VectorXd> warm;
     if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.robot &&
@@ -510,7 +529,7 @@ void MainWindow::compare()
 {
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
-    if (p.robot == ProjectRobot::SerialArm && (!ik_ || ik_->result.solvedCount() != ik_->result.size())) return;
+    if (!armIkReady()) return;
     plots_.beginPlan(false);
     runs_.startCompare(p, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr);
 }

@@ -79,6 +79,8 @@ private:
     void refreshValidation();
     void setPlanStale(bool stale);
     void solveIk();
+    /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
+    bool armIkReady();
     void plan(PlannerKind solver);
     void compare();
     void onIkFinished(std::shared_ptr<const IkRun> run);

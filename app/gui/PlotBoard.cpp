@@ -282,8 +282,8 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
     const bool arm = run.robot == ProjectRobot::SerialArm;
-    // Along the path the AL's place is taken by the barrier method (ProjectRuns.h).
-    const QString solver = run.solver == PlannerKind::Ipopt ? "Ipopt" : run.alongPath() ? "barrier" : "AL";
+    // Along the path: what timed it (the barrier method, Ipopt or TOPP-RA alone; ProjectRuns.h).
+    const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
     auto* tp = panel("Torques");
     tp->clearAll();
     Eigen::VectorXd lo, hi;
@@ -318,11 +318,12 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
     pe->setData(1, t, work);
     auto* hp = panel("Timing");
     hp->clearAll();
+    QVector<double> speed, fastest;  // along the path: s-dot and TOPP-RA's, mm/s
     if (run.alongPath()) {
         // Along the path: the path speed s-dot over the path length, under the maximum velocity
         // curve (the fastest each point's own limits allow) and TOPP-RA's time-optimal profile.
         const PathTiming& pt = *run.pathTiming;
-        QVector<double> sx, speed, mvc, fastest;
+        QVector<double> sx, mvc;
         for (int i = 0; i < pt.grid->knots(); ++i) {
             sx << pt.grid->joints.s[i] * 1e3;
             speed << std::sqrt(std::max(run.result.z[i], 0.0)) * 1e3;
@@ -410,6 +411,16 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         panel(name)->refresh();
     }
     if (!arm) panel("Manipulability")->refresh();  // the arm's comes with its IK
+    if (run.alongPath()) {
+        // The velocity limit curve shoots up where a joint barely moves (a drawn square: ~45 m/s):
+        // the axis follows the profiles, not it.
+        double top = 0.0;
+        for (const double v : speed) top = std::max(top, v);
+        for (const double v : fastest) if (std::isfinite(v)) top = std::max(top, v);
+        auto* tp2 = panel("Timing");
+        if (top > 0) tp2->plot()->yAxis->setRange(0.0, 1.3 * top);
+        tp2->replot();
+    }
 }
 
 void PlotBoard::setPlanStale(bool stale)

@@ -447,6 +447,17 @@ QWidget* ProjectEditors::buildSolverPanel()
     return panel;
 }
 
+namespace {
+/// Greys a control out without handing its focus on: Qt moves the focus of a widget being disabled
+/// to the next one, and a text field that gets it takes the window's Ctrl+Z for its own undo.
+void enableControl(QWidget* w, bool on)
+{
+    if (!w) return;
+    if (!on && w->hasFocus()) w->clearFocus();
+    w->setEnabled(on);
+}
+}  // namespace
+
 void ProjectEditors::show(const Project& p)
 {
     robotCombo_->setCurrentIndex(p.robot == ProjectRobot::SerialArm ? 0 : p.robot == ProjectRobot::Pkm ? 1 : 2);
@@ -455,12 +466,11 @@ void ProjectEditors::show(const Project& p)
     for (const auto& [combo, get] : choices_) combo->setCurrentIndex(get(p));
     for (const auto& [box, get] : switches_) box->setChecked(get(p));
     // The preconditioner is L-BFGS's: it does nothing for the DDP inner loop, so it is greyed out.
-    if (preconditionerCombo_)
-        preconditionerCombo_->setEnabled(p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
+    enableControl(preconditionerCombo_, p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
     // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
     const bool alongPath = p.armPlanning.timing == ArmTiming::AlongPath;
-    if (pathObjectiveCombo_) pathObjectiveCombo_->setEnabled(alongPath);
-    if (reachabilityBox_) reachabilityBox_->setEnabled(alongPath && p.armPlanning.pathObjective == PathObjective::TimeOptimal);
+    enableControl(pathObjectiveCombo_, alongPath);
+    enableControl(reachabilityBox_, alongPath && p.armPlanning.pathObjective == PathObjective::TimeOptimal);
     // Only the active robot's editors are shown: the others keep their values for a switch back.
     for (const auto& [box, robot] : sections_) box->setVisible(robot == p.robot);
     linkModel_->setArm(p.arm.arm);

@@ -29,7 +29,8 @@ struct ArmPlanningOptions {
     ArmTiming timing = ArmTiming::ThroughPassages;
     PathObjective pathObjective = PathObjective::TimeEnergy;  ///< along the path: time-energy or time-optimal
     /// Along the path, time-optimal: TOPP-RA's profile alone (two passes, no iteration), the fast
-    /// mode; within 0.01 % of the optimum on seed000-circle (its greedy pass: ArmPathTiming.h).
+    /// mode; 0.007 % slower than the optimum on seed000-circle, 2.3 % on seed000-square (its greedy
+    /// pass: ArmPathTiming.h).
     bool reachabilityOnly = false;
     double maxJointSpeed = 0.0;         ///< rad/s for every joint, 0 = none (both timings)
     double maxJointAcceleration = 0.0;  ///< rad/s^2 for every joint, 0 = none (both timings)

@@ -184,9 +184,12 @@ std::vector<PlannedSample> pathTimingSamples(const PathTimingGrid& grid, const E
         s.cost = cost;
         s.work = work;
         if (i + 1 < n) {
-            s.h = 2.0 * grid.ds(i) / (sd + std::sqrt(std::max(b[i + 1], 0.0)));
+            // At rest at both ends of an interval (the zero profile of a timing that does not
+            // exist) the interval takes forever: said as +inf, and nothing is added for it.
+            const double speeds = sd + std::sqrt(std::max(b[i + 1], 0.0));
+            s.h = speeds > 0 ? 2.0 * grid.ds(i) / speeds : std::numeric_limits<double>::infinity();
             t += s.h;
-            cost += s.h * s.tau.dot(U * s.tau);
+            if (std::isfinite(s.h)) cost += s.h * s.tau.dot(U * s.tau);
         }
     }
     return samples;

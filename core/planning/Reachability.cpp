@@ -54,7 +54,10 @@ bool emptyInterval(double lower, double upper)
 double pathTravelTime(const PathTimingGrid& grid, const Eigen::VectorXd& b)
 {
     double t = 0.0;
-    for (int i = 0; i + 1 < grid.knots(); ++i) t += 2.0 * grid.ds(i) / (std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b[i + 1], 0.0)));
+    for (int i = 0; i + 1 < grid.knots(); ++i) {
+        const double speeds = std::sqrt(std::max(b[i], 0.0)) + std::sqrt(std::max(b[i + 1], 0.0));
+        t += speeds > 0 ? 2.0 * grid.ds(i) / speeds : std::numeric_limits<double>::infinity();  // at rest at both ends: never
+    }
     return t;
 }
 
@@ -85,6 +88,21 @@ ReachabilityResult timeOptimalByReachability(const PathTimingGrid& grid)
         r.message = why;
         return r;
     };
+    // The ends first: at rest there (b = 0), some a must keep the end knot's own limits, or no
+    // timing can start (stop); said of the end itself rather than of the knot where the backward
+    // pass would find its set empty.
+    for (const int end : {0, n - 1}) {
+        std::vector<HalfPlane> own;
+        for (const PathRow& row : grid.rows[static_cast<std::size_t>(end)]) addRow(row, own);
+        double lo = 0.0, hi = 0.0;
+        projectOntoB(own, lo, hi);
+        if (emptyInterval(lo, 0.0) || emptyInterval(lo, hi))
+            return fail(end, end == 0 ? "no timing keeps every limit at path point 0: the arm cannot leave the start at rest "
+                                        "(its static load, or what accelerating takes, is beyond a limit there)"
+                                      : "no timing keeps every limit at path point " + std::to_string(end) +
+                                            ": the arm cannot stop at the end of the path (its static load, or what "
+                                            "braking takes, is beyond a limit there)");
+    }
     // Backward: the controllable sets, from the target at rest.
     for (int i = n - 2; i >= 0; --i) {
         // The interval's own half-planes and, for the projection only, the next knot's set.

@@ -38,7 +38,34 @@ void runIkInto(const Project& project, IkRun& run, TrajectorySolver& trajectory,
     trajectory.solveInto(s.arm, run.path, *solver, run.options, run.result, progress, cancel);
 }
 
+bool ikMatchesProject(const IkRun& ik, const Project& project, std::string* why)
+{
+    auto fail = [&](const std::string& reason) {
+        if (why) *why = reason;
+        return false;
+    };
+    const Path path = project.arm.buildPath();
+    if (path.points != ik.path.points) return fail("the IK was solved along another path");
+    const SerialArm& arm = project.arm.arm;
+    if (ik.result.joints.rows() != arm.dof()) return fail("the IK was solved for an arm with another number of joints");
+    for (std::size_t i = 0; i < ik.result.size(); ++i) {
+        const PointRecord& rec = ik.result.points[i];
+        if (rec.status == IkStatus::NotSolved) continue;
+        // The same arm puts the configuration where the IK found it (its recorded error); another arm does not.
+        const Point2 x = forwardKinematics(arm, ik.result.joints.col(static_cast<Eigen::Index>(i)));
+        if ((x - path.points[i]).norm() > 2.0 * rec.error + 1e-9) return fail("the IK was solved for another arm (point " + std::to_string(i) + " is off its path point)");
+    }
+    return true;
+}
+
 namespace {
+/// Refuses an IK of another path or arm than the project's (runPlan, initialSolutionRun).
+void requireMatchingIk(const IkRun& ik, const Project& project)
+{
+    std::string why;
+    if (!ikMatchesProject(ik, project, &why)) throw std::invalid_argument(why + ": solve the IK of this path first");
+}
+
 std::shared_ptr<const TimeEnergyProblem> robotProblem(const Project& project, const TrajectoryResult* ik,
                                                       std::vector<std::size_t>* passagePathIndices)
 {
@@ -128,6 +155,8 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
     if (project.robot == ProjectRobot::SerialArm && !ik) {
         own = runIk(project, {}, cancel);
         ik = &own;
+    } else if (project.robot == ProjectRobot::SerialArm) {
+        requireMatchingIk(*ik, project);
     }
     if (project.robot == ProjectRobot::SerialArm && project.armPlanning.timing == ArmTiming::AlongPath)
         return planAlongPath(project, solver, *ik, cancel);
@@ -185,6 +214,8 @@ PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
     if (project.robot == ProjectRobot::SerialArm && !ik) {
         own = runIk(project);
         ik = &own;
+    } else if (project.robot == ProjectRobot::SerialArm) {
+        requireMatchingIk(*ik, project);
     }
     run.problem = buildPlanningProblem(project, ik ? &ik->result : nullptr, &run.passagePathIndices);
     const TimeEnergyProblem& problem = *run.problem;

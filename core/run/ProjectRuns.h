@@ -37,6 +37,12 @@ void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progr
 void runIkInto(const Project& project, IkRun& run, TrajectorySolver& solver, const ProgressCallback& progress = {},
                const CancelToken* cancel = nullptr);
 
+/// True when `ik` solves the project's arm along the project's path: the same path points, and every
+/// solved configuration puts the current arm's end effector where the IK found it (within twice its
+/// recorded error): an IK kept from before an undo, a redo or a change of the arm does not. `why`
+/// says what differs.
+bool ikMatchesProject(const IkRun& ik, const Project& project, std::string* why = nullptr);
+
 struct PlanRun {
     ProjectRobot robot = ProjectRobot::SerialArm;
     PlannerKind solver = PlannerKind::AugmentedLagrangian;
@@ -62,7 +68,8 @@ struct PlanRun {
 /// solved). Throws std::invalid_argument naming the field.
 std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
                                                               std::vector<std::size_t>* passagePathIndices = nullptr);
-/// Plans with `solver` (the project's AL / Ipopt options). For the arm timed along its path, the
+/// Plans with `solver` (the project's AL / Ipopt options). A given `ik` that does not match the
+/// project (ikMatchesProject) is refused (std::invalid_argument). For the arm timed along its path, the
 /// AL's place is taken by VariPlan's barrier method on the convex timing problem (the AL plans
 /// through passages only) and Ipopt solves the same problem. For the arm, `ik` is the solved path
 /// (null: solved here first). Cancelling returns PlanStatus::Cancelled with the last iterate.
