@@ -244,6 +244,9 @@ private slots:
         emit timing->activated(1);
         QVERIFY(w.document().project().armPlanning.timing == ArmTiming::AlongPath);
         QVERIFY(objective->isEnabled() && !fast->isEnabled());  // the fast mode is time-optimal only
+        // The joint-space plan's N and passages do nothing along the path: greyed out.
+        auto* intervals = w.findChild<QLineEdit*>("arm_planning.intervals");
+        QVERIFY(intervals && !intervals->isEnabled());
         objective->setCurrentIndex(1);
         emit objective->activated(1);
         QVERIFY(fast->isEnabled());

@@ -7,6 +7,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLineEdit>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -470,6 +471,11 @@ void ProjectEditors::show(const Project& p)
     // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
     const bool alongPath = p.armPlanning.timing == ArmTiming::AlongPath;
     enableControl(pathObjectiveCombo_, alongPath);
+    // ... and the joint-space plan's settings nothing along it (the path points are its grid).
+    for (const char* key : {"arm_planning.intervals", "arm_planning.h_min", "arm_planning.h_max", "arm_planning.max_time",
+                            "arm_planning.passages", "arm_planning.passage_tolerance", "arm_planning.q",
+                            "arm_planning.initial_speed", "arm_planning.initial_acceleration"})
+        enableControl(forms_["armPlanning"]->editor(key), !alongPath);
     enableControl(reachabilityBox_, alongPath && p.armPlanning.pathObjective == PathObjective::TimeOptimal);
     // Only the active robot's editors are shown: the others keep their values for a switch back.
     for (const auto& [box, robot] : sections_) box->setVisible(robot == p.robot);
