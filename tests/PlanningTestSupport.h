@@ -4,10 +4,20 @@
 // 0.8 f + lambda^T g for a fixed spread of multipliers, and the one-pass evaluation the solvers
 // use (evaluateWithDerivatives) against the four separate callbacks.
 
+#include "model/SerialArm.h"
 #include "planning/NlpProblem.h"
 
 #include <QString>
 #include <cmath>
+
+/// Seed 000's arm with a 1.5 kg payload: the arm the planning tests drive (the payload makes the
+/// tip's dynamics matter).
+inline variplan::SerialArm payloadArm()
+{
+    variplan::SerialArm arm = variplan::SerialArm::seed000();
+    arm.payloadMass = 1.5;
+    return arm;
+}
 
 /// Empty when every derivative matches; otherwise what failed, with the error.
 inline QString derivativeCheckFailure(const variplan::NlpProblem& problem, const Eigen::VectorXd& z)

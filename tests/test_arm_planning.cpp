@@ -18,13 +18,6 @@
 using namespace variplan;
 
 namespace {
-SerialArm payloadArm()
-{
-    SerialArm arm = SerialArm::seed000();
-    arm.payloadMass = 1.5;
-    return arm;
-}
-
 TrajectoryResult circleIk(const SerialArm& arm, std::size_t points = 200)
 {
     TrajectorySolver solver;

@@ -13,19 +13,14 @@
 #include "planning/SmoothJointPath.h"
 #include "run/ProjectRuns.h"
 
+#include "PlanningTestSupport.h"
+
 #include <QtTest>
 #include <cmath>
 
 using namespace variplan;
 
 namespace {
-SerialArm payloadArm()
-{
-    SerialArm arm = SerialArm::seed000();
-    arm.payloadMass = 1.5;
-    return arm;
-}
-
 struct SolvedPath {
     Path path;
     TrajectoryResult ik;
@@ -221,12 +216,8 @@ private slots:
         const ReachabilityResult r = timeOptimalByReachability(*grid);
         QVERIFY(r.feasible);
         const PathTimingProblem p(grid, s.U, s.iota, r.b * 0.5);
-        const Eigen::VectorXd x = p.initialPoint();
-        const GradientCheck g = checkGradients(p, x);
-        QVERIFY2(g.objectiveError < 1e-6 && g.jacobianError < 1e-6 && g.missingEntries == 0,
-                 qPrintable(QString("%1 %2 %3").arg(g.objectiveError).arg(g.jacobianError).arg(g.missingEntries)));
-        const double h = checkHessian(p, x, 0.7, Eigen::VectorXd::Zero(p.constraintCount()));
-        QVERIFY2(h < 1e-5, qPrintable(QString::number(h)));
+        const QString failure = derivativeCheckFailure(p, p.initialPoint());
+        QVERIFY2(failure.isEmpty(), qPrintable(failure));
     }
 
     void refiningTheGridConverges()
