@@ -283,6 +283,11 @@ private slots:
         cli.start(VARIPLAN_CLI, {"plan", project, "--out", dir.filePath("cli-plan.csv")});
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        // Compare (F7) along the path: the barrier method against Ipopt on the same problem.
+        QVERIFY(runAndWait(w, "compare"));
+        const auto barrier = w.lastPlan(PlannerKind::AugmentedLagrangian), reference = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(barrier && reference && barrier->alongPath() && reference->alongPath());
+        QVERIFY(std::abs(barrier->result.objective - reference->result.objective) < 1e-6 * reference->result.objective);
         // The choice is kept in the project file.
         QVERIFY(loadProject(project.toStdString()).armPlanning.timing == ArmTiming::AlongPath);
         // F9 along the path: the Pareto front over iota and the sensitivity to the torque limit,
