@@ -257,7 +257,7 @@ QWidget* ProjectEditors::buildPlanningPanel()
     auto* panel = new QWidget;
     auto* layout = new QVBoxLayout(panel);
     QBoxLayout* arm = robotSection(layout, ProjectRobot::SerialArm);
-    arm->addWidget(new QLabel(tr("<b>Serial arm</b> (along its IK path)")));
+    arm->addWidget(new QLabel(tr("<b>Serial arm</b> (planned from its IK path)")));
     addChoice(arm, "armTiming", tr("Plan"),
               {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
               [](const Project& p) { return p.armPlanning.timing == ArmTiming::AlongPath ? 1 : 0; },
