@@ -32,9 +32,20 @@ if(VARIPLAN_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Test Concurrent)
-# The Qt6 build of QCustomPlot; the plain QCustomPlot config is the Qt5 build (see shared/spec/toolchain.md).
-find_package(QCustomPlotQt6 REQUIRED)
+# The core and the CLI need Qt Core only; the tests Qt Test; the window Gui, Widgets, and the
+# PrintSupport that the QCustomPlotQt6 config uses but does not pull in (shared/spec/toolchain.md).
+set(VARIPLAN_QT_COMPONENTS Core)
+if(VARIPLAN_BUILD_TESTS)
+  list(APPEND VARIPLAN_QT_COMPONENTS Test)
+endif()
+if(VARIPLAN_BUILD_GUI)
+  list(APPEND VARIPLAN_QT_COMPONENTS Gui Widgets PrintSupport)
+endif()
+find_package(Qt6 6.4 REQUIRED COMPONENTS ${VARIPLAN_QT_COMPONENTS})
+if(VARIPLAN_BUILD_GUI)
+  # The Qt6 build of QCustomPlot; the plain QCustomPlot config is the Qt5 build.
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 # Ipopt is the reference NLP solver of the planning layer (seed 001); found now so a missing package fails early.

@@ -1,5 +1,5 @@
 # variplan-bench: solver cost per point (Orocos KDL's LMA as peer when found), parallel
-# efficiency and scaling. Build with -DVARIPLAN_BUILD_BENCHMARKS=ON; see README "Benchmarks".
+# efficiency and scaling. Build with -DVARIPLAN_BUILD_BENCHMARKS=ON; see docs/benchmarks.md.
 qt_add_executable(variplan-bench variplan_bench.cpp)
 set_target_properties(variplan-bench PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(variplan-bench PRIVATE variplan_core variplan_warnings)
@@ -22,6 +22,9 @@ else()
   message(STATUS "variplan-bench: NLopt not found (apt-get install libnlopt-cxx-dev), planning peer skipped")
 endif()
 
+if(NOT VARIPLAN_BUILD_GUI)
+  return()
+endif()
 # variplan-gui-bench: the window's overhead on the core (live solve, replot rate, drag latency).
 qt_add_executable(variplan-gui-bench gui_bench.cpp)
 set_target_properties(variplan-gui-bench PROPERTIES MACOSX_BUNDLE OFF)

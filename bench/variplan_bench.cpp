@@ -614,7 +614,7 @@ int main(int argc, char** argv)
         }
         if (hexapodOnly) {
             // variplan-bench hexapod [--sizes ...]: N = 10, 30 by default; --sizes 100 adds the row the
-            // issue asks for, but the AL did not finish it in 45 min (Ipopt: 44 s) -- see README.
+            // issue asks for, but the AL spent its budget there (docs/benchmarks.md, "Planning the Gough-Stewart platform").
             hexapodPlanning(at < 0 ? std::vector<int>{10, 30} : sizes);
             return 0;
         }

@@ -1,75 +1,112 @@
-# Headless core: the standard library, Eigen and Qt Core (thread pool, JSON, resources) only;
+# Headless core: the standard library, Eigen, Ipopt and Qt Core (thread pool, JSON, resources) only;
 # never Qt Gui or Widgets.
-add_library(variplan_core STATIC
-  model/SerialArm.h model/SerialArm.cpp
-  model/Kinematics.h model/Kinematics.cpp
-  model/PlanarPkm.h model/PlanarPkm.cpp
-  model/GenericLinearSolve.h model/GoughStewart.h model/GoughStewartKinematicsT.h model/GoughStewart.cpp
-  dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp
-  dynamics/PkmForceDerivatives.h dynamics/PkmForceDerivatives.cpp
-  dynamics/GoughStewartDynamics.h dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp
-  dynamics/SerialArmDynamics.h dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
-  dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
-  dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
-  path/Path.h path/Path.cpp
-  path/PathShapes.h path/PathShapes.cpp
-  path/JointPathSpline.h path/JointPathSpline.cpp
-  ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp
-  ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
-  ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp
-  ik/NewtonSolver.h ik/NewtonSolver.cpp
-  validation/ValidationReport.h
-  parallel/CancelToken.h parallel/ProgressBatch.h parallel/ThreadSanitizer.h
-  parallel/TrajectoryResult.h parallel/TrajectoryResult.cpp
-  parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
-  parallel/JobRunner.h parallel/JobRunner.cpp
-  io/CsvNumber.h io/CsvNumber.cpp
-  io/TextFormat.h io/TextFormat.cpp
-  io/ActuatorJson.h io/ActuatorJson.cpp
-  io/FileIo.h io/FileIo.cpp
-  io/PathCsv.h io/PathCsv.cpp
-  io/JointCsv.h io/JointCsv.cpp
-  io/JsonReader.h io/JsonReader.cpp
-  io/Scenario.h io/Scenario.cpp
-  studies/Seed000Tables.h studies/Seed000Tables.cpp
-  studies/Seed001Table2.h studies/Seed001Table2.cpp
-  studies/PlanningStudies.h studies/PlanningStudies.cpp
-  studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp
-  planning/NlpProblem.h planning/NlpProblem.cpp
-  planning/NonFiniteEvaluation.h planning/InjectedFault.h planning/InjectedFault.cpp
-  planning/PlanningRobot.h planning/NestedAutoDiff.h
-  planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
-  planning/GoughStewartPlanningRobot.h planning/GoughStewartPlanningRobot.cpp
-  planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
-  planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp
-  planning/ArmPlanningCase.h planning/ArmPlanningCase.cpp
-  planning/SmoothJointPath.h planning/SmoothJointPath.cpp
-  planning/PathTimingGrid.h planning/PathTimingGrid.cpp
-  planning/Reachability.h planning/Reachability.cpp
-  planning/PathTimingProblem.h planning/PathTimingProblem.cpp
-  planning/BarrierSolver.h planning/BarrierSolver.cpp
-  planning/ArmPathTiming.h planning/ArmPathTiming.cpp
-  planning/PlanResult.h planning/PlanProgress.h
-  planning/IpoptSolver.h planning/IpoptSolver.cpp
-  planning/Lbfgs.h planning/Lbfgs.cpp
-  planning/StagewiseNewton.h planning/StagewiseNewton.cpp
-  planning/Continuation.h planning/Continuation.cpp
-  planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp
-  planning/AugmentedLagrangian.h planning/AugmentedLagrangian.cpp
-  planning/LagrangianModel.h
-  planning/Seed001Scenarios.h planning/Seed001Scenarios.cpp
-  planning/HexapodPlanningCase.h planning/HexapodPlanningCase.cpp
-  io/PlanCsv.h io/PlanCsv.cpp
-  io/PlanningScenario.h io/PlanningScenario.cpp
-  io/HexapodScenario.h io/HexapodScenario.cpp
-  io/Project.h io/Project.cpp
-  io/ProjectOptions.h io/ProjectOptions.cpp
-  run/ProjectRuns.h run/ProjectRuns.cpp
+#
+# One library per folder, each linking only the layers below it:
+#   common <- model <- dynamics, path <- ik <- parallel <- planning <- io <- run <- studies
+# Each layer sees its own headers and its dependencies' through a folder of links made here
+# (layers/<layer>/<folder> -> core/<folder>), never core/ itself, so an include of a layer above
+# ("io/Project.h" from planning/) fails to compile instead of creating a cycle.
+set(VARIPLAN_LAYER_INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/layers)
+
+# variplan_layer(<folder> DEPENDS <folders below> SOURCES <files>): the library variplan_<folder>.
+function(variplan_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "DEPENDS;SOURCES")
+  set(root ${VARIPLAN_LAYER_INCLUDES}/${layer})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${root}/${layer} SYMBOLIC)
+  list(TRANSFORM ARG_DEPENDS PREPEND variplan_)
+  if(ARG_SOURCES)
+    add_library(variplan_${layer} STATIC ${ARG_SOURCES})
+    target_include_directories(variplan_${layer} PUBLIC ${root})
+    target_link_libraries(variplan_${layer} PUBLIC ${ARG_DEPENDS} PRIVATE variplan_warnings)
+  else()
+    add_library(variplan_${layer} INTERFACE)
+    target_include_directories(variplan_${layer} INTERFACE ${root})
+    target_link_libraries(variplan_${layer} INTERFACE ${ARG_DEPENDS})
+  endif()
+endfunction()
+
+# Header-only ground floor: cancellation and the field-keyed validation report.
+variplan_layer(common SOURCES)
+target_link_libraries(variplan_common INTERFACE Eigen3::Eigen)
+
+variplan_layer(model DEPENDS common SOURCES
+    model/SerialArm.h model/SerialArm.cpp model/Kinematics.h model/Kinematics.cpp model/PlanarPkm.h
+    model/PlanarPkm.cpp model/GenericLinearSolve.h model/GoughStewart.h
+    model/GoughStewartKinematicsT.h model/GoughStewart.cpp
 )
-target_include_directories(variplan_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(variplan_core PUBLIC Qt6::Core Eigen3::Eigen PRIVATE PkgConfig::IPOPT variplan_warnings)
+
+variplan_layer(dynamics DEPENDS model SOURCES
+    dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp dynamics/PkmForceDerivatives.h
+    dynamics/PkmForceDerivatives.cpp dynamics/GoughStewartDynamics.h
+    dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp dynamics/SerialArmDynamics.h
+    dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
+    dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
+    dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
+)
+
+variplan_layer(path DEPENDS model SOURCES
+    path/Path.h path/Path.cpp path/PathShapes.h path/PathShapes.cpp path/JointPathSpline.h
+    path/JointPathSpline.cpp
+)
+
+variplan_layer(ik DEPENDS dynamics common SOURCES
+    ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
+    ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp ik/NewtonSolver.h ik/NewtonSolver.cpp
+)
+
+variplan_layer(parallel DEPENDS ik path SOURCES
+    parallel/ProgressBatch.h parallel/ThreadSanitizer.h parallel/TrajectoryResult.h
+    parallel/TrajectoryResult.cpp parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
+    parallel/JobRunner.h parallel/JobRunner.cpp
+)
+
+variplan_layer(planning DEPENDS parallel dynamics path SOURCES
+    planning/NlpProblem.h planning/NlpProblem.cpp planning/NonFiniteEvaluation.h
+    planning/InjectedFault.h planning/InjectedFault.cpp planning/PlanningRobot.h
+    planning/NestedAutoDiff.h planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
+    planning/GoughStewartPlanningRobot.h planning/GoughStewartPlanningRobot.cpp
+    planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
+    planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp planning/ArmPlanningCase.h
+    planning/ArmPlanningCase.cpp planning/SmoothJointPath.h planning/SmoothJointPath.cpp
+    planning/PathTimingGrid.h planning/PathTimingGrid.cpp planning/Reachability.h
+    planning/Reachability.cpp planning/PathTimingProblem.h planning/PathTimingProblem.cpp
+    planning/BarrierSolver.h planning/BarrierSolver.cpp planning/ArmPathTiming.h
+    planning/ArmPathTiming.cpp planning/PlanResult.h planning/PlanProgress.h planning/IpoptSolver.h
+    planning/IpoptSolver.cpp planning/Lbfgs.h planning/Lbfgs.cpp planning/StagewiseNewton.h
+    planning/StagewiseNewton.cpp planning/Continuation.h planning/Continuation.cpp
+    planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp planning/AugmentedLagrangian.h
+    planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
+    planning/Seed001Scenarios.cpp planning/HexapodPlanningCase.h planning/HexapodPlanningCase.cpp
+)
+
+variplan_layer(io DEPENDS planning SOURCES
+    io/CsvNumber.h io/CsvNumber.cpp io/TextFormat.h io/TextFormat.cpp io/ActuatorJson.h
+    io/ActuatorJson.cpp io/FileIo.h io/FileIo.cpp io/PathCsv.h io/PathCsv.cpp io/JointCsv.h
+    io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/Scenario.h io/Scenario.cpp io/PlanCsv.h
+    io/PlanCsv.cpp io/PlanningScenario.h io/PlanningScenario.cpp io/HexapodScenario.h
+    io/HexapodScenario.cpp io/Project.h io/Project.cpp io/ProjectOptions.h io/ProjectOptions.cpp
+)
+
+variplan_layer(run DEPENDS io SOURCES
+    run/ProjectRuns.h run/ProjectRuns.cpp
+)
+
+variplan_layer(studies DEPENDS run SOURCES
+    studies/Seed000Tables.h studies/Seed000Tables.cpp studies/Seed001Table2.h
+    studies/Seed001Table2.cpp studies/PlanningStudies.h studies/PlanningStudies.cpp
+    studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp
+)
+# Qt Core: the IK's thread pool (parallel), JSON and resources (io) and what runs on them.
+target_link_libraries(variplan_parallel PUBLIC Qt6::Core)
+# Ipopt, the reference NLP solver, is the planning layer's own business.
+target_link_libraries(variplan_planning PRIVATE PkgConfig::IPOPT)
+
+# Everything at once, for the CLI, the window, the tests and the benchmarks.
+add_library(variplan_core INTERFACE)
+target_link_libraries(variplan_core INTERFACE variplan_studies)
 # The shipped scenarios, compiled in so built-in names work from any folder.
-qt_add_resources(variplan_core variplan_scenarios
+qt_add_resources(variplan_io variplan_scenarios
   PREFIX "/scenarios"
   BASE "${PROJECT_SOURCE_DIR}/resources/scenarios"
   FILES

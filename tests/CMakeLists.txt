@@ -41,6 +41,14 @@ add_dependencies(test_cli variplan-cli)
 variplan_add_test(test_run_controller)
 target_link_libraries(test_run_controller PRIVATE variplan_runs)
 
+# The core's layers are enforced by the build: a planning file that includes io/ does not compile.
+add_library(variplan_upward_include_probe OBJECT EXCLUDE_FROM_ALL layering/UpwardInclude.cpp)
+target_link_libraries(variplan_upward_include_probe PRIVATE variplan_planning)
+add_test(NAME layering_refuses_upward_include
+         COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target variplan_upward_include_probe)
+set_tests_properties(layering_refuses_upward_include PROPERTIES
+                     PASS_REGULAR_EXPRESSION "io/Project.h: No such file or directory")
+
 # The fuzz targets (tests/fuzz) over their seeds and every crash the fuzzers found.
 add_subdirectory(fuzz)
 variplan_add_test(test_fuzz_regressions)

@@ -6,7 +6,7 @@
 #include "model/GoughStewart.h"
 #include "planning/GoughStewartPlanningRobot.h"
 
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

@@ -7,7 +7,7 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
 #include "planning/IpoptSolver.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include "PlanningTestSupport.h"
 

@@ -48,7 +48,7 @@ void LiveSeries::begin(QCPGraph* graph, int n, int maxBins)
         binData_ = &*bins_->begin();
         graph_->setData(bins_);
         // A scatter graph shows its bins as the band between their extremes (one polyline): the
-        // same pixels' extent, at a fraction of the cost of a marker per bin end (measured, README).
+        // same pixels' extent, at a fraction of the cost of a marker per bin end (measured: docs/design.md "The window's live runs").
         if (graph_->scatterStyle().shape() != QCPScatterStyle::ssNone && graph_->lineStyle() == QCPGraph::lsNone) {
             scatterWhileFull_ = graph_->scatterStyle();
             graph_->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssNone));

@@ -30,7 +30,7 @@ public:
     void refresh();
     /// Replots once at the next event-loop turn if the panel is on screen; a hidden one (a tab
     /// behind another, a closed dock) is drawn when it is shown. During a live run only the
-    /// visible plot costs the GUI thread, and so the workers a core (measured, README).
+    /// visible plot costs the GUI thread, and so the workers a core (measured: docs/design.md "The window's live runs").
     void replot();
     /// Number of points of graph i (0 when it does not exist): what a test compares with the core.
     int pointCount(int i) const;

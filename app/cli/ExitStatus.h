@@ -2,7 +2,7 @@
 // What variplan-cli's exit status means, in one place (also in --help and the README), and the
 // interrupt that cancels a running solve or plan.
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 
 namespace variplan::cli {
 

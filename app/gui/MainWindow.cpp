@@ -284,7 +284,7 @@ void MainWindow::buildActions()
     add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
     add(run, "compare", tr("&Compare AL with Ipopt"), QKeySequence(tr("F7")), [this] { compare(); });
     // Re-plans after an edit start from the last AL plan of the same robot and N (issue 8's warm
-    // start: a neighbouring solution is worth far more than the kinematic start; see the README).
+    // start: a neighbouring solution is worth far more than the kinematic start; docs/benchmarks.md "Parameter studies").
     QAction* warm = run->addAction(tr("&Warm-start AL re-plans from the last plan"));
     warm->setObjectName("warmStartReplans");
     warm->setCheckable(true);

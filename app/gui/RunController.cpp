@@ -171,7 +171,7 @@ void RunController::drain()
 void RunController::startIk(const Project& project)
 {
     // Recycled result buffers: a fresh 10^5-point result is ~7 MB of new pages, and on this
-    // kind of VM their first-touch faults cost more than the solve (measured, README).
+    // kind of VM their first-touch faults cost more than the solve (measured: docs/design.md "The window's live runs").
     supersede();
     std::shared_ptr<IkRun> run = takeIkBuffer();
     // The feed is drained every 30 ms, so a large path needs no finer batches than ~1/256 of it:

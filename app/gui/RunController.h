@@ -4,12 +4,12 @@
 // window repaints at its own pace whatever the solver's rate. The first tick comes after 100 ms
 // (as a progress dialog waits before it shows): a run shorter than that is drawn once, at its
 // end, and its drawing takes no core from the workers while they solve (measured: a 10^5-point
-// solve on two workers ran 80-100 % longer when a tick fell inside it; README). Every run has a generation id: a new
+// solve on two workers ran much longer when a tick fell inside it; docs/design.md "The window's live runs"). Every run has a generation id: a new
 // run cancels the previous one, and anything the old one still delivers is dropped. Cancel stops
 // any run within one solver iteration; its partial result is delivered, marked cancelled.
 // A run's job reaches the run thread only after the window has laid out and painted what
 // `started` changed (a posted event below the repaint's priority): that drawing then takes no core
-// from the workers (measured: ~1.7 ms of GUI CPU inside a 20 ms two-worker solve; README).
+// from the workers (measured: docs/design.md "The window's live runs").
 
 #include "run/ProjectRuns.h"
 #include "studies/PlanningStudies.h"
@@ -33,7 +33,7 @@ struct LiveIkBatch {
     /// The run's result being filled: the records and joint columns of `indices` are final (the
     /// workers wrote them before reporting them through the feed's lock); other slots are still
     /// being written and must not be read. The workers copy only indices into the feed: copying
-    /// the records too cost them ~20 % of a 10^5-point solve (measured, README).
+    /// the records too cost them a fifth of a 10^5-point solve (docs/design.md "The window's live runs").
     const TrajectoryResult* result = nullptr;
     /// Sizes of the solver's own batches in this tick, in arrival order (a 1000-point solve fits
     /// in one tick; the replay shows its batches one by one).

@@ -2,7 +2,7 @@
 // The window's run thread: one long-lived thread that runs one job at a time. The core's solves
 // block their caller, so the window hands them to this thread; it stays alive between runs
 // because a fresh thread per run was measured starting on the GUI thread's core and sharing it
-// with the first pool worker for ~10 ms of a 20 ms solve (README, the window's cost). Plain
+// with the first pool worker for ~10 ms of a 20 ms solve (docs/design.md "The window's live runs"). Plain
 // std:: synchronisation, so ThreadSanitizer sees every hand-over.
 
 #include <condition_variable>

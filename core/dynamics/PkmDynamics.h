@@ -3,7 +3,7 @@
 //   M(x) xdd + N(x, xd) + G(x) = Jinv(x)^T (tau - f(ldot)),   ldot = Jinv(x) xd,
 // with x the EE position and tau the two actuator forces (N) on the sliders.
 //
-// Derivation (see also README "Dynamics"). Slider i sits at height y_i = y + s_i(x),
+// Derivation (see also docs/design.md "The planar PKM", Dynamics). Slider i sits at height y_i = y + s_i(x),
 // s_i = sqrt(L^2 - dx_i^2), so ydot_i = u_i^T xd with u_i = (a_i, 1), a_i = ds_i/dx = -dx_i / s_i.
 // Kinetic energy: EE (m_p) translating; sliders (m_s, plus the actuator's reflected inertia m_a)
 // moving along y; each parallelogram leg of mass m_l is two uniform rods whose end points move with

@@ -5,7 +5,7 @@
 
 #include "ik/IkResult.h"
 #include "model/Kinematics.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 
 #include <memory>
 #include <string>

@@ -34,7 +34,7 @@
 #include "planning/HexapodPlanningCase.h"
 #include "planning/IpoptSolver.h"
 #include "planning/Seed001Scenarios.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <QJsonObject>
 #include <string>

@@ -2,7 +2,7 @@
 
 #include "model/GoughStewartKinematicsT.h"
 #include "model/SerialArm.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <Eigen/LU>
 #include <Eigen/Eigenvalues>

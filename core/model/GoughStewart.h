@@ -15,7 +15,7 @@
 // Robots" (2006, ch. 3) uses as its reference design and most machine-tool and simulator hexapods
 // follow, because it is the simplest geometry that avoids the architecture singularities of the
 // regular (joints-coincident or planar-hexagon-similar) designs. The seed gives no hexapod numbers;
-// ours are sized like its 2-DOF machine (20 kg platform, metre-scale legs) and are stated in the README.
+// ours are sized like its 2-DOF machine (20 kg platform, metre-scale legs) and are stated in docs/design.md ("The Gough-Stewart platform", Geometry).
 // Struts (eq. 17-21): each leg is a cylinder of mass m1 pivoting at b_i with its centre of mass
 // l1 from b_i, and a piston of mass m2 sliding in it with its centre of mass l2 from a_i, both
 // point masses on the leg axis as the paper writes their kinetic and potential energies.

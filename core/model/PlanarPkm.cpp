@@ -1,7 +1,7 @@
 #include "model/PlanarPkm.h"
 
 #include "model/SerialArm.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <Eigen/LU>
 #include <algorithm>

@@ -104,7 +104,7 @@ struct SingularityMargins {
     /// The paper's type-2 condition as it states it (eq. 112, "x + r = R for the first leg when x is
     /// positive, x = r - R for the second when x is negative"): ||x| + r - R| / L, 0 with the nearer
     /// leg vertical. A vertical leg is not singular for this machine (its row of Jinv is (0, 1));
-    /// README "Seed 001" explains the contradiction. Offered beside the geometric `type2`.
+    /// docs/design.md ("The planar PKM") explains the contradiction. Offered beside the geometric `type2`.
     double paperType2 = 0.0;
 };
 /// Which type-2 condition the planner's row keeps away from.

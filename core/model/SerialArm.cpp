@@ -1,6 +1,6 @@
 #include "model/SerialArm.h"
 
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <algorithm>
 #include <cmath>

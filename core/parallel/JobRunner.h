@@ -2,7 +2,7 @@
 // Independent jobs (parameter studies) on a QThreadPool: job i writes only result slot i, so the
 // results are identical for any thread count. Jobs are taken dynamically, like trajectory chunks.
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 
 #include <QThreadPool>
 #include <atomic>

@@ -1,6 +1,6 @@
 #pragma once
 // Joint trajectory for a whole path: one column of joint angles and one record per path point.
-// Stored flat (a dof x N matrix) so 10^6 points cost ~64 bytes each (see README, benchmarks).
+// Stored flat (a dof x N matrix) so 10^6 points cost tens of bytes each (docs/benchmarks.md, scaling).
 
 #include "ik/IkResult.h"
 #include "model/Kinematics.h"

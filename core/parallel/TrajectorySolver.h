@@ -14,7 +14,7 @@
 //    efficiency loss; results depend on the thread count and the timing of the run.
 
 #include "ik/IkSolver.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "parallel/ProgressBatch.h"
 #include "parallel/TrajectoryResult.h"
 #include "path/Path.h"

@@ -13,7 +13,7 @@
 // points: docs/design.md, "Timing along the path").
 
 #include "model/SerialArm.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "parallel/TrajectoryResult.h"
 #include "path/Path.h"
 #include "planning/BarrierSolver.h"

@@ -11,7 +11,7 @@
 #include "planning/ArmPathTiming.h"
 #include "planning/SerialArmPlanningRobot.h"
 #include "planning/TimeEnergyProblem.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <memory>
 #include <vector>

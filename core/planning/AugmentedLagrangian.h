@@ -10,7 +10,7 @@
 // at the initial point (as Ipopt does), so rho means the same for newtons and metres.
 
 #include "planning/Lbfgs.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "planning/NlpProblem.h"
 #include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"
@@ -57,7 +57,7 @@ struct AugmentedLagrangianOptions {
     /// solveTimeEnergy only: continuation in N (Continuation.h) down to about this many intervals
     /// (0 = off, every solve cold from the trapezoidal profile). On by default since it carries the
     /// multipliers and a coarse level that fails ends it: over ensembles of nearly identical
-    /// problems (`variplan-bench ensemble`, README) it takes the DDP's lottery away on seed001-line
+    /// problems (`variplan-bench ensemble`, docs/benchmarks.md "Over ensembles") it takes the DDP's lottery away on seed001-line
     /// and the arm (no inner budget spent, every member at Ipopt's optimum) and steadies the passage
     /// case (+0.03 % every time). solveWithAugmentedLagrangian ignores it (the paper's method, as
     /// `reproduce seed001-table2` runs it).

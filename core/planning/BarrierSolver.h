@@ -8,7 +8,7 @@
 // Requires what it says: a convex f with an exact Hessian, linear rows (their Hessian is not
 // asked for), and a start strictly inside every bound. Ipopt is the reference for the same problem.
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "planning/NlpProblem.h"
 #include "planning/PlanResult.h"
 

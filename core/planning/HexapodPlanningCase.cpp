@@ -1,6 +1,6 @@
 #include "planning/HexapodPlanningCase.h"
 
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <stdexcept>
 

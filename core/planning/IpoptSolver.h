@@ -2,7 +2,7 @@
 // Ipopt (interior point, MUMPS) on an NlpProblem, with exact sparse first derivatives and, where the
 // problem has one, its exact Hessian (otherwise a limited-memory approximation): the reference solution the augmented Lagrangian is checked against.
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "planning/NlpProblem.h"
 #include "planning/PlanProgress.h"
 #include "planning/PlanResult.h"

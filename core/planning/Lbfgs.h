@@ -3,7 +3,7 @@
 // two-loop recursion, initial inverse Hessian scaled by s^T y / y^T y, and a line search that
 // satisfies the strong Wolfe conditions (Nocedal & Wright, Algorithms 3.5-3.6).
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 
 #include <Eigen/Core>
 #include <deque>

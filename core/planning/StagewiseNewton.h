@@ -18,7 +18,7 @@
 //    bounds, and accepts by an Armijo test on the expected decrease.
 // O(N) per iteration; the cost is the stage expansion (the problem's own Hessian and Jacobian).
 
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "planning/Lbfgs.h"
 
 #include <Eigen/Core>

@@ -8,7 +8,7 @@
 //   sum_k [h_k (tau_k^T U tau_k + iota + delta varpi(q_k)) + int_0^h_k w(t)^T Q w(t) dt]
 // (delta sum_k varpi(q_k) over the samples instead with SingularityForm::PerSample),
 // the kinetic term integrated exactly along the interval's constant acceleration (the paper's
-// rectangle rule h_k w_k^T Q w_k rewards starting every interval at rest: measured, see README).
+// rectangle rule h_k w_k^T Q w_k rewards starting every interval at rest: measured, see docs/design.md "The planning problem").
 // Forces are bounded at every sample, and at rest before the start and after arrival.
 // Posed simultaneously: states are variables and the recursion is an equality constraint, so the
 // constraint Jacobian is sparse (each row touches one or two stages) and the same NLP feeds the
@@ -17,7 +17,7 @@
 #include "model/PlanarPkm.h"
 #include "planning/NlpProblem.h"
 #include "planning/PlanningRobot.h"
-#include "validation/ValidationReport.h"
+#include "common/ValidationReport.h"
 
 #include <memory>
 #include <string>

@@ -5,7 +5,7 @@
 // threads, serialised; planning: the calling thread) and a CancelToken stops any of them.
 
 #include "io/Project.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "parallel/ProgressBatch.h"
 #include "parallel/TrajectoryResult.h"
 #include "parallel/TrajectorySolver.h"

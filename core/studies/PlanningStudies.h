@@ -6,7 +6,7 @@
 // (inside a running solve too).
 
 #include "io/Project.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 #include "planning/PlanResult.h"
 #include "planning/Seed001Scenarios.h"
 #include "run/ProjectRuns.h"

@@ -5,7 +5,7 @@
 // the measurement between cells and inside a solve.
 
 #include "io/Scenario.h"
-#include "parallel/CancelToken.h"
+#include "common/CancelToken.h"
 
 #include <functional>
 #include <vector>
