@@ -57,6 +57,7 @@ add_library(variplan_warnings INTERFACE)
 target_compile_options(variplan_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${VARIPLAN_WARNINGS_AS_ERRORS}>:-Werror>)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 if(VARIPLAN_BUILD_GUI)
   add_subdirectory(widgets)
@@ -71,3 +72,7 @@ endif()
 if(VARIPLAN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+# What `cmake --install` writes (programs, scenarios, desktop integration, man pages, the core as a
+# C++ library) and the Debian package (cpack -G DEB).
+include(cmake/Install.cmake)
+include(cmake/Packaging.cmake)

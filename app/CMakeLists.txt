@@ -22,7 +22,7 @@ target_compile_definitions(variplan_cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERS
 qt_add_executable(variplan-cli cli/main.cpp)
 set_target_properties(variplan-cli PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(variplan-cli PRIVATE variplan_cli variplan_warnings)
-install(TARGETS variplan-cli RUNTIME DESTINATION bin)
+install(TARGETS variplan-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_definitions(variplan-cli PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
 
 # The window's run controller and run thread (Qt Core only): a library of their own so that
@@ -63,4 +63,4 @@ qt_add_executable(variplan gui/main.cpp)
 set_target_properties(variplan PROPERTIES MACOSX_BUNDLE OFF WIN32_EXECUTABLE OFF)
 target_link_libraries(variplan PRIVATE variplan_gui variplan_warnings)
 target_compile_definitions(variplan PRIVATE VARIPLAN_VERSION="${PROJECT_VERSION}")
-install(TARGETS variplan RUNTIME DESTINATION bin)
+install(TARGETS variplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

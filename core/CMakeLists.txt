@@ -17,13 +17,18 @@ function(variplan_layer layer)
   list(TRANSFORM ARG_DEPENDS PREPEND variplan_)
   if(ARG_SOURCES)
     add_library(variplan_${layer} STATIC ${ARG_SOURCES})
-    target_include_directories(variplan_${layer} PUBLIC ${root})
+    target_include_directories(variplan_${layer} PUBLIC $<BUILD_INTERFACE:${root}>
+                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/variplan>)
     target_link_libraries(variplan_${layer} PUBLIC ${ARG_DEPENDS} PRIVATE variplan_warnings)
   else()
     add_library(variplan_${layer} INTERFACE)
-    target_include_directories(variplan_${layer} INTERFACE ${root})
+    target_include_directories(variplan_${layer} INTERFACE $<BUILD_INTERFACE:${root}>
+                               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/variplan>)
     target_link_libraries(variplan_${layer} INTERFACE ${ARG_DEPENDS})
   endif()
+  # Installed as VariPlan::<folder> (cmake/Install.cmake).
+  set_target_properties(variplan_${layer} PROPERTIES EXPORT_NAME ${layer})
+  set_property(GLOBAL APPEND PROPERTY VARIPLAN_CORE_LIBRARIES variplan_${layer})
 endfunction()
 
 # Header-only ground floor: cancellation and the field-keyed validation report.
@@ -105,15 +110,12 @@ target_link_libraries(variplan_planning PRIVATE PkgConfig::IPOPT)
 # Everything at once, for the CLI, the window, the tests and the benchmarks.
 add_library(variplan_core INTERFACE)
 target_link_libraries(variplan_core INTERFACE variplan_studies)
-# The shipped scenarios, compiled in so built-in names work from any folder.
-qt_add_resources(variplan_io variplan_scenarios
-  PREFIX "/scenarios"
-  BASE "${PROJECT_SOURCE_DIR}/resources/scenarios"
-  FILES
-    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-square.json"
-    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-lozenge.json"
-    "${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-circle.json"
-)
+set_target_properties(variplan_core PROPERTIES EXPORT_NAME core)
+# The shipped scenarios, compiled into the io library itself (not an object library beside it), so a
+# program linking the installed libraries, by CMake or pkg-config, finds the built-in names too;
+# Scenario.cpp registers them (Q_INIT_RESOURCE) before the first look-up.
+qt_add_resources(VARIPLAN_SCENARIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/scenarios.qrc)
+target_sources(variplan_io PRIVATE ${VARIPLAN_SCENARIO_RESOURCES})
 
 # Under address,undefined every translation unit gets both (the NaN that made the hexapod with
 # friction unplannable came from this very arithmetic).

@@ -56,6 +56,19 @@ target_link_libraries(test_fuzz_regressions PRIVATE variplan_fuzz_targets)
 target_compile_definitions(test_fuzz_regressions PRIVATE VARIPLAN_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz"
                                                          VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 
+# The install tree and the Debian package, as a user meets them (release builds: an instrumented
+# core cannot be linked by the uninstrumented example consumer).
+if(NOT VARIPLAN_SANITIZE)
+  add_test(NAME packaging_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check-install.sh
+           ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(packaging_install PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_SCALE_FACTOR=1")
+  if(VARIPLAN_BUILD_GUI)  # the package is the window's, with its desktop files
+    add_test(NAME packaging_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check-deb.sh
+             ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+    set_tests_properties(packaging_deb PROPERTIES TIMEOUT 600)
+  endif()
+endif()
+
 if(NOT VARIPLAN_BUILD_GUI)
   return()
 endif()

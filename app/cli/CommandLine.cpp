@@ -10,6 +10,9 @@
 #include "io/PlanningScenario.h"
 #include "io/Scenario.h"
 
+#include <QCoreApplication>
+#include <QDir>
+
 #include <algorithm>
 #include <iostream>
 
@@ -19,7 +22,8 @@ namespace {
 
 const char* kUsage =
     "usage: variplan-cli COMMAND [options]\n"
-    "commands:\n"
+    "\n"
+    "Commands:\n"
     "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
     "  plan SCENARIO         seed 001 minimum time-energy planning (seed001-line, seed001-passage, seed001-hexapod)\n"
     "  kinematics ik|fk ...  the Gough-Stewart platform's leg lengths of a pose, or the pose of leg lengths\n"
@@ -27,6 +31,7 @@ const char* kUsage =
     "  reproduce TABLE       seed 000's table1, table2 or table3, or seed001-table2, beside ours\n"
     "  scenarios             list the built-in scenarios\n"
     "  export-scenario NAME FILE   save a built-in scenario as an editable JSON file\n"
+    "\n"
     "Run 'variplan-cli COMMAND --help' for a command's options.\n"
     "Exit status: 0 success; 1 the solve failed; 2 invalid input; 3 cancelled (Ctrl+C).\n";
 
@@ -53,6 +58,9 @@ int runCommandLine(const QStringList& args)
         for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve; arm planning along its IK path: variplan-cli plan)\n";
         for (const auto& n : seed001CaseNames()) std::cout << n << "  (planning: variplan-cli plan)\n";
         for (const auto& n : hexapodCaseNames()) std::cout << n << "  (6-DOF Gough-Stewart planning: variplan-cli plan; kinematics: variplan-cli kinematics)\n";
+        // An installed VariPlan ships every built-in as an editable file beside the programs' prefix.
+        const QDir installed(QCoreApplication::applicationDirPath() + "/../share/variplan/scenarios");
+        if (installed.exists()) std::cout << "editable copies: " << QDir::cleanPath(installed.absolutePath()).toStdString() << "\n";
         return 0;
     }
     if (command == "export-scenario") {

@@ -10,6 +10,9 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
+// Q_INIT_RESOURCE names a global function: called outside any namespace.
+static void initialiseScenarioResources() { Q_INIT_RESOURCE(scenarios); }
+
 namespace variplan {
 
 std::string toString(IkMethod m) { return m == IkMethod::Seed ? "seed" : "newton"; }
@@ -333,17 +336,31 @@ void saveScenarioFile(const Scenario& scenario, const std::string& fileName)
     }
 }
 
+namespace {
+/// ":/scenarios", registered first: the resource lives in a static library, whose registration a
+/// linker drops unless something calls it (resources/scenarios.qrc).
+QString builtinScenarioFolder()
+{
+    static const bool registered = [] {
+        initialiseScenarioResources();
+        return true;
+    }();
+    (void)registered;
+    return QStringLiteral(":/scenarios");
+}
+}  // namespace
+
 std::vector<std::string> builtinScenarioNames()
 {
     std::vector<std::string> names;
-    for (const QString& f : QDir(":/scenarios").entryList({"*.json"}, QDir::Files, QDir::Name))
+    for (const QString& f : QDir(builtinScenarioFolder()).entryList({"*.json"}, QDir::Files, QDir::Name))
         names.push_back(QFileInfo(f).completeBaseName().toStdString());
     return names;
 }
 
 bool isArmScenario(const std::string& nameOrFile)
 {
-    if (QFile::exists(":/scenarios/" + QString::fromStdString(nameOrFile) + ".json")) return true;
+    if (QFile::exists(builtinScenarioFolder() + "/" + QString::fromStdString(nameOrFile) + ".json")) return true;
     if (!QFile::exists(QString::fromStdString(nameOrFile))) return false;
     try {
         return readJsonObjectFile(nameOrFile).value("format").toString() == "variplan-scenario";
@@ -354,7 +371,7 @@ bool isArmScenario(const std::string& nameOrFile)
 
 Scenario loadScenario(const std::string& nameOrFile)
 {
-    const QString builtin = ":/scenarios/" + QString::fromStdString(nameOrFile) + ".json";
+    const QString builtin = builtinScenarioFolder() + "/" + QString::fromStdString(nameOrFile) + ".json";
     if (QFile::exists(builtin)) return loadScenarioFile(builtin.toStdString());
     if (!QFile::exists(QString::fromStdString(nameOrFile))) {
         std::string known;
