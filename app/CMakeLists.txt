@@ -12,7 +12,7 @@ add_library(variplan_cli STATIC
   cli/KinematicsCommand.h cli/KinematicsCommand.cpp
   cli/TextTable.h cli/TextTable.cpp
   cli/OptionValues.h cli/OptionValues.cpp
-  cli/ArmTimingFlags.h cli/ArmTimingFlags.cpp
+  cli/RobotFlags.h cli/RobotFlags.cpp
 )
 target_include_directories(variplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_cli PUBLIC variplan_core PRIVATE variplan_warnings)

@@ -45,6 +45,7 @@
 
 #ifdef VARIPLAN_HAVE_NLOPT
 #include "NloptPeer.h"
+#include "robots/SerialArmCase.h"
 #endif
 #ifdef VARIPLAN_HAVE_KDL
 #include <kdl/chain.hpp>

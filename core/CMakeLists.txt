@@ -2,10 +2,10 @@
 # never Qt Gui or Widgets.
 #
 # One library per folder, each linking only the layers below it:
-#   common <- model <- dynamics, path <- ik <- parallel <- planning <- io <- run <- studies
+#   common <- model <- dynamics, path <- ik <- parallel <- planning <- io <- robots <- project <- run <- studies
 # Each layer sees its own headers and its dependencies' through a folder of links made here
 # (layers/<layer>/<folder> -> core/<folder>), never core/ itself, so an include of a layer above
-# ("io/Project.h" from planning/) fails to compile instead of creating a cycle.
+# ("io/Scenario.h" from planning/) fails to compile instead of creating a cycle.
 set(VARIPLAN_LAYER_INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/layers)
 
 # variplan_layer(<folder> DEPENDS <folders below> SOURCES <files>): the library variplan_<folder>.
@@ -90,10 +90,23 @@ variplan_layer(io DEPENDS planning SOURCES
     io/ActuatorJson.cpp io/FileIo.h io/FileIo.cpp io/PathCsv.h io/PathCsv.cpp io/JointCsv.h
     io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/Scenario.h io/Scenario.cpp io/PlanCsv.h
     io/PlanCsv.cpp io/PlanningScenario.h io/PlanningScenario.cpp io/HexapodScenario.h
-    io/HexapodScenario.cpp io/Project.h io/Project.cpp io/ProjectOptions.h io/ProjectOptions.cpp
+    io/HexapodScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp
 )
 
-variplan_layer(run DEPENDS io SOURCES
+# Each robot implemented once (RobotCase) and the registry that lists them.
+variplan_layer(robots DEPENDS io SOURCES
+    robots/RobotCase.h robots/RobotRuns.h robots/RobotRuns.cpp robots/ProjectOption.h robots/ProjectOption.cpp
+    robots/CommandLineFlags.h robots/CommandLineFlags.cpp robots/TimeEnergyPlanning.h robots/TimeEnergyPlanning.cpp
+    robots/SerialArmCase.h robots/SerialArmCase.cpp robots/PlanarPkmCase.h robots/PlanarPkmCase.cpp
+    robots/GoughStewartCase.h robots/GoughStewartCase.cpp robots/RobotRegistry.h robots/RobotRegistry.cpp
+)
+
+# The project document: every robot's case, the active one, the planner; its JSON and options.
+variplan_layer(project DEPENDS robots SOURCES
+    project/Project.h project/Project.cpp project/ProjectOptions.h project/ProjectOptions.cpp
+)
+
+variplan_layer(run DEPENDS project SOURCES
     run/ProjectRuns.h run/ProjectRuns.cpp
 )
 

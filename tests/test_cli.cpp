@@ -191,7 +191,7 @@ private slots:
         QCOMPARE(srows.size(), 3);
         QVERIFY(srows[1].section(',', 2, 2).toDouble() > srows[2].section(',', 2, 2).toDouble());
         const Run pkm = cli({"plan", "seed001-line", "--timing", "path"});
-        QVERIFY(pkm.code != 0 && (pkm.err + pkm.out).contains("serial-arm"));
+        QVERIFY(pkm.code != 0 && (pkm.err + pkm.out).contains("--timing: applies to the serial arm only"));
     }
 
     void defaultOutputNameAndThreadIndependence()

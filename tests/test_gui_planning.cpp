@@ -10,6 +10,9 @@
 #include "io/FileIo.h"
 #include "model/GoughStewart.h"
 #include "run/ProjectRuns.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -30,8 +33,8 @@ namespace {
 void useSmallPkm(MainWindow& w)
 {
     w.document().edit("pkm", [](Project& p) {
-        p.robot = ProjectRobot::Pkm;
-        p.pkm.settings.intervals = 10;
+        p.activate(PlanarPkmCase::kKind);
+        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
     });
 }
 }  // namespace
@@ -85,7 +88,7 @@ private slots:
         QCOMPARE(tp->pointCount(0), 11);
         for (int k = 0; k < 11; ++k) QCOMPARE(tp->value(0, k), headless.samples[static_cast<std::size_t>(k)].tau[0]);
         // An edit marks the plan stale.
-        w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 0.5; });
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.5; });
         QVERIFY(w.planIsStale());
     }
 
@@ -107,7 +110,7 @@ private slots:
         };
         QVERIFY(runAndWait(w, "planAl"));
         QCOMPARE(labels(), QStringList());
-        w.document().edit("intervals", [](Project& p) { p.pkm.settings.intervals = 30; });
+        w.document().edit("intervals", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.intervals = 30; });
         QVERIFY(runAndWait(w, "planAl"));
         const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
         QVERIFY2(run->result.method.find("10 -> 30") != std::string::npos, run->result.method.c_str());
@@ -132,7 +135,7 @@ private slots:
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY(!w.lastPlan(PlannerKind::AugmentedLagrangian)->warmStarted);  // nothing to start from yet
         QVERIFY(!w.statusSummary().contains("warm start"));
-        w.document().edit("iota", [](Project& p) { p.pkm.settings.weights.iota = 1.1; });
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 1.1; });
         QVERIFY(runAndWait(w, "planAl"));
         const auto warmRun = w.lastPlan(PlannerKind::AugmentedLagrangian);
         QVERIFY(warmRun->warmStarted && warmRun->succeeded());
@@ -151,7 +154,7 @@ private slots:
         QVERIFY(!w.statusSummary().contains("warm start"));
         // A different N cannot reuse the plan: cold, even when asked.
         warm->trigger();
-        w.document().edit("N", [](Project& p) { p.pkm.settings.intervals = 12; });
+        w.document().edit("N", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.intervals = 12; });
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY(!w.lastPlan(PlannerKind::AugmentedLagrangian)->warmStarted);
     }
@@ -173,18 +176,18 @@ private slots:
         d.nextFile = file;
         w.action("open")->trigger();
         QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join('\n')));
-        QVERIFY(w.document().project().robot == ProjectRobot::Hexapod);
+        QVERIFY(w.document().project().isActive<GoughStewartCase>());
         QVERIFY(w.hexapodCanvas()->isVisible() && !w.pkmCanvas()->isVisible());
         QVERIFY(w.findChild<QCheckBox*>("hexapodFriction")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
         QTableView* poses = w.findChild<QTableView*>("poseTable");
         QVERIFY(poses && poses->isVisible());
         QCOMPARE(poses->model()->rowCount(), 3);  // start, target, one passage
         // Target z (mm) edited in the table: the document holds metres; undo brings it back.
-        const double z = w.document().project().hexapod.settings.target[2];
+        const double z = w.document().project().robotCase<GoughStewartCase>().settings.target[2];
         QVERIFY(poses->model()->setData(poses->model()->index(1, 2), "1120", Qt::EditRole));
-        QCOMPARE(w.document().project().hexapod.settings.target[2], 1.12);
+        QCOMPARE(w.document().project().robotCase<GoughStewartCase>().settings.target[2], 1.12);
         w.action("undo")->trigger();
-        QCOMPARE(w.document().project().hexapod.settings.target[2], z);
+        QCOMPARE(w.document().project().robotCase<GoughStewartCase>().settings.target[2], z);
         // A pose outside the box is marked in its row.
         QVERIFY(poses->model()->setData(poses->model()->index(0, 0), "900", Qt::EditRole));
         QVERIFY(poses->model()->data(poses->model()->index(0, 0), Qt::ToolTipRole).toString().contains("pose box"));
@@ -196,19 +199,19 @@ private slots:
         QVERIFY(form && form->isVisible() && form->currentIndex() == 0);
         form->setCurrentIndex(1);
         emit form->activated(1);
-        QVERIFY(w.document().project().hexapod.settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::PerSample);
+        QVERIFY(w.document().project().robotCase<GoughStewartCase>().settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::PerSample);
         w.action("undo")->trigger();
-        QVERIFY(w.document().project().hexapod.settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::Integrated);
+        QVERIFY(w.document().project().robotCase<GoughStewartCase>().settings.weights.deltaForm == TimeEnergyWeights::SingularityForm::Integrated);
         QCOMPARE(form->currentIndex(), 0);
         // Plan (Ipopt, a short N) and look at the plots and the canvas.
-        w.document().edit("N", [](Project& p) { p.hexapod.settings.intervals = 8; });
+        w.document().edit("N", [](Project& p) { p.robotCase<GoughStewartCase>().settings.intervals = 8; });
         QVERIFY(runAndWait(w, "planIpopt"));
         auto* legs = w.plots().panel("Leg lengths");
         QCOMPARE(legs->pointCount(0), 9);
         QCOMPARE(legs->pointCount(5), 9);
         const auto run = w.lastPlan(PlannerKind::Ipopt);
-        QVERIFY(run && run->robot == ProjectRobot::Hexapod);
-        QCOMPARE(legs->value(2, 0), legLengths(w.document().project().hexapod.hexapod, Vector6d(run->samples[0].p))[2] * 1e3);
+        QVERIFY(run && run->robot == GoughStewartCase::kKind);
+        QCOMPARE(legs->value(2, 0), legLengths(w.document().project().robotCase<GoughStewartCase>().hexapod, Vector6d(run->samples[0].p))[2] * 1e3);
         QCOMPARE(w.plots().panel("Torques")->pointCount(5), 9);
         w.showAt(4);
         QVERIFY(w.hexapodCanvas()->showsForces());
@@ -242,7 +245,7 @@ private slots:
         QVERIFY(!objective->isEnabled() && !fast->isEnabled());  // through passages: the path timing's choices are greyed out
         timing->setCurrentIndex(1);
         emit timing->activated(1);
-        QVERIFY(w.document().project().armPlanning.timing == ArmTiming::AlongPath);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath);
         QVERIFY(objective->isEnabled() && !fast->isEnabled());  // the fast mode is time-optimal only
         // The joint-space plan's N and passages do nothing along the path: greyed out.
         auto* intervals = w.findChild<QLineEdit*>("arm_planning.intervals");
@@ -256,18 +259,18 @@ private slots:
         fast->setFocus();
         objective->setCurrentIndex(0);
         emit objective->activated(0);
-        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeEnergy && !fast->isEnabled());
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.pathObjective == PathObjective::TimeEnergy && !fast->isEnabled());
         QVERIFY(!qobject_cast<QLineEdit*>(QApplication::focusWidget()));
         QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
-        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeOptimal);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.pathObjective == PathObjective::TimeOptimal);
         QTest::keyClick(&w, Qt::Key_Y, Qt::ControlModifier);
-        QVERIFY(w.document().project().armPlanning.pathObjective == PathObjective::TimeEnergy);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.pathObjective == PathObjective::TimeEnergy);
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "planAl"));
         const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
         QVERIFY(run && run->succeeded() && run->alongPath());
         QVERIFY2(run->pathOffset < 1e-5, qPrintable(QString::number(run->pathOffset)));
-        QCOMPARE(run->samples.size(), w.document().project().arm.pathSpec.count);
+        QCOMPARE(run->samples.size(), w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.count);
         auto* speed = w.plots().panel("Timing");
         QCOMPARE(speed->pointCount(0), static_cast<int>(run->samples.size()));
         QVERIFY(speed->plot()->xAxis->label().contains("path length"));
@@ -289,7 +292,7 @@ private slots:
         QVERIFY(barrier && reference && barrier->alongPath() && reference->alongPath());
         QVERIFY(std::abs(barrier->result.objective - reference->result.objective) < 1e-6 * reference->result.objective);
         // The choice is kept in the project file.
-        QVERIFY(loadProject(project.toStdString()).armPlanning.timing == ArmTiming::AlongPath);
+        QVERIFY(loadProject(project.toStdString()).robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath);
         // F9 along the path: the Pareto front over iota and the sensitivity to the torque limit,
         // its axis saying so; a higher limit is never slower.
         QVERIFY(runAndWait(w, "study"));
@@ -301,15 +304,15 @@ private slots:
         QVERIFY(w.statusSummary().contains("torque limit"));
         // TOPP-RA alone: the legends and the status line say so.
         w.document().edit("fast", [](Project& p) {
-            p.armPlanning.pathObjective = PathObjective::TimeOptimal;
-            p.armPlanning.reachabilityOnly = true;
+            p.robotCase<SerialArmCase>().planning.pathObjective = PathObjective::TimeOptimal;
+            p.robotCase<SerialArmCase>().planning.reachabilityOnly = true;
         });
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY2(w.statusSummary().startsWith("topp-ra"), qPrintable(w.statusSummary()));
         QVERIFY(speed->plot()->graph(0)->name().contains("topp-ra"));
         // An undo that brings back another path leaves the IK on screen of the old one: planning
         // then asks for a new IK instead of timing the old path.
-        w.document().edit("Path", [](Project& p) { p.arm.pathSpec.type = "square"; });
+        w.document().edit("Path", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.type = "square"; });
         w.action("planAl")->trigger();
         QVERIFY2(w.statusSummary().contains("solve it again"), qPrintable(w.statusSummary()));
         QVERIFY(!w.runs().isRunning());

@@ -18,6 +18,8 @@
 #include "io/JointCsv.h"
 #include "model/Kinematics.h"
 #include "run/ProjectRuns.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QAbstractItemModelTester>
 #include <QAction>
@@ -61,9 +63,9 @@ void dragMoveTo(QWidget* w, QPointF local)
 void makeSmall(MainWindow& w, std::size_t points = 300)
 {
     w.document().edit("small", [points](Project& p) {
-        p.arm.method = IkMethod::Newton;
-        p.arm.trajectory.threads = 1;
-        p.arm.pathSpec.count = points;
+        p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
+        p.robotCase<SerialArmCase>().scenario.trajectory.threads = 1;
+        p.robotCase<SerialArmCase>().scenario.pathSpec.count = points;
     });
 }
 }  // namespace
@@ -97,7 +99,7 @@ private slots:
         makeSmall(w);
         choosePath(w, "square");
         QVERIFY(waitForRuns(w));
-        QCOMPARE(w.document().project().arm.pathSpec.type, std::string("square"));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.type, std::string("square"));
         const IkRun headless = runIk(w.document().project());
         QVERIFY(w.lastIk());
         QCOMPARE(w.armCanvas()->pathPoints().size(), qsizetype(300));
@@ -226,7 +228,7 @@ private slots:
         QTRY_VERIFY(!workers->plot()->isVisible());
         int workerReplots = 0;
         connect(workers->plot(), &QCustomPlot::beforeReplot, [&] { ++workerReplots; });
-        w.document().edit("two workers", [](Project& p) { p.arm.trajectory.threads = 2; });
+        w.document().edit("two workers", [](Project& p) { p.robotCase<SerialArmCase>().scenario.trajectory.threads = 2; });
         QVERIFY(runAndWait(w, "solveIk"));
         QTest::qWait(50);
         QCOMPARE(workerReplots, 0);
@@ -282,14 +284,14 @@ private slots:
         canvas->setTool(widgets::ArmCanvas::Tool::AddWaypoints);
         for (QPointF world : {QPointF(0.3, 0.8), QPointF(0.7, 0.6), QPointF(0.6, 0.2)})
             QTest::mouseClick(canvas, Qt::LeftButton, {}, canvas->toScreen(world).toPoint());
-        const PathSpec& s = w.document().project().arm.pathSpec;
+        const PathSpec& s = w.document().project().robotCase<SerialArmCase>().scenario.pathSpec;
         QCOMPARE(s.type, std::string("polyline"));
         QCOMPARE(s.vertices.size(), std::size_t(3));
         QVERIFY(std::abs(s.vertices[1].x() - 0.7) < 3.0 / canvas->pixelsPerMetre());
         w.action("undo")->trigger();
-        QCOMPARE(w.document().project().arm.pathSpec.vertices.size(), std::size_t(2));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices.size(), std::size_t(2));
         w.action("redo")->trigger();
-        QCOMPARE(w.document().project().arm.pathSpec.vertices.size(), std::size_t(3));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices.size(), std::size_t(3));
         QVERIFY(waitForRuns(w));
         // Free-hand.
         canvas->setTool(widgets::ArmCanvas::Tool::FreeHand);
@@ -298,7 +300,7 @@ private slots:
             dragMoveTo(canvas, canvas->toScreen({0.2 + 0.02 * k, 0.5 + 0.01 * k}));
         }
         QTest::mouseRelease(canvas, Qt::LeftButton, {}, canvas->toScreen({0.6, 0.7}).toPoint());
-        QVERIFY(w.document().project().arm.pathSpec.vertices.size() >= 10);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices.size() >= 10);
         QVERIFY(waitForRuns(w));
         QCOMPARE(w.lastIk()->result.size(), std::size_t(300));
     }
@@ -313,7 +315,7 @@ private slots:
         choosePath(w, "drawn");
         QVERIFY(waitForRuns(w));
         auto* canvas = w.armCanvas();
-        const Point2 before = w.document().project().arm.pathSpec.vertices[1];
+        const Point2 before = w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices[1];
         const int steps = w.document().undoStack()->count();
         const QPoint from = canvas->toScreen({before.x(), before.y()}).toPoint();
         QTest::mousePress(canvas, Qt::LeftButton, {}, from);
@@ -324,12 +326,12 @@ private slots:
         }
         QTest::mouseRelease(canvas, Qt::LeftButton, {}, from + QPoint(30, 20));
         QCOMPARE(w.document().undoStack()->count(), steps + 1);
-        const Point2 after = w.document().project().arm.pathSpec.vertices[1];
+        const Point2 after = w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices[1];
         QVERIFY((after - before).norm() > 1e-3);
         w.action("undo")->trigger();
-        QCOMPARE(w.document().project().arm.pathSpec.vertices[1], before);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices[1], before);
         w.action("redo")->trigger();
-        QCOMPARE(w.document().project().arm.pathSpec.vertices[1], after);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices[1], after);
         QVERIFY(waitForRuns(w));
     }
 
@@ -342,13 +344,13 @@ private slots:
         auto* robot = w.findChild<QComboBox*>("robotKind");
         robot->setCurrentIndex(1);
         emit robot->activated(1);
-        QVERIFY(w.document().project().robot == ProjectRobot::Pkm);
+        QVERIFY(w.document().project().isActive<PlanarPkmCase>());
         QTableView* table = w.findChild<QTableView*>("passageTable");
         QVERIFY(table);
         QAbstractItemModelTester tester(table->model(), QAbstractItemModelTester::FailureReportingMode::QtTest);
-        const std::size_t before = w.document().project().pkm.settings.passages.size();
+        const std::size_t before = w.document().project().robotCase<PlanarPkmCase>().settings.passages.size();
         QTest::mouseClick(w.findChild<QToolButton*>("addPassage"), Qt::LeftButton);
-        QCOMPARE(w.document().project().pkm.settings.passages.size(), before + 1);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages.size(), before + 1);
         QCOMPARE(table->model()->rowCount(), static_cast<int>(before + 1));
         const int row = static_cast<int>(before);
         // Type a tolerance of 0 mm into the new row: stored in metres, marked, planning blocked.
@@ -361,27 +363,27 @@ private slots:
         editor->selectAll();
         QTest::keyClicks(editor, "0");
         QTest::keyClick(editor, Qt::Key_Return);
-        QTRY_COMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].tolerance, 0.0);
+        QTRY_COMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(row)].tolerance, 0.0);
         QVERIFY(table->model()->data(cell, Qt::BackgroundRole).isValid());
         QVERIFY(table->model()->data(cell, Qt::ToolTipRole).toString().contains("tolerance must be > 0"));
         QVERIFY(!w.action("planAl")->isEnabled());
         w.action("undo")->trigger();
-        QCOMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].tolerance, 1e-3);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(row)].tolerance, 1e-3);
         QVERIFY(w.action("planAl")->isEnabled());
         // The sample column takes "auto" or a stage index.
         QVERIFY(table->model()->setData(table->model()->index(row, widgets::PassageTableModel::Sample), "12", Qt::EditRole));
-        QCOMPARE(w.document().project().pkm.settings.passages[static_cast<std::size_t>(row)].sample, 12);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(row)].sample, 12);
         QVERIFY(!table->model()->setData(table->model()->index(row, widgets::PassageTableModel::X), "abc", Qt::EditRole));
         // Remove the selected passage (the first one), one undo step.
-        const Eigen::VectorXd second = w.document().project().pkm.settings.passages.size() > 1
-                                           ? w.document().project().pkm.settings.passages[1].position
+        const Eigen::VectorXd second = w.document().project().robotCase<PlanarPkmCase>().settings.passages.size() > 1
+                                           ? w.document().project().robotCase<PlanarPkmCase>().settings.passages[1].position
                                            : Eigen::VectorXd();
         table->setCurrentIndex(table->model()->index(0, 0));
         QTest::mouseClick(w.findChild<QToolButton*>("removePassage"), Qt::LeftButton);
-        QCOMPARE(w.document().project().pkm.settings.passages.size(), before);
-        if (second.size() > 0) QCOMPARE(w.document().project().pkm.settings.passages[0].position, second);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages.size(), before);
+        if (second.size() > 0) QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages[0].position, second);
         w.action("undo")->trigger();
-        QCOMPARE(w.document().project().pkm.settings.passages.size(), before + 1);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.passages.size(), before + 1);
     }
 
     void switchesAndChoicesEditTheProjectAsUndoableSteps()
@@ -402,35 +404,35 @@ private slots:
         const double parallelShade = w.pkmCanvas()->shadedFraction(2);
         type2->setCurrentIndex(1);
         emit type2->activated(1);
-        QVERIFY(w.document().project().pkm.settings.type2Condition == Type2Condition::LegVertical);
+        QVERIFY(w.document().project().robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegVertical);
         QVERIFY(w.pkmCanvas()->type2Condition() == Type2Condition::LegVertical);
         QVERIFY(w.pkmCanvas()->shadedFraction(2) > 0.0 && w.pkmCanvas()->shadedFraction(2) != parallelShade);
         w.action("undo")->trigger();
         QVERIFY(w.pkmCanvas()->type2Condition() == Type2Condition::LegsParallel);
         QCOMPARE(w.pkmCanvas()->shadedFraction(2), parallelShade);
-        QVERIFY(!w.document().project().pkm.pkm.friction.enabled);
+        QVERIFY(!w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
         QTest::mouseClick(friction, Qt::LeftButton);
-        QVERIFY(w.document().project().pkm.pkm.friction.enabled);
+        QVERIFY(w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
         QTest::mouseClick(actuator, Qt::LeftButton);
-        QVERIFY(w.document().project().pkm.pkm.actuator.enabled);
+        QVERIFY(w.document().project().robotCase<PlanarPkmCase>().pkm.actuator.enabled);
         w.action("undo")->trigger();
-        QVERIFY(!w.document().project().pkm.pkm.actuator.enabled);
+        QVERIFY(!w.document().project().robotCase<PlanarPkmCase>().pkm.actuator.enabled);
         QVERIFY(!actuator->isChecked());
         QVERIFY(friction->isChecked());
         // The seed's objective: K0 stays the same in SI, and its paper units follow the objective.
-        const double k0 = w.document().project().arm.seed.initialGain;
+        const double k0 = w.document().project().robotCase<SerialArmCase>().scenario.seed.initialGain;
         QLineEdit* gain = w.form("ik")->editor("arm.solver.seed.initial_gain");
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
         auto* objective = w.findChild<QComboBox*>("seedObjective");
         objective->setCurrentIndex(1);
         emit objective->activated(1);
-        QVERIFY(w.document().project().arm.seed.objective == DescentObjective::SquaredError);
-        QCOMPARE(w.document().project().arm.seed.initialGain, k0);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::SquaredError);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.seed.initialGain, k0);
         QCOMPARE(gain->text().toDouble(), k0 * 1e-6);
         auto* overshoot = w.findChild<QComboBox*>("seedOvershoot");
         overshoot->setCurrentIndex(1);
         emit overshoot->activated(1);
-        QVERIFY(w.document().project().arm.seed.overshootPolicy == OvershootPolicy::Reject);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.overshootPolicy == OvershootPolicy::Reject);
         auto* inner = w.findChild<QComboBox*>("alInner");
         auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
         QCOMPARE(inner->currentIndex(), 0);  // the stagewise Newton (DDP) inner loop by default
@@ -450,7 +452,7 @@ private slots:
         w.action("undo")->trigger();
         w.action("undo")->trigger();
         w.action("undo")->trigger();
-        QVERIFY(w.document().project().arm.seed.objective == DescentObjective::Distance);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::Distance);
         QCOMPARE(objective->currentIndex(), 0);
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
     }
@@ -472,7 +474,7 @@ private slots:
         QCOMPARE(editor->text(), QString("-5"));
         QTest::keyClick(editor, Qt::Key_Return);
         // The delegate commits on Return through a queued call: let the event loop run it.
-        QTRY_COMPARE(w.document().project().arm.arm.links[0].length, -0.005);
+        QTRY_COMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length, -0.005);
         QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::BackgroundRole).isValid());
         QVERIFY(table->model()->data(table->model()->index(0, 0), Qt::ToolTipRole).toString().contains("links[0].length"));
         QVERIFY(!w.action("solveIk")->isEnabled());
@@ -501,10 +503,10 @@ private slots:
         w.document().edit("long", [](Project& p) {
             // The seed solver with a tiny K0 needs ~10^5 iterations a point: the run takes seconds,
             // one point a few milliseconds.
-            p.arm.method = IkMethod::Seed;
-            p.arm.seed.initialGain = 1e-9;
-            p.arm.seed.maxIterations = 100000;
-            p.arm.pathSpec.count = 2000;
+            p.robotCase<SerialArmCase>().scenario.method = IkMethod::Seed;
+            p.robotCase<SerialArmCase>().scenario.seed.initialGain = 1e-9;
+            p.robotCase<SerialArmCase>().scenario.seed.maxIterations = 100000;
+            p.robotCase<SerialArmCase>().scenario.pathSpec.count = 2000;
         });
         QVERIFY(waitForRuns(w));
         w.action("solveIk")->trigger();
@@ -529,7 +531,7 @@ private slots:
         ScriptedDialogs d;
         MainWindow w(&d);
         w.show();
-        w.document().edit("long", [](Project& p) { p.arm.pathSpec.count = 200000; });
+        w.document().edit("long", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.count = 200000; });
         QVERIFY(waitForRuns(w));
         w.action("solveIk")->trigger();
         QTest::qWait(20);
@@ -546,7 +548,7 @@ private slots:
         MainWindow w(&d);
         w.show();
         makeSmall(w, 200);
-        w.document().edit("N", [](Project& p) { p.armPlanning.intervals = 10; p.armPlanning.passages = 1; });
+        w.document().edit("N", [](Project& p) { p.robotCase<SerialArmCase>().planning.intervals = 10; p.robotCase<SerialArmCase>().planning.passages = 1; });
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "planIpopt"));
         const auto plan = w.lastPlan(PlannerKind::Ipopt);
@@ -554,11 +556,11 @@ private slots:
         const double tau = 0.4 * s.h;
         w.showAtTime(s.t + tau);
         const Eigen::VectorXd q = s.p + tau * s.w + 0.5 * tau * tau * s.v;
-        const Point2 ee = forwardKinematics(w.document().project().arm.arm, q);
+        const Point2 ee = forwardKinematics(w.document().project().robotCase<SerialArmCase>().scenario.arm, q);
         const QPointF drawn = w.armCanvas()->robot().back();
         QVERIFY(std::abs(drawn.x() - ee.x()) < 1e-12 && std::abs(drawn.y() - ee.y()) < 1e-12);
         // Between samples the arm is neither at sample 3 nor at sample 4.
-        const Point2 at3 = forwardKinematics(w.document().project().arm.arm, s.p);
+        const Point2 at3 = forwardKinematics(w.document().project().robotCase<SerialArmCase>().scenario.arm, s.p);
         QVERIFY(std::abs(drawn.x() - at3.x()) + std::abs(drawn.y() - at3.y()) > 1e-6);
         // The play button runs it in real time.
         auto* play = w.findChild<QToolButton*>("playButton");
@@ -575,9 +577,9 @@ private slots:
         w.show();
         makeSmall(w, 1000);
         w.document().edit("dynamic", [](Project& p) {
-            p.arm.trajectory.scheme = TrajectoryScheme::SeedDynamic;
-            p.arm.trajectory.reportInterval = 25;
-            p.arm.trajectory.threads = 2;
+            p.robotCase<SerialArmCase>().scenario.trajectory.scheme = TrajectoryScheme::SeedDynamic;
+            p.robotCase<SerialArmCase>().scenario.trajectory.reportInterval = 25;
+            p.robotCase<SerialArmCase>().scenario.trajectory.threads = 2;
         });
         QVERIFY(runAndWait(w, "solveIk"));
         auto* pace = w.findChild<QSpinBox*>("replayPace");
@@ -648,7 +650,7 @@ private slots:
         MainWindow w(&d);
         w.show();
         makeSmall(w, 200);
-        w.document().edit("N", [](Project& p) { p.armPlanning.intervals = 10; p.armPlanning.passages = 1; });
+        w.document().edit("N", [](Project& p) { p.robotCase<SerialArmCase>().planning.intervals = 10; p.robotCase<SerialArmCase>().planning.passages = 1; });
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "planIpopt"));
         const QString project = dir.filePath("session.json");
@@ -683,7 +685,7 @@ private slots:
             // A session that "crashes": it edits, autosaves, and never ends cleanly.
             auto* crashed = new MainWindow(&d, dir.path());
             crashed->offerRecovery();
-            crashed->document().edit("payload", [](Project& p) { p.arm.arm.payloadMass = 1.25; });
+            crashed->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
             QVERIFY(QFile::exists(dir.filePath("autosave.variplan.json")));
             crashed->runs().waitForIdle();
             delete crashed;  // the destructor is not closeEvent: lock and autosave stay behind
@@ -691,7 +693,7 @@ private slots:
         d.recoverAnswer = true;
         MainWindow w(&d, dir.path());
         w.offerRecovery();
-        QCOMPARE(w.document().project().arm.arm.payloadMass, 1.25);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.payloadMass, 1.25);
         QVERIFY(w.document().isModified());
         w.close();  // clean exit: the autosave and lock go
         QVERIFY(!QFile::exists(dir.filePath("variplan.lock")));

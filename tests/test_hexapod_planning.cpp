@@ -10,6 +10,7 @@
 #include "common/ValidationReport.h"
 
 #include "PlanningTestSupport.h"
+#include "robots/GoughStewartCase.h"
 
 #include <QJsonArray>
 #include <QtTest>

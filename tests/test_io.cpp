@@ -1,13 +1,15 @@
 // CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
 #include "io/JointCsv.h"
 #include "io/PlanningScenario.h"
-#include "io/Project.h"
+#include "project/Project.h"
 #include "io/Scenario.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include "TestSupport.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 
 #include <QtTest>
 
@@ -218,8 +220,8 @@ private slots:
         QFETCH(QString, robot);
         QFETCH(QString, key);
         QFETCH(double, value);
-        Project p = robot == "hexapod" ? Project::fromHexapodCase(hexapodCase("seed001-hexapod"))
-                    : robot == "pkm"   ? Project::fromPlanningCase(seed001Case("seed001-line"))
+        Project p = robot == "hexapod" ? Project::of(GoughStewartCase(hexapodCase("seed001-hexapod")))
+                    : robot == "pkm"   ? Project::of(PlanarPkmCase(seed001Case("seed001-line")))
                                        : Project::defaults();
         QVERIFY2(validateProject(p).ok(), validateProject(p).text().c_str());
         const QJsonObject json = setPath(projectToJson(p), key.split('.'), QJsonValue(value));

@@ -2,7 +2,7 @@
 // (AL and Ipopt, and a solve waiting for the Ipopt lock), IK progress batches that carry their
 // records, the project document (round trip, older formats, every error keyed by field), the
 // orchestration layer, and actuator work in joules checked against an independent integration.
-#include "io/Project.h"
+#include "project/Project.h"
 #include "parallel/JobRunner.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
@@ -10,6 +10,8 @@
 #include "run/ProjectRuns.h"
 #include "studies/PlanningStudies.h"
 #include "studies/SpeedUpMeasurement.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -24,9 +26,9 @@ namespace {
 Project smallArmProject(std::size_t points = 200)
 {
     Project p = Project::defaults();
-    p.arm.method = IkMethod::Newton;
-    p.arm.pathSpec.count = points;
-    p.armPlanning.intervals = 30;
+    p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
+    p.robotCase<SerialArmCase>().scenario.pathSpec.count = points;
+    p.robotCase<SerialArmCase>().planning.intervals = 30;
     return p;
 }
 
@@ -38,8 +40,8 @@ class TestLiveRuns : public QObject {
 private slots:
     void alReportsProgressAndMatchesItsHistory()
     {
-        Project p = Project::fromPlanningCase(seed001Case("seed001-line"));
-        p.pkm.settings.intervals = 10;
+        Project p = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
         std::vector<PlanProgress> reports;
         const int variables = buildPlanningProblem(p, nullptr)->variableCount();
         const PlanRun run = runPlan(p, PlannerKind::AugmentedLagrangian, nullptr,
@@ -89,13 +91,13 @@ private slots:
         QCOMPARE(run.result.z.size(), run.problem->variableCount());
         QVERIFY(run.result.z.allFinite());
         QVERIFY(run.result.innerIterations >= 50);
-        QCOMPARE(run.samples.size(), static_cast<std::size_t>(p.armPlanning.intervals + 1));
+        QCOMPARE(run.samples.size(), static_cast<std::size_t>(p.robotCase<SerialArmCase>().planning.intervals + 1));
     }
 
     void ipoptReportsEveryIterationAndStopsOnCancel()
     {
-        Project p = Project::fromPlanningCase(seed001Case("seed001-line"));
-        p.pkm.settings.intervals = 20;
+        Project p = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        p.robotCase<PlanarPkmCase>().settings.intervals = 20;
         int reports = 0;
         const PlanRun full = runPlan(p, PlannerKind::Ipopt, nullptr, [&](const PlanProgress& r) {
             QVERIFY(r.solver == PlanProgress::Solver::Ipopt);
@@ -113,8 +115,8 @@ private slots:
 
     void aSolveWaitingForTheIpoptLockCanBeCancelled()
     {
-        Project p = Project::fromPlanningCase(seed001Case("seed001-line"));
-        p.pkm.settings.intervals = 60;
+        Project p = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        p.robotCase<PlanarPkmCase>().settings.intervals = 60;
         CancelToken stopFirst, stopSecond;
         std::atomic<bool> started{false};
         std::thread first([&] {
@@ -123,7 +125,7 @@ private slots:
         while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         stopSecond.cancel();
         const auto t0 = Clock::now();
-        const PlanResult waiting = solveWithIpopt(PkmTimeEnergyProblem(p.pkm.pkm, p.pkm.settings), [&] {
+        const PlanResult waiting = solveWithIpopt(PkmTimeEnergyProblem(p.robotCase<PlanarPkmCase>().pkm, p.robotCase<PlanarPkmCase>().settings), [&] {
             IpoptOptions o;
             o.cancel = &stopSecond;
             return o;
@@ -139,9 +141,9 @@ private slots:
     {
         for (TrajectoryScheme scheme : {TrajectoryScheme::Chunked, TrajectoryScheme::SeedDynamic}) {
             Project p = smallArmProject(500);
-            p.arm.trajectory.scheme = scheme;
-            p.arm.trajectory.threads = 2;
-            p.arm.trajectory.reportInterval = 7;
+            p.robotCase<SerialArmCase>().scenario.trajectory.scheme = scheme;
+            p.robotCase<SerialArmCase>().scenario.trajectory.threads = 2;
+            p.robotCase<SerialArmCase>().scenario.trajectory.reportInterval = 7;
             std::vector<PointRecord> seen(500);
             std::vector<int> hits(500, 0);
             std::size_t largest = 0;
@@ -188,7 +190,7 @@ private slots:
 
     void speedUpIsMeasuredCellByCellWithEveryRepeat()
     {
-        Scenario s = smallArmProject(2000).arm;
+        Scenario s = smallArmProject(2000).robotCase<SerialArmCase>().scenario;
         std::vector<SpeedUpCell> seen;
         const auto cells = measureSpeedUpCells(s, 2, 3, [&](const SpeedUpCell& c) { seen.push_back(c); });
         QCOMPARE(cells.size(), std::size_t(9));  // serial, 1 and 2 workers, 3 repeats each
@@ -223,8 +225,8 @@ private slots:
     void armStudiesReportEachPointAndStop()
     {
         Project p = smallArmProject();
-        p.armPlanning.intervals = 12;
-        p.armPlanning.passages = 1;
+        p.robotCase<SerialArmCase>().planning.intervals = 12;
+        p.robotCase<SerialArmCase>().planning.passages = 1;
         StudyOptions o;
         o.solver = PlannerKind::AugmentedLagrangian;
         o.threads = 1;
@@ -260,22 +262,22 @@ private slots:
         QTemporaryDir dir;
         Project p = smallArmProject();
         p.name = "round trip";
-        p.armPlanning.passageIndices = {40, 90, 150};
-        p.armPlanning.u = 2e-4;
+        p.robotCase<SerialArmCase>().planning.passageIndices = {40, 90, 150};
+        p.robotCase<SerialArmCase>().planning.u = 2e-4;
         p.planner.solver = PlannerKind::Ipopt;
         p.planner.al.initialPenalty = 500;
         p.planner.al.preconditioner = AugmentedLagrangianOptions::Preconditioner::Diagonal;
         p.planner.ipopt.maxIterations = 123;
-        p.pkm.settings.weights.iota = 0.5;
-        p.arm.arm.links[1].length = 0.45;
+        p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.5;
+        p.robotCase<SerialArmCase>().scenario.arm.links[1].length = 0.45;
         const std::string file = dir.filePath("p.variplan.json").toStdString();
         saveProjectFile(p, file);
         QVERIFY(isProjectFile(file));
         const Project back = loadProject(file);
         QCOMPARE(projectJsonText(back), projectJsonText(p));
-        QCOMPARE(back.armPlanning.passageIndices, (std::vector<std::size_t>{40, 90, 150}));
+        QCOMPARE(back.robotCase<SerialArmCase>().planning.passageIndices, (std::vector<std::size_t>{40, 90, 150}));
         QCOMPARE(back.planner.ipopt.maxIterations, 123);
-        QCOMPARE(back.arm.arm.links[1].length, 0.45);
+        QCOMPARE(back.robotCase<SerialArmCase>().scenario.arm.links[1].length, 0.45);
         // Passages placed by index are where the planner puts them.
         const PlanRun run = runPlan(back, PlannerKind::Ipopt);
         QCOMPARE(run.passagePathIndices, (std::vector<std::size_t>{40, 90, 150}));
@@ -285,23 +287,23 @@ private slots:
     void olderFormatsLoadIntoAProject()
     {
         const Project arm = loadProject("seed000-square");
-        QVERIFY(arm.robot == ProjectRobot::SerialArm);
-        QCOMPARE(arm.arm.pathSpec.type, std::string("square"));
+        QVERIFY(arm.isActive<SerialArmCase>());
+        QCOMPARE(arm.robotCase<SerialArmCase>().scenario.pathSpec.type, std::string("square"));
         const Project pkm = loadProject("seed001-passage");
-        QVERIFY(pkm.robot == ProjectRobot::Pkm);
-        QCOMPARE(pkm.pkm.settings.passages.size(), std::size_t(3));
+        QVERIFY(pkm.isActive<PlanarPkmCase>());
+        QCOMPARE(pkm.robotCase<PlanarPkmCase>().settings.passages.size(), std::size_t(3));
     }
 
     void validationListsEveryErrorByField()
     {
         Project p = Project::defaults();
-        p.arm.arm.links[1].length = -0.2;
-        p.arm.arm.links[2].mass = 0.0;
-        p.arm.seed.decrementFactor = 0.5;
-        p.armPlanning.torqueLimit = -1;
+        p.robotCase<SerialArmCase>().scenario.arm.links[1].length = -0.2;
+        p.robotCase<SerialArmCase>().scenario.arm.links[2].mass = 0.0;
+        p.robotCase<SerialArmCase>().scenario.seed.decrementFactor = 0.5;
+        p.robotCase<SerialArmCase>().planning.torqueLimit = -1;
         p.planner.al.initialPenalty = 0;
         p.planner.ipopt.tolerance = -1;
-        p.arm.pathSpec.count = 5000000;  // over kMaxPathPoints
+        p.robotCase<SerialArmCase>().scenario.pathSpec.count = 5000000;  // over kMaxPathPoints
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
@@ -310,7 +312,7 @@ private slots:
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY(r.find("arm.robot.links") != nullptr);
         QVERIFY(r.find("arm.robot.payload_mass") == nullptr);
-        p.arm.pathSpec.count = 1000;  // (in a file, an out-of-range count is a reader's error, listed alone)
+        p.robotCase<SerialArmCase>().scenario.pathSpec.count = 1000;  // (in a file, an out-of-range count is a reader's error, listed alone)
         // A file with those errors names them all.
         QTemporaryDir dir;
         const std::string file = dir.filePath("bad.json").toStdString();
@@ -329,8 +331,8 @@ private slots:
     void pkmPlanningSettingsListEveryErrorByField()
     {
         Project p = Project::defaults();
-        p.robot = ProjectRobot::Pkm;
-        TimeEnergySettings& s = p.pkm.settings;
+        p.activate(PlanarPkmCase::kKind);
+        TimeEnergySettings& s = p.robotCase<PlanarPkmCase>().settings;
         s.intervals = 1;
         s.hMin = -0.1;
         s.target = Eigen::Vector2d(5.0, 5.0);
@@ -345,7 +347,7 @@ private slots:
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY2(!keys.contains("pkm.planning.start"), qPrintable(keys.join(", ")));
         // The throwing form keeps its first message.
-        const PkmPlanningRobot robot(p.pkm.pkm, 0.05, 0.05);
+        const PkmPlanningRobot robot(p.robotCase<PlanarPkmCase>().pkm, 0.05, 0.05);
         try {
             s.validate(robot);
             QFAIL("bad settings validated");
@@ -359,8 +361,8 @@ private slots:
         // The arm, rest to rest and without friction: the signed work of the torques equals the
         // change of potential energy, and the unsigned work the fine integral of |power|.
         Project p = smallArmProject();
-        p.armPlanning.intervals = 12;
-        p.armPlanning.passages = 1;
+        p.robotCase<SerialArmCase>().planning.intervals = 12;
+        p.robotCase<SerialArmCase>().planning.passages = 1;
         const PlanRun run = runPlan(p, PlannerKind::Ipopt);
         QVERIFY(run.succeeded());
         const TimeEnergyProblem& problem = *run.problem;
@@ -378,7 +380,7 @@ private slots:
         }
         QVERIFY2(std::abs(run.work - absolute) < 2e-3 * absolute, qPrintable(QString("%1 vs %2").arg(run.work).arg(absolute)));
         auto potential = [&](const Eigen::VectorXd& q) {
-            const SerialArm& arm = p.arm.arm;
+            const SerialArm& arm = p.robotCase<SerialArmCase>().scenario.arm;
             double e = 0.0, angle = 0.0, y = 0.0;
             for (int i = 0; i < arm.dof(); ++i) {
                 const ArmLink& l = arm.links[static_cast<std::size_t>(i)];
@@ -398,10 +400,10 @@ private slots:
 
     void pkmPowerUsesTheSliderSpeeds()
     {
-        Project p = Project::fromPlanningCase(seed001Case("seed001-line"));
-        p.pkm.settings.intervals = 10;
+        Project p = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
         const PlanRun run = runPlan(p, PlannerKind::Ipopt);
-        const PlanarPkm& pkm = p.pkm.pkm;
+        const PlanarPkm& pkm = p.robotCase<PlanarPkmCase>().pkm;
         for (const PlannedSample& s : run.samples) {
             // Slider speeds by central differences of the slider positions along the EE velocity.
             const double dt = 1e-6;

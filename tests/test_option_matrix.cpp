@@ -1,13 +1,17 @@
 // The legal-option matrix: every boolean and enumerated option the project format declares
-// (io/ProjectOptions.h) switched one value at a time on each robot's built-in scenario, and all the
+// (project/ProjectOptions.h) switched one value at a time on each robot's built-in scenario, and all the
 // physical options (actuator, friction) on together, planned with each solver at a small N. Each
 // run succeeds or ends with an honest, specific status (iteration limit, infeasible), never a
 // numeric breakdown (Failed, a non-finite value, an Ipopt error code); a usable plan is finite and
 // feasible. A second test checks that the registry is complete: every boolean or named choice in
 // the project documents is declared or exempted with a reason.
-#include "io/Project.h"
-#include "io/ProjectOptions.h"
+#include "project/Project.h"
+#include "project/ProjectOptions.h"
+#include "robots/RobotRegistry.h"
 #include "run/ProjectRuns.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QJsonArray>
 #include <QtTest>
@@ -15,7 +19,6 @@
 #include <set>
 
 using namespace variplan;
-Q_DECLARE_METATYPE(variplan::ProjectRobot)
 Q_DECLARE_METATYPE(variplan::PlannerKind)
 Q_DECLARE_METATYPE(QJsonObject)
 
@@ -23,20 +26,25 @@ namespace {
 /// The built-in scenario of each robot, made small: N = 10 (the hexapod 4: its nested-AD kernels
 /// cost ~1 ms a stage) and budgets that keep a slow variant bounded (it then ends at its iteration
 /// limit, an honest status): the matrix runs in CI under the sanitizers too.
-Project smallBuiltIn(ProjectRobot robot)
+Project smallBuiltIn(const QString& kind)
 {
-    Project p = robot == ProjectRobot::Hexapod ? Project::fromHexapodCase(hexapodCase("seed001-hexapod"))
-                : robot == ProjectRobot::Pkm   ? Project::fromPlanningCase(seed001Case("seed001-passage"))
-                                               : Project::defaults();
-    p.pkm.settings.intervals = 10;
-    p.hexapod.settings.intervals = 4;
-    p.armPlanning.intervals = 10;
+    Project p = Project::defaults();
+    p.activate(kind.toStdString());
+    // The planar PKM's built-in with passages; the hexapod at N = 4 (its nested-AD kernels cost ~1 ms a stage).
+    if (p.isActive<PlanarPkmCase>()) p.setCase(std::make_unique<PlanarPkmCase>(seed001Case("seed001-passage")));
+    p.active().setIntervals(p.isActive<GoughStewartCase>() ? 4 : 10);
     p.planner.al.maxTotalInnerIterations = 800;
     p.planner.ipopt.maxIterations = 150;
     return p;
 }
 
-QString robotName(ProjectRobot r) { return QString::fromStdString(toString(r)); }
+/// Every registered robot's kind.
+QStringList robotKinds()
+{
+    QStringList out;
+    for (const RegisteredRobot& r : registeredRobots()) out << QString::fromStdString(r.kind);
+    return out;
+}
 
 /// Which solvers an option is about: the AL's and Ipopt's own options run with that solver alone.
 std::vector<PlannerKind> solversFor(const std::string& key)
@@ -72,26 +80,26 @@ class TestOptionMatrix : public QObject {
 private slots:
     void everyLegalOptionPlansOrFailsHonestly_data()
     {
-        QTest::addColumn<ProjectRobot>("robot");
+        QTest::addColumn<QString>("robot");
         QTest::addColumn<QJsonObject>("document");
         QTest::addColumn<PlannerKind>("solver");
         // One robot per process when VARIPLAN_OPTION_MATRIX_ROBOT names it (CTest runs the three side
         // by side: tests/CMakeLists.txt); all three otherwise.
         const QByteArray only = qgetenv("VARIPLAN_OPTION_MATRIX_ROBOT");
         int rows = 0;
-        for (ProjectRobot robot : {ProjectRobot::SerialArm, ProjectRobot::Pkm, ProjectRobot::Hexapod}) {
-            if (!only.isEmpty() && only != robotName(robot).toUtf8()) continue;
+        for (const QString& robot : robotKinds()) {
+            if (!only.isEmpty() && only != robot.toUtf8()) continue;
             const QJsonObject base = projectToJson(smallBuiltIn(robot));
             auto add = [&](const QString& what, const QJsonObject& doc, const std::vector<PlannerKind>& solvers) {
                 for (PlannerKind s : solvers) {
-                    QTest::addRow("%s %s %s", qPrintable(robotName(robot)), qPrintable(what), toString(s).c_str()) << robot << doc << s;
+                    QTest::addRow("%s %s %s", qPrintable(robot), qPrintable(what), toString(s).c_str()) << robot << doc << s;
                     ++rows;
                 }
             };
             add("defaults", base, {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt});
             QJsonObject allPhysical = base;
             bool anyPhysical = false;
-            for (const ProjectOption& o : projectOptions(robot)) {
+            for (const ProjectOption& o : projectOptions(smallBuiltIn(robot).active())) {
                 if (o.key == "planner.solver") continue;  // each row names its solver
                 for (const QJsonValue& value : o.values) {
                     QJsonObject doc = base;
@@ -112,15 +120,15 @@ private slots:
 
     void everyLegalOptionPlansOrFailsHonestly()
     {
-        QFETCH(ProjectRobot, robot);
+        QFETCH(QString, robot);
         QFETCH(QJsonObject, document);
         QFETCH(PlannerKind, solver);
         Project p = projectFromJson(document);
-        p.robot = robot;
+        QCOMPARE(QString::fromStdString(p.activeKind()), robot);
         const ValidationReport issues = validateProject(p);
         QVERIFY2(issues.ok(), issues.text().c_str());  // every value in the registry is legal
         std::optional<IkRun> ik;
-        if (robot == ProjectRobot::SerialArm) {
+        if (hasIkPath(p)) {
             ik = runIk(p);
             const TrajectoryResult& r = ik->result;
             QCOMPARE(r.solvedCount(), r.size());
@@ -149,16 +157,15 @@ private slots:
         // Every boolean or string field of the three robots' project documents is a declared
         // option or exempted with a reason, so a new option cannot slip past the matrix.
         std::set<std::string> declared;
-        for (ProjectRobot robot : {ProjectRobot::SerialArm, ProjectRobot::Pkm, ProjectRobot::Hexapod})
-            for (const ProjectOption& o : projectOptions(robot)) {
+        for (const QString& robot : robotKinds())
+            for (const ProjectOption& o : projectOptions(smallBuiltIn(robot).active())) {
                 declared.insert(o.key);
                 QVERIFY2(o.values.size() >= 2, o.key.c_str());
                 // Every declared value loads (with the fields it needs alongside), and something that is none of them does not.
                 for (const QJsonValue& v : o.values) {
                     QJsonObject json = projectToJson(smallBuiltIn(robot));
                     for (const auto& [key, value] : o.alongside) json = withField(json, key, value);
-                    Project p = projectFromJson(withField(json, o.key, v));
-                    p.robot = robot;
+                    const Project p = projectFromJson(withField(json, o.key, v));
                     QVERIFY2(validateProject(p).ok(), qPrintable(QString::fromStdString(o.key) + "=" + text(v)));
                 }
                 if (o.values.front().isString()) {
@@ -176,11 +183,11 @@ private slots:
             QVERIFY2(!why.empty(), key.c_str());
             exempt.insert(key);
         }
-        for (ProjectRobot robot : {ProjectRobot::SerialArm, ProjectRobot::Pkm, ProjectRobot::Hexapod}) {
+        for (const QString& robot : robotKinds()) {
             std::set<std::string> found;
             leaves(projectToJson(smallBuiltIn(robot)), "", found);
             for (const std::string& key : found)
-                QVERIFY2(declared.count(key) || exempt.count(key), ("not declared in io/ProjectOptions.cpp: " + key).c_str());
+                QVERIFY2(declared.count(key) || exempt.count(key), ("not declared in project/ProjectOptions.cpp: " + key).c_str());
         }
     }
 };

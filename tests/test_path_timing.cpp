@@ -14,6 +14,7 @@
 #include "run/ProjectRuns.h"
 
 #include "PlanningTestSupport.h"
+#include "robots/SerialArmCase.h"
 
 #include <QtTest>
 #include <cmath>
@@ -33,7 +34,7 @@ SolvedPath shippedCircle(SerialArm& arm)
 {
     const Project project = loadProject("seed000-circle");
     IkRun ik = runIk(project);
-    arm = project.arm.arm;
+    arm = project.robotCase<SerialArmCase>().scenario.arm;
     return {ik.path, ik.result};
 }
 
@@ -310,7 +311,7 @@ private slots:
         // inside (a slow constant speed mixed in) and agrees with Ipopt.
         const Project project = loadProject("seed000-square");
         const IkRun ik = runIk(project);
-        const SerialArm& arm = project.arm.arm;
+        const SerialArm& arm = project.robotCase<SerialArmCase>().scenario.arm;
         PathTimingSettings s = settingsFor(arm, PathObjective::TimeEnergy, 100.0);
         s.U = 1e-4 * Eigen::MatrixXd::Identity(arm.dof(), arm.dof());
         const PathTiming barrier = timeArmAlongPath(arm, ik.path, ik.result, s);
@@ -343,24 +344,24 @@ private slots:
         // An IK kept from before an undo (another path) or an edit of the arm is not planned along:
         // the plan would follow the old path, or put the new arm's end effector elsewhere.
         Project project = loadProject("seed000-circle");
-        project.armPlanning.timing = ArmTiming::AlongPath;
+        project.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath;
         const IkRun ik = runIk(project);
         QVERIFY(ikMatchesProject(ik, project));
         QVERIFY(runPlan(project, PlannerKind::AugmentedLagrangian, &ik).succeeded());
         Project square = project;
-        square.arm.pathSpec.type = "square";
+        square.robotCase<SerialArmCase>().scenario.pathSpec.type = "square";
         std::string why;
         QVERIFY(!ikMatchesProject(ik, square, &why) && why.find("another path") != std::string::npos);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlan(square, PlannerKind::AugmentedLagrangian, &ik));
         Project longer = project;
-        longer.arm.arm.links[0].length += 0.01;
+        longer.robotCase<SerialArmCase>().scenario.arm.links[0].length += 0.01;
         QVERIFY(!ikMatchesProject(ik, longer, &why) && why.find("another arm") != std::string::npos);
-        project.armPlanning.timing = ArmTiming::ThroughPassages;  // the joint-space plan checks it too
-        longer.armPlanning.timing = ArmTiming::ThroughPassages;
+        project.robotCase<SerialArmCase>().planning.timing = ArmTiming::ThroughPassages;  // the joint-space plan checks it too
+        longer.robotCase<SerialArmCase>().planning.timing = ArmTiming::ThroughPassages;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlan(longer, PlannerKind::Ipopt, &ik));
         // A heavier payload keeps the kinematics: the same IK serves (the studies' mass sweep).
         Project heavier = project;
-        heavier.arm.arm.payloadMass = 2.0;
+        heavier.robotCase<SerialArmCase>().scenario.arm.payloadMass = 2.0;
         QVERIFY(ikMatchesProject(ik, heavier));
     }
 

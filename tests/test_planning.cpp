@@ -11,6 +11,7 @@
 #include "studies/Seed001Table2.h"
 
 #include "PlanningTestSupport.h"
+#include "robots/PlanarPkmCase.h"
 
 #include <QtTest>
 

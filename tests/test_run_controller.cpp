@@ -7,6 +7,8 @@
 
 #include "io/Scenario.h"
 #include "planning/Seed001Scenarios.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QtTest>
 
@@ -55,7 +57,7 @@ Project armProject(std::size_t points, double k0mm = 1e-5)
     s.pathSpec.count = points;
     s.seed.initialGain = gainFromMillimetreUnits(k0mm, s.seed.objective);
     s.trajectory.threads = 2;
-    return Project::fromScenario(s);
+    return Project::of(SerialArmCase(s));
 }
 
 }  // namespace
@@ -143,7 +145,7 @@ private slots:
         Seen seen(controller);
         PlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 10;
-        controller.startPlan(Project::fromPlanningCase(c), PlannerKind::AugmentedLagrangian, nullptr);
+        controller.startPlan(Project::of(PlanarPkmCase(c)), PlannerKind::AugmentedLagrangian, nullptr);
         QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 60000);
         QCOMPARE(seen.planFinished, 1);
         QVERIFY2(seen.plan->succeeded(), seen.plan->result.message.c_str());
@@ -155,8 +157,8 @@ private slots:
         RunController controller;
         Seen seen(controller);
         Project p = armProject(100);
-        p.arm.pathSpec.type = "csv";
-        p.arm.pathSpec.file = "no-such-path.csv";
+        p.robotCase<SerialArmCase>().scenario.pathSpec.type = "csv";
+        p.robotCase<SerialArmCase>().scenario.pathSpec.file = "no-such-path.csv";
         controller.startIk(p);
         QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 30000);
         QVERIFY2(seen.error.contains("no-such-path.csv"), qPrintable(seen.error));

@@ -2,6 +2,7 @@
 // cancellation stops handing out jobs; bad study values rejected before any work.
 #include "parallel/JobRunner.h"
 #include "studies/PlanningStudies.h"
+#include "robots/SerialArmCase.h"
 
 #include <QtTest>
 #include <cmath>
@@ -84,7 +85,7 @@ private slots:
         // identical for any thread count; a higher limit is never slower, and the fastest timing
         // uses the limit fully until the time-energy trade-off stops asking for more.
         Project base = loadProject("seed000-circle");
-        base.armPlanning.timing = ArmTiming::AlongPath;
+        base.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath;
         StudyOptions o;
         o.solver = PlannerKind::AugmentedLagrangian;
         o.threads = 1;

@@ -1,6 +1,6 @@
 #include "cli/PlanCommand.h"
 
-#include "cli/ArmTimingFlags.h"
+#include "cli/RobotFlags.h"
 #include "cli/CliError.h"
 #include "cli/ExitStatus.h"
 #include "cli/ResultFile.h"
@@ -8,7 +8,7 @@
 #include "cli/TextTable.h"
 #include "io/FileIo.h"
 #include "io/PlanningScenario.h"
-#include "io/Project.h"
+#include "project/Project.h"
 #include "run/ProjectRuns.h"
 
 #include <QCommandLineParser>
@@ -31,62 +31,16 @@ void printHistory(std::FILE* to, const PlanResult& r)
     std::fprintf(to, "%s", t.render().c_str());
 }
 
-TimeEnergyWeights::SingularityForm deltaFormOption(const QCommandLineParser& p)
-{
-    try {
-        return singularityFormFromString(p.value("delta-form").toStdString());
-    } catch (const std::invalid_argument& e) {
-        throw CliError(std::string("--delta-form: ") + e.what());
-    }
-}
+/// The command's own flags (the planner's and the output's); every other flag is a robot's.
+constexpr std::initializer_list<const char*> kPlanFlags = {"solver", "inner", "continuation", "preconditioner", "intervals",
+                                                           "out", "history", "initial"};
 
 /// The command-line flags applied to the project's fields.
 void applyFlags(const QCommandLineParser& p, Project& project)
 {
-    if (project.robot == ProjectRobot::SerialArm) {
-        for (const char* pkmOnly : {"delta", "delta-form", "ee-mass", "type2-condition"})
-            if (p.isSet(pkmOnly)) throw CliError(std::string("--") + pkmOnly + ": applies to the PKM only, not to a serial-arm scenario");
-        ArmPlanningOptions& o = project.armPlanning;
-        o.intervals = integerOption(p, "intervals", 2, 100000, o.intervals);
-        o.passages = integerOption(p, "passages", 0, 100000, o.passages);
-        if (p.isSet("passages")) o.passageIndices.clear();
-        if (p.isSet("passage-tolerance")) o.passageTolerance = numberOption(p, "passage-tolerance");
-        if (p.isSet("torque-limit")) o.torqueLimit = numberOption(p, "torque-limit");
-        if (p.isSet("u")) o.u = numberOption(p, "u");
-        if (p.isSet("q")) o.q = numberOption(p, "q");
-        if (p.isSet("iota")) o.iota = numberOption(p, "iota");
-        applyArmTimingFlags(p, o, {"intervals", "passages", "passage-tolerance", "q", "inner", "continuation", "preconditioner", "history"});
-    } else if (project.robot == ProjectRobot::Hexapod) {
-        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
-            if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
-        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
-        if (p.isSet("type2-condition")) throw CliError("--type2-condition: applies to the planar PKM only");
-        HexapodPlanningCase& c = project.hexapod;
-        c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
-        if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::MatrixXd::Identity(6, 6);
-        if (p.isSet("q")) c.settings.weights.Q = numberOption(p, "q") * Eigen::MatrixXd::Identity(6, 6);
-        if (p.isSet("iota")) c.settings.weights.iota = numberOption(p, "iota");
-        if (p.isSet("delta")) c.settings.weights.delta = numberOption(p, "delta");
-        if (p.isSet("ee-mass")) c.hexapod.platformMass = numberOption(p, "ee-mass");
-        if (p.isSet("delta-form")) c.settings.weights.deltaForm = deltaFormOption(p);
-    } else {
-        for (const char* armOnly : {"passages", "passage-tolerance", "torque-limit"})
-            if (p.isSet(armOnly)) throw CliError(std::string("--") + armOnly + ": applies to serial-arm scenarios only");
-        if (anyArmTimingFlag(p)) throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
-        PlanningCase& c = project.pkm;
-        c.settings.intervals = integerOption(p, "intervals", 2, 100000, c.settings.intervals);
-        if (p.isSet("u")) c.settings.weights.U = numberOption(p, "u") * Eigen::Matrix2d::Identity();
-        if (p.isSet("q")) c.settings.weights.Q = numberOption(p, "q") * Eigen::Matrix2d::Identity();
-        if (p.isSet("iota")) c.settings.weights.iota = numberOption(p, "iota");
-        if (p.isSet("delta")) c.settings.weights.delta = numberOption(p, "delta");
-        if (p.isSet("ee-mass")) c.pkm.endEffectorMass = numberOption(p, "ee-mass");
-        if (p.isSet("delta-form")) c.settings.weights.deltaForm = deltaFormOption(p);
-        if (p.isSet("type2-condition")) try {
-            c.settings.type2Condition = type2ConditionFromString(p.value("type2-condition").toStdString());
-        } catch (const std::invalid_argument& e) {
-            throw CliError(std::string("--type2-condition: ") + e.what());
-        }
-    }
+    applyRobotFlags(p, project, kPlanFlags);
+    RobotCase& robot = project.active();
+    robot.setIntervals(integerOption(p, "intervals", 2, 100000, robot.intervals()));
     try {
         if (p.isSet("solver")) project.planner.solver = plannerKindFromString(p.value("solver").toStdString());
     } catch (const std::invalid_argument& e) {
@@ -135,25 +89,14 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
         {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
         {"out", "Trajectory CSV (default SCENARIO-plan.csv; - for stdout).", "FILE"},
-        {"u", "Weight U on the actuator forces (times identity, default 1e-4).", "W"},
-        {"q", "Weight Q on the EE velocity (times identity, default 1).", "W"},
-        {"iota", "Weight on time (default 1).", "W"},
-        {"delta", "Weight on singularity avoidance (default 0: none).", "W"},
-        {"type2-condition", "PKM: the type-2 row keeps the legs from parallel (legs-parallel, default) or, as the paper states\n"
-                            "it (eq. 112), a leg from vertical (leg-vertical).", "legs-parallel|leg-vertical"},
-        {"delta-form", "How delta enters: integrated (delta h_k varpi inside the time integral, the paper's eq. 83-84; default)\n"
-                       "or per-sample (delta varpi once per sample).", "integrated|per-sample"},
-        {"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"},
         {"preconditioner", "With --inner lbfgs: L-BFGS's initial inverse Hessian, newton (default), diagonal or none.",
          "newton|diagonal|none"},
-        {"passages", "Arm: intermediate IK configurations to pass (default 4).", "M"},
-        {"passage-tolerance", "Arm: tolerance on each passage configuration, rad (default 1e-3).", "RAD"},
-        {"torque-limit", "Arm: joint torque limit, N m (default 100).", "NM"},
         {"history", "Print the AL's convergence history (one row per outer iteration)."},
         {"initial", "Write the kinematic initial solution (the trapezoidal profile of Fig. 7) as the plan CSV instead of\n"
                     "optimising: the starting point, to plot beside the optimum."},
     });
-    p.addOptions(armTimingOptions());
+    // The robots' own flags (RobotCase::flags): each applies to the robots that declare it.
+    p.addOptions(robotFlagOptions(kPlanFlags));
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage, seed001-hexapod or a file)");
@@ -176,7 +119,7 @@ int executePlan(const PlanRequest& request)
 {
     const Project& project = request.project;
     const std::string& out = request.out;
-    const bool arm = project.robot == ProjectRobot::SerialArm;
+    const bool arm = hasIkPath(project);  // planned along an IK path, solved first
     installInterruptHandler();
     const CancelToken& cancel = interruptToken();
     IkRun ik;

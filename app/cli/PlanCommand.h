@@ -3,7 +3,7 @@
 // Parsing (the project with the flags applied, validated) is apart from the run, so the command
 // line can be checked -- and fuzzed -- without planning.
 
-#include "io/Project.h"
+#include "project/Project.h"
 
 #include <QStringList>
 #include <optional>

@@ -7,7 +7,7 @@
 #include "cli/TextTable.h"
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
-#include "io/Project.h"
+#include "project/Project.h"
 #include "io/Scenario.h"
 #include "io/TextFormat.h"
 
@@ -69,7 +69,17 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
     const std::string name = pos[1].toStdString();
     SolveRequest request;
     Scenario& s = request.scenario;
-    s = isProjectFile(name) ? loadProject(name).arm : loadScenario(name);
+    if (isProjectFile(name)) {
+        // The project's robot with an IK path: the active one, or the one beside it that has one.
+        const Project project = loadProject(name);
+        const Scenario* ik = project.active().ikScenario();
+        for (const auto& c : project.cases())
+            if (!ik) ik = c->ikScenario();
+        if (!ik) throw CliError("solve: " + name + " holds no robot with an IK path");
+        s = *ik;
+    } else {
+        s = loadScenario(name);
+    }
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
     if (p.isSet("threads")) s.trajectory.threads = integerOption(p, "threads", 0, 1024, 0);
     if (p.isSet("scheme"))

@@ -1,6 +1,6 @@
 #include "cli/StudyCommand.h"
 
-#include "cli/ArmTimingFlags.h"
+#include "cli/RobotFlags.h"
 #include "cli/CliError.h"
 #include "cli/ExitStatus.h"
 #include "cli/OptionValues.h"
@@ -15,6 +15,11 @@
 #include <iostream>
 
 namespace variplan::cli {
+
+namespace {
+/// The command's own flags; every other flag is a robot's (RobotCase::flags).
+constexpr std::initializer_list<const char*> kStudyFlags = {"values", "solver", "intervals", "threads", "cold-start", "out"};
+}  // namespace
 
 std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
 {
@@ -36,7 +41,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
                   {"cold-start", "AL: start every value from the kinematic initial solution (default: from the previous value's "
                                  "plan, in chains of 4 consecutive values run in parallel; results do not depend on --threads)."},
                   {"out", "Also write the table as CSV.", "FILE"}});
-    p.addOptions(armTimingOptions());
+    p.addOptions(robotFlagOptions(kStudyFlags));
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
     if (pos.size() != 3) throw CliError("study: expected PARAMETER and SCENARIO (see variplan-cli study --help)");
@@ -49,9 +54,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
         throw CliError(std::string("study: ") + e.what());
     }
     base = loadProject(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
-    if (base.robot == ProjectRobot::SerialArm) applyArmTimingFlags(p, base.armPlanning, {"intervals", "cold-start"});
-    else if (anyArmTimingFlag(p))
-        throw CliError("--timing, --path-objective, --reachability-only, --max-joint-speed, --max-joint-acceleration: apply to serial-arm scenarios only");
+    applyRobotFlags(p, base, kStudyFlags);
     std::vector<double>& values = request.values;
     values = parameter == StudyParameter::Iota          ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}
              : parameter == StudyParameter::TorqueLimit ? std::vector<double>{60, 80, 100, 120, 140}
@@ -72,7 +75,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
     if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
     request.ipopt = solver == "ipopt";
-    activeIntervals(base) = integerOption(p, "intervals", 2, 100000, activeIntervals(base));
+    base.active().setIntervals(integerOption(p, "intervals", 2, 100000, base.active().intervals()));
     request.threads = integerOption(p, "threads", 0, 1024, 0);
     request.warmStart = !p.isSet("cold-start");
     if (p.isSet("out")) request.out = p.value("out").toStdString();
@@ -93,9 +96,9 @@ int executeStudy(const StudyRequest& request)
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    const bool alongPath = base.robot == ProjectRobot::SerialArm && base.armPlanning.timing == ArmTiming::AlongPath;
+    const bool alongPath = !points.empty() && points.front().alongPath;
     const bool inner = !request.ipopt && !alongPath;  // the AL's inner iterations (along the path: the barrier's Newton steps)
-    const char* force = base.robot == ProjectRobot::SerialArm ? "max |tau| N m" : "max |tau| N";
+    const std::string force = "max |tau| " + base.active().forceUnit();
     TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
     std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
     for (const StudyPoint& pt : points) {
@@ -107,7 +110,7 @@ int executeStudy(const StudyRequest& request)
                formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "," +
                std::to_string(pt.innerIterations) + "\n";
     }
-    const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(activeIntervals(base));
+    const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(base.active().intervals());
     std::cout << "Study of " << toString(parameter) << " on " << activeCaseName(base) << " (" << grid << ", solver "
               << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
     if (!request.out.empty()) writeFileAtomically(request.out, csv);

@@ -9,6 +9,9 @@
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
 #include "model/Kinematics.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QAction>
 #include <QApplication>
@@ -97,22 +100,22 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         const int id = dragId_;
         if (!dragging) dragId_ = 0;
         doc_.edit(tr("Edit waypoints"), [&w](Project& p) {
-            p.arm.pathSpec.type = "polyline";
-            p.arm.pathSpec.vertices.clear();
-            for (const QPointF& q : w) p.arm.pathSpec.vertices.emplace_back(q.x(), q.y());
+            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "polyline";
+            p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.clear();
+            for (const QPointF& q : w) p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.emplace_back(q.x(), q.y());
         }, id);
         if (dragging) liveResolve();
         else solveIk();
     });
     connect(armCanvas_, &widgets::ArmCanvas::freeHandDrawn, this, [this](const QVector<QPointF>& stroke) {
         doc_.edit(tr("Draw free-hand"), [&stroke](Project& p) {
-            p.arm.pathSpec.type = "polyline";
-            p.arm.pathSpec.closed = false;
-            p.arm.pathSpec.vertices.clear();
+            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "polyline";
+            p.robotCase<SerialArmCase>().scenario.pathSpec.closed = false;
+            p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.clear();
             // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
             for (const QPointF& q : stroke)
-                if (p.arm.pathSpec.vertices.empty() || (p.arm.pathSpec.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3)
-                    p.arm.pathSpec.vertices.emplace_back(q.x(), q.y());
+                if (p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.empty() || (p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3)
+                    p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.emplace_back(q.x(), q.y());
         });
         solveIk();
     });
@@ -121,7 +124,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         const int id = dragId_;
         if (!dragging) dragId_ = 0;
         doc_.edit(tr("Move passage point"), [&idx](Project& p) {
-            p.armPlanning.passageIndices.assign(idx.begin(), idx.end());
+            p.robotCase<SerialArmCase>().planning.passageIndices.assign(idx.begin(), idx.end());
         }, id);
     });
     connect(armCanvas_, &widgets::ArmCanvas::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
@@ -132,9 +135,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
                 if (!dragging) dragId_ = 0;
                 doc_.edit(tr("Move PKM point"), [&](Project& p) {
                     Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
-                    if (h == widgets::PkmCanvas::Handle::Start) p.pkm.settings.start = x;
-                    else if (h == widgets::PkmCanvas::Handle::Target) p.pkm.settings.target = x;
-                    else p.pkm.settings.passages[static_cast<std::size_t>(index)].position = x;
+                    if (h == widgets::PkmCanvas::Handle::Start) p.robotCase<PlanarPkmCase>().settings.start = x;
+                    else if (h == widgets::PkmCanvas::Handle::Target) p.robotCase<PlanarPkmCase>().settings.target = x;
+                    else p.robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(index)].position = x;
                 }, id);
             });
 
@@ -155,7 +158,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
         QVector<QRgb>& colours = armCanvas_->pointColours();
         if (colours.size() != static_cast<qsizetype>(b.total)) colours = QVector<QRgb>(static_cast<qsizetype>(b.total), 0);
-        if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, doc_.project().arm.trajectory.resolvedThreads());
+        if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, doc_.project().robotCase<SerialArmCase>().scenario.trajectory.resolvedThreads());
         plots_.addIkBatch(b);
         for (std::size_t k = 0; k < b.indices.size(); ++k)
             {
@@ -246,8 +249,8 @@ void MainWindow::buildActions()
         const QString f = files_->askOpenFile(tr("Import path (x,y per line, m)"), "CSV (*.csv);;All files (*)");
         if (f.isEmpty()) return;
         doc_.edit(tr("Import path CSV"), [&f](Project& p) {
-            p.arm.pathSpec.type = "csv";
-            p.arm.pathSpec.file = QFileInfo(f).absoluteFilePath().toStdString();
+            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "csv";
+            p.robotCase<SerialArmCase>().scenario.pathSpec.file = QFileInfo(f).absoluteFilePath().toStdString();
         });
         solveIk();
     });
@@ -292,14 +295,14 @@ void MainWindow::buildActions()
     connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
     actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
-        plots_.beginSpeedUp(QString::fromStdString(doc_.project().arm.name));
+        plots_.beginSpeedUp(QString::fromStdString(doc_.project().robotCase<SerialArmCase>().scenario.name));
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });
     add(run, "study", tr("Run s&tudy (ι and a sensitivity)"), QKeySequence(tr("F9")), [this] {
         plots_.beginStudy(RunController::studiesOf(doc_.project()).back().axis);
         // The arm's IK on screen when it is of this path and arm; otherwise the study solves its own.
         const Project& p = doc_.project();
-        const bool armIk = p.robot == ProjectRobot::SerialArm && ik_ && ikMatchesProject(*ik_, p);
+        const bool armIk = p.isActive<SerialArmCase>() && ik_ && ikMatchesProject(*ik_, p);
         runs_.startStudy(p, armIk ? ik_ : nullptr);
     });
     add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] { replay_->start(ik_); });
@@ -363,8 +366,8 @@ void MainWindow::buildDocks()
 void MainWindow::refreshFromDocument()
 {
     const Project& p = doc_.project();
-    const bool arm = p.robot == ProjectRobot::SerialArm;
-    const int canvas = arm ? 0 : p.robot == ProjectRobot::Pkm ? 1 : 2;
+    const bool arm = p.isActive<SerialArmCase>();
+    const int canvas = arm ? 0 : p.isActive<PlanarPkmCase>() ? 1 : 2;
     if (canvasStack_->currentIndex() != canvas) {
         canvasStack_->setCurrentIndex(canvas);
         armCanvas_->fitAll();
@@ -377,36 +380,36 @@ void MainWindow::refreshFromDocument()
     // Canvas: the path as the project describes it now.
     if (arm) {
         try {
-            const Path path = p.arm.buildPath();
+            const Path path = p.robotCase<SerialArmCase>().scenario.buildPath();
             armCanvas_->setPath(toQt(path.points), path.closed);
         } catch (const std::exception&) {
             armCanvas_->setPath({}, false);
         }
-        armCanvas_->setWaypoints(p.arm.pathSpec.type == "polyline" ? toQt(p.arm.pathSpec.vertices) : QVector<QPointF>());
-        armCanvas_->setWorkspace(p.arm.arm.innerRadius(), p.arm.arm.reach());
+        armCanvas_->setWaypoints(p.robotCase<SerialArmCase>().scenario.pathSpec.type == "polyline" ? toQt(p.robotCase<SerialArmCase>().scenario.pathSpec.vertices) : QVector<QPointF>());
+        armCanvas_->setWorkspace(p.robotCase<SerialArmCase>().scenario.arm.innerRadius(), p.robotCase<SerialArmCase>().scenario.arm.reach());
         QVector<int> passages;
-        if (!p.armPlanning.passageIndices.empty()) passages = QVector<int>(p.armPlanning.passageIndices.begin(), p.armPlanning.passageIndices.end());
+        if (!p.robotCase<SerialArmCase>().planning.passageIndices.empty()) passages = QVector<int>(p.robotCase<SerialArmCase>().planning.passageIndices.begin(), p.robotCase<SerialArmCase>().planning.passageIndices.end());
         else if (const auto run = shownRun()) {
             passages = QVector<int>(run->passagePathIndices.begin(), run->passagePathIndices.end());
         }
         armCanvas_->setPassages(passages);
-    } else if (p.robot == ProjectRobot::Hexapod) {
+    } else if (p.isActive<GoughStewartCase>()) {
         ValidationReport r;
-        p.hexapod.hexapod.collectIssues(r);
-        if (r.ok()) hexapodCanvas_->setHexapod(p.hexapod.hexapod);
-        const TimeEnergySettings& s = p.hexapod.settings;
+        p.robotCase<GoughStewartCase>().hexapod.collectIssues(r);
+        if (r.ok()) hexapodCanvas_->setHexapod(p.robotCase<GoughStewartCase>().hexapod);
+        const TimeEnergySettings& s = p.robotCase<GoughStewartCase>().settings;
         std::vector<Vector6d> passages;
         for (const PassagePoint& pp : s.passages)
             if (pp.position.size() == 6) passages.push_back(pp.position);
         if (s.start.size() == 6 && s.target.size() == 6) hexapodCanvas_->setPoses(s.start, s.target, passages);
     } else {
         ValidationReport r;
-        p.pkm.pkm.collectIssues(r);
-        if (r.ok()) pkmCanvas_->setPkm(p.pkm.pkm, p.pkm.settings.type1Margin, p.pkm.settings.type2Margin, p.pkm.settings.type2Condition);
+        p.robotCase<PlanarPkmCase>().pkm.collectIssues(r);
+        if (r.ok()) pkmCanvas_->setPkm(p.robotCase<PlanarPkmCase>().pkm, p.robotCase<PlanarPkmCase>().settings.type1Margin, p.robotCase<PlanarPkmCase>().settings.type2Margin, p.robotCase<PlanarPkmCase>().settings.type2Condition);
         QVector<QPointF> passages;
-        for (const PassagePoint& pp : p.pkm.settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
-        pkmCanvas_->setPoints(QPointF(p.pkm.settings.start[0], p.pkm.settings.start[1]),
-                              QPointF(p.pkm.settings.target[0], p.pkm.settings.target[1]), passages);
+        for (const PassagePoint& pp : p.robotCase<PlanarPkmCase>().settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
+        pkmCanvas_->setPoints(QPointF(p.robotCase<PlanarPkmCase>().settings.start[0], p.robotCase<PlanarPkmCase>().settings.start[1]),
+                              QPointF(p.robotCase<PlanarPkmCase>().settings.target[0], p.robotCase<PlanarPkmCase>().settings.target[1]), passages);
     }
     // A plan computed for another set-up is never silently kept: it is marked stale.
     if ((al_ || ipopt_) && !planStale_) setPlanStale(true);
@@ -425,7 +428,7 @@ void MainWindow::refreshValidation()
 {
     const ValidationReport r = validateProject(doc_.project());
     editors_->showIssues(r);
-    const bool ok = r.ok(), arm = doc_.project().robot == ProjectRobot::SerialArm;
+    const bool ok = r.ok(), arm = doc_.project().isActive<SerialArmCase>();
     for (const char* n : {"planAl", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && arm);
     validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(QString::fromStdString(r.issues().front().message)));
@@ -433,21 +436,21 @@ void MainWindow::refreshValidation()
 
 void MainWindow::solveIk()
 {
-    if (doc_.project().robot != ProjectRobot::SerialArm || !validateProject(doc_.project()).ok()) return;
+    if (!doc_.project().isActive<SerialArmCase>() || !validateProject(doc_.project()).ok()) return;
     // The path is built on the run thread (10^5 points take a few ms); the plots and the point
     // colours are reset here for the path the canvas shows and resized by the first batch if
     // the run's path differs.
     const Project& p = doc_.project();
     armCanvas_->clearPointColours();
     replay_->clear();
-    plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.arm.arm.dof(), p.arm.trajectory.resolvedThreads());
+    plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.robotCase<SerialArmCase>().scenario.arm.dof(), p.robotCase<SerialArmCase>().scenario.trajectory.resolvedThreads());
     runs_.startIk(p);
 }
 
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
     ik_ = run;
-    plots_.showIk(*run, doc_.project().arm.arm, run->result.cancelled, true);
+    plots_.showIk(*run, doc_.project().robotCase<SerialArmCase>().scenario.arm, run->result.cancelled, true);
     colourPoints();
     player_->setCount(static_cast<int>(run->result.size()));
     player_->showAt(player_->position());
@@ -481,16 +484,16 @@ void MainWindow::liveResolve()
     // millisecond for 1000 points), the latest move wins; the full solve follows on release.
     Project p = doc_.project();
     if (!validateProject(p).ok()) return;
-    p.arm.method = IkMethod::Newton;
-    p.arm.trajectory.serial = true;
-    p.arm.warmStartAuto = true;
+    p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
+    p.robotCase<SerialArmCase>().scenario.trajectory.serial = true;
+    p.robotCase<SerialArmCase>().scenario.warmStartAuto = true;
     try {
         ik_ = std::make_shared<IkRun>(runIk(p));
     } catch (const std::exception&) {
         return;
     }
     colourPoints();
-    plots_.showIk(*ik_, p.arm.arm, false, false);
+    plots_.showIk(*ik_, p.robotCase<SerialArmCase>().scenario.arm, false, false);
     player_->showAt(std::min(player_->position(), static_cast<int>(ik_->result.size()) - 1));
     armCanvas_->repaint();
 }
@@ -498,7 +501,7 @@ void MainWindow::liveResolve()
 bool MainWindow::armIkReady()
 {
     const Project& p = doc_.project();
-    if (p.robot != ProjectRobot::SerialArm) return true;
+    if (!p.isActive<SerialArmCase>()) return true;
     if (!ik_ || ik_->result.solvedCount() != ik_->result.size()) {
         summary_->setText(tr("Solve the IK of the whole path first (the arm is planned along it)"));
         return false;
@@ -519,10 +522,10 @@ void MainWindow::plan(PlannerKind solver)
     if (!armIkReady()) return;
     plots_.beginPlan(false);
     std::shared_ptr<const Eigen::VectorXd> warm;
-    if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.robot &&
+    if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.activeKind() &&
         al_->succeeded())
         warm = std::make_shared<const Eigen::VectorXd>(al_->result.z);  // used only when N (the size) is the same
-    runs_.startPlan(p, solver, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr, warm);
+    runs_.startPlan(p, solver, hasIkPath(p) ? ik_ : nullptr, warm);
 }
 
 void MainWindow::compare()
@@ -531,7 +534,7 @@ void MainWindow::compare()
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
-    runs_.startCompare(p, p.robot == ProjectRobot::SerialArm ? ik_ : nullptr);
+    runs_.startCompare(p, hasIkPath(p) ? ik_ : nullptr);
 }
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
@@ -554,7 +557,7 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 std::shared_ptr<const PlanRun> MainWindow::shownRun() const
 {
     // A plan of another robot (the project switched robots since) is never drawn on this one.
-    const ProjectRobot robot = doc_.project().robot;
+    const std::string robot = doc_.project().activeKind();
     if (al_ && al_->robot == robot) return al_;
     if (ipopt_ && ipopt_->robot == robot) return ipopt_;
     return nullptr;
@@ -564,7 +567,7 @@ void MainWindow::updatePlanDrawing()
 {
     const auto run = shownRun();
     if (!run) return;
-    if (run->robot == ProjectRobot::Hexapod) {
+    if (run->robot == GoughStewartCase::kKind) {
         std::vector<Vector6d> poses;
         for (const PlannedSample& s : run->samples) poses.push_back(s.p);
         hexapodCanvas_->setPlannedPath(poses);
@@ -572,12 +575,12 @@ void MainWindow::updatePlanDrawing()
     }
     QVector<QPointF> samples;
     for (const PlannedSample& s : run->samples) {
-        if (run->robot == ProjectRobot::SerialArm) {
-            const Point2 x = forwardKinematics(doc_.project().arm.arm, s.p);
+        if (run->robot == SerialArmCase::kKind) {
+            const Point2 x = forwardKinematics(doc_.project().robotCase<SerialArmCase>().scenario.arm, s.p);
             samples << QPointF(x.x(), x.y());
         } else samples << QPointF(s.p[0], s.p[1]);
     }
-    (run->robot == ProjectRobot::SerialArm ? static_cast<void>(armCanvas_->setPlannedPath(samples))
+    (run->robot == SerialArmCase::kKind ? static_cast<void>(armCanvas_->setPlannedPath(samples))
                                            : static_cast<void>(pkmCanvas_->setPlannedPath(samples)));
 }
 
@@ -594,7 +597,7 @@ void MainWindow::onProjectOpened()
     al_.reset();
     ipopt_.reset();
     planStale_ = false;
-    if (doc_.project().robot == ProjectRobot::SerialArm) solveIk();
+    if (doc_.project().isActive<SerialArmCase>()) solveIk();
 }
 
 bool MainWindow::exportJointsCsv(const QString& file)

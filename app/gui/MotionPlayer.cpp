@@ -6,6 +6,9 @@
 #include "QtPoints.h"
 #include "dynamics/GoughStewartDynamics.h"
 #include "model/Kinematics.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -66,9 +69,9 @@ void MotionPlayer::showAt(int index)
     const auto run = plan_();
     const auto ik = ik_();
     const bool planned = run && index >= 0 && index < static_cast<int>(run->samples.size());
-    if (p.robot == ProjectRobot::SerialArm) {
+    if (p.isActive<SerialArmCase>()) {
         Eigen::VectorXd q;
-        if (planned && run->robot == ProjectRobot::SerialArm) {
+        if (planned && run->robot == SerialArmCase::kKind) {
             q = run->samples[static_cast<std::size_t>(index)].p;
             label_->setText(tr("sample %1, t = %2 s").arg(index).arg(run->samples[static_cast<std::size_t>(index)].t, 0, 'f', 3));
         } else if (ik && index >= 0 && index < static_cast<int>(ik->result.size()) && ik->result.joints.col(index).allFinite()) {
@@ -76,12 +79,12 @@ void MotionPlayer::showAt(int index)
             const PointRecord& r = ik->result.points[static_cast<std::size_t>(index)];
             label_->setText(tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker));
         }
-        if (q.size() == p.arm.arm.dof()) canvases_.arm->setRobot(toQt(jointPositions(p.arm.arm, q)));
-    } else if (planned && run->robot == ProjectRobot::Hexapod) {
+        if (q.size() == p.robotCase<SerialArmCase>().scenario.arm.dof()) canvases_.arm->setRobot(toQt(jointPositions(p.robotCase<SerialArmCase>().scenario.arm, q)));
+    } else if (planned && run->robot == GoughStewartCase::kKind) {
         const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
         canvases_.hexapod->setPose(Vector6d(s.p), Vector6d(s.tau));
         label_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
-    } else if (planned && run->robot == ProjectRobot::Pkm) {
+    } else if (planned && run->robot == PlanarPkmCase::kKind) {
         const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
         canvases_.pkm->setPose(QPointF(s.p[0], s.p[1]));
         label_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
@@ -103,11 +106,11 @@ void MotionPlayer::showAtTime(double t)
         const QSignalBlocker quiet(scrub_);  // the slider follows; it does not redraw at the sample
         scrub_->setValue(static_cast<int>(k));
     }
-    if (run->robot == ProjectRobot::SerialArm) canvases_.arm->setRobot(toQt(jointPositions(doc_.project().arm.arm, q)));
-    else if (run->robot == ProjectRobot::Hexapod) {
+    if (run->robot == SerialArmCase::kKind) canvases_.arm->setRobot(toQt(jointPositions(doc_.project().robotCase<SerialArmCase>().scenario.arm, q)));
+    else if (run->robot == GoughStewartCase::kKind) {
         // Forces between samples: the inverse dynamics at the interpolated state.
         const Vector6d pose(q), rate(s[k].w + tau * s[k].v);
-        canvases_.hexapod->setPose(pose, hexapodLegForces(doc_.project().hexapod.hexapod, pose, rate, Vector6d(s[k].v)));
+        canvases_.hexapod->setPose(pose, hexapodLegForces(doc_.project().robotCase<GoughStewartCase>().hexapod, pose, rate, Vector6d(s[k].v)));
     } else canvases_.pkm->setPose(QPointF(q[0], q[1]));
     label_->setText(tr("t = %1 s (interval %2)").arg(t, 0, 'f', 3).arg(k));
 }

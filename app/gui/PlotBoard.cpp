@@ -1,9 +1,13 @@
 #include "PlotBoard.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/SerialArmCase.h"
 
 #include "model/GoughStewart.h"
 #include "model/Kinematics.h"
 #include "studies/Seed000Tables.h"
 #include "studies/SpeedUpMeasurement.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 
 #include <numbers>
 #include <qcustomplot.h>
@@ -281,7 +285,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
-    const bool arm = run.robot == ProjectRobot::SerialArm;
+    const bool arm = run.robot == SerialArmCase::kKind;
     // Along the path: what timed it (the barrier method, Ipopt or TOPP-RA alone; ProjectRuns.h).
     const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
     auto* tp = panel("Torques");
@@ -308,7 +312,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
             tp->setData(gi, {0.0, tEnd}, {v, v});
             if (side == 1) g->removeFromLegend();
         }
-    const bool hexapod = run.robot == ProjectRobot::Hexapod;
+    const bool hexapod = run.robot == GoughStewartCase::kKind;
     tp->plot()->yAxis->setLabel(arm ? "joint torque [N m]" : hexapod ? "leg force [N]" : "slider force [N]");
     auto* pe = panel("Power and energy");
     pe->clearAll();
@@ -353,7 +357,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
     }
     if (hexapod) {
         // The six legs against their strokes, and the distance to the singularity, along the plan.
-        const GoughStewart& g = project.hexapod.hexapod;
+        const GoughStewart& g = project.robotCase<GoughStewartCase>().hexapod;
         auto* lp = panel("Leg lengths");
         lp->clearAll();
         std::vector<QVector<double>> legs(6);
@@ -383,7 +387,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         mp->graph(0, "det J⁻¹ ratio", colour(0));
         mp->setData(0, t, det);
         mp->graph(1, "singularity margin", colour(0))->setPen(QPen(colour(0), 1, Qt::DashLine));
-        mp->setData(1, {0.0, tEnd}, {project.hexapod.singularityMargin, project.hexapod.singularityMargin});
+        mp->setData(1, {0.0, tEnd}, {project.robotCase<GoughStewartCase>().singularityMargin, project.robotCase<GoughStewartCase>().singularityMargin});
     } else if (!arm) {
         // The PKM's singularity margins along the planned samples.
         auto* mp = panel("Manipulability");
@@ -392,18 +396,18 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         mp->plot()->yAxis->setLabel("singularity margin (sine)");
         QVector<double> m1, m2;
         for (const auto& smp : s) {
-            const SingularityMargins m = singularityMargins(project.pkm.pkm, Point2(smp.p[0], smp.p[1]));
+            const SingularityMargins m = singularityMargins(project.robotCase<PlanarPkmCase>().pkm, Point2(smp.p[0], smp.p[1]));
             m1 << m.type1;
-            m2 << (project.pkm.settings.type2Condition == Type2Condition::LegsParallel ? m.type2 : m.paperType2);
+            m2 << (project.robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegsParallel ? m.type2 : m.paperType2);
         }
         mp->graph(0, "type-1 margin", colour(3));
         mp->graph(1, "type-2 margin", colour(0));
         mp->setData(0, t, m1);
         mp->setData(1, t, m2);
         mp->graph(2, "type-1 bound", colour(3))->setPen(QPen(colour(3), 1, Qt::DashLine));
-        mp->setData(2, {0.0, tEnd}, {project.pkm.settings.type1Margin, project.pkm.settings.type1Margin});
+        mp->setData(2, {0.0, tEnd}, {project.robotCase<PlanarPkmCase>().settings.type1Margin, project.robotCase<PlanarPkmCase>().settings.type1Margin});
         mp->graph(3, "type-2 bound", colour(0))->setPen(QPen(colour(0), 1, Qt::DashLine));
-        mp->setData(3, {0.0, tEnd}, {project.pkm.settings.type2Margin, project.pkm.settings.type2Margin});
+        mp->setData(3, {0.0, tEnd}, {project.robotCase<PlanarPkmCase>().settings.type2Margin, project.robotCase<PlanarPkmCase>().settings.type2Margin});
     }
     const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
     for (const char* name : {"Torques", "Power and energy", "Timing"}) {

@@ -3,7 +3,7 @@
 // commands (whole-project snapshots: a project is small, and a snapshot cannot get out of step
 // with the fields). A drag sends many edits with the same drag id; they merge into one step.
 
-#include "io/Project.h"
+#include "project/Project.h"
 
 #include <QObject>
 #include <QString>

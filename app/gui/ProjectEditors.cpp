@@ -4,6 +4,10 @@
 #include "LinkTableModel.h"
 #include "PassageTableModel.h"
 #include "PoseTableModel.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/RobotRegistry.h"
+#include "robots/SerialArmCase.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -88,13 +92,13 @@ QWidget* ProjectEditors::buildProjectPanel()
     layout->addStretch();
     connect(robotCombo_, &QComboBox::activated, this, [this](int i) {
         doc_.edit(tr("Switch robot"), [i](Project& p) {
-            p.robot = i == 0 ? ProjectRobot::SerialArm : i == 1 ? ProjectRobot::Pkm : ProjectRobot::Hexapod;
+            p.activate(registeredRobots()[static_cast<std::size_t>(i)].kind);  // the combo lists them in the registry's order
         });
     });
     connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
         const std::string type = pathCombo_->itemText(i).toStdString();
         doc_.edit(tr("Choose path %1").arg(pathCombo_->itemText(i)), [&type](Project& p) {
-            PathSpec& s = p.arm.pathSpec;
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
             if (type == "drawn") {
                 s.type = "polyline";
                 if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
@@ -125,7 +129,7 @@ QWidget* ProjectEditors::buildRobotPanel()
     using Column = widgets::LinkTableModel::Column;
     connect(linkModel_, &widgets::LinkTableModel::linkEdited, this, [this](int row, int column, double si) {
         doc_.edit(tr("Edit link %1 %2").arg(row + 1).arg(widgets::LinkTableModel::fieldName(column)), [=](Project& p) {
-            ArmLink& l = p.arm.arm.links[static_cast<std::size_t>(row)];
+            ArmLink& l = p.robotCase<SerialArmCase>().scenario.arm.links[static_cast<std::size_t>(row)];
             switch (column) {
             case Column::Length: l.length = si; break;
             case Column::Mass: l.mass = si; break;
@@ -133,7 +137,7 @@ QWidget* ProjectEditors::buildRobotPanel()
             case Column::Inertia: l.inertia = si; break;
             case Column::JointMin: l.jointMin = si; break;
             case Column::JointMax: l.jointMax = si; break;
-            case Column::Initial: p.arm.arm.initialConfiguration[row] = si; break;
+            case Column::Initial: p.robotCase<SerialArmCase>().scenario.arm.initialConfiguration[row] = si; break;
             }
         });
         emit pathChanged();
@@ -147,47 +151,47 @@ QWidget* ProjectEditors::buildRobotPanel()
     removeLink->setObjectName("removeLink");
     connect(addLink, &QToolButton::clicked, this, [this] {
         doc_.edit(tr("Add link"), [](Project& p) {
-            p.arm.arm.links.push_back(p.arm.arm.links.back());
-            Eigen::VectorXd& q = p.arm.arm.initialConfiguration;
+            p.robotCase<SerialArmCase>().scenario.arm.links.push_back(p.robotCase<SerialArmCase>().scenario.arm.links.back());
+            Eigen::VectorXd& q = p.robotCase<SerialArmCase>().scenario.arm.initialConfiguration;
             q.conservativeResize(q.size() + 1);
             q[q.size() - 1] = 0.0;
         });
         emit pathChanged();
     });
     connect(removeLink, &QToolButton::clicked, this, [this] {
-        if (doc_.project().arm.arm.dof() <= 2) return;
+        if (doc_.project().robotCase<SerialArmCase>().scenario.arm.dof() <= 2) return;
         doc_.edit(tr("Remove link"), [](Project& p) {
-            p.arm.arm.links.pop_back();
-            p.arm.arm.initialConfiguration.conservativeResize(p.arm.arm.dof());
+            p.robotCase<SerialArmCase>().scenario.arm.links.pop_back();
+            p.robotCase<SerialArmCase>().scenario.arm.initialConfiguration.conservativeResize(p.robotCase<SerialArmCase>().scenario.arm.dof());
         });
         emit pathChanged();
     });
     buttons->addWidget(addLink);
     buttons->addWidget(removeLink);
     buttons->addStretch();
-    QBoxLayout* arm = robotSection(layout, ProjectRobot::SerialArm);
+    QBoxLayout* arm = robotSection(layout, SerialArmCase::kKind);
     arm->addWidget(new QLabel(tr("<b>Serial arm</b> (links: lengths and COM in mm, angles in degrees)")));
     arm->addWidget(linkTable_);
     arm->addLayout(buttons);
     arm->addWidget(makeForm("armRobot", armRobotFields()));
-    QBoxLayout* pkm = robotSection(layout, ProjectRobot::Pkm);
+    QBoxLayout* pkm = robotSection(layout, PlanarPkmCase::kKind);
     pkm->addWidget(new QLabel(tr("<b>Planar PKM</b> (lengths in mm)")));
     pkm->addWidget(makeForm("pkmRobot", pkmRobotFields()));
     addSwitch(pkm, "pkmActuator", tr("Actuator model: ballscrew and motor inertia and damping (eq. 34-35)"),
-              [](const Project& p) { return p.pkm.pkm.actuator.enabled; }, [](Project& p, bool on) { p.pkm.pkm.actuator.enabled = on; });
+              [](const Project& p) { return p.robotCase<PlanarPkmCase>().pkm.actuator.enabled; }, [](Project& p, bool on) { p.robotCase<PlanarPkmCase>().pkm.actuator.enabled = on; });
     pkm->addWidget(makeForm("pkmActuator", pkmActuatorFields()));
     addSwitch(pkm, "pkmFriction", tr("Slider friction: viscous and Coulomb (eq. 42-44)"),
-              [](const Project& p) { return p.pkm.pkm.friction.enabled; }, [](Project& p, bool on) { p.pkm.pkm.friction.enabled = on; });
+              [](const Project& p) { return p.robotCase<PlanarPkmCase>().pkm.friction.enabled; }, [](Project& p, bool on) { p.robotCase<PlanarPkmCase>().pkm.friction.enabled = on; });
     pkm->addWidget(makeForm("pkmFriction", pkmFrictionFields()));
-    QBoxLayout* hexapod = robotSection(layout, ProjectRobot::Hexapod);
+    QBoxLayout* hexapod = robotSection(layout, GoughStewartCase::kKind);
     hexapod->addWidget(new QLabel(tr("<b>Gough-Stewart platform</b> (lengths in mm; joint points in the scenario file)")));
     hexapod->addWidget(makeForm("hexapodRobot", hexapodRobotFields()));
     addSwitch(hexapod, "hexapodActuator", tr("Actuator model: ballscrew inertia and damping on each leg (eq. 34-39)"),
-              [](const Project& p) { return p.hexapod.hexapod.actuator.enabled; },
-              [](Project& p, bool on) { p.hexapod.hexapod.actuator.enabled = on; });
+              [](const Project& p) { return p.robotCase<GoughStewartCase>().hexapod.actuator.enabled; },
+              [](Project& p, bool on) { p.robotCase<GoughStewartCase>().hexapod.actuator.enabled = on; });
     addSwitch(hexapod, "hexapodFriction", tr("Leg friction: viscous and Coulomb (eq. 42-44)"),
-              [](const Project& p) { return p.hexapod.hexapod.friction.enabled; },
-              [](Project& p, bool on) { p.hexapod.hexapod.friction.enabled = on; });
+              [](const Project& p) { return p.robotCase<GoughStewartCase>().hexapod.friction.enabled; },
+              [](Project& p, bool on) { p.robotCase<GoughStewartCase>().hexapod.friction.enabled = on; });
     layout->addStretch();
     return panel;
 }
@@ -226,28 +230,28 @@ QWidget* ProjectEditors::buildIkPanel()
     auto* panel = new QWidget;
     auto* layout = new QVBoxLayout(panel);
     addChoice(layout, "ikMethod", tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)"), {"seed", "newton"},
-              [](const Project& p) { return p.arm.method == IkMethod::Seed ? 0 : 1; },
-              [](Project& p, int i) { p.arm.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().scenario.method == IkMethod::Seed ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
     addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "seed-dynamic"},
-              [](const Project& p) { return p.arm.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1; },
-              [](Project& p, int i) { p.arm.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().scenario.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
     addChoice(layout, "seedObjective", tr("Seed: descent objective (List 1: the distance; eq. 5: the squared error)"),
               {"distance", "squared-error"},
-              [](const Project& p) { return p.arm.seed.objective == DescentObjective::Distance ? 0 : 1; },
-              [](Project& p, int i) { p.arm.seed.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::Distance ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.seed.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
     addChoice(layout, "seedGainPolicy", tr("Seed: gain K at each new point"), {"reset to K0", "carry over"},
-              [](const Project& p) { return p.arm.seed.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
-              [](Project& p, int i) { p.arm.seed.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().scenario.seed.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.seed.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
     addChoice(layout, "seedOvershoot", tr("Seed: a step that increases the distance is"), {"kept (List 1)", "rejected and retried"},
-              [](const Project& p) { return p.arm.seed.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
-              [](Project& p, int i) { p.arm.seed.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().scenario.seed.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.seed.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
     static const QStringList criteria{"none", "joint-centre", "manipulability", "potential-energy"};
     addChoice(layout, "seedCriterion", tr("Seed: secondary criterion g inside the descent, E + λg (eq. 3-4)"), criteria,
-              [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(p.arm.seed.criterion)))); },
-              [](Project& p, int i) { p.arm.seed.criterion = secondaryCriterionFromString(criteria[i].toStdString()); }, true);
+              [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(p.robotCase<SerialArmCase>().scenario.seed.criterion)))); },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.seed.criterion = secondaryCriterionFromString(criteria[i].toStdString()); }, true);
     addChoice(layout, "criterion", tr("Newton: secondary criterion in the null space"), criteria,
-              [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(p.arm.newton.criterion)))); },
-              [](Project& p, int i) { p.arm.newton.criterion = secondaryCriterionFromString(criteria[i].toStdString()); });
+              [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(p.robotCase<SerialArmCase>().scenario.newton.criterion)))); },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().scenario.newton.criterion = secondaryCriterionFromString(criteria[i].toStdString()); });
     layout->addWidget(makeForm("ik", ikFields()));
     return panel;
 }
@@ -256,54 +260,54 @@ QWidget* ProjectEditors::buildPlanningPanel()
 {
     auto* panel = new QWidget;
     auto* layout = new QVBoxLayout(panel);
-    QBoxLayout* arm = robotSection(layout, ProjectRobot::SerialArm);
+    QBoxLayout* arm = robotSection(layout, SerialArmCase::kKind);
     arm->addWidget(new QLabel(tr("<b>Serial arm</b> (planned from its IK path)")));
     addChoice(arm, "armTiming", tr("Plan"),
               {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
-              [](const Project& p) { return p.armPlanning.timing == ArmTiming::AlongPath ? 1 : 0; },
-              [](Project& p, int i) { p.armPlanning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
+              [](const Project& p) { return p.robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath ? 1 : 0; },
+              [](Project& p, int i) { p.robotCase<SerialArmCase>().planning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
     pathObjectiveCombo_ = addChoice(arm, "armPathObjective", tr("Along the path: objective"),
               {tr("time-energy: min Σ h (ι + τᵀUτ)"), tr("time-optimal: min T")},
-              [](const Project& p) { return p.armPlanning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
+              [](const Project& p) { return p.robotCase<SerialArmCase>().planning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
               [](Project& p, int i) {
-                  p.armPlanning.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy;
-                  if (i == 0) p.armPlanning.reachabilityOnly = false;  // the fast mode is time-optimal only
+                  p.robotCase<SerialArmCase>().planning.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy;
+                  if (i == 0) p.robotCase<SerialArmCase>().planning.reachabilityOnly = false;  // the fast mode is time-optimal only
               });
     reachabilityBox_ = addSwitch(arm, "armReachabilityOnly", tr("Time-optimal by TOPP-RA alone (instant; no optimisation)"),
-                                 [](const Project& p) { return p.armPlanning.reachabilityOnly; },
-                                 [](Project& p, bool on) { p.armPlanning.reachabilityOnly = on; });
+                                 [](const Project& p) { return p.robotCase<SerialArmCase>().planning.reachabilityOnly; },
+                                 [](Project& p, bool on) { p.robotCase<SerialArmCase>().planning.reachabilityOnly = on; });
     arm->addWidget(makeForm("armPlanning", armPlanningFields()));
-    QBoxLayout* pkm = robotSection(layout, ProjectRobot::Pkm);
+    QBoxLayout* pkm = robotSection(layout, PlanarPkmCase::kKind);
     pkm->addWidget(new QLabel(tr("<b>Planar PKM</b>")));
     using Form = TimeEnergyWeights::SingularityForm;
     const QStringList forms{tr("integrated: δ h_k ϖ in the time integral (eq. 83-84)"), tr("per sample: δ ϖ at each sample")};
     pkm->addWidget(makeForm("pkmPlanning", pkmPlanningFields()));
     addChoice(pkm, "pkmType2Condition", tr("Type-2 row keeps away from"),
               {tr("legs parallel (det J⁻¹ = 0: the geometric condition)"), tr("a leg vertical (x + r = R: the paper's eq. 112)")},
-              [](const Project& p) { return p.pkm.settings.type2Condition == Type2Condition::LegsParallel ? 0 : 1; },
-              [](Project& p, int i) { p.pkm.settings.type2Condition = i == 0 ? Type2Condition::LegsParallel : Type2Condition::LegVertical; });
+              [](const Project& p) { return p.robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegsParallel ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<PlanarPkmCase>().settings.type2Condition = i == 0 ? Type2Condition::LegsParallel : Type2Condition::LegVertical; });
     addChoice(pkm, "pkmDeltaForm", tr("Singularity cost δ"), forms,
-              [](const Project& p) { return p.pkm.settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
-              [](Project& p, int i) { p.pkm.settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
+              [](const Project& p) { return p.robotCase<PlanarPkmCase>().settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<PlanarPkmCase>().settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
     pkm->addWidget(buildPassageEditor());
-    QBoxLayout* hexapod = robotSection(layout, ProjectRobot::Hexapod);
+    QBoxLayout* hexapod = robotSection(layout, GoughStewartCase::kKind);
     hexapod->addWidget(new QLabel(tr("<b>Gough-Stewart platform</b>")));
     hexapod->addWidget(makeForm("hexapodPlanning", hexapodPlanningFields()));
     addChoice(hexapod, "hexapodDeltaForm", tr("Singularity cost δ"), forms,
-              [](const Project& p) { return p.hexapod.settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
-              [](Project& p, int i) { p.hexapod.settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
+              [](const Project& p) { return p.robotCase<GoughStewartCase>().settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
+              [](Project& p, int i) { p.robotCase<GoughStewartCase>().settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
     hexapod->addWidget(buildPoseEditor());
     layout->addStretch();
     return panel;
 }
 
-QBoxLayout* ProjectEditors::robotSection(QBoxLayout* parent, ProjectRobot robot)
+QBoxLayout* ProjectEditors::robotSection(QBoxLayout* parent, const std::string& kind)
 {
     auto* box = new QWidget;
     auto* layout = new QVBoxLayout(box);
     layout->setContentsMargins(0, 0, 0, 0);
     parent->addWidget(box);
-    sections_.emplace_back(box, robot);
+    sections_.emplace_back(box, kind);
     return layout;
 }
 
@@ -322,7 +326,7 @@ QWidget* ProjectEditors::buildPoseEditor()
     connect(poseModel_, &widgets::PoseTableModel::poseEdited, this, [this](int row, int column, double si) {
         const QString what = row == 0 ? tr("start pose") : row == 1 ? tr("target pose") : tr("passage pose %1").arg(row - 1);
         doc_.edit(tr("Edit %1").arg(what), [=](Project& p) {
-            TimeEnergySettings& s = p.hexapod.settings;
+            TimeEnergySettings& s = p.robotCase<GoughStewartCase>().settings;
             if (row < widgets::PoseTableModel::kFirstPassageRow) {
                 (row == 0 ? s.start : s.target)[column] = si;
                 return;
@@ -346,7 +350,7 @@ QWidget* ProjectEditors::buildPoseEditor()
     connect(add, &QToolButton::clicked, this, [this] {
         // Halfway (in every coordinate) between the last pose passed and the target, 1 mm / 2 mrad.
         doc_.edit(tr("Add passage pose"), [](Project& p) {
-            TimeEnergySettings& s = p.hexapod.settings;
+            TimeEnergySettings& s = p.robotCase<GoughStewartCase>().settings;
             const Eigen::VectorXd from = s.passages.empty() ? s.start : s.passages.back().position;
             PassagePoint pp(0.5 * (from + s.target), 1e-3, -1);
             pp.tolerances = (Vector6d() << 1e-3, 1e-3, 1e-3, 2e-3, 2e-3, 2e-3).finished();
@@ -354,13 +358,13 @@ QWidget* ProjectEditors::buildPoseEditor()
         });
     });
     connect(remove, &QToolButton::clicked, this, [this] {
-        const auto& passages = doc_.project().hexapod.settings.passages;
+        const auto& passages = doc_.project().robotCase<GoughStewartCase>().settings.passages;
         if (passages.empty()) return;
         const QModelIndex current = poseTable_->currentIndex();
         int j = current.isValid() ? current.row() - widgets::PoseTableModel::kFirstPassageRow : -1;
         if (j < 0) j = static_cast<int>(passages.size()) - 1;
         doc_.edit(tr("Remove passage pose %1").arg(j + 1), [j](Project& p) {
-            auto& list = p.hexapod.settings.passages;
+            auto& list = p.robotCase<GoughStewartCase>().settings.passages;
             if (j >= 0 && j < static_cast<int>(list.size())) list.erase(list.begin() + j);
         });
     });
@@ -387,7 +391,7 @@ QWidget* ProjectEditors::buildPassageEditor()
     using Column = widgets::PassageTableModel::Column;
     connect(passageModel_, &widgets::PassageTableModel::passageEdited, this, [this](int row, int column, double si) {
         doc_.edit(tr("Edit passage %1").arg(row + 1), [=](Project& p) {
-            PassagePoint& pp = p.pkm.settings.passages[static_cast<std::size_t>(row)];
+            PassagePoint& pp = p.robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(row)];
             switch (column) {
             case Column::X: pp.position[0] = si; break;
             case Column::Y: pp.position[1] = si; break;
@@ -406,17 +410,17 @@ QWidget* ProjectEditors::buildPassageEditor()
     connect(add, &QToolButton::clicked, this, [this] {
         // Halfway between the last point passed and the target, 1 mm tolerance: drag it on the canvas.
         doc_.edit(tr("Add passage"), [](Project& p) {
-            TimeEnergySettings& s = p.pkm.settings;
+            TimeEnergySettings& s = p.robotCase<PlanarPkmCase>().settings;
             const Eigen::VectorXd from = s.passages.empty() ? s.start : s.passages.back().position;
             s.passages.push_back({0.5 * (from + s.target), 1e-3, -1});
         });
     });
     connect(remove, &QToolButton::clicked, this, [this] {
-        if (doc_.project().pkm.settings.passages.empty()) return;
+        if (doc_.project().robotCase<PlanarPkmCase>().settings.passages.empty()) return;
         const QModelIndex current = passageTable_->currentIndex();
-        const int row = current.isValid() ? current.row() : static_cast<int>(doc_.project().pkm.settings.passages.size()) - 1;
+        const int row = current.isValid() ? current.row() : static_cast<int>(doc_.project().robotCase<PlanarPkmCase>().settings.passages.size()) - 1;
         doc_.edit(tr("Remove passage %1").arg(row + 1), [row](Project& p) {
-            auto& passages = p.pkm.settings.passages;
+            auto& passages = p.robotCase<PlanarPkmCase>().settings.passages;
             if (row >= 0 && row < static_cast<int>(passages.size())) passages.erase(passages.begin() + row);
         });
     });
@@ -461,29 +465,30 @@ void enableControl(QWidget* w, bool on)
 
 void ProjectEditors::show(const Project& p)
 {
-    robotCombo_->setCurrentIndex(p.robot == ProjectRobot::SerialArm ? 0 : p.robot == ProjectRobot::Pkm ? 1 : 2);
-    const QString type = QString::fromStdString(p.arm.pathSpec.type);
+    for (std::size_t i = 0; i < registeredRobots().size(); ++i)
+        if (registeredRobots()[i].kind == p.activeKind()) robotCombo_->setCurrentIndex(static_cast<int>(i));
+    const QString type = QString::fromStdString(p.robotCase<SerialArmCase>().scenario.pathSpec.type);
     pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
     for (const auto& [combo, get] : choices_) combo->setCurrentIndex(get(p));
     for (const auto& [box, get] : switches_) box->setChecked(get(p));
     // The preconditioner is L-BFGS's: it does nothing for the DDP inner loop, so it is greyed out.
     enableControl(preconditionerCombo_, p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
     // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
-    const bool alongPath = p.armPlanning.timing == ArmTiming::AlongPath;
+    const bool alongPath = p.robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath;
     enableControl(pathObjectiveCombo_, alongPath);
     // ... and the joint-space plan's settings nothing along it (the path points are its grid).
     for (const char* key : {"arm_planning.intervals", "arm_planning.h_min", "arm_planning.h_max", "arm_planning.max_time",
                             "arm_planning.passages", "arm_planning.passage_tolerance", "arm_planning.q",
                             "arm_planning.initial_speed", "arm_planning.initial_acceleration"})
         enableControl(forms_["armPlanning"]->editor(key), !alongPath);
-    enableControl(reachabilityBox_, alongPath && p.armPlanning.pathObjective == PathObjective::TimeOptimal);
+    enableControl(reachabilityBox_, alongPath && p.robotCase<SerialArmCase>().planning.pathObjective == PathObjective::TimeOptimal);
     // Only the active robot's editors are shown: the others keep their values for a switch back.
-    for (const auto& [box, robot] : sections_) box->setVisible(robot == p.robot);
-    linkModel_->setArm(p.arm.arm);
-    passageModel_->setPassages(p.pkm.settings.passages);
-    poseModel_->setPoses(p.hexapod.settings.start, p.hexapod.settings.target, p.hexapod.settings.passages);
+    for (const auto& [box, kind] : sections_) box->setVisible(kind == p.activeKind());
+    linkModel_->setArm(p.robotCase<SerialArmCase>().scenario.arm);
+    passageModel_->setPassages(p.robotCase<PlanarPkmCase>().settings.passages);
+    poseModel_->setPoses(p.robotCase<GoughStewartCase>().settings.start, p.robotCase<GoughStewartCase>().settings.target, p.robotCase<GoughStewartCase>().settings.passages);
     // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
-    forms_["ik"]->setScale("arm.solver.seed.initial_gain", 1.0 / millimetreGainFactor(p.arm.seed.objective));
+    forms_["ik"]->setScale("arm.solver.seed.initial_gain", 1.0 / millimetreGainFactor(p.robotCase<SerialArmCase>().scenario.seed.objective));
     for (auto it = forms_.cbegin(); it != forms_.cend(); ++it)
         for (const ProjectField& f : *formFields_[it.key()]) it.value()->setValue(f.spec.key, f.get(p));
 }

@@ -79,7 +79,7 @@ private:
     QWidget* buildPassageEditor();
     QWidget* buildPoseEditor();
     /// A block of editors that applies to one robot kind, shown only while that robot is active.
-    QBoxLayout* robotSection(QBoxLayout* parent, ProjectRobot robot);
+    QBoxLayout* robotSection(QBoxLayout* parent, const std::string& kind);
     QWidget* buildSolverPanel();
 
     ProjectDocument& doc_;
@@ -101,7 +101,7 @@ private:
     /// Combo boxes and check boxes with how to show the project in them.
     std::vector<std::pair<QComboBox*, std::function<int(const Project&)>>> choices_;
     std::vector<std::pair<QCheckBox*, std::function<bool(const Project&)>>> switches_;
-    std::vector<std::pair<QWidget*, ProjectRobot>> sections_;
+    std::vector<std::pair<QWidget*, std::string>> sections_;  ///< each robot's editors, by kind
 };
 
 }  // namespace variplan::gui

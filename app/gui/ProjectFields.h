@@ -5,7 +5,7 @@
 // the same in the file, the CLI's messages and the window.
 
 #include "FieldForm.h"
-#include "io/Project.h"
+#include "project/Project.h"
 
 #include <functional>
 #include <vector>

@@ -178,12 +178,13 @@ void RunController::startIk(const Project& project)
     // each batch takes two locks on a worker (measured: ~4 % of a 10^5-point solve in 50-point
     // batches). A 1000-point path keeps the project's batches, which the replay shows one by one.
     Project live = project;
-    TrajectoryOptions& t = live.arm.trajectory;
-    const PathSpec& spec = project.arm.pathSpec;
+    Scenario& scenario = *live.active().ikScenario();  // the caller solves the IK of a robot that has an IK path
+    TrajectoryOptions& t = scenario.trajectory;
+    const PathSpec& spec = scenario.pathSpec;
     const std::size_t points = spec.count > 0 ? spec.count : spec.vertices.size();  // a CSV kept as given: unknown here
     t.reportInterval = std::max(t.reportInterval, static_cast<int>(std::min<std::size_t>(points, 1u << 30) / 256));
     launch(Kind::Ik, tr("Solving the IK"), [this, project = std::move(live), run](int gen, const CancelToken& cancel) {
-        const int dof = project.arm.arm.dof();
+        const int dof = project.active().ikScenario()->arm.dof();
         runIkInto(project, *run, ikSolver_, [this, gen, dof](const ProgressBatch& b) {
             // Worker thread: append the batch's indices to the feed, nothing more.
             std::lock_guard lock(feed_.mutex);
@@ -238,7 +239,7 @@ void RunController::startCompare(const Project& project, std::shared_ptr<const I
 void RunController::startSpeedUp(const Project& project, int maxThreads, int repeats)
 {
     launch(Kind::SpeedUp, tr("Measuring the speed-up"), [this, project, maxThreads, repeats](int gen, const CancelToken& cancel) {
-        measureSpeedUpCells(project.arm, maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
+        measureSpeedUpCells(*project.active().ikScenario(), maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
             std::lock_guard lock(feed_.mutex);
             if (feed_.generation == gen) feed_.cells.push_back(cell);
         }, &cancel);
@@ -247,17 +248,9 @@ void RunController::startSpeedUp(const Project& project, int maxThreads, int rep
 
 std::vector<RunController::Study> RunController::studiesOf(const Project& project)
 {
-    std::vector<Study> out{{StudyParameter::Iota, {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}, tr("time weight ι [1/s]")}};
-    switch (project.robot) {
-    case ProjectRobot::SerialArm:
-        if (project.armPlanning.timing == ArmTiming::AlongPath)
-            out.push_back({StudyParameter::TorqueLimit, {50.0, 60.0, 80.0, 100.0, 120.0, 150.0}, tr("joint torque limit [N m]")});
-        else  // the arm's payload range is 0 .. 4 kg
-            out.push_back({StudyParameter::EndEffectorMass, {0.0, 0.5, 1.0, 2.0, 3.0, 4.0}, tr("payload mass [kg]")});
-        break;
-    case ProjectRobot::Pkm: out.push_back({StudyParameter::EndEffectorMass, {5.0, 10.0, 20.0, 30.0, 40.0}, tr("end-effector mass [kg]")}); break;
-    case ProjectRobot::Hexapod: out.push_back({StudyParameter::EndEffectorMass, {5.0, 10.0, 20.0, 30.0, 40.0}, tr("platform mass [kg]")}); break;
-    }
+    std::vector<Study> out;
+    for (const StudyParameterSpec& spec : project.active().studyParameters())
+        out.push_back({studyParameterFromString(spec.id), spec.values, QString::fromStdString(spec.axis)});
     return out;
 }
 

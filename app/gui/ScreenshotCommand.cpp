@@ -5,6 +5,9 @@
 #include "MainWindow.h"
 #include "PkmCanvas.h"
 #include "WindowDriver.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QApplication>
 #include <qcustomplot.h>
@@ -67,7 +70,7 @@ int writeScreenshots(const QString& directory)
     }
     // Arm timed along its path (time-energy, the barrier method): its path speed under the velocity
     // limit curve, its torques at their limits, its studies; then back to the passages for the rest.
-    w.document().edit("Plan along the path", [](Project& p) { p.armPlanning.timing = ArmTiming::AlongPath; });
+    w.document().edit("Plan along the path", [](Project& p) { p.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath; });
     runAndWait(w, "planAl");
     runAndWait(w, "study");  // along the path: iota and the torque limit
     for (const char* panel : {"Timing", "Torques", "Power and energy", "Pareto front", "Sensitivity"}) {
@@ -76,9 +79,9 @@ int writeScreenshots(const QString& directory)
         std::printf("%s %s\n", ok ? "wrote" : "FAILED", qPrintable(file));
         failures += ok ? 0 : 1;
     }
-    w.document().edit("Plan through passages", [](Project& p) { p.armPlanning.timing = ArmTiming::ThroughPassages; });
+    w.document().edit("Plan through passages", [](Project& p) { p.robotCase<SerialArmCase>().planning.timing = ArmTiming::ThroughPassages; });
     // PKM: switch robots, plan seed001-line, show the machine mid-way.
-    w.document().edit("Switch robot", [](Project& p) { p.robot = ProjectRobot::Pkm; });
+    w.document().edit("Switch robot", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
     runAndWait(w, "planAl");
     w.showAt(15);
     save(&w, "window-pkm");  // before the canvas is resized for its own picture
@@ -87,8 +90,8 @@ int writeScreenshots(const QString& directory)
     // Gough-Stewart platform: seed001-hexapod planned with Ipopt on 12 intervals, drawn mid-motion
     // with its legs coloured by force, and its leg lengths and forces plotted.
     w.document().edit("Switch robot", [](Project& p) {
-        p.robot = ProjectRobot::Hexapod;
-        p.hexapod.settings.intervals = 12;
+        p.activate(GoughStewartCase::kKind);
+        p.robotCase<GoughStewartCase>().settings.intervals = 12;
     });
     runAndWait(w, "planIpopt");
     w.showAt(6);

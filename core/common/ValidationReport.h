@@ -55,6 +55,19 @@ public:
         if (!issues_.empty()) throw std::invalid_argument(issues_.front().message);
     }
 
+    /// Runs a throwing check (an options struct's validate()) whose message starts with its field's
+    /// key ("seed.decrement_factor must be > 1"), recording it under prefix + key.
+    template <class Check>
+    void addThrown(const std::string& prefix, Check&& check)
+    {
+        try {
+            check();
+        } catch (const std::invalid_argument& e) {
+            const std::string m = e.what();
+            add(prefix + m.substr(0, m.find_first_of(" :")), prefix + m);
+        }
+    }
+
 private:
     std::vector<FieldIssue> issues_;
 };

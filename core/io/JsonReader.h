@@ -106,4 +106,17 @@ auto readCollectingIssues(Read&& read) -> decltype(read(std::declval<JsonIssueCo
     }
 }
 
+/// Runs the reader of a nested document (a project's "arm" section) with its field names prefixed by
+/// the section's key: recorded issues read "arm.robot.links[1].length", a stopping error too.
+template <class Read>
+auto readSection(const std::string& section, Read&& read) -> decltype(read())
+{
+    const JsonIssueCollector::Section prefix(section + ".");
+    try {
+        return read();
+    } catch (const std::exception& e) {
+        throw JsonFieldError(section + "." + e.what());
+    }
+}
+
 }  // namespace variplan

@@ -1,6 +1,7 @@
 #include "studies/PlanningStudies.h"
 
 #include "parallel/JobRunner.h"
+#include "robots/PlanarPkmCase.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -28,33 +29,7 @@ std::string toString(StudyParameter p)
 }
 
 namespace {
-void applyParameter(Project& p, StudyParameter parameter, double v)
-{
-    const bool arm = p.robot == ProjectRobot::SerialArm;
-    if (p.robot == ProjectRobot::Hexapod) {
-        switch (parameter) {
-        case StudyParameter::Iota: p.hexapod.settings.weights.iota = v; return;
-        case StudyParameter::EndEffectorMass: p.hexapod.hexapod.platformMass = v; return;
-        case StudyParameter::LegMass:
-        case StudyParameter::SliderMass:
-            throw std::invalid_argument("study parameter " + toString(parameter) + " applies to the planar PKM only");
-        case StudyParameter::TorqueLimit: break;
-        }
-    }
-    switch (parameter) {
-    case StudyParameter::Iota: (arm ? p.armPlanning.iota : p.pkm.settings.weights.iota) = v; return;
-    case StudyParameter::EndEffectorMass: (arm ? p.arm.arm.payloadMass : p.pkm.pkm.endEffectorMass) = v; return;
-    case StudyParameter::LegMass:
-    case StudyParameter::SliderMass:
-        if (arm) throw std::invalid_argument("study parameter " + toString(parameter) + " applies to the PKM only");
-        (parameter == StudyParameter::LegMass ? p.pkm.pkm.legMass : p.pkm.pkm.sliderMass) = v;
-        return;
-    case StudyParameter::TorqueLimit:
-        if (!arm) throw std::invalid_argument("study parameter torque-limit applies to the serial arm only");
-        p.armPlanning.torqueLimit = v;
-        return;
-    }
-}
+void applyParameter(Project& p, StudyParameter parameter, double v) { p.active().setStudyParameter(toString(parameter), v); }
 }  // namespace
 
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
@@ -71,7 +46,7 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         variants.push_back(std::move(p));
     }
     IkRun own;
-    if (base.robot == ProjectRobot::SerialArm && !ik && !variants.empty()) {
+    if (hasIkPath(base) && !ik && !variants.empty()) {
         own = runIk(base, {}, options.cancel);  // the parameters studied leave the IK path as it is
         ik = &own;
     }
@@ -88,6 +63,7 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         pt.maxForce = run.peakForce;
         pt.iterations = run.result.iterations;
         pt.innerIterations = run.result.innerIterations;
+        pt.alongPath = run.alongPath();
         pt.warmStarted = run.warmStarted;  // runPlan's word: along the arm's path there is no warm start
         pt.history = run.result.history;
         return std::make_pair(pt, run.succeeded() ? run.result.z : Eigen::VectorXd());
@@ -133,7 +109,7 @@ std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParamete
     o.solver = useIpopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
     o.threads = threads;
     o.warmStart = warmStart;
-    return runProjectStudy(Project::fromPlanningCase(base), parameter, values, o);
+    return runProjectStudy(Project::of(PlanarPkmCase(base)), parameter, values, o);
 }
 
 }  // namespace variplan

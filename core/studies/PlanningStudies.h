@@ -5,7 +5,7 @@
 // any thread count, each is handed to a callback as it finishes, and a CancelToken stops them
 // (inside a running solve too).
 
-#include "io/Project.h"
+#include "project/Project.h"
 #include "common/CancelToken.h"
 #include "planning/PlanResult.h"
 #include "planning/Seed001Scenarios.h"
@@ -30,6 +30,7 @@ struct StudyPoint {
     int iterations = 0;
     int innerIterations = 0;  ///< AL: inner (DDP or L-BFGS) iterations
     bool warmStarted = false;  ///< started from the previous value's plan (StudyOptions::warmStart)
+    bool alongPath = false;    ///< the arm timed along its path (PlanRun::alongPath)
     std::vector<OuterIterationRecord> history;  ///< AL: T, cost and work per outer iteration (empty for Ipopt)
 };
 

@@ -1,6 +1,6 @@
 // Solves the arm's IK along seed 000's circle and plans seed 001's line case with both planners,
 // through the same core API as variplan-cli. Prints one status line per run; exits 1 if one failed.
-#include "io/Project.h"
+#include "project/Project.h"
 #include "run/ProjectRuns.h"
 
 #include <QCoreApplication>
@@ -15,7 +15,7 @@ int main(int argc, char** argv)
     std::cout << ikStatusLine(ik) << "\n";
 
     Project pkm = loadProject("seed001-line");
-    pkm.pkm.settings.intervals = 10;
+    pkm.active().setIntervals(10);
     bool ok = ik.result.solvedCount() == ik.result.size();
     for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt}) {
         const PlanRun plan = runPlan(pkm, solver);

@@ -3,7 +3,7 @@
 #include "cli/CliError.h"
 #include "io/JsonReader.h"
 #include "io/PathCsv.h"
-#include "io/Project.h"
+#include "project/Project.h"
 #include "io/Scenario.h"
 #include "run/ProjectRuns.h"
 

@@ -5,10 +5,13 @@
 #include "io/HexapodScenario.h"
 #include "io/JointCsv.h"
 #include "io/PlanningScenario.h"
-#include "io/Project.h"
+#include "project/Project.h"
 #include "io/Scenario.h"
 #include "parallel/TrajectorySolver.h"
 #include "path/PathShapes.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QJsonDocument>
 
@@ -92,11 +95,11 @@ std::vector<SeedInput> seedInputs(std::string_view target)
     if (target == "project-json") {
         std::vector<SeedInput> seeds;
         for (const std::string& name : builtinScenarioNames())
-            seeds.push_back({name + ".variplan.json", projectJsonText(Project::fromScenario(loadScenario(name)))});
+            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(SerialArmCase(loadScenario(name))))});
         for (const std::string& name : seed001CaseNames())
-            seeds.push_back({name + ".variplan.json", projectJsonText(Project::fromPlanningCase(seed001Case(name)))});
+            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(PlanarPkmCase(seed001Case(name))))});
         for (const std::string& name : hexapodCaseNames())
-            seeds.push_back({name + ".variplan.json", projectJsonText(Project::fromHexapodCase(hexapodCase(name)))});
+            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(GoughStewartCase(hexapodCase(name))))});
         return seeds;
     }
     if (target == "path-csv")

@@ -5,7 +5,8 @@
 #include "FuzzChecks.h"
 
 #include "io/HexapodScenario.h"
-#include "io/Project.h"
+#include "project/Project.h"
+#include "robots/GoughStewartCase.h"
 
 namespace variplan::fuzz {
 
@@ -19,7 +20,7 @@ bool fuzzHexapodScenarioJson(std::string_view input)
     (void)singularityMeasures(h, h.homePose);
     (void)workspaceViolation(h, h.homePose);
     (void)forwardKinematics(h, legLengths(h, h.homePose), std::nullopt);
-    const Project project = Project::fromHexapodCase(c);
+    const Project project = Project::of(GoughStewartCase(c));
     if (!validateProject(project).ok()) return false;
     return checkInitialSolution(project, c.settings.intervals);
 }

@@ -1,5 +1,5 @@
 // Fuzz target: random LEGAL projects, planned. The input bytes are choices, not a file: the robot,
-// every declared boolean and enumerated option (io/ProjectOptions.h) free, the physical and weight
+// every declared boolean and enumerated option (project/ProjectOptions.h) free, the physical and weight
 // parameters each within its documented range, the solver. The property is the option matrix's
 // (tests/test_option_matrix.cpp) over the whole space: the plan succeeds or ends with an honest,
 // specific status (iteration limit, infeasible), never a numeric breakdown -- no Failed status, no
@@ -8,8 +8,12 @@
 
 #include "FuzzChecks.h"
 
-#include "io/ProjectOptions.h"
+#include "project/ProjectOptions.h"
 #include "run/ProjectRuns.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/RobotRegistry.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -64,25 +68,26 @@ QJsonObject withMachineParameters(QJsonObject doc, const std::string& section, C
 bool fuzzLegalOptions(std::string_view input)
 {
     Choices in(input);
-    const ProjectRobot robot = std::array{ProjectRobot::SerialArm, ProjectRobot::Pkm, ProjectRobot::Hexapod}[in.pick(3)];
-    Project base = robot == ProjectRobot::Hexapod ? Project::fromHexapodCase(hexapodCase("seed001-hexapod"))
-                   : robot == ProjectRobot::Pkm   ? Project::fromPlanningCase(seed001Case(in.pick(2) ? "seed001-passage" : "seed001-line"))
-                                                  : Project::defaults();
-    base.pkm.settings.intervals = 4 + static_cast<int>(in.pick(7));
-    base.hexapod.settings.intervals = 3 + static_cast<int>(in.pick(2));
-    base.armPlanning.intervals = 6 + static_cast<int>(in.pick(7));
-    base.armPlanning.passages = static_cast<int>(in.pick(5));  // fewer than the intervals, as the format requires
+    const std::string robot = registeredRobots()[in.pick(registeredRobots().size())].kind;
+    Project base = Project::defaults();
+    base.activate(robot);
+    if (base.isActive<PlanarPkmCase>())
+        base.setCase(std::make_unique<PlanarPkmCase>(seed001Case(in.pick(2) ? "seed001-passage" : "seed001-line")));
+    base.robotCase<PlanarPkmCase>().settings.intervals = 4 + static_cast<int>(in.pick(7));
+    base.robotCase<GoughStewartCase>().settings.intervals = 3 + static_cast<int>(in.pick(2));
+    base.robotCase<SerialArmCase>().planning.intervals = 6 + static_cast<int>(in.pick(7));
+    base.robotCase<SerialArmCase>().planning.passages = static_cast<int>(in.pick(5));  // fewer than the intervals, as the format requires
     base.planner.al.maxTotalInnerIterations = 400;
     base.planner.ipopt.maxIterations = 100;
     QJsonObject doc = projectToJson(base);
-    for (const ProjectOption& o : projectOptions(robot)) {
+    for (const ProjectOption& o : projectOptions(base.active())) {
         if (in.pick(2))
             for (const auto& [key, v] : o.alongside) doc = withField(doc, key, v);
         doc = withField(doc, o.key, o.values[in.pick(o.values.size())]);
     }
-    if (robot == ProjectRobot::Pkm) doc = withMachineParameters(doc, "pkm", in);
-    if (robot == ProjectRobot::Hexapod) doc = withMachineParameters(doc, "hexapod", in);
-    if (robot == ProjectRobot::SerialArm) {
+    if (robot == PlanarPkmCase::kKind) doc = withMachineParameters(doc, "pkm", in);
+    if (robot == GoughStewartCase::kKind) doc = withMachineParameters(doc, "hexapod", in);
+    if (robot == SerialArmCase::kKind) {
         // A shorter path and a per-point budget: some legal IK settings take 20 s on 1000 points.
         doc = withField(doc, "arm.path.points", 100);
         doc = withField(doc, "arm.trajectory.iteration_budget_per_point", 5000);
@@ -96,7 +101,7 @@ bool fuzzLegalOptions(std::string_view input)
     try {
         project = projectFromJson(doc);
         if (const ValidationReport r = validateProject(project); !r.ok()) throw PropertyViolation("a legal document is refused: " + r.text());
-        if (robot == ProjectRobot::SerialArm) {
+        if (robot == SerialArmCase::kKind) {
             ik = runIk(project);
             if (ik->result.count(IkStatus::Converged) != ik->result.size()) return true;  // an honest IK status
         }
@@ -108,7 +113,7 @@ bool fuzzLegalOptions(std::string_view input)
     }
     const PlannerKind solver = project.planner.solver;
     const PlanResult& r = run.result;
-    const std::string what = toString(robot) + " / " + toString(solver) + ": " + toString(r.status) + " (" + r.message + ")";
+    const std::string what = robot + " / " + toString(solver) + ": " + toString(r.status) + " (" + r.message + ")";
     if (std::getenv("VARIPLAN_FUZZ_VERBOSE"))  // what each input planned (to find a slow or failing one)
         std::fprintf(stderr, "%s, %.3f s\n%s\n", what.c_str(), r.seconds, QJsonDocument(doc).toJson(QJsonDocument::Compact).constData());
     const bool honest = r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable || r.status == PlanStatus::MaxIterations ||

@@ -6,7 +6,8 @@
 #include "FuzzChecks.h"
 
 #include "io/PlanningScenario.h"
-#include "io/Project.h"
+#include "project/Project.h"
+#include "robots/PlanarPkmCase.h"
 
 namespace variplan::fuzz {
 
@@ -15,7 +16,7 @@ bool fuzzPlanningScenarioJson(std::string_view input)
     const std::optional<PlanningCase> document = acceptedDocument<PlanningCase>("a planning scenario", input, planningCaseToJson, [](const QJsonObject& j) { return planningCaseFromJson(j); });
     if (!document) return false;
     const PlanningCase& c = *document;
-    const Project project = Project::fromPlanningCase(c);
+    const Project project = Project::of(PlanarPkmCase(c));
     if (!validateProject(project).ok()) return false;  // the CLI's and the window's next check: a clean rejection
     return checkInitialSolution(project, c.settings.intervals);
 }

@@ -4,7 +4,9 @@
 
 #include "FuzzChecks.h"
 
-#include "io/Project.h"
+#include "project/Project.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 
 namespace variplan::fuzz {
 
@@ -14,8 +16,8 @@ bool fuzzProjectJson(std::string_view input)
     if (!document) return false;
     const Project& project = *document;
     if (!validateProject(project).ok()) return false;
-    if (project.robot == ProjectRobot::Pkm) return checkInitialSolution(project, project.pkm.settings.intervals);
-    if (project.robot == ProjectRobot::Hexapod) return checkInitialSolution(project, project.hexapod.settings.intervals);
+    if (project.isActive<PlanarPkmCase>()) return checkInitialSolution(project, project.robotCase<PlanarPkmCase>().settings.intervals);
+    if (project.isActive<GoughStewartCase>()) return checkInitialSolution(project, project.robotCase<GoughStewartCase>().settings.intervals);
     return true;
 }
 

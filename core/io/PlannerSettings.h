@@ -1,0 +1,39 @@
+#pragma once
+// The planner's settings, whatever the robot: which solver plans (VariPlan's augmented Lagrangian
+// or Ipopt, the reference) and the options of each, with their part of the project document:
+//   "planner": { "solver": "al" | "ipopt",
+//                "al": { "initial_penalty", "penalty_increase", "max_penalty", "feasibility_tolerance",
+//                        "optimality_tolerance", "max_outer_iterations",
+//                        "inner": "ddp" (stagewise Newton, default) | "lbfgs" (the paper's),
+//                        "max_stagewise_iterations", "max_total_inner_iterations" (0 = 20 x the inner cap),
+//                        "max_inner_iterations" (L-BFGS), "continuation_intervals" (coarsest N of the
+//                        continuation, default 10, 0 = off), "lbfgs_memory",
+//                        "preconditioner": "newton" | "diagonal" | "none" },
+//                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } }
+
+#include "io/JsonReader.h"
+#include "planning/AugmentedLagrangian.h"
+#include "planning/IpoptSolver.h"
+
+#include <QJsonObject>
+#include <string>
+
+namespace variplan {
+
+enum class PlannerKind { AugmentedLagrangian, Ipopt };
+std::string toString(PlannerKind k);    ///< "al", "ipopt"
+PlannerKind plannerKindFromString(const std::string& name);  ///< throws std::invalid_argument
+std::string toString(AugmentedLagrangianOptions::Preconditioner p);
+AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::string& name);  ///< throws
+
+struct PlannerSettings {
+    PlannerKind solver = PlannerKind::AugmentedLagrangian;
+    AugmentedLagrangianOptions al;
+    IpoptOptions ipopt;
+};
+
+/// The "planner" object (field errors through the reader, keyed "planner.al.initial_penalty").
+PlannerSettings plannerSettingsFromJson(const JsonReader& reader);
+QJsonObject plannerSettingsToJson(const PlannerSettings& settings);
+
+}  // namespace variplan

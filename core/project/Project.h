@@ -1,0 +1,109 @@
+#pragma once
+// One project document: everything a design session edits, as versioned JSON (SI units) that the
+// window saves and opens and `variplan-cli solve|plan|study` read.
+// {
+//   "format": "variplan-project", "version": 1, "name": "...", "description": "...",
+//   "robot_kind": the active robot (robots/RobotRegistry.h: "serial-arm" | "planar-pkm" | "gough-stewart"),
+//   <each registered robot's sections> (robots/RobotCase.h: the arm's "arm" and "arm_planning"
+//        (robots/SerialArmCase.h), the planar PKM's "pkm", the hexapod's "hexapod"),
+//   "planner": { the solver and its options: io/PlannerSettings.h },
+//   "results": { optional summaries of the last runs, kept as written }
+// }
+// Every robot's case is kept whichever robot is active, so switching robots loses nothing (and is
+// one edit). The single-robot formats (variplan-scenario, variplan-planning, variplan-hexapod) load
+// into a project too.
+
+#include "io/PlannerSettings.h"
+#include "io/Scenario.h"
+#include "robots/RobotCase.h"
+
+#include <QJsonObject>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace variplan {
+
+class Project {
+public:
+    static constexpr int kVersion = 1;
+    std::string name = "untitled";
+    std::string description;
+    PlannerSettings planner;
+    QJsonObject results;  ///< optional, written by the window after a run
+
+    /// Every registered robot with its default case; the first one active.
+    Project();
+    Project(const Project& other);
+    Project& operator=(const Project& other);
+    Project(Project&&) noexcept = default;
+    Project& operator=(Project&&) noexcept = default;
+    ~Project();
+
+    /// The default project: seed 000's arm on the circle active, every other robot's built-in beside it.
+    static Project defaults();
+    /// A project whose active robot is `c` (the others at their defaults), named after its case.
+    static Project of(std::unique_ptr<RobotCase> c);
+    template <class Case>
+    static Project of(Case c)
+    {
+        return of(std::unique_ptr<RobotCase>(std::make_unique<Case>(std::move(c))));
+    }
+
+    /// The active robot's case.
+    RobotCase& active() { return *cases_[active_]; }
+    const RobotCase& active() const { return *cases_[active_]; }
+    std::string activeKind() const { return active().kind(); }
+    /// Makes the robot of that kind active, its case as it was. Throws std::invalid_argument for a
+    /// kind not registered.
+    void activate(const std::string& kind);
+    template <class Case>
+    bool isActive() const
+    {
+        return activeKind() == Case::kKind;
+    }
+
+    /// The case of the robot of that kind, active or not; throws std::invalid_argument when none.
+    RobotCase& robotCase(const std::string& kind);
+    const RobotCase& robotCase(const std::string& kind) const;
+    template <class Case>
+    Case& robotCase()
+    {
+        return static_cast<Case&>(robotCase(Case::kKind));
+    }
+    template <class Case>
+    const Case& robotCase() const
+    {
+        return static_cast<const Case&>(robotCase(Case::kKind));
+    }
+    /// Every robot's case, in the registry's order (to edit in place: never reorder or replace them).
+    const std::vector<std::unique_ptr<RobotCase>>& cases() const { return cases_; }
+    std::vector<std::unique_ptr<RobotCase>>& cases() { return cases_; }
+    /// Replaces the case of its robot (kept active if it was).
+    void setCase(std::unique_ptr<RobotCase> c);
+
+private:
+    std::vector<std::unique_ptr<RobotCase>> cases_;
+    std::size_t active_ = 0;
+};
+
+/// The name of the active robot's case (the arm's scenario, the PKM's or the hexapod's case).
+inline std::string activeCaseName(const Project& project) { return project.active().caseName(); }
+
+/// Every problem of the project at once, keyed by JSON path ("arm.robot.links[1].length",
+/// "pkm.robot.L", "planner.al.initial_penalty"); only the active robot's sections are checked.
+ValidationReport validateProject(const Project& project);
+
+Project projectFromJson(const QJsonObject& json);  ///< throws ScenarioError naming the field
+QJsonObject projectToJson(const Project& project);
+/// A variplan-project file, a single-robot file or a built-in name (robots/RobotRegistry.h).
+/// Throws ScenarioError listing every problem, one per line: type errors and unknown fields
+/// together (JsonIssueCollector), or, when there are none, every value error.
+Project loadProject(const std::string& nameOrFile);
+/// True when the file is a variplan-project document.
+bool isProjectFile(const std::string& fileName);
+/// Atomic save (QSaveFile): a failed save leaves the previous file as it was. Throws ScenarioError.
+void saveProjectFile(const Project& project, const std::string& fileName);
+std::string projectJsonText(const Project& project);
+
+}  // namespace variplan

@@ -1,0 +1,100 @@
+#include "robots/GoughStewartCase.h"
+
+#include "io/HexapodScenario.h"
+#include "io/PlanCsv.h"
+#include "io/TextFormat.h"
+#include "robots/TimeEnergyPlanning.h"
+
+#include <stdexcept>
+
+namespace variplan {
+
+GoughStewartCase::GoughStewartCase() : HexapodPlanningCase(hexapodCase("seed001-hexapod")) {}
+
+void GoughStewartCase::readSections(const JsonReader& root, const QJsonObject& json)
+{
+    if (!root.has("hexapod")) return;
+    (void)root.object("hexapod");  // marks the key as read; the hexapod reader checks its inside
+    static_cast<HexapodPlanningCase&>(*this) =
+        readSection("hexapod", [&] { return hexapodCaseFromJson(json.value("hexapod").toObject(), false); });
+}
+
+void GoughStewartCase::writeSections(QJsonObject& root) const { root["hexapod"] = hexapodCaseToJson(*this); }
+
+void GoughStewartCase::validate(ValidationReport& r) const
+{
+    ValidationReport own;
+    collectIssues(own);
+    r.merge(own, "hexapod.");
+}
+
+std::shared_ptr<const TimeEnergyProblem> GoughStewartCase::planningProblem(const TrajectoryResult*, std::vector<std::size_t>*) const
+{
+    return asPlanned(std::make_shared<TimeEnergyProblem>(robot(), settings));
+}
+
+PlanRun GoughStewartCase::plan(const PlanContext& context) const { return planTimeEnergy(kind(), planningProblem(nullptr, nullptr), context); }
+
+PlanRun GoughStewartCase::initialSolution(const IkRun*) const { return initialSolutionPlan(kind(), planningProblem(nullptr, nullptr)); }
+
+std::string GoughStewartCase::planCsv(const PlanRun& run) const { return hexapodPlanCsvText(*run.problem, hexapod, run.result.z); }
+
+std::string GoughStewartCase::summaryCase(const PlanRun&, const IkRun*) const
+{
+    const TimeEnergyWeights& w = settings.weights;
+    return format("scenario      %s: 6-leg Gough-Stewart platform in pose coordinates, N = %d, platform %.1f kg, %zu passage poses,\n"
+                  "              singularity margin %g, weights U = %g I, Q = %g I, iota = %g, delta = %g\n",
+                  name.c_str(), settings.intervals, hexapod.platformMass, settings.passages.size(), singularityMargin, w.U(0, 0),
+                  w.Q(0, 0), w.iota, w.delta);
+}
+
+std::string GoughStewartCase::summaryCostTerms(const PlanRun&) const { return "sum h tau^T U tau + integral of pose_d^T Q pose_d dt"; }
+
+std::string GoughStewartCase::summaryForces(const PlanRun& run) const
+{
+    return format("peak force    %.3f N (largest leg force)\n", run.peakForce);
+}
+
+std::vector<ProjectOption> GoughStewartCase::options() const
+{
+    std::vector<ProjectOption> out{{"hexapod.robot.actuator.enabled", booleanOption(), {}, true},
+                                   {"hexapod.robot.friction.enabled", booleanOption(), {}, true}};
+    for (ProjectOption& o : timeEnergyWeightOptions("hexapod")) out.push_back(std::move(o));
+    return out;
+}
+
+std::vector<OptionExemption> GoughStewartCase::optionExemptions() const
+{
+    return {{"hexapod.format", "the section's kind"},
+            {"hexapod.name", "free text"},
+            {"hexapod.robot.type", "fixed per section"},
+            {"hexapod.robot.name", "free text"}};
+}
+
+std::vector<FlagSpec> GoughStewartCase::flags() const
+{
+    std::vector<FlagSpec> out = timeEnergyWeightFlags();
+    out.push_back({"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"});
+    return out;
+}
+
+void GoughStewartCase::applyFlags(const FlagValues& set)
+{
+    applyTimeEnergyWeightFlags(settings.weights, set);
+    if (flagSet(set, "ee-mass")) hexapod.platformMass = flagNumber(set, "ee-mass");
+}
+
+std::vector<StudyParameterSpec> GoughStewartCase::studyParameters() const
+{
+    return {{"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
+            {"ee-mass", "platform mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}}};
+}
+
+void GoughStewartCase::setStudyParameter(const std::string& id, double v)
+{
+    if (id == "iota") settings.weights.iota = v;
+    else if (id == "ee-mass") hexapod.platformMass = v;
+    else throw std::invalid_argument("study parameter " + id + " does not apply to the Gough-Stewart platform (iota, ee-mass)");
+}
+
+}  // namespace variplan

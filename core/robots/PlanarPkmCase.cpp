@@ -1,0 +1,110 @@
+#include "robots/PlanarPkmCase.h"
+
+#include "io/PlanCsv.h"
+#include "io/PlanningScenario.h"
+#include "io/TextFormat.h"
+#include "planning/PkmPlanningRobot.h"
+#include "robots/TimeEnergyPlanning.h"
+
+#include <stdexcept>
+
+namespace variplan {
+
+PlanarPkmCase::PlanarPkmCase() : PlanningCase(seed001Case("seed001-line")) {}
+
+void PlanarPkmCase::readSections(const JsonReader& root, const QJsonObject& json)
+{
+    if (!root.has("pkm")) return;
+    (void)root.object("pkm");  // marks the key as read; the planning reader checks its inside
+    static_cast<PlanningCase&>(*this) = readSection("pkm", [&] { return planningCaseFromJson(json.value("pkm").toObject(), false); });
+}
+
+void PlanarPkmCase::writeSections(QJsonObject& root) const { root["pkm"] = planningCaseToJson(*this); }
+
+void PlanarPkmCase::validate(ValidationReport& r) const
+{
+    ValidationReport machine;
+    pkm.collectIssues(machine);
+    r.merge(machine, "pkm.robot.");
+    if (!machine.ok()) return;  // the settings' checks need a sound machine
+    const PkmPlanningRobot robot(pkm, settings.type1Margin, settings.type2Margin);
+    ValidationReport planning;
+    settings.collectIssues(robot, planning);
+    r.merge(planning, "pkm.planning.");
+}
+
+std::shared_ptr<const TimeEnergyProblem> PlanarPkmCase::planningProblem(const TrajectoryResult*, std::vector<std::size_t>*) const
+{
+    return asPlanned(std::make_shared<PkmTimeEnergyProblem>(pkm, settings));
+}
+
+PlanRun PlanarPkmCase::plan(const PlanContext& context) const { return planTimeEnergy(kind(), planningProblem(nullptr, nullptr), context); }
+
+PlanRun PlanarPkmCase::initialSolution(const IkRun*) const { return initialSolutionPlan(kind(), planningProblem(nullptr, nullptr)); }
+
+std::string PlanarPkmCase::planCsv(const PlanRun& run) const { return pkmPlanCsvText(*run.problem, pkm, run.result.z); }
+
+std::string PlanarPkmCase::summaryCase(const PlanRun&, const IkRun*) const
+{
+    const TimeEnergyWeights& w = settings.weights;
+    return format("scenario      %s, N = %d, EE mass %.1f kg, weights U = %g I, Q = %g I, iota = %g, delta = %g\n", name.c_str(),
+                  settings.intervals, pkm.endEffectorMass, w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
+}
+
+std::string PlanarPkmCase::summaryCostTerms(const PlanRun&) const { return "sum h tau^T U tau + integral of v^T Q v dt"; }
+
+std::string PlanarPkmCase::summaryForces(const PlanRun& run) const { return format("peak force    %.3f N\n", run.peakForce); }
+
+std::vector<ProjectOption> PlanarPkmCase::options() const
+{
+    std::vector<ProjectOption> out{{"pkm.robot.actuator.enabled", booleanOption(), {}, true},
+                                   {"pkm.robot.friction.enabled", booleanOption(), {}, true}};
+    for (ProjectOption& o : timeEnergyWeightOptions("pkm")) out.push_back(std::move(o));
+    out.push_back({"pkm.planning.type2_condition", optionNames({"legs-parallel", "leg-vertical"})});
+    return out;
+}
+
+std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const
+{
+    return {{"pkm.format", "the section's kind"},
+            {"pkm.name", "free text"},
+            {"pkm.robot.type", "fixed per section"},
+            {"pkm.robot.name", "free text"}};
+}
+
+std::vector<FlagSpec> PlanarPkmCase::flags() const
+{
+    std::vector<FlagSpec> out = timeEnergyWeightFlags();
+    out.push_back({"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"});
+    out.push_back({"type2-condition", "PKM: the type-2 row keeps the legs from parallel (legs-parallel, default) or, as the paper states\n"
+                                      "it (eq. 112), a leg from vertical (leg-vertical).", "legs-parallel|leg-vertical"});
+    return out;
+}
+
+void PlanarPkmCase::applyFlags(const FlagValues& set)
+{
+    applyTimeEnergyWeightFlags(settings.weights, set);
+    if (flagSet(set, "ee-mass")) pkm.endEffectorMass = flagNumber(set, "ee-mass");
+    if (flagSet(set, "type2-condition")) try {
+        settings.type2Condition = type2ConditionFromString(set.at("type2-condition"));
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("--type2-condition: ") + e.what());
+    }
+}
+
+std::vector<StudyParameterSpec> PlanarPkmCase::studyParameters() const
+{
+    return {{"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
+            {"ee-mass", "end-effector mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}}};
+}
+
+void PlanarPkmCase::setStudyParameter(const std::string& id, double v)
+{
+    if (id == "iota") settings.weights.iota = v;
+    else if (id == "ee-mass") pkm.endEffectorMass = v;
+    else if (id == "leg-mass") pkm.legMass = v;
+    else if (id == "slider-mass") pkm.sliderMass = v;
+    else throw std::invalid_argument("study parameter " + id + " does not apply to the planar PKM (iota, ee-mass, leg-mass, slider-mass)");
+}
+
+}  // namespace variplan

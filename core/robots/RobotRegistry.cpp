@@ -1,0 +1,69 @@
+#include "robots/RobotRegistry.h"
+
+#include "io/FileIo.h"
+#include "io/HexapodScenario.h"
+#include "io/PlanningScenario.h"
+#include "io/Scenario.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
+
+#include <QFile>
+#include <algorithm>
+
+namespace variplan {
+
+const std::vector<RegisteredRobot>& registeredRobots()
+{
+    static const std::vector<RegisteredRobot> robots{
+        {SerialArmCase::kKind, "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
+         builtinScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadScenario(n)); }},
+        {PlanarPkmCase::kKind, "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
+         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanningCase(n)); }},
+        {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
+         hexapodCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadHexapodCase(n)); }},
+    };
+    return robots;
+}
+
+const RegisteredRobot* findRobot(const std::string& kind)
+{
+    for (const RegisteredRobot& r : registeredRobots())
+        if (r.kind == kind) return &r;
+    return nullptr;
+}
+
+std::string robotKindList()
+{
+    std::string out;
+    for (const RegisteredRobot& r : registeredRobots()) out += (out.empty() ? "" : ", ") + r.kind;
+    return out;
+}
+
+std::unique_ptr<RobotCase> loadRobotCase(const std::string& nameOrFile)
+{
+    std::string builtIns;
+    for (const RegisteredRobot& r : registeredRobots())
+        for (const std::string& n : r.builtInNames()) {
+            if (n == nameOrFile) return r.load(n);
+            builtIns += (builtIns.empty() ? "" : ", ") + n;
+        }
+    if (!QFile::exists(QString::fromStdString(nameOrFile)))
+        throw ScenarioError("scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: " + builtIns + ")");
+    QJsonObject json;
+    try {
+        json = readJsonObjectFile(nameOrFile);
+    } catch (const std::exception& e) {
+        throw ScenarioError(e.what());
+    }
+    const std::string format = json.value("format").toString().toStdString();
+    std::string formats;
+    for (const RegisteredRobot& r : registeredRobots()) {
+        if (r.fileFormat == format) return r.load(nameOrFile);
+        formats += (formats.empty() ? "\"" : "\", \"") + r.fileFormat;
+    }
+    throw ScenarioError(nameOrFile + ": format: expected " + formats + "\" or \"variplan-project\"" +
+                        (format.empty() ? "" : ", got \"" + format + "\""));
+}
+
+}  // namespace variplan

@@ -1,0 +1,21 @@
+#include "robots/RobotRuns.h"
+
+namespace variplan {
+
+void solveIkPath(const Scenario& scenario, IkRun& run, TrajectorySolver& trajectory, const ProgressCallback& progress,
+                 const CancelToken* cancel)
+{
+    run.path = scenario.buildPath();
+    const auto solver = scenario.makeSolver();
+    run.solverName = solver->name();
+    run.options = scenario.resolvedTrajectory();
+    trajectory.solveInto(scenario.arm, run.path, *solver, run.options, run.result, progress, cancel);
+}
+
+std::string solverLabel(const PlanRun& run)
+{
+    // Along the arm's path: what timed it (the barrier method in the AL's place, Ipopt, or TOPP-RA alone).
+    return run.alongPath() ? toString(run.pathTiming->solver) : toString(run.solver);
+}
+
+}  // namespace variplan

@@ -1,0 +1,39 @@
+#pragma once
+// A time-energy problem planned with the project's planner, for any robot posed as one
+// (TimeEnergyProblem): the AL or Ipopt, the samples and what the summary reports of them, or the
+// kinematic initial solution without optimising. The robots' cases call these.
+
+#include "robots/CommandLineFlags.h"
+#include "robots/ProjectOption.h"
+#include "robots/RobotRuns.h"
+
+#include <memory>
+#include <string>
+
+namespace variplan {
+
+/// The problem as it will be planned: wrapped by the error path's test hook (planning/InjectedFault.h)
+/// when the environment names a stage, as it is otherwise.
+std::shared_ptr<const TimeEnergyProblem> asPlanned(std::shared_ptr<const TimeEnergyProblem> problem);
+
+/// Plans `problem` with context's solver and options (progress, cancel, the AL's warm start).
+/// The run's samples, travel time, cost, work and peak force are filled in, solved or not.
+PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> problem, const PlanContext& context);
+
+/// The planner's starting point without any optimisation: the kinematic initial solution (the
+/// trapezoidal speed profile along start -> passages -> target, seed 001 Fig. 7), with its forces,
+/// work and violations (result.iterations = 0), to export and plot beside the optimum.
+PlanRun initialSolutionPlan(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> problem);
+
+/// Cost, work and peak force of run.samples (cumulative columns: the last sample holds the totals).
+void summariseSamples(PlanRun& run);
+
+// --- What every robot planned by time and energy in its own coordinates shares (the PKMs).
+/// The weight flags: --u, --q, --iota, --delta, --delta-form.
+std::vector<FlagSpec> timeEnergyWeightFlags();
+/// Applies the set ones to the weights (U and Q keep their size: times identity).
+void applyTimeEnergyWeightFlags(TimeEnergyWeights& weights, const FlagValues& set);
+/// The weights' options under test in `section` ("pkm.planning.weights.delta_form", with delta > 0).
+std::vector<ProjectOption> timeEnergyWeightOptions(const std::string& section);
+
+}  // namespace variplan
