@@ -45,7 +45,6 @@
 
 #ifdef VARIPLAN_HAVE_NLOPT
 #include "NloptPeer.h"
-#include "robots/SerialArmCase.h"
 #endif
 #ifdef VARIPLAN_HAVE_KDL
 #include <kdl/chain.hpp>
@@ -456,14 +455,18 @@ void studyWarmStart()
 {
     std::printf("7. Study: iota = 1.1^i, i = 0 .. 7, on seed001-line N = 30, AL, one thread: warm-started chains of %d vs cold\n",
                 kWarmStartChain);
-    const PlanningCase base = seed001Case("seed001-line");
+    const Project base = loadProject("seed001-line");  // N = 30
     std::vector<double> values;
     for (int i = 0; i < 8; ++i) values.push_back(std::pow(1.1, i));
     std::printf("   %-6s %9s %12s %10s %s\n", "start", "seconds", "inner it.", "budget hit", "objective (first, last)");
     for (bool warm : {true, false}) {
         QElapsedTimer t;
         t.start();
-        const std::vector<StudyPoint> points = runPlanningStudy(base, StudyParameter::Iota, values, false, 1, warm);
+        StudyOptions options;
+        options.solver = PlannerKind::AugmentedLagrangian;
+        options.threads = 1;
+        options.warmStart = warm;
+        const std::vector<StudyPoint> points = runProjectStudy(base, StudyParameter::Iota, values, options);
         const double seconds = t.nsecsElapsed() * 1e-9;
         long long inner = 0;
         int spent = 0;

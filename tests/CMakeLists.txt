@@ -25,6 +25,9 @@ variplan_add_test(test_arm_planning)
 variplan_add_test(test_path_timing)
 variplan_add_test(test_studies)
 variplan_add_test(test_option_matrix)
+# The robot seam: every registered robot, and no kind named outside the robots' own files.
+variplan_add_test(test_robots)
+target_compile_definitions(test_robots PRIVATE VARIPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # One CTest entry per robot, so the matrix's three parts run side by side (ctest --parallel).
 set_tests_properties(test_option_matrix PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen;VARIPLAN_OPTION_MATRIX_ROBOT=serial-arm")
 foreach(robot planar-pkm gough-stewart)

@@ -2,12 +2,26 @@
 // cancellation stops handing out jobs; bad study values rejected before any work.
 #include "parallel/JobRunner.h"
 #include "studies/PlanningStudies.h"
+#include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
 #include <QtTest>
 #include <cmath>
 
 using namespace variplan;
+
+namespace {
+/// The PKM case `base`, with Ipopt (useIpopt) or the AL (warm-started unless warmStart is false).
+std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter, const std::vector<double>& values,
+                                         bool useIpopt, int threads, bool warmStart = true)
+{
+    StudyOptions o;
+    o.solver = useIpopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
+    o.threads = threads;
+    o.warmStart = warmStart;
+    return runProjectStudy(Project::of(PlanarPkmCase(base)), parameter, values, o);
+}
+}  // namespace
 
 class TestStudies : public QObject {
     Q_OBJECT

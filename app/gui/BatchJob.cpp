@@ -5,8 +5,6 @@
 #include "io/JointCsv.h"
 #include "project/Project.h"
 #include "run/ProjectRuns.h"
-#include "robots/PlanarPkmCase.h"
-#include "robots/SerialArmCase.h"
 
 #include <QDir>
 #include <algorithm>
@@ -92,8 +90,9 @@ int runBatchJob(const QString& directory)
     for (const char* shape : {"square", "lozenge", "circle"}) {
         const std::string name = std::string("seed000-") + shape;
         for (const IkMethod method : {IkMethod::Seed, IkMethod::Newton}) {
-            Project p = Project::of(SerialArmCase(loadScenario(name)));
-            p.robotCase<SerialArmCase>().scenario.method = method;
+            Project p = loadProject(name);
+            Scenario& scenario = *p.active().ikScenario();  // seed 000's arm: planned along its IK path
+            scenario.method = method;
             const IkRun run = runIk(p);
             const std::string tag = name + "-" + toString(method);
             writeFileAtomically(path(QString::fromStdString(tag + "-joints.csv")), jointCsvText(run.path, run.result));
@@ -101,7 +100,7 @@ int runBatchJob(const QString& directory)
             std::printf("== %s: %s\n", tag.c_str(), ikStatusLine(run).c_str());
             std::vector<Series> joints;
             Series error("error");
-            for (int d = 0; d < p.robotCase<SerialArmCase>().scenario.arm.dof(); ++d) {
+            for (int d = 0; d < scenario.arm.dof(); ++d) {
                 Series q(QString("q%1").arg(d + 1));
                 for (Eigen::Index i = 0; i < run.result.joints.cols(); ++i) {
                     q.x << static_cast<double>(i);
@@ -136,11 +135,11 @@ int runBatchJob(const QString& directory)
     };
     for (const char* c : {"seed001-line", "seed001-passage"})
         for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::AugmentedLagrangian})
-            plan(Project::of(PlanarPkmCase(seed001Case(c))), solver, std::string(c) + "-" + toString(solver), std::string(c) == "seed001-line");
-    plan(Project::of(SerialArmCase(loadScenario("seed000-circle"))), PlannerKind::Ipopt, "seed000-circle-arm-ipopt", false);
+            plan(loadProject(c), solver, std::string(c) + "-" + toString(solver), std::string(c) == "seed001-line");
+    plan(loadProject("seed000-circle"), PlannerKind::Ipopt, "seed000-circle-arm-ipopt", false);
     // The circle's own timing (the end effector on the path): VariPlan's barrier method and Ipopt.
-    Project along = Project::of(SerialArmCase(loadScenario("seed000-circle")));
-    along.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath;
+    Project along = loadProject("seed000-circle");
+    along.active().applyFlags({{"timing", "path"}});  // as `variplan-cli plan --timing path`
     for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt})
         plan(along, solver, "seed000-circle-along-path-" + toString(solver), false);
     std::printf("== CSVs, summaries and plot PNGs in %s\n", qPrintable(out.absolutePath()));

@@ -3,9 +3,9 @@
 // window saves and opens and `variplan-cli solve|plan|study` read.
 // {
 //   "format": "variplan-project", "version": 1, "name": "...", "description": "...",
-//   "robot_kind": the active robot (robots/RobotRegistry.h: "serial-arm" | "planar-pkm" | "gough-stewart"),
-//   <each registered robot's sections> (robots/RobotCase.h: the arm's "arm" and "arm_planning"
-//        (robots/SerialArmCase.h), the planar PKM's "pkm", the hexapod's "hexapod"),
+//   "robot_kind": the active robot's kind (RobotCase::kind(), one of robots/RobotRegistry.h's),
+//   <each registered robot's sections> (RobotCase::sections(): the serial arm's "arm" and
+//        "arm_planning", the planar PKM's "pkm", the hexapod's "hexapod"),
 //   "planner": { the solver and its options: io/PlannerSettings.h },
 //   "results": { optional summaries of the last runs, kept as written }
 // }

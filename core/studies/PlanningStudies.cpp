@@ -1,7 +1,6 @@
 #include "studies/PlanningStudies.h"
 
 #include "parallel/JobRunner.h"
-#include "robots/PlanarPkmCase.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -100,16 +99,6 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         for (std::size_t j = 0; j < parts[static_cast<std::size_t>(c)].size(); ++j)
             out[static_cast<std::size_t>(c * kWarmStartChain) + j] = parts[static_cast<std::size_t>(c)][j];
     return out;
-}
-
-std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
-                                         const std::vector<double>& values, bool useIpopt, int threads, bool warmStart)
-{
-    StudyOptions o;
-    o.solver = useIpopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
-    o.threads = threads;
-    o.warmStart = warmStart;
-    return runProjectStudy(Project::of(PlanarPkmCase(base)), parameter, values, o);
 }
 
 }  // namespace variplan

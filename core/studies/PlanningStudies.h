@@ -8,7 +8,6 @@
 #include "project/Project.h"
 #include "common/CancelToken.h"
 #include "planning/PlanResult.h"
-#include "planning/Seed001Scenarios.h"
 #include "run/ProjectRuns.h"
 
 #include <functional>
@@ -64,9 +63,5 @@ inline constexpr std::size_t kMaxStudyValues = 1000;
 /// the fields named (and for no values or more than kMaxStudyValues). Points not reached after a cancel keep status Failed and parameter 0.
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
                                         const StudyOptions& options, const IkRun* ik = nullptr);
-
-/// The PKM case `base`, with Ipopt (useIpopt) or the AL (warm-started unless warmStart is false).
-std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter,
-                                         const std::vector<double>& values, bool useIpopt, int threads, bool warmStart = true);
 
 }  // namespace variplan
