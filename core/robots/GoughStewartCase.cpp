@@ -57,19 +57,11 @@ std::string GoughStewartCase::summaryForces(const PlanRun& run) const
 
 std::vector<ProjectOption> GoughStewartCase::options() const
 {
-    std::vector<ProjectOption> out{{"hexapod.robot.actuator.enabled", booleanOption(), {}, true},
-                                   {"hexapod.robot.friction.enabled", booleanOption(), {}, true}};
-    for (ProjectOption& o : timeEnergyWeightOptions("hexapod")) out.push_back(std::move(o));
+    std::vector<ProjectOption> out = parallelMachineOptions("hexapod");
     return out;
 }
 
-std::vector<OptionExemption> GoughStewartCase::optionExemptions() const
-{
-    return {{"hexapod.format", "the section's kind"},
-            {"hexapod.name", "free text"},
-            {"hexapod.robot.type", "fixed per section"},
-            {"hexapod.robot.name", "free text"}};
-}
+std::vector<OptionExemption> GoughStewartCase::optionExemptions() const { return parallelMachineExemptions("hexapod"); }
 
 std::vector<FlagSpec> GoughStewartCase::flags() const
 {

@@ -57,20 +57,12 @@ std::string PlanarPkmCase::summaryForces(const PlanRun& run) const { return form
 
 std::vector<ProjectOption> PlanarPkmCase::options() const
 {
-    std::vector<ProjectOption> out{{"pkm.robot.actuator.enabled", booleanOption(), {}, true},
-                                   {"pkm.robot.friction.enabled", booleanOption(), {}, true}};
-    for (ProjectOption& o : timeEnergyWeightOptions("pkm")) out.push_back(std::move(o));
+    std::vector<ProjectOption> out = parallelMachineOptions("pkm");
     out.push_back({"pkm.planning.type2_condition", optionNames({"legs-parallel", "leg-vertical"})});
     return out;
 }
 
-std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const
-{
-    return {{"pkm.format", "the section's kind"},
-            {"pkm.name", "free text"},
-            {"pkm.robot.type", "fixed per section"},
-            {"pkm.robot.name", "free text"}};
-}
+std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const { return parallelMachineExemptions("pkm"); }
 
 std::vector<FlagSpec> PlanarPkmCase::flags() const
 {

@@ -16,7 +16,7 @@ struct ProjectOption {
     std::vector<QJsonValue> values;  ///< every legal value, the default among them
     /// Fields that must be set too for the option to take effect (delta_form counts only with delta > 0,
     /// the preconditioner only with the L-BFGS inner loop).
-    std::vector<std::pair<std::string, QJsonValue>> alongside;
+    std::vector<std::pair<std::string, QJsonValue>> alongside = {};
     /// A property of the robot's model (actuator, friction): the matrix also switches all of these on together.
     bool physical = false;
 };

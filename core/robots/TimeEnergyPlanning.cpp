@@ -121,10 +121,20 @@ void applyTimeEnergyWeightFlags(TimeEnergyWeights& w, const FlagValues& set)
     }
 }
 
-std::vector<ProjectOption> timeEnergyWeightOptions(const std::string& section)
+std::vector<ProjectOption> parallelMachineOptions(const std::string& section)
 {
-    return {{section + ".planning.weights.delta_form", optionNames({"integrated", "per-sample"}),
+    return {{section + ".robot.actuator.enabled", booleanOption(), {}, true},
+            {section + ".robot.friction.enabled", booleanOption(), {}, true},
+            {section + ".planning.weights.delta_form", optionNames({"integrated", "per-sample"}),
              {{section + ".planning.weights.delta", QJsonValue(0.01)}}}};
+}
+
+std::vector<OptionExemption> parallelMachineExemptions(const std::string& section)
+{
+    return {{section + ".format", "the section's kind"},
+            {section + ".name", "free text"},
+            {section + ".robot.type", "fixed per section"},
+            {section + ".robot.name", "free text"}};
 }
 
 }  // namespace variplan

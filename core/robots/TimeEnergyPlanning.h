@@ -33,7 +33,10 @@ void summariseSamples(PlanRun& run);
 std::vector<FlagSpec> timeEnergyWeightFlags();
 /// Applies the set ones to the weights (U and Q keep their size: times identity).
 void applyTimeEnergyWeightFlags(TimeEnergyWeights& weights, const FlagValues& set);
-/// The weights' options under test in `section` ("pkm.planning.weights.delta_form", with delta > 0).
-std::vector<ProjectOption> timeEnergyWeightOptions(const std::string& section);
+/// The options under test of a parallel machine's section ("pkm", "hexapod"): its actuator and friction
+/// models (physical), and the weights' delta form (with delta > 0).
+std::vector<ProjectOption> parallelMachineOptions(const std::string& section);
+/// The fields of such a section that are not options, with the reason.
+std::vector<OptionExemption> parallelMachineExemptions(const std::string& section);
 
 }  // namespace variplan
