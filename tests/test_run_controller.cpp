@@ -164,6 +164,22 @@ private slots:
         QVERIFY2(seen.error.contains("no-such-path.csv"), qPrintable(seen.error));
         QCOMPARE(seen.ikFinished, 0);
     }
+
+    void anIkOrSpeedUpOfARobotWithoutAnIkPathEndsWithAnError()
+    {
+        // The planar PKM has no IK path: its IK or speed-up run says so instead of solving another
+        // robot's path (or dereferencing none).
+        const Project pkm = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        for (int speedUp : {0, 1}) {
+            RunController controller;
+            Seen seen(controller);
+            if (speedUp) controller.startSpeedUp(pkm, 2, 1);
+            else controller.startIk(pkm);
+            QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 30000);
+            QVERIFY2(seen.error.contains("has no IK path"), qPrintable(seen.error));
+            QCOMPARE(seen.ikFinished, 0);
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestRunController)

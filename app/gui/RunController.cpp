@@ -4,6 +4,7 @@
 #include <QEvent>
 #include <QMetaObject>
 #include <chrono>
+#include <stdexcept>
 
 namespace variplan::gui {
 
@@ -170,6 +171,11 @@ void RunController::drain()
 
 void RunController::startIk(const Project& project)
 {
+    if (!hasIkPath(project)) {  // reported like any failed run, never a null path
+        const std::string why = project.active().title() + " has no IK path to solve";
+        launch(Kind::Ik, tr("Solving the IK"), [why](int, const CancelToken&) { throw std::invalid_argument(why); });
+        return;
+    }
     // Recycled result buffers: a fresh 10^5-point result is ~7 MB of new pages, and on this
     // kind of VM their first-touch faults cost more than the solve (measured: docs/design.md "The window's live runs").
     supersede();
@@ -178,7 +184,7 @@ void RunController::startIk(const Project& project)
     // each batch takes two locks on a worker (measured: ~4 % of a 10^5-point solve in 50-point
     // batches). A 1000-point path keeps the project's batches, which the replay shows one by one.
     Project live = project;
-    Scenario& scenario = *live.active().ikScenario();  // the caller solves the IK of a robot that has an IK path
+    Scenario& scenario = *live.active().ikScenario();
     TrajectoryOptions& t = scenario.trajectory;
     const PathSpec& spec = scenario.pathSpec;
     const std::size_t points = spec.count > 0 ? spec.count : spec.vertices.size();  // a CSV kept as given: unknown here
@@ -239,7 +245,9 @@ void RunController::startCompare(const Project& project, std::shared_ptr<const I
 void RunController::startSpeedUp(const Project& project, int maxThreads, int repeats)
 {
     launch(Kind::SpeedUp, tr("Measuring the speed-up"), [this, project, maxThreads, repeats](int gen, const CancelToken& cancel) {
-        measureSpeedUpCells(*project.active().ikScenario(), maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
+        const Scenario* scenario = project.active().ikScenario();
+        if (!scenario) throw std::invalid_argument(project.active().title() + " has no IK path: the speed-up is measured on one");
+        measureSpeedUpCells(*scenario, maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
             std::lock_guard lock(feed_.mutex);
             if (feed_.generation == gen) feed_.cells.push_back(cell);
         }, &cancel);
