@@ -1,6 +1,7 @@
 #include "cli/OptionValues.h"
 
 #include "cli/CliError.h"
+#include "robots/CommandLineFlags.h"
 
 #include <cmath>
 #include <iostream>
@@ -16,24 +17,26 @@ bool parseOrShowHelp(QCommandLineParser& p, const QStringList& arguments)
     return true;
 }
 
+// The same parsing and messages as the robots' flags (robots/CommandLineFlags.h), as a CliError.
 double numberOption(const QCommandLineParser& p, const QString& name)
 {
-    bool ok = false;
-    const double v = p.value(name).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError("--" + name.toStdString() + ": expected a number, got '" + p.value(name).toStdString() + "'");
-    return v;
+    const std::string key = name.toStdString();
+    try {
+        return flagNumber({{key, p.value(name).toStdString()}}, key);
+    } catch (const std::invalid_argument& e) {
+        throw CliError(e.what());
+    }
 }
 
 int integerOption(const QCommandLineParser& p, const QString& name, int min, int max, int fallback)
 {
     if (!p.isSet(name)) return fallback;
-    bool ok = false;
-    const int v = p.value(name).toInt(&ok);
-    if (!ok || v < min || v > max)
-        throw CliError("--" + name.toStdString() + ": expected an integer in " + std::to_string(min) + ".." +
-                       std::to_string(max) + ", got '" + p.value(name).toStdString() + "'");
-    return v;
+    const std::string key = name.toStdString();
+    try {
+        return flagInteger({{key, p.value(name).toStdString()}}, key, min, max, fallback);
+    } catch (const std::invalid_argument& e) {
+        throw CliError(e.what());
+    }
 }
 
 }  // namespace variplan::cli

@@ -15,23 +15,27 @@ struct DeclaredFlag {
     std::vector<std::string> robots;   ///< the titles of the robots that take it
 };
 
-/// Every registered robot's flags in the registry's order, first declarations first.
-std::vector<DeclaredFlag> declaredFlags()
+/// Every registered robot's flags in the registry's order, first declarations first (collected
+/// once: each robot's default case is built to ask it).
+const std::vector<DeclaredFlag>& declaredFlags()
 {
-    std::vector<DeclaredFlag> out;
-    for (const RegisteredRobot& r : registeredRobots()) {
-        const std::unique_ptr<RobotCase> robot = r.makeDefault();
-        for (const FlagSpec& f : robot->flags()) {
-            auto it = std::find_if(out.begin(), out.end(), [&](const DeclaredFlag& d) { return d.spec.name == f.name; });
-            if (it == out.end()) {
-                out.push_back({f, {robot->title()}});
-                continue;
+    static const std::vector<DeclaredFlag> flags = [] {
+        std::vector<DeclaredFlag> out;
+        for (const RegisteredRobot& r : registeredRobots()) {
+            const std::unique_ptr<RobotCase> robot = r.makeDefault();
+            for (const FlagSpec& f : robot->flags()) {
+                auto it = std::find_if(out.begin(), out.end(), [&](const DeclaredFlag& d) { return d.spec.name == f.name; });
+                if (it == out.end()) {
+                    out.push_back({f, {robot->title()}});
+                    continue;
+                }
+                it->robots.push_back(robot->title());
+                if (it->spec.help.find(f.help) == std::string::npos) it->spec.help += "\n" + f.help;
             }
-            it->robots.push_back(robot->title());
-            if (it->spec.help.find(f.help) == std::string::npos) it->spec.help += "\n" + f.help;
         }
-    }
-    return out;
+        return out;
+    }();
+    return flags;
 }
 
 bool isOneOf(const std::string& name, std::initializer_list<const char*> list)

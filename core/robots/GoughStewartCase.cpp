@@ -65,9 +65,7 @@ std::vector<OptionExemption> GoughStewartCase::optionExemptions() const { return
 
 std::vector<FlagSpec> GoughStewartCase::flags() const
 {
-    std::vector<FlagSpec> out = timeEnergyWeightFlags();
-    out.push_back({"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"});
-    return out;
+    return parallelMachineFlags();
 }
 
 void GoughStewartCase::applyFlags(const FlagValues& set)
@@ -78,7 +76,7 @@ void GoughStewartCase::applyFlags(const FlagValues& set)
 
 std::vector<StudyParameterSpec> GoughStewartCase::studyParameters() const
 {
-    return {{"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
+    return {timeWeightStudy(),
             {"ee-mass", "platform mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}}};
 }
 

@@ -66,8 +66,7 @@ std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const { return pa
 
 std::vector<FlagSpec> PlanarPkmCase::flags() const
 {
-    std::vector<FlagSpec> out = timeEnergyWeightFlags();
-    out.push_back({"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"});
+    std::vector<FlagSpec> out = parallelMachineFlags();
     out.push_back({"type2-condition", "PKM: the type-2 row keeps the legs from parallel (legs-parallel, default) or, as the paper states\n"
                                       "it (eq. 112), a leg from vertical (leg-vertical).", "legs-parallel|leg-vertical"});
     return out;
@@ -86,7 +85,7 @@ void PlanarPkmCase::applyFlags(const FlagValues& set)
 
 std::vector<StudyParameterSpec> PlanarPkmCase::studyParameters() const
 {
-    return {{"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}},
+    return {timeWeightStudy(),
             {"ee-mass", "end-effector mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}}};
 }
 

@@ -28,6 +28,9 @@ struct StudyParameterSpec {
     std::vector<double> values;  ///< the window's default sweep
 };
 
+/// The time weight iota, every robot's first study (the time-energy Pareto front).
+inline StudyParameterSpec timeWeightStudy() { return {"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}}; }
+
 class RobotCase {
 public:
     virtual ~RobotCase() = default;

@@ -369,7 +369,7 @@ void SerialArmCase::applyFlags(const FlagValues& set)
 
 std::vector<StudyParameterSpec> SerialArmCase::studyParameters() const
 {
-    std::vector<StudyParameterSpec> out{{"iota", "time weight ι [1/s]", {0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0}}};
+    std::vector<StudyParameterSpec> out{timeWeightStudy()};
     if (planning.timing == ArmTiming::AlongPath)
         out.push_back({"torque-limit", "joint torque limit [N m]", {50.0, 60.0, 80.0, 100.0, 120.0, 150.0}});
     else  // the arm's payload range is 0 .. 4 kg

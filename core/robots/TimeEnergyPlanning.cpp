@@ -96,7 +96,7 @@ PlanRun initialSolutionPlan(const std::string& robot, std::shared_ptr<const Time
     return run;
 }
 
-std::vector<FlagSpec> timeEnergyWeightFlags()
+std::vector<FlagSpec> parallelMachineFlags()
 {
     return {
         {"u", "Weight U on the actuator forces or torques (times identity, default 1e-4).", "W"},
@@ -105,6 +105,7 @@ std::vector<FlagSpec> timeEnergyWeightFlags()
         {"delta", "Weight on singularity avoidance (default 0: none).", "W"},
         {"delta-form", "How delta enters: integrated (delta h_k varpi inside the time integral, the paper's eq. 83-84; default)\n"
                        "or per-sample (delta varpi once per sample).", "integrated|per-sample"},
+        {"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"},
     };
 }
 

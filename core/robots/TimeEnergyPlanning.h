@@ -29,8 +29,9 @@ PlanRun initialSolutionPlan(const std::string& robot, std::shared_ptr<const Time
 void summariseSamples(PlanRun& run);
 
 // --- What every robot planned by time and energy in its own coordinates shares (the PKMs).
-/// The weight flags: --u, --q, --iota, --delta, --delta-form.
-std::vector<FlagSpec> timeEnergyWeightFlags();
+/// A parallel machine's flags: the weights (--u, --q, --iota, --delta, --delta-form) and --ee-mass,
+/// its moving mass (the planar PKM's end effector, the hexapod's platform).
+std::vector<FlagSpec> parallelMachineFlags();
 /// Applies the set ones to the weights (U and Q keep their size: times identity).
 void applyTimeEnergyWeightFlags(TimeEnergyWeights& weights, const FlagValues& set);
 /// The options under test of a parallel machine's section ("pkm", "hexapod"): its actuator and friction

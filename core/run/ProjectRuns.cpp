@@ -1,7 +1,6 @@
 #include "run/ProjectRuns.h"
 
 #include "io/TextFormat.h"
-#include "robots/RobotRegistry.h"
 
 #include <algorithm>
 #include <stdexcept>
