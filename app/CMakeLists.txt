@@ -42,7 +42,16 @@ endif()
 add_library(variplan_gui STATIC
   gui/ProjectDocument.h gui/ProjectDocument.cpp
   gui/ProjectFields.h gui/ProjectFields.cpp
+  gui/EditorKit.h gui/EditorKit.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
+  # Each robot's part of the window (robots/RobotWorkbench.h), and the list of them.
+  gui/robots/RobotWorkbench.h gui/robots/RobotWorkbenches.cpp
+  gui/robots/SerialArmFields.h gui/robots/SerialArmFields.cpp
+  gui/robots/SerialArmWorkbench.h gui/robots/SerialArmWorkbench.cpp
+  gui/robots/PlanarPkmFields.h gui/robots/PlanarPkmFields.cpp
+  gui/robots/PlanarPkmWorkbench.h gui/robots/PlanarPkmWorkbench.cpp
+  gui/robots/GoughStewartFields.h gui/robots/GoughStewartFields.cpp
+  gui/robots/GoughStewartWorkbench.h gui/robots/GoughStewartWorkbench.cpp
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp

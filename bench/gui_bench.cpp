@@ -10,7 +10,6 @@
 #include "RunController.h"
 #include "WindowDriver.h"
 #include "run/ProjectRuns.h"
-#include "robots/SerialArmCase.h"
 
 #include <QAction>
 #include <QApplication>
@@ -99,9 +98,9 @@ int main(int argc, char** argv)
     std::printf("1. live 10^5-point IK solve (Newton), median of %d; solver wall times unless said\n", repeats);
     if (runs(1)) for (const int threads : cores > 1 ? std::vector<int>{cores, cores - 1} : std::vector<int>{1}) {
         w.document().edit("bench", [threads](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
-            p.robotCase<SerialArmCase>().scenario.pathSpec.count = 100000;
-            p.robotCase<SerialArmCase>().scenario.trajectory.threads = threads;
+            p.active().ikScenario()->method = IkMethod::Newton;
+            p.active().ikScenario()->pathSpec.count = 100000;
+            p.active().ikScenario()->trajectory.threads = threads;
         });
         waitForRuns(w);
         runAndWait(w, "solveIk");  // the window's buffers exist from here on, as in a session
@@ -137,13 +136,13 @@ int main(int argc, char** argv)
             app.cpuByEvent.clear();
         }
     }
-    w.document().edit("bench", [](Project& p) { p.robotCase<SerialArmCase>().scenario.trajectory.threads = 0; });
+    w.document().edit("bench", [](Project& p) { p.active().ikScenario()->trajectory.threads = 0; });
 
     if (runs(2)) {
         // 2. Replots while a run feeds data: the seed solver on 4 x 10^5 points (about 2 s).
         w.document().edit("bench", [](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.method = IkMethod::Seed;
-            p.robotCase<SerialArmCase>().scenario.pathSpec.count = 400000;
+            p.active().ikScenario()->method = IkMethod::Seed;
+            p.active().ikScenario()->pathSpec.count = 400000;
         });
         waitForRuns(w);
         std::vector<double> replotTimes;
@@ -201,13 +200,13 @@ int main(int argc, char** argv)
     if (runs(3)) {
         // 3. Drag re-solve latency: a drawn path of 1000 points, 200 mouse moves.
         w.document().edit("bench", [](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
-            p.robotCase<SerialArmCase>().scenario.pathSpec.count = 1000;
-            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "polyline";
-            p.robotCase<SerialArmCase>().scenario.pathSpec.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4), Point2(0.5, 0.2)};
+            p.active().ikScenario()->method = IkMethod::Newton;
+            p.active().ikScenario()->pathSpec.count = 1000;
+            p.active().ikScenario()->pathSpec.type = "polyline";
+            p.active().ikScenario()->pathSpec.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4), Point2(0.5, 0.2)};
         });
         runAndWait(w, "solveIk");
-        widgets::ArmCanvas* canvas = w.armCanvas();
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();  // the default project: the arm along its path
         const QPointF from = canvas->toScreen({0.5, 0.7});
         QMouseEvent press(QEvent::MouseButtonPress, from, canvas->mapToGlobal(from), Qt::LeftButton, Qt::LeftButton, {});
         QApplication::sendEvent(canvas, &press);

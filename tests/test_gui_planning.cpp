@@ -4,6 +4,7 @@
 #include "GuiTestSupport.h"
 #include "HexapodCanvas.h"
 #include "PkmCanvas.h"
+#include "ArmCanvas.h"
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
@@ -17,6 +18,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QSpinBox>
 #include <QLineEdit>
 #include <QProcess>
 #include <QTableView>
@@ -46,6 +49,54 @@ private slots:
     {
         QStandardPaths::setTestModeEnabled(true);
         QSettings().remove("planner/warmStartReplans");  // the default, whatever an earlier run left
+    }
+
+    void theWindowShowsOnlyTheActiveRobotsPartsAfterASwitch()
+    {
+        // The robot chooser lists the workbenches; choosing one shows its canvas, docks, plot tabs,
+        // actions and player controls, and none of another robot's (robots/RobotWorkbench.h).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* chooser = w.findChild<QComboBox*>("robotKind");
+        QCOMPARE(chooser->count(), static_cast<int>(w.robots().size()));
+        for (int i = 0; i < chooser->count(); ++i) QCOMPARE(chooser->itemText(i), w.robots()[static_cast<std::size_t>(i)]->title());
+        auto dock = [&w](const QString& title) { return w.findChild<QDockWidget*>(title + " dock"); };
+        auto armParts = [&] {
+            return std::vector<bool>{dock("IK and trajectory")->isVisible(), dock("Error and iterations")->isVisible(),
+                                     dock("Workers")->isVisible(), w.findChild<QComboBox*>("pathChooser")->isVisible(),
+                                     w.findChild<QSpinBox*>("replayPace")->isVisible(), w.action("solveIk")->isVisible(),
+                                     w.action("replay")->isVisible(), w.action("importCsv")->isVisible()};
+        };
+        QVERIFY(w.document().project().isActive<SerialArmCase>());
+        for (const bool shown : armParts()) QVERIFY(shown);
+        QVERIFY(!dock("Leg lengths")->isVisible());
+        QCOMPARE(w.canvas(), static_cast<QWidget*>(w.findChild<widgets::ArmCanvas*>()));
+
+        // The planar PKM, chosen as a user does: none of the arm's parts, its own shown.
+        chooser->setCurrentIndex(1);
+        emit chooser->activated(1);
+        QVERIFY(w.document().project().isActive<PlanarPkmCase>());
+        for (const bool shown : armParts()) QVERIFY(!shown);
+        QVERIFY(w.findChild<widgets::PkmCanvas*>()->isVisible() && !w.findChild<widgets::ArmCanvas*>()->isVisible());
+        QVERIFY(w.findChild<QTableView*>("passageTable")->isVisible());
+        for (const char* tab : {"Torques", "Timing", "Manipulability", "AL convergence"}) QVERIFY2(dock(tab)->isVisible(), tab);
+        QVERIFY(!dock("Leg lengths")->isVisible());
+        // The hexapod: its leg lengths tab; the View menu offers only what the robot has.
+        chooser->setCurrentIndex(2);
+        emit chooser->activated(2);
+        QVERIFY(w.document().project().isActive<GoughStewartCase>());
+        QVERIFY(dock("Leg lengths")->isVisible() && !dock("Error and iterations")->isVisible());
+        QVERIFY(!dock("Error and iterations")->toggleViewAction()->isVisible() && dock("Leg lengths")->toggleViewAction()->isVisible());
+        // Undo goes back robot by robot, the arm's parts with it.
+        w.action("undo")->trigger();
+        QVERIFY(w.document().project().isActive<PlanarPkmCase>());
+        w.action("undo")->trigger();
+        QVERIFY(w.document().project().isActive<SerialArmCase>());
+        for (const bool shown : armParts()) QVERIFY(shown);
+        QVERIFY(!dock("Leg lengths")->isVisible());
     }
 
     void aBreakdownInTheModelIsShownWithItsStage()
@@ -177,7 +228,7 @@ private slots:
         w.action("open")->trigger();
         QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join('\n')));
         QVERIFY(w.document().project().isActive<GoughStewartCase>());
-        QVERIFY(w.hexapodCanvas()->isVisible() && !w.pkmCanvas()->isVisible());
+        QVERIFY(w.findChild<widgets::HexapodCanvas*>()->isVisible() && !w.findChild<widgets::PkmCanvas*>()->isVisible());
         QVERIFY(w.findChild<QCheckBox*>("hexapodFriction")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
         QTableView* poses = w.findChild<QTableView*>("poseTable");
         QVERIFY(poses && poses->isVisible());
@@ -214,17 +265,17 @@ private slots:
         QCOMPARE(legs->value(2, 0), legLengths(w.document().project().robotCase<GoughStewartCase>().hexapod, Vector6d(run->samples[0].p))[2] * 1e3);
         QCOMPARE(w.plots().panel("Torques")->pointCount(5), 9);
         w.showAt(4);
-        QVERIFY(w.hexapodCanvas()->showsForces());
-        QVERIFY((w.hexapodCanvas()->pose() - Vector6d(run->samples[4].p)).norm() == 0.0);
+        QVERIFY(w.findChild<widgets::HexapodCanvas*>()->showsForces());
+        QVERIFY((w.findChild<widgets::HexapodCanvas*>()->pose() - Vector6d(run->samples[4].p)).norm() == 0.0);
         // The oblique view turns when dragged.
-        const double before = w.hexapodCanvas()->azimuth();
-        const QPoint c = w.hexapodCanvas()->viewRect(widgets::HexapodCanvas::View::Oblique).center().toPoint();
-        QTest::mousePress(w.hexapodCanvas(), Qt::LeftButton, {}, c);
-        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(40, 0)), QPointF(w.hexapodCanvas()->mapToGlobal(c + QPoint(40, 0))),
+        const double before = w.findChild<widgets::HexapodCanvas*>()->azimuth();
+        const QPoint c = w.findChild<widgets::HexapodCanvas*>()->viewRect(widgets::HexapodCanvas::View::Oblique).center().toPoint();
+        QTest::mousePress(w.findChild<widgets::HexapodCanvas*>(), Qt::LeftButton, {}, c);
+        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(40, 0)), QPointF(w.findChild<widgets::HexapodCanvas*>()->mapToGlobal(c + QPoint(40, 0))),
                          Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(w.hexapodCanvas(), &move);
-        QTest::mouseRelease(w.hexapodCanvas(), Qt::LeftButton, {}, c + QPoint(40, 0));
-        QVERIFY(std::abs(w.hexapodCanvas()->azimuth() - before - 0.4) < 1e-9);
+        QApplication::sendEvent(w.findChild<widgets::HexapodCanvas*>(), &move);
+        QTest::mouseRelease(w.findChild<widgets::HexapodCanvas*>(), Qt::LeftButton, {}, c + QPoint(40, 0));
+        QVERIFY(std::abs(w.findChild<widgets::HexapodCanvas*>()->azimuth() - before - 0.4) < 1e-9);
         w.document().markSaved();
     }
 

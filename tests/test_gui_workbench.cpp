@@ -46,7 +46,7 @@ using namespace variplan::gui;
 namespace {
 void choosePath(MainWindow& w, const QString& name)
 {
-    QComboBox* c = w.pathChooser();
+    QComboBox* c = w.findChild<QComboBox*>("pathChooser");
     const int i = c->findText(name);
     c->setCurrentIndex(i);
     emit c->activated(i);  // what a user's pick sends
@@ -102,7 +102,7 @@ private slots:
         QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.type, std::string("square"));
         const IkRun headless = runIk(w.document().project());
         QVERIFY(w.lastIk());
-        QCOMPARE(w.armCanvas()->pathPoints().size(), qsizetype(300));
+        QCOMPARE(w.findChild<widgets::ArmCanvas*>()->pathPoints().size(), qsizetype(300));
         auto* errors = w.plots().panel("Error and iterations");
         auto* joints = w.plots().panel("Joint angles");
         QCOMPARE(errors->pointCount(0), 300);
@@ -280,7 +280,7 @@ private slots:
         w.resize(1400, 900);
         w.show();
         makeSmall(w);
-        auto* canvas = w.armCanvas();
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
         canvas->setTool(widgets::ArmCanvas::Tool::AddWaypoints);
         for (QPointF world : {QPointF(0.3, 0.8), QPointF(0.7, 0.6), QPointF(0.6, 0.2)})
             QTest::mouseClick(canvas, Qt::LeftButton, {}, canvas->toScreen(world).toPoint());
@@ -314,7 +314,7 @@ private slots:
         makeSmall(w, 1000);
         choosePath(w, "drawn");
         QVERIFY(waitForRuns(w));
-        auto* canvas = w.armCanvas();
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
         const Point2 before = w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.vertices[1];
         const int steps = w.document().undoStack()->count();
         const QPoint from = canvas->toScreen({before.x(), before.y()}).toPoint();
@@ -401,15 +401,15 @@ private slots:
         // The type-2 condition: the paper's (a leg vertical) shades another region than the legs-parallel one.
         auto* type2 = w.findChild<QComboBox*>("pkmType2Condition");
         QVERIFY(type2 && type2->isVisible());
-        const double parallelShade = w.pkmCanvas()->shadedFraction(2);
+        const double parallelShade = w.findChild<widgets::PkmCanvas*>()->shadedFraction(2);
         type2->setCurrentIndex(1);
         emit type2->activated(1);
         QVERIFY(w.document().project().robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegVertical);
-        QVERIFY(w.pkmCanvas()->type2Condition() == Type2Condition::LegVertical);
-        QVERIFY(w.pkmCanvas()->shadedFraction(2) > 0.0 && w.pkmCanvas()->shadedFraction(2) != parallelShade);
+        QVERIFY(w.findChild<widgets::PkmCanvas*>()->type2Condition() == Type2Condition::LegVertical);
+        QVERIFY(w.findChild<widgets::PkmCanvas*>()->shadedFraction(2) > 0.0 && w.findChild<widgets::PkmCanvas*>()->shadedFraction(2) != parallelShade);
         w.action("undo")->trigger();
-        QVERIFY(w.pkmCanvas()->type2Condition() == Type2Condition::LegsParallel);
-        QCOMPARE(w.pkmCanvas()->shadedFraction(2), parallelShade);
+        QVERIFY(w.findChild<widgets::PkmCanvas*>()->type2Condition() == Type2Condition::LegsParallel);
+        QCOMPARE(w.findChild<widgets::PkmCanvas*>()->shadedFraction(2), parallelShade);
         QVERIFY(!w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
         QTest::mouseClick(friction, Qt::LeftButton);
         QVERIFY(w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
@@ -419,7 +419,10 @@ private slots:
         QVERIFY(!w.document().project().robotCase<PlanarPkmCase>().pkm.actuator.enabled);
         QVERIFY(!actuator->isChecked());
         QVERIFY(friction->isChecked());
-        // The seed's objective: K0 stays the same in SI, and its paper units follow the objective.
+        // The seed's objective (the arm's editors: back to the arm, as a user does): K0 stays the
+        // same in SI, and its paper units follow the objective.
+        kind->setCurrentIndex(0);
+        emit kind->activated(0);
         const double k0 = w.document().project().robotCase<SerialArmCase>().scenario.seed.initialGain;
         QLineEdit* gain = w.form("ik")->editor("arm.solver.seed.initial_gain");
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
@@ -450,8 +453,8 @@ private slots:
         QCOMPARE(inner->currentIndex(), 0);
         QVERIFY(!preconditioner->isEnabled());
         w.action("undo")->trigger();
-        w.action("undo")->trigger();
-        w.action("undo")->trigger();
+        w.action("undo")->trigger();  // the overshoot and the objective; the arm stays the robot
+        QVERIFY(w.document().project().isActive<SerialArmCase>());
         QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::Distance);
         QCOMPARE(objective->currentIndex(), 0);
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
@@ -463,7 +466,7 @@ private slots:
         MainWindow w(&d);
         w.resize(1400, 900);
         w.show();
-        QTableView* table = w.linkTable();
+        QTableView* table = w.findChild<QTableView*>("linkTable");
         const QModelIndex cell = table->model()->index(0, widgets::LinkTableModel::Length);
         table->setCurrentIndex(cell);
         table->edit(cell);  // what F2 or a double click does
@@ -557,7 +560,7 @@ private slots:
         w.showAtTime(s.t + tau);
         const Eigen::VectorXd q = s.p + tau * s.w + 0.5 * tau * tau * s.v;
         const Point2 ee = forwardKinematics(w.document().project().robotCase<SerialArmCase>().scenario.arm, q);
-        const QPointF drawn = w.armCanvas()->robot().back();
+        const QPointF drawn = w.findChild<widgets::ArmCanvas*>()->robot().back();
         QVERIFY(std::abs(drawn.x() - ee.x()) < 1e-12 && std::abs(drawn.y() - ee.y()) < 1e-12);
         // Between samples the arm is neither at sample 3 nor at sample 4.
         const Point2 at3 = forwardKinematics(w.document().project().robotCase<SerialArmCase>().scenario.arm, s.p);
@@ -602,7 +605,7 @@ private slots:
         QCOMPARE(shown, total);
         // At the end every point wears the colour of the worker that solved it, as after the run.
         const auto ik = w.lastIk();
-        const QVector<QRgb>& colours = w.armCanvas()->pointColours();
+        const QVector<QRgb>& colours = w.findChild<widgets::ArmCanvas*>()->pointColours();
         QCOMPARE(colours.size(), static_cast<qsizetype>(ik->result.size()));
         for (qsizetype i = 0; i < colours.size(); ++i)
             QCOMPARE(colours[i], workerColour(ik->result.points[static_cast<std::size_t>(i)].worker));

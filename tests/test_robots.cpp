@@ -183,23 +183,18 @@ private slots:
     void noFileOutsideTheRobotsNamesAKind()
     {
         // A robot is named by its case class, its kind string or its kKind: only its own files (its
-        // model, dynamics, planning robot, file format and case), the registry and the tests may.
+        // model, dynamics, planning robot, file format and case in core; its workbench and fields in
+        // the window), the two registries and the tests may.
         static const QRegularExpression naming(R"re(\b(SerialArmCase|PlanarPkmCase|GoughStewartCase)\b|"(serial-arm|planar-pkm|gough-stewart)")re");
         const std::set<QString> robotsOwn{"core/io/Scenario.cpp", "core/io/PlanningScenario.cpp", "core/io/HexapodScenario.cpp",
                                           "core/io/Scenario.h", "core/io/PlanningScenario.h", "core/io/HexapodScenario.h"};
-        // The window still branches on the kind: the GUI side of the seam (issue 21 item 2) moves these
-        // into each robot's editors, canvas and plot tabs. Listed so that no other file starts to, and
-        // so that a file that stops is taken off.
-        const std::set<QString> windowPending{"app/gui/MainWindow.cpp", "app/gui/ProjectEditors.cpp", "app/gui/ProjectFields.cpp",
-                                              "app/gui/PlotBoard.cpp", "app/gui/MotionPlayer.cpp", "app/gui/ScreenshotCommand.cpp",
-                                              "bench/gui_bench.cpp"};
         const QDir root(VARIPLAN_SOURCE_DIR);
         std::set<QString> naming_files;
         for (const char* folder : {"core", "app", "widgets", "bench", "examples"}) {
             QDirIterator it(root.filePath(folder), {"*.h", "*.cpp"}, QDir::Files, QDirIterator::Subdirectories);
             while (it.hasNext()) {
                 const QString file = root.relativeFilePath(it.next());
-                if (file.startsWith("core/robots/") || robotsOwn.count(file)) continue;
+                if (file.startsWith("core/robots/") || file.startsWith("app/gui/robots/") || robotsOwn.count(file)) continue;
                 QFile f(root.filePath(file));
                 QVERIFY(f.open(QIODevice::ReadOnly));
                 const QString text = QString::fromUtf8(f.readAll());
@@ -207,9 +202,7 @@ private slots:
             }
         }
         for (const QString& file : naming_files)
-            QVERIFY2(windowPending.count(file), qPrintable(file + " names a robot kind: ask the robot (core/robots/RobotCase.h) instead"));
-        for (const QString& file : windowPending)
-            QVERIFY2(naming_files.count(file), qPrintable(file + " no longer names a robot kind: take it off the pending list"));
+            QVERIFY2(false, qPrintable(file + " names a robot kind: ask the robot (core/robots/RobotCase.h, app/gui/robots/RobotWorkbench.h) instead"));
     }
 };
 

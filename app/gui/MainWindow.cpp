@@ -1,17 +1,8 @@
 #include "MainWindow.h"
 
-#include "ArmCanvas.h"
-#include "WorkerColours.h"
 #include "FieldForm.h"
-#include "HexapodCanvas.h"
-#include "PkmCanvas.h"
-#include "QtPoints.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
-#include "model/Kinematics.h"
-#include "robots/GoughStewartCase.h"
-#include "robots/PlanarPkmCase.h"
-#include "robots/SerialArmCase.h"
 
 #include <QAction>
 #include <QApplication>
@@ -40,26 +31,24 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 {
     setObjectName("mainWindow");
     setWindowTitle("VariPlan");
-    armCanvas_ = new widgets::ArmCanvas;
-    pkmCanvas_ = new widgets::PkmCanvas;
+    robots_ = makeRobotWorkbenches(doc_);
     canvasStack_ = new QStackedWidget;
-    canvasStack_->addWidget(armCanvas_);
-    canvasStack_->addWidget(pkmCanvas_);
-    hexapodCanvas_ = new widgets::HexapodCanvas;
-    canvasStack_->addWidget(hexapodCanvas_);
+    for (const auto& r : robots_) canvasStack_->addWidget(r->canvas());
     auto* central = new QWidget;
     auto* v = new QVBoxLayout(central);
     v->setContentsMargins(0, 0, 0, 0);
     v->addWidget(canvasStack_, 1);
-    player_ = new MotionPlayer(doc_, {armCanvas_, pkmCanvas_, hexapodCanvas_}, [this] { return planStale_ ? nullptr : shownRun(); },
-                               [this] { return ik_; });
-    replay_ = new BatchReplay(armCanvas_, this);
-    player_->addToRow(new QLabel(tr("replay")));
-    player_->addToRow(replay_->paceBox());
+    player_ = new MotionPlayer(doc_, [this]() -> RobotWorkbench& { return activeRobot(); },
+                               [this] { return planStale_ ? nullptr : shownRun(); }, [this] { return ik_; });
+    for (const auto& r : robots_)
+        for (QWidget* extra : r->playerWidgets()) {
+            extra->setProperty("robotKind", QString::fromStdString(r->kind()));
+            player_->addToRow(extra);
+        }
     v->addWidget(player_);
     setCentralWidget(central);
 
-    editors_ = new ProjectEditors(doc_, this);
+    editors_ = new ProjectEditors(doc_, robots_, this);
     files_ = new ProjectFiles(doc_, *dialogs_, this);
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
     connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
@@ -88,58 +77,19 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     // Autosave after every step (the stack's index has moved by then, so "modified" is current).
     // (Not while a drag goes on: its moves merge into one step, saved when the drag ends.)
     connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (autosave_ && dragId_ == 0 && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
+        if (autosave_ && !doc_.dragInProgress() && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
     });
     connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, [this] {
         setWindowModified(doc_.isModified());
     });
 
-    // Canvas edits -> document.
-    connect(armCanvas_, &widgets::ArmCanvas::waypointsEdited, this, [this](const QVector<QPointF>& w, bool dragging) {
-        if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
-        const int id = dragId_;
-        if (!dragging) dragId_ = 0;
-        doc_.edit(tr("Edit waypoints"), [&w](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "polyline";
-            p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.clear();
-            for (const QPointF& q : w) p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.emplace_back(q.x(), q.y());
-        }, id);
-        if (dragging) liveResolve();
-        else solveIk();
-    });
-    connect(armCanvas_, &widgets::ArmCanvas::freeHandDrawn, this, [this](const QVector<QPointF>& stroke) {
-        doc_.edit(tr("Draw free-hand"), [&stroke](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "polyline";
-            p.robotCase<SerialArmCase>().scenario.pathSpec.closed = false;
-            p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.clear();
-            // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
-            for (const QPointF& q : stroke)
-                if (p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.empty() || (p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3)
-                    p.robotCase<SerialArmCase>().scenario.pathSpec.vertices.emplace_back(q.x(), q.y());
-        });
-        solveIk();
-    });
-    connect(armCanvas_, &widgets::ArmCanvas::passagesEdited, this, [this](const QVector<int>& idx, bool dragging) {
-        if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
-        const int id = dragId_;
-        if (!dragging) dragId_ = 0;
-        doc_.edit(tr("Move passage point"), [&idx](Project& p) {
-            p.robotCase<SerialArmCase>().planning.passageIndices.assign(idx.begin(), idx.end());
-        }, id);
-    });
-    connect(armCanvas_, &widgets::ArmCanvas::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
-    connect(pkmCanvas_, &widgets::PkmCanvas::pointEdited, this,
-            [this](widgets::PkmCanvas::Handle h, int index, QPointF w, bool dragging) {
-                if (dragging && dragId_ == 0) dragId_ = doc_.beginDrag();
-                const int id = dragId_;
-                if (!dragging) dragId_ = 0;
-                doc_.edit(tr("Move PKM point"), [&](Project& p) {
-                    Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
-                    if (h == widgets::PkmCanvas::Handle::Start) p.robotCase<PlanarPkmCase>().settings.start = x;
-                    else if (h == widgets::PkmCanvas::Handle::Target) p.robotCase<PlanarPkmCase>().settings.target = x;
-                    else p.robotCase<PlanarPkmCase>().settings.passages[static_cast<std::size_t>(index)].position = x;
-                }, id);
-            });
+    // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
+    for (const auto& r : robots_) {
+        connect(r.get(), &RobotWorkbench::pathEdited, this, &MainWindow::solveIk);
+        connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
+        connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
+        connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
+    }
 
     // Runs -> plots and canvas.
     connect(&runs_, &RunController::started, this, [this](RunController::Kind kind, const QString& what) {
@@ -148,7 +98,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         // An IK run counts its points from the first batch on; the others show a busy bar (its
         // animation repaints continuously, so not while the IK workers need every core).
         if (kind == RunController::Kind::Ik) {
-            progress_->setRange(0, std::max<int>(1, static_cast<int>(armCanvas_->pathPoints().size())));
+            progress_->setRange(0, std::max(1, progress_->maximum()));
             progress_->setValue(0);
         } else {
             progress_->setRange(0, 0);
@@ -156,17 +106,11 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         actions_["cancel"]->setEnabled(true);
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
-        QVector<QRgb>& colours = armCanvas_->pointColours();
-        if (colours.size() != static_cast<qsizetype>(b.total)) colours = QVector<QRgb>(static_cast<qsizetype>(b.total), 0);
-        if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, doc_.project().robotCase<SerialArmCase>().scenario.trajectory.resolvedThreads());
+        const Scenario* ik = doc_.project().active().ikScenario();
+        if (!ik) return;  // the project switched robots since the run started
+        if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, ik->trajectory.resolvedThreads());
         plots_.addIkBatch(b);
-        for (std::size_t k = 0; k < b.indices.size(); ++k)
-            {
-            const PointRecord& r = b.record(k);
-            colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachableColour : workerColour(r.worker);
-        }
-        armCanvas_->pointsRecoloured(b.indices, 0, b.indices.size());
-        replay_->record(b);
+        activeRobot().ikBatch(b);
         progress_->setRange(0, static_cast<int>(b.total));
         progress_->setValue(static_cast<int>(b.solved));
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
@@ -201,7 +145,6 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
-    connect(replay_, &BatchReplay::status, this, [this](const QString& m) { summary_->setText(m); });
 
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -219,9 +162,15 @@ MainWindow::~MainWindow()
     runs_.waitForIdle();
 }
 
-widgets::FieldForm* MainWindow::form(const QString& name) const { return editors_->form(name); }
-QTableView* MainWindow::linkTable() const { return editors_->linkTable(); }
-QComboBox* MainWindow::pathChooser() const { return editors_->pathChooser(); }
+widgets::FieldForm* MainWindow::form(const QString& name) const { return findChild<widgets::FieldForm*>(name); }
+
+RobotWorkbench& MainWindow::activeRobot() const
+{
+    const std::string kind = doc_.project().activeKind();
+    for (const auto& r : robots_)
+        if (r->kind() == kind) return *r;
+    return *robots_.front();  // not reached: makeRobotWorkbenches has one per registered robot
+}
 QAction* MainWindow::action(const QString& name) const { return actions_.value(name); }
 QString MainWindow::statusSummary() const { return summary_->text(); }
 
@@ -238,7 +187,9 @@ void MainWindow::buildActions()
     };
     QMenu* file = menuBar()->addMenu(tr("&File"));
     add(file, "new", tr("&New"), QKeySequence::New, [this] {
-        if (files_->maybeSave()) { doc_.reset(Project::defaults(), {}); ik_.reset(); al_.reset(); ipopt_.reset(); solveIk(); }
+        if (!files_->maybeSave()) return;
+        doc_.reset(Project::defaults(), {});
+        onProjectOpened();
     });
     add(file, "open", tr("&Open..."), QKeySequence::Open, [this] { files_->askAndOpen(); });
     files_->attachRecentMenu(file->addMenu(tr("Open &Recent")));
@@ -246,11 +197,13 @@ void MainWindow::buildActions()
     add(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] { files_->askAndSaveAs(); });
     file->addSeparator();
     add(file, "importCsv", tr("&Import path CSV..."), QKeySequence(), [this] {
+        if (!hasIkPath(doc_.project())) return;
         const QString f = files_->askOpenFile(tr("Import path (x,y per line, m)"), "CSV (*.csv);;All files (*)");
         if (f.isEmpty()) return;
         doc_.edit(tr("Import path CSV"), [&f](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.pathSpec.type = "csv";
-            p.robotCase<SerialArmCase>().scenario.pathSpec.file = QFileInfo(f).absoluteFilePath().toStdString();
+            PathSpec& s = p.active().ikScenario()->pathSpec;
+            s.type = "csv";
+            s.file = QFileInfo(f).absoluteFilePath().toStdString();
         });
         solveIk();
     });
@@ -295,18 +248,32 @@ void MainWindow::buildActions()
     connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
     actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
-        plots_.beginSpeedUp(QString::fromStdString(doc_.project().robotCase<SerialArmCase>().scenario.name));
+        const Scenario* ik = doc_.project().active().ikScenario();
+        if (!ik) return;
+        plots_.beginSpeedUp(QString::fromStdString(ik->name));
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });
     add(run, "study", tr("Run s&tudy (ι and a sensitivity)"), QKeySequence(tr("F9")), [this] {
         plots_.beginStudy(RunController::studiesOf(doc_.project()).back().axis);
         // The arm's IK on screen when it is of this path and arm; otherwise the study solves its own.
         const Project& p = doc_.project();
-        const bool armIk = p.isActive<SerialArmCase>() && ik_ && ikMatchesProject(*ik_, p);
-        runs_.startStudy(p, armIk ? ik_ : nullptr);
+        const bool ikOnScreen = hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p);
+        runs_.startStudy(p, ikOnScreen ? ik_ : nullptr);
     });
-    add(run, "replay", tr("&Replay last IK batches"), QKeySequence(tr("Ctrl+R")), [this] { replay_->start(ik_); });
-    QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] { runs_.cancel(); replay_->stop(); });
+    // The robots' own actions (the arm's replay of its IK batches), shown while each is active.
+    for (const auto& r : robots_)
+        for (QAction* a : r->actions()) {
+            a->setParent(this);
+            a->setProperty("robotKind", QString::fromStdString(r->kind()));
+            run->addAction(a);
+            actions_[a->objectName()] = a;
+        }
+    // The IK path's actions, for a robot planned along one.
+    ikPathActions_ = {actions_["importCsv"], actions_["exportJoints"], actions_["solveIk"], actions_["speedUp"]};
+    QAction* cancel = add(run, "cancel", tr("Ca&ncel"), QKeySequence(Qt::Key_Escape), [this] {
+        runs_.cancel();
+        for (const auto& r : robots_) r->cancel();
+    });
     cancel->setEnabled(false);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -341,10 +308,8 @@ void MainWindow::buildDocks()
         scroll->setWidget(panel.widget);
         d->setWidget(scroll);
         addDockWidget(panel.left ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, d);
+        editorDocks_[panel.title] = d;
     }
-    connect(editors_, &ProjectEditors::pathChanged, this, &MainWindow::solveIk);
-    connect(editors_, &ProjectEditors::toolChosen, armCanvas_, &widgets::ArmCanvas::setTool);
-    connect(editors_, &ProjectEditors::colouringChanged, this, &MainWindow::colourPoints);
 
     // Plots, one dock each, tabbed at the bottom.
     QDockWidget* first = nullptr;
@@ -359,58 +324,51 @@ void MainWindow::buildDocks()
         if (first) tabifyDockWidget(first, d);
         else first = d;
         view->addAction(d->toggleViewAction());
+        plotDocks_[p->title()] = d;
     }
     if (first) first->raise();
+}
+
+void MainWindow::showActiveRobot()
+{
+    RobotWorkbench& robot = activeRobot();
+    const std::string kind = robot.kind();
+    if (shownRobot_ == kind) return;
+    shownRobot_ = kind;
+    canvasStack_->setCurrentWidget(robot.canvas());
+    robot.activated();
+    // Its docks and plot tabs only (the others keep their contents for a switch back). Shown on
+    // every switch, at start-up too: a state saved while another robot was active hid them.
+    for (auto it = editorDocks_.cbegin(); it != editorDocks_.cend(); ++it) {
+        const bool applies = editors_->panelApplies(it.key(), kind);
+        it.value()->toggleViewAction()->setVisible(applies);
+        it.value()->setVisible(applies);
+    }
+    const QStringList tabs = robot.plotTabs();
+    QDockWidget* raised = nullptr;
+    for (auto it = plotDocks_.cbegin(); it != plotDocks_.cend(); ++it) {
+        const bool applies = tabs.contains(it.key());
+        it.value()->toggleViewAction()->setVisible(applies);
+        it.value()->setVisible(applies);
+        if (applies && !raised && it.key() == tabs.front()) raised = it.value();
+    }
+    if (raised) raised->raise();
+    const QString robotKind = QString::fromStdString(kind);
+    for (QAction* a : actions_)
+        if (a->property("robotKind").isValid()) a->setVisible(a->property("robotKind").toString() == robotKind);
+    for (QWidget* w : player_->findChildren<QWidget*>())
+        if (w->property("robotKind").isValid()) w->setVisible(w->property("robotKind").toString() == robotKind);
+    const bool ikPath = hasIkPath(doc_.project());
+    for (QAction* a : ikPathActions_) a->setVisible(ikPath);
 }
 
 void MainWindow::refreshFromDocument()
 {
     const Project& p = doc_.project();
-    const bool arm = p.isActive<SerialArmCase>();
-    const int canvas = arm ? 0 : p.isActive<PlanarPkmCase>() ? 1 : 2;
-    if (canvasStack_->currentIndex() != canvas) {
-        canvasStack_->setCurrentIndex(canvas);
-        armCanvas_->fitAll();
-        pkmCanvas_->fitAll();
-    }
-    editors_->show(p);
+    showActiveRobot();
+    editors_->show(p, activeRobot());
     setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
     refreshValidation();
-
-    // Canvas: the path as the project describes it now.
-    if (arm) {
-        try {
-            const Path path = p.robotCase<SerialArmCase>().scenario.buildPath();
-            armCanvas_->setPath(toQt(path.points), path.closed);
-        } catch (const std::exception&) {
-            armCanvas_->setPath({}, false);
-        }
-        armCanvas_->setWaypoints(p.robotCase<SerialArmCase>().scenario.pathSpec.type == "polyline" ? toQt(p.robotCase<SerialArmCase>().scenario.pathSpec.vertices) : QVector<QPointF>());
-        armCanvas_->setWorkspace(p.robotCase<SerialArmCase>().scenario.arm.innerRadius(), p.robotCase<SerialArmCase>().scenario.arm.reach());
-        QVector<int> passages;
-        if (!p.robotCase<SerialArmCase>().planning.passageIndices.empty()) passages = QVector<int>(p.robotCase<SerialArmCase>().planning.passageIndices.begin(), p.robotCase<SerialArmCase>().planning.passageIndices.end());
-        else if (const auto run = shownRun()) {
-            passages = QVector<int>(run->passagePathIndices.begin(), run->passagePathIndices.end());
-        }
-        armCanvas_->setPassages(passages);
-    } else if (p.isActive<GoughStewartCase>()) {
-        ValidationReport r;
-        p.robotCase<GoughStewartCase>().hexapod.collectIssues(r);
-        if (r.ok()) hexapodCanvas_->setHexapod(p.robotCase<GoughStewartCase>().hexapod);
-        const TimeEnergySettings& s = p.robotCase<GoughStewartCase>().settings;
-        std::vector<Vector6d> passages;
-        for (const PassagePoint& pp : s.passages)
-            if (pp.position.size() == 6) passages.push_back(pp.position);
-        if (s.start.size() == 6 && s.target.size() == 6) hexapodCanvas_->setPoses(s.start, s.target, passages);
-    } else {
-        ValidationReport r;
-        p.robotCase<PlanarPkmCase>().pkm.collectIssues(r);
-        if (r.ok()) pkmCanvas_->setPkm(p.robotCase<PlanarPkmCase>().pkm, p.robotCase<PlanarPkmCase>().settings.type1Margin, p.robotCase<PlanarPkmCase>().settings.type2Margin, p.robotCase<PlanarPkmCase>().settings.type2Condition);
-        QVector<QPointF> passages;
-        for (const PassagePoint& pp : p.robotCase<PlanarPkmCase>().settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
-        pkmCanvas_->setPoints(QPointF(p.robotCase<PlanarPkmCase>().settings.start[0], p.robotCase<PlanarPkmCase>().settings.start[1]),
-                              QPointF(p.robotCase<PlanarPkmCase>().settings.target[0], p.robotCase<PlanarPkmCase>().settings.target[1]), passages);
-    }
     // A plan computed for another set-up is never silently kept: it is marked stale.
     if ((al_ || ipopt_) && !planStale_) setPlanStale(true);
 }
@@ -419,97 +377,77 @@ void MainWindow::setPlanStale(bool stale)
 {
     planStale_ = stale;
     plots_.setPlanStale(stale);
-    armCanvas_->setStale(stale);
-    pkmCanvas_->setStale(stale);
-    hexapodCanvas_->setStale(stale);
+    for (const auto& r : robots_) r->setPlanStale(stale);
 }
 
 void MainWindow::refreshValidation()
 {
     const ValidationReport r = validateProject(doc_.project());
-    editors_->showIssues(r);
-    const bool ok = r.ok(), arm = doc_.project().isActive<SerialArmCase>();
+    editors_->showIssues(r, activeRobot());
+    const bool ok = r.ok(), ikPath = hasIkPath(doc_.project());
     for (const char* n : {"planAl", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
-    for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && arm);
+    for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
     validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(QString::fromStdString(r.issues().front().message)));
 }
 
 void MainWindow::solveIk()
 {
-    if (!doc_.project().isActive<SerialArmCase>() || !validateProject(doc_.project()).ok()) return;
-    // The path is built on the run thread (10^5 points take a few ms); the plots and the point
-    // colours are reset here for the path the canvas shows and resized by the first batch if
+    if (!hasIkPath(doc_.project()) || !validateProject(doc_.project()).ok()) return;
+    // The path is built on the run thread (10^5 points take a few ms); the plots and the robot's
+    // point colours are reset here for the path the canvas shows and resized by the first batch if
     // the run's path differs.
     const Project& p = doc_.project();
-    armCanvas_->clearPointColours();
-    replay_->clear();
-    plots_.beginIk(static_cast<int>(armCanvas_->pathPoints().size()), p.robotCase<SerialArmCase>().scenario.arm.dof(), p.robotCase<SerialArmCase>().scenario.trajectory.resolvedThreads());
+    const Scenario& ik = *p.active().ikScenario();
+    const int points = activeRobot().ikStarted();
+    plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
+    progress_->setRange(0, std::max(1, points));
     runs_.startIk(p);
 }
 
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
     ik_ = run;
-    plots_.showIk(*run, doc_.project().robotCase<SerialArmCase>().scenario.arm, run->result.cancelled, true);
-    colourPoints();
+    const Scenario* scenario = doc_.project().active().ikScenario();
+    if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
+    activeRobot().ikFinished(run);
     player_->setCount(static_cast<int>(run->result.size()));
     player_->showAt(player_->position());
     summary_->setText(QString::fromStdString(ikStatusLine(*run)));
 }
 
-void MainWindow::colourPoints()
-{
-    if (!ik_) return;
-    const TrajectoryResult& r = ik_->result;
-    QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
-    const double worst = std::max(1e-12, r.worstError());
-    for (std::size_t i = 0; i < r.size(); ++i) {
-        const PointRecord& rec = r.points[i];
-        QRgb c = 0;
-        if (rec.status == IkStatus::NotSolved) c = 0;
-        else if (rec.status == IkStatus::Unreachable) c = kUnreachableColour;
-        else if (editors_->colourBy() == ProjectEditors::ColourBy::Worker) c = workerColour(rec.worker);
-        else if (editors_->colourBy() == ProjectEditors::ColourBy::Error) {
-            const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
-            c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
-        } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
-        colours[static_cast<qsizetype>(i)] = c;
-    }
-    armCanvas_->setPointColours(colours);
-}
-
 void MainWindow::liveResolve()
 {
-    // While a waypoint is dragged: the Newton solver in this thread on every move (about a
+    // While the path is dragged: the Newton solver in this thread on every move (about a
     // millisecond for 1000 points), the latest move wins; the full solve follows on release.
     Project p = doc_.project();
-    if (!validateProject(p).ok()) return;
-    p.robotCase<SerialArmCase>().scenario.method = IkMethod::Newton;
-    p.robotCase<SerialArmCase>().scenario.trajectory.serial = true;
-    p.robotCase<SerialArmCase>().scenario.warmStartAuto = true;
+    if (!hasIkPath(p) || !validateProject(p).ok()) return;
+    Scenario& s = *p.active().ikScenario();
+    s.method = IkMethod::Newton;
+    s.trajectory.serial = true;
+    s.warmStartAuto = true;
     try {
         ik_ = std::make_shared<IkRun>(runIk(p));
     } catch (const std::exception&) {
         return;
     }
-    colourPoints();
-    plots_.showIk(*ik_, p.robotCase<SerialArmCase>().scenario.arm, false, false);
+    activeRobot().ikFinished(ik_);
+    plots_.showIk(*ik_, s.arm, false, false);
     player_->showAt(std::min(player_->position(), static_cast<int>(ik_->result.size()) - 1));
-    armCanvas_->repaint();
+    activeRobot().canvas()->repaint();
 }
 
 bool MainWindow::armIkReady()
 {
     const Project& p = doc_.project();
-    if (!p.isActive<SerialArmCase>()) return true;
+    if (!hasIkPath(p)) return true;
     if (!ik_ || ik_->result.solvedCount() != ik_->result.size()) {
-        summary_->setText(tr("Solve the IK of the whole path first (the arm is planned along it)"));
+        summary_->setText(tr("Solve the IK of the whole path first (%1 is planned along it)").arg(QString::fromStdString(p.active().title())));
         return false;
     }
-    // An IK kept from before an undo, a redo or an edit of the arm belongs to another set-up.
+    // An IK kept from before an undo, a redo or an edit of the robot belongs to another set-up.
     std::string why;
     if (!ikMatchesProject(*ik_, p, &why)) {
-        summary_->setText(tr("The IK on screen is not of this path and arm (%1): solve it again (F5)").arg(QString::fromStdString(why)));
+        summary_->setText(tr("The IK on screen is not of this path and robot (%1): solve it again (F5)").arg(QString::fromStdString(why)));
         return false;
     }
     return true;
@@ -540,8 +478,9 @@ void MainWindow::compare()
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
-    plots_.showPlan(*run, doc_.project());
-    updatePlanDrawing();
+    plots_.showPlan(*run, doc_.project(), activeRobot());
+    const auto shown = shownRun();
+    activeRobot().drawPlan(shown.get(), doc_.project());
     player_->setCount(static_cast<int>(run->samples.size()));
     player_->setPosition(0);
     QString text = QString::fromStdString(planStatusLine(*run));
@@ -563,27 +502,6 @@ std::shared_ptr<const PlanRun> MainWindow::shownRun() const
     return nullptr;
 }
 
-void MainWindow::updatePlanDrawing()
-{
-    const auto run = shownRun();
-    if (!run) return;
-    if (run->robot == GoughStewartCase::kKind) {
-        std::vector<Vector6d> poses;
-        for (const PlannedSample& s : run->samples) poses.push_back(s.p);
-        hexapodCanvas_->setPlannedPath(poses);
-        return;
-    }
-    QVector<QPointF> samples;
-    for (const PlannedSample& s : run->samples) {
-        if (run->robot == SerialArmCase::kKind) {
-            const Point2 x = forwardKinematics(doc_.project().robotCase<SerialArmCase>().scenario.arm, s.p);
-            samples << QPointF(x.x(), x.y());
-        } else samples << QPointF(s.p[0], s.p[1]);
-    }
-    (run->robot == SerialArmCase::kKind ? static_cast<void>(armCanvas_->setPlannedPath(samples))
-                                           : static_cast<void>(pkmCanvas_->setPlannedPath(samples)));
-}
-
 void MainWindow::showAt(int index) { player_->showAt(index); }
 void MainWindow::showAtTime(double t) { player_->showAtTime(t); }
 
@@ -597,7 +515,8 @@ void MainWindow::onProjectOpened()
     al_.reset();
     ipopt_.reset();
     planStale_ = false;
-    if (doc_.project().isActive<SerialArmCase>()) solveIk();
+    for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
+    solveIk();  // a robot planned along an IK path: its path at once
 }
 
 bool MainWindow::exportJointsCsv(const QString& file)

@@ -1,10 +1,11 @@
 #pragma once
-// The workbench window: canvas in the centre, editors and plots in dock panels, menus and a
-// toolbar; every edit goes through the ProjectDocument (undoable), every solve through the
-// RunController (off the GUI thread). It wires widgets to the core and holds no numerics itself.
+// The workbench window: the active robot's canvas in the centre, editors and plots in dock panels,
+// menus and a toolbar; every edit goes through the ProjectDocument (undoable), every solve through
+// the RunController (off the GUI thread). What differs between robots -- editors, canvas, actions,
+// plot tabs, drawing -- it asks the active robot's workbench (robots/RobotWorkbench.h); it wires
+// widgets to the core and holds no numerics itself.
 
 #include "Autosave.h"
-#include "BatchReplay.h"
 #include "Dialogs.h"
 #include "MotionPlayer.h"
 #include "PlotBoard.h"
@@ -12,6 +13,7 @@
 #include "ProjectEditors.h"
 #include "ProjectFiles.h"
 #include "RunController.h"
+#include "robots/RobotWorkbench.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -19,6 +21,7 @@
 #include <memory>
 
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QProgressBar;
 class QStackedWidget;
@@ -26,8 +29,6 @@ class QTableView;
 class QToolButton;
 
 namespace variplan::widgets {
-class PkmCanvas;
-class HexapodCanvas;
 class FieldForm;
 }
 
@@ -43,13 +44,13 @@ public:
     ProjectDocument& document() { return doc_; }
     RunController& runs() { return runs_; }
     PlotBoard& plots() { return plots_; }
-    widgets::ArmCanvas* armCanvas() const { return armCanvas_; }
-    widgets::PkmCanvas* pkmCanvas() const { return pkmCanvas_; }
-    widgets::HexapodCanvas* hexapodCanvas() const { return hexapodCanvas_; }
+    /// The active robot's workbench, and its canvas (the one on screen).
+    RobotWorkbench& activeRobot() const;
+    QWidget* canvas() const { return activeRobot().canvas(); }
+    /// Every robot's workbench, in the registry's order.
+    const std::vector<std::unique_ptr<RobotWorkbench>>& robots() const { return robots_; }
     widgets::FieldForm* form(const QString& name) const;
-    QTableView* linkTable() const;
     QAction* action(const QString& name) const;
-    QComboBox* pathChooser() const;
     QString statusSummary() const;
     std::shared_ptr<const IkRun> lastIk() const { return ik_; }
     std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return solver == PlannerKind::Ipopt ? ipopt_ : al_; }
@@ -77,6 +78,8 @@ private:
     void buildDocks();
     void refreshFromDocument();
     void refreshValidation();
+    /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
+    void showActiveRobot();
     void setPlanStale(bool stale);
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
@@ -86,8 +89,6 @@ private:
     void onIkFinished(std::shared_ptr<const IkRun> run);
     void onPlanFinished(std::shared_ptr<const PlanRun> run);
     void liveResolve();
-    void colourPoints();
-    void updatePlanDrawing();
     void onProjectOpened();
 
     std::unique_ptr<Dialogs> ownDialogs_;
@@ -99,13 +100,13 @@ private:
     ProjectFiles* files_ = nullptr;  ///< a child of the window
     QElapsedTimer runClock_;
 
+    std::vector<std::unique_ptr<RobotWorkbench>> robots_;
+    std::string shownRobot_;  ///< the robot whose canvas, docks and tabs are on screen
     QStackedWidget* canvasStack_ = nullptr;
-    widgets::ArmCanvas* armCanvas_ = nullptr;
-    widgets::PkmCanvas* pkmCanvas_ = nullptr;
-    widgets::HexapodCanvas* hexapodCanvas_ = nullptr;
     ProjectEditors* editors_ = nullptr;
+    QMap<QString, QDockWidget*> editorDocks_, plotDocks_;  ///< by panel title
+    QList<QAction*> ikPathActions_;  ///< shown only for a robot planned along an IK path
     MotionPlayer* player_ = nullptr;
-    BatchReplay* replay_ = nullptr;
     QMap<QString, QAction*> actions_;
     QProgressBar* progress_ = nullptr;
     QLabel* elapsed_ = nullptr;
@@ -115,7 +116,6 @@ private:
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
     bool planStale_ = false;
-    int dragId_ = 0;
 };
 
 }  // namespace variplan::gui

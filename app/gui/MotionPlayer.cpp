@@ -1,15 +1,5 @@
 #include "MotionPlayer.h"
 
-#include "ArmCanvas.h"
-#include "HexapodCanvas.h"
-#include "PkmCanvas.h"
-#include "QtPoints.h"
-#include "dynamics/GoughStewartDynamics.h"
-#include "model/Kinematics.h"
-#include "robots/GoughStewartCase.h"
-#include "robots/PlanarPkmCase.h"
-#include "robots/SerialArmCase.h"
-
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -24,9 +14,10 @@ namespace {
 constexpr double kSpeeds[] = {0.25, 0.5, 1.0, 2.0, 4.0};
 }  // namespace
 
-MotionPlayer::MotionPlayer(const ProjectDocument& doc, Canvases canvases, std::function<std::shared_ptr<const PlanRun>()> plan,
-                           std::function<std::shared_ptr<const IkRun>()> ik, QWidget* parent)
-    : QWidget(parent), doc_(doc), canvases_(canvases), plan_(std::move(plan)), ik_(std::move(ik))
+MotionPlayer::MotionPlayer(const ProjectDocument& doc, std::function<RobotWorkbench&()> robot,
+                           std::function<std::shared_ptr<const PlanRun>()> plan, std::function<std::shared_ptr<const IkRun>()> ik,
+                           QWidget* parent)
+    : QWidget(parent), doc_(doc), robot_(std::move(robot)), plan_(std::move(plan)), ik_(std::move(ik))
 {
     row_ = new QHBoxLayout(this);
     row_->setContentsMargins(0, 0, 0, 0);
@@ -65,29 +56,18 @@ int MotionPlayer::position() const { return scrub_->value(); }
 
 void MotionPlayer::showAt(int index)
 {
+    // The plan when there is one (a plan of the active robot: the window hands no other), else the
+    // IK point of a robot planned along its path.
     const Project& p = doc_.project();
     const auto run = plan_();
     const auto ik = ik_();
-    const bool planned = run && index >= 0 && index < static_cast<int>(run->samples.size());
-    if (p.isActive<SerialArmCase>()) {
-        Eigen::VectorXd q;
-        if (planned && run->robot == SerialArmCase::kKind) {
-            q = run->samples[static_cast<std::size_t>(index)].p;
-            label_->setText(tr("sample %1, t = %2 s").arg(index).arg(run->samples[static_cast<std::size_t>(index)].t, 0, 'f', 3));
-        } else if (ik && index >= 0 && index < static_cast<int>(ik->result.size()) && ik->result.joints.col(index).allFinite()) {
-            q = ik->result.joints.col(index);
-            const PointRecord& r = ik->result.points[static_cast<std::size_t>(index)];
-            label_->setText(tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker));
-        }
-        if (q.size() == p.robotCase<SerialArmCase>().scenario.arm.dof()) canvases_.arm->setRobot(toQt(jointPositions(p.robotCase<SerialArmCase>().scenario.arm, q)));
-    } else if (planned && run->robot == GoughStewartCase::kKind) {
+    if (run && index >= 0 && index < static_cast<int>(run->samples.size())) {
         const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
-        canvases_.hexapod->setPose(Vector6d(s.p), Vector6d(s.tau));
+        robot_().showPlannedState(p, s, true);
         label_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
-    } else if (planned && run->robot == PlanarPkmCase::kKind) {
-        const PlannedSample& s = run->samples[static_cast<std::size_t>(index)];
-        canvases_.pkm->setPose(QPointF(s.p[0], s.p[1]));
-        label_->setText(tr("sample %1, t = %2 s").arg(index).arg(s.t, 0, 'f', 3));
+    } else if (ik && hasIkPath(p)) {
+        const QString readOut = robot_().showIkPoint(p, *ik, index);
+        if (!readOut.isEmpty()) label_->setText(readOut);
     }
 }
 
@@ -101,17 +81,14 @@ void MotionPlayer::showAtTime(double t)
     std::size_t k = 0;
     while (k + 1 < s.size() && s[k + 1].t <= t) ++k;
     const double tau = k + 1 < s.size() ? std::clamp(t - s[k].t, 0.0, s[k].h) : 0.0;
-    const Eigen::VectorXd q = s[k].p + tau * s[k].w + 0.5 * tau * tau * s[k].v;
+    PlannedSample state = s[k];
+    state.p = s[k].p + tau * s[k].w + 0.5 * tau * tau * s[k].v;
+    state.w = s[k].w + tau * s[k].v;
     {
         const QSignalBlocker quiet(scrub_);  // the slider follows; it does not redraw at the sample
         scrub_->setValue(static_cast<int>(k));
     }
-    if (run->robot == SerialArmCase::kKind) canvases_.arm->setRobot(toQt(jointPositions(doc_.project().robotCase<SerialArmCase>().scenario.arm, q)));
-    else if (run->robot == GoughStewartCase::kKind) {
-        // Forces between samples: the inverse dynamics at the interpolated state.
-        const Vector6d pose(q), rate(s[k].w + tau * s[k].v);
-        canvases_.hexapod->setPose(pose, hexapodLegForces(doc_.project().robotCase<GoughStewartCase>().hexapod, pose, rate, Vector6d(s[k].v)));
-    } else canvases_.pkm->setPose(QPointF(q[0], q[1]));
+    robot_().showPlannedState(doc_.project(), state, false);  // tau: the robot's inverse dynamics there
     label_->setText(tr("t = %1 s (interval %2)").arg(t, 0, 'f', 3).arg(k));
 }
 

@@ -1,9 +1,10 @@
 #pragma once
-// The player under the canvas: Play / Pause, the scrub slider and the playback speed, and the
-// drawing of the robot at a path point, a planned sample or a time between samples. It reads the
+// The player under the canvas: Play / Pause, the scrub slider and the playback speed; the active
+// robot draws itself at a path point, a planned sample or a time between samples. It reads the
 // runs through callbacks when it draws, so it never shows a plan the window has since dropped.
 
 #include "ProjectDocument.h"
+#include "robots/RobotWorkbench.h"
 #include "run/ProjectRuns.h"
 
 #include <QTimer>
@@ -17,24 +18,14 @@ class QLabel;
 class QSlider;
 class QToolButton;
 
-namespace variplan::widgets {
-class ArmCanvas;
-class PkmCanvas;
-class HexapodCanvas;
-}
-
 namespace variplan::gui {
 
 class MotionPlayer : public QWidget {
     Q_OBJECT
 public:
-    struct Canvases {
-        widgets::ArmCanvas* arm = nullptr;
-        widgets::PkmCanvas* pkm = nullptr;
-        widgets::HexapodCanvas* hexapod = nullptr;
-    };
-    /// plan: the plan to play, null when there is none or it is stale; ik: the last IK run, or null.
-    MotionPlayer(const ProjectDocument& doc, Canvases canvases, std::function<std::shared_ptr<const PlanRun>()> plan,
+    /// robot: the active robot's workbench; plan: the plan to play, null when there is none or it
+    /// is stale; ik: the last IK run, or null.
+    MotionPlayer(const ProjectDocument& doc, std::function<RobotWorkbench&()> robot, std::function<std::shared_ptr<const PlanRun>()> plan,
                  std::function<std::shared_ptr<const IkRun>()> ik, QWidget* parent = nullptr);
 
     /// Draws the robot at path point / sample `index` (the slider moves there too).
@@ -52,7 +43,7 @@ private:
     void advance();
 
     const ProjectDocument& doc_;
-    Canvases canvases_;
+    std::function<RobotWorkbench&()> robot_;
     std::function<std::shared_ptr<const PlanRun>()> plan_;
     std::function<std::shared_ptr<const IkRun>()> ik_;
     QHBoxLayout* row_ = nullptr;

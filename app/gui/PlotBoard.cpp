@@ -1,13 +1,8 @@
 #include "PlotBoard.h"
-#include "robots/GoughStewartCase.h"
-#include "robots/SerialArmCase.h"
 
-#include "model/GoughStewart.h"
 #include "model/Kinematics.h"
 #include "studies/Seed000Tables.h"
 #include "studies/SpeedUpMeasurement.h"
-#include "robots/GoughStewartCase.h"
-#include "robots/PlanarPkmCase.h"
 
 #include <numbers>
 #include <qcustomplot.h>
@@ -54,6 +49,8 @@ widgets::PlotPanel* PlotBoard::add(const QString& name, const QString& x, const 
     panels_.push_back(new widgets::PlotPanel(name, x, y));
     return panels_.back();
 }
+
+QColor PlotBoard::seriesColour(int i) { return colour(i); }
 
 widgets::PlotPanel* PlotBoard::panel(const QString& name) const
 {
@@ -272,7 +269,7 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
     c->refresh();
 }
 
-void PlotBoard::showPlan(const PlanRun& run, const Project& project)
+void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot)
 {
     const auto& s = run.samples;
     const int dof = static_cast<int>(s.front().tau.size());
@@ -285,7 +282,6 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
-    const bool arm = run.robot == SerialArmCase::kKind;
     // Along the path: what timed it (the barrier method, Ipopt or TOPP-RA alone; ProjectRuns.h).
     const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
     auto* tp = panel("Torques");
@@ -298,7 +294,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         run.problem->robot().forceLimits(lo, hi);
     }
     for (int d = 0; d < dof; ++d) {
-        tp->graph(d, QString("%1%2 (%3)").arg(arm ? "tau" : "F").arg(d + 1).arg(solver), colour(d));
+        tp->graph(d, QString("%1%2 (%3)").arg(robot.forceSymbol()).arg(d + 1).arg(solver), colour(d));
         tp->setData(d, t, tau[static_cast<std::size_t>(d)]);
     }
     // The limits as flat lines across the motion.
@@ -312,8 +308,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
             tp->setData(gi, {0.0, tEnd}, {v, v});
             if (side == 1) g->removeFromLegend();
         }
-    const bool hexapod = run.robot == GoughStewartCase::kKind;
-    tp->plot()->yAxis->setLabel(arm ? "joint torque [N m]" : hexapod ? "leg force [N]" : "slider force [N]");
+    tp->plot()->yAxis->setLabel(robot.forceAxis());
     auto* pe = panel("Power and energy");
     pe->clearAll();
     pe->graph(0, QString("power (%1)").arg(solver), colour(0));
@@ -355,66 +350,12 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project)
         hp->plot()->graph(2)->removeFromLegend();
         hp->setData(2, {0.0, double(k.size() - 1)}, {hMax, hMax});
     }
-    if (hexapod) {
-        // The six legs against their strokes, and the distance to the singularity, along the plan.
-        const GoughStewart& g = project.robotCase<GoughStewartCase>().hexapod;
-        auto* lp = panel("Leg lengths");
-        lp->clearAll();
-        std::vector<QVector<double>> legs(6);
-        QVector<double> det;
-        for (const auto& smp : s) {
-            const Vector6d l = legLengths(g, Vector6d(smp.p));
-            for (int i = 0; i < 6; ++i) legs[static_cast<std::size_t>(i)] << l[i] * 1e3;
-            det << singularityMeasures(g, Vector6d(smp.p)).relativeDeterminant;
-        }
-        for (int i = 0; i < 6; ++i) {
-            lp->graph(i, QString("l%1 (%2)").arg(i + 1).arg(solver), colour(i));
-            lp->setData(i, t, legs[static_cast<std::size_t>(i)]);
-        }
-        for (int side = 0; side < 2; ++side) {
-            auto* gr = lp->graph(6 + side, side == 0 ? QString("stroke") : QString(), Qt::gray);
-            gr->setPen(QPen(Qt::gray, 1, Qt::DashLine));
-            const double v = (side == 0 ? g.legMin : g.legMax) * 1e3;
-            lp->setData(6 + side, {0.0, tEnd}, {v, v});
-            if (side == 1) gr->removeFromLegend();
-        }
-        lp->setNote(run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString());
-        lp->refresh();
-        auto* mp = panel("Manipulability");
-        mp->clearAll();
-        mp->plot()->xAxis->setLabel("time [s]");
-        mp->plot()->yAxis->setLabel("det J⁻¹ / det J⁻¹(home)");
-        mp->graph(0, "det J⁻¹ ratio", colour(0));
-        mp->setData(0, t, det);
-        mp->graph(1, "singularity margin", colour(0))->setPen(QPen(colour(0), 1, Qt::DashLine));
-        mp->setData(1, {0.0, tEnd}, {project.robotCase<GoughStewartCase>().singularityMargin, project.robotCase<GoughStewartCase>().singularityMargin});
-    } else if (!arm) {
-        // The PKM's singularity margins along the planned samples.
-        auto* mp = panel("Manipulability");
-        mp->clearAll();
-        mp->plot()->xAxis->setLabel("time [s]");
-        mp->plot()->yAxis->setLabel("singularity margin (sine)");
-        QVector<double> m1, m2;
-        for (const auto& smp : s) {
-            const SingularityMargins m = singularityMargins(project.robotCase<PlanarPkmCase>().pkm, Point2(smp.p[0], smp.p[1]));
-            m1 << m.type1;
-            m2 << (project.robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegsParallel ? m.type2 : m.paperType2);
-        }
-        mp->graph(0, "type-1 margin", colour(3));
-        mp->graph(1, "type-2 margin", colour(0));
-        mp->setData(0, t, m1);
-        mp->setData(1, t, m2);
-        mp->graph(2, "type-1 bound", colour(3))->setPen(QPen(colour(3), 1, Qt::DashLine));
-        mp->setData(2, {0.0, tEnd}, {project.robotCase<PlanarPkmCase>().settings.type1Margin, project.robotCase<PlanarPkmCase>().settings.type1Margin});
-        mp->graph(3, "type-2 bound", colour(0))->setPen(QPen(colour(0), 1, Qt::DashLine));
-        mp->setData(3, {0.0, tEnd}, {project.robotCase<PlanarPkmCase>().settings.type2Margin, project.robotCase<PlanarPkmCase>().settings.type2Margin});
-    }
     const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
     for (const char* name : {"Torques", "Power and energy", "Timing"}) {
         panel(name)->setNote(note);
         panel(name)->refresh();
     }
-    if (!arm) panel("Manipulability")->refresh();  // the arm's comes with its IK
+    robot.plotPlan(*this, run, project, solver);
     if (run.alongPath()) {
         // The velocity limit curve shoots up where a joint barely moves (a drawn square: ~45 m/s):
         // the axis follows the profiles, not it.

@@ -6,6 +6,7 @@
 #include "RunController.h"
 #include "LiveSeries.h"
 #include "PlotPanel.h"
+#include "robots/RobotWorkbench.h"
 
 #include <QElapsedTimer>
 #include <QMap>
@@ -24,6 +25,8 @@ public:
     /// Panels by name, in display order.
     const std::vector<widgets::PlotPanel*>& panels() const { return panels_; }
     widgets::PlotPanel* panel(const QString& name) const;
+    /// The i-th colour of the plots' palette (a robot's own plots use it too).
+    static QColor seriesColour(int i);
 
     /// A new IK run of `points` points with `dof` joints: live buffers reset.
     void beginIk(int points, int dof, int workers);
@@ -35,7 +38,8 @@ public:
     void showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn);
     void beginPlan(bool keepOtherSolver);
     void addPlanProgress(const std::vector<PlanProgress>& reports);
-    void showPlan(const PlanRun& run, const Project& project);
+    /// The plan's forces, power, timing; then `robot`'s own plots of it (RobotWorkbench::plotPlan).
+    void showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
     /// sensitivityAxis: the second study's parameter, with its unit (RunController::studiesOf).

@@ -44,6 +44,14 @@ void ProjectDocument::edit(const QString& text, const std::function<void(Project
     undo_.push(new SnapshotCommand(this, text, project_, std::move(after), dragId));
 }
 
+void ProjectDocument::dragEdit(const QString& text, const std::function<void(Project&)>& change, bool dragging)
+{
+    if (dragging && dragId_ == 0) dragId_ = beginDrag();
+    const int id = dragId_;
+    if (!dragging) dragId_ = 0;
+    edit(text, change, id);
+}
+
 void ProjectDocument::reset(const Project& project, const QString& fileName)
 {
     undo_.clear();

@@ -24,6 +24,11 @@ public:
     void edit(const QString& text, const std::function<void(Project&)>& change, int dragId = 0);
     /// A new id for the next drag.
     int beginDrag() { return ++dragCounter_; }
+    /// One move of a mouse drag (`dragging`), or its end / a click (false): the moves and the end
+    /// of one drag merge into one undo step.
+    void dragEdit(const QString& text, const std::function<void(Project&)>& change, bool dragging);
+    /// True between a drag's first move and its end (the window autosaves when it ends).
+    bool dragInProgress() const { return dragId_ != 0; }
     /// Replaces the whole project (New, Open, recovery): clears the undo history.
     void reset(const Project& project, const QString& fileName);
     QString fileName() const { return fileName_; }
@@ -42,6 +47,7 @@ private:
     QUndoStack undo_;
     QString fileName_;
     int dragCounter_ = 0;
+    int dragId_ = 0;  ///< the drag going on (0: none)
 };
 
 }  // namespace variplan::gui

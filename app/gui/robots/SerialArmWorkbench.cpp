@@ -1,0 +1,389 @@
+#include "robots/SerialArmWorkbench.h"
+
+#include "ArmCanvas.h"
+#include "BatchReplay.h"
+#include "FieldForm.h"
+#include "LinkTableModel.h"
+#include "QtPoints.h"
+#include "WorkerColours.h"
+#include "model/Kinematics.h"
+#include "robots/SerialArmFields.h"
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QTableView>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <tuple>
+
+namespace variplan::gui {
+
+SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* parent)
+    : RobotWorkbench(document, parent), kit_(document, this)
+{
+    canvas_ = new widgets::ArmCanvas;
+    replay_ = new BatchReplay(canvas_, this);
+    connect(replay_, &BatchReplay::status, this, &RobotWorkbench::status);
+    replayAction_ = new QAction(tr("&Replay last IK batches"), this);
+    replayAction_->setObjectName("replay");
+    replayAction_->setShortcut(QKeySequence(tr("Ctrl+R")));
+    connect(replayAction_, &QAction::triggered, this, [this] { replay_->start(ik_); });
+    sections_ = {{Panel::Project, buildPathEditors()},
+                 {Panel::Robot, buildLinkEditors()},
+                 {Panel::IkAndTrajectory, buildIkEditors()},
+                 {Panel::Planning, buildPlanningEditors()}};
+
+    // Canvas edits -> document.
+    connect(canvas_, &widgets::ArmCanvas::waypointsEdited, this, [this](const QVector<QPointF>& w, bool dragging) {
+        doc_.dragEdit(tr("Edit waypoints"), [&w](Project& p) {
+            PathSpec& s = armCase(p).scenario.pathSpec;
+            s.type = "polyline";
+            s.vertices.clear();
+            for (const QPointF& q : w) s.vertices.emplace_back(q.x(), q.y());
+        }, dragging);
+        if (dragging) emit pathDragged();
+        else emit pathEdited();
+    });
+    connect(canvas_, &widgets::ArmCanvas::freeHandDrawn, this, [this](const QVector<QPointF>& stroke) {
+        doc_.edit(tr("Draw free-hand"), [&stroke](Project& p) {
+            PathSpec& s = armCase(p).scenario.pathSpec;
+            s.type = "polyline";
+            s.closed = false;
+            s.vertices.clear();
+            // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
+            for (const QPointF& q : stroke)
+                if (s.vertices.empty() || (s.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3) s.vertices.emplace_back(q.x(), q.y());
+        });
+        emit pathEdited();
+    });
+    connect(canvas_, &widgets::ArmCanvas::passagesEdited, this, [this](const QVector<int>& idx, bool dragging) {
+        doc_.dragEdit(tr("Move passage point"), [&idx](Project& p) { armCase(p).planning.passageIndices.assign(idx.begin(), idx.end()); },
+                      dragging);
+    });
+    connect(canvas_, &widgets::ArmCanvas::pathPointPicked, this, &RobotWorkbench::pathPointPicked);
+}
+
+SerialArmWorkbench::~SerialArmWorkbench()
+{
+    kit_.silence();
+    linkModel_->blockSignals(true);
+}
+
+std::string SerialArmWorkbench::kind() const { return SerialArmCase::kKind; }
+QWidget* SerialArmWorkbench::canvas() const { return canvas_; }
+std::vector<RobotWorkbench::EditorSection> SerialArmWorkbench::editors() { return sections_; }
+
+QStringList SerialArmWorkbench::plotTabs() const
+{
+    return {"Error and iterations", "Joint angles", "Torques", "Power and energy", "Timing", "Manipulability",
+            "AL convergence", "Speed-up", "Workers", "Pareto front", "Sensitivity"};
+}
+
+QList<QAction*> SerialArmWorkbench::actions() { return {replayAction_}; }
+
+QList<QWidget*> SerialArmWorkbench::playerWidgets() { return {new QLabel(tr("replay")), replay_->paceBox()}; }
+
+QWidget* SerialArmWorkbench::buildPathEditors()
+{
+    QWidget* box = nullptr;
+    QBoxLayout* layout = editorBox(box);
+    pathCombo_ = new QComboBox;
+    pathCombo_->setObjectName("pathChooser");
+    pathCombo_->addItems({"square", "lozenge", "circle", "line", "drawn"});
+    colourCombo_ = new QComboBox;
+    colourCombo_->setObjectName("colourBy");
+    colourCombo_->addItems({tr("colour by worker"), tr("colour by error"), tr("colour by status")});
+    layout->addWidget(new QLabel(tr("Path")));
+    layout->addWidget(pathCombo_);
+    auto* tools = new QHBoxLayout;
+    using Tool = widgets::ArmCanvas::Tool;
+    for (auto [name, text, tool] : {std::tuple{"toolSelect", "Select", Tool::Select},
+                                    std::tuple{"toolWaypoints", "Click waypoints", Tool::AddWaypoints},
+                                    std::tuple{"toolFreeHand", "Free-hand", Tool::FreeHand}}) {
+        auto* b = new QToolButton;
+        b->setObjectName(name);
+        b->setText(tr(text));
+        b->setCheckable(true);
+        b->setAutoExclusive(true);
+        b->setChecked(tool == Tool::Select);
+        connect(b, &QToolButton::clicked, this, [this, t = tool] { canvas_->setTool(t); });
+        tools->addWidget(b);
+    }
+    layout->addLayout(tools);
+    layout->addWidget(colourCombo_);
+    layout->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint;\n"
+                                    "drag the diamonds to move passage points.")));
+    connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
+        const std::string type = pathCombo_->itemText(i).toStdString();
+        doc_.edit(tr("Choose path %1").arg(pathCombo_->itemText(i)), [&type](Project& p) {
+            PathSpec& s = armCase(p).scenario.pathSpec;
+            if (type == "drawn") {
+                s.type = "polyline";
+                if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
+                return;
+            }
+            s.type = type;
+            s.centre = Point2(0.3, 0.5);
+            s.size = type == "circle" ? 0.2 : 0.25;
+            if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
+            if (s.count < 2) s.count = 1000;
+        });
+        emit pathEdited();
+    });
+    connect(colourCombo_, &QComboBox::activated, this, [this] { colourPoints(); });
+    return box;
+}
+
+QWidget* SerialArmWorkbench::buildLinkEditors()
+{
+    QWidget* box = nullptr;
+    QBoxLayout* layout = editorBox(box);
+    linkModel_ = new widgets::LinkTableModel(this);
+    auto* table = new QTableView;
+    table->setObjectName("linkTable");
+    table->setModel(linkModel_);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->setMinimumHeight(130);
+    using Column = widgets::LinkTableModel::Column;
+    connect(linkModel_, &widgets::LinkTableModel::linkEdited, this, [this](int row, int column, double si) {
+        doc_.edit(tr("Edit link %1 %2").arg(row + 1).arg(widgets::LinkTableModel::fieldName(column)), [=](Project& p) {
+            SerialArm& arm = armCase(p).scenario.arm;
+            ArmLink& l = arm.links[static_cast<std::size_t>(row)];
+            switch (column) {
+            case Column::Length: l.length = si; break;
+            case Column::Mass: l.mass = si; break;
+            case Column::Com: l.comDistance = si; break;
+            case Column::Inertia: l.inertia = si; break;
+            case Column::JointMin: l.jointMin = si; break;
+            case Column::JointMax: l.jointMax = si; break;
+            case Column::Initial: arm.initialConfiguration[row] = si; break;
+            }
+        });
+        emit pathEdited();
+    });
+    auto* buttons = new QHBoxLayout;
+    auto* addLink = new QToolButton;
+    addLink->setText(tr("Add link"));
+    addLink->setObjectName("addLink");
+    auto* removeLink = new QToolButton;
+    removeLink->setText(tr("Remove last link"));
+    removeLink->setObjectName("removeLink");
+    connect(addLink, &QToolButton::clicked, this, [this] {
+        doc_.edit(tr("Add link"), [](Project& p) {
+            SerialArm& arm = armCase(p).scenario.arm;
+            arm.links.push_back(arm.links.back());
+            Eigen::VectorXd& q = arm.initialConfiguration;
+            q.conservativeResize(q.size() + 1);
+            q[q.size() - 1] = 0.0;
+        });
+        emit pathEdited();
+    });
+    connect(removeLink, &QToolButton::clicked, this, [this] {
+        if (armCase(doc_.project()).scenario.arm.dof() <= 2) return;
+        doc_.edit(tr("Remove link"), [](Project& p) {
+            SerialArm& arm = armCase(p).scenario.arm;
+            arm.links.pop_back();
+            arm.initialConfiguration.conservativeResize(arm.dof());
+        });
+        emit pathEdited();
+    });
+    buttons->addWidget(addLink);
+    buttons->addWidget(removeLink);
+    buttons->addStretch();
+    layout->addWidget(new QLabel(tr("<b>Serial arm</b> (links: lengths and COM in mm, angles in degrees)")));
+    layout->addWidget(table);
+    layout->addLayout(buttons);
+    layout->addWidget(kit_.makeForm("armRobot", armRobotFields()));
+    return box;
+}
+
+QWidget* SerialArmWorkbench::buildIkEditors()
+{
+    QWidget* box = nullptr;
+    QBoxLayout* layout = editorBox(box);
+    auto resolve = [this] { emit pathEdited(); };
+    kit_.addChoice(layout, "ikMethod", tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)"), {"seed", "newton"},
+                   [](const Project& p) { return armCase(p).scenario.method == IkMethod::Seed ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
+    kit_.addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "seed-dynamic"},
+                   [](const Project& p) { return armCase(p).scenario.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
+    kit_.addChoice(layout, "seedObjective", tr("Seed: descent objective (List 1: the distance; eq. 5: the squared error)"),
+                   {"distance", "squared-error"},
+                   [](const Project& p) { return armCase(p).scenario.seed.objective == DescentObjective::Distance ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.seed.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
+    kit_.addChoice(layout, "seedGainPolicy", tr("Seed: gain K at each new point"), {"reset to K0", "carry over"},
+                   [](const Project& p) { return armCase(p).scenario.seed.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.seed.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
+    kit_.addChoice(layout, "seedOvershoot", tr("Seed: a step that increases the distance is"), {"kept (List 1)", "rejected and retried"},
+                   [](const Project& p) { return armCase(p).scenario.seed.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.seed.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
+    static const QStringList criteria{"none", "joint-centre", "manipulability", "potential-energy"};
+    kit_.addChoice(layout, "seedCriterion", tr("Seed: secondary criterion g inside the descent, E + λg (eq. 3-4)"), criteria,
+                   [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(armCase(p).scenario.seed.criterion)))); },
+                   [](Project& p, int i) { armCase(p).scenario.seed.criterion = secondaryCriterionFromString(criteria[i].toStdString()); },
+                   resolve);
+    kit_.addChoice(layout, "criterion", tr("Newton: secondary criterion in the null space"), criteria,
+                   [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(armCase(p).scenario.newton.criterion)))); },
+                   [](Project& p, int i) { armCase(p).scenario.newton.criterion = secondaryCriterionFromString(criteria[i].toStdString()); });
+    layout->addWidget(kit_.makeForm("ik", ikFields()));
+    return box;
+}
+
+QWidget* SerialArmWorkbench::buildPlanningEditors()
+{
+    QWidget* box = nullptr;
+    QBoxLayout* layout = editorBox(box);
+    layout->addWidget(new QLabel(tr("<b>Serial arm</b> (planned from its IK path)")));
+    kit_.addChoice(layout, "armTiming", tr("Plan"),
+                   {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
+                   [](const Project& p) { return armCase(p).planning.timing == ArmTiming::AlongPath ? 1 : 0; },
+                   [](Project& p, int i) { armCase(p).planning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
+    pathObjectiveCombo_ = kit_.addChoice(layout, "armPathObjective", tr("Along the path: objective"),
+                                         {tr("time-energy: min Σ h (ι + τᵀUτ)"), tr("time-optimal: min T")},
+                                         [](const Project& p) { return armCase(p).planning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
+                                         [](Project& p, int i) {
+                                             ArmPlanningOptions& s = armCase(p).planning;
+                                             s.pathObjective = i == 1 ? PathObjective::TimeOptimal : PathObjective::TimeEnergy;
+                                             if (i == 0) s.reachabilityOnly = false;  // the fast mode is time-optimal only
+                                         });
+    reachabilityBox_ = kit_.addSwitch(layout, "armReachabilityOnly", tr("Time-optimal by TOPP-RA alone (instant; no optimisation)"),
+                                      [](const Project& p) { return armCase(p).planning.reachabilityOnly; },
+                                      [](Project& p, bool on) { armCase(p).planning.reachabilityOnly = on; });
+    layout->addWidget(kit_.makeForm("armPlanning", armPlanningFields()));
+    return box;
+}
+
+void SerialArmWorkbench::show(const Project& p)
+{
+    const SerialArmCase& arm = armCase(p);
+    const QString type = QString::fromStdString(arm.scenario.pathSpec.type);
+    pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
+    // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
+    kit_.form("ik")->setScale("arm.solver.seed.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.seed.objective));
+    kit_.show(p);
+    // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
+    const bool alongPath = arm.planning.timing == ArmTiming::AlongPath;
+    enableControl(pathObjectiveCombo_, alongPath);
+    // ... and the joint-space plan's settings nothing along it (the path points are its grid).
+    for (const char* key : {"arm_planning.intervals", "arm_planning.h_min", "arm_planning.h_max", "arm_planning.max_time",
+                            "arm_planning.passages", "arm_planning.passage_tolerance", "arm_planning.q",
+                            "arm_planning.initial_speed", "arm_planning.initial_acceleration"})
+        enableControl(kit_.form("armPlanning")->editor(key), !alongPath);
+    enableControl(reachabilityBox_, alongPath && arm.planning.pathObjective == PathObjective::TimeOptimal);
+    linkModel_->setArm(arm.scenario.arm);
+
+    // Canvas: the path as the project describes it now.
+    try {
+        const Path path = arm.scenario.buildPath();
+        canvas_->setPath(toQt(path.points), path.closed);
+    } catch (const std::exception&) {
+        canvas_->setPath({}, false);
+    }
+    canvas_->setWaypoints(arm.scenario.pathSpec.type == "polyline" ? toQt(arm.scenario.pathSpec.vertices) : QVector<QPointF>());
+    canvas_->setWorkspace(arm.scenario.arm.innerRadius(), arm.scenario.arm.reach());
+    // The passages placed by hand, else where the plan on screen placed them.
+    const std::vector<std::size_t>& passages = !arm.planning.passageIndices.empty() ? arm.planning.passageIndices : plannedPassages_;
+    QVector<int> shown;
+    for (const std::size_t i : passages) shown << static_cast<int>(i);
+    canvas_->setPassages(shown);
+}
+
+void SerialArmWorkbench::showIssues(const ValidationReport& r)
+{
+    kit_.showIssues(r);
+    linkModel_->setIssues(issuesUnder(r, "arm.robot."));  // its cells are keyed relative to the robot ("links[1].length")
+}
+
+void SerialArmWorkbench::drawPlan(const PlanRun* run, const Project& p)
+{
+    QVector<QPointF> samples;
+    plannedPassages_.clear();
+    if (run) {
+        for (const PlannedSample& s : run->samples) {
+            const Point2 x = forwardKinematics(armCase(p).scenario.arm, s.p);
+            samples << QPointF(x.x(), x.y());
+        }
+        plannedPassages_ = run->passagePathIndices;
+    }
+    canvas_->setPlannedPath(samples);
+}
+
+void SerialArmWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
+
+void SerialArmWorkbench::showPlannedState(const Project& p, const PlannedSample& state, bool /*atSample*/)
+{
+    const SerialArm& arm = armCase(p).scenario.arm;
+    if (state.p.size() == arm.dof()) canvas_->setRobot(toQt(jointPositions(arm, state.p)));
+}
+
+int SerialArmWorkbench::ikStarted()
+{
+    // The colours are reset here for the path the canvas shows (resized by the first batch if the
+    // run's path differs).
+    canvas_->clearPointColours();
+    replay_->clear();
+    return static_cast<int>(canvas_->pathPoints().size());
+}
+
+void SerialArmWorkbench::ikBatch(const LiveIkBatch& b)
+{
+    QVector<QRgb>& colours = canvas_->pointColours();
+    if (colours.size() != static_cast<qsizetype>(b.total)) colours = QVector<QRgb>(static_cast<qsizetype>(b.total), 0);
+    for (std::size_t k = 0; k < b.indices.size(); ++k) {
+        const PointRecord& r = b.record(k);
+        colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachableColour : workerColour(r.worker);
+    }
+    canvas_->pointsRecoloured(b.indices, 0, b.indices.size());
+    replay_->record(b);
+}
+
+void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
+{
+    ik_ = std::move(run);
+    colourPoints();
+}
+
+void SerialArmWorkbench::colourPoints()
+{
+    if (!ik_) return;
+    const TrajectoryResult& r = ik_->result;
+    QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
+    const double worst = std::max(1e-12, r.worstError());
+    const auto by = static_cast<ColourBy>(colourCombo_->currentIndex());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const PointRecord& rec = r.points[i];
+        QRgb c = 0;
+        if (rec.status == IkStatus::NotSolved) c = 0;
+        else if (rec.status == IkStatus::Unreachable) c = kUnreachableColour;
+        else if (by == ColourBy::Worker) c = workerColour(rec.worker);
+        else if (by == ColourBy::Error) {
+            const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
+            c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
+        } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
+        colours[static_cast<qsizetype>(i)] = c;
+    }
+    canvas_->setPointColours(colours);
+}
+
+QString SerialArmWorkbench::showIkPoint(const Project& p, const IkRun& ik, int index)
+{
+    if (index < 0 || index >= static_cast<int>(ik.result.size()) || !ik.result.joints.col(index).allFinite()) return {};
+    const SerialArm& arm = armCase(p).scenario.arm;
+    const Eigen::VectorXd q = ik.result.joints.col(index);
+    if (q.size() == arm.dof()) canvas_->setRobot(toQt(jointPositions(arm, q)));
+    const PointRecord& r = ik.result.points[static_cast<std::size_t>(index)];
+    return tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker);
+}
+
+void SerialArmWorkbench::cancel() { replay_->stop(); }
+
+}  // namespace variplan::gui

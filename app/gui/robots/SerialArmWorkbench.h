@@ -1,0 +1,80 @@
+#pragma once
+// The serial arm in the window: its path (chosen, clicked, drawn free-hand or imported), the link
+// table, the IK solvers' and the trajectory's settings, its planning; its canvas with the path
+// coloured as the IK workers solve it, the replay of the IK batches, and the arm drawn at a path
+// point or on its plan.
+
+#include "EditorKit.h"
+#include "robots/RobotWorkbench.h"
+
+class QComboBox;
+class QCheckBox;
+class QTableView;
+
+namespace variplan::widgets {
+class ArmCanvas;
+class LinkTableModel;
+}
+
+namespace variplan::gui {
+
+class BatchReplay;
+
+class SerialArmWorkbench : public RobotWorkbench {
+    Q_OBJECT
+public:
+    explicit SerialArmWorkbench(ProjectDocument& document, QObject* parent = nullptr);
+    ~SerialArmWorkbench() override;
+
+    std::string kind() const override;
+    QString title() const override { return tr("Serial arm (seed 000)"); }
+    QString shortName() const override { return "arm"; }
+    QWidget* canvas() const override;
+    Showcase showcase() const override
+    {
+        // The circle solved, AL and Ipopt compared, every study; then timed along its path.
+        return {0, "compare", true, 12, {900, 700}, {},
+                {{"along-path", {{"timing", "path"}}, "planAl", {"Timing", "Torques", "Power and energy", "Pareto front", "Sensitivity"}}}};
+    }
+    std::vector<EditorSection> editors() override;
+    QStringList plotTabs() const override;
+    QList<QAction*> actions() override;
+    QList<QWidget*> playerWidgets() override;
+
+    void show(const Project& project) override;
+    void showIssues(const ValidationReport& report) override;
+    void drawPlan(const PlanRun* run, const Project& project) override;
+    void setPlanStale(bool stale) override;
+    void showPlannedState(const Project& project, const PlannedSample& state, bool atSample) override;
+    QString forceAxis() const override { return tr("joint torque [N m]"); }
+    QString forceSymbol() const override { return "tau"; }
+
+    int ikStarted() override;
+    void ikBatch(const LiveIkBatch& batch) override;
+    void ikFinished(std::shared_ptr<const IkRun> run) override;
+    QString showIkPoint(const Project& project, const IkRun& ik, int index) override;
+    void cancel() override;
+
+private:
+    enum class ColourBy { Worker, Error, Status };
+    QWidget* buildPathEditors();
+    QWidget* buildLinkEditors();
+    QWidget* buildIkEditors();
+    QWidget* buildPlanningEditors();
+    void colourPoints();
+
+    EditorKit kit_;
+    widgets::ArmCanvas* canvas_ = nullptr;
+    BatchReplay* replay_ = nullptr;
+    QAction* replayAction_ = nullptr;
+    std::vector<EditorSection> sections_;
+    widgets::LinkTableModel* linkModel_ = nullptr;
+    QComboBox* pathCombo_ = nullptr;
+    QComboBox* colourCombo_ = nullptr;
+    QComboBox* pathObjectiveCombo_ = nullptr;  ///< greyed out unless planned along its path
+    QCheckBox* reachabilityBox_ = nullptr;     ///< greyed out unless along the path and time-optimal
+    std::shared_ptr<const IkRun> ik_;          ///< the IK its points are coloured by
+    std::vector<std::size_t> plannedPassages_;  ///< where the shown plan placed its passages (path points)
+};
+
+}  // namespace variplan::gui
