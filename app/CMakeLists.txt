@@ -44,6 +44,7 @@ add_library(variplan_gui STATIC
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/EditorKit.h gui/EditorKit.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
+  gui/PassageEditor.h gui/PassageEditor.cpp
   # Each robot's part of the window (robots/RobotWorkbench.h), and the list of them.
   gui/robots/RobotWorkbench.h gui/robots/RobotWorkbenches.cpp
   gui/robots/SerialArmFields.h gui/robots/SerialArmFields.cpp
@@ -52,6 +53,8 @@ add_library(variplan_gui STATIC
   gui/robots/PlanarPkmWorkbench.h gui/robots/PlanarPkmWorkbench.cpp
   gui/robots/GoughStewartFields.h gui/robots/GoughStewartFields.cpp
   gui/robots/GoughStewartWorkbench.h gui/robots/GoughStewartWorkbench.cpp
+  gui/robots/FiveBarFields.h gui/robots/FiveBarFields.cpp
+  gui/robots/FiveBarWorkbench.h gui/robots/FiveBarWorkbench.cpp
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp

@@ -38,7 +38,7 @@ target_link_libraries(variplan_common INTERFACE Eigen3::Eigen)
 variplan_layer(model DEPENDS common SOURCES
     model/SerialArm.h model/SerialArm.cpp model/Kinematics.h model/Kinematics.cpp model/PlanarPkm.h
     model/PlanarPkm.cpp model/GenericLinearSolve.h model/GoughStewart.h
-    model/GoughStewartKinematicsT.h model/GoughStewart.cpp
+    model/GoughStewartKinematicsT.h model/GoughStewart.cpp model/FiveBar.h model/FiveBar.cpp
 )
 
 variplan_layer(dynamics DEPENDS model SOURCES
@@ -47,7 +47,7 @@ variplan_layer(dynamics DEPENDS model SOURCES
     dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp dynamics/SerialArmDynamics.h
     dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
     dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
-    dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp
+    dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp dynamics/FiveBarDynamicsT.h
 )
 
 variplan_layer(path DEPENDS model SOURCES
@@ -83,6 +83,8 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp planning/AugmentedLagrangian.h
     planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
     planning/Seed001Scenarios.cpp planning/HexapodPlanningCase.h planning/HexapodPlanningCase.cpp
+    planning/FiveBarPlanningRobot.h planning/FiveBarPlanningRobot.cpp planning/FiveBarPlanningCase.h
+    planning/FiveBarPlanningCase.cpp
 )
 
 variplan_layer(io DEPENDS planning SOURCES
@@ -90,7 +92,8 @@ variplan_layer(io DEPENDS planning SOURCES
     io/ActuatorJson.cpp io/FileIo.h io/FileIo.cpp io/PathCsv.h io/PathCsv.cpp io/JointCsv.h
     io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/Scenario.h io/Scenario.cpp io/PlanCsv.h
     io/PlanCsv.cpp io/PlanningScenario.h io/PlanningScenario.cpp io/HexapodScenario.h
-    io/HexapodScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp
+    io/HexapodScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
+    io/FiveBarScenario.cpp
 )
 
 # Each robot implemented once (RobotCase) and the registry that lists them.
@@ -98,7 +101,8 @@ variplan_layer(robots DEPENDS io SOURCES
     robots/RobotCase.h robots/RobotRuns.h robots/RobotRuns.cpp robots/ProjectOption.h robots/ProjectOption.cpp
     robots/CommandLineFlags.h robots/CommandLineFlags.cpp robots/TimeEnergyPlanning.h robots/TimeEnergyPlanning.cpp
     robots/SerialArmCase.h robots/SerialArmCase.cpp robots/PlanarPkmCase.h robots/PlanarPkmCase.cpp
-    robots/GoughStewartCase.h robots/GoughStewartCase.cpp robots/RobotRegistry.h robots/RobotRegistry.cpp
+    robots/GoughStewartCase.h robots/GoughStewartCase.cpp robots/FiveBarCase.h robots/FiveBarCase.cpp
+    robots/RobotRegistry.h robots/RobotRegistry.cpp
 )
 
 # The project document: every robot's case, the active one, the planner; its JSON and options.

@@ -185,9 +185,10 @@ private slots:
         // A robot is named by its case class, its kind string or its kKind: only its own files (its
         // model, dynamics, planning robot, file format and case in core; its workbench and fields in
         // the window), the two registries and the tests may.
-        static const QRegularExpression naming(R"re(\b(SerialArmCase|PlanarPkmCase|GoughStewartCase)\b|"(serial-arm|planar-pkm|gough-stewart)")re");
+        static const QRegularExpression naming(R"re(\b(SerialArmCase|PlanarPkmCase|GoughStewartCase|FiveBarCase)\b|"(serial-arm|planar-pkm|gough-stewart|five-bar)")re");
         const std::set<QString> robotsOwn{"core/io/Scenario.cpp", "core/io/PlanningScenario.cpp", "core/io/HexapodScenario.cpp",
-                                          "core/io/Scenario.h", "core/io/PlanningScenario.h", "core/io/HexapodScenario.h"};
+                                          "core/io/Scenario.h", "core/io/PlanningScenario.h", "core/io/HexapodScenario.h",
+                                          "core/io/FiveBarScenario.cpp", "core/io/FiveBarScenario.h"};
         const QDir root(VARIPLAN_SOURCE_DIR);
         std::set<QString> naming_files;
         for (const char* folder : {"core", "app", "widgets", "bench", "examples"}) {

@@ -4,6 +4,7 @@ add_library(variplan_widgets STATIC
   CanvasView.h CanvasView.cpp
   ArmCanvas.h ArmCanvas.cpp
   PkmCanvas.h PkmCanvas.cpp
+  FiveBarCanvas.h FiveBarCanvas.cpp
   HexapodCanvas.h HexapodCanvas.cpp
   PlotPanel.h PlotPanel.cpp
   LiveSeries.h LiveSeries.cpp

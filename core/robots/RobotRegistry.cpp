@@ -1,9 +1,11 @@
 #include "robots/RobotRegistry.h"
 
 #include "io/FileIo.h"
+#include "io/FiveBarScenario.h"
 #include "io/HexapodScenario.h"
 #include "io/PlanningScenario.h"
 #include "io/Scenario.h"
+#include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
@@ -22,6 +24,8 @@ const std::vector<RegisteredRobot>& registeredRobots()
          seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanningCase(n)); }},
         {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
          hexapodCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadHexapodCase(n)); }},
+        {FiveBarCase::kKind, "variplan-five-bar", [] { return std::make_unique<FiveBarCase>(); },
+         fiveBarCaseNames, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); }},
     };
     return robots;
 }

@@ -1,15 +1,11 @@
 #include "robots/PlanarPkmWorkbench.h"
 
-#include "PassageTableModel.h"
+#include "PassageEditor.h"
 #include "PkmCanvas.h"
 #include "PlotBoard.h"
 #include "robots/PlanarPkmFields.h"
 
-#include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
-#include <QTableView>
-#include <QToolButton>
 #include <QVBoxLayout>
 #include <qcustomplot.h>
 
@@ -34,7 +30,6 @@ PlanarPkmWorkbench::PlanarPkmWorkbench(ProjectDocument& document, QObject* paren
 PlanarPkmWorkbench::~PlanarPkmWorkbench()
 {
     kit_.silence();
-    passageModel_->blockSignals(true);
 }
 
 std::string PlanarPkmWorkbench::kind() const { return PlanarPkmCase::kKind; }
@@ -75,63 +70,8 @@ QWidget* PlanarPkmWorkbench::buildPlanningEditors()
                    {tr("integrated: δ h_k ϖ in the time integral (eq. 83-84)"), tr("per sample: δ ϖ at each sample")},
                    [](const Project& p) { return pkmCase(p).settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
                    [](Project& p, int i) { pkmCase(p).settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
-    layout->addWidget(buildPassageEditor());
-    return box;
-}
-
-QWidget* PlanarPkmWorkbench::buildPassageEditor()
-{
-    QWidget* box = nullptr;
-    QBoxLayout* layout = editorBox(box);
-    passageModel_ = new widgets::PassageTableModel(this);
-    passageTable_ = new QTableView;
-    passageTable_->setObjectName("passageTable");
-    passageTable_->setModel(passageModel_);
-    passageTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    passageTable_->setMinimumHeight(110);
-    using Column = widgets::PassageTableModel::Column;
-    connect(passageModel_, &widgets::PassageTableModel::passageEdited, this, [this](int row, int column, double si) {
-        doc_.edit(tr("Edit passage %1").arg(row + 1), [=](Project& p) {
-            PassagePoint& pp = pkmCase(p).settings.passages[static_cast<std::size_t>(row)];
-            switch (column) {
-            case Column::X: pp.position[0] = si; break;
-            case Column::Y: pp.position[1] = si; break;
-            case Column::Tolerance: pp.tolerance = si; break;
-            case Column::Sample: pp.sample = static_cast<int>(si); break;
-            }
-        });
-    });
-    auto* buttons = new QHBoxLayout;
-    auto* add = new QToolButton;
-    add->setText(tr("Add passage"));
-    add->setObjectName("addPassage");
-    auto* remove = new QToolButton;
-    remove->setText(tr("Remove passage"));
-    remove->setObjectName("removePassage");
-    connect(add, &QToolButton::clicked, this, [this] {
-        // Halfway between the last point passed and the target, 1 mm tolerance: drag it on the canvas.
-        doc_.edit(tr("Add passage"), [](Project& p) {
-            TimeEnergySettings& s = pkmCase(p).settings;
-            const Eigen::VectorXd from = s.passages.empty() ? s.start : s.passages.back().position;
-            s.passages.push_back({0.5 * (from + s.target), 1e-3, -1});
-        });
-    });
-    connect(remove, &QToolButton::clicked, this, [this] {
-        const auto& passages = pkmCase(doc_.project()).settings.passages;
-        if (passages.empty()) return;
-        const QModelIndex current = passageTable_->currentIndex();
-        const int row = current.isValid() ? current.row() : static_cast<int>(passages.size()) - 1;
-        doc_.edit(tr("Remove passage %1").arg(row + 1), [row](Project& p) {
-            auto& list = pkmCase(p).settings.passages;
-            if (row >= 0 && row < static_cast<int>(list.size())) list.erase(list.begin() + row);
-        });
-    });
-    buttons->addWidget(add);
-    buttons->addWidget(remove);
-    buttons->addStretch();
-    layout->addWidget(new QLabel(tr("Passage points (positions and tolerances in mm; drag them on the canvas)")));
-    layout->addWidget(passageTable_);
-    layout->addLayout(buttons);
+    passages_ = new PassageEditor(doc_, [](Project& p) -> TimeEnergySettings& { return pkmCase(p).settings; }, this);
+    layout->addWidget(passages_->widget());
     return box;
 }
 
@@ -141,7 +81,7 @@ void PlanarPkmWorkbench::show(const Project& p)
 {
     kit_.show(p);
     const PlanarPkmCase& c = pkmCase(p);
-    passageModel_->setPassages(c.settings.passages);
+    passages_->show(c.settings.passages);
     ValidationReport r;
     c.pkm.collectIssues(r);
     if (r.ok()) canvas_->setPkm(c.pkm, c.settings.type1Margin, c.settings.type2Margin, c.settings.type2Condition);
@@ -153,10 +93,7 @@ void PlanarPkmWorkbench::show(const Project& p)
 void PlanarPkmWorkbench::showIssues(const ValidationReport& r)
 {
     kit_.showIssues(r);
-    QMap<QString, QString> passages = issuesUnder(r, "pkm.planning.");  // the table's cells: "passages[0].tolerance"
-    for (auto it = passages.begin(); it != passages.end();)
-        it = it.key().startsWith("passages") ? std::next(it) : passages.erase(it);
-    passageModel_->setIssues(passages);
+    passages_->showIssues(issuesUnder(r, "pkm.planning."));
 }
 
 void PlanarPkmWorkbench::drawPlan(const PlanRun* run, const Project&)

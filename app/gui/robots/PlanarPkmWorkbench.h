@@ -8,12 +8,11 @@
 
 namespace variplan::widgets {
 class PkmCanvas;
-class PassageTableModel;
 }
 
-class QTableView;
-
 namespace variplan::gui {
+
+class PassageEditor;
 
 class PlanarPkmWorkbench : public RobotWorkbench {
     Q_OBJECT
@@ -42,13 +41,11 @@ public:
 private:
     QWidget* buildRobotEditors();
     QWidget* buildPlanningEditors();
-    QWidget* buildPassageEditor();
 
     EditorKit kit_;
     widgets::PkmCanvas* canvas_ = nullptr;
     std::vector<EditorSection> sections_;
-    widgets::PassageTableModel* passageModel_ = nullptr;
-    QTableView* passageTable_ = nullptr;
+    PassageEditor* passages_ = nullptr;
 };
 
 }  // namespace variplan::gui

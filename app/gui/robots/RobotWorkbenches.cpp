@@ -1,4 +1,5 @@
 // The window's robots: one line per registered robot (robots/RobotRegistry.cpp lists the core's).
+#include "robots/FiveBarWorkbench.h"
 #include "robots/GoughStewartWorkbench.h"
 #include "robots/PlanarPkmWorkbench.h"
 #include "robots/RobotRegistry.h"
@@ -14,6 +15,7 @@ std::vector<std::unique_ptr<RobotWorkbench>> makeRobotWorkbenches(ProjectDocumen
     all.push_back(std::make_unique<SerialArmWorkbench>(document));
     all.push_back(std::make_unique<PlanarPkmWorkbench>(document));
     all.push_back(std::make_unique<GoughStewartWorkbench>(document));
+    all.push_back(std::make_unique<FiveBarWorkbench>(document));
     // In the registry's order, one each: the robot chooser lists them so.
     const auto& registered = registeredRobots();
     if (all.size() != registered.size()) throw std::logic_error("a registered robot has no workbench (robots/RobotWorkbenches.cpp)");

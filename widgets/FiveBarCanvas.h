@@ -1,0 +1,61 @@
+#pragma once
+// The planar five-bar's canvas: the two actuated joints on the base, both legs (proximal and distal
+// links) at the pose shown, the end effector's box with the type-1 (a leg's links aligned) and
+// type-2 (the distal links aligned) regions shaded up to twice their margins, the points a task
+// passes (start, target, passages: dragged to edit) and the planned path.
+
+#include "CanvasView.h"
+#include "model/FiveBar.h"
+
+#include <QImage>
+#include <QVector>
+
+namespace variplan::widgets {
+
+class FiveBarCanvas : public CanvasView {
+    Q_OBJECT
+public:
+    enum class Handle { Start, Target, Passage };
+    explicit FiveBarCanvas(QWidget* parent = nullptr);
+
+    /// The mechanism and the sines below which a region counts as near a singularity.
+    void setFiveBar(const FiveBar& bar, double type1Margin, double type2Margin);
+    void setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages);
+    void setPlannedPath(const QVector<QPointF>& samples);
+    /// End-effector position at which to draw the mechanism (NaN: at the start).
+    void setPose(QPointF ee);
+    void setStale(bool stale);
+    /// Shows the base, the legs' reach over the box and the box whole.
+    void fitAll();
+    QPointF pose() const { return pose_; }
+    QPointF start() const { return start_; }
+    /// Fraction of the box shaded as type-1 / type-2 region (below the margin itself).
+    double shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
+
+signals:
+    /// A handle moved (index: the passage's); `dragging` until the release.
+    void pointEdited(variplan::widgets::FiveBarCanvas::Handle handle, int index, QPointF position, bool dragging);
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+    void resizeEvent(QResizeEvent*) override { fitAll(); }
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+    void rebuildRegions();
+    QPointF clampToBox(QPointF world) const;
+
+    FiveBar bar_;
+    double margin1_ = 0.1, margin2_ = 0.1;
+    QImage regions_;
+    QRectF regionsWorld_;
+    double fraction_[2] = {0.0, 0.0};
+    QPointF start_, target_, pose_{qQNaN(), qQNaN()};
+    QVector<QPointF> passages_, planned_;
+    bool stale_ = false;
+    int dragHandle_ = -1, dragIndex_ = 0;
+};
+
+}  // namespace variplan::widgets
