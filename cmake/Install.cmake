@@ -24,7 +24,7 @@ if(VARIPLAN_SANITIZE OR VARIPLAN_BUILD_FUZZERS)
   set(VARIPLAN_RUN_PROGRAMS_AT_BUILD OFF)
 endif()
 set(exported_cases)
-foreach(name seed001-line seed001-passage seed001-hexapod)
+foreach(name seed001-line seed001-passage seed001-hexapod five-bar-pick)
   set(file ${CMAKE_BINARY_DIR}/scenarios/${name}.json)
   add_custom_command(OUTPUT ${file}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/scenarios

@@ -429,6 +429,31 @@ private slots:
         if (code == 2) QVERIFY2(r.err.startsWith("variplan-cli:"), qPrintable(r.err));
     }
 
+    void theFiveBarIsListedExportedAndPlannedFromItsFile()
+    {
+        // The fourth robot through the CLI alone: listed, exported as an editable file, planned from
+        // it with either solver (they agree), its torques and margins in the CSV; a name that is no
+        // built-in is refused by name.
+        QTemporaryDir dir;
+        QVERIFY(cli({"scenarios"}).out.contains("five-bar-pick  (the planar five-bar: variplan-cli plan)"));
+        QVERIFY(cli({"plan", "--help"}).out.contains("the planar five-bar: five-bar-pick, or a variplan-five-bar file"));
+        const QString file = dir.filePath("five-bar.json");
+        QCOMPARE(cli({"export-scenario", "five-bar-pick", file}).code, 0);
+        const Run al = cli({"plan", file, "--intervals", "12", "--out", dir.filePath("al.csv")});
+        const Run ipopt = cli({"plan", file, "--intervals", "12", "--solver", "ipopt", "--out", dir.filePath("ipopt.csv")});
+        QVERIFY2(al.code == 0 && al.out.contains("al: optimal") && al.out.contains("planar five-bar, working mode +-"), qPrintable(al.err + al.out));
+        QVERIFY2(ipopt.code == 0 && ipopt.out.contains("ipopt: optimal") && ipopt.out.contains("peak torque"), qPrintable(ipopt.err + ipopt.out));
+        auto objective = [](const Run& r) { return r.out.split('\n').filter("objective").value(0).section(' ', -1).toDouble(); };
+        QVERIFY(std::abs(objective(al) - objective(ipopt)) < 1e-4 * objective(ipopt));
+        QFile f(dir.filePath("al.csv"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        QCOMPARE(lines[0], QByteArray("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,theta1,theta2,type1_1,type1_2,type2"));
+        QCOMPARE(lines.size(), 13 + 2);
+        const Run bad = cli({"export-scenario", "five-bar-nope", dir.filePath("x.json")});
+        QVERIFY2(bad.code == 2 && bad.err.contains("'five-bar-nope' is not a built-in"), qPrintable(bad.err));
+    }
+
     void planTheHexapodAndCheckItsKinematicsFromTheShell()
     {
         // seed001-hexapod plans (Ipopt, a short N), its CSV carries the six legs and forces, the saved

@@ -5,12 +5,15 @@
 #include "HexapodCanvas.h"
 #include "PkmCanvas.h"
 #include "ArmCanvas.h"
+#include "FiveBarCanvas.h"
+#include "FieldForm.h"
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "io/FileIo.h"
 #include "model/GoughStewart.h"
 #include "run/ProjectRuns.h"
+#include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
@@ -18,6 +21,7 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLabel>
 #include <QDockWidget>
 #include <QSpinBox>
 #include <QLineEdit>
@@ -276,6 +280,88 @@ private slots:
         QApplication::sendEvent(w.findChild<widgets::HexapodCanvas*>(), &move);
         QTest::mouseRelease(w.findChild<widgets::HexapodCanvas*>(), Qt::LeftButton, {}, c + QPoint(40, 0));
         QVERIFY(std::abs(w.findChild<widgets::HexapodCanvas*>()->azimuth() - before - 0.4) < 1e-9);
+        w.document().markSaved();
+    }
+
+    void theFiveBarIsChosenEditedDraggedPlannedAndExportsWhatTheCliWrites()
+    {
+        // The fourth robot through the window alone: chosen in the robot chooser, its canvas and
+        // editors shown, a field edited, a passage dragged on the canvas (one undo step), planned
+        // with the AL and Ipopt, its margins plotted, and its plan CSV the CLI's, byte for byte.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* chooser = w.findChild<QComboBox*>("robotKind");
+        const int index = chooser->findText("Planar five-bar", Qt::MatchStartsWith);
+        QVERIFY(index >= 0);
+        chooser->setCurrentIndex(index);
+        emit chooser->activated(index);
+        QVERIFY(w.document().project().isActive<FiveBarCase>());
+        auto* canvas = w.findChild<widgets::FiveBarCanvas*>();
+        QVERIFY(canvas && canvas->isVisible() && w.canvas() == canvas);
+        QVERIFY(w.findChild<QComboBox*>("fiveBarWorkingMode")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
+        QVERIFY(canvas->shadedFraction(1) == 0.0 && canvas->shadedFraction(2) == 0.0);  // the built-in box is clear of both
+        // A wider type-2 margin shades the part of the box it forbids; undone, the box is clear again.
+        auto* type2 = w.form("fiveBarPlanning")->editor("five_bar.planning.type2_margin");
+        type2->setFocus();
+        type2->selectAll();
+        QTest::keyClicks(type2, "0.3");
+        QTest::keyClick(type2, Qt::Key_Return);
+        QVERIFY2(canvas->shadedFraction(2) > 0.01, qPrintable(QString::number(canvas->shadedFraction(2))));
+        w.action("undo")->trigger();
+        QCOMPARE(canvas->shadedFraction(2), 0.0);
+        // The end-effector mass, typed in kg.
+        auto* mass = w.form("fiveBarRobot")->editor("five_bar.robot.end_effector_mass");
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "0.8");
+        QTest::keyClick(mass, Qt::Key_Return);
+        QCOMPARE(w.document().project().robotCase<FiveBarCase>().bar.endEffectorMass, 0.8);
+        // A length that leaves the task out of reach is marked and blocks planning.
+        auto* distal = w.form("fiveBarRobot")->editor("five_bar.robot.distal_length");
+        distal->setFocus();
+        distal->selectAll();
+        QTest::keyClicks(distal, "90");
+        QTest::keyClick(distal, Qt::Key_Return);
+        QVERIFY(!w.action("planAl")->isEnabled());
+        QVERIFY2(w.findChild<QLabel*>("validationStatus")->text().contains("reach"), qPrintable(w.findChild<QLabel*>("validationStatus")->text()));
+        w.action("undo")->trigger();
+        QVERIFY(w.action("planAl")->isEnabled());
+        // The passage dragged 20 mm down on the canvas: one undo step.
+        const int steps = w.document().undoStack()->index();
+        const QPointF from = canvas->toScreen({0.0, 0.28}), to = canvas->toScreen({0.0, 0.26});
+        QTest::mousePress(canvas, Qt::LeftButton, {}, from.toPoint());
+        for (int k = 1; k <= 5; ++k) {
+            const QPointF at = from + (to - from) * k / 5.0;
+            QMouseEvent move(QEvent::MouseMove, at, canvas->mapToGlobal(at), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(canvas, &move);
+        }
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, to.toPoint());
+        QCOMPARE(w.document().undoStack()->index(), steps + 1);
+        QVERIFY(std::abs(w.document().project().robotCase<FiveBarCase>().settings.passages[0].position[1] - 0.26) < 2e-3);
+        QVERIFY(runAndWait(w, "compare"));
+        const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian), ipopt = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(al && ipopt && al->succeeded() && ipopt->succeeded() && al->robot == FiveBarCase::kKind);
+        QVERIFY(std::abs(al->result.objective - ipopt->result.objective) < 1e-4 * ipopt->result.objective);
+        // Its plots: torques labelled as joint torques, its margins above their bounds.
+        QVERIFY(w.plots().panel("Torques")->plot()->yAxis->label().contains("joint torque"));
+        auto* margins = w.plots().panel("Manipulability");
+        QCOMPARE(margins->pointCount(0), static_cast<int>(ipopt->samples.size()));
+        for (int k = 0; k < margins->pointCount(2); ++k) QVERIFY(margins->value(2, k) >= 0.1 - 1e-6);
+        w.showAt(10);
+        QCOMPARE(canvas->pose(), QPointF(w.shownRun()->samples[10].p[0], w.shownRun()->samples[10].p[1]));  // the AL's, as the canvas shows
+        const QString project = dir.filePath("five-bar.json"), plan = dir.filePath("gui-plan.csv");
+        d.nextFile = project;
+        w.action("saveAs")->trigger();
+        QVERIFY(w.exportPlanCsv(plan));
+        QProcess cli;
+        cli.start(VARIPLAN_CLI, {"plan", project, "--out", dir.filePath("cli-plan.csv")});  // the AL, as the window shows
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        QVERIFY(readFileText(plan.toStdString()).rfind("k,t,h,x,y", 0) == 0);
         w.document().markSaved();
     }
 

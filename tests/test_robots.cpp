@@ -185,11 +185,22 @@ private slots:
         // A robot is named by its case class, its kind string or its kKind: only its own files (its
         // model, dynamics, planning robot, file format and case in core; its workbench and fields in
         // the window), the two registries and the tests may.
-        static const QRegularExpression naming(R"re(\b(SerialArmCase|PlanarPkmCase|GoughStewartCase|FiveBarCase)\b|"(serial-arm|planar-pkm|gough-stewart|five-bar)")re");
+        // The names come from the registry (kinds) and from core/robots (the RobotCase classes), so a
+        // new robot is watched without editing this test.
+        const QDir root(VARIPLAN_SOURCE_DIR);
+        QStringList classes, kindNames;
+        for (const QString& header : QDir(root.filePath("core/robots")).entryList({"*.h"})) {
+            QFile f(root.filePath("core/robots/" + header));
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            static const QRegularExpression robotClass(R"re(class (\w+) final : public RobotCase\b)re");
+            for (auto m = robotClass.globalMatch(QString::fromUtf8(f.readAll())); m.hasNext();) classes << m.next().captured(1);
+        }
+        for (const QString& kind : kinds()) kindNames << QRegularExpression::escape(kind);
+        QCOMPARE(classes.size(), kindNames.size());
+        const QRegularExpression naming(QString(R"re(\b(%1)\b|"(%2)")re").arg(classes.join('|'), kindNames.join('|')));
         const std::set<QString> robotsOwn{"core/io/Scenario.cpp", "core/io/PlanningScenario.cpp", "core/io/HexapodScenario.cpp",
                                           "core/io/Scenario.h", "core/io/PlanningScenario.h", "core/io/HexapodScenario.h",
                                           "core/io/FiveBarScenario.cpp", "core/io/FiveBarScenario.h"};
-        const QDir root(VARIPLAN_SOURCE_DIR);
         std::set<QString> naming_files;
         for (const char* folder : {"core", "app", "widgets", "bench", "examples"}) {
             QDirIterator it(root.filePath(folder), {"*.h", "*.cpp"}, QDir::Files, QDirIterator::Subdirectories);

@@ -6,9 +6,8 @@
 #include "cli/ReproduceCommand.h"
 #include "cli/SolveCommand.h"
 #include "cli/StudyCommand.h"
-#include "io/HexapodScenario.h"
-#include "io/PlanningScenario.h"
 #include "io/Scenario.h"
+#include "robots/RobotRegistry.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -25,7 +24,7 @@ const char* kUsage =
     "\n"
     "Commands:\n"
     "  solve SCENARIO        IK along a scenario's path; writes a joints CSV and prints a summary\n"
-    "  plan SCENARIO         seed 001 minimum time-energy planning (seed001-line, seed001-passage, seed001-hexapod)\n"
+    "  plan SCENARIO         minimum time-energy planning of any robot (seed 001's method; see scenarios)\n"
     "  kinematics ik|fk ...  the Gough-Stewart platform's leg lengths of a pose, or the pose of leg lengths\n"
     "  study PARAM SCENARIO  parameter study of the planning (iota, ee-mass, ...) as parallel jobs\n"
     "  reproduce TABLE       seed 000's table1, table2 or table3, or seed001-table2, beside ours\n"
@@ -55,9 +54,12 @@ int runCommandLine(const QStringList& args)
     if (command == "kinematics") return runKinematics(args);
     if (command == "reproduce") return runReproduce(args);
     if (command == "scenarios") {
-        for (const auto& n : builtinScenarioNames()) std::cout << n << "  (IK: variplan-cli solve; arm planning along its IK path: variplan-cli plan)\n";
-        for (const auto& n : seed001CaseNames()) std::cout << n << "  (planning: variplan-cli plan)\n";
-        for (const auto& n : hexapodCaseNames()) std::cout << n << "  (6-DOF Gough-Stewart planning: variplan-cli plan; kinematics: variplan-cli kinematics)\n";
+        // Each robot's, with what runs on it (a robot planned along an IK path: solve too).
+        for (const RegisteredRobot& r : registeredRobots()) {
+            const auto robot = r.makeDefault();
+            for (const auto& n : r.builtInNames())
+                std::cout << n << "  (" << robot->title() << ": variplan-cli plan" << (robot->ikScenario() ? ", solve" : "") << ")\n";
+        }
         // An installed VariPlan ships every built-in as an editable file beside the programs' prefix.
         const QDir installed(QCoreApplication::applicationDirPath() + "/../share/variplan/scenarios");
         if (installed.exists()) std::cout << "editable copies: " << QDir::cleanPath(installed.absolutePath()).toStdString() << "\n";
@@ -66,14 +68,9 @@ int runCommandLine(const QStringList& args)
     if (command == "export-scenario") {
         if (args.size() != 4) throw CliError("export-scenario: expected NAME FILE");
         const std::string name = args[2].toStdString();
-        const auto planning = seed001CaseNames();
-        const auto hexapods = hexapodCaseNames();
-        if (std::find(hexapods.begin(), hexapods.end(), name) != hexapods.end())
-            saveHexapodCaseFile(hexapodCase(name), args[3].toStdString());
-        else if (std::find(planning.begin(), planning.end(), name) != planning.end())
-            savePlanningCaseFile(seed001Case(name), args[3].toStdString());
-        else
-            saveScenarioFile(loadScenario(name), args[3].toStdString());
+        const RegisteredRobot* robot = robotWithBuiltIn(name);
+        if (!robot) throw CliError("export-scenario: '" + name + "' is not a built-in (variplan-cli scenarios lists them)");
+        robot->saveFile(*robot->load(name), args[3].toStdString());
         return 0;
     }
     throw CliError("unknown command '" + command.toStdString() + "'\n" + kUsage);

@@ -72,14 +72,13 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QString::fromStdString(std::string(
-        "Minimum time-energy trajectory (seed 001): of the planar PKM in Cartesian space, or of a serial arm in\n"
-        "joint space along the IK path of its scenario (start, target and --passages configurations from the IK).\n"
-        "SCENARIO: a variplan-project file (its robot, settings and planner; flags override them);\n"
-        "seed001-line, seed001-passage or a planning scenario file (PKM); seed001-hexapod or a hexapod scenario\n"
-        "file (the 6-DOF Gough-Stewart platform in pose coordinates; its AL takes ~50 s at N = 30 today,\n"
-        "--solver ipopt ~4 s); seed000-circle, seed000-square,\n"
-        "seed000-lozenge or an arm scenario file (serial arm). All: variplan-cli export-scenario.\n"
-        "Cost: sum h (tau^T U tau + iota + delta varpi) + integral of v^T Q v dt (PKM and hexapod: varpi, the singularity cost)." ) + "\n" + kExitStatusHelp));
+        "Minimum time-energy trajectory (seed 001): of a parallel machine (the planar PKM, the Gough-Stewart\n"
+        "platform, the planar five-bar) in its own coordinates, or of a serial arm in joint space along the IK path\n"
+        "of its scenario (start, target and --passages configurations from the IK), or timed along that path.\n"
+        "SCENARIO: a variplan-project file (its robot, settings and planner; flags override them), or one robot's\n"
+        "built-in or file (all: variplan-cli export-scenario):\n") + robotScenarioHelp() +
+        "Cost: sum h (tau^T U tau + iota + delta varpi) + integral of v^T Q v dt (varpi: a parallel machine's singularity cost).\n" +
+        kExitStatusHelp));
     p.addHelpOption();
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
@@ -99,7 +98,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     p.addOptions(robotFlagOptions(kPlanFlags));
     if (parseOrShowHelp(p, arguments)) return std::nullopt;
     const QStringList pos = p.positionalArguments();
-    if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (seed001-line, seed001-passage, seed001-hexapod or a file)");
+    if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (a built-in of variplan-cli scenarios, or a file)");
     const std::string name = pos[1].toStdString();
     // A project file, an arm scenario or a planning scenario: all become one project (a project
     // file brings its planner choice; the others plan with the AL unless --solver says otherwise).

@@ -52,6 +52,18 @@ std::string joined(const std::vector<std::string>& titles)
 }
 }  // namespace
 
+std::string robotScenarioHelp()
+{
+    std::string out;
+    for (const RegisteredRobot& r : registeredRobots()) {
+        const std::vector<std::string> names = r.builtInNames();
+        std::string list;
+        for (std::size_t i = 0; i < names.size(); ++i) list += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+        out += "  " + r.makeDefault()->title() + ": " + list + (names.empty() ? "a " : ", or a ") + r.fileFormat + " file\n";
+    }
+    return out;
+}
+
 QList<QCommandLineOption> robotFlagOptions(std::initializer_list<const char*> commandFlags)
 {
     QList<QCommandLineOption> out;

@@ -26,9 +26,9 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     QCommandLineParser p;
     p.setApplicationDescription(
         "Parameter study of a planning problem as parallel jobs (one solve per value; identical results for any\n"
-        "thread count). PARAMETER: iota (the time-energy Pareto front), ee-mass (the arm: its payload), leg-mass,\n"
-        "slider-mass (the planar PKM), torque-limit (the arm). SCENARIO: a built-in planning scenario\n"
-        "(seed001-line, seed001-passage, seed001-hexapod, seed000-circle, ...) or a project or scenario file.");
+        "thread count). PARAMETER: iota (the time-energy Pareto front), ee-mass (the arm: its payload; the others:\n"
+        "the end effector or platform), leg-mass, slider-mass (the planar PKM), torque-limit (the arm). SCENARIO: a\n"
+        "project or scenario file, or a robot's built-in (variplan-cli scenarios lists them).");
     p.addHelpOption();
     p.addPositionalArgument("study", "The command.");
     p.addPositionalArgument("PARAMETER", "iota, ee-mass, leg-mass, slider-mass or torque-limit.");

@@ -7,6 +7,7 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 
 namespace variplan {
 
@@ -181,6 +182,15 @@ FiveBarPlanningCase loadFiveBarCase(const std::string& nameOrFile)
         throw ScenarioError(e.what());
     } catch (const std::exception& e) {
         throw ScenarioError(nameOrFile + ": " + e.what());
+    }
+}
+
+void saveFiveBarCaseFile(const FiveBarPlanningCase& c, const std::string& fileName)
+{
+    try {
+        writeFileAtomically(fileName, QJsonDocument(fiveBarCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
+    } catch (const FileFormatError& e) {
+        throw ScenarioError(e.what());
     }
 }
 

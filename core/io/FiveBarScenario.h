@@ -29,5 +29,7 @@ FiveBarPlanningCase fiveBarCaseFromJson(const QJsonObject& json, bool validateVa
 QJsonObject fiveBarCaseToJson(const FiveBarPlanningCase& c);
 /// A built-in name (five-bar-pick) or a file. Throws ScenarioError (io/Scenario.h).
 FiveBarPlanningCase loadFiveBarCase(const std::string& nameOrFile);
+/// Atomic save (QSaveFile). Throws ScenarioError.
+void saveFiveBarCaseFile(const FiveBarPlanningCase& c, const std::string& fileName);
 
 }  // namespace variplan

@@ -38,7 +38,7 @@ struct FiveBar {
     /// Assembly mode: the sign of e_1 x e_2 the motion keeps (it changes only through a type-2 singularity).
     int assembly = +1;
     Eigen::Vector2d torqueMin{-4.0, -4.0}, torqueMax{4.0, 4.0};  ///< N m
-    double xMin = -0.15, xMax = 0.15, yMin = 0.14, yMax = 0.34;  ///< the box P stays in, m
+    double xMin = -0.15, xMax = 0.15, yMin = 0.15, yMax = 0.34;  ///< the box P stays in (clear of both singularities by 0.1), m
 
     /// Every problem at once, keyed "proximal_length", "working_mode", "workspace.x_min", ...
     void collectIssues(ValidationReport& report) const;

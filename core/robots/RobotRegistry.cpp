@@ -19,13 +19,17 @@ const std::vector<RegisteredRobot>& registeredRobots()
 {
     static const std::vector<RegisteredRobot> robots{
         {SerialArmCase::kKind, "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
-         builtinScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadScenario(n)); }},
+         builtinScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadScenario(n)); },
+         [](const RobotCase& c, const std::string& f) { saveScenarioFile(static_cast<const SerialArmCase&>(c).scenario, f); }},
         {PlanarPkmCase::kKind, "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
-         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanningCase(n)); }},
+         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanningCase(n)); },
+         [](const RobotCase& c, const std::string& f) { savePlanningCaseFile(static_cast<const PlanarPkmCase&>(c), f); }},
         {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
-         hexapodCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadHexapodCase(n)); }},
+         hexapodCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadHexapodCase(n)); },
+         [](const RobotCase& c, const std::string& f) { saveHexapodCaseFile(static_cast<const GoughStewartCase&>(c), f); }},
         {FiveBarCase::kKind, "variplan-five-bar", [] { return std::make_unique<FiveBarCase>(); },
-         fiveBarCaseNames, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); }},
+         fiveBarCaseNames, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); },
+         [](const RobotCase& c, const std::string& f) { saveFiveBarCaseFile(static_cast<const FiveBarCase&>(c), f); }},
     };
     return robots;
 }
@@ -34,6 +38,14 @@ const RegisteredRobot* findRobot(const std::string& kind)
 {
     for (const RegisteredRobot& r : registeredRobots())
         if (r.kind == kind) return &r;
+    return nullptr;
+}
+
+const RegisteredRobot* robotWithBuiltIn(const std::string& name)
+{
+    for (const RegisteredRobot& r : registeredRobots())
+        for (const std::string& n : r.builtInNames())
+            if (n == name) return &r;
     return nullptr;
 }
 

@@ -19,6 +19,8 @@ struct RegisteredRobot {
     std::function<std::vector<std::string>()> builtInNames;      ///< "seed000-circle", ...
     /// One of its built-ins or a file of its format; throws ScenarioError naming the file and field.
     std::function<std::unique_ptr<RobotCase>(const std::string& nameOrFile)> load;
+    /// Writes a case of it as a file of its format (export-scenario); throws ScenarioError.
+    std::function<void(const RobotCase& robotCase, const std::string& fileName)> saveFile;
 };
 
 const std::vector<RegisteredRobot>& registeredRobots();
@@ -31,5 +33,8 @@ std::string robotKindList();
 /// business). Throws ScenarioError: no such file or built-in (listing them), an unreadable file, a
 /// format of no robot, or the robot's own field errors.
 std::unique_ptr<RobotCase> loadRobotCase(const std::string& nameOrFile);
+
+/// The robot one of whose built-ins is `name`; null when none.
+const RegisteredRobot* robotWithBuiltIn(const std::string& name);
 
 }  // namespace variplan

@@ -20,7 +20,7 @@ grep -q "every point converged" "$work/solve.txt" || fail "installed variplan-cl
 grep -q "optimal" "$work/plan.txt" || fail "installed variplan-cli plan of the installed seed001-line.json: $(cat "$work/plan.txt")"
 "$prefix/bin/variplan-cli" scenarios | grep -qx "editable copies: $prefix/share/variplan/scenarios" \
   || fail "variplan-cli scenarios does not name the installed scenario folder"
-for f in seed000-square seed000-lozenge seed000-circle seed001-line seed001-passage seed001-hexapod; do
+for f in seed000-square seed000-lozenge seed000-circle seed001-line seed001-passage seed001-hexapod five-bar-pick; do
   [ -s "$prefix/share/variplan/scenarios/$f.json" ] || fail "scenario $f.json not installed"
 done
 [ -s "$prefix/share/man/man1/variplan-cli.1.gz" ] || fail "no man page for variplan-cli"
