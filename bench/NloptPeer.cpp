@@ -10,7 +10,7 @@ namespace {
 
 /// The decoupled problem as NLopt sees it: variables u, inequality rows d(u) <= 0 and equality rows.
 struct Peer {
-    const PkmTimeEnergyProblem& p;
+    const PlanarPkmTimeEnergyProblem& p;
     Eigen::VectorXd zl, zu, gl, gu;
     std::vector<int> eqRows;                  // rows with gl == gu (non-implicit)
     std::vector<std::pair<int, double>> ineq; // (row, sign): sign * (g - bound) <= 0; row < 0: state bound
@@ -18,7 +18,7 @@ struct Peer {
     std::vector<double> ineqBound;
     int evaluations = 0;
 
-    explicit Peer(const PkmTimeEnergyProblem& problem) : p(problem)
+    explicit Peer(const PlanarPkmTimeEnergyProblem& problem) : p(problem)
     {
         p.variableBounds(zl, zu);
         p.constraintBounds(gl, gu);
@@ -125,7 +125,7 @@ void inequalities(unsigned, double* result, unsigned n, const double* x, double*
 
 }  // namespace
 
-PlanResult solveWithNloptAuglag(const PkmTimeEnergyProblem& problem, double tolerance, int maxEvaluations)
+PlanResult solveWithNloptAuglag(const PlanarPkmTimeEnergyProblem& problem, double tolerance, int maxEvaluations)
 {
     const auto t0 = std::chrono::steady_clock::now();
     Peer peer(problem);

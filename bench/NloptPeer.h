@@ -8,6 +8,6 @@
 
 namespace variplan::bench {
 
-PlanResult solveWithNloptAuglag(const PkmTimeEnergyProblem& problem, double tolerance, int maxEvaluations);
+PlanResult solveWithNloptAuglag(const PlanarPkmTimeEnergyProblem& problem, double tolerance, int maxEvaluations);
 
 }  // namespace variplan::bench

@@ -141,7 +141,7 @@ int main(int argc, char** argv)
     if (runs(2)) {
         // 2. Replots while a run feeds data: the seed solver on 4 x 10^5 points (about 2 s).
         w.document().edit("bench", [](Project& p) {
-            p.active().ikScenario()->method = IkMethod::Seed;
+            p.active().ikScenario()->method = IkMethod::AdaptiveGain;
             p.active().ikScenario()->pathSpec.count = 400000;
         });
         waitForRuns(w);

@@ -20,13 +20,13 @@
 //   9. the stage kernels: microseconds per interval of one evaluation with derivatives, the Lagrangian
 //      Hessian callback, the DDP's full stage expansion and one stage's force derivatives, on the PKM
 //      (seed001-line) and the arm (`variplan-bench kernels`).
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "io/TextFormat.h"
 #include "planning/ArmPathTiming.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
-#include "planning/HexapodPlanningCase.h"
+#include "planning/GoughStewartPlanningCase.h"
 #include "planning/IpoptSolver.h"
 #include "planning/LagrangianModel.h"
 #include "planning/Seed001Scenarios.h"
@@ -116,15 +116,15 @@ double kdlNsPerPoint(const SerialArm& arm, const Path& path, double tolerance, d
 }
 #endif
 
-void solverCostPerPoint(const std::vector<Scenario>& scenarios)
+void solverCostPerPoint(const std::vector<ArmScenario>& scenarios)
 {
     std::printf("1. Cost per point, serial, warm start from the previous point (best of 5)\n");
     std::printf("%-16s %12s %10s %12s %10s %12s %10s %14s\n", "path", "seed ns", "worst m", "newton ns",
                 "worst m", "KDL LMA ns", "worst m", "KDL/newton");
-    for (const Scenario& s : scenarios) {
+    for (const ArmScenario& s : scenarios) {
         const Path path = s.buildPath();
         double ws = 0, wn = 0;
-        const double seed = nsPerPoint(s.arm, path, SeedSteepestDescent(s.seed), WarmStart::PreviousPoint, &ws);
+        const double seed = nsPerPoint(s.arm, path, AdaptiveGainDescent(s.seed), WarmStart::PreviousPoint, &ws);
         const double newton = nsPerPoint(s.arm, path, NewtonSolver(s.newton), WarmStart::PreviousPoint, &wn);
 #ifdef VARIPLAN_HAVE_KDL
         double wk = 0;
@@ -139,27 +139,27 @@ void solverCostPerPoint(const std::vector<Scenario>& scenarios)
     std::printf("\n");
 }
 
-void parallelEfficiency(const Scenario& base, int maxThreads)
+void parallelEfficiency(const ArmScenario& base, int maxThreads)
 {
     std::printf("2. Parallel efficiency T1/(p Tp), circle path, seed solver (defaults: every point from the\n"
                 "   initial configuration) and Newton (previous-point warm start, chunked: its anchor pass runs\n"
                 "   in the calling thread beside the p workers), best of 5 (3 for 10^5 points)\n");
-    TrajectorySolver solver;
-    for (IkMethod method : {IkMethod::Seed, IkMethod::Newton}) {
+    PathIkSolver solver;
+    for (IkMethod method : {IkMethod::AdaptiveGain, IkMethod::Newton}) {
         for (std::size_t n : {std::size_t(1000), std::size_t(100000)}) {
-            Scenario s = base;
+            ArmScenario s = base;
             s.method = method;
             s.pathSpec.count = n;
             const Path path = s.buildPath();
             const auto ik = s.makeSolver();
             const int repeats = n > 10000 ? 3 : 9;
             double t1 = 0.0;
-            TrajectoryOptions serial = s.resolvedTrajectory();
+            PathIkOptions serial = s.resolvedTrajectory();
             serial.serial = true;
             const double ts = bestSeconds(repeats, [&] { solver.solve(s.arm, path, *ik, serial); });
             std::printf("   %-6s N=%-7zu", toString(method).c_str(), n);
             for (int p = 1; p <= maxThreads; ++p) {
-                TrajectoryOptions t = s.resolvedTrajectory();
+                PathIkOptions t = s.resolvedTrajectory();
                 t.threads = p;
                 const double tp = bestSeconds(repeats, [&] { solver.solve(s.arm, path, *ik, t); });
                 if (p == 1) t1 = tp;
@@ -167,7 +167,7 @@ void parallelEfficiency(const Scenario& base, int maxThreads)
             }
             std::printf("   (T1 = %.3f ms, serial Ts = %.3f ms: Ts/(2 T2) = %.3f)\n", t1 * 1e3, ts * 1e3,
                         ts / (2.0 * bestSeconds(repeats, [&] {
-                            TrajectoryOptions t = s.resolvedTrajectory();
+                            PathIkOptions t = s.resolvedTrajectory();
                             t.threads = 2;
                             solver.solve(s.arm, path, *ik, t);
                         })));
@@ -176,21 +176,21 @@ void parallelEfficiency(const Scenario& base, int maxThreads)
     std::printf("\n");
 }
 
-void scaling(const Scenario& base)
+void scaling(const ArmScenario& base)
 {
     std::printf("3. Scaling, Newton solver on the circle, all cores, chunked scheme, result buffer reused\n");
     std::printf("%10s %14s %12s\n", "points", "ns per point", "vs 10^3");
-    TrajectorySolver solver;
+    PathIkSolver solver;
     double first = 0.0;
     for (std::size_t n : {std::size_t(1000), std::size_t(10000), std::size_t(100000), std::size_t(1000000)}) {
-        Scenario s = base;
+        ArmScenario s = base;
         s.method = IkMethod::Newton;
         s.pathSpec.count = n;
         const Path path = s.buildPath();
         const auto ik = s.makeSolver();
         // Results go into one reused buffer, as an interactive session re-solving a path does; the
         // first solve into fresh memory also pays the kernel's first-touch page faults.
-        TrajectoryResult result;
+        PathIkResult result;
         const double t = bestSeconds(n >= 1000000 ? 3 : 5, [&] { solver.solveInto(s.arm, path, *ik, s.resolvedTrajectory(), result); });
         const double ns = t * 1e9 / static_cast<double>(n);
         if (first == 0.0) first = ns;
@@ -251,9 +251,9 @@ void planning(const std::vector<int>& sizes, bool large)
     for (const char* scenario : {"seed001-line", "seed001-passage"}) {
         for (int n : sizes) {
             if (std::string(scenario) == "seed001-passage" && n != 30) continue;  // one passage row
-            PlanningCase c = seed001Case(scenario);
+            PlanarPkmPlanningCase c = seed001Case(scenario);
             c.settings.intervals = n;
-            const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+            const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
             const PlanResult ref = solveWithIpopt(problem);
             const char* tag = std::string(scenario) == "seed001-line" ? "" : " (passage)";
             std::printf("%s", tag);
@@ -274,10 +274,10 @@ void planning(const std::vector<int>& sizes, bool large)
         if (n < 300) continue;
         if (!header) std::printf(" (seed001-line, h_min = 0.5 ms: not the fixed-time regime)\n");
         header = true;
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = n;
         c.settings.hMin = 0.0005;
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
         const PlanResult ref = solveWithIpopt(problem);
         planningRow(n, "ipopt", ref, ref);
         planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
@@ -287,9 +287,9 @@ void planning(const std::vector<int>& sizes, bool large)
 }
 
 /// The IK solution along a seed 000 scenario's path: the joint path the arm's planning rows follow.
-TrajectoryResult ikAlong(const Scenario& s)
+PathIkResult ikAlong(const ArmScenario& s)
 {
-    TrajectorySolver trajectory;
+    PathIkSolver trajectory;
     return trajectory.solve(s.arm, s.buildPath(), *s.makeSolver(), s.resolvedTrajectory());
 }
 
@@ -300,8 +300,8 @@ void armPlanning(const std::vector<int>& sizes)
     std::printf("5. Planning, serial arm in joint space along seed000-circle's IK path (4 passage configurations):\n"
                 "   AL (DDP and L-BFGS inner loops) vs Ipopt on the same TimeEnergyProblem\n");
     planningHeader();
-    const Scenario s = loadScenario("seed000-circle");
-    const TrajectoryResult ik = ikAlong(s);
+    const ArmScenario s = loadArmScenario("seed000-circle");
+    const PathIkResult ik = ikAlong(s);
     for (int n : sizes) {
         ArmPlanningOptions o;
         o.intervals = n;
@@ -323,9 +323,9 @@ void pathTiming()
 {
     std::printf("9. Timing the arm along seed000-circle's IK path (1000 points), |tau| <= 100 N m:\n"
                 "   best of 5 wall times (the grid and TOPP-RA included in every solver's); ratio = Ipopt / this\n");
-    const Scenario s = loadScenario("seed000-circle");
+    const ArmScenario s = loadArmScenario("seed000-circle");
     const Path path = s.buildPath();
-    const TrajectoryResult ik = ikAlong(s);
+    const PathIkResult ik = ikAlong(s);
     std::printf("   %-13s %-13s %10s %8s %12s %10s %8s\n", "objective", "solver", "ms", "ratio", "T [s]", "objective", "iter.");
     for (const PathObjective objective : {PathObjective::TimeOptimal, PathObjective::TimeEnergy}) {
         PathTimingSettings settings;
@@ -375,7 +375,7 @@ void hexapodPlanning(const std::vector<int>& sizes)
 {
     using Inner = AugmentedLagrangianOptions::InnerSolver;
     std::printf("6. Planning, seed001-hexapod (6-DOF Gough-Stewart platform, one pose passage): AL (DDP inner loop) vs Ipopt\n");
-    const HexapodPlanningCase base = hexapodCase("seed001-hexapod");
+    const GoughStewartPlanningCase base = goughStewartCase("seed001-hexapod");
     {
         // What one stage costs: forces, their exact Jacobian (AD) and the weighted Hessian (nested AD).
         const auto robot = base.robot();
@@ -390,7 +390,7 @@ void hexapodPlanning(const std::vector<int>& sizes)
     }
     planningHeader();
     for (int n : sizes) {
-        HexapodPlanningCase c = base;
+        GoughStewartPlanningCase c = base;
         c.settings.intervals = n;
         const TimeEnergyProblem problem(c.robot(), c.settings);
         const PlanResult ref = solveWithIpopt(problem);
@@ -437,12 +437,12 @@ void kernels()
                 "   forces + Jacobian, + weighted Hessian (closed forms)\n");
     std::printf("%-34s %5s %9s %9s %9s %11s %12s %13s\n", "problem", "N", "merit", "eval", "hessian", "expansion", "tau+jac", "tau+jac+hess");
     for (int n : {30, 100}) {
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = n;
-        kernelRow("seed001-line (PKM, 2 dof)", PkmTimeEnergyProblem(c.pkm, c.settings));
+        kernelRow("seed001-line (PKM, 2 dof)", PlanarPkmTimeEnergyProblem(c.pkm, c.settings));
     }
-    const Scenario s = loadScenario("seed000-circle");
-    const TrajectoryResult ik = ikAlong(s);
+    const ArmScenario s = loadArmScenario("seed000-circle");
+    const PathIkResult ik = ikAlong(s);
     ArmPlanningOptions o;
     o.intervals = 100;
     const ArmPlanningCase arm = armPlanningAlongIkPath(s.arm, ik, o);
@@ -509,8 +509,8 @@ void ensembles(int members)
                 members, members - 1);
     std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
                 "budget", "gap % (min..max)", "inner");
-    const Scenario circle = loadScenario("seed000-circle");
-    const TrajectoryResult ik = ikAlong(circle);
+    const ArmScenario circle = loadArmScenario("seed000-circle");
+    const PathIkResult ik = ikAlong(circle);
     struct Row {
         const char* name;
         int n;
@@ -527,10 +527,10 @@ void ensembles(int members)
                 c.settings.weights.U *= scale;
                 return std::make_unique<TimeEnergyProblem>(c.robot, c.settings);
             }
-            PlanningCase c = seed001Case(row.name);
+            PlanarPkmPlanningCase c = seed001Case(row.name);
             c.settings.intervals = row.n;
             c.settings.weights.U *= scale;
-            return std::make_unique<PkmTimeEnergyProblem>(c.pkm, c.settings);
+            return std::make_unique<PlanarPkmTimeEnergyProblem>(c.pkm, c.settings);
         };
         double reference = 0.0;
         for (const char* solver : {"ipopt", "al-ddp", "al-ddp-c"}) {
@@ -595,7 +595,7 @@ int main(int argc, char** argv)
     }
     const bool ik = !args.contains("planning") && !hexapodOnly, plan = !args.contains("ik");
     if (ik) {
-        const std::vector<Scenario> scenarios = seed000Scenarios();
+        const std::vector<ArmScenario> scenarios = seed000Scenarios();
         solverCostPerPoint(scenarios);
         parallelEfficiency(scenarios[2], 2 * cores);
         scaling(scenarios[2]);

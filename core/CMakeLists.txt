@@ -5,7 +5,7 @@
 #   common <- model <- dynamics, path <- ik <- parallel <- planning <- io <- robots <- project <- run <- studies
 # Each layer sees its own headers and its dependencies' through a folder of links made here
 # (layers/<layer>/<folder> -> core/<folder>), never core/ itself, so an include of a layer above
-# ("io/Scenario.h" from planning/) fails to compile instead of creating a cycle.
+# ("io/ArmScenario.h" from planning/) fails to compile instead of creating a cycle.
 set(VARIPLAN_LAYER_INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/layers)
 
 # variplan_layer(<folder> DEPENDS <folders below> SOURCES <files>): the library variplan_<folder>.
@@ -42,8 +42,8 @@ variplan_layer(model DEPENDS common SOURCES
 )
 
 variplan_layer(dynamics DEPENDS model SOURCES
-    dynamics/PkmDynamics.h dynamics/PkmDynamics.cpp dynamics/PkmForceDerivatives.h
-    dynamics/PkmForceDerivatives.cpp dynamics/GoughStewartDynamics.h
+    dynamics/PlanarPkmDynamics.h dynamics/PlanarPkmDynamics.cpp dynamics/PlanarPkmForceDerivatives.h
+    dynamics/PlanarPkmForceDerivatives.cpp dynamics/GoughStewartDynamics.h
     dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp dynamics/SerialArmDynamics.h
     dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
     dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
@@ -56,20 +56,20 @@ variplan_layer(path DEPENDS model SOURCES
 )
 
 variplan_layer(ik DEPENDS dynamics common SOURCES
-    ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp ik/SeedSteepestDescent.h ik/SeedSteepestDescent.cpp
+    ik/IkResult.h ik/IkSolver.h ik/IkSolver.cpp ik/AdaptiveGainDescent.h ik/AdaptiveGainDescent.cpp
     ik/SecondaryCriterion.h ik/SecondaryCriterion.cpp ik/NewtonSolver.h ik/NewtonSolver.cpp
 )
 
 variplan_layer(parallel DEPENDS ik path SOURCES
-    parallel/ProgressBatch.h parallel/ThreadSanitizer.h parallel/TrajectoryResult.h
-    parallel/TrajectoryResult.cpp parallel/TrajectorySolver.h parallel/TrajectorySolver.cpp
+    parallel/ProgressBatch.h parallel/ThreadSanitizer.h parallel/PathIkResult.h
+    parallel/PathIkResult.cpp parallel/PathIkSolver.h parallel/PathIkSolver.cpp
     parallel/JobRunner.h parallel/JobRunner.cpp
 )
 
 variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/NlpProblem.h planning/NlpProblem.cpp planning/NonFiniteEvaluation.h
     planning/InjectedFault.h planning/InjectedFault.cpp planning/PlanningRobot.h
-    planning/NestedAutoDiff.h planning/PkmPlanningRobot.h planning/PkmPlanningRobot.cpp
+    planning/NestedAutoDiff.h planning/PlanarPkmPlanningRobot.h planning/PlanarPkmPlanningRobot.cpp
     planning/GoughStewartPlanningRobot.h planning/GoughStewartPlanningRobot.cpp
     planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
     planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp planning/ArmPlanningCase.h
@@ -82,7 +82,7 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/StagewiseNewton.cpp planning/Continuation.h planning/Continuation.cpp
     planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp planning/AugmentedLagrangian.h
     planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
-    planning/Seed001Scenarios.cpp planning/HexapodPlanningCase.h planning/HexapodPlanningCase.cpp
+    planning/Seed001Scenarios.cpp planning/GoughStewartPlanningCase.h planning/GoughStewartPlanningCase.cpp
     planning/FiveBarPlanningRobot.h planning/FiveBarPlanningRobot.cpp planning/FiveBarPlanningCase.h
     planning/FiveBarPlanningCase.cpp
 )
@@ -90,9 +90,9 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
 variplan_layer(io DEPENDS planning SOURCES
     io/CsvNumber.h io/CsvNumber.cpp io/TextFormat.h io/TextFormat.cpp io/ActuatorJson.h
     io/ActuatorJson.cpp io/FileIo.h io/FileIo.cpp io/PathCsv.h io/PathCsv.cpp io/JointCsv.h
-    io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/Scenario.h io/Scenario.cpp io/PlanCsv.h
-    io/PlanCsv.cpp io/PlanningScenario.h io/PlanningScenario.cpp io/HexapodScenario.h
-    io/HexapodScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
+    io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/ArmScenario.h io/ArmScenario.cpp io/PlanCsv.h
+    io/PlanCsv.cpp io/PlanarPkmScenario.h io/PlanarPkmScenario.cpp io/GoughStewartScenario.h
+    io/GoughStewartScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
     io/FiveBarScenario.cpp
 )
 
@@ -130,14 +130,14 @@ target_link_libraries(variplan_core INTERFACE variplan_studies)
 set_target_properties(variplan_core PROPERTIES EXPORT_NAME core)
 # The shipped scenarios, compiled into the io library itself (not an object library beside it), so a
 # program linking the installed libraries, by CMake or pkg-config, finds the built-in names too;
-# Scenario.cpp registers them (Q_INIT_RESOURCE) before the first look-up.
+# ArmScenario.cpp registers them (Q_INIT_RESOURCE) before the first look-up.
 qt_add_resources(VARIPLAN_SCENARIO_RESOURCES ${PROJECT_SOURCE_DIR}/resources/scenarios.qrc)
 target_sources(variplan_io PRIVATE ${VARIPLAN_SCENARIO_RESOURCES})
 
 # Under address,undefined every translation unit gets both (the NaN that made the hexapod with
 # friction unplannable came from this very arithmetic).
 set(VARIPLAN_HEAVY_NUMERIC_SOURCES
-    planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PkmPlanningRobot.cpp
+    planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PlanarPkmPlanningRobot.cpp
     planning/TimeEnergyProblem.cpp planning/NewtonPreconditioner.cpp model/GoughStewart.cpp
     dynamics/GoughStewartDynamics.cpp)
 # Under thread the same units are not instrumented either: they hold no shared state and take no

@@ -51,7 +51,7 @@ target_link_libraries(variplan_upward_include_probe PRIVATE variplan_planning)
 add_test(NAME layering_refuses_upward_include
          COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target variplan_upward_include_probe)
 set_tests_properties(layering_refuses_upward_include PROPERTIES
-                     PASS_REGULAR_EXPRESSION "io/Scenario.h: No such file or directory")
+                     PASS_REGULAR_EXPRESSION "io/ArmScenario.h: No such file or directory")
 
 # The fuzz targets (tests/fuzz) over their seeds and every crash the fuzzers found.
 add_subdirectory(fuzz)

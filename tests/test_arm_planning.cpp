@@ -5,7 +5,7 @@
 #include "dynamics/SerialArmDynamics.h"
 #include "ik/NewtonSolver.h"
 #include "model/Kinematics.h"
-#include "parallel/TrajectorySolver.h"
+#include "parallel/PathIkSolver.h"
 #include "path/PathShapes.h"
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
@@ -18,10 +18,10 @@
 using namespace variplan;
 
 namespace {
-TrajectoryResult circleIk(const SerialArm& arm, std::size_t points = 200)
+PathIkResult circleIk(const SerialArm& arm, std::size_t points = 200)
 {
-    TrajectorySolver solver;
-    TrajectoryOptions o;
+    PathIkSolver solver;
+    PathIkOptions o;
     o.warmStart = WarmStart::PreviousPoint;
     return solver.solve(arm, seedCircle(points), NewtonSolver(), o);
 }
@@ -66,7 +66,7 @@ private slots:
     void problemDerivativesMatchFiniteDifferences()
     {
         const SerialArm arm = payloadArm();
-        const TrajectoryResult ik = circleIk(arm, 100);
+        const PathIkResult ik = circleIk(arm, 100);
         ArmPlanningOptions o;
         o.intervals = 6;
         o.passages = 2;
@@ -84,7 +84,7 @@ private slots:
     {
         const SerialArm arm = payloadArm();
         const Path path = seedCircle(100);
-        const TrajectoryResult ik = circleIk(arm, 100);
+        const PathIkResult ik = circleIk(arm, 100);
         ArmPlanningOptions o;
         o.intervals = 10;
         o.passages = 2;
@@ -126,7 +126,7 @@ private slots:
     void badInputIsRejectedByName()
     {
         const SerialArm arm = payloadArm();
-        const TrajectoryResult ik = circleIk(arm, 50);
+        const PathIkResult ik = circleIk(arm, 50);
         ArmPlanningOptions o;
         o.passages = 60;
         try {
@@ -143,7 +143,7 @@ private slots:
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains("torque_limits"), e.what());
         }
-        TrajectoryResult unsolved = ik;
+        PathIkResult unsolved = ik;
         unsolved.points[10].status = IkStatus::NotSolved;
         try {
             armPlanningAlongIkPath(arm, unsolved, {});
@@ -165,7 +165,7 @@ private slots:
     void torqueLimitsBelowTheGravityLoadAreInfeasible()
     {
         const SerialArm arm = payloadArm();
-        const TrajectoryResult ik = circleIk(arm, 50);
+        const PathIkResult ik = circleIk(arm, 50);
         ArmPlanningOptions o;
         o.intervals = 8;
         o.passages = 1;

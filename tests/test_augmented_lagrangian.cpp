@@ -185,7 +185,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         using P = AugmentedLagrangianOptions::Preconditioner;
         std::vector<double> objectives;
         for (P pre : {P::Newton, P::Diagonal}) {
@@ -221,7 +221,7 @@ private slots:
         TimeEnergySettings s;
         s.intervals = 6;
         s.passages = {{Eigen::Vector2d(0.0, -1.3), 1e-2, 3}};
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         Eigen::VectorXd u = p.initialControls();
         u += 0.01 * Eigen::VectorXd::LinSpaced(u.size(), -1, 1);
         const Eigen::VectorXd w = Eigen::VectorXd::LinSpaced(p.constraintCount(), 0.3, 1.7);
@@ -299,9 +299,9 @@ private slots:
     // point, active rows, bounds and multipliers included.
     void theMeritAloneIsTheMeritOfTheFullEvaluation()
     {
-        PlanningCase c = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.settings.intervals = 12;
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
         const Eigen::VectorXd z0 = problem.initialPoint();
         Eigen::VectorXd values, reference;
         problem.constraints(z0, reference);
@@ -329,9 +329,9 @@ private slots:
     // merit's gradient over z, on the passage case with multipliers on every row and bound.
     void theStageExpansionIsTheMeritsSecondOrderModel()
     {
-        PlanningCase c = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.settings.intervals = 6;
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
         LagrangianModel model(problem, &problem);
         model.setMultipliers(Eigen::VectorXd::LinSpaced(problem.constraintCount(), -2.0, 2.0),
                              Eigen::VectorXd::LinSpaced(problem.variableCount(), -3.0, 3.0));
@@ -394,9 +394,9 @@ private slots:
     // not the linearised one), and the DDP step leaves a gradient ~1e-6 of the one it started from.
     void theDdpStepIsNewtonsStepOnTheControls()
     {
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 8;
-        const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
         o.continuationIntervals = 0;
         const PlanResult solved = solveWithAugmentedLagrangian(problem, o);
@@ -543,7 +543,7 @@ private slots:
         TimeEnergySettings s;
         s.intervals = intervals;
         if (passage) s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}};
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         const PlanResult ref = solveWithIpopt(p);
         QVERIFY(ref.status == PlanStatus::Optimal);
         AugmentedLagrangianOptions o;
@@ -566,7 +566,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         AugmentedLagrangianOptions o;
         o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;
         const PlanResult lbfgs = solveWithAugmentedLagrangian(p, o);
@@ -584,7 +584,7 @@ private slots:
         // solution with them it is optimal at once (its inner loops have next to nothing to do).
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         const PlanResult first = solveWithAugmentedLagrangian(p, {});
         QCOMPARE(first.constraintMultipliers.size(), Eigen::Index(p.constraintCount()));
         QCOMPARE(first.boundMultipliers.size(), Eigen::Index(p.variableCount()));
@@ -608,7 +608,7 @@ private slots:
         // its inner iterations over all outer iterations reach the budget, and says so.
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         AugmentedLagrangianOptions o;
         QCOMPARE(o.resolvedTotalInnerIterations(), 20 * o.stagewiseMaxIterations);
         const PlanResult free = solveWithAugmentedLagrangian(p, o);
@@ -629,7 +629,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         const PlanResult ref = solveWithIpopt(p);
         QVERIFY(ref.status == PlanStatus::Optimal);
         AugmentedLagrangianOptions o;

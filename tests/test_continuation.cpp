@@ -25,13 +25,13 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 7;
-        const PkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
         Eigen::VectorXd u = coarse.initialControls();
         u[3 * 2 + 2] = s.hMin;  // one interval held at h_min: it must stay whole
         const Eigen::VectorXd fine = prolongControls(u, 2, 20, s.hMin, s.hMax);
         QCOMPARE(fine.size(), Eigen::Index(3 * 20));
         s.intervals = 20;
-        const PkmTimeEnergyProblem fineProblem(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem fineProblem(PlanarPkm::seed001(), s);
         Eigen::VectorXd zc, zf;
         coarse.expand(u, zc);
         fineProblem.expand(fine, zf);
@@ -59,7 +59,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 7;
-        const PkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem coarse(PlanarPkm::seed001(), s);
         const Eigen::VectorXd u = coarse.initialControls();
         // Unpinned, coarse sample 3 lands wherever the longest-piece rule puts it; pinned to fine
         // sample 12, the first 3 intervals get exactly 12 pieces and the other 4 the remaining 8.
@@ -78,13 +78,13 @@ private slots:
 
     void multipliersAreProlongedRowByRow()
     {
-        PlanningCase c = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.settings.intervals = 10;
-        const PkmTimeEnergyProblem coarse(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem coarse(c.pkm, c.settings);
         const PlanResult r = solveWithAugmentedLagrangian(coarse);
         QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
         c.settings.intervals = 30;
-        const PkmTimeEnergyProblem fine(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem fine(c.pkm, c.settings);
         const std::vector<int> pieces = prolongationPieces(coarse.controlsOf(r.z), 2, 30, c.settings.hMin, c.settings.hMax,
                                                            {{coarse.passageSamples()[0], fine.passageSamples()[0]}});
         QVERIFY(!pieces.empty());
@@ -115,9 +115,9 @@ private slots:
 
     void continuedSolveMatchesIpopt()
     {
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 30;
-        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
         o.continuationIntervals = 10;
         const PlanResult r = solveTimeEnergy(p, o);
@@ -134,9 +134,9 @@ private slots:
     {
         // The window's convergence plot and status bar see the coarse levels too: marked by their N,
         // without iterates (of another size), inner iterations counting on from level to level.
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 30;
-        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
         std::vector<PlanProgress> seen;
         std::vector<Eigen::Index> sizes;
@@ -168,10 +168,10 @@ private slots:
 
     void fixedTimeRegimeStartsCold()
     {
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 30;
         c.settings.hMin = 0.05;  // 30 h_min = 1.5 s > the optimal T ~1.12 s; 10 h_min = 0.5 s is not
-        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
         o.continuationIntervals = 10;
         const PlanResult r = solveTimeEnergy(p, o);
@@ -186,9 +186,9 @@ private slots:
         // 12-interval path, which no trajectory meets (Ipopt says so too). The levels after it would
         // start cold and lead the finest into worse local optima, so the finest level is solved cold,
         // exactly as without continuation.
-        PlanningCase c = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.settings.intervals = 100;
-        const PkmTimeEnergyProblem p(c.pkm, c.settings);
+        const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;  // continuation down to 10 intervals: the default
         QCOMPARE(o.continuationIntervals, 10);
         const PlanResult r = solveTimeEnergy(p, o);

@@ -4,9 +4,9 @@
 // (work of the actuators = change of kinetic + potential energy, minus what friction took);
 // static forces by virtual work; a closed-form two-link check; the planner's closed-form force
 // derivatives (PKM and arm) against Eigen's AD of the generic models.
-#include "dynamics/PkmDynamics.h"
-#include "dynamics/PkmDynamicsT.h"
-#include "dynamics/PkmForceDerivatives.h"
+#include "dynamics/PlanarPkmDynamics.h"
+#include "dynamics/PlanarPkmDynamicsT.h"
+#include "dynamics/PlanarPkmForceDerivatives.h"
 #include "dynamics/SerialArmDynamics.h"
 #include "dynamics/SerialArmDynamicsT.h"
 #include "dynamics/SerialArmForceDerivatives.h"
@@ -59,13 +59,13 @@ private slots:
         for (bool act : {false, true}) {
             const PlanarPkm pkm = pkmWith(act, false);
             for (const Point2& p : {Point2(0.0, -1.2), Point2(-0.8, -0.72), Point2(0.8, -1.72)}) {
-                const Eigen::Matrix2d m = pkmMassMatrix(pkm, p);
+                const Eigen::Matrix2d m = planarPkmMassMatrix(pkm, p);
                 QVERIFY((m - m.transpose()).norm() < 1e-12);
                 QVERIFY(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(m).eigenvalues().minCoeff() > 1.0);
             }
             // Moving straight up, every body moves with ydot: M22 = the whole moving mass.
             const double ms = pkm.sliderMass + (act ? pkm.actuator.reflectedMass() : 0.0);
-            const Eigen::Matrix2d m = pkmMassMatrix(pkm, {0.1, -1.1});
+            const Eigen::Matrix2d m = planarPkmMassMatrix(pkm, {0.1, -1.1});
             const Eigen::Vector2d up(0.0, 1.0);
             QVERIFY(std::abs(up.dot(m * up) - (pkm.endEffectorMass + 2 * ms + 2 * pkm.legMass)) < 1e-9);
         }
@@ -84,7 +84,7 @@ private slots:
             const Eigen::Vector2d va = xd, vb(0.0, ydot[i]);
             t += 0.5 * pkm.sliderMass * ydot[i] * ydot[i] + pkm.legMass / 6.0 * (va.squaredNorm() + va.dot(vb) + vb.squaredNorm());
         }
-        QVERIFY(std::abs(t - pkmKineticEnergy(pkm, x, xd)) < 1e-8);
+        QVERIFY(std::abs(t - planarPkmKineticEnergy(pkm, x, xd)) < 1e-8);
     }
 
     void pkmCoriolisAndGravityFollowLagrange()
@@ -99,18 +99,18 @@ private slots:
             Eigen::Vector2d dT;
             for (int k = 0; k < 2; ++k) {
                 const Point2 d = Point2::Unit(k) * h;
-                mdot += (pkmMassMatrix(pkm, x + d) - pkmMassMatrix(pkm, x - d)) / (2 * h) * xd[k];
-                dT[k] = (pkmKineticEnergy(pkm, x + d, xd) - pkmKineticEnergy(pkm, x - d, xd)) / (2 * h);
+                mdot += (planarPkmMassMatrix(pkm, x + d) - planarPkmMassMatrix(pkm, x - d)) / (2 * h) * xd[k];
+                dT[k] = (planarPkmKineticEnergy(pkm, x + d, xd) - planarPkmKineticEnergy(pkm, x - d, xd)) / (2 * h);
             }
             const Eigen::Vector2d n = mdot * xd - dT;
-            QVERIFY2((n - pkmCoriolis(pkm, x, xd)).norm() < 1e-5 * (1 + n.norm()), qPrintable(QString::number((n - pkmCoriolis(pkm, x, xd)).norm())));
+            QVERIFY2((n - planarPkmCoriolis(pkm, x, xd)).norm() < 1e-5 * (1 + n.norm()), qPrintable(QString::number((n - planarPkmCoriolis(pkm, x, xd)).norm())));
             Eigen::Vector2d g;
             for (int k = 0; k < 2; ++k) {
                 const Point2 d = Point2::Unit(k) * h;
-                g[k] = (pkmPotentialEnergy(pkm, x + d) - pkmPotentialEnergy(pkm, x - d)) / (2 * h);
+                g[k] = (planarPkmPotentialEnergy(pkm, x + d) - planarPkmPotentialEnergy(pkm, x - d)) / (2 * h);
             }
-            QVERIFY((g - pkmGravity(pkm, x)).norm() < 1e-5);
-            QVERIFY((pkmMassMatrixDerivative(pkm, x) - (pkmMassMatrix(pkm, x + Point2(h, 0)) - pkmMassMatrix(pkm, x - Point2(h, 0))) / (2 * h)).norm() < 1e-5);
+            QVERIFY((g - planarPkmGravity(pkm, x)).norm() < 1e-5);
+            QVERIFY((planarPkmMassMatrixDerivative(pkm, x) - (planarPkmMassMatrix(pkm, x + Point2(h, 0)) - planarPkmMassMatrix(pkm, x - Point2(h, 0))) / (2 * h)).norm() < 1e-5);
         }
     }
 
@@ -119,10 +119,10 @@ private slots:
         // At rest the actuators hold the weight: tau . dl = dV for any small displacement.
         const PlanarPkm pkm = PlanarPkm::seed001();
         for (const Point2& x : {Point2(0.0, -1.2), Point2(0.6, -1.6), Point2(-0.7, -0.8)}) {
-            const Eigen::Vector2d tau = pkmActuatorForces(pkm, x, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+            const Eigen::Vector2d tau = planarPkmActuatorForces(pkm, x, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
             for (const Point2& d : {Point2(1e-6, 0.0), Point2(0.0, 1e-6), Point2(7e-7, -4e-7)}) {
                 const double work = tau.dot(*sliderPositions(pkm, x + d) - *sliderPositions(pkm, x - d));
-                const double dv = pkmPotentialEnergy(pkm, x + d) - pkmPotentialEnergy(pkm, x - d);
+                const double dv = planarPkmPotentialEnergy(pkm, x + d) - planarPkmPotentialEnergy(pkm, x - d);
                 QVERIFY2(std::abs(work - dv) < 1e-6 * std::abs(dv) + 1e-12, qPrintable(QString("%1 vs %2").arg(work).arg(dv)));
             }
             // Inside the force limits (the digest: about half the moving weight per slider).
@@ -144,27 +144,27 @@ private slots:
         QFETCH(bool, friction);
         const PlanarPkm pkm = pkmWith(actuator, friction);
         const Point2 x0(-0.2, -1.2);
-        const Eigen::Vector2d hold = pkmActuatorForces(pkm, x0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+        const Eigen::Vector2d hold = planarPkmActuatorForces(pkm, x0, Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
         auto tau = [&](double t) { return Eigen::Vector2d(hold + Eigen::Vector2d(12 * std::sin(3 * t), -8 * std::cos(2 * t) + 8)); };
         // State: x, xd, work done by the actuators, energy dissipated.
         auto f = [&](double t, const Eigen::VectorXd& s) {
             const Point2 x = s.head<2>();
             const Eigen::Vector2d xd = s.segment<2>(2);
-            const Eigen::Vector2d ldot = pkmInverseJacobian(pkm, x) * xd;
+            const Eigen::Vector2d ldot = planarPkmInverseJacobian(pkm, x) * xd;
             Eigen::VectorXd ds(6);
             ds.head<2>() = xd;
-            ds.segment<2>(2) = pkmAcceleration(pkm, x, xd, tau(t));
+            ds.segment<2>(2) = planarPkmAcceleration(pkm, x, xd, tau(t));
             ds[4] = tau(t).dot(ldot);
-            ds[5] = pkmDissipativeForces(pkm, ldot).dot(ldot);
+            ds[5] = planarPkmDissipativeForces(pkm, ldot).dot(ldot);
             return ds;
         };
         Eigen::VectorXd s = Eigen::VectorXd::Zero(6);
         s.head<2>() = x0;
-        const double e0 = pkmPotentialEnergy(pkm, x0);
+        const double e0 = planarPkmPotentialEnergy(pkm, x0);
         const double h = 1e-3;
         for (int k = 0; k < 1000; ++k) s = rk4(f, k * h, s, h);
         const Point2 x = s.head<2>();
-        const double e1 = pkmKineticEnergy(pkm, x, s.segment<2>(2)) + pkmPotentialEnergy(pkm, x);
+        const double e1 = planarPkmKineticEnergy(pkm, x, s.segment<2>(2)) + planarPkmPotentialEnergy(pkm, x);
         QVERIFY2((x - x0).norm() > 1e-3, "the test must move the machine");
         QVERIFY(pkm.workspace.contains(x));
         const double balance = s[4] - s[5] - (e1 - e0);
@@ -177,8 +177,8 @@ private slots:
         const PlanarPkm pkm = pkmWith(true, true);
         const Point2 x(0.4, -1.5);
         const Eigen::Vector2d xd(-0.2, 0.15), xdd(1.0, -0.5);
-        const Eigen::Vector2d tau = pkmActuatorForces(pkm, x, xd, xdd);
-        QVERIFY((pkmAcceleration(pkm, x, xd, tau) - xdd).norm() < 1e-9);
+        const Eigen::Vector2d tau = planarPkmActuatorForces(pkm, x, xd, xdd);
+        QVERIFY((planarPkmAcceleration(pkm, x, xd, tau) - xdd).norm() < 1e-9);
     }
 
     void pkmClosedFormDerivativesMatchNestedAutoDiff_data()
@@ -204,19 +204,19 @@ private slots:
         for (int trial = 0; trial < 50; ++trial) {
             const Eigen::Vector2d x(0.75 * u(rng), -1.2 + 0.4 * u(rng)), xd(0.3 * u(rng), 0.3 * u(rng)), xdd(4 * u(rng), 4 * u(rng));
             const Eigen::Vector2d c(u(rng), u(rng));
-            PkmForceDerivatives closed;
-            pkmForceDerivatives(pkm, x, xd, xdd, &c, closed);
+            PlanarPkmForceDerivatives closed;
+            planarPkmForceDerivatives(pkm, x, xd, xdd, &c, closed);
 
-            pkm_detail::Vec2<Ad> xa, xda, xdda;
+            planar_pkm_detail::Vec2<Ad> xa, xda, xdda;
             for (int i = 0; i < 2; ++i) xa(i) = Ad(x[i], 6, i), xda(i) = Ad(xd[i], 6, 2 + i), xdda(i) = Ad(xdd[i], 6, 4 + i);
-            const pkm_detail::Vec2<Ad> tau = pkm_detail::actuatorForces<Ad>(pkm, xa, xda, xdda);
+            const planar_pkm_detail::Vec2<Ad> tau = planar_pkm_detail::actuatorForces<Ad>(pkm, xa, xda, xdda);
             Eigen::Matrix<double, 6, 1> y;
             y << x, xd, xdd;
             const Eigen::Matrix<double, 6, 6> hess = nestedHessian<6>(y, [&](const auto& v) {
                 using S = typename std::decay_t<decltype(v)>::Scalar;
-                const pkm_detail::Vec2<S> f = pkm_detail::actuatorForces<S>(pkm, pkm_detail::Vec2<S>(v.template head<2>()),
-                                                                            pkm_detail::Vec2<S>(v.template segment<2>(2)),
-                                                                            pkm_detail::Vec2<S>(v.template tail<2>()));
+                const planar_pkm_detail::Vec2<S> f = planar_pkm_detail::actuatorForces<S>(pkm, planar_pkm_detail::Vec2<S>(v.template head<2>()),
+                                                                            planar_pkm_detail::Vec2<S>(v.template segment<2>(2)),
+                                                                            planar_pkm_detail::Vec2<S>(v.template tail<2>()));
                 return S(c[0] * f(0) + c[1] * f(1));
             });
             for (int i = 0; i < 2; ++i) {

@@ -2,8 +2,8 @@
 // and their comparison, re-plans warm-started from the last plan after an edit, and the hexapod
 // opened, edited and planned. (The rest of the window: test_gui_workbench.)
 #include "GuiTestSupport.h"
-#include "HexapodCanvas.h"
-#include "PkmCanvas.h"
+#include "GoughStewartCanvas.h"
+#include "PlanarPkmCanvas.h"
 #include "ArmCanvas.h"
 #include "FiveBarCanvas.h"
 #include "FieldForm.h"
@@ -84,7 +84,7 @@ private slots:
         emit chooser->activated(1);
         QVERIFY(w.document().project().isActive<PlanarPkmCase>());
         for (const bool shown : armParts()) QVERIFY(!shown);
-        QVERIFY(w.findChild<widgets::PkmCanvas*>()->isVisible() && !w.findChild<widgets::ArmCanvas*>()->isVisible());
+        QVERIFY(w.findChild<widgets::PlanarPkmCanvas*>()->isVisible() && !w.findChild<widgets::ArmCanvas*>()->isVisible());
         QVERIFY(w.findChild<QTableView*>("passageTable")->isVisible());
         for (const char* tab : {"Torques", "Timing", "Manipulability", "AL convergence"}) QVERIFY2(dock(tab)->isVisible(), tab);
         QVERIFY(!dock("Leg lengths")->isVisible());
@@ -232,7 +232,7 @@ private slots:
         w.action("open")->trigger();
         QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join('\n')));
         QVERIFY(w.document().project().isActive<GoughStewartCase>());
-        QVERIFY(w.findChild<widgets::HexapodCanvas*>()->isVisible() && !w.findChild<widgets::PkmCanvas*>()->isVisible());
+        QVERIFY(w.findChild<widgets::GoughStewartCanvas*>()->isVisible() && !w.findChild<widgets::PlanarPkmCanvas*>()->isVisible());
         QVERIFY(w.findChild<QCheckBox*>("hexapodFriction")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
         QTableView* poses = w.findChild<QTableView*>("poseTable");
         QVERIFY(poses && poses->isVisible());
@@ -269,17 +269,17 @@ private slots:
         QCOMPARE(legs->value(2, 0), legLengths(w.document().project().robotCase<GoughStewartCase>().hexapod, Vector6d(run->samples[0].p))[2] * 1e3);
         QCOMPARE(w.plots().panel("Torques")->pointCount(5), 9);
         w.showAt(4);
-        QVERIFY(w.findChild<widgets::HexapodCanvas*>()->showsForces());
-        QVERIFY((w.findChild<widgets::HexapodCanvas*>()->pose() - Vector6d(run->samples[4].p)).norm() == 0.0);
+        QVERIFY(w.findChild<widgets::GoughStewartCanvas*>()->showsForces());
+        QVERIFY((w.findChild<widgets::GoughStewartCanvas*>()->pose() - Vector6d(run->samples[4].p)).norm() == 0.0);
         // The oblique view turns when dragged.
-        const double before = w.findChild<widgets::HexapodCanvas*>()->azimuth();
-        const QPoint c = w.findChild<widgets::HexapodCanvas*>()->viewRect(widgets::HexapodCanvas::View::Oblique).center().toPoint();
-        QTest::mousePress(w.findChild<widgets::HexapodCanvas*>(), Qt::LeftButton, {}, c);
-        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(40, 0)), QPointF(w.findChild<widgets::HexapodCanvas*>()->mapToGlobal(c + QPoint(40, 0))),
+        const double before = w.findChild<widgets::GoughStewartCanvas*>()->azimuth();
+        const QPoint c = w.findChild<widgets::GoughStewartCanvas*>()->viewRect(widgets::GoughStewartCanvas::View::Oblique).center().toPoint();
+        QTest::mousePress(w.findChild<widgets::GoughStewartCanvas*>(), Qt::LeftButton, {}, c);
+        QMouseEvent move(QEvent::MouseMove, QPointF(c + QPoint(40, 0)), QPointF(w.findChild<widgets::GoughStewartCanvas*>()->mapToGlobal(c + QPoint(40, 0))),
                          Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(w.findChild<widgets::HexapodCanvas*>(), &move);
-        QTest::mouseRelease(w.findChild<widgets::HexapodCanvas*>(), Qt::LeftButton, {}, c + QPoint(40, 0));
-        QVERIFY(std::abs(w.findChild<widgets::HexapodCanvas*>()->azimuth() - before - 0.4) < 1e-9);
+        QApplication::sendEvent(w.findChild<widgets::GoughStewartCanvas*>(), &move);
+        QTest::mouseRelease(w.findChild<widgets::GoughStewartCanvas*>(), Qt::LeftButton, {}, c + QPoint(40, 0));
+        QVERIFY(std::abs(w.findChild<widgets::GoughStewartCanvas*>()->azimuth() - before - 0.4) < 1e-9);
         w.document().markSaved();
     }
 

@@ -2,8 +2,8 @@
 // undoing, editing the robot with validation at the field, live and cancelled runs, superseded
 // runs, save / reopen, autosave recovery, CSV exports byte-identical to the CLI's.
 #include "ArmCanvas.h"
-#include "HexapodCanvas.h"
-#include "PkmCanvas.h"
+#include "GoughStewartCanvas.h"
+#include "PlanarPkmCanvas.h"
 #include "model/GoughStewart.h"
 #include "FieldForm.h"
 #include "GuiTestSupport.h"
@@ -401,15 +401,15 @@ private slots:
         // The type-2 condition: the paper's (a leg vertical) shades another region than the legs-parallel one.
         auto* type2 = w.findChild<QComboBox*>("pkmType2Condition");
         QVERIFY(type2 && type2->isVisible());
-        const double parallelShade = w.findChild<widgets::PkmCanvas*>()->shadedFraction(2);
+        const double parallelShade = w.findChild<widgets::PlanarPkmCanvas*>()->shadedFraction(2);
         type2->setCurrentIndex(1);
         emit type2->activated(1);
         QVERIFY(w.document().project().robotCase<PlanarPkmCase>().settings.type2Condition == Type2Condition::LegVertical);
-        QVERIFY(w.findChild<widgets::PkmCanvas*>()->type2Condition() == Type2Condition::LegVertical);
-        QVERIFY(w.findChild<widgets::PkmCanvas*>()->shadedFraction(2) > 0.0 && w.findChild<widgets::PkmCanvas*>()->shadedFraction(2) != parallelShade);
+        QVERIFY(w.findChild<widgets::PlanarPkmCanvas*>()->type2Condition() == Type2Condition::LegVertical);
+        QVERIFY(w.findChild<widgets::PlanarPkmCanvas*>()->shadedFraction(2) > 0.0 && w.findChild<widgets::PlanarPkmCanvas*>()->shadedFraction(2) != parallelShade);
         w.action("undo")->trigger();
-        QVERIFY(w.findChild<widgets::PkmCanvas*>()->type2Condition() == Type2Condition::LegsParallel);
-        QCOMPARE(w.findChild<widgets::PkmCanvas*>()->shadedFraction(2), parallelShade);
+        QVERIFY(w.findChild<widgets::PlanarPkmCanvas*>()->type2Condition() == Type2Condition::LegsParallel);
+        QCOMPARE(w.findChild<widgets::PlanarPkmCanvas*>()->shadedFraction(2), parallelShade);
         QVERIFY(!w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
         QTest::mouseClick(friction, Qt::LeftButton);
         QVERIFY(w.document().project().robotCase<PlanarPkmCase>().pkm.friction.enabled);
@@ -506,7 +506,7 @@ private slots:
         w.document().edit("long", [](Project& p) {
             // The seed solver with a tiny K0 needs ~10^5 iterations a point: the run takes seconds,
             // one point a few milliseconds.
-            p.robotCase<SerialArmCase>().scenario.method = IkMethod::Seed;
+            p.robotCase<SerialArmCase>().scenario.method = IkMethod::AdaptiveGain;
             p.robotCase<SerialArmCase>().scenario.seed.initialGain = 1e-9;
             p.robotCase<SerialArmCase>().scenario.seed.maxIterations = 100000;
             p.robotCase<SerialArmCase>().scenario.pathSpec.count = 2000;
@@ -580,7 +580,7 @@ private slots:
         w.show();
         makeSmall(w, 1000);
         w.document().edit("dynamic", [](Project& p) {
-            p.robotCase<SerialArmCase>().scenario.trajectory.scheme = TrajectoryScheme::SeedDynamic;
+            p.robotCase<SerialArmCase>().scenario.trajectory.scheme = WorkSharing::PointByPoint;
             p.robotCase<SerialArmCase>().scenario.trajectory.reportInterval = 25;
             p.robotCase<SerialArmCase>().scenario.trajectory.threads = 2;
         });

@@ -2,7 +2,7 @@
 // and Ipopt agree on seed001-hexapod, the plan meets its pose passage with per-coordinate tolerances,
 // keeps every leg in its stroke and away from the singularity, and the scenario survives its JSON.
 #include "dynamics/GoughStewartDynamics.h"
-#include "io/HexapodScenario.h"
+#include "io/GoughStewartScenario.h"
 #include "io/PlanCsv.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
@@ -18,9 +18,9 @@
 using namespace variplan;
 
 namespace {
-HexapodPlanningCase smallCase(int intervals)
+GoughStewartPlanningCase smallCase(int intervals)
 {
-    HexapodPlanningCase c = hexapodCase("seed001-hexapod");
+    GoughStewartPlanningCase c = goughStewartCase("seed001-hexapod");
     c.settings.intervals = intervals;
     return c;
 }
@@ -31,7 +31,7 @@ class TestHexapodPlanning : public QObject {
 private slots:
     void augmentedLagrangianAgreesWithIpopt()
     {
-        const HexapodPlanningCase c = smallCase(6);
+        const GoughStewartPlanningCase c = smallCase(6);
         const TimeEnergyProblem problem(c.robot(), c.settings);
         const PlanResult ip = solveWithIpopt(problem);
         QVERIFY2(ip.status == PlanStatus::Optimal, ip.message.c_str());
@@ -68,7 +68,7 @@ private slots:
         // inf / inf) and Ipopt stop at iteration 0 with "return code 11". model/StableMath.h.
         // N = 4: Ipopt needs 49 iterations there (1649 at N = 6: the 1 mm/s smoothing makes friction a
         // near step, measured with variplan-cli plan on seed001-hexapod with friction on).
-        HexapodPlanningCase c = smallCase(4);
+        GoughStewartPlanningCase c = smallCase(4);
         c.hexapod.friction.enabled = true;
         const TimeEnergyProblem problem(c.robot(), c.settings);
         Eigen::VectorXd h;
@@ -83,7 +83,7 @@ private slots:
     {
         // Every cost and row of the hexapod's problem, with the singularity cost in the paper's
         // integrated form, the stroke and singularity rows and the per-coordinate passage row.
-        HexapodPlanningCase c = smallCase(3);
+        GoughStewartPlanningCase c = smallCase(3);
         c.settings.weights.delta = 0.3;
         c.settings.passages[0].sample = 2;
         // Looser tolerances than the scenario's: with 1 mm the passage row's gradient (~1e5 at this z)
@@ -102,7 +102,7 @@ private slots:
     {
         // A tight orientation tolerance must hold the angles closer than a loose position one holds
         // the position: solved with Ipopt (the rows are the same for both solvers).
-        HexapodPlanningCase c = smallCase(6);
+        GoughStewartPlanningCase c = smallCase(6);
         c.settings.passages[0].tolerances = (Vector6d() << 0.05, 0.05, 0.05, 1e-4, 1e-4, 1e-4).finished();
         const TimeEnergyProblem problem(c.robot(), c.settings);
         const PlanResult ip = solveWithIpopt(problem);
@@ -119,21 +119,21 @@ private slots:
 
     void scenarioRoundTripsThroughJson()
     {
-        HexapodPlanningCase c = hexapodCase("seed001-hexapod");
+        GoughStewartPlanningCase c = goughStewartCase("seed001-hexapod");
         c.hexapod.actuator.enabled = true;
         c.hexapod.platformCentreOfMass = Eigen::Vector3d(0.01, 0.0, 0.05);
         c.settings.weights.U(2, 3) = c.settings.weights.U(3, 2) = 1e-8;
-        const HexapodPlanningCase back = hexapodCaseFromJson(hexapodCaseToJson(c));
-        QCOMPARE(hexapodCaseToJson(back), hexapodCaseToJson(c));
+        const GoughStewartPlanningCase back = goughStewartCaseFromJson(goughStewartCaseToJson(c));
+        QCOMPARE(goughStewartCaseToJson(back), goughStewartCaseToJson(c));
         QVERIFY((back.settings.passages[0].tolerances - c.settings.passages[0].tolerances).norm() == 0.0);
         for (int i = 0; i < 6; ++i) QVERIFY(back.hexapod.basePoints[i] == c.hexapod.basePoints[i]);
         // The paper's ZYZ angles are accepted for a pose and converted to roll-pitch-yaw.
-        QJsonObject json = hexapodCaseToJson(c);
+        QJsonObject json = goughStewartCaseToJson(c);
         QJsonObject planning = json["planning"].toObject();
         planning["target"] = QJsonObject{{"position", QJsonArray{0.1, 0.1, 1.1}}, {"zyz", QJsonArray{0.4, 0.1, -0.2}}};
         planning["weights"] = QJsonObject{{"U", 2e-6}, {"Q", 1.0}, {"iota", 1.0}, {"delta", 0.0}};
         json["planning"] = planning;
-        const HexapodPlanningCase zyz = hexapodCaseFromJson(json);
+        const GoughStewartPlanningCase zyz = goughStewartCaseFromJson(json);
         QVERIFY((rotationFromRollPitchYaw(zyz.settings.target.tail<3>()) - rotationFromZyz({0.4, 0.1, -0.2})).norm() < 1e-14);
         QCOMPARE(zyz.settings.weights.U(4, 4), 2e-6);
         // Errors name the field.
@@ -142,7 +142,7 @@ private slots:
         robot["platform_points"] = QJsonArray{QJsonArray{1, 2}};
         json["robot"] = robot;
         try {
-            (void)hexapodCaseFromJson(json);
+            (void)goughStewartCaseFromJson(json);
             QFAIL("accepted a bad robot");
         } catch (const std::exception& e) {
             QVERIFY2(std::string(e.what()).find("robot.platform_points") != std::string::npos, e.what());
@@ -151,7 +151,7 @@ private slots:
 
     void planCsvCarriesPoseLegsAndForces()
     {
-        const HexapodPlanningCase c = smallCase(4);
+        const GoughStewartPlanningCase c = smallCase(4);
         const TimeEnergyProblem problem(c.robot(), c.settings);
         const PlanResult ip = solveWithIpopt(problem);
         const QList<QByteArray> lines = QByteArray::fromStdString(hexapodPlanCsvText(problem, c.hexapod, ip.z)).split('\n');

@@ -2,7 +2,7 @@
 // singular ones, bounded work (no hang), and the seed solver's named settings.
 #include "ik/NewtonSolver.h"
 #include "ik/SecondaryCriterion.h"
-#include "ik/SeedSteepestDescent.h"
+#include "ik/AdaptiveGainDescent.h"
 
 #include "TestSupport.h"
 
@@ -20,7 +20,7 @@ private slots:
         const SerialArm arm = SerialArm::seed000();
         std::mt19937 rng(3);
         std::uniform_real_distribution<double> r(0.1, 1.4), a(-std::numbers::pi, std::numbers::pi);
-        const SeedSteepestDescent seed;
+        const AdaptiveGainDescent seed;
         const NewtonSolver newton;
         IkWorkspace ws;
         for (int i = 0; i < 200; ++i) {
@@ -41,7 +41,7 @@ private slots:
     {
         const SerialArm arm = SerialArm::seed000();
         IkWorkspace ws;
-        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
+        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new AdaptiveGainDescent}) {
             const IkResult r = solver->solve(arm, {2.0, 0.0}, {arm.initialConfiguration, 0.0}, ws);
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
             // Closest configuration: stretched towards it. The seed crawls near that singular
@@ -61,16 +61,16 @@ private slots:
         // unreachable 1000-point path take 16 s; the descent towards the boundary is capped instead.
         const SerialArm arm = SerialArm::seed000();
         IkWorkspace ws;
-        const SeedSteepestDescent seed;
+        const AdaptiveGainDescent seed;
         QVERIFY(seed.options().maxIterations > 10 * IkSolver::kUnreachableIterations);
         const IkResult far = seed.solve(arm, {3.0, 3.0}, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(far.status), statusName(IkStatus::Unreachable));
         QCOMPARE(far.iterations, IkSolver::kUnreachableIterations);
         // A reachable point is not capped by it: a tiny K0 runs to the solver's own cap.
-        SeedSolverOptions slow;
+        AdaptiveGainOptions slow;
         slow.initialGain = 1e-9;
         slow.maxIterations = 3 * IkSolver::kUnreachableIterations;
-        const IkResult near = SeedSteepestDescent(slow).solve(arm, {0.3, 0.7}, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult near = AdaptiveGainDescent(slow).solve(arm, {0.3, 0.7}, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(near.status), statusName(IkStatus::MaxIterations));
         QCOMPARE(near.iterations, slow.maxIterations);
     }
@@ -84,7 +84,7 @@ private slots:
         QVERIFY(r.iterations <= newton.options().maxIterations + 20);
         QVERIFY2(r.error < 1e-6, qPrintable(QString::number(r.error)));
         QVERIFY(r.status == IkStatus::Converged || r.status == IkStatus::MaxIterations);
-        const SeedSteepestDescent seed;
+        const AdaptiveGainDescent seed;
         const IkResult s = seed.solve(arm, {0.0, 1.5}, {arm.initialConfiguration, 0.0}, ws);
         QVERIFY(s.iterations <= seed.options().maxIterations);
         QVERIFY(s.error < 1e-3);
@@ -96,7 +96,7 @@ private slots:
         two.links[1].length = 0.3;
         two.initialConfiguration = Eigen::Vector2d(0.2, 0.5);
         IkWorkspace ws;
-        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new SeedSteepestDescent}) {
+        for (const IkSolver* solver : std::initializer_list<const IkSolver*>{new NewtonSolver, new AdaptiveGainDescent}) {
             const IkResult r = solver->solve(two, {0.0, 0.0}, {two.initialConfiguration, 0.0}, ws);
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
             // Folded: |0.5 - 0.3| (the seed within the 2000 iterations an unreachable point gets).
@@ -113,9 +113,9 @@ private slots:
         // The same physical gain gives the same iterates whichever unit it was quoted in:
         // a step in metres equals the step in millimetres.
         const SerialArm arm = SerialArm::seed000();
-        SeedSolverOptions o;
+        AdaptiveGainOptions o;
         o.initialGain = gainFromMillimetreUnits(1e-5, o.objective);
-        const IkResult r = SeedSteepestDescent(o).solve(arm, {0.49, 0.51}, {arm.initialConfiguration, 0.0},
+        const IkResult r = AdaptiveGainDescent(o).solve(arm, {0.49, 0.51}, {arm.initialConfiguration, 0.0},
                                                         *std::make_unique<IkWorkspace>());
         QCOMPARE(statusName(r.status), statusName(IkStatus::Converged));
     }
@@ -125,27 +125,27 @@ private slots:
         const SerialArm arm = SerialArm::seed000();
         IkWorkspace ws;
         const Point2 target(0.3, 0.7);
-        SeedSolverOptions keep;
+        AdaptiveGainOptions keep;
         keep.initialGain = gainFromMillimetreUnits(1e-1, keep.objective);  // far too big: overshoots
-        SeedSolverOptions reject = keep;
+        AdaptiveGainOptions reject = keep;
         reject.overshootPolicy = OvershootPolicy::Reject;
-        const IkResult a = SeedSteepestDescent(keep).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
-        const IkResult b = SeedSteepestDescent(reject).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult a = AdaptiveGainDescent(keep).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult b = AdaptiveGainDescent(reject).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(a.status), statusName(IkStatus::Converged));
         QCOMPARE(statusName(b.status), statusName(IkStatus::Converged));
         QVERIFY(a.iterations != b.iterations);
         QVERIFY(a.gain < keep.initialGain);  // K was decremented
         // Carry-over starts from the gain it is given; reset ignores it.
-        SeedSolverOptions carry;
+        AdaptiveGainOptions carry;
         carry.gainPolicy = GainPolicy::CarryOver;
-        const IkResult c1 = SeedSteepestDescent(carry).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
-        const IkResult c2 = SeedSteepestDescent(SeedSolverOptions{}).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
+        const IkResult c1 = AdaptiveGainDescent(carry).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
+        const IkResult c2 = AdaptiveGainDescent(AdaptiveGainOptions{}).solve(arm, target, {arm.initialConfiguration, 1e-4}, ws);
         QVERIFY(c1.iterations != c2.iterations);
         // An iteration cap is honoured and reported.
-        SeedSolverOptions capped;
+        AdaptiveGainOptions capped;
         capped.initialGain = 1e-9;
         capped.maxIterations = 50;
-        const IkResult m = SeedSteepestDescent(capped).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult m = AdaptiveGainDescent(capped).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(m.status), statusName(IkStatus::MaxIterations));
         QCOMPARE(m.iterations, 50);
     }
@@ -178,34 +178,34 @@ private slots:
         IkWorkspace ws;
         const Point2 target(0.3, 0.7);
         const auto g = [&](const IkResult& r) { return criterionValue(SecondaryCriterion::JointCentre, arm, r.q); };
-        SeedSolverOptions o;
+        AdaptiveGainOptions o;
         o.initialGain = 1.0;
         o.overshootPolicy = OvershootPolicy::Reject;
-        const IkResult plain = SeedSteepestDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult plain = AdaptiveGainDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         o.criterion = SecondaryCriterion::JointCentre;
         o.criterionWeight = 1.0;
-        const IkResult exact = SeedSteepestDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult exact = AdaptiveGainDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(exact.status), statusName(IkStatus::Converged));
         QVERIFY(exact.error <= o.maxError);
         QVERIFY(g(exact) < g(plain));
         o.objective = DescentObjective::SquaredError;
         o.criterionWeight = 0.1;
-        const IkResult traded = SeedSteepestDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult traded = AdaptiveGainDescent(o).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(statusName(traded.status), statusName(IkStatus::MaxIterations));  // not within max_error
         QVERIFY(traded.error > 1e-3 && traded.error < 1e-2);
         QVERIFY(g(plain) - g(traded) > 100 * (g(plain) - g(exact)));
         QVERIFY(traded.iterations < o.maxIterations);  // it stalls and stops, it does not run to the cap
         // With no criterion the descent is List 1 exactly: the weight alone changes nothing.
-        SeedSolverOptions w;
+        AdaptiveGainOptions w;
         w.criterionWeight = 0.5;
-        const IkResult same = SeedSteepestDescent(w).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
-        const IkResult base = SeedSteepestDescent().solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult same = AdaptiveGainDescent(w).solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
+        const IkResult base = AdaptiveGainDescent().solve(arm, target, {arm.initialConfiguration, 0.0}, ws);
         QCOMPARE(same.iterations, base.iterations);
         QVERIFY(same.q == base.q);
-        SeedSolverOptions bad;
+        AdaptiveGainOptions bad;
         bad.criterionWeight = -1.0;
         try {
-            SeedSteepestDescent s(bad);
+            AdaptiveGainDescent s(bad);
             QFAIL("accepted a negative weight");
         } catch (const std::invalid_argument& e) {
             QVERIFY(QString(e.what()).contains("solver.seed.criterion_weight"));
@@ -214,10 +214,10 @@ private slots:
 
     void badOptionsAreRejectedByName()
     {
-        SeedSolverOptions o;
+        AdaptiveGainOptions o;
         o.decrementFactor = 0.5;
         try {
-            SeedSteepestDescent s(o);
+            AdaptiveGainDescent s(o);
             QFAIL("accepted");
         } catch (const std::invalid_argument& e) {
             QVERIFY(QString(e.what()).contains("decrement_factor"));

@@ -1,8 +1,8 @@
 // CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
 #include "io/JointCsv.h"
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 #include "project/Project.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -16,12 +16,12 @@
 using namespace variplan;
 
 namespace {
-QJsonObject seedJson() { return scenarioToJson(loadScenario("seed000-square")); }
+QJsonObject seedJson() { return armScenarioToJson(loadArmScenario("seed000-square")); }
 
 QString errorFor(const QJsonObject& json)
 {
     try {
-        scenarioFromJson(json);
+        armScenarioFromJson(json);
     } catch (const std::exception& e) {
         return e.what();
     }
@@ -54,11 +54,11 @@ class TestIo : public QObject {
 private slots:
     void jointCsvRoundTripIsExact()
     {
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.method = IkMethod::Newton;
         const Path path = s.buildPath();
-        TrajectorySolver solver;
-        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        PathIkSolver solver;
+        const PathIkResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QTemporaryDir dir;
         const std::string file = dir.filePath("joints.csv").toStdString();
         writeJointCsv(file, path, r);
@@ -81,12 +81,12 @@ private slots:
     {
         QTemporaryDir dir;
         const QString file = dir.filePath("scenario.json");
-        saveScenarioFile(loadScenario("seed000-square"), file.toStdString());
+        saveArmScenarioFile(loadArmScenario("seed000-square"), file.toStdString());
         const QByteArray before = [&] { QFile f(file); f.open(QIODevice::ReadOnly); return f.readAll(); }();
         // A folder where the temporary file cannot be created: the save fails, nothing is touched.
-        QVERIFY_THROWS_EXCEPTION(ScenarioError, saveScenarioFile(loadScenario("seed000-circle"),
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, saveArmScenarioFile(loadArmScenario("seed000-circle"),
                                                                  dir.filePath("missing/x.json").toStdString()));
-        QVERIFY_THROWS_EXCEPTION(FileFormatError, writeJointCsv(dir.filePath("missing/j.csv").toStdString(), Path{}, TrajectoryResult{}));
+        QVERIFY_THROWS_EXCEPTION(FileFormatError, writeJointCsv(dir.filePath("missing/j.csv").toStdString(), Path{}, PathIkResult{}));
         QFile f(file);
         QVERIFY(f.open(QIODevice::ReadOnly));
         QCOMPARE(f.readAll(), before);
@@ -95,19 +95,19 @@ private slots:
     void scenarioRoundTrip()
     {
         QTemporaryDir dir;
-        for (const auto& name : builtinScenarioNames()) {
-            Scenario s = loadScenario(name);
+        for (const auto& name : armScenarioNames()) {
+            ArmScenario s = loadArmScenario(name);
             s.method = IkMethod::Newton;
             s.newton.criterion = SecondaryCriterion::Manipulability;
             s.seed.overshootPolicy = OvershootPolicy::Reject;
             s.trajectory.threads = 3;
             const std::string file = dir.filePath(QString::fromStdString(name) + ".json").toStdString();
-            saveScenarioFile(s, file);
-            const Scenario back = loadScenarioFile(file);
-            QCOMPARE(scenarioToJson(back), scenarioToJson(s));
+            saveArmScenarioFile(s, file);
+            const ArmScenario back = loadArmScenarioFile(file);
+            QCOMPARE(armScenarioToJson(back), armScenarioToJson(s));
             QCOMPARE(back.buildPath().points, s.buildPath().points);
         }
-        QCOMPARE(builtinScenarioNames().size(), std::size_t(3));
+        QCOMPARE(armScenarioNames().size(), std::size_t(3));
     }
 
     void csvPathScenarioResolvesRelativeFile()
@@ -123,7 +123,7 @@ private slots:
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(QJsonDocument(json).toJson());
         f.close();
-        const Path p = loadScenarioFile(f.fileName().toStdString()).buildPath();
+        const Path p = loadArmScenarioFile(f.fileName().toStdString()).buildPath();
         QCOMPARE(p.size(), std::size_t(31));
         QVERIFY((p.points.back() - Point2(0.6, 0.7)).norm() < 1e-15);
     }
@@ -220,7 +220,7 @@ private slots:
         QFETCH(QString, robot);
         QFETCH(QString, key);
         QFETCH(double, value);
-        Project p = robot == "hexapod" ? Project::of(GoughStewartCase(hexapodCase("seed001-hexapod")))
+        Project p = robot == "hexapod" ? Project::of(GoughStewartCase(goughStewartCase("seed001-hexapod")))
                     : robot == "pkm"   ? Project::of(PlanarPkmCase(seed001Case("seed001-line")))
                                        : Project::defaults();
         QVERIFY2(validateProject(p).ok(), validateProject(p).text().c_str());
@@ -262,40 +262,40 @@ private slots:
 
     void planningScenarioRoundTrip()
     {
-        PlanningCase c = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.pkm.actuator.enabled = true;
         c.pkm.friction.enabled = true;
         c.settings.weights.U(0, 1) = c.settings.weights.U(1, 0) = 2e-5;
         c.settings.passages[1].sample = 12;
         QTemporaryDir dir;
         const std::string file = dir.filePath("p.json").toStdString();
-        savePlanningCaseFile(c, file);
-        const PlanningCase back = loadPlanningCase(file);
-        QCOMPARE(planningCaseToJson(back), planningCaseToJson(c));
+        savePlanarPkmCaseFile(c, file);
+        const PlanarPkmPlanningCase back = loadPlanarPkmCase(file);
+        QCOMPARE(planarPkmCaseToJson(back), planarPkmCaseToJson(c));
         QCOMPARE(back.settings.passages.size(), std::size_t(3));
         QCOMPARE(back.settings.passages[1].sample, 12);
         // Bad fields are named.
-        QJsonObject json = planningCaseToJson(c);
+        QJsonObject json = planarPkmCaseToJson(c);
         QJsonObject robot = json["robot"].toObject();
         robot["leg_mass"] = -1.0;
         json["robot"] = robot;
         try {
-            planningCaseFromJson(json);
+            planarPkmCaseFromJson(json);
             QFAIL("accepted");
         } catch (const std::exception& e) {
             QVERIFY2(QString(e.what()).contains("leg_mass"), e.what());
         }
-        json = planningCaseToJson(c);
+        json = planarPkmCaseToJson(c);
         QJsonObject planning = json["planning"].toObject();
         planning["targett"] = QJsonArray{0.0, -1.0};
         json["planning"] = planning;
         try {
-            planningCaseFromJson(json);
+            planarPkmCaseFromJson(json);
             QFAIL("accepted");
         } catch (const std::exception& e) {
             QVERIFY2(QString(e.what()).contains("planning.targett: unknown field"), e.what());
         }
-        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadPlanningCase("seed001-nowhere"));
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadPlanarPkmCase("seed001-nowhere"));
     }
 
     void brokenFilesAreRejected()
@@ -306,12 +306,12 @@ private slots:
         f.write("{ \"format\": ");
         f.close();
         try {
-            loadScenarioFile(f.fileName().toStdString());
+            loadArmScenarioFile(f.fileName().toStdString());
             QFAIL("accepted");
         } catch (const ScenarioError& e) {
             QVERIFY2(QString(e.what()).contains("broken.json") && QString(e.what()).contains("invalid JSON"), e.what());
         }
-        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadScenario("no-such-scenario"));
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadArmScenario("no-such-scenario"));
         QVERIFY_THROWS_EXCEPTION(FileFormatError, parseJointCsv("index,x_ref,y_ref,q1,x,y,error,iterations,status\n1,2\n", "j.csv"));
     }
 

@@ -6,7 +6,7 @@
 #include "parallel/JobRunner.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/IpoptSolver.h"
-#include "planning/PkmPlanningRobot.h"
+#include "planning/PlanarPkmPlanningRobot.h"
 #include "run/ProjectRuns.h"
 #include "studies/PlanningStudies.h"
 #include "studies/SpeedUpMeasurement.h"
@@ -125,7 +125,7 @@ private slots:
         while (!started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
         stopSecond.cancel();
         const auto t0 = Clock::now();
-        const PlanResult waiting = solveWithIpopt(PkmTimeEnergyProblem(p.robotCase<PlanarPkmCase>().pkm, p.robotCase<PlanarPkmCase>().settings), [&] {
+        const PlanResult waiting = solveWithIpopt(PlanarPkmTimeEnergyProblem(p.robotCase<PlanarPkmCase>().pkm, p.robotCase<PlanarPkmCase>().settings), [&] {
             IpoptOptions o;
             o.cancel = &stopSecond;
             return o;
@@ -139,7 +139,7 @@ private slots:
 
     void ikBatchesCarryTheirRecords()
     {
-        for (TrajectoryScheme scheme : {TrajectoryScheme::Chunked, TrajectoryScheme::SeedDynamic}) {
+        for (WorkSharing scheme : {WorkSharing::Chunked, WorkSharing::PointByPoint}) {
             Project p = smallArmProject(500);
             p.robotCase<SerialArmCase>().scenario.trajectory.scheme = scheme;
             p.robotCase<SerialArmCase>().scenario.trajectory.threads = 2;
@@ -161,7 +161,7 @@ private slots:
                 QCOMPARE(seen[i].worker, run.result.points[i].worker);
                 QCOMPARE(seen[i].iterations, run.result.points[i].iterations);
             }
-            if (scheme == TrajectoryScheme::SeedDynamic) QVERIFY(largest <= 7);
+            if (scheme == WorkSharing::PointByPoint) QVERIFY(largest <= 7);
             else QCOMPARE(largest, std::size_t(50));
         }
     }
@@ -190,7 +190,7 @@ private slots:
 
     void speedUpIsMeasuredCellByCellWithEveryRepeat()
     {
-        Scenario s = smallArmProject(2000).robotCase<SerialArmCase>().scenario;
+        ArmScenario s = smallArmProject(2000).robotCase<SerialArmCase>().scenario;
         std::vector<SpeedUpCell> seen;
         const auto cells = measureSpeedUpCells(s, 2, 3, [&](const SpeedUpCell& c) { seen.push_back(c); });
         QCOMPARE(cells.size(), std::size_t(9));  // serial, 1 and 2 workers, 3 repeats each
@@ -347,7 +347,7 @@ private slots:
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY2(!keys.contains("pkm.planning.start"), qPrintable(keys.join(", ")));
         // The throwing form keeps its first message.
-        const PkmPlanningRobot robot(p.robotCase<PlanarPkmCase>().pkm, 0.05, 0.05);
+        const PlanarPkmPlanningRobot robot(p.robotCase<PlanarPkmCase>().pkm, 0.05, 0.05);
         try {
             s.validate(robot);
             QFAIL("bad settings validated");

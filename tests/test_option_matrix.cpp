@@ -130,7 +130,7 @@ private slots:
         std::optional<IkRun> ik;
         if (hasIkPath(p)) {
             ik = runIk(p);
-            const TrajectoryResult& r = ik->result;
+            const PathIkResult& r = ik->result;
             QCOMPARE(r.solvedCount(), r.size());
             for (std::size_t i = 0; i < r.size(); ++i)
                 QVERIFY2(r.joints.col(static_cast<Eigen::Index>(i)).allFinite() && std::isfinite(r.points[i].error),

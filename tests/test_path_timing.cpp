@@ -5,7 +5,7 @@
 #include "dynamics/SerialArmDynamics.h"
 #include "ik/NewtonSolver.h"
 #include "model/Kinematics.h"
-#include "parallel/TrajectorySolver.h"
+#include "parallel/PathIkSolver.h"
 #include "path/JointPathSpline.h"
 #include "path/PathShapes.h"
 #include "planning/ArmPathTiming.h"
@@ -24,7 +24,7 @@ using namespace variplan;
 namespace {
 struct SolvedPath {
     Path path;
-    TrajectoryResult ik;
+    PathIkResult ik;
 };
 
 /// seed000-circle as shipped (1000 points): its IK (the seed's method with its criterion) is a smooth
@@ -41,8 +41,8 @@ SolvedPath shippedCircle(SerialArm& arm)
 SolvedPath circle(const SerialArm& arm, std::size_t points)
 {
     SolvedPath s{seedCircle(points), {}};
-    TrajectorySolver solver;
-    TrajectoryOptions o;
+    PathIkSolver solver;
+    PathIkOptions o;
     o.warmStart = WarmStart::PreviousPoint;
     s.ik = solver.solve(arm, s.path, NewtonSolver(), o);
     return s;

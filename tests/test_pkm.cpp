@@ -23,7 +23,7 @@ private slots:
                 // Each leg has length L between its platform joint and its slider.
                 QVERIFY(std::abs((Point2(p.x() + pkm.platformHalfWidth, p.y()) - Point2(pkm.baseHalfWidth, (*sliders)[0])).norm() - pkm.legLength) < 1e-12);
                 QVERIFY(std::abs((Point2(p.x() - pkm.platformHalfWidth, p.y()) - Point2(-pkm.baseHalfWidth, (*sliders)[1])).norm() - pkm.legLength) < 1e-12);
-                const auto back = pkmForwardKinematics(pkm, *sliders);
+                const auto back = planarPkmForwardKinematics(pkm, *sliders);
                 QVERIFY(back.has_value());
                 QVERIFY2((*back - p).norm() < 1e-11, qPrintable(QString("%1 %2").arg(p.x()).arg(p.y())));
             }
@@ -35,13 +35,13 @@ private slots:
         const PlanarPkm pkm = PlanarPkm::seed001();
         const double h = 1e-7;
         for (const Point2& p : {Point2(0.0, -1.2), Point2(-0.7, -1.0), Point2(0.7, -1.6), Point2(0.3, -0.8)}) {
-            const Eigen::Matrix2d j = pkmInverseJacobian(pkm, p);
+            const Eigen::Matrix2d j = planarPkmInverseJacobian(pkm, p);
             for (int c = 0; c < 2; ++c) {
                 const Point2 d = Point2::Unit(c) * h;
                 const Eigen::Vector2d fd = (*sliderPositions(pkm, p + d) - *sliderPositions(pkm, p - d)) / (2 * h);
                 QVERIFY((fd - j.col(c)).norm() < 1e-7);
             }
-            QVERIFY(std::abs(pkmManipulability(pkm, p) * std::abs(j.determinant()) - 1.0) < 1e-12);
+            QVERIFY(std::abs(planarPkmManipulability(pkm, p) * std::abs(j.determinant()) - 1.0) < 1e-12);
         }
     }
 
@@ -71,7 +71,7 @@ private slots:
         PlanarPkm wide = pkm;
         wide.platformHalfWidth = wide.baseHalfWidth;
         QVERIFY(singularityMargins(wide, {0.2, -1.2}).type2 < 1e-12);
-        QVERIFY(std::abs(pkmInverseJacobian(wide, {0.2, -1.2}).determinant()) < 1e-12);
+        QVERIFY(std::abs(planarPkmInverseJacobian(wide, {0.2, -1.2}).determinant()) < 1e-12);
         // Type 3: L + r = R.
         PlanarPkm flat = pkm;
         flat.baseHalfWidth = flat.legLength + flat.platformHalfWidth;

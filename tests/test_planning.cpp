@@ -1,7 +1,7 @@
 // Seed 001's planning problem: exact derivatives against finite differences for every cost and
 // constraint, the trapezoidal initial solution, Ipopt's reference solve obeying the discrete
 // dynamics and the limits, infeasible problems reported honestly, bad settings rejected by name.
-#include "dynamics/PkmDynamics.h"
+#include "dynamics/PlanarPkmDynamics.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
 #include "planning/InjectedFault.h"
@@ -65,7 +65,7 @@ private slots:
         settings.weights.delta = delta;
         settings.weights.deltaForm = form;
         if (paperType2) settings.type2Condition = Type2Condition::LegVertical;
-        const PkmTimeEnergyProblem problem(pkm, settings);
+        const PlanarPkmTimeEnergyProblem problem(pkm, settings);
         Eigen::VectorXd z = problem.initialPoint();
         z += 0.01 * Eigen::VectorXd::LinSpaced(z.size(), -1.0, 1.0);  // off the symmetric initial path
         const QString failure = derivativeCheckFailure(problem, z);
@@ -81,12 +81,12 @@ private slots:
         QVERIFY(singularityMargins(pkm, {-vertical, -1.2}).paperType2 < 1e-15);
         // ... where the machine is not singular at all: the leg's Jinv row is (0, 1), det != 0.
         QVERIFY(singularityMargins(pkm, {vertical, -1.2}).type2 > 0.3);
-        QVERIFY(std::abs(pkmInverseJacobian(pkm, {vertical, -1.2})(0, 0)) < 1e-15);
+        QVERIFY(std::abs(planarPkmInverseJacobian(pkm, {vertical, -1.2})(0, 0)) < 1e-15);
         // Planned with it, every sample keeps the margin, yet the line's motion from x = -0.7 to 0.7
         // must pass both vertical-leg positions: it does so between two samples.
         TimeEnergySettings s;
         s.type2Condition = Type2Condition::LegVertical;
-        const PkmTimeEnergyProblem problem(pkm, s);
+        const PlanarPkmTimeEnergyProblem problem(pkm, s);
         const PlanResult r = solveWithIpopt(problem);
         QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
         int straddles = 0;
@@ -106,11 +106,11 @@ private slots:
         TimeEnergySettings s;
         s.intervals = 6;
         s.weights.delta = 0.7;
-        const PkmTimeEnergyProblem integrated(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem integrated(PlanarPkm::seed001(), s);
         s.weights.deltaForm = TimeEnergyWeights::SingularityForm::PerSample;
-        const PkmTimeEnergyProblem perSample(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem perSample(PlanarPkm::seed001(), s);
         s.weights.delta = 0.0;
-        const PkmTimeEnergyProblem none(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem none(PlanarPkm::seed001(), s);
         const Eigen::VectorXd z = integrated.initialPoint();
         double timeIntegral = 0.0, sampleSum = 0.0;
         for (int k = 0; k <= 6; ++k) {
@@ -128,7 +128,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 40;
-        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
         const auto samples = problem.samples(problem.initialPoint());
         QCOMPARE(samples.size(), std::size_t(41));
         QVERIFY((samples.front().p - s.start).norm() < 1e-12);
@@ -146,7 +146,7 @@ private slots:
     {
         TimeEnergySettings s;
         s.intervals = 20;
-        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
         const PlanResult r = solveWithIpopt(problem);
         QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
         QVERIFY(r.equalityViolation <= 1e-6);
@@ -159,7 +159,7 @@ private slots:
             QVERIFY(h >= s.hMin - 1e-9 && h <= s.hMax + 1e-9);
             QVERIFY((smp[k + 1].p - (smp[k].p + h * smp[k].w + 0.5 * h * h * smp[k].v)).norm() < 1e-6);
             QVERIFY((smp[k + 1].w - (smp[k].w + h * smp[k].v)).norm() < 1e-6);
-            QVERIFY((smp[k].tau - pkmActuatorForces(problem.pkm(), smp[k].p, smp[k].w, smp[k].v)).norm() < 1e-9);
+            QVERIFY((smp[k].tau - planarPkmActuatorForces(problem.pkm(), smp[k].p, smp[k].w, smp[k].v)).norm() < 1e-9);
             QVERIFY((smp[k].tau.array() <= problem.pkm().forceMax.array() + 1e-6).all());
             QVERIFY((smp[k].tau.array() >= problem.pkm().forceMin.array() - 1e-6).all());
         }
@@ -171,7 +171,7 @@ private slots:
         TimeEnergySettings s;
         s.intervals = 24;
         s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}, {Eigen::Vector2d(0.4, -1.1), 1e-3, -1}, {Eigen::Vector2d(0.5, -1.0), 1e-3, -1}};
-        const PkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
         const PlanResult r = solveWithIpopt(problem);
         QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
         for (std::size_t j = 0; j < s.passages.size(); ++j) {
@@ -189,7 +189,7 @@ private slots:
         weak.forceMax = {50, 50};
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem problem(weak, s);
+        const PlanarPkmTimeEnergyProblem problem(weak, s);
         IpoptOptions o;
         o.maxIterations = 300;
         const PlanResult r = solveWithIpopt(problem, o);
@@ -200,11 +200,11 @@ private slots:
         TimeEnergySettings tight;
         tight.intervals = 10;
         tight.hMax = 0.01;  // 10 x 10 ms for a 1.6 m path
-        const PlanResult r2 = solveWithIpopt(PkmTimeEnergyProblem(PlanarPkm::seed001(), tight), o);
+        const PlanResult r2 = solveWithIpopt(PlanarPkmTimeEnergyProblem(PlanarPkm::seed001(), tight), o);
         QVERIFY(r2.status != PlanStatus::Optimal);
         QVERIFY(r2.equalityViolation > 1e-3 || r2.inequalityViolation > 1e-3);
         // The augmented Lagrangian says so too, in bounded time and without NaNs.
-        for (const PkmTimeEnergyProblem& p : {PkmTimeEnergyProblem(weak, tight), PkmTimeEnergyProblem(PlanarPkm::seed001(), tight)}) {
+        for (const PlanarPkmTimeEnergyProblem& p : {PlanarPkmTimeEnergyProblem(weak, tight), PlanarPkmTimeEnergyProblem(PlanarPkm::seed001(), tight)}) {
             const PlanResult al = solveWithAugmentedLagrangian(p);
             QCOMPARE(toString(al.status), std::string("infeasible"));
             QVERIFY(al.z.allFinite());
@@ -214,7 +214,7 @@ private slots:
 
     void seed001StudyHelpers()
     {
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 10;
         const InitialSolutionCheck init = checkInitialSolution(c);
         QVERIFY(init.travelTime > 7.0 && init.travelTime < 8.5);  // 1.6 m at 0.2 m/s + ramps
@@ -224,9 +224,9 @@ private slots:
         const PlanSummary limited = summarisePlan(c, false, 4, 7);  // the paper's NPrimal / NDual
         QVERIFY(limited.inner <= 4 * 7 && limited.outer <= 7);
         QVERIFY(limited.objective >= ref.objective * 0.99);
-        PlanningCase passage = seed001Case("seed001-passage");
+        PlanarPkmPlanningCase passage = seed001Case("seed001-passage");
         passage.settings.intervals = 24;  // with 12 the automatic sample choice leaves Ipopt locally infeasible
-        const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
+        const PlanarPkmTimeEnergyProblem problem(passage.pkm, passage.settings);
         const PlanResult r = solveWithIpopt(problem);
         QVERIFY2(r.status == PlanStatus::Optimal && passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6),
                  qPrintable(QString("%1 %2").arg(QString::fromStdString(toString(r.status))).arg(passagePrecision(passage, r.z))));
@@ -241,7 +241,7 @@ private slots:
         pkm.friction.enabled = pkm.actuator.enabled = true;
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem problem(pkm, s);
+        const PlanarPkmTimeEnergyProblem problem(pkm, s);
         Eigen::VectorXd h;
         problem.hessianValues(problem.initialPoint(), 1.0, Eigen::VectorXd::Ones(problem.constraintCount()), h);
         QVERIFY(h.allFinite());
@@ -260,7 +260,7 @@ private slots:
         // the quantity, the robot and the state; both solvers end with that message.
         TimeEnergySettings s;
         s.intervals = 10;
-        const PkmTimeEnergyProblem clean(PlanarPkm::seed001(), s);
+        const PlanarPkmTimeEnergyProblem clean(PlanarPkm::seed001(), s);
         const auto poisoned = withNanHessianAtStage(clean, 4);
         Eigen::VectorXd h;
         try {
@@ -308,7 +308,7 @@ private slots:
         case 5: pkm.endEffectorMass = -20; break;
         }
         try {
-            PkmTimeEnergyProblem problem(pkm, s);
+            PlanarPkmTimeEnergyProblem problem(pkm, s);
             QFAIL("accepted");
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains(expected), e.what());

@@ -198,8 +198,8 @@ private slots:
         for (const QString& kind : kinds()) kindNames << QRegularExpression::escape(kind);
         QCOMPARE(classes.size(), kindNames.size());
         const QRegularExpression naming(QString(R"re(\b(%1)\b|"(%2)")re").arg(classes.join('|'), kindNames.join('|')));
-        const std::set<QString> robotsOwn{"core/io/Scenario.cpp", "core/io/PlanningScenario.cpp", "core/io/HexapodScenario.cpp",
-                                          "core/io/Scenario.h", "core/io/PlanningScenario.h", "core/io/HexapodScenario.h",
+        const std::set<QString> robotsOwn{"core/io/ArmScenario.cpp", "core/io/PlanarPkmScenario.cpp", "core/io/GoughStewartScenario.cpp",
+                                          "core/io/ArmScenario.h", "core/io/PlanarPkmScenario.h", "core/io/GoughStewartScenario.h",
                                           "core/io/FiveBarScenario.cpp", "core/io/FiveBarScenario.h"};
         std::set<QString> naming_files;
         for (const char* folder : {"core", "app", "widgets", "bench", "examples"}) {

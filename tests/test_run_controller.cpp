@@ -5,7 +5,7 @@
 // feed's lock and the posted queue (RunController::post), and a report there is a real race.
 #include "RunController.h"
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "planning/Seed001Scenarios.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
@@ -53,7 +53,7 @@ struct Seen {
 
 Project armProject(std::size_t points, double k0mm = 1e-5)
 {
-    Scenario s = loadScenario("seed000-circle");
+    ArmScenario s = loadArmScenario("seed000-circle");
     s.pathSpec.count = points;
     s.seed.initialGain = gainFromMillimetreUnits(k0mm, s.seed.objective);
     s.trajectory.threads = 2;
@@ -143,7 +143,7 @@ private slots:
     {
         RunController controller;
         Seen seen(controller);
-        PlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
         c.settings.intervals = 10;
         controller.startPlan(Project::of(PlanarPkmCase(c)), PlannerKind::AugmentedLagrangian, nullptr);
         QTRY_COMPARE_WITH_TIMEOUT(seen.finished, 1, 60000);

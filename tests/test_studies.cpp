@@ -12,7 +12,7 @@ using namespace variplan;
 
 namespace {
 /// The PKM case `base`, with Ipopt (useIpopt) or the AL (warm-started unless warmStart is false).
-std::vector<StudyPoint> runPlanningStudy(const PlanningCase& base, StudyParameter parameter, const std::vector<double>& values,
+std::vector<StudyPoint> runPlanningStudy(const PlanarPkmPlanningCase& base, StudyParameter parameter, const std::vector<double>& values,
                                          bool useIpopt, int threads, bool warmStart = true)
 {
     StudyOptions o;
@@ -49,7 +49,7 @@ private slots:
 
     void studyIsIdenticalForAnyThreadCount()
     {
-        PlanningCase base = seed001Case("seed001-line");
+        PlanarPkmPlanningCase base = seed001Case("seed001-line");
         base.settings.intervals = 8;
         const std::vector<double> masses{15.0, 20.0, 30.0};
         const auto one = runPlanningStudy(base, StudyParameter::EndEffectorMass, masses, false, 1);
@@ -72,7 +72,7 @@ private slots:
     void warmStartedStudyIsFasterAndThreadIndependent()
     {
         // The AL's default: each value from the previous value's plan, in chains of kWarmStartChain.
-        PlanningCase base = seed001Case("seed001-line");
+        PlanarPkmPlanningCase base = seed001Case("seed001-line");
         base.settings.intervals = 10;
         const std::vector<double> iota{1.0, 1.1, 1.21, 1.331, 1.4641};  // two chains: 0-3 and 4
         const auto warm = runPlanningStudy(base, StudyParameter::Iota, iota, false, 1);
@@ -124,7 +124,7 @@ private slots:
 
     void badValuesAreRejected()
     {
-        const PlanningCase base = seed001Case("seed001-line");
+        const PlanarPkmPlanningCase base = seed001Case("seed001-line");
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::Iota, {1.0, -2.0}, true, 1));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::EndEffectorMass, {0.0}, true, 1));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, studyParameterFromString("colour"));

@@ -1,7 +1,7 @@
 // Trajectory solves on the thread pool: bit-identical output for any thread count, continuity,
 // batched progress, cancellation leaving a consistent partial result, unreachable points reported.
 #include "io/JointCsv.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "path/PathShapes.h"
 
 #include "TestSupport.h"
@@ -14,11 +14,11 @@
 using namespace variplan;
 
 namespace {
-std::string csvFor(const Scenario& s, int threads, bool workerColumn = false)
+std::string csvFor(const ArmScenario& s, int threads, bool workerColumn = false)
 {
-    TrajectoryOptions t = s.resolvedTrajectory();
+    PathIkOptions t = s.resolvedTrajectory();
     t.threads = threads;
-    TrajectorySolver solver;
+    PathIkSolver solver;
     const Path path = s.buildPath();
     return jointCsvText(path, solver.solve(s.arm, path, *s.makeSolver(), t), {workerColumn});
 }
@@ -42,7 +42,7 @@ private slots:
         QFETCH(QString, scenario);
         QFETCH(QString, method);
         QFETCH(QString, warmStart);
-        Scenario s = loadScenario(scenario.toStdString());
+        ArmScenario s = loadArmScenario(scenario.toStdString());
         s.method = ikMethodFromString(method.toStdString());
         s.warmStartAuto = false;
         s.trajectory.warmStart = warmStartFromString(warmStart.toStdString());
@@ -52,16 +52,16 @@ private slots:
         QCOMPARE(csvFor(s, 8), one);
         QCOMPARE(csvFor(s, 1), one);  // and run to run
         // The serial mode (no pool) computes the same thing.
-        TrajectoryOptions t = s.resolvedTrajectory();
+        PathIkOptions t = s.resolvedTrajectory();
         t.serial = true;
-        TrajectorySolver solver;
+        PathIkSolver solver;
         const Path path = s.buildPath();
         QCOMPARE(jointCsvText(path, solver.solve(s.arm, path, *s.makeSolver(), t), {false}), one);
     }
 
     void workerColumnIsTheOnlyDifference()
     {
-        const Scenario s = loadScenario("seed000-circle");
+        const ArmScenario s = loadArmScenario("seed000-circle");
         const std::string a = csvFor(s, 1, true), b = csvFor(s, 4, true);
         const JointCsvContents ca = parseJointCsv(a, "a"), cb = parseJointCsv(b, "b");
         QVERIFY(ca.hasWorkerColumn);
@@ -74,11 +74,11 @@ private slots:
 
     void newtonCircleIsContinuousAndExact()
     {
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.method = IkMethod::Newton;
-        TrajectorySolver solver;
+        PathIkSolver solver;
         const Path path = s.buildPath();
-        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        const PathIkResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QCOMPARE(r.count(IkStatus::Converged), std::size_t(1000));
         QVERIFY(r.worstError() <= 1e-9);
         // 1000 points on a 1.26 m circle: ~1.3 mm apart, about 3.5 mrad of joint motion per step. A
@@ -91,15 +91,15 @@ private slots:
 
     void seedDynamicSchemeSolvesEverything()
     {
-        Scenario s = loadScenario("seed000-square");
-        s.trajectory.scheme = TrajectoryScheme::SeedDynamic;
+        ArmScenario s = loadArmScenario("seed000-square");
+        s.trajectory.scheme = WorkSharing::PointByPoint;
         s.warmStartAuto = false;
         s.trajectory.warmStart = WarmStart::PreviousPoint;
         for (int threads : {1, 3}) {
-            TrajectoryOptions t = s.resolvedTrajectory();
+            PathIkOptions t = s.resolvedTrajectory();
             t.threads = threads;
-            TrajectorySolver solver;
-            const TrajectoryResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);
+            PathIkSolver solver;
+            const PathIkResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);
             QCOMPARE(r.count(IkStatus::Converged), std::size_t(1000));
             QVERIFY(r.largestJointStep() < 0.05);
         }
@@ -107,15 +107,15 @@ private slots:
 
     void progressIsBatchedAndComplete()
     {
-        const Scenario s = loadScenario("seed000-lozenge");
-        TrajectoryOptions t = s.resolvedTrajectory();
+        const ArmScenario s = loadArmScenario("seed000-lozenge");
+        PathIkOptions t = s.resolvedTrajectory();
         t.threads = 3;
         struct Seen {
             std::size_t solved, total;
             std::vector<std::uint32_t> indices;  // a batch's indices are a view valid during the call
         };
         std::vector<Seen> batches;
-        TrajectorySolver solver;
+        PathIkSolver solver;
         solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, [&](const ProgressBatch& b) {
             batches.push_back({b.solved, b.total, {b.indices.begin(), b.indices.end()}});
         });
@@ -136,8 +136,8 @@ private slots:
     void cancellationStopsInsideASlowPoint_data()
     {
         QTest::addColumn<int>("scheme");
-        QTest::newRow("chunked") << static_cast<int>(TrajectoryScheme::Chunked);
-        QTest::newRow("seed-dynamic") << static_cast<int>(TrajectoryScheme::SeedDynamic);
+        QTest::newRow("chunked") << static_cast<int>(WorkSharing::Chunked);
+        QTest::newRow("seed-dynamic") << static_cast<int>(WorkSharing::PointByPoint);
     }
 
     void cancellationStopsInsideASlowPoint()
@@ -145,19 +145,19 @@ private slots:
         // A K0 so small that one point needs ~10^8 iterations (seconds): a cancel during it must
         // not wait for the point, and the point is marked not solved, not stored half-done.
         QFETCH(int, scheme);
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
         s.seed.maxIterations = 100000000;
-        TrajectoryOptions t = s.resolvedTrajectory();
+        PathIkOptions t = s.resolvedTrajectory();
         t.threads = 2;
-        t.scheme = static_cast<TrajectoryScheme>(scheme);
+        t.scheme = static_cast<WorkSharing>(scheme);
         CancelToken cancel;
         std::thread canceller([&] {
             std::this_thread::sleep_for(std::chrono::milliseconds(30));
             cancel.cancel();
         });
-        TrajectorySolver solver;
-        const TrajectoryResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, {}, &cancel);
+        PathIkSolver solver;
+        const PathIkResult r = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t, {}, &cancel);
         canceller.join();
         QVERIFY(r.cancelled);
         QVERIFY2(r.wallSeconds < 2.0, qPrintable(QString("%1 s").arg(r.wallSeconds)));  // the points alone take minutes
@@ -167,15 +167,15 @@ private slots:
 
     void cancellationLeavesConsistentPartialResult()
     {
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.seed.initialGain = gainFromMillimetreUnits(1e-7, s.seed.objective);  // slow on purpose
-        TrajectoryOptions t = s.resolvedTrajectory();
+        PathIkOptions t = s.resolvedTrajectory();
         t.threads = 2;
         CancelToken cancel;
         std::size_t reported = 0;
-        TrajectorySolver solver;
+        PathIkSolver solver;
         const Path path = s.buildPath();
-        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), t,
+        const PathIkResult r = solver.solve(s.arm, path, *s.makeSolver(), t,
                                                 [&](const ProgressBatch& b) {
                                                     reported = b.solved;
                                                     cancel.cancel();
@@ -205,19 +205,19 @@ private slots:
     {
         // Points that each run to the per-point cap (a tiny K0) would multiply into hours on a long
         // path; the solve stops once the points used iterationBudgetPerPoint x points iterations.
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
         s.seed.maxIterations = 20000;
         s.pathSpec.count = 200;
         const Path path = s.buildPath();
-        for (TrajectoryScheme scheme : {TrajectoryScheme::Chunked, TrajectoryScheme::SeedDynamic}) {
-            TrajectoryOptions t = s.resolvedTrajectory();
+        for (WorkSharing scheme : {WorkSharing::Chunked, WorkSharing::PointByPoint}) {
+            PathIkOptions t = s.resolvedTrajectory();
             t.threads = 2;
             t.scheme = scheme;
             t.iterationBudgetPerPoint = 2000;  // 4 x 10^5 in all: about 20 points of 20000
             CancelToken cancel;
-            TrajectorySolver solver;
-            const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel);
+            PathIkSolver solver;
+            const PathIkResult r = solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel);
             QVERIFY(r.budgetExhausted);
             QVERIFY(!r.cancelled);
             QVERIFY(!cancel.isCancelled());  // the caller's token is left alone
@@ -230,19 +230,19 @@ private slots:
         }
         // The defaults leave a normal solve alone, and the same solver runs a fresh budget each time.
         s.seed.initialGain = gainFromMillimetreUnits(1e-5, s.seed.objective);
-        TrajectorySolver solver;
-        const TrajectoryResult ok = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        PathIkSolver solver;
+        const PathIkResult ok = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QVERIFY(!ok.budgetExhausted);
         QCOMPARE(ok.count(IkStatus::Converged), path.size());
     }
 
     void unreachablePointsAreReportedPerPoint()
     {
-        Scenario s = loadScenario("seed000-circle");
+        ArmScenario s = loadArmScenario("seed000-circle");
         s.method = IkMethod::Newton;
         const Path path = linePath({1.0, 0.0}, {2.0, 0.0}, 101);  // reach 1.5 m: half the line is outside
-        TrajectorySolver solver;
-        const TrajectoryResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+        PathIkSolver solver;
+        const PathIkResult r = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QCOMPARE(r.solvedCount(), std::size_t(101));
         QCOMPARE(r.count(IkStatus::Unreachable), std::size_t(50));
         QCOMPARE(statusName(r.points[100].status), statusName(IkStatus::Unreachable));

@@ -3,9 +3,9 @@
 add_library(variplan_widgets STATIC
   CanvasView.h CanvasView.cpp
   ArmCanvas.h ArmCanvas.cpp
-  PkmCanvas.h PkmCanvas.cpp
+  PlanarPkmCanvas.h PlanarPkmCanvas.cpp
   FiveBarCanvas.h FiveBarCanvas.cpp
-  HexapodCanvas.h HexapodCanvas.cpp
+  GoughStewartCanvas.h GoughStewartCanvas.cpp
   PlotPanel.h PlotPanel.cpp
   LiveSeries.h LiveSeries.cpp
   FieldForm.h FieldForm.cpp

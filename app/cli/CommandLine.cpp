@@ -6,7 +6,7 @@
 #include "cli/ReproduceCommand.h"
 #include "cli/SolveCommand.h"
 #include "cli/StudyCommand.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "robots/RobotRegistry.h"
 
 #include <QCoreApplication>

@@ -7,7 +7,7 @@
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
 #include "io/FileIo.h"
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 #include "project/Project.h"
 #include "run/ProjectRuns.h"
 

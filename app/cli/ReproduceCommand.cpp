@@ -16,9 +16,9 @@ namespace variplan::cli {
 
 namespace {
 
-void printSettings(const Scenario& s, int threads)
+void printSettings(const ArmScenario& s, int threads)
 {
-    const SeedSolverOptions& o = s.seed;
+    const AdaptiveGainOptions& o = s.seed;
     std::cout << "Settings (the paper leaves these open; ours are the defaults of the seed000-* scenarios):\n"
               << format("  objective %s, K0 = %g (mm units) = %g (SI), decrement factor %g, max error %g m,\n",
                         o.objective == DescentObjective::Distance ? "distance |x_ref - x| (List 1)" : "squared error (eq. 5)",
@@ -85,7 +85,7 @@ void printSweep(const char* title, const char* param, const std::vector<SweepRow
 
 int reproduceSeed001Table2()
 {
-    const PlanningCase line = seed001Case("seed001-line");
+    const PlanarPkmPlanningCase line = seed001Case("seed001-line");
     const TimeEnergyWeights& w = line.settings.weights;
     std::cout << "Seed 001 - minimum time-energy planning of the 2-DOF PKM, line (-0.7, -1.0) -> (0.7, -1.6) m.\n"
               << format("Weights (ours; the paper's cannot be recovered): U = %g I, Q = %g I, iota = %g, delta = %g.\n",
@@ -96,7 +96,7 @@ int reproduceSeed001Table2()
     TextTable t({"NDisc", "NPrimal", "NDual", "paper CPU s", "paper tT s", "paper energy", "paper APEq", "paper APIneq",
                  "our CPU s", "our tT s", "our energy", "our APEq", "our APIneq"});
     for (const PaperTable2Row& row : kPaperTable2Seed001) {
-        PlanningCase c = line;
+        PlanarPkmPlanningCase c = line;
         c.settings.intervals = row.intervals;
         const PlanSummary s = summarisePlan(c, false, row.primal, row.dual);
         t.addRow({std::to_string(row.intervals), std::to_string(row.primal), std::to_string(row.dual), format("%.2f", row.cpu),
@@ -110,7 +110,7 @@ int reproduceSeed001Table2()
     TextTable conv({"NDisc", "solver", "status", "CPU s", "tT s", "energy", "objective", "gap to Ipopt", "APEq", "APIneq", "iterations"});
     PlanSummary te30;
     for (int n : {10, 20, 30}) {
-        PlanningCase c = line;
+        PlanarPkmPlanningCase c = line;
         c.settings.intervals = n;
         const PlanSummary ref = summarisePlan(c, true);
         const PlanSummary al = summarisePlan(c, false);
@@ -125,7 +125,7 @@ int reproduceSeed001Table2()
     // The paper's singularity weight, delta = 1 (section 5.3), in its integrated form (eq. 83-84:
     // delta h_k varpi inside the time integral), beside today's delta = 0 at N = 30.
     {
-        PlanningCase c = line;
+        PlanarPkmPlanningCase c = line;
         c.settings.weights.delta = 1.0;
         c.settings.weights.deltaForm = TimeEnergyWeights::SingularityForm::Integrated;
         const PlanSummary ref = summarisePlan(c, true);
@@ -147,16 +147,16 @@ int reproduceSeed001Table2()
               << (init.worstViolation > 0 ? format("  violates the force limits by %.1f N (the paper: it violates them).\n", init.worstViolation)
                                           : std::string("  within the limits (+-550 N, +-700 N): our model does not reproduce the paper's violation.\n"));
 
-    PlanningCase energyOnly = line;
+    PlanarPkmPlanningCase energyOnly = line;
     energyOnly.settings.weights.iota = 0.0;
     energyOnly.settings.hMin = energyOnly.settings.hMax = init.travelTime / energyOnly.settings.intervals;
     const PlanSummary eo = summarisePlan(energyOnly, false);
     std::cout << format("Time-energy vs energy-only (iota = 0, fixed h = %.4f s), N = 30: %.3f s vs %.3f s -> %.0f %% faster (paper: 34 %%).\n",
                         energyOnly.settings.hMin, te30.travelTime, eo.travelTime, 100.0 * (1.0 - te30.travelTime / eo.travelTime));
 
-    const PlanningCase passage = seed001Case("seed001-passage");
+    const PlanarPkmPlanningCase passage = seed001Case("seed001-passage");
     {
-        const PkmTimeEnergyProblem problem(passage.pkm, passage.settings);
+        const PlanarPkmTimeEnergyProblem problem(passage.pkm, passage.settings);
         AugmentedLagrangianOptions o;
         o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Lbfgs;  // the paper's, as its iteration counts
         const PlanResult r = solveWithAugmentedLagrangian(problem, o);
@@ -164,7 +164,7 @@ int reproduceSeed001Table2()
                             "  iterations, %s (paper: 7e-4 with 10 dual, 7 primal).\n",
                             passagePrecision(passage, r.z), r.iterations, r.innerIterations, toString(r.status).c_str());
     }
-    PlanningCase heavy = line;
+    PlanarPkmPlanningCase heavy = line;
     heavy.pkm.endEffectorMass = 30.0;
     const PlanSummary h = summarisePlan(heavy, false);
     std::cout << format("EE mass 20 -> 30 kg (N = 30): travel time %.3f -> %.3f s, energy %.3f -> %.3f, max |tau| %.1f -> %.1f N,\n"
@@ -191,7 +191,7 @@ int runReproduce(const QStringList& arguments)
     if (pos[1] == "seed001-table2") return reproduceSeed001Table2();
     const int cores = std::max(1, QThread::idealThreadCount());
     const int threads = integerOption(p, "threads", 0, 1024, 0);
-    const std::vector<Scenario> scenarios = seed000Scenarios();
+    const std::vector<ArmScenario> scenarios = seed000Scenarios();
     const std::string table = pos[1].toStdString();
 
     if (table == "table1" || table == "table2") {

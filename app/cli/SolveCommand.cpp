@@ -8,7 +8,7 @@
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/JointCsv.h"
 #include "project/Project.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "io/TextFormat.h"
 
 #include <QCommandLineParser>
@@ -40,7 +40,7 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
         "SCENARIO is a project or scenario JSON file or a built-in name (seed000-square, seed000-lozenge, seed000-circle)." ) + "\n" + kExitStatusHelp));
     p.addHelpOption();
     p.addPositionalArgument("solve", "The command.");
-    p.addPositionalArgument("SCENARIO", "Scenario file or built-in name.");
+    p.addPositionalArgument("SCENARIO", "ArmScenario file or built-in name.");
     p.addOptions({
         {"method", "IK solver: seed (the paper's steepest descent) or newton.", "seed|newton"},
         {"threads", "Worker threads (0 = one per core).", "N"},
@@ -68,17 +68,17 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
 
     const std::string name = pos[1].toStdString();
     SolveRequest request;
-    Scenario& s = request.scenario;
+    ArmScenario& s = request.scenario;
     if (isProjectFile(name)) {
         // The project's robot with an IK path: the active one, or the one beside it that has one.
         const Project project = loadProject(name);
-        const Scenario* ik = project.active().ikScenario();
+        const ArmScenario* ik = project.active().ikScenario();
         for (const auto& c : project.cases())
             if (!ik) ik = c->ikScenario();
         if (!ik) throw CliError("solve: " + name + " holds no robot with an IK path");
         s = *ik;
     } else {
-        s = loadScenario(name);
+        s = loadArmScenario(name);
     }
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });
     if (p.isSet("threads")) s.trajectory.threads = integerOption(p, "threads", 0, 1024, 0);
@@ -95,7 +95,7 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
     if (p.isSet("max-error")) s.seed.maxError = numberOption(p, "max-error");
     if (p.isSet("tolerance")) s.newton.tolerance = numberOption(p, "tolerance");
     // The criterion and its weight go to the method that will run.
-    const bool seedMethod = s.method == IkMethod::Seed;
+    const bool seedMethod = s.method == IkMethod::AdaptiveGain;
     if (p.isSet("criterion")) {
         const SecondaryCriterion c = flag("criterion", [&] { return secondaryCriterionFromString(p.value("criterion").toStdString()); });
         (seedMethod ? s.seed.criterion : s.newton.criterion) = c;
@@ -115,13 +115,13 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
 
 int executeSolve(const SolveRequest& request)
 {
-    const Scenario& s = request.scenario;
+    const ArmScenario& s = request.scenario;
     const Path path = s.buildPath();
     const auto solver = s.makeSolver();
-    const TrajectoryOptions options = s.resolvedTrajectory();
-    TrajectorySolver trajectory;
+    const PathIkOptions options = s.resolvedTrajectory();
+    PathIkSolver trajectory;
     installInterruptHandler();
-    const TrajectoryResult r = trajectory.solve(s.arm, path, *solver, options, {}, &interruptToken());
+    const PathIkResult r = trajectory.solve(s.arm, path, *solver, options, {}, &interruptToken());
     const std::size_t unconverged = r.size() - r.count(IkStatus::Converged);
     const RunOutcome outcome = r.cancelled ? RunOutcome::Cancelled : unconverged > 0 ? RunOutcome::Failed : RunOutcome::Succeeded;
 
@@ -137,7 +137,7 @@ int executeSolve(const SolveRequest& request)
         csv.dynamics = &timed;
     }
     const std::string written = writeResult(out, jointCsvText(path, r, csv), outcome);
-    if (!request.saveScenario.empty()) saveScenarioFile(s, request.saveScenario);
+    if (!request.saveScenario.empty()) saveArmScenarioFile(s, request.saveScenario);
 
     std::ptrdiff_t stepAt = -1;
     const double step = r.largestJointStep(&stepAt);

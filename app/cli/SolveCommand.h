@@ -3,7 +3,7 @@
 // Parsing (the flags applied to the scenario, every check of the command line) is apart from the
 // run, so the command line can be checked -- and fuzzed -- without solving.
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QStringList>
 #include <optional>
@@ -13,7 +13,7 @@ namespace variplan::cli {
 
 /// What a solve command line asks for, checked.
 struct SolveRequest {
-    Scenario scenario;                ///< the scenario with the flags applied and validated
+    ArmScenario scenario;                ///< the scenario with the flags applied and validated
     std::string out;                  ///< --out, or SCENARIO-joints.csv; "-" for stdout
     bool workerColumn = true;
     std::optional<double> duration;   ///< --duration in s (> 0)

@@ -11,7 +11,7 @@
 #include "cli/CliError.h"
 #include "cli/CommandLine.h"
 #include "io/FileIo.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QCoreApplication>
 #include <iostream>

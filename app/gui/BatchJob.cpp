@@ -89,9 +89,9 @@ int runBatchJob(const QString& directory)
     bool ok = true;
     for (const char* shape : {"square", "lozenge", "circle"}) {
         const std::string name = std::string("seed000-") + shape;
-        for (const IkMethod method : {IkMethod::Seed, IkMethod::Newton}) {
+        for (const IkMethod method : {IkMethod::AdaptiveGain, IkMethod::Newton}) {
             Project p = loadProject(name);
-            Scenario& scenario = *p.active().ikScenario();  // seed 000's arm: planned along its IK path
+            ArmScenario& scenario = *p.active().ikScenario();  // seed 000's arm: planned along its IK path
             scenario.method = method;
             const IkRun run = runIk(p);
             const std::string tag = name + "-" + toString(method);

@@ -106,7 +106,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         actions_["cancel"]->setEnabled(true);
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
-        const Scenario* ik = doc_.project().active().ikScenario();
+        const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;  // the project switched robots since the run started
         if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, ik->trajectory.resolvedThreads());
         plots_.addIkBatch(b);
@@ -248,7 +248,7 @@ void MainWindow::buildActions()
     connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
     actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
-        const Scenario* ik = doc_.project().active().ikScenario();
+        const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;
         plots_.beginSpeedUp(QString::fromStdString(ik->name));
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
@@ -397,7 +397,7 @@ void MainWindow::solveIk()
     // point colours are reset here for the path the canvas shows and resized by the first batch if
     // the run's path differs.
     const Project& p = doc_.project();
-    const Scenario& ik = *p.active().ikScenario();
+    const ArmScenario& ik = *p.active().ikScenario();
     const int points = activeRobot().ikStarted();
     plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
     progress_->setRange(0, std::max(1, points));
@@ -407,7 +407,7 @@ void MainWindow::solveIk()
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
     ik_ = run;
-    const Scenario* scenario = doc_.project().active().ikScenario();
+    const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
     activeRobot().ikFinished(run);
     player_->setCount(static_cast<int>(run->result.size()));
@@ -421,7 +421,7 @@ void MainWindow::liveResolve()
     // millisecond for 1000 points), the latest move wins; the full solve follows on release.
     Project p = doc_.project();
     if (!hasIkPath(p) || !validateProject(p).ok()) return;
-    Scenario& s = *p.active().ikScenario();
+    ArmScenario& s = *p.active().ikScenario();
     s.method = IkMethod::Newton;
     s.trajectory.serial = true;
     s.warmStartAuto = true;

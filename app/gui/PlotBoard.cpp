@@ -157,7 +157,7 @@ void PlotBoard::addIkBatch(const LiveIkBatch& b)
 
 void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn)
 {
-    const TrajectoryResult& r = run.result;
+    const PathIkResult& r = run.result;
     const int n = static_cast<int>(r.size());
     const int dof = arm.dof();
     // After a live run the batches have counted every point already; otherwise (a re-solve while

@@ -184,8 +184,8 @@ void RunController::startIk(const Project& project)
     // each batch takes two locks on a worker (measured: ~4 % of a 10^5-point solve in 50-point
     // batches). A 1000-point path keeps the project's batches, which the replay shows one by one.
     Project live = project;
-    Scenario& scenario = *live.active().ikScenario();
-    TrajectoryOptions& t = scenario.trajectory;
+    ArmScenario& scenario = *live.active().ikScenario();
+    PathIkOptions& t = scenario.trajectory;
     const PathSpec& spec = scenario.pathSpec;
     const std::size_t points = spec.count > 0 ? spec.count : spec.vertices.size();  // a CSV kept as given: unknown here
     t.reportInterval = std::max(t.reportInterval, static_cast<int>(std::min<std::size_t>(points, 1u << 30) / 256));
@@ -245,7 +245,7 @@ void RunController::startCompare(const Project& project, std::shared_ptr<const I
 void RunController::startSpeedUp(const Project& project, int maxThreads, int repeats)
 {
     launch(Kind::SpeedUp, tr("Measuring the speed-up"), [this, project, maxThreads, repeats](int gen, const CancelToken& cancel) {
-        const Scenario* scenario = project.active().ikScenario();
+        const ArmScenario* scenario = project.active().ikScenario();
         if (!scenario) throw std::invalid_argument(project.active().title() + " has no IK path: the speed-up is measured on one");
         measureSpeedUpCells(*scenario, maxThreads, repeats, [this, gen](const SpeedUpCell& cell) {
             std::lock_guard lock(feed_.mutex);

@@ -34,7 +34,7 @@ struct LiveIkBatch {
     /// workers wrote them before reporting them through the feed's lock); other slots are still
     /// being written and must not be read. The workers copy only indices into the feed: copying
     /// the records too cost them a fifth of a 10^5-point solve (docs/design.md "The window's live runs").
-    const TrajectoryResult* result = nullptr;
+    const PathIkResult* result = nullptr;
     /// Sizes of the solver's own batches in this tick, in arrival order (a 1000-point solve fits
     /// in one tick; the replay shows its batches one by one).
     std::vector<int> batchSizes;
@@ -139,7 +139,7 @@ private:
     static constexpr int kFirstTickMs = 100;  ///< before the first tick of a run
     QTimer drainTimer_;
     /// The IK solver's pool, kept warm between runs; used only by jobs on runThread_.
-    TrajectorySolver ikSolver_;
+    PathIkSolver ikSolver_;
     RunThread runThread_;  ///< the destructor waits for its job before any member goes
     std::function<void()> pendingJob_;  ///< launched, waiting for the window's repaint (GUI thread only)
     int pendingGeneration_ = 0;

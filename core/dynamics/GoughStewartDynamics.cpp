@@ -7,7 +7,7 @@
 
 namespace variplan {
 
-using namespace hexapod_detail;
+using namespace gough_stewart_detail;
 
 Matrix6d hexapodMassMatrix(const GoughStewart& h, const Vector6d& q)
 {

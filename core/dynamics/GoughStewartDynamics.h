@@ -10,7 +10,7 @@
 // V = g (m_E z_G + sum_i m1 z_ci + m2 z_di) (eq. 20-21).
 // The actuator model (eq. 34-39: screw and motor inertia and damping reflected to the leg through
 // 2 pi / pitch) and the friction (eq. 42-44, Coulomb smoothed by tanh) act along each leg; both
-// switchable (PkmActuator, PkmFriction). External contact wrench (eq. 41): force and moment on the
+// switchable (BallscrewActuator, PrismaticFriction). External contact wrench (eq. 41): force and moment on the
 // platform, in B, at its origin.
 // The forces are computed by d'Alembert's principle on the same bodies (GoughStewartDynamicsT.h);
 // M, T and V here are the Lagrangian side, which the tests differentiate by finite differences to

@@ -17,7 +17,7 @@
 
 #include <cmath>
 
-namespace variplan::hexapod_detail {
+namespace variplan::gough_stewart_detail {
 
 inline double effectiveLegMass(const GoughStewart& h)
 {
@@ -80,4 +80,4 @@ Vec6<S> legForces(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
     return tau;
 }
 
-}  // namespace variplan::hexapod_detail
+}  // namespace variplan::gough_stewart_detail

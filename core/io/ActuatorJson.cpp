@@ -2,7 +2,7 @@
 
 namespace variplan {
 
-void readActuator(const JsonReader& robot, PkmActuator& actuator)
+void readActuator(const JsonReader& robot, BallscrewActuator& actuator)
 {
     const JsonReader a = robot.objectOrEmpty("actuator");
     actuator.enabled = a.boolean("enabled", actuator.enabled);
@@ -15,7 +15,7 @@ void readActuator(const JsonReader& robot, PkmActuator& actuator)
     a.rejectUnknownKeys();
 }
 
-void readFriction(const JsonReader& robot, PkmFriction& friction)
+void readFriction(const JsonReader& robot, PrismaticFriction& friction)
 {
     const JsonReader f = robot.objectOrEmpty("friction");
     friction.enabled = f.boolean("enabled", friction.enabled);
@@ -25,7 +25,7 @@ void readFriction(const JsonReader& robot, PkmFriction& friction)
     f.rejectUnknownKeys();
 }
 
-QJsonObject actuatorToJson(const PkmActuator& a)
+QJsonObject actuatorToJson(const BallscrewActuator& a)
 {
     return QJsonObject{{"enabled", a.enabled},          {"pitch", a.pitch},
                        {"gear_ratio", a.gearRatio},     {"screw_inertia", a.screwInertia},
@@ -33,7 +33,7 @@ QJsonObject actuatorToJson(const PkmActuator& a)
                        {"motor_damping", a.motorDamping}};
 }
 
-QJsonObject frictionToJson(const PkmFriction& f)
+QJsonObject frictionToJson(const PrismaticFriction& f)
 {
     return QJsonObject{{"enabled", f.enabled}, {"viscous", f.viscous}, {"coulomb", f.coulomb}, {"smoothing", f.smoothing}};
 }

@@ -11,10 +11,10 @@
 namespace variplan {
 
 /// Reads `robot.actuator` (optional: missing fields keep `actuator`'s values); unknown keys are errors.
-void readActuator(const JsonReader& robot, PkmActuator& actuator);
+void readActuator(const JsonReader& robot, BallscrewActuator& actuator);
 /// Reads `robot.friction` the same way.
-void readFriction(const JsonReader& robot, PkmFriction& friction);
-QJsonObject actuatorToJson(const PkmActuator& actuator);
-QJsonObject frictionToJson(const PkmFriction& friction);
+void readFriction(const JsonReader& robot, PrismaticFriction& friction);
+QJsonObject actuatorToJson(const BallscrewActuator& actuator);
+QJsonObject frictionToJson(const PrismaticFriction& friction);
 
 }  // namespace variplan

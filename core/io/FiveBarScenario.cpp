@@ -3,7 +3,7 @@
 #include "common/ValidationReport.h"
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QFile>
 #include <QJsonArray>

@@ -27,7 +27,7 @@ namespace variplan {
 /// validateValues = false: range checks left to the caller (the project's validation).
 FiveBarPlanningCase fiveBarCaseFromJson(const QJsonObject& json, bool validateValues = true);
 QJsonObject fiveBarCaseToJson(const FiveBarPlanningCase& c);
-/// A built-in name (five-bar-pick) or a file. Throws ScenarioError (io/Scenario.h).
+/// A built-in name (five-bar-pick) or a file. Throws ScenarioError (io/ArmScenario.h).
 FiveBarPlanningCase loadFiveBarCase(const std::string& nameOrFile);
 /// Atomic save (QSaveFile). Throws ScenarioError.
 void saveFiveBarCaseFile(const FiveBarPlanningCase& c, const std::string& fileName);

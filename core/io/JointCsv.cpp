@@ -30,7 +30,7 @@ IkStatus statusFromString(const std::string& s, const std::string& where)
 }
 }  // namespace
 
-std::string jointCsvText(const Path& path, const TrajectoryResult& result, const JointCsvOptions& options)
+std::string jointCsvText(const Path& path, const PathIkResult& result, const JointCsvOptions& options)
 {
     const int dof = static_cast<int>(result.joints.rows());
     std::string out = "index,x_ref,y_ref";
@@ -70,7 +70,7 @@ std::string jointCsvText(const Path& path, const TrajectoryResult& result, const
     return out;
 }
 
-void writeJointCsv(const std::string& fileName, const Path& path, const TrajectoryResult& result,
+void writeJointCsv(const std::string& fileName, const Path& path, const PathIkResult& result,
                    const JointCsvOptions& options)
 {
     writeFileAtomically(fileName, jointCsvText(path, result, options));

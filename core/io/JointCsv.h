@@ -5,7 +5,7 @@
 // one column that may differ between thread counts, so it can be left out for byte comparisons.
 
 #include "io/PathCsv.h"
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 #include "path/Path.h"
 
 #include <string>
@@ -22,16 +22,16 @@ struct JointCsvOptions {
     double dt = 0.0;  ///< s between samples, with `dynamics`
 };
 
-std::string jointCsvText(const Path& path, const TrajectoryResult& result,
+std::string jointCsvText(const Path& path, const PathIkResult& result,
                          const JointCsvOptions& options = {});
 /// Atomic write (QSaveFile): on failure the previous file is left untouched. Throws FileFormatError.
-void writeJointCsv(const std::string& fileName, const Path& path, const TrajectoryResult& result,
+void writeJointCsv(const std::string& fileName, const Path& path, const PathIkResult& result,
                    const JointCsvOptions& options = {});
 
 /// A joint CSV read back: the reference path and the trajectory (wall time and threads unknown).
 struct JointCsvContents {
     Path path;
-    TrajectoryResult result;
+    PathIkResult result;
     bool hasWorkerColumn = false;
 };
 JointCsvContents parseJointCsv(const std::string& text, const std::string& sourceName);

@@ -48,7 +48,7 @@ private:
     mutable std::set<std::string> seen_;
 };
 
-/// Thrown by JsonReader; Scenario wraps it into a ScenarioError with the file name.
+/// Thrown by JsonReader; ArmScenario wraps it into a ScenarioError with the file name.
 class JsonFieldError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

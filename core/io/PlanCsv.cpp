@@ -8,7 +8,7 @@
 
 namespace variplan {
 
-std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z)
+std::string planarPkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z)
 {
     std::string out = "k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability\n";
     const auto samples = problem.samples(z);
@@ -19,7 +19,7 @@ std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pk
         out += std::to_string(k);
         for (double v : {s.t, s.h, s.p.x(), s.p.y(), s.w.x(), s.w.y(), s.v.x(), s.v.y(), s.tau.x(), s.tau.y(), s.cost, s.power, s.work,
                          sliders ? (*sliders)[0] : nan, sliders ? (*sliders)[1] : nan,
-                         pkmManipulability(pkm, s.p)})
+                         planarPkmManipulability(pkm, s.p)})
             out += ',' + formatDouble(v);
         out += '\n';
     }

@@ -21,7 +21,7 @@
 namespace variplan {
 
 /// The planar PKM's plan (its EE coordinates, slider positions and manipulability from `pkm`).
-std::string pkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z);
+std::string planarPkmPlanCsvText(const TimeEnergyProblem& problem, const PlanarPkm& pkm, const Eigen::VectorXd& z);
 
 std::string jointPlanCsvText(const TimeEnergyProblem& problem, const SerialArm& arm, const Eigen::VectorXd& z);
 /// The same columns from samples (the arm timed along its path: one sample per path point).

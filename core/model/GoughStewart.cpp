@@ -91,7 +91,7 @@ void GoughStewart::collectIssues(ValidationReport& report) const
         report.add("leg_max", "leg_max must be above leg_min and <= 100 m");
     else if (cylinderOffset > legMin || pistonOffset > legMin)
         report.add("cylinder_offset", "cylinder_offset and piston_offset must not exceed leg_min (the parts' centres lie on the leg)");
-    // Checked whether or not they are enabled (PkmActuator::collectIssues).
+    // Checked whether or not they are enabled (BallscrewActuator::collectIssues).
     actuator.collectIssues(report);
     friction.collectIssues(report);
     for (int i = 0; i < 6; ++i) {
@@ -118,7 +118,7 @@ void GoughStewart::collectIssues(ValidationReport& report) const
 
 Eigen::Matrix3d rotationFromRollPitchYaw(const Eigen::Vector3d& rpy)
 {
-    return hexapod_detail::orientation<double>(rpy, Eigen::Vector3d::Zero()).R;
+    return gough_stewart_detail::orientation<double>(rpy, Eigen::Vector3d::Zero()).R;
 }
 
 Eigen::Vector3d rollPitchYawFromRotation(const Eigen::Matrix3d& r)
@@ -155,7 +155,7 @@ Eigen::Vector3d zyzFromRotation(const Eigen::Matrix3d& r, bool* singular)
 
 Eigen::Matrix3d angularVelocityMap(const Eigen::Vector3d& rpy)
 {
-    return hexapod_detail::orientation<double>(rpy, Eigen::Vector3d::Zero()).E;
+    return gough_stewart_detail::orientation<double>(rpy, Eigen::Vector3d::Zero()).E;
 }
 
 LegGeometry legGeometry(const GoughStewart& h, const Vector6d& pose)
@@ -187,7 +187,7 @@ Matrix6d inverseJacobian(const GoughStewart& h, const Vector6d& pose)
 
 Matrix6d inverseJacobianDerivative(const GoughStewart& h, const Vector6d& pose, const Vector6d& rate)
 {
-    using namespace hexapod_detail;
+    using namespace gough_stewart_detail;
     const PlatformMotion<double> m = platformMotion<double>(pose, rate, Vector6d::Zero());
     Matrix6d jd;
     for (int i = 0; i < 6; ++i) {

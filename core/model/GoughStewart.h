@@ -49,8 +49,8 @@ struct GoughStewart {
     double pistonOffset = 0.30;     ///< l2, m from a_i
     double gravity = 9.81;          ///< m/s^2 along -z
     double legMin = 0.75, legMax = 1.45;  ///< m, stroke limits (eq. 60)
-    PkmActuator actuator;           ///< ballscrew of each leg (eq. 34-35), reflected to its axis
-    PkmFriction friction;           ///< viscous + Coulomb on each leg (eq. 42-44)
+    BallscrewActuator actuator;           ///< ballscrew of each leg (eq. 34-35), reflected to its axis
+    PrismaticFriction friction;           ///< viscous + Coulomb on each leg (eq. 42-44)
     Vector6d forceMin = Vector6d::Constant(-1500.0);  ///< N, leg force limits
     Vector6d forceMax = Vector6d::Constant(1500.0);
     /// Pose box the planner keeps the platform in: x, y, z (m), roll, pitch, yaw (rad).

@@ -12,7 +12,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-namespace variplan::hexapod_detail {
+namespace variplan::gough_stewart_detail {
 
 template <class S>
 using Vec3 = Eigen::Matrix<S, 3, 1>;
@@ -163,4 +163,4 @@ Vec6<S> legLengths(const GoughStewart& h, const Vec6<S>& q)
     return l;
 }
 
-}  // namespace variplan::hexapod_detail
+}  // namespace variplan::gough_stewart_detail

@@ -11,13 +11,13 @@
 
 namespace variplan {
 
-double PkmActuator::reflectedMass() const
+double BallscrewActuator::reflectedMass() const
 {
     const double k = 2.0 * std::numbers::pi / pitch;
     return k * k * (screwInertia + gearRatio * gearRatio * motorInertia);
 }
 
-double PkmActuator::reflectedDamping() const
+double BallscrewActuator::reflectedDamping() const
 {
     const double k = 2.0 * std::numbers::pi / pitch;
     return k * k * (screwDamping + gearRatio * gearRatio * motorDamping);
@@ -34,7 +34,7 @@ void nonNegativeField(ValidationReport& report, double v, const std::string& fie
 }
 }  // namespace
 
-void PkmActuator::collectIssues(ValidationReport& report) const
+void BallscrewActuator::collectIssues(ValidationReport& report) const
 {
     positiveField(report, pitch, "actuator.pitch");
     positiveField(report, gearRatio, "actuator.gear_ratio");
@@ -44,7 +44,7 @@ void PkmActuator::collectIssues(ValidationReport& report) const
     nonNegativeField(report, motorDamping, "actuator.motor_damping");
 }
 
-void PkmFriction::collectIssues(ValidationReport& report) const
+void PrismaticFriction::collectIssues(ValidationReport& report) const
 {
     nonNegativeField(report, viscous, "friction.viscous");
     nonNegativeField(report, coulomb, "friction.coulomb");
@@ -117,7 +117,7 @@ std::optional<Eigen::Vector2d> sliderPositions(const PlanarPkm& pkm, const Point
     return y;
 }
 
-std::optional<Point2> pkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Vector2d& sliders)
+std::optional<Point2> planarPkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Vector2d& sliders)
 {
     // Both platform joints lie on a circle of radius L around their slider; shifting the circles
     // by the platform offsets gives two circles through the EE: centres C_i = (+-(R - r), y_i).
@@ -134,7 +134,7 @@ std::optional<Point2> pkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Ve
     return a.y() < b.y() ? a : b;  // the EE hangs below the sliders
 }
 
-Eigen::Matrix2d pkmInverseJacobian(const PlanarPkm& pkm, const Point2& p)
+Eigen::Matrix2d planarPkmInverseJacobian(const PlanarPkm& pkm, const Point2& p)
 {
     const Eigen::Vector2d dx = legOffsets(pkm, p);
     const double l2 = pkm.legLength * pkm.legLength;
@@ -171,9 +171,9 @@ bool hasArchitectureSingularity(const PlanarPkm& pkm, double tolerance)
     return std::abs(pkm.legLength + pkm.platformHalfWidth - pkm.baseHalfWidth) <= tolerance;
 }
 
-double pkmManipulability(const PlanarPkm& pkm, const Point2& p)
+double planarPkmManipulability(const PlanarPkm& pkm, const Point2& p)
 {
-    const double det = std::abs(pkmInverseJacobian(pkm, p).determinant());
+    const double det = std::abs(planarPkmInverseJacobian(pkm, p).determinant());
     return det > 0.0 ? 1.0 / det : 0.0;
 }
 

@@ -18,7 +18,7 @@ class ValidationReport;
 
 /// Ballscrew actuator of one slider (seed 001 eq. 34-35): rotational inertia and damping of screw
 /// and motor, reflected to the slider's linear motion through the pitch and the gear ratio.
-struct PkmActuator {
+struct BallscrewActuator {
     bool enabled = false;
     double pitch = 0.01;           ///< m per screw revolution
     double gearRatio = 1.0;        ///< motor revolutions per screw revolution
@@ -37,7 +37,7 @@ struct PkmActuator {
 
 /// Viscous + Coulomb friction on each slider (eq. 42-44): F = F_v v + F_c sgn(v); sgn is
 /// smoothed as tanh(v / smoothing) so the planner's gradients exist.
-struct PkmFriction {
+struct PrismaticFriction {
     bool enabled = false;
     double viscous = 10.0;     ///< N s / m
     double coulomb = 5.0;      ///< N
@@ -65,8 +65,8 @@ struct PlanarPkm {
     double legMass = 5.07;              ///< m_l, kg per leg (both parallelogram bars, uniform rods)
     double sliderMass = 1.0;            ///< m_s, kg per slider
     double gravity = 9.81;              ///< m/s^2 along -y
-    PkmActuator actuator;
-    PkmFriction friction;
+    BallscrewActuator actuator;
+    PrismaticFriction friction;
     WorkspaceBox workspace;
     Eigen::Vector2d forceMin{-550.0, -700.0};  ///< N, actuator force limits (Table 1)
     Eigen::Vector2d forceMax{550.0, 700.0};
@@ -87,11 +87,11 @@ std::optional<Eigen::Vector2d> sliderPositions(const PlanarPkm& pkm, const Point
 
 /// Forward kinematics: EE position from slider heights (the solution below both sliders, the
 /// assembly mode of the seed); empty when the legs cannot close.
-std::optional<Point2> pkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Vector2d& sliders);
+std::optional<Point2> planarPkmForwardKinematics(const PlanarPkm& pkm, const Eigen::Vector2d& sliders);
 
 /// Inverse Jacobian: slider velocities = Jinv(x) * EE velocity; rows (-dx_i / s_i, 1),
 /// s_i = sqrt(L^2 - dx_i^2). Its inverse is the forward Jacobian.
-Eigen::Matrix2d pkmInverseJacobian(const PlanarPkm& pkm, const Point2& p);
+Eigen::Matrix2d planarPkmInverseJacobian(const PlanarPkm& pkm, const Point2& p);
 
 /// Distance to the singularities, each in [0, 1] (0 = singular):
 ///  type 1 (a leg horizontal, Jinv unbounded): min_i s_i / L, the sine of the leg's elevation;
@@ -118,6 +118,6 @@ SingularityMargins singularityMargins(const PlanarPkm& pkm, const Point2& p);
 bool hasArchitectureSingularity(const PlanarPkm& pkm, double tolerance = 1e-9);
 
 /// Yoshikawa manipulability of the forward Jacobian, 1 / |det Jinv|.
-double pkmManipulability(const PlanarPkm& pkm, const Point2& p);
+double planarPkmManipulability(const PlanarPkm& pkm, const Point2& p);
 
 }  // namespace variplan

@@ -5,7 +5,7 @@
 // Threads: the callback runs on whichever worker thread finished the batch (worker 0 is the thread
 // that called solve), one call at a time (the solver serialises them); the solve waits for it.
 
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 
 #include <cstdint>
 #include <functional>
@@ -23,7 +23,7 @@ struct ProgressBatch {
     /// Read-only view of the result being filled. During the call only the columns and records
     /// of `indices` (and of earlier batches) are final; other slots are being written by other
     /// workers and must not be read. Null when the solver gives none.
-    const TrajectoryResult* result = nullptr;
+    const PathIkResult* result = nullptr;
 
     const PointRecord& record(std::size_t j) const { return result->points[indices[j]]; }
     auto joints(std::size_t j) const { return result->joints.col(static_cast<Eigen::Index>(indices[j])); }

@@ -14,7 +14,7 @@ namespace variplan {
 /// field or file, not an exhausted machine.
 inline constexpr int kMaxPathPoints = 4000000;
 /// The most joint values a solve holds (links x points, 8 bytes each: 400 MB): a 1000-link arm on a
-/// 4 x 10^6-point path would need 32 GB. TrajectorySolver refuses more, naming both sizes.
+/// 4 x 10^6-point path would need 32 GB. PathIkSolver refuses more, naming both sizes.
 inline constexpr long long kMaxJointValues = 50000000;
 
 struct Path {

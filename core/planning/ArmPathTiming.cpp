@@ -55,7 +55,7 @@ Eigen::VectorXd strictlyFeasibleStart(const PathTimingGrid& grid, const Eigen::V
 }
 }  // namespace
 
-PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathTimingSettings& settings,
+PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const PathIkResult& ik, const PathTimingSettings& settings,
                             const CancelToken* cancel)
 {
     const auto t0 = std::chrono::steady_clock::now();

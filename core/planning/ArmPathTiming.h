@@ -14,7 +14,7 @@
 
 #include "model/SerialArm.h"
 #include "common/CancelToken.h"
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 #include "path/Path.h"
 #include "planning/BarrierSolver.h"
 #include "planning/IpoptSolver.h"
@@ -66,7 +66,7 @@ struct PathTiming {
 /// Throws std::invalid_argument for a path that cannot be timed (unsolved points, a change of
 /// branch, coinciding points) and for bad settings, naming them; limits that cannot be met give
 /// result.status Infeasible with the path point in the message.
-PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathTimingSettings& settings,
+PathTiming timeArmAlongPath(const SerialArm& arm, const Path& path, const PathIkResult& ik, const PathTimingSettings& settings,
                             const CancelToken* cancel = nullptr);
 
 }  // namespace variplan

@@ -63,7 +63,7 @@ void ArmPlanningOptions::validate() const
     r.throwIfAny();
 }
 
-ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryResult& ik, const ArmPlanningOptions& o)
+ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const PathIkResult& ik, const ArmPlanningOptions& o)
 {
     const std::size_t n = ik.size();
     if (n < 2) throw std::invalid_argument("the IK path needs at least two points");

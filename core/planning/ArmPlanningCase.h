@@ -6,7 +6,7 @@
 // so the end effector may leave the Cartesian path: pathDeviation() measures by how much.
 
 #include "model/SerialArm.h"
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 #include "path/Path.h"
 #include "planning/ArmPathTiming.h"
 #include "planning/SerialArmPlanningRobot.h"
@@ -63,7 +63,7 @@ struct ArmPlanningCase {
 
 /// Throws std::invalid_argument (naming the option) when the IK trajectory has unsolved points,
 /// fewer than two points, or the options are out of range.
-ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const TrajectoryResult& ik, const ArmPlanningOptions& options);
+ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const PathIkResult& ik, const ArmPlanningOptions& options);
 
 /// Largest distance (m) from the end effector at the planned samples to the Cartesian path
 /// (its polyline, closing segment included when closed).

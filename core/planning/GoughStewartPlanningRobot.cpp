@@ -15,14 +15,14 @@ using Ad18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
 
 /// costWeight varpi + lambda^T m(q) on a generic scalar (for the nested-AD Hessian).
 template <class S>
-S positionTerms(const GoughStewart& h, double homeDet, bool singularityRow, const hexapod_detail::Vec6<S>& q, double costWeight,
+S positionTerms(const GoughStewart& h, double homeDet, bool singularityRow, const gough_stewart_detail::Vec6<S>& q, double costWeight,
                 const Eigen::VectorXd& lambda)
 {
-    const hexapod_detail::Vec6<S> l = hexapod_detail::legLengths<S>(h, q);
+    const gough_stewart_detail::Vec6<S> l = gough_stewart_detail::legLengths<S>(h, q);
     S value(0.0);
     for (int i = 0; i < 6; ++i) value += lambda[2 * i] * l(i) - lambda[2 * i + 1] * l(i);
     if (costWeight != 0.0 || singularityRow) {
-        const S rel = GenericLu<S, 6>(hexapod_detail::inverseJacobian<S>(h, q)).determinant() / homeDet;
+        const S rel = GenericLu<S, 6>(gough_stewart_detail::inverseJacobian<S>(h, q)).determinant() / homeDet;
         if (costWeight != 0.0) value += costWeight / (rel * rel);
         if (singularityRow) value += lambda[12] * rel;
     }
@@ -53,20 +53,20 @@ void GoughStewartPlanningRobot::forceLimits(Eigen::VectorXd& lo, Eigen::VectorXd
 
 Eigen::VectorXd GoughStewartPlanningRobot::forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const
 {
-    return hexapod_detail::legForces<double>(hexapod_, Vector6d(q), Vector6d(qd), Vector6d(qdd));
+    return gough_stewart_detail::legForces<double>(hexapod_, Vector6d(q), Vector6d(qd), Vector6d(qdd));
 }
 
 void GoughStewartPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                                  const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                                  Eigen::MatrixXd* weightedHessian) const
 {
-    hexapod_detail::Vec6<Ad18> pa, wa, va;
+    gough_stewart_detail::Vec6<Ad18> pa, wa, va;
     for (int i = 0; i < 6; ++i) {
         pa(i) = Ad18(q[i], 18, i);
         wa(i) = Ad18(qd[i], 18, 6 + i);
         va(i) = Ad18(qdd[i], 18, 12 + i);
     }
-    const hexapod_detail::Vec6<Ad18> t = hexapod_detail::legForces<Ad18>(hexapod_, pa, wa, va);
+    const gough_stewart_detail::Vec6<Ad18> t = gough_stewart_detail::legForces<Ad18>(hexapod_, pa, wa, va);
     tau.resize(6);
     jac.resize(6, 18);
     for (int i = 0; i < 6; ++i) {
@@ -79,7 +79,7 @@ void GoughStewartPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const
     const Vector6d c = *weights;
     *weightedHessian = accelerationAffineHessian<6>(Vector6d(q), Vector6d(qd), Vector6d(qdd), [&](const auto& pose, const auto& rate, const auto& acc) {
         using S = typename std::decay_t<decltype(pose)>::Scalar;
-        const hexapod_detail::Vec6<S> tau = hexapod_detail::legForces<S>(hexapod_, pose, rate, acc);
+        const gough_stewart_detail::Vec6<S> tau = gough_stewart_detail::legForces<S>(hexapod_, pose, rate, acc);
         S sum(0.0);
         for (int i = 0; i < 6; ++i) sum += c[i] * tau(i);
         return sum;
@@ -116,9 +116,9 @@ void GoughStewartPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorX
         jac.row(2 * i + 1) = -dl.row(i);
     }
     if (singularityMargin_ > 0) {
-        hexapod_detail::Vec6<Ad6> qa;
+        gough_stewart_detail::Vec6<Ad6> qa;
         for (int i = 0; i < 6; ++i) qa(i) = Ad6(q[i], 6, i);
-        const Ad6 rel = GenericLu<Ad6, 6>(hexapod_detail::inverseJacobian<Ad6>(hexapod_, qa)).determinant() / homeDeterminant_;
+        const Ad6 rel = GenericLu<Ad6, 6>(gough_stewart_detail::inverseJacobian<Ad6>(hexapod_, qa)).determinant() / homeDeterminant_;
         values[12] = rel.value();
         jac.row(12) = rel.derivatives().transpose();
     }
@@ -126,9 +126,9 @@ void GoughStewartPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorX
 
 double GoughStewartPlanningRobot::singularityCost(const Eigen::VectorXd& q, Eigen::VectorXd* gradient) const
 {
-    hexapod_detail::Vec6<Ad6> qa;
+    gough_stewart_detail::Vec6<Ad6> qa;
     for (int i = 0; i < 6; ++i) qa(i) = Ad6(q[i], 6, i);
-    const Ad6 rel = GenericLu<Ad6, 6>(hexapod_detail::inverseJacobian<Ad6>(hexapod_, qa)).determinant() / homeDeterminant_;
+    const Ad6 rel = GenericLu<Ad6, 6>(gough_stewart_detail::inverseJacobian<Ad6>(hexapod_, qa)).determinant() / homeDeterminant_;
     const Ad6 cost = 1.0 / (rel * rel);
     if (gradient) *gradient = cost.derivatives();
     return cost.value();

@@ -21,7 +21,7 @@ double pathRowViolation(const PathTimingGrid& grid, const Eigen::VectorXd& b)
     return worst;
 }
 
-PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathLimits& limits,
+PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const PathIkResult& ik, const PathLimits& limits,
                               double smoothing, PathDiscretisation scheme)
 {
     const std::size_t n = ik.size();

@@ -15,7 +15,7 @@
 // Docs: docs/design.md, "Timing along the path".
 
 #include "model/SerialArm.h"
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 #include "path/JointPathSpline.h"
 #include "path/Path.h"
 
@@ -83,7 +83,7 @@ double pathRowViolation(const PathTimingGrid& grid, const Eigen::VectorXd& b);
 /// smoothed with weight `smoothing` and put back on the path (SmoothJointPath.h; 0: as solved). Throws
 /// std::invalid_argument when a point is unsolved, two points coincide, or the IK changes branch
 /// between two points (a joint steps by more than kMaxBranchStep), naming the points.
-PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const TrajectoryResult& ik, const PathLimits& limits,
+PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const PathIkResult& ik, const PathLimits& limits,
                               double smoothing = kJointPathSmoothing, PathDiscretisation scheme = PathDiscretisation::Collocation);
 /// The grid of any joint path: configurations q (dof x knots) at arc lengths s (m, increasing).
 PathTimingGrid pathTimingGrid(const SerialArm& arm, const Eigen::VectorXd& s, const Eigen::MatrixXd& q, const PathLimits& limits,

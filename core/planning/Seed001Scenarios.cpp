@@ -6,9 +6,9 @@ namespace variplan {
 
 std::vector<std::string> seed001CaseNames() { return {"seed001-line", "seed001-passage"}; }
 
-PlanningCase seed001Case(const std::string& name)
+PlanarPkmPlanningCase seed001Case(const std::string& name)
 {
-    PlanningCase c;
+    PlanarPkmPlanningCase c;
     c.name = name;
     c.pkm = PlanarPkm::seed001();
     c.settings.intervals = 30;

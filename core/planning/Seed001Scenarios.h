@@ -10,7 +10,7 @@
 
 namespace variplan {
 
-struct PlanningCase {
+struct PlanarPkmPlanningCase {
     std::string name;
     PlanarPkm pkm;
     TimeEnergySettings settings;
@@ -18,7 +18,7 @@ struct PlanningCase {
 
 /// "seed001-line": (-0.7, -1.0) -> (0.7, -1.6) m at rest; "seed001-passage": the same through
 /// (0.0, -1.4), (0.4, -1.1), (0.5, -1.0) m with a 1 mm tolerance. Throws std::invalid_argument.
-PlanningCase seed001Case(const std::string& name);
+PlanarPkmPlanningCase seed001Case(const std::string& name);
 std::vector<std::string> seed001CaseNames();
 
 }  // namespace variplan

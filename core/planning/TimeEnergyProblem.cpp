@@ -2,7 +2,7 @@
 
 #include "planning/NonFiniteEvaluation.h"
 
-#include "planning/PkmPlanningRobot.h"
+#include "planning/PlanarPkmPlanningRobot.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -760,15 +760,15 @@ namespace {
 std::shared_ptr<const PlanningRobot> pkmRobot(PlanarPkm pkm, const TimeEnergySettings& s)
 {
     pkm.validate();
-    return std::make_shared<PkmPlanningRobot>(std::move(pkm), s.type1Margin, s.type2Margin, s.type2Condition);
+    return std::make_shared<PlanarPkmPlanningRobot>(std::move(pkm), s.type1Margin, s.type2Margin, s.type2Condition);
 }
 }  // namespace
 
-PkmTimeEnergyProblem::PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings)
+PlanarPkmTimeEnergyProblem::PlanarPkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings)
     : TimeEnergyProblem(pkmRobot(std::move(pkm), settings), std::move(settings))
 {
 }
 
-const PlanarPkm& PkmTimeEnergyProblem::pkm() const { return static_cast<const PkmPlanningRobot&>(robot()).pkm(); }
+const PlanarPkm& PlanarPkmTimeEnergyProblem::pkm() const { return static_cast<const PlanarPkmPlanningRobot&>(robot()).pkm(); }
 
 }  // namespace variplan

@@ -228,9 +228,9 @@ private:
 };
 
 /// The problem for seed 001's PKM (Cartesian coordinates, slider forces).
-class PkmTimeEnergyProblem final : public TimeEnergyProblem {
+class PlanarPkmTimeEnergyProblem final : public TimeEnergyProblem {
 public:
-    PkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings);
+    PlanarPkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings);
     const PlanarPkm& pkm() const;
 };
 

@@ -14,7 +14,7 @@
 // into a project too.
 
 #include "io/PlannerSettings.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "robots/RobotCase.h"
 
 #include <QJsonObject>

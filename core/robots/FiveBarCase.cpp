@@ -29,7 +29,7 @@ void FiveBarCase::validate(ValidationReport& r) const
     r.merge(own, "five_bar.");
 }
 
-std::shared_ptr<const TimeEnergyProblem> FiveBarCase::planningProblem(const TrajectoryResult*, std::vector<std::size_t>*) const
+std::shared_ptr<const TimeEnergyProblem> FiveBarCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
 {
     return asPlanned(std::make_shared<TimeEnergyProblem>(robot(), settings));
 }

@@ -30,7 +30,7 @@ public:
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;
 
-    std::shared_ptr<const TimeEnergyProblem> planningProblem(const TrajectoryResult* ik,
+    std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                              std::vector<std::size_t>* passagePathIndices) const override;
     PlanRun plan(const PlanContext& context) const override;
     PlanRun initialSolution(const IkRun* ik) const override;

@@ -1,6 +1,6 @@
 #include "robots/GoughStewartCase.h"
 
-#include "io/HexapodScenario.h"
+#include "io/GoughStewartScenario.h"
 #include "io/PlanCsv.h"
 #include "io/TextFormat.h"
 #include "robots/TimeEnergyPlanning.h"
@@ -9,17 +9,17 @@
 
 namespace variplan {
 
-GoughStewartCase::GoughStewartCase() : HexapodPlanningCase(hexapodCase("seed001-hexapod")) {}
+GoughStewartCase::GoughStewartCase() : GoughStewartPlanningCase(goughStewartCase("seed001-hexapod")) {}
 
 void GoughStewartCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
     if (!root.has("hexapod")) return;
     (void)root.object("hexapod");  // marks the key as read; the hexapod reader checks its inside
-    static_cast<HexapodPlanningCase&>(*this) =
-        readSection("hexapod", [&] { return hexapodCaseFromJson(json.value("hexapod").toObject(), false); });
+    static_cast<GoughStewartPlanningCase&>(*this) =
+        readSection("hexapod", [&] { return goughStewartCaseFromJson(json.value("hexapod").toObject(), false); });
 }
 
-void GoughStewartCase::writeSections(QJsonObject& root) const { root["hexapod"] = hexapodCaseToJson(*this); }
+void GoughStewartCase::writeSections(QJsonObject& root) const { root["hexapod"] = goughStewartCaseToJson(*this); }
 
 void GoughStewartCase::validate(ValidationReport& r) const
 {
@@ -28,7 +28,7 @@ void GoughStewartCase::validate(ValidationReport& r) const
     r.merge(own, "hexapod.");
 }
 
-std::shared_ptr<const TimeEnergyProblem> GoughStewartCase::planningProblem(const TrajectoryResult*, std::vector<std::size_t>*) const
+std::shared_ptr<const TimeEnergyProblem> GoughStewartCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
 {
     return asPlanned(std::make_shared<TimeEnergyProblem>(robot(), settings));
 }

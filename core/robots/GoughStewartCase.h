@@ -1,20 +1,20 @@
 #pragma once
 // The 6-DOF Gough-Stewart platform (hexapod) as a robot of the project: the platform and its
-// planning settings (a HexapodPlanningCase: planning/HexapodPlanningCase.h), in the document's
-// "hexapod" section (a variplan-hexapod object, io/HexapodScenario.h). It is planned in pose
+// planning settings (a GoughStewartPlanningCase: planning/GoughStewartPlanningCase.h), in the document's
+// "hexapod" section (a variplan-hexapod object, io/GoughStewartScenario.h). It is planned in pose
 // coordinates by minimum time and energy, clear of its singularities.
 
-#include "planning/HexapodPlanningCase.h"
+#include "planning/GoughStewartPlanningCase.h"
 #include "robots/RobotCase.h"
 
 namespace variplan {
 
-class GoughStewartCase final : public RobotCase, public HexapodPlanningCase {
+class GoughStewartCase final : public RobotCase, public GoughStewartPlanningCase {
 public:
     static constexpr const char* kKind = "gough-stewart";
 
     GoughStewartCase();  ///< seed001-hexapod
-    explicit GoughStewartCase(HexapodPlanningCase c) : HexapodPlanningCase(std::move(c)) {}
+    explicit GoughStewartCase(GoughStewartPlanningCase c) : GoughStewartPlanningCase(std::move(c)) {}
 
     std::unique_ptr<RobotCase> clone() const override { return std::make_unique<GoughStewartCase>(*this); }
     std::string kind() const override { return kKind; }
@@ -29,7 +29,7 @@ public:
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;
 
-    std::shared_ptr<const TimeEnergyProblem> planningProblem(const TrajectoryResult* ik,
+    std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                              std::vector<std::size_t>* passagePathIndices) const override;
     PlanRun plan(const PlanContext& context) const override;
     PlanRun initialSolution(const IkRun* ik) const override;

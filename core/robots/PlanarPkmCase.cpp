@@ -1,25 +1,25 @@
 #include "robots/PlanarPkmCase.h"
 
 #include "io/PlanCsv.h"
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 #include "io/TextFormat.h"
-#include "planning/PkmPlanningRobot.h"
+#include "planning/PlanarPkmPlanningRobot.h"
 #include "robots/TimeEnergyPlanning.h"
 
 #include <stdexcept>
 
 namespace variplan {
 
-PlanarPkmCase::PlanarPkmCase() : PlanningCase(seed001Case("seed001-line")) {}
+PlanarPkmCase::PlanarPkmCase() : PlanarPkmPlanningCase(seed001Case("seed001-line")) {}
 
 void PlanarPkmCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
     if (!root.has("pkm")) return;
     (void)root.object("pkm");  // marks the key as read; the planning reader checks its inside
-    static_cast<PlanningCase&>(*this) = readSection("pkm", [&] { return planningCaseFromJson(json.value("pkm").toObject(), false); });
+    static_cast<PlanarPkmPlanningCase&>(*this) = readSection("pkm", [&] { return planarPkmCaseFromJson(json.value("pkm").toObject(), false); });
 }
 
-void PlanarPkmCase::writeSections(QJsonObject& root) const { root["pkm"] = planningCaseToJson(*this); }
+void PlanarPkmCase::writeSections(QJsonObject& root) const { root["pkm"] = planarPkmCaseToJson(*this); }
 
 void PlanarPkmCase::validate(ValidationReport& r) const
 {
@@ -27,22 +27,22 @@ void PlanarPkmCase::validate(ValidationReport& r) const
     pkm.collectIssues(machine);
     r.merge(machine, "pkm.robot.");
     if (!machine.ok()) return;  // the settings' checks need a sound machine
-    const PkmPlanningRobot robot(pkm, settings.type1Margin, settings.type2Margin);
+    const PlanarPkmPlanningRobot robot(pkm, settings.type1Margin, settings.type2Margin);
     ValidationReport planning;
     settings.collectIssues(robot, planning);
     r.merge(planning, "pkm.planning.");
 }
 
-std::shared_ptr<const TimeEnergyProblem> PlanarPkmCase::planningProblem(const TrajectoryResult*, std::vector<std::size_t>*) const
+std::shared_ptr<const TimeEnergyProblem> PlanarPkmCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
 {
-    return asPlanned(std::make_shared<PkmTimeEnergyProblem>(pkm, settings));
+    return asPlanned(std::make_shared<PlanarPkmTimeEnergyProblem>(pkm, settings));
 }
 
 PlanRun PlanarPkmCase::plan(const PlanContext& context) const { return planTimeEnergy(kind(), planningProblem(nullptr, nullptr), context); }
 
 PlanRun PlanarPkmCase::initialSolution(const IkRun*) const { return initialSolutionPlan(kind(), planningProblem(nullptr, nullptr)); }
 
-std::string PlanarPkmCase::planCsv(const PlanRun& run) const { return pkmPlanCsvText(*run.problem, pkm, run.result.z); }
+std::string PlanarPkmCase::planCsv(const PlanRun& run) const { return planarPkmPlanCsvText(*run.problem, pkm, run.result.z); }
 
 std::string PlanarPkmCase::summaryCase(const PlanRun&, const IkRun*) const
 {

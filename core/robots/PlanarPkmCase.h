@@ -1,7 +1,7 @@
 #pragma once
 // Seed 001's 2-DOF planar parallel kinematic machine as a robot of the project: the machine and
-// its planning settings (a PlanningCase: planning/Seed001Scenarios.h), in the document's "pkm"
-// section (a variplan-planning object, io/PlanningScenario.h). It is planned in Cartesian
+// its planning settings (a PlanarPkmPlanningCase: planning/Seed001Scenarios.h), in the document's "pkm"
+// section (a variplan-planning object, io/PlanarPkmScenario.h). It is planned in Cartesian
 // coordinates of its end effector by minimum time and energy, clear of its singularities.
 
 #include "planning/Seed001Scenarios.h"
@@ -9,12 +9,12 @@
 
 namespace variplan {
 
-class PlanarPkmCase final : public RobotCase, public PlanningCase {
+class PlanarPkmCase final : public RobotCase, public PlanarPkmPlanningCase {
 public:
     static constexpr const char* kKind = "planar-pkm";
 
     PlanarPkmCase();  ///< seed001-line
-    explicit PlanarPkmCase(PlanningCase c) : PlanningCase(std::move(c)) {}
+    explicit PlanarPkmCase(PlanarPkmPlanningCase c) : PlanarPkmPlanningCase(std::move(c)) {}
 
     std::unique_ptr<RobotCase> clone() const override { return std::make_unique<PlanarPkmCase>(*this); }
     std::string kind() const override { return kKind; }
@@ -29,7 +29,7 @@ public:
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;
 
-    std::shared_ptr<const TimeEnergyProblem> planningProblem(const TrajectoryResult* ik,
+    std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                              std::vector<std::size_t>* passagePathIndices) const override;
     PlanRun plan(const PlanContext& context) const override;
     PlanRun initialSolution(const IkRun* ik) const override;

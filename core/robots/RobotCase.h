@@ -19,7 +19,7 @@
 
 namespace variplan {
 
-struct Scenario;
+struct ArmScenario;
 
 /// A parameter a study sweeps (variplan-cli study, the window's Sensitivity tab).
 struct StudyParameterSpec {
@@ -64,8 +64,8 @@ public:
 
     // --- Planning.
     /// The scenario whose IK path the robot is planned along (the serial arm's); null when none.
-    virtual const Scenario* ikScenario() const { return nullptr; }
-    Scenario* ikScenario() { return const_cast<Scenario*>(static_cast<const RobotCase&>(*this).ikScenario()); }
+    virtual const ArmScenario* ikScenario() const { return nullptr; }
+    ArmScenario* ikScenario() { return const_cast<ArmScenario*>(static_cast<const RobotCase&>(*this).ikScenario()); }
     /// True when `ik` solves this robot along its path (an IK kept from before an undo or of another
     /// arm does not); `why` says what differs. Robots without an IK path: always false.
     virtual bool ikMatches(const IkRun& /*ik*/, std::string* why = nullptr) const
@@ -75,7 +75,7 @@ public:
     }
     /// The time-energy problem (null where the robot is planned otherwise, the arm along its path).
     /// `ik`: the solved path of a robot planned along one. Throws std::invalid_argument naming the field.
-    virtual std::shared_ptr<const TimeEnergyProblem> planningProblem(const TrajectoryResult* ik,
+    virtual std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                                      std::vector<std::size_t>* passagePathIndices) const = 0;
     /// Plans (context.ik: the solved path, checked with ikMatches; null: solved here first).
     virtual PlanRun plan(const PlanContext& context) const = 0;

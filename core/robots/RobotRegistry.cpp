@@ -2,9 +2,9 @@
 
 #include "io/FileIo.h"
 #include "io/FiveBarScenario.h"
-#include "io/HexapodScenario.h"
-#include "io/PlanningScenario.h"
-#include "io/Scenario.h"
+#include "io/GoughStewartScenario.h"
+#include "io/PlanarPkmScenario.h"
+#include "io/ArmScenario.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
@@ -19,14 +19,14 @@ const std::vector<RegisteredRobot>& registeredRobots()
 {
     static const std::vector<RegisteredRobot> robots{
         {SerialArmCase::kKind, "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
-         builtinScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadScenario(n)); },
-         [](const RobotCase& c, const std::string& f) { saveScenarioFile(static_cast<const SerialArmCase&>(c).scenario, f); }},
+         armScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadArmScenario(n)); },
+         [](const RobotCase& c, const std::string& f) { saveArmScenarioFile(static_cast<const SerialArmCase&>(c).scenario, f); }},
         {PlanarPkmCase::kKind, "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
-         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanningCase(n)); },
-         [](const RobotCase& c, const std::string& f) { savePlanningCaseFile(static_cast<const PlanarPkmCase&>(c), f); }},
+         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanarPkmCase(n)); },
+         [](const RobotCase& c, const std::string& f) { savePlanarPkmCaseFile(static_cast<const PlanarPkmCase&>(c), f); }},
         {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
-         hexapodCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadHexapodCase(n)); },
-         [](const RobotCase& c, const std::string& f) { saveHexapodCaseFile(static_cast<const GoughStewartCase&>(c), f); }},
+         goughStewartCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadGoughStewartCase(n)); },
+         [](const RobotCase& c, const std::string& f) { saveGoughStewartCaseFile(static_cast<const GoughStewartCase&>(c), f); }},
         {FiveBarCase::kKind, "variplan-five-bar", [] { return std::make_unique<FiveBarCase>(); },
          fiveBarCaseNames, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); },
          [](const RobotCase& c, const std::string& f) { saveFiveBarCaseFile(static_cast<const FiveBarCase&>(c), f); }},

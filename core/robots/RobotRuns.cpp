@@ -2,7 +2,7 @@
 
 namespace variplan {
 
-void solveIkPath(const Scenario& scenario, IkRun& run, TrajectorySolver& trajectory, const ProgressCallback& progress,
+void solveIkPath(const ArmScenario& scenario, IkRun& run, PathIkSolver& trajectory, const ProgressCallback& progress,
                  const CancelToken* cancel)
 {
     run.path = scenario.buildPath();

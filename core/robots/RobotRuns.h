@@ -5,9 +5,9 @@
 #include "common/CancelToken.h"
 #include "io/PlannerSettings.h"
 #include "parallel/ProgressBatch.h"
-#include "parallel/TrajectoryResult.h"
-#include "parallel/TrajectorySolver.h"
-#include "io/Scenario.h"
+#include "parallel/PathIkResult.h"
+#include "parallel/PathIkSolver.h"
+#include "io/ArmScenario.h"
 #include "path/Path.h"
 #include "planning/ArmPathTiming.h"
 #include "planning/PlanProgress.h"
@@ -23,9 +23,9 @@ namespace variplan {
 /// The IK of an arm along its path.
 struct IkRun {
     Path path;
-    TrajectoryResult result;
+    PathIkResult result;
     std::string solverName;      ///< "seed", "newton"
-    TrajectoryOptions options;   ///< as resolved (warm start per method)
+    PathIkOptions options;   ///< as resolved (warm start per method)
 };
 
 struct PlanRun {
@@ -51,7 +51,7 @@ struct PlanRun {
 
 /// The IK of `scenario`'s arm along its path on `solver`'s workers, into `run` (its buffers reused
 /// when the path's size and the dof match). Throws ScenarioError (path file) or std::invalid_argument.
-void solveIkPath(const Scenario& scenario, IkRun& run, TrajectorySolver& solver, const ProgressCallback& progress = {},
+void solveIkPath(const ArmScenario& scenario, IkRun& run, PathIkSolver& solver, const ProgressCallback& progress = {},
                  const CancelToken* cancel = nullptr);
 
 /// The solver by what ran: "al", "ipopt"; along the arm's path "barrier", "ipopt" or "topp-ra".

@@ -12,7 +12,7 @@
 
 namespace variplan {
 
-SerialArmCase::SerialArmCase() : scenario(loadScenario("seed000-circle")) {}
+SerialArmCase::SerialArmCase() : scenario(loadArmScenario("seed000-circle")) {}
 
 // ---------------------------------------------------------------------------------------------
 // The document: "arm" is a variplan-scenario object, "arm_planning" the planning settings.
@@ -77,20 +77,20 @@ void SerialArmCase::readSections(const JsonReader& root, const QJsonObject& json
 {
     if (root.has("arm")) {
         (void)root.object("arm");  // marks the key as read; the scenario reader checks its inside
-        scenario = readSection("arm", [&] { return scenarioFromJson(json.value("arm").toObject(), false); });
+        scenario = readSection("arm", [&] { return armScenarioFromJson(json.value("arm").toObject(), false); });
     }
     planning = readArmPlanning(root.objectOrEmpty("arm_planning"));
 }
 
 void SerialArmCase::writeSections(QJsonObject& root) const
 {
-    root["arm"] = scenarioToJson(scenario);
+    root["arm"] = armScenarioToJson(scenario);
     root["arm_planning"] = armPlanningToJson(planning);
 }
 
 void SerialArmCase::validate(ValidationReport& r) const
 {
-    const Scenario& s = scenario;
+    const ArmScenario& s = scenario;
     ValidationReport arm;
     s.arm.collectIssues(arm);
     r.merge(arm, "arm.robot.");
@@ -145,7 +145,7 @@ const IkRun& ikPath(const SerialArmCase& arm, const IkRun* given, IkRun& own, co
         if (!arm.ikMatches(*given, &why)) throw std::invalid_argument(why + ": solve the IK of this path first");
         return *given;
     }
-    TrajectorySolver trajectory;
+    PathIkSolver trajectory;
     solveIkPath(arm.scenario, own, trajectory, {}, cancel);
     return own;
 }
@@ -171,7 +171,7 @@ PathTimingSettings pathTimingSettings(const SerialArmCase& arm, const PlanContex
 }
 }  // namespace
 
-std::shared_ptr<const TimeEnergyProblem> SerialArmCase::planningProblem(const TrajectoryResult* ik,
+std::shared_ptr<const TimeEnergyProblem> SerialArmCase::planningProblem(const PathIkResult* ik,
                                                                         std::vector<std::size_t>* passagePathIndices) const
 {
     if (!ik) throw std::invalid_argument("the arm is planned along its IK path: solve the IK first");

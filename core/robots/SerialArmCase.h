@@ -1,11 +1,11 @@
 #pragma once
 // The redundant planar serial arm (seed 000) as a robot of the project: its scenario (the arm, its
-// path, the IK solver and trajectory settings: io/Scenario.h) and its planning settings
+// path, the IK solver and trajectory settings: io/ArmScenario.h) and its planning settings
 // (planning/ArmPlanningCase.h), in the document's "arm" and "arm_planning" sections. It is planned
 // along its IK path: in joint space through passage configurations (the time-energy problem of
 // seed 001 posed on the arm), or the path itself timed (planning/ArmPathTiming.h).
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "planning/ArmPlanningCase.h"
 #include "robots/RobotCase.h"
 
@@ -15,11 +15,11 @@ class SerialArmCase final : public RobotCase {
 public:
     static constexpr const char* kKind = "serial-arm";
 
-    Scenario scenario;              ///< the arm, its path, IK and trajectory settings
+    ArmScenario scenario;              ///< the arm, its path, IK and trajectory settings
     ArmPlanningOptions planning;    ///< planning settings and weights (passages by path index too)
 
     SerialArmCase();  ///< seed 000's arm on the circle
-    explicit SerialArmCase(Scenario s) : scenario(std::move(s)) {}
+    explicit SerialArmCase(ArmScenario s) : scenario(std::move(s)) {}
 
     std::unique_ptr<RobotCase> clone() const override { return std::make_unique<SerialArmCase>(*this); }
     std::string kind() const override { return kKind; }
@@ -37,9 +37,9 @@ public:
     void setBaseDirectory(const std::string& folder) override { scenario.baseDirectory = folder; }
 
     using RobotCase::ikScenario;
-    const Scenario* ikScenario() const override { return &scenario; }
+    const ArmScenario* ikScenario() const override { return &scenario; }
     bool ikMatches(const IkRun& ik, std::string* why = nullptr) const override;
-    std::shared_ptr<const TimeEnergyProblem> planningProblem(const TrajectoryResult* ik,
+    std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                              std::vector<std::size_t>* passagePathIndices) const override;
     PlanRun plan(const PlanContext& context) const override;
     PlanRun initialSolution(const IkRun* ik) const override;

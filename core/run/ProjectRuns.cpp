@@ -11,9 +11,9 @@ bool hasIkPath(const Project& project) { return project.active().ikScenario() !=
 
 namespace {
 /// The active robot's scenario with an IK path; throws when it has none.
-const Scenario& ikScenarioOf(const Project& project)
+const ArmScenario& ikScenarioOf(const Project& project)
 {
-    const Scenario* s = project.active().ikScenario();
+    const ArmScenario* s = project.active().ikScenario();
     if (!s) throw std::invalid_argument(project.active().title() + " has no IK path to solve");
     return *s;
 }
@@ -37,11 +37,11 @@ IkRun runIk(const Project& project, const ProgressCallback& progress, const Canc
 
 void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress, const CancelToken* cancel)
 {
-    TrajectorySolver trajectory;
+    PathIkSolver trajectory;
     runIkInto(project, run, trajectory, progress, cancel);
 }
 
-void runIkInto(const Project& project, IkRun& run, TrajectorySolver& trajectory, const ProgressCallback& progress,
+void runIkInto(const Project& project, IkRun& run, PathIkSolver& trajectory, const ProgressCallback& progress,
                const CancelToken* cancel)
 {
     solveIkPath(ikScenarioOf(project), run, trajectory, progress, cancel);
@@ -49,7 +49,7 @@ void runIkInto(const Project& project, IkRun& run, TrajectorySolver& trajectory,
 
 bool ikMatchesProject(const IkRun& ik, const Project& project, std::string* why) { return project.active().ikMatches(ik, why); }
 
-std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
+std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const PathIkResult* ik,
                                                               std::vector<std::size_t>* passagePathIndices)
 {
     return project.active().planningProblem(ik, passagePathIndices);
@@ -109,7 +109,7 @@ std::string planStatusLine(const PlanRun& run)
 
 std::string ikStatusLine(const IkRun& run)
 {
-    const TrajectoryResult& r = run.result;
+    const PathIkResult& r = run.result;
     return format("IK %s: %zu/%zu solved, %zu unreachable, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
                   r.solvedCount(), r.size(), r.count(IkStatus::Unreachable), r.worstError(), r.threads, r.wallSeconds * 1e3,
                   r.cancelled ? " (cancelled: partial)" : r.budgetExhausted ? " (iteration budget spent: partial)" : "");

@@ -25,7 +25,7 @@ IkRun runIk(const Project& project, const ProgressCallback& progress = {}, const
 /// window that solves again and again skips the fresh pages of a new 10^5-point result).
 void runIkInto(const Project& project, IkRun& run, const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 /// The same on `solver`'s workers (a caller that keeps its pool between runs).
-void runIkInto(const Project& project, IkRun& run, TrajectorySolver& solver, const ProgressCallback& progress = {},
+void runIkInto(const Project& project, IkRun& run, PathIkSolver& solver, const ProgressCallback& progress = {},
                const CancelToken* cancel = nullptr);
 
 /// True when `ik` solves the active robot along the project's path: the same path points, and every
@@ -36,7 +36,7 @@ bool ikMatchesProject(const IkRun& ik, const Project& project, std::string* why 
 
 /// The planning problem of the active robot (along `ik`, which must be fully solved, for a robot
 /// planned along its IK path). Throws std::invalid_argument naming the field.
-std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const TrajectoryResult* ik,
+std::shared_ptr<const TimeEnergyProblem> buildPlanningProblem(const Project& project, const PathIkResult* ik,
                                                               std::vector<std::size_t>* passagePathIndices = nullptr);
 /// Plans the active robot with `solver` (the project's AL / Ipopt options). A given `ik` that does
 /// not match the project (ikMatchesProject) is refused (std::invalid_argument); null: solved here

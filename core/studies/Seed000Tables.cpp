@@ -27,26 +27,26 @@ const std::array<PaperScalingRow, 3> kPaperTable3 = {{
     {"circle", 0.401886, {0.412573, 0.263856, 0.202245, 0.176175}},
 }};
 
-std::vector<Scenario> seed000Scenarios()
+std::vector<ArmScenario> seed000Scenarios()
 {
-    return {loadScenario("seed000-square"), loadScenario("seed000-lozenge"), loadScenario("seed000-circle")};
+    return {loadArmScenario("seed000-square"), loadArmScenario("seed000-lozenge"), loadArmScenario("seed000-circle")};
 }
 
 namespace {
 template <class Modify>
-std::vector<SweepRow> sweep(const std::vector<Scenario>& scenarios, const std::vector<double>& values,
+std::vector<SweepRow> sweep(const std::vector<ArmScenario>& scenarios, const std::vector<double>& values,
                             int threads, Modify modify)
 {
-    TrajectorySolver solver;
+    PathIkSolver solver;
     std::vector<SweepRow> rows;
     for (double v : values) {
         SweepRow row;
         row.parameter = v;
         for (std::size_t i = 0; i < scenarios.size() && i < 3; ++i) {
-            Scenario s = scenarios[i];
-            s.method = IkMethod::Seed;
+            ArmScenario s = scenarios[i];
+            s.method = IkMethod::AdaptiveGain;
             modify(s.seed, v);
-            TrajectoryOptions t = s.resolvedTrajectory();
+            PathIkOptions t = s.resolvedTrajectory();
             t.threads = threads;
             const auto result = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);
             row.iterations[i] = result.totalIterations();
@@ -58,24 +58,24 @@ std::vector<SweepRow> sweep(const std::vector<Scenario>& scenarios, const std::v
 }
 }  // namespace
 
-std::vector<SweepRow> sweepInitialGain(const std::vector<Scenario>& scenarios,
+std::vector<SweepRow> sweepInitialGain(const std::vector<ArmScenario>& scenarios,
                                        const std::vector<double>& k0Millimetre, int threads)
 {
-    return sweep(scenarios, k0Millimetre, threads, [](SeedSolverOptions& o, double k) {
+    return sweep(scenarios, k0Millimetre, threads, [](AdaptiveGainOptions& o, double k) {
         o.initialGain = gainFromMillimetreUnits(k, o.objective);
     });
 }
 
-std::vector<SweepRow> sweepDecrementFactor(const std::vector<Scenario>& scenarios,
+std::vector<SweepRow> sweepDecrementFactor(const std::vector<ArmScenario>& scenarios,
                                            const std::vector<double>& factors, int threads)
 {
-    return sweep(scenarios, factors, threads, [](SeedSolverOptions& o, double f) { o.decrementFactor = f; });
+    return sweep(scenarios, factors, threads, [](AdaptiveGainOptions& o, double f) { o.decrementFactor = f; });
 }
 
-std::vector<ScalingRow> measureScaling(const std::vector<Scenario>& scenarios, int maxThreads, int repeats)
+std::vector<ScalingRow> measureScaling(const std::vector<ArmScenario>& scenarios, int maxThreads, int repeats)
 {
     std::vector<ScalingRow> rows;
-    for (const Scenario& s : scenarios) {
+    for (const ArmScenario& s : scenarios) {
         // The best of the repeats of each cell (the paper reports one time per cell).
         ScalingRow row;
         row.path = s.name;

@@ -2,7 +2,7 @@
 // Re-runs seed 000's experiments (Tables I-III) on our implementation, and holds the paper's
 // published figures beside them. Headless: the CLI prints these, the tests check their shape.
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <array>
 #include <vector>
@@ -10,7 +10,7 @@
 namespace variplan {
 
 /// The three seed scenarios (square, lozenge, circle), loaded from the built-in files.
-std::vector<Scenario> seed000Scenarios();
+std::vector<ArmScenario> seed000Scenarios();
 
 struct SweepRow {
     double parameter = 0.0;                  ///< K0 in the paper's mm units, or the decrement factor
@@ -29,10 +29,10 @@ extern const std::array<PaperSweepRow, 7> kPaperTable1;  ///< initial K sweep
 extern const std::array<PaperSweepRow, 7> kPaperTable2;  ///< decrement factor sweep
 
 /// Table I: initial gain K0 (mm units) swept with everything else as in each scenario.
-std::vector<SweepRow> sweepInitialGain(const std::vector<Scenario>& scenarios,
+std::vector<SweepRow> sweepInitialGain(const std::vector<ArmScenario>& scenarios,
                                        const std::vector<double>& k0Millimetre, int threads);
 /// Table II: decrement factor swept.
-std::vector<SweepRow> sweepDecrementFactor(const std::vector<Scenario>& scenarios,
+std::vector<SweepRow> sweepDecrementFactor(const std::vector<ArmScenario>& scenarios,
                                            const std::vector<double>& factors, int threads);
 
 struct ScalingRow {
@@ -53,6 +53,6 @@ struct PaperScalingRow {
 extern const std::array<PaperScalingRow, 3> kPaperTable3;
 
 /// Table III: serial and 1..maxThreads workers; each time is the best of `repeats` runs.
-std::vector<ScalingRow> measureScaling(const std::vector<Scenario>& scenarios, int maxThreads, int repeats);
+std::vector<ScalingRow> measureScaling(const std::vector<ArmScenario>& scenarios, int maxThreads, int repeats);
 
 }  // namespace variplan

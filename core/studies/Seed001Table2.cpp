@@ -14,9 +14,9 @@ const std::array<PaperTable2Row, 4> kPaperTable2Seed001 = {{
     {30, 5, 10, 69.83, 6.07, 4010.23, 2e-5, 3e-5},
 }};
 
-PlanSummary summarisePlan(const PlanningCase& c, bool useIpopt, int primal, int dual)
+PlanSummary summarisePlan(const PlanarPkmPlanningCase& c, bool useIpopt, int primal, int dual)
 {
-    const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+    const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
     PlanResult r;
     if (useIpopt) {
         r = solveWithIpopt(problem);
@@ -47,9 +47,9 @@ PlanSummary summarisePlan(const PlanningCase& c, bool useIpopt, int primal, int 
     return s;
 }
 
-InitialSolutionCheck checkInitialSolution(const PlanningCase& c)
+InitialSolutionCheck checkInitialSolution(const PlanarPkmPlanningCase& c)
 {
-    const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+    const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
     const Eigen::VectorXd z = problem.initialPoint();
     InitialSolutionCheck r;
     r.travelTime = problem.travelTime(z);
@@ -61,9 +61,9 @@ InitialSolutionCheck checkInitialSolution(const PlanningCase& c)
     return r;
 }
 
-double passagePrecision(const PlanningCase& c, const Eigen::VectorXd& z)
+double passagePrecision(const PlanarPkmPlanningCase& c, const Eigen::VectorXd& z)
 {
-    const PkmTimeEnergyProblem problem(c.pkm, c.settings);
+    const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
     double worst = 0.0;
     for (std::size_t j = 0; j < c.settings.passages.size(); ++j) {
         const int k = problem.passageSamples()[j];

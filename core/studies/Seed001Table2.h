@@ -31,16 +31,16 @@ struct PlanSummary {
 };
 
 /// Plans `c` with the AL (iteration limits primal/dual when > 0) or Ipopt and summarises it.
-PlanSummary summarisePlan(const PlanningCase& c, bool useIpopt, int primal = 0, int dual = 0);
+PlanSummary summarisePlan(const PlanarPkmPlanningCase& c, bool useIpopt, int primal = 0, int dual = 0);
 
 struct InitialSolutionCheck {
     double travelTime = 0.0;
     double maxForce[2] = {0.0, 0.0};  ///< N, per actuator over the trapezoidal profile
     double worstViolation = 0.0;      ///< N beyond the force limits (0 = none)
 };
-InitialSolutionCheck checkInitialSolution(const PlanningCase& c);
+InitialSolutionCheck checkInitialSolution(const PlanarPkmPlanningCase& c);
 
 /// Largest distance of the planned passage samples from their points (m).
-double passagePrecision(const PlanningCase& c, const Eigen::VectorXd& z);
+double passagePrecision(const PlanarPkmPlanningCase& c, const Eigen::VectorXd& z);
 
 }  // namespace variplan

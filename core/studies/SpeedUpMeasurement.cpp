@@ -1,6 +1,6 @@
 #include "studies/SpeedUpMeasurement.h"
 
-#include "parallel/TrajectorySolver.h"
+#include "parallel/PathIkSolver.h"
 
 #include <algorithm>
 #include <limits>
@@ -8,18 +8,18 @@
 
 namespace variplan {
 
-std::vector<SpeedUpCell> measureSpeedUpCells(const Scenario& s, int maxThreads, int repeats,
+std::vector<SpeedUpCell> measureSpeedUpCells(const ArmScenario& s, int maxThreads, int repeats,
                                              const std::function<void(const SpeedUpCell&)>& onCell, const CancelToken* cancel)
 {
     const Path path = s.buildPath();
     const auto ik = s.makeSolver();
-    TrajectorySolver solver;
-    TrajectoryResult result;  // reused: no fresh pages per repeat
+    PathIkSolver solver;
+    PathIkResult result;  // reused: no fresh pages per repeat
     std::vector<SpeedUpCell> cells;
     for (int threads = 0; threads <= maxThreads; ++threads)
         for (int r = 0; r < std::max(1, repeats); ++r) {
             if (cancel && cancel->isCancelled()) return cells;
-            TrajectoryOptions o = s.resolvedTrajectory();
+            PathIkOptions o = s.resolvedTrajectory();
             o.serial = threads == 0;
             o.threads = std::max(1, threads);
             solver.solveInto(s.arm, path, *ik, o, result, {}, cancel);

@@ -4,7 +4,7 @@
 // them live), every repeat's time is kept (the spread, not only the best), and a CancelToken stops
 // the measurement between cells and inside a solve.
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "common/CancelToken.h"
 
 #include <functional>
@@ -20,7 +20,7 @@ struct SpeedUpCell {
 
 /// Runs the cells in order (serial first) and returns those that finished. `onCell` is called
 /// in the calling thread after each cell.
-std::vector<SpeedUpCell> measureSpeedUpCells(const Scenario& scenario, int maxThreads, int repeats,
+std::vector<SpeedUpCell> measureSpeedUpCells(const ArmScenario& scenario, int maxThreads, int repeats,
                                              const std::function<void(const SpeedUpCell&)>& onCell = {},
                                              const CancelToken* cancel = nullptr);
 

@@ -4,7 +4,7 @@
 #include "io/JsonReader.h"
 #include "io/PathCsv.h"
 #include "project/Project.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 #include "run/ProjectRuns.h"
 
 #include <cmath>

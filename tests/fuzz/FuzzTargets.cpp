@@ -2,12 +2,12 @@
 
 #include "dynamics/TimedJointTrajectory.h"
 #include "io/CsvNumber.h"
-#include "io/HexapodScenario.h"
+#include "io/GoughStewartScenario.h"
 #include "io/JointCsv.h"
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 #include "project/Project.h"
-#include "io/Scenario.h"
-#include "parallel/TrajectorySolver.h"
+#include "io/ArmScenario.h"
+#include "parallel/PathIkSolver.h"
 #include "path/PathShapes.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
@@ -35,19 +35,19 @@ std::string jsonText(const QJsonObject& o) { return QJsonDocument(o).toJson().to
 std::vector<SeedInput> scenarioSeeds()
 {
     std::vector<SeedInput> seeds;
-    for (const std::string& name : builtinScenarioNames()) seeds.push_back({name + ".json", jsonText(scenarioToJson(loadScenario(name)))});
-    Scenario polyline = loadScenario("seed000-square");
+    for (const std::string& name : armScenarioNames()) seeds.push_back({name + ".json", jsonText(armScenarioToJson(loadArmScenario(name)))});
+    ArmScenario polyline = loadArmScenario("seed000-square");
     polyline.pathSpec.type = "polyline";
     polyline.pathSpec.vertices = {{0.2, 0.4}, {0.4, 0.45}, {0.3, 0.6}};
     polyline.pathSpec.count = 50;
     polyline.method = IkMethod::Newton;
-    seeds.push_back({"polyline-newton.json", jsonText(scenarioToJson(polyline))});
-    Scenario line = loadScenario("seed000-circle");
+    seeds.push_back({"polyline-newton.json", jsonText(armScenarioToJson(polyline))});
+    ArmScenario line = loadArmScenario("seed000-circle");
     line.pathSpec.type = "line";
     line.pathSpec.from = {0.2, 0.4};
     line.pathSpec.to = {0.5, 0.5};
     line.pathSpec.count = 20;
-    seeds.push_back({"line.json", jsonText(scenarioToJson(line))});
+    seeds.push_back({"line.json", jsonText(armScenarioToJson(line))});
     return seeds;
 }
 
@@ -60,11 +60,11 @@ std::string pathCsvText(const Path& path)
 
 std::vector<SeedInput> jointCsvSeeds()
 {
-    Scenario s = loadScenario("seed000-square");
+    ArmScenario s = loadArmScenario("seed000-square");
     s.method = IkMethod::Newton;
     s.pathSpec.count = 12;
     const Path path = s.buildPath();
-    const TrajectoryResult r = TrajectorySolver().solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
+    const PathIkResult r = PathIkSolver().solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
     JointCsvOptions plain;
     JointCsvOptions noWorker;
     noWorker.workerColumn = false;
@@ -84,22 +84,22 @@ std::vector<SeedInput> seedInputs(std::string_view target)
     if (target == "scenario-json") return scenarioSeeds();
     if (target == "planning-scenario-json") {
         std::vector<SeedInput> seeds;
-        for (const std::string& name : seed001CaseNames()) seeds.push_back({name + ".json", jsonText(planningCaseToJson(seed001Case(name)))});
+        for (const std::string& name : seed001CaseNames()) seeds.push_back({name + ".json", jsonText(planarPkmCaseToJson(seed001Case(name)))});
         return seeds;
     }
     if (target == "hexapod-scenario-json") {
         std::vector<SeedInput> seeds;
-        for (const std::string& name : hexapodCaseNames()) seeds.push_back({name + ".json", jsonText(hexapodCaseToJson(hexapodCase(name)))});
+        for (const std::string& name : goughStewartCaseNames()) seeds.push_back({name + ".json", jsonText(goughStewartCaseToJson(goughStewartCase(name)))});
         return seeds;
     }
     if (target == "project-json") {
         std::vector<SeedInput> seeds;
-        for (const std::string& name : builtinScenarioNames())
-            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(SerialArmCase(loadScenario(name))))});
+        for (const std::string& name : armScenarioNames())
+            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(SerialArmCase(loadArmScenario(name))))});
         for (const std::string& name : seed001CaseNames())
             seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(PlanarPkmCase(seed001Case(name))))});
-        for (const std::string& name : hexapodCaseNames())
-            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(GoughStewartCase(hexapodCase(name))))});
+        for (const std::string& name : goughStewartCaseNames())
+            seeds.push_back({name + ".variplan.json", projectJsonText(Project::of(GoughStewartCase(goughStewartCase(name))))});
         return seeds;
     }
     if (target == "path-csv")

@@ -4,7 +4,7 @@
 
 #include "FuzzChecks.h"
 
-#include "io/HexapodScenario.h"
+#include "io/GoughStewartScenario.h"
 #include "project/Project.h"
 #include "robots/GoughStewartCase.h"
 
@@ -12,9 +12,9 @@ namespace variplan::fuzz {
 
 bool fuzzHexapodScenarioJson(std::string_view input)
 {
-    const std::optional<HexapodPlanningCase> document = acceptedDocument<HexapodPlanningCase>("a hexapod scenario", input, hexapodCaseToJson, [](const QJsonObject& j) { return hexapodCaseFromJson(j); });
+    const std::optional<GoughStewartPlanningCase> document = acceptedDocument<GoughStewartPlanningCase>("a hexapod scenario", input, goughStewartCaseToJson, [](const QJsonObject& j) { return goughStewartCaseFromJson(j); });
     if (!document) return false;
-    const HexapodPlanningCase& c = *document;
+    const GoughStewartPlanningCase& c = *document;
     const GoughStewart& h = c.hexapod;
     (void)legLengths(h, h.homePose);
     (void)singularityMeasures(h, h.homePose);

@@ -5,7 +5,7 @@
 
 #include "FuzzChecks.h"
 
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 #include "project/Project.h"
 #include "robots/PlanarPkmCase.h"
 
@@ -13,9 +13,9 @@ namespace variplan::fuzz {
 
 bool fuzzPlanningScenarioJson(std::string_view input)
 {
-    const std::optional<PlanningCase> document = acceptedDocument<PlanningCase>("a planning scenario", input, planningCaseToJson, [](const QJsonObject& j) { return planningCaseFromJson(j); });
+    const std::optional<PlanarPkmPlanningCase> document = acceptedDocument<PlanarPkmPlanningCase>("a planning scenario", input, planarPkmCaseToJson, [](const QJsonObject& j) { return planarPkmCaseFromJson(j); });
     if (!document) return false;
-    const PlanningCase& c = *document;
+    const PlanarPkmPlanningCase& c = *document;
     const Project project = Project::of(PlanarPkmCase(c));
     if (!validateProject(project).ok()) return false;  // the CLI's and the window's next check: a clean rejection
     return checkInitialSolution(project, c.settings.intervals);

@@ -4,15 +4,15 @@
 
 #include "FuzzChecks.h"
 
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 namespace variplan::fuzz {
 
 bool fuzzScenarioJson(std::string_view input)
 {
-    const std::optional<Scenario> document = acceptedDocument<Scenario>("a scenario", input, scenarioToJson, [](const QJsonObject& j) { return scenarioFromJson(j); });
+    const std::optional<ArmScenario> document = acceptedDocument<ArmScenario>("a scenario", input, armScenarioToJson, [](const QJsonObject& j) { return armScenarioFromJson(j); });
     if (!document) return false;
-    const Scenario& scenario = *document;
+    const ArmScenario& scenario = *document;
     if (scenario.pathSpec.type == "csv" || scenario.pathSpec.count > 20000 || scenario.pathSpec.vertices.size() > 20000) return true;
     Path path;
     if (!accepts([&] { path = scenario.buildPath(); })) return false;  // the solve would say why

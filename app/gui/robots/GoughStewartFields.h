@@ -7,8 +7,8 @@
 namespace variplan::gui {
 
 /// The project's Gough-Stewart platform's case (the window's robot files read and write it through this).
-inline GoughStewartCase& hexapodCase(Project& p) { return p.robotCase<GoughStewartCase>(); }
-inline const GoughStewartCase& hexapodCase(const Project& p) { return p.robotCase<GoughStewartCase>(); }
+inline GoughStewartCase& goughStewartOf(Project& p) { return p.robotCase<GoughStewartCase>(); }
+inline const GoughStewartCase& goughStewartOf(const Project& p) { return p.robotCase<GoughStewartCase>(); }
 
 /// The Gough-Stewart platform's masses, strokes and limits (its joint points and poses: the file and the pose table).
 const std::vector<ProjectField>& hexapodRobotFields();

@@ -1,6 +1,6 @@
 #include "robots/GoughStewartWorkbench.h"
 
-#include "HexapodCanvas.h"
+#include "GoughStewartCanvas.h"
 #include "PlotBoard.h"
 #include "PoseTableModel.h"
 #include "dynamics/GoughStewartDynamics.h"
@@ -20,7 +20,7 @@ namespace variplan::gui {
 GoughStewartWorkbench::GoughStewartWorkbench(ProjectDocument& document, QObject* parent)
     : RobotWorkbench(document, parent), kit_(document, this)
 {
-    canvas_ = new widgets::HexapodCanvas;
+    canvas_ = new widgets::GoughStewartCanvas;
     sections_ = {{Panel::Robot, buildRobotEditors()}, {Panel::Planning, buildPlanningEditors()}};
 }
 
@@ -45,11 +45,11 @@ QWidget* GoughStewartWorkbench::buildRobotEditors()
     layout->addWidget(new QLabel(tr("<b>Gough-Stewart platform</b> (lengths in mm; joint points in the scenario file)")));
     layout->addWidget(kit_.makeForm("hexapodRobot", hexapodRobotFields()));
     kit_.addSwitch(layout, "hexapodActuator", tr("Actuator model: ballscrew inertia and damping on each leg (eq. 34-39)"),
-                   [](const Project& p) { return hexapodCase(p).hexapod.actuator.enabled; },
-                   [](Project& p, bool on) { hexapodCase(p).hexapod.actuator.enabled = on; });
+                   [](const Project& p) { return goughStewartOf(p).hexapod.actuator.enabled; },
+                   [](Project& p, bool on) { goughStewartOf(p).hexapod.actuator.enabled = on; });
     kit_.addSwitch(layout, "hexapodFriction", tr("Leg friction: viscous and Coulomb (eq. 42-44)"),
-                   [](const Project& p) { return hexapodCase(p).hexapod.friction.enabled; },
-                   [](Project& p, bool on) { hexapodCase(p).hexapod.friction.enabled = on; });
+                   [](const Project& p) { return goughStewartOf(p).hexapod.friction.enabled; },
+                   [](Project& p, bool on) { goughStewartOf(p).hexapod.friction.enabled = on; });
     return box;
 }
 
@@ -62,8 +62,8 @@ QWidget* GoughStewartWorkbench::buildPlanningEditors()
     using Form = TimeEnergyWeights::SingularityForm;
     kit_.addChoice(layout, "hexapodDeltaForm", tr("Singularity cost δ"),
                    {tr("integrated: δ h_k ϖ in the time integral (eq. 83-84)"), tr("per sample: δ ϖ at each sample")},
-                   [](const Project& p) { return hexapodCase(p).settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
-                   [](Project& p, int i) { hexapodCase(p).settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
+                   [](const Project& p) { return goughStewartOf(p).settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
+                   [](Project& p, int i) { goughStewartOf(p).settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
     layout->addWidget(buildPoseEditor());
     return box;
 }
@@ -82,7 +82,7 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
     connect(poseModel_, &widgets::PoseTableModel::poseEdited, this, [this](int row, int column, double si) {
         const QString what = row == 0 ? tr("start pose") : row == 1 ? tr("target pose") : tr("passage pose %1").arg(row - 1);
         doc_.edit(tr("Edit %1").arg(what), [=](Project& p) {
-            TimeEnergySettings& s = hexapodCase(p).settings;
+            TimeEnergySettings& s = goughStewartOf(p).settings;
             if (row < widgets::PoseTableModel::kFirstPassageRow) {
                 (row == 0 ? s.start : s.target)[column] = si;
                 return;
@@ -106,7 +106,7 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
     connect(add, &QToolButton::clicked, this, [this] {
         // Halfway (in every coordinate) between the last pose passed and the target, 1 mm / 2 mrad.
         doc_.edit(tr("Add passage pose"), [](Project& p) {
-            TimeEnergySettings& s = hexapodCase(p).settings;
+            TimeEnergySettings& s = goughStewartOf(p).settings;
             const Eigen::VectorXd from = s.passages.empty() ? s.start : s.passages.back().position;
             PassagePoint pp(0.5 * (from + s.target), 1e-3, -1);
             pp.tolerances = (Vector6d() << 1e-3, 1e-3, 1e-3, 2e-3, 2e-3, 2e-3).finished();
@@ -114,13 +114,13 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
         });
     });
     connect(remove, &QToolButton::clicked, this, [this] {
-        const auto& passages = hexapodCase(doc_.project()).settings.passages;
+        const auto& passages = goughStewartOf(doc_.project()).settings.passages;
         if (passages.empty()) return;
         const QModelIndex current = poseTable_->currentIndex();
         int j = current.isValid() ? current.row() - widgets::PoseTableModel::kFirstPassageRow : -1;
         if (j < 0) j = static_cast<int>(passages.size()) - 1;
         doc_.edit(tr("Remove passage pose %1").arg(j + 1), [j](Project& p) {
-            auto& list = hexapodCase(p).settings.passages;
+            auto& list = goughStewartOf(p).settings.passages;
             if (j >= 0 && j < static_cast<int>(list.size())) list.erase(list.begin() + j);
         });
     });
@@ -136,7 +136,7 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
 void GoughStewartWorkbench::show(const Project& p)
 {
     kit_.show(p);
-    const GoughStewartCase& c = hexapodCase(p);
+    const GoughStewartCase& c = goughStewartOf(p);
     const TimeEnergySettings& s = c.settings;
     poseModel_->setPoses(s.start, s.target, s.passages);
     ValidationReport r;
@@ -169,13 +169,13 @@ void GoughStewartWorkbench::showPlannedState(const Project& p, const PlannedSamp
     // Between samples the forces are the inverse dynamics at the interpolated state.
     const Vector6d pose(state.p);
     if (atSample) canvas_->setPose(pose, Vector6d(state.tau));
-    else canvas_->setPose(pose, hexapodLegForces(hexapodCase(p).hexapod, pose, Vector6d(state.w), Vector6d(state.v)));
+    else canvas_->setPose(pose, hexapodLegForces(goughStewartOf(p).hexapod, pose, Vector6d(state.w), Vector6d(state.v)));
 }
 
 void GoughStewartWorkbench::plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver)
 {
     // The six legs against their strokes, and the distance to the singularity, along the plan.
-    const GoughStewartCase& c = hexapodCase(project);
+    const GoughStewartCase& c = goughStewartOf(project);
     const GoughStewart& g = c.hexapod;
     auto* lp = board.panel("Leg lengths");
     lp->clearAll();

@@ -7,7 +7,7 @@
 #include "robots/RobotWorkbench.h"
 
 namespace variplan::widgets {
-class HexapodCanvas;
+class GoughStewartCanvas;
 class PoseTableModel;
 }
 
@@ -45,7 +45,7 @@ private:
     QWidget* buildPoseEditor();
 
     EditorKit kit_;
-    widgets::HexapodCanvas* canvas_ = nullptr;
+    widgets::GoughStewartCanvas* canvas_ = nullptr;
     std::vector<EditorSection> sections_;
     widgets::PoseTableModel* poseModel_ = nullptr;
     QTableView* poseTable_ = nullptr;

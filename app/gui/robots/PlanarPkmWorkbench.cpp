@@ -1,7 +1,7 @@
 #include "robots/PlanarPkmWorkbench.h"
 
 #include "PassageEditor.h"
-#include "PkmCanvas.h"
+#include "PlanarPkmCanvas.h"
 #include "PlotBoard.h"
 #include "robots/PlanarPkmFields.h"
 
@@ -14,14 +14,14 @@ namespace variplan::gui {
 PlanarPkmWorkbench::PlanarPkmWorkbench(ProjectDocument& document, QObject* parent)
     : RobotWorkbench(document, parent), kit_(document, this)
 {
-    canvas_ = new widgets::PkmCanvas;
+    canvas_ = new widgets::PlanarPkmCanvas;
     sections_ = {{Panel::Robot, buildRobotEditors()}, {Panel::Planning, buildPlanningEditors()}};
-    connect(canvas_, &widgets::PkmCanvas::pointEdited, this, [this](widgets::PkmCanvas::Handle h, int index, QPointF w, bool dragging) {
+    connect(canvas_, &widgets::PlanarPkmCanvas::pointEdited, this, [this](widgets::PlanarPkmCanvas::Handle h, int index, QPointF w, bool dragging) {
         doc_.dragEdit(tr("Move PKM point"), [&](Project& p) {
             TimeEnergySettings& s = pkmCase(p).settings;
             const Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
-            if (h == widgets::PkmCanvas::Handle::Start) s.start = x;
-            else if (h == widgets::PkmCanvas::Handle::Target) s.target = x;
+            if (h == widgets::PlanarPkmCanvas::Handle::Start) s.start = x;
+            else if (h == widgets::PlanarPkmCanvas::Handle::Target) s.target = x;
             else s.passages[static_cast<std::size_t>(index)].position = x;
         }, dragging);
     });

@@ -7,7 +7,7 @@
 #include "robots/RobotWorkbench.h"
 
 namespace variplan::widgets {
-class PkmCanvas;
+class PlanarPkmCanvas;
 }
 
 namespace variplan::gui {
@@ -43,7 +43,7 @@ private:
     QWidget* buildPlanningEditors();
 
     EditorKit kit_;
-    widgets::PkmCanvas* canvas_ = nullptr;
+    widgets::PlanarPkmCanvas* canvas_ = nullptr;
     std::vector<EditorSection> sections_;
     PassageEditor* passages_ = nullptr;
 };

@@ -211,11 +211,11 @@ QWidget* SerialArmWorkbench::buildIkEditors()
     QBoxLayout* layout = editorBox(box);
     auto resolve = [this] { emit pathEdited(); };
     kit_.addChoice(layout, "ikMethod", tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)"), {"seed", "newton"},
-                   [](const Project& p) { return armCase(p).scenario.method == IkMethod::Seed ? 0 : 1; },
-                   [](Project& p, int i) { armCase(p).scenario.method = i == 0 ? IkMethod::Seed : IkMethod::Newton; });
+                   [](const Project& p) { return armCase(p).scenario.method == IkMethod::AdaptiveGain ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.method = i == 0 ? IkMethod::AdaptiveGain : IkMethod::Newton; });
     kit_.addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "seed-dynamic"},
-                   [](const Project& p) { return armCase(p).scenario.trajectory.scheme == TrajectoryScheme::Chunked ? 0 : 1; },
-                   [](Project& p, int i) { armCase(p).scenario.trajectory.scheme = i == 0 ? TrajectoryScheme::Chunked : TrajectoryScheme::SeedDynamic; });
+                   [](const Project& p) { return armCase(p).scenario.trajectory.scheme == WorkSharing::Chunked ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.trajectory.scheme = i == 0 ? WorkSharing::Chunked : WorkSharing::PointByPoint; });
     kit_.addChoice(layout, "seedObjective", tr("Seed: descent objective (List 1: the distance; eq. 5: the squared error)"),
                    {"distance", "squared-error"},
                    [](const Project& p) { return armCase(p).scenario.seed.objective == DescentObjective::Distance ? 0 : 1; },
@@ -355,7 +355,7 @@ void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
 void SerialArmWorkbench::colourPoints()
 {
     if (!ik_) return;
-    const TrajectoryResult& r = ik_->result;
+    const PathIkResult& r = ik_->result;
     QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
     const double worst = std::max(1e-12, r.worstError());
     const auto by = static_cast<ColourBy>(colourCombo_->currentIndex());

@@ -1,9 +1,9 @@
-#include "io/HexapodScenario.h"
+#include "io/GoughStewartScenario.h"
 
 #include "io/ActuatorJson.h"
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -130,7 +130,7 @@ GoughStewart readHexapod(const JsonReader& r)
     return h;
 }
 
-void readSettings(const JsonReader& r, HexapodPlanningCase& c)
+void readSettings(const JsonReader& r, GoughStewartPlanningCase& c)
 {
     TimeEnergySettings& s = c.settings;
     s.intervals = r.integer("intervals", s.intervals, 2, 100000);
@@ -178,13 +178,13 @@ void readSettings(const JsonReader& r, HexapodPlanningCase& c)
     r.rejectUnknownKeys();
 }
 
-HexapodPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
+GoughStewartPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
     if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version != 1) root.fail("version", "this build reads version 1");
-    HexapodPlanningCase c = hexapodCase("seed001-hexapod");
+    GoughStewartPlanningCase c = goughStewartCase("seed001-hexapod");
     c.name = root.string("name", "untitled");
     c.hexapod = readHexapod(root.objectOrEmpty("robot"));
     readSettings(root.objectOrEmpty("planning"), c);
@@ -199,14 +199,14 @@ HexapodPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonI
 }
 }  // namespace
 
-bool isHexapodJson(const QJsonObject& json) { return json.value("format").toString() == kFormat; }
+bool isGoughStewartJson(const QJsonObject& json) { return json.value("format").toString() == kFormat; }
 
-HexapodPlanningCase hexapodCaseFromJson(const QJsonObject& json, bool validateValues)
+GoughStewartPlanningCase goughStewartCaseFromJson(const QJsonObject& json, bool validateValues)
 {
     return readCollectingIssues([&](JsonIssueCollector& issues) { return readCase(json, validateValues, issues); });
 }
 
-QJsonObject hexapodCaseToJson(const HexapodPlanningCase& c)
+QJsonObject goughStewartCaseToJson(const GoughStewartPlanningCase& c)
 {
     const GoughStewart& h = c.hexapod;
     QJsonArray base, platform;
@@ -242,14 +242,14 @@ QJsonObject hexapodCaseToJson(const HexapodPlanningCase& c)
     return QJsonObject{{"format", kFormat}, {"version", 1}, {"name", QString::fromStdString(c.name)}, {"robot", robot}, {"planning", planning}};
 }
 
-HexapodPlanningCase loadHexapodCase(const std::string& nameOrFile)
+GoughStewartPlanningCase loadGoughStewartCase(const std::string& nameOrFile)
 {
-    for (const auto& n : hexapodCaseNames())
-        if (n == nameOrFile) return hexapodCase(n);
+    for (const auto& n : goughStewartCaseNames())
+        if (n == nameOrFile) return goughStewartCase(n);
     if (!QFile::exists(QString::fromStdString(nameOrFile)))
         throw ScenarioError("hexapod scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-hexapod)");
     try {
-        return hexapodCaseFromJson(readJsonObjectFile(nameOrFile));
+        return goughStewartCaseFromJson(readJsonObjectFile(nameOrFile));
     } catch (const FileFormatError& e) {
         throw ScenarioError(e.what());
     } catch (const std::exception& e) {
@@ -257,10 +257,10 @@ HexapodPlanningCase loadHexapodCase(const std::string& nameOrFile)
     }
 }
 
-void saveHexapodCaseFile(const HexapodPlanningCase& c, const std::string& fileName)
+void saveGoughStewartCaseFile(const GoughStewartPlanningCase& c, const std::string& fileName)
 {
     try {
-        writeFileAtomically(fileName, QJsonDocument(hexapodCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
+        writeFileAtomically(fileName, QJsonDocument(goughStewartCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
     } catch (const FileFormatError& e) {
         throw ScenarioError(e.what());
     }

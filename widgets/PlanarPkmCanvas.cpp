@@ -1,4 +1,4 @@
-#include "PkmCanvas.h"
+#include "PlanarPkmCanvas.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -6,13 +6,13 @@
 
 namespace variplan::widgets {
 
-PkmCanvas::PkmCanvas(QWidget* parent) : CanvasView(parent)
+PlanarPkmCanvas::PlanarPkmCanvas(QWidget* parent) : CanvasView(parent)
 {
     setObjectName("pkmCanvas");
     setPkm(PlanarPkm::seed001(), 0.05, 0.05);
 }
 
-void PkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin, Type2Condition condition)
+void PlanarPkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin, Type2Condition condition)
 {
     pkm_ = pkm;
     margin1_ = type1Margin;
@@ -22,19 +22,19 @@ void PkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double type2Mar
     update();
 }
 
-void PkmCanvas::setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages)
+void PlanarPkmCanvas::setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages)
 {
     start_ = start;
     target_ = target;
     passages_ = passages;
     update();
 }
-void PkmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
-void PkmCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
-void PkmCanvas::setStale(bool stale) { stale_ = stale; update(); }
-double PkmCanvas::shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
+void PlanarPkmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
+void PlanarPkmCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
+void PlanarPkmCanvas::setStale(bool stale) { stale_ = stale; update(); }
+double PlanarPkmCanvas::shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
 
-void PkmCanvas::rebuildRegions()
+void PlanarPkmCanvas::rebuildRegions()
 {
     // Sample the margins on a grid over the box and a border around it, once per model change
     // (not per paint): each pixel of the image is a 5 mm cell.
@@ -66,21 +66,21 @@ void PkmCanvas::rebuildRegions()
     fraction_[1] = inBox ? double(shaded[1]) / inBox : 0.0;
 }
 
-void PkmCanvas::resizeEvent(QResizeEvent*) { fitAll(); }
+void PlanarPkmCanvas::resizeEvent(QResizeEvent*) { fitAll(); }
 
-void PkmCanvas::fitAll()
+void PlanarPkmCanvas::fitAll()
 {
     const WorkspaceBox& b = pkm_.workspace;
     fitTo(QRectF(QPointF(-pkm_.baseHalfWidth - 0.2, b.yMin - 0.2), QPointF(pkm_.baseHalfWidth + 0.2, b.yMax + 1.9)));
 }
 
-QPointF PkmCanvas::clampToBox(QPointF w) const
+QPointF PlanarPkmCanvas::clampToBox(QPointF w) const
 {
     const WorkspaceBox& b = pkm_.workspace;
     return {std::clamp(w.x(), b.xMin, b.xMax), std::clamp(w.y(), b.yMin, b.yMax)};
 }
 
-void PkmCanvas::paintEvent(QPaintEvent*)
+void PlanarPkmCanvas::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
@@ -145,7 +145,7 @@ void PkmCanvas::paintEvent(QPaintEvent*)
     }
 }
 
-void PkmCanvas::mousePressEvent(QMouseEvent* e)
+void PlanarPkmCanvas::mousePressEvent(QMouseEvent* e)
 {
     if (panPress(e)) return;
     if (e->button() != Qt::LeftButton) return;
@@ -157,7 +157,7 @@ void PkmCanvas::mousePressEvent(QMouseEvent* e)
             if (near(passages_[k])) { dragHandle_ = int(Handle::Passage); dragIndex_ = k; }
 }
 
-void PkmCanvas::mouseMoveEvent(QMouseEvent* e)
+void PlanarPkmCanvas::mouseMoveEvent(QMouseEvent* e)
 {
     if (panMove(e)) return;
     if (dragHandle_ < 0) return;
@@ -169,7 +169,7 @@ void PkmCanvas::mouseMoveEvent(QMouseEvent* e)
     update();
 }
 
-void PkmCanvas::mouseReleaseEvent(QMouseEvent* e)
+void PlanarPkmCanvas::mouseReleaseEvent(QMouseEvent* e)
 {
     if (panRelease(e)) return;
     if (dragHandle_ < 0) return;

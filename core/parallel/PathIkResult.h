@@ -19,12 +19,12 @@ struct PointRecord {
     IkStatus status = IkStatus::NotSolved;
 };
 
-struct TrajectoryResult {
+struct PathIkResult {
     Eigen::MatrixXd joints;           ///< dof x N, rad; NaN columns where not solved
     std::vector<PointRecord> points;  ///< N records
     int threads = 1;                  ///< workers used
     bool cancelled = false;
-    /// Stopped because the points used up the solve's iteration budget (TrajectoryOptions::
+    /// Stopped because the points used up the solve's iteration budget (PathIkOptions::
     /// iterationBudgetPerPoint x points): the points not reached are not solved.
     bool budgetExhausted = false;
     long long iterationBudget = 0;  ///< the budget the solve ran under

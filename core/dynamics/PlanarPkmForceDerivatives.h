@@ -1,7 +1,7 @@
 #pragma once
 // The planar PKM's actuator forces tau(p, pd, pdd) with their exact Jacobian and the Hessian of
 // c^T tau in closed form: what the planner evaluates at every stage of every iteration. The model is
-// PkmDynamicsT.h's (that generic-scalar code stays the reference the tests differentiate by AD).
+// PlanarPkmDynamicsT.h's (that generic-scalar code stays the reference the tests differentiate by AD).
 //
 // Why it has a short closed form: every coefficient depends on the EE's x alone (the legs' terms
 // s_i, a_i = -dx_i / s_i), the forces are affine in the accelerations, quadratic in xd through the
@@ -18,14 +18,14 @@
 
 namespace variplan {
 
-struct PkmForceDerivatives {
+struct PlanarPkmForceDerivatives {
     Eigen::Vector2d tau;
     Eigen::Matrix<double, 2, 6> jacobian;         ///< d tau / d (x, y, xd, yd, xdd, ydd)
     Eigen::Matrix<double, 6, 6> weightedHessian;  ///< d^2 (c^T tau), when weights were given
 };
 
 /// tau and its Jacobian; the weighted Hessian too when weights (c) is not null. Allocation-free.
-void pkmForceDerivatives(const PlanarPkm& pkm, const Eigen::Vector2d& position, const Eigen::Vector2d& rate,
-                         const Eigen::Vector2d& acceleration, const Eigen::Vector2d* weights, PkmForceDerivatives& out);
+void planarPkmForceDerivatives(const PlanarPkm& pkm, const Eigen::Vector2d& position, const Eigen::Vector2d& rate,
+                         const Eigen::Vector2d& acceleration, const Eigen::Vector2d* weights, PlanarPkmForceDerivatives& out);
 
 }  // namespace variplan

@@ -26,11 +26,11 @@
 
 namespace variplan {
 
-/// validateValues = false: range checks left to the caller (see scenarioFromJson).
-PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues = true);
-QJsonObject planningCaseToJson(const PlanningCase& c);
-/// A built-in name (seed001-line, seed001-passage) or a file. Throws ScenarioError (from Scenario.h).
-PlanningCase loadPlanningCase(const std::string& nameOrFile);
-void savePlanningCaseFile(const PlanningCase& c, const std::string& fileName);
+/// validateValues = false: range checks left to the caller (see armScenarioFromJson).
+PlanarPkmPlanningCase planarPkmCaseFromJson(const QJsonObject& json, bool validateValues = true);
+QJsonObject planarPkmCaseToJson(const PlanarPkmPlanningCase& c);
+/// A built-in name (seed001-line, seed001-passage) or a file. Throws ScenarioError (from ArmScenario.h).
+PlanarPkmPlanningCase loadPlanarPkmCase(const std::string& nameOrFile);
+void savePlanarPkmCaseFile(const PlanarPkmPlanningCase& c, const std::string& fileName);
 
 }  // namespace variplan

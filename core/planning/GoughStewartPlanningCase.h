@@ -15,7 +15,7 @@
 
 namespace variplan {
 
-struct HexapodPlanningCase {
+struct GoughStewartPlanningCase {
     std::string name;
     GoughStewart hexapod;
     /// det J^-1 / det J^-1(home) >= this along the motion (0 = the row is off).
@@ -32,7 +32,7 @@ struct HexapodPlanningCase {
 };
 
 /// "seed001-hexapod". Throws std::invalid_argument for another name.
-HexapodPlanningCase hexapodCase(const std::string& name);
-std::vector<std::string> hexapodCaseNames();
+GoughStewartPlanningCase goughStewartCase(const std::string& name);
+std::vector<std::string> goughStewartCaseNames();
 
 }  // namespace variplan

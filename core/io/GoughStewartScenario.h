@@ -19,19 +19,19 @@
 // converted on reading. Every field is optional except format/version; errors name the field; where
 // 0 means "off" a negative value is an error (as in variplan-planning).
 
-#include "planning/HexapodPlanningCase.h"
+#include "planning/GoughStewartPlanningCase.h"
 
 #include <QJsonObject>
 #include <string>
 
 namespace variplan {
 
-HexapodPlanningCase hexapodCaseFromJson(const QJsonObject& json, bool validateValues = true);
-QJsonObject hexapodCaseToJson(const HexapodPlanningCase& c);
+GoughStewartPlanningCase goughStewartCaseFromJson(const QJsonObject& json, bool validateValues = true);
+QJsonObject goughStewartCaseToJson(const GoughStewartPlanningCase& c);
 /// True when the object is a variplan-hexapod document.
-bool isHexapodJson(const QJsonObject& json);
-/// The built-in seed001-hexapod or a file. Throws ScenarioError (Scenario.h) naming the field.
-HexapodPlanningCase loadHexapodCase(const std::string& nameOrFile);
-void saveHexapodCaseFile(const HexapodPlanningCase& c, const std::string& fileName);
+bool isGoughStewartJson(const QJsonObject& json);
+/// The built-in seed001-hexapod or a file. Throws ScenarioError (ArmScenario.h) naming the field.
+GoughStewartPlanningCase loadGoughStewartCase(const std::string& nameOrFile);
+void saveGoughStewartCaseFile(const GoughStewartPlanningCase& c, const std::string& fileName);
 
 }  // namespace variplan

@@ -1,4 +1,4 @@
-#include "planning/HexapodPlanningCase.h"
+#include "planning/GoughStewartPlanningCase.h"
 
 #include "common/ValidationReport.h"
 
@@ -6,13 +6,13 @@
 
 namespace variplan {
 
-std::vector<std::string> hexapodCaseNames() { return {"seed001-hexapod"}; }
+std::vector<std::string> goughStewartCaseNames() { return {"seed001-hexapod"}; }
 
-HexapodPlanningCase hexapodCase(const std::string& name)
+GoughStewartPlanningCase goughStewartCase(const std::string& name)
 {
     if (name != "seed001-hexapod")
         throw std::invalid_argument("unknown hexapod planning scenario '" + name + "' (built-ins: seed001-hexapod)");
-    HexapodPlanningCase c;
+    GoughStewartPlanningCase c;
     c.name = name;
     c.hexapod = GoughStewart::seed001();
     TimeEnergySettings& s = c.settings;
@@ -31,7 +31,7 @@ HexapodPlanningCase hexapodCase(const std::string& name)
     return c;
 }
 
-void HexapodPlanningCase::collectIssues(ValidationReport& report) const
+void GoughStewartPlanningCase::collectIssues(ValidationReport& report) const
 {
     ValidationReport robotIssues;
     hexapod.collectIssues(robotIssues);

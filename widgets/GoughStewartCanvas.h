@@ -13,11 +13,11 @@
 
 namespace variplan::widgets {
 
-class HexapodCanvas : public QWidget {
+class GoughStewartCanvas : public QWidget {
     Q_OBJECT
 public:
     enum class View { Top, Front, Side, Oblique };
-    explicit HexapodCanvas(QWidget* parent = nullptr);
+    explicit GoughStewartCanvas(QWidget* parent = nullptr);
 
     void setHexapod(const GoughStewart& hexapod);
     /// Start, target and passage poses (x, y, z, roll, pitch, yaw).

@@ -1,4 +1,4 @@
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
@@ -15,11 +15,11 @@ static void initialiseScenarioResources() { Q_INIT_RESOURCE(scenarios); }
 
 namespace variplan {
 
-std::string toString(IkMethod m) { return m == IkMethod::Seed ? "seed" : "newton"; }
+std::string toString(IkMethod m) { return m == IkMethod::AdaptiveGain ? "seed" : "newton"; }
 
 IkMethod ikMethodFromString(const std::string& name)
 {
-    if (name == "seed") return IkMethod::Seed;
+    if (name == "seed") return IkMethod::AdaptiveGain;
     if (name == "newton") return IkMethod::Newton;
     throw std::invalid_argument("unknown method '" + name + "' (seed, newton)");
 }
@@ -133,11 +133,11 @@ E readEnum(const JsonReader& r, const char* key, std::initializer_list<std::pair
     r.fail(key, "unknown value '" + s + "' (" + all + ")");
 }
 
-void readSolver(const JsonReader& r, Scenario& s, bool validate)
+void readSolver(const JsonReader& r, ArmScenario& s, bool validate)
 {
-    s.method = readEnum(r, "method", {{"seed", IkMethod::Seed}, {"newton", IkMethod::Newton}}, IkMethod::Seed);
+    s.method = readEnum(r, "method", {{"seed", IkMethod::AdaptiveGain}, {"newton", IkMethod::Newton}}, IkMethod::AdaptiveGain);
     const JsonReader seed = r.objectOrEmpty("seed");
-    SeedSolverOptions& so = s.seed;
+    AdaptiveGainOptions& so = s.seed;
     so.objective = readEnum(seed, "objective", {{"distance", DescentObjective::Distance},
                                                 {"squared-error", DescentObjective::SquaredError}}, so.objective);
     so.initialGain = seed.number("initial_gain", so.initialGain);
@@ -169,12 +169,12 @@ void readSolver(const JsonReader& r, Scenario& s, bool validate)
     r.rejectUnknownKeys();
 }
 
-void readTrajectory(const JsonReader& r, Scenario& s)
+void readTrajectory(const JsonReader& r, ArmScenario& s)
 {
-    TrajectoryOptions& t = s.trajectory;
+    PathIkOptions& t = s.trajectory;
     t.threads = r.integer("threads", 0, 0, 1024);
-    t.scheme = readEnum(r, "scheme", {{"chunked", TrajectoryScheme::Chunked},
-                                      {"seed-dynamic", TrajectoryScheme::SeedDynamic}}, t.scheme);
+    t.scheme = readEnum(r, "scheme", {{"chunked", WorkSharing::Chunked},
+                                      {"seed-dynamic", WorkSharing::PointByPoint}}, t.scheme);
     const std::string ws = r.string("warm_start", "auto");
     if (ws == "auto") s.warmStartAuto = true;
     else {
@@ -191,18 +191,18 @@ void readTrajectory(const JsonReader& r, Scenario& s)
 }  // namespace
 
 namespace {
-Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
+ArmScenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
     const std::string format = root.string("format");
     if (format != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version == -1) root.fail("version", "missing");
-    if (version > Scenario::kVersion)
+    if (version > ArmScenario::kVersion)
         root.fail("version", "file is version " + std::to_string(version) + ", this build reads up to " +
-                                 std::to_string(Scenario::kVersion));
+                                 std::to_string(ArmScenario::kVersion));
     if (version < 1) root.fail("version", "must be >= 1");
-    Scenario s;
+    ArmScenario s;
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
     s.arm = readArm(root.object("robot"), validateValues && JsonIssueCollector::clean());
@@ -215,13 +215,13 @@ Scenario readScenario(const QJsonObject& json, bool validateValues, JsonIssueCol
 }
 }  // namespace
 
-Scenario scenarioFromJson(const QJsonObject& json, bool validateValues)
+ArmScenario armScenarioFromJson(const QJsonObject& json, bool validateValues)
 {
     // Type errors and unknown fields are listed together.
     return readCollectingIssues([&](JsonIssueCollector& issues) { return readScenario(json, validateValues, issues); });
 }
 
-QJsonObject scenarioToJson(const Scenario& s)
+QJsonObject armScenarioToJson(const ArmScenario& s)
 {
     QJsonArray links;
     for (const ArmLink& l : s.arm.links)
@@ -246,7 +246,7 @@ QJsonObject scenarioToJson(const Scenario& s)
         path["closed"] = p.closed;
     } else if (p.type == "csv") { path["file"] = QString::fromStdString(p.file); path["closed"] = p.closed; }
 
-    const SeedSolverOptions& so = s.seed;
+    const AdaptiveGainOptions& so = s.seed;
     const QJsonObject seed{
         {"objective", so.objective == DescentObjective::Distance ? "distance" : "squared-error"},
         {"initial_gain", so.initialGain}, {"decrement_factor", so.decrementFactor},
@@ -269,13 +269,13 @@ QJsonObject scenarioToJson(const Scenario& s)
         {"chunk_size", s.trajectory.chunkSize},
         {"anchor_stride", s.trajectory.anchorStride}, {"report_interval", s.trajectory.reportInterval},
         {"iteration_budget_per_point", s.trajectory.iterationBudgetPerPoint}};
-    return QJsonObject{{"format", kFormat}, {"version", Scenario::kVersion},
+    return QJsonObject{{"format", kFormat}, {"version", ArmScenario::kVersion},
                        {"name", QString::fromStdString(s.name)},
                        {"description", QString::fromStdString(s.description)},
                        {"robot", robot}, {"path", path}, {"solver", solver}, {"trajectory", trajectory}};
 }
 
-Path Scenario::buildPath() const
+Path ArmScenario::buildPath() const
 {
     const PathSpec& p = pathSpec;
     Path path;
@@ -299,24 +299,24 @@ Path Scenario::buildPath() const
     return path;
 }
 
-std::unique_ptr<IkSolver> Scenario::makeSolver() const
+std::unique_ptr<IkSolver> ArmScenario::makeSolver() const
 {
-    if (method == IkMethod::Seed) return std::make_unique<SeedSteepestDescent>(seed);
+    if (method == IkMethod::AdaptiveGain) return std::make_unique<AdaptiveGainDescent>(seed);
     return std::make_unique<NewtonSolver>(newton);
 }
 
-TrajectoryOptions Scenario::resolvedTrajectory() const
+PathIkOptions ArmScenario::resolvedTrajectory() const
 {
-    TrajectoryOptions t = trajectory;
+    PathIkOptions t = trajectory;
     if (warmStartAuto)
-        t.warmStart = method == IkMethod::Seed ? WarmStart::InitialConfiguration : WarmStart::PreviousPoint;
+        t.warmStart = method == IkMethod::AdaptiveGain ? WarmStart::InitialConfiguration : WarmStart::PreviousPoint;
     return t;
 }
 
-Scenario loadScenarioFile(const std::string& fileName)
+ArmScenario loadArmScenarioFile(const std::string& fileName)
 {
     try {
-        Scenario s = scenarioFromJson(readJsonObjectFile(fileName));
+        ArmScenario s = armScenarioFromJson(readJsonObjectFile(fileName));
         const bool resource = fileName.rfind(":/", 0) == 0;
         s.baseDirectory = resource ? std::string() : QFileInfo(QString::fromStdString(fileName)).absolutePath().toStdString();
         return s;
@@ -327,10 +327,10 @@ Scenario loadScenarioFile(const std::string& fileName)
     }
 }
 
-void saveScenarioFile(const Scenario& scenario, const std::string& fileName)
+void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileName)
 {
     try {
-        writeFileAtomically(fileName, QJsonDocument(scenarioToJson(scenario)).toJson(QJsonDocument::Indented).toStdString());
+        writeFileAtomically(fileName, QJsonDocument(armScenarioToJson(scenario)).toJson(QJsonDocument::Indented).toStdString());
     } catch (const FileFormatError& e) {
         throw ScenarioError(e.what());
     }
@@ -350,7 +350,7 @@ QString builtinScenarioFolder()
 }
 }  // namespace
 
-std::vector<std::string> builtinScenarioNames()
+std::vector<std::string> armScenarioNames()
 {
     std::vector<std::string> names;
     for (const QString& f : QDir(builtinScenarioFolder()).entryList({"*.json"}, QDir::Files, QDir::Name))
@@ -369,17 +369,17 @@ bool isArmScenario(const std::string& nameOrFile)
     }
 }
 
-Scenario loadScenario(const std::string& nameOrFile)
+ArmScenario loadArmScenario(const std::string& nameOrFile)
 {
     const QString builtin = builtinScenarioFolder() + "/" + QString::fromStdString(nameOrFile) + ".json";
-    if (QFile::exists(builtin)) return loadScenarioFile(builtin.toStdString());
+    if (QFile::exists(builtin)) return loadArmScenarioFile(builtin.toStdString());
     if (!QFile::exists(QString::fromStdString(nameOrFile))) {
         std::string known;
-        for (const auto& n : builtinScenarioNames()) known += (known.empty() ? "" : ", ") + n;
+        for (const auto& n : armScenarioNames()) known += (known.empty() ? "" : ", ") + n;
         throw ScenarioError("scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: " +
                             known + ")");
     }
-    return loadScenarioFile(nameOrFile);
+    return loadArmScenarioFile(nameOrFile);
 }
 
 }  // namespace variplan

@@ -1,6 +1,6 @@
 #pragma once
 // Seed 001's planar PKM as a PlanningRobot: coordinates are the EE position (x, y) in the
-// workspace box, forces the two slider forces of PkmDynamics (written once on a generic scalar and
+// workspace box, forces the two slider forces of PlanarPkmDynamics (written once on a generic scalar and
 // differentiated by AD), margins the type-1 (leg elevation sine >= m1) and type-2 (sine of the
 // angle between the legs, squared, >= m2^2; or the paper's leg-vertical measure squared) singularity
 // rows, varpi = 1 / det(Jinv Jinv^T).
@@ -10,11 +10,11 @@
 
 namespace variplan {
 
-class PkmPlanningRobot final : public PlanningRobot {
+class PlanarPkmPlanningRobot final : public PlanningRobot {
 public:
     /// type1Margin / type2Margin: 0 switches the rows off. condition: which type-2 measure the row
     /// bounds (LegVertical: the paper's ((|x| + r - R) / L)^2 >= type2Margin^2, eq. 112).
-    PkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin,
+    PlanarPkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin,
                      Type2Condition condition = Type2Condition::LegsParallel);
 
     const PlanarPkm& pkm() const { return pkm_; }

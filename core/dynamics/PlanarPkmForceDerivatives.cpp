@@ -1,6 +1,6 @@
-#include "dynamics/PkmForceDerivatives.h"
+#include "dynamics/PlanarPkmForceDerivatives.h"
 
-#include "dynamics/PkmDynamicsT.h"
+#include "dynamics/PlanarPkmDynamicsT.h"
 
 #include <cmath>
 
@@ -61,15 +61,15 @@ Dissipation dissipation(const PlanarPkm& pkm, double l)
 }
 }  // namespace
 
-void pkmForceDerivatives(const PlanarPkm& pkm, const Eigen::Vector2d& position, const Eigen::Vector2d& rate,
-                         const Eigen::Vector2d& acceleration, const Eigen::Vector2d* weights, PkmForceDerivatives& out)
+void planarPkmForceDerivatives(const PlanarPkm& pkm, const Eigen::Vector2d& position, const Eigen::Vector2d& rate,
+                         const Eigen::Vector2d& acceleration, const Eigen::Vector2d* weights, PlanarPkmForceDerivatives& out)
 {
     const double x = position.x(), xd = rate.x(), yd = rate.y(), xdd = acceleration.x(), ydd = acceleration.y();
     const double offset = pkm.platformHalfWidth - pkm.baseHalfWidth, l2 = pkm.legLength * pkm.legLength;
     const LegJets leg[2] = {legJets(x + offset, l2), legJets(x - offset, l2)};
 
-    // Mass matrix entries and the Coriolis and gravity coefficients as functions of x (PkmDynamicsT.h).
-    const double ms = pkm_detail::effectiveSliderMass(pkm), ml = pkm.legMass, mp = pkm.endEffectorMass;
+    // Mass matrix entries and the Coriolis and gravity coefficients as functions of x (PlanarPkmDynamicsT.h).
+    const double ms = planar_pkm_detail::effectiveSliderMass(pkm), ml = pkm.legMass, mp = pkm.endEffectorMass;
     const double k1 = ms + ml / 3.0, k2 = ms + ml / 2.0;
     XJet m00 = constant(mp + 2.0 * ml / 3.0), m00Prime, m01, m01Prime, sumA;
     for (const LegJets& l : leg) {

@@ -1,30 +1,30 @@
-#include "dynamics/PkmDynamics.h"
+#include "dynamics/PlanarPkmDynamics.h"
 
-#include "dynamics/PkmDynamicsT.h"
+#include "dynamics/PlanarPkmDynamicsT.h"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 
 namespace variplan {
 
-using namespace pkm_detail;
+using namespace planar_pkm_detail;
 
-Eigen::Matrix2d pkmMassMatrix(const PlanarPkm& pkm, const Point2& x)
+Eigen::Matrix2d planarPkmMassMatrix(const PlanarPkm& pkm, const Point2& x)
 {
     return massMatrix(pkm, legTerms<double>(pkm, x));
 }
 
-Eigen::Matrix2d pkmMassMatrixDerivative(const PlanarPkm& pkm, const Point2& x)
+Eigen::Matrix2d planarPkmMassMatrixDerivative(const PlanarPkm& pkm, const Point2& x)
 {
     return massMatrixDerivative(pkm, legTerms<double>(pkm, x));
 }
 
-Eigen::Vector2d pkmCoriolis(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd)
+Eigen::Vector2d planarPkmCoriolis(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd)
 {
     return coriolis(pkm, legTerms<double>(pkm, x), xd);
 }
 
-Eigen::Vector2d pkmGravity(const PlanarPkm& pkm, const Point2& x)
+Eigen::Vector2d planarPkmGravity(const PlanarPkm& pkm, const Point2& x)
 {
     return gravity(pkm, legTerms<double>(pkm, x));
 }
@@ -35,12 +35,12 @@ CartesianDynamics pkmDynamics(const PlanarPkm& pkm, const Point2& x, const Eigen
     return {massMatrix(pkm, t), coriolis(pkm, t, xd), gravity(pkm, t)};
 }
 
-double pkmKineticEnergy(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd)
+double planarPkmKineticEnergy(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd)
 {
-    return 0.5 * xd.dot(pkmMassMatrix(pkm, x) * xd);
+    return 0.5 * xd.dot(planarPkmMassMatrix(pkm, x) * xd);
 }
 
-double pkmPotentialEnergy(const PlanarPkm& pkm, const Point2& x)
+double planarPkmPotentialEnergy(const PlanarPkm& pkm, const Point2& x)
 {
     const LegTerms<double> t = legTerms<double>(pkm, x);
     double v = pkm.endEffectorMass * x.y();
@@ -51,18 +51,18 @@ double pkmPotentialEnergy(const PlanarPkm& pkm, const Point2& x)
     return pkm.gravity * v;
 }
 
-Eigen::Vector2d pkmDissipativeForces(const PlanarPkm& pkm, const Eigen::Vector2d& ldot)
+Eigen::Vector2d planarPkmDissipativeForces(const PlanarPkm& pkm, const Eigen::Vector2d& ldot)
 {
     return dissipative<double>(pkm, ldot);
 }
 
-Eigen::Vector2d pkmActuatorForces(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
+Eigen::Vector2d planarPkmActuatorForces(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
                                   const Eigen::Vector2d& xdd)
 {
     return actuatorForces<double>(pkm, x, xd, xdd);
 }
 
-Eigen::Vector2d pkmAcceleration(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
+Eigen::Vector2d planarPkmAcceleration(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
                                 const Eigen::Vector2d& tau)
 {
     const LegTerms<double> t = legTerms<double>(pkm, x);

@@ -1,4 +1,4 @@
-#include "ik/SeedSteepestDescent.h"
+#include "ik/AdaptiveGainDescent.h"
 
 #include <cmath>
 #include <limits>
@@ -11,7 +11,7 @@ double millimetreGainFactor(DescentObjective objective)
     return objective == DescentObjective::SquaredError ? 1e6 : 1e3;
 }
 
-void SeedSolverOptions::validate() const
+void AdaptiveGainOptions::validate() const
 {
     if (!(initialGain > 0.0) || !std::isfinite(initialGain))
         throw std::invalid_argument("solver.seed.initial_gain must be a positive number");
@@ -26,12 +26,12 @@ void SeedSolverOptions::validate() const
         throw std::invalid_argument("solver.seed.criterion_tolerance must be > 0 rad");
 }
 
-SeedSteepestDescent::SeedSteepestDescent(SeedSolverOptions options) : options_(options)
+AdaptiveGainDescent::AdaptiveGainDescent(AdaptiveGainOptions options) : options_(options)
 {
     options_.validate();
 }
 
-void SeedSteepestDescent::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
+void AdaptiveGainDescent::iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                                   IkWorkspace& ws, IkResult& r, int iterationCap) const
 {
     const int cap = std::min(options_.maxIterations, iterationCap);

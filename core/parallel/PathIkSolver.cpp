@@ -1,4 +1,4 @@
-#include "parallel/TrajectorySolver.h"
+#include "parallel/PathIkSolver.h"
 
 #include <QThread>
 #include <atomic>
@@ -12,18 +12,18 @@
 
 namespace variplan {
 
-std::string toString(TrajectoryScheme s)
+std::string toString(WorkSharing s)
 {
-    return s == TrajectoryScheme::Chunked ? "chunked" : "seed-dynamic";
+    return s == WorkSharing::Chunked ? "chunked" : "seed-dynamic";
 }
 std::string toString(WarmStart w)
 {
     return w == WarmStart::PreviousPoint ? "previous" : "initial";
 }
-TrajectoryScheme trajectorySchemeFromString(const std::string& name)
+WorkSharing trajectorySchemeFromString(const std::string& name)
 {
-    if (name == "chunked") return TrajectoryScheme::Chunked;
-    if (name == "seed-dynamic") return TrajectoryScheme::SeedDynamic;
+    if (name == "chunked") return WorkSharing::Chunked;
+    if (name == "seed-dynamic") return WorkSharing::PointByPoint;
     throw std::invalid_argument("unknown scheme '" + name + "' (chunked, seed-dynamic)");
 }
 WarmStart warmStartFromString(const std::string& name)
@@ -33,7 +33,7 @@ WarmStart warmStartFromString(const std::string& name)
     throw std::invalid_argument("unknown warm start '" + name + "' (previous, initial)");
 }
 
-void TrajectoryOptions::validate() const
+void PathIkOptions::validate() const
 {
     if (threads < 0 || threads > 1024) throw std::invalid_argument("trajectory.threads must be 0 (auto) .. 1024");
     if (chunkSize < 1) throw std::invalid_argument("trajectory.chunk_size must be >= 1");
@@ -42,12 +42,12 @@ void TrajectoryOptions::validate() const
     if (iterationBudgetPerPoint < 1) throw std::invalid_argument("trajectory.iteration_budget_per_point must be >= 1");
 }
 
-int TrajectoryOptions::resolvedThreads() const
+int PathIkOptions::resolvedThreads() const
 {
     return threads > 0 ? threads : std::max(1, QThread::idealThreadCount());
 }
 
-TrajectorySolver::TrajectorySolver() = default;
+PathIkSolver::PathIkSolver() = default;
 
 namespace {
 
@@ -55,7 +55,7 @@ namespace {
 /// serialised progress reporting.
 class SolveRun {
 public:
-    SolveRun(const SerialArm& arm, const Path& path, const IkSolver& solver, TrajectoryResult& result,
+    SolveRun(const SerialArm& arm, const Path& path, const IkSolver& solver, PathIkResult& result,
              const ProgressCallback& progress, const CancelToken* cancel, long long iterationBudget)
         : result(result), arm_(arm), path_(path), solver_(solver), progress_(progress), cancel_(cancel), stop_(cancel),
           budget_(iterationBudget)
@@ -114,7 +114,7 @@ public:
         indices.clear();
     }
 
-    TrajectoryResult& result;
+    PathIkResult& result;
 
 private:
     const SerialArm& arm_;
@@ -134,17 +134,17 @@ private:
 
 }  // namespace
 
-TrajectoryResult TrajectorySolver::solve(const SerialArm& arm, const Path& path,
-                                         const IkSolver& solver, const TrajectoryOptions& options,
+PathIkResult PathIkSolver::solve(const SerialArm& arm, const Path& path,
+                                         const IkSolver& solver, const PathIkOptions& options,
                                          const ProgressCallback& progress, const CancelToken* cancel)
 {
-    TrajectoryResult result;
+    PathIkResult result;
     solveInto(arm, path, solver, options, result, progress, cancel);
     return result;
 }
 
-void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const IkSolver& solver,
-                                 const TrajectoryOptions& options, TrajectoryResult& result,
+void PathIkSolver::solveInto(const SerialArm& arm, const Path& path, const IkSolver& solver,
+                                 const PathIkOptions& options, PathIkResult& result,
                                  const ProgressCallback& progress, const CancelToken* cancel)
 {
     arm.validate();
@@ -185,7 +185,7 @@ void TrajectorySolver::solveInto(const SerialArm& arm, const Path& path, const I
     };
 
     const std::size_t reportEvery = static_cast<std::size_t>(options.reportInterval);
-    if (options.scheme == TrajectoryScheme::Chunked) {
+    if (options.scheme == WorkSharing::Chunked) {
         const std::size_t chunk = static_cast<std::size_t>(options.chunkSize);
         const std::size_t chunks = (n + chunk - 1) / chunk;
         // Anchors: the first point of each chunk, each solved from the anchor before it. The chain

@@ -11,11 +11,11 @@
 
 namespace variplan::widgets {
 
-class PkmCanvas : public CanvasView {
+class PlanarPkmCanvas : public CanvasView {
     Q_OBJECT
 public:
     enum class Handle { Start, Target, Passage };
-    explicit PkmCanvas(QWidget* parent = nullptr);
+    explicit PlanarPkmCanvas(QWidget* parent = nullptr);
 
     /// The machine and the margins below which a region counts as near a singularity.
     /// condition: which type-2 region is shaded (legs parallel, or the paper's leg vertical).
@@ -38,7 +38,7 @@ public:
 
 signals:
     /// A handle moved (index: the passage's); `dragging` until the release.
-    void pointEdited(variplan::widgets::PkmCanvas::Handle handle, int index, QPointF position, bool dragging);
+    void pointEdited(variplan::widgets::PlanarPkmCanvas::Handle handle, int index, QPointF position, bool dragging);
 
 protected:
     void paintEvent(QPaintEvent*) override;

@@ -26,24 +26,24 @@ struct CartesianDynamics {
     Eigen::Vector2d G;
 };
 
-Eigen::Matrix2d pkmMassMatrix(const PlanarPkm& pkm, const Point2& x);
+Eigen::Matrix2d planarPkmMassMatrix(const PlanarPkm& pkm, const Point2& x);
 /// dM/dx (M does not depend on y).
-Eigen::Matrix2d pkmMassMatrixDerivative(const PlanarPkm& pkm, const Point2& x);
-Eigen::Vector2d pkmCoriolis(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd);
-Eigen::Vector2d pkmGravity(const PlanarPkm& pkm, const Point2& x);
+Eigen::Matrix2d planarPkmMassMatrixDerivative(const PlanarPkm& pkm, const Point2& x);
+Eigen::Vector2d planarPkmCoriolis(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd);
+Eigen::Vector2d planarPkmGravity(const PlanarPkm& pkm, const Point2& x);
 CartesianDynamics pkmDynamics(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd);
 
-double pkmKineticEnergy(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd);
-double pkmPotentialEnergy(const PlanarPkm& pkm, const Point2& x);
+double planarPkmKineticEnergy(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd);
+double planarPkmPotentialEnergy(const PlanarPkm& pkm, const Point2& x);
 
 /// Slider friction plus actuator damping forces (N) for slider velocities ldot (zero when both off).
-Eigen::Vector2d pkmDissipativeForces(const PlanarPkm& pkm, const Eigen::Vector2d& sliderVelocities);
+Eigen::Vector2d planarPkmDissipativeForces(const PlanarPkm& pkm, const Eigen::Vector2d& sliderVelocities);
 
 /// Inverse dynamics: actuator forces (N) that produce acceleration xdd at (x, xd).
-Eigen::Vector2d pkmActuatorForces(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
+Eigen::Vector2d planarPkmActuatorForces(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
                                   const Eigen::Vector2d& xdd);
 /// Forward dynamics: EE acceleration under actuator forces tau.
-Eigen::Vector2d pkmAcceleration(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
+Eigen::Vector2d planarPkmAcceleration(const PlanarPkm& pkm, const Point2& x, const Eigen::Vector2d& xd,
                                 const Eigen::Vector2d& tau);
 
 }  // namespace variplan

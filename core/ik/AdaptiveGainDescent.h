@@ -41,7 +41,7 @@ inline double gainToMillimetreUnits(double kSI, DescentObjective objective)
     return kSI / millimetreGainFactor(objective);
 }
 
-struct SeedSolverOptions {
+struct AdaptiveGainOptions {
     double initialGain = 0.01;  ///< K0 in SI (rad/m for Distance, rad^2/m^2 for SquaredError); paper best 1e-5 mm units
     double decrementFactor = 3.5;   ///< K <- K / factor when the distance grows (paper best 3.5)
     double maxError = 1e-6;         ///< m, iterate while |x_ref - x| > maxError (not given in the paper)
@@ -59,19 +59,19 @@ struct SeedSolverOptions {
     void validate() const;
 };
 
-class SeedSteepestDescent final : public IkSolver {
+class AdaptiveGainDescent final : public IkSolver {
 public:
-    explicit SeedSteepestDescent(SeedSolverOptions options = {});
+    explicit AdaptiveGainDescent(AdaptiveGainOptions options = {});
     std::string name() const override { return "seed"; }
     double tolerance() const override { return options_.maxError; }
-    const SeedSolverOptions& options() const { return options_; }
+    const AdaptiveGainOptions& options() const { return options_; }
 
 protected:
     void iterate(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                  IkWorkspace& workspace, IkResult& r, int iterationCap) const override;
 
 private:
-    SeedSolverOptions options_;
+    AdaptiveGainOptions options_;
 };
 
 }  // namespace variplan

@@ -1,23 +1,23 @@
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 
 #include <algorithm>
 
 namespace variplan {
 
-std::size_t TrajectoryResult::count(IkStatus status) const
+std::size_t PathIkResult::count(IkStatus status) const
 {
     return static_cast<std::size_t>(std::count_if(points.begin(), points.end(),
                                                   [&](const PointRecord& p) { return p.status == status; }));
 }
 
-long long TrajectoryResult::totalIterations() const
+long long PathIkResult::totalIterations() const
 {
     long long total = 0;
     for (const auto& p : points) total += p.iterations;
     return total;
 }
 
-double TrajectoryResult::worstError() const
+double PathIkResult::worstError() const
 {
     double worst = 0.0;
     for (const auto& p : points)
@@ -25,7 +25,7 @@ double TrajectoryResult::worstError() const
     return worst;
 }
 
-double TrajectoryResult::largestJointStep(std::ptrdiff_t* atIndex) const
+double PathIkResult::largestJointStep(std::ptrdiff_t* atIndex) const
 {
     double largest = 0.0;
     std::ptrdiff_t where = -1;

@@ -1,4 +1,4 @@
-#include "HexapodCanvas.h"
+#include "GoughStewartCanvas.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -9,15 +9,15 @@
 namespace variplan::widgets {
 
 namespace {
-constexpr HexapodCanvas::View kViews[] = {HexapodCanvas::View::Top, HexapodCanvas::View::Front, HexapodCanvas::View::Side,
-                                          HexapodCanvas::View::Oblique};
-const char* viewTitle(HexapodCanvas::View v)
+constexpr GoughStewartCanvas::View kViews[] = {GoughStewartCanvas::View::Top, GoughStewartCanvas::View::Front, GoughStewartCanvas::View::Side,
+                                          GoughStewartCanvas::View::Oblique};
+const char* viewTitle(GoughStewartCanvas::View v)
 {
     switch (v) {
-    case HexapodCanvas::View::Top: return "top (x right, y up)";
-    case HexapodCanvas::View::Front: return "front (x right, z up)";
-    case HexapodCanvas::View::Side: return "side (y right, z up)";
-    case HexapodCanvas::View::Oblique: return "oblique (drag to turn)";
+    case GoughStewartCanvas::View::Top: return "top (x right, y up)";
+    case GoughStewartCanvas::View::Front: return "front (x right, z up)";
+    case GoughStewartCanvas::View::Side: return "side (y right, z up)";
+    case GoughStewartCanvas::View::Oblique: return "oblique (drag to turn)";
     }
     return "";
 }
@@ -33,16 +33,16 @@ QPolygonF hexagon(const std::array<QPointF, 6>& p, const std::array<double, 6>& 
 }
 }  // namespace
 
-HexapodCanvas::HexapodCanvas(QWidget* parent) : QWidget(parent)
+GoughStewartCanvas::GoughStewartCanvas(QWidget* parent) : QWidget(parent)
 {
     setObjectName("hexapodCanvas");
     setMinimumSize(360, 300);
     setMouseTracking(false);
 }
 
-void HexapodCanvas::setHexapod(const GoughStewart& h) { hexapod_ = h; update(); }
+void GoughStewartCanvas::setHexapod(const GoughStewart& h) { hexapod_ = h; update(); }
 
-void HexapodCanvas::setPoses(const Vector6d& start, const Vector6d& target, const std::vector<Vector6d>& passages)
+void GoughStewartCanvas::setPoses(const Vector6d& start, const Vector6d& target, const std::vector<Vector6d>& passages)
 {
     start_ = start;
     target_ = target;
@@ -50,32 +50,32 @@ void HexapodCanvas::setPoses(const Vector6d& start, const Vector6d& target, cons
     update();
 }
 
-void HexapodCanvas::setPlannedPath(const std::vector<Vector6d>& samples) { planned_ = samples; update(); }
+void GoughStewartCanvas::setPlannedPath(const std::vector<Vector6d>& samples) { planned_ = samples; update(); }
 
-void HexapodCanvas::setPose(const std::optional<Vector6d>& pose, const std::optional<Vector6d>& legForces)
+void GoughStewartCanvas::setPose(const std::optional<Vector6d>& pose, const std::optional<Vector6d>& legForces)
 {
     pose_ = pose;
     forces_ = legForces;
     update();
 }
 
-void HexapodCanvas::setStale(bool stale) { stale_ = stale; update(); }
+void GoughStewartCanvas::setStale(bool stale) { stale_ = stale; update(); }
 
-void HexapodCanvas::setViewAngles(double azimuth, double elevation)
+void GoughStewartCanvas::setViewAngles(double azimuth, double elevation)
 {
     azimuth_ = azimuth;
     elevation_ = std::clamp(elevation, -1.5, 1.5);
     update();
 }
 
-QRectF HexapodCanvas::viewRect(View view) const
+QRectF GoughStewartCanvas::viewRect(View view) const
 {
     const double w = width() / 2.0, h = (height() - 20) / 2.0;  // a line for the legend below
     const int i = static_cast<int>(view);
     return QRectF((i % 2) * w, (i / 2) * h, w, h).adjusted(4, 18, -4, -4);
 }
 
-QPointF HexapodCanvas::flat(View view, const Eigen::Vector3d& p) const
+QPointF GoughStewartCanvas::flat(View view, const Eigen::Vector3d& p) const
 {
     switch (view) {
     case View::Top: return {p.x(), p.y()};
@@ -91,7 +91,7 @@ QPointF HexapodCanvas::flat(View view, const Eigen::Vector3d& p) const
     return {};
 }
 
-QPointF HexapodCanvas::project(View view, const Eigen::Vector3d& point) const
+QPointF GoughStewartCanvas::project(View view, const Eigen::Vector3d& point) const
 {
     // Every view has the same scale, chosen so the base circle and the highest reach fit.
     double radius = 0.0;
@@ -108,7 +108,7 @@ QPointF HexapodCanvas::project(View view, const Eigen::Vector3d& point) const
     return {r.center().x() + scale * f.x(), r.center().y() - scale * (f.y() - zCentre)};
 }
 
-QColor HexapodCanvas::legColour(int leg) const
+QColor GoughStewartCanvas::legColour(int leg) const
 {
     const Vector6d q = pose();
     if (forces_) {
@@ -126,7 +126,7 @@ QColor HexapodCanvas::legColour(int leg) const
     return edge > 0.1 ? QColor(40, 160, 70) : QColor::fromHsvF(0.08 * edge / 0.1, 0.9, 0.9);
 }
 
-void HexapodCanvas::drawView(QPainter& g, View view) const
+void GoughStewartCanvas::drawView(QPainter& g, View view) const
 {
     const QRectF r = viewRect(view);
     g.save();
@@ -188,7 +188,7 @@ void HexapodCanvas::drawView(QPainter& g, View view) const
     g.restore();
 }
 
-void HexapodCanvas::paintEvent(QPaintEvent*)
+void GoughStewartCanvas::paintEvent(QPaintEvent*)
 {
     QPainter g(this);
     g.setRenderHint(QPainter::Antialiasing);
@@ -208,13 +208,13 @@ void HexapodCanvas::paintEvent(QPaintEvent*)
     g.drawText(QRectF(6, height() - 18, width() - 12, 16), Qt::AlignLeft | Qt::AlignVCenter, legend);
 }
 
-void HexapodCanvas::mousePressEvent(QMouseEvent* event)
+void GoughStewartCanvas::mousePressEvent(QMouseEvent* event)
 {
     turning_ = viewRect(View::Oblique).contains(event->position());
     dragFrom_ = event->position().toPoint();
 }
 
-void HexapodCanvas::mouseMoveEvent(QMouseEvent* event)
+void GoughStewartCanvas::mouseMoveEvent(QMouseEvent* event)
 {
     if (!turning_ || !(event->buttons() & Qt::LeftButton)) return;
     const QPoint d = event->position().toPoint() - dragFrom_;

@@ -24,9 +24,9 @@
 
 #include "ik/IkSolver.h"
 #include "ik/NewtonSolver.h"
-#include "ik/SeedSteepestDescent.h"
+#include "ik/AdaptiveGainDescent.h"
 #include "io/PathCsv.h"
-#include "parallel/TrajectorySolver.h"
+#include "parallel/PathIkSolver.h"
 #include "path/Path.h"
 
 #include <QJsonObject>
@@ -49,20 +49,20 @@ struct PathSpec {
     std::size_t count = 1000;     ///< points after resampling; 0 = keep polyline/csv points as given
 };
 
-enum class IkMethod { Seed, Newton };
+enum class IkMethod { AdaptiveGain, Newton };
 std::string toString(IkMethod m);
 IkMethod ikMethodFromString(const std::string& name);  ///< throws on unknown
 
-struct Scenario {
+struct ArmScenario {
     static constexpr int kVersion = 1;
     std::string name = "untitled";
     std::string description;
     SerialArm arm = SerialArm::seed000();
     PathSpec pathSpec;
-    IkMethod method = IkMethod::Seed;
-    SeedSolverOptions seed;
+    IkMethod method = IkMethod::AdaptiveGain;
+    AdaptiveGainOptions seed;
     NewtonSolverOptions newton;
-    TrajectoryOptions trajectory;
+    PathIkOptions trajectory;
     /// "auto" resolves per method: the seed solver starts every point from the initial
     /// configuration (this reproduces Tables I-II best), Newton warm-starts from the previous point.
     bool warmStartAuto = true;
@@ -72,7 +72,7 @@ struct Scenario {
     Path buildPath() const;
     std::unique_ptr<IkSolver> makeSolver() const;
     /// Trajectory options with the warm start resolved for the chosen method.
-    TrajectoryOptions resolvedTrajectory() const;
+    PathIkOptions resolvedTrajectory() const;
 };
 
 class ScenarioError : public std::runtime_error {
@@ -82,19 +82,19 @@ public:
 
 /// validateValues = false leaves the range checks to the caller (a project lists them all at once
 /// with validateProject); syntax and type errors still throw.
-Scenario scenarioFromJson(const QJsonObject& json, bool validateValues = true);
-QJsonObject scenarioToJson(const Scenario& scenario);
+ArmScenario armScenarioFromJson(const QJsonObject& json, bool validateValues = true);
+QJsonObject armScenarioToJson(const ArmScenario& scenario);
 /// Loads a file; messages start with the file name. Throws ScenarioError.
-Scenario loadScenarioFile(const std::string& fileName);
+ArmScenario loadArmScenarioFile(const std::string& fileName);
 /// Atomic save (QSaveFile). Throws ScenarioError.
-void saveScenarioFile(const Scenario& scenario, const std::string& fileName);
+void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileName);
 
 /// Names of the scenarios shipped in resources/scenarios (compiled in).
-std::vector<std::string> builtinScenarioNames();
+std::vector<std::string> armScenarioNames();
 /// True for a built-in arm scenario or a file whose "format" is "variplan-scenario" (an arm
 /// scenario); false otherwise, unreadable files included (their loader reports why).
 bool isArmScenario(const std::string& nameOrFile);
 /// A built-in name or a file name. Throws ScenarioError.
-Scenario loadScenario(const std::string& nameOrFile);
+ArmScenario loadArmScenario(const std::string& nameOrFile);
 
 }  // namespace variplan

@@ -9,14 +9,14 @@
 //    previous anchor, a short sequential chain computed just in time by the workers; each chunk then walks from its anchor, every point
 //    warm-starting from its predecessor. Chunks do not depend on the thread count, so the result
 //    is bit-identical for 1, 2, 8, ... threads and a joint trajectory stays continuous.
-//  - SeedDynamic (the paper's own scheme): points are taken one at a time, and each worker
+//  - PointByPoint (the paper's own scheme): points are taken one at a time, and each worker
 //    warm-starts from the last point *it* solved. Reproduces the paper's behaviour and its
 //    efficiency loss; results depend on the thread count and the timing of the run.
 
 #include "ik/IkSolver.h"
 #include "common/CancelToken.h"
 #include "parallel/ProgressBatch.h"
-#include "parallel/TrajectoryResult.h"
+#include "parallel/PathIkResult.h"
 #include "path/Path.h"
 
 #include <QThreadPool>
@@ -24,20 +24,20 @@
 
 namespace variplan {
 
-enum class TrajectoryScheme { Chunked, SeedDynamic };
+enum class WorkSharing { Chunked, PointByPoint };
 enum class WarmStart {
     PreviousPoint,         ///< start each point from the solution of the point before it
     InitialConfiguration,  ///< start every point from the arm's initial configuration
 };
 
-std::string toString(TrajectoryScheme s);
+std::string toString(WorkSharing s);
 std::string toString(WarmStart w);
-TrajectoryScheme trajectorySchemeFromString(const std::string& name);  ///< throws on unknown
+WorkSharing trajectorySchemeFromString(const std::string& name);  ///< throws on unknown
 WarmStart warmStartFromString(const std::string& name);                ///< throws on unknown
 
-struct TrajectoryOptions {
+struct PathIkOptions {
     int threads = 0;  ///< workers; 0 = QThread::idealThreadCount()
-    TrajectoryScheme scheme = TrajectoryScheme::Chunked;
+    WorkSharing scheme = WorkSharing::Chunked;
     WarmStart warmStart = WarmStart::PreviousPoint;
     /// Run every point in the calling thread without the pool (the paper's "serial" column);
     /// gives the same result as any thread count of the same scheme.
@@ -52,7 +52,7 @@ struct TrajectoryOptions {
     int reportInterval = 32;
     /// The whole solve's iteration budget, per point of the path on average: once the points have
     /// used more than iterationBudgetPerPoint x points iterations, the rest are left unsolved and
-    /// the result says so (TrajectoryResult::budgetExhausted). The per-point cap alone multiplies
+    /// the result says so (PathIkResult::budgetExhausted). The per-point cap alone multiplies
     /// into hours (2 x 10^5 iterations x 4 x 10^6 points); the paper's own slowest setting (Table I,
     /// K0 = 1e-7 mm units) averages 8300 a point, the defaults 60-100.
     int iterationBudgetPerPoint = 50000;
@@ -61,21 +61,21 @@ struct TrajectoryOptions {
     int resolvedThreads() const;
 };
 
-class TrajectorySolver {
+class PathIkSolver {
 public:
-    TrajectorySolver();
+    PathIkSolver();
     /// Keeps the pool's threads alive between solves (a window that solves again and again):
     /// a fresh thread lands wherever the OS puts it, and on a two-core VM it was measured sharing
     /// the calling thread's core for the first ~10 ms of a 20 ms solve (+20 % wall time).
     void keepWorkersAlive() { pool_.setExpiryTimeout(-1); }
     /// Blocks until every point is solved or `cancel` is set; safe to call from any one thread.
     /// `progress` is called from worker threads, one call at a time (see ProgressBatch).
-    TrajectoryResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,
-                           const TrajectoryOptions& options, const ProgressCallback& progress = {},
+    PathIkResult solve(const SerialArm& arm, const Path& path, const IkSolver& solver,
+                           const PathIkOptions& options, const ProgressCallback& progress = {},
                            const CancelToken* cancel = nullptr);
     /// Same, writing into `result` and reusing its storage (no fresh pages for repeated solves).
     void solveInto(const SerialArm& arm, const Path& path, const IkSolver& solver,
-                   const TrajectoryOptions& options, TrajectoryResult& result,
+                   const PathIkOptions& options, PathIkResult& result,
                    const ProgressCallback& progress = {}, const CancelToken* cancel = nullptr);
 
 private:

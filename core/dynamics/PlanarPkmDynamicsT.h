@@ -1,6 +1,6 @@
 #pragma once
 // The PKM's dynamic model written once on a generic scalar type S: double for evaluation,
-// Eigen::AutoDiffScalar for the planner's exact derivatives. PkmDynamics.h documents the derivation.
+// Eigen::AutoDiffScalar for the planner's exact derivatives. PlanarPkmDynamics.h documents the derivation.
 
 #include "model/PlanarPkm.h"
 #include "model/StableMath.h"
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace variplan::pkm_detail {
+namespace variplan::planar_pkm_detail {
 
 template <class S>
 using Vec2 = Eigen::Matrix<S, 2, 1>;
@@ -123,4 +123,4 @@ Vec2<S> actuatorForces(const PlanarPkm& pkm, const Vec2<S>& x, const Vec2<S>& xd
     return tau + dissipative(pkm, Vec2<S>(j * xd));
 }
 
-}  // namespace variplan::pkm_detail
+}  // namespace variplan::planar_pkm_detail

@@ -1,11 +1,11 @@
-#include "io/PlanningScenario.h"
+#include "io/PlanarPkmScenario.h"
 
-#include "planning/PkmPlanningRobot.h"
+#include "planning/PlanarPkmPlanningRobot.h"
 
 #include "io/ActuatorJson.h"
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
-#include "io/Scenario.h"
+#include "io/ArmScenario.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -128,20 +128,20 @@ TimeEnergySettings readSettings(const JsonReader& r)
 }  // namespace
 
 namespace {
-PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
+PlanarPkmPlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
     if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version != 1) root.fail("version", "this build reads version 1");
-    PlanningCase c;
+    PlanarPkmPlanningCase c;
     c.name = root.string("name", "untitled");
     c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues && JsonIssueCollector::clean());
     c.settings = readSettings(root.objectOrEmpty("planning"));
     root.rejectUnknownKeys();
     issues.throwIfAny();
     if (validateValues) try {
-        c.settings.validate(PkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
+        c.settings.validate(PlanarPkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
     } catch (const std::invalid_argument& e) {
         throw JsonFieldError(std::string("planning.") + e.what());
     }
@@ -149,13 +149,13 @@ PlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, Json
 }
 }  // namespace
 
-PlanningCase planningCaseFromJson(const QJsonObject& json, bool validateValues)
+PlanarPkmPlanningCase planarPkmCaseFromJson(const QJsonObject& json, bool validateValues)
 {
     // Type errors and unknown fields are listed together.
     return readCollectingIssues([&](JsonIssueCollector& issues) { return readPlanningCase(json, validateValues, issues); });
 }
 
-QJsonObject planningCaseToJson(const PlanningCase& c)
+QJsonObject planarPkmCaseToJson(const PlanarPkmPlanningCase& c)
 {
     const PlanarPkm& p = c.pkm;
     const QJsonObject robot{
@@ -183,14 +183,14 @@ QJsonObject planningCaseToJson(const PlanningCase& c)
     return QJsonObject{{"format", kFormat}, {"version", 1}, {"name", QString::fromStdString(c.name)}, {"robot", robot}, {"planning", planning}};
 }
 
-PlanningCase loadPlanningCase(const std::string& nameOrFile)
+PlanarPkmPlanningCase loadPlanarPkmCase(const std::string& nameOrFile)
 {
     for (const auto& n : seed001CaseNames())
         if (n == nameOrFile) return seed001Case(n);
     if (!QFile::exists(QString::fromStdString(nameOrFile)))
         throw ScenarioError("planning scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-line, seed001-passage)");
     try {
-        return planningCaseFromJson(readJsonObjectFile(nameOrFile));
+        return planarPkmCaseFromJson(readJsonObjectFile(nameOrFile));
     } catch (const FileFormatError& e) {
         throw ScenarioError(e.what());
     } catch (const std::exception& e) {
@@ -198,10 +198,10 @@ PlanningCase loadPlanningCase(const std::string& nameOrFile)
     }
 }
 
-void savePlanningCaseFile(const PlanningCase& c, const std::string& fileName)
+void savePlanarPkmCaseFile(const PlanarPkmPlanningCase& c, const std::string& fileName)
 {
     try {
-        writeFileAtomically(fileName, QJsonDocument(planningCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
+        writeFileAtomically(fileName, QJsonDocument(planarPkmCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
     } catch (const FileFormatError& e) {
         throw ScenarioError(e.what());
     }

@@ -1,7 +1,7 @@
-#include "planning/PkmPlanningRobot.h"
+#include "planning/PlanarPkmPlanningRobot.h"
 
-#include "dynamics/PkmDynamicsT.h"
-#include "dynamics/PkmForceDerivatives.h"
+#include "dynamics/PlanarPkmDynamicsT.h"
+#include "dynamics/PlanarPkmForceDerivatives.h"
 #include "model/GenericLinearSolve.h"
 #include "planning/NestedAutoDiff.h"
 
@@ -16,7 +16,7 @@ struct Geometry {
 };
 Geometry geometry(const PlanarPkm& pkm, double x)
 {
-    const auto t = pkm_detail::legTerms<double>(pkm, Eigen::Vector2d(x, 0.0));
+    const auto t = planar_pkm_detail::legTerms<double>(pkm, Eigen::Vector2d(x, 0.0));
     return {t.s, t.a, t.da, legOffsets(pkm, {x, 0.0})};
 }
 
@@ -32,10 +32,10 @@ S paperType2Squared(const PlanarPkm& pkm, const S& x)
 }
 
 template <class S>
-S positionTerms(const PlanarPkm& pkm, double type1, double type2, Type2Condition condition, const pkm_detail::Vec2<S>& pos,
+S positionTerms(const PlanarPkm& pkm, double type1, double type2, Type2Condition condition, const planar_pkm_detail::Vec2<S>& pos,
                 double costWeight, const Eigen::VectorXd& lambda)
 {
-    const auto t = pkm_detail::legTerms<S>(pkm, pos);
+    const auto t = planar_pkm_detail::legTerms<S>(pkm, pos);
     const double L = pkm.legLength;
     S value(0.0);
     if (costWeight != 0.0) {
@@ -55,52 +55,52 @@ S positionTerms(const PlanarPkm& pkm, double type1, double type2, Type2Condition
 }
 }  // namespace
 
-PkmPlanningRobot::PkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin, Type2Condition condition)
+PlanarPkmPlanningRobot::PlanarPkmPlanningRobot(PlanarPkm pkm, double type1Margin, double type2Margin, Type2Condition condition)
     : pkm_(std::move(pkm)), type1Margin_(type1Margin), type2Margin_(type2Margin), condition_(condition)
 {
 }
 
-void PkmPlanningRobot::coordinateBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+void PlanarPkmPlanningRobot::coordinateBounds(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
 {
     const WorkspaceBox& b = pkm_.workspace;
     lo = Eigen::Vector2d(b.xMin, b.yMin);
     hi = Eigen::Vector2d(b.xMax, b.yMax);
 }
 
-void PkmPlanningRobot::forceLimits(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
+void PlanarPkmPlanningRobot::forceLimits(Eigen::VectorXd& lo, Eigen::VectorXd& hi) const
 {
     lo = Eigen::Vector2d(pkm_.forceMin[0], pkm_.forceMin[1]);
     hi = Eigen::Vector2d(pkm_.forceMax[0], pkm_.forceMax[1]);
 }
 
-Eigen::VectorXd PkmPlanningRobot::forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const
+Eigen::VectorXd PlanarPkmPlanningRobot::forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const
 {
-    return pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
+    return planar_pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
 }
 
-void PkmPlanningRobot::forcesInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) const
+void PlanarPkmPlanningRobot::forcesInto(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd, Eigen::VectorXd& tau) const
 {
-    tau = pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
+    tau = planar_pkm_detail::actuatorForces<double>(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd));
 }
 
-void PkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+void PlanarPkmPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                         const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                         Eigen::MatrixXd* weightedHessian) const
 {
-    // Closed form (dynamics/PkmForceDerivatives): 40-50x faster than the nested AD of PkmDynamicsT.h,
+    // Closed form (dynamics/PlanarPkmForceDerivatives): 40-50x faster than the nested AD of PlanarPkmDynamicsT.h,
     // which the tests keep as its oracle.
     const bool withHessian = weightedHessian && weights;
     const Eigen::Vector2d c = withHessian ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
-    PkmForceDerivatives d;
-    pkmForceDerivatives(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd), withHessian ? &c : nullptr, d);
+    PlanarPkmForceDerivatives d;
+    planarPkmForceDerivatives(pkm_, Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd), withHessian ? &c : nullptr, d);
     tau = d.tau;
     jac = d.jacobian;
     if (withHessian) *weightedHessian = d.weightedHessian;
 }
 
-int PkmPlanningRobot::marginCount() const { return (type1Margin_ > 0 ? 2 : 0) + (type2Margin_ > 0 ? 1 : 0); }
+int PlanarPkmPlanningRobot::marginCount() const { return (type1Margin_ > 0 ? 2 : 0) + (type2Margin_ > 0 ? 1 : 0); }
 
-Eigen::VectorXd PkmPlanningRobot::marginLowerBounds() const
+Eigen::VectorXd PlanarPkmPlanningRobot::marginLowerBounds() const
 {
     Eigen::VectorXd lo(marginCount());
     Eigen::Index r = 0;
@@ -109,7 +109,7 @@ Eigen::VectorXd PkmPlanningRobot::marginLowerBounds() const
     return lo;
 }
 
-void PkmPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorXd& values, Eigen::MatrixXd& jac) const
+void PlanarPkmPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorXd& values, Eigen::MatrixXd& jac) const
 {
     values.resize(marginCount());
     jac = Eigen::MatrixXd::Zero(marginCount(), 2);  // the margins depend on x only
@@ -135,7 +135,7 @@ void PkmPlanningRobot::margins(const Eigen::VectorXd& q, Eigen::VectorXd& values
     }
 }
 
-double PkmPlanningRobot::singularityCost(const Eigen::VectorXd& q, Eigen::VectorXd* gradient) const
+double PlanarPkmPlanningRobot::singularityCost(const Eigen::VectorXd& q, Eigen::VectorXd* gradient) const
 {
     // varpi = 1 / det(Jinv)^2 = 1 / (a1 - a2)^2.
     const Geometry g = geometry(pkm_, q[0]);
@@ -144,7 +144,7 @@ double PkmPlanningRobot::singularityCost(const Eigen::VectorXd& q, Eigen::Vector
     return 1.0 / (d * d);
 }
 
-Eigen::MatrixXd PkmPlanningRobot::positionHessian(const Eigen::VectorXd& q, double costWeight,
+Eigen::MatrixXd PlanarPkmPlanningRobot::positionHessian(const Eigen::VectorXd& q, double costWeight,
                                                   const Eigen::VectorXd& marginLambda) const
 {
     if (costWeight == 0.0 && marginLambda.size() == 0) return Eigen::MatrixXd::Zero(2, 2);
@@ -153,9 +153,9 @@ Eigen::MatrixXd PkmPlanningRobot::positionHessian(const Eigen::VectorXd& q, doub
     });
 }
 
-Eigen::VectorXd PkmPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
+Eigen::VectorXd PlanarPkmPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
 {
-    return pkmInverseJacobian(pkm_, Point2(q[0], q[1])) * qd;
+    return planarPkmInverseJacobian(pkm_, Point2(q[0], q[1])) * qd;
 }
 
 }  // namespace variplan
