@@ -93,7 +93,7 @@ variplan_layer(io DEPENDS planning SOURCES
     io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/ArmScenario.h io/ArmScenario.cpp io/PlanCsv.h
     io/PlanCsv.cpp io/PlanarPkmScenario.h io/PlanarPkmScenario.cpp io/GoughStewartScenario.h
     io/GoughStewartScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
-    io/FiveBarScenario.cpp
+    io/FiveBarScenario.cpp io/ScenarioFiles.h io/ScenarioFiles.cpp
 )
 
 # Each robot implemented once (RobotCase) and the registry that lists them.

@@ -3,6 +3,7 @@
 add_library(variplan_widgets STATIC
   CanvasView.h CanvasView.cpp
   ArmCanvas.h ArmCanvas.cpp
+  TaskPointCanvas.h TaskPointCanvas.cpp
   PlanarPkmCanvas.h PlanarPkmCanvas.cpp
   FiveBarCanvas.h FiveBarCanvas.cpp
   GoughStewartCanvas.h GoughStewartCanvas.cpp

@@ -7,7 +7,7 @@
 
 namespace variplan::widgets {
 
-FiveBarCanvas::FiveBarCanvas(QWidget* parent) : CanvasView(parent)
+FiveBarCanvas::FiveBarCanvas(QWidget* parent) : TaskPointCanvas(parent)
 {
     setObjectName("fiveBarCanvas");
     setFiveBar(FiveBar{}, 0.1, 0.1);
@@ -22,13 +22,6 @@ void FiveBarCanvas::setFiveBar(const FiveBar& bar, double type1Margin, double ty
     update();
 }
 
-void FiveBarCanvas::setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages)
-{
-    start_ = start;
-    target_ = target;
-    passages_ = passages;
-    update();
-}
 void FiveBarCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
 void FiveBarCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
 void FiveBarCanvas::setStale(bool stale) { stale_ = stale; update(); }
@@ -71,11 +64,6 @@ void FiveBarCanvas::fitAll()
                  QPointF(std::max(bar_.xMax, bar_.baseHalfWidth + reach) + 0.03, bar_.yMax + 0.05)));
 }
 
-QPointF FiveBarCanvas::clampToBox(QPointF w) const
-{
-    return {std::clamp(w.x(), bar_.xMin, bar_.xMax), std::clamp(w.y(), bar_.yMin, bar_.yMax)};
-}
-
 void FiveBarCanvas::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
@@ -115,16 +103,7 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
         p.setBrush(QColor(230, 60, 50));
         p.drawEllipse(toScreen(ee), 5, 5);
     }
-    auto handle = [&](QPointF w, QColor c, const QString& label) {
-        const QPointF s = toScreen(w);
-        p.setPen(QPen(Qt::black, 1.5));
-        p.setBrush(c);
-        p.drawEllipse(s, 7, 7);
-        p.drawText(s + QPointF(9, -9), label);
-    };
-    handle(start_, QColor(60, 200, 90), tr("start"));
-    handle(target_, QColor(230, 80, 60), tr("target"));
-    for (int k = 0; k < passages_.size(); ++k) handle(passages_[k], QColor(190, 120, 230), tr("P%1").arg(k + 1));
+    paintHandles(p);
     p.setPen(Qt::black);
     p.fillRect(QRectF(10, 10, 14, 10), QColor(220, 60, 40, 120));
     p.drawText(QPointF(30, 20), tr("type-1 singularity region (a leg's links near aligned)"));
@@ -136,39 +115,6 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
         p.setPen(QColor(150, 80, 0));
         p.drawText(QPointF(10, 76), tr("Plan is stale: the set-up changed since it was planned"));
     }
-}
-
-void FiveBarCanvas::mousePressEvent(QMouseEvent* e)
-{
-    if (panPress(e)) return;
-    if (e->button() != Qt::LeftButton) return;
-    auto near = [&](QPointF w) { return QLineF(toScreen(w), e->position()).length() <= 9.0; };
-    if (near(start_)) { dragHandle_ = int(Handle::Start); dragIndex_ = 0; }
-    else if (near(target_)) { dragHandle_ = int(Handle::Target); dragIndex_ = 0; }
-    else
-        for (int k = 0; k < passages_.size(); ++k)
-            if (near(passages_[k])) { dragHandle_ = int(Handle::Passage); dragIndex_ = k; }
-}
-
-void FiveBarCanvas::mouseMoveEvent(QMouseEvent* e)
-{
-    if (panMove(e)) return;
-    if (dragHandle_ < 0) return;
-    const QPointF w = clampToBox(toWorld(e->position()));
-    if (dragHandle_ == int(Handle::Start)) start_ = w;
-    else if (dragHandle_ == int(Handle::Target)) target_ = w;
-    else passages_[dragIndex_] = w;
-    emit pointEdited(Handle(dragHandle_), dragIndex_, w, true);
-    update();
-}
-
-void FiveBarCanvas::mouseReleaseEvent(QMouseEvent* e)
-{
-    if (panRelease(e)) return;
-    if (dragHandle_ < 0) return;
-    const QPointF w = dragHandle_ == int(Handle::Start) ? start_ : dragHandle_ == int(Handle::Target) ? target_ : passages_[dragIndex_];
-    emit pointEdited(Handle(dragHandle_), dragIndex_, w, false);
-    dragHandle_ = -1;
 }
 
 }  // namespace variplan::widgets

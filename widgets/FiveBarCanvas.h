@@ -4,7 +4,7 @@
 // type-2 (the distal links aligned) regions shaded up to twice their margins, the points a task
 // passes (start, target, passages: dragged to edit) and the planned path.
 
-#include "CanvasView.h"
+#include "TaskPointCanvas.h"
 #include "model/FiveBar.h"
 
 #include <QImage>
@@ -12,15 +12,13 @@
 
 namespace variplan::widgets {
 
-class FiveBarCanvas : public CanvasView {
+class FiveBarCanvas : public TaskPointCanvas {
     Q_OBJECT
 public:
-    enum class Handle { Start, Target, Passage };
     explicit FiveBarCanvas(QWidget* parent = nullptr);
 
     /// The mechanism and the sines below which a region counts as near a singularity.
     void setFiveBar(const FiveBar& bar, double type1Margin, double type2Margin);
-    void setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages);
     void setPlannedPath(const QVector<QPointF>& samples);
     /// End-effector position at which to draw the mechanism (NaN: at the start).
     void setPose(QPointF ee);
@@ -28,34 +26,25 @@ public:
     /// Shows the base, the legs' reach over the box and the box whole.
     void fitAll();
     QPointF pose() const { return pose_; }
-    QPointF start() const { return start_; }
     /// Fraction of the box shaded as type-1 / type-2 region (below the margin itself).
     double shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
-
-signals:
-    /// A handle moved (index: the passage's); `dragging` until the release.
-    void pointEdited(variplan::widgets::FiveBarCanvas::Handle handle, int index, QPointF position, bool dragging);
 
 protected:
     void paintEvent(QPaintEvent*) override;
     void resizeEvent(QResizeEvent*) override { fitAll(); }
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
+    QRectF taskBox() const override { return QRectF(QPointF(bar_.xMin, bar_.yMin), QPointF(bar_.xMax, bar_.yMax)); }
 
 private:
     void rebuildRegions();
-    QPointF clampToBox(QPointF world) const;
 
     FiveBar bar_;
     double margin1_ = 0.1, margin2_ = 0.1;
     QImage regions_;
     QRectF regionsWorld_;
     double fraction_[2] = {0.0, 0.0};
-    QPointF start_, target_, pose_{qQNaN(), qQNaN()};
-    QVector<QPointF> passages_, planned_;
+    QPointF pose_{qQNaN(), qQNaN()};
+    QVector<QPointF> planned_;
     bool stale_ = false;
-    int dragHandle_ = -1, dragIndex_ = 0;
 };
 
 }  // namespace variplan::widgets

@@ -6,7 +6,7 @@
 
 namespace variplan::widgets {
 
-PlanarPkmCanvas::PlanarPkmCanvas(QWidget* parent) : CanvasView(parent)
+PlanarPkmCanvas::PlanarPkmCanvas(QWidget* parent) : TaskPointCanvas(parent)
 {
     setObjectName("pkmCanvas");
     setPkm(PlanarPkm::seed001(), 0.05, 0.05);
@@ -22,13 +22,6 @@ void PlanarPkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double ty
     update();
 }
 
-void PlanarPkmCanvas::setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages)
-{
-    start_ = start;
-    target_ = target;
-    passages_ = passages;
-    update();
-}
 void PlanarPkmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
 void PlanarPkmCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
 void PlanarPkmCanvas::setStale(bool stale) { stale_ = stale; update(); }
@@ -74,10 +67,10 @@ void PlanarPkmCanvas::fitAll()
     fitTo(QRectF(QPointF(-pkm_.baseHalfWidth - 0.2, b.yMin - 0.2), QPointF(pkm_.baseHalfWidth + 0.2, b.yMax + 1.9)));
 }
 
-QPointF PlanarPkmCanvas::clampToBox(QPointF w) const
+QRectF PlanarPkmCanvas::taskBox() const
 {
     const WorkspaceBox& b = pkm_.workspace;
-    return {std::clamp(w.x(), b.xMin, b.xMax), std::clamp(w.y(), b.yMin, b.yMax)};
+    return QRectF(QPointF(b.xMin, b.yMin), QPointF(b.xMax, b.yMax));
 }
 
 void PlanarPkmCanvas::paintEvent(QPaintEvent*)
@@ -121,16 +114,7 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
         p.setBrush(QColor(230, 60, 50));
         p.drawEllipse(toScreen(ee), 4, 4);
     }
-    auto handle = [&](QPointF w, QColor c, const QString& label) {
-        const QPointF s = toScreen(w);
-        p.setPen(QPen(Qt::black, 1.5));
-        p.setBrush(c);
-        p.drawEllipse(s, 7, 7);
-        p.drawText(s + QPointF(9, -9), label);
-    };
-    handle(start_, QColor(60, 200, 90), tr("start"));
-    handle(target_, QColor(230, 80, 60), tr("target"));
-    for (int k = 0; k < passages_.size(); ++k) handle(passages_[k], QColor(190, 120, 230), tr("P%1").arg(k + 1));
+    paintHandles(p);
     // Legend.
     p.setPen(Qt::black);
     p.fillRect(QRectF(10, 10, 14, 10), QColor(220, 60, 40, 120));
@@ -143,39 +127,6 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
         p.setPen(QColor(150, 80, 0));
         p.drawText(QPointF(10, 76), tr("Plan is stale: the set-up changed since it was planned"));
     }
-}
-
-void PlanarPkmCanvas::mousePressEvent(QMouseEvent* e)
-{
-    if (panPress(e)) return;
-    if (e->button() != Qt::LeftButton) return;
-    auto near = [&](QPointF w) { return QLineF(toScreen(w), e->position()).length() <= 9.0; };
-    if (near(start_)) { dragHandle_ = int(Handle::Start); dragIndex_ = 0; }
-    else if (near(target_)) { dragHandle_ = int(Handle::Target); dragIndex_ = 0; }
-    else
-        for (int k = 0; k < passages_.size(); ++k)
-            if (near(passages_[k])) { dragHandle_ = int(Handle::Passage); dragIndex_ = k; }
-}
-
-void PlanarPkmCanvas::mouseMoveEvent(QMouseEvent* e)
-{
-    if (panMove(e)) return;
-    if (dragHandle_ < 0) return;
-    const QPointF w = clampToBox(toWorld(e->position()));
-    if (dragHandle_ == int(Handle::Start)) start_ = w;
-    else if (dragHandle_ == int(Handle::Target)) target_ = w;
-    else passages_[dragIndex_] = w;
-    emit pointEdited(Handle(dragHandle_), dragIndex_, w, true);
-    update();
-}
-
-void PlanarPkmCanvas::mouseReleaseEvent(QMouseEvent* e)
-{
-    if (panRelease(e)) return;
-    if (dragHandle_ < 0) return;
-    const QPointF w = dragHandle_ == int(Handle::Start) ? start_ : dragHandle_ == int(Handle::Target) ? target_ : passages_[dragIndex_];
-    emit pointEdited(Handle(dragHandle_), dragIndex_, w, false);
-    dragHandle_ = -1;
 }
 
 }  // namespace variplan::widgets

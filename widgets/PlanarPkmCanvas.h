@@ -3,7 +3,7 @@
 // parallel; or, as the paper states it, a leg vertical) singularities shaded from the model's own margins, the rails, the machine at a chosen
 // sample, and the start, target and passage points, which the user drags inside the box.
 
-#include "CanvasView.h"
+#include "TaskPointCanvas.h"
 #include "model/PlanarPkm.h"
 
 #include <QImage>
@@ -11,10 +11,9 @@
 
 namespace variplan::widgets {
 
-class PlanarPkmCanvas : public CanvasView {
+class PlanarPkmCanvas : public TaskPointCanvas {
     Q_OBJECT
 public:
-    enum class Handle { Start, Target, Passage };
     explicit PlanarPkmCanvas(QWidget* parent = nullptr);
 
     /// The machine and the margins below which a region counts as near a singularity.
@@ -22,45 +21,33 @@ public:
     void setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin,
                 Type2Condition condition = Type2Condition::LegsParallel);
     Type2Condition type2Condition() const { return condition_; }
-    void setPoints(QPointF start, QPointF target, const QVector<QPointF>& passages);
     void setPlannedPath(const QVector<QPointF>& samples);
     /// End-effector position at which to draw the machine (NaN: at the start).
     void setPose(QPointF ee);
     void setStale(bool stale);
     /// Shows the rails, the legs' reach and the workspace box whole.
     void fitAll();
-    QPointF start() const { return start_; }
-    QPointF target() const { return target_; }
     QPointF pose() const { return pose_; }
-    const QVector<QPointF>& passages() const { return passages_; }
     /// Fraction of the workspace box's area shaded as type-1 / type-2 region (for tests and the legend).
     double shadedFraction(int type) const;
-
-signals:
-    /// A handle moved (index: the passage's); `dragging` until the release.
-    void pointEdited(variplan::widgets::PlanarPkmCanvas::Handle handle, int index, QPointF position, bool dragging);
 
 protected:
     void paintEvent(QPaintEvent*) override;
     void resizeEvent(QResizeEvent*) override;
-    void mousePressEvent(QMouseEvent* event) override;
-    void mouseMoveEvent(QMouseEvent* event) override;
-    void mouseReleaseEvent(QMouseEvent* event) override;
+    QRectF taskBox() const override;
 
 private:
     void rebuildRegions();
-    QPointF clampToBox(QPointF w) const;
 
     PlanarPkm pkm_;
     double margin1_ = 0.05, margin2_ = 0.05;
     Type2Condition condition_ = Type2Condition::LegsParallel;
-    QPointF start_, target_, pose_{qQNaN(), qQNaN()};
-    QVector<QPointF> passages_, planned_;
+    QPointF pose_{qQNaN(), qQNaN()};
+    QVector<QPointF> planned_;
     bool stale_ = false;
     QImage regions_;  ///< world-aligned shading of the singular regions over the box and beyond
     QRectF regionsWorld_;
     double fraction_[2] = {0, 0};
-    int dragHandle_ = -1, dragIndex_ = -1;
 };
 
 }  // namespace variplan::widgets

@@ -80,4 +80,12 @@ void PassageEditor::showIssues(const QMap<QString, QString>& issues)
     model_->setIssues(mine);
 }
 
+void moveTaskPoint(TimeEnergySettings& s, widgets::TaskPointCanvas::Handle handle, int index, QPointF w)
+{
+    const Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
+    if (handle == widgets::TaskPointCanvas::Handle::Start) s.start = x;
+    else if (handle == widgets::TaskPointCanvas::Handle::Target) s.target = x;
+    else s.passages[static_cast<std::size_t>(index)].position = x;
+}
+
 }  // namespace variplan::gui

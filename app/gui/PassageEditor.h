@@ -5,6 +5,7 @@
 // undoable edit of the settings `settingsOf` picks from the project.
 
 #include "ProjectDocument.h"
+#include "TaskPointCanvas.h"
 #include "planning/TimeEnergyProblem.h"
 
 #include <QObject>
@@ -39,5 +40,8 @@ private:
     widgets::PassageTableModel* model_ = nullptr;
     QTableView* table_ = nullptr;
 };
+
+/// A start, target or passage point the user dragged on a planar robot's canvas, into its settings.
+void moveTaskPoint(TimeEnergySettings& settings, widgets::TaskPointCanvas::Handle handle, int index, QPointF position);
 
 }  // namespace variplan::gui

@@ -1,4 +1,5 @@
 #include "io/ArmScenario.h"
+#include "io/ScenarioFiles.h"
 
 #include "io/FileIo.h"
 #include "io/JsonReader.h"
@@ -327,14 +328,7 @@ ArmScenario loadArmScenarioFile(const std::string& fileName)
     }
 }
 
-void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileName)
-{
-    try {
-        writeFileAtomically(fileName, QJsonDocument(armScenarioToJson(scenario)).toJson(QJsonDocument::Indented).toStdString());
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    }
-}
+void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileName) { saveScenarioJson(armScenarioToJson(scenario), fileName); }
 
 namespace {
 /// ":/scenarios", registered first: the resource lives in a static library, whose registration a

@@ -2,6 +2,7 @@
 
 #include "common/ValidationReport.h"
 #include "io/FileIo.h"
+#include "io/ScenarioFiles.h"
 #include "io/JsonReader.h"
 #include "io/ArmScenario.h"
 
@@ -172,26 +173,10 @@ QJsonObject fiveBarCaseToJson(const FiveBarPlanningCase& c)
 
 FiveBarPlanningCase loadFiveBarCase(const std::string& nameOrFile)
 {
-    for (const auto& n : fiveBarCaseNames())
-        if (n == nameOrFile) return fiveBarCase(n);
-    if (!QFile::exists(QString::fromStdString(nameOrFile)))
-        throw ScenarioError("five-bar scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: five-bar-pick)");
-    try {
-        return fiveBarCaseFromJson(readJsonObjectFile(nameOrFile));
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    } catch (const std::exception& e) {
-        throw ScenarioError(nameOrFile + ": " + e.what());
-    }
+    return loadBuiltInOrFile("five-bar scenario", nameOrFile, fiveBarCaseNames(), [](const std::string& n) { return fiveBarCase(n); },
+                             [](const QJsonObject& json) { return fiveBarCaseFromJson(json); });
 }
 
-void saveFiveBarCaseFile(const FiveBarPlanningCase& c, const std::string& fileName)
-{
-    try {
-        writeFileAtomically(fileName, QJsonDocument(fiveBarCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    }
-}
+void saveFiveBarCaseFile(const FiveBarPlanningCase& c, const std::string& fileName) { saveScenarioJson(fiveBarCaseToJson(c), fileName); }
 
 }  // namespace variplan

@@ -2,6 +2,7 @@
 
 #include "io/ActuatorJson.h"
 #include "io/FileIo.h"
+#include "io/ScenarioFiles.h"
 #include "io/JsonReader.h"
 #include "io/ArmScenario.h"
 
@@ -244,26 +245,10 @@ QJsonObject goughStewartCaseToJson(const GoughStewartPlanningCase& c)
 
 GoughStewartPlanningCase loadGoughStewartCase(const std::string& nameOrFile)
 {
-    for (const auto& n : goughStewartCaseNames())
-        if (n == nameOrFile) return goughStewartCase(n);
-    if (!QFile::exists(QString::fromStdString(nameOrFile)))
-        throw ScenarioError("hexapod scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-hexapod)");
-    try {
-        return goughStewartCaseFromJson(readJsonObjectFile(nameOrFile));
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    } catch (const std::exception& e) {
-        throw ScenarioError(nameOrFile + ": " + e.what());
-    }
+    return loadBuiltInOrFile("hexapod scenario", nameOrFile, goughStewartCaseNames(), [](const std::string& n) { return goughStewartCase(n); },
+                             [](const QJsonObject& json) { return goughStewartCaseFromJson(json); });
 }
 
-void saveGoughStewartCaseFile(const GoughStewartPlanningCase& c, const std::string& fileName)
-{
-    try {
-        writeFileAtomically(fileName, QJsonDocument(goughStewartCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    }
-}
+void saveGoughStewartCaseFile(const GoughStewartPlanningCase& c, const std::string& fileName) { saveScenarioJson(goughStewartCaseToJson(c), fileName); }
 
 }  // namespace variplan

@@ -4,6 +4,7 @@
 
 #include "io/ActuatorJson.h"
 #include "io/FileIo.h"
+#include "io/ScenarioFiles.h"
 #include "io/JsonReader.h"
 #include "io/ArmScenario.h"
 
@@ -185,26 +186,10 @@ QJsonObject planarPkmCaseToJson(const PlanarPkmPlanningCase& c)
 
 PlanarPkmPlanningCase loadPlanarPkmCase(const std::string& nameOrFile)
 {
-    for (const auto& n : seed001CaseNames())
-        if (n == nameOrFile) return seed001Case(n);
-    if (!QFile::exists(QString::fromStdString(nameOrFile)))
-        throw ScenarioError("planning scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: seed001-line, seed001-passage)");
-    try {
-        return planarPkmCaseFromJson(readJsonObjectFile(nameOrFile));
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    } catch (const std::exception& e) {
-        throw ScenarioError(nameOrFile + ": " + e.what());
-    }
+    return loadBuiltInOrFile("planning scenario", nameOrFile, seed001CaseNames(), [](const std::string& n) { return seed001Case(n); },
+                             [](const QJsonObject& json) { return planarPkmCaseFromJson(json); });
 }
 
-void savePlanarPkmCaseFile(const PlanarPkmPlanningCase& c, const std::string& fileName)
-{
-    try {
-        writeFileAtomically(fileName, QJsonDocument(planarPkmCaseToJson(c)).toJson(QJsonDocument::Indented).toStdString());
-    } catch (const FileFormatError& e) {
-        throw ScenarioError(e.what());
-    }
-}
+void savePlanarPkmCaseFile(const PlanarPkmPlanningCase& c, const std::string& fileName) { saveScenarioJson(planarPkmCaseToJson(c), fileName); }
 
 }  // namespace variplan

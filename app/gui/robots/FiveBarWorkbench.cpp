@@ -15,16 +15,9 @@ FiveBarWorkbench::FiveBarWorkbench(ProjectDocument& document, QObject* parent) :
 {
     canvas_ = new widgets::FiveBarCanvas;
     sections_ = {{Panel::Robot, buildRobotEditors()}, {Panel::Planning, buildPlanningEditors()}};
-    connect(canvas_, &widgets::FiveBarCanvas::pointEdited, this,
-            [this](widgets::FiveBarCanvas::Handle h, int index, QPointF w, bool dragging) {
-                doc_.dragEdit(tr("Move five-bar point"), [&](Project& p) {
-                    TimeEnergySettings& s = fiveBarOf(p).settings;
-                    const Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
-                    if (h == widgets::FiveBarCanvas::Handle::Start) s.start = x;
-                    else if (h == widgets::FiveBarCanvas::Handle::Target) s.target = x;
-                    else s.passages[static_cast<std::size_t>(index)].position = x;
-                }, dragging);
-            });
+    connect(canvas_, &widgets::TaskPointCanvas::pointEdited, this, [this](widgets::TaskPointCanvas::Handle h, int index, QPointF w, bool dragging) {
+        doc_.dragEdit(tr("Move five-bar point"), [&](Project& p) { moveTaskPoint(fiveBarOf(p).settings, h, index, w); }, dragging);
+    });
 }
 
 FiveBarWorkbench::~FiveBarWorkbench() { kit_.silence(); }

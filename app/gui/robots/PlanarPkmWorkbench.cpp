@@ -16,14 +16,8 @@ PlanarPkmWorkbench::PlanarPkmWorkbench(ProjectDocument& document, QObject* paren
 {
     canvas_ = new widgets::PlanarPkmCanvas;
     sections_ = {{Panel::Robot, buildRobotEditors()}, {Panel::Planning, buildPlanningEditors()}};
-    connect(canvas_, &widgets::PlanarPkmCanvas::pointEdited, this, [this](widgets::PlanarPkmCanvas::Handle h, int index, QPointF w, bool dragging) {
-        doc_.dragEdit(tr("Move PKM point"), [&](Project& p) {
-            TimeEnergySettings& s = pkmCase(p).settings;
-            const Eigen::VectorXd x = Eigen::Vector2d(w.x(), w.y());
-            if (h == widgets::PlanarPkmCanvas::Handle::Start) s.start = x;
-            else if (h == widgets::PlanarPkmCanvas::Handle::Target) s.target = x;
-            else s.passages[static_cast<std::size_t>(index)].position = x;
-        }, dragging);
+    connect(canvas_, &widgets::TaskPointCanvas::pointEdited, this, [this](widgets::TaskPointCanvas::Handle h, int index, QPointF w, bool dragging) {
+        doc_.dragEdit(tr("Move PKM point"), [&](Project& p) { moveTaskPoint(pkmCase(p).settings, h, index, w); }, dragging);
     });
 }
 
