@@ -43,6 +43,7 @@ add_library(variplan_gui STATIC
   gui/ProjectDocument.h gui/ProjectDocument.cpp
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/EditorKit.h gui/EditorKit.cpp
+  gui/InputGuard.h gui/InputGuard.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
   gui/PassageEditor.h gui/PassageEditor.cpp
   # Each robot's part of the window (robots/RobotWorkbench.h), and the list of them.

@@ -21,6 +21,8 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QFile>
+#include <QWheelEvent>
 #include <QLabel>
 #include <QDockWidget>
 #include <QSpinBox>
@@ -281,6 +283,72 @@ private slots:
         QTest::mouseRelease(w.findChild<widgets::GoughStewartCanvas*>(), Qt::LeftButton, {}, c + QPoint(40, 0));
         QVERIFY(std::abs(w.findChild<widgets::GoughStewartCanvas*>()->azimuth() - before - 0.4) < 1e-9);
         w.document().markSaved();
+    }
+
+    void theWheelChangesOnlyAFocusedComboAndShortcutsWorkFromATextField()
+    {
+        // A wheel over an editor panel's combo box it merely passes over changes nothing (it used to
+        // switch the work sharing and start a re-solve); once the user clicked it, the wheel is its.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QApplication::setActiveWindow(&w);
+        auto* scheme = w.findChild<QComboBox*>("scheme");
+        QVERIFY(scheme && scheme->isVisible() && !scheme->hasFocus());
+        const int before = scheme->currentIndex(), steps = w.document().undoStack()->index();
+        auto wheel = [](QWidget* target) {
+            const QPointF at(target->width() / 2.0, target->height() / 2.0);
+            QWheelEvent e(at, target->mapToGlobal(at), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(target, &e);
+        };
+        wheel(scheme);
+        QCOMPARE(scheme->currentIndex(), before);
+        QCOMPARE(w.document().undoStack()->index(), steps);
+        scheme->setFocus();
+        wheel(scheme);
+        QVERIFY(scheme->currentIndex() != before);
+        // Ctrl+E exports the joints with a text field focused (the field used to take it as "end of line":
+        // under xcb, whose key bindings give it Ctrl+E; without the guard this fails there, checked with
+        // xvfb-run and QT_QPA_PLATFORM=xcb -- the offscreen platform's bindings leave Ctrl+E alone).
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* points = w.form("ik")->editor("arm.path.points");
+        points->setFocus();
+        QVERIFY(points->hasFocus());
+        d.nextFile = dir.filePath("joints.csv");
+        QTest::keyClick(points, Qt::Key_E, Qt::ControlModifier);
+        QVERIFY2(QFile::exists(d.nextFile), "Ctrl+E in a text field did not export");
+        // The field keeps its own editing keys: Ctrl+A selects its text.
+        QTest::keyClick(points, Qt::Key_A, Qt::ControlModifier);
+        QCOMPARE(points->selectedText(), points->text());
+        w.document().markSaved();
+    }
+
+    void theLayoutSurvivesASmallWindowAndResets()
+    {
+        // Squeezed to 800 x 600 and grown back, the editors keep a usable width; a closed dock comes
+        // back with View > Reset layout.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1600, 1000);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* robot = w.findChild<QDockWidget*>("Robot dock");
+        w.resize(800, 600);
+        QApplication::processEvents();
+        QVERIFY2(robot->width() >= 260, qPrintable(QString::number(robot->width())));
+        w.resize(1600, 1000);
+        QApplication::processEvents();
+        QVERIFY(robot->width() >= 260);
+        robot->close();
+        QVERIFY(!robot->isVisible());
+        w.action("resetLayout")->trigger();
+        QApplication::processEvents();
+        QVERIFY(robot->isVisible());
+        QVERIFY(w.findChild<QDockWidget*>("IK and trajectory dock")->isVisible());  // the arm's, the active robot
+        QVERIFY(!w.findChild<QDockWidget*>("Leg lengths dock")->isVisible());      // not another robot's
     }
 
     void theFiveBarIsChosenEditedDraggedPlannedAndExportsWhatTheCliWrites()

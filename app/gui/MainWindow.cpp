@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "FieldForm.h"
+#include "InputGuard.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
 
@@ -146,10 +147,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
 
+    // The layout as built is the one View > Reset layout brings back; the user's is restored over it.
+    defaultState_ = saveState();
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
     restoreState(settings.value("window/state").toByteArray());
     refreshFromDocument();
+    inputGuard_ = new InputGuard(this, actions_.values());
 }
 
 MainWindow::~MainWindow()
@@ -307,6 +311,7 @@ void MainWindow::buildDocks()
         scroll->setWidgetResizable(true);
         scroll->setWidget(panel.widget);
         d->setWidget(scroll);
+        d->setMinimumWidth(kMinimumEditorWidth);  // squeezed below this an editor is unusable
         addDockWidget(panel.left ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, d);
         editorDocks_[panel.title] = d;
     }
@@ -314,12 +319,18 @@ void MainWindow::buildDocks()
     // Plots, one dock each, tabbed at the bottom.
     QDockWidget* first = nullptr;
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    auto* reset = view->addAction(tr("&Reset layout"));
+    reset->setObjectName("resetLayout");
+    connect(reset, &QAction::triggered, this, &MainWindow::resetLayout);
+    actions_["resetLayout"] = reset;
+    view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
     view->addSeparator();
     for (widgets::PlotPanel* p : plots_.panels()) {
         auto* d = new QDockWidget(p->title(), this);
         d->setObjectName(p->title() + " dock");
         d->setWidget(p);
+        d->setMinimumHeight(kMinimumPlotHeight);
         addDockWidget(Qt::BottomDockWidgetArea, d);
         if (first) tabifyDockWidget(first, d);
         else first = d;
@@ -327,6 +338,14 @@ void MainWindow::buildDocks()
         plotDocks_[p->title()] = d;
     }
     if (first) first->raise();
+}
+
+void MainWindow::resetLayout()
+{
+    restoreState(defaultState_);
+    shownRobot_.clear();  // the active robot's docks and tabs again, over the default
+    showActiveRobot();
+    summary_->setText(tr("Layout reset"));
 }
 
 void MainWindow::showActiveRobot()

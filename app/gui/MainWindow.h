@@ -34,6 +34,8 @@ class FieldForm;
 
 namespace variplan::gui {
 
+class InputGuard;
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
@@ -80,6 +82,8 @@ private:
     void refreshValidation();
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
     void showActiveRobot();
+    /// View > Reset layout: the docks as built, the active robot's shown.
+    void resetLayout();
     void setPlanStale(bool stale);
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
@@ -116,6 +120,9 @@ private:
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
     bool planStale_ = false;
+    QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
+    InputGuard* inputGuard_ = nullptr;  ///< a child of the window
+    static constexpr int kMinimumEditorWidth = 260, kMinimumPlotHeight = 160;
 };
 
 }  // namespace variplan::gui
