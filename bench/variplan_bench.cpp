@@ -248,14 +248,14 @@ void planning(const std::vector<int>& sizes, bool large)
                 "   gradients; /ipopt = wall time over Ipopt's; gap = objective relative to Ipopt's; viol = max violation;\n"
                 "   iters = outer (AL) or Ipopt iterations; ev/it = merit evaluations per inner iteration)\n");
     planningHeader();
-    for (const char* scenario : {"seed001-line", "seed001-passage"}) {
+    for (const char* scenario : {"pkm-line", "pkm-passage"}) {
         for (int n : sizes) {
-            if (std::string(scenario) == "seed001-passage" && n != 30) continue;  // one passage row
+            if (std::string(scenario) == "pkm-passage" && n != 30) continue;  // one passage row
             PlanarPkmPlanningCase c = seed001Case(scenario);
             c.settings.intervals = n;
             const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
             const PlanResult ref = solveWithIpopt(problem);
-            const char* tag = std::string(scenario) == "seed001-line" ? "" : " (passage)";
+            const char* tag = std::string(scenario) == "pkm-line" ? "" : " (passage)";
             std::printf("%s", tag);
             if (*tag) std::printf("\n");
             planningRow(n, "ipopt", ref, ref);
@@ -274,7 +274,7 @@ void planning(const std::vector<int>& sizes, bool large)
         if (n < 300) continue;
         if (!header) std::printf(" (seed001-line, h_min = 0.5 ms: not the fixed-time regime)\n");
         header = true;
-        PlanarPkmPlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("pkm-line");
         c.settings.intervals = n;
         c.settings.hMin = 0.0005;
         const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
@@ -300,7 +300,7 @@ void armPlanning(const std::vector<int>& sizes)
     std::printf("5. Planning, serial arm in joint space along seed000-circle's IK path (4 passage configurations):\n"
                 "   AL (DDP and L-BFGS inner loops) vs Ipopt on the same TimeEnergyProblem\n");
     planningHeader();
-    const ArmScenario s = loadArmScenario("seed000-circle");
+    const ArmScenario s = loadArmScenario("arm-circle");
     const PathIkResult ik = ikAlong(s);
     for (int n : sizes) {
         ArmPlanningOptions o;
@@ -323,7 +323,7 @@ void pathTiming()
 {
     std::printf("9. Timing the arm along seed000-circle's IK path (1000 points), |tau| <= 100 N m:\n"
                 "   best of 5 wall times (the grid and TOPP-RA included in every solver's); ratio = Ipopt / this\n");
-    const ArmScenario s = loadArmScenario("seed000-circle");
+    const ArmScenario s = loadArmScenario("arm-circle");
     const Path path = s.buildPath();
     const PathIkResult ik = ikAlong(s);
     std::printf("   %-13s %-13s %10s %8s %12s %10s %8s\n", "objective", "solver", "ms", "ratio", "T [s]", "objective", "iter.");
@@ -375,7 +375,7 @@ void hexapodPlanning(const std::vector<int>& sizes)
 {
     using Inner = AugmentedLagrangianOptions::InnerSolver;
     std::printf("6. Planning, seed001-hexapod (6-DOF Gough-Stewart platform, one pose passage): AL (DDP inner loop) vs Ipopt\n");
-    const GoughStewartPlanningCase base = goughStewartCase("seed001-hexapod");
+    const GoughStewartPlanningCase base = goughStewartCase("hexapod-lift-and-turn");
     {
         // What one stage costs: forces, their exact Jacobian (AD) and the weighted Hessian (nested AD).
         const auto robot = base.robot();
@@ -437,11 +437,11 @@ void kernels()
                 "   forces + Jacobian, + weighted Hessian (closed forms)\n");
     std::printf("%-34s %5s %9s %9s %9s %11s %12s %13s\n", "problem", "N", "merit", "eval", "hessian", "expansion", "tau+jac", "tau+jac+hess");
     for (int n : {30, 100}) {
-        PlanarPkmPlanningCase c = seed001Case("seed001-line");
+        PlanarPkmPlanningCase c = seed001Case("pkm-line");
         c.settings.intervals = n;
         kernelRow("seed001-line (PKM, 2 dof)", PlanarPkmTimeEnergyProblem(c.pkm, c.settings));
     }
-    const ArmScenario s = loadArmScenario("seed000-circle");
+    const ArmScenario s = loadArmScenario("arm-circle");
     const PathIkResult ik = ikAlong(s);
     ArmPlanningOptions o;
     o.intervals = 100;
@@ -455,7 +455,7 @@ void studyWarmStart()
 {
     std::printf("7. Study: iota = 1.1^i, i = 0 .. 7, on seed001-line N = 30, AL, one thread: warm-started chains of %d vs cold\n",
                 kWarmStartChain);
-    const Project base = loadProject("seed001-line");  // N = 30
+    const Project base = loadProject("pkm-line");  // N = 30
     std::vector<double> values;
     for (int i = 0; i < 8; ++i) values.push_back(std::pow(1.1, i));
     std::printf("   %-6s %9s %12s %10s %s\n", "start", "seconds", "inner it.", "budget hit", "objective (first, last)");
@@ -509,18 +509,18 @@ void ensembles(int members)
                 members, members - 1);
     std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
                 "budget", "gap % (min..max)", "inner");
-    const ArmScenario circle = loadArmScenario("seed000-circle");
+    const ArmScenario circle = loadArmScenario("arm-circle");
     const PathIkResult ik = ikAlong(circle);
     struct Row {
         const char* name;
         int n;
     };
     const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
-    for (const Row row : {Row{"seed001-line", 30}, Row{"seed001-line", 100}, Row{"seed001-passage", 30}, Row{"seed001-passage", 100},
-                          Row{"seed000-circle", 10}, Row{"seed000-circle", 30}, Row{"seed000-circle", 100}}) {
+    for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
+                          Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}}) {
         auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
             const double scale = 1.0 + 1e-10 * i;
-            if (std::string(row.name) == "seed000-circle") {
+            if (std::string(row.name) == "arm-circle") {
                 ArmPlanningOptions o;
                 o.intervals = row.n;
                 ArmPlanningCase c = armPlanningAlongIkPath(circle.arm, ik, o);

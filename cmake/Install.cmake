@@ -13,9 +13,9 @@ set(VARIPLAN_HOMEPAGE_URL "https://variplan.org" CACHE STRING "Home page named i
 set(VARIPLAN_SCENARIO_DIR ${CMAKE_INSTALL_DATADIR}/variplan/scenarios)
 
 # --- Scenarios: the three arm files as shipped, the planning cases exported by the CLI itself.
-install(FILES ${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-square.json
-              ${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-lozenge.json
-              ${PROJECT_SOURCE_DIR}/resources/scenarios/seed000-circle.json
+install(FILES ${PROJECT_SOURCE_DIR}/resources/scenarios/arm-square.json
+              ${PROJECT_SOURCE_DIR}/resources/scenarios/arm-lozenge.json
+              ${PROJECT_SOURCE_DIR}/resources/scenarios/arm-circle.json
         DESTINATION ${VARIPLAN_SCENARIO_DIR})
 # The files made at build time by running the programs are packaging artefacts: left out of the
 # instrumented builds (sanitizers, fuzzers), whose programs are for the tests.
@@ -24,7 +24,7 @@ if(VARIPLAN_SANITIZE OR VARIPLAN_BUILD_FUZZERS)
   set(VARIPLAN_RUN_PROGRAMS_AT_BUILD OFF)
 endif()
 set(exported_cases)
-foreach(name seed001-line seed001-passage seed001-hexapod five-bar-pick)
+foreach(name pkm-line pkm-passage hexapod-lift-and-turn five-bar-pick)
   set(file ${CMAKE_BINARY_DIR}/scenarios/${name}.json)
   add_custom_command(OUTPUT ${file}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/scenarios

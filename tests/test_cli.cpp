@@ -198,7 +198,7 @@ private slots:
     {
         QTemporaryDir dir;
         QCOMPARE(cli({"solve", "seed000-square", "--threads", "1", "--no-worker-column"}, dir.path()).code, 0);
-        QFile a(dir.filePath("seed000-square-joints.csv"));
+        QFile a(dir.filePath("arm-square-joints.csv"));  // seed000-square is arm-square's former name: the output takes the name
         QVERIFY(a.open(QIODevice::ReadOnly));
         const QByteArray one = a.readAll();
         QCOMPARE(cli({"solve", "seed000-square", "--threads", "8", "--no-worker-column", "--out", "b.csv"}, dir.path()).code, 0);

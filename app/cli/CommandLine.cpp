@@ -57,8 +57,12 @@ int runCommandLine(const QStringList& args)
         // Each robot's, with what runs on it (a robot planned along an IK path: solve too).
         for (const RegisteredRobot& r : registeredRobots()) {
             const auto robot = r.makeDefault();
-            for (const auto& n : r.builtInNames())
-                std::cout << n << "  (" << robot->title() << ": variplan-cli plan" << (robot->ikScenario() ? ", solve" : "") << ")\n";
+            for (const auto& n : r.builtInNames()) {
+                std::string alias;
+                for (const auto& [former, name] : r.builtInAliases())
+                    if (name == n) alias = "; also " + former;
+                std::cout << n << "  (" << robot->title() << ": variplan-cli plan" << (robot->ikScenario() ? ", solve" : "") << alias << ")\n";
+            }
         }
         // An installed VariPlan ships every built-in as an editable file beside the programs' prefix.
         const QDir installed(QCoreApplication::applicationDirPath() + "/../share/variplan/scenarios");

@@ -84,7 +84,7 @@ std::optional<KinematicsRequest> parseKinematicsRequest(const QStringList& argum
     if (pos.size() != 2 || (pos[1] != "ik" && pos[1] != "fk"))
         throw CliError("kinematics: expected ik or fk (variplan-cli kinematics --help)");
     KinematicsRequest request;
-    request.hexapod = loadGoughStewartCase(p.isSet("scenario") ? p.value("scenario").toStdString() : "seed001-hexapod").hexapod;
+    request.hexapod = loadGoughStewartCase(p.isSet("scenario") ? p.value("scenario").toStdString() : "hexapod-lift-and-turn").hexapod;
     request.inverse = pos[1] == "ik";
     if (request.inverse) {
         Vector6d& pose = request.pose;

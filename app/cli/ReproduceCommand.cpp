@@ -85,7 +85,7 @@ void printSweep(const char* title, const char* param, const std::vector<SweepRow
 
 int reproduceSeed001Table2()
 {
-    const PlanarPkmPlanningCase line = seed001Case("seed001-line");
+    const PlanarPkmPlanningCase line = seed001Case("pkm-line");
     const TimeEnergyWeights& w = line.settings.weights;
     std::cout << "Seed 001 - minimum time-energy planning of the 2-DOF PKM, line (-0.7, -1.0) -> (0.7, -1.6) m.\n"
               << format("Weights (ours; the paper's cannot be recovered): U = %g I, Q = %g I, iota = %g, delta = %g.\n",
@@ -154,7 +154,7 @@ int reproduceSeed001Table2()
     std::cout << format("Time-energy vs energy-only (iota = 0, fixed h = %.4f s), N = 30: %.3f s vs %.3f s -> %.0f %% faster (paper: 34 %%).\n",
                         energyOnly.settings.hMin, te30.travelTime, eo.travelTime, 100.0 * (1.0 - te30.travelTime / eo.travelTime));
 
-    const PlanarPkmPlanningCase passage = seed001Case("seed001-passage");
+    const PlanarPkmPlanningCase passage = seed001Case("pkm-passage");
     {
         const PlanarPkmTimeEnergyProblem problem(passage.pkm, passage.settings);
         AugmentedLagrangianOptions o;

@@ -88,7 +88,7 @@ int runBatchJob(const QString& directory)
     auto path = [&](const QString& name) { return out.filePath(name).toStdString(); };
     bool ok = true;
     for (const char* shape : {"square", "lozenge", "circle"}) {
-        const std::string name = std::string("seed000-") + shape;
+        const std::string name = std::string("arm-") + shape;
         for (const IkMethod method : {IkMethod::AdaptiveGain, IkMethod::Newton}) {
             Project p = loadProject(name);
             ArmScenario& scenario = *p.active().ikScenario();  // seed 000's arm: planned along its IK path
@@ -133,15 +133,15 @@ int runBatchJob(const QString& directory)
             ok &= pkmFigures(base + "-initial", "initial trapezoidal solution", run.problem->samples(run.problem->initialPoint()));
         }
     };
-    for (const char* c : {"seed001-line", "seed001-passage"})
+    for (const char* c : {"pkm-line", "pkm-passage"})
         for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::AugmentedLagrangian})
-            plan(loadProject(c), solver, std::string(c) + "-" + toString(solver), std::string(c) == "seed001-line");
-    plan(loadProject("seed000-circle"), PlannerKind::Ipopt, "seed000-circle-arm-ipopt", false);
+            plan(loadProject(c), solver, std::string(c) + "-" + toString(solver), std::string(c) == "pkm-line");
+    plan(loadProject("arm-circle"), PlannerKind::Ipopt, "arm-circle-passages-ipopt", false);
     // The circle's own timing (the end effector on the path): VariPlan's barrier method and Ipopt.
-    Project along = loadProject("seed000-circle");
+    Project along = loadProject("arm-circle");
     along.active().applyFlags({{"timing", "path"}});  // as `variplan-cli plan --timing path`
     for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt})
-        plan(along, solver, "seed000-circle-along-path-" + toString(solver), false);
+        plan(along, solver, "arm-circle-along-path-" + toString(solver), false);
     std::printf("== CSVs, summaries and plot PNGs in %s\n", qPrintable(out.absolutePath()));
     return ok ? 0 : 1;
 }

@@ -344,6 +344,23 @@ QString builtinScenarioFolder()
 }
 }  // namespace
 
+const std::vector<std::pair<std::string, std::string>>& armScenarioAliases()
+{
+    static const std::vector<std::pair<std::string, std::string>> aliases{
+        {"seed000-square", "arm-square"}, {"seed000-lozenge", "arm-lozenge"}, {"seed000-circle", "arm-circle"}};
+    return aliases;
+}
+
+namespace {
+/// The built-in a name or an alias stands for (the name itself otherwise).
+std::string armBuiltInName(const std::string& name)
+{
+    for (const auto& [alias, canonical] : armScenarioAliases())
+        if (name == alias) return canonical;
+    return name;
+}
+}  // namespace
+
 std::vector<std::string> armScenarioNames()
 {
     std::vector<std::string> names;
@@ -354,7 +371,7 @@ std::vector<std::string> armScenarioNames()
 
 bool isArmScenario(const std::string& nameOrFile)
 {
-    if (QFile::exists(builtinScenarioFolder() + "/" + QString::fromStdString(nameOrFile) + ".json")) return true;
+    if (QFile::exists(builtinScenarioFolder() + "/" + QString::fromStdString(armBuiltInName(nameOrFile)) + ".json")) return true;
     if (!QFile::exists(QString::fromStdString(nameOrFile))) return false;
     try {
         return readJsonObjectFile(nameOrFile).value("format").toString() == "variplan-scenario";
@@ -365,7 +382,7 @@ bool isArmScenario(const std::string& nameOrFile)
 
 ArmScenario loadArmScenario(const std::string& nameOrFile)
 {
-    const QString builtin = builtinScenarioFolder() + "/" + QString::fromStdString(nameOrFile) + ".json";
+    const QString builtin = builtinScenarioFolder() + "/" + QString::fromStdString(armBuiltInName(nameOrFile)) + ".json";
     if (QFile::exists(builtin)) return loadArmScenarioFile(builtin.toStdString());
     if (!QFile::exists(QString::fromStdString(nameOrFile))) {
         std::string known;

@@ -91,6 +91,9 @@ void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileNam
 
 /// Names of the scenarios shipped in resources/scenarios (compiled in).
 std::vector<std::string> armScenarioNames();
+/// The names seed 000's paths had before the built-ins were named for what they are (alias, name):
+/// "seed000-circle" loads "arm-circle".
+const std::vector<std::pair<std::string, std::string>>& armScenarioAliases();
 /// True for a built-in arm scenario or a file whose "format" is "variplan-scenario" (an arm
 /// scenario); false otherwise, unreadable files included (their loader reports why).
 bool isArmScenario(const std::string& nameOrFile);

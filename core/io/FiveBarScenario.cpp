@@ -173,7 +173,7 @@ QJsonObject fiveBarCaseToJson(const FiveBarPlanningCase& c)
 
 FiveBarPlanningCase loadFiveBarCase(const std::string& nameOrFile)
 {
-    return loadBuiltInOrFile("five-bar scenario", nameOrFile, fiveBarCaseNames(), [](const std::string& n) { return fiveBarCase(n); },
+    return loadBuiltInOrFile("five-bar scenario", nameOrFile, fiveBarCaseNames(), {}, [](const std::string& n) { return fiveBarCase(n); },
                              [](const QJsonObject& json) { return fiveBarCaseFromJson(json); });
 }
 

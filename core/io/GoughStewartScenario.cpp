@@ -185,7 +185,7 @@ GoughStewartPlanningCase readCase(const QJsonObject& json, bool validateValues, 
     if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version != 1) root.fail("version", "this build reads version 1");
-    GoughStewartPlanningCase c = goughStewartCase("seed001-hexapod");
+    GoughStewartPlanningCase c = goughStewartCase("hexapod-lift-and-turn");
     c.name = root.string("name", "untitled");
     c.hexapod = readHexapod(root.objectOrEmpty("robot"));
     readSettings(root.objectOrEmpty("planning"), c);
@@ -245,7 +245,7 @@ QJsonObject goughStewartCaseToJson(const GoughStewartPlanningCase& c)
 
 GoughStewartPlanningCase loadGoughStewartCase(const std::string& nameOrFile)
 {
-    return loadBuiltInOrFile("hexapod scenario", nameOrFile, goughStewartCaseNames(), [](const std::string& n) { return goughStewartCase(n); },
+    return loadBuiltInOrFile("hexapod scenario", nameOrFile, goughStewartCaseNames(), goughStewartCaseAliases(), [](const std::string& n) { return goughStewartCase(n); },
                              [](const QJsonObject& json) { return goughStewartCaseFromJson(json); });
 }
 

@@ -186,7 +186,7 @@ QJsonObject planarPkmCaseToJson(const PlanarPkmPlanningCase& c)
 
 PlanarPkmPlanningCase loadPlanarPkmCase(const std::string& nameOrFile)
 {
-    return loadBuiltInOrFile("planning scenario", nameOrFile, seed001CaseNames(), [](const std::string& n) { return seed001Case(n); },
+    return loadBuiltInOrFile("planning scenario", nameOrFile, seed001CaseNames(), seed001CaseAliases(), [](const std::string& n) { return seed001Case(n); },
                              [](const QJsonObject& json) { return planarPkmCaseFromJson(json); });
 }
 

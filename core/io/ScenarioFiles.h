@@ -9,16 +9,22 @@
 #include <QFile>
 #include <QJsonObject>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace variplan {
 
-/// `builtIn(name)` for one of `names`, else `fromJson` of the file; `what` names the format in messages
-/// ("planning scenario").
+/// (alias, name): a built-in's former name.
+using BuiltInAliases = std::vector<std::pair<std::string, std::string>>;
+
+/// `builtIn(name)` for one of `names` or their `aliases`, else `fromJson` of the file; `what` names
+/// the format in messages ("planning scenario").
 template <class BuiltIn, class FromJson>
 auto loadBuiltInOrFile(const std::string& what, const std::string& nameOrFile, const std::vector<std::string>& names,
-                       BuiltIn&& builtIn, FromJson&& fromJson) -> decltype(builtIn(nameOrFile))
+                       const BuiltInAliases& aliases, BuiltIn&& builtIn, FromJson&& fromJson) -> decltype(builtIn(nameOrFile))
 {
+    for (const auto& [alias, name] : aliases)
+        if (alias == nameOrFile) return builtIn(name);
     std::string list;
     for (const auto& n : names) {
         if (n == nameOrFile) return builtIn(n);

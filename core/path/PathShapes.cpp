@@ -60,21 +60,21 @@ Path polylinePath(const std::vector<Point2>& vertices, std::size_t count, bool c
 Path seedSquare(std::size_t count)
 {
     Path p = squarePath({0.375, 0.5}, 0.25, count);
-    p.name = "seed000-square";
+    p.name = "arm-square";
     return p;
 }
 
 Path seedLozenge(std::size_t count)
 {
     Path p = lozengePath({0.25, 0.5}, 0.25 * std::numbers::sqrt2, count);
-    p.name = "seed000-lozenge";
+    p.name = "arm-lozenge";
     return p;
 }
 
 Path seedCircle(std::size_t count)
 {
     Path p = circlePath({0.3, 0.5}, 0.2, count);
-    p.name = "seed000-circle";
+    p.name = "arm-circle";
     return p;
 }
 

@@ -6,12 +6,21 @@
 
 namespace variplan {
 
-std::vector<std::string> goughStewartCaseNames() { return {"seed001-hexapod"}; }
+std::vector<std::string> goughStewartCaseNames() { return {"hexapod-lift-and-turn"}; }
 
-GoughStewartPlanningCase goughStewartCase(const std::string& name)
+const std::vector<std::pair<std::string, std::string>>& goughStewartCaseAliases()
 {
-    if (name != "seed001-hexapod")
-        throw std::invalid_argument("unknown hexapod planning scenario '" + name + "' (built-ins: seed001-hexapod)");
+    static const std::vector<std::pair<std::string, std::string>> aliases{{"seed001-hexapod", "hexapod-lift-and-turn"}};
+    return aliases;
+}
+
+GoughStewartPlanningCase goughStewartCase(const std::string& nameOrAlias)
+{
+    std::string name = nameOrAlias;
+    for (const auto& [alias, canonical] : goughStewartCaseAliases())
+        if (name == alias) name = canonical;
+    if (name != "hexapod-lift-and-turn")
+        throw std::invalid_argument("unknown hexapod planning scenario '" + nameOrAlias + "' (built-ins: hexapod-lift-and-turn)");
     GoughStewartPlanningCase c;
     c.name = name;
     c.hexapod = GoughStewart::seed001();

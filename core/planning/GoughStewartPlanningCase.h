@@ -1,6 +1,6 @@
 #pragma once
 // Seed 001's Gough-Stewart platform as a ready-made planning set-up (robot + settings), the 6-DOF
-// counterpart of Seed001Scenarios.h. The paper plans no hexapod motion; "seed001-hexapod" is ours: a
+// counterpart of Seed001Scenarios.h. The paper plans no hexapod motion; "hexapod-lift-and-turn" is ours: a
 // point-to-point motion from rest to rest that translates 0.32 m, rises 0.2 m and turns the platform
 // by 0.1 rad roll, -0.1 rad pitch and 0.45 rad yaw, through one passage pose (1 mm / 2 mrad).
 // Weights U = 1e-6 I (1/(N^2 s): leg forces are ~10x the planar PKM's), Q = I, iota = 1, delta = 0.
@@ -31,8 +31,10 @@ struct GoughStewartPlanningCase {
     void collectIssues(ValidationReport& report) const;
 };
 
-/// "seed001-hexapod". Throws std::invalid_argument for another name.
-GoughStewartPlanningCase goughStewartCase(const std::string& name);
+/// "hexapod-lift-and-turn" (alias "seed001-hexapod", its former name). Throws std::invalid_argument for another name.
+GoughStewartPlanningCase goughStewartCase(const std::string& nameOrAlias);
 std::vector<std::string> goughStewartCaseNames();
+/// (alias, name) pairs.
+const std::vector<std::pair<std::string, std::string>>& goughStewartCaseAliases();
 
 }  // namespace variplan

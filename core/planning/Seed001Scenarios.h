@@ -16,9 +16,12 @@ struct PlanarPkmPlanningCase {
     TimeEnergySettings settings;
 };
 
-/// "seed001-line": (-0.7, -1.0) -> (0.7, -1.6) m at rest; "seed001-passage": the same through
-/// (0.0, -1.4), (0.4, -1.1), (0.5, -1.0) m with a 1 mm tolerance. Throws std::invalid_argument.
-PlanarPkmPlanningCase seed001Case(const std::string& name);
+/// "pkm-line": (-0.7, -1.0) -> (0.7, -1.6) m at rest; "pkm-passage": the same through
+/// (0.0, -1.4), (0.4, -1.1), (0.5, -1.0) m with a 1 mm tolerance -- the paper's two cases. Their
+/// former names, "seed001-line" and "seed001-passage", are aliases. Throws std::invalid_argument.
+PlanarPkmPlanningCase seed001Case(const std::string& nameOrAlias);
 std::vector<std::string> seed001CaseNames();
+/// (alias, name) pairs.
+const std::vector<std::pair<std::string, std::string>>& seed001CaseAliases();
 
 }  // namespace variplan

@@ -9,7 +9,7 @@
 
 namespace variplan {
 
-GoughStewartCase::GoughStewartCase() : GoughStewartPlanningCase(goughStewartCase("seed001-hexapod")) {}
+GoughStewartCase::GoughStewartCase() : GoughStewartPlanningCase(goughStewartCase("hexapod-lift-and-turn")) {}
 
 void GoughStewartCase::readSections(const JsonReader& root, const QJsonObject& json)
 {

@@ -10,7 +10,7 @@
 
 namespace variplan {
 
-PlanarPkmCase::PlanarPkmCase() : PlanarPkmPlanningCase(seed001Case("seed001-line")) {}
+PlanarPkmCase::PlanarPkmCase() : PlanarPkmPlanningCase(seed001Case("pkm-line")) {}
 
 void PlanarPkmCase::readSections(const JsonReader& root, const QJsonObject& json)
 {

@@ -40,7 +40,7 @@ public:
     virtual std::string kind() const = 0;
     /// "the serial arm": how messages and the window name the robot.
     virtual std::string title() const = 0;
-    /// The name of its case ("seed000-circle", "seed001-line").
+    /// The name of its case ("arm-circle", "pkm-line").
     virtual std::string caseName() const = 0;
     /// Its case's description (free text), the project's when it is opened alone.
     virtual std::string caseDescription() const { return {}; }

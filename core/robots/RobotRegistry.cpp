@@ -19,16 +19,16 @@ const std::vector<RegisteredRobot>& registeredRobots()
 {
     static const std::vector<RegisteredRobot> robots{
         {SerialArmCase::kKind, "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
-         armScenarioNames, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadArmScenario(n)); },
+         armScenarioNames, [] { return armScenarioAliases(); }, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadArmScenario(n)); },
          [](const RobotCase& c, const std::string& f) { saveArmScenarioFile(static_cast<const SerialArmCase&>(c).scenario, f); }},
         {PlanarPkmCase::kKind, "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
-         seed001CaseNames, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanarPkmCase(n)); },
+         seed001CaseNames, [] { return seed001CaseAliases(); }, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanarPkmCase(n)); },
          [](const RobotCase& c, const std::string& f) { savePlanarPkmCaseFile(static_cast<const PlanarPkmCase&>(c), f); }},
         {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
-         goughStewartCaseNames, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadGoughStewartCase(n)); },
+         goughStewartCaseNames, [] { return goughStewartCaseAliases(); }, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadGoughStewartCase(n)); },
          [](const RobotCase& c, const std::string& f) { saveGoughStewartCaseFile(static_cast<const GoughStewartCase&>(c), f); }},
         {FiveBarCase::kKind, "variplan-five-bar", [] { return std::make_unique<FiveBarCase>(); },
-         fiveBarCaseNames, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); },
+         fiveBarCaseNames, [] { return std::vector<std::pair<std::string, std::string>>{}; }, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); },
          [](const RobotCase& c, const std::string& f) { saveFiveBarCaseFile(static_cast<const FiveBarCase&>(c), f); }},
     };
     return robots;
@@ -43,9 +43,12 @@ const RegisteredRobot* findRobot(const std::string& kind)
 
 const RegisteredRobot* robotWithBuiltIn(const std::string& name)
 {
-    for (const RegisteredRobot& r : registeredRobots())
+    for (const RegisteredRobot& r : registeredRobots()) {
         for (const std::string& n : r.builtInNames())
             if (n == name) return &r;
+        for (const auto& alias : r.builtInAliases())
+            if (alias.first == name) return &r;
+    }
     return nullptr;
 }
 
@@ -58,12 +61,10 @@ std::string robotKindList()
 
 std::unique_ptr<RobotCase> loadRobotCase(const std::string& nameOrFile)
 {
+    if (const RegisteredRobot* r = robotWithBuiltIn(nameOrFile)) return r->load(nameOrFile);
     std::string builtIns;
     for (const RegisteredRobot& r : registeredRobots())
-        for (const std::string& n : r.builtInNames()) {
-            if (n == nameOrFile) return r.load(n);
-            builtIns += (builtIns.empty() ? "" : ", ") + n;
-        }
+        for (const std::string& n : r.builtInNames()) builtIns += (builtIns.empty() ? "" : ", ") + n;
     if (!QFile::exists(QString::fromStdString(nameOrFile)))
         throw ScenarioError("scenario '" + nameOrFile + "': no such file and no built-in of that name (built-ins: " + builtIns + ")");
     QJsonObject json;

@@ -16,7 +16,9 @@ struct RegisteredRobot {
     std::string kind;        ///< RobotCase::kind(): the document's robot_kind
     std::string fileFormat;  ///< its single-robot file format ("variplan-scenario"), which opens as a project of it
     std::function<std::unique_ptr<RobotCase>()> makeDefault;     ///< its default case (a built-in)
-    std::function<std::vector<std::string>()> builtInNames;      ///< "seed000-circle", ...
+    std::function<std::vector<std::string>()> builtInNames;      ///< "arm-circle", ...
+    /// (alias, name): the built-ins' former names ("seed000-circle" for "arm-circle"), still loaded.
+    std::function<std::vector<std::pair<std::string, std::string>>()> builtInAliases;
     /// One of its built-ins or a file of its format; throws ScenarioError naming the file and field.
     std::function<std::unique_ptr<RobotCase>(const std::string& nameOrFile)> load;
     /// Writes a case of it as a file of its format (export-scenario); throws ScenarioError.
@@ -34,7 +36,7 @@ std::string robotKindList();
 /// format of no robot, or the robot's own field errors.
 std::unique_ptr<RobotCase> loadRobotCase(const std::string& nameOrFile);
 
-/// The robot one of whose built-ins is `name`; null when none.
+/// The robot one of whose built-ins is `name` or has it as an alias; null when none.
 const RegisteredRobot* robotWithBuiltIn(const std::string& name);
 
 }  // namespace variplan

@@ -12,7 +12,7 @@
 
 namespace variplan {
 
-SerialArmCase::SerialArmCase() : scenario(loadArmScenario("seed000-circle")) {}
+SerialArmCase::SerialArmCase() : scenario(loadArmScenario("arm-circle")) {}
 
 // ---------------------------------------------------------------------------------------------
 // The document: "arm" is a variplan-scenario object, "arm_planning" the planning settings.

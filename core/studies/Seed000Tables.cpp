@@ -29,7 +29,7 @@ const std::array<PaperScalingRow, 3> kPaperTable3 = {{
 
 std::vector<ArmScenario> seed000Scenarios()
 {
-    return {loadArmScenario("seed000-square"), loadArmScenario("seed000-lozenge"), loadArmScenario("seed000-circle")};
+    return {loadArmScenario("arm-square"), loadArmScenario("arm-lozenge"), loadArmScenario("arm-circle")};
 }
 
 namespace {

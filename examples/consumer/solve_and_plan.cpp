@@ -10,11 +10,11 @@ int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);  // the IK's thread pool and the built-in scenarios are Qt's
     using namespace variplan;
-    const Project arm = loadProject("seed000-circle");
+    const Project arm = loadProject("arm-circle");
     const IkRun ik = runIk(arm);
     std::cout << ikStatusLine(ik) << "\n";
 
-    Project pkm = loadProject("seed001-line");
+    Project pkm = loadProject("pkm-line");
     pkm.active().setIntervals(10);
     bool ok = ik.result.solvedCount() == ik.result.size();
     for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt}) {

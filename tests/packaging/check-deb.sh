@@ -17,7 +17,7 @@ for f in ./usr/bin/variplan ./usr/bin/variplan-cli \
          ./usr/share/applications/org.variplan.VariPlan.desktop ./usr/share/metainfo/org.variplan.VariPlan.metainfo.xml \
          ./usr/share/icons/hicolor/scalable/apps/org.variplan.VariPlan.svg ./usr/share/mime/packages/org.variplan.VariPlan.xml \
          ./usr/share/man/man1/variplan.1.gz ./usr/share/man/man1/variplan-cli.1.gz \
-         ./usr/share/variplan/scenarios/seed000-circle.json ./usr/share/variplan/scenarios/seed001-hexapod.json \
+         ./usr/share/variplan/scenarios/arm-circle.json ./usr/share/variplan/scenarios/hexapod-lift-and-turn.json \
          ./usr/share/doc/variplan/copyright ./usr/share/doc/variplan/changelog.gz \
          ./usr/include/variplan/run/ProjectRuns.h ./usr/lib/libvariplan_planning.a \
          ./usr/lib/cmake/VariPlan/VariPlanConfig.cmake ./usr/lib/pkgconfig/variplan.pc; do

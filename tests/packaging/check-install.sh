@@ -16,11 +16,11 @@ cd "$work"   # anywhere but the build folder
 echo "== the CLI from the install tree"
 "$prefix/bin/variplan-cli" solve seed000-circle --out "$work/circle.csv" >"$work/solve.txt"
 grep -q "every point converged" "$work/solve.txt" || fail "installed variplan-cli solve: $(cat "$work/solve.txt")"
-"$prefix/bin/variplan-cli" plan "$prefix/share/variplan/scenarios/seed001-line.json" --intervals 10 --out "$work/line.csv" >"$work/plan.txt"
-grep -q "optimal" "$work/plan.txt" || fail "installed variplan-cli plan of the installed seed001-line.json: $(cat "$work/plan.txt")"
+"$prefix/bin/variplan-cli" plan "$prefix/share/variplan/scenarios/pkm-line.json" --intervals 10 --out "$work/line.csv" >"$work/plan.txt"
+grep -q "optimal" "$work/plan.txt" || fail "installed variplan-cli plan of the installed pkm-line.json: $(cat "$work/plan.txt")"
 "$prefix/bin/variplan-cli" scenarios | grep -qx "editable copies: $prefix/share/variplan/scenarios" \
   || fail "variplan-cli scenarios does not name the installed scenario folder"
-for f in seed000-square seed000-lozenge seed000-circle seed001-line seed001-passage seed001-hexapod five-bar-pick; do
+for f in arm-square arm-lozenge arm-circle pkm-line pkm-passage hexapod-lift-and-turn five-bar-pick; do
   [ -s "$prefix/share/variplan/scenarios/$f.json" ] || fail "scenario $f.json not installed"
 done
 [ -s "$prefix/share/man/man1/variplan-cli.1.gz" ] || fail "no man page for variplan-cli"
