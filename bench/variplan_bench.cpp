@@ -124,7 +124,7 @@ void solverCostPerPoint(const std::vector<ArmScenario>& scenarios)
     for (const ArmScenario& s : scenarios) {
         const Path path = s.buildPath();
         double ws = 0, wn = 0;
-        const double seed = nsPerPoint(s.arm, path, AdaptiveGainDescent(s.seed), WarmStart::PreviousPoint, &ws);
+        const double seed = nsPerPoint(s.arm, path, AdaptiveGainDescent(s.adaptiveGain), WarmStart::PreviousPoint, &ws);
         const double newton = nsPerPoint(s.arm, path, NewtonSolver(s.newton), WarmStart::PreviousPoint, &wn);
 #ifdef VARIPLAN_HAVE_KDL
         double wk = 0;

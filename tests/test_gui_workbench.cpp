@@ -423,19 +423,19 @@ private slots:
         // same in SI, and its paper units follow the objective.
         kind->setCurrentIndex(0);
         emit kind->activated(0);
-        const double k0 = w.document().project().robotCase<SerialArmCase>().scenario.seed.initialGain;
-        QLineEdit* gain = w.form("ik")->editor("arm.solver.seed.initial_gain");
+        const double k0 = w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.initialGain;
+        QLineEdit* gain = w.form("ik")->editor("arm.solver.adaptive_gain.initial_gain");
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
         auto* objective = w.findChild<QComboBox*>("seedObjective");
         objective->setCurrentIndex(1);
         emit objective->activated(1);
-        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::SquaredError);
-        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.seed.initialGain, k0);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.objective == DescentObjective::SquaredError);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.initialGain, k0);
         QCOMPARE(gain->text().toDouble(), k0 * 1e-6);
         auto* overshoot = w.findChild<QComboBox*>("seedOvershoot");
         overshoot->setCurrentIndex(1);
         emit overshoot->activated(1);
-        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.overshootPolicy == OvershootPolicy::Reject);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.overshootPolicy == OvershootPolicy::Reject);
         auto* inner = w.findChild<QComboBox*>("alInner");
         auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
         QCOMPARE(inner->currentIndex(), 0);  // the stagewise Newton (DDP) inner loop by default
@@ -455,7 +455,7 @@ private slots:
         w.action("undo")->trigger();
         w.action("undo")->trigger();  // the overshoot and the objective; the arm stays the robot
         QVERIFY(w.document().project().isActive<SerialArmCase>());
-        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.seed.objective == DescentObjective::Distance);
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.objective == DescentObjective::Distance);
         QCOMPARE(objective->currentIndex(), 0);
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
     }
@@ -507,8 +507,8 @@ private slots:
             // The seed solver with a tiny K0 needs ~10^5 iterations a point: the run takes seconds,
             // one point a few milliseconds.
             p.robotCase<SerialArmCase>().scenario.method = IkMethod::AdaptiveGain;
-            p.robotCase<SerialArmCase>().scenario.seed.initialGain = 1e-9;
-            p.robotCase<SerialArmCase>().scenario.seed.maxIterations = 100000;
+            p.robotCase<SerialArmCase>().scenario.adaptiveGain.initialGain = 1e-9;
+            p.robotCase<SerialArmCase>().scenario.adaptiveGain.maxIterations = 100000;
             p.robotCase<SerialArmCase>().scenario.pathSpec.count = 2000;
         });
         QVERIFY(waitForRuns(w));

@@ -46,7 +46,7 @@ private slots:
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
             // Closest configuration: stretched towards it. The seed crawls near that singular
             // boundary and stops after IkSolver::kUnreachableIterations, ~3 mm short of it.
-            const bool seed = solver->name() == "seed";
+            const bool seed = solver->name() == "adaptive-gain";
             QVERIFY(r.iterations <= IkSolver::kUnreachableIterations);
             QVERIFY2(std::abs(r.error - 0.5) < (seed ? 5e-3 : 1e-4), qPrintable(QString::number(r.error)));
             QCOMPARE(r.error, (Point2(2.0, 0.0) - forwardKinematics(arm, r.q)).norm());  // to the target, not the boundary
@@ -100,7 +100,7 @@ private slots:
             const IkResult r = solver->solve(two, {0.0, 0.0}, {two.initialConfiguration, 0.0}, ws);
             QCOMPARE(statusName(r.status), statusName(IkStatus::Unreachable));
             // Folded: |0.5 - 0.3| (the seed within the 2000 iterations an unreachable point gets).
-            QVERIFY2(std::abs(r.error - 0.2) < (solver->name() == "seed" ? 2e-3 : 1e-4), qPrintable(QString::number(r.error)));
+            QVERIFY2(std::abs(r.error - 0.2) < (solver->name() == "adaptive-gain" ? 2e-3 : 1e-4), qPrintable(QString::number(r.error)));
             delete solver;
         }
     }
@@ -208,7 +208,7 @@ private slots:
             AdaptiveGainDescent s(bad);
             QFAIL("accepted a negative weight");
         } catch (const std::invalid_argument& e) {
-            QVERIFY(QString(e.what()).contains("solver.seed.criterion_weight"));
+            QVERIFY(QString(e.what()).contains("solver.adaptive_gain.criterion_weight"));
         }
     }
 

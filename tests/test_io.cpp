@@ -99,7 +99,7 @@ private slots:
             ArmScenario s = loadArmScenario(name);
             s.method = IkMethod::Newton;
             s.newton.criterion = SecondaryCriterion::Manipulability;
-            s.seed.overshootPolicy = OvershootPolicy::Reject;
+            s.adaptiveGain.overshootPolicy = OvershootPolicy::Reject;
             s.trajectory.threads = 3;
             const std::string file = dir.filePath(QString::fromStdString(name) + ".json").toStdString();
             saveArmScenarioFile(s, file);
@@ -146,9 +146,9 @@ private slots:
         QTest::newRow("path points") << "path/points" << QJsonValue(2.5) << "path.points";
         QTest::newRow("missing centre") << "path/centre" << QJsonValue(QJsonValue::Undefined) << "path.centre";
         QTest::newRow("method") << "solver/method" << QJsonValue("magic") << "solver.method";
-        QTest::newRow("decrement") << "solver/seed/decrement_factor" << QJsonValue(1.0) << "solver.seed";
-        QTest::newRow("gain") << "solver/seed/initial_gain" << QJsonValue(-3) << "solver.seed.initial_gain";
-        QTest::newRow("overshoot") << "solver/seed/overshoot" << QJsonValue("maybe") << "solver.seed.overshoot";
+        QTest::newRow("decrement") << "solver/adaptive_gain/decrement_factor" << QJsonValue(1.0) << "solver.adaptive_gain";
+        QTest::newRow("gain") << "solver/adaptive_gain/initial_gain" << QJsonValue(-3) << "solver.adaptive_gain.initial_gain";
+        QTest::newRow("overshoot") << "solver/adaptive_gain/overshoot" << QJsonValue("maybe") << "solver.adaptive_gain.overshoot";
         QTest::newRow("criterion") << "solver/newton/criterion" << QJsonValue("beauty") << "solver.newton.criterion";
         QTest::newRow("threads") << "trajectory/threads" << QJsonValue(-2) << "trajectory.threads";
         QTest::newRow("warm start") << "trajectory/warm_start" << QJsonValue("sideways") << "trajectory.warm_start";
@@ -171,11 +171,11 @@ private slots:
         j = setPath(j, {"robot", "links", "1", "length"}, QJsonValue("half a metre"));
         j = setPath(j, {"robot", "links", "2", "mass"}, QJsonValue(true));
         j = setPath(j, {"trajectory", "threads"}, QJsonValue("many"));
-        j = setPath(j, {"solver", "seed", "decrement_factor"}, QJsonValue(QJsonArray{3.5}));
+        j = setPath(j, {"solver", "adaptive_gain", "decrement_factor"}, QJsonValue(QJsonArray{3.5}));
         j = setPath(j, {"robot", "colour"}, QJsonValue("red"));
         const QString message = errorFor(j);
         for (const char* expected : {"robot.links[1].length: expected a number", "robot.links[2].mass: expected a number",
-                                     "trajectory.threads: expected a number", "solver.seed.decrement_factor: expected a number",
+                                     "trajectory.threads: expected a number", "solver.adaptive_gain.decrement_factor: expected a number",
                                      "robot.colour: unknown field"})
             QVERIFY2(message.contains(expected), qPrintable(message));
         // A value check that would only repeat a type error's default waits for the fix.

@@ -299,7 +299,7 @@ private slots:
         Project p = Project::defaults();
         p.robotCase<SerialArmCase>().scenario.arm.links[1].length = -0.2;
         p.robotCase<SerialArmCase>().scenario.arm.links[2].mass = 0.0;
-        p.robotCase<SerialArmCase>().scenario.seed.decrementFactor = 0.5;
+        p.robotCase<SerialArmCase>().scenario.adaptiveGain.decrementFactor = 0.5;
         p.robotCase<SerialArmCase>().planning.torqueLimit = -1;
         p.planner.al.initialPenalty = 0;
         p.planner.ipopt.tolerance = -1;
@@ -307,7 +307,7 @@ private slots:
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
-        for (const char* k : {"arm.robot.links[1].length", "arm.robot.links[2].mass", "arm.solver.seed.decrement_factor",
+        for (const char* k : {"arm.robot.links[1].length", "arm.robot.links[2].mass", "arm.solver.adaptive_gain.decrement_factor",
                               "arm_planning.torque_limit", "planner.al.initial_penalty", "planner.ipopt.tolerance", "arm.path.points"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY(r.find("arm.robot.links") != nullptr);

@@ -55,7 +55,7 @@ Project armProject(std::size_t points, double k0mm = 1e-5)
 {
     ArmScenario s = loadArmScenario("seed000-circle");
     s.pathSpec.count = points;
-    s.seed.initialGain = gainFromMillimetreUnits(k0mm, s.seed.objective);
+    s.adaptiveGain.initialGain = gainFromMillimetreUnits(k0mm, s.adaptiveGain.objective);
     s.trajectory.threads = 2;
     return Project::of(SerialArmCase(s));
 }

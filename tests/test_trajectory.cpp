@@ -146,8 +146,8 @@ private slots:
         // not wait for the point, and the point is marked not solved, not stored half-done.
         QFETCH(int, scheme);
         ArmScenario s = loadArmScenario("seed000-circle");
-        s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
-        s.seed.maxIterations = 100000000;
+        s.adaptiveGain.initialGain = gainFromMillimetreUnits(1e-12, s.adaptiveGain.objective);
+        s.adaptiveGain.maxIterations = 100000000;
         PathIkOptions t = s.resolvedTrajectory();
         t.threads = 2;
         t.scheme = static_cast<WorkSharing>(scheme);
@@ -168,7 +168,7 @@ private slots:
     void cancellationLeavesConsistentPartialResult()
     {
         ArmScenario s = loadArmScenario("seed000-circle");
-        s.seed.initialGain = gainFromMillimetreUnits(1e-7, s.seed.objective);  // slow on purpose
+        s.adaptiveGain.initialGain = gainFromMillimetreUnits(1e-7, s.adaptiveGain.objective);  // slow on purpose
         PathIkOptions t = s.resolvedTrajectory();
         t.threads = 2;
         CancelToken cancel;
@@ -197,7 +197,7 @@ private slots:
         }
         // The same solver object runs again normally after a cancelled run.
         cancel.reset();
-        s.seed.initialGain = gainFromMillimetreUnits(1e-5, s.seed.objective);
+        s.adaptiveGain.initialGain = gainFromMillimetreUnits(1e-5, s.adaptiveGain.objective);
         QCOMPARE(solver.solve(s.arm, path, *s.makeSolver(), t, {}, &cancel).solvedCount(), std::size_t(1000));
     }
 
@@ -206,8 +206,8 @@ private slots:
         // Points that each run to the per-point cap (a tiny K0) would multiply into hours on a long
         // path; the solve stops once the points used iterationBudgetPerPoint x points iterations.
         ArmScenario s = loadArmScenario("seed000-circle");
-        s.seed.initialGain = gainFromMillimetreUnits(1e-12, s.seed.objective);
-        s.seed.maxIterations = 20000;
+        s.adaptiveGain.initialGain = gainFromMillimetreUnits(1e-12, s.adaptiveGain.objective);
+        s.adaptiveGain.maxIterations = 20000;
         s.pathSpec.count = 200;
         const Path path = s.buildPath();
         for (WorkSharing scheme : {WorkSharing::Chunked, WorkSharing::PointByPoint}) {
@@ -224,12 +224,12 @@ private slots:
             QCOMPARE(r.iterationBudget, 400000LL);
             QVERIFY2(r.solvedCount() >= 20 && r.solvedCount() < 40, qPrintable(QString::number(r.solvedCount())));
             // At most the points in flight when it ran out go past the budget, each under its own cap.
-            QVERIFY(r.totalIterations() <= r.iterationBudget + 2LL * s.seed.maxIterations);
+            QVERIFY(r.totalIterations() <= r.iterationBudget + 2LL * s.adaptiveGain.maxIterations);
             for (std::size_t i = 0; i < r.size(); ++i)
                 if (r.points[i].status == IkStatus::NotSolved) QVERIFY(r.joints.col(static_cast<Eigen::Index>(i)).array().isNaN().all());
         }
         // The defaults leave a normal solve alone, and the same solver runs a fresh budget each time.
-        s.seed.initialGain = gainFromMillimetreUnits(1e-5, s.seed.objective);
+        s.adaptiveGain.initialGain = gainFromMillimetreUnits(1e-5, s.adaptiveGain.objective);
         PathIkSolver solver;
         const PathIkResult ok = solver.solve(s.arm, path, *s.makeSolver(), s.resolvedTrajectory());
         QVERIFY(!ok.budgetExhausted);

@@ -18,7 +18,7 @@ namespace {
 
 void printSettings(const ArmScenario& s, int threads)
 {
-    const AdaptiveGainOptions& o = s.seed;
+    const AdaptiveGainOptions& o = s.adaptiveGain;
     std::cout << "Settings (the paper leaves these open; ours are the defaults of the seed000-* scenarios):\n"
               << format("  objective %s, K0 = %g (mm units) = %g (SI), decrement factor %g, max error %g m,\n",
                         o.objective == DescentObjective::Distance ? "distance |x_ref - x| (List 1)" : "squared error (eq. 5)",

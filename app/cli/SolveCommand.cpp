@@ -42,7 +42,7 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
     p.addPositionalArgument("solve", "The command.");
     p.addPositionalArgument("SCENARIO", "ArmScenario file or built-in name.");
     p.addOptions({
-        {"method", "IK solver: seed (the paper's steepest descent) or newton.", "seed|newton"},
+        {"method", "IK solver: adaptive-gain (the paper's steepest descent with an adaptive gain K; seed: its former name)\nor newton (damped Gauss-Newton).", "adaptive-gain|newton"},
         {"threads", "Worker threads (0 = one per core).", "N"},
         {"out", "Joints CSV to write (default: SCENARIO-joints.csv in the current folder; - for stdout).", "FILE"},
         {"scheme", "Work sharing: chunked (deterministic) or seed-dynamic (the paper's own).", "chunked|seed-dynamic"},
@@ -90,18 +90,18 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
         if (!s.warmStartAuto) s.trajectory.warmStart = flag("warm-start", [&] { return warmStartFromString(w); });
     }
     if (p.isSet("chunk-size")) s.trajectory.chunkSize = integerOption(p, "chunk-size", 1, 100000000, 50);
-    if (p.isSet("k0-mm")) s.seed.initialGain = gainFromMillimetreUnits(numberOption(p, "k0-mm"), s.seed.objective);
-    if (p.isSet("decrement")) s.seed.decrementFactor = numberOption(p, "decrement");
-    if (p.isSet("max-error")) s.seed.maxError = numberOption(p, "max-error");
+    if (p.isSet("k0-mm")) s.adaptiveGain.initialGain = gainFromMillimetreUnits(numberOption(p, "k0-mm"), s.adaptiveGain.objective);
+    if (p.isSet("decrement")) s.adaptiveGain.decrementFactor = numberOption(p, "decrement");
+    if (p.isSet("max-error")) s.adaptiveGain.maxError = numberOption(p, "max-error");
     if (p.isSet("tolerance")) s.newton.tolerance = numberOption(p, "tolerance");
     // The criterion and its weight go to the method that will run.
     const bool seedMethod = s.method == IkMethod::AdaptiveGain;
     if (p.isSet("criterion")) {
         const SecondaryCriterion c = flag("criterion", [&] { return secondaryCriterionFromString(p.value("criterion").toStdString()); });
-        (seedMethod ? s.seed.criterion : s.newton.criterion) = c;
+        (seedMethod ? s.adaptiveGain.criterion : s.newton.criterion) = c;
     }
-    if (p.isSet("lambda")) (seedMethod ? s.seed.criterionWeight : s.newton.criterionWeight) = numberOption(p, "lambda");
-    flag(seedMethod ? "k0-mm/decrement/max-error/lambda" : "k0-mm/decrement/max-error", [&] { s.seed.validate(); return 0; });
+    if (p.isSet("lambda")) (seedMethod ? s.adaptiveGain.criterionWeight : s.newton.criterionWeight) = numberOption(p, "lambda");
+    flag(seedMethod ? "k0-mm/decrement/max-error/lambda" : "k0-mm/decrement/max-error", [&] { s.adaptiveGain.validate(); return 0; });
     flag("tolerance/criterion/lambda", [&] { s.newton.validate(); return 0; });
     request.out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
     request.workerColumn = !p.isSet("no-worker-column");

@@ -14,16 +14,16 @@ double millimetreGainFactor(DescentObjective objective)
 void AdaptiveGainOptions::validate() const
 {
     if (!(initialGain > 0.0) || !std::isfinite(initialGain))
-        throw std::invalid_argument("solver.seed.initial_gain must be a positive number");
+        throw std::invalid_argument("solver.adaptive_gain.initial_gain must be a positive number");
     if (!(decrementFactor > 1.0) || !std::isfinite(decrementFactor))
-        throw std::invalid_argument("solver.seed.decrement_factor must be > 1");
+        throw std::invalid_argument("solver.adaptive_gain.decrement_factor must be > 1");
     if (!(maxError > 0.0) || !std::isfinite(maxError))
-        throw std::invalid_argument("solver.seed.max_error must be a positive number of metres");
-    if (maxIterations < 1) throw std::invalid_argument("solver.seed.max_iterations must be >= 1");
+        throw std::invalid_argument("solver.adaptive_gain.max_error must be a positive number of metres");
+    if (maxIterations < 1) throw std::invalid_argument("solver.adaptive_gain.max_iterations must be >= 1");
     if (!(criterionWeight >= 0.0) || !std::isfinite(criterionWeight))
-        throw std::invalid_argument("solver.seed.criterion_weight must be >= 0");
+        throw std::invalid_argument("solver.adaptive_gain.criterion_weight must be >= 0");
     if (!(criterionTolerance > 0.0) || !std::isfinite(criterionTolerance))
-        throw std::invalid_argument("solver.seed.criterion_tolerance must be > 0 rad");
+        throw std::invalid_argument("solver.adaptive_gain.criterion_tolerance must be > 0 rad");
 }
 
 AdaptiveGainDescent::AdaptiveGainDescent(AdaptiveGainOptions options) : options_(options)

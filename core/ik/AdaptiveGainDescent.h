@@ -62,7 +62,7 @@ struct AdaptiveGainOptions {
 class AdaptiveGainDescent final : public IkSolver {
 public:
     explicit AdaptiveGainDescent(AdaptiveGainOptions options = {});
-    std::string name() const override { return "seed"; }
+    std::string name() const override { return "adaptive-gain"; }
     double tolerance() const override { return options_.maxError; }
     const AdaptiveGainOptions& options() const { return options_; }
 

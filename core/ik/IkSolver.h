@@ -41,7 +41,7 @@ public:
     void solve(const SerialArm& arm, const Point2& target, const IkWarmStart& start,
                IkWorkspace& workspace, IkResult& result) const;
 
-    /// Short identifier used in files and the CLI ("seed", "newton").
+    /// Short identifier used in files and the CLI ("adaptive-gain", "newton").
     virtual std::string name() const = 0;
     /// Positional tolerance (m) the solver iterates to.
     virtual double tolerance() const = 0;

@@ -16,13 +16,13 @@ static void initialiseScenarioResources() { Q_INIT_RESOURCE(scenarios); }
 
 namespace variplan {
 
-std::string toString(IkMethod m) { return m == IkMethod::AdaptiveGain ? "seed" : "newton"; }
+std::string toString(IkMethod m) { return m == IkMethod::AdaptiveGain ? "adaptive-gain" : "newton"; }
 
 IkMethod ikMethodFromString(const std::string& name)
 {
-    if (name == "seed") return IkMethod::AdaptiveGain;
+    if (name == "adaptive-gain" || name == "seed") return IkMethod::AdaptiveGain;  // "seed": its former name
     if (name == "newton") return IkMethod::Newton;
-    throw std::invalid_argument("unknown method '" + name + "' (seed, newton)");
+    throw std::invalid_argument("unknown method '" + name + "' (adaptive-gain, newton)");
 }
 
 namespace {
@@ -136,9 +136,12 @@ E readEnum(const JsonReader& r, const char* key, std::initializer_list<std::pair
 
 void readSolver(const JsonReader& r, ArmScenario& s, bool validate)
 {
-    s.method = readEnum(r, "method", {{"seed", IkMethod::AdaptiveGain}, {"newton", IkMethod::Newton}}, IkMethod::AdaptiveGain);
-    const JsonReader seed = r.objectOrEmpty("seed");
-    AdaptiveGainOptions& so = s.seed;
+    // "seed" is the adaptive-gain descent's former name, for the method and its section: still read.
+    s.method = readEnum(r, "method", {{"adaptive-gain", IkMethod::AdaptiveGain}, {"seed", IkMethod::AdaptiveGain}, {"newton", IkMethod::Newton}},
+                        IkMethod::AdaptiveGain);
+    const char* section = r.has("seed") && !r.has("adaptive_gain") ? "seed" : "adaptive_gain";
+    const JsonReader seed = r.objectOrEmpty(section);
+    AdaptiveGainOptions& so = s.adaptiveGain;
     so.objective = readEnum(seed, "objective", {{"distance", DescentObjective::Distance},
                                                 {"squared-error", DescentObjective::SquaredError}}, so.objective);
     so.initialGain = seed.number("initial_gain", so.initialGain);
@@ -154,7 +157,7 @@ void readSolver(const JsonReader& r, ArmScenario& s, bool validate)
     so.criterionWeight = seed.number("criterion_weight", so.criterionWeight);
     so.criterionTolerance = seed.number("criterion_tolerance", so.criterionTolerance);
     seed.rejectUnknownKeys();
-    if (validate) withField(r.field("seed") + ": ", [&] { so.validate(); });
+    if (validate) withField(r.field(section) + ": ", [&] { so.validate(); });
 
     const JsonReader nw = r.objectOrEmpty("newton");
     NewtonSolverOptions& no = s.newton;
@@ -175,7 +178,7 @@ void readTrajectory(const JsonReader& r, ArmScenario& s)
     PathIkOptions& t = s.trajectory;
     t.threads = r.integer("threads", 0, 0, 1024);
     t.scheme = readEnum(r, "scheme", {{"chunked", WorkSharing::Chunked},
-                                      {"seed-dynamic", WorkSharing::PointByPoint}}, t.scheme);
+                                      {"point-by-point", WorkSharing::PointByPoint}, {"seed-dynamic", WorkSharing::PointByPoint}}, t.scheme);
     const std::string ws = r.string("warm_start", "auto");
     if (ws == "auto") s.warmStartAuto = true;
     else {
@@ -247,7 +250,7 @@ QJsonObject armScenarioToJson(const ArmScenario& s)
         path["closed"] = p.closed;
     } else if (p.type == "csv") { path["file"] = QString::fromStdString(p.file); path["closed"] = p.closed; }
 
-    const AdaptiveGainOptions& so = s.seed;
+    const AdaptiveGainOptions& so = s.adaptiveGain;
     const QJsonObject seed{
         {"objective", so.objective == DescentObjective::Distance ? "distance" : "squared-error"},
         {"initial_gain", so.initialGain}, {"decrement_factor", so.decrementFactor},
@@ -262,7 +265,7 @@ QJsonObject armScenarioToJson(const ArmScenario& s)
                              {"criterion", QString::fromStdString(toString(no.criterion))},
                              {"criterion_weight", no.criterionWeight},
                              {"criterion_tolerance", no.criterionTolerance}};
-    const QJsonObject solver{{"method", QString::fromStdString(toString(s.method))}, {"seed", seed}, {"newton", newton}};
+    const QJsonObject solver{{"method", QString::fromStdString(toString(s.method))}, {"adaptive_gain", seed}, {"newton", newton}};
     const QJsonObject trajectory{
         {"threads", s.trajectory.threads},
         {"scheme", QString::fromStdString(toString(s.trajectory.scheme))},
@@ -302,7 +305,7 @@ Path ArmScenario::buildPath() const
 
 std::unique_ptr<IkSolver> ArmScenario::makeSolver() const
 {
-    if (method == IkMethod::AdaptiveGain) return std::make_unique<AdaptiveGainDescent>(seed);
+    if (method == IkMethod::AdaptiveGain) return std::make_unique<AdaptiveGainDescent>(adaptiveGain);
     return std::make_unique<NewtonSolver>(newton);
 }
 

@@ -8,8 +8,8 @@
 //              "joint_min": rad, "joint_max": rad}, ... ], "initial_configuration": [rad, ...],
 //              "payload_mass": kg, "gravity": m/s^2 },
 //   "path": { "type": "square" | "lozenge" | "circle" | "line" | "polyline" | "csv", ... },
-//   "solver": { "method": "seed" | "newton",
-//               "seed":   { "initial_gain": SI, "decrement_factor", "max_error": m, "max_iterations",
+//   "solver": { "method": "adaptive-gain" | "newton" ("seed": the adaptive gain's former name, still read),
+//               "adaptive_gain": { (or "seed", its former name) "initial_gain": SI, "decrement_factor", "max_error": m, "max_iterations",
 //                           "gain_policy": "reset"|"carry", "overshoot": "keep"|"reject",
 //                           "objective": "distance"|"squared-error",
 //                           "criterion": as newton's (g inside the descent, eq. 3-4), "criterion_weight": lambda,
@@ -17,7 +17,7 @@
 //               "newton": { "tolerance": m, "max_iterations", "damping_bias": m^2,
 //                           "criterion": "none"|"joint-centre"|"manipulability"|"potential-energy",
 //                           "criterion_weight", "criterion_tolerance": rad } },
-//   "trajectory": { "threads": 0, "scheme": "chunked"|"seed-dynamic",
+//   "trajectory": { "threads": 0, "scheme": "chunked"|"point-by-point" ("seed-dynamic", its former name),
 //                   "warm_start": "auto"|"previous"|"initial", "chunk_size": 50, "anchor_stride": 10,
 //                   "report_interval": 32, "iteration_budget_per_point": 50000 }
 // }
@@ -60,7 +60,7 @@ struct ArmScenario {
     SerialArm arm = SerialArm::seed000();
     PathSpec pathSpec;
     IkMethod method = IkMethod::AdaptiveGain;
-    AdaptiveGainOptions seed;
+    AdaptiveGainOptions adaptiveGain;
     NewtonSolverOptions newton;
     PathIkOptions trajectory;
     /// "auto" resolves per method: the seed solver starts every point from the initial

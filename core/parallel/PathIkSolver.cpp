@@ -14,7 +14,7 @@ namespace variplan {
 
 std::string toString(WorkSharing s)
 {
-    return s == WorkSharing::Chunked ? "chunked" : "seed-dynamic";
+    return s == WorkSharing::Chunked ? "chunked" : "point-by-point";
 }
 std::string toString(WarmStart w)
 {
@@ -23,8 +23,8 @@ std::string toString(WarmStart w)
 WorkSharing trajectorySchemeFromString(const std::string& name)
 {
     if (name == "chunked") return WorkSharing::Chunked;
-    if (name == "seed-dynamic") return WorkSharing::PointByPoint;
-    throw std::invalid_argument("unknown scheme '" + name + "' (chunked, seed-dynamic)");
+    if (name == "point-by-point" || name == "seed-dynamic") return WorkSharing::PointByPoint;  // "seed-dynamic": its former name
+    throw std::invalid_argument("unknown scheme '" + name + "' (chunked, point-by-point)");
 }
 WarmStart warmStartFromString(const std::string& name)
 {

@@ -24,7 +24,7 @@ struct ProjectOption {
 /// A boolean or string field of the format that is not an option in this sense, with the reason.
 using OptionExemption = std::pair<std::string, std::string>;
 
-/// JSON string values from C strings ({"seed", "newton"}).
+/// JSON string values from C strings ({"adaptive-gain", "newton"}).
 std::vector<QJsonValue> optionNames(std::initializer_list<const char*> names);
 /// {false, true}.
 const std::vector<QJsonValue>& booleanOption();

@@ -24,7 +24,7 @@ namespace variplan {
 struct IkRun {
     Path path;
     PathIkResult result;
-    std::string solverName;      ///< "seed", "newton"
+    std::string solverName;      ///< "adaptive-gain", "newton"
     PathIkOptions options;   ///< as resolved (warm start per method)
 };
 

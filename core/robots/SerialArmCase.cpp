@@ -103,8 +103,8 @@ void SerialArmCase::validate(ValidationReport& r) const
     if (p.type != "csv" && p.type != "polyline" && p.count < 2) r.add("arm.path.points", "arm.path.points: must be >= 2");
     if (p.count > static_cast<std::size_t>(kMaxPathPoints))
         r.add("arm.path.points", "arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
-    // These options name their field first in the message ("solver.seed.decrement_factor must be > 1").
-    r.addThrown("arm.", [&] { s.seed.validate(); });
+    // These options name their field first in the message ("solver.adaptive_gain.decrement_factor must be > 1").
+    r.addThrown("arm.", [&] { s.adaptiveGain.validate(); });
     r.addThrown("arm.", [&] { s.newton.validate(); });
     r.addThrown("arm.", [&] { s.trajectory.validate(); });
     ValidationReport plan;
@@ -273,16 +273,16 @@ std::string SerialArmCase::summaryForces(const PlanRun& run) const
 std::vector<ProjectOption> SerialArmCase::options() const
 {
     const std::vector<QJsonValue> criteria = optionNames({"none", "joint-centre", "manipulability", "potential-energy"});
-    const std::pair<std::string, QJsonValue> seed{"arm.solver.method", QJsonValue("seed")};
+    const std::pair<std::string, QJsonValue> seed{"arm.solver.method", QJsonValue("adaptive-gain")};
     const std::pair<std::string, QJsonValue> alongPath{"arm_planning.timing", QJsonValue("path")};
     return {
-        {"arm.solver.method", optionNames({"seed", "newton"})},
-        {"arm.solver.seed.objective", optionNames({"distance", "squared-error"}), {seed}},
-        {"arm.solver.seed.gain_policy", optionNames({"reset", "carry"}), {seed}},
-        {"arm.solver.seed.overshoot", optionNames({"keep", "reject"}), {seed}},
-        {"arm.solver.seed.criterion", criteria, {seed}},
+        {"arm.solver.method", optionNames({"adaptive-gain", "newton"})},
+        {"arm.solver.adaptive_gain.objective", optionNames({"distance", "squared-error"}), {seed}},
+        {"arm.solver.adaptive_gain.gain_policy", optionNames({"reset", "carry"}), {seed}},
+        {"arm.solver.adaptive_gain.overshoot", optionNames({"keep", "reject"}), {seed}},
+        {"arm.solver.adaptive_gain.criterion", criteria, {seed}},
         {"arm.solver.newton.criterion", criteria, {{"arm.solver.method", QJsonValue("newton")}}},
-        {"arm.trajectory.scheme", optionNames({"chunked", "seed-dynamic"})},
+        {"arm.trajectory.scheme", optionNames({"chunked", "point-by-point"})},
         {"arm.trajectory.warm_start", optionNames({"auto", "previous", "initial"})},
         {"arm_planning.timing", optionNames({"passages", "path"})},
         {"arm_planning.path_objective", optionNames({"time-energy", "time-optimal"}), {alongPath}},

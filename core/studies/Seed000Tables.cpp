@@ -45,7 +45,7 @@ std::vector<SweepRow> sweep(const std::vector<ArmScenario>& scenarios, const std
         for (std::size_t i = 0; i < scenarios.size() && i < 3; ++i) {
             ArmScenario s = scenarios[i];
             s.method = IkMethod::AdaptiveGain;
-            modify(s.seed, v);
+            modify(s.adaptiveGain, v);
             PathIkOptions t = s.resolvedTrajectory();
             t.threads = threads;
             const auto result = solver.solve(s.arm, s.buildPath(), *s.makeSolver(), t);

@@ -46,13 +46,13 @@ cmake -S "$source/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_
       -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$work/consumer" >/dev/null
 "$work/consumer/solve_and_plan" | tee "$work/consumer.txt"
-grep -q "^IK seed: 1000/1000 solved" "$work/consumer.txt" || fail "the consumer's IK"
+grep -q "^IK adaptive-gain: 1000/1000 solved" "$work/consumer.txt" || fail "the consumer's IK"
 [ "$(grep -c "optimal: T = " "$work/consumer.txt")" = 2 ] || fail "the consumer's two plans"
 
 echo "== the same program with pkg-config"
 export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 g++ -O1 -o "$work/solve_and_plan_pc" "$source/examples/consumer/solve_and_plan.cpp" $(pkg-config --cflags --libs variplan)
 "$work/solve_and_plan_pc" >"$work/consumer-pc.txt"
-grep -q "^IK seed: 1000/1000 solved" "$work/consumer-pc.txt" || fail "the pkg-config build's IK"
+grep -q "^IK adaptive-gain: 1000/1000 solved" "$work/consumer-pc.txt" || fail "the pkg-config build's IK"
 [ "$(grep -c "optimal: T = " "$work/consumer-pc.txt")" = 2 ] || fail "the pkg-config build's two plans"
 echo "OK: install tree"

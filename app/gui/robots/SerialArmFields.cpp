@@ -14,13 +14,13 @@ const std::vector<ProjectField>& armRobotFields()
 const std::vector<ProjectField>& ikFields()
 {
     static const std::vector<ProjectField> f{
-        memberField("arm.solver.seed.initial_gain", "Seed: initial gain K0", "mm units", 1e-3,
-              "The paper's K0 in its millimetre units: K_SI = K_mm x 1e3 (distance objective) or x 1e6 (squared error)", [](Project& p) -> double& { return armCase(p).scenario.seed.initialGain; }, "SI"),
-        memberField("arm.solver.seed.decrement_factor", "Seed: decrement factor", "", 1, "K <- K / factor when the distance grows (> 1)", [](Project& p) -> double& { return armCase(p).scenario.seed.decrementFactor; }),
-        memberField("arm.solver.seed.max_error", "Seed: max error", "mm", kShownMm, "Iterate while the distance exceeds it", [](Project& p) -> double& { return armCase(p).scenario.seed.maxError; }, "m"),
-        memberField("arm.solver.seed.max_iterations", "Seed: iteration cap", "", 1, "Per point", [](Project& p) -> int& { return armCase(p).scenario.seed.maxIterations; }, "", true),
+        memberField("arm.solver.adaptive_gain.initial_gain", "Adaptive gain: initial gain K0", "mm units", 1e-3,
+              "The paper's K0 in its millimetre units: K_SI = K_mm x 1e3 (distance objective) or x 1e6 (squared error)", [](Project& p) -> double& { return armCase(p).scenario.adaptiveGain.initialGain; }, "SI"),
+        memberField("arm.solver.adaptive_gain.decrement_factor", "Adaptive gain: decrement factor", "", 1, "K <- K / factor when the distance grows (> 1)", [](Project& p) -> double& { return armCase(p).scenario.adaptiveGain.decrementFactor; }),
+        memberField("arm.solver.adaptive_gain.max_error", "Adaptive gain: max error", "mm", kShownMm, "Iterate while the distance exceeds it", [](Project& p) -> double& { return armCase(p).scenario.adaptiveGain.maxError; }, "m"),
+        memberField("arm.solver.adaptive_gain.max_iterations", "Adaptive gain: iteration cap", "", 1, "Per point", [](Project& p) -> int& { return armCase(p).scenario.adaptiveGain.maxIterations; }, "", true),
         memberField("arm.solver.newton.tolerance", "Newton: tolerance", "mm", kShownMm, "Positional error to reach", [](Project& p) -> double& { return armCase(p).scenario.newton.tolerance; }, "m"),
-        memberField("arm.solver.seed.criterion_weight", "Seed: criterion weight λ", "", 1, "Weight of g in the seed's functional E + λg (E in m for the distance objective)", [](Project& p) -> double& { return armCase(p).scenario.seed.criterionWeight; }),
+        memberField("arm.solver.adaptive_gain.criterion_weight", "Adaptive gain: criterion weight λ", "", 1, "Weight of g in the seed's functional E + λg (E in m for the distance objective)", [](Project& p) -> double& { return armCase(p).scenario.adaptiveGain.criterionWeight; }),
         memberField("arm.solver.newton.criterion_weight", "Newton: criterion weight λ", "", 1, "Weight of the secondary criterion in the null space", [](Project& p) -> double& { return armCase(p).scenario.newton.criterionWeight; }),
         memberField("arm.trajectory.threads", "Threads", "", 1, "Workers (0 = one per core)", [](Project& p) -> int& { return armCase(p).scenario.trajectory.threads; }, "", true),
         memberField("arm.trajectory.chunk_size", "Chunk size", "points", 1, "Points per chunk of the chunked scheme", [](Project& p) -> int& { return armCase(p).scenario.trajectory.chunkSize; }, "", true),

@@ -210,26 +210,27 @@ QWidget* SerialArmWorkbench::buildIkEditors()
     QWidget* box = nullptr;
     QBoxLayout* layout = editorBox(box);
     auto resolve = [this] { emit pathEdited(); };
-    kit_.addChoice(layout, "ikMethod", tr("Method (seed: the paper's steepest descent; newton: damped Gauss-Newton)"), {"seed", "newton"},
+    kit_.addChoice(layout, "ikMethod", tr("Method (adaptive-gain: the paper's steepest descent with an adaptive gain K; newton: damped Gauss-Newton)"),
+                   {"adaptive-gain", "newton"},
                    [](const Project& p) { return armCase(p).scenario.method == IkMethod::AdaptiveGain ? 0 : 1; },
                    [](Project& p, int i) { armCase(p).scenario.method = i == 0 ? IkMethod::AdaptiveGain : IkMethod::Newton; });
-    kit_.addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "seed-dynamic"},
+    kit_.addChoice(layout, "scheme", tr("Work sharing"), {"chunked", "point-by-point"},
                    [](const Project& p) { return armCase(p).scenario.trajectory.scheme == WorkSharing::Chunked ? 0 : 1; },
                    [](Project& p, int i) { armCase(p).scenario.trajectory.scheme = i == 0 ? WorkSharing::Chunked : WorkSharing::PointByPoint; });
-    kit_.addChoice(layout, "seedObjective", tr("Seed: descent objective (List 1: the distance; eq. 5: the squared error)"),
+    kit_.addChoice(layout, "seedObjective", tr("Adaptive gain: descent objective (List 1: the distance; eq. 5: the squared error)"),
                    {"distance", "squared-error"},
-                   [](const Project& p) { return armCase(p).scenario.seed.objective == DescentObjective::Distance ? 0 : 1; },
-                   [](Project& p, int i) { armCase(p).scenario.seed.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
-    kit_.addChoice(layout, "seedGainPolicy", tr("Seed: gain K at each new point"), {"reset to K0", "carry over"},
-                   [](const Project& p) { return armCase(p).scenario.seed.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
-                   [](Project& p, int i) { armCase(p).scenario.seed.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
-    kit_.addChoice(layout, "seedOvershoot", tr("Seed: a step that increases the distance is"), {"kept (List 1)", "rejected and retried"},
-                   [](const Project& p) { return armCase(p).scenario.seed.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
-                   [](Project& p, int i) { armCase(p).scenario.seed.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
+                   [](const Project& p) { return armCase(p).scenario.adaptiveGain.objective == DescentObjective::Distance ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.adaptiveGain.objective = i == 0 ? DescentObjective::Distance : DescentObjective::SquaredError; });
+    kit_.addChoice(layout, "seedGainPolicy", tr("Adaptive gain: gain K at each new point"), {"reset to K0", "carry over"},
+                   [](const Project& p) { return armCase(p).scenario.adaptiveGain.gainPolicy == GainPolicy::ResetPerPoint ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.adaptiveGain.gainPolicy = i == 0 ? GainPolicy::ResetPerPoint : GainPolicy::CarryOver; });
+    kit_.addChoice(layout, "seedOvershoot", tr("Adaptive gain: a step that increases the distance is"), {"kept (List 1)", "rejected and retried"},
+                   [](const Project& p) { return armCase(p).scenario.adaptiveGain.overshootPolicy == OvershootPolicy::Keep ? 0 : 1; },
+                   [](Project& p, int i) { armCase(p).scenario.adaptiveGain.overshootPolicy = i == 0 ? OvershootPolicy::Keep : OvershootPolicy::Reject; });
     static const QStringList criteria{"none", "joint-centre", "manipulability", "potential-energy"};
-    kit_.addChoice(layout, "seedCriterion", tr("Seed: secondary criterion g inside the descent, E + λg (eq. 3-4)"), criteria,
-                   [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(armCase(p).scenario.seed.criterion)))); },
-                   [](Project& p, int i) { armCase(p).scenario.seed.criterion = secondaryCriterionFromString(criteria[i].toStdString()); },
+    kit_.addChoice(layout, "seedCriterion", tr("Adaptive gain: secondary criterion g inside the descent, E + λg (eq. 3-4)"), criteria,
+                   [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(armCase(p).scenario.adaptiveGain.criterion)))); },
+                   [](Project& p, int i) { armCase(p).scenario.adaptiveGain.criterion = secondaryCriterionFromString(criteria[i].toStdString()); },
                    resolve);
     kit_.addChoice(layout, "criterion", tr("Newton: secondary criterion in the null space"), criteria,
                    [](const Project& p) { return static_cast<int>(criteria.indexOf(QString::fromStdString(toString(armCase(p).scenario.newton.criterion)))); },
@@ -268,7 +269,7 @@ void SerialArmWorkbench::show(const Project& p)
     const QString type = QString::fromStdString(arm.scenario.pathSpec.type);
     pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
     // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
-    kit_.form("ik")->setScale("arm.solver.seed.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.seed.objective));
+    kit_.form("ik")->setScale("arm.solver.adaptive_gain.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.adaptiveGain.objective));
     kit_.show(p);
     // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
     const bool alongPath = arm.planning.timing == ArmTiming::AlongPath;
