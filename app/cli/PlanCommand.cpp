@@ -20,7 +20,7 @@ namespace variplan::cli {
 
 namespace {
 
-/// The AL's convergence history, one row per outer iteration (seed 001 Table 2's columns).
+/// The AL's convergence history, one row per outer iteration (Khoukhi et al. 2005, Table 2's columns).
 void printHistory(std::FILE* to, const PlanResult& r)
 {
     TextTable t({"outer", "inner", "objective", "T [s]", "cost", "work [J]", "APEq", "APIneq", "rho", "cpu [s]"});

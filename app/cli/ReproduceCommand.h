@@ -1,5 +1,5 @@
 #pragma once
-// variplan-cli reproduce table1|table2|table3: seed 000's tables beside ours.
+// variplan-cli reproduce table1|table2|table3: the parallel variational-IK paper's tables beside ours.
 
 #include <QStringList>
 

@@ -38,7 +38,7 @@ bool savePlot(const QString& file, const QString& title, const QString& x, const
     return ok;
 }
 
-/// Seed 001's figures for one set of samples (the optimum, or the initial trapezoidal solution).
+/// Khoukhi et al.'s (2005) figures for one set of samples (the optimum, or the initial trapezoidal solution).
 bool pkmFigures(const QString& base, const QString& what, const std::vector<PlannedSample>& s)
 {
     Series path("end effector"), vx("vx"), vy("vy"), speed("|v|"), f1("F1"), f2("F2"), work("actuator work");
@@ -91,7 +91,7 @@ int runBatchJob(const QString& directory)
         const std::string name = std::string("arm-") + shape;
         for (const IkMethod method : {IkMethod::AdaptiveGain, IkMethod::Newton}) {
             Project p = loadProject(name);
-            ArmScenario& scenario = *p.active().ikScenario();  // seed 000's arm: planned along its IK path
+            ArmScenario& scenario = *p.active().ikScenario();  // the parallel variational-IK paper's arm: planned along its IK path
             scenario.method = method;
             const IkRun run = runIk(p);
             const std::string tag = name + "-" + toString(method);

@@ -416,7 +416,7 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     bars->setData(lo, hi);
     p->graph(2, "efficiency (ours)", colour(2), true);
     p->setData(2, mx, eff);
-    // Seed 000's Table III beside ours, for the matching path (all three paths otherwise).
+    // The parallel variational-IK paper's Table III beside ours, for the matching path (all three paths otherwise).
     int gi = 3;
     for (const PaperScalingRow& row : kPaperTable3) {
         const QString name = row.path;

@@ -64,7 +64,7 @@ public:
                    std::shared_ptr<const Eigen::VectorXd> warmStart = nullptr);
     /// The AL, then Ipopt, on the same problem.
     void startCompare(const Project& project, std::shared_ptr<const IkRun> ik);
-    /// Seed 000's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.
+    /// The parallel variational-IK paper's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.
     void startSpeedUp(const Project& project, int maxThreads, int repeats);
     /// The window's studies of a project, in order: the time weight iota swept (the time-energy
     /// Pareto front), then one sensitivity: the arm along its path to its torque limit, otherwise to

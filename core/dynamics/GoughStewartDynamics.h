@@ -1,5 +1,5 @@
 #pragma once
-// Dynamics of the 6-DOF Gough-Stewart platform (seed 001 section 3.2) in the planner's coordinates
+// Dynamics of the 6-DOF Gough-Stewart platform (Khoukhi et al. 2005, section 3.2) in the planner's coordinates
 // q = (x, y, z, roll, pitch, yaw):
 //   M(q) qdd + N(q, qd) + G(q) = (dl/dq)^T (tau - f_a(l_ddot, l_dot) - f_friction(l_dot)) + (wrench terms),
 // with tau the six leg forces (N).

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 000's variational IK (eq. 3-7, List 1): steepest descent on the functional
+// The parallel variational-IK paper's variational IK (eq. 3-7, List 1): steepest descent on the functional
 // Phi(q) = E(q) + lambda g(q), q <- q - K dPhi/dq, with E the positional error and g an optional
 // sub-performance index (eq. 4; SecondaryCriterion), K divided by a decrement factor whenever Phi
 // increases (with no criterion: whenever the distance to the reference point increases, List 1).

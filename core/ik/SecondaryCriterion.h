@@ -1,5 +1,5 @@
 #pragma once
-// Seed 000's sub-performance index g(q) (eq. 4), minimised in the null space of the Jacobian by
+// The parallel variational-IK paper's sub-performance index g(q) (eq. 4), minimised in the null space of the Jacobian by
 // the Newton solver with weight lambda. Each criterion is a value and an exact gradient.
 
 #include "model/SerialArm.h"

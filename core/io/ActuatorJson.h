@@ -1,5 +1,5 @@
 #pragma once
-// The "actuator" (ballscrew and motor, seed 001 eq. 34-39) and "friction" (eq. 42-44) objects that the
+// The "actuator" (ballscrew and motor, Khoukhi et al. 2005, eq. 34-39) and "friction" (eq. 42-44) objects that the
 // planar PKM's and the hexapod's scenario files share: the same fields under the same keys, read and
 // written in one place.
 

@@ -91,7 +91,7 @@ void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileNam
 
 /// Names of the scenarios shipped in resources/scenarios (compiled in).
 std::vector<std::string> armScenarioNames();
-/// The names seed 000's paths had before the built-ins were named for what they are (alias, name):
+/// The names the parallel variational-IK paper's paths had before the built-ins were named for what they are (alias, name):
 /// "seed000-circle" loads "arm-circle".
 const std::vector<std::pair<std::string, std::string>>& armScenarioAliases();
 /// True for a built-in arm scenario or a file whose "format" is "variplan-scenario" (an arm

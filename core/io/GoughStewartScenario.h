@@ -1,5 +1,5 @@
 #pragma once
-// Hexapod planning scenarios (seed 001 section 3): the Gough-Stewart platform and its planning
+// Hexapod planning scenarios (Khoukhi et al. 2005, section 3): the Gough-Stewart platform and its planning
 // settings as versioned JSON, SI units, angles in rad.
 // {
 //   "format": "variplan-hexapod", "version": 1, "name": "...",

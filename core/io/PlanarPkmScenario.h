@@ -1,5 +1,5 @@
 #pragma once
-// Planning scenarios (seed 001): the PKM and the planning settings as versioned JSON, SI units.
+// Planning scenarios (Khoukhi et al. 2005): the PKM and the planning settings as versioned JSON, SI units.
 // {
 //   "format": "variplan-planning", "version": 1, "name": "...",
 //   "robot": { "type": "planar-pkm", "R": m, "r": m, "L": m, "end_effector_mass": kg, "leg_mass": kg,

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's general PKM (section 3, Fig. 5): the 6-DOF Gough-Stewart platform. Six prismatic legs
+// Khoukhi et al.'s (2005) general PKM (section 3, Fig. 5): the 6-DOF Gough-Stewart platform. Six prismatic legs
 // join base points b_i (frame B, fixed) to platform points a_i (frame A, on the moving platform);
 // the pose q = (p, orientation) of A in B fixes every leg length l_i = |p + R a_i - b_i| (eq. 4-6).
 //

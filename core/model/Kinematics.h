@@ -1,6 +1,6 @@
 #pragma once
 // Forward kinematics of the planar serial arm: x = sum l_i cos(q1+..+qi), y = sum l_i sin(q1+..+qi)
-// (seed 000 eq. 8-14). Free functions on the immutable SerialArm; sizes are checked at this boundary.
+// (the parallel variational-IK paper, eq. 8-14). Free functions on the immutable SerialArm; sizes are checked at this boundary.
 
 #include "model/SerialArm.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's 2-DOF planar parallel kinematic machine (section 5, Fig. 9): a translating end
+// Khoukhi et al.'s (2005) 2-DOF planar parallel kinematic machine (section 5, Fig. 9): a translating end
 // effector (EE) carried by two identical parallelogram legs of length L; leg i joins the platform
 // joint A_i to a slider B_i that an actuator drives along a vertical rail.
 //   leg 1: platform joint at x + r, rail at x = +R;  leg 2: platform joint at x - r, rail at x = -R.
@@ -16,7 +16,7 @@ namespace variplan {
 
 class ValidationReport;
 
-/// Ballscrew actuator of one slider (seed 001 eq. 34-35): rotational inertia and damping of screw
+/// Ballscrew actuator of one slider (Khoukhi et al. 2005, eq. 34-35): rotational inertia and damping of screw
 /// and motor, reflected to the slider's linear motion through the pitch and the gear ratio.
 struct BallscrewActuator {
     bool enabled = false;

@@ -1,5 +1,5 @@
 #pragma once
-// Planar serial arm with n >= 2 revolute joints (seed 000, Fig. 7-8).
+// Planar serial arm with n >= 2 revolute joints (the parallel variational-IK paper, Fig. 7-8).
 // Immutable description; kinematics are free functions in Kinematics.h.
 // All values SI: lengths in m, angles in rad (relative joint angles, DH style), masses in kg.
 
@@ -44,7 +44,7 @@ struct SerialArm {
     /// Every problem at once, keyed by field ("links[1].length", "payload_mass").
     void collectIssues(ValidationReport& report) const;
 
-    /// Seed 000's arm: 3 x 0.5 m links, initial configuration (90, -30, -120) deg.
+    /// The parallel variational-IK paper's arm: 3 x 0.5 m links, initial configuration (90, -30, -120) deg.
     static SerialArm seed000();
     /// n equal links of the given length, initial configuration all zero.
     static SerialArm uniform(int n, double linkLength, double linkMass = 2.0);

@@ -264,7 +264,7 @@ void PathIkSolver::solveInto(const SerialArm& arm, const Path& path, const IkSol
         // Chunks no worker took (cancelled run): fetch_add handed out 0 .. next-1.
         run.markNotSolved(std::min(n, std::min(next.load(), chunks) * chunk), n);
     } else {
-        // Seed 000's scheme: one point at a time; each worker continues from its own last point.
+        // The parallel variational-IK paper's scheme: one point at a time; each worker continues from its own last point.
         launch(
             [&](int w) {
                 IkWorkspace ws;

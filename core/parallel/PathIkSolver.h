@@ -1,6 +1,6 @@
 #pragma once
 // Solves the IK of every point of a path on QThreadPool workers (worker 0 is the calling thread).
-// The only module that touches the thread pool. Work is handed out dynamically (seed 000, List 1: a worker that finishes takes the
+// The only module that touches the thread pool. Work is handed out dynamically (the parallel variational-IK paper, List 1: a worker that finishes takes the
 // next piece of work).
 //
 // Schemes:

@@ -1,5 +1,5 @@
 #pragma once
-// Parametric path shapes, all anticlockwise, and seed 000's three experiment trajectories.
+// Parametric path shapes, all anticlockwise, and the parallel variational-IK paper's three experiment trajectories.
 
 #include "path/Path.h"
 
@@ -16,7 +16,7 @@ Path linePath(const Point2& from, const Point2& to, std::size_t count);
 /// Polyline or polygon through `vertices`, resampled by arc length.
 Path polylinePath(const std::vector<Point2>& vertices, std::size_t count, bool closed);
 
-/// Seed 000 section V, 1000 points each, first point (0.5, 0.5) m:
+/// The parallel variational-IK paper section V, 1000 points each, first point (0.5, 0.5) m:
 /// square side 0.25 m centred (0.375, 0.5); lozenge side 0.25 sqrt 2 m centred (0.25, 0.5);
 /// circle radius 0.2 m centred (0.3, 0.5).
 Path seedSquare(std::size_t count = 1000);

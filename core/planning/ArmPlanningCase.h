@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's time-energy planner posed for seed 000's serial arm in joint space, along the arm's
+// Khoukhi et al.'s (2005) time-energy planner posed for the parallel variational-IK paper's serial arm in joint space, along the arm's
 // IK path: the IK solution's first and last configurations are the start and target (at rest),
 // and `passages` configurations evenly spaced along the path are passage points (tolerance in
 // rad) that the planner meets at samples of its choice. Between them the joint motion is free,

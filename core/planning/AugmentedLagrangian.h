@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's augmented Lagrangian (eq. 85-86/97, Fig. 8) on an NlpProblem, with an L-BFGS inner
+// Khoukhi et al.'s (2005) augmented Lagrangian (eq. 85-86/97, Fig. 8) on an NlpProblem, with an L-BFGS inner
 // loop and a LANCELOT-style outer loop (Conn-Gould-Toint; Nocedal & Wright, Algorithm 17.4):
 //   L_A = f + sum_eq (lambda c + rho/2 c^2) + sum_ineq 1/(2 rho) (max(0, nu + rho d)^2 - nu^2),
 // for equalities c = 0 and one-sided inequalities d <= 0 (constraint bounds and variable bounds
@@ -21,7 +21,7 @@
 namespace variplan {
 
 struct AugmentedLagrangianOptions {
-    double initialPenalty = 1e3;       ///< rho_0 (10 lets h_k run negative on seed 001 before the bounds bite)
+    double initialPenalty = 1e3;       ///< rho_0 (10 lets h_k run negative on Khoukhi et al. (2005) before the bounds bite)
     double penaltyIncrease = 10.0;     ///< rho <- factor * rho when the violation is too large
     double maxPenalty = 1e12;
     double initialFeasibilityExponent = 0.1;  ///< eta_0 = rho_0^-alpha_eta (N&W: 0.1)

@@ -1,5 +1,5 @@
 #pragma once
-// Continuation in N for seed 001's time-energy problem: the problem is solved first on about
+// Continuation in N for Khoukhi et al.'s (2005) time-energy problem: the problem is solved first on about
 // N/3^j intervals (down to AugmentedLagrangianOptions::continuationIntervals), and each solution
 // is prolonged to the next level by cutting intervals into pieces of equal duration under the
 // same acceleration, which keeps the trajectory, its states and so its feasibility exactly.

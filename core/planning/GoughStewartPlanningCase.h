@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's Gough-Stewart platform as a ready-made planning set-up (robot + settings), the 6-DOF
+// Khoukhi et al.'s (2005) Gough-Stewart platform as a ready-made planning set-up (robot + settings), the 6-DOF
 // counterpart of Seed001Scenarios.h. The paper plans no hexapod motion; "hexapod-lift-and-turn" is ours: a
 // point-to-point motion from rest to rest that translates 0.32 m, rises 0.2 m and turns the platform
 // by 0.1 rad roll, -0.1 rad pitch and 0.45 rad yaw, through one passage pose (1 mm / 2 mrad).

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's Gough-Stewart platform as a PlanningRobot: coordinates the pose (x, y, z, roll, pitch,
+// Khoukhi et al.'s (2005) Gough-Stewart platform as a PlanningRobot: coordinates the pose (x, y, z, roll, pitch,
 // yaw) in the pose box, forces the six leg forces of GoughStewartDynamics (written once on a generic
 // scalar and differentiated by AD), margins the leg strokes (l_i - leg_min >= 0, leg_max - l_i >= 0)
 // and the singularity row det J^-1 / det J^-1(home) >= singularity margin, varpi = (det J^-1(home) /

@@ -229,7 +229,7 @@ LbfgsResult minimizeLbfgs(const ObjectiveWithGradient& f, Eigen::VectorXd& x, co
         if (step <= 0.0 && bounded) {
             // Backtrack along the projected path from the full step, so that several variables
             // can reach their bounds in one iteration (stepping only to the first bound on the
-            // way activates one bound per iteration: measured ~20x slower on seed 001, where
+            // way activates one bound per iteration: measured ~20x slower on Khoukhi et al. (2005), where
             // most of the sampling periods end at h_min).
             for (double a = 1.0; a > 1e-12; a *= 0.5) {
                 ls.x = x + a * dir;

@@ -1,5 +1,5 @@
 #pragma once
-// Limited-memory BFGS for the augmented Lagrangian's inner loop (seed 001 block 3, eq. 102-103):
+// Limited-memory BFGS for the augmented Lagrangian's inner loop (Khoukhi et al. 2005, block 3, eq. 102-103):
 // two-loop recursion, initial inverse Hessian scaled by s^T y / y^T y, and a line search that
 // satisfies the strong Wolfe conditions (Nocedal & Wright, Algorithms 3.5-3.6).
 

@@ -2,7 +2,7 @@
 // L-BFGS's initial inverse Hessian from a Newton matrix of the merit function, restricted to the
 // variables that are free (not held at a bound) at the current iterate: r_F = H_FF^-1 q_F.
 // (Zeroing the frozen entries of H^-1 q instead spoils the step whenever a frozen sampling
-// period is coupled to the free accelerations, which on seed 001 is always.)
+// period is coupled to the free accelerations, which on Khoukhi et al. (2005) is always.)
 // Dense (the Newton matrix S^T H S on the controls of a decoupled problem): made positive
 // definite by flipping negative and flooring tiny eigenvalues (modified Newton; a diagonal shift
 // large enough would swamp the weakly curved directions, the v_k of short intervals).

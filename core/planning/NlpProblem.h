@@ -61,7 +61,7 @@ public:
     }
 };
 
-/// An NLP whose states follow from a control vector u by an explicit recursion (seed 001's
+/// An NLP whose states follow from a control vector u by an explicit recursion (Khoukhi et al.'s (2005)
 /// decoupled model): z = expand(u) satisfies the recursion rows exactly, so a solver may work on u
 /// alone (the paper's variables v_k, h_k) and pull gradients back through the recursion.
 class DecoupledNlp : public NlpProblem {
@@ -80,7 +80,7 @@ public:
     virtual bool isImplicitRow(int row) const = 0;
 };
 
-/// A decoupled NLP on seed 001's constant-acceleration recursion, laid out stage by stage: stage
+/// A decoupled NLP on Khoukhi et al.'s (2005) constant-acceleration recursion, laid out stage by stage: stage
 /// k < N holds [q_k, w_k, v_k, h_k] (3 dof + 1 entries) from stageOffset(k), the last [q_N, w_N];
 /// control j of stage k is u[(dof + 1) k + j]. A stagewise (DDP) inner solver iterates on it.
 class StagewiseNlp : public DecoupledNlp {

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's planar PKM as a PlanningRobot: coordinates are the EE position (x, y) in the
+// Khoukhi et al.'s (2005) planar PKM as a PlanningRobot: coordinates are the EE position (x, y) in the
 // workspace box, forces the two slider forces of PlanarPkmDynamics (written once on a generic scalar and
 // differentiated by AD), margins the type-1 (leg elevation sine >= m1) and type-2 (sine of the
 // angle between the legs, squared, >= m2^2; or the paper's leg-vertical measure squared) singularity

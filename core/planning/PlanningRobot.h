@@ -49,7 +49,7 @@ public:
         values.resize(0);
         jacobian.resize(0, dof());
     }
-    /// Cost that grows without bound at a singularity (seed 001's varpi), with gradient, and
+    /// Cost that grows without bound at a singularity (Khoukhi et al.'s (2005) varpi), with gradient, and
     /// the Hessian of costWeight varpi + lambda^T m(q). None by default.
     virtual bool hasSingularityCost() const { return false; }
     virtual double singularityCost(const Eigen::VectorXd& /*q*/, Eigen::VectorXd* gradient) const

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's case studies as ready-made planning set-ups (robot + settings). The paper's weights
+// Khoukhi et al.'s (2005) case studies as ready-made planning set-ups (robot + settings). The paper's weights
 // cannot be recovered (see shared/spec/seed-001-pkm-time-energy.md); ours are U = 1e-4 I,
 // Q = I, iota = 1, delta = 0, stated with every result.
 

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 000's planar serial arm as a PlanningRobot: the planner works in joint space (q = joint
+// The parallel variational-IK paper's planar serial arm as a PlanningRobot: the planner works in joint space (q = joint
 // angles within their limits, tau = joint torques with their derivatives in closed form,
 // dynamics/SerialArmForceDerivatives), so the arm's IK path gives the start, target and passage
 // configurations.

@@ -1,5 +1,5 @@
 #pragma once
-// A stagewise Newton (DDP) inner loop for the augmented Lagrangian on seed 001's decoupled model:
+// A stagewise Newton (DDP) inner loop for the augmented Lagrangian on Khoukhi et al.'s (2005) decoupled model:
 // it minimises the same merit L_A(u) as the L-BFGS inner loop, over the same controls
 // u_k = (v_k, h_k) with the states x_k = (q_k, w_k) by the recursion
 //   q_{k+1} = q_k + h_k w_k + h_k^2/2 v_k,   w_{k+1} = w_k + h_k v_k,

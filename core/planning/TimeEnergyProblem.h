@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's minimum time-energy, singularity-free planning problem on the decoupled discrete
+// Khoukhi et al.'s (2005) minimum time-energy, singularity-free planning problem on the decoupled discrete
 // model (eq. 88-91/109), for any PlanningRobot (the PKM in Cartesian space, the serial arm in
 // joint space): accelerations v_k and sampling periods h_k drive
 //   q_{k+1} = q_k + h_k w_k + h_k^2/2 v_k,   w_{k+1} = w_k + h_k v_k,
@@ -227,7 +227,7 @@ private:
     Eigen::VectorXd zl_, zu_;  ///< the variable bounds, kept for withinBounds()
 };
 
-/// The problem for seed 001's PKM (Cartesian coordinates, slider forces).
+/// The problem for Khoukhi et al.'s (2005) PKM (Cartesian coordinates, slider forces).
 class PlanarPkmTimeEnergyProblem final : public TimeEnergyProblem {
 public:
     PlanarPkmTimeEnergyProblem(PlanarPkm pkm, TimeEnergySettings settings);

@@ -40,7 +40,7 @@ public:
     Project& operator=(Project&&) noexcept = default;
     ~Project();
 
-    /// The default project: seed 000's arm on the circle active, every other robot's built-in beside it.
+    /// The default project: the parallel variational-IK paper's arm on the circle active, every other robot's built-in beside it.
     static Project defaults();
     /// A project whose active robot is `c` (the others at their defaults), named after its case.
     static Project of(std::unique_ptr<RobotCase> c);

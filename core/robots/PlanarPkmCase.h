@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's 2-DOF planar parallel kinematic machine as a robot of the project: the machine and
+// Khoukhi et al.'s (2005) 2-DOF planar parallel kinematic machine as a robot of the project: the machine and
 // its planning settings (a PlanarPkmPlanningCase: planning/Seed001Scenarios.h), in the document's "pkm"
 // section (a variplan-planning object, io/PlanarPkmScenario.h). It is planned in Cartesian
 // coordinates of its end effector by minimum time and energy, clear of its singularities.

@@ -1,9 +1,9 @@
 #pragma once
-// The redundant planar serial arm (seed 000) as a robot of the project: its scenario (the arm, its
+// The redundant planar serial arm (the parallel variational-IK paper) as a robot of the project: its scenario (the arm, its
 // path, the IK solver and trajectory settings: io/ArmScenario.h) and its planning settings
 // (planning/ArmPlanningCase.h), in the document's "arm" and "arm_planning" sections. It is planned
 // along its IK path: in joint space through passage configurations (the time-energy problem of
-// seed 001 posed on the arm), or the path itself timed (planning/ArmPathTiming.h).
+// Khoukhi et al. (2005) posed on the arm), or the path itself timed (planning/ArmPathTiming.h).
 
 #include "io/ArmScenario.h"
 #include "planning/ArmPlanningCase.h"
@@ -18,7 +18,7 @@ public:
     ArmScenario scenario;              ///< the arm, its path, IK and trajectory settings
     ArmPlanningOptions planning;    ///< planning settings and weights (passages by path index too)
 
-    SerialArmCase();  ///< seed 000's arm on the circle
+    SerialArmCase();  ///< the parallel variational-IK paper's arm on the circle
     explicit SerialArmCase(ArmScenario s) : scenario(std::move(s)) {}
 
     std::unique_ptr<RobotCase> clone() const override { return std::make_unique<SerialArmCase>(*this); }

@@ -21,7 +21,7 @@ std::shared_ptr<const TimeEnergyProblem> asPlanned(std::shared_ptr<const TimeEne
 PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> problem, const PlanContext& context);
 
 /// The planner's starting point without any optimisation: the kinematic initial solution (the
-/// trapezoidal speed profile along start -> passages -> target, seed 001 Fig. 7), with its forces,
+/// trapezoidal speed profile along start -> passages -> target, Khoukhi et al. 2005, Fig. 7), with its forces,
 /// work and violations (result.iterations = 0), to export and plot beside the optimum.
 PlanRun initialSolutionPlan(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> problem);
 

@@ -50,7 +50,7 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nu
                 const Eigen::VectorXd* warmStart = nullptr);
 
 /// The planner's starting point without any optimisation: the kinematic initial solution (the
-/// trapezoidal speed profile along start -> passages -> target, seed 001 Fig. 7), as a PlanRun whose
+/// trapezoidal speed profile along start -> passages -> target, Khoukhi et al. 2005, Fig. 7), as a PlanRun whose
 /// samples, forces, work and violations are those of that profile (result.iterations = 0), so it can
 /// be exported as a plan CSV and plotted beside the optimum. `ik`: the solved path, where there is one.
 PlanRun initialSolutionRun(const Project& project, const IkRun* ik = nullptr);

@@ -1,5 +1,5 @@
 #pragma once
-// Seed 001's parameter studies as parallel jobs: a sweep of the time weight iota (the time-energy
+// Khoukhi et al.'s (2005) parameter studies as parallel jobs: a sweep of the time weight iota (the time-energy
 // Pareto front) and a sensitivity to one model parameter (EE mass by default; the payload for the
 // serial arm). Each job is one independent planning solve of a project; results are identical for
 // any thread count, each is handed to a callback as it finishes, and a CancelToken stops them

@@ -1,5 +1,5 @@
 #pragma once
-// Re-runs seed 000's experiments (Tables I-III) on our implementation, and holds the paper's
+// Re-runs the parallel variational-IK paper's experiments (Tables I-III) on our implementation, and holds the paper's
 // published figures beside them. Headless: the CLI prints these, the tests check their shape.
 
 #include "io/ArmScenario.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Re-runs seed 001's experiments on our planner and holds the paper's figures beside them:
+// Re-runs Khoukhi et al.'s (2005) experiments on our planner and holds the paper's figures beside them:
 // Table 2's convergence grid (NDisc intervals with NPrimal inner / NDual outer iterations), the
 // kinematic initial solution's force violations, time-energy vs energy-only travel time, passage
 // precision and the EE mass 20 -> 30 kg sensitivity.

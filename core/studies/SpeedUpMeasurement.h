@@ -1,5 +1,5 @@
 #pragma once
-// Seed 000's speed-up experiment (Table III) as a sequence of cells: the serial solve and then
+// The parallel variational-IK paper's speed-up experiment (Table III) as a sequence of cells: the serial solve and then
 // 1..P workers, each repeated R times. Cells are reported one by one as they finish (a window plots
 // them live), every repeat's time is kept (the spread, not only the best), and a CancelToken stops
 // the measurement between cells and inside a solve.

@@ -59,7 +59,7 @@ public:
 
     /// Its RobotCase::kind().
     virtual std::string kind() const = 0;
-    /// "Serial arm (seed 000)": its item in the robot chooser.
+    /// "Serial arm (the parallel variational-IK paper)": its item in the robot chooser.
     virtual QString title() const = 0;
     /// "arm": the stem of its pictures' file names (window-arm.png).
     virtual QString shortName() const = 0;
