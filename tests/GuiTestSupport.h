@@ -11,12 +11,19 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
     QString nextFile;
     Unsaved unsavedAnswer = Unsaved::Discard;
     bool recoverAnswer = true;
+    bool askAnswer = true;
+    QStringList questions;
     QStringList errors;
     QString openFile(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
     QString saveFile(QWidget*, const QString&, const QString&, const QString&) override { return nextFile; }
     QString chooseDirectory(QWidget*, const QString&, const QString&) override { return nextFile; }
     Unsaved askUnsaved(QWidget*, const QString&) override { return unsavedAnswer; }
     bool askRecover(QWidget*, const QString&) override { return recoverAnswer; }
+    bool ask(QWidget*, const QString&, const QString& q) override
+    {
+        questions << q;
+        return askAnswer;
+    }
     void showError(QWidget*, const QString&, const QString& m) override { errors << m; }
     void showText(QWidget*, const QString&, const QString&) override {}
 };

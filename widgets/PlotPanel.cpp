@@ -137,6 +137,14 @@ double PlotPanel::key(int i, int k) const { return plot_->graph(i)->data()->at(k
 bool PlotPanel::exportPng(const QString& file, int width, int height) { return plot_->savePng(file, width, height); }
 bool PlotPanel::exportPdf(const QString& file, int width, int height) { return plot_->savePdf(file, width, height); }
 
+QString PlotPanel::note() const
+{
+    for (int i = 0; i < plot_->itemCount(); ++i)
+        if (plot_->item(i)->objectName() == "note")
+            if (auto* text = qobject_cast<QCPItemText*>(plot_->item(i))) return text->text();
+    return {};
+}
+
 void PlotPanel::setNote(const QString& note)
 {
     for (int i = plot_->itemCount() - 1; i >= 0; --i)

@@ -40,6 +40,8 @@ public:
     bool exportPdf(const QString& file, int width = 900, int height = 600);
     /// Shows a note over the plot (e.g. "partial: cancelled"), empty to hide.
     void setNote(const QString& note);
+    /// The note shown (what a user reads over the plot), empty when none.
+    QString note() const;
     /// Moves the cross-hair to a pixel position of the plot and updates the read-out (what a mouse
     /// move over the plot does); returns the read-out text.
     QString crossHairAt(QPointF pixel);

@@ -35,6 +35,11 @@ bool Dialogs::askRecover(QWidget* parent, const QString& when)
            QMessageBox::Yes;
 }
 
+bool Dialogs::ask(QWidget* parent, const QString& title, const QString& question)
+{
+    return QMessageBox::question(parent, title, question) == QMessageBox::Yes;
+}
+
 void Dialogs::showError(QWidget* parent, const QString& title, const QString& message)
 {
     QMessageBox::warning(parent, title, message);

@@ -17,6 +17,8 @@ public:
     virtual QString chooseDirectory(QWidget* parent, const QString& title, const QString& dir);
     virtual Unsaved askUnsaved(QWidget* parent, const QString& name);
     virtual bool askRecover(QWidget* parent, const QString& when);
+    /// A yes/no question (true: yes).
+    virtual bool ask(QWidget* parent, const QString& title, const QString& question);
     virtual void showError(QWidget* parent, const QString& title, const QString& message);
     virtual void showText(QWidget* parent, const QString& title, const QString& message);
 };

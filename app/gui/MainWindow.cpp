@@ -4,6 +4,7 @@
 #include "InputGuard.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
+#include "io/PathCsv.h"
 
 #include <QAction>
 #include <QApplication>
@@ -19,7 +20,9 @@
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QHeaderView>
 #include <QTableView>
+#include <QTableWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
@@ -53,7 +56,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     files_ = new ProjectFiles(doc_, *dialogs_, this);
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
     connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
-    connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshFromDocument);
+    connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshTitle);  // a save changes no result's inputs
     buildActions();
     buildDocks();
 
@@ -204,6 +207,13 @@ void MainWindow::buildActions()
         if (!hasIkPath(doc_.project())) return;
         const QString f = files_->askOpenFile(tr("Import path (x,y per line, m)"), "CSV (*.csv);;All files (*)");
         if (f.isEmpty()) return;
+        // Read and checked first: a malformed file is refused with its line, the path unchanged.
+        try {
+            (void)loadPathCsv(f.toStdString());
+        } catch (const std::exception& e) {
+            dialogs_->showError(this, tr("Import path CSV"), QString::fromUtf8(e.what()));
+            return;
+        }
         doc_.edit(tr("Import path CSV"), [&f](Project& p) {
             PathSpec& s = p.active().ikScenario()->pathSpec;
             s.type = "csv";
@@ -212,12 +222,18 @@ void MainWindow::buildActions()
         solveIk();
     });
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
+        const auto label = jointsExportLabel();  // asked before a file name is
+        if (!label) return;
         const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)");
-        if (!f.isEmpty()) exportJointsCsv(f);
+        const auto ik = ik_;
+        if (!f.isEmpty()) files_->writeExport(f, tr("joints CSV"), [&] { return label->toStdString() + jointCsvText(ik->path, ik->result); });
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
+        const auto label = planExportLabel();
+        if (!label) return;
         const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)");
-        if (!f.isEmpty()) exportPlanCsv(f);
+        const auto run = shownRun();
+        if (!f.isEmpty()) files_->writeExport(f, tr("plan CSV"), [&] { return label->toStdString() + planCsvText(doc_.project(), *run); });
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
         const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
@@ -237,6 +253,12 @@ void MainWindow::buildActions()
     edit->addAction(redo);
     actions_["undo"] = undo;
     actions_["redo"] = redo;
+    // Undo and redo bring back other inputs: the IK on screen is re-solved as after an edit.
+    for (QAction* a : {undo, redo})
+        connect(a, &QAction::triggered, this, [this] {
+            const Project& p = doc_.project();
+            if (hasIkPath(p) && ik_ && !ikMatchesProject(*ik_, p)) solveIk();
+        });
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
@@ -316,7 +338,7 @@ void MainWindow::buildDocks()
         editorDocks_[panel.title] = d;
     }
 
-    // Plots, one dock each, tabbed at the bottom.
+    // Plots, one dock each, tabbed at the bottom; the comparison table (Compare, F7) beside them.
     QDockWidget* first = nullptr;
     QMenu* view = menuBar()->addMenu(tr("&View"));
     auto* reset = view->addAction(tr("&Reset layout"));
@@ -337,7 +359,44 @@ void MainWindow::buildDocks()
         view->addAction(d->toggleViewAction());
         plotDocks_[p->title()] = d;
     }
+    comparison_ = new QTableWidget(8, 2);
+    comparison_->setObjectName("comparisonTable");
+    comparison_->setHorizontalHeaderLabels({tr("AL"), tr("Ipopt")});
+    comparison_->setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"),
+                                          tr("peak force"), tr("max violation"), tr("iterations"), tr("wall time [s]")});
+    comparison_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    auto* table = new QDockWidget(tr("Comparison"), this);
+    table->setObjectName("Comparison dock");
+    table->setWidget(comparison_);
+    table->setMinimumHeight(kMinimumPlotHeight);
+    addDockWidget(Qt::BottomDockWidgetArea, table);
+    if (first) tabifyDockWidget(first, table);
+    view->addAction(table->toggleViewAction());
     if (first) first->raise();
+}
+
+void MainWindow::showComparison(bool compared)
+{
+    // Filled by a Compare (the AL and Ipopt on the same inputs); emptied by any other plan, so
+    // that it never sets two plans of different set-ups side by side.
+    comparison_->clearContents();
+    if (!compared) return;
+    const QString unit = QString::fromStdString(doc_.project().active().forceUnit());
+    comparison_->setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force [%1]").arg(unit)));
+    int column = 0;
+    for (const auto& run : {al_, ipopt_}) {
+        const PlanResult& r = run->result;
+        const QStringList cells{QString::number(run->travelTime, 'f', 4), QString::number(r.objective, 'g', 9),
+                                QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),
+                                QString::number(run->peakForce, 'f', 3),
+                                QString::number(std::max(r.equalityViolation, r.inequalityViolation), 'e', 1),
+                                run->solver == PlannerKind::Ipopt ? QString::number(r.iterations)
+                                                                  : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
+                                QString::number(r.seconds, 'f', 3)};
+        for (int row = 0; row < cells.size(); ++row) comparison_->setItem(row, column, new QTableWidgetItem(cells[row]));
+        ++column;
+    }
 }
 
 void MainWindow::resetLayout()
@@ -386,10 +445,29 @@ void MainWindow::refreshFromDocument()
     const Project& p = doc_.project();
     showActiveRobot();
     editors_->show(p, activeRobot());
-    setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
+    refreshTitle();
     refreshValidation();
-    // A plan computed for another set-up is never silently kept: it is marked stale.
-    if ((al_ || ipopt_) && !planStale_) setPlanStale(true);
+    // A plan is stale while the inputs differ from those it was computed from (an undo back to them
+    // makes it current again); one of another robot is never shown (shownRun).
+    if (al_ || ipopt_) {
+        const bool stale = inputsFingerprint(p) != planInputs_;
+        if (stale != planStale_) setPlanStale(stale);
+    }
+}
+
+void MainWindow::refreshTitle()
+{
+    setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
+}
+
+std::string MainWindow::inputsFingerprint(const Project& project)
+{
+    // What a result depends on: every section but the project's name, description and results.
+    Project inputs = project;
+    inputs.name.clear();
+    inputs.description.clear();
+    inputs.results = {};
+    return projectJsonText(inputs);
 }
 
 void MainWindow::setPlanStale(bool stale)
@@ -478,6 +556,7 @@ void MainWindow::plan(PlannerKind solver)
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
+    pendingPlanInputs_ = inputsFingerprint(p);
     std::shared_ptr<const Eigen::VectorXd> warm;
     if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.activeKind() &&
         al_->succeeded())
@@ -491,13 +570,19 @@ void MainWindow::compare()
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
+    pendingPlanInputs_ = inputsFingerprint(p);
     runs_.startCompare(p, hasIkPath(p) ? ik_ : nullptr);
 }
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
+    planInputs_ = pendingPlanInputs_;
     plots_.showPlan(*run, doc_.project(), activeRobot());
+    // Compare: Ipopt comes second; the AL's plan of the same inputs goes over its plots, both in the table.
+    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al_ && al_->robot == run->robot;
+    if (compared) plots_.overlayPlan(*al_, activeRobot());
+    showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
     player_->setCount(static_cast<int>(run->samples.size()));
@@ -509,7 +594,7 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
                     .arg(100.0 * (al_->result.objective - ipopt_->result.objective) / std::abs(ipopt_->result.objective), 0, 'f', 3);
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
-    setPlanStale(false);
+    setPlanStale(inputsFingerprint(doc_.project()) != planInputs_);  // an edit made while it ran: stale at once
 }
 
 std::shared_ptr<const PlanRun> MainWindow::shownRun() const
@@ -538,15 +623,48 @@ void MainWindow::onProjectOpened()
     solveIk();  // a robot planned along an IK path: its path at once
 }
 
+std::optional<QString> MainWindow::jointsExportLabel()
+{
+    // Nothing to export says why; a result of other inputs is exported only if the user says so,
+    // labelled as such in its first line (the CSV readers skip lines starting with #).
+    if (!ik_) {
+        dialogs_->showError(this, tr("Export joints CSV"), tr("There is no IK to export: solve the IK first (F5)."));
+        return std::nullopt;
+    }
+    std::string why;
+    if (ikMatchesProject(*ik_, doc_.project(), &why)) return QString();
+    if (!dialogs_->ask(this, tr("Export joints CSV"), tr("The IK on screen is not of this path and robot (%1). Export it anyway, "
+                                                          "marked as stale?").arg(QString::fromStdString(why))))
+        return std::nullopt;
+    return tr("# stale: the IK of another set-up (%1)\n").arg(QString::fromStdString(why));
+}
+
+std::optional<QString> MainWindow::planExportLabel()
+{
+    if (!shownRun()) {
+        dialogs_->showError(this, tr("Export plan CSV"), tr("There is no plan of %1 to export: plan first (F6).")
+                                                             .arg(QString::fromStdString(doc_.project().active().title())));
+        return std::nullopt;
+    }
+    if (!planStale_) return QString();
+    if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan is stale: the set-up changed since it was planned. Export it anyway, "
+                                                        "marked as stale?")))
+        return std::nullopt;
+    return tr("# stale: planned for an earlier set-up\n");
+}
+
 bool MainWindow::exportJointsCsv(const QString& file)
 {
-    return ik_ && files_->writeExport(file, tr("joints CSV"), [this] { return jointCsvText(ik_->path, ik_->result); });
+    const auto label = jointsExportLabel();
+    const auto ik = ik_;
+    return label && files_->writeExport(file, tr("joints CSV"), [&] { return label->toStdString() + jointCsvText(ik->path, ik->result); });
 }
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
+    const auto label = planExportLabel();
     const auto run = shownRun();
-    return run && files_->writeExport(file, tr("plan CSV"), [this, run] { return planCsvText(doc_.project(), *run); });
+    return label && files_->writeExport(file, tr("plan CSV"), [&] { return label->toStdString() + planCsvText(doc_.project(), *run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)

@@ -19,6 +19,8 @@
 #include <QMainWindow>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <string>
 
 class QComboBox;
 class QDockWidget;
@@ -26,6 +28,7 @@ class QLabel;
 class QProgressBar;
 class QStackedWidget;
 class QTableView;
+class QTableWidget;
 class QToolButton;
 
 namespace variplan::widgets {
@@ -79,6 +82,15 @@ private:
     void buildActions();
     void buildDocks();
     void refreshFromDocument();
+    void refreshTitle();
+    /// The Comparison table: the AL's and Ipopt's plans side by side after a Compare, empty otherwise.
+    void showComparison(bool compared);
+    /// What a result was computed from: the project but its name, description and results.
+    static std::string inputsFingerprint(const Project& project);
+    /// Before an export: "" to write as it is, a "# stale ..." first line to write it labelled, or
+    /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
+    std::optional<QString> jointsExportLabel();
+    std::optional<QString> planExportLabel();
     void refreshValidation();
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
     void showActiveRobot();
@@ -120,6 +132,8 @@ private:
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
     bool planStale_ = false;
+    std::string planInputs_, pendingPlanInputs_;  ///< the inputs of the plans shown, of the plan running
+    QTableWidget* comparison_ = nullptr;
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window
     static constexpr int kMinimumEditorWidth = 260, kMinimumPlotHeight = 160;

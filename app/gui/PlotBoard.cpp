@@ -29,7 +29,7 @@ PlotBoard::PlotBoard()
     add("Timing", "interval k", "h_k [ms]");
     add("Leg lengths", "time [s]", "leg length [mm]");
     add("Manipulability", "path point", "manipulability");
-    add("AL convergence", "iteration (AL: inner iterations, DDP or L-BFGS; Ipopt: its iterations)", "objective");
+    add("AL convergence", "AL inner iterations (DDP or L-BFGS)", "objective");
     add("Speed-up", "workers", "speed-up");
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");
@@ -207,7 +207,59 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     c->graph(3, "Ipopt violation", colour(1).lighter(140), true);
     c->plot()->graph(2)->setPen(QPen(colour(0), 1.2, Qt::DashLine));
     c->plot()->graph(3)->setPen(QPen(colour(1), 1.2, Qt::DashLine));
+    // Ipopt's ~40 iterations on an axis of their own (top), not squeezed against ~1000 AL inner ones.
+    for (int g : {1, 3}) c->plot()->graph(g)->setKeyAxis(c->plot()->xAxis2);
+    c->plot()->xAxis2->setVisible(true);
+    c->plot()->xAxis2->setLabel("Ipopt iterations");
     drawLevelMarks();
+}
+
+void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
+{
+    // The other solver's forces, power, work and timing dashed over the plots of the plan drawn last.
+    const auto& s = other.samples;
+    if (s.empty()) return;
+    const QString solver = other.alongPath() ? QString::fromStdString(solverLabel(other)) : other.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
+    const int dof = static_cast<int>(s.front().tau.size());
+    QVector<double> t, k, h, power, work;
+    std::vector<QVector<double>> tau(static_cast<std::size_t>(dof));
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        t << s[i].t;
+        power << s[i].power;
+        work << s[i].work;
+        for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
+        if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
+    }
+    auto dashed = [](QCPGraph* g, const QColor& c) { g->setPen(QPen(c, 1.6, Qt::DashLine)); };
+    auto* tp = panel("Torques");
+    for (int d = 0; d < dof; ++d) {
+        const int gi = tp->plot()->graphCount();
+        dashed(tp->graph(gi, QString("%1%2 (%3)").arg(robot.forceSymbol()).arg(d + 1).arg(solver), colour(d)), colour(d).darker(130));
+        tp->setData(gi, t, tau[static_cast<std::size_t>(d)]);
+    }
+    auto* pe = panel("Power and energy");
+    int gi = pe->plot()->graphCount();
+    dashed(pe->graph(gi, QString("power (%1)").arg(solver), colour(0)), colour(0).darker(130));
+    pe->setData(gi, t, power);
+    gi = pe->plot()->graphCount();
+    dashed(pe->graph(gi, QString("cumulative work (%1): %2 J").arg(solver).arg(other.work, 0, 'f', 2), colour(3), true), colour(3).darker(130));
+    pe->setData(gi, t, work);
+    auto* hp = panel("Timing");
+    gi = hp->plot()->graphCount();
+    if (other.alongPath()) {
+        QVector<double> sx, speed;
+        for (int i = 0; i < other.pathTiming->grid->knots(); ++i) {
+            sx << other.pathTiming->grid->joints.s[i] * 1e3;
+            speed << std::sqrt(std::max(other.result.z[i], 0.0)) * 1e3;
+        }
+        dashed(hp->graph(gi, QString("ṡ (%1), T = %2 s").arg(solver).arg(other.travelTime, 0, 'f', 4), colour(1)), colour(1));
+        hp->setData(gi, sx, speed);
+    } else {
+        auto* g = hp->graph(gi, QString("h_k (%1), T = %2 s").arg(solver).arg(other.travelTime, 0, 'f', 4), colour(1), false, true);
+        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, colour(1), Qt::white, 6));
+        hp->setData(gi, k, h);
+    }
+    for (const char* name : {"Torques", "Power and energy", "Timing"}) panel(name)->refresh();
 }
 
 void PlotBoard::drawLevelMarks()

@@ -40,6 +40,8 @@ public:
     void addPlanProgress(const std::vector<PlanProgress>& reports);
     /// The plan's forces, power, timing; then `robot`'s own plots of it (RobotWorkbench::plotPlan).
     void showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot);
+    /// A second solver's plan of the same problem (Compare), dashed over the plots showPlan drew.
+    void overlayPlan(const PlanRun& other, RobotWorkbench& robot);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
     /// sensitivityAxis: the second study's parameter, with its unit (RunController::studiesOf).

@@ -2,7 +2,9 @@
 
 #include "io/FileIo.h"
 
+#include <QDir>
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QMenu>
 #include <QSettings>
 
@@ -51,6 +53,11 @@ void ProjectFiles::askAndOpen()
 
 bool ProjectFiles::saveAs(const QString& file)
 {
+    // A project still named as it started (untitled, or the built-in it came from) takes the file's name.
+    const Project& p = doc_.project();
+    const QString base = QFileInfo(file).completeBaseName();
+    if ((p.name == "untitled" || p.name == activeCaseName(p)) && !base.isEmpty() && base.toStdString() != p.name)
+        doc_.edit(tr("Name the project %1").arg(base), [&](Project& q) { q.name = base.toStdString(); });
     return attempt(tr("Save project"), [&] {
         saveProjectFile(doc_.project(), file.toStdString());
         doc_.setFileName(file);
@@ -65,8 +72,19 @@ bool ProjectFiles::save() { return doc_.fileName().isEmpty() ? askAndSaveAs() : 
 
 bool ProjectFiles::askAndSaveAs()
 {
-    const QString f = askSaveFile(tr("Save project"), kProjectFilter);
-    return !f.isEmpty() && saveAs(f);
+    // Proposed: the file it has, else the project's name in the last folder; a name typed without
+    // an extension gets .json (the filter shows only those).
+    QString proposal = doc_.fileName();
+    if (proposal.isEmpty()) {
+        QString name = QString::fromStdString(doc_.project().name).trimmed();
+        name.replace(QRegularExpression(R"([^\w.-]+)"), "-");
+        if (name.isEmpty()) name = "untitled";
+        proposal = QDir(lastDirectory()).filePath(name + ".json");
+    }
+    QString f = dialogs_.saveFile(window_, tr("Save project"), proposal, kProjectFilter);
+    if (f.isEmpty()) return false;
+    if (QFileInfo(f).suffix().isEmpty()) f += ".json";
+    return saveAs(f);
 }
 
 bool ProjectFiles::maybeSave()

@@ -1,0 +1,199 @@
+// The window tells the truth (issue 22): a result is shown as current only while the inputs are
+// those it was computed from, an undo re-solves the IK as an edit does, and nothing that cannot be
+// done is silent -- an export with nothing to write says why, a stale one asks and is labelled, a
+// malformed path file is refused before it replaces anything, and Save As names the file properly.
+
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "PlotPanel.h"
+#include "WindowDriver.h"
+#include "io/FileIo.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
+#include "run/ProjectRuns.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFile>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <qcustomplot.h>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+void useSmallPkm(MainWindow& w)
+{
+    w.document().edit("pkm", [](Project& p) {
+        p.activate(PlanarPkmCase::kKind);
+        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
+    });
+}
+QString noteOf(MainWindow& w, const char* panel) { return w.plots().panel(panel)->note(); }
+}  // namespace
+
+class TestGuiTruth : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aPlanIsStaleExactlyWhileItsInputsDiffer()
+    {
+        // Saving changes no input: the plan stays current. An edit makes it stale (plots and
+        // canvas say so); undoing back to the inputs it was planned from makes it current again.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QVERIFY(!w.planIsStale());
+        d.nextFile = dir.filePath("plan.json");
+        w.action("saveAs")->trigger();
+        QVERIFY2(!w.planIsStale(), "a save marked a fresh plan stale");
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        QVERIFY(w.planIsStale());
+        QVERIFY(noteOf(w, "Torques").contains("stale"));
+        w.action("undo")->trigger();
+        QVERIFY2(!w.planIsStale(), "back at the planned inputs, the plan is current");
+        QVERIFY(noteOf(w, "Torques").isEmpty());
+        w.action("redo")->trigger();
+        QVERIFY(w.planIsStale());
+        w.document().markSaved();
+    }
+
+    void anUndoReSolvesTheIkOfThePathItBringsBack()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("small", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.count = 200; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* chooser = w.findChild<QComboBox*>("pathChooser");
+        chooser->setCurrentIndex(chooser->findText("square"));
+        emit chooser->activated(chooser->currentIndex());
+        QVERIFY(waitForRuns(w));
+        QVERIFY(w.lastIk() && ikMatchesProject(*w.lastIk(), w.document().project()));
+        w.action("undo")->trigger();  // back to the circle
+        QVERIFY(waitForRuns(w));
+        std::string why;
+        QVERIFY2(w.lastIk() && ikMatchesProject(*w.lastIk(), w.document().project(), &why), why.c_str());
+        QCOMPARE(w.lastIk()->path.points.size(), std::size_t(200));
+        w.action("redo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QVERIFY(ikMatchesProject(*w.lastIk(), w.document().project()));
+        w.document().markSaved();
+    }
+
+    void anExportThatCannotBeDoneSaysWhyAndAStaleOneAsks()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        // Nothing planned: a message, no file, and no file name asked for from the menu.
+        const QString plan = dir.filePath("plan.csv");
+        QVERIFY(!w.exportPlanCsv(plan));
+        QVERIFY(!QFile::exists(plan));
+        QVERIFY2(!d.errors.isEmpty() && d.errors.last().contains("no plan of the planar PKM"), qPrintable(d.errors.join('|')));
+        // A stale plan: asked first; declined, nothing is written.
+        QVERIFY(runAndWait(w, "planIpopt"));
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        d.askAnswer = false;
+        QVERIFY(!w.exportPlanCsv(plan));
+        QVERIFY(!QFile::exists(plan) && !d.questions.isEmpty() && d.questions.last().contains("stale"));
+        // Accepted, the file says in its first line what it is.
+        d.askAnswer = true;
+        QVERIFY(w.exportPlanCsv(plan));
+        const std::string text = readFileText(plan.toStdString());
+        QVERIFY2(text.rfind("# stale", 0) == 0, text.substr(0, 80).c_str());
+        QVERIFY(text.find("\nk,t,h,x,y") != std::string::npos);
+        // Current again (undo): written as the CLI writes it, no label.
+        w.action("undo")->trigger();
+        QVERIFY(w.exportPlanCsv(plan));
+        QVERIFY(readFileText(plan.toStdString()).rfind("k,t,h,x,y", 0) == 0);
+        w.document().markSaved();
+    }
+
+    void compareShowsBothSolversOnEveryPlanPlotAndInTheTable()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian), ipopt = w.lastPlan(PlannerKind::Ipopt);
+        QVERIFY(al && ipopt);
+        auto names = [&w](const char* panel) {
+            QStringList out;
+            QCustomPlot* plot = w.plots().panel(panel)->plot();
+            for (int g = 0; g < plot->graphCount(); ++g) out << plot->graph(g)->name();
+            return out.join('|');
+        };
+        for (const char* panel : {"Torques", "Power and energy", "Timing"}) {
+            const QString n = names(panel);
+            QVERIFY2(n.contains("(AL)") && n.contains("(Ipopt)"), qPrintable(QString(panel) + ": " + n));
+        }
+        // The table: both columns, T as each plan has it.
+        auto* table = w.findChild<QTableWidget*>("comparisonTable");
+        QVERIFY(table);
+        QCOMPARE(table->item(0, 0)->text(), QString::number(al->travelTime, 'f', 4));
+        QCOMPARE(table->item(0, 1)->text(), QString::number(ipopt->travelTime, 'f', 4));
+        QCOMPARE(table->item(3, 1)->text(), QString::number(ipopt->work, 'f', 3));
+        QVERIFY(table->item(6, 0)->text().contains("inner"));
+        QVERIFY(table->verticalHeaderItem(4)->text().contains("[N]"));
+        // Ipopt's iterations on their own axis.
+        QCustomPlot* c = w.plots().panel("AL convergence")->plot();
+        QVERIFY(c->graph(1)->keyAxis() == c->xAxis2 && c->graph(0)->keyAxis() == c->xAxis);
+        QVERIFY(c->xAxis2->range().upper < c->xAxis->range().upper);
+        // A plan alone empties the table: two plans of different set-ups are never side by side.
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QVERIFY(!table->item(0, 0));
+        w.document().markSaved();
+    }
+
+    void saveAsAddsTheExtensionAndNamesTheProject()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        d.nextFile = dir.filePath("p1");
+        w.action("saveAs")->trigger();
+        QVERIFY2(QFile::exists(dir.filePath("p1.json")), "no p1.json");
+        QVERIFY(!QFile::exists(dir.filePath("p1")));
+        QCOMPARE(w.document().fileName(), dir.filePath("p1.json"));
+        QCOMPARE(QString::fromStdString(w.document().project().name), QString("p1"));
+        QCOMPARE(QString::fromStdString(loadProject(dir.filePath("p1.json").toStdString()).name), QString("p1"));
+        QVERIFY(!w.document().isModified());
+    }
+
+    void aMalformedPathCsvIsRefusedWithItsLineAndThePathKept()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        const QString bad = dir.filePath("bad.csv");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("0.2,0.6\n0.5,abc\n0.7,0.4\n");
+        f.close();
+        const PathSpec before = w.document().project().robotCase<SerialArmCase>().scenario.pathSpec;
+        const int steps = w.document().undoStack()->index();
+        d.nextFile = bad;
+        w.action("importCsv")->trigger();
+        QVERIFY2(!d.errors.isEmpty() && d.errors.last().contains("bad.csv:2"), qPrintable(d.errors.join('|')));
+        QCOMPARE(w.document().undoStack()->index(), steps);
+        QCOMPARE(QString::fromStdString(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.type),
+                 QString::fromStdString(before.type));
+        QVERIFY(!w.runs().isRunning());
+    }
+};
+
+QTEST_MAIN(TestGuiTruth)
+#include "test_gui_truth.moc"
