@@ -25,5 +25,6 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
         return askAnswer;
     }
     void showError(QWidget*, const QString&, const QString& m) override { errors << m; }
-    void showText(QWidget*, const QString&, const QString&) override {}
+    QStringList texts;  ///< what the Help boxes showed
+    void showText(QWidget*, const QString&, const QString& m) override { texts << m; }
 };

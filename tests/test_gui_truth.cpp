@@ -4,6 +4,7 @@
 // malformed path file is refused before it replaces anything, and Save As names the file properly.
 
 #include "GuiTestSupport.h"
+#include "LinkTableModel.h"
 #include "MainWindow.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
@@ -15,6 +16,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <qcustomplot.h>
@@ -154,6 +156,34 @@ private slots:
         QVERIFY(runAndWait(w, "planIpopt"));
         QVERIFY(!table->item(0, 0));
         w.document().markSaved();
+    }
+
+    void aUniformRodsInertiaFollowsItsLengthUnlessSetByHand()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        const auto link = [&w] { return w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0]; };
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "600", Qt::EditRole));  // mm
+        QCOMPARE(link().length, 0.6);
+        QVERIFY(std::abs(link().inertia - link().mass * 0.36 / 12.0) < 1e-15);
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Inertia), "0.05", Qt::EditRole));
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "400", Qt::EditRole));
+        QCOMPARE(link().inertia, 0.05);  // set by hand: kept
+        w.document().markSaved();
+    }
+
+    void aboutNamesTheVersionAndThePapers()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.action("about")->trigger();
+        w.action("references")->trigger();
+        QCOMPARE(d.texts.size(), 2);
+        QVERIFY(d.texts[0].contains(QCoreApplication::applicationVersion()) && d.texts[0].contains("Khoukhi"));
+        QVERIFY(d.texts[0].contains("five-bar"));
+        QVERIFY(d.texts[1].contains("CDT-P2877-05") && d.texts[1].contains("Hirakawa") && !d.texts[1].contains("shared/seeds"));
     }
 
     void saveAsAddsTheExtensionAndNamesTheProject()

@@ -157,9 +157,18 @@ QWidget* SerialArmWorkbench::buildLinkEditors()
         doc_.edit(tr("Edit link %1 %2").arg(row + 1).arg(widgets::LinkTableModel::fieldName(column)), [=](Project& p) {
             SerialArm& arm = armCase(p).scenario.arm;
             ArmLink& l = arm.links[static_cast<std::size_t>(row)];
+            // A link whose inertia is the uniform rod's (m l^2 / 12, the default) stays a uniform rod
+            // when its length or mass changes; an inertia set by hand is kept.
+            const bool uniformRod = std::abs(l.inertia - l.mass * l.length * l.length / 12.0) <= 1e-12 * std::max(1.0, l.inertia);
             switch (column) {
-            case Column::Length: l.length = si; break;
-            case Column::Mass: l.mass = si; break;
+            case Column::Length:
+                l.length = si;
+                if (uniformRod) l.inertia = l.mass * si * si / 12.0;
+                break;
+            case Column::Mass:
+                l.mass = si;
+                if (uniformRod) l.inertia = si * l.length * l.length / 12.0;
+                break;
             case Column::Com: l.comDistance = si; break;
             case Column::Inertia: l.inertia = si; break;
             case Column::JointMin: l.jointMin = si; break;
