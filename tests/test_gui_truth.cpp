@@ -3,6 +3,7 @@
 // done is silent -- an export with nothing to write says why, a stale one asks and is labelled, a
 // malformed path file is refused before it replaces anything, and Save As names the file properly.
 
+#include "CanvasView.h"
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
@@ -15,6 +16,9 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QWheelEvent>
 #include <QFile>
 #include <QTableView>
 #include <QTableWidget>
@@ -172,6 +176,29 @@ private slots:
         QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "400", Qt::EditRole));
         QCOMPARE(link().inertia, 0.05);  // set by hand: kept
         w.document().markSaved();
+    }
+
+    void theCanvasFitsToViewAndReadsOutTheCursor()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* view = qobject_cast<widgets::CanvasView*>(w.canvas());
+        QVERIFY(view);
+        const double fitted = view->pixelsPerMetre();
+        const QPointF at(view->width() / 2.0, view->height() / 2.0);
+        QWheelEvent zoom(at, view->mapToGlobal(at), QPoint(), QPoint(0, 480), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(view, &zoom);
+        QVERIFY(view->pixelsPerMetre() != fitted);
+        w.action("fitCanvas")->trigger();
+        QCOMPARE(view->pixelsPerMetre(), fitted);
+        // The cursor's world position, in mm, in the status bar.
+        const QPointF screen = view->toScreen({0.25, 0.5});
+        QMouseEvent move(QEvent::MouseMove, screen, view->mapToGlobal(screen), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+        QCOMPARE(w.findChild<QLabel*>("cursorPosition")->text(), QString("x 250.0 mm, y 500.0 mm"));
     }
 
     void aboutNamesTheVersionAndThePapers()

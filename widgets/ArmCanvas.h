@@ -46,7 +46,7 @@ public:
     void setPlannedPath(const QVector<QPointF>& samples);
     void setStale(bool stale);
     /// Shows the workspace annulus and the path whole.
-    void fitAll();
+    void fitAll() override;
     int selectedWaypoint() const { return selected_; }
     const QVector<QPointF>& pathPoints() const { return path_; }
     const QVector<QPointF>& robot() const { return robot_; }

@@ -34,6 +34,13 @@ void CanvasView::fitTo(const QRectF& world)
     update();
 }
 
+bool CanvasView::event(QEvent* e)
+{
+    // Every canvas reports the cursor, whatever its own mouse handling does with the move.
+    if (e->type() == QEvent::MouseMove) emit cursorAt(toWorld(static_cast<QMouseEvent*>(e)->position()));
+    return QWidget::event(e);
+}
+
 void CanvasView::wheelEvent(QWheelEvent* event)
 {
     // Zoom about the point under the cursor, so what the user looks at stays put.

@@ -20,8 +20,15 @@ public:
     /// Shows `world` whole, centred, with a margin.
     void fitTo(const QRectF& world);
     QSize sizeHint() const override { return {800, 600}; }
+    /// Shows the robot's whole set-up (View > Fit canvas); each canvas says what that is.
+    virtual void fitAll() {}
+
+signals:
+    /// The mouse is over world point `world` (m): the window's cursor read-out.
+    void cursorAt(QPointF world);
 
 protected:
+    bool event(QEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     /// Returns true when the event started or continued a pan (subclasses ignore it then).
     bool panPress(QMouseEvent* event);

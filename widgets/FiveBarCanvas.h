@@ -24,7 +24,7 @@ public:
     void setPose(QPointF ee);
     void setStale(bool stale);
     /// Shows the base, the legs' reach over the box and the box whole.
-    void fitAll();
+    void fitAll() override;
     QPointF pose() const { return pose_; }
     /// Fraction of the box shaded as type-1 / type-2 region (below the margin itself).
     double shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }

@@ -26,7 +26,7 @@ public:
     void setPose(QPointF ee);
     void setStale(bool stale);
     /// Shows the rails, the legs' reach and the workspace box whole.
-    void fitAll();
+    void fitAll() override;
     QPointF pose() const { return pose_; }
     /// Fraction of the workspace box's area shaded as type-1 / type-2 region (for tests and the legend).
     double shadedFraction(int type) const;

@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "CanvasView.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "io/FileIo.h"
@@ -73,7 +74,17 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     validation_ = new QLabel;
     validation_->setStyleSheet("color: #b00020;");
     validation_->setObjectName("validationStatus");
+    cursor_ = new QLabel;
+    cursor_->setObjectName("cursorPosition");
+    cursor_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    cursor_->setFixedWidth(cursor_->fontMetrics().horizontalAdvance(QStringLiteral("x -00000.0 mm, y -00000.0 mm")) + 8);
+    for (const auto& r : robots_)
+        if (auto* view = qobject_cast<widgets::CanvasView*>(r->canvas()))
+            connect(view, &widgets::CanvasView::cursorAt, this, [this](QPointF w) {
+                cursor_->setText(tr("x %1 mm, y %2 mm").arg(w.x() * 1e3, 0, 'f', 1).arg(w.y() * 1e3, 0, 'f', 1));
+            });
     statusBar()->addWidget(summary_, 1);
+    statusBar()->addPermanentWidget(cursor_);
     statusBar()->addPermanentWidget(validation_);
     statusBar()->addPermanentWidget(elapsed_);
     statusBar()->addPermanentWidget(progress_);
@@ -352,6 +363,13 @@ void MainWindow::buildDocks()
     // Plots, one dock each, tabbed at the bottom; the comparison table (Compare, F7) beside them.
     QDockWidget* first = nullptr;
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    auto* fit = view->addAction(tr("&Fit canvas"));
+    fit->setObjectName("fitCanvas");
+    fit->setShortcut(QKeySequence(tr("Ctrl+0")));
+    connect(fit, &QAction::triggered, this, [this] {
+        if (auto* c = qobject_cast<widgets::CanvasView*>(canvas())) c->fitAll();
+    });
+    actions_["fitCanvas"] = fit;
     auto* reset = view->addAction(tr("&Reset layout"));
     reset->setObjectName("resetLayout");
     connect(reset, &QAction::triggered, this, &MainWindow::resetLayout);

@@ -128,6 +128,7 @@ private:
     QLabel* elapsed_ = nullptr;
     QLabel* summary_ = nullptr;
     QLabel* validation_ = nullptr;
+    QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 
     std::shared_ptr<const IkRun> ik_;
     std::shared_ptr<const PlanRun> al_, ipopt_;
