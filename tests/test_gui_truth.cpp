@@ -18,6 +18,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QMouseEvent>
+#include <QProcess>
 #include <QWheelEvent>
 #include <QFile>
 #include <QTableView>
@@ -227,6 +228,13 @@ private slots:
         QCOMPARE(QString::fromStdString(w.document().project().name), QString("p1"));
         QCOMPARE(QString::fromStdString(loadProject(dir.filePath("p1.json").toStdString()).name), QString("p1"));
         QVERIFY(!w.document().isModified());
+        // The CLI names the project, not the built-in it started from, in its summary and its file.
+        QProcess cli;
+        cli.setWorkingDirectory(dir.path());
+        cli.start(VARIPLAN_CLI, {"solve", "p1.json", "--method", "newton"});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        QVERIFY2(cli.readAllStandardOutput().startsWith("project       p1\n"), "the summary does not name the project");
+        QVERIFY(QFile::exists(dir.filePath("p1-joints.csv")));
     }
 
     void aMalformedPathCsvIsRefusedWithItsLineAndThePathKept()

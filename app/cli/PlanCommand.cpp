@@ -110,7 +110,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     if (!issues.ok()) throw CliError("plan: " + issues.text());
     request.initial = p.isSet("initial");
     request.history = p.isSet("history");
-    request.out = p.isSet("out") ? p.value("out").toStdString() : activeCaseName(project) + (request.initial ? "-initial.csv" : "-plan.csv");
+    request.out = p.isSet("out") ? p.value("out").toStdString() : (namesItself(project) ? project.name : activeCaseName(project)) + (request.initial ? "-initial.csv" : "-plan.csv");
     return request;
 }
 

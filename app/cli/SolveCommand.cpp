@@ -77,6 +77,7 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
             if (!ik) ik = c->ikScenario();
         if (!ik) throw CliError("solve: " + name + " holds no robot with an IK path");
         s = *ik;
+        if (namesItself(project)) request.project = project.name;
     } else {
         s = loadArmScenario(name);
     }
@@ -103,7 +104,7 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
     if (p.isSet("lambda")) (seedMethod ? s.adaptiveGain.criterionWeight : s.newton.criterionWeight) = numberOption(p, "lambda");
     flag(seedMethod ? "k0-mm/decrement/max-error/lambda" : "k0-mm/decrement/max-error", [&] { s.adaptiveGain.validate(); return 0; });
     flag("tolerance/criterion/lambda", [&] { s.newton.validate(); return 0; });
-    request.out = p.isSet("out") ? p.value("out").toStdString() : s.name + "-joints.csv";
+    request.out = p.isSet("out") ? p.value("out").toStdString() : (request.project.empty() ? s.name : request.project) + "-joints.csv";
     request.workerColumn = !p.isSet("no-worker-column");
     if (p.isSet("duration")) {
         request.duration = numberOption(p, "duration");
@@ -142,6 +143,7 @@ int executeSolve(const SolveRequest& request)
     std::ptrdiff_t stepAt = -1;
     const double step = r.largestJointStep(&stepAt);
     std::FILE* summary = out == "-" ? stderr : stdout;
+    if (!request.project.empty()) std::fprintf(summary, "project       %s\n", request.project.c_str());
     std::fprintf(summary,
                  "scenario      %s (%s solver, %s warm start, %s scheme, %d threads)\n"
                  "points        %zu: %zu converged, %zu max-iterations, %zu unreachable\n"

@@ -18,6 +18,7 @@ struct SolveRequest {
     bool workerColumn = true;
     std::optional<double> duration;   ///< --duration in s (> 0)
     std::string saveScenario;         ///< --save-scenario, empty when not asked
+    std::string project;              ///< the project's own name, when it has one (not its built-in's)
 };
 
 /// Throws CliError / ScenarioError naming the flag or field; nullopt when --help was printed.

@@ -56,7 +56,7 @@ bool ProjectFiles::saveAs(const QString& file)
     // A project still named as it started (untitled, or the built-in it came from) takes the file's name.
     const Project& p = doc_.project();
     const QString base = QFileInfo(file).completeBaseName();
-    if ((p.name == "untitled" || p.name == activeCaseName(p)) && !base.isEmpty() && base.toStdString() != p.name)
+    if (!namesItself(p) && !base.isEmpty() && base.toStdString() != p.name)
         doc_.edit(tr("Name the project %1").arg(base), [&](Project& q) { q.name = base.toStdString(); });
     return attempt(tr("Save project"), [&] {
         saveProjectFile(doc_.project(), file.toStdString());

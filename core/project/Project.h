@@ -89,6 +89,12 @@ private:
 
 /// The name of the active robot's case (the arm's scenario, the PKM's or the hexapod's case).
 inline std::string activeCaseName(const Project& project) { return project.active().caseName(); }
+/// True when the project has a name of its own: not "untitled", not its active case's (a built-in it
+/// was opened from); the CLI's summaries and default file names use it then.
+inline bool namesItself(const Project& project)
+{
+    return !project.name.empty() && project.name != "untitled" && project.name != activeCaseName(project);
+}
 
 /// Every problem of the project at once, keyed by JSON path ("arm.robot.links[1].length",
 /// "pkm.robot.L", "planner.al.initial_penalty"); only the active robot's sections are checked.

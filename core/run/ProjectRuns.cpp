@@ -80,7 +80,8 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
     const RobotCase& robot = caseOfRun(project, run);
     const PlanResult& r = run.result;
     const std::string solver = solverLabel(run);
-    std::string out = robot.summaryCase(run, ik);
+    // A project named for itself (saved as "p1") says so above its robot's case.
+    std::string out = (namesItself(project) ? "project       " + project.name + "\n" : std::string()) + robot.summaryCase(run, ik);
     const bool al = run.solver == PlannerKind::AugmentedLagrangian && !run.alongPath();
     const std::string iterations = std::to_string(r.iterations) +
                                    (al ? " outer, " + std::to_string(r.innerIterations) + " inner" : "") + " (" + r.method + ")";
