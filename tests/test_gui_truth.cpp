@@ -4,6 +4,7 @@
 // malformed path file is refused before it replaces anything, and Save As names the file properly.
 
 #include "CanvasView.h"
+#include "FieldForm.h"
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
@@ -17,6 +18,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QWheelEvent>
@@ -200,6 +202,26 @@ private slots:
         QMouseEvent move(QEvent::MouseMove, screen, view->mapToGlobal(screen), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
         QApplication::sendEvent(view, &move);
         QCOMPARE(w.findChild<QLabel*>("cursorPosition")->text(), QString("x 250.0 mm, y 500.0 mm"));
+    }
+
+    void messagesAndTooltipsNameTheFieldAsTheEditorsShowIt()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "-5", Qt::EditRole));
+        const QString status = w.findChild<QLabel*>("validationStatus")->text();
+        QVERIFY2(status.startsWith("Cannot run: link 1 length (") && status.contains("arm.robot.links[0].length"), qPrintable(status));
+        w.action("undo")->trigger();
+        w.document().edit("limit", [](Project& p) { p.robotCase<SerialArmCase>().planning.torqueLimit = -1.0; });
+        const QString limit = w.findChild<QLabel*>("validationStatus")->text();
+        QVERIFY2(limit.startsWith("Cannot run: Torque limit (") && limit.contains("arm_planning.torque_limit"), qPrintable(limit));
+        w.action("undo")->trigger();
+        // A field's tooltip: its help, the unit typed and the unit kept, the file's key.
+        const QString tip = w.form("armPlanning")->editor("arm_planning.max_joint_speed")->toolTip();
+        QVERIFY2(tip.contains("deg/s") && tip.contains("rad/s") && tip.contains("arm_planning.max_joint_speed"), qPrintable(tip));
+        w.document().markSaved();
     }
 
     void aboutNamesTheVersionAndThePapers()

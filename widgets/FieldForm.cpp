@@ -25,6 +25,13 @@ void FieldForm::addSection(const QString& title)
     layout_->insertRow(layout_->rowCount() - 1, l);
 }
 
+QString FieldForm::tooltipOf(const FieldSpec& s)
+{
+    QString tip = s.help;
+    if (!s.unit.isEmpty()) tip += tr("\nTyped in %1").arg(s.unit) + (s.siUnit.isEmpty() || s.siUnit == s.unit ? QString() : tr(", kept in %1").arg(s.siUnit));
+    return tip + tr("\nIn the project file: %1").arg(s.key);
+}
+
 void FieldForm::addField(const FieldSpec& spec)
 {
     auto* row = new QWidget(this);
@@ -32,7 +39,7 @@ void FieldForm::addField(const FieldSpec& spec)
     h->setContentsMargins(0, 0, 0, 0);
     auto* edit = new QLineEdit(row);
     edit->setObjectName(spec.key);
-    edit->setToolTip(spec.help);
+    edit->setToolTip(tooltipOf(spec));
     h->addWidget(edit, 1);
     auto* unit = new QLabel(spec.unit, row);
     unit->setMinimumWidth(40);
@@ -90,7 +97,7 @@ void FieldForm::mark()
         const bool bad = !issue.isEmpty();
         it.value()->setStyleSheet(bad ? "QLineEdit { border: 2px solid #d0303a; background: #fff0f0; }" : QString());
         it.value()->setProperty("invalid", bad);
-        it.value()->setToolTip(bad ? issue : specs_[it.key()].help);
+        it.value()->setToolTip(bad ? issue : tooltipOf(specs_[it.key()]));
         if (bad) lines << issue;
     }
     message_->setText(lines.join("\n"));

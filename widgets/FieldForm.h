@@ -39,6 +39,10 @@ public:
     /// Marks the fields with issues (key -> message); clears the others.
     void setIssues(const QMap<QString, QString>& issues);
     QLineEdit* editor(const QString& key) const { return editors_.value(key); }
+    /// The label the form shows for a key ("Torque limit"); empty when the form has no such field.
+    QString labelOf(const QString& key) const { return specs_.contains(key) ? specs_[key].label : QString(); }
+    /// A field's tooltip: its help, the unit it is typed in and the SI unit it is kept in, its key.
+    static QString tooltipOf(const FieldSpec& spec);
     bool isMarked(const QString& key) const;
     QString message() const;
 

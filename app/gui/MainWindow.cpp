@@ -18,6 +18,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QProgressBar>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStackedWidget>
@@ -513,7 +514,22 @@ void MainWindow::refreshValidation()
     const bool ok = r.ok(), ikPath = hasIkPath(doc_.project());
     for (const char* n : {"planAl", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
-    validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(QString::fromStdString(r.issues().front().message)));
+    validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(shownIssue(r.issues().front())));
+}
+
+QString MainWindow::shownIssue(const FieldIssue& issue) const
+{
+    // As the editors show the field ("link 1 length", "Torque limit"), the message with its key beside.
+    const QString key = QString::fromStdString(issue.key), message = QString::fromStdString(issue.message);
+    static const QRegularExpression row(R"re(\b(links|passages)\[(\d+)\](?:\.(\w+))?)re");
+    if (const auto m = row.match(key); m.hasMatch()) {
+        const QString what = m.captured(1) == "links" ? tr("link %1") : tr("passage %1");
+        return what.arg(m.captured(2).toInt() + 1) + (m.captured(3).isEmpty() ? QString() : " " + m.captured(3).replace('_', ' ')) +
+               " (" + message + ")";
+    }
+    for (const widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
+        if (const QString label = form->labelOf(key); !label.isEmpty()) return label + " (" + message + ")";
+    return message;
 }
 
 void MainWindow::solveIk()

@@ -83,6 +83,8 @@ private:
     void buildDocks();
     void refreshFromDocument();
     void refreshTitle();
+    /// A validation issue as the status line shows it: the field as the editors name it, then the message.
+    QString shownIssue(const FieldIssue& issue) const;
     /// The Comparison table: the AL's and Ipopt's plans side by side after a Compare, empty otherwise.
     void showComparison(bool compared);
     /// What a result was computed from: the project but its name, description and results.
