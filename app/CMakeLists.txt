@@ -44,6 +44,8 @@ add_library(variplan_gui STATIC
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/EditorKit.h gui/EditorKit.cpp
   gui/InputGuard.h gui/InputGuard.cpp
+  gui/ComparisonTable.h gui/ComparisonTable.cpp
+  gui/HelpTexts.h gui/HelpTexts.cpp
   gui/ProjectEditors.h gui/ProjectEditors.cpp
   gui/PassageEditor.h gui/PassageEditor.cpp
   # Each robot's part of the window (robots/RobotWorkbench.h), and the list of them.

@@ -27,6 +27,7 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
 #include "planning/GoughStewartPlanningCase.h"
+#include "planning/InteriorPointSolver.h"
 #include "planning/IpoptSolver.h"
 #include "planning/LagrangianModel.h"
 #include "planning/Seed001Scenarios.h"
@@ -259,6 +260,7 @@ void planning(const std::vector<int>& sizes, bool large)
             std::printf("%s", tag);
             if (*tag) std::printf("\n");
             planningRow(n, "ipopt", ref, ref);
+            planningRow(n, "ipm", solveWithInteriorPoint(problem), ref);
             planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
             if (n >= 30 && n <= 100) planningRow(n, "al-ddp-c", solveContinued(problem), ref);
             if (n <= 100 || large) planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);
@@ -280,6 +282,7 @@ void planning(const std::vector<int>& sizes, bool large)
         const PlanarPkmTimeEnergyProblem problem(c.pkm, c.settings);
         const PlanResult ref = solveWithIpopt(problem);
         planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "ipm", solveWithInteriorPoint(problem), ref);
         planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
         planningRow(n, "al-ddp-c", solveContinued(problem), ref);
     }
@@ -309,6 +312,7 @@ void armPlanning(const std::vector<int>& sizes)
         const TimeEnergyProblem problem(c.robot, c.settings);
         const PlanResult ref = solveWithIpopt(problem);
         planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "ipm", solveWithInteriorPoint(problem), ref);
         planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
         if (n >= 30) planningRow(n, "al-ddp-c", solveContinued(problem), ref);
         if (n <= 30) planningRow(n, "al-lbfgs", solveWithAugmentedLagrangian(problem, withInner(Inner::Lbfgs)), ref);  // N = 100: minutes
@@ -395,6 +399,7 @@ void hexapodPlanning(const std::vector<int>& sizes)
         const TimeEnergyProblem problem(c.robot(), c.settings);
         const PlanResult ref = solveWithIpopt(problem);
         planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "ipm", solveWithInteriorPoint(problem), ref);
         planningRow(n, "al-ddp", solveWithAugmentedLagrangian(problem, withInner(Inner::Stagewise)), ref);
     }
     std::printf("\n");

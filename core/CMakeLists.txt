@@ -78,7 +78,9 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/Reachability.cpp planning/PathTimingProblem.h planning/PathTimingProblem.cpp
     planning/BarrierSolver.h planning/BarrierSolver.cpp planning/ArmPathTiming.h
     planning/ArmPathTiming.cpp planning/PlanResult.h planning/PlanProgress.h planning/IpoptSolver.h
-    planning/IpoptSolver.cpp planning/Lbfgs.h planning/Lbfgs.cpp planning/StagewiseNewton.h
+    planning/IpoptSolver.cpp planning/InteriorPointKkt.h planning/InteriorPointKkt.cpp
+    planning/InteriorPointProblem.h planning/InteriorPointProblem.cpp
+    planning/InteriorPointSolver.h planning/InteriorPointSolver.cpp planning/Lbfgs.h planning/Lbfgs.cpp planning/StagewiseNewton.h
     planning/StagewiseNewton.cpp planning/Continuation.h planning/Continuation.cpp
     planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp planning/AugmentedLagrangian.h
     planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h

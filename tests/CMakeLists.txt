@@ -19,6 +19,7 @@ target_compile_definitions(test_stable_math PRIVATE VARIPLAN_CORE_DIR="${PROJECT
 variplan_add_test(test_gough_stewart)
 variplan_add_test(test_five_bar)
 variplan_add_test(test_hexapod_planning)
+variplan_add_test(test_interior_point)
 variplan_add_test(test_planning)
 variplan_add_test(test_augmented_lagrangian)
 variplan_add_test(test_continuation)

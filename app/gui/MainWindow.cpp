@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
 #include "CanvasView.h"
+#include "ComparisonTable.h"
+#include "HelpTexts.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "io/FileIo.h"
@@ -25,7 +27,6 @@
 #include <QStatusBar>
 #include <QHeaderView>
 #include <QTableView>
-#include <QTableWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
@@ -317,27 +318,10 @@ void MainWindow::buildActions()
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     add(help, "about", tr("&About VariPlan"), QKeySequence(), [this] {
-        dialogs_->showText(this, tr("About VariPlan"),
-                           tr("VariPlan %1: a trajectory planning workbench for robot manipulators.\n"
-                              "Headless core (Eigen, Ipopt, Qt Core), Qt6 window, QCustomPlot plots.\n\n"
-                              "It reproduces two papers (Help > References): the parallel variational IK of a redundant arm, "
-                              "and Khoukhi, Baron and Balazinski's (2005) minimum time-energy planning of parallel "
-                              "kinematic machines; its robots: %2.")
-                               .arg(QCoreApplication::applicationVersion(), QString::fromStdString(robotKindList())));
+        dialogs_->showText(this, tr("About VariPlan"), aboutText());
     });
     add(help, "references", tr("&References"), QKeySequence(), [this] {
-        dialogs_->showText(this, tr("References"),
-                           tr("\"Parallel Processing Applied to Robot Manipulator Trajectory Planning\" (seed 000): the variational "
-                              "inverse kinematics of a redundant planar arm along 1000-point paths, steepest descent with an "
-                              "adaptive gain K, the points shared among parallel workers (Tables I-III); its method is "
-                              "A. R. Hirakawa's (doctoral dissertation, Yokohama National University, 1997).\n\n"
-                              "A. Khoukhi, L. Baron, M. Balazinski, \"Multi-Objective Off-Line Programming of Parallel Kinematic "
-                              "Machines\", technical report CDT-P2877-05 (seed 001): minimum time-energy, singularity-free "
-                              "planning of a 2-DOF planar PKM by a decoupled augmented Lagrangian with an L-BFGS inner loop "
-                              "(Tables 1-2).\n\n"
-                              "F. Bourbonnais, P. Bigras, I. A. Bonev (2015), minimum-time pick-and-place planning of a five-bar: "
-                              "the five-bar's working and assembly modes.\n\n"
-                              "H. Pham, Q.-C. Pham (2018), TOPP-RA: the arm's timing along its path."));
+        dialogs_->showText(this, tr("References"), referencesText());
     });
 
     QToolBar* tb = addToolBar(tr("Main"));
@@ -389,13 +373,7 @@ void MainWindow::buildDocks()
         view->addAction(d->toggleViewAction());
         plotDocks_[p->title()] = d;
     }
-    comparison_ = new QTableWidget(8, 2);
-    comparison_->setObjectName("comparisonTable");
-    comparison_->setHorizontalHeaderLabels({tr("AL"), tr("Ipopt")});
-    comparison_->setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"),
-                                          tr("peak force"), tr("max violation"), tr("iterations"), tr("wall time [s]")});
-    comparison_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    comparison_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    comparison_ = new ComparisonTable;
     auto* table = new QDockWidget(tr("Comparison"), this);
     table->setObjectName("Comparison dock");
     table->setWidget(comparison_);
@@ -408,25 +386,8 @@ void MainWindow::buildDocks()
 
 void MainWindow::showComparison(bool compared)
 {
-    // Filled by a Compare (the AL and Ipopt on the same inputs); emptied by any other plan, so
-    // that it never sets two plans of different set-ups side by side.
-    comparison_->clearContents();
-    if (!compared) return;
-    const QString unit = QString::fromStdString(doc_.project().active().forceUnit());
-    comparison_->setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force [%1]").arg(unit)));
-    int column = 0;
-    for (const auto& run : {al_, ipopt_}) {
-        const PlanResult& r = run->result;
-        const QStringList cells{QString::number(run->travelTime, 'f', 4), QString::number(r.objective, 'g', 9),
-                                QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),
-                                QString::number(run->peakForce, 'f', 3),
-                                QString::number(std::max(r.equalityViolation, r.inequalityViolation), 'e', 1),
-                                run->solver == PlannerKind::Ipopt ? QString::number(r.iterations)
-                                                                  : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
-                                QString::number(r.seconds, 'f', 3)};
-        for (int row = 0; row < cells.size(); ++row) comparison_->setItem(row, column, new QTableWidgetItem(cells[row]));
-        ++column;
-    }
+    if (compared) comparison_->showRuns(*al_, *ipopt_, QString::fromStdString(doc_.project().active().forceUnit()));
+    else comparison_->clearRuns();
 }
 
 void MainWindow::resetLayout()

@@ -28,7 +28,6 @@ class QLabel;
 class QProgressBar;
 class QStackedWidget;
 class QTableView;
-class QTableWidget;
 class QToolButton;
 
 namespace variplan::widgets {
@@ -37,6 +36,7 @@ class FieldForm;
 
 namespace variplan::gui {
 
+class ComparisonTable;
 class InputGuard;
 
 class MainWindow : public QMainWindow {
@@ -136,7 +136,7 @@ private:
     std::shared_ptr<const PlanRun> al_, ipopt_;
     bool planStale_ = false;
     std::string planInputs_, pendingPlanInputs_;  ///< the inputs of the plans shown, of the plan running
-    QTableWidget* comparison_ = nullptr;
+    ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window
     static constexpr int kMinimumEditorWidth = 260, kMinimumPlotHeight = 160;

@@ -9,11 +9,12 @@
 namespace variplan {
 
 struct PlanProgress {
-    enum class Solver { AugmentedLagrangian, Ipopt };
+    enum class Solver { AugmentedLagrangian, Ipopt, InteriorPoint };
     enum class Kind {
         Inner,  ///< every AugmentedLagrangianOptions::progressInterval inner (DDP or L-BFGS) iterations
         Outer,  ///< at the end of an AL outer iteration (the row the history gets)
         Ipopt,  ///< one Ipopt iteration
+        InteriorPoint,  ///< one iteration of VariPlan's interior-point solver (with its iterate)
     };
     Solver solver = Solver::AugmentedLagrangian;
     Kind kind = Kind::Inner;

@@ -1,0 +1,37 @@
+#include "ComparisonTable.h"
+
+#include <QHeaderView>
+#include <algorithm>
+
+namespace variplan::gui {
+
+ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(8, 2, parent)
+{
+    setObjectName("comparisonTable");
+    setHorizontalHeaderLabels({tr("AL"), tr("Ipopt")});
+    setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"), tr("peak force"),
+                             tr("max violation"), tr("iterations"), tr("wall time [s]")});
+    setEditTriggers(QAbstractItemView::NoEditTriggers);
+    horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+}
+
+void ComparisonTable::showRuns(const PlanRun& al, const PlanRun& ipopt, const QString& forceUnit)
+{
+    clearContents();
+    setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force [%1]").arg(forceUnit)));
+    int column = 0;
+    for (const PlanRun* run : {&al, &ipopt}) {
+        const PlanResult& r = run->result;
+        const QStringList cells{QString::number(run->travelTime, 'f', 4), QString::number(r.objective, 'g', 9),
+                                QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),
+                                QString::number(run->peakForce, 'f', 3),
+                                QString::number(std::max(r.equalityViolation, r.inequalityViolation), 'e', 1),
+                                run->solver == PlannerKind::Ipopt ? QString::number(r.iterations)
+                                                                  : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
+                                QString::number(r.seconds, 'f', 3)};
+        for (int row = 0; row < cells.size(); ++row) setItem(row, column, new QTableWidgetItem(cells[row]));
+        ++column;
+    }
+}
+
+}  // namespace variplan::gui

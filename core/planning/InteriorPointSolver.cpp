@@ -1,0 +1,414 @@
+#include "planning/InteriorPointSolver.h"
+
+#include "planning/InteriorPointKkt.h"
+#include "planning/InteriorPointProblem.h"
+#include "planning/NonFiniteEvaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace variplan {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Wächter & Biegler (2006) / Ipopt's default constants, named as in the paper.
+constexpr double kKappaEpsilon = 10.0;  ///< barrier subproblem solved when E_mu <= kappa_eps mu
+constexpr double kKappaMu = 0.2, kThetaMu = 1.5;
+constexpr double kTauMin = 0.99;
+constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1.1, kSPhi = 2.3, kEta = 1e-4;
+constexpr double kGammaAlpha = 0.05;
+constexpr double kKappaSigma = 1e10;
+constexpr double kKappaDamping = kBarrierDamping;
+constexpr double kBoundPush = 1e-2, kBoundFraction = 1e-2;
+constexpr double kAcceptableTolerance = 1e-6, kAcceptableViolation = 1e-2;
+constexpr int kAcceptableIterations = 15, kMaxSecondOrderCorrections = 4;
+
+/// Pairs (theta, phi) no trial point may be dominated by (Wächter & Biegler, eq. 18-19).
+class Filter {
+public:
+    void reset() { entries_.clear(); }
+    void add(double theta, double phi) { entries_.push_back({theta, phi}); }
+    bool accepts(double theta, double phi) const
+    {
+        for (const auto& e : entries_)
+            if (theta >= e.first && phi >= e.second) return false;
+        return true;
+    }
+
+private:
+    std::vector<std::pair<double, double>> entries_;
+};
+
+/// Largest alpha in (0, 1] keeping v + alpha dv at least (1 - tau) of its distance to each bound.
+double fractionToBoundary(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double tau)
+{
+    double alpha = 1.0;
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+        const int k = static_cast<int>(i);
+        if (kkt.hasLower(k) && dy[i] < 0) alpha = std::min(alpha, -tau * (y[i] - kkt.lower()[i]) / dy[i]);
+        if (kkt.hasUpper(k) && dy[i] > 0) alpha = std::min(alpha, tau * (kkt.upper()[i] - y[i]) / dy[i]);
+    }
+    return alpha;
+}
+
+double multiplierFraction(const Eigen::VectorXd& z, const Eigen::VectorXd& dz, double tau)
+{
+    double alpha = 1.0;
+    for (Eigen::Index i = 0; i < z.size(); ++i)
+        if (dz[i] < 0 && z[i] > 0) alpha = std::min(alpha, -tau * z[i] / dz[i]);
+    return alpha;
+}
+
+/// The barrier function phi_mu (scaled f, the logs, the one-sided damping) at y.
+double barrierValue(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, double f, double mu)
+{
+    double phi = f;
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+        const int k = static_cast<int>(i);
+        const bool lo = kkt.hasLower(k), up = kkt.hasUpper(k);
+        if (lo) phi -= mu * std::log(y[i] - kkt.lower()[i]);
+        if (up) phi -= mu * std::log(kkt.upper()[i] - y[i]);
+        if (lo && !up) phi += kKappaDamping * mu * (y[i] - kkt.lower()[i]);
+        if (up && !lo) phi += kKappaDamping * mu * (kkt.upper()[i] - y[i]);
+    }
+    return phi;
+}
+
+/// Directional derivative of phi_mu along dy.
+double barrierSlope(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, const Eigen::VectorXd& gradient,
+                    const Eigen::VectorXd& dy, double mu)
+{
+    double slope = gradient.dot(dy);
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+        const int k = static_cast<int>(i);
+        const bool lo = kkt.hasLower(k), up = kkt.hasUpper(k);
+        if (lo) slope -= mu / (y[i] - kkt.lower()[i]) * dy[i];
+        if (up) slope += mu / (kkt.upper()[i] - y[i]) * dy[i];
+        if (lo && !up) slope += kKappaDamping * mu * dy[i];
+        if (up && !lo) slope -= kKappaDamping * mu * dy[i];
+    }
+    return slope;
+}
+
+/// The optimality error E_mu of Wächter & Biegler eq. 5 (scaled dual infeasibility, primal
+/// infeasibility, scaled complementarity).
+struct OptimalityError {
+    double dual = 0.0, primal = 0.0, complementarity = 0.0;
+    double value = 0.0;
+};
+OptimalityError optimalityError(const InteriorPointKkt& kkt, const InteriorPointIterate& it, const Eigen::VectorXd& gradient,
+                                const Eigen::VectorXd& c, double mu)
+{
+    OptimalityError e;
+    const Eigen::VectorXd dual = gradient + kkt.transposeTimes(it.lambda) - it.zL + it.zU;
+    double zSum = 0.0, lambdaSum = it.lambda.lpNorm<1>();
+    int bounded = 0;
+    double worstComplementarity = 0.0;
+    for (Eigen::Index i = 0; i < it.y.size(); ++i) {
+        const int k = static_cast<int>(i);
+        if (kkt.hasLower(k)) {
+            ++bounded;
+            zSum += it.zL[i];
+            worstComplementarity = std::max(worstComplementarity, std::abs((it.y[i] - kkt.lower()[i]) * it.zL[i] - mu));
+        }
+        if (kkt.hasUpper(k)) {
+            ++bounded;
+            zSum += it.zU[i];
+            worstComplementarity = std::max(worstComplementarity, std::abs((kkt.upper()[i] - it.y[i]) * it.zU[i] - mu));
+        }
+    }
+    constexpr double sMax = 100.0;
+    const double sd = std::max(sMax, (lambdaSum + zSum) / std::max(1, bounded + static_cast<int>(c.size()))) / sMax;
+    const double sc = std::max(sMax, zSum / std::max(1, bounded)) / sMax;
+    e.dual = dual.lpNorm<Eigen::Infinity>();
+    e.primal = c.size() ? c.lpNorm<Eigen::Infinity>() : 0.0;
+    e.complementarity = worstComplementarity;
+    e.value = std::max({e.dual / sd, e.primal, worstComplementarity / sc});
+    return e;
+}
+
+/// Ipopt's start: x pushed inside its bounds, the slacks at the rows' values pushed inside theirs.
+void pushInside(const InteriorPointKkt& kkt, Eigen::VectorXd& y)
+{
+    for (Eigen::Index i = 0; i < y.size(); ++i) {
+        const int k = static_cast<int>(i);
+        const double l = kkt.lower()[i], u = kkt.upper()[i];
+        const bool lo = kkt.hasLower(k), up = kkt.hasUpper(k);
+        if (lo && up) {
+            const double pl = std::min(kBoundPush * std::max(1.0, std::abs(l)), kBoundFraction * (u - l));
+            const double pu = std::min(kBoundPush * std::max(1.0, std::abs(u)), kBoundFraction * (u - l));
+            y[i] = std::clamp(y[i], l + pl, u - pu);
+        } else if (lo) {
+            y[i] = std::max(y[i], l + kBoundPush * std::max(1.0, std::abs(l)));
+        } else if (up) {
+            y[i] = std::min(y[i], u - kBoundPush * std::max(1.0, std::abs(u)));
+        }
+    }
+}
+
+/// Least-squares multipliers at the start: min |grad f - zL + zU + A^T lambda| (Ipopt's
+/// constr_mult_init), from [I A^T; A 0]; zero when they come out larger than 1e3.
+Eigen::VectorXd initialMultipliers(const InteriorPointKkt& kkt, const std::vector<JacobianEntry>& jacobian,
+                                   const Eigen::VectorXd& jac, const Eigen::VectorXd& rhsPrimal)
+{
+    const int ny = kkt.primalCount(), m = kkt.rowCount();
+    std::vector<Eigen::Triplet<double>> t;
+    for (int i = 0; i < ny; ++i) t.emplace_back(i, i, 1.0);
+    for (int j = 0; j < m; ++j) t.emplace_back(ny + j, ny + j, -1e-9);
+    for (size_t e = 0; e < jacobian.size(); ++e) t.emplace_back(ny + jacobian[e].row, jacobian[e].col, jac[static_cast<Eigen::Index>(e)]);
+    Eigen::SparseMatrix<double> a(ny + m, ny + m);
+    a.setFromTriplets(t.begin(), t.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt(a);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(ny + m);
+    rhs.head(ny) = -rhsPrimal;
+    if (ldlt.info() != Eigen::Success) return Eigen::VectorXd::Zero(m);
+    const Eigen::VectorXd x = ldlt.solve(rhs);
+    Eigen::VectorXd lambda = x.tail(m);
+    if (!lambda.allFinite() || lambda.lpNorm<Eigen::Infinity>() > 1e3) lambda.setZero();
+    return lambda;
+}
+}  // namespace
+
+void InteriorPointOptions::validate() const
+{
+    if (!(tolerance > 0)) throw std::invalid_argument("interior_point.tolerance: must be > 0");
+    if (!(constraintTolerance > 0)) throw std::invalid_argument("interior_point.constraint_tolerance: must be > 0");
+    if (maxIterations < 1) throw std::invalid_argument("interior_point.max_iterations: must be >= 1");
+}
+
+PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPointOptions& options)
+{
+    options.validate();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    PlanResult result;
+    result.method = "interior point (VariPlan, stagewise LDL^T)";
+    if (!problem.hasHessian()) {
+        result.status = PlanStatus::Failed;
+        result.message = "the interior-point solver needs the problem's exact Hessian";
+        result.z = problem.initialPoint();
+        return result;
+    }
+    if (options.start.size() != 0 && options.start.size() != problem.variableCount())
+        throw std::invalid_argument("interior_point.start: expected " + std::to_string(problem.variableCount()) + " values");
+    const Eigen::VectorXd x0 = options.start.size() ? options.start : problem.initialPoint();
+
+    try {
+        const InteriorPointProblem scaled(problem, x0);
+        const int n = scaled.variableCount(), ny = scaled.primalCount(), m = scaled.rowCount();
+        InteriorPointKkt kkt(ny, m, scaled.jacobianStructure(), scaled.hessianStructure(), scaled.lower(), scaled.upper());
+
+        InteriorPointIterate it;
+        it.y.resize(ny);
+        it.y.head(n) = x0;
+        {
+            Eigen::VectorXd g;
+            problem.constraints(x0, g);
+            it.y.tail(ny - n) = scaled.slacksFor(g);
+        }
+        pushInside(kkt, it.y);
+        it.zL = Eigen::VectorXd::Zero(ny);
+        it.zU = Eigen::VectorXd::Zero(ny);
+        for (int i = 0; i < ny; ++i) {
+            if (kkt.hasLower(i)) it.zL[i] = 1.0;
+            if (kkt.hasUpper(i)) it.zU[i] = 1.0;
+        }
+        Eigen::VectorXd gradient, c, jac, hess;
+        double f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
+        kkt.setJacobian(jac);
+        it.lambda = initialMultipliers(kkt, scaled.jacobianStructure(), jac, gradient - it.zL + it.zU);
+
+        double mu = 0.1, tau = std::max(kTauMin, 1.0 - mu);
+        const double muMin = options.tolerance / 10.0;
+        Filter filter;
+        const double theta0 = c.lpNorm<1>();
+        const double thetaMax = 1e4 * std::max(1.0, theta0), thetaMin = 1e-4 * std::max(1.0, theta0);
+        int acceptableCount = 0;
+        const auto unscaledViolation = [&](const Eigen::VectorXd& cv) { return scaled.unscaledViolation(cv); };
+        const auto finish = [&](PlanStatus status, std::string message) {
+            result.status = status;
+            result.message = std::move(message);
+            result.z = it.y.head(n);
+            scaled.unscaledMultipliers(it.lambda, it.zL, it.zU, result.constraintMultipliers, result.boundMultipliers);
+        };
+
+        for (int iteration = 0;; ++iteration) {
+            result.iterations = iteration;
+            // Convergence of the problem, then of the barrier subproblem (the monotone update may
+            // lower mu several times at one iterate).
+            const OptimalityError e0 = optimalityError(kkt, it, gradient, c, 0.0);
+            const double violation = unscaledViolation(c);
+            if (e0.value <= options.tolerance && violation <= options.constraintTolerance) {
+                finish(PlanStatus::Optimal, "optimal: optimality error " + std::to_string(e0.value));
+                break;
+            }
+            acceptableCount = e0.value <= kAcceptableTolerance && violation <= kAcceptableViolation ? acceptableCount + 1 : 0;
+            if (acceptableCount >= kAcceptableIterations) {
+                finish(PlanStatus::Acceptable, "acceptable: optimality error " + std::to_string(e0.value) + " for " +
+                                                   std::to_string(kAcceptableIterations) + " iterations");
+                break;
+            }
+            while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
+                mu = std::max(muMin, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+                tau = std::max(kTauMin, 1.0 - mu);
+                filter.reset();
+            }
+            if (options.progress) {
+                PlanProgress pr;
+                pr.solver = PlanProgress::Solver::InteriorPoint;
+                pr.kind = PlanProgress::Kind::InteriorPoint;
+                pr.inner = iteration;
+                pr.objective = f / scaled.objectiveScale();
+                pr.merit = pr.objective;
+                pr.equalityViolation = violation;
+                pr.penalty = mu;
+                pr.seconds = elapsed();
+                const Eigen::VectorXd x = it.y.head(n);
+                pr.iterate = &x;
+                options.progress(pr);
+            }
+            if (options.cancel && options.cancel->isCancelled()) {
+                finish(PlanStatus::Cancelled, "cancelled at iteration " + std::to_string(iteration));
+                break;
+            }
+            if (iteration >= options.maxIterations) {
+                finish(PlanStatus::MaxIterations, "iteration limit " + std::to_string(options.maxIterations) + " reached");
+                break;
+            }
+
+            scaled.hessian(it.y, it.lambda, hess);
+            if (!kkt.factorise(it, jac, hess, mu)) {
+                finish(PlanStatus::Failed, "the KKT matrix could not be factorised with the right inertia");
+                break;
+            }
+            const InteriorPointStep step = kkt.step(it, mu, gradient, c);
+            const double alphaMax = fractionToBoundary(kkt, it.y, step.dy, tau);
+            const double alphaZ = std::min(multiplierFraction(it.zL, step.dzL, tau), multiplierFraction(it.zU, step.dzU, tau));
+
+            // Filter line search (Wächter & Biegler, Algorithm A, steps ).
+            const double theta = c.lpNorm<1>();
+            const double phi = barrierValue(kkt, it.y, f, mu);
+            const double slope = barrierSlope(kkt, it.y, gradient, step.dy, mu);
+            const double alphaMin =
+                kGammaAlpha * (slope < 0 ? std::min({kGammaTheta, kGammaPhi * theta / -slope,
+                                                     kDelta * std::pow(theta, kSTheta) / std::pow(-slope, kSPhi)})
+                                         : kGammaTheta);
+            Eigen::VectorXd trialY, trialC, acceptedDy = step.dy, acceptedDl = step.dLambda;
+            double trialF = 0.0, alpha = alphaMax;
+            bool accepted = false, fType = false;
+            const auto acceptable = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF) {
+                double fv = 0.0;
+                try {
+                    fv = scaled.evaluate(y, cOut);
+                } catch (const NonFiniteEvaluation&) {
+                    return false;  // beyond where the model is finite: a shorter step
+                }
+                if (!std::isfinite(fv) || !cOut.allFinite()) return false;
+                const double th = cOut.lpNorm<1>();
+                const double ph = barrierValue(kkt, y, fv, mu);
+                if (!std::isfinite(ph) || th > thetaMax || !filter.accepts(th, ph)) return false;
+                const bool switching = slope < 0 && a * std::pow(-slope, kSPhi) > kDelta * std::pow(theta, kSTheta);
+                if (theta <= thetaMin && switching) {
+                    isF = true;
+                    if (ph > phi + kEta * a * slope) return false;
+                } else {
+                    isF = false;
+                    if (!(th <= (1 - kGammaTheta) * theta || ph <= phi - kGammaPhi * theta)) return false;
+                }
+                fOut = fv;
+                return true;
+            };
+            for (int trial = 0; alpha >= alphaMin; ++trial, alpha *= 0.5) {
+                trialY = it.y + alpha * step.dy;
+                if (acceptable(alpha, trialY, trialF, trialC, fType)) {
+                    accepted = true;
+                    break;
+                }
+                // Second-order corrections after a rejected full step whose infeasibility did not fall.
+                if (trial == 0 && trialC.size() == c.size() && trialC.allFinite() && trialC.lpNorm<1>() >= theta) {
+                    Eigen::VectorXd cSoc = alpha * c + trialC;
+                    double thetaOld = theta;
+                    const Eigen::VectorXd rhsPrimal = -kkt.barrierGradient(it, mu, gradient);
+                    for (int soc = 0; soc < kMaxSecondOrderCorrections; ++soc) {
+                        Eigen::VectorXd dy, dl;
+                        kkt.solve(rhsPrimal, -cSoc, dy, dl);
+                        const double alphaSoc = fractionToBoundary(kkt, it.y, dy, tau);
+                        Eigen::VectorXd y = it.y + alphaSoc * dy;
+                        Eigen::VectorXd cs;
+                        double fs = 0.0;
+                        bool isF = false;
+                        if (acceptable(alpha, y, fs, cs, isF)) {
+                            trialY = y;
+                            trialC = cs;
+                            trialF = fs;
+                            fType = isF;
+                            acceptedDy = dy;
+                            acceptedDl = dl;
+                            alpha = alphaSoc;
+                            accepted = true;
+                            break;
+                        }
+                        if (cs.size() != c.size() || !cs.allFinite()) break;
+                        const double thetaSoc = cs.lpNorm<1>();
+                        if (thetaSoc > 0.99 * thetaOld) break;
+                        thetaOld = thetaSoc;
+                        cSoc = alphaSoc * cSoc + cs;
+                    }
+                    if (accepted) break;
+                }
+            }
+            if (!accepted) {
+                finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) +
+                                               " (the line search reached its smallest step; a restoration phase would be needed)");
+                break;
+            }
+            if (!fType) filter.add((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+
+            // Take the step: y and lambda by alpha, the bound multipliers by their own fraction.
+            const double alphaDual = alpha;
+            it.y = trialY;
+            it.lambda += alphaDual * acceptedDl;
+            it.zL += alphaZ * step.dzL;
+            it.zU += alphaZ * step.dzU;
+            // Keep each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
+            for (int i = 0; i < ny; ++i) {
+                if (kkt.hasLower(i)) {
+                    const double s = it.y[i] - kkt.lower()[i];
+                    it.zL[i] = std::clamp(it.zL[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
+                }
+                if (kkt.hasUpper(i)) {
+                    const double s = kkt.upper()[i] - it.y[i];
+                    it.zU[i] = std::clamp(it.zU[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
+                }
+            }
+            (void)trialF;
+            f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
+            kkt.setJacobian(jac);
+        }
+    } catch (const NonFiniteEvaluation& e) {
+        result.status = PlanStatus::Failed;
+        result.message = e.what();
+        if (result.z.size() == 0) result.z = x0;
+    } catch (const std::exception& e) {
+        result.status = PlanStatus::Failed;
+        result.message = std::string("the evaluation failed: ") + e.what();
+        if (result.z.size() == 0) result.z = x0;
+    }
+    try {
+        result.objective = problem.objective(result.z);
+        const Violation v = constraintViolation(problem, result.z);
+        result.equalityViolation = v.equality;
+        result.inequalityViolation = std::max(v.inequality, v.bounds);
+    } catch (const NonFiniteEvaluation&) {
+        result.objective = result.equalityViolation = result.inequalityViolation = kInf;
+    }
+    result.seconds = elapsed();
+    return result;
+}
+
+}  // namespace variplan

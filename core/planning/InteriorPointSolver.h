@@ -1,0 +1,42 @@
+#pragma once
+// VariPlan's primal-dual interior-point solver for an NlpProblem with exact first and second
+// derivatives: the method of Wächter & Biegler (2006, "On the implementation of an interior-point
+// filter line-search algorithm", Math. Programming 106) that Ipopt implements, written for the
+// planning problems' stage structure instead of a general sparse indefinite solver.
+//  - Inequality rows get slacks; every finite bound gets a log barrier, its multiplier a primal-dual
+//    complementarity condition; start, target and the recursion are equality rows at their stages.
+//  - The Newton step from the condensed KKT system, a sparse LDL^T whose pattern is analysed once
+//    (InteriorPointKkt.h), with the inertia correction of Algorithm IC.
+//  - Fraction to the boundary, a filter line search with second-order corrections, the monotone
+//    (Fiacco-McCormick) barrier update, gradient-based scaling of f and of each row: Ipopt's defaults,
+//    so the iteration counts compare.
+// No feasibility restoration phase: where the filter line search finds no step, the solve stops as
+// Failed and says so (measured on the built-in cases: docs/benchmarks.md).
+
+#include "common/CancelToken.h"
+#include "planning/NlpProblem.h"
+#include "planning/PlanProgress.h"
+#include "planning/PlanResult.h"
+
+namespace variplan {
+
+struct InteriorPointOptions {
+    double tolerance = 1e-8;            ///< on the scaled optimality error (Ipopt's "tol")
+    double constraintTolerance = 1e-8;  ///< on the unscaled constraint violation ("constr_viol_tol")
+    int maxIterations = 3000;
+    /// A starting point (the problem's size) instead of the problem's initial point: a warm start.
+    Eigen::VectorXd start;
+    /// Once per iteration, in the calling thread, with the iterate.
+    PlanProgressCallback progress;
+    /// Checked at every iteration: the solve then returns PlanStatus::Cancelled with the last iterate.
+    const CancelToken* cancel = nullptr;
+
+    /// Throws std::invalid_argument naming the field ("interior_point.tolerance", ...).
+    void validate() const;
+};
+
+/// Solves the problem; deterministic (no threads, a fixed elimination order): the same inputs give
+/// bit-identical results.
+PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPointOptions& options = {});
+
+}  // namespace variplan
