@@ -211,23 +211,31 @@ private slots:
     {
         QTest::addColumn<QString>("name");
         QTest::addColumn<int>("intervals");
-        QTest::newRow("pkm-line N=10") << "pkm-line" << 10;
-        QTest::newRow("pkm-passage N=10") << "pkm-passage" << 10;
-        QTest::newRow("arm-circle N=10") << "arm-circle" << 10;
-        QTest::newRow("hexapod N=6") << "hexapod-lift-and-turn" << 6;
-        QTest::newRow("five-bar N=10") << "five-bar-pick" << 10;
+        QTest::addColumn<double>("objectiveTolerance");
+        QTest::newRow("pkm-line N=10") << "pkm-line" << 10 << 1e-6;
+        QTest::newRow("pkm-passage N=10") << "pkm-passage" << 10 << 1e-6;
+        QTest::newRow("arm-circle N=10") << "arm-circle" << 10 << 1e-6;
+        QTest::newRow("hexapod N=6") << "hexapod-lift-and-turn" << 6 << 1e-6;
+        QTest::newRow("five-bar N=10") << "five-bar-pick" << 10 << 1e-6;
+        // Rows that once needed the restoration phase, the deferred zero pivot or the watchdog. The
+        // problems are not convex: at N = 30 the arm lands on another local optimum, 0.011 % above
+        // Ipopt's, so these rows hold the 0.1 % instead.
+        QTest::newRow("pkm-line N=30") << "pkm-line" << 30 << 1e-3;
+        QTest::newRow("arm-circle N=30") << "arm-circle" << 30 << 1e-3;
+        QTest::newRow("five-bar N=30") << "five-bar-pick" << 30 << 1e-3;
     }
 
     void itReachesIpoptsOptimumOnEveryRobot()
     {
         QFETCH(QString, name);
         QFETCH(int, intervals);
+        QFETCH(double, objectiveTolerance);
         const auto problem = builtInProblem(name.toStdString(), intervals);
         const PlanResult ref = solveWithIpopt(*problem);
         QVERIFY2(ref.usable(), ref.message.c_str());
         const PlanResult r = solveWithInteriorPoint(*problem);
         QVERIFY2(r.status == PlanStatus::Optimal, qPrintable(QString::fromStdString(toString(r.status) + ": " + r.message)));
-        QVERIFY2(std::abs(r.objective - ref.objective) <= 1e-6 * std::abs(ref.objective),
+        QVERIFY2(std::abs(r.objective - ref.objective) <= objectiveTolerance * std::abs(ref.objective),
                  qPrintable(QString("objective %1 vs Ipopt %2").arg(r.objective, 0, 'g', 12).arg(ref.objective, 0, 'g', 12)));
         QVERIFY(std::max(r.equalityViolation, r.inequalityViolation) <= 1e-6);
         QVERIFY2(r.iterations <= 2 * std::max(ref.iterations, 10),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace variplan {
@@ -30,7 +31,11 @@ InteriorPointKkt::InteriorPointKkt(int ny, int m, std::vector<JacobianEntry> jac
         hasLower_[static_cast<size_t>(i)] = std::isfinite(lower_[i]);
         hasUpper_[static_cast<size_t>(i)] = std::isfinite(upper_[i]);
     }
-    computeEliminationOrder();
+}
+
+void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
+{
+    computeEliminationOrder(hess);
     // The pattern, in elimination order: every diagonal entry (the shifts live there), the Hessian's
     // lower triangle, the Jacobian. Values are filled per factorisation through the slots.
     const int size = ny_ + m_;
@@ -52,54 +57,93 @@ InteriorPointKkt::InteriorPointKkt(int ny, int m, std::vector<JacobianEntry> jac
     matrix_.makeCompressed();
     diagonalSlot_.resize(static_cast<size_t>(size));
     for (int i = 0; i < size; ++i) diagonalSlot_[static_cast<size_t>(i)] = slotOf(matrix_, at(i), at(i));
-    hessianSlot_.reserve(hessian_.size());
+    hessianSlot_.clear();
     for (const JacobianEntry& e : hessian_) {
         const auto [r, c] = lowerEntry(e.row, e.col);
         hessianSlot_.push_back(slotOf(matrix_, r, c));
     }
-    jacobianSlot_.reserve(jacobian_.size());
+    jacobianSlot_.clear();
     for (const JacobianEntry& e : jacobian_) {
         const auto [r, c] = lowerEntry(ny_ + e.row, e.col);
         jacobianSlot_.push_back(slotOf(matrix_, r, c));
     }
+    ldlt_.analyzePattern(matrix_);
+    analysed_ = true;
 }
 
-void InteriorPointKkt::computeEliminationOrder()
+void InteriorPointKkt::computeEliminationOrder(const Eigen::VectorXd& hess)
 {
-    // The LDL^T does not pivot, so the order must keep it stable: a constraint row is eliminated only
-    // after the variables it touches (its pivot is then -A (W + Sigma)^-1 A^T, safely negative, instead
-    // of the tiny -dc that would be divided by if the row came first). Variables go in their own order,
-    // which for the planning problems is stage by stage, each row right after the last variable it
-    // touches: the elimination then runs along the stages with a band of about two stages, as a
-    // Riccati recursion does. A variable in one row only and in no Hessian entry (a slack) goes just
-    // before its row.
-    std::vector<int> rowsOfColumn(static_cast<size_t>(ny_), 0);
-    std::vector<bool> inHessian(static_cast<size_t>(ny_), false);
-    for (const JacobianEntry& e : jacobian_) rowsOfColumn[static_cast<size_t>(e.col)]++;
-    for (const JacobianEntry& e : hessian_) inHessian[static_cast<size_t>(e.row)] = inHessian[static_cast<size_t>(e.col)] = true;
-    const auto attached = [&](int col) { return rowsOfColumn[static_cast<size_t>(col)] == 1 && !inHessian[static_cast<size_t>(col)]; };
-    std::vector<int> lastColumn(static_cast<size_t>(m_), -1);
-    std::vector<std::vector<int>> attachedOfRow(static_cast<size_t>(m_));
-    for (const JacobianEntry& e : jacobian_) {
-        if (attached(e.col)) attachedOfRow[static_cast<size_t>(e.row)].push_back(e.col);
-        else lastColumn[static_cast<size_t>(e.row)] = std::max(lastColumn[static_cast<size_t>(e.row)], e.col);
+    // The LDL^T does not pivot, so the order must keep it stable.
+    //  - A constraint row is eliminated after the variables it touches: its pivot is then
+    //    -A (W + Sigma)^-1 A^T, safely negative, where the row first would divide by the tiny -dc.
+    //    Variables go in their own order, stage by stage for the planning problems, each row right
+    //    after the last variable it touches: the elimination runs along the stages with a band of
+    //    about two stages, as a Riccati recursion does.
+    //  - A variable in one row only and in no Hessian entry (a slack) goes just before its row.
+    //  - A variable with nothing on its diagonal (no bound, a zero Hessian diagonal at the start: the
+    //    last velocity, fixed only through the recursion and the target) would be a zero pivot; it
+    //    goes right after the first row that touches it and other variables (its pivot is then
+    //    -a^2 / that row's pivot > 0: the 2x2 pivot a pivoting solver would choose).
+    const auto idx = [](int i) { return static_cast<size_t>(i); };
+    std::vector<int> rowsOfColumn(idx(ny_), 0);
+    std::vector<bool> inHessian(idx(ny_), false);
+    std::vector<double> diagonal(idx(ny_), 0.0);
+    for (const JacobianEntry& e : jacobian_) rowsOfColumn[idx(e.col)]++;
+    for (size_t k = 0; k < hessian_.size(); ++k) {
+        const JacobianEntry& e = hessian_[k];
+        inHessian[idx(e.row)] = inHessian[idx(e.col)] = true;
+        if (e.row == e.col) diagonal[idx(e.row)] += std::abs(hess[static_cast<Eigen::Index>(k)]);
     }
-    std::vector<std::vector<int>> rowsAfter(static_cast<size_t>(ny_) + 1);  // [0]: rows touching no free column
-    for (int r = 0; r < m_; ++r) rowsAfter[static_cast<size_t>(lastColumn[static_cast<size_t>(r)] + 1)].push_back(r);
-    position_.assign(static_cast<size_t>(ny_ + m_), -1);
+    const auto attached = [&](int col) { return rowsOfColumn[idx(col)] == 1 && !inHessian[idx(col)]; };
+    const auto deferred = [&](int col) {
+        return !attached(col) && !hasLower(col) && !hasUpper(col) && diagonal[idx(col)] == 0.0 && rowsOfColumn[idx(col)] > 0;
+    };
+    std::vector<int> lastColumn(idx(m_), -1);
+    std::vector<std::vector<int>> attachedOfRow(idx(m_)), deferredOfRow(idx(m_)), rowsOfDeferred(idx(ny_));
+    for (const JacobianEntry& e : jacobian_) {
+        if (attached(e.col)) attachedOfRow[idx(e.row)].push_back(e.col);
+        else if (deferred(e.col)) {
+            deferredOfRow[idx(e.row)].push_back(e.col);
+            rowsOfDeferred[idx(e.col)].push_back(e.row);
+        } else lastColumn[idx(e.row)] = std::max(lastColumn[idx(e.row)], e.col);
+    }
+    // Rows keyed by their last ordinary variable; rows with none wait for their deferred variables.
+    std::vector<std::vector<int>> rowsAfter(idx(ny_) + 1);
+    std::vector<bool> waiting(idx(m_), false);
+    for (int r = 0; r < m_; ++r) {
+        if (lastColumn[idx(r)] < 0 && !deferredOfRow[idx(r)].empty()) waiting[idx(r)] = true;
+        else rowsAfter[idx(lastColumn[idx(r)] + 1)].push_back(r);
+    }
+    position_.assign(idx(ny_ + m_), -1);
     int next = 0;
-    const auto emitRows = [&](const std::vector<int>& rows) {
-        for (int r : rows) {
-            for (int col : attachedOfRow[static_cast<size_t>(r)])
-                if (position_[static_cast<size_t>(col)] < 0) position_[static_cast<size_t>(col)] = next++;
-            position_[static_cast<size_t>(ny_ + r)] = next++;
+    const auto placed = [&](int unknown) { return position_[idx(unknown)] >= 0; };
+    std::function<void(int)> emitRow, placeDeferred;
+    emitRow = [&](int r) {
+        for (int col : attachedOfRow[idx(r)])
+            if (!placed(col)) position_[idx(col)] = next++;
+        position_[idx(ny_ + r)] = next++;
+        if (lastColumn[idx(r)] >= 0)
+            for (int col : deferredOfRow[idx(r)]) placeDeferred(col);
+    };
+    placeDeferred = [&](int col) {
+        if (placed(col)) return;
+        position_[idx(col)] = next++;
+        for (int r : rowsOfDeferred[idx(col)]) {
+            if (!waiting[idx(r)] || placed(ny_ + r)) continue;
+            const auto& cols = deferredOfRow[idx(r)];
+            if (std::all_of(cols.begin(), cols.end(), placed)) emitRow(r);
         }
     };
-    emitRows(rowsAfter[0]);
+    for (int r : rowsAfter[0]) emitRow(r);
     for (int col = 0; col < ny_; ++col) {
-        if (!attached(col) && position_[static_cast<size_t>(col)] < 0) position_[static_cast<size_t>(col)] = next++;
-        emitRows(rowsAfter[static_cast<size_t>(col) + 1]);
+        if (!attached(col) && !deferred(col) && !placed(col)) position_[idx(col)] = next++;
+        for (int r : rowsAfter[idx(col) + 1]) emitRow(r);
     }
+    // What no row placed: deferred variables with only waiting rows, then those rows.
+    for (int col = 0; col < ny_; ++col)
+        if (!placed(col)) placeDeferred(col);
+    for (int r = 0; r < m_; ++r)
+        if (!placed(ny_ + r)) emitRow(r);
 }
 
 InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIterate& it, double dw, double dc)
@@ -115,14 +159,11 @@ InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIte
         values[diagonalSlot_[static_cast<size_t>(i)]] += sigma;
     }
     for (int j = 0; j < m_; ++j) values[diagonalSlot_[static_cast<size_t>(ny_ + j)]] -= dc;
-    if (!analysed_) {
-        ldlt_.analyzePattern(matrix_);
-        analysed_ = true;
-    }
     ldlt_.factorize(matrix_);
     if (ldlt_.info() != Eigen::Success) return Outcome::Singular;
     // Sylvester's law: D's signs are the matrix's inertia. A pivot that is zero or too small to trust
-    // counts as wrong inertia, so the shift grows.
+    // counts as singular: the dual shift comes in, then the primal one grows (measured: a threshold of
+    // 1e-30 instead of 1e-20 left the arm at N = 100 wandering for 3000 iterations).
     const Eigen::VectorXd& d = ldlt_.vectorD();
     const double scale = std::max(1.0, d.cwiseAbs().maxCoeff());
     int positive = 0, negative = 0;
@@ -137,6 +178,7 @@ bool InteriorPointKkt::factorise(const InteriorPointIterate& it, const Eigen::Ve
 {
     jac_ = jac;
     hess_ = hess;
+    if (!analysed_) analyse(hess);
     // Wächter & Biegler (2006), Algorithm IC: try no shift; else start from a third of the last one
     // (or 1e-4) and grow it 8-fold (100-fold the first time) until the inertia is right. A zero pivot
     // (dependent rows, or a row met before the variables that would make its pivot nonzero) brings in

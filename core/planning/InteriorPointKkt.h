@@ -79,7 +79,9 @@ public:
 private:
     enum class Outcome { Factorised, WrongInertia, Singular };
     Outcome factoriseWith(const InteriorPointIterate& it, double dw, double dc);
-    void computeEliminationOrder();
+    /// The elimination order and the matrix's pattern in it, at the first factorisation's values.
+    void analyse(const Eigen::VectorXd& hess);
+    void computeEliminationOrder(const Eigen::VectorXd& hess);
     /// The bound multipliers' steps from dy and the complementarity rows' right-hand sides.
     void boundSteps(const InteriorPointIterate& it, const Eigen::VectorXd& rzL, const Eigen::VectorXd& rzU,
                     InteriorPointStep& s) const;

@@ -27,6 +27,7 @@ constexpr double kKappaDamping = kBarrierDamping;
 constexpr double kBoundPush = 1e-2, kBoundFraction = 1e-2;
 constexpr double kAcceptableTolerance = 1e-6, kAcceptableViolation = 1e-2;
 constexpr int kAcceptableIterations = 15, kMaxSecondOrderCorrections = 4;
+constexpr int kWatchdogTrigger = 10, kWatchdogTrials = 3;
 
 /// Pairs (theta, phi) no trial point may be dominated by (Wächter & Biegler, eq. 18-19).
 class Filter {
@@ -172,6 +173,69 @@ Eigen::VectorXd initialMultipliers(const InteriorPointKkt& kkt, const std::vecto
     if (!lambda.allFinite() || lambda.lpNorm<Eigen::Infinity>() > 1e3) lambda.setZero();
     return lambda;
 }
+
+/// Keeps each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
+void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it, double mu)
+{
+    for (int i = 0; i < kkt.primalCount(); ++i) {
+        if (kkt.hasLower(i)) {
+            const double s = it.y[i] - kkt.lower()[i];
+            it.zL[i] = std::clamp(it.zL[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
+        }
+        if (kkt.hasUpper(i)) {
+            const double s = kkt.upper()[i] - it.y[i];
+            it.zU[i] = std::clamp(it.zU[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
+        }
+    }
+}
+
+/// The feasibility restoration phase, for when the filter line search finds no step: Gauss-Newton
+/// steps on c(y) = 0 of least norm in the barrier's metric (the KKT system with W = 0, so Sigma keeps
+/// the iterate away from its bounds, and the inertia correction regularises what has no bound), each
+/// backtracked until ||c||_1 falls, until the iterate is acceptable to the filter with its
+/// infeasibility below 0.9 of where the phase began (Wächter & Biegler's exit test; their phase
+/// solves a penalty problem by the interior-point method itself, this one only its Gauss-Newton
+/// core). Returns false, the iterate unchanged, when no such point is found in 100 steps.
+bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kkt, InteriorPointIterate& it, double mu,
+                        double tau, const Filter& filter)
+{
+    InteriorPointIterate r = it;
+    Eigen::VectorXd gradient, c, jac, trialC;
+    scaled.evaluateWithDerivatives(r.y, gradient, c, jac);
+    const Eigen::VectorXd noHessian = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(scaled.hessianStructure().size()));
+    const double thetaStart = c.lpNorm<1>();
+    double theta = thetaStart;
+    for (int step = 0; step < 100; ++step) {
+        if (!kkt.factorise(r, jac, noHessian, mu)) return false;
+        Eigen::VectorXd dy, dl;
+        kkt.solve(Eigen::VectorXd::Zero(kkt.primalCount()), -c, dy, dl);
+        double alpha = fractionToBoundary(kkt, r.y, dy, tau);
+        bool decreased = false;
+        Eigen::VectorXd y;
+        for (; alpha > 1e-10; alpha *= 0.5) {
+            y = r.y + alpha * dy;
+            try {
+                scaled.evaluate(y, trialC);
+            } catch (const NonFiniteEvaluation&) {
+                continue;
+            }
+            if (trialC.allFinite() && trialC.lpNorm<1>() <= (1.0 - 1e-4 * alpha) * theta) {
+                decreased = true;
+                break;
+            }
+        }
+        if (!decreased) return false;
+        r.y = y;
+        safeguardMultipliers(kkt, r, mu);
+        const double f = scaled.evaluateWithDerivatives(r.y, gradient, c, jac);
+        theta = c.lpNorm<1>();
+        if (theta <= 0.9 * thetaStart && filter.accepts(theta, barrierValue(kkt, r.y, f, mu))) {
+            it = r;
+            return true;
+        }
+    }
+    return false;
+}
 }  // namespace
 
 void InteriorPointOptions::validate() const
@@ -228,7 +292,15 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
         Filter filter;
         const double theta0 = c.lpNorm<1>();
         const double thetaMax = 1e4 * std::max(1.0, theta0), thetaMin = 1e-4 * std::max(1.0, theta0);
-        int acceptableCount = 0;
+        int acceptableCount = 0, restorations = 0, shortenedSteps = 0;
+        struct Watchdog {
+            bool active = false;
+            int trials = 0;
+            InteriorPointIterate iterate;
+            double f = 0.0, theta = 0.0, phi = 0.0, slope = 0.0, mu = 0.0;
+            Eigen::VectorXd gradient, c, jac;
+        } watchdog;
+        bool suppressWatchdog = false;
         const auto unscaledViolation = [&](const Eigen::VectorXd& cv) { return scaled.unscaledViolation(cv); };
         const auto finish = [&](PlanStatus status, std::string message) {
             result.status = status;
@@ -301,7 +373,10 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             Eigen::VectorXd trialY, trialC, acceptedDy = step.dy, acceptedDl = step.dLambda;
             double trialF = 0.0, alpha = alphaMax;
             bool accepted = false, fType = false;
-            const auto acceptable = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF) {
+            // Whether a trial point is acceptable to the filter and decreases theta or phi enough against
+            // a reference point (the current iterate, or the watchdog's).
+            const auto acceptableAgainst = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF,
+                                               double refTheta, double refPhi, double refSlope) {
                 double fv = 0.0;
                 try {
                     fv = scaled.evaluate(y, cOut);
@@ -312,18 +387,54 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 const double th = cOut.lpNorm<1>();
                 const double ph = barrierValue(kkt, y, fv, mu);
                 if (!std::isfinite(ph) || th > thetaMax || !filter.accepts(th, ph)) return false;
-                const bool switching = slope < 0 && a * std::pow(-slope, kSPhi) > kDelta * std::pow(theta, kSTheta);
-                if (theta <= thetaMin && switching) {
+                const bool switching = refSlope < 0 && a * std::pow(-refSlope, kSPhi) > kDelta * std::pow(refTheta, kSTheta);
+                if (refTheta <= thetaMin && switching) {
                     isF = true;
-                    if (ph > phi + kEta * a * slope) return false;
+                    if (ph > refPhi + kEta * a * refSlope) return false;
                 } else {
                     isF = false;
-                    if (!(th <= (1 - kGammaTheta) * theta || ph <= phi - kGammaPhi * theta)) return false;
+                    if (!(th <= (1 - kGammaTheta) * refTheta || ph <= refPhi - kGammaPhi * refTheta)) return false;
                 }
                 fOut = fv;
                 return true;
             };
-            for (int trial = 0; alpha >= alphaMin; ++trial, alpha *= 0.5) {
+            const auto acceptable = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF) {
+                return acceptableAgainst(a, y, fOut, cOut, isF, theta, phi, slope);
+            };
+            // The watchdog (Wächter & Biegler, section 3.2; Ipopt's default): after 10 shortened steps in
+            // a row, try full steps for up to 3 iterations; keep them if one is acceptable against where
+            // the watchdog started, else go back there and search as usual.
+            bool watchdogStep = false;
+            if (!watchdog.active && shortenedSteps >= kWatchdogTrigger && !suppressWatchdog) {
+                watchdog = {true, 0, it, f, theta, phi, slope, mu, gradient, c, jac};
+            }
+            suppressWatchdog = false;
+            if (watchdog.active) {
+                trialY = it.y + alphaMax * step.dy;
+                alpha = alphaMax;
+                if (acceptableAgainst(alphaMax, trialY, trialF, trialC, fType, watchdog.theta, watchdog.phi, watchdog.slope)) {
+                    watchdog.active = false;  // it paid off
+                    accepted = true;
+                    shortenedSteps = 0;
+                } else if (++watchdog.trials <= kWatchdogTrials && trialC.size() == c.size() && trialC.allFinite()) {
+                    accepted = watchdogStep = true;  // taken without the filter's say
+                } else {
+                    // Back to where the watchdog started, for a regular line search there.
+                    it = watchdog.iterate;
+                    f = watchdog.f;
+                    gradient = watchdog.gradient;
+                    c = watchdog.c;
+                    jac = watchdog.jac;
+                    kkt.setJacobian(jac);
+                    mu = watchdog.mu;
+                    tau = std::max(kTauMin, 1.0 - mu);
+                    watchdog.active = false;
+                    shortenedSteps = 0;
+                    suppressWatchdog = true;
+                    continue;
+                }
+            }
+            for (int trial = 0; !accepted && alpha >= alphaMin; ++trial, alpha *= 0.5) {
                 trialY = it.y + alpha * step.dy;
                 if (acceptable(alpha, trialY, trialF, trialC, fType)) {
                     accepted = true;
@@ -363,11 +474,22 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 }
             }
             if (!accepted) {
-                finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) +
-                                               " (the line search reached its smallest step; a restoration phase would be needed)");
-                break;
+                // The current iterate enters the filter (so the phase must improve on it), then the
+                // restoration phase looks for a less infeasible point the filter accepts.
+                filter.add(theta, phi);
+                if (!restoreFeasibility(scaled, kkt, it, mu, tau, filter)) {
+                    finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) +
+                                                   " and the feasibility restoration found no better point (the problem may be infeasible)");
+                    break;
+                }
+                ++restorations;
+                f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
+                kkt.setJacobian(jac);
+                it.lambda = initialMultipliers(kkt, scaled.jacobianStructure(), jac, gradient - it.zL + it.zU);
+                continue;
             }
-            if (!fType) filter.add((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+            if (!fType && !watchdogStep) filter.add((1 - kGammaTheta) * theta, phi - kGammaPhi * theta);
+            if (!watchdog.active) shortenedSteps = alpha < alphaMax ? shortenedSteps + 1 : 0;
 
             // Take the step: y and lambda by alpha, the bound multipliers by their own fraction.
             const double alphaDual = alpha;
@@ -375,17 +497,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             it.lambda += alphaDual * acceptedDl;
             it.zL += alphaZ * step.dzL;
             it.zU += alphaZ * step.dzU;
-            // Keep each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
-            for (int i = 0; i < ny; ++i) {
-                if (kkt.hasLower(i)) {
-                    const double s = it.y[i] - kkt.lower()[i];
-                    it.zL[i] = std::clamp(it.zL[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
-                }
-                if (kkt.hasUpper(i)) {
-                    const double s = kkt.upper()[i] - it.y[i];
-                    it.zU[i] = std::clamp(it.zU[i], mu / (kKappaSigma * s), kKappaSigma * mu / s);
-                }
-            }
+            safeguardMultipliers(kkt, it, mu);
             (void)trialF;
             f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
             kkt.setJacobian(jac);

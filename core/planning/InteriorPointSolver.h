@@ -7,11 +7,12 @@
 //    complementarity condition; start, target and the recursion are equality rows at their stages.
 //  - The Newton step from the condensed KKT system, a sparse LDL^T whose pattern is analysed once
 //    (InteriorPointKkt.h), with the inertia correction of Algorithm IC.
-//  - Fraction to the boundary, a filter line search with second-order corrections, the monotone
-//    (Fiacco-McCormick) barrier update, gradient-based scaling of f and of each row: Ipopt's defaults,
-//    so the iteration counts compare.
-// No feasibility restoration phase: where the filter line search finds no step, the solve stops as
-// Failed and says so (measured on the built-in cases: docs/benchmarks.md).
+//  - Fraction to the boundary, a filter line search with second-order corrections and the watchdog,
+//    the monotone (Fiacco-McCormick) barrier update, gradient-based scaling of f and of each row:
+//    Ipopt's defaults, so the iteration counts compare.
+//  - Where the line search finds no step, a feasibility restoration by Gauss-Newton steps on c = 0
+//    in the barrier's metric (simpler than Ipopt's penalty-problem phase; it fails as Failed, saying
+//    so, where it finds no point the filter accepts).
 
 #include "common/CancelToken.h"
 #include "planning/NlpProblem.h"
