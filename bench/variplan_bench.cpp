@@ -32,6 +32,8 @@
 #include "planning/LagrangianModel.h"
 #include "planning/Seed001Scenarios.h"
 #include "path/PathShapes.h"
+#include "robots/RobotCase.h"
+#include "robots/RobotRegistry.h"
 #include "studies/PlanningStudies.h"
 #include "studies/Seed000Tables.h"
 
@@ -375,6 +377,23 @@ double microsecondsPerCall(F&& f)
 }
 
 /// Seed 001's Gough-Stewart platform (seed001-hexapod): AL (DDP) vs Ipopt, and the stage kernels' cost.
+void fiveBarPlanning(const std::vector<int>& sizes)
+{
+    std::printf("6b. Planning, five-bar-pick (planar five-bar, one passage): Ipopt vs the interior point vs the AL\n"
+                "    (al-ddp-c: continuation, what `plan` runs by default)\n");
+    planningHeader();
+    for (int n : sizes) {
+        std::unique_ptr<RobotCase> c = loadRobotCase("five-bar-pick");
+        c->setIntervals(n);
+        const auto problem = c->planningProblem(nullptr, nullptr);
+        const PlanResult ref = solveWithIpopt(*problem);
+        planningRow(n, "ipopt", ref, ref);
+        planningRow(n, "ipm", solveWithInteriorPoint(*problem), ref);
+        planningRow(n, "al-ddp-c", solveContinued(*problem), ref);
+    }
+    std::printf("\n");
+}
+
 void hexapodPlanning(const std::vector<int>& sizes)
 {
     using Inner = AugmentedLagrangianOptions::InnerSolver;
@@ -510,7 +529,8 @@ void ensembles(int members)
     std::printf("8. Ensembles: each row solves %d problems with U scaled by 1 + 1e-10 i (i = 0 .. %d): median and worst\n"
                 "   wall time, usable ends (optimal/acceptable at violation <= 1e-6), usable within +0.1 %% of member 0's\n"
                 "   Ipopt optimum, AL inner budget spent, objective gap range against that optimum, total inner iterations;\n"
-                "   al-ddp-c (continuation down to 10 intervals) is what `plan` runs by default\n",
+                "   al-ddp-c (continuation down to 10 intervals) is what `plan` runs by default; ipm: VariPlan's interior\n"
+                "   point, its column the total of its iterations\n",
                 members, members - 1);
     std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
                 "budget", "gap % (min..max)", "inner");
@@ -538,12 +558,13 @@ void ensembles(int members)
             return std::make_unique<PlanarPkmTimeEnergyProblem>(c.pkm, c.settings);
         };
         double reference = 0.0;
-        for (const char* solver : {"ipopt", "al-ddp", "al-ddp-c"}) {
+        for (const char* solver : {"ipopt", "ipm", "al-ddp", "al-ddp-c"}) {
             EnsembleStats st;
             for (int i = 0; i < members; ++i) {
                 const auto problem = problemFor(i);
                 const std::string which = solver;
                 const PlanResult r = which == "ipopt"    ? solveWithIpopt(*problem)
+                                     : which == "ipm"    ? solveWithInteriorPoint(*problem)
                                      : which == "al-ddp" ? solveWithAugmentedLagrangian(*problem, AugmentedLagrangianOptions())
                                                          : solveContinued(*problem);
                 if (which == "ipopt" && i == 0) reference = r.objective;
@@ -553,7 +574,7 @@ void ensembles(int members)
                 st.usable += ok ? 1 : 0;
                 st.atOptimum += ok && st.gaps.back() <= 0.1 ? 1 : 0;
                 st.budgetSpent += r.innerIterations >= budget ? 1 : 0;
-                st.inner += r.innerIterations;
+                st.inner += which == "ipm" ? r.iterations : r.innerIterations;  // the interior point's own iterations
             }
             const std::string label = std::string(row.name) + " N=" + std::to_string(row.n);
             const auto [lo, hi] = std::minmax_element(st.gaps.begin(), st.gaps.end());
@@ -574,7 +595,7 @@ int main(int argc, char** argv)
     QCoreApplication app(argc, argv);
     const int cores = std::max(1, QThread::idealThreadCount());
     std::printf("variplan-bench on %d cores\n\n", cores);
-    // variplan-bench [ik|planning|arm|path|hexapod|study|ensemble|all] [--large] [--sizes N,N,...]
+    // variplan-bench [ik|planning|arm|path|hexapod|five-bar-pick|study|ensemble|all] [--large] [--sizes N,N,...]
     const QStringList args = app.arguments();
     const bool large = args.contains("--large");
     const bool hexapodOnly = args.contains("hexapod");
@@ -588,6 +609,10 @@ int main(int argc, char** argv)
     }
     if (args.contains("path")) {
         pathTiming();
+        return 0;
+    }
+    if (args.contains("five-bar-pick")) {
+        fiveBarPlanning({10, 30, 100});
         return 0;
     }
     if (args.contains("kernels")) {
@@ -631,6 +656,7 @@ int main(int argc, char** argv)
         if (at < 0) {
             armPlanning({10, 30, 100});
             hexapodPlanning({10, 30});
+            fiveBarPlanning({10, 30, 100});
             studyWarmStart();
             pathTiming();
         }

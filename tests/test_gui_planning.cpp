@@ -88,7 +88,7 @@ private slots:
         for (const bool shown : armParts()) QVERIFY(!shown);
         QVERIFY(w.findChild<widgets::PlanarPkmCanvas*>()->isVisible() && !w.findChild<widgets::ArmCanvas*>()->isVisible());
         QVERIFY(w.findChild<QTableView*>("passageTable")->isVisible());
-        for (const char* tab : {"Torques", "Timing", "Manipulability", "AL convergence"}) QVERIFY2(dock(tab)->isVisible(), tab);
+        for (const char* tab : {"Torques", "Timing", "Manipulability", "Convergence"}) QVERIFY2(dock(tab)->isVisible(), tab);
         QVERIFY(!dock("Leg lengths")->isVisible());
         // The hexapod: its leg lengths tab; the View menu offers only what the robot has.
         chooser->setCurrentIndex(2);
@@ -136,17 +136,67 @@ private slots:
         const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian), ip = w.lastPlan(PlannerKind::Ipopt);
         QVERIFY(al && ip && al->succeeded() && ip->succeeded());
         QVERIFY(std::abs(al->result.objective - ip->result.objective) < 1e-3 * ip->result.objective);
-        auto* c = w.plots().panel("AL convergence");
+        auto* c = w.plots().panel("Convergence");
         QVERIFY(c->pointCount(0) > 0 && c->pointCount(1) > 0);
         QVERIFY(w.statusSummary().contains("gap"));
-        // The torque plot shows the headless plan's forces.
+        // The torque plot shows the AL's plan (the one shown, exported, drawn on the canvas) and, dashed
+        // after its own series, the headless Ipopt plan's forces as the reference.
         const PlanRun headless = runPlan(w.document().project(), PlannerKind::Ipopt);
         auto* tp = w.plots().panel("Torques");
+        QCOMPARE(w.shownRun(), al);
         QCOMPARE(tp->pointCount(0), 11);
-        for (int k = 0; k < 11; ++k) QCOMPARE(tp->value(0, k), headless.samples[static_cast<std::size_t>(k)].tau[0]);
+        const int dof = static_cast<int>(headless.samples.front().tau.size());
+        const int reference = tp->plot()->graphCount() - dof;  // the overlay's first series
+        QVERIFY(tp->plot()->graph(reference)->name().contains("Ipopt"));
+        for (int k = 0; k < 11; ++k) {
+            QCOMPARE(tp->value(0, k), al->samples[static_cast<std::size_t>(k)].tau[0]);
+            QCOMPARE(tp->value(reference, k), headless.samples[static_cast<std::size_t>(k)].tau[0]);
+        }
         // An edit marks the plan stale.
         w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.5; });
         QVERIFY(w.planIsStale());
+    }
+
+    void theInteriorPointPlansFromItsShortcutAndExportsWhatTheCliWrites()
+    {
+        // Plan the PKM with the AL, then with VariPlan's interior point from its shortcut (Ctrl+F6):
+        // the interior point's plan is the one shown (status line, torques, canvas), its iterations
+        // are the Convergence plot's interior-point series ending at its objective, and its CSV is the
+        // CLI's for the same project and solver.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(w.action("planInteriorPoint")->isEnabled());
+        QCOMPARE(w.action("planInteriorPoint")->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F6));
+        QTest::keyClick(&w, Qt::Key_F6, Qt::ControlModifier);
+        QVERIFY(waitForRuns(w));
+        const auto run = w.lastPlan(PlannerKind::InteriorPoint);
+        QVERIFY(run && run->succeeded());
+        QVERIFY2(run->result.method.find("interior point") != std::string::npos, run->result.method.c_str());
+        QVERIFY2(w.statusSummary().startsWith("interior-point optimal"), qPrintable(w.statusSummary()));
+        QCOMPARE(w.shownRun(), run);
+        const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(std::abs(run->result.objective - al->result.objective) < 1e-3 * al->result.objective);
+        auto* tp = w.plots().panel("Torques");
+        QCOMPARE(tp->pointCount(0), static_cast<int>(run->samples.size()));
+        for (int k = 0; k < tp->pointCount(0); ++k) QCOMPARE(tp->value(0, k), run->samples[static_cast<std::size_t>(k)].tau[0]);
+        auto* c = w.plots().panel("Convergence");
+        QCOMPARE(c->pointCount(4), run->result.iterations + 1);  // one point per iterate, the start included
+        QVERIFY(std::abs(c->value(4, c->pointCount(4) - 1) - run->result.objective) <= 1e-9 * run->result.objective);
+        QVERIFY(c->plot()->graph(4)->name().contains("interior-point"));
+        // The same plan from the command line.
+        QTemporaryDir dir;
+        const QString project = dir.filePath("pkm.json"), plan = dir.filePath("gui-plan.csv");
+        d.nextFile = project;
+        w.action("saveAs")->trigger();
+        QVERIFY(w.exportPlanCsv(plan));
+        QProcess cli;
+        cli.start(VARIPLAN_CLI, {"plan", project, "--solver", "interior-point", "--out", dir.filePath("cli-plan.csv")});
+        QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
+        QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        w.document().markSaved();
     }
 
     void theConvergencePlotMarksTheContinuationLevels()
@@ -160,7 +210,7 @@ private slots:
         useSmallPkm(w);
         auto labels = [&] {
             QStringList l;
-            QCustomPlot* plot = w.plots().panel("AL convergence")->plot();
+            QCustomPlot* plot = w.plots().panel("Convergence")->plot();
             for (int i = 0; i < plot->itemCount(); ++i)
                 if (auto* t = qobject_cast<QCPItemText*>(plot->item(i)); t && t->property("levelMark").toBool()) l << t->text();
             return l;
@@ -172,7 +222,7 @@ private slots:
         const auto run = w.lastPlan(PlannerKind::AugmentedLagrangian);
         QVERIFY2(run->result.method.find("10 -> 30") != std::string::npos, run->result.method.c_str());
         QCOMPARE(labels(), (QStringList{"N = 10", "finest level"}));
-        auto* c = w.plots().panel("AL convergence");
+        auto* c = w.plots().panel("Convergence");
         QVERIFY(c->pointCount(0) > 0);
         QCOMPARE(c->value(0, c->pointCount(0) - 1), run->result.objective);  // the last point is the plan's
     }

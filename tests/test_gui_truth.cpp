@@ -155,7 +155,7 @@ private slots:
         QVERIFY(table->item(6, 0)->text().contains("inner"));
         QVERIFY(table->verticalHeaderItem(4)->text().contains("[N]"));
         // Ipopt's iterations on their own axis.
-        QCustomPlot* c = w.plots().panel("AL convergence")->plot();
+        QCustomPlot* c = w.plots().panel("Convergence")->plot();
         QVERIFY(c->graph(1)->keyAxis() == c->xAxis2 && c->graph(0)->keyAxis() == c->xAxis);
         QVERIFY(c->xAxis2->range().upper < c->xAxis->range().upper);
         // A plan alone empties the table: two plans of different set-ups are never side by side.

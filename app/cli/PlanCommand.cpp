@@ -83,7 +83,8 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
     p.addOptions({
-        {"solver", "al (augmented Lagrangian) or ipopt (reference).", "al|ipopt"},
+        {"solver", "al (VariPlan's augmented Lagrangian, the default), interior-point (VariPlan's primal-dual interior point)\n"
+                   "or ipopt (the reference).", "al|interior-point|ipopt"},
         {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
         {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},

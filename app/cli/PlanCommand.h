@@ -1,5 +1,5 @@
 #pragma once
-// variplan-cli plan SCENARIO [--solver al|ipopt] ...: Khoukhi et al.'s (2005) minimum time-energy planning.
+// variplan-cli plan SCENARIO [--solver al|interior-point|ipopt] ...: Khoukhi et al.'s (2005) minimum time-energy planning.
 // Parsing (the project with the flags applied, validated) is apart from the run, so the command
 // line can be checked -- and fuzzed -- without planning.
 

@@ -35,7 +35,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     p.addPositionalArgument("SCENARIO", "A built-in planning scenario or a file.");
     p.addOptions({{"values", "Comma-separated values (default iota: 0.01,0.03,0.1,0.3,1,3,10; masses: 10,20,30,40;\n"
                              "torque-limit: 60,80,100,120,140).", "LIST"},
-                  {"solver", "ipopt (default) or al.", "SOLVER"},
+                  {"solver", "ipopt (default), interior-point (VariPlan's) or al.", "ipopt|interior-point|al"},
                   {"intervals", "Sampling intervals N (default 30).", "N"},
                   {"threads", "Parallel jobs (0 = one per core).", "N"},
                   {"cold-start", "AL: start every value from the kinematic initial solution (default: from the previous value's "
@@ -72,9 +72,11 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
             throw CliError("--values: at most " + std::to_string(kMaxStudyValues) + " values (each is a whole plan), got " +
                            std::to_string(values.size()));
     }
-    const std::string solver = p.isSet("solver") ? p.value("solver").toStdString() : "ipopt";
-    if (solver != "ipopt" && solver != "al") throw CliError("--solver: expected ipopt or al");
-    request.ipopt = solver == "ipopt";
+    try {
+        request.solver = plannerKindFromString(p.isSet("solver") ? p.value("solver").toStdString() : "ipopt");
+    } catch (const std::invalid_argument& e) {
+        throw CliError(std::string("--solver: ") + e.what());
+    }
     base.active().setIntervals(integerOption(p, "intervals", 2, 100000, base.active().intervals()));
     request.threads = integerOption(p, "threads", 0, 1024, 0);
     request.warmStart = !p.isSet("cold-start");
@@ -88,7 +90,7 @@ int executeStudy(const StudyRequest& request)
     const Project& base = request.base;
     std::vector<StudyPoint> points;
     StudyOptions options;
-    options.solver = request.ipopt ? PlannerKind::Ipopt : PlannerKind::AugmentedLagrangian;
+    options.solver = request.solver;
     options.threads = request.threads;
     options.warmStart = request.warmStart;
     try {
@@ -97,7 +99,7 @@ int executeStudy(const StudyRequest& request)
         throw CliError(std::string("study: ") + e.what());
     }
     const bool alongPath = !points.empty() && points.front().alongPath;
-    const bool inner = !request.ipopt && !alongPath;  // the AL's inner iterations (along the path: the barrier's Newton steps)
+    const bool inner = request.solver == PlannerKind::AugmentedLagrangian && !alongPath;  // the AL's inner iterations (along the path: the barrier's Newton steps)
     const std::string force = "max |tau| " + base.active().forceUnit();
     TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
     std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
@@ -112,7 +114,7 @@ int executeStudy(const StudyRequest& request)
     }
     const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(base.active().intervals());
     std::cout << "Study of " << toString(parameter) << " on " << activeCaseName(base) << " (" << grid << ", solver "
-              << (request.ipopt ? "ipopt" : "al") << ")\n" << t.render();
+              << toString(request.solver) << ")\n" << t.render();
     if (!request.out.empty()) writeFileAtomically(request.out, csv);
     // Like solve and plan: a study whose points did not all succeed exits 1, and says so.
     const auto failed = std::count_if(points.begin(), points.end(), [](const StudyPoint& pt) {

@@ -16,7 +16,7 @@ struct StudyRequest {
     StudyParameter parameter = StudyParameter::Iota;
     Project base;                 ///< the scenario or project with --intervals and the arm's timing flags applied
     std::vector<double> values;   ///< finite numbers (the study checks their count and range)
-    bool ipopt = true;            ///< --solver ipopt (default) or al
+    PlannerKind solver = PlannerKind::Ipopt;  ///< --solver ipopt (default), interior-point or al
     int threads = 0;
     bool warmStart = true;        ///< AL: from the previous value's plan (--cold-start: off)
     std::string out;              ///< --out CSV, empty when not asked

@@ -26,8 +26,8 @@ void ComparisonTable::showRuns(const PlanRun& al, const PlanRun& ipopt, const QS
                                 QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),
                                 QString::number(run->peakForce, 'f', 3),
                                 QString::number(std::max(r.equalityViolation, r.inequalityViolation), 'e', 1),
-                                run->solver == PlannerKind::Ipopt ? QString::number(r.iterations)
-                                                                  : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
+                                run->solver != PlannerKind::AugmentedLagrangian ? QString::number(r.iterations)
+                                                                                : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
                                 QString::number(r.seconds, 'f', 3)};
         for (int row = 0; row < cells.size(); ++row) setItem(row, column, new QTableWidgetItem(cells[row]));
         ++column;

@@ -277,6 +277,8 @@ void MainWindow::buildActions()
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
     add(run, "planAl", tr("&Plan time-energy (AL)"), QKeySequence(tr("F6")), [this] { plan(PlannerKind::AugmentedLagrangian); });
+    add(run, "planInteriorPoint", tr("Plan with the i&nterior point"), QKeySequence(tr("Ctrl+F6")),
+        [this] { plan(PlannerKind::InteriorPoint); });
     add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
     add(run, "compare", tr("&Compare AL with Ipopt"), QKeySequence(tr("F7")), [this] { compare(); });
     // Re-plans after an edit start from the last AL plan of the same robot and N (issue 8's warm
@@ -386,7 +388,9 @@ void MainWindow::buildDocks()
 
 void MainWindow::showComparison(bool compared)
 {
-    if (compared) comparison_->showRuns(*al_, *ipopt_, QString::fromStdString(doc_.project().active().forceUnit()));
+    if (compared)
+        comparison_->showRuns(*lastPlan(PlannerKind::AugmentedLagrangian), *lastPlan(PlannerKind::Ipopt),
+                              QString::fromStdString(doc_.project().active().forceUnit()));
     else comparison_->clearRuns();
 }
 
@@ -440,7 +444,7 @@ void MainWindow::refreshFromDocument()
     refreshValidation();
     // A plan is stale while the inputs differ from those it was computed from (an undo back to them
     // makes it current again); one of another robot is never shown (shownRun).
-    if (al_ || ipopt_) {
+    if (!plans_.empty()) {
         const bool stale = inputsFingerprint(p) != planInputs_;
         if (stale != planStale_) setPlanStale(stale);
     }
@@ -564,9 +568,10 @@ void MainWindow::plan(PlannerKind solver)
     plots_.beginPlan(false);
     pendingPlanInputs_ = inputsFingerprint(p);
     std::shared_ptr<const Eigen::VectorXd> warm;
-    if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al_ && al_->robot == p.activeKind() &&
-        al_->succeeded())
-        warm = std::make_shared<const Eigen::VectorXd>(al_->result.z);  // used only when N (the size) is the same
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian);
+    if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al && al->robot == p.activeKind() &&
+        al->succeeded())
+        warm = std::make_shared<const Eigen::VectorXd>(al->result.z);  // used only when N (the size) is the same
     runs_.startPlan(p, solver, hasIkPath(p) ? ik_ : nullptr, warm);
 }
 
@@ -582,22 +587,26 @@ void MainWindow::compare()
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
-    (run->solver == PlannerKind::Ipopt ? ipopt_ : al_) = run;
+    plans_[run->solver] = run;
+    latestPlan_ = run;
     planInputs_ = pendingPlanInputs_;
-    plots_.showPlan(*run, doc_.project(), activeRobot());
-    // Compare: Ipopt comes second; the AL's plan of the same inputs goes over its plots, both in the table.
-    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al_ && al_->robot == run->robot;
-    if (compared) plots_.overlayPlan(*al_, activeRobot());
+    // Compare: Ipopt comes second. The AL's plan of the same inputs is the one shown (plots, canvas,
+    // export), Ipopt's dashed over its plots as the reference, both in the table.
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian);
+    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && al->robot == run->robot;
+    if (compared) latestPlan_ = al;
+    plots_.showPlan(*latestPlan_, doc_.project(), activeRobot());
+    if (compared) plots_.overlayPlan(*run, activeRobot());
     showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
-    player_->setCount(static_cast<int>(run->samples.size()));
+    player_->setCount(static_cast<int>(latestPlan_->samples.size()));
     player_->setPosition(0);
-    QString text = QString::fromStdString(planStatusLine(*run));
-    if (al_ && ipopt_ && runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt)
+    QString text = QString::fromStdString(planStatusLine(*latestPlan_));
+    if (compared)
         text += tr("; AL objective %1 vs Ipopt %2 (gap %3 %)")
-                    .arg(al_->result.objective, 0, 'g', 9).arg(ipopt_->result.objective, 0, 'g', 9)
-                    .arg(100.0 * (al_->result.objective - ipopt_->result.objective) / std::abs(ipopt_->result.objective), 0, 'f', 3);
+                    .arg(al->result.objective, 0, 'g', 9).arg(run->result.objective, 0, 'g', 9)
+                    .arg(100.0 * (al->result.objective - run->result.objective) / std::abs(run->result.objective), 0, 'f', 3);
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
     setPlanStale(inputsFingerprint(doc_.project()) != planInputs_);  // an edit made while it ran: stale at once
@@ -607,8 +616,10 @@ std::shared_ptr<const PlanRun> MainWindow::shownRun() const
 {
     // A plan of another robot (the project switched robots since) is never drawn on this one.
     const std::string robot = doc_.project().activeKind();
-    if (al_ && al_->robot == robot) return al_;
-    if (ipopt_ && ipopt_->robot == robot) return ipopt_;
+    // The plan computed last, else the last of another solver for this robot.
+    if (latestPlan_ && latestPlan_->robot == robot) return latestPlan_;
+    for (const auto& [solver, run] : plans_)
+        if (run->robot == robot) return run;
     return nullptr;
 }
 
@@ -622,8 +633,8 @@ void MainWindow::onProjectOpened()
 {
     // Results of the previous project are gone with it; an arm path is solved at once.
     ik_.reset();
-    al_.reset();
-    ipopt_.reset();
+    plans_.clear();
+    latestPlan_.reset();
     planStale_ = false;
     for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
     solveIk();  // a robot planned along an IK path: its path at once

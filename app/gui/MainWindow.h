@@ -18,6 +18,7 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -58,7 +59,11 @@ public:
     QAction* action(const QString& name) const;
     QString statusSummary() const;
     std::shared_ptr<const IkRun> lastIk() const { return ik_; }
-    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return solver == PlannerKind::Ipopt ? ipopt_ : al_; }
+    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const
+    {
+        const auto it = plans_.find(solver);
+        return it == plans_.end() ? nullptr : it->second;
+    }
     /// The plan the canvas and the player show: the AL's, else Ipopt's, of the project's current robot.
     std::shared_ptr<const PlanRun> shownRun() const;
     bool planIsStale() const { return planStale_; }
@@ -133,7 +138,9 @@ private:
     QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 
     std::shared_ptr<const IkRun> ik_;
-    std::shared_ptr<const PlanRun> al_, ipopt_;
+    /// The last plan of each solver, and the one computed last (what the canvas shows).
+    std::map<PlannerKind, std::shared_ptr<const PlanRun>> plans_;
+    std::shared_ptr<const PlanRun> latestPlan_;
     bool planStale_ = false;
     std::string planInputs_, pendingPlanInputs_;  ///< the inputs of the plans shown, of the plan running
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table

@@ -29,16 +29,16 @@ PlotBoard::PlotBoard()
     add("Timing", "interval k", "h_k [ms]");
     add("Leg lengths", "time [s]", "leg length [mm]");
     add("Manipulability", "path point", "manipulability");
-    add("AL convergence", "AL inner iterations (DDP or L-BFGS)", "objective");
+    add("Convergence", "AL inner iterations (DDP or L-BFGS)", "objective");
     add("Speed-up", "workers", "speed-up");
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");
     add("Sensitivity", "mass [kg]", "actuator work [J]");
     panel("Power and energy")->setRightAxisTitle("cumulative work [J]");
     panel("Error and iterations")->setRightAxisTitle("iterations");
-    panel("AL convergence")->setRightAxisTitle("max violation");
-    panel("AL convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
-    panel("AL convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
+    panel("Convergence")->setRightAxisTitle("max violation");
+    panel("Convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
+    panel("Convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     panel("Speed-up")->setRightAxisTitle("efficiency");
     panel("Sensitivity")->setRightAxisTitle("travel time T [s]");
     QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
@@ -196,21 +196,26 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     if (!keepOtherSolver) {
         alX_.clear(); alObjective_.clear(); alViolation_.clear();
         ipX_.clear(); ipObjective_.clear(); ipViolation_.clear();
+        ipmX_.clear(); ipmObjective_.clear(); ipmViolation_.clear();
         alLevels_.clear();
         alLevel_ = -1;
     }
-    auto* c = panel("AL convergence");
+    auto* c = panel("Convergence");
     c->clearAll();
     c->graph(0, "AL objective", colour(0));
     c->graph(1, "Ipopt objective", colour(1));
     c->graph(2, "AL violation", colour(0).lighter(140), true);
     c->graph(3, "Ipopt violation", colour(1).lighter(140), true);
+    c->graph(4, "interior-point objective", colour(2));
+    c->graph(5, "interior-point violation", colour(2).lighter(140), true);
     c->plot()->graph(2)->setPen(QPen(colour(0), 1.2, Qt::DashLine));
     c->plot()->graph(3)->setPen(QPen(colour(1), 1.2, Qt::DashLine));
-    // Ipopt's ~40 iterations on an axis of their own (top), not squeezed against ~1000 AL inner ones.
-    for (int g : {1, 3}) c->plot()->graph(g)->setKeyAxis(c->plot()->xAxis2);
+    c->plot()->graph(5)->setPen(QPen(colour(2), 1.2, Qt::DashLine));
+    // The interior points' ~30-400 iterations (Ipopt's and VariPlan's) on an axis of their own (top),
+    // not squeezed against ~1000 AL inner ones.
+    for (int g : {1, 3, 4, 5}) c->plot()->graph(g)->setKeyAxis(c->plot()->xAxis2);
     c->plot()->xAxis2->setVisible(true);
-    c->plot()->xAxis2->setLabel("Ipopt iterations");
+    c->plot()->xAxis2->setLabel("interior-point iterations (Ipopt, VariPlan's)");
     drawLevelMarks();
 }
 
@@ -219,7 +224,7 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
     // The other solver's forces, power, work and timing dashed over the plots of the plan drawn last.
     const auto& s = other.samples;
     if (s.empty()) return;
-    const QString solver = other.alongPath() ? QString::fromStdString(solverLabel(other)) : other.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
+    const QString solver = other.alongPath() ? QString::fromStdString(solverLabel(other)) : QString::fromStdString(displayName(other.solver));
     const int dof = static_cast<int>(s.front().tau.size());
     QVector<double> t, k, h, power, work;
     std::vector<QVector<double>> tau(static_cast<std::size_t>(dof));
@@ -267,7 +272,7 @@ void PlotBoard::drawLevelMarks()
     // One dotted vertical line per continuation level, labelled at the top: the objective and the
     // violation jump there (the same trajectory on more intervals), which is not the solver
     // diverging. clearAll() removes the items; this redraws every mark.
-    QCustomPlot* plot = panel("AL convergence")->plot();
+    QCustomPlot* plot = panel("Convergence")->plot();
     for (int i = plot->itemCount() - 1; i >= 0; --i)
         if (plot->item(i)->property("levelMark").toBool()) plot->removeItem(i);
     for (const LevelMark& m : alLevels_) {
@@ -299,6 +304,8 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
         const double v = std::max({r.equalityViolation, r.inequalityViolation, 1e-16});
         if (r.solver == PlanProgress::Solver::Ipopt) {
             ipX_ << r.inner; ipObjective_ << r.objective; ipViolation_ << v;
+        } else if (r.solver == PlanProgress::Solver::InteriorPoint) {
+            ipmX_ << r.inner; ipmObjective_ << r.objective; ipmViolation_ << v;
         } else {
             alX_ << r.inner; alObjective_ << r.objective; alViolation_ << v;
             // A solve without continuation reports level 0 throughout: no marks.
@@ -313,11 +320,13 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
         }
     }
     if (newLevel) drawLevelMarks();
-    auto* c = panel("AL convergence");
+    auto* c = panel("Convergence");
     c->setData(0, alX_, alObjective_);
     c->setData(1, ipX_, ipObjective_);
     c->setData(2, alX_, alViolation_);
     c->setData(3, ipX_, ipViolation_);
+    c->setData(4, ipmX_, ipmObjective_);
+    c->setData(5, ipmX_, ipmViolation_);
     c->refresh();
 }
 
@@ -335,7 +344,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
     // Along the path: what timed it (the barrier method, Ipopt or TOPP-RA alone; ProjectRuns.h).
-    const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : run.solver == PlannerKind::Ipopt ? "Ipopt" : "AL";
+    const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : QString::fromStdString(displayName(run.solver));
     auto* tp = panel("Torques");
     tp->clearAll();
     Eigen::VectorXd lo, hi;

@@ -65,7 +65,7 @@ private:
     int pointsSet_ = 0;  ///< points written since beginIk (the live batches)
     QVector<double> workerPoints_;
     // Convergence history per solver.
-    QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_;
+    QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_, ipmX_, ipmObjective_, ipmViolation_;
     /// Where the AL's continuation moved to another level (inner iteration, label), kept with the
     /// history so that a compare run's Ipopt start redraws them.
     struct LevelMark {

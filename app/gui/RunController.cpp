@@ -224,7 +224,9 @@ PlanProgressCallback RunController::planFeed(int gen)
 void RunController::startPlan(const Project& project, PlannerKind solver, std::shared_ptr<const IkRun> ik,
                               std::shared_ptr<const Eigen::VectorXd> warmStart)
 {
-    const QString what = solver == PlannerKind::Ipopt ? tr("Planning with Ipopt") : tr("Planning with the augmented Lagrangian");
+    const QString what = solver == PlannerKind::Ipopt           ? tr("Planning with Ipopt")
+                         : solver == PlannerKind::InteriorPoint ? tr("Planning with the interior point")
+                                                                : tr("Planning with the augmented Lagrangian");
     launch(Kind::Plan, what, [this, project, solver, ik, warmStart](int gen, const CancelToken& cancel) {
         auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(), planFeed(gen), &cancel, warmStart.get()));
         post(gen, [this, run] { drain(); emit planFinished(run); });

@@ -4,12 +4,30 @@
 
 namespace variplan {
 
-std::string toString(PlannerKind k) { return k == PlannerKind::AugmentedLagrangian ? "al" : "ipopt"; }
+std::string toString(PlannerKind k)
+{
+    switch (k) {
+    case PlannerKind::AugmentedLagrangian: return "al";
+    case PlannerKind::InteriorPoint: return "interior-point";
+    case PlannerKind::Ipopt: break;
+    }
+    return "ipopt";
+}
+std::string displayName(PlannerKind k)
+{
+    switch (k) {
+    case PlannerKind::AugmentedLagrangian: return "AL";
+    case PlannerKind::InteriorPoint: return "interior point";
+    case PlannerKind::Ipopt: break;
+    }
+    return "Ipopt";
+}
 PlannerKind plannerKindFromString(const std::string& name)
 {
     if (name == "al") return PlannerKind::AugmentedLagrangian;
+    if (name == "interior-point") return PlannerKind::InteriorPoint;
     if (name == "ipopt") return PlannerKind::Ipopt;
-    throw std::invalid_argument("unknown planner '" + name + "' (al, ipopt)");
+    throw std::invalid_argument("unknown planner '" + name + "' (al, interior-point, ipopt)");
 }
 std::string toString(AugmentedLagrangianOptions::Preconditioner p)
 {
@@ -61,6 +79,12 @@ PlannerSettings plannerSettingsFromJson(const JsonReader& r)
         a.fail("preconditioner", e.what());
     }
     a.rejectUnknownKeys();
+    const JsonReader ipm = r.objectOrEmpty("interior_point");
+    InteriorPointOptions& ip2 = s.interiorPoint;
+    ip2.tolerance = ipm.number("tolerance", ip2.tolerance);
+    ip2.constraintTolerance = ipm.number("constraint_tolerance", ip2.constraintTolerance);
+    ip2.maxIterations = ipm.integer("max_iterations", ip2.maxIterations, -1000000, 100000000);
+    ipm.rejectUnknownKeys();
     const JsonReader i = r.objectOrEmpty("ipopt");
     IpoptOptions& ip = s.ipopt;
     ip.tolerance = i.number("tolerance", ip.tolerance);
@@ -87,6 +111,9 @@ QJsonObject plannerSettingsToJson(const PlannerSettings& s)
                                {"continuation_intervals", al.continuationIntervals},
                                {"max_inner_iterations", al.inner.maxIterations}, {"lbfgs_memory", al.inner.memory},
                                {"preconditioner", QString::fromStdString(toString(al.preconditioner))}}},
+            {"interior_point", QJsonObject{{"tolerance", s.interiorPoint.tolerance},
+                                           {"constraint_tolerance", s.interiorPoint.constraintTolerance},
+                                           {"max_iterations", s.interiorPoint.maxIterations}}},
             {"ipopt", QJsonObject{{"tolerance", ip.tolerance}, {"constraint_tolerance", ip.constraintTolerance},
                                   {"max_iterations", ip.maxIterations},
                                   {"limited_memory_hessian", ip.limitedMemoryHessian}}}};

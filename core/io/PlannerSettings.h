@@ -1,7 +1,8 @@
 #pragma once
-// The planner's settings, whatever the robot: which solver plans (VariPlan's augmented Lagrangian
-// or Ipopt, the reference) and the options of each, with their part of the project document:
-//   "planner": { "solver": "al" | "ipopt",
+// The planner's settings, whatever the robot: which solver plans (VariPlan's augmented Lagrangian,
+// VariPlan's interior point, or Ipopt, the reference) and the options of each, with their part of the
+// project document:
+//   "planner": { "solver": "al" | "interior-point" | "ipopt",
 //                "al": { "initial_penalty", "penalty_increase", "max_penalty", "feasibility_tolerance",
 //                        "optimality_tolerance", "max_outer_iterations",
 //                        "inner": "ddp" (stagewise Newton, default) | "lbfgs" (the paper's),
@@ -9,10 +10,12 @@
 //                        "max_inner_iterations" (L-BFGS), "continuation_intervals" (coarsest N of the
 //                        continuation, default 10, 0 = off), "lbfgs_memory",
 //                        "preconditioner": "newton" | "diagonal" | "none" },
+//                "interior_point": { "tolerance", "constraint_tolerance", "max_iterations" },
 //                "ipopt": { "tolerance", "constraint_tolerance", "max_iterations", "limited_memory_hessian" } }
 
 #include "io/JsonReader.h"
 #include "planning/AugmentedLagrangian.h"
+#include "planning/InteriorPointSolver.h"
 #include "planning/IpoptSolver.h"
 
 #include <QJsonObject>
@@ -20,8 +23,10 @@
 
 namespace variplan {
 
-enum class PlannerKind { AugmentedLagrangian, Ipopt };
-std::string toString(PlannerKind k);    ///< "al", "ipopt"
+enum class PlannerKind { AugmentedLagrangian, Ipopt, InteriorPoint };
+std::string toString(PlannerKind k);    ///< "al", "ipopt", "interior-point"
+/// How the window and the summaries name it: "AL", "Ipopt", "interior point".
+std::string displayName(PlannerKind k);
 PlannerKind plannerKindFromString(const std::string& name);  ///< throws std::invalid_argument
 std::string toString(AugmentedLagrangianOptions::Preconditioner p);
 AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::string& name);  ///< throws
@@ -29,6 +34,7 @@ AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::s
 struct PlannerSettings {
     PlannerKind solver = PlannerKind::AugmentedLagrangian;
     AugmentedLagrangianOptions al;
+    InteriorPointOptions interiorPoint;
     IpoptOptions ipopt;
 };
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -174,6 +175,19 @@ Eigen::VectorXd initialMultipliers(const InteriorPointKkt& kkt, const std::vecto
     return lambda;
 }
 
+std::string scientific(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1e", v);
+    return text;
+}
+
+std::string restorationNote(int restorations)
+{
+    if (restorations == 0) return "";
+    return ", " + std::to_string(restorations) + (restorations == 1 ? " restoration" : " restorations");
+}
+
 /// Keeps each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
 void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it, double mu)
 {
@@ -315,21 +329,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             // lower mu several times at one iterate).
             const OptimalityError e0 = optimalityError(kkt, it, gradient, c, 0.0);
             const double violation = unscaledViolation(c);
-            if (e0.value <= options.tolerance && violation <= options.constraintTolerance) {
-                finish(PlanStatus::Optimal, "optimal: optimality error " + std::to_string(e0.value));
-                break;
-            }
-            acceptableCount = e0.value <= kAcceptableTolerance && violation <= kAcceptableViolation ? acceptableCount + 1 : 0;
-            if (acceptableCount >= kAcceptableIterations) {
-                finish(PlanStatus::Acceptable, "acceptable: optimality error " + std::to_string(e0.value) + " for " +
-                                                   std::to_string(kAcceptableIterations) + " iterations");
-                break;
-            }
-            while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
-                mu = std::max(muMin, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
-                tau = std::max(kTauMin, 1.0 - mu);
-                filter.reset();
-            }
+            // Every iterate is reported, the last (converged) one included.
             if (options.progress) {
                 PlanProgress pr;
                 pr.solver = PlanProgress::Solver::InteriorPoint;
@@ -343,6 +343,23 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 const Eigen::VectorXd x = it.y.head(n);
                 pr.iterate = &x;
                 options.progress(pr);
+            }
+            if (e0.value <= options.tolerance && violation <= options.constraintTolerance) {
+                finish(PlanStatus::Optimal, "optimal after " + std::to_string(iteration) + " iterations, optimality error " +
+                                                scientific(e0.value) + restorationNote(restorations));
+                break;
+            }
+            acceptableCount = e0.value <= kAcceptableTolerance && violation <= kAcceptableViolation ? acceptableCount + 1 : 0;
+            if (acceptableCount >= kAcceptableIterations) {
+                finish(PlanStatus::Acceptable, "acceptable after " + std::to_string(iteration) + " iterations: optimality error " +
+                                                   scientific(e0.value) + " for the last " + std::to_string(kAcceptableIterations) +
+                                                   restorationNote(restorations));
+                break;
+            }
+            while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
+                mu = std::max(muMin, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+                tau = std::max(kTauMin, 1.0 - mu);
+                filter.reset();
             }
             if (options.cancel && options.cancel->isCancelled()) {
                 finish(PlanStatus::Cancelled, "cancelled at iteration " + std::to_string(iteration));

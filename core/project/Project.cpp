@@ -92,6 +92,7 @@ ValidationReport validateProject(const Project& project)
     ValidationReport r;
     project.active().validate(r);
     r.addThrown("planner.", [&] { project.planner.al.validate(); });
+    r.addThrown("planner.", [&] { project.planner.interiorPoint.validate(); });
     r.addThrown("planner.", [&] { project.planner.ipopt.validate(); });
     return r;
 }

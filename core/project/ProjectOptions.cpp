@@ -13,7 +13,7 @@ namespace variplan {
 std::vector<ProjectOption> projectOptions(const RobotCase& robot)
 {
     std::vector<ProjectOption> out = robot.options();
-    out.push_back({"planner.solver", optionNames({"al", "ipopt"})});
+    out.push_back({"planner.solver", optionNames({"al", "interior-point", "ipopt"})});
     out.push_back({"planner.al.inner", optionNames({"ddp", "lbfgs"})});
     out.push_back({"planner.al.preconditioner", optionNames({"newton", "diagonal", "none"}), {{"planner.al.inner", QJsonValue("lbfgs")}}});
     // Continuation is a count whose 0 switches it off: the switch is what is tested here.

@@ -3,6 +3,7 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
 #include "planning/InjectedFault.h"
+#include "planning/InteriorPointSolver.h"
 #include "planning/IpoptSolver.h"
 
 #include <algorithm>
@@ -62,6 +63,15 @@ PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnerg
         o.progress = context.progress;
         o.cancel = context.cancel;
         run.result = solveWithIpopt(problem, o);
+    } else if (context.solver == PlannerKind::InteriorPoint) {
+        InteriorPointOptions o = planner.interiorPoint;
+        o.progress = context.progress;
+        o.cancel = context.cancel;
+        if (context.warmStart && context.warmStart->size() == problem.variableCount()) {
+            o.start = *context.warmStart;
+            run.warmStarted = true;
+        }
+        run.result = solveWithInteriorPoint(problem, o);
     } else {
         AugmentedLagrangianOptions o = planner.al;
         o.describe = [&problem](const Eigen::VectorXd& z, OuterIterationRecord& rec) {

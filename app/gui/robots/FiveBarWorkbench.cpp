@@ -27,7 +27,7 @@ QWidget* FiveBarWorkbench::canvas() const { return canvas_; }
 
 QStringList FiveBarWorkbench::plotTabs() const
 {
-    return {"Torques", "Power and energy", "Timing", "Manipulability", "Joint angles", "AL convergence", "Pareto front", "Sensitivity"};
+    return {"Torques", "Power and energy", "Timing", "Manipulability", "Joint angles", "Convergence", "Pareto front", "Sensitivity"};
 }
 
 QWidget* FiveBarWorkbench::buildRobotEditors()

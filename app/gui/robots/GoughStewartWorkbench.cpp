@@ -35,7 +35,7 @@ QWidget* GoughStewartWorkbench::canvas() const { return canvas_; }
 
 QStringList GoughStewartWorkbench::plotTabs() const
 {
-    return {"Torques", "Power and energy", "Timing", "Leg lengths", "Manipulability", "AL convergence", "Pareto front", "Sensitivity"};
+    return {"Torques", "Power and energy", "Timing", "Leg lengths", "Manipulability", "Convergence", "Pareto front", "Sensitivity"};
 }
 
 QWidget* GoughStewartWorkbench::buildRobotEditors()

@@ -31,7 +31,7 @@ QWidget* PlanarPkmWorkbench::canvas() const { return canvas_; }
 
 QStringList PlanarPkmWorkbench::plotTabs() const
 {
-    return {"Torques", "Power and energy", "Timing", "Manipulability", "AL convergence", "Pareto front", "Sensitivity"};
+    return {"Torques", "Power and energy", "Timing", "Manipulability", "Convergence", "Pareto front", "Sensitivity"};
 }
 
 QWidget* PlanarPkmWorkbench::buildRobotEditors()

@@ -84,7 +84,7 @@ std::vector<RobotWorkbench::EditorSection> SerialArmWorkbench::editors() { retur
 QStringList SerialArmWorkbench::plotTabs() const
 {
     return {"Error and iterations", "Joint angles", "Torques", "Power and energy", "Timing", "Manipulability",
-            "AL convergence", "Speed-up", "Workers", "Pareto front", "Sensitivity"};
+            "Convergence", "Speed-up", "Workers", "Pareto front", "Sensitivity"};
 }
 
 QList<QAction*> SerialArmWorkbench::actions() { return {replayAction_}; }
