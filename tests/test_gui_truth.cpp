@@ -146,13 +146,18 @@ private slots:
             const QString n = names(panel);
             QVERIFY2(n.contains("(AL)") && n.contains("(Ipopt)"), qPrintable(QString(panel) + ": " + n));
         }
-        // The table: both columns, T as each plan has it.
+        // The table: the three planners' columns, T as each plan has it.
         auto* table = w.findChild<QTableWidget*>("comparisonTable");
-        QVERIFY(table);
+        const auto ipm = w.lastPlan(PlannerKind::InteriorPoint);
+        QVERIFY(table && ipm && ipm->robot == al->robot);
+        QCOMPARE(table->horizontalHeaderItem(1)->text(), QString("interior point"));
         QCOMPARE(table->item(0, 0)->text(), QString::number(al->travelTime, 'f', 4));
-        QCOMPARE(table->item(0, 1)->text(), QString::number(ipopt->travelTime, 'f', 4));
-        QCOMPARE(table->item(3, 1)->text(), QString::number(ipopt->work, 'f', 3));
+        QCOMPARE(table->item(0, 1)->text(), QString::number(ipm->travelTime, 'f', 4));
+        QCOMPARE(table->item(0, 2)->text(), QString::number(ipopt->travelTime, 'f', 4));
+        QCOMPARE(table->item(3, 2)->text(), QString::number(ipopt->work, 'f', 3));
         QVERIFY(table->item(6, 0)->text().contains("inner"));
+        QCOMPARE(table->item(6, 1)->text(), QString::number(ipm->result.iterations));
+        QVERIFY2(w.statusSummary().contains("interior point"), qPrintable(w.statusSummary()));
         QVERIFY(table->verticalHeaderItem(4)->text().contains("[N]"));
         // Ipopt's iterations on their own axis.
         QCustomPlot* c = w.plots().panel("Convergence")->plot();

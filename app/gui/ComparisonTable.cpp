@@ -5,22 +5,22 @@
 
 namespace variplan::gui {
 
-ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(8, 2, parent)
+ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(8, 3, parent)
 {
     setObjectName("comparisonTable");
-    setHorizontalHeaderLabels({tr("AL"), tr("Ipopt")});
+    setHorizontalHeaderLabels({tr("AL"), tr("interior point"), tr("Ipopt")});
     setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"), tr("peak force"),
                              tr("max violation"), tr("iterations"), tr("wall time [s]")});
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
 }
 
-void ComparisonTable::showRuns(const PlanRun& al, const PlanRun& ipopt, const QString& forceUnit)
+void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QString& forceUnit)
 {
     clearContents();
     setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force [%1]").arg(forceUnit)));
     int column = 0;
-    for (const PlanRun* run : {&al, &ipopt}) {
+    for (const PlanRun* run : runs) {
         const PlanResult& r = run->result;
         const QStringList cells{QString::number(run->travelTime, 'f', 4), QString::number(r.objective, 'g', 9),
                                 QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),

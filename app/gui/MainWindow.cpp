@@ -280,7 +280,7 @@ void MainWindow::buildActions()
     add(run, "planInteriorPoint", tr("Plan with the i&nterior point"), QKeySequence(tr("Ctrl+F6")),
         [this] { plan(PlannerKind::InteriorPoint); });
     add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
-    add(run, "compare", tr("&Compare AL with Ipopt"), QKeySequence(tr("F7")), [this] { compare(); });
+    add(run, "compare", tr("&Compare the planners (AL, interior point, Ipopt)"), QKeySequence(tr("F7")), [this] { compare(); });
     // Re-plans after an edit start from the last AL plan of the same robot and N (issue 8's warm
     // start: a neighbouring solution is worth far more than the kinematic start; docs/benchmarks.md "Parameter studies").
     QAction* warm = run->addAction(tr("&Warm-start AL re-plans from the last plan"));
@@ -389,7 +389,8 @@ void MainWindow::buildDocks()
 void MainWindow::showComparison(bool compared)
 {
     if (compared)
-        comparison_->showRuns(*lastPlan(PlannerKind::AugmentedLagrangian), *lastPlan(PlannerKind::Ipopt),
+        comparison_->showRuns({lastPlan(PlannerKind::AugmentedLagrangian).get(), lastPlan(PlannerKind::InteriorPoint).get(),
+                               lastPlan(PlannerKind::Ipopt).get()},
                               QString::fromStdString(doc_.project().active().forceUnit()));
     else comparison_->clearRuns();
 }
@@ -590,10 +591,11 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     plans_[run->solver] = run;
     latestPlan_ = run;
     planInputs_ = pendingPlanInputs_;
-    // Compare: Ipopt comes second. The AL's plan of the same inputs is the one shown (plots, canvas,
-    // export), Ipopt's dashed over its plots as the reference, both in the table.
-    const auto al = lastPlan(PlannerKind::AugmentedLagrangian);
-    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && al->robot == run->robot;
+    // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
+    // export), Ipopt's dashed over its plots as the reference, the three in the table.
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint);
+    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && ipm &&
+                          al->robot == run->robot && ipm->robot == run->robot;
     if (compared) latestPlan_ = al;
     plots_.showPlan(*latestPlan_, doc_.project(), activeRobot());
     if (compared) plots_.overlayPlan(*run, activeRobot());
@@ -603,10 +605,12 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     player_->setCount(static_cast<int>(latestPlan_->samples.size()));
     player_->setPosition(0);
     QString text = QString::fromStdString(planStatusLine(*latestPlan_));
-    if (compared)
-        text += tr("; AL objective %1 vs Ipopt %2 (gap %3 %)")
-                    .arg(al->result.objective, 0, 'g', 9).arg(run->result.objective, 0, 'g', 9)
-                    .arg(100.0 * (al->result.objective - run->result.objective) / std::abs(run->result.objective), 0, 'f', 3);
+    if (compared) {
+        const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - run->result.objective) / std::abs(run->result.objective); };
+        text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
+                    .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(run->result.objective, 0, 'g', 9)
+                    .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
+    }
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
     setPlanStale(inputsFingerprint(doc_.project()) != planInputs_);  // an edit made while it ran: stale at once

@@ -235,8 +235,9 @@ void RunController::startPlan(const Project& project, PlannerKind solver, std::s
 
 void RunController::startCompare(const Project& project, std::shared_ptr<const IkRun> ik)
 {
-    launch(Kind::Compare, tr("Comparing the augmented Lagrangian with Ipopt"), [this, project, ik](int gen, const CancelToken& cancel) {
-        for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt}) {
+    // Ipopt last: the reference the others are set against when it arrives.
+    launch(Kind::Compare, tr("Comparing the planners (AL, interior point, Ipopt)"), [this, project, ik](int gen, const CancelToken& cancel) {
+        for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::InteriorPoint, PlannerKind::Ipopt}) {
             if (cancel.isCancelled()) break;
             auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(), planFeed(gen), &cancel));
             post(gen, [this, run] { drain(); emit planFinished(run); });
