@@ -439,12 +439,17 @@ private slots:
         QVERIFY(cli({"plan", "--help"}).out.contains("the planar five-bar: five-bar-pick, or a variplan-five-bar file"));
         const QString file = dir.filePath("five-bar.json");
         QCOMPARE(cli({"export-scenario", "five-bar-pick", file}).code, 0);
-        const Run al = cli({"plan", file, "--intervals", "12", "--out", dir.filePath("al.csv")});
+        // The default planner (the interior point), the AL and Ipopt.
+        const Run ipm = cli({"plan", file, "--intervals", "12", "--out", dir.filePath("ipm.csv")});
+        const Run al = cli({"plan", file, "--intervals", "12", "--solver", "al", "--out", dir.filePath("al.csv")});
         const Run ipopt = cli({"plan", file, "--intervals", "12", "--solver", "ipopt", "--out", dir.filePath("ipopt.csv")});
+        QVERIFY2(ipm.code == 0 && ipm.out.contains("interior-point: optimal") && ipm.out.contains("planar five-bar, working mode +-"),
+                 qPrintable(ipm.err + ipm.out));
         QVERIFY2(al.code == 0 && al.out.contains("al: optimal") && al.out.contains("planar five-bar, working mode +-"), qPrintable(al.err + al.out));
         QVERIFY2(ipopt.code == 0 && ipopt.out.contains("ipopt: optimal") && ipopt.out.contains("peak torque"), qPrintable(ipopt.err + ipopt.out));
         auto objective = [](const Run& r) { return r.out.split('\n').filter("objective").value(0).section(' ', -1).toDouble(); };
         QVERIFY(std::abs(objective(al) - objective(ipopt)) < 1e-4 * objective(ipopt));
+        QVERIFY(std::abs(objective(ipm) - objective(ipopt)) < 1e-6 * objective(ipopt));
         QFile f(dir.filePath("al.csv"));
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = f.readAll().split('\n');
@@ -470,8 +475,8 @@ private slots:
         QCOMPARE(lines.size(), 8 + 3);
         const QString file = dir.filePath("hexapod.json");
         QCOMPARE(cli({"export-scenario", "seed001-hexapod", file}).code, 0);
-        const Run again = cli({"plan", file, "--intervals", "4", "--out", dir.filePath("al.csv")});
-        QVERIFY2(again.code == 0 && again.out.contains("al: optimal"), qPrintable(again.err + again.out));
+        const Run again = cli({"plan", file, "--intervals", "4", "--out", dir.filePath("plan.csv")});
+        QVERIFY2(again.code == 0 && again.out.contains("interior-point: optimal"), qPrintable(again.err + again.out));  // the default planner
         QVERIFY(cli({"scenarios"}).out.contains("seed001-hexapod"));
 
         const Run ik = cli({"kinematics", "ik", "--pose", "-0.1,0.05,1.1,0.1,-0.05,0.3"});

@@ -159,7 +159,7 @@ private slots:
 
     void theInteriorPointPlansFromItsShortcutAndExportsWhatTheCliWrites()
     {
-        // Plan the PKM with the AL, then with VariPlan's interior point from its shortcut (Ctrl+F6):
+        // Plan the PKM with the AL, then with the default planner from its shortcut (F6), VariPlan's interior point:
         // the interior point's plan is the one shown (status line, torques, canvas), its iterations
         // are the Convergence plot's interior-point series ending at its objective, and its CSV is the
         // CLI's for the same project and solver.
@@ -170,7 +170,10 @@ private slots:
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY(w.action("planInteriorPoint")->isEnabled());
         QCOMPARE(w.action("planInteriorPoint")->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F6));
-        QTest::keyClick(&w, Qt::Key_F6, Qt::ControlModifier);
+        // F6 plans with the project's planner, the menu naming it: the interior point, the default.
+        QCOMPARE(w.action("plan")->shortcut(), QKeySequence(Qt::Key_F6));
+        QVERIFY2(w.action("plan")->text().contains("interior point, the default"), qPrintable(w.action("plan")->text()));
+        QTest::keyClick(&w, Qt::Key_F6);
         QVERIFY(waitForRuns(w));
         const auto run = w.lastPlan(PlannerKind::InteriorPoint);
         QVERIFY(run && run->succeeded());
@@ -196,6 +199,13 @@ private slots:
         cli.start(VARIPLAN_CLI, {"plan", project, "--solver", "interior-point", "--out", dir.filePath("cli-plan.csv")});
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
+        // A project that names the AL as its planner: F6 says so and plans with it.
+        w.document().edit("planner", [](Project& p) { p.planner.solver = PlannerKind::AugmentedLagrangian; });
+        QVERIFY2(w.action("plan")->text().contains("AL, the project's planner"), qPrintable(w.action("plan")->text()));
+        QTest::keyClick(&w, Qt::Key_F6);
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.shownRun(), w.lastPlan(PlannerKind::AugmentedLagrangian));
+        QVERIFY(w.statusSummary().startsWith("al "));
         w.document().markSaved();
     }
 
@@ -476,7 +486,7 @@ private slots:
         w.action("saveAs")->trigger();
         QVERIFY(w.exportPlanCsv(plan));
         QProcess cli;
-        cli.start(VARIPLAN_CLI, {"plan", project, "--out", dir.filePath("cli-plan.csv")});  // the AL, as the window shows
+        cli.start(VARIPLAN_CLI, {"plan", project, "--solver", "al", "--out", dir.filePath("cli-plan.csv")});  // the AL, as the window shows
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
         QVERIFY(readFileText(plan.toStdString()).rfind("k,t,h,x,y", 0) == 0);

@@ -83,8 +83,9 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
     p.addOptions({
-        {"solver", "al (VariPlan's augmented Lagrangian, the default), interior-point (VariPlan's primal-dual interior point)\n"
-                   "or ipopt (the reference).", "al|interior-point|ipopt"},
+        {"solver", "interior-point (VariPlan's primal-dual interior point, the default: the fastest planner that is reliable\n"
+                   "on every robot, docs/benchmarks.md), al (VariPlan's augmented Lagrangian, seed 001's method) or ipopt\n"
+                   "(the reference). A project file brings its own.", "interior-point|al|ipopt"},
         {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
         {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
@@ -102,7 +103,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     if (pos.size() != 2) throw CliError("plan: expected exactly one SCENARIO (a built-in of variplan-cli scenarios, or a file)");
     const std::string name = pos[1].toStdString();
     // A project file, an arm scenario or a planning scenario: all become one project (a project
-    // file brings its planner choice; the others plan with the AL unless --solver says otherwise).
+    // file brings its planner choice; the others plan with the default planner unless --solver says otherwise).
     PlanRequest request;
     Project& project = request.project;
     project = loadProject(name);  // ScenarioError: exit 2 naming the file and field

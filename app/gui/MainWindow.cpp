@@ -276,9 +276,12 @@ void MainWindow::buildActions()
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
-    add(run, "planAl", tr("&Plan time-energy (AL)"), QKeySequence(tr("F6")), [this] { plan(PlannerKind::AugmentedLagrangian); });
+    // F6 plans with the project's planner (the interior point unless the project names another;
+    // refreshPlanAction names it), the others with one solver each.
+    add(run, "plan", tr("&Plan"), QKeySequence(tr("F6")), [this] { plan(doc_.project().planner.solver); });
     add(run, "planInteriorPoint", tr("Plan with the i&nterior point"), QKeySequence(tr("Ctrl+F6")),
         [this] { plan(PlannerKind::InteriorPoint); });
+    add(run, "planAl", tr("Plan with the &augmented Lagrangian (AL)"), QKeySequence(), [this] { plan(PlannerKind::AugmentedLagrangian); });
     add(run, "planIpopt", tr("Plan with &Ipopt"), QKeySequence(tr("Shift+F6")), [this] { plan(PlannerKind::Ipopt); });
     add(run, "compare", tr("&Compare the planners (AL, interior point, Ipopt)"), QKeySequence(tr("F7")), [this] { compare(); });
     // Re-plans after an edit start from the last AL plan of the same robot and N (issue 8's warm
@@ -328,7 +331,7 @@ void MainWindow::buildActions()
 
     QToolBar* tb = addToolBar(tr("Main"));
     tb->setObjectName("mainToolBar");
-    for (const char* n : {"new", "open", "save", "solveIk", "planAl", "compare", "speedUp", "study", "cancel"}) tb->addAction(actions_[n]);
+    for (const char* n : {"new", "open", "save", "solveIk", "plan", "compare", "speedUp", "study", "cancel"}) tb->addAction(actions_[n]);
     tb->addAction(undo);
     tb->addAction(redo);
 }
@@ -478,7 +481,11 @@ void MainWindow::refreshValidation()
     const ValidationReport r = validateProject(doc_.project());
     editors_->showIssues(r, activeRobot());
     const bool ok = r.ok(), ikPath = hasIkPath(doc_.project());
-    for (const char* n : {"planAl", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
+    for (const char* n : {"plan", "planAl", "planInteriorPoint", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
+    const PlannerKind planner = doc_.project().planner.solver;
+    actions_["plan"]->setText(tr("&Plan (%1%2)")
+                                  .arg(QString::fromStdString(displayName(planner)))
+                                  .arg(planner == PlannerSettings().solver ? tr(", the default") : tr(", the project's planner")));
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
     validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(shownIssue(r.issues().front())));
 }
