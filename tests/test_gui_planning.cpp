@@ -199,9 +199,18 @@ private slots:
         cli.start(VARIPLAN_CLI, {"plan", project, "--solver", "interior-point", "--out", dir.filePath("cli-plan.csv")});
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
-        // A project that names the AL as its planner: F6 says so and plans with it.
-        w.document().edit("planner", [](Project& p) { p.planner.solver = PlannerKind::AugmentedLagrangian; });
+        // The AL chosen as the project's planner in the Solver options: F6 says so and plans with it;
+        // an undo brings the default back.
+        auto* planner = w.findChild<QComboBox*>("planner");
+        QVERIFY(planner && planner->currentIndex() == 0 && planner->currentText().startsWith("interior point"));
+        planner->setCurrentIndex(1);
+        emit planner->activated(1);
+        QVERIFY(w.document().project().planner.solver == PlannerKind::AugmentedLagrangian);
         QVERIFY2(w.action("plan")->text().contains("AL, the project's planner"), qPrintable(w.action("plan")->text()));
+        w.action("undo")->trigger();
+        QCOMPARE(planner->currentIndex(), 0);
+        QVERIFY(w.action("plan")->text().contains("interior point, the default"));
+        w.action("redo")->trigger();
         QTest::keyClick(&w, Qt::Key_F6);
         QVERIFY(waitForRuns(w));
         QCOMPARE(w.shownRun(), w.lastPlan(PlannerKind::AugmentedLagrangian));

@@ -5,6 +5,7 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace variplan::gui {
 
@@ -67,6 +68,12 @@ QWidget* ProjectEditors::buildSolverPanel()
     auto* layout = new QVBoxLayout(panel);
     using P = AugmentedLagrangianOptions::Preconditioner;
     using I = AugmentedLagrangianOptions::InnerSolver;
+    // Which planner F6 (Run > Plan) uses: the project's "planner.solver".
+    static const PlannerKind planners[] = {PlannerKind::InteriorPoint, PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt};
+    kit_.addChoice(layout, "planner", tr("Planner (F6)"),
+                   {"interior point (VariPlan's, the default)", "AL (seed 001's augmented Lagrangian)", "Ipopt (the reference)"},
+                   [](const Project& p) { return static_cast<int>(std::find(std::begin(planners), std::end(planners), p.planner.solver) - std::begin(planners)); },
+                   [](Project& p, int i) { p.planner.solver = planners[i]; });
     kit_.addChoice(layout, "alInner", tr("AL: inner loop"), {"ddp (stagewise Newton)", "lbfgs (the paper's)"},
                    [](const Project& p) { return p.planner.al.innerSolver == I::Stagewise ? 0 : 1; },
                    [](Project& p, int i) { p.planner.al.innerSolver = i == 0 ? I::Stagewise : I::Lbfgs; });
