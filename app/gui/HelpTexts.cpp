@@ -29,7 +29,10 @@ QString referencesText()
                        "(Tables 1-2).\n\n"
                        "F. Bourbonnais, P. Bigras, I. A. Bonev (2015), minimum-time pick-and-place planning of a five-bar: "
                        "the five-bar's working and assembly modes.\n\n"
-                       "H. Pham, Q.-C. Pham (2018), TOPP-RA: the arm's timing along its path.");
+                       "H. Pham, Q.-C. Pham (2018), TOPP-RA: the arm's timing along its path.\n\n"
+                       "A. Wächter, L. T. Biegler (2006), \"On the implementation of an interior-point filter line-search "
+                       "algorithm for large-scale nonlinear programming\", Mathematical Programming 106: the method of "
+                       "VariPlan's interior point, the default planner, and of Ipopt, the reference.");
 }
 
 }  // namespace variplan::gui

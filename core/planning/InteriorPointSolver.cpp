@@ -509,13 +509,11 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             if (!watchdog.active) shortenedSteps = alpha < alphaMax ? shortenedSteps + 1 : 0;
 
             // Take the step: y and lambda by alpha, the bound multipliers by their own fraction.
-            const double alphaDual = alpha;
             it.y = trialY;
-            it.lambda += alphaDual * acceptedDl;
+            it.lambda += alpha * acceptedDl;  // lambda with the primal step, as Ipopt does
             it.zL += alphaZ * step.dzL;
             it.zU += alphaZ * step.dzU;
             safeguardMultipliers(kkt, it, mu);
-            (void)trialF;
             f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
             kkt.setJacobian(jac);
         }
