@@ -1,7 +1,9 @@
-// The screenshot command as a user runs it: every PNG at least 640 x 480 and not blank.
+// The screenshot command as a user runs it: every PNG at least 640 x 480 and not blank; and the batch
+// job `setup.sh run` runs without a display: its CSVs, summaries and plots, every run successful.
 #include <QDir>
 #include <QImage>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -28,6 +30,27 @@ private slots:
                 for (int x = 0; x < img.width(); x += 7) colours.insert(img.pixel(x, y));
             QVERIFY2(colours.size() > 20, qPrintable(f + QString(": %1 colours").arg(colours.size())));
         }
+    }
+
+    void theBatchJobWritesEveryPlannersPlans()
+    {
+        QTemporaryDir dir;
+        QProcess p;
+        p.start(VARIPLAN_GUI, {"--batch", dir.path()});
+        QVERIFY(p.waitForFinished(300000));
+        const QString out = QString::fromUtf8(p.readAllStandardOutput());
+        QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
+        const QDir d(dir.path());
+        for (const char* c : {"pkm-line", "pkm-passage"})
+            for (const char* solver : {"ipopt", "interior-point", "al"}) {
+                const QString tag = QString("%1-%2").arg(c, solver);
+                QVERIFY2(d.exists(tag + "-plan.csv") && d.exists(tag + "-summary.txt"), qPrintable(tag));
+                const QRegularExpression line("== " + tag + ": " + solver + " (optimal|acceptable): T = ");
+                QVERIFY2(out.contains(line), qPrintable(tag + "\n" + out));
+            }
+        QVERIFY(d.exists("pkm-line-interior-point-optimum-trajectory.png") && d.exists("pkm-line-interior-point-initial-force.png"));
+        for (const char* f : {"arm-circle-newton-joints.csv", "arm-circle-passages-ipopt-plan.csv", "arm-circle-along-path-ipopt-plan.csv"})
+            QVERIFY2(d.exists(f), f);
     }
 };
 

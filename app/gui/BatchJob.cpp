@@ -134,7 +134,7 @@ int runBatchJob(const QString& directory)
         }
     };
     for (const char* c : {"pkm-line", "pkm-passage"})
-        for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::AugmentedLagrangian})
+        for (PlannerKind solver : {PlannerKind::Ipopt, PlannerKind::InteriorPoint, PlannerKind::AugmentedLagrangian})
             plan(loadProject(c), solver, std::string(c) + "-" + toString(solver), std::string(c) == "pkm-line");
     plan(loadProject("arm-circle"), PlannerKind::Ipopt, "arm-circle-passages-ipopt", false);
     // The circle's own timing (the end effector on the path): VariPlan's barrier method and Ipopt.
