@@ -83,9 +83,9 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     p.addPositionalArgument("plan", "The command.");
     p.addPositionalArgument("SCENARIO", "Built-in planning scenario or file.");
     p.addOptions({
-        {"solver", "interior-point (VariPlan's primal-dual interior point, the default: the fastest planner that is reliable\n"
-                   "on every robot, docs/benchmarks.md), al (VariPlan's augmented Lagrangian, seed 001's method) or ipopt\n"
-                   "(the reference). A project file brings its own.", "interior-point|al|ipopt"},
+        {"solver", "interior-point (VariPlan's primal-dual interior point, the default: reliable on every ensemble\n"
+                   "measured and the fastest on most rows, docs/benchmarks.md), al (VariPlan's augmented Lagrangian,\n"
+                   "seed 001's method) or ipopt (the reference). A project file brings its own.", "interior-point|al|ipopt"},
         {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
         {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},

@@ -277,7 +277,7 @@ void MainWindow::buildActions()
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
     // F6 plans with the project's planner (the interior point unless the project names another;
-    // refreshPlanAction names it), the others with one solver each.
+    // refreshValidation names it), the others with one solver each.
     add(run, "plan", tr("&Plan"), QKeySequence(tr("F6")), [this] { plan(doc_.project().planner.solver); });
     add(run, "planInteriorPoint", tr("Plan with the i&nterior point"), QKeySequence(tr("Ctrl+F6")),
         [this] { plan(PlannerKind::InteriorPoint); });

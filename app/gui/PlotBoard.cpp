@@ -15,6 +15,13 @@ const QColor kColours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44
                            QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};
 QColor colour(int i) { return kColours[i % 8]; }
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// How the plots' legends name a plan's solver: along the arm's path what timed it (the barrier
+/// method, Ipopt or TOPP-RA alone; ProjectRuns.h), else the planner.
+QString legendName(const PlanRun& run)
+{
+    return QString::fromStdString(run.alongPath() ? solverLabel(run) : displayName(run.solver));
+}
 }  // namespace
 
 PlotBoard::PlotBoard()
@@ -194,9 +201,7 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, b
 void PlotBoard::beginPlan(bool keepOtherSolver)
 {
     if (!keepOtherSolver) {
-        alX_.clear(); alObjective_.clear(); alViolation_.clear();
-        ipX_.clear(); ipObjective_.clear(); ipViolation_.clear();
-        ipmX_.clear(); ipmObjective_.clear(); ipmViolation_.clear();
+        for (Convergence* c : {&al_, &ipopt_, &interiorPoint_}) c->clear();
         alLevels_.clear();
         alLevel_ = -1;
     }
@@ -224,7 +229,7 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
     // The other solver's forces, power, work and timing dashed over the plots of the plan drawn last.
     const auto& s = other.samples;
     if (s.empty()) return;
-    const QString solver = other.alongPath() ? QString::fromStdString(solverLabel(other)) : QString::fromStdString(displayName(other.solver));
+    const QString solver = legendName(other);
     const int dof = static_cast<int>(s.front().tau.size());
     QVector<double> t, k, h, power, work;
     std::vector<QVector<double>> tau(static_cast<std::size_t>(dof));
@@ -303,15 +308,15 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
     for (const PlanProgress& r : reports) {
         const double v = std::max({r.equalityViolation, r.inequalityViolation, 1e-16});
         if (r.solver == PlanProgress::Solver::Ipopt) {
-            ipX_ << r.inner; ipObjective_ << r.objective; ipViolation_ << v;
+            ipopt_.add(r.inner, r.objective, v);
         } else if (r.solver == PlanProgress::Solver::InteriorPoint) {
-            ipmX_ << r.inner; ipmObjective_ << r.objective; ipmViolation_ << v;
+            interiorPoint_.add(r.inner, r.objective, v);
         } else {
-            alX_ << r.inner; alObjective_ << r.objective; alViolation_ << v;
+            al_.add(r.inner, r.objective, v);
             // A solve without continuation reports level 0 throughout: no marks.
             if (r.coarseIntervals != alLevel_ && (alLevel_ >= 0 || r.coarseIntervals > 0)) {
                 // At the previous level's last report (its end), or at 0 for the first level.
-                const double at = alX_.size() >= 2 ? alX_[alX_.size() - 2] : 0.0;
+                const double at = al_.x.size() >= 2 ? al_.x[al_.x.size() - 2] : 0.0;
                 const QString label = r.coarseIntervals > 0 ? QObject::tr("N = %1").arg(r.coarseIntervals) : QObject::tr("finest level");
                 alLevels_.push_back({at, label});
                 newLevel = true;
@@ -321,12 +326,13 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
     }
     if (newLevel) drawLevelMarks();
     auto* c = panel("Convergence");
-    c->setData(0, alX_, alObjective_);
-    c->setData(1, ipX_, ipObjective_);
-    c->setData(2, alX_, alViolation_);
-    c->setData(3, ipX_, ipViolation_);
-    c->setData(4, ipmX_, ipmObjective_);
-    c->setData(5, ipmX_, ipmViolation_);
+    // Graphs as beginPlan lays them out: objectives 0, 1, 4; violations 2, 3, 5.
+    c->setData(0, al_.x, al_.objective);
+    c->setData(1, ipopt_.x, ipopt_.objective);
+    c->setData(2, al_.x, al_.violation);
+    c->setData(3, ipopt_.x, ipopt_.violation);
+    c->setData(4, interiorPoint_.x, interiorPoint_.objective);
+    c->setData(5, interiorPoint_.x, interiorPoint_.violation);
     c->refresh();
 }
 
@@ -343,8 +349,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
         for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
-    // Along the path: what timed it (the barrier method, Ipopt or TOPP-RA alone; ProjectRuns.h).
-    const QString solver = run.alongPath() ? QString::fromStdString(solverLabel(run)) : QString::fromStdString(displayName(run.solver));
+    const QString solver = legendName(run);
     auto* tp = panel("Torques");
     tp->clearAll();
     Eigen::VectorXd lo, hi;

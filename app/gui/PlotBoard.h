@@ -64,8 +64,13 @@ private:
     int points_ = 0;
     int pointsSet_ = 0;  ///< points written since beginIk (the live batches)
     QVector<double> workerPoints_;
-    // Convergence history per solver.
-    QVector<double> alX_, alObjective_, alViolation_, ipX_, ipObjective_, ipViolation_, ipmX_, ipmObjective_, ipmViolation_;
+    /// One solver's convergence history: iteration, objective, largest violation.
+    struct Convergence {
+        QVector<double> x, objective, violation;
+        void add(double at, double f, double v) { x << at; objective << f; violation << v; }
+        void clear() { x.clear(); objective.clear(); violation.clear(); }
+    };
+    Convergence al_, ipopt_, interiorPoint_;
     /// Where the AL's continuation moved to another level (inner iteration, label), kept with the
     /// history so that a compare run's Ipopt start redraws them.
     struct LevelMark {

@@ -80,10 +80,10 @@ PlannerSettings plannerSettingsFromJson(const JsonReader& r)
     }
     a.rejectUnknownKeys();
     const JsonReader ipm = r.objectOrEmpty("interior_point");
-    InteriorPointOptions& ip2 = s.interiorPoint;
-    ip2.tolerance = ipm.number("tolerance", ip2.tolerance);
-    ip2.constraintTolerance = ipm.number("constraint_tolerance", ip2.constraintTolerance);
-    ip2.maxIterations = ipm.integer("max_iterations", ip2.maxIterations, -1000000, 100000000);
+    InteriorPointOptions& interior = s.interiorPoint;
+    interior.tolerance = ipm.number("tolerance", interior.tolerance);
+    interior.constraintTolerance = ipm.number("constraint_tolerance", interior.constraintTolerance);
+    interior.maxIterations = ipm.integer("max_iterations", interior.maxIterations, -1000000, 100000000);
     ipm.rejectUnknownKeys();
     const JsonReader i = r.objectOrEmpty("ipopt");
     IpoptOptions& ip = s.ipopt;

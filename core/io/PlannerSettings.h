@@ -32,9 +32,9 @@ std::string toString(AugmentedLagrangianOptions::Preconditioner p);
 AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::string& name);  ///< throws
 
 struct PlannerSettings {
-    /// The interior point by default: over `variplan-bench ensemble`'s perturbed members it is the one
-    /// planner that ends every member within 0.1 % of Ipopt on every row, 5-10x faster than Ipopt on the
-    /// PKM and the arm, as fast on the hexapod, where the AL takes 16-34x Ipopt's time
+    /// The interior point by default: over `variplan-bench ensemble`'s perturbed members (the PKM and
+    /// the arm) it is the one planner that ends every member within 0.1 % of Ipopt, 6-16x faster than
+    /// Ipopt there; on the hexapod about as fast as Ipopt, where the AL takes 16-34x Ipopt's time
     /// (docs/benchmarks.md "The interior point against Ipopt").
     PlannerKind solver = PlannerKind::InteriorPoint;
     AugmentedLagrangianOptions al;

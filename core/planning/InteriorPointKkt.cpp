@@ -237,14 +237,26 @@ Eigen::VectorXd InteriorPointKkt::barrierGradient(const InteriorPointIterate& it
     return r;
 }
 
+Eigen::VectorXd InteriorPointKkt::toEliminationOrder(const Eigen::VectorXd& primal, const Eigen::VectorXd& dual) const
+{
+    Eigen::VectorXd x(ny_ + m_);
+    for (int i = 0; i < ny_; ++i) x[position_[static_cast<size_t>(i)]] = primal[i];
+    for (int j = 0; j < m_; ++j) x[position_[static_cast<size_t>(ny_ + j)]] = dual[j];
+    return x;
+}
+
+void InteriorPointKkt::fromEliminationOrder(const Eigen::VectorXd& x, Eigen::VectorXd& primal, Eigen::VectorXd& dual) const
+{
+    primal.resize(ny_);
+    dual.resize(m_);
+    for (int i = 0; i < ny_; ++i) primal[i] = x[position_[static_cast<size_t>(i)]];
+    for (int j = 0; j < m_; ++j) dual[j] = x[position_[static_cast<size_t>(ny_ + j)]];
+}
+
 void InteriorPointKkt::solve(const Eigen::VectorXd& rhsPrimal, const Eigen::VectorXd& rhsDual, Eigen::VectorXd& dy,
                              Eigen::VectorXd& dLambda) const
 {
-    const int size = ny_ + m_;
-    // In elimination order.
-    Eigen::VectorXd rhs(size);
-    for (int i = 0; i < ny_; ++i) rhs[position_[static_cast<size_t>(i)]] = rhsPrimal[i];
-    for (int j = 0; j < m_; ++j) rhs[position_[static_cast<size_t>(ny_ + j)]] = rhsDual[j];
+    const Eigen::VectorXd rhs = toEliminationOrder(rhsPrimal, rhsDual);
     Eigen::VectorXd x = ldlt_.solve(rhs);
     // Iterative refinement against the matrix without the dual shift: the residual of the system the
     // step must solve, corrected through the shifted factors (converges since the shift is tiny).
@@ -252,14 +264,14 @@ void InteriorPointKkt::solve(const Eigen::VectorXd& rhsPrimal, const Eigen::Vect
     for (int pass = 0; pass < 5; ++pass) {
         Eigen::VectorXd residual = rhs - matrix_.selfadjointView<Eigen::Lower>() * x;
         // The matrix holds -dc on the dual diagonal: take it back out.
-        for (int j = 0; j < m_; ++j) residual[position_[static_cast<size_t>(ny_ + j)]] -= dc_ * x[position_[static_cast<size_t>(ny_ + j)]];
+        for (int j = 0; j < m_; ++j) {
+            const int at = position_[static_cast<size_t>(ny_ + j)];
+            residual[at] -= dc_ * x[at];
+        }
         if (residual.lpNorm<Eigen::Infinity>() <= 1e-14 * rhsNorm) break;
         x += ldlt_.solve(residual);
     }
-    dy.resize(ny_);
-    dLambda.resize(m_);
-    for (int i = 0; i < ny_; ++i) dy[i] = x[position_[static_cast<size_t>(i)]];
-    for (int j = 0; j < m_; ++j) dLambda[j] = x[position_[static_cast<size_t>(ny_ + j)]];
+    fromEliminationOrder(x, dy, dLambda);
 }
 
 void InteriorPointKkt::boundSteps(const InteriorPointIterate& it, const Eigen::VectorXd& rzL, const Eigen::VectorXd& rzU,
@@ -349,15 +361,7 @@ InteriorPointStep InteriorPointKkt::step(const InteriorPointIterate& it, double 
 void InteriorPointKkt::multiply(const Eigen::VectorXd& dy, const Eigen::VectorXd& dLambda, Eigen::VectorXd& top,
                                 Eigen::VectorXd& bottom) const
 {
-    const int size = ny_ + m_;
-    Eigen::VectorXd x(size);
-    for (int i = 0; i < ny_; ++i) x[position_[static_cast<size_t>(i)]] = dy[i];
-    for (int j = 0; j < m_; ++j) x[position_[static_cast<size_t>(ny_ + j)]] = dLambda[j];
-    const Eigen::VectorXd product = matrix_.selfadjointView<Eigen::Lower>() * x;
-    top.resize(ny_);
-    bottom.resize(m_);
-    for (int i = 0; i < ny_; ++i) top[i] = product[position_[static_cast<size_t>(i)]];
-    for (int j = 0; j < m_; ++j) bottom[j] = product[position_[static_cast<size_t>(ny_ + j)]];
+    fromEliminationOrder(matrix_.selfadjointView<Eigen::Lower>() * toEliminationOrder(dy, dLambda), top, bottom);
 }
 
 }  // namespace variplan

@@ -85,6 +85,9 @@ private:
     /// The bound multipliers' steps from dy and the complementarity rows' right-hand sides.
     void boundSteps(const InteriorPointIterate& it, const Eigen::VectorXd& rzL, const Eigen::VectorXd& rzU,
                     InteriorPointStep& s) const;
+    /// (primal, dual) in the elimination order matrix_ is held in, and back.
+    Eigen::VectorXd toEliminationOrder(const Eigen::VectorXd& primal, const Eigen::VectorXd& dual) const;
+    void fromEliminationOrder(const Eigen::VectorXd& x, Eigen::VectorXd& primal, Eigen::VectorXd& dual) const;
     /// The condensed matrix (as factorised, shifts included) times (dy, dLambda).
     void multiply(const Eigen::VectorXd& dy, const Eigen::VectorXd& dLambda, Eigen::VectorXd& top, Eigen::VectorXd& bottom) const;
 

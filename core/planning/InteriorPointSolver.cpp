@@ -24,7 +24,6 @@ constexpr double kTauMin = 0.99;
 constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1.1, kSPhi = 2.3, kEta = 1e-4;
 constexpr double kGammaAlpha = 0.05;
 constexpr double kKappaSigma = 1e10;
-constexpr double kKappaDamping = kBarrierDamping;
 constexpr double kBoundPush = 1e-2, kBoundFraction = 1e-2;
 constexpr double kAcceptableTolerance = 1e-6, kAcceptableViolation = 1e-2;
 constexpr int kAcceptableIterations = 15, kMaxSecondOrderCorrections = 4;
@@ -75,8 +74,8 @@ double barrierValue(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, doubl
         const bool lo = kkt.hasLower(k), up = kkt.hasUpper(k);
         if (lo) phi -= mu * std::log(y[i] - kkt.lower()[i]);
         if (up) phi -= mu * std::log(kkt.upper()[i] - y[i]);
-        if (lo && !up) phi += kKappaDamping * mu * (y[i] - kkt.lower()[i]);
-        if (up && !lo) phi += kKappaDamping * mu * (kkt.upper()[i] - y[i]);
+        if (lo && !up) phi += kBarrierDamping * mu * (y[i] - kkt.lower()[i]);
+        if (up && !lo) phi += kBarrierDamping * mu * (kkt.upper()[i] - y[i]);
     }
     return phi;
 }
@@ -91,8 +90,8 @@ double barrierSlope(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, const
         const bool lo = kkt.hasLower(k), up = kkt.hasUpper(k);
         if (lo) slope -= mu / (y[i] - kkt.lower()[i]) * dy[i];
         if (up) slope += mu / (kkt.upper()[i] - y[i]) * dy[i];
-        if (lo && !up) slope += kKappaDamping * mu * dy[i];
-        if (up && !lo) slope -= kKappaDamping * mu * dy[i];
+        if (lo && !up) slope += kBarrierDamping * mu * dy[i];
+        if (up && !lo) slope -= kBarrierDamping * mu * dy[i];
     }
     return slope;
 }
@@ -387,13 +386,13 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 kGammaAlpha * (slope < 0 ? std::min({kGammaTheta, kGammaPhi * theta / -slope,
                                                      kDelta * std::pow(theta, kSTheta) / std::pow(-slope, kSPhi)})
                                          : kGammaTheta);
-            Eigen::VectorXd trialY, trialC, acceptedDy = step.dy, acceptedDl = step.dLambda;
-            double trialF = 0.0, alpha = alphaMax;
+            Eigen::VectorXd trialY, trialC, acceptedDl = step.dLambda;
+            double alpha = alphaMax;
             bool accepted = false, fType = false;
             // Whether a trial point is acceptable to the filter and decreases theta or phi enough against
             // a reference point (the current iterate, or the watchdog's).
-            const auto acceptableAgainst = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF,
-                                               double refTheta, double refPhi, double refSlope) {
+            const auto acceptableAgainst = [&](double a, const Eigen::VectorXd& y, Eigen::VectorXd& cOut, bool& isF, double refTheta,
+                                               double refPhi, double refSlope) {
                 double fv = 0.0;
                 try {
                     fv = scaled.evaluate(y, cOut);
@@ -412,11 +411,10 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                     isF = false;
                     if (!(th <= (1 - kGammaTheta) * refTheta || ph <= refPhi - kGammaPhi * refTheta)) return false;
                 }
-                fOut = fv;
                 return true;
             };
-            const auto acceptable = [&](double a, const Eigen::VectorXd& y, double& fOut, Eigen::VectorXd& cOut, bool& isF) {
-                return acceptableAgainst(a, y, fOut, cOut, isF, theta, phi, slope);
+            const auto acceptable = [&](double a, const Eigen::VectorXd& y, Eigen::VectorXd& cOut, bool& isF) {
+                return acceptableAgainst(a, y, cOut, isF, theta, phi, slope);
             };
             // The watchdog (Wächter & Biegler, section 3.2; Ipopt's default): after 10 shortened steps in
             // a row, try full steps for up to 3 iterations; keep them if one is acceptable against where
@@ -429,7 +427,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             if (watchdog.active) {
                 trialY = it.y + alphaMax * step.dy;
                 alpha = alphaMax;
-                if (acceptableAgainst(alphaMax, trialY, trialF, trialC, fType, watchdog.theta, watchdog.phi, watchdog.slope)) {
+                if (acceptableAgainst(alphaMax, trialY, trialC, fType, watchdog.theta, watchdog.phi, watchdog.slope)) {
                     watchdog.active = false;  // it paid off
                     accepted = true;
                     shortenedSteps = 0;
@@ -453,7 +451,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             }
             for (int trial = 0; !accepted && alpha >= alphaMin; ++trial, alpha *= 0.5) {
                 trialY = it.y + alpha * step.dy;
-                if (acceptable(alpha, trialY, trialF, trialC, fType)) {
+                if (acceptable(alpha, trialY, trialC, fType)) {
                     accepted = true;
                     break;
                 }
@@ -468,14 +466,11 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                         const double alphaSoc = fractionToBoundary(kkt, it.y, dy, tau);
                         Eigen::VectorXd y = it.y + alphaSoc * dy;
                         Eigen::VectorXd cs;
-                        double fs = 0.0;
                         bool isF = false;
-                        if (acceptable(alpha, y, fs, cs, isF)) {
+                        if (acceptable(alpha, y, cs, isF)) {
                             trialY = y;
                             trialC = cs;
-                            trialF = fs;
                             fType = isF;
-                            acceptedDy = dy;
                             acceptedDl = dl;
                             alpha = alphaSoc;
                             accepted = true;

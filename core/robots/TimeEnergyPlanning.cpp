@@ -48,6 +48,14 @@ void violations(const NlpProblem& problem, const Eigen::VectorXd& z, double& equ
     }
     for (Eigen::Index i = 0; i < z.size(); ++i) inequality = std::max({inequality, xl[i] - z[i], z[i] - xu[i]});
 }
+
+/// The context's warm start when it fits the problem (the same N), marking the run; else empty (a cold start).
+Eigen::VectorXd warmStartFor(const PlanContext& context, const NlpProblem& problem, PlanRun& run)
+{
+    if (!context.warmStart || context.warmStart->size() != problem.variableCount()) return {};
+    run.warmStarted = true;
+    return *context.warmStart;
+}
 }  // namespace
 
 PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> planned, const PlanContext& context)
@@ -67,10 +75,7 @@ PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnerg
         InteriorPointOptions o = planner.interiorPoint;
         o.progress = context.progress;
         o.cancel = context.cancel;
-        if (context.warmStart && context.warmStart->size() == problem.variableCount()) {
-            o.start = *context.warmStart;
-            run.warmStarted = true;
-        }
+        o.start = warmStartFor(context, problem, run);
         run.result = solveWithInteriorPoint(problem, o);
     } else {
         AugmentedLagrangianOptions o = planner.al;
@@ -81,10 +86,7 @@ PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnerg
         };
         o.progress = context.progress;
         o.cancel = context.cancel;
-        if (context.warmStart && context.warmStart->size() == problem.variableCount()) {
-            o.start = *context.warmStart;
-            run.warmStarted = true;
-        }
+        o.start = warmStartFor(context, problem, run);
         run.result = solveTimeEnergy(problem, o);
     }
     describeTrajectory(run);
