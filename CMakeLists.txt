@@ -13,6 +13,8 @@ option(VARIPLAN_BUILD_TESTS "Build the Qt Test suite" ON)
 option(VARIPLAN_BUILD_BENCHMARKS "Build bench/ (variplan-bench), with KDL as peer when found" OFF)
 option(VARIPLAN_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VARIPLAN_BUILD_GUI "Build the window (widgets/, app/gui)" ON)
+# The Python module (python/, import variplan): built when pybind11 and NumPy are found.
+option(VARIPLAN_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-dev, python3-numpy)" ON)
 # libFuzzer executables (tests/fuzz, docs/reliability.md); clang only: every target of the project
 # gets the fuzzer's coverage instrumentation, the fuzz_* executables its driver.
 option(VARIPLAN_BUILD_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
@@ -63,6 +65,9 @@ if(VARIPLAN_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+if(VARIPLAN_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(VARIPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

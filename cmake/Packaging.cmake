@@ -20,7 +20,13 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Beside the shared libraries: Qt's platform plugins (only Recommended by libqt6gui6), without which
 # the window cannot start.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
+# The Python module (/usr/lib/python3/dist-packages) is built for this Python and needs NumPy;
+# the programs do not need either.
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "fonts-dejavu-core")
+if(VARIPLAN_PYTHON_MODULE_BUILT)
+  string(APPEND CPACK_DEBIAN_PACKAGE_RECOMMENDS ", python3 (>= ${VARIPLAN_PYTHON_VERSION}), "
+         "python3 (<< ${VARIPLAN_PYTHON_NEXT_VERSION}), python3-numpy")
+endif()
 # The headers of the C++ library need Eigen's, Qt's and Ipopt's to be useful.
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, qt6-base-dev, coinor-libipopt-dev, ffmpeg")
 set(CPACK_STRIP_FILES ON)

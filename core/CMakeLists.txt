@@ -7,6 +7,9 @@
 # (layers/<layer>/<folder> -> core/<folder>), never core/ itself, so an include of a layer above
 # ("io/ArmScenario.h" from planning/) fails to compile instead of creating a cycle.
 set(VARIPLAN_LAYER_INCLUDES ${CMAKE_CURRENT_BINARY_DIR}/layers)
+# Position-independent, so the layer libraries link into shared objects: the Python module
+# (python/) and the installed archives in a user's own shared library.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # variplan_layer(<folder> DEPENDS <folders below> SOURCES <files>): the library variplan_<folder>.
 function(variplan_layer layer)

@@ -61,16 +61,39 @@ target_link_libraries(test_fuzz_regressions PRIVATE variplan_fuzz_targets)
 target_compile_definitions(test_fuzz_regressions PRIVATE VARIPLAN_FUZZ_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz"
                                                          VARIPLAN_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad")
 
+# The Python module (pytest, tests/python) against the CLI it must equal; the example script that
+# reproduces seed 001's Table 2 from Python against variplan-cli reproduce.
+if(VARIPLAN_PYTHON_MODULE_BUILT)
+  set(python_environment PYTHONPATH=${CMAKE_BINARY_DIR}/python VARIPLAN_CLI=$<TARGET_FILE:variplan-cli>
+                         PYTHONDONTWRITEBYTECODE=1)
+  if(VARIPLAN_SANITIZE MATCHES "address")
+    # The interpreter is not instrumented: the ASan runtime must be loaded before it, and the
+    # interpreter's own memory held at exit is not a leak of ours.
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment LD_PRELOAD=${asan_runtime}
+                "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/asan.supp")
+  endif()
+  add_test(NAME python_module COMMAND ${VARIPLAN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  add_test(NAME python_example_seed001_table2
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/check-example.sh ${VARIPLAN_PYTHON_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/examples/python/seed001_table2.py $<TARGET_FILE:variplan-cli>)
+  set_tests_properties(python_module python_example_seed001_table2 PROPERTIES ENVIRONMENT "${python_environment}" TIMEOUT 900)
+endif()
+
 # The install tree and the Debian package, as a user meets them (release builds: an instrumented
 # core cannot be linked by the uninstrumented example consumer).
 if(NOT VARIPLAN_SANITIZE)
   add_test(NAME packaging_install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check-install.sh
            ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(packaging_install PROPERTIES TIMEOUT 600 ENVIRONMENT "QT_SCALE_FACTOR=1")
+  # VARIPLAN_PYTHON: the interpreter the module was built for (empty: no module to check).
+  set(packaging_environment QT_SCALE_FACTOR=1 VARIPLAN_PYTHON=${VARIPLAN_PYTHON_EXECUTABLE})
+  set_tests_properties(packaging_install PROPERTIES TIMEOUT 600 ENVIRONMENT "${packaging_environment}")
   if(VARIPLAN_BUILD_GUI)  # the package is the window's, with its desktop files
     add_test(NAME packaging_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check-deb.sh
              ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
-    set_tests_properties(packaging_deb PROPERTIES TIMEOUT 600)
+    set_tests_properties(packaging_deb PROPERTIES TIMEOUT 600 ENVIRONMENT "${packaging_environment}")
   endif()
 endif()
 

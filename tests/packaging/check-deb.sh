@@ -45,4 +45,13 @@ cd "$work"
   || fail "the packaged variplan-cli did not solve seed000-circle"
 "$work/root/usr/bin/variplan-cli" scenarios | grep -qx "editable copies: $work/root/usr/share/variplan/scenarios" \
   || fail "the packaged variplan-cli does not find its scenarios"
+if [ -n "${VARIPLAN_PYTHON:-}" ]; then
+  echo "== the Python module from the extracted package"
+  module=$(grep -x './usr/lib/python3/dist-packages/variplan\.cpython-.*\.so' "$work/files.txt") \
+    || fail "the package lacks the Python module in /usr/lib/python3/dist-packages"
+  dpkg-deb -f "$deb" Recommends | grep -q "python3-numpy" || fail "Recommends lacks python3-numpy"
+  PYTHONPATH=$work/root/usr/lib/python3/dist-packages "$VARIPLAN_PYTHON" -c \
+    'import variplan; p = variplan.load("pkm-line"); p.intervals = 10; assert p.plan().succeeded' \
+    || fail "the packaged Python module ($module) did not plan pkm-line"
+fi
 echo "OK: $(basename "$deb")"

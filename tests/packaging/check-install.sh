@@ -41,6 +41,19 @@ if [ -x "$prefix/bin/variplan" ]; then
   fi
 fi
 
+if [ -n "${VARIPLAN_PYTHON:-}" ]; then
+  echo "== the Python module from the install tree"
+  PYTHONPATH=$prefix/lib/python3/dist-packages "$VARIPLAN_PYTHON" -c '
+import variplan, sys
+assert variplan.__file__.startswith(sys.argv[1]), variplan.__file__
+ik = variplan.load("seed000-circle").solve_ik()
+assert ik.converged and ik.joints.shape == (1000, 3)
+plan = variplan.load(sys.argv[1] + "/../../../share/variplan/scenarios/pkm-line.json").plan()
+assert plan.succeeded, plan.message
+print("installed module:", variplan.__file__, "|", plan)
+' "$prefix/lib/python3/dist-packages" || fail "the installed Python module"
+fi
+
 echo "== examples/consumer with find_package(VariPlan)"
 cmake -S "$source/examples/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
