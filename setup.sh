@@ -10,7 +10,7 @@ case "$mode" in run|test) ;; *) echo "usage: bash setup.sh run|test" >&2; exit 2
 packages=(build-essential cmake ninja-build pkgconf qt6-base-dev libqcustomplot-dev libeigen3-dev
           coinor-libipopt-dev fonts-dejavu-core xvfb xauth ccache
           help2man desktop-file-utils appstream shared-mime-info dpkg-dev lintian
-          pybind11-dev python3-dev python3-numpy python3-pytest)
+          pybind11-dev python3-dev python3-numpy python3-pytest ffmpeg)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

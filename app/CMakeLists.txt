@@ -63,6 +63,7 @@ add_library(variplan_gui STATIC
   gui/Autosave.h gui/Autosave.cpp
   gui/MainWindow.h gui/MainWindow.cpp
   gui/MotionPlayer.h gui/MotionPlayer.cpp
+  gui/AnimationExport.h gui/AnimationExport.cpp gui/AnimationDialog.h gui/AnimationDialog.cpp
   gui/BatchReplay.h gui/BatchReplay.cpp
   gui/WorkerColours.h gui/QtPoints.h
   gui/ProjectFiles.h gui/ProjectFiles.cpp

@@ -89,7 +89,7 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
     planning/Seed001Scenarios.cpp planning/GoughStewartPlanningCase.h planning/GoughStewartPlanningCase.cpp
     planning/FiveBarPlanningRobot.h planning/FiveBarPlanningRobot.cpp planning/FiveBarPlanningCase.h
-    planning/FiveBarPlanningCase.cpp
+    planning/FiveBarPlanningCase.cpp planning/PlannedMotion.h planning/PlannedMotion.cpp
 )
 
 variplan_layer(io DEPENDS planning SOURCES

@@ -67,11 +67,14 @@ if(VARIPLAN_PYTHON_MODULE_BUILT)
   set(python_environment PYTHONPATH=${CMAKE_BINARY_DIR}/python VARIPLAN_CLI=$<TARGET_FILE:variplan-cli>
                          PYTHONDONTWRITEBYTECODE=1)
   if(VARIPLAN_SANITIZE MATCHES "address")
-    # The interpreter is not instrumented: the ASan runtime must be loaded before it, and the
-    # interpreter's own memory held at exit is not a leak of ours.
+    # The interpreter is not instrumented: the ASan runtime must be loaded before it, with the C++
+    # runtime beside it (its __cxa_throw interceptor needs libstdc++ at start, which python3 does not
+    # link), and the interpreter's own memory held at exit is not a leak of ours.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND python_environment LD_PRELOAD=${asan_runtime}
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_runtime
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_environment LD_PRELOAD=${asan_runtime}:${cxx_runtime}
                 "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/asan.supp")
   endif()
   add_test(NAME python_module COMMAND ${VARIPLAN_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
@@ -113,3 +116,4 @@ variplan_add_gui_test(test_gui_workbench)
 variplan_add_gui_test(test_gui_planning)
 variplan_add_gui_test(test_gui_screenshots)
 variplan_add_gui_test(test_gui_truth)
+variplan_add_gui_test(test_gui_animation)

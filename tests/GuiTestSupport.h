@@ -27,4 +27,15 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
     void showError(QWidget*, const QString&, const QString& m) override { errors << m; }
     QStringList texts;  ///< what the Help boxes showed
     void showText(QWidget*, const QString&, const QString& m) override { texts << m; }
+    /// File > Export animation: the settings the user gives (none: cancelled), and what was offered.
+    std::optional<variplan::gui::AnimationSettings> animationAnswer;
+    variplan::gui::AnimationSettings offeredAnimation;
+    double offeredPlanSeconds = -1.0;
+    std::optional<variplan::gui::AnimationSettings> animationSettings(QWidget*, const variplan::gui::AnimationSettings& defaults,
+                                                                      double planSeconds) override
+    {
+        offeredAnimation = defaults;
+        offeredPlanSeconds = planSeconds;
+        return animationAnswer;
+    }
 };

@@ -5,6 +5,7 @@
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
+#include <QStandardPaths>
 #include <QtTest>
 
 class TestGuiScreenshots : public QObject {
@@ -51,6 +52,15 @@ private slots:
         QVERIFY(d.exists("pkm-line-interior-point-optimum-trajectory.png") && d.exists("pkm-line-interior-point-initial-force.png"));
         for (const char* f : {"arm-circle-newton-joints.csv", "arm-circle-passages-ipopt-plan.csv", "arm-circle-along-path-ipopt-plan.csv"})
             QVERIFY2(d.exists(f), f);
+        // One video per plan when ffmpeg is installed (its frames not kept); a line saying why not otherwise.
+        if (QStandardPaths::findExecutable("ffmpeg").isEmpty()) {
+            QVERIFY2(out.contains("no animations: MP4 and GIF need ffmpeg"), qPrintable(out));
+        } else {
+            const QStringList videos = d.entryList({"*-animation.mp4"}, QDir::Files);
+            QCOMPARE(videos.size(), 9);  // 2 cases x 3 planners, the arm through its passages, along its path x 2
+            for (const QString& v : videos) QVERIFY2(QFileInfo(d.filePath(v)).size() > 10000, qPrintable(v));
+            QVERIFY(d.entryList({"*-frames"}, QDir::Dirs).isEmpty());
+        }
     }
 };
 

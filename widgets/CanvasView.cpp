@@ -34,6 +34,15 @@ void CanvasView::fitTo(const QRectF& world)
     update();
 }
 
+void CanvasView::setView(const View& v)
+{
+    if (!(v.scale > 0.0)) return;
+    centre_ = v.centre;
+    scale_ = v.scale;
+    viewChanged();
+    update();
+}
+
 bool CanvasView::event(QEvent* e)
 {
     // Every canvas reports the cursor, whatever its own mouse handling does with the move.

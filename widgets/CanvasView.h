@@ -22,6 +22,14 @@ public:
     QSize sizeHint() const override { return {800, 600}; }
     /// Shows the robot's whole set-up (View > Fit canvas); each canvas says what that is.
     virtual void fitAll() {}
+    /// Where the view looks and how close: kept across an animation export, which draws the
+    /// canvas fitted at the video's size and then gives the user's view back.
+    struct View {
+        QPointF centre;
+        double scale = 0.0;
+    };
+    View view() const { return {centre_, scale_}; }
+    void setView(const View& v);
 
 signals:
     /// The mouse is over world point `world` (m): the window's cursor read-out.

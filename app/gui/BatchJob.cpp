@@ -1,5 +1,9 @@
 #include "BatchJob.h"
 
+#include "AnimationExport.h"
+#include "ProjectDocument.h"
+#include "robots/RobotWorkbench.h"
+
 #include "PlotPanel.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
@@ -79,12 +83,46 @@ bool pathTimingFigures(const QString& base, const PlanRun& run)
     ok &= savePlot(base + "-torques.png", "Joint torques along the path", "time [s]", "torque [N m]", torques);
     return ok;
 }
+
+/// Each plan as a video (when ffmpeg is installed), drawn by the robot's own canvas as the window
+/// shows it: a document and workbenches of its own, offscreen.
+class PlanAnimations {
+public:
+    explicit PlanAnimations(const QDir& out) : out_(out), robots_(makeRobotWorkbenches(doc_)) {}
+    bool enabled() const { return !ffmpegProgram().isEmpty(); }
+    bool write(const Project& project, const PlanRun& run, const std::string& tag)
+    {
+        for (const auto& robot : robots_) {
+            if (robot->kind() != run.robot) continue;
+            doc_.reset(project, {});
+            robot->show(project);
+            robot->drawPlan(&run, project);
+            AnimationSettings s;
+            s.directory = out_.absolutePath();
+            s.stem = QString::fromStdString(tag) + "-animation";
+            s.size = QSize(800, 600);
+            s.keepFrames = false;
+            const AnimationResult r = exportAnimation(*robot, project, &run, nullptr, s);
+            std::printf("  %s %s\n", r.ok ? "animation" : "FAILED animation", qPrintable(r.ok ? r.videos.join(", ") : r.message));
+            return r.ok;
+        }
+        return false;
+    }
+
+private:
+    QDir out_;
+    ProjectDocument doc_;
+    std::vector<std::unique_ptr<RobotWorkbench>> robots_;
+};
+
 }  // namespace
 
 int runBatchJob(const QString& directory)
 {
     QDir().mkpath(directory);
     const QDir out(directory);
+    PlanAnimations animations(out);
+    if (!animations.enabled()) std::printf("== no animations: %s\n", qPrintable(ffmpegMissingNote()));
     auto path = [&](const QString& name) { return out.filePath(name).toStdString(); };
     bool ok = true;
     for (const char* shape : {"square", "lozenge", "circle"}) {
@@ -128,6 +166,7 @@ int runBatchJob(const QString& directory)
         ok &= run.succeeded();
         const QString base = out.filePath(QString::fromStdString(tag));
         if (run.alongPath()) ok &= pathTimingFigures(base, run);
+        if (animations.enabled() && run.succeeded()) ok &= animations.write(p, run, tag);
         if (figures) {
             ok &= pkmFigures(base + "-optimum", "optimum", run.samples);
             ok &= pkmFigures(base + "-initial", "initial trapezoidal solution", run.problem->samples(run.problem->initialPoint()));
@@ -142,7 +181,7 @@ int runBatchJob(const QString& directory)
     along.active().applyFlags({{"timing", "path"}});  // as `variplan-cli plan --timing path`
     for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::Ipopt})
         plan(along, solver, "arm-circle-along-path-" + toString(solver), false);
-    std::printf("== CSVs, summaries and plot PNGs in %s\n", qPrintable(out.absolutePath()));
+    std::printf("== CSVs, summaries, plot PNGs%s in %s\n", animations.enabled() ? " and animations (MP4)" : "", qPrintable(out.absolutePath()));
     return ok ? 0 : 1;
 }
 

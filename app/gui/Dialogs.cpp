@@ -1,5 +1,7 @@
 #include "Dialogs.h"
 
+#include "AnimationDialog.h"
+
 #include <QFileDialog>
 #include <QMessageBox>
 
@@ -48,6 +50,13 @@ void Dialogs::showError(QWidget* parent, const QString& title, const QString& me
 void Dialogs::showText(QWidget* parent, const QString& title, const QString& message)
 {
     QMessageBox::about(parent, title, message);
+}
+
+std::optional<AnimationSettings> Dialogs::animationSettings(QWidget* parent, const AnimationSettings& defaults, double planSeconds)
+{
+    AnimationDialog dialog(defaults, planSeconds, parent);
+    if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+    return dialog.settings();
 }
 
 }  // namespace variplan::gui

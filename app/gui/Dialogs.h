@@ -2,7 +2,10 @@
 // Every modal question the window asks, behind one interface: the real one opens Qt dialogs, the
 // tests install a scripted one, so no test ever blocks on a modal.
 
+#include "AnimationExport.h"
+
 #include <QString>
+#include <optional>
 
 class QWidget;
 
@@ -21,6 +24,9 @@ public:
     virtual bool ask(QWidget* parent, const QString& title, const QString& question);
     virtual void showError(QWidget* parent, const QString& title, const QString& message);
     virtual void showText(QWidget* parent, const QString& title, const QString& message);
+    /// File > Export animation's settings (AnimationDialog); nothing when cancelled. planSeconds:
+    /// the plan's travel time, 0 when the IK path is animated.
+    virtual std::optional<AnimationSettings> animationSettings(QWidget* parent, const AnimationSettings& defaults, double planSeconds);
 };
 
 }  // namespace variplan::gui

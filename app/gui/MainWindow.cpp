@@ -253,6 +253,11 @@ void MainWindow::buildActions()
         const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
         if (!d.isEmpty()) summary_->setText(tr("%1 plot files written to %2").arg(exportPlots(d).size()).arg(d));
     });
+    add(file, "exportAnimation", tr("Export &animation..."), QKeySequence(), [this] { askAndExportAnimation(); });
+    // The menu says whether videos can be made: ffmpeg is looked for each time it opens (installed
+    // while the window runs, it is found).
+    connect(file, &QMenu::aboutToShow, this, [this] { refreshAnimationAction(); });
+    refreshAnimationAction();
     file->addSeparator();
     add(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -679,6 +684,50 @@ std::optional<QString> MainWindow::planExportLabel()
                                                         "marked as stale?")))
         return std::nullopt;
     return tr("# stale: planned for an earlier set-up\n");
+}
+
+void MainWindow::refreshAnimationAction()
+{
+    QAction* a = actions_.value("exportAnimation");
+    const QString missing = ffmpegMissingNote();
+    a->setText(missing.isEmpty() ? tr("Export &animation (PNG frames, MP4, GIF)...") : tr("Export &animation (PNG frames; no ffmpeg for MP4/GIF)..."));
+    a->setStatusTip(missing.isEmpty() ? tr("The robot moving along the plan, in real time, as PNG frames and video (ffmpeg)")
+                                      : tr("The robot moving along the plan as PNG frames: %1").arg(missing));
+}
+
+void MainWindow::askAndExportAnimation()
+{
+    // What is animated: the plan on screen (asked first when stale), else the IK path it shows.
+    const auto run = shownRun();
+    const QString title = tr("Export animation");
+    if (run && planStale_ &&
+        !dialogs_->ask(this, title, tr("The plan is stale: the set-up changed since it was planned. Animate it anyway?")))
+        return;
+    if (!run && !(ik_ && hasIkPath(doc_.project()) && ikMatchesProject(*ik_, doc_.project()))) {
+        dialogs_->showError(this, title, hasIkPath(doc_.project()) ? tr("There is nothing to animate: solve the IK (F5) or plan (F6) first.")
+                                                                   : tr("There is nothing to animate: plan first (F6)."));
+        return;
+    }
+    if (animationDefaults_.directory.isEmpty())
+        animationDefaults_.directory = doc_.fileName().isEmpty() ? QDir::homePath() : QFileInfo(doc_.fileName()).absolutePath();
+    animationDefaults_.stem = QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project())) +
+                              (run ? "-" + QString::fromStdString(solverLabel(*run)) : QString("-ik")) + "-animation";
+    const auto settings = dialogs_->animationSettings(this, animationDefaults_, run ? run->travelTime : 0.0);
+    if (!settings) return;
+    animationDefaults_ = *settings;
+    const AnimationResult r = exportAnimation(*settings);
+    if (!r.ok) dialogs_->showError(this, title, r.message);
+}
+
+AnimationResult MainWindow::exportAnimation(const AnimationSettings& settings)
+{
+    const auto run = shownRun();
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const AnimationResult r = gui::exportAnimation(activeRobot(), doc_.project(), run.get(), run ? nullptr : ik_.get(), settings);
+    QApplication::restoreOverrideCursor();
+    showAt(player_->position());  // the robot where the player had it
+    summary_->setText(r.ok ? tr("Animation: %1").arg(r.message) : tr("Animation not written: %1").arg(r.message));
+    return r;
 }
 
 bool MainWindow::exportJointsCsv(const QString& file)

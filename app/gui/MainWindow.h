@@ -5,6 +5,7 @@
 // plot tabs, drawing -- it asks the active robot's workbench (robots/RobotWorkbench.h); it wires
 // widgets to the core and holds no numerics itself.
 
+#include "AnimationExport.h"
 #include "Autosave.h"
 #include "Dialogs.h"
 #include "MotionPlayer.h"
@@ -73,6 +74,9 @@ public:
     bool saveProjectAs(const QString& file);
     bool exportJointsCsv(const QString& file);
     bool exportPlanCsv(const QString& file);
+    /// The shown plan (or, without one, the IK path) as an animation (AnimationExport.h), stale or
+    /// not; the summary line says what was written.
+    AnimationResult exportAnimation(const AnimationSettings& settings);
     /// Every plot as PNG and PDF into `dir`; returns the files written.
     QStringList exportPlots(const QString& dir);
     /// Draws the robot at path point / sample `index` (the animation's scrub position).
@@ -99,6 +103,10 @@ private:
     std::optional<QString> jointsExportLabel();
     std::optional<QString> planExportLabel();
     void refreshValidation();
+    /// File > Export animation: what to animate, the settings dialog, the export.
+    void askAndExportAnimation();
+    /// Its menu text says whether ffmpeg is there for MP4 and GIF.
+    void refreshAnimationAction();
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
     void showActiveRobot();
     /// View > Reset layout: the docks as built, the active robot's shown.
@@ -138,6 +146,7 @@ private:
     QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 
     std::shared_ptr<const IkRun> ik_;
+    AnimationSettings animationDefaults_;  ///< the last export's settings, offered again
     /// The last plan of each solver, and the one computed last (what the canvas shows).
     std::map<PlannerKind, std::shared_ptr<const PlanRun>> plans_;
     std::shared_ptr<const PlanRun> latestPlan_;

@@ -1,5 +1,7 @@
 #include "MotionPlayer.h"
 
+#include "planning/PlannedMotion.h"
+
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -73,17 +75,11 @@ void MotionPlayer::showAt(int index)
 
 void MotionPlayer::showAtTime(double t)
 {
-    // Between samples the planner's motion is the interval's constant acceleration:
-    // q(tau) = q_k + w_k tau + v_k tau^2 / 2, so the animation shows the planned motion itself.
+    // Between samples: the interval's constant acceleration (planning/PlannedMotion.h), the planned motion itself.
     const auto run = plan_();
-    if (!run) return;
-    const auto& s = run->samples;
+    if (!run || run->samples.empty()) return;
     std::size_t k = 0;
-    while (k + 1 < s.size() && s[k + 1].t <= t) ++k;
-    const double tau = k + 1 < s.size() ? std::clamp(t - s[k].t, 0.0, s[k].h) : 0.0;
-    PlannedSample state = s[k];
-    state.p = s[k].p + tau * s[k].w + 0.5 * tau * tau * s[k].v;
-    state.w = s[k].w + tau * s[k].v;
+    const PlannedSample state = plannedStateAt(run->samples, t, &k);
     {
         const QSignalBlocker quiet(scrub_);  // the slider follows; it does not redraw at the sample
         scrub_->setValue(static_cast<int>(k));
