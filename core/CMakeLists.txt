@@ -98,7 +98,7 @@ variplan_layer(io DEPENDS planning SOURCES
     io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/ArmScenario.h io/ArmScenario.cpp io/PlanCsv.h
     io/PlanCsv.cpp io/PlanarPkmScenario.h io/PlanarPkmScenario.cpp io/GoughStewartScenario.h
     io/GoughStewartScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
-    io/FiveBarScenario.cpp io/ScenarioFiles.h io/ScenarioFiles.cpp
+    io/FiveBarScenario.cpp io/ScenarioFiles.h io/ScenarioFiles.cpp io/PlanResultJson.h io/PlanResultJson.cpp
 )
 
 # Each robot implemented once (RobotCase) and the registry that lists them.
@@ -113,6 +113,7 @@ variplan_layer(robots DEPENDS io SOURCES
 # The project document: every robot's case, the active one, the planner; its JSON and options.
 variplan_layer(project DEPENDS robots SOURCES
     project/Project.h project/Project.cpp project/ProjectOptions.h project/ProjectOptions.cpp
+    project/SavedPlans.h project/SavedPlans.cpp
 )
 
 variplan_layer(run DEPENDS project SOURCES

@@ -26,6 +26,7 @@ variplan_add_test(test_continuation)
 variplan_add_test(test_arm_planning)
 variplan_add_test(test_path_timing)
 variplan_add_test(test_studies)
+variplan_add_test(test_saved_plans)
 variplan_add_test(test_option_matrix)
 # The robot seam: every registered robot, and no kind named outside the robots' own files.
 variplan_add_test(test_robots)

@@ -17,6 +17,7 @@
 
 #include <QAction>
 #include <QComboBox>
+#include <QJsonArray>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -168,6 +169,75 @@ private slots:
         QVERIFY(runAndWait(w, "planIpopt"));
         QVERIFY(!table->item(0, 0));
         w.document().markSaved();
+    }
+
+    void aSavedProjectReopensWithItsPlansAndTheirStaleState()
+    {
+        // Planned, saved, reopened in a fresh window: the plans are there at once, without solving,
+        // the same CSV, plots drawn; a plan saved after an edit reopens stale, with the numbers it had.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("kept.json"), staleFile = dir.filePath("stale.json");
+        QString planned;
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            useSmallPkm(w);
+            QVERIFY(runAndWait(w, "compare"));
+            planned = QString::fromStdString(planCsvText(w.document().project(), *w.shownRun()));
+            QVERIFY(w.saveProjectAs(file));
+            w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+            QVERIFY(w.planIsStale());
+            QVERIFY(w.saveProjectAs(staleFile));
+        }
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            QVERIFY(w.openProject(file));
+            QVERIFY2(w.statusSummary().contains("restored from the project without solving"), qPrintable(w.statusSummary()));
+            QVERIFY(!w.planIsStale());
+            QVERIFY(w.shownRun() && w.lastPlan(PlannerKind::Ipopt) && w.lastPlan(PlannerKind::InteriorPoint));
+            QCOMPARE(QString::fromStdString(planCsvText(w.document().project(), *w.shownRun())), planned);
+            QCustomPlot* torques = w.plots().panel("Torques")->plot();
+            QVERIFY(torques->graphCount() > 0 && torques->graph(0)->dataCount() > 0);
+            auto* table = w.findChild<QTableWidget*>("comparisonTable");
+            QVERIFY2(table && table->item(0, 2), "the Compare table comes back with the Compare");
+            QVERIFY(noteOf(w, "Torques").isEmpty());
+            // Exported from the reopened window: the same file as before.
+            const QString out = dir.filePath("again.csv");
+            QVERIFY(w.exportPlanCsv(out));
+            QCOMPARE(QString::fromStdString(readFileText(out.toStdString())), planned);
+        }
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            QVERIFY(w.openProject(staleFile));
+            QVERIFY(w.planIsStale());
+            QVERIFY(noteOf(w, "Torques").contains("stale"));
+            QVERIFY2(w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+            // The plan as it was planned (iota 1), not re-evaluated with the edited weight.
+            QCOMPARE(QString::fromStdString(planCsvText(w.document().project(), *w.shownRun())), planned);
+            w.action("undo")->trigger();  // nothing to undo in a freshly opened file: still stale
+            QVERIFY(w.planIsStale());
+        }
+    }
+
+    void aBrokenSavedPlanSaysSoAndTheProjectStillOpens()
+    {
+        QTemporaryDir dir;
+        Project p = loadProject("pkm-line");
+        p.results["plans"] = QJsonObject{{"inputs", projectToJson(p)}, {"runs", QJsonArray{QJsonObject{{"robot", "planar-pkm"}}}}};
+        const QString file = dir.filePath("broken.json");
+        saveProjectFile(p, file.toStdString());
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(w.openProject(file));
+        QVERIFY(!w.shownRun());
+        QVERIFY2(w.statusSummary().contains("could not be read") && w.statusSummary().contains("results.plans.runs[0].solver"),
+                 qPrintable(w.statusSummary()));
     }
 
     void aUniformRodsInertiaFollowsItsLengthUnlessSetByHand()

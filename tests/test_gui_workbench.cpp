@@ -670,11 +670,17 @@ private slots:
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QCOMPARE(readFileText(joints.toStdString()), readFileText(dir.filePath("cli-joints.csv").toStdString()));
         QCOMPARE(readFileText(plan.toStdString()), readFileText(dir.filePath("cli-plan.csv").toStdString()));
-        // Reopen in a fresh window: the same document.
+        // Reopen in a fresh window: the same document (and, in its results, the plan on screen,
+        // shown again without solving: the same CSV).
         MainWindow again(&d);
         QVERIFY(again.openProject(project));
-        QCOMPARE(projectJsonText(again.document().project()), projectJsonText(w.document().project()));
+        Project reopened = again.document().project();
+        QVERIFY(reopened.results.contains("plans"));
+        reopened.results = {};
+        QCOMPARE(projectJsonText(reopened), projectJsonText(w.document().project()));
         QVERIFY(waitForRuns(again));
+        QVERIFY(again.shownRun() && !again.planIsStale());
+        QCOMPARE(planCsvText(again.document().project(), *again.shownRun()), readFileText(plan.toStdString()));
         // Plots export as PNG and PDF.
         const QStringList files = w.exportPlots(dir.filePath("plots"));
         QCOMPARE(files.size(), 2 * static_cast<int>(w.plots().panels().size()));

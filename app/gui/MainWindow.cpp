@@ -58,6 +58,8 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     editors_ = new ProjectEditors(doc_, robots_, this);
     files_ = new ProjectFiles(doc_, *dialogs_, this);
+    // A saved project keeps the plans on screen, with the inputs they were planned from.
+    files_->setResultsWriter([this](Project& p) { storePlans(p, plansToSave()); });
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
     connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
     connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshTitle);  // a save changes no result's inputs
@@ -454,7 +456,7 @@ void MainWindow::refreshFromDocument()
     // A plan is stale while the inputs differ from those it was computed from (an undo back to them
     // makes it current again); one of another robot is never shown (shownRun).
     if (!plans_.empty()) {
-        const bool stale = inputsFingerprint(p) != planInputs_;
+        const bool stale = inputsFingerprint(p) != planFingerprint_;
         if (stale != planStale_) setPlanStale(stale);
     }
 }
@@ -462,16 +464,6 @@ void MainWindow::refreshFromDocument()
 void MainWindow::refreshTitle()
 {
     setWindowTitle(QStringLiteral("%1[*] - VariPlan").arg(doc_.fileName().isEmpty() ? tr("untitled") : QFileInfo(doc_.fileName()).fileName()));
-}
-
-std::string MainWindow::inputsFingerprint(const Project& project)
-{
-    // What a result depends on: every section but the project's name, description and results.
-    Project inputs = project;
-    inputs.name.clear();
-    inputs.description.clear();
-    inputs.results = {};
-    return projectJsonText(inputs);
 }
 
 void MainWindow::setPlanStale(bool stale)
@@ -532,7 +524,8 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     activeRobot().ikFinished(run);
     player_->setCount(static_cast<int>(run->result.size()));
     player_->showAt(player_->position());
-    summary_->setText(QString::fromStdString(ikStatusLine(*run)));
+    summary_->setText(QString::fromStdString(ikStatusLine(*run)) + (restoredNote_.isEmpty() ? QString() : "; " + restoredNote_));
+    restoredNote_.clear();  // said once, after the IK that follows an open
 }
 
 void MainWindow::liveResolve()
@@ -579,7 +572,7 @@ void MainWindow::plan(PlannerKind solver)
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
-    pendingPlanInputs_ = inputsFingerprint(p);
+    pendingPlanInputs_ = std::make_shared<const Project>(p);
     std::shared_ptr<const Eigen::VectorXd> warm;
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian);
     if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al && al->robot == p.activeKind() &&
@@ -594,7 +587,7 @@ void MainWindow::compare()
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
-    pendingPlanInputs_ = inputsFingerprint(p);
+    pendingPlanInputs_ = std::make_shared<const Project>(p);
     runs_.startCompare(p, hasIkPath(p) ? ik_ : nullptr);
 }
 
@@ -603,14 +596,23 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     plans_[run->solver] = run;
     latestPlan_ = run;
     planInputs_ = pendingPlanInputs_;
+    planFingerprint_ = inputsFingerprint(*planInputs_);
     // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
     // export), Ipopt's dashed over its plots as the reference, the three in the table.
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint);
-    const bool compared = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && ipm &&
-                          al->robot == run->robot && ipm->robot == run->robot;
-    if (compared) latestPlan_ = al;
+    compared_ = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && ipm &&
+                al->robot == run->robot && ipm->robot == run->robot;
+    if (compared_) latestPlan_ = al;
+    showPlans();
+}
+
+void MainWindow::showPlans()
+{
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint),
+               ipopt = lastPlan(PlannerKind::Ipopt);
+    const bool compared = compared_ && al && ipm && ipopt;
     plots_.showPlan(*latestPlan_, doc_.project(), activeRobot());
-    if (compared) plots_.overlayPlan(*run, activeRobot());
+    if (compared) plots_.overlayPlan(*ipopt, activeRobot());
     showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
@@ -618,14 +620,78 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     player_->setPosition(0);
     QString text = QString::fromStdString(planStatusLine(*latestPlan_));
     if (compared) {
-        const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - run->result.objective) / std::abs(run->result.objective); };
+        const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective); };
         text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
-                    .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(run->result.objective, 0, 'g', 9)
+                    .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
                     .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
     }
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
-    setPlanStale(inputsFingerprint(doc_.project()) != planInputs_);  // an edit made while it ran: stale at once
+    setPlanStale(inputsFingerprint(doc_.project()) != planFingerprint_);  // an edit made while it ran: stale at once
+}
+
+SavedPlans MainWindow::plansToSave() const
+{
+    SavedPlans saved;
+    if (plans_.empty() || !planInputs_) return saved;
+    saved.inputs = *planInputs_;
+    saved.compared = compared_;
+    for (const auto& [solver, run] : plans_) {
+        if (run == latestPlan_) saved.shown = static_cast<int>(saved.runs.size());
+        saved.runs.push_back({run->robot, solver, run->result});
+    }
+    return saved;
+}
+
+void MainWindow::restoreSavedPlans()
+{
+    SavedPlans saved;
+    try {
+        saved = savedPlans(doc_.project());
+    } catch (const std::exception& e) {
+        summary_->setText(tr("The plans saved in the project could not be read: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
+    if (saved.empty()) return;
+    // Rebuilt from the inputs they were planned from (a path file relative to the project's folder found there).
+    Project inputs = saved.inputs;
+    if (!doc_.fileName().isEmpty())
+        for (auto& c : inputs.cases()) c->setBaseDirectory(QFileInfo(doc_.fileName()).absolutePath().toStdString());
+    QStringList failed;
+    std::vector<std::shared_ptr<const PlanRun>> restored;
+    for (const SavedPlan& s : saved.runs) {
+        try {
+            Project of = inputs;
+            of.activate(s.robot);
+            restored.push_back(std::make_shared<const PlanRun>(restorePlan(of, s.solver, s.result)));
+            plans_[s.solver] = restored.back();
+        } catch (const std::exception& e) {
+            failed << tr("%1 plan: %2").arg(QString::fromStdString(toString(s.solver)), QString::fromUtf8(e.what()));
+            restored.push_back(nullptr);
+        }
+    }
+    if (saved.shown >= 0 && restored[static_cast<std::size_t>(saved.shown)]) latestPlan_ = restored[static_cast<std::size_t>(saved.shown)];
+    for (auto it = restored.rbegin(); !latestPlan_ && it != restored.rend(); ++it) latestPlan_ = *it;
+    if (!latestPlan_) {
+        plans_.clear();
+        summary_->setText(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; ")));
+        return;
+    }
+    planInputs_ = std::make_shared<const Project>(inputs);
+    planFingerprint_ = inputsFingerprint(inputs);
+    compared_ = saved.compared;
+    if (latestPlan_->robot == doc_.project().activeKind()) {
+        showPlans();
+    } else {
+        setPlanStale(inputsFingerprint(doc_.project()) != planFingerprint_);
+    }
+    restoredNote_ = tr("%1 plan(s) restored from the project without solving%2%3: %4")
+                          .arg(restored.size() - static_cast<std::size_t>(failed.size()))
+                          .arg(planStale_ ? tr(" (stale: the inputs changed after they were planned)") : QString())
+                          .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
+                          .arg(QString::fromStdString(planStatusLine(*latestPlan_)));
+    summary_->setText(restoredNote_);
+    if (!hasIkPath(doc_.project())) restoredNote_.clear();
 }
 
 std::shared_ptr<const PlanRun> MainWindow::shownRun() const
@@ -652,7 +718,11 @@ void MainWindow::onProjectOpened()
     plans_.clear();
     latestPlan_.reset();
     planStale_ = false;
+    planInputs_.reset();
+    planFingerprint_.clear();
+    compared_ = false;
     for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
+    restoreSavedPlans();
     solveIk();  // a robot planned along an IK path: its path at once
 }
 

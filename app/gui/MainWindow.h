@@ -14,6 +14,7 @@
 #include "ProjectEditors.h"
 #include "ProjectFiles.h"
 #include "RunController.h"
+#include "project/SavedPlans.h"
 #include "robots/RobotWorkbench.h"
 
 #include <QElapsedTimer>
@@ -96,8 +97,13 @@ private:
     QString shownIssue(const FieldIssue& issue) const;
     /// The Comparison table: the AL's and Ipopt's plans side by side after a Compare, empty otherwise.
     void showComparison(bool compared);
-    /// What a result was computed from: the project but its name, description and results.
-    static std::string inputsFingerprint(const Project& project);
+    /// The plans on screen as the project file keeps them (project/SavedPlans.h).
+    SavedPlans plansToSave() const;
+    /// After an open: the plans the file kept, rebuilt without solving and shown (stale when the
+    /// inputs changed after they were planned), or why they could not be.
+    void restoreSavedPlans();
+    /// The plots, table, canvas and status line of the plans (latestPlan_; Compare's three).
+    void showPlans();
     /// Before an export: "" to write as it is, a "# stale ..." first line to write it labelled, or
     /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
     std::optional<QString> jointsExportLabel();
@@ -151,7 +157,11 @@ private:
     std::map<PlannerKind, std::shared_ptr<const PlanRun>> plans_;
     std::shared_ptr<const PlanRun> latestPlan_;
     bool planStale_ = false;
-    std::string planInputs_, pendingPlanInputs_;  ///< the inputs of the plans shown, of the plan running
+    /// The inputs of the plans shown (and their fingerprint), of the plan running.
+    std::shared_ptr<const Project> planInputs_, pendingPlanInputs_;
+    std::string planFingerprint_;
+    bool compared_ = false;  ///< the plans shown are one Compare
+    QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window

@@ -59,7 +59,9 @@ bool ProjectFiles::saveAs(const QString& file)
     if (!namesItself(p) && !base.isEmpty() && base.toStdString() != p.name)
         doc_.edit(tr("Name the project %1").arg(base), [&](Project& q) { q.name = base.toStdString(); });
     return attempt(tr("Save project"), [&] {
-        saveProjectFile(doc_.project(), file.toStdString());
+        Project withResults = doc_.project();
+        if (resultsWriter_) resultsWriter_(withResults);
+        saveProjectFile(withResults, file.toStdString());
         doc_.setFileName(file);
         doc_.markSaved();
         remember(file);

@@ -40,6 +40,9 @@ public:
     QString askSaveFile(const QString& title, const QString& filter);
     QString askDirectory(const QString& title);
     QString askOpenFile(const QString& title, const QString& filter);
+    /// What the window adds to the file it saves besides the document (its plans, in the project's
+    /// "results"); the document itself stays as edited.
+    void setResultsWriter(std::function<void(Project&)> writer) { resultsWriter_ = std::move(writer); }
     /// Offers the autosave of a crashed session back, then starts autosaving.
     void offerRecovery(Autosave& autosave);
     /// Fills `menu` with the recent files now and after every open and save.
@@ -62,6 +65,7 @@ private:
     Dialogs& dialogs_;
     QWidget* window_;
     QMenu* recentMenu_ = nullptr;
+    std::function<void(Project&)> resultsWriter_;
 };
 
 }  // namespace variplan::gui

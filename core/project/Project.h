@@ -7,7 +7,7 @@
 //   <each registered robot's sections> (RobotCase::sections(): the serial arm's "arm" and
 //        "arm_planning", the planar PKM's "pkm", the hexapod's "hexapod"),
 //   "planner": { the solver and its options: io/PlannerSettings.h },
-//   "results": { optional summaries of the last runs, kept as written }
+//   "results": { optional: the window's saved plans (project/SavedPlans.h); other keys kept as written }
 // }
 // Every robot's case is kept whichever robot is active, so switching robots loses nothing (and is
 // one edit). The single-robot formats (variplan-scenario, variplan-planning, variplan-hexapod) load

@@ -68,6 +68,10 @@ struct PlanContext {
     /// AL only: the solution z of a neighbouring plan with the same N and robot, the start point
     /// instead of the kinematic initial solution (and no continuation); ignored when its size differs.
     const Eigen::VectorXd* warmStart = nullptr;
+    /// A plan kept in its project (project/SavedPlans.h): the run is rebuilt from this result
+    /// (problem, samples, summary) without solving. The arm timed along its path is solved again
+    /// instead: its timing is convex, solved in milliseconds, and gives the same result.
+    const PlanResult* saved = nullptr;
 };
 
 }  // namespace variplan

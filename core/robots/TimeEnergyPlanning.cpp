@@ -66,7 +66,12 @@ PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnerg
     run.problem = std::move(planned);
     const TimeEnergyProblem& problem = *run.problem;
     const PlannerSettings& planner = *context.planner;
-    if (context.solver == PlannerKind::Ipopt) {
+    if (context.saved) {
+        if (context.saved->z.size() != problem.variableCount())
+            throw std::invalid_argument("the saved plan has " + std::to_string(context.saved->z.size()) + " variables, the problem " +
+                                        std::to_string(problem.variableCount()) + " (not a plan of these intervals)");
+        run.result = *context.saved;
+    } else if (context.solver == PlannerKind::Ipopt) {
         IpoptOptions o = planner.ipopt;
         o.progress = context.progress;
         o.cancel = context.cancel;

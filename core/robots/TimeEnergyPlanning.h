@@ -16,8 +16,9 @@ namespace variplan {
 /// when the environment names a stage, as it is otherwise.
 std::shared_ptr<const TimeEnergyProblem> asPlanned(std::shared_ptr<const TimeEnergyProblem> problem);
 
-/// Plans `problem` with context's solver and options (progress, cancel, the AL's warm start).
-/// The run's samples, travel time, cost, work and peak force are filled in, solved or not.
+/// Plans `problem` with context's solver and options (progress, cancel, the AL's warm start), or
+/// takes context.saved's result as it is. The run's samples, travel time, cost, work and peak force
+/// are filled in, solved or not. A saved result of another size: std::invalid_argument.
 PlanRun planTimeEnergy(const std::string& robot, std::shared_ptr<const TimeEnergyProblem> problem, const PlanContext& context);
 
 /// The planner's starting point without any optimisation: the kinematic initial solution (the

@@ -68,6 +68,16 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
     return project.active().plan(context);
 }
 
+PlanRun restorePlan(const Project& project, PlannerKind solver, const PlanResult& saved, const IkRun* ik)
+{
+    PlanContext context;
+    context.planner = &project.planner;
+    context.solver = solver;
+    context.ik = hasIkPath(project) ? ik : nullptr;
+    context.saved = &saved;
+    return project.active().plan(context);
+}
+
 PlanRun initialSolutionRun(const Project& project, const IkRun* ik)
 {
     return project.active().initialSolution(hasIkPath(project) ? ik : nullptr);

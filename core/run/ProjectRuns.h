@@ -49,6 +49,11 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik = nu
                 const PlanProgressCallback& progress = {}, const CancelToken* cancel = nullptr,
                 const Eigen::VectorXd* warmStart = nullptr);
 
+/// A plan kept in the project made a run again without solving (PlanContext::saved): the problem
+/// from the project as it is now (along `ik` for the arm: null, solved here), its samples and summary
+/// from the saved result. Throws std::invalid_argument when the result does not fit the problem.
+PlanRun restorePlan(const Project& project, PlannerKind solver, const PlanResult& saved, const IkRun* ik = nullptr);
+
 /// The planner's starting point without any optimisation: the kinematic initial solution (the
 /// trapezoidal speed profile along start -> passages -> target, Khoukhi et al. 2005, Fig. 7), as a PlanRun whose
 /// samples, forces, work and violations are those of that profile (result.iterations = 0), so it can
