@@ -64,6 +64,7 @@ add_library(variplan_gui STATIC
   gui/MainWindow.h gui/MainWindow.cpp
   gui/MotionPlayer.h gui/MotionPlayer.cpp
   gui/AnimationExport.h gui/AnimationExport.cpp gui/AnimationDialog.h gui/AnimationDialog.cpp
+  gui/UserGuide.h gui/UserGuide.cpp
   gui/BatchReplay.h gui/BatchReplay.cpp
   gui/WorkerColours.h gui/QtPoints.h
   gui/ProjectFiles.h gui/ProjectFiles.cpp
@@ -72,6 +73,20 @@ add_library(variplan_gui STATIC
   gui/BatchJob.h gui/BatchJob.cpp
 )
 target_include_directories(variplan_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+# Help > User guide (UserGuide.h): the README, the docs it links to and the screenshots it shows,
+# compiled in as qrc:/guide/<path in the repository>.
+file(GLOB guide_docs RELATIVE ${PROJECT_SOURCE_DIR} CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+file(STRINGS ${PROJECT_SOURCE_DIR}/README.md readme_images REGEX "screenshots/[a-z0-9-]+\\.png")
+set(guide_images)
+foreach(line IN LISTS readme_images)
+  string(REGEX MATCHALL "screenshots/[a-z0-9-]+\\.png" found "${line}")
+  list(APPEND guide_images ${found})
+endforeach()
+list(REMOVE_DUPLICATES guide_images)
+list(TRANSFORM guide_docs PREPEND ${PROJECT_SOURCE_DIR}/)
+list(TRANSFORM guide_images PREPEND ${PROJECT_SOURCE_DIR}/)
+qt_add_resources(variplan_gui "user_guide" PREFIX /guide BASE ${PROJECT_SOURCE_DIR}
+                 FILES ${PROJECT_SOURCE_DIR}/README.md ${guide_docs} ${guide_images})
 target_link_libraries(variplan_gui PUBLIC variplan_widgets variplan_runs PRIVATE variplan_warnings)
 
 # variplan: the workbench window.

@@ -68,6 +68,7 @@ py::dict ikSummary(const IkRun& run)
 std::shared_ptr<IkHandle> solveIk(const Project& project, const py::object& progress, const CancelToken* cancel)
 {
     if (!hasIkPath(project)) raiseError(project.active().title() + " has no IK path (its plans are in its own coordinates)");
+    if (const ValidationReport r = validateProject(project); !r.ok()) raiseError(r.text());
     BlockingCall call(progress, cancel);
     ProgressCallback onBatch;
     if (call.reportsProgress())

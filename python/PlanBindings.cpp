@@ -19,6 +19,7 @@ namespace {
 
 struct PlanHandle {
     Project project;  ///< as planned: the CSV's and the summary's robot
+    bool initial = false;  ///< the kinematic initial solution, not a solver's plan
     PlanRun run;
     std::shared_ptr<IkHandle> ik;  ///< the path it was planned along (the arm), or null
     /// One entry per solver iteration (AL: per outer iteration), as the solver reported it.
@@ -44,8 +45,10 @@ py::dict progressDict(const PlanProgress& p)
     d["iteration"] = p.inner;
     d["merit"] = p.merit;
     d["objective"] = p.objective;
-    d["travel_time"] = p.travelTime;
-    d["cost"] = p.cost;
+    if (p.solver == PlanProgress::Solver::AugmentedLagrangian) {  // the others do not report them per iteration
+        d["travel_time"] = p.travelTime;
+        d["cost"] = p.cost;
+    }
     d["equality_violation"] = p.equalityViolation;
     d["inequality_violation"] = p.inequalityViolation;
     d["penalty"] = p.penalty;
@@ -76,9 +79,9 @@ py::dict planSummary(const PlanHandle& h)
     const PlanRun& run = h.run;
     py::dict d;
     d["robot"] = run.robot;
-    d["solver"] = solverLabel(run);
+    d["solver"] = h.initial ? std::string("initial") : solverLabel(run);
     d["method"] = run.result.method;
-    d["status"] = toString(run.result.status);
+    d["status"] = h.initial ? std::string("not-optimised") : toString(run.result.status);
     d["message"] = run.result.message;
     d["travel_time"] = run.travelTime;
     d["cost"] = run.cost;
@@ -104,9 +107,18 @@ PlanHandle makePlan(const ProjectHandle& project, const py::object& solverName, 
 {
     const Project& p = project.project;
     if (const ValidationReport r = validateProject(p); !r.ok()) raiseError(r.text());
+    if (!solverName.is_none() && !py::isinstance<py::str>(solverName))
+        raiseError("solver: expected 'interior-point', 'al' or 'ipopt' (or None: the project's planner)");
     const PlannerKind solver = solverName.is_none() ? p.planner.solver : plannerKindFromString(solverName.cast<std::string>());
     std::optional<Eigen::VectorXd> start;
-    if (!warmStart.is_none()) start = warmStart.cast<Eigen::VectorXd>();
+    if (!warmStart.is_none()) {
+        if (solver == PlannerKind::Ipopt) raiseError("warm_start: Ipopt starts cold (the AL and the interior point take one)");
+        try {
+            start = warmStart.cast<Eigen::VectorXd>();
+        } catch (const py::cast_error&) {
+            raiseError("warm_start: expected a vector of numbers (a plan's z)");
+        }
+    }
     if (ik && !hasIkPath(p)) raiseError("ik: " + p.active().title() + " is not planned along an IK path");
     std::string why;
     if (ik && !ikMatchesProject(ik->run, p, &why)) raiseError("ik: this IK does not solve the project's path (" + why + ")");
@@ -114,7 +126,7 @@ PlanHandle makePlan(const ProjectHandle& project, const py::object& solverName, 
     BlockingCall call(progress, cancel);
     const CancelToken& token = call.token();
     return call.run<PlanHandle>([&] {
-        PlanHandle h{p, {}, ik, {}};
+        PlanHandle h{p, initial, {}, ik, {}};
         if (hasIkPath(p) && !h.ik) {
             h.ik = std::make_shared<IkHandle>();
             ProgressCallback onBatch;
@@ -162,9 +174,11 @@ void bindPlan(py::module_& m)
                                                        "A minimum time-energy plan: columns of its CSV as arrays (SI units), "
                                                        "its summary and convergence history.")
         .def_property_readonly("robot", [](const PlanHandle& h) { return h.run.robot; })
-        .def_property_readonly("solver", [](const PlanHandle& h) { return solverLabel(h.run); },
-                               "al, interior-point or ipopt; along the arm's path barrier, ipopt or topp-ra.")
-        .def_property_readonly("status", [](const PlanHandle& h) { return toString(h.run.result.status); })
+        .def_property_readonly("solver", [](const PlanHandle& h) { return h.initial ? std::string("initial") : solverLabel(h.run); },
+                               "al, interior-point or ipopt; along the arm's path barrier, ipopt or topp-ra; 'initial' for "
+                               "the kinematic initial solution.")
+        .def_property_readonly("status",
+                               [](const PlanHandle& h) { return h.initial ? std::string("not-optimised") : toString(h.run.result.status); })
         .def_property_readonly("succeeded", [](const PlanHandle& h) { return h.run.succeeded(); })
         .def_property_readonly("message", [](const PlanHandle& h) { return h.run.result.message; })
         .def_property_readonly("travel_time", [](const PlanHandle& h) { return h.run.travelTime; }, "s")
@@ -207,7 +221,12 @@ void bindPlan(py::module_& m)
         "plan",
         [](const ProjectHandle& h, const py::object& solver, std::shared_ptr<IkHandle> ik, const py::object& progress,
            const CancelToken* cancel, const py::object& warmStart) {
-            return std::make_shared<PlanHandle>(makePlan(h, solver, std::move(ik), progress, cancel, warmStart, false));
+            auto plan = std::make_shared<PlanHandle>(makePlan(h, solver, std::move(ik), progress, cancel, warmStart, false));
+            // A start of another size (N changed) is not used: the plan starts cold, and says so.
+            if (!warmStart.is_none() && !plan->run.warmStarted &&
+                PyErr_WarnEx(PyExc_RuntimeWarning, "warm_start not used: its size is not this problem's (another N?); planned from the kinematic start", 1) < 0)
+                throw py::error_already_set();
+            return plan;
         },
         py::arg("solver") = py::none(), py::arg("ik") = nullptr, py::arg("progress") = py::none(), py::arg("cancel") = nullptr,
         py::arg("warm_start") = py::none(),

@@ -17,6 +17,7 @@
 #include <QJsonObject>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <regex>
 
 namespace py = pybind11;
@@ -71,8 +72,18 @@ void setField(ProjectHandle& h, const std::string& key, const py::handle& value)
     ProjectHandle next{projectFromJson(edited), h.folder};  // type errors and unknown fields, by key
     applyFolder(next);
     // Only this field's own problems refuse the edit: two fields valid only together are set one
-    // after the other; the rest is reported by validate() and by any run.
-    const ValidationReport r = validateProject(next.project);
+    // after the other; the rest is reported by validate() and by any run. The field is checked as
+    // its robot's, active or not (validateProject checks the active robot's sections).
+    Project checked = next.project;
+    const std::string section = key.substr(0, key.find_first_of(".["));
+    for (const auto& c : checked.cases()) {
+        const auto owned = c->sections();
+        if (std::find(owned.begin(), owned.end(), section) != owned.end()) {
+            checked.activate(c->kind());
+            break;
+        }
+    }
+    const ValidationReport r = validateProject(checked);
     for (const FieldIssue& i : r.issues())
         if (r.find(key) == &i || r.covering(key) == &i) raiseError(i.message);
     h = std::move(next);
@@ -209,7 +220,8 @@ void bindProject(py::module_& m)
                 for (const FieldIssue& i : report.issues()) issues.emplace_back(i.key, i.message);
                 return issues;
             },
-            "Every problem of the active robot's sections and the planner: (key, message) pairs; empty when valid.")
+            "Every problem of the active robot's sections and the planner: (key, message) pairs; empty when valid "
+            "(another robot's sections are checked when it is made active, and each field when it is set).")
         .def("__repr__", [](const ProjectHandle& h) {
             return "<variplan.Project '" + h.project.name + "': " + h.project.active().title() + ", " + activeCaseName(h.project) + ">";
         });

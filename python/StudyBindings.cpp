@@ -37,7 +37,7 @@ py::dict pointDict(const StudyPoint& p)
     return d;
 }
 
-StudyHandle runStudy(const ProjectHandle& h, const std::string& parameterName, const py::object& valuesArg, const std::string& solver,
+StudyHandle runStudy(const ProjectHandle& h, const std::string& parameterName, const py::object& valuesArg, const py::object& solverName,
                      int threads, bool warmStart, const py::object& progress, const CancelToken* cancel)
 {
     const StudyParameter parameter = studyParameterFromString(parameterName);
@@ -51,6 +51,8 @@ StudyHandle runStudy(const ProjectHandle& h, const std::string& parameterName, c
         values = valuesArg.cast<std::vector<double>>();
     }
     if (threads < 0) raiseError("threads: must be >= 0 (0 = one per core)");
+    if (!py::isinstance<py::str>(solverName)) raiseError("solver: expected 'ipopt', 'interior-point' or 'al'");
+    const std::string solver = solverName.cast<std::string>();
     BlockingCall call(progress, cancel);
     StudyOptions options;
     options.solver = plannerKindFromString(solver);
@@ -103,6 +105,7 @@ void bindStudy(py::module_& m)
                                    column("max_violation", [](const StudyPoint& p) { return p.maxViolation; });
                                    column("max_force", [](const StudyPoint& p) { return p.maxForce; });
                                    column("iterations", [](const StudyPoint& p) { return static_cast<double>(p.iterations); });
+                                   column("inner_iterations", [](const StudyPoint& p) { return static_cast<double>(p.innerIterations); });
                                    return c;
                                },
                                "The same as arrays, by column.")

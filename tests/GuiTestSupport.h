@@ -3,6 +3,8 @@
 // settings sandbox so a test never touches the user's settings.
 
 #include "Dialogs.h"
+#include "MainWindow.h"
+#include "robots/PlanarPkmCase.h"
 
 #include <QStandardPaths>
 #include <QStringList>
@@ -39,3 +41,12 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
         return animationAnswer;
     }
 };
+
+/// The planar PKM active at N = 10: a plan takes tens of milliseconds.
+inline void useSmallPkm(variplan::gui::MainWindow& w)
+{
+    w.document().edit("pkm", [](variplan::Project& p) {
+        p.activate(variplan::PlanarPkmCase::kKind);
+        p.robotCase<variplan::PlanarPkmCase>().settings.intervals = 10;
+    });
+}

@@ -28,14 +28,6 @@ using namespace variplan::gui;
 
 namespace {
 
-void useSmallPkm(MainWindow& w)
-{
-    w.document().edit("pkm", [](Project& p) {
-        p.activate(PlanarPkmCase::kKind);
-        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
-    });
-}
-
 QStringList framesIn(const QString& dir)
 {
     return QDir(dir).entryList({"frame-*.png"}, QDir::Files, QDir::Name);
@@ -112,9 +104,9 @@ private slots:
         QCOMPARE(d.offeredAnimation.stem, QString("pkm-line-interior-point-animation"));
         QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join("; ")));
 
-        // Real time: frame k at k / fps up to the travel time.
+        // Real time: frame k at k / fps, the last one at the travel time itself (the end pose).
         const QStringList frames = framesIn(dir.filePath("line-frames"));
-        const int expected = static_cast<int>(std::floor(run->travelTime * s.fps)) + 1;
+        const int expected = static_cast<int>(std::ceil(run->travelTime * s.fps)) + 1;
         QCOMPARE(frames.size(), expected);
         const QImage first(dir.filePath("line-frames/" + frames.first()));
         const QImage last(dir.filePath("line-frames/" + frames.last()));
@@ -131,7 +123,7 @@ private slots:
         QVERIFY(canvas);
         const std::string csv = planCsvText(w.document().project(), *run);
         for (int k : {0, expected / 2, expected - 1}) {
-            const double t = k / s.fps;
+            const double t = std::min(k / s.fps, run->travelTime);
             const QImage exported(dir.filePath("line-frames/" + frames[k]));
             QImage drawn, other;
             {
@@ -191,7 +183,7 @@ private slots:
         d.animationAnswer = s;
         w.action("exportAnimation")->trigger();
         QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join("; ")));
-        QCOMPARE(framesIn(dir.filePath("plain-frames")).size(), static_cast<int>(std::floor(w.shownRun()->travelTime * 5.0)) + 1);
+        QCOMPARE(framesIn(dir.filePath("plain-frames")).size(), static_cast<int>(std::ceil(w.shownRun()->travelTime * 5.0)) + 1);
         QVERIFY(!QFile::exists(dir.filePath("plain.mp4")));
         w.document().markSaved();
     }
@@ -208,7 +200,7 @@ private slots:
         fps->selectAll();
         QTest::keyClicks(fps, "12");
         QCOMPARE(dialog.settings().fps, 12.0);
-        QVERIFY2(frames->text().startsWith("25 frames of 960 x 720"), qPrintable(frames->text()));
+        QVERIFY2(frames->text().startsWith("25 frames of 960 x 720"), qPrintable(frames->text()));  // 0, 1/12, ..., 2 s
     }
 
     void theArmAlongItsIkPathWithoutAPlan()

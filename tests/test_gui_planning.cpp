@@ -38,14 +38,6 @@ using namespace variplan;
 using namespace variplan::gui;
 
 namespace {
-/// The planar PKM at N = 10: a plan takes tens of milliseconds.
-void useSmallPkm(MainWindow& w)
-{
-    w.document().edit("pkm", [](Project& p) {
-        p.activate(PlanarPkmCase::kKind);
-        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
-    });
-}
 }  // namespace
 
 class TestGuiPlanning : public QObject {

@@ -25,6 +25,7 @@
 #include <QWheelEvent>
 #include <QFile>
 #include <QTableView>
+#include <QTextBrowser>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <qcustomplot.h>
@@ -34,13 +35,6 @@ using namespace variplan;
 using namespace variplan::gui;
 
 namespace {
-void useSmallPkm(MainWindow& w)
-{
-    w.document().edit("pkm", [](Project& p) {
-        p.activate(PlanarPkmCase::kKind);
-        p.robotCase<PlanarPkmCase>().settings.intervals = 10;
-    });
-}
 QString noteOf(MainWindow& w, const char* panel) { return w.plots().panel(panel)->note(); }
 }  // namespace
 
@@ -297,6 +291,31 @@ private slots:
         const QString tip = w.form("armPlanning")->editor("arm_planning.max_joint_speed")->toolTip();
         QVERIFY2(tip.contains("deg/s") && tip.contains("rad/s") && tip.contains("arm_planning.max_joint_speed"), qPrintable(tip));
         w.document().markSaved();
+    }
+
+    void theUserGuideOpensInTheWindowAndFollowsItsLinks()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowActive(&w));  // shortcuts go to the active window
+        w.canvas()->setFocus();
+        QTest::keyClick(w.canvas(), Qt::Key_F1);  // Help > User guide
+        auto* guide = w.findChild<QTextBrowser*>("userGuide");
+        QVERIFY(guide && guide->isVisible());
+        const QString text = guide->toPlainText();
+        QVERIFY2(text.contains("Set-up (fresh Debian 12, as root)") && text.contains("Command line"), qPrintable(text.left(300)));
+        QVERIFY2(!text.contains("## "), "the Markdown is rendered, not shown as text");
+        // The screenshots it shows are there, and a link to the docs opens them in the same window.
+        QVERIFY(!guide->document()->resource(QTextDocument::ImageResource, QUrl("screenshots/window.png")).isNull());
+        guide->setSource(QUrl("docs/python.md"));
+        QVERIFY2(guide->toPlainText().contains("VariPlan from Python"), qPrintable(guide->toPlainText().left(200)));
+        QVERIFY(guide->isBackwardAvailable());
+        guide->backward();
+        QVERIFY(guide->toPlainText().contains("Set-up (fresh Debian 12, as root)"));
+        // Asked again: the same window, not a second one.
+        w.action("userGuide")->trigger();
+        QCOMPARE(w.findChildren<QTextBrowser*>("userGuide").size(), 1);
     }
 
     void aboutNamesTheVersionAndThePapers()

@@ -126,7 +126,7 @@ AnimationResult exportAnimation(RobotWorkbench& robot, const Project& project, c
         for (int k = 0; k < total; ++k) {
             QString caption;
             if (plan) {
-                const double t = animationFrameTime(k, s.fps);
+                const double t = animationFrameTime(k, s.fps, plan->samples.back().t);
                 robot.showPlannedState(project, plannedStateAt(plan->samples, t), false);
                 caption = animationCaption(project, plan, t);
             } else {

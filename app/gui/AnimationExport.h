@@ -45,8 +45,6 @@ QString ffmpegMissingNote();
 
 /// The number of frames the settings give for the plan (real time) or the IK path.
 int animationFrames(const PlanRun* plan, const AnimationSettings& settings);
-/// The time (s) of frame k of a plan: k / fps.
-inline double animationFrameTime(int k, double fps) { return k / fps; }
 
 /// The caption drawn on every frame: the robot, the solver and the time.
 QString animationCaption(const Project& project, const PlanRun* plan, double t, int pathPoint = -1);

@@ -37,6 +37,10 @@ bool savePlot(const QString& file, const QString& title, const QString& x, const
         panel.setData(static_cast<int>(i), series[i].x, series[i].y);
     }
     panel.plot()->rescaleAxes();
+    // A margin above and below the data: a peak (a torque at its limit) is not drawn on the frame.
+    const QCPRange range = panel.plot()->yAxis->range();
+    const double pad = 0.05 * std::max(range.size(), 1e-9);
+    panel.plot()->yAxis->setRange(range.lower - pad, range.upper + pad);
     const bool ok = panel.exportPng(file, 900, 600);
     std::printf("  %s %s\n", ok ? "plot" : "FAILED plot", qPrintable(file));
     return ok;

@@ -3,6 +3,7 @@
 #include "CanvasView.h"
 #include "ComparisonTable.h"
 #include "HelpTexts.h"
+#include "UserGuide.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "io/FileIo.h"
@@ -329,6 +330,13 @@ void MainWindow::buildActions()
     cancel->setEnabled(false);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    add(help, "userGuide", tr("&User guide"), QKeySequence(Qt::Key_F1), [this] {
+        // One guide window, raised when asked again; not modal, so it stays open beside the work.
+        auto* guide = findChild<UserGuide*>();
+        if (!guide) guide = new UserGuide(this);
+        guide->show();
+        guide->raise();
+    });
     add(help, "about", tr("&About VariPlan"), QKeySequence(), [this] {
         dialogs_->showText(this, tr("About VariPlan"), aboutText());
     });

@@ -1,5 +1,8 @@
 #include "ScreenshotCommand.h"
 
+#include "AnimationDialog.h"
+#include "UserGuide.h"
+
 #include "MainWindow.h"
 #include "WindowDriver.h"
 
@@ -88,6 +91,21 @@ int writeScreenshots(const QString& directory)
         }
         first = false;
     }
+    // Help > User guide, and File > Export animation's dialog (as the PKM's plan would open it).
+    w.action("userGuide")->trigger();
+    if (auto* guide = w.findChild<UserGuide*>()) {
+        QApplication::processEvents();
+        save(guide, "help-user-guide");
+        guide->close();
+    }
+    AnimationSettings animation;
+    animation.directory = QDir::homePath();
+    animation.stem = "pkm-line-interior-point-animation";
+    AnimationDialog dialog(animation, 1.1221, &w);
+    dialog.resize(640, 480);  // the pictures' least size (tests/test_gui_screenshots.cpp)
+    dialog.show();
+    QApplication::processEvents();
+    save(&dialog, "dialog-export-animation");
     w.document().markSaved();
     return failures == 0 ? 0 : 1;
 }

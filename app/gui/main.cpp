@@ -17,7 +17,9 @@ int main(int argc, char** argv)
     // Decide the platform before QApplication exists: the headless modes need no display.
     bool headless = false;
     for (int i = 1; i < argc; ++i)
-        headless |= std::strcmp(argv[i], "--batch") == 0 || std::strcmp(argv[i], "--screenshot") == 0;
+        headless |= std::strcmp(argv[i], "--batch") == 0 || std::strcmp(argv[i], "--screenshot") == 0 ||
+                    std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0 || std::strcmp(argv[i], "--version") == 0 ||
+                    std::strcmp(argv[i], "-v") == 0;  // help and version print, they need no display either
     if (headless && !std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
     QLocale::setDefault(QLocale::c());  // numbers read and written with '.', whatever the desktop's locale
     QApplication app(argc, argv);
@@ -29,7 +31,7 @@ int main(int argc, char** argv)
     p.addHelpOption();
     p.addVersionOption();
     p.addPositionalArgument("PROJECT", "Project, scenario or planning file, or a built-in name, to open.", "[PROJECT]");
-    p.addOptions({{"batch", "Run the main job headless: CSVs, summaries and plot PNGs into DIR.", "DIR"},
+    p.addOptions({{"batch", "Run the main job headless: CSVs, summaries, plot PNGs and (with ffmpeg) an MP4 per plan into DIR.", "DIR"},
                   {"screenshot", "Write the window's screenshots (PNG) into DIR, offscreen, and quit.", "DIR"}});
     p.process(app);
     if (p.isSet("batch")) return variplan::gui::runBatchJob(p.value("batch"));

@@ -22,8 +22,10 @@ PlannedSample plannedStateAt(const std::vector<PlannedSample>& samples, double t
 int animationFrameCount(double duration, double fps)
 {
     if (!(duration > 0.0) || !(fps > 0.0)) return 1;
-    // A hair of slack: T = 1.0 s at 30 fps ends on frame 30, not 29, despite rounding in T.
-    return static_cast<int>(std::floor(duration * fps * (1.0 + 1e-12))) + 1;
+    // A hair of slack: T = 1.0 s at 30 fps ends on frame 30 (t = T), not 31, despite rounding in T.
+    return static_cast<int>(std::ceil(duration * fps * (1.0 - 1e-12))) + 1;
 }
+
+double animationFrameTime(int k, double fps, double duration) { return std::min(k / fps, duration); }
 
 }  // namespace variplan

@@ -16,7 +16,9 @@ namespace variplan {
 PlannedSample plannedStateAt(const std::vector<PlannedSample>& samples, double t, std::size_t* interval = nullptr);
 
 /// Frames of an animation of `duration` seconds at `fps` frames per second: frame k shows time
-/// k / fps, from 0 to the last frame at or before the end (at least one frame).
+/// min(k / fps, duration) (animationFrameTime), so the last frame is the end itself: ceil(T fps) + 1
+/// frames (at least one).
 int animationFrameCount(double duration, double fps);
+double animationFrameTime(int k, double fps, double duration);
 
 }  // namespace variplan

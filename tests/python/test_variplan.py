@@ -109,6 +109,7 @@ def test_a_plan_reports_its_convergence_as_it_goes():
     assert plan.succeeded
     iterations = [e for e in events if e["kind"] == "interior-point"]
     assert len(iterations) == len(plan.convergence) > 3
+    assert "travel_time" not in iterations[0]  # the interior point does not report it per iteration
     assert iterations[-1]["objective"] == pytest.approx(plan.objective, rel=1e-9)
     assert plan.convergence[-1]["equality_violation"] < 1e-6
     assert plan.history == []  # the AL's outer-iteration table only
@@ -189,6 +190,29 @@ def test_a_bad_field_raises_with_its_key():
         p.plan(solver="simplex")
     with pytest.raises(variplan.Error, match="robot kind"):
         p.robot = "delta-robot"
+
+
+def test_a_field_of_another_robot_is_checked_when_set():
+    p = variplan.load("pkm-line")  # the arm is not active
+    with pytest.raises(variplan.Error, match=r"arm\.robot\.links\[1\]\.length"):
+        p["arm.robot.links[1].length"] = -0.5
+    assert p.validate() == []
+
+
+def test_arguments_of_the_wrong_kind_raise_variplan_errors():
+    p = variplan.load("pkm-line")
+    p.intervals = 10
+    with pytest.raises(variplan.Error, match="solver: expected"):
+        p.plan(solver=3)
+    with pytest.raises(variplan.Error, match="Ipopt starts cold"):
+        p.plan(solver="ipopt", warm_start=np.zeros(3))
+    first = p.plan(solver="al")
+    p.intervals = 12
+    with pytest.warns(RuntimeWarning, match="warm_start not used"):
+        cold = p.plan(solver="al", warm_start=first.z)
+    assert cold.succeeded and not cold.summary["warm_started"]
+    initial = p.initial_solution()
+    assert initial.solver == "initial" and initial.status == "not-optimised"
 
 
 def test_the_same_message_as_the_cli(tmp_path):
