@@ -30,6 +30,7 @@
 #include <QProcess>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QStatusBar>
 #include <QtTest>
 #include <cmath>
 #include <qcustomplot.h>
@@ -410,6 +411,42 @@ private slots:
         QVERIFY(robot->isVisible());
         QVERIFY(w.findChild<QDockWidget*>("IK and trajectory dock")->isVisible());  // the arm's, the active robot
         QVERIFY(!w.findChild<QDockWidget*>("Leg lengths dock")->isVisible());      // not another robot's
+    }
+
+    void everyRobotIsUsableAt1280x720()
+    {
+        // A laptop's screen: with each robot active the canvas keeps a working area, the editor
+        // docks a usable width and the plot docks a readable height, and the status line shows.
+        // VARIPLAN_TEST_PICTURES=DIR keeps a picture of each (to look at).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1280, 720);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QCOMPARE(w.size(), QSize(1280, 720));
+        w.action("resetLayout")->trigger();  // the default layout at this size (not one an earlier test saved)
+        for (const auto& robot : w.robots()) {
+            w.document().edit("robot", [&](Project& p) { p.activate(robot->kind()); });
+            QApplication::processEvents();
+            const QString name = QString::fromStdString(robot->kind());
+            if (const QByteArray dir = qgetenv("VARIPLAN_TEST_PICTURES"); !dir.isEmpty())
+                w.grab().save(QString::fromLocal8Bit(dir) + "/window-1280x720-" + name + ".png");
+            QVERIFY2(w.canvas()->isVisible() && w.canvas()->width() >= 400 && w.canvas()->height() >= 250,
+                     qPrintable(QString("%1: canvas %2 x %3").arg(name).arg(w.canvas()->width()).arg(w.canvas()->height())));
+            int docks = 0;
+            for (QDockWidget* dock : w.findChildren<QDockWidget*>()) {
+                if (!dock->isVisible() || dock->isFloating()) continue;
+                ++docks;
+                const Qt::DockWidgetArea area = w.dockWidgetArea(dock);
+                if (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea)
+                    QVERIFY2(dock->width() >= 240, qPrintable(QString("%1: %2 is %3 px wide").arg(name, dock->objectName()).arg(dock->width())));
+                else
+                    QVERIFY2(dock->height() >= 140, qPrintable(QString("%1: %2 is %3 px high").arg(name, dock->objectName()).arg(dock->height())));
+            }
+            QVERIFY2(docks >= 3, qPrintable(name));
+            QVERIFY(w.statusBar()->isVisible());
+        }
+        w.document().markSaved();
     }
 
     void theFiveBarIsChosenEditedDraggedPlannedAndExportsWhatTheCliWrites()

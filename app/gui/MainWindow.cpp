@@ -28,6 +28,7 @@
 #include <QStatusBar>
 #include <QHeaderView>
 #include <QTableView>
+#include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
 #include <cmath>
@@ -171,7 +172,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     defaultState_ = saveState();
     QSettings settings;
     restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
+    proportionOnShow_ = !restoreState(settings.value("window/state").toByteArray());  // none saved: sized on show
     refreshFromDocument();
     inputGuard_ = new InputGuard(this, actions_.values());
 }
@@ -418,7 +419,37 @@ void MainWindow::resetLayout()
     restoreState(defaultState_);
     shownRobot_.clear();  // the active robot's docks and tabs again, over the default
     showActiveRobot();
+    proportionDocks();
     summary_->setText(tr("Layout reset"));
+}
+
+void MainWindow::proportionDocks()
+{
+    // The canvas is the workspace: each side's editors take a fifth of the width (not below their
+    // minimum), the plots under a third of the height, whatever the window's size (1280 x 720 too).
+    QList<QDockWidget*> sides, bottom;
+    QList<int> widths, heights;
+    for (QDockWidget* d : std::as_const(editorDocks_))
+        if (d->isVisible() && !d->isFloating()) {
+            sides << d;
+            widths << std::max(kMinimumEditorWidth, width() / 5);
+        }
+    for (QDockWidget* d : std::as_const(plotDocks_))
+        if (d->isVisible() && !d->isFloating()) {
+            bottom << d;
+            heights << std::max(kMinimumPlotHeight, height() * 3 / 10);
+        }
+    resizeDocks(sides, widths, Qt::Horizontal);
+    resizeDocks(bottom, heights, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event)
+{
+    QMainWindow::showEvent(event);
+    if (proportionOnShow_) {
+        proportionOnShow_ = false;
+        QTimer::singleShot(0, this, [this] { proportionDocks(); });  // once laid out at its size
+    }
 }
 
 void MainWindow::showActiveRobot()

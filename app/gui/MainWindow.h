@@ -87,6 +87,7 @@ public:
 
 protected:
     void closeEvent(QCloseEvent* event) override;
+    void showEvent(QShowEvent* event) override;
 
 private:
     void buildActions();
@@ -117,6 +118,8 @@ private:
     void showActiveRobot();
     /// View > Reset layout: the docks as built, the active robot's shown.
     void resetLayout();
+    /// The docks sized for the window: editors a fifth of its width each side, plots under a third of its height.
+    void proportionDocks();
     void setPlanStale(bool stale);
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
@@ -164,6 +167,7 @@ private:
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
+    bool proportionOnShow_ = false;  ///< no layout of the user's: the docks are sized when first shown
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window
     static constexpr int kMinimumEditorWidth = 260, kMinimumPlotHeight = 160;
 };
