@@ -24,6 +24,9 @@ struct IkHandle {
     IkRun run;
 };
 
+class BlockingCall;
+/// The IK's batches as {'kind': 'ik', 'solved', 'total', 'worker'} events of `call` (none without a callback).
+ProgressCallback ikProgress(BlockingCall& call);
 /// The IK of the project's robot along its path, off the GIL (progress: batches of solved points).
 std::shared_ptr<IkHandle> solveIk(const Project& project, const pybind11::object& progress, const CancelToken* cancel);
 

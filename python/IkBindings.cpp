@@ -65,23 +65,27 @@ py::dict ikSummary(const IkRun& run)
 
 }  // namespace
 
+ProgressCallback ikProgress(BlockingCall& call)
+{
+    if (!call.reportsProgress()) return {};
+    return [&call](const ProgressBatch& b) {
+        call.post([solved = b.solved, total = b.total, worker = b.worker] {
+            py::dict e;
+            e["kind"] = "ik";
+            e["solved"] = solved;
+            e["total"] = total;
+            e["worker"] = worker;
+            return py::object(std::move(e));
+        });
+    };
+}
+
 std::shared_ptr<IkHandle> solveIk(const Project& project, const py::object& progress, const CancelToken* cancel)
 {
     if (!hasIkPath(project)) raiseError(project.active().title() + " has no IK path (its plans are in its own coordinates)");
     if (const ValidationReport r = validateProject(project); !r.ok()) raiseError(r.text());
     BlockingCall call(progress, cancel);
-    ProgressCallback onBatch;
-    if (call.reportsProgress())
-        onBatch = [&call](const ProgressBatch& b) {
-            call.post([solved = b.solved, total = b.total, worker = b.worker] {
-                py::dict e;
-                e["kind"] = "ik";
-                e["solved"] = solved;
-                e["total"] = total;
-                e["worker"] = worker;
-                return py::object(std::move(e));
-            });
-        };
+    const ProgressCallback onBatch = ikProgress(call);
     const CancelToken& token = call.token();
     return call.run<std::shared_ptr<IkHandle>>([&] {
         auto h = std::make_shared<IkHandle>();

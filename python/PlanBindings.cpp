@@ -129,18 +129,7 @@ PlanHandle makePlan(const ProjectHandle& project, const py::object& solverName, 
         PlanHandle h{p, initial, {}, ik, {}};
         if (hasIkPath(p) && !h.ik) {
             h.ik = std::make_shared<IkHandle>();
-            ProgressCallback onBatch;
-            if (call.reportsProgress())
-                onBatch = [&call](const ProgressBatch& b) {
-                    call.post([solved = b.solved, total = b.total] {
-                        py::dict e;
-                        e["kind"] = "ik";
-                        e["solved"] = solved;
-                        e["total"] = total;
-                        return py::object(std::move(e));
-                    });
-                };
-            runIkInto(p, h.ik->run, onBatch, &token);
+            runIkInto(p, h.ik->run, ikProgress(call), &token);
             if (h.ik->run.result.cancelled)
                 throw std::runtime_error("cancelled while solving the IK path (" + std::to_string(h.ik->run.result.solvedCount()) +
                                          " of " + std::to_string(h.ik->run.result.size()) + " points): no plan");
