@@ -123,7 +123,8 @@ variplan_layer(run DEPENDS project SOURCES
 variplan_layer(studies DEPENDS run SOURCES
     studies/Seed000Tables.h studies/Seed000Tables.cpp studies/Seed001Table2.h
     studies/Seed001Table2.cpp studies/PlanningStudies.h studies/PlanningStudies.cpp
-    studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp
+    studies/SpeedUpMeasurement.h studies/SpeedUpMeasurement.cpp studies/SavedStudies.h
+    studies/SavedStudies.cpp
 )
 # Qt Core: the IK's thread pool (parallel), JSON and resources (io) and what runs on them.
 target_link_libraries(variplan_parallel PUBLIC Qt6::Core)

@@ -40,6 +40,17 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
         offeredPlanSeconds = planSeconds;
         return animationAnswer;
     }
+    /// Run > Run study: the settings the user gives (none: cancelled), and what was offered.
+    std::optional<variplan::StudySettings> studyAnswer;
+    std::vector<variplan::StudyParameterSpec> offeredParameters;
+    variplan::StudySettings offeredStudy;
+    std::optional<variplan::StudySettings> studySettings(QWidget*, const std::vector<variplan::StudyParameterSpec>& parameters,
+                                                         const variplan::StudySettings& defaults) override
+    {
+        offeredParameters = parameters;
+        offeredStudy = defaults;
+        return studyAnswer;
+    }
 };
 
 /// The planar PKM active at N = 10: a plan takes tens of milliseconds.

@@ -596,9 +596,10 @@ private slots:
         QVERIFY(std::abs(barrier->result.objective - reference->result.objective) < 1e-6 * reference->result.objective);
         // The choice is kept in the project file.
         QVERIFY(loadProject(project.toStdString()).robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath);
-        // F9 along the path: the Pareto front over iota and the sensitivity to the torque limit,
-        // its axis saying so; a higher limit is never slower.
-        QVERIFY(runAndWait(w, "study"));
+        // F9 along the path: the dialog offers the torque limit first among the sensitivities; the
+        // Pareto front over iota, then the sensitivity to the torque limit, its axis saying so; a
+        // higher limit is never slower.
+        QVERIFY(runDefaultStudies(w));
         auto* sensitivity = w.plots().panel("Sensitivity");
         QVERIFY2(sensitivity->plot()->xAxis->label().contains("torque limit"), qPrintable(sensitivity->plot()->xAxis->label()));
         QCOMPARE(sensitivity->pointCount(1), 6);

@@ -8,6 +8,7 @@
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
+#include "PlanarPkmCanvas.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "io/FileIo.h"
@@ -30,6 +31,7 @@
 #include <QTemporaryDir>
 #include <qcustomplot.h>
 #include <QtTest>
+#include <cmath>
 
 using namespace variplan;
 using namespace variplan::gui;
@@ -351,6 +353,129 @@ private slots:
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QVERIFY2(cli.readAllStandardOutput().startsWith("project       p1\n"), "the summary does not name the project");
         QVERIFY(QFile::exists(dir.filePath("p1-joints.csv")));
+    }
+
+    void aPassageLabelIsNeverHiddenUnderAnotherMarker()
+    {
+        // P3 right where P2's label usually goes: the label moves to a free side.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1280, 800);
+        w.show();
+        w.document().edit("pkm", [](Project& p) { p = loadProject("pkm-passage"); });
+        auto* canvas = w.findChild<widgets::PlanarPkmCanvas*>();
+        QVERIFY(canvas && canvas->isVisible());
+        const QPointF p2 = canvas->passages().isEmpty() ? canvas->start() : canvas->passages().front();
+        const QPointF p3 = canvas->toWorld(canvas->toScreen(p2) + QPointF(14, -14));
+        w.document().edit("passages", [&](Project& p) {
+            auto& passages = p.robotCase<PlanarPkmCase>().settings.passages;
+            passages.clear();
+            passages.emplace_back(Eigen::Vector2d(canvas->toWorld(canvas->toScreen(p2) + QPointF(-80, 0)).x(), p2.y()));
+            passages.emplace_back(Eigen::Vector2d(p2.x(), p2.y()));
+            passages.emplace_back(Eigen::Vector2d(p3.x(), p3.y()));
+        });
+        QCOMPARE(canvas->passages().size(), qsizetype(3));
+        for (int k = 0; k < 3; ++k) {
+            const QRectF label = canvas->labelRect(widgets::TaskPointCanvas::Handle::Passage, k);
+            for (int j = 0; j < 3; ++j) {
+                const QPointF c = canvas->toScreen(canvas->passages()[j]);
+                const double dx = std::max({label.left() - c.x(), 0.0, c.x() - label.right()});
+                const double dy = std::max({label.top() - c.y(), 0.0, c.y() - label.bottom()});
+                QVERIFY2(std::hypot(dx, dy) >= 7.0, qPrintable(QString("P%1's label over P%2's marker").arg(k + 1).arg(j + 1)));
+            }
+        }
+    }
+
+    void theCanvasLegendListsOnlyTheRegionsInView()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1280, 800);
+        w.show();
+        useSmallPkm(w);
+        auto* canvas = w.findChild<widgets::PlanarPkmCanvas*>();
+        canvas->fitAll();
+        // The seed machine's singular regions lie outside the box and its border: none is listed
+        // (the legend used to list both whatever was shaded).
+        QCOMPARE(canvas->legend(), QStringList{"workspace box"});
+        // The paper's type-2 condition (a leg vertical) shades part of the box: listed, with the box.
+        w.document().edit("type2", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.type2Condition = Type2Condition::LegVertical; });
+        QVERIFY(canvas->shadedFraction(2) > 0.0);
+        const QStringList whole = canvas->legend();
+        QVERIFY2(whole.size() == 2 && whole.front().contains("type-2") && whole.back() == "workspace box", qPrintable(whole.join("|")));
+        // Looking well above the machine, nothing shaded is in view: only the box is listed.
+        canvas->setView({QPointF(0.0, 5.0), 2000.0});
+        QCOMPARE(canvas->legend(), QStringList{"workspace box"});
+        canvas->fitAll();
+        QCOMPARE(canvas->legend(), whole);
+    }
+
+    void aPointPlacedWithTheMouseHasTheViewsResolution()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1280, 800);
+        w.show();
+        useSmallPkm(w);
+        auto* canvas = w.findChild<widgets::PlanarPkmCanvas*>();
+        canvas->fitAll();
+        const QPoint from = canvas->toScreen(canvas->target()).toPoint();
+        QTest::mousePress(canvas, Qt::LeftButton, {}, from);
+        QMouseEvent move(QEvent::MouseMove, QPointF(from + QPoint(-13, 7)), canvas->mapToGlobal(QPointF(from + QPoint(-13, 7))), Qt::NoButton,
+                         Qt::LeftButton, {});
+        QApplication::sendEvent(canvas, &move);
+        QTest::mouseRelease(canvas, Qt::LeftButton, {}, from + QPoint(-13, 7));
+        const Eigen::VectorXd target = w.document().project().robotCase<PlanarPkmCase>().settings.target;
+        const double step = std::pow(10.0, std::floor(std::log10(1.0 / canvas->pixelsPerMetre())));
+        QVERIFY2(std::abs(target[0] - canvas->target().x()) < 1e-15 && target[0] != 0.0, "the drag moved the target");
+        for (int c = 0; c < 2; ++c)
+            QVERIFY2(std::abs(target[c] / step - std::round(target[c] / step)) < 1e-6, qPrintable(QString::number(target[c], 'g', 17)));
+        // As the editor shows it: no run of digits past the view's resolution.
+        auto* field = w.findChild<QLineEdit*>("pkm.planning.target[0]");
+        QVERIFY(field);
+        QVERIFY2(!field->text().contains('.') || field->text().section('.', 1).size() <= 1, qPrintable(field->text()));
+    }
+
+    void aPlotsLegendGoesWhereItCoversNoData()
+    {
+        widgets::PlotPanel panel("legend test", "x", "y");
+        panel.resize(700, 400);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QVector<double> x, up, top;
+        for (int i = 0; i <= 100; ++i) {
+            x << i;
+            up << i;      // the diagonal: the top-left and bottom-right corners are free
+            top << 100.0;  // along the top, with one point at the bottom
+        }
+        panel.graph(0, "rising", Qt::blue);
+        panel.setData(0, x, up);
+        panel.refresh();
+        panel.plot()->replot();
+        const Qt::Alignment a = panel.plot()->axisRect()->insetLayout()->insetAlignment(0);
+        QVERIFY2(a == (Qt::AlignTop | Qt::AlignLeft) || a == (Qt::AlignBottom | Qt::AlignRight), qPrintable(QString::number(a, 16)));
+        QVERIFY(!panel.legendOutside());
+        top[0] = 0.0;
+        panel.setData(0, x, top);
+        panel.refresh();
+        QVERIFY(panel.plot()->axisRect()->insetLayout()->insetAlignment(0) & Qt::AlignBottom);
+        // Limits along the top and the bottom (as the torque plots have): no corner is free, the
+        // legend goes above the axes; back to the diagonal alone, into its corner again.
+        QVector<double> floor(x.size(), 0.0);
+        panel.graph(1, "limit", Qt::red);
+        panel.setData(0, x, QVector<double>(x.size(), 100.0));
+        panel.setData(1, x, floor);
+        panel.refresh();
+        QVERIFY(panel.legendOutside());
+        panel.plot()->replot();
+        const QRect legend = panel.plot()->legend->outerRect(), axes = panel.plot()->axisRect()->rect();
+        QVERIFY2(legend.bottom() <= axes.top(), "the legend's row is above the axes");
+        panel.plot()->removeGraph(1);
+        panel.setData(0, x, up);
+        panel.refresh();
+        QVERIFY(!panel.legendOutside());
+        panel.plot()->replot();
+        QVERIFY(panel.plot()->axisRect()->rect().contains(panel.plot()->legend->outerRect()));
     }
 
     void aMalformedPathCsvIsRefusedWithItsLineAndThePathKept()

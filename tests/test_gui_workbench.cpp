@@ -622,7 +622,8 @@ private slots:
         auto* p = w.plots().panel("Error and iterations");
         const QRect r = p->plot()->axisRect()->rect();
         const QString text = p->crossHairAt(r.center());
-        QVERIFY2(text.contains("path point = ") && text.contains("[error [mm] at "), qPrintable(text));
+        // Every series, not only the first: the error and the iterations at the nearest path point.
+        QVERIFY2(text.contains("path point = ") && text.contains("error [mm]: ") && text.contains("iterations: "), qPrintable(text));
     }
 
     void aBrokenFileLeavesTheProjectAsItWas()

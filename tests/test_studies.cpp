@@ -2,10 +2,16 @@
 // cancellation stops handing out jobs; bad study values rejected before any work.
 #include "parallel/JobRunner.h"
 #include "studies/PlanningStudies.h"
+#include "studies/SavedStudies.h"
+#include "io/ArmScenario.h"
+#include "project/SavedPlans.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
 #include <QtTest>
+#include <functional>
 #include <cmath>
 
 using namespace variplan;
@@ -128,6 +134,97 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::Iota, {1.0, -2.0}, true, 1));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, runPlanningStudy(base, StudyParameter::EndEffectorMass, {0.0}, true, 1));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, studyParameterFromString("colour"));
+    }
+
+    void studyValuesAreReadAndWrittenExactly()
+    {
+        QCOMPARE(parseStudyValues(" 0.1, 1,10 "), (std::vector<double>{0.1, 1.0, 10.0}));
+        const std::vector<double> odd{0.1 + 0.2, 1.0 / 3.0, 5.07, 1e-300};
+        QCOMPARE(parseStudyValues(formatStudyValues(odd)), odd);  // shortest form, exact
+        QCOMPARE(QString::fromStdString(formatStudyValues({0.05, 2.0})), QString("0.05, 2"));
+        for (const char* bad : {"", "1,,2", "1, x", "nan", "inf"}) {
+            try {
+                parseStudyValues(bad);
+                QFAIL(bad);
+            } catch (const std::invalid_argument& e) {
+                QVERIFY2(std::string(e.what()).find("is not a number") != std::string::npos, e.what());
+            }
+        }
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, parseStudyValues(std::string(2 * kMaxStudyValues, ',')));
+    }
+
+    void aSavedStudyRoundTripsExactlyAndABrokenOneIsNamed()
+    {
+        // A study as the window keeps it: through the project file and back, every number the same.
+        Project project = Project::of(PlanarPkmCase(seed001Case("seed001-line")));
+        project.active().setIntervals(10);
+        StudyOptions o;
+        o.solver = PlannerKind::AugmentedLagrangian;
+        SavedStudy s;
+        s.inputs = project;
+        s.run.robot = project.activeKind();
+        s.run.settings = {"ee-mass", {10.0, 20.0 / 3.0, 30.0}, PlannerKind::AugmentedLagrangian, true};
+        s.run.axis = "end-effector mass [kg]";
+        s.run.points = runProjectStudy(project, StudyParameter::EndEffectorMass, s.run.settings.values, o);
+        s.run.points.erase(s.run.points.begin() + 1);  // as a cancelled study keeps them
+        s.run.cancelled = true;
+        Project saved = project;
+        storeStudies(saved, {s});
+        const Project back = projectFromJson(QJsonDocument::fromJson(QByteArray::fromStdString(projectJsonText(saved))).object());
+        const std::vector<SavedStudy> read = savedStudies(back);
+        QCOMPARE(static_cast<int>(read.size()), 1);
+        const StudyRun& r = read.front().run;
+        QCOMPARE(r.robot, s.run.robot);
+        QCOMPARE(r.settings.parameter, s.run.settings.parameter);
+        QCOMPARE(r.settings.values, s.run.settings.values);
+        QVERIFY(r.settings.solver == PlannerKind::AugmentedLagrangian && r.settings.warmStart && r.cancelled);
+        QCOMPARE(r.axis, s.run.axis);
+        QCOMPARE(r.points.size(), s.run.points.size());
+        for (std::size_t i = 0; i < r.points.size(); ++i) {
+            const StudyPoint &a = r.points[i], &b = s.run.points[i];
+            QVERIFY(a.parameter == b.parameter && a.status == b.status && a.travelTime == b.travelTime && a.cost == b.cost && a.work == b.work &&
+                    a.objective == b.objective && a.maxViolation == b.maxViolation && a.maxForce == b.maxForce &&
+                    a.iterations == b.iterations && a.innerIterations == b.innerIterations && a.warmStarted == b.warmStarted &&
+                    a.alongPath == b.alongPath);
+        }
+        QCOMPARE(inputsFingerprint(read.front().inputs), inputsFingerprint(project));
+        // Other results are kept beside them; none left: the section goes.
+        saved.results.insert("other", 1);
+        storeStudies(saved, {});
+        QVERIFY(!saved.results.contains("studies") && saved.results.contains("other"));
+        // A broken field is named.
+        auto brokenAt = [&](const std::function<void(QJsonObject&)>& breakIt) {
+            Project p = project;
+            storeStudies(p, {s});
+            QJsonArray studies = p.results.value("studies").toArray();
+            QJsonObject first = studies[0].toObject();
+            breakIt(first);
+            studies[0] = first;
+            p.results["studies"] = studies;
+            try {
+                savedStudies(p);
+            } catch (const ScenarioError& e) {
+                return std::string(e.what());
+            }
+            return std::string("no error");
+        };
+        QVERIFY(brokenAt([](QJsonObject& o) { o.insert("robot", "crane"); }).find("results.studies[0].robot") != std::string::npos);
+        QVERIFY(brokenAt([](QJsonObject& o) { o.insert("parameter", "colour"); }).find("results.studies[0].parameter") != std::string::npos);
+        QVERIFY(brokenAt([](QJsonObject& o) {
+                    QJsonArray points = o.value("points").toArray();
+                    QJsonObject pt = points[0].toObject();
+                    pt.insert("work", "lots");
+                    points[0] = pt;
+                    o.insert("points", points);
+                }).find("results.studies[0].points[0].work") != std::string::npos);
+        QVERIFY(brokenAt([](QJsonObject& o) {
+                    QJsonArray points = o.value("points").toArray();
+                    QJsonObject pt = points[0].toObject();
+                    pt.insert("value", 99.0);
+                    points[0] = pt;
+                    o.insert("points", points);
+                }).find("results.studies[0].points[0].value") != std::string::npos);
+        QVERIFY(brokenAt([](QJsonObject& o) { o.insert("colour", 1); }).find("colour") != std::string::npos);
     }
 };
 

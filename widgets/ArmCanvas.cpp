@@ -265,7 +265,7 @@ void ArmCanvas::mousePressEvent(QMouseEvent* e)
 {
     if (panPress(e)) return;
     if (e->button() != Qt::LeftButton) return;
-    const QPointF s = e->position(), w = toWorld(s);
+    const QPointF s = e->position(), w = toWorldSnapped(s);
     if (tool_ == Tool::FreeHand) {
         drawing_ = true;
         stroke_ = {w};
@@ -296,7 +296,7 @@ void ArmCanvas::mousePressEvent(QMouseEvent* e)
 void ArmCanvas::mouseMoveEvent(QMouseEvent* e)
 {
     if (panMove(e)) return;
-    const QPointF w = toWorld(e->position());
+    const QPointF w = toWorldSnapped(e->position());
     if (drawing_) {
         stroke_.append(w);
         update();

@@ -24,6 +24,13 @@ QPointF CanvasView::toWorld(QPointF s) const
     return {centre_.x() + (s.x() - width() / 2.0) / scale_, centre_.y() - (s.y() - height() / 2.0) / scale_};
 }
 
+QPointF CanvasView::toWorldSnapped(QPointF s) const
+{
+    const QPointF w = toWorld(s);
+    const double step = std::pow(10.0, std::floor(std::log10(1.0 / scale_)));
+    return {std::round(w.x() / step) * step, std::round(w.y() / step) * step};
+}
+
 void CanvasView::fitTo(const QRectF& world)
 {
     if (world.width() <= 0 || world.height() <= 0) return;

@@ -16,6 +16,10 @@ public:
 
     QPointF toScreen(QPointF world) const;
     QPointF toWorld(QPointF screen) const;
+    /// toWorld rounded to the view's resolution (the power of ten at or below one pixel: 1 mm at
+    /// 400 px/m, 0.1 mm zoomed in), so a point placed with the mouse reads "512.8 mm", not
+    /// "512.7728296 mm": the mouse cannot place it any closer than that.
+    QPointF toWorldSnapped(QPointF screen) const;
     double pixelsPerMetre() const { return scale_; }
     /// Shows `world` whole, centred, with a margin.
     void fitTo(const QRectF& world);

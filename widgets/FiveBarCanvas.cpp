@@ -57,6 +57,18 @@ void FiveBarCanvas::rebuildRegions()
     fraction_[1] = inBox ? double(shaded[1]) / inBox : 0.0;
 }
 
+std::vector<TaskPointCanvas::RegionKind> FiveBarCanvas::regionKinds() const
+{
+    return {{qRgb(220, 60, 40), tr("type-1 singularity region (a leg's links near aligned)")},
+            {qRgb(40, 90, 220), tr("type-2 singularity region (the distal links near aligned)")},
+            {qRgb(60, 60, 60), tr("out of a leg's reach")}};
+}
+
+QString FiveBarCanvas::boxLegend() const
+{
+    return tr("workspace box (working mode %1)").arg(QString::fromStdString(workingModeString(bar_.elbows)));
+}
+
 void FiveBarCanvas::fitAll()
 {
     const double reach = bar_.proximalLength;
@@ -69,8 +81,7 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     paintGrid(p);
-    const QPointF tl = toScreen(regionsWorld_.topLeft()), br = toScreen(regionsWorld_.bottomRight());
-    p.drawImage(QRectF(QPointF(tl.x(), br.y()), QPointF(br.x(), tl.y())), regions_);  // (y up: QRectF's top is the world's bottom)
+    paintRegions(p);
     p.setPen(QPen(QColor(30, 120, 60), 2));
     p.setBrush(QColor(30, 160, 80, 25));
     p.drawRect(QRectF(toScreen({bar_.xMin, bar_.yMax}), toScreen({bar_.xMax, bar_.yMin})));
@@ -104,17 +115,7 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
         p.drawEllipse(toScreen(ee), 5, 5);
     }
     paintHandles(p);
-    p.setPen(Qt::black);
-    p.fillRect(QRectF(10, 10, 14, 10), QColor(220, 60, 40, 120));
-    p.drawText(QPointF(30, 20), tr("type-1 singularity region (a leg's links near aligned)"));
-    p.fillRect(QRectF(10, 28, 14, 10), QColor(40, 90, 220, 120));
-    p.drawText(QPointF(30, 38), tr("type-2 singularity region (the distal links near aligned)"));
-    p.fillRect(QRectF(10, 46, 14, 10), QColor(30, 160, 80, 60));
-    p.drawText(QPointF(30, 56), tr("workspace box (working mode %1)").arg(QString::fromStdString(workingModeString(bar_.elbows))));
-    if (stale_) {
-        p.setPen(QColor(150, 80, 0));
-        p.drawText(QPointF(10, 76), tr("Plan is stale: the set-up changed since it was planned"));
-    }
+    paintLegend(p, stale_);
 }
 
 }  // namespace variplan::widgets

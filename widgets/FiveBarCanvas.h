@@ -33,14 +33,14 @@ protected:
     void paintEvent(QPaintEvent*) override;
     void resizeEvent(QResizeEvent*) override { fitAll(); }
     QRectF taskBox() const override { return QRectF(QPointF(bar_.xMin, bar_.yMin), QPointF(bar_.xMax, bar_.yMax)); }
+    std::vector<RegionKind> regionKinds() const override;
+    QString boxLegend() const override;
 
 private:
     void rebuildRegions();
 
     FiveBar bar_;
     double margin1_ = 0.1, margin2_ = 0.1;
-    QImage regions_;
-    QRectF regionsWorld_;
     double fraction_[2] = {0.0, 0.0};
     QPointF pose_{qQNaN(), qQNaN()};
     QVector<QPointF> planned_;

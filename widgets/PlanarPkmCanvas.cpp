@@ -59,6 +59,14 @@ void PlanarPkmCanvas::rebuildRegions()
     fraction_[1] = inBox ? double(shaded[1]) / inBox : 0.0;
 }
 
+std::vector<TaskPointCanvas::RegionKind> PlanarPkmCanvas::regionKinds() const
+{
+    return {{qRgb(220, 60, 40), tr("type-1 singularity region (leg near horizontal)")},
+            {qRgb(40, 90, 220), condition_ == Type2Condition::LegsParallel ? tr("type-2 singularity region (legs near parallel)")
+                                                                           : tr("type-2 singularity region (a leg near vertical, the paper's)")},
+            {qRgb(60, 60, 60), tr("out of reach (a leg cannot reach its rail)")}};
+}
+
 void PlanarPkmCanvas::resizeEvent(QResizeEvent*) { fitAll(); }
 
 void PlanarPkmCanvas::fitAll()
@@ -78,9 +86,7 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     paintGrid(p);
-    const QPointF tl = toScreen(regionsWorld_.topLeft()), br = toScreen(regionsWorld_.bottomRight());
-    // QRectF's "top" is the smaller y: in world terms that is the bottom edge (y up).
-    p.drawImage(QRectF(QPointF(tl.x(), br.y()), QPointF(br.x(), tl.y())), regions_);
+    paintRegions(p);
     const WorkspaceBox& b = pkm_.workspace;
     p.setPen(QPen(QColor(30, 120, 60), 2));
     p.setBrush(QColor(30, 160, 80, 25));
@@ -115,18 +121,7 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
         p.drawEllipse(toScreen(ee), 4, 4);
     }
     paintHandles(p);
-    // Legend.
-    p.setPen(Qt::black);
-    p.fillRect(QRectF(10, 10, 14, 10), QColor(220, 60, 40, 120));
-    p.drawText(QPointF(30, 20), tr("type-1 singularity region (leg near horizontal)"));
-    p.fillRect(QRectF(10, 28, 14, 10), QColor(40, 90, 220, 120));
-    p.drawText(QPointF(30, 38), tr("type-2 singularity region (legs near parallel)"));
-    p.fillRect(QRectF(10, 46, 14, 10), QColor(30, 160, 80, 60));
-    p.drawText(QPointF(30, 56), tr("workspace box"));
-    if (stale_) {
-        p.setPen(QColor(150, 80, 0));
-        p.drawText(QPointF(10, 76), tr("Plan is stale: the set-up changed since it was planned"));
-    }
+    paintLegend(p, stale_);
 }
 
 }  // namespace variplan::widgets

@@ -35,6 +35,8 @@ protected:
     void paintEvent(QPaintEvent*) override;
     void resizeEvent(QResizeEvent*) override;
     QRectF taskBox() const override;
+    std::vector<RegionKind> regionKinds() const override;
+    QString boxLegend() const override { return tr("workspace box"); }
 
 private:
     void rebuildRegions();
@@ -45,8 +47,6 @@ private:
     QPointF pose_{qQNaN(), qQNaN()};
     QVector<QPointF> planned_;
     bool stale_ = false;
-    QImage regions_;  ///< world-aligned shading of the singular regions over the box and beyond
-    QRectF regionsWorld_;
     double fraction_[2] = {0, 0};
 };
 

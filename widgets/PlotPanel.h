@@ -26,8 +26,12 @@ public:
     void setRightAxisTitle(const QString& title);
     /// Drops every graph and plottable (a new run begins).
     void clearAll();
-    /// Rescales the axes to the data and replots once at the next event-loop turn.
+    /// Rescales the axes to the data, puts the legend in a corner where it covers no data (or,
+    /// when every corner has some, in a row above the axes), and replots once at the next
+    /// event-loop turn.
     void refresh();
+    /// True while the legend is in its row above the axes.
+    bool legendOutside() const;
     /// Replots once at the next event-loop turn if the panel is on screen; a hidden one (a tab
     /// behind another, a closed dock) is drawn when it is shown. During a live run only the
     /// visible plot costs the GUI thread, and so the workers a core (measured: docs/design.md "The window's live runs").
@@ -43,13 +47,19 @@ public:
     /// The note shown (what a user reads over the plot), empty when none.
     QString note() const;
     /// Moves the cross-hair to a pixel position of the plot and updates the read-out (what a mouse
-    /// move over the plot does); returns the read-out text.
+    /// move over the plot does): the cursor's coordinates, then every named series' value at the
+    /// point nearest the cursor's key. Returns the read-out text.
     QString crossHairAt(QPointF pixel);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    void placeLegend();
+    void setLegendOutside(bool outside);
+    /// The legend's row wrapped to `width` pixels (when it is outside the axes).
+    void wrapLegend(int width);
+    bool legendOutside_ = false;
     QString title_;
     QCustomPlot* plot_;
     QLabel* readout_;

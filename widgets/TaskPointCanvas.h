@@ -1,11 +1,16 @@
 #pragma once
 // A planar robot's canvas with the points its task passes -- start, target and passage points --
 // drawn as labelled handles the user drags inside the box the end effector must stay in (the
-// planar PKM's canvas and the five-bar's). The canvas only reports the moves; the document owns them.
+// planar PKM's canvas and the five-bar's), over the regions near the robot's singularities, shaded,
+// with a legend of the kinds of region in view. The canvas only reports the moves; the document
+// owns them.
 
 #include "CanvasView.h"
 
+#include <QImage>
+#include <QStringList>
 #include <QVector>
+#include <vector>
 
 class QPainter;
 
@@ -21,6 +26,11 @@ public:
     QPointF target() const { return target_; }
     const QVector<QPointF>& passages() const { return passages_; }
 
+    /// The legend's lines as drawn now: each kind of region with a shaded cell in view, then the box.
+    QStringList legend() const;
+    /// Where a handle's label is drawn (screen), placed off the other handles.
+    QRectF labelRect(Handle handle, int index) const;
+
 signals:
     /// A handle moved (index: the passage's); `dragging` until the release.
     void pointEdited(variplan::widgets::TaskPointCanvas::Handle handle, int index, QPointF position, bool dragging);
@@ -29,8 +39,25 @@ protected:
     explicit TaskPointCanvas(QWidget* parent = nullptr);
     /// The box (world coordinates) a dragged handle stays in.
     virtual QRectF taskBox() const = 0;
-    /// Start (green), target (red) and the passages (P1, P2, ...).
+    /// Start (green), target (red) and the passages (P1, P2, ...): the markers first, then every
+    /// label on top, each on the side away from the other markers (so none hides under another).
     void paintHandles(QPainter& painter) const;
+    /// A kind of shaded region (its colour in regions_, alpha aside) and its legend line.
+    struct RegionKind {
+        QRgb rgb;
+        QString text;
+    };
+    virtual std::vector<RegionKind> regionKinds() const = 0;
+    /// The legend's last line, for the box the end effector stays in.
+    virtual QString boxLegend() const = 0;
+    /// regions_ drawn over regionsWorld_.
+    void paintRegions(QPainter& painter) const;
+    /// The legend (legend()), then the stale note when `stale`.
+    void paintLegend(QPainter& painter, bool stale) const;
+    /// World-aligned shading over regionsWorld_: pixel (i, j) is the cell at
+    /// (left + (i + 0.5) w, bottom - (j + 0.5) h) of w x h metres.
+    QImage regions_;
+    QRectF regionsWorld_;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;

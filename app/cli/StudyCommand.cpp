@@ -60,17 +60,11 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
              : parameter == StudyParameter::TorqueLimit ? std::vector<double>{60, 80, 100, 120, 140}
                                                         : std::vector<double>{10, 20, 30, 40};
     if (p.isSet("values")) {
-        values.clear();
-        for (const QString& v : p.value("values").split(',')) {
-            bool ok = false;
-            const double x = v.toDouble(&ok);
-            if (!ok || !std::isfinite(x))
-                throw CliError("--values: '" + v.toStdString() + "' is not a number");
-            values.push_back(x);
+        try {
+            values = parseStudyValues(p.value("values").toStdString());
+        } catch (const std::invalid_argument& e) {
+            throw CliError(std::string("--values: ") + e.what());
         }
-        if (values.size() > kMaxStudyValues)
-            throw CliError("--values: at most " + std::to_string(kMaxStudyValues) + " values (each is a whole plan), got " +
-                           std::to_string(values.size()));
     }
     try {
         request.solver = plannerKindFromString(p.isSet("solver") ? p.value("solver").toStdString() : "ipopt");

@@ -1,6 +1,7 @@
 #include "Dialogs.h"
 
 #include "AnimationDialog.h"
+#include "StudyDialog.h"
 
 #include <QFileDialog>
 #include <QMessageBox>
@@ -55,6 +56,14 @@ void Dialogs::showText(QWidget* parent, const QString& title, const QString& mes
 std::optional<AnimationSettings> Dialogs::animationSettings(QWidget* parent, const AnimationSettings& defaults, double planSeconds)
 {
     AnimationDialog dialog(defaults, planSeconds, parent);
+    if (dialog.exec() != QDialog::Accepted) return std::nullopt;
+    return dialog.settings();
+}
+
+std::optional<StudySettings> Dialogs::studySettings(QWidget* parent, const std::vector<StudyParameterSpec>& parameters,
+                                                   const StudySettings& defaults)
+{
+    StudyDialog dialog(parameters, defaults, parent);
     if (dialog.exec() != QDialog::Accepted) return std::nullopt;
     return dialog.settings();
 }

@@ -3,9 +3,12 @@
 // tests install a scripted one, so no test ever blocks on a modal.
 
 #include "AnimationExport.h"
+#include "robots/RobotCase.h"
+#include "studies/PlanningStudies.h"
 
 #include <QString>
 #include <optional>
+#include <vector>
 
 class QWidget;
 
@@ -27,6 +30,9 @@ public:
     /// File > Export animation's settings (AnimationDialog); nothing when cancelled. planSeconds:
     /// the plan's travel time, 0 when the IK path is animated.
     virtual std::optional<AnimationSettings> animationSettings(QWidget* parent, const AnimationSettings& defaults, double planSeconds);
+    /// Run > Run study's choice (StudyDialog) among the active robot's parameters; nothing when cancelled.
+    virtual std::optional<StudySettings> studySettings(QWidget* parent, const std::vector<StudyParameterSpec>& parameters,
+                                                       const StudySettings& defaults);
 };
 
 }  // namespace variplan::gui

@@ -6,6 +6,7 @@
 #include "UserGuide.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
+#include "StudyController.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
 #include "io/PathCsv.h"
@@ -18,6 +19,7 @@
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QMenuBar>
 #include <QProgressBar>
@@ -60,8 +62,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     editors_ = new ProjectEditors(doc_, robots_, this);
     files_ = new ProjectFiles(doc_, *dialogs_, this);
-    // A saved project keeps the plans on screen, with the inputs they were planned from.
-    files_->setResultsWriter([this](Project& p) { storePlans(p, plansToSave()); });
+    studies_ = new StudyController(doc_, runs_, plots_, *dialogs_, this);
+    connect(studies_, &StudyController::status, this, [this](const QString& m) { summary_->setText(m); });
+    // A saved project keeps the plans and studies on screen, with the inputs they were computed from.
+    files_->setResultsWriter([this](Project& p) {
+        storePlans(p, plansToSave());
+        studies_->store(p);
+    });
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
     connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
     connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshTitle);  // a save changes no result's inputs
@@ -71,6 +78,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     progress_ = new QProgressBar;
     progress_->setMaximumWidth(220);
     elapsed_ = new QLabel;
+    elapsed_->setObjectName("elapsed");
     // A fixed size: a label whose text changes on every tick would otherwise lay the whole window
     // out again each time (measured: ~0.5 ms of the GUI thread per tick during a run).
     elapsed_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -114,8 +122,15 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     }
 
     // Runs -> plots and canvas.
-    connect(&runs_, &RunController::started, this, [this](RunController::Kind kind, const QString& what) {
+    // The elapsed time of the run going on, whatever kind it is (not the last one's).
+    auto* ticker = new QTimer(this);
+    ticker->setInterval(250);
+    connect(ticker, &QTimer::timeout, this, [this] { elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2)); });
+    connect(&runs_, &RunController::finished, ticker, &QTimer::stop);
+    connect(&runs_, &RunController::started, this, [this, ticker](RunController::Kind kind, const QString& what) {
         runClock_.start();
+        elapsed_->setText(tr("%1 s").arg(0.0, 0, 'f', 2));
+        ticker->start();
         summary_->setText(what + "...");
         // An IK run counts its points from the first batch on; the others show a busy bar (its
         // animation repaints continuously, so not while the IK workers need every core).
@@ -151,19 +166,16 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     });
     connect(&runs_, &RunController::planFinished, this, &MainWindow::onPlanFinished);
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
-    connect(&runs_, &RunController::studySamples, this, [this](const std::vector<StudySample>& s) { plots_.addStudySamples(s); });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         progress_->setRange(0, 1);
         progress_->setValue(1);
         actions_["cancel"]->setEnabled(false);
         elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
         if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));
+        else if (kind == RunController::Kind::Study) return;  // the StudyController says what it kept
         else if (cancelled && kind != RunController::Kind::Ik && kind != RunController::Kind::Plan)
             summary_->setText(tr("Cancelled: partial results shown"));
         else if (kind == RunController::Kind::SpeedUp) summary_->setText(tr("Speed-up measured (every repeat plotted)"));
-        else if (kind == RunController::Kind::Study)
-            summary_->setText(tr("Studies done: the Pareto front over ι, the sensitivity to the %1")
-                                  .arg(RunController::studiesOf(doc_.project()).back().axis));
     });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
@@ -305,15 +317,10 @@ void MainWindow::buildActions()
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;
         plots_.beginSpeedUp(QString::fromStdString(ik->name));
+        speedUpInputs_ = speedUpFingerprint(doc_.project());
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });
-    add(run, "study", tr("Run s&tudy (ι and a sensitivity)"), QKeySequence(tr("F9")), [this] {
-        plots_.beginStudy(RunController::studiesOf(doc_.project()).back().axis);
-        // The arm's IK on screen when it is of this path and arm; otherwise the study solves its own.
-        const Project& p = doc_.project();
-        const bool ikOnScreen = hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p);
-        runs_.startStudy(p, ikOnScreen ? ik_ : nullptr);
-    });
+    add(run, "study", tr("Run s&tudy..."), QKeySequence(tr("F9")), [this] { studies_->askAndRun(ikOnScreen()); });
     // The robots' own actions (the arm's replay of its IK batches), shown while each is active.
     for (const auto& r : robots_)
         for (QAction* a : r->actions()) {
@@ -492,12 +499,15 @@ void MainWindow::refreshFromDocument()
     editors_->show(p, activeRobot());
     refreshTitle();
     refreshValidation();
-    // A plan is stale while the inputs differ from those it was computed from (an undo back to them
-    // makes it current again); one of another robot is never shown (shownRun).
+    // A result is stale while the inputs differ from those it was computed from (an undo back to
+    // them makes it current again); one of another robot is never shown (shownRun, the studies').
+    const std::string fingerprint = inputsFingerprint(p);
     if (!plans_.empty()) {
-        const bool stale = inputsFingerprint(p) != planFingerprint_;
+        const bool stale = fingerprint != planFingerprint_;
         if (stale != planStale_) setPlanStale(stale);
     }
+    studies_->show(fingerprint);
+    if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
 }
 
 void MainWindow::refreshTitle()
@@ -587,6 +597,27 @@ void MainWindow::liveResolve()
     player_->showAt(std::min(player_->position(), static_cast<int>(ik_->result.size()) - 1));
     activeRobot().canvas()->repaint();
 }
+
+std::shared_ptr<const IkRun> MainWindow::ikOnScreen() const
+{
+    const Project& p = doc_.project();
+    return hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p) ? ik_ : nullptr;
+}
+
+std::string MainWindow::speedUpFingerprint(const Project& project)
+{
+    // What the measurement depends on: the arm, its path and the IK set-up, not its name or the
+    // thread count (the measurement sweeps the workers itself).
+    const ArmScenario* ik = project.active().ikScenario();
+    if (!ik) return "none";
+    ArmScenario s = *ik;
+    s.name.clear();
+    s.description.clear();
+    s.trajectory.threads = 0;
+    return QJsonDocument(armScenarioToJson(s)).toJson(QJsonDocument::Compact).toStdString();
+}
+
+bool MainWindow::runStudy(const StudySettings& settings) { return studies_->run(settings, ikOnScreen()); }
 
 bool MainWindow::armIkReady()
 {
@@ -761,7 +792,12 @@ void MainWindow::onProjectOpened()
     planFingerprint_.clear();
     compared_ = false;
     for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
+    speedUpInputs_.clear();
+    plots_.beginSpeedUp(QString());
+    const QString studiesNote = studies_->restore(doc_.project());
     restoreSavedPlans();
+    if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
+    studies_->show(inputsFingerprint(doc_.project()));
     solveIk();  // a robot planned along an IK path: its path at once
 }
 

@@ -40,6 +40,7 @@ class FieldForm;
 namespace variplan::gui {
 
 class ComparisonTable;
+class StudyController;
 class InputGuard;
 
 class MainWindow : public QMainWindow {
@@ -69,6 +70,10 @@ public:
     /// The plan the canvas and the player show: the AL's, else Ipopt's, of the project's current robot.
     std::shared_ptr<const PlanRun> shownRun() const;
     bool planIsStale() const { return planStale_; }
+    /// Runs a study of the active robot as Run > Run study does after its dialog (false: refused,
+    /// the status line says why).
+    bool runStudy(const StudySettings& settings);
+    const StudyController& studies() const { return *studies_; }
     /// Offers the autosave back when the last session crashed (called once after show()).
     void offerRecovery();
     bool openProject(const QString& file);
@@ -124,6 +129,10 @@ private:
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
     bool armIkReady();
+    /// The arm's IK on screen when it is of the project's path and arm (else null: a run solves its own).
+    std::shared_ptr<const IkRun> ikOnScreen() const;
+    /// What a speed-up measurement depends on (the arm's IK scenario), to mark it stale.
+    static std::string speedUpFingerprint(const Project& project);
     void plan(PlannerKind solver);
     void compare();
     void onIkFinished(std::shared_ptr<const IkRun> run);
@@ -166,6 +175,8 @@ private:
     bool compared_ = false;  ///< the plans shown are one Compare
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
+    StudyController* studies_ = nullptr;     ///< a child of the window
+    std::string speedUpInputs_;              ///< speedUpFingerprint of the measurement shown ("": none)
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
     bool proportionOnShow_ = false;  ///< no layout of the user's: the docks are sized when first shown
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window

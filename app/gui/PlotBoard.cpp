@@ -499,39 +499,54 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     p->plot()->xAxis->setRange(0.5, std::max(4, maxP) + 0.5);
 }
 
-void PlotBoard::beginStudy(const QString& sensitivityAxis)
+void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& note)
 {
-    study_.clear();
-    panel("Pareto front")->clearAll();
-    panel("Sensitivity")->clearAll();
-    panel("Sensitivity")->plot()->xAxis->setLabel(sensitivityAxis);
-}
-
-void PlotBoard::addStudySamples(const std::vector<StudySample>& samples)
-{
-    study_.insert(study_.end(), samples.begin(), samples.end());
-    // Jobs finish in any order: plot along the parameter.
-    std::sort(study_.begin(), study_.end(), [](const StudySample& a, const StudySample& b) {
-        return a.point.parameter < b.point.parameter;
-    });
-    QVector<double> pt, pw, mm, mw, mt;
-    for (const StudySample& s : study_) {
-        if (s.point.status != PlanStatus::Optimal && s.point.status != PlanStatus::Acceptable) continue;
-        if (s.parameter == StudyParameter::Iota) { pt << s.point.travelTime; pw << s.point.work; }
-        else { mm << s.point.parameter; mw << s.point.work; mt << s.point.travelTime; }
+    auto* p = panel(timeWeight ? "Pareto front" : "Sensitivity");
+    p->clearAll();
+    if (!timeWeight) p->plot()->xAxis->setLabel(run ? QString::fromStdString(run->axis) : QObject::tr("parameter studied"));
+    if (!run) {
+        p->setNote(QString());
+        p->replot();
+        return;
     }
-    auto* p = panel("Pareto front");
-    p->graph(0, "time weight iota swept (Ipopt)", colour(4), false, true);
-    p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
-    p->setData(0, pt, pw);
+    // Only the plans that succeeded are points of the front or the sensitivity (a failed solve has
+    // no T and work to speak of); the note says how many did not.
+    QVector<double> t, w, x;
+    int failed = 0;
+    for (const StudyPoint& pt : run->points) {
+        if (pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable) {
+            ++failed;
+            continue;
+        }
+        t << pt.travelTime;
+        w << pt.work;
+        x << pt.parameter;
+    }
+    const QString solver = QString::fromStdString(displayName(run->settings.solver));
+    if (timeWeight) {
+        p->graph(0, QObject::tr("time weight ι swept (%1)").arg(solver), colour(4), false, true);
+        p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
+        p->setData(0, t, w);
+    } else {
+        p->graph(0, QObject::tr("work (%1)").arg(solver), colour(3), false, true);
+        p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
+        p->graph(1, QObject::tr("travel time (%1)").arg(solver), colour(0), true, true);
+        p->plot()->graph(1)->setLineStyle(QCPGraph::lsLine);
+        p->setData(0, x, w);
+        p->setData(1, x, t);
+    }
+    QStringList notes;
+    if (!note.isEmpty()) notes << note;
+    if (failed > 0) notes << QObject::tr("%1 of %2 plans failed (not drawn)").arg(failed).arg(run->points.size());
+    p->setNote(notes.join("; "));
     p->refresh();
-    auto* m = panel("Sensitivity");
-    m->graph(0, "work", colour(3));
-    m->graph(1, "travel time", colour(0), true);
-    m->setData(0, mm, mw);
-    m->setData(1, mm, mt);
-    m->refresh();
 }
 
+void PlotBoard::setSpeedUpStale(bool stale)
+{
+    auto* p = panel("Speed-up");
+    if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the path or the IK set-up changed since this measurement") : QString());
+    p->replot();
+}
 
 }  // namespace variplan::gui

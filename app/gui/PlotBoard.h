@@ -44,9 +44,12 @@ public:
     void overlayPlan(const PlanRun& other, RobotWorkbench& robot);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
-    /// sensitivityAxis: the second study's parameter, with its unit (RunController::studiesOf).
-    void beginStudy(const QString& sensitivityAxis);
-    void addStudySamples(const std::vector<StudySample>& samples);
+    /// A study's points: a time-weight sweep on the Pareto front (work over T), any other on the
+    /// Sensitivity plot (work and T over the parameter, its axis named by the run). Null clears
+    /// the plot. `note` ("stale: ...", "partial: cancelled") is shown over it.
+    void showStudy(bool timeWeight, const StudyRun* run, const QString& note);
+    /// Marks the speed-up measurement as of another path or IK set-up.
+    void setSpeedUpStale(bool stale);
     /// Marks the planning plots as stale (the set-up changed since).
     void setPlanStale(bool stale);
 
@@ -82,7 +85,6 @@ private:
     void drawLevelMarks();
     std::vector<SpeedUpCell> cells_;
     QString speedUpPath_;
-    std::vector<StudySample> study_;
 };
 
 }  // namespace variplan::gui

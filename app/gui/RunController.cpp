@@ -257,28 +257,21 @@ void RunController::startSpeedUp(const Project& project, int maxThreads, int rep
     });
 }
 
-std::vector<RunController::Study> RunController::studiesOf(const Project& project)
+void RunController::startStudy(const Project& project, const StudySettings& settings, std::shared_ptr<const IkRun> ik)
 {
-    std::vector<Study> out;
-    for (const StudyParameterSpec& spec : project.active().studyParameters())
-        out.push_back({studyParameterFromString(spec.id), spec.values, QString::fromStdString(spec.axis)});
-    return out;
-}
-
-void RunController::startStudy(const Project& project, std::shared_ptr<const IkRun> ik)
-{
-    const std::vector<Study> studies = studiesOf(project);
-    launch(Kind::Study, tr("Running the studies (Ipopt): ι, then %1").arg(studies.back().axis), [this, project, ik, studies](int gen, const CancelToken& cancel) {
-        for (const Study& study : studies) {
-            StudyOptions o;
-            o.solver = PlannerKind::Ipopt;
-            o.cancel = &cancel;
-            o.done = [this, gen, parameter = study.parameter](int, const StudyPoint& pt) {
-                std::lock_guard lock(feed_.mutex);
-                if (feed_.generation == gen) feed_.study.push_back({parameter, pt});
-            };
-            runProjectStudy(project, study.parameter, study.values, o, ik.get());
-        }
+    const QString what = tr("Running the study of %1 (%2, %3 plans)")
+                             .arg(QString::fromStdString(settings.parameter), QString::fromStdString(displayName(settings.solver)))
+                             .arg(settings.values.size());
+    launch(Kind::Study, what, [this, project, ik, settings](int gen, const CancelToken& cancel) {
+        StudyOptions o;
+        o.solver = settings.solver;
+        o.warmStart = settings.warmStart;
+        o.cancel = &cancel;
+        o.done = [this, gen](int index, const StudyPoint& pt) {
+            std::lock_guard lock(feed_.mutex);
+            if (feed_.generation == gen) feed_.study.push_back({index, pt});
+        };
+        runProjectStudy(project, studyParameterFromString(settings.parameter), settings.values, o, ik.get());
     });
 }
 

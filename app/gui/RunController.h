@@ -45,9 +45,9 @@ struct LiveIkBatch {
     const double* joints(std::size_t k) const { return result->joints.col(indices[k]).data(); }
 };
 
-/// One finished point of a planning study.
+/// One finished point of a planning study: its value's place in StudySettings::values.
 struct StudySample {
-    StudyParameter parameter = StudyParameter::Iota;
+    int index = 0;
     StudyPoint point;
 };
 
@@ -66,17 +66,9 @@ public:
     void startCompare(const Project& project, std::shared_ptr<const IkRun> ik);
     /// The parallel variational-IK paper's Table III on the project's path: serial, then 1..maxThreads workers, `repeats` times each.
     void startSpeedUp(const Project& project, int maxThreads, int repeats);
-    /// The window's studies of a project, in order: the time weight iota swept (the time-energy
-    /// Pareto front), then one sensitivity: the arm along its path to its torque limit, otherwise to
-    /// the payload / end-effector / platform mass.
-    struct Study {
-        StudyParameter parameter;
-        std::vector<double> values;
-        QString axis;  ///< the sensitivity plot's x axis, with its unit
-    };
-    static std::vector<Study> studiesOf(const Project& project);
-    /// Runs studiesOf(project) with Ipopt.
-    void startStudy(const Project& project, std::shared_ptr<const IkRun> ik);
+    /// One study of the project's active robot (runProjectStudy): its points arrive through
+    /// studySamples as they finish. ik: the arm's IK of this path (null: the study solves its own).
+    void startStudy(const Project& project, const StudySettings& settings, std::shared_ptr<const IkRun> ik);
     void cancel();
     bool isRunning() const { return running_; }
     Kind kind() const { return kind_; }

@@ -1,6 +1,7 @@
 #include "ScreenshotCommand.h"
 
 #include "AnimationDialog.h"
+#include "StudyDialog.h"
 #include "UserGuide.h"
 
 #include "MainWindow.h"
@@ -57,7 +58,7 @@ int writeScreenshots(const QString& directory)
         runAndWait(w, show.run);
         if (show.studies) {
             if (hasIkPath(w.document().project())) runAndWait(w, "speedUp");
-            runAndWait(w, "study");
+            runDefaultStudies(w);
         }
         w.showAt(show.sample);
         const QString stem = robot->shortName();
@@ -85,7 +86,7 @@ int writeScreenshots(const QString& directory)
             const Project before = w.document().project();
             w.document().edit(v.name, [&](Project& p) { p.active().applyFlags(v.flags); });
             runAndWait(w, v.run);
-            if (show.studies) runAndWait(w, "study");
+            if (show.studies) runDefaultStudies(w);
             for (const QString& panel : v.plots) savePlot(panel, "plot-" + stem + "-" + v.name + "-" + fileName(panel));
             w.document().edit("Back", [&](Project& p) { p = before; });
         }
@@ -106,6 +107,16 @@ int writeScreenshots(const QString& directory)
     dialog.show();
     QApplication::processEvents();
     save(&dialog, "dialog-export-animation");
+    dialog.close();
+    // Run > Run study's question, as the robot shown last (the five-bar) asks it.
+    StudySettings study;
+    study.parameter = "ee-mass";
+    study.values = {0.25, 0.5, 1.0, 2.0};
+    StudyDialog studyDialog(w.document().project().active().studyParameters(), study, &w);
+    studyDialog.resize(640, 480);
+    studyDialog.show();
+    QApplication::processEvents();
+    save(&studyDialog, "dialog-run-study");
     w.document().markSaved();
     return failures == 0 ? 0 : 1;
 }

@@ -27,4 +27,16 @@ bool runAndWait(MainWindow& window, const QString& action, int timeoutMs)
     return waitForRuns(window, timeoutMs);
 }
 
+bool runDefaultStudies(MainWindow& window, int timeoutMs)
+{
+    const std::vector<StudyParameterSpec> parameters = window.document().project().active().studyParameters();
+    for (std::size_t i = 0; i < std::min<std::size_t>(2, parameters.size()); ++i) {
+        StudySettings s;
+        s.parameter = parameters[i].id;
+        s.values = parameters[i].values;
+        if (!window.runStudy(s) || !waitForRuns(window, timeoutMs)) return false;
+    }
+    return true;
+}
+
 }  // namespace variplan::gui

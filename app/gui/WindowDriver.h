@@ -8,6 +8,9 @@ namespace variplan::gui {
 
 /// Triggers `action` and spins the event loop until the run it started has finished (or timeout).
 bool runAndWait(MainWindow& window, const QString& action, int timeoutMs = 120000);
+/// The studies the screenshots show: the time weight's default sweep (the Pareto front), then the
+/// robot's first sensitivity (RobotCase::studyParameters), each with Ipopt, waiting for each.
+bool runDefaultStudies(MainWindow& window, int timeoutMs = 120000);
 /// Spins the event loop until the window's run controller is idle.
 bool waitForRuns(MainWindow& window, int timeoutMs = 120000);
 

@@ -116,7 +116,13 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     robot.coordinateBounds(lo, hi);
     const std::string bounds = robot.boundsName();
     if (intervals < 2 || intervals > 100000) report.add("intervals", "intervals must be in 2 .. 100000");
-    if (!(hMin > 0.0) || !(hMax >= hMin)) report.add(!(hMin > 0.0) ? "h_min" : "h_max", "h_min must be > 0 and <= h_max");
+    // Each message under the field it is about (h_max's names the h_min it must not be below).
+    if (!(hMin > 0.0) || !std::isfinite(hMin)) report.add("h_min", "h_min must be > 0 s");
+    else if (!(hMax >= hMin) || !std::isfinite(hMax)) {
+        char at[32];
+        std::snprintf(at, sizeof at, "%g", hMin);
+        report.add("h_max", std::string("h_max must be >= h_min (") + at + " s)");
+    }
     // 0 switches the row off; a negative bound means nothing (it used to switch the row off too).
     if (!(maxTime >= 0.0) || !std::isfinite(maxTime)) report.add("max_time", "max_time must be >= 0 s (0: no bound)");
     else if (maxTime > 0.0 && hMin > 0.0 && intervals >= 2 && hMin * intervals > maxTime)

@@ -86,7 +86,9 @@ void PlanarPkmCase::applyFlags(const FlagValues& set)
 std::vector<StudyParameterSpec> PlanarPkmCase::studyParameters() const
 {
     return {timeWeightStudy(),
-            {"ee-mass", "end-effector mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}}};
+            {"ee-mass", "end-effector mass [kg]", {5.0, 10.0, 20.0, 30.0, 40.0}},
+            {"leg-mass", "leg mass (each) [kg]", {2.0, 3.5, 5.07, 7.0, 10.0}},
+            {"slider-mass", "slider mass (each) [kg]", {0.5, 1.0, 2.0, 4.0, 8.0}}};
 }
 
 void PlanarPkmCase::setStudyParameter(const std::string& id, double v)

@@ -21,11 +21,11 @@ namespace variplan {
 
 struct ArmScenario;
 
-/// A parameter a study sweeps (variplan-cli study, the window's Sensitivity tab).
+/// A parameter a study sweeps (variplan-cli study, the window's Study dialog and its Sensitivity tab).
 struct StudyParameterSpec {
     std::string id;      ///< "iota", "ee-mass", "torque-limit": the CLI's word
     std::string axis;    ///< "payload mass [kg]": the plot axis, with the unit
-    std::vector<double> values;  ///< the window's default sweep
+    std::vector<double> values;  ///< the window's default sweep (SI units)
 };
 
 /// The time weight iota, every robot's first study (the time-energy Pareto front).
@@ -98,8 +98,8 @@ public:
     /// Applies the set flags it takes; `set` holds every flag set (the planner's too), so a robot can
     /// refuse a combination. Throws std::invalid_argument("--name: ...").
     virtual void applyFlags(const FlagValues& set) = 0;
-    /// The window's studies of this robot: the time weight (the Pareto front) first, then the
-    /// sensitivity it shows; setStudyParameter may take more (the CLI's study PARAMETER).
+    /// Every study this robot takes (the CLI's study PARAMETER, the window's Study dialog): the time
+    /// weight (the Pareto front) first, then the sensitivities, the one offered first leading.
     virtual std::vector<StudyParameterSpec> studyParameters() const = 0;
     /// Sets one (by id); throws std::invalid_argument for a parameter it does not have.
     virtual void setStudyParameter(const std::string& id, double value) = 0;

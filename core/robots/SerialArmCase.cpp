@@ -369,12 +369,12 @@ void SerialArmCase::applyFlags(const FlagValues& set)
 
 std::vector<StudyParameterSpec> SerialArmCase::studyParameters() const
 {
-    std::vector<StudyParameterSpec> out{timeWeightStudy()};
-    if (planning.timing == ArmTiming::AlongPath)
-        out.push_back({"torque-limit", "joint torque limit [N m]", {50.0, 60.0, 80.0, 100.0, 120.0, 150.0}});
-    else  // the arm's payload range is 0 .. 4 kg
-        out.push_back({"ee-mass", "payload mass [kg]", {0.0, 0.5, 1.0, 2.0, 3.0, 4.0}});
-    return out;
+    // The sensitivity shown first: the torque limit along the path (what bounds the timing there),
+    // the payload through passages; both apply to either timing. The payload range is 0 .. 4 kg.
+    const StudyParameterSpec torque{"torque-limit", "joint torque limit [N m]", {50.0, 60.0, 80.0, 100.0, 120.0, 150.0}};
+    const StudyParameterSpec payload{"ee-mass", "payload mass [kg]", {0.0, 0.5, 1.0, 2.0, 3.0, 4.0}};
+    if (planning.timing == ArmTiming::AlongPath) return {timeWeightStudy(), torque, payload};
+    return {timeWeightStudy(), payload, torque};
 }
 
 void SerialArmCase::setStudyParameter(const std::string& id, double v)

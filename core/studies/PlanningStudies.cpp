@@ -2,7 +2,11 @@
 
 #include "parallel/JobRunner.h"
 
+#include <QLocale>
+#include <QStringList>
+
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace variplan {
@@ -25,6 +29,29 @@ std::string toString(StudyParameter p)
     case StudyParameter::TorqueLimit: return "torque-limit";
     }
     return "iota";
+}
+
+std::vector<double> parseStudyValues(const std::string& text)
+{
+    std::vector<double> values;
+    for (const QString& entry : QString::fromStdString(text).split(',')) {
+        const QString v = entry.trimmed();
+        bool ok = false;
+        const double x = v.toDouble(&ok);
+        if (!ok || !std::isfinite(x)) throw std::invalid_argument("'" + v.toStdString() + "' is not a number");
+        values.push_back(x);
+    }
+    if (values.size() > kMaxStudyValues)
+        throw std::invalid_argument("at most " + std::to_string(kMaxStudyValues) + " values (each is a whole plan), got " +
+                                    std::to_string(values.size()));
+    return values;
+}
+
+std::string formatStudyValues(const std::vector<double>& values)
+{
+    QStringList out;
+    for (const double v : values) out << QString::number(v, 'g', QLocale::FloatingPointShortest);
+    return out.join(", ").toStdString();
 }
 
 namespace {

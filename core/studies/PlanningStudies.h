@@ -57,6 +57,31 @@ inline constexpr int kWarmStartChain = 4;
 /// The most values one study takes: each is a whole plan (a --values list of 10^6 was 10^6 solves).
 inline constexpr std::size_t kMaxStudyValues = 1000;
 
+/// What the user asks of one study (the window's Study dialog; the CLI's study flags).
+struct StudySettings {
+    std::string parameter = "iota";  ///< a StudyParameterSpec::id of the robot ("iota", "ee-mass", ...)
+    std::vector<double> values;
+    PlannerKind solver = PlannerKind::Ipopt;
+    bool warmStart = true;  ///< StudyOptions::warmStart (the AL only)
+};
+
+/// One study as it was run and what it gave: what the window shows and a project keeps
+/// (studies/SavedStudies.h).
+struct StudyRun {
+    std::string robot;  ///< RobotCase::kind() of the robot studied
+    StudySettings settings;
+    std::string axis;  ///< the parameter with its unit ("payload mass [kg]"): the plot's axis
+    /// The points that finished, in the order of settings.values (all of them unless cancelled).
+    std::vector<StudyPoint> points;
+    bool cancelled = false;
+};
+
+/// "0.1, 1,10" -> {0.1, 1, 10}. Throws std::invalid_argument naming the entry that is not a finite
+/// number ("'1x' is not a number"), and for none or more than kMaxStudyValues.
+std::vector<double> parseStudyValues(const std::string& text);
+/// The values as parseStudyValues reads them back, shortest exact form ("0.05, 0.1, 2").
+std::string formatStudyValues(const std::vector<double>& values);
+
 /// Solves the project once per value of the parameter (the arm takes iota, ee-mass, which is
 /// its payload, and torque-limit; leg-mass and slider-mass are the PKM's). The arm is planned along `ik` (null: its
 /// IK is solved once here). Every variant is validated first: throws std::invalid_argument with

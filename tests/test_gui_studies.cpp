@@ -1,0 +1,265 @@
+// Studies in the window (issue 22): Run > Run study asks which of the active robot's parameters to
+// sweep, its values and the solver; the points are those the core computes; a study belongs to its
+// robot and its inputs (another robot's is never drawn, an edit marks it stale, an undo makes it
+// current again) and a saved project reopens with its studies.
+
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "PlotPanel.h"
+#include "StudyController.h"
+#include "StudyDialog.h"
+#include "WindowDriver.h"
+#include "robots/FiveBarCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "studies/PlanningStudies.h"
+#include "studies/SavedStudies.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QJsonArray>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <qcustomplot.h>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+widgets::PlotPanel* sensitivity(MainWindow& w) { return w.plots().panel("Sensitivity"); }
+widgets::PlotPanel* pareto(MainWindow& w) { return w.plots().panel("Pareto front"); }
+
+StudySettings legMassStudy()
+{
+    StudySettings s;
+    s.parameter = "leg-mass";
+    s.values = {3.0, 5.07, 8.0};
+    s.solver = PlannerKind::InteriorPoint;
+    return s;
+}
+}  // namespace
+
+class TestGuiStudies : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void theDialogOffersTheRobotsParametersAndRefusesValuesItCannotRead()
+    {
+        const Project p = loadProject("pkm-line");
+        const std::vector<StudyParameterSpec> parameters = p.active().studyParameters();
+        StudySettings offered;
+        offered.parameter = "ee-mass";
+        offered.values = {10.0, 30.0};
+        StudyDialog dialog(parameters, offered);
+        auto* parameter = dialog.findChild<QComboBox*>("studyParameter");
+        auto* values = dialog.findChild<QLineEdit*>("studyValues");
+        auto* solver = dialog.findChild<QComboBox*>("studySolver");
+        auto* warm = dialog.findChild<QCheckBox*>("studyWarmStart");
+        auto* run = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+        QVERIFY(parameter && values && solver && warm && run);
+        // The planar PKM's four: the time weight, then its masses, each named with its unit.
+        QCOMPARE(parameter->count(), 4);
+        QVERIFY(parameter->itemText(0).contains("time weight"));
+        QStringList items;
+        for (int i = 0; i < parameter->count(); ++i) items << parameter->itemText(i);
+        QVERIFY2(items.join("|").contains("leg mass (each) [kg]") && items.join("|").contains("slider mass (each) [kg]"), qPrintable(items.join("|")));
+        // What was offered: its parameter with its values, Ipopt, 2 plans.
+        QCOMPARE(parameter->currentData().toString(), QString("ee-mass"));
+        QCOMPARE(values->text(), QString("10, 30"));
+        QVERIFY2(dialog.note().contains("2 plans with Ipopt"), qPrintable(dialog.note()));
+        QVERIFY(!warm->isEnabled());  // a warm start is the AL's
+        // Another parameter starts from its own sweep; typing a bad entry says which and keeps Run off.
+        parameter->setCurrentIndex(parameter->findData("leg-mass"));
+        QCOMPARE(values->text(), QString("2, 3.5, 5.07, 7, 10"));
+        values->setFocus();
+        values->selectAll();
+        QTest::keyClicks(values, "3, 4x, 5");
+        QVERIFY2(dialog.note().contains("'4x' is not a number"), qPrintable(dialog.note()));
+        QVERIFY(!run->isEnabled());
+        QVERIFY(!dialog.valid());
+        values->selectAll();
+        QTest::keyClicks(values, "3,5");
+        QVERIFY(run->isEnabled());
+        // Back to ee-mass and again: each parameter keeps what was typed for it.
+        parameter->setCurrentIndex(parameter->findData("ee-mass"));
+        QCOMPARE(values->text(), QString("10, 30"));
+        parameter->setCurrentIndex(parameter->findData("leg-mass"));
+        QCOMPARE(values->text(), QString("3,5"));
+        solver->setCurrentIndex(solver->findData("al"));
+        QVERIFY(warm->isEnabled());
+        QTest::mouseClick(warm, Qt::LeftButton, {}, QPoint(4, warm->height() / 2));
+        const StudySettings chosen = dialog.settings();
+        QCOMPARE(QString::fromStdString(chosen.parameter), QString("leg-mass"));
+        QCOMPARE(chosen.values, (std::vector<double>{3.0, 5.0}));
+        QVERIFY(chosen.solver == PlannerKind::AugmentedLagrangian);
+        QVERIFY(!chosen.warmStart);
+    }
+
+    void f9RunsTheStudyTheDialogChoseWithTheCoresNumbers()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        d.studyAnswer = legMassStudy();
+        w.action("study")->trigger();
+        QVERIFY(waitForRuns(w));
+        // The dialog was offered the PKM's parameters, the time weight first.
+        QCOMPARE(static_cast<int>(d.offeredParameters.size()), 4);
+        QCOMPARE(QString::fromStdString(d.offeredStudy.parameter), QString("iota"));
+        auto* plot = sensitivity(w);
+        QCOMPARE(plot->plot()->xAxis->label(), QString("leg mass (each) [kg]"));
+        QVERIFY2(plot->plot()->graph(0)->name().contains("interior point"), qPrintable(plot->plot()->graph(0)->name()));
+        QVERIFY2(w.statusSummary().contains("leg mass") && w.statusSummary().contains("3 of 3 plans succeeded"), qPrintable(w.statusSummary()));
+        // The core's study of the same project: the same points, bit for bit.
+        StudyOptions o;
+        o.solver = PlannerKind::InteriorPoint;
+        const std::vector<StudyPoint> core = runProjectStudy(w.document().project(), StudyParameter::LegMass, legMassStudy().values, o);
+        QCOMPARE(plot->pointCount(0), 3);
+        for (int i = 0; i < 3; ++i) {
+            QCOMPARE(plot->key(0, i), core[static_cast<std::size_t>(i)].parameter);
+            QCOMPARE(plot->value(0, i), core[static_cast<std::size_t>(i)].work);
+            QCOMPARE(plot->value(1, i), core[static_cast<std::size_t>(i)].travelTime);
+        }
+        QVERIFY(plot->note().isEmpty());
+        // F9 again offers what was last run for this robot; cancelled, nothing runs.
+        d.studyAnswer.reset();
+        w.action("study")->trigger();
+        QCOMPARE(QString::fromStdString(d.offeredStudy.parameter), QString("leg-mass"));
+        QVERIFY(!w.runs().isRunning());
+        // A time-weight sweep goes to the Pareto front and leaves the sensitivity as it was.
+        StudySettings iota;
+        iota.values = {0.5, 1.0, 2.0};
+        QVERIFY(w.runStudy(iota) && waitForRuns(w));
+        QCOMPARE(pareto(w)->pointCount(0), 3);
+        QCOMPARE(plot->pointCount(0), 3);
+        QVERIFY(pareto(w)->plot()->graph(0)->name().contains("Ipopt"));
+    }
+
+    void aStudyBelongsToItsRobotAndGoesStaleWithAnEdit()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(w.runStudy(legMassStudy()) && waitForRuns(w));
+        QCOMPARE(sensitivity(w)->pointCount(0), 3);
+        // Another robot: none of the PKM's points on its plots.
+        w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
+        QCOMPARE(sensitivity(w)->plot()->graphCount(), 0);
+        QCOMPARE(pareto(w)->plot()->graphCount(), 0);
+        QVERIFY(sensitivity(w)->plot()->xAxis->label() != "leg mass (each) [kg]");
+        // Back: the PKM's study, current.
+        w.action("undo")->trigger();
+        QCOMPARE(sensitivity(w)->pointCount(0), 3);
+        QVERIFY(sensitivity(w)->note().isEmpty());
+        // An edit marks it stale, an undo makes it current again.
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        QVERIFY2(sensitivity(w)->note().contains("stale"), qPrintable(sensitivity(w)->note()));
+        w.action("undo")->trigger();
+        QVERIFY(sensitivity(w)->note().isEmpty());
+        // A parameter the robot does not have is refused and said.
+        StudySettings torque;
+        torque.parameter = "torque-limit";
+        torque.values = {10.0};
+        QVERIFY(!w.runStudy(torque));
+        QVERIFY2(w.statusSummary().contains("torque-limit"), qPrintable(w.statusSummary()));
+    }
+
+    void aCancelledStudyKeepsItsPointsMarkedPartial()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        StudySettings many;
+        many.values.clear();
+        for (int i = 1; i <= 400; ++i) many.values.push_back(0.05 * i);
+        // The elapsed time is the study's own from its start, not the plan's before it.
+        QVERIFY(runAndWait(w, "planAl"));
+        auto* elapsed = w.findChild<QLabel*>("elapsed");
+        QVERIFY(elapsed);
+        QVERIFY(w.runStudy(many));
+        QCOMPARE(elapsed->text(), QString("0.00 s"));
+        QElapsedTimer t;
+        t.start();
+        while ((pareto(w)->pointCount(0) == 0 || t.elapsed() < 600) && t.elapsed() < 60000) QTest::qWait(5);
+        QVERIFY2(elapsed->text().chopped(2).toDouble() >= 0.25, qPrintable(elapsed->text()));
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w));
+        const int shown = pareto(w)->pointCount(0);
+        QVERIFY(shown > 0 && shown < 400);
+        QVERIFY2(pareto(w)->note().contains("partial: cancelled"), qPrintable(pareto(w)->note()));
+        QVERIFY2(w.statusSummary().contains("cancelled after"), qPrintable(w.statusSummary()));
+    }
+
+    void aSavedProjectReopensWithItsStudiesAndTheirStaleState()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("studied.json"), staleFile = dir.filePath("stale.json");
+        QVector<double> work;
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            useSmallPkm(w);
+            QVERIFY(w.runStudy(legMassStudy()) && waitForRuns(w));
+            StudySettings iota;
+            iota.values = {0.5, 2.0};
+            QVERIFY(w.runStudy(iota) && waitForRuns(w));
+            for (int i = 0; i < 3; ++i) work << sensitivity(w)->value(0, i);
+            QVERIFY(w.saveProjectAs(file));
+            w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+            QVERIFY(w.saveProjectAs(staleFile));
+        }
+        {
+            // The file keeps both, with the inputs they were run on.
+            const std::vector<SavedStudy> saved = savedStudies(loadProject(file.toStdString()));
+            QCOMPARE(static_cast<int>(saved.size()), 2);
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            QVERIFY(w.openProject(file));
+            QCOMPARE(sensitivity(w)->pointCount(0), 3);
+            QCOMPARE(pareto(w)->pointCount(0), 2);
+            for (int i = 0; i < 3; ++i) QCOMPARE(sensitivity(w)->value(0, i), work[i]);
+            QCOMPARE(sensitivity(w)->plot()->xAxis->label(), QString("leg mass (each) [kg]"));
+            QVERIFY(sensitivity(w)->note().isEmpty() && pareto(w)->note().isEmpty());
+            QVERIFY(!w.runs().isRunning());  // shown without solving
+        }
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            QVERIFY(w.openProject(staleFile));
+            QVERIFY2(sensitivity(w)->note().contains("stale"), qPrintable(sensitivity(w)->note()));
+            QVERIFY(pareto(w)->note().contains("stale"));
+            for (int i = 0; i < 3; ++i) QCOMPARE(sensitivity(w)->value(0, i), work[i]);
+        }
+        {
+            // A broken section is named and the project still opens.
+            Project p = loadProject(file.toStdString());
+            QJsonArray studies = p.results.value("studies").toArray();
+            QJsonObject first = studies[0].toObject();
+            first.insert("solver", "newton");
+            studies[0] = first;
+            p.results["studies"] = studies;
+            const QString broken = dir.filePath("broken.json");
+            saveProjectFile(p, broken.toStdString());
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            QVERIFY(w.openProject(broken));
+            QVERIFY2(w.statusSummary().contains("results.studies[0].solver"), qPrintable(w.statusSummary()));
+            QCOMPARE(sensitivity(w)->plot()->graphCount(), 0);
+            QVERIFY(w.document().project().activeKind() == PlanarPkmCase::kKind);
+        }
+    }
+};
+
+QTEST_MAIN(TestGuiStudies)
+#include "test_gui_studies.moc"
