@@ -26,15 +26,31 @@ namespace variplan::python {
 
 namespace {
 
-/// "arm.robot.links[1].length" (the validation keys) -> "arm.robot.links.1.length" (withField's).
+/// "serial-arm.robot.links[1].length" (the validation keys) -> "serial-arm.robot.links.1.length" (withField's).
 std::string dottedKey(const std::string& key)
 {
     static const std::regex index(R"(\[(\d+)\])");
     return std::regex_replace(key, index, ".$1");
 }
 
-QJsonValue fieldAt(const QJsonObject& root, const std::string& key)
+/// A key under a version 1 section name ("pkm.robot.L") under its current one ("planar-pkm.robot.L"):
+/// scripts written before the sections were named for their robot's kind keep working.
+std::string withCurrentSection(const std::string& key)
 {
+    const std::size_t end = key.find_first_of(".[");
+    const std::string section = key.substr(0, end);
+    const Project robots;
+    for (const auto& c : robots.cases()) {
+        const std::vector<std::string> now = c->sections(), before = c->formerSections();
+        for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i)
+            if (before[i] == section) return now[i] + (end == std::string::npos ? "" : key.substr(end));
+    }
+    return key;
+}
+
+QJsonValue fieldAt(const QJsonObject& root, const std::string& givenKey)
+{
+    const std::string key = withCurrentSection(givenKey);
     QJsonValue node = root;
     for (const QString& part : QString::fromStdString(dottedKey(key)).split('.')) {
         if (node.isArray()) {
@@ -66,8 +82,9 @@ ProjectHandle fromJsonObject(const QJsonObject& json, std::string folder)
     return h;
 }
 
-void setField(ProjectHandle& h, const std::string& key, const py::handle& value)
+void setField(ProjectHandle& h, const std::string& givenKey, const py::handle& value)
 {
+    const std::string key = withCurrentSection(givenKey);
     const QJsonObject edited = withField(projectToJson(h.project), dottedKey(key), toJson(value, key));
     ProjectHandle next{projectFromJson(edited), h.folder};  // type errors and unknown fields, by key
     applyFolder(next);
@@ -154,7 +171,7 @@ void bindProject(py::module_& m)
 
     py::class_<ProjectHandle>(m, "Project",
                               "A project document: one case per robot, the active robot, the planner. Fields by their "
-                              "document key, SI units: p['pkm.planning.intervals'] = 10.")
+                              "document key, SI units: p['planar-pkm.planning.intervals'] = 10.")
         .def(py::init([] { return ProjectHandle{Project::defaults(), {}}; }), "The default project (the arm on the circle).")
         .def_static("load", &loadHandle, py::arg("name_or_file"),
             "A variplan-project file, a single-robot file or a built-in name (variplan.scenarios()).")
@@ -206,7 +223,7 @@ void bindProject(py::module_& m)
                                "True for a robot planned along the IK path it solves first (the serial arm).")
         .def(
             "get", [](const ProjectHandle& h, const std::string& key) { return toPython(fieldAt(projectToJson(h.project), key)); },
-            py::arg("key"), "The field at a document key ('pkm.robot.L', 'arm.robot.links[1].length').")
+            py::arg("key"), "The field at a document key ('planar-pkm.robot.L', 'serial-arm.robot.links[1].length').")
         .def("__getitem__", [](const ProjectHandle& h, const std::string& key) { return toPython(fieldAt(projectToJson(h.project), key)); })
         .def("set", &setField, py::arg("key"), py::arg("value"),
              "Sets one field; raises variplan.Error (project unchanged) when the value is of the wrong type, the key "

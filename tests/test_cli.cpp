@@ -473,7 +473,7 @@ private slots:
         const QList<QByteArray> lines = f.readAll().split('\n');
         QVERIFY(lines[0].startsWith("k,t,h,x,y,z,roll,pitch,yaw,") && lines[0].contains("l6,f1,f2,f3,f4,f5,f6,cost,power,work"));
         QCOMPARE(lines.size(), 8 + 3);
-        const QString file = dir.filePath("hexapod.json");
+        const QString file = dir.filePath("gough-stewart.json");
         QCOMPARE(cli({"export-scenario", "seed001-hexapod", file}).code, 0);
         const Run again = cli({"plan", file, "--intervals", "4", "--out", dir.filePath("plan.csv")});
         QVERIFY2(again.code == 0 && again.out.contains("interior-point: optimal"), qPrintable(again.err + again.out));  // the default planner
@@ -545,7 +545,7 @@ private slots:
     void planTimesTheSerialArmAlongItsIkPath()
     {
         QTemporaryDir dir;
-        const QString out = dir.filePath("arm.csv");
+        const QString out = dir.filePath("serial-arm.csv");
         const Run r = cli({"plan", "seed000-circle", "--solver", "ipopt", "--intervals", "10", "--passages", "2", "--out", out});
         QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
         QVERIFY(r.out.contains("3-joint arm in joint space"));

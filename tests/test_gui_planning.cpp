@@ -184,7 +184,7 @@ private slots:
         QVERIFY(c->plot()->graph(4)->name().contains("interior-point"));
         // The same plan from the command line.
         QTemporaryDir dir;
-        const QString project = dir.filePath("pkm.json"), plan = dir.filePath("gui-plan.csv");
+        const QString project = dir.filePath("planar-pkm.json"), plan = dir.filePath("gui-plan.csv");
         d.nextFile = project;
         w.action("saveAs")->trigger();
         QVERIFY(w.exportPlanCsv(plan));
@@ -284,7 +284,7 @@ private slots:
         // pose edit in the table is one undo step, and an Ipopt plan fills the leg plots and colours
         // the legs by force.
         QTemporaryDir dir;
-        const QString file = dir.filePath("hexapod.json");
+        const QString file = dir.filePath("gough-stewart.json");
         QProcess cli;
         cli.start(VARIPLAN_CLI, {"export-scenario", "seed001-hexapod", file});
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
@@ -376,7 +376,7 @@ private slots:
         // under xcb, whose key bindings give it Ctrl+E; without the guard this fails there, checked with
         // xvfb-run and QT_QPA_PLATFORM=xcb -- the offscreen platform's bindings leave Ctrl+E alone).
         QVERIFY(runAndWait(w, "solveIk"));
-        auto* points = w.form("ik")->editor("arm.path.points");
+        auto* points = w.form("ik")->editor("serial-arm.path.points");
         points->setFocus();
         QVERIFY(points->hasFocus());
         d.nextFile = dir.filePath("joints.csv");
@@ -471,7 +471,7 @@ private slots:
         QVERIFY(w.findChild<QComboBox*>("fiveBarWorkingMode")->isVisible() && !w.findChild<QCheckBox*>("pkmFriction")->isVisible());
         QVERIFY(canvas->shadedFraction(1) == 0.0 && canvas->shadedFraction(2) == 0.0);  // the built-in box is clear of both
         // A wider type-2 margin shades the part of the box it forbids; undone, the box is clear again.
-        auto* type2 = w.form("fiveBarPlanning")->editor("five_bar.planning.type2_margin");
+        auto* type2 = w.form("fiveBarPlanning")->editor("five-bar.planning.type2_margin");
         type2->setFocus();
         type2->selectAll();
         QTest::keyClicks(type2, "0.3");
@@ -480,14 +480,14 @@ private slots:
         w.action("undo")->trigger();
         QCOMPARE(canvas->shadedFraction(2), 0.0);
         // The end-effector mass, typed in kg.
-        auto* mass = w.form("fiveBarRobot")->editor("five_bar.robot.end_effector_mass");
+        auto* mass = w.form("fiveBarRobot")->editor("five-bar.robot.end_effector_mass");
         mass->setFocus();
         mass->selectAll();
         QTest::keyClicks(mass, "0.8");
         QTest::keyClick(mass, Qt::Key_Return);
         QCOMPARE(w.document().project().robotCase<FiveBarCase>().bar.endEffectorMass, 0.8);
         // A length that leaves the task out of reach is marked and blocks planning.
-        auto* distal = w.form("fiveBarRobot")->editor("five_bar.robot.distal_length");
+        auto* distal = w.form("fiveBarRobot")->editor("five-bar.robot.distal_length");
         distal->setFocus();
         distal->selectAll();
         QTest::keyClicks(distal, "90");
@@ -551,7 +551,7 @@ private slots:
         QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath);
         QVERIFY(objective->isEnabled() && !fast->isEnabled());  // the fast mode is time-optimal only
         // The joint-space plan's N and passages do nothing along the path: greyed out.
-        auto* intervals = w.findChild<QLineEdit*>("arm_planning.intervals");
+        auto* intervals = w.findChild<QLineEdit*>("serial-arm-planning.intervals");
         QVERIFY(intervals && !intervals->isEnabled());
         objective->setCurrentIndex(1);
         emit objective->activated(1);

@@ -283,15 +283,15 @@ private slots:
         QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
         QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "-5", Qt::EditRole));
         const QString status = w.findChild<QLabel*>("validationStatus")->text();
-        QVERIFY2(status.startsWith("Cannot run: link 1 length (") && status.contains("arm.robot.links[0].length"), qPrintable(status));
+        QVERIFY2(status.startsWith("Cannot run: link 1 length (") && status.contains("serial-arm.robot.links[0].length"), qPrintable(status));
         w.action("undo")->trigger();
         w.document().edit("limit", [](Project& p) { p.robotCase<SerialArmCase>().planning.torqueLimit = -1.0; });
         const QString limit = w.findChild<QLabel*>("validationStatus")->text();
-        QVERIFY2(limit.startsWith("Cannot run: Torque limit (") && limit.contains("arm_planning.torque_limit"), qPrintable(limit));
+        QVERIFY2(limit.startsWith("Cannot run: Torque limit (") && limit.contains("serial-arm-planning.torque_limit"), qPrintable(limit));
         w.action("undo")->trigger();
         // A field's tooltip: its help, the unit typed and the unit kept, the file's key.
-        const QString tip = w.form("armPlanning")->editor("arm_planning.max_joint_speed")->toolTip();
-        QVERIFY2(tip.contains("deg/s") && tip.contains("rad/s") && tip.contains("arm_planning.max_joint_speed"), qPrintable(tip));
+        const QString tip = w.form("armPlanning")->editor("serial-arm-planning.max_joint_speed")->toolTip();
+        QVERIFY2(tip.contains("deg/s") && tip.contains("rad/s") && tip.contains("serial-arm-planning.max_joint_speed"), qPrintable(tip));
         w.document().markSaved();
     }
 
@@ -431,7 +431,7 @@ private slots:
         for (int c = 0; c < 2; ++c)
             QVERIFY2(std::abs(target[c] / step - std::round(target[c] / step)) < 1e-6, qPrintable(QString::number(target[c], 'g', 17)));
         // As the editor shows it: no run of digits past the view's resolution.
-        auto* field = w.findChild<QLineEdit*>("pkm.planning.target[0]");
+        auto* field = w.findChild<QLineEdit*>("planar-pkm.planning.target[0]");
         QVERIFY(field);
         QVERIFY2(!field->text().contains('.') || field->text().section('.', 1).size() <= 1, qPrintable(field->text()));
     }

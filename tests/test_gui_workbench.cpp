@@ -424,7 +424,7 @@ private slots:
         kind->setCurrentIndex(0);
         emit kind->activated(0);
         const double k0 = w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.initialGain;
-        QLineEdit* gain = w.form("ik")->editor("arm.solver.adaptive_gain.initial_gain");
+        QLineEdit* gain = w.form("ik")->editor("serial-arm.solver.adaptive_gain.initial_gain");
         QCOMPARE(gain->text().toDouble(), k0 * 1e-3);
         auto* objective = w.findChild<QComboBox*>("seedObjective");
         objective->setCurrentIndex(1);
@@ -484,17 +484,17 @@ private slots:
         QVERIFY(!w.action("planAl")->isEnabled());
         // A field of a form: torque limit typed invalid, marked with the message.
         auto* form = w.form("armPlanning");
-        QLineEdit* torque = form->editor("arm_planning.torque_limit");
+        QLineEdit* torque = form->editor("serial-arm-planning.torque_limit");
         torque->setFocus();
         torque->selectAll();
         QTest::keyClicks(torque, "-3");
         QTest::keyClick(torque, Qt::Key_Return);
-        QVERIFY(form->isMarked("arm_planning.torque_limit"));
+        QVERIFY(form->isMarked("serial-arm-planning.torque_limit"));
         QVERIFY(form->message().contains("torque_limit"));
         w.action("undo")->trigger();
         w.action("undo")->trigger();
         QVERIFY(w.action("solveIk")->isEnabled());
-        QVERIFY(!form->isMarked("arm_planning.torque_limit"));
+        QVERIFY(!form->isMarked("serial-arm-planning.torque_limit"));
         QVERIFY(waitForRuns(w));
     }
 

@@ -192,26 +192,26 @@ private slots:
         QTest::addColumn<QString>("key");
         QTest::addColumn<double>("value");
         for (const char* r : {"pkm", "hexapod"}) {
-            const QString s = r;
-            QTest::addRow("%s max_time", r) << s << s + ".planning.max_time" << -11.0;
-            QTest::addRow("%s max_speed", r) << s << s + ".planning.max_speed" << -1.0;
-            QTest::addRow("%s max_acceleration", r) << s << s + ".planning.max_acceleration" << -1.0;
-            QTest::addRow("%s delta", r) << s << s + ".planning.weights.delta" << -0.1;
+            const QString s = QString(r) == "pkm" ? "planar-pkm" : "gough-stewart";  // the robot's section
+            QTest::addRow("%s max_time", r) << QString(r) << s + ".planning.max_time" << -11.0;
+            QTest::addRow("%s max_speed", r) << QString(r) << s + ".planning.max_speed" << -1.0;
+            QTest::addRow("%s max_acceleration", r) << QString(r) << s + ".planning.max_acceleration" << -1.0;
+            QTest::addRow("%s delta", r) << QString(r) << s + ".planning.weights.delta" << -0.1;
             // The option is off in the built-ins: its fields are checked anyway.
-            QTest::addRow("%s friction viscous (off)", r) << s << s + ".robot.friction.viscous" << -10.0;
-            QTest::addRow("%s friction coulomb (off)", r) << s << s + ".robot.friction.coulomb" << -5.0;
-            QTest::addRow("%s friction smoothing (off)", r) << s << s + ".robot.friction.smoothing" << 0.0;
-            QTest::addRow("%s actuator pitch (off)", r) << s << s + ".robot.actuator.pitch" << -0.01;
-            QTest::addRow("%s actuator gear ratio (off)", r) << s << s + ".robot.actuator.gear_ratio" << -2.0;
-            QTest::addRow("%s actuator screw inertia (off)", r) << s << s + ".robot.actuator.screw_inertia" << -1e-4;
-            QTest::addRow("%s actuator motor damping (off)", r) << s << s + ".robot.actuator.motor_damping" << -1e-4;
+            QTest::addRow("%s friction viscous (off)", r) << QString(r) << s + ".robot.friction.viscous" << -10.0;
+            QTest::addRow("%s friction coulomb (off)", r) << QString(r) << s + ".robot.friction.coulomb" << -5.0;
+            QTest::addRow("%s friction smoothing (off)", r) << QString(r) << s + ".robot.friction.smoothing" << 0.0;
+            QTest::addRow("%s actuator pitch (off)", r) << QString(r) << s + ".robot.actuator.pitch" << -0.01;
+            QTest::addRow("%s actuator gear ratio (off)", r) << QString(r) << s + ".robot.actuator.gear_ratio" << -2.0;
+            QTest::addRow("%s actuator screw inertia (off)", r) << QString(r) << s + ".robot.actuator.screw_inertia" << -1e-4;
+            QTest::addRow("%s actuator motor damping (off)", r) << QString(r) << s + ".robot.actuator.motor_damping" << -1e-4;
         }
-        QTest::newRow("pkm type1_margin") << "pkm" << "pkm.planning.type1_margin" << -0.05;
-        QTest::newRow("pkm type2_margin") << "pkm" << "pkm.planning.type2_margin" << -0.05;
-        QTest::newRow("pkm workspace beyond the legs' reach") << "pkm" << "pkm.robot.workspace.x_max" << 2.5;
-        QTest::newRow("hexapod singularity_margin") << "hexapod" << "hexapod.planning.singularity_margin" << -0.2;
-        QTest::newRow("arm max_time") << "arm" << "arm_planning.max_time" << -1.0;
-        QTest::newRow("arm threads") << "arm" << "arm.trajectory.threads" << -1.0;
+        QTest::newRow("pkm type1_margin") << "pkm" << "planar-pkm.planning.type1_margin" << -0.05;
+        QTest::newRow("pkm type2_margin") << "pkm" << "planar-pkm.planning.type2_margin" << -0.05;
+        QTest::newRow("pkm workspace beyond the legs' reach") << "pkm" << "planar-pkm.robot.workspace.x_max" << 2.5;
+        QTest::newRow("hexapod singularity_margin") << "hexapod" << "gough-stewart.planning.singularity_margin" << -0.2;
+        QTest::newRow("arm max_time") << "arm" << "serial-arm-planning.max_time" << -1.0;
+        QTest::newRow("arm threads") << "arm" << "serial-arm.trajectory.threads" << -1.0;
         QTest::newRow("continuation") << "pkm" << "planner.al.continuation_intervals" << -1.0;
         QTest::newRow("inner budget") << "pkm" << "planner.al.max_total_inner_iterations" << -1.0;
     }
@@ -243,18 +243,54 @@ private slots:
         }
     }
 
+    void aVersion1ProjectStillOpensAndIsToldOfItsOwnFields()
+    {
+        // Version 2 names each robot's section for its kind; a version 1 file (sections "arm",
+        // "arm_planning", "pkm", "hexapod", "five_bar") reads into the same project, and an error
+        // in it names the field as that file has it.
+        Project p = Project::defaults();
+        p.activate(PlanarPkmCase::kKind);
+        p.robotCase<PlanarPkmCase>().settings.intervals = 17;
+        const QJsonObject now = projectToJson(p);
+        QCOMPARE(now.value("version").toInt(), 2);
+        QJsonObject before = now;
+        before["version"] = 1;
+        const std::pair<const char*, const char*> renamed[] = {{"serial-arm", "arm"}, {"serial-arm-planning", "arm_planning"},
+                                                              {"planar-pkm", "pkm"}, {"gough-stewart", "hexapod"}, {"five-bar", "five_bar"}};
+        for (const auto& [current, former] : renamed) {
+            QVERIFY2(now.contains(current), current);
+            before[former] = before.take(current);
+        }
+        const Project read = projectFromJson(before);
+        QCOMPARE(QString::fromStdString(projectJsonText(read)), QString::fromStdString(projectJsonText(p)));
+        before = setPath(before, {"pkm", "robot", "R"}, QJsonValue("y"));
+        before = setPath(before, {"arm_planning", "iota"}, QJsonValue("z"));
+        try {
+            projectFromJson(before);
+            QFAIL("a version 1 project with type errors loaded");
+        } catch (const ScenarioError& e) {
+            const QString m = e.what();
+            QVERIFY2(m.contains("pkm.robot.R: expected a number") && !m.contains("planar-pkm"), qPrintable(m));
+            QVERIFY2(m.contains("arm_planning.iota: expected a number"), qPrintable(m));
+        }
+        // A version 2 file with a version 1 section name: unknown, and said so.
+        QJsonObject mixed = now;
+        mixed["pkm"] = mixed.value("planar-pkm");
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, projectFromJson(mixed));
+    }
+
     void aProjectListsTheTypeErrorsOfEverySection()
     {
         QJsonObject j = projectToJson(Project::defaults());
-        j = setPath(j, {"arm", "robot", "links", "0", "length"}, QJsonValue("x"));
-        j = setPath(j, {"pkm", "robot", "R"}, QJsonValue("y"));
+        j = setPath(j, {"serial-arm", "robot", "links", "0", "length"}, QJsonValue("x"));
+        j = setPath(j, {"planar-pkm", "robot", "R"}, QJsonValue("y"));
         j = setPath(j, {"planner", "al", "initial_penalty"}, QJsonValue("z"));
         try {
             projectFromJson(j);
             QFAIL("a project with type errors loaded");
         } catch (const ScenarioError& e) {
             const QString m = e.what();
-            for (const char* expected : {"arm.robot.links[0].length: expected a number", "pkm.robot.R: expected a number",
+            for (const char* expected : {"serial-arm.robot.links[0].length: expected a number", "planar-pkm.robot.R: expected a number",
                                          "planner.al.initial_penalty: expected a number"})
                 QVERIFY2(m.contains(expected), qPrintable(m));
         }

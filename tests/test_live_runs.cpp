@@ -307,11 +307,11 @@ private slots:
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
-        for (const char* k : {"arm.robot.links[1].length", "arm.robot.links[2].mass", "arm.solver.adaptive_gain.decrement_factor",
-                              "arm_planning.torque_limit", "planner.al.initial_penalty", "planner.ipopt.tolerance", "arm.path.points"})
+        for (const char* k : {"serial-arm.robot.links[1].length", "serial-arm.robot.links[2].mass", "serial-arm.solver.adaptive_gain.decrement_factor",
+                              "serial-arm-planning.torque_limit", "planner.al.initial_penalty", "planner.ipopt.tolerance", "serial-arm.path.points"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
-        QVERIFY(r.find("arm.robot.links") != nullptr);
-        QVERIFY(r.find("arm.robot.payload_mass") == nullptr);
+        QVERIFY(r.find("serial-arm.robot.links") != nullptr);
+        QVERIFY(r.find("serial-arm.robot.payload_mass") == nullptr);
         p.robotCase<SerialArmCase>().scenario.pathSpec.count = 1000;  // (in a file, an out-of-range count is a reader's error, listed alone)
         // A file with those errors names them all.
         QTemporaryDir dir;
@@ -342,10 +342,10 @@ private slots:
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
-        for (const char* k : {"pkm.planning.intervals", "pkm.planning.h_min", "pkm.planning.target", "pkm.planning.type2_margin",
-                              "pkm.planning.passages[0].tolerance", "pkm.planning.passages[1].position", "pkm.planning.weights.iota"})
+        for (const char* k : {"planar-pkm.planning.intervals", "planar-pkm.planning.h_min", "planar-pkm.planning.target", "planar-pkm.planning.type2_margin",
+                              "planar-pkm.planning.passages[0].tolerance", "planar-pkm.planning.passages[1].position", "planar-pkm.planning.weights.iota"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
-        QVERIFY2(!keys.contains("pkm.planning.start"), qPrintable(keys.join(", ")));
+        QVERIFY2(!keys.contains("planar-pkm.planning.start"), qPrintable(keys.join(", ")));
         // The throwing form keeps its first message.
         const PlanarPkmPlanningRobot robot(p.robotCase<PlanarPkmCase>().pkm, 0.05, 0.05);
         try {

@@ -113,7 +113,7 @@ private slots:
         const std::string path = firstNumber(json.value(section), "");
         QVERIFY2(!path.empty(), "the robot's section holds no number");
         json[section] = withString(json.value(section), QString::fromStdString(path));
-        std::string key = section.toStdString() + path;  // "arm.robot.links[0].length"
+        std::string key = section.toStdString() + path;  // "serial-arm.robot.links[0].length"
         // An element of a fixed-size array ("centre": [x, y]) is named by its array.
         if (key.back() == ']') key = key.substr(0, key.rfind('['));
         try {

@@ -15,7 +15,7 @@ class QFormLayout;
 namespace variplan::widgets {
 
 struct FieldSpec {
-    QString key;           ///< e.g. "arm_planning.torque_limit"
+    QString key;           ///< e.g. "serial-arm-planning.torque_limit"
     QString label;         ///< e.g. "Torque limit"
     QString unit;          ///< shown unit, e.g. "N m", "mm", "deg"
     double scale = 1.0;    ///< shown value = SI value * scale

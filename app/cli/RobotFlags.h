@@ -14,7 +14,7 @@ namespace variplan::cli {
 
 /// Every registered robot's flags, once each, leaving out the command's own (`commandFlags`).
 /// Every registered robot with its built-in scenarios and its file format, one per line
-/// ("  the planar PKM: seed001-line, seed001-passage or a variplan-planning file"): the help of the
+/// ("  the planar PKM: seed001-line, seed001-passage or a variplan-planar-pkm file"): the help of the
 /// commands that take a SCENARIO.
 std::string robotScenarioHelp();
 QList<QCommandLineOption> robotFlagOptions(std::initializer_list<const char*> commandFlags);

@@ -60,7 +60,7 @@ private:
 void enableControl(QWidget* control, bool on);
 
 /// The issues whose key starts with `prefix`, keyed by the rest ("links[1].length" under
-/// "arm.robot."): how a table marks its cells.
+/// "serial-arm.robot."): how a table marks its cells.
 QMap<QString, QString> issuesUnder(const ValidationReport& report, const std::string& prefix);
 
 /// A new widget `box` for a block of editors (no margins) and its vertical layout.

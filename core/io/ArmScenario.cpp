@@ -27,7 +27,8 @@ IkMethod ikMethodFromString(const std::string& name)
 
 namespace {
 
-constexpr const char* kFormat = "variplan-scenario";
+constexpr const char* kFormat = "variplan-serial-arm";
+constexpr const char* kFormerFormat = "variplan-scenario";  // its name before 2026-12-23, still read
 
 QJsonArray toArray(const Point2& p) { return QJsonArray{p.x(), p.y()}; }
 Point2 toPoint(std::pair<double, double> p) { return {p.first, p.second}; }
@@ -199,7 +200,7 @@ ArmScenario readScenario(const QJsonObject& json, bool validateValues, JsonIssue
 {
     JsonReader root(json, "");
     const std::string format = root.string("format");
-    if (format != kFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
+    if (format != kFormat && format != kFormerFormat) root.fail("format", "expected \"" + std::string(kFormat) + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version == -1) root.fail("version", "missing");
     if (version > ArmScenario::kVersion)
@@ -377,7 +378,8 @@ bool isArmScenario(const std::string& nameOrFile)
     if (QFile::exists(builtinScenarioFolder() + "/" + QString::fromStdString(armBuiltInName(nameOrFile)) + ".json")) return true;
     if (!QFile::exists(QString::fromStdString(nameOrFile))) return false;
     try {
-        return readJsonObjectFile(nameOrFile).value("format").toString() == "variplan-scenario";
+        const QString format = readJsonObjectFile(nameOrFile).value("format").toString();
+        return format == kFormat || format == kFormerFormat;
     } catch (const std::exception&) {
         return false;
     }

@@ -3,7 +3,7 @@
 // Every field is validated on load; errors name the field ("robot.links[1].length: ...").
 // Schema (version 1):
 // {
-//   "format": "variplan-scenario", "version": 1, "name": "...", "description": "...",
+//   "format": "variplan-serial-arm" ("variplan-scenario" before 2026-12-23, still read), "version": 1, "name": "...", "description": "...",
 //   "robot": { "type": "serial-arm", "links": [ {"length": m, "mass": kg, "com": m, "inertia": kg m^2,
 //              "joint_min": rad, "joint_max": rad}, ... ], "initial_configuration": [rad, ...],
 //              "payload_mass": kg, "gravity": m/s^2 },
@@ -94,7 +94,7 @@ std::vector<std::string> armScenarioNames();
 /// The names the parallel variational-IK paper's paths had before the built-ins were named for what they are (alias, name):
 /// "seed000-circle" loads "arm-circle".
 const std::vector<std::pair<std::string, std::string>>& armScenarioAliases();
-/// True for a built-in arm scenario or a file whose "format" is "variplan-scenario" (an arm
+/// True for a built-in arm scenario or a file whose "format" is "variplan-serial-arm" (an arm
 /// scenario); false otherwise, unreadable files included (their loader reports why).
 bool isArmScenario(const std::string& nameOrFile);
 /// A built-in name or a file name. Throws ScenarioError.

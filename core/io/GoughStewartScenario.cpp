@@ -13,7 +13,8 @@
 namespace variplan {
 
 namespace {
-constexpr const char* kFormat = "variplan-hexapod";
+constexpr const char* kFormat = "variplan-gough-stewart";
+constexpr const char* kFormerFormat = "variplan-hexapod";  // its name before 2026-12-23, still read
 
 template <class V>
 QJsonArray toArray(const V& v)
@@ -182,7 +183,8 @@ void readSettings(const JsonReader& r, GoughStewartPlanningCase& c)
 GoughStewartPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
-    if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
+    if (const std::string format = root.string("format"); format != kFormat && format != kFormerFormat)
+        root.fail("format", std::string("expected \"") + kFormat + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version != 1) root.fail("version", "this build reads version 1");
     GoughStewartPlanningCase c = goughStewartCase("hexapod-lift-and-turn");
@@ -200,7 +202,11 @@ GoughStewartPlanningCase readCase(const QJsonObject& json, bool validateValues, 
 }
 }  // namespace
 
-bool isGoughStewartJson(const QJsonObject& json) { return json.value("format").toString() == kFormat; }
+bool isGoughStewartJson(const QJsonObject& json)
+{
+    const QString format = json.value("format").toString();
+    return format == kFormat || format == kFormerFormat;
+}
 
 GoughStewartPlanningCase goughStewartCaseFromJson(const QJsonObject& json, bool validateValues)
 {

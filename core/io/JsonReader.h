@@ -78,7 +78,7 @@ public:
     /// the load); a nested collector rethrows `stopping` alone.
     [[noreturn]] void throwWith(const std::string& stopping) const;
 
-    /// Nested documents (a project's "arm" section): their fields are recorded as "arm.<field>".
+    /// Nested documents (a robot's section of a project): their fields are recorded as "<section>.<field>".
     class Section {
     public:
         explicit Section(std::string prefix);
@@ -106,8 +106,8 @@ auto readCollectingIssues(Read&& read) -> decltype(read(std::declval<JsonIssueCo
     }
 }
 
-/// Runs the reader of a nested document (a project's "arm" section) with its field names prefixed by
-/// the section's key: recorded issues read "arm.robot.links[1].length", a stopping error too.
+/// Runs the reader of a nested document (a robot's section of a project) with its field names prefixed by
+/// the section's key: recorded issues read "serial-arm.robot.links[1].length", a stopping error too.
 template <class Read>
 auto readSection(const std::string& section, Read&& read) -> decltype(read())
 {

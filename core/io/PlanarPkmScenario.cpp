@@ -15,7 +15,8 @@
 namespace variplan {
 
 namespace {
-constexpr const char* kFormat = "variplan-planning";
+constexpr const char* kFormat = "variplan-planar-pkm";
+constexpr const char* kFormerFormat = "variplan-planning";  // its name before 2026-12-23, still read
 
 QJsonArray pair(double a, double b) { return QJsonArray{a, b}; }
 QJsonArray matrix(const Eigen::Matrix2d& m) { return QJsonArray{pair(m(0, 0), m(0, 1)), pair(m(1, 0), m(1, 1))}; }
@@ -132,7 +133,8 @@ namespace {
 PlanarPkmPlanningCase readPlanningCase(const QJsonObject& json, bool validateValues, JsonIssueCollector& issues)
 {
     JsonReader root(json, "");
-    if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
+    if (const std::string format = root.string("format"); format != kFormat && format != kFormerFormat)
+        root.fail("format", std::string("expected \"") + kFormat + "\"");
     const int version = root.integer("version", -1, -1, 1000000);
     if (version != 1) root.fail("version", "this build reads version 1");
     PlanarPkmPlanningCase c;

@@ -1,7 +1,7 @@
 #pragma once
 // Planning scenarios (Khoukhi et al. 2005): the PKM and the planning settings as versioned JSON, SI units.
 // {
-//   "format": "variplan-planning", "version": 1, "name": "...",
+//   "format": "variplan-planar-pkm" ("variplan-planning" before 2026-12-23, still read), "version": 1, "name": "...",
 //   "robot": { "type": "planar-pkm", "R": m, "r": m, "L": m, "end_effector_mass": kg, "leg_mass": kg,
 //              "slider_mass": kg, "gravity": m/s^2,
 //              "actuator": { "enabled", "pitch": m, "gear_ratio", "screw_inertia": kg m^2, "motor_inertia",

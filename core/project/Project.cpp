@@ -7,6 +7,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QRegularExpression>
+#include <algorithm>
 #include <stdexcept>
 
 namespace variplan {
@@ -97,33 +99,75 @@ ValidationReport validateProject(const Project& project)
     return r;
 }
 
+namespace {
+/// A version 1 document with its robots' sections under their current names (version 2 names each
+/// robot's section for its kind: RobotCase::formerSections() -> sections()).
+QJsonObject withCurrentSectionNames(const QJsonObject& json, const Project& robots)
+{
+    QJsonObject out = json;
+    for (const auto& c : robots.cases()) {
+        const std::vector<std::string> now = c->sections(), before = c->formerSections();
+        for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i) {
+            const QString from = QString::fromStdString(before[i]), to = QString::fromStdString(now[i]);
+            if (out.contains(from) && !out.contains(to)) {
+                out.insert(to, out.value(from));
+                out.remove(from);
+            }
+        }
+    }
+    return out;
+}
+
+/// An error message about a version 1 document, with the sections named as that file names them.
+std::string withFormerSectionNames(const std::string& message)
+{
+    QString text = QString::fromStdString(message);
+    const Project robots;
+    for (const auto& c : robots.cases()) {
+        const std::vector<std::string> now = c->sections(), before = c->formerSections();
+        // Longest first: a section named after another with a suffix is replaced before it.
+        std::vector<std::size_t> order(std::min(now.size(), before.size()));
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return now[a].size() > now[b].size(); });
+        for (const std::size_t i : order)
+            text.replace(QRegularExpression("(?<![\\w-])" + QRegularExpression::escape(QString::fromStdString(now[i])) + "(?=[.:\\[])"),
+                         QString::fromStdString(before[i]));
+    }
+    return text.toStdString();
+}
+}  // namespace
+
 Project projectFromJson(const QJsonObject& json)
 {
     try {
         // Type errors and unknown fields are listed together.
         return readCollectingIssues([&](JsonIssueCollector& issues) {
-            JsonReader root(json, "");
-            if (root.string("format") != kFormat) root.fail("format", std::string("expected \"") + kFormat + "\"");
-            const int version = root.integer("version", -1, -1, 1000000);
-            if (version != Project::kVersion) root.fail("version", "this build reads version 1");
+            const JsonReader header(json, "");
+            if (header.string("format") != kFormat) header.fail("format", std::string("expected \"") + kFormat + "\"");
+            const int version = header.integer("version", -1, -1, 1000000);
+            if (version != 1 && version != Project::kVersion) header.fail("version", "this build reads versions 1 and 2");
             Project p;
+            const QJsonObject document = version == 1 ? withCurrentSectionNames(json, p) : json;
+            JsonReader root(document, "");
+            (void)root.string("format");
+            (void)root.integer("version", -1, -1, 1000000);
             p.name = root.string("name", p.name);
             p.description = root.string("description", "");
             const std::string kind = root.string("robot_kind", registeredRobots().front().kind);
             if (!findRobot(kind)) root.fail("robot_kind", "unknown robot kind '" + kind + "' (" + robotKindList() + ")");
             p.activate(kind);
-            for (auto& c : p.cases()) c->readSections(root, json);
+            for (auto& c : p.cases()) c->readSections(root, document);
             p.planner = plannerSettingsFromJson(root.objectOrEmpty("planner"));
-            p.results = root.has("results") ? json.value("results").toObject() : QJsonObject();
+            p.results = root.has("results") ? document.value("results").toObject() : QJsonObject();
             (void)root.objectOrEmpty("results");
             root.rejectUnknownKeys();
             issues.throwIfAny();
             return p;
         });
-    } catch (const ScenarioError& e) {
-        throw;
     } catch (const std::exception& e) {
-        throw ScenarioError(e.what());
+        // A version 1 file is told of its fields by the names it has.
+        const std::string text = json.value("version").toInt() == 1 ? withFormerSectionNames(e.what()) : std::string(e.what());
+        throw ScenarioError(text);
     }
 }
 

@@ -2,16 +2,17 @@
 // One project document: everything a design session edits, as versioned JSON (SI units) that the
 // window saves and opens and `variplan-cli solve|plan|study` read.
 // {
-//   "format": "variplan-project", "version": 1, "name": "...", "description": "...",
+//   "format": "variplan-project", "version": 2, "name": "...", "description": "...",
 //   "robot_kind": the active robot's kind (RobotCase::kind(), one of robots/RobotRegistry.h's),
-//   <each registered robot's sections> (RobotCase::sections(): the serial arm's "arm" and
-//        "arm_planning", the planar PKM's "pkm", the hexapod's "hexapod"),
+//   <each registered robot's sections, named for its kind> (RobotCase::sections(): the kind, and
+//        for the serial arm the kind + "-planning" too; version 1 files, read too, had shorter
+//        names: RobotCase::formerSections()),
 //   "planner": { the solver and its options: io/PlannerSettings.h },
 //   "results": { optional: the window's saved plans (project/SavedPlans.h); other keys kept as written }
 // }
 // Every robot's case is kept whichever robot is active, so switching robots loses nothing (and is
-// one edit). The single-robot formats (variplan-scenario, variplan-planning, variplan-hexapod) load
-// into a project too.
+// one edit). The single-robot formats ("variplan-" + the kind; also under their former names,
+// RegisteredRobot::formerFileFormat) load into a project too.
 
 #include "io/PlannerSettings.h"
 #include "io/ArmScenario.h"
@@ -26,7 +27,8 @@ namespace variplan {
 
 class Project {
 public:
-    static constexpr int kVersion = 1;
+    /// 2: each robot's sections named for its kind (version 1's shorter names are still read).
+    static constexpr int kVersion = 2;
     std::string name = "untitled";
     std::string description;
     PlannerSettings planner;
@@ -96,8 +98,8 @@ inline bool namesItself(const Project& project)
     return !project.name.empty() && project.name != "untitled" && project.name != activeCaseName(project);
 }
 
-/// Every problem of the project at once, keyed by JSON path ("arm.robot.links[1].length",
-/// "pkm.robot.L", "planner.al.initial_penalty"); only the active robot's sections are checked.
+/// Every problem of the project at once, keyed by JSON path ("<kind>.robot.links[1].length",
+/// "planner.al.initial_penalty"); only the active robot's sections are checked.
 ValidationReport validateProject(const Project& project);
 
 Project projectFromJson(const QJsonObject& json);  ///< throws ScenarioError naming the field

@@ -14,19 +14,19 @@ FiveBarCase::FiveBarCase() : FiveBarPlanningCase(fiveBarCase("five-bar-pick")) {
 
 void FiveBarCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
-    if (!root.has("five_bar")) return;
-    (void)root.object("five_bar");  // marks the key as read; the five-bar reader checks its inside
+    if (!root.has("five-bar")) return;
+    (void)root.object("five-bar");  // marks the key as read; the five-bar reader checks its inside
     static_cast<FiveBarPlanningCase&>(*this) =
-        readSection("five_bar", [&] { return fiveBarCaseFromJson(json.value("five_bar").toObject(), false); });
+        readSection("five-bar", [&] { return fiveBarCaseFromJson(json.value("five-bar").toObject(), false); });
 }
 
-void FiveBarCase::writeSections(QJsonObject& root) const { root["five_bar"] = fiveBarCaseToJson(*this); }
+void FiveBarCase::writeSections(QJsonObject& root) const { root["five-bar"] = fiveBarCaseToJson(*this); }
 
 void FiveBarCase::validate(ValidationReport& r) const
 {
     ValidationReport own;
     collectIssues(own);
-    r.merge(own, "five_bar.");
+    r.merge(own, "five-bar.");
 }
 
 std::shared_ptr<const TimeEnergyProblem> FiveBarCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
@@ -72,18 +72,18 @@ std::string FiveBarCase::summaryForces(const PlanRun& run) const { return format
 
 std::vector<ProjectOption> FiveBarCase::options() const
 {
-    return {{"five_bar.planning.weights.delta_form", optionNames({"integrated", "per-sample"}),
-             {{"five_bar.planning.weights.delta", QJsonValue(1e-4)}}}};
+    return {{"five-bar.planning.weights.delta_form", optionNames({"integrated", "per-sample"}),
+             {{"five-bar.planning.weights.delta", QJsonValue(1e-4)}}}};
 }
 
 std::vector<OptionExemption> FiveBarCase::optionExemptions() const
 {
-    return {{"five_bar.format", "the section's kind"},
-            {"five_bar.name", "free text"},
-            {"five_bar.robot.type", "fixed per section"},
-            {"five_bar.robot.name", "free text"},
-            {"five_bar.robot.working_mode", "the mechanism's branch: a task's points lie in one (the FK/IK tests cover all four)"},
-            {"five_bar.robot.assembly_mode", "the mechanism's branch: a task's points lie in one (the FK/IK tests cover both)"}};
+    return {{"five-bar.format", "the section's kind"},
+            {"five-bar.name", "free text"},
+            {"five-bar.robot.type", "fixed per section"},
+            {"five-bar.robot.name", "free text"},
+            {"five-bar.robot.working_mode", "the mechanism's branch: a task's points lie in one (the FK/IK tests cover all four)"},
+            {"five-bar.robot.assembly_mode", "the mechanism's branch: a task's points lie in one (the FK/IK tests cover both)"}};
 }
 
 std::vector<FlagSpec> FiveBarCase::flags() const { return parallelMachineFlags(); }

@@ -1,7 +1,7 @@
 #pragma once
 // The planar five-bar (2-DOF, two revolute actuators on the base: the DexTAR layout) as a robot of
 // the project: the mechanism and its planning settings (planning/FiveBarPlanningCase.h), in the
-// document's "five_bar" section (a variplan-five-bar object, io/FiveBarScenario.h). It is planned
+// document's "five-bar" section (a variplan-five-bar object, io/FiveBarScenario.h). It is planned
 // in Cartesian coordinates of its end effector by minimum time and energy, in one working and one
 // assembly mode, clear of its type-1 and type-2 singularities.
 
@@ -25,7 +25,8 @@ public:
     int intervals() const override { return settings.intervals; }
     void setIntervals(int n) override { settings.intervals = n; }
 
-    std::vector<std::string> sections() const override { return {"five_bar"}; }
+    std::vector<std::string> sections() const override { return {"five-bar"}; }
+    std::vector<std::string> formerSections() const override { return {"five_bar"}; }
     void readSections(const JsonReader& root, const QJsonObject& json) override;
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;

@@ -13,19 +13,19 @@ GoughStewartCase::GoughStewartCase() : GoughStewartPlanningCase(goughStewartCase
 
 void GoughStewartCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
-    if (!root.has("hexapod")) return;
-    (void)root.object("hexapod");  // marks the key as read; the hexapod reader checks its inside
+    if (!root.has("gough-stewart")) return;
+    (void)root.object("gough-stewart");  // marks the key as read; the hexapod reader checks its inside
     static_cast<GoughStewartPlanningCase&>(*this) =
-        readSection("hexapod", [&] { return goughStewartCaseFromJson(json.value("hexapod").toObject(), false); });
+        readSection("gough-stewart", [&] { return goughStewartCaseFromJson(json.value("gough-stewart").toObject(), false); });
 }
 
-void GoughStewartCase::writeSections(QJsonObject& root) const { root["hexapod"] = goughStewartCaseToJson(*this); }
+void GoughStewartCase::writeSections(QJsonObject& root) const { root["gough-stewart"] = goughStewartCaseToJson(*this); }
 
 void GoughStewartCase::validate(ValidationReport& r) const
 {
     ValidationReport own;
     collectIssues(own);
-    r.merge(own, "hexapod.");
+    r.merge(own, "gough-stewart.");
 }
 
 std::shared_ptr<const TimeEnergyProblem> GoughStewartCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
@@ -57,11 +57,11 @@ std::string GoughStewartCase::summaryForces(const PlanRun& run) const
 
 std::vector<ProjectOption> GoughStewartCase::options() const
 {
-    std::vector<ProjectOption> out = parallelMachineOptions("hexapod");
+    std::vector<ProjectOption> out = parallelMachineOptions("gough-stewart");
     return out;
 }
 
-std::vector<OptionExemption> GoughStewartCase::optionExemptions() const { return parallelMachineExemptions("hexapod"); }
+std::vector<OptionExemption> GoughStewartCase::optionExemptions() const { return parallelMachineExemptions("gough-stewart"); }
 
 std::vector<FlagSpec> GoughStewartCase::flags() const
 {

@@ -1,7 +1,7 @@
 #pragma once
 // The 6-DOF Gough-Stewart platform (hexapod) as a robot of the project: the platform and its
 // planning settings (a GoughStewartPlanningCase: planning/GoughStewartPlanningCase.h), in the document's
-// "hexapod" section (a variplan-hexapod object, io/GoughStewartScenario.h). It is planned in pose
+// "gough-stewart" section (a variplan-gough-stewart object, io/GoughStewartScenario.h). It is planned in pose
 // coordinates by minimum time and energy, clear of its singularities.
 
 #include "planning/GoughStewartPlanningCase.h"
@@ -24,7 +24,8 @@ public:
     int intervals() const override { return settings.intervals; }
     void setIntervals(int n) override { settings.intervals = n; }
 
-    std::vector<std::string> sections() const override { return {"hexapod"}; }
+    std::vector<std::string> sections() const override { return {"gough-stewart"}; }
+    std::vector<std::string> formerSections() const override { return {"hexapod"}; }
     void readSections(const JsonReader& root, const QJsonObject& json) override;
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;

@@ -14,23 +14,23 @@ PlanarPkmCase::PlanarPkmCase() : PlanarPkmPlanningCase(seed001Case("pkm-line")) 
 
 void PlanarPkmCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
-    if (!root.has("pkm")) return;
-    (void)root.object("pkm");  // marks the key as read; the planning reader checks its inside
-    static_cast<PlanarPkmPlanningCase&>(*this) = readSection("pkm", [&] { return planarPkmCaseFromJson(json.value("pkm").toObject(), false); });
+    if (!root.has("planar-pkm")) return;
+    (void)root.object("planar-pkm");  // marks the key as read; the planning reader checks its inside
+    static_cast<PlanarPkmPlanningCase&>(*this) = readSection("planar-pkm", [&] { return planarPkmCaseFromJson(json.value("planar-pkm").toObject(), false); });
 }
 
-void PlanarPkmCase::writeSections(QJsonObject& root) const { root["pkm"] = planarPkmCaseToJson(*this); }
+void PlanarPkmCase::writeSections(QJsonObject& root) const { root["planar-pkm"] = planarPkmCaseToJson(*this); }
 
 void PlanarPkmCase::validate(ValidationReport& r) const
 {
     ValidationReport machine;
     pkm.collectIssues(machine);
-    r.merge(machine, "pkm.robot.");
+    r.merge(machine, "planar-pkm.robot.");
     if (!machine.ok()) return;  // the settings' checks need a sound machine
     const PlanarPkmPlanningRobot robot(pkm, settings.type1Margin, settings.type2Margin);
     ValidationReport planning;
     settings.collectIssues(robot, planning);
-    r.merge(planning, "pkm.planning.");
+    r.merge(planning, "planar-pkm.planning.");
 }
 
 std::shared_ptr<const TimeEnergyProblem> PlanarPkmCase::planningProblem(const PathIkResult*, std::vector<std::size_t>*) const
@@ -57,12 +57,12 @@ std::string PlanarPkmCase::summaryForces(const PlanRun& run) const { return form
 
 std::vector<ProjectOption> PlanarPkmCase::options() const
 {
-    std::vector<ProjectOption> out = parallelMachineOptions("pkm");
-    out.push_back({"pkm.planning.type2_condition", optionNames({"legs-parallel", "leg-vertical"})});
+    std::vector<ProjectOption> out = parallelMachineOptions("planar-pkm");
+    out.push_back({"planar-pkm.planning.type2_condition", optionNames({"legs-parallel", "leg-vertical"})});
     return out;
 }
 
-std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const { return parallelMachineExemptions("pkm"); }
+std::vector<OptionExemption> PlanarPkmCase::optionExemptions() const { return parallelMachineExemptions("planar-pkm"); }
 
 std::vector<FlagSpec> PlanarPkmCase::flags() const
 {

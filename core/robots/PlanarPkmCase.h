@@ -1,7 +1,7 @@
 #pragma once
 // Khoukhi et al.'s (2005) 2-DOF planar parallel kinematic machine as a robot of the project: the machine and
-// its planning settings (a PlanarPkmPlanningCase: planning/Seed001Scenarios.h), in the document's "pkm"
-// section (a variplan-planning object, io/PlanarPkmScenario.h). It is planned in Cartesian
+// its planning settings (a PlanarPkmPlanningCase: planning/Seed001Scenarios.h), in the document's "planar-pkm"
+// section (a variplan-planar-pkm object, io/PlanarPkmScenario.h). It is planned in Cartesian
 // coordinates of its end effector by minimum time and energy, clear of its singularities.
 
 #include "planning/Seed001Scenarios.h"
@@ -24,7 +24,8 @@ public:
     int intervals() const override { return settings.intervals; }
     void setIntervals(int n) override { settings.intervals = n; }
 
-    std::vector<std::string> sections() const override { return {"pkm"}; }
+    std::vector<std::string> sections() const override { return {"planar-pkm"}; }
+    std::vector<std::string> formerSections() const override { return {"pkm"}; }
     void readSections(const JsonReader& root, const QJsonObject& json) override;
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;

@@ -12,7 +12,7 @@
 namespace variplan {
 
 struct ProjectOption {
-    std::string key;                 ///< dot path in a variplan-project document ("pkm.robot.friction.enabled")
+    std::string key;                 ///< dot path in a variplan-project document ("planar-pkm.robot.friction.enabled")
     std::vector<QJsonValue> values;  ///< every legal value, the default among them
     /// Fields that must be set too for the option to take effect (delta_form counts only with delta > 0,
     /// the preconditioner only with the L-BFGS inner loop).

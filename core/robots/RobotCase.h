@@ -51,10 +51,13 @@ public:
     virtual void setIntervals(int n) = 0;
 
     // --- Its part of the project document (SI units).
-    /// The top-level keys it owns ("arm" and "arm_planning"; "pkm"; "hexapod").
+    /// The top-level keys it owns ("serial-arm" and "serial-arm-planning"; "planar-pkm"; "gough-stewart").
     virtual std::vector<std::string> sections() const = 0;
+    /// The same sections' names in version 1 documents (before they were named for the kind),
+    /// still read: "arm" and "arm_planning"; "pkm"; "hexapod"; "five_bar".
+    virtual std::vector<std::string> formerSections() const { return {}; }
     /// Reads its sections from the document's root; an absent section keeps the default. Errors
-    /// through `root` (the active JsonIssueCollector), keyed by the full path ("pkm.robot.L").
+    /// through `root` (the active JsonIssueCollector), keyed by the full path ("planar-pkm.robot.L").
     virtual void readSections(const JsonReader& root, const QJsonObject& json) = 0;
     virtual void writeSections(QJsonObject& root) const = 0;
     /// Every problem of its sections, keyed by JSON path.

@@ -18,16 +18,16 @@ namespace variplan {
 const std::vector<RegisteredRobot>& registeredRobots()
 {
     static const std::vector<RegisteredRobot> robots{
-        {SerialArmCase::kKind, "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
+        {SerialArmCase::kKind, "variplan-serial-arm", "variplan-scenario", [] { return std::make_unique<SerialArmCase>(); },
          armScenarioNames, [] { return armScenarioAliases(); }, [](const std::string& n) { return std::make_unique<SerialArmCase>(loadArmScenario(n)); },
          [](const RobotCase& c, const std::string& f) { saveArmScenarioFile(static_cast<const SerialArmCase&>(c).scenario, f); }},
-        {PlanarPkmCase::kKind, "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
+        {PlanarPkmCase::kKind, "variplan-planar-pkm", "variplan-planning", [] { return std::make_unique<PlanarPkmCase>(); },
          seed001CaseNames, [] { return seed001CaseAliases(); }, [](const std::string& n) { return std::make_unique<PlanarPkmCase>(loadPlanarPkmCase(n)); },
          [](const RobotCase& c, const std::string& f) { savePlanarPkmCaseFile(static_cast<const PlanarPkmCase&>(c), f); }},
-        {GoughStewartCase::kKind, "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
+        {GoughStewartCase::kKind, "variplan-gough-stewart", "variplan-hexapod", [] { return std::make_unique<GoughStewartCase>(); },
          goughStewartCaseNames, [] { return goughStewartCaseAliases(); }, [](const std::string& n) { return std::make_unique<GoughStewartCase>(loadGoughStewartCase(n)); },
          [](const RobotCase& c, const std::string& f) { saveGoughStewartCaseFile(static_cast<const GoughStewartCase&>(c), f); }},
-        {FiveBarCase::kKind, "variplan-five-bar", [] { return std::make_unique<FiveBarCase>(); },
+        {FiveBarCase::kKind, "variplan-five-bar", "", [] { return std::make_unique<FiveBarCase>(); },
          fiveBarCaseNames, [] { return std::vector<std::pair<std::string, std::string>>{}; }, [](const std::string& n) { return std::make_unique<FiveBarCase>(loadFiveBarCase(n)); },
          [](const RobotCase& c, const std::string& f) { saveFiveBarCaseFile(static_cast<const FiveBarCase&>(c), f); }},
     };
@@ -76,7 +76,7 @@ std::unique_ptr<RobotCase> loadRobotCase(const std::string& nameOrFile)
     const std::string format = json.value("format").toString().toStdString();
     std::string formats;
     for (const RegisteredRobot& r : registeredRobots()) {
-        if (r.fileFormat == format) return r.load(nameOrFile);
+        if (r.fileFormat == format || (!r.formerFileFormat.empty() && r.formerFileFormat == format)) return r.load(nameOrFile);
         formats += (formats.empty() ? "\"" : "\", \"") + r.fileFormat;
     }
     throw ScenarioError(nameOrFile + ": format: expected " + formats + "\" or \"variplan-project\"" +

@@ -14,7 +14,8 @@ namespace variplan {
 
 struct RegisteredRobot {
     std::string kind;        ///< RobotCase::kind(): the document's robot_kind
-    std::string fileFormat;  ///< its single-robot file format ("variplan-scenario"), which opens as a project of it
+    std::string fileFormat;  ///< its single-robot file format ("variplan-" + kind), which opens as a project of it
+    std::string formerFileFormat;  ///< the format's name before it was the kind's ("variplan-scenario"), still read; "" if none
     std::function<std::unique_ptr<RobotCase>()> makeDefault;     ///< its default case (a built-in)
     std::function<std::vector<std::string>()> builtInNames;      ///< "arm-circle", ...
     /// (alias, name): the built-ins' former names ("seed000-circle" for "arm-circle"), still loaded.

@@ -33,7 +33,7 @@ struct PlanRun {
     PlannerKind solver = PlannerKind::AugmentedLagrangian;
     /// The time-energy problem in the robot's planning coordinates; null for the arm timed along its path.
     std::shared_ptr<const TimeEnergyProblem> problem;
-    /// The arm timed along its path (arm_planning.timing "path"): the grid, TOPP-RA's profile and
+    /// The arm timed along its path (serial-arm-planning.timing "path"): the grid, TOPP-RA's profile and
     /// the maximum velocity curve; result.z is then s-dot^2 at every path point. Null otherwise.
     std::shared_ptr<const PathTiming> pathTiming;
     bool alongPath() const { return pathTiming != nullptr; }

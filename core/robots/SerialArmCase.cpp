@@ -15,7 +15,7 @@ namespace variplan {
 SerialArmCase::SerialArmCase() : scenario(loadArmScenario("arm-circle")) {}
 
 // ---------------------------------------------------------------------------------------------
-// The document: "arm" is a variplan-scenario object, "arm_planning" the planning settings.
+// The document: "serial-arm" is a variplan-serial-arm object, "serial-arm-planning" the planning settings.
 
 namespace {
 ArmPlanningOptions readArmPlanning(const JsonReader& r)
@@ -75,17 +75,17 @@ QJsonObject armPlanningToJson(const ArmPlanningOptions& o)
 
 void SerialArmCase::readSections(const JsonReader& root, const QJsonObject& json)
 {
-    if (root.has("arm")) {
-        (void)root.object("arm");  // marks the key as read; the scenario reader checks its inside
-        scenario = readSection("arm", [&] { return armScenarioFromJson(json.value("arm").toObject(), false); });
+    if (root.has("serial-arm")) {
+        (void)root.object("serial-arm");  // marks the key as read; the scenario reader checks its inside
+        scenario = readSection("serial-arm", [&] { return armScenarioFromJson(json.value("serial-arm").toObject(), false); });
     }
-    planning = readArmPlanning(root.objectOrEmpty("arm_planning"));
+    planning = readArmPlanning(root.objectOrEmpty("serial-arm-planning"));
 }
 
 void SerialArmCase::writeSections(QJsonObject& root) const
 {
-    root["arm"] = armScenarioToJson(scenario);
-    root["arm_planning"] = armPlanningToJson(planning);
+    root["serial-arm"] = armScenarioToJson(scenario);
+    root["serial-arm-planning"] = armPlanningToJson(planning);
 }
 
 void SerialArmCase::validate(ValidationReport& r) const
@@ -93,23 +93,23 @@ void SerialArmCase::validate(ValidationReport& r) const
     const ArmScenario& s = scenario;
     ValidationReport arm;
     s.arm.collectIssues(arm);
-    r.merge(arm, "arm.robot.");
+    r.merge(arm, "serial-arm.robot.");
     const PathSpec& p = s.pathSpec;
     if (!(p.size > 0) && (p.type == "square" || p.type == "lozenge" || p.type == "circle"))
-        r.add("arm.path.size", "arm.path.size: must be > 0 m");
+        r.add("serial-arm.path.size", "serial-arm.path.size: must be > 0 m");
     if (p.type == "polyline" && p.vertices.size() < 2)
-        r.add("arm.path.vertices", "arm.path.vertices: a drawn path needs at least 2 waypoints");
-    if (p.type == "line" && (p.from - p.to).norm() == 0.0) r.add("arm.path.to", "arm.path.to: must differ from arm.path.from");
-    if (p.type != "csv" && p.type != "polyline" && p.count < 2) r.add("arm.path.points", "arm.path.points: must be >= 2");
+        r.add("serial-arm.path.vertices", "serial-arm.path.vertices: a drawn path needs at least 2 waypoints");
+    if (p.type == "line" && (p.from - p.to).norm() == 0.0) r.add("serial-arm.path.to", "serial-arm.path.to: must differ from serial-arm.path.from");
+    if (p.type != "csv" && p.type != "polyline" && p.count < 2) r.add("serial-arm.path.points", "serial-arm.path.points: must be >= 2");
     if (p.count > static_cast<std::size_t>(kMaxPathPoints))
-        r.add("arm.path.points", "arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
+        r.add("serial-arm.path.points", "serial-arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
     // These options name their field first in the message ("solver.adaptive_gain.decrement_factor must be > 1").
-    r.addThrown("arm.", [&] { s.adaptiveGain.validate(); });
-    r.addThrown("arm.", [&] { s.newton.validate(); });
-    r.addThrown("arm.", [&] { s.trajectory.validate(); });
+    r.addThrown("serial-arm.", [&] { s.adaptiveGain.validate(); });
+    r.addThrown("serial-arm.", [&] { s.newton.validate(); });
+    r.addThrown("serial-arm.", [&] { s.trajectory.validate(); });
     ValidationReport plan;
     planning.collectIssues(plan);
-    r.merge(plan, "arm_planning.");
+    r.merge(plan, "serial-arm-planning.");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -211,7 +211,7 @@ PlanRun SerialArmCase::plan(const PlanContext& context) const
 PlanRun SerialArmCase::initialSolution(const IkRun* given) const
 {
     if (planning.timing == ArmTiming::AlongPath)
-        throw std::invalid_argument("arm_planning.timing: along the path there is no kinematic initial solution to show "
+        throw std::invalid_argument("serial-arm-planning.timing: along the path there is no kinematic initial solution to show "
                                     "(the timing starts from a fraction of the time-optimal profile)");
     IkRun own;
     const IkRun& ik = ikPath(*this, given, own, nullptr);
@@ -273,35 +273,35 @@ std::string SerialArmCase::summaryForces(const PlanRun& run) const
 std::vector<ProjectOption> SerialArmCase::options() const
 {
     const std::vector<QJsonValue> criteria = optionNames({"none", "joint-centre", "manipulability", "potential-energy"});
-    const std::pair<std::string, QJsonValue> seed{"arm.solver.method", QJsonValue("adaptive-gain")};
-    const std::pair<std::string, QJsonValue> alongPath{"arm_planning.timing", QJsonValue("path")};
+    const std::pair<std::string, QJsonValue> seed{"serial-arm.solver.method", QJsonValue("adaptive-gain")};
+    const std::pair<std::string, QJsonValue> alongPath{"serial-arm-planning.timing", QJsonValue("path")};
     return {
-        {"arm.solver.method", optionNames({"adaptive-gain", "newton"})},
-        {"arm.solver.adaptive_gain.objective", optionNames({"distance", "squared-error"}), {seed}},
-        {"arm.solver.adaptive_gain.gain_policy", optionNames({"reset", "carry"}), {seed}},
-        {"arm.solver.adaptive_gain.overshoot", optionNames({"keep", "reject"}), {seed}},
-        {"arm.solver.adaptive_gain.criterion", criteria, {seed}},
-        {"arm.solver.newton.criterion", criteria, {{"arm.solver.method", QJsonValue("newton")}}},
-        {"arm.trajectory.scheme", optionNames({"chunked", "point-by-point"})},
-        {"arm.trajectory.warm_start", optionNames({"auto", "previous", "initial"})},
-        {"arm_planning.timing", optionNames({"passages", "path"})},
-        {"arm_planning.path_objective", optionNames({"time-energy", "time-optimal"}), {alongPath}},
-        {"arm_planning.reachability_only", booleanOption(),
-         {alongPath, {"arm_planning.path_objective", QJsonValue("time-optimal")}}},
+        {"serial-arm.solver.method", optionNames({"adaptive-gain", "newton"})},
+        {"serial-arm.solver.adaptive_gain.objective", optionNames({"distance", "squared-error"}), {seed}},
+        {"serial-arm.solver.adaptive_gain.gain_policy", optionNames({"reset", "carry"}), {seed}},
+        {"serial-arm.solver.adaptive_gain.overshoot", optionNames({"keep", "reject"}), {seed}},
+        {"serial-arm.solver.adaptive_gain.criterion", criteria, {seed}},
+        {"serial-arm.solver.newton.criterion", criteria, {{"serial-arm.solver.method", QJsonValue("newton")}}},
+        {"serial-arm.trajectory.scheme", optionNames({"chunked", "point-by-point"})},
+        {"serial-arm.trajectory.warm_start", optionNames({"auto", "previous", "initial"})},
+        {"serial-arm-planning.timing", optionNames({"passages", "path"})},
+        {"serial-arm-planning.path_objective", optionNames({"time-energy", "time-optimal"}), {alongPath}},
+        {"serial-arm-planning.reachability_only", booleanOption(),
+         {alongPath, {"serial-arm-planning.path_objective", QJsonValue("time-optimal")}}},
     };
 }
 
 std::vector<OptionExemption> SerialArmCase::optionExemptions() const
 {
     return {
-        {"arm.format", "the section's kind"},
-        {"arm.name", "free text"},
-        {"arm.description", "free text"},
-        {"arm.robot.type", "fixed per section"},
-        {"arm.robot.name", "free text"},
-        {"arm.path.type", "the path's shape, each with fields of its own (test_paths, test_io cover every shape)"},
-        {"arm.path.closed", "polyline and csv paths only; test_paths covers it"},
-        {"arm.path.file", "a file name"},
+        {"serial-arm.format", "the section's kind"},
+        {"serial-arm.name", "free text"},
+        {"serial-arm.description", "free text"},
+        {"serial-arm.robot.type", "fixed per section"},
+        {"serial-arm.robot.name", "free text"},
+        {"serial-arm.path.type", "the path's shape, each with fields of its own (test_paths, test_io cover every shape)"},
+        {"serial-arm.path.closed", "polyline and csv paths only; test_paths covers it"},
+        {"serial-arm.path.file", "a file name"},
     };
 }
 

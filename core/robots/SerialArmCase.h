@@ -1,7 +1,7 @@
 #pragma once
 // The redundant planar serial arm (the parallel variational-IK paper) as a robot of the project: its scenario (the arm, its
 // path, the IK solver and trajectory settings: io/ArmScenario.h) and its planning settings
-// (planning/ArmPlanningCase.h), in the document's "arm" and "arm_planning" sections. It is planned
+// (planning/ArmPlanningCase.h), in the document's "serial-arm" and "serial-arm-planning" sections. It is planned
 // along its IK path: in joint space through passage configurations (the time-energy problem of
 // Khoukhi et al. (2005) posed on the arm), or the path itself timed (planning/ArmPathTiming.h).
 
@@ -30,7 +30,8 @@ public:
     int intervals() const override { return planning.intervals; }
     void setIntervals(int n) override { planning.intervals = n; }
 
-    std::vector<std::string> sections() const override { return {"arm", "arm_planning"}; }
+    std::vector<std::string> sections() const override { return {"serial-arm", "serial-arm-planning"}; }
+    std::vector<std::string> formerSections() const override { return {"arm", "arm_planning"}; }
     void readSections(const JsonReader& root, const QJsonObject& json) override;
     void writeSections(QJsonObject& root) const override;
     void validate(ValidationReport& report) const override;

@@ -35,7 +35,7 @@ void summariseSamples(PlanRun& run);
 std::vector<FlagSpec> parallelMachineFlags();
 /// Applies the set ones to the weights (U and Q keep their size: times identity).
 void applyTimeEnergyWeightFlags(TimeEnergyWeights& weights, const FlagValues& set);
-/// The options under test of a parallel machine's section ("pkm", "hexapod"): its actuator and friction
+/// The options under test of a parallel machine's section ("planar-pkm", "gough-stewart"): its actuator and friction
 /// models (physical), and the weights' delta form (with delta > 0).
 std::vector<ProjectOption> parallelMachineOptions(const std::string& section);
 /// The fields of such a section that are not options, with the reason.

@@ -1,4 +1,4 @@
-// Fuzz target: a variplan-hexapod document (the Gough-Stewart platform, its poses and planning
+// Fuzz target: a variplan-gough-stewart document (the Gough-Stewart platform, its poses and planning
 // settings) as `plan` and `kinematics --scenario` read it. Accepted documents save and load again
 // unchanged; the home pose's kinematics and the initial solution evaluate.
 

@@ -85,14 +85,14 @@ bool fuzzLegalOptions(std::string_view input)
             for (const auto& [key, v] : o.alongside) doc = withField(doc, key, v);
         doc = withField(doc, o.key, o.values[in.pick(o.values.size())]);
     }
-    if (robot == PlanarPkmCase::kKind) doc = withMachineParameters(doc, "pkm", in);
-    if (robot == GoughStewartCase::kKind) doc = withMachineParameters(doc, "hexapod", in);
+    if (robot == PlanarPkmCase::kKind) doc = withMachineParameters(doc, "planar-pkm", in);
+    if (robot == GoughStewartCase::kKind) doc = withMachineParameters(doc, "gough-stewart", in);
     if (robot == SerialArmCase::kKind) {
         // A shorter path and a per-point budget: some legal IK settings take 20 s on 1000 points.
-        doc = withField(doc, "arm.path.points", 100);
-        doc = withField(doc, "arm.trajectory.iteration_budget_per_point", 5000);
-        doc = withField(doc, "arm_planning.torque_limit", in.logUniform(20.0, 500.0));
-        doc = withField(doc, "arm_planning.iota", in.logUniform(1e-2, 10.0));
+        doc = withField(doc, "serial-arm.path.points", 100);
+        doc = withField(doc, "serial-arm.trajectory.iteration_budget_per_point", 5000);
+        doc = withField(doc, "serial-arm-planning.torque_limit", in.logUniform(20.0, 500.0));
+        doc = withField(doc, "serial-arm-planning.iota", in.logUniform(1e-2, 10.0));
     }
     // A legal document: a rejection or an exception anywhere below is a finding, not a bad input.
     Project project;

@@ -1,4 +1,4 @@
-// Fuzz target: a variplan-planning document (the planar PKM, its planning settings and weights)
+// Fuzz target: a variplan-planar-pkm document (the planar PKM, its planning settings and weights)
 // as `plan` and the window read it. Accepted documents save and load again unchanged, and the
 // planner's kinematic initial solution (seed 001 Fig. 7) evaluates and writes its plan CSV (up to
 // 1000 intervals: the work every plan starts with).

@@ -1,4 +1,4 @@
-// Fuzz target: a variplan-scenario document (serial arm, path, IK settings) as `solve` and the
+// Fuzz target: a variplan-serial-arm document (serial arm, path, IK settings) as `solve` and the
 // window read it. Accepted documents save and load again unchanged; their path builds (shapes and
 // polylines up to 20000 points; CSV paths name a file and are left to the path CSV target).
 

@@ -128,7 +128,7 @@ def test_a_warm_start_from_a_neighbouring_plan():
     p = variplan.load("pkm-line")
     p.intervals = 10
     first = p.plan(solver="al")
-    p["pkm.planning.weights.iota"] = 1.5
+    p["planar-pkm.planning.weights.iota"] = 1.5
     warm = p.plan(solver="al", warm_start=first.z)
     assert warm.succeeded and warm.summary["warm_started"]
     assert warm.travel_time < first.travel_time  # time weighs more
@@ -140,7 +140,7 @@ def test_the_arm_plans_along_the_ik_it_was_given():
     ik = p.solve_ik()
     plan = p.plan(solver="ipopt", ik=ik)
     assert plan.succeeded and plan.ik is ik
-    p["arm.robot.links[0].length"] = p["arm.robot.links[0].length"] * 1.1
+    p["serial-arm.robot.links[0].length"] = p["serial-arm.robot.links[0].length"] * 1.1
     with pytest.raises(variplan.Error, match="does not solve the project's path"):
         p.plan(solver="ipopt", ik=ik)
 
@@ -176,13 +176,13 @@ def test_a_bad_field_raises_with_its_key():
     p = variplan.load("pkm-line")
     before = p.to_json()
     with pytest.raises(variplan.Error, match=r"pkm\.robot\.L"):
-        p["pkm.robot.L"] = -1.0
+        p["planar-pkm.robot.L"] = -1.0
     with pytest.raises(variplan.Error, match=r"pkm\.planning\.intervals"):
-        p["pkm.planning.intervals"] = "thirty"
+        p["planar-pkm.planning.intervals"] = "thirty"
     with pytest.raises(variplan.Error, match=r"pkm\.robot\.no_such_field"):
-        p["pkm.robot.no_such_field"] = 1
+        p["planar-pkm.robot.no_such_field"] = 1
     with pytest.raises(variplan.Error, match="no such field"):
-        p.get("pkm.nothing.here")
+        p.get("planar-pkm.nothing.here")
     assert p.to_json() == before  # a refused edit leaves the project as it was
     with pytest.raises(ValueError):  # variplan.Error is a ValueError
         variplan.load("no-such-scenario")
@@ -195,7 +195,7 @@ def test_a_bad_field_raises_with_its_key():
 def test_a_field_of_another_robot_is_checked_when_set():
     p = variplan.load("pkm-line")  # the arm is not active
     with pytest.raises(variplan.Error, match=r"arm\.robot\.links\[1\]\.length"):
-        p["arm.robot.links[1].length"] = -0.5
+        p["serial-arm.robot.links[1].length"] = -0.5
     assert p.validate() == []
 
 
@@ -219,7 +219,7 @@ def test_the_same_message_as_the_cli(tmp_path):
     p = variplan.load("pkm-line")
     p.save(str(tmp_path / "p.json"))
     document = p.to_dict()
-    document["pkm"]["robot"]["L"] = -1.0
+    document["planar-pkm"]["robot"]["L"] = -1.0
     (tmp_path / "bad.json").write_text(variplan.Project().to_json())  # a valid file first
     with pytest.raises(variplan.Error) as raised:
         variplan.Project.from_dict(document)
@@ -228,6 +228,16 @@ def test_the_same_message_as_the_cli(tmp_path):
     done = subprocess.run([CLI, "plan", str(bad)], cwd=tmp_path, capture_output=True, text=True)
     assert done.returncode == 2
     assert str(raised.value) in done.stderr
+
+
+def test_keys_of_version_1_sections_still_work():
+    # Version 2 named each robot's section for its kind ("pkm" became "planar-pkm"): scripts
+    # written against the old keys keep working, on the same field.
+    p = variplan.load("pkm-line")
+    p["pkm.robot.L"] = 1.95
+    assert p["planar-pkm.robot.L"] == 1.95 and p.get("pkm.robot.L") == 1.95
+    with pytest.raises(variplan.Error, match="planar-pkm.robot.L"):
+        p["pkm.robot.L"] = -1.0
 
 
 def test_a_document_round_trips_and_switches_robots(tmp_path):
@@ -240,12 +250,12 @@ def test_a_document_round_trips_and_switches_robots(tmp_path):
     assert q.to_json() == p.to_json()
     p.robot = "gough-stewart"
     assert p.title and not p.has_ik_path and p.force_unit == "N"
-    p.save(str(tmp_path / "hexapod.json"))
-    assert variplan.load(str(tmp_path / "hexapod.json")).robot == "gough-stewart"
+    p.save(str(tmp_path / "gough-stewart.json"))
+    assert variplan.load(str(tmp_path / "gough-stewart.json")).robot == "gough-stewart"
     assert p.validate() == []
-    p.set("pkm.planning.h_min", 2.0)  # not the active robot's: reported once it is
+    p.set("planar-pkm.planning.h_min", 2.0)  # not the active robot's: reported once it is
     p.robot = "planar-pkm"
-    assert any(key.startswith("pkm.planning.h_") for key, _ in p.validate())
+    assert any(key.startswith("planar-pkm.planning.h_") for key, _ in p.validate())
     with pytest.raises(variplan.Error, match="h_m"):
         p.plan()
 

@@ -84,7 +84,7 @@ void FiveBarWorkbench::show(const Project& p)
 void FiveBarWorkbench::showIssues(const ValidationReport& r)
 {
     kit_.showIssues(r);
-    passages_->showIssues(issuesUnder(r, "five_bar.planning."));
+    passages_->showIssues(issuesUnder(r, "five-bar.planning."));
 }
 
 void FiveBarWorkbench::drawPlan(const PlanRun* run, const Project&)

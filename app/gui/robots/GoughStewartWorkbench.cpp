@@ -151,7 +151,7 @@ void GoughStewartWorkbench::show(const Project& p)
 void GoughStewartWorkbench::showIssues(const ValidationReport& r)
 {
     kit_.showIssues(r);
-    poseModel_->setIssues(issuesUnder(r, "hexapod.planning."));
+    poseModel_->setIssues(issuesUnder(r, "gough-stewart.planning."));
 }
 
 void GoughStewartWorkbench::drawPlan(const PlanRun* run, const Project&)

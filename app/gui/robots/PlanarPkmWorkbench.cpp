@@ -87,7 +87,7 @@ void PlanarPkmWorkbench::show(const Project& p)
 void PlanarPkmWorkbench::showIssues(const ValidationReport& r)
 {
     kit_.showIssues(r);
-    passages_->showIssues(issuesUnder(r, "pkm.planning."));
+    passages_->showIssues(issuesUnder(r, "planar-pkm.planning."));
 }
 
 void PlanarPkmWorkbench::drawPlan(const PlanRun* run, const Project&)

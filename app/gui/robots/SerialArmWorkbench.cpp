@@ -278,15 +278,15 @@ void SerialArmWorkbench::show(const Project& p)
     const QString type = QString::fromStdString(arm.scenario.pathSpec.type);
     pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
     // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
-    kit_.form("ik")->setScale("arm.solver.adaptive_gain.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.adaptiveGain.objective));
+    kit_.form("ik")->setScale("serial-arm.solver.adaptive_gain.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.adaptiveGain.objective));
     kit_.show(p);
     // The path timing's choices mean something only along the path (the fast mode: time-optimal only).
     const bool alongPath = arm.planning.timing == ArmTiming::AlongPath;
     enableControl(pathObjectiveCombo_, alongPath);
     // ... and the joint-space plan's settings nothing along it (the path points are its grid).
-    for (const char* key : {"arm_planning.intervals", "arm_planning.h_min", "arm_planning.h_max", "arm_planning.max_time",
-                            "arm_planning.passages", "arm_planning.passage_tolerance", "arm_planning.q",
-                            "arm_planning.initial_speed", "arm_planning.initial_acceleration"})
+    for (const char* key : {"serial-arm-planning.intervals", "serial-arm-planning.h_min", "serial-arm-planning.h_max", "serial-arm-planning.max_time",
+                            "serial-arm-planning.passages", "serial-arm-planning.passage_tolerance", "serial-arm-planning.q",
+                            "serial-arm-planning.initial_speed", "serial-arm-planning.initial_acceleration"})
         enableControl(kit_.form("armPlanning")->editor(key), !alongPath);
     enableControl(reachabilityBox_, alongPath && arm.planning.pathObjective == PathObjective::TimeOptimal);
     linkModel_->setArm(arm.scenario.arm);
@@ -310,7 +310,7 @@ void SerialArmWorkbench::show(const Project& p)
 void SerialArmWorkbench::showIssues(const ValidationReport& r)
 {
     kit_.showIssues(r);
-    linkModel_->setIssues(issuesUnder(r, "arm.robot."));  // its cells are keyed relative to the robot ("links[1].length")
+    linkModel_->setIssues(issuesUnder(r, "serial-arm.robot."));  // its cells are keyed relative to the robot ("links[1].length")
 }
 
 void SerialArmWorkbench::drawPlan(const PlanRun* run, const Project& p)
