@@ -64,6 +64,7 @@ add_library(variplan_gui STATIC
   gui/MainWindow.h gui/MainWindow.cpp
   gui/MotionPlayer.h gui/MotionPlayer.cpp
   gui/AnimationExport.h gui/AnimationExport.cpp gui/AnimationDialog.h gui/AnimationDialog.cpp
+  gui/PlanResults.h gui/PlanResults.cpp
   gui/StudyDialog.h gui/StudyDialog.cpp gui/StudyResults.h gui/StudyResults.cpp gui/StudyController.h
   gui/StudyController.cpp
   gui/UserGuide.h gui/UserGuide.cpp

@@ -66,7 +66,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(studies_, &StudyController::status, this, [this](const QString& m) { summary_->setText(m); });
     // A saved project keeps the plans and studies on screen, with the inputs they were computed from.
     files_->setResultsWriter([this](Project& p) {
-        storePlans(p, plansToSave());
+        storePlans(p, plans_.toSave());
         studies_->store(p);
     });
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
@@ -502,10 +502,7 @@ void MainWindow::refreshFromDocument()
     // A result is stale while the inputs differ from those it was computed from (an undo back to
     // them makes it current again); one of another robot is never shown (shownRun, the studies').
     const std::string fingerprint = inputsFingerprint(p);
-    if (!plans_.empty()) {
-        const bool stale = fingerprint != planFingerprint_;
-        if (stale != planStale_) setPlanStale(stale);
-    }
+    if (!plans_.empty() && plans_.staleAgainst(fingerprint) != planStale_) setPlanStale(plans_.staleAgainst(fingerprint));
     studies_->show(fingerprint);
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
 }
@@ -642,7 +639,7 @@ void MainWindow::plan(PlannerKind solver)
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
-    pendingPlanInputs_ = std::make_shared<const Project>(p);
+    plans_.begin(p);
     std::shared_ptr<const Eigen::VectorXd> warm;
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian);
     if (solver == PlannerKind::AugmentedLagrangian && actions_["warmStartReplans"]->isChecked() && al && al->robot == p.activeKind() &&
@@ -657,22 +654,13 @@ void MainWindow::compare()
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
-    pendingPlanInputs_ = std::make_shared<const Project>(p);
+    plans_.begin(p);
     runs_.startCompare(p, hasIkPath(p) ? ik_ : nullptr);
 }
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
-    plans_[run->solver] = run;
-    latestPlan_ = run;
-    planInputs_ = pendingPlanInputs_;
-    planFingerprint_ = inputsFingerprint(*planInputs_);
-    // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
-    // export), Ipopt's dashed over its plots as the reference, the three in the table.
-    const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint);
-    compared_ = runs_.kind() == RunController::Kind::Compare && run->solver == PlannerKind::Ipopt && al && ipm &&
-                al->robot == run->robot && ipm->robot == run->robot;
-    if (compared_) latestPlan_ = al;
+    plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare);
     showPlans();
 }
 
@@ -680,15 +668,16 @@ void MainWindow::showPlans()
 {
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint),
                ipopt = lastPlan(PlannerKind::Ipopt);
-    const bool compared = compared_ && al && ipm && ipopt;
-    plots_.showPlan(*latestPlan_, doc_.project(), activeRobot());
+    const bool compared = plans_.compared();
+    const std::shared_ptr<const PlanRun> latest = plans_.latest();
+    plots_.showPlan(*latest, doc_.project(), activeRobot());
     if (compared) plots_.overlayPlan(*ipopt, activeRobot());
     showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
-    player_->setCount(static_cast<int>(latestPlan_->samples.size()));
+    player_->setCount(static_cast<int>(latest->samples.size()));
     player_->setPosition(0);
-    QString text = QString::fromStdString(planStatusLine(*latestPlan_));
+    QString text = QString::fromStdString(planStatusLine(*latest));
     if (compared) {
         const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective); };
         text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
@@ -697,20 +686,7 @@ void MainWindow::showPlans()
     }
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
-    setPlanStale(inputsFingerprint(doc_.project()) != planFingerprint_);  // an edit made while it ran: stale at once
-}
-
-SavedPlans MainWindow::plansToSave() const
-{
-    SavedPlans saved;
-    if (plans_.empty() || !planInputs_) return saved;
-    saved.inputs = *planInputs_;
-    saved.compared = compared_;
-    for (const auto& [solver, run] : plans_) {
-        if (run == latestPlan_) saved.shown = static_cast<int>(saved.runs.size());
-        saved.runs.push_back({run->robot, solver, run->result});
-    }
-    return saved;
+    setPlanStale(plans_.staleAgainst(inputsFingerprint(doc_.project())));  // an edit made while it ran: stale at once
 }
 
 void MainWindow::restoreSavedPlans()
@@ -723,43 +699,22 @@ void MainWindow::restoreSavedPlans()
         return;
     }
     if (saved.empty()) return;
-    // Rebuilt from the inputs they were planned from (a path file relative to the project's folder found there).
-    Project inputs = saved.inputs;
-    if (!doc_.fileName().isEmpty())
-        for (auto& c : inputs.cases()) c->setBaseDirectory(QFileInfo(doc_.fileName()).absolutePath().toStdString());
     QStringList failed;
-    std::vector<std::shared_ptr<const PlanRun>> restored;
-    for (const SavedPlan& s : saved.runs) {
-        try {
-            Project of = inputs;
-            of.activate(s.robot);
-            restored.push_back(std::make_shared<const PlanRun>(restorePlan(of, s.solver, s.result)));
-            plans_[s.solver] = restored.back();
-        } catch (const std::exception& e) {
-            failed << tr("%1 plan: %2").arg(QString::fromStdString(toString(s.solver)), QString::fromUtf8(e.what()));
-            restored.push_back(nullptr);
-        }
-    }
-    if (saved.shown >= 0 && restored[static_cast<std::size_t>(saved.shown)]) latestPlan_ = restored[static_cast<std::size_t>(saved.shown)];
-    for (auto it = restored.rbegin(); !latestPlan_ && it != restored.rend(); ++it) latestPlan_ = *it;
-    if (!latestPlan_) {
-        plans_.clear();
+    const int restored = plans_.restore(saved, doc_.fileName().isEmpty() ? std::string() : QFileInfo(doc_.fileName()).absolutePath().toStdString(), failed);
+    if (restored == 0) {
         summary_->setText(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; ")));
         return;
     }
-    planInputs_ = std::make_shared<const Project>(inputs);
-    planFingerprint_ = inputsFingerprint(inputs);
-    compared_ = saved.compared;
-    if (latestPlan_->robot == doc_.project().activeKind()) {
+    if (plans_.latest()->robot == doc_.project().activeKind()) {
         showPlans();
     } else {
-        setPlanStale(inputsFingerprint(doc_.project()) != planFingerprint_);
+        setPlanStale(plans_.staleAgainst(inputsFingerprint(doc_.project())));
     }
     restoredNote_ = tr("%1 plan(s) restored from the project without solving%2%3: %4")
-                          .arg(restored.size() - static_cast<std::size_t>(failed.size()))
+                          .arg(restored)
                           .arg(planStale_ ? tr(" (stale: the inputs changed after they were planned)") : QString())
                           .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
-                          .arg(QString::fromStdString(planStatusLine(*latestPlan_)));
+                          .arg(QString::fromStdString(planStatusLine(*plans_.latest())));
     summary_->setText(restoredNote_);
     if (!hasIkPath(doc_.project())) restoredNote_.clear();
 }
@@ -767,12 +722,7 @@ void MainWindow::restoreSavedPlans()
 std::shared_ptr<const PlanRun> MainWindow::shownRun() const
 {
     // A plan of another robot (the project switched robots since) is never drawn on this one.
-    const std::string robot = doc_.project().activeKind();
-    // The plan computed last, else the last of another solver for this robot.
-    if (latestPlan_ && latestPlan_->robot == robot) return latestPlan_;
-    for (const auto& [solver, run] : plans_)
-        if (run->robot == robot) return run;
-    return nullptr;
+    return plans_.shownFor(doc_.project().activeKind());
 }
 
 void MainWindow::showAt(int index) { player_->showAt(index); }
@@ -786,11 +736,7 @@ void MainWindow::onProjectOpened()
     // Results of the previous project are gone with it; an arm path is solved at once.
     ik_.reset();
     plans_.clear();
-    latestPlan_.reset();
     planStale_ = false;
-    planInputs_.reset();
-    planFingerprint_.clear();
-    compared_ = false;
     for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
     speedUpInputs_.clear();
     plots_.beginSpeedUp(QString());

@@ -9,6 +9,7 @@
 #include "Autosave.h"
 #include "Dialogs.h"
 #include "MotionPlayer.h"
+#include "PlanResults.h"
 #include "PlotBoard.h"
 #include "ProjectDocument.h"
 #include "ProjectEditors.h"
@@ -62,11 +63,7 @@ public:
     QAction* action(const QString& name) const;
     QString statusSummary() const;
     std::shared_ptr<const IkRun> lastIk() const { return ik_; }
-    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const
-    {
-        const auto it = plans_.find(solver);
-        return it == plans_.end() ? nullptr : it->second;
-    }
+    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return plans_.last(solver); }
     /// The plan the canvas and the player show: the AL's, else Ipopt's, of the project's current robot.
     std::shared_ptr<const PlanRun> shownRun() const;
     bool planIsStale() const { return planStale_; }
@@ -103,8 +100,6 @@ private:
     QString shownIssue(const FieldIssue& issue) const;
     /// The Comparison table: the AL's and Ipopt's plans side by side after a Compare, empty otherwise.
     void showComparison(bool compared);
-    /// The plans on screen as the project file keeps them (project/SavedPlans.h).
-    SavedPlans plansToSave() const;
     /// After an open: the plans the file kept, rebuilt without solving and shown (stale when the
     /// inputs changed after they were planned), or why they could not be.
     void restoreSavedPlans();
@@ -165,14 +160,8 @@ private:
 
     std::shared_ptr<const IkRun> ik_;
     AnimationSettings animationDefaults_;  ///< the last export's settings, offered again
-    /// The last plan of each solver, and the one computed last (what the canvas shows).
-    std::map<PlannerKind, std::shared_ptr<const PlanRun>> plans_;
-    std::shared_ptr<const PlanRun> latestPlan_;
+    PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
-    /// The inputs of the plans shown (and their fingerprint), of the plan running.
-    std::shared_ptr<const Project> planInputs_, pendingPlanInputs_;
-    std::string planFingerprint_;
-    bool compared_ = false;  ///< the plans shown are one Compare
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     StudyController* studies_ = nullptr;     ///< a child of the window
