@@ -44,11 +44,14 @@ struct ScriptedDialogs : variplan::gui::Dialogs {
     std::optional<variplan::StudySettings> studyAnswer;
     std::vector<variplan::StudyParameterSpec> offeredParameters;
     variplan::StudySettings offeredStudy;
+    QString studyCheck;  ///< what the dialog's check said of the answer
     std::optional<variplan::StudySettings> studySettings(QWidget*, const std::vector<variplan::StudyParameterSpec>& parameters,
-                                                         const variplan::StudySettings& defaults) override
+                                                         const variplan::StudySettings& defaults,
+                                                         const std::function<QString(const variplan::StudySettings&)>& check) override
     {
         offeredParameters = parameters;
         offeredStudy = defaults;
+        studyCheck = studyAnswer && check ? check(*studyAnswer) : QString();
         return studyAnswer;
     }
 };

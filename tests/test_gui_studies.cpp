@@ -137,6 +137,18 @@ private slots:
         QVERIFY(w.runStudy(iota) && waitForRuns(w));
         QCOMPARE(pareto(w)->pointCount(0), 3);
         QCOMPARE(plot->pointCount(0), 3);
+        // The read-out under the cursor names the front's point there (sorted by T, the front's
+        // key, though the study ran in the order of its weights).
+        QCustomPlot* front = pareto(w)->plot();
+        front->replot();
+        for (int k = 0; k < 3; ++k) {
+            const double t = pareto(w)->key(0, k), work = pareto(w)->value(0, k);
+            const QString text = pareto(w)->crossHairAt(QPointF(front->xAxis->coordToPixel(t), front->yAxis->coordToPixel(work)));
+            // "time weight ι swept (Ipopt): 207.76 at 1.1037": the point's work, to the axis' resolution.
+            const QString series = text.section('\n', 1);
+            const double read = series.section(": ", 1).section(' ', 0, 0).toDouble();
+            QVERIFY2(std::abs(read - work) <= 1e-3 * std::abs(work), qPrintable(series + " / " + QString::number(work)));
+        }
         QVERIFY(pareto(w)->plot()->graph(0)->name().contains("Ipopt"));
     }
 
@@ -162,6 +174,21 @@ private slots:
         QVERIFY2(sensitivity(w)->note().contains("stale"), qPrintable(sensitivity(w)->note()));
         w.action("undo")->trigger();
         QVERIFY(sensitivity(w)->note().isEmpty());
+        // A value the robot refuses: the dialog's check says which before Run, and the study
+        // does not start (none of its valid values is half-run either).
+        StudySettings negative = legMassStudy();
+        negative.values = {-1.0, 3.0};
+        d.studyAnswer = negative;
+        w.action("study")->trigger();
+        QVERIFY2(d.studyCheck.contains("value -1 of leg-mass") && d.studyCheck.contains("leg_mass"), qPrintable(d.studyCheck));
+        QVERIFY(!w.runs().isRunning());
+        QVERIFY2(w.statusSummary().contains("Study not run: value -1 of leg-mass"), qPrintable(w.statusSummary()));
+        {
+            StudyDialog dialog(w.document().project().active().studyParameters(), negative, nullptr,
+                               [&](const StudySettings& s) { return QString::fromStdString(studyValueIssue(w.document().project(), s)); });
+            QVERIFY2(dialog.note().contains("value -1 of leg-mass"), qPrintable(dialog.note()));
+            QVERIFY(!dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->isEnabled());
+        }
         // A parameter the robot does not have is refused and said.
         StudySettings torque;
         torque.parameter = "torque-limit";

@@ -8,11 +8,17 @@
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
+#include "ArmCanvas.h"
+#include "ComparisonTable.h"
+#include "FiveBarCanvas.h"
+#include "GoughStewartCanvas.h"
 #include "PlanarPkmCanvas.h"
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "io/FileIo.h"
 #include "robots/PlanarPkmCase.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/FiveBarCase.h"
 #include "robots/SerialArmCase.h"
 #include "run/ProjectRuns.h"
 
@@ -355,6 +361,125 @@ private slots:
         QVERIFY(QFile::exists(dir.filePath("p1-joints.csv")));
     }
 
+    void anotherRobotsResultsNeverStayOnScreen()
+    {
+        // A user's session (issue 22 item 1): Compare on the PKM, switch to the five-bar and the
+        // hexapod, plan the five-bar, switch back: no plot, table, canvas or status line ever shows
+        // another robot's result, and the PKM's plans come back as they were, current.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));  // the arm's IK on screen first
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        auto* table = w.findChild<ComparisonTable*>("comparisonTable");
+        QVERIFY(table && table->item(0, 0));
+        const double pkmObjective = w.shownRun()->result.objective;
+        QVERIFY(w.plots().panel("Convergence")->pointCount(0) > 0);
+        auto nothingShown = [&](const char* robot) {
+            for (const char* name : {"Torques", "Power and energy", "Timing", "Convergence", "Manipulability", "Joint angles", "Leg lengths"})
+                QVERIFY2(w.plots().panel(name)->plot()->graphCount() == 0, qPrintable(QString("%1 on the %2").arg(name, robot)));
+            QVERIFY2(w.plots().panel("Torques")->hint().contains("Plan (F6)"), qPrintable(w.plots().panel("Torques")->hint()));
+            QVERIFY(!table->item(0, 0));
+            QVERIFY(!w.shownRun());
+            QVERIFY2(w.statusSummary().contains("not planned yet"), qPrintable(w.statusSummary()));
+        };
+        w.document().edit("five-bar", [](Project& p) {
+            p.activate(FiveBarCase::kKind);
+            p.active().setIntervals(10);
+        });
+        nothingShown("five-bar");
+        QVERIFY(!w.findChild<widgets::FiveBarCanvas*>()->isStale());
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        nothingShown("hexapod");
+        QVERIFY(!w.findChild<widgets::GoughStewartCanvas*>()->isStale());
+        w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
+        QVERIFY(runAndWait(w, "planInteriorPoint"));
+        QCOMPARE(w.shownRun()->robot, std::string(FiveBarCase::kKind));
+        // Back to the PKM: its Compare, current (nothing of it changed), its convergence drawn again.
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        QVERIFY(w.shownRun() && w.shownRun()->robot == PlanarPkmCase::kKind);
+        QCOMPARE(w.shownRun()->result.objective, pkmObjective);
+        QVERIFY(!w.planIsStale());
+        QVERIFY(!w.findChild<widgets::PlanarPkmCanvas*>()->isStale());
+        QVERIFY(noteOf(w, "Torques").isEmpty());
+        QVERIFY(table->item(0, 0) && !table->isStale());
+        QVERIFY(w.plots().panel("Convergence")->pointCount(0) > 0);
+        QVERIFY2(w.statusSummary().contains("optimal"), qPrintable(w.statusSummary()));
+        // The arm: its IK again, no plan of a PKM on its plots or canvas.
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QCOMPARE(w.plots().panel("Torques")->plot()->graphCount(), 0);
+        QVERIFY(w.plots().panel("Joint angles")->pointCount(0) > 0);
+        QVERIFY(!w.findChild<widgets::ArmCanvas*>()->isStale());
+        // Saved and reopened: both robots' plans come back.
+        QTemporaryDir dir;
+        QVERIFY(w.saveProjectAs(dir.filePath("two.json")));
+        MainWindow again(&d);
+        again.show();
+        QVERIFY(again.openProject(dir.filePath("two.json")));
+        QVERIFY(waitForRuns(again));
+        again.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        QVERIFY(again.shownRun() && again.shownRun()->robot == PlanarPkmCase::kKind && !again.planIsStale());
+        QVERIFY(again.plots().panel("Convergence")->pointCount(0) > 0);  // kept with the plan
+        again.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
+        QVERIFY(again.shownRun() && again.shownRun()->robot == FiveBarCase::kKind && !again.planIsStale());
+    }
+
+    void aStalePlanIsMarkedOnEveryPlotItDrewAndInTheTable()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        w.document().edit("mass", [](Project& p) { p.robotCase<PlanarPkmCase>().pkm.endEffectorMass = 25.0; });
+        for (const char* name : {"Torques", "Power and energy", "Timing", "Convergence", "Manipulability"})
+            QVERIFY2(noteOf(w, name).contains("stale"), name);
+        auto* table = w.findChild<ComparisonTable*>("comparisonTable");
+        QVERIFY(table->isStale() && table->horizontalHeaderItem(0)->text().contains("stale"));
+        w.action("undo")->trigger();
+        QVERIFY(noteOf(w, "Convergence").isEmpty() && !table->isStale());
+    }
+
+    void ctrlZRightAfterAFieldsReturnUndoesTheDocument()
+    {
+        // Typed, Return, Ctrl+Z with the cursor still in the field: the document undoes (the plan
+        // current again) and the field shows the value undone to; leaving the field edits nothing.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QApplication::setActiveWindow(&w);
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "planIpopt"));
+        auto* mass = w.findChild<QLineEdit*>("planar-pkm.robot.end_effector_mass");
+        QVERIFY(mass);
+        const QString before = mass->text();
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "25");
+        QTest::keyClick(mass, Qt::Key_Return);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, 25.0);
+        QVERIFY(w.planIsStale());
+        const int steps = w.document().undoStack()->index();
+        QTest::keyClick(mass, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, 20.0);
+        QCOMPARE(mass->text(), before);
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(w.document().undoStack()->index(), steps - 1);
+        mass->clearFocus();  // leaving the field: no edit of the value it shows
+        QCOMPARE(w.document().undoStack()->index(), steps - 1);
+        // Redo from the field too; while typing, Ctrl+Z is the field's own.
+        mass->setFocus();
+        QTest::keyClick(mass, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, 25.0);
+        QCOMPARE(mass->text(), QString("25"));
+        QTest::keyClicks(mass, "0");
+        QTest::keyClick(mass, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(mass->text(), QString("25"));
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, 25.0);
+    }
+
     void aPassageLabelIsNeverHiddenUnderAnotherMarker()
     {
         // P3 right where P2's label usually goes: the label moves to a free side.
@@ -460,7 +585,7 @@ private slots:
         panel.refresh();
         QVERIFY(panel.plot()->axisRect()->insetLayout()->insetAlignment(0) & Qt::AlignBottom);
         // Limits along the top and the bottom (as the torque plots have): no corner is free, the
-        // legend goes above the axes; back to the diagonal alone, into its corner again.
+        // legend goes beside the axes; back to the diagonal alone, into its corner again.
         QVector<double> floor(x.size(), 0.0);
         panel.graph(1, "limit", Qt::red);
         panel.setData(0, x, QVector<double>(x.size(), 100.0));
@@ -469,7 +594,7 @@ private slots:
         QVERIFY(panel.legendOutside());
         panel.plot()->replot();
         const QRect legend = panel.plot()->legend->outerRect(), axes = panel.plot()->axisRect()->rect();
-        QVERIFY2(legend.bottom() <= axes.top(), "the legend's row is above the axes");
+        QVERIFY2(legend.left() >= axes.right(), "the legend's column is beside the axes");
         panel.plot()->removeGraph(1);
         panel.setData(0, x, up);
         panel.refresh();

@@ -67,8 +67,10 @@ private slots:
         SavedPlans plans;
         plans.inputs = p;
         plans.runs.push_back({solved.robot, solved.solver, solved.result});
-        storePlans(file, plans);
-        const SavedPlans back = savedPlans(reopened(file));
+        storePlans(file, {plans});
+        const std::vector<SavedPlans> groups = savedPlans(reopened(file));
+        QCOMPARE(groups.size(), std::size_t(1));
+        const SavedPlans& back = groups.front();
         QCOMPARE(back.runs.size(), std::size_t(1));
         const SavedPlan& s = back.runs.front();
         QCOMPARE(s.robot, solved.robot);
@@ -77,6 +79,14 @@ private slots:
         QVERIFY(s.result.z == solved.result.z);
         QVERIFY(s.result.constraintMultipliers.size() == solved.result.constraintMultipliers.size());
         QCOMPARE(s.result.history.size(), solved.result.history.size());
+        // Its convergence, report by report, as the solve gave it (drawn again on a reopen).
+        QVERIFY(!solved.result.convergence.empty());
+        QCOMPARE(s.result.convergence.size(), solved.result.convergence.size());
+        for (std::size_t i = 0; i < s.result.convergence.size(); ++i) {
+            const ConvergenceRecord &a = s.result.convergence[i], &b = solved.result.convergence[i];
+            QVERIFY(a.solver == b.solver && a.inner == b.inner && a.objective == b.objective && a.equalityViolation == b.equalityViolation &&
+                    a.inequalityViolation == b.inequalityViolation && a.coarseIntervals == b.coarseIntervals);
+        }
         QCOMPARE(inputsFingerprint(back.inputs), inputsFingerprint(p));
 
         const PlanRun restored = restorePlan(back.inputs, s.solver, s.result);
@@ -114,14 +124,14 @@ private slots:
         SavedPlans plans;
         plans.inputs = p;
         plans.runs.push_back({solved.robot, solved.solver, solved.result});
-        storePlans(file, plans);
+        storePlans(file, {plans});
         auto broken = [&](const std::function<void(QJsonObject&)>& edit) {
             Project q = file;
-            QJsonObject run = q.results["plans"].toObject()["runs"].toArray()[0].toObject();
+            QJsonObject group = q.results["plans"].toArray()[0].toObject();
+            QJsonObject run = group["runs"].toArray()[0].toObject();
             edit(run);
-            QJsonObject plansJson = q.results["plans"].toObject();
-            plansJson["runs"] = QJsonArray{run};
-            q.results["plans"] = plansJson;
+            group["runs"] = QJsonArray{run};
+            q.results["plans"] = QJsonArray{group};
             return errorOf([&] { (void)savedPlans(q); });
         };
         QString e = broken([](QJsonObject& run) {
@@ -131,21 +141,30 @@ private slots:
             r["z"] = z;
             run["result"] = r;
         });
-        QVERIFY2(e.contains("results.plans.runs[0].result.z[3]: expected a number"), qPrintable(e));
+        QVERIFY2(e.contains("results.plans[0].runs[0].result.z[3]: expected a number"), qPrintable(e));
         e = broken([](QJsonObject& run) { run["solver"] = "simplex"; });
-        QVERIFY2(e.contains("results.plans.runs[0].solver"), qPrintable(e));
+        QVERIFY2(e.contains("results.plans[0].runs[0].solver"), qPrintable(e));
         e = broken([](QJsonObject& run) { run["robot"] = "delta"; });
-        QVERIFY2(e.contains("results.plans.runs[0].robot: unknown robot kind 'delta'"), qPrintable(e));
+        QVERIFY2(e.contains("results.plans[0].runs[0].robot: unknown robot kind 'delta'"), qPrintable(e));
         e = broken([](QJsonObject& run) {
             QJsonObject r = run["result"].toObject();
             r["status"] = "splendid";
             run["result"] = r;
         });
-        QVERIFY2(e.contains("results.plans.runs[0].result.status"), qPrintable(e));
+        QVERIFY2(e.contains("results.plans[0].runs[0].result.status"), qPrintable(e));
         // None saved: none read.
         QVERIFY(savedPlans(p).empty());
-        storePlans(file, SavedPlans{});
+        storePlans(file, {});
         QVERIFY(!file.results.contains("plans"));
+        // A single group object (as the first window that kept plans wrote it) is read too.
+        Project single = p;
+        storePlans(single, {plans});
+        single.results["plans"] = single.results["plans"].toArray()[0];
+        QCOMPARE(savedPlans(single).size(), std::size_t(1));
+        QJsonObject r = single.results["plans"].toObject();
+        r["runs"] = QJsonArray{QJsonObject{{"robot", "delta"}}};
+        single.results["plans"] = r;
+        QVERIFY(errorOf([&] { (void)savedPlans(single); }).contains("results.plans.runs[0].robot"));
     }
 
     void theFingerprintTellsInputsApart()
@@ -158,6 +177,16 @@ private slots:
         b.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0;
         QVERIFY(inputsFingerprint(a) != inputsFingerprint(b));
         QCOMPARE(inputsFingerprint(a).size(), std::size_t(64));  // SHA-256, hex
+        // A robot's own fingerprint: its sections and the planner, not another robot's or which is active.
+        Project other = a;
+        other.robotCase<FiveBarCase>().bar.endEffectorMass *= 2.0;
+        other.activate(FiveBarCase::kKind);
+        QCOMPARE(inputsFingerprint(other, PlanarPkmCase::kKind), inputsFingerprint(a, PlanarPkmCase::kKind));
+        QVERIFY(inputsFingerprint(other, FiveBarCase::kKind) != inputsFingerprint(a, FiveBarCase::kKind));
+        QVERIFY(inputsFingerprint(b, PlanarPkmCase::kKind) != inputsFingerprint(a, PlanarPkmCase::kKind));
+        Project d = a;
+        d.planner.al.initialPenalty *= 2.0;
+        QVERIFY(inputsFingerprint(d, PlanarPkmCase::kKind) != inputsFingerprint(a, PlanarPkmCase::kKind));
         Project c = a;
         c.robotCase<GoughStewartCase>().settings.intervals = 7;  // another robot's section counts too
         QVERIFY(inputsFingerprint(a) != inputsFingerprint(c));

@@ -45,6 +45,7 @@ public:
     /// The planned end-effector trajectory (samples), drawn over the path.
     void setPlannedPath(const QVector<QPointF>& samples);
     void setStale(bool stale);
+    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// Shows the workspace annulus and the path whole.
     void fitAll() override;
     int selectedWaypoint() const { return selected_; }

@@ -64,7 +64,12 @@ void FieldForm::addField(const FieldSpec& spec)
             return;
         }
         if (notNumbers_.remove(key)) mark();
-        emit edited(key, (s.integer ? std::round(shown) : shown) / s.scale);
+        // Committed: the field is as the document has it from here (an undo may now replace its
+        // text, InputGuard sends Ctrl+Z to the document). Leaving a field unchanged is no edit.
+        editors_[key]->setModified(false);
+        const double si = (s.integer ? std::round(shown) : shown) / s.scale;
+        if (editors_[key]->text() == shownText(key, shownSi_.value(key, qQNaN()))) return;
+        emit edited(key, si);
     });
 }
 
@@ -73,13 +78,22 @@ void FieldForm::setScale(const QString& key, double scale)
     if (specs_.contains(key) && scale > 0) specs_[key].scale = scale;
 }
 
+QString FieldForm::shownText(const QString& key, double si) const
+{
+    const FieldSpec& s = specs_[key];
+    return std::isnan(si) ? QString() : QLocale::c().toString(si * s.scale, 'g', s.integer ? 12 : 10);
+}
+
 void FieldForm::setValue(const QString& key, double si)
 {
     QLineEdit* e = editors_.value(key);
     if (!e) return;
     const FieldSpec& s = specs_[key];
-    const QString text = std::isnan(si) ? QString() : QLocale::c().toString(si * s.scale, 'g', s.integer ? 12 : 10);
-    if (e->text() != text && !e->hasFocus()) e->setText(text);
+    shownSi_[key] = si;
+    const QString text = shownText(key, si);
+    // A field being typed in keeps the user's text; a focused one not typed in since its last
+    // commit shows what an undo or redo brought back.
+    if (e->text() != text && (!e->hasFocus() || !e->isModified())) e->setText(text);
     if (QLabel* l = siLabels_.value(key)) l->setText(QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(s.siUnit));
 }
 

@@ -58,6 +58,9 @@ private:
     QMap<QString, QLabel*> siLabels_;
     QLabel* message_;
     QMap<QString, QString> issues_, notNumbers_;
+    QMap<QString, double> shownSi_;  ///< the value each field shows, as last set (SI)
+    /// The text a field shows for an SI value.
+    QString shownText(const QString& key, double si) const;
     void mark();
 };
 

@@ -23,6 +23,7 @@ public:
     /// End-effector position at which to draw the mechanism (NaN: at the start).
     void setPose(QPointF ee);
     void setStale(bool stale);
+    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// Shows the base, the legs' reach over the box and the box whole.
     void fitAll() override;
     QPointF pose() const { return pose_; }

@@ -27,6 +27,7 @@ public:
     /// Pose at which the machine is drawn (empty: at the start), with the leg forces there when known.
     void setPose(const std::optional<Vector6d>& pose, const std::optional<Vector6d>& legForces = std::nullopt);
     void setStale(bool stale);
+    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// The oblique view's azimuth and elevation (rad); dragging in that view turns it.
     void setViewAngles(double azimuth, double elevation);
 

@@ -25,6 +25,7 @@ public:
     /// End-effector position at which to draw the machine (NaN: at the start).
     void setPose(QPointF ee);
     void setStale(bool stale);
+    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// Shows the rails, the legs' reach and the workspace box whole.
     void fitAll() override;
     QPointF pose() const { return pose_; }

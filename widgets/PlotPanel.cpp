@@ -28,11 +28,12 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
     readout_->setStyleSheet("color: #555;");
     readout_->setWordWrap(true);
     plot_->plotLayout()->insertRow(0);
-    plot_->plotLayout()->addElement(0, 0, new QCPTextElement(plot_, title, QFont("DejaVu Sans", 10, QFont::Bold)));
+    titleElement_ = new QCPTextElement(plot_, title, QFont("DejaVu Sans", 10, QFont::Bold));
+    plot_->plotLayout()->addElement(0, 0, titleElement_);
     plot_->xAxis->setLabel(xTitle);
     plot_->yAxis->setLabel(yTitle);
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    plot_->legend->setVisible(true);
+    plot_->legend->setVisible(false);  // shown once it has entries (refresh)
     plot_->legend->setFont(QFont("DejaVu Sans", 8));
     plot_->legend->setBrush(QColor(255, 255, 255, 210));
     plot_->setMinimumSize(320, 220);
@@ -64,9 +65,18 @@ QString PlotPanel::crossHairAt(QPointF pixel)
     for (int g = 0; g < plot_->graphCount(); ++g) {
         const QCPGraph* graph = plot_->graph(g);
         if (graph->name().isEmpty() || graph->data()->isEmpty() || !graph->visible()) continue;
-        auto it = graph->data()->findBegin(x, true);  // at or just below x
+        // A line at the cursor's key (between its two points, as drawn: a limit line reads its level
+        // there, not at its end); points: the nearest one.
+        const double gx = graph->keyAxis() == plot_->xAxis ? x : graph->keyAxis()->pixelToCoord(pixel.x());
+        auto it = graph->data()->findBegin(gx, true);  // at or just below gx
         auto next = it + 1;
-        if (next != graph->data()->constEnd() && std::abs(next->key - x) < std::abs(it->key - x)) it = next;
+        const bool between = next != graph->data()->constEnd() && it->key <= gx && gx <= next->key;
+        if (graph->lineStyle() == QCPGraph::lsLine && between && std::isfinite(it->value) && std::isfinite(next->value) && next->key > it->key) {
+            const double v = it->value + (next->value - it->value) * (gx - it->key) / (next->key - it->key);
+            series << QStringLiteral("%1: %2").arg(graph->name(), atResolution(v, graph->valueAxis()->range()));
+            continue;
+        }
+        if (next != graph->data()->constEnd() && std::abs(next->key - gx) < std::abs(it->key - gx)) it = next;
         series << QStringLiteral("%1: %2 at %3").arg(graph->name(), atResolution(it->value, graph->valueAxis()->range()),
                                                       atResolution(it->key, graph->keyAxis()->range()));
     }
@@ -102,6 +112,7 @@ QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, boo
         plot_->yAxis2->setVisible(true);
     }
     g->setName(name);
+    if (!name.isEmpty()) plot_->legend->setVisible(true);
     g->setPen(QPen(colour, 1.6));
     if (scatter) {
         g->setLineStyle(QCPGraph::lsNone);
@@ -115,7 +126,9 @@ QCPGraph* PlotPanel::graph(int i, const QString& name, const QColor& colour, boo
 
 void PlotPanel::setData(int i, const QVector<double>& x, const QVector<double>& y)
 {
-    if (i < plot_->graphCount()) plot_->graph(i)->setData(x, y, true);
+    // Sorted by key only when it is (a Pareto front comes in the order of its weights): the graph
+    // sorts otherwise, or its look-ups -- the read-out's -- find the wrong point.
+    if (i < plot_->graphCount()) plot_->graph(i)->setData(x, y, std::is_sorted(x.begin(), x.end()));
 }
 
 void PlotPanel::setRightAxisTitle(const QString& t)
@@ -129,25 +142,66 @@ void PlotPanel::clearAll()
     plot_->clearPlottables();
     for (int i = plot_->itemCount() - 1; i >= 0; --i)
         if (plot_->item(i) != crossX_ && plot_->item(i) != crossY_) plot_->removeItem(i);
+    setNote(QString());
+    setLegendOutside(false);
+    plot_->legend->setVisible(false);
+    readout_->setText(tr("move the cursor over the plot for a read-out; drag to pan, wheel to zoom"));
+}
+
+void PlotPanel::setHint(const QString& hint)
+{
+    for (int i = plot_->itemCount() - 1; i >= 0; --i)
+        if (plot_->item(i)->objectName() == "hint") plot_->removeItem(i);
+    if (hint.isEmpty()) return;
+    auto* text = new QCPItemText(plot_);
+    text->setObjectName("hint");
+    text->position->setType(QCPItemPosition::ptAxisRectRatio);
+    text->position->setCoords(0.5, 0.5);
+    text->setText(hint);
+    text->setColor(QColor(120, 120, 120));
+    text->setFont(QFont("DejaVu Sans", 10));
+    text->setSelectable(false);
+}
+
+QString PlotPanel::hint() const
+{
+    for (int i = 0; i < plot_->itemCount(); ++i)
+        if (plot_->item(i)->objectName() == "hint")
+            if (auto* text = qobject_cast<QCPItemText*>(plot_->item(i))) return text->text();
+    return {};
 }
 
 void PlotPanel::refresh()
 {
     plot_->rescaleAxes();
-    placeLegend();
+    // A margin of 5 % of each range beyond the data, so that a limit at the data's edge and the
+    // points at its ends are drawn whole rather than on the frame.
+    for (QCPAxis* axis : plot_->axisRect()->axes()) {
+        if (!axis->visible() && axis != plot_->xAxis2 && axis != plot_->yAxis2) continue;
+        const QCPRange r = axis->range();
+        if (axis->scaleType() == QCPAxis::stLogarithmic) {
+            if (r.lower > 0 && r.upper > r.lower) axis->setRange(r.lower / 1.5, r.upper * 1.5);
+        } else if (r.size() > 0) {
+            axis->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
+        }
+    }
+    int named = 0;
+    for (int i = 0; i < plot_->legend->itemCount(); ++i) named += plot_->legend->item(i) != nullptr;
+    plot_->legend->setVisible(named > 0);  // no empty box over an empty plot
+    if (named > 0) placeLegend();
     replot();
 }
 
 void PlotPanel::placeLegend()
 {
     // The corner of the axis rect where the legend covers no data (the lines sampled along their
-    // length, in the axes' own fractions); when every corner would cover some, the legend goes
-    // above the axes, in a row of its own, off the data.
+    // length, in pixels of the last layout, so log axes count as drawn); when every corner would
+    // cover some, the legend goes beside the axes, in a column of its own, off the data (the plot
+    // docks are wide and low: a column costs less than a row).
     const QRect area = plot_->axisRect()->rect();
-    QSizeF legend = legendOutside_ ? plot_->legend->minimumOuterSizeHint() : plot_->legend->outerRect().size();
-    if (legend.isEmpty()) legend = plot_->legend->minimumOuterSizeHint();
+    // The legend's size from its entries now (its rect is the last layout's, maybe of no entries).
+    const QSizeF legend = plot_->legend->minimumOuterSizeHint();
     if (area.width() < 20 || area.height() < 20 || legend.isEmpty()) return;
-    if (legendOutside_) legend.setHeight(legend.height() * plot_->legend->itemCount());  // its size as a column in a corner
     const double lw = std::min(1.0, (legend.width() + 12.0) / area.width()), lh = std::min(1.0, (legend.height() + 12.0) / area.height());
     const Qt::Alignment corners[] = {Qt::AlignTop | Qt::AlignRight, Qt::AlignTop | Qt::AlignLeft, Qt::AlignBottom | Qt::AlignRight,
                                      Qt::AlignBottom | Qt::AlignLeft};
@@ -163,8 +217,7 @@ void PlotPanel::placeLegend()
     for (int g = 0; g < plot_->graphCount(); ++g) {
         const QCPGraph* graph = plot_->graph(g);
         if (!graph->visible() || graph->dataCount() == 0) continue;
-        const QCPRange xr = graph->keyAxis()->range(), yr = graph->valueAxis()->range();
-        if (xr.size() <= 0 || yr.size() <= 0) continue;
+        const QCPAxis *keyAxis = graph->keyAxis(), *valueAxis = graph->valueAxis();
         const bool line = graph->lineStyle() != QCPGraph::lsNone;
         const int n = graph->dataCount(), stride = std::max(1, n / 4000);  // a sample of long series is enough
         double px = qQNaN(), py = qQNaN();
@@ -174,7 +227,12 @@ void PlotPanel::placeLegend()
                 px = qQNaN();
                 continue;
             }
-            const double fx = (d->key - xr.lower) / xr.size(), fy = (d->value - yr.lower) / yr.size();
+            const double fx = (keyAxis->coordToPixel(d->key) - area.left()) / area.width();
+            const double fy = (area.bottom() - valueAxis->coordToPixel(d->value)) / area.height();
+            if (!std::isfinite(fx) || !std::isfinite(fy)) {
+                px = qQNaN();
+                continue;
+            }
             if (line && std::isfinite(px)) {
                 // Along the segment from the point before, every 1/200 of the axes.
                 const int steps = std::min(400, static_cast<int>(std::ceil(200.0 * std::max(std::abs(fx - px), std::abs(fy - py)))));
@@ -187,25 +245,7 @@ void PlotPanel::placeLegend()
     }
     const int best = static_cast<int>(std::min_element(covered, covered + 4) - covered);
     setLegendOutside(covered[best] > 0 && plot_->legend->itemCount() > 0);
-    if (!legendOutside_) {
-        plot_->axisRect()->insetLayout()->setInsetAlignment(0, corners[best]);
-        return;
-    }
-    wrapLegend(area.width());
-}
-
-void PlotPanel::wrapLegend(int width)
-{
-    if (!legendOutside_) return;
-    // As many entries side by side as the width holds.
-    int widest = 1;
-    for (int i = 0; i < plot_->legend->itemCount(); ++i)
-        if (const QCPAbstractLegendItem* item = plot_->legend->item(i)) widest = std::max(widest, item->minimumOuterSizeHint().width());
-    const int columns = std::max(1, width / (widest + plot_->legend->columnSpacing()));
-    if (columns != plot_->legend->wrap()) {
-        plot_->legend->setWrap(columns);
-        plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);  // (rearranges the entries by the wrap)
-    }
+    if (!legendOutside_) plot_->axisRect()->insetLayout()->setInsetAlignment(0, corners[best]);
 }
 
 void PlotPanel::setLegendOutside(bool outside)
@@ -214,20 +254,23 @@ void PlotPanel::setLegendOutside(bool outside)
     legendOutside_ = outside;
     QCPLayoutGrid* layout = plot_->plotLayout();
     if (outside) {
-        // Row 1, between the title and the axes: the entries side by side, wrapped.
+        // Column 1 of the axes' row, at its top: the entries one under the other.
         plot_->axisRect()->insetLayout()->take(plot_->legend);
-        layout->insertRow(1);
-        layout->addElement(1, 0, plot_->legend);
-        layout->setRowStretchFactor(1, 0.001);
-        plot_->legend->setMargins(QMargins(4, 0, 4, 0));
-        plot_->legend->setBorderPen(Qt::NoPen);  // a row of its own needs no frame
+        auto* column = new QCPLayoutGrid;
+        column->setObjectName("legendColumn");
+        layout->addElement(1, 1, column);
+        column->addElement(0, 0, plot_->legend);
+        column->addElement(1, 0, new QCPLayoutElement(plot_));  // takes the rest of the height
+        column->setRowStretchFactor(0, 0.001);
+        column->setMargins(QMargins(0, 0, 0, 0));
+        layout->setColumnStretchFactor(1, 0.001);
+        plot_->legend->setMargins(QMargins(4, 2, 4, 2));
     } else {
-        layout->take(plot_->legend);
+        QCPLayoutElement* column = layout->elementCount() > 0 && layout->hasElement(1, 1) ? layout->element(1, 1) : nullptr;
+        if (auto* grid = qobject_cast<QCPLayoutGrid*>(column)) grid->take(plot_->legend);
+        if (column) layout->remove(column);
         layout->simplify();
-        plot_->legend->setWrap(0);
-        plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst);
         plot_->legend->setMargins(QMargins(7, 5, 7, 4));
-        plot_->legend->setBorderPen(QPen(Qt::black));
         plot_->axisRect()->insetLayout()->addElement(plot_->legend, Qt::AlignTop | Qt::AlignRight);
     }
 }
@@ -248,42 +291,17 @@ int PlotPanel::pointCount(int i) const { return i < plot_->graphCount() ? plot_-
 double PlotPanel::value(int i, int k) const { return plot_->graph(i)->data()->at(k)->value; }
 double PlotPanel::key(int i, int k) const { return plot_->graph(i)->data()->at(k)->key; }
 
-bool PlotPanel::exportPng(const QString& file, int width, int height)
-{
-    wrapLegend(width - 100);  // the axes' width in the picture, about (its margins hold the tick labels)
-    const bool ok = plot_->savePng(file, width, height);
-    wrapLegend(plot_->axisRect()->rect().width());
-    return ok;
-}
+bool PlotPanel::exportPng(const QString& file, int width, int height) { return plot_->savePng(file, width, height); }
+bool PlotPanel::exportPdf(const QString& file, int width, int height) { return plot_->savePdf(file, width, height); }
 
-bool PlotPanel::exportPdf(const QString& file, int width, int height)
-{
-    wrapLegend(width - 100);
-    const bool ok = plot_->savePdf(file, width, height);
-    wrapLegend(plot_->axisRect()->rect().width());
-    return ok;
-}
-
-QString PlotPanel::note() const
-{
-    for (int i = 0; i < plot_->itemCount(); ++i)
-        if (plot_->item(i)->objectName() == "note")
-            if (auto* text = qobject_cast<QCPItemText*>(plot_->item(i))) return text->text();
-    return {};
-}
+QString PlotPanel::note() const { return note_; }
 
 void PlotPanel::setNote(const QString& note)
 {
-    for (int i = plot_->itemCount() - 1; i >= 0; --i)
-        if (plot_->item(i)->objectName() == "note") plot_->removeItem(i);
-    if (note.isEmpty()) return;
-    auto* text = new QCPItemText(plot_);
-    text->setObjectName("note");
-    text->position->setType(QCPItemPosition::ptAxisRectRatio);
-    text->position->setCoords(0.5, 0.08);
-    text->setText(note);
-    text->setColor(QColor(160, 70, 0));
-    text->setFont(QFont("DejaVu Sans", 9, QFont::Bold));
+    // In the title, off the data: "Torques -- stale: the set-up changed since this plan".
+    note_ = note;
+    titleElement_->setText(note.isEmpty() ? title_ : title_ + QStringLiteral("  \u2014  ") + note);
+    titleElement_->setTextColor(note.isEmpty() ? QColor(Qt::black) : QColor(160, 70, 0));
 }
 
 }  // namespace variplan::widgets

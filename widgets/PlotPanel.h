@@ -8,6 +8,7 @@
 
 class QCustomPlot;
 class QCPGraph;
+class QCPTextElement;
 class QCPItemStraightLine;
 class QLabel;
 
@@ -26,11 +27,11 @@ public:
     void setRightAxisTitle(const QString& title);
     /// Drops every graph and plottable (a new run begins).
     void clearAll();
-    /// Rescales the axes to the data, puts the legend in a corner where it covers no data (or,
-    /// when every corner has some, in a row above the axes), and replots once at the next
-    /// event-loop turn.
+    /// Rescales the axes to the data (with a 5 % margin), puts the legend in a corner where it
+    /// covers no data (or, when every corner has some, in a column beside the axes), and replots
+    /// once at the next event-loop turn.
     void refresh();
-    /// True while the legend is in its row above the axes.
+    /// True while the legend is in its column beside the axes.
     bool legendOutside() const;
     /// Replots once at the next event-loop turn if the panel is on screen; a hidden one (a tab
     /// behind another, a closed dock) is drawn when it is shown. During a live run only the
@@ -42,10 +43,15 @@ public:
     double key(int i, int k) const;
     bool exportPng(const QString& file, int width = 900, int height = 600);
     bool exportPdf(const QString& file, int width = 900, int height = 600);
-    /// Shows a note over the plot (e.g. "partial: cancelled"), empty to hide.
+    /// Shows a note in the plot's title (e.g. "partial: cancelled", "stale: ..."), empty to hide;
+    /// clearAll() clears it.
     void setNote(const QString& note);
-    /// The note shown (what a user reads over the plot), empty when none.
+    /// The note shown (what a user reads in the title), empty when none.
     QString note() const;
+    /// A grey line in the middle of an empty plot saying how to fill it ("Plan (F6) to see ...");
+    /// clearAll() removes it.
+    void setHint(const QString& hint);
+    QString hint() const;
     /// Moves the cross-hair to a pixel position of the plot and updates the read-out (what a mouse
     /// move over the plot does): the cursor's coordinates, then every named series' value at the
     /// point nearest the cursor's key. Returns the read-out text.
@@ -57,10 +63,10 @@ protected:
 private:
     void placeLegend();
     void setLegendOutside(bool outside);
-    /// The legend's row wrapped to `width` pixels (when it is outside the axes).
-    void wrapLegend(int width);
     bool legendOutside_ = false;
     QString title_;
+    QString note_;
+    QCPTextElement* titleElement_ = nullptr;
     QCustomPlot* plot_;
     QLabel* readout_;
     QCPItemStraightLine* crossX_;  ///< the cross-hair: kept across clearAll()

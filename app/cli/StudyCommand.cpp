@@ -72,6 +72,14 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
         throw CliError(std::string("--solver: ") + e.what());
     }
     base.active().setIntervals(integerOption(p, "intervals", 2, 100000, base.active().intervals()));
+    // A value the robot refuses is the flag's problem, said before any plan runs.
+    if (validateProject(base).ok()) {
+        StudySettings asked;
+        asked.parameter = toString(parameter);
+        asked.values = values;
+        if (const std::string issue = studyValueIssue(base, asked); !issue.empty())
+            throw CliError((p.isSet("values") ? "--values: " : "study: ") + issue);
+    }
     request.threads = integerOption(p, "threads", 0, 1024, 0);
     request.warmStart = !p.isSet("cold-start");
     if (p.isSet("out")) request.out = p.value("out").toStdString();

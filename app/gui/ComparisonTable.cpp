@@ -34,4 +34,15 @@ void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QS
     }
 }
 
+void ComparisonTable::setStale(bool stale)
+{
+    stale_ = stale;
+    const QString mark = stale ? tr(" (stale)") : QString();
+    setHorizontalHeaderLabels({tr("AL") + mark, tr("interior point") + mark, tr("Ipopt") + mark});
+    for (int r = 0; r < rowCount(); ++r)
+        for (int c = 0; c < columnCount(); ++c)
+            if (QTableWidgetItem* cell = item(r, c)) cell->setForeground(stale ? QColor(140, 140, 140) : palette().text().color());
+    setToolTip(stale ? tr("Stale: the set-up changed since this Compare (F7 compares again)") : QString());
+}
+
 }  // namespace variplan::gui

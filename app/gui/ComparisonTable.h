@@ -17,7 +17,17 @@ public:
     explicit ComparisonTable(QWidget* parent = nullptr);
     /// The plans in the columns' order (AL, interior point, Ipopt); `forceUnit` labels the peak force ("N", "N m").
     void showRuns(const std::vector<const PlanRun*>& runs, const QString& forceUnit);
-    void clearRuns() { clearContents(); }
+    void clearRuns()
+    {
+        clearContents();
+        setStale(false);
+    }
+    /// The plans are of an earlier set-up: every column's header says so, the numbers greyed.
+    void setStale(bool stale);
+    bool isStale() const { return stale_; }
+
+private:
+    bool stale_ = false;
 };
 
 }  // namespace variplan::gui

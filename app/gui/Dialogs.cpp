@@ -61,9 +61,9 @@ std::optional<AnimationSettings> Dialogs::animationSettings(QWidget* parent, con
 }
 
 std::optional<StudySettings> Dialogs::studySettings(QWidget* parent, const std::vector<StudyParameterSpec>& parameters,
-                                                   const StudySettings& defaults)
+                                                   const StudySettings& defaults, const std::function<QString(const StudySettings&)>& check)
 {
-    StudyDialog dialog(parameters, defaults, parent);
+    StudyDialog dialog(parameters, defaults, parent, check);
     if (dialog.exec() != QDialog::Accepted) return std::nullopt;
     return dialog.settings();
 }

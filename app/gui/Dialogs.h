@@ -7,6 +7,7 @@
 #include "studies/PlanningStudies.h"
 
 #include <QString>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -30,9 +31,11 @@ public:
     /// File > Export animation's settings (AnimationDialog); nothing when cancelled. planSeconds:
     /// the plan's travel time, 0 when the IK path is animated.
     virtual std::optional<AnimationSettings> animationSettings(QWidget* parent, const AnimationSettings& defaults, double planSeconds);
-    /// Run > Run study's choice (StudyDialog) among the active robot's parameters; nothing when cancelled.
+    /// Run > Run study's choice (StudyDialog) among the active robot's parameters; nothing when
+    /// cancelled. `check`: why the settings cannot run ("" when they can), shown as they are typed.
     virtual std::optional<StudySettings> studySettings(QWidget* parent, const std::vector<StudyParameterSpec>& parameters,
-                                                       const StudySettings& defaults);
+                                                       const StudySettings& defaults,
+                                                       const std::function<QString(const StudySettings&)>& check);
 };
 
 }  // namespace variplan::gui

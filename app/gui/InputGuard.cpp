@@ -40,12 +40,17 @@ bool InputGuard::eventFilter(QObject* watched, QEvent* event)
         auto* w = static_cast<QWidget*>(watched);
         if (w->window() != parent()) return false;
         const auto* key = static_cast<QKeyEvent*>(event);
-        if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo) || key->matches(QKeySequence::Copy) ||
-            key->matches(QKeySequence::Cut) || key->matches(QKeySequence::Paste) || key->matches(QKeySequence::SelectAll))
+        // Undo and redo are the field's while the user types in it, the document's once the field
+        // is committed (else Ctrl+Z right after Return undid the text only, and leaving the field
+        // then committed the old value as a new edit).
+        const bool undoRedo = key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo);
+        if (undoRedo && static_cast<QLineEdit*>(watched)->isModified()) return false;
+        if (key->matches(QKeySequence::Copy) || key->matches(QKeySequence::Cut) || key->matches(QKeySequence::Paste) ||
+            key->matches(QKeySequence::SelectAll))
             return false;
         const QKeySequence pressed(key->keyCombination());
         for (const QAction* a : actions_)
-            if (a->isEnabled() && a->shortcut() == pressed) {
+            if (a->isEnabled() && a->shortcuts().contains(pressed)) {
                 event->ignore();  // not the field's: the shortcut goes to the window
                 return true;
             }

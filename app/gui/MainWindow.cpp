@@ -97,6 +97,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
             connect(view, &widgets::CanvasView::cursorAt, this, [this](QPointF w) {
                 cursor_->setText(tr("x %1 mm, y %2 mm").arg(w.x() * 1e3, 0, 'f', 1).arg(w.y() * 1e3, 0, 'f', 1));
             });
+    // Long lines are cut, never drawn over each other.
+    summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    validation_->setMaximumWidth(520);
     statusBar()->addWidget(summary_, 1);
     statusBar()->addPermanentWidget(cursor_);
     statusBar()->addPermanentWidget(validation_);
@@ -231,7 +234,8 @@ void MainWindow::buildActions()
     add(file, "open", tr("&Open..."), QKeySequence::Open, [this] { files_->askAndOpen(); });
     files_->attachRecentMenu(file->addMenu(tr("Open &Recent")));
     add(file, "save", tr("&Save"), QKeySequence::Save, [this] { files_->save(); });
-    add(file, "saveAs", tr("Save &As..."), QKeySequence::SaveAs, [this] { files_->askAndSaveAs(); });
+    // Spelled out: QKeySequence::SaveAs is empty where no desktop theme gives it.
+    add(file, "saveAs", tr("Save &As..."), QKeySequence(tr("Ctrl+Shift+S")), [this] { files_->askAndSaveAs(); });
     file->addSeparator();
     add(file, "importCsv", tr("&Import path CSV..."), QKeySequence(), [this] {
         if (!hasIkPath(doc_.project())) return;
@@ -279,10 +283,10 @@ void MainWindow::buildActions()
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
+    undo->setShortcuts(QKeySequence::Undo);
     undo->setObjectName("undo");
     QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
+    redo->setShortcuts(QKeySequence::Redo);
     redo->setObjectName("redo");
     edit->addAction(undo);
     edit->addAction(redo);
@@ -457,6 +461,13 @@ void MainWindow::showEvent(QShowEvent* event)
         proportionOnShow_ = false;
         QTimer::singleShot(0, this, [this] { proportionDocks(); });  // once laid out at its size
     }
+    if (!shownOnce_) {
+        // The robot whole in its canvas once the restored layout has given the canvas its size.
+        shownOnce_ = true;
+        QTimer::singleShot(0, this, [this] {
+            if (auto* c = qobject_cast<widgets::CanvasView*>(canvas())) c->fitAll();
+        });
+    }
 }
 
 void MainWindow::showActiveRobot()
@@ -483,6 +494,7 @@ void MainWindow::showActiveRobot()
         if (applies && !raised && it.key() == tabs.front()) raised = it.value();
     }
     if (raised) raised->raise();
+    showResultsOfActiveRobot();
     const QString robotKind = QString::fromStdString(kind);
     for (QAction* a : actions_)
         if (a->property("robotKind").isValid()) a->setVisible(a->property("robotKind").toString() == robotKind);
@@ -501,8 +513,8 @@ void MainWindow::refreshFromDocument()
     refreshValidation();
     // A result is stale while the inputs differ from those it was computed from (an undo back to
     // them makes it current again); one of another robot is never shown (shownRun, the studies').
-    const std::string fingerprint = inputsFingerprint(p);
-    if (!plans_.empty() && plans_.staleAgainst(fingerprint) != planStale_) setPlanStale(plans_.staleAgainst(fingerprint));
+    const std::string fingerprint = inputsFingerprint(p, p.activeKind());  // the active robot's sections and the planner
+    if (plans_.staleAgainst(p.activeKind(), fingerprint) != planStale_) setPlanStale(plans_.staleAgainst(p.activeKind(), fingerprint));
     studies_->show(fingerprint);
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
 }
@@ -514,9 +526,37 @@ void MainWindow::refreshTitle()
 
 void MainWindow::setPlanStale(bool stale)
 {
+    // The active robot's plan: its plots, its canvas and the Compare table; the other robots'
+    // canvases show no plan of theirs while they are not on screen.
     planStale_ = stale;
     plots_.setPlanStale(stale);
-    for (const auto& r : robots_) r->setPlanStale(stale);
+    const std::string active = doc_.project().activeKind();
+    for (const auto& r : robots_) r->setPlanStale(stale && r->kind() == active);
+    comparison_->setStale(stale && plans_.compared(active));
+}
+
+void MainWindow::showResultsOfActiveRobot()
+{
+    // A switch of robot: no plot, table, canvas or status line keeps another robot's result; the
+    // robot's own (its IK, its plans) are drawn again as they were.
+    const Project& p = doc_.project();
+    const std::string kind = p.activeKind();
+    plots_.clearResults(activeRobot().planPlots(), hasIkPath(p));
+    comparison_->clearRuns();
+    planStale_ = false;
+    if (ik_ && hasIkPath(p) && ikMatchesProject(*ik_, p)) {
+        plots_.showIk(*ik_, p.active().ikScenario()->arm, ik_->result.cancelled, false);
+        activeRobot().ikFinished(ik_);
+    }
+    if (plans_.shownFor(kind)) {
+        showPlans();
+        return;
+    }
+    activeRobot().drawPlan(nullptr, p);
+    player_->setCount(ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0);
+    player_->setPosition(0);
+    summary_->setText(hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p) ? QString::fromStdString(ikStatusLine(*ik_))
+                                                                       : tr("%1: not planned yet (F6 plans it)").arg(QString::fromStdString(p.active().title())));
 }
 
 void MainWindow::refreshValidation()
@@ -668,10 +708,14 @@ void MainWindow::showPlans()
 {
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint),
                ipopt = lastPlan(PlannerKind::Ipopt);
-    const bool compared = plans_.compared();
-    const std::shared_ptr<const PlanRun> latest = plans_.latest();
+    const std::string kind = doc_.project().activeKind();
+    const bool compared = plans_.compared(kind);
+    const std::shared_ptr<const PlanRun> latest = plans_.shownFor(kind);
+    if (!latest) return;
     plots_.showPlan(*latest, doc_.project(), activeRobot());
     if (compared) plots_.overlayPlan(*ipopt, activeRobot());
+    // Its convergence from the reports it keeps (a Compare's three), as they were drawn live.
+    plots_.showConvergence(compared ? std::vector<const PlanRun*>{al.get(), ipm.get(), ipopt.get()} : std::vector<const PlanRun*>{latest.get()});
     showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
@@ -686,12 +730,12 @@ void MainWindow::showPlans()
     }
     summary_->setText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
-    setPlanStale(plans_.staleAgainst(inputsFingerprint(doc_.project())));  // an edit made while it ran: stale at once
+    setPlanStale(plans_.staleAgainst(kind, inputsFingerprint(doc_.project(), kind)));  // an edit made while it ran: stale at once
 }
 
 void MainWindow::restoreSavedPlans()
 {
-    SavedPlans saved;
+    std::vector<SavedPlans> saved;
     try {
         saved = savedPlans(doc_.project());
     } catch (const std::exception& e) {
@@ -705,16 +749,17 @@ void MainWindow::restoreSavedPlans()
         summary_->setText(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; ")));
         return;
     }
-    if (plans_.latest()->robot == doc_.project().activeKind()) {
-        showPlans();
-    } else {
-        setPlanStale(plans_.staleAgainst(inputsFingerprint(doc_.project())));
-    }
-    restoredNote_ = tr("%1 plan(s) restored from the project without solving%2%3: %4")
+    const std::string kind = doc_.project().activeKind();
+    if (plans_.shownFor(kind)) showPlans();
+    QStringList robots;
+    for (const SavedPlans& g : saved)
+        if (!g.runs.empty()) robots << QString::fromStdString(g.inputs.active().title());
+    restoredNote_ = tr("%1 plan(s) of %2 restored from the project without solving%3%4%5")
                           .arg(restored)
+                          .arg(robots.join(", "))
                           .arg(planStale_ ? tr(" (stale: the inputs changed after they were planned)") : QString())
                           .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
-                          .arg(QString::fromStdString(planStatusLine(*plans_.latest())));
+                          .arg(plans_.shownFor(kind) ? ": " + QString::fromStdString(planStatusLine(*plans_.shownFor(kind))) : QString());
     summary_->setText(restoredNote_);
     if (!hasIkPath(doc_.project())) restoredNote_.clear();
 }
@@ -743,7 +788,7 @@ void MainWindow::onProjectOpened()
     const QString studiesNote = studies_->restore(doc_.project());
     restoreSavedPlans();
     if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
-    studies_->show(inputsFingerprint(doc_.project()));
+    studies_->show(inputsFingerprint(doc_.project(), doc_.project().activeKind()));
     solveIk();  // a robot planned along an IK path: its path at once
 }
 

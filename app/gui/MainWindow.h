@@ -63,7 +63,8 @@ public:
     QAction* action(const QString& name) const;
     QString statusSummary() const;
     std::shared_ptr<const IkRun> lastIk() const { return ik_; }
-    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return plans_.last(solver); }
+    /// The active robot's last plan by `solver`.
+    std::shared_ptr<const PlanRun> lastPlan(PlannerKind solver) const { return plans_.last(doc_.project().activeKind(), solver); }
     /// The plan the canvas and the player show: the AL's, else Ipopt's, of the project's current robot.
     std::shared_ptr<const PlanRun> shownRun() const;
     bool planIsStale() const { return planStale_; }
@@ -116,6 +117,8 @@ private:
     void refreshAnimationAction();
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
     void showActiveRobot();
+    /// After a switch of robot: its own results drawn again, nothing of another robot's left.
+    void showResultsOfActiveRobot();
     /// View > Reset layout: the docks as built, the active robot's shown.
     void resetLayout();
     /// The docks sized for the window: editors a fifth of its width each side, plots under a third of its height.
@@ -167,7 +170,8 @@ private:
     StudyController* studies_ = nullptr;     ///< a child of the window
     std::string speedUpInputs_;              ///< speedUpFingerprint of the measurement shown ("": none)
     QByteArray defaultState_;  ///< the docks as built (View > Reset layout)
-    bool proportionOnShow_ = false;  ///< no layout of the user's: the docks are sized when first shown
+    bool proportionOnShow_ = false;
+    bool shownOnce_ = false;  ///< the canvas is fitted on the first show  ///< no layout of the user's: the docks are sized when first shown
     InputGuard* inputGuard_ = nullptr;  ///< a child of the window
     static constexpr int kMinimumEditorWidth = 260, kMinimumPlotHeight = 160;
 };

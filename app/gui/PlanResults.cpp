@@ -4,91 +4,118 @@
 
 namespace variplan::gui {
 
-void PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
+const PlanResults::OfRobot* PlanResults::of(const std::string& robot) const
 {
-    plans_[run->solver] = run;
-    latest_ = run;
-    if (pending_) inputs_ = pending_;
-    fingerprint_ = inputs_ ? inputsFingerprint(*inputs_) : std::string();
-    // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
-    // export), Ipopt's dashed over its plots as the reference, the three in the table.
-    const auto al = last(PlannerKind::AugmentedLagrangian), ipm = last(PlannerKind::InteriorPoint);
-    compared_ = ofCompare && run->solver == PlannerKind::Ipopt && al && ipm && al->robot == run->robot && ipm->robot == run->robot;
-    if (compared_) latest_ = al;
+    const auto it = robots_.find(robot);
+    return it == robots_.end() ? nullptr : &it->second;
 }
 
-std::shared_ptr<const PlanRun> PlanResults::last(PlannerKind solver) const
+void PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
 {
-    const auto it = plans_.find(solver);
-    return it == plans_.end() ? nullptr : it->second;
+    OfRobot& r = robots_[run->robot];
+    // Plans of other inputs than the ones held go (a Compare's three share theirs).
+    if (pending_ && r.inputs != pending_) {
+        const std::string fingerprint = inputsFingerprint(*pending_, run->robot);
+        if (fingerprint != r.fingerprint) r.compared = false;
+        r.inputs = pending_;
+        r.fingerprint = fingerprint;
+    }
+    r.plans[run->solver] = run;
+    r.latest = run;
+    // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
+    // export), Ipopt's dashed over its plots as the reference, the three in the table.
+    const auto al = last(run->robot, PlannerKind::AugmentedLagrangian), ipm = last(run->robot, PlannerKind::InteriorPoint);
+    r.compared = ofCompare && run->solver == PlannerKind::Ipopt && al && ipm;
+    if (r.compared) r.latest = al;
+}
+
+std::shared_ptr<const PlanRun> PlanResults::last(const std::string& robot, PlannerKind solver) const
+{
+    const OfRobot* r = of(robot);
+    if (!r) return nullptr;
+    const auto it = r->plans.find(solver);
+    return it == r->plans.end() ? nullptr : it->second;
 }
 
 std::shared_ptr<const PlanRun> PlanResults::shownFor(const std::string& robot) const
 {
-    if (latest_ && latest_->robot == robot) return latest_;
-    for (const auto& [solver, run] : plans_)
-        if (run->robot == robot) return run;
-    return nullptr;
+    const OfRobot* r = of(robot);
+    return r ? r->latest : nullptr;
 }
 
-bool PlanResults::compared() const
+bool PlanResults::compared(const std::string& robot) const
 {
-    return compared_ && last(PlannerKind::AugmentedLagrangian) && last(PlannerKind::InteriorPoint) && last(PlannerKind::Ipopt);
+    const OfRobot* r = of(robot);
+    return r && r->compared && last(robot, PlannerKind::AugmentedLagrangian) && last(robot, PlannerKind::InteriorPoint) &&
+           last(robot, PlannerKind::Ipopt);
 }
 
-SavedPlans PlanResults::toSave() const
+bool PlanResults::staleAgainst(const std::string& robot, const std::string& now) const
 {
-    SavedPlans saved;
-    if (plans_.empty() || !inputs_) return saved;
-    saved.inputs = *inputs_;
-    saved.compared = compared_;
-    for (const auto& [solver, run] : plans_) {
-        if (run == latest_) saved.shown = static_cast<int>(saved.runs.size());
-        saved.runs.push_back({run->robot, solver, run->result});
+    const OfRobot* r = of(robot);
+    return r && now != r->fingerprint;
+}
+
+std::vector<SavedPlans> PlanResults::toSave() const
+{
+    std::vector<SavedPlans> out;
+    for (const auto& [robot, r] : robots_) {
+        if (r.plans.empty() || !r.inputs) continue;
+        SavedPlans saved;
+        saved.inputs = *r.inputs;
+        saved.inputs.activate(robot);  // the inputs of this robot's plans
+        saved.compared = r.compared;
+        for (const auto& [solver, run] : r.plans) {
+            if (run == r.latest) saved.shown = static_cast<int>(saved.runs.size());
+            saved.runs.push_back({run->robot, solver, run->result});
+        }
+        out.push_back(std::move(saved));
     }
-    return saved;
+    return out;
 }
 
-int PlanResults::restore(const SavedPlans& saved, const std::string& folder, QStringList& failed)
+int PlanResults::restore(const std::vector<SavedPlans>& groups, const std::string& folder, QStringList& failed)
 {
     clear();
-    if (saved.empty()) return 0;
-    // Rebuilt from the inputs they were planned from (a path file relative to the project's folder found there).
-    Project inputs = saved.inputs;
-    if (!folder.empty())
-        for (auto& c : inputs.cases()) c->setBaseDirectory(folder);
-    std::vector<std::shared_ptr<const PlanRun>> restored;
-    for (const SavedPlan& s : saved.runs) {
-        try {
-            Project of = inputs;
-            of.activate(s.robot);
-            restored.push_back(std::make_shared<const PlanRun>(restorePlan(of, s.solver, s.result)));
-            plans_[s.solver] = restored.back();
-        } catch (const std::exception& e) {
-            failed << QCoreApplication::translate("PlanResults", "%1 plan: %2").arg(QString::fromStdString(toString(s.solver)), QString::fromUtf8(e.what()));
-            restored.push_back(nullptr);
+    int count = 0;
+    for (const SavedPlans& saved : groups) {
+        if (saved.empty()) continue;
+        // Rebuilt from the inputs they were planned from (a path file relative to the project's folder found there).
+        auto inputs = std::make_shared<Project>(saved.inputs);
+        if (!folder.empty())
+            for (auto& c : inputs->cases()) c->setBaseDirectory(folder);
+        std::vector<std::shared_ptr<const PlanRun>> restored;
+        for (const SavedPlan& s : saved.runs) {
+            try {
+                Project of = *inputs;
+                of.activate(s.robot);
+                restored.push_back(std::make_shared<const PlanRun>(restorePlan(of, s.solver, s.result)));
+                OfRobot& r = robots_[s.robot];
+                r.plans[s.solver] = restored.back();
+                if (!r.inputs) {
+                    r.inputs = inputs;
+                    r.fingerprint = inputsFingerprint(*inputs, s.robot);
+                    r.compared = saved.compared;
+                }
+                ++count;
+            } catch (const std::exception& e) {
+                failed << QCoreApplication::translate("PlanResults", "%1 plan: %2").arg(QString::fromStdString(toString(s.solver)), QString::fromUtf8(e.what()));
+                restored.push_back(nullptr);
+            }
         }
+        // The one the window showed, else the last that was rebuilt.
+        std::shared_ptr<const PlanRun> shown;
+        if (saved.shown >= 0 && restored[static_cast<std::size_t>(saved.shown)]) shown = restored[static_cast<std::size_t>(saved.shown)];
+        for (auto it = restored.rbegin(); !shown && it != restored.rend(); ++it) shown = *it;
+        if (shown) robots_[shown->robot].latest = shown;
     }
-    if (saved.shown >= 0 && restored[static_cast<std::size_t>(saved.shown)]) latest_ = restored[static_cast<std::size_t>(saved.shown)];
-    for (auto it = restored.rbegin(); !latest_ && it != restored.rend(); ++it) latest_ = *it;
-    if (!latest_) {
-        plans_.clear();
-        return 0;
-    }
-    inputs_ = std::make_shared<const Project>(inputs);
-    fingerprint_ = inputsFingerprint(inputs);
-    compared_ = saved.compared;
-    return static_cast<int>(restored.size()) - static_cast<int>(failed.size());
+    return count;
 }
 
 void PlanResults::clear()
 {
-    plans_.clear();
-    latest_.reset();
-    inputs_.reset();
+    robots_.clear();
     pending_.reset();
-    fingerprint_.clear();
-    compared_ = false;
 }
 
 }  // namespace variplan::gui

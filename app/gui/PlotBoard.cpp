@@ -41,7 +41,7 @@ PlotBoard::PlotBoard()
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");
     add("Sensitivity", "mass [kg]", "actuator work [J]");
-    panel("Power and energy")->setRightAxisTitle("cumulative work [J]");
+    panel("Power and energy")->setRightAxisTitle("work ∫|P| dt [J]");  // power is signed, the work counts both directions
     panel("Error and iterations")->setRightAxisTitle("iterations");
     panel("Convergence")->setRightAxisTitle("max violation");
     panel("Convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
@@ -252,7 +252,7 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
     dashed(pe->graph(gi, QString("power (%1)").arg(solver), colour(0)), colour(0).darker(130));
     pe->setData(gi, t, power);
     gi = pe->plot()->graphCount();
-    dashed(pe->graph(gi, QString("cumulative work (%1): %2 J").arg(solver).arg(other.work, 0, 'f', 2), colour(3), true), colour(3).darker(130));
+    dashed(pe->graph(gi, QString("work ∫|P| dt (%1): %2 J").arg(solver).arg(other.work, 0, 'f', 2), colour(3), true), colour(3).darker(130));
     pe->setData(gi, t, work);
     auto* hp = panel("Timing");
     gi = hp->plot()->graphCount();
@@ -300,6 +300,27 @@ void PlotBoard::drawLevelMarks()
         text->setBrush(QColor(255, 255, 255, 210));  // legible over the curves
         text->setSelectable(false);
     }
+}
+
+void PlotBoard::showConvergence(const std::vector<const PlanRun*>& runs)
+{
+    // The plans' own records, as their live reports drew them.
+    beginPlan(false);
+    std::vector<PlanProgress> reports;
+    for (const PlanRun* run : runs) {
+        if (!run) continue;
+        for (const ConvergenceRecord& c : run->result.convergence) {
+            PlanProgress r;
+            r.solver = static_cast<PlanProgress::Solver>(c.solver);
+            r.inner = c.inner;
+            r.objective = c.objective;
+            r.equalityViolation = c.equalityViolation;
+            r.inequalityViolation = c.inequalityViolation;
+            r.coarseIntervals = c.coarseIntervals;
+            reports.push_back(r);
+        }
+    }
+    if (!reports.empty()) addPlanProgress(reports);
 }
 
 void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
@@ -378,7 +399,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
     auto* pe = panel("Power and energy");
     pe->clearAll();
     pe->graph(0, QString("power (%1)").arg(solver), colour(0));
-    pe->graph(1, QString("cumulative work (%1): %2 J").arg(solver).arg(run.work, 0, 'f', 2), colour(3), true);
+    pe->graph(1, QString("work ∫|P| dt (%1): %2 J").arg(solver).arg(run.work, 0, 'f', 2), colour(3), true);
     pe->setData(0, t, power);
     pe->setData(1, t, work);
     auto* hp = panel("Timing");
@@ -422,6 +443,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
         panel(name)->refresh();
     }
     robot.plotPlan(*this, run, project, solver);
+    planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robot.planPlots();
     if (run.alongPath()) {
         // The velocity limit curve shoots up where a joint barely moves (a drawn square: ~45 m/s):
         // the axis follows the profiles, not it.
@@ -436,11 +458,37 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
 
 void PlotBoard::setPlanStale(bool stale)
 {
-    for (const char* name : {"Torques", "Power and energy", "Timing"}) {
+    // Every plot the plan drew (its forces, power, timing, convergence and the robot's own).
+    for (const QString& name : planPanels_) {
         auto* p = panel(name);
         if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the set-up changed since this plan") : QString());
         p->replot();
     }
+}
+
+void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath)
+{
+    // A robot switched to: nothing of another robot stays; its own results are drawn after this.
+    planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robotPlanPlots;
+    const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};
+    for (widgets::PlotPanel* p : panels_) {
+        const QString name = p->title();
+        if (planPanels_.contains(name)) {
+            p->clearAll();
+            p->setHint(QObject::tr("Plan (F6) to see this robot's plan here"));
+        } else if (ikPanels.contains(name)) {
+            p->clearAll();
+            if (ikPath) p->setHint(QObject::tr("Solve the IK (F5) to see it here"));
+        } else {
+            continue;
+        }
+        p->replot();
+    }
+    for (Convergence* c : {&al_, &ipopt_, &interiorPoint_}) c->clear();
+    alLevels_.clear();
+    alLevel_ = -1;
+    points_ = 0;
+    jointSeries_.clear();
 }
 
 void PlotBoard::beginSpeedUp(const QString& pathName)
@@ -505,7 +553,8 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
     p->clearAll();
     if (!timeWeight) p->plot()->xAxis->setLabel(run ? QString::fromStdString(run->axis) : QObject::tr("parameter studied"));
     if (!run) {
-        p->setNote(QString());
+        p->setHint(timeWeight ? QObject::tr("Run > Run study (F9) with the time weight ι to see the front here")
+                              : QObject::tr("Run > Run study (F9) with a mass or a limit to see its sensitivity here"));
         p->replot();
         return;
     }

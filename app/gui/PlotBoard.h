@@ -38,6 +38,9 @@ public:
     void showIk(const IkRun& run, const SerialArm& arm, bool cancelled, bool pointsAlreadyDrawn);
     void beginPlan(bool keepOtherSolver);
     void addPlanProgress(const std::vector<PlanProgress>& reports);
+    /// The Convergence plot of finished plans from the reports they keep (PlanResult::convergence):
+    /// a plan shown again, after a switch of robot or a reopen, with its convergence.
+    void showConvergence(const std::vector<const PlanRun*>& runs);
     /// The plan's forces, power, timing; then `robot`'s own plots of it (RobotWorkbench::plotPlan).
     void showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot);
     /// A second solver's plan of the same problem (Compare), dashed over the plots showPlan drew.
@@ -50,8 +53,12 @@ public:
     void showStudy(bool timeWeight, const StudyRun* run, const QString& note);
     /// Marks the speed-up measurement as of another path or IK set-up.
     void setSpeedUpStale(bool stale);
-    /// Marks the planning plots as stale (the set-up changed since).
+    /// Marks every plot the plan drew as stale (the set-up changed since).
     void setPlanStale(bool stale);
+    /// Empties the plan and IK plots (another robot's results are never left on screen), each
+    /// with a hint of how to fill it; `robotPlanPlots`: the robot's own plots of a plan
+    /// (RobotWorkbench::planPlots), `ikPath`: the robot has an IK path (the IK plots' hint).
+    void clearResults(const QStringList& robotPlanPlots, bool ikPath);
 
 private:
     widgets::PlotPanel* add(const QString& name, const QString& x, const QString& y);
@@ -83,6 +90,7 @@ private:
     QVector<LevelMark> alLevels_;
     int alLevel_ = -1;  ///< coarseIntervals of the last AL report (-1: none yet)
     void drawLevelMarks();
+    QStringList planPanels_{"Torques", "Power and energy", "Timing", "Convergence"};  ///< what the plan shown drew
     std::vector<SpeedUpCell> cells_;
     QString speedUpPath_;
 };

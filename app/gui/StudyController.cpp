@@ -11,7 +11,7 @@ StudyController::StudyController(ProjectDocument& document, RunController& runs,
 {
     connect(&runs_, &RunController::studySamples, this, [this](const std::vector<StudySample>& samples) {
         results_.add(samples);
-        show(inputsFingerprint(document_.project()));
+        show(inputsFingerprint(document_.project(), document_.project().activeKind()));
     });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         if (kind == RunController::Kind::Study) onFinished(cancelled, error);
@@ -26,7 +26,10 @@ void StudyController::askAndRun(std::shared_ptr<const IkRun> ik)
     const auto spec = std::find_if(parameters.begin(), parameters.end(), [&](const StudyParameterSpec& s) { return s.id == offered.parameter; });
     if (spec == parameters.end()) offered = StudySettings{};
     if (offered.values.empty()) offered.values = parameters.front().values;
-    if (const std::optional<StudySettings> chosen = dialogs_.studySettings(window_, parameters, offered)) run(*chosen, std::move(ik));
+    // The dialog says which value the robot refuses before Run (the check runStudy makes).
+    const Project base = p;
+    const auto check = [base](const StudySettings& s) { return QString::fromStdString(studyValueIssue(base, s)); };
+    if (const std::optional<StudySettings> chosen = dialogs_.studySettings(window_, parameters, offered, check)) run(*chosen, std::move(ik));
 }
 
 bool StudyController::run(const StudySettings& settings, std::shared_ptr<const IkRun> ik)
@@ -46,9 +49,13 @@ bool StudyController::run(const StudySettings& settings, std::shared_ptr<const I
         emit status(tr("Cannot run the study: %1").arg(QString::fromStdString(r.text())));
         return false;
     }
+    if (const std::string issue = studyValueIssue(p, settings); !issue.empty()) {
+        emit status(tr("Study not run: %1").arg(QString::fromStdString(issue)));
+        return false;
+    }
     results_.begin(p, settings, spec->axis);
     shown_.clear();
-    show(inputsFingerprint(p));
+    show(inputsFingerprint(p, p.activeKind()));
     runs_.startStudy(p, settings, std::move(ik));
     return true;
 }
@@ -57,7 +64,7 @@ void StudyController::onFinished(bool cancelled, const QString& error)
 {
     const StudyResults::Entry* kept = results_.finish(cancelled || !error.isEmpty());
     shown_.clear();
-    show(inputsFingerprint(document_.project()));
+    show(inputsFingerprint(document_.project(), document_.project().activeKind()));
     if (!error.isEmpty()) return;  // the window's status line says "Run failed: ..."
     if (!kept) {
         emit status(tr("Study cancelled before any plan finished: nothing kept"));

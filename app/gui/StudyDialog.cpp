@@ -13,8 +13,9 @@
 
 namespace variplan::gui {
 
-StudyDialog::StudyDialog(const std::vector<StudyParameterSpec>& parameters, const StudySettings& defaults, QWidget* parent)
-    : QDialog(parent), parameters_(parameters)
+StudyDialog::StudyDialog(const std::vector<StudyParameterSpec>& parameters, const StudySettings& defaults, QWidget* parent,
+                         std::function<QString(const StudySettings&)> check)
+    : QDialog(parent), parameters_(parameters), check_(std::move(check))
 {
     setWindowTitle(tr("Run study"));
     parameter_ = new QComboBox;
@@ -88,7 +89,7 @@ StudySettings StudyDialog::settings() const
     return s;
 }
 
-bool StudyDialog::valid() const { return !settings().values.empty(); }
+bool StudyDialog::valid() const { return !settings().values.empty() && (!check_ || check_(settings()).isEmpty()); }
 
 QString StudyDialog::note() const { return note_->text(); }
 
@@ -103,6 +104,7 @@ void StudyDialog::refresh()
     } catch (const std::invalid_argument& e) {
         why = tr("Values: %1").arg(QString::fromUtf8(e.what()));
     }
+    if (why.isEmpty() && check_) why = check_(settings());
     note_->setText(why.isEmpty() ? (count == 1 ? tr("1 plan with %1").arg(solver_->currentText())
                                                : tr("%1 plans with %2, one per value").arg(count).arg(solver_->currentText()))
                                  : why);

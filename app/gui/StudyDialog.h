@@ -9,6 +9,7 @@
 
 #include <QDialog>
 
+#include <functional>
 #include <map>
 #include <vector>
 
@@ -25,7 +26,10 @@ class StudyDialog : public QDialog {
 public:
     /// `parameters`: the robot's (RobotCase::studyParameters); `defaults`: what is offered (its
     /// parameter selected with its values; another parameter starts from its own default sweep).
-    StudyDialog(const std::vector<StudyParameterSpec>& parameters, const StudySettings& defaults, QWidget* parent = nullptr);
+    /// `check`: why settings cannot run on the project ("" when they can; StudyController passes
+    /// studyValueIssue), shown as the user types; none: only the values' syntax is checked.
+    StudyDialog(const std::vector<StudyParameterSpec>& parameters, const StudySettings& defaults, QWidget* parent = nullptr,
+                std::function<QString(const StudySettings&)> check = {});
     /// What the user chose (values as parsed; check valid() first).
     StudySettings settings() const;
     bool valid() const;
@@ -35,6 +39,7 @@ public:
 private:
     void refresh();
     std::vector<StudyParameterSpec> parameters_;
+    std::function<QString(const StudySettings&)> check_;
     std::map<std::string, QString> typed_;  ///< the values typed per parameter, kept across a change of parameter
     QComboBox* parameter_ = nullptr;
     QLineEdit* values_ = nullptr;

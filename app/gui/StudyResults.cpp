@@ -14,7 +14,7 @@ void StudyResults::begin(const Project& inputs, const StudySettings& settings, c
     e.study.run.robot = inputs.activeKind();
     e.study.run.settings = settings;
     e.study.run.axis = axis;
-    e.fingerprint = inputsFingerprint(e.study.inputs);
+    e.fingerprint = inputsFingerprint(e.study.inputs, e.study.run.robot);
     running_ = std::move(e);
     runningPoints_.assign(settings.values.size(), std::nullopt);
 }
@@ -69,7 +69,7 @@ void StudyResults::restore(const Project& project)
     clear();
     for (SavedStudy& s : savedStudies(project)) {
         Entry e{std::move(s), {}};
-        e.fingerprint = inputsFingerprint(e.study.inputs);
+        e.fingerprint = inputsFingerprint(e.study.inputs, e.study.run.robot);
         std::erase_if(kept_, [&](const Entry& k) { return k.study.run.robot == e.study.run.robot && k.timeWeight() == e.timeWeight(); });
         kept_.push_back(std::move(e));
     }

@@ -3,6 +3,7 @@
 #include "io/JsonReader.h"
 
 #include <QJsonArray>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,11 @@ QJsonObject planResultToJson(const PlanResult& r)
                                    {"objective", h.objective}, {"travel_time", h.travelTime}, {"cost", h.cost}, {"work", h.work},
                                    {"equality_violation", h.equalityViolation}, {"inequality_violation", h.inequalityViolation},
                                    {"penalty", h.penalty}, {"cpu_seconds", h.cpuSeconds}});
+    // [solver, inner, objective, equality violation, inequality violation, coarse N] per report:
+    // arrays, not objects, as a plan keeps hundreds of them.
+    QJsonArray convergence;
+    for (const ConvergenceRecord& c : r.convergence)
+        convergence.append(QJsonArray{c.solver, c.inner, c.objective, c.equalityViolation, c.inequalityViolation, c.coarseIntervals});
     return QJsonObject{{"status", QString::fromStdString(toString(r.status))},
                        {"message", QString::fromStdString(r.message)},
                        {"method", QString::fromStdString(r.method)},
@@ -69,7 +75,8 @@ QJsonObject planResultToJson(const PlanResult& r)
                        {"z", vectorToJson(r.z)},
                        {"constraint_multipliers", vectorToJson(r.constraintMultipliers)},
                        {"bound_multipliers", vectorToJson(r.boundMultipliers)},
-                       {"history", history}};
+                       {"history", history},
+                       {"convergence", convergence}};
 }
 
 PlanResult planResultFromJson(const QJsonObject& json, const std::string& key)
@@ -114,6 +121,16 @@ PlanResult planResultFromJson(const QJsonObject& json, const std::string& key)
         o.cpuSeconds = h.number("cpu_seconds", 0.0);
         h.rejectUnknownKeys();
         p.history.push_back(o);
+    }
+    const QJsonArray convergence = r.has("convergence") ? r.array("convergence") : QJsonArray();
+    for (qsizetype i = 0; i < convergence.size(); ++i) {
+        const std::string at = r.field("convergence") + "[" + std::to_string(i) + "]";
+        const QJsonArray c = convergence[i].toArray();
+        if (!convergence[i].isArray() || c.size() != 6 || !std::all_of(c.begin(), c.end(), [](const QJsonValue& v) { return v.isDouble(); }))
+            throw JsonFieldError(at + ": expected [solver, inner, objective, equality violation, inequality violation, coarse N]");
+        const int solver = c[0].toInt(-1);
+        if (solver < 0 || solver > 2) throw JsonFieldError(at + "[0]: the solver is 0 (AL), 1 (Ipopt) or 2 (interior point)");
+        p.convergence.push_back({solver, c[1].toInt(), c[2].toDouble(), c[3].toDouble(), c[4].toDouble(), c[5].toInt()});
     }
     r.rejectUnknownKeys();
     return p;

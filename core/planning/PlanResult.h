@@ -32,6 +32,16 @@ struct OuterIterationRecord {
     double cpuSeconds = 0.0;  ///< cumulative
 };
 
+/// One point of a solve's convergence (a PlanProgress report without its iterate): what the
+/// window's Convergence plot draws, kept with the plan so that a reopened or re-shown plan shows it.
+struct ConvergenceRecord {
+    int solver = 0;  ///< PlanProgress::Solver as an int (0 AL, 1 Ipopt, 2 interior point)
+    int inner = 0;   ///< PlanProgress::inner: the AL's inner iterations so far, else the iteration
+    double objective = 0.0;
+    double equalityViolation = 0.0, inequalityViolation = 0.0;
+    int coarseIntervals = 0;  ///< the continuation level's N (0: the finest level)
+};
+
 struct PlanResult {
     PlanStatus status = PlanStatus::Failed;
     /// Optimal or Acceptable: z is a plan worth using (and a warm start worth giving).
@@ -53,6 +63,8 @@ struct PlanResult {
     /// and variables its recursion and projection keep exactly); a warm start takes them back.
     Eigen::VectorXd constraintMultipliers, boundMultipliers;
     double finalPenalty = 0.0;  ///< AL: the penalty parameter rho at the end
+    /// Every progress report of the solve, in order (run/ProjectRuns.h runPlan records them).
+    std::vector<ConvergenceRecord> convergence;
 };
 
 }  // namespace variplan

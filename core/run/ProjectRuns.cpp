@@ -62,10 +62,18 @@ PlanRun runPlan(const Project& project, PlannerKind solver, const IkRun* ik, con
     context.planner = &project.planner;
     context.solver = solver;
     context.ik = hasIkPath(project) ? ik : nullptr;
-    context.progress = progress;
+    // Every report is kept with the plan (its convergence, drawn again when the plan is shown again
+    // or reopened), and passed on.
+    std::vector<ConvergenceRecord> convergence;
+    context.progress = [&](const PlanProgress& r) {
+        convergence.push_back({static_cast<int>(r.solver), r.inner, r.objective, r.equalityViolation, r.inequalityViolation, r.coarseIntervals});
+        if (progress) progress(r);
+    };
     context.cancel = cancel;
     context.warmStart = warmStart;
-    return project.active().plan(context);
+    PlanRun run = project.active().plan(context);
+    run.result.convergence = std::move(convergence);
+    return run;
 }
 
 PlanRun restorePlan(const Project& project, PlannerKind solver, const PlanResult& saved, const IkRun* ik)

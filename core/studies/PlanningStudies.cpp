@@ -58,17 +58,38 @@ namespace {
 void applyParameter(Project& p, StudyParameter parameter, double v) { p.active().setStudyParameter(toString(parameter), v); }
 }  // namespace
 
+std::string studyValueIssue(const Project& base, const StudySettings& settings)
+{
+    if (settings.values.empty() || settings.values.size() > kMaxStudyValues)
+        return "a study takes 1 .. " + std::to_string(kMaxStudyValues) + " values, got " + std::to_string(settings.values.size());
+    for (const double v : settings.values) {
+        Project p = base;
+        try {
+            p.active().setStudyParameter(settings.parameter, v);
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        if (const ValidationReport r = validateProject(p); !r.ok())
+            return "value " + QString::number(v, 'g', QLocale::FloatingPointShortest).toStdString() + " of " + settings.parameter + ": " +
+                   r.issues().front().message;
+    }
+    return {};
+}
+
 std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter parameter, const std::vector<double>& values,
                                         const StudyOptions& options, const IkRun* ik)
 {
     // Validate every variant up front, so a bad value fails before any work starts.
     if (values.empty() || values.size() > kMaxStudyValues)
         throw std::invalid_argument("a study takes 1 .. " + std::to_string(kMaxStudyValues) + " values, got " + std::to_string(values.size()));
+    StudySettings asked;
+    asked.parameter = toString(parameter);
+    asked.values = values;
+    if (const std::string issue = studyValueIssue(base, asked); !issue.empty()) throw std::invalid_argument(issue);
     std::vector<Project> variants;
     for (double v : values) {
         Project p = base;
         applyParameter(p, parameter, v);
-        if (const ValidationReport r = validateProject(p); !r.ok()) throw std::invalid_argument(r.text());
         variants.push_back(std::move(p));
     }
     IkRun own;

@@ -76,6 +76,11 @@ struct StudyRun {
     bool cancelled = false;
 };
 
+/// Why a study cannot run on `base` ("value -1 of leg-mass: planar-pkm.robot.leg_mass must be > 0",
+/// the first value the robot refuses, or the parameter it does not have), "" when it can: what
+/// runProjectStudy checks before any work, for the dialog and the CLI to say before running.
+std::string studyValueIssue(const Project& base, const StudySettings& settings);
+
 /// "0.1, 1,10" -> {0.1, 1, 10}. Throws std::invalid_argument naming the entry that is not a finite
 /// number ("'1x' is not a number"), and for none or more than kMaxStudyValues.
 std::vector<double> parseStudyValues(const std::string& text);

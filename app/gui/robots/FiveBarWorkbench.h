@@ -38,6 +38,7 @@ public:
     QString forceAxis() const override { return tr("joint torque [N m]"); }
     QString forceSymbol() const override { return "tau"; }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
+    QStringList planPlots() const override { return {"Manipulability", "Joint angles"}; }
 
 private:
     QWidget* buildRobotEditors();

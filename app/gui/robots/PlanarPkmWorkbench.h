@@ -37,6 +37,7 @@ public:
     QString forceAxis() const override { return tr("slider force [N]"); }
     QString forceSymbol() const override { return "F"; }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
+    QStringList planPlots() const override { return {"Manipulability"}; }
 
 private:
     QWidget* buildRobotEditors();

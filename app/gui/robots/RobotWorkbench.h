@@ -92,6 +92,8 @@ public:
     virtual QString forceSymbol() const = 0;
     /// Plots of its own for a plan (the board has drawn the forces, the power and the timing).
     virtual void plotPlan(PlotBoard& /*board*/, const PlanRun& /*run*/, const Project& /*project*/, const QString& /*solver*/) {}
+    /// The plot tabs plotPlan draws (marked stale with the plan, emptied on a switch of robot).
+    virtual QStringList planPlots() const { return {}; }
 
     // --- A robot planned along an IK path: the IK run as it goes.
     /// A new IK run of the project's path starts; returns the points the canvas shows.
