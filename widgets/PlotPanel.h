@@ -31,6 +31,8 @@ public:
     /// covers no data (or, when every corner has some, in a column beside the axes), and replots
     /// once at the next event-loop turn.
     void refresh();
+    /// The legend off the data as refresh() places it, the axes' ranges kept (a plot that sets its own).
+    void placeLegendOffData() { placeLegend(); }
     /// True while the legend is in its column beside the axes.
     bool legendOutside() const;
     /// Replots once at the next event-loop turn if the panel is on screen; a hidden one (a tab

@@ -178,6 +178,7 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, b
     // Binned live graphs show every point from now on, for zooming in.
     for (auto& series : errorSeries_) series.finish();
     for (auto& series : jointSeries_) series.finish();
+    for (const char* name : {"Error and iterations", "Joint angles"}) panel(name)->placeLegendOffData();
     replotIk();
     // Manipulability along the path, from the solved joints.
     auto* mp = panel("Manipulability");
@@ -384,13 +385,18 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
         tp->graph(d, QString("%1%2 (%3)").arg(robot.forceSymbol()).arg(d + 1).arg(solver), colour(d));
         tp->setData(d, t, tau[static_cast<std::size_t>(d)]);
     }
-    // The limits as flat lines across the motion.
+    // The limits as flat lines across the motion: one pair for every actuator when they share
+    // their limits (the hexapod's six legs), else a pair each; the lower one out of the legend but
+    // named for the read-out.
     const double tEnd = t.isEmpty() ? 1.0 : t.back();
-    for (int d = 0; d < dof; ++d)
+    const bool shared = (lo.array() == lo[0]).all() && (hi.array() == hi[0]).all();
+    for (int d = 0; d < (shared ? 1 : dof); ++d)
         for (int side = 0; side < 2; ++side) {
             const int gi = dof + 2 * d + side;
-            auto* g = tp->graph(gi, side == 0 ? QString("limit %1").arg(d + 1) : QString(), colour(d).lighter(150));
-            g->setPen(QPen(colour(d), 1, Qt::DashLine));
+            const QString name = shared ? QObject::tr("limits (every %1)").arg(robot.forceSymbol()) : QObject::tr("limit %1").arg(d + 1);
+            const QColor c = shared ? QColor(120, 120, 120) : colour(d);
+            auto* g = tp->graph(gi, side == 0 ? name : name + QObject::tr(" (lower)"), c.lighter(150));
+            g->setPen(QPen(c, 1, Qt::DashLine));
             const double v = side == 0 ? hi[d] : lo[d];
             tp->setData(gi, {0.0, tEnd}, {v, v});
             if (side == 1) g->removeFromLegend();
