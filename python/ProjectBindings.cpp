@@ -39,12 +39,8 @@ std::string withCurrentSection(const std::string& key)
 {
     const std::size_t end = key.find_first_of(".[");
     const std::string section = key.substr(0, end);
-    const Project robots;
-    for (const auto& c : robots.cases()) {
-        const std::vector<std::string> now = c->sections(), before = c->formerSections();
-        for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i)
-            if (before[i] == section) return now[i] + (end == std::string::npos ? "" : key.substr(end));
-    }
+    for (const auto& [before, now] : formerSectionNames())
+        if (before == section) return now + (end == std::string::npos ? "" : key.substr(end));
     return key;
 }
 

@@ -99,20 +99,33 @@ ValidationReport validateProject(const Project& project)
     return r;
 }
 
+const std::vector<std::pair<std::string, std::string>>& formerSectionNames()
+{
+    // Once: the robots' cases are built for it (their default cases read built-in files).
+    static const std::vector<std::pair<std::string, std::string>> names = [] {
+        std::vector<std::pair<std::string, std::string>> out;
+        const Project robots;
+        for (const auto& c : robots.cases()) {
+            const std::vector<std::string> now = c->sections(), before = c->formerSections();
+            for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i) out.emplace_back(before[i], now[i]);
+        }
+        // Longest current name first: a section named after another with a suffix is replaced before it.
+        std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.second.size() > b.second.size(); });
+        return out;
+    }();
+    return names;
+}
+
 namespace {
-/// A version 1 document with its robots' sections under their current names (version 2 names each
-/// robot's section for its kind: RobotCase::formerSections() -> sections()).
-QJsonObject withCurrentSectionNames(const QJsonObject& json, const Project& robots)
+/// A version 1 document with its robots' sections under their current names.
+QJsonObject withCurrentSectionNames(const QJsonObject& json)
 {
     QJsonObject out = json;
-    for (const auto& c : robots.cases()) {
-        const std::vector<std::string> now = c->sections(), before = c->formerSections();
-        for (std::size_t i = 0; i < std::min(now.size(), before.size()); ++i) {
-            const QString from = QString::fromStdString(before[i]), to = QString::fromStdString(now[i]);
-            if (out.contains(from) && !out.contains(to)) {
-                out.insert(to, out.value(from));
-                out.remove(from);
-            }
+    for (const auto& [before, now] : formerSectionNames()) {
+        const QString from = QString::fromStdString(before), to = QString::fromStdString(now);
+        if (out.contains(from) && !out.contains(to)) {
+            out.insert(to, out.value(from));
+            out.remove(from);
         }
     }
     return out;
@@ -122,17 +135,9 @@ QJsonObject withCurrentSectionNames(const QJsonObject& json, const Project& robo
 std::string withFormerSectionNames(const std::string& message)
 {
     QString text = QString::fromStdString(message);
-    const Project robots;
-    for (const auto& c : robots.cases()) {
-        const std::vector<std::string> now = c->sections(), before = c->formerSections();
-        // Longest first: a section named after another with a suffix is replaced before it.
-        std::vector<std::size_t> order(std::min(now.size(), before.size()));
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return now[a].size() > now[b].size(); });
-        for (const std::size_t i : order)
-            text.replace(QRegularExpression("(?<![\\w-])" + QRegularExpression::escape(QString::fromStdString(now[i])) + "(?=[.:\\[])"),
-                         QString::fromStdString(before[i]));
-    }
+    for (const auto& [before, now] : formerSectionNames())
+        text.replace(QRegularExpression("(?<![\\w-])" + QRegularExpression::escape(QString::fromStdString(now)) + "(?=[.:\\[])"),
+                     QString::fromStdString(before));
     return text.toStdString();
 }
 }  // namespace
@@ -147,7 +152,7 @@ Project projectFromJson(const QJsonObject& json)
             const int version = header.integer("version", -1, -1, 1000000);
             if (version != 1 && version != Project::kVersion) header.fail("version", "this build reads versions 1 and 2");
             Project p;
-            const QJsonObject document = version == 1 ? withCurrentSectionNames(json, p) : json;
+            const QJsonObject document = version == 1 ? withCurrentSectionNames(json) : json;
             JsonReader root(document, "");
             (void)root.string("format");
             (void)root.integer("version", -1, -1, 1000000);

@@ -21,6 +21,7 @@
 #include <QJsonObject>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace variplan {
@@ -102,6 +103,9 @@ inline bool namesItself(const Project& project)
 /// "planner.al.initial_penalty"); only the active robot's sections are checked.
 ValidationReport validateProject(const Project& project);
 
+/// (former, current) name of every robot section renamed by version 2 (RobotCase::formerSections
+/// against sections()), the longest current name first; computed once.
+const std::vector<std::pair<std::string, std::string>>& formerSectionNames();
 Project projectFromJson(const QJsonObject& json);  ///< throws ScenarioError naming the field
 QJsonObject projectToJson(const Project& project);
 /// A variplan-project file, a single-robot file or a built-in name (robots/RobotRegistry.h).
