@@ -28,6 +28,9 @@
 #include <QSpinBox>
 #include <QLineEdit>
 #include <QProcess>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTabBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QStatusBar>
@@ -112,7 +115,7 @@ private slots:
         QVERIFY(ran);
         const auto run = w.lastPlan(PlannerKind::Ipopt);
         QVERIFY(run && !run->succeeded());
-        QVERIFY2(w.statusSummary().contains("ipopt failed") &&
+        QVERIFY2(w.statusSummary().contains("Ipopt failed") &&
                      w.statusSummary().contains("non-finite force Hessian at stage 3 of 10 of the planar PKM 'seed001-pkm': q = ("),
                  qPrintable(w.statusSummary()));
     }
@@ -171,7 +174,7 @@ private slots:
         const auto run = w.lastPlan(PlannerKind::InteriorPoint);
         QVERIFY(run && run->succeeded());
         QVERIFY2(run->result.method.find("interior point") != std::string::npos, run->result.method.c_str());
-        QVERIFY2(w.statusSummary().startsWith("interior-point optimal"), qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().startsWith("interior point optimal"), qPrintable(w.statusSummary()));
         QCOMPARE(w.shownRun(), run);
         const auto al = w.lastPlan(PlannerKind::AugmentedLagrangian);
         QVERIFY(std::abs(run->result.objective - al->result.objective) < 1e-3 * al->result.objective);
@@ -207,7 +210,7 @@ private slots:
         QTest::keyClick(&w, Qt::Key_F6);
         QVERIFY(waitForRuns(w));
         QCOMPARE(w.shownRun(), w.lastPlan(PlannerKind::AugmentedLagrangian));
-        QVERIFY(w.statusSummary().startsWith("al "));
+        QVERIFY(w.statusSummary().startsWith("AL "));
         w.document().markSaved();
     }
 
@@ -438,14 +441,31 @@ private slots:
                 if (!dock->isVisible() || dock->isFloating()) continue;
                 ++docks;
                 const Qt::DockWidgetArea area = w.dockWidgetArea(dock);
-                if (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea)
+                if (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea) {
                     QVERIFY2(dock->width() >= 240, qPrintable(QString("%1: %2 is %3 px wide").arg(name, dock->objectName()).arg(dock->width())));
-                else
+                    // The editors fit the dock's width: nothing cut behind a horizontal scroll bar.
+                    if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()))
+                        QVERIFY2(scroll->widget()->width() <= scroll->viewport()->width() && !scroll->horizontalScrollBar()->isVisible(),
+                                 qPrintable(QString("%1: %2's editors are %3 px wide in %4 px").arg(name, dock->objectName())
+                                                .arg(scroll->widget()->width()).arg(scroll->viewport()->width())));
+                } else
                     QVERIFY2(dock->height() >= 140, qPrintable(QString("%1: %2 is %3 px high").arg(name, dock->objectName()).arg(dock->height())));
             }
             QVERIFY2(docks >= 3, qPrintable(name));
             QVERIFY(w.statusBar()->isVisible());
         }
+        // Narrower than the dozen plot tabs: they keep their whole titles, with scroll buttons.
+        w.resize(1000, 680);
+        QApplication::processEvents();
+        int bars = 0;
+        for (QTabBar* bar : w.findChildren<QTabBar*>()) {
+            if (!bar->isVisible()) continue;
+            ++bars;
+            for (int t = 0; t < bar->count(); ++t)
+                QVERIFY2(bar->tabRect(t).width() >= bar->fontMetrics().horizontalAdvance(bar->tabText(t)),
+                         qPrintable(QString("tab '%1' cut to %2 px").arg(bar->tabText(t)).arg(bar->tabRect(t).width())));
+        }
+        QVERIFY(bars >= 1);
         w.document().markSaved();
     }
 
@@ -612,8 +632,8 @@ private slots:
             p.robotCase<SerialArmCase>().planning.reachabilityOnly = true;
         });
         QVERIFY(runAndWait(w, "planAl"));
-        QVERIFY2(w.statusSummary().startsWith("topp-ra"), qPrintable(w.statusSummary()));
-        QVERIFY(speed->plot()->graph(0)->name().contains("topp-ra"));
+        QVERIFY2(w.statusSummary().startsWith("TOPP-RA"), qPrintable(w.statusSummary()));
+        QVERIFY(speed->plot()->graph(0)->name().contains("TOPP-RA"));
         // An undo that brings back another path leaves the IK on screen of the old one: planning
         // then asks for a new IK instead of timing the old path.
         w.document().edit("Path", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.type = "square"; });

@@ -7,6 +7,7 @@
 #include <QTemporaryDir>
 #include <QStandardPaths>
 #include <QtTest>
+#include <utility>
 
 class TestGuiScreenshots : public QObject {
     Q_OBJECT
@@ -43,10 +44,10 @@ private slots:
         QVERIFY2(p.exitCode() == 0, qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
         const QDir d(dir.path());
         for (const char* c : {"pkm-line", "pkm-passage"})
-            for (const char* solver : {"ipopt", "interior-point", "al"}) {
+            for (const auto& [solver, shown] : {std::pair{"ipopt", "Ipopt"}, {"interior-point", "interior point"}, {"al", "AL"}}) {
                 const QString tag = QString("%1-%2").arg(c, solver);
                 QVERIFY2(d.exists(tag + "-plan.csv") && d.exists(tag + "-summary.txt"), qPrintable(tag));
-                const QRegularExpression line("== " + tag + ": " + solver + " (optimal|acceptable): T = ");
+                const QRegularExpression line("== " + tag + ": " + shown + " (optimal|acceptable): T = ");
                 QVERIFY2(out.contains(line), qPrintable(tag + "\n" + out));
             }
         QVERIFY(d.exists("pkm-line-interior-point-optimum-trajectory.png") && d.exists("pkm-line-interior-point-initial-force.png"));

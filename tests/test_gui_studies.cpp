@@ -148,7 +148,14 @@ private slots:
             const QString series = text.section('\n', 1);
             const double read = series.section(": ", 1).section(' ', 0, 0).toDouble();
             QVERIFY2(std::abs(read - work) <= 1e-3 * std::abs(work), qPrintable(series + " / " + QString::number(work)));
+            // ... and the weight that made it: the k-th shortest T is the largest weight's.
+            const QString weight = QString("(ι = %1)").arg(iota.values[static_cast<std::size_t>(2 - k)], 0, 'g', 6);
+            QVERIFY2(series.contains(weight), qPrintable(series + " / " + weight));
         }
+        // Off the points, no weight is named.
+        const QString between = pareto(w)->crossHairAt(QPointF(front->xAxis->coordToPixel(0.5 * (pareto(w)->key(0, 0) + pareto(w)->key(0, 1))),
+                                                               front->yAxis->coordToPixel(pareto(w)->value(0, 0)) - 40));
+        QVERIFY2(!between.contains("ι ="), qPrintable(between));
         QVERIFY(pareto(w)->plot()->graph(0)->name().contains("Ipopt"));
     }
 

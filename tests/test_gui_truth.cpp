@@ -281,6 +281,39 @@ private slots:
         QCOMPARE(w.findChild<QLabel*>("cursorPosition")->text(), QString("x 250.0 mm, y 500.0 mm"));
     }
 
+    void theArmsCanvasFollowsAPathThatLeavesTheViewUnlessTheUserChoseIt()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        QVERIFY(canvas && canvas->isVisible());
+        const auto allInView = [canvas] {
+            const QRectF visible = canvas->visibleWorld();
+            for (const QPointF& p : canvas->pathPoints())
+                if (!visible.contains(p)) return false;
+            return !canvas->pathPoints().isEmpty();
+        };
+        QVERIFY(allInView());
+        // The circle moved far off (beyond the fitted view): the canvas brings it back whole.
+        w.document().edit("centre", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.centre = {-1.1, -0.6}; });
+        QTRY_VERIFY(canvas->pathPoints().size() > 0 && canvas->pathPoints().front().x() < -0.5);
+        QVERIFY(allInView());
+        // Zoomed in by the user: an edit leaves that view alone; Fit canvas shows everything again.
+        const QPointF at(canvas->width() / 2.0, canvas->height() / 2.0);
+        QWheelEvent zoom(at, canvas->mapToGlobal(at), QPoint(), QPoint(0, 960), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(canvas, &zoom);
+        const double chosen = canvas->pixelsPerMetre();
+        w.document().edit("centre", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.centre = {0.3, 0.5}; });
+        QTRY_VERIFY(canvas->pathPoints().front().x() > 0.0);
+        QCOMPARE(canvas->pixelsPerMetre(), chosen);
+        w.action("fitCanvas")->trigger();
+        QVERIFY(allInView());
+        w.document().markSaved();
+    }
+
     void messagesAndTooltipsNameTheFieldAsTheEditorsShowIt()
     {
         ScriptedDialogs d;

@@ -28,6 +28,7 @@ void ArmCanvas::setPath(const QVector<QPointF>& points, bool closed)
     screenPath_.clear();
     backgroundValid_ = dotsValid_ = false;
     if (first) fitAll();
+    else keepInView();
     closed_ = closed;
     if (colours_.size() != path_.size()) colours_ = QVector<QRgb>(path_.size(), 0);
     update();
@@ -146,7 +147,24 @@ void ArmCanvas::rebuildDotLayer()
         if (colours_[i] != 0) drawDot(screenPath_[i], colours_[i]);
 }
 void ArmCanvas::setPassages(const QVector<int>& p) { passages_ = p; update(); }
-void ArmCanvas::setRobot(const QVector<QPointF>& j) { robot_ = j; update(); }
+void ArmCanvas::setRobot(const QVector<QPointF>& j)
+{
+    robot_ = j;
+    keepInView();
+    update();
+}
+
+void ArmCanvas::keepInView()
+{
+    if (viewChosenByUser() || drawing_ || dragging_ >= 0 || draggingPassage_ >= 0 || width() <= 1 || height() <= 1) return;
+    const QRectF visible = visibleWorld();
+    for (const auto* points : {&path_, &robot_})
+        for (const QPointF& w : *points)
+            if (!visible.contains(w)) {
+                fitAll();
+                return;
+            }
+}
 void ArmCanvas::setWorkspace(double inner, double reach)
 {
     const bool changed = reach != reach_;

@@ -78,6 +78,10 @@ private:
     int passageAt(QPointF screen) const;
     int nearestPathPoint(QPointF world) const;
     void ensureScreenPath();
+    /// Fits again when the path or the arm leaves the view (a new shape, a longer link, a pose far
+    /// off), unless the user chose the view or the mouse is moving something (the view would slide
+    /// under the cursor; the edit's end brings the view along).
+    void keepInView();
     /// The grid, the workspace annulus and the path's polyline into background_; the coloured
     /// points into dots_.
     void rebuildBackgroundLayer();

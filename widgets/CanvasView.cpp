@@ -37,8 +37,14 @@ void CanvasView::fitTo(const QRectF& world)
     centre_ = world.center();
     const double w = std::max(1, width()), h = std::max(1, height());
     scale_ = 0.85 * std::min(w / world.width(), h / world.height());
+    viewChosenByUser_ = false;
     viewChanged();
     update();
+}
+
+QRectF CanvasView::visibleWorld() const
+{
+    return QRectF(toWorld(QPointF(0, height())), toWorld(QPointF(width(), 0))).normalized();
 }
 
 void CanvasView::setView(const View& v)
@@ -46,6 +52,7 @@ void CanvasView::setView(const View& v)
     if (!(v.scale > 0.0)) return;
     centre_ = v.centre;
     scale_ = v.scale;
+    viewChosenByUser_ = v.chosenByUser;
     viewChanged();
     update();
 }
@@ -65,6 +72,7 @@ void CanvasView::wheelEvent(QWheelEvent* event)
     scale_ = std::clamp(scale_ * factor, 5.0, 1e6);
     const QPointF moved = toWorld(event->position());
     centre_ += anchor - moved;
+    viewChosenByUser_ = true;
     viewChanged();
     update();
     event->accept();
@@ -84,6 +92,7 @@ bool CanvasView::panMove(QMouseEvent* event)
     const QPointF d = event->position() - panLast_;
     panLast_ = event->position();
     centre_ -= QPointF(d.x() / scale_, -d.y() / scale_);
+    viewChosenByUser_ = true;
     viewChanged();
     update();
     return true;

@@ -31,9 +31,15 @@ public:
     struct View {
         QPointF centre;
         double scale = 0.0;
+        bool chosenByUser = false;
     };
-    View view() const { return {centre_, scale_}; }
+    View view() const { return {centre_, scale_, viewChosenByUser_}; }
     void setView(const View& v);
+    /// True once the user zoomed or panned since the last fit: a canvas that follows what it
+    /// draws (fits again when it leaves the view) leaves a view the user chose alone.
+    bool viewChosenByUser() const { return viewChosenByUser_; }
+    /// The world rectangle on screen.
+    QRectF visibleWorld() const;
 
 signals:
     /// The mouse is over world point `world` (m): the window's cursor read-out.
@@ -55,6 +61,7 @@ private:
     QPointF centre_{0.0, 0.0};  ///< world point at the widget's centre
     double scale_ = 400.0;      ///< pixels per metre
     bool panning_ = false;
+    bool viewChosenByUser_ = false;
     QPointF panLast_;
 };
 

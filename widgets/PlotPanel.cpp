@@ -65,6 +65,12 @@ QString PlotPanel::crossHairAt(QPointF pixel)
     for (int g = 0; g < plot_->graphCount(); ++g) {
         const QCPGraph* graph = plot_->graph(g);
         if (graph->name().isEmpty() || graph->data()->isEmpty() || !graph->visible()) continue;
+        // A named point under the cursor (a study's value): the point itself, named.
+        if (const LabelledPoint* p = labelledPointNear(g, pixel)) {
+            series << QStringLiteral("%1: %2 at %3 (%4)").arg(graph->name(), atResolution(p->value, graph->valueAxis()->range()),
+                                                               atResolution(p->key, graph->keyAxis()->range()), p->label);
+            continue;
+        }
         // A line at the cursor's key (between its two points, as drawn: a limit line reads its level
         // there, not at its end); points: the nearest one.
         const double gx = graph->keyAxis() == plot_->xAxis ? x : graph->keyAxis()->pixelToCoord(pixel.x());
@@ -129,6 +135,36 @@ void PlotPanel::setData(int i, const QVector<double>& x, const QVector<double>& 
     // Sorted by key only when it is (a Pareto front comes in the order of its weights): the graph
     // sorts otherwise, or its look-ups -- the read-out's -- find the wrong point.
     if (i < plot_->graphCount()) plot_->graph(i)->setData(x, y, std::is_sorted(x.begin(), x.end()));
+    if (i < pointLabels_.size()) pointLabels_[i].clear();
+}
+
+void PlotPanel::setPointLabels(int i, const QVector<double>& x, const QVector<double>& y, const QStringList& labels)
+{
+    if (i < 0) return;
+    if (pointLabels_.size() <= i) pointLabels_.resize(i + 1);
+    QVector<LabelledPoint>& points = pointLabels_[i];
+    points.clear();
+    for (qsizetype k = 0; k < std::min({x.size(), y.size(), labels.size()}); ++k) points.push_back({x[k], y[k], labels[k]});
+}
+
+const PlotPanel::LabelledPoint* PlotPanel::labelledPointNear(int g, QPointF pixel) const
+{
+    if (g >= pointLabels_.size() || g >= plot_->graphCount()) return nullptr;
+    // Within the marker's reach (a scatter point is drawn about 6 px wide), in pixels so that both
+    // axes and log scales count alike.
+    constexpr double reach = 8.0;
+    const QCPGraph* graph = plot_->graph(g);
+    const LabelledPoint* best = nullptr;
+    double bestDistance = reach;
+    for (const LabelledPoint& p : pointLabels_[g]) {
+        const double dx = graph->keyAxis()->coordToPixel(p.key) - pixel.x(), dy = graph->valueAxis()->coordToPixel(p.value) - pixel.y();
+        const double d = std::hypot(dx, dy);
+        if (d <= bestDistance) {
+            bestDistance = d;
+            best = &p;
+        }
+    }
+    return best;
 }
 
 void PlotPanel::setRightAxisTitle(const QString& t)
@@ -140,6 +176,7 @@ void PlotPanel::setRightAxisTitle(const QString& t)
 void PlotPanel::clearAll()
 {
     plot_->clearPlottables();
+    pointLabels_.clear();
     for (int i = plot_->itemCount() - 1; i >= 0; --i)
         if (plot_->item(i) != crossX_ && plot_->item(i) != crossY_) plot_->removeItem(i);
     setNote(QString());

@@ -3,6 +3,7 @@
 // mouse, a cross-hair read-out of the cursor's coordinates, queued replots (many updates in one
 // event-loop turn cost one replot) and export to PNG and PDF.
 
+#include <QStringList>
 #include <QVector>
 #include <QWidget>
 
@@ -24,6 +25,9 @@ public:
     /// Graph i (created on first use) with a legend name and colour; onRightAxis uses the second y axis.
     QCPGraph* graph(int i, const QString& name, const QColor& colour, bool onRightAxis = false, bool scatter = false);
     void setData(int i, const QVector<double>& x, const QVector<double>& y);
+    /// Names the points of graph i (labels[k] for (x[k], y[k]) as given to setData: "ι = 0.5"): the
+    /// read-out names the point within a few pixels of the cursor. clearAll() and setData drop them.
+    void setPointLabels(int i, const QVector<double>& x, const QVector<double>& y, const QStringList& labels);
     void setRightAxisTitle(const QString& title);
     /// Drops every graph and plottable (a new run begins).
     void clearAll();
@@ -65,6 +69,13 @@ protected:
 private:
     void placeLegend();
     void setLegendOutside(bool outside);
+    struct LabelledPoint {
+        double key, value;
+        QString label;
+    };
+    /// The labelled point of graph g nearest the pixel, when within a few pixels of it.
+    const LabelledPoint* labelledPointNear(int g, QPointF pixel) const;
+    QVector<QVector<LabelledPoint>> pointLabels_;  ///< per graph
     bool legendOutside_ = false;
     QString title_;
     QString note_;

@@ -57,7 +57,7 @@ int animationFrames(const PlanRun* plan, const AnimationSettings& s)
 QString animationCaption(const Project& project, const PlanRun* plan, double t, int pathPoint)
 {
     const QString robot = QString::fromStdString(project.active().title());
-    if (plan) return QObject::tr("%1, %2 plan: t = %3 s").arg(robot, QString::fromStdString(solverLabel(*plan))).arg(t, 0, 'f', 3);
+    if (plan) return QObject::tr("%1, %2 plan: t = %3 s").arg(robot, QString::fromStdString(solverDisplayName(*plan))).arg(t, 0, 'f', 3);
     return QObject::tr("%1 along its IK path: point %2").arg(robot).arg(pathPoint);
 }
 

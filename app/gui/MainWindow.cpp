@@ -6,6 +6,7 @@
 #include "UserGuide.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
+#include "NarrowDocks.h"
 #include "StudyController.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
@@ -25,10 +26,12 @@
 #include <QProgressBar>
 #include <QRegularExpression>
 #include <QScrollArea>
+#include <QScreen>
 #include <QSettings>
 #include <QStackedWidget>
 #include <QStatusBar>
 #include <QHeaderView>
+#include <QTabBar>
 #include <QTableView>
 #include <QTimer>
 #include <QToolBar>
@@ -186,7 +189,14 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     // The layout as built is the one View > Reset layout brings back; the user's is restored over it.
     defaultState_ = saveState();
     QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
+    if (!restoreGeometry(settings.value("window/geometry").toByteArray())) {
+        // A first start: most of the screen (Qt's default from the size hints is ~1140 x 700, where
+        // the plot tabs and the editors' labels are cut), up to 1600 x 1000.
+        const QScreen* screen = QGuiApplication::primaryScreen();
+        const QSize room = screen ? screen->availableGeometry().size() : QSize();
+        if (room.width() >= 1280 && room.height() >= 720)
+            resize(std::min(1600, room.width() * 9 / 10), std::min(1000, room.height() * 9 / 10));
+    }
     proportionOnShow_ = !restoreState(settings.value("window/state").toByteArray());  // none saved: sized on show
     refreshFromDocument();
     inputGuard_ = new InputGuard(this, actions_.values());
@@ -371,6 +381,7 @@ void MainWindow::buildDocks()
         auto* scroll = new QScrollArea;
         scroll->setWidgetResizable(true);
         scroll->setWidget(panel.widget);
+        fitToNarrowDock(panel.widget);
         d->setWidget(scroll);
         d->setMinimumWidth(kMinimumEditorWidth);  // squeezed below this an editor is unusable
         addDockWidget(panel.left ? Qt::LeftDockWidgetArea : Qt::RightDockWidgetArea, d);
@@ -452,6 +463,19 @@ void MainWindow::proportionDocks()
         }
     resizeDocks(sides, widths, Qt::Horizontal);
     resizeDocks(bottom, heights, Qt::Vertical);
+}
+
+bool MainWindow::event(QEvent* event)
+{
+    // The tabs of tabified docks (the plots: a dozen tabs under the canvas) are QTabBars the layout
+    // makes as docks are tabified, eliding their titles to fit ("Power and e..."): whole titles with
+    // scroll buttons instead, set as each bar is polished (after the layout configured it).
+    if (event->type() == QEvent::ChildPolished)
+        if (auto* bar = qobject_cast<QTabBar*>(static_cast<QChildEvent*>(event)->child())) {
+            bar->setElideMode(Qt::ElideNone);
+            bar->setUsesScrollButtons(true);
+        }
+    return QMainWindow::event(event);
 }
 
 void MainWindow::showEvent(QShowEvent* event)

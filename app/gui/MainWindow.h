@@ -89,6 +89,7 @@ public:
     void showAtTime(double t);
 
 protected:
+    bool event(QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
 

@@ -20,7 +20,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 /// method, Ipopt or TOPP-RA alone; ProjectRuns.h), else the planner.
 QString legendName(const PlanRun& run)
 {
-    return QString::fromStdString(run.alongPath() ? solverLabel(run) : displayName(run.solver));
+    return QString::fromStdString(solverDisplayName(run));
 }
 }  // namespace
 
@@ -582,6 +582,10 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
         p->graph(0, QObject::tr("time weight ι swept (%1)").arg(solver), colour(4), false, true);
         p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
         p->setData(0, t, w);
+        // The front's points by the weight that made each: the read-out names it ("ι = 0.5").
+        QStringList weights;
+        for (double v : x) weights << QObject::tr("ι = %1").arg(v, 0, 'g', 6);
+        p->setPointLabels(0, t, w, weights);
     } else {
         p->graph(0, QObject::tr("work (%1)").arg(solver), colour(3), false, true);
         p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);

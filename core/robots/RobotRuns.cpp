@@ -18,4 +18,15 @@ std::string solverLabel(const PlanRun& run)
     return run.alongPath() ? toString(run.pathTiming->solver) : toString(run.solver);
 }
 
+std::string solverDisplayName(const PlanRun& run)
+{
+    if (!run.alongPath()) return displayName(run.solver);
+    switch (run.pathTiming->solver) {
+    case PathSolver::Ipopt: return "Ipopt";
+    case PathSolver::Reachability: return "TOPP-RA";
+    case PathSolver::Barrier: break;
+    }
+    return "barrier";
+}
+
 }  // namespace variplan

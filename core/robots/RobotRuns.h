@@ -56,6 +56,8 @@ void solveIkPath(const ArmScenario& scenario, IkRun& run, PathIkSolver& solver, 
 
 /// The solver by what ran: "al", "ipopt"; along the arm's path "barrier", "ipopt" or "topp-ra".
 std::string solverLabel(const PlanRun& run);
+/// How a person reads it (status lines, plot legends, captions): "AL", "Ipopt", "interior point", "TOPP-RA".
+std::string solverDisplayName(const PlanRun& run);
 
 /// What a plan is asked with, besides the robot's own case.
 struct PlanContext {

@@ -119,7 +119,7 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
 std::string planStatusLine(const PlanRun& run)
 {
     // A plan that did not succeed says why (the solver's message: "non-finite force Hessian at stage 3 ...").
-    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s%s", solverLabel(run).c_str(),
+    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s%s", solverDisplayName(run).c_str(),
                   toString(run.result.status).c_str(), run.travelTime, run.work, run.cost,
                   std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds,
                   run.warmStarted ? format(" (warm start, %d inner iterations)", run.result.innerIterations).c_str() : "",

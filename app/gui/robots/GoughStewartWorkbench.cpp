@@ -98,10 +98,12 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
     });
     auto* buttons = new QHBoxLayout;
     auto* add = new QToolButton;
-    add->setText(tr("Add passage pose"));
+    add->setText(tr("Add passage"));  // short: the two share a dock's width
+    add->setToolTip(tr("Add a passage pose before the target (the platform passes through it)"));
     add->setObjectName("addPassagePose");
     auto* remove = new QToolButton;
-    remove->setText(tr("Remove passage pose"));
+    remove->setText(tr("Remove passage"));
+    remove->setToolTip(tr("Remove the selected passage pose (or the last one)"));
     remove->setObjectName("removePassagePose");
     connect(add, &QToolButton::clicked, this, [this] {
         // Halfway (in every coordinate) between the last pose passed and the target, 1 mm / 2 mrad.

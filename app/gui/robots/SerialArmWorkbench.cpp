@@ -105,12 +105,15 @@ QWidget* SerialArmWorkbench::buildPathEditors()
     layout->addWidget(pathCombo_);
     auto* tools = new QHBoxLayout;
     using Tool = widgets::ArmCanvas::Tool;
-    for (auto [name, text, tool] : {std::tuple{"toolSelect", "Select", Tool::Select},
-                                    std::tuple{"toolWaypoints", "Click waypoints", Tool::AddWaypoints},
-                                    std::tuple{"toolFreeHand", "Free-hand", Tool::FreeHand}}) {
+    // Short names (the three share a dock's width, ~240 px at 1280 x 720), what they do in the tooltips.
+    for (auto [name, text, tip, tool] :
+         {std::tuple{"toolSelect", "Select", "Click a path point to see the arm there; drag a waypoint to move it", Tool::Select},
+          std::tuple{"toolWaypoints", "Waypoints", "Click on the canvas to add waypoints (the path becomes a drawn polyline)", Tool::AddWaypoints},
+          std::tuple{"toolFreeHand", "Free-hand", "Draw the path with the mouse", Tool::FreeHand}}) {
         auto* b = new QToolButton;
         b->setObjectName(name);
         b->setText(tr(text));
+        b->setToolTip(tr(tip));
         b->setCheckable(true);
         b->setAutoExclusive(true);
         b->setChecked(tool == Tool::Select);
@@ -119,7 +122,7 @@ QWidget* SerialArmWorkbench::buildPathEditors()
     }
     layout->addLayout(tools);
     layout->addWidget(colourCombo_);
-    layout->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint;\n"
+    layout->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint; "
                                     "drag the diamonds to move passage points.")));
     connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
         const std::string type = pathCombo_->itemText(i).toStdString();
