@@ -26,7 +26,10 @@
 #include "planning/ArmPlanningCase.h"
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
+#include "dynamics/GoughStewartDynamicsT.h"
 #include "planning/GoughStewartPlanningCase.h"
+#include "planning/GoughStewartPlanningRobot.h"
+#include "planning/NestedAutoDiff.h"
 #include "planning/InteriorPointSolver.h"
 #include "planning/IpoptSolver.h"
 #include "planning/LagrangianModel.h"
@@ -409,7 +412,36 @@ void hexapodPlanning(const std::vector<int>& sizes)
         const double fu = microsecondsPerCall([&] { tau = robot->forces(q, w, v); });
         const double ju = microsecondsPerCall([&] { robot->forceDerivatives(q, w, v, nullptr, tau, jac, nullptr); });
         const double hu = microsecondsPerCall([&] { robot->forceDerivatives(q, w, v, &c, tau, jac, &hess); });
-        std::printf("   per stage: leg forces %.2f us, + Jacobian (AD) %.1f us, + weighted Hessian (nested AD) %.0f us\n", fu, ju, hu);
+        const Eigen::MatrixXd closedHess = hess, closedJac = jac;
+        // The nested AD these sweeps replaced (forward AD over 18 for the Jacobian, nested over
+        // (q, qd) with the affine shortcut for the Hessian), in the same run: the baseline.
+        const GoughStewart& h = robot->hexapod();
+        using Ad18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
+        Eigen::Matrix<double, 6, 18> adJac;
+        const double jAd = microsecondsPerCall([&] {
+            gough_stewart_detail::Vec6<Ad18> pa, wa, va;
+            for (int i = 0; i < 6; ++i) pa(i) = Ad18(q[i], 18, i), wa(i) = Ad18(w[i], 18, 6 + i), va(i) = Ad18(v[i], 18, 12 + i);
+            const gough_stewart_detail::Vec6<Ad18> t = gough_stewart_detail::legForces<Ad18>(h, pa, wa, va);
+            for (int i = 0; i < 6; ++i) adJac.row(i) = t(i).derivatives().transpose();
+        });
+        Eigen::Matrix<double, 18, 18> adHess;
+        const double hAd = microsecondsPerCall([&] {
+            adHess = accelerationAffineHessian<6>(Vector6d(q), Vector6d(w), Vector6d(v), [&](const auto& pose, const auto& rate, const auto& acc) {
+                using S = typename std::decay_t<decltype(pose)>::Scalar;
+                const gough_stewart_detail::Vec6<S> f = gough_stewart_detail::legForces<S>(h, pose, rate, acc);
+                S sum(0.0);
+                for (int i = 0; i < 6; ++i) sum += c[i] * f(i);
+                return sum;
+            });
+        });
+        Eigen::VectorXd m;
+        Eigen::MatrixXd mj;
+        const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(robot->marginCount(), 0.1);
+        const double mu = microsecondsPerCall([&] { robot->margins(q, m, mj); });
+        const double pu = microsecondsPerCall([&] { hess = robot->positionHessian(q, 1.0, lambda); });
+        std::printf("   per stage: leg forces %.2f us; + Jacobian %.2f us (nested AD %.1f us: %.1fx); + weighted Hessian %.1f us\n"
+                    "   (nested AD %.0f us: %.0fx; the two agree to %.1e absolute); margins + Jacobian %.1f us, their Hessian with the singularity cost %.1f us\n",
+                    fu, ju, jAd, jAd / ju, hu, hAd, hAd / hu, std::max((adHess - closedHess).cwiseAbs().maxCoeff(), (adJac - closedJac).cwiseAbs().maxCoeff()), mu, pu);
     }
     planningHeader();
     for (int n : sizes) {
@@ -471,6 +503,9 @@ void kernels()
     o.intervals = 100;
     const ArmPlanningCase arm = armPlanningAlongIkPath(s.arm, ik, o);
     kernelRow("seed000-circle arm (joint space)", TimeEnergyProblem(arm.robot, arm.settings));
+    GoughStewartPlanningCase hexapod = goughStewartCase("hexapod-lift-and-turn");
+    hexapod.settings.intervals = 30;
+    kernelRow("seed001-hexapod (6 dof)", TimeEnergyProblem(hexapod.robot(), hexapod.settings));
     std::printf("\n");
 }
 

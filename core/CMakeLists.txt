@@ -47,7 +47,8 @@ variplan_layer(model DEPENDS common SOURCES
 variplan_layer(dynamics DEPENDS model SOURCES
     dynamics/PlanarPkmDynamics.h dynamics/PlanarPkmDynamics.cpp dynamics/PlanarPkmForceDerivatives.h
     dynamics/PlanarPkmForceDerivatives.cpp dynamics/GoughStewartDynamics.h
-    dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp dynamics/SerialArmDynamics.h
+    dynamics/GoughStewartDynamicsT.h dynamics/GoughStewartDynamics.cpp dynamics/GoughStewartForceDerivatives.h
+    dynamics/GoughStewartForceDerivatives.cpp dynamics/SerialArmDynamics.h
     dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
     dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
     dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp dynamics/FiveBarDynamicsT.h
@@ -146,7 +147,7 @@ target_sources(variplan_io PRIVATE ${VARIPLAN_SCENARIO_RESOURCES})
 set(VARIPLAN_HEAVY_NUMERIC_SOURCES
     planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PlanarPkmPlanningRobot.cpp
     planning/TimeEnergyProblem.cpp planning/NewtonPreconditioner.cpp model/GoughStewart.cpp
-    dynamics/GoughStewartDynamics.cpp)
+    dynamics/GoughStewartDynamics.cpp dynamics/GoughStewartForceDerivatives.cpp)
 # Under thread the same units are not instrumented either: they hold no shared state and take no
 # locks (each job plans its own problem); the threaded code -- parallel/, run/, studies/, the IK --
 # keeps ThreadSanitizer. They were 40 % of the TSan build.

@@ -3,6 +3,10 @@
 // by finite differences of the energies, virtual work at rest, energy balance of a simulated motion,
 // and closed forms where symmetry gives one.
 #include "dynamics/GoughStewartDynamics.h"
+#include "dynamics/GoughStewartDynamicsT.h"
+#include "dynamics/GoughStewartForceDerivatives.h"
+#include "model/GenericLinearSolve.h"
+#include "planning/NestedAutoDiff.h"
 #include "model/GoughStewart.h"
 #include "planning/GoughStewartPlanningRobot.h"
 
@@ -378,6 +382,72 @@ private slots:
         if (losses) QVERIFY(s[13] > 0.0);
     }
 
+    void closedFormDerivativesMatchNestedAutoDiff_data()
+    {
+        QTest::addColumn<bool>("actuator");
+        QTest::addColumn<bool>("friction");
+        QTest::addColumn<bool>("struts");
+        QTest::newRow("rigid") << false << false << true;
+        QTest::newRow("actuator and friction") << true << true << true;
+        QTest::newRow("platform alone") << false << true << false;
+    }
+
+    // The planner's closed-form sweeps (tau, its Jacobian, the weighted Hessian) against Eigen's AD of
+    // the generic model: forward AD over all 18 variables for the Jacobian, the plain nested Hessian
+    // over all 18 (not the affine shortcut) for c^T tau, at random states over the pose box, leg
+    // speeds through the friction's smoothing band included.
+    void closedFormDerivativesMatchNestedAutoDiff()
+    {
+        QFETCH(bool, actuator);
+        QFETCH(bool, friction);
+        QFETCH(bool, struts);
+        GoughStewart h = struts ? GoughStewart::seed001() : withoutStrutMasses();
+        h.actuator.enabled = actuator;
+        h.friction.enabled = friction;
+        h.friction.smoothing = 0.05;
+        h.platformCentreOfMass = Eigen::Vector3d(0.01, -0.02, 0.03);  // off the origin: the rc terms count
+        std::mt19937 rng(11);
+        using Ad18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
+        const std::vector<Vector6d> poses = samplePoses();
+        for (int trial = 0; trial < 18; ++trial) {
+            const Vector6d q = poses[static_cast<std::size_t>(trial) % poses.size()], qd = randomRate(rng, 0.4), qdd = randomRate(rng, 3.0),
+                           c = randomRate(rng, 1.0);
+            GoughStewartForceDerivatives closed;
+            goughStewartForceDerivatives(h, q, qd, qdd, &c, closed);
+            gough_stewart_detail::Vec6<Ad18> qa, qda, qdda;
+            for (int i = 0; i < 6; ++i) {
+                qa(i) = Ad18(q[i], 18, i);
+                qda(i) = Ad18(qd[i], 18, 6 + i);
+                qdda(i) = Ad18(qdd[i], 18, 12 + i);
+            }
+            const gough_stewart_detail::Vec6<Ad18> tau = gough_stewart_detail::legForces<Ad18>(h, qa, qda, qdda);
+            for (int i = 0; i < 6; ++i) {
+                QVERIFY2(std::abs(closed.tau[i] - tau(i).value()) <= 1e-11 * (1 + std::abs(tau(i).value())), qPrintable(QString("trial %1 tau %2").arg(trial).arg(i)));
+                const double scale = 1 + tau(i).derivatives().cwiseAbs().maxCoeff();
+                const double err = (closed.jacobian.row(i).transpose() - tau(i).derivatives()).cwiseAbs().maxCoeff();
+                QVERIFY2(err <= 1e-10 * scale, qPrintable(QString("trial %1 row %2: Jacobian off by %3 of %4").arg(trial).arg(i).arg(err).arg(scale)));
+            }
+            Eigen::Matrix<double, 18, 1> y;
+            y << q, qd, qdd;
+            const Eigen::Matrix<double, 18, 18> hess = nestedHessian<18>(y, [&](const auto& v) {
+                using S = typename std::decay_t<decltype(v)>::Scalar;
+                const gough_stewart_detail::Vec6<S> f = gough_stewart_detail::legForces<S>(
+                    h, gough_stewart_detail::Vec6<S>(v.template head<6>()), gough_stewart_detail::Vec6<S>(v.template segment<6>(6)),
+                    gough_stewart_detail::Vec6<S>(v.template tail<6>()));
+                S sum(0.0);
+                for (int i = 0; i < 6; ++i) sum += c[i] * f(i);
+                return sum;
+            });
+            const double err = (closed.weightedHessian - hess).cwiseAbs().maxCoeff();
+            QVERIFY2(err <= 1e-10 * (1 + hess.cwiseAbs().maxCoeff()),
+                     qPrintable(QString("trial %1: Hessian off by %2 of %3").arg(trial).arg(err).arg(hess.cwiseAbs().maxCoeff())));
+            QVERIFY(closed.weightedHessian.isApprox(closed.weightedHessian.transpose(), 0.0));
+            // The gradient alone is the Jacobian's c-weighted row sum.
+            const Eigen::Matrix<double, 18, 1> grad = goughStewartWeightedForceGradient(h, q, qd, qdd, c);
+            QVERIFY((grad - closed.jacobian.transpose() * c).cwiseAbs().maxCoeff() <= 1e-11 * (1 + grad.cwiseAbs().maxCoeff()));
+        }
+    }
+
     void planningRobotDerivativesMatchFiniteDifferences()
     {
         GoughStewart h = GoughStewart::seed001();
@@ -417,6 +487,23 @@ private slots:
         QCOMPARE(m.size(), 13);
         Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(13, 0.1, 1.3);
         const Eigen::MatrixXd ph = robot.positionHessian(q, 0.7, lambda);
+        // The closed-form gradient's AD against the nested AD of the value itself (the oracle):
+        // 0.7 varpi + lambda^T m with m = (l_i, -l_i, rel).
+        const double homeDet = inverseJacobian(h, h.homePose).determinant();
+        for (const Vector6d& pose : samplePoses()) {
+            const Eigen::Matrix<double, 6, 6> oracle = nestedHessian<6>(pose, [&](const auto& x) {
+                using S = typename std::decay_t<decltype(x)>::Scalar;
+                const gough_stewart_detail::Vec6<S> l = gough_stewart_detail::legLengths<S>(h, x);
+                S value(0.0);
+                for (int i = 0; i < 6; ++i) value += lambda[2 * i] * l(i) - lambda[2 * i + 1] * l(i);
+                const S rel = GenericLu<S, 6>(gough_stewart_detail::inverseJacobian<S>(h, x)).determinant() / homeDet;
+                return S(value + 0.7 / (rel * rel) + lambda[12] * rel);
+            });
+            const double err = (robot.positionHessian(pose, 0.7, lambda) - oracle).cwiseAbs().maxCoeff();
+            QVERIFY2(err <= 1e-10 * (1 + oracle.cwiseAbs().maxCoeff()), qPrintable(QString("position Hessian off by %1").arg(err)));
+            const Eigen::MatrixXd strokesOnly = GoughStewartPlanningRobot(h, 0.0).positionHessian(pose, 0.0, lambda.head(12));
+            QVERIFY(strokesOnly.allFinite() && strokesOnly.norm() > 0);
+        }
         Eigen::VectorXd grad;
         robot.singularityCost(q, &grad);
         for (int k = 0; k < 6; ++k) {

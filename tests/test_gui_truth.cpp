@@ -99,6 +99,40 @@ private slots:
         w.document().markSaved();
     }
 
+    void anUndoAndARedoOfALinkReSolveTheIkOfAPathOutOfReach()
+    {
+        // A user's session: a path out of reach, link 1 lengthened, Ctrl+Z, Ctrl+Shift+Z: after each
+        // step the IK on screen is the one of the arm in the table.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("far", [](Project& p) {
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
+            s.centre = {3.0, 2.0};
+            s.size = 0.3;
+            s.count = 300;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "1500", Qt::EditRole));
+        QVERIFY(waitForRuns(w));
+        std::string why;
+        QVERIFY2(w.lastIk() && ikMatchesProject(*w.lastIk(), w.document().project(), &why), why.c_str());
+        const double longer = w.lastIk()->result.worstError();
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length, 0.5);
+        QVERIFY2(ikMatchesProject(*w.lastIk(), w.document().project(), &why), why.c_str());
+        QVERIFY(w.lastIk()->result.worstError() > longer);
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length, 1.5);
+        QVERIFY2(ikMatchesProject(*w.lastIk(), w.document().project(), &why), why.c_str());
+        QCOMPARE(w.lastIk()->result.worstError(), longer);
+        QVERIFY(w.statusSummary().contains(QString::number(longer, 'e', 2)));
+        w.document().markSaved();
+    }
+
     void anExportThatCannotBeDoneSaysWhyAndAStaleOneAsks()
     {
         QTemporaryDir dir;

@@ -171,7 +171,7 @@ void ArmCanvas::setWorkspace(double inner, double reach)
     if (inner != inner_ || reach != reach_) backgroundValid_ = false;
     inner_ = inner;
     reach_ = reach;
-    if (changed) fitAll();
+    if (changed && !viewChosenByUser()) fitAll();  // a view the user chose stays
     update();
 }
 
@@ -249,7 +249,7 @@ void ArmCanvas::paintEvent(QPaintEvent*)
     }
     if (stale_) {
         p.setPen(QColor(150, 80, 0));
-        p.drawText(QPointF(12, 20), tr("Plan is stale: the path changed since it was planned"));
+        p.drawText(QPointF(12, 20), tr("Plan is stale: its inputs changed since it was planned"));
     }
 }
 

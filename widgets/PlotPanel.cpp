@@ -27,6 +27,9 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
     readout_->setText(tr("move the cursor over the plot for a read-out; drag to pan, wheel to zoom"));
     readout_->setStyleSheet("color: #555;");
     readout_->setWordWrap(true);
+    // Room for the cursor's line and the series' line from the start: the plot does not shrink
+    // (nor the canvas above its dock) when the second line appears.
+    readout_->setMinimumHeight(2 * readout_->fontMetrics().lineSpacing() + 2);
     plot_->plotLayout()->insertRow(0);
     titleElement_ = new QCPTextElement(plot_, title, QFont("DejaVu Sans", 10, QFont::Bold));
     plot_->plotLayout()->addElement(0, 0, titleElement_);
@@ -134,7 +137,11 @@ void PlotPanel::setData(int i, const QVector<double>& x, const QVector<double>& 
 {
     // Sorted by key only when it is (a Pareto front comes in the order of its weights): the graph
     // sorts otherwise, or its look-ups -- the read-out's -- find the wrong point.
-    if (i < plot_->graphCount()) plot_->graph(i)->setData(x, y, std::is_sorted(x.begin(), x.end()));
+    if (i < plot_->graphCount()) {
+        plot_->graph(i)->setData(x, y, std::is_sorted(x.begin(), x.end()));
+        QCPGraph* graph = plot_->graph(i);
+        if (!x.isEmpty() && graph->property("offLegendWhileEmpty").toBool() && graph->addToLegend()) graph->setProperty("offLegendWhileEmpty", false);
+    }
     if (i < pointLabels_.size()) pointLabels_[i].clear();
 }
 
@@ -177,6 +184,8 @@ void PlotPanel::clearAll()
 {
     plot_->clearPlottables();
     pointLabels_.clear();
+    // Empty, it shows no ranges of what it showed before (the arm's path points on the PKM's plots).
+    for (QCPAxis* axis : plot_->axisRect()->axes()) axis->setRange(axis->scaleType() == QCPAxis::stLogarithmic ? QCPRange(0.1, 10.0) : QCPRange(0.0, 1.0));
     for (int i = plot_->itemCount() - 1; i >= 0; --i)
         if (plot_->item(i) != crossX_ && plot_->item(i) != crossY_) plot_->removeItem(i);
     setNote(QString());
@@ -221,6 +230,16 @@ void PlotPanel::refresh()
         } else if (r.size() > 0) {
             axis->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
         }
+    }
+    // The legend lists what is drawn: a series without data (Compare's AL before the AL ran, the
+    // other solvers after one plan) has no entry.
+    // (Only the entries taken off here come back: a plot keeps its own off the legend, the second
+    // of a pair of limit lines.)
+    for (int g = 0; g < plot_->graphCount(); ++g) {
+        QCPGraph* graph = plot_->graph(g);
+        if (graph->data()->isEmpty() && graph->removeFromLegend()) graph->setProperty("offLegendWhileEmpty", true);
+        else if (!graph->data()->isEmpty() && graph->property("offLegendWhileEmpty").toBool() && graph->addToLegend())
+            graph->setProperty("offLegendWhileEmpty", false);
     }
     int named = 0;
     for (int i = 0; i < plot_->legend->itemCount(); ++i) named += plot_->legend->item(i) != nullptr;

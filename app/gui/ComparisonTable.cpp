@@ -18,7 +18,8 @@ ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(8, 3, parent)
 void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QString& forceUnit)
 {
     clearContents();
-    setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force [%1]").arg(forceUnit)));
+    // A torque where the actuators are joints (N m), a force where they are legs or sliders (N).
+    setVerticalHeaderItem(4, new QTableWidgetItem((forceUnit.contains('m') ? tr("peak torque [%1]") : tr("peak force [%1]")).arg(forceUnit)));
     int column = 0;
     for (const PlanRun* run : runs) {
         const PlanResult& r = run->result;

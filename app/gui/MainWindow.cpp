@@ -268,15 +268,16 @@ void MainWindow::buildActions()
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
         const auto label = jointsExportLabel();  // asked before a file name is
         if (!label) return;
-        const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)");
+        const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)", exportFileName("joints"));
         const auto ik = ik_;
         if (!f.isEmpty()) files_->writeExport(f, tr("joints CSV"), [&] { return label->toStdString() + jointCsvText(ik->path, ik->result); });
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
         const auto label = planExportLabel();
         if (!label) return;
-        const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)");
         const auto run = shownRun();
+        const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
+                                              exportFileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
         if (!f.isEmpty()) files_->writeExport(f, tr("plan CSV"), [&] { return label->toStdString() + planCsvText(doc_.project(), *run); });
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
@@ -391,6 +392,13 @@ void MainWindow::buildDocks()
     // Plots, one dock each, tabbed at the bottom; the comparison table (Compare, F7) beside them.
     QDockWidget* first = nullptr;
     QMenu* view = menuBar()->addMenu(tr("&View"));
+    // Help last, as everywhere (it was made with the actions, before View).
+    for (QAction* a : menuBar()->actions())
+        if (a->menu() && a->menu() != view && a->text() == tr("&Help")) {
+            menuBar()->removeAction(a);
+            menuBar()->addAction(a);
+            break;
+        }
     auto* fit = view->addAction(tr("&Fit canvas"));
     fit->setObjectName("fitCanvas");
     fit->setShortcut(QKeySequence(tr("Ctrl+0")));
@@ -557,6 +565,12 @@ void MainWindow::setPlanStale(bool stale)
     const std::string active = doc_.project().activeKind();
     for (const auto& r : robots_) r->setPlanStale(stale && r->kind() == active);
     comparison_->setStale(stale && plans_.compared(active));
+    // The status line too, while it speaks of the plan ("AL optimal: T = ..."): an undo back to the
+    // plan's inputs takes the mark off again.
+    const QString note = tr("  [stale: the set-up changed since this plan]");
+    QString text = summary_->text();
+    if (stale && plans_.shownFor(active) && text.contains(QStringLiteral(": T = ")) && !text.endsWith(note)) summary_->setText(text + note);
+    else if (!stale && text.endsWith(note)) summary_->setText(text.chopped(note.size()));
 }
 
 void MainWindow::showResultsOfActiveRobot()
@@ -565,7 +579,7 @@ void MainWindow::showResultsOfActiveRobot()
     // robot's own (its IK, its plans) are drawn again as they were.
     const Project& p = doc_.project();
     const std::string kind = p.activeKind();
-    plots_.clearResults(activeRobot().planPlots(), hasIkPath(p));
+    plots_.clearResults(activeRobot().planPlots(), hasIkPath(p), activeRobot().forceAxis());
     comparison_->clearRuns();
     planStale_ = false;
     if (ik_ && hasIkPath(p) && ikMatchesProject(*ik_, p)) {
@@ -579,6 +593,7 @@ void MainWindow::showResultsOfActiveRobot()
     activeRobot().drawPlan(nullptr, p);
     player_->setCount(ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0);
     player_->setPosition(0);
+    player_->showAt(0);  // the read-out under the canvas is of this robot (setPosition alone keeps 0 and says nothing)
     summary_->setText(hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p) ? QString::fromStdString(ikStatusLine(*ik_))
                                                                        : tr("%1: not planned yet (F6 plans it)").arg(QString::fromStdString(p.active().title())));
 }
@@ -667,15 +682,10 @@ std::shared_ptr<const IkRun> MainWindow::ikOnScreen() const
 
 std::string MainWindow::speedUpFingerprint(const Project& project)
 {
-    // What the measurement depends on: the arm, its path and the IK set-up, not its name or the
-    // thread count (the measurement sweeps the workers itself).
+    // What the measurement depends on: the IK's inputs (the arm's kinematics, its path and the IK
+    // set-up), not the thread count (the measurement sweeps the workers itself).
     const ArmScenario* ik = project.active().ikScenario();
-    if (!ik) return "none";
-    ArmScenario s = *ik;
-    s.name.clear();
-    s.description.clear();
-    s.trajectory.threads = 0;
-    return QJsonDocument(armScenarioToJson(s)).toJson(QJsonDocument::Compact).toStdString();
+    return ik ? ikInputsFingerprint(*ik) : "none";
 }
 
 bool MainWindow::runStudy(const StudySettings& settings) { return studies_->run(settings, ikOnScreen()); }
@@ -855,6 +865,16 @@ void MainWindow::refreshAnimationAction()
                                       : tr("The robot moving along the plan as PNG frames: %1").arg(missing));
 }
 
+QString MainWindow::exportStem() const
+{
+    // The project's name when it has its own, else the built-in case it started from.
+    QString stem = QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project()));
+    stem.replace(QRegularExpression(R"([^\w.-]+)"), "-");
+    return stem.isEmpty() ? QStringLiteral("untitled") : stem;
+}
+
+QString MainWindow::exportFileName(const QString& what) const { return exportStem() + "-" + what + ".csv"; }
+
 void MainWindow::askAndExportAnimation()
 {
     // What is animated: the plan on screen (asked first when stale), else the IK path it shows.
@@ -870,8 +890,7 @@ void MainWindow::askAndExportAnimation()
     }
     if (animationDefaults_.directory.isEmpty())
         animationDefaults_.directory = doc_.fileName().isEmpty() ? QDir::homePath() : QFileInfo(doc_.fileName()).absolutePath();
-    animationDefaults_.stem = QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project())) +
-                              (run ? "-" + QString::fromStdString(solverLabel(*run)) : QString("-ik")) + "-animation";
+    animationDefaults_.stem = exportStem() + (run ? "-" + QString::fromStdString(solverLabel(*run)) : QString("-ik")) + "-animation";
     const auto settings = dialogs_->animationSettings(this, animationDefaults_, run ? run->travelTime : 0.0);
     if (!settings) return;
     animationDefaults_ = *settings;

@@ -111,6 +111,10 @@ private:
     /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
     std::optional<QString> jointsExportLabel();
     std::optional<QString> planExportLabel();
+    /// What exports are named after: "p1" (the project's name) or "seed001-line" (its built-in case).
+    QString exportStem() const;
+    /// The name an export of `what` ("joints", "ipopt-plan") is offered: "p1-ipopt-plan.csv".
+    QString exportFileName(const QString& what) const;
     void refreshValidation();
     /// File > Export animation: what to animate, the settings dialog, the export.
     void askAndExportAnimation();

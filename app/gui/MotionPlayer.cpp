@@ -29,6 +29,7 @@ MotionPlayer::MotionPlayer(const ProjectDocument& doc, std::function<RobotWorkbe
     play_->setCheckable(true);
     scrub_ = new QSlider(Qt::Horizontal);
     scrub_->setObjectName("scrub");
+    scrub_->setMinimumWidth(120);  // squeezed, it looked like a check box
     speed_ = new QComboBox;
     speed_->addItems({"0.25x", "0.5x", "1x", "2x", "4x"});
     speed_->setCurrentIndex(2);
@@ -70,6 +71,8 @@ void MotionPlayer::showAt(int index)
     } else if (ik && hasIkPath(p)) {
         const QString readOut = robot_().showIkPoint(p, *ik, index);
         if (!readOut.isEmpty()) label_->setText(readOut);
+    } else {
+        label_->clear();  // nothing of this robot to read (the arm's IK point stayed under the PKM's canvas)
     }
 }
 

@@ -34,8 +34,9 @@ void fitToNarrowDock(QWidget* root)
     constexpr int kLineCharacters = 30;
     for (QCheckBox* box : root->findChildren<QCheckBox*>())
         if (box->text().size() > kLineCharacters && !box->text().contains('\n')) box->setText(brokenIntoLines(box->text(), kLineCharacters));
-    // Sentences wrap; short labels (units "1/(N² s)", "= 0.005 s") stay on their line.
-    constexpr int kShortLabel = 24;
+    // Sentences and long field labels ("AL: initial penalty ρ₀") wrap; short labels (units "1/(N² s)",
+    // "= 0.0001 rad/s²") stay on their line.
+    constexpr int kShortLabel = 16;
     for (QLabel* label : root->findChildren<QLabel*>())
         if (label->text().size() > kShortLabel) label->setWordWrap(true);
     for (QComboBox* combo : root->findChildren<QComboBox*>()) {

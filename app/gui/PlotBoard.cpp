@@ -47,6 +47,7 @@ PlotBoard::PlotBoard()
     panel("Convergence")->plot()->yAxis2->setScaleType(QCPAxis::stLogarithmic);
     panel("Convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     panel("Speed-up")->setRightAxisTitle("efficiency");
+    panel("Speed-up")->setHint(QObject::tr("Run > Measure speed-up (the arm's IK with 1 .. n workers) to see it here"));
     panel("Sensitivity")->setRightAxisTitle("travel time T [s]");
     QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
 }
@@ -472,7 +473,7 @@ void PlotBoard::setPlanStale(bool stale)
     }
 }
 
-void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath)
+void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, const QString& forceAxis)
 {
     // A robot switched to: nothing of another robot stays; its own results are drawn after this.
     planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robotPlanPlots;
@@ -490,6 +491,7 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath)
         }
         p->replot();
     }
+    panel("Torques")->plot()->yAxis->setLabel(forceAxis);  // not the last robot's "slider force [N]"
     for (Convergence* c : {&al_, &ipopt_, &interiorPoint_}) c->clear();
     alLevels_.clear();
     alLevel_ = -1;

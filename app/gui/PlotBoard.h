@@ -58,7 +58,8 @@ public:
     /// Empties the plan and IK plots (another robot's results are never left on screen), each
     /// with a hint of how to fill it; `robotPlanPlots`: the robot's own plots of a plan
     /// (RobotWorkbench::planPlots), `ikPath`: the robot has an IK path (the IK plots' hint).
-    void clearResults(const QStringList& robotPlanPlots, bool ikPath);
+    /// forceAxis: the robot's force axis ("leg force [N]"), what its empty Torques plot says.
+    void clearResults(const QStringList& robotPlanPlots, bool ikPath, const QString& forceAxis);
 
 private:
     widgets::PlotPanel* add(const QString& name, const QString& x, const QString& y);

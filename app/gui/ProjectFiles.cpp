@@ -108,9 +108,12 @@ bool ProjectFiles::writeExport(const QString& file, const QString& what, const s
     });
 }
 
-QString ProjectFiles::askSaveFile(const QString& title, const QString& filter)
+QString ProjectFiles::askSaveFile(const QString& title, const QString& filter, const QString& proposedName)
 {
-    return dialogs_.saveFile(window_, title, lastDirectory(), filter);
+    QString f = dialogs_.saveFile(window_, title, proposedName.isEmpty() ? lastDirectory() : QDir(lastDirectory()).filePath(proposedName), filter);
+    const QString extension = QFileInfo(proposedName).suffix();
+    if (!f.isEmpty() && !extension.isEmpty() && QFileInfo(f).suffix().isEmpty()) f += "." + extension;
+    return f;
 }
 
 QString ProjectFiles::askDirectory(const QString& title) { return dialogs_.chooseDirectory(window_, title, lastDirectory()); }

@@ -36,8 +36,9 @@ public:
     bool maybeSave();
     /// Writes `text()` to `file` atomically (QSaveFile: a failure keeps the previous file).
     bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
-    /// Asks for a file to save to (empty when cancelled).
-    QString askSaveFile(const QString& title, const QString& filter);
+    /// Asks for a file to save to (empty when cancelled); `proposedName` ("p1-planar-pkm-plan.csv") is
+    /// offered in the last folder, and a name typed without an extension gets the proposal's.
+    QString askSaveFile(const QString& title, const QString& filter, const QString& proposedName = {});
     QString askDirectory(const QString& title);
     QString askOpenFile(const QString& title, const QString& filter);
     /// What the window adds to the file it saves besides the document (its plans, in the project's

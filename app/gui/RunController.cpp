@@ -257,10 +257,11 @@ void RunController::startSpeedUp(const Project& project, int maxThreads, int rep
     });
 }
 
-void RunController::startStudy(const Project& project, const StudySettings& settings, std::shared_ptr<const IkRun> ik)
+void RunController::startStudy(const Project& project, const StudySettings& settings, const QString& parameterName,
+                               std::shared_ptr<const IkRun> ik)
 {
-    const QString what = tr("Running the study of %1 (%2, %3 plans)")
-                             .arg(QString::fromStdString(settings.parameter), QString::fromStdString(displayName(settings.solver)))
+    const QString what = tr("Running the study of the %1 (%2, %3 plans)")
+                             .arg(parameterName, QString::fromStdString(displayName(settings.solver)))
                              .arg(settings.values.size());
     launch(Kind::Study, what, [this, project, ik, settings](int gen, const CancelToken& cancel) {
         StudyOptions o;

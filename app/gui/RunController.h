@@ -68,7 +68,8 @@ public:
     void startSpeedUp(const Project& project, int maxThreads, int repeats);
     /// One study of the project's active robot (runProjectStudy): its points arrive through
     /// studySamples as they finish. ik: the arm's IK of this path (null: the study solves its own).
-    void startStudy(const Project& project, const StudySettings& settings, std::shared_ptr<const IkRun> ik);
+    /// parameterName: how the dialog names it ("payload mass [kg]"), for the status line.
+    void startStudy(const Project& project, const StudySettings& settings, const QString& parameterName, std::shared_ptr<const IkRun> ik);
     void cancel();
     bool isRunning() const { return running_; }
     Kind kind() const { return kind_; }

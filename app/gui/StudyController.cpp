@@ -56,7 +56,7 @@ bool StudyController::run(const StudySettings& settings, std::shared_ptr<const I
     results_.begin(p, settings, spec->axis);
     shown_.clear();
     show(inputsFingerprint(p, p.activeKind()));
-    runs_.startStudy(p, settings, std::move(ik));
+    runs_.startStudy(p, settings, QString::fromStdString(spec->axis), std::move(ik));
     return true;
 }
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cmath>
 
 namespace variplan::gough_stewart_detail {
@@ -58,6 +59,28 @@ Orientation<S> orientation(const Vec3<S>& rpy, const Vec3<S>& rpyRate)
         cy * cp * yd - sy * sp * pd, -sy * yd, S(0.0),         //
         -cp * pd, S(0.0), S(0.0);
     return o;
+}
+
+/// dR/droll, dR/dpitch, dR/dyaw of R = Rz(yaw) Ry(pitch) Rx(roll): the exact derivatives' chain rule
+/// through the orientation (GoughStewartForceDerivatives, the planner's position Hessian).
+template <class S>
+std::array<Mat3<S>, 3> rotationDerivatives(const Vec3<S>& rpy)
+{
+    using std::cos;
+    using std::sin;
+    const S cr = cos(rpy(0)), sr = sin(rpy(0)), cp = cos(rpy(1)), sp = sin(rpy(1)), cy = cos(rpy(2)), sy = sin(rpy(2));
+    const S zero(0.0);
+    std::array<Mat3<S>, 3> d;
+    d[0] << zero, cy * sp * cr + sy * sr, -cy * sp * sr + sy * cr,  //
+        zero, sy * sp * cr - cy * sr, -sy * sp * sr - cy * cr,      //
+        zero, cp * cr, -cp * sr;
+    d[1] << -cy * sp, cy * cp * sr, cy * cp * cr,  //
+        -sy * sp, sy * cp * sr, sy * cp * cr,      //
+        -cp, -sp * sr, -sp * cr;
+    d[2] << -sy * cp, -sy * sp * sr - cy * cr, -sy * sp * cr + cy * sr,  //
+        cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,         //
+        zero, zero, zero;
+    return d;
 }
 
 /// The platform's motion at (q, qd, qdd): angular velocity and acceleration in B.

@@ -1,32 +1,69 @@
 #include "planning/GoughStewartPlanningRobot.h"
 
 #include "dynamics/GoughStewartDynamicsT.h"
+#include "dynamics/GoughStewartForceDerivatives.h"
 #include "model/GenericLinearSolve.h"
-#include "planning/NestedAutoDiff.h"
 
 #include <Eigen/LU>
+#include <array>
 #include <stdexcept>
 
 namespace variplan {
 
 namespace {
+using namespace gough_stewart_detail;
 using Ad6 = Eigen::AutoDiffScalar<Vector6d>;
-using Ad18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
 
-/// costWeight varpi + lambda^T m(q) on a generic scalar (for the nested-AD Hessian).
+/// The gradient over q of costWeight varpi + lambda^T m(q) (varpi = rel^-2, rel = det A / det A(home),
+/// m = the stroke rows and rel), in closed form on a generic scalar: forward AD of it over q is the
+/// exact Hessian (the nested AD of the value it replaced cost 79 us a stage, this ~10; the tests
+/// keep that as the oracle). Why short: l_i = |d_i| with d_i = p + R a_i - b_i, so dl_i = e_i . dd_i;
+/// and d det A = det A tr(A^-1 dA), column i of dA being leg i's (de_i; dr_i x e_i + r_i x de_i),
+/// de_i = (I - e_i e_i^T) dd_i / l_i.
 template <class S>
-S positionTerms(const GoughStewart& h, double homeDet, bool singularityRow, const gough_stewart_detail::Vec6<S>& q, double costWeight,
-                const Eigen::VectorXd& lambda)
+Vec6<S> positionGradient(const GoughStewart& h, double homeDet, bool singularityRow, const Vec6<S>& q, double costWeight,
+                         const Eigen::VectorXd& lambda)
 {
-    const gough_stewart_detail::Vec6<S> l = gough_stewart_detail::legLengths<S>(h, q);
-    S value(0.0);
-    for (int i = 0; i < 6; ++i) value += lambda[2 * i] * l(i) - lambda[2 * i + 1] * l(i);
-    if (costWeight != 0.0 || singularityRow) {
-        const S rel = GenericLu<S, 6>(gough_stewart_detail::inverseJacobian<S>(h, q)).determinant() / homeDet;
-        if (costWeight != 0.0) value += costWeight / (rel * rel);
-        if (singularityRow) value += lambda[12] * rel;
+    const Vec3<S> rpy = q.template tail<3>();
+    const Mat3<S> R = orientation<S>(rpy, Vec3<S>::Zero()).R;
+    const std::array<Mat3<S>, 3> dR = rotationDerivatives<S>(rpy);
+    Vec6<S> grad = Vec6<S>::Zero();
+    const bool withDet = costWeight != 0.0 || singularityRow;
+    Eigen::Matrix<S, 6, 6> A;
+    std::array<Eigen::Matrix<S, 6, 6>, 6> dA;  // dA[k]: d A / d q_k
+    for (int i = 0; i < 6; ++i) {
+        const Vec3<S> a = h.platformPoints[static_cast<std::size_t>(i)].template cast<S>();
+        const Vec3<S> r = R * a;
+        const Vec3<S> d = q.template head<3>() + r - h.basePoints[static_cast<std::size_t>(i)].template cast<S>();
+        const S l = stableSqrt(d.squaredNorm());
+        const Vec3<S> e = d / l;
+        // dd / dq: the identity for p, dR/dangle a for the angles (so are dr / dq).
+        Mat36<S> dd;
+        dd.template leftCols<3>().setIdentity();
+        for (int k = 0; k < 3; ++k) dd.col(3 + k) = dR[static_cast<std::size_t>(k)] * a;
+        grad += dd.transpose() * e * S(lambda[2 * i] - lambda[2 * i + 1]);
+        if (!withDet) continue;
+        A.template block<3, 1>(0, i) = e;
+        A.template block<3, 1>(3, i) = r.cross(e);
+        const Mat36<S> de = (dd - e * (e.transpose() * dd)) / l;
+        for (int k = 0; k < 6; ++k) {
+            const Vec3<S> dek = de.col(k);
+            const Vec3<S> drk = k < 3 ? Vec3<S>(Vec3<S>::Zero()) : Vec3<S>(dd.col(k));
+            dA[static_cast<std::size_t>(k)].template block<3, 1>(0, i) = dek;
+            dA[static_cast<std::size_t>(k)].template block<3, 1>(3, i) = drk.cross(e) + r.cross(dek);
+        }
     }
-    return value;
+    if (!withDet) return grad;
+    const GenericLu<S, 6> lu(A);
+    const S rel = lu.determinant() / homeDet;
+    Eigen::Matrix<S, 6, 6> inverse;
+    for (int j = 0; j < 6; ++j) inverse.col(j) = lu.solve(Vec6<S>(Vec6<double>::Unit(j).template cast<S>()));
+    // d rel / d q_k = rel tr(A^-1 dA_k); the value's weight: costWeight d(rel^-2)/d rel + lambda_12.
+    S weight(0.0);
+    if (costWeight != 0.0) weight += S(-2.0 * costWeight) / (rel * rel * rel);
+    if (singularityRow) weight += S(lambda[12]);
+    for (int k = 0; k < 6; ++k) grad(k) += weight * rel * inverse.cwiseProduct(dA[static_cast<std::size_t>(k)].transpose()).sum();
+    return grad;
 }
 }  // namespace
 
@@ -60,30 +97,14 @@ void GoughStewartPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const
                                                  const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                                  Eigen::MatrixXd* weightedHessian) const
 {
-    gough_stewart_detail::Vec6<Ad18> pa, wa, va;
-    for (int i = 0; i < 6; ++i) {
-        pa(i) = Ad18(q[i], 18, i);
-        wa(i) = Ad18(qd[i], 18, 6 + i);
-        va(i) = Ad18(qdd[i], 18, 12 + i);
-    }
-    const gough_stewart_detail::Vec6<Ad18> t = gough_stewart_detail::legForces<Ad18>(hexapod_, pa, wa, va);
-    tau.resize(6);
-    jac.resize(6, 18);
-    for (int i = 0; i < 6; ++i) {
-        tau[i] = t(i).value();
-        jac.row(i) = t(i).derivatives().transpose();
-    }
-    if (!weightedHessian || !weights) return;
-    // phi = c^T tau is affine in qdd (accelerations enter linearly; friction sees only l_dot), and
-    // d tau / d qdd depends on q alone: nested AD over (q, qd) only (2.4x fewer operations than over 18).
-    const Vector6d c = *weights;
-    *weightedHessian = accelerationAffineHessian<6>(Vector6d(q), Vector6d(qd), Vector6d(qdd), [&](const auto& pose, const auto& rate, const auto& acc) {
-        using S = typename std::decay_t<decltype(pose)>::Scalar;
-        const gough_stewart_detail::Vec6<S> tau = gough_stewart_detail::legForces<S>(hexapod_, pose, rate, acc);
-        S sum(0.0);
-        for (int i = 0; i < 6; ++i) sum += c[i] * tau(i);
-        return sum;
-    });
+    // Closed-form sweeps (dynamics/GoughStewartForceDerivatives.h); the nested AD of the generic model
+    // they replace is the tests' oracle.
+    const Vector6d c = weights ? Vector6d(*weights) : Vector6d::Zero();
+    GoughStewartForceDerivatives d;  // on the stack: stages are evaluated on several threads
+    goughStewartForceDerivatives(hexapod_, Vector6d(q), Vector6d(qd), Vector6d(qdd), weightedHessian && weights ? &c : nullptr, d);
+    tau = d.tau;
+    jac = d.jacobian;
+    if (weightedHessian && weights) *weightedHessian = d.weightedHessian;
 }
 
 Eigen::VectorXd GoughStewartPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
@@ -140,9 +161,12 @@ Eigen::MatrixXd GoughStewartPlanningRobot::positionHessian(const Eigen::VectorXd
     if (costWeight == 0.0 && marginLambda.size() == 0) return Eigen::MatrixXd::Zero(6, 6);
     Eigen::VectorXd lambda = marginLambda;
     if (lambda.size() == 0) lambda = Eigen::VectorXd::Zero(marginCount());
-    return nestedHessian<6>(Vector6d(q), [&](const auto& x) {
-        return positionTerms(hexapod_, homeDeterminant_, singularityMargin_ > 0, x, costWeight, lambda);
-    });
+    Vec6<Ad6> qa;
+    for (int i = 0; i < 6; ++i) qa(i) = Ad6(q[i], 6, i);
+    const Vec6<Ad6> g = positionGradient<Ad6>(hexapod_, homeDeterminant_, singularityMargin_ > 0, qa, costWeight, lambda);
+    Matrix6d hess;
+    for (int i = 0; i < 6; ++i) hess.row(i) = g(i).derivatives().transpose();
+    return 0.5 * (hess + hess.transpose());  // symmetric in exact arithmetic; so in floating point too
 }
 
 }  // namespace variplan

@@ -1,5 +1,7 @@
 #include "robots/RobotRuns.h"
 
+#include <QJsonDocument>
+
 namespace variplan {
 
 void solveIkPath(const ArmScenario& scenario, IkRun& run, PathIkSolver& trajectory, const ProgressCallback& progress,
@@ -9,7 +11,20 @@ void solveIkPath(const ArmScenario& scenario, IkRun& run, PathIkSolver& trajecto
     const auto solver = scenario.makeSolver();
     run.solverName = solver->name();
     run.options = scenario.resolvedTrajectory();
+    run.inputs = ikInputsFingerprint(scenario);
     trajectory.solveInto(scenario.arm, run.path, *solver, run.options, run.result, progress, cancel);
+}
+
+std::string ikInputsFingerprint(const ArmScenario& scenario)
+{
+    ArmScenario s = scenario;
+    s.name.clear();
+    s.description.clear();
+    s.arm.name.clear();
+    for (ArmLink& l : s.arm.links) l.mass = l.comDistance = l.inertia = 0.0;
+    s.arm.payloadMass = s.arm.gravity = 0.0;
+    s.trajectory.threads = 0;
+    return QJsonDocument(armScenarioToJson(s)).toJson(QJsonDocument::Compact).toStdString();
 }
 
 std::string solverLabel(const PlanRun& run)

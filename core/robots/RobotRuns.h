@@ -26,7 +26,16 @@ struct IkRun {
     PathIkResult result;
     std::string solverName;      ///< "adaptive-gain", "newton"
     PathIkOptions options;   ///< as resolved (warm start per method)
+    /// ikInputsFingerprint of the scenario solved: what tells a result of these inputs from one of
+    /// others (an undone link length, a method changed) where the points alone cannot (a path out of
+    /// reach is missed by every arm). Empty when not known.
+    std::string inputs;
 };
+
+/// What an IK along a scenario's path depends on: the path, the arm's kinematics (lengths, joint
+/// limits, initial configuration), the method and its options; not the names, the masses (the
+/// dynamics) or the thread count (every count gives a solution of the same inputs).
+std::string ikInputsFingerprint(const ArmScenario& scenario);
 
 struct PlanRun {
     std::string robot;  ///< the kind of robot planned (RobotCase::kind(): "serial-arm", "planar-pkm", ...)

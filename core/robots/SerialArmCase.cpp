@@ -123,6 +123,8 @@ bool SerialArmCase::ikMatches(const IkRun& ik, std::string* why) const
     };
     const Path path = scenario.buildPath();
     if (path.points != ik.path.points) return fail("the IK was solved along another path");
+    if (!ik.inputs.empty() && ik.inputs != ikInputsFingerprint(scenario))
+        return fail("the IK was solved for another arm or IK set-up (link lengths, joint limits, start configuration or method)");
     const SerialArm& arm = scenario.arm;
     if (ik.result.joints.rows() != arm.dof()) return fail("the IK was solved for an arm with another number of joints");
     for (std::size_t i = 0; i < ik.result.size(); ++i) {

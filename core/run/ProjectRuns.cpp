@@ -129,8 +129,11 @@ std::string planStatusLine(const PlanRun& run)
 std::string ikStatusLine(const IkRun& run)
 {
     const PathIkResult& r = run.result;
+    // Solved: on the path (converged or at the iteration cap); a point out of reach is not, its
+    // configuration is only the closest found ("1000/1000 solved, 1000 unreachable" said both).
+    const std::size_t unreachable = r.count(IkStatus::Unreachable);
     return format("IK %s: %zu/%zu solved, %zu unreachable, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
-                  r.solvedCount(), r.size(), r.count(IkStatus::Unreachable), r.worstError(), r.threads, r.wallSeconds * 1e3,
+                  r.solvedCount() - unreachable, r.size(), unreachable, r.worstError(), r.threads, r.wallSeconds * 1e3,
                   r.cancelled ? " (cancelled: partial)" : r.budgetExhausted ? " (iteration budget spent: partial)" : "");
 }
 

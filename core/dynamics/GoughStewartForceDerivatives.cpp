@@ -1,0 +1,328 @@
+#include "dynamics/GoughStewartForceDerivatives.h"
+
+#include "dynamics/GoughStewartDynamicsT.h"
+#include "model/GenericLinearSolve.h"
+
+#include <Eigen/LU>
+#include <array>
+#include <unsupported/Eigen/AutoDiff>
+
+namespace variplan {
+
+namespace {
+using namespace gough_stewart_detail;
+
+/// One leg's intermediate values of the forward sweep (GoughStewartDynamicsT.h's legRates and strut
+/// parts), kept for the reverse sweep.
+template <class S>
+struct LegSweep {
+    Vec3<S> r, e, v, a, ed, edd;  ///< R a_i, axis, joint velocity and acceleration, axis rates
+    S l, ld, ldd;
+    Vec3<S> cylinderForce;  ///< m1 (l1 edd - g)
+    S cylinderAlong;        ///< e . cylinderForce
+    Vec3<S> pistonForce;    ///< m2 (a_piston - g)
+    S pistonArm, pistonAlong;  ///< l - l2, e . pistonForce
+};
+
+/// The forward sweep: every value the reverse sweep needs, W and A = J^-T.
+template <class S>
+struct Sweep {
+    Mat3<S> R, E, Edot;
+    Vec3<S> omega, omegaDot;
+    Vec3<S> rc, platformForce, wA, wdA, bodyMoment;  ///< bodyMoment: I wdA + wA x I wA (in A)
+    std::array<LegSweep<S>, 6> legs;
+    Vec6<S> wrench;
+    Eigen::Matrix<S, 6, 6> A;
+};
+
+template <class S>
+void forwardSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, const Vec6<S>& qdd, Sweep<S>& s)
+{
+    // The same operations as legForces<S> (GoughStewartDynamicsT.h), in the same order.
+    const PlatformMotion<S> m = platformMotion<S>(q, qd, qdd);
+    s.R = m.o.R;
+    s.E = m.o.E;
+    s.Edot = m.o.Edot;
+    s.omega = m.omega;
+    s.omegaDot = m.omegaDot;
+    const Vec3<S> g(S(0.0), S(0.0), S(-h.gravity));
+    s.rc = m.o.R * h.platformCentreOfMass.template cast<S>();
+    const Vec3<S> ac = m.pdd + m.omegaDot.cross(s.rc) + m.omega.cross(m.omega.cross(s.rc));
+    s.platformForce = (ac - g) * S(h.platformMass);
+    const Mat3<S> inertia = h.platformInertia.template cast<S>();
+    s.wA = m.o.R.transpose() * m.omega;
+    s.wdA = m.o.R.transpose() * m.omegaDot;
+    s.bodyMoment = inertia * s.wdA + s.wA.cross(inertia * s.wA);
+    Vec3<S> force = s.platformForce;
+    Vec3<S> moment = s.rc.cross(s.platformForce) + m.o.R * s.bodyMoment;
+    for (int i = 0; i < 6; ++i) {
+        LegSweep<S>& leg = s.legs[static_cast<std::size_t>(i)];
+        const LegRates<S> k = legRates<S>(h, i, m);
+        leg.r = k.r;
+        leg.e = k.e;
+        leg.l = k.l;
+        leg.ld = k.ld;
+        leg.ldd = k.ldd;
+        leg.ed = k.ed;
+        leg.edd = k.edd;
+        leg.v = m.pd + m.omega.cross(k.r);
+        leg.a = m.pdd + m.omegaDot.cross(k.r) + m.omega.cross(m.omega.cross(k.r));
+        Vec3<S> atJoint = Vec3<S>::Zero();
+        if (h.cylinderMass > 0.0) {
+            leg.cylinderForce = (k.edd * S(h.cylinderOffset) - g) * S(h.cylinderMass);
+            leg.cylinderAlong = k.e.dot(leg.cylinderForce);
+            atJoint += (leg.cylinderForce - k.e * leg.cylinderAlong) * (S(h.cylinderOffset) / k.l);
+        }
+        if (h.pistonMass > 0.0) {
+            leg.pistonArm = k.l - S(h.pistonOffset);
+            const Vec3<S> a = k.e * k.ldd + k.ed * (S(2.0) * k.ld) + k.edd * leg.pistonArm;
+            leg.pistonForce = (a - g) * S(h.pistonMass);
+            leg.pistonAlong = k.e.dot(leg.pistonForce);
+            atJoint += k.e * leg.pistonAlong + (leg.pistonForce - k.e * leg.pistonAlong) * (leg.pistonArm / k.l);
+        }
+        force += atJoint;
+        moment += k.r.cross(atJoint);
+        s.A.template block<3, 1>(0, i) = k.e;
+        s.A.template block<3, 1>(3, i) = k.r.cross(k.e);
+    }
+    s.wrench << force, moment;
+}
+
+/// The legs' own terms a(y) of tau (actuator inertia and damping, friction), added after A^-1 W.
+template <class S>
+S actuatorTerm(const GoughStewart& h, const LegSweep<S>& leg)
+{
+    S t(0.0);
+    if (h.actuator.enabled) t += S(effectiveLegMass(h)) * leg.ldd + S(h.actuator.reflectedDamping()) * leg.ld;
+    if (h.friction.enabled) t += S(h.friction.viscous) * leg.ld + S(h.friction.coulomb) * stableTanh(leg.ld / S(h.friction.smoothing));
+    return t;
+}
+
+/// The reverse sweep: the gradient over y = (q, qd, qdd) of
+///   psi = lambda^T W(y) - sum_i tauBar_i lambda^T A_i(y) + c^T a(y)
+/// with lambda, tauBar and c held fixed (the header says why that is grad c^T tau).
+template <class S>
+Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, const Vec6<S>& qdd, const Sweep<S>& s,
+                                     const Vec6<S>& lambda, const Vec6<S>& tauBar, const Vec6<S>& c)
+{
+    const Vec3<S> lf = lambda.template head<3>(), lm = lambda.template tail<3>();
+    Mat3<S> Rb = Mat3<S>::Zero(), Eb = Mat3<S>::Zero(), Edotb = Mat3<S>::Zero();
+    Vec3<S> pb = Vec3<S>::Zero(), pdb = Vec3<S>::Zero(), pddb = Vec3<S>::Zero();
+    Vec3<S> wb = Vec3<S>::Zero(), wdb = Vec3<S>::Zero();  // omega, omegaDot
+
+    // a = pdd + wd x r + w x (w x r): the adjoint ab sent to pdd, omegaDot, omega and r.
+    const auto pointAcceleration = [&](const Vec3<S>& r, const Vec3<S>& ab, Vec3<S>& rb) {
+        pddb += ab;
+        wdb += r.cross(ab);
+        rb += ab.cross(s.omegaDot);
+        const S wr = s.omega.dot(r), wa = s.omega.dot(ab), ra = r.dot(ab);
+        wb += ab * wr + r * wa - s.omega * (S(2.0) * ra);
+        rb += s.omega * wa - ab * s.omega.squaredNorm();
+    };
+
+    const double l1 = h.cylinderOffset, m1 = h.cylinderMass, m2 = h.pistonMass;
+    for (int i = 0; i < 6; ++i) {
+        const LegSweep<S>& k = s.legs[static_cast<std::size_t>(i)];
+        Vec3<S> rb = Vec3<S>::Zero(), eb = Vec3<S>::Zero(), vb = Vec3<S>::Zero(), ab = Vec3<S>::Zero();
+        Vec3<S> edb = Vec3<S>::Zero(), eddb = Vec3<S>::Zero();
+        S lb(0.0), ldb(0.0), lddb(0.0);
+        // force += atJoint, moment += r x atJoint.
+        const Vec3<S> atb = lf + lm.cross(k.r);
+        Vec3<S> atJoint = Vec3<S>::Zero();
+        // The strut parts (their values again, for r x atJoint's adjoint of r).
+        if (m1 > 0.0) {
+            const S kc = S(l1) / k.l;
+            atJoint += (k.cylinderForce - k.e * k.cylinderAlong) * kc;
+            // atJoint_c = kc f - kc e (e . f)
+            Vec3<S> fb = atb * kc;
+            const S eAtb = k.e.dot(atb);
+            eb -= atb * (kc * k.cylinderAlong);
+            const S alongb = -kc * eAtb;
+            const S kcb = atb.dot(k.cylinderForce - k.e * k.cylinderAlong);
+            eb += k.cylinderForce * alongb;
+            fb += k.e * alongb;
+            lb -= kcb * kc / k.l;
+            eddb += fb * S(m1 * l1);
+        }
+        if (m2 > 0.0) {
+            const S kp = k.pistonArm / k.l;
+            atJoint += k.e * k.pistonAlong + (k.pistonForce - k.e * k.pistonAlong) * kp;
+            // atJoint_p = e along (1 - kp) + f kp
+            const S eAtb = k.e.dot(atb);
+            eb += atb * (k.pistonAlong * (S(1.0) - kp));
+            const S alongb = (S(1.0) - kp) * eAtb;
+            Vec3<S> fb = atb * kp;
+            const S kpb = k.pistonForce.dot(atb) - k.pistonAlong * eAtb;
+            eb += k.pistonForce * alongb;
+            fb += k.e * alongb;
+            S armb = kpb / k.l;
+            lb -= kpb * k.pistonArm / (k.l * k.l);
+            // f = m2 (e ldd + 2 ld ed + arm edd - g)
+            const Vec3<S> apb = fb * S(m2);
+            eb += apb * k.ldd;
+            lddb += k.e.dot(apb);
+            ldb += S(2.0) * k.ed.dot(apb);
+            edb += apb * (S(2.0) * k.ld);
+            armb += k.edd.dot(apb);
+            eddb += apb * k.pistonArm;
+            lb += armb;
+        }
+        rb += atJoint.cross(lm);
+        // - tauBar_i (lf . e + lm . (r x e))
+        eb -= (lf + lm.cross(k.r)) * tauBar(i);
+        rb -= k.e.cross(lm) * tauBar(i);
+        // The leg's actuator and friction terms.
+        if (h.actuator.enabled) {
+            lddb += c(i) * S(effectiveLegMass(h));
+            ldb += c(i) * S(h.actuator.reflectedDamping());
+        }
+        if (h.friction.enabled) {
+            const S t = stableTanh(k.ld / S(h.friction.smoothing));
+            ldb += c(i) * (S(h.friction.viscous) + S(h.friction.coulomb) * (S(1.0) - t * t) / S(h.friction.smoothing));
+        }
+        // legRates in reverse: edd = (a - ldd e - 2 ld ed) / l
+        {
+            const Vec3<S> nb = eddb / k.l;
+            lb -= k.edd.dot(eddb) / k.l;
+            ab += nb;
+            lddb -= k.e.dot(nb);
+            eb -= nb * k.ldd;
+            ldb -= S(2.0) * k.ed.dot(nb);
+            edb -= nb * (S(2.0) * k.ld);
+        }
+        // ed = (v - ld e) / l
+        {
+            const Vec3<S> mb = edb / k.l;
+            lb -= k.ed.dot(edb) / k.l;
+            vb += mb;
+            ldb -= k.e.dot(mb);
+            eb -= mb * k.ld;
+        }
+        // ldd = e . a + (v . v - ld^2) / l
+        eb += k.a * lddb;
+        ab += k.e * lddb;
+        vb += k.v * (S(2.0) * lddb / k.l);
+        ldb -= S(2.0) * lddb * k.ld / k.l;
+        lb -= lddb * (k.v.squaredNorm() - k.ld * k.ld) / (k.l * k.l);
+        // ld = e . v
+        eb += k.v * ldb;
+        vb += k.e * ldb;
+        // a = pdd + wd x r + w x (w x r); v = pd + w x r
+        pointAcceleration(k.r, ab, rb);
+        pdb += vb;
+        wb += k.r.cross(vb);
+        rb += vb.cross(s.omega);
+        // e = d / l, l = |d|, d = p + r - b
+        const Vec3<S> db = eb / k.l + k.e * (lb - k.e.dot(eb) / k.l);
+        pb += db;
+        rb += db;
+        // r = R a_i
+        Rb += rb * h.platformPoints[static_cast<std::size_t>(i)].template cast<S>().transpose();
+    }
+
+    // The platform: moment = rc x F + R (I wdA + wA x I wA), force = F = m (ac - g).
+    {
+        const Mat3<S> inertia = h.platformInertia.template cast<S>();
+        Vec3<S> rcb = s.platformForce.cross(lm);
+        const Vec3<S> Fb = lf + lm.cross(s.rc);
+        Rb += lm * s.bodyMoment.transpose();
+        const Vec3<S> Nb = s.R.transpose() * lm;
+        const Vec3<S> wdAb = inertia * Nb;
+        const Vec3<S> wAb = (inertia * s.wA).cross(Nb) + inertia * Nb.cross(s.wA);
+        wb += s.R * wAb;
+        Rb += s.omega * wAb.transpose();
+        wdb += s.R * wdAb;
+        Rb += s.omegaDot * wdAb.transpose();
+        pointAcceleration(s.rc, Fb * S(h.platformMass), rcb);
+        Rb += rcb * h.platformCentreOfMass.template cast<S>().transpose();
+    }
+
+    // omega = E rpy_d, omegaDot = E rpy_dd + Edot rpy_d.
+    const Vec3<S> rd = qd.template tail<3>(), rdd = qdd.template tail<3>();
+    Eb += wb * rd.transpose() + wdb * rdd.transpose();
+    Edotb += wdb * rd.transpose();
+    Eigen::Matrix<S, 18, 1> grad;
+    grad.template segment<3>(0) = pb;
+    grad.template segment<3>(6) = pdb;
+    grad.template segment<3>(9) = s.E.transpose() * wb + s.Edot.transpose() * wdb;
+    grad.template segment<3>(12) = pddb;
+    grad.template segment<3>(15) = s.E.transpose() * wdb;
+
+    // R(rpy), E(rpy), Edot(rpy, rpy_d) (GoughStewartKinematicsT.h's orientation), differentiated.
+    using std::cos;
+    using std::sin;
+    const S cp = cos(q(4)), sp = sin(q(4)), cy = cos(q(5)), sy = sin(q(5));
+    const S pd = rd(1), yd = rd(2);
+    const S zero(0.0);
+    const std::array<Mat3<S>, 3> dR = rotationDerivatives<S>(q.template tail<3>());
+    Mat3<S> dEp, dEy, dEpp, dEpy, dEyy;
+    dEp << -cy * sp, zero, zero, -sy * sp, zero, zero, -cp, zero, zero;
+    dEy << -sy * cp, -cy, zero, cy * cp, -sy, zero, zero, zero, zero;
+    dEpp << -cy * cp, zero, zero, -sy * cp, zero, zero, sp, zero, zero;
+    dEpy << sy * sp, zero, zero, -cy * sp, zero, zero, zero, zero, zero;
+    dEyy << -cy * cp, sy, zero, -sy * cp, -cy, zero, zero, zero, zero;
+    // Edot = dE/dpitch pd + dE/dyaw yd.
+    grad(3) = Rb.cwiseProduct(dR[0]).sum();
+    grad(4) = Rb.cwiseProduct(dR[1]).sum() + Eb.cwiseProduct(dEp).sum() + Edotb.cwiseProduct(dEpp * pd + dEpy * yd).sum();
+    grad(5) = Rb.cwiseProduct(dR[2]).sum() + Eb.cwiseProduct(dEy).sum() + Edotb.cwiseProduct(dEpy * pd + dEyy * yd).sum();
+    grad(10) += Edotb.cwiseProduct(dEp).sum();
+    grad(11) += Edotb.cwiseProduct(dEy).sum();
+    return grad;
+}
+
+/// grad c^T tau on S: the forward sweep, A^-1 W, lambda = A^-T c, the reverse sweep.
+template <class S>
+Eigen::Matrix<S, 18, 1> weightedGradient(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, const Vec6<S>& qdd, const Vec6<S>& c)
+{
+    Sweep<S> s;
+    forwardSweep<S>(h, q, qd, qdd, s);
+    const Vec6<S> tauBar = GenericLu<S, 6>(s.A).solve(s.wrench);
+    const Eigen::Matrix<S, 6, 6> At = s.A.transpose();
+    const Vec6<S> lambda = GenericLu<S, 6>(At).solve(c);
+    return reverseSweep<S>(h, q, qd, qdd, s, lambda, tauBar, c);
+}
+}  // namespace
+
+Eigen::Matrix<double, 18, 1> goughStewartWeightedForceGradient(const GoughStewart& h, const Vector6d& q, const Vector6d& qd,
+                                                               const Vector6d& qdd, const Vector6d& weights)
+{
+    return weightedGradient<double>(h, q, qd, qdd, weights);
+}
+
+void goughStewartForceDerivatives(const GoughStewart& h, const Vector6d& q, const Vector6d& qd, const Vector6d& qdd,
+                                  const Vector6d* weights, GoughStewartForceDerivatives& out)
+{
+    // tau and the Jacobian: one forward sweep, one LU, six reverse sweeps (c = e_k: lambda is row k
+    // of A^-1, one solve for all six).
+    Sweep<double> s;
+    forwardSweep<double>(h, q, qd, qdd, s);
+    const Eigen::PartialPivLU<Matrix6d> lu(s.A);
+    const Vector6d tauBar = lu.solve(s.wrench);
+    const Matrix6d inverse = lu.inverse();
+    for (int k = 0; k < 6; ++k) {
+        out.tau(k) = tauBar(k) + actuatorTerm<double>(h, s.legs[static_cast<std::size_t>(k)]);
+        const Vector6d lambda = inverse.row(k).transpose();
+        out.jacobian.row(k) = reverseSweep<double>(h, q, qd, qdd, s, lambda, tauBar, Vector6d::Unit(k)).transpose();
+    }
+    if (!weights) return;
+    // The weighted Hessian: the gradient's sweeps on forward-mode scalars over (q, qd).
+    using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, 12, 1>>;
+    Vec6<Ad> qa, qda, qdda, ca;
+    for (int i = 0; i < 6; ++i) {
+        qa(i) = Ad(q(i), 12, i);
+        qda(i) = Ad(qd(i), 12, 6 + i);
+        qdda(i) = Ad(qdd(i), Eigen::Matrix<double, 12, 1>::Zero());
+        ca(i) = Ad((*weights)(i), Eigen::Matrix<double, 12, 1>::Zero());
+    }
+    const Eigen::Matrix<Ad, 18, 1> g = weightedGradient<Ad>(h, qa, qda, qdda, ca);
+    Eigen::Matrix<double, 18, 12> columns;  // d grad / d (q, qd)
+    for (int i = 0; i < 18; ++i) columns.row(i) = g(i).derivatives().transpose();
+    Eigen::Matrix<double, 18, 18>& H = out.weightedHessian;
+    H.setZero();
+    // Symmetric in exact arithmetic; the mean of the two triangles, so it is so in floating point too.
+    H.topLeftCorner<12, 12>() = 0.5 * (columns.topRows<12>() + columns.topRows<12>().transpose());
+    H.block<6, 12>(12, 0) = columns.bottomRows<6>();
+    H.block<12, 6>(0, 12) = columns.bottomRows<6>().transpose();
+}
+
+}  // namespace variplan
