@@ -73,6 +73,13 @@ private slots:
         QVERIFY(noteOf(w, "Torques").isEmpty());
         w.action("redo")->trigger();
         QVERIFY(w.planIsStale());
+        // The status line, while it speaks of the plan, says so too.
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 3.0; });
+        QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        w.action("undo")->trigger();
+        QVERIFY2(!w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
         w.document().markSaved();
     }
 
@@ -451,6 +458,11 @@ private slots:
             QVERIFY(!table->item(0, 0));
             QVERIFY(!w.shownRun());
             QVERIFY2(w.statusSummary().contains("not planned yet"), qPrintable(w.statusSummary()));
+            // Nor the arm's IK point under the canvas; nor the arm's path points on an empty axis.
+            const QString readOut = w.findChild<QLabel*>("playerReadOut")->text();
+            QVERIFY2(!readOut.contains("worker") && !readOut.contains("error"), qPrintable(readOut));
+            QCOMPARE(w.plots().panel("Manipulability")->plot()->xAxis->range().upper, 1.0);
+            QCOMPARE(w.plots().panel("Torques")->plot()->yAxis->label(), w.activeRobot().forceAxis());
         };
         w.document().edit("five-bar", [](Project& p) {
             p.activate(FiveBarCase::kKind);
@@ -464,6 +476,14 @@ private slots:
         w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
         QVERIFY(runAndWait(w, "planInteriorPoint"));
         QCOMPARE(w.shownRun()->robot, std::string(FiveBarCase::kKind));
+        // One solver ran: the convergence legend lists what is drawn, not the other solvers' empty series.
+        QCustomPlot* convergence = w.plots().panel("Convergence")->plot();
+        int drawn = 0;
+        for (int g = 0; g < convergence->graphCount(); ++g) drawn += !convergence->graph(g)->data()->isEmpty() && !convergence->graph(g)->name().isEmpty();
+        QVERIFY(drawn > 0);
+        for (int i = 0; i < convergence->legend->itemCount(); ++i)
+            if (auto* item = qobject_cast<QCPPlottableLegendItem*>(convergence->legend->item(i)))
+                if (auto* graph = qobject_cast<QCPGraph*>(item->plottable())) QVERIFY2(!graph->data()->isEmpty(), qPrintable(graph->name()));
         // Back to the PKM: its Compare, current (nothing of it changed), its convergence drawn again.
         w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
         QVERIFY(w.shownRun() && w.shownRun()->robot == PlanarPkmCase::kKind);

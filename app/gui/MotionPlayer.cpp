@@ -34,6 +34,7 @@ MotionPlayer::MotionPlayer(const ProjectDocument& doc, std::function<RobotWorkbe
     speed_->addItems({"0.25x", "0.5x", "1x", "2x", "4x"});
     speed_->setCurrentIndex(2);
     label_ = new QLabel;
+    label_->setObjectName("playerReadOut");
     row_->addWidget(play_);
     row_->addWidget(scrub_, 1);
     row_->addWidget(new QLabel(tr("speed")));
