@@ -34,7 +34,7 @@ AugmentedLagrangianOptions::Preconditioner preconditionerFromString(const std::s
 struct PlannerSettings {
     /// The interior point by default: over `variplan-bench ensemble`'s perturbed members (the PKM and
     /// the arm) it is the one planner that ends every member within 0.1 % of Ipopt, 6-16x faster than
-    /// Ipopt there; on the hexapod about as fast as Ipopt, where the AL takes 16-34x Ipopt's time
+    /// Ipopt there; on the hexapod 0.4-0.9x Ipopt's time (its closed-form kernels), where the AL takes 6-40x
     /// (docs/benchmarks.md "The interior point against Ipopt").
     PlannerKind solver = PlannerKind::InteriorPoint;
     AugmentedLagrangianOptions al;
