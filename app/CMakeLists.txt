@@ -44,6 +44,7 @@ add_library(variplan_gui STATIC
   gui/ProjectFields.h gui/ProjectFields.cpp
   gui/EditorKit.h gui/EditorKit.cpp
   gui/NarrowDocks.h gui/NarrowDocks.cpp
+  gui/StatusSummary.h gui/StatusSummary.cpp
   gui/InputGuard.h gui/InputGuard.cpp
   gui/ComparisonTable.h gui/ComparisonTable.cpp
   gui/HelpTexts.h gui/HelpTexts.cpp

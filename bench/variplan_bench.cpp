@@ -574,12 +574,20 @@ void ensembles(int members)
     struct Row {
         const char* name;
         int n;
+        bool al = true;  ///< the hexapod's AL takes ~35 s a member at N = 30: Ipopt and the interior point only
     };
     const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
     for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
-                          Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}}) {
+                          Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}, Row{"hexapod", 10, false},
+                          Row{"hexapod", 30, false}}) {
         auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
             const double scale = 1.0 + 1e-10 * i;
+            if (std::string(row.name) == "hexapod") {
+                GoughStewartPlanningCase c = goughStewartCase("hexapod-lift-and-turn");
+                c.settings.intervals = row.n;
+                c.settings.weights.U *= scale;
+                return std::make_unique<TimeEnergyProblem>(c.robot(), c.settings);
+            }
             if (std::string(row.name) == "arm-circle") {
                 ArmPlanningOptions o;
                 o.intervals = row.n;
@@ -594,6 +602,7 @@ void ensembles(int members)
         };
         double reference = 0.0;
         for (const char* solver : {"ipopt", "ipm", "al-ddp", "al-ddp-c"}) {
+            if (!row.al && std::string(solver).starts_with("al")) continue;
             EnsembleStats st;
             for (int i = 0; i < members; ++i) {
                 const auto problem = problemFor(i);

@@ -337,7 +337,11 @@ void PlotPanel::replot()
 {
     // A tab behind another is not hidden but moved out of the window: nothing of it is visible.
     if (!plot_->isVisible() || plot_->visibleRegion().isEmpty()) {
+        // Drawn at its next paint (eventFilter). One is asked for here: a plot whose region was
+        // empty only for the moment (its dock being laid out again as an edit's message showed)
+        // would otherwise keep its old title until something else repainted it.
         staleWhileHidden_ = true;
+        plot_->update();
         return;
     }
     plot_->replot(QCustomPlot::rpQueuedReplot);

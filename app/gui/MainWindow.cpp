@@ -7,6 +7,7 @@
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "NarrowDocks.h"
+#include "StatusSummary.h"
 #include "StudyController.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
@@ -86,7 +87,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     // out again each time (measured: ~0.5 ms of the GUI thread per tick during a run).
     elapsed_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
     elapsed_->setFixedSize(elapsed_->fontMetrics().horizontalAdvance(QStringLiteral("000000.00 s")) + 8, elapsed_->sizeHint().height());
-    summary_ = new QLabel(tr("Ready"));
+    summary_ = new StatusSummary(tr("Ready"));
     summary_->setObjectName("runSummary");
     validation_ = new QLabel;
     validation_->setStyleSheet("color: #b00020;");

@@ -41,6 +41,7 @@ class FieldForm;
 namespace variplan::gui {
 
 class ComparisonTable;
+class StatusSummary;
 class StudyController;
 class InputGuard;
 
@@ -162,7 +163,7 @@ private:
     QMap<QString, QAction*> actions_;
     QProgressBar* progress_ = nullptr;
     QLabel* elapsed_ = nullptr;
-    QLabel* summary_ = nullptr;
+    StatusSummary* summary_ = nullptr;
     QLabel* validation_ = nullptr;
     QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 

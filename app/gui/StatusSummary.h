@@ -1,0 +1,27 @@
+#pragma once
+// The status line's summary of the last run ("Ipopt optimal: T = 1.1195 s, work ..., 0.47 s"): as
+// long as the run has things to say, and cut at the status bar's width beside the cursor read-out,
+// the validation and the progress bar. The whole line is its tooltip, and it is elided with "..."
+// where it is cut, so a cut line says so.
+
+#include <QLabel>
+
+namespace variplan::gui {
+
+class StatusSummary : public QLabel {
+    Q_OBJECT
+public:
+    explicit StatusSummary(const QString& text, QWidget* parent = nullptr);
+    /// The whole text (what text() returns); shown elided to the width, whole in the tooltip.
+    void setText(const QString& text);
+    QString text() const { return full_; }
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void showElided();
+    QString full_;
+};
+
+}  // namespace variplan::gui
