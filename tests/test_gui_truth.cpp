@@ -78,6 +78,12 @@ private slots:
         QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
         w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 3.0; });
         QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        // Cut at the bar's width, the line says so ("...") and its tooltip is the whole of it.
+        auto* line = w.findChild<QLabel*>("runSummary");
+        QCOMPARE(line->toolTip(), w.statusSummary());
+        w.resize(700, 600);
+        QApplication::processEvents();
+        QVERIFY2(line->QLabel::text().endsWith(QChar(0x2026)) && line->QLabel::text().size() < w.statusSummary().size(), qPrintable(line->QLabel::text()));
         w.action("undo")->trigger();
         QVERIFY2(!w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
         w.document().markSaved();
