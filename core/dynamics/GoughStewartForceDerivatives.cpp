@@ -15,9 +15,8 @@ using namespace gough_stewart_detail;
 /// One leg's intermediate values of the forward sweep (GoughStewartDynamicsT.h's legRates and strut
 /// parts), kept for the reverse sweep.
 template <class S>
-struct LegSweep {
-    Vec3<S> r, e, v, a, ed, edd;  ///< R a_i, axis, joint velocity and acceleration, axis rates
-    S l, ld, ldd;
+struct LegSweep : LegRates<S> {
+    Vec3<S> v, a;           ///< the platform joint's velocity and acceleration
     Vec3<S> cylinderForce;  ///< m1 (l1 edd - g)
     S cylinderAlong;        ///< e . cylinderForce
     Vec3<S> pistonForce;    ///< m2 (a_piston - g)
@@ -57,14 +56,8 @@ void forwardSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
     Vec3<S> moment = s.rc.cross(s.platformForce) + m.o.R * s.bodyMoment;
     for (int i = 0; i < 6; ++i) {
         LegSweep<S>& leg = s.legs[static_cast<std::size_t>(i)];
-        const LegRates<S> k = legRates<S>(h, i, m);
-        leg.r = k.r;
-        leg.e = k.e;
-        leg.l = k.l;
-        leg.ld = k.ld;
-        leg.ldd = k.ldd;
-        leg.ed = k.ed;
-        leg.edd = k.edd;
+        static_cast<LegRates<S>&>(leg) = legRates<S>(h, i, m);
+        const LegRates<S>& k = leg;
         leg.v = m.pd + m.omega.cross(k.r);
         leg.a = m.pdd + m.omegaDot.cross(k.r) + m.omega.cross(m.omega.cross(k.r));
         Vec3<S> atJoint = Vec3<S>::Zero();
