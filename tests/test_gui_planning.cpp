@@ -443,6 +443,11 @@ private slots:
                 const Qt::DockWidgetArea area = w.dockWidgetArea(dock);
                 if (area == Qt::LeftDockWidgetArea || area == Qt::RightDockWidgetArea) {
                     QVERIFY2(dock->width() >= 240, qPrintable(QString("%1: %2 is %3 px wide").arg(name, dock->objectName()).arg(dock->width())));
+                    // Numbers shown whole where they are short ("-700", not "700" beside "= -0.7 m").
+                    for (QLineEdit* edit : dock->findChildren<QLineEdit*>())
+                        if (edit->isVisible() && edit->text().size() <= 7 && !edit->text().isEmpty())
+                            QVERIFY2(edit->fontMetrics().horizontalAdvance(edit->text()) <= edit->contentsRect().width() - 4,
+                                     qPrintable(QString("%1: %2 shows '%3' in %4 px").arg(name, edit->objectName(), edit->text()).arg(edit->width())));
                     // The editors fit the dock's width: nothing cut behind a horizontal scroll bar.
                     if (auto* scroll = qobject_cast<QScrollArea*>(dock->widget()))
                         QVERIFY2(scroll->widget()->width() <= scroll->viewport()->width() && !scroll->horizontalScrollBar()->isVisible(),

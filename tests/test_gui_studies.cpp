@@ -181,6 +181,10 @@ private slots:
         QVERIFY2(sensitivity(w)->note().contains("stale"), qPrintable(sensitivity(w)->note()));
         w.action("undo")->trigger();
         QVERIFY(sensitivity(w)->note().isEmpty());
+        // An edit of the very parameter it sweeps leaves it current: every point sets that anyway.
+        w.document().edit("leg mass", [](Project& p) { p.active().setStudyParameter("leg-mass", 7.5); });
+        QVERIFY2(sensitivity(w)->note().isEmpty(), qPrintable(sensitivity(w)->note()));
+        w.action("undo")->trigger();
         // A value the robot refuses: the dialog's check says which before Run, and the study
         // does not start (none of its valid values is half-run either).
         StudySettings negative = legMassStudy();
@@ -247,7 +251,9 @@ private slots:
             QVERIFY(w.runStudy(iota) && waitForRuns(w));
             for (int i = 0; i < 3; ++i) work << sensitivity(w)->value(0, i);
             QVERIFY(w.saveProjectAs(file));
-            w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+            // Neither study sweeps the end effector's mass: both stale (an edit of ι would leave the
+            // Pareto front current, since it sets ι at every point).
+            w.document().edit("mass", [](Project& p) { p.robotCase<PlanarPkmCase>().pkm.endEffectorMass = 25.0; });
             QVERIFY(w.saveProjectAs(staleFile));
         }
         {

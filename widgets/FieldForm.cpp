@@ -40,6 +40,9 @@ void FieldForm::addField(const FieldSpec& spec)
     auto* edit = new QLineEdit(row);
     edit->setObjectName(spec.key);
     edit->setToolTip(tooltipOf(spec));
+    // Room for "-1000.5" whole (squeezed beside a label, "-700" read "700" beside "= -0.7 m"); a row
+    // that cannot have it beside its label puts the field under it (WrapLongRows, NarrowDocks).
+    edit->setMinimumWidth(edit->fontMetrics().horizontalAdvance(QStringLiteral("-1000.5")) + 12);
     h->addWidget(edit, 1);
     auto* unit = new QLabel(spec.unit, row);
     unit->setMinimumWidth(40);
@@ -47,7 +50,7 @@ void FieldForm::addField(const FieldSpec& spec)
     if (!spec.siUnit.isEmpty()) {
         auto* si = new QLabel(row);
         si->setStyleSheet("color: #666;");
-        si->setMinimumWidth(110);
+        si->setMinimumWidth(80);
         h->addWidget(si);
         siLabels_[spec.key] = si;
     }
@@ -93,7 +96,10 @@ void FieldForm::setValue(const QString& key, double si)
     const QString text = shownText(key, si);
     // A field being typed in keeps the user's text; a focused one not typed in since its last
     // commit shows what an undo or redo brought back.
-    if (e->text() != text && (!e->hasFocus() || !e->isModified())) e->setText(text);
+    if (e->text() != text && (!e->hasFocus() || !e->isModified())) {
+        e->setText(text);
+        if (!e->hasFocus()) e->setCursorPosition(0);  // a long number shows its leading digits, not "577951"
+    }
     if (QLabel* l = siLabels_.value(key)) l->setText(QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(s.siUnit));
 }
 

@@ -35,6 +35,13 @@ void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QS
     }
 }
 
+void ComparisonTable::clearRuns()
+{
+    clearContents();
+    setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force")));
+    setStale(false);
+}
+
 void ComparisonTable::setStale(bool stale)
 {
     stale_ = stale;

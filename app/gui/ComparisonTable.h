@@ -17,11 +17,8 @@ public:
     explicit ComparisonTable(QWidget* parent = nullptr);
     /// The plans in the columns' order (AL, interior point, Ipopt); `forceUnit` labels the peak force ("N", "N m").
     void showRuns(const std::vector<const PlanRun*>& runs, const QString& forceUnit);
-    void clearRuns()
-    {
-        clearContents();
-        setStale(false);
-    }
+    /// Empty; the peak row names no robot's unit (the last one's "peak torque [N m]" stayed on the PKM's).
+    void clearRuns();
     /// The plans are of an earlier set-up: every column's header says so, the numbers greyed.
     void setStale(bool stale);
     bool isStale() const { return stale_; }

@@ -111,6 +111,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     statusBar()->addPermanentWidget(progress_);
 
     connect(&doc_, &ProjectDocument::changed, this, &MainWindow::refreshFromDocument);
+    // Another project: every canvas shows its robot whole again (the last project's zoom stayed).
+    connect(&doc_, &ProjectDocument::replaced, this, [this] {
+        QTimer::singleShot(0, this, [this] {
+            for (const auto& r : robots_)
+                if (auto* view = qobject_cast<widgets::CanvasView*>(r->canvas())) view->fitAll();
+        });
+    });
     // Autosave after every step (the stack's index has moved by then, so "modified" is current).
     // (Not while a drag goes on: its moves merge into one step, saved when the drag ends.)
     connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
@@ -548,7 +555,7 @@ void MainWindow::refreshFromDocument()
     // them makes it current again); one of another robot is never shown (shownRun, the studies').
     const std::string fingerprint = inputsFingerprint(p, p.activeKind());  // the active robot's sections and the planner
     if (plans_.staleAgainst(p.activeKind(), fingerprint) != planStale_) setPlanStale(plans_.staleAgainst(p.activeKind(), fingerprint));
-    studies_->show(fingerprint);
+    studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
 }
 
@@ -581,6 +588,8 @@ void MainWindow::showResultsOfActiveRobot()
     const Project& p = doc_.project();
     const std::string kind = p.activeKind();
     plots_.clearResults(activeRobot().planPlots(), hasIkPath(p), activeRobot().forceAxis());
+    cursor_->clear();   // the last canvas' cursor position, of another robot's canvas
+    elapsed_->clear();  // the last run's time, maybe of another robot
     comparison_->clearRuns();
     planStale_ = false;
     if (ik_ && hasIkPath(p) && ikMatchesProject(*ik_, p)) {
@@ -823,7 +832,7 @@ void MainWindow::onProjectOpened()
     const QString studiesNote = studies_->restore(doc_.project());
     restoreSavedPlans();
     if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
-    studies_->show(inputsFingerprint(doc_.project(), doc_.project().activeKind()));
+    studies_->show();
     solveIk();  // a robot planned along an IK path: its path at once
 }
 

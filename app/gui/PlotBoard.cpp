@@ -48,6 +48,7 @@ PlotBoard::PlotBoard()
     panel("Convergence")->plot()->yAxis2->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     panel("Speed-up")->setRightAxisTitle("efficiency");
     panel("Speed-up")->setHint(QObject::tr("Run > Measure speed-up (the arm's IK with 1 .. n workers) to see it here"));
+    panel("Speed-up")->replot();  // drawn with its hint when first shown
     panel("Sensitivity")->setRightAxisTitle("travel time T [s]");
     QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
 }
@@ -480,6 +481,13 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, con
     const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};
     for (widgets::PlotPanel* p : panels_) {
         const QString name = p->title();
+        // A plot that is the robot's own or that it leaves empty says no quantity of another
+        // robot's (the arm's "manipulability ... over path point" stayed on the PKM's margin plot);
+        // what it shows next sets its axes.
+        if (robotPlanPlots.contains(name) || (ikPanels.contains(name) && !ikPath)) {
+            p->plot()->xAxis->setLabel(QString());
+            p->plot()->yAxis->setLabel(QString());
+        }
         if (planPanels_.contains(name)) {
             p->clearAll();
             p->setHint(QObject::tr("Plan (F6) to see this robot's plan here"));

@@ -57,6 +57,7 @@ void ProjectDocument::reset(const Project& project, const QString& fileName)
     undo_.clear();
     fileName_ = fileName;
     set(project);
+    emit replaced();
 }
 
 }  // namespace variplan::gui

@@ -39,6 +39,8 @@ public:
 signals:
     /// The project changed (an edit, undo, redo or reset).
     void changed();
+    /// Another project took this one's place (New, Open, a recovery), after changed().
+    void replaced();
 
 private:
     friend class SnapshotCommand;

@@ -1,6 +1,7 @@
 #include "StudyController.h"
 
 #include "project/SavedPlans.h"
+#include "studies/SavedStudies.h"
 
 #include <algorithm>
 
@@ -11,7 +12,7 @@ StudyController::StudyController(ProjectDocument& document, RunController& runs,
 {
     connect(&runs_, &RunController::studySamples, this, [this](const std::vector<StudySample>& samples) {
         results_.add(samples);
-        show(inputsFingerprint(document_.project(), document_.project().activeKind()));
+        show();
     });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         if (kind == RunController::Kind::Study) onFinished(cancelled, error);
@@ -55,7 +56,7 @@ bool StudyController::run(const StudySettings& settings, std::shared_ptr<const I
     }
     results_.begin(p, settings, spec->axis);
     shown_.clear();
-    show(inputsFingerprint(p, p.activeKind()));
+    show();
     runs_.startStudy(p, settings, QString::fromStdString(spec->axis), std::move(ik));
     return true;
 }
@@ -64,7 +65,7 @@ void StudyController::onFinished(bool cancelled, const QString& error)
 {
     const StudyResults::Entry* kept = results_.finish(cancelled || !error.isEmpty());
     shown_.clear();
-    show(inputsFingerprint(document_.project(), document_.project().activeKind()));
+    show();
     if (!error.isEmpty()) return;  // the window's status line says "Run failed: ..."
     if (!kept) {
         emit status(tr("Study cancelled before any plan finished: nothing kept"));
@@ -82,7 +83,7 @@ void StudyController::onFinished(bool cancelled, const QString& error)
                     .arg(kept->timeWeight() ? tr("the Pareto front tab") : tr("the Sensitivity tab")));
 }
 
-void StudyController::show(const std::string& fingerprint)
+void StudyController::show()
 {
     const std::string robot = document_.project().activeKind();
     const StudyResults::Entry* running = results_.running();
@@ -99,7 +100,10 @@ void StudyController::show(const std::string& fingerprint)
             s = {running, tr("running: %1 of %2 plans done").arg(running->study.run.points.size()).arg(running->study.run.settings.values.size())};
         } else if (const StudyResults::Entry* e = results_.find(robot, timeWeight)) {
             QStringList notes;
-            if (e->fingerprint != fingerprint) notes << tr("stale: the set-up changed since this study");
+            // Against the project with the swept parameter left out (a payload sweep stays current
+            // when only the payload is edited).
+            if (e->fingerprint != studyInputsFingerprint(document_.project(), robot, e->study.run.settings))
+                notes << tr("stale: the set-up changed since this study");
             if (e->study.run.cancelled)
                 notes << tr("partial: cancelled after %1 of %2 plans").arg(e->study.run.points.size()).arg(e->study.run.settings.values.size());
             s = {e, notes.join("; ")};

@@ -28,9 +28,9 @@ public:
     /// Starts a study of the active robot; false (said through status) when the project or the
     /// settings cannot be studied.
     bool run(const StudySettings& settings, std::shared_ptr<const IkRun> ik);
-    /// Draws the active robot's studies (or clears the plots); `fingerprint`: inputsFingerprint
-    /// of the project now, to mark the ones of other inputs stale.
-    void show(const std::string& fingerprint);
+    /// Draws the active robot's studies (or clears the plots), those of other inputs than the
+    /// project's now marked stale (studyInputsFingerprint).
+    void show();
     /// After an open: the studies the project keeps; an error message when they cannot be read.
     QString restore(const Project& project);
     /// Into a project about to be saved.

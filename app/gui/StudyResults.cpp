@@ -1,6 +1,7 @@
 #include "StudyResults.h"
 
 #include "project/SavedPlans.h"
+#include "studies/SavedStudies.h"
 
 #include <algorithm>
 
@@ -14,7 +15,7 @@ void StudyResults::begin(const Project& inputs, const StudySettings& settings, c
     e.study.run.robot = inputs.activeKind();
     e.study.run.settings = settings;
     e.study.run.axis = axis;
-    e.fingerprint = inputsFingerprint(e.study.inputs, e.study.run.robot);
+    e.fingerprint = studyInputsFingerprint(e.study.inputs, e.study.run.robot, settings);
     running_ = std::move(e);
     runningPoints_.assign(settings.values.size(), std::nullopt);
 }
@@ -69,7 +70,7 @@ void StudyResults::restore(const Project& project)
     clear();
     for (SavedStudy& s : savedStudies(project)) {
         Entry e{std::move(s), {}};
-        e.fingerprint = inputsFingerprint(e.study.inputs, e.study.run.robot);
+        e.fingerprint = studyInputsFingerprint(e.study.inputs, e.study.run.robot, e.study.run.settings);
         std::erase_if(kept_, [&](const Entry& k) { return k.study.run.robot == e.study.run.robot && k.timeWeight() == e.timeWeight(); });
         kept_.push_back(std::move(e));
     }

@@ -16,7 +16,7 @@ class StudyResults {
 public:
     struct Entry {
         SavedStudy study;
-        std::string fingerprint;  ///< inputsFingerprint(study.inputs, study.run.robot)
+        std::string fingerprint;  ///< studyInputsFingerprint(study.inputs, study.run.robot, its settings)
         bool timeWeight() const { return study.run.settings.parameter == "iota"; }
     };
 

@@ -4,6 +4,7 @@
 #include "io/PlanResultJson.h"
 #include "io/PlannerSettings.h"
 #include "io/ScenarioFiles.h"
+#include "project/SavedPlans.h"
 #include "robots/RobotRegistry.h"
 
 #include <QJsonArray>
@@ -54,6 +55,18 @@ StudyPoint pointFromJson(const JsonReader& r)
 }
 
 }  // namespace
+
+std::string studyInputsFingerprint(const Project& project, const std::string& robot, const StudySettings& settings)
+{
+    if (settings.values.empty()) return inputsFingerprint(project, robot);
+    Project base = project;
+    try {
+        base.robotCase(robot).setStudyParameter(settings.parameter, settings.values.front());
+    } catch (const std::exception&) {
+        return inputsFingerprint(project, robot);  // a parameter the robot does not have: nothing to leave out
+    }
+    return inputsFingerprint(base, robot);
+}
 
 std::vector<SavedStudy> savedStudies(const Project& project)
 {

@@ -26,6 +26,10 @@ struct SavedStudy {
 /// The studies in `project.results` (none when it has none). Throws ScenarioError naming the field
 /// ("results.studies[0].points[3].work: expected a number") for a section that cannot be read.
 std::vector<SavedStudy> savedStudies(const Project& project);
+/// What a study of `robot` sweeping settings.parameter depends on: inputsFingerprint(project, robot)
+/// with the swept parameter at the study's first value, since every point sets it anyway (an edit of
+/// the payload does not make a payload sweep stale; an edit of anything else does).
+std::string studyInputsFingerprint(const Project& project, const std::string& robot, const StudySettings& settings);
 /// Writes them into project.results (replacing earlier ones; other results kept; none: removed).
 void storeStudies(Project& project, const std::vector<SavedStudy>& studies);
 
