@@ -23,6 +23,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QProgressBar>
 #include <QRegularExpression>
@@ -360,7 +361,7 @@ void MainWindow::buildActions()
     });
     cancel->setEnabled(false);
 
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QMenu* help = helpMenu_ = menuBar()->addMenu(tr("&Help"));
     add(help, "userGuide", tr("&User guide"), QKeySequence(Qt::Key_F1), [this] {
         // One guide window, raised when asked again; not modal, so it stays open beside the work.
         auto* guide = findChild<UserGuide*>();
@@ -399,14 +400,9 @@ void MainWindow::buildDocks()
 
     // Plots, one dock each, tabbed at the bottom; the comparison table (Compare, F7) beside them.
     QDockWidget* first = nullptr;
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    // Help last, as everywhere (it was made with the actions, before View).
-    for (QAction* a : menuBar()->actions())
-        if (a->menu() && a->menu() != view && a->text() == tr("&Help")) {
-            menuBar()->removeAction(a);
-            menuBar()->addAction(a);
-            break;
-        }
+    // Before Help (made with the actions), which comes last as everywhere.
+    auto* view = new QMenu(tr("&View"), this);
+    menuBar()->insertMenu(helpMenu_->menuAction(), view);
     auto* fit = view->addAction(tr("&Fit canvas"));
     fit->setObjectName("fitCanvas");
     fit->setShortcut(QKeySequence(tr("Ctrl+0")));
@@ -554,7 +550,7 @@ void MainWindow::refreshFromDocument()
     // A result is stale while the inputs differ from those it was computed from (an undo back to
     // them makes it current again); one of another robot is never shown (shownRun, the studies').
     const std::string fingerprint = inputsFingerprint(p, p.activeKind());  // the active robot's sections and the planner
-    if (plans_.staleAgainst(p.activeKind(), fingerprint) != planStale_) setPlanStale(plans_.staleAgainst(p.activeKind(), fingerprint));
+    if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
     studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
 }
@@ -878,9 +874,7 @@ void MainWindow::refreshAnimationAction()
 QString MainWindow::exportStem() const
 {
     // The project's name when it has its own, else the built-in case it started from.
-    QString stem = QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project()));
-    stem.replace(QRegularExpression(R"([^\w.-]+)"), "-");
-    return stem.isEmpty() ? QStringLiteral("untitled") : stem;
+    return ProjectFiles::fileStem(QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project())));
 }
 
 QString MainWindow::exportFileName(const QString& what) const { return exportStem() + "-" + what + ".csv"; }

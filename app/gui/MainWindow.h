@@ -29,6 +29,7 @@
 class QComboBox;
 class QDockWidget;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QStackedWidget;
 class QTableView;
@@ -164,6 +165,7 @@ private:
     QProgressBar* progress_ = nullptr;
     QLabel* elapsed_ = nullptr;
     StatusSummary* summary_ = nullptr;
+    QMenu* helpMenu_ = nullptr;  ///< the last menu: View goes before it
     QLabel* validation_ = nullptr;
     QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 

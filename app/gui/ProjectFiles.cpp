@@ -72,16 +72,20 @@ bool ProjectFiles::saveAs(const QString& file)
 
 bool ProjectFiles::save() { return doc_.fileName().isEmpty() ? askAndSaveAs() : saveAs(doc_.fileName()); }
 
+QString ProjectFiles::fileStem(const QString& name)
+{
+    QString stem = name;
+    stem.replace(QRegularExpression(R"([^\w.-]+)"), "-");
+    return stem.isEmpty() ? QStringLiteral("untitled") : stem;
+}
+
 bool ProjectFiles::askAndSaveAs()
 {
     // Proposed: the file it has, else the project's name in the last folder; a name typed without
     // an extension gets .json (the filter shows only those).
     QString proposal = doc_.fileName();
     if (proposal.isEmpty()) {
-        QString name = QString::fromStdString(doc_.project().name).trimmed();
-        name.replace(QRegularExpression(R"([^\w.-]+)"), "-");
-        if (name.isEmpty()) name = "untitled";
-        proposal = QDir(lastDirectory()).filePath(name + ".json");
+        proposal = QDir(lastDirectory()).filePath(fileStem(QString::fromStdString(doc_.project().name).trimmed()) + ".json");
     }
     QString f = dialogs_.saveFile(window_, tr("Save project"), proposal, kProjectFilter);
     if (f.isEmpty()) return false;

@@ -36,6 +36,9 @@ public:
     bool maybeSave();
     /// Writes `text()` to `file` atomically (QSaveFile: a failure keeps the previous file).
     bool writeExport(const QString& file, const QString& what, const std::function<std::string()>& text);
+    /// `name` as a file name's stem: runs of characters other than letters, digits, '.', '-' and
+    /// '_' become '-'; "untitled" when nothing is left (Save As, the exports' proposals).
+    static QString fileStem(const QString& name);
     /// Asks for a file to save to (empty when cancelled); `proposedName` ("p1-planar-pkm-plan.csv") is
     /// offered in the last folder, and a name typed without an extension gets the proposal's.
     QString askSaveFile(const QString& title, const QString& filter, const QString& proposedName = {});
