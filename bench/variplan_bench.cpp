@@ -27,6 +27,7 @@
 #include "planning/AugmentedLagrangian.h"
 #include "planning/Continuation.h"
 #include "dynamics/GoughStewartDynamicsT.h"
+#include "planning/FiveBarPlanningCase.h"
 #include "planning/GoughStewartPlanningCase.h"
 #include "planning/GoughStewartPlanningRobot.h"
 #include "planning/NestedAutoDiff.h"
@@ -574,16 +575,23 @@ void ensembles(int members)
     struct Row {
         const char* name;
         int n;
-        bool al = true;  ///< the hexapod's AL takes ~35 s a member at N = 30: Ipopt and the interior point only
+        bool al = true;  ///< the hexapod's AL takes ~35 s a member at N = 30 (and the five-bar's is no default):
+                         ///< Ipopt and the interior point only
     };
     const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
     for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
                           Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}, Row{"hexapod", 10, false},
-                          Row{"hexapod", 30, false}}) {
+                          Row{"hexapod", 30, false}, Row{"five-bar-pick", 30, false}, Row{"five-bar-pick", 100, false}}) {
         auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
             const double scale = 1.0 + 1e-10 * i;
             if (std::string(row.name) == "hexapod") {
                 GoughStewartPlanningCase c = goughStewartCase("hexapod-lift-and-turn");
+                c.settings.intervals = row.n;
+                c.settings.weights.U *= scale;
+                return std::make_unique<TimeEnergyProblem>(c.robot(), c.settings);
+            }
+            if (std::string(row.name) == "five-bar-pick") {
+                FiveBarPlanningCase c = fiveBarCase("five-bar-pick");
                 c.settings.intervals = row.n;
                 c.settings.weights.U *= scale;
                 return std::make_unique<TimeEnergyProblem>(c.robot(), c.settings);

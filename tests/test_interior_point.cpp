@@ -3,6 +3,7 @@
 
 #include "io/ArmScenario.h"
 #include "parallel/PathIkSolver.h"
+#include "planning/InteriorPointFilter.h"
 #include "planning/InteriorPointKkt.h"
 #include "planning/InteriorPointProblem.h"
 #include "planning/InteriorPointSolver.h"
@@ -223,6 +224,10 @@ private slots:
         QTest::newRow("pkm-line N=30") << "pkm-line" << 30 << 1e-3;
         QTest::newRow("arm-circle N=30") << "arm-circle" << 30 << 1e-3;
         QTest::newRow("five-bar N=30") << "five-bar-pick" << 30 << 1e-3;
+        // Rows whose filter grew to block the search without the reset heuristic (InteriorPointFilter.h):
+        // 2091 and 153 iterations to Ipopt's 197 and 91.
+        QTest::newRow("five-bar N=100") << "five-bar-pick" << 100 << 1e-3;
+        QTest::newRow("hexapod N=30") << "hexapod-lift-and-turn" << 30 << 1e-3;
     }
 
     void itReachesIpoptsOptimumOnEveryRobot()
@@ -254,6 +259,68 @@ private slots:
         const PlanResult again = solveWithInteriorPoint(*problem);
         QVERIFY(again.z == r.z);
         QCOMPARE(again.iterations, r.iterations);
+    }
+
+    void theFilterIsClearedWhenItAloneRefusedTheLastTrialOfFiveLineSearches()
+    {
+        InteriorPointFilter filter;
+        filter.add(1.0, 1.0);
+        QVERIFY(!filter.accepts(1.0, 2.0));
+        QVERIFY(filter.accepts(0.5, 2.0));
+        QVERIFY(filter.accepts(2.0, 0.5));
+        // Four line searches whose last refusal was the filter's, then one refused for too little
+        // decrease: the count starts again.
+        for (int search = 0; search < 4; ++search) {
+            filter.refusedByFilter();
+            filter.accepted();
+        }
+        filter.refusedByFilter();
+        filter.refusedForDecrease();  // the last refusal is what counts
+        filter.accepted();
+        for (int search = 0; search < 4; ++search) {
+            filter.refusedByFilter();
+            filter.accepted();
+        }
+        QCOMPARE(filter.size(), 1);
+        QCOMPARE(filter.resets(), 0);
+        // The fifth in a row clears it.
+        filter.refusedByFilter();
+        filter.accepted();
+        QCOMPARE(filter.size(), 0);
+        QCOMPARE(filter.resets(), 1);
+        QVERIFY(filter.accepts(1.0, 2.0));
+        // A search accepted at its first trial counts as no filter refusal.
+        filter.add(1.0, 1.0);
+        for (int search = 0; search < 4; ++search) {
+            filter.refusedByFilter();
+            filter.accepted();
+        }
+        filter.accepted();
+        filter.refusedByFilter();
+        filter.accepted();
+        QCOMPARE(filter.size(), 1);
+        // A new barrier parameter empties it and restarts the count (one so far, four with these three:
+        // without the restart the next would clear it).
+        for (int search = 0; search < 3; ++search) {
+            filter.refusedByFilter();
+            filter.accepted();
+        }
+        filter.clear();
+        filter.add(1.0, 1.0);
+        filter.refusedByFilter();
+        filter.accepted();
+        QCOMPARE(filter.size(), 1);
+        QCOMPARE(filter.resets(), 1);
+        // At most kMaxResets clears a solve.
+        for (int round = 0; round < 2 * InteriorPointFilter::kMaxResets; ++round) {
+            filter.add(1.0, 1.0);
+            for (int search = 0; search < InteriorPointFilter::kResetTrigger; ++search) {
+                filter.refusedByFilter();
+                filter.accepted();
+            }
+        }
+        QCOMPARE(filter.resets(), InteriorPointFilter::kMaxResets);
+        QVERIFY(filter.size() > 0);
     }
 
     void aWarmStartFromTheOptimumFinishesQuickly()

@@ -36,20 +36,23 @@ InteriorPointKkt::InteriorPointKkt(int ny, int m, std::vector<JacobianEntry> jac
 void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
 {
     computeEliminationOrder(hess);
-    // The pattern, in elimination order: every diagonal entry (the shifts live there), the Hessian's
-    // lower triangle, the Jacobian. Values are filled per factorisation through the slots.
+    // The pattern, in elimination order: every diagonal entry (the shifts live there), the Hessian,
+    // the Jacobian. Values are filled per factorisation through the slots.
     const int size = ny_ + m_;
     const auto at = [this](int i) { return position_[static_cast<size_t>(i)]; };
-    const auto lowerEntry = [&](int a, int b) { return std::pair{std::max(at(a), at(b)), std::min(at(a), at(b))}; };
+    // The upper triangle: Eigen's LDL^T factorises an upper-stored matrix in natural order in place,
+    // where a lower one is copied (permute_symm_to_symm) at every factorisation (measured: 5 % of
+    // a plan's time on the PKM).
+    const auto upperEntry = [&](int a, int b) { return std::pair{std::min(at(a), at(b)), std::max(at(a), at(b))}; };
     std::vector<Triplet> t;
     t.reserve(static_cast<size_t>(size) + hessian_.size() + jacobian_.size());
     for (int i = 0; i < size; ++i) t.emplace_back(i, i, 1.0);
     for (const JacobianEntry& e : hessian_) {
-        const auto [r, c] = lowerEntry(e.row, e.col);
+        const auto [r, c] = upperEntry(e.row, e.col);
         t.emplace_back(r, c, 1.0);
     }
     for (const JacobianEntry& e : jacobian_) {
-        const auto [r, c] = lowerEntry(ny_ + e.row, e.col);
+        const auto [r, c] = upperEntry(ny_ + e.row, e.col);
         t.emplace_back(r, c, 1.0);
     }
     matrix_.resize(size, size);
@@ -59,12 +62,12 @@ void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
     for (int i = 0; i < size; ++i) diagonalSlot_[static_cast<size_t>(i)] = slotOf(matrix_, at(i), at(i));
     hessianSlot_.clear();
     for (const JacobianEntry& e : hessian_) {
-        const auto [r, c] = lowerEntry(e.row, e.col);
+        const auto [r, c] = upperEntry(e.row, e.col);
         hessianSlot_.push_back(slotOf(matrix_, r, c));
     }
     jacobianSlot_.clear();
     for (const JacobianEntry& e : jacobian_) {
-        const auto [r, c] = lowerEntry(ny_ + e.row, e.col);
+        const auto [r, c] = upperEntry(ny_ + e.row, e.col);
         jacobianSlot_.push_back(slotOf(matrix_, r, c));
     }
     ldlt_.analyzePattern(matrix_);
@@ -262,7 +265,7 @@ void InteriorPointKkt::solve(const Eigen::VectorXd& rhsPrimal, const Eigen::Vect
     // step must solve, corrected through the shifted factors (converges since the shift is tiny).
     const double rhsNorm = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
     for (int pass = 0; pass < 5; ++pass) {
-        Eigen::VectorXd residual = rhs - matrix_.selfadjointView<Eigen::Lower>() * x;
+        Eigen::VectorXd residual = rhs - matrix_.selfadjointView<Eigen::Upper>() * x;
         // The matrix holds -dc on the dual diagonal: take it back out.
         for (int j = 0; j < m_; ++j) {
             const int at = position_[static_cast<size_t>(ny_ + j)];
@@ -361,7 +364,7 @@ InteriorPointStep InteriorPointKkt::step(const InteriorPointIterate& it, double 
 void InteriorPointKkt::multiply(const Eigen::VectorXd& dy, const Eigen::VectorXd& dLambda, Eigen::VectorXd& top,
                                 Eigen::VectorXd& bottom) const
 {
-    fromEliminationOrder(matrix_.selfadjointView<Eigen::Lower>() * toEliminationOrder(dy, dLambda), top, bottom);
+    fromEliminationOrder(matrix_.selfadjointView<Eigen::Upper>() * toEliminationOrder(dy, dLambda), top, bottom);
 }
 
 }  // namespace variplan

@@ -97,11 +97,11 @@ private:
     std::vector<bool> hasLower_, hasUpper_;
     /// Where each unknown (y, then the rows' multipliers) is eliminated: matrix_ is held in this order.
     std::vector<int> position_;
-    Eigen::SparseMatrix<double> matrix_;  ///< lower triangle, (ny + m)^2, in elimination order
+    Eigen::SparseMatrix<double> matrix_;  ///< upper triangle, (ny + m)^2, in elimination order
     // Where each contribution lands in matrix_'s value array.
     std::vector<int> hessianSlot_, jacobianSlot_, diagonalSlot_;
     Eigen::VectorXd jac_, hess_;  ///< the values of the last factorisation
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> ldlt_;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
     bool analysed_ = false, needsDualShift_ = false;
     double dw_ = 0.0, dwLast_ = 0.0, dc_ = 0.0;
 };

@@ -1,5 +1,6 @@
 #include "planning/InteriorPointSolver.h"
 
+#include "planning/InteriorPointFilter.h"
 #include "planning/InteriorPointKkt.h"
 #include "planning/InteriorPointProblem.h"
 #include "planning/NonFiniteEvaluation.h"
@@ -29,21 +30,13 @@ constexpr double kAcceptableTolerance = 1e-6, kAcceptableViolation = 1e-2;
 constexpr int kAcceptableIterations = 15, kMaxSecondOrderCorrections = 4;
 constexpr int kWatchdogTrigger = 10, kWatchdogTrials = 3;
 
-/// Pairs (theta, phi) no trial point may be dominated by (Wächter & Biegler, eq. 18-19).
-class Filter {
-public:
-    void reset() { entries_.clear(); }
-    void add(double theta, double phi) { entries_.push_back({theta, phi}); }
-    bool accepts(double theta, double phi) const
-    {
-        for (const auto& e : entries_)
-            if (theta >= e.first && phi >= e.second) return false;
-        return true;
-    }
-
-private:
-    std::vector<std::pair<double, double>> entries_;
-};
+/// lhs <= rhs up to the rounding of values of the size of `base` (Ipopt's Compare_le): near the optimum
+/// the barrier function's changes reach its last digits, and a strict test would refuse steps whose
+/// only fault is rounding.
+bool lessOrEqual(double lhs, double rhs, double base)
+{
+    return lhs - rhs <= 10.0 * std::numeric_limits<double>::epsilon() * std::abs(base);
+}
 
 /// Largest alpha in (0, 1] keeping v + alpha dv at least (1 - tau) of its distance to each bound.
 double fractionToBoundary(const InteriorPointKkt& kkt, const Eigen::VectorXd& y, const Eigen::VectorXd& dy, double tau)
@@ -210,7 +203,7 @@ void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it,
 /// solves a penalty problem by the interior-point method itself, this one only its Gauss-Newton
 /// core). Returns false, the iterate unchanged, when no such point is found in 100 steps.
 bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kkt, InteriorPointIterate& it, double mu,
-                        double tau, const Filter& filter)
+                        double tau, const InteriorPointFilter& filter)
 {
     InteriorPointIterate r = it;
     Eigen::VectorXd gradient, c, jac, trialC;
@@ -302,7 +295,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
 
         double mu = 0.1, tau = std::max(kTauMin, 1.0 - mu);
         const double muMin = options.tolerance / 10.0;
-        Filter filter;
+        InteriorPointFilter filter;
         const double theta0 = c.lpNorm<1>();
         const double thetaMax = 1e4 * std::max(1.0, theta0), thetaMin = 1e-4 * std::max(1.0, theta0);
         int acceptableCount = 0, restorations = 0, shortenedSteps = 0;
@@ -358,7 +351,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
                 mu = std::max(muMin, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
                 tau = std::max(kTauMin, 1.0 - mu);
-                filter.reset();
+                filter.clear();
             }
             if (options.cancel && options.cancel->isCancelled()) {
                 finish(PlanStatus::Cancelled, "cancelled at iteration " + std::to_string(iteration));
@@ -402,15 +395,28 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 if (!std::isfinite(fv) || !cOut.allFinite()) return false;
                 const double th = cOut.lpNorm<1>();
                 const double ph = barrierValue(kkt, y, fv, mu);
-                if (!std::isfinite(ph) || th > thetaMax || !filter.accepts(th, ph)) return false;
+                if (!std::isfinite(ph) || th > thetaMax) return false;
+                // Sufficient decrease against the reference first, then the filter (Ipopt's order: the
+                // filter reset below counts the line searches whose last rejection was the filter's).
                 const bool switching = refSlope < 0 && a * std::pow(-refSlope, kSPhi) > kDelta * std::pow(refTheta, kSTheta);
+                bool decreases = false;
                 if (refTheta <= thetaMin && switching) {
                     isF = true;
-                    if (ph > refPhi + kEta * a * refSlope) return false;
+                    decreases = lessOrEqual(ph - refPhi, kEta * a * refSlope, refPhi);
                 } else {
                     isF = false;
-                    if (!(th <= (1 - kGammaTheta) * refTheta || ph <= refPhi - kGammaPhi * refTheta)) return false;
+                    decreases = lessOrEqual(th, (1 - kGammaTheta) * refTheta, refTheta) ||
+                                lessOrEqual(ph - refPhi, -kGammaPhi * refTheta, refPhi);
                 }
+                if (!decreases) {
+                    filter.refusedForDecrease();
+                    return false;
+                }
+                if (!filter.accepts(th, ph)) {
+                    filter.refusedByFilter();
+                    return false;
+                }
+                filter.accepted();
                 return true;
             };
             const auto acceptable = [&](double a, const Eigen::VectorXd& y, Eigen::VectorXd& cOut, bool& isF) {

@@ -1,0 +1,64 @@
+#pragma once
+// The filter of VariPlan's interior point (InteriorPointSolver.h): the pairs (theta, phi) of
+// constraint violation and barrier value that no trial point may be dominated by (Wächter & Biegler
+// 2006, eq. 18-19), with Ipopt's reset heuristic. When, in kResetTrigger line searches in a row, the
+// last trial refused was refused by the filter alone (it decreased theta or phi enough against the
+// iterate), the filter is blocking progress with entries of where the iterates have been: it is
+// cleared, at most kMaxResets times a solve (Ipopt's filter_reset_trigger and max_filter_resets).
+// Measured over six perturbed starts a row (docs/benchmarks.md, 2026-12-24): without it one pkm-line
+// N = 100 member ran into the 3000-iteration cap and the hexapod at N = 30 took 147 iterations (median;
+// 99 with it); one five-bar-pick N = 100 run took 2091, a filter of ~2000 entries at one theta letting
+// only steps of alpha ~ 1e-4 through.
+
+#include <utility>
+#include <vector>
+
+namespace variplan {
+
+class InteriorPointFilter {
+public:
+    static constexpr int kResetTrigger = 5, kMaxResets = 5;
+
+    void add(double theta, double phi) { entries_.push_back({theta, phi}); }
+    /// Whether (theta, phi) lies below or left of every entry.
+    bool accepts(double theta, double phi) const
+    {
+        for (const auto& e : entries_)
+            if (theta >= e.first && phi >= e.second) return false;
+        return true;
+    }
+    /// A new barrier parameter: no entries, and the reset heuristic's count starts again.
+    void clear()
+    {
+        entries_.clear();
+        lastRejectionByFilter_ = false;
+        successive_ = 0;
+    }
+
+    /// The line search's bookkeeping: a trial refused by the filter, one refused before it (too little
+    /// decrease against the iterate), and one accepted (which may clear the filter).
+    void refusedByFilter() { lastRejectionByFilter_ = true; }
+    void refusedForDecrease() { lastRejectionByFilter_ = false; }
+    void accepted()
+    {
+        if (resets_ < kMaxResets) {
+            if (!lastRejectionByFilter_) successive_ = 0;
+            else if (++successive_ >= kResetTrigger) {
+                entries_.clear();
+                successive_ = 0;
+                ++resets_;
+            }
+        }
+        lastRejectionByFilter_ = false;
+    }
+
+    int size() const { return static_cast<int>(entries_.size()); }
+    int resets() const { return resets_; }
+
+private:
+    std::vector<std::pair<double, double>> entries_;
+    bool lastRejectionByFilter_ = false;
+    int successive_ = 0, resets_ = 0;
+};
+
+}  // namespace variplan
