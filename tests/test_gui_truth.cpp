@@ -86,6 +86,12 @@ private slots:
         QVERIFY2(line->QLabel::text().endsWith(QChar(0x2026)) && line->QLabel::text().size() < w.statusSummary().size(), qPrintable(line->QLabel::text()));
         w.action("undo")->trigger();
         QVERIFY2(!w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        // Another message in its place (the layout reset) takes no plan's mark, whatever it says.
+        w.action("resetLayout")->trigger();
+        const QString message = w.statusSummary();
+        w.action("redo")->trigger();
+        QVERIFY(w.planIsStale());
+        QCOMPARE(w.statusSummary(), message);
         w.document().markSaved();
     }
 

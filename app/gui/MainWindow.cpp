@@ -569,12 +569,9 @@ void MainWindow::setPlanStale(bool stale)
     const std::string active = doc_.project().activeKind();
     for (const auto& r : robots_) r->setPlanStale(stale && r->kind() == active);
     comparison_->setStale(stale && plans_.compared(active));
-    // The status line too, while it speaks of the plan ("AL optimal: T = ..."): an undo back to the
-    // plan's inputs takes the mark off again.
-    const QString note = tr("  [stale: the set-up changed since this plan]");
-    QString text = summary_->text();
-    if (stale && plans_.shownFor(active) && text.contains(QStringLiteral(": T = ")) && !text.endsWith(note)) summary_->setText(text + note);
-    else if (!stale && text.endsWith(note)) summary_->setText(text.chopped(note.size()));
+    // The status line too, while it is the plan's line: an undo back to the plan's inputs takes the
+    // mark off again.
+    summary_->setPlanStale(stale && plans_.shownFor(active));
 }
 
 void MainWindow::showResultsOfActiveRobot()
@@ -768,7 +765,7 @@ void MainWindow::showPlans()
                     .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
                     .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
     }
-    summary_->setText(text);
+    summary_->setPlanText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
     setPlanStale(plans_.staleAgainst(kind, inputsFingerprint(doc_.project(), kind)));  // an edit made while it ran: stale at once
 }

@@ -14,8 +14,26 @@ StatusSummary::StatusSummary(const QString& text, QWidget* parent) : QLabel(pare
 void StatusSummary::setText(const QString& text)
 {
     full_ = text;
-    setToolTip(text);
+    aboutPlan_ = stale_ = false;
     showElided();
+}
+
+void StatusSummary::setPlanText(const QString& text)
+{
+    setText(text);
+    aboutPlan_ = true;
+}
+
+void StatusSummary::setPlanStale(bool stale)
+{
+    if (!aboutPlan_ || stale == stale_) return;
+    stale_ = stale;
+    showElided();
+}
+
+QString StatusSummary::text() const
+{
+    return stale_ ? full_ + tr("  [stale: the set-up changed since this plan]") : full_;
 }
 
 void StatusSummary::resizeEvent(QResizeEvent* event)
@@ -26,7 +44,9 @@ void StatusSummary::resizeEvent(QResizeEvent* event)
 
 void StatusSummary::showElided()
 {
-    QLabel::setText(fontMetrics().elidedText(full_, Qt::ElideRight, std::max(0, width() - 4)));
+    const QString whole = text();
+    setToolTip(whole);
+    QLabel::setText(fontMetrics().elidedText(whole, Qt::ElideRight, std::max(0, width() - 4)));
 }
 
 }  // namespace variplan::gui
