@@ -2,7 +2,8 @@
 //  1. live-solve overhead: a 10^5-point IK solve started from the window (run thread, progress feed,
 //     30 ms drain, final plots) against the same solve headless, both timed here; median of repeats;
 //  2. replots during a run that feeds data: replots per second and the most in any 30 ms window;
-//  3. drag re-solve latency on a 1000-point drawn path: mouse-move event to repainted canvas.
+//  3. drag re-solve latency on a 1000-point drawn path: mouse-move event to repainted canvas;
+//  4. the hexapod's Plan at N = 30 clicked in the window, click to plotted, against the plan headless.
 // Build with -DVARIPLAN_BUILD_BENCHMARKS=ON; run build/bench/variplan-gui-bench [--repeats R].
 #include "ArmCanvas.h"
 #include "MainWindow.h"
@@ -78,7 +79,7 @@ int main(int argc, char** argv)
     if (!std::getenv("QT_QPA_PLATFORM")) setenv("QT_QPA_PLATFORM", "offscreen", 1);
     AccountingApplication app(argc, argv);
     int repeats = 5;
-    int only = 0;  // --part N runs one measurement (for a profiler); 0 runs all three
+    int only = 0;  // --part N runs one measurement (for a profiler); 0 runs all four
     for (int i = 1; i + 1 < argc; ++i) {
         if (std::strcmp(argv[i], "--repeats") == 0) repeats = std::max(1, std::atoi(argv[i + 1]));
         if (std::strcmp(argv[i], "--part") == 0) only = std::atoi(argv[i + 1]);
@@ -224,6 +225,32 @@ int main(int argc, char** argv)
         waitForRuns(w);
         std::printf("3. drag re-solve, 1000-point drawn path, 200 moves: median %.2f ms, 95th percentile %.2f ms, max %.2f ms\n",
                     median(latency), percentile(latency, 0.95), *std::max_element(latency.begin(), latency.end()));
+    }
+    if (runs(4)) {
+        // 4. The hexapod's Plan (N = 30, the default planner) clicked in the window: click to the plan
+        //    plotted against the same plan headless (runPlan, what the CLI runs), alternating.
+        w.document().edit("bench", [](Project& p) {
+            p.activate("gough-stewart");
+            p.active().setIntervals(30);
+        });
+        waitForRuns(w);
+        std::vector<double> headless, click, solver;
+        for (int r = 0; r < repeats; ++r) {
+            const PlanRun run = runPlan(w.document().project(), w.document().project().planner.solver);
+            headless.push_back(run.result.seconds);
+            QElapsedTimer t;
+            t.start();
+            runAndWait(w, "plan");
+            QApplication::processEvents();  // the plots' and canvas' repaint
+            click.push_back(t.nsecsElapsed() * 1e-9);
+            solver.push_back(w.lastPlan(w.document().project().planner.solver)->result.seconds);
+        }
+        std::printf("4. the hexapod's Plan (hexapod-lift-and-turn, N = 30, %s), median of %d\n"
+                    "     headless (runPlan)               %8.1f ms\n"
+                    "     from the window (solver)         %8.1f ms\n"
+                    "     window, click to plotted         %8.1f ms\n",
+                    toString(w.document().project().planner.solver).c_str(), repeats, median(headless) * 1e3, median(solver) * 1e3,
+                    median(click) * 1e3);
     }
     w.document().markSaved();
     return 0;
