@@ -44,11 +44,11 @@ void forwardSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
     s.Edot = m.o.Edot;
     s.omega = m.omega;
     s.omegaDot = m.omegaDot;
-    const Vec3<S> g(S(0.0), S(0.0), S(-h.gravity));
-    s.rc = m.o.R * h.platformCentreOfMass.template cast<S>();
+    const Eigen::Vector3d g(0.0, 0.0, -h.gravity);  // constants stay doubles: no zero tangents to carry
+    s.rc = m.o.R * h.platformCentreOfMass;
     const Vec3<S> ac = m.pdd + m.omegaDot.cross(s.rc) + m.omega.cross(m.omega.cross(s.rc));
-    s.platformForce = (ac - g) * S(h.platformMass);
-    const Mat3<S> inertia = h.platformInertia.template cast<S>();
+    s.platformForce = (ac - g) * h.platformMass;
+    const Eigen::Matrix3d& inertia = h.platformInertia;
     s.wA = m.o.R.transpose() * m.omega;
     s.wdA = m.o.R.transpose() * m.omegaDot;
     s.bodyMoment = inertia * s.wdA + s.wA.cross(inertia * s.wA);
@@ -62,14 +62,14 @@ void forwardSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
         leg.a = m.pdd + m.omegaDot.cross(k.r) + m.omega.cross(m.omega.cross(k.r));
         Vec3<S> atJoint = Vec3<S>::Zero();
         if (h.cylinderMass > 0.0) {
-            leg.cylinderForce = (k.edd * S(h.cylinderOffset) - g) * S(h.cylinderMass);
+            leg.cylinderForce = (k.edd * h.cylinderOffset - g) * h.cylinderMass;
             leg.cylinderAlong = k.e.dot(leg.cylinderForce);
-            atJoint += (leg.cylinderForce - k.e * leg.cylinderAlong) * (S(h.cylinderOffset) / k.l);
+            atJoint += (leg.cylinderForce - k.e * leg.cylinderAlong) * (h.cylinderOffset / k.l);
         }
         if (h.pistonMass > 0.0) {
-            leg.pistonArm = k.l - S(h.pistonOffset);
-            const Vec3<S> a = k.e * k.ldd + k.ed * (S(2.0) * k.ld) + k.edd * leg.pistonArm;
-            leg.pistonForce = (a - g) * S(h.pistonMass);
+            leg.pistonArm = k.l - h.pistonOffset;
+            const Vec3<S> a = k.e * k.ldd + k.ed * (2.0 * k.ld) + k.edd * leg.pistonArm;
+            leg.pistonForce = (a - g) * h.pistonMass;
             leg.pistonAlong = k.e.dot(leg.pistonForce);
             atJoint += k.e * leg.pistonAlong + (leg.pistonForce - k.e * leg.pistonAlong) * (leg.pistonArm / k.l);
         }
@@ -109,7 +109,7 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         wdb += r.cross(ab);
         rb += ab.cross(s.omegaDot);
         const S wr = s.omega.dot(r), wa = s.omega.dot(ab), ra = r.dot(ab);
-        wb += ab * wr + r * wa - s.omega * (S(2.0) * ra);
+        wb += ab * wr + r * wa - s.omega * (2.0 * ra);
         rb += s.omega * wa - ab * s.omega.squaredNorm();
     };
 
@@ -124,7 +124,7 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         Vec3<S> atJoint = Vec3<S>::Zero();
         // The strut parts (their values again, for r x atJoint's adjoint of r).
         if (m1 > 0.0) {
-            const S kc = S(l1) / k.l;
+            const S kc = l1 / k.l;
             atJoint += (k.cylinderForce - k.e * k.cylinderAlong) * kc;
             // atJoint_c = kc f - kc e (e . f)
             Vec3<S> fb = atb * kc;
@@ -135,15 +135,15 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
             eb += k.cylinderForce * alongb;
             fb += k.e * alongb;
             lb -= kcb * kc / k.l;
-            eddb += fb * S(m1 * l1);
+            eddb += fb * (m1 * l1);
         }
         if (m2 > 0.0) {
             const S kp = k.pistonArm / k.l;
             atJoint += k.e * k.pistonAlong + (k.pistonForce - k.e * k.pistonAlong) * kp;
             // atJoint_p = e along (1 - kp) + f kp
             const S eAtb = k.e.dot(atb);
-            eb += atb * (k.pistonAlong * (S(1.0) - kp));
-            const S alongb = (S(1.0) - kp) * eAtb;
+            eb += atb * (k.pistonAlong * (1.0 - kp));
+            const S alongb = (1.0 - kp) * eAtb;
             Vec3<S> fb = atb * kp;
             const S kpb = k.pistonForce.dot(atb) - k.pistonAlong * eAtb;
             eb += k.pistonForce * alongb;
@@ -151,11 +151,11 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
             S armb = kpb / k.l;
             lb -= kpb * k.pistonArm / (k.l * k.l);
             // f = m2 (e ldd + 2 ld ed + arm edd - g)
-            const Vec3<S> apb = fb * S(m2);
+            const Vec3<S> apb = fb * m2;
             eb += apb * k.ldd;
             lddb += k.e.dot(apb);
-            ldb += S(2.0) * k.ed.dot(apb);
-            edb += apb * (S(2.0) * k.ld);
+            ldb += 2.0 * k.ed.dot(apb);
+            edb += apb * (2.0 * k.ld);
             armb += k.edd.dot(apb);
             eddb += apb * k.pistonArm;
             lb += armb;
@@ -180,8 +180,8 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
             ab += nb;
             lddb -= k.e.dot(nb);
             eb -= nb * k.ldd;
-            ldb -= S(2.0) * k.ed.dot(nb);
-            edb -= nb * (S(2.0) * k.ld);
+            ldb -= 2.0 * k.ed.dot(nb);
+            edb -= nb * (2.0 * k.ld);
         }
         // ed = (v - ld e) / l
         {
@@ -194,8 +194,8 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         // ldd = e . a + (v . v - ld^2) / l
         eb += k.a * lddb;
         ab += k.e * lddb;
-        vb += k.v * (S(2.0) * lddb / k.l);
-        ldb -= S(2.0) * lddb * k.ld / k.l;
+        vb += k.v * (2.0 * lddb / k.l);
+        ldb -= 2.0 * lddb * k.ld / k.l;
         lb -= lddb * (k.v.squaredNorm() - k.ld * k.ld) / (k.l * k.l);
         // ld = e . v
         eb += k.v * ldb;
@@ -210,12 +210,12 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         pb += db;
         rb += db;
         // r = R a_i
-        Rb += rb * h.platformPoints[static_cast<std::size_t>(i)].template cast<S>().transpose();
+        Rb += rb * h.platformPoints[static_cast<std::size_t>(i)].transpose();
     }
 
     // The platform: moment = rc x F + R (I wdA + wA x I wA), force = F = m (ac - g).
     {
-        const Mat3<S> inertia = h.platformInertia.template cast<S>();
+        const Eigen::Matrix3d& inertia = h.platformInertia;
         Vec3<S> rcb = s.platformForce.cross(lm);
         const Vec3<S> Fb = lf + lm.cross(s.rc);
         Rb += lm * s.bodyMoment.transpose();
@@ -226,8 +226,8 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         Rb += s.omega * wAb.transpose();
         wdb += s.R * wdAb;
         Rb += s.omegaDot * wdAb.transpose();
-        pointAcceleration(s.rc, Fb * S(h.platformMass), rcb);
-        Rb += rcb * h.platformCentreOfMass.template cast<S>().transpose();
+        pointAcceleration(s.rc, Vec3<S>(Fb * h.platformMass), rcb);
+        Rb += rcb * h.platformCentreOfMass.transpose();
     }
 
     // omega = E rpy_d, omegaDot = E rpy_dd + Edot rpy_d.
