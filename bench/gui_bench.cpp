@@ -10,6 +10,8 @@
 #include "PlotPanel.h"
 #include "RunController.h"
 #include "WindowDriver.h"
+#include "robots/RobotCase.h"
+#include "robots/RobotRegistry.h"
 #include "run/ProjectRuns.h"
 
 #include <QAction>
@@ -229,8 +231,9 @@ int main(int argc, char** argv)
     if (runs(4)) {
         // 4. The hexapod's Plan (N = 30, the default planner) clicked in the window: click to the plan
         //    plotted against the same plan headless (runPlan, what the CLI runs), alternating.
-        w.document().edit("bench", [](Project& p) {
-            p.activate("gough-stewart");
+        const std::string hexapod = loadRobotCase("hexapod-lift-and-turn")->kind();  // the robot of that built-in
+        w.document().edit("bench", [&](Project& p) {
+            p.activate(hexapod);
             p.active().setIntervals(30);
         });
         waitForRuns(w);
