@@ -507,6 +507,9 @@ void kernels()
     GoughStewartPlanningCase hexapod = goughStewartCase("hexapod-lift-and-turn");
     hexapod.settings.intervals = 30;
     kernelRow("seed001-hexapod (6 dof)", TimeEnergyProblem(hexapod.robot(), hexapod.settings));
+    FiveBarPlanningCase fiveBar = fiveBarCase("five-bar-pick");
+    fiveBar.settings.intervals = 30;
+    kernelRow("five-bar-pick (2 dof)", TimeEnergyProblem(fiveBar.robot(), fiveBar.settings));
     std::printf("\n");
 }
 

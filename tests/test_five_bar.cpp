@@ -6,9 +6,11 @@
 
 #include "common/ValidationReport.h"
 #include "dynamics/FiveBarDynamicsT.h"
+#include "dynamics/FiveBarForceDerivatives.h"
 #include "io/FiveBarScenario.h"
 #include "planning/FiveBarPlanningCase.h"
 #include "planning/FiveBarPlanningRobot.h"
+#include "planning/NestedAutoDiff.h"
 
 #include <Eigen/LU>
 #include <QtTest>
@@ -254,6 +256,51 @@ private slots:
             const Eigen::Vector2d fd = (gradient(x + e * Eigen::Vector2d::Unit(j)) - gradient(x - e * Eigen::Vector2d::Unit(j))) / (2 * e);
             QVERIFY((h.col(j) - fd).norm() < 1e-5 * std::max(1.0, fd.norm()));
         }
+    }
+
+    void theClosedFormDerivativesMatchNestedAutoDiff()
+    {
+        // The reverse sweeps (dynamics/FiveBarForceDerivatives) against Eigen's AD of the generic model:
+        // forward AD over all six variables for tau and J, the plain nested Hessian over all six (not
+        // the affine shortcut) for c^T tau; both elbow modes, gravity on and off, random states.
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> px(-0.12, 0.12), py(0.17, 0.32), rate(-1.0, 1.0), acc(-5.0, 5.0), weight(-2.0, 2.0);
+        using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+        int checked = 0;
+        for (const FiveBar& bar : {heavyBar(), heavyBar({{-1, +1}}), FiveBar()}) {
+            for (int trial = 0; trial < 12; ++trial) {
+                const Eigen::Vector2d x(px(rng), py(rng)), xd(rate(rng), rate(rng)), xdd(acc(rng), acc(rng)), c(weight(rng), weight(rng));
+                if (!std::isfinite(torques(bar, x, xd, xdd)(0))) continue;  // out of a leg's reach
+                FiveBarForceDerivatives d;
+                fiveBarForceDerivatives(bar, x, xd, xdd, &c, d);
+                QCOMPARE(d.tau(0), torques(bar, x, xd, xdd)(0));  // the same operations: the same bits
+                QCOMPARE(d.tau(1), torques(bar, x, xd, xdd)(1));
+                Eigen::Matrix<Ad6, 2, 1> xa, xda, xdda;
+                for (int i = 0; i < 2; ++i) {
+                    xa(i) = Ad6(x(i), 6, i);
+                    xda(i) = Ad6(xd(i), 6, 2 + i);
+                    xdda(i) = Ad6(xdd(i), 6, 4 + i);
+                }
+                const Eigen::Matrix<Ad6, 2, 1> t = five_bar_detail::actuatorTorques<Ad6>(bar, xa, xda, xdda);
+                Eigen::Matrix<double, 2, 6> jacobian;
+                for (int i = 0; i < 2; ++i) jacobian.row(i) = t(i).derivatives().transpose();
+                Eigen::Matrix<double, 6, 1> y;
+                y << x, xd, xdd;
+                const Eigen::Matrix<double, 6, 6> hessian = nestedHessian<6>(y, [&](const auto& z) {
+                    using S = typename std::decay_t<decltype(z)>::Scalar;
+                    const Eigen::Matrix<S, 2, 1> p = z.template head<2>(), v = z.template segment<2>(2), a = z.template tail<2>();
+                    const auto tau = five_bar_detail::actuatorTorques<S>(bar, p, v, a);
+                    return S(c(0) * tau(0) + c(1) * tau(1));
+                });
+                const double jScale = std::max(1.0, jacobian.cwiseAbs().maxCoeff()), hScale = std::max(1.0, hessian.cwiseAbs().maxCoeff());
+                QVERIFY2((d.jacobian - jacobian).cwiseAbs().maxCoeff() <= 1e-10 * jScale,
+                         qPrintable(QString("Jacobian off by %1").arg((d.jacobian - jacobian).cwiseAbs().maxCoeff())));
+                QVERIFY2((d.weightedHessian - hessian).cwiseAbs().maxCoeff() <= 1e-10 * hScale,
+                         qPrintable(QString("Hessian off by %1 (of %2)").arg((d.weightedHessian - hessian).cwiseAbs().maxCoeff()).arg(hScale)));
+                ++checked;
+            }
+        }
+        QVERIFY(checked >= 24);
     }
 
     void theBuiltInIsSoundAndAPointInTheOtherAssemblyModeIsRefusedByName()

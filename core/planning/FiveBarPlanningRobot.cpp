@@ -1,13 +1,13 @@
 #include "planning/FiveBarPlanningRobot.h"
 
 #include "dynamics/FiveBarDynamicsT.h"
+#include "dynamics/FiveBarForceDerivatives.h"
 #include "planning/NestedAutoDiff.h"
 
 namespace variplan {
 
 namespace {
 using Ad2 = Eigen::AutoDiffScalar<Eigen::Vector2d>;
-using Ad6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
 
 /// The margin rows on a generic scalar: each leg's link sine, then the type-2 sine.
 template <class S>
@@ -54,28 +54,13 @@ void FiveBarPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eige
                                             const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jac,
                                             Eigen::MatrixXd* weightedHessian) const
 {
-    Eigen::Matrix<Ad6, 2, 1> x, xd, xdd;
-    for (int i = 0; i < 2; ++i) {
-        x(i) = Ad6(q[i], 6, i);
-        xd(i) = Ad6(qd[i], 6, 2 + i);
-        xdd(i) = Ad6(qdd[i], 6, 4 + i);
-    }
-    const Eigen::Matrix<Ad6, 2, 1> t = five_bar_detail::actuatorTorques<Ad6>(bar_, x, xd, xdd);
-    tau.resize(2);
-    jac.resize(2, 6);
-    for (int i = 0; i < 2; ++i) {
-        tau[i] = t(i).value();
-        jac.row(i) = t(i).derivatives().transpose();
-    }
-    if (!weightedHessian || !weights) return;
-    // c^T tau is affine in the accelerations (NestedAutoDiff.h): nested AD over (x, xd) only.
-    const Eigen::Vector2d c = *weights;
-    *weightedHessian = accelerationAffineHessian<2>(Eigen::Vector2d(q), Eigen::Vector2d(qd), Eigen::Vector2d(qdd),
-                                                    [&](const auto& p, const auto& v, const auto& a) {
-                                                        using S = typename std::decay_t<decltype(p)>::Scalar;
-                                                        const auto torques = five_bar_detail::actuatorTorques<S>(bar_, p, v, a);
-                                                        return S(c[0] * torques(0) + c[1] * torques(1));
-                                                    });
+    // Reverse sweeps by hand, the Hessian by forward AD over them (dynamics/FiveBarForceDerivatives.h).
+    FiveBarForceDerivatives d;
+    const Eigen::Vector2d c = weights ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
+    fiveBarForceDerivatives(bar_, q, qd, qdd, weightedHessian && weights ? &c : nullptr, d);
+    tau = d.tau;
+    jac = d.jacobian;
+    if (weightedHessian && weights) *weightedHessian = d.weightedHessian;
 }
 
 Eigen::VectorXd FiveBarPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
