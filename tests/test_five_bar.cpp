@@ -273,8 +273,7 @@ private slots:
                 if (!std::isfinite(torques(bar, x, xd, xdd)(0))) continue;  // out of a leg's reach
                 FiveBarForceDerivatives d;
                 fiveBarForceDerivatives(bar, x, xd, xdd, &c, d);
-                QCOMPARE(d.tau(0), torques(bar, x, xd, xdd)(0));  // the same operations: the same bits
-                QCOMPARE(d.tau(1), torques(bar, x, xd, xdd)(1));
+                QVERIFY(d.tau == torques(bar, x, xd, xdd));  // the same operations: the same bits (QCOMPARE is fuzzy)
                 Eigen::Matrix<Ad6, 2, 1> xa, xda, xdda;
                 for (int i = 0; i < 2; ++i) {
                     xa(i) = Ad6(x(i), 6, i);

@@ -224,8 +224,8 @@ private slots:
         QTest::newRow("pkm-line N=30") << "pkm-line" << 30 << 1e-3;
         QTest::newRow("arm-circle N=30") << "arm-circle" << 30 << 1e-3;
         QTest::newRow("five-bar N=30") << "five-bar-pick" << 30 << 1e-3;
-        // Rows whose filter grew to block the search without the reset heuristic (InteriorPointFilter.h):
-        // 2091 and 153 iterations to Ipopt's 197 and 91.
+        // The long rows of docs/benchmarks.md (single runs there took 2091 and 153 iterations before the
+        // filter reset and the upper-triangle storage, to Ipopt's 197 and 91).
         QTest::newRow("five-bar N=100") << "five-bar-pick" << 100 << 1e-3;
         QTest::newRow("hexapod N=30") << "hexapod-lift-and-turn" << 30 << 1e-3;
     }
@@ -321,6 +321,18 @@ private slots:
         }
         QCOMPARE(filter.resets(), InteriorPointFilter::kMaxResets);
         QVERIFY(filter.size() > 0);
+    }
+
+    void theSolverClearsAFilterThatBlocksItsLineSearches()
+    {
+        // On seed001-line (N = 10, 30) and the hexapod (N = 30) the filter alone refuses the last trial of
+        // five line searches in a row, and the solve says it cleared it (the hexapod took 153 iterations
+        // before the heuristic, 99 with it).
+        for (const auto& [name, n] : {std::pair{"pkm-line", 10}, std::pair{"pkm-line", 30}, std::pair{"hexapod-lift-and-turn", 30}}) {
+            const PlanResult r = solveWithInteriorPoint(*builtInProblem(name, n));
+            QVERIFY2(r.status == PlanStatus::Optimal, r.message.c_str());
+            QVERIFY2(QString::fromStdString(r.message).contains("filter reset"), r.message.c_str());
+        }
     }
 
     void aWarmStartFromTheOptimumFinishesQuickly()

@@ -4,11 +4,12 @@
 // 2006, eq. 18-19), with Ipopt's reset heuristic. When, in kResetTrigger line searches in a row, the
 // last trial refused was refused by the filter alone (it decreased theta or phi enough against the
 // iterate), the filter is blocking progress with entries of where the iterates have been: it is
-// cleared, at most kMaxResets times a solve (Ipopt's filter_reset_trigger and max_filter_resets).
-// Measured over six perturbed starts a row (docs/benchmarks.md, 2026-12-24): without it one pkm-line
-// N = 100 member ran into the 3000-iteration cap and the hexapod at N = 30 took 147 iterations (median;
-// 99 with it); one five-bar-pick N = 100 run took 2091, a filter of ~2000 entries at one theta letting
-// only steps of alpha ~ 1e-4 through.
+// cleared, at most kMaxResets times a solve (Ipopt's filter_reset_trigger, 5, and max_filter_resets, 5;
+// Ipopt's code never counts its resets, so its cap never binds: VariPlan's does, and was measured so).
+// Measured over six perturbed starts a row (docs/notebook/2026-12-24-filter-reset-and-the-inertia-lottery.md):
+// without it one pkm-line N = 100 member ran into the 3000-iteration cap and the hexapod at N = 30 took
+// 901 iterations over the six (594 with it). What it cures: a filter of ~2000 entries at one theta that
+// let only steps of alpha ~ 1e-4 through (a five-bar-pick N = 100 run of 2091 iterations).
 
 #include <utility>
 #include <vector>

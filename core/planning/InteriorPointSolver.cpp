@@ -174,10 +174,12 @@ std::string scientific(double v)
     return text;
 }
 
-std::string restorationNote(int restorations)
+std::string restorationNote(int restorations, int filterResets)
 {
-    if (restorations == 0) return "";
-    return ", " + std::to_string(restorations) + (restorations == 1 ? " restoration" : " restorations");
+    std::string note;
+    if (restorations > 0) note += ", " + std::to_string(restorations) + (restorations == 1 ? " restoration" : " restorations");
+    if (filterResets > 0) note += ", " + std::to_string(filterResets) + (filterResets == 1 ? " filter reset" : " filter resets");
+    return note;
 }
 
 /// Keeps each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
@@ -338,14 +340,14 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             }
             if (e0.value <= options.tolerance && violation <= options.constraintTolerance) {
                 finish(PlanStatus::Optimal, "optimal after " + std::to_string(iteration) + " iterations, optimality error " +
-                                                scientific(e0.value) + restorationNote(restorations));
+                                                scientific(e0.value) + restorationNote(restorations, filter.resets()));
                 break;
             }
             acceptableCount = e0.value <= kAcceptableTolerance && violation <= kAcceptableViolation ? acceptableCount + 1 : 0;
             if (acceptableCount >= kAcceptableIterations) {
                 finish(PlanStatus::Acceptable, "acceptable after " + std::to_string(iteration) + " iterations: optimality error " +
                                                    scientific(e0.value) + " for the last " + std::to_string(kAcceptableIterations) +
-                                                   restorationNote(restorations));
+                                                   restorationNote(restorations, filter.resets()));
                 break;
             }
             while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
