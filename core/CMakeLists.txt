@@ -52,7 +52,7 @@ variplan_layer(dynamics DEPENDS model SOURCES
     dynamics/SerialArmDynamicsT.h dynamics/SerialArmDynamics.cpp
     dynamics/SerialArmForceDerivatives.h dynamics/SerialArmForceDerivatives.cpp
     dynamics/TimedJointTrajectory.h dynamics/TimedJointTrajectory.cpp dynamics/FiveBarDynamicsT.h
-    dynamics/FiveBarForceDerivatives.h dynamics/FiveBarForceDerivatives.cpp
+    dynamics/FiveBarForceDerivatives.h dynamics/FiveBarForceDerivatives.cpp dynamics/AffineAccelerationHessian.h
 )
 
 variplan_layer(path DEPENDS model SOURCES

@@ -1,5 +1,6 @@
 #include "dynamics/FiveBarForceDerivatives.h"
 
+#include "dynamics/AffineAccelerationHessian.h"
 #include "dynamics/FiveBarDynamicsT.h"
 
 #include <array>
@@ -191,15 +192,7 @@ void fiveBarForceDerivatives(const FiveBar& bar, const Eigen::Vector2d& x, const
     }
     Sweep<Ad> sa;
     forwardSweep<Ad>(bar, xa, xda, xdda, sa);
-    const Eigen::Matrix<Ad, 6, 1> g = reverseSweep<Ad>(bar, xda, xdda, sa, ca);
-    Eigen::Matrix<double, 6, 4> columns;  // d grad / d (x, xd)
-    for (int i = 0; i < 6; ++i) columns.row(i) = g(i).derivatives().transpose();
-    Eigen::Matrix<double, 6, 6>& H = out.weightedHessian;
-    H.setZero();
-    // Symmetric in exact arithmetic; the mean of the two triangles, so it is so in floating point too.
-    H.topLeftCorner<4, 4>() = 0.5 * (columns.topRows<4>() + columns.topRows<4>().transpose());
-    H.block<2, 4>(4, 0) = columns.bottomRows<2>();
-    H.block<4, 2>(0, 4) = columns.bottomRows<2>().transpose();
+    out.weightedHessian = affineAccelerationHessian<Ad, 2>(reverseSweep<Ad>(bar, xda, xdda, sa, ca));
 }
 
 }  // namespace variplan

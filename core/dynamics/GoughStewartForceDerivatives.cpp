@@ -1,5 +1,6 @@
 #include "dynamics/GoughStewartForceDerivatives.h"
 
+#include "dynamics/AffineAccelerationHessian.h"
 #include "dynamics/GoughStewartDynamicsT.h"
 #include "model/GenericLinearSolve.h"
 
@@ -307,15 +308,7 @@ void goughStewartForceDerivatives(const GoughStewart& h, const Vector6d& q, cons
         qdda(i) = Ad(qdd(i), Eigen::Matrix<double, 12, 1>::Zero());
         ca(i) = Ad((*weights)(i), Eigen::Matrix<double, 12, 1>::Zero());
     }
-    const Eigen::Matrix<Ad, 18, 1> g = weightedGradient<Ad>(h, qa, qda, qdda, ca);
-    Eigen::Matrix<double, 18, 12> columns;  // d grad / d (q, qd)
-    for (int i = 0; i < 18; ++i) columns.row(i) = g(i).derivatives().transpose();
-    Eigen::Matrix<double, 18, 18>& H = out.weightedHessian;
-    H.setZero();
-    // Symmetric in exact arithmetic; the mean of the two triangles, so it is so in floating point too.
-    H.topLeftCorner<12, 12>() = 0.5 * (columns.topRows<12>() + columns.topRows<12>().transpose());
-    H.block<6, 12>(12, 0) = columns.bottomRows<6>();
-    H.block<12, 6>(0, 12) = columns.bottomRows<6>().transpose();
+    out.weightedHessian = affineAccelerationHessian<Ad, 6>(weightedGradient<Ad>(h, qa, qda, qdda, ca));
 }
 
 }  // namespace variplan
