@@ -237,22 +237,23 @@ int main(int argc, char** argv)
             p.active().setIntervals(30);
         });
         waitForRuns(w);
+        const PlannerKind planner = w.document().project().planner.solver;
         std::vector<double> headless, click, solver;
         for (int r = 0; r < repeats; ++r) {
-            const PlanRun run = runPlan(w.document().project(), w.document().project().planner.solver);
+            const PlanRun run = runPlan(w.document().project(), planner);
             headless.push_back(run.result.seconds);
             QElapsedTimer t;
             t.start();
             runAndWait(w, "plan");
             QApplication::processEvents();  // the plots' and canvas' repaint
             click.push_back(t.nsecsElapsed() * 1e-9);
-            solver.push_back(w.lastPlan(w.document().project().planner.solver)->result.seconds);
+            solver.push_back(w.lastPlan(planner)->result.seconds);
         }
         std::printf("4. the hexapod's Plan (hexapod-lift-and-turn, N = 30, %s), median of %d\n"
                     "     headless (runPlan)               %8.1f ms\n"
                     "     from the window (solver)         %8.1f ms\n"
                     "     window, click to plotted         %8.1f ms\n",
-                    toString(w.document().project().planner.solver).c_str(), repeats, median(headless) * 1e3, median(solver) * 1e3,
+                    toString(planner).c_str(), repeats, median(headless) * 1e3, median(solver) * 1e3,
                     median(click) * 1e3);
     }
     w.document().markSaved();

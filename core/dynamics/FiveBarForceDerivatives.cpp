@@ -15,9 +15,7 @@ using namespace five_bar_detail;
 /// One leg's intermediate values of the forward sweep, kept for the reverse sweep.
 template <class S>
 struct LegSweep {
-    Vec2<S> d;           ///< P - A_i
-    S rho2, k, m;        ///< the circle intersection's |d|^2, along and across factors (FiveBar.h)
-    LegMotion<S> motion;  ///< u, e, s, thetaDot, w, thetaDdot
+    LegMotion<S> motion;  ///< u, e, the circle intersection's d, rho2, k, m; s, thetaDot, w, thetaDdot
     Vec2<S> up;          ///< u_perp
     Vec2<S> elbowAcceleration, force, relative;  ///< the distal rod's: a_B, its d'Alembert force, xdd - a_B
     S moment;
@@ -46,13 +44,6 @@ void forwardSweep(const FiveBar& bar, const Vec2<S>& x, const Vec2<S>& xd, const
     s.fX = S(bar.endEffectorMass) * Vec2<S>(xdd + gravity);
     for (int i = 0; i < 2; ++i) {
         LegSweep<S>& leg = s.legs[static_cast<std::size_t>(i)];
-        // fiveBarLeg's intermediates, as it computes them.
-        const Point2 a = bar.base(i);
-        leg.d = Vec2<S>(x(0) - a.x(), x(1) - a.y());
-        leg.rho2 = leg.d(0) * leg.d(0) + leg.d(1) * leg.d(1);
-        leg.k = (S(l1 * l1 - l2 * l2) + leg.rho2) / (S(2.0) * leg.rho2);
-        using std::sqrt;
-        leg.m = sqrt(S(l1 * l1) / leg.rho2 - leg.k * leg.k);
         leg.motion = legMotion<S>(bar, i, x, xd, xdd);
         const LegMotion<S>& m = leg.motion;
         const Vec2<S>& u = m.leg.u;
@@ -155,16 +146,17 @@ Eigen::Matrix<S, 6, 1> reverseSweep(const FiveBar& bar, const Vec2<S>& xd, const
         Vec2<S> db = ebi;
         const Vec2<S> tb = -ebi + ub / S(l1);
         const double sigma = bar.elbows[static_cast<std::size_t>(i)];
-        S kb = tb.dot(leg.d);
-        db += leg.k * tb;
-        const S mbar = sigma * tb.dot(perp<S>(leg.d));
-        db -= (sigma * leg.m) * perp<S>(tb);
+        const FiveBarLeg<S>& geometry = m.leg;
+        S kb = tb.dot(geometry.d);
+        db += geometry.k * tb;
+        const S mbar = sigma * tb.dot(perp<S>(geometry.d));
+        db -= (sigma * geometry.m) * perp<S>(tb);
         // m = sqrt(l1^2 / rho2 - k^2); k = (l1^2 - l2^2 + rho2) / (2 rho2); rho2 = |d|^2; d = x - A_i.
-        const S radicandb = mbar / (2.0 * leg.m);
-        S rho2b = -radicandb * (l1 * l1) / (leg.rho2 * leg.rho2);
-        kb -= 2.0 * radicandb * leg.k;
-        rho2b -= kb * (l1 * l1 - l22) / (2.0 * leg.rho2 * leg.rho2);
-        db += (2.0 * rho2b) * leg.d;
+        const S radicandb = mbar / (2.0 * geometry.m);
+        S rho2b = -radicandb * (l1 * l1) / (geometry.rho2 * geometry.rho2);
+        kb -= 2.0 * radicandb * geometry.k;
+        rho2b -= kb * (l1 * l1 - l22) / (2.0 * geometry.rho2 * geometry.rho2);
+        db += (2.0 * rho2b) * geometry.d;
         xb += db;
     }
     Eigen::Matrix<S, 6, 1> grad;

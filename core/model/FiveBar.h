@@ -52,11 +52,15 @@ std::array<int, 2> workingModeFromString(const std::string& mode);
 
 /// One leg's geometry at end-effector position P, on any scalar (AD for the planner's derivatives):
 /// u: the proximal link's direction, e = P - B, and the sine of the angle between the links in its
-/// working mode (> 0 away from a type-1 singularity).
+/// working mode (> 0 away from a type-1 singularity). d, rho2, k and m are the circle intersection's
+/// intermediates (below), kept for the reverse sweeps of the planner's derivatives
+/// (dynamics/FiveBarForceDerivatives).
 template <class S>
 struct FiveBarLeg {
     Eigen::Matrix<S, 2, 1> u, e;
     S linkSine;
+    Eigen::Matrix<S, 2, 1> d;  ///< D = P - A
+    S rho2, k, m;              ///< |D|^2 and the along and across factors
 };
 
 /// The leg's elbow by circle intersection (one square root, no angles: exact nested derivatives):
@@ -78,6 +82,10 @@ FiveBarLeg<S> fiveBarLeg(const FiveBar& bar, int leg, const Eigen::Matrix<S, 2, 
     out.u = toElbow / S(l1);
     out.e = d - toElbow;
     out.linkSine = m * rho2 / S(l1 * l2);  // = -sigma (u x e) / l2
+    out.d = d;
+    out.rho2 = rho2;
+    out.k = k;
+    out.m = m;
     return out;
 }
 

@@ -55,12 +55,13 @@ void FiveBarPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const Eige
                                             Eigen::MatrixXd* weightedHessian) const
 {
     // Reverse sweeps by hand, the Hessian by forward AD over them (dynamics/FiveBarForceDerivatives.h).
+    const bool withHessian = weightedHessian && weights;
+    const Eigen::Vector2d c = withHessian ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
     FiveBarForceDerivatives d;
-    const Eigen::Vector2d c = weights ? Eigen::Vector2d(*weights) : Eigen::Vector2d::Zero();
-    fiveBarForceDerivatives(bar_, q, qd, qdd, weightedHessian && weights ? &c : nullptr, d);
+    fiveBarForceDerivatives(bar_, q, qd, qdd, withHessian ? &c : nullptr, d);
     tau = d.tau;
     jac = d.jacobian;
-    if (weightedHessian && weights) *weightedHessian = d.weightedHessian;
+    if (withHessian) *weightedHessian = d.weightedHessian;
 }
 
 Eigen::VectorXd FiveBarPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const

@@ -174,12 +174,13 @@ std::string scientific(double v)
     return text;
 }
 
-std::string restorationNote(int restorations, int filterResets)
+/// ", 2 restorations, 1 filter reset": what the globalisation had to do, the counts that are not zero.
+std::string globalisationNote(int restorations, int filterResets)
 {
-    std::string note;
-    if (restorations > 0) note += ", " + std::to_string(restorations) + (restorations == 1 ? " restoration" : " restorations");
-    if (filterResets > 0) note += ", " + std::to_string(filterResets) + (filterResets == 1 ? " filter reset" : " filter resets");
-    return note;
+    const auto counted = [](int n, const std::string& what) {
+        return n == 0 ? std::string() : ", " + std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+    };
+    return counted(restorations, "restoration") + counted(filterResets, "filter reset");
 }
 
 /// Keeps each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
@@ -340,14 +341,14 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             }
             if (e0.value <= options.tolerance && violation <= options.constraintTolerance) {
                 finish(PlanStatus::Optimal, "optimal after " + std::to_string(iteration) + " iterations, optimality error " +
-                                                scientific(e0.value) + restorationNote(restorations, filter.resets()));
+                                                scientific(e0.value) + globalisationNote(restorations, filter.resets()));
                 break;
             }
             acceptableCount = e0.value <= kAcceptableTolerance && violation <= kAcceptableViolation ? acceptableCount + 1 : 0;
             if (acceptableCount >= kAcceptableIterations) {
                 finish(PlanStatus::Acceptable, "acceptable after " + std::to_string(iteration) + " iterations: optimality error " +
                                                    scientific(e0.value) + " for the last " + std::to_string(kAcceptableIterations) +
-                                                   restorationNote(restorations, filter.resets()));
+                                                   globalisationNote(restorations, filter.resets()));
                 break;
             }
             while (mu > muMin && optimalityError(kkt, it, gradient, c, mu).value <= kKappaEpsilon * mu) {
