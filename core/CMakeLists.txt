@@ -148,7 +148,7 @@ target_sources(variplan_io PRIVATE ${VARIPLAN_SCENARIO_RESOURCES})
 set(VARIPLAN_HEAVY_NUMERIC_SOURCES
     planning/GoughStewartPlanningRobot.cpp planning/SerialArmPlanningRobot.cpp planning/PlanarPkmPlanningRobot.cpp
     planning/TimeEnergyProblem.cpp planning/NewtonPreconditioner.cpp model/GoughStewart.cpp
-    dynamics/GoughStewartDynamics.cpp dynamics/GoughStewartForceDerivatives.cpp dynamics/FiveBarForceDerivatives.cpp)
+    dynamics/GoughStewartDynamics.cpp dynamics/GoughStewartForceDerivatives.cpp)
 # Under thread the same units are not instrumented either: they hold no shared state and take no
 # locks (each job plans its own problem); the threaded code -- parallel/, run/, studies/, the IK --
 # keeps ThreadSanitizer. They were 40 % of the TSan build.
