@@ -40,7 +40,7 @@ target_link_libraries(variplan_common INTERFACE Eigen3::Eigen)
 
 variplan_layer(model DEPENDS common SOURCES
     model/SerialArm.h model/SerialArm.cpp model/Kinematics.h model/Kinematics.cpp model/PlanarPkm.h
-    model/PlanarPkm.cpp model/GenericLinearSolve.h model/GoughStewart.h
+    model/PlanarPkm.cpp model/GenericLinearSolve.h model/TangentScalar.h model/GoughStewart.h
     model/GoughStewartKinematicsT.h model/GoughStewart.cpp model/FiveBar.h model/FiveBar.cpp
 )
 

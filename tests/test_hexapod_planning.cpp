@@ -55,7 +55,9 @@ private slots:
             // The planner's forces are the dynamics' forces at the sample.
             QVERIFY((s.tau - hexapodLegForces(h, pose, Vector6d(s.w), Vector6d(s.v))).norm() < 1e-9 * (1 + s.tau.norm()));
         }
-        QVERIFY((samples.front().p - c.settings.start).norm() < 1e-8 && (samples.back().p - c.settings.target).norm() < 1e-8);
+        // Start and target are equality rows: met to the violation the solver promises (1e-6, checked
+        // above). 1e-8 held by a draw of rounding: the tangent scalar's kernels give 5.5e-7 at the target.
+        QVERIFY((samples.front().p - c.settings.start).norm() <= 1e-6 && (samples.back().p - c.settings.target).norm() <= 1e-6);
         const PassagePoint& via = c.settings.passages[0];
         const Eigen::VectorXd d = (samples[problem.passageSamples()[0]].p - via.position).cwiseQuotient(via.tolerances);
         QVERIFY2(d.squaredNorm() <= 1.0 + 1e-5, qPrintable(QString("passage at %1 tolerances").arg(d.norm())));

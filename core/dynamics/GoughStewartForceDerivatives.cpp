@@ -3,10 +3,10 @@
 #include "dynamics/AffineAccelerationHessian.h"
 #include "dynamics/GoughStewartDynamicsT.h"
 #include "model/GenericLinearSolve.h"
+#include "model/TangentScalar.h"
 
 #include <Eigen/LU>
 #include <array>
-#include <unsupported/Eigen/AutoDiff>
 
 namespace variplan {
 
@@ -300,7 +300,7 @@ void goughStewartForceDerivatives(const GoughStewart& h, const Vector6d& q, cons
     }
     if (!weights) return;
     // The weighted Hessian: the gradient's sweeps on forward-mode scalars over (q, qd).
-    using Ad = Eigen::AutoDiffScalar<Eigen::Matrix<double, 12, 1>>;
+    using Ad = Tangent<12>;
     Vec6<Ad> qa, qda, qdda, ca;
     for (int i = 0; i < 6; ++i) {
         qa(i) = Ad(q(i), 12, i);

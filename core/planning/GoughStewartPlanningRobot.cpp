@@ -3,6 +3,7 @@
 #include "dynamics/GoughStewartDynamicsT.h"
 #include "dynamics/GoughStewartForceDerivatives.h"
 #include "model/GenericLinearSolve.h"
+#include "model/TangentScalar.h"
 
 #include <Eigen/LU>
 #include <array>
@@ -12,7 +13,7 @@ namespace variplan {
 
 namespace {
 using namespace gough_stewart_detail;
-using Ad6 = Eigen::AutoDiffScalar<Vector6d>;
+using Ad6 = Tangent<6>;
 
 /// The gradient over q of costWeight varpi + lambda^T m(q) (varpi = rel^-2, rel = det A / det A(home),
 /// m = the stroke rows and rel), in closed form on a generic scalar: forward AD of it over q is the
