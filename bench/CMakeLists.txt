@@ -1,6 +1,7 @@
 # variplan-bench: solver cost per point (Orocos KDL's LMA as peer when found), parallel
 # efficiency and scaling. Build with -DVARIPLAN_BUILD_BENCHMARKS=ON; see docs/benchmarks.md.
-qt_add_executable(variplan-bench variplan_bench.cpp)
+qt_add_executable(variplan-bench variplan_bench.cpp BenchSections.h BenchCommon.h BenchCommon.cpp IkBench.cpp
+  PlanningBench.cpp PathTimingBench.cpp StudyBench.cpp EnsembleBench.cpp KernelBench.cpp)
 set_target_properties(variplan-bench PROPERTIES MACOSX_BUNDLE OFF)
 target_link_libraries(variplan-bench PRIVATE variplan_core variplan_warnings)
 find_package(orocos_kdl QUIET)
