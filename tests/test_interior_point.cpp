@@ -261,11 +261,30 @@ private slots:
         QCOMPARE(again.iterations, r.iterations);
     }
 
+    void theFilterAcceptsTiesAndKeepsOnlyItsFront()
+    {
+        // Ipopt's FilterEntry::Acceptable: a trial no larger than an entry in theta or in phi passes it,
+        // ties included; refused only when larger in both.
+        InteriorPointFilter filter;
+        filter.add(1.0, 1.0);
+        QVERIFY(filter.accepts(1.0, 5.0));  // the entry's theta, a larger phi
+        QVERIFY(filter.accepts(5.0, 1.0));  // the entry's phi, a larger theta
+        QVERIFY(filter.accepts(1.0, 1.0));
+        QVERIFY(!filter.accepts(1.0 + 1e-12, 1.0 + 1e-12));
+        // Entries a new one dominates go; what they refused, it refuses.
+        filter.add(2.0, 0.5);
+        QCOMPARE(filter.size(), 2);
+        filter.add(0.5, 0.5);  // dominates both
+        QCOMPARE(filter.size(), 1);
+        QVERIFY(!filter.accepts(1.5, 2.0) && !filter.accepts(3.0, 0.75));
+        QVERIFY(filter.accepts(0.5, 9.0) && filter.accepts(9.0, 0.5));
+    }
+
     void theFilterIsClearedWhenItAloneRefusedTheLastTrialOfFiveLineSearches()
     {
         InteriorPointFilter filter;
         filter.add(1.0, 1.0);
-        QVERIFY(!filter.accepts(1.0, 2.0));
+        QVERIFY(!filter.accepts(1.5, 2.0));
         QVERIFY(filter.accepts(0.5, 2.0));
         QVERIFY(filter.accepts(2.0, 0.5));
         // Four line searches whose last refusal was the filter's, then one refused for too little
@@ -288,7 +307,7 @@ private slots:
         filter.accepted();
         QCOMPARE(filter.size(), 0);
         QCOMPARE(filter.resets(), 1);
-        QVERIFY(filter.accepts(1.0, 2.0));
+        QVERIFY(filter.accepts(1.5, 2.0));
         // A search accepted at its first trial counts as no filter refusal.
         filter.add(1.0, 1.0);
         for (int search = 0; search < 4; ++search) {

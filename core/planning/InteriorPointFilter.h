@@ -20,12 +20,20 @@ class InteriorPointFilter {
 public:
     static constexpr int kResetTrigger = 5, kMaxResets = 5;
 
-    void add(double theta, double phi) { entries_.push_back({theta, phi}); }
-    /// Whether (theta, phi) lies below or left of every entry.
+    /// A new entry; the entries it dominates go (every point they accept, it accepts too), so the
+    /// filter stays as small as its front (as Ipopt's AddEntry keeps it).
+    void add(double theta, double phi)
+    {
+        std::erase_if(entries_, [&](const auto& e) { return theta <= e.first && phi <= e.second; });
+        entries_.push_back({theta, phi});
+    }
+    /// Whether (theta, phi) is acceptable to every entry: no larger than it in theta or in phi. A tie
+    /// counts as no larger, as in Ipopt's FilterEntry::Acceptable (until 2026-12-24 VariPlan refused a
+    /// trial with an entry's very theta and a larger phi, which Ipopt takes).
     bool accepts(double theta, double phi) const
     {
         for (const auto& e : entries_)
-            if (theta >= e.first && phi >= e.second) return false;
+            if (theta > e.first && phi > e.second) return false;
         return true;
     }
     /// A new barrier parameter: no entries, and the reset heuristic's count starts again.
