@@ -7,6 +7,7 @@
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "NarrowDocks.h"
+#include "RunStatusBar.h"
 #include "StatusSummary.h"
 #include "StudyController.h"
 #include "io/FileIo.h"
@@ -25,7 +26,6 @@
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
-#include <QProgressBar>
 #include <QRegularExpression>
 #include <QScrollArea>
 #include <QScreen>
@@ -80,36 +80,12 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     buildActions();
     buildDocks();
 
-    progress_ = new QProgressBar;
-    progress_->setMaximumWidth(220);
-    elapsed_ = new QLabel;
-    elapsed_->setObjectName("elapsed");
-    // A fixed size: a label whose text changes on every tick would otherwise lay the whole window
-    // out again each time (measured: ~0.5 ms of the GUI thread per tick during a run).
-    elapsed_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    elapsed_->setFixedSize(elapsed_->fontMetrics().horizontalAdvance(QStringLiteral("000000.00 s")) + 8, elapsed_->sizeHint().height());
-    summary_ = new StatusSummary(tr("Ready"));
-    summary_->setObjectName("runSummary");
-    validation_ = new QLabel;
-    validation_->setStyleSheet("color: #b00020;");
-    validation_->setObjectName("validationStatus");
-    cursor_ = new QLabel;
-    cursor_->setObjectName("cursorPosition");
-    cursor_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
-    cursor_->setFixedWidth(cursor_->fontMetrics().horizontalAdvance(QStringLiteral("x -00000.0 mm, y -00000.0 mm")) + 8);
+    // The status bar follows the runs itself (started, progress, finished); the window says the rest.
+    statusBar_ = new RunStatusBar(statusBar(), runs_, this);
+    summary_ = statusBar_->summary();
     for (const auto& r : robots_)
         if (auto* view = qobject_cast<widgets::CanvasView*>(r->canvas()))
-            connect(view, &widgets::CanvasView::cursorAt, this, [this](QPointF w) {
-                cursor_->setText(tr("x %1 mm, y %2 mm").arg(w.x() * 1e3, 0, 'f', 1).arg(w.y() * 1e3, 0, 'f', 1));
-            });
-    // Long lines are cut, never drawn over each other.
-    summary_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    validation_->setMaximumWidth(520);
-    statusBar()->addWidget(summary_, 1);
-    statusBar()->addPermanentWidget(cursor_);
-    statusBar()->addPermanentWidget(validation_);
-    statusBar()->addPermanentWidget(elapsed_);
-    statusBar()->addPermanentWidget(progress_);
+            connect(view, &widgets::CanvasView::cursorAt, statusBar_, &RunStatusBar::showCursor);
 
     connect(&doc_, &ProjectDocument::changed, this, &MainWindow::refreshFromDocument);
     // Another project: every canvas shows its robot whole again (the last project's zoom stayed).
@@ -136,62 +112,20 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
     }
 
-    // Runs -> plots and canvas.
-    // The elapsed time of the run going on, whatever kind it is (not the last one's).
-    auto* ticker = new QTimer(this);
-    ticker->setInterval(250);
-    connect(ticker, &QTimer::timeout, this, [this] { elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2)); });
-    connect(&runs_, &RunController::finished, ticker, &QTimer::stop);
-    connect(&runs_, &RunController::started, this, [this, ticker](RunController::Kind kind, const QString& what) {
-        runClock_.start();
-        elapsed_->setText(tr("%1 s").arg(0.0, 0, 'f', 2));
-        ticker->start();
-        summary_->setText(what + "...");
-        // An IK run counts its points from the first batch on; the others show a busy bar (its
-        // animation repaints continuously, so not while the IK workers need every core).
-        if (kind == RunController::Kind::Ik) {
-            progress_->setRange(0, std::max(1, progress_->maximum()));
-            progress_->setValue(0);
-        } else {
-            progress_->setRange(0, 0);
-        }
-        actions_["cancel"]->setEnabled(true);
-    });
+    // Runs -> plots and canvas (the status bar follows them itself).
+    connect(&runs_, &RunController::started, this, [this] { actions_["cancel"]->setEnabled(true); });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;  // the project switched robots since the run started
         if (!plots_.ikRunMatches(static_cast<int>(b.total), b.dof)) plots_.beginIk(static_cast<int>(b.total), b.dof, ik->trajectory.resolvedThreads());
         plots_.addIkBatch(b);
         activeRobot().ikBatch(b);
-        progress_->setRange(0, static_cast<int>(b.total));
-        progress_->setValue(static_cast<int>(b.solved));
-        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
     });
     connect(&runs_, &RunController::ikFinished, this, &MainWindow::onIkFinished);
-    connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) {
-        plots_.addPlanProgress(r);
-        const PlanProgress& last = r.back();
-        const QString who = last.solver == PlanProgress::Solver::Ipopt ? tr("Ipopt")
-                            : last.coarseIntervals > 0 ? tr("AL, continuation at N = %1").arg(last.coarseIntervals)
-                                                       : tr("AL");
-        summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
-                              .arg(who).arg(last.inner)
-                              .arg(last.objective, 0, 'g', 8).arg(std::max(last.equalityViolation, last.inequalityViolation), 0, 'e', 1));
-        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
-    });
+    connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) { plots_.addPlanProgress(r); });
     connect(&runs_, &RunController::planFinished, this, &MainWindow::onPlanFinished);
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
-    connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
-        progress_->setRange(0, 1);
-        progress_->setValue(1);
-        actions_["cancel"]->setEnabled(false);
-        elapsed_->setText(tr("%1 s").arg(runClock_.elapsed() / 1000.0, 0, 'f', 2));
-        if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));
-        else if (kind == RunController::Kind::Study) return;  // the StudyController says what it kept
-        else if (cancelled && kind != RunController::Kind::Ik && kind != RunController::Kind::Plan)
-            summary_->setText(tr("Cancelled: partial results shown"));
-        else if (kind == RunController::Kind::SpeedUp) summary_->setText(tr("Speed-up measured (every repeat plotted)"));
-    });
+    connect(&runs_, &RunController::finished, this, [this] { actions_["cancel"]->setEnabled(false); });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
 
@@ -581,8 +515,7 @@ void MainWindow::showResultsOfActiveRobot()
     const Project& p = doc_.project();
     const std::string kind = p.activeKind();
     plots_.clearResults(activeRobot().planPlots(), hasIkPath(p), activeRobot().forceAxis());
-    cursor_->clear();   // the last canvas' cursor position, of another robot's canvas
-    elapsed_->clear();  // the last run's time, maybe of another robot
+    statusBar_->clearReadouts();  // the cursor position and the last run's time, of another robot's
     comparison_->clearRuns();
     planStale_ = false;
     if (ik_ && hasIkPath(p) && ikMatchesProject(*ik_, p)) {
@@ -612,7 +545,7 @@ void MainWindow::refreshValidation()
                                   .arg(QString::fromStdString(displayName(planner)))
                                   .arg(planner == PlannerSettings().solver ? tr(", the default") : tr(", the project's planner")));
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
-    validation_->setText(ok ? QString() : tr("Cannot run: %1").arg(shownIssue(r.issues().front())));
+    statusBar_->setValidation(ok ? QString() : shownIssue(r.issues().front()));
 }
 
 QString MainWindow::shownIssue(const FieldIssue& issue) const
@@ -640,7 +573,7 @@ void MainWindow::solveIk()
     const ArmScenario& ik = *p.active().ikScenario();
     const int points = activeRobot().ikStarted();
     plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
-    progress_->setRange(0, std::max(1, points));
+    statusBar_->expectIkPoints(points);
     runs_.startIk(p);
 }
 

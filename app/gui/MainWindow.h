@@ -18,7 +18,6 @@
 #include "project/SavedPlans.h"
 #include "robots/RobotWorkbench.h"
 
-#include <QElapsedTimer>
 #include <QMainWindow>
 #include <functional>
 #include <map>
@@ -30,7 +29,6 @@ class QComboBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
-class QProgressBar;
 class QStackedWidget;
 class QTableView;
 class QToolButton;
@@ -45,6 +43,7 @@ class ComparisonTable;
 class StatusSummary;
 class StudyController;
 class InputGuard;
+class RunStatusBar;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -152,7 +151,6 @@ private:
     PlotBoard plots_;
     std::unique_ptr<Autosave> autosave_;
     ProjectFiles* files_ = nullptr;  ///< a child of the window
-    QElapsedTimer runClock_;
 
     std::vector<std::unique_ptr<RobotWorkbench>> robots_;
     std::string shownRobot_;  ///< the robot whose canvas, docks and tabs are on screen
@@ -162,12 +160,9 @@ private:
     QList<QAction*> ikPathActions_;  ///< shown only for a robot planned along an IK path
     MotionPlayer* player_ = nullptr;
     QMap<QString, QAction*> actions_;
-    QProgressBar* progress_ = nullptr;
-    QLabel* elapsed_ = nullptr;
-    StatusSummary* summary_ = nullptr;
+    RunStatusBar* statusBar_ = nullptr;  ///< a child of the window
+    StatusSummary* summary_ = nullptr;   ///< the status bar's summary line
     QMenu* helpMenu_ = nullptr;  ///< the last menu: View goes before it
-    QLabel* validation_ = nullptr;
-    QLabel* cursor_ = nullptr;  ///< the world position under the mouse on the canvas
 
     std::shared_ptr<const IkRun> ik_;
     AnimationSettings animationDefaults_;  ///< the last export's settings, offered again
