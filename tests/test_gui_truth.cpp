@@ -78,12 +78,17 @@ private slots:
         QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
         w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 3.0; });
         QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = ") && w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
-        // Cut at the bar's width, the line says so ("...") and its tooltip is the whole of it.
+        // Cut at the bar's width, the line says so ("...") and its tooltip is the whole of it; a stale
+        // plan's line is cut in the middle, so its mark at the end stays on screen (a user found a
+        // Compare's long line cut before it).
         auto* line = w.findChild<QLabel*>("runSummary");
         QCOMPARE(line->toolTip(), w.statusSummary());
         w.resize(700, 600);
         QApplication::processEvents();
-        QVERIFY2(line->QLabel::text().endsWith(QChar(0x2026)) && line->QLabel::text().size() < w.statusSummary().size(), qPrintable(line->QLabel::text()));
+        const QString shown = line->QLabel::text();
+        QVERIFY2(shown.contains(QChar(0x2026)) && shown.size() < w.statusSummary().size() && shown.startsWith("Ipopt optimal") &&
+                     shown.endsWith("since this plan]"),
+                 qPrintable(shown));
         w.action("undo")->trigger();
         QVERIFY2(!w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
         // Another message in its place (the layout reset) takes no plan's mark, whatever it says.

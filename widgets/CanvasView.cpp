@@ -61,6 +61,7 @@ bool CanvasView::event(QEvent* e)
 {
     // Every canvas reports the cursor, whatever its own mouse handling does with the move.
     if (e->type() == QEvent::MouseMove) emit cursorAt(toWorld(static_cast<QMouseEvent*>(e)->position()));
+    else if (e->type() == QEvent::Leave) emit cursorLeft();
     return QWidget::event(e);
 }
 

@@ -44,6 +44,8 @@ public:
 signals:
     /// The mouse is over world point `world` (m): the window's cursor read-out.
     void cursorAt(QPointF world);
+    /// The mouse left the canvas: the read-out has no point to show.
+    void cursorLeft();
 
 protected:
     bool event(QEvent* event) override;

@@ -85,7 +85,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     summary_ = statusBar_->summary();
     for (const auto& r : robots_)
         if (auto* view = qobject_cast<widgets::CanvasView*>(r->canvas()))
+        {
             connect(view, &widgets::CanvasView::cursorAt, statusBar_, &RunStatusBar::showCursor);
+            connect(view, &widgets::CanvasView::cursorLeft, statusBar_, &RunStatusBar::clearCursor);
+        }
 
     connect(&doc_, &ProjectDocument::changed, this, &MainWindow::refreshFromDocument);
     // Another project: every canvas shows its robot whole again (the last project's zoom stayed).
@@ -100,9 +103,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
         if (autosave_ && !doc_.dragInProgress() && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
     });
-    connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, [this] {
-        setWindowModified(doc_.isModified());
-    });
+    connect(&doc_, &ProjectDocument::modifiedChanged, this, [this] { setWindowModified(doc_.isModified()); });
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
     for (const auto& r : robots_) {
@@ -671,6 +672,7 @@ void MainWindow::compare()
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare);
+    doc_.markResultsChanged();  // the file keeps plans: Quit and Open now ask before losing this one
     showPlans();
 }
 

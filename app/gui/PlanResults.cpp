@@ -13,10 +13,16 @@ const PlanResults::OfRobot* PlanResults::of(const std::string& robot) const
 void PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
 {
     OfRobot& r = robots_[run->robot];
-    // Plans of other inputs than the ones held go (a Compare's three share theirs).
+    // Plans of other inputs than the ones held go (a Compare's three share theirs): a robot's plans
+    // are always of one set of inputs, the ones a save writes them with and the stale mark compares
+    // against (kept, an AL plan of N = 30 was saved beside an Ipopt plan of N = 200 as if of N = 200,
+    // and refused when the file was opened again).
     if (pending_ && r.inputs != pending_) {
         const std::string fingerprint = inputsFingerprint(*pending_, run->robot);
-        if (fingerprint != r.fingerprint) r.compared = false;
+        if (fingerprint != r.fingerprint) {
+            r.plans.clear();
+            r.compared = false;
+        }
         r.inputs = pending_;
         r.fingerprint = fingerprint;
     }

@@ -28,7 +28,24 @@ private:
     int dragId_;
 };
 
-ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), project_(Project::defaults()) {}
+ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), project_(Project::defaults())
+{
+    connect(&undo_, &QUndoStack::cleanChanged, this, &ProjectDocument::modifiedChanged);
+}
+
+void ProjectDocument::markSaved()
+{
+    resultsUnsaved_ = false;
+    undo_.setClean();
+    emit modifiedChanged();
+}
+
+void ProjectDocument::markResultsChanged()
+{
+    if (resultsUnsaved_) return;
+    resultsUnsaved_ = true;
+    emit modifiedChanged();
+}
 
 void ProjectDocument::set(const Project& p)
 {
@@ -56,7 +73,9 @@ void ProjectDocument::reset(const Project& project, const QString& fileName)
 {
     undo_.clear();
     fileName_ = fileName;
+    resultsUnsaved_ = false;  // the new project's results are the file's (or none)
     set(project);
+    emit modifiedChanged();
     emit replaced();
 }
 

@@ -33,10 +33,16 @@ public:
     void reset(const Project& project, const QString& fileName);
     QString fileName() const { return fileName_; }
     void setFileName(const QString& f) { fileName_ = f; }
-    bool isModified() const { return !undo_.isClean(); }
-    void markSaved() { undo_.setClean(); }
+    /// Unsaved work: an edit since the last save, or a result the file keeps (a plan, a study)
+    /// computed since (a quit or an open would lose it without asking otherwise).
+    bool isModified() const { return !undo_.isClean() || resultsUnsaved_; }
+    void markSaved();
+    /// A plan or a study was computed: the file on disk lacks it until the next save.
+    void markResultsChanged();
 
 signals:
+    /// isModified() may have changed (an edit or its undo, a result computed, a save).
+    void modifiedChanged();
     /// The project changed (an edit, undo, redo or reset).
     void changed();
     /// Another project took this one's place (New, Open, a recovery), after changed().
@@ -50,6 +56,7 @@ private:
     QString fileName_;
     int dragCounter_ = 0;
     int dragId_ = 0;  ///< the drag going on (0: none)
+    bool resultsUnsaved_ = false;
 };
 
 }  // namespace variplan::gui

@@ -63,7 +63,8 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
     });
     connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) {
         const PlanProgress& last = r.back();
-        const QString who = last.solver == PlanProgress::Solver::Ipopt ? tr("Ipopt")
+        const QString who = last.solver == PlanProgress::Solver::Ipopt           ? tr("Ipopt")
+                            : last.solver == PlanProgress::Solver::InteriorPoint ? tr("interior point")
                             : last.coarseIntervals > 0 ? tr("AL, continuation at N = %1").arg(last.coarseIntervals)
                                                        : tr("AL");
         summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
@@ -73,8 +74,9 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
     });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         ticker_->stop();
+        // Full when the run ended; empty when it was cancelled or failed (nothing finished).
         progress_->setRange(0, 1);
-        progress_->setValue(1);
+        progress_->setValue(cancelled || !error.isEmpty() ? 0 : 1);
         showElapsed();
         if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));
         else if (kind == RunController::Kind::Study) return;  // the StudyController says what it kept
@@ -91,12 +93,15 @@ void RunStatusBar::showCursor(QPointF world)
     cursor_->setText(tr("x %1 mm, y %2 mm").arg(world.x() * 1e3, 0, 'f', 1).arg(world.y() * 1e3, 0, 'f', 1));
 }
 
+void RunStatusBar::clearCursor() { cursor_->clear(); }
+
 void RunStatusBar::expectIkPoints(int points) { progress_->setRange(0, std::max(1, points)); }
 
 void RunStatusBar::clearReadouts()
 {
     cursor_->clear();
     elapsed_->clear();
+    if (!runs_.isRunning()) progress_->reset();  // a run going on keeps its bar (it is still running)
 }
 
 void RunStatusBar::showElapsed() { elapsed_->setText(tr("%1 s").arg(clock_.isValid() ? clock_.elapsed() / 1000.0 : 0.0, 0, 'f', 2)); }

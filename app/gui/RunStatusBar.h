@@ -28,11 +28,13 @@ public:
     StatusSummary* summary() const { return summary_; }
     /// "Cannot run: ..." while the set-up has an issue; empty: none.
     void setValidation(const QString& issue);
-    /// The canvas' world position under the mouse (m; shown in mm).
+    /// The canvas' world position under the mouse (m; shown in mm), and none once it left the canvas.
     void showCursor(QPointF world);
+    void clearCursor();
     /// An IK run of `points` points is about to start: the progress bar counts them.
     void expectIkPoints(int points);
-    /// A switch of robot: the cursor and elapsed read-outs were of another robot's canvas and run.
+    /// A switch of robot: the cursor, elapsed and progress read-outs were of another robot's canvas
+    /// and run (the bar empty: nothing of this robot's has run).
     void clearReadouts();
 
 private:

@@ -46,7 +46,9 @@ void StatusSummary::showElided()
 {
     const QString whole = text();
     setToolTip(whole);
-    QLabel::setText(fontMetrics().elidedText(whole, Qt::ElideRight, std::max(0, width() - 4)));
+    // A stale plan's line is cut in the middle, so its mark at the end stays on screen (a long Compare
+    // line cut at the right lost it).
+    QLabel::setText(fontMetrics().elidedText(whole, stale_ ? Qt::ElideMiddle : Qt::ElideRight, std::max(0, width() - 4)));
 }
 
 }  // namespace variplan::gui

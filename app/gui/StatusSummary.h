@@ -3,7 +3,8 @@
 // long as the run has things to say, and cut at the status bar's width beside the cursor read-out,
 // the validation and the progress bar. The whole line is its tooltip, and it is elided with "..."
 // where it is cut, so a cut line says so. While it is the plan's own line (setPlanText), it carries
-// the plan's stale mark when the set-up has changed since (setPlanStale); any other message drops it.
+// the plan's stale mark when the set-up has changed since (setPlanStale), cut in the middle then so the
+// mark at its end stays visible; any other message drops it.
 
 #include <QLabel>
 

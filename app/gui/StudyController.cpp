@@ -64,6 +64,7 @@ bool StudyController::run(const StudySettings& settings, std::shared_ptr<const I
 void StudyController::onFinished(bool cancelled, const QString& error)
 {
     const StudyResults::Entry* kept = results_.finish(cancelled || !error.isEmpty());
+    if (kept) document_.markResultsChanged();  // the file keeps studies: not to be lost unasked
     shown_.clear();
     show();
     if (!error.isEmpty()) return;  // the window's status line says "Run failed: ..."

@@ -1,0 +1,140 @@
+// What a new user's session found (2026-12-24), as a user meets it: a plan is unsaved work (Open and
+// Quit ask before losing it), a robot's plans are all of the inputs a save writes them with (none is
+// refused when the file opens again), and the status bar's read-outs belong to what is on screen and
+// to the run that gave them (the interior point's progress named so, no cursor position once the mouse
+// left the canvas, no full progress bar for a robot that has not run or a run that was cancelled).
+
+#include "CanvasView.h"
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "RunStatusBar.h"
+#include "StatusSummary.h"
+#include "WindowDriver.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/FiveBarCase.h"
+
+#include <QAction>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+class TestGuiSession : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aNewPlanIsUnsavedWorkUntilTheProjectIsSaved()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("p.json");
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        d.nextFile = file;
+        QVERIFY(w.saveProjectAs(file));
+        QVERIFY(!w.document().isModified() && !w.isWindowModified());
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QVERIFY2(w.document().isModified() && w.isWindowModified(), "the file lacks the plan: the title says so");
+        // File > Open asks; cancelled, the plan stays (it was dropped without a word).
+        d.unsavedAnswer = Dialogs::Unsaved::Cancel;
+        w.action("open")->trigger();
+        QVERIFY(w.lastPlan(PlannerKind::Ipopt));
+        QCOMPARE(w.document().fileName(), file);
+        // Quitting asks too; cancelled, the window stays.
+        QVERIFY(!w.close());
+        QVERIFY(w.isVisible());
+        // Saved, nothing is left to lose.
+        QVERIFY(w.saveProjectAs(file));
+        QVERIFY(!w.document().isModified() && !w.isWindowModified());
+        d.unsavedAnswer = Dialogs::Unsaved::Discard;
+    }
+
+    void aRobotsPlansAreAllOfTheInputsTheyAreSavedWith()
+    {
+        // An AL plan at N = 10, then Ipopt's at N = 12: the AL's was of other inputs and goes (a save
+        // wrote it beside Ipopt's as if of N = 12, and the reopened file refused it).
+        QTemporaryDir dir;
+        const QString file = dir.filePath("two.json");
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            w.show();
+            useSmallPkm(w);
+            QVERIFY(runAndWait(w, "planAl"));
+            QVERIFY(w.lastPlan(PlannerKind::AugmentedLagrangian));
+            w.document().edit("N", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.intervals = 12; });
+            QVERIFY(runAndWait(w, "planIpopt"));
+            QVERIFY2(!w.lastPlan(PlannerKind::AugmentedLagrangian), "a plan of N = 10 is not one of N = 12");
+            QVERIFY(w.lastPlan(PlannerKind::Ipopt) && !w.planIsStale());
+            QVERIFY(w.saveProjectAs(file));
+        }
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(w.openProject(file));
+        QVERIFY2(w.statusSummary().contains("restored from the project without solving") && !w.statusSummary().contains("not restored"),
+                 qPrintable(w.statusSummary()));
+        QVERIFY(w.lastPlan(PlannerKind::Ipopt) && !w.lastPlan(PlannerKind::AugmentedLagrangian) && !w.planIsStale());
+    }
+
+    void theStatusBarsReadOutsBelongToWhatIsShown()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* view = qobject_cast<widgets::CanvasView*>(w.canvas());
+        QVERIFY(view);
+        auto* cursor = w.findChild<QLabel*>("cursorPosition");
+        const QPointF screen = view->toScreen({0.1, -0.2});
+        QMouseEvent move(QEvent::MouseMove, screen, view->mapToGlobal(screen), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(view, &move);
+        QCOMPARE(cursor->text(), QString("x 100.0 mm, y -200.0 mm"));
+        QEvent leave(QEvent::Leave);
+        QApplication::sendEvent(view, &leave);
+        QVERIFY2(cursor->text().isEmpty(), qPrintable(cursor->text()));
+        // A plan fills the bar; another robot, which has not run, shows an empty one.
+        QVERIFY(runAndWait(w, "planIpopt"));
+        auto* bar = w.statusBar()->findChild<QProgressBar*>();
+        QVERIFY(bar && bar->value() == bar->maximum());
+        w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
+        QVERIFY2(bar->value() < bar->minimum() && bar->text().isEmpty(), qPrintable(bar->text()));
+    }
+
+    void theProgressLineNamesTheSolverAndACancelledRunFillsNoBar()
+    {
+        QStatusBar status;
+        RunController runs;
+        RunStatusBar bar(&status, runs, nullptr);
+        PlanProgress p;
+        p.solver = PlanProgress::Solver::InteriorPoint;
+        p.kind = PlanProgress::Kind::InteriorPoint;
+        p.inner = 7;
+        p.objective = 1.5;
+        emit runs.planProgress({p});
+        QVERIFY2(bar.summary()->text().startsWith("interior point: iteration 7, objective 1.5"), qPrintable(bar.summary()->text()));
+        p.solver = PlanProgress::Solver::Ipopt;
+        emit runs.planProgress({p});
+        QVERIFY(bar.summary()->text().startsWith("Ipopt: iteration 7"));
+        p.solver = PlanProgress::Solver::AugmentedLagrangian;
+        p.coarseIntervals = 10;
+        emit runs.planProgress({p});
+        QVERIFY(bar.summary()->text().startsWith("AL, continuation at N = 10: iteration 7"));
+        auto* progress = status.findChild<QProgressBar*>();
+        emit runs.finished(RunController::Kind::Plan, true, QString());
+        QCOMPARE(progress->value(), 0);
+        emit runs.finished(RunController::Kind::Plan, false, QString());
+        QCOMPARE(progress->value(), progress->maximum());
+    }
+};
+
+QTEST_MAIN(TestGuiSession)
+#include "test_gui_session.moc"
