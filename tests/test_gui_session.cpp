@@ -109,6 +109,41 @@ private slots:
         QVERIFY2(bar->value() < bar->minimum() && bar->text().isEmpty(), qPrintable(bar->text()));
     }
 
+    void aRunUsesTheValueOnScreenAndRefusesTextThatIsNoNumber()
+    {
+        // Typed in a field, not entered (no Return, focus still there), then F6: the plan is of the
+        // value typed (it was planned with the one the document still had, N = 10 under a field saying 12).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* intervals = w.form("pkmPlanning")->editor("planar-pkm.planning.intervals");
+        intervals->setFocus();
+        intervals->selectAll();
+        QTest::keyClicks(intervals, "12");
+        QVERIFY(runAndWait(w, "plan"));
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.intervals, 12);
+        QVERIFY(w.shownRun() && !w.planIsStale());
+        QCOMPARE(static_cast<int>(w.shownRun()->result.z.size()), static_cast<int>(w.document().project().robotCase<PlanarPkmCase>().settings.intervals) * 7 + 4);
+        // Text that is no number: the run does not start, the status line names the field.
+        auto* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
+        QVERIFY(mass);
+        const QString before = mass->text();
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "abc");
+        const auto planned = w.shownRun();
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Cannot run: ") && w.statusSummary().contains("'abc' is not a number"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.runs().isRunning() && w.shownRun() == planned);
+        QVERIFY(w.form("pkmRobot")->isMarked("planar-pkm.robot.leg_mass"));
+        // The field's own undo brings the number back: the mark goes with the text.
+        mass->undo();
+        QCOMPARE(mass->text(), before);
+        QVERIFY(!w.form("pkmRobot")->isMarked("planar-pkm.robot.leg_mass"));
+    }
+
     void theProgressLineNamesTheSolverAndACancelledRunFillsNoBar()
     {
         QStatusBar status;

@@ -57,23 +57,40 @@ void FieldForm::addField(const FieldSpec& spec)
     specs_[spec.key] = spec;
     editors_[spec.key] = edit;
     layout_->insertRow(layout_->rowCount() - 1, spec.label, row);
-    connect(edit, &QLineEdit::editingFinished, this, [this, key = spec.key] {
-        const FieldSpec& s = specs_[key];
+    connect(edit, &QLineEdit::editingFinished, this, [this, key = spec.key] { commit(key); });
+    // Text marked as not a number that becomes one again (typed, or the field's own Ctrl+Z) loses
+    // its mark at once; it is entered as usual, by Return or by leaving the field.
+    connect(edit, &QLineEdit::textChanged, this, [this, key = spec.key](const QString& text) {
         bool ok = false;
-        const double shown = QLocale::c().toDouble(editors_[key]->text().trimmed(), &ok);
-        if (!ok || !std::isfinite(shown)) {
-            notNumbers_[key] = tr("%1: '%2' is not a number").arg(s.label, editors_[key]->text());
-            mark();
-            return;
-        }
-        if (notNumbers_.remove(key)) mark();
-        // Committed: the field is as the document has it from here (an undo may now replace its
-        // text, InputGuard sends Ctrl+Z to the document). Leaving a field unchanged is no edit.
-        editors_[key]->setModified(false);
-        const double si = (s.integer ? std::round(shown) : shown) / s.scale;
-        if (editors_[key]->text() == shownText(key, shownSi_.value(key, qQNaN()))) return;
-        emit edited(key, si);
+        const double v = QLocale::c().toDouble(text.trimmed(), &ok);
+        if (ok && std::isfinite(v) && notNumbers_.remove(key)) mark();
     });
+}
+
+void FieldForm::commit(const QString& key)
+{
+    const FieldSpec& s = specs_[key];
+    bool ok = false;
+    const double shown = QLocale::c().toDouble(editors_[key]->text().trimmed(), &ok);
+    if (!ok || !std::isfinite(shown)) {
+        notNumbers_[key] = tr("%1: '%2' is not a number").arg(s.label, editors_[key]->text());
+        mark();
+        return;
+    }
+    if (notNumbers_.remove(key)) mark();
+    // Committed: the field is as the document has it from here (an undo may now replace its
+    // text, InputGuard sends Ctrl+Z to the document). Leaving a field unchanged is no edit.
+    editors_[key]->setModified(false);
+    const double si = (s.integer ? std::round(shown) : shown) / s.scale;
+    if (editors_[key]->text() == shownText(key, shownSi_.value(key, qQNaN()))) return;
+    emit edited(key, si);
+}
+
+QString FieldForm::commitTyped()
+{
+    for (auto it = editors_.cbegin(); it != editors_.cend(); ++it)
+        if (it.value()->isModified()) commit(it.key());
+    return notNumbers_.isEmpty() ? QString() : notNumbers_.first();
 }
 
 void FieldForm::setScale(const QString& key, double scale)
@@ -98,6 +115,7 @@ void FieldForm::setValue(const QString& key, double si)
     // commit shows what an undo or redo brought back.
     if (e->text() != text && (!e->hasFocus() || !e->isModified())) {
         e->setText(text);
+        if (notNumbers_.remove(key)) mark();  // the text marked is gone: so is its mark
         if (!e->hasFocus()) e->setCursorPosition(0);  // a long number shows its leading digits, not "577951"
     }
     if (QLabel* l = siLabels_.value(key)) l->setText(QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(s.siUnit));

@@ -45,6 +45,10 @@ public:
     static QString tooltipOf(const FieldSpec& spec);
     bool isMarked(const QString& key) const;
     QString message() const;
+    /// Enters what was typed in a field and not yet entered (Return or leaving the field do it): a run
+    /// started by a shortcut would otherwise use the value the document still holds, not the one on
+    /// screen. Returns the first field's "is not a number" message, empty when every field holds a number.
+    QString commitTyped();
 
 signals:
     /// The user finished editing a field with a number: its SI value. Text that is not a number
@@ -62,6 +66,8 @@ private:
     /// The text a field shows for an SI value.
     QString shownText(const QString& key, double si) const;
     void mark();
+    /// The field's text entered: its SI value sent on, or it marked as not a number.
+    void commit(const QString& key);
 };
 
 }  // namespace variplan::widgets

@@ -255,7 +255,9 @@ void MainWindow::buildActions()
         });
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
-    add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] { solveIk(); });
+    add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] {
+        if (commitTypedValues()) solveIk();
+    });
     // F6 plans with the project's planner (the interior point unless the project names another;
     // refreshValidation names it), the others with one solver each.
     add(run, "plan", tr("&Plan"), QKeySequence(tr("F6")), [this] { plan(doc_.project().planner.solver); });
@@ -273,13 +275,16 @@ void MainWindow::buildActions()
     connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
     actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
+        if (!commitTypedValues()) return;
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;
         plots_.beginSpeedUp(QString::fromStdString(ik->name));
         speedUpInputs_ = speedUpFingerprint(doc_.project());
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });
-    add(run, "study", tr("Run s&tudy..."), QKeySequence(tr("F9")), [this] { studies_->askAndRun(ikOnScreen()); });
+    add(run, "study", tr("Run s&tudy..."), QKeySequence(tr("F9")), [this] {
+        if (commitTypedValues()) studies_->askAndRun(ikOnScreen());
+    });
     // The robots' own actions (the arm's replay of its IK batches), shown while each is active.
     for (const auto& r : robots_)
         for (QAction* a : r->actions()) {
@@ -644,8 +649,21 @@ bool MainWindow::armIkReady()
     return true;
 }
 
+bool MainWindow::commitTypedValues()
+{
+    for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>()) {
+        if (!form->isVisible()) continue;  // another robot's editors: nothing of theirs is on screen
+        if (const QString notANumber = form->commitTyped(); !notANumber.isEmpty()) {
+            summary_->setText(tr("Cannot run: %1").arg(notANumber));
+            return false;
+        }
+    }
+    return true;
+}
+
 void MainWindow::plan(PlannerKind solver)
 {
+    if (!commitTypedValues()) return;
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;
@@ -661,6 +679,7 @@ void MainWindow::plan(PlannerKind solver)
 
 void MainWindow::compare()
 {
+    if (!commitTypedValues()) return;
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
     if (!armIkReady()) return;

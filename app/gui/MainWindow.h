@@ -137,6 +137,10 @@ private:
     std::shared_ptr<const IkRun> ikOnScreen() const;
     /// What a speed-up measurement depends on (the arm's IK scenario), to mark it stale.
     static std::string speedUpFingerprint(const Project& project);
+    /// Before a run: what was typed in a field on screen and not yet entered is entered (the run
+    /// would otherwise use the value the document still holds); text that is not a number stops
+    /// the run, the status line says which field. False: not to run.
+    bool commitTypedValues();
     void plan(PlannerKind solver);
     void compare();
     void onIkFinished(std::shared_ptr<const IkRun> run);
