@@ -4,6 +4,7 @@
 // to the run that gave them (the interior point's progress named so, no cursor position once the mouse
 // left the canvas, no full progress bar for a robot that has not run or a run that was cancelled).
 
+#include "ArmCanvas.h"
 #include "CanvasView.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
@@ -12,6 +13,7 @@
 #include "WindowDriver.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/FiveBarCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QAction>
 #include <QLabel>
@@ -107,6 +109,54 @@ private slots:
         QVERIFY(bar && bar->value() == bar->maximum());
         w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });
         QVERIFY2(bar->value() < bar->minimum() && bar->text().isEmpty(), qPrintable(bar->text()));
+    }
+
+    void aPlanThatFinishesUnderAnotherRobotSaysWhereItWent()
+    {
+        // Switched to the five-bar while the PKM plans: the five-bar's view stays its own (no plan of
+        // the PKM's on it), the status line says the PKM was planned (it kept the run's last progress
+        // line); back on the PKM, its plan is there.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        w.action("planIpopt")->trigger();
+        QVERIFY(w.runs().isRunning());
+        w.document().edit("five-bar", [](Project& p) { p.activate(FiveBarCase::kKind); });  // before the run's end is delivered
+        QTRY_VERIFY_WITH_TIMEOUT(!w.runs().isRunning(), 60000);
+        QVERIFY2(w.statusSummary().contains("planned (Ipopt optimal") && w.statusSummary().endsWith("shown when it is the robot on screen"),
+                 qPrintable(w.statusSummary()));
+        QVERIFY(!w.shownRun());
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        QVERIFY(w.shownRun() && w.shownRun()->solver == PlannerKind::Ipopt);
+        QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = "), qPrintable(w.statusSummary()));
+    }
+
+    void theReadOutAndTheArmsColoursBelongToTheProjectOnScreen()
+    {
+        // The arm's IK read-out stayed under another robot's plan, and its points kept the colours of
+        // the last project's IK after File > Open of another.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("pkm.json");
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QVERIFY(w.saveProjectAs(file));
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* readOut = w.findChild<QLabel*>("playerReadOut");
+        w.showAt(3);
+        QVERIFY2(readOut->text().startsWith("point 3"), qPrintable(readOut->text()));
+        auto* arm = qobject_cast<widgets::ArmCanvas*>(w.canvas());
+        QVERIFY(arm && std::any_of(arm->pointColours().begin(), arm->pointColours().end(), [](QRgb c) { return c != 0; }));
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        QVERIFY2(readOut->text().startsWith("sample 0, t = 0.000 s"), qPrintable(readOut->text()));
+        QVERIFY(w.openProject(file));  // opens on the PKM
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY2(std::all_of(arm->pointColours().begin(), arm->pointColours().end(), [](QRgb c) { return c == 0; }),
+                 "the arm's points are unsolved in this project");
     }
 
     void aRunUsesTheValueOnScreenAndRefusesTextThatIsNoNumber()

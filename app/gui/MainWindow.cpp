@@ -690,8 +690,17 @@ void MainWindow::compare()
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
+    const std::string robot = run->robot;
+    const QString line = QString::fromStdString(planStatusLine(*run));
     plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare);
     doc_.markResultsChanged();  // the file keeps plans: Quit and Open now ask before losing this one
+    if (robot != doc_.project().activeKind()) {
+        // Planned while the user put another robot on screen: that one's view stays its own, the
+        // line says where the plan went (it kept the run's last progress line, of the other robot).
+        summary_->setText(tr("%1 planned (%2): shown when it is the robot on screen")
+                              .arg(QString::fromStdString(doc_.project().robotCase(robot).title()), line));
+        return;
+    }
     showPlans();
 }
 
@@ -712,6 +721,7 @@ void MainWindow::showPlans()
     activeRobot().drawPlan(shown.get(), doc_.project());
     player_->setCount(static_cast<int>(latest->samples.size()));
     player_->setPosition(0);
+    player_->showAt(0);  // the read-out is of this plan (the arm's IK point stayed under other robots' plans)
     QString text = QString::fromStdString(planStatusLine(*latest));
     if (compared) {
         const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective); };
@@ -773,7 +783,10 @@ void MainWindow::onProjectOpened()
     ik_.reset();
     plans_.clear();
     planStale_ = false;
-    for (const auto& r : robots_) r->drawPlan(nullptr, doc_.project());
+    for (const auto& r : robots_) {
+        r->clearIk();  // the arm's points kept the last project's IK colours
+        r->drawPlan(nullptr, doc_.project());
+    }
     speedUpInputs_.clear();
     plots_.beginSpeedUp(QString());
     const QString studiesNote = studies_->restore(doc_.project());

@@ -101,6 +101,8 @@ public:
     virtual void ikBatch(const LiveIkBatch& /*batch*/) {}
     /// The IK run (final, or a live re-solve while dragging).
     virtual void ikFinished(std::shared_ptr<const IkRun> /*run*/) {}
+    /// The IK shown is gone with its project (File > Open, New): its points are drawn unsolved.
+    virtual void clearIk() {}
     /// Draws the robot at IK point `index`; returns its read-out ("point 12: error ...").
     virtual QString showIkPoint(const Project& /*project*/, const IkRun& /*ik*/, int /*index*/) { return {}; }
     /// A cancel: its own animations stop.

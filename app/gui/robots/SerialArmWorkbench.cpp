@@ -365,6 +365,13 @@ void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
     colourPoints();
 }
 
+void SerialArmWorkbench::clearIk()
+{
+    ik_.reset();
+    canvas_->clearPointColours();
+    replay_->clear();
+}
+
 void SerialArmWorkbench::colourPoints()
 {
     if (!ik_) return;

@@ -52,6 +52,7 @@ public:
     int ikStarted() override;
     void ikBatch(const LiveIkBatch& batch) override;
     void ikFinished(std::shared_ptr<const IkRun> run) override;
+    void clearIk() override;
     QString showIkPoint(const Project& project, const IkRun& ik, int index) override;
     void cancel() override;
 
