@@ -127,6 +127,8 @@ private slots:
         QVERIFY2(w.statusSummary().contains("planned (Ipopt optimal") && w.statusSummary().endsWith("shown when it is the robot on screen"),
                  qPrintable(w.statusSummary()));
         QVERIFY(!w.shownRun());
+        auto* bar = w.statusBar()->findChild<QProgressBar*>();
+        QVERIFY2(bar->value() < bar->minimum(), "the five-bar has not run: its bar is empty");
         w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
         QVERIFY(w.shownRun() && w.shownRun()->solver == PlannerKind::Ipopt);
         QVERIFY2(w.statusSummary().startsWith("Ipopt optimal: T = "), qPrintable(w.statusSummary()));
@@ -157,6 +159,28 @@ private slots:
         w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
         QVERIFY2(std::all_of(arm->pointColours().begin(), arm->pointColours().end(), [](QRgb c) { return c == 0; }),
                  "the arm's points are unsolved in this project");
+    }
+
+    void aPlanOfTheProjectBeforeAnOpenIsNotTheOpenedOnes()
+    {
+        // File > Open while a plan runs: the plan is of the project that went; the opened one has
+        // no plan from it and nothing unsaved.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("other.json");
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        QVERIFY(w.saveProjectAs(file));
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 1.0; });
+        w.action("planIpopt")->trigger();
+        QVERIFY(w.runs().isRunning());
+        QVERIFY(w.openProject(file));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.runs().isRunning(), 60000);
+        QApplication::processEvents();
+        QVERIFY(!w.shownRun() && !w.lastPlan(PlannerKind::Ipopt));
+        QVERIFY2(!w.document().isModified() && !w.isWindowModified(), "the opened file is as it is on disk");
     }
 
     void aRunUsesTheValueOnScreenAndRefusesTextThatIsNoNumber()
@@ -192,6 +216,22 @@ private slots:
         mass->undo();
         QCOMPARE(mass->text(), before);
         QVERIFY(!w.form("pkmRobot")->isMarked("planar-pkm.robot.leg_mass"));
+        // Text that is no number in one field (left, not entered) and a number typed in another: the run
+        // is refused before either is entered (entering the number first refreshed the other field
+        // with the document's value, and the run started unwarned).
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "x1");
+        auto* payload = w.form("pkmRobot")->editor("planar-pkm.robot.end_effector_mass");  // met before the leg mass
+        QVERIFY(payload);
+        payload->setFocus();
+        payload->selectAll();
+        QTest::keyClicks(payload, "25");
+        const double payloadBefore = w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass;
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().contains("'x1' is not a number"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.runs().isRunning());
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, payloadBefore);
     }
 
     void theProgressLineNamesTheSolverAndACancelledRunFillsNoBar()

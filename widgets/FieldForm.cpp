@@ -86,11 +86,25 @@ void FieldForm::commit(const QString& key)
     emit edited(key, si);
 }
 
-QString FieldForm::commitTyped()
+QString FieldForm::checkTyped()
+{
+    bool marked = false;
+    for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
+        if (!it.value()->isModified()) continue;
+        bool ok = false;
+        const double v = QLocale::c().toDouble(it.value()->text().trimmed(), &ok);
+        if (ok && std::isfinite(v)) continue;
+        notNumbers_[it.key()] = tr("%1: '%2' is not a number").arg(specs_[it.key()].label, it.value()->text());
+        marked = true;
+    }
+    if (marked) mark();
+    return notNumbers_.isEmpty() ? QString() : notNumbers_.first();
+}
+
+void FieldForm::commitTyped()
 {
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it)
         if (it.value()->isModified()) commit(it.key());
-    return notNumbers_.isEmpty() ? QString() : notNumbers_.first();
 }
 
 void FieldForm::setScale(const QString& key, double scale)

@@ -45,10 +45,13 @@ public:
     static QString tooltipOf(const FieldSpec& spec);
     bool isMarked(const QString& key) const;
     QString message() const;
+    /// Before a run: marks every field typed in whose text is no number, without entering anything,
+    /// and returns the first such field's message (empty: every field holds a number).
+    QString checkTyped();
     /// Enters what was typed in a field and not yet entered (Return or leaving the field do it): a run
     /// started by a shortcut would otherwise use the value the document still holds, not the one on
-    /// screen. Returns the first field's "is not a number" message, empty when every field holds a number.
-    QString commitTyped();
+    /// screen.
+    void commitTyped();
 
 signals:
     /// The user finished editing a field with a number: its SI value. Text that is not a number

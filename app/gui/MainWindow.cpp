@@ -651,13 +651,17 @@ bool MainWindow::armIkReady()
 
 bool MainWindow::commitTypedValues()
 {
-    for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>()) {
-        if (!form->isVisible()) continue;  // another robot's editors: nothing of theirs is on screen
-        if (const QString notANumber = form->commitTyped(); !notANumber.isEmpty()) {
+    QList<widgets::FieldForm*> forms;
+    for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
+        if (form->isVisible()) forms << form;  // another robot's editors: nothing of theirs is on screen
+    // Every field checked before any is entered: an edit refreshes the other fields, and would put the
+    // document's value over a field's text that is no number, so the run would start unwarned.
+    for (widgets::FieldForm* form : forms)
+        if (const QString notANumber = form->checkTyped(); !notANumber.isEmpty()) {
             summary_->setText(tr("Cannot run: %1").arg(notANumber));
             return false;
         }
-    }
+    for (widgets::FieldForm* form : forms) form->commitTyped();
     return true;
 }
 
@@ -692,7 +696,7 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     const std::string robot = run->robot;
     const QString line = QString::fromStdString(planStatusLine(*run));
-    plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare);
+    if (!plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare)) return;  // of the project before an Open
     doc_.markResultsChanged();  // the file keeps plans: Quit and Open now ask before losing this one
     if (robot != doc_.project().activeKind()) {
         // Planned while the user put another robot on screen: that one's view stays its own, the
@@ -779,7 +783,9 @@ bool MainWindow::saveProjectAs(const QString& file) { return files_->saveAs(file
 
 void MainWindow::onProjectOpened()
 {
-    // Results of the previous project are gone with it; an arm path is solved at once.
+    // Results of the previous project are gone with it (a plan or Compare still running for it is
+    // cancelled; what it sends is refused); an arm path is solved at once.
+    if (runs_.isRunning() && (runs_.kind() == RunController::Kind::Plan || runs_.kind() == RunController::Kind::Compare)) runs_.cancel();
     ik_.reset();
     plans_.clear();
     planStale_ = false;

@@ -10,8 +10,10 @@ const PlanResults::OfRobot* PlanResults::of(const std::string& robot) const
     return it == robots_.end() ? nullptr : &it->second;
 }
 
-void PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
+bool PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
 {
+    // A run started before clear() (File > Open or New replaced the project): of no inputs held.
+    if (!pending_) return false;
     OfRobot& r = robots_[run->robot];
     // Plans of other inputs than the ones held go (a Compare's three share theirs): a robot's plans
     // are always of one set of inputs, the ones a save writes them with and the stale mark compares
@@ -33,6 +35,7 @@ void PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
     const auto al = last(run->robot, PlannerKind::AugmentedLagrangian), ipm = last(run->robot, PlannerKind::InteriorPoint);
     r.compared = ofCompare && run->solver == PlannerKind::Ipopt && al && ipm;
     if (r.compared) r.latest = al;
+    return true;
 }
 
 std::shared_ptr<const PlanRun> PlanResults::last(const std::string& robot, PlannerKind solver) const

@@ -23,8 +23,9 @@ public:
     void begin(const Project& inputs) { pending_ = std::make_shared<const Project>(inputs); }
     /// A plan of the run begun last arrived. `ofCompare`: it is part of a Compare; when its last
     /// (Ipopt's) arrives with the AL's and the interior point's of the same robot, the three are
-    /// one comparison and the AL's is the one shown.
-    void add(std::shared_ptr<const PlanRun> run, bool ofCompare);
+    /// one comparison and the AL's is the one shown. False, and nothing kept: the run began before
+    /// clear() (of a project replaced since).
+    bool add(std::shared_ptr<const PlanRun> run, bool ofCompare);
     /// `robot`'s last plan by `solver` (null: none).
     std::shared_ptr<const PlanRun> last(const std::string& robot, PlannerKind solver) const;
     /// The plan to draw for `robot`: the one computed last for it (null: it has none). Never

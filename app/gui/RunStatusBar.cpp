@@ -44,6 +44,7 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
     connect(ticker_, &QTimer::timeout, this, &RunStatusBar::showElapsed);
     connect(&runs_, &RunController::started, this, [this](RunController::Kind kind, const QString& what) {
         clock_.start();
+        runOffScreen_ = false;
         showElapsed();
         ticker_->start();
         summary_->setText(what + "...");
@@ -74,9 +75,12 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
     });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         ticker_->stop();
-        // Full when the run ended; empty when it was cancelled or failed (nothing finished).
+        // Full when the run ended; empty when it was cancelled or failed (nothing finished), or when
+        // its robot is no longer the one on screen.
         progress_->setRange(0, 1);
         progress_->setValue(cancelled || !error.isEmpty() ? 0 : 1);
+        if (runOffScreen_) progress_->reset();
+        runOffScreen_ = false;
         showElapsed();
         if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));
         else if (kind == RunController::Kind::Study) return;  // the StudyController says what it kept
@@ -101,7 +105,8 @@ void RunStatusBar::clearReadouts()
 {
     cursor_->clear();
     elapsed_->clear();
-    if (!runs_.isRunning()) progress_->reset();  // a run going on keeps its bar (it is still running)
+    if (runs_.isRunning()) runOffScreen_ = true;  // busy while it goes on, empty when it ends
+    else progress_->reset();
 }
 
 void RunStatusBar::showElapsed() { elapsed_->setText(tr("%1 s").arg(clock_.isValid() ? clock_.elapsed() / 1000.0 : 0.0, 0, 'f', 2)); }

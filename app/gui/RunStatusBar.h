@@ -34,7 +34,8 @@ public:
     /// An IK run of `points` points is about to start: the progress bar counts them.
     void expectIkPoints(int points);
     /// A switch of robot: the cursor, elapsed and progress read-outs were of another robot's canvas
-    /// and run (the bar empty: nothing of this robot's has run).
+    /// and run. The bar is emptied; a run going on keeps it busy, and ends with it empty (its result
+    /// is not this robot's).
     void clearReadouts();
 
 private:
@@ -48,6 +49,7 @@ private:
     StatusSummary* summary_ = nullptr;
     QLabel* validation_ = nullptr;
     QLabel* cursor_ = nullptr;
+    bool runOffScreen_ = false;  ///< the run going on is of a robot no longer on screen
 };
 
 }  // namespace variplan::gui

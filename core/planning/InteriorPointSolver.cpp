@@ -213,6 +213,9 @@ bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kk
     scaled.evaluateWithDerivatives(r.y, gradient, c, jac);
     const Eigen::VectorXd noHessian = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(scaled.hessianStructure().size()));
     const double thetaStart = c.lpNorm<1>();
+    // At a feasible point there is no infeasibility to reduce: a zero step would pass its tests (the
+    // filter takes ties) and the solve would go round to its iteration cap.
+    if (!(thetaStart > 0.0)) return false;
     double theta = thetaStart;
     for (int step = 0; step < 100; ++step) {
         if (!kkt.factorise(r, jac, noHessian, mu)) return false;

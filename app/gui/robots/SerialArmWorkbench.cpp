@@ -368,8 +368,9 @@ void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
 void SerialArmWorkbench::clearIk()
 {
     ik_.reset();
-    canvas_->clearPointColours();
+    replay_->stop();  // a replay going on would paint the last project's colours on
     replay_->clear();
+    canvas_->clearPointColours();
 }
 
 void SerialArmWorkbench::colourPoints()
