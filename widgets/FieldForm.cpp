@@ -61,22 +61,32 @@ void FieldForm::addField(const FieldSpec& spec)
     // Text marked as not a number that becomes one again (typed, or the field's own Ctrl+Z) loses
     // its mark at once; it is entered as usual, by Return or by leaving the field.
     connect(edit, &QLineEdit::textChanged, this, [this, key = spec.key](const QString& text) {
-        bool ok = false;
-        const double v = QLocale::c().toDouble(text.trimmed(), &ok);
-        if (ok && std::isfinite(v) && notNumbers_.remove(key)) mark();
+        if (numberIn(text) && notNumbers_.remove(key)) mark();
     });
+}
+
+std::optional<double> FieldForm::numberIn(const QString& text)
+{
+    bool ok = false;
+    const double v = QLocale::c().toDouble(text.trimmed(), &ok);
+    return ok && std::isfinite(v) ? std::optional<double>(v) : std::nullopt;
+}
+
+void FieldForm::noteNotANumber(const QString& key)
+{
+    notNumbers_[key] = tr("%1: '%2' is not a number").arg(specs_[key].label, editors_[key]->text());
 }
 
 void FieldForm::commit(const QString& key)
 {
     const FieldSpec& s = specs_[key];
-    bool ok = false;
-    const double shown = QLocale::c().toDouble(editors_[key]->text().trimmed(), &ok);
-    if (!ok || !std::isfinite(shown)) {
-        notNumbers_[key] = tr("%1: '%2' is not a number").arg(s.label, editors_[key]->text());
+    const std::optional<double> typed = numberIn(editors_[key]->text());
+    if (!typed) {
+        noteNotANumber(key);
         mark();
         return;
     }
+    const double shown = *typed;
     if (notNumbers_.remove(key)) mark();
     // Committed: the field is as the document has it from here (an undo may now replace its
     // text, InputGuard sends Ctrl+Z to the document). Leaving a field unchanged is no edit.
@@ -90,11 +100,8 @@ QString FieldForm::checkTyped()
 {
     bool marked = false;
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
-        if (!it.value()->isModified()) continue;
-        bool ok = false;
-        const double v = QLocale::c().toDouble(it.value()->text().trimmed(), &ok);
-        if (ok && std::isfinite(v)) continue;
-        notNumbers_[it.key()] = tr("%1: '%2' is not a number").arg(specs_[it.key()].label, it.value()->text());
+        if (!it.value()->isModified() || numberIn(it.value()->text())) continue;
+        noteNotANumber(it.key());
         marked = true;
     }
     if (marked) mark();

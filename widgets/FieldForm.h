@@ -7,6 +7,7 @@
 #include <QMap>
 #include <QString>
 #include <QWidget>
+#include <optional>
 
 class QLabel;
 class QLineEdit;
@@ -71,6 +72,10 @@ private:
     void mark();
     /// The field's text entered: its SI value sent on, or it marked as not a number.
     void commit(const QString& key);
+    /// The number a field's text holds (C locale, finite), if it holds one.
+    static std::optional<double> numberIn(const QString& text);
+    /// Records the field's text as not a number (its message; mark() shows it).
+    void noteNotANumber(const QString& key);
 };
 
 }  // namespace variplan::widgets

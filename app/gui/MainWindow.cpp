@@ -694,15 +694,15 @@ void MainWindow::compare()
 
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
-    const std::string robot = run->robot;
-    const QString line = QString::fromStdString(planStatusLine(*run));
+    const std::shared_ptr<const PlanRun> planned = run;
     if (!plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare)) return;  // of the project before an Open
     doc_.markResultsChanged();  // the file keeps plans: Quit and Open now ask before losing this one
-    if (robot != doc_.project().activeKind()) {
+    if (planned->robot != doc_.project().activeKind()) {
         // Planned while the user put another robot on screen: that one's view stays its own, the
         // line says where the plan went (it kept the run's last progress line, of the other robot).
         summary_->setText(tr("%1 planned (%2): shown when it is the robot on screen")
-                              .arg(QString::fromStdString(doc_.project().robotCase(robot).title()), line));
+                              .arg(QString::fromStdString(doc_.project().robotCase(planned->robot).title()),
+                                   QString::fromStdString(planStatusLine(*planned))));
         return;
     }
     showPlans();
