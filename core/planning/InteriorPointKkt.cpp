@@ -1,9 +1,12 @@
 #include "planning/InteriorPointKkt.h"
 
+#include "planning/KktEliminationOrder.h"
+
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 namespace variplan {
 
@@ -76,77 +79,14 @@ void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
 
 void InteriorPointKkt::computeEliminationOrder(const Eigen::VectorXd& hess)
 {
-    // The LDL^T does not pivot, so the order must keep it stable.
-    //  - A constraint row is eliminated after the variables it touches: its pivot is then
-    //    -A (W + Sigma)^-1 A^T, safely negative, where the row first would divide by the tiny -dc.
-    //    Variables go in their own order, stage by stage for the planning problems, each row right
-    //    after the last variable it touches: the elimination runs along the stages with a band of
-    //    about two stages, as a Riccati recursion does.
-    //  - A variable in one row only and in no Hessian entry (a slack) goes just before its row.
-    //  - A variable with nothing on its diagonal (no bound, a zero Hessian diagonal at the start: the
-    //    last velocity, fixed only through the recursion and the target) would be a zero pivot; it
-    //    goes right after the first row that touches it and other variables (its pivot is then
-    //    -a^2 / that row's pivot > 0: the 2x2 pivot a pivoting solver would choose).
-    const auto idx = [](int i) { return static_cast<size_t>(i); };
-    std::vector<int> rowsOfColumn(idx(ny_), 0);
-    std::vector<bool> inHessian(idx(ny_), false);
-    std::vector<double> diagonal(idx(ny_), 0.0);
-    for (const JacobianEntry& e : jacobian_) rowsOfColumn[idx(e.col)]++;
-    for (size_t k = 0; k < hessian_.size(); ++k) {
-        const JacobianEntry& e = hessian_[k];
-        inHessian[idx(e.row)] = inHessian[idx(e.col)] = true;
-        if (e.row == e.col) diagonal[idx(e.row)] += std::abs(hess[static_cast<Eigen::Index>(k)]);
-    }
-    const auto attached = [&](int col) { return rowsOfColumn[idx(col)] == 1 && !inHessian[idx(col)]; };
-    const auto deferred = [&](int col) {
-        return !attached(col) && !hasLower(col) && !hasUpper(col) && diagonal[idx(col)] == 0.0 && rowsOfColumn[idx(col)] > 0;
-    };
-    std::vector<int> lastColumn(idx(m_), -1);
-    std::vector<std::vector<int>> attachedOfRow(idx(m_)), deferredOfRow(idx(m_)), rowsOfDeferred(idx(ny_));
-    for (const JacobianEntry& e : jacobian_) {
-        if (attached(e.col)) attachedOfRow[idx(e.row)].push_back(e.col);
-        else if (deferred(e.col)) {
-            deferredOfRow[idx(e.row)].push_back(e.col);
-            rowsOfDeferred[idx(e.col)].push_back(e.row);
-        } else lastColumn[idx(e.row)] = std::max(lastColumn[idx(e.row)], e.col);
-    }
-    // Rows keyed by their last ordinary variable; rows with none wait for their deferred variables.
-    std::vector<std::vector<int>> rowsAfter(idx(ny_) + 1);
-    std::vector<bool> waiting(idx(m_), false);
-    for (int r = 0; r < m_; ++r) {
-        if (lastColumn[idx(r)] < 0 && !deferredOfRow[idx(r)].empty()) waiting[idx(r)] = true;
-        else rowsAfter[idx(lastColumn[idx(r)] + 1)].push_back(r);
-    }
-    position_.assign(idx(ny_ + m_), -1);
-    int next = 0;
-    const auto placed = [&](int unknown) { return position_[idx(unknown)] >= 0; };
-    std::function<void(int)> emitRow, placeDeferred;
-    emitRow = [&](int r) {
-        for (int col : attachedOfRow[idx(r)])
-            if (!placed(col)) position_[idx(col)] = next++;
-        position_[idx(ny_ + r)] = next++;
-        if (lastColumn[idx(r)] >= 0)
-            for (int col : deferredOfRow[idx(r)]) placeDeferred(col);
-    };
-    placeDeferred = [&](int col) {
-        if (placed(col)) return;
-        position_[idx(col)] = next++;
-        for (int r : rowsOfDeferred[idx(col)]) {
-            if (!waiting[idx(r)] || placed(ny_ + r)) continue;
-            const auto& cols = deferredOfRow[idx(r)];
-            if (std::all_of(cols.begin(), cols.end(), placed)) emitRow(r);
-        }
-    };
-    for (int r : rowsAfter[0]) emitRow(r);
-    for (int col = 0; col < ny_; ++col) {
-        if (!attached(col) && !deferred(col) && !placed(col)) position_[idx(col)] = next++;
-        for (int r : rowsAfter[idx(col) + 1]) emitRow(r);
-    }
-    // What no row placed: deferred variables with only waiting rows, then those rows.
-    for (int col = 0; col < ny_; ++col)
-        if (!placed(col)) placeDeferred(col);
-    for (int r = 0; r < m_; ++r)
-        if (!placed(ny_ + r)) emitRow(r);
+    std::vector<bool> ownDiagonal(static_cast<size_t>(ny_), false);
+    for (int i = 0; i < ny_; ++i) ownDiagonal[static_cast<size_t>(i)] = hasLower(i) || hasUpper(i);
+    for (size_t k = 0; k < hessian_.size(); ++k)
+        if (hessian_[k].row == hessian_[k].col && hess[static_cast<Eigen::Index>(k)] != 0.0)
+            ownDiagonal[static_cast<size_t>(hessian_[k].row)] = true;
+    std::vector<bool> jacobianNonzero(jacobian_.size());
+    for (size_t e = 0; e < jacobian_.size(); ++e) jacobianNonzero[e] = jac_[static_cast<Eigen::Index>(e)] != 0.0;
+    position_ = kktEliminationOrder(ny_, m_, jacobian_, hessian_, ownDiagonal, jacobianNonzero);
 }
 
 InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIterate& it, double dw, double dc)
@@ -198,6 +138,7 @@ bool InteriorPointKkt::factorise(const InteriorPointIterate& it, const Eigen::Ve
         }
         return o == Outcome::Factorised;
     };
+    if (std::getenv("KKT_TRACE")) { static int callNo = 0; Outcome o = factoriseWith(it, 0.0, dc_); std::fprintf(stderr, "fac %d mu %.2e dc %.1e outcome %d\n", callNo++, mu, dc_, int(o)); }
     if (attempt(0.0)) {
         dw_ = 0.0;
         return true;
@@ -207,6 +148,7 @@ bool InteriorPointKkt::factorise(const InteriorPointIterate& it, const Eigen::Ve
     for (; dw <= 1e40; dw *= growth)
         if (attempt(dw)) {
             dw_ = dwLast_ = dw;
+            if (std::getenv("KKT_TRACE")) std::fprintf(stderr, "  dw %.2e\n", dw);
             return true;
         }
     return false;
