@@ -5,10 +5,10 @@
 //   [ A                 -dc I  ] [dl] = - [ c(y)                                          ]
 // over y = (x, s) (the problem's variables and one slack per inequality row, c(y) = g(x) - s there),
 // Sigma = zL/(y - L) + zU/(U - y), the bound multipliers' steps recovered afterwards. The matrix is
-// assembled in stage order from the problem's fixed Jacobian and Hessian patterns (the time-energy
-// problem's Hessian is block diagonal by stage, its Jacobian couples neighbouring stages), so the sparse
-// LDL^T's elimination, in an order that puts each row after the variables it touches
-// (computeEliminationOrder), runs along the stages as a Riccati recursion does: O(N) work per step.
+// assembled from the problem's fixed Jacobian and Hessian patterns (the time-energy problem's Hessian is
+// block diagonal by stage, its Jacobian couples neighbouring stages) and factorised by a sparse LDL^T
+// that does not pivot, in an order that keeps its pivots away from zero with little fill
+// (KktEliminationOrder.h): O(N) work per step.
 // Its pattern is analysed once; each step refactorises the values. The inertia comes from D's signs
 // (Sylvester's law): a step is taken only when it has ny positive and m negative eigenvalues, W being
 // shifted by dw until it has (the regularisation of Wächter & Biegler, Algorithm IC).
@@ -79,7 +79,8 @@ public:
 private:
     enum class Outcome { Factorised, WrongInertia, Singular };
     Outcome factoriseWith(const InteriorPointIterate& it, double dw, double dc);
-    /// The elimination order and the matrix's pattern in it, at the first factorisation's values.
+    /// The elimination order (KktEliminationOrder.h) and the matrix's pattern in it, at the first
+    /// factorisation's values.
     void analyse(const Eigen::VectorXd& hess);
     void computeEliminationOrder(const Eigen::VectorXd& hess);
     /// The bound multipliers' steps from dy and the complementarity rows' right-hand sides.

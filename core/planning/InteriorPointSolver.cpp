@@ -263,7 +263,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     PlanResult result;
-    result.method = "interior point (VariPlan, stagewise LDL^T)";
+    result.method = "interior point (VariPlan, minimum-degree sparse LDL^T)";
     if (!problem.hasHessian()) {
         result.status = PlanStatus::Failed;
         result.message = "the interior-point solver needs the problem's exact Hessian";

@@ -15,11 +15,11 @@
 //    holds a nonzero coefficient of it (its pivot is then -a^2 / that row's pivot > 0: the 2x2 pivot a pivoting solver
 //    would choose); a row whose only variables wait so waits for them.
 // Within these rules the next unknown is the one with the fewest neighbours left (minimum degree,
-// ties to the lower index: deterministic), its elimination's fill added to the graph. On the
-// time-energy problems this finds the stagewise order a Riccati recursion follows, with the slack
-// rows condensed into their stage: measured on the hexapod at N = 30, 2.5e5 multiply-adds a
-// factorisation where the stage-by-stage order (every variable in its own order, each row after its
-// last) needed 1.9e6 (docs/notebook/2026-12-24-b-elimination-order.md).
+// ties to the lower index: deterministic), its elimination's fill added to the graph. Measured on the
+// hexapod at N = 30: 1.2e6 multiply-adds a factorisation, where the stage-by-stage order (variables in
+// their own order, each row right after its last variable) needed 1.9e6; AMD without the rules would
+// need 2.5e5 but eliminates rows before their variables and meets zero pivots
+// (docs/notebook/2026-12-24-b-elimination-order.md).
 
 #include "planning/NlpProblem.h"
 
