@@ -72,7 +72,7 @@ add_library(variplan_gui STATIC
   gui/StudyController.cpp
   gui/UserGuide.h gui/UserGuide.cpp
   gui/BatchReplay.h gui/BatchReplay.cpp
-  gui/WorkerColours.h gui/QtPoints.h
+  gui/WorkerColours.h gui/IkPointColours.h gui/IkPointColours.cpp gui/QtPoints.h
   gui/ProjectFiles.h gui/ProjectFiles.cpp
   gui/WindowDriver.h gui/WindowDriver.cpp
   gui/ScreenshotCommand.h gui/ScreenshotCommand.cpp

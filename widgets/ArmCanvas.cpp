@@ -1,9 +1,11 @@
 #include "ArmCanvas.h"
 
+#include <QFontMetrics>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <vector>
@@ -187,6 +189,43 @@ void ArmCanvas::fitAll()
 void ArmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
 void ArmCanvas::setStale(bool stale) { stale_ = stale; update(); }
 
+void ArmCanvas::setColourKey(const QString& title, const QVector<ColourKeyEntry>& entries)
+{
+    keyTitle_ = title;
+    key_ = entries;
+    update();
+}
+
+void ArmCanvas::paintColourKey(QPainter& p) const
+{
+    if (key_.isEmpty()) return;
+    // A swatch and a label a line, under the title, on a pale box in the lower left corner (the
+    // path is drawn centred, so the corner is mostly empty).
+    const QFontMetrics fm = p.fontMetrics();
+    const int line = fm.height() + 2, swatch = fm.height() - 4, pad = 6;
+    int width = fm.horizontalAdvance(keyTitle_);
+    for (const ColourKeyEntry& e : key_) width = std::max(width, swatch + 6 + fm.horizontalAdvance(e.label));
+    const int height = line * (static_cast<int>(key_.size()) + 1);
+    const QRect box(pad, this->height() - height - 3 * pad, width + 2 * pad, height + 2 * pad);
+    p.save();
+    p.setRenderHint(QPainter::Antialiasing, false);
+    p.setPen(QColor(180, 180, 180));
+    p.setBrush(QColor(255, 255, 255, 225));
+    p.drawRect(box);
+    int y = box.top() + pad;
+    p.setPen(QColor(40, 40, 40));
+    p.drawText(QRect(box.left() + pad, y, width, line), Qt::AlignLeft | Qt::AlignVCenter, keyTitle_);
+    for (const ColourKeyEntry& e : key_) {
+        y += line;
+        p.setPen(QColor(90, 90, 90));
+        p.setBrush(QColor::fromRgb(e.colour));
+        p.drawRect(QRect(box.left() + pad, y + (line - swatch) / 2, swatch, swatch));
+        p.setPen(QColor(40, 40, 40));
+        p.drawText(QRect(box.left() + pad + swatch + 6, y, width, line), Qt::AlignLeft | Qt::AlignVCenter, e.label);
+    }
+    p.restore();
+}
+
 void ArmCanvas::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
@@ -247,6 +286,7 @@ void ArmCanvas::paintEvent(QPaintEvent*)
         p.setBrush(QColor(60, 60, 60));
         p.drawRect(QRectF(arm.front() - QPointF(10, 0), QSizeF(20, 8)));
     }
+    paintColourKey(p);
     if (stale_) {
         p.setPen(QColor(150, 80, 0));
         p.drawText(QPointF(12, 20), tr("Plan is stale: its inputs changed since it was planned"));

@@ -10,6 +10,7 @@
 #include <QColor>
 #include <QImage>
 #include <QPolygonF>
+#include <QString>
 #include <QVector>
 #include <utility>
 #include <vector>
@@ -38,6 +39,14 @@ public:
     void refreshPointColours();
     /// Every point uncoloured (a new run), at the cost of clearing an image.
     void clearPointColours();
+    /// What the points' colours mean, drawn in the canvas's lower left corner (empty: no key).
+    struct ColourKeyEntry {
+        QRgb colour;
+        QString label;
+    };
+    void setColourKey(const QString& title, const QVector<ColourKeyEntry>& entries);
+    const QString& colourKeyTitle() const { return keyTitle_; }
+    const QVector<ColourKeyEntry>& colourKey() const { return key_; }
     void setPassages(const QVector<int>& pathIndices);
     /// Base, joints and end effector of the arm to draw (empty: none).
     void setRobot(const QVector<QPointF>& jointPositions);
@@ -86,6 +95,7 @@ private:
     /// points into dots_.
     void rebuildBackgroundLayer();
     void rebuildDotLayer();
+    void paintColourKey(QPainter& p) const;
     /// One point's square, into dots_.
     void drawDot(QPointF screen, QRgb colour);
 
@@ -100,6 +110,8 @@ private:
     QImage background_, dots_;
     bool backgroundValid_ = false, dotsValid_ = false;
     QVector<int> passages_;
+    QString keyTitle_;
+    QVector<ColourKeyEntry> key_;
     bool closed_ = false, stale_ = false;
     double inner_ = 0.0, reach_ = 0.0;
     int selected_ = -1, dragging_ = -1, draggingPassage_ = -1;

@@ -1,6 +1,7 @@
 #include "BatchReplay.h"
 
 #include "ArmCanvas.h"
+#include "IkPointColours.h"
 #include "WorkerColours.h"
 
 #include <QSpinBox>
@@ -33,9 +34,10 @@ void BatchReplay::start(std::shared_ptr<const IkRun> run)
     playing_ = log_;
     next_ = 0;
     due_ = 0.0;
-    canvas_->pointColours().fill(qRgb(200, 200, 200));
+    canvas_->pointColours().fill(kNotSolvedColour);
     canvas_->refreshPointColours();
     timer_.start(40);
+    emit started();
 }
 
 void BatchReplay::stop() { timer_.stop(); }
@@ -54,7 +56,10 @@ void BatchReplay::tick()
         }
     canvas_->pointsRecoloured(playing_.indices, first, playing_.begin(next_));
     emit status(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(next_).arg(playing_.batches()));
-    if (next_ >= playing_.batches()) timer_.stop();
+    if (next_ >= playing_.batches()) {
+        timer_.stop();
+        emit finished();
+    }
 }
 
 }  // namespace variplan::gui

@@ -34,10 +34,15 @@ public:
     /// records say which worker solved each point). Does nothing without a recording.
     void start(std::shared_ptr<const IkRun> run);
     void stop();
+    bool isPlaying() const { return timer_.isActive(); }
 
 signals:
     /// "Replay of the recorded batches (not a solve): k of n", for the status bar.
     void status(const QString& text);
+    /// The replay began painting (every point grey, then by worker).
+    void started();
+    /// It painted its last batch (not emitted by stop()).
+    void finished();
 
 private:
     void tick();

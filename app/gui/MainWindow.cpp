@@ -111,6 +111,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
         connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
+        connect(r.get(), &RobotWorkbench::playing, this, [this](bool active) {
+            workbenchPlaying_ = active;
+            actions_["cancel"]->setEnabled(active || runs_.isRunning());
+        });
     }
 
     // Runs -> plots and canvas (the status bar follows them itself).
@@ -126,7 +130,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) { plots_.addPlanProgress(r); });
     connect(&runs_, &RunController::planFinished, this, &MainWindow::onPlanFinished);
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
-    connect(&runs_, &RunController::finished, this, [this] { actions_["cancel"]->setEnabled(false); });
+    connect(&runs_, &RunController::finished, this, [this] { actions_["cancel"]->setEnabled(workbenchPlaying_); });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
 

@@ -172,6 +172,7 @@ private:
     AnimationSettings animationDefaults_;  ///< the last export's settings, offered again
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
+    bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     StudyController* studies_ = nullptr;     ///< a child of the window

@@ -28,6 +28,9 @@ struct PathIkResult {
     /// iterationBudgetPerPoint x points): the points not reached are not solved.
     bool budgetExhausted = false;
     long long iterationBudget = 0;  ///< the budget the solve ran under
+    /// m, the positional error the solver iterated to (IkSolver::tolerance()): a point within it
+    /// converged. 0 when not known.
+    double tolerance = 0.0;
     double wallSeconds = 0.0;         ///< wall time of the solve (not part of any output file)
 
     std::size_t size() const { return points.size(); }

@@ -293,6 +293,7 @@ void PathIkSolver::solveInto(const SerialArm& arm, const Path& path, const IkSol
     result.cancelled = run.cancelledByCaller() && result.solvedCount() < n;
     result.budgetExhausted = !result.cancelled && run.budgetExhausted() && result.solvedCount() < n;
     result.iterationBudget = budget;
+    result.tolerance = solver.tolerance();
     result.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

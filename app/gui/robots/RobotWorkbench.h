@@ -117,6 +117,9 @@ signals:
     void pathPointPicked(int index);
     /// A line for the status bar.
     void status(const QString& text);
+    /// Something of the workbench's own plays on its canvas (the arm's batch replay), or stopped:
+    /// Run > Cancel (Esc) stops it.
+    void playing(bool active);
 
 protected:
     ProjectDocument& doc_;

@@ -5,6 +5,7 @@
 #include "FieldForm.h"
 #include "LinkTableModel.h"
 #include "QtPoints.h"
+#include "IkPointColours.h"
 #include "WorkerColours.h"
 #include "model/Kinematics.h"
 #include "robots/SerialArmFields.h"
@@ -32,6 +33,17 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
     canvas_ = new widgets::ArmCanvas;
     replay_ = new BatchReplay(canvas_, this);
     connect(replay_, &BatchReplay::status, this, &RobotWorkbench::status);
+    // A replay paints by worker; when it ends the points show what the colour box says again.
+    connect(replay_, &BatchReplay::started, this, [this] {
+        ColourKey key = workerKey(ik_ ? ik_->result.threads : 1);
+        key.append({kNotSolvedColour, tr("not replayed yet")});
+        canvas_->setColourKey(tr("Replay: IK worker"), key);
+        emit playing(true);
+    });
+    connect(replay_, &BatchReplay::finished, this, [this] {
+        colourPoints();
+        emit playing(false);
+    });
     replayAction_ = new QAction(tr("&Replay last IK batches"), this);
     replayAction_->setObjectName("replay");
     replayAction_->setShortcut(QKeySequence(tr("Ctrl+R")));
@@ -342,8 +354,11 @@ int SerialArmWorkbench::ikStarted()
 {
     // The colours are reset here for the path the canvas shows (resized by the first batch if the
     // run's path differs).
+    stopReplay();  // it would paint the last run's workers over this one's points
     canvas_->clearPointColours();
     replay_->clear();
+    liveWorkers_ = 0;
+    canvas_->setColourKey({}, {});
     return static_cast<int>(canvas_->pathPoints().size());
 }
 
@@ -351,9 +366,16 @@ void SerialArmWorkbench::ikBatch(const LiveIkBatch& b)
 {
     QVector<QRgb>& colours = canvas_->pointColours();
     if (colours.size() != static_cast<qsizetype>(b.total)) colours = QVector<QRgb>(static_cast<qsizetype>(b.total), 0);
+    int workers = liveWorkers_;
     for (std::size_t k = 0; k < b.indices.size(); ++k) {
         const PointRecord& r = b.record(k);
         colours[b.indices[k]] = r.status == IkStatus::Unreachable ? kUnreachableColour : workerColour(r.worker);
+        workers = std::max(workers, r.worker + 1);
+    }
+    // A live run paints by worker whatever the colour box says (the errors come with the result).
+    if (workers != liveWorkers_) {
+        liveWorkers_ = workers;
+        canvas_->setColourKey(tr("IK worker (solving)"), workerKey(workers));
     }
     canvas_->pointsRecoloured(b.indices, 0, b.indices.size());
     replay_->record(b);
@@ -368,9 +390,10 @@ void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
 void SerialArmWorkbench::clearIk()
 {
     ik_.reset();
-    replay_->stop();  // a replay going on would paint the last project's colours on
+    stopReplay();  // a replay going on would paint the last project's colours on
     replay_->clear();
     canvas_->clearPointColours();
+    canvas_->setColourKey({}, {});
 }
 
 void SerialArmWorkbench::colourPoints()
@@ -378,7 +401,8 @@ void SerialArmWorkbench::colourPoints()
     if (!ik_) return;
     const PathIkResult& r = ik_->result;
     QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
-    const double worst = std::max(1e-12, r.worstError());
+    // The tolerance the points were solved to (a result that does not know it: its worst error).
+    const double tolerance = r.tolerance > 0.0 ? r.tolerance : std::max(1e-12, r.worstError());
     const auto by = static_cast<ColourBy>(colourCombo_->currentIndex());
     for (std::size_t i = 0; i < r.size(); ++i) {
         const PointRecord& rec = r.points[i];
@@ -386,13 +410,15 @@ void SerialArmWorkbench::colourPoints()
         if (rec.status == IkStatus::NotSolved) c = 0;
         else if (rec.status == IkStatus::Unreachable) c = kUnreachableColour;
         else if (by == ColourBy::Worker) c = workerColour(rec.worker);
-        else if (by == ColourBy::Error) {
-            const double t = std::clamp(std::log10(std::max(rec.error, 1e-15) / worst) / 6.0 + 1.0, 0.0, 1.0);
-            c = QColor::fromHsvF(0.33 * (1 - t), 0.9, 0.85).rgb();
-        } else c = rec.status == IkStatus::Converged ? qRgb(40, 160, 60) : qRgb(240, 160, 0);
+        else if (by == ColourBy::Error) c = ikErrorColour(rec.error, tolerance);
+        else c = rec.status == IkStatus::Converged ? kConvergedColour : kNotConvergedColour;
         colours[static_cast<qsizetype>(i)] = c;
     }
     canvas_->setPointColours(colours);
+    const QString solver = QString::fromStdString(ik_->solverName);
+    if (by == ColourBy::Worker) canvas_->setColourKey(tr("IK worker (%1)").arg(solver), workerKey(r.threads));
+    else if (by == ColourBy::Error) canvas_->setColourKey(tr("Position error (%1)").arg(solver), errorKey(tolerance));
+    else canvas_->setColourKey(tr("IK status (%1)").arg(solver), statusKey());
 }
 
 QString SerialArmWorkbench::showIkPoint(const Project& p, const IkRun& ik, int index)
@@ -405,6 +431,14 @@ QString SerialArmWorkbench::showIkPoint(const Project& p, const IkRun& ik, int i
     return tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker);
 }
 
-void SerialArmWorkbench::cancel() { replay_->stop(); }
+void SerialArmWorkbench::cancel() { stopReplay(); }
+
+void SerialArmWorkbench::stopReplay()
+{
+    if (!replay_->isPlaying()) return;
+    replay_->stop();
+    colourPoints();  // a replay stopped half way left its grey and worker colours
+    emit playing(false);
+}
 
 }  // namespace variplan::gui

@@ -63,6 +63,7 @@ private:
     QWidget* buildIkEditors();
     QWidget* buildPlanningEditors();
     void colourPoints();
+    void stopReplay();
 
     EditorKit kit_;
     widgets::ArmCanvas* canvas_ = nullptr;
@@ -75,6 +76,7 @@ private:
     QComboBox* pathObjectiveCombo_ = nullptr;  ///< greyed out unless planned along its path
     QCheckBox* reachabilityBox_ = nullptr;     ///< greyed out unless along the path and time-optimal
     std::shared_ptr<const IkRun> ik_;          ///< the IK its points are coloured by
+    int liveWorkers_ = 0;                      ///< workers seen so far in a live run (its colour key)
     std::vector<std::size_t> plannedPassages_;  ///< where the shown plan placed its passages (path points)
 };
 
