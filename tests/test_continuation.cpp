@@ -1,6 +1,7 @@
 // Continuation in N (planning/Continuation): the prolongation keeps the trajectory exactly and no
 // piece below h_min, the levels, and a continued solve that still matches Ipopt, or starts its
 // finest level cold in the fixed-time regime and says so.
+#include "common/CancelToken.h"
 #include "planning/Continuation.h"
 #include "planning/IpoptSolver.h"
 #include "planning/PlanProgress.h"
@@ -164,6 +165,34 @@ private slots:
         }
         QVERIFY(coarse > 0 && fine > 0);
         QVERIFY(seen.back().inner <= r.innerIterations);  // the result counts every level too
+    }
+
+    void cancelledInACoarseLevelItGivesThatLevelsIterateProlonged()
+    {
+        // Cancelled while its N = 10 level runs, the N = 30 solve ends with that level's last iterate
+        // prolonged to N = 30 (it gave the kinematic start, which the window then drew as the
+        // "partial: last iterate"), the same trajectory as the level's (prolongation keeps it).
+        PlanarPkmPlanningCase c = seed001Case("seed001-line");
+        c.settings.intervals = 30;
+        const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
+        CancelToken cancel;
+        AugmentedLagrangianOptions o;
+        o.cancel = &cancel;
+        int reports = 0;
+        o.progress = [&](const PlanProgress& r) {
+            if (r.coarseIntervals == 10 && ++reports == 3) cancel.cancel();
+        };
+        const PlanResult r = solveTimeEnergy(p, o);
+        QVERIFY2(r.status == PlanStatus::Cancelled, r.message.c_str());
+        QVERIFY2(r.message.find("cancelled during the continuation at N = 10 (its last iterate, prolonged to N = 30)") != std::string::npos,
+                 r.message.c_str());
+        QCOMPARE(r.z.size(), Eigen::Index(p.variableCount()));
+        QVERIFY(r.z.allFinite());
+        QVERIFY(r.z != p.initialPoint());
+        QCOMPARE(r.objective, p.objective(r.z));  // of what it returns, not of the coarse level
+        QVERIFY(r.innerIterations > 0);
+        // Moved from the start towards the plan: its travel time is the level's, not the start's.
+        QVERIFY(std::abs(p.travelTime(r.z) - p.travelTime(p.initialPoint())) > 1e-6);
     }
 
     void fixedTimeRegimeStartsCold()

@@ -5,6 +5,8 @@
 // left the canvas, no full progress bar for a robot that has not run or a run that was cancelled).
 
 #include "ArmCanvas.h"
+#include "PlotBoard.h"
+#include "PlotPanel.h"
 #include "CanvasView.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
@@ -13,6 +15,7 @@
 #include "WindowDriver.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/FiveBarCase.h"
+#include "robots/GoughStewartCase.h"
 #include "robots/SerialArmCase.h"
 
 #include <QAction>
@@ -258,6 +261,43 @@ private slots:
         QCOMPARE(progress->value(), 0);
         emit runs.finished(RunController::Kind::Plan, false, QString());
         QCOMPARE(progress->value(), progress->maximum());
+    }
+
+    void aCancelledPlanSaysSoOnEveryPlotItDrew()
+    {
+        // The AL on the hexapod at N = 30 runs for seconds; cancelled during its continuation's
+        // N = 10 level, the window draws that level's last iterate and every plot it drew says so,
+        // the robot's own and the convergence too, stale or not (the stale mark's refresh after
+        // showing the plan wiped the note, so the plots read as a finished plan).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        QVERIFY(waitForRuns(w));
+        w.action("planAl")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(w.plots().panel("Convergence")->pointCount(0) > 3, 20000);
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w, 20000));
+        const auto plan = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(plan && plan->result.status == PlanStatus::Cancelled);
+        QVERIFY2(w.statusSummary().contains("cancelled"), qPrintable(w.statusSummary()));
+        const QStringList panels = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + w.activeRobot().planPlots();
+        const auto notesSay = [&](const QString& text) {
+            for (const QString& name : panels) {
+                const QString note = w.plots().panel(name)->note();
+                if (!note.contains(text)) return name + ": \"" + note + "\"";
+            }
+            return QString();
+        };
+        QVERIFY2(notesSay("partial: cancelled (last iterate)").isEmpty(), qPrintable(notesSay("partial: cancelled (last iterate)")));
+        // An edit: stale and partial both; undone: partial again.
+        w.document().edit("iota", [](Project& p) { p.robotCase<GoughStewartCase>().settings.weights.iota = 2.0; });
+        QVERIFY(w.planIsStale());
+        QVERIFY2(notesSay("stale").isEmpty() && notesSay("partial: cancelled").isEmpty(), qPrintable(notesSay("partial")));
+        w.action("undo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QVERIFY2(notesSay("partial: cancelled (last iterate)").isEmpty(), qPrintable(notesSay("partial")));
+        QVERIFY(!w.plots().panel("Torques")->note().contains("stale"));
     }
 };
 

@@ -445,13 +445,14 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
         hp->plot()->graph(2)->removeFromLegend();
         hp->setData(2, {0.0, double(k.size() - 1)}, {hMax, hMax});
     }
-    const QString note = run.result.status == PlanStatus::Cancelled ? QObject::tr("partial: cancelled (last iterate)") : QString();
-    for (const char* name : {"Torques", "Power and energy", "Timing"}) {
-        panel(name)->setNote(note);
-        panel(name)->refresh();
-    }
+    for (const char* name : {"Torques", "Power and energy", "Timing"}) panel(name)->refresh();
     robot.plotPlan(*this, run, project, solver);
     planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robot.planPlots();
+    // What the plan is, on every plot it drew (the robot's own and the convergence too), kept beside
+    // the stale mark (which the window sets right after: it used to wipe this one).
+    planNote_ = planStatusNote(run.result.status);
+    planStale_ = false;
+    notePlanPanels();
     if (run.alongPath()) {
         // The velocity limit curve shoots up where a joint barely moves (a drawn square: ~45 m/s):
         // the axis follows the profiles, not it.
@@ -464,20 +465,44 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
     }
 }
 
-void PlotBoard::setPlanStale(bool stale)
+QString PlotBoard::planStatusNote(PlanStatus status)
+{
+    switch (status) {
+    case PlanStatus::Optimal:
+    case PlanStatus::Acceptable: return {};
+    case PlanStatus::Cancelled: return QObject::tr("partial: cancelled (last iterate)");
+    case PlanStatus::MaxIterations: return QObject::tr("not converged: iteration limit (last iterate)");
+    case PlanStatus::Infeasible: return QObject::tr("infeasible (last iterate)");
+    case PlanStatus::Failed: return QObject::tr("failed (last iterate)");
+    }
+    return {};
+}
+
+void PlotBoard::notePlanPanels()
 {
     // Every plot the plan drew (its forces, power, timing, convergence and the robot's own).
+    QStringList notes;
+    if (planStale_) notes << QObject::tr("stale: the set-up changed since this plan");
+    if (!planNote_.isEmpty()) notes << planNote_;
     for (const QString& name : planPanels_) {
         auto* p = panel(name);
-        if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the set-up changed since this plan") : QString());
+        if (p->plot()->graphCount() > 0) p->setNote(notes.join("; "));
         p->replot();
     }
+}
+
+void PlotBoard::setPlanStale(bool stale)
+{
+    planStale_ = stale;
+    notePlanPanels();
 }
 
 void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, const QString& forceAxis)
 {
     // A robot switched to: nothing of another robot stays; its own results are drawn after this.
     planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robotPlanPlots;
+    planNote_.clear();
+    planStale_ = false;
     const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};
     for (widgets::PlotPanel* p : panels_) {
         const QString name = p->title();

@@ -92,6 +92,12 @@ private:
     int alLevel_ = -1;  ///< coarseIntervals of the last AL report (-1: none yet)
     void drawLevelMarks();
     QStringList planPanels_{"Torques", "Power and energy", "Timing", "Convergence"};  ///< what the plan shown drew
+    /// The shown plan's own note (a cancelled or unconverged one's) and whether it is stale: both
+    /// go in the title of every plot it drew.
+    QString planNote_;
+    bool planStale_ = false;
+    void notePlanPanels();
+    static QString planStatusNote(PlanStatus status);
     std::vector<SpeedUpCell> cells_;
     QString speedUpPath_;
 };

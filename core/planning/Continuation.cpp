@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -164,9 +165,29 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
         PlanResult r = solveWithAugmentedLagrangian(coarse, co);
         innerIterations += r.innerIterations;
         if (r.status == PlanStatus::Cancelled) {
+            // The level's last iterate, prolonged to the problem's N as a warm start would be (a
+            // Cancelled result's z is its last iterate; this level's is of another size). The
+            // kinematic start where it cannot be prolonged.
             PlanResult out = r;
-            out.z = problem.initialPoint();
-            out.message = "cancelled during the continuation at N = " + std::to_string(levels[i]);
+            out.innerIterations = innerIterations;
+            controls = coarse.controlsOf(r.z);
+            controlsPassages = coarse.passageSamples();
+            previous.reset();  // its multipliers are of another level: not prolonged
+            AugmentedLagrangianOptions prolonged;
+            const bool fromLevel = warmStart(problem, prolonged);
+            out.z = fromLevel ? prolonged.start : problem.initialPoint();
+            out.message = "cancelled during the continuation at N = " + std::to_string(levels[i]) +
+                          (fromLevel ? " (its last iterate, prolonged to N = " + std::to_string(levels[0]) + ")"
+                                     : " (the initial profile: its last iterate could not be prolonged)");
+            try {
+                out.objective = problem.objective(out.z);
+                const Violation v = constraintViolation(problem, out.z);
+                out.equalityViolation = v.equality;
+                out.inequalityViolation = std::max(v.inequality, v.bounds);
+            } catch (const std::exception&) {
+                out.objective = out.equalityViolation = out.inequalityViolation = std::numeric_limits<double>::infinity();
+            }
+            out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             return out;
         }
         path += std::to_string(levels[i]) + (warm ? " (warm)" : "") + " -> ";
