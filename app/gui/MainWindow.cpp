@@ -213,20 +213,19 @@ void MainWindow::buildActions()
         });
         solveIk();
     });
+    // What there is to export (and whether it is stale) is asked before a file name is.
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
-        const auto label = jointsExportLabel();  // asked before a file name is
+        const auto label = jointsExportLabel();
         if (!label) return;
         const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)", exportFileName("joints"));
-        const auto ik = ik_;
-        if (!f.isEmpty()) files_->writeExport(f, tr("joints CSV"), [&] { return label->toStdString() + jointCsvText(ik->path, ik->result); });
+        if (!f.isEmpty()) writeJointsCsv(f, *label);
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
         const auto label = planExportLabel();
         if (!label) return;
-        const auto run = shownRun();
         const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
-                                              exportFileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
-        if (!f.isEmpty()) files_->writeExport(f, tr("plan CSV"), [&] { return label->toStdString() + planCsvText(doc_.project(), *run); });
+                                              exportFileName(QString::fromStdString(solverLabel(*shownRun())) + "-plan"));
+        if (!f.isEmpty()) writePlanCsv(f, *label);
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
         const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
@@ -890,15 +889,25 @@ AnimationResult MainWindow::exportAnimation(const AnimationSettings& settings)
 bool MainWindow::exportJointsCsv(const QString& file)
 {
     const auto label = jointsExportLabel();
+    return label && writeJointsCsv(file, *label);
+}
+
+bool MainWindow::writeJointsCsv(const QString& file, const QString& label)
+{
     const auto ik = ik_;
-    return label && files_->writeExport(file, tr("joints CSV"), [&] { return label->toStdString() + jointCsvText(ik->path, ik->result); });
+    return files_->writeExport(file, tr("joints CSV"), [&] { return label.toStdString() + jointCsvText(ik->path, ik->result); });
 }
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
     const auto label = planExportLabel();
+    return label && writePlanCsv(file, *label);
+}
+
+bool MainWindow::writePlanCsv(const QString& file, const QString& label)
+{
     const auto run = shownRun();
-    return label && files_->writeExport(file, tr("plan CSV"), [&] { return label->toStdString() + planCsvText(doc_.project(), *run); });
+    return files_->writeExport(file, tr("plan CSV"), [&] { return label.toStdString() + planCsvText(doc_.project(), *run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)
