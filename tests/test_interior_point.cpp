@@ -1,16 +1,13 @@
 // VariPlan's interior-point solver (planning/InteriorPointSolver.h): its Newton step against the full
 // primal-dual system assembled densely, its optimum against Ipopt's on every robot, repeatability.
 
-#include "io/ArmScenario.h"
-#include "parallel/PathIkSolver.h"
+#include "BuiltInProblems.h"
 #include "planning/InteriorPointFilter.h"
 #include "planning/InteriorPointKkt.h"
 #include "planning/InteriorPointProblem.h"
 #include "planning/InteriorPointSolver.h"
 #include "planning/IpoptSolver.h"
 #include "planning/TimeEnergyProblem.h"
-#include "robots/RobotCase.h"
-#include "robots/RobotRegistry.h"
 
 #include <Eigen/Dense>
 #include <QtTest>
@@ -19,18 +16,6 @@
 using namespace variplan;
 
 namespace {
-/// A built-in's planning problem at N intervals (the arm along its IK path, solved here).
-std::shared_ptr<const TimeEnergyProblem> builtInProblem(const std::string& name, int intervals)
-{
-    std::unique_ptr<RobotCase> c = loadRobotCase(name);
-    c->setIntervals(intervals);
-    if (const ArmScenario* s = c->ikScenario()) {
-        PathIkSolver solver;
-        const PathIkResult ik = solver.solve(s->arm, s->buildPath(), *s->makeSolver(), s->resolvedTrajectory());
-        return c->planningProblem(&ik, nullptr);
-    }
-    return c->planningProblem(nullptr, nullptr);
-}
 
 /// The full primal-dual Newton system of Wächter & Biegler (2006) eq. 11, dense, over
 /// (dy, dlambda, dzL, dzU) with the bound multipliers of absent bounds left out, and its solution.

@@ -1,14 +1,11 @@
 // The interior point's elimination order (planning/KktEliminationOrder.h): its stability rules by hand
 // and on every robot's KKT system, and its fill against the natural order (each row after its last variable).
 
-#include "io/ArmScenario.h"
-#include "parallel/PathIkSolver.h"
+#include "BuiltInProblems.h"
 #include "planning/InteriorPointKkt.h"
 #include "planning/InteriorPointProblem.h"
 #include "planning/KktEliminationOrder.h"
 #include "planning/TimeEnergyProblem.h"
-#include "robots/RobotCase.h"
-#include "robots/RobotRegistry.h"
 
 #include <QtTest>
 #include <algorithm>
@@ -20,18 +17,6 @@ using namespace variplan;
 
 namespace {
 const auto idx = [](int i) { return static_cast<size_t>(i); };
-
-std::shared_ptr<const TimeEnergyProblem> builtInProblem(const std::string& name, int intervals)
-{
-    std::unique_ptr<RobotCase> c = loadRobotCase(name);
-    c->setIntervals(intervals);
-    if (const ArmScenario* s = c->ikScenario()) {
-        PathIkSolver solver;
-        const PathIkResult ik = solver.solve(s->arm, s->buildPath(), *s->makeSolver(), s->resolvedTrajectory());
-        return c->planningProblem(&ik, nullptr);
-    }
-    return c->planningProblem(nullptr, nullptr);
-}
 
 /// The off-diagonal nonzeros of L when the KKT graph is eliminated in `position`'s order (symbolic:
 /// each eliminated unknown's later neighbours become a clique).
