@@ -258,7 +258,7 @@ private slots:
         QVERIFY(bar.summary()->text().startsWith("AL, continuation at N = 10: iteration 7"));
         auto* progress = status.findChild<QProgressBar*>();
         emit runs.finished(RunController::Kind::Plan, true, QString());
-        QCOMPARE(progress->value(), 0);
+        QVERIFY2(progress->value() < progress->minimum() && progress->text().isEmpty(), qPrintable(progress->text()));  // not "0 %"
         emit runs.finished(RunController::Kind::Plan, false, QString());
         QCOMPARE(progress->value(), progress->maximum());
     }

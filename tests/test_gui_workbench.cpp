@@ -684,7 +684,7 @@ private slots:
         QCOMPARE(planCsvText(again.document().project(), *again.shownRun()), readFileText(plan.toStdString()));
         // Plots export as PNG and PDF.
         const QStringList files = w.exportPlots(dir.filePath("plots"));
-        QCOMPARE(files.size(), 2 * static_cast<int>(w.plots().panels().size()));
+        QCOMPARE(files.size(), 2 * static_cast<int>(w.activeRobot().plotTabs().size()));  // the robot on screen's
     }
 
     void anAutosaveIsRecoveredAfterACrash()

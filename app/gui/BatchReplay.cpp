@@ -40,7 +40,13 @@ void BatchReplay::start(std::shared_ptr<const IkRun> run)
     emit started();
 }
 
-void BatchReplay::stop() { timer_.stop(); }
+void BatchReplay::stop()
+{
+    if (!timer_.isActive()) return;
+    timer_.stop();
+    // The status line said "k of n" as if it went on.
+    emit status(tr("Replay stopped at %1 of %2 recorded batches (not a solve)").arg(next_).arg(playing_.batches()));
+}
 
 void BatchReplay::tick()
 {

@@ -555,6 +555,16 @@ void MainWindow::refreshValidation()
                                   .arg(planner == PlannerSettings().solver ? tr(", the default") : tr(", the project's planner")));
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
     statusBar_->setValidation(ok ? QString() : shownIssue(r.issues().front()));
+    // "Cannot run: ... is not a number" goes once no field holds such text (it stayed after the fix).
+    if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_) {
+        bool fixed = true;
+        for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
+            if (form->isVisible() && !form->checkTyped().isEmpty()) fixed = false;
+        if (fixed) {
+            summary_->setText(tr("Ready: every field holds a number"));
+            cannotRunLine_.clear();
+        }
+    }
 }
 
 QString MainWindow::shownIssue(const FieldIssue& issue) const
@@ -592,7 +602,10 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
     activeRobot().ikFinished(run);
-    player_->setCount(static_cast<int>(run->result.size()));
+    // The player scrubs the plan shown when there is one (the arm's plan stays on screen while its
+    // IK is solved again), else the IK's points.
+    const auto shown = shownRun();
+    player_->setCount(static_cast<int>(shown ? shown->samples.size() : run->result.size()));
     player_->showAt(player_->position());
     summary_->setText(QString::fromStdString(ikStatusLine(*run)) + (restoredNote_.isEmpty() ? QString() : "; " + restoredNote_));
     restoredNote_.clear();  // said once, after the IK that follows an open
@@ -661,7 +674,8 @@ bool MainWindow::commitTypedValues()
     // document's value over a field's text that is no number, so the run would start unwarned.
     for (widgets::FieldForm* form : forms)
         if (const QString notANumber = form->checkTyped(); !notANumber.isEmpty()) {
-            summary_->setText(tr("Cannot run: %1").arg(notANumber));
+            cannotRunLine_ = tr("Cannot run: %1").arg(notANumber);
+            summary_->setText(cannotRunLine_);
             return false;
         }
     for (widgets::FieldForm* form : forms) form->commitTyped();
@@ -796,6 +810,9 @@ void MainWindow::onProjectOpened()
         r->clearIk();  // the arm's points kept the last project's IK colours
         r->drawPlan(nullptr, doc_.project());
     }
+    // The plots, the Compare table and the read-outs too: on the same robot as before (File > New on
+    // the arm) nothing switched them, and the last project's plan stayed plotted.
+    showResultsOfActiveRobot();
     speedUpInputs_.clear();
     plots_.beginSpeedUp(QString());
     const QString studiesNote = studies_->restore(doc_.project());
@@ -914,7 +931,10 @@ QStringList MainWindow::exportPlots(const QString& dir)
 {
     QStringList files;
     QDir().mkpath(dir);
+    // The active robot's plots only: the others' keep their last results off screen.
+    const QStringList shown = activeRobot().plotTabs();
     for (widgets::PlotPanel* p : plots_.panels()) {
+        if (!shown.contains(p->title())) continue;
         const QString base = QDir(dir).filePath(p->title().toLower().replace(' ', '-'));
         if (p->exportPng(base + ".png")) files << base + ".png";
         if (p->exportPdf(base + ".pdf")) files << base + ".pdf";

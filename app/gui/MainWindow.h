@@ -176,6 +176,7 @@ private:
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
     bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
+    QString cannotRunLine_;          ///< the status line a run refused for a field's text put up
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     StudyController* studies_ = nullptr;     ///< a child of the window

@@ -78,10 +78,16 @@ void PlotBoard::beginIk(int points, int dof, int workers)
     workerPoints_ = QVector<double>(std::max(1, workers), 0.0);
     auto* e = panel("Error and iterations");
     e->clearAll();
+    // Their axes' titles each time: another robot's plots (the five-bar's joint angles) retitle them.
+    e->plot()->xAxis->setLabel("path point");
+    e->plot()->yAxis->setLabel("error [mm]");
+    e->setRightAxisTitle("iterations");
     e->graph(0, "error [mm]", colour(0), false, true);
     e->graph(1, "iterations", colour(1), true, true);
     auto* j = panel("Joint angles");
     j->clearAll();
+    j->plot()->xAxis->setLabel("path point");
+    j->plot()->yAxis->setLabel("joint angle [deg]");
     for (int d = 0; d < dof; ++d) j->graph(d, QString("q%1").arg(d + 1), colour(d));
     errorSeries_.resize(2);
     jointSeries_.resize(dof);
@@ -119,17 +125,9 @@ void PlotBoard::replotIk()
         return;
     }
     deferredIkReplot_.stop();
-    // Axis ranges from the running extremes (a rescale would scan every point on every tick).
+    setIkRanges();
     auto* e = panel("Error and iterations");
-    e->plot()->yAxis->setRange(0.0, std::max(1e-9, 1.1 * std::max(0.0, errorSeries_[0].maximum())));
-    e->plot()->yAxis2->setRange(0.0, std::max(1.0, 1.1 * std::max(0.0, errorSeries_[1].maximum())));
     auto* j = panel("Joint angles");
-    double qMin = std::numeric_limits<double>::infinity(), qMax = -qMin;
-    for (const auto& series : jointSeries_) {
-        qMin = std::min(qMin, series.minimum());
-        qMax = std::max(qMax, series.maximum());
-    }
-    if (qMin <= qMax) j->plot()->yAxis->setRange(qMin - 5.0, qMax + 5.0);
     auto* w = panel("Workers");
     auto* bars = w->plot()->plottableCount() > 0 ? qobject_cast<QCPBars*>(w->plot()->plottable(0)) : nullptr;
     if (!bars) {
@@ -157,6 +155,21 @@ void PlotBoard::replotIk()
     for (auto* p : {e, j}) p->replot();
 }
 
+void PlotBoard::setIkRanges()
+{
+    // Axis ranges from the running extremes (a rescale would scan every point on every tick).
+    auto* e = panel("Error and iterations");
+    e->plot()->yAxis->setRange(0.0, std::max(1e-9, 1.1 * std::max(0.0, errorSeries_[0].maximum())));
+    e->plot()->yAxis2->setRange(0.0, std::max(1.0, 1.1 * std::max(0.0, errorSeries_[1].maximum())));
+    auto* j = panel("Joint angles");
+    double qMin = std::numeric_limits<double>::infinity(), qMax = -qMin;
+    for (const auto& series : jointSeries_) {
+        qMin = std::min(qMin, series.minimum());
+        qMax = std::max(qMax, series.maximum());
+    }
+    if (qMin <= qMax) j->plot()->yAxis->setRange(qMin - 5.0, qMax + 5.0);
+}
+
 void PlotBoard::addIkBatch(const LiveIkBatch& b)
 {
     for (std::size_t k = 0; k < b.indices.size(); ++k)
@@ -180,6 +193,9 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, b
     // Binned live graphs show every point from now on, for zooming in.
     for (auto& series : errorSeries_) series.finish();
     for (auto& series : jointSeries_) series.finish();
+    // The legend off the data of these ranges (placed before them, it went by the last plot's: over
+    // the data after a switch of robot).
+    setIkRanges();
     for (const char* name : {"Error and iterations", "Joint angles"}) panel(name)->placeLegendOffData();
     replotIk();
     // Manipulability along the path, from the solved joints.

@@ -91,6 +91,8 @@ private:
     QVector<LevelMark> alLevels_;
     int alLevel_ = -1;  ///< coarseIntervals of the last AL report (-1: none yet)
     void drawLevelMarks();
+    /// The IK plots' value axes from the series' running extremes.
+    void setIkRanges();
     QStringList planPanels_{"Torques", "Power and energy", "Timing", "Convergence"};  ///< what the plan shown drew
     /// The shown plan's own note (a cancelled or unconverged one's) and whether it is stale: both
     /// go in the title of every plot it drew.

@@ -78,8 +78,8 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
         // Full when the run ended; empty when it was cancelled or failed (nothing finished), or when
         // its robot is no longer the one on screen.
         progress_->setRange(0, 1);
-        progress_->setValue(cancelled || !error.isEmpty() ? 0 : 1);
-        if (runOffScreen_) progress_->reset();
+        progress_->setValue(1);
+        if (runOffScreen_ || cancelled || !error.isEmpty()) progress_->reset();  // no "0 %" of a run that stopped
         runOffScreen_ = false;
         showElapsed();
         if (!error.isEmpty()) summary_->setText(tr("Run failed: %1").arg(error));

@@ -162,6 +162,7 @@ void GoughStewartWorkbench::drawPlan(const PlanRun* run, const Project&)
     if (run)
         for (const PlannedSample& s : run->samples) poses.push_back(s.p);
     canvas_->setPlannedPath(poses);
+    if (!run) canvas_->setPose(std::nullopt);  // at the start, its legs by stroke: no plan's forces stay
 }
 
 void GoughStewartWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
@@ -181,6 +182,8 @@ void GoughStewartWorkbench::plotPlan(PlotBoard& board, const PlanRun& run, const
     const GoughStewart& g = c.hexapod;
     auto* lp = board.panel("Leg lengths");
     lp->clearAll();
+    lp->plot()->xAxis->setLabel("time [s]");  // a switch of robot clears a robot's own plots' titles
+    lp->plot()->yAxis->setLabel("leg length [mm]");
     std::vector<QVector<double>> legs(6);
     QVector<double> t, det;
     for (const PlannedSample& smp : run.samples) {

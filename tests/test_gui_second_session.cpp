@@ -1,0 +1,185 @@
+// What a second new user's session found (2026-12-24, a helper driving the window under Xvfb), as a
+// user meets it: File > New shows no plan of the last project; Export plots writes the robot on
+// screen's plots only; a switch of robot leaves the arm's plots titled and their legends off the
+// data; the player scrubs the arm's plan after its IK is solved again; status lines do not outlive
+// what they say (a replay stopped, a field fixed, a cancelled plan's progress).
+
+#include "GoughStewartCanvas.h"
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "PlotBoard.h"
+#include "PlotPanel.h"
+#include "WindowDriver.h"
+#include "FieldForm.h"
+#include "qcustomplot.h"
+#include "robots/FiveBarCase.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/SerialArmCase.h"
+
+#include <QAction>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+void activate(MainWindow& w, const char* kind)
+{
+    w.document().edit("robot", [kind](Project& p) { p.activate(kind); });
+}
+
+struct Titles {
+    QString x, y;
+    bool outside = false;
+    Qt::Alignment corner;
+    bool operator==(const Titles& o) const = default;
+};
+Titles titlesOf(widgets::PlotPanel* p)
+{
+    return {p->plot()->xAxis->label(), p->plot()->yAxis->label(), p->legendOutside(),
+            p->plot()->axisRect()->insetLayout()->insetAlignment(0)};
+}
+}  // namespace
+
+class TestGuiSecondSession : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aNewProjectShowsNoPlanOfTheLastOne()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        activate(w, GoughStewartCase::kKind);
+        QVERIFY(runAndWait(w, "plan"));
+        auto* hexapod = w.findChild<widgets::GoughStewartCanvas*>();
+        QVERIFY(hexapod && hexapod->showsForces());
+        activate(w, SerialArmCase::kKind);
+        QVERIFY(waitForRuns(w));
+        QVERIFY(runAndWait(w, "plan"));
+        QVERIFY2(w.plots().panel("Torques")->pointCount(0) > 0, qPrintable(w.statusSummary()));
+        d.unsavedAnswer = Dialogs::Unsaved::Discard;
+        w.action("new")->trigger();
+        QVERIFY(waitForRuns(w));
+        // On the arm, as before New: no plan plotted (its torques stayed, unmarked), none to play.
+        QVERIFY(!w.shownRun());
+        QCOMPARE(w.plots().panel("Torques")->pointCount(0), 0);
+        QVERIFY2(w.plots().panel("Torques")->hint().contains("Plan (F6)"), qPrintable(w.plots().panel("Torques")->hint()));
+        QCOMPARE(w.plots().panel("Torques")->note(), QString());
+        // The hexapod's legs by stroke again, not by the last project's plan's forces.
+        activate(w, GoughStewartCase::kKind);
+        QVERIFY(!hexapod->showsForces());
+        QCOMPARE(w.plots().panel("Leg lengths")->pointCount(0), 0);
+    }
+
+    void exportPlotsWritesTheRobotOnScreensPlotsOnly()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        activate(w, GoughStewartCase::kKind);
+        QVERIFY(runAndWait(w, "plan"));
+        activate(w, SerialArmCase::kKind);
+        QVERIFY(waitForRuns(w));
+        const QStringList files = w.exportPlots(dir.filePath("plots"));
+        QCOMPARE(files.size(), 2 * static_cast<int>(w.activeRobot().plotTabs().size()));
+        for (const QString& f : files) QVERIFY2(!f.contains("leg-lengths"), qPrintable(f));  // the hexapod's, of its plan
+    }
+
+    void aSwitchOfRobotLeavesTheArmsPlotsTitledAndTheirLegendsOffTheData()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(runAndWait(w, "solveIk"));
+        QTest::qWait(100);
+        auto* error = w.plots().panel("Error and iterations");
+        auto* joints = w.plots().panel("Joint angles");
+        const Titles errorBefore = titlesOf(error), jointsBefore = titlesOf(joints);
+        QCOMPARE(errorBefore.x, QString("path point"));
+        QCOMPARE(jointsBefore.y, QString("joint angle [deg]"));
+        // The five-bar planned (its joint angles over time), then the arm again: the IK's plots as they were.
+        activate(w, FiveBarCase::kKind);
+        QVERIFY(runAndWait(w, "plan"));
+        QCOMPARE(joints->plot()->xAxis->label(), QString("time [s]"));
+        activate(w, SerialArmCase::kKind);
+        QVERIFY(waitForRuns(w));
+        QTest::qWait(100);
+        const auto show = [](const Titles& t) { return QString("%1 | %2 | outside %3 | corner %4").arg(t.x, t.y).arg(t.outside).arg(int(t.corner)); };
+        QVERIFY2(titlesOf(error) == errorBefore, qPrintable(show(titlesOf(error)) + " vs " + show(errorBefore)));
+        QVERIFY2(titlesOf(joints) == jointsBefore, qPrintable(show(titlesOf(joints)) + " vs " + show(jointsBefore)));
+        QCOMPARE(error->plot()->yAxis2->label(), QString("iterations"));
+    }
+
+    void thePlayerScrubsTheArmsPlanAfterItsIkIsSolvedAgain()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "plan"));
+        QVERIFY2(w.shownRun(), qPrintable(w.statusSummary()));
+        auto* scrub = w.findChild<QSlider*>("scrub");
+        const int samples = static_cast<int>(w.shownRun()->samples.size());
+        QCOMPARE(scrub->maximum(), samples - 1);
+        QVERIFY(runAndWait(w, "solveIk"));  // the same inputs: the plan stays on screen
+        QVERIFY(w.shownRun());
+        QCOMPARE(scrub->maximum(), samples - 1);  // it became the IK's 1000 points
+        scrub->setValue(samples / 2);
+        QVERIFY2(w.findChild<QLabel*>("playerReadOut")->text().startsWith(QString("sample %1").arg(samples / 2)),
+                 qPrintable(w.findChild<QLabel*>("playerReadOut")->text()));
+    }
+
+    void statusLinesDoNotOutliveWhatTheySay()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        // A replay stopped (Esc): its "k of n" line goes.
+        w.findChild<QSpinBox*>("replayPace")->setValue(1);
+        w.action("replay")->trigger();
+        QVERIFY(w.action("cancel")->isEnabled());
+        w.action("cancel")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Replay stopped at"), qPrintable(w.statusSummary()));
+        // A field's text refused, then fixed by an edit: the refusal goes.
+        auto* mass = w.form("armRobot") ? w.form("armRobot")->editor("serial-arm.robot.payload_mass") : nullptr;
+        if (!mass)
+            for (widgets::FieldForm* f : w.findChildren<widgets::FieldForm*>())
+                if (f->isVisible() && (mass = f->editor("serial-arm.robot.payload_mass"))) break;
+        QVERIFY(mass);
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "abc");
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Cannot run: "), qPrintable(w.statusSummary()));
+        mass->selectAll();
+        QTest::keyClicks(mass, "0.5");
+        QTest::keyClick(mass, Qt::Key_Return);
+        QVERIFY(waitForRuns(w));
+        QVERIFY2(!w.statusSummary().startsWith("Cannot run: "), qPrintable(w.statusSummary()));
+        // A cancelled plan leaves an empty progress bar, not "0 %".
+        activate(w, GoughStewartCase::kKind);
+        w.action("planAl")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(w.plots().panel("Convergence")->pointCount(0) > 3, 20000);
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w, 20000));
+        auto* bar = w.statusBar()->findChild<QProgressBar*>();
+        QVERIFY2(bar->text().isEmpty(), qPrintable(bar->text()));
+    }
+};
+
+QTEST_MAIN(TestGuiSecondSession)
+#include "test_gui_second_session.moc"
