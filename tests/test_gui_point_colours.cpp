@@ -6,6 +6,7 @@
 #include "ArmCanvas.h"
 #include "GuiTestSupport.h"
 #include "IkPointColours.h"
+#include "WorkerColours.h"
 #include "MainWindow.h"
 #include "WindowDriver.h"
 #include "robots/SerialArmCase.h"
@@ -68,7 +69,7 @@ private slots:
         QVERIFY(arm->colourKey()[3].label.endsWith("the tolerance"));
         int nearTolerance = 0;
         for (QRgb c : colours) {
-            QVERIFY(c != 0);
+            QVERIFY(c != 0 && c != kUnreachableColour);  // red's hue wraps to ~0.99: checked by name
             QVERIFY2(hueOf(c) >= hueOf(atTolerance) - 1e-3, qPrintable(QString("hue %1").arg(hueOf(c))));
             if (std::abs(hueOf(c) - hueOf(atTolerance)) < 0.03) ++nearTolerance;
         }
@@ -82,7 +83,7 @@ private slots:
         QVERIFY2(labelsOf(*arm).contains("1e-9 m: the tolerance"), qPrintable(labelsOf(*arm).join(", ")));
         int green = 0;
         for (QRgb c : arm->pointColours())
-            if (hueOf(c) > 0.25) ++green;
+            if (hueOf(c) > 0.25 && hueOf(c) < 0.5) ++green;  // red wraps to ~0.99
         QVERIFY2(green > arm->pointColours().size() / 2, qPrintable(QString("%1 of %2 green").arg(green).arg(arm->pointColours().size())));
 
         chooseColouring(box, "colour by status");

@@ -4,6 +4,7 @@
 // data; the player scrubs the arm's plan after its IK is solved again; status lines do not outlive
 // what they say (a replay stopped, a field fixed, a cancelled plan's progress).
 
+#include "ArmCanvas.h"
 #include "GoughStewartCanvas.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
@@ -74,6 +75,16 @@ private slots:
         QCOMPARE(w.plots().panel("Torques")->pointCount(0), 0);
         QVERIFY2(w.plots().panel("Torques")->hint().contains("Plan (F6)"), qPrintable(w.plots().panel("Torques")->hint()));
         QCOMPARE(w.plots().panel("Torques")->note(), QString());
+        // A plan of inputs New does not have (not the defaults): no "Plan is stale" over the new
+        // project's canvas (the reset marked the old plans stale, and the mark stayed).
+        auto* arm = qobject_cast<widgets::ArmCanvas*>(w.canvas());
+        w.document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 0.7; });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "plan"));
+        QVERIFY(arm && !arm->isStale());
+        w.action("new")->trigger();
+        QVERIFY(waitForRuns(w));
+        QVERIFY(!w.shownRun() && !arm->isStale() && !w.planIsStale());
         // The hexapod's legs by stroke again, not by the last project's plan's forces.
         activate(w, GoughStewartCase::kKind);
         QVERIFY(!hexapod->showsForces());
@@ -136,7 +147,7 @@ private slots:
         QCOMPARE(scrub->maximum(), samples - 1);
         QVERIFY(runAndWait(w, "solveIk"));  // the same inputs: the plan stays on screen
         QVERIFY(w.shownRun());
-        QCOMPARE(scrub->maximum(), samples - 1);  // it became the IK's 1000 points
+        QCOMPARE(scrub->maximum(), samples - 1);  // the plan's samples still (it was the IK's 1000 points)
         scrub->setValue(samples / 2);
         QVERIFY2(w.findChild<QLabel*>("playerReadOut")->text().startsWith(QString("sample %1").arg(samples / 2)),
                  qPrintable(w.findChild<QLabel*>("playerReadOut")->text()));

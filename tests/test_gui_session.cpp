@@ -265,8 +265,8 @@ private slots:
 
     void aCancelledPlanSaysSoOnEveryPlotItDrew()
     {
-        // The AL on the hexapod at N = 30 runs for seconds; cancelled during its continuation's
-        // N = 10 level, the window draws that level's last iterate and every plot it drew says so,
+        // The AL on the hexapod at N = 30 runs for seconds; cancelled early (as a rule in its
+        // continuation's N = 10 level), the window draws the last iterate and every plot it drew says so,
         // the robot's own and the convergence too, stale or not (the stale mark's refresh after
         // showing the plan wiped the note, so the plots read as a finished plan).
         ScriptedDialogs d;

@@ -27,8 +27,12 @@ ColourKey workerKey(int workers)
 {
     ColourKey key;
     const int shown = std::clamp(workers, 1, 8);
-    for (int w = 0; w < shown; ++w)
-        key.append({workerColour(w), workers > 8 ? tr("workers %1, %2, ...").arg(w).arg(w + 8) : tr("worker %1").arg(w)});
+    for (int w = 0; w < shown; ++w) {
+        // Workers beyond the palette share its colours: each entry names the workers it stands for.
+        QStringList sharing;
+        for (int v = w; v < std::max(workers, 1); v += 8) sharing << QString::number(v);
+        key.append({workerColour(w), sharing.size() > 1 ? tr("workers %1").arg(sharing.join(", ")) : tr("worker %1").arg(w)});
+    }
     key.append({kUnreachableColour, tr("unreachable")});
     return key;
 }

@@ -217,15 +217,17 @@ void MainWindow::buildActions()
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
         const auto label = jointsExportLabel();
         if (!label) return;
+        const auto ik = ik_;  // the IK the label is of: a run may end while the dialog is open
         const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)", exportFileName("joints"));
-        if (!f.isEmpty()) writeJointsCsv(f, *label);
+        if (!f.isEmpty()) writeJointsCsv(f, *label, *ik);
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
         const auto label = planExportLabel();
         if (!label) return;
+        const auto run = shownRun();  // the plan the label is of
         const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
-                                              exportFileName(QString::fromStdString(solverLabel(*shownRun())) + "-plan"));
-        if (!f.isEmpty()) writePlanCsv(f, *label);
+                                              exportFileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
+        if (!f.isEmpty()) writePlanCsv(f, *label, *run);
     });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
         const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
@@ -559,9 +561,10 @@ void MainWindow::refreshValidation()
     if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_) {
         bool fixed = true;
         for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
-            if (form->isVisible() && !form->checkTyped().isEmpty()) fixed = false;
+            if (form->isVisible() && form->marksTextThatIsNoNumber()) fixed = false;
         if (fixed) {
-            summary_->setText(tr("Ready: every field holds a number"));
+            // What else stops a run, the validation read-out says.
+            summary_->setText(ok ? tr("Ready: every field holds a number") : QString());
             cannotRunLine_.clear();
         }
     }
@@ -805,7 +808,7 @@ void MainWindow::onProjectOpened()
     if (runs_.isRunning() && (runs_.kind() == RunController::Kind::Plan || runs_.kind() == RunController::Kind::Compare)) runs_.cancel();
     ik_.reset();
     plans_.clear();
-    planStale_ = false;
+    setPlanStale(false);  // the canvases' and the Compare table's marks too (set for the old plans on reset)
     for (const auto& r : robots_) {
         r->clearIk();  // the arm's points kept the last project's IK colours
         r->drawPlan(nullptr, doc_.project());
@@ -906,25 +909,23 @@ AnimationResult MainWindow::exportAnimation(const AnimationSettings& settings)
 bool MainWindow::exportJointsCsv(const QString& file)
 {
     const auto label = jointsExportLabel();
-    return label && writeJointsCsv(file, *label);
+    return label && writeJointsCsv(file, *label, *ik_);
 }
 
-bool MainWindow::writeJointsCsv(const QString& file, const QString& label)
+bool MainWindow::writeJointsCsv(const QString& file, const QString& label, const IkRun& ik)
 {
-    const auto ik = ik_;
-    return files_->writeExport(file, tr("joints CSV"), [&] { return label.toStdString() + jointCsvText(ik->path, ik->result); });
+    return files_->writeExport(file, tr("joints CSV"), [&] { return label.toStdString() + jointCsvText(ik.path, ik.result); });
 }
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
     const auto label = planExportLabel();
-    return label && writePlanCsv(file, *label);
+    return label && writePlanCsv(file, *label, *shownRun());
 }
 
-bool MainWindow::writePlanCsv(const QString& file, const QString& label)
+bool MainWindow::writePlanCsv(const QString& file, const QString& label, const PlanRun& run)
 {
-    const auto run = shownRun();
-    return files_->writeExport(file, tr("plan CSV"), [&] { return label.toStdString() + planCsvText(doc_.project(), *run); });
+    return files_->writeExport(file, tr("plan CSV"), [&] { return label.toStdString() + planCsvText(doc_.project(), run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)

@@ -112,9 +112,9 @@ private:
     /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
     std::optional<QString> jointsExportLabel();
     std::optional<QString> planExportLabel();
-    /// The IK on screen / the plan shown, its label first, saved atomically (false: said why).
-    bool writeJointsCsv(const QString& file, const QString& label);
-    bool writePlanCsv(const QString& file, const QString& label);
+    /// The IK / the plan the label was made for, the label first, saved atomically (false: said why).
+    bool writeJointsCsv(const QString& file, const QString& label, const IkRun& ik);
+    bool writePlanCsv(const QString& file, const QString& label, const PlanRun& run);
     /// What exports are named after: "p1" (the project's name) or "seed001-line" (its built-in case).
     QString exportStem() const;
     /// The name an export of `what` ("joints", "ipopt-plan") is offered: "p1-ipopt-plan.csv".

@@ -226,6 +226,7 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     }
     auto* c = panel("Convergence");
     c->clearAll();
+    convergenceLive_ = true;  // a new solve's: the shown plan's note is not of it
     c->graph(0, "AL objective", colour(0));
     c->graph(1, "Ipopt objective", colour(1));
     c->graph(2, "AL violation", colour(0).lighter(140), true);
@@ -340,6 +341,7 @@ void PlotBoard::showConvergence(const std::vector<const PlanRun*>& runs)
         }
     }
     if (!reports.empty()) addPlanProgress(reports);
+    convergenceLive_ = false;  // the plans' own convergence: their note goes on it
 }
 
 void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
@@ -468,6 +470,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
     // the stale mark (which the window sets right after: it used to wipe this one).
     planNote_ = planStatusNote(run.result.status);
     planStale_ = false;
+    convergenceLive_ = false;
     notePlanPanels();
     if (run.alongPath()) {
         // The velocity limit curve shoots up where a joint barely moves (a drawn square: ~45 m/s):
@@ -497,12 +500,13 @@ QString PlotBoard::planStatusNote(PlanStatus status)
 void PlotBoard::notePlanPanels()
 {
     // Every plot the plan drew (its forces, power, timing, convergence and the robot's own).
+    const QString stale = planStale_ ? QObject::tr("stale: the set-up changed since this plan") : QString();
     QStringList notes;
-    if (planStale_) notes << QObject::tr("stale: the set-up changed since this plan");
+    if (!stale.isEmpty()) notes << stale;
     if (!planNote_.isEmpty()) notes << planNote_;
     for (const QString& name : planPanels_) {
         auto* p = panel(name);
-        if (p->plot()->graphCount() > 0) p->setNote(notes.join("; "));
+        if (p->plot()->graphCount() > 0) p->setNote(convergenceLive_ && name == "Convergence" ? stale : notes.join("; "));
         p->replot();
     }
 }
@@ -519,6 +523,7 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, con
     planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robotPlanPlots;
     planNote_.clear();
     planStale_ = false;
+    convergenceLive_ = false;
     const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};
     for (widgets::PlotPanel* p : panels_) {
         const QString name = p->title();

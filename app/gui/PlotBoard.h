@@ -98,6 +98,7 @@ private:
     /// go in the title of every plot it drew.
     QString planNote_;
     bool planStale_ = false;
+    bool convergenceLive_ = false;  ///< Convergence shows a solve going on, not the plan shown
     void notePlanPanels();
     static QString planStatusNote(PlanStatus status);
     std::vector<SpeedUpCell> cells_;

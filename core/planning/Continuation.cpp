@@ -170,6 +170,10 @@ PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagr
             // kinematic start where it cannot be prolonged.
             PlanResult out = r;
             out.innerIterations = innerIterations;
+            // The level's multipliers are of its own rows and variables: none go with the fine z.
+            out.constraintMultipliers.resize(0);
+            out.boundMultipliers.resize(0);
+            out.method += ", continuation in N: " + path + std::to_string(levels[i]) + " (cancelled)";
             controls = coarse.controlsOf(r.z);
             controlsPassages = coarse.passageSamples();
             previous.reset();  // its multipliers are of another level: not prolonged

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace variplan {
 
@@ -138,7 +136,6 @@ bool InteriorPointKkt::factorise(const InteriorPointIterate& it, const Eigen::Ve
         }
         return o == Outcome::Factorised;
     };
-    if (std::getenv("KKT_TRACE")) { static int callNo = 0; Outcome o = factoriseWith(it, 0.0, dc_); std::fprintf(stderr, "fac %d mu %.2e dc %.1e outcome %d\n", callNo++, mu, dc_, int(o)); }
     if (attempt(0.0)) {
         dw_ = 0.0;
         return true;
@@ -148,7 +145,6 @@ bool InteriorPointKkt::factorise(const InteriorPointIterate& it, const Eigen::Ve
     for (; dw <= 1e40; dw *= growth)
         if (attempt(dw)) {
             dw_ = dwLast_ = dw;
-            if (std::getenv("KKT_TRACE")) std::fprintf(stderr, "  dw %.2e\n", dw);
             return true;
         }
     return false;

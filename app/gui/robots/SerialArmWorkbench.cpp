@@ -355,6 +355,7 @@ int SerialArmWorkbench::ikStarted()
     // The colours are reset here for the path the canvas shows (resized by the first batch if the
     // run's path differs).
     stopReplay();  // it would paint the last run's workers over this one's points
+    ik_.reset();   // and a replay started during the run would replay this run's batches with the last one's workers
     canvas_->clearPointColours();
     replay_->clear();
     liveWorkers_ = 0;
@@ -398,6 +399,12 @@ void SerialArmWorkbench::clearIk()
 
 void SerialArmWorkbench::colourPoints()
 {
+    // A replay going on would paint workers over these colours under their key: it stops (and
+    // comes back here).
+    if (replay_->isPlaying()) {
+        stopReplay();
+        return;
+    }
     if (!ik_) return;
     const PathIkResult& r = ik_->result;
     QVector<QRgb> colours(static_cast<qsizetype>(r.size()), 0);
