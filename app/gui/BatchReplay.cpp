@@ -46,6 +46,7 @@ void BatchReplay::stop()
     timer_.stop();
     // The status line said "k of n" as if it went on.
     emit status(tr("Replay stopped at %1 of %2 recorded batches (not a solve)").arg(next_).arg(playing_.batches()));
+    emit finished();
 }
 
 void BatchReplay::tick()

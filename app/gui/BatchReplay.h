@@ -41,7 +41,7 @@ signals:
     void status(const QString& text);
     /// The replay began painting (every point grey, then by worker).
     void started();
-    /// It painted its last batch (not emitted by stop()).
+    /// It stopped painting: its last batch painted, or stop() while it played.
     void finished();
 
 private:

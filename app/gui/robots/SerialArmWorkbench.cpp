@@ -33,7 +33,7 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
     canvas_ = new widgets::ArmCanvas;
     replay_ = new BatchReplay(canvas_, this);
     connect(replay_, &BatchReplay::status, this, &RobotWorkbench::status);
-    // A replay paints by worker; when it ends the points show what the colour box says again.
+    // A replay paints by worker; when it ends or is stopped the points show what the colour box says again.
     connect(replay_, &BatchReplay::started, this, [this] {
         ColourKey key = workerKey(ik_ ? ik_->result.threads : 1);
         key.append({kNotSolvedColour, tr("not replayed yet")});
@@ -354,8 +354,8 @@ int SerialArmWorkbench::ikStarted()
 {
     // The colours are reset here for the path the canvas shows (resized by the first batch if the
     // run's path differs).
-    stopReplay();  // it would paint the last run's workers over this one's points
-    ik_.reset();   // and a replay started during the run would replay this run's batches with the last one's workers
+    ik_.reset();       // a replay started during the run would replay its batches with the last run's workers
+    replay_->stop();   // one going on would paint the last run's workers over this one's points
     canvas_->clearPointColours();
     replay_->clear();
     liveWorkers_ = 0;
@@ -391,7 +391,7 @@ void SerialArmWorkbench::ikFinished(std::shared_ptr<const IkRun> run)
 void SerialArmWorkbench::clearIk()
 {
     ik_.reset();
-    stopReplay();  // a replay going on would paint the last project's colours on
+    replay_->stop();  // a replay going on would paint the last project's colours on
     replay_->clear();
     canvas_->clearPointColours();
     canvas_->setColourKey({}, {});
@@ -402,7 +402,7 @@ void SerialArmWorkbench::colourPoints()
     // A replay going on would paint workers over these colours under their key: it stops (and
     // comes back here).
     if (replay_->isPlaying()) {
-        stopReplay();
+        replay_->stop();  // its finished() comes back here
         return;
     }
     if (!ik_) return;
@@ -438,14 +438,6 @@ QString SerialArmWorkbench::showIkPoint(const Project& p, const IkRun& ik, int i
     return tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker);
 }
 
-void SerialArmWorkbench::cancel() { stopReplay(); }
-
-void SerialArmWorkbench::stopReplay()
-{
-    if (!replay_->isPlaying()) return;
-    replay_->stop();
-    colourPoints();  // a replay stopped half way left its grey and worker colours
-    emit playing(false);
-}
+void SerialArmWorkbench::cancel() { replay_->stop(); }
 
 }  // namespace variplan::gui

@@ -63,7 +63,6 @@ private:
     QWidget* buildIkEditors();
     QWidget* buildPlanningEditors();
     void colourPoints();
-    void stopReplay();
 
     EditorKit kit_;
     widgets::ArmCanvas* canvas_ = nullptr;
