@@ -639,12 +639,15 @@ private slots:
         QVERIFY(runAndWait(w, "planAl"));
         QVERIFY2(w.statusSummary().startsWith("TOPP-RA"), qPrintable(w.statusSummary()));
         QVERIFY(speed->plot()->graph(0)->name().contains("TOPP-RA"));
-        // An undo that brings back another path leaves the IK on screen of the old one: planning
-        // then asks for a new IK instead of timing the old path.
+        // An edit that brings another path solves its IK again at once; a plan asked for while it
+        // solves waits for it and times the new path, not the old one.
         w.document().edit("Path", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.type = "square"; });
+        QVERIFY(w.runs().isRunning() && w.runs().kind() == RunController::Kind::Ik);
         w.action("planAl")->trigger();
-        QVERIFY2(w.statusSummary().contains("solve it again"), qPrintable(w.statusSummary()));
-        QVERIFY(!w.runs().isRunning());
+        QVERIFY2(w.statusSummary().contains("the plan starts when it is in"), qPrintable(w.statusSummary()));
+        QVERIFY(waitForRuns(w));
+        QVERIFY(w.lastIk() && ikMatchesProject(*w.lastIk(), w.document().project()) && w.shownRun() && !w.planIsStale());
+        QVERIFY2(w.statusSummary().startsWith("TOPP-RA"), qPrintable(w.statusSummary()));
         w.document().markSaved();
     }
 };

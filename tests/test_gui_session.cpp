@@ -231,8 +231,12 @@ private slots:
         payload->selectAll();
         QTest::keyClicks(payload, "25");
         const double payloadBefore = w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass;
-        w.action("plan")->trigger();
-        QVERIFY2(w.statusSummary().contains("'x1' is not a number"), qPrintable(w.statusSummary()));
+        // Leaving the field marked its text: the runs are greyed out with the field named, as for a
+        // value out of range; F6 starts nothing.
+        QVERIFY(!w.action("plan")->isEnabled() && !w.action("compare")->isEnabled());
+        auto* validation = w.findChild<QLabel*>("validationStatus");
+        QVERIFY2(validation && validation->text().contains("'x1' is not a number"), qPrintable(validation->text()));
+        QTest::keyClick(payload, Qt::Key_F6);
         QVERIFY(!w.runs().isRunning());
         QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, payloadBefore);
     }

@@ -161,6 +161,10 @@ void FieldForm::mark()
     }
     message_->setText(lines.join("\n"));
     message_->setVisible(!lines.isEmpty());
+    if (notNumbersMarked_ != !notNumbers_.isEmpty()) {
+        notNumbersMarked_ = !notNumbers_.isEmpty();
+        emit textThatIsNoNumberChanged(notNumbersMarked_);
+    }
 }
 
 bool FieldForm::isMarked(const QString& key) const

@@ -51,6 +51,8 @@ public:
     QString checkTyped();
     /// Whether a field is marked for text that is no number (what checkTyped() found, until fixed).
     bool marksTextThatIsNoNumber() const { return !notNumbers_.isEmpty(); }
+    /// The first such field's message ("Leg mass: 'abc' is not a number"), empty when none.
+    QString textThatIsNoNumber() const { return notNumbers_.isEmpty() ? QString() : notNumbers_.first(); }
     /// Enters what was typed in a field and not yet entered (Return or leaving the field do it): a run
     /// started by a shortcut would otherwise use the value the document still holds, not the one on
     /// screen.
@@ -60,6 +62,9 @@ signals:
     /// The user finished editing a field with a number: its SI value. Text that is not a number
     /// is marked at the field and not sent on (the document keeps its value).
     void edited(const QString& key, double si);
+    /// A field came to be marked for text that is no number, or the last such mark went (the
+    /// window greys out its runs while one is marked, as it does for a value out of range).
+    void textThatIsNoNumberChanged(bool marked);
 
 private:
     QFormLayout* layout_;
@@ -68,6 +73,7 @@ private:
     QMap<QString, QLabel*> siLabels_;
     QLabel* message_;
     QMap<QString, QString> issues_, notNumbers_;
+    bool notNumbersMarked_ = false;  ///< what textThatIsNoNumberChanged last said
     QMap<QString, double> shownSi_;  ///< the value each field shows, as last set (SI)
     /// The text a field shows for an SI value.
     QString shownText(const QString& key, double si) const;

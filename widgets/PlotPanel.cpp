@@ -9,7 +9,7 @@
 namespace variplan::widgets {
 
 PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString& yTitle, QWidget* parent)
-    : QWidget(parent), title_(title), plot_(new QCustomPlot(this)), readout_(new QLabel(this)),
+    : QWidget(parent), title_(title), shownTitle_(title), plot_(new QCustomPlot(this)), readout_(new QLabel(this)),
       crossX_(new QCPItemStraightLine(plot_)), crossY_(new QCPItemStraightLine(plot_))
 {
     for (QCPItemStraightLine* line : {crossX_, crossY_}) {
@@ -318,7 +318,7 @@ void PlotPanel::setLegendOutside(bool outside)
         column->addElement(0, 0, plot_->legend);
         column->addElement(1, 0, new QCPLayoutElement(plot_));  // takes the rest of the height
         column->setRowStretchFactor(0, 0.001);
-        column->setMargins(QMargins(0, 0, 0, 0));
+        column->setMargins(QMargins(0, 0, 8, 0));  // the box's right edge inside the plot (at 0 it lay on the last pixel column and was cut in exports)
         layout->setColumnStretchFactor(1, 0.001);
         plot_->legend->setMargins(QMargins(4, 2, 4, 2));
     } else {
@@ -356,11 +356,19 @@ bool PlotPanel::exportPdf(const QString& file, int width, int height) { return p
 
 QString PlotPanel::note() const { return note_; }
 
+void PlotPanel::setShownTitle(const QString& shown)
+{
+    if (shown == shownTitle_) return;
+    shownTitle_ = shown;
+    setNote(note_);
+    replot();
+}
+
 void PlotPanel::setNote(const QString& note)
 {
     // In the title, off the data: "Torques -- stale: the set-up changed since this plan".
     note_ = note;
-    titleElement_->setText(note.isEmpty() ? title_ : title_ + QStringLiteral("  \u2014  ") + note);
+    titleElement_->setText(note.isEmpty() ? shownTitle_ : shownTitle_ + QStringLiteral("  \u2014  ") + note);
     titleElement_->setTextColor(note.isEmpty() ? QColor(Qt::black) : QColor(160, 70, 0));
 }
 

@@ -21,7 +21,11 @@ public:
     PlotPanel(const QString& title, const QString& xTitle, const QString& yTitle, QWidget* parent = nullptr);
 
     QCustomPlot* plot() const { return plot_; }
+    /// The panel's name (its key: "Torques"), fixed.
     QString title() const { return title_; }
+    /// What its title and tab read, the name unless set ("Slider forces": the robot's forces are no torques).
+    QString shownTitle() const { return shownTitle_; }
+    void setShownTitle(const QString& shown);
     /// Graph i (created on first use) with a legend name and colour; onRightAxis uses the second y axis.
     QCPGraph* graph(int i, const QString& name, const QColor& colour, bool onRightAxis = false, bool scatter = false);
     void setData(int i, const QVector<double>& x, const QVector<double>& y);
@@ -78,6 +82,7 @@ private:
     QVector<QVector<LabelledPoint>> pointLabels_;  ///< per graph
     bool legendOutside_ = false;
     QString title_;
+    QString shownTitle_;
     QString note_;
     QCPTextElement* titleElement_ = nullptr;
     QCustomPlot* plot_;

@@ -107,7 +107,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
     for (const auto& r : robots_) {
-        connect(r.get(), &RobotWorkbench::pathEdited, this, &MainWindow::solveIk);
+        connect(r.get(), &RobotWorkbench::pathEdited, this, [this] {
+            // The document's change has started the IK of the new path already (keepIkCurrent).
+            const Project& p = doc_.project();
+            const bool underway = hasIkPath(p) && runs_.isRunning() && runs_.kind() == RunController::Kind::Ik &&
+                                  ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario());
+            if (!underway) solveIk();
+        });
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
         connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
@@ -118,7 +124,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     }
 
     // Runs -> plots and canvas (the status bar follows them itself).
-    connect(&runs_, &RunController::started, this, [this] { actions_["cancel"]->setEnabled(true); });
+    connect(&runs_, &RunController::started, this, [this](RunController::Kind kind) {
+        actions_["cancel"]->setEnabled(true);
+        if (kind != RunController::Kind::Ik) runAfterIk_ = nullptr;  // another run asked for since: the plan waits no more
+    });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;  // the project switched robots since the run started
@@ -130,7 +139,17 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::planProgress, this, [this](const std::vector<PlanProgress>& r) { plots_.addPlanProgress(r); });
     connect(&runs_, &RunController::planFinished, this, &MainWindow::onPlanFinished);
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
-    connect(&runs_, &RunController::finished, this, [this] { actions_["cancel"]->setEnabled(workbenchPlaying_); });
+    connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
+        actions_["cancel"]->setEnabled(workbenchPlaying_);
+        if (kind == RunController::Kind::Ik && runAfterIk_) {
+            // The plan asked for while this IK was solving: not after a cancelled or failed IK.
+            const std::function<void()> run = std::move(runAfterIk_);
+            runAfterIk_ = nullptr;
+            if (!cancelled && error.isEmpty()) run();
+        } else if (ikAfterRun_) {
+            keepIkCurrent(false);
+        }
+    });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
 
@@ -148,6 +167,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     proportionOnShow_ = !restoreState(settings.value("window/state").toByteArray());  // none saved: sized on show
     refreshFromDocument();
     inputGuard_ = new InputGuard(this, actions_.values());
+    for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
+        connect(form, &widgets::FieldForm::textThatIsNoNumberChanged, this, &MainWindow::refreshValidation);
+    constructed_ = true;
 }
 
 MainWindow::~MainWindow()
@@ -252,12 +274,7 @@ void MainWindow::buildActions()
     edit->addAction(redo);
     actions_["undo"] = undo;
     actions_["redo"] = redo;
-    // Undo and redo bring back other inputs: the IK on screen is re-solved as after an edit.
-    for (QAction* a : {undo, redo})
-        connect(a, &QAction::triggered, this, [this] {
-            const Project& p = doc_.project();
-            if (hasIkPath(p) && ik_ && !ikMatchesProject(*ik_, p)) solveIk();
-        });
+    // (Undo and redo bring back other inputs: refreshFromDocument re-solves the IK as after an edit.)
 
     QMenu* run = menuBar()->addMenu(tr("&Run"));
     add(run, "solveIk", tr("&Solve IK"), QKeySequence(tr("F5")), [this] {
@@ -451,12 +468,13 @@ void MainWindow::showEvent(QShowEvent* event)
     }
 }
 
-void MainWindow::showActiveRobot()
+bool MainWindow::showActiveRobot()
 {
     RobotWorkbench& robot = activeRobot();
     const std::string kind = robot.kind();
-    if (shownRobot_ == kind) return;
+    if (shownRobot_ == kind) return false;
     shownRobot_ = kind;
+    runAfterIk_ = nullptr;  // a plan waiting for the last robot's IK is not this robot's
     canvasStack_->setCurrentWidget(robot.canvas());
     robot.activated();
     // Its docks and plot tabs only (the others keep their contents for a switch back). Shown on
@@ -475,6 +493,9 @@ void MainWindow::showActiveRobot()
         if (applies && !raised && it.key() == tabs.front()) raised = it.value();
     }
     if (raised) raised->raise();
+    // The force plot says whose forces it shows (a slider's are no torques).
+    plots_.panel("Torques")->setShownTitle(robot.forcesTitle());
+    plotDocks_["Torques"]->setWindowTitle(robot.forcesTitle());
     showResultsOfActiveRobot();
     const QString robotKind = QString::fromStdString(kind);
     for (QAction* a : actions_)
@@ -483,12 +504,13 @@ void MainWindow::showActiveRobot()
         if (w->property("robotKind").isValid()) w->setVisible(w->property("robotKind").toString() == robotKind);
     const bool ikPath = hasIkPath(doc_.project());
     for (QAction* a : ikPathActions_) a->setVisible(ikPath);
+    return true;
 }
 
 void MainWindow::refreshFromDocument()
 {
     const Project& p = doc_.project();
-    showActiveRobot();
+    const bool switched = showActiveRobot();
     editors_->show(p, activeRobot());
     refreshTitle();
     refreshValidation();
@@ -498,6 +520,43 @@ void MainWindow::refreshFromDocument()
     if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
     studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
+    keepIkCurrent(switched);
+}
+
+void MainWindow::keepIkCurrent(bool switchedTo)
+{
+    // The arm on screen shows the IK of its inputs: an edit of anything the IK depends on (a form,
+    // a choice such as its method, an undo or redo) solves it again, as an edit of a link or of the
+    // path always did (the IK method changed left the last method's IK on screen, unmarked), and a
+    // switch to the arm with no IK of its own (after an Open while another robot was on screen)
+    // solves it. Not during a drag (liveResolve follows it), and a run going on is not cancelled
+    // for it: the IK waits for that run's end.
+    const Project& p = doc_.project();
+    if (!constructed_ || doc_.dragInProgress() || !hasIkPath(p) || ikOnScreen()) return;
+    if (!ik_ && !switchedTo && !ikAfterRun_) return;  // none solved yet: the start-up or F5 solves it
+    if (!validateProject(p).ok()) return;              // solved once the inputs are valid again
+    if (runs_.isRunning()) {
+        if (runs_.kind() != RunController::Kind::Ik) {
+            ikAfterRun_ = true;
+            return;
+        }
+        if (ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario())) return;  // the run going is of these inputs
+    }
+    ikAfterRun_ = false;
+    solveIk();
+}
+
+bool MainWindow::deferUntilIkSolved(std::function<void()> run)
+{
+    // A plan asked for while the IK of the path it is planned along is being solved (a switch to
+    // the arm or an edit started it a moment before) starts once the IK is in.
+    const Project& p = doc_.project();
+    if (!hasIkPath(p) || !runs_.isRunning() || runs_.kind() != RunController::Kind::Ik ||
+        ikRunInputs_ != ikInputsFingerprint(*p.active().ikScenario()))
+        return false;
+    runAfterIk_ = std::move(run);
+    summary_->setText(tr("Solving the IK of the path first: the plan starts when it is in"));
+    return true;
 }
 
 void MainWindow::refreshTitle()
@@ -549,14 +608,19 @@ void MainWindow::refreshValidation()
 {
     const ValidationReport r = validateProject(doc_.project());
     editors_->showIssues(r, activeRobot());
-    const bool ok = r.ok(), ikPath = hasIkPath(doc_.project());
+    // A field marked for text that is no number ("abc" entered) stops the runs as a value out of
+    // range does: the document keeps its last value, and a run would plan with it unwarned.
+    QString typedNoNumber;
+    for (const widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
+        if (form->isVisible() && typedNoNumber.isEmpty()) typedNoNumber = form->textThatIsNoNumber();
+    const bool ok = r.ok() && typedNoNumber.isEmpty(), ikPath = hasIkPath(doc_.project());
     for (const char* n : {"plan", "planAl", "planInteriorPoint", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
     const PlannerKind planner = doc_.project().planner.solver;
     actions_["plan"]->setText(tr("&Plan (%1%2)")
                                   .arg(QString::fromStdString(displayName(planner)))
                                   .arg(planner == PlannerSettings().solver ? tr(", the default") : tr(", the project's planner")));
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
-    statusBar_->setValidation(ok ? QString() : shownIssue(r.issues().front()));
+    statusBar_->setValidation(!typedNoNumber.isEmpty() ? typedNoNumber : r.ok() ? QString() : shownIssue(r.issues().front()));
     // "Cannot run: ... is not a number" goes once no field holds such text (it stayed after the fix).
     if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_) {
         bool fixed = true;
@@ -596,6 +660,7 @@ void MainWindow::solveIk()
     const int points = activeRobot().ikStarted();
     plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
     statusBar_->expectIkPoints(points);
+    ikRunInputs_ = ikInputsFingerprint(ik);
     runs_.startIk(p);
 }
 
@@ -690,6 +755,7 @@ void MainWindow::plan(PlannerKind solver)
     if (!commitTypedValues()) return;
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
+    if (deferUntilIkSolved([this, solver] { plan(solver); })) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
     plans_.begin(p);
@@ -706,6 +772,7 @@ void MainWindow::compare()
     if (!commitTypedValues()) return;
     const Project& p = doc_.project();
     if (!validateProject(p).ok()) return;
+    if (deferUntilIkSolved([this] { compare(); })) return;
     if (!armIkReady()) return;
     plots_.beginPlan(false);
     plans_.begin(p);
@@ -737,7 +804,11 @@ void MainWindow::showPlans()
     const std::shared_ptr<const PlanRun> latest = plans_.shownFor(kind);
     if (!latest) return;
     plots_.showPlan(*latest, doc_.project(), activeRobot());
-    if (compared) plots_.overlayPlan(*ipopt, activeRobot());
+    // A Compare draws all three: the AL solid, the interior point dotted, Ipopt dashed.
+    if (compared) {
+        plots_.overlayPlan(*ipm, activeRobot(), Qt::DotLine);
+        plots_.overlayPlan(*ipopt, activeRobot(), Qt::DashLine);
+    }
     // Its convergence from the reports it keeps (a Compare's three), as they were drawn live.
     plots_.showConvergence(compared ? std::vector<const PlanRun*>{al.get(), ipm.get(), ipopt.get()} : std::vector<const PlanRun*>{latest.get()});
     showComparison(compared);
@@ -936,7 +1007,7 @@ QStringList MainWindow::exportPlots(const QString& dir)
     const QStringList shown = activeRobot().plotTabs();
     for (widgets::PlotPanel* p : plots_.panels()) {
         if (!shown.contains(p->title())) continue;
-        const QString base = QDir(dir).filePath(p->title().toLower().replace(' ', '-'));
+        const QString base = QDir(dir).filePath(p->shownTitle().toLower().replace(' ', '-'));
         if (p->exportPng(base + ".png")) files << base + ".png";
         if (p->exportPdf(base + ".pdf")) files << base + ".pdf";
     }

@@ -125,7 +125,11 @@ private:
     /// Its menu text says whether ffmpeg is there for MP4 and GIF.
     void refreshAnimationAction();
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
-    void showActiveRobot();
+    /// Shows the active robot's canvas, docks and results; whether it was another robot before.
+    bool showActiveRobot();
+    void keepIkCurrent(bool switchedTo);
+    /// Whether `run` (a plan) waits for the IK of its path being solved now.
+    bool deferUntilIkSolved(std::function<void()> run);
     /// After a switch of robot: its own results drawn again, nothing of another robot's left.
     void showResultsOfActiveRobot();
     /// View > Reset layout: the docks as built, the active robot's shown.
@@ -176,6 +180,10 @@ private:
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
     bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
+    bool constructed_ = false;       ///< the constructor's first refresh solves nothing (main() and the tests do)
+    bool ikAfterRun_ = false;        ///< the IK on screen waits for the run going (a switch to the arm during a plan)
+    std::string ikRunInputs_;        ///< the inputs of the IK run last started (ikInputsFingerprint)
+    std::function<void()> runAfterIk_;  ///< a plan asked for while the IK of its path was solving
     QString cannotRunLine_;          ///< the status line a run refused for a field's text put up
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table

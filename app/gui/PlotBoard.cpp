@@ -244,9 +244,10 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     drawLevelMarks();
 }
 
-void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
+void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::PenStyle style)
 {
-    // The other solver's forces, power, work and timing dashed over the plots of the plan drawn last.
+    // The other solver's forces, power, work and timing over the plots of the plan drawn last, in
+    // its own line style (Compare: Ipopt dashed, the interior point dotted) and its own h_k marker.
     const auto& s = other.samples;
     if (s.empty()) return;
     const QString solver = legendName(other);
@@ -260,7 +261,7 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
         for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
-    auto dashed = [](QCPGraph* g, const QColor& c) { g->setPen(QPen(c, 1.6, Qt::DashLine)); };
+    auto dashed = [style](QCPGraph* g, const QColor& c) { g->setPen(QPen(c, style == Qt::DotLine ? 2.0 : 1.6, style)); };
     auto* tp = panel("Torques");
     for (int d = 0; d < dof; ++d) {
         const int gi = tp->plot()->graphCount();
@@ -286,7 +287,8 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot)
         hp->setData(gi, sx, speed);
     } else {
         auto* g = hp->graph(gi, QString("h_k (%1), T = %2 s").arg(solver).arg(other.travelTime, 0, 'f', 4), colour(1), false, true);
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDiamond, colour(1), Qt::white, 6));
+        g->setScatterStyle(style == Qt::DotLine ? QCPScatterStyle(QCPScatterStyle::ssTriangle, colour(4), Qt::white, 6)
+                                                : QCPScatterStyle(QCPScatterStyle::ssDiamond, colour(1), Qt::white, 6));
         hp->setData(gi, k, h);
     }
     for (const char* name : {"Torques", "Power and energy", "Timing"}) panel(name)->refresh();

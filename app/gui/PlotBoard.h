@@ -43,8 +43,9 @@ public:
     void showConvergence(const std::vector<const PlanRun*>& runs);
     /// The plan's forces, power, timing; then `robot`'s own plots of it (RobotWorkbench::plotPlan).
     void showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot);
-    /// A second solver's plan of the same problem (Compare), dashed over the plots showPlan drew.
-    void overlayPlan(const PlanRun& other, RobotWorkbench& robot);
+    /// Another solver's plan of the same problem (Compare), over the plots showPlan drew: dashed
+    /// (Ipopt) or dotted (the interior point).
+    void overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::PenStyle style = Qt::DashLine);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
     /// A study's points: a time-weight sweep on the Pareto front (work over T), any other on the

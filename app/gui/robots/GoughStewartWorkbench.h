@@ -37,6 +37,7 @@ public:
     void showPlannedState(const Project& project, const PlannedSample& state, bool atSample) override;
     QString forceAxis() const override { return tr("leg force [N]"); }
     QString forceSymbol() const override { return "F"; }
+    QString forcesTitle() const override { return tr("Leg forces"); }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
     QStringList planPlots() const override { return {"Leg lengths", "Manipulability"}; }
 

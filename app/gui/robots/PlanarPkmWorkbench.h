@@ -36,6 +36,7 @@ public:
     void showPlannedState(const Project& project, const PlannedSample& state, bool atSample) override;
     QString forceAxis() const override { return tr("slider force [N]"); }
     QString forceSymbol() const override { return "F"; }
+    QString forcesTitle() const override { return tr("Slider forces"); }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
     QStringList planPlots() const override { return {"Manipulability"}; }
 

@@ -90,6 +90,8 @@ public:
     /// The force plot's axis ("joint torque [N m]") and a force's symbol ("tau": tau1, tau2, ...).
     virtual QString forceAxis() const = 0;
     virtual QString forceSymbol() const = 0;
+    /// The force plot's title and tab: "Torques" for jointed robots, the actuators' forces otherwise.
+    virtual QString forcesTitle() const { return tr("Torques"); }
     /// Plots of its own for a plan (the board has drawn the forces, the power and the timing).
     virtual void plotPlan(PlotBoard& /*board*/, const PlanRun& /*run*/, const Project& /*project*/, const QString& /*solver*/) {}
     /// The plot tabs plotPlan draws (marked stale with the plan, emptied on a switch of robot).

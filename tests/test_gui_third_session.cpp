@@ -1,0 +1,228 @@
+// What the second user's session left (2026-12-24), mended as a user meets it: the arm on screen
+// always shows the IK of its inputs (after an Open on another robot, after its IK method or a
+// solver field changed), a plan asked for while that IK solves waits for it, a plan of another
+// robot is not cancelled for it; text that is no number greys out the runs; exported plots keep
+// their legends whole; the force plot says whose forces it shows; Compare draws all three planners.
+
+#include "GuiTestSupport.h"
+#include "FieldForm.h"
+#include "MainWindow.h"
+#include "PlotBoard.h"
+#include "PlotPanel.h"
+#include "WindowDriver.h"
+#include "qcustomplot.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/SerialArmCase.h"
+#include "run/ProjectRuns.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLabel>
+#include <QLineEdit>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+void activate(MainWindow& w, const char* kind)
+{
+    w.document().edit("robot", [kind](Project& p) { p.activate(kind); });
+}
+
+bool ikIsOfTheProject(MainWindow& w)
+{
+    return w.lastIk() && ikMatchesProject(*w.lastIk(), w.document().project());
+}
+
+bool ikRuns(MainWindow& w) { return w.runs().isRunning() && w.runs().kind() == RunController::Kind::Ik; }
+
+/// Whether any of the image's pixels in column x is not white (something drawn on that edge).
+bool columnHasInk(const QImage& image, int x)
+{
+    for (int y = 0; y < image.height(); ++y)
+        if (QColor(image.pixel(x, y)).lightness() < 250) return true;
+    return false;
+}
+}  // namespace
+
+class TestGuiThirdSession : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aSwitchToTheArmAfterAnOpenShowsItsIkAndAPlanWaitsForIt()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("pkm.variplan.json");
+        ScriptedDialogs d;
+        {
+            MainWindow w(&d);
+            useSmallPkm(w);
+            QVERIFY(w.saveProjectAs(file));
+        }
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(w.openProject(file));  // the PKM on screen: no IK solved
+        QVERIFY(waitForRuns(w));
+        QVERIFY(!w.lastIk());
+        activate(w, SerialArmCase::kKind);
+        // Its IK at once (it took F5), its plots filling.
+        QVERIFY(ikRuns(w));
+        // F6 pressed at once: the plan waits for the IK, then plans along it.
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().contains("the plan starts when it is in"), qPrintable(w.statusSummary()));
+        QVERIFY(waitForRuns(w, 60000));
+        QVERIFY(ikIsOfTheProject(w));
+        QVERIFY(w.plots().panel("Error and iterations")->pointCount(0) > 0);
+        QVERIFY2(w.shownRun() && w.shownRun()->robot == SerialArmCase::kKind && w.shownRun()->succeeded(), qPrintable(w.statusSummary()));
+        // A switch away and back: the same IK, nothing solved again.
+        const auto ik = w.lastIk();
+        activate(w, PlanarPkmCase::kKind);
+        activate(w, SerialArmCase::kKind);
+        QVERIFY(!w.runs().isRunning());
+        QCOMPARE(w.lastIk(), ik);
+        // A robot switched to during a plan of another: the plan is not cancelled for the IK, the IK follows it.
+        MainWindow fresh(&d);
+        fresh.show();
+        QVERIFY(fresh.openProject(file));
+        QVERIFY(waitForRuns(fresh));
+        fresh.action("plan")->trigger();
+        QVERIFY(fresh.runs().isRunning() && fresh.runs().kind() == RunController::Kind::Plan);
+        activate(fresh, SerialArmCase::kKind);
+        QCOMPARE(fresh.runs().kind(), RunController::Kind::Plan);
+        QVERIFY(waitForRuns(fresh, 60000));
+        QVERIFY(ikIsOfTheProject(fresh));
+        activate(fresh, PlanarPkmCase::kKind);
+        QVERIFY2(fresh.shownRun() && fresh.shownRun()->succeeded(), "the PKM's plan ran to its end");
+    }
+
+    void anEditOfTheIksMethodOrAFieldSolvesItAgain()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(ikIsOfTheProject(w));
+        const auto before = w.lastIk();
+        // The method (a choice): the IK on screen was the last method's, unmarked.
+        auto* method = w.findChild<QComboBox*>("ikMethod");
+        QVERIFY(method);
+        const int other = 1 - method->currentIndex();
+        method->setCurrentIndex(other);
+        emit method->activated(other);
+        QVERIFY(ikRuns(w));
+        QVERIFY(waitForRuns(w));
+        QVERIFY(ikIsOfTheProject(w) && w.lastIk() != before);
+        // A solver field typed and entered.
+        const auto second = w.lastIk();
+        const char* key = other == 1 ? "serial-arm.solver.newton.tolerance" : "serial-arm.solver.adaptive_gain.max_error";
+        QLineEdit* field = w.form("ik")->editor(key);
+        QVERIFY(field);
+        field->setFocus();
+        field->selectAll();
+        QTest::keyClicks(field, "0.002");
+        QTest::keyClick(field, Qt::Key_Return);
+        QVERIFY(ikRuns(w));
+        QVERIFY(waitForRuns(w));
+        QVERIFY(ikIsOfTheProject(w) && w.lastIk() != second);
+        // Undo: the first method's inputs again, solved again (as before, through the same path).
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QVERIFY(ikIsOfTheProject(w));
+        // A field the IK does not read (a planning one): nothing solved again.
+        const auto third = w.lastIk();
+        w.document().edit("N", [](Project& p) { p.robotCase<SerialArmCase>().planning.intervals = 12; });
+        QVERIFY(!w.runs().isRunning());
+        QCOMPARE(w.lastIk(), third);
+    }
+
+    void textThatIsNoNumberGreysOutTheRuns()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(w.action("plan")->isEnabled());
+        QLineEdit* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
+        QVERIFY(mass);
+        const QString before = mass->text();
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "abc");
+        QTest::keyClick(mass, Qt::Key_Return);
+        // As for "-5": greyed out, the field named beside the status line.
+        for (const char* run : {"plan", "planAl", "planInteriorPoint", "planIpopt", "compare", "study"})
+            QVERIFY2(!w.action(run)->isEnabled(), run);
+        auto* validation = w.findChild<QLabel*>("validationStatus");
+        QVERIFY(validation);
+        QVERIFY2(validation->text().contains("'abc' is not a number"), qPrintable(validation->text()));
+        // A number again: the runs come back, the line goes.
+        mass->selectAll();
+        QTest::keyClicks(mass, before);
+        QTest::keyClick(mass, Qt::Key_Return);
+        QVERIFY(w.action("plan")->isEnabled());
+        QCOMPARE(validation->text(), QString());
+    }
+
+    void theForcePlotSaysWhoseForcesAndCompareDrawsAllThree()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        auto* forces = w.plots().panel("Torques");
+        auto* dock = w.findChild<QDockWidget*>("Torques dock");
+        QVERIFY(dock);
+        QCOMPARE(dock->windowTitle(), QString("Torques"));  // the arm's joints
+        useSmallPkm(w);
+        QCOMPARE(dock->windowTitle(), QString("Slider forces"));
+        QCOMPARE(forces->shownTitle(), QString("Slider forces"));
+        QVERIFY(runAndWait(w, "compare"));
+        // The AL solid, the interior point dotted, Ipopt dashed: a series of each on the forces,
+        // power and timing plots (the interior point, the default planner, was missing).
+        for (const char* name : {"Torques", "Power and energy", "Timing"}) {
+            QCustomPlot* plot = w.plots().panel(name)->plot();
+            QStringList solvers;
+            for (int i = 0; i < plot->graphCount(); ++i)
+                if (plot->graph(i)->dataCount() > 0) solvers << plot->graph(i)->name();
+            for (const char* solver : {"(AL", "(interior point", "(Ipopt"})
+                QVERIFY2(solvers.filter(solver).size() > 0, qPrintable(QString(name) + ": " + solvers.join(", ")));
+        }
+        activate(w, GoughStewartCase::kKind);
+        QCOMPARE(dock->windowTitle(), QString("Leg forces"));
+        activate(w, SerialArmCase::kKind);
+        QCOMPARE(forces->shownTitle(), QString("Torques"));
+    }
+
+    void exportedPlotsKeepTheirLegendsWhole()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        QTest::qWait(50);
+        const QStringList files = w.exportPlots(dir.filePath("plots"));
+        QVERIFY(files.contains(dir.filePath("plots/slider-forces.png")));  // named as its title reads
+        int outside = 0;
+        for (const QString& f : files) {
+            if (!f.endsWith(".png")) continue;
+            const QImage image(f);
+            QVERIFY2(!image.isNull(), qPrintable(f));
+            // Nothing on the right edge: a legend column beside the axes had its box cut there.
+            QVERIFY2(!columnHasInk(image, image.width() - 1), qPrintable(f));
+        }
+        for (widgets::PlotPanel* p : w.plots().panels()) outside += p->legendOutside();
+        QVERIFY2(outside > 0, "a legend beside the axes (the case that was cut)");
+    }
+};
+
+QTEST_MAIN(TestGuiThirdSession)
+#include "test_gui_third_session.moc"
