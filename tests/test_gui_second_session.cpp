@@ -103,7 +103,10 @@ private slots:
         activate(w, SerialArmCase::kKind);
         QVERIFY(waitForRuns(w));
         const QStringList files = w.exportPlots(dir.filePath("plots"));
-        QCOMPARE(files.size(), 2 * static_cast<int>(w.activeRobot().plotTabs().size()));
+        int withData = 0;  // the robot on screen's plots that hold data (an empty one's file would show its hint alone)
+        for (const QString& tab : w.activeRobot().plotTabs()) withData += w.plots().panel(tab)->hasData();
+        QVERIFY(withData >= 2);  // the IK's error and joint angles
+        QCOMPARE(files.size(), 2 * withData);
         for (const QString& f : files) QVERIFY2(!f.contains("leg-lengths"), qPrintable(f));  // the hexapod's, of its plan
     }
 

@@ -20,6 +20,7 @@
 #include <QDockWidget>
 #include <QLabel>
 #include <QLineEdit>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -198,6 +199,130 @@ private slots:
         QCOMPARE(forces->shownTitle(), QString("Torques"));
     }
 
+    void theArmsPathTimingComparesItsTwoSolversOnce()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("timing", [](Project& p) {
+            p.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath;
+            p.robotCase<SerialArmCase>().planning.intervals = 20;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "compare"));
+        // The barrier method takes the AL's and the interior point's place: one column, one curve,
+        // named as it is (the table showed "AL" and "interior point" with the same 61 iterations).
+        auto* table = w.findChild<QTableWidget*>("comparisonTable");
+        QVERIFY(table);
+        QCOMPARE(table->columnCount(), 2);
+        QCOMPARE(table->horizontalHeaderItem(0)->text(), QString("barrier"));
+        QCOMPARE(table->horizontalHeaderItem(1)->text(), QString("Ipopt"));
+        QVERIFY2(w.statusSummary().contains("objective barrier") && !w.statusSummary().contains("interior point"), qPrintable(w.statusSummary()));
+        QCustomPlot* forces = w.plots().panel("Torques")->plot();
+        for (int i = 0; i < forces->graphCount(); ++i) QVERIFY2(!forces->graph(i)->name().contains("interior point"), qPrintable(forces->graph(i)->name()));
+        // A plan of three solvers again: three columns.
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        QCOMPARE(table->columnCount(), 3);
+        QCOMPARE(table->horizontalHeaderItem(0)->text(), QString("AL"));
+        QVERIFY2(!w.statusSummary().contains("-0.000"), qPrintable(w.statusSummary()));
+    }
+
+    void aPlanRefusedForAPartialIkSaysWhy()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("budget", [](Project& p) {
+            ArmScenario& s = p.robotCase<SerialArmCase>().scenario;
+            s.method = IkMethod::AdaptiveGain;
+            s.adaptiveGain.initialGain = 1e-9;  // a gain too small to get there within the budget
+            s.adaptiveGain.maxIterations = 20;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        // Every point "solved" (at the iteration cap), hundreds far from the path: the line says so.
+        QVERIFY2(w.lastIk() && w.lastIk()->result.countOffThePath() > 0, qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().contains("off the path"), qPrintable(w.statusSummary()));
+        w.action("plan")->trigger();
+        QVERIFY(!w.runs().isRunning());
+        // Not planned along a path the IK did not follow, and why, with the IK's own line.
+        QVERIFY2(w.statusSummary().startsWith("Not planned: ") && w.statusSummary().contains("stopped off the path") &&
+                     w.statusSummary().contains("(IK "),
+                 qPrintable(w.statusSummary()));
+    }
+
+    void aCountTakesWholeNumbersAndReadyGoesWithTheNextIssue()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QLineEdit* n = w.form("pkmPlanning")->editor("planar-pkm.planning.intervals");
+        QVERIFY(n);
+        n->setFocus();
+        n->selectAll();
+        QTest::keyClicks(n, "2.5");
+        QTest::keyClick(n, Qt::Key_Return);
+        // Refused, not rounded to 3 unsaid.
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.intervals, 10);
+        QVERIFY(!w.action("plan")->isEnabled());
+        auto* validation = w.findChild<QLabel*>("validationStatus");
+        QVERIFY2(validation->text().contains("'2.5' is not a whole number"), qPrintable(validation->text()));
+        n->selectAll();
+        QTest::keyClicks(n, "10");
+        QTest::keyClick(n, Qt::Key_Return);
+        QVERIFY(w.action("plan")->isEnabled());
+        // F6 on a field typed but not entered: refused with the field named; a number again: "Ready".
+        n->selectAll();
+        QTest::keyClicks(n, "x");
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Cannot run: "), qPrintable(w.statusSummary()));
+        n->selectAll();
+        QTest::keyClicks(n, "12");
+        QTest::keyClick(n, Qt::Key_Return);
+        QCOMPARE(w.statusSummary(), QString("Ready: every field holds a number"));
+        // A value out of range next: "Ready" goes, the issue is named on the right.
+        n->selectAll();
+        QTest::keyClicks(n, "0");
+        QTest::keyClick(n, Qt::Key_Return);
+        QVERIFY2(!w.statusSummary().startsWith("Ready"), qPrintable(w.statusSummary()));
+        QVERIFY(!validation->text().isEmpty());
+    }
+
+    void anUndoStepIsNamedShortly()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        auto* method = w.findChild<QComboBox*>("ikMethod");
+        QVERIFY(method);
+        const int other = 1 - method->currentIndex();
+        method->setCurrentIndex(other);
+        emit method->activated(other);
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.action("undo")->text(), QString("&Undo Method"));
+    }
+
+    void theHexapodsComparedForcesHaveALegendThatFits()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        w.document().edit("hexapod", [](Project& p) {
+            p.activate(GoughStewartCase::kKind);
+            p.robotCase<GoughStewartCase>().settings.intervals = 6;
+        });
+        QVERIFY(runAndWait(w, "compare"));
+        // Six legs: the plan's six entries, the limits, one entry per overlaid solver (19 did not fit).
+        QCustomPlot* forces = w.plots().panel("Torques")->plot();
+        QStringList entries;
+        for (int i = 0; i < forces->legend->itemCount(); ++i)
+            if (auto* item = qobject_cast<QCPPlottableLegendItem*>(forces->legend->item(i))) entries << item->plottable()->name();
+        QVERIFY2(entries.size() <= 9, qPrintable(entries.join(", ")));
+        QVERIFY2(entries.contains("F1..F6 (interior point)") && entries.contains("F1..F6 (Ipopt)"), qPrintable(entries.join(", ")));
+    }
+
     void exportedPlotsKeepTheirLegendsWhole()
     {
         QTemporaryDir dir;
@@ -211,6 +336,7 @@ private slots:
         QTest::qWait(50);
         const QStringList files = w.exportPlots(dir.filePath("plots"));
         QVERIFY(files.contains(dir.filePath("plots/slider-forces.png")));  // named as its title reads
+        QVERIFY(!files.contains(dir.filePath("plots/pareto-front.png")));  // empty before a study: no file of its hint alone
         int outside = 0;
         for (const QString& f : files) {
             if (!f.endsWith(".png")) continue;

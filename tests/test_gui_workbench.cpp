@@ -684,7 +684,10 @@ private slots:
         QCOMPARE(planCsvText(again.document().project(), *again.shownRun()), readFileText(plan.toStdString()));
         // Plots export as PNG and PDF.
         const QStringList files = w.exportPlots(dir.filePath("plots"));
-        QCOMPARE(files.size(), 2 * static_cast<int>(w.activeRobot().plotTabs().size()));  // the robot on screen's
+        int withData = 0;  // the robot on screen's plots that hold data (an empty one's file would show its hint alone)
+        for (const QString& tab : w.activeRobot().plotTabs()) withData += w.plots().panel(tab)->hasData();
+        QVERIFY(withData >= 4);
+        QCOMPARE(files.size(), 2 * withData);  // the robot on screen's
     }
 
     void anAutosaveIsRecoveredAfterACrash()

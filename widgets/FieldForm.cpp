@@ -60,8 +60,8 @@ void FieldForm::addField(const FieldSpec& spec)
     connect(edit, &QLineEdit::editingFinished, this, [this, key = spec.key] { commit(key); });
     // Text marked as not a number that becomes one again (typed, or the field's own Ctrl+Z) loses
     // its mark at once; it is entered as usual, by Return or by leaving the field.
-    connect(edit, &QLineEdit::textChanged, this, [this, key = spec.key](const QString& text) {
-        if (numberIn(text) && notNumbers_.remove(key)) mark();
+    connect(edit, &QLineEdit::textChanged, this, [this, key = spec.key] {
+        if (holdsItsNumber(key) && notNumbers_.remove(key)) mark();
     });
 }
 
@@ -77,12 +77,25 @@ void FieldForm::noteNotANumber(const QString& key)
     notNumbers_[key] = tr("%1: '%2' is not a number").arg(specs_[key].label, editors_[key]->text());
 }
 
+bool FieldForm::holdsItsNumber(const QString& key) const
+{
+    // A count (N, threads, an iteration cap) takes whole numbers only: 2.5 was rounded to 3 unsaid.
+    const std::optional<double> v = numberIn(editors_[key]->text());
+    return v && (!specs_[key].integer || *v == std::round(*v));
+}
+
+void FieldForm::noteTextProblem(const QString& key)
+{
+    if (numberIn(editors_[key]->text())) notNumbers_[key] = tr("%1: '%2' is not a whole number").arg(specs_[key].label, editors_[key]->text());
+    else noteNotANumber(key);
+}
+
 void FieldForm::commit(const QString& key)
 {
     const FieldSpec& s = specs_[key];
     const std::optional<double> typed = numberIn(editors_[key]->text());
-    if (!typed) {
-        noteNotANumber(key);
+    if (!holdsItsNumber(key)) {
+        noteTextProblem(key);
         mark();
         return;
     }
@@ -100,8 +113,8 @@ QString FieldForm::checkTyped()
 {
     bool marked = false;
     for (auto it = editors_.cbegin(); it != editors_.cend(); ++it) {
-        if (!it.value()->isModified() || numberIn(it.value()->text())) continue;
-        noteNotANumber(it.key());
+        if (!it.value()->isModified() || holdsItsNumber(it.key())) continue;
+        noteTextProblem(it.key());
         marked = true;
     }
     if (marked) mark();

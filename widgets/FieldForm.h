@@ -84,6 +84,10 @@ private:
     static std::optional<double> numberIn(const QString& text);
     /// Records the field's text as not a number (its message; mark() shows it).
     void noteNotANumber(const QString& key);
+    /// Whether the field's text is a number it can take (a whole one for a count).
+    bool holdsItsNumber(const QString& key) const;
+    /// Records why the field's text is refused: no number, or no whole one for a count.
+    void noteTextProblem(const QString& key);
 };
 
 }  // namespace variplan::widgets

@@ -347,6 +347,13 @@ void PlotPanel::replot()
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
 
+bool PlotPanel::hasData() const
+{
+    for (int i = 0; i < plot_->plottableCount(); ++i)
+        if (!plot_->plottable(i)->interface1D() || plot_->plottable(i)->interface1D()->dataCount() > 0) return true;
+    return false;
+}
+
 int PlotPanel::pointCount(int i) const { return i < plot_->graphCount() ? plot_->graph(i)->dataCount() : 0; }
 double PlotPanel::value(int i, int k) const { return plot_->graph(i)->data()->at(k)->value; }
 double PlotPanel::key(int i, int k) const { return plot_->graph(i)->data()->at(k)->key; }

@@ -49,6 +49,8 @@ public:
     void replot();
     /// Number of points of graph i (0 when it does not exist): what a test compares with the core.
     int pointCount(int i) const;
+    /// Whether any series holds data (an empty plot shows its hint only).
+    bool hasData() const;
     double value(int i, int k) const;
     double key(int i, int k) const;
     bool exportPng(const QString& file, int width = 900, int height = 600);

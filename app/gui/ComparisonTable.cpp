@@ -1,5 +1,7 @@
 #include "ComparisonTable.h"
 
+#include "robots/RobotRuns.h"
+
 #include <QHeaderView>
 #include <algorithm>
 
@@ -20,6 +22,11 @@ void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QS
     clearContents();
     // A torque where the actuators are joints (N m), a force where they are legs or sliders (N).
     setVerticalHeaderItem(4, new QTableWidgetItem((forceUnit.contains('m') ? tr("peak torque [%1]") : tr("peak force [%1]")).arg(forceUnit)));
+    // Each column named by the solver that ran (the arm timed along its path: "barrier", not "AL").
+    names_.clear();
+    for (const PlanRun* run : runs) names_ << QString::fromStdString(solverDisplayName(*run));
+    setColumnCount(static_cast<int>(runs.size()));
+    setStale(stale_);
     int column = 0;
     for (const PlanRun* run : runs) {
         const PlanResult& r = run->result;
@@ -27,7 +34,7 @@ void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QS
                                 QString::number(run->cost, 'g', 6), QString::number(run->work, 'f', 3),
                                 QString::number(run->peakForce, 'f', 3),
                                 QString::number(std::max(r.equalityViolation, r.inequalityViolation), 'e', 1),
-                                run->solver != PlannerKind::AugmentedLagrangian ? QString::number(r.iterations)
+                                run->solver != PlannerKind::AugmentedLagrangian || run->alongPath() ? QString::number(r.iterations)
                                                                                 : tr("%1 outer, %2 inner").arg(r.iterations).arg(r.innerIterations),
                                 QString::number(r.seconds, 'f', 3)};
         for (int row = 0; row < cells.size(); ++row) setItem(row, column, new QTableWidgetItem(cells[row]));
@@ -38,7 +45,9 @@ void ComparisonTable::showRuns(const std::vector<const PlanRun*>& runs, const QS
 void ComparisonTable::clearRuns()
 {
     clearContents();
-    setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force")));
+    setColumnCount(3);
+    names_ = {tr("AL"), tr("interior point"), tr("Ipopt")};
+    setVerticalHeaderItem(4, new QTableWidgetItem(tr("peak force / torque")));
     setStale(false);
 }
 
@@ -46,7 +55,9 @@ void ComparisonTable::setStale(bool stale)
 {
     stale_ = stale;
     const QString mark = stale ? tr(" (stale)") : QString();
-    setHorizontalHeaderLabels({tr("AL") + mark, tr("interior point") + mark, tr("Ipopt") + mark});
+    QStringList labels;
+    for (const QString& n : names_) labels << n + mark;
+    setHorizontalHeaderLabels(labels);
     for (int r = 0; r < rowCount(); ++r)
         for (int c = 0; c < columnCount(); ++c)
             if (QTableWidgetItem* cell = item(r, c)) cell->setForeground(stale ? QColor(140, 140, 140) : palette().text().color());

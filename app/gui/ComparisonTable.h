@@ -6,6 +6,7 @@
 
 #include "run/ProjectRuns.h"
 
+#include <QStringList>
 #include <QTableWidget>
 #include <vector>
 
@@ -25,6 +26,7 @@ public:
 
 private:
     bool stale_ = false;
+    QStringList names_{tr("AL"), tr("interior point"), tr("Ipopt")};  ///< the columns' solvers
 };
 
 }  // namespace variplan::gui

@@ -41,8 +41,11 @@ QComboBox* EditorKit::addChoice(QBoxLayout* layout, const char* objectName, cons
     combo->addItems(items);
     layout->addWidget(new QLabel(label));
     layout->addWidget(combo);
-    connect(combo, &QComboBox::activated, this, [this, label, set, edited](int i) {
-        doc_.edit(label, [&](Project& p) { set(p, i); });
+    // The undo step is named by the label's head ("Undo Method", not its whole explanation, which
+    // pushed Undo off the toolbar).
+    const QString step = label.section(QStringLiteral(" ("), 0, 0);
+    connect(combo, &QComboBox::activated, this, [this, step, set, edited](int i) {
+        doc_.edit(step, [&](Project& p) { set(p, i); });
         if (edited) edited();
     });
     choices_.emplace_back(combo, std::move(get));
@@ -56,7 +59,8 @@ QCheckBox* EditorKit::addSwitch(QBoxLayout* layout, const char* objectName, cons
     box->setObjectName(objectName);
     layout->addWidget(box);
     // clicked, not toggled: only the user's clicks are edits (show() sets the state too).
-    connect(box, &QCheckBox::clicked, this, [this, text, set](bool on) { doc_.edit(text, [&](Project& p) { set(p, on); }); });
+    const QString step = text.section(QStringLiteral(" ("), 0, 0);
+    connect(box, &QCheckBox::clicked, this, [this, step, set](bool on) { doc_.edit(step, [&](Project& p) { set(p, on); }); });
     switches_.emplace_back(box, std::move(get));
     return box;
 }

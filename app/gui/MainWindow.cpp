@@ -107,13 +107,8 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
     for (const auto& r : robots_) {
-        connect(r.get(), &RobotWorkbench::pathEdited, this, [this] {
-            // The document's change has started the IK of the new path already (keepIkCurrent).
-            const Project& p = doc_.project();
-            const bool underway = hasIkPath(p) && runs_.isRunning() && runs_.kind() == RunController::Kind::Ik &&
-                                  ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario());
-            if (!underway) solveIk();
-        });
+        // (The document's change has mostly started it already: keepIkCurrent starts none twice.)
+        connect(r.get(), &RobotWorkbench::pathEdited, this, [this] { keepIkCurrent(true); });
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
         connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
@@ -403,11 +398,16 @@ void MainWindow::buildDocks()
 
 void MainWindow::showComparison(bool compared)
 {
-    if (compared)
-        comparison_->showRuns({lastPlan(PlannerKind::AugmentedLagrangian).get(), lastPlan(PlannerKind::InteriorPoint).get(),
-                               lastPlan(PlannerKind::Ipopt).get()},
-                              QString::fromStdString(doc_.project().active().forceUnit()));
-    else comparison_->clearRuns();
+    if (!compared) {
+        comparison_->clearRuns();
+        return;
+    }
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint), ipopt = lastPlan(PlannerKind::Ipopt);
+    // The arm timed along its path has two solvers, not three (the barrier method takes the AL's and
+    // the interior point's place): each once.
+    std::vector<const PlanRun*> runs{al.get(), ipm.get(), ipopt.get()};
+    if (al->alongPath()) runs = {al.get(), ipopt.get()};
+    comparison_->showRuns(runs, QString::fromStdString(doc_.project().active().forceUnit()));
 }
 
 void MainWindow::resetLayout()
@@ -523,17 +523,17 @@ void MainWindow::refreshFromDocument()
     keepIkCurrent(switched);
 }
 
-void MainWindow::keepIkCurrent(bool switchedTo)
+void MainWindow::keepIkCurrent(bool evenWithoutIk)
 {
     // The arm on screen shows the IK of its inputs: an edit of anything the IK depends on (a form,
     // a choice such as its method, an undo or redo) solves it again, as an edit of a link or of the
     // path always did (the IK method changed left the last method's IK on screen, unmarked), and a
-    // switch to the arm with no IK of its own (after an Open while another robot was on screen)
-    // solves it. Not during a drag (liveResolve follows it), and a run going on is not cancelled
+    // switch to the arm with no IK of its own (after an Open while another robot was on screen) or
+    // an edit of its path (evenWithoutIk) solves it. Not during a drag (liveResolve follows it), and a run going on is not cancelled
     // for it: the IK waits for that run's end.
     const Project& p = doc_.project();
     if (!constructed_ || doc_.dragInProgress() || !hasIkPath(p) || ikOnScreen()) return;
-    if (!ik_ && !switchedTo && !ikAfterRun_) return;  // none solved yet: the start-up or F5 solves it
+    if (!ik_ && !evenWithoutIk && !ikAfterRun_) return;  // none solved yet: the start-up or F5 solves it
     if (!validateProject(p).ok()) return;              // solved once the inputs are valid again
     if (runs_.isRunning()) {
         if (runs_.kind() != RunController::Kind::Ik) {
@@ -632,6 +632,8 @@ void MainWindow::refreshValidation()
             cannotRunLine_.clear();
         }
     }
+    // ... and "Ready" goes once an edit makes the project invalid again (it stayed beside "Cannot run").
+    if (!ok && summary_->text() == tr("Ready: every field holds a number")) summary_->setText(QString());
 }
 
 QString MainWindow::shownIssue(const FieldIssue& issue) const
@@ -720,8 +722,22 @@ bool MainWindow::armIkReady()
 {
     const Project& p = doc_.project();
     if (!hasIkPath(p)) return true;
-    if (!ik_ || ik_->result.solvedCount() != ik_->result.size()) {
+    if (!ik_) {
         summary_->setText(tr("Solve the IK of the whole path first (%1 is planned along it)").arg(QString::fromStdString(p.active().title())));
+        return false;
+    }
+    if (ik_->result.solvedCount() != ik_->result.size()) {
+        // Why, in the IK's own words: "690/1000 solved ... (iteration budget spent: partial)".
+        summary_->setText(tr("Not planned: the plan needs every point of the path, and the IK left %1 of %2 unsolved (%3)")
+                              .arg(ik_->result.size() - ik_->result.solvedCount())
+                              .arg(ik_->result.size())
+                              .arg(QString::fromStdString(ikStatusLine(*ik_))));
+        return false;
+    }
+    if (const std::size_t off = ik_->result.countOffThePath(); off > 0) {
+        summary_->setText(tr("Not planned: %1 of the IK's %2 points stopped off the path (error up to %3 m against a tolerance of %4 m); the plan would follow another path (%5)")
+                              .arg(off).arg(ik_->result.size()).arg(ik_->result.worstError(), 0, 'g', 3).arg(ik_->result.tolerance, 0, 'g', 3)
+                              .arg(QString::fromStdString(ikStatusLine(*ik_))));
         return false;
     }
     // An IK kept from before an undo, a redo or an edit of the robot belongs to another set-up.
@@ -805,12 +821,16 @@ void MainWindow::showPlans()
     if (!latest) return;
     plots_.showPlan(*latest, doc_.project(), activeRobot());
     // A Compare draws all three: the AL solid, the interior point dotted, Ipopt dashed.
+    // (Along the arm's path the AL's and the interior point's run are one barrier solve: drawn once.)
+    const bool two = compared && al->alongPath();
     if (compared) {
-        plots_.overlayPlan(*ipm, activeRobot(), Qt::DotLine);
+        if (!two) plots_.overlayPlan(*ipm, activeRobot(), Qt::DashDotLine);
         plots_.overlayPlan(*ipopt, activeRobot(), Qt::DashLine);
     }
     // Its convergence from the reports it keeps (a Compare's three), as they were drawn live.
-    plots_.showConvergence(compared ? std::vector<const PlanRun*>{al.get(), ipm.get(), ipopt.get()} : std::vector<const PlanRun*>{latest.get()});
+    plots_.showConvergence(two        ? std::vector<const PlanRun*>{al.get(), ipopt.get()}
+                           : compared ? std::vector<const PlanRun*>{al.get(), ipm.get(), ipopt.get()}
+                                      : std::vector<const PlanRun*>{latest.get()});
     showComparison(compared);
     const auto shown = shownRun();
     activeRobot().drawPlan(shown.get(), doc_.project());
@@ -819,10 +839,19 @@ void MainWindow::showPlans()
     player_->showAt(0);  // the read-out is of this plan (the arm's IK point stayed under other robots' plans)
     QString text = QString::fromStdString(planStatusLine(*latest));
     if (compared) {
-        const auto gap = [&](const PlanRun& r) { return 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective); };
-        text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
-                    .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
-                    .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
+        // A gap that rounds to zero reads 0.000, not -0.000.
+        const auto gap = [&](const PlanRun& r) {
+            const double g = 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective);
+            return std::abs(g) < 5e-4 ? 0.0 : g;
+        };
+        if (two)
+            text += tr("; objective %1 %2, Ipopt %3 (gap %4 %)")
+                        .arg(QString::fromStdString(solverDisplayName(*al))).arg(al->result.objective, 0, 'g', 9)
+                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al), 0, 'f', 3);
+        else
+            text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
+                        .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
+                        .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
     }
     summary_->setPlanText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
@@ -1006,7 +1035,7 @@ QStringList MainWindow::exportPlots(const QString& dir)
     // The active robot's plots only: the others' keep their last results off screen.
     const QStringList shown = activeRobot().plotTabs();
     for (widgets::PlotPanel* p : plots_.panels()) {
-        if (!shown.contains(p->title())) continue;
+        if (!shown.contains(p->title()) || !p->hasData()) continue;  // an empty plot's file showed its hint alone
         const QString base = QDir(dir).filePath(p->shownTitle().toLower().replace(' ', '-'));
         if (p->exportPng(base + ".png")) files << base + ".png";
         if (p->exportPdf(base + ".pdf")) files << base + ".pdf";

@@ -127,7 +127,9 @@ private:
     /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
     /// Shows the active robot's canvas, docks and results; whether it was another robot before.
     bool showActiveRobot();
-    void keepIkCurrent(bool switchedTo);
+    /// Solves the arm's IK again when the one on screen is not of its inputs (evenWithoutIk: also
+    /// when none was solved yet).
+    void keepIkCurrent(bool evenWithoutIk);
     /// Whether `run` (a plan) waits for the IK of its path being solved now.
     bool deferUntilIkSolved(std::function<void()> run);
     /// After a switch of robot: its own results drawn again, nothing of another robot's left.

@@ -261,11 +261,18 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
         for (int d = 0; d < dof; ++d) tau[static_cast<std::size_t>(d)] << s[i].tau[d];
         if (i + 1 < s.size()) { k << static_cast<double>(i); h << s[i].h * 1e3; }
     }
-    auto dashed = [style](QCPGraph* g, const QColor& c) { g->setPen(QPen(c, style == Qt::DotLine ? 2.0 : 1.6, style)); };
+    auto dashed = [style](QCPGraph* g, const QColor& c) { g->setPen(QPen(c, 1.6, style)); };
     auto* tp = panel("Torques");
+    // Past three forces (the hexapod's six) the overlay has one legend entry, its line style: the
+    // colours are the plan's entries' (19 entries over a Compare did not fit a dock).
+    const bool oneEntry = dof > 3;
     for (int d = 0; d < dof; ++d) {
         const int gi = tp->plot()->graphCount();
-        dashed(tp->graph(gi, QString("%1%2 (%3)").arg(robot.forceSymbol()).arg(d + 1).arg(solver), colour(d)), colour(d).darker(130));
+        const QString name = oneEntry ? QString("%1%2..%1%3 (%4)").arg(robot.forceSymbol()).arg(1).arg(dof).arg(solver)
+                                      : QString("%1%2 (%3)").arg(robot.forceSymbol()).arg(d + 1).arg(solver);
+        QCPGraph* g = tp->graph(gi, name, colour(d));
+        dashed(g, colour(d).darker(130));
+        if (oneEntry && d > 0) g->removeFromLegend();
         tp->setData(gi, t, tau[static_cast<std::size_t>(d)]);
     }
     auto* pe = panel("Power and energy");
@@ -287,7 +294,7 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
         hp->setData(gi, sx, speed);
     } else {
         auto* g = hp->graph(gi, QString("h_k (%1), T = %2 s").arg(solver).arg(other.travelTime, 0, 'f', 4), colour(1), false, true);
-        g->setScatterStyle(style == Qt::DotLine ? QCPScatterStyle(QCPScatterStyle::ssTriangle, colour(4), Qt::white, 6)
+        g->setScatterStyle(style != Qt::DashLine ? QCPScatterStyle(QCPScatterStyle::ssTriangle, colour(4), Qt::white, 6)
                                                 : QCPScatterStyle(QCPScatterStyle::ssDiamond, colour(1), Qt::white, 6));
         hp->setData(gi, k, h);
     }

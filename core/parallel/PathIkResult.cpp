@@ -17,6 +17,15 @@ long long PathIkResult::totalIterations() const
     return total;
 }
 
+std::size_t PathIkResult::countOffThePath() const
+{
+    if (tolerance <= 0.0) return 0;
+    std::size_t off = 0;
+    for (const auto& p : points)
+        if ((p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && p.error > 100.0 * tolerance) ++off;
+    return off;
+}
+
 double PathIkResult::worstError() const
 {
     double worst = 0.0;

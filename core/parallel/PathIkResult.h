@@ -37,6 +37,9 @@ struct PathIkResult {
     std::size_t count(IkStatus status) const;
     std::size_t solvedCount() const { return size() - count(IkStatus::NotSolved); }
     long long totalIterations() const;
+    /// Points solved (converged or at the iteration cap) whose error is over 100 x the tolerance: they
+    /// stopped far from their path point (a gain too small for the budget), though "solved".
+    std::size_t countOffThePath() const;
     /// Largest error over solved points (m), 0 for none.
     double worstError() const;
     /// Largest |q_i - q_{i-1}| over any joint and any consecutive pair of solved points (rad),

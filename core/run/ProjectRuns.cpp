@@ -131,9 +131,12 @@ std::string ikStatusLine(const IkRun& run)
     const PathIkResult& r = run.result;
     // Solved: on the path (converged or at the iteration cap); a point out of reach is not, its
     // configuration is only the closest found ("1000/1000 solved, 1000 unreachable" said both).
-    const std::size_t unreachable = r.count(IkStatus::Unreachable);
-    return format("IK %s: %zu/%zu solved, %zu unreachable, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
-                  r.solvedCount() - unreachable, r.size(), unreachable, r.worstError(), r.threads, r.wallSeconds * 1e3,
+    // A point stopped at the cap far above the tolerance is said to be off the path ("1000/1000
+    // solved, worst error 0.4 m" hid 412 such points).
+    const std::size_t unreachable = r.count(IkStatus::Unreachable), off = r.countOffThePath();
+    return format("IK %s: %zu/%zu solved, %zu unreachable%s, worst error %.2e m, %d threads, %.2f ms%s", run.solverName.c_str(),
+                  r.solvedCount() - unreachable, r.size(), unreachable,
+                  off ? format(", %zu off the path (error over 100x the tolerance)", off).c_str() : "", r.worstError(), r.threads, r.wallSeconds * 1e3,
                   r.cancelled ? " (cancelled: partial)" : r.budgetExhausted ? " (iteration budget spent: partial)" : "");
 }
 
