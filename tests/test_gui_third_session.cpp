@@ -18,6 +18,7 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTableWidget>
@@ -321,6 +322,36 @@ private slots:
             if (auto* item = qobject_cast<QCPPlottableLegendItem*>(forces->legend->item(i))) entries << item->plottable()->name();
         QVERIFY2(entries.size() <= 9, qPrintable(entries.join(", ")));
         QVERIFY2(entries.contains("F1..F6 (interior point)") && entries.contains("F1..F6 (Ipopt)"), qPrintable(entries.join(", ")));
+    }
+
+    void statusLinesSayWhoseRunAndDoNotOutliveASave()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(w.saveProjectAs(dir.filePath("p.variplan.json")));
+        QVERIFY2(w.statusSummary().startsWith("Saved "), qPrintable(w.statusSummary()));
+        w.document().edit("N", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.intervals = 12; });
+        QVERIFY2(!w.statusSummary().startsWith("Saved "), qPrintable(w.statusSummary()));  // of the project before the edit
+        // A plan going on under another robot: its progress line names its robot.
+        w.document().edit("hexapod", [](Project& p) {
+            p.activate(GoughStewartCase::kKind);
+            p.robotCase<GoughStewartCase>().settings.intervals = 60;
+        });
+        w.action("plan")->trigger();
+        activate(w, PlanarPkmCase::kKind);
+        QElapsedTimer t;
+        t.start();
+        bool named = false;
+        while (w.runs().isRunning() && !named && t.elapsed() < 120000) {
+            QTest::qWait(5);
+            named = w.statusSummary().contains("the Gough-Stewart platform (not on screen), interior point: iteration");
+        }
+        QVERIFY2(named, qPrintable(w.statusSummary()));
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w));
     }
 
     void exportedPlotsKeepTheirLegendsWhole()

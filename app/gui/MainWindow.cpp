@@ -74,7 +74,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         storePlans(p, plans_.toSave());
         studies_->store(p);
     });
-    connect(files_, &ProjectFiles::status, this, [this](const QString& m) { summary_->setText(m); });
+    connect(files_, &ProjectFiles::status, this, [this](const QString& m) {
+        summary_->setText(m);
+        fileStatusLine_ = m;
+    });
     connect(files_, &ProjectFiles::opened, this, &MainWindow::onProjectOpened);
     connect(files_, &ProjectFiles::saved, this, &MainWindow::refreshTitle);  // a save changes no result's inputs
     buildActions();
@@ -121,6 +124,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     // Runs -> plots and canvas (the status bar follows them itself).
     connect(&runs_, &RunController::started, this, [this](RunController::Kind kind) {
         actions_["cancel"]->setEnabled(true);
+        statusBar_->setRunRobot(QString::fromStdString(doc_.project().active().title()));
         if (kind != RunController::Kind::Ik) runAfterIk_ = nullptr;  // another run asked for since: the plan waits no more
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
@@ -521,6 +525,8 @@ void MainWindow::refreshFromDocument()
     studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
     keepIkCurrent(switched);
+    // "Saved proj.json" said of the project before this edit ends with it.
+    if (!fileStatusLine_.isEmpty() && summary_->text() == fileStatusLine_) summary_->setText(QString());
 }
 
 void MainWindow::keepIkCurrent(bool evenWithoutIk)

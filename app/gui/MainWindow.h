@@ -186,6 +186,7 @@ private:
     bool ikAfterRun_ = false;        ///< the IK on screen waits for the run going (a switch to the arm during a plan)
     std::string ikRunInputs_;        ///< the inputs of the IK run last started (ikInputsFingerprint)
     std::function<void()> runAfterIk_;  ///< a plan asked for while the IK of its path was solving
+    QString fileStatusLine_;         ///< the last "Saved ..." / "Opened ..." line
     QString cannotRunLine_;          ///< the status line a run refused for a field's text put up
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table

@@ -68,7 +68,9 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
                             : last.solver == PlanProgress::Solver::InteriorPoint ? tr("interior point")
                             : last.coarseIntervals > 0 ? tr("AL, continuation at N = %1").arg(last.coarseIntervals)
                                                        : tr("AL");
-        summary_->setText(tr("%1: iteration %2, objective %3, violation %4")
+        // Under another robot, the line says whose run it is ("AL: iteration 1239" read as the PKM's).
+        const QString whose = runOffScreen_ && !runRobot_.isEmpty() ? runRobot_ + tr(" (not on screen), ") : QString();
+        summary_->setText(whose + tr("%1: iteration %2, objective %3, violation %4")
                               .arg(who).arg(last.inner)
                               .arg(last.objective, 0, 'g', 8).arg(std::max(last.equalityViolation, last.inequalityViolation), 0, 'e', 1));
         showElapsed();

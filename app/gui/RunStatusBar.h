@@ -28,6 +28,8 @@ public:
     StatusSummary* summary() const { return summary_; }
     /// "Cannot run: ..." while the set-up has an issue; empty: none.
     void setValidation(const QString& issue);
+    /// The robot the run going on is of: its progress line names it once another robot is on screen.
+    void setRunRobot(const QString& title) { runRobot_ = title; }
     /// The canvas' world position under the mouse (m; shown in mm), and none once it left the canvas.
     void showCursor(QPointF world);
     void clearCursor();
@@ -50,6 +52,7 @@ private:
     QLabel* validation_ = nullptr;
     QLabel* cursor_ = nullptr;
     bool runOffScreen_ = false;  ///< the run going on is of a robot no longer on screen
+    QString runRobot_;           ///< its robot's title
 };
 
 }  // namespace variplan::gui
