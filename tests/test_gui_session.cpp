@@ -239,6 +239,19 @@ private slots:
         QTest::keyClick(payload, Qt::Key_F6);
         QVERIFY(!w.runs().isRunning());
         QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.endEffectorMass, payloadBefore);
+        // Typed and not left (the field keeps the focus, nothing marked yet): F6 checks every field
+        // before it enters any, refuses, and the text stays as typed.
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, before);
+        QTest::keyClick(mass, Qt::Key_Return);
+        QVERIFY(w.action("plan")->isEnabled());
+        mass->selectAll();
+        QTest::keyClicks(mass, "y2");
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().contains("'y2' is not a number"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.runs().isRunning());
+        QCOMPARE(mass->text(), QString("y2"));
     }
 
     void theProgressLineNamesTheSolverAndACancelledRunFillsNoBar()

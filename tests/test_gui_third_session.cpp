@@ -130,7 +130,7 @@ private slots:
         QVERIFY(ikRuns(w));
         QVERIFY(waitForRuns(w));
         QVERIFY(ikIsOfTheProject(w) && w.lastIk() != second);
-        // Undo: the first method's inputs again, solved again (as before, through the same path).
+        // Undo (the field's edit): the inputs before it again, solved again.
         w.action("undo")->trigger();
         QVERIFY(waitForRuns(w));
         QVERIFY(ikIsOfTheProject(w));
@@ -139,6 +139,41 @@ private slots:
         w.document().edit("N", [](Project& p) { p.robotCase<SerialArmCase>().planning.intervals = 12; });
         QVERIFY(!w.runs().isRunning());
         QCOMPARE(w.lastIk(), third);
+    }
+
+    void aRunThatSupersedesTheIkOrAQueuedPlanLeavesNoStaleState()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* method = w.findChild<QComboBox*>("ikMethod");
+        const auto pick = [&](int i) {
+            method->setCurrentIndex(i);
+            emit method->activated(i);
+        };
+        const int first = method->currentIndex();
+        // A speed-up measured while the edit's IK solves supersedes it: the IK is solved after it.
+        pick(1 - first);
+        QVERIFY(ikRuns(w));
+        w.action("speedUp")->trigger();
+        QVERIFY(waitForRuns(w, 120000));
+        QVERIFY2(ikIsOfTheProject(w), qPrintable(w.statusSummary()));
+        // A plan queued behind the IK goes with Esc, and with File > New.
+        pick(first);
+        QVERIFY(ikRuns(w));
+        w.action("plan")->trigger();
+        w.action("cancel")->trigger();
+        QVERIFY(waitForRuns(w));
+        QVERIFY(!w.shownRun());
+        pick(1 - first);
+        QVERIFY(ikRuns(w));
+        w.action("plan")->trigger();
+        d.unsavedAnswer = Dialogs::Unsaved::Discard;
+        w.action("new")->trigger();
+        QVERIFY(waitForRuns(w, 60000));
+        QVERIFY2(!w.shownRun(), "the last project's plan did not run on the new one");
+        QVERIFY(ikIsOfTheProject(w));
     }
 
     void textThatIsNoNumberGreysOutTheRuns()
@@ -184,7 +219,7 @@ private slots:
         QCOMPARE(dock->windowTitle(), QString("Slider forces"));
         QCOMPARE(forces->shownTitle(), QString("Slider forces"));
         QVERIFY(runAndWait(w, "compare"));
-        // The AL solid, the interior point dotted, Ipopt dashed: a series of each on the forces,
+        // The AL solid, the interior point dash-dotted, Ipopt dashed: a series of each on the forces,
         // power and timing plots (the interior point, the default planner, was missing).
         for (const char* name : {"Torques", "Power and energy", "Timing"}) {
             QCustomPlot* plot = w.plots().panel(name)->plot();
@@ -193,6 +228,14 @@ private slots:
                 if (plot->graph(i)->dataCount() > 0) solvers << plot->graph(i)->name();
             for (const char* solver : {"(AL", "(interior point", "(Ipopt"})
                 QVERIFY2(solvers.filter(solver).size() > 0, qPrintable(QString(name) + ": " + solvers.join(", ")));
+        }
+        QCustomPlot* sliders = w.plots().panel("Torques")->plot();
+        for (int i = 0; i < sliders->graphCount(); ++i) {
+            const QString n = sliders->graph(i)->name();
+            const Qt::PenStyle style = sliders->graph(i)->pen().style();
+            if (n.contains("(interior point")) QCOMPARE(style, Qt::DashDotLine);
+            if (n.contains("(Ipopt")) QCOMPARE(style, Qt::DashLine);
+            if (n.contains("(AL")) QCOMPARE(style, Qt::SolidLine);
         }
         activate(w, GoughStewartCase::kKind);
         QCOMPARE(dock->windowTitle(), QString("Leg forces"));

@@ -125,7 +125,13 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::started, this, [this](RunController::Kind kind) {
         actions_["cancel"]->setEnabled(true);
         statusBar_->setRunRobot(QString::fromStdString(doc_.project().active().title()));
-        if (kind != RunController::Kind::Ik) runAfterIk_ = nullptr;  // another run asked for since: the plan waits no more
+        if (kind != RunController::Kind::Ik) {
+            runAfterIk_ = nullptr;  // another run asked for since: the plan waits no more
+            // A study or a speed-up started while an IK was solving superseded it (its points and
+            // plots were reset): it is solved again after that run.
+            if (ikInFlight_) ikAfterRun_ = true;
+            ikInFlight_ = false;
+        }
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
         const ArmScenario* ik = doc_.project().active().ikScenario();
@@ -145,7 +151,11 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
             const std::function<void()> run = std::move(runAfterIk_);
             runAfterIk_ = nullptr;
             if (!cancelled && error.isEmpty()) run();
-        } else if (ikAfterRun_) {
+        } else if (ikAfterRun_ && !cancelled && error.isEmpty()) {
+            // (Not after Esc or a failure: the next edit or F5 solves it, and the run's line stays.)
+            // The run's own line ("... planned: shown when ...", a study's summary) is said again
+            // after the IK's.
+            if (restoredNote_.isEmpty()) restoredNote_ = summary_->text();
             keepIkCurrent(false);
         }
     });
@@ -232,7 +242,7 @@ void MainWindow::buildActions()
             s.type = "csv";
             s.file = QFileInfo(f).absoluteFilePath().toStdString();
         });
-        solveIk();
+        keepIkCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
     });
     // What there is to export (and whether it is stale) is asked before a file name is.
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
@@ -548,7 +558,6 @@ void MainWindow::keepIkCurrent(bool evenWithoutIk)
         }
         if (ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario())) return;  // the run going is of these inputs
     }
-    ikAfterRun_ = false;
     solveIk();
 }
 
@@ -669,11 +678,14 @@ void MainWindow::solveIk()
     plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
     statusBar_->expectIkPoints(points);
     ikRunInputs_ = ikInputsFingerprint(ik);
+    ikAfterRun_ = false;
+    ikInFlight_ = true;
     runs_.startIk(p);
 }
 
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
+    ikInFlight_ = false;
     ik_ = run;
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
@@ -732,6 +744,11 @@ bool MainWindow::armIkReady()
         summary_->setText(tr("Solve the IK of the whole path first (%1 is planned along it)").arg(QString::fromStdString(p.active().title())));
         return false;
     }
+    // An IK kept from before an undo, a redo or an edit of the robot belongs to another set-up.
+    if (std::string why; !ikMatchesProject(*ik_, p, &why)) {
+        summary_->setText(tr("The IK on screen is not of this path and robot (%1): solve it again (F5)").arg(QString::fromStdString(why)));
+        return false;
+    }
     if (ik_->result.solvedCount() != ik_->result.size()) {
         // Why, in the IK's own words: "690/1000 solved ... (iteration budget spent: partial)".
         summary_->setText(tr("Not planned: the plan needs every point of the path, and the IK left %1 of %2 unsolved (%3)")
@@ -744,12 +761,6 @@ bool MainWindow::armIkReady()
         summary_->setText(tr("Not planned: %1 of the IK's %2 points stopped off the path (error up to %3 m against a tolerance of %4 m); the plan would follow another path (%5)")
                               .arg(off).arg(ik_->result.size()).arg(ik_->result.worstError(), 0, 'g', 3).arg(ik_->result.tolerance, 0, 'g', 3)
                               .arg(QString::fromStdString(ikStatusLine(*ik_))));
-        return false;
-    }
-    // An IK kept from before an undo, a redo or an edit of the robot belongs to another set-up.
-    std::string why;
-    if (!ikMatchesProject(*ik_, p, &why)) {
-        summary_->setText(tr("The IK on screen is not of this path and robot (%1): solve it again (F5)").arg(QString::fromStdString(why)));
         return false;
     }
     return true;
@@ -826,7 +837,7 @@ void MainWindow::showPlans()
     const std::shared_ptr<const PlanRun> latest = plans_.shownFor(kind);
     if (!latest) return;
     plots_.showPlan(*latest, doc_.project(), activeRobot());
-    // A Compare draws all three: the AL solid, the interior point dotted, Ipopt dashed.
+    // A Compare draws all three: the AL solid, the interior point dash-dotted, Ipopt dashed.
     // (Along the arm's path the AL's and the interior point's run are one barrier solve: drawn once.)
     const bool two = compared && al->alongPath();
     if (compared) {
@@ -912,6 +923,8 @@ void MainWindow::onProjectOpened()
     // Results of the previous project are gone with it (a plan or Compare still running for it is
     // cancelled; what it sends is refused); an arm path is solved at once.
     if (runs_.isRunning() && (runs_.kind() == RunController::Kind::Plan || runs_.kind() == RunController::Kind::Compare)) runs_.cancel();
+    runAfterIk_ = nullptr;  // a plan asked for in the last project is not this one's
+    ikAfterRun_ = false;
     ik_.reset();
     plans_.clear();
     setPlanStale(false);  // the canvases' and the Compare table's marks too (set for the old plans on reset)
@@ -928,7 +941,11 @@ void MainWindow::onProjectOpened()
     restoreSavedPlans();
     if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
     studies_->show();
-    solveIk();  // a robot planned along an IK path: its path at once
+    // A robot planned along an IK path: its path at once (the document's reset may have started it).
+    const Project& p = doc_.project();
+    const bool underway = hasIkPath(p) && runs_.isRunning() && runs_.kind() == RunController::Kind::Ik &&
+                          ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario());
+    if (!underway) solveIk();
 }
 
 std::optional<QString> MainWindow::jointsExportLabel()

@@ -124,8 +124,8 @@ private:
     void askAndExportAnimation();
     /// Its menu text says whether ffmpeg is there for MP4 and GIF.
     void refreshAnimationAction();
-    /// Shows the active robot's canvas, docks, plot tabs and actions, hides the others'.
-    /// Shows the active robot's canvas, docks and results; whether it was another robot before.
+    /// Shows the active robot's canvas, docks, plot tabs, actions and results, hides the others';
+    /// returns whether another robot was shown before.
     bool showActiveRobot();
     /// Solves the arm's IK again when the one on screen is not of its inputs (evenWithoutIk: also
     /// when none was solved yet).
@@ -184,6 +184,7 @@ private:
     bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
     bool constructed_ = false;       ///< the constructor's first refresh solves nothing (main() and the tests do)
     bool ikAfterRun_ = false;        ///< the IK on screen waits for the run going (a switch to the arm during a plan)
+    bool ikInFlight_ = false;        ///< an IK run was started and has not delivered
     std::string ikRunInputs_;        ///< the inputs of the IK run last started (ikInputsFingerprint)
     std::function<void()> runAfterIk_;  ///< a plan asked for while the IK of its path was solving
     QString fileStatusLine_;         ///< the last "Saved ..." / "Opened ..." line

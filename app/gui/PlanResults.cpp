@@ -33,7 +33,7 @@ bool PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
     // Compare: Ipopt comes last. The AL's plan of the same inputs is the one shown (plots, canvas,
     // export), Ipopt's dashed over its plots as the reference, the three in the table.
     const auto al = last(run->robot, PlannerKind::AugmentedLagrangian), ipm = last(run->robot, PlannerKind::InteriorPoint);
-    r.compared = ofCompare && run->solver == PlannerKind::Ipopt && al && ipm;
+    r.compared = ofCompare && run->solver == PlannerKind::Ipopt && al && (ipm || al->alongPath());
     if (r.compared) r.latest = al;
     return true;
 }
@@ -55,8 +55,8 @@ std::shared_ptr<const PlanRun> PlanResults::shownFor(const std::string& robot) c
 bool PlanResults::compared(const std::string& robot) const
 {
     const OfRobot* r = of(robot);
-    return r && r->compared && last(robot, PlannerKind::AugmentedLagrangian) && last(robot, PlannerKind::InteriorPoint) &&
-           last(robot, PlannerKind::Ipopt);
+    const auto al = last(robot, PlannerKind::AugmentedLagrangian);
+    return r && r->compared && al && (last(robot, PlannerKind::InteriorPoint) || al->alongPath()) && last(robot, PlannerKind::Ipopt);
 }
 
 bool PlanResults::staleAgainst(const std::string& robot, const std::string& now) const

@@ -247,7 +247,8 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
 void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::PenStyle style)
 {
     // The other solver's forces, power, work and timing over the plots of the plan drawn last, in
-    // its own line style (Compare: Ipopt dashed, the interior point dotted) and its own h_k marker.
+    // its own line style (Compare: Ipopt dashed, the interior point dash-dotted) and its own h_k
+    // marker (Ipopt's diamonds, any other style's triangles).
     const auto& s = other.samples;
     if (s.empty()) return;
     const QString solver = legendName(other);

@@ -44,7 +44,7 @@ public:
     /// The plan's forces, power, timing; then `robot`'s own plots of it (RobotWorkbench::plotPlan).
     void showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot);
     /// Another solver's plan of the same problem (Compare), over the plots showPlan drew: dashed
-    /// (Ipopt) or dotted (the interior point).
+    /// (Ipopt) or dash-dotted (the interior point).
     void overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::PenStyle style = Qt::DashLine);
     void beginSpeedUp(const QString& pathName);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);

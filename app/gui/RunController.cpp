@@ -237,9 +237,14 @@ void RunController::startCompare(const Project& project, std::shared_ptr<const I
 {
     // Ipopt last: the reference the others are set against when it arrives.
     launch(Kind::Compare, tr("Comparing the planners (AL, interior point, Ipopt)"), [this, project, ik](int gen, const CancelToken& cancel) {
+        bool alongPath = false;
         for (PlannerKind solver : {PlannerKind::AugmentedLagrangian, PlannerKind::InteriorPoint, PlannerKind::Ipopt}) {
             if (cancel.isCancelled()) break;
+            // The arm timed along its path has one solver in the AL's and the interior point's
+            // place (the barrier method): solved once.
+            if (solver == PlannerKind::InteriorPoint && alongPath) continue;
             auto run = std::make_shared<PlanRun>(runPlan(project, solver, ik.get(), planFeed(gen), &cancel));
+            alongPath = run->alongPath();
             post(gen, [this, run] { drain(); emit planFinished(run); });
         }
     });
