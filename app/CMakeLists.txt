@@ -73,6 +73,7 @@ add_library(variplan_gui STATIC
   gui/UserGuide.h gui/UserGuide.cpp
   gui/BatchReplay.h gui/BatchReplay.cpp
   gui/WorkerColours.h gui/IkPointColours.h gui/IkPointColours.cpp gui/QtPoints.h
+  gui/IkFollower.h gui/IkFollower.cpp
   gui/ProjectFiles.h gui/ProjectFiles.cpp
   gui/WindowDriver.h gui/WindowDriver.cpp
   gui/ScreenshotCommand.h gui/ScreenshotCommand.cpp

@@ -44,7 +44,9 @@
 namespace variplan::gui {
 
 MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* parent)
-    : QMainWindow(parent), ownDialogs_(dialogs ? nullptr : new Dialogs), dialogs_(dialogs ? dialogs : ownDialogs_.get())
+    : QMainWindow(parent), ownDialogs_(dialogs ? nullptr : new Dialogs), dialogs_(dialogs ? dialogs : ownDialogs_.get()),
+      ikFollower_(doc_, runs_,
+                  {[this] { return ikOnScreen() != nullptr; }, [this] { return ik_ != nullptr; }, [this] { solveIk(); }})
 {
     setObjectName("mainWindow");
     setWindowTitle("VariPlan");
@@ -110,8 +112,8 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
     for (const auto& r : robots_) {
-        // (The document's change has mostly started it already: keepIkCurrent starts none twice.)
-        connect(r.get(), &RobotWorkbench::pathEdited, this, [this] { keepIkCurrent(true); });
+        // (The document's change has mostly started it already: the follower starts none twice.)
+        connect(r.get(), &RobotWorkbench::pathEdited, this, [this] { ikFollower_.keepCurrent(true); });
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
         connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
@@ -125,13 +127,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::started, this, [this](RunController::Kind kind) {
         actions_["cancel"]->setEnabled(true);
         statusBar_->setRunRobot(QString::fromStdString(doc_.project().active().title()));
-        if (kind != RunController::Kind::Ik) {
-            runAfterIk_ = nullptr;  // another run asked for since: the plan waits no more
-            // A study or a speed-up started while an IK was solving superseded it (its points and
-            // plots were reset): it is solved again after that run.
-            if (ikInFlight_) ikAfterRun_ = true;
-            ikInFlight_ = false;
-        }
+        ikFollower_.runStarted(kind);
     });
     connect(&runs_, &RunController::ikPoints, this, [this](const LiveIkBatch& b) {
         const ArmScenario* ik = doc_.project().active().ikScenario();
@@ -146,18 +142,12 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         actions_["cancel"]->setEnabled(workbenchPlaying_);
-        if (kind == RunController::Kind::Ik && runAfterIk_) {
-            // The plan asked for while this IK was solving: not after a cancelled or failed IK.
-            const std::function<void()> run = std::move(runAfterIk_);
-            runAfterIk_ = nullptr;
-            if (!cancelled && error.isEmpty()) run();
-        } else if (ikAfterRun_ && !cancelled && error.isEmpty()) {
-            // (Not after Esc or a failure: the next edit or F5 solves it, and the run's line stays.)
-            // The run's own line ("... planned: shown when ...", a study's summary) is said again
-            // after the IK's.
-            if (restoredNote_.isEmpty()) restoredNote_ = summary_->text();
-            keepIkCurrent(false);
-        }
+        const QString line = summary_->text();
+        ikFollower_.runFinished(kind, cancelled, error);
+        // The IK owed after this run started: the run's own line ("... planned: shown when ...",
+        // a study's summary) is said again after the IK's.
+        if (kind != RunController::Kind::Ik && runs_.isRunning() && runs_.kind() == RunController::Kind::Ik && restoredNote_.isEmpty())
+            restoredNote_ = line;
     });
 
     if (!autosaveDir.isEmpty()) autosave_ = std::make_unique<Autosave>(autosaveDir);
@@ -178,7 +168,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     inputGuard_ = new InputGuard(this, actions_.values());
     for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
         connect(form, &widgets::FieldForm::textThatIsNoNumberChanged, this, &MainWindow::refreshValidation);
-    constructed_ = true;
+    ikFollower_.enable();
 }
 
 MainWindow::~MainWindow()
@@ -242,7 +232,7 @@ void MainWindow::buildActions()
             s.type = "csv";
             s.file = QFileInfo(f).absoluteFilePath().toStdString();
         });
-        keepIkCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
+        ikFollower_.keepCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
     });
     // What there is to export (and whether it is stale) is asked before a file name is.
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
@@ -488,7 +478,7 @@ bool MainWindow::showActiveRobot()
     const std::string kind = robot.kind();
     if (shownRobot_ == kind) return false;
     shownRobot_ = kind;
-    runAfterIk_ = nullptr;  // a plan waiting for the last robot's IK is not this robot's
+    ikFollower_.forget(false);  // a plan waiting for the last robot's IK is not this robot's
     canvasStack_->setCurrentWidget(robot.canvas());
     robot.activated();
     // Its docks and plot tabs only (the others keep their contents for a switch back). Shown on
@@ -534,42 +524,16 @@ void MainWindow::refreshFromDocument()
     if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
     studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
-    keepIkCurrent(switched);
+    ikFollower_.keepCurrent(switched);
     // "Saved proj.json" said of the project before this edit ends with it.
     if (!fileStatusLine_.isEmpty() && summary_->text() == fileStatusLine_) summary_->setText(QString());
 }
 
-void MainWindow::keepIkCurrent(bool evenWithoutIk)
-{
-    // The arm on screen shows the IK of its inputs: an edit of anything the IK depends on (a form,
-    // a choice such as its method, an undo or redo) solves it again, as an edit of a link or of the
-    // path always did (the IK method changed left the last method's IK on screen, unmarked), and a
-    // switch to the arm with no IK of its own (after an Open while another robot was on screen) or
-    // an edit of its path (evenWithoutIk) solves it. Not during a drag (liveResolve follows it), and a run going on is not cancelled
-    // for it: the IK waits for that run's end.
-    const Project& p = doc_.project();
-    if (!constructed_ || doc_.dragInProgress() || !hasIkPath(p) || ikOnScreen()) return;
-    if (!ik_ && !evenWithoutIk && !ikAfterRun_) return;  // none solved yet: the start-up or F5 solves it
-    if (!validateProject(p).ok()) return;              // solved once the inputs are valid again
-    if (runs_.isRunning()) {
-        if (runs_.kind() != RunController::Kind::Ik) {
-            ikAfterRun_ = true;
-            return;
-        }
-        if (ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario())) return;  // the run going is of these inputs
-    }
-    solveIk();
-}
-
 bool MainWindow::deferUntilIkSolved(std::function<void()> run)
 {
-    // A plan asked for while the IK of the path it is planned along is being solved (a switch to
-    // the arm or an edit started it a moment before) starts once the IK is in.
-    const Project& p = doc_.project();
-    if (!hasIkPath(p) || !runs_.isRunning() || runs_.kind() != RunController::Kind::Ik ||
-        ikRunInputs_ != ikInputsFingerprint(*p.active().ikScenario()))
-        return false;
-    runAfterIk_ = std::move(run);
+    // A plan asked for while the IK of its path solves (an edit or a switch started it a moment
+    // before) starts once the IK is in.
+    if (!ikFollower_.deferUntilSolved(std::move(run))) return false;
     summary_->setText(tr("Solving the IK of the path first: the plan starts when it is in"));
     return true;
 }
@@ -677,15 +641,13 @@ void MainWindow::solveIk()
     const int points = activeRobot().ikStarted();
     plots_.beginIk(points, ik.arm.dof(), ik.trajectory.resolvedThreads());
     statusBar_->expectIkPoints(points);
-    ikRunInputs_ = ikInputsFingerprint(ik);
-    ikAfterRun_ = false;
-    ikInFlight_ = true;
+    ikFollower_.started(p);
     runs_.startIk(p);
 }
 
 void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
-    ikInFlight_ = false;
+    ikFollower_.delivered();
     ik_ = run;
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
@@ -923,8 +885,7 @@ void MainWindow::onProjectOpened()
     // Results of the previous project are gone with it (a plan or Compare still running for it is
     // cancelled; what it sends is refused); an arm path is solved at once.
     if (runs_.isRunning() && (runs_.kind() == RunController::Kind::Plan || runs_.kind() == RunController::Kind::Compare)) runs_.cancel();
-    runAfterIk_ = nullptr;  // a plan asked for in the last project is not this one's
-    ikAfterRun_ = false;
+    ikFollower_.forget(true);  // a plan asked for in the last project is not this one's
     ik_.reset();
     plans_.clear();
     setPlanStale(false);  // the canvases' and the Compare table's marks too (set for the old plans on reset)
@@ -942,10 +903,7 @@ void MainWindow::onProjectOpened()
     if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
     studies_->show();
     // A robot planned along an IK path: its path at once (the document's reset may have started it).
-    const Project& p = doc_.project();
-    const bool underway = hasIkPath(p) && runs_.isRunning() && runs_.kind() == RunController::Kind::Ik &&
-                          ikRunInputs_ == ikInputsFingerprint(*p.active().ikScenario());
-    if (!underway) solveIk();
+    if (!ikFollower_.underway(doc_.project())) solveIk();
 }
 
 std::optional<QString> MainWindow::jointsExportLabel()

@@ -8,6 +8,7 @@
 #include "AnimationExport.h"
 #include "Autosave.h"
 #include "Dialogs.h"
+#include "IkFollower.h"
 #include "MotionPlayer.h"
 #include "PlanResults.h"
 #include "PlotBoard.h"
@@ -127,10 +128,8 @@ private:
     /// Shows the active robot's canvas, docks, plot tabs, actions and results, hides the others';
     /// returns whether another robot was shown before.
     bool showActiveRobot();
-    /// Solves the arm's IK again when the one on screen is not of its inputs (evenWithoutIk: also
-    /// when none was solved yet).
-    void keepIkCurrent(bool evenWithoutIk);
-    /// Whether `run` (a plan) waits for the IK of its path being solved now.
+    /// Whether `run` (a plan) waits for the IK of its path being solved now (IkFollower), said on
+    /// the status line.
     bool deferUntilIkSolved(std::function<void()> run);
     /// After a switch of robot: its own results drawn again, nothing of another robot's left.
     void showResultsOfActiveRobot();
@@ -182,11 +181,8 @@ private:
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
     bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
-    bool constructed_ = false;       ///< the constructor's first refresh solves nothing (main() and the tests do)
-    bool ikAfterRun_ = false;        ///< the IK on screen waits for the run going (a switch to the arm during a plan)
-    bool ikInFlight_ = false;        ///< an IK run was started and has not delivered
-    std::string ikRunInputs_;        ///< the inputs of the IK run last started (ikInputsFingerprint)
-    std::function<void()> runAfterIk_;  ///< a plan asked for while the IK of its path was solving
+    /// Keeps the IK on screen of the arm's inputs; what waits for it (after doc_ and runs_, which it reads).
+    IkFollower ikFollower_;
     QString fileStatusLine_;         ///< the last "Saved ..." / "Opened ..." line
     QString cannotRunLine_;          ///< the status line a run refused for a field's text put up
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
