@@ -21,6 +21,7 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -395,6 +396,32 @@ private slots:
         QVERIFY2(named, qPrintable(w.statusSummary()));
         w.action("cancel")->trigger();
         QVERIFY(waitForRuns(w));
+    }
+
+    void thePlayerScrubsWhatItPlays()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "plan"));
+        auto* scrub = w.findChild<QSlider*>("scrub");
+        auto* readOut = w.findChild<QLabel*>("playerReadOut");
+        QVERIFY(scrub && readOut);
+        const int samples = static_cast<int>(w.shownRun()->samples.size());
+        QCOMPARE(scrub->maximum(), samples - 1);
+        QVERIFY2(readOut->text().startsWith("sample 0"), qPrintable(readOut->text()));
+        // Another path: the plan goes stale and is not played; the slider reaches every IK point.
+        w.document().edit("Path", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.type = "square"; });
+        QVERIFY(waitForRuns(w));
+        QVERIFY(w.planIsStale());
+        QCOMPARE(scrub->maximum(), static_cast<int>(w.lastIk()->result.size()) - 1);
+        scrub->setValue(scrub->maximum());
+        QVERIFY2(readOut->text().startsWith(QString("point %1").arg(scrub->maximum())), qPrintable(readOut->text()));
+        // Planned again: the plan's samples, its read-out at once (it showed the IK's point 0).
+        QVERIFY(runAndWait(w, "plan"));
+        QCOMPARE(scrub->maximum(), static_cast<int>(w.shownRun()->samples.size()) - 1);
+        QVERIFY2(readOut->text().startsWith("sample "), qPrintable(readOut->text()));
     }
 
     void exportedPlotsKeepTheirLegendsWhole()

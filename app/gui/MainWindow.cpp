@@ -555,6 +555,18 @@ void MainWindow::setPlanStale(bool stale)
     // The status line too, while it is the plan's line: an undo back to the plan's inputs takes the
     // mark off again.
     summary_->setPlanStale(stale && plans_.shownFor(active));
+    // The player scrubs what it plays: a stale plan is not played, so the IK's points are (the
+    // slider kept the plan's 31 samples over a 1000-point path), and a plan current again is.
+    refreshPlayer();
+}
+
+void MainWindow::refreshPlayer()
+{
+    const auto plan = planStale_ ? nullptr : shownRun();
+    const Project& p = doc_.project();
+    const int count = plan ? static_cast<int>(plan->samples.size()) : ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0;
+    player_->setCount(count);  // (the slider keeps its position within the new range)
+    player_->showAt(player_->position());  // the read-out of what it now scrubs ("point 0 ..." stayed under a new plan)
 }
 
 void MainWindow::showResultsOfActiveRobot()
@@ -652,11 +664,9 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
     activeRobot().ikFinished(run);
-    // The player scrubs the plan shown when there is one (the arm's plan stays on screen while its
+    // The player scrubs the plan shown when it is current (the arm's plan stays on screen while its
     // IK is solved again), else the IK's points.
-    const auto shown = shownRun();
-    player_->setCount(static_cast<int>(shown ? shown->samples.size() : run->result.size()));
-    player_->showAt(player_->position());
+    refreshPlayer();
     summary_->setText(QString::fromStdString(ikStatusLine(*run)) + (restoredNote_.isEmpty() ? QString() : "; " + restoredNote_));
     restoredNote_.clear();  // said once, after the IK that follows an open
 }
@@ -679,6 +689,9 @@ void MainWindow::liveResolve()
     activeRobot().ikFinished(ik_);
     plots_.showIk(*ik_, s.arm, false, false);
     player_->showAt(std::min(player_->position(), static_cast<int>(ik_->result.size()) - 1));
+    // The line says what the points show while the drag goes on (it kept the last full solve's).
+    summary_->setText(tr("Live while dragging (Newton, one thread; the full solve follows on release): %1")
+                          .arg(QString::fromStdString(ikStatusLine(*ik_))));
     activeRobot().canvas()->repaint();
 }
 

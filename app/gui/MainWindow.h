@@ -138,6 +138,8 @@ private:
     /// The docks sized for the window: editors a fifth of its width each side, plots under a third of its height.
     void proportionDocks();
     void setPlanStale(bool stale);
+    /// The player's range and read-out for what it scrubs: the current plan, else the IK's points.
+    void refreshPlayer();
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
     bool armIkReady();
