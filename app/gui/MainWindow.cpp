@@ -887,7 +887,12 @@ std::shared_ptr<const PlanRun> MainWindow::shownRun() const
     return plans_.shownFor(doc_.project().activeKind());
 }
 
-void MainWindow::showAt(int index) { player_->showAt(index); }
+void MainWindow::showAt(int index)
+{
+    // The slider where the read-out is (a screenshot showed "sample 12" over a slider at 0).
+    player_->setPosition(index);
+    player_->showAt(index);
+}
 void MainWindow::showAtTime(double t) { player_->showAtTime(t); }
 
 bool MainWindow::openProject(const QString& file) { return files_->open(file); }

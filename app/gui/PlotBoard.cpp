@@ -594,13 +594,16 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     const int maxP = rows.back().threads;
     p->graph(0, "every repeat", colour(0), false, true);
     p->setData(0, x, y);
-    p->graph(1, "ours (mean of repeats)", colour(0));
+    // Each named by its baseline: the speed-up against the serial solve (the paper's Table III's
+    // ratio), the efficiency against one pool worker (a 1.06 speed-up at one worker read as
+    // contradicting an efficiency of 1).
+    p->graph(1, "speed-up T_serial / T_p (ours, mean of repeats)", colour(0));
     p->setData(1, mx, my);
     auto* bars = new QCPErrorBars(p->plot()->xAxis, p->plot()->yAxis);
     bars->removeFromLegend();
     bars->setDataPlottable(p->plot()->graph(1));
     bars->setData(lo, hi);
-    p->graph(2, "efficiency (ours)", colour(2), true);
+    p->graph(2, "efficiency T_1 / (p T_p) (ours)", colour(2), true);
     p->setData(2, mx, eff);
     // The parallel variational-IK paper's Table III beside ours, for the matching path (all three paths otherwise).
     int gi = 3;
