@@ -49,9 +49,8 @@ public:
     /// Before a run: marks every field typed in whose text is no number, without entering anything,
     /// and returns the first such field's message (empty: every field holds a number).
     QString checkTyped();
-    /// Whether a field is marked for text that is no number (what checkTyped() found, until fixed).
-    bool marksTextThatIsNoNumber() const { return !notNumbers_.isEmpty(); }
-    /// The first such field's message ("Leg mass: 'abc' is not a number"), empty when none.
+    /// The first field marked for text that is no number (what checkTyped() or an entry found, until
+    /// fixed): its message ("Leg mass: 'abc' is not a number"), empty when none.
     QString textThatIsNoNumber() const { return notNumbers_.isEmpty() ? QString() : notNumbers_.first(); }
     /// Enters what was typed in a field and not yet entered (Return or leaving the field do it): a run
     /// started by a shortcut would otherwise use the value the document still holds, not the one on

@@ -10,9 +10,9 @@ namespace variplan::gui {
 ComparisonTable::ComparisonTable(QWidget* parent) : QTableWidget(8, 3, parent)
 {
     setObjectName("comparisonTable");
-    setHorizontalHeaderLabels({tr("AL"), tr("interior point"), tr("Ipopt")});
-    setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"), tr("peak force"),
+    setVerticalHeaderLabels({tr("travel time T [s]"), tr("objective"), tr("cost (weighted)"), tr("actuator work [J]"), QString(),
                              tr("max violation"), tr("iterations"), tr("wall time [s]")});
+    clearRuns();  // the columns' names and the force row's, as an emptied table has them
     setEditTriggers(QAbstractItemView::NoEditTriggers);
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
 }

@@ -26,7 +26,7 @@ public:
 
 private:
     bool stale_ = false;
-    QStringList names_{tr("AL"), tr("interior point"), tr("Ipopt")};  ///< the columns' solvers
+    QStringList names_;  ///< the columns' solvers (clearRuns: the three planners)
 };
 
 }  // namespace variplan::gui

@@ -613,15 +613,10 @@ void MainWindow::refreshValidation()
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
     statusBar_->setValidation(!typedNoNumber.isEmpty() ? typedNoNumber : r.ok() ? QString() : shownIssue(r.issues().front()));
     // "Cannot run: ... is not a number" goes once no field holds such text (it stayed after the fix).
-    if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_) {
-        bool fixed = true;
-        for (widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
-            if (form->isVisible() && form->marksTextThatIsNoNumber()) fixed = false;
-        if (fixed) {
-            // What else stops a run, the validation read-out says.
-            summary_->setText(ok ? tr("Ready: every field holds a number") : QString());
-            cannotRunLine_.clear();
-        }
+    if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_ && typedNoNumber.isEmpty()) {
+        // What else stops a run, the validation read-out says.
+        summary_->setText(ok ? tr("Ready: every field holds a number") : QString());
+        cannotRunLine_.clear();
     }
     // ... and "Ready" goes once an edit makes the project invalid again (it stayed beside "Cannot run").
     if (!ok && summary_->text() == tr("Ready: every field holds a number")) summary_->setText(QString());
