@@ -26,6 +26,7 @@
 
 #include "io/ArmScenario.h"
 
+#include <string>
 #include <vector>
 
 namespace variplan::bench {
@@ -44,7 +45,8 @@ void studyWarmStart();
 // The arm timed along its path.
 void pathTiming();
 // 8: robustness over ensembles of nearly identical problems.
-void ensembles(int members);
+/// solvers, cases: only these (ipopt always runs: its member 0 is the reference); empty = all.
+void ensembles(int members, const std::vector<std::string>& solvers, const std::vector<std::string>& cases);
 // 9: the stage kernels.
 void kernels();
 

@@ -9,6 +9,7 @@
 #include "planning/Seed001Scenarios.h"
 #include "studies/Seed000Tables.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -33,7 +34,7 @@ struct EnsembleStats {
 /// run per row is a lottery ticket. Each row here solves `members` problems whose weight U differs by a
 /// relative 1e-10 * i and reports the spread: median and worst wall time, how many ended usable, how
 /// many spent the AL's inner budget, and the objective's spread against the first member's Ipopt optimum.
-void ensembles(int members)
+void ensembles(int members, const std::vector<std::string>& solvers, const std::vector<std::string>& cases)
 {
     std::printf("8. Ensembles: each row solves %d problems with U scaled by 1 + 1e-10 i (i = 0 .. %d): median and worst\n"
                 "   wall time, usable ends (optimal/acceptable at violation <= 1e-6), usable within +0.1 %% of member 0's\n"
@@ -55,6 +56,7 @@ void ensembles(int members)
     for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
                           Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}, Row{"hexapod", 10, false},
                           Row{"hexapod", 30, false}, Row{"five-bar-pick", 30, false}, Row{"five-bar-pick", 100, false}}) {
+        if (!cases.empty() && std::find(cases.begin(), cases.end(), row.name) == cases.end()) continue;
         auto problemFor = [&](int i) -> std::unique_ptr<TimeEnergyProblem> {
             const double scale = 1.0 + 1e-10 * i;
             if (std::string(row.name) == "hexapod") {
@@ -84,6 +86,9 @@ void ensembles(int members)
         double reference = 0.0;
         for (const char* solver : {"ipopt", "ipm", "al-ddp", "al-ddp-c"}) {
             if (!row.al && std::string(solver).starts_with("al")) continue;
+            if (!solvers.empty() && std::find(solvers.begin(), solvers.end(), solver) == solvers.end() &&
+                !(std::string(solver) == "ipopt"))  // member 0's Ipopt optimum is every row's reference
+                continue;
             EnsembleStats st;
             for (int i = 0; i < members; ++i) {
                 const auto problem = problemFor(i);

@@ -40,7 +40,15 @@ int main(int argc, char** argv)
         return 0;
     }
     if (args.contains("ensemble")) {  // ~8 min on 2 cores
-        ensembles(6);
+        // --solvers ipm,al-ddp,... and --cases pkm-passage,arm-circle,...: a part of the table
+        auto listAfter = [&](const char* flag) {
+            std::vector<std::string> names;
+            const qsizetype at = args.indexOf(flag);
+            if (at >= 0 && at + 1 < args.size())
+                for (const QString& v : args[at + 1].split(',', Qt::SkipEmptyParts)) names.push_back(v.toStdString());
+            return names;
+        };
+        ensembles(6, listAfter("--solvers"), listAfter("--cases"));
         return 0;
     }
     const bool ik = !args.contains("planning") && !hexapodOnly, plan = !args.contains("ik");
