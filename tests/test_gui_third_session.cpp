@@ -2,7 +2,8 @@
 // always shows the IK of its inputs (after an Open on another robot, after its IK method or a
 // solver field changed), a plan asked for while that IK solves waits for it, a plan of another
 // robot is not cancelled for it; text that is no number greys out the runs; exported plots keep
-// their legends whole; the force plot says whose forces it shows; Compare draws all three planners.
+// their legends whole; the force plot says whose forces it shows; Compare draws all three planners;
+// (session 24) a replay played to its end says so, and a save that names the project keeps the redo.
 
 #include "GuiTestSupport.h"
 #include "FieldForm.h"
@@ -22,6 +23,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QSlider>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -448,6 +450,94 @@ private slots:
         }
         for (widgets::PlotPanel* p : w.plots().panels()) outside += p->legendOutside();
         QVERIFY2(outside > 0, "a legend beside the axes (the case that was cut)");
+    }
+
+    // Session 24: a replay that played to its end said "20 of 20" as if it went on.
+    void aReplayThatPlayedToItsEndSaysSo()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        w.findChild<QSpinBox*>("replayPace")->setValue(1000);
+        w.action("replay")->trigger();
+        QVERIFY(w.action("cancel")->isEnabled());  // playing
+        QTRY_VERIFY_WITH_TIMEOUT(!w.action("cancel")->isEnabled(), 20000);
+        QVERIFY2(w.statusSummary().startsWith("Replay done: all ") && w.statusSummary().contains("recorded batches shown"),
+                 qPrintable(w.statusSummary()));
+    }
+
+    // Session 24: Save As of an untitled project named it by an undo step, which dropped the steps
+    // undone before (their redo went); the name now goes into the whole history.
+    void aSaveThatNamesTheProjectKeepsTheRedo()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(waitForRuns(w));
+        const std::string untitled = w.document().project().name;
+        auto typeInto = [&](const char* key, const char* text) {
+            QLineEdit* field = w.form("ik")->editor(key);
+            QVERIFY(field);
+            field->setFocus();
+            field->selectAll();
+            QTest::keyClicks(field, text);
+            QTest::keyClick(field, Qt::Key_Return);
+            QVERIFY(waitForRuns(w));
+        };
+        const char* key = "serial-arm.solver.newton.tolerance";
+        typeInto(key, "0.002");
+        typeInto(key, "0.003");
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.form("ik")->editor(key)->text(), QString("0.002"));
+        QVERIFY(w.action("redo")->isEnabled());
+        d.nextFile = dir.filePath("bracket.json");
+        w.action("saveAs")->trigger();
+        QCOMPARE(w.document().project().name, std::string("bracket"));
+        QVERIFY2(w.statusSummary().startsWith("Saved"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.document().isModified());
+        // The undone step is still there to redo, and neither it nor an undo takes the name back.
+        QVERIFY(w.action("redo")->isEnabled());
+        QCOMPARE(w.action("undo")->text(), QString("&Undo Edit Newton: tolerance"));
+        w.action("redo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.form("ik")->editor(key)->text(), QString("0.003"));
+        QCOMPARE(w.document().project().name, std::string("bracket"));
+        w.action("undo")->trigger();
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(w.document().project().name, std::string("bracket"));
+        QVERIFY(untitled != "bracket");
+    }
+
+    // Session 24: a path drawn over seed000-circle kept the scenario's name, and the speed-up plot
+    // drew the paper's circle alone as the reference of a path the paper never measured.
+    void theSpeedUpsReferenceIsThePapersRowForTheShapeOnScreen()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto references = [&] {
+            QStringList names;
+            QCustomPlot* plot = w.plots().panel("Speed-up")->plot();
+            for (int i = 0; i < plot->graphCount(); ++i)
+                if (plot->graph(i)->name().startsWith("seed 000 Table III")) names << plot->graph(i)->name();
+            return names;
+        };
+        QVERIFY(runAndWait(w, "speedUp", 120000));
+        QCOMPARE(references(), QStringList{"seed 000 Table III, circle"});
+        w.document().edit("Draw a path", [](Project& p) {
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
+            s.type = "polyline";
+            s.vertices = {{0.2, 0.4}, {0.4, 0.45}, {0.35, 0.6}};
+        });
+        QVERIFY(waitForRuns(w));
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.name.find("circle") != std::string::npos);
+        QVERIFY(runAndWait(w, "speedUp", 120000));
+        QCOMPARE(references().size(), 3);
     }
 };
 

@@ -62,11 +62,14 @@ void BatchReplay::tick()
                 colours[i] = workerColour(run_->result.points[static_cast<std::size_t>(i)].worker);
         }
     canvas_->pointsRecoloured(playing_.indices, first, playing_.begin(next_));
-    emit status(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(next_).arg(playing_.batches()));
-    if (next_ >= playing_.batches()) {
-        timer_.stop();
-        emit finished();
+    if (next_ < playing_.batches()) {
+        emit status(tr("Replay of the recorded batches (not a solve): %1 of %2").arg(next_).arg(playing_.batches()));
+        return;
     }
+    // Its last batch painted: "n of n" would read as if it went on.
+    timer_.stop();
+    emit status(tr("Replay done: all %1 recorded batches shown (not a solve); the points are coloured as before").arg(playing_.batches()));
+    emit finished();
 }
 
 }  // namespace variplan::gui

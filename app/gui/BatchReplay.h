@@ -37,7 +37,8 @@ public:
     bool isPlaying() const { return timer_.isActive(); }
 
 signals:
-    /// "Replay of the recorded batches (not a solve): k of n", for the status bar.
+    /// "Replay of the recorded batches (not a solve): k of n" while it plays, "Replay done: ..." at its
+    /// end, "Replay stopped at ..." when stopped: for the status bar.
     void status(const QString& text);
     /// The replay began painting (every point grey, then by worker).
     void started();

@@ -299,7 +299,9 @@ void MainWindow::buildActions()
         if (!commitTypedValues()) return;
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;
-        plots_.beginSpeedUp(QString::fromStdString(ik->name));
+        // The paper's row for the shape on screen: by the path's type, not the scenario's name (a
+        // path drawn over seed000-circle kept its name and got the paper's circle as reference).
+        plots_.beginSpeedUp(QString::fromStdString(ik->pathSpec.type));
         speedUpInputs_ = speedUpFingerprint(doc_.project());
         runs_.startSpeedUp(doc_.project(), std::max(4, QThread::idealThreadCount()), 5);
     });

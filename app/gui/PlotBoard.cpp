@@ -563,10 +563,10 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, con
     jointSeries_.clear();
 }
 
-void PlotBoard::beginSpeedUp(const QString& pathName)
+void PlotBoard::beginSpeedUp(const QString& pathShape)
 {
     cells_.clear();
-    speedUpPath_ = pathName;
+    speedUpPath_ = pathShape;
     panel("Speed-up")->clearAll();
 }
 

@@ -46,7 +46,9 @@ public:
     /// Another solver's plan of the same problem (Compare), over the plots showPlan drew: dashed
     /// (Ipopt) or dash-dotted (the interior point).
     void overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::PenStyle style = Qt::DashLine);
-    void beginSpeedUp(const QString& pathName);
+    /// A speed-up measurement begins on a path of this shape (PathSpec::type): the paper's Table III
+    /// row of that shape is drawn beside it, all three of them for a shape the paper did not measure.
+    void beginSpeedUp(const QString& pathShape);
     void addSpeedUpCells(const std::vector<SpeedUpCell>& cells);
     /// A study's points: a time-weight sweep on the Pareto front (work over T), any other on the
     /// Sensitivity plot (work and T over the parameter, its axis named by the run). Null clears

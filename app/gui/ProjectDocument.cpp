@@ -14,6 +14,11 @@ public:
     void undo() override { doc_->set(before_); }
     void redo() override { doc_->set(after_); }
     int id() const override { return dragId_ > 0 ? 1 : -1; }
+    void rename(const std::string& name)
+    {
+        before_.name = name;
+        after_.name = name;
+    }
     bool mergeWith(const QUndoCommand* other) override
     {
         const auto* o = static_cast<const SnapshotCommand*>(other);
@@ -67,6 +72,17 @@ void ProjectDocument::dragEdit(const QString& text, const std::function<void(Pro
     const int id = dragId_;
     if (!dragging) dragId_ = 0;
     edit(text, change, id);
+}
+
+void ProjectDocument::nameAcrossHistory(const std::string& name)
+{
+    if (project_.name == name) return;
+    // The stack owns its commands, all of them SnapshotCommands (edit() pushes nothing else).
+    for (int i = 0; i < undo_.count(); ++i)
+        static_cast<SnapshotCommand*>(const_cast<QUndoCommand*>(undo_.command(i)))->rename(name);
+    Project named = project_;
+    named.name = name;
+    set(named);
 }
 
 void ProjectDocument::reset(const Project& project, const QString& fileName)

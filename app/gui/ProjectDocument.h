@@ -29,6 +29,10 @@ public:
     void dragEdit(const QString& text, const std::function<void(Project&)>& change, bool dragging);
     /// True between a drag's first move and its end (the window autosaves when it ends).
     bool dragInProgress() const { return dragId_ != 0; }
+    /// Gives the project a name without an undo step (a save names an untitled project after its
+    /// file): every step of the history takes the name too, so an undo does not take it back and
+    /// the steps undone before the save can still be redone (a step pushed for it dropped them).
+    void nameAcrossHistory(const std::string& name);
     /// Replaces the whole project (New, Open, recovery): clears the undo history.
     void reset(const Project& project, const QString& fileName);
     QString fileName() const { return fileName_; }

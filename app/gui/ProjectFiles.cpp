@@ -57,7 +57,7 @@ bool ProjectFiles::saveAs(const QString& file)
     const Project& p = doc_.project();
     const QString base = QFileInfo(file).completeBaseName();
     if (!namesItself(p) && !base.isEmpty() && base.toStdString() != p.name)
-        doc_.edit(tr("Name the project %1").arg(base), [&](Project& q) { q.name = base.toStdString(); });
+        doc_.nameAcrossHistory(base.toStdString());
     return attempt(tr("Save project"), [&] {
         Project withResults = doc_.project();
         if (resultsWriter_) resultsWriter_(withResults);
