@@ -27,6 +27,13 @@ struct EnsembleStats {
     long long inner = 0;
 };
 
+AugmentedLagrangianOptions alWithInteriorPointInnerLoop()
+{
+    AugmentedLagrangianOptions o;
+    o.innerSolver = AugmentedLagrangianOptions::InnerSolver::InteriorPoint;
+    return o;
+}
+
 }  // namespace
 
 /// Robustness, not one draw: the DDP's path far from the optimum is sensitive to the last bits of its
@@ -49,8 +56,8 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
     struct Row {
         const char* name;
         int n;
-        bool al = true;  ///< the hexapod's AL takes ~35 s a member at N = 30 (and the five-bar's is no default):
-                         ///< Ipopt and the interior point only
+        bool al = true;  ///< the hexapod's DDP AL takes ~35 s a member at N = 30 (and the five-bar's is no default):
+                         ///< Ipopt, the interior point and the AL on it only
     };
     const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
     for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
@@ -84,8 +91,8 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
             return std::make_unique<PlanarPkmTimeEnergyProblem>(c.pkm, c.settings);
         };
         double reference = 0.0;
-        for (const char* solver : {"ipopt", "ipm", "al-ddp", "al-ddp-c"}) {
-            if (!row.al && std::string(solver).starts_with("al")) continue;
+        for (const char* solver : {"ipopt", "ipm", "al-ddp", "al-ddp-c", "al-ipm"}) {
+            if (!row.al && std::string(solver).starts_with("al-ddp")) continue;
             if (!solvers.empty() && std::find(solvers.begin(), solvers.end(), solver) == solvers.end() &&
                 !(std::string(solver) == "ipopt"))  // member 0's Ipopt optimum is every row's reference
                 continue;
@@ -96,6 +103,7 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
                 const PlanResult r = which == "ipopt"    ? solveWithIpopt(*problem)
                                      : which == "ipm"    ? solveWithInteriorPoint(*problem)
                                      : which == "al-ddp" ? solveWithAugmentedLagrangian(*problem, AugmentedLagrangianOptions())
+                                     : which == "al-ipm" ? solveWithAugmentedLagrangian(*problem, alWithInteriorPointInnerLoop())
                                                          : solveContinued(*problem);
                 if (which == "ipopt" && i == 0) reference = r.objective;
                 st.seconds.push_back(r.seconds);

@@ -89,7 +89,7 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/InteriorPointSolver.h planning/InteriorPointSolver.cpp planning/Lbfgs.h planning/Lbfgs.cpp planning/StagewiseNewton.h
     planning/StagewiseNewton.cpp planning/Continuation.h planning/Continuation.cpp
     planning/NewtonPreconditioner.h planning/NewtonPreconditioner.cpp planning/AugmentedLagrangian.h
-    planning/AugmentedLagrangian.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
+    planning/AugmentedLagrangian.cpp planning/AugmentedLagrangianSubproblem.h planning/AugmentedLagrangianSubproblem.cpp planning/LagrangianModel.h planning/Seed001Scenarios.h
     planning/Seed001Scenarios.cpp planning/GoughStewartPlanningCase.h planning/GoughStewartPlanningCase.cpp
     planning/FiveBarPlanningRobot.h planning/FiveBarPlanningRobot.cpp planning/FiveBarPlanningCase.h
     planning/FiveBarPlanningCase.cpp planning/PlannedMotion.h planning/PlannedMotion.cpp

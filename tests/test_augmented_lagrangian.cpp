@@ -6,6 +6,7 @@
 // AL against Ipopt on seed 001's line, and the Newton preconditioner (restricted solves, modified
 // eigenvalues, sparse = dense) with every preconditioner reaching the same optimum.
 #include "planning/AugmentedLagrangian.h"
+#include "planning/AugmentedLagrangianSubproblem.h"
 #include "planning/IpoptSolver.h"
 #include "planning/LagrangianModel.h"
 #include "planning/NewtonPreconditioner.h"
@@ -441,6 +442,42 @@ private slots:
                  qPrintable(QString("relative differences %1, %2").arg(differences[0]).arg(differences[1])));
     }
 
+    // Issue 23 item 3: the AL's inner problem for the interior point (AugmentedLagrangianSubproblem):
+    // its merit's gradient, its kept rows' Jacobian and its Hessian (the problem's with the penalty's
+    // multipliers, plus rho s^2 grad g grad g^T of each merit row) against central differences, on the
+    // passage case (target and passage rows in the merit, with multipliers), at a point off the optimum.
+    void theInteriorPointsInnerProblemHasExactDerivatives()
+    {
+        TimeEnergySettings s;
+        s.intervals = 6;
+        s.passages = {{Eigen::Vector2d(0.0, -1.4), 1e-3, -1}};
+        const PlanarPkmTimeEnergyProblem problem(PlanarPkm::seed001(), s);
+        const std::vector<bool> kept = AugmentedLagrangianSubproblem::keptRows(problem);
+        Eigen::VectorXd gl, gu;
+        problem.constraintBounds(gl, gu);
+        int merit = 0;
+        for (int r = 0; r < problem.constraintCount(); ++r) {
+            QVERIFY(kept[static_cast<std::size_t>(r)] || gl[r] == gu[r]);  // inequality rows stay constraints
+            merit += kept[static_cast<std::size_t>(r)] ? 0 : 1;
+        }
+        QVERIFY2(merit >= 2, qPrintable(QString::number(merit)));  // the target and the passage
+        LagrangianModel model(problem, nullptr, &kept);
+        Eigen::VectorXd y = Eigen::VectorXd::Zero(problem.constraintCount()), yz;
+        for (int r = 0; r < y.size(); ++r) y[r] = kept[static_cast<std::size_t>(r)] ? 0.0 : 0.3 * std::sin(1.0 + r);
+        model.setMultipliers(y, yz);
+        AugmentedLagrangianSubproblem sub(problem, model, kept);
+        sub.setPenalty(50.0);
+        Eigen::VectorXd z = problem.initialPoint();
+        for (Eigen::Index i = 0; i < z.size(); ++i) z[i] += 1e-2 * std::cos(0.7 * i);
+        const GradientCheck g = checkGradients(sub, z);
+        QVERIFY2(g.objectiveError < 1e-6 && g.jacobianError < 1e-6 && g.missingEntries == 0,
+                 qPrintable(QString("%1 %2 %3").arg(g.objectiveError).arg(g.jacobianError).arg(g.missingEntries)));
+        Eigen::VectorXd lambda(sub.constraintCount());
+        for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda[i] = 0.1 * std::cos(2.0 + i);
+        const double h = checkHessian(sub, z, 0.7, lambda);
+        QVERIFY2(h < 1e-5, qPrintable(QString::number(h)));
+    }
+
     void stagewiseStepIsNewtonsThroughTheRecursion()
     {
         // A smooth merit over controls whose states follow the recursion, with a terminal target
@@ -531,9 +568,12 @@ private slots:
     {
         QTest::addColumn<int>("intervals");
         QTest::addColumn<bool>("passage");
-        QTest::newRow("line N=10") << 10 << false;
-        QTest::newRow("line N=30") << 30 << false;
-        QTest::newRow("passage N=15") << 15 << true;
+        QTest::addColumn<QString>("inner");
+        for (const char* inner : {"ddp", "ipm"}) {
+            QTest::addRow("line N=10, %s", inner) << 10 << false << QString(inner);
+            QTest::addRow("line N=30, %s", inner) << 30 << false << QString(inner);
+            QTest::addRow("passage N=15, %s", inner) << 15 << true << QString(inner);
+        }
     }
 
     void stagewiseInnerLoopMatchesIpopt()
@@ -546,14 +586,18 @@ private slots:
         const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         const PlanResult ref = solveWithIpopt(p);
         QVERIFY(ref.status == PlanStatus::Optimal);
+        QFETCH(QString, inner);
         AugmentedLagrangianOptions o;
-        QVERIFY(o.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise);  // the default
+        QVERIFY(o.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint);  // the default
+        o.innerSolver = innerSolverFromString(inner.toStdString());
         const PlanResult al = solveWithAugmentedLagrangian(p, o);
-        QVERIFY2(al.method.find("stagewise") != std::string::npos, al.method.c_str());
+        QVERIFY2(al.method.find(inner == "ddp" ? "stagewise" : "interior-point inner loop") != std::string::npos, al.method.c_str());
         QVERIFY2(al.status == PlanStatus::Optimal || al.status == PlanStatus::Acceptable, al.message.c_str());
         QVERIFY(al.equalityViolation <= 1e-6 && al.inequalityViolation <= 1e-6);
         const double gap = (al.objective - ref.objective) / ref.objective;
-        QVERIFY2(std::abs(gap) < 0.01, qPrintable(QString("AL %1 vs Ipopt %2").arg(al.objective, 0, 'g', 10).arg(ref.objective, 0, 'g', 10)));
+        // The DDP within 1 %, the AL on the interior point within 0.1 % (the ensembles' criterion).
+        QVERIFY2(std::abs(gap) < (inner == "ddp" ? 0.01 : 0.001),
+                 qPrintable(QString("AL %1 vs Ipopt %2").arg(al.objective, 0, 'g', 10).arg(ref.objective, 0, 'g', 10)));
         // Deterministic: a second solve is bit-identical (checked on the smallest case: time).
         if (intervals == 10) {
             const PlanResult again = solveWithAugmentedLagrangian(p, o);
@@ -594,7 +638,7 @@ private slots:
         o.startConstraintMultipliers = first.constraintMultipliers;
         o.startBoundMultipliers = first.boundMultipliers;
         const PlanResult again = solveWithAugmentedLagrangian(p, o);
-        QVERIFY2(again.status == PlanStatus::Optimal, again.message.c_str());
+        QVERIFY2(again.status == PlanStatus::Optimal, qPrintable(QString::fromStdString(again.message) + QString(" after %1 inner, %2 outer").arg(again.innerIterations).arg(again.iterations)));
         QVERIFY2(again.innerIterations * 10 < first.innerIterations,
                  qPrintable(QString("%1 vs %2 inner iterations").arg(again.innerIterations).arg(first.innerIterations)));
         QVERIFY(std::abs(again.objective - first.objective) <= 1e-6 * first.objective);
@@ -611,9 +655,11 @@ private slots:
         const PlanarPkmTimeEnergyProblem p(PlanarPkm::seed001(), s);
         AugmentedLagrangianOptions o;
         QCOMPARE(o.resolvedTotalInnerIterations(), 20 * o.stagewiseMaxIterations);
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;
         const PlanResult free = solveWithAugmentedLagrangian(p, o);
         QVERIFY(free.innerIterations > 60);
-        for (auto inner : {AugmentedLagrangianOptions::InnerSolver::Stagewise, AugmentedLagrangianOptions::InnerSolver::Lbfgs}) {
+        for (auto inner : {AugmentedLagrangianOptions::InnerSolver::InteriorPoint, AugmentedLagrangianOptions::InnerSolver::Stagewise,
+                           AugmentedLagrangianOptions::InnerSolver::Lbfgs}) {
             o.innerSolver = inner;
             o.maxTotalInnerIterations = 30;
             const PlanResult r = solveWithAugmentedLagrangian(p, o);

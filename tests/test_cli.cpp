@@ -373,10 +373,9 @@ private slots:
         QTemporaryDir dir;
         QProcess p;
         p.setWorkingDirectory(dir.path());
-        // The hexapod at N = 30 takes the AL ~35 s (the default interior point plans it in under a
-        // second since its closed-form kernels, as seed001-line at N = 1000 did before: too close
-        // to the signal).
-        p.start(VARIPLAN_CLI, {"plan", "seed001-hexapod", "--intervals", "30", "--solver", "al", "--out", "long.csv"});
+        // The hexapod at N = 30 takes the AL's DDP inner loop ~35 s (the default interior point, and
+        // the AL on it, plan it in under a second: too close to the signal).
+        p.start(VARIPLAN_CLI, {"plan", "seed001-hexapod", "--intervals", "30", "--solver", "al", "--inner", "ddp", "--out", "long.csv"});
         QVERIFY(p.waitForStarted());
         QTest::qWait(800);
         QVERIFY(p.state() == QProcess::Running);

@@ -108,6 +108,7 @@ private slots:
         QCOMPARE(rows.segment(fine.targetRow(), 4), y.segment(coarse.targetRow(), 4));
         // A solve of the passage case continued from N = 10 carries them: it says so and is optimal.
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // the continuation is the DDP's
         o.continuationIntervals = 10;
         const PlanResult continued = solveTimeEnergy(fine, o);
         QVERIFY2(continued.status == PlanStatus::Optimal || continued.status == PlanStatus::Acceptable, continued.message.c_str());
@@ -120,6 +121,7 @@ private slots:
         c.settings.intervals = 30;
         const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // the continuation is the DDP's
         o.continuationIntervals = 10;
         const PlanResult r = solveTimeEnergy(p, o);
         QVERIFY2(r.status == PlanStatus::Optimal || r.status == PlanStatus::Acceptable, r.message.c_str());
@@ -139,6 +141,7 @@ private slots:
         c.settings.intervals = 30;
         const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // the continuation is the DDP's
         std::vector<PlanProgress> seen;
         std::vector<Eigen::Index> sizes;
         o.progress = [&](const PlanProgress& r) {
@@ -177,6 +180,7 @@ private slots:
         const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         CancelToken cancel;
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // the continuation is the DDP's
         o.cancel = &cancel;
         int reports = 0;
         o.progress = [&](const PlanProgress& r) {
@@ -202,6 +206,7 @@ private slots:
         c.settings.hMin = 0.05;  // 30 h_min = 1.5 s > the optimal T ~1.12 s; 10 h_min = 0.5 s is not
         const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
         AugmentedLagrangianOptions o;
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // the continuation is the DDP's
         o.continuationIntervals = 10;
         const PlanResult r = solveTimeEnergy(p, o);
         QVERIFY2(r.method.find("10 -> (T < N h_min: cold) 30 (cold)") != std::string::npos, r.method.c_str());
@@ -218,7 +223,8 @@ private slots:
         PlanarPkmPlanningCase c = seed001Case("seed001-passage");
         c.settings.intervals = 100;
         const PlanarPkmTimeEnergyProblem p(c.pkm, c.settings);
-        AugmentedLagrangianOptions o;  // continuation down to 10 intervals: the default
+        AugmentedLagrangianOptions o;  // continuation down to 10 intervals: the default (of the DDP's inner loop)
+        o.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;
         QCOMPARE(o.continuationIntervals, 10);
         const PlanResult r = solveTimeEnergy(p, o);
         QVERIFY2(r.method.find("12 -> (not solved: cold) 100 (cold)") != std::string::npos, r.method.c_str());

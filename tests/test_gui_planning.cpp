@@ -216,13 +216,14 @@ private slots:
 
     void theConvergencePlotMarksTheContinuationLevels()
     {
-        // At N = 30 the AL solves N = 10 first (the default continuation): the convergence plot
-        // shows both levels' iterations, one dotted line labelled at each level's start; at N = 10
-        // (no coarser level) none.
+        // At N = 30 the AL with its DDP inner loop solves N = 10 first (the default continuation):
+        // the convergence plot shows both levels' iterations, one dotted line labelled at each
+        // level's start; at N = 10 (no coarser level) none.
         ScriptedDialogs d;
         MainWindow w(&d);
         w.show();
         useSmallPkm(w);
+        w.document().edit("inner", [](Project& p) { p.planner.al.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise; });
         auto labels = [&] {
             QStringList l;
             QCustomPlot* plot = w.plots().panel("Convergence")->plot();

@@ -13,6 +13,7 @@
 #include "WindowDriver.h"
 #include "qcustomplot.h"
 #include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 #include "run/ProjectRuns.h"
 
@@ -538,6 +539,47 @@ private slots:
         QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.name.find("circle") != std::string::npos);
         QVERIFY(runAndWait(w, "speedUp", 120000));
         QCOMPARE(references().size(), 3);
+    }
+
+    // Session 24's user compared three plans that had all failed (the PKM carrying 40 kg): the
+    // table showed their last iterates' figures with nothing to say so, and the status line gave
+    // "gaps -88.259 %, -12.195 %" between them. The table's first row says how each ended, a
+    // column that did not succeed in dark red, and no gap is given where one side failed.
+    void aCompareOfFailedPlansSaysSo()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        auto* table = w.findChild<QTableWidget*>("comparisonTable");
+        QVERIFY(table && table->item(0, 0));
+        QCOMPARE(table->verticalHeaderItem(0)->text(), QString("status"));
+        for (int c = 0; c < 3; ++c) QCOMPARE(table->item(0, c)->text(), QString("optimal"));
+        const QColor ok = table->item(1, 0)->foreground().color();
+        w.document().edit("mass", [](Project& p) { p.robotCase<PlanarPkmCase>().pkm.endEffectorMass = 40.0; });
+        QVERIFY(runAndWait(w, "compare"));
+        QVERIFY(table->item(0, 2));
+        for (int c = 0; c < 3; ++c) {
+            QVERIFY2(table->item(0, c)->text().endsWith("(last iterate)"), qPrintable(table->item(0, c)->text()));
+            QVERIFY(!table->item(0, c)->toolTip().isEmpty());  // the solver's own words
+            QVERIFY(table->item(1, c)->foreground().color() != ok);
+        }
+        QCOMPARE(table->item(0, 2)->text(), QString("infeasible (last iterate)"));
+        QVERIFY2(w.statusSummary().contains("gaps none: ") && !w.statusSummary().contains(" %,"), qPrintable(w.statusSummary()));
+        // Its export asks first, then marks the file and says what it wrote.
+        QTemporaryDir dir;
+        d.nextFile = dir.filePath("failed.csv");
+        d.askAnswer = false;
+        w.action("exportPlan")->trigger();
+        QVERIFY(!QFile::exists(d.nextFile));
+        QVERIFY2(d.questions.last().startsWith("The plan did not succeed: "), qPrintable(d.questions.last()));
+        d.askAnswer = true;
+        w.action("exportPlan")->trigger();
+        QFile f(d.nextFile);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY2(f.readLine().startsWith("# failed: "), "the first line says the solve failed");
+        QVERIFY2(w.statusSummary().contains("failed solve"), qPrintable(w.statusSummary()));
     }
 };
 

@@ -212,18 +212,20 @@ private slots:
         const auto ipm = w.lastPlan(PlannerKind::InteriorPoint);
         QVERIFY(table && ipm && ipm->robot == al->robot);
         QCOMPARE(table->horizontalHeaderItem(1)->text(), QString("interior point"));
-        QCOMPARE(table->item(0, 0)->text(), QString::number(al->travelTime, 'f', 4));
-        QCOMPARE(table->item(0, 1)->text(), QString::number(ipm->travelTime, 'f', 4));
-        QCOMPARE(table->item(0, 2)->text(), QString::number(ipopt->travelTime, 'f', 4));
-        QCOMPARE(table->item(3, 2)->text(), QString::number(ipopt->work, 'f', 3));
-        QVERIFY(table->item(6, 0)->text().contains("inner"));
-        QCOMPARE(table->item(6, 1)->text(), QString::number(ipm->result.iterations));
+        QCOMPARE(table->item(0, 2)->text(), QString("optimal"));
+        QCOMPARE(table->item(1, 0)->text(), QString::number(al->travelTime, 'f', 4));
+        QCOMPARE(table->item(1, 1)->text(), QString::number(ipm->travelTime, 'f', 4));
+        QCOMPARE(table->item(1, 2)->text(), QString::number(ipopt->travelTime, 'f', 4));
+        QCOMPARE(table->item(4, 2)->text(), QString::number(ipopt->work, 'f', 3));
+        QVERIFY(table->item(7, 0)->text().contains("inner"));
+        QCOMPARE(table->item(7, 1)->text(), QString::number(ipm->result.iterations));
         QVERIFY2(w.statusSummary().contains("interior point"), qPrintable(w.statusSummary()));
-        QVERIFY(table->verticalHeaderItem(4)->text().contains("[N]"));
+        QVERIFY(table->verticalHeaderItem(5)->text().contains("[N]"));
         // Ipopt's iterations on their own axis.
         QCustomPlot* c = w.plots().panel("Convergence")->plot();
         QVERIFY(c->graph(1)->keyAxis() == c->xAxis2 && c->graph(0)->keyAxis() == c->xAxis);
-        QVERIFY(c->xAxis2->range().upper < c->xAxis->range().upper);
+        // Each axis spans its own solver's iterations (the AL's inner ones below, Ipopt's above).
+        QVERIFY(c->xAxis2->range().upper >= ipopt->result.iterations && c->xAxis->range().upper >= al->result.innerIterations);
         // A plan alone empties the table: two plans of different set-ups are never side by side.
         w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
         QVERIFY(runAndWait(w, "planIpopt"));

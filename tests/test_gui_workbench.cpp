@@ -35,6 +35,7 @@
 #include <QTableView>
 #include <QToolButton>
 #include <QTemporaryDir>
+#include <QDir>
 #include <QtTest>
 #include <cmath>
 #include <numeric>
@@ -438,10 +439,10 @@ private slots:
         QVERIFY(w.document().project().robotCase<SerialArmCase>().scenario.adaptiveGain.overshootPolicy == OvershootPolicy::Reject);
         auto* inner = w.findChild<QComboBox*>("alInner");
         auto* preconditioner = w.findChild<QComboBox*>("alPreconditioner");
-        QCOMPARE(inner->currentIndex(), 0);  // the stagewise Newton (DDP) inner loop by default
-        QVERIFY(!preconditioner->isEnabled());  // L-BFGS's option: greyed out for DDP
-        inner->setCurrentIndex(1);
-        emit inner->activated(1);
+        QCOMPARE(inner->currentIndex(), 0);  // the interior point's inner loop by default
+        QVERIFY(!preconditioner->isEnabled());  // L-BFGS's option: greyed out for it
+        inner->setCurrentIndex(2);
+        emit inner->activated(2);
         QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
         QVERIFY(preconditioner->isEnabled());
         preconditioner->setCurrentIndex(1);
@@ -449,7 +450,7 @@ private slots:
         QVERIFY(w.document().project().planner.al.preconditioner == AugmentedLagrangianOptions::Preconditioner::Diagonal);
         w.action("undo")->trigger();
         w.action("undo")->trigger();
-        QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise);
+        QVERIFY(w.document().project().planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint);
         QCOMPARE(inner->currentIndex(), 0);
         QVERIFY(!preconditioner->isEnabled());
         w.action("undo")->trigger();
@@ -699,7 +700,7 @@ private slots:
             auto* crashed = new MainWindow(&d, dir.path());
             crashed->offerRecovery();
             crashed->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
-            QVERIFY(QFile::exists(dir.filePath("autosave.variplan.json")));
+            QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 1);
             crashed->runs().waitForIdle();
             delete crashed;  // the destructor is not closeEvent: lock and autosave stay behind
         }
@@ -709,7 +710,31 @@ private slots:
         QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.payloadMass, 1.25);
         QVERIFY(w.document().isModified());
         w.close();  // clean exit: the autosave and lock go
-        QVERIFY(!QFile::exists(dir.filePath("variplan.lock")));
+        QVERIFY2(QDir(dir.path()).entryList(QDir::Files).isEmpty(), qPrintable(QDir(dir.path()).entryList(QDir::Files).join(", ")));
+    }
+
+    // A second window open beside the first (session 24's user): the first one's autosave is a live
+    // session's, not a crash's, and is not offered; each keeps its own autosave.
+    void aSecondWindowDoesNotOfferTheFirstOnesWork()
+    {
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        d.recoverAnswer = true;
+        MainWindow first(&d, dir.path());
+        first.offerRecovery();
+        first.document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
+        first.runs().waitForIdle();
+        MainWindow second(&d, dir.path());
+        second.offerRecovery();
+        QVERIFY(second.document().project().robotCase<SerialArmCase>().scenario.arm.payloadMass != 1.25);
+        QVERIFY(!second.document().isModified());
+        second.document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 2.5; });
+        second.runs().waitForIdle();
+        QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 2);
+        QCOMPARE(QDir(dir.path()).entryList({"session-*.lock"}).size(), 2);
+        second.close();
+        first.close();
+        QVERIFY(QDir(dir.path()).entryList(QDir::Files).isEmpty());
     }
 };
 

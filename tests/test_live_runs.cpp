@@ -246,6 +246,7 @@ private slots:
         o.cancel = &cancel;
         o.done = {};
         o.solver = PlannerKind::AugmentedLagrangian;
+        p.planner.al.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;  // slow enough to be cancelled in the first job
         const IkRun ik = runIk(p);
         std::thread stopper([&] {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));

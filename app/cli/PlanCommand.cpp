@@ -86,8 +86,9 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
         {"solver", "interior-point (VariPlan's primal-dual interior point, the default: reliable on every ensemble\n"
                    "measured and the fastest on most rows, docs/benchmarks.md), al (VariPlan's augmented Lagrangian,\n"
                    "seed 001's method) or ipopt (the reference). A project file brings its own.", "interior-point|al|ipopt"},
-        {"inner", "AL's inner loop: ddp (stagewise Newton, default) or lbfgs (the paper's L-BFGS).", "ddp|lbfgs"},
-        {"continuation", "AL: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
+        {"inner", "AL's inner loop: ipm (the interior point on the merit over all the variables, default: no\n"
+                  "lottery over the ensembles), ddp (stagewise Newton on the controls) or lbfgs (the paper's L-BFGS).", "ipm|ddp|lbfgs"},
+        {"continuation", "AL with --inner ddp or lbfgs: solve first on about N/3, N/9, ... intervals down to this many and warm-start each finer level (default 10; 0 = off, one cold solve as in the paper).", "N"},
         {"intervals", "Number of sampling intervals N (default 30).", "N"},
         {"out", "Trajectory CSV (default SCENARIO-plan.csv; - for stdout).", "FILE"},
         {"preconditioner", "With --inner lbfgs: L-BFGS's initial inverse Hessian, newton (default), diagonal or none.",

@@ -1,9 +1,15 @@
 #pragma once
-// Crash recovery: while the window runs, a lock file says a session is alive and the project is
-// written (atomically, QSaveFile) to an autosave file whenever it changed. A lock left behind at
-// start-up means the last session crashed: its autosave is offered back. A clean exit removes both.
+// Crash recovery: each window's session holds a lock file of its own (QLockFile: it names the
+// process holding it, so a lock whose process is gone is told from a live one) and writes the
+// project (atomically, QSaveFile) to an autosave file of its own whenever it changed. A clean exit
+// removes both. At start-up an autosave whose session is not alive -- its lock stale or gone --
+// is a crash's: it is offered back. Another window open at the same time holds its lock: its
+// autosave is not offered (one lock and one autosave shared by every window offered a running
+// window's work as a crash's, and the second window overwrote the first one's autosave).
 
+#include <QLockFile>
 #include <QString>
+#include <memory>
 
 namespace variplan::gui {
 
@@ -11,19 +17,22 @@ class Autosave {
 public:
     /// Files in `directory` (created when missing).
     explicit Autosave(const QString& directory);
-    /// True when a previous session left its lock and an autosave behind (a crash).
-    bool hasRecovery() const;
-    QString recoveryFile() const { return dataFile_; }
+    ~Autosave();
+    /// True when a session that is not alive left an autosave behind (a crash).
+    bool hasRecovery() const { return !recoveryFile_.isEmpty(); }
+    /// The newest such autosave, and when it was written.
+    QString recoveryFile() const { return recoveryFile_; }
     QString recoveryTime() const;
-    /// Takes the lock for this session.
+    /// Takes this session's lock; the autosave offered (recovered or declined) goes.
     void begin();
     /// Writes the project text; a failed write leaves the previous autosave as it was.
     bool save(const std::string& projectJson);
-    /// Clean exit: removes the lock and the autosave.
+    /// Clean exit: removes this session's lock and autosave.
     void end();
 
 private:
-    QString lockFile_, dataFile_;
+    QString directory_, session_, dataFile_, recoveryFile_;
+    std::unique_ptr<QLockFile> lock_;
 };
 
 }  // namespace variplan::gui

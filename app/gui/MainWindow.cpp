@@ -828,19 +828,22 @@ void MainWindow::showPlans()
     player_->showAt(0);  // the read-out is of this plan (the arm's IK point stayed under other robots' plans)
     QString text = QString::fromStdString(planStatusLine(*latest));
     if (compared) {
-        // A gap that rounds to zero reads 0.000, not -0.000.
+        // A gap that rounds to zero reads 0.000, not -0.000; none between solves that did not
+        // both succeed (the last iterates of failed solves were compared as if optima).
         const auto gap = [&](const PlanRun& r) {
+            if (!r.result.usable() || !ipopt->result.usable())
+                return tr("none: %1").arg(QString::fromStdString(toString(!r.result.usable() ? r.result.status : ipopt->result.status)));
             const double g = 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective);
-            return std::abs(g) < 5e-4 ? 0.0 : g;
+            return QString::number(std::abs(g) < 5e-4 ? 0.0 : g, 'f', 3) + " %";
         };
         if (two)
-            text += tr("; objective %1 %2, Ipopt %3 (gap %4 %)")
+            text += tr("; objective %1 %2, Ipopt %3 (gap %4)")
                         .arg(QString::fromStdString(solverDisplayName(*al))).arg(al->result.objective, 0, 'g', 9)
-                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al), 0, 'f', 3);
+                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al));
         else
-            text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4 %, %5 %)")
+            text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4, %5)")
                         .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
-                        .arg(gap(*al), 0, 'f', 3).arg(gap(*ipm), 0, 'f', 3);
+                        .arg(gap(*al)).arg(gap(*ipm));
     }
     summary_->setPlanText(text);
     refreshFromDocument();  // the passages the planner placed, on the canvas
@@ -944,11 +947,22 @@ std::optional<QString> MainWindow::planExportLabel()
                                                              .arg(QString::fromStdString(doc_.project().active().title())));
         return std::nullopt;
     }
-    if (!planStale_) return QString();
+    // A solve that did not succeed is exported only if the user says so, marked in its first line
+    // (the CLI writes it as NAME.failed.csv; the window wrote it unmarked, as if a plan).
+    QString label;
+    const PlanResult& r = shownRun()->result;
+    if (!r.usable()) {
+        const QString how = QString::fromStdString(toString(r.status) + " (" + r.message + ")");
+        if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan did not succeed: %1. Export its last iterate anyway, marked as "
+                                                            "failed?").arg(how)))
+            return std::nullopt;
+        label = tr("# failed: %1; the last iterate, not a plan\n").arg(how);
+    }
+    if (!planStale_) return label;
     if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan is stale: the set-up changed since it was planned. Export it anyway, "
                                                         "marked as stale?")))
         return std::nullopt;
-    return tr("# stale: planned for an earlier set-up\n");
+    return label + tr("# stale: planned for an earlier set-up\n");
 }
 
 void MainWindow::refreshAnimationAction()
@@ -1021,7 +1035,8 @@ bool MainWindow::exportPlanCsv(const QString& file)
 
 bool MainWindow::writePlanCsv(const QString& file, const QString& label, const PlanRun& run)
 {
-    return files_->writeExport(file, tr("plan CSV"), [&] { return label.toStdString() + planCsvText(doc_.project(), run); });
+    const QString what = run.result.usable() ? tr("plan CSV") : tr("plan CSV of a failed solve (its last iterate)");
+    return files_->writeExport(file, what, [&] { return label.toStdString() + planCsvText(doc_.project(), run); });
 }
 
 QStringList MainWindow::exportPlots(const QString& dir)

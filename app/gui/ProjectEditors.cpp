@@ -74,9 +74,11 @@ QWidget* ProjectEditors::buildSolverPanel()
                    {"interior point (VariPlan's, the default)", "AL (seed 001's augmented Lagrangian)", "Ipopt (the reference)"},
                    [](const Project& p) { return static_cast<int>(std::find(std::begin(planners), std::end(planners), p.planner.solver) - std::begin(planners)); },
                    [](Project& p, int i) { p.planner.solver = planners[i]; });
-    kit_.addChoice(layout, "alInner", tr("AL: inner loop"), {"ddp (stagewise Newton)", "lbfgs (the paper's)"},
-                   [](const Project& p) { return p.planner.al.innerSolver == I::Stagewise ? 0 : 1; },
-                   [](Project& p, int i) { p.planner.al.innerSolver = i == 0 ? I::Stagewise : I::Lbfgs; });
+    static const I inners[] = {I::InteriorPoint, I::Stagewise, I::Lbfgs};
+    kit_.addChoice(layout, "alInner", tr("AL: inner loop"),
+                   {"ipm (the interior point, all variables; the default)", "ddp (stagewise Newton on the controls)", "lbfgs (the paper's)"},
+                   [](const Project& p) { return static_cast<int>(std::find(std::begin(inners), std::end(inners), p.planner.al.innerSolver) - std::begin(inners)); },
+                   [](Project& p, int i) { p.planner.al.innerSolver = inners[i]; });
     preconditionerCombo_ = kit_.addChoice(layout, "alPreconditioner", tr("AL: L-BFGS preconditioner"), {"newton", "diagonal", "none"},
                    [](const Project& p) { return p.planner.al.preconditioner == P::Newton ? 0 : p.planner.al.preconditioner == P::Diagonal ? 1 : 2; },
                    [](Project& p, int i) { p.planner.al.preconditioner = i == 0 ? P::Newton : i == 1 ? P::Diagonal : P::None; });

@@ -2,12 +2,16 @@
 
 #include "planning/NonFiniteEvaluation.h"
 
+#include "planning/AugmentedLagrangianSubproblem.h"
+#include "planning/InteriorPointSolver.h"
+
 #include "planning/LagrangianModel.h"
 #include "planning/StagewiseNewton.h"
 
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -15,20 +19,26 @@ namespace variplan {
 
 std::string toString(AugmentedLagrangianOptions::InnerSolver s)
 {
-    return s == AugmentedLagrangianOptions::InnerSolver::Lbfgs ? "lbfgs" : "ddp";
+    switch (s) {
+    case AugmentedLagrangianOptions::InnerSolver::Lbfgs: return "lbfgs";
+    case AugmentedLagrangianOptions::InnerSolver::InteriorPoint: return "ipm";
+    case AugmentedLagrangianOptions::InnerSolver::Stagewise: break;
+    }
+    return "ddp";
 }
 
 AugmentedLagrangianOptions::InnerSolver innerSolverFromString(const std::string& name)
 {
     if (name == "ddp") return AugmentedLagrangianOptions::InnerSolver::Stagewise;
     if (name == "lbfgs") return AugmentedLagrangianOptions::InnerSolver::Lbfgs;
-    throw std::invalid_argument("unknown inner solver '" + name + "' (ddp or lbfgs)");
+    if (name == "ipm") return AugmentedLagrangianOptions::InnerSolver::InteriorPoint;
+    throw std::invalid_argument("unknown inner solver '" + name + "' (ddp, lbfgs or ipm)");
 }
 
 int AugmentedLagrangianOptions::resolvedTotalInnerIterations() const
 {
     if (maxTotalInnerIterations > 0) return maxTotalInnerIterations;
-    const long long perOuter = innerSolver == InnerSolver::Stagewise ? stagewiseMaxIterations : inner.maxIterations;
+    const long long perOuter = innerSolver == InnerSolver::Lbfgs ? inner.maxIterations : stagewiseMaxIterations;
     return static_cast<int>(std::min<long long>(20 * perOuter, std::numeric_limits<int>::max()));
 }
 
@@ -61,7 +71,20 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     o.validate();
     const auto t0 = std::chrono::steady_clock::now();
     try {
-        return augmentedLagrangian(problem, o, t0);
+        PlanResult r = augmentedLagrangian(problem, o, t0);
+        // The interior point's factorisation can break down where the DDP goes on (seed001-line with
+        // the leg-vertical type-2 condition at N = 30: no shift gives the right inertia, as for the
+        // interior point alone): the DDP inner loop solves it then, from the same start, and says so.
+        if (r.status == PlanStatus::Failed && o.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint &&
+            r.message.find(kWrongInertia) != std::string::npos) {
+            AugmentedLagrangianOptions ddp = o;
+            ddp.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;
+            PlanResult again = augmentedLagrangian(problem, ddp, t0);
+            again.method += " (after " + r.message + ")";
+            again.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            return again;
+        }
+        return r;
     } catch (const NonFiniteEvaluation& e) {
         // The model broke down at some iterate: stop there and say where (the stage and the state).
         PlanResult result;
@@ -76,10 +99,69 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
 }
 
 namespace {
+// The warm inner solves' barrier and push (Ipopt's mu_init, bound_push), from the ensembles
+// (`variplan-bench ensemble --solvers al-ipm`, the notebook above): 1e-4 / 1e-5 the fastest with
+// every member within 0.1 % and worst/median <= 1.8; 1e-3 / 1e-4 left arm N = 30 at 2.4, the cold
+// 0.1 / 1e-2 up to 3x slower (seed001-line N = 100: 0.77 s against 0.39 s).
+constexpr double kWarmBarrier = 1e-4, kWarmBoundPush = 1e-5;
+
+/// The interior point on the AL's inner problem at x, in place: to the AL's tolerance of this outer
+/// iteration, from x (warm: after the first outer iteration, or from a warm start, x is near the next solution, so the
+/// barrier begins small and x stays close to its bounds -- a cold barrier of 0.1 pulled it back to
+/// the middle: docs/notebook/2026-12-24-e-al-on-the-interior-point.md). A solve stopped by its cap
+/// is taken where it kept the constraints and lowered the merit; one that failed leaves x, says why
+/// in `failure` and whether it failed with its constraints violated in `infeasible`.
+LbfgsResult minimizeWithInteriorPoint(const AugmentedLagrangianSubproblem& subproblem, LagrangianModel& model, double rho,
+                                      Eigen::VectorXd& x, double tolerance, int maxIterations, bool warm, double feasibility,
+                                      const CancelToken* cancel, const PlanProgressCallback& progress, std::string& failure,
+                                      bool& infeasible)
+{
+    InteriorPointOptions io;
+    io.tolerance = tolerance;
+    io.maxIterations = std::max(1, maxIterations);
+    io.start = x;
+    if (warm) {
+        io.initialBarrier = kWarmBarrier;
+        io.boundPush = kWarmBoundPush;
+    }
+    io.cancel = cancel;
+    io.progress = progress;
+    const PlanResult ir = solveWithInteriorPoint(subproblem, io);
+    LbfgsResult lr;
+    lr.iterations = lr.evaluations = ir.iterations;
+    lr.cancelled = ir.status == PlanStatus::Cancelled;
+    lr.converged = ir.status == PlanStatus::Optimal;
+    Eigen::VectorXd gradient;
+    const double before = model.valueFull(x, gradient, rho);
+    const bool capped = ir.status == PlanStatus::MaxIterations && ir.z.allFinite() &&
+                        std::max(ir.equalityViolation, ir.inequalityViolation) <= feasibility &&
+                        model.valueFull(ir.z, gradient, rho) < before;
+    if (ir.z.allFinite() && (ir.usable() || lr.cancelled || capped)) x = ir.z;
+    else if (ir.status == PlanStatus::MaxIterations) lr.lineSearchFailed = true;  // its cap spent, no progress
+    else {
+        failure = ir.message;
+        // Its restoration found no less infeasible point where its own constraints (the recursion,
+        // the forces and limits it keeps) were still violated: the AL says "likely infeasible", as it
+        // does when its penalty stops helping. Any other failure (a NaN in the model) is a failure.
+        infeasible = ir.message.find(kRestorationFoundNoBetterPoint) != std::string::npos &&
+                     std::max(ir.equalityViolation, ir.inequalityViolation) > feasibility;
+    }
+    lr.gradientNorm = lr.converged ? tolerance : std::numeric_limits<double>::infinity();
+    lr.value = model.valueFull(x, gradient, rho);
+    return lr;
+}
+
 PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o, std::chrono::steady_clock::time_point t0)
 {
-    const auto* decoupled = o.decoupled ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
-    LagrangianModel model(problem, decoupled);
+    // The interior point as the inner loop works on all the variables, the rows it keeps out of the merit.
+    const auto* stagewiseProblem = dynamic_cast<const StagewiseNlp*>(&problem);
+    const bool wholeTrajectory =
+        o.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint && stagewiseProblem && problem.hasHessian();
+    const std::vector<bool> kept = wholeTrajectory ? AugmentedLagrangianSubproblem::keptRows(*stagewiseProblem) : std::vector<bool>();
+    const auto* decoupled = o.decoupled && !wholeTrajectory ? dynamic_cast<const DecoupledNlp*>(&problem) : nullptr;
+    LagrangianModel model(problem, decoupled, wholeTrajectory ? &kept : nullptr);
+    std::unique_ptr<AugmentedLagrangianSubproblem> subproblem;
+    if (wholeTrajectory) subproblem = std::make_unique<AugmentedLagrangianSubproblem>(*stagewiseProblem, model, kept);
     PlanResult result;
     Eigen::VectorXd x = o.start.size() == 0 ? model.initialPoint()
                                             : (decoupled ? decoupled->controlsOf(o.start) : o.start);
@@ -124,8 +206,10 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
         pr.iterate = &z;
         o.progress(pr);
     };
-    const bool stagewise = o.innerSolver == AugmentedLagrangianOptions::InnerSolver::Stagewise && model.stagewise();
-    result.method = stagewise ? "AL, stagewise Newton (DDP) inner loop"
+    // The interior point's inner loop asked for where the problem has no stages or Hessian: DDP.
+    const bool stagewise = o.innerSolver != AugmentedLagrangianOptions::InnerSolver::Lbfgs && !wholeTrajectory && model.stagewise();
+    result.method = wholeTrajectory ? "AL, interior-point inner loop (all variables)"
+                    : stagewise     ? "AL, stagewise Newton (DDP) inner loop"
                               : "AL, L-BFGS inner loop (" + std::string(useNewton ? "Newton" : o.preconditioner == Preconditioner::None ? "no" : "diagonal") +
                                     " preconditioner)";
     auto describeIterate = [&](const Eigen::VectorXd& z, double penalty) {
@@ -165,7 +249,30 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
         inner.gradientTolerance = std::max(omega, o.optimalityTolerance);
         model.solverBounds(inner.lower, inner.upper);
         LbfgsResult lr;
-        if (stagewise) {
+        if (wholeTrajectory) {
+            subproblem->setPenalty(rho);
+            std::string failure;
+            bool infeasible = false;
+            const int innerBefore = result.innerIterations;
+            PlanProgressCallback progress;
+            if (o.progress)
+                progress = [&, outer, innerBefore](const PlanProgress& p) {
+                    if (p.iterate && p.inner % std::max(1, o.progressInterval) == 0)
+                        report(PlanProgress::Kind::Inner, outer, innerBefore + p.inner, p.merit, describeIterate(*p.iterate, rho), *p.iterate);
+                };
+            // From a warm start (a re-plan), the final tolerance at once: its point is nearly optimal.
+            const double tolerance = o.start.size() > 0 ? o.optimalityTolerance : std::max(inner.gradientTolerance, o.optimalityTolerance);
+            lr = minimizeWithInteriorPoint(*subproblem, model, rho, x, tolerance,
+                                           std::min(o.stagewiseMaxIterations, innerLeft), outer > 1 || o.start.size() > 0, o.feasibilityTolerance,
+                                           o.cancel, progress, failure, infeasible);
+            if (!failure.empty()) {
+                result.innerIterations += lr.iterations;
+                result.status = infeasible ? PlanStatus::Infeasible : PlanStatus::Failed;
+                result.message = "outer iteration " + std::to_string(outer) + ": the interior-point inner loop " +
+                                 (infeasible ? "stopped with its constraints violated: likely infeasible (" : "failed (") + failure + ")";
+                break;
+            }
+        } else if (stagewise) {
             StagewiseModel m;
             m.intervals = model.stagewise()->stageCount();
             m.dof = model.stagewise()->stageDof();
@@ -211,7 +318,7 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
                 break;
             }
         }
-        if (!stagewise) {
+        if (!stagewise && !wholeTrajectory) {
             if (!o.keepInnerMemory) memory.clear();  // secant pairs stay valid whatever the preconditioner
             lr = minimizeLbfgs([&](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return model.value(y, g, rho); }, x, inner,
                                &memory);
@@ -264,7 +371,7 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
                 result.message = "feasible; objective stationary over the last outer iterations";
                 break;
             }
-            if (feasible && lr.iterations == 0) {
+            if (feasible && (wholeTrajectory ? lr.lineSearchFailed : lr.iterations == 0)) {
                 // Feasible, and the inner loop can no longer improve (line search exhausted).
                 result.status = PlanStatus::Acceptable;
                 result.message = "feasible; no further progress at the inner tolerance";

@@ -39,9 +39,16 @@ struct AugmentedLagrangianOptions {
     /// The inner loop that minimises L_A for fixed multipliers:
     /// Stagewise - stagewise Newton / DDP on the controls (StagewiseNewton.h) where the problem is
     ///             a StagewiseNlp whose rows stay within a stage (else L-BFGS);
-    /// Lbfgs     - L-BFGS, the paper's inner loop (eq. 102-103), with the preconditioner below.
-    enum class InnerSolver { Stagewise, Lbfgs };
-    InnerSolver innerSolver = InnerSolver::Stagewise;
+    /// Lbfgs     - L-BFGS, the paper's inner loop (eq. 102-103), with the preconditioner below;
+    /// InteriorPoint - the interior point (InteriorPointSolver.h) on L_A over all the variables,
+    ///             the recursion and the rows spanning the stages kept as its constraints, every
+    ///             bound a barrier (AugmentedLagrangianSubproblem.h), where the problem is a
+    ///             StagewiseNlp with a Hessian (else DDP): no single-shooting lottery.
+    enum class InnerSolver { Stagewise, Lbfgs, InteriorPoint };
+    /// The interior point by default since 2026-12-24: over `variplan-bench ensemble` every member of
+    /// every row within 0.1 % of Ipopt, worst / median <= 1.8; the DDP (continued) missed 0.1 % on
+    /// the passage at N = 100 and the arm at N = 10, worst / median up to 14 (docs/benchmarks.md).
+    InnerSolver innerSolver = InnerSolver::InteriorPoint;
     /// Stagewise inner loop: iteration cap per outer iteration.
     int stagewiseMaxIterations = 500;
     /// DDP line search: trial points get the merit alone, the accepted one its gradient too.
@@ -115,7 +122,7 @@ struct AugmentedLagrangianOptions {
     void validate() const;
 };
 
-std::string toString(AugmentedLagrangianOptions::InnerSolver s);  ///< "ddp", "lbfgs"
+std::string toString(AugmentedLagrangianOptions::InnerSolver s);  ///< "ddp", "lbfgs", "ipm"
 AugmentedLagrangianOptions::InnerSolver innerSolverFromString(const std::string& name);  ///< throws, naming the choices
 
 PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& options = {});

@@ -109,7 +109,11 @@ std::vector<int> continuationLevels(int intervals, int coarsest)
 PlanResult solveTimeEnergy(const TimeEnergyProblem& problem, const AugmentedLagrangianOptions& o)
 {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<int> levels = continuationLevels(problem.intervals(), o.start.size() > 0 ? 0 : o.continuationIntervals);
+    // The continuation takes the DDP's lottery away (Continuation.h); the interior point's inner
+    // loop has none: every level would be one more whole solve.
+    const bool lottery = o.innerSolver != AugmentedLagrangianOptions::InnerSolver::InteriorPoint;
+    const std::vector<int> levels =
+        continuationLevels(problem.intervals(), o.start.size() > 0 || !lottery ? 0 : o.continuationIntervals);
     if (levels.size() == 1) return solveWithAugmentedLagrangian(problem, o);
     const TimeEnergySettings& settings = problem.settings();
     const int dof = problem.dof();

@@ -25,7 +25,6 @@ constexpr double kTauMin = 0.99;
 constexpr double kGammaTheta = 1e-5, kGammaPhi = 1e-8, kDelta = 1.0, kSTheta = 1.1, kSPhi = 2.3, kEta = 1e-4;
 constexpr double kGammaAlpha = 0.05;
 constexpr double kKappaSigma = 1e10;
-constexpr double kBoundPush = 1e-2, kBoundFraction = 1e-2;
 constexpr double kAcceptableTolerance = 1e-6, kAcceptableViolation = 1e-2;
 constexpr int kAcceptableIterations = 15, kMaxSecondOrderCorrections = 4;
 constexpr int kWatchdogTrigger = 10, kWatchdogTrials = 3;
@@ -127,8 +126,9 @@ OptimalityError optimalityError(const InteriorPointKkt& kkt, const InteriorPoint
 }
 
 /// Ipopt's start: x pushed inside its bounds, the slacks at the rows' values pushed inside theirs.
-void pushInside(const InteriorPointKkt& kkt, Eigen::VectorXd& y)
+void pushInside(const InteriorPointKkt& kkt, Eigen::VectorXd& y, double kBoundPush)
 {
+    const double kBoundFraction = kBoundPush;  // Ipopt's bound_push and bound_frac, the same by default
     for (Eigen::Index i = 0; i < y.size(); ++i) {
         const int k = static_cast<int>(i);
         const double l = kkt.lower()[i], u = kkt.upper()[i];
@@ -255,6 +255,8 @@ void InteriorPointOptions::validate() const
     if (!(tolerance > 0)) throw std::invalid_argument("interior_point.tolerance: must be > 0");
     if (!(constraintTolerance > 0)) throw std::invalid_argument("interior_point.constraint_tolerance: must be > 0");
     if (maxIterations < 1) throw std::invalid_argument("interior_point.max_iterations: must be >= 1");
+    if (!(initialBarrier > 0) || !(initialBarrier <= 0.1)) throw std::invalid_argument("interior_point.initial_barrier: must be in (0, 0.1]");
+    if (!(boundPush > 0) || !(boundPush < 0.5)) throw std::invalid_argument("interior_point.bound_push: must be in (0, 0.5)");
 }
 
 PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPointOptions& options)
@@ -287,19 +289,22 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
             problem.constraints(x0, g);
             it.y.tail(ny - n) = scaled.slacksFor(g);
         }
-        pushInside(kkt, it.y);
+        pushInside(kkt, it.y, options.boundPush);
+        // Bound multipliers 1 (Ipopt's bound_mult_init_val); a warm start's small barrier takes
+        // them on its central path instead, mu / slack (1 would be far off it near a bound).
+        const bool warmBarrier = options.initialBarrier < InteriorPointOptions().initialBarrier;
         it.zL = Eigen::VectorXd::Zero(ny);
         it.zU = Eigen::VectorXd::Zero(ny);
         for (int i = 0; i < ny; ++i) {
-            if (kkt.hasLower(i)) it.zL[i] = 1.0;
-            if (kkt.hasUpper(i)) it.zU[i] = 1.0;
+            if (kkt.hasLower(i)) it.zL[i] = warmBarrier ? options.initialBarrier / (it.y[i] - kkt.lower()[i]) : 1.0;
+            if (kkt.hasUpper(i)) it.zU[i] = warmBarrier ? options.initialBarrier / (kkt.upper()[i] - it.y[i]) : 1.0;
         }
         Eigen::VectorXd gradient, c, jac, hess;
         double f = scaled.evaluateWithDerivatives(it.y, gradient, c, jac);
         kkt.setJacobian(jac);
         it.lambda = initialMultipliers(kkt, scaled.jacobianStructure(), jac, gradient - it.zL + it.zU);
 
-        double mu = 0.1, tau = std::max(kTauMin, 1.0 - mu);
+        double mu = options.initialBarrier, tau = std::max(kTauMin, 1.0 - mu);
         const double muMin = options.tolerance / 10.0;
         InteriorPointFilter filter;
         const double theta0 = c.lpNorm<1>();
@@ -370,7 +375,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
 
             scaled.hessian(it.y, it.lambda, hess);
             if (!kkt.factorise(it, jac, hess, mu)) {
-                finish(PlanStatus::Failed, "the KKT matrix could not be factorised with the right inertia");
+                finish(PlanStatus::Failed, kWrongInertia);
                 break;
             }
             const InteriorPointStep step = kkt.step(it, mu, gradient, c);
@@ -502,8 +507,8 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 // restoration phase looks for a less infeasible point the filter accepts.
                 filter.add(theta, phi);
                 if (!restoreFeasibility(scaled, kkt, it, mu, tau, filter)) {
-                    finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) +
-                                                   " and the feasibility restoration found no better point (the problem may be infeasible)");
+                    finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) + " and " +
+                                                   kRestorationFoundNoBetterPoint + " (the problem may be infeasible)");
                     break;
                 }
                 ++restorations;

@@ -27,6 +27,11 @@ struct InteriorPointOptions {
     int maxIterations = 3000;
     /// A starting point (the problem's size) instead of the problem's initial point: a warm start.
     Eigen::VectorXd start;
+    /// The barrier parameter to begin with (Ipopt's mu_init); below 0.1 the bound multipliers
+    /// start on its central path (mu / slack) -- a warm start near the solution keeps close to it.
+    double initialBarrier = 0.1;
+    /// How far inside its bounds the start is moved, relative (Ipopt's bound_push = bound_frac).
+    double boundPush = 1e-2;
     /// Once per iteration, in the calling thread, with the iterate.
     PlanProgressCallback progress;
     /// Checked at every iteration: the solve then returns PlanStatus::Cancelled with the last iterate.
@@ -35,6 +40,12 @@ struct InteriorPointOptions {
     /// Throws std::invalid_argument naming the field ("interior_point.tolerance", ...).
     void validate() const;
 };
+
+/// The words a failed solve's message holds when its feasibility restoration found no better point
+/// (the problem may be infeasible): the AL on the interior point tells that failure from the others.
+inline constexpr const char* kRestorationFoundNoBetterPoint = "the feasibility restoration found no better point";
+/// The message of a solve whose KKT matrix no shift gave the right inertia.
+inline constexpr const char* kWrongInertia = "the KKT matrix could not be factorised with the right inertia";
 
 /// Solves the problem; deterministic (no threads, a fixed elimination order): the same inputs give
 /// bit-identical results.

@@ -23,12 +23,15 @@ namespace variplan {
 /// The problem's rows as scaled one-sided constraints, with their multipliers.
 class LagrangianModel {
 public:
-    LagrangianModel(const NlpProblem& p, const DecoupledNlp* decoupled)
+    /// keptOut (full variables only, decoupled null): rows left out of the merit, for an inner
+    /// solver that keeps them as constraints of its own (AugmentedLagrangianSubproblem.h).
+    LagrangianModel(const NlpProblem& p, const DecoupledNlp* decoupled, const std::vector<bool>* keptOut = nullptr)
         : p_(p), decoupled_(decoupled), structure_(p.jacobianStructure())
     {
         p.variableBounds(zl_, zu_);
         p.constraintBounds(gl_, gu_);
         implicit_.assign(static_cast<std::size_t>(p.constraintCount()), false);
+        if (keptOut && !decoupled_) implicit_ = *keptOut;
         // Bounds on the solver's own variables are kept by projection in L-BFGS, not penalised.
         projected_.assign(static_cast<std::size_t>(p.variableCount()), !decoupled_);
         if (decoupled_)
@@ -87,6 +90,15 @@ public:
         decoupled_->pullBack(z_, gz_, grad);
         return la;
     }
+
+    /// d L_A / d g_i of every row, the rows, their Jacobian values (jacobianStructure()'s order) and
+    /// the objective's scale, at the last point valueFull evaluated.
+    const Eigen::VectorXd& rowCoefficients() const { return coef_; }
+    const Eigen::VectorXd& rowsAtLastEvaluation() const { return g_; }
+    /// The rows at the last point meritOnly evaluated.
+    const Eigen::VectorXd& rowsOfLastMeritOnly() const { return trialG_; }
+    const Eigen::VectorXd& jacobianAtLastEvaluation() const { return jac_; }
+    double objectiveScale() const { return fScale_; }
 
     /// Forgets the memoised merit, so the next evaluation computes it again (the kernel benchmark
     /// times a whole stage expansion, its merit evaluation included).
