@@ -44,7 +44,7 @@ AugmentedLagrangianOptions withInner(AugmentedLagrangianOptions::InnerSolver inn
 
 PlanResult solveContinued(const TimeEnergyProblem& problem)
 {
-    AugmentedLagrangianOptions o;
+    AugmentedLagrangianOptions o = withInner(AugmentedLagrangianOptions::InnerSolver::Stagewise);  // the continuation is the DDP's
     o.continuationIntervals = 10;
     return solveTimeEnergy(problem, o);
 }

@@ -27,13 +27,6 @@ struct EnsembleStats {
     long long inner = 0;
 };
 
-AugmentedLagrangianOptions alWithInteriorPointInnerLoop()
-{
-    AugmentedLagrangianOptions o;
-    o.innerSolver = AugmentedLagrangianOptions::InnerSolver::InteriorPoint;
-    return o;
-}
-
 }  // namespace
 
 /// Robustness, not one draw: the DDP's path far from the optimum is sensitive to the last bits of its
@@ -46,8 +39,9 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
     std::printf("8. Ensembles: each row solves %d problems with U scaled by 1 + 1e-10 i (i = 0 .. %d): median and worst\n"
                 "   wall time, usable ends (optimal/acceptable at violation <= 1e-6), usable within +0.1 %% of member 0's\n"
                 "   Ipopt optimum, AL inner budget spent, objective gap range against that optimum, total inner iterations;\n"
-                "   al-ddp-c (continuation down to 10 intervals) is what `plan` runs by default; ipm: VariPlan's interior\n"
-                "   point, its column the total of its iterations\n",
+                "   al-ddp: the AL with its DDP inner loop, al-ddp-c the same continued down to 10 intervals (the AL's\n"
+                "   default until 2026-12-24), al-ipm: the AL on the interior point (`plan --solver al` now); ipm: VariPlan's\n"
+                "   interior point (`plan`), its column the total of its iterations\n",
                 members, members - 1);
     std::printf("%-22s %-9s %9s %9s %7s %7s %7s %19s %9s\n", "case", "solver", "median s", "worst s", "usable", "<=0.1%",
                 "budget", "gap % (min..max)", "inner");
@@ -59,7 +53,7 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
         bool al = true;  ///< the hexapod's DDP AL takes ~35 s a member at N = 30 (and the five-bar's is no default):
                          ///< Ipopt, the interior point and the AL on it only
     };
-    const int budget = AugmentedLagrangianOptions().resolvedTotalInnerIterations();
+    const int budget = withInner(AugmentedLagrangianOptions::InnerSolver::Stagewise).resolvedTotalInnerIterations();
     for (const Row row : {Row{"pkm-line", 30}, Row{"pkm-line", 100}, Row{"pkm-passage", 30}, Row{"pkm-passage", 100},
                           Row{"arm-circle", 10}, Row{"arm-circle", 30}, Row{"arm-circle", 100}, Row{"hexapod", 10, false},
                           Row{"hexapod", 30, false}, Row{"five-bar-pick", 30, false}, Row{"five-bar-pick", 100, false}}) {
@@ -102,8 +96,8 @@ void ensembles(int members, const std::vector<std::string>& solvers, const std::
                 const std::string which = solver;
                 const PlanResult r = which == "ipopt"    ? solveWithIpopt(*problem)
                                      : which == "ipm"    ? solveWithInteriorPoint(*problem)
-                                     : which == "al-ddp" ? solveWithAugmentedLagrangian(*problem, AugmentedLagrangianOptions())
-                                     : which == "al-ipm" ? solveWithAugmentedLagrangian(*problem, alWithInteriorPointInnerLoop())
+                                     : which == "al-ddp" ? solveWithAugmentedLagrangian(*problem, withInner(AugmentedLagrangianOptions::InnerSolver::Stagewise))
+                                     : which == "al-ipm" ? solveWithAugmentedLagrangian(*problem, withInner(AugmentedLagrangianOptions::InnerSolver::InteriorPoint))
                                                          : solveContinued(*problem);
                 if (which == "ipopt" && i == 0) reference = r.objective;
                 st.seconds.push_back(r.seconds);
