@@ -633,6 +633,19 @@ private slots:
         QCOMPARE(first.constraintMultipliers.size(), Eigen::Index(p.constraintCount()));
         QCOMPARE(first.boundMultipliers.size(), Eigen::Index(p.variableCount()));
         QVERIFY(first.finalPenalty > 0);
+        // They are the KKT point's: grad f + J^T y + yz = 0 (the rows and bounds the interior point
+        // kept carry its multipliers; the merit's rows the penalty's), to the tolerances' order.
+        {
+            Eigen::VectorXd grad, jac;
+            p.objectiveGradient(first.z, grad);
+            p.jacobianValues(first.z, jac);
+            Eigen::VectorXd stationarity = grad + first.boundMultipliers;
+            const auto& js = p.jacobianStructure();
+            for (std::size_t e = 0; e < js.size(); ++e)
+                stationarity[js[e].col] += first.constraintMultipliers[js[e].row] * jac[static_cast<Eigen::Index>(e)];
+            const double relative = stationarity.cwiseAbs().maxCoeff() / grad.cwiseAbs().maxCoeff();
+            QVERIFY2(relative < 1e-3, qPrintable(QString("stationarity %1").arg(relative)));
+        }
         AugmentedLagrangianOptions o;
         o.start = first.z;
         o.startConstraintMultipliers = first.constraintMultipliers;

@@ -702,13 +702,15 @@ private slots:
             crashed->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
             QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 1);
             crashed->runs().waitForIdle();
-            delete crashed;  // the destructor is not closeEvent: lock and autosave stay behind
+            delete crashed;  // the destructor is not closeEvent: the autosave stays behind, without its lock
         }
         d.recoverAnswer = true;
         MainWindow w(&d, dir.path());
         w.offerRecovery();
         QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.payloadMass, 1.25);
         QVERIFY(w.document().isModified());
+        // The recovered work is this session's autosave until the next edit (a second crash kept it).
+        QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 1);
         w.close();  // clean exit: the autosave and lock go
         QVERIFY2(QDir(dir.path()).entryList(QDir::Files).isEmpty(), qPrintable(QDir(dir.path()).entryList(QDir::Files).join(", ")));
     }

@@ -7,12 +7,22 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QUuid>
+#include <set>
 
 namespace variplan::gui {
 
 namespace {
 QString lockFileOf(const QDir& dir, const QString& session) { return dir.filePath("session-" + session + ".lock"); }
 QString autosaveFileOf(const QDir& dir, const QString& session) { return dir.filePath("autosave-" + session + ".variplan.json"); }
+
+/// The sessions of this process's windows that are open: a lock naming this process's id and none of
+/// them is a previous process's with the same id (a container's relaunch gets the same one).
+std::set<QString>& liveSessions()
+{
+    static std::set<QString> sessions;
+    return sessions;
+}
 
 /// Whether the session that wrote `session`'s autosave is still running: its lock is held by a
 /// live process (QLockFile's stale test: the process named in the file is gone).
@@ -22,18 +32,28 @@ bool sessionAlive(const QDir& dir, const QString& session)
     if (!QFile::exists(path)) return false;
     QLockFile probe(path);
     probe.setStaleLockTime(0);  // stale by its process alone (by default also by age: 30 s, a window open longer)
-    if (!probe.tryLock(0)) return probe.error() == QLockFile::LockFailedError;
-    probe.unlock();  // it was stale: taken over and let go (removed)
-    return false;
+    if (probe.tryLock(0)) {
+        probe.unlock();  // it was stale: taken over and let go (removed)
+        return false;
+    }
+    if (probe.error() != QLockFile::LockFailedError) return false;
+    qint64 pid = 0;
+    QString host, app;
+    if (probe.getLockInfo(&pid, &host, &app) && pid == QCoreApplication::applicationPid() && !liveSessions().count(session)) {
+        probe.removeStaleLockFile();
+        return false;
+    }
+    return true;
 }
 }  // namespace
 
 Autosave::Autosave(const QString& directory) : directory_(directory)
 {
     QDir().mkpath(directory);
-    // One session per window: the process and a count (the tests open several windows in one process).
+    // One session per window: the process, a count (the tests open several windows in one process)
+    // and a random part (a relaunch in a container may get a crashed process's id).
     static int sessions = 0;
-    session_ = QString("%1-%2").arg(QCoreApplication::applicationPid()).arg(++sessions);
+    session_ = QString("%1-%2-%3").arg(QCoreApplication::applicationPid()).arg(++sessions).arg(QUuid::createUuid().toString(QUuid::Id128).left(8));
     const QDir dir(directory_);
     dataFile_ = autosaveFileOf(dir, session_);
     QDateTime newest;
@@ -50,27 +70,40 @@ Autosave::Autosave(const QString& directory) : directory_(directory)
 
 // QLockFile's destructor removes the lock: a window destroyed without a clean exit leaves its
 // autosave without a lock, offered as a crash's (a real crash leaves the lock, stale).
-Autosave::~Autosave() = default;
+Autosave::~Autosave() { liveSessions().erase(session_); }
 
 QString Autosave::recoveryTime() const
 {
     return QFileInfo(recoveryFile_).lastModified().toString("yyyy-MM-dd hh:mm:ss");
 }
 
-void Autosave::begin()
+void Autosave::lockSession()
 {
-    if (!recoveryFile_.isEmpty()) {
-        // Offered once, recovered or declined; its stale lock went with the probe.
-        QFile::remove(recoveryFile_);
-        recoveryFile_.clear();
-    }
+    if (lock_) return;
+    liveSessions().insert(session_);
     lock_ = std::make_unique<QLockFile>(lockFileOf(QDir(directory_), session_));
     lock_->setStaleLockTime(0);
     lock_->tryLock(0);
 }
 
+void Autosave::begin(bool recovered)
+{
+    if (!recoveryFile_.isEmpty()) {
+        // Offered once. Recovered, it becomes this session's autosave (a second crash before the
+        // next edit would lose it otherwise); declined, it goes.
+        if (recovered) {
+            QFile::remove(dataFile_);
+            QFile::rename(recoveryFile_, dataFile_);
+        } else
+            QFile::remove(recoveryFile_);
+        recoveryFile_.clear();
+    }
+    lockSession();
+}
+
 bool Autosave::save(const std::string& projectJson)
 {
+    lockSession();  // never an autosave without its session's lock: another window would offer it
     try {
         writeFileAtomically(dataFile_.toStdString(), projectJson);
         return true;
@@ -84,6 +117,7 @@ void Autosave::end()
     QFile::remove(dataFile_);
     if (lock_) lock_->unlock();
     lock_.reset();
+    liveSessions().erase(session_);
 }
 
 }  // namespace variplan::gui

@@ -23,14 +23,16 @@ public:
     /// The newest such autosave, and when it was written.
     QString recoveryFile() const { return recoveryFile_; }
     QString recoveryTime() const;
-    /// Takes this session's lock; the autosave offered (recovered or declined) goes.
-    void begin();
+    /// Takes this session's lock; the autosave offered becomes this session's when it was recovered,
+    /// else it goes.
+    void begin(bool recovered);
     /// Writes the project text; a failed write leaves the previous autosave as it was.
     bool save(const std::string& projectJson);
     /// Clean exit: removes this session's lock and autosave.
     void end();
 
 private:
+    void lockSession();
     QString directory_, session_, dataFile_, recoveryFile_;
     std::unique_ptr<QLockFile> lock_;
 };

@@ -243,9 +243,9 @@ void MainWindow::buildActions()
         if (!f.isEmpty()) writeJointsCsv(f, *label, *ik);
     });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const auto label = planExportLabel();
+        const auto run = shownRun();  // the plan the label is of (a run may end while its dialog is open)
+        const auto label = planExportLabel(run.get());
         if (!label) return;
-        const auto run = shownRun();  // the plan the label is of
         const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
                                               exportFileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
         if (!f.isEmpty()) writePlanCsv(f, *label, *run);
@@ -940,9 +940,9 @@ std::optional<QString> MainWindow::jointsExportLabel()
     return tr("# stale: the IK of another set-up (%1)\n").arg(QString::fromStdString(why));
 }
 
-std::optional<QString> MainWindow::planExportLabel()
+std::optional<QString> MainWindow::planExportLabel(const PlanRun* run)
 {
-    if (!shownRun()) {
+    if (!run) {
         dialogs_->showError(this, tr("Export plan CSV"), tr("There is no plan of %1 to export: plan first (F6).")
                                                              .arg(QString::fromStdString(doc_.project().active().title())));
         return std::nullopt;
@@ -950,7 +950,7 @@ std::optional<QString> MainWindow::planExportLabel()
     // A solve that did not succeed is exported only if the user says so, marked in its first line
     // (the CLI writes it as NAME.failed.csv; the window wrote it unmarked, as if a plan).
     QString label;
-    const PlanResult& r = shownRun()->result;
+    const PlanResult& r = run->result;
     if (!r.usable()) {
         const QString how = QString::fromStdString(toString(r.status) + " (" + r.message + ")");
         if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan did not succeed: %1. Export its last iterate anyway, marked as "
@@ -1029,8 +1029,9 @@ bool MainWindow::writeJointsCsv(const QString& file, const QString& label, const
 
 bool MainWindow::exportPlanCsv(const QString& file)
 {
-    const auto label = planExportLabel();
-    return label && writePlanCsv(file, *label, *shownRun());
+    const auto run = shownRun();
+    const auto label = planExportLabel(run.get());
+    return label && writePlanCsv(file, *label, *run);
 }
 
 bool MainWindow::writePlanCsv(const QString& file, const QString& label, const PlanRun& run)

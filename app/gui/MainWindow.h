@@ -112,7 +112,7 @@ private:
     /// Before an export: "" to write as it is, a "# stale ..." first line to write it labelled, or
     /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
     std::optional<QString> jointsExportLabel();
-    std::optional<QString> planExportLabel();
+    std::optional<QString> planExportLabel(const PlanRun* run);
     /// The IK / the plan the label was made for, the label first, saved atomically (false: said why).
     bool writeJointsCsv(const QString& file, const QString& label, const IkRun& ik);
     bool writePlanCsv(const QString& file, const QString& label, const PlanRun& run);

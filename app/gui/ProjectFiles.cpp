@@ -129,15 +129,16 @@ QString ProjectFiles::askOpenFile(const QString& title, const QString& filter)
 
 void ProjectFiles::offerRecovery(Autosave& autosave)
 {
+    bool recovered = false;
     if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
-        attempt(tr("Recover"), [&] {
+        recovered = attempt(tr("Recover"), [&] {
             Project p = loadProject(autosave.recoveryFile().toStdString());
             doc_.reset(p, {});
             doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
             emit status(tr("Recovered the autosaved project"));
             emit opened();
         });
-    autosave.begin();
+    autosave.begin(recovered);
 }
 
 void ProjectFiles::attachRecentMenu(QMenu* menu)

@@ -77,10 +77,14 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
         // interior point alone): the DDP inner loop solves it then, from the same start, and says so.
         if (r.status == PlanStatus::Failed && o.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint &&
             r.message.find(kWrongInertia) != std::string::npos) {
+            // Within what is left of the inner budget; the iterations spent before count.
             AugmentedLagrangianOptions ddp = o;
             ddp.innerSolver = AugmentedLagrangianOptions::InnerSolver::Stagewise;
+            ddp.maxTotalInnerIterations = std::max(1, o.resolvedTotalInnerIterations() - r.innerIterations);
             PlanResult again = augmentedLagrangian(problem, ddp, t0);
-            again.method += " (after " + r.message + ")";
+            again.innerIterations += r.innerIterations;
+            again.method += " (the DDP after the interior point failed)";
+            again.message += "; first " + r.message;
             again.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             return again;
         }
@@ -100,21 +104,31 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
 
 namespace {
 // The warm inner solves' barrier and push (Ipopt's mu_init, bound_push), from the ensembles
-// (`variplan-bench ensemble --solvers al-ipm`, the notebook above): 1e-4 / 1e-5 the fastest with
+// (`variplan-bench ensemble --solvers al-ipm`, the notebook cited below): 1e-4 / 1e-5 the fastest with
 // every member within 0.1 % and worst/median <= 1.8; 1e-3 / 1e-4 left arm N = 30 at 2.4, the cold
 // 0.1 / 1e-2 up to 3x slower (seed001-line N = 100: 0.77 s against 0.39 s).
 constexpr double kWarmBarrier = 1e-4, kWarmBoundPush = 1e-5;
 
+/// What one inner solve by the interior point did: L-BFGS's record, why it failed (empty when it did
+/// not) and whether with its constraints violated, and its multipliers (the kept rows', the bounds')
+/// in the merit's terms, for the result's estimates.
+struct InteriorPointInnerSolve {
+    LbfgsResult record;
+    std::string failure;
+    bool infeasible = false;
+    Eigen::VectorXd rowMultipliers, boundMultipliers;
+};
+
 /// The interior point on the AL's inner problem at x, in place: to the AL's tolerance of this outer
-/// iteration, from x (warm: after the first outer iteration, or from a warm start, x is near the next solution, so the
-/// barrier begins small and x stays close to its bounds -- a cold barrier of 0.1 pulled it back to
-/// the middle: docs/notebook/2026-12-24-e-al-on-the-interior-point.md). A solve stopped by its cap
-/// is taken where it kept the constraints and lowered the merit; one that failed leaves x, says why
-/// in `failure` and whether it failed with its constraints violated in `infeasible`.
-LbfgsResult minimizeWithInteriorPoint(const AugmentedLagrangianSubproblem& subproblem, LagrangianModel& model, double rho,
-                                      Eigen::VectorXd& x, double tolerance, int maxIterations, bool warm, double feasibility,
-                                      const CancelToken* cancel, const PlanProgressCallback& progress, std::string& failure,
-                                      bool& infeasible)
+/// iteration, from x (warm -- after the first outer iteration, or from a warm start, x is near the
+/// next solution -- the barrier begins small and x stays close to its bounds: a cold barrier of 0.1
+/// pulled it back to the middle, docs/notebook/2026-12-24-e-al-on-the-interior-point.md). A solve is
+/// taken when it met its own constraints (the recursion, the forces and limits) within the AL's
+/// feasibility tolerance -- an *acceptable* one at 1e-2 would leave the AL raising a penalty that
+/// cannot mend them -- and, stopped by its cap, lowered the merit; otherwise x stays.
+InteriorPointInnerSolve minimizeWithInteriorPoint(const AugmentedLagrangianSubproblem& subproblem, LagrangianModel& model,
+                                                  double rho, Eigen::VectorXd& x, double tolerance, int maxIterations, bool warm,
+                                                  double feasibility, const CancelToken* cancel, const PlanProgressCallback& progress)
 {
     InteriorPointOptions io;
     io.tolerance = tolerance;
@@ -127,28 +141,33 @@ LbfgsResult minimizeWithInteriorPoint(const AugmentedLagrangianSubproblem& subpr
     io.cancel = cancel;
     io.progress = progress;
     const PlanResult ir = solveWithInteriorPoint(subproblem, io);
-    LbfgsResult lr;
-    lr.iterations = lr.evaluations = ir.iterations;
+    InteriorPointInnerSolve out;
+    LbfgsResult& lr = out.record;
+    lr.iterations = ir.iterations;
+    lr.evaluations = ir.iterations;  // one evaluation with derivatives per iteration, trials aside
     lr.cancelled = ir.status == PlanStatus::Cancelled;
     lr.converged = ir.status == PlanStatus::Optimal;
+    const bool kept = ir.z.allFinite() && std::max(ir.equalityViolation, ir.inequalityViolation) <= feasibility;
     Eigen::VectorXd gradient;
     const double before = model.valueFull(x, gradient, rho);
-    const bool capped = ir.status == PlanStatus::MaxIterations && ir.z.allFinite() &&
-                        std::max(ir.equalityViolation, ir.inequalityViolation) <= feasibility &&
-                        model.valueFull(ir.z, gradient, rho) < before;
-    if (ir.z.allFinite() && (ir.usable() || lr.cancelled || capped)) x = ir.z;
-    else if (ir.status == PlanStatus::MaxIterations) lr.lineSearchFailed = true;  // its cap spent, no progress
+    const bool capped = ir.status == PlanStatus::MaxIterations && kept && model.valueFull(ir.z, gradient, rho) < before;
+    if ((ir.usable() && kept) || capped || (lr.cancelled && ir.z.allFinite())) {
+        x = ir.z;
+        out.rowMultipliers = ir.constraintMultipliers;
+        out.boundMultipliers = ir.boundMultipliers;
+    } else if (ir.usable() || ir.status == PlanStatus::MaxIterations || lr.cancelled)
+        lr.lineSearchFailed = true;  // no progress: the outer loop's test says so
     else {
-        failure = ir.message;
-        // Its restoration found no less infeasible point where its own constraints (the recursion,
-        // the forces and limits it keeps) were still violated: the AL says "likely infeasible", as it
-        // does when its penalty stops helping. Any other failure (a NaN in the model) is a failure.
-        infeasible = ir.message.find(kRestorationFoundNoBetterPoint) != std::string::npos &&
-                     std::max(ir.equalityViolation, ir.inequalityViolation) > feasibility;
+        out.failure = ir.message;
+        // Its restoration found no less infeasible point where its own constraints were still
+        // violated: the AL says "likely infeasible", as it does when its penalty stops helping. Any
+        // other failure (a NaN in the model) is a failure.
+        out.infeasible = ir.message.find(kRestorationFoundNoBetterPoint) != std::string::npos &&
+                         std::max(ir.equalityViolation, ir.inequalityViolation) > feasibility;
     }
     lr.gradientNorm = lr.converged ? tolerance : std::numeric_limits<double>::infinity();
     lr.value = model.valueFull(x, gradient, rho);
-    return lr;
+    return out;
 }
 
 PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrangianOptions& o, std::chrono::steady_clock::time_point t0)
@@ -162,6 +181,7 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
     LagrangianModel model(problem, decoupled, wholeTrajectory ? &kept : nullptr);
     std::unique_ptr<AugmentedLagrangianSubproblem> subproblem;
     if (wholeTrajectory) subproblem = std::make_unique<AugmentedLagrangianSubproblem>(*stagewiseProblem, model, kept);
+    Eigen::VectorXd keptRowMultipliers, keptBoundMultipliers;  // the last inner solve's, in the merit's terms
     PlanResult result;
     Eigen::VectorXd x = o.start.size() == 0 ? model.initialPoint()
                                             : (decoupled ? decoupled->controlsOf(o.start) : o.start);
@@ -251,8 +271,6 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
         LbfgsResult lr;
         if (wholeTrajectory) {
             subproblem->setPenalty(rho);
-            std::string failure;
-            bool infeasible = false;
             const int innerBefore = result.innerIterations;
             PlanProgressCallback progress;
             if (o.progress)
@@ -261,15 +279,22 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
                         report(PlanProgress::Kind::Inner, outer, innerBefore + p.inner, p.merit, describeIterate(*p.iterate, rho), *p.iterate);
                 };
             // From a warm start (a re-plan), the final tolerance at once: its point is nearly optimal.
-            const double tolerance = o.start.size() > 0 ? o.optimalityTolerance : std::max(inner.gradientTolerance, o.optimalityTolerance);
-            lr = minimizeWithInteriorPoint(*subproblem, model, rho, x, tolerance,
-                                           std::min(o.stagewiseMaxIterations, innerLeft), outer > 1 || o.start.size() > 0, o.feasibilityTolerance,
-                                           o.cancel, progress, failure, infeasible);
-            if (!failure.empty()) {
+            const double tolerance = o.start.size() > 0 ? o.optimalityTolerance : inner.gradientTolerance;
+            InteriorPointInnerSolve solve = minimizeWithInteriorPoint(*subproblem, model, rho, x, tolerance,
+                                                                      std::min(o.stagewiseMaxIterations, innerLeft),
+                                                                      outer > 1 || o.start.size() > 0, o.feasibilityTolerance, o.cancel, progress);
+            lr = solve.record;
+            if (solve.rowMultipliers.size() > 0) {
+                keptRowMultipliers = std::move(solve.rowMultipliers);
+                keptBoundMultipliers = std::move(solve.boundMultipliers);
+            }
+            if (!solve.failure.empty()) {
                 result.innerIterations += lr.iterations;
-                result.status = infeasible ? PlanStatus::Infeasible : PlanStatus::Failed;
+                result.iterations = outer;
+                result.status = solve.infeasible ? PlanStatus::Infeasible : PlanStatus::Failed;
                 result.message = "outer iteration " + std::to_string(outer) + ": the interior-point inner loop " +
-                                 (infeasible ? "stopped with its constraints violated: likely infeasible (" : "failed (") + failure + ")";
+                                 (solve.infeasible ? "stopped with its constraints violated: likely infeasible (" : "failed (") +
+                                 solve.failure + ")";
                 break;
             }
         } else if (stagewise) {
@@ -402,6 +427,12 @@ PlanResult augmentedLagrangian(const NlpProblem& problem, const AugmentedLagrang
     }
     result.z = model.toFull(x);
     model.multiplierEstimates(x, rho, result.constraintMultipliers, result.boundMultipliers);
+    if (wholeTrajectory && keptRowMultipliers.size() == static_cast<Eigen::Index>(subproblem->keptRowCount())) {
+        // The rows and bounds the interior point kept have its multipliers, not the merit's (none).
+        for (int i = 0; i < subproblem->keptRowCount(); ++i)
+            result.constraintMultipliers[subproblem->keptRow(i)] = keptRowMultipliers[i] / model.objectiveScale();
+        if (keptBoundMultipliers.size() == result.boundMultipliers.size()) result.boundMultipliers = keptBoundMultipliers / model.objectiveScale();
+    }
     result.finalPenalty = rho;
     const Eigen::VectorXd& z = result.z;
     result.objective = problem.objective(z);

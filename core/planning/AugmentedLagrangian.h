@@ -43,7 +43,8 @@ struct AugmentedLagrangianOptions {
     /// InteriorPoint - the interior point (InteriorPointSolver.h) on L_A over all the variables,
     ///             the recursion and the rows spanning the stages kept as its constraints, every
     ///             bound a barrier (AugmentedLagrangianSubproblem.h), where the problem is a
-    ///             StagewiseNlp with a Hessian (else DDP): no single-shooting lottery.
+    ///             StagewiseNlp with a Hessian (else as Stagewise): no single-shooting lottery;
+    ///             where its factorisation breaks down the solve starts again with the DDP.
     enum class InnerSolver { Stagewise, Lbfgs, InteriorPoint };
     /// The interior point by default since 2026-12-24: over `variplan-bench ensemble` every member of
     /// every row within 0.1 % of Ipopt, worst / median <= 1.8; the DDP (continued) missed 0.1 % on
@@ -67,7 +68,8 @@ struct AugmentedLagrangianOptions {
     /// problems (`variplan-bench ensemble`, docs/benchmarks.md "Over ensembles") it takes the DDP's lottery away on seed001-line
     /// and the arm (no inner budget spent, every member at Ipopt's optimum) and steadies the passage
     /// case (+0.03 % every time). solveWithAugmentedLagrangian ignores it (the paper's method, as
-    /// `reproduce seed001-table2` runs it).
+    /// `reproduce seed001-table2` runs it), and so does the interior-point inner loop (no lottery to
+    /// take away: each level would be one more whole solve).
     int continuationIntervals = 10;
     /// L-BFGS's initial inverse Hessian, rebuilt at the start of every outer iteration:
     /// Newton   - the merit function's Newton matrix at the inner start point: the problem's exact

@@ -33,6 +33,9 @@ public:
     /// of the outer iteration (setPenalty changes it).
     AugmentedLagrangianSubproblem(const StagewiseNlp& problem, LagrangianModel& model, const std::vector<bool>& kept);
     void setPenalty(double rho) { rho_ = rho; }
+    /// The kept rows, in the problem's numbering (row i of this problem is keptRow(i) of the problem's).
+    int keptRowCount() const { return static_cast<int>(rows_.size()); }
+    int keptRow(int i) const { return rows_[static_cast<std::size_t>(i)]; }
 
     int variableCount() const override { return problem_.variableCount(); }
     int constraintCount() const override { return static_cast<int>(rows_.size()); }
@@ -72,7 +75,7 @@ private:
         std::vector<int> pairAt;  ///< entries.size()^2, -1 for a pair above the diagonal
     };
     std::vector<CurvedRow> curved_;
-    mutable Eigen::VectorXd all_, jac_, gradient_, lambda_, hv_;
+    mutable Eigen::VectorXd all_, gradient_, lambda_, hv_;
 };
 
 }  // namespace variplan

@@ -126,9 +126,9 @@ OptimalityError optimalityError(const InteriorPointKkt& kkt, const InteriorPoint
 }
 
 /// Ipopt's start: x pushed inside its bounds, the slacks at the rows' values pushed inside theirs.
-void pushInside(const InteriorPointKkt& kkt, Eigen::VectorXd& y, double kBoundPush)
+void pushInside(const InteriorPointKkt& kkt, Eigen::VectorXd& y, double push)
 {
-    const double kBoundFraction = kBoundPush;  // Ipopt's bound_push and bound_frac, the same by default
+    const double kBoundPush = push, kBoundFraction = push;  // Ipopt's bound_push and bound_frac, the same by default
     for (Eigen::Index i = 0; i < y.size(); ++i) {
         const int k = static_cast<int>(i);
         const double l = kkt.lower()[i], u = kkt.upper()[i];

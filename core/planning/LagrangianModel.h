@@ -4,8 +4,8 @@
 // L_A(z; lambda, rho) with its gradient (memoised per point), the Newton matrix that preconditions
 // L-BFGS, the dense per-stage expansion the stagewise (DDP) inner loop needs, the violation, the
 // first-order multiplier update and the multiplier estimates a warm start takes back. Used by
-// solveWithAugmentedLagrangian only (AugmentedLagrangian.cpp); its own file so the outer loop reads
-// on its own.
+// solveWithAugmentedLagrangian (AugmentedLagrangian.cpp) and the interior point's inner problem
+// (AugmentedLagrangianSubproblem.h); its own file so the outer loop reads on its own.
 
 #include "planning/NewtonPreconditioner.h"
 #include "planning/NlpProblem.h"
@@ -114,6 +114,7 @@ public:
             return memoValue_;
         }
         double f = 0.0;
+        memoValid_ = false;  // g_ and jac_ are overwritten, even by an evaluation that throws
         p_.evaluateWithDerivatives(z, f, grad, g_, jac_);
         grad *= fScale_;
         coef_.setZero(g_.size());

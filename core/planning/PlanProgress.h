@@ -11,7 +11,7 @@ namespace variplan {
 struct PlanProgress {
     enum class Solver { AugmentedLagrangian, Ipopt, InteriorPoint };
     enum class Kind {
-        Inner,  ///< every AugmentedLagrangianOptions::progressInterval inner (DDP or L-BFGS) iterations
+        Inner,  ///< every AugmentedLagrangianOptions::progressInterval inner (interior-point, DDP or L-BFGS) iterations
         Outer,  ///< at the end of an AL outer iteration (the row the history gets)
         Ipopt,  ///< one Ipopt iteration
         InteriorPoint,  ///< one iteration of VariPlan's interior-point solver (with its iterate)

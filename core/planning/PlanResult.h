@@ -20,7 +20,7 @@ std::string toString(PlanStatus s);
 /// One outer iteration of the augmented Lagrangian (the convergence history of Table 2).
 struct OuterIterationRecord {
     int outer = 0;
-    int inner = 0;            ///< inner iterations (DDP or L-BFGS) spent in this outer iteration
+    int inner = 0;            ///< inner iterations (interior point, DDP or L-BFGS) spent in this outer iteration
     int evaluations = 0;      ///< merit function evaluations of those iterations
     double objective = 0.0;
     double travelTime = 0.0;  ///< s
@@ -52,7 +52,7 @@ struct PlanResult {
     double equalityViolation = 0.0;
     double inequalityViolation = 0.0;
     int iterations = 0;        ///< Ipopt iterations, or AL outer iterations
-    int innerIterations = 0;   ///< AL: total inner iterations (DDP or L-BFGS)
+    int innerIterations = 0;   ///< AL: total inner iterations (interior point, DDP or L-BFGS)
     /// The solver and its inner loop as run, e.g. "AL, stagewise Newton (DDP) inner loop" or "Ipopt".
     std::string method;
     double seconds = 0.0;
