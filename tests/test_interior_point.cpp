@@ -246,6 +246,42 @@ private slots:
         QCOMPARE(again.iterations, r.iterations);
     }
 
+    void thePapersTypeTwoConditionFactorisesAtEveryN_data()
+    {
+        QTest::addColumn<int>("intervals");
+        QTest::newRow("N=30") << 30;
+        QTest::newRow("N=50") << 50;
+    }
+
+    void thePapersTypeTwoConditionFactorisesAtEveryN()
+    {
+        // The leg-vertical row's Jacobian loses rank where the leg stands vertical: the dual shift
+        // comes on, and its -dc pivots were once counted as zero against an active bound's 1e13 barrier
+        // term, so no primal shift gave an accepted factorisation ("failed" at iteration 3).
+        QFETCH(int, intervals);
+        const auto problem = builtInProblem("pkm-line", intervals, {{"type2-condition", "leg-vertical"}});
+        const PlanResult ref = solveWithIpopt(*problem);
+        QVERIFY2(ref.usable(), ref.message.c_str());
+        const PlanResult r = solveWithInteriorPoint(*problem);
+        QVERIFY2(r.status == PlanStatus::Optimal, qPrintable(QString::fromStdString(toString(r.status) + ": " + r.message)));
+        QVERIFY2(std::abs(r.objective - ref.objective) <= 1e-3 * std::abs(ref.objective),
+                 qPrintable(QString("objective %1 vs Ipopt %2").arg(r.objective, 0, 'g', 12).arg(ref.objective, 0, 'g', 12)));
+        QVERIFY(std::max(r.equalityViolation, r.inequalityViolation) <= 1e-6);
+    }
+
+    void aProblemNoForceCanCarryIsReportedInfeasibleAsIpoptReportsIt()
+    {
+        // 40 kg on the PKM's end effector: its force limits cannot hold it. The restoration ends at a
+        // local minimum of the violation; that is "infeasible", not a failure of the solver.
+        const auto problem = builtInProblem("pkm-line", 30, {{"ee-mass", "40"}});
+        const PlanResult ref = solveWithIpopt(*problem);
+        QVERIFY2(ref.status == PlanStatus::Infeasible, ref.message.c_str());
+        const PlanResult r = solveWithInteriorPoint(*problem);
+        QVERIFY2(r.status == PlanStatus::Infeasible, qPrintable(QString::fromStdString(toString(r.status) + ": " + r.message)));
+        QVERIFY2(QString::fromStdString(r.message).contains("impossible to meet"), r.message.c_str());
+        QVERIFY(std::max(r.equalityViolation, r.inequalityViolation) > 1e-3);
+    }
+
     void theFilterAcceptsTiesAndKeepsOnlyItsFront()
     {
         // Ipopt's FilterEntry::Acceptable: a trial no larger than an entry in theta or in phi passes it,

@@ -104,12 +104,17 @@ InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIte
     if (ldlt_.info() != Eigen::Success) return Outcome::Singular;
     // Sylvester's law: D's signs are the matrix's inertia. A pivot that is zero or too small to trust
     // counts as singular: the dual shift comes in, then the primal one grows (measured: a threshold of
-    // 1e-30 instead of 1e-20 left the arm at N = 100 wandering for 3000 iterations).
+    // 1e-30 instead of 1e-20 left the arm at N = 100 wandering for 3000 iterations). Once the dual
+    // shift is in, a pivot of its size is the shift doing its work, not a zero: the test against the
+    // largest pivot (an active bound's barrier term, 1e13 and more) called those -dc pivots zero, and
+    // no primal shift could mend that (seed001-line, leg-vertical type 2, N >= 30: every shift up
+    // to 1e40 refused with the inertia right).
     const Eigen::VectorXd& d = ldlt_.vectorD();
     const double scale = std::max(1.0, d.cwiseAbs().maxCoeff());
+    const double zero = dc > 0.0 ? std::min(1e-20 * scale, 0.5 * dc) : 1e-20 * scale;
     int positive = 0, negative = 0;
     for (Eigen::Index i = 0; i < d.size(); ++i) {
-        if (!std::isfinite(d[i]) || std::abs(d[i]) <= 1e-20 * scale) return Outcome::Singular;
+        if (!std::isfinite(d[i]) || std::abs(d[i]) <= zero) return Outcome::Singular;
         (d[i] > 0 ? positive : negative)++;
     }
     return positive == ny_ && negative == m_ ? Outcome::Factorised : Outcome::WrongInertia;

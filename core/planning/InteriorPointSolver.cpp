@@ -204,9 +204,16 @@ void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it,
 /// backtracked until ||c||_1 falls, until the iterate is acceptable to the filter with its
 /// infeasibility below 0.9 of where the phase began (Wächter & Biegler's exit test; their phase
 /// solves a penalty problem by the interior-point method itself, this one only its Gauss-Newton
-/// core). Returns false, the iterate unchanged, when no such point is found in 100 steps.
-bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kkt, InteriorPointIterate& it, double mu,
-                        double tau, const InteriorPointFilter& filter)
+/// core). The iterate is unchanged unless it restores.
+enum class Restoration {
+    Restored,
+    NoDecrease,    ///< a step of least norm backtracked to nothing: a local minimum of ||c|| (with the bounds)
+    NotAccepted,   ///< 100 steps that reduced ||c||, none to a point the filter accepts, or a feasible start
+    Unfactorised,  ///< the Gauss-Newton system had no factorisation of the right inertia
+};
+
+Restoration restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kkt, InteriorPointIterate& it, double mu,
+                               double tau, const InteriorPointFilter& filter)
 {
     InteriorPointIterate r = it;
     Eigen::VectorXd gradient, c, jac, trialC;
@@ -215,10 +222,10 @@ bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kk
     const double thetaStart = c.lpNorm<1>();
     // At a feasible point there is no infeasibility to reduce: a zero step would pass its tests (the
     // filter takes ties) and the solve would go round to its iteration cap.
-    if (!(thetaStart > 0.0)) return false;
+    if (!(thetaStart > 0.0)) return Restoration::NotAccepted;
     double theta = thetaStart;
     for (int step = 0; step < 100; ++step) {
-        if (!kkt.factorise(r, jac, noHessian, mu)) return false;
+        if (!kkt.factorise(r, jac, noHessian, mu)) return Restoration::Unfactorised;
         Eigen::VectorXd dy, dl;
         kkt.solve(Eigen::VectorXd::Zero(kkt.primalCount()), -c, dy, dl);
         double alpha = fractionToBoundary(kkt, r.y, dy, tau);
@@ -236,17 +243,17 @@ bool restoreFeasibility(const InteriorPointProblem& scaled, InteriorPointKkt& kk
                 break;
             }
         }
-        if (!decreased) return false;
+        if (!decreased) return Restoration::NoDecrease;
         r.y = y;
         safeguardMultipliers(kkt, r, mu);
         const double f = scaled.evaluateWithDerivatives(r.y, gradient, c, jac);
         theta = c.lpNorm<1>();
         if (theta <= 0.9 * thetaStart && filter.accepts(theta, barrierValue(kkt, r.y, f, mu))) {
             it = r;
-            return true;
+            return Restoration::Restored;
         }
     }
-    return false;
+    return Restoration::NotAccepted;
 }
 }  // namespace
 
@@ -506,9 +513,21 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 // The current iterate enters the filter (so the phase must improve on it), then the
                 // restoration phase looks for a less infeasible point the filter accepts.
                 filter.add(theta, phi);
-                if (!restoreFeasibility(scaled, kkt, it, mu, tau, filter)) {
-                    finish(PlanStatus::Failed, "no acceptable step at iteration " + std::to_string(iteration) + " and " +
-                                                   kRestorationFoundNoBetterPoint + " (the problem may be infeasible)");
+                const Restoration restoration = restoreFeasibility(scaled, kkt, it, mu, tau, filter);
+                if (restoration != Restoration::Restored) {
+                    const std::string where = "no acceptable step at iteration " + std::to_string(iteration) + " and ";
+                    // Where no Gauss-Newton step lowers the violation any more and the constraints are
+                    // not met, the iterate is a local minimum of the infeasibility: Ipopt's "local
+                    // infeasibility" (measured: pkm-line with a 40 kg end effector, which no force limit
+                    // can carry, ends here and Ipopt says infeasible).
+                    if (restoration == Restoration::NoDecrease && unscaledViolation(c) > options.constraintTolerance)
+                        finish(PlanStatus::Infeasible, where + kRestorationFoundNoBetterPoint +
+                                                           ": the constraints look impossible to meet (violation " +
+                                                           scientific(unscaledViolation(c)) + " at a local minimum of it)");
+                    else
+                        finish(PlanStatus::Failed, where + kRestorationFoundNoBetterPoint +
+                                                       (restoration == Restoration::Unfactorised ? " (its KKT matrix could not be factorised)"
+                                                                                                 : " (the problem may be infeasible)"));
                     break;
                 }
                 ++restorations;
