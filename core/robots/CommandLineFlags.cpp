@@ -1,5 +1,6 @@
 #include "robots/CommandLineFlags.h"
 
+#include <QRegularExpression>
 #include <QString>
 #include <cmath>
 #include <stdexcept>
@@ -9,10 +10,15 @@ namespace variplan {
 double flagNumber(const FlagValues& flags, const std::string& name)
 {
     const std::string& text = flags.at(name);
+    const QString q = QString::fromStdString(text).trimmed();
     bool ok = false;
-    const double v = QString::fromStdString(text).toDouble(&ok);
-    if (!ok || !std::isfinite(v)) throw std::invalid_argument("--" + name + ": expected a number, got '" + text + "'");
-    return v;
+    const double v = q.toDouble(&ok);
+    if (ok && std::isfinite(v)) return v;
+    // Written as a number but past what a double holds (1e400, 1e-400): say so, "not a number" misleads.
+    static const QRegularExpression numeral(QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
+    if (!ok && numeral.match(q).hasMatch())
+        throw std::invalid_argument("--" + name + ": '" + text + "' is out of a double's range (about 1e-308 to 1.8e308 in magnitude, or 0)");
+    throw std::invalid_argument("--" + name + ": expected a number, got '" + text + "'");
 }
 
 int flagInteger(const FlagValues& flags, const std::string& name, int min, int max, int fallback)

@@ -19,7 +19,8 @@ struct FlagSpec {
 /// The flags set on the command line: name -> value ("" for a switch).
 using FlagValues = std::map<std::string, std::string>;
 
-/// The flag's value as a finite number; throws std::invalid_argument("--name: expected a number, got '...'").
+/// The flag's value as a finite number; throws std::invalid_argument("--name: expected a number, got '...'", or "... is out of a
+/// double's range" for a numeral such as 1e400).
 double flagNumber(const FlagValues& flags, const std::string& name);
 /// The flag's value as an integer in [min, max], or `fallback` when it is not set; throws naming it.
 int flagInteger(const FlagValues& flags, const std::string& name, int min, int max, int fallback);
