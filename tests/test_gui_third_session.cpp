@@ -247,6 +247,37 @@ private slots:
         QCOMPARE(forces->shownTitle(), QString("Torques"));
     }
 
+    void theForceLimitsSpanTheLongestComparedMotion()
+    {
+        // A user's Compare where the AL stopped short (one outer iteration, its T below the others'):
+        // the limit lines ended at the AL's T, under the other solvers' curves.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        useSmallPkm(w);
+        w.document().edit("one outer", [](Project& p) { p.planner.al.maxOuterIterations = 1; });
+        QVERIFY(runAndWait(w, "compare"));
+        QCustomPlot* forces = w.plots().panel("Torques")->plot();
+        double longest = 0.0, shortest = 1e9;
+        for (int i = 0; i < forces->graphCount(); ++i)
+            if (forces->graph(i)->dataCount() > 0 && !forces->graph(i)->name().startsWith("limit")) {
+                const double end = (forces->graph(i)->data()->end() - 1)->key;
+                longest = std::max(longest, end);
+                shortest = std::min(shortest, end);
+            }
+        QVERIFY2(longest > shortest, "the case must give motions of different lengths");
+        int limits = 0;
+        for (int i = 0; i < forces->graphCount(); ++i)
+            if (forces->graph(i)->name().startsWith("limit")) {
+                ++limits;
+                const double end = (forces->graph(i)->data()->end() - 1)->key;
+                QVERIFY2(end >= longest, qPrintable(QString("%1 ends at %2 s, the longest motion at %3 s").arg(forces->graph(i)->name()).arg(end).arg(longest)));
+            }
+        QCOMPARE(limits, 4);  // two sliders, upper and lower each
+    }
+
     void theArmsPathTimingComparesItsTwoSolversOnce()
     {
         ScriptedDialogs d;

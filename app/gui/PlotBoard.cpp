@@ -276,6 +276,16 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
         if (oneEntry && d > 0) g->removeFromLegend();
         tp->setData(gi, t, tau[static_cast<std::size_t>(d)]);
     }
+    // The same robot's limits hold for the whole of the longer motion.
+    if (!t.isEmpty() && t.back() > forceLimitEnd_) {
+        forceLimitEnd_ = t.back();
+        for (int limit : forceLimitGraphs_) {
+            QCPGraph* g = limit < tp->plot()->graphCount() ? tp->plot()->graph(limit) : nullptr;
+            if (!g || g->data()->isEmpty()) continue;
+            const double v = g->data()->begin()->value;
+            tp->setData(limit, {0.0, forceLimitEnd_}, {v, v});
+        }
+    }
     auto* pe = panel("Power and energy");
     int gi = pe->plot()->graphCount();
     dashed(pe->graph(gi, QString("power (%1)").arg(solver), colour(0)), colour(0).darker(130));
@@ -420,6 +430,8 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
     // named for the read-out.
     const double tEnd = t.isEmpty() ? 1.0 : t.back();
     const bool shared = (lo.array() == lo[0]).all() && (hi.array() == hi[0]).all();
+    forceLimitGraphs_.clear();
+    forceLimitEnd_ = tEnd;
     for (int d = 0; d < (shared ? 1 : dof); ++d)
         for (int side = 0; side < 2; ++side) {
             const int gi = dof + 2 * d + side;
@@ -429,6 +441,7 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
             g->setPen(QPen(c, 1, Qt::DashLine));
             const double v = side == 0 ? hi[d] : lo[d];
             tp->setData(gi, {0.0, tEnd}, {v, v});
+            forceLimitGraphs_.push_back(gi);
             if (side == 1) g->removeFromLegend();
         }
     tp->plot()->yAxis->setLabel(robot.forceAxis());
@@ -534,6 +547,7 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, con
     planNote_.clear();
     planStale_ = false;
     convergenceLive_ = false;
+    forceLimitGraphs_.clear();
     const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};
     for (widgets::PlotPanel* p : panels_) {
         const QString name = p->title();

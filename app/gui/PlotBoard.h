@@ -101,6 +101,10 @@ private:
     /// go in the title of every plot it drew.
     QString planNote_;
     bool planStale_ = false;
+    /// The Torques panel's limit lines (graph indices) and where they end: a plan overlaid by
+    /// Compare that runs longer stretches them to its end.
+    std::vector<int> forceLimitGraphs_;
+    double forceLimitEnd_ = 0.0;
     bool convergenceLive_ = false;  ///< Convergence shows a solve going on, not the plan shown
     void notePlanPanels();
     static QString planStatusNote(PlanStatus status);
