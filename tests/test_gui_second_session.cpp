@@ -15,6 +15,7 @@
 #include "qcustomplot.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
 #include <QAction>
@@ -192,6 +193,46 @@ private slots:
         QVERIFY(waitForRuns(w, 20000));
         auto* bar = w.statusBar()->findChild<QProgressBar*>();
         QVERIFY2(bar->text().isEmpty(), qPrintable(bar->text()));
+    }
+
+    void theStatusLineComesBackToThePlanWhenAnEditIsUndone()
+    {
+        // A user's session: "abc" in a field, Plan ("Cannot run"), the number back ("Ready"), then -5
+        // (invalid) and Ctrl+Z: the line stayed blank with the plan current again.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.document().edit("pkm", [](Project& p) {
+            p.activate(PlanarPkmCase::kKind);
+            p.active().setIntervals(10);
+        });
+        QVERIFY(runAndWait(w, "plan"));
+        const QString planLine = w.statusSummary();
+        QVERIFY2(planLine.startsWith("interior point optimal: T = "), qPrintable(planLine));
+        QLineEdit* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
+        QVERIFY(mass);
+        const QString before = mass->text();
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "abc");
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Cannot run: "), qPrintable(w.statusSummary()));
+        mass->selectAll();
+        QTest::keyClicks(mass, before);
+        QTest::keyClick(mass, Qt::Key_Return);
+        QCOMPARE(w.statusSummary(), QString("Ready: every field holds a number"));
+        mass->selectAll();
+        QTest::keyClicks(mass, "-5");
+        QTest::keyClick(mass, Qt::Key_Return);
+        QVERIFY(waitForRuns(w));
+        QVERIFY2(w.statusSummary().startsWith(planLine) && w.statusSummary().contains("[stale"), qPrintable(w.statusSummary()));
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(mass->text(), before);
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(w.statusSummary(), planLine);
+        w.document().markSaved();
     }
 };
 

@@ -593,8 +593,7 @@ void MainWindow::showResultsOfActiveRobot()
     player_->setCount(ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0);
     player_->setPosition(0);
     player_->showAt(0);  // the read-out under the canvas is of this robot (setPosition alone keeps 0 and says nothing)
-    summary_->setText(hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p) ? QString::fromStdString(ikStatusLine(*ik_))
-                                                                       : tr("%1: not planned yet (F6 plans it)").arg(QString::fromStdString(p.active().title())));
+    showRestingSummary();
 }
 
 void MainWindow::refreshValidation()
@@ -620,8 +619,9 @@ void MainWindow::refreshValidation()
         summary_->setText(ok ? tr("Ready: every field holds a number") : QString());
         cannotRunLine_.clear();
     }
-    // ... and "Ready" goes once an edit makes the project invalid again (it stayed beside "Cannot run").
-    if (!ok && summary_->text() == tr("Ready: every field holds a number")) summary_->setText(QString());
+    // ... and "Ready" goes once an edit makes the project invalid again (it stayed beside "Cannot run"):
+    // the robot's own line comes back (the line stayed blank, also after an undo made the plan current).
+    if (!ok && summary_->text() == tr("Ready: every field holds a number")) showRestingSummary();
 }
 
 QString MainWindow::shownIssue(const FieldIssue& issue) const
@@ -800,6 +800,52 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     showPlans();
 }
 
+QString MainWindow::planLine() const
+{
+    // The shown plan's line; a Compare's with the objectives and the gaps to Ipopt.
+    const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint),
+               ipopt = lastPlan(PlannerKind::Ipopt);
+    const std::string kind = doc_.project().activeKind();
+    const std::shared_ptr<const PlanRun> latest = plans_.shownFor(kind);
+    if (!latest) return {};
+    const bool compared = plans_.compared(kind);
+    const bool two = compared && al->alongPath();
+    QString text = QString::fromStdString(planStatusLine(*latest));
+    if (compared) {
+        // A gap that rounds to zero reads 0.000, not -0.000; none between solves that did not
+        // both succeed (the last iterates of failed solves were compared as if optima).
+        const auto gap = [&](const PlanRun& r) {
+            if (!r.result.usable() || !ipopt->result.usable())
+                return tr("none: %1").arg(QString::fromStdString(toString(!r.result.usable() ? r.result.status : ipopt->result.status)));
+            const double g = 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective);
+            return QString::number(std::abs(g) < 5e-4 ? 0.0 : g, 'f', 3) + " %";
+        };
+        if (two)
+            text += tr("; objective %1 %2, Ipopt %3 (gap %4)")
+                        .arg(QString::fromStdString(solverDisplayName(*al))).arg(al->result.objective, 0, 'g', 9)
+                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al));
+        else
+            text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4, %5)")
+                        .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
+                        .arg(gap(*al)).arg(gap(*ipm));
+    }
+    return text;
+}
+
+void MainWindow::showRestingSummary()
+{
+    // What the status line says of the active robot when no run or message has the floor: its plan's
+    // line (stale-marked while it is), else its IK's, else that it is not planned yet.
+    const Project& p = doc_.project();
+    if (plans_.shownFor(p.activeKind())) {
+        summary_->setPlanText(planLine());
+        summary_->setPlanStale(planStale_);
+        return;
+    }
+    summary_->setText(hasIkPath(p) && ik_ && ikMatchesProject(*ik_, p) ? QString::fromStdString(ikStatusLine(*ik_))
+                                                                       : tr("%1: not planned yet (F6 plans it)").arg(QString::fromStdString(p.active().title())));
+}
+
 void MainWindow::showPlans()
 {
     const auto al = lastPlan(PlannerKind::AugmentedLagrangian), ipm = lastPlan(PlannerKind::InteriorPoint),
@@ -826,26 +872,7 @@ void MainWindow::showPlans()
     player_->setCount(static_cast<int>(latest->samples.size()));
     player_->setPosition(0);
     player_->showAt(0);  // the read-out is of this plan (the arm's IK point stayed under other robots' plans)
-    QString text = QString::fromStdString(planStatusLine(*latest));
-    if (compared) {
-        // A gap that rounds to zero reads 0.000, not -0.000; none between solves that did not
-        // both succeed (the last iterates of failed solves were compared as if optima).
-        const auto gap = [&](const PlanRun& r) {
-            if (!r.result.usable() || !ipopt->result.usable())
-                return tr("none: %1").arg(QString::fromStdString(toString(!r.result.usable() ? r.result.status : ipopt->result.status)));
-            const double g = 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective);
-            return QString::number(std::abs(g) < 5e-4 ? 0.0 : g, 'f', 3) + " %";
-        };
-        if (two)
-            text += tr("; objective %1 %2, Ipopt %3 (gap %4)")
-                        .arg(QString::fromStdString(solverDisplayName(*al))).arg(al->result.objective, 0, 'g', 9)
-                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al));
-        else
-            text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4, %5)")
-                        .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
-                        .arg(gap(*al)).arg(gap(*ipm));
-    }
-    summary_->setPlanText(text);
+    summary_->setPlanText(planLine());
     refreshFromDocument();  // the passages the planner placed, on the canvas
     setPlanStale(plans_.staleAgainst(kind, inputsFingerprint(doc_.project(), kind)));  // an edit made while it ran: stale at once
 }

@@ -109,6 +109,10 @@ private:
     void restoreSavedPlans();
     /// The plots, table, canvas and status line of the plans (latestPlan_; Compare's three).
     void showPlans();
+    /// The status line of the shown plan ("interior point optimal: T = ..."; a Compare's with its gaps).
+    QString planLine() const;
+    /// The status line the active robot rests on: its plan's, its IK's, or "not planned yet".
+    void showRestingSummary();
     /// Before an export: "" to write as it is, a "# stale ..." first line to write it labelled, or
     /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
     std::optional<QString> jointsExportLabel();
