@@ -519,7 +519,14 @@ private slots:
         QTest::keyClicks(distal, "90");
         QTest::keyClick(distal, Qt::Key_Return);
         QVERIFY(!w.action("planAl")->isEnabled());
-        QVERIFY2(w.findChild<QLabel*>("validationStatus")->text().contains("reach"), qPrintable(w.findChild<QLabel*>("validationStatus")->text()));
+        // It names the field by its label (the JSON key stood in the line), cut with "..." where it is
+        // cut (it was clipped mid-word), and its tooltip has the whole line with the lengths.
+        auto* validation = w.findChild<QLabel*>("validationStatus");
+        QVERIFY2(validation->text().startsWith("Cannot run: passage 1 position is out of leg 1's reach") &&
+                     !validation->text().contains("five-bar.") && validation->text().endsWith(QChar(0x2026)),
+                 qPrintable(validation->text()));
+        QVERIFY2(validation->toolTip().endsWith("l1 + l2 = 0.29 m (l1, l2: the proximal and distal lengths) (five-bar.planning.passages[0].position)"),
+                 qPrintable(validation->toolTip()));
         w.action("undo")->trigger();
         QVERIFY(w.action("planAl")->isEnabled());
         // The passage dragged 20 mm down on the canvas: one undo step.

@@ -381,12 +381,13 @@ private slots:
         w.show();
         QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
         QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "-5", Qt::EditRole));
-        const QString status = w.findChild<QLabel*>("validationStatus")->text();
-        QVERIFY2(status.startsWith("Cannot run: link 1 length (") && status.contains("serial-arm.robot.links[0].length"), qPrintable(status));
+        // The label first, as the message reads; the file's key at the end (the tooltip has it whole).
+        const QString status = w.findChild<QLabel*>("validationStatus")->toolTip();
+        QVERIFY2(status.startsWith("Cannot run: link 1 length must be > 0") && status.endsWith("(serial-arm.robot.links[0].length)"), qPrintable(status));
         w.action("undo")->trigger();
         w.document().edit("limit", [](Project& p) { p.robotCase<SerialArmCase>().planning.torqueLimit = -1.0; });
-        const QString limit = w.findChild<QLabel*>("validationStatus")->text();
-        QVERIFY2(limit.startsWith("Cannot run: Torque limit (") && limit.contains("serial-arm-planning.torque_limit"), qPrintable(limit));
+        const QString limit = w.findChild<QLabel*>("validationStatus")->toolTip();
+        QVERIFY2(limit.startsWith("Cannot run: Torque limit must be > 0") && limit.endsWith("(serial-arm-planning.torque_limit)"), qPrintable(limit));
         w.action("undo")->trigger();
         // A field's tooltip: its help, the unit typed and the unit kept, the file's key.
         const QString tip = w.form("armPlanning")->editor("serial-arm-planning.max_joint_speed")->toolTip();

@@ -631,11 +631,17 @@ QString MainWindow::shownIssue(const FieldIssue& issue) const
     static const QRegularExpression row(R"re(\b(links|passages)\[(\d+)\](?:\.(\w+))?)re");
     if (const auto m = row.match(key); m.hasMatch()) {
         const QString what = m.captured(1) == "links" ? tr("link %1") : tr("passage %1");
-        return what.arg(m.captured(2).toInt() + 1) + (m.captured(3).isEmpty() ? QString() : " " + m.captured(3).replace('_', ' ')) +
-               " (" + message + ")";
+        const QString label = what.arg(m.captured(2).toInt() + 1) + (m.captured(3).isEmpty() ? QString() : " " + m.captured(3).replace('_', ' '));
+        if (message.startsWith(key + " ")) return label + message.mid(key.size()) + " (" + key + ")";
+        return label + " (" + message + ")";
     }
     for (const widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
-        if (const QString label = form->labelOf(key); !label.isEmpty()) return label + " (" + message + ")";
+        if (const QString label = form->labelOf(key); !label.isEmpty()) {
+            // A message that names its field by key first ("five-bar.planning.start is out of ...")
+            // reads with the label in the key's place, the key at the end (the file's name for it).
+            if (message.startsWith(key + " ")) return label + message.mid(key.size()) + " (" + key + ")";
+            return label + " (" + message + ")";
+        }
     return message;
 }
 

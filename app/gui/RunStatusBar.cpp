@@ -92,7 +92,13 @@ RunStatusBar::RunStatusBar(QStatusBar* bar, RunController& runs, QObject* parent
     });
 }
 
-void RunStatusBar::setValidation(const QString& issue) { validation_->setText(issue.isEmpty() ? QString() : tr("Cannot run: %1").arg(issue)); }
+void RunStatusBar::setValidation(const QString& issue)
+{
+    // Cut to the room it has with "..." where it is cut (it was clipped mid-word), whole in its tooltip.
+    const QString whole = issue.isEmpty() ? QString() : tr("Cannot run: %1").arg(issue);
+    validation_->setToolTip(whole);
+    validation_->setText(validation_->fontMetrics().elidedText(whole, Qt::ElideRight, validation_->maximumWidth() - 4));
+}
 
 void RunStatusBar::showCursor(QPointF world)
 {

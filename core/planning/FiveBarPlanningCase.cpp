@@ -2,9 +2,21 @@
 
 #include "common/ValidationReport.h"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace variplan {
+
+namespace {
+/// Four significant digits: 0.2154, 89.75, 1e+308.
+std::string shortNumber(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", v);
+    return text;
+}
+}  // namespace
 
 std::vector<std::string> fiveBarCaseNames() { return {"five-bar-pick"}; }
 
@@ -43,8 +55,17 @@ void FiveBarPlanningCase::collectIssues(ValidationReport& report) const
     // Each point reachable in the working mode, in the assembly mode, and clear of the margins.
     auto reachable = [&](const Eigen::VectorXd& q, const std::string& key) {
         const FiveBarMargins m = fiveBarMargins(bar, Point2(q[0], q[1]));
-        if (!std::isfinite(m.type1[0]) || !std::isfinite(m.type1[1]))
-            report.add(key, key + " is out of a leg's reach (|P - A_i| must lie within |l1 - l2| .. l1 + l2)");
+        if (!std::isfinite(m.type1[0]) || !std::isfinite(m.type1[1])) {
+            // The numbers, so a user who typed a length sees which one: |P - A_i| against the ring
+            // the leg's two links reach.
+            const int leg = std::isfinite(m.type1[0]) ? 1 : 0;
+            const Point2 a = bar.base(leg);
+            const double distance = std::hypot(q[0] - a.x(), q[1] - a.y());
+            const double l1 = bar.proximalLength, l2 = bar.distalLength;
+            report.add(key, key + " is out of leg " + std::to_string(leg + 1) + "'s reach: |P - A" + std::to_string(leg + 1) +
+                                "| = " + shortNumber(distance) + " m must lie within |l1 - l2| = " + shortNumber(std::abs(l1 - l2)) +
+                                " .. l1 + l2 = " + shortNumber(l1 + l2) + " m (l1, l2: the proximal and distal lengths)");
+        }
         else if (!(m.type2 > 0.0))
             report.add(key, key + " lies in the other assembly mode (or on the type-2 singularity): the motion cannot pass it");
         else if (m.type1[0] < settings.type1Margin || m.type1[1] < settings.type1Margin)
