@@ -6,6 +6,7 @@
 // (session 24) a replay played to its end says so, and a save that names the project keeps the redo.
 
 #include "GuiTestSupport.h"
+#include "GoughStewartCanvas.h"
 #include "FieldForm.h"
 #include "MainWindow.h"
 #include "PlotBoard.h"
@@ -400,6 +401,42 @@ private slots:
             if (auto* item = qobject_cast<QCPPlottableLegendItem*>(forces->legend->item(i))) entries << item->plottable()->name();
         QVERIFY2(entries.size() <= 9, qPrintable(entries.join(", ")));
         QVERIFY2(entries.contains("F1..F6 (interior point)") && entries.contains("F1..F6 (Ipopt)"), qPrintable(entries.join(", ")));
+    }
+
+    void theHexapodsViewsShowThePlannedPath()
+    {
+        // A user saw no planned path: it was drawn thin in the legs' blue, under the platform.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.document().edit("hexapod", [](Project& p) {
+            p.activate(GoughStewartCase::kKind);
+            p.robotCase<GoughStewartCase>().settings.intervals = 6;
+        });
+        auto* canvas = w.findChild<widgets::GoughStewartCanvas*>();
+        QVERIFY(canvas && canvas->isVisible());
+        const auto pathPixels = [&] {
+            const QImage image = canvas->grab().toImage();
+            const QColor c = widgets::GoughStewartCanvas::kPlannedPathColour;
+            int n = 0;
+            for (int y = 0; y < image.height(); ++y)
+                for (int x = 0; x < image.width(); ++x) {
+                    const QColor p = image.pixelColor(x, y);
+                    n += std::abs(p.red() - c.red()) + std::abs(p.green() - c.green()) + std::abs(p.blue() - c.blue()) < 40;
+                }
+            return n;
+        };
+        QCOMPARE(pathPixels(), 0);
+        QVERIFY(runAndWait(w, "plan"));
+        const int shown = pathPixels();
+        QVERIFY2(shown > 100, qPrintable(QString::number(shown)));
+        QVERIFY2(canvas->grab().toImage().width() > 0 && w.statusSummary().startsWith("interior point optimal"), qPrintable(w.statusSummary()));
+        // Stale: grey and dashed, as the planar canvases draw it.
+        w.document().edit("mass", [](Project& p) { p.robotCase<GoughStewartCase>().hexapod.platformMass = 25.0; });
+        QCOMPARE(pathPixels(), 0);
+        w.document().markSaved();
     }
 
     void statusLinesSayWhoseRunAndDoNotOutliveASave()

@@ -147,15 +147,6 @@ void GoughStewartCanvas::drawView(QPainter& g, View view) const
     g.setPen(QPen(QColor(90, 90, 90), 1.5));
     g.setBrush(QColor(160, 160, 160, 90));
     g.drawPolygon(hexagon(base, baseAngle));
-    // Planned path of the platform origin, and the poses.
-    if (planned_.size() >= 2) {
-        QPainterPath path;
-        path.moveTo(project(view, planned_.front().head<3>()));
-        for (const Vector6d& s : planned_) path.lineTo(project(view, s.head<3>()));
-        g.setBrush(Qt::NoBrush);
-        g.setPen(QPen(QColor(30, 90, 200), 1.5, stale_ ? Qt::DashLine : Qt::SolidLine));
-        g.drawPath(path);
-    }
     auto marker = [&](const Vector6d& q, const QColor& c, bool diamond) {
         const QPointF p = project(view, q.head<3>());
         g.setPen(QPen(c.darker(130), 1.2));
@@ -179,6 +170,21 @@ void GoughStewartCanvas::drawView(QPainter& g, View view) const
     g.setPen(QPen(QColor(20, 60, 140), 1.5));
     g.setBrush(QColor(70, 120, 220, 110));
     g.drawPolygon(hexagon(plat, platAngle));
+    // The planned path of the platform origin over the machine, in magenta (a hue neither leg colour
+    // map uses; grey and dashed while stale), a dot at each sample: drawn under the platform in the
+    // legs' blue it could not be seen.
+    if (planned_.size() >= 2) {
+        QPainterPath path;
+        path.moveTo(project(view, planned_.front().head<3>()));
+        for (const Vector6d& s : planned_) path.lineTo(project(view, s.head<3>()));
+        const QColor c = stale_ ? QColor(160, 160, 160) : kPlannedPathColour;
+        g.setBrush(Qt::NoBrush);
+        g.setPen(QPen(c, 2.0, stale_ ? Qt::DashLine : Qt::SolidLine));
+        g.drawPath(path);
+        g.setPen(Qt::NoPen);
+        g.setBrush(c);
+        for (const Vector6d& s : planned_) g.drawEllipse(project(view, s.head<3>()), 2.0, 2.0);
+    }
     const QPointF o = project(view, q.head<3>());
     const QColor axes[3] = {QColor(200, 30, 30), QColor(30, 150, 30), QColor(30, 30, 200)};
     for (int a = 0; a < 3; ++a) {
@@ -199,12 +205,13 @@ void GoughStewartCanvas::paintEvent(QPaintEvent*)
     const HexapodSingularity s = singularityMeasures(hexapod_, q);
     const auto why = workspaceViolation(hexapod_, q);
     g.setPen(why ? QColor(190, 0, 0) : Qt::darkGray);
-    const QString legend = QString("legs coloured by %1   det J⁻¹ ratio %2, cond %3%4%5")
+    const QString legend = QString("legs coloured by %1%6   det J⁻¹ ratio %2, cond %3%4%5")
                                .arg(forces_ ? "force / limit (blue 0 → red at the limit)" : "stroke use (red within 10 % of an end)")
                                .arg(s.relativeDeterminant, 0, 'f', 3)
                                .arg(s.conditionNumber, 0, 'f', 1)
                                .arg(why ? "   " + QString::fromStdString(*why) : QString())
-                               .arg(stale_ ? "   (plan stale: the set-up changed)" : "");
+                               .arg(stale_ ? "   (plan stale: the set-up changed)" : "")
+                               .arg(planned_.size() < 2 ? "" : stale_ ? "   planned path grey, dashed" : "   planned path in magenta");
     g.drawText(QRectF(6, height() - 18, width() - 12, 16), Qt::AlignLeft | Qt::AlignVCenter, legend);
 }
 

@@ -7,6 +7,7 @@
 
 #include "model/GoughStewart.h"
 
+#include <QColor>
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -17,6 +18,8 @@ class GoughStewartCanvas : public QWidget {
     Q_OBJECT
 public:
     enum class View { Top, Front, Side, Oblique };
+    /// The planned path's colour: a hue neither leg colour map (force, stroke use) takes.
+    static inline const QColor kPlannedPathColour{190, 40, 190};
     explicit GoughStewartCanvas(QWidget* parent = nullptr);
 
     void setHexapod(const GoughStewart& hexapod);
