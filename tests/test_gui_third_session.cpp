@@ -13,6 +13,7 @@
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "qcustomplot.h"
+#include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
@@ -26,6 +27,7 @@
 #include <QLineEdit>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTabBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -367,6 +369,55 @@ private slots:
         QTest::keyClick(n, Qt::Key_Return);
         QVERIFY2(!w.statusSummary().startsWith("Ready"), qPrintable(w.statusSummary()));
         QVERIFY(!validation->text().isEmpty());
+    }
+
+    void textThatIsNoNumberBehindADocksTabStillStopsTheRun()
+    {
+        // A review's worry: "abc" typed into a field whose dock then goes behind another's tab is not
+        // checked. It is (Qt moves such a dock off the window, still visible to the checks); a closed
+        // dock's field loses its focus, and the next edit puts the document's value back in it.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        useSmallPkm(w);
+        QLineEdit* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
+        QVERIFY(mass && mass->isVisible());
+        mass->setFocus();
+        mass->selectAll();
+        QTest::keyClicks(mass, "abc");
+        QDockWidget* own = nullptr;
+        for (QWidget* p = mass; p && !own; p = p->parentWidget()) own = qobject_cast<QDockWidget*>(p);
+        QVERIFY(own);
+        QDockWidget* other = nullptr;
+        for (QDockWidget* dock : w.findChildren<QDockWidget*>())
+            if (dock != own && dock->isVisible() && w.dockWidgetArea(dock) == w.dockWidgetArea(own)) other = dock;
+        QVERIFY(other);
+        w.tabifyDockWidget(own, other);
+        QApplication::processEvents();
+        // The other dock's tab clicked, as a user brings it to the front.
+        bool clicked = false;
+        for (QTabBar* bar : w.findChildren<QTabBar*>())
+            for (int i = 0; i < bar->count() && !clicked; ++i)
+                if (bar->tabText(i) == other->windowTitle() && bar->isVisible()) {
+                    QTest::mouseClick(bar, Qt::LeftButton, {}, bar->tabRect(i).center());
+                    clicked = true;
+                }
+        QVERIFY(clicked);
+        QTRY_VERIFY(mass->visibleRegion().isEmpty());  // (Qt moves a dock behind a tab off the window)
+        w.action("plan")->trigger();
+        QVERIFY2(w.statusSummary().startsWith("Cannot run: ") && w.statusSummary().contains("'abc' is not a number"),
+                 qPrintable(w.statusSummary()));
+        QVERIFY(!w.runs().isRunning());
+        // Another robot's editors are no concern of the PKM's run: the five-bar plans.
+        w.document().edit("five-bar", [](Project& p) {
+            p.activate(FiveBarCase::kKind);
+            p.active().setIntervals(10);
+        });
+        QVERIFY(runAndWait(w, "plan"));
+        QVERIFY2(w.statusSummary().startsWith("interior point optimal"), qPrintable(w.statusSummary()));
+        w.document().markSaved();
     }
 
     void anUndoStepIsNamedShortly()
