@@ -6,7 +6,9 @@
 #include "MainWindow.h"
 #include "robots/PlanarPkmCase.h"
 
+#include <QLineEdit>
 #include <QStandardPaths>
+#include <QTest>
 #include <QStringList>
 
 struct ScriptedDialogs : variplan::gui::Dialogs {
@@ -63,4 +65,22 @@ inline void useSmallPkm(variplan::gui::MainWindow& w)
         p.activate(variplan::PlanarPkmCase::kKind);
         p.robotCase<variplan::PlanarPkmCase>().settings.intervals = 10;
     });
+}
+
+/// Shows the window at a size where every dock has room, and waits until it is on screen.
+inline bool showLarge(variplan::gui::MainWindow& w)
+{
+    w.resize(1400, 900);
+    w.show();
+    return QTest::qWaitForWindowExposed(&w);
+}
+
+/// Types `text` over a field's contents as a user does (focus, select all, the keys), then Return
+/// when `enter` (without it the text stays typed, not entered).
+inline void typeInto(QLineEdit* field, const QString& text, bool enter = true)
+{
+    field->setFocus();
+    field->selectAll();
+    QTest::keyClicks(field, text);
+    if (enter) QTest::keyClick(field, Qt::Key_Return);
 }

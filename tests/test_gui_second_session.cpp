@@ -201,8 +201,7 @@ private slots:
         // (invalid) and Ctrl+Z: the line stayed blank with the plan current again.
         ScriptedDialogs d;
         MainWindow w(&d);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showLarge(w));
         w.document().edit("pkm", [](Project& p) {
             p.activate(PlanarPkmCase::kKind);
             p.active().setIntervals(10);
@@ -213,18 +212,12 @@ private slots:
         QLineEdit* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
         QVERIFY(mass);
         const QString before = mass->text();
-        mass->setFocus();
-        mass->selectAll();
-        QTest::keyClicks(mass, "abc");
+        typeInto(mass, "abc", false);
         w.action("plan")->trigger();
         QVERIFY2(w.statusSummary().startsWith("Cannot run: "), qPrintable(w.statusSummary()));
-        mass->selectAll();
-        QTest::keyClicks(mass, before);
-        QTest::keyClick(mass, Qt::Key_Return);
+        typeInto(mass, before);
         QCOMPARE(w.statusSummary(), QString("Ready: every field holds a number"));
-        mass->selectAll();
-        QTest::keyClicks(mass, "-5");
-        QTest::keyClick(mass, Qt::Key_Return);
+        typeInto(mass, "-5");
         QVERIFY(waitForRuns(w));
         QVERIFY2(w.statusSummary().startsWith(planLine) && w.statusSummary().contains("[stale"), qPrintable(w.statusSummary()));
         w.action("undo")->trigger();

@@ -256,9 +256,7 @@ private slots:
         // the limit lines ended at the AL's T, under the other solvers' curves.
         ScriptedDialogs d;
         MainWindow w(&d);
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showLarge(w));
         useSmallPkm(w);
         w.document().edit("one outer", [](Project& p) { p.planner.al.maxOuterIterations = 1; });
         QVERIFY(runAndWait(w, "compare"));
@@ -378,15 +376,11 @@ private slots:
         // dock's field loses its focus, and the next edit puts the document's value back in it.
         ScriptedDialogs d;
         MainWindow w(&d);
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showLarge(w));
         useSmallPkm(w);
         QLineEdit* mass = w.form("pkmRobot")->editor("planar-pkm.robot.leg_mass");
         QVERIFY(mass && mass->isVisible());
-        mass->setFocus();
-        mass->selectAll();
-        QTest::keyClicks(mass, "abc");
+        typeInto(mass, "abc", false);
         QDockWidget* own = nullptr;
         for (QWidget* p = mass; p && !own; p = p->parentWidget()) own = qobject_cast<QDockWidget*>(p);
         QVERIFY(own);
@@ -459,9 +453,7 @@ private slots:
         // A user saw no planned path: it was drawn thin in the legs' blue, under the platform.
         ScriptedDialogs d;
         MainWindow w(&d);
-        w.resize(1400, 900);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(showLarge(w));
         w.document().edit("hexapod", [](Project& p) {
             p.activate(GoughStewartCase::kKind);
             p.robotCase<GoughStewartCase>().settings.intervals = 6;
