@@ -64,6 +64,7 @@ add_library(variplan_gui STATIC
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
   gui/MainWindow.h gui/MainWindow.cpp
+  gui/WindowExports.h gui/WindowExports.cpp
   gui/RunStatusBar.h gui/RunStatusBar.cpp
   gui/MotionPlayer.h gui/MotionPlayer.cpp
   gui/AnimationExport.h gui/AnimationExport.cpp gui/AnimationDialog.h gui/AnimationDialog.cpp

@@ -4,6 +4,7 @@
 #include "ComparisonTable.h"
 #include "HelpTexts.h"
 #include "UserGuide.h"
+#include "WindowExports.h"
 #include "FieldForm.h"
 #include "InputGuard.h"
 #include "NarrowDocks.h"
@@ -69,6 +70,11 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
 
     editors_ = new ProjectEditors(doc_, robots_, this);
     files_ = new ProjectFiles(doc_, *dialogs_, this);
+    exports_ = std::make_unique<WindowExports>(
+        this, *dialogs_, doc_, *files_, plots_,
+        WindowExports::Window{[this] { return shownRun(); }, [this] { return ik_; }, [this] { return planStale_; },
+                              [this]() -> RobotWorkbench& { return activeRobot(); }, [this] { showAt(player_->position()); },
+                              [this](const QString& m) { summary_->setText(m); }});
     studies_ = new StudyController(doc_, runs_, plots_, *dialogs_, this);
     connect(studies_, &StudyController::status, this, [this](const QString& m) { summary_->setText(m); });
     // A saved project keeps the plans and studies on screen, with the inputs they were computed from.
@@ -234,31 +240,14 @@ void MainWindow::buildActions()
         });
         ikFollower_.keepCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
     });
-    // What there is to export (and whether it is stale) is asked before a file name is.
-    add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] {
-        const auto label = jointsExportLabel();
-        if (!label) return;
-        const auto ik = ik_;  // the IK the label is of: a run may end while the dialog is open
-        const QString f = files_->askSaveFile(tr("Export joints CSV"), "CSV (*.csv)", exportFileName("joints"));
-        if (!f.isEmpty()) writeJointsCsv(f, *label, *ik);
-    });
-    add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] {
-        const auto run = shownRun();  // the plan the label is of (a run may end while its dialog is open)
-        const auto label = planExportLabel(run.get());
-        if (!label) return;
-        const QString f = files_->askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
-                                              exportFileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
-        if (!f.isEmpty()) writePlanCsv(f, *label, *run);
-    });
-    add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] {
-        const QString d = files_->askDirectory(tr("Export every plot as PNG and PDF"));
-        if (!d.isEmpty()) summary_->setText(tr("%1 plot files written to %2").arg(exportPlots(d).size()).arg(d));
-    });
-    add(file, "exportAnimation", tr("Export &animation..."), QKeySequence(), [this] { askAndExportAnimation(); });
+    add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] { exports_->askAndExportJoints(); });
+    add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] { exports_->askAndExportPlan(); });
+    add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] { exports_->askAndExportPlots(); });
+    add(file, "exportAnimation", tr("Export &animation..."), QKeySequence(), [this] { exports_->askAndExportAnimation(); });
     // The menu says whether videos can be made: ffmpeg is looked for each time it opens (installed
     // while the window runs, it is found).
-    connect(file, &QMenu::aboutToShow, this, [this] { refreshAnimationAction(); });
-    refreshAnimationAction();
+    connect(file, &QMenu::aboutToShow, this, [this] { exports_->refreshAnimationAction(actions_.value("exportAnimation")); });
+    exports_->refreshAnimationAction(actions_.value("exportAnimation"));
     file->addSeparator();
     add(file, "quit", tr("&Quit"), QKeySequence::Quit, [this] { close(); });
 
@@ -955,137 +944,6 @@ void MainWindow::onProjectOpened()
     studies_->show();
     // A robot planned along an IK path: its path at once (the document's reset may have started it).
     if (!ikFollower_.underway(doc_.project())) solveIk();
-}
-
-std::optional<QString> MainWindow::jointsExportLabel()
-{
-    // Nothing to export says why; a result of other inputs is exported only if the user says so,
-    // labelled as such in its first line (the CSV readers skip lines starting with #).
-    if (!ik_) {
-        dialogs_->showError(this, tr("Export joints CSV"), tr("There is no IK to export: solve the IK first (F5)."));
-        return std::nullopt;
-    }
-    std::string why;
-    if (ikMatchesProject(*ik_, doc_.project(), &why)) return QString();
-    if (!dialogs_->ask(this, tr("Export joints CSV"), tr("The IK on screen is not of this path and robot (%1). Export it anyway, "
-                                                          "marked as stale?").arg(QString::fromStdString(why))))
-        return std::nullopt;
-    return tr("# stale: the IK of another set-up (%1)\n").arg(QString::fromStdString(why));
-}
-
-std::optional<QString> MainWindow::planExportLabel(const PlanRun* run)
-{
-    if (!run) {
-        dialogs_->showError(this, tr("Export plan CSV"), tr("There is no plan of %1 to export: plan first (F6).")
-                                                             .arg(QString::fromStdString(doc_.project().active().title())));
-        return std::nullopt;
-    }
-    // A solve that did not succeed is exported only if the user says so, marked in its first line
-    // (the CLI writes it as NAME.failed.csv; the window wrote it unmarked, as if a plan).
-    QString label;
-    const PlanResult& r = run->result;
-    if (!r.usable()) {
-        const QString how = QString::fromStdString(toString(r.status) + " (" + r.message + ")");
-        if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan did not succeed: %1. Export its last iterate anyway, marked as "
-                                                            "failed?").arg(how)))
-            return std::nullopt;
-        label = tr("# failed: %1; the last iterate, not a plan\n").arg(how);
-    }
-    if (!planStale_) return label;
-    if (!dialogs_->ask(this, tr("Export plan CSV"), tr("The plan is stale: the set-up changed since it was planned. Export it anyway, "
-                                                        "marked as stale?")))
-        return std::nullopt;
-    return label + tr("# stale: planned for an earlier set-up\n");
-}
-
-void MainWindow::refreshAnimationAction()
-{
-    QAction* a = actions_.value("exportAnimation");
-    const QString missing = ffmpegMissingNote();
-    a->setText(missing.isEmpty() ? tr("Export &animation (PNG frames, MP4, GIF)...") : tr("Export &animation (PNG frames; no ffmpeg for MP4/GIF)..."));
-    a->setStatusTip(missing.isEmpty() ? tr("The robot moving along the plan, in real time, as PNG frames and video (ffmpeg)")
-                                      : tr("The robot moving along the plan as PNG frames: %1").arg(missing));
-}
-
-QString MainWindow::exportStem() const
-{
-    // The project's name when it has its own, else the built-in case it started from.
-    return ProjectFiles::fileStem(QString::fromStdString(namesItself(doc_.project()) ? doc_.project().name : activeCaseName(doc_.project())));
-}
-
-QString MainWindow::exportFileName(const QString& what) const { return exportStem() + "-" + what + ".csv"; }
-
-void MainWindow::askAndExportAnimation()
-{
-    // What is animated: the plan on screen (asked first when stale), else the IK path it shows.
-    const auto run = shownRun();
-    const QString title = tr("Export animation");
-    if (run && planStale_ &&
-        !dialogs_->ask(this, title, tr("The plan is stale: the set-up changed since it was planned. Animate it anyway?")))
-        return;
-    if (!run && !(ik_ && hasIkPath(doc_.project()) && ikMatchesProject(*ik_, doc_.project()))) {
-        dialogs_->showError(this, title, hasIkPath(doc_.project()) ? tr("There is nothing to animate: solve the IK (F5) or plan (F6) first.")
-                                                                   : tr("There is nothing to animate: plan first (F6)."));
-        return;
-    }
-    if (animationDefaults_.directory.isEmpty())
-        animationDefaults_.directory = doc_.fileName().isEmpty() ? QDir::homePath() : QFileInfo(doc_.fileName()).absolutePath();
-    animationDefaults_.stem = exportStem() + (run ? "-" + QString::fromStdString(solverLabel(*run)) : QString("-ik")) + "-animation";
-    const auto settings = dialogs_->animationSettings(this, animationDefaults_, run ? run->travelTime : 0.0);
-    if (!settings) return;
-    animationDefaults_ = *settings;
-    const AnimationResult r = exportAnimation(*settings);
-    if (!r.ok) dialogs_->showError(this, title, r.message);
-}
-
-AnimationResult MainWindow::exportAnimation(const AnimationSettings& settings)
-{
-    const auto run = shownRun();
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const AnimationResult r = gui::exportAnimation(activeRobot(), doc_.project(), run.get(), run ? nullptr : ik_.get(), settings);
-    QApplication::restoreOverrideCursor();
-    showAt(player_->position());  // the robot where the player had it
-    summary_->setText(r.ok ? tr("Animation: %1").arg(r.message) : tr("Animation not written: %1").arg(r.message));
-    return r;
-}
-
-bool MainWindow::exportJointsCsv(const QString& file)
-{
-    const auto label = jointsExportLabel();
-    return label && writeJointsCsv(file, *label, *ik_);
-}
-
-bool MainWindow::writeJointsCsv(const QString& file, const QString& label, const IkRun& ik)
-{
-    return files_->writeExport(file, tr("joints CSV"), [&] { return label.toStdString() + jointCsvText(ik.path, ik.result); });
-}
-
-bool MainWindow::exportPlanCsv(const QString& file)
-{
-    const auto run = shownRun();
-    const auto label = planExportLabel(run.get());
-    return label && writePlanCsv(file, *label, *run);
-}
-
-bool MainWindow::writePlanCsv(const QString& file, const QString& label, const PlanRun& run)
-{
-    const QString what = run.result.usable() ? tr("plan CSV") : tr("plan CSV of a failed solve (its last iterate)");
-    return files_->writeExport(file, what, [&] { return label.toStdString() + planCsvText(doc_.project(), run); });
-}
-
-QStringList MainWindow::exportPlots(const QString& dir)
-{
-    QStringList files;
-    QDir().mkpath(dir);
-    // The active robot's plots only: the others' keep their last results off screen.
-    const QStringList shown = activeRobot().plotTabs();
-    for (widgets::PlotPanel* p : plots_.panels()) {
-        if (!shown.contains(p->title()) || !p->hasData()) continue;  // an empty plot's file showed its hint alone
-        const QString base = QDir(dir).filePath(p->shownTitle().toLower().replace(' ', '-'));
-        if (p->exportPng(base + ".png")) files << base + ".png";
-        if (p->exportPdf(base + ".pdf")) files << base + ".pdf";
-    }
-    return files;
 }
 
 void MainWindow::offerRecovery()

@@ -16,6 +16,7 @@
 #include "ProjectEditors.h"
 #include "ProjectFiles.h"
 #include "RunController.h"
+#include "WindowExports.h"
 #include "project/SavedPlans.h"
 #include "robots/RobotWorkbench.h"
 
@@ -78,13 +79,14 @@ public:
     void offerRecovery();
     bool openProject(const QString& file);
     bool saveProjectAs(const QString& file);
-    bool exportJointsCsv(const QString& file);
-    bool exportPlanCsv(const QString& file);
+    /// File > Export without its file dialogs (WindowExports.h): what the batch job and the tests call.
+    bool exportJointsCsv(const QString& file) { return exports_->exportJointsCsv(file); }
+    bool exportPlanCsv(const QString& file) { return exports_->exportPlanCsv(file); }
     /// The shown plan (or, without one, the IK path) as an animation (AnimationExport.h), stale or
     /// not; the summary line says what was written.
-    AnimationResult exportAnimation(const AnimationSettings& settings);
+    AnimationResult exportAnimation(const AnimationSettings& settings) { return exports_->exportAnimation(settings); }
     /// Every plot as PNG and PDF into `dir`; returns the files written.
-    QStringList exportPlots(const QString& dir);
+    QStringList exportPlots(const QString& dir) { return exports_->exportPlots(dir); }
     /// Draws the robot at path point / sample `index` (the animation's scrub position).
     void showAt(int index);
     /// Draws the robot on the planned motion at time t (s), between samples too.
@@ -113,22 +115,7 @@ private:
     QString planLine() const;
     /// The status line the active robot rests on: its plan's, its IK's, or "not planned yet".
     void showRestingSummary();
-    /// Before an export: "" to write as it is, a "# stale ..." first line to write it labelled, or
-    /// nothing (there is none, said in a dialog, or the user declined to export a stale one).
-    std::optional<QString> jointsExportLabel();
-    std::optional<QString> planExportLabel(const PlanRun* run);
-    /// The IK / the plan the label was made for, the label first, saved atomically (false: said why).
-    bool writeJointsCsv(const QString& file, const QString& label, const IkRun& ik);
-    bool writePlanCsv(const QString& file, const QString& label, const PlanRun& run);
-    /// What exports are named after: "p1" (the project's name) or "seed001-line" (its built-in case).
-    QString exportStem() const;
-    /// The name an export of `what` ("joints", "ipopt-plan") is offered: "p1-ipopt-plan.csv".
-    QString exportFileName(const QString& what) const;
     void refreshValidation();
-    /// File > Export animation: what to animate, the settings dialog, the export.
-    void askAndExportAnimation();
-    /// Its menu text says whether ffmpeg is there for MP4 and GIF.
-    void refreshAnimationAction();
     /// Shows the active robot's canvas, docks, plot tabs, actions and results, hides the others';
     /// returns whether another robot was shown before.
     bool showActiveRobot();
@@ -183,7 +170,7 @@ private:
     QMenu* helpMenu_ = nullptr;  ///< the last menu: View goes before it
 
     std::shared_ptr<const IkRun> ik_;
-    AnimationSettings animationDefaults_;  ///< the last export's settings, offered again
+    std::unique_ptr<WindowExports> exports_;  ///< File > Export (after files_, which it writes through)
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;
     bool workbenchPlaying_ = false;  ///< a workbench's replay plays (Cancel stops it)
