@@ -12,6 +12,7 @@
 #include "PlotPanel.h"
 #include "WindowDriver.h"
 #include "FieldForm.h"
+#include "LinkTableModel.h"
 #include "qcustomplot.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
@@ -23,6 +24,7 @@
 #include <QProgressBar>
 #include <QSlider>
 #include <QSpinBox>
+#include <QTableView>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -225,6 +227,26 @@ private slots:
         QCOMPARE(mass->text(), before);
         QVERIFY(!w.planIsStale());
         QCOMPARE(w.statusSummary(), planLine);
+        w.document().markSaved();
+    }
+
+    void aLinkLengthOutOfRangeAndBackKeepsTheLinkAUniformRod()
+    {
+        // A user's session: link 1 length 1e308 (refused: at most 100 m), then 900 mm: the inertia
+        // stayed inf ("link 1 inertia must be a finite number") until an undo.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        const QModelIndex length = links->index(0, widgets::LinkTableModel::Length), inertia = links->index(0, widgets::LinkTableModel::Inertia);
+        QVERIFY(links->setData(length, "1e308", Qt::EditRole));
+        QVERIFY(!w.action("plan")->isEnabled());
+        QVERIFY(links->setData(length, "900", Qt::EditRole));
+        const ArmLink& l = w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0];
+        QCOMPARE(l.length, 0.9);
+        QCOMPARE(l.inertia, l.mass * 0.9 * 0.9 / 12.0);
+        QVERIFY2(links->data(inertia, Qt::DisplayRole).toString() != "inf", qPrintable(links->data(inertia, Qt::DisplayRole).toString()));
+        QVERIFY(w.action("plan")->isEnabled());
         w.document().markSaved();
     }
 };

@@ -173,8 +173,10 @@ QWidget* SerialArmWorkbench::buildLinkEditors()
             SerialArm& arm = armCase(p).scenario.arm;
             ArmLink& l = arm.links[static_cast<std::size_t>(row)];
             // A link whose inertia is the uniform rod's (m l^2 / 12, the default) stays a uniform rod
-            // when its length or mass changes; an inertia set by hand is kept.
-            const bool uniformRod = std::abs(l.inertia - l.mass * l.length * l.length / 12.0) <= 1e-12 * std::max(1.0, l.inertia);
+            // when its length or mass changes; an inertia set by hand is kept. (Equal first: a length
+            // of 1e308 gave the rod inf, and inf - inf is no number, so the rod was lost for good.)
+            const double rod = l.mass * l.length * l.length / 12.0;
+            const bool uniformRod = l.inertia == rod || std::abs(l.inertia - rod) <= 1e-12 * std::max(1.0, l.inertia);
             switch (column) {
             case Column::Length:
                 l.length = si;
