@@ -315,6 +315,12 @@ private slots:
         QVERIFY(poses->model()->setData(poses->model()->index(0, 0), "900", Qt::EditRole));
         QVERIFY(poses->model()->data(poses->model()->index(0, 0), Qt::ToolTipRole).toString().contains("pose box"));
         QVERIFY(!w.action("planIpopt")->isEnabled());
+        // The status bar names it as a word, with the coordinate and the box's bounds (a user read
+        // "gough-stewart.planning.start lies outside the pose box" with neither).
+        const QString issue = w.findChild<QLabel*>("validationStatus")->toolTip();
+        QVERIFY2(issue.startsWith("Cannot run: Start lies outside the pose box (coordinate 1 = 0.9 not in -0.") &&
+                     issue.endsWith("(gough-stewart.planning.start)"),
+                 qPrintable(issue));
         w.action("undo")->trigger();
         QVERIFY(w.action("planIpopt")->isEnabled());
         // The singularity cost's form: the paper's integrated one by default, per sample on choice.

@@ -631,6 +631,12 @@ QString MainWindow::shownIssue(const FieldIssue& issue) const
             if (message.startsWith(key + " ")) return label + message.mid(key.size()) + " (" + key + ")";
             return label + " (" + message + ")";
         }
+    // A field no form shows (a pose table's start, a case's target): its last name, as a word.
+    if (message.startsWith(key + " ")) {
+        QString word = key.section('.', -1).replace('_', ' ');
+        if (!word.isEmpty()) word[0] = word[0].toUpper();
+        return word + message.mid(key.size()) + " (" + key + ")";
+    }
     return message;
 }
 

@@ -3,11 +3,21 @@
 // "robot.links[1].length"), so an editor can mark the right widget and a loader can list them all.
 // The throwing validate() functions of the model are built on the same collectors.
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace variplan {
+
+/// A number as an issue's message gives it: four significant digits (0.2154, 89.75, 1e+308), where
+/// std::to_string wrote "10.000000".
+inline std::string issueNumber(double v)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", v);
+    return text;
+}
 
 struct FieldIssue {
     std::string key;      ///< JSON path of the field, e.g. "robot.links[1].length"

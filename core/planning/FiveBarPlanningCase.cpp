@@ -3,20 +3,9 @@
 #include "common/ValidationReport.h"
 
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace variplan {
-
-namespace {
-/// Four significant digits: 0.2154, 89.75, 1e+308.
-std::string shortNumber(double v)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", v);
-    return text;
-}
-}  // namespace
 
 std::vector<std::string> fiveBarCaseNames() { return {"five-bar-pick"}; }
 
@@ -63,8 +52,8 @@ void FiveBarPlanningCase::collectIssues(ValidationReport& report) const
             const double distance = std::hypot(q[0] - a.x(), q[1] - a.y());
             const double l1 = bar.proximalLength, l2 = bar.distalLength;
             report.add(key, key + " is out of leg " + std::to_string(leg + 1) + "'s reach: |P - A" + std::to_string(leg + 1) +
-                                "| = " + shortNumber(distance) + " m must lie within |l1 - l2| = " + shortNumber(std::abs(l1 - l2)) +
-                                " .. l1 + l2 = " + shortNumber(l1 + l2) + " m (l1, l2: the proximal and distal lengths)");
+                                "| = " + issueNumber(distance) + " m must lie within |l1 - l2| = " + issueNumber(std::abs(l1 - l2)) +
+                                " .. l1 + l2 = " + issueNumber(l1 + l2) + " m (l1, l2: the proximal and distal lengths)");
         }
         else if (!(m.type2 > 0.0))
             report.add(key, key + " lies in the other assembly mode (or on the type-2 singularity): the motion cannot pass it");

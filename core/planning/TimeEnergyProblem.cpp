@@ -37,6 +37,17 @@ bool within(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::Ve
     return x.size() == lo.size() && (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
 }
 
+/// Which coordinate of a point outside the bounds is, and the bounds it should lie in (SI):
+/// "coordinate 1 = 5 not in -0.35 .. 0.35".
+std::string outsideWhere(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+{
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        if (!(x[i] >= lo[i] && x[i] <= hi[i]))
+            return "coordinate " + std::to_string(i + 1) + " = " + issueNumber(x[i]) + " not in " + issueNumber(lo[i]) + " .. " +
+                   issueNumber(hi[i]);
+    return {};
+}
+
 /// Trapezoidal (or triangular) speed profile along a path of length `length`: arc length and
 /// speed at time t, and the total time.
 struct Trapezoid {
@@ -126,11 +137,11 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     // 0 switches the row off; a negative bound means nothing (it used to switch the row off too).
     if (!(maxTime >= 0.0) || !std::isfinite(maxTime)) report.add("max_time", "max_time must be >= 0 s (0: no bound)");
     else if (maxTime > 0.0 && hMin > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
-        report.add("max_time", "max_time " + std::to_string(maxTime) + " s is shorter than intervals x h_min = " +
-                                   std::to_string(hMin * intervals) + " s: no trajectory fits");
+        report.add("max_time", "max_time " + issueNumber(maxTime) + " s is shorter than intervals x h_min = " +
+                                   issueNumber(hMin * intervals) + " s: no trajectory fits (fewer intervals, or a smaller h_min)");
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds);
+        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(x, lo, hi) + ")");
     };
     point(start, "start", "start");
     point(target, "target", "target");
@@ -145,7 +156,8 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
         const auto& pp = passages[j];
         const std::string f = "passages[" + std::to_string(j) + "]";
         if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
-        else if (!within(pp.position, lo, hi)) report.add(f + ".position", f + " lies outside " + bounds);
+        else if (!within(pp.position, lo, hi))
+            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(pp.position, lo, hi) + ")");
         if (!(pp.tolerance > 0)) report.add(f + ".tolerance", f + ".tolerance must be > 0");
         if (pp.tolerances.size() > 0 && (pp.tolerances.size() != d || !(pp.tolerances.array() > 0).all() || !pp.tolerances.allFinite()))
             report.add(f + ".tolerances", f + ".tolerances must hold " + std::to_string(d) + " numbers > 0");
