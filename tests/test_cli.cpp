@@ -498,6 +498,9 @@ private slots:
         QCOMPARE(position.size() + angles.size(), 6);
         for (int i = 0; i < 6; ++i) QVERIFY2(std::abs((position + angles)[i] - expected[i]) < 1e-7, qPrintable(fk.out));
         QVERIFY(fk.out.contains("converged in"));
+        // The level home pose back from its legs: angles of 1e-16 rad read 0.0000 deg, not -0.0000.
+        const Run home = cli({"kinematics", "fk", "--legs", "1.21866003,1.21866003,1.21866003,1.21866003,1.21866003,1.21866003"});
+        QVERIFY2(home.code == 0 && home.out.contains("(0.0000, 0.0000, 0.0000 deg)") && !home.out.contains("-0.0000"), qPrintable(home.out));
         // The paper's ZYZ angles in, the same legs out; the level pose is flagged as ZYZ-singular.
         const Run level = cli({"kinematics", "ik", "--position", "0,0,1", "--zyz", "0,0,0"});
         QVERIFY(level.out.contains("theta = 0: the paper's angles are singular here"));

@@ -34,8 +34,12 @@ Eigen::VectorXd listOption(const QCommandLineParser& p, const char* name, int n)
 
 std::string angles(const Eigen::Vector3d& a)
 {
-    const double deg = 180.0 / std::numbers::pi;
-    return format("%.9g, %.9g, %.9g rad (%.4f, %.4f, %.4f deg)", a[0], a[1], a[2], a[0] * deg, a[1] * deg, a[2] * deg);
+    // Degrees to four places; one that rounds to zero is 0.0000, not -0.0000 (a -1e-12 rad yaw).
+    const auto degrees = [](double rad) {
+        const double d = rad * 180.0 / std::numbers::pi;
+        return std::abs(d) < 5e-5 ? 0.0 : d;
+    };
+    return format("%.9g, %.9g, %.9g rad (%.4f, %.4f, %.4f deg)", a[0], a[1], a[2], degrees(a[0]), degrees(a[1]), degrees(a[2]));
 }
 
 void printPose(const GoughStewart& h, const Vector6d& pose)

@@ -235,9 +235,10 @@ std::string SerialArmCase::summaryCase(const PlanRun& run, const IkRun* ik) cons
     const ArmPlanningOptions& o = planning;
     if (!run.alongPath())
         return format("scenario      %s: %d-joint arm in joint space along its IK path (%zu points, %zu solved), N = %d,\n"
-                      "              %zu passage configurations (tolerance %g rad), |tau| <= %g N m, weights U = %g I, Q = %g I, iota = %g\n",
+                      "              %zu passage configuration%s (tolerance %g rad), |tau| <= %g N m, weights U = %g I, Q = %g I, iota = %g\n",
                       scenario.name.c_str(), scenario.arm.dof(), ik ? ik->result.size() : 0, ik ? ik->result.solvedCount() : 0,
-                      o.intervals, run.passagePathIndices.size(), o.passageTolerance, o.torqueLimit, o.u, o.q, o.iota);
+                      o.intervals, run.passagePathIndices.size(), run.passagePathIndices.size() == 1 ? "" : "s", o.passageTolerance,
+                      o.torqueLimit, o.u, o.q, o.iota);
     const PathTiming& t = *run.pathTiming;
     std::string out = format("scenario      %s: %d-joint arm timed along its IK path (%zu points, %.4f m), %s,\n"
                              "              |tau| <= %g N m, joint speed <= %s, acceleration <= %s, weights U = %g I, iota = %g\n",
