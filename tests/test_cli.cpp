@@ -282,6 +282,14 @@ private slots:
         QVERIFY(lines[0].startsWith("k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability"));
         QCOMPARE(lines.size(), 12 + 3);  // header, N + 1 samples, trailing newline
         QVERIFY(!f.fileName().isEmpty() && !lines[5].contains("nan"));
+        // cost and work so far: 0 on row 0 (cost held interval 0's own), rising, the printed cost on row N.
+        const int costColumn = 11, workColumn = 13;
+        QCOMPARE(lines[1].split(',')[costColumn].toDouble(), 0.0);
+        QCOMPARE(lines[1].split(',')[workColumn].toDouble(), 0.0);
+        QVERIFY(lines[2].split(',')[costColumn].toDouble() > 0.0);
+        QVERIFY(lines[12].split(',')[costColumn].toDouble() < lines[13].split(',')[costColumn].toDouble());
+        const QString printed = r.out.split('\n').filter("cost    ").value(0).section(' ', 1, -1, QString::SectionSkipEmpty).section(' ', 0, 0);
+        QVERIFY2(std::abs(lines[13].split(',')[costColumn].toDouble() - printed.toDouble()) <= 1e-6 * printed.toDouble(), qPrintable(printed));
     }
 
     void aNanInTheModelIsReportedByStageAndExitsOne_data()

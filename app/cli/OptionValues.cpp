@@ -51,17 +51,26 @@ QString dashed(const QString& name) { return (name.size() == 1 ? "-" : "--") + n
 std::string unknownOptionMessage(const QCommandLineParser& p, const QStringList& arguments, const QString& name)
 {
     const QStringList known = knownOptionNames(p);
-    if (name.size() == 1) {
-        // "-intervals" reads as the short options -i -n -t ...: say what was typed and what was meant.
-        for (const QString& a : arguments)
-            if (a.size() > 2 && a.startsWith('-') && !a.startsWith("--") && a[1] == name[0]) {
+    bool typedLong = false;  // "--x": a one-letter name typed as a long option
+    for (const QString& a : arguments) {
+        if (a == "--") break;  // positional arguments from here on
+        if (a.section('=', 0, 0) == "--" + name) typedLong = true;
+    }
+    if (name.size() == 1 && !typedLong) {
+        // "-intervals" reads as the short options -i -n -t ... (the first unknown of them need not be
+        // its first letter: "-history" is -h, then -i): say what was typed and what was meant.
+        for (const QString& a : arguments) {
+            if (a == "--") break;
+            if (a.size() > 2 && a.startsWith('-') && !a.startsWith("--")) {
                 const QString word = a.section('=', 0, 0);
                 if (known.contains("-" + word))
                     return "unknown option " + word.toStdString() + " (long options take two dashes: -" + word.toStdString() + ")";
             }
+        }
         return "unknown option -" + name.toStdString() + "; --help lists the options";  // one letter: any suggestion a guess
     }
-    const QString typed = dashed(name);
+    const QString typed = "--" + name;
+    if (name.size() == 1) return "unknown option " + typed.toStdString() + "; --help lists the options";
     QString best;
     int bestDistance = 3;  // two edits at most: further off, a suggestion is a guess
     for (const QString& k : known) {

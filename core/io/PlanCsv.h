@@ -1,8 +1,8 @@
 #pragma once
 // Planned trajectory CSV, one row per sample k = 0..N, SI units, shortest round-trip doubles:
 // k,t,h,x,y,vx,vy,ax,ay,tau1,tau2,cost,power,work,slider1,slider2,manipulability
-// cost: the weighted time-energy cost through interval k, its own included (not joules; row N:
-// the total); power: W, tau . actuator velocity;
+// cost: the weighted time-energy cost up to t_k (not joules; 0 on row 0, the printed cost on row N);
+// power: W, tau . actuator velocity;
 // work: J, actuator work so far (int |power| dt).
 // (h, ax, ay are 0 on the last row; its forces are those that hold the EE at rest there).
 // For the serial arm, planned in joint space:

@@ -72,9 +72,10 @@ PlanResult solveWithAugmentedLagrangian(const NlpProblem& problem, const Augment
     const auto t0 = std::chrono::steady_clock::now();
     try {
         PlanResult r = augmentedLagrangian(problem, o, t0);
-        // The interior point's factorisation can break down where the DDP goes on (seed001-line with
-        // the leg-vertical type-2 condition at N = 30: no shift gives the right inertia, as for the
-        // interior point alone): the DDP inner loop solves it then, from the same start, and says so.
+        // Where the interior point's factorisation breaks down (no shift gives the right inertia; it
+        // did on seed001-line with the leg-vertical type-2 condition at N = 30 until the zero-pivot
+        // test trusted the dual shift's pivots) the DDP inner loop solves it, from the same start, and
+        // says so.
         if (r.status == PlanStatus::Failed && o.innerSolver == AugmentedLagrangianOptions::InnerSolver::InteriorPoint &&
             r.message.find(kWrongInertia) != std::string::npos) {
             // Within what is left of the inner budget; the iterations spent before count.
@@ -161,8 +162,8 @@ InteriorPointInnerSolve minimizeWithInteriorPoint(const AugmentedLagrangianSubpr
         out.failure = ir.message;
         // Its restoration found no less infeasible point where its own constraints were still
         // violated: the AL says "likely infeasible", as it does when its penalty stops helping. Any
-        // other failure (a NaN in the model) is a failure.
-        out.infeasible = ir.message.find(kRestorationFoundNoBetterPoint) != std::string::npos &&
+        // other failure (a NaN in the model, a factorisation that broke down) is a failure.
+        out.infeasible = (ir.status == PlanStatus::Infeasible || ir.message.find(kRestorationFoundNoBetterPoint) != std::string::npos) &&
                          std::max(ir.equalityViolation, ir.inequalityViolation) > feasibility;
     }
     lr.gradientNorm = lr.converged ? tolerance : std::numeric_limits<double>::infinity();

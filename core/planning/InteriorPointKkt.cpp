@@ -111,6 +111,9 @@ InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIte
     // to 1e40 refused with the inertia right).
     const Eigen::VectorXd& d = ldlt_.vectorD();
     const double scale = std::max(1.0, d.cwiseAbs().maxCoeff());
+    // The floor dc / 2 holds for every pivot, a variable's too (no pivot under ~1e-9 mu^(1/4) is
+    // trusted); kept for the rows alone, the restoration of pkm-line with a 40 kg end effector broke
+    // down on a variable's pivot instead of ending at its local minimum of the violation (measured).
     const double zero = dc > 0.0 ? std::min(1e-20 * scale, 0.5 * dc) : 1e-20 * scale;
     int positive = 0, negative = 0;
     for (Eigen::Index i = 0; i < d.size(); ++i) {

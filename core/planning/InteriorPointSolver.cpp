@@ -204,11 +204,14 @@ void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it,
 /// backtracked until ||c||_1 falls, until the iterate is acceptable to the filter with its
 /// infeasibility below 0.9 of where the phase began (Wächter & Biegler's exit test; their phase
 /// solves a penalty problem by the interior-point method itself, this one only its Gauss-Newton
-/// core). The iterate is unchanged unless it restores.
+/// core). The iterate is unchanged unless it restores, or ends at a local minimum of ||c|| (NoDecrease:
+// the iterate the phase got to, the least infeasible it found, is the one to report).
 enum class Restoration {
     Restored,
     NoDecrease,    ///< a step of least norm backtracked to nothing: a local minimum of ||c|| (with the bounds)
-    NotAccepted,   ///< 100 steps that reduced ||c||, none to a point the filter accepts, or a feasible start
+    NotAccepted,   ///< 100 steps that reduced ||c||, none to a point the filter accepts
+    Feasible,      ///< the phase began at a feasible point: nothing to restore
+    NonFinite,     ///< every trial along the step evaluated to a non-finite value
     Unfactorised,  ///< the Gauss-Newton system had no factorisation of the right inertia
 };
 
@@ -222,14 +225,14 @@ Restoration restoreFeasibility(const InteriorPointProblem& scaled, InteriorPoint
     const double thetaStart = c.lpNorm<1>();
     // At a feasible point there is no infeasibility to reduce: a zero step would pass its tests (the
     // filter takes ties) and the solve would go round to its iteration cap.
-    if (!(thetaStart > 0.0)) return Restoration::NotAccepted;
+    if (!(thetaStart > 0.0)) return Restoration::Feasible;
     double theta = thetaStart;
     for (int step = 0; step < 100; ++step) {
         if (!kkt.factorise(r, jac, noHessian, mu)) return Restoration::Unfactorised;
         Eigen::VectorXd dy, dl;
         kkt.solve(Eigen::VectorXd::Zero(kkt.primalCount()), -c, dy, dl);
         double alpha = fractionToBoundary(kkt, r.y, dy, tau);
-        bool decreased = false;
+        bool decreased = false, anyFinite = false;
         Eigen::VectorXd y;
         for (; alpha > 1e-10; alpha *= 0.5) {
             y = r.y + alpha * dy;
@@ -238,12 +241,19 @@ Restoration restoreFeasibility(const InteriorPointProblem& scaled, InteriorPoint
             } catch (const NonFiniteEvaluation&) {
                 continue;
             }
-            if (trialC.allFinite() && trialC.lpNorm<1>() <= (1.0 - 1e-4 * alpha) * theta) {
+            if (!trialC.allFinite()) continue;
+            anyFinite = true;
+            if (trialC.lpNorm<1>() <= (1.0 - 1e-4 * alpha) * theta) {
                 decreased = true;
                 break;
             }
         }
-        if (!decreased) return Restoration::NoDecrease;
+        // A model that gave no finite value along the step broke down there: no sign of infeasibility.
+        if (!anyFinite) return Restoration::NonFinite;
+        if (!decreased) {
+            it = r;
+            return Restoration::NoDecrease;
+        }
         r.y = y;
         safeguardMultipliers(kkt, r, mu);
         const double f = scaled.evaluateWithDerivatives(r.y, gradient, c, jac);
@@ -516,6 +526,7 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                 const Restoration restoration = restoreFeasibility(scaled, kkt, it, mu, tau, filter);
                 if (restoration != Restoration::Restored) {
                     const std::string where = "no acceptable step at iteration " + std::to_string(iteration) + " and ";
+                    if (restoration == Restoration::NoDecrease) scaled.evaluate(it.y, c);  // where the phase ended
                     // Where no Gauss-Newton step lowers the violation any more and the constraints are
                     // not met, the iterate is a local minimum of the infeasibility: Ipopt's "local
                     // infeasibility" (measured: pkm-line with a 40 kg end effector, which no force limit
@@ -524,10 +535,14 @@ PlanResult solveWithInteriorPoint(const NlpProblem& problem, const InteriorPoint
                         finish(PlanStatus::Infeasible, where + kRestorationFoundNoBetterPoint +
                                                            ": the constraints look impossible to meet (violation " +
                                                            scientific(unscaledViolation(c)) + " at a local minimum of it)");
+                    else if (restoration == Restoration::Unfactorised)  // (the AL's fallback to the DDP reads it)
+                        finish(PlanStatus::Failed, where + "the feasibility restoration stopped: " + kWrongInertia);
+                    else if (restoration == Restoration::NonFinite)
+                        finish(PlanStatus::Failed, where + "the feasibility restoration met no finite value of the model along its step");
+                    else if (restoration == Restoration::Feasible)
+                        finish(PlanStatus::Failed, where + "the filter refused every step at a feasible point");
                     else
-                        finish(PlanStatus::Failed, where + kRestorationFoundNoBetterPoint +
-                                                       (restoration == Restoration::Unfactorised ? " (its KKT matrix could not be factorised)"
-                                                                                                 : " (the problem may be infeasible)"));
+                        finish(PlanStatus::Failed, where + kRestorationFoundNoBetterPoint + " (the problem may be infeasible)");
                     break;
                 }
                 ++restorations;

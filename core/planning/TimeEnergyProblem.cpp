@@ -42,9 +42,18 @@ bool within(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::Ve
 std::string outsideWhere(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
 {
     for (Eigen::Index i = 0; i < x.size(); ++i)
-        if (!(x[i] >= lo[i] && x[i] <= hi[i]))
-            return "coordinate " + std::to_string(i + 1) + " = " + issueNumber(x[i]) + " not in " + issueNumber(lo[i]) + " .. " +
-                   issueNumber(hi[i]);
+        if (!(x[i] >= lo[i] && x[i] <= hi[i])) {
+            // As many digits as it takes to tell the value from the bound it passed (0.35001 against 0.35).
+            const double bound = x[i] < lo[i] ? lo[i] : hi[i];
+            int digits = 4;
+            const auto shown = [&](double v) {
+                char text[40];
+                std::snprintf(text, sizeof text, "%.*g", digits, v);
+                return std::string(text);
+            };
+            while (digits < 17 && shown(x[i]) == shown(bound)) ++digits;
+            return "coordinate " + std::to_string(i + 1) + " = " + shown(x[i]) + " not in " + shown(lo[i]) + " .. " + shown(hi[i]);
+        }
     return {};
 }
 
@@ -731,7 +740,9 @@ std::vector<PlannedSample> TimeEnergyProblem::samples(const Eigen::VectorXd& z) 
         s.t = t;
         s.p = z.segment(p(k), d_);
         s.w = z.segment(w(k), d_);
+        // Both so far, up to t_k (the cost held interval k's own, so row 0 was not 0 while work was).
         s.work = work;
+        s.cost = e;
         if (k < n_) {
             s.h = z[h(k)];
             s.v = z.segment(v(k), d_);
@@ -751,7 +762,6 @@ std::vector<PlannedSample> TimeEnergyProblem::samples(const Eigen::VectorXd& z) 
             s.tau = robot_->forces(s.p, s.w, s.v);
         }
         s.power = s.tau.dot(robot_->actuatorVelocities(s.p, s.w));
-        s.cost = e;
         out.push_back(s);
     }
     return out;

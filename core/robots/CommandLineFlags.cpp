@@ -17,7 +17,7 @@ double flagNumber(const FlagValues& flags, const std::string& name)
     // Written as a number but past what a double holds (1e400, 1e-400): say so, "not a number" misleads.
     static const QRegularExpression numeral(QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
     if (!ok && numeral.match(q).hasMatch())
-        throw std::invalid_argument("--" + name + ": '" + text + "' is out of a double's range (about 1e-308 to 1.8e308 in magnitude, or 0)");
+        throw std::invalid_argument("--" + name + ": '" + text + "' is out of a double's range (magnitudes from 4.9e-324 to 1.8e308, or 0)");
     throw std::invalid_argument("--" + name + ": expected a number, got '" + text + "'");
 }
 
