@@ -183,6 +183,14 @@ std::string globalisationNote(int restorations, int filterResets)
     return counted(restorations, "restoration") + counted(filterResets, "filter reset");
 }
 
+/// Whether y lies strictly inside every bound (every slack > 0).
+bool strictlyInside(const InteriorPointKkt& kkt, const Eigen::VectorXd& y)
+{
+    for (int i = 0; i < kkt.primalCount(); ++i)
+        if ((kkt.hasLower(i) && !(y[i] > kkt.lower()[i])) || (kkt.hasUpper(i) && !(y[i] < kkt.upper()[i]))) return false;
+    return true;
+}
+
 /// Keeps each bound multiplier within kappa_sigma of its primal-dual value mu / slack (eq. 16).
 void safeguardMultipliers(const InteriorPointKkt& kkt, InteriorPointIterate& it, double mu)
 {
@@ -236,6 +244,9 @@ Restoration restoreFeasibility(const InteriorPointProblem& scaled, InteriorPoint
         Eigen::VectorXd y;
         for (; alpha > 1e-10; alpha *= 0.5) {
             y = r.y + alpha * dy;
+            // The fraction to the boundary keeps (1 - tau) of each slack, but y + alpha dy rounds
+            // onto a bound where the slack is below y's last digit (UBSan found a slack of 0 there).
+            if (!strictlyInside(kkt, y)) continue;
             try {
                 scaled.evaluate(y, trialC);
             } catch (const NonFiniteEvaluation&) {
