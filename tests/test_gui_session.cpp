@@ -315,6 +315,57 @@ private slots:
         QVERIFY(!w.planIsStale());
         QVERIFY2(notesSay("partial: cancelled (last iterate)").isEmpty(), qPrintable(notesSay("partial")));
         QVERIFY(!w.plots().panel("Torques")->note().contains("stale"));
+        // Its export asks, and marks the file cancelled, as the CLI names it NAME.cancelled.csv (it was
+        // "# failed: cancelled (cancelled during ...)").
+        QTemporaryDir dir;
+        d.nextFile = dir.filePath("cancelled.csv");
+        d.askAnswer = true;
+        w.action("exportPlan")->trigger();
+        QVERIFY2(d.questions.last().startsWith("The plan did not succeed: cancelled ") && d.questions.last().endsWith("marked as cancelled?") &&
+                     d.questions.last().count("cancelled") == 2,
+                 qPrintable(d.questions.last()));
+        QFile f(d.nextFile);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString first = QString::fromUtf8(f.readLine());
+        QVERIFY2(first.startsWith("# cancelled ") && first.count("cancelled") == 1 && first.trimmed().endsWith("; the last iterate, not a plan"),
+                 qPrintable(first));
+        QVERIFY2(w.statusSummary().contains("plan CSV of a cancelled solve"), qPrintable(w.statusSummary()));
+    }
+
+    void aCancelledRunLeavesAFinishedPlanInPlace()
+    {
+        // A finished plan, then a Compare cancelled in its AL, of the same inputs and of edited ones:
+        // the finished plan stays on the plots, the canvas and the exports (stale-marked after the
+        // edit), its convergence drawn again, and the line says so (the cancelled run's last iterate
+        // replaced it, and "partial results shown" said nothing of the loss).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        // N = 30: the AL's half a second (seconds under the sanitizers) leaves room to cancel in; a
+        // Compare starts cold (Plan would warm-start from the finished plan and be done at once).
+        w.document().edit("N", [](Project& p) { p.robotCase<GoughStewartCase>().settings.intervals = 30; });
+        QVERIFY(waitForRuns(w));
+        w.action("planAl")->trigger();
+        QVERIFY(waitForRuns(w, 60000));
+        const auto finished = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        QVERIFY(finished && finished->result.usable());
+        const int points = w.plots().panel("Convergence")->pointCount(0);
+        QVERIFY(points > 3);
+        for (const bool edited : {false, true}) {
+            if (edited) w.document().edit("iota", [](Project& p) { p.robotCase<GoughStewartCase>().settings.weights.iota = 2.0; });
+            w.action("compare")->trigger();
+            QTRY_VERIFY_WITH_TIMEOUT(w.plots().panel("Convergence")->pointCount(0) > 1, 20000);
+            w.action("cancel")->trigger();
+            QVERIFY(waitForRuns(w, 20000));
+            const auto shown = w.lastPlan(PlannerKind::AugmentedLagrangian);
+            QVERIFY2(shown == finished, qPrintable(QString::fromStdString(shown->result.message)));
+            QVERIFY2(w.statusSummary().contains("Cancelled: AL's finished plan is kept"), qPrintable(w.statusSummary()));
+            QCOMPARE(w.plots().panel("Convergence")->pointCount(0), points);
+            const QString note = w.plots().panel("Torques")->note();
+            QVERIFY2(!note.contains("partial") && note.contains("stale") == edited, qPrintable(note));
+            QCOMPARE(w.planIsStale(), edited);
+        }
     }
 };
 

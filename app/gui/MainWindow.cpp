@@ -148,6 +148,9 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     connect(&runs_, &RunController::speedUpCells, this, [this](const std::vector<SpeedUpCell>& c) { plots_.addSpeedUpCells(c); });
     connect(&runs_, &RunController::finished, this, [this](RunController::Kind kind, bool cancelled, const QString& error) {
         actions_["cancel"]->setEnabled(workbenchPlaying_);
+        // The status bar said "partial results shown" of a cancelled Compare: not where a finished plan stayed.
+        if (cancelled && !cancelledNote_.isEmpty()) summary_->setText(cancelledNote_);
+        cancelledNote_.clear();
         const QString line = summary_->text();
         ikFollower_.runFinished(kind, cancelled, error);
         // The IK owed after this run started: the run's own line ("... planned: shown when ...",
@@ -788,7 +791,16 @@ void MainWindow::compare()
 void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
 {
     const std::shared_ptr<const PlanRun> planned = run;
-    if (!plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare)) return;  // of the project before an Open
+    const PlanResults::Arrival arrival = plans_.add(std::move(run), runs_.kind() == RunController::Kind::Compare);
+    if (arrival == PlanResults::Arrival::Refused) return;  // of the project before an Open
+    if (arrival == PlanResults::Arrival::FinishedKept) {
+        // The cancelled run's reports were drawn live over the kept plan's convergence: drawn again.
+        if (planned->robot == doc_.project().activeKind()) showPlans();
+        cancelledNote_ = tr("Cancelled: %1's finished plan is kept (the cancelled run's last iterate is not shown)")
+                             .arg(QString::fromStdString(solverDisplayName(*planned)));
+        summary_->setText(cancelledNote_);
+        return;
+    }
     doc_.markResultsChanged();  // the file keeps plans: Quit and Open now ask before losing this one
     if (planned->robot != doc_.project().activeKind()) {
         // Planned while the user put another robot on screen: that one's view stays its own, the

@@ -1,6 +1,7 @@
 #include "PlanResults.h"
 
 #include <QCoreApplication>
+#include <algorithm>
 
 namespace variplan::gui {
 
@@ -10,11 +11,20 @@ const PlanResults::OfRobot* PlanResults::of(const std::string& robot) const
     return it == robots_.end() ? nullptr : &it->second;
 }
 
-bool PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
+PlanResults::Arrival PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
 {
     // A run started before clear() (File > Open or New replaced the project): of no inputs held.
-    if (!pending_) return false;
+    if (!pending_) return Arrival::Refused;
     OfRobot& r = robots_[run->robot];
+    // A cancelled run replaces no finished plan (measured: a finished plan, then a Compare cancelled
+    // in its AL, left the canvas and the exports on the AL's cancelled last iterate).
+    if (run->result.status == PlanStatus::Cancelled && !r.plans.empty()) {
+        const bool sameInputs = r.inputs == pending_ || inputsFingerprint(*pending_, run->robot) == r.fingerprint;
+        const auto finished = [](const auto& entry) { return entry.second->result.usable(); };
+        const auto own = r.plans.find(run->solver);
+        if (sameInputs ? own != r.plans.end() && own->second->result.usable() : std::any_of(r.plans.begin(), r.plans.end(), finished))
+            return Arrival::FinishedKept;
+    }
     // Plans of other inputs than the ones held go (a Compare's three share theirs): a robot's plans
     // are always of one set of inputs, the ones a save writes them with and the stale mark compares
     // against (kept, an AL plan of N = 30 was saved beside an Ipopt plan of N = 200 as if of N = 200,
@@ -35,7 +45,7 @@ bool PlanResults::add(std::shared_ptr<const PlanRun> run, bool ofCompare)
     const auto al = last(run->robot, PlannerKind::AugmentedLagrangian), ipm = last(run->robot, PlannerKind::InteriorPoint);
     r.compared = ofCompare && run->solver == PlannerKind::Ipopt && al && (ipm || al->alongPath());
     if (r.compared) r.latest = al;
-    return true;
+    return Arrival::Held;
 }
 
 std::shared_ptr<const PlanRun> PlanResults::last(const std::string& robot, PlannerKind solver) const

@@ -21,11 +21,18 @@ class PlanResults {
 public:
     /// A plan (or a Compare) starts on `inputs`, of its active robot.
     void begin(const Project& inputs) { pending_ = std::make_shared<const Project>(inputs); }
+    /// What became of a plan that arrived.
+    enum class Arrival {
+        Held,          ///< kept, and the robot's plan shown from now on
+        FinishedKept,  ///< a cancelled run that would have replaced a finished plan: dropped, the finished one stays
+        Refused,       ///< the run began before clear() (of a project replaced since): nothing kept
+    };
     /// A plan of the run begun last arrived. `ofCompare`: it is part of a Compare; when its last
     /// (Ipopt's) arrives with the AL's and the interior point's of the same robot, the three are
-    /// one comparison and the AL's is the one shown. False, and nothing kept: the run began before
-    /// clear() (of a project replaced since).
-    bool add(std::shared_ptr<const PlanRun> run, bool ofCompare);
+    /// one comparison and the AL's is the one shown. A cancelled run never replaces a finished plan
+    /// (as the CLI's never replaces --out): not the same solver's of the same inputs, nor any of
+    /// other inputs (their plans would all go); with nothing finished to lose, its last iterate is held.
+    Arrival add(std::shared_ptr<const PlanRun> run, bool ofCompare);
     /// `robot`'s last plan by `solver` (null: none).
     std::shared_ptr<const PlanRun> last(const std::string& robot, PlannerKind solver) const;
     /// The plan to draw for `robot`: the one computed last for it (null: it has none). Never

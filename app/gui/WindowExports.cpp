@@ -78,11 +78,15 @@ std::optional<QString> WindowExports::planLabel(const PlanRun* run)
     QString label;
     const PlanResult& r = run->result;
     if (!r.usable()) {
-        const QString how = QString::fromStdString(toString(r.status) + " (" + r.message + ")");
+        // A cancelled run is marked so, as the CLI names its file NAME.cancelled.csv; its message
+        // starts with the word ("cancelled during outer iteration 2"): said once.
+        const bool cancelled = r.status == PlanStatus::Cancelled;
+        const QString status = QString::fromStdString(toString(r.status)), message = QString::fromStdString(r.message);
+        const QString how = message.startsWith(status) ? message : status + " (" + message + ")";
         if (!dialogs_.ask(parent_, tr("Export plan CSV"), tr("The plan did not succeed: %1. Export its last iterate anyway, marked as "
-                                                            "failed?").arg(how)))
+                                                            "%2?").arg(how, cancelled ? tr("cancelled") : tr("failed"))))
             return std::nullopt;
-        label = tr("# failed: %1; the last iterate, not a plan\n").arg(how);
+        label = cancelled ? tr("# %1; the last iterate, not a plan\n").arg(how) : tr("# failed: %1; the last iterate, not a plan\n").arg(how);
     }
     if (!window_.planStale()) return label;
     if (!dialogs_.ask(parent_, tr("Export plan CSV"), tr("The plan is stale: the set-up changed since it was planned. Export it anyway, "
@@ -166,7 +170,9 @@ bool WindowExports::exportPlanCsv(const QString& file)
 
 bool WindowExports::writePlanCsv(const QString& file, const QString& label, const PlanRun& run)
 {
-    const QString what = run.result.usable() ? tr("plan CSV") : tr("plan CSV of a failed solve (its last iterate)");
+    const QString what = run.result.usable()                          ? tr("plan CSV")
+                         : run.result.status == PlanStatus::Cancelled ? tr("plan CSV of a cancelled solve (its last iterate)")
+                                                                      : tr("plan CSV of a failed solve (its last iterate)");
     return files_.writeExport(file, what, [&] { return label.toStdString() + planCsvText(doc_.project(), run); });
 }
 

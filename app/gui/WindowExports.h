@@ -67,7 +67,7 @@ public:
     void refreshAnimationAction(QAction* action) const;
 
 private:
-    /// Before an export: "" to write as it is, a "# stale ..." / "# failed ..." first line to write it
+    /// Before an export: "" to write as it is, a "# stale ..." / "# failed ..." / "# cancelled ..." first line to write it
     /// labelled, or nothing (there is none, said in a dialog, or the user declined).
     std::optional<QString> jointsLabel();
     std::optional<QString> planLabel(const PlanRun* run);
