@@ -35,9 +35,10 @@ void pathTiming()
             const double seconds = bestSeconds(5, [&] { t = timeArmAlongPath(s.arm, path, ik, settings); });
             if (solver == PathSolver::Ipopt) ipoptSeconds = seconds;
             const char* name = solver == PathSolver::Ipopt ? "ipopt" : solver == PathSolver::Barrier ? "barrier" : "topp-ra";
-            std::printf("   %-13s %-13s %10.2f %7.1fx %12.6f %10.7f %8d%s\n", toString(objective).c_str(), name, seconds * 1e3,
-                        ipoptSeconds / seconds, t.travelTime, t.result.objective, t.result.iterations,
-                        t.result.usable() ? "" : (" " + toString(t.result.status)).c_str());
+            // (The status as a %s of its own: " " + toString(...) inlined here set off GCC 12's -Wrestrict.)
+            std::printf("   %-13s %-13s %10.2f %7.1fx %12.6f %10.7f %8d%s%s\n", toString(objective).c_str(), name, seconds * 1e3,
+                        ipoptSeconds / seconds, t.travelTime, t.result.objective, t.result.iterations, t.result.usable() ? "" : " ",
+                        t.result.usable() ? "" : toString(t.result.status).c_str());
         }
     }
     ArmPlanningOptions o;

@@ -17,6 +17,32 @@ using namespace variplan;
 
 namespace {
 
+/// min 1e308 (x + 1) over 0 <= x <= 10 from x = 5: a cost that overflows at the start.
+class OverflowingCost final : public NlpProblem {
+public:
+    int variableCount() const override { return 1; }
+    int constraintCount() const override { return 0; }
+    void variableBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override
+    {
+        l = Eigen::VectorXd::Zero(1);
+        u = Eigen::VectorXd::Constant(1, 10.0);
+    }
+    void constraintBounds(Eigen::VectorXd& l, Eigen::VectorXd& u) const override
+    {
+        l.resize(0);
+        u.resize(0);
+    }
+    Eigen::VectorXd initialPoint() const override { return Eigen::VectorXd::Constant(1, 5.0); }
+    double objective(const Eigen::VectorXd& z) const override { return 1e308 * (z[0] + 1.0); }
+    void objectiveGradient(const Eigen::VectorXd&, Eigen::VectorXd& g) const override { g = Eigen::VectorXd::Constant(1, 1e308); }
+    void constraints(const Eigen::VectorXd&, Eigen::VectorXd& c) const override { c.resize(0); }
+    const std::vector<JacobianEntry>& jacobianStructure() const override { return structure_; }
+    void jacobianValues(const Eigen::VectorXd&, Eigen::VectorXd& v) const override { v.resize(0); }
+
+private:
+    std::vector<JacobianEntry> structure_;
+};
+
 /// The full primal-dual Newton system of Wächter & Biegler (2006) eq. 11, dense, over
 /// (dy, dlambda, dzL, dzU) with the bound multipliers of absent bounds left out, and its solution.
 struct DenseSystem {
@@ -280,6 +306,16 @@ private slots:
         QVERIFY2(r.status == PlanStatus::Infeasible, qPrintable(QString::fromStdString(toString(r.status) + ": " + r.message)));
         QVERIFY2(QString::fromStdString(r.message).contains("impossible to meet"), r.message.c_str());
         QVERIFY(std::max(r.equalityViolation, r.inequalityViolation) > 1e-3);
+    }
+
+    void ipoptsFailureReportsTheObjectiveOfThePointItReturnsAndSaysWhy()
+    {
+        // Stopped at iteration 0, Ipopt's own objective is 0 (it had none): the plan's table showed
+        // "objective 0" beside an infinite cost, and "return code 11" alone.
+        const PlanResult r = solveWithIpopt(OverflowingCost());
+        QVERIFY2(r.status == PlanStatus::Failed, toString(r.status).c_str());
+        QVERIFY2(std::isinf(r.objective), qPrintable(QString::number(r.objective)));
+        QVERIFY2(QString::fromStdString(r.message).contains("not finite (inf or NaN) (return code 11)"), r.message.c_str());
     }
 
     void theFilterAcceptsTiesAndKeepsOnlyItsFront()

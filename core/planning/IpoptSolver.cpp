@@ -32,6 +32,21 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// ": why" for the returns that say what went wrong ("" for the others).
+std::string failureInWords(Ipopt::SolverReturn status)
+{
+    using Ipopt::SolverReturn;
+    switch (status) {
+    case SolverReturn::STOP_AT_TINY_STEP: return ": the steps became too small to make progress";
+    case SolverReturn::DIVERGING_ITERATES: return ": the iterates diverged";
+    case SolverReturn::RESTORATION_FAILURE: return ": its feasibility restoration failed (the problem may be infeasible)";
+    case SolverReturn::ERROR_IN_STEP_COMPUTATION: return ": the step could not be computed";
+    case SolverReturn::INVALID_NUMBER_DETECTED: return ": the model gave a value that is not finite (inf or NaN)";
+    case SolverReturn::TOO_FEW_DEGREES_OF_FREEDOM: return ": too few degrees of freedom";
+    default: return "";
+    }
+}
+
 /// Adapts an NlpProblem to Ipopt's TNLP callbacks (dense vectors in, sparse Jacobian triplets out).
 class ProblemAdapter final : public Ipopt::TNLP {
 public:
@@ -166,11 +181,23 @@ public:
         case SolverReturn::CPUTIME_EXCEEDED: result_.status = PlanStatus::MaxIterations; result_.message = "iteration limit reached"; break;
         case SolverReturn::USER_REQUESTED_STOP: result_.status = PlanStatus::Cancelled; result_.message = "cancelled"; break;
         case SolverReturn::LOCAL_INFEASIBILITY: result_.status = PlanStatus::Infeasible; result_.message = "converged to a point of local infeasibility: the constraints cannot be met"; break;
-        default: result_.status = PlanStatus::Failed; result_.message = "Ipopt stopped with return code " + std::to_string(static_cast<int>(status)); break;
+        default:
+            result_.status = PlanStatus::Failed;
+            result_.message = "Ipopt stopped" + failureInWords(status) + " (return code " + std::to_string(static_cast<int>(status)) + ")";
+            break;
         }
         if (!nonFinite_.empty()) {
             result_.status = PlanStatus::Failed;
             result_.message = nonFinite_;
+        }
+        // Ipopt's obj is of its last evaluated iterate, 0 where it stopped before one (measured: "objective
+        // 0" printed and tabled for a plan whose cost was infinite): the objective of the point returned.
+        if (result_.status != PlanStatus::Optimal && result_.status != PlanStatus::Acceptable) {
+            try {
+                result_.objective = problem_.objective(result_.z);
+            } catch (const NonFiniteEvaluation&) {
+                result_.objective = std::numeric_limits<double>::infinity();
+            }
         }
     }
 

@@ -94,10 +94,23 @@ void TimeEnergyWeights::collectIssues(int dof, ValidationReport& report) const
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m, Eigen::EigenvaluesOnly);
         if (eig.eigenvalues().minCoeff() < -1e-12 * (1 + m.norm())) report.add(key, semidefinite);
     };
+    // Beyond 1e200 a weight's products with the forces, speeds and times leave a double's range
+    // (measured: iota = 1e308 made iota T infinite and every planner fail, Ipopt at iteration 0 with
+    // "return code 11"); up to it the planners solve (iota = 1e200: the minimum-time plan).
+    const auto tooLarge = [&](double largest, const char* name) {
+        if (largest <= kLargestWeight) return false;
+        report.add(std::string("weights.") + name, std::string("weights.") + name + " must be at most " + issueNumber(kLargestWeight) +
+                                                    " (" + issueNumber(largest) + " given: the cost's products would overflow)");
+        return true;
+    };
     psd(U, "U");
     psd(Q, "Q");
+    if (U.allFinite() && U.size() > 0) tooLarge(U.cwiseAbs().maxCoeff(), "U");
+    if (Q.allFinite() && Q.size() > 0) tooLarge(Q.cwiseAbs().maxCoeff(), "Q");
     if (!(iota >= 0.0) || !std::isfinite(iota)) report.add("weights.iota", "weights.iota must be >= 0");
+    else tooLarge(iota, "iota");
     if (!(delta >= 0.0) || !std::isfinite(delta)) report.add("weights.delta", "weights.delta must be >= 0 (0: no singularity cost)");
+    else tooLarge(delta, "delta");
 }
 
 void TimeEnergyWeights::validate(int dof) const

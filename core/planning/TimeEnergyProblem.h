@@ -25,6 +25,9 @@
 
 namespace variplan {
 
+/// The largest cost weight accepted (U's and Q's entries, iota, delta).
+inline constexpr double kLargestWeight = 1e200;
+
 struct TimeEnergyWeights {
     Eigen::MatrixXd U = 1e-4 * Eigen::Matrix2d::Identity();  ///< 1/(N^2 s) on actuator forces (dof x dof)
     Eigen::MatrixXd Q = Eigen::Matrix2d::Identity();         ///< weight on the coordinate rates^2 (dof x dof)
