@@ -392,6 +392,9 @@ private slots:
         // A field's tooltip: its help, the unit typed and the unit kept, the file's key.
         const QString tip = w.form("armPlanning")->editor("serial-arm-planning.max_joint_speed")->toolTip();
         QVERIFY2(tip.contains("deg/s") && tip.contains("rad/s") && tip.contains("serial-arm-planning.max_joint_speed"), qPrintable(tip));
+        // The rates' weight has its unit too (it had none, where U and iota had theirs).
+        const QString q = w.form("armPlanning")->editor("serial-arm-planning.q")->toolTip();
+        QVERIFY2(q.contains("s/rad²"), qPrintable(q));
         w.document().markSaved();
     }
 

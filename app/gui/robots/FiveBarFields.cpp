@@ -43,7 +43,7 @@ const std::vector<ProjectField>& fiveBarPlanningFields()
         compoundField("five-bar.planning.weights.U", "U (times I)", "1/(N² m² s)", "Weight on the joint torques, the same for both",
                       [](const Project& p) { return fiveBarOf(p).settings.weights.U(0, 0); },
                       [](Project& p, double v) { fiveBarOf(p).settings.weights.U = v * Eigen::MatrixXd::Identity(2, 2); }),
-        compoundField("five-bar.planning.weights.Q", "Q (times I)", "", "Weight on the end effector's speed, the same in x and y",
+        compoundField("five-bar.planning.weights.Q", "Q (times I)", "s/m²", "Weight on the end effector's speed, the same in x and y",
                       [](const Project& p) { return fiveBarOf(p).settings.weights.Q(0, 0); },
                       [](Project& p, double v) { fiveBarOf(p).settings.weights.Q = v * Eigen::MatrixXd::Identity(2, 2); }),
         memberField("five-bar.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return fiveBarOf(p).settings.weights.iota; }),

@@ -31,7 +31,7 @@ const std::vector<ProjectField>& hexapodPlanningFields()
         compoundField("gough-stewart.planning.weights.U", "U (times I)", "1/(N² s)", "Weight on the leg forces, the same for all six",
                 [](const Project& p) { return goughStewartOf(p).settings.weights.U(0, 0); },
                 [](Project& p, double v) { goughStewartOf(p).settings.weights.U = v * Eigen::MatrixXd::Identity(6, 6); }),
-        compoundField("gough-stewart.planning.weights.Q", "Q (times I)", "", "Weight on the pose rates, the same for all six",
+        compoundField("gough-stewart.planning.weights.Q", "Q (times I)", "s/m², s/rad²", "Weight on the pose rates, the same for all six (s/m² on the position's, s/rad² on the angles')",
                 [](const Project& p) { return goughStewartOf(p).settings.weights.Q(0, 0); },
                 [](Project& p, double v) { goughStewartOf(p).settings.weights.Q = v * Eigen::MatrixXd::Identity(6, 6); }),
         memberField("gough-stewart.planning.weights.iota", "ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return goughStewartOf(p).settings.weights.iota; }),

@@ -44,7 +44,7 @@ const std::vector<ProjectField>& armPlanningFields()
         memberField("serial-arm-planning.passages", "Passages (evenly spaced)", "", 1, "Used when none are placed on the canvas", [](Project& p) -> int& { return armCase(p).planning.passages; }, "", true),
         memberField("serial-arm-planning.passage_tolerance", "Passage tolerance", "deg", kShownDeg, "|q_k - q_ik| <= tolerance", [](Project& p) -> double& { return armCase(p).planning.passageTolerance; }, "rad"),
         memberField("serial-arm-planning.u", "Weight U (x I)", "1/(N² m² s)", 1, "On the joint torques", [](Project& p) -> double& { return armCase(p).planning.u; }),
-        memberField("serial-arm-planning.q", "Weight Q (x I)", "", 1, "On the joint rates", [](Project& p) -> double& { return armCase(p).planning.q; }),
+        memberField("serial-arm-planning.q", "Weight Q (x I)", "s/rad²", 1, "On the joint rates", [](Project& p) -> double& { return armCase(p).planning.q; }),
         memberField("serial-arm-planning.iota", "Weight ι (time)", "1/s", 1, "Cost per second of travel", [](Project& p) -> double& { return armCase(p).planning.iota; }),
         memberField("serial-arm-planning.initial_speed", "Initial profile speed", "deg/s", kShownDeg, "Cruise speed of the trapezoidal initial profile", [](Project& p) -> double& { return armCase(p).planning.initialSpeed; }, "rad/s"),
         memberField("serial-arm-planning.initial_acceleration", "Initial profile acceleration", "deg/s²", kShownDeg, "Of the trapezoidal initial profile", [](Project& p) -> double& { return armCase(p).planning.initialAcceleration; }, "rad/s²"),
