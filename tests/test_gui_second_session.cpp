@@ -249,6 +249,32 @@ private slots:
         QVERIFY(w.action("plan")->isEnabled());
         w.document().markSaved();
     }
+
+    void aPathPartlyOutOfTheArmsReachIsNotPlanned()
+    {
+        // A seventh session: a path drawn past the arm's reach, its IK "971/1000 solved, 29
+        // unreachable", then Plan: "optimal", ending 5 cm short of the path's end, and the CLI said
+        // "1000 solved". The plan now says why it cannot be made, and nothing is planned.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("far", [](Project& p) {
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
+            s.centre = {0.3, 1.3};
+            s.size = 0.3;
+            s.count = 200;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(w.lastIk() && w.lastIk()->result.count(IkStatus::Unreachable) > 0);
+        for (const char* plan : {"plan", "planIpopt"}) {
+            QVERIFY(runAndWait(w, plan));
+            QVERIFY2(w.statusSummary().contains("of the IK path's 200 points are out of the arm's reach (the first: point ") &&
+                         w.statusSummary().contains("the plan would leave the path there"),
+                     qPrintable(w.statusSummary()));
+            QVERIFY(!w.lastPlan(PlannerKind::InteriorPoint) && !w.lastPlan(PlannerKind::Ipopt));
+        }
+        w.document().markSaved();
+    }
 };
 
 QTEST_MAIN(TestGuiSecondSession)

@@ -1,6 +1,7 @@
 #include "parallel/PathIkResult.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace variplan {
 
@@ -24,6 +25,27 @@ std::size_t PathIkResult::countOffThePath() const
     for (const auto& p : points)
         if ((p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && p.error > 100.0 * tolerance) ++off;
     return off;
+}
+
+std::string PathIkResult::whyNotOnThePath() const
+{
+    const std::string n = std::to_string(size());
+    if (const std::size_t k = count(IkStatus::NotSolved); k > 0) return std::to_string(k) + " of the IK path's " + n + " points are not solved";
+    const auto first = [&](auto&& which) {
+        const auto at = std::find_if(points.begin(), points.end(), which);
+        char text[48];
+        std::snprintf(text, sizeof text, "%.1e", at->error);
+        return " (the first: point " + std::to_string(at - points.begin()) + ", " + text + " m off)";
+    };
+    if (const std::size_t k = count(IkStatus::Unreachable); k > 0)
+        return std::to_string(k) + " of the IK path's " + n + (k == 1 ? " points is" : " points are") + " out of the arm's reach" +
+               first([](const PointRecord& p) { return p.status == IkStatus::Unreachable; });
+    if (const std::size_t k = countOffThePath(); k > 0)
+        return std::to_string(k) + " of the IK path's " + n + " points stopped" +
+               " over 100 x the tolerance from the path" + first([this](const PointRecord& p) {
+                   return (p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && p.error > 100.0 * tolerance;
+               });
+    return {};
 }
 
 double PathIkResult::worstError() const

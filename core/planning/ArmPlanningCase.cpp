@@ -67,9 +67,11 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const PathIkResult&
 {
     const std::size_t n = ik.size();
     if (n < 2) throw std::invalid_argument("the IK path needs at least two points");
-    if (ik.solvedCount() != n)
-        throw std::invalid_argument("every IK point must be solved before planning (" + std::to_string(n - ik.solvedCount()) +
-                                    " of " + std::to_string(n) + " are not)");
+    // Start, target and passages are IK configurations: one of a point out of reach or off the path
+    // is not on the path (measured: a drawn path ending out of reach planned "optimal" to a point
+    // 5 cm short of its end).
+    if (const std::string why = ik.whyNotOnThePath(); !why.empty())
+        throw std::invalid_argument(why + ": the plan would leave the path there (solve the IK of a path within reach first)");
     ArmPlanningCase c;
     // The robot checks its own torque limits first (its message names "torque_limits").
     c.robot = std::make_shared<SerialArmPlanningRobot>(arm, Eigen::VectorXd::Constant(arm.dof(), o.torqueLimit));
