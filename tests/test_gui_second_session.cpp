@@ -25,6 +25,7 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QTableView>
+#include <QTableWidget>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -273,6 +274,37 @@ private slots:
                      qPrintable(w.statusSummary()));
             QVERIFY(!w.lastPlan(PlannerKind::InteriorPoint) && !w.lastPlan(PlannerKind::Ipopt));
         }
+        w.document().markSaved();
+    }
+
+    void anUndoBackOverARePlanBringsTheEarlierPlansBack()
+    {
+        // A seventh session: Compare filled the table, the start was moved and planned again, then
+        // Undo: the table stayed empty and the newer plan showed stale over the older inputs (plans were
+        // of one set of inputs, the older ones dropped). Undo now brings them back, current; Redo the newer.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        activate(w, PlanarPkmCase::kKind);
+        QVERIFY(runAndWait(w, "compare"));
+        auto* table = w.findChild<QTableWidget*>("comparisonTable");
+        QVERIFY(table && table->item(0, 2));
+        const auto compared = w.lastPlan(PlannerKind::AugmentedLagrangian);
+        w.document().edit("start", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.start = Eigen::Vector2d(-0.6, -1.0); });
+        QVERIFY(w.planIsStale());
+        QVERIFY(runAndWait(w, "plan"));
+        const auto moved = w.lastPlan(PlannerKind::InteriorPoint);
+        QVERIFY(!w.planIsStale() && !table->item(0, 2) && moved);
+        w.action("undo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(w.lastPlan(PlannerKind::AugmentedLagrangian), compared);
+        QVERIFY2(table->item(0, 2) && table->item(0, 2)->text() == "optimal", "the Compare's table is back");
+        QVERIFY2(w.statusSummary().contains("objective AL") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        QVERIFY(!w.plots().panel("Torques")->note().contains("stale"));
+        w.action("redo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(w.lastPlan(PlannerKind::InteriorPoint), moved);
+        QVERIFY(!table->item(0, 2));
         w.document().markSaved();
     }
 };

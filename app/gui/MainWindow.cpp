@@ -515,6 +515,12 @@ void MainWindow::refreshFromDocument()
     // A result is stale while the inputs differ from those it was computed from (an undo back to
     // them makes it current again); one of another robot is never shown (shownRun, the studies').
     const std::string fingerprint = inputsFingerprint(p, p.activeKind());  // the active robot's sections and the planner
+    // An undo back over a re-plan: the plans of these inputs are the ones shown again (they were gone
+    // for good, and the newer plan showed stale over the older inputs). showPlans refreshes again.
+    if (plans_.recall(p.activeKind(), fingerprint) && plans_.shownFor(p.activeKind())) {
+        showPlans();
+        return;
+    }
     if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
     studies_->show();
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);

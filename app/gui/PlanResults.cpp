@@ -32,7 +32,9 @@ PlanResults::Arrival PlanResults::add(std::shared_ptr<const PlanRun> run, bool o
     if (pending_ && r.inputs != pending_) {
         const std::string fingerprint = inputsFingerprint(*pending_, run->robot);
         if (fingerprint != r.fingerprint) {
+            if (!r.plans.empty()) keepEarlier(run->robot, r);  // for an undo back to them (recall)
             r.plans.clear();
+            r.latest.reset();
             r.compared = false;
         }
         r.inputs = pending_;
@@ -73,6 +75,30 @@ bool PlanResults::staleAgainst(const std::string& robot, const std::string& now)
 {
     const OfRobot* r = of(robot);
     return r && now != r->fingerprint;
+}
+
+void PlanResults::keepEarlier(const std::string& robot, OfRobot set)
+{
+    std::vector<OfRobot>& sets = earlier_[robot];
+    std::erase_if(sets, [&](const OfRobot& s) { return s.fingerprint == set.fingerprint; });
+    sets.push_back(std::move(set));
+    if (sets.size() > kEarlierSets) sets.erase(sets.begin());
+}
+
+bool PlanResults::recall(const std::string& robot, const std::string& now)
+{
+    const auto current = robots_.find(robot);
+    if (current != robots_.end() && current->second.fingerprint == now) return false;  // held already
+    const auto found = earlier_.find(robot);
+    if (found == earlier_.end()) return false;
+    std::vector<OfRobot>& sets = found->second;
+    const auto it = std::find_if(sets.begin(), sets.end(), [&](const OfRobot& s) { return s.fingerprint == now; });
+    if (it == sets.end()) return false;
+    OfRobot back = std::move(*it);
+    sets.erase(it);
+    if (current != robots_.end() && !current->second.plans.empty()) keepEarlier(robot, std::move(current->second));
+    robots_[robot] = std::move(back);
+    return true;
 }
 
 std::vector<SavedPlans> PlanResults::toSave() const
@@ -134,6 +160,7 @@ int PlanResults::restore(const std::vector<SavedPlans>& groups, const std::strin
 void PlanResults::clear()
 {
     robots_.clear();
+    earlier_.clear();
     pending_.reset();
 }
 

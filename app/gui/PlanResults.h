@@ -3,8 +3,9 @@
 // solver, the one computed last (what the canvas, the player and the exports show), whether they
 // are one Compare, and the inputs they were planned from with their fingerprint (the robot's own
 // sections and the planner: inputsFingerprint(project, robot)) -- so a robot's plan is stale
-// exactly while its inputs differ, a switch to another robot and back changes nothing, and a saved
-// project keeps every robot's plans (project/SavedPlans.h).
+// exactly while its inputs differ, a switch to another robot and back changes nothing, an undo back
+// over a re-plan brings the earlier plans back, and a saved project keeps every robot's plans
+// (project/SavedPlans.h).
 
 #include "project/SavedPlans.h"
 #include "run/ProjectRuns.h"
@@ -44,6 +45,10 @@ public:
     /// `robot`'s plans are of inputs other than those whose fingerprint is `now`
     /// (inputsFingerprint(project, robot)); false when it has none.
     bool staleAgainst(const std::string& robot, const std::string& now) const;
+    /// Makes `robot`'s plans of the inputs whose fingerprint is `now` the ones held again, where they
+    /// were replaced by plans of other inputs (an undo back over a re-plan: the earlier plans, a
+    /// Compare's table too, come back current, as the stale mark promises). True when it changed them.
+    bool recall(const std::string& robot, const std::string& now);
     std::vector<SavedPlans> toSave() const;
     /// The plans a project kept, rebuilt from the inputs they were planned from (without solving;
     /// relative path files found in `folder`). Returns how many were restored; the ones that could
@@ -60,7 +65,11 @@ private:
         bool compared = false;
     };
     const OfRobot* of(const std::string& robot) const;
+    /// Keeps `set` among `robot`'s earlier ones (one per fingerprint, the last kEarlierSets).
+    void keepEarlier(const std::string& robot, OfRobot set);
+    static constexpr std::size_t kEarlierSets = 8;
     std::map<std::string, OfRobot> robots_;
+    std::map<std::string, std::vector<OfRobot>> earlier_;  ///< per robot, replaced sets, oldest first
     std::shared_ptr<const Project> pending_;
 };
 
