@@ -20,6 +20,7 @@
 #include "robots/SerialArmCase.h"
 
 #include <QAction>
+#include <QLabel>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QSlider>
@@ -305,6 +306,28 @@ private slots:
         QVERIFY(!w.planIsStale());
         QCOMPARE(w.lastPlan(PlannerKind::InteriorPoint), moved);
         QVERIFY(!table->item(0, 2));
+        w.document().markSaved();
+    }
+
+    void anIkReadOutGoesWhenTheArmChangesUnderIt()
+    {
+        // A seventh session: link 1 length -100 mm (refused) left "point 0: error 1.57e-13 mm, ...",
+        // the read-out of the IK of the arm before, beside "Cannot run: link 1 length must be > 0 m".
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* readOut = w.findChild<QLabel*>("playerReadOut");
+        QVERIFY2(readOut && readOut->text().startsWith("point 0: error"), qPrintable(readOut ? readOut->text() : QString()));
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        const QModelIndex length = links->index(0, widgets::LinkTableModel::Length);
+        QVERIFY(links->setData(length, "-100", Qt::EditRole));
+        QVERIFY(!w.action("plan")->isEnabled());
+        QVERIFY2(readOut->text().isEmpty(), qPrintable(readOut->text()));
+        // Back to a length the IK follows: the read-out of its new IK.
+        QVERIFY(links->setData(length, "600", Qt::EditRole));
+        QVERIFY(waitForRuns(w));
+        QTRY_VERIFY2(readOut->text().startsWith("point 0: error"), qPrintable(readOut->text()));
         w.document().markSaved();
     }
 };

@@ -59,7 +59,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     v->setContentsMargins(0, 0, 0, 0);
     v->addWidget(canvasStack_, 1);
     player_ = new MotionPlayer(doc_, [this]() -> RobotWorkbench& { return activeRobot(); },
-                               [this] { return planStale_ ? nullptr : shownRun(); }, [this] { return ik_; });
+                               [this] { return planStale_ ? nullptr : shownRun(); }, [this] { return ikOnScreen(); });
     for (const auto& r : robots_)
         for (QWidget* extra : r->playerWidgets()) {
             extra->setProperty("robotKind", QString::fromStdString(r->kind()));
@@ -523,6 +523,7 @@ void MainWindow::refreshFromDocument()
     }
     if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
     studies_->show();
+    refreshPlayer();  // its read-out is of what is current (an IK point of other inputs stayed)
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
     ikFollower_.keepCurrent(switched);
     // "Saved proj.json" said of the project before this edit ends with it.
@@ -563,8 +564,11 @@ void MainWindow::setPlanStale(bool stale)
 void MainWindow::refreshPlayer()
 {
     const auto plan = planStale_ ? nullptr : shownRun();
-    const Project& p = doc_.project();
-    const int count = plan ? static_cast<int>(plan->samples.size()) : ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0;
+    // The IK of the inputs on screen only: an edit the IK has not followed yet (or cannot: a link
+    // length the validation refuses) leaves no read-out of the last IK's points ("point 0: error
+    // 1.6e-13 mm" stayed beside "Cannot run: link 1 length must be > 0 m").
+    const auto ik = ikOnScreen();
+    const int count = plan ? static_cast<int>(plan->samples.size()) : ik ? static_cast<int>(ik->result.size()) : 0;
     player_->setCount(count);  // (the slider keeps its position within the new range)
     player_->showAt(player_->position());  // the read-out of what it now scrubs ("point 0 ..." stayed under a new plan)
 }
