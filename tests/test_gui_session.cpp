@@ -321,13 +321,15 @@ private slots:
         d.nextFile = dir.filePath("cancelled.csv");
         d.askAnswer = true;
         w.action("exportPlan")->trigger();
-        QVERIFY2(d.questions.last().startsWith("The plan did not succeed: cancelled ") && d.questions.last().endsWith("marked as cancelled?") &&
+        // (The message says when it stopped, "cancelled during outer iteration 2", or just "cancelled"
+        // when it stopped between the AL's levels.)
+        QVERIFY2(d.questions.last().startsWith("The plan did not succeed: cancelled") && d.questions.last().endsWith("marked as cancelled?") &&
                      d.questions.last().count("cancelled") == 2,
                  qPrintable(d.questions.last()));
         QFile f(d.nextFile);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QString first = QString::fromUtf8(f.readLine());
-        QVERIFY2(first.startsWith("# cancelled ") && first.count("cancelled") == 1 && first.trimmed().endsWith("; the last iterate, not a plan"),
+        QVERIFY2(first.startsWith("# cancelled") && first.count("cancelled") == 1 && first.trimmed().endsWith("; the last iterate, not a plan"),
                  qPrintable(first));
         QVERIFY2(w.statusSummary().contains("plan CSV of a cancelled solve"), qPrintable(w.statusSummary()));
     }
