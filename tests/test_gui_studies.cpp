@@ -299,6 +299,54 @@ private slots:
             QVERIFY(w.document().project().activeKind() == PlanarPkmCase::kKind);
         }
     }
+
+    void aStudysFailuresAreNamedAndItsCsvIsTheClis()
+    {
+        // A seventh session: "6 of 16 plans failed (not drawn)", and no way to tell which or to
+        // write the study out (the CLI writes it with --out). The note names the values and how they
+        // ended; File > Export study CSV writes the CLI's file, asking first when it is stale.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.show();
+        w.document().edit("robot", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        StudySettings mass;
+        mass.parameter = "ee-mass";
+        mass.values = {1.0, 40.0};
+        mass.solver = PlannerKind::InteriorPoint;
+        QVERIFY(w.runStudy(mass) && waitForRuns(w));
+        StudyOptions o;
+        o.solver = PlannerKind::InteriorPoint;
+        const std::vector<StudyPoint> points = runProjectStudy(w.document().project(), StudyParameter::EndEffectorMass, mass.values, o);
+        QVERIFY(points[0].status == PlanStatus::Optimal && !(points[1].status == PlanStatus::Optimal || points[1].status == PlanStatus::Acceptable));
+        const QString named = QString("1 of 2 plans failed (not drawn): %1 at 40").arg(QString::fromStdString(toString(points[1].status)));
+        QVERIFY2(sensitivity(w)->note().contains(named), qPrintable(sensitivity(w)->note()));
+        const std::string core = studyCsvText("ee-mass", points);
+        QTemporaryDir dir;
+        d.nextFile = dir.filePath("mass.csv");
+        w.action("exportStudy")->trigger();
+        QFile f(d.nextFile);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll().toStdString(), core);
+        QVERIFY(f.remove());
+        QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join("; ")));
+        // Stale: asked; declined, nothing written; accepted, marked in its first line.
+        w.document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 2.0; });
+        d.askAnswer = false;
+        w.action("exportStudy")->trigger();
+        QVERIFY(!QFile::exists(d.nextFile));
+        QVERIFY2(d.questions.last().contains("is stale"), qPrintable(d.questions.last()));
+        QVERIFY(w.exportStudyCsv(d.nextFile, false) == false && !QFile::exists(d.nextFile));
+        d.askAnswer = true;
+        QVERIFY(w.exportStudyCsv(d.nextFile, false));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readLine(), QByteArray("# stale: run on an earlier set-up\n"));
+        QCOMPARE(f.readAll().toStdString(), core);
+        // A robot without a study says so.
+        w.document().edit("robot", [](Project& p) { p.activate(FiveBarCase::kKind); });
+        w.action("exportStudy")->trigger();
+        QVERIFY2(!d.errors.isEmpty() && d.errors.last().startsWith("There is no study of"), qPrintable(d.errors.join("; ")));
+        w.document().markSaved();
+    }
 };
 
 QTEST_MAIN(TestGuiStudies)

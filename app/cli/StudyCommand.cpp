@@ -104,20 +104,15 @@ int executeStudy(const StudyRequest& request)
     const bool inner = request.solver == PlannerKind::AugmentedLagrangian && !alongPath;  // the AL's inner iterations (along the path: the barrier's Newton steps)
     const std::string force = "max |tau| " + base.active().forceUnit();
     TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
-    std::string csv = toString(parameter) + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
     for (const StudyPoint& pt : points) {
         t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.cost), format("%.3f", pt.work),
                   format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
                   std::to_string(pt.iterations), inner ? std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "") : ""});
-        csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," +
-               formatDouble(pt.cost) + "," + formatDouble(pt.work) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," +
-               formatDouble(pt.maxViolation) + "," + std::to_string(pt.iterations) + "," +
-               std::to_string(pt.innerIterations) + "\n";
     }
     const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(base.active().intervals());
     std::cout << "Study of " << toString(parameter) << " on " << activeCaseName(base) << " (" << grid << ", solver "
               << toString(request.solver) << ")\n" << t.render();
-    if (!request.out.empty()) writeFileAtomically(request.out, csv);
+    if (!request.out.empty()) writeFileAtomically(request.out, studyCsvText(toString(parameter), points));
     // Like solve and plan: a study whose points did not all succeed exits 1, and says so.
     const auto failed = std::count_if(points.begin(), points.end(), [](const StudyPoint& pt) {
         return pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable;

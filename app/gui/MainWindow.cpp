@@ -74,7 +74,8 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         this, *dialogs_, doc_, *files_, plots_,
         WindowExports::Window{[this] { return shownRun(); }, [this] { return ik_; }, [this] { return planStale_; },
                               [this]() -> RobotWorkbench& { return activeRobot(); }, [this] { showAt(player_->position()); },
-                              [this](const QString& m) { summary_->setText(m); }});
+                              [this](const QString& m) { summary_->setText(m); },
+                              [this]() -> const StudyResults& { return studies_->results(); }});
     studies_ = new StudyController(doc_, runs_, plots_, *dialogs_, this);
     connect(studies_, &StudyController::status, this, [this](const QString& m) { summary_->setText(m); });
     // A saved project keeps the plans and studies on screen, with the inputs they were computed from.
@@ -245,6 +246,7 @@ void MainWindow::buildActions()
     });
     add(file, "exportJoints", tr("Export &joints CSV..."), QKeySequence(tr("Ctrl+E")), [this] { exports_->askAndExportJoints(); });
     add(file, "exportPlan", tr("Export &plan CSV..."), QKeySequence(tr("Ctrl+Shift+E")), [this] { exports_->askAndExportPlan(); });
+    add(file, "exportStudy", tr("Export &study CSV..."), QKeySequence(), [this] { exports_->askAndExportStudies(); });
     add(file, "exportPlots", tr("Export plots PNG/PDF..."), QKeySequence(), [this] { exports_->askAndExportPlots(); });
     add(file, "exportAnimation", tr("Export &animation..."), QKeySequence(), [this] { exports_->askAndExportAnimation(); });
     // The menu says whether videos can be made: ffmpeg is looked for each time it opens (installed

@@ -82,6 +82,7 @@ public:
     /// File > Export without its file dialogs (WindowExports.h): what the batch job and the tests call.
     bool exportJointsCsv(const QString& file) { return exports_->exportJointsCsv(file); }
     bool exportPlanCsv(const QString& file) { return exports_->exportPlanCsv(file); }
+    bool exportStudyCsv(const QString& file, bool timeWeight) { return exports_->exportStudyCsv(file, timeWeight); }
     /// The shown plan (or, without one, the IK path) as an animation (AnimationExport.h), stale or
     /// not; the summary line says what was written.
     AnimationResult exportAnimation(const AnimationSettings& settings) { return exports_->exportAnimation(settings); }

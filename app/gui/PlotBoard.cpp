@@ -4,6 +4,7 @@
 #include "studies/Seed000Tables.h"
 #include "studies/SpeedUpMeasurement.h"
 
+#include <map>
 #include <numbers>
 #include <qcustomplot.h>
 
@@ -651,9 +652,12 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
     // no T and work to speak of); the note says how many did not.
     QVector<double> t, w, x;
     int failed = 0;
+    // Which values failed, by how (a user saw "6 of 16 plans failed" and could not tell which).
+    std::map<std::string, QStringList> failedBy;
     for (const StudyPoint& pt : run->points) {
         if (pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable) {
             ++failed;
+            failedBy[toString(pt.status)] << QString::number(pt.parameter, 'g', 6);
             continue;
         }
         t << pt.travelTime;
@@ -679,7 +683,15 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
     }
     QStringList notes;
     if (!note.isEmpty()) notes << note;
-    if (failed > 0) notes << QObject::tr("%1 of %2 plans failed (not drawn)").arg(failed).arg(run->points.size());
+    if (failed > 0) {
+        QStringList how;
+        for (auto& [status, values] : failedBy) {
+            constexpr int kShown = 6;  // the note is one line over the plot; the study CSV has them all
+            if (values.size() > kShown) values = values.mid(0, kShown) << QStringLiteral("...");
+            how << QObject::tr("%1 at %2").arg(QString::fromStdString(status), values.join(", "));
+        }
+        notes << QObject::tr("%1 of %2 plans failed (not drawn): %3").arg(failed).arg(run->points.size()).arg(how.join("; "));
+    }
     p->setNote(notes.join("; "));
     p->refresh();
 }

@@ -9,6 +9,8 @@
 #include "robots/RobotRuns.h"
 #include "robots/RobotWorkbench.h"
 #include "run/ProjectRuns.h"
+#include "studies/PlanningStudies.h"
+#include "studies/SavedStudies.h"
 
 #include <QAction>
 #include <QApplication>
@@ -41,6 +43,57 @@ void WindowExports::askAndExportPlan()
     const QString f = files_.askSaveFile(tr("Export plan CSV"), "CSV (*.csv)",
                                          fileName(QString::fromStdString(solverLabel(*run)) + "-plan"));
     if (!f.isEmpty()) writePlanCsv(f, *label, *run);
+}
+
+void WindowExports::askAndExportStudies()
+{
+    const std::string robot = doc_.project().activeKind();
+    const StudyResults& studies = window_.studies();
+    std::vector<const StudyResults::Entry*> shown;
+    for (const bool timeWeight : {true, false})
+        if (const StudyResults::Entry* e = studies.find(robot, timeWeight)) shown.push_back(e);
+    if (shown.empty()) {
+        dialogs_.showError(parent_, tr("Export study CSV"), tr("There is no study of %1 to export: run one first (F9).")
+                                                               .arg(QString::fromStdString(doc_.project().active().title())));
+        return;
+    }
+    for (const StudyResults::Entry* e : shown) {
+        const auto label = studyLabel(*e);
+        if (!label) continue;
+        const QString f = files_.askSaveFile(tr("Export the study of the %1").arg(QString::fromStdString(e->study.run.axis)), "CSV (*.csv)",
+                                             fileName("study-" + QString::fromStdString(e->study.run.settings.parameter)));
+        if (!f.isEmpty()) writeStudyCsv(f, *label, *e);
+    }
+}
+
+bool WindowExports::exportStudyCsv(const QString& file, bool timeWeight)
+{
+    const StudyResults::Entry* e = window_.studies().find(doc_.project().activeKind(), timeWeight);
+    if (!e) return false;
+    const auto label = studyLabel(*e);
+    return label && writeStudyCsv(file, *label, *e);
+}
+
+std::optional<QString> WindowExports::studyLabel(const StudyResults::Entry& e)
+{
+    // As a plan's: a study of other inputs only if the user says so, marked; a cancelled one's points
+    // are results, marked as the part they are.
+    const StudyRun& run = e.study.run;
+    QString label;
+    if (run.cancelled)
+        label = tr("# cancelled: %1 of %2 values finished\n").arg(run.points.size()).arg(run.settings.values.size());
+    if (e.fingerprint == studyInputsFingerprint(doc_.project(), run.robot, run.settings)) return label;
+    if (!dialogs_.ask(parent_, tr("Export study CSV"), tr("The study of the %1 is stale: the set-up changed since it ran. Export it "
+                                                         "anyway, marked as stale?").arg(QString::fromStdString(run.axis))))
+        return std::nullopt;
+    return label + tr("# stale: run on an earlier set-up\n");
+}
+
+bool WindowExports::writeStudyCsv(const QString& file, const QString& label, const StudyResults::Entry& e)
+{
+    const StudyRun& run = e.study.run;
+    return files_.writeExport(file, tr("study CSV of the %1").arg(QString::fromStdString(run.axis)),
+                              [&] { return label.toStdString() + studyCsvText(run.settings.parameter, run.points); });
 }
 
 void WindowExports::askAndExportPlots()

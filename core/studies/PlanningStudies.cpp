@@ -1,5 +1,6 @@
 #include "studies/PlanningStudies.h"
 
+#include "io/CsvNumber.h"
 #include "parallel/JobRunner.h"
 
 #include <QLocale>
@@ -147,6 +148,16 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         for (std::size_t j = 0; j < parts[static_cast<std::size_t>(c)].size(); ++j)
             out[static_cast<std::size_t>(c * kWarmStartChain) + j] = parts[static_cast<std::size_t>(c)][j];
     return out;
+}
+
+std::string studyCsvText(const std::string& parameter, const std::vector<StudyPoint>& points)
+{
+    std::string csv = parameter + ",status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations\n";
+    for (const StudyPoint& pt : points)
+        csv += formatDouble(pt.parameter) + "," + toString(pt.status) + "," + formatDouble(pt.travelTime) + "," + formatDouble(pt.cost) + "," +
+               formatDouble(pt.work) + "," + formatDouble(pt.objective) + "," + formatDouble(pt.maxForce) + "," + formatDouble(pt.maxViolation) +
+               "," + std::to_string(pt.iterations) + "," + std::to_string(pt.innerIterations) + "\n";
+    return csv;
 }
 
 }  // namespace variplan

@@ -81,6 +81,11 @@ struct StudyRun {
 /// runProjectStudy checks before any work, for the dialog and the CLI to say before running.
 std::string studyValueIssue(const Project& base, const StudySettings& settings);
 
+/// The study CSV (`variplan-cli study --out` and the window's File > Export study CSV): a header
+/// "PARAMETER,status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations"
+/// and a row per point, numbers round-tripping (SI: s, J, N or N m).
+std::string studyCsvText(const std::string& parameter, const std::vector<StudyPoint>& points);
+
 /// "0.1, 1,10" -> {0.1, 1, 10}. Throws std::invalid_argument naming the entry that is not a finite
 /// number ("'1x' is not a number"), and for none or more than kMaxStudyValues.
 std::vector<double> parseStudyValues(const std::string& text);
