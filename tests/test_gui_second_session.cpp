@@ -306,6 +306,18 @@ private slots:
         QVERIFY(!w.planIsStale());
         QCOMPARE(w.lastPlan(PlannerKind::InteriorPoint), moved);
         QVERIFY(!table->item(0, 2));
+        // A Compare of these inputs, undone while it runs: its three plans are one set for them (they
+        // went to three, the last alone coming back), and the plans of the inputs on screen stay.
+        w.action("compare")->trigger();
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w, 60000));
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(w.lastPlan(PlannerKind::AugmentedLagrangian), compared);
+        QVERIFY2(w.statusSummary().contains("planned for inputs an undo has left"), qPrintable(w.statusSummary()));
+        w.action("redo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QVERIFY2(table->item(0, 2) && table->item(0, 2)->text() == "optimal", "the Compare of the moved start is one, whole");
+        QVERIFY(w.lastPlan(PlannerKind::AugmentedLagrangian) != compared);
         w.document().markSaved();
     }
 
@@ -328,6 +340,15 @@ private slots:
         QVERIFY(links->setData(length, "600", Qt::EditRole));
         QVERIFY(waitForRuns(w));
         QTRY_VERIFY2(readOut->text().startsWith("point 0: error"), qPrintable(readOut->text()));
+        // While waypoints are dragged the live IK (Newton, of the path under the mouse) is read where
+        // the player is (the review of this change: the read-out went blank and the slider to 0).
+        w.showAt(5);
+        QVERIFY2(readOut->text().startsWith("point 5: error"), qPrintable(readOut->text()));
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        const QVector<QPointF> waypoints{{0.2, 0.6}, {0.5, 0.7}, {0.7, 0.4}};
+        emit canvas->waypointsEdited(waypoints, true);
+        emit canvas->waypointsEdited({{0.2, 0.6}, {0.5, 0.72}, {0.7, 0.4}}, true);
+        QVERIFY2(readOut->text().startsWith("point 5: error"), qPrintable(readOut->text()));
         w.document().markSaved();
     }
 };

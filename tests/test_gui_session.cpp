@@ -361,7 +361,7 @@ private slots:
             w.action("cancel")->trigger();
             QVERIFY(waitForRuns(w, 20000));
             const auto shown = w.lastPlan(PlannerKind::AugmentedLagrangian);
-            QVERIFY2(shown == finished, qPrintable(QString::fromStdString(shown->result.message)));
+            QVERIFY2(shown == finished, shown ? shown->result.message.c_str() : "no AL plan");
             QVERIFY2(w.statusSummary().contains("Cancelled: AL's finished plan is kept"), qPrintable(w.statusSummary()));
             QCOMPARE(w.plots().panel("Convergence")->pointCount(0), points);
             const QString note = w.plots().panel("Torques")->note();

@@ -456,6 +456,11 @@ private slots:
         QVERIFY(cli.waitForFinished(60000) && cli.exitCode() == 0);
         QVERIFY2(cli.readAllStandardOutput().startsWith("project       p1\n"), "the summary does not name the project");
         QVERIFY(QFile::exists(dir.filePath("p1-joints.csv")));
+        // Saved as another file, a name that came from the first is the new file's (it stayed "p1").
+        d.nextFile = dir.filePath("p2.json");
+        w.action("saveAs")->trigger();
+        QCOMPARE(QString::fromStdString(loadProject(dir.filePath("p2.json").toStdString()).name), QString("p2"));
+        QCOMPARE(QString::fromStdString(loadProject(dir.filePath("p1.json").toStdString()).name), QString("p1"));
     }
 
     void anotherRobotsResultsNeverStayOnScreen()
@@ -733,6 +738,21 @@ private slots:
         QCOMPARE(QString::fromStdString(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.type),
                  QString::fromStdString(before.type));
         QVERIFY(!w.runs().isRunning());
+        // A good file: the path chooser names it (it read "drawn"), and the entry goes with it.
+        const QString good = dir.filePath("good.csv");
+        QFile g(good);
+        QVERIFY(g.open(QIODevice::WriteOnly));
+        g.write("0.2,0.6\n0.5,0.7\n0.7,0.4\n");
+        g.close();
+        d.nextFile = good;
+        w.action("importCsv")->trigger();
+        QVERIFY(waitForRuns(w));
+        auto* chooser = w.findChild<QComboBox*>("pathChooser");
+        QCOMPARE(chooser->currentText(), QString("CSV file"));
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(chooser->currentText(), QString::fromStdString(before.type));
+        QCOMPARE(chooser->findText("CSV file"), -1);
     }
 };
 

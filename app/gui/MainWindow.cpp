@@ -59,7 +59,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     v->setContentsMargins(0, 0, 0, 0);
     v->addWidget(canvasStack_, 1);
     player_ = new MotionPlayer(doc_, [this]() -> RobotWorkbench& { return activeRobot(); },
-                               [this] { return planStale_ ? nullptr : shownRun(); }, [this] { return ikOnScreen(); });
+                               [this] { return planStale_ ? nullptr : shownRun(); }, [this] { return ikForPlayer(); });
     for (const auto& r : robots_)
         for (QWidget* extra : r->playerWidgets()) {
             extra->setProperty("robotKind", QString::fromStdString(r->kind()));
@@ -569,7 +569,10 @@ void MainWindow::refreshPlayer()
     // The IK of the inputs on screen only: an edit the IK has not followed yet (or cannot: a link
     // length the validation refuses) leaves no read-out of the last IK's points ("point 0: error
     // 1.6e-13 mm" stayed beside "Cannot run: link 1 length must be > 0 m").
-    const auto ik = ikOnScreen();
+    const auto ik = ikForPlayer();
+    // A drag's first move before its live solve, or its end before the full solve: the slider stays
+    // where it is for the solve to read.
+    if (!plan && !ik && (doc_.dragInProgress() || liveIk_)) return;
     const int count = plan ? static_cast<int>(plan->samples.size()) : ik ? static_cast<int>(ik->result.size()) : 0;
     player_->setCount(count);  // (the slider keeps its position within the new range)
     player_->showAt(player_->position());  // the read-out of what it now scrubs ("point 0 ..." stayed under a new plan)
@@ -674,6 +677,7 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
 {
     ikFollower_.delivered();
     ik_ = run;
+    liveIk_ = false;
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
     activeRobot().ikFinished(run);
@@ -696,6 +700,7 @@ void MainWindow::liveResolve()
     s.warmStartAuto = true;
     try {
         ik_ = std::make_shared<IkRun>(runIk(p));
+        liveIk_ = true;
     } catch (const std::exception&) {
         return;
     }
@@ -706,6 +711,13 @@ void MainWindow::liveResolve()
     summary_->setText(tr("Live while dragging (Newton, one thread; the full solve follows on release): %1")
                           .arg(QString::fromStdString(ikStatusLine(*ik_))));
     activeRobot().canvas()->repaint();
+}
+
+std::shared_ptr<const IkRun> MainWindow::ikForPlayer() const
+{
+    // The live IK of a drag is of the path on screen, solved by Newton where the project may name
+    // another method: scrubbed as it goes (the read-out went blank and the slider back to 0).
+    return liveIk_ && doc_.dragInProgress() && hasIkPath(doc_.project()) ? ik_ : ikOnScreen();
 }
 
 std::shared_ptr<const IkRun> MainWindow::ikOnScreen() const
@@ -808,8 +820,11 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
     if (arrival == PlanResults::Arrival::FinishedKept) {
         // The cancelled run's reports were drawn live over the kept plan's convergence: drawn again.
         if (planned->robot == doc_.project().activeKind()) showPlans();
-        cancelledNote_ = tr("Cancelled: %1's finished plan is kept (the cancelled run's last iterate is not shown)")
-                             .arg(QString::fromStdString(solverDisplayName(*planned)));
+        // Named by the plan that stays on screen (of the same solver, or, planned from other inputs, stale).
+        const auto kept = plans_.shownFor(planned->robot);
+        cancelledNote_ = tr("Cancelled: %1's finished plan is kept%2 (the cancelled run's last iterate is not shown)")
+                             .arg(QString::fromStdString(solverDisplayName(kept ? *kept : *planned)),
+                                  plans_.staleAgainst(planned->robot, inputsFingerprint(doc_.project(), planned->robot)) ? tr(", stale") : QString());
         summary_->setText(cancelledNote_);
         return;
     }
@@ -823,6 +838,11 @@ void MainWindow::onPlanFinished(std::shared_ptr<const PlanRun> run)
         return;
     }
     showPlans();
+    // Planned from inputs an undo has left while it ran: the plans of the inputs on screen came back
+    // (showPlans' refresh recalled them), and the line says where this one went.
+    if (plans_.last(planned->robot, planned->solver) != planned)
+        summary_->setText(tr("%1 (planned for inputs an undo has left: kept, shown when they are on screen again)")
+                              .arg(QString::fromStdString(planStatusLine(*planned))));
 }
 
 QString MainWindow::planLine() const

@@ -132,6 +132,8 @@ private:
     void setPlanStale(bool stale);
     /// The player's range and read-out for what it scrubs: the current plan, else the IK's points.
     void refreshPlayer();
+    /// What the player scrubs without a plan: the IK on screen, or a drag's live one.
+    std::shared_ptr<const IkRun> ikForPlayer() const;
     void solveIk();
     /// The arm needs a fully solved IK of the current path and arm to plan; says why not in the status line.
     bool armIkReady();
@@ -171,6 +173,7 @@ private:
     QMenu* helpMenu_ = nullptr;  ///< the last menu: View goes before it
 
     std::shared_ptr<const IkRun> ik_;
+    bool liveIk_ = false;  ///< ik_ is a drag's live solve (liveResolve), until the full solve comes in
     std::unique_ptr<WindowExports> exports_;  ///< File > Export (after files_, which it writes through)
     PlanResults plans_;  ///< the plans, the one shown, their inputs
     bool planStale_ = false;

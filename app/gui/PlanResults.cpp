@@ -16,10 +16,14 @@ PlanResults::Arrival PlanResults::add(std::shared_ptr<const PlanRun> run, bool o
     // A run started before clear() (File > Open or New replaced the project): of no inputs held.
     if (!pending_) return Arrival::Refused;
     OfRobot& r = robots_[run->robot];
+    const std::string fingerprint = r.inputs == pending_ ? r.fingerprint : inputsFingerprint(*pending_, run->robot);
+    // A run of inputs an undo has left since it started adds to their set, brought back from the
+    // earlier ones (a Compare's three plans arrived one by one into three sets, and Redo found one).
+    if (fingerprint != r.fingerprint) bringBack(run->robot, fingerprint);
     // A cancelled run replaces no finished plan (measured: a finished plan, then a Compare cancelled
     // in its AL, left the canvas and the exports on the AL's cancelled last iterate).
     if (run->result.status == PlanStatus::Cancelled && !r.plans.empty()) {
-        const bool sameInputs = r.inputs == pending_ || inputsFingerprint(*pending_, run->robot) == r.fingerprint;
+        const bool sameInputs = fingerprint == r.fingerprint;
         const auto finished = [](const auto& entry) { return entry.second->result.usable(); };
         const auto own = r.plans.find(run->solver);
         if (sameInputs ? own != r.plans.end() && own->second->result.usable() : std::any_of(r.plans.begin(), r.plans.end(), finished))
@@ -28,9 +32,8 @@ PlanResults::Arrival PlanResults::add(std::shared_ptr<const PlanRun> run, bool o
     // Plans of other inputs than the ones held go (a Compare's three share theirs): a robot's plans
     // are always of one set of inputs, the ones a save writes them with and the stale mark compares
     // against (kept, an AL plan of N = 30 was saved beside an Ipopt plan of N = 200 as if of N = 200,
-    // and refused when the file was opened again).
-    if (pending_ && r.inputs != pending_) {
-        const std::string fingerprint = inputsFingerprint(*pending_, run->robot);
+    // and refused when the file was opened again). They are kept among the earlier sets.
+    if (r.inputs != pending_) {
         if (fingerprint != r.fingerprint) {
             if (!r.plans.empty()) keepEarlier(run->robot, r);  // for an undo back to them (recall)
             r.plans.clear();
@@ -89,15 +92,21 @@ bool PlanResults::recall(const std::string& robot, const std::string& now)
 {
     const auto current = robots_.find(robot);
     if (current != robots_.end() && current->second.fingerprint == now) return false;  // held already
+    return bringBack(robot, now);
+}
+
+bool PlanResults::bringBack(const std::string& robot, const std::string& fingerprint)
+{
     const auto found = earlier_.find(robot);
     if (found == earlier_.end()) return false;
     std::vector<OfRobot>& sets = found->second;
-    const auto it = std::find_if(sets.begin(), sets.end(), [&](const OfRobot& s) { return s.fingerprint == now; });
+    const auto it = std::find_if(sets.begin(), sets.end(), [&](const OfRobot& s) { return s.fingerprint == fingerprint; });
     if (it == sets.end()) return false;
     OfRobot back = std::move(*it);
     sets.erase(it);
-    if (current != robots_.end() && !current->second.plans.empty()) keepEarlier(robot, std::move(current->second));
-    robots_[robot] = std::move(back);
+    OfRobot& held = robots_[robot];  // (assigned in place: a reference to it stays valid)
+    if (!held.plans.empty()) keepEarlier(robot, std::move(held));
+    held = std::move(back);
     return true;
 }
 

@@ -67,6 +67,8 @@ private:
     const OfRobot* of(const std::string& robot) const;
     /// Keeps `set` among `robot`'s earlier ones (one per fingerprint, the last kEarlierSets).
     void keepEarlier(const std::string& robot, OfRobot set);
+    /// The earlier set of `fingerprint` held again, the one held kept among the earlier (false: none).
+    bool bringBack(const std::string& robot, const std::string& fingerprint);
     static constexpr std::size_t kEarlierSets = 8;
     std::map<std::string, OfRobot> robots_;
     std::map<std::string, std::vector<OfRobot>> earlier_;  ///< per robot, replaced sets, oldest first

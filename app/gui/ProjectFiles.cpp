@@ -53,10 +53,13 @@ void ProjectFiles::askAndOpen()
 
 bool ProjectFiles::saveAs(const QString& file)
 {
-    // A project still named as it started (untitled, or the built-in it came from) takes the file's name.
+    // A project still named as it started (untitled, or the built-in it came from) takes the file's
+    // name, and so does one named after the file it was saved as (Save As proj2.json kept "proj1",
+    // the name the first save gave it, which the CLI then printed as the project of proj2.json).
     const Project& p = doc_.project();
     const QString base = QFileInfo(file).completeBaseName();
-    if (!namesItself(p) && !base.isEmpty() && base.toStdString() != p.name)
+    const bool namedAfterItsFile = !doc_.fileName().isEmpty() && QFileInfo(doc_.fileName()).completeBaseName().toStdString() == p.name;
+    if ((!namesItself(p) || namedAfterItsFile) && !base.isEmpty() && base.toStdString() != p.name)
         doc_.nameAcrossHistory(base.toStdString());
     return attempt(tr("Save project"), [&] {
         Project withResults = doc_.project();

@@ -48,30 +48,32 @@ void WindowExports::askAndExportPlan()
 void WindowExports::askAndExportStudies()
 {
     const std::string robot = doc_.project().activeKind();
+    // Copies: the dialogs below run event loops, where a study that ends replaces the kept ones.
     const StudyResults& studies = window_.studies();
-    std::vector<const StudyResults::Entry*> shown;
+    std::vector<StudyResults::Entry> shown;
     for (const bool timeWeight : {true, false})
-        if (const StudyResults::Entry* e = studies.find(robot, timeWeight)) shown.push_back(e);
+        if (const StudyResults::Entry* e = studies.find(robot, timeWeight)) shown.push_back(*e);
     if (shown.empty()) {
         dialogs_.showError(parent_, tr("Export study CSV"), tr("There is no study of %1 to export: run one first (F9).")
                                                                .arg(QString::fromStdString(doc_.project().active().title())));
         return;
     }
-    for (const StudyResults::Entry* e : shown) {
-        const auto label = studyLabel(*e);
+    for (const StudyResults::Entry& e : shown) {
+        const auto label = studyLabel(e);
         if (!label) continue;
-        const QString f = files_.askSaveFile(tr("Export the study of the %1").arg(QString::fromStdString(e->study.run.axis)), "CSV (*.csv)",
-                                             fileName("study-" + QString::fromStdString(e->study.run.settings.parameter)));
-        if (!f.isEmpty()) writeStudyCsv(f, *label, *e);
+        const QString f = files_.askSaveFile(tr("Export the study of the %1").arg(QString::fromStdString(e.study.run.axis)), "CSV (*.csv)",
+                                             fileName("study-" + QString::fromStdString(e.study.run.settings.parameter)));
+        if (!f.isEmpty()) writeStudyCsv(f, *label, e);
     }
 }
 
 bool WindowExports::exportStudyCsv(const QString& file, bool timeWeight)
 {
-    const StudyResults::Entry* e = window_.studies().find(doc_.project().activeKind(), timeWeight);
-    if (!e) return false;
-    const auto label = studyLabel(*e);
-    return label && writeStudyCsv(file, *label, *e);
+    const StudyResults::Entry* found = window_.studies().find(doc_.project().activeKind(), timeWeight);
+    if (!found) return false;
+    const StudyResults::Entry e = *found;  // (the question's event loop may replace the kept studies)
+    const auto label = studyLabel(e);
+    return label && writeStudyCsv(file, *label, e);
 }
 
 std::optional<QString> WindowExports::studyLabel(const StudyResults::Entry& e)

@@ -27,24 +27,26 @@ std::size_t PathIkResult::countOffThePath() const
     return off;
 }
 
-std::string PathIkResult::whyNotOnThePath() const
+std::string PathIkResult::whyNotOnThePath(const std::string& consequence) const
 {
-    const std::string n = std::to_string(size());
-    if (const std::size_t k = count(IkStatus::NotSolved); k > 0) return std::to_string(k) + " of the IK path's " + n + " points are not solved";
+    const auto some = [&](std::size_t k) { return std::to_string(k) + " of the IK path's " + std::to_string(size()) + (k == 1 ? " points is" : " points are"); };
     const auto first = [&](auto&& which) {
         const auto at = std::find_if(points.begin(), points.end(), which);
         char text[48];
         std::snprintf(text, sizeof text, "%.1e", at->error);
         return " (the first: point " + std::to_string(at - points.begin()) + ", " + text + " m off)";
     };
-    if (const std::size_t k = count(IkStatus::Unreachable); k > 0)
-        return std::to_string(k) + " of the IK path's " + n + (k == 1 ? " points is" : " points are") + " out of the arm's reach" +
-               first([](const PointRecord& p) { return p.status == IkStatus::Unreachable; });
+    if (const std::size_t k = count(IkStatus::NotSolved); k > 0)
+        return some(k) + " not solved: " + consequence + "; solve the IK to the end first (it was cancelled or spent its iteration budget)";
+    // A point out of reach by less than the off-the-path margin is reached as closely as a solved one.
+    const auto far = [this](const PointRecord& p) { return tolerance <= 0.0 || p.error > 100.0 * tolerance; };
+    const auto outOfReach = [&](const PointRecord& p) { return p.status == IkStatus::Unreachable && far(p); };
+    if (const auto k = static_cast<std::size_t>(std::count_if(points.begin(), points.end(), outOfReach)); k > 0)
+        return some(k) + " out of the arm's reach" + first(outOfReach) + ": " + consequence + "; bring the path within reach first";
+    const auto off = [&](const PointRecord& p) { return (p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && far(p) && tolerance > 0.0; };
     if (const std::size_t k = countOffThePath(); k > 0)
-        return std::to_string(k) + " of the IK path's " + n + " points stopped" +
-               " over 100 x the tolerance from the path" + first([this](const PointRecord& p) {
-                   return (p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && p.error > 100.0 * tolerance;
-               });
+        return some(k) + " over 100 x the tolerance from the path" + first(off) + ": " + consequence +
+               "; solve the IK with a larger iteration budget or gain first";
     return {};
 }
 

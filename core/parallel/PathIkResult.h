@@ -41,10 +41,11 @@ struct PathIkResult {
     /// Points solved (converged or at the iteration cap) whose error is over 100 x the tolerance: they
     /// stopped far from their path point (a gain too small for the budget), though "solved".
     std::size_t countOffThePath() const;
-    /// Why the joint path does not follow the path, as the start of a sentence ("29 of the IK path's
-    /// 1000 points are out of the arm's reach (the first: point 971, 6.2e-02 m off)"): points not
-    /// solved, out of reach or off the path; "" when every point is solved on its path point.
-    std::string whyNotOnThePath() const;
+    /// Why the joint path does not follow the path, with `consequence` and what to do ("29 of the IK
+    /// path's 1000 points are out of the arm's reach (the first: point 971, 6.2e-02 m off):
+    /// CONSEQUENCE; bring the path within reach first"): points not solved, out of reach or off the path
+    /// by over 100 x the tolerance; "" when every point is on the path.
+    std::string whyNotOnThePath(const std::string& consequence) const;
     /// Largest error over solved points (m), 0 for none.
     double worstError() const;
     /// Largest |q_i - q_{i-1}| over any joint and any consecutive pair of solved points (rad),

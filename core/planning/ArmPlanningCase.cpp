@@ -42,9 +42,11 @@ void ArmPlanningOptions::collectIssues(ValidationReport& r) const
     else need(static_cast<int>(passageIndices.size()) < intervals, "passage_indices", "must be fewer than intervals");
     need(passageTolerance > 0, "passage_tolerance", "must be > 0 rad");
     need(torqueLimit > 0, "torque_limit", "must be > 0 N m");
-    need(u >= 0, "u", "must be >= 0");
-    need(q >= 0, "q", "must be >= 0");
-    need(iota >= 0, "iota", "must be >= 0");
+    // (At most kLargestWeight, as the parallel machines' weights: beyond, the cost overflows.)
+    const std::string weightRange = "must be in 0 .. " + issueNumber(kLargestWeight) + " (the cost's products overflow beyond)";
+    need(u >= 0 && u <= kLargestWeight, "u", weightRange.c_str());
+    need(q >= 0 && q <= kLargestWeight, "q", weightRange.c_str());
+    need(iota >= 0 && iota <= kLargestWeight, "iota", weightRange.c_str());
     need(hMin > 0, "h_min", "must be > 0 s");
     need(hMax >= hMin, "h_max", "must be >= h_min");
     need(maxTime >= 0, "max_time", "must be >= 0 s (0: no bound)");
@@ -70,8 +72,7 @@ ArmPlanningCase armPlanningAlongIkPath(const SerialArm& arm, const PathIkResult&
     // Start, target and passages are IK configurations: one of a point out of reach or off the path
     // is not on the path (measured: a drawn path ending out of reach planned "optimal" to a point
     // 5 cm short of its end).
-    if (const std::string why = ik.whyNotOnThePath(); !why.empty())
-        throw std::invalid_argument(why + ": the plan would leave the path there (solve the IK of a path within reach first)");
+    if (const std::string why = ik.whyNotOnThePath("the plan would leave the path there"); !why.empty()) throw std::invalid_argument(why);
     ArmPlanningCase c;
     // The robot checks its own torque limits first (its message names "torque_limits").
     c.robot = std::make_shared<SerialArmPlanningRobot>(arm, Eigen::VectorXd::Constant(arm.dof(), o.torqueLimit));

@@ -32,6 +32,16 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// problem's objective at z, or `otherwise` where it cannot be evaluated there.
+double objectiveOr(const NlpProblem& problem, const Eigen::VectorXd& z, double otherwise)
+{
+    try {
+        return problem.objective(z);
+    } catch (const std::exception&) {  // NonFiniteEvaluation, or the model's own failure
+        return otherwise;
+    }
+}
+
 /// ": why" for the returns that say what went wrong ("" for the others).
 std::string failureInWords(Ipopt::SolverReturn status)
 {
@@ -193,11 +203,7 @@ public:
         // Ipopt's obj is of its last evaluated iterate, 0 where it stopped before one (measured: "objective
         // 0" printed and tabled for a plan whose cost was infinite): the objective of the point returned.
         if (result_.status != PlanStatus::Optimal && result_.status != PlanStatus::Acceptable) {
-            try {
-                result_.objective = problem_.objective(result_.z);
-            } catch (const NonFiniteEvaluation&) {
-                result_.objective = std::numeric_limits<double>::infinity();
-            }
+            result_.objective = objectiveOr(problem_, result_.z, std::numeric_limits<double>::infinity());
         }
     }
 
@@ -290,6 +296,7 @@ PlanResult solveWithIpopt(const NlpProblem& problem, const IpoptOptions& options
                              ? "Ipopt returned status " + std::to_string(static_cast<int>(st)) + " before a solution"
                              : adapter->nonFinite();
         result.z = problem.initialPoint();
+        result.objective = objectiveOr(problem, result.z, std::numeric_limits<double>::infinity());
     }
     if (auto stats = app->Statistics(); Ipopt::IsValid(stats)) result.iterations = stats->IterationCount();
     try {

@@ -27,8 +27,7 @@ PathTimingGrid pathTimingGrid(const SerialArm& arm, const Path& path, const Path
     const std::size_t n = ik.size();
     if (n < 3) throw std::invalid_argument("timing along the path needs at least three path points");
     if (path.size() != n) throw std::invalid_argument("the IK result and the path differ in size");
-    if (const std::string why = ik.whyNotOnThePath(); !why.empty())
-        throw std::invalid_argument(why + ": the timing would leave the path there (solve the IK of a path within reach first)");
+    if (const std::string why = ik.whyNotOnThePath("the timing would leave the path there"); !why.empty()) throw std::invalid_argument(why);
     Eigen::VectorXd s(static_cast<Eigen::Index>(n));
     s[0] = 0.0;
     for (std::size_t i = 1; i < n; ++i) {

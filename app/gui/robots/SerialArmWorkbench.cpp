@@ -27,6 +27,10 @@
 
 namespace variplan::gui {
 
+namespace {
+const QString kCsvPathEntry = QStringLiteral("CSV file");
+}  // namespace
+
 SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* parent)
     : RobotWorkbench(document, parent), kit_(document, this)
 {
@@ -137,6 +141,7 @@ QWidget* SerialArmWorkbench::buildPathEditors()
     layout->addWidget(new QLabel(tr("Wheel: zoom; right drag: pan; Delete: remove the selected waypoint; "
                                     "drag the diamonds to move passage points.")));
     connect(pathCombo_, &QComboBox::activated, this, [this](int i) {
+        if (pathCombo_->itemText(i) == kCsvPathEntry) return;  // the file in use, chosen again
         const std::string type = pathCombo_->itemText(i).toStdString();
         doc_.edit(tr("Choose path %1").arg(pathCombo_->itemText(i)), [&type](Project& p) {
             PathSpec& s = armCase(p).scenario.pathSpec;
@@ -293,7 +298,12 @@ void SerialArmWorkbench::show(const Project& p)
 {
     const SerialArmCase& arm = armCase(p);
     const QString type = QString::fromStdString(arm.scenario.pathSpec.type);
-    pathCombo_->setCurrentText(type == "polyline" || type == "csv" ? "drawn" : type);
+    // A path read from a CSV file is named so while it is the one used (it read "drawn"); the entry
+    // is there only then: choosing a file is File > Import path CSV.
+    const int fileEntry = pathCombo_->findText(kCsvPathEntry);
+    if (type == "csv" && fileEntry < 0) pathCombo_->addItem(kCsvPathEntry);
+    if (type != "csv" && fileEntry >= 0) pathCombo_->removeItem(fileEntry);
+    pathCombo_->setCurrentText(type == "csv" ? kCsvPathEntry : type == "polyline" ? QStringLiteral("drawn") : type);
     // K0 is shown in the paper's millimetre units, whose factor depends on the objective.
     kit_.form("ik")->setScale("serial-arm.solver.adaptive_gain.initial_gain", 1.0 / millimetreGainFactor(arm.scenario.adaptiveGain.objective));
     kit_.show(p);
