@@ -98,7 +98,7 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
 variplan_layer(io DEPENDS planning SOURCES
     io/CsvNumber.h io/CsvNumber.cpp io/TextFormat.h io/TextFormat.cpp io/ActuatorJson.h
     io/ActuatorJson.cpp io/FileIo.h io/FileIo.cpp io/PathCsv.h io/PathCsv.cpp io/JointCsv.h
-    io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/ArmScenario.h io/ArmScenario.cpp io/PlanCsv.h
+    io/JointCsv.cpp io/JsonReader.h io/JsonReader.cpp io/ArmScenario.h io/ArmScenario.cpp io/ArmScenarioNaming.h io/ArmScenarioNaming.cpp io/PlanCsv.h
     io/PlanCsv.cpp io/PlanarPkmScenario.h io/PlanarPkmScenario.cpp io/GoughStewartScenario.h
     io/GoughStewartScenario.cpp io/PlannerSettings.h io/PlannerSettings.cpp io/FiveBarScenario.h
     io/FiveBarScenario.cpp io/ScenarioFiles.h io/ScenarioFiles.cpp io/PlanResultJson.h io/PlanResultJson.cpp

@@ -14,6 +14,8 @@
 #include "FieldForm.h"
 #include "LinkTableModel.h"
 #include "qcustomplot.h"
+#include "io/ArmScenario.h"
+#include "project/Project.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
@@ -349,6 +351,53 @@ private slots:
         emit canvas->waypointsEdited(waypoints, true);
         emit canvas->waypointsEdited({{0.2, 0.6}, {0.5, 0.72}, {0.7, 0.4}}, true);
         QVERIFY2(readOut->text().startsWith("point 5: error"), qPrintable(readOut->text()));
+        w.document().markSaved();
+    }
+
+    void aDrawnPathIsNamedForWhatItIs()
+    {
+        // A new user drew a path over arm-circle and saved: the CLI said "scenario arm-circle" over a
+        // polyline. The name follows the path; a name of the user's own stays.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        w.resize(1400, 900);
+        w.show();
+        const auto scenario = [&w] { return w.document().project().robotCase<SerialArmCase>().scenario; };
+        QCOMPARE(scenario().name, std::string("arm-circle"));
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        canvas->setTool(widgets::ArmCanvas::Tool::AddWaypoints);
+        for (QPointF world : {QPointF(0.3, 0.8), QPointF(0.7, 0.6), QPointF(0.6, 0.2)})
+            QTest::mouseClick(canvas, Qt::LeftButton, {}, canvas->toScreen(world).toPoint());
+        QCOMPARE(scenario().name, std::string("drawn path"));
+        QVERIFY2(scenario().description.starts_with("3 waypoints drawn in the window"), scenario().description.c_str());
+        // Saved and read back as the CLI reads it.
+        d.nextFile = dir.filePath("drawn.json");
+        w.action("saveAs")->trigger();
+        QCOMPARE(loadProject(d.nextFile.toStdString()).robotCase<SerialArmCase>().scenario.name, std::string("drawn path"));
+        // The square of the chooser is no built-in's (arm-square is centred elsewhere); the circle is arm-circle's.
+        auto* chooser = w.findChild<QComboBox*>("pathChooser");
+        chooser->setCurrentIndex(chooser->findText("square"));
+        emit chooser->activated(chooser->currentIndex());
+        QCOMPARE(scenario().name, std::string("square path"));
+        QVERIFY2(scenario().description.starts_with("a square of side 250 mm centred (300, 500) mm"), scenario().description.c_str());
+        chooser->setCurrentIndex(chooser->findText("circle"));
+        emit chooser->activated(chooser->currentIndex());
+        QCOMPARE(scenario().name, std::string("arm-circle"));
+        QCOMPARE(scenario().description, loadArmScenario("arm-circle").description);
+        // Undo takes the name back with the path.
+        w.action("undo")->trigger();
+        QCOMPARE(scenario().name, std::string("square path"));
+        // A name of the user's own is kept over a new path.
+        w.document().edit("name", [](Project& p) {
+            p.robotCase<SerialArmCase>().scenario.name = "cell 4 weld seam";
+            p.robotCase<SerialArmCase>().scenario.description = "theirs";
+        });
+        chooser->setCurrentIndex(chooser->findText("line"));
+        emit chooser->activated(chooser->currentIndex());
+        QCOMPARE(scenario().name, std::string("cell 4 weld seam"));
+        QCOMPARE(scenario().description, std::string("theirs"));
+        QVERIFY(waitForRuns(w));
         w.document().markSaved();
     }
 };

@@ -3,6 +3,7 @@
 #include "io/PlanarPkmScenario.h"
 #include "project/Project.h"
 #include "io/ArmScenario.h"
+#include "io/ArmScenarioNaming.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -349,6 +350,39 @@ private slots:
         }
         QVERIFY_THROWS_EXCEPTION(ScenarioError, loadArmScenario("no-such-scenario"));
         QVERIFY_THROWS_EXCEPTION(FileFormatError, parseJointCsv("index,x_ref,y_ref,q1,x,y,error,iterations,status\n1,2\n", "j.csv"));
+    }
+
+    void anArmScenarioIsNamedAfterItsPath()
+    {
+        // Each built-in's own path gives its name back; any other path names the scenario by its kind.
+        for (const std::string& name : armScenarioNames()) {
+            ArmScenario s = loadArmScenario("arm-circle");
+            s.pathSpec = loadArmScenario(name).pathSpec;
+            nameAfterItsPath(s);
+            QCOMPARE(s.name, name);
+            QCOMPARE(s.description, loadArmScenario(name).description);
+        }
+        ArmScenario s = loadArmScenario("arm-lozenge");
+        s.pathSpec.type = "csv";
+        s.pathSpec.file = "/data/cell 4/seam.csv";
+        nameAfterItsPath(s);
+        QCOMPARE(s.name, std::string("CSV path (seam.csv)"));
+        QCOMPARE(s.description, std::string("imported from /data/cell 4/seam.csv"));
+        s.pathSpec.type = "line";
+        s.pathSpec.from = {0.2, 0.8};
+        s.pathSpec.to = {0.8, 0.25};
+        nameAfterItsPath(s);
+        QCOMPARE(s.name, std::string("line path"));
+        QCOMPARE(s.description, std::string("a line from (200, 800) mm to (800, 250) mm, 1000 points"));
+        // The same circle resampled otherwise is no longer the built-in.
+        s.pathSpec = loadArmScenario("arm-circle").pathSpec;
+        s.pathSpec.count = 500;
+        nameAfterItsPath(s);
+        QCOMPARE(s.name, std::string("circle path"));
+        s.name = "mine";
+        s.pathSpec.count = 1000;
+        nameAfterItsPath(s);
+        QCOMPARE(s.name, std::string("mine"));
     }
 
     void jointCsvIntegerColumnsAreChecked()

@@ -11,6 +11,7 @@
 #include "RunStatusBar.h"
 #include "StatusSummary.h"
 #include "StudyController.h"
+#include "io/ArmScenarioNaming.h"
 #include "io/FileIo.h"
 #include "io/JointCsv.h"
 #include "io/PathCsv.h"
@@ -241,6 +242,7 @@ void MainWindow::buildActions()
             PathSpec& s = p.active().ikScenario()->pathSpec;
             s.type = "csv";
             s.file = QFileInfo(f).absoluteFilePath().toStdString();
+            nameAfterItsPath(*p.active().ikScenario());
         });
         ikFollower_.keepCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
     });

@@ -7,6 +7,7 @@
 #include "QtPoints.h"
 #include "IkPointColours.h"
 #include "WorkerColours.h"
+#include "io/ArmScenarioNaming.h"
 #include "model/Kinematics.h"
 #include "robots/SerialArmFields.h"
 
@@ -64,6 +65,7 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
             s.type = "polyline";
             s.vertices.clear();
             for (const QPointF& q : w) s.vertices.emplace_back(q.x(), q.y());
+            nameAfterItsPath(armCase(p).scenario);
         }, dragging);
         if (dragging) emit pathDragged();
         else emit pathEdited();
@@ -77,6 +79,7 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
             // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
             for (const QPointF& q : stroke)
                 if (s.vertices.empty() || (s.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3) s.vertices.emplace_back(q.x(), q.y());
+            nameAfterItsPath(armCase(p).scenario);
         });
         emit pathEdited();
     });
@@ -148,13 +151,14 @@ QWidget* SerialArmWorkbench::buildPathEditors()
             if (type == "drawn") {
                 s.type = "polyline";
                 if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
-                return;
+            } else {
+                s.type = type;
+                s.centre = Point2(0.3, 0.5);
+                s.size = type == "circle" ? 0.2 : 0.25;
+                if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
+                if (s.count < 2) s.count = 1000;
             }
-            s.type = type;
-            s.centre = Point2(0.3, 0.5);
-            s.size = type == "circle" ? 0.2 : 0.25;
-            if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
-            if (s.count < 2) s.count = 1000;
+            nameAfterItsPath(armCase(p).scenario);
         });
         emit pathEdited();
     });

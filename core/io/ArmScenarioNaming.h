@@ -1,0 +1,20 @@
+#pragma once
+// What an arm scenario is called once its path has changed. A user who drew a path over the built-in
+// arm-circle and saved saw "scenario arm-circle" over a polyline in the CLI (and in the project file):
+// the name said what the path no longer was.
+
+#include "io/ArmScenario.h"
+
+namespace variplan {
+
+/// After the scenario's path has changed (drawn, chosen or imported): a scenario named by VariPlan (a
+/// built-in's name, or one this gave) takes the name and description of what it follows now: a
+/// built-in's when its path is that built-in's again, else the path's ("drawn path", "circle path",
+/// "CSV path (points.csv)"). A name of the user's own is kept, its description too.
+void nameAfterItsPath(ArmScenario& scenario);
+
+/// "drawn path", "square path", "CSV path (points.csv)": the name nameAfterItsPath gives a path that
+/// is no built-in's.
+std::string pathScenarioName(const PathSpec& path);
+
+}  // namespace variplan
