@@ -564,6 +564,80 @@ private slots:
         QVERIFY2(outside > 0, "a legend beside the axes (the case that was cut)");
     }
 
+    void noLegendInsideTheAxesCoversACurve()
+    {
+        // A new user saw the legend over the power and work curves after a Compare (PKM, t = 0.93 to
+        // 1.12 s): placed for the plot's size when its data came, it stayed there when the plot was
+        // made smaller. Checked on what is drawn, at each size, for every plot of the Compare.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        showLarge(w);
+        useSmallPkm(w);
+        QVERIFY(waitForRuns(w));
+        // The plots floated and made large (the legends find free corners), then the Compare; then
+        // each made small and large again, as a user drags its edges.
+        const auto dockOf = [](widgets::PlotPanel* panel) {
+            QDockWidget* dock = nullptr;
+            for (QWidget* p = panel; p && !dock; p = p->parentWidget()) dock = qobject_cast<QDockWidget*>(p);
+            return dock;
+        };
+        for (widgets::PlotPanel* panel : w.plots().panels())
+            if (QDockWidget* dock = dockOf(panel)) {
+                dock->setFloating(true);
+                dock->resize(1100, 800);
+            }
+        QVERIFY(runAndWait(w, "compare"));
+        int inside = 0;
+        for (widgets::PlotPanel* panel : w.plots().panels()) {
+            QCustomPlot* plot = panel->plot();
+            QDockWidget* dock = dockOf(panel);
+            if (!dock || !plot->legend->visible()) continue;
+            for (QSize size : {QSize(1100, 800), QSize(560, 330), QSize(1100, 800)}) {
+                dock->resize(size);
+                dock->raise();
+                QTest::qWait(40);
+                if (!plot->isVisible()) continue;
+                inside += !panel->legendOutside();
+                // What the legend covers of the curves as drawn ("" when nothing); the legend is placed
+                // again after the resize's layout, so this is asked until it holds.
+                const auto covered = [&]() -> QString {
+                    if (panel->legendOutside()) return {};
+                    const QRectF box = QRectF(plot->legend->outerRect()).adjusted(2, 2, -2, -2);
+                    for (int g = 0; g < plot->graphCount(); ++g) {
+                        const QCPGraph* graph = plot->graph(g);
+                        if (!graph->visible()) continue;
+                        QPointF before(qQNaN(), qQNaN());
+                        for (int k = 0; k < graph->dataCount(); ++k) {
+                            const auto p = graph->data()->at(k);
+                            const QPointF at(graph->keyAxis()->coordToPixel(p->key), graph->valueAxis()->coordToPixel(p->value));
+                            if (!std::isfinite(at.x()) || !std::isfinite(at.y())) {
+                                before = QPointF(qQNaN(), qQNaN());
+                                continue;
+                            }
+                            const bool line = graph->lineStyle() != QCPGraph::lsNone && std::isfinite(before.x());
+                            for (int t = line ? 1 : 10; t <= 10; ++t)
+                                if (box.contains(line ? before + (at - before) * (t / 10.0) : at))
+                                    return QString("%1 at %2 x %3: the legend covers %4 at (%5, %6)")
+                                        .arg(panel->title())
+                                        .arg(size.width())
+                                        .arg(size.height())
+                                        .arg(graph->name())
+                                        .arg(p->key)
+                                        .arg(p->value);
+                            before = at;
+                        }
+                    }
+                    return {};
+                };
+                QTRY_VERIFY2(covered().isEmpty(), qPrintable(covered()));
+            }
+        }
+        QVERIFY2(inside > 0, "a legend inside the axes at some size (the case that covered curves)");
+        for (widgets::PlotPanel* panel : w.plots().panels())
+            if (QDockWidget* dock = dockOf(panel)) dock->setFloating(false);  // (the window's layout is kept in its settings)
+        w.document().markSaved();
+    }
+
     // Session 24: a replay that played to its end said "20 of 20" as if it went on.
     void aReplayThatPlayedToItsEndSaysSo()
     {

@@ -43,6 +43,22 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
     connect(plot_, &QCustomPlot::mouseMove, this, [this](QMouseEvent* e) { crossHairAt(e->position()); });
     // Any replot (QCustomPlot's own on a resize too) brings the buffers up to date.
     connect(plot_, &QCustomPlot::beforeReplot, this, [this] { staleWhileHidden_ = false; });
+    // After a resize, a zoom or a drag the legend's corner is chosen again, from the layout just made
+    // (queued: the layout is not changed in the middle of a replot).
+    const auto placementDue = [this] { legendPlacementDue_ = plot_->legend->visible(); };
+    connect(plot_, &QCustomPlot::mouseRelease, this, placementDue);
+    connect(plot_, &QCustomPlot::mouseWheel, this, placementDue);
+    connect(plot_, &QCustomPlot::afterLayout, this, [this] {
+        if (!legendPlacementDue_) return;
+        legendPlacementDue_ = false;
+        QMetaObject::invokeMethod(this, [this] {
+            const bool outside = legendOutside_;
+            const Qt::Alignment corner = outside ? Qt::Alignment() : plot_->axisRect()->insetLayout()->insetAlignment(0);
+            placeLegend();
+            if (outside != legendOutside_ || (!outside && corner != plot_->axisRect()->insetLayout()->insetAlignment(0)))
+                plot_->replot(QCustomPlot::rpQueuedReplot);
+        }, Qt::QueuedConnection);
+    });
 }
 
 QString PlotPanel::crossHairAt(QPointF pixel)
@@ -103,6 +119,7 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* event)
         staleWhileHidden_ = false;
         plot_->replot(QCustomPlot::rpQueuedRefresh);
     }
+    if (watched == plot_ && event->type() == QEvent::Resize) legendPlacementDue_ = plot_->legend->visible();
     if (watched == plot_ && event->type() == QEvent::Leave) {
         crossX_->setVisible(false);
         crossY_->setVisible(false);

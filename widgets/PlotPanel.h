@@ -92,6 +92,9 @@ private:
     QCPItemStraightLine* crossX_;  ///< the cross-hair: kept across clearAll()
     QCPItemStraightLine* crossY_;
     bool staleWhileHidden_ = false;  ///< a replot was asked for while hidden
+    /// The plot was resized, zoomed or dragged since the legend was placed: placed again after the
+    /// next layout (a corner free at one size covered the curves at a smaller one).
+    bool legendPlacementDue_ = false;
 };
 
 }  // namespace variplan::widgets
