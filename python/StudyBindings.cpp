@@ -115,6 +115,8 @@ void bindStudy(py::module_& m)
                                    for (const StudyPoint& p : s.points) names.push_back(toString(p.status));
                                    return names;
                                })
+        .def("csv", [](const StudyHandle& s) { return studyCsvText(s.parameter, s.points); },
+             "The study CSV, byte-identical to variplan-cli study --out's (and the window's File > Export study CSV).")
         .def("__len__", [](const StudyHandle& s) { return s.points.size(); })
         .def("__repr__", [](const StudyHandle& s) {
             return "<variplan.Study of " + s.parameter + ": " + std::to_string(s.points.size()) + " values>";
