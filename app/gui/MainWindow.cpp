@@ -525,7 +525,7 @@ void MainWindow::refreshFromDocument()
         showPlans();
         return;
     }
-    if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) setPlanStale(stale);
+    if (const bool stale = plans_.staleAgainst(p.activeKind(), fingerprint); stale != planStale_) markPlanStale(stale);
     studies_->show();
     refreshPlayer();  // its read-out is of what is current (an IK point of other inputs stayed)
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
@@ -550,6 +550,14 @@ void MainWindow::refreshTitle()
 
 void MainWindow::setPlanStale(bool stale)
 {
+    markPlanStale(stale);
+    // The player scrubs what it plays: a stale plan is not played, so the IK's points are (the
+    // slider kept the plan's 31 samples over a 1000-point path), and a plan current again is.
+    refreshPlayer();
+}
+
+void MainWindow::markPlanStale(bool stale)
+{
     // The active robot's plan: its plots, its canvas and the Compare table; the other robots'
     // canvases show no plan of theirs while they are not on screen.
     planStale_ = stale;
@@ -560,9 +568,6 @@ void MainWindow::setPlanStale(bool stale)
     // The status line too, while it is the plan's line: an undo back to the plan's inputs takes the
     // mark off again.
     summary_->setPlanStale(stale && plans_.shownFor(active));
-    // The player scrubs what it plays: a stale plan is not played, so the IK's points are (the
-    // slider kept the plan's 31 samples over a 1000-point path), and a plan current again is.
-    refreshPlayer();
 }
 
 void MainWindow::refreshPlayer()
@@ -599,9 +604,10 @@ void MainWindow::showResultsOfActiveRobot()
         return;
     }
     activeRobot().drawPlan(nullptr, p);
-    player_->setCount(ik_ && hasIkPath(p) ? static_cast<int>(ik_->result.size()) : 0);
+    // The player from its start, over this robot's IK points when they are of its inputs (refreshPlayer
+    // says which), its read-out of this robot (setPosition alone keeps 0 and says nothing).
     player_->setPosition(0);
-    player_->showAt(0);  // the read-out under the canvas is of this robot (setPosition alone keeps 0 and says nothing)
+    refreshPlayer();
     showRestingSummary();
 }
 

@@ -129,7 +129,11 @@ private:
     void resetLayout();
     /// The docks sized for the window: editors a fifth of its width each side, plots under a third of its height.
     void proportionDocks();
+    /// markPlanStale, and the player refreshed for what it now plays.
     void setPlanStale(bool stale);
+    /// The stale mark on the plots, canvases, Compare table and status line, the player left as it is
+    /// (refreshFromDocument refreshes it after).
+    void markPlanStale(bool stale);
     /// The player's range and read-out for what it scrubs: the current plan, else the IK's points.
     void refreshPlayer();
     /// What the player scrubs without a plan: the IK on screen, or a drag's live one.

@@ -141,7 +141,7 @@ std::optional<QString> WindowExports::planLabel(const PlanRun* run)
         if (!dialogs_.ask(parent_, tr("Export plan CSV"), tr("The plan did not succeed: %1. Export its last iterate anyway, marked as "
                                                             "%2?").arg(how, cancelled ? tr("cancelled") : tr("failed"))))
             return std::nullopt;
-        label = cancelled ? tr("# %1; the last iterate, not a plan\n").arg(how) : tr("# failed: %1; the last iterate, not a plan\n").arg(how);
+        label = tr("# %1%2; the last iterate, not a plan\n").arg(cancelled ? QString() : tr("failed: "), how);
     }
     if (!window_.planStale()) return label;
     if (!dialogs_.ask(parent_, tr("Export plan CSV"), tr("The plan is stale: the set-up changed since it was planned. Export it anyway, "

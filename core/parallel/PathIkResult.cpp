@@ -20,11 +20,7 @@ long long PathIkResult::totalIterations() const
 
 std::size_t PathIkResult::countOffThePath() const
 {
-    if (tolerance <= 0.0) return 0;
-    std::size_t off = 0;
-    for (const auto& p : points)
-        if ((p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && p.error > 100.0 * tolerance) ++off;
-    return off;
+    return static_cast<std::size_t>(std::count_if(points.begin(), points.end(), [this](const PointRecord& p) { return isOffThePath(p); }));
 }
 
 std::string PathIkResult::whyNotOnThePath(const std::string& consequence) const
@@ -39,11 +35,10 @@ std::string PathIkResult::whyNotOnThePath(const std::string& consequence) const
     if (const std::size_t k = count(IkStatus::NotSolved); k > 0)
         return some(k) + " not solved: " + consequence + "; solve the IK to the end first (it was cancelled or spent its iteration budget)";
     // A point out of reach by less than the off-the-path margin is reached as closely as a solved one.
-    const auto far = [this](const PointRecord& p) { return tolerance <= 0.0 || p.error > 100.0 * tolerance; };
-    const auto outOfReach = [&](const PointRecord& p) { return p.status == IkStatus::Unreachable && far(p); };
+    const auto outOfReach = [this](const PointRecord& p) { return p.status == IkStatus::Unreachable && beyondTheMargin(p); };
     if (const auto k = static_cast<std::size_t>(std::count_if(points.begin(), points.end(), outOfReach)); k > 0)
         return some(k) + " out of the arm's reach" + first(outOfReach) + ": " + consequence + "; bring the path within reach first";
-    const auto off = [&](const PointRecord& p) { return (p.status == IkStatus::Converged || p.status == IkStatus::MaxIterations) && far(p) && tolerance > 0.0; };
+    const auto off = [this](const PointRecord& p) { return isOffThePath(p); };
     if (const std::size_t k = countOffThePath(); k > 0)
         return some(k) + " over 100 x the tolerance from the path" + first(off) + ": " + consequence +
                "; solve the IK with a larger iteration budget or gain first";

@@ -41,6 +41,15 @@ struct PathIkResult {
     /// Points solved (converged or at the iteration cap) whose error is over 100 x the tolerance: they
     /// stopped far from their path point (a gain too small for the budget), though "solved".
     std::size_t countOffThePath() const;
+    /// A point farther from its path point than the off-the-path margin, 100 x the tolerance (every
+    /// point without a tolerance): the one criterion of countOffThePath and whyNotOnThePath.
+    bool beyondTheMargin(const PointRecord& point) const { return tolerance <= 0.0 || point.error > 100.0 * tolerance; }
+    /// Solved (converged or at the iteration cap) and beyond the margin, with a tolerance set.
+    bool isOffThePath(const PointRecord& point) const
+    {
+        return tolerance > 0.0 && (point.status == IkStatus::Converged || point.status == IkStatus::MaxIterations) &&
+               beyondTheMargin(point);
+    }
     /// Why the joint path does not follow the path, with `consequence` and what to do ("29 of the IK
     /// path's 1000 points are out of the arm's reach (the first: point 971, 6.2e-02 m off):
     /// CONSEQUENCE; bring the path within reach first"): points not solved, out of reach or off the path
