@@ -63,7 +63,7 @@ add_library(variplan_gui STATIC
   gui/PlotBoard.h gui/PlotBoard.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
-  gui/MainWindow.h gui/MainWindow.cpp
+  gui/MainWindow.h gui/MainWindow.cpp gui/MainWindowMenus.cpp
   gui/WindowExports.h gui/WindowExports.cpp
   gui/RunStatusBar.h gui/RunStatusBar.cpp
   gui/MotionPlayer.h gui/MotionPlayer.cpp
