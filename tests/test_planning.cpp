@@ -10,10 +10,12 @@
 #include "planning/TimeEnergyProblem.h"
 #include "studies/Seed001Table2.h"
 
+#include "BuiltInProblems.h"
 #include "PlanningTestSupport.h"
 #include "robots/PlanarPkmCase.h"
 
 #include <QtTest>
+#include <cstring>
 
 using namespace variplan;
 Q_DECLARE_METATYPE(variplan::TimeEnergyWeights::SingularityForm)
@@ -231,6 +233,43 @@ private slots:
         QVERIFY2(r.status == PlanStatus::Optimal && passagePrecision(passage, r.z) <= 1e-3 * (1 + 1e-6),
                  qPrintable(QString("%1 %2").arg(QString::fromStdString(toString(r.status))).arg(passagePrecision(passage, r.z))));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, seed001Case("seed001-spiral"));
+    }
+
+    void theHessianAfterAnEvaluationThereIsTheHessianAlone()
+    {
+        // The Hessian takes tau and the Jacobians of the evaluation at the same point (computed once):
+        // bit for bit what it computes itself, for every robot; never another problem's or point's
+        // (a study's problems differ in a mass only and start from the same point).
+        for (const char* name : {"pkm-line", "arm-circle", "hexapod-lift-and-turn", "five-bar-pick"}) {
+            const auto problem = builtInProblem(name, 6);
+            const Eigen::VectorXd z = problem->initialPoint() * (1.0 + 1e-3);
+            Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(problem->constraintCount(), -1.0, 2.0);
+            Eigen::VectorXd alone, after, g, c, jac, values;
+            double f = 0.0;
+            problem->evaluate(z, values);  // no derivatives: nothing to reuse
+            problem->hessianValues(z, 0.7, lambda, alone);
+            problem->evaluateWithDerivatives(z, f, g, c, jac);
+            problem->hessianValues(z, 0.7, lambda, after);
+            QVERIFY2(alone.size() == after.size() && std::memcmp(alone.data(), after.data(), sizeof(double) * alone.size()) == 0, name);
+            // Another point, and another problem at the same point, are their own.
+            Eigen::VectorXd moved = z;
+            moved[0] += 1e-6;
+            problem->evaluateWithDerivatives(z, f, g, c, jac);
+            Eigen::VectorXd atMoved, movedAlone;
+            problem->hessianValues(moved, 0.7, lambda, atMoved);
+            problem->evaluate(moved, values);
+            problem->hessianValues(moved, 0.7, lambda, movedAlone);
+            QVERIFY2(std::memcmp(atMoved.data(), movedAlone.data(), sizeof(double) * atMoved.size()) == 0, name);
+            const auto heavier = builtInProblem(name, 6, {{"ee-mass", "3.5"}});
+            heavier->evaluate(z, values);
+            Eigen::VectorXd own;
+            heavier->hessianValues(z, 0.7, lambda, own);
+            problem->evaluateWithDerivatives(z, f, g, c, jac);
+            Eigen::VectorXd afterOther;
+            heavier->hessianValues(z, 0.7, lambda, afterOther);
+            QVERIFY2(std::memcmp(own.data(), afterOther.data(), sizeof(double) * own.size()) == 0, name);
+            QVERIFY2(own != alone, name);  // (the other mass shows in the forces: the check can tell them apart)
+        }
     }
 
     void frictionAtItsDefaultSmoothingPlansWithBothSolvers()

@@ -298,17 +298,22 @@ void goughStewartForceDerivatives(const GoughStewart& h, const Vector6d& q, cons
         const Vector6d lambda = inverse.row(k).transpose();
         out.jacobian.row(k) = reverseSweep<double>(h, q, qd, qdd, s, lambda, tauBar, Vector6d::Unit(k)).transpose();
     }
-    if (!weights) return;
-    // The weighted Hessian: the gradient's sweeps on forward-mode scalars over (q, qd).
+    if (weights) out.weightedHessian = goughStewartWeightedForceHessian(h, q, qd, qdd, *weights);
+}
+
+Eigen::Matrix<double, 18, 18> goughStewartWeightedForceHessian(const GoughStewart& h, const Vector6d& q, const Vector6d& qd,
+                                                               const Vector6d& qdd, const Vector6d& weights)
+{
+    // The gradient's sweeps on forward-mode scalars over (q, qd).
     using Ad = Tangent<12>;
     Vec6<Ad> qa, qda, qdda, ca;
     for (int i = 0; i < 6; ++i) {
         qa(i) = Ad(q(i), 12, i);
         qda(i) = Ad(qd(i), 12, 6 + i);
         qdda(i) = Ad(qdd(i), Eigen::Matrix<double, 12, 1>::Zero());
-        ca(i) = Ad((*weights)(i), Eigen::Matrix<double, 12, 1>::Zero());
+        ca(i) = Ad(weights(i), Eigen::Matrix<double, 12, 1>::Zero());
     }
-    out.weightedHessian = affineAccelerationHessian<Ad, 6>(weightedGradient<Ad>(h, qa, qda, qdda, ca));
+    return affineAccelerationHessian<Ad, 6>(weightedGradient<Ad>(h, qa, qda, qdda, ca));
 }
 
 }  // namespace variplan

@@ -31,6 +31,11 @@ struct GoughStewartForceDerivatives {
 void goughStewartForceDerivatives(const GoughStewart& hexapod, const Vector6d& q, const Vector6d& qd, const Vector6d& qdd,
                                   const Vector6d* weights, GoughStewartForceDerivatives& out);
 
+/// The Hessian of c^T tau alone (18 x 18): the same values as goughStewartForceDerivatives' weighted
+/// Hessian without its six sweeps of the Jacobian (the planner's Hessian has tau and the Jacobian from
+/// the evaluation at the same point).
+Eigen::Matrix<double, 18, 18> goughStewartWeightedForceHessian(const GoughStewart& hexapod, const Vector6d& q, const Vector6d& qd,
+                                                               const Vector6d& qdd, const Vector6d& weights);
 /// The gradient of c^T tau alone (one forward and one reverse sweep): what the Jacobian's rows are.
 Eigen::Matrix<double, 18, 1> goughStewartWeightedForceGradient(const GoughStewart& hexapod, const Vector6d& q, const Vector6d& qd,
                                                                const Vector6d& qdd, const Vector6d& weights);

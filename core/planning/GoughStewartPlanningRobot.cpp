@@ -108,6 +108,12 @@ void GoughStewartPlanningRobot::forceDerivatives(const Eigen::VectorXd& q, const
     if (weightedHessian && weights) *weightedHessian = d.weightedHessian;
 }
 
+void GoughStewartPlanningRobot::weightedForceHessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                                     const Eigen::VectorXd& weights, Eigen::MatrixXd& hessian) const
+{
+    hessian = goughStewartWeightedForceHessian(hexapod_, Vector6d(q), Vector6d(qd), Vector6d(qdd), Vector6d(weights));
+}
+
 Eigen::VectorXd GoughStewartPlanningRobot::actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const
 {
     return legLengthJacobian(hexapod_, Vector6d(q)) * Vector6d(qd);

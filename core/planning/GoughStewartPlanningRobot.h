@@ -25,6 +25,8 @@ public:
     void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                           const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
                           Eigen::MatrixXd* weightedHessian) const override;
+    void weightedForceHessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                              const Eigen::VectorXd& weights, Eigen::MatrixXd& hessian) const override;
     /// Leg rates: what the leg forces do work along.
     Eigen::VectorXd actuatorVelocities(const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const override;
     int marginCount() const override { return 12 + (singularityMargin_ > 0 ? 1 : 0); }

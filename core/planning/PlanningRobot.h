@@ -36,6 +36,16 @@ public:
     virtual void forceDerivatives(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                                   const Eigen::VectorXd* weights, Eigen::VectorXd& tau, Eigen::MatrixXd& jacobian,
                                   Eigen::MatrixXd* weightedHessian) const = 0;
+    /// The Hessian of weights^T tau alone (3d x 3d), where tau and its Jacobian are known already (the
+    /// Lagrangian's Hessian at the point of the last evaluation). By default forceDerivatives', its tau
+    /// and Jacobian put aside; a robot whose Jacobian costs much (the hexapod's six sweeps) skips it.
+    virtual void weightedForceHessian(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                                      const Eigen::VectorXd& weights, Eigen::MatrixXd& hessian) const
+    {
+        thread_local Eigen::VectorXd tau;  // kept: no allocation per stage (their sizes stay)
+        thread_local Eigen::MatrixXd jacobian;
+        forceDerivatives(q, qd, qdd, &weights, tau, jacobian, &hessian);
+    }
 
     /// Velocities of the actuators (slider speeds, joint rates) for coordinate rates qd: what the
     /// forces do work along (power = tau . actuatorVelocities). The coordinates themselves by default.

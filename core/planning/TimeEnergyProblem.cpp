@@ -5,8 +5,10 @@
 #include "planning/PlanarPkmPlanningRobot.h"
 
 #include <Eigen/Eigenvalues>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -198,8 +200,16 @@ void TimeEnergySettings::validate(const PlanningRobot& robot) const
     r.throwIfAny();
 }
 
+namespace {
+std::uint64_t nextInstance()
+{
+    static std::atomic<std::uint64_t> count{0};
+    return ++count;
+}
+}  // namespace
+
 TimeEnergyProblem::TimeEnergyProblem(std::shared_ptr<const PlanningRobot> robot, TimeEnergySettings settings)
-    : robot_(std::move(robot)), settings_(std::move(settings)), n_(settings_.intervals), d_(robot_->dof()),
+    : instance_(nextInstance()), robot_(std::move(robot)), settings_(std::move(settings)), n_(settings_.intervals), d_(robot_->dof()),
       stride_(3 * d_ + 1)
 {
     settings_.validate(*robot_);
@@ -325,6 +335,9 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
     // per stage (the robot's kernels are closed forms of ~0.1 us; allocation would dominate them).
     Eigen::VectorXd tau(d), c(d), q(d), wk(d), vk(d), lq(d), lw(d), lt(d), lr(d), marginLambda(mc), gs(d), xh(3 * d), zero = Eigen::VectorXd::Zero(d);
     Eigen::MatrixXd jac(d, 3 * d), weighted(3 * d, 3 * d), uJac(d, 3 * d), block;
+    // tau and the Jacobians of the evaluation at z, when it was the last one on this thread (~20 % of
+    // the hexapod's Hessian was computing them again).
+    const StageForces* evaluated = forcesWithDerivativesAt(z);
     for (int k = 0; k <= n_; ++k) {
         block.setZero(k < n_ ? stride_ : 2 * d, k < n_ ? stride_ : 2 * d);
         q = z.segment(p(k), d);
@@ -347,7 +360,7 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             // The holding-force rows at rest, lambda^T tau(q, w, 0): a (q, w) block.
             lr = lambda.segment(restRow(k == 0 ? 0 : 1), d);
             wk = z.segment(w(k), d);
-            robot_->forceDerivatives(q, wk, zero, &lr, tau, jac, &weighted);
+            robot_->weightedForceHessian(q, wk, zero, lr, weighted);
             if (!weighted.allFinite()) nonFinite(z, k, "holding force Hessian");
             block.topLeftCorner(2 * d, 2 * d) += weighted.topLeftCorner(2 * d, 2 * d);
         }
@@ -362,20 +375,22 @@ void TimeEnergyProblem::hessianValues(const Eigen::VectorXd& z, double sigma, co
             const double hk = z[h(k)];
             // The weights of the force Hessian need tau first: the derivative call's tau, the value
             // the gradient and the rows use (forces() may round differently).
-            robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
-            c.noalias() = (2.0 * sigma * hk) * (wt.U * tau);
+            if (!evaluated) robot_->forceDerivatives(q, wk, vk, nullptr, tau, jac, nullptr);
+            const Eigen::VectorXd& tauK = evaluated ? evaluated->tau[static_cast<std::size_t>(k)] : tau;
+            const Eigen::MatrixXd& jacK = evaluated ? evaluated->jacobian[static_cast<std::size_t>(k)] : jac;
+            c.noalias() = (2.0 * sigma * hk) * (wt.U * tauK);
             c += lt;
-            robot_->forceDerivatives(q, wk, vk, &c, tau, jac, &weighted);
+            robot_->weightedForceHessian(q, wk, vk, c, weighted);
             if (!weighted.allFinite()) nonFinite(z, k, "force Hessian");
-            uJac.noalias() = wt.U * jac;
+            uJac.noalias() = wt.U * jacK;
             auto xx = block.topLeftCorner(3 * d, 3 * d);
-            xx.noalias() += (2.0 * sigma * hk) * (jac.transpose() * uJac);
+            xx.noalias() += (2.0 * sigma * hk) * (jacK.transpose() * uJac);
             xx += weighted;
             xx.block(d, d, d, d) += 2.0 * sigma * hk * qm;
             xx.block(2 * d, d, d, d) += sigma * hk * hk * qm;
             xx.block(d, 2 * d, d, d) += sigma * hk * hk * qm;
             xx.block(2 * d, 2 * d, d, d) += (2.0 / 3.0) * sigma * hk * hk * hk * qm;
-            xh.noalias() = (2.0 * sigma) * (uJac.transpose() * tau);
+            xh.noalias() = (2.0 * sigma) * (uJac.transpose() * tauK);
             xh.segment(d, d).noalias() += sigma * (2.0 * qm * wk + 2.0 * hk * qm * vk) - lq;
             xh.segment(2 * d, d).noalias() += sigma * (2.0 * hk * qm * wk + 2.0 * hk * hk * qm * vk) - hk * lq - lw;
             block.block(3 * d, 0, 1, 3 * d) += xh.transpose();
@@ -546,6 +561,7 @@ Eigen::VectorXd TimeEnergyProblem::initialPoint() const
 
 void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& sf, bool atRestToo) const
 {
+    sf.problem = 0;  // the entries change: of no point until they are all in
     const auto count = static_cast<std::size_t>(atRestToo ? n_ + 2 : n_);
     // Grown, never shrunk: the entries keep their storage between evaluations of any kind.
     if (sf.tau.size() < count) sf.tau.resize(count);
@@ -565,6 +581,19 @@ void TimeEnergyProblem::stageForces(const Eigen::VectorXd& z, bool withDerivativ
         if (!sf.tau[i].allFinite()) nonFinite(z, at, what);
         if (withDerivatives && !sf.jacobian[i].allFinite()) nonFinite(z, at, std::string(what) + " Jacobian");
     }
+    if (withDerivatives && atRestToo) {
+        sf.problem = instance_;
+        sf.at = z;
+    }
+}
+
+const TimeEnergyProblem::StageForces* TimeEnergyProblem::forcesWithDerivativesAt(const Eigen::VectorXd& z) const
+{
+    // Bit for bit (memcmp: -0 and +0 are different points to the kernels' last bits).
+    const StageForces& sf = scratchForces();
+    const bool same = sf.problem == instance_ && sf.at.size() == z.size() &&
+                      std::memcmp(sf.at.data(), z.data(), static_cast<std::size_t>(z.size()) * sizeof(double)) == 0;
+    return same ? &sf : nullptr;
 }
 
 void TimeEnergyProblem::evaluateWithDerivatives(const Eigen::VectorXd& z, double& f, Eigen::VectorXd& gradient,

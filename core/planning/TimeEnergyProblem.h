@@ -19,6 +19,7 @@
 #include "planning/PlanningRobot.h"
 #include "common/ValidationReport.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -193,12 +194,19 @@ private:
     struct StageForces {
         std::vector<Eigen::VectorXd> tau;
         std::vector<Eigen::MatrixXd> jacobian;
+        /// Whose they are, when they hold every entry's Jacobian: the problem's instance number (0:
+        /// none) and the point. The Hessian at that point takes tau and the Jacobians from here (a
+        /// solver asks for it right after the evaluation there): the same values, computed once.
+        std::uint64_t problem = 0;
+        Eigen::VectorXd at;
     };
     void stageForces(const Eigen::VectorXd& z, bool withDerivatives, StageForces& forces, bool atRestToo = true) const;
     /// The stage forces an evaluation fills, kept per thread: their vectors keep their sizes from one
     /// evaluation to the next, so an evaluation allocates nothing per stage (a solver evaluates
     /// thousands of times; problems may be evaluated from several threads at once, each its own).
     static StageForces& scratchForces();
+    /// This thread's stage forces when they are this problem's, with derivatives, at z; else null.
+    const StageForces* forcesWithDerivativesAt(const Eigen::VectorXd& z) const;
     double objectiveOf(const Eigen::VectorXd& z, const StageForces& forces) const;
     void gradientOf(const Eigen::VectorXd& z, const StageForces& forces, Eigen::VectorXd& gradient) const;
     /// The weight of varpi(q_k) in the cost: h_k (integrated; 0 at the last sample) or 1 (per sample).
@@ -220,6 +228,9 @@ private:
     void checkRows(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const;
     void checkJacobian(const Eigen::VectorXd& z, const Eigen::VectorXd& values) const;
 
+    /// This problem's number among all made in the process (never reused: a problem made where
+    /// another was freed is not taken for it by StageForces).
+    std::uint64_t instance_;
     std::shared_ptr<const PlanningRobot> robot_;
     TimeEnergySettings settings_;
     int n_, d_, stride_;
