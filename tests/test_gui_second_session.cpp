@@ -234,6 +234,53 @@ private slots:
         w.document().markSaved();
     }
 
+    void aProjectSavedWithAValueOutOfRangeOpensWithItMarked()
+    {
+        // A new user typed a leg length the validation refuses (marked red, kept in the project),
+        // planned before, saved: Open then refused the file ("planar-pkm.robot.L must be <= 100 m")
+        // and every plan in it was lost. It opens with the field marked; the CLI still refuses it.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("bad-leg.json");
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            QVERIFY(showLarge(w));
+            useSmallPkm(w);
+            QVERIFY(runAndWait(w, "plan"));
+            QLineEdit* leg = w.form("pkmRobot")->editor("planar-pkm.robot.L");
+            QVERIFY(leg);
+            typeInto(leg, "1e300");
+            QVERIFY(!w.action("plan")->isEnabled());
+            d.nextFile = file;
+            w.action("saveAs")->trigger();
+            QVERIFY2(w.statusSummary().startsWith("Saved"), qPrintable(w.statusSummary()));
+        }
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadProject(file.toStdString()));
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        QVERIFY(w.openProject(file));
+        QVERIFY(d.errors.isEmpty());
+        QCOMPARE(w.document().project().activeKind(), std::string(PlanarPkmCase::kKind));
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().pkm.legLength, 1e297);  // typed in mm
+        QLineEdit* leg = w.form("pkmRobot")->editor("planar-pkm.robot.L");
+        QVERIFY(leg && leg->isVisible());
+        QVERIFY2(leg->text().contains("e+300") || leg->text().contains("e300"), qPrintable(leg->text()));  // shown in mm
+        QVERIFY(!w.action("plan")->isEnabled());
+        // What is wrong, in the status bar; the plan of the file is back, marked stale.
+        auto* validation = w.findChild<QLabel*>("validationStatus");
+        QVERIFY(validation);
+        QVERIFY2(validation->toolTip().startsWith("Cannot run: ") && validation->toolTip().contains("planar-pkm.robot.L"),
+                 qPrintable(validation->toolTip()));
+        QVERIFY2(w.statusSummary().contains("restored from the project") && w.planIsStale(), qPrintable(w.statusSummary()));
+        // Mended, it plans.
+        typeInto(leg, "1972.5");  // seed 001's
+        QVERIFY2(w.action("plan")->isEnabled(), qPrintable(validation->toolTip()));
+        QVERIFY(runAndWait(w, "plan"));
+        QVERIFY2(w.statusSummary().startsWith("interior point optimal"), qPrintable(w.statusSummary()));
+        w.document().markSaved();
+    }
+
     void aLinkLengthOutOfRangeAndBackKeepsTheLinkAUniformRod()
     {
         // A user's session: link 1 length 1e308 (refused: at most 100 m), then 900 mm: the inertia

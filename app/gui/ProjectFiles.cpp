@@ -33,13 +33,27 @@ bool ProjectFiles::attempt(const QString& title, const std::function<void()>& wo
     }
 }
 
+QString ProjectFiles::openedLine(const QString& what, const Project& p)
+{
+    const ValidationReport r = validateProject(p);
+    if (r.ok()) return what;
+    const auto count = static_cast<int>(r.issues().size());
+    return tr("%1; %2 value%3 to mend before it can run, the first: %4")
+        .arg(what)
+        .arg(count)
+        .arg(count == 1 ? QString() : tr("s"))
+        .arg(QString::fromStdString(r.issues().front().message));
+}
+
 bool ProjectFiles::open(const QString& file)
 {
     return attempt(tr("Open project"), [&] {
-        Project p = loadProject(file.toStdString());
+        // Read as saved: a value out of range (saved while its field was marked) opens marked, to be
+        // mended (it refused to open at all, and every plan and study in the file was lost with it).
+        Project p = readProject(file.toStdString());
         doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
         remember(file);
-        emit status(tr("Opened %1").arg(file));
+        emit status(openedLine(tr("Opened %1").arg(file), p));
         emit opened();
     });
 }
@@ -135,10 +149,10 @@ void ProjectFiles::offerRecovery(Autosave& autosave)
     bool recovered = false;
     if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
         recovered = attempt(tr("Recover"), [&] {
-            Project p = loadProject(autosave.recoveryFile().toStdString());
+            Project p = readProject(autosave.recoveryFile().toStdString());
             doc_.reset(p, {});
             doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
-            emit status(tr("Recovered the autosaved project"));
+            emit status(openedLine(tr("Recovered the autosaved project"), p));
             emit opened();
         });
     autosave.begin(recovered);

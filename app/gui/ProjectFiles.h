@@ -63,6 +63,8 @@ private:
     /// Runs `work`; an exception it throws is shown in an error dialog titled `title` (false).
     bool attempt(const QString& title, const std::function<void()>& work);
     void remember(const QString& file);  ///< recent list and last directory
+    /// "Opened F", and where a value of the project is out of range how many and the first.
+    static QString openedLine(const QString& what, const Project& p);
     void rebuildRecentMenu();
 
     ProjectDocument& doc_;

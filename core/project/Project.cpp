@@ -206,6 +206,13 @@ bool isProjectFile(const std::string& fileName)
 
 Project loadProject(const std::string& nameOrFile)
 {
+    Project p = readProject(nameOrFile);
+    if (const ValidationReport r = validateProject(p); !r.ok()) throw ScenarioError(nameOrFile + ": " + r.text());
+    return p;
+}
+
+Project readProject(const std::string& nameOrFile)
+{
     Project p;
     if (isProjectFile(nameOrFile)) {
         try {
@@ -220,7 +227,6 @@ Project loadProject(const std::string& nameOrFile)
     } else {
         p = Project::of(loadRobotCase(nameOrFile));
     }
-    if (const ValidationReport r = validateProject(p); !r.ok()) throw ScenarioError(nameOrFile + ": " + r.text());
     return p;
 }
 

@@ -112,6 +112,10 @@ QJsonObject projectToJson(const Project& project);
 /// Throws ScenarioError listing every problem, one per line: type errors and unknown fields
 /// together (JsonIssueCollector), or, when there are none, every value error.
 Project loadProject(const std::string& nameOrFile);
+/// loadProject without its value checks (type errors and unknown fields still throw): what the window
+/// opens. A project saved with a value out of range (the window keeps an edit it marks red) opens with
+/// that field marked, where loadProject, the CLI's, refuses it; validateProject lists the values.
+Project readProject(const std::string& nameOrFile);
 /// True when the file is a variplan-project document.
 bool isProjectFile(const std::string& fileName);
 /// Atomic save (QSaveFile): a failed save leaves the previous file as it was. Throws ScenarioError.
