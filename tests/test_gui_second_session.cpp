@@ -422,25 +422,30 @@ private slots:
         d.nextFile = dir.filePath("drawn.json");
         w.action("saveAs")->trigger();
         QCOMPARE(loadProject(d.nextFile.toStdString()).robotCase<SerialArmCase>().scenario.name, std::string("drawn path"));
-        // The square of the chooser is no built-in's (arm-square is centred elsewhere); the circle is arm-circle's.
+        // The chooser's shapes are the seed's (its square was centred on the circle's centre, and its
+        // IK another's than `variplan-cli solve arm-square`); a line is no built-in's.
         auto* chooser = w.findChild<QComboBox*>("pathChooser");
-        chooser->setCurrentIndex(chooser->findText("square"));
+        for (const char* shape : {"square", "lozenge", "circle"}) {
+            chooser->setCurrentIndex(chooser->findText(shape));
+            emit chooser->activated(chooser->currentIndex());
+            const ArmScenario seed = loadArmScenario(std::string("arm-") + shape);
+            QCOMPARE(scenario().name, seed.name);
+            QCOMPARE(scenario().description, seed.description);
+            QCOMPARE(scenario().buildPath().points, seed.buildPath().points);
+        }
+        chooser->setCurrentIndex(chooser->findText("line"));
         emit chooser->activated(chooser->currentIndex());
-        QCOMPARE(scenario().name, std::string("square path"));
-        QVERIFY2(scenario().description.starts_with("a square of side 250 mm centred (300, 500) mm"), scenario().description.c_str());
-        chooser->setCurrentIndex(chooser->findText("circle"));
-        emit chooser->activated(chooser->currentIndex());
-        QCOMPARE(scenario().name, std::string("arm-circle"));
-        QCOMPARE(scenario().description, loadArmScenario("arm-circle").description);
+        QCOMPARE(scenario().name, std::string("line path"));
+        QCOMPARE(scenario().description, std::string("a line from (200, 800) mm to (800, 200) mm, 1000 points"));
         // Undo takes the name back with the path.
         w.action("undo")->trigger();
-        QCOMPARE(scenario().name, std::string("square path"));
+        QCOMPARE(scenario().name, std::string("arm-circle"));
         // A name of the user's own is kept over a new path.
         w.document().edit("name", [](Project& p) {
             p.robotCase<SerialArmCase>().scenario.name = "cell 4 weld seam";
             p.robotCase<SerialArmCase>().scenario.description = "theirs";
         });
-        chooser->setCurrentIndex(chooser->findText("line"));
+        chooser->setCurrentIndex(chooser->findText("square"));
         emit chooser->activated(chooser->currentIndex());
         QCOMPARE(scenario().name, std::string("cell 4 weld seam"));
         QCOMPARE(scenario().description, std::string("theirs"));

@@ -151,12 +151,22 @@ QWidget* SerialArmWorkbench::buildPathEditors()
             if (type == "drawn") {
                 s.type = "polyline";
                 if (s.vertices.size() < 2) s.vertices = {Point2(0.2, 0.6), Point2(0.5, 0.7), Point2(0.7, 0.4)};
-            } else {
+            } else if (type == "line") {
                 s.type = type;
-                s.centre = Point2(0.3, 0.5);
-                s.size = type == "circle" ? 0.2 : 0.25;
-                if (type == "line") { s.from = Point2(0.2, 0.8); s.to = Point2(0.8, 0.2); }
+                s.from = Point2(0.2, 0.8);
+                s.to = Point2(0.8, 0.2);
                 if (s.count < 2) s.count = 1000;
+            } else {
+                // The seed's shape (arm-square, arm-lozenge, arm-circle): its square was centred on the
+                // circle's centre (0.3, 0.5), not the paper's (0.375, 0.5), and its IK was another's.
+                // The number of points stays the user's.
+                const PathSpec seed = loadArmScenario("arm-" + type).pathSpec;
+                const std::size_t count = s.count;
+                s.type = seed.type;
+                s.centre = seed.centre;
+                s.size = seed.size;
+                s.startAngle = seed.startAngle;
+                s.count = count < 2 ? seed.count : count;
             }
             nameAfterItsPath(armCase(p).scenario);
         });
