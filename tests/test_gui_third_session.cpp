@@ -288,6 +288,12 @@ private slots:
             p.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath;
             p.robotCase<SerialArmCase>().planning.intervals = 20;
         });
+        // The buttons name what they run (Plan said "interior point, the default" over a barrier plan,
+        // Compare "AL, interior point, Ipopt" over two columns).
+        QCOMPARE(w.action("plan")->text(), QString("&Plan (barrier, along the path)"));
+        QCOMPARE(w.action("compare")->text(), QString("&Compare the planners (barrier, Ipopt)"));
+        QVERIFY2(w.action("planAl")->text().endsWith(": along the path, barrier"), qPrintable(w.action("planAl")->text()));
+        QVERIFY2(!w.action("planIpopt")->text().contains("along the path"), qPrintable(w.action("planIpopt")->text()));
         QVERIFY(runAndWait(w, "solveIk"));
         QVERIFY(runAndWait(w, "compare"));
         // The barrier method takes the AL's and the interior point's place: one column, one curve,
@@ -302,6 +308,9 @@ private slots:
         for (int i = 0; i < forces->graphCount(); ++i) QVERIFY2(!forces->graph(i)->name().contains("interior point"), qPrintable(forces->graph(i)->name()));
         // A plan of three solvers again: three columns.
         useSmallPkm(w);
+        QCOMPARE(w.action("plan")->text(), QString("&Plan (interior point, the default)"));
+        QCOMPARE(w.action("compare")->text(), QString("&Compare the planners (AL, interior point, Ipopt)"));
+        QCOMPARE(w.action("planAl")->text(), QString("Plan with the &augmented Lagrangian (AL)"));
         QVERIFY(runAndWait(w, "compare"));
         QCOMPARE(table->columnCount(), 3);
         QCOMPARE(table->horizontalHeaderItem(0)->text(), QString("AL"));

@@ -117,6 +117,8 @@ private:
     /// The status line the active robot rests on: its plan's, its IK's, or "not planned yet".
     void showRestingSummary();
     void refreshValidation();
+    /// Plan, Compare and the planners' actions named for what they run on the active robot.
+    void refreshPlannerActionTexts();
     /// Shows the active robot's canvas, docks, plot tabs, actions and results, hides the others';
     /// returns whether another robot was shown before.
     bool showActiveRobot();

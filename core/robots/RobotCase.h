@@ -44,6 +44,10 @@ public:
     virtual std::string caseName() const = 0;
     /// Its case's description (free text), the project's when it is opened alone.
     virtual std::string caseDescription() const { return {}; }
+    /// What a plan asked of this planner runs, as messages and the window name it: displayName(kind),
+    /// unless the case plans otherwise (the arm timed along its path: "barrier" for the AL and the
+    /// interior point, "Ipopt", "TOPP-RA" alone).
+    virtual std::string plannerName(PlannerKind kind) const { return displayName(kind); }
     /// The unit of its actuator forces: "N" (linear actuators), "N m" (joint torques).
     virtual std::string forceUnit() const = 0;
     /// Planning intervals N (the arm's joint-space plan; along its path the path points are the grid).

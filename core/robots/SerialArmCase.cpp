@@ -230,6 +230,14 @@ std::string SerialArmCase::planCsv(const PlanRun& run) const
     return jointPlanCsvText(*run.problem, scenario.arm, run.result.z);
 }
 
+std::string SerialArmCase::plannerName(PlannerKind kind) const
+{
+    if (planning.timing != ArmTiming::AlongPath) return displayName(kind);
+    // As pathTimingSettings chooses (above).
+    if (planning.reachabilityOnly) return "TOPP-RA";
+    return kind == PlannerKind::Ipopt ? "Ipopt" : "barrier";
+}
+
 std::string SerialArmCase::summaryCase(const PlanRun& run, const IkRun* ik) const
 {
     const ArmPlanningOptions& o = planning;

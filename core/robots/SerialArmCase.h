@@ -24,6 +24,7 @@ public:
     std::unique_ptr<RobotCase> clone() const override { return std::make_unique<SerialArmCase>(*this); }
     std::string kind() const override { return kKind; }
     std::string title() const override { return "the serial arm"; }
+    std::string plannerName(PlannerKind kind) const override;
     std::string caseName() const override { return scenario.name; }
     std::string caseDescription() const override { return scenario.description; }
     std::string forceUnit() const override { return "N m"; }
