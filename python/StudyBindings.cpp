@@ -25,6 +25,7 @@ py::dict pointDict(const StudyPoint& p)
     py::dict d;
     d["parameter"] = p.parameter;
     d["status"] = toString(p.status);
+    d["message"] = p.message;
     d["travel_time"] = p.travelTime;
     d["cost"] = p.cost;
     d["work"] = p.work;
@@ -86,7 +87,7 @@ void bindStudy(py::module_& m)
                                    for (const StudyPoint& p : s.points) rows.append(pointDict(p));
                                    return rows;
                                },
-                               "One dict per value: parameter, status, travel_time (s), cost, work (J), objective, "
+                               "One dict per value: parameter, status, message (why a plan failed), travel_time (s), cost, work (J), objective, "
                                "max_violation, max_force, iterations.")
         .def_property_readonly("columns",
                                [](const StudyHandle& s) {

@@ -320,6 +320,16 @@ private slots:
         QVERIFY(points[0].status == PlanStatus::Optimal && !(points[1].status == PlanStatus::Optimal || points[1].status == PlanStatus::Acceptable));
         const QString named = QString("1 of 2 plans failed (not drawn): %1 at 40").arg(QString::fromStdString(toString(points[1].status)));
         QVERIFY2(sensitivity(w)->note().contains(named), qPrintable(sensitivity(w)->note()));
+        // And why, in the plan's own words (a user saw "infeasible at 5, 1e+30" and could not tell why).
+        QVERIFY(!points[1].message.empty());
+        QVERIFY2(sensitivity(w)->note().contains("at 40: " + QString::fromStdString(points[1].message)), qPrintable(sensitivity(w)->note()));
+        // Too long for one line over the plot: the title and the count on their lines (the centred
+        // line lost both ends), the rest cut, whole in the tooltip.
+        const QStringList drawn = sensitivity(w)->drawnTitle().split('\n');
+        QCOMPARE(drawn.size(), 2);
+        QCOMPARE(drawn[0], QString("Sensitivity"));
+        QVERIFY2(drawn[1].startsWith("1 of 2 plans failed") && drawn[1].endsWith(QChar(0x2026)), qPrintable(drawn[1]));
+        QCOMPARE(sensitivity(w)->plot()->toolTip(), sensitivity(w)->note());
         const std::string core = studyCsvText("ee-mass", points);
         QTemporaryDir dir;
         d.nextFile = dir.filePath("mass.csv");

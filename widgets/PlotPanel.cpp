@@ -119,7 +119,10 @@ bool PlotPanel::eventFilter(QObject* watched, QEvent* event)
         staleWhileHidden_ = false;
         plot_->replot(QCustomPlot::rpQueuedRefresh);
     }
-    if (watched == plot_ && event->type() == QEvent::Resize) legendPlacementDue_ = plot_->legend->visible();
+    if (watched == plot_ && event->type() == QEvent::Resize) {
+        legendPlacementDue_ = plot_->legend->visible();
+        if (!note_.isEmpty()) fitTitle(plot_->width());
+    }
     if (watched == plot_ && event->type() == QEvent::Leave) {
         crossX_->setVisible(false);
         crossY_->setVisible(false);
@@ -375,10 +378,24 @@ int PlotPanel::pointCount(int i) const { return i < plot_->graphCount() ? plot_-
 double PlotPanel::value(int i, int k) const { return plot_->graph(i)->data()->at(k)->value; }
 double PlotPanel::key(int i, int k) const { return plot_->graph(i)->data()->at(k)->key; }
 
-bool PlotPanel::exportPng(const QString& file, int width, int height) { return plot_->savePng(file, width, height); }
-bool PlotPanel::exportPdf(const QString& file, int width, int height) { return plot_->savePdf(file, width, height); }
+bool PlotPanel::exportPng(const QString& file, int width, int height)
+{
+    fitTitle(width > 0 ? width : plot_->width());  // for the picture's width, then the window's again
+    const bool ok = plot_->savePng(file, width, height);
+    fitTitle(plot_->width());
+    return ok;
+}
+
+bool PlotPanel::exportPdf(const QString& file, int width, int height)
+{
+    fitTitle(width > 0 ? width : plot_->width());
+    const bool ok = plot_->savePdf(file, width, height);
+    fitTitle(plot_->width());
+    return ok;
+}
 
 QString PlotPanel::note() const { return note_; }
+QString PlotPanel::drawnTitle() const { return titleElement_->text(); }
 
 void PlotPanel::setShownTitle(const QString& shown)
 {
@@ -392,8 +409,21 @@ void PlotPanel::setNote(const QString& note)
 {
     // In the title, off the data: "Torques -- stale: the set-up changed since this plan".
     note_ = note;
-    titleElement_->setText(note.isEmpty() ? shownTitle_ : shownTitle_ + QStringLiteral("  \u2014  ") + note);
+    fitTitle(plot_->width());
     titleElement_->setTextColor(note.isEmpty() ? QColor(Qt::black) : QColor(160, 70, 0));
+}
+
+void PlotPanel::fitTitle(int width)
+{
+    // One line while title and note fit the plot's width; else the note on a line of its own, cut
+    // with "..." to the width, whole in the plot's tooltip (a study's reasons are long: the centred
+    // line lost its start and its end, the title and the count with them).
+    const QString oneLine = note_.isEmpty() ? shownTitle_ : shownTitle_ + QStringLiteral("  \u2014  ") + note_;
+    const QFontMetrics metrics(titleElement_->font());
+    const int room = std::max(120, width - 16);
+    const bool fits = metrics.horizontalAdvance(oneLine) <= room;
+    titleElement_->setText(fits ? oneLine : shownTitle_ + QStringLiteral("\n") + metrics.elidedText(note_, Qt::ElideRight, room));
+    plot_->setToolTip(fits ? QString() : note_);
 }
 
 }  // namespace variplan::widgets

@@ -25,6 +25,8 @@ public:
     QString title() const { return title_; }
     /// What its title and tab read, the name unless set ("Slider forces": the robot's forces are no torques).
     QString shownTitle() const { return shownTitle_; }
+    /// The title as drawn: the shown title and the note, on two lines and cut where they do not fit.
+    QString drawnTitle() const;
     void setShownTitle(const QString& shown);
     /// Graph i (created on first use) with a legend name and colour; onRightAxis uses the second y axis.
     QCPGraph* graph(int i, const QString& name, const QColor& colour, bool onRightAxis = false, bool scatter = false);
@@ -74,6 +76,8 @@ protected:
 
 private:
     void placeLegend();
+    /// The title and the note for a plot `width` pixels wide (PlotPanel.cpp says how).
+    void fitTitle(int width);
     void setLegendOutside(bool outside);
     struct LabelledPoint {
         double key, value;

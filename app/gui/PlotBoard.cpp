@@ -37,7 +37,7 @@ PlotBoard::PlotBoard()
     add("Timing", "interval k", "h_k [ms]");
     add("Leg lengths", "time [s]", "leg length [mm]");
     add("Manipulability", "path point", "manipulability");
-    add("Convergence", "AL inner iterations (DDP or L-BFGS)", "objective");
+    add("Convergence", "AL inner iterations", "objective");  // (its inner loop the interior point, the DDP or L-BFGS: the project says)
     add("Speed-up", "workers", "speed-up");
     add("Workers", "worker", "points solved");
     add("Pareto front", "travel time T [s]", "actuator work [J]");
@@ -652,12 +652,18 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
     // no T and work to speak of); the note says how many did not.
     QVector<double> t, w, x;
     int failed = 0;
-    // Which values failed, by how (a user saw "6 of 16 plans failed" and could not tell which).
+    // Which values failed, by how (a user saw "6 of 16 plans failed" and could not tell which), and
+    // why, the first of each kind's message ("infeasible at 5, 1e+30" said nothing of the reason,
+    // nothing bounding the path speed at 1e30 N m, that the CLI's plan gave).
     std::map<std::string, QStringList> failedBy;
+    std::map<std::string, QString> firstWhy;
     for (const StudyPoint& pt : run->points) {
         if (pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable) {
             ++failed;
-            failedBy[toString(pt.status)] << QString::number(pt.parameter, 'g', 6);
+            const std::string status = toString(pt.status);
+            failedBy[status] << QString::number(pt.parameter, 'g', 6);
+            if (!firstWhy.count(status) && !pt.message.empty() && pt.message != status)
+                firstWhy[status] = QObject::tr("at %1: %2").arg(pt.parameter, 0, 'g', 6).arg(QString::fromStdString(pt.message));
             continue;
         }
         t << pt.travelTime;
@@ -688,7 +694,8 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
         for (auto& [status, values] : failedBy) {
             constexpr int kShown = 6;  // the note is one line over the plot; the study CSV has them all
             if (values.size() > kShown) values = values.mid(0, kShown) << QStringLiteral("...");
-            how << QObject::tr("%1 at %2").arg(QString::fromStdString(status), values.join(", "));
+            how << QObject::tr("%1 at %2").arg(QString::fromStdString(status), values.join(", ")) +
+                       (firstWhy.count(status) ? QObject::tr(" (%1)").arg(firstWhy[status]) : QString());
         }
         notes << QObject::tr("%1 of %2 plans failed (not drawn): %3").arg(failed).arg(run->points.size()).arg(how.join("; "));
     }

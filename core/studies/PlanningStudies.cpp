@@ -103,6 +103,7 @@ std::vector<StudyPoint> runProjectStudy(const Project& base, StudyParameter para
         StudyPoint pt;
         pt.parameter = values[static_cast<std::size_t>(i)];
         pt.status = run.result.status;
+        pt.message = run.result.message;
         pt.travelTime = run.travelTime;
         pt.cost = run.cost;
         pt.work = run.work;

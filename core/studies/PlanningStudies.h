@@ -20,6 +20,9 @@ namespace variplan {
 struct StudyPoint {
     double parameter = 0.0;
     PlanStatus status = PlanStatus::Failed;
+    /// The plan's message: why it failed ("nothing bounds the path speed at path point 1: set a
+    /// joint speed limit"), what it met when it did not.
+    std::string message;
     double travelTime = 0.0;  ///< s
     double cost = 0.0;        ///< weighted time-energy cost (not joules)
     double work = 0.0;        ///< J, actuator work

@@ -18,6 +18,7 @@ QJsonObject pointToJson(const StudyPoint& p)
 {
     return QJsonObject{{"value", p.parameter},
                        {"status", QString::fromStdString(toString(p.status))},
+                       {"message", QString::fromStdString(p.message)},
                        {"travel_time", p.travelTime},
                        {"cost", p.cost},
                        {"work", p.work},
@@ -39,6 +40,7 @@ StudyPoint pointFromJson(const JsonReader& r)
     } catch (const std::invalid_argument& e) {
         r.fail("status", e.what());
     }
+    p.message = r.string("message", "");  // (studies saved before 2026-12-25 have none)
     p.travelTime = r.number("travel_time");
     p.cost = r.number("cost");
     p.work = r.number("work");

@@ -169,6 +169,7 @@ def test_a_study_equals_the_cli_for_any_thread_count(tmp_path):
     assert one.statuses == expected["status"]
     assert sorted(e["index"] for e in seen) == [0, 1, 2] and all(e["kind"] == "study" for e in seen)
     assert one.csv() == (tmp_path / "study.csv").read_text()
+    assert all(isinstance(pt["message"], str) for pt in one.points)
     assert two.csv() == one.csv()
 
 
