@@ -22,6 +22,9 @@
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
+#include "LinkTableModel.h"
+#include <QTableView>
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
@@ -571,6 +574,55 @@ private slots:
         }
         for (widgets::PlotPanel* p : w.plots().panels()) outside += p->legendOutside();
         QVERIFY2(outside > 0, "a legend beside the axes (the case that was cut)");
+    }
+
+    void textThatIsNoNumberInATableIsRefusedAloud()
+    {
+        // A new user typed "abc" into the hexapod's target x: the cell went back to 150 without a word
+        // (the fields say "is not a number"). Each table says so, naming its row and column.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        const auto typeIntoCell = [](QTableView* table, int row, int column, const QString& text) {
+            const QModelIndex index = table->model()->index(row, column);
+            table->setCurrentIndex(index);
+            table->edit(index);
+            auto* editor = table->viewport()->findChild<QLineEdit*>();  // the cell's editor the delegate made
+            QVERIFY(editor);
+            editor->selectAll();
+            QTest::keyClicks(editor, text);
+            QTest::keyClick(editor, Qt::Key_Return);
+            QTest::qWait(20);  // (the view commits the editor's text queued)
+        };
+        QVERIFY(waitForRuns(w));  // the IK of the start (its line would come after)
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        const QString length = links->data(links->index(0, widgets::LinkTableModel::Length)).toString();
+        const Project before = w.document().project();
+        typeIntoCell(w.findChild<QTableView*>("linkTable"), 0, widgets::LinkTableModel::Length, "abc");
+        QVERIFY2(w.statusSummary().startsWith("link 1, ") && w.statusSummary().contains(": 'abc' is not a number; it stays " + length),
+                 qPrintable(w.statusSummary()));
+        QCOMPARE(links->data(links->index(0, widgets::LinkTableModel::Length)).toString(), length);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length,
+                 before.robotCase<SerialArmCase>().scenario.arm.links[0].length);
+        activate(w, GoughStewartCase::kKind);
+        QVERIFY(waitForRuns(w));
+        auto* poses = w.findChild<QTableView*>("poseTable");
+        QVERIFY(poses && poses->isVisible());
+        const QString x = poses->model()->data(poses->model()->index(1, 0)).toString();
+        typeIntoCell(poses, 1, 0, "abc");
+        QCOMPARE(w.statusSummary(), QString("target, x [mm]: 'abc' is not a number; it stays %1").arg(x));
+        QCOMPARE(poses->model()->data(poses->model()->index(1, 0)).toString(), x);
+        w.document().edit("passage", [](Project& p) {
+            p.activate(PlanarPkmCase::kKind);
+            p.robotCase<PlanarPkmCase>().settings.passages = {PassagePoint(Eigen::Vector2d(0.1, -1.2))};
+        });
+        QVERIFY(waitForRuns(w));
+        auto* passages = w.findChild<QTableView*>("passageTable");
+        QVERIFY(passages && passages->isVisible());
+        typeIntoCell(passages, 0, 0, "1,5");
+        QVERIFY2(w.statusSummary().startsWith("passage 1, ") && w.statusSummary().contains(": '1,5' is not a number; it stays "),
+                 qPrintable(w.statusSummary()));
+        w.document().markSaved();
     }
 
     void noLegendInsideTheAxesCoversACurve()

@@ -100,7 +100,13 @@ bool LinkTableModel::setData(const QModelIndex& index, const QVariant& value, in
     if (role != Qt::EditRole || !index.isValid()) return false;
     bool ok = false;
     const double shown = value.typeId() == QMetaType::QString ? QLocale::c().toDouble(value.toString(), &ok) : value.toDouble(&ok);
-    if (!ok) return false;
+    if (!ok) {
+        emit refused(tr("link %1, %2: '%3' is not a number; it stays %4")
+                         .arg(index.row() + 1)
+                         .arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString(), value.toString().trimmed(),
+                              data(index, Qt::DisplayRole).toString()));
+        return false;
+    }
     emit linkEdited(index.row(), index.column(), shown / displayScale(index.column()));
     return true;
 }

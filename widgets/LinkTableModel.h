@@ -33,6 +33,9 @@ public:
 
 signals:
     void linkEdited(int link, int column, double si);
+    /// Text that is no number typed into a cell: the cell keeps its value, and this says so
+    /// ("target, x [mm]: 'abc' is not a number; it stays 150"; the cell reverted without a word).
+    void refused(const QString& message);
 
 private:
     double si(int row, int column) const;

@@ -87,13 +87,23 @@ bool PassageTableModel::setData(const QModelIndex& index, const QVariant& value,
         }
         bool ok = false;
         const int k = text.toInt(&ok);
-        if (!ok || k < -1) return false;
+        if (!ok || k < -1) {
+            emit refused(tr("passage %1, sample: '%2' is no sample index (a whole number >= 0, or auto); it stays %3")
+                             .arg(index.row() + 1)
+                             .arg(text, data(index, Qt::DisplayRole).toString()));
+            return false;
+        }
         emit passageEdited(index.row(), Sample, k);
         return true;
     }
     bool ok = false;
     const double shown = QLocale::c().toDouble(text, &ok);
-    if (!ok) return false;
+    if (!ok) {
+        emit refused(tr("passage %1, %2: '%3' is not a number; it stays %4")
+                         .arg(index.row() + 1)
+                         .arg(headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString(), text, data(index, Qt::DisplayRole).toString()));
+        return false;
+    }
     emit passageEdited(index.row(), index.column(), shown / kMm);
     return true;
 }

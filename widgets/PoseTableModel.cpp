@@ -101,7 +101,13 @@ bool PoseTableModel::setData(const QModelIndex& index, const QVariant& value, in
     if (role != Qt::EditRole || !(flags(index) & Qt::ItemIsEditable)) return false;
     bool ok = false;
     const double shown = QLocale::c().toDouble(value.toString().trimmed(), &ok);
-    if (!ok) return false;
+    if (!ok) {
+        emit refused(tr("%1, %2: '%3' is not a number; it stays %4")
+                         .arg(headerData(index.row(), Qt::Vertical, Qt::DisplayRole).toString(),
+                              headerData(index.column(), Qt::Horizontal, Qt::DisplayRole).toString(), value.toString().trimmed(),
+                              data(index, Qt::DisplayRole).toString()));
+        return false;
+    }
     emit poseEdited(index.row(), index.column(), shown / shownPerSi(index.column()));
     return true;
 }

@@ -36,6 +36,9 @@ public:
 signals:
     /// SI value of the edited cell: m for x, y, z and the position tolerance, rad for the angles.
     void poseEdited(int row, int column, double si);
+    /// Text that is no number typed into a cell: the cell keeps its value, and this says so
+    /// ("target, x [mm]: 'abc' is not a number; it stays 150"; the cell reverted without a word).
+    void refused(const QString& message);
 
 private:
     QString issueKey(int row, int column) const;

@@ -23,6 +23,7 @@ PassageEditor::PassageEditor(ProjectDocument& document, std::function<TimeEnergy
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setMinimumHeight(110);
     using Column = widgets::PassageTableModel::Column;
+    connect(model_, &widgets::PassageTableModel::refused, this, &PassageEditor::refused);
     connect(model_, &widgets::PassageTableModel::passageEdited, this, [this](int row, int column, double si) {
         doc_.edit(tr("Edit passage %1").arg(row + 1), [=, this](Project& p) {
             PassagePoint& pp = settingsOf_(p).passages[static_cast<std::size_t>(row)];

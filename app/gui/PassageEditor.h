@@ -33,6 +33,10 @@ public:
     /// Marks its cells: issues keyed relative to the settings ("passages[0].tolerance").
     void showIssues(const QMap<QString, QString>& issues);
 
+signals:
+    /// A cell's text that is no number, refused (PassageTableModel::refused): for the status line.
+    void refused(const QString& message);
+
 private:
     ProjectDocument& doc_;
     std::function<TimeEnergySettings&(Project&)> settingsOf_;

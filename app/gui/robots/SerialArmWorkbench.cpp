@@ -181,6 +181,7 @@ QWidget* SerialArmWorkbench::buildLinkEditors()
     QWidget* box = nullptr;
     QBoxLayout* layout = editorBox(box);
     linkModel_ = new widgets::LinkTableModel(this);
+    connect(linkModel_, &widgets::LinkTableModel::refused, this, &RobotWorkbench::status);
     auto* table = new QTableView;
     table->setObjectName("linkTable");
     table->setModel(linkModel_);
