@@ -385,10 +385,14 @@ private slots:
         QVERIFY(links->setData(length, "-100", Qt::EditRole));
         QVERIFY(!w.action("plan")->isEnabled());
         QVERIFY2(readOut->text().isEmpty(), qPrintable(readOut->text()));
-        // Back to a length the IK follows: the read-out of its new IK.
+        // The IK's plots say they are of other inputs (they showed the last IK unmarked).
+        for (const char* plot : {"Error and iterations", "Joint angles", "Manipulability"})
+            QVERIFY2(w.plots().panel(plot)->note().startsWith("stale: the set-up changed since this IK"), plot);
+        // Back to a length the IK follows: the read-out of its new IK, the plots current.
         QVERIFY(links->setData(length, "600", Qt::EditRole));
         QVERIFY(waitForRuns(w));
         QTRY_VERIFY2(readOut->text().startsWith("point 0: error"), qPrintable(readOut->text()));
+        QVERIFY2(!w.plots().panel("Error and iterations")->note().startsWith("stale"), qPrintable(w.plots().panel("Error and iterations")->note()));
         // While waypoints are dragged the live IK (Newton, of the path under the mouse) is read where
         // the player is (the review of this change: the read-out went blank and the slider to 0).
         w.showAt(5);

@@ -375,6 +375,10 @@ void MainWindow::refreshFromDocument()
     studies_->show();
     refreshPlayer();  // its read-out is of what is current (an IK point of other inputs stayed)
     if (!speedUpInputs_.empty()) plots_.setSpeedUpStale(speedUpFingerprint(p) != speedUpInputs_);
+    // The IK's plots are of the inputs on screen, or say they are not (a link length the validation
+    // refuses left the last IK's error and joints drawn unmarked). Before the IK follows: its new run
+    // takes the mark off.
+    plots_.setIkStale(hasIkPath(p) && ik_ && !doc_.dragInProgress() && !ikMatchesProject(*ik_, p));
     ikFollower_.keepCurrent(switched);
     // "Saved proj.json" said of the project before this edit ends with it.
     if (!fileStatusLine_.isEmpty() && summary_->text() == fileStatusLine_) summary_->setText(QString());

@@ -76,6 +76,7 @@ void PlotBoard::beginIk(int points, int dof, int workers)
     // bins until the run ends (LiveSeries), so a tick costs its batch and the bins, not the path.
     points_ = points;
     pointsSet_ = 0;
+    ikStale_ = false;  // a new IK: its points are of the inputs on screen
     workerPoints_ = QVector<double>(std::max(1, workers), 0.0);
     auto* e = panel("Error and iterations");
     e->clearAll();
@@ -210,8 +211,9 @@ void PlotBoard::showIk(const IkRun& run, const SerialArm& arm, bool cancelled, b
             manipulabilitySeries_.set(i, manipulability(arm, r.joints.col(i)));
     manipulabilitySeries_.finish();
     mp->refresh();
-    const QString note = cancelled ? QObject::tr("partial: cancelled at %1 of %2 points").arg(r.solvedCount()).arg(n) : QString();
-    for (const char* name : {"Error and iterations", "Joint angles", "Workers"}) panel(name)->setNote(note);
+    ikNote_ = cancelled ? QObject::tr("partial: cancelled at %1 of %2 points").arg(r.solvedCount()).arg(n) : QString();
+    ikStale_ = false;
+    noteIkPanels();
     // Throughput per worker in the legend.
     auto* w = panel("Workers");
     if (w->plot()->plottableCount() > 0)
@@ -532,6 +534,25 @@ void PlotBoard::notePlanPanels()
         auto* p = panel(name);
         if (p->plot()->graphCount() > 0) p->setNote(convergenceLive_ && name == "Convergence" ? stale : notes.join("; "));
         p->replot();
+    }
+}
+
+void PlotBoard::setIkStale(bool stale)
+{
+    if (stale == ikStale_) return;
+    ikStale_ = stale;
+    noteIkPanels();
+}
+
+void PlotBoard::noteIkPanels()
+{
+    QStringList notes;
+    if (ikStale_) notes << QObject::tr("stale: the set-up changed since this IK (solved again once it can run)");
+    if (!ikNote_.isEmpty()) notes << ikNote_;
+    for (const char* name : {"Error and iterations", "Joint angles", "Workers", "Manipulability"}) {
+        if (planPanels_.contains(name)) continue;  // a parallel machine's manipulability is its plan's
+        panel(name)->setNote(notes.join("; "));
+        panel(name)->replot();
     }
 }
 

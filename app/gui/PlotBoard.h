@@ -56,6 +56,9 @@ public:
     void showStudy(bool timeWeight, const StudyRun* run, const QString& note);
     /// Marks the speed-up measurement as of another path or IK set-up.
     void setSpeedUpStale(bool stale);
+    /// Marks the IK's plots as of other inputs (an edit the IK cannot follow yet: a link length the
+    /// validation refuses); a new IK takes the mark off.
+    void setIkStale(bool stale);
     /// Marks every plot the plan drew as stale (the set-up changed since).
     void setPlanStale(bool stale);
     /// Empties the plan and IK plots (another robot's results are never left on screen), each
@@ -101,6 +104,10 @@ private:
     /// go in the title of every plot it drew.
     QString planNote_;
     bool planStale_ = false;
+    /// The IK's plots' own note (a cancelled IK's) and whether they are stale (setIkStale).
+    QString ikNote_;
+    bool ikStale_ = false;
+    void noteIkPanels();
     /// The Torques panel's limit lines (graph indices) and where they end: a plan overlaid by
     /// Compare that runs longer stretches them to its end.
     std::vector<int> forceLimitGraphs_;
