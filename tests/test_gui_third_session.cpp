@@ -5,6 +5,7 @@
 // their legends whole; the force plot says whose forces it shows; Compare draws all three planners;
 // (session 24) a replay played to its end says so, and a save that names the project keeps the redo.
 
+#include "FiveBarCanvas.h"
 #include "GuiTestSupport.h"
 #include "GoughStewartCanvas.h"
 #include "FieldForm.h"
@@ -622,6 +623,35 @@ private slots:
         typeIntoCell(passages, 0, 0, "1,5");
         QVERIFY2(w.statusSummary().startsWith("passage 1, ") && w.statusSummary().contains(": '1,5' is not a number; it stays "),
                  qPrintable(w.statusSummary()));
+        w.document().markSaved();
+    }
+
+    void aStalePlanLeavesTheRobotAtTheStart()
+    {
+        // A new user dragged the five-bar's start after a plan: the mechanism stayed drawn at the
+        // stale plan's pose, the old start. A stale plan is not played; undo makes it current again.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("five-bar", [](Project& p) {
+            p.activate(FiveBarCase::kKind);
+            p.robotCase<FiveBarCase>().settings.intervals = 10;
+        });
+        QVERIFY(runAndWait(w, "plan"));
+        auto* canvas = w.findChild<widgets::FiveBarCanvas*>();
+        QVERIFY(canvas && canvas->isVisible());
+        w.showAt(static_cast<int>(w.shownRun()->samples.size()) - 1);
+        const QPointF end = canvas->pose();
+        QVERIFY(std::isfinite(end.x()));
+        w.document().edit("Move start", [](Project& p) { p.robotCase<FiveBarCase>().settings.start[0] += 0.02; });
+        QVERIFY(w.planIsStale());
+        QVERIFY2(std::isnan(canvas->pose().x()), "the robot drawn at the start");  // (NaN: the canvas draws it at its start)
+        QCOMPARE(canvas->start().x(), w.document().project().robotCase<FiveBarCase>().settings.start[0]);
+        w.action("undo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QVERIFY(std::isfinite(canvas->pose().x()));  // played again (from its first sample)
+        w.showAt(static_cast<int>(w.shownRun()->samples.size()) - 1);
+        QCOMPARE(canvas->pose(), end);
         w.document().markSaved();
     }
 

@@ -166,7 +166,12 @@ void GoughStewartWorkbench::drawPlan(const PlanRun* run, const Project&)
     if (!run) canvas_->setPose(std::nullopt);  // at the start, its legs by stroke: no plan's forces stay
 }
 
-void GoughStewartWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
+void GoughStewartWorkbench::setPlanStale(bool stale)
+{
+    // A stale plan is not played: the platform stands at the start (as the planar machines do).
+    canvas_->setStale(stale);
+    if (stale) canvas_->setPose(std::nullopt);
+}
 
 void GoughStewartWorkbench::showPlannedState(const Project& p, const PlannedSample& state, bool atSample)
 {
