@@ -318,7 +318,7 @@ private slots:
         // The status bar names it as a word, with the coordinate and the box's bounds (a user read
         // "gough-stewart.planning.start lies outside the pose box" with neither).
         const QString issue = w.findChild<QLabel*>("validationStatus")->toolTip();
-        QVERIFY2(issue.startsWith("Cannot run: Start lies outside the pose box (coordinate 1 = 0.9 not in -0.") &&
+        QVERIFY2(issue.startsWith("Cannot run: Start lies outside the pose box (x = 0.9 m not in -0.") &&
                      issue.endsWith("(gough-stewart.planning.start)"),
                  qPrintable(issue));
         w.action("undo")->trigger();

@@ -19,6 +19,11 @@ public:
     int dof() const override { return 6; }
     std::string description() const override { return "the Gough-Stewart platform '" + hexapod_.name + "'"; }
     std::string boundsName() const override { return "the pose box"; }
+    std::pair<std::string, std::string> coordinateName(int i) const override
+    {
+        static const char* names[] = {"x", "y", "z", "roll", "pitch", "yaw"};
+        return {names[i], i < 3 ? "m" : "rad"};
+    }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;

@@ -24,6 +24,7 @@ public:
     int dof() const override { return robot_->dof(); }
     std::string description() const override { return robot_->description(); }
     std::string boundsName() const override { return robot_->boundsName(); }
+    std::pair<std::string, std::string> coordinateName(int i) const override { return robot_->coordinateName(i); }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override { robot_->coordinateBounds(lower, upper); }
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override { robot_->forceLimits(lower, upper); }
     Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override

@@ -21,6 +21,10 @@ public:
     int dof() const override { return 2; }
     std::string description() const override { return "the planar PKM '" + pkm_.name + "'"; }
     std::string boundsName() const override { return "the workspace box"; }
+    std::pair<std::string, std::string> coordinateName(int i) const override
+    {
+        return {i == 0 ? "x" : "y", "m"};
+    }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;

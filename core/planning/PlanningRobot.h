@@ -20,6 +20,9 @@ public:
     /// "the workspace box", "the joint limits": how error messages name the coordinate bounds.
     virtual std::string boundsName() const = 0;
     virtual void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
+    /// Coordinate i as messages name it, with its SI unit: {"z", "m"}, {"yaw", "rad"}, {"q2", "rad"}
+    /// ("coordinate 3 = 5 not in 0.75 .. 1.35" said neither).
+    virtual std::pair<std::string, std::string> coordinateName(int i) const { return {"coordinate " + std::to_string(i + 1), ""}; }
     /// Actuator force (N) or torque (N m) limits.
     virtual void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const = 0;
 

@@ -22,6 +22,10 @@ public:
     int dof() const override { return arm_.dof(); }
     std::string description() const override { return "the serial arm '" + arm_.name + "'"; }
     std::string boundsName() const override { return "the joint limits"; }
+    std::pair<std::string, std::string> coordinateName(int i) const override
+    {
+        return {"q" + std::to_string(i + 1), "rad"};
+    }
     void coordinateBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     void forceLimits(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const override;
     Eigen::VectorXd forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd) const override;

@@ -40,8 +40,8 @@ bool within(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::Ve
 }
 
 /// Which coordinate of a point outside the bounds is, and the bounds it should lie in (SI):
-/// "coordinate 1 = 5 not in -0.35 .. 0.35".
-std::string outsideWhere(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+/// "z = 5 m not in 0.75 .. 1.35 m".
+std::string outsideWhere(const PlanningRobot& robot, const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
 {
     for (Eigen::Index i = 0; i < x.size(); ++i)
         if (!(x[i] >= lo[i] && x[i] <= hi[i])) {
@@ -54,7 +54,9 @@ std::string outsideWhere(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, co
                 return std::string(text);
             };
             while (digits < 17 && shown(x[i]) == shown(bound)) ++digits;
-            return "coordinate " + std::to_string(i + 1) + " = " + shown(x[i]) + " not in " + shown(lo[i]) + " .. " + shown(hi[i]);
+            const auto [name, unit] = robot.coordinateName(static_cast<int>(i));
+            const std::string u = unit.empty() ? std::string() : " " + unit;
+            return name + " = " + shown(x[i]) + u + " not in " + shown(lo[i]) + " .. " + shown(hi[i]) + u;
         }
     return {};
 }
@@ -165,7 +167,7 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
                                    issueNumber(hMin * intervals) + " s: no trajectory fits (fewer intervals, or a smaller h_min)");
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(x, lo, hi) + ")");
+        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
     };
     point(start, "start", "start");
     point(target, "target", "target");
@@ -181,7 +183,7 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
         const std::string f = "passages[" + std::to_string(j) + "]";
         if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
         else if (!within(pp.position, lo, hi))
-            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(pp.position, lo, hi) + ")");
+            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(robot, pp.position, lo, hi) + ")");
         if (!(pp.tolerance > 0)) report.add(f + ".tolerance", f + ".tolerance must be > 0");
         if (pp.tolerances.size() > 0 && (pp.tolerances.size() != d || !(pp.tolerances.array() > 0).all() || !pp.tolerances.allFinite()))
             report.add(f + ".tolerances", f + ".tolerances must hold " + std::to_string(d) + " numbers > 0");
