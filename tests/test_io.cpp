@@ -383,6 +383,22 @@ private slots:
         s.pathSpec.count = 1000;
         nameAfterItsPath(s);
         QCOMPARE(s.name, std::string("mine"));
+        // A project named after its scenario (opened from a built-in) follows it; one of its own does not.
+        s = loadArmScenario("arm-circle");
+        s.pathSpec.type = "polyline";
+        s.pathSpec.vertices = {{0.2, 0.6}, {0.6, 0.7}};
+        std::string project = "arm-circle", own = "weld cell";
+        ArmScenario t = s;
+        nameAfterItsPath(s, &project);
+        nameAfterItsPath(t, &own);
+        QCOMPARE(project, std::string("drawn path"));
+        QCOMPARE(own, std::string("weld cell"));
+        // The built-ins' former names and the loader's default are VariPlan's too.
+        for (const char* given : {"seed000-circle", "untitled"}) {
+            s.name = given;
+            nameAfterItsPath(s);
+            QCOMPARE(s.name, std::string("drawn path"));
+        }
     }
 
     void jointCsvIntegerColumnsAreChecked()

@@ -34,7 +34,7 @@ public:
 signals:
     void linkEdited(int link, int column, double si);
     /// Text that is no number typed into a cell: the cell keeps its value, and this says so
-    /// ("target, x [mm]: 'abc' is not a number; it stays 150"; the cell reverted without a word).
+    /// ("link 1, length [mm]: 'abc' is not a number; it stays 500"; the cell reverted without a word).
     void refused(const QString& message);
 
 private:

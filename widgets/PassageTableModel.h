@@ -33,7 +33,7 @@ signals:
     /// SI value of the edited cell (m for X, Y and Tolerance; the sample index, -1 for auto).
     void passageEdited(int passage, int column, double si);
     /// Text that is no number typed into a cell: the cell keeps its value, and this says so
-    /// ("target, x [mm]: 'abc' is not a number; it stays 150"; the cell reverted without a word).
+    /// ("passage 1, x [mm]: 'abc' is not a number; it stays 100"; the cell reverted without a word).
     void refused(const QString& message);
 
 private:

@@ -560,6 +560,9 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     liveIk_ = false;
     const ArmScenario* scenario = doc_.project().active().ikScenario();
     if (scenario) plots_.showIk(*run, scenario->arm, run->result.cancelled, true);
+    // An IK that ran on while an edit it cannot follow came (a refused link length) is of the inputs
+    // before it: drawn, and marked so.
+    plots_.setIkStale(scenario && !ikMatchesProject(*run, doc_.project()));
     activeRobot().ikFinished(run);
     // The player scrubs the plan shown when it is current (the arm's plan stays on screen while its
     // IK is solved again), else the IK's points.

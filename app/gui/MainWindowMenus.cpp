@@ -59,7 +59,7 @@ void MainWindow::buildActions()
             PathSpec& s = p.active().ikScenario()->pathSpec;
             s.type = "csv";
             s.file = QFileInfo(f).absoluteFilePath().toStdString();
-            nameAfterItsPath(*p.active().ikScenario());
+            nameAfterItsPath(*p.active().ikScenario(), &p.name);
         });
         ikFollower_.keepCurrent(true);  // (the edit has started it, unless a run of another kind goes on)
     });

@@ -551,7 +551,8 @@ void PlotBoard::noteIkPanels()
     if (!ikNote_.isEmpty()) notes << ikNote_;
     for (const char* name : {"Error and iterations", "Joint angles", "Workers", "Manipulability"}) {
         if (planPanels_.contains(name)) continue;  // a parallel machine's manipulability is its plan's
-        panel(name)->setNote(notes.join("; "));
+        // An empty plot (after a switch of robot, the IK not drawn again) says nothing of an IK.
+        panel(name)->setNote(panel(name)->hasData() ? notes.join("; ") : QString());
         panel(name)->replot();
     }
 }
@@ -568,6 +569,8 @@ void PlotBoard::clearResults(const QStringList& robotPlanPlots, bool ikPath, con
     planPanels_ = QStringList{"Torques", "Power and energy", "Timing", "Convergence"} + robotPlanPlots;
     planNote_.clear();
     planStale_ = false;
+    ikNote_.clear();  // the IK's panels are emptied below: no note of another IK's stays for them
+    ikStale_ = false;
     convergenceLive_ = false;
     forceLimitGraphs_.clear();
     const QStringList ikPanels{"Error and iterations", "Joint angles", "Manipulability", "Workers"};

@@ -33,6 +33,9 @@ bool namedByVariPlan(const std::string& name)
 {
     const auto& b = builtIns();
     if (std::any_of(b.begin(), b.end(), [&](const ArmScenario& s) { return s.name == name; })) return true;
+    // The built-ins' former names (files from before 2026-12-23 carry them) and the loader's default.
+    const auto& aliases = armScenarioAliases();
+    if (name == "untitled" || std::any_of(aliases.begin(), aliases.end(), [&](const auto& a) { return a.first == name; })) return true;
     for (const char* type : {"square", "lozenge", "circle", "line", "drawn"})
         if (name == std::string(type) + " path") return true;
     return name.starts_with("CSV path (") && name.ends_with(")");
@@ -59,17 +62,15 @@ std::string pathScenarioName(const PathSpec& path)
     return path.type + " path";
 }
 
-void nameAfterItsPath(ArmScenario& scenario)
+void nameAfterItsPath(ArmScenario& scenario, std::string* projectName)
 {
     if (!namedByVariPlan(scenario.name)) return;
-    for (const ArmScenario& b : builtIns())
-        if (samePath(b.pathSpec, scenario.pathSpec)) {
-            scenario.name = b.name;
-            scenario.description = b.description;
-            return;
-        }
-    scenario.name = pathScenarioName(scenario.pathSpec);
-    scenario.description = describe(scenario.pathSpec);
+    const std::string before = scenario.name;
+    const auto builtIn = std::find_if(builtIns().begin(), builtIns().end(),
+                                      [&](const ArmScenario& b) { return samePath(b.pathSpec, scenario.pathSpec); });
+    scenario.name = builtIn != builtIns().end() ? builtIn->name : pathScenarioName(scenario.pathSpec);
+    scenario.description = builtIn != builtIns().end() ? builtIn->description : describe(scenario.pathSpec);
+    if (projectName && *projectName == before) *projectName = scenario.name;
 }
 
 }  // namespace variplan

@@ -11,7 +11,9 @@ namespace variplan {
 /// built-in's name, or one this gave) takes the name and description of what it follows now: a
 /// built-in's when its path is that built-in's again, else the path's ("drawn path", "circle path",
 /// "CSV path (points.csv)"). A name of the user's own is kept, its description too.
-void nameAfterItsPath(ArmScenario& scenario);
+/// projectName: the project's name, which follows where it was the scenario's (a project opened from a
+/// built-in or a scenario file is named after it, and would otherwise seem to name itself).
+void nameAfterItsPath(ArmScenario& scenario, std::string* projectName = nullptr);
 
 /// "drawn path", "square path", "CSV path (points.csv)": the name nameAfterItsPath gives a path that
 /// is no built-in's.

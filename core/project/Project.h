@@ -112,7 +112,8 @@ QJsonObject projectToJson(const Project& project);
 /// Throws ScenarioError listing every problem, one per line: type errors and unknown fields
 /// together (JsonIssueCollector), or, when there are none, every value error.
 Project loadProject(const std::string& nameOrFile);
-/// loadProject without its value checks (type errors and unknown fields still throw): what the window
+/// loadProject without its value checks on a project file (type errors and unknown fields still throw;
+/// a scenario file or a built-in is read by its robot's loader, which checks its values): what the window
 /// opens. A project saved with a value out of range (the window keeps an edit it marks red) opens with
 /// that field marked, where loadProject, the CLI's, refuses it; validateProject lists the values.
 Project readProject(const std::string& nameOrFile);

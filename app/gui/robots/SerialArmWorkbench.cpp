@@ -65,7 +65,7 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
             s.type = "polyline";
             s.vertices.clear();
             for (const QPointF& q : w) s.vertices.emplace_back(q.x(), q.y());
-            nameAfterItsPath(armCase(p).scenario);
+            nameAfterItsPath(armCase(p).scenario, &p.name);
         }, dragging);
         if (dragging) emit pathDragged();
         else emit pathEdited();
@@ -79,7 +79,7 @@ SerialArmWorkbench::SerialArmWorkbench(ProjectDocument& document, QObject* paren
             // Keep every stroke sample 2 mm or more from the last kept one; resampling does the rest.
             for (const QPointF& q : stroke)
                 if (s.vertices.empty() || (s.vertices.back() - Point2(q.x(), q.y())).norm() >= 2e-3) s.vertices.emplace_back(q.x(), q.y());
-            nameAfterItsPath(armCase(p).scenario);
+            nameAfterItsPath(armCase(p).scenario, &p.name);
         });
         emit pathEdited();
     });
@@ -168,7 +168,7 @@ QWidget* SerialArmWorkbench::buildPathEditors()
                 s.startAngle = seed.startAngle;
                 s.count = count < 2 ? seed.count : count;
             }
-            nameAfterItsPath(armCase(p).scenario);
+            nameAfterItsPath(armCase(p).scenario, &p.name);
         });
         emit pathEdited();
     });
