@@ -22,9 +22,6 @@ void FiveBarCanvas::setFiveBar(const FiveBar& bar, double type1Margin, double ty
     update();
 }
 
-void FiveBarCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
-void FiveBarCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
-void FiveBarCanvas::setStale(bool stale) { stale_ = stale; update(); }
 
 void FiveBarCanvas::rebuildRegions()
 {
@@ -88,16 +85,9 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
     // The base between the actuated joints.
     p.setPen(QPen(QColor(90, 90, 100), 5, Qt::SolidLine, Qt::RoundCap));
     p.drawLine(toScreen({-bar_.baseHalfWidth - 0.02, 0.0}), toScreen({bar_.baseHalfWidth + 0.02, 0.0}));
-    if (!planned_.isEmpty()) {
-        QPolygonF line;
-        for (const QPointF& w : planned_) line << toScreen(w);
-        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2, stale_ ? Qt::DashLine : Qt::SolidLine));
-        p.setBrush(Qt::NoBrush);
-        p.drawPolyline(line);
-        for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
-    }
+    paintPlannedPath(p);
     // The mechanism at its pose: proximal links (thick), distal links, joints.
-    const QPointF ee = std::isnan(pose_.x()) ? start_ : pose_;
+    const QPointF ee = shownPosition();
     if (const auto elbows = fiveBarElbows(bar_, Point2(ee.x(), ee.y()))) {
         for (int i = 0; i < 2; ++i) {
             const Point2 a = bar_.base(i), b = (*elbows)[static_cast<std::size_t>(i)];
@@ -115,7 +105,7 @@ void FiveBarCanvas::paintEvent(QPaintEvent*)
         p.drawEllipse(toScreen(ee), 5, 5);
     }
     paintHandles(p);
-    paintLegend(p, stale_);
+    paintLegend(p);
 }
 
 }  // namespace variplan::widgets

@@ -19,14 +19,8 @@ public:
 
     /// The mechanism and the sines below which a region counts as near a singularity.
     void setFiveBar(const FiveBar& bar, double type1Margin, double type2Margin);
-    void setPlannedPath(const QVector<QPointF>& samples);
-    /// End-effector position at which to draw the mechanism (NaN: at the start).
-    void setPose(QPointF ee);
-    void setStale(bool stale);
-    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// Shows the base, the legs' reach over the box and the box whole.
     void fitAll() override;
-    QPointF pose() const { return pose_; }
     /// Fraction of the box shaded as type-1 / type-2 region (below the margin itself).
     double shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
 
@@ -43,9 +37,6 @@ private:
     FiveBar bar_;
     double margin1_ = 0.1, margin2_ = 0.1;
     double fraction_[2] = {0.0, 0.0};
-    QPointF pose_{qQNaN(), qQNaN()};
-    QVector<QPointF> planned_;
-    bool stale_ = false;
 };
 
 }  // namespace variplan::widgets

@@ -22,9 +22,6 @@ void PlanarPkmCanvas::setPkm(const PlanarPkm& pkm, double type1Margin, double ty
     update();
 }
 
-void PlanarPkmCanvas::setPlannedPath(const QVector<QPointF>& s) { planned_ = s; update(); }
-void PlanarPkmCanvas::setPose(QPointF ee) { pose_ = ee; update(); }
-void PlanarPkmCanvas::setStale(bool stale) { stale_ = stale; update(); }
 double PlanarPkmCanvas::shadedFraction(int type) const { return fraction_[type == 1 ? 0 : 1]; }
 
 void PlanarPkmCanvas::rebuildRegions()
@@ -94,16 +91,9 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
     // Rails.
     p.setPen(QPen(QColor(90, 90, 100), 4));
     for (double x : {-pkm_.baseHalfWidth, pkm_.baseHalfWidth}) p.drawLine(toScreen({x, b.yMin - 0.1}), toScreen({x, b.yMax + 1.9}));
-    if (!planned_.isEmpty()) {
-        QPolygonF line;
-        for (const QPointF& w : planned_) line << toScreen(w);
-        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2, stale_ ? Qt::DashLine : Qt::SolidLine));
-        p.setBrush(Qt::NoBrush);
-        p.drawPolyline(line);
-        for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
-    }
+    paintPlannedPath(p);
     // The machine at its pose: platform, legs and sliders.
-    const QPointF ee = std::isnan(pose_.x()) ? start_ : pose_;
+    const QPointF ee = shownPosition();
     if (const auto sliders = sliderPositions(pkm_, Point2(ee.x(), ee.y()))) {
         const double r = pkm_.platformHalfWidth, R = pkm_.baseHalfWidth;
         const QPointF a1 = toScreen({ee.x() + r, ee.y()}), a2 = toScreen({ee.x() - r, ee.y()});
@@ -121,7 +111,7 @@ void PlanarPkmCanvas::paintEvent(QPaintEvent*)
         p.drawEllipse(toScreen(ee), 4, 4);
     }
     paintHandles(p);
-    paintLegend(p, stale_);
+    paintLegend(p);
 }
 
 }  // namespace variplan::widgets

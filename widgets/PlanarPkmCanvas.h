@@ -21,14 +21,8 @@ public:
     void setPkm(const PlanarPkm& pkm, double type1Margin, double type2Margin,
                 Type2Condition condition = Type2Condition::LegsParallel);
     Type2Condition type2Condition() const { return condition_; }
-    void setPlannedPath(const QVector<QPointF>& samples);
-    /// End-effector position at which to draw the machine (NaN: at the start).
-    void setPose(QPointF ee);
-    void setStale(bool stale);
-    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
     /// Shows the rails, the legs' reach and the workspace box whole.
     void fitAll() override;
-    QPointF pose() const { return pose_; }
     /// Fraction of the workspace box's area shaded as type-1 / type-2 region (for tests and the legend).
     double shadedFraction(int type) const;
 
@@ -45,9 +39,6 @@ private:
     PlanarPkm pkm_;
     double margin1_ = 0.05, margin2_ = 0.05;
     Type2Condition condition_ = Type2Condition::LegsParallel;
-    QPointF pose_{qQNaN(), qQNaN()};
-    QVector<QPointF> planned_;
-    bool stale_ = false;
     double fraction_[2] = {0, 0};
 };
 

@@ -19,6 +19,37 @@ void TaskPointCanvas::setPoints(QPointF start, QPointF target, const QVector<QPo
     update();
 }
 
+void TaskPointCanvas::setPlannedPath(const QVector<QPointF>& samples)
+{
+    planned_ = samples;
+    if (planned_.isEmpty()) pose_ = QPointF(qQNaN(), qQNaN());  // no plan's pose stays
+    update();
+}
+
+void TaskPointCanvas::setPose(QPointF ee)
+{
+    pose_ = ee;
+    update();
+}
+
+void TaskPointCanvas::setStale(bool stale)
+{
+    stale_ = stale;
+    if (stale_) pose_ = QPointF(qQNaN(), qQNaN());  // a plan current again is played from the player
+    update();
+}
+
+void TaskPointCanvas::paintPlannedPath(QPainter& p) const
+{
+    if (planned_.isEmpty()) return;
+    QPolygonF line;
+    for (const QPointF& w : planned_) line << toScreen(w);
+    p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2, stale_ ? Qt::DashLine : Qt::SolidLine));
+    p.setBrush(Qt::NoBrush);
+    p.drawPolyline(line);
+    for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
+}
+
 namespace {
 constexpr double kMarkerRadius = 7.0;
 const QColor kPassageColour(190, 120, 230);
@@ -112,7 +143,7 @@ QStringList TaskPointCanvas::legend() const
     return lines;
 }
 
-void TaskPointCanvas::paintLegend(QPainter& p, bool stale) const
+void TaskPointCanvas::paintLegend(QPainter& p) const
 {
     const QStringList lines = legend();
     const std::vector<RegionKind> kinds = regionKinds();
@@ -125,7 +156,7 @@ void TaskPointCanvas::paintLegend(QPainter& p, bool stale) const
         p.fillRect(QRectF(10, y, 14, 10), swatch);
         p.drawText(QPointF(30, y + 10), lines[k]);
     }
-    if (stale) {
+    if (stale_) {
         p.setPen(QColor(150, 80, 0));
         p.drawText(QPointF(10, y + 12), tr("Plan is stale: the set-up changed since it was planned"));
     }

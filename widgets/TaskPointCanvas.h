@@ -2,14 +2,15 @@
 // A planar robot's canvas with the points its task passes -- start, target and passage points --
 // drawn as labelled handles the user drags inside the box the end effector must stay in (the
 // planar PKM's canvas and the five-bar's), over the regions near the robot's singularities, shaded,
-// with a legend of the kinds of region in view. The canvas only reports the moves; the document
-// owns them.
+// with a legend of the kinds of region in view, and the planned path with the robot at a pose along
+// it. The canvas only reports the moves; the document owns them.
 
 #include "CanvasView.h"
 
 #include <QImage>
 #include <QStringList>
 #include <QVector>
+#include <cmath>
 #include <vector>
 
 class QPainter;
@@ -30,6 +31,16 @@ public:
     QStringList legend() const;
     /// Where a handle's label is drawn (screen), placed off the other handles.
     QRectF labelRect(Handle handle, int index) const;
+
+    /// The planned end-effector positions (empty: no plan; the robot then stands at the start).
+    void setPlannedPath(const QVector<QPointF>& samples);
+    /// End-effector position at which to draw the robot (NaN: at the start).
+    void setPose(QPointF ee);
+    QPointF pose() const { return pose_; }
+    /// A stale plan is drawn grey and dashed and is not played: the robot stands at the start (it
+    /// stayed at the stale plan's pose, at the old start, after the start was dragged).
+    void setStale(bool stale);
+    bool isStale() const { return stale_; }  ///< it says "Plan is stale"
 
 signals:
     /// A handle moved (index: the passage's); `dragging` until the release.
@@ -52,8 +63,12 @@ protected:
     virtual QString boxLegend() const = 0;
     /// regions_ drawn over regionsWorld_.
     void paintRegions(QPainter& painter) const;
-    /// The legend (legend()), then the stale note when `stale`.
-    void paintLegend(QPainter& painter, bool stale) const;
+    /// The planned path (orange; grey and dashed when stale) with a dot at each sample.
+    void paintPlannedPath(QPainter& painter) const;
+    /// Where the robot is drawn: the pose set, else the start.
+    QPointF shownPosition() const { return std::isnan(pose_.x()) ? start_ : pose_; }
+    /// The legend (legend()), then the stale note when the plan is stale.
+    void paintLegend(QPainter& painter) const;
     /// World-aligned shading over regionsWorld_: pixel (i, j) is the cell at
     /// (left + (i + 0.5) w, bottom - (j + 0.5) h) of w x h metres.
     QImage regions_;
@@ -68,6 +83,9 @@ protected:
 private:
     QPointF& dragged();
     int dragHandle_ = -1, dragIndex_ = 0;
+    QPointF pose_{qQNaN(), qQNaN()};
+    QVector<QPointF> planned_;
+    bool stale_ = false;
 };
 
 }  // namespace variplan::widgets

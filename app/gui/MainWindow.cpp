@@ -486,31 +486,6 @@ void MainWindow::refreshValidation()
     if (!ok && summary_->text() == tr("Ready: every field holds a number")) showRestingSummary();
 }
 
-void MainWindow::refreshPlannerActionTexts()
-{
-    // The menus and the toolbar name what a click runs: along the arm's path the AL's and the interior
-    // point's place is the barrier method's (the Plan button said "interior point, the default" over
-    // a barrier plan, Compare "AL, interior point, Ipopt" over two columns).
-    const RobotCase& robot = doc_.project().active();
-    const auto name = [&robot](PlannerKind k) { return QString::fromStdString(robot.plannerName(k)); };
-    const auto mapped = [&](PlannerKind k) { return name(k) != QString::fromStdString(displayName(k)); };
-    const PlannerKind planner = doc_.project().planner.solver;
-    actions_["plan"]->setText(mapped(planner) ? tr("&Plan (%1, along the path)").arg(name(planner))
-                                              : tr("&Plan (%1%2)").arg(name(planner))
-                                                    .arg(planner == PlannerSettings().solver ? tr(", the default") : tr(", the project's planner")));
-    for (const auto& [action, kind] : {std::pair{"planInteriorPoint", PlannerKind::InteriorPoint}, std::pair{"planAl", PlannerKind::AugmentedLagrangian},
-                                       std::pair{"planIpopt", PlannerKind::Ipopt}}) {
-        QAction* a = actions_[action];
-        if (!a->property("baseText").isValid()) a->setProperty("baseText", a->text());
-        const QString base = a->property("baseText").toString();
-        a->setText(mapped(kind) ? tr("%1: along the path, %2").arg(base, name(kind)) : base);
-    }
-    QStringList compared;
-    for (PlannerKind k : {PlannerKind::AugmentedLagrangian, PlannerKind::InteriorPoint, PlannerKind::Ipopt})
-        if (!compared.contains(name(k))) compared << name(k);
-    actions_["compare"]->setText(tr("&Compare the planners (%1)").arg(compared.join(", ")));
-}
-
 QString MainWindow::shownIssue(const FieldIssue& issue) const
 {
     // As the editors show the field ("link 1 length", "Torque limit"), the message with its key beside.

@@ -373,6 +373,17 @@ std::vector<std::string> armScenarioNames()
     return names;
 }
 
+const std::vector<ArmScenario>& builtInArmScenarios()
+{
+    // Initialised once, on first use (thread-safe: a function-local static).
+    static const std::vector<ArmScenario> all = [] {
+        std::vector<ArmScenario> v;
+        for (const std::string& name : armScenarioNames()) v.push_back(loadArmScenario(name));
+        return v;
+    }();
+    return all;
+}
+
 bool isArmScenario(const std::string& nameOrFile)
 {
     if (QFile::exists(builtinScenarioFolder() + "/" + QString::fromStdString(armBuiltInName(nameOrFile)) + ".json")) return true;

@@ -91,6 +91,9 @@ void saveArmScenarioFile(const ArmScenario& scenario, const std::string& fileNam
 
 /// Names of the scenarios shipped in resources/scenarios (compiled in).
 std::vector<std::string> armScenarioNames();
+/// The built-in scenarios, in armScenarioNames()' order, read once (the window renames a dragged path
+/// on every move and reads a chosen shape's built-in on every choice).
+const std::vector<ArmScenario>& builtInArmScenarios();
 /// The names the parallel variational-IK paper's paths had before the built-ins were named for what they are (alias, name):
 /// "seed000-circle" loads "arm-circle".
 const std::vector<std::pair<std::string, std::string>>& armScenarioAliases();

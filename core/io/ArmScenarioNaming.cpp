@@ -18,20 +18,9 @@ bool samePath(const PathSpec& a, const PathSpec& b)
     return a.centre == b.centre && a.size == b.size && (a.type != "circle" || a.startAngle == b.startAngle);
 }
 
-/// The built-ins, read once (a drag renames on every move).
-const std::vector<ArmScenario>& builtIns()
-{
-    static const std::vector<ArmScenario> all = [] {
-        std::vector<ArmScenario> v;
-        for (const std::string& name : armScenarioNames()) v.push_back(loadArmScenario(name));
-        return v;
-    }();
-    return all;
-}
-
 bool namedByVariPlan(const std::string& name)
 {
-    const auto& b = builtIns();
+    const auto& b = builtInArmScenarios();
     if (std::any_of(b.begin(), b.end(), [&](const ArmScenario& s) { return s.name == name; })) return true;
     // The built-ins' former names (files from before 2026-12-23 carry them) and the loader's default.
     const auto& aliases = armScenarioAliases();
@@ -66,10 +55,10 @@ void nameAfterItsPath(ArmScenario& scenario, std::string* projectName)
 {
     if (!namedByVariPlan(scenario.name)) return;
     const std::string before = scenario.name;
-    const auto builtIn = std::find_if(builtIns().begin(), builtIns().end(),
+    const auto builtIn = std::find_if(builtInArmScenarios().begin(), builtInArmScenarios().end(),
                                       [&](const ArmScenario& b) { return samePath(b.pathSpec, scenario.pathSpec); });
-    scenario.name = builtIn != builtIns().end() ? builtIn->name : pathScenarioName(scenario.pathSpec);
-    scenario.description = builtIn != builtIns().end() ? builtIn->description : describe(scenario.pathSpec);
+    scenario.name = builtIn != builtInArmScenarios().end() ? builtIn->name : pathScenarioName(scenario.pathSpec);
+    scenario.description = builtIn != builtInArmScenarios().end() ? builtIn->description : describe(scenario.pathSpec);
     if (projectName && *projectName == before) *projectName = scenario.name;
 }
 

@@ -88,22 +88,9 @@ void FiveBarWorkbench::showIssues(const ValidationReport& r)
     passages_->showIssues(issuesUnder(r, "five-bar.planning."));
 }
 
-void FiveBarWorkbench::drawPlan(const PlanRun* run, const Project&)
-{
-    QVector<QPointF> samples;
-    if (run)
-        for (const PlannedSample& s : run->samples) samples << QPointF(s.p[0], s.p[1]);
-    canvas_->setPlannedPath(samples);
-    if (!run) canvas_->setPose(QPointF(qQNaN(), qQNaN()));  // at the start: no plan's pose stays
-}
+void FiveBarWorkbench::drawPlan(const PlanRun* run, const Project&) { canvas_->setPlannedPath(plannedPositions(run)); }
 
-void FiveBarWorkbench::setPlanStale(bool stale)
-{
-    // A stale plan is not played: the robot stands at the start on screen (it stayed at the stale
-    // plan's pose, at the old start, after the start was dragged); a plan current again is played.
-    canvas_->setStale(stale);
-    if (stale) canvas_->setPose(QPointF(qQNaN(), qQNaN()));
-}
+void FiveBarWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
 
 void FiveBarWorkbench::showPlannedState(const Project&, const PlannedSample& state, bool) { canvas_->setPose(QPointF(state.p[0], state.p[1])); }
 

@@ -91,22 +91,9 @@ void PlanarPkmWorkbench::showIssues(const ValidationReport& r)
     passages_->showIssues(issuesUnder(r, "planar-pkm.planning."));
 }
 
-void PlanarPkmWorkbench::drawPlan(const PlanRun* run, const Project&)
-{
-    QVector<QPointF> samples;
-    if (run)
-        for (const PlannedSample& s : run->samples) samples << QPointF(s.p[0], s.p[1]);
-    canvas_->setPlannedPath(samples);
-    if (!run) canvas_->setPose(QPointF(qQNaN(), qQNaN()));  // at the start: no plan's pose stays
-}
+void PlanarPkmWorkbench::drawPlan(const PlanRun* run, const Project&) { canvas_->setPlannedPath(plannedPositions(run)); }
 
-void PlanarPkmWorkbench::setPlanStale(bool stale)
-{
-    // A stale plan is not played: the robot stands at the start on screen (it stayed at the stale
-    // plan's pose, at the old start, after the start was dragged); a plan current again is played.
-    canvas_->setStale(stale);
-    if (stale) canvas_->setPose(QPointF(qQNaN(), qQNaN()));
-}
+void PlanarPkmWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
 
 void PlanarPkmWorkbench::showPlannedState(const Project&, const PlannedSample& state, bool)
 {

@@ -12,6 +12,8 @@
 
 #include <QList>
 #include <QObject>
+#include <QPointF>
+#include <QVector>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -129,5 +131,15 @@ protected:
 
 /// One workbench per registered robot, in the registry's order (robots/RobotRegistry.h).
 std::vector<std::unique_ptr<RobotWorkbench>> makeRobotWorkbenches(ProjectDocument& document);
+
+/// A planar machine's planned end-effector positions: its samples' first two coordinates (none
+/// without a plan).
+inline QVector<QPointF> plannedPositions(const PlanRun* run)
+{
+    QVector<QPointF> positions;
+    if (run)
+        for (const PlannedSample& s : run->samples) positions << QPointF(s.p[0], s.p[1]);
+    return positions;
+}
 
 }  // namespace variplan::gui

@@ -160,7 +160,11 @@ QWidget* SerialArmWorkbench::buildPathEditors()
                 // The seed's shape (arm-square, arm-lozenge, arm-circle): its square was centred on the
                 // circle's centre (0.3, 0.5), not the paper's (0.375, 0.5), and its IK was another's.
                 // The number of points stays the user's.
-                const PathSpec seed = loadArmScenario("arm-" + type).pathSpec;
+                const auto& builtIns = builtInArmScenarios();
+                const auto builtIn = std::find_if(builtIns.begin(), builtIns.end(),
+                                                  [&](const ArmScenario& a) { return a.name == "arm-" + type; });
+                if (builtIn == builtIns.end()) return;  // (the chooser offers the built-ins' shapes only)
+                const PathSpec& seed = builtIn->pathSpec;
                 const std::size_t count = s.count;
                 s.type = seed.type;
                 s.centre = seed.centre;
