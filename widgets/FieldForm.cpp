@@ -135,7 +135,18 @@ void FieldForm::setScale(const QString& key, double scale)
 QString FieldForm::shownText(const QString& key, double si) const
 {
     const FieldSpec& s = specs_[key];
-    return std::isnan(si) ? QString() : QLocale::c().toString(si * s.scale, 'g', s.integer ? 12 : 10);
+    if (std::isnan(si)) return QString();
+    const double shown = si * s.scale;
+    if (s.integer) return QLocale::c().toString(shown, 'g', 12);
+    // The shortest text that gives the value back (what was typed: "150", "1234.5678", "0.5"); a
+    // value that no short text gives, such as 1 mrad in degrees, shows 7 significant digits
+    // ("0.05729578", where ten showed 0.05729577951). The editor commits only what is typed, so the
+    // value kept is the exact one until the user types another.
+    for (int digits = 1; digits <= 9; ++digits) {
+        const QString text = QLocale::c().toString(shown, 'g', digits);
+        if (std::abs(QLocale::c().toDouble(text) - shown) <= 1e-12 * std::abs(shown)) return text;
+    }
+    return QLocale::c().toString(shown, 'g', 7);
 }
 
 void FieldForm::setValue(const QString& key, double si)

@@ -36,9 +36,18 @@ void fitToNarrowDock(QWidget* root)
         if (box->text().size() > kLineCharacters && !box->text().contains('\n')) box->setText(brokenIntoLines(box->text(), kLineCharacters));
     // Sentences and long field labels ("AL: initial penalty ρ₀") wrap; short labels (units "1/(N² s)",
     // "= 0.0001 rad/s²") stay on their line.
-    constexpr int kShortLabel = 16;
-    for (QLabel* label : root->findChildren<QLabel*>())
-        if (label->text().size() > kShortLabel) label->setWordWrap(true);
+    // A symbol at the end stays with its word: "Platform half-width r" put the r alone on a line.
+    constexpr int kShortLabel = 16, kSymbol = 3;
+    for (QLabel* label : root->findChildren<QLabel*>()) {
+        if (label->text().size() <= kShortLabel) continue;
+        label->setWordWrap(true);
+        QString text = label->text();
+        const qsizetype lastSpace = text.lastIndexOf(' ');
+        if (lastSpace > 0 && text.size() - lastSpace - 1 <= kSymbol && !text.endsWith('>')) {
+            text[lastSpace] = QChar(0x00A0);  // no break space
+            label->setText(text);
+        }
+    }
     for (QComboBox* combo : root->findChildren<QComboBox*>()) {
         // Qt counts an icon's width per character with this policy (5 characters: ~150 px); the
         // combo still grows to the dock's width, and its list shows every item whole.

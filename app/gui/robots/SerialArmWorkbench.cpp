@@ -346,6 +346,9 @@ void SerialArmWorkbench::show(const Project& p)
     }
     canvas_->setWaypoints(arm.scenario.pathSpec.type == "polyline" ? toQt(arm.scenario.pathSpec.vertices) : QVector<QPointF>());
     canvas_->setWorkspace(arm.scenario.arm.innerRadius(), arm.scenario.arm.reach());
+    // The arm with the links its reach disc is drawn for: a refused link length starts no IK, and the
+    // arm stayed drawn with its old links inside the new length's disc.
+    drawArmAt(arm.scenario.arm, shownJoints_);
     // The passages placed by hand, else where the plan on screen placed them.
     const std::vector<std::size_t>& passages = !arm.planning.passageIndices.empty() ? arm.planning.passageIndices : plannedPassages_;
     QVector<int> shown;
@@ -377,8 +380,13 @@ void SerialArmWorkbench::setPlanStale(bool stale) { canvas_->setStale(stale); }
 
 void SerialArmWorkbench::showPlannedState(const Project& p, const PlannedSample& state, bool /*atSample*/)
 {
-    const SerialArm& arm = armCase(p).scenario.arm;
-    if (state.p.size() == arm.dof()) canvas_->setRobot(toQt(jointPositions(arm, state.p)));
+    drawArmAt(armCase(p).scenario.arm, state.p);
+}
+
+void SerialArmWorkbench::drawArmAt(const SerialArm& arm, const Eigen::VectorXd& q)
+{
+    shownJoints_ = q;
+    canvas_->setRobot(q.size() == arm.dof() ? toQt(jointPositions(arm, q)) : QVector<QPointF>());
 }
 
 int SerialArmWorkbench::ikStarted()
@@ -462,9 +470,7 @@ void SerialArmWorkbench::colourPoints()
 QString SerialArmWorkbench::showIkPoint(const Project& p, const IkRun& ik, int index)
 {
     if (index < 0 || index >= static_cast<int>(ik.result.size()) || !ik.result.joints.col(index).allFinite()) return {};
-    const SerialArm& arm = armCase(p).scenario.arm;
-    const Eigen::VectorXd q = ik.result.joints.col(index);
-    if (q.size() == arm.dof()) canvas_->setRobot(toQt(jointPositions(arm, q)));
+    drawArmAt(armCase(p).scenario.arm, ik.result.joints.col(index));
     const PointRecord& r = ik.result.points[static_cast<std::size_t>(index)];
     return tr("point %1: error %2 mm, %3 it., worker %4").arg(index).arg(r.error * 1e3, 0, 'g', 3).arg(r.iterations).arg(r.worker);
 }

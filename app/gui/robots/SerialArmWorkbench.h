@@ -77,6 +77,11 @@ private:
     std::shared_ptr<const IkRun> ik_;          ///< the IK its points are coloured by
     int liveWorkers_ = 0;                      ///< workers seen so far in a live run (its colour key)
     std::vector<std::size_t> plannedPassages_;  ///< where the shown plan placed its passages (path points)
+    /// The joint angles the arm is drawn at (an IK point's or a planned state's), kept to draw it
+    /// again with the links of an edit that starts no run (a refused length).
+    Eigen::VectorXd shownJoints_;
+    /// Draws the arm at q with the project's links (none when q is not the arm's size).
+    void drawArmAt(const SerialArm& arm, const Eigen::VectorXd& q);
 };
 
 }  // namespace variplan::gui

@@ -1,0 +1,131 @@
+// What a ninth new user's session found (2026-12-25, a helper driving the window under Xvfb), and
+// the items earlier sessions left, as a user meets them: a field shows the number a user would type,
+// not its ten-digit conversion; a field's symbol stays with its word where the label wraps; an arm
+// with a refused link length is drawn with the links its reach disc is drawn for.
+
+#include "ArmCanvas.h"
+#include "GuiTestSupport.h"
+#include "LinkTableModel.h"
+#include "MainWindow.h"
+#include "WindowDriver.h"
+#include "project/Project.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QTableView>
+#include <QTextLayout>
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+class TestGuiFourthSession : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aFieldShowsTheNumberAUserWouldType()
+    {
+        // 1 mrad in degrees showed as 0.05729577951: seven digits where no short text gives the value,
+        // the shortest exact text where one does.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY(waitForRuns(w));
+        auto* tolerance = w.findChild<QLineEdit*>("serial-arm-planning.passage_tolerance");
+        QVERIFY(tolerance);
+        w.document().edit("tolerance", [](Project& p) { p.robotCase<SerialArmCase>().planning.passageTolerance = 1e-3; });
+        QCOMPARE(tolerance->text(), QString("0.05729578"));
+        typeInto(tolerance, "0.5");
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().planning.passageTolerance, 0.5 * std::numbers::pi / 180.0);
+        QCOMPARE(tolerance->text(), QString("0.5"));
+        // A value the user typed with many digits comes back as typed.
+        typeInto(tolerance, "1.23456789");
+        QCOMPARE(tolerance->text(), QString("1.23456789"));
+        // Shown, not committed: leaving the field keeps the exact value (no edit of 1 mrad into
+        // 0.05729578 deg).
+        w.document().edit("tolerance", [](Project& p) { p.robotCase<SerialArmCase>().planning.passageTolerance = 1e-3; });
+        const int steps = w.document().undoStack()->index();
+        tolerance->setFocus();
+        tolerance->clearFocus();
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().planning.passageTolerance, 1e-3);
+        QCOMPARE(w.document().undoStack()->index(), steps);
+    }
+
+    void aFieldsSymbolStaysWithItsWordWhereTheLabelWraps()
+    {
+        // "Platform half-width r" wrapped its r alone onto a second line in the narrow dock.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        auto* field = w.findChild<QLineEdit*>("planar-pkm.robot.r");
+        QVERIFY(field);
+        QFormLayout* form = nullptr;
+        for (QFormLayout* f : w.findChildren<QFormLayout*>())
+            if (f->labelForField(field->parentWidget())) form = f;
+        QVERIFY(form);
+        auto* label = qobject_cast<QLabel*>(form->labelForField(field->parentWidget()));
+        QVERIFY(label && label->wordWrap());
+        // Laid out at any width that breaks the label, the symbol goes with "half-width".
+        const QFontMetrics metrics(label->font());
+        for (int width = metrics.horizontalAdvance("Platform half-"); width < metrics.horizontalAdvance(label->text()); width += 4) {
+            QTextLayout layout(label->text(), label->font());
+            layout.beginLayout();
+            QStringList lines;
+            for (QTextLine line = layout.createLine(); line.isValid(); line = layout.createLine()) {
+                line.setLineWidth(width);
+                lines << label->text().mid(line.textStart(), line.textLength()).trimmed();
+            }
+            layout.endLayout();
+            QVERIFY2(lines.last().size() > 1, qPrintable(QString("at %1 px: %2").arg(width).arg(lines.join(" | "))));
+        }
+        QCOMPARE(label->text().replace(QChar(0x00A0), ' '), QString("Platform half-width r"));
+    }
+
+    void anArmWithARefusedLinkIsDrawnWithTheLinksOfItsReachDisc()
+    {
+        // Link 1 typed 150 m (refused: at most 100 m, so no IK runs): the arm stayed drawn with its
+        // 0.5 m link inside the reach disc of the new length.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(w.lastIk());
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        emit canvas->pathPointPicked(100);  // what a click near path point 100 sends: the arm drawn there
+        QVERIFY(canvas->robot().size() >= 3);
+        const QVector<QPointF> before = canvas->robot();
+        const double oldLength = w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length;
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "150000", Qt::EditRole));
+        QVERIFY(!w.action("plan")->isEnabled());
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.links[0].length, 150.0);
+        const QVector<QPointF> after = canvas->robot();
+        QCOMPARE(after.size(), before.size());
+        // The same joint angles: the first link 300 times as long, the others moved with it.
+        const QPointF first = after[1] - after[0], firstBefore = before[1] - before[0];
+        QVERIFY2(std::hypot(first.x() - firstBefore.x() * 150.0 / oldLength, first.y() - firstBefore.y() * 150.0 / oldLength) < 1e-9,
+                 qPrintable(QString("link 1 drawn (%1, %2)").arg(first.x()).arg(first.y())));
+        for (int k = 2; k < after.size(); ++k) {
+            const QPointF link = after[k] - after[k - 1], linkBefore = before[k] - before[k - 1];
+            QVERIFY(std::hypot(link.x() - linkBefore.x(), link.y() - linkBefore.y()) < 1e-9);
+        }
+        // Undone, the arm is drawn with its own link again.
+        w.document().undoStack()->undo();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(canvas->robot().size(), before.size());
+        const QPointF undone = canvas->robot()[1] - canvas->robot()[0];
+        QVERIFY(std::abs(std::hypot(undone.x(), undone.y()) - oldLength) < 1e-12);
+    }
+};
+
+QTEST_MAIN(TestGuiFourthSession)
+#include "test_gui_fourth_session.moc"
