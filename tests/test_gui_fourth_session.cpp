@@ -1,20 +1,24 @@
 // What a ninth new user's session found (2026-12-25, a helper driving the window under Xvfb), and
 // the items earlier sessions left, as a user meets them: a field shows the number a user would type,
 // not its ten-digit conversion; a field's symbol stays with its word where the label wraps; an arm
-// with a refused link length is drawn with the links its reach disc is drawn for.
+// with a refused link length is drawn with the links its reach disc is drawn for; the hexapod's
+// legend wraps where it does not fit.
 
 #include "ArmCanvas.h"
+#include "GoughStewartCanvas.h"
 #include "GuiTestSupport.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
 #include "WindowDriver.h"
 #include "project/Project.h"
+#include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QRegularExpression>
 #include <QTableView>
 #include <QTextLayout>
 #include <QtTest>
@@ -124,6 +128,37 @@ private slots:
         QCOMPARE(canvas->robot().size(), before.size());
         const QPointF undone = canvas->robot()[1] - canvas->robot()[0];
         QVERIFY(std::abs(std::hypot(undone.x(), undone.y()) - oldLength) < 1e-12);
+    }
+
+    void theHexapodsLegendWrapsWhereItDoesNotFit()
+    {
+        // At a narrow width the one-line legend cut the stale note ("(plan stale: the set-up ch")
+        // and the singularity measures ("det J^-1 ratio" without its value).
+        widgets::GoughStewartCanvas canvas;
+        const Vector6d start = GoughStewartCase().settings.start, target = GoughStewartCase().settings.target;
+        canvas.setPoses(start, target, {});
+        canvas.setPlannedPath({start, target});
+        canvas.setStale(true);
+        canvas.resize(1200, 500);
+        canvas.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&canvas));
+        canvas.grab();
+        QCOMPARE(canvas.legendLines().size(), qsizetype(1));  // wide: one line, as before
+        const QRectF wideView = canvas.viewRect(widgets::GoughStewartCanvas::View::Side);
+        canvas.resize(380, 500);
+        canvas.grab();
+        const QStringList lines = canvas.legendLines();
+        QVERIFY2(lines.size() >= 3, qPrintable(lines.join(" | ")));
+        const QFontMetricsF metrics(canvas.font());
+        const QString all = lines.join("   ");
+        for (const QString& whole : {QString("(plan stale: the set-up changed)"), QString("planned path grey, dashed")})
+            QVERIFY2(all.contains(whole), qPrintable(lines.join(" | ")));
+        QVERIFY2(all.contains(QRegularExpression("det J⁻¹ ratio \\d\\.\\d{3}, cond \\d+\\.\\d")), qPrintable(lines.join(" | ")));
+        for (const QString& line : lines) QVERIFY2(metrics.horizontalAdvance(line) <= canvas.width() - 12, qPrintable(line));
+        // The views keep above the legend's lines.
+        const QRectF side = canvas.viewRect(widgets::GoughStewartCanvas::View::Side);
+        QVERIFY(side.bottom() <= canvas.height() - lines.size() * metrics.lineSpacing());
+        QVERIFY(side.height() < wideView.height());
     }
 };
 

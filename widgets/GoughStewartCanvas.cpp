@@ -1,6 +1,9 @@
 #include "GoughStewartCanvas.h"
 
+#include <QFontMetricsF>
+#include <QHelpEvent>
 #include <QMouseEvent>
+#include <QToolTip>
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -70,7 +73,7 @@ void GoughStewartCanvas::setViewAngles(double azimuth, double elevation)
 
 QRectF GoughStewartCanvas::viewRect(View view) const
 {
-    const double w = width() / 2.0, h = (height() - 20) / 2.0;  // a line for the legend below
+    const double w = width() / 2.0, h = (height() - legendHeight()) / 2.0;  // the legend's lines below
     const int i = static_cast<int>(view);
     return QRectF((i % 2) * w, (i / 2) * h, w, h).adjusted(4, 18, -4, -4);
 }
@@ -196,23 +199,63 @@ void GoughStewartCanvas::drawView(QPainter& g, View view) const
 
 void GoughStewartCanvas::paintEvent(QPaintEvent*)
 {
+    // The legend first: its lines set the room the views have above it.
+    const QStringList lines = legendLines();
+    legendLineCount_ = static_cast<int>(lines.size());
     QPainter g(this);
     g.setRenderHint(QPainter::Antialiasing);
     g.fillRect(rect(), Qt::white);
     for (View v : kViews) drawView(g, v);
-    // Legend: what the leg colours mean, and the singularity measure at the drawn pose.
+    g.setPen(workspaceViolation(hexapod_, pose()) ? QColor(190, 0, 0) : Qt::darkGray);
+    const double spacing = QFontMetricsF(font()).lineSpacing();
+    double y = height() - legendHeight() + 2;
+    for (const QString& line : lines) {
+        g.drawText(QRectF(6, y, width() - 12, spacing), Qt::AlignLeft | Qt::AlignVCenter, line);
+        y += spacing;
+    }
+}
+
+QStringList GoughStewartCanvas::legendParts() const
+{
+    // What the leg colours mean, and the singularity measures at the drawn pose.
     const Vector6d q = pose();
     const HexapodSingularity s = singularityMeasures(hexapod_, q);
-    const auto why = workspaceViolation(hexapod_, q);
-    g.setPen(why ? QColor(190, 0, 0) : Qt::darkGray);
-    const QString legend = QString("legs coloured by %1%6   det J⁻¹ ratio %2, cond %3%4%5")
-                               .arg(forces_ ? "force / limit (blue 0 → red at the limit)" : "stroke use (red within 10 % of an end)")
-                               .arg(s.relativeDeterminant, 0, 'f', 3)
-                               .arg(s.conditionNumber, 0, 'f', 1)
-                               .arg(why ? "   " + QString::fromStdString(*why) : QString())
-                               .arg(stale_ ? "   (plan stale: the set-up changed)" : "")
-                               .arg(planned_.size() < 2 ? "" : stale_ ? "   planned path grey, dashed" : "   planned path in magenta");
-    g.drawText(QRectF(6, height() - 18, width() - 12, 16), Qt::AlignLeft | Qt::AlignVCenter, legend);
+    QStringList parts;
+    parts << QString("legs coloured by %1").arg(forces_ ? "force / limit (blue 0 → red at the limit)" : "stroke use (red within 10 % of an end)");
+    if (planned_.size() >= 2) parts << (stale_ ? "planned path grey, dashed" : "planned path in magenta");
+    parts << QString("det J⁻¹ ratio %1, cond %2").arg(s.relativeDeterminant, 0, 'f', 3).arg(s.conditionNumber, 0, 'f', 1);
+    if (const auto why = workspaceViolation(hexapod_, q)) parts << QString::fromStdString(*why);
+    if (stale_) parts << "(plan stale: the set-up changed)";
+    return parts;
+}
+
+QStringList GoughStewartCanvas::legendLines() const
+{
+    // The parts packed into lines of the canvas's width; a part wider than a line is cut with "..."
+    // (its own line; the whole text is in the widget's tooltip).
+    const QFontMetricsF metrics(font());
+    const double room = std::max(40.0, width() - 12.0);
+    const QString gap = QStringLiteral("   ");
+    QStringList lines;
+    for (const QString& part : legendParts()) {
+        if (!lines.isEmpty() && metrics.horizontalAdvance(lines.back() + gap + part) <= room) lines.back() += gap + part;
+        else lines << metrics.elidedText(part, Qt::ElideRight, room);
+    }
+    return lines;
+}
+
+double GoughStewartCanvas::legendHeight() const { return legendLineCount_ * QFontMetricsF(font()).lineSpacing() + 4.0; }
+
+bool GoughStewartCanvas::event(QEvent* e)
+{
+    // Over the legend, its parts whole, one a line (a part cut with "..." at a narrow width).
+    if (e->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(e);
+        if (help->pos().y() >= height() - legendHeight()) QToolTip::showText(help->globalPos(), legendParts().join('\n'), this);
+        else QToolTip::hideText();
+        return true;
+    }
+    return QWidget::event(e);
 }
 
 void GoughStewartCanvas::mousePressEvent(QMouseEvent* event)

@@ -8,6 +8,7 @@
 #include "model/GoughStewart.h"
 
 #include <QColor>
+#include <QStringList>
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -42,8 +43,13 @@ public:
     QColor legColour(int leg) const;
     double azimuth() const { return azimuth_; }
     bool showsForces() const { return forces_.has_value(); }
+    /// The legend below the views as drawn at the canvas's width: what the leg colours mean, the
+    /// singularity measures at the drawn pose, why it leaves the workspace, the plan's state; as many
+    /// lines as the width needs (one line cut the stale note and the measures at narrow widths).
+    QStringList legendLines() const;
 
 protected:
+    bool event(QEvent* event) override;
     void paintEvent(QPaintEvent*) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -52,6 +58,12 @@ private:
     /// 2-D coordinates of a point in a view before scaling (m).
     QPointF flat(View view, const Eigen::Vector3d& p) const;
     void drawView(QPainter& painter, View view) const;
+    /// The legend's parts, each kept whole on one line where the width allows.
+    QStringList legendParts() const;
+    /// The band below the views, for the legend's lines at the last paint (the views are laid out
+    /// above it; a hit test reads what is on screen).
+    double legendHeight() const;
+    int legendLineCount_ = 1;
 
     GoughStewart hexapod_ = GoughStewart::seed001();
     Vector6d start_ = Vector6d::Zero(), target_ = Vector6d::Zero();
