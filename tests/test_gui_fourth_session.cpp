@@ -2,11 +2,14 @@
 // the items earlier sessions left, as a user meets them: a field shows the number a user would type,
 // not its ten-digit conversion; a field's symbol stays with its word where the label wraps; an arm
 // with a refused link length is drawn with the links its reach disc is drawn for; the hexapod's
-// legend wraps where it does not fit.
+// legend wraps where it does not fit; every plan's steps show on the Timing plot after a Compare.
 
 #include "ArmCanvas.h"
 #include "GoughStewartCanvas.h"
 #include "GuiTestSupport.h"
+#include "PlotBoard.h"
+#include "PlotPanel.h"
+#include "qcustomplot.h"
 #include "LinkTableModel.h"
 #include "MainWindow.h"
 #include "WindowDriver.h"
@@ -20,8 +23,10 @@
 #include <QLineEdit>
 #include <QRegularExpression>
 #include <QTableView>
+#include <QTemporaryDir>
 #include <QTextLayout>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -159,6 +164,136 @@ private slots:
         const QRectF side = canvas.viewRect(widgets::GoughStewartCanvas::View::Side);
         QVERIFY(side.bottom() <= canvas.height() - lines.size() * metrics.lineSpacing());
         QVERIFY(side.height() < wideView.height());
+    }
+
+    void everyPlansStepsShowOnTheTimingPlotAfterACompare()
+    {
+        // After a Compare the shown plan's h_k (3-pixel squares) hid under the others' white-filled
+        // triangles and diamonds where the plans agree: nowhere to be seen.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        auto* timing = w.plots().panel("Timing");
+        QCustomPlot* plot = timing->plot();
+        QVERIFY(plot->graphCount() >= 5);  // the plan, its bounds (2), two more plans
+        const QImage image = plot->toPixmap(plot->width(), plot->height(), 1.0).toImage();
+        QCPGraph* shown = plot->graph(0);
+        const QRgb disc = shown->scatterStyle().brush().color().rgb();
+        int seen = 0, markers = 0;
+        for (auto it = shown->data()->constBegin(); it != shown->data()->constEnd(); ++it, ++markers) {
+            const int x = qRound(shown->keyAxis()->coordToPixel(it->key)), y = qRound(shown->valueAxis()->coordToPixel(it->value));
+            bool found = false;
+            for (int dx = -2; dx <= 2 && !found; ++dx)
+                for (int dy = -2; dy <= 2 && !found; ++dy)
+                    found = image.valid(x + dx, y + dy) && (image.pixel(x + dx, y + dy) & 0xffffff) == (disc & 0xffffff);
+            seen += found;
+        }
+        QCOMPARE(markers, 10);
+        QVERIFY2(seen == markers, qPrintable(QString("%1 of %2 of the shown plan's steps visible").arg(seen).arg(markers)));
+    }
+
+    void theArmsPlanIsDrawnOnceItsBrokenLinkIsMended()
+    {
+        // A project saved with a link length of -1 m (the hexapod active), opened, the arm chosen and
+        // the length mended: the plots showed the file's plan as current, the canvas no plan at all.
+        QTemporaryDir dir;
+        const QString file = dir.filePath("broken-link.json");
+        QVector<QPointF> planned;
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            QVERIFY(showLarge(w));
+            w.document().edit("small", [](Project& p) {
+                p.activate(SerialArmCase::kKind);
+                auto& arm = p.robotCase<SerialArmCase>();
+                arm.scenario.method = IkMethod::Newton;
+                arm.scenario.trajectory.threads = 1;
+                arm.scenario.pathSpec.count = 200;
+                arm.planning.intervals = 10;
+            });
+            QVERIFY(runAndWait(w, "solveIk"));
+            QVERIFY(runAndWait(w, "plan"));
+            planned = w.findChild<widgets::ArmCanvas*>()->plannedPath();
+            QCOMPARE(planned.size(), qsizetype(11));
+            QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+            QVERIFY(links->setData(links->index(1, widgets::LinkTableModel::Length), "-1000", Qt::EditRole));
+            w.document().edit("robot", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+            d.nextFile = file;
+            w.action("saveAs")->trigger();
+            QVERIFY2(w.statusSummary().startsWith("Saved"), qPrintable(w.statusSummary()));
+        }
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        QVERIFY(w.openProject(file));
+        w.document().edit("robot", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY(w.planIsStale());
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        QVERIFY(canvas->isStale());
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(links->setData(links->index(1, widgets::LinkTableModel::Length), "500", Qt::EditRole));
+        QVERIFY(!w.planIsStale());
+        QVERIFY(!canvas->isStale());
+        // The plan on the canvas is the one planned, through the arm it was planned for.
+        QCOMPARE(canvas->plannedPath().size(), planned.size());
+        for (qsizetype k = 0; k < planned.size(); ++k)
+            QVERIFY(std::hypot(canvas->plannedPath()[k].x() - planned[k].x(), canvas->plannedPath()[k].y() - planned[k].y()) < 1e-12);
+        w.document().markSaved();
+    }
+
+    void theSolverOptionsSayWhatF6RunsAlongThePath()
+    {
+        // Along the arm's path the toolbar said "Plan (barrier, along the path)" and F6 ran the
+        // barrier method, while the Solver options said "Planner (F6): interior point".
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        auto* note = w.findChild<QLabel*>("plannerNote");
+        QVERIFY(note);
+        QVERIFY(note->text().isEmpty() && note->isHidden());
+        w.document().edit("timing", [](Project& p) { p.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath; });
+        QVERIFY(!note->isHidden());
+        QVERIFY2(note->text().startsWith("F6 runs barrier for the serial arm"), qPrintable(note->text()));
+        QVERIFY(w.action("plan")->text().contains("barrier"));
+        w.document().edit("Ipopt", [](Project& p) { p.planner.solver = PlannerKind::Ipopt; });
+        QVERIFY(note->isHidden());  // Ipopt is Ipopt along the path too
+        w.document().undoStack()->undo();
+        w.document().undoStack()->undo();
+        QVERIFY(note->isHidden());
+    }
+
+    void theConvergencePlotShowsTheAxesOfWhatRan()
+    {
+        // An interior point's plan alone drew an empty "AL inner iterations" axis, 0 .. 1 in steps
+        // of 0.2, under its own; an AL plan alone an empty axis on top; counts read 2.5 and 7.5.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        QCustomPlot* plot = w.plots().panel("Convergence")->plot();
+        const auto wholeTicks = [plot](QCPAxis* axis) {
+            plot->replot();
+            const QVector<double> ticks = axis->tickVector();
+            return !ticks.isEmpty() && std::all_of(ticks.begin(), ticks.end(), [](double t) { return t == std::round(t); });
+        };
+        QVERIFY(runAndWait(w, "planInteriorPoint"));
+        QVERIFY(!plot->xAxis->visible());
+        QVERIFY(plot->xAxis2->visible());
+        QVERIFY(wholeTicks(plot->xAxis2));
+        QVERIFY(runAndWait(w, "planAl"));
+        QVERIFY(plot->xAxis->visible());
+        QVERIFY(!plot->xAxis2->visible());
+        QVERIFY(wholeTicks(plot->xAxis));
+        QVERIFY(runAndWait(w, "compare"));
+        QVERIFY(plot->xAxis->visible() && plot->xAxis2->visible());
+        QVERIFY(wholeTicks(plot->xAxis) && wholeTicks(plot->xAxis2));
+        // Zoomed in on a few iterations (a solve of ten), still whole numbers.
+        plot->xAxis->setRange(0.0, 9.0);
+        plot->xAxis2->setRange(0.0, 3.0);
+        QVERIFY(wholeTicks(plot->xAxis) && wholeTicks(plot->xAxis2));
     }
 };
 

@@ -60,6 +60,7 @@ public:
     int selectedWaypoint() const { return selected_; }
     const QVector<QPointF>& pathPoints() const { return path_; }
     const QVector<QPointF>& robot() const { return robot_; }
+    const QVector<QPointF>& plannedPath() const { return planned_; }
 
 signals:
     /// The waypoints after an edit; `dragging` while a drag goes on, false at its end and for clicks.

@@ -244,6 +244,13 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     for (int g : {1, 3, 4, 5}) c->plot()->graph(g)->setKeyAxis(c->plot()->xAxis2);
     c->plot()->xAxis2->setVisible(true);
     c->plot()->xAxis2->setLabel("interior-point iterations (Ipopt, VariPlan's)");
+    // Iterations are counted: whole-number ticks (an axis of 0 .. 10 read 2.5, 7.5).
+    for (QCPAxis* axis : {c->plot()->xAxis, c->plot()->xAxis2}) {
+        auto counted = QSharedPointer<QCPAxisTickerFixed>::create();
+        counted->setTickStep(1.0);
+        counted->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
+        axis->setTicker(counted);
+    }
     drawLevelMarks();
 }
 
@@ -308,8 +315,10 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
         hp->setData(gi, sx, speed);
     } else {
         auto* g = hp->graph(gi, QString("h_k (%1), T = %2 s").arg(solver).arg(other.travelTime, 0, 'f', 4), colour(1), false, true);
-        g->setScatterStyle(style != Qt::DashLine ? QCPScatterStyle(QCPScatterStyle::ssTriangle, colour(4), Qt::white, 6)
-                                                : QCPScatterStyle(QCPScatterStyle::ssDiamond, colour(1), Qt::white, 6));
+        // Outlines, unfilled: where the plans agree every marker shows (white-filled ones hid the
+        // plan's own under them, a Compare's AL markers were nowhere to be seen).
+        g->setScatterStyle(style != Qt::DashLine ? QCPScatterStyle(QCPScatterStyle::ssTriangle, QPen(colour(4), 1.2), Qt::NoBrush, 9)
+                                                : QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(colour(1), 1.2), Qt::NoBrush, 9));
         hp->setData(gi, k, h);
     }
     for (const char* name : {"Torques", "Power and energy", "Timing"}) panel(name)->refresh();
@@ -398,6 +407,11 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
     c->setData(3, ipopt_.x, ipopt_.violation);
     c->setData(4, interiorPoint_.x, interiorPoint_.objective);
     c->setData(5, interiorPoint_.x, interiorPoint_.violation);
+    // An axis shows where its solvers have drawn: an interior point's plan alone had an empty
+    // "AL inner iterations" axis of 0 .. 1 under it, an AL plan alone an empty one on top.
+    const bool inner = !al_.x.isEmpty(), outer = !ipopt_.x.isEmpty() || !interiorPoint_.x.isEmpty();
+    c->plot()->xAxis->setVisible(inner || !outer);
+    c->plot()->xAxis2->setVisible(outer);
     c->refresh();
 }
 
@@ -480,7 +494,10 @@ void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbe
     } else {
         hp->plot()->xAxis->setLabel("interval k");
         hp->plot()->yAxis->setLabel("h_k [ms]");
-        hp->graph(0, QString("h_k (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2), false, true);
+        // A filled disc under the outlines a Compare draws over it (a 3-pixel square was hidden).
+        QCPGraph* steps = hp->graph(0, QString("h_k (%1), T = %2 s").arg(solver).arg(run.travelTime, 0, 'f', 4), colour(2), false, true);
+        steps->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour(2), colour(2), 6));
+        steps->setAntialiasedScatters(true);  // N + 1 discs, not 10^5
         hp->setData(0, k, h);
         const double hMin = run.problem->settings().hMin * 1e3, hMax = run.problem->settings().hMax * 1e3;
         hp->graph(1, "h bounds", Qt::gray)->setPen(QPen(Qt::gray, 1, Qt::DashLine));

@@ -74,6 +74,11 @@ QWidget* ProjectEditors::buildSolverPanel()
                    {"interior point (VariPlan's, the default)", "AL (seed 001's augmented Lagrangian)", "Ipopt (the reference)"},
                    [](const Project& p) { return static_cast<int>(std::find(std::begin(planners), std::end(planners), p.planner.solver) - std::begin(planners)); },
                    [](Project& p, int i) { p.planner.solver = planners[i]; });
+    plannerNote_ = new QLabel;
+    plannerNote_->setObjectName("plannerNote");
+    plannerNote_->setWordWrap(true);
+    plannerNote_->setStyleSheet("color: #666;");
+    layout->addWidget(plannerNote_);
     static const I inners[] = {I::InteriorPoint, I::Stagewise, I::Lbfgs};
     kit_.addChoice(layout, "alInner", tr("AL: inner loop"),
                    {"ipm (the interior point, all variables; the default)", "ddp (stagewise Newton on the controls)", "lbfgs (the paper's)"},
@@ -108,6 +113,14 @@ void ProjectEditors::show(const Project& p, RobotWorkbench& active)
     kit_.show(p);
     // The preconditioner is L-BFGS's: it does nothing for the DDP inner loop, so it is greyed out.
     enableControl(preconditionerCombo_, p.planner.al.innerSolver == AugmentedLagrangianOptions::InnerSolver::Lbfgs);
+    const std::string runs = p.active().plannerName(p.planner.solver);
+    // Along the arm's path its barrier solve takes the interior point's and the AL's place (the
+    // toolbar said "Plan (barrier, along the path)" over "Planner (F6): interior point").
+    plannerNote_->setText(runs == displayName(p.planner.solver)
+                              ? QString()
+                              : tr("F6 runs %1 for %2 as it is set to plan now; this choice is for plans in its own coordinates.")
+                                    .arg(QString::fromStdString(runs), QString::fromStdString(p.active().title())));
+    plannerNote_->setVisible(!plannerNote_->text().isEmpty());
     // Only the active robot's editors are shown: the others keep their values for a switch back.
     for (const Section& s : sections_) s.widget->setVisible(s.kind == p.activeKind());
     active.show(p);

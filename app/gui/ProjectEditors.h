@@ -13,6 +13,7 @@
 #include <vector>
 
 class QComboBox;
+class QLabel;
 class QWidget;
 
 namespace variplan::gui {
@@ -45,6 +46,9 @@ private:
     std::vector<Panel> panels_;
     QComboBox* robotCombo_ = nullptr;
     QComboBox* preconditionerCombo_ = nullptr;  ///< greyed out unless the inner loop is L-BFGS
+    /// Under the planner's choice: what F6 runs for the active robot where that is not the choice
+    /// (along the arm's path, the barrier method; the choice said "interior point").
+    QLabel* plannerNote_ = nullptr;
     /// Each robot's editors: the panel they are in, their widget, the robot's kind.
     struct Section {
         QString panel;

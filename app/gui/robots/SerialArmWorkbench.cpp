@@ -349,6 +349,9 @@ void SerialArmWorkbench::show(const Project& p)
     // The arm with the links its reach disc is drawn for: a refused link length starts no IK, and the
     // arm stayed drawn with its old links inside the new length's disc.
     drawArmAt(arm.scenario.arm, shownJoints_);
+    // ... and the plan's end-effector path through them: with a broken link length the plan was
+    // drawn through it, and stayed so once mended (the plots showed the plan current).
+    drawPlannedPath(arm.scenario.arm);
     // The passages placed by hand, else where the plan on screen placed them.
     const std::vector<std::size_t>& passages = !arm.planning.passageIndices.empty() ? arm.planning.passageIndices : plannedPassages_;
     QVector<int> shown;
@@ -364,14 +367,22 @@ void SerialArmWorkbench::showIssues(const ValidationReport& r)
 
 void SerialArmWorkbench::drawPlan(const PlanRun* run, const Project& p)
 {
-    QVector<QPointF> samples;
     plannedPassages_.clear();
+    plannedJoints_.clear();
     if (run) {
-        for (const PlannedSample& s : run->samples) {
-            const Point2 x = forwardKinematics(armCase(p).scenario.arm, s.p);
-            samples << QPointF(x.x(), x.y());
-        }
+        for (const PlannedSample& s : run->samples) plannedJoints_.push_back(s.p);
         plannedPassages_ = run->passagePathIndices;
+    }
+    drawPlannedPath(armCase(p).scenario.arm);
+}
+
+void SerialArmWorkbench::drawPlannedPath(const SerialArm& arm)
+{
+    QVector<QPointF> samples;
+    for (const Eigen::VectorXd& q : plannedJoints_) {
+        if (q.size() != arm.dof()) return canvas_->setPlannedPath({});  // planned for another number of links
+        const Point2 x = forwardKinematics(arm, q);
+        samples << QPointF(x.x(), x.y());
     }
     canvas_->setPlannedPath(samples);
 }

@@ -82,6 +82,10 @@ private:
     Eigen::VectorXd shownJoints_;
     /// Draws the arm at q with the project's links (none when q is not the arm's size).
     void drawArmAt(const SerialArm& arm, const Eigen::VectorXd& q);
+    /// The plan's joint samples, drawn through the project's links on every refresh (an edit of the
+    /// links moves its end effector; mended back to the plan's own, the plan is drawn as planned).
+    std::vector<Eigen::VectorXd> plannedJoints_;
+    void drawPlannedPath(const SerialArm& arm);
 };
 
 }  // namespace variplan::gui
