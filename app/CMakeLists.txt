@@ -13,6 +13,7 @@ add_library(variplan_cli STATIC
   cli/TextTable.h cli/TextTable.cpp
   cli/OptionValues.h cli/OptionValues.cpp
   cli/RobotFlags.h cli/RobotFlags.cpp
+  cli/ProjectLoading.h cli/ProjectLoading.cpp
 )
 target_include_directories(variplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(variplan_cli PUBLIC variplan_core PRIVATE variplan_warnings)

@@ -10,10 +10,15 @@
 #include <QThread>
 #include <QDir>
 #include "io/FileIo.h"
+#include "project/Project.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QtTest>
 #include <csignal>
 #include <sys/stat.h>
+
+using namespace variplan;
 
 namespace {
 struct Run {
@@ -34,6 +39,33 @@ Run cli(const QStringList& args, const QString& dir = {}, const QProcessEnvironm
 class TestCli : public QObject {
     Q_OBJECT
 private slots:
+    void anotherRobotsBrokenSectionIsSaidWhereItWasNot()
+    {
+        // A project with the hexapod active and the arm's link 2 at -1 m: `plan` planned the hexapod
+        // without a word of the arm, `solve` solved the broken arm (the robot with an IK path).
+        QTemporaryDir dir;
+        Project p;
+        p.activate(GoughStewartCase::kKind);
+        p.robotCase<GoughStewartCase>().settings.intervals = 4;
+        p.robotCase<SerialArmCase>().scenario.arm.links[1].length = -1.0;
+        const QString file = dir.filePath("broken-arm.json");
+        saveProjectFile(p, file.toStdString());
+        const Run plan = cli({"plan", file, "--out", dir.filePath("plan.csv")});
+        QCOMPARE(plan.code, 0);
+        QVERIFY2(plan.err.contains("warning: " + file + ": not run here, so not checked: the serial arm: serial-arm.robot.links[1].length must be > 0"),
+                 qPrintable(plan.err));
+        const Run solve = cli({"solve", file, "--out", dir.filePath("ik.csv")});
+        QCOMPARE(solve.code, 2);
+        QVERIFY2(solve.err.contains("serial-arm.robot.links[1].length must be > 0"), qPrintable(solve.err));
+        QVERIFY(!QFile::exists(dir.filePath("ik.csv")));
+        // Mended, no warning.
+        p.robotCase<SerialArmCase>().scenario.arm.links[1].length = 0.5;
+        saveProjectFile(p, file.toStdString());
+        const Run clean = cli({"plan", file, "--out", dir.filePath("plan.csv")});
+        QCOMPARE(clean.code, 0);
+        QVERIFY2(!clean.err.contains("warning"), qPrintable(clean.err));
+    }
+
     void aGigabyteFileIsRefusedBeforeItIsRead()
     {
         // A 1 GiB path file (sparse: no disk used) is refused by its size, naming it, exit 2.

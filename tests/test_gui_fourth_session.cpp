@@ -228,6 +228,9 @@ private slots:
         MainWindow w(&d);
         QVERIFY(showLarge(w));
         QVERIFY(w.openProject(file));
+        // Said on opening (it was said nowhere until the arm was chosen).
+        QVERIFY2(w.statusSummary().contains("not checked until it is chosen: the serial arm: serial-arm.robot.links[1].length must be > 0"),
+                 qPrintable(w.statusSummary()));
         w.document().edit("robot", [](Project& p) { p.activate(SerialArmCase::kKind); });
         QVERIFY(w.planIsStale());
         auto* canvas = w.findChild<widgets::ArmCanvas*>();

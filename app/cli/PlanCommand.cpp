@@ -2,6 +2,7 @@
 
 #include "cli/RobotFlags.h"
 #include "cli/CliError.h"
+#include "cli/ProjectLoading.h"
 #include "cli/ExitStatus.h"
 #include "cli/ResultFile.h"
 #include "cli/OptionValues.h"
@@ -107,7 +108,7 @@ std::optional<PlanRequest> parsePlanRequest(const QStringList& arguments)
     // file brings its planner choice; the others plan with the default planner unless --solver says otherwise).
     PlanRequest request;
     Project& project = request.project;
-    project = loadProject(name);  // ScenarioError: exit 2 naming the file and field
+    project = loadProjectToRun(name);  // ScenarioError: exit 2 naming the file and field
     applyFlags(p, project);
     const ValidationReport issues = validateProject(project);
     if (!issues.ok()) throw CliError("plan: " + issues.text());

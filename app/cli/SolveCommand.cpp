@@ -74,7 +74,13 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
         const Project project = loadProject(name);
         const ArmScenario* ik = project.active().ikScenario();
         for (const auto& c : project.cases())
-            if (!ik) ik = c->ikScenario();
+            if (!ik && (ik = c->ikScenario())) {
+                // The robot beside the active one is the one solved here: it is checked as the
+                // active one is (a link length of -1 m was solved unwarned).
+                ValidationReport r;
+                c->validate(r);
+                if (!r.ok()) throw ScenarioError(name + ": " + r.text());
+            }
         if (!ik) throw CliError("solve: " + name + " holds no robot with an IK path");
         s = *ik;
         if (namesItself(project)) request.project = project.name;

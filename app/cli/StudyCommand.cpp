@@ -2,6 +2,7 @@
 
 #include "cli/RobotFlags.h"
 #include "cli/CliError.h"
+#include "cli/ProjectLoading.h"
 #include "cli/ExitStatus.h"
 #include "cli/OptionValues.h"
 #include "cli/TextTable.h"
@@ -53,7 +54,7 @@ std::optional<StudyRequest> parseStudyRequest(const QStringList& arguments)
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("study: ") + e.what());
     }
-    base = loadProject(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
+    base = loadProjectToRun(pos[2].toStdString());  // ScenarioError: exit 2 naming the file and field
     applyRobotFlags(p, base, kStudyFlags);
     std::vector<double>& values = request.values;
     values = parameter == StudyParameter::Iota          ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 3, 10}

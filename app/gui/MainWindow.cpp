@@ -806,7 +806,8 @@ void MainWindow::restoreSavedPlans()
                           .arg(robots.join(", "))
                           .arg(planStale_ ? tr(" (stale: the inputs changed after they were planned)") : QString())
                           .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
-                          .arg(plans_.shownFor(kind) ? ": " + QString::fromStdString(planStatusLine(*plans_.shownFor(kind))) : QString());
+                          .arg(plans_.shownFor(kind) ? ": " + QString::fromStdString(planStatusLine(*plans_.shownFor(kind))) : QString()) +
+                     ProjectFiles::otherRobotsNote(doc_.project());
     summary_->setText(restoredNote_);
     if (!hasIkPath(doc_.project())) restoredNote_.clear();
 }

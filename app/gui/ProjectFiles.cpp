@@ -36,13 +36,20 @@ bool ProjectFiles::attempt(const QString& title, const std::function<void()>& wo
 QString ProjectFiles::openedLine(const QString& what, const Project& p)
 {
     const ValidationReport r = validateProject(p);
-    if (r.ok()) return what;
+    if (r.ok()) return what + otherRobotsNote(p);
     const auto count = static_cast<int>(r.issues().size());
     return tr("%1; %2 value%3 to mend before it can run, the first: %4")
-        .arg(what)
-        .arg(count)
-        .arg(count == 1 ? QString() : tr("s"))
-        .arg(QString::fromStdString(r.issues().front().message));
+               .arg(what)
+               .arg(count)
+               .arg(count == 1 ? QString() : tr("s"))
+               .arg(QString::fromStdString(r.issues().front().message)) +
+           otherRobotsNote(p);
+}
+
+QString ProjectFiles::otherRobotsNote(const Project& p)
+{
+    const std::string problems = otherRobotsProblems(p);
+    return problems.empty() ? QString() : tr("; not checked until it is chosen: %1").arg(QString::fromStdString(problems));
 }
 
 bool ProjectFiles::open(const QString& file)

@@ -52,6 +52,9 @@ public:
     /// Fills `menu` with the recent files now and after every open and save.
     void attachRecentMenu(QMenu* menu);
     QString lastDirectory() const;
+    /// "; not checked until it is chosen: the serial arm: ... must be > 0 m": the other robots'
+    /// problems (validateOtherRobots), or empty. They opened unsaid until the robot was chosen.
+    static QString otherRobotsNote(const Project& p);
 
 signals:
     /// The document holds a project from a file (or a recovered autosave).

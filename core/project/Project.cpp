@@ -99,6 +99,28 @@ ValidationReport validateProject(const Project& project)
     return r;
 }
 
+ValidationReport validateOtherRobots(const Project& project)
+{
+    ValidationReport r;
+    for (const auto& c : project.cases())
+        if (c->kind() != project.activeKind()) c->validate(r);
+    return r;
+}
+
+std::string otherRobotsProblems(const Project& project)
+{
+    const ValidationReport r = validateOtherRobots(project);
+    if (r.ok()) return {};
+    // The robot the first problem is of: its key starts with one of the robot's sections.
+    std::string robot;
+    for (const auto& c : project.cases())
+        for (const std::string& section : c->sections())
+            if (robot.empty() && r.issues().front().key.rfind(section + ".", 0) == 0) robot = c->title();
+    const std::size_t more = r.issues().size() - 1;
+    return (robot.empty() ? std::string() : robot + ": ") + r.issues().front().message +
+           (more == 0 ? std::string() : " (and " + std::to_string(more) + " more)");
+}
+
 const std::vector<std::pair<std::string, std::string>>& formerSectionNames()
 {
     // Once: the robots' cases are built for it (their default cases read built-in files).
