@@ -298,6 +298,29 @@ private slots:
         plot->xAxis2->setRange(0.0, 3.0);
         QVERIFY(wholeTicks(plot->xAxis) && wholeTicks(plot->xAxis2));
     }
+
+    void aRefusedCellsLineGoesWithTheNextEdit()
+    {
+        // "link 2, length [mm]: 'abc' is not a number; it stays 500" stayed on the status line while
+        // -5, 1e30 and a bad N were entered after it (the right of the bar said each of those).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        QVERIFY(waitForRuns(w));
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(!links->setData(links->index(1, widgets::LinkTableModel::Length), "abc", Qt::EditRole));
+        QVERIFY2(w.statusSummary().contains("'abc' is not a number"), qPrintable(w.statusSummary()));
+        QVERIFY(links->setData(links->index(1, widgets::LinkTableModel::Length), "-5", Qt::EditRole));
+        QVERIFY2(!w.statusSummary().contains("'abc'"), qPrintable(w.statusSummary()));
+        // Refused again, then an undo: the line goes too.
+        QVERIFY(!links->setData(links->index(1, widgets::LinkTableModel::Length), "xyz", Qt::EditRole));
+        QVERIFY(w.statusSummary().contains("'xyz' is not a number"));
+        w.document().undoStack()->undo();
+        QVERIFY(waitForRuns(w));
+        QVERIFY2(!w.statusSummary().contains("'xyz'"), qPrintable(w.statusSummary()));
+        w.document().markSaved();
+    }
 };
 
 QTEST_MAIN(TestGuiFourthSession)

@@ -300,6 +300,35 @@ private slots:
         }
     }
 
+    void aStudysCancelledPlansAreNotCountedAsFailed()
+    {
+        // Cancelled after 13 of 15: "2 of 13 plans failed (not drawn): cancelled at 5, 15" counted the
+        // two plans the Cancel stopped as failures.
+        PlotBoard board;  // alone: it used to leave a connection into itself behind (a later test crashed)
+        StudyRun run;
+        run.axis = "payload mass [kg]";
+        run.cancelled = true;
+        const auto point = [](double v, PlanStatus s, const char* message = "") {
+            StudyPoint pt;
+            pt.parameter = v;
+            pt.status = s;
+            pt.message = message;
+            pt.travelTime = 1.0 + v * 1e-3;
+            pt.work = 2.0;
+            return pt;
+        };
+        run.points = {point(1, PlanStatus::Optimal), point(2, PlanStatus::Optimal), point(5, PlanStatus::Cancelled),
+                      point(15, PlanStatus::Cancelled), point(400, PlanStatus::Infeasible, "converged to a point of local infeasibility"),
+                      point(500, PlanStatus::Failed, "no step"), point(600, PlanStatus::Failed, "no step")};
+        board.showStudy(false, &run, QString());
+        const QString note = board.panel("Sensitivity")->note();
+        QVERIFY2(note.contains("3 of 7 plans failed (not drawn)"), qPrintable(note));
+        QVERIFY2(note.contains(QString::fromStdString(toString(PlanStatus::Infeasible)) + " at 400 (converged to a point of local infeasibility)"), qPrintable(note));
+        QVERIFY2(note.contains(QString::fromStdString(toString(PlanStatus::Failed)) + " at 500, 600 (at 500: no step)"), qPrintable(note));
+        QVERIFY2(note.contains("2 cancelled while solving (not drawn): at 5, 15"), qPrintable(note));
+        QVERIFY2(!note.contains(QString::fromStdString(toString(PlanStatus::Cancelled)) + " at"), qPrintable(note));
+    }
+
     void aStudysFailuresAreNamedAndItsCsvIsTheClis()
     {
         // A seventh session: "6 of 16 plans failed (not drawn)", and no way to tell which or to
@@ -322,7 +351,8 @@ private slots:
         QVERIFY2(sensitivity(w)->note().contains(named), qPrintable(sensitivity(w)->note()));
         // And why, in the plan's own words (a user saw "infeasible at 5, 1e+30" and could not tell why).
         QVERIFY(!points[1].message.empty());
-        QVERIFY2(sensitivity(w)->note().contains("at 40: " + QString::fromStdString(points[1].message)), qPrintable(sensitivity(w)->note()));
+        // (The value named once: "infeasible at 40 (converged ...)", not "... at 40 (at 40: converged ...)".)
+        QVERIFY2(sensitivity(w)->note().contains(named + " (" + QString::fromStdString(points[1].message) + ")"), qPrintable(sensitivity(w)->note()));
         // Too long for one line over the plot: the title and the count on their lines (the centred
         // line lost both ends), the rest cut, whole in the tooltip.
         const QStringList drawn = sensitivity(w)->drawnTitle().split('\n');

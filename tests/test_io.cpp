@@ -12,6 +12,8 @@
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
 
+#include "io/FileIo.h"
+
 #include <QtTest>
 
 using namespace variplan;
@@ -53,6 +55,27 @@ QJsonObject setPath(QJsonObject root, const QStringList& keys, const QJsonValue&
 class TestIo : public QObject {
     Q_OBJECT
 private slots:
+    void aFailedWriteSaysWhetherAPreviousFileIsThere()
+    {
+        // "/proc/x.csv: cannot write (...); the previous file is unchanged" where there was none.
+        try {
+            writeFileAtomically("/proc/x.csv", "a,b\n");
+            QFAIL("written into /proc");
+        } catch (const FileFormatError& e) {
+            const QString m = e.what();
+            QVERIFY2(m.startsWith("/proc/x.csv: cannot write (") && m.endsWith("; nothing was written"), qPrintable(m));
+        }
+        QVERIFY(QFileInfo::exists("/proc/version"));
+        const std::string before = readFileText("/proc/version");
+        try {
+            writeFileAtomically("/proc/version", "replaced\n");
+            QFAIL("written over /proc/version");
+        } catch (const FileFormatError& e) {
+            QVERIFY2(QString(e.what()).endsWith("; the previous file is unchanged"), e.what());
+        }
+        QCOMPARE(readFileText("/proc/version"), before);
+    }
+
     void jointCsvRoundTripIsExact()
     {
         ArmScenario s = loadArmScenario("seed000-circle");

@@ -108,7 +108,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         connect(r.get(), &RobotWorkbench::pathEdited, this, [this] { ikFollower_.keepCurrent(true); });
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
-        connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
+        connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) {
+            summary_->setText(m);
+            refusedLine_ = m;  // (a cell's text refused: it goes with the next edit, refreshValidation)
+        });
         connect(r.get(), &RobotWorkbench::playing, this, [this](bool active) {
             workbenchPlaying_ = active;
             actions_["cancel"]->setEnabled(active || runs_.isRunning());
@@ -475,6 +478,13 @@ void MainWindow::refreshValidation()
     refreshPlannerActionTexts();
     for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
     statusBar_->setValidation(!typedNoNumber.isEmpty() ? typedNoNumber : r.ok() ? QString() : shownIssue(r.issues().front()));
+    // A cell's refused text ("'abc' is not a number; it stays 500") goes with the next refresh (an
+    // edit, an undo, a plan shown): it stayed beside "Cannot run: link 2 length must be > 0 m" and
+    // every later message.
+    if (!refusedLine_.isEmpty() && summary_->text() == refusedLine_) {
+        refusedLine_.clear();
+        showRestingSummary();
+    }
     // "Cannot run: ... is not a number" goes once no field holds such text (it stayed after the fix).
     if (!cannotRunLine_.isEmpty() && summary_->text() == cannotRunLine_ && typedNoNumber.isEmpty()) {
         // What else stops a run, the validation read-out says.

@@ -188,6 +188,7 @@ private:
     IkFollower ikFollower_;
     QString fileStatusLine_;         ///< the last "Saved ..." / "Opened ..." line
     QString cannotRunLine_;          ///< the status line a run refused for a field's text put up
+    QString refusedLine_;            ///< the status line a table cell's refused text put up
     QString cancelledNote_;  ///< a cancelled run's line where it left a finished plan in place, said again when the run ends
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table

@@ -51,7 +51,16 @@ PlotBoard::PlotBoard()
     panel("Speed-up")->setHint(QObject::tr("Run > Measure speed-up (the arm's IK with 1 .. n workers) to see it here"));
     panel("Speed-up")->replot();  // drawn with its hint when first shown
     panel("Sensitivity")->setRightAxisTitle("travel time T [s]");
-    QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, [this] { lastIkReplot_.start(); });
+    // The board's timer is the connection's context: a panel that outlives the board (the window's
+    // docks delete theirs after its members; a board made alone leaves them) no longer calls into it.
+    QObject::connect(panel("Error and iterations")->plot(), &QCustomPlot::beforeReplot, &deferredIkReplot_, [this] { lastIkReplot_.start(); });
+}
+
+PlotBoard::~PlotBoard()
+{
+    // Panels that no dock took (a board made alone, in a test) are the board's to delete.
+    for (widgets::PlotPanel* p : panels_)
+        if (!p->parent()) delete p;
 }
 
 widgets::PlotPanel* PlotBoard::add(const QString& name, const QString& x, const QString& y)
@@ -697,14 +706,23 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
     // why, the first of each kind's message ("infeasible at 5, 1e+30" said nothing of the reason,
     // nothing bounding the path speed at 1e30 N m, that the CLI's plan gave).
     std::map<std::string, QStringList> failedBy;
-    std::map<std::string, QString> firstWhy;
+    struct Why {
+        QString at, message;  ///< the first value of a kind that said why, and what it said
+    };
+    std::map<std::string, Why> firstWhy;
+    // The plans a Cancel stopped while they ran did not fail ("2 of 13 plans failed: cancelled at 5, 15").
+    QStringList cancelled;
     for (const StudyPoint& pt : run->points) {
+        if (pt.status == PlanStatus::Cancelled) {
+            cancelled << QString::number(pt.parameter, 'g', 6);
+            continue;
+        }
         if (pt.status != PlanStatus::Optimal && pt.status != PlanStatus::Acceptable) {
             ++failed;
             const std::string status = toString(pt.status);
             failedBy[status] << QString::number(pt.parameter, 'g', 6);
             if (!firstWhy.count(status) && !pt.message.empty() && pt.message != status)
-                firstWhy[status] = QObject::tr("at %1: %2").arg(pt.parameter, 0, 'g', 6).arg(QString::fromStdString(pt.message));
+                firstWhy[status] = {QString::number(pt.parameter, 'g', 6), QString::fromStdString(pt.message)};
             continue;
         }
         t << pt.travelTime;
@@ -735,11 +753,18 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
         for (auto& [status, values] : failedBy) {
             constexpr int kShown = 6;  // the note is one line over the plot; the study CSV has them all
             if (values.size() > kShown) values = values.mid(0, kShown) << QStringLiteral("...");
+            // The value named once: "infeasible at 400 (converged to ...)", where it said "(at 400: ...)"
+            // after "at 400" too.
+            const auto why = firstWhy.find(status);
             how << QObject::tr("%1 at %2").arg(QString::fromStdString(status), values.join(", ")) +
-                       (firstWhy.count(status) ? QObject::tr(" (%1)").arg(firstWhy[status]) : QString());
+                       (why == firstWhy.end()  ? QString()
+                        : values.size() == 1 ? QObject::tr(" (%1)").arg(why->second.message)
+                                             : QObject::tr(" (at %1: %2)").arg(why->second.at, why->second.message));
         }
         notes << QObject::tr("%1 of %2 plans failed (not drawn): %3").arg(failed).arg(run->points.size()).arg(how.join("; "));
     }
+    if (!cancelled.isEmpty())
+        notes << QObject::tr("%1 cancelled while solving (not drawn): at %2").arg(cancelled.size()).arg(cancelled.join(", "));
     p->setNote(notes.join("; "));
     p->refresh();
 }

@@ -22,6 +22,9 @@ namespace variplan::gui {
 class PlotBoard {
 public:
     PlotBoard();
+    ~PlotBoard();
+    PlotBoard(const PlotBoard&) = delete;
+    PlotBoard& operator=(const PlotBoard&) = delete;
     /// Panels by name, in display order.
     const std::vector<widgets::PlotPanel*>& panels() const { return panels_; }
     widgets::PlotPanel* panel(const QString& name) const;

@@ -12,9 +12,11 @@ void writeFileAtomically(const std::string& fileName, const std::string& content
 {
     QSaveFile file(QString::fromStdString(fileName));
     const auto size = static_cast<qint64>(contents.size());
+    // Asked before the write: after a failed one a file that is there is the previous one, untouched.
+    const bool existed = QFileInfo::exists(QString::fromStdString(fileName));
     if (!file.open(QIODevice::WriteOnly) || file.write(contents.data(), size) != size || !file.commit())
-        throw FileFormatError(fileName + ": cannot write (" + file.errorString().toStdString() +
-                              "); the previous file is unchanged");
+        throw FileFormatError(fileName + ": cannot write (" + file.errorString().toStdString() + ")" +
+                              (existed ? "; the previous file is unchanged" : "; nothing was written"));
 }
 
 std::string readFileText(const std::string& fileName)
