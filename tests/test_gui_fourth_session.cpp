@@ -2,7 +2,10 @@
 // the items earlier sessions left, as a user meets them: a field shows the number a user would type,
 // not its ten-digit conversion; a field's symbol stays with its word where the label wraps; an arm
 // with a refused link length is drawn with the links its reach disc is drawn for; the hexapod's
-// legend wraps where it does not fit; every plan's steps show on the Timing plot after a Compare.
+// legend wraps where it does not fit; every plan's steps show on the Timing plot after a Compare;
+// the arm's plan is drawn through the links on screen; the Solver options say what F6 runs; the
+// Convergence plot shows the axes of what ran; a refused cell's line goes with the next edit; a
+// recovered project keeps its file and its last plan.
 
 #include "ArmCanvas.h"
 #include "GoughStewartCanvas.h"
@@ -23,6 +26,7 @@
 #include <QLineEdit>
 #include <QRegularExpression>
 #include <QTableView>
+#include <QDir>
 #include <QTemporaryDir>
 #include <QTextLayout>
 #include <QtTest>
@@ -320,6 +324,38 @@ private slots:
         QVERIFY(waitForRuns(w));
         QVERIFY2(!w.statusSummary().contains("'xyz'"), qPrintable(w.statusSummary()));
         w.document().markSaved();
+    }
+
+    void aRecoveredProjectKeepsItsFileAndItsLastPlan()
+    {
+        // Killed three minutes after its last edit, with a study and a plan made since: recovered as
+        // "untitled*" from the autosave of that edit, its file forgotten, the plan and study lost.
+        QTemporaryDir autosaves, files;
+        const QString file = files.filePath("pkm.json");
+        ScriptedDialogs d;
+        {
+            auto* crashed = new MainWindow(&d, autosaves.path());
+            crashed->offerRecovery();
+            useSmallPkm(*crashed);
+            QVERIFY(crashed->saveProjectAs(file));
+            crashed->document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.7; });
+            QVERIFY(runAndWait(*crashed, "plan"));  // after the last edit
+            QVERIFY(crashed->lastPlan(PlannerKind::InteriorPoint));
+            crashed->runs().waitForIdle();
+            delete crashed;  // no clean exit: the autosave stays
+        }
+        d.recoverAnswer = true;
+        MainWindow w(&d, autosaves.path());
+        w.offerRecovery();
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.weights.iota, 0.7);
+        QCOMPARE(w.document().fileName(), file);
+        QVERIFY(w.windowTitle().startsWith("pkm.json"));
+        QVERIFY(w.document().isModified());
+        const auto plan = w.lastPlan(PlannerKind::InteriorPoint);
+        QVERIFY2(plan && !w.planIsStale(), qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().contains("restored from the project"), qPrintable(w.statusSummary()));
+        w.close();
+        QVERIFY2(QDir(autosaves.path()).entryList(QDir::Files).isEmpty(), qPrintable(QDir(autosaves.path()).entryList(QDir::Files).join(", ")));
     }
 };
 

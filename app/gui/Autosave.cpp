@@ -77,6 +77,22 @@ QString Autosave::recoveryTime() const
     return QFileInfo(recoveryFile_).lastModified().toString("yyyy-MM-dd hh:mm:ss");
 }
 
+namespace {
+/// The file naming the project file an autosave is the work on, beside it.
+QString sourceFileOf(const QString& autosave) { return autosave + ".source"; }
+}  // namespace
+
+QString Autosave::recoverySource() const
+{
+    if (recoveryFile_.isEmpty()) return {};
+    try {
+        const QString source = QString::fromStdString(readFileText(sourceFileOf(recoveryFile_).toStdString())).trimmed();
+        return QFileInfo(source).isFile() ? source : QString();
+    } catch (const std::exception&) {
+        return {};  // none written (untitled), or unreadable: recovered as untitled
+    }
+}
+
 void Autosave::lockSession()
 {
     if (lock_) return;
@@ -91,21 +107,27 @@ void Autosave::begin(bool recovered)
     if (!recoveryFile_.isEmpty()) {
         // Offered once. Recovered, it becomes this session's autosave (a second crash before the
         // next edit would lose it otherwise); declined, it goes.
+        QFile::remove(sourceFileOf(dataFile_));
         if (recovered) {
             QFile::remove(dataFile_);
             QFile::rename(recoveryFile_, dataFile_);
-        } else
+            QFile::rename(sourceFileOf(recoveryFile_), sourceFileOf(dataFile_));
+        } else {
             QFile::remove(recoveryFile_);
+        }
+        QFile::remove(sourceFileOf(recoveryFile_));
         recoveryFile_.clear();
     }
     lockSession();
 }
 
-bool Autosave::save(const std::string& projectJson)
+bool Autosave::save(const std::string& projectJson, const QString& sourceFile)
 {
     lockSession();  // never an autosave without its session's lock: another window would offer it
     try {
         writeFileAtomically(dataFile_.toStdString(), projectJson);
+        if (sourceFile.isEmpty()) QFile::remove(sourceFileOf(dataFile_));
+        else writeFileAtomically(sourceFileOf(dataFile_).toStdString(), sourceFile.toStdString() + "\n");
         return true;
     } catch (const std::exception&) {
         return false;
@@ -115,6 +137,7 @@ bool Autosave::save(const std::string& projectJson)
 void Autosave::end()
 {
     QFile::remove(dataFile_);
+    QFile::remove(sourceFileOf(dataFile_));
     if (lock_) lock_->unlock();
     lock_.reset();
     liveSessions().erase(session_);

@@ -23,11 +23,15 @@ public:
     /// The newest such autosave, and when it was written.
     QString recoveryFile() const { return recoveryFile_; }
     QString recoveryTime() const;
+    /// The project file the crashed session had open (empty: untitled, or it is gone): recovered,
+    /// the work goes on under its name (it came back "untitled", its file forgotten).
+    QString recoverySource() const;
     /// Takes this session's lock; the autosave offered becomes this session's when it was recovered,
     /// else it goes.
     void begin(bool recovered);
-    /// Writes the project text; a failed write leaves the previous autosave as it was.
-    bool save(const std::string& projectJson);
+    /// Writes the project text, and beside it the name of the file it is the work on (empty:
+    /// untitled); a failed write leaves the previous autosave as it was.
+    bool save(const std::string& projectJson, const QString& sourceFile = {});
     /// Clean exit: removes this session's lock and autosave.
     void end();
 

@@ -97,9 +97,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     });
     // Autosave after every step (the stack's index has moved by then, so "modified" is current).
     // (Not while a drag goes on: its moves merge into one step, saved when the drag ends.)
-    connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] {
-        if (autosave_ && !doc_.dragInProgress() && doc_.isModified()) autosave_->save(projectJsonText(doc_.project()));
-    });
+    connect(doc_.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::autosave);
+    // ... and after every plan and study: a crash three minutes after the last edit lost the plan
+    // and the study made since.
+    connect(&doc_, &ProjectDocument::resultsChanged, this, &MainWindow::autosave);
     connect(&doc_, &ProjectDocument::modifiedChanged, this, [this] { setWindowModified(doc_.isModified()); });
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
@@ -177,6 +178,9 @@ MainWindow::~MainWindow()
     editors_ = nullptr;
     runs_.cancel();
     runs_.waitForIdle();
+    // The undo stack clears itself as it goes (indexChanged): no autosave then, of members gone.
+    disconnect(doc_.undoStack(), nullptr, this, nullptr);
+    disconnect(&doc_, nullptr, this, nullptr);
 }
 
 widgets::FieldForm* MainWindow::form(const QString& name) const { return findChild<widgets::FieldForm*>(name); }
@@ -190,6 +194,16 @@ RobotWorkbench& MainWindow::activeRobot() const
 }
 QAction* MainWindow::action(const QString& name) const { return actions_.value(name); }
 QString MainWindow::statusSummary() const { return summary_->text(); }
+
+void MainWindow::autosave()
+{
+    if (!autosave_ || doc_.dragInProgress() || !doc_.isModified()) return;
+    // With the plans and studies, as Save writes them, and the file it is the work on.
+    Project withResults = doc_.project();
+    storePlans(withResults, plans_.toSave());
+    studies_->store(withResults);
+    autosave_->save(projectJsonText(withResults), doc_.fileName());
+}
 
 void MainWindow::buildDocks()
 {

@@ -133,6 +133,8 @@ private:
     void proportionDocks();
     /// markPlanStale, and the player refreshed for what it now plays.
     void setPlanStale(bool stale);
+    /// Writes the crash-recovery copy (Autosave): after every step, plan and study.
+    void autosave();
     /// The stale mark on the plots, canvases, Compare table and status line, the player left as it is
     /// (refreshFromDocument refreshes it after).
     void markPlanStale(bool stale);

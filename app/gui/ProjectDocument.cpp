@@ -47,9 +47,10 @@ void ProjectDocument::markSaved()
 
 void ProjectDocument::markResultsChanged()
 {
-    if (resultsUnsaved_) return;
+    const bool was = resultsUnsaved_;
     resultsUnsaved_ = true;
-    emit modifiedChanged();
+    if (!was) emit modifiedChanged();
+    emit resultsChanged();
 }
 
 void ProjectDocument::set(const Project& p)

@@ -51,6 +51,8 @@ signals:
     void changed();
     /// Another project took this one's place (New, Open, a recovery), after changed().
     void replaced();
+    /// A result the file keeps was computed (every time: the autosave keeps it too).
+    void resultsChanged();
 
 private:
     friend class SnapshotCommand;

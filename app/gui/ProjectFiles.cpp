@@ -157,7 +157,7 @@ void ProjectFiles::offerRecovery(Autosave& autosave)
     if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
         recovered = attempt(tr("Recover"), [&] {
             Project p = readProject(autosave.recoveryFile().toStdString());
-            doc_.reset(p, {});
+            doc_.reset(p, autosave.recoverySource());  // the file it is the work on, when it is still there
             doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
             emit status(openedLine(tr("Recovered the autosaved project"), p));
             emit opened();
