@@ -21,6 +21,7 @@
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
+#include <QComboBox>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -261,7 +262,13 @@ private slots:
         auto* note = w.findChild<QLabel*>("plannerNote");
         QVERIFY(note);
         QVERIFY(note->text().isEmpty() && note->isHidden());
-        w.document().edit("timing", [](Project& p) { p.robotCase<SerialArmCase>().planning.timing = ArmTiming::AlongPath; });
+        auto* timing = w.findChild<QComboBox*>("armTiming");
+        QVERIFY(timing);
+        timing->setCurrentIndex(1);
+        emit timing->activated(1);  // what a user's pick sends
+        QVERIFY(w.document().project().robotCase<SerialArmCase>().planning.timing == ArmTiming::AlongPath);
+        // Its undo step is named for the setting ("Undo Plan" read as undoing a run).
+        QCOMPARE(w.document().undoStack()->undoText(), QString("Plan mode"));
         QVERIFY(!note->isHidden());
         QVERIFY2(note->text().startsWith("F6 runs barrier for the serial arm"), qPrintable(note->text()));
         QVERIFY(w.action("plan")->text().contains("barrier"));

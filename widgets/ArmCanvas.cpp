@@ -289,7 +289,7 @@ void ArmCanvas::paintEvent(QPaintEvent*)
     paintColourKey(p);
     if (stale_) {
         p.setPen(QColor(150, 80, 0));
-        p.drawText(QPointF(12, 20), tr("Plan is stale: its inputs changed since it was planned"));
+        p.drawText(QPointF(12, 20), tr("Plan is stale: the set-up changed since it was planned"));
     }
 }
 

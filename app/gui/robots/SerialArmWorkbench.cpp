@@ -294,10 +294,13 @@ QWidget* SerialArmWorkbench::buildPlanningEditors()
     QWidget* box = nullptr;
     QBoxLayout* layout = editorBox(box);
     layout->addWidget(new QLabel(tr("<b>Serial arm</b> (planned from its IK path)")));
-    kit_.addChoice(layout, "armTiming", tr("Plan"),
-                   {tr("through passages (joint space: the end effector may leave the path)"), tr("along the path (its timing: the end effector stays on it)")},
-                   [](const Project& p) { return armCase(p).planning.timing == ArmTiming::AlongPath ? 1 : 0; },
-                   [](Project& p, int i) { armCase(p).planning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
+    // Short items, the whole sentence in each item's tooltip: the combo cut "through passages (joint
+    // space: the en" in the dock. Named "Plan mode": its undo step read "Undo Plan", as if a run.
+    QComboBox* timing = kit_.addChoice(layout, "armTiming", tr("Plan mode"), {tr("through passages (joint space)"), tr("along the path (timed on it)")},
+                                       [](const Project& p) { return armCase(p).planning.timing == ArmTiming::AlongPath ? 1 : 0; },
+                                       [](Project& p, int i) { armCase(p).planning.timing = i == 1 ? ArmTiming::AlongPath : ArmTiming::ThroughPassages; });
+    timing->setItemData(0, tr("In joint space through passage configurations from the IK: the end effector may leave the path between them"), Qt::ToolTipRole);
+    timing->setItemData(1, tr("Timed along the IK path: the end effector stays on it"), Qt::ToolTipRole);
     pathObjectiveCombo_ = kit_.addChoice(layout, "armPathObjective", tr("Along the path: objective"),
                                          {tr("time-energy: min Σ h (ι + τᵀUτ)"), tr("time-optimal: min T")},
                                          [](const Project& p) { return armCase(p).planning.pathObjective == PathObjective::TimeOptimal ? 1 : 0; },
