@@ -59,9 +59,17 @@ private slots:
         typeInto(tolerance, "0.5");
         QCOMPARE(w.document().project().robotCase<SerialArmCase>().planning.passageTolerance, 0.5 * std::numbers::pi / 180.0);
         QCOMPARE(tolerance->text(), QString("0.5"));
-        // A value the user typed with many digits comes back as typed.
+        // A value the user typed with many digits comes back as typed; a round one without an
+        // exponent (the shortest text of 700 is "7e+02").
         typeInto(tolerance, "1.23456789");
         QCOMPARE(tolerance->text(), QString("1.23456789"));
+        for (const char* round : {"700", "10", "100", "0.5", "1500"}) {
+            typeInto(tolerance, round);
+            QCOMPARE(tolerance->text(), QString(round));
+        }
+        auto* hMax = w.findChild<QLineEdit*>("serial-arm-planning.h_max");
+        QVERIFY(hMax);
+        QCOMPARE(hMax->text(), QString("700"));  // ms, as the project's 0.7 s
         // Shown, not committed: leaving the field keeps the exact value (no edit of 1 mrad into
         // 0.05729578 deg).
         w.document().edit("tolerance", [](Project& p) { p.robotCase<SerialArmCase>().planning.passageTolerance = 1e-3; });

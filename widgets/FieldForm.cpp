@@ -142,8 +142,11 @@ QString FieldForm::shownText(const QString& key, double si) const
     // value that no short text gives, such as 1 mrad in degrees, shows 7 significant digits
     // ("0.05729578", where ten showed 0.05729577951). The editor commits only what is typed, so the
     // value kept is the exact one until the user types another.
+    // No exponent where ten digits need none: one digit of 700 is "7e+02".
+    const bool plain = !QLocale::c().toString(shown, 'g', 10).contains('e');
     for (int digits = 1; digits <= 9; ++digits) {
         const QString text = QLocale::c().toString(shown, 'g', digits);
+        if (plain && text.contains('e')) continue;
         if (std::abs(QLocale::c().toDouble(text) - shown) <= 1e-12 * std::abs(shown)) return text;
     }
     return QLocale::c().toString(shown, 'g', 7);
