@@ -66,6 +66,17 @@ private slots:
         QVERIFY2(!clean.err.contains("warning"), qPrintable(clean.err));
     }
 
+    void aFlagsValueOutOfRangeIsNamedByItsFlag()
+    {
+        // `plan pkm-line --iota -1` said "planar-pkm.planning.weights.iota must be >= 0": a key the
+        // user never typed.
+        for (const QStringList& args : {QStringList{"plan", "pkm-line", "--iota", "-1"}, QStringList{"study", "ee-mass", "pkm-line", "--iota", "-1"}}) {
+            const Run r = cli(args);
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("--iota -1: planar-pkm.planning.weights.iota must be >= 0"), qPrintable(r.err));
+        }
+    }
+
     void aGigabyteFileIsRefusedBeforeItIsRead()
     {
         // A 1 GiB path file (sparse: no disk used) is refused by its size, naming it, exit 2.

@@ -88,12 +88,30 @@ void applyRobotFlags(const QCommandLineParser& p, Project& project, std::initial
             throw CliError("--" + d.spec.name + ": applies to " + joined(d.robots) + " only, not to " + robot.title());
         set[d.spec.name] = p.value(name).toStdString();
     }
+    FlagValues presence;
     for (const char* flag : commandFlags)  // only their presence matters to a robot
-        if (p.isSet(flag)) set[flag] = "";
+        if (p.isSet(flag)) presence[flag] = "";
+    const Project before = project;
+    FlagValues all = set;
+    all.insert(presence.begin(), presence.end());
     try {
-        robot.applyFlags(set);
+        robot.applyFlags(all);
     } catch (const std::invalid_argument& e) {
         throw CliError(e.what());
+    }
+    // A value out of range that a flag set is named by the flag ("--iota -1: ... must be >= 0"; it
+    // named the project's key alone, which the user never typed): each flag applied alone finds it.
+    if (validateProject(project).ok()) return;
+    const ValidationReport had = validateProject(before);
+    for (const auto& [name, value] : set) {
+        Project alone = before;
+        FlagValues one = presence;
+        one[name] = value;
+        alone.active().applyFlags(one);
+        const ValidationReport found = validateProject(alone);
+        for (const FieldIssue& issue : found.issues())
+            if (std::none_of(had.issues().begin(), had.issues().end(), [&](const FieldIssue& i) { return i.key == issue.key; }))
+                throw CliError("--" + name + " " + value + ": " + issue.message);
     }
 }
 
