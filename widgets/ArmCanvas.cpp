@@ -242,7 +242,9 @@ void ArmCanvas::paintEvent(QPaintEvent*)
     if (!planned_.isEmpty()) {
         QPolygonF line;
         for (const QPointF& w : planned_) line << toScreen(w);
-        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(220, 120, 20), 2.0, stale_ ? Qt::DashLine : Qt::SolidLine));
+        // Near-black: a colour no IK colouring of the points takes (orange is worker 1's: a plan along
+        // the path read as worker 1 having solved every point).
+        p.setPen(QPen(stale_ ? QColor(160, 160, 160) : QColor(25, 25, 25), 2.0, stale_ ? Qt::DashLine : Qt::SolidLine));
         p.drawPolyline(line);
         p.setBrush(p.pen().color());
         for (const QPointF& s : line) p.drawEllipse(s, 2.5, 2.5);
