@@ -58,8 +58,18 @@ private slots:
         QCOMPARE(solve.code, 2);
         QVERIFY2(solve.err.contains("serial-arm.robot.links[1].length must be > 0"), qPrintable(solve.err));
         QVERIFY(!QFile::exists(dir.filePath("ik.csv")));
-        // Mended, no warning.
+        // The other way round: the hexapod broken beside a sound arm stops no IK of the arm (solve
+        // refused it for the hexapod it does not run), and is warned of.
         p.robotCase<SerialArmCase>().scenario.arm.links[1].length = 0.5;
+        p.robotCase<GoughStewartCase>().settings.weights.iota = -1.0;
+        saveProjectFile(p, file.toStdString());
+        const Run arm = cli({"solve", file, "--out", dir.filePath("ik.csv")});
+        QVERIFY2(arm.code == 0, qPrintable(arm.err));
+        QVERIFY2(arm.err.contains("warning: " + file + ": not run here, so not checked: the Gough-Stewart platform: gough-stewart.planning.weights.iota must be >= 0"),
+                 qPrintable(arm.err));
+        QVERIFY(QFile::exists(dir.filePath("ik.csv")));
+        p.robotCase<GoughStewartCase>().settings.weights.iota = 1.0;
+        // Mended, no warning.
         saveProjectFile(p, file.toStdString());
         const Run clean = cli({"plan", file, "--out", dir.filePath("plan.csv")});
         QCOMPARE(clean.code, 0);

@@ -63,7 +63,7 @@ private slots:
         // exponent (the shortest text of 700 is "7e+02").
         typeInto(tolerance, "1.23456789");
         QCOMPARE(tolerance->text(), QString("1.23456789"));
-        for (const char* round : {"700", "10", "100", "0.5", "1500"}) {
+        for (const char* round : {"700", "10", "100", "0.5", "1500", "1.234567891", "12345678.9"}) {
             typeInto(tolerance, round);
             QCOMPARE(tolerance->text(), QString(round));
         }
@@ -352,7 +352,12 @@ private slots:
             auto* crashed = new MainWindow(&d, autosaves.path());
             crashed->offerRecovery();
             useSmallPkm(*crashed);
+            crashed->document().edit("eta", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.6; });
+            QCOMPARE(QDir(autosaves.path()).entryList({"autosave-*"}).size(), 1);  // untitled: no file name beside it
+            // Saved: nothing left to recover (a Save As then a crash brought the work back under the
+            // name of the file before, which Save then overwrote).
             QVERIFY(crashed->saveProjectAs(file));
+            QVERIFY2(QDir(autosaves.path()).entryList({"autosave-*"}).isEmpty(), qPrintable(QDir(autosaves.path()).entryList().join(", ")));
             crashed->document().edit("iota", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.iota = 0.7; });
             QVERIFY(runAndWait(*crashed, "plan"));  // after the last edit
             QVERIFY(crashed->lastPlan(PlannerKind::InteriorPoint));

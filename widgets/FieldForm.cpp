@@ -5,6 +5,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <algorithm>
 #include <cmath>
 
 namespace variplan::widgets {
@@ -138,18 +139,19 @@ QString FieldForm::shownText(const QString& key, double si) const
     if (std::isnan(si)) return QString();
     const double shown = si * s.scale;
     if (s.integer) return QLocale::c().toString(shown, 'g', 12);
-    // The shortest text that gives the value back (what was typed: "150", "1234.5678", "0.5"); a
-    // value that no short text gives, such as 1 mrad in degrees, shows 7 significant digits
-    // ("0.05729578", where ten showed 0.05729577951). The editor commits only what is typed, so the
-    // value kept is the exact one until the user types another.
+    // The shortest text of up to ten digits that gives the value back (what was typed: "150",
+    // "1234.5678", "0.5"); a value that none gives, such as 1 mrad in degrees, shows 7 significant
+    // digits ("0.05729578", where ten showed 0.05729577951), more where its whole part has more. The
+    // editor commits only a changed text, so the exact value stays until the user types another.
     // No exponent where ten digits need none: one digit of 700 is "7e+02".
     const bool plain = !QLocale::c().toString(shown, 'g', 10).contains('e');
-    for (int digits = 1; digits <= 9; ++digits) {
+    for (int digits = 1; digits <= 10; ++digits) {
         const QString text = QLocale::c().toString(shown, 'g', digits);
         if (plain && text.contains('e')) continue;
         if (std::abs(QLocale::c().toDouble(text) - shown) <= 1e-12 * std::abs(shown)) return text;
     }
-    return QLocale::c().toString(shown, 'g', 7);
+    const int whole = std::abs(shown) >= 1.0 ? static_cast<int>(std::floor(std::log10(std::abs(shown)))) + 1 : 1;
+    return QLocale::c().toString(shown, 'g', plain ? std::clamp(whole, 7, 15) : 7);
 }
 
 void FieldForm::setValue(const QString& key, double si)

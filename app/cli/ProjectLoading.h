@@ -14,5 +14,7 @@ namespace variplan::cli {
 /// serial arm: serial-arm.robot.links[1].length must be > 0 m" on stderr when another robot's
 /// section has a problem.
 Project loadProjectToRun(const std::string& nameOrFile);
+/// The warning above for the robots but `run`'s (a command that runs another than the active one).
+void warnOfOtherRobots(const Project& project, const std::string& nameOrFile, const std::string& run = {});
 
 }  // namespace variplan::cli

@@ -1,6 +1,7 @@
 #include "cli/SolveCommand.h"
 
 #include "cli/CliError.h"
+#include "cli/ProjectLoading.h"
 #include "cli/ExitStatus.h"
 #include "cli/ResultFile.h"
 #include "cli/OptionValues.h"
@@ -71,17 +72,19 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
     ArmScenario& s = request.scenario;
     if (isProjectFile(name)) {
         // The project's robot with an IK path: the active one, or the one beside it that has one.
-        const Project project = loadProject(name);
-        const ArmScenario* ik = project.active().ikScenario();
+        // The robot with an IK path is the one solved (the active one, or the one beside it): it is
+        // checked (a link of -1 m beside an active hexapod was solved unwarned), the others warned of
+        // (a broken hexapod beside it stops no IK of the arm).
+        const Project project = readProject(name);
+        const RobotCase* solved = project.active().ikScenario() ? &project.active() : nullptr;
         for (const auto& c : project.cases())
-            if (!ik && (ik = c->ikScenario())) {
-                // The robot beside the active one is the one solved here: it is checked as the
-                // active one is (a link length of -1 m was solved unwarned).
-                ValidationReport r;
-                c->validate(r);
-                if (!r.ok()) throw ScenarioError(name + ": " + r.text());
-            }
-        if (!ik) throw CliError("solve: " + name + " holds no robot with an IK path");
+            if (!solved && c->ikScenario()) solved = c.get();
+        if (!solved) throw CliError("solve: " + name + " holds no robot with an IK path");
+        ValidationReport issues;
+        solved->validate(issues);
+        if (!issues.ok()) throw ScenarioError(name + ": " + issues.text());
+        warnOfOtherRobots(project, name, solved->kind());
+        const ArmScenario* ik = solved->ikScenario();
         s = *ik;
         if (namesItself(project)) request.project = project.name;
     } else {

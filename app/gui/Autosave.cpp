@@ -134,6 +134,12 @@ bool Autosave::save(const std::string& projectJson, const QString& sourceFile)
     }
 }
 
+void Autosave::discard()
+{
+    QFile::remove(dataFile_);
+    QFile::remove(sourceFileOf(dataFile_));
+}
+
 void Autosave::end()
 {
     QFile::remove(dataFile_);

@@ -32,6 +32,9 @@ public:
     /// Writes the project text, and beside it the name of the file it is the work on (empty:
     /// untitled); a failed write leaves the previous autosave as it was.
     bool save(const std::string& projectJson, const QString& sourceFile = {});
+    /// Removes this session's autosave, keeping its lock: the work is saved (nothing to recover), or
+    /// another project took its place (a crash then must not bring back the one left, under its name).
+    void discard();
     /// Clean exit: removes this session's lock and autosave.
     void end();
 

@@ -64,10 +64,7 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     studies_ = new StudyController(doc_, runs_, plots_, *dialogs_, this);
     connect(studies_, &StudyController::status, this, [this](const QString& m) { summary_->setText(m); });
     // A saved project keeps the plans and studies on screen, with the inputs they were computed from.
-    files_->setResultsWriter([this](Project& p) {
-        storePlans(p, plans_.toSave());
-        studies_->store(p);
-    });
+    files_->setResultsWriter([this](Project& p) { storeResults(p); });
     connect(files_, &ProjectFiles::status, this, [this](const QString& m) {
         summary_->setText(m);
         fileStatusLine_ = m;
@@ -101,6 +98,15 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
     // ... and after every plan and study: a crash three minutes after the last edit lost the plan
     // and the study made since.
     connect(&doc_, &ProjectDocument::resultsChanged, this, &MainWindow::autosave);
+    // Saved, nothing is left to recover; replaced (Open, New), the work left must not come back
+    // after a crash under the file's name, Save then writing it over that file (a recovery's own
+    // autosave is moved in after this, Autosave::begin).
+    connect(files_, &ProjectFiles::saved, this, [this] {
+        if (autosave_) autosave_->discard();
+    });
+    connect(&doc_, &ProjectDocument::replaced, this, [this] {
+        if (autosave_) autosave_->discard();
+    });
     connect(&doc_, &ProjectDocument::modifiedChanged, this, [this] { setWindowModified(doc_.isModified()); });
 
     // The robots' edits that change the IK path -> a re-solve; their messages -> the status line.
@@ -109,9 +115,10 @@ MainWindow::MainWindow(Dialogs* dialogs, const QString& autosaveDir, QWidget* pa
         connect(r.get(), &RobotWorkbench::pathEdited, this, [this] { ikFollower_.keepCurrent(true); });
         connect(r.get(), &RobotWorkbench::pathDragged, this, &MainWindow::liveResolve);
         connect(r.get(), &RobotWorkbench::pathPointPicked, this, [this](int i) { player_->setPosition(i); player_->showAt(i); });
-        connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) {
+        connect(r.get(), &RobotWorkbench::status, this, [this](const QString& m) { summary_->setText(m); });
+        connect(r.get(), &RobotWorkbench::refused, this, [this](const QString& m) {
             summary_->setText(m);
-            refusedLine_ = m;  // (a cell's text refused: it goes with the next edit, refreshValidation)
+            refusedLine_ = m;  // it goes with the next edit (refreshValidation)
         });
         connect(r.get(), &RobotWorkbench::playing, this, [this](bool active) {
             workbenchPlaying_ = active;
@@ -200,9 +207,14 @@ void MainWindow::autosave()
     if (!autosave_ || doc_.dragInProgress() || !doc_.isModified()) return;
     // With the plans and studies, as Save writes them, and the file it is the work on.
     Project withResults = doc_.project();
-    storePlans(withResults, plans_.toSave());
-    studies_->store(withResults);
+    storeResults(withResults);
     autosave_->save(projectJsonText(withResults), doc_.fileName());
+}
+
+void MainWindow::storeResults(Project& p) const
+{
+    storePlans(p, plans_.toSave());
+    studies_->store(p);
 }
 
 void MainWindow::buildDocks()

@@ -135,6 +135,9 @@ private:
     void setPlanStale(bool stale);
     /// Writes the crash-recovery copy (Autosave): after every step, plan and study.
     void autosave();
+    /// The plans and studies on screen into `p`, with the inputs they were computed from: what Save
+    /// and the autosave write.
+    void storeResults(Project& p) const;
     /// The stale mark on the plots, canvases, Compare table and status line, the player left as it is
     /// (refreshFromDocument refreshes it after).
     void markPlanStale(bool stale);

@@ -251,7 +251,6 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
     // The interior points' ~30-400 iterations (Ipopt's and VariPlan's) on an axis of their own (top),
     // not squeezed against ~1000 AL inner ones.
     for (int g : {1, 3, 4, 5}) c->plot()->graph(g)->setKeyAxis(c->plot()->xAxis2);
-    c->plot()->xAxis2->setVisible(true);
     c->plot()->xAxis2->setLabel("interior-point iterations (Ipopt, VariPlan's)");
     // Iterations are counted: whole-number ticks (an axis of 0 .. 10 read 2.5, 7.5).
     for (QCPAxis* axis : {c->plot()->xAxis, c->plot()->xAxis2}) {
@@ -260,6 +259,7 @@ void PlotBoard::beginPlan(bool keepOtherSolver)
         counted->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
         axis->setTicker(counted);
     }
+    showConvergenceAxes();
     drawLevelMarks();
 }
 
@@ -382,6 +382,7 @@ void PlotBoard::showConvergence(const std::vector<const PlanRun*>& runs)
         }
     }
     if (!reports.empty()) addPlanProgress(reports);
+    showConvergenceAxes();
     convergenceLive_ = false;  // the plans' own convergence: their note goes on it
 }
 
@@ -416,12 +417,19 @@ void PlotBoard::addPlanProgress(const std::vector<PlanProgress>& reports)
     c->setData(3, ipopt_.x, ipopt_.violation);
     c->setData(4, interiorPoint_.x, interiorPoint_.objective);
     c->setData(5, interiorPoint_.x, interiorPoint_.violation);
-    // An axis shows where its solvers have drawn: an interior point's plan alone had an empty
-    // "AL inner iterations" axis of 0 .. 1 under it, an AL plan alone an empty one on top.
-    const bool inner = !al_.x.isEmpty(), outer = !ipopt_.x.isEmpty() || !interiorPoint_.x.isEmpty();
-    c->plot()->xAxis->setVisible(inner || !outer);
-    c->plot()->xAxis2->setVisible(outer);
+    showConvergenceAxes();
     c->refresh();
+}
+
+void PlotBoard::showConvergenceAxes()
+{
+    // An axis shows where its solvers have drawn: an interior point's plan alone had an empty
+    // "AL inner iterations" axis of 0 .. 1 under it, an AL plan alone an empty one on top. Before
+    // any report (a run starting, a plan without records) both.
+    const bool inner = !al_.x.isEmpty(), outer = !ipopt_.x.isEmpty() || !interiorPoint_.x.isEmpty();
+    QCustomPlot* plot = panel("Convergence")->plot();
+    plot->xAxis->setVisible(inner || !outer);
+    plot->xAxis2->setVisible(outer || !inner);
 }
 
 void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot)

@@ -100,6 +100,8 @@ private:
     QVector<LevelMark> alLevels_;
     int alLevel_ = -1;  ///< coarseIntervals of the last AL report (-1: none yet)
     void drawLevelMarks();
+    /// The Convergence plot's iteration axes: the ones its solvers have drawn on.
+    void showConvergenceAxes();
     /// The IK plots' value axes from the series' running extremes.
     void setIkRanges();
     QStringList planPanels_{"Torques", "Power and energy", "Timing", "Convergence"};  ///< what the plan shown drew

@@ -157,7 +157,12 @@ void ProjectFiles::offerRecovery(Autosave& autosave)
     if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
         recovered = attempt(tr("Recover"), [&] {
             Project p = readProject(autosave.recoveryFile().toStdString());
-            doc_.reset(p, autosave.recoverySource());  // the file it is the work on, when it is still there
+            // The work on a file goes on under its name, its relative paths (a path CSV) read from the
+            // file's folder as its saved plans are, not from the autosave's.
+            const QString source = autosave.recoverySource();
+            if (!source.isEmpty())
+                for (auto& c : p.cases()) c->setBaseDirectory(QFileInfo(source).absolutePath().toStdString());
+            doc_.reset(p, source);
             doc_.undoStack()->resetClean();  // recovered work is unsaved work until saved
             emit status(openedLine(tr("Recovered the autosaved project"), p));
             emit opened();

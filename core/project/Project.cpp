@@ -99,17 +99,18 @@ ValidationReport validateProject(const Project& project)
     return r;
 }
 
-ValidationReport validateOtherRobots(const Project& project)
+ValidationReport validateOtherRobots(const Project& project, const std::string& run)
 {
+    const std::string kind = run.empty() ? project.activeKind() : run;
     ValidationReport r;
     for (const auto& c : project.cases())
-        if (c->kind() != project.activeKind()) c->validate(r);
+        if (c->kind() != kind) c->validate(r);
     return r;
 }
 
-std::string otherRobotsProblems(const Project& project)
+std::string otherRobotsProblems(const Project& project, const std::string& run)
 {
-    const ValidationReport r = validateOtherRobots(project);
+    const ValidationReport r = validateOtherRobots(project, run);
     if (r.ok()) return {};
     // The robot the first problem is of: its key starts with one of the robot's sections.
     std::string robot;
@@ -118,7 +119,7 @@ std::string otherRobotsProblems(const Project& project)
             if (robot.empty() && r.issues().front().key.rfind(section + ".", 0) == 0) robot = c->title();
     const std::size_t more = r.issues().size() - 1;
     return (robot.empty() ? std::string() : robot + ": ") + r.issues().front().message +
-           (more == 0 ? std::string() : " (and " + std::to_string(more) + " more)");
+           (more == 0 ? std::string() : " (and " + std::to_string(more) + " more in the robots not run)");
 }
 
 const std::vector<std::pair<std::string, std::string>>& formerSectionNames()

@@ -105,10 +105,11 @@ ValidationReport validateProject(const Project& project);
 /// The problems of the other robots' sections: not checked to run the active robot (a broken arm
 /// does not stop a plan of the hexapod), but reported on load (the CLI's warnings, the window's
 /// status line) where they went unsaid until the robot was chosen.
-ValidationReport validateOtherRobots(const Project& project);
-/// "the serial arm: serial-arm.robot.links[1].length must be > 0 m (and 2 more)": the first problem of
-/// validateOtherRobots, or empty.
-std::string otherRobotsProblems(const Project& project);
+/// run: the robot a command runs (empty: the active one; `solve` runs the arm beside another).
+ValidationReport validateOtherRobots(const Project& project, const std::string& run = {});
+/// "the serial arm: serial-arm.robot.links[1].length must be > 0 m (and 2 more in the robots not run)":
+/// the first problem of validateOtherRobots, or empty.
+std::string otherRobotsProblems(const Project& project, const std::string& run = {});
 
 /// (former, current) name of every robot section renamed by version 2 (RobotCase::formerSections
 /// against sections()), the longest current name first; computed once.

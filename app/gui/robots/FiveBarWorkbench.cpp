@@ -62,7 +62,7 @@ QWidget* FiveBarWorkbench::buildPlanningEditors()
                    [](const Project& p) { return fiveBarOf(p).settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
                    [](Project& p, int i) { fiveBarOf(p).settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
     passages_ = new PassageEditor(doc_, [](Project& p) -> TimeEnergySettings& { return fiveBarOf(p).settings; }, this);
-    connect(passages_, &PassageEditor::refused, this, &RobotWorkbench::status);
+    connect(passages_, &PassageEditor::refused, this, &RobotWorkbench::refused);
     layout->addWidget(passages_->widget());
     return box;
 }

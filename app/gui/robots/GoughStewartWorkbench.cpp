@@ -73,7 +73,7 @@ QWidget* GoughStewartWorkbench::buildPoseEditor()
     QWidget* box = nullptr;
     QBoxLayout* layout = editorBox(box);
     poseModel_ = new widgets::PoseTableModel(this);
-    connect(poseModel_, &widgets::PoseTableModel::refused, this, &RobotWorkbench::status);
+    connect(poseModel_, &widgets::PoseTableModel::refused, this, &RobotWorkbench::refused);
     poseTable_ = new QTableView;
     poseTable_->setObjectName("poseTable");
     poseTable_->setModel(poseModel_);

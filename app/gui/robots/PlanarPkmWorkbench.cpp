@@ -65,7 +65,7 @@ QWidget* PlanarPkmWorkbench::buildPlanningEditors()
                    [](const Project& p) { return pkmCase(p).settings.weights.deltaForm == Form::Integrated ? 0 : 1; },
                    [](Project& p, int i) { pkmCase(p).settings.weights.deltaForm = i == 0 ? Form::Integrated : Form::PerSample; });
     passages_ = new PassageEditor(doc_, [](Project& p) -> TimeEnergySettings& { return pkmCase(p).settings; }, this);
-    connect(passages_, &PassageEditor::refused, this, &RobotWorkbench::status);
+    connect(passages_, &PassageEditor::refused, this, &RobotWorkbench::refused);
     layout->addWidget(passages_->widget());
     return box;
 }

@@ -121,6 +121,9 @@ signals:
     void pathPointPicked(int index);
     /// A line for the status bar.
     void status(const QString& text);
+    /// A table cell's text refused ("'abc' is not a number; it stays 500"): for the status line, until
+    /// the next edit.
+    void refused(const QString& text);
     /// Something of the workbench's own plays on its canvas (the arm's batch replay), or stopped:
     /// Run > Cancel (Esc) stops it.
     void playing(bool active);

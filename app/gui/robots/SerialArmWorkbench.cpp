@@ -185,7 +185,7 @@ QWidget* SerialArmWorkbench::buildLinkEditors()
     QWidget* box = nullptr;
     QBoxLayout* layout = editorBox(box);
     linkModel_ = new widgets::LinkTableModel(this);
-    connect(linkModel_, &widgets::LinkTableModel::refused, this, &RobotWorkbench::status);
+    connect(linkModel_, &widgets::LinkTableModel::refused, this, &RobotWorkbench::refused);
     auto* table = new QTableView;
     table->setObjectName("linkTable");
     table->setModel(linkModel_);
@@ -448,6 +448,9 @@ void SerialArmWorkbench::clearIk()
     replay_->clear();
     canvas_->clearPointColours();
     canvas_->setColourKey({}, {});
+    // No arm drawn at the last project's joint angles (show() draws it at shownJoints_ on every refresh).
+    shownJoints_.resize(0);
+    canvas_->setRobot({});
 }
 
 void SerialArmWorkbench::colourPoints()
