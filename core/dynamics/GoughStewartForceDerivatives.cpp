@@ -22,6 +22,7 @@ struct LegSweep : LegRates<S> {
     S cylinderAlong;        ///< e . cylinderForce
     Vec3<S> pistonForce;    ///< m2 (a_piston - g)
     S pistonArm, pistonAlong;  ///< l - l2, e . pistonForce
+    Vec3<S> atJoint;           ///< the strut's inertia force carried to its platform joint
 };
 
 /// The forward sweep: every value the reverse sweep needs, W and A = J^-T.
@@ -33,6 +34,10 @@ struct Sweep {
     std::array<LegSweep<S>, 6> legs;
     Vec6<S> wrench;
     Eigen::Matrix<S, 6, 6> A;
+    // dR/d(roll, pitch, yaw) and the derivatives of E(pitch, yaw) the reverse sweep contracts with:
+    // they depend on q alone, so the Jacobian's six sweeps share them (they were a fifth of a sweep).
+    std::array<Mat3<S>, 3> dR;
+    Mat3<S> dEp, dEy, dEpp, dEpy, dEyy;
 };
 
 template <class S>
@@ -74,12 +79,24 @@ void forwardSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, co
             leg.pistonAlong = k.e.dot(leg.pistonForce);
             atJoint += k.e * leg.pistonAlong + (leg.pistonForce - k.e * leg.pistonAlong) * (leg.pistonArm / k.l);
         }
+        leg.atJoint = atJoint;
         force += atJoint;
         moment += k.r.cross(atJoint);
         s.A.template block<3, 1>(0, i) = k.e;
         s.A.template block<3, 1>(3, i) = k.r.cross(k.e);
     }
     s.wrench << force, moment;
+    // R(rpy), E(rpy), Edot(rpy, rpy_d) (GoughStewartKinematicsT.h's orientation), differentiated.
+    using std::cos;
+    using std::sin;
+    const S cp = cos(q(4)), sp = sin(q(4)), cy = cos(q(5)), sy = sin(q(5));
+    const S zero(0.0);
+    s.dR = rotationDerivatives<S>(q.template tail<3>());
+    s.dEp << -cy * sp, zero, zero, -sy * sp, zero, zero, -cp, zero, zero;
+    s.dEy << -sy * cp, -cy, zero, cy * cp, -sy, zero, zero, zero, zero;
+    s.dEpp << -cy * cp, zero, zero, -sy * cp, zero, zero, sp, zero, zero;
+    s.dEpy << sy * sp, zero, zero, -cy * sp, zero, zero, zero, zero, zero;
+    s.dEyy << -cy * cp, sy, zero, -sy * cp, -cy, zero, zero, zero, zero;
 }
 
 /// The legs' own terms a(y) of tau (actuator inertia and damping, friction), added after A^-1 W.
@@ -96,7 +113,7 @@ S actuatorTerm(const GoughStewart& h, const LegSweep<S>& leg)
 ///   psi = lambda^T W(y) - sum_i tauBar_i lambda^T A_i(y) + c^T a(y)
 /// with lambda, tauBar and c held fixed (the header says why that is grad c^T tau).
 template <class S>
-Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, const Vec6<S>& qd, const Vec6<S>& qdd, const Sweep<S>& s,
+Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& qd, const Vec6<S>& qdd, const Sweep<S>& s,
                                      const Vec6<S>& lambda, const Vec6<S>& tauBar, const Vec6<S>& c)
 {
     const Vec3<S> lf = lambda.template head<3>(), lm = lambda.template tail<3>();
@@ -122,11 +139,9 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         S lb(0.0), ldb(0.0), lddb(0.0);
         // force += atJoint, moment += r x atJoint.
         const Vec3<S> atb = lf + lm.cross(k.r);
-        Vec3<S> atJoint = Vec3<S>::Zero();
-        // The strut parts (their values again, for r x atJoint's adjoint of r).
+        // The strut parts.
         if (m1 > 0.0) {
             const S kc = l1 / k.l;
-            atJoint += (k.cylinderForce - k.e * k.cylinderAlong) * kc;
             // atJoint_c = kc f - kc e (e . f)
             Vec3<S> fb = atb * kc;
             const S eAtb = k.e.dot(atb);
@@ -140,7 +155,6 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
         }
         if (m2 > 0.0) {
             const S kp = k.pistonArm / k.l;
-            atJoint += k.e * k.pistonAlong + (k.pistonForce - k.e * k.pistonAlong) * kp;
             // atJoint_p = e along (1 - kp) + f kp
             const S eAtb = k.e.dot(atb);
             eb += atb * (k.pistonAlong * (1.0 - kp));
@@ -161,7 +175,7 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
             eddb += apb * k.pistonArm;
             lb += armb;
         }
-        rb += atJoint.cross(lm);
+        rb += k.atJoint.cross(lm);
         // - tauBar_i (lf . e + lm . (r x e))
         eb -= (lf + lm.cross(k.r)) * tauBar(i);
         rb -= k.e.cross(lm) * tauBar(i);
@@ -242,25 +256,13 @@ Eigen::Matrix<S, 18, 1> reverseSweep(const GoughStewart& h, const Vec6<S>& q, co
     grad.template segment<3>(12) = pddb;
     grad.template segment<3>(15) = s.E.transpose() * wdb;
 
-    // R(rpy), E(rpy), Edot(rpy, rpy_d) (GoughStewartKinematicsT.h's orientation), differentiated.
-    using std::cos;
-    using std::sin;
-    const S cp = cos(q(4)), sp = sin(q(4)), cy = cos(q(5)), sy = sin(q(5));
+    // Through R(rpy), E(rpy) and Edot = dE/dpitch pd + dE/dyaw yd (their derivatives from the forward sweep).
     const S pd = rd(1), yd = rd(2);
-    const S zero(0.0);
-    const std::array<Mat3<S>, 3> dR = rotationDerivatives<S>(q.template tail<3>());
-    Mat3<S> dEp, dEy, dEpp, dEpy, dEyy;
-    dEp << -cy * sp, zero, zero, -sy * sp, zero, zero, -cp, zero, zero;
-    dEy << -sy * cp, -cy, zero, cy * cp, -sy, zero, zero, zero, zero;
-    dEpp << -cy * cp, zero, zero, -sy * cp, zero, zero, sp, zero, zero;
-    dEpy << sy * sp, zero, zero, -cy * sp, zero, zero, zero, zero, zero;
-    dEyy << -cy * cp, sy, zero, -sy * cp, -cy, zero, zero, zero, zero;
-    // Edot = dE/dpitch pd + dE/dyaw yd.
-    grad(3) = Rb.cwiseProduct(dR[0]).sum();
-    grad(4) = Rb.cwiseProduct(dR[1]).sum() + Eb.cwiseProduct(dEp).sum() + Edotb.cwiseProduct(dEpp * pd + dEpy * yd).sum();
-    grad(5) = Rb.cwiseProduct(dR[2]).sum() + Eb.cwiseProduct(dEy).sum() + Edotb.cwiseProduct(dEpy * pd + dEyy * yd).sum();
-    grad(10) += Edotb.cwiseProduct(dEp).sum();
-    grad(11) += Edotb.cwiseProduct(dEy).sum();
+    grad(3) = Rb.cwiseProduct(s.dR[0]).sum();
+    grad(4) = Rb.cwiseProduct(s.dR[1]).sum() + Eb.cwiseProduct(s.dEp).sum() + Edotb.cwiseProduct(s.dEpp * pd + s.dEpy * yd).sum();
+    grad(5) = Rb.cwiseProduct(s.dR[2]).sum() + Eb.cwiseProduct(s.dEy).sum() + Edotb.cwiseProduct(s.dEpy * pd + s.dEyy * yd).sum();
+    grad(10) += Edotb.cwiseProduct(s.dEp).sum();
+    grad(11) += Edotb.cwiseProduct(s.dEy).sum();
     return grad;
 }
 
@@ -273,7 +275,7 @@ Eigen::Matrix<S, 18, 1> weightedGradient(const GoughStewart& h, const Vec6<S>& q
     const Vec6<S> tauBar = GenericLu<S, 6>(s.A).solve(s.wrench);
     const Eigen::Matrix<S, 6, 6> At = s.A.transpose();
     const Vec6<S> lambda = GenericLu<S, 6>(At).solve(c);
-    return reverseSweep<S>(h, q, qd, qdd, s, lambda, tauBar, c);
+    return reverseSweep<S>(h, qd, qdd, s, lambda, tauBar, c);
 }
 }  // namespace
 
@@ -296,7 +298,7 @@ void goughStewartForceDerivatives(const GoughStewart& h, const Vector6d& q, cons
     for (int k = 0; k < 6; ++k) {
         out.tau(k) = tauBar(k) + actuatorTerm<double>(h, s.legs[static_cast<std::size_t>(k)]);
         const Vector6d lambda = inverse.row(k).transpose();
-        out.jacobian.row(k) = reverseSweep<double>(h, q, qd, qdd, s, lambda, tauBar, Vector6d::Unit(k)).transpose();
+        out.jacobian.row(k) = reverseSweep<double>(h, qd, qdd, s, lambda, tauBar, Vector6d::Unit(k)).transpose();
     }
     if (weights) out.weightedHessian = goughStewartWeightedForceHessian(h, q, qd, qdd, *weights);
 }
