@@ -11,7 +11,9 @@
 #include <QDir>
 #include "io/FileIo.h"
 #include "project/Project.h"
+#include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
 #include <QtTest>
@@ -74,6 +76,53 @@ private slots:
         const Run clean = cli({"plan", file, "--out", dir.filePath("plan.csv")});
         QCOMPARE(clean.code, 0);
         QVERIFY2(!clean.err.contains("warning"), qPrintable(clean.err));
+    }
+
+    void aCountOutOfRangeInARobotNotRunIsAWarning()
+    {
+        // A five-bar project with the PKM's N at -3 (a tenth user's session): the load refused the
+        // whole file ("planar-pkm.planning.intervals: must be in 2 .. 100000", exit 2), where another
+        // robot's negative length is a warning.
+        QTemporaryDir dir;
+        Project p;
+        p.activate(FiveBarCase::kKind);
+        p.robotCase<FiveBarCase>().settings.intervals = 6;
+        p.robotCase<PlanarPkmCase>().settings.intervals = -3;
+        const QString file = dir.filePath("pkm-broken.json");
+        saveProjectFile(p, file.toStdString());
+        const Run plan = cli({"plan", file, "--out", dir.filePath("plan.csv")});
+        QVERIFY2(plan.code == 0, qPrintable(plan.err));
+        QVERIFY2(plan.err.contains("warning: " + file + ": not run here, so not checked: the planar PKM: planar-pkm.planning.intervals must be in 2 .. 100000"),
+                 qPrintable(plan.err));
+        // The robot run: refused, with every problem of its sections at once (its planning's beside
+        // its robot's: h_min was said only once the distal length was mended).
+        p.activate(PlanarPkmCase::kKind);
+        p.robotCase<PlanarPkmCase>().pkm.legLength = -1.0;
+        p.robotCase<PlanarPkmCase>().settings.hMin = -1.0;
+        saveProjectFile(p, file.toStdString());
+        const Run refused = cli({"plan", file, "--out", dir.filePath("plan.csv")});
+        QCOMPARE(refused.code, 2);
+        for (const char* field : {"planar-pkm.robot.", "planar-pkm.planning.intervals must be in 2 .. 100000", "planar-pkm.planning.h_min must be > 0 s"})
+            QVERIFY2(refused.err.contains(field), qPrintable(field + (": " + refused.err)));
+        QVERIFY2(!refused.err.contains("sample"), qPrintable(refused.err));  // no sample judged against N = -3
+    }
+
+    void aHugeValueIsPrintedInExponentFormAndSolveNamesAnotherRobotsBuiltIn()
+    {
+        // --ee-mass 1e300 printed its work and peak torque as 300-digit numbers.
+        const Run huge = cli({"plan", "five-bar-pick", "--ee-mass", "1e300", "--intervals", "6", "--out", "-"});
+        QCOMPARE(huge.code, 1);
+        QVERIFY2(huge.err.contains("EE mass 1.00e+300 kg"), qPrintable(huge.err));
+        QVERIFY2(!huge.err.contains(QRegularExpression("[0-9]{16}")), qPrintable(huge.err));
+        // `solve five-bar-pick`: "no such file and no built-in of that name", as for a typo.
+        const Run solve = cli({"solve", "five-bar-pick"});
+        QCOMPARE(solve.code, 2);
+        QVERIFY2(solve.err.contains("'five-bar-pick' is a built-in of the planar five-bar, which has no IK path") &&
+                     solve.err.contains("variplan-cli plan five-bar-pick plans it"),
+                 qPrintable(solve.err));
+        // `kinematics fk` names every limit a pose is past, the legs' strokes with the pose box.
+        const Run fk = cli({"kinematics", "fk", "--legs", "2,2,2,2,2,2"});
+        QVERIFY2(fk.out.contains("z is outside the pose box") && fk.out.contains("legs 1, 2, 3, 4, 5, 6 would be 2.000000"), qPrintable(fk.out));
     }
 
     void aFlagsValueOutOfRangeIsNamedByItsFlag()

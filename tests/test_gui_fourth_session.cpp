@@ -373,7 +373,7 @@ private slots:
         QVERIFY(w.document().isModified());
         const auto plan = w.lastPlan(PlannerKind::InteriorPoint);
         QVERIFY2(plan && !w.planIsStale(), qPrintable(w.statusSummary()));
-        QVERIFY2(w.statusSummary().contains("restored from the project"), qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().contains("Restored from the project"), qPrintable(w.statusSummary()));
         w.close();
         QVERIFY2(QDir(autosaves.path()).entryList(QDir::Files).isEmpty(), qPrintable(QDir(autosaves.path()).entryList(QDir::Files).join(", ")));
     }

@@ -272,7 +272,7 @@ private slots:
         QVERIFY(validation);
         QVERIFY2(validation->toolTip().startsWith("Cannot run: ") && validation->toolTip().contains("planar-pkm.robot.L"),
                  qPrintable(validation->toolTip()));
-        QVERIFY2(w.statusSummary().contains("restored from the project") && w.planIsStale(), qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().contains("Restored from the project") && w.planIsStale(), qPrintable(w.statusSummary()));
         // Mended, it plans.
         typeInto(leg, "1972.5");  // seed 001's
         QVERIFY2(w.action("plan")->isEnabled(), qPrintable(validation->toolTip()));

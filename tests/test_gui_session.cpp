@@ -84,7 +84,7 @@ private slots:
         MainWindow w(&d);
         w.show();
         QVERIFY(w.openProject(file));
-        QVERIFY2(w.statusSummary().contains("restored from the project without solving") && !w.statusSummary().contains("not restored"),
+        QVERIFY2(w.statusSummary().contains("Restored from the project without solving") && !w.statusSummary().contains("not restored"),
                  qPrintable(w.statusSummary()));
         QVERIFY(w.lastPlan(PlannerKind::Ipopt) && !w.lastPlan(PlannerKind::AugmentedLagrangian) && !w.planIsStale());
     }

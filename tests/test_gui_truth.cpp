@@ -257,7 +257,7 @@ private slots:
             MainWindow w(&d);
             w.show();
             QVERIFY(w.openProject(file));
-            QVERIFY2(w.statusSummary().contains("restored from the project without solving"), qPrintable(w.statusSummary()));
+            QVERIFY2(w.statusSummary().contains("Restored from the project without solving"), qPrintable(w.statusSummary()));
             QVERIFY(!w.planIsStale());
             QVERIFY(w.shownRun() && w.lastPlan(PlannerKind::Ipopt) && w.lastPlan(PlannerKind::InteriorPoint));
             QCOMPARE(QString::fromStdString(planCsvText(w.document().project(), *w.shownRun())), planned);

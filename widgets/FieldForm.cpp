@@ -53,6 +53,7 @@ void FieldForm::addField(const FieldSpec& spec)
         si->setStyleSheet("color: #666;");
         si->setMinimumWidth(80);
         h->addWidget(si);
+        si->setObjectName(spec.key + ".si");  // its value in SI units
         siLabels_[spec.key] = si;
     }
     specs_[spec.key] = spec;
@@ -158,7 +159,6 @@ void FieldForm::setValue(const QString& key, double si)
 {
     QLineEdit* e = editors_.value(key);
     if (!e) return;
-    const FieldSpec& s = specs_[key];
     shownSi_[key] = si;
     const QString text = shownText(key, si);
     // A field being typed in keeps the user's text; a focused one not typed in since its last
@@ -168,7 +168,17 @@ void FieldForm::setValue(const QString& key, double si)
         if (notNumbers_.remove(key)) mark();  // the text marked is gone: so is its mark
         if (!e->hasFocus()) e->setCursorPosition(0);  // a long number shows its leading digits, not "577951"
     }
-    if (QLabel* l = siLabels_.value(key)) l->setText(QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(s.siUnit));
+    showSi(key);
+}
+
+void FieldForm::showSi(const QString& key)
+{
+    // The field's value in SI, or nothing while its text is no number ("abc" showed "= -0.2 m", the
+    // value typed before it).
+    QLabel* l = siLabels_.value(key);
+    if (!l) return;
+    const double si = shownSi_.value(key, qQNaN());
+    l->setText(notNumbers_.contains(key) || std::isnan(si) ? QString() : QStringLiteral("= %1 %2").arg(si, 0, 'g', 6).arg(specs_[key].siUnit));
 }
 
 void FieldForm::setIssues(const QMap<QString, QString>& issues)
@@ -187,6 +197,7 @@ void FieldForm::mark()
         it.value()->setProperty("invalid", bad);
         it.value()->setToolTip(bad ? issue : tooltipOf(specs_[it.key()]));
         if (bad) lines << issue;
+        showSi(it.key());
     }
     message_->setText(lines.join("\n"));
     message_->setVisible(!lines.isEmpty());

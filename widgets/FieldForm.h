@@ -77,6 +77,7 @@ private:
     /// The text a field shows for an SI value.
     QString shownText(const QString& key, double si) const;
     void mark();
+    void showSi(const QString& key);
     /// The field's text entered: its SI value sent on, or it marked as not a number.
     void commit(const QString& key);
     /// The number a field's text holds (C locale, finite), if it holds one.

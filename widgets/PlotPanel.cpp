@@ -63,6 +63,17 @@ PlotPanel::PlotPanel(const QString& title, const QString& xTitle, const QString&
 
 QString PlotPanel::crossHairAt(QPointF pixel)
 {
+    // Nothing plotted: no coordinates over the placeholder ("time = 0.4711, leg force = 0.6312" read
+    // as data of a plan that was not there).
+    bool anyData = false;
+    for (int g = 0; g < plot_->graphCount(); ++g) anyData |= plot_->graph(g)->visible() && !plot_->graph(g)->data()->isEmpty();
+    if (!anyData) {
+        crossX_->setVisible(false);
+        crossY_->setVisible(false);
+        readout_->setText(tr("nothing plotted here yet"));
+        plot_->replot(QCustomPlot::rpQueuedReplot);
+        return readout_->text();
+    }
     const double x = plot_->xAxis->pixelToCoord(pixel.x()), y = plot_->yAxis->pixelToCoord(pixel.y());
     crossX_->point1->setCoords(x, 0);
     crossX_->point2->setCoords(x, 1);

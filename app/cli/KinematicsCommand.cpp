@@ -57,8 +57,9 @@ void printPose(const GoughStewart& h, const Vector6d& pose)
     const HexapodSingularity s = singularityMeasures(h, pose);
     std::cout << format("singularity   det J^-1 / det J^-1(home) = %.6g, condition number of J^-1 = %.6g\n", s.relativeDeterminant,
                         s.conditionNumber);
-    const auto why = workspaceViolation(h, pose);
-    std::cout << "workspace     " << (why ? "outside: " + *why : std::string("inside (pose box, strokes, no singularity crossed)")) << "\n";
+    std::string why;
+    for (const std::string& w : workspaceViolations(h, pose)) why += (why.empty() ? "" : "; ") + w;
+    std::cout << "workspace     " << (why.empty() ? std::string("inside (pose box, strokes, no singularity crossed)") : "outside: " + why) << "\n";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include "cli/TextTable.h"
 #include "io/FileIo.h"
 #include "io/PlanarPkmScenario.h"
+#include "io/TextFormat.h"
 #include "project/Project.h"
 #include "run/ProjectRuns.h"
 
@@ -146,15 +147,16 @@ int executePlan(const PlanRequest& request)
         std::FILE* summary = out == "-" ? stderr : stdout;
         std::fprintf(summary,
                      "initial       %s\n"
-                     "travel time   %.6f s\n"
-                     "cost          %.6f (weighted)\n"
-                     "work          %.6f J\n"
+                     "travel time   %s s\n"
+                     "cost          %s (weighted)\n"
+                     "work          %s J\n"
                      "objective     %.9g\n"
                      "violation     equality %.2e, inequality %.2e (force limits and rows at the profile's samples)\n"
-                     "peak force    %.3f\n"
+                     "peak force    %s\n"
                      "output        %s\n",
-                     init.result.method.c_str(), init.travelTime, init.cost, init.work, init.result.objective,
-                     init.result.equalityViolation, init.result.inequalityViolation, init.peakForce, written.c_str());
+                     init.result.method.c_str(), fixedOrExponent(init.travelTime, 6).c_str(), fixedOrExponent(init.cost, 6).c_str(),
+                     fixedOrExponent(init.work, 6).c_str(), init.result.objective,
+                     init.result.equalityViolation, init.result.inequalityViolation, fixedOrExponent(init.peakForce, 3).c_str(), written.c_str());
         return kSuccess;
     }
     const PlanRun run = [&] {

@@ -11,6 +11,7 @@
 #include "project/Project.h"
 #include "io/ArmScenario.h"
 #include "io/TextFormat.h"
+#include "robots/RobotRegistry.h"
 
 #include <QCommandLineParser>
 #include <cstdio>
@@ -88,6 +89,19 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
         s = *ik;
         if (namesItself(project)) request.project = project.name;
     } else {
+        // Another robot's built-in is said to be one ("no built-in of that name" read as a typo).
+        for (const RegisteredRobot& r : registeredRobots()) {
+            bool its = false;
+            for (const std::string& n : r.builtInNames()) its |= n == name;
+            for (const auto& [alias, n] : r.builtInAliases()) its |= alias == name;
+            const auto robot = its ? r.makeDefault() : nullptr;
+            if (robot && !robot->ikScenario()) {
+                std::string arms;
+                for (const std::string& n : armScenarioNames()) arms += (arms.empty() ? "" : ", ") + n;
+                throw ScenarioError("solve: '" + name + "' is a built-in of " + robot->title() + ", which has no IK path: solve runs the serial arm's IK (" +
+                                    arms + "); variplan-cli plan " + name + " plans it");
+            }
+        }
         s = loadArmScenario(name);
     }
     if (p.isSet("method")) s.method = flag("method", [&] { return ikMethodFromString(p.value("method").toStdString()); });

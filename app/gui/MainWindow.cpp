@@ -816,35 +816,44 @@ void MainWindow::showPlans()
     setPlanStale(plans_.staleAgainst(kind, inputsFingerprint(doc_.project(), kind)));  // an edit made while it ran: stale at once
 }
 
-void MainWindow::restoreSavedPlans()
+void MainWindow::restoreSavedPlans(const QString& studiesNote)
 {
+    const auto withStudies = [&](const QString& line) { return studiesNote.isEmpty() ? line : line.isEmpty() ? studiesNote : line + "; " + studiesNote; };
     std::vector<SavedPlans> saved;
     try {
         saved = savedPlans(doc_.project());
     } catch (const std::exception& e) {
-        summary_->setText(tr("The plans saved in the project could not be read: %1").arg(QString::fromUtf8(e.what())));
+        summary_->setText(withStudies(tr("The plans saved in the project could not be read: %1").arg(QString::fromUtf8(e.what()))));
         return;
     }
-    if (saved.empty()) return;
     QStringList failed;
-    const int restored = plans_.restore(saved, doc_.fileName().isEmpty() ? std::string() : QFileInfo(doc_.fileName()).absolutePath().toStdString(), failed);
+    const int restored =
+        saved.empty() ? 0 : plans_.restore(saved, doc_.fileName().isEmpty() ? std::string() : QFileInfo(doc_.fileName()).absolutePath().toStdString(), failed);
     if (restored == 0) {
-        summary_->setText(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; ")));
+        if (!saved.empty()) summary_->setText(withStudies(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; "))));
+        else if (!studiesNote.isEmpty()) summary_->setText(withStudies(summary_->text()));  // after the "Opened" line
         return;
     }
     const std::string kind = doc_.project().activeKind();
     if (plans_.shownFor(kind)) showPlans();
+    // Per robot ("1 plan of the planar five-bar and 3 of the serial arm": "2 plan(s) of the five-bar,
+    // the hexapod" read as two plans of the five-bar).
     QStringList robots;
-    for (const SavedPlans& g : saved)
-        if (!g.runs.empty()) robots << QString::fromStdString(g.inputs.active().title());
-    restoredNote_ = tr("%1 plan(s) of %2 restored from the project without solving%3%4%5")
-                          .arg(restored)
-                          .arg(robots.join(", "))
-                          .arg(planStale_ ? tr(" (stale: the inputs changed after they were planned)") : QString())
-                          .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
-                          .arg(plans_.shownFor(kind) ? ": " + QString::fromStdString(planStatusLine(*plans_.shownFor(kind))) : QString()) +
-                     ProjectFiles::otherRobotsNote(doc_.project());
-    summary_->setText(restoredNote_);
+    for (const auto& robot : registeredRobots())
+        if (const int n = plans_.planCount(robot.kind); n > 0)
+            robots << (robots.isEmpty() ? (n == 1 ? tr("1 plan of %1") : tr("%1 plans of %2").arg(n)) : tr("%1 of %2").arg(n))
+                          .arg(QString::fromStdString(doc_.project().robotCase(robot.kind).title()));
+    const QString of = robots.size() > 1 ? robots.mid(0, robots.size() - 1).join(", ") + tr(" and ") + robots.back() : robots.join("");
+    const auto shown = plans_.shownFor(kind);
+    restoredNote_ = withStudies(tr("Restored from the project without solving: %1%2%3")
+                                    .arg(of)
+                                    .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
+                                    .arg(shown ? ": " + QString::fromStdString(planStatusLine(*shown)) : QString())) +
+                    ProjectFiles::otherRobotsNote(doc_.project());
+    // The line of the plan shown: its stale mark follows the inputs (it said "stale" on after an
+    // edit had brought the plan's inputs back).
+    summary_->setPlanText(restoredNote_);
+    summary_->setPlanStale(planStale_ && shown);
     if (!hasIkPath(doc_.project())) restoredNote_.clear();
 }
 
@@ -863,6 +872,12 @@ void MainWindow::showAt(int index)
 void MainWindow::showAtTime(double t) { player_->showAtTime(t); }
 
 bool MainWindow::openProject(const QString& file) { return files_->open(file); }
+
+void MainWindow::start(const QString& file)
+{
+    // A failed open left the arm undrawn and unsolved ("Solve the IK (F5) to see it here").
+    if (file.isEmpty() || !openProject(file)) QTimer::singleShot(0, this, [this] { actions_["solveIk"]->trigger(); });
+}
 bool MainWindow::saveProjectAs(const QString& file) { return files_->saveAs(file); }
 
 void MainWindow::onProjectOpened()
@@ -880,12 +895,14 @@ void MainWindow::onProjectOpened()
     }
     // The plots, the Compare table and the read-outs too: on the same robot as before (File > New on
     // the arm) nothing switched them, and the last project's plan stayed plotted.
+    const QString openedLine = summary_->text();
     showResultsOfActiveRobot();
+    // "Opened F; the other robots' problems" stays (the robot's resting line replaced it at once:
+    // "the planar five-bar: not planned yet" said nothing of the PKM's N out of range).
+    if (!openedLine.isEmpty() && openedLine == fileStatusLine_) summary_->setText(openedLine);
     speedUpInputs_.clear();
     plots_.beginSpeedUp(QString());
-    const QString studiesNote = studies_->restore(doc_.project());
-    restoreSavedPlans();
-    if (!studiesNote.isEmpty()) summary_->setText(summary_->text().isEmpty() ? studiesNote : summary_->text() + "; " + studiesNote);
+    restoreSavedPlans(studies_->restore(doc_.project()));
     studies_->show();
     // A robot planned along an IK path: its path at once (the document's reset may have started it).
     if (!ikFollower_.underway(doc_.project())) solveIk();

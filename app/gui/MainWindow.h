@@ -78,6 +78,9 @@ public:
     /// Offers the autosave back when the last session crashed (called once after show()).
     void offerRecovery();
     bool openProject(const QString& file);
+    /// What `variplan [PROJECT]` does once shown: opens the file, or (none given, or one that does not
+    /// open: its error said in a box) solves the start's project as a plain start does.
+    void start(const QString& file);
     bool saveProjectAs(const QString& file);
     /// File > Export without its file dialogs (WindowExports.h): what the batch job and the tests call.
     bool exportJointsCsv(const QString& file) { return exports_->exportJointsCsv(file); }
@@ -109,7 +112,8 @@ private:
     void showComparison(bool compared);
     /// After an open: the plans the file kept, rebuilt without solving and shown (stale when the
     /// inputs changed after they were planned), or why they could not be.
-    void restoreSavedPlans();
+    /// studiesNote: what the studies' restore said, to go on the same status line.
+    void restoreSavedPlans(const QString& studiesNote);
     /// The plots, table, canvas and status line of the plans (latestPlan_; Compare's three).
     void showPlans();
     /// The status line of the shown plan ("interior point optimal: T = ..."; a Compare's with its gaps).

@@ -5,6 +5,12 @@
 
 namespace variplan::gui {
 
+int PlanResults::planCount(const std::string& robot) const
+{
+    const OfRobot* r = of(robot);
+    return r ? static_cast<int>(r->plans.size()) : 0;
+}
+
 const PlanResults::OfRobot* PlanResults::of(const std::string& robot) const
 {
     const auto it = robots_.find(robot);

@@ -42,6 +42,8 @@ public:
     /// `robot`'s three plans shown are one Compare of the same inputs.
     bool compared(const std::string& robot) const;
     bool has(const std::string& robot) const { return robots_.count(robot) > 0; }
+    /// How many plans (one per solver) `robot` holds.
+    int planCount(const std::string& robot) const;
     /// `robot`'s plans are of inputs other than those whose fingerprint is `now`
     /// (inputsFingerprint(project, robot)); false when it has none.
     bool staleAgainst(const std::string& robot, const std::string& now) const;

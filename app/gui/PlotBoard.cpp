@@ -747,10 +747,16 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
         for (double v : x) weights << QObject::tr("ι = %1").arg(v, 0, 'g', 6);
         p->setPointLabels(0, t, w, weights);
     } else {
-        p->graph(0, QObject::tr("work (%1)").arg(solver), colour(3), false, true);
-        p->plot()->graph(0)->setLineStyle(QCPGraph::lsLine);
-        p->graph(1, QObject::tr("travel time (%1)").arg(solver), colour(0), true, true);
-        p->plot()->graph(1)->setLineStyle(QCPGraph::lsLine);
+        // Each on its own axis, autoscaled: two quantities linear in the parameter fall on the same
+        // pixels, and the second hid the first. Solid with small discs, dashed with large hollow
+        // squares: both show where they coincide.
+        QCPGraph* work = p->graph(0, QObject::tr("work (%1)").arg(solver), colour(3), false, true);
+        work->setLineStyle(QCPGraph::lsLine);
+        work->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour(3), colour(3), 5));
+        QCPGraph* time = p->graph(1, QObject::tr("travel time (%1)").arg(solver), colour(0), true, true);
+        time->setLineStyle(QCPGraph::lsLine);
+        time->setPen(QPen(colour(0), 1.6, Qt::DashLine));
+        time->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssSquare, QPen(colour(0), 1.6), Qt::NoBrush, 11));
         p->setData(0, x, w);
         p->setData(1, x, t);
     }

@@ -8,7 +8,6 @@
 #include <QCommandLineParser>
 #include <QLocale>
 #include <QStandardPaths>
-#include <QTimer>
 #include <cstdlib>
 #include <cstring>
 
@@ -39,7 +38,6 @@ int main(int argc, char** argv)
     variplan::gui::MainWindow window(nullptr, QStandardPaths::writableLocation(QStandardPaths::AppDataLocation));
     window.show();
     window.offerRecovery();
-    if (!p.positionalArguments().isEmpty()) window.openProject(p.positionalArguments().front());
-    else QTimer::singleShot(0, &window, [&window] { window.action("solveIk")->trigger(); });
+    window.start(p.positionalArguments().isEmpty() ? QString() : p.positionalArguments().front());
     return app.exec();
 }

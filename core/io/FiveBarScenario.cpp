@@ -78,7 +78,7 @@ FiveBar readBar(const JsonReader& r)
 
 TimeEnergySettings readPlanning(const JsonReader& r, TimeEnergySettings s)
 {
-    s.intervals = r.integer("intervals", s.intervals, 2, 100000);
+    s.intervals = r.wholeNumber("intervals", s.intervals);
     s.start = pairOr(r, "start", s.start);
     s.target = pairOr(r, "target", s.target);
     s.hMin = r.number("h_min", s.hMin);
@@ -111,7 +111,7 @@ TimeEnergySettings readPlanning(const JsonReader& r, TimeEnergySettings s)
             PassagePoint pp(pairOr(pr, "position", Eigen::Vector2d::Zero()));
             if (!pr.has("position")) pr.fail("position", "expected [x, y]");
             pp.tolerance = pr.number("tolerance", pp.tolerance);
-            pp.sample = pr.integer("sample", -1, -1, 100000);
+            pp.sample = pr.wholeNumber("sample", -1);
             pr.rejectUnknownKeys();
             s.passages.push_back(pp);
         }

@@ -135,7 +135,7 @@ GoughStewart readHexapod(const JsonReader& r)
 void readSettings(const JsonReader& r, GoughStewartPlanningCase& c)
 {
     TimeEnergySettings& s = c.settings;
-    s.intervals = r.integer("intervals", s.intervals, 2, 100000);
+    s.intervals = r.wholeNumber("intervals", s.intervals);
     s.start = poseOr(r, "start", s.start);
     s.target = poseOr(r, "target", s.target);
     s.hMin = r.number("h_min", s.hMin);
@@ -172,7 +172,7 @@ void readSettings(const JsonReader& r, GoughStewartPlanningCase& c)
             pp.position = poseOr(pr, "position", Vector6d::Zero());
             pp.tolerance = pr.number("tolerance", pp.tolerance);
             if (pr.has("tolerances")) pp.tolerances = numbers(pr.raw("tolerances"), 6, pr.field("tolerances"));
-            pp.sample = pr.integer("sample", -1, -1, 100000);
+            pp.sample = pr.wholeNumber("sample", -1);
             pr.rejectUnknownKeys();
             s.passages.push_back(pp);
         }

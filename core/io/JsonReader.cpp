@@ -1,6 +1,7 @@
 #include "io/JsonReader.h"
 
 #include <cmath>
+#include <limits>
 
 namespace variplan {
 
@@ -135,6 +136,11 @@ int JsonReader::integer(const char* key, int fallback, int min, int max) const
         return fallback;
     }
     return static_cast<int>(d);
+}
+
+int JsonReader::wholeNumber(const char* key, int fallback) const
+{
+    return integer(key, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
 }
 
 bool JsonReader::boolean(const char* key, bool fallback) const

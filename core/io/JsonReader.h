@@ -22,6 +22,11 @@ public:
     double number(const char* key, double fallback) const;        ///< optional
     double positive(const char* key, double fallback) const;      ///< optional, > 0
     int integer(const char* key, int fallback, int min, int max) const;
+    /// An integer of any value an int holds, for fields whose range the settings' validation checks
+    /// (planning.intervals, a passage's sample): a project keeps a count out of range as it keeps a
+    /// negative length, and its load lists it with the other values' problems, where a range here
+    /// refused the whole file (a broken count in a robot not run stopped every robot's load).
+    int wholeNumber(const char* key, int fallback) const;
     bool boolean(const char* key, bool fallback) const;
     std::string string(const char* key) const;
     std::string string(const char* key, const std::string& fallback) const;

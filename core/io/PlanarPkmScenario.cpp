@@ -73,7 +73,7 @@ PlanarPkm readPkm(const JsonReader& r, bool validate)
 TimeEnergySettings readSettings(const JsonReader& r)
 {
     TimeEnergySettings s;
-    s.intervals = r.integer("intervals", s.intervals, 2, 100000);
+    s.intervals = r.wholeNumber("intervals", s.intervals);
     if (r.has("start")) { const auto [x, y] = r.pair("start"); s.start = Eigen::Vector2d(x, y); } else (void)r.objectOrEmpty("start");
     if (r.has("target")) { const auto [x, y] = r.pair("target"); s.target = Eigen::Vector2d(x, y); } else (void)r.objectOrEmpty("target");
     s.hMin = r.number("h_min", s.hMin);
@@ -117,7 +117,7 @@ TimeEnergySettings readSettings(const JsonReader& r)
             const auto [x, y] = pr.pair("position");
             pp.position = Eigen::Vector2d(x, y);
             pp.tolerance = pr.number("tolerance", pp.tolerance);
-            pp.sample = pr.integer("sample", -1, -1, 100000);
+            pp.sample = pr.wholeNumber("sample", -1);
             pr.rejectUnknownKeys();
             s.passages.push_back(pp);
         }

@@ -1,5 +1,6 @@
 #include "io/TextFormat.h"
 
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
@@ -16,6 +17,11 @@ std::string format(const char* fmt, ...)
     std::vsnprintf(s.data(), s.size() + 1, fmt, again);
     va_end(again);
     return s;
+}
+
+std::string fixedOrExponent(double x, int decimals)
+{
+    return std::abs(x) >= 1e15 ? format("%.*e", decimals, x) : format("%.*f", decimals, x);
 }
 
 }  // namespace variplan

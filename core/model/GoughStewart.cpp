@@ -256,20 +256,37 @@ HexapodSingularity singularityMeasures(const GoughStewart& h, const Vector6d& po
     return {j.determinant() / home, s(5) > 0 ? s(0) / s(5) : std::numeric_limits<double>::infinity()};
 }
 
-std::optional<std::string> workspaceViolation(const GoughStewart& h, const Vector6d& pose)
+std::vector<std::string> workspaceViolations(const GoughStewart& h, const Vector6d& pose)
 {
     static const char* names[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+    std::vector<std::string> out;
     for (int i = 0; i < 6; ++i)
         if (!(pose[i] >= h.poseMin[i] && pose[i] <= h.poseMax[i]))
-            return std::string(names[i]) + " is outside the pose box [" + std::to_string(h.poseMin[i]) + ", " +
-                   std::to_string(h.poseMax[i]) + "]";
+            out.push_back(std::string(names[i]) + " is outside the pose box [" + std::to_string(h.poseMin[i]) + ", " +
+                          std::to_string(h.poseMax[i]) + "]");
     const Vector6d l = legLengths(h, pose);
+    std::string legs, lengths;  // one reason for all the legs past their strokes
+    int past = 0;
     for (int i = 0; i < 6; ++i)
-        if (!(l[i] >= h.legMin && l[i] <= h.legMax))
-            return "leg " + std::to_string(i + 1) + " would be " + std::to_string(l[i]) + " m, outside its stroke [" +
-                   std::to_string(h.legMin) + ", " + std::to_string(h.legMax) + "] m";
-    if (!(singularityMeasures(h, pose).relativeDeterminant > 0.0)) return "the pose is at or past a singularity (det J^-1 changed sign)";
-    return std::nullopt;
+        if (!(l[i] >= h.legMin && l[i] <= h.legMax)) {
+            if (past++ > 0) {
+                legs += ", ";
+                lengths += ", ";
+            }
+            legs += std::to_string(i + 1);
+            lengths += std::to_string(l[i]);
+        }
+    if (past > 0)
+        out.push_back((past == 1 ? "leg " : "legs ") + legs + " would be " + lengths + " m, outside " + (past == 1 ? "its" : "their") +
+                      " stroke [" + std::to_string(h.legMin) + ", " + std::to_string(h.legMax) + "] m");
+    if (!(singularityMeasures(h, pose).relativeDeterminant > 0.0)) out.push_back("the pose is at or past a singularity (det J^-1 changed sign)");
+    return out;
+}
+
+std::optional<std::string> workspaceViolation(const GoughStewart& h, const Vector6d& pose)
+{
+    const std::vector<std::string> all = workspaceViolations(h, pose);
+    return all.empty() ? std::nullopt : std::optional<std::string>(all.front());
 }
 
 }  // namespace variplan

@@ -127,5 +127,8 @@ HexapodSingularity singularityMeasures(const GoughStewart& hexapod, const Vector
 /// Why a pose is not reachable, or empty when it is: outside the pose box, a leg beyond its stroke,
 /// or past a singularity (det J^-1 changed sign from home).
 std::optional<std::string> workspaceViolation(const GoughStewart& hexapod, const Vector6d& pose);
+/// Every reason at once (the pose box's coordinates, each leg beyond its stroke, the singularity):
+/// `kinematics fk` of legs of 2 m said z was outside the box and not that every leg was past its stroke.
+std::vector<std::string> workspaceViolations(const GoughStewart& hexapod, const Vector6d& pose);
 
 }  // namespace variplan

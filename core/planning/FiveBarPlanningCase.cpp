@@ -36,7 +36,13 @@ void FiveBarPlanningCase::collectIssues(ValidationReport& report) const
     ValidationReport robotIssues;
     bar.collectIssues(robotIssues);
     report.merge(robotIssues, "robot.");
-    if (!robotIssues.ok()) return;
+    if (!robotIssues.ok()) {
+        // The settings' own problems beside the robot's (the points' checks need a sound robot).
+        ValidationReport settingsIssues;
+        settings.collectRobotFreeIssues(2, settingsIssues);
+        report.merge(settingsIssues, "planning.");
+        return;
+    }
     ValidationReport settingsIssues;
     settings.collectIssues(*robot(), settingsIssues);
     report.merge(settingsIssues, "planning.");

@@ -47,7 +47,13 @@ void GoughStewartPlanningCase::collectIssues(ValidationReport& report) const
     report.merge(robotIssues, "robot.");
     if (!(singularityMargin >= 0.0 && singularityMargin < 1.0))
         report.add("planning.singularity_margin", "planning.singularity_margin must be in [0, 1) (0: the row is off)");
-    if (!robotIssues.ok()) return;
+    if (!robotIssues.ok()) {
+        // The settings' own problems beside the robot's (the poses' checks need a sound platform).
+        ValidationReport settingsIssues;
+        settings.collectRobotFreeIssues(6, settingsIssues);
+        report.merge(settingsIssues, "planning.");
+        return;
+    }
     const GoughStewartPlanningRobot r(hexapod, 0.0);
     ValidationReport settingsIssues;
     settings.collectIssues(r, settingsIssues);

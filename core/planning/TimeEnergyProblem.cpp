@@ -152,6 +152,26 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     Eigen::VectorXd lo, hi;
     robot.coordinateBounds(lo, hi);
     const std::string bounds = robot.boundsName();
+    collectRobotFreeIssues(d, report);
+    auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
+        if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
+        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
+    };
+    point(start, "start", "start");
+    point(target, "target", "target");
+    for (std::size_t j = 0; j < passages.size(); ++j) {
+        const auto& pp = passages[j];
+        const std::string f = "passages[" + std::to_string(j) + "]";
+        if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
+        else if (!within(pp.position, lo, hi))
+            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(robot, pp.position, lo, hi) + ")");
+    }
+    if (weights.delta > 0 && !robot.hasSingularityCost())
+        report.add("weights.delta", "weights.delta must be 0: this robot has no singularity cost");
+}
+
+void TimeEnergySettings::collectRobotFreeIssues(int d, ValidationReport& report) const
+{
     if (intervals < 2 || intervals > 100000) report.add("intervals", "intervals must be in 2 .. 100000");
     // Each message under the field it is about (h_max's names the h_min it must not be below).
     if (!(hMin > 0.0) || !std::isfinite(hMin)) report.add("h_min", "h_min must be > 0 s");
@@ -165,12 +185,6 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     else if (maxTime > 0.0 && hMin > 0.0 && intervals >= 2 && hMin * intervals > maxTime)
         report.add("max_time", "max_time " + issueNumber(maxTime) + " s is shorter than intervals x h_min = " +
                                    issueNumber(hMin * intervals) + " s: no trajectory fits (fewer intervals, or a smaller h_min)");
-    auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
-        if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
-    };
-    point(start, "start", "start");
-    point(target, "target", "target");
     if (!(maxSpeed >= 0) || !std::isfinite(maxSpeed)) report.add("max_speed", "max_speed must be >= 0 (0: unbounded)");
     if (!(maxAcceleration >= 0) || !std::isfinite(maxAcceleration))
         report.add("max_acceleration", "max_acceleration must be >= 0 (0: unbounded)");
@@ -181,18 +195,13 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     for (std::size_t j = 0; j < passages.size(); ++j) {
         const auto& pp = passages[j];
         const std::string f = "passages[" + std::to_string(j) + "]";
-        if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
-        else if (!within(pp.position, lo, hi))
-            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(robot, pp.position, lo, hi) + ")");
         if (!(pp.tolerance > 0)) report.add(f + ".tolerance", f + ".tolerance must be > 0");
         if (pp.tolerances.size() > 0 && (pp.tolerances.size() != d || !(pp.tolerances.array() > 0).all() || !pp.tolerances.allFinite()))
             report.add(f + ".tolerances", f + ".tolerances must hold " + std::to_string(d) + " numbers > 0");
-        if (pp.sample > intervals || pp.sample < -1)
+        if (pp.sample < -1 || (intervals >= 2 && pp.sample > intervals))  // (against a valid count only)
             report.add(f + ".sample", f + ".sample must be -1 (the stage nearest on the initial path) or 0 .. intervals");
     }
     weights.collectIssues(d, report);
-    if (weights.delta > 0 && !robot.hasSingularityCost())
-        report.add("weights.delta", "weights.delta must be 0: this robot has no singularity cost");
 }
 
 void TimeEnergySettings::validate(const PlanningRobot& robot) const

@@ -85,6 +85,10 @@ struct TimeEnergySettings {
     double initialSpeed = 0.2, initialAcceleration = 2.0;
     /// Every problem at once, keyed by field ("h_min", "passages[1].tolerance", "weights.U").
     void collectIssues(const PlanningRobot& robot, ValidationReport& report) const;
+    /// The problems no robot is needed to see (counts, steps, signs, weights of a robot of `dof`
+    /// coordinates): what a case whose robot is broken still reports beside the robot's own, so that
+    /// every problem is listed at once and not one section per attempt.
+    void collectRobotFreeIssues(int dof, ValidationReport& report) const;
     /// Throws std::invalid_argument with the first issue, naming the field.
     void validate(const PlanningRobot& robot) const;
 };

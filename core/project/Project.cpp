@@ -50,7 +50,8 @@ Project Project::of(std::unique_ptr<RobotCase> c)
 {
     Project p;
     p.name = c->caseName();
-    p.description = c->caseDescription();
+    // The description stays the project's own (empty): each robot's section keeps its case's. It was
+    // the first case's, and a project saved with the five-bar active described the arm's circle.
     const std::string kind = c->kind();
     p.setCase(std::move(c));
     p.activate(kind);

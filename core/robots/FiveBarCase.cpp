@@ -60,15 +60,15 @@ std::string FiveBarCase::planCsv(const PlanRun& run) const
 std::string FiveBarCase::summaryCase(const PlanRun&, const IkRun*) const
 {
     const TimeEnergyWeights& w = settings.weights;
-    return format("scenario      %s: planar five-bar, working mode %s, N = %d, EE mass %.2f kg, %zu passages,\n"
+    return format("scenario      %s: planar five-bar, working mode %s, N = %d, EE mass %s kg, %zu passages,\n"
                   "              margins %g (type 1) and %g (type 2), weights U = %g I, Q = %g I, iota = %g, delta = %g\n",
-                  name.c_str(), workingModeString(bar.elbows).c_str(), settings.intervals, bar.endEffectorMass, settings.passages.size(),
+                  name.c_str(), workingModeString(bar.elbows).c_str(), settings.intervals, fixedOrExponent(bar.endEffectorMass, 2).c_str(), settings.passages.size(),
                   settings.type1Margin, settings.type2Margin, w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
 }
 
 std::string FiveBarCase::summaryCostTerms(const PlanRun&) const { return "sum h tau^T U tau + integral of v^T Q v dt"; }
 
-std::string FiveBarCase::summaryForces(const PlanRun& run) const { return format("peak torque   %.4f N m\n", run.peakForce); }
+std::string FiveBarCase::summaryForces(const PlanRun& run) const { return format("peak torque   %s N m\n", fixedOrExponent(run.peakForce, 4).c_str()); }
 
 std::vector<ProjectOption> FiveBarCase::options() const
 {

@@ -52,7 +52,7 @@ std::string GoughStewartCase::summaryCostTerms(const PlanRun&) const { return "s
 
 std::string GoughStewartCase::summaryForces(const PlanRun& run) const
 {
-    return format("peak force    %.3f N (largest leg force)\n", run.peakForce);
+    return format("peak force    %s N (largest leg force)\n", fixedOrExponent(run.peakForce, 3).c_str());
 }
 
 std::vector<ProjectOption> GoughStewartCase::options() const

@@ -26,10 +26,9 @@ void PlanarPkmCase::validate(ValidationReport& r) const
     ValidationReport machine;
     pkm.collectIssues(machine);
     r.merge(machine, "planar-pkm.robot.");
-    if (!machine.ok()) return;  // the settings' checks need a sound machine
-    const PlanarPkmPlanningRobot robot(pkm, settings.type1Margin, settings.type2Margin);
     ValidationReport planning;
-    settings.collectIssues(robot, planning);
+    if (machine.ok()) settings.collectIssues(PlanarPkmPlanningRobot(pkm, settings.type1Margin, settings.type2Margin), planning);
+    else settings.collectRobotFreeIssues(2, planning);  // the points' checks need a sound machine
     r.merge(planning, "planar-pkm.planning.");
 }
 
@@ -47,13 +46,13 @@ std::string PlanarPkmCase::planCsv(const PlanRun& run) const { return planarPkmP
 std::string PlanarPkmCase::summaryCase(const PlanRun&, const IkRun*) const
 {
     const TimeEnergyWeights& w = settings.weights;
-    return format("scenario      %s, N = %d, EE mass %.1f kg, weights U = %g I, Q = %g I, iota = %g, delta = %g\n", name.c_str(),
-                  settings.intervals, pkm.endEffectorMass, w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
+    return format("scenario      %s, N = %d, EE mass %s kg, weights U = %g I, Q = %g I, iota = %g, delta = %g\n", name.c_str(),
+                  settings.intervals, fixedOrExponent(pkm.endEffectorMass, 1).c_str(), w.U(0, 0), w.Q(0, 0), w.iota, w.delta);
 }
 
 std::string PlanarPkmCase::summaryCostTerms(const PlanRun&) const { return "sum h tau^T U tau + integral of v^T Q v dt"; }
 
-std::string PlanarPkmCase::summaryForces(const PlanRun& run) const { return format("peak force    %.3f N\n", run.peakForce); }
+std::string PlanarPkmCase::summaryForces(const PlanRun& run) const { return format("peak force    %s N\n", fixedOrExponent(run.peakForce, 3).c_str()); }
 
 std::vector<ProjectOption> PlanarPkmCase::options() const
 {

@@ -21,8 +21,8 @@ namespace {
 ArmPlanningOptions readArmPlanning(const JsonReader& r)
 {
     ArmPlanningOptions o;
-    o.intervals = r.integer("intervals", o.intervals, 2, 100000);
-    o.passages = r.integer("passages", o.passages, 0, 100000);
+    o.intervals = r.wholeNumber("intervals", o.intervals);
+    o.passages = r.wholeNumber("passages", o.passages);
     if (r.has("passage_indices")) {
         const QJsonArray a = r.array("passage_indices");
         for (qsizetype i = 0; i < a.size(); ++i) {
@@ -270,12 +270,12 @@ std::string SerialArmCase::summaryCostTerms(const PlanRun& run) const
 std::string SerialArmCase::summaryForces(const PlanRun& run) const
 {
     if (run.alongPath())
-        return format("peak torque   %.3f N m\n"
+        return format("peak torque   %s N m\n"
                       "path offset   %.2e m (largest distance of the end effector from its path point)\n",
-                      run.peakForce, run.pathOffset);
-    return format("peak torque   %.3f N m\n"
+                      fixedOrExponent(run.peakForce, 3).c_str(), run.pathOffset);
+    return format("peak torque   %s N m\n"
                   "path offset   %.4f m (largest distance of the end effector at a sample from the path)\n",
-                  run.peakForce, run.pathOffset);
+                  fixedOrExponent(run.peakForce, 3).c_str(), run.pathOffset);
 }
 
 // ---------------------------------------------------------------------------------------------

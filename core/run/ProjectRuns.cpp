@@ -104,13 +104,13 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
     const std::string iterations = std::to_string(r.iterations) +
                                    (al ? " outer, " + std::to_string(r.innerIterations) + " inner" : "") + " (" + r.method + ")";
     out += format("solver        %s: %s (%s)\n"
-                  "travel time   %.6f s\n"
-                  "cost          %.6f (weighted, not joules: %s)\n"
-                  "work          %.6f J (actuator work, integral of |tau . actuator velocity| dt)\n"
+                  "travel time   %s s\n"
+                  "cost          %s (weighted, not joules: %s)\n"
+                  "work          %s J (actuator work, integral of |tau . actuator velocity| dt)\n"
                   "objective     %.9g\n"
                   "violation     equality %.2e, inequality %.2e\n",
-                  solver.c_str(), toString(r.status).c_str(), r.message.c_str(), run.travelTime, run.cost,
-                  robot.summaryCostTerms(run).c_str(), run.work, r.objective, r.equalityViolation, r.inequalityViolation);
+                  solver.c_str(), toString(r.status).c_str(), r.message.c_str(), fixedOrExponent(run.travelTime, 6).c_str(),
+                  fixedOrExponent(run.cost, 6).c_str(), robot.summaryCostTerms(run).c_str(), fixedOrExponent(run.work, 6).c_str(), r.objective, r.equalityViolation, r.inequalityViolation);
     out += robot.summaryForces(run);
     out += format("iterations    %s\nwall time     %.3f s\n", iterations.c_str(), r.seconds);
     return out;
@@ -119,8 +119,8 @@ std::string planSummaryText(const Project& project, const PlanRun& run, const Ik
 std::string planStatusLine(const PlanRun& run)
 {
     // A plan that did not succeed says why (the solver's message: "non-finite force Hessian at stage 3 ...").
-    return format("%s %s: T = %.4f s, work %.3f J, cost %.5g, violation %.1e, %.2f s%s%s", solverDisplayName(run).c_str(),
-                  toString(run.result.status).c_str(), run.travelTime, run.work, run.cost,
+    return format("%s %s: T = %.4f s, work %s J, cost %.5g, violation %.1e, %.2f s%s%s", solverDisplayName(run).c_str(),
+                  toString(run.result.status).c_str(), run.travelTime, fixedOrExponent(run.work, 3).c_str(), run.cost,
                   std::max(run.result.equalityViolation, run.result.inequalityViolation), run.result.seconds,
                   run.warmStarted ? format(" (warm start, %d inner iterations)", run.result.innerIterations).c_str() : "",
                   run.succeeded() ? "" : (" -- " + run.result.message).c_str());
