@@ -125,6 +125,19 @@ private slots:
         QVERIFY2(fk.out.contains("z is outside the pose box") && fk.out.contains("legs 1, 2, 3, 4, 5, 6 would be 2.000000"), qPrintable(fk.out));
     }
 
+    void anAlFlagAPlanDoesNotUseIsSaidToDoNothing()
+    {
+        // `plan pkm-line --continuation 5` with the default interior point: taken without a word.
+        QTemporaryDir dir;
+        const Run ipm = cli({"plan", "pkm-line", "--intervals", "6", "--continuation", "5", "--out", dir.filePath("a.csv")});
+        QCOMPARE(ipm.code, 0);
+        QVERIFY2(ipm.err.contains("warning: --continuation applies to --solver al with --inner ddp or lbfgs; not used by this plan (--solver interior-point)"),
+                 qPrintable(ipm.err));
+        const Run used = cli({"plan", "pkm-line", "--intervals", "6", "--solver", "al", "--inner", "ddp", "--continuation", "5", "--out", dir.filePath("b.csv")});
+        QCOMPARE(used.code, 0);
+        QVERIFY2(!used.err.contains("warning"), qPrintable(used.err));
+    }
+
     void aFlagsValueOutOfRangeIsNamedByItsFlag()
     {
         // `plan pkm-line --iota -1` said "planar-pkm.planning.weights.iota must be >= 0": a key the

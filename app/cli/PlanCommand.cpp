@@ -65,6 +65,18 @@ void applyFlags(const QCommandLineParser& p, Project& project)
     } catch (const std::invalid_argument& e) {
         throw CliError(std::string("--preconditioner: ") + e.what());
     }
+    // The AL's flags with a planner that does not use them are said to do nothing (--continuation 5
+    // with the default interior point was taken without a word).
+    const bool al = project.planner.solver == PlannerKind::AugmentedLagrangian;
+    const auto inner = project.planner.al.innerSolver;
+    const auto unused = [&](const char* flag, bool used, const char* appliesTo) {
+        if (p.isSet(flag) && !used)
+            std::fprintf(stderr, "variplan-cli: warning: --%s applies to %s; not used by this plan (%s)\n", flag, appliesTo,
+                         al ? ("--inner " + toString(inner)).c_str() : ("--solver " + toString(project.planner.solver)).c_str());
+    };
+    unused("inner", al, "--solver al");
+    unused("continuation", al && inner != AugmentedLagrangianOptions::InnerSolver::InteriorPoint, "--solver al with --inner ddp or lbfgs");
+    unused("preconditioner", al && inner == AugmentedLagrangianOptions::InnerSolver::Lbfgs, "--solver al with --inner lbfgs");
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ int executeStudy(const StudyRequest& request)
     TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
     for (const StudyPoint& pt : points) {
         t.addRow({format("%g", pt.parameter), toString(pt.status), format("%.6f", pt.travelTime), format("%.6f", pt.cost), format("%.3f", pt.work),
-                  format("%.8g", pt.objective), format("%.1f", pt.maxForce), format("%.1e", pt.maxViolation),
+                  format("%.8g", pt.objective), format("%.4g", pt.maxForce), format("%.1e", pt.maxViolation),
                   std::to_string(pt.iterations), inner ? std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "") : ""});
     }
     const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(base.active().intervals());
