@@ -120,6 +120,10 @@ private slots:
         QVERIFY2(solve.err.contains("'five-bar-pick' is a built-in of the planar five-bar, which has no IK path") &&
                      solve.err.contains("variplan-cli plan five-bar-pick plans it"),
                  qPrintable(solve.err));
+        // The study table's largest force to four significant digits (the five-bar's 0.73 N m read "0.7").
+        const Run study = cli({"study", "ee-mass", "five-bar-pick", "--values", "0.25", "--intervals", "6"});
+        QCOMPARE(study.code, 0);
+        QVERIFY2(study.out.contains(QRegularExpression(" 0\\.\\d{4} ")), qPrintable(study.out));
         // `kinematics fk` names every limit a pose is past, the legs' strokes with the pose box.
         const Run fk = cli({"kinematics", "fk", "--legs", "2,2,2,2,2,2"});
         QVERIFY2(fk.out.contains("z is outside the pose box") && fk.out.contains("legs 1, 2, 3, 4, 5, 6 would be 2.000000"), qPrintable(fk.out));

@@ -16,6 +16,7 @@
 #include "qcustomplot.h"
 #include "robots/FiveBarCase.h"
 #include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
 
 #include <QLabel>
 #include <QLineEdit>
@@ -122,7 +123,9 @@ private slots:
         QVERIFY(w.openProject(file));
         QVERIFY(waitForRuns(w));
         const QString line = w.statusSummary();
-        QVERIFY2(line.contains("Restored from the project without solving: 1 plan of the planar PKM and 1 of the planar five-bar: interior point optimal"),
+        // The plan shown named by its robot (after the last robot listed, it read as that robot's).
+        QVERIFY2(line.contains("Restored from the project without solving: 1 plan of the planar PKM and 1 of the planar five-bar; "
+                               "shown, the planar five-bar's: interior point optimal"),
                  qPrintable(line));
         QVERIFY2(line.contains("1 study restored (not re-run)"), qPrintable(line));
         QVERIFY2(!line.contains("stale"), qPrintable(line));
@@ -132,6 +135,44 @@ private slots:
         w.action("undo")->trigger();
         QVERIFY(!w.planIsStale());
         QVERIFY2(w.statusSummary().startsWith("Restored from the project") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+    }
+
+    void onTheArmTheOpenedAndRestoredLinesComeWithItsIk()
+    {
+        // The arm solves its IK once opened, and the IK's line replaced the "Opened" one (the other
+        // robots' problems went unsaid) and wrote the restored plan's stale mark into its text.
+        QTemporaryDir dir;
+        Project p;
+        p.robotCase<SerialArmCase>().planning.intervals = 10;
+        p.robotCase<PlanarPkmCase>().settings.intervals = -3;
+        const QString broken = dir.filePath("arm-beside-a-broken-pkm.json");
+        saveProjectFile(p, broken.toStdString());
+        const QString planned = dir.filePath("arm-planned.json");
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            QVERIFY(showLarge(w));
+            QVERIFY(w.openProject(broken));
+            QVERIFY(waitForRuns(w));
+            QTRY_VERIFY_WITH_TIMEOUT(w.statusSummary().contains("1000/1000 solved"), 60000);
+            QVERIFY2(w.statusSummary().contains("planar-pkm.planning.intervals must be in 2 .. 100000"), qPrintable(w.statusSummary()));
+            w.document().edit("mend", [](Project& q) { q.robotCase<PlanarPkmCase>().settings.intervals = 10; });
+            QVERIFY(runAndWait(w, "plan"));
+            QVERIFY(w.saveProjectAs(planned));
+        }
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        QVERIFY(w.openProject(planned));
+        QVERIFY(waitForRuns(w));
+        QTRY_VERIFY_WITH_TIMEOUT(w.statusSummary().contains("1000/1000 solved"), 60000);
+        QVERIFY2(w.statusSummary().contains("Restored from the project without solving: 1 plan of the serial arm: "), qPrintable(w.statusSummary()));
+        QVERIFY2(!w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
+        w.document().edit("u", [](Project& q) { q.robotCase<SerialArmCase>().planning.u = 2.0; });
+        QVERIFY2(w.statusSummary().contains("[stale"), qPrintable(w.statusSummary()));
+        w.action("undo")->trigger();
+        QVERIFY(!w.planIsStale());
+        QVERIFY2(w.statusSummary().contains("Restored from the project") && !w.statusSummary().contains("stale"), qPrintable(w.statusSummary()));
     }
 
     void aFieldsSiValueGoesWhileItsTextIsNoNumber()
@@ -192,6 +233,13 @@ private slots:
         panel.plot()->rescaleAxes();
         panel.plot()->replot();
         QVERIFY(panel.crossHairAt(QPointF(200, 150)).contains("time [s] = "));
+        // Bars are data too (the Workers plot's points per worker).
+        widgets::PlotPanel workers("Workers", "worker", "points");
+        workers.resize(400, 300);
+        auto* bars = new QCPBars(workers.plot()->xAxis, workers.plot()->yAxis);
+        QCOMPARE(workers.crossHairAt(QPointF(200, 150)), QString("nothing plotted here yet"));
+        bars->setData({1.0, 2.0}, {500.0, 500.0});
+        QVERIFY(workers.crossHairAt(QPointF(200, 150)).contains("worker = "));
     }
 
     void aSavedProjectsDescriptionIsNotTheArms()

@@ -49,7 +49,7 @@ QVariant PassageTableModel::data(const QModelIndex& index, int role) const
         case X: return p.position.size() > 0 ? QLocale::c().toString(p.position[0] * kMm, 'g', precision) : QString();
         case Y: return p.position.size() > 1 ? QLocale::c().toString(p.position[1] * kMm, 'g', precision) : QString();
         case Tolerance: return QLocale::c().toString(p.tolerance * kMm, 'g', precision);
-        case Sample: return p.sample < 0 ? QStringLiteral("auto") : QString::number(p.sample);
+        case Sample: return p.sample == -1 ? QStringLiteral("auto") : QString::number(p.sample);  // -5, as loaded, is marked, not "auto"
         }
         return {};
     };

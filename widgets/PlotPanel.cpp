@@ -66,7 +66,10 @@ QString PlotPanel::crossHairAt(QPointF pixel)
     // Nothing plotted: no coordinates over the placeholder ("time = 0.4711, leg force = 0.6312" read
     // as data of a plan that was not there).
     bool anyData = false;
-    for (int g = 0; g < plot_->graphCount(); ++g) anyData |= plot_->graph(g)->visible() && !plot_->graph(g)->data()->isEmpty();
+    for (int i = 0; i < plot_->plottableCount(); ++i) {  // graphs and bars (the Workers plot) alike
+        QCPAbstractPlottable* p = plot_->plottable(i);
+        anyData |= p->visible() && p->interface1D() && p->interface1D()->dataCount() > 0;
+    }
     if (!anyData) {
         crossX_->setVisible(false);
         crossY_->setVisible(false);

@@ -27,8 +27,8 @@ void printHistory(std::FILE* to, const PlanResult& r)
 {
     TextTable t({"outer", "inner", "objective", "T [s]", "cost", "work [J]", "APEq", "APIneq", "rho", "cpu [s]"});
     for (const OuterIterationRecord& h : r.history)
-        t.addRow({std::to_string(h.outer), std::to_string(h.inner), format("%.9g", h.objective), format("%.6f", h.travelTime),
-                  format("%.6f", h.cost), format("%.4f", h.work), format("%.2e", h.equalityViolation),
+        t.addRow({std::to_string(h.outer), std::to_string(h.inner), format("%.9g", h.objective), fixedOrExponent(h.travelTime, 6),
+                  fixedOrExponent(h.cost, 6), fixedOrExponent(h.work, 4), format("%.2e", h.equalityViolation),
                   format("%.2e", h.inequalityViolation), format("%.0e", h.penalty), format("%.3f", h.cpuSeconds)});
     std::fprintf(to, "%s", t.render().c_str());
 }

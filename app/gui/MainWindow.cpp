@@ -578,8 +578,16 @@ void MainWindow::onIkFinished(std::shared_ptr<const IkRun> run)
     // The player scrubs the plan shown when it is current (the arm's plan stays on screen while its
     // IK is solved again), else the IK's points.
     refreshPlayer();
-    summary_->setText(QString::fromStdString(ikStatusLine(*run)) + (restoredNote_.isEmpty() ? QString() : "; " + restoredNote_));
+    const QString line = QString::fromStdString(ikStatusLine(*run)) + (restoredNote_.isEmpty() ? QString() : "; " + restoredNote_);
+    // A restored plan's line, after the IK that follows an open: its stale mark follows the inputs.
+    if (restoredPlanNote_) {
+        summary_->setPlanText(line);
+        summary_->setPlanStale(planStale_ && shownRun());
+    } else {
+        summary_->setText(line);
+    }
     restoredNote_.clear();  // said once, after the IK that follows an open
+    restoredPlanNote_ = false;
 }
 
 void MainWindow::liveResolve()
@@ -831,7 +839,14 @@ void MainWindow::restoreSavedPlans(const QString& studiesNote)
         saved.empty() ? 0 : plans_.restore(saved, doc_.fileName().isEmpty() ? std::string() : QFileInfo(doc_.fileName()).absolutePath().toStdString(), failed);
     if (restored == 0) {
         if (!saved.empty()) summary_->setText(withStudies(tr("The plans saved in the project could not be rebuilt: %1").arg(failed.join("; "))));
-        else if (!studiesNote.isEmpty()) summary_->setText(withStudies(summary_->text()));  // after the "Opened" line
+        else {
+            // After the "Opened" line where it is on screen; a robot whose IK follows the open has its
+            // IK's line carry it (that line replaced it).
+            const bool opened = !fileStatusLine_.isEmpty() && summary_->text() == fileStatusLine_;
+            const QString note = withStudies(opened ? summary_->text() : QString());
+            if (!studiesNote.isEmpty()) summary_->setText(note);
+            if (hasIkPath(doc_.project())) restoredNote_ = note;
+        }
         return;
     }
     const std::string kind = doc_.project().activeKind();
@@ -848,13 +863,21 @@ void MainWindow::restoreSavedPlans(const QString& studiesNote)
     restoredNote_ = withStudies(tr("Restored from the project without solving: %1%2%3")
                                     .arg(of)
                                     .arg(failed.isEmpty() ? QString() : tr("; not restored: ") + failed.join("; "))
-                                    .arg(shown ? ": " + QString::fromStdString(planStatusLine(*shown)) : QString())) +
+                                    .arg(!shown ? QString()
+                                         : robots.size() == 1
+                                             ? ": " + QString::fromStdString(planStatusLine(*shown))
+                                             : tr("; shown, %1's: %2").arg(QString::fromStdString(doc_.project().active().title()),
+                                                                            QString::fromStdString(planStatusLine(*shown))))) +
                     ProjectFiles::otherRobotsNote(doc_.project());
     // The line of the plan shown: its stale mark follows the inputs (it said "stale" on after an
     // edit had brought the plan's inputs back).
     summary_->setPlanText(restoredNote_);
     summary_->setPlanStale(planStale_ && shown);
-    if (!hasIkPath(doc_.project())) restoredNote_.clear();
+    restoredPlanNote_ = true;
+    if (!hasIkPath(doc_.project())) {
+        restoredNote_.clear();
+        restoredPlanNote_ = false;
+    }
 }
 
 std::shared_ptr<const PlanRun> MainWindow::shownRun() const

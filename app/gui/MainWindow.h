@@ -200,6 +200,7 @@ private:
     QString refusedLine_;            ///< the status line a table cell's refused text put up
     QString cancelledNote_;  ///< a cancelled run's line where it left a finished plan in place, said again when the run ends
     QString restoredNote_;   ///< what an open restored, kept for the status line after the IK it starts
+    bool restoredPlanNote_ = false;  ///< restoredNote_ ends with the shown plan's line (its stale mark follows)
     ComparisonTable* comparison_ = nullptr;  ///< the Comparison dock's table
     StudyController* studies_ = nullptr;     ///< a child of the window
     std::string speedUpInputs_;              ///< speedUpFingerprint of the measurement shown ("": none)

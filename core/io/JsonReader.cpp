@@ -1,5 +1,6 @@
 #include "io/JsonReader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -140,7 +141,15 @@ int JsonReader::integer(const char* key, int fallback, int min, int max) const
 
 int JsonReader::wholeNumber(const char* key, int fallback) const
 {
-    return integer(key, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    if (!has(key)) { seen_.insert(key); return fallback; }
+    const double d = number(key, fallback);
+    if (d != std::floor(d)) {
+        scalarError(key, "expected an integer");
+        return fallback;
+    }
+    // Beyond an int: the nearest int, which the validation's range refuses by its own message
+    // ("intervals must be in 2 .. 100000" for 3e9, not "must be in -2147483648 .. 2147483647").
+    return static_cast<int>(std::clamp(d, double(std::numeric_limits<int>::min()), double(std::numeric_limits<int>::max())));
 }
 
 bool JsonReader::boolean(const char* key, bool fallback) const

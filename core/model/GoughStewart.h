@@ -27,6 +27,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace variplan {
 

@@ -43,6 +43,8 @@ Project Project::defaults()
 {
     Project p = of(registeredRobots().front().makeDefault());
     p.name = "untitled";
+    // Its own, not its first robot's: a new project saved with the five-bar active described the arm's circle.
+    p.description.clear();
     return p;
 }
 
@@ -50,8 +52,7 @@ Project Project::of(std::unique_ptr<RobotCase> c)
 {
     Project p;
     p.name = c->caseName();
-    // The description stays the project's own (empty): each robot's section keeps its case's. It was
-    // the first case's, and a project saved with the five-bar active described the arm's circle.
+    p.description = c->caseDescription();
     const std::string kind = c->kind();
     p.setCase(std::move(c));
     p.activate(kind);

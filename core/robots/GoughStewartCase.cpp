@@ -42,9 +42,9 @@ std::string GoughStewartCase::planCsv(const PlanRun& run) const { return hexapod
 std::string GoughStewartCase::summaryCase(const PlanRun&, const IkRun*) const
 {
     const TimeEnergyWeights& w = settings.weights;
-    return format("scenario      %s: 6-leg Gough-Stewart platform in pose coordinates, N = %d, platform %.1f kg, %zu passage pose(s),\n"
+    return format("scenario      %s: 6-leg Gough-Stewart platform in pose coordinates, N = %d, platform %s kg, %zu passage pose(s),\n"
                   "              singularity margin %g, weights U = %g I, Q = %g I, iota = %g, delta = %g\n",
-                  name.c_str(), settings.intervals, hexapod.platformMass, settings.passages.size(), singularityMargin, w.U(0, 0),
+                  name.c_str(), settings.intervals, fixedOrExponent(hexapod.platformMass, 1).c_str(), settings.passages.size(), singularityMargin, w.U(0, 0),
                   w.Q(0, 0), w.iota, w.delta);
 }
 

@@ -42,6 +42,8 @@ public:
     virtual std::string title() const = 0;
     /// The name of its case ("arm-circle", "pkm-line").
     virtual std::string caseName() const = 0;
+    /// Its case's description (free text), the project's when it is opened alone.
+    virtual std::string caseDescription() const { return {}; }
     /// What a plan asked of this planner runs, as messages and the window name it: displayName(kind),
     /// unless the case plans otherwise (the arm timed along its path: "barrier" for the AL and the
     /// interior point, "Ipopt", "TOPP-RA" alone).

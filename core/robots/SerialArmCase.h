@@ -26,6 +26,7 @@ public:
     std::string title() const override { return "the serial arm"; }
     std::string plannerName(PlannerKind kind) const override;
     std::string caseName() const override { return scenario.name; }
+    std::string caseDescription() const override { return scenario.description; }
     std::string forceUnit() const override { return "N m"; }
     int intervals() const override { return planning.intervals; }
     void setIntervals(int n) override { planning.intervals = n; }
