@@ -827,6 +827,8 @@ void MainWindow::showPlans()
 void MainWindow::restoreSavedPlans(const QString& studiesNote)
 {
     const auto withStudies = [&](const QString& line) { return studiesNote.isEmpty() ? line : line.isEmpty() ? studiesNote : line + "; " + studiesNote; };
+    restoredNote_.clear();  // a note of the project before (opened, its IK not finished) is not this one's
+    restoredPlanNote_ = false;
     std::vector<SavedPlans> saved;
     try {
         saved = savedPlans(doc_.project());
