@@ -84,6 +84,7 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/BarrierSolver.h planning/BarrierSolver.cpp planning/ArmPathTiming.h
     planning/ArmPathTiming.cpp planning/PlanResult.h planning/PlanProgress.h planning/IpoptSolver.h
     planning/IpoptSolver.cpp planning/InteriorPointFilter.h planning/InteriorPointKkt.h planning/InteriorPointKkt.cpp
+    planning/FixedPatternLdlt.h planning/FixedPatternLdlt.cpp
     planning/KktEliminationOrder.h planning/KktEliminationOrder.cpp
     planning/InteriorPointProblem.h planning/InteriorPointProblem.cpp
     planning/InteriorPointSolver.h planning/InteriorPointSolver.cpp planning/Lbfgs.h planning/Lbfgs.cpp planning/StagewiseNewton.h

@@ -71,7 +71,7 @@ void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
         const auto [r, c] = upperEntry(ny_ + e.row, e.col);
         jacobianSlot_.push_back(slotOf(matrix_, r, c));
     }
-    ldlt_.analyzePattern(matrix_);
+    ldlt_.analyse(matrix_);
     analysed_ = true;
 }
 
@@ -100,8 +100,7 @@ InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIte
         values[diagonalSlot_[static_cast<size_t>(i)]] += sigma;
     }
     for (int j = 0; j < m_; ++j) values[diagonalSlot_[static_cast<size_t>(ny_ + j)]] -= dc;
-    ldlt_.factorize(matrix_);
-    if (ldlt_.info() != Eigen::Success) return Outcome::Singular;
+    if (!ldlt_.factorise(matrix_)) return Outcome::Singular;
     // Sylvester's law: D's signs are the matrix's inertia. A pivot that is zero or too small to trust
     // counts as singular: the dual shift comes in, then the primal one grows (measured: a threshold of
     // 1e-30 instead of 1e-20 left the arm at N = 100 wandering for 3000 iterations). Once the dual
@@ -109,7 +108,7 @@ InteriorPointKkt::Outcome InteriorPointKkt::factoriseWith(const InteriorPointIte
     // largest pivot (an active bound's barrier term, 1e13 and more) called those -dc pivots zero, and
     // no primal shift could mend that (seed001-line, leg-vertical type 2, N >= 30: every shift up
     // to 1e40 refused with the inertia right).
-    const Eigen::VectorXd& d = ldlt_.vectorD();
+    const Eigen::VectorXd& d = ldlt_.pivots();
     const double scale = std::max(1.0, d.cwiseAbs().maxCoeff());
     // The floor dc / 2 holds for every pivot, a variable's too (no pivot under ~1e-9 mu^(1/4) is
     // trusted); kept for the rows alone, the restoration of pkm-line with a 40 kg end effector broke
@@ -206,7 +205,8 @@ void InteriorPointKkt::solve(const Eigen::VectorXd& rhsPrimal, const Eigen::Vect
                              Eigen::VectorXd& dLambda) const
 {
     const Eigen::VectorXd rhs = toEliminationOrder(rhsPrimal, rhsDual);
-    Eigen::VectorXd x = ldlt_.solve(rhs);
+    Eigen::VectorXd x = rhs;
+    ldlt_.solveInPlace(x);
     // Iterative refinement against the matrix without the dual shift: the residual of the system the
     // step must solve, corrected through the shifted factors (converges since the shift is tiny).
     const double rhsNorm = std::max(1.0, rhs.lpNorm<Eigen::Infinity>());
@@ -218,7 +218,8 @@ void InteriorPointKkt::solve(const Eigen::VectorXd& rhsPrimal, const Eigen::Vect
             residual[at] -= dc_ * x[at];
         }
         if (residual.lpNorm<Eigen::Infinity>() <= 1e-14 * rhsNorm) break;
-        x += ldlt_.solve(residual);
+        ldlt_.solveInPlace(residual);
+        x += residual;
     }
     fromEliminationOrder(x, dy, dLambda);
 }

@@ -7,16 +7,16 @@
 // Sigma = zL/(y - L) + zU/(U - y), the bound multipliers' steps recovered afterwards. The matrix is
 // assembled from the problem's fixed Jacobian and Hessian patterns (the time-energy problem's Hessian is
 // block diagonal by stage, its Jacobian couples neighbouring stages) and factorised by a sparse LDL^T
-// that does not pivot, in an order that keeps its pivots away from zero with little fill
+// that does not pivot (FixedPatternLdlt.h), in an order that keeps its pivots away from zero with little fill
 // (KktEliminationOrder.h): O(N) work per step.
 // Its pattern is analysed once; each step refactorises the values. The inertia comes from D's signs
 // (Sylvester's law): a step is taken only when it has ny positive and m negative eigenvalues, W being
 // shifted by dw until it has (the regularisation of Wächter & Biegler, Algorithm IC).
 
+#include "planning/FixedPatternLdlt.h"
 #include "planning/NlpProblem.h"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <vector>
 
 namespace variplan {
@@ -102,7 +102,7 @@ private:
     // Where each contribution lands in matrix_'s value array.
     std::vector<int> hessianSlot_, jacobianSlot_, diagonalSlot_;
     Eigen::VectorXd jac_, hess_;  ///< the values of the last factorisation
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+    FixedPatternLdlt ldlt_;
     bool analysed_ = false, needsDualShift_ = false;
     double dw_ = 0.0, dwLast_ = 0.0, dc_ = 0.0;
 };
