@@ -106,13 +106,8 @@ int executeStudy(const StudyRequest& request)
     const std::string force = "max |tau| " + base.active().forceUnit();
     TextTable t({toString(parameter), "status", "travel time s", "cost", "work J", "objective", force, "violation", "iterations", "inner"});
     for (const StudyPoint& pt : points) {
-        // The largest force to four significant digits without an exponent (0.7282 N m, 1234.6 N: one
-        // decimal showed the five-bar's 0.73 N m as 0.7).
-        const int decimals = std::isfinite(pt.maxForce) && pt.maxForce != 0.0
-                                 ? std::clamp(3 - static_cast<int>(std::floor(std::log10(std::abs(pt.maxForce)))), 1, 9)
-                                 : 1;
         t.addRow({format("%g", pt.parameter), toString(pt.status), fixedOrExponent(pt.travelTime, 6), fixedOrExponent(pt.cost, 6),
-                  fixedOrExponent(pt.work, 3), format("%.8g", pt.objective), fixedOrExponent(pt.maxForce, decimals), format("%.1e", pt.maxViolation),
+                  fixedOrExponent(pt.work, 3), format("%.8g", pt.objective), significantOrExponent(pt.maxForce, 4), format("%.1e", pt.maxViolation),
                   std::to_string(pt.iterations), inner ? std::to_string(pt.innerIterations) + (pt.warmStarted ? " (warm)" : "") : ""});
     }
     const std::string grid = alongPath ? "along the path" : "N = " + std::to_string(base.active().intervals());

@@ -129,7 +129,7 @@ QString StudyController::restore(const Project& project)
         return tr("The studies saved in the project could not be read: %1").arg(QString::fromUtf8(e.what()));
     }
     // Said beside the plans restored (the status line named the plans alone, and a study came back unsaid).
-    const auto n = results_.toSave().size();
+    const auto n = results_.count();
     return n == 0 ? QString() : n == 1 ? tr("1 study restored (not re-run)") : tr("%1 studies restored (not re-run)").arg(n);
 }
 

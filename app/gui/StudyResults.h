@@ -34,6 +34,8 @@ public:
     /// The settings last run for `robot`, to offer again (none: the time weight's default sweep).
     StudySettings lastSettings(const std::string& robot) const;
     std::vector<SavedStudy> toSave() const;
+    /// How many studies are kept (what toSave() would write).
+    std::size_t count() const { return kept_.size(); }
     /// The studies a project keeps (throws ScenarioError for a section that cannot be read).
     void restore(const Project& project);
     void clear();

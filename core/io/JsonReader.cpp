@@ -124,32 +124,38 @@ double JsonReader::positive(const char* key, double fallback) const
     return d;
 }
 
-int JsonReader::integer(const char* key, int fallback, int min, int max) const
+std::optional<double> JsonReader::integral(const char* key, int fallback) const
 {
-    if (!has(key)) { seen_.insert(key); return fallback; }
+    if (!has(key)) {
+        seen_.insert(key);
+        return std::nullopt;
+    }
     const double d = number(key, fallback);
     if (d != std::floor(d)) {
         scalarError(key, "expected an integer");
-        return fallback;
+        return std::nullopt;
     }
-    if (d < min || d > max) {
+    return d;
+}
+
+int JsonReader::integer(const char* key, int fallback, int min, int max) const
+{
+    const std::optional<double> d = integral(key, fallback);
+    if (!d) return fallback;
+    if (*d < min || *d > max) {
         scalarError(key, "must be in " + std::to_string(min) + " .. " + std::to_string(max));
         return fallback;
     }
-    return static_cast<int>(d);
+    return static_cast<int>(*d);
 }
 
 int JsonReader::wholeNumber(const char* key, int fallback) const
 {
-    if (!has(key)) { seen_.insert(key); return fallback; }
-    const double d = number(key, fallback);
-    if (d != std::floor(d)) {
-        scalarError(key, "expected an integer");
-        return fallback;
-    }
+    const std::optional<double> d = integral(key, fallback);
+    if (!d) return fallback;
     // Beyond an int: the nearest int, which the validation's range refuses by its own message
     // ("intervals must be in 2 .. 100000" for 3e9, not "must be in -2147483648 .. 2147483647").
-    return static_cast<int>(std::clamp(d, double(std::numeric_limits<int>::min()), double(std::numeric_limits<int>::max())));
+    return static_cast<int>(std::clamp(*d, double(std::numeric_limits<int>::min()), double(std::numeric_limits<int>::max())));
 }
 
 bool JsonReader::boolean(const char* key, bool fallback) const

@@ -5,6 +5,7 @@
 
 #include <QJsonArray>
 #include <QJsonObject>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,9 @@ public:
 
 private:
     QJsonValue value(const char* key) const;
+    /// The value of an optional integer field, read as a double (nullopt when absent or not whole:
+    /// the caller then takes its fallback).
+    std::optional<double> integral(const char* key, int fallback) const;
     /// A wrong type or an out-of-range scalar: recorded by the active JsonIssueCollector (the load
     /// goes on with the default) or thrown when there is none.
     void scalarError(const char* key, const std::string& message) const;

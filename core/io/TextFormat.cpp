@@ -1,5 +1,6 @@
 #include "io/TextFormat.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -22,6 +23,14 @@ std::string format(const char* fmt, ...)
 std::string fixedOrExponent(double x, int decimals)
 {
     return std::abs(x) >= 1e15 ? format("%.*e", decimals, x) : format("%.*f", decimals, x);
+}
+
+std::string significantOrExponent(double x, int digits)
+{
+    const int decimals = std::isfinite(x) && x != 0.0
+                             ? std::clamp(digits - 1 - static_cast<int>(std::floor(std::log10(std::abs(x)))), 1, 9)
+                             : 1;
+    return fixedOrExponent(x, decimals);
 }
 
 }  // namespace variplan

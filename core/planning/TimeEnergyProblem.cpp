@@ -160,11 +160,8 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     point(start, "start", "start");
     point(target, "target", "target");
     for (std::size_t j = 0; j < passages.size(); ++j) {
-        const auto& pp = passages[j];
         const std::string f = "passages[" + std::to_string(j) + "]";
-        if (pp.position.size() != d) report.add(f + ".position", f + ".position must have " + std::to_string(d) + " coordinates");
-        else if (!within(pp.position, lo, hi))
-            report.add(f + ".position", f + " lies outside " + bounds + " (" + outsideWhere(robot, pp.position, lo, hi) + ")");
+        point(passages[j].position, f + ".position", f);
     }
     if (weights.delta > 0 && !robot.hasSingularityCost())
         report.add("weights.delta", "weights.delta must be 0: this robot has no singularity cost");
