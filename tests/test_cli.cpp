@@ -107,6 +107,29 @@ private slots:
         QVERIFY2(!refused.err.contains("sample"), qPrintable(refused.err));  // no sample judged against N = -3
     }
 
+    void solveRunsTheArmsIkWhateverItsPlanningsN()
+    {
+        // An arm project with its planning's N at 1: solve refused it (exit 2, "serial-arm-planning.
+        // intervals must be in 2 .. 100000"), though the IK does not use N; it solves, warning of it.
+        QTemporaryDir dir;
+        Project p;
+        p.robotCase<SerialArmCase>().scenario.pathSpec.count = 50;
+        p.robotCase<SerialArmCase>().planning.intervals = 1;
+        const QString file = dir.filePath("arm-n1.json");
+        saveProjectFile(p, file.toStdString());
+        const Run solve = cli({"solve", file, "--out", dir.filePath("joints.csv")});
+        QVERIFY2(solve.code == 0, qPrintable(solve.err));
+        QVERIFY2(solve.err.contains("warning: " + file + ": not used by solve, so not checked: serial-arm-planning.intervals must be in 2 .. 100000"),
+                 qPrintable(solve.err));
+        QVERIFY2(solve.out.contains("50: 50 converged"), qPrintable(solve.out));
+        // The arm's own problem still refuses it.
+        p.robotCase<SerialArmCase>().scenario.arm.links[0].length = -1.0;
+        saveProjectFile(p, file.toStdString());
+        const Run refused = cli({"solve", file, "--out", dir.filePath("joints.csv")});
+        QCOMPARE(refused.code, 2);
+        QVERIFY2(refused.err.contains("serial-arm.robot.links[0].length"), qPrintable(refused.err));
+    }
+
     void aHugeValueIsPrintedInExponentFormAndSolveNamesAnotherRobotsBuiltIn()
     {
         // --ee-mass 1e300 printed its work and peak torque as 300-digit numbers.

@@ -82,8 +82,15 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
             if (!solved && c->ikScenario()) solved = c.get();
         if (!solved) throw CliError("solve: " + name + " holds no robot with an IK path");
         ValidationReport issues;
-        solved->validate(issues);
+        solved->validateIk(issues);
         if (!issues.ok()) throw ScenarioError(name + ": " + issues.text());
+        // Its planning is not run here: its problems are warned of, as the other robots' are
+        // (validate() lists the IK's problems first, then the planning's).
+        ValidationReport all;
+        solved->validate(all);
+        if (all.issues().size() > issues.issues().size())
+            std::fprintf(stderr, "variplan-cli: warning: %s: not used by solve, so not checked: %s\n", name.c_str(),
+                         all.issues()[issues.issues().size()].message.c_str());
         warnOfOtherRobots(project, name, solved->kind());
         const ArmScenario* ik = solved->ikScenario();
         s = *ik;

@@ -26,7 +26,7 @@ void IkFollower::keepCurrent(bool evenWithoutIk)
     const Project& p = doc_.project();
     if (!enabled_ || doc_.dragInProgress() || !hasIkPath(p) || window_.ikOnScreen()) return;
     if (!window_.anyIk() && !evenWithoutIk && !owed_) return;  // none solved yet: the start-up or F5 solves it
-    if (!validateProject(p).ok()) return;                       // solved once the inputs are valid again
+    if (!validateIkInputs(p).ok()) return;                      // solved once its inputs are valid again
     if (runs_.isRunning() && runs_.kind() != RunController::Kind::Ik) {
         owed_ = true;
         return;

@@ -502,7 +502,10 @@ void MainWindow::refreshValidation()
     const bool ok = r.ok() && typedNoNumber.isEmpty(), ikPath = hasIkPath(doc_.project());
     for (const char* n : {"plan", "planAl", "planInteriorPoint", "planIpopt", "compare", "study"}) actions_[n]->setEnabled(ok);
     refreshPlannerActionTexts();
-    for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ok && ikPath);
+    // The IK is stopped by its own inputs' problems only (an N out of range greyed Solve IK, which
+    // does not use it).
+    const bool ikOk = typedNoNumber.isEmpty() && validateIkInputs(doc_.project()).ok();
+    for (const char* n : {"solveIk", "speedUp"}) actions_[n]->setEnabled(ikOk && ikPath);
     statusBar_->setValidation(!typedNoNumber.isEmpty() ? typedNoNumber : r.ok() ? QString() : shownIssue(r.issues().front()));
     // A cell's refused text ("'abc' is not a number; it stays 500") goes with the next refresh (an
     // edit, an undo, a plan shown): it stayed beside "Cannot run: link 2 length must be > 0 m" and
@@ -551,7 +554,7 @@ QString MainWindow::shownIssue(const FieldIssue& issue) const
 
 void MainWindow::solveIk()
 {
-    if (!hasIkPath(doc_.project()) || !validateProject(doc_.project()).ok()) return;
+    if (!hasIkPath(doc_.project()) || !validateIkInputs(doc_.project()).ok()) return;
     // The path is built on the run thread (10^5 points take a few ms); the plots and the robot's
     // point colours are reset here for the path the canvas shows and resized by the first batch if
     // the run's path differs.
@@ -595,7 +598,7 @@ void MainWindow::liveResolve()
     // While the path is dragged: the Newton solver in this thread on every move (about a
     // millisecond for 1000 points), the latest move wins; the full solve follows on release.
     Project p = doc_.project();
-    if (!hasIkPath(p) || !validateProject(p).ok()) return;
+    if (!hasIkPath(p) || !validateIkInputs(p).ok()) return;
     ArmScenario& s = *p.active().ikScenario();
     s.method = IkMethod::Newton;
     s.trajectory.serial = true;

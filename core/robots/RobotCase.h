@@ -72,6 +72,10 @@ public:
     // --- Planning.
     /// The scenario whose IK path the robot is planned along (the serial arm's); null when none.
     virtual const ArmScenario* ikScenario() const { return nullptr; }
+    /// The problems of what its IK path reads (the arm, its path, the IK solvers and the trajectory;
+    /// not the planning that follows it): an invalid N stops a plan, not the IK it is planned along.
+    /// Nothing for a robot without an IK path.
+    virtual void validateIk(ValidationReport& /*report*/) const {}
     ArmScenario* ikScenario() { return const_cast<ArmScenario*>(static_cast<const RobotCase&>(*this).ikScenario()); }
     /// True when `ik` solves this robot along its path (an IK kept from before an undo or of another
     /// arm does not); `why` says what differs. Robots without an IK path: always false.

@@ -90,6 +90,14 @@ void SerialArmCase::writeSections(QJsonObject& root) const
 
 void SerialArmCase::validate(ValidationReport& r) const
 {
+    validateIk(r);
+    ValidationReport plan;
+    planning.collectIssues(plan);
+    r.merge(plan, "serial-arm-planning.");
+}
+
+void SerialArmCase::validateIk(ValidationReport& r) const
+{
     const ArmScenario& s = scenario;
     ValidationReport arm;
     s.arm.collectIssues(arm);
@@ -107,9 +115,6 @@ void SerialArmCase::validate(ValidationReport& r) const
     r.addThrown("serial-arm.", [&] { s.adaptiveGain.validate(); });
     r.addThrown("serial-arm.", [&] { s.newton.validate(); });
     r.addThrown("serial-arm.", [&] { s.trajectory.validate(); });
-    ValidationReport plan;
-    planning.collectIssues(plan);
-    r.merge(plan, "serial-arm-planning.");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -40,6 +40,7 @@ public:
 
     using RobotCase::ikScenario;
     const ArmScenario* ikScenario() const override { return &scenario; }
+    void validateIk(ValidationReport& report) const override;
     bool ikMatches(const IkRun& ik, std::string* why = nullptr) const override;
     std::shared_ptr<const TimeEnergyProblem> planningProblem(const PathIkResult* ik,
                                                              std::vector<std::size_t>* passagePathIndices) const override;

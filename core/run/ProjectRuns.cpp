@@ -9,6 +9,13 @@ namespace variplan {
 
 bool hasIkPath(const Project& project) { return project.active().ikScenario() != nullptr; }
 
+ValidationReport validateIkInputs(const Project& project)
+{
+    ValidationReport r;
+    project.active().validateIk(r);
+    return r;
+}
+
 namespace {
 /// The active robot's scenario with an IK path; throws when it has none.
 const ArmScenario& ikScenarioOf(const Project& project)

@@ -17,6 +17,9 @@ namespace variplan {
 
 /// True when the active robot is planned along an IK path it solves first (the serial arm).
 bool hasIkPath(const Project& project);
+/// The problems that stop the active robot's IK (RobotCase::validateIk): those of its planning and
+/// of the planner's options do not.
+ValidationReport validateIkInputs(const Project& project);
 
 /// The IK of the active robot along its path. Throws std::invalid_argument when it has none,
 /// ScenarioError (path file) or std::invalid_argument (settings), naming the field.
