@@ -373,6 +373,8 @@ bool MainWindow::showActiveRobot()
     // The force plot says whose forces it shows (a slider's are no torques).
     plots_.panel("Torques")->setShownTitle(robot.forcesTitle());
     plotDocks_["Torques"]->setWindowTitle(robot.forcesTitle());
+    plots_.panel("Manipulability")->setShownTitle(robot.manipulabilityTitle());
+    plotDocks_["Manipulability"]->setWindowTitle(robot.manipulabilityTitle());
     showResultsOfActiveRobot();
     const QString robotKind = QString::fromStdString(kind);
     for (QAction* a : actions_)

@@ -37,6 +37,7 @@ public:
     void showPlannedState(const Project& project, const PlannedSample& state, bool atSample) override;
     QString forceAxis() const override { return tr("joint torque [N m]"); }
     QString forceSymbol() const override { return "tau"; }
+    QString manipulabilityTitle() const override { return tr("Singularity margins"); }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
     QStringList planPlots() const override { return {"Manipulability", "Joint angles"}; }
 

@@ -38,6 +38,7 @@ public:
     QString forceAxis() const override { return tr("leg force [N]"); }
     QString forceSymbol() const override { return "F"; }
     QString forcesTitle() const override { return tr("Leg forces"); }
+    QString manipulabilityTitle() const override { return tr("Singularity margin"); }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
     QStringList planPlots() const override { return {"Leg lengths", "Manipulability"}; }
 

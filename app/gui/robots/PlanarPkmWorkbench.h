@@ -37,6 +37,7 @@ public:
     QString forceAxis() const override { return tr("slider force [N]"); }
     QString forceSymbol() const override { return "F"; }
     QString forcesTitle() const override { return tr("Slider forces"); }
+    QString manipulabilityTitle() const override { return tr("Singularity margins"); }
     void plotPlan(PlotBoard& board, const PlanRun& run, const Project& project, const QString& solver) override;
     QStringList planPlots() const override { return {"Manipulability"}; }
 

@@ -94,6 +94,8 @@ public:
     virtual QString forceSymbol() const = 0;
     /// The force plot's title and tab: "Torques" for jointed robots, the actuators' forces otherwise.
     virtual QString forcesTitle() const { return tr("Torques"); }
+    /// The "Manipulability" plot's title and tab: a parallel machine draws its singularity margins there.
+    virtual QString manipulabilityTitle() const { return tr("Manipulability"); }
     /// Plots of its own for a plan (the board has drawn the forces, the power and the timing).
     virtual void plotPlan(PlotBoard& /*board*/, const PlanRun& /*run*/, const Project& /*project*/, const QString& /*solver*/) {}
     /// The plot tabs plotPlan draws (marked stale with the plan, emptied on a switch of robot).
