@@ -1,6 +1,9 @@
-// What session 30 (2026-12-25) found and mended in the window, as a user meets it: an N out of range
-// stops the plans, not the IK the arm is planned along (Solve IK was greyed, and an edit of the arm
-// was not solved again); a parallel machine's margin plot is named for what it shows.
+// What session 30 (2026-12-25; an eleventh new user under Xvfb) found and mended in the window, as a
+// user meets it: an N out of range stops the plans, not the IK the arm is planned along; a drawn path
+// of one point is refused, not a crash; a count beyond an int is kept as the largest int (it showed
+// -2147483648); a project with a path point count out of range opens and its autosave recovers
+// (refused, and deleted); an autosave that cannot be recovered is kept; a parallel machine's margin
+// plot is named for what it shows.
 
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
@@ -14,11 +17,15 @@
 #include "run/ProjectRuns.h"
 #include "LinkTableModel.h"
 
+#include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTableView>
 #include <QtTest>
+#include <limits>
 
 using namespace variplan;
 using namespace variplan::gui;
@@ -73,6 +80,124 @@ private slots:
         QVERIFY(links->setData(links->index(0, widgets::LinkTableModel::Length), "600", Qt::EditRole));
         QVERIFY(w.action("solveIk")->isEnabled());
         QVERIFY(w.action("plan")->isEnabled());
+    }
+
+    void aDrawnPathsPointCountOfOneIsRefusedNotACrash()
+    {
+        // A drawn (polyline) path, "Path points" 1: the window closed (an uncaught "path: an open
+        // path needs a point count >= 2"), and 4294967297 (bad_alloc).
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("drawn", [](Project& p) {
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
+            s.type = "polyline";
+            s.vertices = {{0.8, 0.2}, {1.0, 0.5}, {0.7, 0.9}};
+            s.closed = false;
+            s.count = 100;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        auto* points = w.findChild<QLineEdit*>("serial-arm.path.points");
+        QVERIFY(points);
+        for (const char* typed : {"1", "4294967297"}) {
+            typeInto(points, typed);
+            QVERIFY(waitForRuns(w));
+            QVERIFY2(points->property("invalid").toBool(), typed);
+            QVERIFY(!w.action("solveIk")->isEnabled());
+            QVERIFY(!w.action("plan")->isEnabled());
+        }
+        typeInto(points, "0");  // the vertices as drawn
+        QVERIFY(waitForRuns(w));
+        QVERIFY(!points->property("invalid").toBool());
+        QVERIFY(w.action("solveIk")->isEnabled());
+    }
+
+    void aCountBeyondAnIntIsKeptAsTheLargestInt()
+    {
+        // "4294967336" in the PKM's N showed -2147483648 (an undefined cast) beside "must be in 2 ..
+        // 100000": a huge positive count read as a negative one.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        auto* n = w.findChild<QLineEdit*>("planar-pkm.planning.intervals");
+        QVERIFY(n);
+        typeInto(n, "4294967336");
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.intervals, std::numeric_limits<int>::max());
+        QCOMPARE(n->text(), QString("2147483647"));
+        QVERIFY(n->property("invalid").toBool());
+        typeInto(n, "-1e12");
+        QCOMPARE(w.document().project().robotCase<PlanarPkmCase>().settings.intervals, std::numeric_limits<int>::min());
+        // A count held as an unsigned: never below 0, never beyond an int (a saved file reads it back).
+        w.document().edit("arm", [](Project& p) { p.activate(SerialArmCase::kKind); });
+        auto* points = w.findChild<QLineEdit*>("serial-arm.path.points");
+        typeInto(points, "1e30");
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.count, std::size_t(std::numeric_limits<int>::max()));
+        QVERIFY(points->property("invalid").toBool());
+    }
+
+    void aPathPointCountOutOfRangeIsRecoveredMarked()
+    {
+        // "Path points" 5000000 is kept and marked (must be <= 4000000); the window then crashed, and
+        // the recovery refused the autosave ("serial-arm.path.points: must be in 0 .. 4000000", twice)
+        // and deleted it with the unsaved work.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        {
+            auto* crashed = new MainWindow(&d, dir.path());
+            crashed->offerRecovery();
+            crashed->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
+            auto* points = crashed->findChild<QLineEdit*>("serial-arm.path.points");
+            QVERIFY(points);
+            typeInto(points, "5000000");
+            QVERIFY(points->property("invalid").toBool());
+            crashed->runs().waitForIdle();
+            delete crashed;  // the autosave stays behind, without its lock
+        }
+        d.recoverAnswer = true;
+        MainWindow w(&d, dir.path());
+        QVERIFY(showLarge(w));
+        w.offerRecovery();
+        QVERIFY2(d.errors.isEmpty(), qPrintable(d.errors.join("\n")));
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.arm.payloadMass, 1.25);
+        QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.count, std::size_t(5000000));
+        auto* points = w.findChild<QLineEdit*>("serial-arm.path.points");
+        QVERIFY(points->property("invalid").toBool());
+        QVERIFY(!w.action("solveIk")->isEnabled());
+        QVERIFY2(w.statusSummary().contains("serial-arm.path.points: must be <= 4000000"), qPrintable(w.statusSummary()));
+        w.close();
+    }
+
+    void anAutosaveThatCannotBeRecoveredIsKept()
+    {
+        // Whatever makes a recovery fail, the work in the file is not deleted with it.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        {
+            auto* crashed = new MainWindow(&d, dir.path());
+            crashed->offerRecovery();
+            crashed->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass = 1.25; });
+            crashed->runs().waitForIdle();
+            delete crashed;
+        }
+        const QStringList autosaves = QDir(dir.path()).entryList({"autosave-*.variplan.json"});
+        QCOMPARE(autosaves.size(), 1);
+        QFile broken(QDir(dir.path()).filePath(autosaves.front()));
+        QVERIFY(broken.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        broken.write("{\"format\": \"variplan-project\", ");
+        broken.close();
+        d.recoverAnswer = true;
+        MainWindow w(&d, dir.path());
+        QVERIFY(showLarge(w));
+        w.offerRecovery();
+        QCOMPARE(d.errors.size(), 1);
+        const QStringList kept = QDir(dir.path()).entryList({"*.not-recovered.json"});
+        QCOMPARE(kept.size(), 1);
+        QVERIFY2(w.statusSummary().contains("could not be recovered is kept as") && w.statusSummary().contains(kept.front()), qPrintable(w.statusSummary()));
+        w.close();
+        // Not offered again, not removed by a clean exit.
+        QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 0);
+        QCOMPARE(QDir(dir.path()).entryList({"*.not-recovered.json"}).size(), 1);
     }
 
     void aParallelMachinesMarginPlotIsNamedForWhatItShows()

@@ -121,6 +121,18 @@ void Autosave::begin(bool recovered)
     lockSession();
 }
 
+QString Autosave::setAsideRecovery()
+{
+    if (recoveryFile_.isEmpty()) return {};
+    // Not matching autosave-*.variplan.json: never offered again, never removed by a later session.
+    QString kept = recoveryFile_;
+    kept.replace(".variplan.json", ".not-recovered.json");
+    if (!QFile::rename(recoveryFile_, kept)) return {};
+    QFile::remove(sourceFileOf(recoveryFile_));
+    recoveryFile_.clear();
+    return kept;
+}
+
 bool Autosave::save(const std::string& projectJson, const QString& sourceFile)
 {
     lockSession();  // never an autosave without its session's lock: another window would offer it

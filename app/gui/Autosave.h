@@ -29,6 +29,10 @@ public:
     /// Takes this session's lock; the autosave offered becomes this session's when it was recovered,
     /// else it goes.
     void begin(bool recovered);
+    /// The autosave offered could not be read back: renamed beside it so that it is neither offered
+    /// again nor removed by begin() (a failed recovery deleted the unsaved work). Returns its new
+    /// name (empty when none was offered or the rename failed).
+    QString setAsideRecovery();
     /// Writes the project text, and beside it the name of the file it is the work on (empty:
     /// untitled); a failed write leaves the previous autosave as it was.
     bool save(const std::string& projectJson, const QString& sourceFile = {});

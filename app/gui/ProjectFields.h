@@ -9,7 +9,9 @@
 #include "project/Project.h"
 
 #include <QObject>
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <type_traits>
 #include <vector>
@@ -35,7 +37,17 @@ ProjectField memberField(const char* key, const char* label, const char* unit, d
             [access](const Project& p) { return static_cast<double>(access(const_cast<Project&>(p))); },
             [access](Project& p, double v) {
                 auto& target = access(p);
-                target = static_cast<std::remove_reference_t<decltype(target)>>(v);
+                using T = std::remove_reference_t<decltype(target)>;
+                if constexpr (std::is_integral_v<T>) {
+                    // A count beyond an int is stored as the nearest int (the cast was undefined: 2e12
+                    // showed as -2147483648 beside "must be >= 1"); the validation's range then says
+                    // what is allowed, and a saved file reads it back (its counts are read as ints).
+                    const double lo = std::max<double>(static_cast<double>(std::numeric_limits<T>::lowest()), std::numeric_limits<int>::min());
+                    const double hi = std::min<double>(static_cast<double>(std::numeric_limits<T>::max()), std::numeric_limits<int>::max());
+                    target = static_cast<T>(std::clamp(v, lo, hi));
+                } else {
+                    target = static_cast<T>(v);
+                }
             }};
 }
 

@@ -154,7 +154,8 @@ QString ProjectFiles::askOpenFile(const QString& title, const QString& filter)
 void ProjectFiles::offerRecovery(Autosave& autosave)
 {
     bool recovered = false;
-    if (autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime()))
+    const bool asked = autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime());
+    if (asked)
         recovered = attempt(tr("Recover"), [&] {
             Project p = readProject(autosave.recoveryFile().toStdString());
             // The work on a file goes on under its name, its relative paths (a path CSV) read from the
@@ -167,6 +168,10 @@ void ProjectFiles::offerRecovery(Autosave& autosave)
             emit status(openedLine(tr("Recovered the autosaved project"), p));
             emit opened();
         });
+    // What could not be read back is kept, and said where (it was removed with the work in it).
+    if (asked && !recovered)
+        if (const QString kept = autosave.setAsideRecovery(); !kept.isEmpty())
+            emit status(tr("The autosave that could not be recovered is kept as %1").arg(QDir::toNativeSeparators(kept)));
     autosave.begin(recovered);
 }
 

@@ -5,6 +5,7 @@
 #include "io/JsonReader.h"
 #include "path/PathShapes.h"
 
+#include <limits>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -82,11 +83,15 @@ SerialArm readArm(const JsonReader& r, bool validate)
     return arm;
 }
 
-PathSpec readPath(const JsonReader& r)
+PathSpec readPath(const JsonReader& r, bool validateValues)
 {
     PathSpec p;
     p.type = r.string("type");
-    p.count = static_cast<std::size_t>(r.integer("points", 1000, 0, kMaxPathPoints));
+    // A scenario file's count is checked here; a project's by its validation (SerialArmCase::validateIk),
+    // so a project the window saved with 5e6 points (marked, kept) is read back and its autosave
+    // recovered (the whole file was refused).
+    const int maxPoints = validateValues ? kMaxPathPoints : std::numeric_limits<int>::max();
+    p.count = static_cast<std::size_t>(r.integer("points", 1000, 0, maxPoints));
     if (p.type == "square" || p.type == "lozenge") {
         p.centre = toPoint(r.pair("centre"));
         p.size = r.positive("side", 0.25);
@@ -107,11 +112,11 @@ PathSpec readPath(const JsonReader& r)
             p.vertices.emplace_back(xy[0].toDouble(), xy[1].toDouble());
         }
         p.closed = r.boolean("closed", false);
-        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, kMaxPathPoints));
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, maxPoints));
     } else if (p.type == "csv") {
         p.file = r.string("file");
         p.closed = r.boolean("closed", false);
-        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, kMaxPathPoints));
+        p.count = static_cast<std::size_t>(r.integer("points", 0, 0, maxPoints));
     } else {
         r.fail("type", "unknown path type '" + p.type + "' (square, lozenge, circle, line, polyline, csv)");
     }
@@ -211,7 +216,7 @@ ArmScenario readScenario(const QJsonObject& json, bool validateValues, JsonIssue
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
     s.arm = readArm(root.object("robot"), validateValues && JsonIssueCollector::clean());
-    s.pathSpec = readPath(root.object("path"));
+    s.pathSpec = readPath(root.object("path"), validateValues);
     readSolver(root.objectOrEmpty("solver"), s, validateValues && JsonIssueCollector::clean());
     readTrajectory(root.objectOrEmpty("trajectory"), s);
     root.rejectUnknownKeys();

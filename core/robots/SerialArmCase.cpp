@@ -109,6 +109,9 @@ void SerialArmCase::validateIk(ValidationReport& r) const
         r.add("serial-arm.path.vertices", "serial-arm.path.vertices: a drawn path needs at least 2 waypoints");
     if (p.type == "line" && (p.from - p.to).norm() == 0.0) r.add("serial-arm.path.to", "serial-arm.path.to: must differ from serial-arm.path.from");
     if (p.type != "csv" && p.type != "polyline" && p.count < 2) r.add("serial-arm.path.points", "serial-arm.path.points: must be >= 2");
+    // A drawn or read path resampled to one point (0 keeps its points as they are): as its file's reader refuses it.
+    if ((p.type == "csv" || p.type == "polyline") && !p.closed && p.count == 1)
+        r.add("serial-arm.path.points", "serial-arm.path.points: an open path needs >= 2 points (0: its points as they are)");
     if (p.count > static_cast<std::size_t>(kMaxPathPoints))
         r.add("serial-arm.path.points", "serial-arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
     // These options name their field first in the message ("solver.adaptive_gain.decrement_factor must be > 1").
@@ -126,7 +129,18 @@ bool SerialArmCase::ikMatches(const IkRun& ik, std::string* why) const
         if (why) *why = reason;
         return false;
     };
-    const Path path = scenario.buildPath();
+    // Inputs that stop an IK (a drawn path of one point, a count beyond any memory) have none of
+    // their own: the one on screen is then of the inputs before (and its path is not built here,
+    // where a throw on every refresh of the window closed it).
+    ValidationReport inputs;
+    validateIk(inputs);
+    if (!inputs.ok()) return fail("the IK's inputs are not valid: " + inputs.issues().front().message);
+    Path path;
+    try {
+        path = scenario.buildPath();
+    } catch (const std::exception& e) {
+        return fail(std::string("the path cannot be built: ") + e.what());
+    }
     if (path.points != ik.path.points) return fail("the IK was solved along another path");
     if (!ik.inputs.empty() && ik.inputs != ikInputsFingerprint(scenario))
         return fail("the IK was solved for another arm or IK set-up (link lengths, joint limits, start configuration or method)");
