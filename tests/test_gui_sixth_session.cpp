@@ -9,6 +9,7 @@
 #include "MainWindow.h"
 #include "WindowDriver.h"
 #include "project/Project.h"
+#include "ArmCanvas.h"
 #include "PlotPanel.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
@@ -198,6 +199,36 @@ private slots:
         // Not offered again, not removed by a clean exit.
         QCOMPARE(QDir(dir.path()).entryList({"autosave-*.variplan.json"}).size(), 0);
         QCOMPARE(QDir(dir.path()).entryList({"*.not-recovered.json"}).size(), 1);
+    }
+
+    void aStalePlansTraceIsTheOnePlanned()
+    {
+        // Planned, then link 2 at 400 mm: the stale plan's trace was drawn with the new link (a bent
+        // polygon off the path's start), where its plots kept the plan as planned.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("small", [](Project& p) {
+            auto& arm = p.robotCase<SerialArmCase>();
+            arm.scenario.method = IkMethod::Newton;
+            arm.scenario.pathSpec.count = 200;
+            arm.planning.intervals = 10;
+        });
+        QVERIFY(runAndWait(w, "solveIk"));
+        QVERIFY(runAndWait(w, "plan"));
+        auto* canvas = w.findChild<widgets::ArmCanvas*>();
+        const QVector<QPointF> planned = canvas->plannedPath();
+        QCOMPARE(planned.size(), qsizetype(11));
+        QAbstractItemModel* links = w.findChild<QTableView*>("linkTable")->model();
+        QVERIFY(links->setData(links->index(1, widgets::LinkTableModel::Length), "400", Qt::EditRole));
+        QVERIFY(waitForRuns(w));
+        QVERIFY(w.planIsStale());
+        QVERIFY(canvas->isStale());
+        QCOMPARE(canvas->plannedPath(), planned);
+        QTest::keyClick(&w, Qt::Key_Z, Qt::ControlModifier);
+        QVERIFY(waitForRuns(w));
+        QVERIFY(!w.planIsStale());
+        QCOMPARE(canvas->plannedPath(), planned);
     }
 
     void aParallelMachinesMarginPlotIsNamedForWhatItShows()

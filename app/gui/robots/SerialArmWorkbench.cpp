@@ -9,6 +9,8 @@
 #include "WorkerColours.h"
 #include "io/ArmScenarioNaming.h"
 #include "model/Kinematics.h"
+#include "planning/SerialArmPlanningRobot.h"
+#include "planning/TimeEnergyProblem.h"
 #include "robots/SerialArmFields.h"
 
 #include <QAction>
@@ -352,8 +354,7 @@ void SerialArmWorkbench::show(const Project& p)
     // The arm with the links its reach disc is drawn for: a refused link length starts no IK, and the
     // arm stayed drawn with its old links inside the new length's disc.
     drawArmAt(arm.scenario.arm, shownJoints_);
-    // ... and the plan's end-effector path through them: with a broken link length the plan was
-    // drawn through it, and stayed so once mended (the plots showed the plan current).
+    // ... and the plan's end-effector path, with the arm it was planned with (drawPlannedPath).
     drawPlannedPath(arm.scenario.arm);
     // The passages placed by hand, else where the plan on screen placed them.
     const std::vector<std::size_t>& passages = !arm.planning.passageIndices.empty() ? arm.planning.passageIndices : plannedPassages_;
@@ -372,15 +373,19 @@ void SerialArmWorkbench::drawPlan(const PlanRun* run, const Project& p)
 {
     plannedPassages_.clear();
     plannedJoints_.clear();
+    plannedArm_.reset();
     if (run) {
         for (const PlannedSample& s : run->samples) plannedJoints_.push_back(s.p);
         plannedPassages_ = run->passagePathIndices;
+        if (run->problem)
+            if (const auto* robot = dynamic_cast<const SerialArmPlanningRobot*>(&run->problem->robot())) plannedArm_ = robot->arm();
     }
     drawPlannedPath(armCase(p).scenario.arm);
 }
 
-void SerialArmWorkbench::drawPlannedPath(const SerialArm& arm)
+void SerialArmWorkbench::drawPlannedPath(const SerialArm& current)
 {
+    const SerialArm& arm = plannedArm_ ? *plannedArm_ : current;
     QVector<QPointF> samples;
     for (const Eigen::VectorXd& q : plannedJoints_) {
         if (q.size() != arm.dof()) return canvas_->setPlannedPath({});  // planned for another number of links

@@ -7,6 +7,8 @@
 #include "EditorKit.h"
 #include "robots/RobotWorkbench.h"
 
+#include <optional>
+
 class QComboBox;
 class QCheckBox;
 class QTableView;
@@ -85,7 +87,11 @@ private:
     /// The plan's joint samples, drawn through the project's links on every refresh (an edit of the
     /// links moves its end effector; mended back to the plan's own, the plan is drawn as planned).
     std::vector<Eigen::VectorXd> plannedJoints_;
-    void drawPlannedPath(const SerialArm& arm);
+    /// The arm the plan shown was planned with (its problem's): its end-effector path is drawn with
+    /// it, not with the arm as edited since (a stale plan's trace bent with a new link length). None
+    /// for a plan timed along the path (no problem of its own): the arm on screen then.
+    std::optional<SerialArm> plannedArm_;
+    void drawPlannedPath(const SerialArm& current);
 };
 
 }  // namespace variplan::gui
