@@ -191,9 +191,10 @@ private slots:
         negative.values = {-1.0, 3.0};
         d.studyAnswer = negative;
         w.action("study")->trigger();
-        QVERIFY2(d.studyCheck.contains("value -1 of leg-mass") && d.studyCheck.contains("leg_mass"), qPrintable(d.studyCheck));
+        // Named as the dialog names it (an eleventh user read "ee-mass", a word the dialog never shows).
+        QVERIFY2(d.studyCheck.contains("value -1 of leg mass (each) [kg]") && d.studyCheck.contains("leg_mass"), qPrintable(d.studyCheck));
         QVERIFY(!w.runs().isRunning());
-        QVERIFY2(w.statusSummary().contains("Study not run: value -1 of leg-mass"), qPrintable(w.statusSummary()));
+        QVERIFY2(w.statusSummary().contains("Study not run: value -1 of leg mass (each) [kg]"), qPrintable(w.statusSummary()));
         {
             StudyDialog dialog(w.document().project().active().studyParameters(), negative, nullptr,
                                [&](const StudySettings& s) { return QString::fromStdString(studyValueIssue(w.document().project(), s)); });

@@ -7,6 +7,16 @@
 
 namespace variplan::gui {
 
+namespace {
+/// The axis label ("platform mass [kg]") of study parameter `id`, empty when the robot has none.
+std::string axisOf(const std::vector<StudyParameterSpec>& parameters, const std::string& id)
+{
+    for (const StudyParameterSpec& s : parameters)
+        if (s.id == id) return s.axis;
+    return {};
+}
+}  // namespace
+
 StudyController::StudyController(ProjectDocument& document, RunController& runs, PlotBoard& plots, Dialogs& dialogs, QWidget* window)
     : QObject(window), document_(document), runs_(runs), plots_(plots), dialogs_(dialogs), window_(window)
 {
@@ -29,7 +39,8 @@ void StudyController::askAndRun(std::shared_ptr<const IkRun> ik)
     if (offered.values.empty()) offered.values = parameters.front().values;
     // The dialog says which value the robot refuses before Run (the check runStudy makes).
     const Project base = p;
-    const auto check = [base](const StudySettings& s) { return QString::fromStdString(studyValueIssue(base, s)); };
+    // Named as the dialog names it ("platform mass [kg]", not the CLI's "ee-mass").
+    const auto check = [base, parameters](const StudySettings& s) { return QString::fromStdString(studyValueIssue(base, s, axisOf(parameters, s.parameter))); };
     if (const std::optional<StudySettings> chosen = dialogs_.studySettings(window_, parameters, offered, check)) run(*chosen, std::move(ik));
 }
 
@@ -50,7 +61,7 @@ bool StudyController::run(const StudySettings& settings, std::shared_ptr<const I
         emit status(tr("Cannot run the study: %1").arg(QString::fromStdString(r.text())));
         return false;
     }
-    if (const std::string issue = studyValueIssue(p, settings); !issue.empty()) {
+    if (const std::string issue = studyValueIssue(p, settings, spec->axis); !issue.empty()) {
         emit status(tr("Study not run: %1").arg(QString::fromStdString(issue)));
         return false;
     }

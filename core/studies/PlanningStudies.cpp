@@ -59,7 +59,7 @@ namespace {
 void applyParameter(Project& p, StudyParameter parameter, double v) { p.active().setStudyParameter(toString(parameter), v); }
 }  // namespace
 
-std::string studyValueIssue(const Project& base, const StudySettings& settings)
+std::string studyValueIssue(const Project& base, const StudySettings& settings, const std::string& shownName)
 {
     if (settings.values.empty() || settings.values.size() > kMaxStudyValues)
         return "a study takes 1 .. " + std::to_string(kMaxStudyValues) + " values, got " + std::to_string(settings.values.size());
@@ -71,7 +71,7 @@ std::string studyValueIssue(const Project& base, const StudySettings& settings)
             return e.what();
         }
         if (const ValidationReport r = validateProject(p); !r.ok())
-            return "value " + QString::number(v, 'g', QLocale::FloatingPointShortest).toStdString() + " of " + settings.parameter + ": " +
+            return "value " + QString::number(v, 'g', QLocale::FloatingPointShortest).toStdString() + " of " + (shownName.empty() ? settings.parameter : shownName) + ": " +
                    r.issues().front().message;
     }
     return {};

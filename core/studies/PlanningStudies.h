@@ -82,7 +82,9 @@ struct StudyRun {
 /// Why a study cannot run on `base` ("value -1 of leg-mass: planar-pkm.robot.leg_mass must be > 0",
 /// the first value the robot refuses, or the parameter it does not have), "" when it can: what
 /// runProjectStudy checks before any work, for the dialog and the CLI to say before running.
-std::string studyValueIssue(const Project& base, const StudySettings& settings);
+/// shownName: the parameter as the asker names it (the window's "platform mass [kg]"; empty: the
+/// CLI's word, settings.parameter).
+std::string studyValueIssue(const Project& base, const StudySettings& settings, const std::string& shownName = {});
 
 /// The study CSV (`variplan-cli study --out` and the window's File > Export study CSV): a header
 /// "PARAMETER,status,travel_time,cost,work,objective,max_force,violation,iterations,inner_iterations"
