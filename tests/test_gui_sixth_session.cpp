@@ -231,6 +231,37 @@ private slots:
         QCOMPARE(canvas->plannedPath(), planned);
     }
 
+    void aPointOutsideItsBoxIsMarkedAtTheCoordinateOutside()
+    {
+        // The hexapod's target z at 5000 mm: x and y were marked too, the message naming z alone.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        QTableView* poses = w.findChild<QTableView*>("poseTable");
+        QVERIFY(poses);
+        QVERIFY(poses->model()->setData(poses->model()->index(1, 2), "5000", Qt::EditRole));
+        const auto marked = [&](int row, int column) { return poses->model()->data(poses->model()->index(row, column), Qt::BackgroundRole).isValid(); };
+        QVERIFY(marked(1, 2));
+        QVERIFY(poses->model()->data(poses->model()->index(1, 2), Qt::ToolTipRole).toString().contains("z = 5 m not in"));
+        for (int column : {0, 1, 3, 4, 5}) QVERIFY2(!marked(1, column), qPrintable(QString::number(column)));
+        for (int column = 0; column < 6; ++column) QVERIFY(!marked(0, column));
+        QVERIFY(!w.action("plan")->isEnabled());
+        // The status line still names the point, as a word, the coordinate in its text.
+        const QString issue = w.findChild<QLabel*>("validationStatus")->toolTip();
+        QVERIFY2(issue.startsWith("Cannot run: Target lies outside the pose box (z = 5 m") && issue.endsWith("(gough-stewart.planning.target)"), qPrintable(issue));
+        w.action("undo")->trigger();
+        QVERIFY(!marked(1, 2));
+        // The PKM: its target's y field alone.
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        auto* y = w.findChild<QLineEdit*>("planar-pkm.planning.target[1]");
+        auto* x = w.findChild<QLineEdit*>("planar-pkm.planning.target[0]");
+        QVERIFY(x && y);
+        typeInto(y, "5000");
+        QVERIFY(y->property("invalid").toBool());
+        QVERIFY(!x->property("invalid").toBool());
+    }
+
     void aParallelMachinesMarginPlotIsNamedForWhatItShows()
     {
         // The five-bar's "Manipulability" tab plotted its singularity margins (sines), as the PKM's

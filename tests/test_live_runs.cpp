@@ -343,8 +343,8 @@ private slots:
         const ValidationReport r = validateProject(p);
         QStringList keys;
         for (const FieldIssue& i : r.issues()) keys << QString::fromStdString(i.key);
-        for (const char* k : {"planar-pkm.planning.intervals", "planar-pkm.planning.h_min", "planar-pkm.planning.target", "planar-pkm.planning.type2_margin",
-                              "planar-pkm.planning.passages[0].tolerance", "planar-pkm.planning.passages[1].position", "planar-pkm.planning.weights.iota"})
+        for (const char* k : {"planar-pkm.planning.intervals", "planar-pkm.planning.h_min", "planar-pkm.planning.target[0]", "planar-pkm.planning.type2_margin",
+                              "planar-pkm.planning.passages[0].tolerance", "planar-pkm.planning.passages[1].position[0]", "planar-pkm.planning.weights.iota"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
         QVERIFY2(!keys.contains("planar-pkm.planning.start"), qPrintable(keys.join(", ")));
         // The throwing form keeps its first message.

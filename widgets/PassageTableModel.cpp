@@ -43,7 +43,10 @@ QVariant PassageTableModel::data(const QModelIndex& index, int role) const
 {
     if (!index.isValid() || index.row() >= rowCount() || index.column() >= ColumnCount) return {};
     const PassagePoint& p = passages_[static_cast<std::size_t>(index.row())];
-    const QString key = issueKey(index.row(), index.column());
+    // A coordinate's own issue (y outside the workspace: that cell), else its field's.
+    QString key = issueKey(index.row(), index.column());
+    if (index.column() == X || index.column() == Y)
+        if (const QString own = QStringLiteral("%1[%2]").arg(key).arg(index.column()); issues_.contains(own)) key = own;
     auto text = [&](int precision) -> QVariant {
         switch (index.column()) {
         case X: return p.position.size() > 0 ? QLocale::c().toString(p.position[0] * kMm, 'g', precision) : QString();

@@ -47,6 +47,16 @@ QString PoseTableModel::issueKey(int row, int column) const
     return column >= PositionTolerance ? p + ".tolerances" : p + ".position";
 }
 
+QString PoseTableModel::issueAt(int row, int column) const
+{
+    // A coordinate's own issue (z outside the pose box: that cell), else its row's field's (a wrong
+    // number of coordinates: every cell of it).
+    const QString field = issueKey(row, column);
+    if (column < PositionTolerance)
+        if (const auto own = issues_.constFind(QStringLiteral("%1[%2]").arg(field).arg(column)); own != issues_.constEnd()) return own.value();
+    return issues_.value(field);
+}
+
 double PoseTableModel::value(int row, int column) const
 {
     if (row < kFirstPassageRow) {
@@ -70,13 +80,13 @@ QVariant PoseTableModel::data(const QModelIndex& index, int role) const
     if (!index.isValid() || index.row() >= rowCount() || index.column() >= ColumnCount) return {};
     const bool tolerance = index.column() >= PositionTolerance;
     if (tolerance && index.row() < kFirstPassageRow) return role == Qt::ToolTipRole ? tr("The start and target are met exactly") : QVariant();
-    const QString key = issueKey(index.row(), index.column());
+    const QString issue = issueAt(index.row(), index.column());
     const double shown = value(index.row(), index.column()) * shownPerSi(index.column());
     switch (role) {
     case Qt::DisplayRole: return QLocale::c().toString(shown, 'g', 7);
     case Qt::EditRole: return QLocale::c().toString(shown, 'g', 12);
-    case Qt::ToolTipRole: return issues_.value(key);
-    case Qt::BackgroundRole: return issues_.contains(key) ? QVariant(QBrush(QColor(255, 200, 200))) : QVariant();
+    case Qt::ToolTipRole: return issue;
+    case Qt::BackgroundRole: return issue.isEmpty() ? QVariant() : QVariant(QBrush(QColor(255, 200, 200)));
     default: return {};
     }
 }

@@ -42,6 +42,8 @@ signals:
 
 private:
     QString issueKey(int row, int column) const;
+    /// The issue shown at a cell: its coordinate's ("target[2]"), else its field's ("target").
+    QString issueAt(int row, int column) const;
     double value(int row, int column) const;
     Eigen::VectorXd start_, target_;
     std::vector<PassagePoint> passages_;

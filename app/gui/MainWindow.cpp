@@ -530,7 +530,16 @@ void MainWindow::refreshValidation()
 QString MainWindow::shownIssue(const FieldIssue& issue) const
 {
     // As the editors show the field ("link 1 length", "Torque limit"), the message with its key beside.
-    const QString key = QString::fromStdString(issue.key), message = QString::fromStdString(issue.message);
+    QString key = QString::fromStdString(issue.key);
+    const QString message = QString::fromStdString(issue.message);
+    // A coordinate's issue ("start[0]": the cell the editors mark) whose message names the point
+    // ("...start lies outside the workspace (x = ...)") reads as the point's.
+    static const QRegularExpression coordinate(R"re(\[\d+\]$)re");
+    bool ofPoint = false;
+    if (const QString point = QString(key).remove(coordinate); point != key && message.startsWith(point + " ")) {
+        key = point;
+        ofPoint = true;
+    }
     static const QRegularExpression row(R"re(\b(links|passages)\[(\d+)\](?:\.(\w+))?)re");
     if (const auto m = row.match(key); m.hasMatch()) {
         const QString what = m.captured(1) == "links" ? tr("link %1") : tr("passage %1");
@@ -539,7 +548,7 @@ QString MainWindow::shownIssue(const FieldIssue& issue) const
         return label + " (" + message + ")";
     }
     for (const widgets::FieldForm* form : findChildren<widgets::FieldForm*>())
-        if (const QString label = form->labelOf(key); !label.isEmpty()) {
+        if (const QString label = ofPoint ? QString() : form->labelOf(key); !label.isEmpty()) {
             // A message that names its field by key first ("five-bar.planning.start is out of ...")
             // reads with the label in the key's place, the key at the end (the file's name for it).
             if (message.startsWith(key + " ")) return label + message.mid(key.size()) + " (" + key + ")";

@@ -155,7 +155,12 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     collectRobotFreeIssues(d, report);
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (!within(x, lo, hi)) report.add(key, what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
+        else if (!within(x, lo, hi)) {
+            // Keyed by the first coordinate outside (an editor marks that cell, not the whole row).
+            Eigen::Index i = 0;
+            while (i + 1 < x.size() && x[i] >= lo[i] && x[i] <= hi[i]) ++i;
+            report.add(key + "[" + std::to_string(i) + "]", what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
+        }
     };
     point(start, "start", "start");
     point(target, "target", "target");
