@@ -11,6 +11,8 @@
 #include "project/Project.h"
 #include "ArmCanvas.h"
 #include "PlotPanel.h"
+#include "io/FileIo.h"
+#include "qcustomplot.h"
 #include "robots/FiveBarCase.h"
 #include "robots/GoughStewartCase.h"
 #include "robots/PlanarPkmCase.h"
@@ -22,7 +24,9 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QTemporaryDir>
+#include <QFileInfo>
 #include <QLabel>
+#include <QSettings>
 #include <QLineEdit>
 #include <QTableView>
 #include <QtTest>
@@ -260,6 +264,43 @@ private slots:
         typeInto(y, "5000");
         QVERIFY(y->property("invalid").toBool());
         QVERIFY(!x->property("invalid").toBool());
+    }
+
+    void aFileOpenedByARelativeNameIsRememberedOnce()
+    {
+        // `variplan proj1.json`, then the same file from the menu: Open Recent listed both names.
+        QTemporaryDir dir;
+        Project p;
+        p.robotCase<SerialArmCase>().scenario.pathSpec.count = 50;
+        const QString absolute = QDir(dir.path()).filePath("proj1.json");
+        saveProjectFile(p, absolute.toStdString());
+        QSettings().remove("recentFiles");
+        const QString before = QDir::currentPath();
+        QDir::setCurrent(dir.path());
+        {
+            ScriptedDialogs d;
+            MainWindow w(&d);
+            QVERIFY(w.openProject("proj1.json"));
+            QVERIFY(w.openProject(absolute));
+            waitForRuns(w);
+        }
+        QDir::setCurrent(before);
+        QCOMPARE(QSettings().value("recentFiles").toStringList(), QStringList{QFileInfo(absolute).absoluteFilePath()});
+    }
+
+    void theConvergencePlotsTopAxisNamesTheInteriorPointsOnIt()
+    {
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallFiveBar(w);
+        QCustomPlot* plot = w.findChild<QDockWidget*>("Convergence dock")->findChild<widgets::PlotPanel*>()->plot();
+        QVERIFY(runAndWait(w, "planInteriorPoint"));
+        QCOMPARE(plot->xAxis2->label(), QString("interior-point iterations (VariPlan's)"));
+        QVERIFY(runAndWait(w, "planIpopt"));
+        QCOMPARE(plot->xAxis2->label(), QString("Ipopt iterations"));
+        QVERIFY(runAndWait(w, "compare"));
+        QCOMPARE(plot->xAxis2->label(), QString("interior-point iterations (Ipopt, VariPlan's)"));
     }
 
     void aParallelMachinesMarginPlotIsNamedForWhatItShows()

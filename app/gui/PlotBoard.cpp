@@ -430,6 +430,11 @@ void PlotBoard::showConvergenceAxes()
     QCustomPlot* plot = panel("Convergence")->plot();
     plot->xAxis->setVisible(inner || !outer);
     plot->xAxis2->setVisible(outer || !inner);
+    // The top axis names the interior points drawn on it (VariPlan's alone read "(Ipopt, VariPlan's)").
+    const bool ipopt = !ipopt_.x.isEmpty(), ours = !interiorPoint_.x.isEmpty();
+    plot->xAxis2->setLabel(ipopt && !ours   ? QObject::tr("Ipopt iterations")
+                           : ours && !ipopt ? QObject::tr("interior-point iterations (VariPlan's)")
+                                            : QObject::tr("interior-point iterations (Ipopt, VariPlan's)"));
 }
 
 void PlotBoard::showPlan(const PlanRun& run, const Project& project, RobotWorkbench& robot)

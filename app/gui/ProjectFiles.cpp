@@ -181,8 +181,11 @@ void ProjectFiles::attachRecentMenu(QMenu* menu)
     rebuildRecentMenu();
 }
 
-void ProjectFiles::remember(const QString& file)
+void ProjectFiles::remember(const QString& given)
 {
+    // By its absolute name: `variplan proj.json` and the same file opened from the menu were two
+    // entries, the relative one wrong once started from another folder.
+    const QString file = QFileInfo(given).absoluteFilePath();
     QSettings s;
     QStringList recent = s.value("recentFiles").toStringList();
     recent.removeAll(file);
