@@ -303,6 +303,25 @@ private slots:
         QCOMPARE(plot->xAxis2->label(), QString("interior-point iterations (Ipopt, VariPlan's)"));
     }
 
+    void aLegTooShortForTheWorkspaceIsMarkedAtTheLeg()
+    {
+        // The PKM's leg at 500 mm: "Workspace x min" alone was marked ("the legs (L = 0.500000 m)
+        // cannot reach their rails"), the leg length just typed not.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        auto* leg = w.findChild<QLineEdit*>("planar-pkm.robot.L");
+        QVERIFY(leg);
+        typeInto(leg, "500");
+        QVERIFY(leg->property("invalid").toBool());
+        QVERIFY2(leg->toolTip().contains("the legs (L = 0.5 m) cannot reach their rails") && leg->toolTip().contains("a longer leg or a narrower workspace"),
+                 qPrintable(leg->toolTip()));
+        const QString issue = w.findChild<QLabel*>("validationStatus")->toolTip();
+        QVERIFY2(issue.startsWith("Cannot run: Leg length L"), qPrintable(issue));
+        QVERIFY(!w.action("plan")->isEnabled());
+    }
+
     void aParallelMachinesMarginPlotIsNamedForWhatItShows()
     {
         // The five-bar's "Manipulability" tab plotted its singularity margins (sines), as the PKM's

@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <stdexcept>
 
@@ -88,9 +89,16 @@ void PlanarPkm::collectIssues(ValidationReport& report) const
         // Leg i reaches its rail while |dx_i| < L; |dx_i| is largest at the box's sides. Beyond, the
         // machine has no configuration (and its model no value): the planner may go anywhere in the box.
         const Eigen::Vector2d left = legOffsets(*this, {workspace.xMin, 0.0}), right = legOffsets(*this, {workspace.xMax, 0.0});
-        if (std::max({std::abs(left[0]), std::abs(left[1]), std::abs(right[0]), std::abs(right[1])}) >= legLength)
+        if (std::max({std::abs(left[0]), std::abs(left[1]), std::abs(right[0]), std::abs(right[1])}) >= legLength) {
+            char l[32];
+            std::snprintf(l, sizeof l, "%.6g", legLength);
+            const std::string why = "the legs (L = " + std::string(l) + " m) cannot reach their rails across x_min .. x_max";
+            // Under both fields either of which mends it (a user who shortened L saw only
+            // "Workspace x min" marked, and read it as the workspace's fault).
+            report.add("L", "L: " + why + " (a longer leg or a narrower workspace)");
             report.add(std::abs(left[0]) >= legLength || std::abs(left[1]) >= legLength ? "workspace.x_min" : "workspace.x_max",
-                       "workspace: the legs (L = " + std::to_string(legLength) + " m) cannot reach their rails across x_min .. x_max");
+                       "workspace: " + why);
+        }
     }
     if (!(workspace.yMin < workspace.yMax)) report.add("workspace.y_min", "workspace: y_min must be below y_max");
     for (int i = 0; i < 2; ++i)
