@@ -4,6 +4,7 @@
 
 #include "Dialogs.h"
 #include "MainWindow.h"
+#include "robots/FiveBarCase.h"
 #include "robots/PlanarPkmCase.h"
 
 #include <QLineEdit>
@@ -64,6 +65,15 @@ inline void useSmallPkm(variplan::gui::MainWindow& w)
     w.document().edit("pkm", [](variplan::Project& p) {
         p.activate(variplan::PlanarPkmCase::kKind);
         p.robotCase<variplan::PlanarPkmCase>().settings.intervals = 10;
+    });
+}
+
+/// The five-bar active at N = 6: a plan or a study point takes milliseconds.
+inline void useSmallFiveBar(variplan::gui::MainWindow& w)
+{
+    w.document().edit("five-bar", [](variplan::Project& p) {
+        p.activate(variplan::FiveBarCase::kKind);
+        p.robotCase<variplan::FiveBarCase>().settings.intervals = 6;
     });
 }
 

@@ -26,17 +26,6 @@
 using namespace variplan;
 using namespace variplan::gui;
 
-namespace {
-/// The five-bar at N = 6: a plan or a study point takes milliseconds.
-void useSmallFiveBar(MainWindow& w)
-{
-    w.document().edit("five-bar", [](Project& p) {
-        p.activate(FiveBarCase::kKind);
-        p.robotCase<FiveBarCase>().settings.intervals = 6;
-    });
-}
-}  // namespace
-
 class TestGuiFifthSession : public QObject {
     Q_OBJECT
 private slots:

@@ -35,16 +35,6 @@
 using namespace variplan;
 using namespace variplan::gui;
 
-namespace {
-void useSmallFiveBar(MainWindow& w)
-{
-    w.document().edit("five-bar", [](Project& p) {
-        p.activate(FiveBarCase::kKind);
-        p.robotCase<FiveBarCase>().settings.intervals = 6;
-    });
-}
-}  // namespace
-
 class TestGuiSixthSession : public QObject {
     Q_OBJECT
 private slots:
