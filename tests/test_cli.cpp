@@ -119,7 +119,7 @@ private slots:
         saveProjectFile(p, file.toStdString());
         const Run solve = cli({"solve", file, "--out", dir.filePath("joints.csv")});
         QVERIFY2(solve.code == 0, qPrintable(solve.err));
-        QVERIFY2(solve.err.contains("warning: " + file + ": not used by solve, so not checked: serial-arm-planning.intervals must be in 2 .. 100000"),
+        QVERIFY2(solve.err.contains("warning: " + file + ": not used by solve: serial-arm-planning.intervals must be in 2 .. 100000"),
                  qPrintable(solve.err));
         QVERIFY2(solve.out.contains("50: 50 converged"), qPrintable(solve.out));
         // The arm's own problem still refuses it.

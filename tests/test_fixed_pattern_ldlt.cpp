@@ -149,6 +149,8 @@ private slots:
         FixedPatternLdlt ours;
         ours.analyse(zeroFirst);
         QVERIFY(!ours.factorise(zeroFirst));
+        Eigen::VectorXd x = Eigen::VectorXd::Ones(2);
+        QVERIFY_THROWS_EXCEPTION(std::logic_error, ours.solveInPlace(x));  // no factors to solve with
         EigenLdlt eigen(zeroFirst);
         QVERIFY(eigen.info() != Eigen::Success);
         // After a failure mid-way (the second pivot 2 - 2*2/2 = 0), the same pattern with good values
@@ -160,6 +162,11 @@ private slots:
         zeroFirst.coeffRef(1, 1) = -3.0;
         std::mt19937 random(1);
         compareWithEigen(ours, zeroFirst, random);
+        // Another pattern is refused, not read out of bounds.
+        Eigen::SparseMatrix<double> other(3, 3);
+        other.setIdentity();
+        other.makeCompressed();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ours.factorise(other));
     }
 };
 

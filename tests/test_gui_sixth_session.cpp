@@ -129,6 +129,15 @@ private slots:
         typeInto(points, "1e30");
         QCOMPARE(w.document().project().robotCase<SerialArmCase>().scenario.pathSpec.count, std::size_t(std::numeric_limits<int>::max()));
         QVERIFY(points->property("invalid").toBool());
+        // A negative one is refused as such, not read as 0 ("the points as drawn" on a drawn path).
+        w.document().edit("drawn", [](Project& p) {
+            PathSpec& s = p.robotCase<SerialArmCase>().scenario.pathSpec;
+            s.type = "polyline";
+            s.vertices = {{0.8, 0.2}, {1.0, 0.5}};
+        });
+        typeInto(points, "-5");
+        QVERIFY(points->property("invalid").toBool());
+        QVERIFY(!w.action("solveIk")->isEnabled());
     }
 
     void aPathPointCountOutOfRangeIsRecoveredMarked()
@@ -264,6 +273,9 @@ private slots:
         p.robotCase<SerialArmCase>().scenario.pathSpec.count = 50;
         const QString absolute = QDir(dir.path()).filePath("proj1.json");
         saveProjectFile(p, absolute.toStdString());
+        // Settings of this process alone (the suite run three at once shared one recent list).
+        const QString organisation = QCoreApplication::organizationName();
+        QCoreApplication::setOrganizationName("variplan-test-" + QString::number(QCoreApplication::applicationPid()));
         QSettings().remove("recentFiles");
         const QString before = QDir::currentPath();
         QDir::setCurrent(dir.path());
@@ -271,11 +283,17 @@ private slots:
             ScriptedDialogs d;
             MainWindow w(&d);
             QVERIFY(w.openProject("proj1.json"));
+            // The document knows it by its absolute name too (the autosave records it).
+            QCOMPARE(w.document().fileName(), QFileInfo(absolute).absoluteFilePath());
             QVERIFY(w.openProject(absolute));
-            waitForRuns(w);
+            QVERIFY(w.openProject("pkm-line"));  // a built-in: remembered by its name
+            QVERIFY(waitForRuns(w));
         }
         QDir::setCurrent(before);
-        QCOMPARE(QSettings().value("recentFiles").toStringList(), QStringList{QFileInfo(absolute).absoluteFilePath()});
+        const QStringList recent = QSettings().value("recentFiles").toStringList();
+        QSettings().clear();
+        QCoreApplication::setOrganizationName(organisation);
+        QCOMPARE(recent, (QStringList{"pkm-line", QFileInfo(absolute).canonicalFilePath()}));
     }
 
     void theConvergencePlotsTopAxisNamesTheInteriorPointsOnIt()

@@ -346,7 +346,7 @@ private slots:
         for (const char* k : {"planar-pkm.planning.intervals", "planar-pkm.planning.h_min", "planar-pkm.planning.target[0]", "planar-pkm.planning.type2_margin",
                               "planar-pkm.planning.passages[0].tolerance", "planar-pkm.planning.passages[1].position[0]", "planar-pkm.planning.weights.iota"})
             QVERIFY2(keys.contains(k), qPrintable(keys.join(", ")));
-        QVERIFY2(!keys.contains("planar-pkm.planning.start"), qPrintable(keys.join(", ")));
+        QVERIFY2(!r.find("planar-pkm.planning.start"), qPrintable(keys.join(", ")));  // nor a coordinate of it
         // The throwing form keeps its first message.
         const PlanarPkmPlanningRobot robot(p.robotCase<PlanarPkmCase>().pkm, 0.05, 0.05);
         try {

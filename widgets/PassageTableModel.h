@@ -19,7 +19,8 @@ public:
     explicit PassageTableModel(QObject* parent = nullptr);
 
     void setPassages(const std::vector<PassagePoint>& passages);
-    /// Keys "passages[i].position", "passages[i].tolerance", "passages[i].sample" -> message.
+    /// Keys "passages[i].position" (or "passages[i].position[c]": that coordinate's cell alone),
+    /// "passages[i].tolerance", "passages[i].sample" -> message.
     void setIssues(const QMap<QString, QString>& issues);
 
     int rowCount(const QModelIndex& parent = {}) const override;

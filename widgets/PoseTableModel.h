@@ -20,7 +20,8 @@ public:
     explicit PoseTableModel(QObject* parent = nullptr);
 
     void setPoses(const Eigen::VectorXd& start, const Eigen::VectorXd& target, const std::vector<PassagePoint>& passages);
-    /// Keys relative to the planning settings ("start", "passages[0].position") -> message.
+    /// Keys relative to the planning settings ("start", "passages[0].position"; "target[2]": that
+    /// coordinate's cell alone) -> message.
     void setIssues(const QMap<QString, QString>& issues);
 
     int rowCount(const QModelIndex& parent = {}) const override;

@@ -14,6 +14,7 @@
 #include "robots/RobotRegistry.h"
 
 #include <QCommandLineParser>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <numbers>
@@ -84,13 +85,14 @@ std::optional<SolveRequest> parseSolveRequest(const QStringList& arguments)
         ValidationReport issues;
         solved->validateIk(issues);
         if (!issues.ok()) throw ScenarioError(name + ": " + issues.text());
-        // Its planning is not run here: its problems are warned of, as the other robots' are
-        // (validate() lists the IK's problems first, then the planning's).
+        // Its planning is not run here: each of its problems is warned of, as the other robots' are.
         ValidationReport all;
         solved->validate(all);
-        if (all.issues().size() > issues.issues().size())
-            std::fprintf(stderr, "variplan-cli: warning: %s: not used by solve, so not checked: %s\n", name.c_str(),
-                         all.issues()[issues.issues().size()].message.c_str());
+        for (const FieldIssue& i : all.issues()) {
+            const bool ofIk = std::any_of(issues.issues().begin(), issues.issues().end(),
+                                          [&](const FieldIssue& k) { return k.key == i.key && k.message == i.message; });
+            if (!ofIk) std::fprintf(stderr, "variplan-cli: warning: %s: not used by solve: %s\n", name.c_str(), i.message.c_str());
+        }
         warnOfOtherRobots(project, name, solved->kind());
         const ArmScenario* ik = solved->ikScenario();
         s = *ik;

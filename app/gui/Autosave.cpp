@@ -124,12 +124,16 @@ void Autosave::begin(bool recovered)
 QString Autosave::setAsideRecovery()
 {
     if (recoveryFile_.isEmpty()) return {};
-    // Not matching autosave-*.variplan.json: never offered again, never removed by a later session.
-    QString kept = recoveryFile_;
-    kept.replace(".variplan.json", ".not-recovered.json");
-    if (!QFile::rename(recoveryFile_, kept)) return {};
-    QFile::remove(sourceFileOf(recoveryFile_));
+    // Not matching autosave-*.variplan.json: never offered again, never removed by a later session;
+    // the name of the file it was the work on beside it. Where the rename fails it stays as it is
+    // (offered again next time), never removed by begin().
+    const QFileInfo info(recoveryFile_);
+    QString name = info.fileName();
+    name.replace(".variplan.json", ".not-recovered.json");
+    const QString kept = info.dir().filePath(name), offered = recoveryFile_;
     recoveryFile_.clear();
+    if (!QFile::rename(offered, kept)) return offered;
+    QFile::rename(sourceFileOf(offered), sourceFileOf(kept));
     return kept;
 }
 

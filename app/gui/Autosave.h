@@ -30,8 +30,8 @@ public:
     /// else it goes.
     void begin(bool recovered);
     /// The autosave offered could not be read back: renamed beside it so that it is neither offered
-    /// again nor removed by begin() (a failed recovery deleted the unsaved work). Returns its new
-    /// name (empty when none was offered or the rename failed).
+    /// again nor removed by begin() (a failed recovery deleted the unsaved work). Returns where it
+    /// is kept (its old name when the rename failed; empty when none was offered).
     QString setAsideRecovery();
     /// Writes the project text, and beside it the name of the file it is the work on (empty:
     /// untitled); a failed write leaves the previous autosave as it was.

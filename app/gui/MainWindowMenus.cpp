@@ -10,6 +10,7 @@
 #include "WindowExports.h"
 #include "io/ArmScenarioNaming.h"
 #include "io/PathCsv.h"
+#include "run/ProjectRuns.h"
 
 #include <QAction>
 #include <QFileInfo>
@@ -109,7 +110,7 @@ void MainWindow::buildActions()
     connect(warm, &QAction::toggled, this, [](bool on) { QSettings().setValue("planner/warmStartReplans", on); });
     actions_["warmStartReplans"] = warm;
     add(run, "speedUp", tr("&Measure speed-up"), QKeySequence(tr("F8")), [this] {
-        if (!commitTypedValues()) return;
+        if (!commitTypedValues() || !validateIkInputs(doc_.project()).ok()) return;  // a value just committed may be refused
         const ArmScenario* ik = doc_.project().active().ikScenario();
         if (!ik) return;
         // The paper's row for the shape on screen: by the path's type, not the scenario's name (a

@@ -44,7 +44,9 @@ ProjectField memberField(const char* key, const char* label, const char* unit, d
                     // what is allowed, and a saved file reads it back (its counts are read as ints).
                     const double lo = std::max<double>(static_cast<double>(std::numeric_limits<T>::lowest()), std::numeric_limits<int>::min());
                     const double hi = std::min<double>(static_cast<double>(std::numeric_limits<T>::max()), std::numeric_limits<int>::max());
-                    target = static_cast<T>(std::clamp(v, lo, hi));
+                    // A negative count held unsigned: the largest int, which every count's range
+                    // refuses (stored as 0 it read as "the points as drawn": accepted, unmarked).
+                    target = static_cast<T>(std::is_unsigned_v<T> && v < 0.0 ? hi : std::clamp(v, lo, hi));
                 } else {
                     target = static_cast<T>(v);
                 }

@@ -58,7 +58,9 @@ bool ProjectFiles::open(const QString& file)
         // Read as saved: a value out of range (saved while its field was marked) opens marked, to be
         // mended (it refused to open at all, and every plan and study in the file was lost with it).
         Project p = readProject(file.toStdString());
-        doc_.reset(p, isProjectFile(file.toStdString()) ? file : QString());
+        // By its absolute name: the autosave records it, and a session recovered from another folder
+        // found a relative one nowhere (or another file of that name).
+        doc_.reset(p, isProjectFile(file.toStdString()) ? QFileInfo(file).absoluteFilePath() : QString());
         remember(file);
         emit status(openedLine(tr("Opened %1").arg(file), p));
         emit opened();
@@ -86,7 +88,7 @@ bool ProjectFiles::saveAs(const QString& file)
         Project withResults = doc_.project();
         if (resultsWriter_) resultsWriter_(withResults);
         saveProjectFile(withResults, file.toStdString());
-        doc_.setFileName(file);
+        doc_.setFileName(QFileInfo(file).absoluteFilePath());
         doc_.markSaved();
         remember(file);
         emit status(tr("Saved %1").arg(file));
@@ -183,9 +185,10 @@ void ProjectFiles::attachRecentMenu(QMenu* menu)
 
 void ProjectFiles::remember(const QString& given)
 {
-    // By its absolute name: `variplan proj.json` and the same file opened from the menu were two
-    // entries, the relative one wrong once started from another folder.
-    const QString file = QFileInfo(given).absoluteFilePath();
+    // A file by its canonical name: `variplan proj.json` and the same file opened from the menu were
+    // two entries, the relative one wrong once started from another folder. A built-in's name as it is.
+    const QFileInfo info(given);
+    const QString file = info.isFile() ? info.canonicalFilePath() : given;
     QSettings s;
     QStringList recent = s.value("recentFiles").toStringList();
     recent.removeAll(file);

@@ -37,6 +37,8 @@ void FixedPatternLdlt::analyse(const Eigen::SparseMatrix<double>& upper)
     scatterIndex_.clear();
     updateStart_.assign(1, 0);
     updates_.clear();
+    countBelowDiagonal_ = 0;
+    factorised_ = false;
     std::vector<int> filled(n, 0), stack(n), path(n);
     std::fill(visited.begin(), visited.end(), -1);
     for (int k = 0; k < size_; ++k) {
@@ -44,7 +46,10 @@ void FixedPatternLdlt::analyse(const Eigen::SparseMatrix<double>& upper)
         size_t top = n;
         for (int p = outer[k]; p < outer[k + 1]; ++p) {
             int i = inner[p];
-            if (i > k) continue;  // not the upper triangle: ignored, as Eigen's factorisation does
+            if (i > k) {  // not the upper triangle: ignored, as Eigen's factorisation does
+                ++countBelowDiagonal_;
+                continue;
+            }
             scatterSlot_.push_back(p);
             scatterIndex_.push_back(i);
             size_t length = 0;
@@ -71,6 +76,9 @@ void FixedPatternLdlt::analyse(const Eigen::SparseMatrix<double>& upper)
 
 bool FixedPatternLdlt::factorise(const Eigen::SparseMatrix<double>& upper)
 {
+    if (upper.cols() != size_ || upper.nonZeros() != scatterStart_.back() + countBelowDiagonal_)
+        throw std::invalid_argument("FixedPatternLdlt: the matrix is not of the analysed pattern");
+    factorised_ = false;
     const double* a = upper.valuePtr();
     double* y = work_.data();
     double* d = pivots_.data();
@@ -99,11 +107,13 @@ bool FixedPatternLdlt::factorise(const Eigen::SparseMatrix<double>& upper)
         // The solves scale by 1/D (Eigen's D^-1 * x): taken here once, not at every solve.
         inversePivots_[k] = 1.0 / pivot;
     }
+    factorised_ = true;
     return true;
 }
 
 void FixedPatternLdlt::solveInPlace(Eigen::VectorXd& x) const
 {
+    if (!factorised_ || x.size() != size_) throw std::logic_error("FixedPatternLdlt: solve without a factorisation of its size");
     // L z = x, then D, then L^T: in the orders (and with the products) Eigen's solve uses.
     const double* l = value_.data();
     const int* rows = row_.data();

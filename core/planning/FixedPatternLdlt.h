@@ -26,11 +26,12 @@ public:
     /// columns, in elimination order (the values are not read).
     void analyse(const Eigen::SparseMatrix<double>& upper);
     /// L D L^T = the symmetric matrix whose upper triangle `upper` is (the analysed pattern, new
-    /// values). False when a pivot is exactly zero; D and L are then incomplete.
+    /// values; std::invalid_argument for another size or count of entries). False when a pivot is
+    /// exactly zero; D and L are then incomplete and no solve runs.
     bool factorise(const Eigen::SparseMatrix<double>& upper);
     /// D, the pivots in elimination order (their signs are the matrix's inertia).
     const Eigen::VectorXd& pivots() const { return pivots_; }
-    /// x := (L D L^T)^-1 x.
+    /// x := (L D L^T)^-1 x (std::logic_error without a successful factorisation of x's size).
     void solveInPlace(Eigen::VectorXd& x) const;
     /// L's strictly lower entries, column by column (rows ascending), as Eigen's matrixL() holds them.
     Eigen::SparseMatrix<double> lowerFactor() const;
@@ -42,10 +43,12 @@ private:
         int column, begin, end;
     };
     int size_ = 0;
+    int countBelowDiagonal_ = 0;  ///< entries of the analysed matrix below its diagonal (not read)
+    bool factorised_ = false;     ///< the last factorise() succeeded: the solves may run
     std::vector<int> columnStart_;   ///< where each column of L begins in row_ / value_
     std::vector<int> row_;           ///< the row of each entry of L (fixed by the pattern)
     std::vector<double> value_;      ///< the entries of L
-    std::vector<int> scatterStart_;  ///< per row k, its upper entries of A (rows <= k) in scatter_
+    std::vector<int> scatterStart_;  ///< per row k, where its upper entries of A (rows <= k) begin in the two below
     std::vector<int> scatterSlot_, scatterIndex_;  ///< A's value slot and the row it adds to
     std::vector<int> updateStart_;   ///< per row k, its updates (topological order) in updates_
     std::vector<RowUpdate> updates_;

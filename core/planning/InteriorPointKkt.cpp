@@ -41,9 +41,9 @@ void InteriorPointKkt::analyse(const Eigen::VectorXd& hess)
     // the Jacobian. Values are filled per factorisation through the slots.
     const int size = ny_ + m_;
     const auto at = [this](int i) { return position_[static_cast<size_t>(i)]; };
-    // The upper triangle: Eigen's LDL^T factorises an upper-stored matrix in natural order in place,
-    // where a lower one is copied (permute_symm_to_symm) at every factorisation (measured: 5 % of
-    // a plan's time on the PKM).
+    // The upper triangle, column by column: what the up-looking LDL^T reads row by row (each column
+    // k of the upper triangle is row k of the lower), with no copy (Eigen's, before FixedPatternLdlt,
+    // copied a lower-stored matrix at every factorisation: 5 % of a plan on the PKM).
     const auto upperEntry = [&](int a, int b) { return std::pair{std::min(at(a), at(b)), std::max(at(a), at(b))}; };
     std::vector<Triplet> t;
     t.reserve(static_cast<size_t>(size) + hessian_.size() + jacobian_.size());

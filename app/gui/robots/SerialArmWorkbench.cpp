@@ -9,6 +9,7 @@
 #include "WorkerColours.h"
 #include "io/ArmScenarioNaming.h"
 #include "model/Kinematics.h"
+#include "path/Path.h"
 #include "planning/SerialArmPlanningRobot.h"
 #include "planning/TimeEnergyProblem.h"
 #include "robots/SerialArmFields.h"
@@ -343,7 +344,9 @@ void SerialArmWorkbench::show(const Project& p)
     linkModel_->setArm(arm.scenario.arm);
 
     // Canvas: the path as the project describes it now.
+    // Not beyond the validation's count (a count typed up to 2^31 would be built here, ~34 GB).
     try {
+        if (arm.scenario.pathSpec.count > static_cast<std::size_t>(kMaxPathPoints)) throw std::invalid_argument("too many points");
         const Path path = arm.scenario.buildPath();
         canvas_->setPath(toQt(path.points), path.closed);
     } catch (const std::exception&) {
