@@ -34,31 +34,30 @@ double kineticIntegral(const Eigen::MatrixXd& q, const Eigen::VectorXd& w, const
     return h * w.dot(q * w) + h * h * w.dot(q * v) + h * h * h / 3.0 * v.dot(q * v);
 }
 
-bool within(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
-{
-    return x.size() == lo.size() && (x.array() >= lo.array()).all() && (x.array() <= hi.array()).all();
-}
-
-/// Which coordinate of a point outside the bounds is, and the bounds it should lie in (SI):
-/// "z = 5 m not in 0.75 .. 1.35 m".
-std::string outsideWhere(const PlanningRobot& robot, const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+/// The first coordinate of x outside [lo, hi] (a NaN is), -1 when none.
+Eigen::Index firstOutside(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
 {
     for (Eigen::Index i = 0; i < x.size(); ++i)
-        if (!(x[i] >= lo[i] && x[i] <= hi[i])) {
-            // As many digits as it takes to tell the value from the bound it passed (0.35001 against 0.35).
-            const double bound = x[i] < lo[i] ? lo[i] : hi[i];
-            int digits = 4;
-            const auto shown = [&](double v) {
-                char text[40];
-                std::snprintf(text, sizeof text, "%.*g", digits, v);
-                return std::string(text);
-            };
-            while (digits < 17 && shown(x[i]) == shown(bound)) ++digits;
-            const auto [name, unit] = robot.coordinateName(static_cast<int>(i));
-            const std::string u = unit.empty() ? std::string() : " " + unit;
-            return name + " = " + shown(x[i]) + u + " not in " + shown(lo[i]) + " .. " + shown(hi[i]) + u;
-        }
-    return {};
+        if (!(x[i] >= lo[i] && x[i] <= hi[i])) return i;
+    return -1;
+}
+
+/// How coordinate i of a point lies outside the bounds (SI): "z = 5 m not in 0.75 .. 1.35 m".
+std::string outsideWhere(const PlanningRobot& robot, const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                         Eigen::Index i)
+{
+    // As many digits as it takes to tell the value from the bound it passed (0.35001 against 0.35).
+    const double bound = x[i] < lo[i] ? lo[i] : hi[i];
+    int digits = 4;
+    const auto shown = [&](double v) {
+        char text[40];
+        std::snprintf(text, sizeof text, "%.*g", digits, v);
+        return std::string(text);
+    };
+    while (digits < 17 && shown(x[i]) == shown(bound)) ++digits;
+    const auto [name, unit] = robot.coordinateName(static_cast<int>(i));
+    const std::string u = unit.empty() ? std::string() : " " + unit;
+    return name + " = " + shown(x[i]) + u + " not in " + shown(lo[i]) + " .. " + shown(hi[i]) + u;
 }
 
 /// Trapezoidal (or triangular) speed profile along a path of length `length`: arc length and
@@ -155,12 +154,9 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     collectRobotFreeIssues(d, report);
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (!within(x, lo, hi)) {
+        else if (const Eigen::Index i = firstOutside(x, lo, hi); i >= 0)
             // Keyed by the first coordinate outside (an editor marks that cell, not the whole row).
-            Eigen::Index i = 0;
-            while (i + 1 < x.size() && x[i] >= lo[i] && x[i] <= hi[i]) ++i;
-            report.add(key + "[" + std::to_string(i) + "]", what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi) + ")");
-        }
+            report.add(key + "[" + std::to_string(i) + "]", what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi, i) + ")");
     };
     point(start, "start", "start");
     point(target, "target", "target");
