@@ -64,6 +64,12 @@ void GoughStewartCanvas::setPose(const std::optional<Vector6d>& pose, const std:
 
 void GoughStewartCanvas::setStale(bool stale) { stale_ = stale; update(); }
 
+void GoughStewartCanvas::setRefusedMachine(const QString& issue)
+{
+    refusedMachine_ = issue;
+    update();
+}
+
 void GoughStewartCanvas::setViewAngles(double azimuth, double elevation)
 {
     azimuth_ = azimuth;
@@ -206,7 +212,7 @@ void GoughStewartCanvas::paintEvent(QPaintEvent*)
     g.setRenderHint(QPainter::Antialiasing);
     g.fillRect(rect(), Qt::white);
     for (View v : kViews) drawView(g, v);
-    g.setPen(workspaceViolation(hexapod_, pose()) ? QColor(190, 0, 0) : Qt::darkGray);
+    g.setPen(workspaceViolation(hexapod_, pose()) || !refusedMachine_.isEmpty() ? QColor(190, 0, 0) : Qt::darkGray);
     const double spacing = QFontMetricsF(font()).lineSpacing();
     double y = height() - legendHeight() + 2;
     for (const QString& line : lines) {
@@ -221,6 +227,7 @@ QStringList GoughStewartCanvas::legendParts() const
     const Vector6d q = pose();
     const HexapodSingularity s = singularityMeasures(hexapod_, q);
     QStringList parts;
+    if (!refusedMachine_.isEmpty()) parts << QString("Drawn: the last valid machine (the one set is refused: %1)").arg(refusedMachine_);
     parts << QString("legs coloured by %1").arg(forces_ ? "force / limit (blue 0 → red at the limit)" : "stroke use (red within 10 % of an end)");
     if (planned_.size() >= 2) parts << (stale_ ? "planned path grey, dashed" : "planned path in magenta");
     parts << QString("det J⁻¹ ratio %1, cond %2").arg(s.relativeDeterminant, 0, 'f', 3).arg(s.conditionNumber, 0, 'f', 1);

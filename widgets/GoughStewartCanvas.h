@@ -32,6 +32,10 @@ public:
     void setPose(const std::optional<Vector6d>& pose, const std::optional<Vector6d>& legForces = std::nullopt);
     void setStale(bool stale);
     bool isStale() const { return stale_; }  ///< it says "Plan is stale"
+    /// The machine as set is refused (`issue`: the validation's first message about it; empty: it is
+    /// not): the last valid machine is still drawn, and the legend says so first.
+    void setRefusedMachine(const QString& issue);
+    QString refusedMachine() const { return refusedMachine_; }
     /// The oblique view's azimuth and elevation (rad); dragging in that view turns it.
     void setViewAngles(double azimuth, double elevation);
 
@@ -68,6 +72,7 @@ private:
     GoughStewart hexapod_ = GoughStewart::seed001();
     Vector6d start_ = Vector6d::Zero(), target_ = Vector6d::Zero();
     std::vector<Vector6d> passages_, planned_;
+    QString refusedMachine_;
     std::optional<Vector6d> pose_, forces_;
     bool stale_ = false;
     double azimuth_ = -0.6, elevation_ = 0.45;

@@ -159,7 +159,26 @@ void TaskPointCanvas::paintLegend(QPainter& p) const
     if (stale_) {
         p.setPen(QColor(150, 80, 0));
         p.drawText(QPointF(10, y + 12), tr("Plan is stale: the set-up changed since it was planned"));
+        y += 18;
     }
+    if (!refusedMachine_.isEmpty()) {
+        p.setPen(QColor(190, 0, 0));
+        const QFontMetricsF metrics(font());
+        p.drawText(QPointF(10, y + 12), metrics.elidedText(refusedMachineNote(), Qt::ElideRight, std::max(40.0, width() - 20.0)));
+    }
+}
+
+void TaskPointCanvas::setRefusedMachine(const QString& issue)
+{
+    if (issue == refusedMachine_) return;
+    refusedMachine_ = issue;
+    setToolTip(refusedMachine_.isEmpty() ? QString() : refusedMachineNote());  // the whole note where it is cut
+    update();
+}
+
+QString TaskPointCanvas::refusedMachineNote() const
+{
+    return refusedMachine_.isEmpty() ? QString() : tr("Drawn: the last valid machine (the one set is refused: %1)").arg(refusedMachine_);
 }
 
 QPointF& TaskPointCanvas::dragged()

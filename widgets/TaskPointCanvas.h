@@ -41,6 +41,13 @@ public:
     /// stayed at the stale plan's pose, at the old start, after the start was dragged).
     void setStale(bool stale);
     bool isStale() const { return stale_; }  ///< it says "Plan is stale"
+    /// The machine as set is refused (`issue`: the validation's first message about it; empty: it is
+    /// not): the canvas goes on drawing the last valid machine, and says so under the legend (a user who
+    /// typed a leg too short saw the old legs unremarked).
+    void setRefusedMachine(const QString& issue);
+    QString refusedMachine() const { return refusedMachine_; }
+    /// The note drawn while the machine is refused (empty otherwise).
+    QString refusedMachineNote() const;
 
 signals:
     /// A handle moved (index: the passage's); `dragging` until the release.
@@ -67,7 +74,7 @@ protected:
     void paintPlannedPath(QPainter& painter) const;
     /// Where the robot is drawn: the pose set, else the start.
     QPointF shownPosition() const { return std::isnan(pose_.x()) ? start_ : pose_; }
-    /// The legend (legend()), then the stale note when the plan is stale.
+    /// The legend (legend()), then the stale note when the plan is stale, then the refused machine's.
     void paintLegend(QPainter& painter) const;
     /// World-aligned shading over regionsWorld_: pixel (i, j) is the cell at
     /// (left + (i + 0.5) w, bottom - (j + 0.5) h) of w x h metres.
@@ -86,6 +93,7 @@ private:
     QPointF pose_{qQNaN(), qQNaN()};
     QVector<QPointF> planned_;
     bool stale_ = false;
+    QString refusedMachine_;
 };
 
 }  // namespace variplan::widgets

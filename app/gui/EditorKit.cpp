@@ -99,6 +99,11 @@ QMap<QString, QString> issuesUnder(const ValidationReport& r, const std::string&
     return out;
 }
 
+QString refusedMachineIssue(const ValidationReport& r)
+{
+    return r.ok() ? QString() : QString::fromStdString(r.issues().front().message);
+}
+
 QBoxLayout* editorBox(QWidget*& box)
 {
     box = new QWidget;

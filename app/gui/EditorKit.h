@@ -63,6 +63,10 @@ void enableControl(QWidget* control, bool on);
 /// "serial-arm.robot."): how a table marks its cells.
 QMap<QString, QString> issuesUnder(const ValidationReport& report, const std::string& prefix);
 
+/// What a canvas says while the machine it draws is refused: the report's first message (the
+/// machine's own report, keys relative to it), empty when the machine is valid.
+QString refusedMachineIssue(const ValidationReport& machineReport);
+
 /// A new widget `box` for a block of editors (no margins) and its vertical layout.
 QBoxLayout* editorBox(QWidget*& box);
 

@@ -4,6 +4,7 @@
 #include "studies/Seed000Tables.h"
 #include "studies/SpeedUpMeasurement.h"
 
+#include <array>
 #include <map>
 #include <numbers>
 #include <qcustomplot.h>
@@ -12,6 +13,23 @@ namespace variplan::gui {
 
 namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+/// Moves the graphs' legend entries (those that have one) after every other: the reference lines a
+/// plan draws (its limits, the h bounds) stay below the solvers' entries a Compare adds after them.
+/// The Timing plot's reference lines, after the plan's own profile (graph 0): the h bounds (graph 2,
+/// the upper one, has no entry), or along a path the velocity limit curve and TOPP-RA's profile.
+constexpr std::array<int, 2> kTimingReferenceGraphs{1, 2};
+
+void moveToLegendEnd(QCustomPlot* plot, const std::vector<int>& graphs)
+{
+    for (const int i : graphs) {
+        QCPGraph* g = i < plot->graphCount() ? plot->graph(i) : nullptr;
+        if (g && plot->legend->hasItemWithPlottable(g)) {
+            g->removeFromLegend();
+            g->addToLegend();
+        }
+    }
+}
 const QColor kColours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
                            QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};
 QColor colour(int i) { return kColours[i % 8]; }
@@ -330,6 +348,9 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
                                                 : QCPScatterStyle(QCPScatterStyle::ssDiamond, QPen(colour(1), 1.2), Qt::NoBrush, 9));
         hp->setData(gi, k, h);
     }
+    // After a Compare the legend read "h_k (interior point), h bounds, h_k (Ipopt)".
+    moveToLegendEnd(tp->plot(), forceLimitGraphs_);
+    moveToLegendEnd(hp->plot(), {kTimingReferenceGraphs.begin(), kTimingReferenceGraphs.end()});
     for (const char* name : {"Torques", "Power and energy", "Timing"}) panel(name)->refresh();
 }
 
@@ -683,6 +704,12 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     bars->setData(lo, hi);
     p->graph(2, "efficiency T_1 / (p T_p) (ours)", colour(2), true);
     p->setData(2, mx, eff);
+    // The two baselines differ: a pool of one worker is not the serial solve (a user read a speed-up
+    // of 1.25 and an efficiency of 1 at one worker as a contradiction); the title says by how much,
+    // the legend names each one's baseline.
+    for (const SpeedUpRow& r : rows)
+        if (r.threads == 1)
+            p->setNote(QObject::tr("at 1 worker T_serial / T_1 = %1").arg(r.meanSpeedUp, 0, 'f', 2));
     // The parallel variational-IK paper's Table III beside ours, for the matching path (all three paths otherwise).
     int gi = 3;
     for (const PaperScalingRow& row : kPaperTable3) {

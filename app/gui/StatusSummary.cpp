@@ -2,7 +2,24 @@
 
 #include <QResizeEvent>
 
+#include <algorithm>
+
 namespace variplan::gui {
+
+namespace {
+/// `text` cut after its last whole word that leaves room for "…" within `room` pixels (Qt's own
+/// eliding where not even the first word fits).
+QString elidedAtWord(const QFontMetrics& metrics, const QString& text, int room)
+{
+    if (metrics.horizontalAdvance(text) <= room) return text;
+    const QString ellipsis = QStringLiteral(" …");
+    for (qsizetype end = text.lastIndexOf(' '); end > 0; end = text.lastIndexOf(' ', end - 1)) {
+        const QString head = text.left(end).trimmed();
+        if (!head.isEmpty() && metrics.horizontalAdvance(head + ellipsis) <= room) return head + ellipsis;
+    }
+    return metrics.elidedText(text, Qt::ElideRight, room);
+}
+}  // namespace
 
 StatusSummary::StatusSummary(const QString& text, QWidget* parent) : QLabel(parent)
 {
@@ -33,8 +50,10 @@ void StatusSummary::setPlanStale(bool stale)
 
 QString StatusSummary::text() const
 {
-    return stale_ ? full_ + tr("  [stale: the set-up changed since this plan]") : full_;
+    return stale_ ? full_ + staleMark() : full_;
 }
+
+QString StatusSummary::staleMark() { return tr("  [stale: the set-up changed since this plan]"); }
 
 void StatusSummary::resizeEvent(QResizeEvent* event)
 {
@@ -46,9 +65,19 @@ void StatusSummary::showElided()
 {
     const QString whole = text();
     setToolTip(whole);
-    // A stale plan's line is cut in the middle, so its mark at the end stays on screen (a long Compare
-    // line cut at the right lost it).
-    QLabel::setText(fontMetrics().elidedText(whole, stale_ ? Qt::ElideMiddle : Qt::ElideRight, std::max(0, width() - 4)));
+    const QFontMetrics metrics = fontMetrics();
+    const int room = std::max(0, width() - 4);
+    if (!stale_) {
+        QLabel::setText(elidedAtWord(metrics, full_, room));
+        return;
+    }
+    // The plan's line cut before its stale mark, so the mark stays on screen (a long Compare line cut
+    // at the right lost it; cut in the middle, it split the numbers there); the short mark where the
+    // long one leaves less than a few words' room.
+    const QString mark = metrics.horizontalAdvance(whole) <= room || room - metrics.horizontalAdvance(staleMark()) >= 120
+                             ? staleMark()
+                             : tr("  [stale]");
+    QLabel::setText(elidedAtWord(metrics, full_, room - metrics.horizontalAdvance(mark)) + mark);
 }
 
 }  // namespace variplan::gui

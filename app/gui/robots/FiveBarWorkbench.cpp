@@ -77,6 +77,7 @@ void FiveBarWorkbench::show(const Project& p)
     ValidationReport r;
     c.bar.collectIssues(r);
     if (r.ok()) canvas_->setFiveBar(c.bar, c.settings.type1Margin, c.settings.type2Margin);
+    canvas_->setRefusedMachine(refusedMachineIssue(r));
     QVector<QPointF> passages;
     for (const PassagePoint& pp : c.settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
     canvas_->setPoints(QPointF(c.settings.start[0], c.settings.start[1]), QPointF(c.settings.target[0], c.settings.target[1]), passages);

@@ -145,6 +145,7 @@ void GoughStewartWorkbench::show(const Project& p)
     ValidationReport r;
     c.hexapod.collectIssues(r);
     if (r.ok()) canvas_->setHexapod(c.hexapod);
+    canvas_->setRefusedMachine(refusedMachineIssue(r));
     std::vector<Vector6d> passages;
     for (const PassagePoint& pp : s.passages)
         if (pp.position.size() == 6) passages.push_back(pp.position);

@@ -80,6 +80,7 @@ void PlanarPkmWorkbench::show(const Project& p)
     ValidationReport r;
     c.pkm.collectIssues(r);
     if (r.ok()) canvas_->setPkm(c.pkm, c.settings.type1Margin, c.settings.type2Margin, c.settings.type2Condition);
+    canvas_->setRefusedMachine(refusedMachineIssue(r));
     QVector<QPointF> passages;
     for (const PassagePoint& pp : c.settings.passages) passages << QPointF(pp.position[0], pp.position[1]);
     canvas_->setPoints(QPointF(c.settings.start[0], c.settings.start[1]), QPointF(c.settings.target[0], c.settings.target[1]), passages);

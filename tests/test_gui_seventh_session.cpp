@@ -1,0 +1,153 @@
+// What session 31 (2026-12-25) mended from the new users' list, as a user meets it: a machine typed
+// invalid is still drawn as the last valid one, and its canvas now says so; after a Compare the
+// reference lines (h bounds, force limits) come after every solver in the legends; the speed-up plot
+// says that its speed-up and its efficiency have two baselines; a stale plan's status line is cut
+// between words before its mark, never inside a number.
+
+#include "GuiTestSupport.h"
+#include "GoughStewartCanvas.h"
+#include "MainWindow.h"
+#include "PlanarPkmCanvas.h"
+#include "PlotPanel.h"
+#include "StatusSummary.h"
+#include "WindowDriver.h"
+#include "project/Project.h"
+#include "qcustomplot.h"
+#include "robots/GoughStewartCase.h"
+#include "robots/PlanarPkmCase.h"
+#include "robots/SerialArmCase.h"
+
+#include <QLineEdit>
+#include <QRegularExpression>
+#include <QtTest>
+
+using namespace variplan;
+using namespace variplan::gui;
+
+namespace {
+/// A plot's legend entries, top to bottom.
+QStringList legendEntries(QCustomPlot* plot)
+{
+    QStringList entries;
+    for (int i = 0; i < plot->legend->itemCount(); ++i)
+        if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot->legend->item(i))) entries << item->plottable()->name();
+    return entries;
+}
+}  // namespace
+
+class TestGuiSeventhSession : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aRefusedMachineIsDrawnAsTheLastValidOneAndSaysSo()
+    {
+        // The PKM's leg typed 500 mm (too short for the workspace): the canvas went on drawing the
+        // old legs with nothing to say they were not the ones typed.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        auto* canvas = w.findChild<widgets::PlanarPkmCanvas*>();
+        QVERIFY(canvas && canvas->isVisible());
+        QVERIFY(canvas->refusedMachineNote().isEmpty());
+        auto* leg = w.findChild<QLineEdit*>("planar-pkm.robot.L");
+        QVERIFY(leg);
+        const QString valid = leg->text();
+        typeInto(leg, "500");
+        QVERIFY(leg->property("invalid").toBool());
+        QVERIFY2(canvas->refusedMachineNote().startsWith("Drawn: the last valid machine (the one set is refused: L: the legs (L = 0.5 m)"),
+                 qPrintable(canvas->refusedMachineNote()));
+        QCOMPARE(canvas->toolTip(), canvas->refusedMachineNote());
+        typeInto(leg, valid);
+        QVERIFY(!leg->property("invalid").toBool());
+        QVERIFY(canvas->refusedMachineNote().isEmpty());
+        QVERIFY(canvas->toolTip().isEmpty());
+
+        // The hexapod's legend says it first.
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        auto* hexapod = w.findChild<widgets::GoughStewartCanvas*>();
+        QVERIFY(hexapod && hexapod->isVisible());
+        QVERIFY(!hexapod->legendLines().join(' ').contains("Drawn: the last valid machine"));
+        auto* mass = w.findChild<QLineEdit*>("gough-stewart.robot.platform_mass");
+        QVERIFY(mass);
+        typeInto(mass, "-1");
+        QVERIFY(mass->property("invalid").toBool());
+        QVERIFY2(hexapod->legendLines().front().startsWith("Drawn: the last valid machine (the one set is refused: platform_mass"),
+                 qPrintable(hexapod->legendLines().join(" | ")));
+    }
+
+    void aComparesLegendsListTheSolversBeforeTheReferenceLines()
+    {
+        // After a Compare the Timing legend read "h_k (interior point), h bounds, h_k (Ipopt), ...".
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        const QStringList timing = legendEntries(w.plots().panel("Timing")->plot());
+        const qsizetype bounds = timing.indexOf("h bounds");
+        QVERIFY2(bounds == timing.size() - 1, qPrintable(timing.join(", ")));
+        QVERIFY2(timing.filter(QRegularExpression("^h_k \\(")).size() >= 3, qPrintable(timing.join(", ")));
+        const QStringList forces = legendEntries(w.plots().panel("Torques")->plot());
+        qsizetype lastSolver = -1, firstLimit = forces.size();
+        for (qsizetype i = 0; i < forces.size(); ++i) {
+            if (forces[i].startsWith("limit")) firstLimit = std::min(firstLimit, i);
+            else lastSolver = i;
+        }
+        QVERIFY2(firstLimit < forces.size() && lastSolver < firstLimit, qPrintable(forces.join(", ")));
+    }
+
+    void theSpeedUpPlotSaysItsTwoBaselines()
+    {
+        // A user read a speed-up of 1.25 and an efficiency of 1 at one worker as a contradiction: the
+        // speed-up is against the serial solve, the efficiency against one pool worker.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("points", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.count = 60; });
+        QVERIFY(runAndWait(w, "speedUp"));
+        widgets::PlotPanel* speed = w.plots().panel("Speed-up");
+        QCustomPlot* plot = speed->plot();
+        double atOne = 0.0;
+        for (int k = 0; k < plot->graph(1)->data()->size(); ++k)
+            if (speed->key(1, k) == 1.0) atOne = speed->value(1, k);
+        QVERIFY(atOne > 0.0);
+        QCOMPARE(speed->note(), QString("at 1 worker T_serial / T_1 = %1").arg(atOne, 0, 'f', 2));
+        QVERIFY2(speed->drawnTitle().contains(speed->note()), qPrintable(speed->drawnTitle()));
+        QVERIFY(legendEntries(plot).contains("efficiency T_1 / (p T_p) (ours)"));
+    }
+
+    void aStalePlansStatusLineIsCutBetweenWordsBeforeItsMark()
+    {
+        // In a narrow window the line was cut in the middle to keep its stale mark: "T = 0.8…3 s".
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        QVERIFY(runAndWait(w, "compare"));
+        w.document().edit("U", [](Project& p) { p.robotCase<PlanarPkmCase>().settings.weights.U *= 2.0; });
+        QVERIFY(waitForRuns(w));
+        auto* summary = w.findChild<StatusSummary*>();
+        QVERIFY(summary);
+        const QString whole = summary->text();
+        QVERIFY2(whole.endsWith("[stale: the set-up changed since this plan]"), qPrintable(whole));
+        const QString line = whole.left(whole.indexOf("  [stale"));
+        for (const int width : {1400, 900, 600}) {
+            w.resize(width, 800);
+            QTRY_VERIFY(summary->width() < summary->fontMetrics().horizontalAdvance(whole));
+            const QString shown = summary->shownText();
+            QVERIFY2(shown.endsWith("  [stale: the set-up changed since this plan]") || shown.endsWith("  [stale]"), qPrintable(shown));
+            // What is left of the line is its first words whole, then " …".
+            const QString head = shown.left(shown.indexOf("  [stale"));
+            QVERIFY2(head.endsWith(" …"), qPrintable(shown));
+            const QString words = head.chopped(2);
+            QVERIFY2(line.startsWith(words) && (line.size() == words.size() || line[words.size()] == ' ' || line[words.size()] == ','),
+                     qPrintable(shown + " | " + line));
+            QVERIFY(summary->fontMetrics().horizontalAdvance(shown) <= summary->width());
+        }
+    }
+};
+
+QTEST_MAIN(TestGuiSeventhSession)
+#include "test_gui_seventh_session.moc"
