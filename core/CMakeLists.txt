@@ -77,7 +77,8 @@ variplan_layer(planning DEPENDS parallel dynamics path SOURCES
     planning/NestedAutoDiff.h planning/PlanarPkmPlanningRobot.h planning/PlanarPkmPlanningRobot.cpp
     planning/GoughStewartPlanningRobot.h planning/GoughStewartPlanningRobot.cpp
     planning/SerialArmPlanningRobot.h planning/SerialArmPlanningRobot.cpp
-    planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp planning/ArmPlanningCase.h
+    planning/TimeEnergyProblem.h planning/TimeEnergyProblem.cpp planning/TimeEnergySettings.h
+    planning/TimeEnergySettings.cpp planning/ArmPlanningCase.h
     planning/ArmPlanningCase.cpp planning/SmoothJointPath.h planning/SmoothJointPath.cpp
     planning/PathTimingGrid.h planning/PathTimingGrid.cpp planning/Reachability.h
     planning/Reachability.cpp planning/PathTimingProblem.h planning/PathTimingProblem.cpp
