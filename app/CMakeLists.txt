@@ -61,7 +61,7 @@ add_library(variplan_gui STATIC
   gui/robots/GoughStewartWorkbench.h gui/robots/GoughStewartWorkbench.cpp
   gui/robots/FiveBarFields.h gui/robots/FiveBarFields.cpp
   gui/robots/FiveBarWorkbench.h gui/robots/FiveBarWorkbench.cpp
-  gui/PlotBoard.h gui/PlotBoard.cpp
+  gui/PlotBoard.h gui/PlotBoard.cpp gui/PlotBoardStudies.cpp
   gui/Dialogs.h gui/Dialogs.cpp
   gui/Autosave.h gui/Autosave.cpp
   gui/MainWindow.h gui/MainWindow.cpp gui/MainWindowMenus.cpp

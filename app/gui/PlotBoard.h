@@ -1,7 +1,8 @@
 #pragma once
 // The workbench's plot panels and what each shows: how IK records, planned samples, solver
-// progress, speed-up cells and study samples become graphs. Units on screen: mm, degrees, ms;
-// energy in joules.
+// progress, speed-up cells and study samples become graphs (the IK's and the plan's in PlotBoard.cpp,
+// the speed-up's and the studies' in PlotBoardStudies.cpp). Units on screen: mm, degrees, ms; energy
+// in joules.
 
 #include "RunController.h"
 #include "LiveSeries.h"
