@@ -2,7 +2,8 @@
 // invalid is still drawn as the last valid one, and its canvas now says so; after a Compare the
 // reference lines (h bounds, force limits) come after every solver in the legends; the speed-up plot
 // says that its speed-up and its efficiency have two baselines; a stale plan's status line is cut
-// between words before its mark, never inside a number.
+// between words before its mark, never inside a number; a point with two coordinates outside its box
+// is marked at both (a passage's cells too).
 
 #include "GuiTestSupport.h"
 #include "GoughStewartCanvas.h"
@@ -17,7 +18,10 @@
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
+#include <QLabel>
 #include <QLineEdit>
+#include <QToolButton>
+#include <QTableView>
 #include <QRegularExpression>
 #include <QtTest>
 
@@ -116,6 +120,60 @@ private slots:
         QCOMPARE(speed->note(), QString("at 1 worker T_serial / T_1 = %1").arg(atOne, 0, 'f', 2));
         QVERIFY2(speed->drawnTitle().contains(speed->note()), qPrintable(speed->drawnTitle()));
         QVERIFY(legendEntries(plot).contains("efficiency T_1 / (p T_p) (ours)"));
+    }
+
+    void aPointWithTwoCoordinatesOutsideIsMarkedAtBoth()
+    {
+        // The hexapod's target at x = 5000 mm and z = 5000 mm: z was marked only once x was mended.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        w.document().edit("hexapod", [](Project& p) { p.activate(GoughStewartCase::kKind); });
+        QTableView* poses = w.findChild<QTableView*>("poseTable");
+        QVERIFY(poses);
+        QAbstractItemModel* m = poses->model();
+        QVERIFY(m->rowCount() >= 3);  // the start, the target, the passages (the scenario has one)
+        const auto marked = [&](int row, int column) { return m->data(m->index(row, column), Qt::BackgroundRole).isValid(); };
+        QVERIFY(m->setData(m->index(1, 0), "5000", Qt::EditRole));
+        QVERIFY(m->setData(m->index(1, 2), "5000", Qt::EditRole));
+        QVERIFY(marked(1, 0) && marked(1, 2));
+        QVERIFY(m->data(m->index(1, 0), Qt::ToolTipRole).toString().contains("x = 5 m not in"));
+        QVERIFY(m->data(m->index(1, 2), Qt::ToolTipRole).toString().contains("z = 5 m not in"));
+        for (int column : {1, 3, 4, 5}) QVERIFY2(!marked(1, column), qPrintable(QString::number(column)));
+        // Mending x leaves z marked, and the status line names it.
+        w.action("undo")->trigger();
+        QVERIFY(!marked(1, 2) && marked(1, 0));
+        w.action("undo")->trigger();
+        QVERIFY(!marked(1, 0));
+        // A passage's pose: the coordinate outside, alone.
+        QVERIFY(m->setData(m->index(2, 1), "5000", Qt::EditRole));
+        QVERIFY(marked(2, 1));
+        QVERIFY(m->data(m->index(2, 1), Qt::ToolTipRole).toString().contains("y = 5 m not in"));
+        for (int column : {0, 2, 3, 4, 5}) QVERIFY2(!marked(2, column), qPrintable(QString::number(column)));
+        const QString issue = w.findChild<QLabel*>("validationStatus")->toolTip();
+        // Named as the row (it read "passage 1 position (gough-stewart.planning.passages[0] lies outside ...").
+        QVERIFY2(issue.startsWith("Cannot run: passage 1 lies outside the pose box (y = 5 m not in") &&
+                     issue.endsWith(" (gough-stewart.planning.passages[0].position[1])"),
+                 qPrintable(issue));
+        QVERIFY(!w.action("plan")->isEnabled());
+
+        // The PKM's passage table (added by its button): the y cell alone.
+        w.document().edit("pkm", [](Project& p) { p.activate(PlanarPkmCase::kKind); });
+        QToolButton* add = nullptr;
+        for (QToolButton* b : w.findChildren<QToolButton*>("addPassage"))
+            if (b->isVisible()) add = b;
+        QVERIFY(add);
+        QTest::mouseClick(add, Qt::LeftButton);
+        QTableView* table = nullptr;
+        for (QTableView* t : w.findChildren<QTableView*>("passageTable"))
+            if (t->isVisible()) table = t;
+        QVERIFY(table);
+        QAbstractItemModel* pm = table->model();
+        QCOMPARE(pm->rowCount(), 1);
+        QVERIFY(pm->setData(pm->index(0, 1), "5000", Qt::EditRole));
+        QVERIFY(pm->data(pm->index(0, 1), Qt::BackgroundRole).isValid());
+        QVERIFY(pm->data(pm->index(0, 1), Qt::ToolTipRole).toString().contains("y = 5 m not in"));
+        QVERIFY(!pm->data(pm->index(0, 0), Qt::BackgroundRole).isValid());
     }
 
     void aStalePlansStatusLineIsCutBetweenWordsBeforeItsMark()

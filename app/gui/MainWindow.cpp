@@ -545,6 +545,10 @@ QString MainWindow::shownIssue(const FieldIssue& issue) const
         const QString what = m.captured(1) == "links" ? tr("link %1") : tr("passage %1");
         const QString label = what.arg(m.captured(2).toInt() + 1) + (m.captured(3).isEmpty() ? QString() : " " + m.captured(3).replace('_', ' '));
         if (message.startsWith(key + " ")) return label + message.mid(key.size()) + " (" + key + ")";
+        // A message that names the row ("...passages[0] lies outside ...", keyed at its coordinate
+        // "...passages[0].position[1]") reads as the row's: it read "passage 1 position (...passages[0] lies ...".
+        const QString rowKey = key.left(m.capturedStart(0)) + m.captured(1) + "[" + m.captured(2) + "]";
+        if (message.startsWith(rowKey + " ")) return what.arg(m.captured(2).toInt() + 1) + message.mid(rowKey.size()) + " (" + key + ")";
         return label + " (" + message + ")";
     }
     for (const widgets::FieldForm* form : findChildren<widgets::FieldForm*>())

@@ -7,10 +7,10 @@
 namespace variplan {
 
 namespace {
-/// The first coordinate of x outside [lo, hi] (a NaN is), -1 when none.
-Eigen::Index firstOutside(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+/// The first coordinate of x from `from` on outside [lo, hi] (a NaN is), -1 when none.
+Eigen::Index firstOutside(const Eigen::VectorXd& x, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, Eigen::Index from)
 {
-    for (Eigen::Index i = 0; i < x.size(); ++i)
+    for (Eigen::Index i = from; i < x.size(); ++i)
         if (!(x[i] >= lo[i] && x[i] <= hi[i])) return i;
     return -1;
 }
@@ -108,9 +108,11 @@ void TimeEnergySettings::collectIssues(const PlanningRobot& robot, ValidationRep
     collectRobotFreeIssues(d, report);
     auto point = [&](const Eigen::VectorXd& x, const std::string& key, const std::string& what) {
         if (x.size() != d) report.add(key, key + " must have " + std::to_string(d) + " coordinates");
-        else if (const Eigen::Index i = firstOutside(x, lo, hi); i >= 0)
-            // Keyed by the first coordinate outside (an editor marks that cell, not the whole row).
-            report.add(key + "[" + std::to_string(i) + "]", what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi, i) + ")");
+        else
+            // Keyed by each coordinate outside (an editor marks those cells, not the whole row; the
+            // first alone was marked, the next only once it was mended).
+            for (Eigen::Index i = firstOutside(x, lo, hi, 0); i >= 0; i = firstOutside(x, lo, hi, i + 1))
+                report.add(key + "[" + std::to_string(i) + "]", what + " lies outside " + bounds + " (" + outsideWhere(robot, x, lo, hi, i) + ")");
     };
     point(start, "start", "start");
     point(target, "target", "target");
