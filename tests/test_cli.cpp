@@ -195,6 +195,30 @@ private slots:
         QVERIFY2(r.err.contains("huge.csv: 1024 MiB is larger than the 256 MiB a VariPlan file may have"), qPrintable(r.err));
     }
 
+    void aPathFarBeyondAnyArmIsRefusedNotACrash()
+    {
+        // A coordinate of 1e155 m or more overflowed the resampling's segment lengths into NaN
+        // points: the IK's workers crashed (exit 134-139). Refused, naming the line or the field.
+        QTemporaryDir dir;
+        QFile csv(dir.filePath("far.csv"));
+        QVERIFY(csv.open(QIODevice::WriteOnly));
+        csv.write("0.5,0.8\n1e300,0.7\n0.6,0.9\n");
+        csv.close();
+        QFile base(QString(VARIPLAN_BAD_INPUT_DIR) + "/path-nan.json");
+        QVERIFY(base.open(QIODevice::ReadOnly));
+        const QByteArray text = base.readAll();
+        QFile scenario(dir.filePath("far.json"));
+        QVERIFY(scenario.open(QIODevice::WriteOnly));
+        scenario.write(QByteArray(text).replace("path-nan.csv", "far.csv"));
+        scenario.close();
+        const Run r = cli({"solve", scenario.fileName(), "--out", dir.filePath("out.csv")});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("far.csv:2: point lies beyond ±1e6 m"), qPrintable(r.err));
+        const Run plan = cli({"plan", scenario.fileName(), "--out", dir.filePath("out.csv")});
+        QCOMPARE(plan.code, 2);
+        QVERIFY2(plan.err.contains("far.csv:2: point lies beyond ±1e6 m"), qPrintable(plan.err));
+    }
+
     void aPipeOrDeviceIsRefusedWithoutBlocking()
     {
         // A FIFO with no writer would block open() for ever, /dev/zero would be read without end:

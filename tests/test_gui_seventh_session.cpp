@@ -3,7 +3,8 @@
 // reference lines (h bounds, force limits) come after every solver in the legends; the speed-up plot
 // says that its speed-up and its efficiency have two baselines; a stale plan's status line is cut
 // between words before its mark, never inside a number; a point with two coordinates outside its box
-// is marked at both (a passage's cells too).
+// is marked at both (a passage's cells too); an autosave whose recovery closed VariPlan is kept, not
+// offered again at every start.
 
 #include "GuiTestSupport.h"
 #include "GoughStewartCanvas.h"
@@ -18,7 +19,9 @@
 #include "robots/PlanarPkmCase.h"
 #include "robots/SerialArmCase.h"
 
+#include <QDir>
 #include <QLabel>
+#include <QTemporaryDir>
 #include <QLineEdit>
 #include <QToolButton>
 #include <QTableView>
@@ -174,6 +177,43 @@ private slots:
         QVERIFY(pm->data(pm->index(0, 1), Qt::BackgroundRole).isValid());
         QVERIFY(pm->data(pm->index(0, 1), Qt::ToolTipRole).toString().contains("y = 5 m not in"));
         QVERIFY(!pm->data(pm->index(0, 0), Qt::BackgroundRole).isValid());
+    }
+
+    void anAutosaveWhoseRecoveryClosedTheWindowIsNotOfferedAgain()
+    {
+        // An imported path crashed the window; the autosave was offered at the next start, crashed it
+        // again, and so at every start: only declining it (which deleted the work) ended the loop.
+        QTemporaryDir dir;
+        ScriptedDialogs d;
+        const auto crashAfter = [&](bool recover, bool edit) {
+            d.recoverAnswer = recover;
+            auto* w = new MainWindow(&d, dir.path());
+            w->offerRecovery();
+            if (edit) w->document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass += 0.25; });
+            w->runs().waitForIdle();
+            const QString status = w->statusSummary();
+            delete w;  // no clean exit: the autosave stays, its lock gone
+            return status;
+        };
+        const auto files = [&](const char* pattern) { return QDir(dir.path()).entryList({pattern}); };
+        crashAfter(false, true);
+        QCOMPARE(files("autosave-*.variplan.json").size(), 1);
+        // Recovered, then an edit: offered again after a crash (the work since is in it).
+        crashAfter(true, true);
+        QCOMPARE(files("autosave-*.variplan.json").size(), 1);
+        QVERIFY(files("*.recovered").isEmpty());
+        // Recovered, and closed before any edit: the next start keeps it aside, unasked.
+        crashAfter(true, false);
+        QCOMPARE(files("*.recovered").size(), 1);
+        d.recoverAnswer = false;  // were it asked, declining would delete it
+        const QString status = crashAfter(false, false);
+        QCOMPARE(files("autosave-*.variplan.json").size(), 0);
+        const QStringList kept = files("*.not-recovered.json");
+        QCOMPARE(kept.size(), 1);
+        QVERIFY(files("*.recovered").isEmpty());
+        QVERIFY2(status.contains("closed VariPlan before any edit: it is kept as") && status.contains(kept.front()), qPrintable(status));
+        // The work is in it, as saved: File > Open reads it.
+        QVERIFY(readProject(QDir(dir.path()).filePath(kept.front()).toStdString()).robotCase<SerialArmCase>().scenario.arm.payloadMass > 0.0);
     }
 
     void aStalePlansStatusLineIsCutBetweenWordsBeforeItsMark()

@@ -100,6 +100,25 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(FileFormatError, loadPathCsv("/nonexistent/file.csv"));
         // Unreachable points load fine: the solver reports them.
         QCOMPARE(parsePathCsv("5,5\n", "far.csv").size(), std::size_t(1));
+        // A header names its columns; a first row of numbers only is data, refused when malformed (it
+        // was dropped as a header, the path's first point lost).
+        QCOMPARE(parsePathCsv("x [m];y [m]\n0.1,0.2\n", "named.csv").size(), std::size_t(1));
+        const auto refusedAt = [](const std::string& text, const char* where) {
+            try {
+                parsePathCsv(text, "p.csv");
+            } catch (const FileFormatError& e) {
+                return QString(e.what()).startsWith(where);
+            }
+            return false;
+        };
+        QVERIFY(refusedAt("0.45,0.8,1\n0.6,0.9\n", "p.csv:1: expected two numbers"));
+        QVERIFY(refusedAt("0.45;0.8\n0.6,0.9\n", "p.csv:1: expected two numbers"));
+        QVERIFY(refusedAt("x,1e3\n0.6,0.9\n", "p.csv:1: expected two numbers"));
+        // Beyond +-1e6 m a segment's length overflowed into NaN points that crashed the IK's workers.
+        QVERIFY(refusedAt("0.5,0.8\n1e300,0.7\n", "p.csv:2: point lies beyond ±1e6 m"));
+        QVERIFY(refusedAt("0.5,0.8\n0.5,-1e155\n", "p.csv:2: point lies beyond ±1e6 m"));
+        QCOMPARE(parsePathCsv("0.5,0.8\n1e6,-1e6\n", "edge.csv").size(), std::size_t(2));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, polylinePath({{0.5, 0.8}, {1e200, 0.7}}, 10, false));
     }
 };
 

@@ -80,7 +80,11 @@ QString Autosave::recoveryTime() const
 namespace {
 /// The file naming the project file an autosave is the work on, beside it.
 QString sourceFileOf(const QString& autosave) { return autosave + ".source"; }
+/// Beside an autosave that was recovered and not edited since.
+QString recoveredMarkOf(const QString& autosave) { return autosave + ".recovered"; }
 }  // namespace
+
+bool Autosave::recoveryFailedBefore() const { return !recoveryFile_.isEmpty() && QFile::exists(recoveredMarkOf(recoveryFile_)); }
 
 QString Autosave::recoverySource() const
 {
@@ -112,10 +116,14 @@ void Autosave::begin(bool recovered)
             QFile::remove(dataFile_);
             QFile::rename(recoveryFile_, dataFile_);
             QFile::rename(sourceFileOf(recoveryFile_), sourceFileOf(dataFile_));
+            // Until the next edit is saved: a crash before it is not offered back as it was.
+            QFile mark(recoveredMarkOf(dataFile_));
+            recoveredUnedited_ = mark.open(QIODevice::WriteOnly);
         } else {
             QFile::remove(recoveryFile_);
         }
         QFile::remove(sourceFileOf(recoveryFile_));
+        QFile::remove(recoveredMarkOf(recoveryFile_));
         recoveryFile_.clear();
     }
     lockSession();
@@ -132,6 +140,7 @@ QString Autosave::setAsideRecovery()
     name.replace(".variplan.json", ".not-recovered.json");
     const QString kept = info.dir().filePath(name), offered = recoveryFile_;
     recoveryFile_.clear();
+    QFile::remove(recoveredMarkOf(offered));
     if (!QFile::rename(offered, kept)) return offered;
     QFile::rename(sourceFileOf(offered), sourceFileOf(kept));
     return kept;
@@ -144,6 +153,7 @@ bool Autosave::save(const std::string& projectJson, const QString& sourceFile)
         writeFileAtomically(dataFile_.toStdString(), projectJson);
         if (sourceFile.isEmpty()) QFile::remove(sourceFileOf(dataFile_));
         else writeFileAtomically(sourceFileOf(dataFile_).toStdString(), sourceFile.toStdString() + "\n");
+        if (recoveredUnedited_) recoveredUnedited_ = !QFile::remove(recoveredMarkOf(dataFile_));
         return true;
     } catch (const std::exception&) {
         return false;
@@ -154,12 +164,15 @@ void Autosave::discard()
 {
     QFile::remove(dataFile_);
     QFile::remove(sourceFileOf(dataFile_));
+    QFile::remove(recoveredMarkOf(dataFile_));
+    recoveredUnedited_ = false;
 }
 
 void Autosave::end()
 {
     QFile::remove(dataFile_);
     QFile::remove(sourceFileOf(dataFile_));
+    QFile::remove(recoveredMarkOf(dataFile_));
     if (lock_) lock_->unlock();
     lock_.reset();
     liveSessions().erase(session_);

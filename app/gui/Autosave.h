@@ -23,6 +23,10 @@ public:
     /// The newest such autosave, and when it was written.
     QString recoveryFile() const { return recoveryFile_; }
     QString recoveryTime() const;
+    /// The autosave offered was recovered before and that session ended without a clean exit and
+    /// without an edit since: its recovery may be what closed VariPlan (a path that crashed it was
+    /// offered back, and crashed it, at every start). It is set aside then, not offered.
+    bool recoveryFailedBefore() const;
     /// The project file the crashed session had open (empty: untitled, or it is gone): recovered,
     /// the work goes on under its name (it came back "untitled", its file forgotten).
     QString recoverySource() const;
@@ -45,6 +49,7 @@ public:
 private:
     void lockSession();
     QString directory_, session_, dataFile_, recoveryFile_;
+    bool recoveredUnedited_ = false;  ///< this session's autosave is a recovered one, no edit saved since
     std::unique_ptr<QLockFile> lock_;
 };
 

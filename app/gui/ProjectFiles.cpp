@@ -155,6 +155,16 @@ QString ProjectFiles::askOpenFile(const QString& title, const QString& filter)
 
 void ProjectFiles::offerRecovery(Autosave& autosave)
 {
+    // Recovered before, and that session closed without a clean exit before any edit: the recovery may
+    // be what closes VariPlan (an imported path that crashed it, offered and crashing at every start).
+    // Kept, not offered; File > Open reads it.
+    if (autosave.recoveryFailedBefore()) {
+        if (const QString kept = autosave.setAsideRecovery(); !kept.isEmpty())
+            emit status(tr("The autosave recovered last time closed VariPlan before any edit: it is kept as %1, not recovered again "
+                           "(File > Open reads it)").arg(QDir::toNativeSeparators(kept)));
+        autosave.begin(false);
+        return;
+    }
     bool recovered = false;
     const bool asked = autosave.hasRecovery() && dialogs_.askRecover(window_, autosave.recoveryTime());
     if (asked)

@@ -110,6 +110,8 @@ PathSpec readPath(const JsonReader& r, bool validateValues)
             if (!v[i].isArray() || xy.size() != 2 || !xy[0].isDouble() || !xy[1].isDouble())
                 throw JsonFieldError(r.field("vertices") + "[" + std::to_string(i) + "]: expected [x, y] in metres");
             p.vertices.emplace_back(xy[0].toDouble(), xy[1].toDouble());
+            if (!withinPathRange(p.vertices.back()))
+                throw JsonFieldError(r.field("vertices") + "[" + std::to_string(i) + "]: must lie within ±1e6 m (x and y in metres)");
         }
         p.closed = r.boolean("closed", false);
         p.count = static_cast<std::size_t>(r.integer("points", 0, 0, maxPoints));
@@ -305,6 +307,10 @@ Path ArmScenario::buildPath() const
     } catch (const std::invalid_argument& e) {
         throw ScenarioError(e.what());
     }
+    // Every shape's points, whatever made them (a circle of radius 1e300 m is finite and crashed the IK).
+    for (std::size_t i = 0; i < path.points.size(); ++i)
+        if (!withinPathRange(path.points[i]))
+            throw ScenarioError("path: point " + std::to_string(i) + " lies beyond ±1e6 m or is not finite (the path's size or position)");
     path.name = name;
     return path;
 }

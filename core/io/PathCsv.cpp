@@ -4,10 +4,25 @@
 #include "io/FileIo.h"
 
 #include <QFileInfo>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
 namespace variplan {
+
+namespace {
+/// A row with a letter in it none of whose comma-separated fields is a number.
+bool isHeader(const std::string& line)
+{
+    if (std::none_of(line.begin(), line.end(), [](unsigned char c) { return std::isalpha(c); })) return false;
+    std::istringstream fields(line);
+    double v = 0.0;
+    for (std::string field; std::getline(fields, field, ',');)
+        if (parseDouble(field, v)) return false;
+    return true;
+}
+}  // namespace
 
 Path parsePathCsv(const std::string& text, const std::string& sourceName)
 {
@@ -31,12 +46,16 @@ Path parsePathCsv(const std::string& text, const std::string& sourceName)
                         line.find(',', comma + 1) == std::string::npos &&
                         parseDouble(line.substr(0, comma), x) && parseDouble(line.substr(comma + 1), y);
         if (!ok) {
-            if (firstContent) { firstContent = false; continue; }  // header row
+            // A header names its columns ("x,y", "x [m];y [m]"); a first row of numbers only is data
+            // that is malformed ("0.45,0.8,1" was dropped as a header, the path's first point lost).
+            if (firstContent && isHeader(line)) { firstContent = false; continue; }
             throw FileFormatError(sourceName + ":" + std::to_string(lineNo) +
                                   ": expected two numbers 'x,y' in metres, got '" + line + "'");
         }
         if (!std::isfinite(x) || !std::isfinite(y))
             throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": point is not finite");
+        if (!withinPathRange(Point2(x, y)))
+            throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": point lies beyond ±1e6 m (x and y in metres)");
         firstContent = false;
         if (path.points.size() >= static_cast<std::size_t>(kMaxPathPoints))
             throw FileFormatError(sourceName + ":" + std::to_string(lineNo) + ": more than " + std::to_string(kMaxPathPoints) +

@@ -19,9 +19,11 @@ std::vector<Point2> resampleByArcLength(const std::vector<Point2>& vertices, std
                                         bool closed)
 {
     if (vertices.empty()) throw std::invalid_argument("path: no points to resample");
-    for (std::size_t i = 0; i < vertices.size(); ++i)
-        if (!vertices[i].allFinite())
-            throw std::invalid_argument("path: point " + std::to_string(i) + " is not finite");
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+        if (!vertices[i].allFinite()) throw std::invalid_argument("path: point " + std::to_string(i) + " is not finite");
+        if (!withinPathRange(vertices[i]))
+            throw std::invalid_argument("path: point " + std::to_string(i) + " lies beyond ±1e6 m (x and y in metres)");
+    }
     if (count == 0) throw std::invalid_argument("path: the point count must be >= 1");
     if (!closed && count < 2 && vertices.size() > 1)
         throw std::invalid_argument("path: an open path needs a point count >= 2");

@@ -16,6 +16,12 @@ inline constexpr int kMaxPathPoints = 4000000;
 /// The most joint values a solve holds (links x points, 8 bytes each: 400 MB): a 1000-link arm on a
 /// 4 x 10^6-point path would need 32 GB. PathIkSolver refuses more, naming both sizes.
 inline constexpr long long kMaxJointValues = 50000000;
+/// The farthest a path's point may lie from the origin in x or y (m): beyond it a segment's length
+/// squared overflows long before (1e155 m), and the resampling then made NaN points that crashed the
+/// IK's workers. No arm of the editors' links (<= 100 m each) reaches a thousandth of it.
+inline constexpr double kMaxPathCoordinate = 1e6;
+/// Whether a point's coordinates are finite and within kMaxPathCoordinate.
+inline bool withinPathRange(const Point2& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= kMaxPathCoordinate; }
 
 struct Path {
     std::string name;

@@ -114,6 +114,20 @@ void SerialArmCase::validateIk(ValidationReport& r) const
         r.add("serial-arm.path.points", "serial-arm.path.points: an open path needs >= 2 points (0: its points as they are)");
     if (p.count > static_cast<std::size_t>(kMaxPathPoints))
         r.add("serial-arm.path.points", "serial-arm.path.points: must be <= " + std::to_string(kMaxPathPoints));
+    // Where a shape lies (its size, centre, ends or waypoints): within ±1e6 m (beyond, NaN points crashed the IK).
+    const auto within = [&](const Point2& x, const std::string& field) {
+        if (!withinPathRange(x)) r.add("serial-arm.path." + field, "serial-arm.path." + field + ": must lie within ±1e6 m");
+    };
+    if (p.type == "square" || p.type == "lozenge" || p.type == "circle") {
+        within(p.centre, "centre");
+        if (p.size > kMaxPathCoordinate) r.add("serial-arm.path.size", "serial-arm.path.size: must be <= 1e6 m");
+    }
+    if (p.type == "line") {
+        within(p.from, "from");
+        within(p.to, "to");
+    }
+    if (p.type == "polyline")
+        for (std::size_t i = 0; i < p.vertices.size(); ++i) within(p.vertices[i], "vertices[" + std::to_string(i) + "]");
     // These options name their field first in the message ("solver.adaptive_gain.decrement_factor must be > 1").
     r.addThrown("serial-arm.", [&] { s.adaptiveGain.validate(); });
     r.addThrown("serial-arm.", [&] { s.newton.validate(); });
