@@ -1,6 +1,8 @@
 // CSV and scenario files: exact round trips, atomic saves, and bad files rejected by field name.
 #include "io/JointCsv.h"
 #include "io/PlanarPkmScenario.h"
+#include "io/FiveBarScenario.h"
+#include "planning/FiveBarPlanningCase.h"
 #include "project/Project.h"
 #include "io/ArmScenario.h"
 #include "io/ArmScenarioNaming.h"
@@ -356,6 +358,56 @@ private slots:
             QVERIFY2(QString(e.what()).contains("planning.targett: unknown field"), e.what());
         }
         QVERIFY_THROWS_EXCEPTION(ScenarioError, loadPlanarPkmCase("seed001-nowhere"));
+    }
+
+    void aScenarioFileListsEveryErrorAtOnce()
+    {
+        // The five-bar's, the PKM's and the arm's files named their first error only (the README says
+        // every one, as a project's reading and the hexapod's file do); a type error's field is not
+        // named twice (its value check waits).
+        const auto message = [](auto&& read) {
+            try {
+                read();
+            } catch (const std::exception& e) {
+                return QString(e.what());
+            }
+            return QString();
+        };
+        QJsonObject bar = fiveBarCaseToJson(fiveBarCase("five-bar-pick"));
+        QJsonObject barRobot = bar["robot"].toObject(), barPlanning = bar["planning"].toObject();
+        barRobot["proximal_length"] = -0.2;
+        barRobot["distal_mass"] = -1.0;
+        barPlanning["intervals"] = 1;
+        bar["robot"] = barRobot;
+        bar["planning"] = barPlanning;
+        const QString b = message([&] { fiveBarCaseFromJson(bar); });
+        QVERIFY2(b.contains("robot.proximal_length") && b.contains("robot.distal_mass") && b.contains("planning.intervals"), qPrintable(b));
+        barRobot["proximal_length"] = "abc";
+        bar["robot"] = barRobot;
+        const QString t = message([&] { fiveBarCaseFromJson(bar); });
+        QVERIFY2(t.contains("robot.proximal_length: expected a number") && t.count("proximal_length") == 1 && t.contains("planning.intervals"), qPrintable(t));
+
+        QJsonObject pkm = planarPkmCaseToJson(loadPlanarPkmCase("seed001-line"));
+        QJsonObject pkmRobot = pkm["robot"].toObject(), pkmPlanning = pkm["planning"].toObject();
+        pkmRobot["L"] = -1.0;
+        pkmPlanning["intervals"] = 1;
+        pkm["robot"] = pkmRobot;
+        pkm["planning"] = pkmPlanning;
+        const QString k = message([&] { planarPkmCaseFromJson(pkm); });
+        QVERIFY2(k.contains("robot.L must be > 0") && k.contains("planning.intervals must be in 2 .. 100000"), qPrintable(k));
+
+        QJsonObject arm = armScenarioToJson(loadArmScenario("arm-circle"));
+        QJsonObject armRobot = arm["robot"].toObject();
+        QJsonArray links = armRobot["links"].toArray();
+        QJsonObject link1 = links[1].toObject(), link2 = links[2].toObject();
+        link1["length"] = -0.1;
+        link2["mass"] = -3.0;
+        links[1] = link1;
+        links[2] = link2;
+        armRobot["links"] = links;
+        arm["robot"] = armRobot;
+        const QString a = message([&] { armScenarioFromJson(arm); });
+        QVERIFY2(a.contains("robot.links[1].length") && a.contains("robot.links[2].mass"), qPrintable(a));
     }
 
     void brokenFilesAreRejected()

@@ -79,7 +79,11 @@ SerialArm readArm(const JsonReader& r, bool validate)
     arm.payloadMass = r.number("payload_mass", 0.0);
     arm.gravity = r.number("gravity", 9.81);
     r.rejectUnknownKeys();
-    if (validate) withField(r.field(""), [&] { arm.validate(); });
+    if (validate) {
+        ValidationReport v;
+        arm.collectIssues(v);
+        recordValueIssues(v, r.field(""));
+    }
     return arm;
 }
 
@@ -217,7 +221,7 @@ ArmScenario readScenario(const QJsonObject& json, bool validateValues, JsonIssue
     ArmScenario s;
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
-    s.arm = readArm(root.object("robot"), validateValues && JsonIssueCollector::clean());
+    s.arm = readArm(root.object("robot"), validateValues);
     s.pathSpec = readPath(root.object("path"), validateValues);
     readSolver(root.objectOrEmpty("solver"), s, validateValues && JsonIssueCollector::clean());
     readTrajectory(root.objectOrEmpty("trajectory"), s);

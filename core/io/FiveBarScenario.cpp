@@ -130,12 +130,12 @@ FiveBarPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonI
     c.bar = readBar(root.objectOrEmpty("robot"));
     c.settings = readPlanning(root.objectOrEmpty("planning"), c.settings);
     root.rejectUnknownKeys();
-    issues.throwIfAny();
     if (validateValues) {
         ValidationReport r;
         c.collectIssues(r);
-        if (!r.ok()) throw JsonFieldError(r.issues().front().message);
+        recordValueIssues(r, "");  // beside the reading's, every one
     }
+    issues.throwIfAny();
     return c;
 }
 }  // namespace

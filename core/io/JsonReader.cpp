@@ -56,6 +56,17 @@ void JsonIssueCollector::add(const std::string& message)
     messages_.push_back(prefix + message);
 }
 
+void recordValueIssues(const ValidationReport& report, const std::string& prefix)
+{
+    if (report.ok()) return;
+    ValidationReport prefixed;
+    prefixed.merge(report, prefix);
+    if (JsonIssueCollector* c = JsonIssueCollector::active())
+        for (const FieldIssue& i : prefixed.issues()) c->add(i.message);
+    else
+        throw JsonFieldError(prefixed.text());
+}
+
 bool JsonIssueCollector::clean() { return !activeCollector || activeCollector->messages_.empty(); }
 
 void JsonIssueCollector::throwIfAny()

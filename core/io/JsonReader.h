@@ -3,6 +3,8 @@
 // the field ("robot.links[2].mass: expected a number"). Unknown keys are reported too: a typo in a
 // scenario file must not be silently ignored.
 
+#include "common/ValidationReport.h"
+
 #include <QJsonArray>
 #include <QJsonObject>
 #include <optional>
@@ -104,6 +106,11 @@ private:
 
 /// Runs a whole document's reader under one collector: `read(issues)` ends with
 /// issues.throwIfAny(), and an error that stops it comes out after the issues recorded before it.
+/// A file's value checks (a model's collectIssues) beside its reading's issues: each message, its field
+/// names after `prefix` ("robot."), recorded in the active collector so that every error is listed at
+/// once (a scenario file listed only the first); without a collector, thrown together.
+void recordValueIssues(const ValidationReport& report, const std::string& prefix);
+
 template <class Read>
 auto readCollectingIssues(Read&& read) -> decltype(read(std::declval<JsonIssueCollector&>()))
 {

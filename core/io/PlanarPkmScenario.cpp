@@ -62,10 +62,10 @@ PlanarPkm readPkm(const JsonReader& r, bool validate)
     if (r.has("force_max")) { const auto [a0, a1] = r.pair("force_max"); p.forceMax = {a0, a1}; }
     else (void)r.objectOrEmpty("force_max");
     r.rejectUnknownKeys();
-    if (validate) try {
-        p.validate();
-    } catch (const std::invalid_argument& e) {
-        throw JsonFieldError(r.field("") + e.what());
+    if (validate) {
+        ValidationReport v;
+        p.collectIssues(v);
+        recordValueIssues(v, r.field(""));
     }
     return p;
 }
@@ -139,15 +139,19 @@ PlanarPkmPlanningCase readPlanningCase(const QJsonObject& json, bool validateVal
     if (version != 1) root.fail("version", "this build reads version 1");
     PlanarPkmPlanningCase c;
     c.name = root.string("name", "untitled");
-    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues && JsonIssueCollector::clean());
+    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues);
     c.settings = readSettings(root.objectOrEmpty("planning"));
     root.rejectUnknownKeys();
-    issues.throwIfAny();
-    if (validateValues) try {
-        c.settings.validate(PlanarPkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin));
-    } catch (const std::invalid_argument& e) {
-        throw JsonFieldError(std::string("planning.") + e.what());
+    if (validateValues) {
+        // Every problem at once: the settings' own beside the robot's (the points' checks need a
+        // sound robot).
+        ValidationReport robot, v;
+        c.pkm.collectIssues(robot);
+        if (robot.ok()) c.settings.collectIssues(PlanarPkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin), v);
+        else c.settings.collectRobotFreeIssues(2, v);
+        recordValueIssues(v, "planning.");
     }
+    issues.throwIfAny();
     return c;
 }
 }  // namespace
