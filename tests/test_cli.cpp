@@ -163,6 +163,15 @@ private slots:
         const Run used = cli({"plan", "pkm-line", "--intervals", "6", "--solver", "al", "--inner", "ddp", "--continuation", "5", "--out", dir.filePath("b.csv")});
         QCOMPARE(used.code, 0);
         QVERIFY2(!used.err.contains("warning"), qPrintable(used.err));
+        // --history with Ipopt printed the AL's table empty, and nothing said why.
+        const Run history = cli({"plan", "five-bar-pick", "--intervals", "6", "--solver", "ipopt", "--history", "--out", dir.filePath("c.csv")});
+        QCOMPARE(history.code, 0);
+        QVERIFY2(history.err.contains("warning: --history applies to --solver al (the AL's outer iterations); not used by this plan (--solver ipopt)"),
+                 qPrintable(history.err));
+        QVERIFY2(!history.out.contains("APEq"), qPrintable(history.out));  // the table's header
+        const Run alHistory = cli({"plan", "five-bar-pick", "--intervals", "6", "--solver", "al", "--history", "--out", dir.filePath("d.csv")});
+        QCOMPARE(alHistory.code, 0);
+        QVERIFY2(!alHistory.err.contains("warning") && alHistory.out.contains("APEq"), qPrintable(alHistory.out + alHistory.err));
     }
 
     void aFlagsValueOutOfRangeIsNamedByItsFlag()

@@ -75,6 +75,7 @@ void applyFlags(const QCommandLineParser& p, Project& project)
                          al ? ("--inner " + toString(inner)).c_str() : ("--solver " + toString(project.planner.solver)).c_str());
     };
     unused("inner", al, "--solver al");
+    unused("history", al, "--solver al (the AL's outer iterations)");  // it printed an empty table
     unused("continuation", al && inner != AugmentedLagrangianOptions::InnerSolver::InteriorPoint, "--solver al with --inner ddp or lbfgs");
     unused("preconditioner", al && inner == AugmentedLagrangianOptions::InnerSolver::Lbfgs, "--solver al with --inner lbfgs");
 }
@@ -186,7 +187,7 @@ int executePlan(const PlanRequest& request)
     std::FILE* summary = out == "-" ? stderr : stdout;
     std::fprintf(summary, "%soutput        %s%s\n", planSummaryText(project, run, arm ? &ik : nullptr).c_str(), written.c_str(),
                  outcome == RunOutcome::Succeeded || out == "-" ? "" : " (the plan did not succeed: --out left as it was)");
-    if (request.history) printHistory(summary, run.result);
+    if (request.history && !run.result.history.empty()) printHistory(summary, run.result);  // (none but the AL's: warned)
     return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
 }
 

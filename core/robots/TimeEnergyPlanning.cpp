@@ -116,13 +116,17 @@ PlanRun initialSolutionPlan(const std::string& robot, std::shared_ptr<const Time
 std::vector<FlagSpec> parallelMachineFlags()
 {
     return {
-        {"u", "Weight U on the actuator forces or torques (times identity, default 1e-4).", "W"},
-        {"q", "Weight Q on the velocity (times identity, default 1).", "W"},
-        {"iota", "Weight on time (default 1).", "W"},
+        // The defaults are the scenario's (the help named seed 001's PKM's for every machine).
+        {"u", "Weight U on the actuator forces or torques (times identity; default: the scenario's, 1e-4 on\n"
+              "seed 001's PKM, 1 on five-bar-pick, 1e-6 on hexapod-lift-and-turn).", "W"},
+        {"q", "Weight Q on the velocity (times identity; default: the scenario's, 1 on seed 001's PKM and the\n"
+              "hexapod, 0.1 on five-bar-pick).", "W"},
+        {"iota", "Weight on time (default: the scenario's, 1 on the built-ins).", "W"},
         {"delta", "Weight on singularity avoidance (default 0: none).", "W"},
         {"delta-form", "How delta enters: integrated (delta h_k varpi inside the time integral, the paper's eq. 83-84; default)\n"
                        "or per-sample (delta varpi once per sample).", "integrated|per-sample"},
-        {"ee-mass", "End-effector (PKM) or platform (hexapod) mass in kg (default 20).", "KG"},
+        {"ee-mass", "End-effector (PKM, five-bar) or platform (hexapod) mass in kg (default: the scenario's, 20 on\n"
+                    "seed 001's PKM and the hexapod, 0.5 on five-bar-pick).", "KG"},
     };
 }
 
