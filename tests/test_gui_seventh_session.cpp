@@ -4,7 +4,8 @@
 // says that its speed-up and its efficiency have two baselines; a stale plan's status line is cut
 // between words before its mark, never inside a number; a point with two coordinates outside its box
 // is marked at both (a passage's cells too); an autosave whose recovery closed VariPlan is kept, not
-// offered again at every start.
+// offered again at every start; a Compare's solve that did not succeed is named so on the plots and the
+// status line.
 
 #include "GuiTestSupport.h"
 #include "GoughStewartCanvas.h"
@@ -214,6 +215,23 @@ private slots:
         QVERIFY2(status.contains("closed VariPlan before any edit: it is kept as") && status.contains(kept.front()), qPrintable(status));
         // The work is in it, as saved: File > Open reads it.
         QVERIFY(readProject(QDir(dir.path()).filePath(kept.front()).toStdString()).robotCase<SerialArmCase>().scenario.arm.payloadMass > 0.0);
+    }
+
+    void aComparesSolveThatDidNotSucceedIsNamedSoOnThePlots()
+    {
+        // A Compare cancelled during Ipopt: its partial plan was drawn as "F1..F6 (Ipopt)" and the
+        // status line read "... Ipopt 1.4467718 (gaps none: ...". The PKM carrying 40 kg: none succeeds.
+        ScriptedDialogs d;
+        MainWindow w(&d);
+        QVERIFY(showLarge(w));
+        useSmallPkm(w);
+        w.document().edit("mass", [](Project& p) { p.robotCase<PlanarPkmCase>().pkm.endEffectorMass = 40.0; });
+        QVERIFY(runAndWait(w, "compare"));
+        const QStringList forces = legendEntries(w.plots().panel("Torques")->plot());
+        QVERIFY2(forces.contains("F1 (Ipopt, infeasible)"), qPrintable(forces.join(", ")));
+        const QStringList timing = legendEntries(w.plots().panel("Timing")->plot());
+        QVERIFY2(!timing.filter(QRegularExpression("^h_k \\(Ipopt, infeasible\\)")).isEmpty(), qPrintable(timing.join(", ")));
+        QVERIFY2(w.statusSummary().contains(QRegularExpression("Ipopt [-0-9.e+]+ \\(infeasible\\)")), qPrintable(w.statusSummary()));
     }
 
     void aStalePlansStatusLineIsCutBetweenWordsBeforeItsMark()

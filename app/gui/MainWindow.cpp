@@ -785,14 +785,18 @@ QString MainWindow::planLine() const
             const double g = 100.0 * (r.result.objective - ipopt->result.objective) / std::abs(ipopt->result.objective);
             return QString::number(std::abs(g) < 5e-4 ? 0.0 : g, 'f', 3) + " %";
         };
+        // A solve that did not succeed: its last iterate's objective, said so (a cancelled Ipopt's read
+        // as an optimum beside the others).
+        const auto objective = [&](const PlanRun& r) {
+            const QString value = QString::number(r.result.objective, 'g', 9);
+            return r.result.usable() ? value : tr("%1 (%2)").arg(value, QString::fromStdString(toString(r.result.status)));
+        };
         if (two)
             text += tr("; objective %1 %2, Ipopt %3 (gap %4)")
-                        .arg(QString::fromStdString(solverDisplayName(*al))).arg(al->result.objective, 0, 'g', 9)
-                        .arg(ipopt->result.objective, 0, 'g', 9).arg(gap(*al));
+                        .arg(QString::fromStdString(solverDisplayName(*al)), objective(*al), objective(*ipopt), gap(*al));
         else
             text += tr("; objective AL %1, interior point %2, Ipopt %3 (gaps %4, %5)")
-                        .arg(al->result.objective, 0, 'g', 9).arg(ipm->result.objective, 0, 'g', 9).arg(ipopt->result.objective, 0, 'g', 9)
-                        .arg(gap(*al)).arg(gap(*ipm));
+                        .arg(objective(*al), objective(*ipm), objective(*ipopt), gap(*al), gap(*ipm));
     }
     return text;
 }

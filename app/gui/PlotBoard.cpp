@@ -286,7 +286,9 @@ void PlotBoard::overlayPlan(const PlanRun& other, RobotWorkbench& robot, Qt::Pen
     // marker (Ipopt's diamonds, any other style's triangles).
     const auto& s = other.samples;
     if (s.empty()) return;
-    const QString solver = legendName(other);
+    // A solve that did not succeed is named so (a cancelled Ipopt's partial plan read as its result).
+    const QString solver = other.result.usable() ? legendName(other)
+                                                 : QString("%1, %2").arg(legendName(other), QString::fromStdString(toString(other.result.status)));
     const int dof = static_cast<int>(s.front().tau.size());
     QVector<double> t, k, h, power, work;
     std::vector<QVector<double>> tau(static_cast<std::size_t>(dof));
