@@ -124,6 +124,17 @@ private slots:
         QCOMPARE(speed->note(), QString("at 1 worker T_serial / T_1 = %1").arg(atOne, 0, 'f', 2));
         QVERIFY2(speed->drawnTitle().contains(speed->note()), qPrintable(speed->drawnTitle()));
         QVERIFY(legendEntries(plot).contains("efficiency T_1 / (p T_p) (ours)"));
+        // Kept through the edits after it (each refresh wiped it), under the stale mark while stale.
+        const QString note = speed->note();
+        w.document().edit("payload", [](Project& p) { p.robotCase<SerialArmCase>().scenario.arm.payloadMass += 0.5; });
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(speed->note(), note);
+        w.document().edit("points", [](Project& p) { p.robotCase<SerialArmCase>().scenario.pathSpec.count = 80; });
+        QVERIFY(waitForRuns(w));
+        QVERIFY2(speed->note().startsWith("stale: ") && speed->note().endsWith("; " + note), qPrintable(speed->note()));
+        w.action("undo")->trigger();
+        QVERIFY(waitForRuns(w));
+        QCOMPARE(speed->note(), note);
     }
 
     void aPointWithTwoCoordinatesOutsideIsMarkedAtBoth()
@@ -212,7 +223,7 @@ private slots:
         const QStringList kept = files("*.not-recovered.json");
         QCOMPARE(kept.size(), 1);
         QVERIFY(files("*.recovered").isEmpty());
-        QVERIFY2(status.contains("closed VariPlan before any edit: it is kept as") && status.contains(kept.front()), qPrintable(status));
+        QVERIFY2(status.contains("may have closed VariPlan (it ended before any edit): it is kept as") && status.contains(kept.front()), qPrintable(status));
         // The work is in it, as saved: File > Open reads it.
         QVERIFY(readProject(QDir(dir.path()).filePath(kept.front()).toStdString()).robotCase<SerialArmCase>().scenario.arm.payloadMass > 0.0);
     }

@@ -363,8 +363,8 @@ private slots:
     void aScenarioFileListsEveryErrorAtOnce()
     {
         // The five-bar's, the PKM's and the arm's files named their first error only (the README says
-        // every one, as a project's reading and the hexapod's file do); a type error's field is not
-        // named twice (its value check waits).
+        // every one, as a project's reading and the hexapod's file do). A section with a type error
+        // gets no value checks (its fallback is not the value typed).
         const auto message = [](auto&& read) {
             try {
                 read();
@@ -395,6 +395,21 @@ private slots:
         pkm["planning"] = pkmPlanning;
         const QString k = message([&] { planarPkmCaseFromJson(pkm); });
         QVERIFY2(k.contains("robot.L must be > 0") && k.contains("planning.intervals must be in 2 .. 100000"), qPrintable(k));
+        // A type error's field named once, no check of a value never typed (h_max against h_min, max_time
+        // against the default h_min).
+        pkm = planarPkmCaseToJson(loadPlanarPkmCase("seed001-line"));
+        pkmPlanning = pkm["planning"].toObject();
+        pkmPlanning["h_max"] = "2";
+        pkmPlanning["h_min"] = 1.0;
+        pkm["planning"] = pkmPlanning;
+        const QString once = message([&] { planarPkmCaseFromJson(pkm); });
+        QVERIFY2(once.contains("planning.h_max: expected a number") && once.count("h_max") == 1, qPrintable(once));
+        pkmPlanning["h_max"] = 0.7;
+        pkmPlanning["h_min"] = "0.001";
+        pkmPlanning["max_time"] = 0.1;
+        pkm["planning"] = pkmPlanning;
+        const QString fallback = message([&] { planarPkmCaseFromJson(pkm); });
+        QVERIFY2(fallback.contains("planning.h_min: expected a number") && !fallback.contains("max_time"), qPrintable(fallback));
 
         QJsonObject arm = armScenarioToJson(loadArmScenario("arm-circle"));
         QJsonObject armRobot = arm["robot"].toObject();
@@ -406,8 +421,20 @@ private slots:
         links[2] = link2;
         armRobot["links"] = links;
         arm["robot"] = armRobot;
+        QJsonObject solver = arm["solver"].toObject(), gain = solver["adaptive_gain"].toObject();
+        gain["decrement_factor"] = 0.5;
+        solver["adaptive_gain"] = gain;
+        arm["solver"] = solver;
         const QString a = message([&] { armScenarioFromJson(arm); });
-        QVERIFY2(a.contains("robot.links[1].length") && a.contains("robot.links[2].mass"), qPrintable(a));
+        QVERIFY2(a.contains("robot.links[1].length") && a.contains("robot.links[2].mass") && a.contains("decrement_factor"), qPrintable(a));
+        // A circle that reaches beyond ±1e6 m (its centre and radius each within it) is named by its radius.
+        QJsonObject far = armScenarioToJson(loadArmScenario("arm-circle"));
+        QJsonObject path = far["path"].toObject();
+        path["centre"] = QJsonArray{9e5, 0.0};
+        path["radius"] = 9e5;
+        far["path"] = path;
+        const QString c = message([&] { armScenarioFromJson(far); });
+        QVERIFY2(c.contains("path.radius: the circle reaches beyond ±1e6 m"), qPrintable(c));
     }
 
     void brokenFilesAreRejected()

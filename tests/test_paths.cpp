@@ -114,6 +114,7 @@ private slots:
         QVERIFY(refusedAt("0.45,0.8,1\n0.6,0.9\n", "p.csv:1: expected two numbers"));
         QVERIFY(refusedAt("0.45;0.8\n0.6,0.9\n", "p.csv:1: expected two numbers"));
         QVERIFY(refusedAt("x,1e3\n0.6,0.9\n", "p.csv:1: expected two numbers"));
+        QVERIFY(refusedAt("5e-1;8e-1\n0.6,0.9\n", "p.csv:1: expected two numbers"));
         // Beyond +-1e6 m a segment's length overflowed into NaN points that crashed the IK's workers.
         QVERIFY(refusedAt("0.5,0.8\n1e300,0.7\n", "p.csv:2: point lies beyond ±1e6 m"));
         QVERIFY(refusedAt("0.5,0.8\n0.5,-1e155\n", "p.csv:2: point lies beyond ±1e6 m"));

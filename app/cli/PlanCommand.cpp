@@ -149,6 +149,7 @@ int executePlan(const PlanRequest& request)
         }
     }
     if (request.initial) {
+        if (request.history) std::fprintf(stderr, "variplan-cli: warning: --history applies to a plan by --solver al; not used by --initial (no solve)\n");
         const PlanRun init = [&] {
             try {
                 return initialSolutionRun(project, arm ? &ik : nullptr);
@@ -187,7 +188,7 @@ int executePlan(const PlanRequest& request)
     std::FILE* summary = out == "-" ? stderr : stdout;
     std::fprintf(summary, "%soutput        %s%s\n", planSummaryText(project, run, arm ? &ik : nullptr).c_str(), written.c_str(),
                  outcome == RunOutcome::Succeeded || out == "-" ? "" : " (the plan did not succeed: --out left as it was)");
-    if (request.history && !run.result.history.empty()) printHistory(summary, run.result);  // (none but the AL's: warned)
+    if (request.history && !run.result.history.empty()) printHistory(summary, run.result);  // (the AL's only: the others warned)
     return outcome == RunOutcome::Succeeded ? kSuccess : outcome == RunOutcome::Cancelled ? kCancelled : kSolveFailed;
 }
 

@@ -114,11 +114,11 @@ void Autosave::begin(bool recovered)
         QFile::remove(sourceFileOf(dataFile_));
         if (recovered) {
             QFile::remove(dataFile_);
-            QFile::rename(recoveryFile_, dataFile_);
+            const bool moved = QFile::rename(recoveryFile_, dataFile_);
             QFile::rename(sourceFileOf(recoveryFile_), sourceFileOf(dataFile_));
             // Until the next edit is saved: a crash before it is not offered back as it was.
             QFile mark(recoveredMarkOf(dataFile_));
-            recoveredUnedited_ = mark.open(QIODevice::WriteOnly);
+            recoveredUnedited_ = moved && mark.open(QIODevice::WriteOnly);
         } else {
             QFile::remove(recoveryFile_);
         }
@@ -140,8 +140,8 @@ QString Autosave::setAsideRecovery()
     name.replace(".variplan.json", ".not-recovered.json");
     const QString kept = info.dir().filePath(name), offered = recoveryFile_;
     recoveryFile_.clear();
+    if (!QFile::rename(offered, kept)) return offered;  // (its mark kept: not offered next time either)
     QFile::remove(recoveredMarkOf(offered));
-    if (!QFile::rename(offered, kept)) return offered;
     QFile::rename(sourceFileOf(offered), sourceFileOf(kept));
     return kept;
 }

@@ -24,8 +24,9 @@ public:
     QString recoveryFile() const { return recoveryFile_; }
     QString recoveryTime() const;
     /// The autosave offered was recovered before and that session ended without a clean exit and
-    /// without an edit since: its recovery may be what closed VariPlan (a path that crashed it was
-    /// offered back, and crashed it, at every start). It is set aside then, not offered.
+    /// without an edit saved since: its recovery may be what closed VariPlan (a path that crashed it
+    /// was offered back, and crashed it, at every start). It is set aside then, not offered (a power
+    /// cut in such a session sets it aside too: kept, never deleted).
     bool recoveryFailedBefore() const;
     /// The project file the crashed session had open (empty: untitled, or it is gone): recovered,
     /// the work goes on under its name (it came back "untitled", its file forgotten).

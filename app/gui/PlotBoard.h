@@ -123,6 +123,7 @@ private:
     static QString planStatusNote(PlanStatus status);
     std::vector<SpeedUpCell> cells_;
     QString speedUpPath_;
+    QString speedUpNote_;  ///< the measurement's T_serial / T_1, kept under the stale mark
 };
 
 }  // namespace variplan::gui

@@ -19,6 +19,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 void PlotBoard::beginSpeedUp(const QString& pathShape)
 {
     cells_.clear();
+    speedUpNote_.clear();
     speedUpPath_ = pathShape;
     panel("Speed-up")->clearAll();
 }
@@ -61,9 +62,10 @@ void PlotBoard::addSpeedUpCells(const std::vector<SpeedUpCell>& cells)
     // The two baselines differ: a pool of one worker is not the serial solve (a user read a speed-up
     // of 1.25 and an efficiency of 1 at one worker as a contradiction); the title says by how much,
     // the legend names each one's baseline.
+    speedUpNote_.clear();
     for (const SpeedUpRow& r : rows)
-        if (r.threads == 1)
-            p->setNote(QObject::tr("at 1 worker T_serial / T_1 = %1").arg(r.meanSpeedUp, 0, 'f', 2));
+        if (r.threads == 1) speedUpNote_ = QObject::tr("at 1 worker T_serial / T_1 = %1").arg(r.meanSpeedUp, 0, 'f', 2);
+    p->setNote(speedUpNote_);
     // The parallel variational-IK paper's Table III beside ours, for the matching path (all three paths otherwise).
     int gi = 3;
     for (const PaperScalingRow& row : kPaperTable3) {
@@ -172,7 +174,10 @@ void PlotBoard::showStudy(bool timeWeight, const StudyRun* run, const QString& n
 void PlotBoard::setSpeedUpStale(bool stale)
 {
     auto* p = panel("Speed-up");
-    if (p->plot()->graphCount() > 0) p->setNote(stale ? QObject::tr("stale: the path or the IK set-up changed since this measurement") : QString());
+    // The stale mark beside the measurement's own note (an edit's refresh wiped that one).
+    const QString staleNote = QObject::tr("stale: the path or the IK set-up changed since this measurement");
+    if (p->plot()->graphCount() > 0)
+        p->setNote(!stale ? speedUpNote_ : speedUpNote_.isEmpty() ? staleNote : staleNote + "; " + speedUpNote_);
     p->replot();
 }
 

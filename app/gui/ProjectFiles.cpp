@@ -160,8 +160,8 @@ void ProjectFiles::offerRecovery(Autosave& autosave)
     // Kept, not offered; File > Open reads it.
     if (autosave.recoveryFailedBefore()) {
         if (const QString kept = autosave.setAsideRecovery(); !kept.isEmpty())
-            emit status(tr("The autosave recovered last time closed VariPlan before any edit: it is kept as %1, not recovered again "
-                           "(File > Open reads it)").arg(QDir::toNativeSeparators(kept)));
+            emit status(tr("The autosave recovered last time may have closed VariPlan (it ended before any edit): it is kept as %1, "
+                           "not recovered again (File > Open reads it)").arg(QDir::toNativeSeparators(kept)));
         autosave.begin(false);
         return;
     }

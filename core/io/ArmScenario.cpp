@@ -45,7 +45,7 @@ void withField(const std::string& prefix, F&& f)
     }
 }
 
-SerialArm readArm(const JsonReader& r, bool validate)
+SerialArm readArm(const JsonReader& r)
 {
     const std::string type = r.string("type", "serial-arm");
     if (type != "serial-arm") r.fail("type", "unknown robot type '" + type + "' (serial-arm)");
@@ -79,11 +79,6 @@ SerialArm readArm(const JsonReader& r, bool validate)
     arm.payloadMass = r.number("payload_mass", 0.0);
     arm.gravity = r.number("gravity", 9.81);
     r.rejectUnknownKeys();
-    if (validate) {
-        ValidationReport v;
-        arm.collectIssues(v);
-        recordValueIssues(v, r.field(""));
-    }
     return arm;
 }
 
@@ -99,13 +94,16 @@ PathSpec readPath(const JsonReader& r, bool validateValues)
     if (p.type == "square" || p.type == "lozenge") {
         p.centre = toPoint(r.pair("centre"));
         p.size = r.positive("side", 0.25);
+        if (validateValues && !shapeWithinPathRange(p.centre, p.size)) r.fail("side", "the shape reaches beyond ±1e6 m (its centre and side)");
     } else if (p.type == "circle") {
         p.centre = toPoint(r.pair("centre"));
         p.size = r.positive("radius", 0.2);
         p.startAngle = r.number("start_angle", 0.0);
+        if (validateValues && !shapeWithinPathRange(p.centre, p.size)) r.fail("radius", "the circle reaches beyond ±1e6 m (its centre and radius)");
     } else if (p.type == "line") {
         p.from = toPoint(r.pair("from"));
         p.to = toPoint(r.pair("to"));
+        if (validateValues && !(withinPathRange(p.from) && withinPathRange(p.to))) r.fail(withinPathRange(p.from) ? "to" : "from", "must lie within ±1e6 m");
     } else if (p.type == "polyline") {
         const QJsonArray v = r.array("vertices");
         if (v.isEmpty()) r.fail("vertices", "needs at least one [x, y] point");
@@ -114,7 +112,7 @@ PathSpec readPath(const JsonReader& r, bool validateValues)
             if (!v[i].isArray() || xy.size() != 2 || !xy[0].isDouble() || !xy[1].isDouble())
                 throw JsonFieldError(r.field("vertices") + "[" + std::to_string(i) + "]: expected [x, y] in metres");
             p.vertices.emplace_back(xy[0].toDouble(), xy[1].toDouble());
-            if (!withinPathRange(p.vertices.back()))
+            if (validateValues && !withinPathRange(p.vertices.back()))  // a project's: its validation marks it
                 throw JsonFieldError(r.field("vertices") + "[" + std::to_string(i) + "]: must lie within ±1e6 m (x and y in metres)");
         }
         p.closed = r.boolean("closed", false);
@@ -221,9 +219,19 @@ ArmScenario readScenario(const QJsonObject& json, bool validateValues, JsonIssue
     ArmScenario s;
     s.name = root.string("name", "untitled");
     s.description = root.string("description", "");
-    s.arm = readArm(root.object("robot"), validateValues);
+    const std::size_t beforeRobot = JsonIssueCollector::recorded();
+    s.arm = readArm(root.object("robot"));  // its value checks: below
+    const bool robotRead = JsonIssueCollector::recorded() == beforeRobot;
     s.pathSpec = readPath(root.object("path"), validateValues);
-    readSolver(root.objectOrEmpty("solver"), s, validateValues && JsonIssueCollector::clean());
+    const bool readCleanly = JsonIssueCollector::recorded() == beforeRobot;
+    // The arm's value checks beside the reading's issues (only its first was named), then the solver's,
+    // whose first one stops the load after those recorded.
+    if (validateValues && robotRead) {
+        ValidationReport v;
+        s.arm.collectIssues(v);
+        recordValueIssues(v, "robot.");
+    }
+    readSolver(root.objectOrEmpty("solver"), s, validateValues && readCleanly);
     readTrajectory(root.objectOrEmpty("trajectory"), s);
     root.rejectUnknownKeys();
     issues.throwIfAny();

@@ -127,13 +127,28 @@ FiveBarPlanningCase readCase(const QJsonObject& json, bool validateValues, JsonI
     if (root.integer("version", -1, -1, 1000000) != 1) root.fail("version", "this build reads version 1");
     FiveBarPlanningCase c = fiveBarCase("five-bar-pick");  // absent fields keep the built-in's
     c.name = root.string("name", "untitled");
+    const std::size_t beforeRobot = JsonIssueCollector::recorded();
     c.bar = readBar(root.objectOrEmpty("robot"));
+    const std::size_t beforePlanning = JsonIssueCollector::recorded();
     c.settings = readPlanning(root.objectOrEmpty("planning"), c.settings);
+    const bool robotRead = beforePlanning == beforeRobot, planningRead = JsonIssueCollector::recorded() == beforePlanning;
     root.rejectUnknownKeys();
     if (validateValues) {
+        // Beside the reading's issues, every one, of the sections read cleanly (the points' checks
+        // need the robot as typed too).
         ValidationReport r;
-        c.collectIssues(r);
-        recordValueIssues(r, "");  // beside the reading's, every one
+        if (robotRead && planningRead) {
+            c.collectIssues(r);
+        } else if (robotRead) {
+            ValidationReport bar;
+            c.bar.collectIssues(bar);
+            r.merge(bar, "robot.");
+        } else if (planningRead) {
+            ValidationReport settings;
+            c.settings.collectRobotFreeIssues(2, settings);
+            r.merge(settings, "planning.");
+        }
+        recordValueIssues(r, "");
     }
     issues.throwIfAny();
     return c;

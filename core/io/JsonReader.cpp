@@ -67,6 +67,8 @@ void recordValueIssues(const ValidationReport& report, const std::string& prefix
         throw JsonFieldError(prefixed.text());
 }
 
+std::size_t JsonIssueCollector::recorded() { return activeCollector ? activeCollector->messages_.size() : 0; }
+
 bool JsonIssueCollector::clean() { return !activeCollector || activeCollector->messages_.empty(); }
 
 void JsonIssueCollector::throwIfAny()

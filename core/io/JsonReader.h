@@ -81,6 +81,9 @@ public:
     /// True when no collector is active or the active one holds nothing: value checks that would
     /// only repeat a type error's default ("length must be > 0" after "expected a number") wait.
     static bool clean();
+    /// How many issues the active collector holds (0 without one): a section read cleanly when the
+    /// count did not move while it was read.
+    static std::size_t recorded();
     void add(const std::string& message);
     /// Throws JsonFieldError with every recorded message, one per line (outermost collector only),
     /// and forgets them.
@@ -104,13 +107,15 @@ private:
     std::vector<std::string> prefixes_;
 };
 
-/// Runs a whole document's reader under one collector: `read(issues)` ends with
-/// issues.throwIfAny(), and an error that stops it comes out after the issues recorded before it.
 /// A file's value checks (a model's collectIssues) beside its reading's issues: each message, its field
 /// names after `prefix` ("robot."), recorded in the active collector so that every error is listed at
-/// once (a scenario file listed only the first); without a collector, thrown together.
+/// once (a scenario file listed only the first); without a collector, thrown together. The caller runs
+/// a section's checks only when that section read cleanly (a type error's fallback is not the value
+/// typed: "h_max must be >= h_min" beside "h_max: expected a number" named a value never given).
 void recordValueIssues(const ValidationReport& report, const std::string& prefix);
 
+/// Runs a whole document's reader under one collector: `read(issues)` ends with
+/// issues.throwIfAny(), and an error that stops it comes out after the issues recorded before it.
 template <class Read>
 auto readCollectingIssues(Read&& read) -> decltype(read(std::declval<JsonIssueCollector&>()))
 {

@@ -4,22 +4,26 @@
 #include "io/FileIo.h"
 
 #include <QFileInfo>
-#include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <sstream>
 
 namespace variplan {
 
 namespace {
-/// A row with a letter in it none of whose comma-separated fields is a number.
+/// A row none of whose words (split at commas, semicolons, tabs and spaces) is a number: "x,y",
+/// "x [m];y [m]" are headers; "5e-1;8e-1" is a malformed row of data.
 bool isHeader(const std::string& line)
 {
-    if (std::none_of(line.begin(), line.end(), [](unsigned char c) { return std::isalpha(c); })) return false;
-    std::istringstream fields(line);
+    std::string word;
     double v = 0.0;
-    for (std::string field; std::getline(fields, field, ',');)
-        if (parseDouble(field, v)) return false;
+    for (const char c : line + ",") {
+        if (c == ',' || c == ';' || c == '\t' || c == ' ') {
+            if (!word.empty() && parseDouble(word, v)) return false;
+            word.clear();
+        } else {
+            word += c;
+        }
+    }
     return true;
 }
 }  // namespace

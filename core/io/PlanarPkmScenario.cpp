@@ -36,7 +36,7 @@ Eigen::Matrix2d readMatrix(const JsonReader& r, const char* key, const Eigen::Ma
     return m;
 }
 
-PlanarPkm readPkm(const JsonReader& r, bool validate)
+PlanarPkm readPkm(const JsonReader& r)
 {
     PlanarPkm p;
     const std::string type = r.string("type", "planar-pkm");
@@ -62,11 +62,6 @@ PlanarPkm readPkm(const JsonReader& r, bool validate)
     if (r.has("force_max")) { const auto [a0, a1] = r.pair("force_max"); p.forceMax = {a0, a1}; }
     else (void)r.objectOrEmpty("force_max");
     r.rejectUnknownKeys();
-    if (validate) {
-        ValidationReport v;
-        p.collectIssues(v);
-        recordValueIssues(v, r.field(""));
-    }
     return p;
 }
 
@@ -139,16 +134,22 @@ PlanarPkmPlanningCase readPlanningCase(const QJsonObject& json, bool validateVal
     if (version != 1) root.fail("version", "this build reads version 1");
     PlanarPkmPlanningCase c;
     c.name = root.string("name", "untitled");
-    c.pkm = readPkm(root.objectOrEmpty("robot"), validateValues);
+    const std::size_t beforeRobot = JsonIssueCollector::recorded();
+    c.pkm = readPkm(root.objectOrEmpty("robot"));  // its value checks: below
+    const std::size_t beforePlanning = JsonIssueCollector::recorded();
     c.settings = readSettings(root.objectOrEmpty("planning"));
+    const bool robotRead = beforePlanning == beforeRobot, planningRead = JsonIssueCollector::recorded() == beforePlanning;
     root.rejectUnknownKeys();
     if (validateValues) {
-        // Every problem at once: the settings' own beside the robot's (the points' checks need a
-        // sound robot).
+        // Every problem at once, of the sections read cleanly: the settings' own beside the robot's
+        // (the points' checks need the robot sound and as typed).
         ValidationReport robot, v;
-        c.pkm.collectIssues(robot);
-        if (robot.ok()) c.settings.collectIssues(PlanarPkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin), v);
-        else c.settings.collectRobotFreeIssues(2, v);
+        if (robotRead) c.pkm.collectIssues(robot);
+        recordValueIssues(robot, "robot.");
+        if (planningRead && robotRead && robot.ok())
+            c.settings.collectIssues(PlanarPkmPlanningRobot(c.pkm, c.settings.type1Margin, c.settings.type2Margin), v);
+        else if (planningRead)
+            c.settings.collectRobotFreeIssues(2, v);
         recordValueIssues(v, "planning.");
     }
     issues.throwIfAny();

@@ -4,6 +4,7 @@
 
 #include "model/Kinematics.h"
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,16 @@ inline constexpr int kMaxPathPoints = 4000000;
 inline constexpr long long kMaxJointValues = 50000000;
 /// The farthest a path's point may lie from the origin in x or y (m): beyond it a segment's length
 /// squared overflows long before (1e155 m), and the resampling then made NaN points that crashed the
-/// IK's workers. No arm of the editors' links (<= 100 m each) reaches a thousandth of it.
+/// IK's workers. The longest arm the editors take (1000 links of <= 100 m) reaches a tenth of it.
 inline constexpr double kMaxPathCoordinate = 1e6;
 /// Whether a point's coordinates are finite and within kMaxPathCoordinate.
 inline bool withinPathRange(const Point2& p) { return p.allFinite() && p.cwiseAbs().maxCoeff() <= kMaxPathCoordinate; }
+/// Whether a square, lozenge or circle of `size` (side or radius) about `centre` stays within it
+/// (its farthest point is nearer than |centre| + size in x and in y).
+inline bool shapeWithinPathRange(const Point2& centre, double size)
+{
+    return withinPathRange(centre) && std::isfinite(size) && centre.cwiseAbs().maxCoeff() + size <= kMaxPathCoordinate;
+}
 
 struct Path {
     std::string name;

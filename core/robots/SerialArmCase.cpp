@@ -120,7 +120,9 @@ void SerialArmCase::validateIk(ValidationReport& r) const
     };
     if (p.type == "square" || p.type == "lozenge" || p.type == "circle") {
         within(p.centre, "centre");
-        if (p.size > kMaxPathCoordinate) r.add("serial-arm.path.size", "serial-arm.path.size: must be <= 1e6 m");
+        // Where the shape reaches, not its centre and size apart (a circle of 9e5 m about x = 9e5 m passed).
+        if (withinPathRange(p.centre) && p.size > 0 && !shapeWithinPathRange(p.centre, p.size))
+            r.add("serial-arm.path.size", "serial-arm.path.size: the shape reaches beyond ±1e6 m (its centre and size)");
     }
     if (p.type == "line") {
         within(p.from, "from");
