@@ -69,7 +69,6 @@ void recordValueIssues(const ValidationReport& report, const std::string& prefix
 
 std::size_t JsonIssueCollector::recorded() { return activeCollector ? activeCollector->messages_.size() : 0; }
 
-bool JsonIssueCollector::clean() { return !activeCollector || activeCollector->messages_.empty(); }
 
 void JsonIssueCollector::throwIfAny()
 {

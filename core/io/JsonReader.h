@@ -78,11 +78,9 @@ public:
     JsonIssueCollector& operator=(const JsonIssueCollector&) = delete;
 
     static JsonIssueCollector* active();
-    /// True when no collector is active or the active one holds nothing: value checks that would
-    /// only repeat a type error's default ("length must be > 0" after "expected a number") wait.
-    static bool clean();
     /// How many issues the active collector holds (0 without one): a section read cleanly when the
-    /// count did not move while it was read.
+    /// count did not move while it was read (value checks that would only repeat a type error's
+    /// fallback, "length must be > 0" after "expected a number", wait for a clean section).
     static std::size_t recorded();
     void add(const std::string& message);
     /// Throws JsonFieldError with every recorded message, one per line (outermost collector only),
